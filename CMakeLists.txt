@@ -1,0 +1,172 @@
+cmake_minimum_required(VERSION 3.16)
+project(smap VERSION 0.1.0 LANGUAGES C CXX)
+
+# One source tree, two targets: native (static + shared library, CLI, tests, benchmarks) and
+# WebAssembly via `emcmake cmake` (ES module smap.mjs + .wasm, and the test suite under Node).
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(SMAP_BUILD_TESTS "Build the doctest suite" ON)
+option(SMAP_BUILD_CLI "Build the smap command" ON)
+option(SMAP_BUILD_BENCH "Build the benchmarks" ON)
+option(SMAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SMAP_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+# --- dependencies: Debian packages, found on the system, never downloaded -----------------
+find_package(Eigen3 3.3 QUIET NO_MODULE)
+if(TARGET Eigen3::Eigen AND NOT EMSCRIPTEN)
+  get_target_property(SMAP_EIGEN_INCLUDE Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+else()
+  find_path(SMAP_EIGEN_INCLUDE Eigen/Core PATHS /usr/include/eigen3 NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+endif()
+find_path(SMAP_TINYGLTF_DIR tiny_gltf.h PATHS /usr/include NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+find_path(SMAP_NLOHMANN_DIR nlohmann/json.hpp PATHS /usr/include NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+find_path(SMAP_STB_DIR stb_image.h PATHS /usr/include/stb NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+find_path(SMAP_DOCTEST_DIR doctest.h PATHS /usr/include/doctest NO_CMAKE_FIND_ROOT_PATH)
+
+# Debian puts tiny_gltf.h and nlohmann/ directly in /usr/include; adding /usr/include to a
+# wasm build would shadow Emscripten's libc++, so stage just those headers in the build tree.
+set(SMAP_STAGED_INCLUDE ${CMAKE_BINARY_DIR}/staged-include)
+file(MAKE_DIRECTORY ${SMAP_STAGED_INCLUDE})
+file(CREATE_LINK ${SMAP_TINYGLTF_DIR}/tiny_gltf.h ${SMAP_STAGED_INCLUDE}/tiny_gltf.h SYMBOLIC)
+file(CREATE_LINK ${SMAP_NLOHMANN_DIR}/nlohmann ${SMAP_STAGED_INCLUDE}/nlohmann SYMBOLIC)
+
+# --- warnings and sanitizers ---------------------------------------------------------------
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set(SMAP_WARNINGS -Wall -Wextra -Wno-unused-parameter)
+endif()
+if(SMAP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(EMSCRIPTEN)
+  # The library throws smap::Error internally and catches it at the C ABI.
+  add_compile_options(-fexceptions)
+  add_link_options(-fexceptions)
+endif()
+
+# --- the library ----------------------------------------------------------------------------
+file(GLOB_RECURSE SMAP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+add_library(smap_objects OBJECT ${SMAP_SOURCES})
+target_include_directories(smap_objects PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src>)
+target_include_directories(smap_objects SYSTEM PUBLIC
+  $<BUILD_INTERFACE:${SMAP_EIGEN_INCLUDE}>
+  $<BUILD_INTERFACE:${SMAP_STAGED_INCLUDE}>
+  $<BUILD_INTERFACE:${SMAP_STB_DIR}>)
+target_compile_definitions(smap_objects PRIVATE SMAP_BUILDING_LIBRARY)
+target_compile_options(smap_objects PRIVATE ${SMAP_WARNINGS})
+if(NOT EMSCRIPTEN)
+  find_package(Threads REQUIRED)
+  target_link_libraries(smap_objects PUBLIC Threads::Threads)
+endif()
+
+add_library(smap_static STATIC $<TARGET_OBJECTS:smap_objects>)
+set_target_properties(smap_static PROPERTIES OUTPUT_NAME smap)
+target_link_libraries(smap_static PUBLIC smap_objects)
+target_include_directories(smap_static INTERFACE $<INSTALL_INTERFACE:include>)
+
+if(NOT EMSCRIPTEN)
+  add_library(smap SHARED $<TARGET_OBJECTS:smap_objects>)
+  set_target_properties(smap PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+  target_include_directories(smap INTERFACE $<INSTALL_INTERFACE:include> $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>)
+  if(NOT SMAP_SANITIZE)
+    # Only smap_* leaves the shared library; everything else (Eigen, tinygltf, stb) stays inside.
+    target_link_options(smap PRIVATE -Wl,--version-script=${CMAKE_SOURCE_DIR}/src/capi/exports.map -Wl,--no-undefined)
+  endif()
+  find_package(Threads REQUIRED)
+  target_link_libraries(smap PRIVATE Threads::Threads)
+endif()
+
+# --- command line, tests, benchmarks, fuzzers ------------------------------------------------
+if(SMAP_BUILD_CLI AND NOT EMSCRIPTEN)
+  file(GLOB SMAP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.cpp)
+  add_executable(smap_cli ${SMAP_CLI_SOURCES})
+  set_target_properties(smap_cli PROPERTIES OUTPUT_NAME smap)
+  target_link_libraries(smap_cli PRIVATE smap_static)
+  target_compile_options(smap_cli PRIVATE ${SMAP_WARNINGS})
+endif()
+
+if(SMAP_BUILD_TESTS)
+  enable_testing()
+  file(GLOB_RECURSE SMAP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+  add_executable(smap_tests ${SMAP_TEST_SOURCES})
+  target_link_libraries(smap_tests PRIVATE smap_static)
+  target_include_directories(smap_tests SYSTEM PRIVATE ${SMAP_DOCTEST_DIR})
+  target_include_directories(smap_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  target_compile_definitions(smap_tests PRIVATE SMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_options(smap_tests PRIVATE ${SMAP_WARNINGS})
+  if(EMSCRIPTEN)
+    target_link_options(smap_tests PRIVATE -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0
+                        -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB -sSTACK_SIZE=4MB)
+    add_test(NAME smap_tests_wasm COMMAND node --no-experimental-fetch $<TARGET_FILE:smap_tests>)
+  else()
+    add_test(NAME smap_tests COMMAND smap_tests)
+    # The C header must stand alone as C99.
+    add_library(smap_c99_check OBJECT ${CMAKE_SOURCE_DIR}/tests/c/header_c99.c)
+    target_include_directories(smap_c99_check PRIVATE ${CMAKE_SOURCE_DIR}/include)
+    set_target_properties(smap_c99_check PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+    target_compile_options(smap_c99_check PRIVATE -Wall -Wextra -pedantic -Werror)
+  endif()
+endif()
+
+if(SMAP_BUILD_BENCH)
+  file(GLOB SMAP_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+  foreach(src ${SMAP_BENCH_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE smap_static)
+    target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/bench)
+    if(EMSCRIPTEN)
+      target_link_options(${name} PRIVATE -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0
+                          -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB -sSTACK_SIZE=4MB)
+    endif()
+  endforeach()
+endif()
+
+if(SMAP_FUZZ AND NOT EMSCRIPTEN)
+  file(GLOB SMAP_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/fuzz/*.cc)
+  foreach(src ${SMAP_FUZZ_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE smap_static)
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()
+
+# --- WebAssembly module -----------------------------------------------------------------------
+if(EMSCRIPTEN)
+  include(${CMAKE_SOURCE_DIR}/wasm/wasm.cmake)
+endif()
+
+# --- install: headers, libraries, CMake package, pkg-config ------------------------------------
+if(NOT EMSCRIPTEN)
+  include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  install(FILES ${CMAKE_SOURCE_DIR}/include/smap.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(TARGETS smap EXPORT smapTargets
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  if(TARGET smap_cli)
+    install(TARGETS smap_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
+  install(EXPORT smapTargets NAMESPACE smap:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smap)
+  configure_package_config_file(${CMAKE_SOURCE_DIR}/cmake/smapConfig.cmake.in
+    ${CMAKE_BINARY_DIR}/smapConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smap)
+  write_basic_package_version_file(${CMAKE_BINARY_DIR}/smapConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_BINARY_DIR}/smapConfig.cmake ${CMAKE_BINARY_DIR}/smapConfigVersion.cmake
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smap)
+  configure_file(${CMAKE_SOURCE_DIR}/cmake/smap.pc.in ${CMAKE_BINARY_DIR}/smap.pc @ONLY)
+  install(FILES ${CMAKE_BINARY_DIR}/smap.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endif()

@@ -1,0 +1,49 @@
+// smap command line: each subcommand lives in its own cli/cmd_*.cpp and registers itself here,
+// so adding a command never touches main.cpp.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace smap::cli {
+
+using Args = std::vector<std::string>;  // arguments after the command name
+
+struct Command {
+    std::string name;
+    std::string usage;    // one line: "info FILE [--json]"
+    std::string summary;  // one line of what it does
+    std::function<int(const Args&)> run;  // returns the process exit status
+};
+
+std::vector<Command>& registry();
+
+struct Registrar {
+    explicit Registrar(Command command) { registry().push_back(std::move(command)); }
+};
+
+// Small argument helpers shared by the commands.
+// Removes "--name value" from args and returns value (or fallback if absent).
+std::string take_option(Args& args, const std::string& name, const std::string& fallback = "");
+// Removes "--name" and returns whether it was present.
+bool take_flag(Args& args, const std::string& name);
+// Throws a usage error if any argument starting with "--" is left.
+void reject_unknown_options(const Args& args);
+
+// Progress bar on stderr, drawn only when stderr is a terminal. Use as an smap_progress_fn:
+//   ProgressBar bar("sphere map"); fn(&bar, fraction) ...
+class ProgressBar {
+public:
+    explicit ProgressBar(std::string label);
+    ~ProgressBar();
+    void update(double fraction);
+    static int callback(void* self, double fraction);  // matches smap_progress_fn
+
+private:
+    std::string label_;
+    bool enabled_;
+    int last_permille_ = -1;
+};
+
+}  // namespace smap::cli

@@ -1,0 +1,84 @@
+// smap C ABI internals: the handle registry, the catch-all wrapper, and argument checks that
+// every src/capi/*.cpp file uses. Nothing here is visible outside the library.
+//
+// Handles are not addresses: each object gets a fresh 64-bit (32-bit on wasm) id that is never
+// reused, and the public handle is that id cast to the opaque pointer type. A destroyed handle
+// therefore stays invalid forever instead of aliasing a later object, and a forged or stale
+// pointer is never dereferenced. The registry is the library's only process-wide state; it
+// holds no settings, only ownership, behind a mutex.
+#pragma once
+
+#include "core/error.h"
+
+#include <smap.h>
+
+#include <cstdint>
+#include <memory>
+#include <new>
+#include <string>
+
+namespace smap::capi {
+
+enum class Kind : uint32_t { Mesh = 1, Map = 2, Decomposition = 3, VolMap = 4, Layout = 5 };
+
+const char* kind_name(Kind kind);
+
+// Registry primitives (type-erased; use the typed helpers below).
+uintptr_t registry_add(Kind kind, std::shared_ptr<void> object);
+std::shared_ptr<void> registry_find(uintptr_t id, Kind kind, const char* argument);
+void registry_remove(uintptr_t id, Kind kind);
+
+template <class Handle, class T>
+Handle* make_handle(Kind kind, std::unique_ptr<T> object) {
+    return reinterpret_cast<Handle*>(registry_add(kind, std::shared_ptr<void>(std::move(object))));
+}
+
+// Returns the object behind a handle, or throws SMAP_ERROR_INVALID_HANDLE naming `argument`.
+template <class T, class Handle>
+T& resolve(const Handle* handle, Kind kind, const char* argument = "handle") {
+    auto object = registry_find(reinterpret_cast<uintptr_t>(handle), kind, argument);
+    return *static_cast<T*>(object.get());
+}
+
+template <class Handle>
+void destroy_handle(Handle* handle, Kind kind) {
+    if (handle) registry_remove(reinterpret_cast<uintptr_t>(handle), kind);
+}
+
+void set_last_error(const std::string& message);
+void clear_last_error();
+
+// Runs body; maps every exception to a status and the thread-local message. Nothing escapes.
+template <class F>
+smap_status guarded(F&& body) noexcept {
+    try {
+        body();
+        clear_last_error();
+        return SMAP_OK;
+    } catch (const Error& e) {
+        set_last_error(e.what());
+        return e.status();
+    } catch (const std::bad_alloc&) {
+        set_last_error("out of memory");
+        return SMAP_ERROR_OUT_OF_MEMORY;
+    } catch (const std::exception& e) {
+        set_last_error(std::string("internal error: ") + e.what());
+        return SMAP_ERROR_INTERNAL;
+    } catch (...) {
+        set_last_error("internal error: unknown exception");
+        return SMAP_ERROR_INTERNAL;
+    }
+}
+
+template <class T>
+void require_pointer(const T* p, const char* name) {
+    if (!p) fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(name) + " is NULL");
+}
+
+inline void require_capacity(size_t capacity, size_t needed, const char* what) {
+    if (capacity < needed)
+        fail(SMAP_ERROR_BUFFER_TOO_SMALL, std::string(what) + ": capacity " + std::to_string(capacity) +
+                                              " is smaller than the " + std::to_string(needed) + " elements needed");
+}
+
+}  // namespace smap::capi

@@ -1,0 +1,46 @@
+// smap io: reading and writing meshes in OBJ, OFF, PLY and glTF 2.0 (.gltf, .glb).
+//
+// Loaders return the mesh as the file states it, unvalidated: the caller passes it through
+// prepare_mesh (mesh/validation.h), so all entry points validate the same way. Malformed
+// content throws Error(SMAP_ERROR_PARSE) and content that ends early Error(SMAP_ERROR_TRUNCATED),
+// both with the line, element or byte offset where it happened.
+//
+// Texture coordinates are corner channels (kChannelUV), so seams survive. glTF stores seams by
+// duplicating vertices; the glTF loader welds vertices with bitwise-equal positions within a
+// primitive so that the topology is the surface's, and writers split vertices again where
+// corner data differ, emitting each original vertex first, in order, so a write-read round
+// trip keeps vertex and face order.
+#pragma once
+
+#include "mesh/mesh.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace smap::io {
+
+enum class Format { Obj, Off, Ply, Gltf, Glb };
+
+// By extension (case-insensitive); throws SMAP_ERROR_UNSUPPORTED_FORMAT.
+Format format_from_path(const std::string& path);
+// From a hint ("glb", ".obj", "model.ply") or, if the hint is empty, from the content.
+Format format_from_hint(const std::string& hint, const uint8_t* data, size_t size);
+const char* format_name(Format format);
+
+struct LoadOptions {
+    // OBJ: keep only the object or group with this name (empty: merge all objects).
+    std::string object;
+};
+
+Mesh load_mesh(const std::string& path, const LoadOptions& options = {});
+Mesh load_mesh_memory(const uint8_t* data, size_t size, Format format, const LoadOptions& options = {});
+
+void save_mesh(const Mesh& mesh, const std::string& path);
+std::vector<uint8_t> save_mesh_memory(const Mesh& mesh, Format format);
+
+// Whole-file helpers with the library's error messages (SMAP_ERROR_IO names the path).
+std::vector<uint8_t> read_file(const std::string& path);
+void write_file(const std::string& path, const uint8_t* data, size_t size);
+
+}  // namespace smap::io

@@ -1,0 +1,54 @@
+// smap mesh: differential geometry of triangle meshes.
+//
+// The Laplacian convention is the positive semidefinite one: (L x)_i = sum_j w_ij (x_i - x_j)
+// with w_ij = (cot alpha_ij + cot beta_ij) / 2, so L is symmetric with zero row sums.
+// Angle defects are the discrete Gaussian curvature: 2 pi minus the angle sum at interior
+// vertices and pi minus the angle sum at boundary vertices (the boundary's geodesic turning),
+// so that their total is 2 pi chi (Gauss-Bonnet) exactly up to rounding.
+#pragma once
+
+#include "mesh/connectivity.h"
+#include "mesh/mesh.h"
+
+#include <Eigen/SparseCore>
+
+#include <array>
+#include <vector>
+
+namespace smap {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+struct BoundingBox {
+    Vec3 min = Vec3::Zero();
+    Vec3 max = Vec3::Zero();
+    Vec3 center() const { return 0.5 * (min + max); }
+    double diagonal() const { return (max - min).norm(); }
+};
+
+double face_area(const Mesh& mesh, int face);
+std::vector<double> face_areas(const Mesh& mesh);
+double total_area(const Mesh& mesh);
+std::vector<Vec3> face_normals(const Mesh& mesh);   // unit; zero for degenerate faces
+std::vector<Vec3> vertex_normals(const Mesh& mesh); // area-weighted face normals, unit
+// Interior angle at each corner: result[f][k] is the angle at corner k of face f.
+std::vector<std::array<double, 3>> corner_angles(const Mesh& mesh);
+// Cotangent of the angle at each corner (robust formula from dot and cross products).
+std::vector<std::array<double, 3>> corner_cotangents(const Mesh& mesh);
+
+SparseMatrix cotan_laplacian(const Mesh& mesh);
+// Lumped (barycentric) mass matrix: a third of the incident face areas on the diagonal.
+SparseMatrix lumped_mass(const Mesh& mesh);
+std::vector<double> vertex_areas(const Mesh& mesh);
+
+std::vector<double> angle_defects(const Mesh& mesh, const Connectivity& connectivity);
+// Mean curvature magnitude per vertex, |L x|_i / (2 A_i), signed by the vertex normal.
+std::vector<double> mean_curvature(const Mesh& mesh);
+
+BoundingBox bounding_box(const Mesh& mesh);
+// Scale about the area centroid so the total area is 1 (returns the scale applied).
+double normalize_unit_area(Mesh& mesh);
+// Translate and scale uniformly so the bounding box fits [-1/2, 1/2]^3 centred at the origin.
+double normalize_unit_box(Mesh& mesh);
+
+}  // namespace smap

@@ -209,11 +209,429 @@ SMAP_API smap_status smap_mesh_primitive(smap_primitive_kind kind, int resolutio
 
 /* @@SECTION conformal */
 
+/* ---------------------------------------------------------------------------------------------
+ * Conformal maps of genus-0 surfaces and the distortion of a map
+ *
+ * Each map writes one parameter point per vertex, in the mesh's vertex order: 2 doubles (u, v)
+ * per vertex for the disk, annulus and harmonic maps, 3 doubles (x, y, z) for the sphere map;
+ * capacity counts doubles. The report (may be NULL) receives the map's distortion and how it was
+ * computed. A mesh of the wrong topology gives SMAP_ERROR_WRONG_TOPOLOGY with a message naming
+ * the genus, boundary loops and components found.
+ *
+ * Non-convergence: an iterative method (sphere heat flow, double-cover disk map) that does not
+ * reach its tolerance within max_iterations returns SMAP_ERROR_NOT_CONVERGED; unlike other
+ * failures, it still writes its best result to the buffer and the report (converged = 0, with
+ * the residual reached).
+ * ------------------------------------------------------------------------------------------- */
+
+/* Distortion of a piecewise-linear map from a mesh onto the plane or into space (per face:
+ * the Jacobian's singular values Gamma >= gamma). Means are weighted by the source face areas
+ * and taken over non-degenerate faces. */
+typedef struct smap_distortion {
+    double mean_dilatation;      /* D' = Gamma / gamma; 1 for a conformal map */
+    double max_dilatation;
+    double mean_angle_error;     /* per face: the largest change of a corner angle, radians */
+    double max_angle_error;
+    double mean_area_distortion; /* per face: max(r, 1/r), r = image / source area, each normalized by its total */
+    double max_area_distortion;
+    double harmonic_energy;      /* 1/2 sum over faces of area |J|_F^2 (pi for a conformal map onto the unit disk) */
+    size_t flipped_count;        /* image triangles turned over */
+    size_t degenerate_count;     /* image triangles collapsed (gamma <= 1e-12 Gamma) */
+    int boundary_injective;      /* 1 if no two boundary edges of the image meet except at shared vertices */
+    int bijective;               /* 1 if no flipped or degenerate face and the boundary is injective (plane),
+                                    or the image covers the unit sphere exactly once (closed mesh) */
+} smap_distortion;
+
+typedef enum smap_conformal_method {
+    SMAP_DISK_FAST = 0,          /* Green's function, harmonic measure of the boundary, harmonic extension */
+    SMAP_DISK_DOUBLE_COVER = 1,  /* dissertation: double cover, spherical heat flow, stereographic projection */
+    SMAP_SPHERE_FAST = 10,       /* puncture a face, conformal map to the plane, inverse stereographic, balance */
+    SMAP_SPHERE_HEAT_FLOW = 11,  /* dissertation: Gauss map, tangential Laplacian flow, centring */
+    SMAP_ANNULUS_CONJUGATE = 20, /* harmonic function, conjugate through the period across a cut, exp */
+    SMAP_HARMONIC_COTANGENT = 30,  /* fixed-boundary harmonic map, cotangent weights */
+    SMAP_HARMONIC_MEAN_VALUE = 31, /* fixed-boundary harmonic map, mean-value weights */
+    SMAP_HARMONIC_AUTOMATIC = 32   /* option only: cotangent, or mean-value if cotangent folds */
+} smap_conformal_method;
+
+typedef struct smap_conformal_report {
+    smap_distortion distortion;
+    int32_t method;          /* smap_conformal_method actually used */
+    int32_t iterations;      /* heat-flow steps, or Moebius balancing steps of the fast sphere map */
+    double residual;         /* heat flow: tangential Laplacian residual; annulus: conjugate misfit */
+    int32_t converged;       /* 0 only with SMAP_ERROR_NOT_CONVERGED */
+    int32_t marker;          /* the vertex the normalization used (disk, annulus), else -1 */
+    double modulus;          /* annulus: outer radius R of {1 <= |z| <= R}; else 0 */
+    int32_t cotangent_flips; /* harmonic map: folded triangles of the cotangent solution */
+} smap_conformal_report;
+
+/* Disk map onto the unit disk: marker to the origin, direction to the positive x axis. */
+typedef struct smap_disk_map_options {
+    int32_t method;            /* SMAP_DISK_FAST or SMAP_DISK_DOUBLE_COVER */
+    int32_t marker;            /* interior vertex to the origin; -1: the one farthest from the boundary */
+    int32_t direction_vertex;  /* vertex whose image goes on the positive x axis; -1: use tangent */
+    double tangent[3];         /* tangent vector at the marker to the positive x axis; all zero:
+                                  the direction of the marker's first neighbour */
+    double tolerance;          /* double cover heat flow (default 1e-6) */
+    int32_t max_iterations;    /* double cover heat flow (default 1000) */
+} smap_disk_map_options;
+
+/* Sphere map onto the unit sphere, balanced (area-weighted centre of mass at the origin) or,
+ * when markers[0] >= 0, with markers[k] sent to targets[3k .. 3k+2] (unit vectors). */
+typedef struct smap_sphere_map_options {
+    int32_t method;            /* SMAP_SPHERE_FAST or SMAP_SPHERE_HEAT_FLOW */
+    double tolerance;          /* heat flow residual (default 1e-6) */
+    int32_t max_iterations;    /* heat flow (default 1000) */
+    double time_step;          /* heat flow implicit step, areas scaled to 4 pi; 0: default (10) */
+    int32_t puncture_face;     /* fast: the face removed; -1: the best-shaped face */
+    int32_t markers[3];        /* -1: balance instead */
+    double targets[9];
+} smap_sphere_map_options;
+
+/* Annulus map onto {1 <= |z| <= R}; R is reported as modulus. */
+typedef struct smap_annulus_map_options {
+    int32_t inner_vertex;      /* a vertex of the loop that goes to |z| = 1; -1: the shorter loop */
+    int32_t marker;            /* boundary vertex to the positive real axis; -1: the outer loop's lowest index */
+} smap_annulus_map_options;
+
+/* Fixed-boundary harmonic map of a disk onto the unit circle (by arc length) or, with corners,
+ * onto a strictly convex counter-clockwise polygon (arc length between corners). */
+typedef struct smap_harmonic_map_options {
+    int32_t weights;                 /* SMAP_HARMONIC_AUTOMATIC, _COTANGENT or _MEAN_VALUE */
+    const int32_t* corners;          /* boundary vertices in the boundary loop's order, or NULL */
+    const double* corner_positions;  /* 2 doubles per corner */
+    size_t corner_count;             /* 0: the unit circle */
+    int32_t start_vertex;            /* circle: the boundary vertex at (1, 0); -1: any */
+} smap_harmonic_map_options;
+
+SMAP_API smap_status smap_disk_map_options_default(smap_disk_map_options* options);
+SMAP_API smap_status smap_sphere_map_options_default(smap_sphere_map_options* options);
+SMAP_API smap_status smap_annulus_map_options_default(smap_annulus_map_options* options);
+SMAP_API smap_status smap_harmonic_map_options_default(smap_harmonic_map_options* options);
+
+/* options may be NULL (defaults); uv_out holds 2 doubles per vertex, xyz_out 3. */
+SMAP_API smap_status smap_disk_map(const smap_mesh* mesh, const smap_disk_map_options* options,
+                                   smap_progress_fn progress, void* user, double* uv_out, size_t capacity,
+                                   smap_conformal_report* report);
+SMAP_API smap_status smap_sphere_map(const smap_mesh* mesh, const smap_sphere_map_options* options,
+                                     smap_progress_fn progress, void* user, double* xyz_out, size_t capacity,
+                                     smap_conformal_report* report);
+SMAP_API smap_status smap_annulus_map(const smap_mesh* mesh, const smap_annulus_map_options* options,
+                                      smap_progress_fn progress, void* user, double* uv_out, size_t capacity,
+                                      smap_conformal_report* report);
+SMAP_API smap_status smap_harmonic_map(const smap_mesh* mesh, const smap_harmonic_map_options* options,
+                                       smap_progress_fn progress, void* user, double* uv_out, size_t capacity,
+                                       smap_conformal_report* report);
+
+/* Distortion of the map sending vertex i to image[dimension * i ...]; dimension is 2 (plane) or
+ * 3 (space; faces turned against the radial direction count as flipped). count is in doubles
+ * and must equal dimension * vertex count. */
+SMAP_API smap_status smap_map_distortion(const smap_mesh* mesh, const double* image, int dimension, size_t count,
+                                         smap_distortion* out);
+
 /* @@SECTION topology */
 
 /* @@SECTION surfacemap */
 
+/* ---------------------------------------------------------------------------------------------
+ * Surface maps f: S1 -> S2 between two meshes, and what they are for: texture transfer,
+ * baking, attribute transfer, morphing. A map stores for each source vertex its image on the
+ * target (a target triangle and barycentric coordinates there) and for each target vertex its
+ * preimage on the source, and evaluates f and its inverse at any point. It keeps its own copies
+ * of both meshes (later changes to the mesh handles do not affect it).
+ *
+ * Points on a mesh are (triangle, b0, b1, b2): weights of the triangle's corners 0, 1, 2,
+ * >= 0 and summing to 1. Arrays of points are an int32 array of triangles and a double array of
+ * 3 coordinates per point.
+ * ------------------------------------------------------------------------------------------- */
+
+typedef struct smap_map smap_map;
+
+typedef struct smap_map_options {
+    int sphere_method;         /* SMAP_SPHERE_FAST (or 0) or SMAP_SPHERE_HEAT_FLOW: the conformal
+                                  sphere maps the genus-0 construction uses */
+    double sphere_tolerance;   /* stopping tolerance of iterative sphere maps; 0 = default */
+    int sphere_max_iterations; /* 0 = default */
+    const int32_t* landmarks;  /* landmark_count pairs (source vertex, target vertex), or NULL */
+    size_t landmark_count;     /* 0: default alignment; >= 3: Moebius fit; every pair lands
+                                  exactly on its partner */
+} smap_map_options;
+
+SMAP_API smap_status smap_map_options_default(smap_map_options* options);
+
+/* The map between two closed genus-0 meshes through their conformal sphere maps, aligned by the
+ * landmarks or, without them, by centring and principal axes. Fails with
+ * SMAP_ERROR_WRONG_TOPOLOGY (message "source: ..." or "target: ...") for anything but one closed
+ * genus-0 component. options may be NULL. */
+SMAP_API smap_status smap_map_create_genus0(const smap_mesh* source, const smap_mesh* target,
+                                            const smap_map_options* options, smap_progress_fn progress,
+                                            void* user, smap_map** out_map);
+SMAP_API void smap_map_destroy(smap_map* map);
+/* f^-1: S2 -> S1. */
+SMAP_API smap_status smap_map_invert(const smap_map* map, smap_map** out_map);
+/* second after first (S1 -> S2 -> S3); first's target must be second's source
+ * (SMAP_ERROR_SIZE_MISMATCH otherwise). */
+SMAP_API smap_status smap_map_compose(const smap_map* first, const smap_map* second, smap_map** out_map);
+
+/* Copies of the map's meshes as new caller-owned handles. */
+SMAP_API smap_status smap_map_source(const smap_map* map, smap_mesh** out_mesh);
+SMAP_API smap_status smap_map_target(const smap_map* map, smap_mesh** out_mesh);
+SMAP_API smap_status smap_map_source_vertex_count(const smap_map* map, size_t* out_count);
+SMAP_API smap_status smap_map_target_vertex_count(const smap_map* map, size_t* out_count);
+SMAP_API smap_status smap_map_source_triangle_count(const smap_map* map, size_t* out_count);
+SMAP_API smap_status smap_map_target_triangle_count(const smap_map* map, size_t* out_count);
+
+/* Per source vertex, its image on the target: triangles (capacity >= source vertex count) and
+ * barycentric (capacity >= 3 * source vertex count). */
+SMAP_API smap_status smap_map_copy_forward(const smap_map* map, int32_t* triangles, size_t triangles_capacity,
+                                           double* barycentric, size_t barycentric_capacity);
+/* Per target vertex, its preimage on the source. */
+SMAP_API smap_status smap_map_copy_inverse(const smap_map* map, int32_t* triangles, size_t triangles_capacity,
+                                           double* barycentric, size_t barycentric_capacity);
+/* 3D positions of the source vertices' images: 3 * source vertex count doubles. */
+SMAP_API smap_status smap_map_copy_image_positions(const smap_map* map, double* dst, size_t capacity);
+
+/* Evaluates f (smap_map_evaluate: points on the source) or f^-1 (smap_map_evaluate_inverse:
+ * points on the target) at count points; outputs hold count triangles and 3 * count
+ * coordinates. */
+SMAP_API smap_status smap_map_evaluate(const smap_map* map, const int32_t* triangles, const double* barycentric,
+                                       size_t count, int32_t* out_triangles, double* out_barycentric);
+SMAP_API smap_status smap_map_evaluate_inverse(const smap_map* map, const int32_t* triangles,
+                                               const double* barycentric, size_t count, int32_t* out_triangles,
+                                               double* out_barycentric);
+
+typedef struct smap_map_quality_info {
+    double mean_dilatation;        /* D' = ratio of the Jacobian's singular values, area-weighted */
+    double max_dilatation;
+    double area_ratio;             /* image area / target area */
+    double mean_area_distortion;   /* max(r, 1/r) of normalized per-face area ratios r */
+    double max_area_distortion;
+    double harmonic_energy;        /* Dirichlet energy of the piecewise-linear image */
+    double conformal_energy_ratio; /* harmonic energy / image area: >= 1, 1 for conformal maps */
+    double round_trip_error;       /* max |f^-1(f(v)) - v| / source bounding-box diagonal */
+    int32_t flipped_triangles;     /* image triangles oriented against the target surface */
+    int32_t degenerate_triangles;
+    int32_t point_location_misses; /* table entries located outside every domain triangle */
+    int32_t domain_flipped_triangles;
+    int32_t bijective;             /* 1 if every check above passed */
+} smap_map_quality_info;
+
+SMAP_API smap_status smap_map_quality(const smap_map* map, smap_map_quality_info* out_quality);
+/* Per-triangle D' of the map on the source's triangles (of_target 0) or of the inverse map on
+ * the target's triangles (of_target 1); capacity >= that triangle count. */
+SMAP_API smap_status smap_map_triangle_dilatation(const smap_map* map, int of_target, double* dst, size_t capacity);
+
+/* JSON text, NUL-terminated, size query then copy (*out_size includes the NUL):
+ * smap_map_tables_json gives the MAP.json document (vertex tables); smap_map_report_json the
+ * alignment, sphere maps and quality figures. */
+SMAP_API smap_status smap_map_tables_json(const smap_map* map, char* dst, size_t capacity, size_t* out_size);
+SMAP_API smap_status smap_map_report_json(const smap_map* map, char* dst, size_t capacity, size_t* out_size);
+
+/* Texture transfer: a copy of the target with the source's texture coordinates pulled back
+ * through the map (seams split) and the source's base-color texture. The source needs texture
+ * coordinates (SMAP_ERROR_INVALID_ARGUMENT otherwise). */
+SMAP_API smap_status smap_map_transfer_texture(const smap_map* map, smap_mesh** out_mesh);
+/* Baking: a copy of the target, keeping its own texture coordinates, with a new size x size
+ * texture painted from the source's through the map (8 <= size <= 8192). */
+SMAP_API smap_status smap_map_bake_texture(const smap_map* map, int size, smap_progress_fn progress, void* user,
+                                           smap_mesh** out_mesh);
+/* Attribute transfer: values is source vertex count * dimension doubles; dst receives target
+ * vertex count * dimension, interpolated at the preimages. */
+SMAP_API smap_status smap_map_transfer_vertex_values(const smap_map* map, const double* values, size_t count,
+                                                     size_t dimension, double* dst, size_t capacity);
+/* Labels: per source vertex (or triangle), to per target vertex (nearest source vertex of the
+ * preimage) or triangle (source triangle under the preimage of its centre). */
+SMAP_API smap_status smap_map_transfer_vertex_labels(const smap_map* map, const int32_t* labels, size_t count,
+                                                     int32_t* dst, size_t capacity);
+SMAP_API smap_status smap_map_transfer_triangle_labels(const smap_map* map, const int32_t* labels, size_t count,
+                                                       int32_t* dst, size_t capacity);
+
+/* Morph: source positions moved a fraction t of the way to their images,
+ * (1 - t) x + t f(x) (3 * source vertex count doubles). */
+SMAP_API smap_status smap_map_morph_positions(const smap_map* map, double t, double* dst, size_t capacity);
+/* The morph as a glTF binary: the source with its image as a morph target and an animation of
+ * it. Size query (dst NULL) then copy. */
+SMAP_API smap_status smap_map_morph_glb(const smap_map* map, void* dst, size_t capacity, size_t* out_size);
+
 /* @@SECTION volume */
+
+/* ---------------------------------------------------------------------------------------------
+ * Volumetric maps: harmonic maps of solids by the method of fundamental solutions.
+ *
+ * An smap_volmap is built from the closed boundary surface of a solid M1 (any genus; several
+ * components for a hollow solid, inner ones oriented towards the cavity). Building places source
+ * points outside M1 (on an offset surface, or a bounding sphere) and collocation points on its
+ * boundary, and factorizes the dense coefficient matrix of the kernel 1 / (4 pi |x - y|) once:
+ * progress is reported and cancellation honoured during that step. Every boundary condition
+ * (target positions of the boundary vertices, or any per-vertex values such as texture
+ * coordinates) then costs one multiplication with the stored factorization. The map is
+ * evaluated anywhere with its Jacobian; measures, cross-sections and tetrahedral remeshing work
+ * on the last boundary condition solved.
+ * Bad input: an open boundary gives SMAP_ERROR_WRONG_TOPOLOGY; a component oriented against the
+ * solid (or a face flipped) SMAP_ERROR_INCONSISTENT_ORIENTATION; a source point inside M1
+ * SMAP_ERROR_BAD_GEOMETRY; a numerically rank-deficient system SMAP_ERROR_RANK_DEFICIENT with
+ * the rank in the message (unless allow_rank_deficient); a boundary condition whose size does
+ * not match the boundary SMAP_ERROR_SIZE_MISMATCH.
+ * ------------------------------------------------------------------------------------------- */
+
+typedef struct smap_volmap smap_volmap;
+
+typedef enum smap_volmap_placement {
+    SMAP_VOLMAP_OFFSET_SURFACE = 0,  /* uniformly on the offset surface at offset_ratio */
+    SMAP_VOLMAP_BOUNDING_SPHERE = 1  /* uniformly on a sphere around the solid */
+} smap_volmap_placement;
+
+typedef enum smap_volmap_method {
+    SMAP_VOLMAP_QR = 0,                   /* blocked Householder QR, multithreaded (default) */
+    SMAP_VOLMAP_COMPLETE_ORTHOGONAL = 1,  /* column-pivoted complete orthogonal decomposition */
+    SMAP_VOLMAP_TRUNCATED_SVD = 2         /* singular value decomposition (slowest) */
+} smap_volmap_method;
+
+typedef struct smap_volmap_options {
+    int32_t placement;             /* smap_volmap_placement */
+    double offset_ratio;           /* offset distance / model size (bounding-box diagonal); 0.1 */
+    double sphere_radius_ratio;    /* sphere radius / model size; 0 = bounding radius + offset */
+    double source_ratio;           /* source points per boundary vertex; 0.6 */
+    double collocation_ratio;      /* collocation points per boundary vertex; 0.8 */
+    int32_t source_count;          /* > 0 overrides source_ratio */
+    int32_t collocation_count;     /* > 0 overrides collocation_ratio */
+    int32_t method;                /* smap_volmap_method */
+    double rank_tolerance;         /* relative; 0 = max(rows, cols) * DBL_EPSILON */
+    int32_t allow_rank_deficient;  /* 1: use the minimum-norm solution on the numerical rank */
+    int32_t threads;               /* 0 = all cores (always 1 in WebAssembly) */
+    uint64_t seed;                 /* for the random candidates of the point sampling */
+} smap_volmap_options;
+
+SMAP_API smap_status smap_volmap_options_default(smap_volmap_options* options);
+
+/* Builds the map's source solid from a closed boundary mesh. options may be NULL (defaults). */
+SMAP_API smap_status smap_volmap_create(const smap_mesh* boundary, const smap_volmap_options* options,
+                                        smap_progress_fn progress, void* user, smap_volmap** out_map);
+/* The same with the caller's source points (3 * source_count doubles) instead of a placement;
+ * every one must lie outside the solid. */
+SMAP_API smap_status smap_volmap_create_with_sources(const smap_mesh* boundary, const double* sources,
+                                                     size_t source_count, const smap_volmap_options* options,
+                                                     smap_progress_fn progress, void* user,
+                                                     smap_volmap** out_map);
+SMAP_API void smap_volmap_destroy(smap_volmap* map);
+
+typedef struct smap_volmap_info {
+    size_t boundary_vertex_count;
+    size_t source_count;
+    size_t collocation_count;
+    size_t rank;                   /* numerical rank used by the solves */
+    size_t dimension;              /* components of the last boundary condition (0 if none) */
+    int32_t method;                /* smap_volmap_method */
+    int32_t condition_is_estimate; /* 1 for the QR and COD methods (1-norm estimate) */
+    double condition_number;
+    double rank_tolerance;
+    double model_size;             /* bounding-box diagonal of the boundary */
+    double offset_distance;        /* 0 for other placements */
+    double sphere_radius;          /* 0 for other placements */
+    double min_source_distance;    /* of a source point to the boundary */
+    double placement_seconds;
+    double factorization_seconds;
+} smap_volmap_info;
+
+SMAP_API smap_status smap_volmap_get_info(const smap_volmap* map, smap_volmap_info* out_info);
+/* 3 doubles per point; capacity in doubles. */
+SMAP_API smap_status smap_volmap_copy_sources(const smap_volmap* map, double* dst, size_t capacity);
+SMAP_API smap_status smap_volmap_copy_collocation_points(const smap_volmap* map, double* dst, size_t capacity);
+
+/* Boundary condition: target positions of the boundary vertices (3 * vertex count doubles). */
+SMAP_API smap_status smap_volmap_solve(smap_volmap* map, const double* targets, size_t count);
+/* Boundary condition from a target mesh with the boundary's connectivity (same vertex count,
+ * SMAP_ERROR_SIZE_MISMATCH otherwise; same triangles, SMAP_ERROR_INVALID_ARGUMENT otherwise). */
+SMAP_API smap_status smap_volmap_solve_mesh(smap_volmap* map, const smap_mesh* target);
+/* Any per-vertex values: vertex_count * dimension doubles, vertex-major. */
+SMAP_API smap_status smap_volmap_solve_values(smap_volmap* map, const double* values, size_t vertex_count,
+                                              size_t dimension);
+
+/* Evaluates the last solution at point_count points (3 doubles each). values receives dimension
+ * doubles per point (capacity in doubles). jacobians may be NULL; otherwise it receives
+ * 3 * dimension doubles per point, row-major per point: d f_c / d x_j at [3 * c + j]. */
+SMAP_API smap_status smap_volmap_evaluate(const smap_volmap* map, const double* points, size_t point_count,
+                                          double* values, size_t values_capacity, double* jacobians,
+                                          size_t jacobians_capacity);
+
+typedef struct smap_volmap_measure_options {
+    int32_t grid_resolution;  /* grid cells along the longest side of the solid's box; 32 */
+    double lambda;            /* Lame constants of the linear isotropic stress; 0.0335 */
+    double mu;                /* 0.0224 (rubber) */
+} smap_volmap_measure_options;
+
+SMAP_API smap_status smap_volmap_measure_options_default(smap_volmap_measure_options* options);
+
+typedef struct smap_volmap_measures {
+    double c_error;                     /* sum over collocation points of |f' - f|^2 */
+    double c_error_rms;
+    double c_error_max;
+    double held_out_rms;                /* at face centroids */
+    double held_out_max;
+    double harmonic_energy;             /* sum |J|^2 h^3 over the grid inside M1 */
+    double normalized_harmonic_energy;  /* both solids scaled to unit volume (identity: 3) */
+    double deformation_energy;          /* sum eta h^3, eta the elastic potential density */
+    double max_strain;                  /* max |J^T J - I|_F */
+    double min_jacobian_determinant;
+    double fold_fraction;               /* fraction of grid samples with det J <= 0 */
+    double grid_volume;
+    double source_volume;
+    double target_volume;
+    size_t grid_sample_count;
+    size_t folded_count;
+} smap_volmap_measures;
+
+/* Measures of the last solution, which must be a map (dimension 3). options may be NULL. */
+SMAP_API smap_status smap_volmap_measure(const smap_volmap* map, const smap_volmap_measure_options* options,
+                                         smap_volmap_measures* out_measures);
+
+/* Deformation sequence: frame_count boundary conditions (each 3 * vertex count doubles, frames
+ * one after another; count is the total) solved with the one factorization. Writes the
+ * deformation energy of each frame, and if normalized_harmonic is not NULL its normalized
+ * harmonic energy; capacity in doubles for each. Does not change the map's last solution. */
+SMAP_API smap_status smap_volmap_sequence_energies(const smap_volmap* map, const double* frames, size_t count,
+                                                   size_t frame_count, const smap_volmap_measure_options* options,
+                                                   smap_progress_fn progress, void* user,
+                                                   double* deformation_energies, double* normalized_harmonic,
+                                                   size_t capacity);
+
+typedef enum smap_volmap_quantity {
+    SMAP_VOLMAP_HARMONIC_DENSITY = 0,      /* |J|_F^2 */
+    SMAP_VOLMAP_ELASTIC_DENSITY = 1,       /* eta */
+    SMAP_VOLMAP_JACOBIAN_DETERMINANT = 2,
+    SMAP_VOLMAP_STRAIN_NORM = 3,           /* |J^T J - I|_F */
+    SMAP_VOLMAP_DISPLACEMENT = 4           /* |f(p) - p| */
+} smap_volmap_quantity;
+
+/* PNG of a quantity of the last map over the plane x_axis = coordinate (axis 0, 1 or 2), width
+ * pixels along the longer side, outside pixels transparent; colour map blue (minimum) - cyan -
+ * green - yellow - red (maximum). Call with dst NULL for *out_size, then with a buffer.
+ * options (material) may be NULL. */
+SMAP_API smap_status smap_volmap_slice_png(const smap_volmap* map, int32_t axis, double coordinate,
+                                           int32_t quantity, int32_t width,
+                                           const smap_volmap_measure_options* options, void* dst,
+                                           size_t capacity, size_t* out_size);
+/* PNG of the solid texture synthesized from a textured mesh with the boundary's vertices (its
+ * texture coordinates are the boundary condition; the map's last solution is unchanged). */
+SMAP_API smap_status smap_volmap_texture_slice_png(const smap_volmap* map, const smap_mesh* textured,
+                                                   int32_t axis, double coordinate, int32_t width, void* dst,
+                                                   size_t capacity, size_t* out_size);
+/* Binary PLY point cloud of the grid samples inside M1 with properties harmonic, deformation,
+ * jacobian and strain (per-point densities of the last map). */
+SMAP_API smap_status smap_volmap_samples_ply(const smap_volmap* map, const smap_volmap_measure_options* options,
+                                             void* dst, size_t capacity, size_t* out_size);
+
+/* Tetrahedral remeshing: reads a tetrahedral mesh of M1 (.mesh MEDIT, .node/.ele TetGen),
+ * moves every vertex by the last map and writes it (format by extension). *out_inverted (may be
+ * NULL) receives the number of tetrahedra with non-positive volume after mapping. */
+SMAP_API smap_status smap_volmap_remesh_file(const smap_volmap* map, const char* input_path,
+                                             const char* output_path, size_t* out_inverted);
+
+/* Information transfer: samples a scalar grid defined on M2 (values[i + nx * (j + ny * k)] at
+ * origin + (i, j, k) * spacing, trilinear, NaN outside) at the images of point_count points. */
+SMAP_API smap_status smap_volmap_transfer_grid(const smap_volmap* map, const double* points, size_t point_count,
+                                               const double* grid_values, const int32_t dims[3],
+                                               const double origin[3], const double spacing[3], double* out,
+                                               size_t capacity);
 
 #ifdef __cplusplus
 }

@@ -6,10 +6,27 @@
 // both with the line, element or byte offset where it happened.
 //
 // Texture coordinates are corner channels (kChannelUV), so seams survive. glTF stores seams by
-// duplicating vertices; the glTF loader welds vertices with bitwise-equal positions within a
-// primitive so that the topology is the surface's, and writers split vertices again where
-// corner data differ, emitting each original vertex first, in order, so a write-read round
-// trip keeps vertex and face order.
+// duplicating vertices; the glTF loader welds vertices with bitwise-equal (transformed)
+// positions across the whole file, numbered in order of first appearance, so that the topology
+// is the surface's, and the glTF writer splits vertices again where corner data differ,
+// emitting each original vertex first, in order, so a write-read round trip keeps vertex and
+// face order.
+//
+// Conventions shared by every format:
+//  - UVs follow glTF: u to the right, v down from the top-left of the image (the row order of
+//    Image::pixels). OBJ, PLY and OFF put the origin at the bottom-left; their readers and
+//    writers flip v in double precision, which keeps float UVs exact through a round trip.
+//  - Polygons (OBJ, OFF, PLY) are triangulated as fans from their first corner, exact for the
+//    convex polygons exporters write.
+//  - Text formats print the shortest decimal that reads back to the same double, so OBJ, OFF and
+//    ASCII data round-trip bit for bit; PLY is written binary little-endian with double
+//    positions (exact); glTF stores 32-bit floats, as the format requires.
+//  - OBJ reads the texture of the first used material with a map_Kd, and save_mesh(path) writes
+//    <stem>.mtl and <stem>.png (or .jpg) beside the .obj; from memory no other file is touched.
+//  - PLY writes per-vertex u, v when no vertex has two UVs, else the per-corner face "texcoord"
+//    list (MeshLab's), so seams survive in PLY too. Crease normals (corner normals that differ
+//    at a vertex) have no PLY form and are not written.
+//  - .gltf files are written self-contained (buffer and texture as data URIs); .glb embeds them.
 #pragma once
 
 #include "mesh/mesh.h"

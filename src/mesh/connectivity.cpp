@@ -116,8 +116,24 @@ void Connectivity::build(std::vector<Problem>* problems, size_t max_problems) {
                     edge_halfedge_.push_back(h0);
                 }
             } else {
-                ok = report(SMAP_ERROR_NON_MANIFOLD_EDGE, "non-manifold edge " + edge_name(from(run[0]), to(run[0])) +
-                                                              " shared by " + std::to_string(count) + " faces");
+                // A face given twice (in either orientation) inside a surface puts a third face
+                // on its edges: name it as the duplicate it is, not as a non-manifold edge.
+                int duplicate = -1, original = -1;
+                for (int* x = run; x != run_end && duplicate < 0; ++x)
+                    for (int* y = x + 1; y != run_end; ++y)
+                        if (apex(*x) == apex(*y)) {
+                            original = *x;
+                            duplicate = *y;
+                            break;
+                        }
+                if (duplicate >= 0)
+                    ok = report(SMAP_ERROR_DUPLICATE_FACE,
+                                "faces " + std::to_string(original / 3) + " and " + std::to_string(duplicate / 3) +
+                                    " have the same vertices (" + std::to_string(from(original)) + ", " +
+                                    std::to_string(to(original)) + ", " + std::to_string(apex(original)) + ")");
+                else
+                    ok = report(SMAP_ERROR_NON_MANIFOLD_EDGE, "non-manifold edge " + edge_name(from(run[0]), to(run[0])) +
+                                                                  " shared by " + std::to_string(count) + " faces");
             }
             run = run_end;
         }

@@ -41,8 +41,15 @@ SparseMatrix cotan_laplacian(const Mesh& mesh);
 SparseMatrix lumped_mass(const Mesh& mesh);
 std::vector<double> vertex_areas(const Mesh& mesh);
 
+// Mixed Voronoi areas (Meyer, Desbrun, Schroeder and Barr 2003): the Voronoi cell inside
+// non-obtuse triangles, and halves or quarters of obtuse ones. Like vertex_areas they sum to the
+// total area; unlike them they make pointwise curvature estimates consistent on irregular meshes.
+std::vector<double> voronoi_areas(const Mesh& mesh);
+
 std::vector<double> angle_defects(const Mesh& mesh, const Connectivity& connectivity);
-// Mean curvature magnitude per vertex, |L x|_i / (2 A_i), signed by the vertex normal.
+// Mean curvature magnitude per vertex, |L x|_i / (2 A_i) with A_i the mixed Voronoi area,
+// signed by the vertex normal (positive on a sphere with outward normals). At boundary vertices
+// L x also carries the boundary's curvature, so the value there is not an estimate of H.
 std::vector<double> mean_curvature(const Mesh& mesh);
 
 BoundingBox bounding_box(const Mesh& mesh);

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // Vec3::cross is declared by Core but defined here
 
 #include <array>
 #include <cstdint>

@@ -1,27 +1,59 @@
 // smap mesh: generated test and demo surfaces.
 //
 // Every primitive is manifold and consistently oriented with outward normals; closed ones are
-// watertight. `resolution` is the number of segments around the main circle (>= 3); larger is
-// finer. Triangles are close to equilateral where the shape allows, since conformal maps and
-// Ricci flow are sensitive to slivers. Invalid parameters throw SMAP_ERROR_INVALID_ARGUMENT.
+// watertight. Triangles are close to equilateral where the shape allows, since conformal maps
+// and Ricci flow are sensitive to slivers. `resolution` (>= 3) is the number of edges around
+// the main circle, as stated per function; vertex counts grow with its square. Output is
+// deterministic. Invalid parameters (non-positive or non-finite sizes, resolution below 3,
+// r >= R, r1 >= r2, genus outside [1, 64], or a mesh above 2^25 vertices) throw
+// Error(SMAP_ERROR_INVALID_ARGUMENT) naming the parameter.
 #pragma once
 
+#include "core/progress.h"
 #include "mesh/mesh.h"
 
 namespace smap {
 
+// Latitude-longitude sphere about the origin: `resolution` vertices on each of
+// round(resolution / 2) - 1 parallels, alternate parallels staggered by half a step, and one
+// vertex at each pole joined to the nearest parallel by a fan (no degenerate faces). The
+// triangles near the poles are thin by the nature of the grid; prefer the icosphere for
+// conformal work.
 Mesh make_uv_sphere(double radius, int resolution);
+// Icosahedron whose faces are split into four, `subdivisions` times (in [0, 8]), each new
+// vertex an edge midpoint pushed onto the sphere: 10 * 4^s + 2 vertices.
 Mesh make_icosphere(double radius, int subdivisions);
-Mesh make_ellipsoid(double a, double b, double c, int resolution);
-// Planar, z = 0, boundary counter-clockwise seen from +z.
+// Ellipsoid with semi-axes a, b, c along x, y, z: the level set contoured and relaxed (see
+// mesh/implicit_surface.h) to near-uniform edges of length P / resolution, P the perimeter of
+// the principal ellipse through the two largest semi-axes. Edges are also kept below about a
+// quarter of the smallest semi-axis so the thinnest part is resolved.
+Mesh make_ellipsoid(double a, double b, double c, int resolution, const Progress& progress = {});
+// Planar, z = 0, normal +z, boundary counter-clockwise seen from +z.
+// Disk about the origin: `resolution` boundary edges, a boundary vertex at (radius, 0, 0);
+// concentric rings one equilateral height apart, ring i of m with about resolution * i / m
+// vertices, around a centre vertex at the origin.
 Mesh make_disk(double radius, int resolution);
+// Annulus about the origin: `resolution` vertices on every ring, rings in geometric
+// progression (about resolution * ln(r2 / r1) / (sqrt(3) pi) bands) so that every triangle
+// is near equilateral; two boundary loops.
 Mesh make_annulus(double inner_radius, double outer_radius, int resolution);
+// [0, width] x [0, height] as a grid of near-square cells, `resolution` along the width, each
+// cell split along alternating diagonals.
 Mesh make_rectangle(double width, double height, int resolution);
-// Open at both ends, axis z from 0 to height.
+// Open at both ends, axis z from 0 to height: `resolution` vertices per ring, rings one
+// equilateral height apart and staggered by half a step.
 Mesh make_cylinder(double radius, double height, int resolution);
-// Torus of revolution around z: major radius R, minor radius r < R.
+// Torus of revolution around z: major radius R, minor radius r < R. `resolution` edges around
+// the core circle (radius R); about 2 resolution r / (sqrt(3) R) minor rings (an even number),
+// each with as many vertices as keeps its edges near 2 pi R / resolution.
 Mesh make_torus(double major_radius, double minor_radius, int resolution);
-// Closed smooth surface of genus g >= 1: g holes in a row through a rounded slab.
-Mesh make_genus_surface(int genus, int resolution);
+// Closed smooth surface of genus g in [1, 64]: g tori of revolution (major radius 1, minor
+// radius 0.5, axis z) with centres 2 apart along x, fused by a C2 smooth minimum of their
+// distance functions, i.e. a rounded slab 1 thick with g round holes of radius 0.5 in a row,
+// centred at the origin. `resolution` is the number of edges around each hole's core circle
+// (radius 1); resolutions up to 30 all give the coarsest mesh that still resolves the handles.
+// About 0.5 * g * resolution^2 vertices (g = 3, resolution 265: 102k). Minimum angles are
+// typically 24-30 degrees, maximum angles 100-116. About 0.35 s of CPU per 100k vertices.
+Mesh make_genus_surface(int genus, int resolution, const Progress& progress = {});
 
 }  // namespace smap

@@ -1,0 +1,134 @@
+// End-to-end texture transfer between two 50k-vertex genus-0 meshes, stage by stage: load
+// (GLB read and validation of both), sphere maps (both), alignment, point location (locators and
+// both vertex tables), texture transfer, writing the GLB.
+//
+// Target (issue 7): under 3 s natively end to end (the ratio column: total over 3 s), wasm within
+// 2x of native (bench/run_benchmarks.sh pairs the runs).
+//
+//   bench_transfer [--vertices N] [--dir DIR]
+//
+// Inputs (generated, written to DIR first, default /tmp): the checker-textured cube sphere of
+// data/ and a bumpy cube sphere of another resolution, each about N vertices.
+#include "bench_util.h"
+
+#include "apps/sample_models.h"
+#include "apps/texture_transfer.h"
+#include "conformal/sphere_map.h"
+#include "io/io.h"
+#include "mesh/connectivity.h"
+#include "mesh/validation.h"
+#include "surfacemap/alignment.h"
+#include "surfacemap/map_quality.h"
+#include "surfacemap/surface_map.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+using namespace smap;
+using namespace smap::bench;
+
+int main(int argc, char** argv) {
+    double vertices = 5e4;
+    std::string dir = "/tmp";
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--vertices" && i + 1 < argc) vertices = std::strtod(argv[++i], nullptr);
+        else if (a == "--dir" && i + 1 < argc) dir = argv[++i];
+        else {
+            std::fprintf(stderr, "usage: bench_transfer [--vertices N] [--dir DIR]\n");
+            return 2;
+        }
+    }
+    if (!(vertices >= 100 && vertices <= 1e7)) {
+        std::fprintf(stderr, "bench_transfer: --vertices must be in [100, 1e7]\n");
+        return 2;
+    }
+    try {
+        // A cube sphere with c cells per edge has 6 c^2 + 2 vertices.
+        const int cells = std::max(2, int(std::lround(std::sqrt((vertices - 2.0) / 6.0))));
+        const std::string source_path = dir + "/smap_bench_transfer_source.glb";
+        const std::string target_path = dir + "/smap_bench_transfer_target.glb";
+        const std::string output_path = dir + "/smap_bench_transfer_result.glb";
+        io::save_mesh(apps::make_checker_sphere(cells, 1024), source_path);
+        io::save_mesh(apps::make_cube_sphere(cells - 1, apps::bumpy_radius), target_path);
+
+        Table table("transfer", "vertices", "total/3s");
+        Measurement total_time;
+        auto add = [&](const std::string& key, const std::string& input, double size, const Measurement& m,
+                       const std::string& quality) {
+            Row row;
+            row.key = key;
+            row.input = input;
+            row.size = size;
+            row.seconds = m.seconds;
+            row.cpu_seconds = m.cpu_seconds;
+            row.memory_mb = m.memory_mb;
+            row.quality = quality;
+            table.add(row);
+            total_time.seconds += m.seconds;
+            total_time.cpu_seconds += m.cpu_seconds;
+            total_time.memory_mb = std::max(total_time.memory_mb, m.memory_mb);
+        };
+
+        std::shared_ptr<const Mesh> source, target;
+        const Measurement load = measure([&] {
+            source = std::make_shared<const Mesh>(prepare_mesh(io::load_mesh(source_path), {}));
+            target = std::make_shared<const Mesh>(prepare_mesh(io::load_mesh(target_path), {}));
+        });
+        const double both = double(source->vertex_count() + target->vertex_count());
+        add("load", "load both GLBs", both, load, "");
+
+        conformal::SphereMapResult s1, s2;
+        const Measurement spheres = measure([&] {
+            s1 = conformal::sphere_map(*source, Connectivity(*source));
+            s2 = conformal::sphere_map(*target, Connectivity(*target));
+        });
+        char text[160];
+        std::snprintf(text, sizeof text, "residual %.1e / %.1e", s1.residual, s2.residual);
+        add("sphere_maps", "sphere maps (both)", both, spheres, text);
+
+        surfacemap::Alignment alignment;
+        const Measurement align = measure(
+            [&] { alignment = surfacemap::align_sphere_maps(*source, s1.positions, *target, s2.positions, {}); });
+        add("alignment", "alignment (" + alignment.method + ")", both, align, "");
+
+        std::unique_ptr<surfacemap::SurfaceMap> map;
+        const Measurement locate = measure([&] {
+            auto link = std::make_shared<surfacemap::SphericalLink>(source, alignment.source_sphere, target, s2.positions);
+            map = std::make_unique<surfacemap::SurfaceMap>(link);
+        });
+        std::snprintf(text, sizeof text, "misses %d", map->forward_misses() + map->inverse_misses());
+        add("point_location", "point location, both tables", both, locate, text);
+
+        apps::TextureTransferReport report;
+        Mesh result;
+        const Measurement transfer = measure([&] { result = apps::transfer_texture(*map, &report); });
+        std::snprintf(text, sizeof text, "uv flips %d, split %d", report.orientation.flipped, report.uv.split_vertices);
+        add("transfer", "texture transfer", double(target->vertex_count()), transfer, text);
+
+        const Measurement write = measure([&] { io::save_mesh(result, output_path); });
+        add("writing", "write the result GLB", double(target->vertex_count()), write, "");
+
+        const surfacemap::MapQuality q = surfacemap::map_quality(*map);
+        Row total;
+        total.key = "total";
+        total.input = "end to end";
+        total.size = both;
+        total.seconds = total_time.seconds;
+        total.cpu_seconds = total_time.cpu_seconds;
+        total.memory_mb = total_time.memory_mb;
+        std::snprintf(text, sizeof text, "D' %.4f/%.3f flip %d %s", q.mean_dilatation, q.max_dilatation, q.flipped_triangles,
+                      q.bijective ? "bijective" : "NOT BIJECTIVE");
+        total.quality = text;
+        total.ratio = total_time.cpu_seconds / 3.0;
+        table.add(total);
+        table.print();
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "bench_transfer: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,309 @@
+// smap info FILE [--json] [--repair]: counts, topology, attributes and every validation problem.
+//
+// A valid mesh gets its topology from the half-edge Connectivity. An invalid one still gets
+// what its faces determine without a manifold structure (edge count, components, Euler
+// characteristic, and orientability while every edge has at most two faces), so the report
+// helps to find out what is wrong with a file rather than just refusing it.
+#include "commands.h"
+#include "json_report.h"
+#include "mesh_input.h"
+
+#include "core/error.h"
+#include "io/io.h"
+#include "mesh/geometry.h"
+#include "mesh/repair.h"
+#include "mesh/topology_summary.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <numeric>
+#include <optional>
+#include <utility>
+
+namespace smap::cli {
+
+namespace {
+
+// Topology as far as it is defined; absent values could not be determined for this input.
+struct InfoTopology {
+    int referenced_vertices = 0;
+    int edges = 0;
+    int components = 0;
+    long euler_characteristic = 0;
+    std::optional<int> boundary_loops;
+    std::optional<long> genus;  // of a connected orientable surface
+    std::optional<bool> orientable;
+};
+
+InfoTopology topology_of_valid(const Mesh& mesh) {
+    const Connectivity connectivity(mesh);
+    const TopologySummary s = summarize_topology(mesh, connectivity);
+    InfoTopology t;
+    t.referenced_vertices = s.vertex_count;
+    t.edges = s.edge_count;
+    t.components = s.component_count;
+    t.euler_characteristic = s.euler_characteristic;
+    t.boundary_loops = s.boundary_loop_count;
+    if (s.component_count == 1) t.genus = s.genus;
+    t.orientable = s.orientable;
+    return t;
+}
+
+int find_root(std::vector<int>& parent, int v) {
+    while (parent[size_t(v)] != v) {
+        parent[size_t(v)] = parent[size_t(parent[size_t(v)])];
+        v = parent[size_t(v)];
+    }
+    return v;
+}
+
+// For faces that Connectivity rejects. Indices must be in range; faces that repeat a vertex
+// count as faces but contribute no edge between a vertex and itself.
+InfoTopology topology_of_invalid(const Mesh& mesh) {
+    InfoTopology t;
+    const int nv = mesh.vertex_count();
+    const int nf = mesh.face_count();
+
+    std::vector<int> parent(static_cast<size_t>(nv));
+    std::iota(parent.begin(), parent.end(), 0);
+    std::vector<char> referenced(static_cast<size_t>(nv), 0);
+    std::vector<std::pair<int, int>> sides;  // (lower, upper) endpoint of each face side
+    sides.reserve(3 * size_t(nf));
+    for (int f = 0; f < nf; ++f) {
+        const Face& face = mesh.faces[size_t(f)];
+        for (int k = 0; k < 3; ++k) {
+            const int a = face[size_t(k)], b = face[size_t((k + 1) % 3)];
+            referenced[size_t(a)] = 1;
+            const int ra = find_root(parent, a), rb = find_root(parent, b);
+            if (ra != rb) parent[size_t(std::max(ra, rb))] = std::min(ra, rb);
+            if (a != b) sides.emplace_back(std::min(a, b), std::max(a, b));
+        }
+    }
+    std::sort(sides.begin(), sides.end());
+
+    bool every_edge_has_at_most_two_faces = true;
+    for (size_t i = 0; i < sides.size();) {
+        size_t j = i + 1;
+        while (j < sides.size() && sides[j] == sides[i]) ++j;
+        ++t.edges;
+        if (j - i > 2) every_edge_has_at_most_two_faces = false;
+        i = j;
+    }
+
+    for (int v = 0; v < nv; ++v) {
+        if (!referenced[size_t(v)]) continue;
+        ++t.referenced_vertices;
+        if (find_root(parent, v) == v) ++t.components;
+    }
+    t.euler_characteristic = long(t.referenced_vertices) - long(t.edges) + long(nf);
+
+    if (every_edge_has_at_most_two_faces) {
+        // Orientability is defined once every edge has at most two faces: it is exactly
+        // whether the orientation repair finds a consistent choice of face orientations.
+        MeshOptions orient_only;
+        orient_only.repair = SMAP_REPAIR_ORIENT;
+        try {
+            repair_mesh(mesh, orient_only, nullptr);
+            t.orientable = true;
+        } catch (const Error& e) {
+            if (e.status() == SMAP_ERROR_NON_ORIENTABLE) t.orientable = false;
+        }
+    }
+    return t;
+}
+
+bool has_status(const std::vector<Problem>& problems, smap_status status) {
+    return std::any_of(problems.begin(), problems.end(), [&](const Problem& p) { return p.status == status; });
+}
+
+std::vector<std::string> split_lines(const std::string& text) {
+    std::vector<std::string> lines;
+    size_t start = 0;
+    while (start < text.size()) {
+        size_t end = text.find('\n', start);
+        if (end == std::string::npos) end = text.size();
+        if (end > start) lines.push_back(text.substr(start, end - start));
+        start = end + 1;
+    }
+    return lines;
+}
+
+std::string yes_no(bool b) { return b ? "yes" : "no"; }
+
+template <class T>
+Json optional_json(const std::optional<T>& v) {
+    return v ? Json(*v) : Json(nullptr);
+}
+
+void print_vec3(const Vec3& v) { std::printf("[%.9g, %.9g, %.9g]", v.x(), v.y(), v.z()); }
+
+int run_info(const Args& arguments) {
+    Args args = arguments;
+    const bool json = take_flag(args, "--json");
+    const std::string max_text = take_option(args, "--max-problems", "0");
+    const MeshOptions options = take_mesh_options(args);
+    reject_unknown_options(args);
+    if (args.size() != 1) fail(SMAP_ERROR_INVALID_ARGUMENT,
+             "expected one FILE, got " + std::to_string(args.size()) + " (usage: smap info FILE [--json] [--repair])");
+    char* end = nullptr;
+    const long max_value = std::strtol(max_text.c_str(), &end, 10);
+    if (end == max_text.c_str() || *end != '\0' || max_value < 0)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "--max-problems must be an integer >= 0, got '" + max_text + "'");
+    const size_t max_problems = max_value == 0 ? std::numeric_limits<size_t>::max() : size_t(max_value);
+    const std::string path = args[0];
+
+    Json report;
+    report["file"] = path;
+
+    Mesh mesh;
+    try {
+        const io::Format format = io::format_from_path(path);
+        report["format"] = io::format_name(format);
+        mesh = io::load_mesh(path);
+    } catch (const Error& e) {
+        if (json) {
+            report["valid"] = false;
+            report["problems"] = Json::array({problem_json(e.status(), e.what())});
+            write_json(report);
+        }
+        const std::string message = e.what();
+        if (message.find(path) == std::string::npos)
+            std::fprintf(stderr, "smap info: %s: %s\n", path.c_str(), message.c_str());
+        else
+            std::fprintf(stderr, "smap info: %s\n", message.c_str());
+        return 1;
+    }
+
+    std::vector<Problem> problems;
+    std::vector<std::string> repairs;
+    if (options.repair != 0) {
+        try {
+            std::string repair_text;
+            mesh = repair_mesh(mesh, options, &repair_text);
+            repairs = split_lines(repair_text);
+        } catch (const Error& e) {
+            // The mesh stays as loaded; validation below reports what the repair could not fix.
+            problems.push_back({e.status(), std::string("repair failed: ") + e.what()});
+        }
+    }
+    {
+        std::vector<Problem> found = validate(mesh, options, max_problems);
+        problems.insert(problems.end(), found.begin(), found.end());
+    }
+    const bool valid = problems.empty();
+
+    std::optional<InfoTopology> topology;
+    if (valid)
+        topology = topology_of_valid(mesh);
+    else if (!mesh.faces.empty() && !has_status(problems, SMAP_ERROR_INDEX_OUT_OF_RANGE))
+        topology = topology_of_invalid(mesh);
+
+    const Channel* uv = mesh.uvs();
+    const Image* texture = mesh.base_color_texture.get();
+    const BoundingBox box = bounding_box(mesh);
+
+    if (json) {
+        report["valid"] = valid;
+        report["vertices"] = mesh.vertex_count();
+        report["faces"] = mesh.face_count();
+        if (topology) {
+            report["referenced_vertices"] = topology->referenced_vertices;
+            report["unreferenced_vertices"] = mesh.vertex_count() - topology->referenced_vertices;
+            report["edges"] = topology->edges;
+            report["components"] = topology->components;
+            report["boundary_loops"] = optional_json(topology->boundary_loops);
+            report["euler_characteristic"] = topology->euler_characteristic;
+            report["genus"] = optional_json(topology->genus);
+            report["orientable"] = optional_json(topology->orientable);
+        } else {
+            for (const char* key : {"referenced_vertices", "unreferenced_vertices", "edges", "components",
+                                    "boundary_loops", "euler_characteristic", "genus", "orientable"})
+                report[key] = nullptr;
+        }
+        report["has_uvs"] = uv != nullptr;
+        report["has_texture"] = texture != nullptr;
+        if (texture) {
+            Json t;
+            t["mime_type"] = texture->mime_type;
+            t["width"] = texture->width;
+            t["height"] = texture->height;
+            t["bytes"] = texture->encoded.size();
+            report["texture"] = t;
+        } else {
+            report["texture"] = nullptr;
+        }
+        report["bounding_box"] = mesh.positions.empty() ? Json(nullptr) : bounding_box_json(box);
+        report["repairs"] = repairs;
+        report["problems"] = problems_json(problems);
+        write_json(report);
+    } else {
+        std::printf("file                  %s\n", path.c_str());
+        std::printf("format                %s\n", report["format"].get<std::string>().c_str());
+        std::printf("vertices              %d", mesh.vertex_count());
+        if (topology && topology->referenced_vertices != mesh.vertex_count())
+            std::printf(" (%d unreferenced)", mesh.vertex_count() - topology->referenced_vertices);
+        std::printf("\n");
+        if (topology) std::printf("edges                 %d\n", topology->edges);
+        std::printf("faces                 %d\n", mesh.face_count());
+        if (topology) {
+            // Values an invalid mesh leaves open are shown as such rather than left out.
+            const char* open = valid ? "" : "undetermined (invalid mesh)";
+            std::printf("components            %d\n", topology->components);
+            if (topology->boundary_loops)
+                std::printf("boundary loops        %d\n", *topology->boundary_loops);
+            else
+                std::printf("boundary loops        %s\n", open);
+            std::printf("euler characteristic  %ld\n", topology->euler_characteristic);
+            if (topology->genus)
+                std::printf("genus                 %ld\n", *topology->genus);
+            else if (valid)
+                std::printf("genus                 undefined for %d components\n", topology->components);
+            else
+                std::printf("genus                 %s\n", open);
+            if (topology->orientable)
+                std::printf("orientable            %s\n", yes_no(*topology->orientable).c_str());
+            else
+                std::printf("orientable            undetermined (an edge has more than two faces)\n");
+        }
+        std::printf("uvs                   %s\n", yes_no(uv != nullptr).c_str());
+        if (texture)
+            std::printf("texture               %s %dx%d, %zu bytes\n", texture->mime_type.c_str(), texture->width,
+                        texture->height, texture->encoded.size());
+        else
+            std::printf("texture               no\n");
+        if (!mesh.positions.empty()) {
+            std::printf("bounding box          ");
+            print_vec3(box.min);
+            std::printf(" .. ");
+            print_vec3(box.max);
+            std::printf(", diagonal %.9g\n", box.diagonal());
+        }
+        for (const std::string& line : repairs) std::printf("repair                %s\n", line.c_str());
+        std::printf("valid                 %s\n", yes_no(valid).c_str());
+        if (!valid) {
+            std::printf("problems              %zu\n", problems.size());
+            for (const Problem& p : problems) std::printf("  %s: %s\n", smap_status_string(p.status), p.message.c_str());
+        }
+    }
+    std::fflush(stdout);
+
+    if (!valid) {
+        std::fprintf(stderr, "smap info: %s is not a valid mesh: %zu problem%s, first: %s\n", path.c_str(),
+                     problems.size(), problems.size() == 1 ? "" : "s", problems[0].message.c_str());
+        return 1;
+    }
+    return 0;
+}
+
+const Registrar info_command({
+    "info",
+    std::string("info FILE [--json] [--max-problems N] ") + kMeshOptionsUsage,
+    "counts, topology, attributes and every validation problem of a mesh",
+    run_info,
+});
+
+}  // namespace
+
+}  // namespace smap::cli

@@ -1,0 +1,88 @@
+// smap make-samples DIR [--texture-size N]: write the bundled demo models (data/).
+//
+// The files are generated, not authored, so they can be rebuilt exactly (`smap make-samples
+// data`): a textured source with UV seams and three genus-0 targets of other shapes and
+// resolutions (apps/sample_models.h), plus a landmark file pairing the source's six axis poles
+// with the blob's.
+#include "commands.h"
+
+#include "apps/sample_models.h"
+#include "core/error.h"
+#include "io/io.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <sys/stat.h>
+
+namespace smap::cli {
+
+namespace {
+
+// The vertex farthest along direction d.
+int extreme_vertex(const Mesh& mesh, const Vec3& d) {
+    int best = 0;
+    for (int v = 1; v < mesh.vertex_count(); ++v)
+        if (mesh.positions[size_t(v)].dot(d) > mesh.positions[size_t(best)].dot(d)) best = v;
+    return best;
+}
+
+void write(const Mesh& mesh, const std::string& path) {
+    io::save_mesh(mesh, path);
+    std::printf("wrote %s (%d vertices, %d faces%s)\n", path.c_str(), mesh.vertex_count(), mesh.face_count(),
+                mesh.base_color_texture ? ", textured" : "");
+}
+
+int run_make_samples(const Args& arguments) {
+    Args args = arguments;
+    const std::string size_text = take_option(args, "--texture-size", "512");
+    reject_unknown_options(args);
+    if (args.size() != 1) fail(SMAP_ERROR_INVALID_ARGUMENT, "expected DIR, got " + std::to_string(args.size()) + " arguments");
+    char* end = nullptr;
+    errno = 0;
+    const long texture_size = std::strtol(size_text.c_str(), &end, 10);
+    if (end == size_text.c_str() || *end != '\0' || errno != 0 || texture_size < 16 || texture_size > 4096)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "--texture-size must be an integer in [16, 4096], got '" + size_text + "'");
+    const std::string dir = args[0];
+    if (mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST) fail(SMAP_ERROR_IO, "cannot create directory " + dir);
+
+    const Mesh source = apps::make_checker_sphere(16, int(texture_size));
+    write(source, dir + "/checker_sphere.glb");
+
+    Mesh ellipsoid = apps::make_cube_sphere(14, [](const Vec3& d) { return apps::ellipsoid_radius(d, 1.5, 1.0, 0.7); });
+    ellipsoid.name = "ellipsoid";
+    write(ellipsoid, dir + "/ellipsoid.glb");
+
+    Mesh bumpy = apps::make_cube_sphere(20, apps::bumpy_radius);
+    bumpy.name = "bumpy_sphere";
+    write(bumpy, dir + "/bumpy_sphere.glb");
+
+    Mesh blob = apps::make_cube_sphere(18, apps::blob_radius);
+    blob.name = "blob";
+    write(blob, dir + "/blob.glb");
+
+    nlohmann::json landmarks = nlohmann::json::array();
+    for (int axis = 0; axis < 6; ++axis) {
+        const Vec3 d = (axis % 2 == 0 ? 1.0 : -1.0) * Vec3::Unit(axis / 2);
+        landmarks.push_back({extreme_vertex(source, d), extreme_vertex(blob, d)});
+    }
+    const std::string text = landmarks.dump() + "\n";
+    const std::string path = dir + "/checker_sphere_to_blob.landmarks.json";
+    io::write_file(path, reinterpret_cast<const uint8_t*>(text.data()), text.size());
+    std::printf("wrote %s (%zu landmark pairs)\n", path.c_str(), landmarks.size());
+    return 0;
+}
+
+const Registrar make_samples_command({
+    "make-samples",
+    "make-samples DIR [--texture-size N]",
+    "write the bundled textured genus-0 demo models (data/)",
+    run_make_samples,
+});
+
+}  // namespace
+
+}  // namespace smap::cli

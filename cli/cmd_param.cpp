@@ -1,0 +1,201 @@
+// smap param disk|sphere|annulus IN -o OUT [--method M] [--marker V] [--report R.json]:
+// conformal parameterization of a genus-0 mesh (src/conformal).
+//
+// Disk and annulus maps keep the input's 3D positions and write the parameter coordinates as
+// texture coordinates (`vt` in OBJ), so OUT opens in any 3D tool as a UV layout; the sphere
+// map writes the positions on the unit sphere. Vertex and face order are kept. The report
+// holds the method, iterations, residual, time and the distortion metrics. A heat flow that
+// stops at its iteration cap still writes its best result, then exits with status 1.
+#include "commands.h"
+#include "json_report.h"
+#include "mesh_input.h"
+
+#include "conformal/conformal.h"
+#include "core/error.h"
+#include "io/io.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace smap::cli {
+
+namespace {
+
+int parse_int(const std::string& text, const char* option) {
+    char* end = nullptr;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || v < -1 || v > 2147483647L)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(option) + " needs an integer, got '" + text + "'");
+    return int(v);
+}
+
+double parse_double(const std::string& text, const char* option) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(v))
+        fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(option) + " needs a number, got '" + text + "'");
+    return v;
+}
+
+Json distortion_json(const conformal::DistortionSummary& d) {
+    Json j;
+    j["mean_dilatation"] = number_json(d.mean_dilatation);
+    j["max_dilatation"] = number_json(d.max_dilatation);
+    j["mean_angle_error"] = number_json(d.mean_angle_error);
+    j["max_angle_error"] = number_json(d.max_angle_error);
+    j["mean_area_distortion"] = number_json(d.mean_area_distortion);
+    j["max_area_distortion"] = number_json(d.max_area_distortion);
+    j["harmonic_energy"] = number_json(d.harmonic_energy);
+    j["flipped"] = d.flipped_count;
+    j["degenerate"] = d.degenerate_count;
+    j["boundary_injective"] = d.boundary_injective;
+    j["bijective"] = d.bijective;
+    return j;
+}
+
+// Per-corner texture coordinates from per-vertex parameter points.
+void set_corner_uvs(Mesh& mesh, const std::vector<Vec2>& uv) {
+    Channel& c = mesh.corner_attributes.add(kChannelUV, 2, 3 * mesh.faces.size());
+    for (size_t f = 0; f < mesh.faces.size(); ++f)
+        for (int k = 0; k < 3; ++k) {
+            const Vec2& p = uv[size_t(mesh.faces[f][size_t(k)])];
+            c.at(3 * f + size_t(k))[0] = float(p.x());
+            c.at(3 * f + size_t(k))[1] = float(p.y());
+        }
+}
+
+int run_param(const Args& arguments) {
+    Args args = arguments;
+    const MeshOptions mesh_options = take_mesh_options(args);
+    const std::string out = take_option(args, "-o");
+    const std::string method = take_option(args, "--method");
+    const std::string marker_text = take_option(args, "--marker");
+    const std::string direction_text = take_option(args, "--direction");
+    const std::string inner_text = take_option(args, "--inner");
+    const std::string tolerance_text = take_option(args, "--tolerance");
+    const std::string iterations_text = take_option(args, "--max-iterations");
+    const std::string report_path = take_option(args, "--report");
+    reject_unknown_options(args);
+    if (args.size() != 2)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "expected the map kind (disk, sphere or annulus) and IN, got " +
+                                              std::to_string(args.size()) + " arguments");
+    const std::string kind = args[0];
+    const std::string& in = args[1];
+    if (kind != "disk" && kind != "sphere" && kind != "annulus")
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown map kind '" + kind + "' (disk, sphere or annulus)");
+    if (out.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, "missing -o OUT");
+    io::format_from_path(out);
+    const int marker = marker_text.empty() ? -1 : parse_int(marker_text, "--marker");
+    const int direction = direction_text.empty() ? -1 : parse_int(direction_text, "--direction");
+    const int inner = inner_text.empty() ? -1 : parse_int(inner_text, "--inner");
+    if (!direction_text.empty() && kind != "disk") fail(SMAP_ERROR_INVALID_ARGUMENT, "--direction is for disk maps");
+    if (!inner_text.empty() && kind != "annulus") fail(SMAP_ERROR_INVALID_ARGUMENT, "--inner is for annulus maps");
+
+    Mesh mesh = load_valid_mesh(in, mesh_options);
+    const Connectivity connectivity(mesh);
+    ProgressBar bar("param " + kind);
+    const Progress progress(&ProgressBar::callback, &bar);
+    const auto start = std::chrono::steady_clock::now();
+
+    Json report;
+    report["input"] = in;
+    report["output"] = out;
+    report["map"] = kind;
+    report["vertices"] = mesh.vertex_count();
+    report["faces"] = mesh.face_count();
+    bool converged = true;
+    conformal::DistortionSummary distortion;
+    if (kind == "disk") {
+        std::vector<Vec2> uv;
+        if (method == "harmonic") {
+            const conformal::HarmonicMapResult r = conformal::harmonic_map(mesh, connectivity, {}, progress);
+            uv = r.uv;
+            report["method"] = "harmonic";
+            report["weights"] = r.weights;
+            report["cotangent_flips"] = r.cotangent_flips;
+        } else {
+            conformal::DiskMapOptions o;
+            if (method == "double-cover")
+                o.method = conformal::DiskMethod::DoubleCover;
+            else if (!method.empty() && method != "fast")
+                fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown disk method '" + method + "' (fast, double-cover, harmonic)");
+            o.marker = marker;
+            o.direction_vertex = direction;
+            if (!tolerance_text.empty()) o.tolerance = parse_double(tolerance_text, "--tolerance");
+            if (!iterations_text.empty()) o.max_iterations = parse_int(iterations_text, "--max-iterations");
+            const conformal::DiskMapResult r = conformal::disk_map(mesh, connectivity, o, progress);
+            uv = r.uv;
+            converged = r.converged;
+            report["method"] = r.method;
+            report["marker"] = r.marker;
+            report["iterations"] = r.iterations;
+            report["residual"] = number_json(r.residual);
+            report["converged"] = r.converged;
+        }
+        distortion = conformal::measure_distortion(mesh, connectivity, uv).summary;
+        set_corner_uvs(mesh, uv);
+    } else if (kind == "annulus") {
+        if (!method.empty() && method != "conjugate")
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown annulus method '" + method + "' (conjugate)");
+        conformal::AnnulusMapOptions o;
+        o.marker = marker;
+        o.inner_vertex = inner;
+        const conformal::AnnulusMapResult r = conformal::annulus_map(mesh, connectivity, o, progress);
+        distortion = conformal::measure_distortion(mesh, connectivity, r.uv).summary;
+        report["method"] = "conjugate";
+        report["marker"] = r.marker;
+        report["modulus"] = number_json(r.modulus);
+        report["period"] = number_json(r.period);
+        report["residual"] = number_json(r.conjugate_residual);
+        set_corner_uvs(mesh, r.uv);
+    } else {
+        conformal::SphereMapOptions o;
+        if (method == "heat-flow")
+            o.method = conformal::SphereMethod::HeatFlow;
+        else if (!method.empty() && method != "fast")
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown sphere method '" + method + "' (fast, heat-flow)");
+        if (marker >= 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "--marker is for disk and annulus maps");
+        if (!tolerance_text.empty()) o.tolerance = parse_double(tolerance_text, "--tolerance");
+        if (!iterations_text.empty()) o.max_iterations = parse_int(iterations_text, "--max-iterations");
+        const conformal::SphereMapResult r = conformal::sphere_map(mesh, connectivity, o, progress);
+        distortion = conformal::measure_distortion(mesh, connectivity, r.positions).summary;
+        converged = r.converged;
+        report["method"] = r.method;
+        report["iterations"] = r.iterations;
+        report["residual"] = number_json(r.residual);
+        report["tolerance"] = o.tolerance;
+        report["converged"] = r.converged;
+        mesh.positions = r.positions;
+        // Normals of the input no longer describe the surface.
+        mesh.vertex_attributes.remove(kChannelNormal);
+        mesh.corner_attributes.remove(kChannelNormal);
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report["seconds"] = seconds;
+    report["distortion"] = distortion_json(distortion);
+    io::save_mesh(mesh, out);
+    if (!report_path.empty()) write_json(report, report_path);
+    std::printf("%s map of %s -> %s: %s, %.3f s, mean D' %.6f, max D' %.4f, %d flipped, %s\n", kind.c_str(), in.c_str(),
+                out.c_str(), report["method"].get<std::string>().c_str(), seconds, distortion.mean_dilatation,
+                distortion.max_dilatation, distortion.flipped_count, distortion.bijective ? "bijective" : "not bijective");
+    if (kind == "annulus") std::printf("conformal modulus R = %.9g\n", report["modulus"].get<double>());
+    if (!converged) {
+        std::fprintf(stderr, "smap param: the heat flow did not reach its tolerance (residual %g); the best result was written\n",
+                     report["residual"].get<double>());
+        return 1;
+    }
+    return 0;
+}
+
+const Registrar param_command({
+    "param",
+    std::string("param disk|sphere|annulus IN -o OUT [--method M] [--marker V] [--report R.json] ") + kMeshOptionsUsage,
+    "conformal map onto the disk (fast, double-cover, harmonic), sphere (fast, heat-flow) or annulus",
+    run_param,
+});
+
+}  // namespace
+
+}  // namespace smap::cli

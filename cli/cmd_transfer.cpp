@@ -1,0 +1,277 @@
+// smap transfer, smap map, smap morph: the surface-mapping main jobs (issue 7).
+//
+//   smap transfer SRC TGT -o OUT.glb [--landmarks L.json] [--bake N] [--report R.json]
+//                 [--preview P.png]
+//       Maps SRC onto TGT (closed genus-0 surfaces, through their conformal sphere maps) and
+//       writes TGT with SRC's texture: TEXCOORD_0 pulled back through the map and SRC's
+//       base-color image, seams split where SRC has them. With --bake N, TGT keeps its own
+//       texture coordinates and gets a new N x N image painted through the map instead.
+//       --preview renders SRC and the result side by side into a PNG.
+//   smap map SRC TGT -o MAP.json [--report R.json] [--landmarks L.json]
+//       Writes the map's vertex tables (format in src/surfacemap/map_json.h).
+//   smap morph SRC TGT -o MORPH.glb [--frames N] [--landmarks L.json] [--report R.json]
+//       Writes SRC with its image on TGT as a glTF morph target (animated); with --frames N also
+//       N OBJ frames MORPH_000.obj ... beside it.
+//
+// All three also take --sphere-method fast|heat-flow and the mesh options of mesh_input.h. The
+// report (JSON) has the inputs, the alignment, the sphere maps, the map's quality figures
+// (surfacemap/map_quality.h), what the transfer did, and each stage's time in seconds.
+#include "commands.h"
+#include "json_report.h"
+#include "mesh_input.h"
+
+#include "apps/morph.h"
+#include "apps/preview.h"
+#include "apps/texture_transfer.h"
+#include "core/error.h"
+#include "io/io.h"
+#include "surfacemap/genus0_map.h"
+#include "surfacemap/map_json.h"
+#include "surfacemap/map_quality.h"
+
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+namespace smap::cli {
+
+namespace {
+
+using surfacemap::Genus0Map;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+int parse_int_option(const std::string& text, const char* name, int lo, int hi) {
+    char* end = nullptr;
+    errno = 0;
+    const long value = std::strtol(text.c_str(), &end, 10);
+    if (end == text.c_str() || *end != '\0' || errno != 0 || value < lo || value > hi)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(name) + " must be an integer in [" + std::to_string(lo) + ", " +
+                                              std::to_string(hi) + "], got '" + text + "'");
+    return int(value);
+}
+
+conformal::SphereMethod parse_sphere_method(const std::string& text) {
+    if (text.empty() || text == "fast") return conformal::SphereMethod::Fast;
+    if (text == "heat-flow") return conformal::SphereMethod::HeatFlow;
+    fail(SMAP_ERROR_INVALID_ARGUMENT, "--sphere-method must be fast or heat-flow, got '" + text + "'");
+}
+
+// What every mapping command shares: the inputs, the map and the timings so far.
+struct MappingJob {
+    std::string source_path, target_path, output_path, report_path, landmarks_path;
+    MeshOptions mesh_options;
+    surfacemap::Genus0Options map_options;
+    std::shared_ptr<const Mesh> source, target;
+    std::unique_ptr<Genus0Map> result;
+    Json timings = Json::object();
+};
+
+// Takes SRC TGT -o OUT and the shared options from args (leaving command-specific options).
+MappingJob parse_job(Args& args) {
+    MappingJob job;
+    job.mesh_options = take_mesh_options(args);
+    job.output_path = take_option(args, "-o");
+    job.report_path = take_option(args, "--report");
+    job.landmarks_path = take_option(args, "--landmarks");
+    job.map_options.sphere.method = parse_sphere_method(take_option(args, "--sphere-method"));
+    return job;
+}
+
+void finish_parse(MappingJob& job, Args& args, const char* output_what) {
+    reject_unknown_options(args);
+    if (args.size() != 2)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "expected SRC and TGT, got " + std::to_string(args.size()) + " arguments");
+    if (job.output_path.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, std::string("-o ") + output_what + " is required");
+    job.source_path = args[0];
+    job.target_path = args[1];
+}
+
+void run_mapping(MappingJob& job) {
+    auto start = Clock::now();
+    job.source = std::make_shared<const Mesh>(load_valid_mesh(job.source_path, job.mesh_options));
+    job.target = std::make_shared<const Mesh>(load_valid_mesh(job.target_path, job.mesh_options));
+    if (!job.landmarks_path.empty()) {
+        const std::vector<uint8_t> bytes = io::read_file(job.landmarks_path);
+        try {
+            job.map_options.landmarks = surfacemap::parse_landmarks(std::string(bytes.begin(), bytes.end()));
+        } catch (const Error& e) {
+            throw Error(e.status(), job.landmarks_path + ": " + e.what());
+        }
+    }
+    job.timings["load"] = seconds_since(start);
+    ProgressBar bar("mapping");
+    job.result = std::make_unique<Genus0Map>(surfacemap::map_genus0(job.source, job.target, job.map_options,
+                                                                    Progress(&ProgressBar::callback, &bar)));
+    job.timings["sphere_maps"] = job.result->stats.sphere_map_seconds;
+    job.timings["alignment"] = job.result->stats.alignment_seconds;
+    job.timings["point_location"] = job.result->stats.point_location_seconds;
+}
+
+Json mesh_json(const std::string& path, const Mesh& mesh) {
+    Json j;
+    j["path"] = path;
+    j["vertices"] = mesh.vertex_count();
+    j["faces"] = mesh.face_count();
+    j["texture_coordinates"] = mesh.uvs() != nullptr;
+    j["texture"] = mesh.base_color_texture != nullptr;
+    return j;
+}
+
+Json base_report(const char* command, const MappingJob& job, const surfacemap::MapQuality& quality) {
+    const Genus0Map& r = *job.result;
+    Json report;
+    report["command"] = command;
+    report["source"] = mesh_json(job.source_path, *job.source);
+    report["target"] = mesh_json(job.target_path, *job.target);
+    report.update(surfacemap::genus0_json(r.alignment, r.stats, job.map_options.landmarks.size()));
+    report["quality"] = surfacemap::quality_json(quality);
+    return report;
+}
+
+void print_summary(const MappingJob& job, const surfacemap::MapQuality& q) {
+    std::printf("%s (%d vertices) -> %s (%d vertices): %s alignment\n", job.source_path.c_str(), job.source->vertex_count(),
+                job.target_path.c_str(), job.target->vertex_count(), job.result->alignment.method.c_str());
+    std::printf("  D' mean %.4f max %.4f, area ratio %.4f, flipped %d, round trip %.2e: %s\n", q.mean_dilatation,
+                q.max_dilatation, q.area_ratio, q.flipped_triangles, q.round_trip_error, q.verdict.c_str());
+}
+
+void finish_report(Json& report, const MappingJob& job) {
+    report["timings_seconds"] = job.timings;
+    if (!job.report_path.empty()) write_json(report, job.report_path);
+}
+
+int run_transfer(const Args& arguments) {
+    Args args = arguments;
+    MappingJob job = parse_job(args);
+    const std::string bake = take_option(args, "--bake");
+    const std::string preview_path = take_option(args, "--preview");
+    finish_parse(job, args, "OUT.glb");
+    const int bake_size = bake.empty() ? 0 : parse_int_option(bake, "--bake", 8, 8192);
+    io::format_from_path(job.output_path);  // fail on a bad extension before the long work
+    run_mapping(job);
+
+    auto start = Clock::now();
+    Json transfer;
+    Mesh result;
+    if (bake_size > 0) {
+        ProgressBar bar("baking");
+        apps::BakeReport bake_report;
+        result = apps::bake_texture(job.result->map, bake_size, Progress(&ProgressBar::callback, &bar), &bake_report);
+        transfer["mode"] = "bake";
+        transfer["size"] = bake_report.size;
+        transfer["covered_texels"] = bake_report.covered_texels;
+        transfer["coverage"] = double(bake_report.covered_texels) / (double(bake_size) * bake_size);
+    } else {
+        apps::TextureTransferReport t;
+        result = apps::transfer_texture(job.result->map, &t);
+        transfer["mode"] = "texture-coordinates";
+        transfer["source_charts"] = t.uv.charts;
+        transfer["direct_corners"] = t.uv.direct_corners;
+        transfer["seam_corners"] = t.uv.seam_corners;
+        transfer["extrapolated_corners"] = t.uv.extrapolated_corners;
+        transfer["split_vertices"] = t.uv.split_vertices;
+        transfer["flipped_uv_triangles"] = t.orientation.flipped;
+        transfer["degenerate_uv_triangles"] = t.orientation.degenerate;
+    }
+    job.timings["transfer"] = seconds_since(start);
+
+    start = Clock::now();
+    io::save_mesh(result, job.output_path);
+    job.timings["writing"] = seconds_since(start);
+
+    const surfacemap::MapQuality quality = surfacemap::map_quality(job.result->map);
+    Json report = base_report("transfer", job, quality);
+    report["transfer"] = transfer;
+    report["output"] = job.output_path;
+    if (!preview_path.empty()) {
+        start = Clock::now();
+        const Image image = apps::render_preview({job.source.get(), &result});
+        io::write_file(preview_path, image.encoded.data(), image.encoded.size());
+        job.timings["preview"] = seconds_since(start);
+        report["preview"] = preview_path;
+    }
+    finish_report(report, job);
+    print_summary(job, quality);
+    std::printf("  wrote %s%s%s\n", job.output_path.c_str(), preview_path.empty() ? "" : " and ", preview_path.c_str());
+    return 0;
+}
+
+int run_map(const Args& arguments) {
+    Args args = arguments;
+    MappingJob job = parse_job(args);
+    finish_parse(job, args, "MAP.json");
+    run_mapping(job);
+    const surfacemap::SurfaceMap& map = job.result->map;
+    auto start = Clock::now();
+    write_json(surfacemap::map_tables_json(surfacemap::map_tables(map)), job.output_path);
+    job.timings["writing"] = seconds_since(start);
+    const surfacemap::MapQuality quality = surfacemap::map_quality(map);
+    Json report = base_report("map", job, quality);
+    report["output"] = job.output_path;
+    finish_report(report, job);
+    print_summary(job, quality);
+    std::printf("  wrote %s\n", job.output_path.c_str());
+    return 0;
+}
+
+int run_morph(const Args& arguments) {
+    Args args = arguments;
+    MappingJob job = parse_job(args);
+    const std::string frames_text = take_option(args, "--frames");
+    finish_parse(job, args, "MORPH.glb");
+    const int frames = frames_text.empty() ? 0 : parse_int_option(frames_text, "--frames", 2, 10000);
+    const io::Format format = io::format_from_path(job.output_path);
+    if (format != io::Format::Glb) fail(SMAP_ERROR_UNSUPPORTED_FORMAT, "morph output must be a .glb file, got " + job.output_path);
+    run_mapping(job);
+    auto start = Clock::now();
+    const std::vector<uint8_t> glb = apps::morph_glb(job.result->map);
+    io::write_file(job.output_path, glb.data(), glb.size());
+    std::vector<std::string> frame_paths;
+    if (frames > 0) {
+        std::string prefix = job.output_path;
+        prefix.erase(prefix.size() - 4);  // ".glb"
+        frame_paths = apps::write_morph_obj_frames(job.result->map, frames, prefix);
+    }
+    job.timings["writing"] = seconds_since(start);
+    const surfacemap::MapQuality quality = surfacemap::map_quality(job.result->map);
+    Json report = base_report("morph", job, quality);
+    report["output"] = job.output_path;
+    report["frames"] = frame_paths;
+    finish_report(report, job);
+    print_summary(job, quality);
+    std::printf("  wrote %s%s\n", job.output_path.c_str(),
+                frames > 0 ? (" and " + std::to_string(frames) + " OBJ frames").c_str() : "");
+    return 0;
+}
+
+const std::string kCommon = "[--landmarks L.json] [--report R.json] [--sphere-method fast|heat-flow]";
+
+const Registrar transfer_command({
+    "transfer",
+    "transfer SRC TGT -o OUT.glb [--bake N] [--preview P.png] " + kCommon,
+    "map SRC onto TGT (genus 0) and give TGT SRC's texture",
+    run_transfer,
+});
+
+const Registrar map_command({
+    "map",
+    "map SRC TGT -o MAP.json " + kCommon,
+    "map SRC onto TGT (genus 0) and write the vertex tables",
+    run_map,
+});
+
+const Registrar morph_command({
+    "morph",
+    "morph SRC TGT -o MORPH.glb [--frames N] " + kCommon,
+    "morph SRC into its image on TGT: glTF morph target and OBJ frames",
+    run_morph,
+});
+
+}  // namespace
+
+}  // namespace smap::cli

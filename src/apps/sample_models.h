@@ -1,0 +1,40 @@
+// smap apps: the bundled demo and test models (data/, `smap make-samples`).
+//
+// All are closed genus-0 "cube spheres": a cube whose faces carry n x n grids, pushed onto a
+// surface (equal-angle projection onto the sphere, so cells are nearly square, then optionally
+// displaced along the radius). Each cube face is one texture chart, laid out in a 3 x 2 atlas,
+// so every model has 12 UV seams along the cube edges: a real test of seam handling.
+//  - checker source: the unit sphere with a labelled checkerboard texture (each chart its own
+//    colour pair, a digit 1-6 naming the chart, and grid lines), the texture that shows a map;
+//  - targets: an ellipsoid, a bumpy sphere and a two-lobed blob, each with its own UV atlas
+//    (for --bake) and a different resolution from the source.
+#pragma once
+
+#include "mesh/mesh.h"
+
+#include <functional>
+
+namespace smap::apps {
+
+// Radius as a function of the unit direction; 1 everywhere gives the sphere.
+using RadialShape = std::function<double(const Vec3& direction)>;
+
+// Cube sphere with `cells` grid cells along each cube edge (>= 1), vertices at
+// radius(direction) * direction, corner UVs of the 3 x 2 atlas (each chart inset by a margin).
+// Throws SMAP_ERROR_INVALID_ARGUMENT.
+Mesh make_cube_sphere(int cells, const RadialShape& radius = {});
+
+// The 3 x 2 atlas texture: per chart a checkerboard of `squares` x `squares`, grid lines and
+// the chart's digit; the margins around each chart carry the neighbouring charts' pattern as it
+// continues across the chart's edges on the surface (the bleed of a texture atlas). RGBA,
+// size x size pixels, PNG-encoded.
+Image make_checker_atlas(int size, int squares = 8);
+
+Mesh make_checker_sphere(int cells, int texture_size);
+
+// Shapes for the targets (all star-shaped around the origin, so valid genus-0 surfaces).
+double ellipsoid_radius(const Vec3& d, double a, double b, double c);
+double bumpy_radius(const Vec3& d);  // 1 + bumps of amplitude 0.12
+double blob_radius(const Vec3& d);   // two lobes along x, a dent along z
+
+}  // namespace smap::apps

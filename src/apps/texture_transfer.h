@@ -1,0 +1,45 @@
+// smap apps: texture transfer through a map (dissertation sections 5.7 and 7.1).
+//
+// transfer_texture gives the target the source's texture coordinates (TEXCOORD_0, through the
+// seam-aware corner transfer of attribute_transfer.h) and the source's base-color image, so it
+// renders with the source's texture. bake_texture instead keeps the target's own texture
+// coordinates and paints a new N x N image for them: each texel inside a target UV triangle is
+// taken to its point on the target, pulled back to the source through the inverse map, and
+// coloured by the source texture there (bilinear); texels outside every triangle are filled from
+// their neighbours (a gutter, so filtering at the target's seams does not bleed background).
+#pragma once
+
+#include "apps/attribute_transfer.h"
+#include "core/progress.h"
+#include "surfacemap/surface_map.h"
+
+namespace smap::apps {
+
+struct UvOrientation {
+    int flipped = 0;     // UV triangles oriented against the mesh's majority orientation
+    int degenerate = 0;  // UV triangles of zero area
+    int sign = 1;        // the majority orientation (+1 counter-clockwise in (u, v))
+};
+
+// Orientation of each face's UV triangle against `reference_sign` (0: the mesh's own majority).
+UvOrientation uv_orientation(const Mesh& mesh, int reference_sign = 0);
+
+struct TextureTransferReport {
+    CornerTransferStats uv;
+    UvOrientation orientation;  // of the target's new UVs, against the source's orientation
+};
+
+// Throws SMAP_ERROR_INVALID_ARGUMENT if the source has no texture coordinates.
+Mesh transfer_texture(const surfacemap::SurfaceMap& map, TextureTransferReport* report = nullptr);
+
+struct BakeReport {
+    int size = 0;
+    int covered_texels = 0;  // inside some target UV triangle
+};
+
+// Throws SMAP_ERROR_INVALID_ARGUMENT if the source has no texture coordinates or texture, or
+// the target has no texture coordinates; size must be in [8, 8192].
+Mesh bake_texture(const surfacemap::SurfaceMap& map, int size, const Progress& progress = {},
+                  BakeReport* report = nullptr);
+
+}  // namespace smap::apps

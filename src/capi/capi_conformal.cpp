@@ -1,0 +1,277 @@
+// smap C ABI: conformal maps (disk, sphere, annulus, fixed-boundary harmonic) and map
+// distortion, a thin layer over src/conformal.
+#include "capi/mesh_object.h"
+#include "conformal/conformal.h"
+
+#include <cmath>
+#include <string>
+
+namespace smap::capi {
+namespace {
+
+smap_distortion to_c(const conformal::DistortionSummary& s) {
+    smap_distortion d;
+    d.mean_dilatation = s.mean_dilatation;
+    d.max_dilatation = s.max_dilatation;
+    d.mean_angle_error = s.mean_angle_error;
+    d.max_angle_error = s.max_angle_error;
+    d.mean_area_distortion = s.mean_area_distortion;
+    d.max_area_distortion = s.max_area_distortion;
+    d.harmonic_energy = s.harmonic_energy;
+    d.flipped_count = size_t(s.flipped_count);
+    d.degenerate_count = size_t(s.degenerate_count);
+    d.boundary_injective = s.boundary_injective ? 1 : 0;
+    d.bijective = s.bijective ? 1 : 0;
+    return d;
+}
+
+smap_conformal_report empty_report() {
+    smap_conformal_report r{};
+    r.converged = 1;
+    r.marker = -1;
+    return r;
+}
+
+void require_finite(double value, const char* name) {
+    if (!std::isfinite(value)) fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(name) + " is not finite");
+}
+
+void require_output(const double* out, size_t capacity, size_t needed) {
+    require_pointer(out, "output buffer");
+    require_capacity(capacity, needed, "output buffer");
+}
+
+// Writes the result and the report; then reports non-convergence as its own status, the
+// best result having been delivered.
+template <class Point>
+void deliver(const std::vector<Point>& points, double* out, smap_conformal_report* report,
+             const smap_conformal_report& r) {
+    for (size_t i = 0; i < points.size(); ++i)
+        for (int k = 0; k < int(Point::RowsAtCompileTime); ++k)
+            out[i * size_t(Point::RowsAtCompileTime) + size_t(k)] = points[i][k];
+    if (report) *report = r;
+    if (!r.converged)
+        fail(SMAP_ERROR_NOT_CONVERGED, "did not reach the tolerance in " + std::to_string(r.iterations) +
+                                           " iterations; best residual " + std::to_string(r.residual) +
+                                           " (the best result was returned)");
+}
+
+}  // namespace
+}  // namespace smap::capi
+
+using namespace smap;
+using namespace smap::capi;
+
+extern "C" {
+
+SMAP_API smap_status smap_disk_map_options_default(smap_disk_map_options* options) {
+    return guarded([&] {
+        require_pointer(options, "options");
+        const conformal::DiskMapOptions d;
+        *options = smap_disk_map_options{};
+        options->method = SMAP_DISK_FAST;
+        options->marker = -1;
+        options->direction_vertex = -1;
+        options->tolerance = d.tolerance;
+        options->max_iterations = d.max_iterations;
+    });
+}
+
+SMAP_API smap_status smap_sphere_map_options_default(smap_sphere_map_options* options) {
+    return guarded([&] {
+        require_pointer(options, "options");
+        const conformal::SphereMapOptions d;
+        *options = smap_sphere_map_options{};
+        options->method = SMAP_SPHERE_FAST;
+        options->tolerance = d.tolerance;
+        options->max_iterations = d.max_iterations;
+        options->time_step = 0.0;
+        options->puncture_face = -1;
+        for (int k = 0; k < 3; ++k) {
+            options->markers[k] = -1;
+            for (int j = 0; j < 3; ++j) options->targets[3 * k + j] = d.targets[size_t(k)][j];
+        }
+    });
+}
+
+SMAP_API smap_status smap_annulus_map_options_default(smap_annulus_map_options* options) {
+    return guarded([&] {
+        require_pointer(options, "options");
+        options->inner_vertex = -1;
+        options->marker = -1;
+    });
+}
+
+SMAP_API smap_status smap_harmonic_map_options_default(smap_harmonic_map_options* options) {
+    return guarded([&] {
+        require_pointer(options, "options");
+        *options = smap_harmonic_map_options{};
+        options->weights = SMAP_HARMONIC_AUTOMATIC;
+        options->start_vertex = -1;
+    });
+}
+
+SMAP_API smap_status smap_disk_map(const smap_mesh* mesh, const smap_disk_map_options* options, smap_progress_fn progress,
+                                   void* user, double* uv_out, size_t capacity, smap_conformal_report* report) {
+    return guarded([&] {
+        const MeshObject& m = mesh_object(mesh);
+        require_output(uv_out, capacity, 2 * m.mesh.positions.size());
+        smap_disk_map_options o;
+        smap_disk_map_options_default(&o);
+        if (options) o = *options;
+        conformal::DiskMapOptions d;
+        if (o.method == SMAP_DISK_FAST)
+            d.method = conformal::DiskMethod::Fast;
+        else if (o.method == SMAP_DISK_DOUBLE_COVER)
+            d.method = conformal::DiskMethod::DoubleCover;
+        else
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "disk map method " + std::to_string(o.method) + " is not a disk method");
+        for (int k = 0; k < 3; ++k) require_finite(o.tangent[k], "options.tangent");
+        require_finite(o.tolerance, "options.tolerance");
+        d.marker = o.marker;
+        d.direction_vertex = o.direction_vertex;
+        d.tangent = Vec3(o.tangent[0], o.tangent[1], o.tangent[2]);
+        d.tolerance = o.tolerance;
+        d.max_iterations = o.max_iterations;
+        const conformal::DiskMapResult r = conformal::disk_map(m.mesh, m.connectivity(), d, Progress(progress, user));
+        smap_conformal_report rep = empty_report();
+        rep.distortion = to_c(conformal::measure_distortion(m.mesh, m.connectivity(), r.uv).summary);
+        rep.method = r.method == "fast" ? SMAP_DISK_FAST : SMAP_DISK_DOUBLE_COVER;
+        rep.iterations = r.iterations;
+        rep.residual = r.residual;
+        rep.converged = r.converged ? 1 : 0;
+        rep.marker = r.marker;
+        deliver(r.uv, uv_out, report, rep);
+    });
+}
+
+SMAP_API smap_status smap_sphere_map(const smap_mesh* mesh, const smap_sphere_map_options* options,
+                                     smap_progress_fn progress, void* user, double* xyz_out, size_t capacity,
+                                     smap_conformal_report* report) {
+    return guarded([&] {
+        const MeshObject& m = mesh_object(mesh);
+        require_output(xyz_out, capacity, 3 * m.mesh.positions.size());
+        smap_sphere_map_options o;
+        smap_sphere_map_options_default(&o);
+        if (options) o = *options;
+        conformal::SphereMapOptions s;
+        if (o.method == SMAP_SPHERE_FAST)
+            s.method = conformal::SphereMethod::Fast;
+        else if (o.method == SMAP_SPHERE_HEAT_FLOW)
+            s.method = conformal::SphereMethod::HeatFlow;
+        else
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere map method " + std::to_string(o.method) + " is not a sphere method");
+        require_finite(o.tolerance, "options.tolerance");
+        require_finite(o.time_step, "options.time_step");
+        s.tolerance = o.tolerance;
+        s.max_iterations = o.max_iterations;
+        s.time_step = o.time_step;
+        s.puncture_face = o.puncture_face;
+        if (o.markers[0] >= 0 || o.markers[1] >= 0 || o.markers[2] >= 0) {
+            for (int k = 0; k < 3; ++k) {
+                s.markers[size_t(k)] = o.markers[k];
+                for (int j = 0; j < 3; ++j) require_finite(o.targets[3 * k + j], "options.targets");
+                s.targets[size_t(k)] = Vec3(o.targets[3 * k], o.targets[3 * k + 1], o.targets[3 * k + 2]);
+            }
+        }
+        const conformal::SphereMapResult r = conformal::sphere_map(m.mesh, m.connectivity(), s, Progress(progress, user));
+        smap_conformal_report rep = empty_report();
+        rep.distortion = to_c(conformal::measure_distortion(m.mesh, m.connectivity(), r.positions).summary);
+        rep.method = o.method;
+        rep.iterations = r.iterations;
+        rep.residual = r.residual;
+        rep.converged = r.converged ? 1 : 0;
+        deliver(r.positions, xyz_out, report, rep);
+    });
+}
+
+SMAP_API smap_status smap_annulus_map(const smap_mesh* mesh, const smap_annulus_map_options* options,
+                                      smap_progress_fn progress, void* user, double* uv_out, size_t capacity,
+                                      smap_conformal_report* report) {
+    return guarded([&] {
+        const MeshObject& m = mesh_object(mesh);
+        require_output(uv_out, capacity, 2 * m.mesh.positions.size());
+        conformal::AnnulusMapOptions a;
+        if (options) {
+            a.inner_vertex = options->inner_vertex;
+            a.marker = options->marker;
+        }
+        const conformal::AnnulusMapResult r = conformal::annulus_map(m.mesh, m.connectivity(), a, Progress(progress, user));
+        smap_conformal_report rep = empty_report();
+        rep.distortion = to_c(conformal::measure_distortion(m.mesh, m.connectivity(), r.uv).summary);
+        rep.method = SMAP_ANNULUS_CONJUGATE;
+        rep.residual = r.conjugate_residual;
+        rep.modulus = r.modulus;
+        rep.marker = r.marker;
+        deliver(r.uv, uv_out, report, rep);
+    });
+}
+
+SMAP_API smap_status smap_harmonic_map(const smap_mesh* mesh, const smap_harmonic_map_options* options,
+                                       smap_progress_fn progress, void* user, double* uv_out, size_t capacity,
+                                       smap_conformal_report* report) {
+    return guarded([&] {
+        const MeshObject& m = mesh_object(mesh);
+        require_output(uv_out, capacity, 2 * m.mesh.positions.size());
+        smap_harmonic_map_options o;
+        smap_harmonic_map_options_default(&o);
+        if (options) o = *options;
+        conformal::HarmonicMapOptions h;
+        if (o.weights == SMAP_HARMONIC_AUTOMATIC)
+            h.weights = conformal::HarmonicWeights::Automatic;
+        else if (o.weights == SMAP_HARMONIC_COTANGENT)
+            h.weights = conformal::HarmonicWeights::Cotangent;
+        else if (o.weights == SMAP_HARMONIC_MEAN_VALUE)
+            h.weights = conformal::HarmonicWeights::MeanValue;
+        else
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "harmonic map weights " + std::to_string(o.weights) + " are not a weight choice");
+        if (o.corner_count > 0) {
+            require_pointer(o.corners, "options.corners");
+            require_pointer(o.corner_positions, "options.corner_positions");
+            for (size_t k = 0; k < o.corner_count; ++k) {
+                h.corners.push_back(o.corners[k]);
+                require_finite(o.corner_positions[2 * k], "options.corner_positions");
+                require_finite(o.corner_positions[2 * k + 1], "options.corner_positions");
+                h.corner_positions.push_back(Vec2(o.corner_positions[2 * k], o.corner_positions[2 * k + 1]));
+            }
+        }
+        h.start_vertex = o.start_vertex;
+        const conformal::HarmonicMapResult r = conformal::harmonic_map(m.mesh, m.connectivity(), h, Progress(progress, user));
+        smap_conformal_report rep = empty_report();
+        rep.distortion = to_c(conformal::measure_distortion(m.mesh, m.connectivity(), r.uv).summary);
+        rep.method = r.weights == "cotangent" ? SMAP_HARMONIC_COTANGENT : SMAP_HARMONIC_MEAN_VALUE;
+        rep.cotangent_flips = r.cotangent_flips;
+        deliver(r.uv, uv_out, report, rep);
+    });
+}
+
+SMAP_API smap_status smap_map_distortion(const smap_mesh* mesh, const double* image, int dimension, size_t count,
+                                         smap_distortion* out) {
+    return guarded([&] {
+        const MeshObject& m = mesh_object(mesh);
+        require_pointer(image, "image");
+        require_pointer(out, "out");
+        if (dimension != 2 && dimension != 3)
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "dimension must be 2 or 3, got " + std::to_string(dimension));
+        const size_t n = m.mesh.positions.size();
+        if (count != size_t(dimension) * n)
+            fail(SMAP_ERROR_SIZE_MISMATCH, "image has " + std::to_string(count) + " values, the mesh needs " +
+                                               std::to_string(size_t(dimension) * n));
+        for (size_t i = 0; i < count; ++i)
+            if (!std::isfinite(image[i]))
+                fail(SMAP_ERROR_NON_FINITE_COORDINATE, "image of vertex " + std::to_string(i / size_t(dimension)) + " is not finite");
+        conformal::DistortionOptions o;
+        o.keep_per_face = false;
+        if (dimension == 2) {
+            std::vector<Vec2> p(n);
+            for (size_t i = 0; i < n; ++i) p[i] = Vec2(image[2 * i], image[2 * i + 1]);
+            *out = to_c(conformal::measure_distortion(m.mesh, m.connectivity(), p, o).summary);
+        } else {
+            std::vector<Vec3> p(n);
+            for (size_t i = 0; i < n; ++i) p[i] = Vec3(image[3 * i], image[3 * i + 1], image[3 * i + 2]);
+            *out = to_c(conformal::measure_distortion(m.mesh, m.connectivity(), p, o).summary);
+        }
+    });
+}
+
+}  // extern "C"

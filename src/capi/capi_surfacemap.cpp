@@ -1,0 +1,388 @@
+// smap C ABI: surface maps (smap_map) and the applications built on them.
+#include "capi/mesh_object.h"
+
+#include "apps/attribute_transfer.h"
+#include "apps/morph.h"
+#include "apps/texture_transfer.h"
+#include "surfacemap/genus0_map.h"
+#include "surfacemap/map_json.h"
+#include "surfacemap/map_quality.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <optional>
+
+struct smap_map;  // opaque in the header; never defined: handles are registry ids
+
+namespace smap::capi {
+
+namespace {
+
+struct MapObject {
+    surfacemap::SurfaceMap map;
+    // Present for maps built by smap_map_create_genus0 (not for inverses and composites).
+    std::optional<surfacemap::Alignment> alignment;
+    surfacemap::Genus0Stats stats;
+    size_t landmark_count = 0;
+    mutable std::optional<surfacemap::MapQuality> quality;
+
+    const surfacemap::MapQuality& measured() const {
+        if (!quality) quality = surfacemap::map_quality(map);
+        return *quality;
+    }
+};
+
+MapObject& map_object(const smap_map* handle, const char* argument = "map") {
+    return resolve<MapObject>(handle, Kind::Map, argument);
+}
+
+smap_map* new_map_handle(surfacemap::SurfaceMap map) {
+    auto object = std::make_unique<MapObject>(MapObject{std::move(map), std::nullopt, {}, 0, std::nullopt});
+    return make_handle<smap_map>(Kind::Map, std::move(object));
+}
+
+smap_mesh* mesh_handle_of(const Mesh& mesh) {
+    auto object = std::make_unique<MeshObject>();
+    object->mesh = mesh;
+    return make_handle<smap_mesh>(Kind::Mesh, std::move(object));
+}
+
+void copy_points(const std::vector<surfacemap::SurfacePoint>& points, int32_t* triangles, size_t triangles_capacity,
+                 double* barycentric, size_t barycentric_capacity) {
+    require_pointer(triangles, "triangles");
+    require_pointer(barycentric, "barycentric");
+    require_capacity(triangles_capacity, points.size(), "triangles");
+    require_capacity(barycentric_capacity, 3 * points.size(), "barycentric");
+    for (size_t i = 0; i < points.size(); ++i) {
+        triangles[i] = points[i].face;
+        for (int k = 0; k < 3; ++k) barycentric[3 * i + size_t(k)] = points[i].bary[k];
+    }
+}
+
+template <class Evaluate>
+void evaluate_points(const Mesh& domain, const int32_t* triangles, const double* barycentric, size_t count,
+                     int32_t* out_triangles, double* out_barycentric, Evaluate&& evaluate) {
+    if (count == 0) return;
+    require_pointer(triangles, "triangles");
+    require_pointer(barycentric, "barycentric");
+    require_pointer(out_triangles, "out_triangles");
+    require_pointer(out_barycentric, "out_barycentric");
+    // Checked in full before anything is written, so a bad point leaves the outputs untouched.
+    std::vector<surfacemap::SurfacePoint> results(count);
+    for (size_t i = 0; i < count; ++i) {
+        const surfacemap::SurfacePoint p{triangles[i], Vec3(barycentric[3 * i], barycentric[3 * i + 1], barycentric[3 * i + 2])};
+        if (p.face < 0 || p.face >= domain.face_count())
+            fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, "point " + std::to_string(i) + ": triangle " + std::to_string(p.face) +
+                                                    " is not below the mesh's " + std::to_string(domain.face_count()));
+        if (!p.bary.allFinite() || p.bary.minCoeff() < -1e-9 || std::abs(p.bary.sum() - 1.0) > 1e-9)
+            fail(SMAP_ERROR_INVALID_ARGUMENT,
+                 "point " + std::to_string(i) + ": barycentric coordinates must be >= 0 and sum to 1");
+        results[i] = evaluate(p);
+    }
+    copy_points(results, out_triangles, count, out_barycentric, 3 * count);
+}
+
+void copy_text(const std::string& text, char* dst, size_t capacity, size_t* out_size) {
+    require_pointer(out_size, "out_size");
+    if (dst) {
+        require_capacity(capacity, text.size() + 1, "dst");
+        std::memcpy(dst, text.c_str(), text.size() + 1);
+    }
+    *out_size = text.size() + 1;
+}
+
+}  // namespace
+
+}  // namespace smap::capi
+
+using namespace smap;
+using namespace smap::capi;
+
+extern "C" {
+
+SMAP_API smap_status smap_map_options_default(smap_map_options* options) {
+    return guarded([&] {
+        require_pointer(options, "options");
+        options->sphere_method = SMAP_SPHERE_FAST;
+        options->sphere_tolerance = 0.0;
+        options->sphere_max_iterations = 0;
+        options->landmarks = nullptr;
+        options->landmark_count = 0;
+    });
+}
+
+SMAP_API smap_status smap_map_create_genus0(const smap_mesh* source, const smap_mesh* target,
+                                            const smap_map_options* options, smap_progress_fn progress, void* user,
+                                            smap_map** out_map) {
+    return guarded([&] {
+        const MeshObject& s = mesh_object(source, "source");
+        const MeshObject& t = mesh_object(target, "target");
+        require_pointer(out_map, "out_map");
+        surfacemap::Genus0Options o;
+        if (options) {
+            if (options->sphere_method == 0 || options->sphere_method == SMAP_SPHERE_FAST)
+                o.sphere.method = conformal::SphereMethod::Fast;
+            else if (options->sphere_method == SMAP_SPHERE_HEAT_FLOW)
+                o.sphere.method = conformal::SphereMethod::HeatFlow;
+            else
+                fail(SMAP_ERROR_INVALID_ARGUMENT, "options.sphere_method must be SMAP_SPHERE_FAST or SMAP_SPHERE_HEAT_FLOW");
+            if (options->sphere_tolerance != 0.0) {
+                if (!(options->sphere_tolerance > 0.0) || !std::isfinite(options->sphere_tolerance))
+                    fail(SMAP_ERROR_INVALID_ARGUMENT, "options.sphere_tolerance must be positive");
+                o.sphere.tolerance = options->sphere_tolerance;
+            }
+            if (options->sphere_max_iterations < 0)
+                fail(SMAP_ERROR_INVALID_ARGUMENT, "options.sphere_max_iterations must be >= 0");
+            if (options->sphere_max_iterations > 0) o.sphere.max_iterations = options->sphere_max_iterations;
+            if (options->landmark_count > 0) {
+                require_pointer(options->landmarks, "options.landmarks");
+                for (size_t i = 0; i < options->landmark_count; ++i)
+                    o.landmarks.push_back(surfacemap::Landmark{options->landmarks[2 * i], options->landmarks[2 * i + 1]});
+            }
+        }
+        auto result = surfacemap::map_genus0(std::make_shared<const Mesh>(s.mesh), std::make_shared<const Mesh>(t.mesh), o,
+                                             Progress(progress, user));
+        auto object = std::make_unique<MapObject>(
+            MapObject{std::move(result.map), std::move(result.alignment), result.stats, o.landmarks.size(), std::nullopt});
+        *out_map = make_handle<smap_map>(Kind::Map, std::move(object));
+    });
+}
+
+SMAP_API void smap_map_destroy(smap_map* map) { destroy_handle(map, Kind::Map); }
+
+SMAP_API smap_status smap_map_invert(const smap_map* map, smap_map** out_map) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        require_pointer(out_map, "out_map");
+        *out_map = new_map_handle(m.map.inverted());
+    });
+}
+
+SMAP_API smap_status smap_map_compose(const smap_map* first, const smap_map* second, smap_map** out_map) {
+    return guarded([&] {
+        const MapObject& a = map_object(first, "first");
+        const MapObject& b = map_object(second, "second");
+        require_pointer(out_map, "out_map");
+        *out_map = new_map_handle(surfacemap::compose(a.map, b.map));
+    });
+}
+
+SMAP_API smap_status smap_map_source(const smap_map* map, smap_mesh** out_mesh) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        require_pointer(out_mesh, "out_mesh");
+        *out_mesh = mesh_handle_of(m.map.source());
+    });
+}
+
+SMAP_API smap_status smap_map_target(const smap_map* map, smap_mesh** out_mesh) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        require_pointer(out_mesh, "out_mesh");
+        *out_mesh = mesh_handle_of(m.map.target());
+    });
+}
+
+#define SMAP_MAP_COUNT(name, expression)                            \
+    SMAP_API smap_status name(const smap_map* map, size_t* out_count) { \
+        return guarded([&] {                                        \
+            const MapObject& m = map_object(map);                   \
+            require_pointer(out_count, "out_count");                \
+            *out_count = size_t(expression);                        \
+        });                                                         \
+    }
+SMAP_MAP_COUNT(smap_map_source_vertex_count, m.map.source().vertex_count())
+SMAP_MAP_COUNT(smap_map_target_vertex_count, m.map.target().vertex_count())
+SMAP_MAP_COUNT(smap_map_source_triangle_count, m.map.source().face_count())
+SMAP_MAP_COUNT(smap_map_target_triangle_count, m.map.target().face_count())
+#undef SMAP_MAP_COUNT
+
+SMAP_API smap_status smap_map_copy_forward(const smap_map* map, int32_t* triangles, size_t triangles_capacity,
+                                           double* barycentric, size_t barycentric_capacity) {
+    return guarded([&] {
+        copy_points(map_object(map).map.forward(), triangles, triangles_capacity, barycentric, barycentric_capacity);
+    });
+}
+
+SMAP_API smap_status smap_map_copy_inverse(const smap_map* map, int32_t* triangles, size_t triangles_capacity,
+                                           double* barycentric, size_t barycentric_capacity) {
+    return guarded([&] {
+        copy_points(map_object(map).map.inverse(), triangles, triangles_capacity, barycentric, barycentric_capacity);
+    });
+}
+
+SMAP_API smap_status smap_map_copy_image_positions(const smap_map* map, double* dst, size_t capacity) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        require_pointer(dst, "dst");
+        const std::vector<Vec3> image = m.map.image_positions();
+        require_capacity(capacity, 3 * image.size(), "dst");
+        for (size_t v = 0; v < image.size(); ++v)
+            for (int k = 0; k < 3; ++k) dst[3 * v + size_t(k)] = image[v][k];
+    });
+}
+
+SMAP_API smap_status smap_map_evaluate(const smap_map* map, const int32_t* triangles, const double* barycentric,
+                                       size_t count, int32_t* out_triangles, double* out_barycentric) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        evaluate_points(m.map.source(), triangles, barycentric, count, out_triangles, out_barycentric,
+                        [&](const surfacemap::SurfacePoint& p) { return m.map.evaluate(p); });
+    });
+}
+
+SMAP_API smap_status smap_map_evaluate_inverse(const smap_map* map, const int32_t* triangles,
+                                               const double* barycentric, size_t count, int32_t* out_triangles,
+                                               double* out_barycentric) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        evaluate_points(m.map.target(), triangles, barycentric, count, out_triangles, out_barycentric,
+                        [&](const surfacemap::SurfacePoint& p) { return m.map.evaluate_inverse(p); });
+    });
+}
+
+SMAP_API smap_status smap_map_quality(const smap_map* map, smap_map_quality_info* out_quality) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        require_pointer(out_quality, "out_quality");
+        const surfacemap::MapQuality& q = m.measured();
+        smap_map_quality_info info;
+        info.mean_dilatation = q.mean_dilatation;
+        info.max_dilatation = q.max_dilatation;
+        info.area_ratio = q.area_ratio;
+        info.mean_area_distortion = q.mean_area_distortion;
+        info.max_area_distortion = q.max_area_distortion;
+        info.harmonic_energy = q.harmonic_energy;
+        info.conformal_energy_ratio = q.conformal_energy_ratio;
+        info.round_trip_error = q.round_trip_error;
+        info.flipped_triangles = q.flipped_triangles;
+        info.degenerate_triangles = q.degenerate_triangles;
+        info.point_location_misses = q.forward_misses + q.inverse_misses;
+        info.domain_flipped_triangles = q.domain_flipped_triangles;
+        info.bijective = q.bijective ? 1 : 0;
+        *out_quality = info;
+    });
+}
+
+SMAP_API smap_status smap_map_triangle_dilatation(const smap_map* map, int of_target, double* dst, size_t capacity) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        require_pointer(dst, "dst");
+        if (of_target != 0 && of_target != 1) fail(SMAP_ERROR_INVALID_ARGUMENT, "of_target must be 0 or 1");
+        const surfacemap::SurfaceMap inverse = of_target ? m.map.inverted() : m.map;
+        const std::vector<double> d = surfacemap::face_dilatations(inverse.source(), inverse.image_positions());
+        require_capacity(capacity, d.size(), "dst");
+        std::copy(d.begin(), d.end(), dst);
+    });
+}
+
+SMAP_API smap_status smap_map_tables_json(const smap_map* map, char* dst, size_t capacity, size_t* out_size) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        copy_text(surfacemap::map_tables_json(surfacemap::map_tables(m.map)).dump(), dst, capacity, out_size);
+    });
+}
+
+SMAP_API smap_status smap_map_report_json(const smap_map* map, char* dst, size_t capacity, size_t* out_size) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        nlohmann::ordered_json report;
+        report["source"] = {{"vertices", m.map.source().vertex_count()}, {"triangles", m.map.source().face_count()}};
+        report["target"] = {{"vertices", m.map.target().vertex_count()}, {"triangles", m.map.target().face_count()}};
+        if (m.alignment) report.update(surfacemap::genus0_json(*m.alignment, m.stats, m.landmark_count));
+        report["quality"] = surfacemap::quality_json(m.measured());
+        copy_text(report.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace), dst, capacity, out_size);
+    });
+}
+
+SMAP_API smap_status smap_map_transfer_texture(const smap_map* map, smap_mesh** out_mesh) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        require_pointer(out_mesh, "out_mesh");
+        *out_mesh = mesh_handle_of(apps::transfer_texture(m.map));
+    });
+}
+
+SMAP_API smap_status smap_map_bake_texture(const smap_map* map, int size, smap_progress_fn progress, void* user,
+                                           smap_mesh** out_mesh) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        require_pointer(out_mesh, "out_mesh");
+        *out_mesh = mesh_handle_of(apps::bake_texture(m.map, size, Progress(progress, user)));
+    });
+}
+
+SMAP_API smap_status smap_map_transfer_vertex_values(const smap_map* map, const double* values, size_t count,
+                                                     size_t dimension, double* dst, size_t capacity) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        require_pointer(values, "values");
+        require_pointer(dst, "dst");
+        if (dimension < 1 || dimension > 64) fail(SMAP_ERROR_INVALID_ARGUMENT, "dimension must be in [1, 64]");
+        const size_t n = size_t(m.map.source().vertex_count());
+        if (count != n)
+            fail(SMAP_ERROR_SIZE_MISMATCH, "values has " + std::to_string(count) + " vertices, the source has " + std::to_string(n));
+        require_capacity(capacity, size_t(m.map.target().vertex_count()) * dimension, "dst");
+        for (size_t w = 0; w < size_t(m.map.target().vertex_count()); ++w) {
+            const surfacemap::SurfacePoint& p = m.map.inverse()[w];
+            const Face& f = m.map.source().faces[size_t(p.face)];
+            for (size_t c = 0; c < dimension; ++c) {
+                double v = 0.0;
+                for (int k = 0; k < 3; ++k) v += p.bary[k] * values[size_t(f[size_t(k)]) * dimension + c];
+                dst[w * dimension + c] = v;
+            }
+        }
+    });
+}
+
+SMAP_API smap_status smap_map_transfer_vertex_labels(const smap_map* map, const int32_t* labels, size_t count,
+                                                     int32_t* dst, size_t capacity) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        require_pointer(labels, "labels");
+        require_pointer(dst, "dst");
+        const std::vector<int> out = apps::transfer_vertex_labels(m.map, std::vector<int>(labels, labels + count));
+        require_capacity(capacity, out.size(), "dst");
+        std::copy(out.begin(), out.end(), dst);
+    });
+}
+
+SMAP_API smap_status smap_map_transfer_triangle_labels(const smap_map* map, const int32_t* labels, size_t count,
+                                                       int32_t* dst, size_t capacity) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        require_pointer(labels, "labels");
+        require_pointer(dst, "dst");
+        const std::vector<int> out = apps::transfer_face_labels(m.map, std::vector<int>(labels, labels + count));
+        require_capacity(capacity, out.size(), "dst");
+        std::copy(out.begin(), out.end(), dst);
+    });
+}
+
+SMAP_API smap_status smap_map_morph_positions(const smap_map* map, double t, double* dst, size_t capacity) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        require_pointer(dst, "dst");
+        const std::vector<Vec3> p = apps::morph_positions(m.map, t);
+        require_capacity(capacity, 3 * p.size(), "dst");
+        for (size_t v = 0; v < p.size(); ++v)
+            for (int k = 0; k < 3; ++k) dst[3 * v + size_t(k)] = p[v][k];
+    });
+}
+
+SMAP_API smap_status smap_map_morph_glb(const smap_map* map, void* dst, size_t capacity, size_t* out_size) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        require_pointer(out_size, "out_size");
+        const std::vector<uint8_t> bytes = apps::morph_glb(m.map);
+        if (dst) {
+            require_capacity(capacity, bytes.size(), "dst");
+            std::memcpy(dst, bytes.data(), bytes.size());
+        }
+        *out_size = bytes.size();
+    });
+}
+
+}  // extern "C"

@@ -1,0 +1,293 @@
+#include "conformal/cholesky.h"
+
+#include <Eigen/Dense>
+#include <Eigen/OrderingMethods>
+
+#include <algorithm>
+
+namespace smap::conformal {
+
+namespace {
+
+// Lower triangle (row >= column) of P A P^T, with new index new_of_old[old].
+SparseMatrix permuted_lower(const SparseMatrix& A, const std::vector<int>& new_of_old) {
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(size_t(A.nonZeros()));
+    for (int c = 0; c < A.outerSize(); ++c)
+        for (SparseMatrix::InnerIterator it(A, c); it; ++it) {
+            if (it.row() < c) continue;
+            const int i = new_of_old[size_t(it.row())], j = new_of_old[size_t(c)];
+            t.emplace_back(std::max(i, j), std::min(i, j), it.value());
+        }
+    SparseMatrix B(A.rows(), A.cols());
+    B.setFromTriplets(t.begin(), t.end());
+    return B;
+}
+
+// Elimination tree of a matrix given by its lower triangle (Liu's algorithm with path
+// compression). parent[j] = -1 for roots.
+std::vector<int> elimination_tree(const SparseMatrix& lower) {
+    const int n = int(lower.rows());
+    const SparseMatrix upper = lower.transpose();  // column k: rows i <= k
+    std::vector<int> parent(size_t(n), -1), ancestor(size_t(n), -1);
+    for (int k = 0; k < n; ++k) {
+        for (SparseMatrix::InnerIterator it(upper, k); it; ++it) {
+            int i = int(it.row());
+            while (i != -1 && i < k) {
+                const int next = ancestor[size_t(i)];
+                ancestor[size_t(i)] = k;
+                if (next == -1) parent[size_t(i)] = k;
+                i = next;
+            }
+        }
+    }
+    return parent;
+}
+
+std::vector<int> postorder(const std::vector<int>& parent) {
+    const int n = int(parent.size());
+    std::vector<int> head(size_t(n), -1), next(size_t(n), -1), order;
+    order.reserve(size_t(n));
+    for (int j = n - 1; j >= 0; --j)
+        if (parent[size_t(j)] >= 0) {
+            next[size_t(j)] = head[size_t(parent[size_t(j)])];
+            head[size_t(parent[size_t(j)])] = j;
+        }
+    std::vector<int> stack;
+    for (int root = 0; root < n; ++root) {
+        if (parent[size_t(root)] != -1) continue;
+        stack.push_back(root);
+        while (!stack.empty()) {
+            const int top = stack.back();
+            const int child = head[size_t(top)];
+            if (child == -1) {
+                order.push_back(top);
+                stack.pop_back();
+            } else {
+                head[size_t(top)] = next[size_t(child)];
+                stack.push_back(child);
+            }
+        }
+    }
+    return order;
+}
+
+}  // namespace
+
+bool SparseCholesky::compute(const SparseMatrix& A) {
+    n_ = int(A.rows());
+    first_.clear();
+    rows_.clear();
+    blocks_.clear();
+    // 1. Fill-reducing order, then the elimination tree's postorder (so that every subtree is a
+    //    contiguous range of columns and fundamental supernodes are contiguous).
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> amd_inverse;
+    {
+        SparseMatrix full = A.selfadjointView<Eigen::Lower>();
+        Eigen::AMDOrdering<int> amd;
+        amd(full, amd_inverse);
+    }
+    std::vector<int> amd_new(static_cast<size_t>(n_));
+    for (int k = 0; k < n_; ++k) amd_new[size_t(amd_inverse.indices()[k])] = k;
+    SparseMatrix C = permuted_lower(A, amd_new);
+    {
+        const std::vector<int> post = postorder(elimination_tree(C));
+        std::vector<int> post_new(static_cast<size_t>(n_));
+        for (int k = 0; k < n_; ++k) post_new[size_t(post[size_t(k)])] = k;
+        new_of_old_.resize(static_cast<size_t>(n_));
+        for (int i = 0; i < n_; ++i) new_of_old_[size_t(i)] = post_new[size_t(amd_new[size_t(i)])];
+        C = permuted_lower(A, new_of_old_);
+    }
+    const std::vector<int> parent = elimination_tree(C);
+
+    // 2. Symbolic factorization: the row structure of each column below the diagonal,
+    //    struct(j) = rows of C(:, j) below j, united with struct(child) \ {j} over children.
+    std::vector<std::vector<int>> structure(static_cast<size_t>(n_));
+    std::vector<int> mark(size_t(n_), -1);
+    std::vector<std::vector<int>> children(static_cast<size_t>(n_));
+    for (int j = 0; j < n_; ++j)
+        if (parent[size_t(j)] >= 0) children[size_t(parent[size_t(j)])].push_back(j);
+    std::vector<int> column_count(static_cast<size_t>(n_));
+    // Fundamental supernodes: j joins j - 1's supernode when j - 1 is j's only child and
+    // struct(j - 1) = {j} + struct(j).
+    std::vector<int> supernode_of(static_cast<size_t>(n_));
+    for (int j = 0; j < n_; ++j) {
+        std::vector<int>& s = structure[size_t(j)];
+        mark[size_t(j)] = j;
+        for (SparseMatrix::InnerIterator it(C, j); it; ++it)
+            if (it.row() > j && mark[size_t(it.row())] != j) {
+                mark[size_t(it.row())] = j;
+                s.push_back(int(it.row()));
+            }
+        for (int c : children[size_t(j)]) {
+            for (int i : structure[size_t(c)])
+                if (i > j && mark[size_t(i)] != j) {
+                    mark[size_t(i)] = j;
+                    s.push_back(i);
+                }
+        }
+        std::sort(s.begin(), s.end());
+        column_count[size_t(j)] = int(s.size());
+        const bool joins = j > 0 && parent[size_t(j - 1)] == j && children[size_t(j)].size() == 1 &&
+                           column_count[size_t(j - 1)] == column_count[size_t(j)] + 1;
+        if (joins) {
+            supernode_of[size_t(j)] = supernode_of[size_t(j - 1)];
+        } else {
+            supernode_of[size_t(j)] = int(first_.size());
+            first_.push_back(j);
+        }
+        // Children's structures are no longer needed once j is done, except the last column of
+        // each supernode (kept in rows_ below).
+        for (int c : children[size_t(j)])
+            if (supernode_of[size_t(c)] == supernode_of[size_t(j)]) std::vector<int>().swap(structure[size_t(c)]);
+    }
+    const int S = int(first_.size());
+    first_.push_back(n_);
+    rows_.resize(static_cast<size_t>(S));
+    std::vector<int> super_parent(static_cast<size_t>(S), -1);
+    for (int s = 0; s < S; ++s) {
+        const int last = first_[size_t(s) + 1] - 1;
+        rows_[size_t(s)] = std::move(structure[size_t(last)]);
+        if (parent[size_t(last)] >= 0) super_parent[size_t(s)] = supernode_of[size_t(parent[size_t(last)])];
+    }
+    structure.clear();
+    // Relaxed amalgamation: merge a supernode into its parent when it immediately precedes it
+    // (the parent's last child, in postorder) and the merged dense block adds few explicit
+    // zeros. Fewer, larger dense blocks run much faster than many tiny ones.
+    {
+        auto dense_size = [](long k, long r) { return k * (k + 1) / 2 + k * r; };
+        std::vector<int> group_first(static_cast<size_t>(S)), absorbed_into(static_cast<size_t>(S), -1);
+        std::vector<long> zeros(static_cast<size_t>(S), 0);
+        std::vector<int> heads;  // group heads (topmost old supernode of each group), in column order
+        for (int s = 0; s < S; ++s) {
+            group_first[size_t(s)] = first_[size_t(s)];
+            while (!heads.empty() && super_parent[size_t(heads.back())] == s) {
+                const int c = heads.back();
+                const long kc = first_[size_t(c) + 1] - group_first[size_t(c)];
+                const long kp = first_[size_t(s) + 1] - group_first[size_t(s)];
+                const long rc = long(rows_[size_t(c)].size()), rp = long(rows_[size_t(s)].size());
+                const long after = dense_size(kc + kp, rp);
+                const long z = zeros[size_t(c)] + zeros[size_t(s)] + after - dense_size(kc, rc) - dense_size(kp, rp);
+                const double fraction = double(z) / double(after);
+                const long k = kc + kp;
+                if (!(k <= 4 || (k <= 16 && fraction < 0.8) || (k <= 48 && fraction < 0.1) || fraction < 0.05)) break;
+                group_first[size_t(s)] = group_first[size_t(c)];
+                zeros[size_t(s)] = z;
+                absorbed_into[size_t(c)] = s;
+                std::vector<int>().swap(rows_[size_t(c)]);
+                heads.pop_back();
+            }
+            heads.push_back(s);
+        }
+        std::vector<int> group_index(static_cast<size_t>(S), -1);
+        for (size_t g = 0; g < heads.size(); ++g) group_index[size_t(heads[g])] = int(g);
+        auto head_of = [&](int x) {
+            while (absorbed_into[size_t(x)] >= 0) x = absorbed_into[size_t(x)];
+            return x;
+        };
+        std::vector<int> first_new, parent_new;
+        std::vector<std::vector<int>> rows_new;
+        for (int h : heads) {
+            first_new.push_back(group_first[size_t(h)]);
+            rows_new.push_back(std::move(rows_[size_t(h)]));
+            const int p = super_parent[size_t(h)];
+            parent_new.push_back(p >= 0 ? group_index[size_t(head_of(p))] : -1);
+        }
+        first_ = std::move(first_new);
+        first_.push_back(n_);
+        rows_ = std::move(rows_new);
+        super_parent = std::move(parent_new);
+    }
+    const int G = int(rows_.size());
+    std::vector<int> child_count(static_cast<size_t>(G), 0);
+    for (int s = 0; s < G; ++s)
+        if (super_parent[size_t(s)] >= 0) ++child_count[size_t(super_parent[size_t(s)])];
+
+    // 3. Numeric factorization, multifrontal: supernodes in postorder, children's update
+    //    matrices on a stack.
+    blocks_.resize(static_cast<size_t>(G));
+    struct Update {
+        Eigen::MatrixXd matrix;  // lower triangle used
+        int supernode;
+    };
+    std::vector<Update> stack;
+    std::vector<int> position(size_t(n_), -1);
+    for (int s = 0; s < G; ++s) {
+        const int f = first_[size_t(s)], l = first_[size_t(s) + 1], k = l - f;
+        const std::vector<int>& R = rows_[size_t(s)];
+        const int r = int(R.size()), m = k + r;
+        for (int t = 0; t < k; ++t) position[size_t(f + t)] = t;
+        for (int t = 0; t < r; ++t) position[size_t(R[size_t(t)])] = k + t;
+        Eigen::MatrixXd F = Eigen::MatrixXd::Zero(m, m);
+        for (int j = f; j < l; ++j)
+            for (SparseMatrix::InnerIterator it(C, j); it; ++it) F(position[size_t(it.row())], j - f) += it.value();
+        for (int c = 0; c < child_count[size_t(s)]; ++c) {
+            Update& u = stack.back();
+            const std::vector<int>& Rc = rows_[size_t(u.supernode)];
+            const int rc = int(Rc.size());
+            for (int b = 0; b < rc; ++b) {
+                const int pb = position[size_t(Rc[size_t(b)])];
+                for (int a = b; a < rc; ++a) F(position[size_t(Rc[size_t(a)])], pb) += u.matrix(a, b);
+            }
+            stack.pop_back();
+        }
+        Eigen::Ref<Eigen::MatrixXd> diagonal = F.topLeftCorner(k, k);
+        Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(diagonal);
+        if (llt.info() != Eigen::Success) return false;
+        if (r > 0) {
+            auto L21 = F.bottomLeftCorner(r, k);
+            F.topLeftCorner(k, k).triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(L21);
+            Update u;
+            u.supernode = s;
+            u.matrix = F.bottomRightCorner(r, r);
+            u.matrix.selfadjointView<Eigen::Lower>().rankUpdate(Eigen::MatrixXd(L21), -1.0);
+            if (super_parent[size_t(s)] >= 0) stack.push_back(std::move(u));
+        }
+        blocks_[size_t(s)] = F.leftCols(k);
+    }
+    return true;
+}
+
+long SparseCholesky::factor_nonzeros() const {
+    long nnz = 0;
+    for (const auto& b : blocks_) nnz += long(b.rows()) * long(b.cols());
+    return nnz;
+}
+
+Eigen::MatrixXd SparseCholesky::solve(const Eigen::MatrixXd& b) const {
+    const int S = int(blocks_.size());
+    Eigen::MatrixXd y(n_, b.cols());
+    for (int i = 0; i < n_; ++i) y.row(new_of_old_[size_t(i)]) = b.row(i);
+    Eigen::MatrixXd gathered;
+    for (int s = 0; s < S; ++s) {
+        const int f = first_[size_t(s)], k = first_[size_t(s) + 1] - f;
+        const Eigen::MatrixXd& B = blocks_[size_t(s)];
+        auto x = y.middleRows(f, k);
+        B.topRows(k).triangularView<Eigen::Lower>().solveInPlace(x);
+        const std::vector<int>& R = rows_[size_t(s)];
+        if (R.empty()) continue;
+        gathered.noalias() = B.bottomRows(Eigen::Index(R.size())) * x;
+        for (size_t t = 0; t < R.size(); ++t) y.row(R[t]) -= gathered.row(Eigen::Index(t));
+    }
+    for (int s = S - 1; s >= 0; --s) {
+        const int f = first_[size_t(s)], k = first_[size_t(s) + 1] - f;
+        const Eigen::MatrixXd& B = blocks_[size_t(s)];
+        auto x = y.middleRows(f, k);
+        const std::vector<int>& R = rows_[size_t(s)];
+        if (!R.empty()) {
+            gathered.resize(Eigen::Index(R.size()), y.cols());
+            for (size_t t = 0; t < R.size(); ++t) gathered.row(Eigen::Index(t)) = y.row(R[t]);
+            x.noalias() -= B.bottomRows(Eigen::Index(R.size())).transpose() * gathered;
+        }
+        B.topRows(k).triangularView<Eigen::Lower>().transpose().solveInPlace(x);
+    }
+    Eigen::MatrixXd out(n_, b.cols());
+    for (int i = 0; i < n_; ++i) out.row(i) = y.row(new_of_old_[size_t(i)]);
+    return out;
+}
+
+Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const {
+    return solve(Eigen::MatrixXd(b)).col(0);
+}
+
+}  // namespace smap::conformal

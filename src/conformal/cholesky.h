@@ -1,0 +1,43 @@
+// smap conformal (internal): supernodal sparse Cholesky factorization A = L L^T of a symmetric
+// positive definite matrix, for the Laplacian systems of the conformal maps.
+//
+// Why not Eigen::SimplicialLLT alone: its column-by-column kernel runs at a fraction of the
+// machine's speed, and a 100k-vertex mesh Laplacian needs about 10^9 flops, which made the
+// factorization alone exceed the one-second budget of the disk and annulus maps. This is the
+// classical multifrontal method: Eigen's AMD ordering, the elimination tree in postorder,
+// fundamental supernodes merged with small parents (relaxed amalgamation), and for each
+// supernode a dense frontal matrix factored with Eigen's dense LLT, triangular solve and
+// rank-k update, so that almost all flops run in dense kernels.
+#pragma once
+
+#include "mesh/geometry.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace smap::conformal {
+
+class SparseCholesky {
+public:
+    SparseCholesky() = default;
+    // Factors A (symmetric; only the lower triangle, row >= column, is read). Returns false if
+    // A is not numerically positive definite.
+    bool compute(const SparseMatrix& A);
+
+    // Solves A x = b for each column of b.
+    Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const;
+    Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+
+    int rows() const { return n_; }
+    long factor_nonzeros() const;
+
+private:
+    int n_ = 0;
+    std::vector<int> new_of_old_;              // permutation applied to rows and columns
+    std::vector<int> first_;                   // supernode s has columns [first_[s], first_[s+1])
+    std::vector<std::vector<int>> rows_;       // rows below the supernode's diagonal block
+    std::vector<Eigen::MatrixXd> blocks_;      // (k + r) x k: L11 (lower) stacked on L21
+};
+
+}  // namespace smap::conformal

@@ -1,0 +1,64 @@
+// smap conformal: conformal map of a disk-topology mesh onto the unit disk (dissertation
+// section 3.2.2), normalized as section 3.2.5 (a marker vertex to the origin, a direction at it
+// to the positive x axis).
+//
+// Two methods:
+//  - DoubleCover (the dissertation's route): glue the mesh to a mirrored copy along the
+//    boundary, map that closed genus-0 surface to the sphere by the heat flow (sphere_map.h),
+//    where the mirror symmetry puts the boundary on a great circle and each copy on a
+//    hemisphere, then project the first hemisphere stereographically onto the disk. The flow
+//    starts from the fixed-boundary harmonic map lifted to the two hemispheres, because the
+//    Gauss map of a double cover is degenerate (the two copies' normals cancel on the boundary).
+//  - Fast: the Riemann map f with f(p) = 0 for the marker p sends each boundary arc to an arc
+//    of the circle whose length is 2 pi times the arc's harmonic measure seen from p, which is
+//    the flux of the Green's function g (L g = delta_p, g = 0 on the boundary) through it. So:
+//    one factorization of the Dirichlet Laplacian, one solve for g, the boundary placed on the
+//    circle by its cumulative flux, and two solves that extend cos and sin of that angle
+//    harmonically (Re f and Im f are harmonic). The singular g is used only through its
+//    boundary flux, where it is smooth, so unlike a map built from log|f| = -2 pi g itself the
+//    result has no distortion that persists near p under refinement. In bench_conformal and
+//    the tests it is both faster and more conformal than the double cover (whose piecewise
+//    linear map on the sphere is distorted by the final stereographic projection).
+#pragma once
+
+#include "conformal/moebius.h"
+#include "core/progress.h"
+#include "mesh/connectivity.h"
+#include "mesh/mesh.h"
+
+#include <string>
+#include <vector>
+
+namespace smap::conformal {
+
+enum class DiskMethod { Fast, DoubleCover };
+
+struct DiskMapOptions {
+    DiskMethod method = DiskMethod::Fast;
+    // Marker to the origin (-1: the interior vertex farthest from the boundary) and direction
+    // (see DiskNormalization).
+    int marker = -1;
+    int direction_vertex = -1;
+    Vec3 tangent = Vec3::Zero();
+    // Heat flow of the double cover.
+    double tolerance = 1e-6;
+    int max_iterations = 1000;
+};
+
+struct DiskMapResult {
+    std::vector<Vec2> uv;
+    std::string method;     // "fast" or "double-cover"
+    int marker = -1;        // the vertex at the origin
+    int iterations = 0;     // heat-flow steps (double cover)
+    double residual = 0.0;  // heat-flow residual (double cover) or conjugate misfit (fast)
+    bool converged = true;
+};
+
+// Throws SMAP_ERROR_WRONG_TOPOLOGY unless the mesh is a topological disk.
+DiskMapResult disk_map(const Mesh& mesh, const Connectivity& connectivity, const DiskMapOptions& options = {},
+                       const Progress& progress = {});
+
+// The interior vertex farthest (by edge-path length) from the boundary.
+int deepest_interior_vertex(const Mesh& mesh, const Connectivity& connectivity);
+
+}  // namespace smap::conformal

@@ -1,0 +1,40 @@
+// smap conformal (internal): the sparse solves every map here is built from.
+//
+// DirichletSystem factors the free block of a symmetric positive semidefinite Laplacian once
+// (supernodal Cholesky, conformal/cholesky.h) and then solves L x = b with the values at the
+// fixed vertices prescribed, for as many right-hand sides as a method needs.
+#pragma once
+
+#include "conformal/cholesky.h"
+#include "core/error.h"
+#include "mesh/geometry.h"
+
+#include <Eigen/Dense>
+
+#include <string>
+#include <vector>
+
+namespace smap::conformal {
+
+inline constexpr double kPi = 3.14159265358979323846;
+
+class DirichletSystem {
+public:
+    // fixed[i] != 0 marks a vertex whose value is prescribed. At least one vertex must be fixed
+    // in every connected component (otherwise L's free block is singular).
+    DirichletSystem(const SparseMatrix& laplacian, const std::vector<char>& fixed, const std::string& what);
+
+    // Solves (L x)_i = source_i at free vertices with x_i = values_i at fixed ones; `values` is
+    // read only at fixed vertices, `source` (may be empty: zero) only at free ones.
+    Eigen::VectorXd solve(const Eigen::VectorXd& values, const Eigen::VectorXd& source = Eigen::VectorXd()) const;
+
+    int free_count() const { return int(free_.size()); }
+
+private:
+    std::vector<int> index_;  // vertex -> free index, or -1
+    std::vector<int> free_;
+    SparseMatrix coupling_;   // free rows, fixed columns (all vertices as columns)
+    SparseCholesky solver_;
+};
+
+}  // namespace smap::conformal

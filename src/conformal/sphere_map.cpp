@@ -1,0 +1,298 @@
+#include "conformal/sphere_map.h"
+
+#include "conformal/cholesky.h"
+#include "conformal/moebius.h"
+#include "conformal/solvers.h"
+#include "conformal/topology_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace smap::conformal {
+
+namespace {
+
+using Matrix3X = Eigen::Matrix<double, Eigen::Dynamic, 3>;
+
+// Lumped vertex areas scaled so that they sum to 4 pi, the area of the unit sphere: the map's
+// energy density is then about 1 and the time step and tolerance are scale-free.
+Eigen::VectorXd sphere_scaled_areas(const Mesh& mesh) {
+    const std::vector<double> a = vertex_areas(mesh);
+    double total = 0.0;
+    for (double x : a) total += x;
+    Eigen::VectorXd m(Eigen::Index(a.size()));
+    for (size_t i = 0; i < a.size(); ++i) m[Eigen::Index(i)] = a[i] * 4.0 * kPi / total;
+    return m;
+}
+
+Matrix3X to_matrix(const std::vector<Vec3>& p) {
+    Matrix3X m(Eigen::Index(p.size()), 3);
+    for (size_t i = 0; i < p.size(); ++i) m.row(Eigen::Index(i)) = p[i].transpose();
+    return m;
+}
+
+// Splits L phi into its normal part (returned rows) and tangential part g, and measures how far
+// phi is from a harmonic map among centred maps: the area-weighted RMS of the tangential
+// Laplacian density after removing the part a centring constraint can balance, g_v = m_v P_v
+// lambda with P_v the projection onto the tangent plane at phi_v and one vector lambda (the
+// Lagrange multiplier of the constraint "centre of mass at the origin").
+double tangential_laplacian(const SparseMatrix& L, const Eigen::VectorXd& mass, const Matrix3X& phi, Matrix3X& normal_part) {
+    const Matrix3X lp = L * phi;
+    const Eigen::Index n = phi.rows();
+    normal_part.resize(n, 3);
+    Matrix3X g(n, 3);
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const Eigen::RowVector3d p = phi.row(i);
+        normal_part.row(i) = lp.row(i).dot(p) * p;
+        g.row(i) = lp.row(i) - normal_part.row(i);
+        A += mass[i] * (Eigen::Matrix3d::Identity() - p.transpose() * p);
+        b += g.row(i).transpose();
+    }
+    const Eigen::Vector3d lambda = A.ldlt().solve(b);
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const Eigen::RowVector3d p = phi.row(i);
+        const Eigen::RowVector3d balanced = mass[i] * (lambda.transpose() - lambda.dot(p.transpose()) * p);
+        sum += (g.row(i) - balanced).squaredNorm() / mass[i];
+    }
+    return std::sqrt(sum / (4.0 * kPi));
+}
+
+std::vector<double> mass_weights(const Eigen::VectorXd& m) { return std::vector<double>(m.data(), m.data() + m.size()); }
+
+int best_shaped_face(const Mesh& mesh) {
+    int best = 0;
+    double best_q = -1.0;
+    for (size_t f = 0; f < mesh.faces.size(); ++f) {
+        const Face& t = mesh.faces[f];
+        const Vec3 &a = mesh.positions[size_t(t[0])], &b = mesh.positions[size_t(t[1])], &c = mesh.positions[size_t(t[2])];
+        const double area2 = (b - a).cross(c - a).norm();
+        const double l2 = (b - a).squaredNorm() + (c - b).squaredNorm() + (a - c).squaredNorm();
+        const double q = l2 > 0.0 ? 2.0 * std::sqrt(3.0) * area2 / l2 : 0.0;  // 1 for equilateral
+        if (q > best_q + 1e-12) {
+            best_q = q;
+            best = int(f);
+        }
+    }
+    return best;
+}
+
+// The vertex farthest (in edge steps) from the given face: pinning it keeps the pin away from
+// the pole.
+int farthest_vertex(const Connectivity& c, const Face& from) {
+    std::vector<int> depth(size_t(c.vertex_count()), -1);
+    std::queue<int> queue;
+    for (int v : from) {
+        depth[size_t(v)] = 0;
+        queue.push(v);
+    }
+    int last = from[0];
+    while (!queue.empty()) {
+        const int v = queue.front();
+        queue.pop();
+        last = v;
+        c.for_each_neighbor(v, [&](int w) {
+            if (depth[size_t(w)] >= 0) return;
+            depth[size_t(w)] = depth[size_t(v)] + 1;
+            queue.push(w);
+        });
+    }
+    return last;
+}
+
+std::vector<Vec3> fast_sphere(const Mesh& mesh, const Connectivity& c, const SphereMapOptions& o, const Progress& progress) {
+    const int n = mesh.vertex_count();
+    const int pf = o.puncture_face >= 0 ? o.puncture_face : best_shaped_face(mesh);
+    if (pf >= mesh.face_count())
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "puncture face " + std::to_string(pf) + " is not a face");
+    const Face& t = mesh.faces[size_t(pf)];
+    // b_i = (d/dx - i d/dy) of hat function i at the pole, in an orthonormal frame of the face:
+    // the weak form of Laplace(z) = (d/dx - i d/dy) delta.
+    const Vec3 &p0 = mesh.positions[size_t(t[0])], &p1 = mesh.positions[size_t(t[1])], &p2 = mesh.positions[size_t(t[2])];
+    const Vec3 normal = (p1 - p0).cross(p2 - p0);
+    const double twice_area = normal.norm();
+    const Vec3 nu = normal / twice_area;
+    const Vec3 ex = (p1 - p0).normalized(), ey = nu.cross(ex);
+    const Vec3 grad[3] = {nu.cross(p2 - p1) / twice_area, nu.cross(p0 - p2) / twice_area, nu.cross(p1 - p0) / twice_area};
+    Eigen::VectorXd bx = Eigen::VectorXd::Zero(n), by = Eigen::VectorXd::Zero(n);
+    for (int k = 0; k < 3; ++k) {
+        bx[t[size_t(k)]] = grad[k].dot(ex);
+        by[t[size_t(k)]] = -grad[k].dot(ey);
+    }
+    std::vector<char> fixed(size_t(n), 0);
+    fixed[size_t(farthest_vertex(c, t))] = 1;
+    const SparseMatrix L = cotan_laplacian(mesh);
+    const DirichletSystem system(L, fixed, "fast sphere map");
+    progress.report(0.5);
+    const Eigen::VectorXd x = system.solve(Eigen::VectorXd::Zero(n), bx);
+    const Eigen::VectorXd y = system.solve(Eigen::VectorXd::Zero(n), by);
+    progress.report(0.7);
+
+    // Centre and scale the plane so that the inverse stereographic projection spreads the area
+    // over both hemispheres; the balancing then starts close to its answer.
+    const Eigen::VectorXd m = sphere_scaled_areas(mesh);
+    std::vector<char> pole(size_t(n), 0);
+    for (int v : t) pole[size_t(v)] = 1;
+    Complex centre = 0.0;
+    double weight = 0.0;
+    for (int i = 0; i < n; ++i)
+        if (!pole[size_t(i)]) {
+            centre += m[i] * Complex(x[i], y[i]);
+            weight += m[i];
+        }
+    centre /= weight;
+    std::vector<std::pair<double, double>> radius;  // (|z - centre|, mass)
+    for (int i = 0; i < n; ++i) radius.push_back({std::abs(Complex(x[i], y[i]) - centre), m[i]});
+    std::sort(radius.begin(), radius.end());
+    double acc = 0.0, median = 1.0;
+    for (const auto& [r, w] : radius) {
+        acc += w;
+        if (acc >= 0.5 * m.sum()) {
+            median = r > 0.0 ? r : 1.0;
+            break;
+        }
+    }
+    std::vector<Complex> zeta(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) zeta[size_t(i)] = (Complex(x[i], y[i]) - centre) / median;
+    // Near the pole the discrete dipole is inaccurate (its error pattern does not shrink with
+    // the mesh), but 1 / zeta is holomorphic there. So on the outer half {|zeta| > 1}, which
+    // contains the pole, replace zeta by the harmonic extension of 1 / zeta from the rest.
+    std::vector<char> inner(static_cast<size_t>(n), 0);
+    Eigen::VectorXd wx = Eigen::VectorXd::Zero(n), wy = Eigen::VectorXd::Zero(n);
+    for (int i = 0; i < n; ++i) {
+        if (std::abs(zeta[size_t(i)]) > 1.0 || pole[size_t(i)]) continue;
+        inner[size_t(i)] = 1;
+        const Complex w = 1.0 / zeta[size_t(i)];
+        wx[i] = w.real();
+        wy[i] = w.imag();
+    }
+    const DirichletSystem outer(L, inner, "fast sphere map (polar chart)");
+    progress.report(0.85);
+    const Eigen::VectorXd ex_w = outer.solve(wx), ey_w = outer.solve(wy);
+    std::vector<Vec3> p(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        if (inner[size_t(i)]) {
+            p[size_t(i)] = inverse_stereographic(zeta[size_t(i)]);
+        } else {
+            // zeta = 1 / w; the inverse stereographic image of 1 / w is that of conj(w) mirrored
+            // in the equator, which stays finite at w = 0.
+            const Vec3 q = inverse_stereographic(std::conj(Complex(ex_w[i], ey_w[i])));
+            p[size_t(i)] = Vec3(q.x(), q.y(), -q.z());
+        }
+    }
+    // Keep the orientation: outward normals of the image must point away from the origin.
+    double volume = 0.0;
+    for (const Face& f : mesh.faces) volume += p[size_t(f[0])].dot(p[size_t(f[1])].cross(p[size_t(f[2])]));
+    if (volume < 0.0)
+        for (Vec3& q : p) q.y() = -q.y();
+    return p;
+}
+
+}  // namespace
+
+double sphere_map_residual(const Mesh& mesh, const std::vector<Vec3>& positions) {
+    Matrix3X normal;
+    return tangential_laplacian(cotan_laplacian(mesh), sphere_scaled_areas(mesh), to_matrix(positions), normal);
+}
+
+SphereMapResult spherical_heat_flow(const Mesh& mesh, std::vector<Vec3> start, const SphereMapOptions& o,
+                                    const Progress& progress) {
+    const Eigen::Index n = Eigen::Index(mesh.vertex_count());
+    const SparseMatrix L = cotan_laplacian(mesh);
+    const Eigen::VectorXd mass = sphere_scaled_areas(mesh);
+    const double tau = o.time_step > 0.0 ? o.time_step : 10.0;
+    SparseMatrix K = L * tau;
+    for (Eigen::Index i = 0; i < n; ++i) K.coeffRef(i, i) += mass[i];
+    SparseCholesky solver;
+    if (!solver.compute(K)) fail(SMAP_ERROR_NUMERICAL, "heat flow: M + tau L could not be factored");
+    progress.report(0.05);
+
+    Matrix3X phi = to_matrix(start);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const double len = phi.row(i).norm();
+        if (!(len > 0.0) || !std::isfinite(len))
+            fail(SMAP_ERROR_BAD_GEOMETRY, "heat flow: the start point of vertex " + std::to_string(i) + " is not a direction");
+        phi.row(i) /= len;
+    }
+    SphereMapResult r;
+    r.method = "heat-flow";
+    Matrix3X best = phi, normal;
+    double best_residual = std::numeric_limits<double>::infinity();
+    double first_residual = -1.0;
+    for (int it = 0;; ++it) {
+        const double residual = tangential_laplacian(L, mass, phi, normal);
+        if (!std::isfinite(residual)) fail(SMAP_ERROR_NUMERICAL, "heat flow diverged");
+        if (first_residual < 0.0) first_residual = residual;
+        if (residual < best_residual) {
+            best_residual = residual;
+            best = phi;
+            r.iterations = it;
+        }
+        if (residual <= o.tolerance || it >= o.max_iterations) break;
+        // Centring (the dissertation's step 5) enforced inside the step: a constraint force
+        // M P lambda (P_v the tangent projection at phi_v) chosen so that the step's result has
+        // its area-weighted centre at the origin. Since 1^T M (M + tau L)^-1 = 1^T, the centre
+        // of the solution is the sum of the right-hand side, so lambda solves a 3 x 3 system.
+        // Unlike subtracting the centre afterwards, this keeps the fixed points exactly the
+        // centred harmonic maps (tangential Laplacian = M P lambda), so the residual goes to 0.
+        Matrix3X rhs = mass.asDiagonal() * phi + tau * normal;
+        Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+        for (Eigen::Index i = 0; i < n; ++i) A += mass[i] * (Eigen::Matrix3d::Identity() - phi.row(i).transpose() * phi.row(i));
+        const Eigen::Vector3d lambda = -A.ldlt().solve(rhs.colwise().sum().transpose()) / tau;
+        for (Eigen::Index i = 0; i < n; ++i) {
+            const Eigen::RowVector3d p = phi.row(i);
+            rhs.row(i) += tau * mass[i] * (lambda.transpose() - lambda.dot(p.transpose()) * p);
+        }
+        Matrix3X next = solver.solve(Eigen::MatrixXd(rhs));
+        for (Eigen::Index i = 0; i < n; ++i) {
+            const double len = next.row(i).norm();
+            if (len > 0.0) next.row(i) /= len;
+            else next.row(i) = phi.row(i);
+        }
+        phi.swap(next);
+        const double by_iterations = double(it + 1) / double(std::max(o.max_iterations, 1));
+        const double by_residual = first_residual > o.tolerance && residual > 0.0
+                                       ? std::log(first_residual / residual) / std::log(first_residual / o.tolerance)
+                                       : 0.0;
+        progress.report(0.05 + 0.95 * std::max(by_iterations, by_residual));
+    }
+    r.residual = best_residual;
+    r.converged = best_residual <= o.tolerance;
+    r.positions.resize(static_cast<size_t>(n));
+    for (Eigen::Index i = 0; i < n; ++i) r.positions[size_t(i)] = best.row(i).transpose();
+    return r;
+}
+
+SphereMapResult sphere_map(const Mesh& mesh, const Connectivity& c, const SphereMapOptions& o, const Progress& progress) {
+    require_topology(mesh, c, 0, 0, "sphere map needs a closed genus-0 surface");
+    if (!(o.tolerance > 0.0)) fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere map tolerance must be positive");
+    if (o.max_iterations < 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere map max_iterations must be >= 0");
+    if (!(o.time_step >= 0.0)) fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere map time step must be >= 0");
+    SphereMapResult r;
+    const Eigen::VectorXd mass = sphere_scaled_areas(mesh);
+    if (o.method == SphereMethod::HeatFlow) {
+        r = spherical_heat_flow(mesh, vertex_normals(mesh), o, progress.sub(0.0, 0.95));
+    } else {
+        r.method = "fast";
+        r.positions = fast_sphere(mesh, c, o, progress.sub(0.0, 0.9));
+    }
+    const bool three_points = o.markers[0] >= 0 || o.markers[1] >= 0 || o.markers[2] >= 0;
+    if (three_points) {
+        three_point_normalize(r.positions, o.markers, o.targets);
+    } else {
+        const BalanceResult b = balance_on_sphere(r.positions, mass_weights(mass));
+        if (o.method == SphereMethod::Fast) r.iterations = b.iterations;
+    }
+    if (o.method == SphereMethod::Fast) {
+        r.residual = sphere_map_residual(mesh, r.positions);
+        r.converged = true;
+    }
+    progress.report(1.0);
+    return r;
+}
+
+}  // namespace smap::conformal

@@ -1,0 +1,72 @@
+// smap conformal: conformal map of a closed genus-0 mesh onto the unit sphere.
+//
+// Two methods (dissertation section 3.2.3 and a fast route); both end Moebius-normalized so that
+// the area-weighted centre of mass of the image is at the origin, which fixes the map up to a
+// rotation. Throws SMAP_ERROR_WRONG_TOPOLOGY (naming the genus, boundary and component counts
+// found) for anything that is not one closed genus-0 component.
+//
+// Heat flow: start from the Gauss map, then repeat: tangential part of the cotangent Laplacian,
+// step, area-weighted centring, projection to the sphere. The step is semi-implicit,
+// (M + tau L) phi' = M phi + tau (normal part of L phi), with M the lumped mass (areas scaled to
+// 4 pi) and L factored once: its fixed points are exactly the discrete harmonic maps, and every
+// non-conformal mode decays by at least (1 + 2 tau) / (1 + 6 tau) per step on a round sphere, so
+// tens of steps replace the dissertation's thousands of explicit ones. It stops when the
+// residual (area-weighted RMS of the tangential Laplacian density) is below `tolerance`.
+//
+// Fast: remove one face, solve L z = b for the meromorphic function with a simple pole inside it
+// (b = the derivative of a delta in the face, Angenent-Haker et al.), centre and scale the plane
+// so half the area lies in the unit disk, then redo the half around the pole in the chart
+// w = 1 / z, where the map is holomorphic: the harmonic extension of w from the other half
+// replaces the dipole's error near the pole, which does not shrink under refinement. Inverse
+// stereographic projection and Moebius balancing finish. Two factorizations, four solves.
+#pragma once
+
+#include "core/progress.h"
+#include "mesh/connectivity.h"
+#include "mesh/mesh.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace smap::conformal {
+
+enum class SphereMethod {
+    HeatFlow,  // dissertation: Gauss-map start, tangential Laplacian descent, centring, repeat
+    Fast       // puncture a face, conformal map of the disk to the plane, inverse stereographic
+               // projection, Moebius balancing
+};
+
+struct SphereMapOptions {
+    SphereMethod method = SphereMethod::Fast;
+    double tolerance = 1e-6;    // stop when the tangential Laplacian residual falls below this
+    int max_iterations = 1000;  // for iterative stages
+    double time_step = 0.0;     // heat flow tau (areas scaled to 4 pi); 0: automatic (10)
+    int puncture_face = -1;     // fast: the face removed; -1: the best-shaped face
+    // Optional three-point normalization instead of centring: markers[k] goes to targets[k].
+    std::array<int, 3> markers = {-1, -1, -1};
+    std::array<Vec3, 3> targets = {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
+};
+
+struct SphereMapResult {
+    std::vector<Vec3> positions;  // unit vectors, one per vertex, in the input's order
+    int iterations = 0;
+    double residual = 0.0;        // final tangential-Laplacian residual (method-specific scale)
+    bool converged = true;        // false: best result after max_iterations (the C ABI reports
+                                  // SMAP_ERROR_NOT_CONVERGED)
+    std::string method;           // "heat-flow" or "fast"
+};
+
+SphereMapResult sphere_map(const Mesh& mesh, const Connectivity& connectivity, const SphereMapOptions& options = {},
+                           const Progress& progress = {});
+
+// The heat flow from a given start (unit vectors), on any closed mesh (also the double cover
+// of a disk): returns the best iterate, its residual and whether it met the tolerance. No
+// topology check and no final balancing.
+SphereMapResult spherical_heat_flow(const Mesh& mesh, std::vector<Vec3> start, const SphereMapOptions& options,
+                                    const Progress& progress = {});
+
+// Tangential-Laplacian residual of a sphere map (the heat flow's stopping measure).
+double sphere_map_residual(const Mesh& mesh, const std::vector<Vec3>& positions);
+
+}  // namespace smap::conformal

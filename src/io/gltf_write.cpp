@@ -1,0 +1,273 @@
+// glTF 2.0 writing (.gltf with data URIs, and .glb), with our own JSON (nlohmann).
+//
+// glTF attributes are per vertex, so a vertex whose corners carry different corner data (a
+// texture seam, a crease normal) is split: output vertex i < V is original vertex i with the
+// data of its first corner in face order, and each further distinct combination is appended
+// after the originals. Reading welds bitwise-equal positions back in order of first appearance,
+// so a write-read round trip keeps vertex and face order.
+//
+// Written: POSITION (float, with the exact min/max the specification requires), NORMAL (the
+// mesh's, or area-weighted vertex normals when it has none; unit length, as validators demand),
+// TEXCOORD_0 and COLOR_0 when present, u32 indices, and with texture coordinates the base-color
+// texture, embedded as a buffer view (GLB) or a data URI (.gltf). Positions are stored as
+// 32-bit floats, as glTF requires.
+#include "core/error.h"
+#include "io/formats.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstring>
+
+namespace smap::io::detail {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr int kFloat = 5126;
+constexpr int kUnsignedInt = 5125;
+constexpr int kArrayBuffer = 34962;
+constexpr int kElementArrayBuffer = 34963;
+
+std::string base64(const uint8_t* data, size_t size) {
+    static const char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    out.reserve((size + 2) / 3 * 4);
+    for (size_t i = 0; i < size; i += 3) {
+        const uint32_t b0 = data[i], b1 = i + 1 < size ? data[i + 1] : 0, b2 = i + 2 < size ? data[i + 2] : 0;
+        const uint32_t triple = b0 << 16 | b1 << 8 | b2;
+        out += kAlphabet[(triple >> 18) & 63];
+        out += kAlphabet[(triple >> 12) & 63];
+        out += i + 1 < size ? kAlphabet[(triple >> 6) & 63] : '=';
+        out += i + 2 < size ? kAlphabet[triple & 63] : '=';
+    }
+    return out;
+}
+
+// The per-corner data written as vertex attributes, and where each comes from.
+struct Layout {
+    const Channel* uv = nullptr;            // corner
+    const Channel* corner_normal = nullptr;
+    const Channel* vertex_normal = nullptr;
+    std::vector<Vec3> computed_normals;     // when the mesh has no normals
+    const Channel* corner_color = nullptr;
+    const Channel* vertex_color = nullptr;
+    int color_dimension = 0;
+
+    int uv_offset = -1, normal_offset = 0, color_offset = -1;
+    int width = 0;  // floats per corner
+
+    void gather(const Mesh& mesh, size_t corner, float* out) const {
+        const size_t v = size_t(mesh.faces[corner / 3][corner % 3]);
+        if (uv) std::copy_n(uv->at(corner), 2, out + uv_offset);
+        float* n = out + normal_offset;
+        if (corner_normal) std::copy_n(corner_normal->at(corner), 3, n);
+        else if (vertex_normal) std::copy_n(vertex_normal->at(v), 3, n);
+        else for (int k = 0; k < 3; ++k) n[k] = float(computed_normals[v][k]);
+        if (corner_color) std::copy_n(corner_color->at(corner), color_dimension, out + color_offset);
+        else if (vertex_color) std::copy_n(vertex_color->at(v), color_dimension, out + color_offset);
+    }
+};
+
+Layout make_layout(const Mesh& mesh) {
+    Layout layout;
+    auto usable = [](const Channel* c, int dimension) { return c && c->dimension == dimension ? c : nullptr; };
+    layout.uv = usable(mesh.uvs(), 2);
+    layout.corner_normal = usable(mesh.corner_attributes.find(kChannelNormal), 3);
+    layout.vertex_normal = usable(mesh.vertex_attributes.find(kChannelNormal), 3);
+    if (!layout.corner_normal && !layout.vertex_normal) layout.computed_normals = area_weighted_vertex_normals(mesh);
+    for (int d : {4, 3}) {
+        if (!layout.corner_color) layout.corner_color = usable(mesh.corner_attributes.find(kChannelColor), d);
+        if (!layout.vertex_color) layout.vertex_color = usable(mesh.vertex_attributes.find(kChannelColor), d);
+    }
+    if (layout.corner_color) layout.vertex_color = nullptr;
+    if (const Channel* c = layout.corner_color ? layout.corner_color : layout.vertex_color) layout.color_dimension = c->dimension;
+    int offset = 0;
+    if (layout.uv) {
+        layout.uv_offset = offset;
+        offset += 2;
+    }
+    layout.normal_offset = offset;
+    offset += 3;
+    if (layout.color_dimension) {
+        layout.color_offset = offset;
+        offset += layout.color_dimension;
+    }
+    layout.width = offset;
+    return layout;
+}
+
+struct SplitMesh {
+    std::vector<int> source;       // original vertex of each output vertex
+    std::vector<float> attributes; // layout.width floats per output vertex
+    std::vector<uint32_t> indices; // per corner
+};
+
+SplitMesh split_vertices(const Mesh& mesh, const Layout& layout) {
+    const size_t n = mesh.positions.size(), width = size_t(layout.width);
+    SplitMesh out;
+    out.source.resize(n);
+    for (size_t v = 0; v < n; ++v) out.source[v] = int(v);
+    out.attributes.assign(n * width, 0.0f);
+    out.indices.resize(3 * mesh.faces.size());
+    std::vector<char> assigned(n, 0);
+    std::vector<int> next_copy(n, -1);  // chain of output vertices made from the same original
+    std::vector<float> corner(width);
+    for (size_t c = 0; c < out.indices.size(); ++c) {
+        const int v = mesh.faces[c / 3][c % 3];
+        layout.gather(mesh, c, corner.data());
+        if (!assigned[size_t(v)]) {
+            assigned[size_t(v)] = 1;
+            std::copy(corner.begin(), corner.end(), out.attributes.begin() + std::ptrdiff_t(size_t(v) * width));
+            out.indices[c] = uint32_t(v);
+            continue;
+        }
+        int o = v, last = v;
+        while (o >= 0 && std::memcmp(&out.attributes[size_t(o) * width], corner.data(), width * sizeof(float)) != 0) {
+            last = o;
+            o = next_copy[size_t(o)];
+        }
+        if (o < 0) {
+            o = int(out.source.size());
+            out.source.push_back(v);
+            out.attributes.insert(out.attributes.end(), corner.begin(), corner.end());
+            next_copy.push_back(-1);
+            next_copy[size_t(last)] = o;
+        }
+        out.indices[c] = uint32_t(o);
+    }
+    return out;
+}
+
+class BinaryBuilder {
+public:
+    // Appends bytes as a new buffer view (4-byte aligned) and returns its index.
+    int add_view(const void* data, size_t size, int target, Json& views) {
+        while (bytes.size() % 4) bytes.push_back(0);
+        Json view = {{"buffer", 0}, {"byteOffset", bytes.size()}, {"byteLength", size}};
+        if (target) view["target"] = target;
+        const auto* b = static_cast<const uint8_t*>(data);
+        bytes.insert(bytes.end(), b, b + size);
+        views.push_back(view);
+        return int(views.size() - 1);
+    }
+    std::vector<uint8_t> bytes;
+};
+
+}  // namespace
+
+std::vector<uint8_t> save_gltf(const Mesh& mesh, bool binary) {
+    if (mesh.faces.empty()) fail(SMAP_ERROR_EMPTY_MESH, "cannot write a mesh without faces as glTF");
+    const Layout layout = make_layout(mesh);
+    const SplitMesh split = split_vertices(mesh, layout);
+    const size_t count = split.source.size(), width = size_t(layout.width);
+
+    std::vector<float> positions(3 * count), normals(3 * count), uvs, colors;
+    if (layout.uv) uvs.resize(2 * count);
+    if (layout.color_dimension) colors.resize(size_t(layout.color_dimension) * count);
+    float lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    for (size_t o = 0; o < count; ++o) {
+        const Vec3& p = mesh.positions[size_t(split.source[o])];
+        const float* a = &split.attributes[o * width];
+        for (int k = 0; k < 3; ++k) {
+            const float x = float(p[k]);
+            if (!std::isfinite(x))
+                fail(SMAP_ERROR_INVALID_ARGUMENT, "vertex " + std::to_string(split.source[o]) + " has coordinate " +
+                                                      std::to_string(p[k]) + ", outside the 32-bit float range glTF stores");
+            positions[3 * o + size_t(k)] = x;
+            lo[k] = o == 0 ? x : std::min(lo[k], x);
+            hi[k] = o == 0 ? x : std::max(hi[k], x);
+        }
+        Vec3 n(a[layout.normal_offset], a[layout.normal_offset + 1], a[layout.normal_offset + 2]);
+        const double length = n.norm();
+        n = length > 0.0 && std::isfinite(length) ? Vec3(n / length) : Vec3(0.0, 0.0, 1.0);
+        for (int k = 0; k < 3; ++k) normals[3 * o + size_t(k)] = float(n[k]);
+        if (layout.uv) std::copy_n(a + layout.uv_offset, 2, &uvs[2 * o]);
+        if (layout.color_dimension)
+            std::copy_n(a + layout.color_offset, layout.color_dimension, &colors[size_t(layout.color_dimension) * o]);
+    }
+
+    Json views = Json::array(), accessors = Json::array();
+    BinaryBuilder bin;
+    auto add_accessor = [&](const std::vector<float>& data, int components, const char* type) {
+        const int view = bin.add_view(data.data(), data.size() * sizeof(float), kArrayBuffer, views);
+        accessors.push_back({{"bufferView", view}, {"componentType", kFloat}, {"count", data.size() / size_t(components)}, {"type", type}});
+        return int(accessors.size() - 1);
+    };
+    Json attributes;
+    const int position_accessor = add_accessor(positions, 3, "VEC3");
+    accessors[size_t(position_accessor)]["min"] = {lo[0], lo[1], lo[2]};
+    accessors[size_t(position_accessor)]["max"] = {hi[0], hi[1], hi[2]};
+    attributes["POSITION"] = position_accessor;
+    attributes["NORMAL"] = add_accessor(normals, 3, "VEC3");
+    if (layout.uv) attributes["TEXCOORD_0"] = add_accessor(uvs, 2, "VEC2");
+    if (layout.color_dimension) attributes["COLOR_0"] = add_accessor(colors, layout.color_dimension, layout.color_dimension == 4 ? "VEC4" : "VEC3");
+    const int index_view = bin.add_view(split.indices.data(), split.indices.size() * sizeof(uint32_t), kElementArrayBuffer, views);
+    accessors.push_back({{"bufferView", index_view}, {"componentType", kUnsignedInt}, {"count", split.indices.size()}, {"type", "SCALAR"}});
+    Json primitive = {{"attributes", attributes}, {"indices", int(accessors.size() - 1)}, {"mode", 4}};
+
+    Json gltf;
+    gltf["asset"] = {{"version", "2.0"}, {"generator", "smap"}};
+    gltf["scene"] = 0;
+    gltf["scenes"] = Json::array({Json{{"nodes", {0}}}});
+    Json node = {{"mesh", 0}};
+    Json mesh_json;
+    if (!mesh.name.empty()) {
+        node["name"] = mesh.name;
+        mesh_json["name"] = mesh.name;
+    }
+    gltf["nodes"] = Json::array({node});
+
+    std::vector<uint8_t> texture;
+    std::string mime;
+    // A texture needs texture coordinates to be sampled (validators reject it otherwise).
+    if (layout.uv && texture_for_writing(mesh, texture, mime)) {
+        primitive["material"] = 0;
+        gltf["materials"] = Json::array({Json{
+            {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}, {"metallicFactor", 0.0}, {"roughnessFactor", 1.0}}}}});
+        gltf["samplers"] = Json::array({Json{{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 10497}, {"wrapT", 10497}}});
+        gltf["textures"] = Json::array({Json{{"sampler", 0}, {"source", 0}}});
+        if (binary) {
+            const int view = bin.add_view(texture.data(), texture.size(), 0, views);
+            gltf["images"] = Json::array({Json{{"bufferView", view}, {"mimeType", mime}}});
+        } else {
+            gltf["images"] = Json::array({Json{{"uri", "data:" + mime + ";base64," + base64(texture.data(), texture.size())}}});
+        }
+    }
+    mesh_json["primitives"] = Json::array({primitive});
+    gltf["meshes"] = Json::array({mesh_json});
+    gltf["accessors"] = accessors;
+    gltf["bufferViews"] = views;
+    Json buffer = {{"byteLength", bin.bytes.size()}};
+    if (!binary) buffer["uri"] = "data:application/octet-stream;base64," + base64(bin.bytes.data(), bin.bytes.size());
+    gltf["buffers"] = Json::array({buffer});
+
+    // Names come from other files and may not be UTF-8, which JSON requires: replace bad bytes.
+    std::string json = gltf.dump(-1, ' ', false, Json::error_handler_t::replace);
+    if (!binary) return std::vector<uint8_t>(json.begin(), json.end());
+
+    // GLB: 12-byte header, JSON chunk padded with spaces, BIN chunk padded with zeros.
+    while (json.size() % 4) json += ' ';
+    std::vector<uint8_t> payload = bin.bytes;
+    while (payload.size() % 4) payload.push_back(0);
+    const size_t total = 12 + 8 + json.size() + 8 + payload.size();
+    if (total > 0xFFFFFFFFull) fail(SMAP_ERROR_INVALID_ARGUMENT, "mesh too large for a GLB file (4 GiB limit)");
+    std::vector<uint8_t> out;
+    out.reserve(total);
+    auto put32 = [&](uint32_t v) {
+        for (int k = 0; k < 4; ++k) out.push_back(uint8_t(v >> (8 * k)));
+    };
+    put32(0x46546C67u);  // "glTF"
+    put32(2);
+    put32(uint32_t(total));
+    put32(uint32_t(json.size()));
+    put32(0x4E4F534Au);  // "JSON"
+    out.insert(out.end(), json.begin(), json.end());
+    put32(uint32_t(payload.size()));
+    put32(0x004E4942u);  // "BIN\0"
+    out.insert(out.end(), payload.begin(), payload.end());
+    return out;
+}
+
+}  // namespace smap::io::detail

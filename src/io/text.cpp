@@ -1,0 +1,166 @@
+#include "io/text.h"
+
+#include <charconv>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+namespace smap::io::text {
+
+namespace {
+
+constexpr double kExactPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                        1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                        1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// A number ends at whitespace, at the end, or at '/' (OBJ's v/vt/vn separator).
+bool is_terminator(const char* p, const char* end) { return p == end || is_space(*p) || *p == '/'; }
+
+bool parse_with_strtod(const char*& p, const char* end, double& out) {
+    const char* q = p;
+    while (q != end && !is_space(*q) && *q != '/') ++q;
+    const size_t length = size_t(q - p);
+    if (length == 0 || length > 512) return false;
+    char buffer[520];
+    std::memcpy(buffer, p, length);
+    buffer[length] = '\0';
+    char* stop = nullptr;
+    const double value = std::strtod(buffer, &stop);
+    if (stop != buffer + length) return false;
+    out = value;
+    p = q;
+    return true;
+}
+
+}  // namespace
+
+bool parse_double(const char*& p, const char* end, double& out) {
+    const char* q = p;
+    bool negative = false;
+    if (q != end && (*q == '-' || *q == '+')) {
+        negative = *q == '-';
+        ++q;
+    }
+    uint64_t mantissa = 0;
+    int significant = 0;  // digits accumulated into mantissa, leading zeros excluded
+    int exponent = 0;     // decimal exponent applied to mantissa
+    bool any_digit = false;
+    while (q != end && is_digit(*q)) {
+        any_digit = true;
+        if (mantissa != 0 || *q != '0') {
+            if (significant >= 19) return parse_with_strtod(p, end, out);
+            mantissa = mantissa * 10 + uint64_t(*q - '0');
+            ++significant;
+        }
+        ++q;
+    }
+    if (q != end && *q == '.') {
+        ++q;
+        while (q != end && is_digit(*q)) {
+            any_digit = true;
+            if (mantissa != 0 || *q != '0') {
+                if (significant >= 19) return parse_with_strtod(p, end, out);
+                mantissa = mantissa * 10 + uint64_t(*q - '0');
+                ++significant;
+            }
+            --exponent;
+            ++q;
+        }
+    }
+    if (!any_digit) return parse_with_strtod(p, end, out);  // nan, inf, or not a number
+    if (q != end && (*q == 'e' || *q == 'E')) {
+        ++q;
+        bool negative_exponent = false;
+        if (q != end && (*q == '-' || *q == '+')) {
+            negative_exponent = *q == '-';
+            ++q;
+        }
+        if (q == end || !is_digit(*q)) return false;
+        int e = 0;
+        while (q != end && is_digit(*q)) {
+            if (e < 100000) e = e * 10 + (*q - '0');
+            ++q;
+        }
+        exponent += negative_exponent ? -e : e;
+    }
+    if (!is_terminator(q, end)) return false;
+    if (significant > 15 || exponent < -22 || exponent > 22) return parse_with_strtod(p, end, out);
+    // Both operands are exact doubles (mantissa < 10^15 < 2^53), so one IEEE operation gives
+    // the correctly rounded result.
+    double value = double(mantissa);
+    if (exponent < 0)
+        value /= kExactPowersOfTen[-exponent];
+    else
+        value *= kExactPowersOfTen[exponent];
+    out = negative ? -value : value;
+    p = q;
+    return true;
+}
+
+bool parse_long(const char*& p, const char* end, long long& out) {
+    const char* q = p;
+    bool negative = false;
+    if (q != end && (*q == '-' || *q == '+')) {
+        negative = *q == '-';
+        ++q;
+    }
+    if (q == end || !is_digit(*q)) return false;
+    long long value = 0;
+    while (q != end && is_digit(*q)) {
+        if (value > (INT64_MAX - 9) / 10) return false;
+        value = value * 10 + (*q - '0');
+        ++q;
+    }
+    if (!is_terminator(q, end)) return false;
+    out = negative ? -value : value;
+    p = q;
+    return true;
+}
+
+void append_double(std::string& out, double value) {
+    char buffer[40];
+#if defined(__cpp_lib_to_chars)
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    out.append(buffer, result.ptr);
+#else
+    // Shortest of 15, 16 or 17 significant digits that reads back exactly (17 always does).
+    for (int digits = 15; digits <= 17; ++digits) {
+        const int n = std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+        if (digits == 17 || std::strtod(buffer, nullptr) == value) {
+            out.append(buffer, size_t(n));
+            return;
+        }
+    }
+#endif
+}
+
+void append_float(std::string& out, float value) {
+    char buffer[32];
+#if defined(__cpp_lib_to_chars)
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    out.append(buffer, result.ptr);
+#else
+    for (int digits = 6; digits <= 9; ++digits) {
+        const int n = std::snprintf(buffer, sizeof buffer, "%.*g", digits, double(value));
+        if (digits == 9 || std::strtof(buffer, nullptr) == value) {
+            out.append(buffer, size_t(n));
+            return;
+        }
+    }
+#endif
+}
+
+std::string token_for_message(const char* p, const char* end, size_t limit) {
+    if (p == end) return "end of file";
+    const char* q = p;
+    while (q != end && !is_space(*q) && size_t(q - p) < limit) ++q;
+    if (q == p) return *p == '\n' ? "end of line" : "whitespace";
+    std::string text = "'" + std::string(p, q) + "'";
+    for (char& c : text)
+        if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) c = '?';
+    return text;
+}
+
+}  // namespace smap::io::text

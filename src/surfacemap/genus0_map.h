@@ -1,0 +1,49 @@
+// smap surfacemap: the map between two closed genus-0 surfaces through their sphere maps.
+//
+// Both surfaces are mapped conformally onto the unit sphere (conformal/sphere_map.h), the
+// source's sphere map is aligned to the target's (alignment.h: landmarks or the default), and the
+// map is the SphericalLink between the two embeddings: a point of S1 goes to its aligned sphere
+// position, which point location finds on S2's spherical triangles. Errors name the surface:
+// "target: ..." for a target that is not one closed genus-0 component, for example.
+#pragma once
+
+#include "conformal/sphere_map.h"
+#include "core/progress.h"
+#include "surfacemap/alignment.h"
+#include "surfacemap/surface_map.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace smap::surfacemap {
+
+struct Genus0Options {
+    conformal::SphereMapOptions sphere;
+    std::vector<Landmark> landmarks;
+};
+
+struct SphereMapSummary {
+    std::string method;
+    int iterations = 0;
+    double residual = 0.0;
+    bool converged = true;
+};
+
+struct Genus0Stats {
+    SphereMapSummary source_sphere, target_sphere;
+    double sphere_map_seconds = 0.0;
+    double alignment_seconds = 0.0;
+    double point_location_seconds = 0.0;  // building the locators and both vertex tables
+};
+
+struct Genus0Map {
+    SurfaceMap map;
+    Alignment alignment;
+    Genus0Stats stats;
+};
+
+Genus0Map map_genus0(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,
+                     const Genus0Options& options = {}, const Progress& progress = {});
+
+}  // namespace smap::surfacemap

@@ -1,0 +1,174 @@
+#include "surfacemap/map_json.h"
+
+#include "core/error.h"
+
+#include <cmath>
+
+namespace smap::surfacemap {
+
+namespace {
+
+nlohmann::ordered_json points_json(const std::vector<SurfacePoint>& points) {
+    nlohmann::ordered_json faces = nlohmann::ordered_json::array();
+    nlohmann::ordered_json bary = nlohmann::ordered_json::array();
+    for (const SurfacePoint& p : points) {
+        faces.push_back(p.face);
+        bary.push_back({p.bary[0], p.bary[1], p.bary[2]});
+    }
+    nlohmann::ordered_json j;
+    j["face"] = std::move(faces);
+    j["barycentric"] = std::move(bary);
+    return j;
+}
+
+int count_of(const nlohmann::json& document, const char* mesh, const char* key) {
+    const auto it = document.find(mesh);
+    if (it == document.end() || !it->is_object() || !it->contains(key) || !(*it)[key].is_number_integer() ||
+        (*it)[key].get<long long>() < 0 || (*it)[key].get<long long>() > INT32_MAX)
+        fail(SMAP_ERROR_PARSE, std::string("MAP.json: missing or invalid ") + mesh + "." + key);
+    return (*it)[key].get<int>();
+}
+
+std::vector<SurfacePoint> parse_points(const nlohmann::json& document, const char* key, int expected, int face_count) {
+    const auto it = document.find(key);
+    if (it == document.end() || !it->is_object())
+        fail(SMAP_ERROR_PARSE, std::string("MAP.json: missing object \"") + key + "\"");
+    const nlohmann::json& faces = (*it)["face"];
+    const nlohmann::json& bary = (*it)["barycentric"];
+    if (!faces.is_array() || !bary.is_array())
+        fail(SMAP_ERROR_PARSE, std::string("MAP.json: ") + key + " needs arrays \"face\" and \"barycentric\"");
+    if (faces.size() != size_t(expected) || bary.size() != size_t(expected))
+        fail(SMAP_ERROR_PARSE, std::string("MAP.json: ") + key + " has " + std::to_string(faces.size()) + " faces and " +
+                                   std::to_string(bary.size()) + " coordinates, expected " + std::to_string(expected));
+    std::vector<SurfacePoint> points(static_cast<size_t>(expected));
+    for (size_t i = 0; i < points.size(); ++i) {
+        const std::string where = std::string("MAP.json: ") + key + " entry " + std::to_string(i);
+        if (!faces[i].is_number_integer() || faces[i].get<long long>() < 0 || faces[i].get<long long>() >= face_count)
+            fail(SMAP_ERROR_PARSE, where + ": face is not an index below " + std::to_string(face_count));
+        points[i].face = faces[i].get<int>();
+        if (!bary[i].is_array() || bary[i].size() != 3)
+            fail(SMAP_ERROR_PARSE, where + ": barycentric coordinates must be an array of 3 numbers");
+        for (size_t k = 0; k < 3; ++k) {
+            if (!bary[i][k].is_number()) fail(SMAP_ERROR_PARSE, where + ": barycentric coordinate is not a number");
+            points[i].bary[Eigen::Index(k)] = bary[i][k].get<double>();
+        }
+        if (!points[i].bary.allFinite() || std::abs(points[i].bary.sum() - 1.0) > 1e-6)
+            fail(SMAP_ERROR_PARSE, where + ": barycentric coordinates must be finite and sum to 1");
+    }
+    return points;
+}
+
+nlohmann::ordered_json number(double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); }
+
+nlohmann::ordered_json sphere_json(const SphereMapSummary& s) {
+    nlohmann::ordered_json j;
+    j["method"] = s.method;
+    j["iterations"] = s.iterations;
+    j["residual"] = number(s.residual);
+    j["converged"] = s.converged;
+    return j;
+}
+
+}  // namespace
+
+nlohmann::ordered_json quality_json(const MapQuality& q) {
+    nlohmann::ordered_json j;
+    j["mean_dilatation"] = number(q.mean_dilatation);
+    j["max_dilatation"] = number(q.max_dilatation);
+    j["area_ratio"] = number(q.area_ratio);
+    j["mean_area_distortion"] = number(q.mean_area_distortion);
+    j["max_area_distortion"] = number(q.max_area_distortion);
+    j["flipped_triangles"] = q.flipped_triangles;
+    j["degenerate_triangles"] = q.degenerate_triangles;
+    j["harmonic_energy"] = number(q.harmonic_energy);
+    j["conformal_energy_ratio"] = number(q.conformal_energy_ratio);
+    j["round_trip_error"] = number(q.round_trip_error);
+    j["point_location_misses"] = q.forward_misses + q.inverse_misses;
+    j["domain_flipped_triangles"] = q.domain_flipped_triangles;
+    j["domain_overlap"] = number(q.domain_overlap);
+    j["bijective"] = q.bijective;
+    j["verdict"] = q.verdict;
+    return j;
+}
+
+nlohmann::ordered_json genus0_json(const Alignment& a, const Genus0Stats& stats, size_t landmark_count) {
+    nlohmann::ordered_json alignment;
+    alignment["method"] = a.method;
+    alignment["landmarks"] = landmark_count;
+    if (landmark_count == 0) {
+        alignment["principal_axes_used"] = a.principal_axes_used;
+        nlohmann::ordered_json rotation = nlohmann::ordered_json::array();
+        for (int i = 0; i < 3; ++i) rotation.push_back({a.rotation(i, 0), a.rotation(i, 1), a.rotation(i, 2)});
+        alignment["rotation"] = rotation;
+    } else {
+        alignment["landmark_rms_residual"] = number(a.landmark_rms_residual);
+        alignment["landmark_max_residual"] = number(a.landmark_max_residual);
+        alignment["warp_steps"] = a.warp_steps;
+    }
+    nlohmann::ordered_json j;
+    j["alignment"] = alignment;
+    j["sphere_maps"] = {{"source", sphere_json(stats.source_sphere)}, {"target", sphere_json(stats.target_sphere)}};
+    return j;
+}
+
+MapTables map_tables(const SurfaceMap& map) {
+    MapTables t;
+    t.source_vertex_count = map.source().vertex_count();
+    t.source_face_count = map.source().face_count();
+    t.target_vertex_count = map.target().vertex_count();
+    t.target_face_count = map.target().face_count();
+    t.forward = map.forward();
+    t.inverse = map.inverse();
+    return t;
+}
+
+nlohmann::ordered_json map_tables_json(const MapTables& t) {
+    nlohmann::ordered_json j;
+    j["format"] = "smap-map";
+    j["version"] = 1;
+    j["source"] = {{"vertex_count", t.source_vertex_count}, {"face_count", t.source_face_count}};
+    j["target"] = {{"vertex_count", t.target_vertex_count}, {"face_count", t.target_face_count}};
+    j["forward"] = points_json(t.forward);
+    j["inverse"] = points_json(t.inverse);
+    return j;
+}
+
+MapTables parse_map_tables(const nlohmann::json& document) {
+    if (!document.is_object() || document.value("format", "") != "smap-map")
+        fail(SMAP_ERROR_PARSE, "MAP.json: not an smap map (\"format\" must be \"smap-map\")");
+    if (!document.contains("version") || !document["version"].is_number_integer() || document["version"].get<int>() != 1)
+        fail(SMAP_ERROR_UNSUPPORTED_FORMAT, "MAP.json: unsupported version (this library reads version 1)");
+    MapTables t;
+    t.source_vertex_count = count_of(document, "source", "vertex_count");
+    t.source_face_count = count_of(document, "source", "face_count");
+    t.target_vertex_count = count_of(document, "target", "vertex_count");
+    t.target_face_count = count_of(document, "target", "face_count");
+    t.forward = parse_points(document, "forward", t.source_vertex_count, t.target_face_count);
+    t.inverse = parse_points(document, "inverse", t.target_vertex_count, t.source_face_count);
+    return t;
+}
+
+std::vector<Landmark> parse_landmarks(const std::string& text) {
+    nlohmann::json document;
+    try {
+        document = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+        fail(SMAP_ERROR_PARSE, std::string("landmarks: not valid JSON (") + e.what() + ")");
+    }
+    if (!document.is_array()) fail(SMAP_ERROR_PARSE, "landmarks: expected an array of [source_vertex, target_vertex] pairs");
+    std::vector<Landmark> landmarks;
+    for (size_t i = 0; i < document.size(); ++i) {
+        const nlohmann::json& pair = document[i];
+        auto index = [&](size_t k) {
+            if (!pair[k].is_number_integer() || pair[k].get<long long>() < 0 || pair[k].get<long long>() > INT32_MAX)
+                fail(SMAP_ERROR_PARSE, "landmarks: entry " + std::to_string(i) + " needs two vertex indices >= 0");
+            return pair[k].get<int>();
+        };
+        if (!pair.is_array() || pair.size() != 2)
+            fail(SMAP_ERROR_PARSE, "landmarks: entry " + std::to_string(i) + " is not a [source_vertex, target_vertex] pair");
+        landmarks.push_back(Landmark{index(0), index(1)});
+    }
+    return landmarks;
+}
+
+}  // namespace smap::surfacemap

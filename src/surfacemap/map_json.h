@@ -1,0 +1,55 @@
+// smap surfacemap: the MAP.json and landmark file formats.
+//
+// MAP.json (format version 1; stable, new keys may be added but none removed or changed):
+//   {
+//     "format": "smap-map", "version": 1,
+//     "source": {"vertex_count": V1, "face_count": F1},
+//     "target": {"vertex_count": V2, "face_count": F2},
+//     "forward": {"face": [f, ...], "barycentric": [[b0, b1, b2], ...]},
+//     "inverse": {"face": [f, ...], "barycentric": [[b0, b1, b2], ...]},
+//     "quality": {...}                         (optional, as in the report)
+//   }
+// forward has one entry per source vertex, in the source's vertex order: the face of the
+// TARGET holding its image and the barycentric coordinates there (weights of that face's
+// corners 0, 1, 2). inverse has one entry per target vertex: a face of the SOURCE and
+// coordinates. Faces are 0-based indices into the meshes' face lists as loaded.
+//
+// Landmarks L.json: [[source_vertex, target_vertex], ...], 0-based vertex indices.
+#pragma once
+
+#include "surfacemap/alignment.h"
+#include "surfacemap/genus0_map.h"
+#include "surfacemap/map_quality.h"
+#include "surfacemap/surface_point.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace smap::surfacemap {
+
+struct MapTables {
+    int source_vertex_count = 0, source_face_count = 0;
+    int target_vertex_count = 0, target_face_count = 0;
+    std::vector<SurfacePoint> forward;  // per source vertex, on the target
+    std::vector<SurfacePoint> inverse;  // per target vertex, on the source
+};
+
+nlohmann::ordered_json map_tables_json(const MapTables& tables);
+// Parses and checks a MAP.json document (counts, face ranges, coordinates finite and summing
+// to 1 within 1e-6); SMAP_ERROR_PARSE naming the offending entry.
+MapTables parse_map_tables(const nlohmann::json& document);
+
+// The report sections shared by the CLI and the C ABI (non-finite numbers become null).
+nlohmann::ordered_json quality_json(const MapQuality& quality);
+// {"alignment": {...}, "sphere_maps": {"source": {...}, "target": {...}}}
+nlohmann::ordered_json genus0_json(const Alignment& alignment, const Genus0Stats& stats, size_t landmark_count);
+
+// The tables of a map.
+MapTables map_tables(const SurfaceMap& map);
+
+// Parses the landmark file's text; SMAP_ERROR_PARSE naming the offending entry.
+std::vector<Landmark> parse_landmarks(const std::string& text);
+
+}  // namespace smap::surfacemap

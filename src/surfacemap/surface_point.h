@@ -1,0 +1,34 @@
+// smap surfacemap: a point on a triangle mesh, given as a face and barycentric coordinates.
+//
+// Barycentric coordinates (b0, b1, b2) weight corners 0, 1, 2 of the face; they are >= 0 and sum
+// to 1 for a point of the face. A vertex is a SurfacePoint too: any face around it with the
+// coordinate of its corner set to 1.
+#pragma once
+
+#include "mesh/mesh.h"
+
+#include <vector>
+
+namespace smap::surfacemap {
+
+struct SurfacePoint {
+    int face = -1;
+    Vec3 bary = Vec3(1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0);
+};
+
+inline Vec3 position_of(const Mesh& mesh, const SurfacePoint& p) {
+    const Face& f = mesh.faces[size_t(p.face)];
+    return p.bary[0] * mesh.positions[size_t(f[0])] + p.bary[1] * mesh.positions[size_t(f[1])] +
+           p.bary[2] * mesh.positions[size_t(f[2])];
+}
+
+// Interpolates per-vertex values `values` (one per vertex) at p.
+inline Vec3 interpolate(const std::vector<Vec3>& values, const Face& f, const Vec3& bary) {
+    return bary[0] * values[size_t(f[0])] + bary[1] * values[size_t(f[1])] + bary[2] * values[size_t(f[2])];
+}
+
+// For each vertex, a SurfacePoint at that vertex (the first face that has it as a corner).
+// Vertices no face uses get face -1.
+std::vector<SurfacePoint> vertex_points(const Mesh& mesh);
+
+}  // namespace smap::surfacemap

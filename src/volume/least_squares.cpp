@@ -1,0 +1,277 @@
+#include "volume/least_squares.h"
+
+#include "core/error.h"
+#include "volume/parallel.h"
+
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace smap::volume {
+
+const char* method_name(LeastSquaresMethod method) {
+    switch (method) {
+        case LeastSquaresMethod::HouseholderQr: return "householder-qr";
+        case LeastSquaresMethod::CompleteOrthogonal: return "complete-orthogonal";
+        case LeastSquaresMethod::TruncatedSvd: return "truncated-svd";
+    }
+    return "unknown";
+}
+
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+constexpr int kPanel = 32;
+
+// Hager-Higham estimate of ||R^-1||_1 for an upper-triangular R (a lower bound, usually within
+// a factor of 3), from a few triangular solves with R and R^T.
+double inverse_one_norm_estimate(const Eigen::Ref<const MatrixXd>& r) {
+    const Eigen::Index n = r.cols();
+    if (n == 0) return 0.0;
+    const auto upper = r.triangularView<Eigen::Upper>();
+    VectorXd x = VectorXd::Constant(n, 1.0 / double(n));
+    double estimate = 0.0;
+    for (int iteration = 0; iteration < 5; ++iteration) {
+        const VectorXd y = upper.solve(x);
+        const double norm = y.lpNorm<1>();
+        if (!std::isfinite(norm)) return std::numeric_limits<double>::infinity();
+        if (iteration > 0 && norm <= estimate) break;
+        estimate = norm;
+        const VectorXd sign = y.unaryExpr([](double v) { return v < 0.0 ? -1.0 : 1.0; });
+        const VectorXd z = upper.transpose().solve(sign);
+        Eigen::Index j = 0;
+        const double zmax = z.cwiseAbs().maxCoeff(&j);
+        if (!std::isfinite(zmax)) return std::numeric_limits<double>::infinity();
+        if (iteration > 0 && zmax <= z.dot(x)) break;
+        x.setZero();
+        x(j) = 1.0;
+    }
+    // Higham's extra probe with alternating, growing entries catches cases the iteration misses.
+    VectorXd alternating(n);
+    for (Eigen::Index i = 0; i < n; ++i)
+        alternating(i) = (i % 2 == 0 ? 1.0 : -1.0) * (1.0 + double(i) / double(std::max<Eigen::Index>(1, n - 1)));
+    const double extra = 2.0 * upper.solve(alternating).lpNorm<1>() / (3.0 * double(n));
+    if (!std::isfinite(extra)) return std::numeric_limits<double>::infinity();
+    return std::max(estimate, extra);
+}
+
+double one_norm(const Eigen::Ref<const MatrixXd>& a) { return a.cwiseAbs().colwise().sum().maxCoeff(); }
+
+}  // namespace
+
+struct LeastSquares::Impl {
+    LeastSquaresMethod method = LeastSquaresMethod::HouseholderQr;
+    int rows = 0, cols = 0;
+    VectorXd scale;  // column scaling: w = scale .* y
+    int threads = 1;
+
+    // Householder QR: one panel of reflectors in compact WY form, I - V T V^T.
+    struct Panel {
+        int start = 0;
+        MatrixXd v;  // (rows - start) x width, unit lower trapezoidal
+        MatrixXd t;  // width x width, upper triangular
+    };
+    std::vector<Panel> panels;
+    MatrixXd r;  // cols x cols upper triangular
+    std::optional<Eigen::CompleteOrthogonalDecomposition<MatrixXd>> r_cod;  // rank-deficient R
+
+    std::optional<Eigen::CompleteOrthogonalDecomposition<MatrixXd>> cod;  // CompleteOrthogonal
+
+    MatrixXd svd_u, svd_v;  // TruncatedSvd, kept columns only
+    VectorXd svd_inverse_sigma;
+
+    void apply_qt(MatrixXd& c) const {
+        for (const Panel& p : panels) {
+            auto block = c.bottomRows(rows - p.start);
+            MatrixXd w = p.v.transpose() * block;
+            w = p.t.triangularView<Eigen::Upper>().transpose() * w;
+            block.noalias() -= p.v * w;
+        }
+    }
+};
+
+LeastSquares::~LeastSquares() = default;
+LeastSquares::LeastSquares(LeastSquares&&) noexcept = default;
+LeastSquares& LeastSquares::operator=(LeastSquares&&) noexcept = default;
+
+LeastSquares::LeastSquares(MatrixXd a, const LeastSquaresOptions& options, const Progress& progress)
+    : impl_(std::make_unique<Impl>()) {
+    const auto started = std::chrono::steady_clock::now();
+    Impl& s = *impl_;
+    s.method = options.method;
+    s.rows = int(a.rows());
+    s.cols = int(a.cols());
+    s.threads = resolve_threads(options.threads);
+    const int m = s.rows, n = s.cols;
+    if (m == 0 || n == 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "least squares: the matrix is empty");
+    if (!a.allFinite()) fail(SMAP_ERROR_NUMERICAL, "least squares: the coefficient matrix has non-finite entries");
+    if (s.method == LeastSquaresMethod::HouseholderQr && m < n)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "least squares: the QR method needs at least as many rows (" +
+                                              std::to_string(m) + ") as columns (" + std::to_string(n) +
+                                              "); use more collocation points or the COD/SVD method");
+    if (!(options.rank_tolerance >= 0.0) || !std::isfinite(options.rank_tolerance))
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "rank_tolerance must be finite and >= 0");
+    const double tolerance = options.rank_tolerance > 0.0
+                                 ? options.rank_tolerance
+                                 : double(std::max(m, n)) * std::numeric_limits<double>::epsilon();
+    info_.method = s.method;
+    info_.rows = m;
+    info_.cols = n;
+    info_.rank_tolerance = tolerance;
+
+    s.scale.resize(n);
+    for (int j = 0; j < n; ++j) {
+        const double norm = a.col(j).norm();
+        if (!(norm > 0.0)) fail(SMAP_ERROR_RANK_DEFICIENT, "least squares: column " + std::to_string(j) + " is zero (rank < " + std::to_string(n) + ")");
+        s.scale(j) = 1.0 / norm;
+        a.col(j) *= s.scale(j);
+    }
+    progress.report(0.0);
+
+    auto rank_failure = [&](int rank, double condition) {
+        fail(SMAP_ERROR_RANK_DEFICIENT,
+             "the MFS coefficient matrix (" + std::to_string(m) + " x " + std::to_string(n) +
+                 ") is rank deficient: numerical rank " + std::to_string(rank) + " of " + std::to_string(n) +
+                 " at tolerance " + std::to_string(tolerance) + " (condition number about " +
+                 std::to_string(condition) +
+                 "); use fewer source points, a larger offset, or allow rank-deficient solutions");
+    };
+
+    if (s.method == LeastSquaresMethod::HouseholderQr) {
+        const double total_work = double(m) * double(n) * double(n) - double(n) * double(n) * double(n) / 3.0;
+        double done_work = 0.0;
+        std::vector<double> workspace(static_cast<size_t>(n));
+        for (int k = 0; k < n; k += kPanel) {
+            const int width = std::min(kPanel, n - k);
+            const int height = m - k;
+            Eigen::VectorXd tau(width);
+            for (int j = 0; j < width; ++j) {
+                const int c = k + j;
+                double beta = 0.0;
+                a.col(c).segment(c, m - c).makeHouseholderInPlace(tau(j), beta);
+                a(c, c) = beta;
+                if (j + 1 < width)
+                    a.block(c, c + 1, m - c, width - j - 1)
+                        .applyHouseholderOnTheLeft(a.col(c).segment(c + 1, m - c - 1), tau(j), workspace.data());
+            }
+            Impl::Panel panel;
+            panel.start = k;
+            panel.v = MatrixXd::Zero(height, width);
+            for (int j = 0; j < width; ++j) {
+                panel.v(j, j) = 1.0;
+                panel.v.col(j).tail(height - j - 1) = a.col(k + j).tail(m - k - j - 1);
+            }
+            // H_1 ... H_w = I - V T V^T, built column by column: T(0:j, j) = -tau_j T V^T v_j.
+            panel.t = MatrixXd::Zero(width, width);
+            for (int j = 0; j < width; ++j) {
+                panel.t(j, j) = tau(j);
+                if (j > 0) {
+                    const VectorXd vtv = -tau(j) * (panel.v.leftCols(j).transpose() * panel.v.col(j));
+                    panel.t.col(j).head(j) = panel.t.topLeftCorner(j, j).triangularView<Eigen::Upper>() * vtv;
+                }
+            }
+            const int trailing = n - k - width;
+            if (trailing > 0) {
+                // Q_panel^T A2 = A2 - V T^T (V^T A2), split by columns over the threads.
+                const MatrixXd& v = panel.v;
+                const MatrixXd& t = panel.t;
+                parallel_for(trailing, s.threads, 64, [&](std::ptrdiff_t b, std::ptrdiff_t e) {
+                    auto block = a.block(k, k + width + int(b), height, int(e - b));
+                    MatrixXd w = v.transpose() * block;
+                    w = t.triangularView<Eigen::Upper>().transpose() * w;
+                    block.noalias() -= v * w;
+                });
+            }
+            s.panels.push_back(std::move(panel));
+            done_work += double(height) * double(n - k) * double(width);
+            progress.report(std::min(0.95, done_work / total_work));
+        }
+        s.r = a.topRows(n).triangularView<Eigen::Upper>();
+        a.resize(0, 0);
+        const double condition = one_norm(s.r) * inverse_one_norm_estimate(s.r);
+        info_.condition_number = condition;
+        info_.condition_is_estimate = true;
+        info_.rank = n;
+        // The estimate only triggers the rank-revealing check; the check decides.
+        if (!(condition * tolerance < 0.1)) {
+            Eigen::CompleteOrthogonalDecomposition<MatrixXd> cod(n, n);
+            cod.setThreshold(tolerance);
+            cod.compute(s.r);
+            info_.rank = int(cod.rank());
+            if (info_.rank < n) {
+                if (!options.allow_rank_deficient) rank_failure(info_.rank, condition);
+                s.r_cod.emplace(std::move(cod));
+            }
+        }
+    } else if (s.method == LeastSquaresMethod::CompleteOrthogonal) {
+        s.cod.emplace(m, n);
+        s.cod->setThreshold(tolerance);
+        s.cod->compute(a);
+        a.resize(0, 0);
+        info_.rank = int(s.cod->rank());
+        const int rank = info_.rank;
+        info_.condition_is_estimate = true;
+        if (rank < n) {
+            info_.condition_number = std::numeric_limits<double>::infinity();
+            if (!options.allow_rank_deficient) {
+                const MatrixXd t = s.cod->matrixT().topLeftCorner(rank, rank);
+                rank_failure(rank, one_norm(t) * inverse_one_norm_estimate(t));
+            }
+        } else {
+            const MatrixXd t = s.cod->matrixT().topLeftCorner(n, n);
+            info_.condition_number = one_norm(t) * inverse_one_norm_estimate(t);
+        }
+    } else {
+        Eigen::BDCSVD<MatrixXd> svd(a, Eigen::ComputeThinU | Eigen::ComputeThinV);
+        a.resize(0, 0);
+        const VectorXd& sigma = svd.singularValues();
+        const double largest = sigma.size() > 0 ? sigma(0) : 0.0;
+        int rank = 0;
+        while (rank < sigma.size() && sigma(rank) > tolerance * largest) ++rank;
+        info_.rank = rank;
+        info_.condition_is_estimate = false;
+        const double smallest = sigma.size() > 0 ? sigma(sigma.size() - 1) : 0.0;
+        info_.condition_number = smallest > 0.0 ? largest / smallest : std::numeric_limits<double>::infinity();
+        if (rank < n && !options.allow_rank_deficient) rank_failure(rank, info_.condition_number);
+        s.svd_u = svd.matrixU().leftCols(rank);
+        s.svd_v = svd.matrixV().leftCols(rank);
+        s.svd_inverse_sigma = sigma.head(rank).cwiseInverse();
+    }
+    progress.report(1.0);
+    info_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+}
+
+MatrixXd LeastSquares::solve(const MatrixXd& b, int threads) const {
+    const Impl& s = *impl_;
+    if (b.rows() != s.rows)
+        fail(SMAP_ERROR_SIZE_MISMATCH, "least squares: the right-hand side has " + std::to_string(b.rows()) +
+                                           " rows, the matrix " + std::to_string(s.rows));
+    const int workers = threads > 0 ? resolve_threads(threads) : s.threads;
+    MatrixXd y(s.cols, b.cols());
+    // Right-hand sides are independent: split them over the threads when there are many.
+    parallel_for(b.cols(), workers, 8, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+        const int k0 = int(begin), count = int(end - begin);
+        if (s.method == LeastSquaresMethod::HouseholderQr) {
+            MatrixXd c = b.middleCols(k0, count);
+            s.apply_qt(c);
+            if (s.r_cod)
+                y.middleCols(k0, count) = s.r_cod->solve(c.topRows(s.cols));
+            else
+                y.middleCols(k0, count) = s.r.triangularView<Eigen::Upper>().solve(c.topRows(s.cols));
+        } else if (s.method == LeastSquaresMethod::CompleteOrthogonal) {
+            y.middleCols(k0, count) = s.cod->solve(b.middleCols(k0, count));
+        } else {
+            const MatrixXd projected = s.svd_u.transpose() * b.middleCols(k0, count);
+            y.middleCols(k0, count) = s.svd_v * (s.svd_inverse_sigma.asDiagonal() * projected);
+        }
+    });
+    return s.scale.asDiagonal() * y;
+}
+
+}  // namespace smap::volume

@@ -1,0 +1,317 @@
+#include "volume/mfs_domain.h"
+
+#include "core/error.h"
+#include "volume/parallel.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace smap::volume {
+
+const char* placement_name(SourcePlacement placement) {
+    switch (placement) {
+        case SourcePlacement::OffsetSurface: return "offset-surface";
+        case SourcePlacement::BoundingSphere: return "bounding-sphere";
+    }
+    return "unknown";
+}
+
+namespace {
+
+constexpr double kInverseFourPi = 0.079577471545947667884441881686257;
+constexpr int kMaxHeldOut = 20000;
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::string point_text(const Vec3& p) {
+    return "(" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " + std::to_string(p.z()) + ")";
+}
+
+void check_ratio(double value, const char* name, bool allow_zero) {
+    if (!std::isfinite(value) || value < 0.0 || (!allow_zero && value == 0.0))
+        fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(name) + " must be " + (allow_zero ? ">= 0" : "> 0") +
+                                              " and finite, got " + std::to_string(value));
+}
+
+Eigen::SparseMatrix<double> interpolation_matrix(const std::vector<SurfaceSample>& samples, const Mesh& mesh) {
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(3 * samples.size());
+    for (size_t i = 0; i < samples.size(); ++i)
+        for (int k = 0; k < 3; ++k)
+            if (samples[i].barycentric[k] != 0.0)
+                entries.emplace_back(int(i), mesh.faces[size_t(samples[i].face)][size_t(k)], samples[i].barycentric[k]);
+    Eigen::SparseMatrix<double> m(int(samples.size()), mesh.vertex_count());
+    m.setFromTriplets(entries.begin(), entries.end());
+    return m;
+}
+
+PointMatrix positions_of(const std::vector<SurfaceSample>& samples, const Mesh& mesh) {
+    PointMatrix p(Eigen::Index(samples.size()), 3);
+    for (size_t i = 0; i < samples.size(); ++i)
+        p.row(Eigen::Index(i)) = sample_position(mesh.positions, mesh.faces, samples[i]).transpose();
+    return p;
+}
+
+// Farthest-point subset of the vertices; with more points than vertices, all vertices plus a
+// farthest-point subset of area samples.
+std::vector<SurfaceSample> place_collocation(const Mesh& mesh, int count, Random& random) {
+    std::vector<SurfaceSample> corner_of(static_cast<size_t>(mesh.vertex_count()));
+    for (int f = mesh.face_count() - 1; f >= 0; --f)
+        for (int k = 0; k < 3; ++k) {
+            SurfaceSample s{f, Vec3::Zero()};
+            s.barycentric[k] = 1.0;
+            corner_of[size_t(mesh.faces[size_t(f)][size_t(k)])] = s;
+        }
+    std::vector<SurfaceSample> out;
+    if (count <= mesh.vertex_count()) {
+        for (int v : farthest_point_subset(mesh.positions, count)) out.push_back(corner_of[size_t(v)]);
+        return out;
+    }
+    out = corner_of;
+    const int extra = count - mesh.vertex_count();
+    const std::vector<SurfaceSample> candidates = sample_by_area(mesh.positions, mesh.faces, 4 * extra, random);
+    std::vector<Vec3> candidate_points;
+    candidate_points.reserve(candidates.size());
+    for (const SurfaceSample& s : candidates) candidate_points.push_back(sample_position(mesh.positions, mesh.faces, s));
+    for (int i : farthest_point_subset(candidate_points, extra, mesh.positions)) out.push_back(candidates[size_t(i)]);
+    return out;
+}
+
+std::vector<SurfaceSample> place_held_out(const Mesh& mesh) {
+    std::vector<SurfaceSample> out;
+    const int stride = std::max(1, (mesh.face_count() + kMaxHeldOut - 1) / kMaxHeldOut);
+    for (int f = 0; f < mesh.face_count(); f += stride) out.push_back({f, Vec3::Constant(1.0 / 3.0)});
+    return out;
+}
+
+// Sources on the offset surface. Each component gets a share of them in proportion to the
+// boundary vertices nearest to it, so that every part of the boundary (an outer surface, a
+// cavity) is fitted by as many sources as it has points to fit, but at most four times its
+// share of the offset area: a cavity whose offset is small would otherwise crowd its sources
+// until the system is rank deficient. Within a component, area samples are pushed onto the
+// exact level set and thinned by farthest-point sampling.
+std::vector<Vec3> place_on_offset(const Solid& solid, const OffsetSurface& offset, int count, Random& random,
+                                  int threads) {
+    const Mesh& surface = offset.mesh;
+    if (surface.faces.empty())
+        fail(SMAP_ERROR_NUMERICAL, "the offset surface at distance " + std::to_string(offset.distance) + " is empty");
+    const int components = offset.component_count;
+    std::vector<double> vertex_share(static_cast<size_t>(components), 0.0), area_share(static_cast<size_t>(components), 0.0);
+    {
+        const TriangleTree offset_tree(surface.positions, surface.faces);
+        std::vector<int> nearest(solid.boundary().positions.size(), -1);
+        parallel_for(std::ptrdiff_t(nearest.size()), threads, 256, [&](std::ptrdiff_t b, std::ptrdiff_t e) {
+            for (std::ptrdiff_t v = b; v < e; ++v) {
+                const ClosestPoint c = offset_tree.closest(solid.boundary().positions[size_t(v)]);
+                if (c.face >= 0) nearest[size_t(v)] = offset.face_component[size_t(c.face)];
+            }
+        });
+        for (int c : nearest)
+            if (c >= 0) vertex_share[size_t(c)] += 1.0 / double(nearest.size());
+        double total_area = 0.0;
+        for (size_t f = 0; f < surface.faces.size(); ++f) {
+            const double a = face_area(surface, int(f));
+            area_share[size_t(offset.face_component[f])] += a;
+            total_area += a;
+        }
+        for (double& a : area_share) a /= total_area;
+    }
+    std::vector<double> weight(static_cast<size_t>(components));
+    double weight_sum = 0.0;
+    for (int c = 0; c < components; ++c) {
+        weight[size_t(c)] = std::min(vertex_share[size_t(c)], 4.0 * area_share[size_t(c)]);
+        weight_sum += weight[size_t(c)];
+    }
+    // Largest-remainder rounding of count * weight / weight_sum.
+    std::vector<int> quota(static_cast<size_t>(components), 0);
+    std::vector<std::pair<double, int>> remainders;
+    int assigned = 0;
+    for (int c = 0; c < components; ++c) {
+        const double exact = count * weight[size_t(c)] / weight_sum;
+        quota[size_t(c)] = int(std::floor(exact));
+        assigned += quota[size_t(c)];
+        remainders.emplace_back(exact - std::floor(exact), c);
+    }
+    std::sort(remainders.begin(), remainders.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (size_t i = 0; assigned < count && i < remainders.size(); ++i, ++assigned) ++quota[size_t(remainders[i].second)];
+
+    std::vector<Vec3> sources;
+    sources.reserve(size_t(count));
+    for (int c = 0; c < components; ++c) {
+        if (quota[size_t(c)] == 0) continue;
+        std::vector<Face> faces;
+        for (size_t f = 0; f < surface.faces.size(); ++f)
+            if (offset.face_component[f] == c) faces.push_back(surface.faces[f]);
+        const auto samples = sample_by_area(surface.positions, faces, std::max(8 * quota[size_t(c)], 64), random);
+        std::vector<Vec3> candidates(samples.size());
+        parallel_for(std::ptrdiff_t(samples.size()), threads, 256, [&](std::ptrdiff_t b, std::ptrdiff_t e) {
+            for (std::ptrdiff_t i = b; i < e; ++i) {
+                // The polygonized surface is only as accurate as its grid: step onto the level set.
+                Vec3 p = sample_position(surface.positions, faces, samples[size_t(i)]);
+                const ClosestPoint near = solid.tree().closest(p);
+                const Vec3 direction = p - near.point;
+                if (near.face >= 0 && direction.norm() > 0.0) {
+                    const Vec3 projected = near.point + offset.distance * direction.normalized();
+                    if (solid.tree().closest(projected).distance >= 0.5 * offset.distance) p = projected;
+                }
+                candidates[size_t(i)] = p;
+            }
+        });
+        for (int i : farthest_point_subset(candidates, quota[size_t(c)])) sources.push_back(candidates[size_t(i)]);
+    }
+    return sources;
+}
+
+}  // namespace
+
+MfsDomain::MfsDomain(const Mesh& boundary, const MfsOptions& options, const Progress& progress) : solid_(boundary) {
+    const auto started = std::chrono::steady_clock::now();
+    threads_ = resolve_threads(options.threads);
+    const Mesh& mesh = solid_.boundary();
+    const int vertex_count = mesh.vertex_count();
+    check_ratio(options.offset_ratio, "offset_ratio", options.placement != SourcePlacement::OffsetSurface);
+    check_ratio(options.sphere_radius_ratio, "sphere_radius_ratio", true);
+    check_ratio(options.source_ratio, "source_ratio", options.source_count > 0 || !options.sources.empty());
+    check_ratio(options.collocation_ratio, "collocation_ratio", options.collocation_count > 0);
+    if (options.source_count < 0 || options.collocation_count < 0)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "source_count and collocation_count must be >= 0");
+
+    info_.boundary_vertex_count = vertex_count;
+    info_.boundary_face_count = mesh.face_count();
+    info_.boundary_component_count = solid_.component_count();
+    info_.model_size = solid_.size();
+    info_.placement = options.placement;
+    info_.custom_sources = !options.sources.empty();
+
+    const int source_count = !options.sources.empty() ? int(options.sources.size())
+                             : options.source_count > 0
+                                 ? options.source_count
+                                 : std::max(4, int(std::lround(options.source_ratio * vertex_count)));
+    const int collocation_count = options.collocation_count > 0
+                                      ? options.collocation_count
+                                      : std::max(1, int(std::lround(options.collocation_ratio * vertex_count)));
+    if (options.method == LeastSquaresMethod::HouseholderQr && collocation_count < source_count)
+        fail(SMAP_ERROR_INVALID_ARGUMENT,
+             "fewer collocation points (" + std::to_string(collocation_count) + ") than source points (" +
+                 std::to_string(source_count) +
+                 "): the QR method fits an overdetermined system; raise collocation_ratio or use the COD or SVD method");
+
+    Random random(options.seed);
+    collocation_samples_ = place_collocation(mesh, collocation_count, random);
+    collocation_points_ = positions_of(collocation_samples_, mesh);
+    collocation_interpolation_ = interpolation_matrix(collocation_samples_, mesh);
+    const std::vector<SurfaceSample> held_out = place_held_out(mesh);
+    held_out_points_ = positions_of(held_out, mesh);
+    held_out_interpolation_ = interpolation_matrix(held_out, mesh);
+
+    std::vector<Vec3> sources;
+    const double offset_distance = options.offset_ratio * solid_.size();
+    if (!options.sources.empty()) {
+        sources = options.sources;
+    } else if (options.placement == SourcePlacement::OffsetSurface) {
+        const OffsetSurface offset = offset_surface(solid_, offset_distance, progress.sub(0.0, 0.2));
+        info_.offset_distance = offset_distance;
+        info_.offset_component_count = offset.component_count;
+        info_.offset_face_count = offset.mesh.face_count();
+        sources = place_on_offset(solid_, offset, source_count, random, threads_);
+        offset_mesh_ = offset.mesh;
+    } else {
+        const Vec3 center = solid_.box().center();
+        double radius = options.sphere_radius_ratio * solid_.size();
+        if (!(radius > 0.0)) {
+            double far = 0.0;
+            for (const Vec3& v : mesh.positions) far = std::max(far, (v - center).norm());
+            radius = far + offset_distance;
+        }
+        info_.sphere_radius = radius;
+        sources = fibonacci_sphere(source_count, center, radius);
+    }
+    progress.report(0.2);
+
+    // Every source must be outside the solid: the field is harmonic only away from them.
+    std::vector<double> winding(sources.size()), distance(sources.size());
+    parallel_for(std::ptrdiff_t(sources.size()), threads_, 64, [&](std::ptrdiff_t b, std::ptrdiff_t e) {
+        for (std::ptrdiff_t i = b; i < e; ++i) {
+            winding[size_t(i)] = solid_.winding_number(sources[size_t(i)]);
+            distance[size_t(i)] = solid_.tree().closest(sources[size_t(i)]).distance;
+        }
+    });
+    info_.min_source_distance = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < sources.size(); ++i) {
+        if (!sources[i].allFinite())
+            fail(SMAP_ERROR_NON_FINITE_COORDINATE, "source point " + std::to_string(i) + " is not finite");
+        if (winding[i] > 0.5)
+            fail(SMAP_ERROR_BAD_GEOMETRY, "source point " + std::to_string(i) + " at " + point_text(sources[i]) +
+                                              " lies inside the solid (winding number " + std::to_string(winding[i]) +
+                                              "); sources must be outside M1");
+        if (!(distance[i] > 1e-9 * solid_.size()))
+            fail(SMAP_ERROR_BAD_GEOMETRY, "source point " + std::to_string(i) + " at " + point_text(sources[i]) +
+                                              " lies on the boundary surface; sources must be outside M1");
+        info_.min_source_distance = std::min(info_.min_source_distance, distance[i]);
+    }
+    auto source_matrix = std::make_shared<PointMatrix>(Eigen::Index(sources.size()), 3);
+    for (size_t i = 0; i < sources.size(); ++i) source_matrix->row(Eigen::Index(i)) = sources[i].transpose();
+    sources_ = source_matrix;
+    info_.source_count = int(sources.size());
+    info_.collocation_count = int(collocation_samples_.size());
+    info_.held_out_count = int(held_out.size());
+    info_.placement_seconds = seconds_since(started);
+
+    const auto matrix_started = std::chrono::steady_clock::now();
+    const Eigen::Index m = collocation_points_.rows(), n = source_matrix->rows();
+    Eigen::MatrixXd a(m, n);
+    parallel_for(n, threads_, 32, [&](std::ptrdiff_t b, std::ptrdiff_t e) {
+        for (Eigen::Index j = Eigen::Index(b); j < Eigen::Index(e); ++j) {
+            const Eigen::RowVector3d s = source_matrix->row(j);
+            a.col(j) = kInverseFourPi * (collocation_points_.rowwise() - s).rowwise().norm().cwiseInverse();
+        }
+    });
+    info_.matrix_seconds = seconds_since(matrix_started);
+    progress.report(0.25);
+
+    LeastSquaresOptions solver;
+    solver.method = options.method;
+    solver.rank_tolerance = options.rank_tolerance;
+    solver.allow_rank_deficient = options.allow_rank_deficient;
+    solver.threads = threads_;
+    factorization_ = std::make_unique<LeastSquares>(std::move(a), solver, progress.sub(0.25, 1.0));
+    info_.factorization = factorization_->info();
+}
+
+void MfsDomain::check_values(const Eigen::MatrixXd& vertex_values) const {
+    if (vertex_values.rows() != info_.boundary_vertex_count)
+        fail(SMAP_ERROR_SIZE_MISMATCH, "the boundary condition has " + std::to_string(vertex_values.rows()) +
+                                           " vertex values, the source boundary has " +
+                                           std::to_string(info_.boundary_vertex_count) + " vertices");
+    if (vertex_values.cols() == 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "the boundary condition has no components");
+    for (Eigen::Index v = 0; v < vertex_values.rows(); ++v)
+        if (!vertex_values.row(v).allFinite())
+            fail(SMAP_ERROR_NON_FINITE_COORDINATE, "the boundary value of vertex " + std::to_string(v) + " is not finite");
+}
+
+Eigen::MatrixXd MfsDomain::collocation_values(const Eigen::MatrixXd& vertex_values) const {
+    check_values(vertex_values);
+    return collocation_interpolation_ * vertex_values;
+}
+
+Eigen::MatrixXd MfsDomain::held_out_values(const Eigen::MatrixXd& vertex_values) const {
+    check_values(vertex_values);
+    return held_out_interpolation_ * vertex_values;
+}
+
+HarmonicField MfsDomain::solve(const Eigen::MatrixXd& vertex_values) const {
+    return HarmonicField(sources_, factorization_->solve(collocation_values(vertex_values), threads_));
+}
+
+HarmonicField MfsDomain::solve_positions(const std::vector<Vec3>& targets) const {
+    Eigen::MatrixXd values(Eigen::Index(targets.size()), 3);
+    for (size_t v = 0; v < targets.size(); ++v) values.row(Eigen::Index(v)) = targets[v].transpose();
+    return solve(values);
+}
+
+}  // namespace smap::volume

@@ -1,0 +1,117 @@
+// smap volume: the source solid of a harmonic volumetric map by the method of fundamental
+// solutions (chapter 6): source and collocation points, and the factorized coefficient matrix.
+//
+// Given the closed boundary of a solid M1, an MfsDomain
+//  1. places source points outside M1 (section 6.3.1): by default uniformly on the offset
+//     surface at distance offset_ratio * model size (0.1, section 6.3.7), or on a bounding
+//     sphere for comparison (figure 40(a)), or at points the caller gives;
+//  2. places collocation points uniformly on the boundary: a farthest-point subset of its
+//     vertices (and, if more points than vertices are asked, of area samples);
+//  3. factorizes the coefficient matrix A(u, v) = K(P_u, Q_v) once (least_squares.h).
+// A boundary condition is a value per boundary vertex, linear over each triangle (target
+// positions for a map, texture coordinates for solid textures, any data); solve() turns one into
+// a HarmonicField with one multiplication by the stored factorization, which is what makes
+// sequences of boundary conditions on one solid cheap (section 6.3.6). Every boundary condition
+// is treated the same way: nothing is special-cased.
+//
+// Sources on the offset surface are allotted to its components in proportion to the boundary
+// vertices nearest to each (so a hollow solid's cavity gets its share), capped at four times a
+// component's area share (a small cavity offset would otherwise crowd them into rank
+// deficiency); they are sampled by area, pushed onto the exact level set dist = offset along
+// the distance gradient, and thinned by farthest-point sampling. Any source that lands inside M1 or on its boundary (possible with a
+// too-small bounding sphere or given points) is refused with SMAP_ERROR_BAD_GEOMETRY.
+#pragma once
+
+#include "core/progress.h"
+#include "mesh/mesh.h"
+#include "volume/harmonic_field.h"
+#include "volume/least_squares.h"
+#include "volume/offset_surface.h"
+#include "volume/sampling.h"
+#include "volume/solid.h"
+
+#include <Eigen/SparseCore>
+
+#include <memory>
+#include <vector>
+
+namespace smap::volume {
+
+enum class SourcePlacement { OffsetSurface = 0, BoundingSphere = 1 };
+
+const char* placement_name(SourcePlacement placement);
+
+struct MfsOptions {
+    SourcePlacement placement = SourcePlacement::OffsetSurface;
+    double offset_ratio = 0.1;         // offset distance / model size (bounding-box diagonal)
+    double sphere_radius_ratio = 0.0;  // sphere radius / model size; 0: bounding radius + offset
+    double source_ratio = 0.6;         // sRatio: sources per boundary vertex
+    double collocation_ratio = 0.8;    // cRatio: collocation points per boundary vertex
+    int source_count = 0;              // > 0 overrides source_ratio
+    int collocation_count = 0;         // > 0 overrides collocation_ratio
+    std::vector<Vec3> sources;         // non-empty: use these source points (placement ignored)
+    LeastSquaresMethod method = LeastSquaresMethod::HouseholderQr;
+    double rank_tolerance = 0.0;       // 0: max(rows, cols) * machine epsilon
+    bool allow_rank_deficient = false;
+    uint64_t seed = 1;
+    int threads = 0;                   // 0: all cores (1 in wasm)
+};
+
+struct MfsInfo {
+    int boundary_vertex_count = 0;
+    int boundary_face_count = 0;
+    int boundary_component_count = 0;
+    int source_count = 0;
+    int collocation_count = 0;
+    int held_out_count = 0;
+    SourcePlacement placement = SourcePlacement::OffsetSurface;
+    bool custom_sources = false;
+    double model_size = 0.0;        // bounding-box diagonal of the boundary
+    double offset_distance = 0.0;   // offset placement
+    double sphere_radius = 0.0;     // sphere placement
+    int offset_component_count = 0;
+    int offset_face_count = 0;
+    double min_source_distance = 0.0;  // closest source to the boundary
+    double placement_seconds = 0.0;
+    double matrix_seconds = 0.0;
+    LeastSquaresInfo factorization;
+};
+
+class MfsDomain {
+public:
+    MfsDomain(const Mesh& boundary, const MfsOptions& options = {}, const Progress& progress = {});
+
+    // Per-vertex boundary values (vertex_count x k) -> the harmonic field fitting them.
+    HarmonicField solve(const Eigen::MatrixXd& vertex_values) const;
+    // Target positions of the boundary vertices -> the volumetric map.
+    HarmonicField solve_positions(const std::vector<Vec3>& targets) const;
+
+    // Boundary values interpolated at the collocation (or held-out) points.
+    Eigen::MatrixXd collocation_values(const Eigen::MatrixXd& vertex_values) const;
+    Eigen::MatrixXd held_out_values(const Eigen::MatrixXd& vertex_values) const;
+
+    const Solid& solid() const { return solid_; }
+    const PointMatrix& sources() const { return *sources_; }
+    const PointMatrix& collocation_points() const { return collocation_points_; }
+    const PointMatrix& held_out_points() const { return held_out_points_; }
+    const std::vector<SurfaceSample>& collocation_samples() const { return collocation_samples_; }
+    // Offset surface the sources were drawn from (empty mesh for other placements).
+    const Mesh& offset_mesh() const { return offset_mesh_; }
+    const MfsInfo& info() const { return info_; }
+    int threads() const { return threads_; }
+
+private:
+    void check_values(const Eigen::MatrixXd& vertex_values) const;
+
+    Solid solid_;
+    std::shared_ptr<const PointMatrix> sources_;
+    std::vector<SurfaceSample> collocation_samples_;
+    PointMatrix collocation_points_, held_out_points_;
+    Eigen::SparseMatrix<double> collocation_interpolation_, held_out_interpolation_;  // rows x vertices
+    Mesh offset_mesh_;
+    std::unique_ptr<LeastSquares> factorization_;
+    MfsInfo info_;
+    int threads_ = 1;
+};
+
+}  // namespace smap::volume

@@ -1,0 +1,242 @@
+// Texture transfer, baking, attribute transfer, morphing and previews through genus-0 maps.
+// Every GLB written goes to the scratch directory, where scripts/test.sh runs the Khronos glTF
+// validator on it.
+#include <doctest.h>
+
+#include "test_support.h"
+
+#include "apps/attribute_transfer.h"
+#include "apps/morph.h"
+#include "apps/preview.h"
+#include "apps/sample_models.h"
+#include "apps/texture_sampling.h"
+#include "apps/texture_transfer.h"
+#include "core/error.h"
+#include "io/image.h"
+#include "io/io.h"
+#include "mesh/geometry.h"
+#include "mesh/primitives.h"
+#include "surfacemap/genus0_map.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <set>
+
+using namespace smap;
+using namespace smap::apps;
+using surfacemap::Genus0Map;
+using surfacemap::map_genus0;
+
+namespace {
+
+std::shared_ptr<const Mesh> shared(Mesh m) { return std::make_shared<const Mesh>(std::move(m)); }
+
+double total_uv_area(const Mesh& mesh) {
+    const Channel& uv = *mesh.uvs();
+    double sum = 0.0;
+    for (int f = 0; f < mesh.face_count(); ++f) {
+        const float* a = uv.at(3 * size_t(f));
+        const float* b = uv.at(3 * size_t(f) + 1);
+        const float* c = uv.at(3 * size_t(f) + 2);
+        sum += 0.5 * std::abs((double(b[0]) - a[0]) * (double(c[1]) - a[1]) - (double(c[0]) - a[0]) * (double(b[1]) - a[1]));
+    }
+    return sum;
+}
+
+double max_uv_edge(const Mesh& mesh) {
+    const Channel& uv = *mesh.uvs();
+    double worst = 0.0;
+    for (int c = 0; c < 3 * mesh.face_count(); ++c) {
+        const int next = 3 * (c / 3) + (c % 3 + 1) % 3;
+        worst = std::max(worst, std::hypot(double(uv.at(size_t(c))[0]) - uv.at(size_t(next))[0],
+                                           double(uv.at(size_t(c))[1]) - uv.at(size_t(next))[1]));
+    }
+    return worst;
+}
+
+// The JSON chunk of a GLB file.
+nlohmann::json glb_json(const std::vector<uint8_t>& glb) {
+    REQUIRE(glb.size() > 20);
+    uint32_t length = 0;
+    std::memcpy(&length, glb.data() + 12, 4);
+    return nlohmann::json::parse(std::string(glb.begin() + 20, glb.begin() + 20 + length));
+}
+
+}  // namespace
+
+TEST_SUITE("apps") {
+
+TEST_CASE("checkerboard_transfer_splits_target_vertices_along_source_seams_without_flipping_uv_triangles") {
+    // The source's six charts meet along 12 seams; the target has other connectivity.
+    const auto source = shared(make_checker_sphere(12, 128));
+    const auto target = shared(make_cube_sphere(15, [](const Vec3& d) { return ellipsoid_radius(d, 1.5, 1.0, 0.7); }));
+    const Genus0Map g = map_genus0(source, target);
+    TextureTransferReport report;
+    const Mesh out = transfer_texture(g.map, &report);
+    MESSAGE("charts " << report.uv.charts << ", corners direct " << report.uv.direct_corners << " seam "
+                      << report.uv.seam_corners << " extrapolated " << report.uv.extrapolated_corners << ", split vertices "
+                      << report.uv.split_vertices);
+    CHECK(report.uv.charts == 6);
+    CHECK(report.orientation.flipped == 0);
+    CHECK(report.orientation.degenerate == 0);
+    // Seams were carried over: target vertices on them got one UV per adjacent chart.
+    CHECK(report.uv.split_vertices > 0);
+    CHECK(out.base_color_texture == source->base_color_texture);
+    // No target triangle interpolates across a seam: the target's UV triangles tile the charts
+    // (their total area matches the source's up to the overlap of triangles straddling a seam,
+    // O(edge length)), and none is longer than a few source triangles. A triangle interpolating
+    // between two charts of the 3 x 2 atlas would span a third of the image.
+    const double source_area = total_uv_area(*source), target_area = total_uv_area(out);
+    MESSAGE("UV area source " << source_area << " target " << target_area << ", longest target UV edge " << max_uv_edge(out));
+    CHECK(std::abs(target_area - source_area) < 0.05 * source_area);
+    CHECK(max_uv_edge(out) < 0.1);
+    io::save_mesh(out, test::scratch_path("transfer_checker_to_ellipsoid.glb"));
+    const Mesh back = io::load_mesh(test::scratch_path("transfer_checker_to_ellipsoid.glb"));
+    CHECK(back.uvs() != nullptr);
+    CHECK(back.base_color_texture != nullptr);
+}
+
+TEST_CASE("identity_transfer_gives_every_target_corner_the_uv_of_the_matching_source_corner") {
+    const auto source = shared(make_checker_sphere(8, 64));
+    const auto copy = shared(Mesh(*source));
+    const Genus0Map g = map_genus0(source, copy);
+    TextureTransferReport report;
+    const Mesh out = transfer_texture(g.map, &report);
+    double worst = 0.0;
+    for (size_t i = 0; i < source->uvs()->values.size(); ++i)
+        worst = std::max(worst, double(std::abs(out.uvs()->values[i] - source->uvs()->values[i])));
+    MESSAGE("largest corner UV difference " << worst << " (" << report.uv.seam_corners << " corners on seams)");
+    // Each preimage is the vertex itself; on a seam the corner of the face in the right chart is
+    // chosen, so the UVs agree to float rounding of the interpolation.
+    CHECK(worst < 1e-6);
+    CHECK(report.uv.extrapolated_corners == 0);
+}
+
+TEST_CASE("baking_through_the_identity_reproduces_the_source_texture") {
+    const auto source = shared(make_checker_sphere(8, 64));
+    const auto copy = shared(Mesh(*source));
+    const Genus0Map g = map_genus0(source, copy);
+    BakeReport report;
+    const Mesh baked = bake_texture(g.map, 64, {}, &report);
+    const std::shared_ptr<const Image> original = decoded(source->base_color_texture);
+    const std::shared_ptr<const Image> result = decoded(baked.base_color_texture);
+    REQUIRE(result->width == 64);
+    // Texel centres of the bake are texel centres of the source, so inside the triangles the
+    // bilinear lookup returns the source texel itself: at most one level of rounding.
+    int worst = 0, compared = 0;
+    const Channel& uv = *source->uvs();
+    for (int f = 0; f < source->face_count(); ++f) {
+        // Compare at the texel under each face's centroid (inside the painted area).
+        double u = 0, v = 0;
+        for (int k = 0; k < 3; ++k) {
+            u += uv.at(3 * size_t(f) + size_t(k))[0] / 3.0;
+            v += uv.at(3 * size_t(f) + size_t(k))[1] / 3.0;
+        }
+        const int x = int(u * 64), y = int(v * 64);
+        for (int c = 0; c < 3; ++c) {
+            const int a = original->pixels[(size_t(y) * 64 + size_t(x)) * size_t(original->channels) + size_t(c)];
+            const int b = result->pixels[(size_t(y) * 64 + size_t(x)) * size_t(result->channels) + size_t(c)];
+            worst = std::max(worst, std::abs(a - b));
+        }
+        ++compared;
+    }
+    MESSAGE("bake: " << report.covered_texels << " texels covered, largest difference " << worst << " of 255 over "
+                     << compared << " faces");
+    CHECK(worst <= 1);
+    io::save_mesh(baked, test::scratch_path("bake_checker_identity.glb"));
+
+    // Baking onto another shape: the target keeps its own layout, most of the atlas is painted.
+    const auto bumpy = shared(make_cube_sphere(12, bumpy_radius));
+    const Mesh onto = bake_texture(map_genus0(source, bumpy).map, 96, {}, &report);
+    CHECK(onto.uvs()->values == bumpy->uvs()->values);
+    CHECK(double(report.covered_texels) / (96.0 * 96.0) > 0.7);
+    io::save_mesh(onto, test::scratch_path("bake_checker_to_bumpy.glb"));
+}
+
+TEST_CASE("vertex_values_and_labels_transfer_by_interpolation_at_the_preimages") {
+    const auto source = shared(make_icosphere(1.0, 3));
+    const auto target = shared(make_ellipsoid(1.4, 1.0, 0.8, 24));
+    const Genus0Map g = map_genus0(source, target);
+    // A linear function is reproduced exactly by linear interpolation: the value transferred to
+    // each target vertex is the function at its preimage point.
+    Channel height{"height", 1, {}};
+    std::vector<int> hemisphere;
+    for (const Vec3& p : source->positions) {
+        height.values.push_back(float(p.z()));
+        hemisphere.push_back(p.z() > 0.0 ? 1 : 0);
+    }
+    const Channel moved = transfer_vertex_channel(g.map, height);
+    double worst = 0.0;
+    for (int w = 0; w < target->vertex_count(); ++w)
+        worst = std::max(worst, std::abs(moved.values[size_t(w)] -
+                                         surfacemap::position_of(*source, g.map.inverse()[size_t(w)]).z()));
+    CHECK(worst < 1e-6);  // float channel
+    const std::vector<int> labels = transfer_vertex_labels(g.map, hemisphere);
+    // The default alignment keeps poses for a sphere source: the upper half maps to the upper half.
+    int wrong = 0;
+    for (int w = 0; w < target->vertex_count(); ++w)
+        if (std::abs(target->positions[size_t(w)].z()) > 0.2 && labels[size_t(w)] != (target->positions[size_t(w)].z() > 0 ? 1 : 0))
+            ++wrong;
+    CHECK(wrong == 0);
+    // Face labels through the identity: each face's centre pulls back into the face itself.
+    std::vector<int> face_ids(source->faces.size());
+    for (size_t f = 0; f < face_ids.size(); ++f) face_ids[f] = int(f);
+    CHECK(transfer_face_labels(map_genus0(source, source).map, face_ids) == face_ids);
+    CHECK_THROWS_AS(transfer_vertex_labels(g.map, {1, 2, 3}), Error);
+}
+
+TEST_CASE("morph_glb_carries_the_image_as_a_morph_target_and_obj_frames_reach_it") {
+    const auto source = shared(make_checker_sphere(8, 64));
+    const auto target = shared(make_cube_sphere(10, blob_radius));
+    const Genus0Map g = map_genus0(source, target);
+    const std::vector<Vec3> start = morph_positions(g.map, 0.0), end = morph_positions(g.map, 1.0);
+    const std::vector<Vec3> image = g.map.image_positions();
+    for (size_t v = 0; v < start.size(); ++v) {
+        CHECK((start[v] - source->positions[v]).norm() == 0.0);
+        CHECK((end[v] - image[v]).norm() < 1e-15);
+    }
+    const std::vector<uint8_t> glb = morph_glb(g.map);
+    io::write_file(test::scratch_path("morph_checker_to_blob.glb"), glb.data(), glb.size());
+    const nlohmann::json doc = glb_json(glb);
+    CHECK(doc["meshes"][0]["primitives"][0]["targets"].size() == 1);
+    CHECK(doc["animations"][0]["channels"][0]["target"]["path"] == "weights");
+    CHECK(doc["images"].size() == 1);
+
+    const std::vector<std::string> frames = write_morph_obj_frames(g.map, 3, test::scratch_path("morph_frame"));
+    REQUIRE(frames.size() == 3);
+    const Mesh last = io::load_mesh(frames.back());
+    REQUIRE(last.vertex_count() == source->vertex_count());
+    double worst = 0.0;
+    for (size_t v = 0; v < image.size(); ++v) worst = std::max(worst, (last.positions[v] - image[v]).norm());
+    CHECK(worst < 1e-5 * bounding_box(*target).diagonal());
+    CHECK_THROWS_AS(write_morph_obj_frames(g.map, 1, test::scratch_path("morph_bad")), Error);
+}
+
+TEST_CASE("preview_shows_the_transferred_texture_on_the_target") {
+    const auto source = shared(make_checker_sphere(8, 64));
+    const auto target = shared(make_cube_sphere(10, bumpy_radius));
+    const Mesh out = transfer_texture(map_genus0(source, target).map);
+    PreviewOptions options;
+    options.width = 200;
+    options.height = 100;
+    const Image image = render_preview({source.get(), &out}, options);
+    io::write_file(test::scratch_path("preview_checker_to_bumpy.png"), image.encoded.data(), image.encoded.size());
+    // The right panel (the target) is mostly covered, in many colours (the six charts' checkers).
+    int covered = 0;
+    std::set<int> colours;
+    for (int y = 0; y < 100; ++y)
+        for (int x = 100; x < 200; ++x) {
+            const uint8_t* p = &image.pixels[(size_t(y) * 200 + size_t(x)) * 3];
+            if (p[0] == 245 && p[1] == 245 && p[2] == 245) continue;
+            ++covered;
+            colours.insert((p[0] / 32) * 64 + (p[1] / 32) * 8 + p[2] / 32);
+        }
+    MESSAGE("preview: " << covered << " target pixels, " << colours.size() << " colour bins");
+    CHECK(covered > 2000);
+    CHECK(colours.size() > 12);
+}
+
+}  // TEST_SUITE

@@ -1,0 +1,140 @@
+#include <smap.h>
+
+#include <doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct MeshHandle {
+    smap_mesh* mesh = nullptr;
+    ~MeshHandle() { smap_mesh_destroy(mesh); }
+};
+
+size_t vertex_count(const smap_mesh* m) {
+    size_t n = 0;
+    REQUIRE(smap_mesh_vertex_count(m, &n) == SMAP_OK);
+    return n;
+}
+
+int cancel_at_once(void*, double) { return 1; }
+
+}  // namespace
+
+TEST_SUITE("conformal") {
+
+TEST_CASE("c_abi_annulus_map_reports_the_modulus") {
+    MeshHandle m;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ANNULUS, 128, 1.0, 3.0, 0.0, &m.mesh) == SMAP_OK);
+    std::vector<double> uv(2 * vertex_count(m.mesh));
+    smap_conformal_report report;
+    REQUIRE(smap_annulus_map(m.mesh, nullptr, nullptr, nullptr, uv.data(), uv.size(), &report) == SMAP_OK);
+    CHECK(report.modulus == doctest::Approx(3.0).epsilon(1e-3));
+    CHECK(report.method == SMAP_ANNULUS_CONJUGATE);
+    CHECK(report.distortion.bijective == 1);
+    CHECK(report.distortion.flipped_count == 0);
+    CHECK(report.distortion.mean_dilatation < 1.01);
+    CHECK(std::abs(uv[2 * size_t(report.marker) + 1]) < 1e-12);  // marker on the positive real axis
+}
+
+TEST_CASE("c_abi_disk_map_writes_points_in_the_unit_disk") {
+    MeshHandle m;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_DISK, 32, 2.0, 0.0, 0.0, &m.mesh) == SMAP_OK);
+    std::vector<double> uv(2 * vertex_count(m.mesh));
+    smap_disk_map_options o;
+    REQUIRE(smap_disk_map_options_default(&o) == SMAP_OK);
+    for (int method : {SMAP_DISK_FAST, SMAP_DISK_DOUBLE_COVER}) {
+        o.method = method;
+        smap_conformal_report report;
+        REQUIRE(smap_disk_map(m.mesh, &o, nullptr, nullptr, uv.data(), uv.size(), &report) == SMAP_OK);
+        CHECK(report.method == method);
+        CHECK(report.converged == 1);
+        CHECK(report.distortion.bijective == 1);
+        for (size_t i = 0; i < uv.size() / 2; ++i) CHECK(std::hypot(uv[2 * i], uv[2 * i + 1]) <= 1.0 + 1e-12);
+        CHECK(std::hypot(uv[2 * size_t(report.marker)], uv[2 * size_t(report.marker) + 1]) < 1e-12);
+    }
+}
+
+TEST_CASE("c_abi_sphere_map_of_a_torus_is_wrong_topology_and_leaves_the_buffer") {
+    MeshHandle m;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_TORUS, 24, 2.0, 0.5, 0.0, &m.mesh) == SMAP_OK);
+    std::vector<double> xyz(3 * vertex_count(m.mesh), 7.0);
+    CHECK(smap_sphere_map(m.mesh, nullptr, nullptr, nullptr, xyz.data(), xyz.size(), nullptr) == SMAP_ERROR_WRONG_TOPOLOGY);
+    CHECK(std::string(smap_last_error()).find("got genus 1, 0 boundary loops, 1 component") != std::string::npos);
+    for (double x : xyz) CHECK(x == 7.0);
+}
+
+TEST_CASE("c_abi_heat_flow_not_converged_still_returns_the_best_result") {
+    MeshHandle m;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ELLIPSOID, 24, 1.0, 1.5, 2.0, &m.mesh) == SMAP_OK);
+    std::vector<double> xyz(3 * vertex_count(m.mesh), 0.0);
+    smap_sphere_map_options o;
+    REQUIRE(smap_sphere_map_options_default(&o) == SMAP_OK);
+    o.method = SMAP_SPHERE_HEAT_FLOW;
+    o.max_iterations = 1;
+    smap_conformal_report report;
+    CHECK(smap_sphere_map(m.mesh, &o, nullptr, nullptr, xyz.data(), xyz.size(), &report) == SMAP_ERROR_NOT_CONVERGED);
+    CHECK(report.converged == 0);
+    CHECK(report.residual > o.tolerance);
+    for (size_t i = 0; i < xyz.size() / 3; ++i)
+        CHECK(std::sqrt(xyz[3 * i] * xyz[3 * i] + xyz[3 * i + 1] * xyz[3 * i + 1] + xyz[3 * i + 2] * xyz[3 * i + 2]) ==
+              doctest::Approx(1.0).epsilon(1e-12));
+    // With the default cap the same map converges.
+    o.max_iterations = 1000;
+    CHECK(smap_sphere_map(m.mesh, &o, nullptr, nullptr, xyz.data(), xyz.size(), &report) == SMAP_OK);
+    CHECK(report.converged == 1);
+    CHECK(report.residual <= o.tolerance);
+}
+
+TEST_CASE("c_abi_conformal_maps_check_buffers_and_cancel") {
+    MeshHandle m;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_DISK, 16, 1.0, 0.0, 0.0, &m.mesh) == SMAP_OK);
+    std::vector<double> uv(2 * vertex_count(m.mesh));
+    CHECK(smap_disk_map(m.mesh, nullptr, nullptr, nullptr, uv.data(), uv.size() - 1, nullptr) == SMAP_ERROR_BUFFER_TOO_SMALL);
+    CHECK(smap_disk_map(nullptr, nullptr, nullptr, nullptr, uv.data(), uv.size(), nullptr) == SMAP_ERROR_INVALID_HANDLE);
+    CHECK(smap_disk_map(m.mesh, nullptr, cancel_at_once, nullptr, uv.data(), uv.size(), nullptr) == SMAP_ERROR_CANCELLED);
+    CHECK(smap_annulus_map(m.mesh, nullptr, nullptr, nullptr, uv.data(), uv.size(), nullptr) == SMAP_ERROR_WRONG_TOPOLOGY);
+}
+
+TEST_CASE("c_abi_harmonic_map_onto_a_triangle_and_distortion_of_the_identity") {
+    MeshHandle m;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_DISK, 24, 1.0, 0.0, 0.0, &m.mesh) == SMAP_OK);
+    const size_t n = vertex_count(m.mesh);
+    // The identity of the planar disk is conformal.
+    std::vector<double> xyz(3 * n), xy(2 * n);
+    REQUIRE(smap_mesh_copy_positions(m.mesh, xyz.data(), xyz.size()) == SMAP_OK);
+    for (size_t i = 0; i < n; ++i) {
+        xy[2 * i] = xyz[3 * i];
+        xy[2 * i + 1] = xyz[3 * i + 1];
+    }
+    smap_distortion d;
+    REQUIRE(smap_map_distortion(m.mesh, xy.data(), 2, xy.size(), &d) == SMAP_OK);
+    CHECK(d.max_dilatation == doctest::Approx(1.0).epsilon(1e-12));
+    CHECK(d.bijective == 1);
+    CHECK(smap_map_distortion(m.mesh, xy.data(), 4, xy.size(), &d) == SMAP_ERROR_INVALID_ARGUMENT);
+    // Three boundary corners onto a triangle.
+    smap_harmonic_map_options o;
+    REQUIRE(smap_harmonic_map_options_default(&o) == SMAP_OK);
+    std::vector<int32_t> boundary;
+    for (size_t i = 0; i < n; ++i)
+        if (std::abs(std::hypot(xyz[3 * i], xyz[3 * i + 1]) - 1.0) < 1e-9) boundary.push_back(int32_t(i));
+    // Boundary vertices sorted by angle run counter-clockwise like the boundary loop.
+    std::sort(boundary.begin(), boundary.end(), [&](int32_t a, int32_t b) {
+        return std::atan2(xyz[3 * size_t(a) + 1], xyz[3 * size_t(a)]) < std::atan2(xyz[3 * size_t(b) + 1], xyz[3 * size_t(b)]);
+    });
+    const int32_t corners[3] = {boundary[0], boundary[boundary.size() / 3], boundary[2 * boundary.size() / 3]};
+    const double positions[6] = {0, 0, 1, 0, 0, 1};
+    o.corners = corners;
+    o.corner_positions = positions;
+    o.corner_count = 3;
+    smap_conformal_report report;
+    REQUIRE(smap_harmonic_map(m.mesh, &o, nullptr, nullptr, xy.data(), xy.size(), &report) == SMAP_OK);
+    CHECK(report.distortion.bijective == 1);
+    CHECK(xy[2 * size_t(corners[1])] == 1.0);
+    CHECK(xy[2 * size_t(corners[1]) + 1] == 0.0);
+}
+
+}  // TEST_SUITE

@@ -1,0 +1,219 @@
+#include "conformal/disk_map.h"
+#include "conformal/distortion.h"
+#include "conformal/harmonic_map.h"
+#include "conformal_fixtures.h"
+
+#include <doctest.h>
+
+#include <cmath>
+
+using namespace smap;
+using namespace smap::conformal;
+using smap::test::max_distance;
+using smap::test::nearest_vertex;
+
+namespace {
+
+std::vector<Vec2> planar(const Mesh& m) {
+    std::vector<Vec2> p;
+    for (const Vec3& q : m.positions) p.push_back(q.head<2>());
+    return p;
+}
+
+DiskMapResult map_disk(const Mesh& m, DiskMethod method, int marker, int direction) {
+    const Connectivity c(m);
+    DiskMapOptions o;
+    o.method = method;
+    o.marker = marker;
+    o.direction_vertex = direction;
+    return disk_map(m, c, o);
+}
+
+}  // namespace
+
+TEST_SUITE("conformal") {
+
+TEST_CASE("disk_map_of_planar_disk_is_the_identity_with_error_shrinking_under_refinement") {
+    // The unit disk's conformal self-maps are the disk automorphisms: the map must be the one
+    // that sends the marker to 0 and the direction vertex onto the positive x axis.
+    for (DiskMethod method : {DiskMethod::Fast, DiskMethod::DoubleCover}) {
+        double previous = 1.0;
+        for (int resolution : {48, 96}) {
+            const Mesh m = make_disk(1.0, resolution);
+            const int marker = nearest_vertex(m, Vec3(0.1, 0.05, 0));
+            const int direction = nearest_vertex(m, Vec3(1, 0, 0));
+            const DiskMapResult r = map_disk(m, method, marker, direction);
+            DiskMoebius expected;
+            expected.a = Complex(m.positions[size_t(marker)].x(), m.positions[size_t(marker)].y());
+            const Complex d = expected(Complex(m.positions[size_t(direction)].x(), m.positions[size_t(direction)].y()));
+            expected.rotation = std::conj(d) / std::abs(d);
+            std::vector<Vec2> exact;
+            for (const Vec3& p : m.positions) {
+                const Complex z = expected(Complex(p.x(), p.y()));
+                exact.push_back(Vec2(z.real(), z.imag()));
+            }
+            const double error = max_distance(r.uv, exact);
+            CAPTURE(r.method);
+            CAPTURE(resolution);
+            CAPTURE(error);
+            CHECK(error < 1e-2);
+            CHECK(error < 0.6 * previous);  // second order: about a quarter per halving of h
+            previous = error;
+            CHECK(r.converged);
+        }
+    }
+}
+
+TEST_CASE("disk_map_is_invariant_under_isometric_bending") {
+    // A flat 2 x 1 rectangle and the same rectangle rolled onto a cylinder of radius 0.8 are
+    // isometric, so their conformal maps agree up to the discretization (the bent edges are
+    // chords of the arcs).
+    double previous = 1.0;
+    for (int resolution : {24, 48}) {
+        Mesh flat = make_rectangle(2.0, 1.0, resolution);
+        Vec3 lo = flat.positions[0], hi = lo;
+        for (const Vec3& p : flat.positions) {
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
+        }
+        const Vec3 centre = 0.5 * (lo + hi);
+        for (Vec3& p : flat.positions) p -= centre;
+        Mesh bent = flat;
+        const double rho = 0.8;
+        for (Vec3& p : bent.positions) p = Vec3(rho * std::sin(p.x() / rho), p.y(), rho * (1.0 - std::cos(p.x() / rho)));
+        const int marker = nearest_vertex(flat, Vec3::Zero());
+        const int direction = nearest_vertex(flat, Vec3(1.0, 0.0, 0.0));
+        for (DiskMethod method : {DiskMethod::Fast, DiskMethod::DoubleCover}) {
+            const DiskMapResult a = map_disk(flat, method, marker, direction);
+            const DiskMapResult b = map_disk(bent, method, marker, direction);
+            const double difference = max_distance(a.uv, b.uv);
+            CAPTURE(a.method);
+            CAPTURE(resolution);
+            CAPTURE(difference);
+            CHECK(difference < 5e-3);
+            if (method == DiskMethod::Fast) {
+                CHECK(difference < previous);
+                previous = difference;
+            }
+        }
+    }
+}
+
+TEST_CASE("disk_map_of_non_convex_disk_has_no_flips_and_dilatation_decreasing_under_refinement") {
+    for (DiskMethod method : {DiskMethod::Fast, DiskMethod::DoubleCover}) {
+        double previous = 1e9;
+        for (int resolution : {128, 256}) {
+            const Mesh m = test::star_disk(resolution);
+            const Connectivity c(m);
+            DiskMapOptions o;
+            o.method = method;
+            const DiskMapResult r = disk_map(m, c, o);
+            const DistortionSummary d = measure_distortion(m, c, r.uv).summary;
+            CAPTURE(r.method);
+            CAPTURE(resolution);
+            CAPTURE(d.mean_dilatation);
+            CHECK(d.flipped_count == 0);
+            CHECK(d.bijective);
+            CHECK(d.mean_dilatation < previous);
+            previous = d.mean_dilatation;
+            // Normalization: the marker at the origin, the boundary on the unit circle.
+            CHECK(r.uv[size_t(r.marker)].norm() < 1e-12);
+            const std::vector<int> loop = c.boundary_vertex_loops()[0];
+            for (int v : loop) CHECK(r.uv[size_t(v)].norm() == doctest::Approx(1.0).epsilon(1e-9));
+        }
+        CHECK(previous < 1.06);
+    }
+}
+
+TEST_CASE("disk_map_fast_and_double_cover_routes_agree") {
+    const Mesh m = test::star_disk(128);
+    const Connectivity c(m);
+    DiskMapOptions o;
+    const DiskMapResult fast = disk_map(m, c, o);
+    o.method = DiskMethod::DoubleCover;
+    const DiskMapResult cover = disk_map(m, c, o);
+    CHECK(fast.method == "fast");
+    CHECK(cover.method == "double-cover");
+    CHECK(max_distance(fast.uv, cover.uv) < 1e-2);
+}
+
+TEST_CASE("disk_map_tangent_direction_goes_to_positive_x_axis") {
+    const Mesh m = make_disk(1.0, 32);
+    const Connectivity c(m);
+    DiskMapOptions o;
+    o.marker = nearest_vertex(m, Vec3::Zero());
+    o.tangent = Vec3(0.0, 1.0, 0.0);  // the plane's y axis becomes the image's x axis
+    const DiskMapResult r = disk_map(m, c, o);
+    const Vec2 image_of_top = r.uv[size_t(nearest_vertex(m, Vec3(0, 1, 0)))];
+    CHECK(image_of_top.x() == doctest::Approx(1.0).epsilon(1e-2));
+    CHECK(std::abs(image_of_top.y()) < 1e-2);
+}
+
+TEST_CASE("disk_map_names_the_topology_of_a_closed_mesh") {
+    const Mesh m = make_icosphere(1.0, 1);
+    const Connectivity c(m);
+    try {
+        disk_map(m, c);
+        FAIL("a closed mesh was accepted");
+    } catch (const Error& e) {
+        CHECK(e.status() == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(std::string(e.what()) == "disk map needs a topological disk (genus 0, one boundary loop); got genus 0, 0 boundary loops, 1 component");
+    }
+}
+
+TEST_CASE("disk_map_rejects_a_boundary_marker") {
+    const Mesh m = make_disk(1.0, 16);
+    const Connectivity c(m);
+    DiskMapOptions o;
+    o.marker = c.boundary_vertex_loops()[0][0];
+    CHECK_THROWS_AS(disk_map(m, c, o), Error);
+}
+
+TEST_CASE("harmonic_map_onto_a_square_keeps_corners_and_sides") {
+    const Mesh m = make_disk(1.0, 40);
+    const Connectivity c(m);
+    const std::vector<int> loop = c.boundary_vertex_loops()[0];
+    HarmonicMapOptions o;
+    for (size_t k = 0; k < 4; ++k) o.corners.push_back(loop[k * loop.size() / 4]);
+    o.corner_positions = {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)};
+    const HarmonicMapResult r = harmonic_map(m, c, o);
+    for (size_t k = 0; k < 4; ++k) CHECK(max_distance({r.uv[size_t(o.corners[k])]}, {o.corner_positions[k]}) < 1e-15);
+    for (int v : loop) {
+        const Vec2 p = r.uv[size_t(v)];
+        // Every boundary vertex on a side of the unit square.
+        const double side = std::min({std::abs(p.x()), std::abs(p.y()), std::abs(p.x() - 1), std::abs(p.y() - 1)});
+        CHECK(side < 1e-12);
+    }
+    CHECK(r.weights == "cotangent");
+    CHECK(measure_distortion(m, c, r.uv).summary.bijective);
+}
+
+TEST_CASE("harmonic_map_falls_back_to_mean_value_weights_when_cotangent_weights_fold") {
+    // A fan around one interior vertex whose very obtuse triangles give negative cotangent
+    // weights: the cotangent solution puts the centre outside its star.
+    Mesh m;
+    m.positions = {Vec3(0, 0, 0),          Vec3(-0.19, 0.036, 0),   Vec3(-0.646, 0.097, 0),
+                   Vec3(-0.561, -0.671, 0), Vec3(0.283, -0.468, 0), Vec3(0.754, -0.021, 0)};
+    m.faces = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 5}, {0, 5, 1}};
+    const Connectivity c(m);
+    HarmonicMapOptions o;
+    o.weights = HarmonicWeights::Cotangent;
+    const HarmonicMapResult cot = harmonic_map(m, c, o);
+    o.weights = HarmonicWeights::Automatic;
+    const HarmonicMapResult automatic = harmonic_map(m, c, o);
+    CHECK(cot.cotangent_flips > 0);
+    CHECK(automatic.weights == "mean-value");
+    CHECK(count_flips(m, automatic.uv) == 0);
+}
+
+TEST_CASE("harmonic_map_rejects_a_non_convex_polygon") {
+    const Mesh m = make_disk(1.0, 16);
+    const Connectivity c(m);
+    const std::vector<int> loop = c.boundary_vertex_loops()[0];
+    HarmonicMapOptions o;
+    o.corners = {loop[0], loop[4], loop[8], loop[12]};
+    o.corner_positions = {Vec2(0, 0), Vec2(1, 0), Vec2(0.2, 0.2), Vec2(0, 1)};
+    CHECK_THROWS_AS(harmonic_map(m, c, o), Error);
+}
+
+}  // TEST_SUITE

@@ -1,0 +1,149 @@
+#include "conformal/distortion.h"
+#include "conformal/sphere_map.h"
+#include "conformal_fixtures.h"
+#include "mesh/geometry.h"
+
+#include <doctest.h>
+
+#include <cmath>
+
+using namespace smap;
+using namespace smap::conformal;
+
+namespace {
+
+SphereMapResult map_sphere(const Mesh& m, SphereMethod method) {
+    const Connectivity c(m);
+    SphereMapOptions o;
+    o.method = method;
+    return sphere_map(m, c, o);
+}
+
+double rms_after_rotation(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+    const Eigen::Matrix3d R = test::best_rotation(a, b);
+    double sum = 0.0;
+    for (size_t i = 0; i < a.size(); ++i) sum += (R * a[i] - b[i]).squaredNorm();
+    return std::sqrt(sum / double(a.size()));
+}
+
+}  // namespace
+
+TEST_SUITE("conformal") {
+
+TEST_CASE("sphere_map_of_round_sphere_is_a_rotation") {
+    const Mesh m = make_icosphere(1.0, 4);
+    const Connectivity c(m);
+    for (SphereMethod method : {SphereMethod::HeatFlow, SphereMethod::Fast}) {
+        const SphereMapResult r = map_sphere(m, method);
+        const DistortionSummary d = measure_distortion(m, c, r.positions).summary;
+        CAPTURE(r.method);
+        CHECK(r.converged);
+        CHECK(std::abs(d.mean_dilatation - 1.0) < 1e-3);
+        CHECK(d.bijective);
+        // A rotation of the input's own vertices (which lie on the unit sphere).
+        CHECK(rms_after_rotation(m.positions, r.positions) < 2e-3);
+    }
+}
+
+TEST_CASE("sphere_map_of_ellipsoid_and_bumpy_sphere_has_no_flips_and_dilatation_decreasing_under_refinement") {
+    for (int shape = 0; shape < 2; ++shape) {
+        for (SphereMethod method : {SphereMethod::HeatFlow, SphereMethod::Fast}) {
+            double previous = 1e9;
+            for (int subdivisions : {3, 4}) {
+                Mesh m = shape == 0 ? make_icosphere(1.0, subdivisions) : test::bumpy_sphere(subdivisions);
+                if (shape == 0)
+                    for (Vec3& p : m.positions) p = Vec3(p.x(), 1.5 * p.y(), 2.0 * p.z());
+                const Connectivity c(m);
+                const SphereMapResult r = map_sphere(m, method);
+                const DistortionSummary d = measure_distortion(m, c, r.positions).summary;
+                CAPTURE(shape);
+                CAPTURE(r.method);
+                CAPTURE(subdivisions);
+                CAPTURE(d.mean_dilatation);
+                CHECK(r.converged);
+                CHECK(d.flipped_count == 0);
+                CHECK(d.bijective);
+                CHECK(d.mean_dilatation < previous);
+                previous = d.mean_dilatation;
+            }
+            CHECK(previous < 1.05);
+        }
+    }
+}
+
+TEST_CASE("heat_flow_and_fast_sphere_maps_agree_up_to_a_rotation") {
+    Mesh m = make_icosphere(1.0, 4);
+    for (Vec3& p : m.positions) p = Vec3(p.x(), 1.5 * p.y(), 2.0 * p.z());
+    const SphereMapResult heat = map_sphere(m, SphereMethod::HeatFlow);
+    const SphereMapResult fast = map_sphere(m, SphereMethod::Fast);
+    // Both are balanced, so they differ by a rotation plus discretization error.
+    CHECK(rms_after_rotation(heat.positions, fast.positions) < 1e-2);
+}
+
+TEST_CASE("sphere_map_balances_the_area_weighted_centre_of_mass") {
+    const Mesh m = test::bumpy_sphere(3);
+    const std::vector<double> area = vertex_areas(m);
+    for (SphereMethod method : {SphereMethod::HeatFlow, SphereMethod::Fast}) {
+        const SphereMapResult r = map_sphere(m, method);
+        Vec3 centre = Vec3::Zero();
+        double total = 0.0;
+        for (size_t i = 0; i < area.size(); ++i) {
+            centre += area[i] * r.positions[i];
+            total += area[i];
+            CHECK(r.positions[i].norm() == doctest::Approx(1.0).epsilon(1e-12));
+        }
+        CHECK((centre / total).norm() < 1e-10);
+    }
+}
+
+TEST_CASE("sphere_map_three_point_normalization_hits_the_targets") {
+    const Mesh m = test::bumpy_sphere(3);
+    const Connectivity c(m);
+    SphereMapOptions o;
+    o.markers = {0, 5, 11};
+    const SphereMapResult r = sphere_map(m, c, o);
+    for (int k = 0; k < 3; ++k) CHECK((r.positions[size_t(o.markers[size_t(k)])] - o.targets[size_t(k)]).norm() < 1e-12);
+    CHECK(measure_distortion(m, c, r.positions).summary.bijective);
+}
+
+TEST_CASE("heat_flow_reports_non_convergence_with_its_best_residual") {
+    const Mesh m = test::bumpy_sphere(3);
+    const Connectivity c(m);
+    SphereMapOptions o;
+    o.method = SphereMethod::HeatFlow;
+    o.max_iterations = 2;
+    const SphereMapResult r = sphere_map(m, c, o);
+    CHECK_FALSE(r.converged);
+    CHECK(r.residual > o.tolerance);
+    CHECK(r.iterations <= 2);
+    CHECK(r.positions.size() == m.positions.size());
+}
+
+TEST_CASE("sphere_map_names_the_topology_of_a_torus") {
+    const Mesh m = make_torus(2.0, 0.5, 24);
+    const Connectivity c(m);
+    try {
+        sphere_map(m, c);
+        FAIL("a torus was accepted");
+    } catch (const Error& e) {
+        CHECK(e.status() == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(std::string(e.what()) == "sphere map needs a closed genus-0 surface; got genus 1, 0 boundary loops, 1 component");
+    }
+}
+
+TEST_CASE("sphere_map_names_several_components") {
+    Mesh m = make_icosphere(1.0, 1);
+    Mesh other = make_icosphere(1.0, 1);
+    for (Vec3& p : other.positions) p.x() += 3.0;
+    append_mesh(m, other);
+    const Connectivity c(m);
+    try {
+        sphere_map(m, c);
+        FAIL("two spheres were accepted");
+    } catch (const Error& e) {
+        CHECK(e.status() == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(std::string(e.what()).find("got 0 boundary loops, 2 components") != std::string::npos);
+    }
+}
+
+}  // TEST_SUITE

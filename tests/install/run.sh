@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Install test: `cmake --install` a configured smap build into a fresh prefix, then build and run a
+# small consumer two ways, with find_package(smap) and with pkg-config, exactly as a user would.
+#
+#   tests/install/run.sh BUILD_DIR [WORK_DIR]
+#
+# BUILD_DIR must already be built (native, shared library). WORK_DIR (default: a temporary
+# directory, removed afterwards) receives the prefix and the consumer builds.
+set -euo pipefail
+
+here="$(cd "$(dirname "$0")" && pwd)"
+build="$(cd "${1:?usage: tests/install/run.sh BUILD_DIR [WORK_DIR]}" && pwd)"
+if [[ -n "${2:-}" ]]; then
+  work="$2"; rm -rf "$work"; mkdir -p "$work"
+else
+  work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
+fi
+prefix="$work/prefix"
+
+cmake --install "$build" --prefix "$prefix" >"$work/install.log"
+test -f "$prefix/include/smap.h"
+
+# 1. CMake package.
+cmake -S "$here" -B "$work/cmake-consumer" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release >"$work/cmake-consumer.log"
+cmake --build "$work/cmake-consumer" >>"$work/cmake-consumer.log"
+"$work/cmake-consumer/consumer"
+
+# 2. pkg-config, the .pc file found through PKG_CONFIG_PATH only.
+pcdir="$(dirname "$(find "$prefix" -name smap.pc -print -quit)")"
+export PKG_CONFIG_PATH="$pcdir"
+libdir="$(pkg-config --variable=libdir smap)"
+[[ "$(cd "$libdir" && pwd)" == "$(cd "$prefix" && pwd)"/* ]] || { echo "smap.pc libdir $libdir is outside $prefix"; exit 1; }
+# shellcheck disable=SC2046  # pkg-config output is a list of flags
+cc -std=c99 -Wall -Wextra -pedantic -Werror "$here/consumer.c" -o "$work/pkgconfig-consumer" \
+   $(pkg-config --cflags --libs smap) -Wl,-rpath,"$libdir"
+"$work/pkgconfig-consumer"
+echo "install test: find_package and pkg-config consumers passed"

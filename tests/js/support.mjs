@@ -1,0 +1,61 @@
+// Shared by the node:test files: loads the wasm build and makes small test inputs.
+//
+// SMAP_WASM_DIR names the Emscripten build folder holding smap.mjs, smap_core.mjs/.wasm and
+// smap_constants.mjs (default: build-wasm at the top of the checkout). SMAP_CLI names a native
+// `smap` program for the tests that cross-check against it (default: build-release/smap).
+import { existsSync } from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+import zlib from 'node:zlib';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+export const wasmDir = path.resolve(process.env.SMAP_WASM_DIR ?? path.join(root, 'build-wasm'));
+export const cliPath = path.resolve(process.env.SMAP_CLI ?? path.join(root, 'build-release', 'smap'));
+export const hasCli = existsSync(cliPath);
+
+export async function loadSmap(options) {
+    const wrapper = path.join(wasmDir, 'smap.mjs');
+    if (!existsSync(wrapper)) throw new Error(`${wrapper} not found: build the wasm module first (scripts/test.sh wasm)`);
+    const { createSmap } = await import(pathToFileURL(wrapper).href);
+    return createSmap(options);
+}
+
+// Regular octahedron: V = 6, E = 12, F = 8, outward oriented.
+export const octahedron = {
+    positions: [1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1],
+    triangles: [0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5],
+};
+
+// A minimal truecolour PNG (8-bit RGBA, no filtering), written here so the tests need no image files.
+export function encodePng(width, height, rgba) {
+    const crcTable = Array.from({ length: 256 }, (_, n) => {
+        let c = n;
+        for (let k = 0; k < 8; k++) c = c & 1 ? 0xedb88320 ^ (c >>> 1) : c >>> 1;
+        return c >>> 0;
+    });
+    const crc32 = (bytes) => {
+        let c = 0xffffffff;
+        for (const b of bytes) c = crcTable[(c ^ b) & 0xff] ^ (c >>> 8);
+        return (c ^ 0xffffffff) >>> 0;
+    };
+    const chunk = (type, data) => {
+        const out = Buffer.alloc(12 + data.length);
+        out.writeUInt32BE(data.length, 0);
+        out.write(type, 4, 'latin1');
+        Buffer.from(data).copy(out, 8);
+        out.writeUInt32BE(crc32(out.subarray(4, 8 + data.length)), 8 + data.length);
+        return out;
+    };
+    const header = Buffer.alloc(13);
+    header.writeUInt32BE(width, 0);
+    header.writeUInt32BE(height, 4);
+    header.set([8, 6, 0, 0, 0], 8);  // 8 bits, RGBA, deflate, no filter method variants, no interlace
+    const rows = Buffer.alloc(height * (1 + 4 * width));
+    for (let y = 0; y < height; y++) {
+        rows[y * (1 + 4 * width)] = 0;  // filter type None
+        Buffer.from(rgba.buffer, rgba.byteOffset + y * 4 * width, 4 * width).copy(rows, y * (1 + 4 * width) + 1);
+    }
+    const signature = Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
+    return new Uint8Array(Buffer.concat([signature, chunk('IHDR', header), chunk('IDAT', zlib.deflateSync(rows)),
+        chunk('IEND', new Uint8Array(0))]));
+}

@@ -1,0 +1,141 @@
+// Browser test of the web demo (web/): headless Chromium (Debian's /usr/bin/chromium) driven by
+// playwright-core loads the page from a loopback server, runs the bundled sample, and checks
+// that the target is drawn with the transferred texture; then feeds it a broken file and a
+// torus and checks the page shows a readable message. Any page error fails the test.
+//
+//   SMAP_WASM_DIR=build-wasm node tests/web/demo.test.mjs
+//
+// The screenshots go to $SMAP_TEST_SCRATCH (or a fresh folder under the system's temp dir).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { existsSync } from 'node:fs';
+import { mkdir, mkdtemp, rm } from 'node:fs/promises';
+import os from 'node:os';
+import path from 'node:path';
+import process from 'node:process';
+import { pathToFileURL } from 'node:url';
+import { chromium } from 'playwright-core';
+import { repositoryRoot, startServer } from './server.mjs';
+
+const wasmDir = path.resolve(process.env.SMAP_WASM_DIR ?? path.join(repositoryRoot, 'build-wasm'));
+const chromiumPath = process.env.SMAP_CHROMIUM ?? '/usr/bin/chromium';
+
+const FLAGS = [
+    '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+    '--disable-background-networking', '--disable-component-update', '--disable-sync',
+    // WebGL without a GPU: Chromium's software rasterizer, which newer releases only enable
+    // when asked.
+    '--enable-unsafe-swiftshader', '--use-angle=swiftshader',
+];
+
+async function scratchDir() {
+    const base = process.env.SMAP_TEST_SCRATCH;
+    if (base) {
+        await mkdir(base, { recursive: true });
+        return base;
+    }
+    return mkdtemp(path.join(os.tmpdir(), 'smap-web-'));
+}
+
+// A GLB of a torus, made by the wasm module itself (a genus-1 target the genus-0 map refuses).
+async function torusGlb() {
+    const { createSmap } = await import(pathToFileURL(path.join(wasmDir, 'smap.mjs')).href);
+    const smap = await createSmap();
+    const torus = smap.Mesh.primitive('torus', 24, 1.0, 0.4);
+    try {
+        return Buffer.from(torus.save('glb'));
+    } finally {
+        torus.dispose();
+    }
+}
+
+test('web demo maps the bundled sample and shows the transferred texture', { timeout: 240000 }, async (t) => {
+    assert.ok(existsSync(path.join(wasmDir, 'smap_core.wasm')),
+        `no wasm module in ${wasmDir}: build it first (scripts/test.sh wasm)`);
+    assert.ok(existsSync(chromiumPath), `no Chromium at ${chromiumPath} (apt-get install chromium)`);
+    const scratch = await scratchDir();
+    const server = await startServer({ mounts: { '/build-wasm/': wasmDir } });
+    const profile = await mkdtemp(path.join(os.tmpdir(), 'smap-chromium-'));
+    const context = await chromium.launchPersistentContext(profile, {
+        executablePath: chromiumPath, headless: true, args: FLAGS, viewport: { width: 1280, height: 900 },
+    });
+    t.after(async () => {
+        await context.close();
+        await server.close();
+        await rm(profile, { recursive: true, force: true });
+    });
+
+    const page = await context.newPage();
+    const pageErrors = [];
+    page.on('pageerror', (e) => pageErrors.push(`page error: ${e.message}`));
+    page.on('console', (m) => { if (m.type() === 'error') pageErrors.push(`console error: ${m.text()}`); });
+    page.on('requestfailed', (r) => pageErrors.push(`request failed: ${r.url()} (${r.failure()?.errorText})`));
+
+    await page.goto(`${server.url}/web/?wasm=/build-wasm/`);
+    await page.waitForFunction(() => ['ready', 'error'].includes(document.body.dataset.state), null, { timeout: 60000 });
+    assert.equal(await page.evaluate(() => window.smapDemo.error), null, 'the wasm module loads');
+
+    // The bundled sample: the checker sphere onto the blob.
+    await page.selectOption('#sample-target', 'blob.glb');
+    await page.click('#run-sample');
+    await page.waitForFunction(() => ['done', 'error'].includes(document.body.dataset.state), null, { timeout: 120000 });
+    const demo = await page.evaluate(() => ({ error: window.smapDemo.error, report: window.smapDemo.report,
+                                               textured: window.smapDemo.targetTextured }));
+    assert.equal(demo.error, null, 'the sample maps without an error');
+    assert.equal(demo.textured, true, 'the target has texture coordinates and the texture');
+    assert.equal(demo.report.quality.flipped_triangles, 0);
+    assert.equal(demo.report.quality.bijective, true);
+
+    // Let a few frames render, then read the target canvas back.
+    await page.waitForTimeout(800);
+    const target = await page.evaluate(() => window.smapDemo.canvasStats('target'));
+    const source = await page.evaluate(() => window.smapDemo.canvasStats('source'));
+    console.log(`target canvas: ${target.covered} of ${target.pixels} pixels drawn, ${target.colours} colour bins; ` +
+                `source canvas: ${source.covered} drawn, ${source.colours} bins`);
+    assert.ok(target.covered > 0.05 * target.pixels, 'the target canvas is not blank');
+    // A grey, untextured surface shades into a handful of bins; the six charts' checkers give many.
+    assert.ok(target.colours >= 24, `the target shows the texture (${target.colours} colour bins)`);
+    await page.screenshot({ path: path.join(scratch, 'web-demo.png') });
+
+    // Morph slider and heat map keep something on screen.
+    await page.evaluate(() => {
+        const slider = document.getElementById('morph');
+        slider.value = '1';
+        slider.dispatchEvent(new Event('input'));
+    });
+    await page.check('#heatmap');
+    await page.waitForTimeout(400);
+    const morphed = await page.evaluate(() => window.smapDemo.canvasStats('source'));
+    const heat = await page.evaluate(() => window.smapDemo.canvasStats('target'));
+    assert.ok(morphed.covered > 0.05 * morphed.pixels, 'the morphed source is drawn');
+    assert.ok(heat.covered > 0.05 * heat.pixels, 'the heat map is drawn');
+    await page.screenshot({ path: path.join(scratch, 'web-demo-morph-heatmap.png') });
+    await page.uncheck('#heatmap');
+
+    // Download of the result.
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#download')]);
+    assert.match(download.suggestedFilename(), /blob-textured\.glb$/);
+
+    // Bad input: readable messages in the page, no exceptions.
+    const blob = await page.evaluate(async () => Array.from(new Uint8Array(await (await fetch('../data/blob.glb')).arrayBuffer())));
+    await page.setInputFiles('#source-file', { name: 'broken.glb', mimeType: 'model/gltf-binary', buffer: Buffer.from('not a mesh') });
+    await page.setInputFiles('#target-file', { name: 'blob.glb', mimeType: 'model/gltf-binary', buffer: Buffer.from(blob) });
+    await page.click('#run-files');
+    await page.waitForFunction(() => document.body.dataset.state === 'error', null, { timeout: 60000 });
+    const parseMessage = await page.textContent('#error');
+    assert.match(parseMessage, /could not be read/);
+    assert.match(parseMessage, /broken\.glb/);
+
+    await page.setInputFiles('#source-file', { name: 'blob.glb', mimeType: 'model/gltf-binary', buffer: Buffer.from(blob) });
+    await page.setInputFiles('#target-file', { name: 'torus.glb', mimeType: 'model/gltf-binary', buffer: await torusGlb() });
+    await page.click('#run-files');
+    await page.waitForFunction(() => document.body.dataset.state === 'error', null, { timeout: 60000 });
+    const topologyMessage = await page.textContent('#error');
+    console.log(`error shown for a torus target: ${topologyMessage.split('\n')[0]}`);
+    assert.match(topologyMessage, /cannot be mapped yet/);
+    assert.match(topologyMessage, /genus/);
+    await page.screenshot({ path: path.join(scratch, 'web-demo-error.png') });
+
+    assert.deepEqual(pageErrors, [], 'no page errors');
+    console.log(`screenshots in ${scratch}`);
+});

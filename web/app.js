@@ -1,0 +1,367 @@
+// smap demo page: picks the inputs, talks to the worker (worker.js) and draws with three.js.
+//
+// The page's state is mirrored in document.body.dataset.state ('loading', 'ready', 'running',
+// 'done', 'error') and in window.smapDemo, so automated tests can wait for a result and check it.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+
+const $ = (id) => document.getElementById(id);
+const params = new URLSearchParams(location.search);
+const wasmBase = new URL(params.get('wasm') ?? '../build-wasm/', location.href).href;
+const dataBase = new URL(params.get('data') ?? '../data/', location.href).href;
+
+const demo = { state: 'loading', error: null, report: null, targetTextured: false, runs: 0 };
+window.smapDemo = demo;
+
+function setState(state) {
+    demo.state = state;
+    document.body.dataset.state = state;
+    const busy = state === 'running' || state === 'loading';
+    $('run-sample').disabled = busy;
+    $('run-files').disabled = busy || !(files.source && files.target);
+}
+
+function setStatus(text, fraction) {
+    $('status').textContent = text;
+    if (fraction !== undefined) $('progress').value = fraction;
+}
+
+// Readable text for a failure, with what to do about it.
+function explain(error) {
+    const m = error.message;
+    switch (error.statusName) {
+        case 'SMAP_ERROR_WRONG_TOPOLOGY':
+            return `This pair cannot be mapped yet. ${m}\n\nThe sphere-based map needs two closed surfaces of genus 0, ` +
+                'each a single piece without holes or handles.';
+        case 'SMAP_ERROR_NON_MANIFOLD_EDGE':
+        case 'SMAP_ERROR_NON_MANIFOLD_VERTEX':
+        case 'SMAP_ERROR_INCONSISTENT_ORIENTATION':
+        case 'SMAP_ERROR_NON_ORIENTABLE':
+        case 'SMAP_ERROR_DEGENERATE_FACE':
+        case 'SMAP_ERROR_DUPLICATE_FACE':
+        case 'SMAP_ERROR_EMPTY_MESH':
+            return `The mesh is not a clean manifold surface: ${m}\n\nRepair it (for example with \`smap convert IN OUT --repair\`) and try again.`;
+        case 'SMAP_ERROR_PARSE':
+        case 'SMAP_ERROR_TRUNCATED':
+        case 'SMAP_ERROR_UNSUPPORTED_FORMAT':
+            return `The file could not be read: ${m}\n\nUse a .glb file or a self-contained .gltf (buffers and images embedded).`;
+        default:
+            return error.statusName && error.statusName !== 'Error' ? `${m} (${error.statusName})` : m;
+    }
+}
+
+function showError(error) {
+    demo.error = error.message;
+    $('error').textContent = explain(error);
+    $('error').hidden = false;
+    setStatus('failed', 0);
+    setState('error');
+}
+
+function clearError() {
+    demo.error = null;
+    $('error').hidden = true;
+}
+
+window.addEventListener('error', (e) => showError({ message: e.message || String(e.error) }));
+window.addEventListener('unhandledrejection', (e) => showError({ message: e.reason?.message ?? String(e.reason) }));
+
+// --- rendering ------------------------------------------------------------------------------
+
+class View {
+    constructor(canvas) {
+        this.canvas = canvas;
+        // preserveDrawingBuffer: the canvas can be read back (tests, screenshots).
+        this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+        this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+        this.renderer.setClearColor(0xffffff);
+        this.scene = new THREE.Scene();
+        this.camera = new THREE.PerspectiveCamera(35, 1, 0.01, 100);
+        this.camera.position.set(0, 0, 4);
+        this.controls = new OrbitControls(this.camera, canvas);
+        this.controls.enableDamping = true;
+        this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8090a0, 1.6));
+        const key = new THREE.DirectionalLight(0xffffff, 1.6);
+        key.position.set(1, 1.5, 2);
+        this.camera.add(key);
+        this.scene.add(this.camera);
+        this.mesh = null;
+        new ResizeObserver(() => this.resize()).observe(canvas);
+        this.resize();
+        this.renderer.setAnimationLoop(() => {
+            this.controls.update();
+            this.renderer.render(this.scene, this.camera);
+        });
+    }
+
+    resize() {
+        const w = this.canvas.clientWidth || 300, h = this.canvas.clientHeight || 300;
+        this.renderer.setSize(w, h, false);
+        this.camera.aspect = w / h;
+        this.camera.updateProjectionMatrix();
+    }
+
+    show(geometry, material) {
+        if (this.mesh) {
+            this.scene.remove(this.mesh);
+            this.mesh.geometry.dispose();
+        }
+        this.mesh = new THREE.Mesh(geometry, material);
+        this.scene.add(this.mesh);
+        geometry.computeBoundingSphere();
+        const { center, radius } = geometry.boundingSphere;
+        this.controls.target.copy(center);
+        const distance = radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 1.1;
+        this.camera.position.copy(center).add(new THREE.Vector3(0.55, 0.35, 0.75).normalize().multiplyScalar(distance));
+        this.camera.near = distance / 100;
+        this.camera.far = distance * 10;
+        this.camera.updateProjectionMatrix();
+    }
+}
+
+// Area-weighted smooth normals per vertex, then both expanded to one vertex per triangle corner
+// (texture coordinates are per corner, so seams need no special case).
+function cornerArrays(positions, triangles) {
+    const n = positions.length / 3;
+    const normals = new Float64Array(3 * n);
+    const a = new THREE.Vector3(), b = new THREE.Vector3(), c = new THREE.Vector3();
+    for (let f = 0; f < triangles.length; f += 3) {
+        const [i, j, k] = [triangles[f], triangles[f + 1], triangles[f + 2]];
+        a.fromArray(positions, 3 * i);
+        b.fromArray(positions, 3 * j).sub(a);
+        c.fromArray(positions, 3 * k).sub(a);
+        b.cross(c);
+        for (const v of [i, j, k]) {
+            normals[3 * v] += b.x;
+            normals[3 * v + 1] += b.y;
+            normals[3 * v + 2] += b.z;
+        }
+    }
+    const cornerPositions = new Float32Array(3 * triangles.length);
+    const cornerNormals = new Float32Array(3 * triangles.length);
+    for (let c2 = 0; c2 < triangles.length; ++c2) {
+        const v = triangles[c2];
+        const l = Math.hypot(normals[3 * v], normals[3 * v + 1], normals[3 * v + 2]) || 1;
+        for (let k = 0; k < 3; ++k) {
+            cornerPositions[3 * c2 + k] = positions[3 * v + k];
+            cornerNormals[3 * c2 + k] = normals[3 * v + k] / l;
+        }
+    }
+    return { cornerPositions, cornerNormals };
+}
+
+function buildGeometry(data, positions = data.positions) {
+    const geometry = new THREE.BufferGeometry();
+    const { cornerPositions, cornerNormals } = cornerArrays(positions, data.triangles);
+    geometry.setAttribute('position', new THREE.BufferAttribute(cornerPositions, 3));
+    geometry.setAttribute('normal', new THREE.BufferAttribute(cornerNormals, 3));
+    if (data.uvs) geometry.setAttribute('uv', new THREE.BufferAttribute(data.uvs, 2));
+    return geometry;
+}
+
+async function textureOf(data) {
+    if (!data.texture || !data.uvs) return null;
+    const bitmap = await createImageBitmap(new Blob([data.texture], { type: data.textureType || 'image/png' }));
+    const texture = new THREE.Texture(bitmap);
+    texture.flipY = false;  // glTF texture coordinates: origin at the top-left
+    texture.colorSpace = THREE.SRGBColorSpace;
+    texture.wrapS = texture.wrapT = THREE.RepeatWrapping;
+    texture.anisotropy = 4;
+    texture.needsUpdate = true;
+    return texture;
+}
+
+// D' to colour: 1 blue, 1.26 cyan, 1.59 yellow, 2 and more red (log scale).
+function heatColour(d) {
+    const x = Math.min(Math.max(Math.log2(Number.isFinite(d) ? d : 4), 0), 1) * 3;
+    const stops = [[0.19, 0.31, 0.82], [0.19, 0.75, 0.75], [0.88, 0.88, 0.25], [0.88, 0.25, 0.13]];
+    const i = Math.min(Math.floor(x), 2), t = x - i;
+    return stops[i].map((s, k) => s + (stops[i + 1][k] - s) * t);
+}
+
+function heatColours(dilatation) {
+    const colours = new Float32Array(9 * dilatation.length);
+    dilatation.forEach((d, f) => {
+        const c = heatColour(d);
+        for (let k = 0; k < 3; ++k) colours.set(c, 9 * f + 3 * k);
+    });
+    return colours;
+}
+
+const sourceView = new View($('source-view'));
+const targetView = new View($('target-view'));
+let current = null;  // the last result
+
+function morphTo(t) {
+    if (!current) return;
+    const { source, image } = current;
+    const p = new Float64Array(source.positions.length);
+    for (let i = 0; i < p.length; ++i) p[i] = (1 - t) * source.positions[i] + t * image[i];
+    const { cornerPositions, cornerNormals } = cornerArrays(p, source.triangles);
+    const g = sourceView.mesh.geometry;
+    g.attributes.position.array.set(cornerPositions);
+    g.attributes.normal.array.set(cornerNormals);
+    g.attributes.position.needsUpdate = true;
+    g.attributes.normal.needsUpdate = true;
+    g.computeBoundingSphere();
+}
+
+function applyHeatmap(on) {
+    if (!current) return;
+    targetView.mesh.material = on ? current.heatMaterial : current.targetMaterial;
+}
+
+function formatReport(report) {
+    const q = report.quality;
+    const rows = [
+        ['source', `${report.source.vertices} vertices, ${report.source.triangles} triangles`],
+        ['target', `${report.target.vertices} vertices, ${report.target.triangles} triangles`],
+        ['alignment', report.alignment?.method ?? ''],
+        ["D' (mean / max)", `${q.mean_dilatation.toFixed(3)} / ${q.max_dilatation.toFixed(3)}`],
+        ['area ratio', q.area_ratio.toFixed(4)],
+        ['flipped triangles', String(q.flipped_triangles)],
+        ['bijectivity', q.verdict],
+        ['mapping time', `${report.mapSeconds.toFixed(2)} s`],
+    ];
+    const table = document.createElement('table');
+    for (const [k, v] of rows) {
+        const tr = table.insertRow();
+        tr.insertCell().textContent = k;
+        tr.insertCell().textContent = v;
+    }
+    $('report').replaceChildren(table);
+}
+
+async function showResult(message) {
+    const sourceTexture = await textureOf(message.source);
+    const targetTexture = await textureOf(message.target);
+    const sourceMaterial = new THREE.MeshStandardMaterial({ map: sourceTexture, color: sourceTexture ? 0xffffff : 0xc8c8d0, roughness: 0.7 });
+    const targetMaterial = new THREE.MeshStandardMaterial({ map: targetTexture, color: targetTexture ? 0xffffff : 0xc8c8d0, roughness: 0.7 });
+    const heatMaterial = new THREE.MeshStandardMaterial({ vertexColors: true, roughness: 0.8 });
+    const targetGeometry = buildGeometry(message.target);
+    targetGeometry.setAttribute('color', new THREE.BufferAttribute(heatColours(message.dilatation), 3));
+    current = { ...message, targetMaterial, heatMaterial };
+    sourceView.show(buildGeometry(message.source), sourceMaterial);
+    targetView.show(targetGeometry, $('heatmap').checked ? heatMaterial : targetMaterial);
+    $('source-title').textContent = `source: ${message.sourceName}`;
+    $('target-title').textContent = `target: ${message.targetName}, with the transferred texture`;
+    $('morph').value = 0;
+    for (const id of ['morph', 'heatmap', 'download']) $(id).disabled = false;
+    formatReport(message.report);
+    demo.report = message.report;
+    demo.targetTextured = Boolean(targetTexture && message.target.uvs);
+    demo.runs += 1;
+    setStatus(`done: ${message.sourceName} -> ${message.targetName}`, 1);
+    setState('done');
+}
+
+// --- the worker -------------------------------------------------------------------------------
+
+const worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+worker.onerror = (e) => showError({ message: `the worker failed: ${e.message || 'could not start (see the browser console)'}` });
+worker.onmessage = (event) => {
+    const m = event.data;
+    if (m.type === 'ready') {
+        setStatus(`smap ${m.version} ready: pick a sample or two files`, 0);
+        setState('ready');
+    } else if (m.type === 'progress') {
+        setStatus(`${m.stage}: ${Math.round(100 * m.fraction)}%`, m.fraction);
+    } else if (m.type === 'result') {
+        showResult(m).catch(showError);
+    } else if (m.type === 'error') {
+        showError(m);
+    }
+};
+worker.postMessage({ type: 'init', wasmBase });
+
+function run(source, target) {
+    clearError();
+    setState('running');
+    setStatus('starting', 0);
+    worker.postMessage({ type: 'run', source, target }, [source.bytes, target.bytes]);
+}
+
+async function fetchSample(name) {
+    const response = await fetch(new URL(name, dataBase));
+    if (!response.ok) throw new Error(`could not fetch the bundled sample ${name}: HTTP ${response.status}`);
+    return { name, bytes: await response.arrayBuffer() };
+}
+
+$('run-sample').addEventListener('click', async () => {
+    try {
+        const [source, target] = await Promise.all([fetchSample($('sample-source').value), fetchSample($('sample-target').value)]);
+        run(source, target);
+    } catch (e) {
+        showError(e);
+    }
+});
+
+const files = { source: null, target: null };
+async function readFile(file) { return { name: file.name, bytes: await file.arrayBuffer() }; }
+
+function pick(role, file) {
+    files[role] = file;
+    $(`${role}-title`).textContent = `${role}: ${file.name}`;
+    setState(demo.state);
+}
+
+$('source-file').addEventListener('change', (e) => e.target.files[0] && pick('source', e.target.files[0]));
+$('target-file').addEventListener('change', (e) => e.target.files[0] && pick('target', e.target.files[0]));
+$('run-files').addEventListener('click', async () => {
+    try {
+        run(await readFile(files.source), await readFile(files.target));
+    } catch (e) {
+        showError(e);
+    }
+});
+
+for (const role of ['source', 'target']) {
+    const panel = $(`${role}-panel`);
+    panel.addEventListener('dragover', (e) => { e.preventDefault(); panel.classList.add('dragover'); });
+    panel.addEventListener('dragleave', () => panel.classList.remove('dragover'));
+    panel.addEventListener('drop', (e) => {
+        e.preventDefault();
+        panel.classList.remove('dragover');
+        const dropped = [...e.dataTransfer.files];
+        if (dropped.length >= 2) {
+            pick('source', dropped[0]);
+            pick('target', dropped[1]);
+        } else if (dropped.length === 1) {
+            pick(role, dropped[0]);
+        }
+        if (files.source && files.target && demo.state !== 'running') $('run-files').click();
+    });
+}
+
+$('morph').addEventListener('input', (e) => morphTo(Number(e.target.value)));
+$('heatmap').addEventListener('change', (e) => applyHeatmap(e.target.checked));
+$('download').addEventListener('click', () => {
+    if (!current) return;
+    const url = URL.createObjectURL(new Blob([current.glb], { type: 'model/gltf-binary' }));
+    const a = document.createElement('a');
+    a.href = url;
+    a.download = current.targetName.replace(/\.(glb|gltf)$/i, '') + '-textured.glb';
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(url), 10000);
+});
+
+// Test hook: pixel statistics of a view's canvas (how much is not background, how many colours).
+demo.canvasStats = (which) => {
+    const canvas = $(which === 'source' ? 'source-view' : 'target-view');
+    const probe = document.createElement('canvas');
+    probe.width = canvas.width;
+    probe.height = canvas.height;
+    const ctx = probe.getContext('2d');
+    ctx.drawImage(canvas, 0, 0);
+    const { data } = ctx.getImageData(0, 0, probe.width, probe.height);
+    let covered = 0;
+    const colours = new Set();
+    for (let i = 0; i < data.length; i += 4) {
+        if (data[i] > 250 && data[i + 1] > 250 && data[i + 2] > 250) continue;
+        ++covered;
+        colours.add(((data[i] >> 5) << 6) | ((data[i + 1] >> 5) << 3) | (data[i + 2] >> 5));
+    }
+    return { pixels: data.length / 4, covered, colours: colours.size };
+};
+
+setState('loading');

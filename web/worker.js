@@ -1,0 +1,111 @@
+// smap demo worker: loads the wasm module and does all the mapping off the main thread, so the
+// page stays responsive. Protocol (postMessage):
+//   in  {type: 'init', wasmBase}                         -> out {type: 'ready', version}
+//   in  {type: 'run', source: {name, bytes}, target: {name, bytes}}
+//       -> out {type: 'progress', stage, fraction} ... then {type: 'result', ...} (see run)
+//   any failure -> out {type: 'error', message, status, statusName}
+// The glTF reading and all of the mapping are smap's own; nothing here parses files.
+
+let smap = null;
+let maps = null;
+
+function post(message, transfer = []) {
+    self.postMessage(message, transfer);
+}
+
+async function init(wasmBase) {
+    const url = (name) => new URL(name, wasmBase).href;
+    let module;
+    try {
+        module = await import(url('smap.mjs'));
+    } catch (e) {
+        throw new Error(`could not load the smap module from ${url('smap.mjs')} (${e.message}). ` +
+            'Build it first: scripts/test.sh wasm, or emcmake cmake -B build-wasm && cmake --build build-wasm.');
+    }
+    const response = await fetch(url('smap_core.wasm'));
+    if (!response.ok) throw new Error(`could not fetch ${url('smap_core.wasm')}: HTTP ${response.status}`);
+    const wasmBinary = new Uint8Array(await response.arrayBuffer());
+    smap = await module.createSmap({ wasmBinary, locateFile: (name) => url(name) });
+    maps = module.createMapApi(smap);
+    return smap.versionString;
+}
+
+function mimeOf(bytes) {
+    if (bytes.length > 3 && bytes[0] === 0x89 && bytes[1] === 0x50 && bytes[2] === 0x4e && bytes[3] === 0x47) return 'image/png';
+    if (bytes.length > 2 && bytes[0] === 0xff && bytes[1] === 0xd8) return 'image/jpeg';
+    return '';
+}
+
+// What the page needs to draw a mesh: positions, triangles, per-corner uvs, texture bytes.
+function renderData(mesh) {
+    const texture = mesh.texture();
+    return {
+        positions: mesh.positions(),
+        triangles: mesh.triangles(),
+        uvs: mesh.uvs(),
+        texture,
+        textureType: texture ? mimeOf(texture) : '',
+    };
+}
+
+function buffersOf(data) {
+    return [data.positions.buffer, data.triangles.buffer, data.uvs?.buffer, data.texture?.buffer].filter(Boolean);
+}
+
+function load(file, role) {
+    try {
+        return smap.Mesh.fromBytes(new Uint8Array(file.bytes), file.name);
+    } catch (e) {
+        e.message = `${role} ${file.name}: ${e.message}`;
+        throw e;
+    }
+}
+
+function run({ source, target }) {
+    const owned = [];
+    try {
+        post({ type: 'progress', stage: 'reading the meshes', fraction: 0 });
+        const s = load(source, 'source');
+        owned.push(s);
+        const t = load(target, 'target');
+        owned.push(t);
+        const started = performance.now();
+        const map = maps.SurfaceMap.genus0(s, t, {}, (fraction) => {
+            post({ type: 'progress', stage: 'mapping (sphere maps, alignment, point location)', fraction });
+            return false;
+        });
+        owned.push(map);
+        const mapSeconds = (performance.now() - started) / 1000;
+        post({ type: 'progress', stage: 'transferring the texture', fraction: 1 });
+        const result = map.transferTexture();
+        owned.push(result);
+        const glb = result.save('glb');
+        const report = map.report();
+        report.mapSeconds = mapSeconds;
+        const sourceData = renderData(s);
+        const targetData = renderData(result);
+        const image = map.imagePositions();
+        const dilatation = map.triangleDilatation(true);
+        post({
+            type: 'result', source: sourceData, target: targetData, image, dilatation, glb, report,
+            sourceName: source.name, targetName: target.name,
+        }, [...buffersOf(sourceData), ...buffersOf(targetData), image.buffer, dilatation.buffer, glb.buffer]);
+    } finally {
+        for (const o of owned.reverse()) o.dispose();
+    }
+}
+
+self.onmessage = async (event) => {
+    const message = event.data;
+    try {
+        if (message.type === 'init') post({ type: 'ready', version: await init(message.wasmBase) });
+        else if (message.type === 'run') run(message);
+    } catch (e) {
+        post({
+            type: 'error',
+            message: e?.message ?? String(e),
+            status: e?.status ?? null,
+            statusName: e?.statusName ?? (e?.name || 'Error'),
+        });
+    }
+};

@@ -268,9 +268,11 @@ int run_info(const Args& arguments) {
                 std::printf("orientable            undetermined (an edge has more than two faces)\n");
         }
         std::printf("uvs                   %s\n", yes_no(uv != nullptr).c_str());
-        if (texture)
+        if (texture && texture->width > 0)
             std::printf("texture               %s %dx%d, %zu bytes\n", texture->mime_type.c_str(), texture->width,
                         texture->height, texture->encoded.size());
+        else if (texture)
+            std::printf("texture               %s, %zu bytes\n", texture->mime_type.c_str(), texture->encoded.size());
         else
             std::printf("texture               no\n");
         if (!mesh.positions.empty()) {

@@ -148,11 +148,14 @@ TEST_CASE("baking_through_the_identity_reproduces_the_source_texture") {
     CHECK(worst <= 1);
     io::save_mesh(baked, test::scratch_path("bake_checker_identity.glb"));
 
-    // Baking onto another shape: the target keeps its own layout, most of the atlas is painted.
+    // Baking onto another shape: the target keeps its own layout, and the painted texels are the
+    // ones its UV triangles cover (their total area, up to texels cut by triangle edges).
     const auto bumpy = shared(make_cube_sphere(12, bumpy_radius));
     const Mesh onto = bake_texture(map_genus0(source, bumpy).map, 96, {}, &report);
     CHECK(onto.uvs()->values == bumpy->uvs()->values);
-    CHECK(double(report.covered_texels) / (96.0 * 96.0) > 0.7);
+    const double coverage = double(report.covered_texels) / (96.0 * 96.0);
+    MESSAGE("bake onto the bumpy sphere: coverage " << coverage << ", UV area " << total_uv_area(*bumpy));
+    CHECK(std::abs(coverage - total_uv_area(*bumpy)) < 0.05);
     io::save_mesh(onto, test::scratch_path("bake_checker_to_bumpy.glb"));
 }
 

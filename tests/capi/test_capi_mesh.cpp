@@ -112,6 +112,13 @@ std::vector<int32_t> triangles_of(const smap_mesh* mesh) {
     return t;
 }
 
+std::string repair_report_of(const smap_mesh* mesh) {
+    const char* text = nullptr;
+    REQUIRE(smap_mesh_repair_report(mesh, &text) == SMAP_OK);
+    REQUIRE(text != nullptr);
+    return text;
+}
+
 std::vector<uint8_t> small_png() {
     std::vector<uint8_t> pixels(4 * 3 * 4);
     for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = uint8_t(17 * i);
@@ -435,9 +442,7 @@ TEST_CASE("valid_arrays_build_a_mesh_with_the_right_topology") {
     CHECK(info.boundary_loop_count == 0);
     CHECK(info.orientable == 1);
     CHECK(std::string(smap_last_error()).empty());  // success clears the message
-    const char* report = nullptr;
-    CHECK(smap_mesh_repair_report(mesh, &report) == SMAP_OK);
-    CHECK(std::string(report).empty());
+    CHECK(repair_report_of(mesh).empty());
     CHECK(positions_of(mesh) == tetrahedron().positions);
     CHECK(triangles_of(mesh) == tetrahedron().triangles);
 
@@ -489,7 +494,6 @@ TEST_CASE("set_positions_checks_size_and_finiteness_and_keeps_the_mesh_on_failur
 TEST_CASE("repair_options_do_their_repair_and_report_it") {
     smap_mesh_options o;
     REQUIRE(smap_mesh_options_default(&o) == SMAP_OK);
-    const char* report = nullptr;
     size_t n = 0;
 
     SUBCASE("unreferenced vertex removed") {
@@ -503,14 +507,19 @@ TEST_CASE("repair_options_do_their_repair_and_report_it") {
         smap_mesh* mesh = create_ok(a, &o);
         CHECK(smap_mesh_vertex_count(mesh, &n) == SMAP_OK);
         CHECK(n == 4);
-        REQUIRE(smap_mesh_repair_report(mesh, &report) == SMAP_OK);
-        CHECK(std::strlen(report) > 0);
+        CHECK(contains(repair_report_of(mesh), "1 unreferenced vertex"));
         smap_mesh_destroy(mesh);
     }
     SUBCASE("duplicate vertices welded within the tolerance") {
         // The square with its diagonal's vertices doubled: two triangles that share no vertex.
         Arrays a{{0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 0, 1e-9, 1, 1, -1e-9, 0, 1, 0}, {0, 1, 2, 3, 4, 5}};
         o.repair = SMAP_REPAIR_WELD_DUPLICATES;
+        o.weld_tolerance = 1e-10;  // the copies are 1e-9 apart: nothing to weld, two components
+        smap_mesh* apart = create_ok(a, &o);
+        CHECK(smap_mesh_vertex_count(apart, &n) == SMAP_OK);
+        CHECK(n == 6);
+        CHECK(repair_report_of(apart).empty());
+        smap_mesh_destroy(apart);
         o.weld_tolerance = 1e-6;
         smap_mesh* mesh = create_ok(a, &o);
         CHECK(smap_mesh_vertex_count(mesh, &n) == SMAP_OK);
@@ -519,8 +528,7 @@ TEST_CASE("repair_options_do_their_repair_and_report_it") {
         REQUIRE(smap_mesh_topology(mesh, &info) == SMAP_OK);
         CHECK(info.edge_count == 5);
         CHECK(info.component_count == 1);
-        REQUIRE(smap_mesh_repair_report(mesh, &report) == SMAP_OK);
-        CHECK(std::strlen(report) > 0);
+        CHECK(contains(repair_report_of(mesh), "welded 2"));
         smap_mesh_destroy(mesh);
     }
     SUBCASE("flipped face oriented") {
@@ -533,8 +541,7 @@ TEST_CASE("repair_options_do_their_repair_and_report_it") {
         REQUIRE(smap_mesh_topology(mesh, &info) == SMAP_OK);
         CHECK(info.genus == 0);
         CHECK(info.euler_characteristic == 2);
-        REQUIRE(smap_mesh_repair_report(mesh, &report) == SMAP_OK);
-        CHECK(std::strlen(report) > 0);
+        CHECK(contains(repair_report_of(mesh), "flipped 1 face"));
         smap_mesh_destroy(mesh);
     }
     SUBCASE("degenerate and duplicate faces dropped") {
@@ -544,8 +551,10 @@ TEST_CASE("repair_options_do_their_repair_and_report_it") {
         smap_mesh* mesh = create_ok(a, &o);
         CHECK(smap_mesh_triangle_count(mesh, &n) == SMAP_OK);
         CHECK(n == 4);
-        REQUIRE(smap_mesh_repair_report(mesh, &report) == SMAP_OK);
-        CHECK(std::strlen(report) > 0);
+        CHECK(triangles_of(mesh) == tetrahedron().triangles);  // survivors keep their order
+        const std::string report = repair_report_of(mesh);
+        CHECK(contains(report, "1 degenerate face"));
+        CHECK(contains(report, "1 duplicate face"));
         smap_mesh_destroy(mesh);
     }
 }

@@ -9,6 +9,7 @@ SMAP=${1:?usage: test_cli.sh PATH/TO/smap}
 case $SMAP in /*) ;; *) SMAP=$PWD/$SMAP ;; esac  # the test runs in its own scratch directory
 [ -x "$SMAP" ] || { echo "test_cli.sh: $SMAP is not an executable" >&2; exit 1; }
 PYTHON=${PYTHON:-python3}
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/smap-cli-test-XXXXXX")
 trap 'rm -rf "$WORK"' EXIT
 cd "$WORK" || exit 1
@@ -264,6 +265,20 @@ fi
 # UVs survive OBJ -> GLB -> OBJ
 if run 0 convert tetra.obj tetra.glb && run 0 convert tetra.glb tetra_back.obj && run 0 info tetra_back.obj --json; then
     json_check 'r["has_uvs"] is True and (r["vertices"], r["faces"]) == (4, 4)'
+fi
+
+# Textures: OBJ keeps the image beside the file (mtl + png), GLB embeds it; the bytes survive.
+SAMPLE=$ROOT/data/checker_sphere.glb
+if [ -f "$SAMPLE" ] && run 0 info "$SAMPLE" --json; then
+    json_check 'r["has_uvs"] is True and r["has_texture"] is True and r["genus"] == 0' \
+        'r["texture"]["width"] > 0 and r["texture"]["height"] > 0 and r["texture"]["bytes"] > 0'
+    texture_bytes=$("$PYTHON" -c 'import json; print(json.load(open("out.txt"))["texture"]["bytes"])')
+    if run 0 convert "$SAMPLE" textured.obj && run 0 convert textured.obj textured.glb &&
+        run 0 convert textured.glb textured_again.obj && run 0 info textured.glb --json; then
+        json_check "r['has_uvs'] is True and r['texture']['bytes'] == $texture_bytes"
+        checks=$((checks + 1))
+        cmp -s textured.png textured_again.png || fail "texture bytes changed through GLB"
+    fi
 fi
 
 # --- convert refuses bad input and writes nothing -------------------------------------------

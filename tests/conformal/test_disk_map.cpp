@@ -126,15 +126,23 @@ TEST_CASE("disk_map_of_non_convex_disk_has_no_flips_and_dilatation_decreasing_un
 }
 
 TEST_CASE("disk_map_fast_and_double_cover_routes_agree") {
-    const Mesh m = test::star_disk(128);
-    const Connectivity c(m);
-    DiskMapOptions o;
-    const DiskMapResult fast = disk_map(m, c, o);
-    o.method = DiskMethod::DoubleCover;
-    const DiskMapResult cover = disk_map(m, c, o);
-    CHECK(fast.method == "fast");
-    CHECK(cover.method == "double-cover");
-    CHECK(max_distance(fast.uv, cover.uv) < 1e-2);
+    // Two discretizations of the same Riemann map: their difference shrinks under refinement.
+    double previous = 1.0;
+    for (int resolution : {128, 256}) {
+        const Mesh m = test::star_disk(resolution);
+        const Connectivity c(m);
+        DiskMapOptions o;
+        const DiskMapResult fast = disk_map(m, c, o);
+        o.method = DiskMethod::DoubleCover;
+        const DiskMapResult cover = disk_map(m, c, o);
+        CHECK(fast.method == "fast");
+        CHECK(cover.method == "double-cover");
+        const double difference = max_distance(fast.uv, cover.uv);
+        CAPTURE(difference);
+        CHECK(difference < 0.7 * previous);
+        previous = difference;
+    }
+    CHECK(previous < 1e-2);
 }
 
 TEST_CASE("disk_map_tangent_direction_goes_to_positive_x_axis") {

@@ -127,7 +127,7 @@ TEST_CASE("malformed tetrahedral files get parse, truncation, range and format s
     CHECK(status_of([] { parse_medit("MeshVersionFormatted 1\nDimension 3\nVertices\n2\n0 0 0 1\n"); }) ==
           SMAP_ERROR_TRUNCATED);
     CHECK(status_of([] { parse_medit("Dimension 3\nVertices\n1\n0 zero 0 1\n"); }, &message) == SMAP_ERROR_PARSE);
-    CHECK(message.find("line 3") != std::string::npos);
+    CHECK(message.find("line 4") != std::string::npos);
     CHECK(status_of([] { parse_medit("Dimension 2\nVertices\n1\n0 0 1\n"); }) == SMAP_ERROR_UNSUPPORTED_FORMAT);
     CHECK(status_of([] {
               parse_medit("Dimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\nTetrahedra\n1\n1 2 3 5 0\nEnd\n");

@@ -1,0 +1,165 @@
+// The C ABI of surface maps (smap_map_*): ownership, counts and copies, evaluation, errors.
+#include <doctest.h>
+
+#include "test_support.h"
+
+#include <smap.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct MeshHandle {
+    smap_mesh* mesh = nullptr;
+    ~MeshHandle() { smap_mesh_destroy(mesh); }
+};
+// Index of the vertex farthest along direction d.
+int32_t extreme(smap_mesh* mesh, double dx, double dy, double dz) {
+    size_t n = 0;
+    smap_mesh_vertex_count(mesh, &n);
+    std::vector<double> p(3 * n);
+    smap_mesh_copy_positions(mesh, p.data(), p.size());
+    size_t best = 0;
+    for (size_t v = 1; v < n; ++v)
+        if (p[3 * v] * dx + p[3 * v + 1] * dy + p[3 * v + 2] * dz > p[3 * best] * dx + p[3 * best + 1] * dy + p[3 * best + 2] * dz)
+            best = v;
+    return int32_t(best);
+}
+
+struct MapHandle {
+    smap_map* map = nullptr;
+    ~MapHandle() { smap_map_destroy(map); }
+};
+
+}  // namespace
+
+TEST_SUITE("surfacemap") {
+
+TEST_CASE("c_abi_map_round_trips_points_and_reports_quality") {
+    MeshHandle sphere, ellipsoid;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 3, 1.0, 0, 0, &sphere.mesh) == SMAP_OK);
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ELLIPSOID, 24, 1.4, 1.0, 0.8, &ellipsoid.mesh) == SMAP_OK);
+    smap_map_options options;
+    REQUIRE(smap_map_options_default(&options) == SMAP_OK);
+    const int32_t landmarks[] = {extreme(sphere.mesh, 1, 0, 0),  extreme(ellipsoid.mesh, 1, 0, 0),
+                                 extreme(sphere.mesh, -1, 0, 0), extreme(ellipsoid.mesh, -1, 0, 0),
+                                 extreme(sphere.mesh, 0, 1, 0),  extreme(ellipsoid.mesh, 0, 1, 0)};
+    options.landmarks = landmarks;
+    options.landmark_count = 3;
+    MapHandle map;
+    REQUIRE(smap_map_create_genus0(sphere.mesh, ellipsoid.mesh, &options, nullptr, nullptr, &map.map) == SMAP_OK);
+
+    size_t nv = 0, nt = 0, ntf = 0;
+    REQUIRE(smap_map_source_vertex_count(map.map, &nv) == SMAP_OK);
+    REQUIRE(smap_map_target_vertex_count(map.map, &nt) == SMAP_OK);
+    REQUIRE(smap_map_target_triangle_count(map.map, &ntf) == SMAP_OK);
+    std::vector<int32_t> faces(nv);
+    std::vector<double> bary(3 * nv);
+    CHECK(smap_map_copy_forward(map.map, faces.data(), nv - 1, bary.data(), bary.size()) == SMAP_ERROR_BUFFER_TOO_SMALL);
+    REQUIRE(smap_map_copy_forward(map.map, faces.data(), nv, bary.data(), bary.size()) == SMAP_OK);
+    for (size_t v = 0; v < nv; ++v) {
+        CHECK(faces[v] >= 0);
+        CHECK(size_t(faces[v]) < ntf);
+    }
+
+    // Each landmark lands on its target vertex exactly.
+    std::vector<double> image(3 * nv), target_positions(3 * nt);
+    REQUIRE(smap_map_copy_image_positions(map.map, image.data(), image.size()) == SMAP_OK);
+    REQUIRE(smap_mesh_copy_positions(ellipsoid.mesh, target_positions.data(), target_positions.size()) == SMAP_OK);
+    for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k)
+            CHECK(std::abs(image[3 * size_t(landmarks[2 * i]) + size_t(k)] -
+                           target_positions[3 * size_t(landmarks[2 * i + 1]) + size_t(k)]) < 1e-12);
+
+    // f^-1(f(p)) = p for a point inside a source triangle.
+    const int32_t t0[] = {7};
+    const double b0[] = {0.2, 0.3, 0.5};
+    int32_t t1[1], t2[1];
+    double b1[3], b2[3];
+    REQUIRE(smap_map_evaluate(map.map, t0, b0, 1, t1, b1) == SMAP_OK);
+    REQUIRE(smap_map_evaluate_inverse(map.map, t1, b1, 1, t2, b2) == SMAP_OK);
+    CHECK(t2[0] == 7);
+    for (int k = 0; k < 3; ++k) CHECK(b2[k] == doctest::Approx(b0[k]).epsilon(1e-9));
+    const double bad[] = {0.5, 0.6, -0.1};
+    CHECK(smap_map_evaluate(map.map, t0, bad, 1, t1, b1) == SMAP_ERROR_INVALID_ARGUMENT);
+
+    smap_map_quality_info q;
+    REQUIRE(smap_map_quality(map.map, &q) == SMAP_OK);
+    CHECK(q.flipped_triangles == 0);
+    CHECK(q.bijective == 1);
+    CHECK(q.mean_dilatation >= 1.0);
+    std::vector<double> dilatation(ntf);
+    REQUIRE(smap_map_triangle_dilatation(map.map, 1, dilatation.data(), dilatation.size()) == SMAP_OK);
+    for (double d : dilatation) CHECK(d >= 1.0);
+
+    size_t size = 0;
+    REQUIRE(smap_map_report_json(map.map, nullptr, 0, &size) == SMAP_OK);
+    std::string report(size, '\0');
+    REQUIRE(smap_map_report_json(map.map, &report[0], size, &size) == SMAP_OK);
+    CHECK(report.find("\"moebius-landmarks\"") != std::string::npos);
+    REQUIRE(smap_map_tables_json(map.map, nullptr, 0, &size) == SMAP_OK);
+    CHECK(size > nv * 10);
+
+    // Inverse and composition: f^-1 o f sends each source vertex back onto itself.
+    MapHandle inverse, round;
+    REQUIRE(smap_map_invert(map.map, &inverse.map) == SMAP_OK);
+    REQUIRE(smap_map_compose(map.map, inverse.map, &round.map) == SMAP_OK);
+    std::vector<double> back(3 * nv), positions(3 * nv);
+    REQUIRE(smap_map_copy_image_positions(round.map, back.data(), back.size()) == SMAP_OK);
+    REQUIRE(smap_mesh_copy_positions(sphere.mesh, positions.data(), positions.size()) == SMAP_OK);
+    double worst = 0.0;
+    for (size_t i = 0; i < back.size(); ++i) worst = std::max(worst, std::abs(back[i] - positions[i]));
+    CHECK(worst < 1e-9);
+    MapHandle wrong;
+    CHECK(smap_map_compose(map.map, map.map, &wrong.map) == SMAP_ERROR_SIZE_MISMATCH);
+    CHECK(wrong.map == nullptr);
+
+    // Labels and values through the map.
+    std::vector<int32_t> labels(nv, 4), moved(nt);
+    REQUIRE(smap_map_transfer_vertex_labels(map.map, labels.data(), nv, moved.data(), nt) == SMAP_OK);
+    for (int32_t l : moved) CHECK(l == 4);
+    std::vector<double> ones(nv, 1.0), moved_values(nt);
+    REQUIRE(smap_map_transfer_vertex_values(map.map, ones.data(), nv, 1, moved_values.data(), nt) == SMAP_OK);
+    for (double x : moved_values) CHECK(x == doctest::Approx(1.0));
+
+    // Morph: t = 1 gives the image.
+    std::vector<double> morph(3 * nv);
+    REQUIRE(smap_map_morph_positions(map.map, 1.0, morph.data(), morph.size()) == SMAP_OK);
+    CHECK(morph == image);
+    REQUIRE(smap_map_morph_glb(map.map, nullptr, 0, &size) == SMAP_OK);
+    std::vector<uint8_t> glb(size);
+    REQUIRE(smap_map_morph_glb(map.map, glb.data(), glb.size(), &size) == SMAP_OK);
+    CHECK(std::memcmp(glb.data(), "glTF", 4) == 0);
+
+    // The icosphere has no texture coordinates: nothing to transfer.
+    MeshHandle textured;
+    CHECK(smap_map_transfer_texture(map.map, &textured.mesh) == SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(textured.mesh == nullptr);
+    CHECK(std::string(smap_last_error()).find("texture coordinates") != std::string::npos);
+}
+
+TEST_CASE("c_abi_map_rejects_bad_handles_and_names_the_surface_of_the_wrong_topology") {
+    MeshHandle sphere, torus;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 2, 1.0, 0, 0, &sphere.mesh) == SMAP_OK);
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_TORUS, 16, 1.0, 0.4, 0, &torus.mesh) == SMAP_OK);
+    MapHandle map;
+    CHECK(smap_map_create_genus0(sphere.mesh, torus.mesh, nullptr, nullptr, nullptr, &map.map) == SMAP_ERROR_WRONG_TOPOLOGY);
+    CHECK(std::string(smap_last_error()).rfind("target: ", 0) == 0);
+    CHECK(map.map == nullptr);
+    CHECK(smap_map_create_genus0(nullptr, sphere.mesh, nullptr, nullptr, nullptr, &map.map) == SMAP_ERROR_INVALID_HANDLE);
+    size_t count = 0;
+    CHECK(smap_map_source_vertex_count(reinterpret_cast<smap_map*>(sphere.mesh), &count) == SMAP_ERROR_INVALID_HANDLE);
+    smap_map_options options;
+    smap_map_options_default(&options);
+    options.sphere_method = 12345;
+    CHECK(smap_map_create_genus0(sphere.mesh, sphere.mesh, &options, nullptr, nullptr, &map.map) == SMAP_ERROR_INVALID_ARGUMENT);
+    // Cancelling from the progress callback.
+    auto cancel = [](void*, double) { return 1; };
+    CHECK(smap_map_create_genus0(sphere.mesh, sphere.mesh, nullptr, cancel, nullptr, &map.map) == SMAP_ERROR_CANCELLED);
+    smap_map_destroy(nullptr);
+}
+
+}  // TEST_SUITE

@@ -8,8 +8,7 @@
 //
 // Inputs are primitives: a unit disk, an annulus 1 <= r <= 2 (exact modulus 2), and an
 // ellipsoid with semi-axes 1, 1.5, 2, each sized to about N vertices. The ratio column is the
-// time over the target. CPU seconds are printed beside wall seconds because a loaded machine
-// stretches wall time.
+// wall time over the target; CPU time is beside it because a loaded machine stretches wall time.
 #include "bench_util.h"
 
 #include "conformal/conformal.h"
@@ -29,11 +28,15 @@ using namespace smap::conformal;
 namespace {
 
 // A primitive with about `vertices` vertices: the count grows with the square of the
-// resolution, so one small probe tells which resolution to use.
+// resolution, so a small probe and one correction at the estimated size find the resolution.
 Mesh sized(const std::function<Mesh(int)>& make, double vertices) {
-    const int probe = 40;
-    const double probe_vertices = double(make(probe).vertex_count());
-    return make(std::max(8, int(std::lround(probe * std::sqrt(vertices / probe_vertices)))));
+    int resolution = 40;
+    Mesh m = make(resolution);
+    for (int round = 0; round < 2; ++round) {
+        resolution = std::max(8, int(std::lround(resolution * std::sqrt(vertices / double(m.vertex_count())))));
+        m = make(resolution);
+    }
+    return m;
 }
 
 std::string quality(int iterations, const DistortionSummary& d, const std::string& extra = "") {
@@ -65,9 +68,8 @@ int main(int argc, char** argv) {
                    const std::string& q) {
         Row row;
         row.key = key;
-        char label[96];
-        std::snprintf(label, sizeof label, "%s (cpu %.2fs)", input.c_str(), t.cpu_seconds);
-        row.input = label;
+        row.input = input;
+        row.cpu_seconds = t.cpu_seconds;
         row.size = m.vertex_count();
         row.seconds = t.seconds;
         row.memory_mb = t.memory_mb;
@@ -108,7 +110,7 @@ int main(int argc, char** argv) {
         const DistortionSummary d = measure_distortion(ellipsoid, ellipsoid_c, r.positions).summary;
         char extra[64];
         std::snprintf(extra, sizeof extra, " res %.0e%s", r.residual, r.converged ? "" : " NOT CONVERGED");
-        add("sphere." + r.method, "ellipsoid sphere map, " + r.method, ellipsoid, t, 3.0, quality(r.iterations, d, extra));
+        add("sphere." + r.method, "sphere map (ellipsoid), " + r.method, ellipsoid, t, 3.0, quality(r.iterations, d, extra));
     }
     table.print();
     return 0;

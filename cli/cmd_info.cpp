@@ -176,8 +176,8 @@ int run_info(const Args& arguments) {
         return 1;
     }
 
-    std::vector<Problem> problems;
     std::vector<std::string> repairs;
+    std::optional<Problem> repair_failure;
     if (options.repair != 0) {
         try {
             std::string repair_text;
@@ -185,13 +185,13 @@ int run_info(const Args& arguments) {
             repairs = split_lines(repair_text);
         } catch (const Error& e) {
             // The mesh stays as loaded; validation below reports what the repair could not fix.
-            problems.push_back({e.status(), std::string("repair failed: ") + e.what()});
+            repair_failure = Problem{e.status(), std::string("repair failed: ") + e.what()};
         }
     }
-    {
-        std::vector<Problem> found = validate(mesh, options, max_problems);
-        problems.insert(problems.end(), found.begin(), found.end());
-    }
+    std::vector<Problem> problems = validate(mesh, options, max_problems);
+    // A repair that failed for a reason validation states anyway is not listed twice.
+    if (repair_failure && !has_status(problems, repair_failure->status))
+        problems.insert(problems.begin(), *repair_failure);
     const bool valid = problems.empty();
 
     std::optional<InfoTopology> topology;

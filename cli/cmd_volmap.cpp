@@ -28,6 +28,7 @@
 
 #include "core/error.h"
 #include "io/io.h"
+#include "volume/applications.h"
 #include "volume/export.h"
 #include "volume/measures.h"
 #include "volume/mfs_domain.h"

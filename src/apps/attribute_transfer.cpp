@@ -228,22 +228,29 @@ Channel transfer_corner_channel(const SurfaceMap& map, const Channel& source_cha
     return out;
 }
 
-Channel transfer_vertex_channel(const SurfaceMap& map, const Channel& source_channel) {
+std::vector<double> transfer_vertex_values(const SurfaceMap& map, const std::vector<double>& values, int dimension) {
     const Mesh& source = map.source();
-    const Mesh& target = map.target();
-    check_channel(source_channel, source.positions.size(), "source vertex");
-    const int d = source_channel.dimension;
-    Channel out{source_channel.name, d, std::vector<float>(target.positions.size() * size_t(d), 0.0f)};
-    for (size_t w = 0; w < target.positions.size(); ++w) {
+    if (dimension < 1 || values.size() != source.positions.size() * size_t(dimension))
+        fail(SMAP_ERROR_SIZE_MISMATCH, "vertex values: " + std::to_string(values.size()) + " values for " +
+                                           std::to_string(source.positions.size()) + " source vertices of dimension " +
+                                           std::to_string(dimension));
+    const size_t d = size_t(dimension);
+    std::vector<double> out(map.inverse().size() * d, 0.0);
+    for (size_t w = 0; w < map.inverse().size(); ++w) {
         const SurfacePoint& p = map.inverse()[w];
         const Face& f = source.faces[size_t(p.face)];
-        for (int c = 0; c < d; ++c) {
-            double v = 0.0;
-            for (int k = 0; k < 3; ++k) v += p.bary[k] * source_channel.at(size_t(f[size_t(k)]))[c];
-            out.at(w)[c] = float(v);
-        }
+        for (size_t c = 0; c < d; ++c)
+            for (int k = 0; k < 3; ++k) out[w * d + c] += p.bary[k] * values[size_t(f[size_t(k)]) * d + c];
     }
     return out;
+}
+
+Channel transfer_vertex_channel(const SurfaceMap& map, const Channel& source_channel) {
+    check_channel(source_channel, map.source().positions.size(), "source vertex");
+    const std::vector<double> out =
+        transfer_vertex_values(map, std::vector<double>(source_channel.values.begin(), source_channel.values.end()),
+                               source_channel.dimension);
+    return Channel{source_channel.name, source_channel.dimension, std::vector<float>(out.begin(), out.end())};
 }
 
 std::vector<int> transfer_vertex_labels(const SurfaceMap& map, const std::vector<int>& source_labels) {

@@ -43,6 +43,9 @@ Channel transfer_corner_channel(const surfacemap::SurfaceMap& map, const Channel
                                 CornerTransferStats* stats = nullptr);
 // A channel over the target's vertices from one over the source's vertices.
 Channel transfer_vertex_channel(const surfacemap::SurfaceMap& map, const Channel& source_channel);
+// The same for plain values: `dimension` numbers per source vertex in, per target vertex out.
+std::vector<double> transfer_vertex_values(const surfacemap::SurfaceMap& map, const std::vector<double>& values,
+                                           int dimension);
 
 // Per target vertex: the label of the source vertex nearest its preimage (largest barycentric
 // weight). Per target face: the label of the source face holding the preimage of its centre.

@@ -325,15 +325,9 @@ SMAP_API smap_status smap_map_transfer_vertex_values(const smap_map* map, const 
         if (count != n)
             fail(SMAP_ERROR_SIZE_MISMATCH, "values has " + std::to_string(count) + " vertices, the source has " + std::to_string(n));
         require_capacity(capacity, size_t(m.map.target().vertex_count()) * dimension, "dst");
-        for (size_t w = 0; w < size_t(m.map.target().vertex_count()); ++w) {
-            const surfacemap::SurfacePoint& p = m.map.inverse()[w];
-            const Face& f = m.map.source().faces[size_t(p.face)];
-            for (size_t c = 0; c < dimension; ++c) {
-                double v = 0.0;
-                for (int k = 0; k < 3; ++k) v += p.bary[k] * values[size_t(f[size_t(k)]) * dimension + c];
-                dst[w * dimension + c] = v;
-            }
-        }
+        const std::vector<double> out =
+            apps::transfer_vertex_values(m.map, std::vector<double>(values, values + count * dimension), int(dimension));
+        std::copy(out.begin(), out.end(), dst);
     });
 }
 

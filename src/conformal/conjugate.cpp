@@ -25,7 +25,8 @@ std::vector<int> shortest_cut(const Mesh& mesh, const Connectivity& c, const std
         }
     int reached = -1;
     while (!queue.empty()) {
-        const auto [d, v] = queue.top();
+        const double d = queue.top().first;  // no structured binding: clang 14 cannot capture one in a lambda
+        const int v = queue.top().second;
         queue.pop();
         if (d > dist[size_t(v)]) continue;
         if (on_outer[size_t(v)]) {

@@ -25,7 +25,8 @@ int deepest_interior_vertex(const Mesh& mesh, const Connectivity& c) {
             queue.push({0.0, v});
         }
     while (!queue.empty()) {
-        const auto [d, v] = queue.top();
+        const double d = queue.top().first;  // no structured binding: clang 14 cannot capture one in a lambda
+        const int v = queue.top().second;
         queue.pop();
         if (d > dist[size_t(v)]) continue;
         c.for_each_neighbor(v, [&](int w) {

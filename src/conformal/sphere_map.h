@@ -7,11 +7,14 @@
 //
 // Heat flow: start from the Gauss map, then repeat: tangential part of the cotangent Laplacian,
 // step, area-weighted centring, projection to the sphere. The step is semi-implicit,
-// (M + tau L) phi' = M phi + tau (normal part of L phi), with M the lumped mass (areas scaled to
-// 4 pi) and L factored once: its fixed points are exactly the discrete harmonic maps, and every
-// non-conformal mode decays by at least (1 + 2 tau) / (1 + 6 tau) per step on a round sphere, so
-// tens of steps replace the dissertation's thousands of explicit ones. It stops when the
-// residual (area-weighted RMS of the tangential Laplacian density) is below `tolerance`.
+// (M + tau L) phi' = M phi + tau (normal part of L phi) + tau M P lambda, with M the lumped mass
+// (areas scaled to 4 pi), L factored once, and the centring done inside the step: lambda is the
+// one vector for which the new area-weighted centre of mass is exactly the origin (a 3 x 3
+// solve, since 1^T M (M + tau L)^-1 = 1^T). Its fixed points are exactly the centred discrete
+// harmonic maps, and on a round sphere every non-conformal mode decays by at least
+// (1 + 2 tau) / (1 + 6 tau) per step, so some ten steps replace the dissertation's thousands of
+// explicit ones. It stops when the residual, the area-weighted RMS of the tangential Laplacian
+// density after removing the centring force, is below `tolerance` (default 1e-6).
 //
 // Fast: remove one face, solve L z = b for the meromorphic function with a simple pole inside it
 // (b = the derivative of a delta in the face, Angenent-Haker et al.), centre and scale the plane

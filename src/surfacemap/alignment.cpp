@@ -153,7 +153,7 @@ int warp_to_targets(std::vector<Vec3>& points, const std::vector<int>& moving, c
                                            std::to_string(targets.size()) + " targets");
     constexpr int kMaxSteps = 2000;
     int steps = 0;
-    std::vector<double> radius(n), step(n);
+    std::vector<double> radius(n), cos_radius(n), step(n);
     std::vector<Vec3> axis(n), centre(n);
     for (;; ++steps) {
         double remaining = 0.0;
@@ -171,6 +171,7 @@ int warp_to_targets(std::vector<Vec3>& points, const std::vector<int>& moving, c
             // Disjoint supports: radius_i + radius_j < distance(i, j), and no other landmark
             // inside a support, so each twist moves only its own landmark.
             radius[i] = std::min(0.5 * M_PI, 0.45 * nearest);
+            cos_radius[i] = std::cos(radius[i]);
             const double theta = angle_between(p, targets[i]);
             step[i] = std::min(theta, 0.5 * radius[i]);
             Vec3 a = p.cross(targets[i]);
@@ -179,7 +180,7 @@ int warp_to_targets(std::vector<Vec3>& points, const std::vector<int>& moving, c
         }
         for (Vec3& x : points)
             for (size_t i = 0; i < n; ++i) {
-                if (step[i] == 0.0) continue;
+                if (step[i] == 0.0 || x.dot(centre[i]) <= cos_radius[i]) continue;
                 const double t = angle_between(x, centre[i]) / radius[i];
                 if (t >= 1.0) continue;
                 // Bump (1 - t^2)^2 has slope at most 1.54, so with step <= radius / 2 the twist's

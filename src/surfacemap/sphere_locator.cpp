@@ -175,7 +175,7 @@ Location SphereLocator::locate(const Vec3& direction) const {
             }
         if (best_face < 0)
             for (int f = 0; f < int(faces_.size()); ++f) {
-                Vec3 bary;
+                Vec3 bary = Vec3::Zero();
                 const double s = score(f, d, &bary);
                 if (s > best) {
                     best = s;

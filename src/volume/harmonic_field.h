@@ -7,7 +7,9 @@
 // on blocks of points x blocks of sources: the kernel and its gradient (s - x) / (4 pi |x - s|^3)
 // are formed with vectorized array operations and contracted with the weights by matrix
 // products, so all k components share one kernel evaluation; point blocks run on all cores.
-// Points at a source give infinities; the field is meant to be evaluated in and near the solid.
+// For up to four components each point is instead reduced against a block of sources held in L1
+// (about 5 ns per point-source pair with gradients natively). Points at a source give
+// infinities; the field is meant to be evaluated in and near the solid.
 #pragma once
 
 #include <Eigen/Core>

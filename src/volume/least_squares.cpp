@@ -198,8 +198,10 @@ LeastSquares::LeastSquares(MatrixXd a, const LeastSquaresOptions& options, const
         info_.condition_number = condition;
         info_.condition_is_estimate = true;
         info_.rank = n;
-        // The estimate only triggers the rank-revealing check; the check decides.
-        if (!(condition * tolerance < 0.1)) {
+        // The estimate (within a small factor of the 2-norm condition number for these matrices)
+        // only triggers the rank-revealing check, which costs as much again as the QR; the
+        // check decides.
+        if (!(condition * tolerance < 1.0)) {
             Eigen::CompleteOrthogonalDecomposition<MatrixXd> cod(n, n);
             cod.setThreshold(tolerance);
             cod.compute(s.r);

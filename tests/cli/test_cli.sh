@@ -188,6 +188,9 @@ if run 1 info moebius.obj --json; then
     json_check 'r["orientable"] is False and any(p["code"] == 27 for p in r["problems"])' \
         'r["euler_characteristic"] == 0 and r["boundary_loops"] is None'
 fi
+if run 1 info moebius.obj --json --repair; then
+    json_check '[p["code"] for p in r["problems"]] == [28, 27] and "not orientable" in r["problems"][0]["message"]'
+fi
 if run 1 info flipped.obj --json; then
     json_check 'r["orientable"] is True and r["unreferenced_vertices"] == 1' \
         '[p["code"] for p in r["problems"]] == [27]'

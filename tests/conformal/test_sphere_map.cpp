@@ -35,7 +35,7 @@ TEST_CASE("sphere_map_of_round_sphere_is_a_rotation") {
     // of them. The heat flow's discrete harmonic map is within 1e-3 in mean D' already at 2562
     // vertices; the linear fast route carries the usual first-order gradient error of a P1
     // solution, so its D' - 1 must halve with each halving of the edge length.
-    double previous_fast = 1.0;
+    double previous_fast = 1.0, previous_rms = 1.0;
     for (int subdivisions : {3, 4}) {
         const Mesh m = make_icosphere(1.0, subdivisions);
         const Connectivity c(m);
@@ -55,10 +55,13 @@ TEST_CASE("sphere_map_of_round_sphere_is_a_rotation") {
             } else {
                 CHECK(d.mean_dilatation - 1.0 < 0.6 * previous_fast);
                 previous_fast = d.mean_dilatation - 1.0;
-                CHECK(rms < 1e-2);
+                CHECK(rms < 0.6 * previous_rms);
+                previous_rms = rms;
             }
         }
     }
+    CHECK(previous_fast < 0.02);
+    CHECK(previous_rms < 1e-2);
 }
 
 TEST_CASE("sphere_map_of_ellipsoid_and_bumpy_sphere_has_no_flips_and_dilatation_decreasing_under_refinement") {

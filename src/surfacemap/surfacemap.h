@@ -1,0 +1,23 @@
+// smap surfacemap: maps between two surfaces, f: S1 -> S2 (dissertation chapters 5.6-5.7, 7).
+//
+//   surface_point.h   a point on a mesh: face and barycentric coordinates
+//   surface_map.h     the map object: vertex tables both ways, evaluation of f and f^-1 anywhere,
+//                     composition and inversion; MapLink, the interface map constructions
+//                     implement (SphericalLink: both meshes embedded on the unit sphere)
+//   sphere_locator.h  point location on a triangulated sphere (cube-map grid, O(1) expected)
+//   moebius.h         Moebius transformations of the sphere and their least-squares fit
+//   alignment.h       aligning two sphere maps: landmarks (Moebius fit and an exact warp) or
+//                     centring and principal axes
+//   genus0_map.h      the genus-0 construction: sphere maps, alignment, point location
+//   map_quality.h     D', area ratio, flips, harmonic energy, round trip, bijectivity verdict
+//   map_json.h        the MAP.json and landmark file formats, and report sections
+#pragma once
+
+#include "surfacemap/alignment.h"
+#include "surfacemap/genus0_map.h"
+#include "surfacemap/map_json.h"
+#include "surfacemap/map_quality.h"
+#include "surfacemap/moebius.h"
+#include "surfacemap/sphere_locator.h"
+#include "surfacemap/surface_map.h"
+#include "surfacemap/surface_point.h"

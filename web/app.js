@@ -299,9 +299,10 @@ $('run-sample').addEventListener('click', async () => {
 const files = { source: null, target: null };
 async function readFile(file) { return { name: file.name, bytes: await file.arrayBuffer() }; }
 
+// The views keep showing the last result (and its names) until a new one arrives.
 function pick(role, file) {
     files[role] = file;
-    $(`${role}-title`).textContent = `${role}: ${file.name}`;
+    setStatus(`${role}: ${file.name}` + (files.source && files.target ? ' (press Map)' : ''));
     setState(demo.state);
 }
 

@@ -322,11 +322,13 @@ Mesh load_ply(const uint8_t* data, size_t size) {
                     continue;
                 }
                 const double count = body.read(property.count_type, element, i);
-                if (count < 0)
+                if (!(count >= 0))  // negative, or NaN from an ASCII "nan"
                     fail(SMAP_ERROR_PARSE, "PLY " + element.name + " " + std::to_string(i) + ": list '" + property.name +
-                                               "' has negative length");
+                                               "' has length " + std::to_string(count));
+                // Each value takes at least a byte: a longer list cannot be in the file (and an
+                // ASCII count need not fit its declared type, so compare before converting).
+                if (count > double(body.remaining())) body.truncated(element, i);
                 const size_t n = size_t(count);
-                if (n > body.remaining()) body.truncated(element, i);
                 std::vector<double>& target =
                     !is_face ? skipped : property.role == Role::Indices ? indices : property.role == Role::Texcoords ? pairs : skipped;
                 target.clear();

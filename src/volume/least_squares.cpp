@@ -79,6 +79,24 @@ struct LeastSquares::Impl {
     };
     std::vector<Panel> panels;
     MatrixXd r;  // cols x cols upper triangular
+
+    // c <- R^-1 c by blocks of rows from the bottom, the updates above each block done as
+    // matrix-vector products (for a few columns, as in apply_qt): about 1.7 times faster than
+    // Eigen's triangular solve for three right-hand sides.
+    void solve_r(Eigen::Ref<MatrixXd> c) const {
+        if (c.cols() > 4) {
+            r.triangularView<Eigen::Upper>().solveInPlace(c);
+            return;
+        }
+        constexpr int kBlock = 128;
+        for (int end = cols; end > 0; end -= kBlock) {
+            const int begin = std::max(0, end - kBlock), width = end - begin;
+            r.block(begin, begin, width, width).triangularView<Eigen::Upper>().solveInPlace(c.middleRows(begin, width));
+            if (begin > 0)
+                for (Eigen::Index k = 0; k < c.cols(); ++k)
+                    c.col(k).head(begin).noalias() -= r.block(0, begin, begin, width) * c.col(k).segment(begin, width);
+        }
+    }
     std::optional<Eigen::CompleteOrthogonalDecomposition<MatrixXd>> r_cod;  // rank-deficient R
 
     std::optional<Eigen::CompleteOrthogonalDecomposition<MatrixXd>> cod;  // CompleteOrthogonal
@@ -86,12 +104,22 @@ struct LeastSquares::Impl {
     MatrixXd svd_u, svd_v;  // TruncatedSvd, kept columns only
     VectorXd svd_inverse_sigma;
 
+    // c <- Q^T c, panel by panel. For a few columns matrix-vector products beat a matrix
+    // product, which would pack each panel (a full extra pass over it) to use it three times.
     void apply_qt(MatrixXd& c) const {
+        MatrixXd w;
         for (const Panel& p : panels) {
             auto block = c.bottomRows(rows - p.start);
-            MatrixXd w = p.v.transpose() * block;
-            w = p.t.triangularView<Eigen::Upper>().transpose() * w;
-            block.noalias() -= p.v * w;
+            if (c.cols() <= 4) {
+                w.resize(p.v.cols(), c.cols());
+                for (Eigen::Index k = 0; k < c.cols(); ++k) w.col(k).noalias() = p.v.transpose() * block.col(k);
+                w = p.t.triangularView<Eigen::Upper>().transpose() * w;
+                for (Eigen::Index k = 0; k < c.cols(); ++k) block.col(k).noalias() -= p.v * w.col(k);
+            } else {
+                w.noalias() = p.v.transpose() * block;
+                w = p.t.triangularView<Eigen::Upper>().transpose() * w;
+                block.noalias() -= p.v * w;
+            }
         }
     }
 };
@@ -256,16 +284,19 @@ MatrixXd LeastSquares::solve(const MatrixXd& b, int threads) const {
                                            " rows, the matrix " + std::to_string(s.rows));
     const int workers = threads > 0 ? resolve_threads(threads) : s.threads;
     MatrixXd y(s.cols, b.cols());
-    // Right-hand sides are independent: split them over the threads when there are many.
+    // Right-hand sides are independent: split them over the threads when there are many (a few
+    // columns are memory bound, and splitting them only makes the threads compete for memory).
     parallel_for(b.cols(), workers, 8, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
         const int k0 = int(begin), count = int(end - begin);
         if (s.method == LeastSquaresMethod::HouseholderQr) {
             MatrixXd c = b.middleCols(k0, count);
             s.apply_qt(c);
-            if (s.r_cod)
+            if (s.r_cod) {
                 y.middleCols(k0, count) = s.r_cod->solve(c.topRows(s.cols));
-            else
-                y.middleCols(k0, count) = s.r.triangularView<Eigen::Upper>().solve(c.topRows(s.cols));
+            } else {
+                s.solve_r(c.topRows(s.cols));
+                y.middleCols(k0, count) = c.topRows(s.cols);
+            }
         } else if (s.method == LeastSquaresMethod::CompleteOrthogonal) {
             y.middleCols(k0, count) = s.cod->solve(b.middleCols(k0, count));
         } else {

@@ -2,12 +2,14 @@
 // (multiples of 1/8), so every format, float or double, text or binary, can store them exactly.
 #pragma once
 
+#include "core/error.h"
 #include "io/image.h"
 #include "mesh/mesh.h"
 
 #include <doctest.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace smap::test {
@@ -63,6 +65,18 @@ inline std::shared_ptr<const Image> make_test_texture() {
         pixels[size_t(4 * p + 3)] = 255;
     }
     return std::make_shared<const Image>(io::make_png_image(4, 4, 4, std::move(pixels)));
+}
+
+// Runs `body` and returns the status it threw (SMAP_OK if none), and its message.
+template <class F>
+smap_status status_of(F&& body, std::string* message = nullptr) {
+    try {
+        body();
+    } catch (const Error& e) {
+        if (message) *message = e.what();
+        return e.status();
+    }
+    return SMAP_OK;
 }
 
 inline void check_same_positions(const Mesh& a, const Mesh& b) {

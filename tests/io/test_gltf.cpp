@@ -12,6 +12,7 @@
 #include <cstring>
 
 using namespace smap;
+using smap::test::status_of;
 using smap::io::Format;
 using Json = nlohmann::json;
 
@@ -61,16 +62,6 @@ Mesh load_gltf_text(const std::string& text) {
     return io::load_mesh_memory(reinterpret_cast<const uint8_t*>(text.data()), text.size(), Format::Gltf);
 }
 
-template <class F>
-smap_status status_of(F&& body, std::string* message = nullptr) {
-    try {
-        body();
-    } catch (const Error& e) {
-        if (message) *message = e.what();
-        return e.status();
-    }
-    return SMAP_OK;
-}
 
 Glb cube_glb() { return split_glb(io::save_mesh_memory(test::make_cube(), Format::Glb)); }
 

@@ -10,6 +10,7 @@
 #include <string>
 
 using namespace smap;
+using smap::test::status_of;
 using smap::io::Format;
 
 namespace {
@@ -18,17 +19,6 @@ Mesh load_obj_text(const std::string& text, const io::LoadOptions& options = {})
     return io::load_mesh_memory(reinterpret_cast<const uint8_t*>(text.data()), text.size(), Format::Obj, options);
 }
 
-// Runs `body` and returns the status it threw (SMAP_OK if none) and its message.
-template <class F>
-smap_status status_of(F&& body, std::string* message = nullptr) {
-    try {
-        body();
-    } catch (const Error& e) {
-        if (message) *message = e.what();
-        return e.status();
-    }
-    return SMAP_OK;
-}
 
 }  // namespace
 

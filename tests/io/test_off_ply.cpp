@@ -10,6 +10,7 @@
 #include <string>
 
 using namespace smap;
+using smap::test::status_of;
 using smap::io::Format;
 
 namespace {
@@ -18,16 +19,6 @@ Mesh load_text(const std::string& text, Format format) {
     return io::load_mesh_memory(reinterpret_cast<const uint8_t*>(text.data()), text.size(), format);
 }
 
-template <class F>
-smap_status status_of(F&& body, std::string* message = nullptr) {
-    try {
-        body();
-    } catch (const Error& e) {
-        if (message) *message = e.what();
-        return e.status();
-    }
-    return SMAP_OK;
-}
 
 template <class T>
 void put_big_endian(std::string& out, T value) {
@@ -118,6 +109,13 @@ TEST_CASE("ply_header_errors_and_lying_counts_fail_without_reserving_the_lie") {
               },
               &message) == SMAP_ERROR_TRUNCATED);
     CHECK(message.find("PLY ends after 0 of 2000000000 vertices") != std::string::npos);
+    // An ASCII list length far beyond its uchar type and the file (fuzz_ply found its conversion
+    // to size_t undefined): TRUNCATED.
+    CHECK(status_of([] {
+              load_text("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                        "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n1e300 0 1 2\n",
+                        Format::Ply);
+          }) == SMAP_ERROR_TRUNCATED);
     // An element without properties takes no bytes, whatever its count.
     const Mesh mesh = load_text("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                                 "property float z\nelement nothing 2000000000\nelement face 1\n"

@@ -15,7 +15,7 @@ import path from 'node:path';
 import process from 'node:process';
 import { pathToFileURL } from 'node:url';
 import { chromium } from 'playwright-core';
-import { repositoryRoot, startServer } from './server.mjs';
+import { repositoryRoot, startServer } from './lib/static_server.mjs';
 
 const wasmDir = path.resolve(process.env.SMAP_WASM_DIR ?? path.join(repositoryRoot, 'build-wasm'));
 const chromiumPath = process.env.SMAP_CHROMIUM ?? '/usr/bin/chromium';

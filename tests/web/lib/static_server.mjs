@@ -1,6 +1,7 @@
-// A tiny static file server for the web demo and its browser test (loopback only).
+// A tiny static file server for the web demo and its browser test (loopback only). It lives in
+// lib/ so that scripts/test.sh, which runs every tests/web/*.mjs as a test, does not start it.
 //
-//   node tests/web/server.mjs [--port 8000] [--wasm DIR]
+//   node tests/web/lib/static_server.mjs [--port 8000] [--wasm DIR]
 //
 // Serves the repository root, so the demo is at http://127.0.0.1:PORT/web/, and DIR (default
 // build-wasm) also under /build-wasm/, where the page looks for smap.mjs and smap_core.wasm.
@@ -19,7 +20,7 @@ const TYPES = {
     '.jpg': 'image/jpeg', '.glb': 'model/gltf-binary', '.gltf': 'model/gltf+json', '.svg': 'image/svg+xml',
 };
 
-export const repositoryRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+export const repositoryRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..', '..');
 
 // mounts: {'/build-wasm/': '/abs/dir'}; everything else resolves under root.
 export function startServer({ root = repositoryRoot, mounts = {}, port = 0, host = '127.0.0.1' } = {}) {

@@ -54,9 +54,16 @@ if(SMAP_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(EMSCRIPTEN)
-  # The library throws smap::Error internally and catches it at the C ABI.
-  add_compile_options(-fexceptions)
-  add_link_options(-fexceptions)
+  # The library throws smap::Error internally and catches it at the C ABI. Native wasm
+  # exceptions (Node >= 17, Chrome/Chromium >= 95, Firefox >= 100, Safari >= 15.2): Emscripten's
+  # default JavaScript-based exceptions route every call that may throw through a JS trampoline,
+  # which made the sphere maps three times slower than native.
+  add_compile_options(-fwasm-exceptions)
+  add_link_options(-fwasm-exceptions)
+  # Fixed-width SIMD (Node >= 16.4, Chrome >= 91, Firefox >= 89, Safari >= 16.4): two-lane double
+  # kernels (src/volume) and the auto-vectorizer, as SSE2 gives the native build.
+  add_compile_options(-msimd128)
+  add_link_options(-msimd128)
 endif()
 
 # --- the library ----------------------------------------------------------------------------
@@ -119,6 +126,7 @@ if(SMAP_BUILD_TESTS)
     add_test(NAME smap_tests COMMAND smap_tests)
     if(TARGET smap_cli)
       add_test(NAME smap_cli_tests COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli.sh $<TARGET_FILE:smap_cli>)
+      add_test(NAME smap_cli_map_tests COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli_maps.sh $<TARGET_FILE:smap_cli>)
     endif()
     # The C header must stand alone as C99.
     add_library(smap_c99_check OBJECT ${CMAKE_SOURCE_DIR}/tests/c/header_c99.c)

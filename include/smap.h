@@ -79,7 +79,8 @@ typedef enum smap_status {
     SMAP_ERROR_RANK_DEFICIENT = 43,
     SMAP_ERROR_SIZE_MISMATCH = 44,       /* two inputs that must agree in size do not */
     SMAP_ERROR_BAD_GEOMETRY = 45,        /* input geometry that an algorithm cannot use */
-    SMAP_ERROR_INTERNAL = 99
+    SMAP_ERROR_INTERNAL = 99,
+    SMAP_STATUS_MAX_ENUM = 2147483647  /* not a value: makes every int a valid enum value for FFI */
 } smap_status;
 
 /* Run-time version, to compare with SMAP_VERSION_NUMBER at compile time. */
@@ -196,7 +197,8 @@ typedef enum smap_primitive_kind {
     SMAP_PRIMITIVE_ELLIPSOID = 5,    /* p0, p1, p2 = semi-axes */
     SMAP_PRIMITIVE_TORUS = 6,        /* p0 = major radius R, p1 = minor radius r < R */
     SMAP_PRIMITIVE_GENUS_G = 7,      /* p0 = genus g >= 1 (integer value); closed smooth surface */
-    SMAP_PRIMITIVE_RECTANGLE = 8     /* p0 = width, p1 = height; planar grid */
+    SMAP_PRIMITIVE_RECTANGLE = 8,  /* p0 = width, p1 = height; planar grid */
+    SMAP_PRIMITIVE_KIND_MAX_ENUM = 2147483647  /* not a value: makes every int a valid enum value for FFI */
 } smap_primitive_kind;
 
 SMAP_API smap_status smap_mesh_primitive(smap_primitive_kind kind, int resolution, double p0,
@@ -250,7 +252,8 @@ typedef enum smap_conformal_method {
     SMAP_ANNULUS_CONJUGATE = 20, /* harmonic function, conjugate through the period across a cut, exp */
     SMAP_HARMONIC_COTANGENT = 30,  /* fixed-boundary harmonic map, cotangent weights */
     SMAP_HARMONIC_MEAN_VALUE = 31, /* fixed-boundary harmonic map, mean-value weights */
-    SMAP_HARMONIC_AUTOMATIC = 32   /* option only: cotangent, or mean-value if cotangent folds */
+    SMAP_HARMONIC_AUTOMATIC = 32,  /* option only: cotangent, or mean-value if cotangent folds */
+    SMAP_CONFORMAL_METHOD_MAX_ENUM = 2147483647  /* not a value: makes every int a valid enum value for FFI */
 } smap_conformal_method;
 
 typedef struct smap_conformal_report {
@@ -329,6 +332,191 @@ SMAP_API smap_status smap_map_distortion(const smap_mesh* mesh, const double* im
                                          smap_distortion* out);
 
 /* @@SECTION topology */
+
+/* ---------------------------------------------------------------------------------------------
+ * Topology: homology bases, systems of loops, cutting to a disk, handle and tunnel loops
+ *
+ * A loop is a closed vertex path: its vertex indices in order with the first one repeated at the
+ * end. Loops index into the loop set's own mesh (smap_loops_mesh): the input mesh itself, except
+ * for SMAP_LOOPS_SYSTEM, where the loops are pushed apart by edge splits; that mesh keeps the
+ * input's vertices first and in order, appends the split vertices, and keeps the input's faces
+ * first (split faces' other pieces appended). A sphere or disk gives an empty loop set, not an
+ * error; non-manifold or non-orientable input gives the validation status; a closed surface is
+ * needed for SMAP_LOOPS_SYSTEM (genus >= 1 with boundary: SMAP_ERROR_WRONG_TOPOLOGY) and for
+ * SMAP_LOOPS_HANDLE_TUNNEL.
+ * ------------------------------------------------------------------------------------------- */
+
+typedef struct smap_loops smap_loops;
+
+typedef enum smap_loops_kind {
+    SMAP_LOOPS_HOMOLOGY = 0,       /* tree-cotree basis: 2g cycles, then b - 1 boundary generators */
+    SMAP_LOOPS_SYSTEM = 1,         /* greedy system of 2g loops meeting only at the base vertex */
+    SMAP_LOOPS_HANDLE_TUNNEL = 2,  /* g handle loops, then the g tunnel loops paired with them */
+    SMAP_LOOPS_KIND_MAX_ENUM = 2147483647
+} smap_loops_kind;
+
+/* What one loop of a set is. */
+typedef enum smap_loop_role {
+    SMAP_LOOP_HOMOLOGY = 0,            /* a handle generator of a tree-cotree basis */
+    SMAP_LOOP_BOUNDARY_GENERATOR = 1,  /* tree-cotree cycle homologous to boundary loops */
+    SMAP_LOOP_SYSTEM = 2,
+    SMAP_LOOP_HANDLE = 3,              /* bounds a disk inside the enclosed solid */
+    SMAP_LOOP_TUNNEL = 4,              /* bounds a disk outside */
+    SMAP_LOOP_ROLE_MAX_ENUM = 2147483647
+} smap_loop_role;
+
+/* base_vertex: root of the tree-cotree basis or base point of the system of loops; -1 chooses
+ * (the first corner of face 0, resp. the vertex of highest valence). Ignored for handle and
+ * tunnel loops. */
+SMAP_API smap_status smap_loops_compute(const smap_mesh* mesh, int32_t kind, int32_t base_vertex,
+                                        smap_progress_fn progress, void* user, smap_loops** out_loops);
+SMAP_API void smap_loops_destroy(smap_loops* loops);
+
+SMAP_API smap_status smap_loops_count(const smap_loops* loops, size_t* out_count);
+SMAP_API smap_status smap_loops_genus(const smap_loops* loops, int32_t* out_genus);
+/* The base vertex (system, homology), or -1. */
+SMAP_API smap_status smap_loops_base_vertex(const smap_loops* loops, int32_t* out_vertex);
+/* Vertex count of loop `index`, the repeated first vertex included. */
+SMAP_API smap_status smap_loops_vertex_count(const smap_loops* loops, size_t index, size_t* out_count);
+SMAP_API smap_status smap_loops_copy_loop(const smap_loops* loops, size_t index, int32_t* dst, size_t capacity);
+/* Euclidean length of loop `index` on the loop set's mesh. */
+SMAP_API smap_status smap_loops_length(const smap_loops* loops, size_t index, double* out_length);
+SMAP_API smap_status smap_loops_role(const smap_loops* loops, size_t index, int32_t* out_role);
+/* The mesh the loops index into, as a new caller-owned handle. */
+SMAP_API smap_status smap_loops_mesh(const smap_loops* loops, smap_mesh** out_mesh);
+/* Algebraic intersection number of loops i and j (+1 when j crosses i from right to left). */
+SMAP_API smap_status smap_loops_intersection(const smap_loops* loops, size_t i, size_t j, int32_t* out_number);
+
+/* Algebraic intersection number of two closed vertex paths on a mesh (first vertex repeated at
+ * the end; consecutive vertices joined by edges). */
+SMAP_API smap_status smap_intersection_number(const smap_mesh* mesh, const int32_t* a, size_t a_count,
+                                              const int32_t* b, size_t b_count, int32_t* out_number);
+
+/* Cuts the loop set's mesh along a system of loops (SMAP_LOOPS_SYSTEM only, else
+ * SMAP_ERROR_INVALID_ARGUMENT) into one topological 4g-gon. The disk is returned as a new mesh
+ * handle (its face f is face f of the loop set's mesh, same corner order); the maps and the
+ * polygon structure stay with the loop set, read with smap_loops_cut_count / _copy_cut. */
+SMAP_API smap_status smap_loops_cut_to_disk(smap_loops* loops, smap_progress_fn progress, void* user,
+                                            smap_mesh** out_disk);
+
+typedef enum smap_cut_array {
+    SMAP_CUT_DISK_TO_SURFACE = 0,  /* per disk vertex: vertex of the loop set's mesh */
+    SMAP_CUT_BOUNDARY = 1,         /* disk boundary vertices in order, interior on the left, [0] a base copy */
+    SMAP_CUT_CORNERS = 2,          /* the 4g indices into the boundary that are base copies, increasing */
+    SMAP_CUT_SIDE_PARTNER = 3,     /* per side s (corners[s] -> corners[s+1]): the side glued to it, reversed */
+    SMAP_CUT_SIDE_LOOP = 4,        /* per side: the loop it runs along */
+    SMAP_CUT_SIDE_SIGN = 5,        /* per side: +1 along the loop's vertex order, -1 against */
+    SMAP_CUT_ARRAY_MAX_ENUM = 2147483647
+} smap_cut_array;
+
+/* After smap_loops_cut_to_disk (else SMAP_ERROR_INVALID_ARGUMENT). */
+SMAP_API smap_status smap_loops_cut_count(const smap_loops* loops, int32_t array, size_t* out_count);
+SMAP_API smap_status smap_loops_copy_cut(const smap_loops* loops, int32_t array, int32_t* dst, size_t capacity);
+
+
+/* @@SECTION uniformization */
+
+/* ---------------------------------------------------------------------------------------------
+ * Uniformization of closed surfaces of genus >= 1 (flat for genus 1, hyperbolic for genus >= 2)
+ *
+ * The metric is discrete conformal vertex scaling solved by Newton's method: per vertex a log
+ * scale factor u_i, per face corner k the length of the edge from corner k to corner k + 1
+ * (3 doubles per face) in the new metric, every vertex angle sum 2 pi within the tolerance.
+ * smap_uniformize also cuts the surface along a system of loops into a 4g-gon and lays it out in
+ * the plane (flat) or the Poincare disk (hyperbolic), with one deck transformation per side.
+ * The cut may split edges: the layout's surface has the input's vertices first, in order, then
+ * the added ones, and the input's faces first, then the split halves.
+ *
+ * Deck transformations are Moebius maps z -> (a z + b) / (c z + d) with ad - bc = 1, written as
+ * 8 doubles (re a, im a, re b, im b, re c, im c, re d, im d); T_s takes the partner side of side s
+ * onto side s (translations in the plane, disk isometries in the Poincare disk).
+ *
+ * smap_uniformization_metric also takes surfaces with boundary of Euler characteristic chi <= 0
+ * (annuli, pants, bounded surfaces): the boundary becomes geodesic (angle sum pi at boundary
+ * vertices); flat for chi = 0, hyperbolic of area -2 pi chi for chi < 0. smap_uniformize needs a
+ * closed surface.
+ *
+ * Genus 0 gives SMAP_ERROR_WRONG_TOPOLOGY (use smap_sphere_map), a disk the same (use
+ * smap_disk_map); so does more than one component. Not converged: SMAP_ERROR_NOT_CONVERGED; smap_uniformization_metric
+ * still writes the best metric and the info; smap_uniformize returns no layout unless
+ * accept_unconverged is set.
+ * ------------------------------------------------------------------------------------------- */
+
+typedef struct smap_layout smap_layout;
+
+typedef enum smap_metric_solver {
+    SMAP_METRIC_NEWTON = 0,        /* Newton's method on the convex energy, line search */
+    SMAP_METRIC_GRADIENT_FLOW = 1,  /* the dissertation's du/dt = -K, explicit steps (slow; comparison) */
+    SMAP_METRIC_SOLVER_MAX_ENUM = 2147483647  /* not a value: makes every int a valid enum value for FFI */
+} smap_metric_solver;
+
+typedef enum smap_geometry {
+    SMAP_GEOMETRY_FLAT = 0,        /* layout in the plane */
+    SMAP_GEOMETRY_HYPERBOLIC = 1,  /* layout in the Poincare disk, curvature -1 */
+    SMAP_GEOMETRY_MAX_ENUM = 2147483647  /* not a value: makes every int a valid enum value for FFI */
+} smap_geometry;
+
+typedef struct smap_uniformization_options {
+    int32_t solver;              /* smap_metric_solver (default Newton) */
+    double tolerance;            /* max |K_i| in radians (default 1e-10) */
+    int32_t max_iterations;      /* default 100 (Newton steps, or gradient steps) */
+    double gradient_step;        /* gradient flow time step (default 0.1) */
+    int32_t base_vertex;         /* base point of the loops; -1: automatic */
+    int32_t accept_unconverged;  /* smap_uniformize: lay out an unconverged metric anyway */
+} smap_uniformization_options;
+
+typedef struct smap_uniformization_info {
+    int32_t genus;
+    int32_t boundary_loops;
+    int32_t geometry;            /* smap_geometry */
+    int32_t iterations;
+    int32_t converged;
+    double residual;             /* max |K_i| reached, radians */
+    int32_t degenerate_faces;    /* faces violating the triangle inequality (0 when converged) */
+    double total_area;           /* of the metric: preserved (flat), 4 pi (g - 1) (hyperbolic) */
+    double seconds;
+    size_t vertex_count;         /* of the layout's surface */
+    size_t face_count;
+    size_t side_count;           /* 4g; 0 from smap_uniformization_metric */
+    double max_gluing_error;     /* max over sides of |T_s(partner vertex) - vertex| */
+    double relation_error;       /* |product of the T_s around the base point - identity| */
+    double edge_length_error;    /* max |layout edge length - metric length| */
+} smap_uniformization_info;
+
+SMAP_API smap_status smap_uniformization_options_default(smap_uniformization_options* options);
+
+/* The metric of the mesh itself (no cut). u_out: vertex count doubles; lengths_out (may be
+ * NULL): 3 doubles per face. info may be NULL. */
+SMAP_API smap_status smap_uniformization_metric(const smap_mesh* mesh, const smap_uniformization_options* options,
+                                                smap_progress_fn progress, void* user, double* u_out,
+                                                size_t u_capacity, double* lengths_out, size_t lengths_capacity,
+                                                smap_uniformization_info* info);
+
+/* Metric, cut and layout. *out receives a new layout handle owned by the caller. */
+SMAP_API smap_status smap_uniformize(const smap_mesh* mesh, const smap_uniformization_options* options,
+                                     smap_progress_fn progress, void* user, smap_layout** out);
+SMAP_API void smap_layout_destroy(smap_layout* layout);
+SMAP_API smap_status smap_layout_info(const smap_layout* layout, smap_uniformization_info* out);
+/* The surface the layout refers to: 3 doubles per vertex, 3 int32 per face. */
+SMAP_API smap_status smap_layout_copy_surface(const smap_layout* layout, double* positions, size_t position_capacity,
+                                              int32_t* faces, size_t face_capacity);
+/* Per surface vertex u, per face corner the metric length (3 per face). Either may be NULL. */
+SMAP_API smap_status smap_layout_copy_metric(const smap_layout* layout, double* u, size_t u_capacity,
+                                             double* lengths, size_t lengths_capacity);
+/* Per face corner (3 per face) the layout position, 2 doubles: cut edges are seams. */
+SMAP_API smap_status smap_layout_copy_corner_positions(const smap_layout* layout, double* uv, size_t capacity);
+/* Per side (side_count): the polygon corner where it starts (2 doubles), its partner side, and
+ * its deck transformation (8 doubles). Any output may be NULL. */
+SMAP_API smap_status smap_layout_copy_sides(const smap_layout* layout, double* corner_positions, size_t corner_capacity,
+                                            int32_t* partners, size_t partner_capacity, double* deck,
+                                            size_t deck_capacity);
+/* Per face corner k (3 per face): the polygon side that the edge from corner k to corner k + 1
+ * lies on, or -1 inside the domain. Walking across an edge on side s into the neighbouring
+ * face moves from a copy M(P) of the domain to the copy M T_s(P): compose with deck[s]. */
+SMAP_API smap_status smap_layout_copy_edge_sides(const smap_layout* layout, int32_t* sides, size_t capacity);
+/* Position in the layout of the point with barycentric coordinates w[3] in face `face`
+ * (hyperbolic: barycentric on the hyperboloid model, so the same in every copy). */
+SMAP_API smap_status smap_layout_locate(const smap_layout* layout, int32_t face, const double* w, double* position);
 
 /* @@SECTION surfacemap */
 
@@ -477,13 +665,15 @@ typedef struct smap_volmap smap_volmap;
 
 typedef enum smap_volmap_placement {
     SMAP_VOLMAP_OFFSET_SURFACE = 0,  /* uniformly on the offset surface at offset_ratio */
-    SMAP_VOLMAP_BOUNDING_SPHERE = 1  /* uniformly on a sphere around the solid */
+    SMAP_VOLMAP_BOUNDING_SPHERE = 1,  /* uniformly on a sphere around the solid */
+    SMAP_VOLMAP_PLACEMENT_MAX_ENUM = 2147483647  /* not a value: makes every int a valid enum value for FFI */
 } smap_volmap_placement;
 
 typedef enum smap_volmap_method {
     SMAP_VOLMAP_QR = 0,                   /* blocked Householder QR, multithreaded (default) */
     SMAP_VOLMAP_COMPLETE_ORTHOGONAL = 1,  /* column-pivoted complete orthogonal decomposition */
-    SMAP_VOLMAP_TRUNCATED_SVD = 2         /* singular value decomposition (slowest) */
+    SMAP_VOLMAP_TRUNCATED_SVD = 2,  /* singular value decomposition (slowest) */
+    SMAP_VOLMAP_METHOD_MAX_ENUM = 2147483647  /* not a value: makes every int a valid enum value for FFI */
 } smap_volmap_method;
 
 typedef struct smap_volmap_options {
@@ -542,6 +732,10 @@ SMAP_API smap_status smap_volmap_solve(smap_volmap* map, const double* targets, 
 /* Boundary condition from a target mesh with the boundary's connectivity (same vertex count,
  * SMAP_ERROR_SIZE_MISMATCH otherwise; same triangles, SMAP_ERROR_INVALID_ARGUMENT otherwise). */
 SMAP_API smap_status smap_volmap_solve_mesh(smap_volmap* map, const smap_mesh* target);
+/* Boundary condition from a surface map whose source is the boundary (same vertices and
+ * triangles, SMAP_ERROR_SIZE_MISMATCH / SMAP_ERROR_INVALID_ARGUMENT otherwise): each boundary
+ * vertex goes to its image on the map's target. */
+SMAP_API smap_status smap_volmap_solve_surface_map(smap_volmap* map, const smap_map* surface_map);
 /* Any per-vertex values: vertex_count * dimension doubles, vertex-major. */
 SMAP_API smap_status smap_volmap_solve_values(smap_volmap* map, const double* values, size_t vertex_count,
                                               size_t dimension);
@@ -599,7 +793,8 @@ typedef enum smap_volmap_quantity {
     SMAP_VOLMAP_ELASTIC_DENSITY = 1,       /* eta */
     SMAP_VOLMAP_JACOBIAN_DETERMINANT = 2,
     SMAP_VOLMAP_STRAIN_NORM = 3,           /* |J^T J - I|_F */
-    SMAP_VOLMAP_DISPLACEMENT = 4           /* |f(p) - p| */
+    SMAP_VOLMAP_DISPLACEMENT = 4,  /* |f(p) - p| */
+    SMAP_VOLMAP_QUANTITY_MAX_ENUM = 2147483647  /* not a value: makes every int a valid enum value for FFI */
 } smap_volmap_quantity;
 
 /* PNG of a quantity of the last map over the plane x_axis = coordinate (axis 0, 1 or 2), width

@@ -96,5 +96,6 @@ smap_configure_wasm() {
 # smap_build BUILD_DIR [cmake --build options...]
 smap_build() {
   local dir="$1"; shift
-  cmake --build "$dir" -j "$SMAP_JOBS" "$@"
+  # -k: one run reports every file that fails to compile, not just the first.
+  cmake --build "$dir" -j "$SMAP_JOBS" "$@" -- -k
 }

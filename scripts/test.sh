@@ -61,8 +61,11 @@ stage_native_test() {
 }
 
 stage_asan() {
+  # RelWithDebInfo at -O1 -g1: with both sanitizers, -O2 -g costs four times the compile time
+  # (240 s instead of 57 s of CPU for the glTF reader), and line tables are all a report needs.
   smap_configure_native "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSMAP_SANITIZE=ON -DSMAP_BUILD_TESTS=ON \
-    -DSMAP_BUILD_CLI=OFF -DSMAP_BUILD_BENCH=OFF
+    -DSMAP_BUILD_CLI=OFF -DSMAP_BUILD_BENCH=OFF \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG"
   smap_build "$asan"
   local scratch
   scratch="$(mktemp -d /tmp/smap-test-scratch.XXXXXX)"

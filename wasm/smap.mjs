@@ -824,3 +824,217 @@ export function createMapApi(smap) {
     }
     return { SurfaceMap };
 }
+
+// --- volumetric maps (src/volume; smap.h section "volume") -----------------------------------
+//
+//   import { createSmap, createVolumeApi } from './smap.mjs';
+//   const smap = await createSmap();
+//   const { VolMap } = createVolumeApi(smap);
+//   const map = VolMap.create(boundary, { offsetRatio: 0.1 }, (fraction) => false);
+//   try {
+//       map.solve(targetPositions);                     // Float64Array, 3 per boundary vertex
+//       const { values, jacobians } = map.evaluate(points, { jacobians: true });
+//       const png = map.slicePng({ axis: 2, quantity: 'harmonic_density' });
+//   } finally { map.dispose(); }
+//
+// A boundary condition costs one multiplication with the factorization computed by create(), so
+// solve() can be called for every frame of a sequence. Options and results use the C field
+// names in camelCase; quantities are 'harmonic_density', 'elastic_density',
+// 'jacobian_determinant', 'strain_norm', 'displacement' (or SMAP_VOLMAP_* numbers).
+
+const VOLMAP_OPTIONS = defineStruct([
+    ['placement', 'i32'], ['offsetRatio', 'f64'], ['sphereRadiusRatio', 'f64'], ['sourceRatio', 'f64'],
+    ['collocationRatio', 'f64'], ['sourceCount', 'i32'], ['collocationCount', 'i32'], ['method', 'i32'],
+    ['rankTolerance', 'f64'], ['allowRankDeficient', 'i32'], ['threads', 'i32'], ['seed', 'i64'],
+]);
+const VOLMAP_INFO = defineStruct([
+    ['boundaryVertexCount', 'size'], ['sourceCount', 'size'], ['collocationCount', 'size'], ['rank', 'size'],
+    ['dimension', 'size'], ['method', 'i32'], ['conditionIsEstimate', 'i32'], ['conditionNumber', 'f64'],
+    ['rankTolerance', 'f64'], ['modelSize', 'f64'], ['offsetDistance', 'f64'], ['sphereRadius', 'f64'],
+    ['minSourceDistance', 'f64'], ['placementSeconds', 'f64'], ['factorizationSeconds', 'f64'],
+]);
+const VOLMAP_MEASURE_OPTIONS = defineStruct([['gridResolution', 'i32'], ['lambda', 'f64'], ['mu', 'f64']]);
+const VOLMAP_MEASURES = defineStruct([
+    ['cError', 'f64'], ['cErrorRms', 'f64'], ['cErrorMax', 'f64'], ['heldOutRms', 'f64'], ['heldOutMax', 'f64'],
+    ['harmonicEnergy', 'f64'], ['normalizedHarmonicEnergy', 'f64'], ['deformationEnergy', 'f64'],
+    ['maxStrain', 'f64'], ['minJacobianDeterminant', 'f64'], ['foldFraction', 'f64'], ['gridVolume', 'f64'],
+    ['sourceVolume', 'f64'], ['targetVolume', 'f64'], ['gridSampleCount', 'size'], ['foldedCount', 'size'],
+]);
+
+export function createVolumeApi(smap) {
+    const rt = smap.runtime;
+    const finalizer = typeof FinalizationRegistry === 'function'
+        ? new FinalizationRegistry((handle) => rt.core._smap_volmap_destroy(handle))
+        : null;
+
+    // A struct filled with the C defaults, then with the fields the caller gave.
+    const structWithDefaults = (f, struct, defaultFn, values) => {
+        const ptr = f.outStruct(struct);
+        rt.call(defaultFn, ptr);
+        for (const field of struct.fields)
+            if (values?.[field.name] !== undefined) rt.writeScalar(field.type, ptr + field.offset, values[field.name]);
+        return ptr;
+    };
+    const optionsPointer = (f, options = {}) => structWithDefaults(f, VOLMAP_OPTIONS, 'smap_volmap_options_default', {
+        ...options,
+        placement: options.placement === undefined ? undefined
+            : enumValue('SMAP_VOLMAP_', options.placement, 'placement'),
+        method: options.method === undefined ? undefined : enumValue('SMAP_VOLMAP_', options.method, 'method'),
+        allowRankDeficient: options.allowRankDeficient === undefined ? undefined : (options.allowRankDeficient ? 1 : 0),
+    });
+    const measurePointer = (f, options) => (options
+        ? structWithDefaults(f, VOLMAP_MEASURE_OPTIONS, 'smap_volmap_measure_options_default', options)
+        : 0);
+    // Byte results by the size-query pattern: call(dst, capacity, outSize) twice.
+    const bytes = (call) => rt.frame((f) => {
+        const size = f.outSize();
+        call(f, 0, 0, size);
+        const n = f.readOut('size', size);
+        const dst = f.alloc(n);
+        call(f, dst, n, size);
+        return rt.read(Uint8Array, dst, f.readOut('size', size));
+    });
+
+    class VolMap {
+        #handle;
+        #disposed = false;
+
+        constructor(handle) {
+            this.#handle = handle;
+            finalizer?.register(this, handle, this);
+        }
+
+        // boundary: a closed smap.Mesh (the solid's surface). options: { placement:
+        // 'offset_surface' | 'bounding_sphere', offsetRatio, sphereRadiusRatio, sourceRatio,
+        // collocationRatio, sourceCount, collocationCount, method: 'qr' | 'complete_orthogonal' |
+        // 'truncated_svd', rankTolerance, allowRankDeficient, threads, seed }.
+        static create(boundary, options = {}, onProgress) {
+            return rt.frame((f) => {
+                const out = f.outPtr();
+                rt.call('smap_volmap_create', boundary.handle, optionsPointer(f, options), f.progress(onProgress), 0, out);
+                return new VolMap(f.readOut('ptr', out));
+            });
+        }
+
+        // The same with given source points (3 numbers each), all outside the solid.
+        static createWithSources(boundary, sources, options = {}, onProgress) {
+            return rt.frame((f) => {
+                const out = f.outPtr();
+                rt.call('smap_volmap_create_with_sources', boundary.handle, f.inF64(sources), sources.length / 3,
+                    optionsPointer(f, options), f.progress(onProgress), 0, out);
+                return new VolMap(f.readOut('ptr', out));
+            });
+        }
+
+        get handle() { return this.#handle; }
+
+        info() {
+            return rt.frame((f) => {
+                const info = f.outStruct(VOLMAP_INFO);
+                rt.call('smap_volmap_get_info', this.#handle, info);
+                const i = rt.readStruct(VOLMAP_INFO, info);
+                return { ...i, conditionIsEstimate: i.conditionIsEstimate !== 0 };
+            });
+        }
+
+        #points(fn, count) {
+            return rt.frame((f) => {
+                const dst = f.alloc(3 * count * 8);
+                rt.call(fn, this.#handle, dst, 3 * count);
+                return rt.read(Float64Array, dst, 3 * count);
+            });
+        }
+        sources() { return this.#points('smap_volmap_copy_sources', this.info().sourceCount); }
+        collocationPoints() { return this.#points('smap_volmap_copy_collocation_points', this.info().collocationCount); }
+
+        // Target positions of the boundary vertices (3 per vertex).
+        solve(targets) {
+            rt.frame((f) => rt.call('smap_volmap_solve', this.#handle, f.inF64(targets), targets.length));
+        }
+        // A target smap.Mesh with the boundary's connectivity.
+        solveMesh(target) { rt.call('smap_volmap_solve_mesh', this.#handle, target.handle); }
+        // A SurfaceMap (createMapApi) whose source is the boundary: vertices go to their images.
+        solveSurfaceMap(surfaceMap) { rt.call('smap_volmap_solve_surface_map', this.#handle, surfaceMap.handle); }
+        // Any per-vertex values, `dimension` per vertex (texture coordinates: 2).
+        solveValues(values, dimension) {
+            rt.frame((f) => rt.call('smap_volmap_solve_values', this.#handle, f.inF64(values),
+                values.length / dimension, dimension));
+        }
+
+        // points: 3 numbers each. Returns { values (dimension per point), jacobians (3 * dimension
+        // per point, row-major d f_c / d x_j) or null }.
+        evaluate(points, { jacobians = false } = {}) {
+            const n = points.length / 3;
+            const k = this.info().dimension;
+            return rt.frame((f) => {
+                const values = f.alloc(Math.max(1, n * k) * 8);
+                const jac = jacobians ? f.alloc(Math.max(1, 3 * n * k) * 8) : 0;
+                rt.call('smap_volmap_evaluate', this.#handle, f.inF64(points), n, values, n * k, jac, jacobians ? 3 * n * k : 0);
+                return {
+                    values: rt.read(Float64Array, values, n * k),
+                    jacobians: jacobians ? rt.read(Float64Array, jac, 3 * n * k) : null,
+                };
+            });
+        }
+
+        // { gridResolution, lambda, mu } -> C-Error, energies, fold-overs of the last map.
+        measure(options) {
+            return rt.frame((f) => {
+                const out = f.outStruct(VOLMAP_MEASURES);
+                rt.call('smap_volmap_measure', this.#handle, measurePointer(f, options), out);
+                return rt.readStruct(VOLMAP_MEASURES, out);
+            });
+        }
+
+        // frames: all frames' target positions one after another (3 per vertex per frame).
+        sequenceEnergies(frames, frameCount, options, onProgress) {
+            return rt.frame((f) => {
+                const deformation = f.alloc(Math.max(1, frameCount) * 8);
+                const harmonic = f.alloc(Math.max(1, frameCount) * 8);
+                rt.call('smap_volmap_sequence_energies', this.#handle, f.inF64(frames), frames.length, frameCount,
+                    measurePointer(f, options), f.progress(onProgress), 0, deformation, harmonic, frameCount);
+                return {
+                    deformation: rt.read(Float64Array, deformation, frameCount),
+                    normalizedHarmonic: rt.read(Float64Array, harmonic, frameCount),
+                };
+            });
+        }
+
+        // PNG bytes of a cross-section x_axis = coordinate, `width` pixels along its longer side.
+        slicePng({ axis = 2, coordinate = 0, quantity = 'harmonic_density', width = 256, material } = {}) {
+            const q = enumValue('SMAP_VOLMAP_', quantity, 'quantity');
+            return bytes((f, dst, capacity, size) => rt.call('smap_volmap_slice_png', this.#handle, axis, coordinate, q,
+                width, measurePointer(f, material), dst, capacity, size));
+        }
+        // PNG of the solid texture synthesized from a textured smap.Mesh with the boundary's vertices.
+        textureSlicePng(textured, { axis = 2, coordinate = 0, width = 256 } = {}) {
+            return bytes((f, dst, capacity, size) => rt.call('smap_volmap_texture_slice_png', this.#handle,
+                textured.handle, axis, coordinate, width, dst, capacity, size));
+        }
+        // Binary PLY of the grid samples with harmonic, deformation, jacobian and strain fields.
+        samplesPly(options) {
+            return bytes((f, dst, capacity, size) => rt.call('smap_volmap_samples_ply', this.#handle,
+                measurePointer(f, options), dst, capacity, size));
+        }
+
+        // A scalar field on M2 given on a grid (values[i + nx * (j + ny * k)]), sampled at the
+        // images of `points`.
+        transferGrid(points, gridValues, dims, origin, spacing) {
+            const n = points.length / 3;
+            return rt.frame((f) => {
+                const out = f.alloc(Math.max(1, n) * 8);
+                rt.call('smap_volmap_transfer_grid', this.#handle, f.inF64(points), n, f.inF64(gridValues),
+                    f.inI32(dims), f.inF64(origin), f.inF64(spacing), out, n);
+                return rt.read(Float64Array, out, n);
+            });
+        }
+
+        dispose() {
+            if (this.#disposed) return;
+            this.#disposed = true;
+            finalizer?.unregister(this);
+            rt.core._smap_volmap_destroy(this.#handle);
+        }
+    }
+    return { VolMap };
+}

@@ -34,6 +34,7 @@ const char* kind_name(Kind kind) {
         case Kind::Decomposition: return "smap_decomposition";
         case Kind::VolMap: return "smap_volmap";
         case Kind::Layout: return "smap_layout";
+        case Kind::Loops: return "smap_loops";
     }
     return "handle";
 }
@@ -112,6 +113,7 @@ SMAP_API const char* smap_status_string(smap_status status) {
         case SMAP_ERROR_SIZE_MISMATCH: return "size mismatch";
         case SMAP_ERROR_BAD_GEOMETRY: return "unusable geometry";
         case SMAP_ERROR_INTERNAL: return "internal error";
+        case SMAP_STATUS_MAX_ENUM: break;
     }
     return "unknown status";
 }

@@ -19,7 +19,7 @@
 
 namespace smap::capi {
 
-enum class Kind : uint32_t { Mesh = 1, Map = 2, Decomposition = 3, VolMap = 4, Layout = 5 };
+enum class Kind : uint32_t { Mesh = 1, Map = 2, Decomposition = 3, VolMap = 4, Layout = 5, Loops = 6 };
 
 const char* kind_name(Kind kind);
 

@@ -237,6 +237,32 @@ SMAP_API smap_status smap_volmap_solve_mesh(smap_volmap* map, const smap_mesh* t
     });
 }
 
+SMAP_API smap_status smap_volmap_solve_surface_map(smap_volmap* map, const smap_map* surface_map) {
+    return guarded([&] {
+        VolMapObject& m = volmap_object(map);
+        // Through the surface-map section's own entry points: they check the handle.
+        auto check = [](smap_status status) {
+            if (status != SMAP_OK) fail(status, smap_last_error());
+        };
+        const Mesh& boundary = m.domain->solid().boundary();
+        smap_mesh* source_handle = nullptr;
+        check(smap_map_source(surface_map, &source_handle));
+        const std::unique_ptr<smap_mesh, void (*)(smap_mesh*)> source(source_handle, smap_mesh_destroy);
+        const Mesh& source_mesh = mesh_object(source.get(), "surface_map source").mesh;
+        if (source_mesh.vertex_count() != boundary.vertex_count())
+            fail(SMAP_ERROR_SIZE_MISMATCH, "the surface map's source has " + std::to_string(source_mesh.vertex_count()) +
+                                               " vertices, the boundary " + std::to_string(boundary.vertex_count()));
+        if (source_mesh.faces != boundary.faces)
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "the surface map's source has other triangles than the boundary");
+        std::vector<double> images(3 * size_t(boundary.vertex_count()));
+        check(smap_map_copy_image_positions(surface_map, images.data(), images.size()));
+        Eigen::MatrixXd values(boundary.vertex_count(), 3);
+        for (int v = 0; v < boundary.vertex_count(); ++v)
+            for (int c = 0; c < 3; ++c) values(v, c) = images[3 * size_t(v) + size_t(c)];
+        set_solution(m, std::move(values));
+    });
+}
+
 SMAP_API smap_status smap_volmap_solve_values(smap_volmap* map, const double* values, size_t vertex_count,
                                               size_t dimension) {
     return guarded([&] {

@@ -1,6 +1,8 @@
 #include "io/text.h"
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -33,6 +35,51 @@ bool parse_with_strtod(const char*& p, const char* end, double& out) {
     p = q;
     return true;
 }
+
+#ifdef __SIZEOF_INT128__
+using u128 = unsigned __int128;
+
+int bit_length(u128 x) {
+    const uint64_t high = uint64_t(x >> 64);
+    if (high) return 128 - __builtin_clzll(high);
+    const uint64_t low = uint64_t(x);
+    return low ? 64 - __builtin_clzll(low) : 0;
+}
+
+// The double nearest to q * 2^-scale (ties to even), where `inexact` says the true value is a
+// little above q (a nonzero division remainder).
+double round_to_double(u128 q, bool inexact, int scale) {
+    const int bits = bit_length(q);
+    if (bits <= 53 && !inexact) return std::ldexp(double(uint64_t(q)), -scale);
+    const int drop = bits - 53;  // >= 2 whenever inexact (q >= 2^54 by construction)
+    uint64_t mantissa = uint64_t(q >> drop);
+    const u128 rest = q & ((u128(1) << drop) - 1), half = u128(1) << (drop - 1);
+    if (rest > half || (rest == half && (inexact || (mantissa & 1)))) ++mantissa;
+    return std::ldexp(double(mantissa), drop - scale);  // a carry to 2^53 is still exact
+}
+
+// mantissa * 10^exponent correctly rounded by exact 128-bit integer arithmetic, for the
+// 16 to 19 significant digits that shortest round-trip printing produces. Musl's strtod (the
+// wasm libc) is several times slower than this for such input. False when out of range.
+bool parse_wide(uint64_t mantissa, int exponent, double& out) {
+    if (exponent >= 0) {
+        if (exponent > 19) return false;  // 10^19 * 10^19 < 2^128
+        u128 value = mantissa;
+        for (int i = 0; i < exponent; ++i) value *= 10;
+        out = round_to_double(value, false, 0);
+        return true;
+    }
+    if (exponent < -21) return false;  // 10^21 < 2^70, so the shifted numerator fits in 128 bits
+    u128 divisor = 1;
+    for (int i = 0; i < -exponent; ++i) divisor *= 10;
+    // Scale so that the quotient has at least 55 bits: 53 for the mantissa and two for rounding.
+    const int shift = std::max(0, 55 + bit_length(divisor) - bit_length(mantissa));
+    const u128 numerator = u128(mantissa) << shift;
+    const u128 quotient = numerator / divisor;
+    out = round_to_double(quotient, numerator % divisor != 0, shift);
+    return true;
+}
+#endif
 
 }  // namespace
 
@@ -86,7 +133,17 @@ bool parse_double(const char*& p, const char* end, double& out) {
         exponent += negative_exponent ? -e : e;
     }
     if (!is_terminator(q, end)) return false;
-    if (significant > 15 || exponent < -22 || exponent > 22) return parse_with_strtod(p, end, out);
+    if (significant > 15 || exponent < -22 || exponent > 22) {
+#ifdef __SIZEOF_INT128__
+        double value = 0;
+        if (mantissa != 0 && parse_wide(mantissa, exponent, value)) {
+            out = negative ? -value : value;
+            p = q;
+            return true;
+        }
+#endif
+        return parse_with_strtod(p, end, out);
+    }
     // Both operands are exact doubles (mantissa < 10^15 < 2^53), so one IEEE operation gives
     // the correctly rounded result.
     double value = double(mantissa);

@@ -4,7 +4,16 @@
 #include "volume/parallel.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#define SMAP_VOLUME_PAIRS 1
+#elif defined(__wasm_simd128__)
+#include <wasm_simd128.h>
+#define SMAP_VOLUME_PAIRS 1
+#endif
 
 namespace smap::volume {
 
@@ -24,43 +33,126 @@ struct Scratch {
 
 constexpr int kMaxFused = 4;
 
-// Few components (a map, texture coordinates): one point at a time against a source block that
-// stays in L1, every sum reduced in registers. About 2.5 times faster than the matrix-product
-// form for k = 3, which pays for packing operands it then uses for only three columns.
+#if defined(SMAP_VOLUME_PAIRS)
+// Two doubles per register: SSE2 (baseline x86-64) or WebAssembly SIMD when it is enabled.
+#if defined(__SSE2__)
+struct Pair {
+    __m128d v;
+};
+inline Pair pair_load(const double* p) { return {_mm_loadu_pd(p)}; }
+inline Pair pair_set(double x) { return {_mm_set1_pd(x)}; }
+inline Pair operator+(Pair a, Pair b) { return {_mm_add_pd(a.v, b.v)}; }
+inline Pair operator-(Pair a, Pair b) { return {_mm_sub_pd(a.v, b.v)}; }
+inline Pair operator*(Pair a, Pair b) { return {_mm_mul_pd(a.v, b.v)}; }
+inline Pair pair_inverse_sqrt(Pair x) { return {_mm_div_pd(_mm_set1_pd(1.0), _mm_sqrt_pd(x.v))}; }
+inline double pair_sum(Pair x) { return _mm_cvtsd_f64(_mm_add_sd(x.v, _mm_unpackhi_pd(x.v, x.v))); }
+#else
+struct Pair {
+    v128_t v;
+};
+inline Pair pair_load(const double* p) { return {wasm_v128_load(p)}; }
+inline Pair pair_set(double x) { return {wasm_f64x2_splat(x)}; }
+inline Pair operator+(Pair a, Pair b) { return {wasm_f64x2_add(a.v, b.v)}; }
+inline Pair operator-(Pair a, Pair b) { return {wasm_f64x2_sub(a.v, b.v)}; }
+inline Pair operator*(Pair a, Pair b) { return {wasm_f64x2_mul(a.v, b.v)}; }
+inline Pair pair_inverse_sqrt(Pair x) { return {wasm_f64x2_div(wasm_f64x2_splat(1.0), wasm_f64x2_sqrt(x.v))}; }
+inline double pair_sum(Pair x) { return wasm_f64x2_extract_lane(x.v, 0) + wasm_f64x2_extract_lane(x.v, 1); }
+#endif
+
+// Two sources per step: every quantity stays in a register and each of the k components keeps
+// its own accumulators, about 2.5 times faster than the array form below. The kernel's
+// 1 / (4 pi) is applied once at the end.
+template <int K>
+void point_sums(const double* sx, const double* sy, const double* sz, const double* const* w, Eigen::Index n,
+                const double* p, bool with_jacobians, double* value, double* gx, double* gy, double* gz) {
+    const Pair px = pair_set(p[0]), py = pair_set(p[1]), pz = pair_set(p[2]);
+    Pair v[K], ax[K], ay[K], az[K];
+    for (int c = 0; c < K; ++c) v[c] = ax[c] = ay[c] = az[c] = pair_set(0.0);
+    Eigen::Index j = 0;
+    for (; j + 2 <= n; j += 2) {
+        const Pair dx = pair_load(sx + j) - px, dy = pair_load(sy + j) - py, dz = pair_load(sz + j) - pz;
+        const Pair inverse = pair_inverse_sqrt(dx * dx + dy * dy + dz * dz);
+        for (int c = 0; c < K; ++c) v[c] = v[c] + inverse * pair_load(w[c] + j);
+        if (!with_jacobians) continue;
+        const Pair cube = inverse * inverse * inverse;
+        for (int c = 0; c < K; ++c) {
+            const Pair g = cube * pair_load(w[c] + j);
+            ax[c] = ax[c] + dx * g;
+            ay[c] = ay[c] + dy * g;
+            az[c] = az[c] + dz * g;
+        }
+    }
+    for (int c = 0; c < K; ++c) {
+        value[c] = pair_sum(v[c]);
+        gx[c] = pair_sum(ax[c]);
+        gy[c] = pair_sum(ay[c]);
+        gz[c] = pair_sum(az[c]);
+    }
+    for (; j < n; ++j) {  // odd source count: the last one
+        const double dx = sx[j] - p[0], dy = sy[j] - p[1], dz = sz[j] - p[2];
+        const double inverse = 1.0 / std::sqrt(dx * dx + dy * dy + dz * dz), cube = inverse * inverse * inverse;
+        for (int c = 0; c < K; ++c) {
+            value[c] += inverse * w[c][j];
+            gx[c] += dx * cube * w[c][j];
+            gy[c] += dy * cube * w[c][j];
+            gz[c] += dz * cube * w[c][j];
+        }
+    }
+}
+#endif
+
+// Few components (a map, texture coordinates): one point at a time against all sources, the
+// sums reduced in registers. About 2.5 times faster than the matrix-product form for k = 3,
+// which pays for packing operands it then uses for only three columns. Without two-lane SIMD,
+// Eigen array expressions over source blocks that stay in L1.
 void evaluate_fused(const PointMatrix& s, const Eigen::MatrixXd& weights, const Eigen::Ref<const PointMatrix>& points,
                     Eigen::Index first, Eigen::Index last, bool with_jacobians, FieldEvaluation& out) {
     const Eigen::Index n = s.rows(), k = weights.cols();
-    Eigen::ArrayXd dx(kSourceBlock), dy(kSourceBlock), dz(kSourceBlock), r(kSourceBlock), kernel(kSourceBlock);
+#if defined(SMAP_VOLUME_PAIRS)
+    const double* w[kMaxFused] = {};
+    for (Eigen::Index c = 0; c < k; ++c) w[c] = weights.col(c).data();
+#else
+    Eigen::ArrayXd dx(kSourceBlock), dy(kSourceBlock), dz(kSourceBlock), r(kSourceBlock);
+#endif
     for (Eigen::Index i = first; i < last; ++i) {
-        const double px = points(i, 0), py = points(i, 1), pz = points(i, 2);
+        const double p[3] = {points(i, 0), points(i, 1), points(i, 2)};
         double value[kMaxFused] = {}, gx[kMaxFused] = {}, gy[kMaxFused] = {}, gz[kMaxFused] = {};
+#if defined(SMAP_VOLUME_PAIRS)
+        const double *sx = s.col(0).data(), *sy = s.col(1).data(), *sz = s.col(2).data();
+        switch (k) {
+            case 1: point_sums<1>(sx, sy, sz, w, n, p, with_jacobians, value, gx, gy, gz); break;
+            case 2: point_sums<2>(sx, sy, sz, w, n, p, with_jacobians, value, gx, gy, gz); break;
+            case 3: point_sums<3>(sx, sy, sz, w, n, p, with_jacobians, value, gx, gy, gz); break;
+            default: point_sums<4>(sx, sy, sz, w, n, p, with_jacobians, value, gx, gy, gz); break;
+        }
+#else
         for (Eigen::Index j0 = 0; j0 < n; j0 += kSourceBlock) {
             const Eigen::Index sc = std::min(kSourceBlock, n - j0);
-            auto x = dx.head(sc), y = dy.head(sc), z = dz.head(sc), inverse = r.head(sc), kv = kernel.head(sc);
-            x = s.col(0).segment(j0, sc).array() - px;
-            y = s.col(1).segment(j0, sc).array() - py;
-            z = s.col(2).segment(j0, sc).array() - pz;
+            auto x = dx.head(sc), y = dy.head(sc), z = dz.head(sc), inverse = r.head(sc);
+            x = s.col(0).segment(j0, sc).array() - p[0];
+            y = s.col(1).segment(j0, sc).array() - p[1];
+            z = s.col(2).segment(j0, sc).array() - p[2];
             inverse = (x.square() + y.square() + z.square()).rsqrt();
-            kv = kInverseFourPi * inverse;
-            for (Eigen::Index c = 0; c < k; ++c) value[c] += (kv * weights.col(c).segment(j0, sc).array()).sum();
+            for (Eigen::Index c = 0; c < k; ++c) value[c] += (inverse * weights.col(c).segment(j0, sc).array()).sum();
             if (!with_jacobians) continue;
-            inverse = kv * inverse.square();  // 1 / (4 pi r^3): multiplications, cheaper than a division
+            inverse = inverse.cube();  // 1 / r^3 by multiplications, cheaper than a division
             x *= inverse;
             y *= inverse;
             z *= inverse;
             for (Eigen::Index c = 0; c < k; ++c) {
-                const auto w = weights.col(c).segment(j0, sc).array();
-                gx[c] += (x * w).sum();
-                gy[c] += (y * w).sum();
-                gz[c] += (z * w).sum();
+                const auto wc = weights.col(c).segment(j0, sc).array();
+                gx[c] += (x * wc).sum();
+                gy[c] += (y * wc).sum();
+                gz[c] += (z * wc).sum();
             }
         }
+#endif
         for (Eigen::Index c = 0; c < k; ++c) {
-            out.values(i, c) = value[c];
+            out.values(i, c) = kInverseFourPi * value[c];
             if (with_jacobians) {
-                out.gradient[0](i, c) = gx[c];
-                out.gradient[1](i, c) = gy[c];
-                out.gradient[2](i, c) = gz[c];
+                out.gradient[0](i, c) = kInverseFourPi * gx[c];
+                out.gradient[1](i, c) = kInverseFourPi * gy[c];
+                out.gradient[2](i, c) = kInverseFourPi * gz[c];
             }
         }
     }

@@ -1,6 +1,7 @@
 #include "volume/least_squares.h"
 
 #include "core/error.h"
+#include "volume/messages.h"
 #include "volume/parallel.h"
 
 #include <Eigen/SVD>
@@ -155,9 +156,9 @@ LeastSquares::LeastSquares(MatrixXd a, const LeastSquaresOptions& options, const
 
     s.scale.resize(n);
     for (int j = 0; j < n; ++j) {
+        // A zero column stays as it is; the rank check below counts it out.
         const double norm = a.col(j).norm();
-        if (!(norm > 0.0)) fail(SMAP_ERROR_RANK_DEFICIENT, "least squares: column " + std::to_string(j) + " is zero (rank < " + std::to_string(n) + ")");
-        s.scale(j) = 1.0 / norm;
+        s.scale(j) = norm > 0.0 ? 1.0 / norm : 1.0;
         a.col(j) *= s.scale(j);
     }
     progress.report(0.0);
@@ -166,8 +167,8 @@ LeastSquares::LeastSquares(MatrixXd a, const LeastSquaresOptions& options, const
         fail(SMAP_ERROR_RANK_DEFICIENT,
              "the MFS coefficient matrix (" + std::to_string(m) + " x " + std::to_string(n) +
                  ") is rank deficient: numerical rank " + std::to_string(rank) + " of " + std::to_string(n) +
-                 " at tolerance " + std::to_string(tolerance) + " (condition number about " +
-                 std::to_string(condition) +
+                 " at tolerance " + message_number(tolerance) + " (condition number about " +
+                 message_number(condition) +
                  "); use fewer source points, a larger offset, or allow rank-deficient solutions");
     };
 

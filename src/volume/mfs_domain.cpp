@@ -1,6 +1,7 @@
 #include "volume/mfs_domain.h"
 
 #include "core/error.h"
+#include "volume/messages.h"
 #include "volume/parallel.h"
 
 #include <algorithm>
@@ -29,13 +30,13 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }
 
 std::string point_text(const Vec3& p) {
-    return "(" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " + std::to_string(p.z()) + ")";
+    return "(" + message_number(p.x()) + ", " + message_number(p.y()) + ", " + message_number(p.z()) + ")";
 }
 
 void check_ratio(double value, const char* name, bool allow_zero) {
     if (!std::isfinite(value) || value < 0.0 || (!allow_zero && value == 0.0))
         fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(name) + " must be " + (allow_zero ? ">= 0" : "> 0") +
-                                              " and finite, got " + std::to_string(value));
+                                              " and finite, got " + message_number(value));
 }
 
 Eigen::SparseMatrix<double> interpolation_matrix(const std::vector<SurfaceSample>& samples, const Mesh& mesh) {
@@ -99,7 +100,7 @@ std::vector<Vec3> place_on_offset(const Solid& solid, const OffsetSurface& offse
                                   int threads) {
     const Mesh& surface = offset.mesh;
     if (surface.faces.empty())
-        fail(SMAP_ERROR_NUMERICAL, "the offset surface at distance " + std::to_string(offset.distance) + " is empty");
+        fail(SMAP_ERROR_NUMERICAL, "the offset surface at distance " + message_number(offset.distance) + " is empty");
     const int components = offset.component_count;
     std::vector<double> vertex_share(static_cast<size_t>(components), 0.0), area_share(static_cast<size_t>(components), 0.0);
     {
@@ -247,7 +248,7 @@ MfsDomain::MfsDomain(const Mesh& boundary, const MfsOptions& options, const Prog
             fail(SMAP_ERROR_NON_FINITE_COORDINATE, "source point " + std::to_string(i) + " is not finite");
         if (winding[i] > 0.5)
             fail(SMAP_ERROR_BAD_GEOMETRY, "source point " + std::to_string(i) + " at " + point_text(sources[i]) +
-                                              " lies inside the solid (winding number " + std::to_string(winding[i]) +
+                                              " lies inside the solid (winding number " + message_number(winding[i]) +
                                               "); sources must be outside M1");
         if (!(distance[i] > 1e-9 * solid_.size()))
             fail(SMAP_ERROR_BAD_GEOMETRY, "source point " + std::to_string(i) + " at " + point_text(sources[i]) +

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "mesh/implicit_surface.h"
+#include "volume/messages.h"
 
 #include <cmath>
 #include <numeric>
@@ -50,8 +51,8 @@ OffsetSurface offset_surface(const Solid& solid, double distance, const Progress
     const double cells = std::ceil((hi - lo).maxCoeff() / out.cell_size);
     if (cells > max_cells)
         fail(SMAP_ERROR_INVALID_ARGUMENT,
-             "offset distance " + std::to_string(distance) + " is too small for the model (size " +
-                 std::to_string(solid.size()) + "): the offset grid would need " + std::to_string(int64_t(cells)) +
+             "offset distance " + message_number(distance) + " is too small for the model (size " +
+                 message_number(solid.size()) + "): the offset grid would need " + std::to_string(int64_t(cells)) +
                  " cells along an axis, more than the limit of " + std::to_string(max_cells));
     const OffsetField field(solid, distance, distance + 2.0 * out.cell_size);
     out.mesh = polygonize(field, lo, hi, out.cell_size, progress);

@@ -35,9 +35,9 @@ inline int resolve_threads(int requested) {
 template <class Body>
 void parallel_for(std::ptrdiff_t count, int threads, std::ptrdiff_t min_chunk, Body&& body) {
     if (count <= 0) return;
+#ifndef __EMSCRIPTEN__
     const std::ptrdiff_t max_workers = std::max<std::ptrdiff_t>(1, count / std::max<std::ptrdiff_t>(1, min_chunk));
     const int workers = int(std::min<std::ptrdiff_t>(std::max(1, threads), max_workers));
-#ifndef __EMSCRIPTEN__
     if (workers > 1) {
         std::vector<std::thread> pool;
         std::vector<std::exception_ptr> errors(static_cast<size_t>(workers));
@@ -60,6 +60,9 @@ void parallel_for(std::ptrdiff_t count, int threads, std::ptrdiff_t min_chunk, B
             if (error) std::rethrow_exception(error);
         return;
     }
+#else
+    (void)threads;
+    (void)min_chunk;
 #endif
     body(std::ptrdiff_t(0), count);
 }

@@ -92,7 +92,10 @@ void check_rejected(const Arrays& a, smap_status expected, const std::vector<std
     CHECK(s == expected);
     for (const auto& f : fragments) CHECK_MESSAGE(contains(message, f), "missing '" << f << "'");
     CHECK(out == kSentinel);
-    CHECK(std::memcmp(copy.positions.data(), a.positions.data(), a.positions.size() * sizeof(double)) == 0);
+    // Bitwise, so that NaN coordinates compare equal to themselves.
+    REQUIRE(copy.positions.size() == a.positions.size());
+    if (!a.positions.empty())
+        CHECK(std::memcmp(copy.positions.data(), a.positions.data(), a.positions.size() * sizeof(double)) == 0);
     CHECK(copy.triangles == a.triangles);
 }
 

@@ -14,64 +14,7 @@ WORK=$(mktemp -d "${TMPDIR:-/tmp}/smap-cli-test-XXXXXX")
 trap 'rm -rf "$WORK"' EXIT
 cd "$WORK" || exit 1
 
-failures=0
-checks=0
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
-
-# run EXPECTED_STATUS ARGS...: runs smap, keeps stdout/stderr in out.txt/err.txt.
-run() {
-    local expected=$1
-    shift
-    checks=$((checks + 1))
-    "$SMAP" "$@" >out.txt 2>err.txt
-    local status=$?
-    if [ "$status" -ne "$expected" ]; then
-        fail "smap $* exited $status, expected $expected; stderr: $(cat err.txt)"
-        return 1
-    fi
-    if [ "$expected" -ne 0 ]; then
-        local lines
-        lines=$(wc -l <err.txt)
-        [ "$lines" -eq 1 ] || fail "smap $* wrote $lines lines on stderr, expected one: $(cat err.txt)"
-    fi
-    return 0
-}
-
-# json_check 'PYTHON EXPRESSION over r' ...: the JSON on out.txt must satisfy each expression
-# (one Python process for all of them; each failing expression is reported).
-json_check() {
-    checks=$((checks + $#))
-    local failed
-    failed=$("$PYTHON" - "$@" <<'EOF'
-import json, sys
-try:
-    r = json.load(open("out.txt"))
-except ValueError as e:
-    print("stdout is not JSON (%s)" % e)
-    sys.exit(0)
-for expression in sys.argv[1:]:
-    try:
-        ok = eval(expression, {"r": r})
-    except Exception:
-        ok = False
-    if not ok:
-        print(expression)
-EOF
-)
-    if [ -n "$failed" ]; then
-        while IFS= read -r line; do fail "JSON check failed: $line"; done <<<"$failed"
-        echo "  on: $(head -c 2000 out.txt)" >&2
-    fi
-}
-
-expect_stdout() {
-    checks=$((checks + 1))
-    grep -Eq "$1" out.txt || fail "stdout lacks /$1/: $(cat out.txt)"
-}
-expect_stderr() {
-    checks=$((checks + 1))
-    grep -Eq "$1" err.txt || fail "stderr lacks /$1/: $(cat err.txt)"
-}
+source "$ROOT/tests/cli/cli_lib.sh"
 
 # --- inputs ----------------------------------------------------------------------------------
 cat >tetra.obj <<'EOF'

@@ -14,12 +14,6 @@ using smap::test::nearest_vertex;
 
 namespace {
 
-std::vector<Vec2> planar(const Mesh& m) {
-    std::vector<Vec2> p;
-    for (const Vec3& q : m.positions) p.push_back(q.head<2>());
-    return p;
-}
-
 DiskMapResult map_disk(const Mesh& m, DiskMethod method, int marker, int direction) {
     const Connectivity c(m);
     DiskMapOptions o;

@@ -1,4 +1,4 @@
-// Small meshes built by hand for the io tests, with coordinates that are exact in binary
+// Small meshes built by hand for the io tests, and the checks they share. Coordinates are exact in binary
 // (multiples of 1/8), so every format, float or double, text or binary, can store them exactly.
 #pragma once
 

@@ -61,10 +61,11 @@ TEST_CASE("each_crafted_bad_file_yields_its_own_status_and_a_message") {
         {"malformed.obj", SMAP_ERROR_PARSE},
         {"lines_mode.gltf", SMAP_ERROR_UNSUPPORTED_FORMAT},
     };
-    for (const auto& [file, status] : expected) {
+    for (const auto& entry : expected) {
+        const std::string& file = entry.first;  // not a structured binding: CAPTURE's lambda needs a variable
         CAPTURE(file);
         std::string message;
-        CHECK(load_and_prepare(test::source_path("tests/data/bad/" + file), message) == status);
+        CHECK(load_and_prepare(test::source_path("tests/data/bad/" + file), message) == entry.second);
         CHECK(!message.empty());
     }
     std::string message;

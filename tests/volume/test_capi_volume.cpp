@@ -10,6 +10,7 @@
 
 #include <smap.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -172,6 +173,41 @@ TEST_CASE("C ABI: volmap entry points refuse bad handles, NULL pointers, short b
     double twice[12] = {3, 0, 0, 0, 3, 0, 0, 0, 3, 3, 0, 0};
     CHECK(smap_volmap_create_with_sources(ball.mesh, twice, 4, &o, nullptr, nullptr, &map) == SMAP_ERROR_RANK_DEFICIENT);
     CHECK(std::string(smap_last_error()).find("rank 3 of 4") != std::string::npos);
+}
+
+TEST_CASE("C ABI: a surface map from the boundary gives the volmap its boundary condition") {
+    Ball ball, small(1);
+    smap_mesh* big = nullptr;  // the ball scaled by 2: same connectivity, other geometry
+    std::vector<double> doubled(ball.positions);
+    for (double& x : doubled) x *= 2.0;
+    std::vector<int32_t> triangles;
+    size_t triangle_count = 0;
+    REQUIRE(smap_mesh_triangle_count(ball.mesh, &triangle_count) == SMAP_OK);
+    triangles.resize(3 * triangle_count);
+    REQUIRE(smap_mesh_copy_triangles(ball.mesh, triangles.data(), triangles.size()) == SMAP_OK);
+    REQUIRE(smap_mesh_create(doubled.data(), ball.vertices, triangles.data(), triangle_count, nullptr, &big) == SMAP_OK);
+    smap_map* surface = nullptr;
+    REQUIRE(smap_map_create_genus0(ball.mesh, big, nullptr, nullptr, nullptr, &surface) == SMAP_OK);
+    smap_volmap_options o = far_options();
+    smap_volmap* map = nullptr;
+    REQUIRE(smap_volmap_create(ball.mesh, &o, nullptr, nullptr, &map) == SMAP_OK);
+    REQUIRE(smap_volmap_solve_surface_map(map, surface) == SMAP_OK);
+    // The boundary condition is the map's image of every vertex, whatever the map is.
+    std::vector<double> images(ball.positions.size()), mapped(ball.positions.size());
+    REQUIRE(smap_map_copy_image_positions(surface, images.data(), images.size()) == SMAP_OK);
+    REQUIRE(smap_volmap_evaluate(map, ball.positions.data(), ball.vertices, mapped.data(), mapped.size(), nullptr, 0) ==
+            SMAP_OK);
+    double error = 0.0;
+    for (size_t i = 0; i < images.size(); ++i) error = std::max(error, std::abs(mapped[i] - images[i]));
+    CHECK(error < 0.05);  // the fit at the vertices of a 162-vertex boundary
+    smap_map* other = nullptr;  // a map from another mesh
+    REQUIRE(smap_map_create_genus0(small.mesh, big, nullptr, nullptr, nullptr, &other) == SMAP_OK);
+    CHECK(smap_volmap_solve_surface_map(map, other) == SMAP_ERROR_SIZE_MISMATCH);
+    CHECK(smap_volmap_solve_surface_map(map, nullptr) == SMAP_ERROR_INVALID_HANDLE);
+    smap_map_destroy(other);
+    smap_map_destroy(surface);
+    smap_mesh_destroy(big);
+    smap_volmap_destroy(map);
 }
 
 TEST_CASE("C ABI: sequences, slices, sample clouds, remeshing and transfer") {

@@ -4,6 +4,8 @@
 // with its rank (or, when allowed, solved in the minimum-norm sense).
 #include <doctest.h>
 
+#include "volume_fixtures.h"
+
 #include "volume/least_squares.h"
 
 #include <Eigen/SVD>
@@ -14,6 +16,7 @@
 
 using namespace smap;
 using namespace smap::volume;
+using smap::test::volume::status_of;
 
 namespace {
 
@@ -31,16 +34,6 @@ Eigen::MatrixXd matrix_with_condition(int m, int n, double condition, unsigned s
 
 Eigen::MatrixXd reference_solution(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
     return Eigen::BDCSVD<Eigen::MatrixXd>(a, Eigen::ComputeThinU | Eigen::ComputeThinV).solve(b);
-}
-
-smap_status status_of(const std::function<void()>& body, std::string* message = nullptr) {
-    try {
-        body();
-    } catch (const Error& e) {
-        if (message) *message = e.what();
-        return e.status();
-    }
-    return SMAP_OK;
 }
 
 }  // namespace

@@ -23,17 +23,6 @@ using namespace smap::test::volume;
 
 namespace {
 
-
-smap_status status_of(const std::function<void()>& body, std::string* message = nullptr) {
-    try {
-        body();
-    } catch (const Error& e) {
-        if (message) *message = e.what();
-        return e.status();
-    }
-    return SMAP_OK;
-}
-
 MfsOptions options_with(double offset, double source_ratio = 0.6, double collocation_ratio = 0.8) {
     MfsOptions o;
     o.offset_ratio = offset;

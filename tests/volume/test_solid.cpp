@@ -22,16 +22,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-smap_status status_of(const std::function<void()>& body, std::string* message = nullptr) {
-    try {
-        body();
-    } catch (const Error& e) {
-        if (message) *message = e.what();
-        return e.status();
-    }
-    return SMAP_OK;
-}
-
 }  // namespace
 
 TEST_SUITE("volume") {

@@ -1,6 +1,7 @@
 // Shared solids, boundary conditions and interior samples for the volume tests.
 #pragma once
 
+#include "core/error.h"
 #include "mesh/mesh.h"
 #include "mesh/primitives.h"
 #include "volume/harmonic_field.h"
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <string>
 #include <utility>
 
 namespace smap::test::volume {
@@ -84,6 +86,17 @@ inline PointMatrix mapped_points(const PointMatrix& p, const std::function<Vec3(
     PointMatrix out(p.rows(), 3);
     for (Eigen::Index i = 0; i < p.rows(); ++i) out.row(i) = f(p.row(i).transpose()).transpose();
     return out;
+}
+
+// The status an Error thrown by body carries (SMAP_OK if none), and its message.
+inline smap_status status_of(const std::function<void()>& body, std::string* message = nullptr) {
+    try {
+        body();
+    } catch (const Error& e) {
+        if (message) *message = e.what();
+        return e.status();
+    }
+    return SMAP_OK;
 }
 
 // max |actual - expected| / max |expected| over all entries.

@@ -129,7 +129,9 @@ test('web demo maps the bundled sample and shows the transferred texture', { tim
     await page.setInputFiles('#source-file', { name: 'blob.glb', mimeType: 'model/gltf-binary', buffer: Buffer.from(blob) });
     await page.setInputFiles('#target-file', { name: 'torus.glb', mimeType: 'model/gltf-binary', buffer: await torusGlb() });
     await page.click('#run-files');
-    await page.waitForFunction(() => document.body.dataset.state === 'error', null, { timeout: 60000 });
+    // The page is still in the error state of the previous run: wait for the new message.
+    await page.waitForFunction(() => document.body.dataset.state === 'error' &&
+        !document.getElementById('error').textContent.includes('broken.glb'), null, { timeout: 60000 });
     const topologyMessage = await page.textContent('#error');
     console.log(`error shown for a torus target: ${topologyMessage.split('\n')[0]}`);
     assert.match(topologyMessage, /cannot be mapped yet/);

@@ -1,0 +1,142 @@
+// smap loops IN --kind homology|system|handle-tunnel -o LOOPS.json [--cut DISK.obj] [--mesh MESH.obj]
+// [--base-vertex V]: loops of a surface (src/topology).
+//
+//   homology       tree-cotree basis: 2g cycles (+ b - 1 boundary generators)
+//   system         greedy system of loops meeting only at the base vertex; --cut writes the
+//                  surface cut along them into one 4g-gon (sides and gluing in the JSON)
+//   handle-tunnel  g handle loops and the g tunnel loops paired with them
+//
+// The JSON lists each loop's vertex indices (first vertex repeated at the end), length and
+// kind. A system of loops may refine the mesh by edge splits: then the loops index the refined
+// mesh, which keeps the input's vertices first and in order; --mesh writes it (for the other
+// kinds it is the input mesh). A sphere or disk gives an empty list.
+#include "commands.h"
+#include "json_report.h"
+#include "mesh_input.h"
+
+#include "core/error.h"
+#include "io/io.h"
+#include "topology/topology.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace smap::cli {
+
+namespace {
+
+using namespace smap::topology;
+
+Json loop_json(const std::vector<int>& loop, double length, const char* kind) {
+    Json j;
+    j["kind"] = kind;
+    j["length"] = number_json(length);
+    j["vertices"] = loop;
+    return j;
+}
+
+int run_loops(const Args& arguments) {
+    Args args = arguments;
+    const MeshOptions mesh_options = take_mesh_options(args);
+    const std::string kind = take_option(args, "--kind", "system");
+    const std::string out = take_option(args, "-o");
+    const std::string cut_path = take_option(args, "--cut");
+    const std::string mesh_path = take_option(args, "--mesh");
+    const std::string base_text = take_option(args, "--base-vertex", "-1");
+    reject_unknown_options(args);
+    if (args.size() != 1) fail(SMAP_ERROR_INVALID_ARGUMENT, "expected one input file, got " + std::to_string(args.size()));
+    if (out.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, "missing -o LOOPS.json");
+    char* end = nullptr;
+    const long base = std::strtol(base_text.c_str(), &end, 10);
+    if (base_text.empty() || *end != '\0' || base < -1 || base > 2147483647L)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "--base-vertex needs a vertex index, got '" + base_text + "'");
+    if (kind != "homology" && kind != "system" && kind != "handle-tunnel")
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown --kind '" + kind + "' (homology, system, handle-tunnel)");
+    if (!cut_path.empty() && kind != "system")
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "--cut needs --kind system");
+    if (!cut_path.empty()) io::format_from_path(cut_path);
+    if (!mesh_path.empty()) io::format_from_path(mesh_path);
+    const std::string& in = args[0];
+    const Mesh input = load_valid_mesh(in, mesh_options);
+
+    ProgressBar bar("loops");
+    const Progress progress(&ProgressBar::callback, &bar);
+    Json report;
+    report["input"] = in;
+    report["kind"] = kind;
+    report["vertices"] = input.vertex_count();
+    report["faces"] = input.face_count();
+    Json loops = Json::array();
+    const Mesh* loop_mesh = &input;
+    SystemOfLoops system;
+    if (kind == "homology") {
+        HomologyOptions o;
+        o.root_vertex = int(base);
+        const HomologyBasis basis = homology_basis(input, o, progress);
+        report["genus"] = basis.genus;
+        report["boundary_loops"] = basis.boundary_count;
+        report["base_vertex"] = basis.root_vertex;
+        for (size_t i = 0; i < basis.cycles.size(); ++i)
+            loops.push_back(loop_json(basis.cycles[i], basis.lengths[i],
+                                      int(i) < basis.handle_cycle_count ? "homology" : "boundary"));
+    } else if (kind == "system") {
+        LoopOptions o;
+        o.base_vertex = int(base);
+        system = system_of_loops(input, o, progress.sub(0.0, cut_path.empty() ? 1.0 : 0.8));
+        loop_mesh = &system.mesh;
+        report["genus"] = system.genus;
+        report["base_vertex"] = system.base_vertex;
+        report["split_vertices"] = system.split_count;
+        for (size_t i = 0; i < system.loops.size(); ++i)
+            loops.push_back(loop_json(system.loops[i], system.lengths[i], "system"));
+    } else {
+        const HandleTunnelLoops ht = handle_tunnel_loops(input, {}, progress);
+        report["genus"] = ht.genus;
+        report["paired"] = ht.paired;
+        for (size_t i = 0; i < ht.handles.size(); ++i) loops.push_back(loop_json(ht.handles[i], ht.handle_lengths[i], "handle"));
+        for (size_t i = 0; i < ht.tunnels.size(); ++i) loops.push_back(loop_json(ht.tunnels[i], ht.tunnel_lengths[i], "tunnel"));
+    }
+    report["mesh_vertices"] = loop_mesh->vertex_count();
+    report["mesh_faces"] = loop_mesh->face_count();
+    report["loop_count"] = loops.size();
+    report["loops"] = loops;
+    if (!cut_path.empty()) {
+        if (system.loops.empty())
+            fail(SMAP_ERROR_WRONG_TOPOLOGY, "--cut: the surface has genus 0, there are no loops to cut along");
+        const DiskCut cut = cut_to_disk(system, progress.sub(0.8, 1.0));
+        io::save_mesh(cut.disk, cut_path);
+        Json c;
+        c["path"] = cut_path;
+        c["vertices"] = cut.disk.vertex_count();
+        c["disk_to_surface"] = cut.disk_to_surface;
+        c["boundary"] = cut.boundary;
+        c["corners"] = cut.corners;
+        Json sides = Json::array();
+        for (size_t s = 0; s < cut.corners.size(); ++s) {
+            Json side;
+            side["partner"] = cut.side_partner[s];
+            side["loop"] = cut.side_loop[s];
+            side["sign"] = cut.side_sign[s];
+            sides.push_back(side);
+        }
+        c["sides"] = sides;
+        report["cut"] = c;
+    }
+    if (!mesh_path.empty()) io::save_mesh(*loop_mesh, mesh_path);
+    write_json(report, out);
+    std::printf("loops %s -> %s: %s, genus %d, %zu loops\n", in.c_str(), out.c_str(), kind.c_str(),
+                report["genus"].get<int>(), loops.size());
+    return 0;
+}
+
+const Registrar loops_command({
+    "loops",
+    std::string("loops IN --kind homology|system|handle-tunnel -o LOOPS.json [--cut DISK.obj] [--mesh MESH.obj] "
+                "[--base-vertex V] ") + kMeshOptionsUsage,
+    "homology basis, system of loops (cut to a 4g-gon) or handle and tunnel loops, as vertex index lists",
+    run_loops,
+});
+
+}  // namespace
+
+}  // namespace smap::cli

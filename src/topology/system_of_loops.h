@@ -1,0 +1,64 @@
+// smap topology: the greedy optimal system of loops (dissertation 5.3.1; Erickson and
+// Whittlesey 2005) with the refinement that makes the loops meet only at the base point.
+//
+// On a closed orientable genus-g surface: a shortest-path tree T from the base vertex x; for
+// every edge e not in T its loop sigma(e) (tree path to one end, e, tree path back); a maximum
+// spanning tree T* of the dual of S \ T weighted by |sigma(e)|; the 2g edges neither in T nor
+// crossed by T* give the loops. On a mesh the tree paths of different loops share segments
+// (always near x, where all loops run together). The refinement pushes each later loop off
+// the earlier ones by splitting the edges it crosses, keeping it in its homotopy class, so the
+// returned loops are simple and pairwise disjoint except at x, and cutting along them gives
+// one topological 4g-gon (cut_to_disk.h). Splits only add vertices: the input's vertices come
+// first, in order, and the faces are the input's with split faces' halves appended (the
+// smap::split_edge convention).
+//
+// A sphere or a disk has no loops: the result is the input mesh, base_vertex chosen as usual
+// and no loops. Surfaces with boundary and genus > 0 give SMAP_ERROR_WRONG_TOPOLOGY (cut the
+// holes closed first, or use the tree-cotree basis, which handles them). Non-manifold or
+// non-orientable input gets the validation error of Connectivity.
+#pragma once
+
+#include "core/progress.h"
+#include "mesh/connectivity.h"
+#include "mesh/mesh.h"
+
+#include <string>
+#include <vector>
+
+namespace smap::topology {
+
+struct LoopOptions {
+    // The base point x. -1 picks the vertex of highest valence (lowest index among ties), since
+    // all 2g loops pass through it and a low valence forces more splits.
+    int base_vertex = -1;
+    // Run the refinement of 5.3.1 (on by default). Without it the loops are the raw greedy
+    // loops, which may share vertices and edges, and cut_to_disk refuses them.
+    bool separate_loops = true;
+};
+
+struct SystemOfLoops {
+    Mesh mesh;      // the surface the loops live on: the input's vertices first, in order,
+                    // vertices created by edge splits appended; faces: the input's in order, the
+                    // halves created by splits appended
+    int base_vertex = -1;
+    std::vector<std::vector<int>> loops;  // 2g closed vertex paths on `mesh`, front() == back() == base_vertex,
+                                          // pairwise meeting only at base_vertex
+    std::vector<double> lengths;          // Euclidean lengths on `mesh`
+    int genus = 0;
+    int split_count = 0;  // vertices added by the refinement
+};
+
+SystemOfLoops system_of_loops(const Mesh& surface, const LoopOptions& options = {}, const Progress& progress = {});
+
+// Steps 1-5 without the refinement, on a closed connected surface given by its connectivity and
+// an edge metric: the 2g raw greedy loops at `base` (closed vertex paths from and to base that
+// may share tree segments with each other and with themselves), shortest first. Cheap enough to
+// call from many base points (one Dijkstra, one sort of the edges).
+std::vector<std::vector<int>> greedy_loops(const Connectivity& connectivity, const std::vector<double>& edge_weights,
+                                           int base);
+
+// Checks the invariants above (closed, consecutive vertices joined by edges, simple, pairwise
+// disjoint except at the base) and returns a message naming the first violation, empty if none.
+std::string check_system_of_loops(const SystemOfLoops& system);
+
+}  // namespace smap::topology

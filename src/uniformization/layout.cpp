@@ -1,0 +1,239 @@
+#include "uniformization/layout.h"
+
+#include "core/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <string>
+
+namespace smap::uniformization {
+
+namespace {
+
+double model_distance(Geometry geometry, Complex z, Complex w) {
+    return geometry == Geometry::Euclidean ? std::abs(z - w) : disk_distance(z, w);
+}
+
+// The face whose vertices are farthest (in edge hops) from the boundary.
+int deepest_face(const Mesh& disk, const Connectivity& connectivity) {
+    std::vector<int> depth(size_t(disk.vertex_count()), -1);
+    std::deque<int> queue;
+    for (int v = 0; v < disk.vertex_count(); ++v)
+        if (connectivity.is_boundary_vertex(v)) {
+            depth[size_t(v)] = 0;
+            queue.push_back(v);
+        }
+    while (!queue.empty()) {
+        const int v = queue.front();
+        queue.pop_front();
+        connectivity.for_each_neighbor(v, [&](int w) {
+            if (depth[size_t(w)] < 0) {
+                depth[size_t(w)] = depth[size_t(v)] + 1;
+                queue.push_back(w);
+            }
+        });
+    }
+    int best = 0, best_depth = -1;
+    for (int f = 0; f < disk.face_count(); ++f) {
+        const Face& face = disk.faces[size_t(f)];
+        const int d = std::min({depth[size_t(face[0])], depth[size_t(face[1])], depth[size_t(face[2])]});
+        if (d > best_depth) best_depth = d, best = f;
+    }
+    return best;
+}
+
+}  // namespace
+
+std::vector<Complex> lay_out_disk(const Mesh& disk, const Connectivity& connectivity, Geometry geometry,
+                                  const std::vector<double>& halfedge_length, int start_face) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    std::vector<Complex> position(size_t(disk.vertex_count()), Complex(nan, nan));
+    std::vector<char> placed(size_t(disk.vertex_count()), 0), done(size_t(disk.face_count()), 0);
+    auto angle_at = [&](int f, int k) {
+        std::array<double, 3> angle;
+        triangle_angles(geometry, {halfedge_length[size_t(3 * f)], halfedge_length[size_t(3 * f + 1)],
+                                   halfedge_length[size_t(3 * f + 2)]}, angle);
+        return angle[size_t(k)];
+    };
+    auto put = [&](int v, Complex z) {
+        if (!placed[size_t(v)]) position[size_t(v)] = z, placed[size_t(v)] = 1;
+    };
+    const Face& first = disk.faces[size_t(start_face)];
+    const double l0 = halfedge_length[size_t(3 * start_face)];
+    put(first[0], 0.0);
+    put(first[1], geometry == Geometry::Euclidean ? l0 : disk_radius_of_distance(l0));
+    put(first[2], place_third_vertex(geometry, position[size_t(first[0])], position[size_t(first[1])],
+                                     halfedge_length[size_t(3 * start_face + 2)], angle_at(start_face, 0)));
+    done[size_t(start_face)] = 1;
+    std::deque<int> queue = {start_face};
+    while (!queue.empty()) {
+        const int f = queue.front();
+        queue.pop_front();
+        for (int k = 0; k < 3; ++k) {
+            const int twin = connectivity.opposite(3 * f + k);
+            if (twin < 0) continue;
+            const int g = Connectivity::face_of(twin);
+            if (done[size_t(g)]) continue;
+            // In g the shared edge runs A -> B with the third vertex C on its left.
+            const int A = connectivity.from(twin), B = connectivity.to(twin), C = connectivity.apex(twin);
+            const int corner_a = twin % 3;
+            const double b = halfedge_length[size_t(Connectivity::prev(twin))];  // C -> A
+            put(C, place_third_vertex(geometry, position[size_t(A)], position[size_t(B)], b, angle_at(g, corner_a)));
+            done[size_t(g)] = 1;
+            queue.push_back(g);
+        }
+    }
+    return position;
+}
+
+FundamentalDomain lay_out_fundamental_domain(const topology::DiskCut& cut, const UniformizationMetric& metric,
+                                             const Progress& progress) {
+    const Mesh& disk = cut.disk;
+    if (metric.halfedge_length.size() != 3 * disk.faces.size())
+        fail(SMAP_ERROR_SIZE_MISMATCH, "fundamental domain: the metric has " +
+                                           std::to_string(metric.halfedge_length.size() / 3) + " faces, the cut " +
+                                           std::to_string(disk.faces.size()));
+    if (metric.degenerate_faces > 0)
+        fail(SMAP_ERROR_NOT_CONVERGED, "fundamental domain: the metric has " + std::to_string(metric.degenerate_faces) +
+                                           " faces violating the triangle inequality");
+    const int sides = int(cut.corners.size());
+    if (sides < 4 || int(cut.side_partner.size()) != sides)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "fundamental domain: the cut has " + std::to_string(sides) + " corners and " +
+                                              std::to_string(cut.side_partner.size()) + " side pairs");
+    FundamentalDomain domain;
+    domain.geometry = metric.geometry;
+    domain.cut = cut;
+    const Connectivity connectivity(disk);
+    progress.report(0.0);
+    domain.position = lay_out_disk(disk, connectivity, metric.geometry, metric.halfedge_length,
+                                   deepest_face(disk, connectivity));
+    for (const Complex& z : domain.position)
+        if (!std::isfinite(z.real()) || !std::isfinite(z.imag()))
+            fail(SMAP_ERROR_WRONG_TOPOLOGY, "fundamental domain: the cut is not connected");
+    if (metric.geometry == Geometry::Hyperbolic) {
+        // Centre the polygon's corners around the origin: the deck transformations' matrices
+        // then have the smallest entries, and their products (the relation) lose least to
+        // rounding.
+        std::vector<Complex> corner_points;
+        for (int c : cut.corners) corner_points.push_back(domain.position[size_t(cut.boundary[size_t(c)])]);
+        const Moebius centring = Moebius::disk_recentre(disk_centroid(corner_points));
+        for (Complex& z : domain.position) z = centring(z);
+    }
+    progress.report(0.6);
+
+    for (int h = 0; h < connectivity.halfedge_count(); ++h) {
+        const double laid = model_distance(metric.geometry, domain.position[size_t(connectivity.from(h))],
+                                           domain.position[size_t(connectivity.to(h))]);
+        domain.edge_length_error = std::max(domain.edge_length_error, std::abs(laid - metric.halfedge_length[size_t(h)]));
+    }
+    for (const Complex& z : domain.position) domain.max_radius = std::max(domain.max_radius, std::abs(z));
+
+    // Sides of the boundary half-edges.
+    const int nb = int(cut.boundary.size());
+    domain.side_of_halfedge.assign(size_t(connectivity.halfedge_count()), -1);
+    for (int s = 0; s < sides; ++s) {
+        const int end = s + 1 < sides ? cut.corners[size_t(s + 1)] : cut.corners[0] + nb;
+        for (int i = cut.corners[size_t(s)]; i < end; ++i) {
+            const int v = cut.boundary[size_t(i % nb)], w = cut.boundary[size_t((i + 1) % nb)];
+            const int h = connectivity.vertex_halfedge(v);
+            if (h < 0 || !connectivity.is_boundary_halfedge(h) || connectivity.to(h) != w)
+                fail(SMAP_ERROR_INTERNAL, "fundamental domain: boundary vertices " + std::to_string(v) + ", " +
+                                              std::to_string(w) + " are not a boundary edge of the disk");
+            domain.side_of_halfedge[size_t(h)] = s;
+        }
+    }
+
+    // The closed surface's connectivity, for walking across the cut.
+    std::vector<Face> surface_faces = disk.faces;
+    int surface_vertices = 0;
+    for (Face& face : surface_faces)
+        for (int& v : face) {
+            v = cut.disk_to_surface[size_t(v)];
+            surface_vertices = std::max(surface_vertices, v + 1);
+        }
+    const Connectivity surface(surface_faces, surface_vertices);
+    domain.surface_opposite.resize(size_t(surface.halfedge_count()));
+    for (int h = 0; h < surface.halfedge_count(); ++h) domain.surface_opposite[size_t(h)] = surface.opposite(h);
+
+    // Deck transformations.
+    auto side_vertices = [&](int s) {
+        const int end = s + 1 < sides ? cut.corners[size_t(s + 1)] : cut.corners[0] + nb;
+        std::vector<int> out;
+        for (int i = cut.corners[size_t(s)]; i <= end; ++i) out.push_back(cut.boundary[size_t(i % nb)]);
+        return out;
+    };
+    domain.deck.resize(size_t(sides));
+    domain.side_gluing_error.assign(size_t(sides), 0.0);
+    for (int s = 0; s < sides; ++s) {
+        const std::vector<int> here = side_vertices(s), there = side_vertices(cut.side_partner[size_t(s)]);
+        if (here.size() != there.size())
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "fundamental domain: side " + std::to_string(s) + " has " +
+                                                  std::to_string(here.size()) + " vertices, its partner " +
+                                                  std::to_string(there.size()));
+        const size_t m = here.size() - 1;
+        for (size_t k = 0; k <= m; ++k)
+            if (cut.disk_to_surface[size_t(here[k])] != cut.disk_to_surface[size_t(there[m - k])])
+                fail(SMAP_ERROR_INVALID_ARGUMENT, "fundamental domain: side " + std::to_string(s) +
+                                                      " and its partner are not copies of one loop (vertex " +
+                                                      std::to_string(k) + ")");
+        const Complex p0 = domain.position[size_t(here.front())], p1 = domain.position[size_t(here.back())];
+        const Complex q0 = domain.position[size_t(there.back())], q1 = domain.position[size_t(there.front())];
+        const Moebius T = metric.geometry == Geometry::Euclidean ? Moebius::translation(p0 - q0)
+                                                                 : rigid_motion(metric.geometry, q0, q1, p0, p1);
+        domain.deck[size_t(s)] = T;
+        for (size_t k = 0; k <= m; ++k)
+            domain.side_gluing_error[size_t(s)] =
+                std::max(domain.side_gluing_error[size_t(s)],
+                         std::abs(T(domain.position[size_t(there[m - k])]) - domain.position[size_t(here[k])]));
+    }
+
+    // The relation around the base point.
+    Moebius product;
+    int k = 0;
+    do {
+        domain.relation_order.push_back(k);
+        product = product * domain.deck[size_t(k)];
+        k = (cut.side_partner[size_t(k)] + 1) % sides;
+    } while (k != 0 && int(domain.relation_order.size()) <= sides);
+    if (int(domain.relation_order.size()) != sides)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "fundamental domain: the corners are not one vertex cycle (" +
+                                              std::to_string(domain.relation_order.size()) + " of " +
+                                              std::to_string(sides) + ")");
+    domain.relation_error = product.distance(Moebius::identity());
+    progress.report(1.0);
+    return domain;
+}
+
+Complex domain_point(const FundamentalDomain& domain, int face, const std::array<double, 3>& w) {
+    if (face < 0 || face >= domain.cut.disk.face_count())
+        fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, "domain point: face " + std::to_string(face) + " out of range");
+    const Face& f = domain.cut.disk.faces[size_t(face)];
+    return barycentric_point(domain.geometry,
+                             {domain.position[size_t(f[0])], domain.position[size_t(f[1])], domain.position[size_t(f[2])]}, w);
+}
+
+Complex cover_position(const FundamentalDomain& domain, const CoverPoint& point) {
+    return point.copy(domain_point(domain, point.face, point.barycentric));
+}
+
+CoverFace cross_edge(const FundamentalDomain& domain, int face, int corner, const Moebius& copy) {
+    if (face < 0 || face >= domain.cut.disk.face_count() || corner < 0 || corner > 2)
+        fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, "cross edge: face " + std::to_string(face) + " corner " +
+                                                std::to_string(corner) + " out of range");
+    const int h = 3 * face + corner;
+    CoverFace next;
+    next.face = Connectivity::face_of(domain.surface_opposite[size_t(h)]);
+    const int side = domain.side_of_halfedge[size_t(h)];
+    next.copy = side < 0 ? copy : copy * domain.deck[size_t(side)];
+    return next;
+}
+
+Complex to_neighbouring_copy(const FundamentalDomain& domain, int side, Complex z) {
+    if (side < 0 || side >= domain.side_count())
+        fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, "side " + std::to_string(side) + " out of range");
+    return domain.deck[size_t(side)](z);
+}
+
+}  // namespace smap::uniformization

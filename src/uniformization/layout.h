@@ -1,0 +1,89 @@
+// smap uniformization: the fundamental domain of a uniformized surface, its deck
+// transformations and point location in the universal cover (dissertation 5.3.2, 5.4, 5.5).
+//
+// The surface is cut along a system of loops into a topological 4g-gon (topology/cut_to_disk.h)
+// and the disk is laid out isometrically, face by face across interior edges, with the
+// uniformization metric's edge lengths: in the plane for flat metrics, in the Poincare disk for
+// hyperbolic ones (third vertices placed after moving the shared edge to the origin by a disk
+// isometry, where hyperbolic placement is exact and well conditioned). The layout is started
+// from the face deepest inside the disk so that the domain sits around the origin, where the
+// Poincare model is most accurate.
+//
+// Side s of the polygon is glued to side_partner[s]; the deck transformation T_s is the rigid
+// motion taking the partner side onto side s, so T_s(P) is the copy of the domain P across side
+// s and T_{partner(s)} = T_s^{-1}. Flat: T_s is the translation between the sides' base-point
+// corners (the holonomy of a flat torus has no rotation, so the gluing error measures the whole
+// layout error); hyperbolic: the disk isometry matching the two corner pairs. Going around the
+// base point, sides k_0 = 0, k_{j+1} = partner(k_j) + 1, the product T_{k_0} T_{k_1} ... of the
+// 4g transformations is the identity: the one relation of the surface group, in boundary order.
+#pragma once
+
+#include "core/progress.h"
+#include "mesh/connectivity.h"
+#include "mesh/mesh.h"
+#include "topology/cut_to_disk.h"
+#include "uniformization/poincare_disk.h"
+#include "uniformization/ricci_flow.h"
+
+#include <array>
+#include <vector>
+
+namespace smap::uniformization {
+
+struct FundamentalDomain {
+    Geometry geometry = Geometry::Euclidean;
+    topology::DiskCut cut;                 // the polygon (disk vertices index `position`)
+    std::vector<Complex> position;         // per disk vertex: the layout (plane or Poincare disk)
+    std::vector<int> side_of_halfedge;     // per disk half-edge: its side on the polygon boundary, -1 inside
+    std::vector<int> surface_opposite;     // per half-edge: the opposite half-edge on the closed surface
+    std::vector<Moebius> deck;             // per side s: T_s, partner side -> side s
+    std::vector<double> side_gluing_error; // per side: max |T_s(partner vertex) - vertex| (model coordinates)
+    std::vector<int> relation_order;       // k_0 .. k_{4g-1} as above
+    double relation_error = 0.0;           // |T_{k_0} ... T_{k_{4g-1}} - identity| (matrix entries)
+    double edge_length_error = 0.0;        // max |layout length - metric length| over disk edges
+    double max_radius = 0.0;               // hyperbolic: largest |z| of the layout
+
+    int side_count() const { return int(deck.size()); }
+};
+
+// Lays out `cut` with a metric computed on the cut's surface (SystemOfLoops::mesh: the
+// metric's half-edge h is disk half-edge h). Throws SMAP_ERROR_SIZE_MISMATCH if they disagree,
+// SMAP_ERROR_NOT_CONVERGED if the metric has degenerate faces.
+FundamentalDomain lay_out_fundamental_domain(const topology::DiskCut& cut, const UniformizationMetric& metric,
+                                             const Progress& progress = {});
+
+// Isometric layout of a topological disk (or any simply connected face set) from per-half-edge
+// lengths, breadth first across interior edges from start_face, whose corner 0 goes to the
+// origin and corner 1 onto the positive real axis. Returns per-vertex positions; vertices of
+// faces not reached stay NaN.
+std::vector<Complex> lay_out_disk(const Mesh& disk, const Connectivity& connectivity, Geometry geometry,
+                                  const std::vector<double>& halfedge_length, int start_face);
+
+// ---- Point location in the universal cover ----
+
+// Position of the point with barycentric coordinates w in face f of the domain (Klein-model
+// barycentric coordinates in the hyperbolic case, see poincare_disk.h).
+Complex domain_point(const FundamentalDomain& domain, int face, const std::array<double, 3>& w);
+
+// A point of the universal cover: a point of the domain, in the copy copy(P) of the domain.
+struct CoverPoint {
+    int face = -1;
+    std::array<double, 3> barycentric = {1.0 / 3, 1.0 / 3, 1.0 / 3};
+    Moebius copy;  // identity: the domain itself
+};
+Complex cover_position(const FundamentalDomain& domain, const CoverPoint& point);
+
+// The face across edge `corner` (corner k to k + 1) of face `face` in copy `copy` of the domain:
+// the surface's neighbouring face and the copy in which it is adjacent. Inside the domain the
+// copy is unchanged; across side s of the cut it becomes copy * T_s.
+struct CoverFace {
+    int face = -1;
+    Moebius copy;
+};
+CoverFace cross_edge(const FundamentalDomain& domain, int face, int corner, const Moebius& copy);
+
+// Moves a position from the domain P into its neighbouring copy T_s(P) across side s
+// (and, with T_{partner(s)}, back).
+Complex to_neighbouring_copy(const FundamentalDomain& domain, int side, Complex z);
+
+}  // namespace smap::uniformization

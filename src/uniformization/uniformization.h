@@ -1,0 +1,18 @@
+// smap uniformization: flat and hyperbolic uniformization of closed surfaces of genus >= 1
+// (dissertation 5.2.1, 5.2.4, 5.4, 5.5.1).
+//
+//   poincare_disk.h  the plane and the Poincare disk: Moebius rigid motions, hyperbolic
+//                    distance, triangle placement, Klein-model barycentric points
+//   ricci_flow.h     the uniformization metric: discrete conformal vertex scaling solved by
+//                    Newton's method (or the gradient flow du/dt = -K, for comparison)
+//   layout.h         the fundamental 4g-gon laid out isometrically, its deck transformations
+//                    and the group relation, point location in the universal cover
+//   charts.h         local isometric charts of disk face sets, recentred at a point
+//   uniformize.h     the pipeline: loops, metric, cut, layout
+#pragma once
+
+#include "uniformization/charts.h"
+#include "uniformization/layout.h"
+#include "uniformization/poincare_disk.h"
+#include "uniformization/ricci_flow.h"
+#include "uniformization/uniformize.h"

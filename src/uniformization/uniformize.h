@@ -1,0 +1,34 @@
+// smap uniformization: the whole pipeline for one closed surface of genus >= 1: the system of
+// loops (topology module), the uniformization metric on the surface the loops live on, the cut
+// into a 4g-gon and its isometric layout with deck transformations.
+#pragma once
+
+#include "core/progress.h"
+#include "mesh/mesh.h"
+#include "topology/system_of_loops.h"
+#include "uniformization/layout.h"
+#include "uniformization/ricci_flow.h"
+
+namespace smap::uniformization {
+
+struct UniformizeOptions {
+    UniformizeOptions() { metric.polish_steps = 1; }  // see MetricOptions::polish_steps
+    MetricOptions metric;
+    topology::LoopOptions loops;
+    // Not converged: with false (the default) the pipeline throws SMAP_ERROR_NOT_CONVERGED naming
+    // the residual; with true it lays out the best metric anyway (if it has no degenerate face).
+    bool accept_unconverged = false;
+};
+
+struct Uniformization {
+    topology::SystemOfLoops loops;  // loops.mesh is the surface everything below refers to
+    UniformizationMetric metric;    // on loops.mesh
+    FundamentalDomain domain;       // its cut and layout
+    double seconds = 0.0;
+};
+
+// Genus 0: SMAP_ERROR_WRONG_TOPOLOGY pointing to the sphere map; boundary: WRONG_TOPOLOGY;
+// invalid meshes: the validation error.
+Uniformization uniformize(const Mesh& surface, const UniformizeOptions& options = {}, const Progress& progress = {});
+
+}  // namespace smap::uniformization

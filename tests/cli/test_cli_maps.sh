@@ -1,0 +1,134 @@
+#!/usr/bin/env bash
+# The mapping commands as a user meets them: `param` (disk, sphere, annulus) keeps vertex and face
+# order and reports the analytic modulus, `transfer`, `map` and `morph` run the bundled genus-0
+# pair and write what they promise, `volmap` maps points, and wrong topology is one line on
+# stderr with exit status 1.
+#
+#   tests/cli/test_cli_maps.sh PATH/TO/smap
+set -u
+SMAP=${1:?usage: test_cli_maps.sh PATH/TO/smap}
+case $SMAP in /*) ;; *) SMAP=$PWD/$SMAP ;; esac
+[ -x "$SMAP" ] || { echo "test_cli_maps.sh: $SMAP is not an executable" >&2; exit 1; }
+PYTHON=${PYTHON:-python3}
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/smap-cli-maps-XXXXXX")
+trap 'rm -rf "$WORK"' EXIT
+cd "$WORK" || exit 1
+source "$ROOT/tests/cli/cli_lib.sh"
+
+# count_lines PREFIX FILE: lines of an OBJ starting with PREFIX and a space.
+count_lines() { grep -c "^$1 " "$2"; }
+
+expect_same_counts() {  # IN OUT: same v and f lines, in the same order of faces
+    checks=$((checks + 1))
+    [ "$(count_lines v "$1")" -eq "$(count_lines v "$2")" ] || fail "$2 has another vertex count than $1"
+    checks=$((checks + 1))
+    [ "$(count_lines f "$1")" -eq "$(count_lines f "$2")" ] || fail "$2 has another face count than $1"
+}
+
+# --- param ------------------------------------------------------------------------------------
+run 0 generate annulus annulus.obj --inner-radius 0.5 --outer-radius 2 --resolution 48
+if run 0 param annulus annulus.obj -o annulus_param.obj --report annulus.json; then
+    expect_same_counts annulus.obj annulus_param.obj
+    checks=$((checks + 1))
+    [ "$(count_lines vt annulus_param.obj)" -gt 0 ] || fail "the annulus layout has no vt lines"
+    # The planar annulus 0.5 <= |z| <= 2 has conformal modulus exactly 4 (the polygonal boundaries
+    # of this coarse mesh cost about 0.4%; the doctest suite checks convergence).
+    json_file_check annulus.json 'abs(r["modulus"] - 4) < 0.02' 'r["distortion"]["flipped"] == 0' \
+        'r["distortion"]["bijective"] is True' 'r["vertices"] > 0'
+fi
+run 0 generate cylinder cylinder.obj --radius 1 --height 2 --resolution 64
+if run 0 param annulus cylinder.obj -o cylinder_param.obj --report cylinder.json; then
+    # An open cylinder of radius 1 and height 2 is conformal to 1 <= |z| <= e^2.
+    json_file_check cylinder.json 'abs(r["modulus"] / 7.38905609893065 - 1) < 3e-3'
+fi
+
+run 0 generate disk disk.obj --resolution 24
+for method in fast double-cover harmonic; do
+    if run 0 param disk disk.obj -o "disk_$method.obj" --method "$method" --report "disk_$method.json"; then
+        expect_same_counts disk.obj "disk_$method.obj"
+        json_file_check "disk_$method.json" 'r["distortion"]["flipped"] == 0' 'r["distortion"]["bijective"] is True'
+    fi
+done
+
+run 0 generate ellipsoid ellipsoid.obj --resolution 24
+for method in fast heat-flow; do
+    if run 0 param sphere ellipsoid.obj -o "sphere_$method.obj" --method "$method" --report "sphere_$method.json"; then
+        expect_same_counts ellipsoid.obj "sphere_$method.obj"
+        json_file_check "sphere_$method.json" 'r["distortion"]["flipped"] == 0' 'r["distortion"]["mean_dilatation"] < 1.1'
+        checks=$((checks + 1))
+        "$PYTHON" - "sphere_$method.obj" <<'PY' || fail "sphere_$method.obj: vertices are not on the unit sphere"
+import math, sys
+radii = [math.sqrt(sum(float(t) ** 2 for t in line.split()[1:4])) for line in open(sys.argv[1]) if line.startswith("v ")]
+sys.exit(0 if radii and max(abs(r - 1) for r in radii) < 1e-6 else 1)
+PY
+    fi
+done
+
+# Wrong topology: one line naming what was found.
+run 0 generate torus torus.obj --resolution 24
+run 1 param disk torus.obj -o x.obj && expect_stderr 'genus|closed|boundar'
+run 1 param sphere torus.obj -o x.obj && expect_stderr 'genus 1'
+run 1 param annulus disk.obj -o x.obj && expect_stderr 'boundar'
+run 2 param cube disk.obj -o x.obj
+
+# --- transfer, map, morph on the bundled pair --------------------------------------------------
+src="$ROOT/data/checker_sphere.glb" tgt="$ROOT/data/blob.glb" landmarks="$ROOT/data/checker_sphere_to_blob.landmarks.json"
+if run 0 transfer "$src" "$tgt" --landmarks "$landmarks" -o transfer.glb --report transfer.json --preview preview.png; then
+    json_file_check transfer.json 'r["quality"]["flipped_triangles"] == 0' 'r["quality"]["bijective"] is True' \
+        'r["alignment"]["landmarks"] >= 3' 'r["quality"]["round_trip_error"] < 1e-6'
+    checks=$((checks + 1))
+    [ "$(head -c 4 transfer.glb)" = glTF ] || fail "transfer.glb is not a GLB"
+    checks=$((checks + 1))
+    [ "$(head -c 4 preview.png | tail -c 3)" = PNG ] || fail "preview.png is not a PNG"
+fi
+if run 0 transfer "$src" "$tgt" -o baked.glb --bake 64; then
+    checks=$((checks + 1))
+    [ -s baked.glb ] || fail "--bake wrote nothing"
+fi
+if run 0 map "$src" "$tgt" -o map.json --report map_report.json; then
+    json_file_check map_report.json 'r["quality"]["flipped_triangles"] == 0'
+    checks=$((checks + 1))
+    [ -s map.json ] || fail "map wrote no table"
+fi
+if run 0 morph "$src" "$tgt" -o morph.glb --frames 3; then
+    checks=$((checks + 1))
+    [ "$(head -c 4 morph.glb)" = glTF ] || fail "morph.glb is not a GLB"
+fi
+run 1 transfer "$src" torus.obj -o x.glb && expect_stderr 'genus'
+
+# Every GLB the commands wrote passes the Khronos validator (when npm ci has installed it).
+if [ -d "$ROOT/node_modules/gltf-validator" ]; then
+    checks=$((checks + 1))
+    node "$ROOT/tests/gltf_validate.mjs" transfer.glb baked.glb morph.glb || fail "the glTF validator rejected a GLB"
+fi
+
+# --- volmap -----------------------------------------------------------------------------------
+# The boundary map x -> 2x + (1, 0, 0) is affine, so its harmonic extension is the same map.
+run 0 generate icosphere ball.obj --resolution 3
+"$PYTHON" - <<'PY'
+out = open("ball2.obj", "w")
+for line in open("ball.obj"):
+    if line.startswith("v "):
+        x, y, z = (float(t) for t in line.split()[1:4])
+        out.write("v %.17g %.17g %.17g\n" % (2 * x + 1, 2 * y, 2 * z))
+    else:
+        out.write(line)
+open("points.xyz", "w").write("0 0 0\n0.2 -0.1 0.3\n-0.4 0.1 0\n")
+PY
+if run 0 volmap ball.obj ball2.obj --eval points.xyz -o mapped.xyz --report volmap.json; then
+    checks=$((checks + 1))
+    "$PYTHON" - <<'PY' || fail "volmap: interior points are not mapped by the affine map"
+import sys
+pts = [[float(t) for t in l.split()] for l in open("points.xyz")]
+out = [[float(t) for t in l.split()[:3]] for l in open("mapped.xyz")]
+err = max(abs(o[i] - (2 * p[i] + (1 if i == 0 else 0))) for p, o in zip(pts, out) for i in range(3))
+print("volmap affine error %.2e" % err)
+sys.exit(0 if len(out) == len(pts) and err < 1e-2 else 1)
+PY
+    json_file_check volmap.json 'r["energy"]["folded_samples"] == 0'
+fi
+run 1 volmap ball.obj torus.obj && expect_stderr 'vertices|vertex'
+
+echo "test_cli_maps.sh: $checks checks, $failures failures"
+[ "$failures" -eq 0 ]

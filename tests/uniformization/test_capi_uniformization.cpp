@@ -1,0 +1,147 @@
+#include <smap.h>
+
+#include <doctest.h>
+
+#include <cmath>
+#include <complex>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct MeshHandle {
+    smap_mesh* mesh = nullptr;
+    ~MeshHandle() { smap_mesh_destroy(mesh); }
+};
+
+struct LayoutHandle {
+    smap_layout* layout = nullptr;
+    ~LayoutHandle() { smap_layout_destroy(layout); }
+};
+
+int cancel_at_once(void*, double) { return 1; }
+
+int count_calls(void* user, double) {
+    ++*static_cast<int*>(user);
+    return 0;
+}
+
+using Complex = std::complex<double>;
+
+Complex apply_moebius(const double* m, Complex z) {  // not "apply": ADL would find std::apply
+    const Complex a(m[0], m[1]), b(m[2], m[3]), c(m[4], m[5]), d(m[6], m[7]);
+    return (a * z + b) / (c * z + d);
+}
+
+}  // namespace
+
+TEST_SUITE("uniformization") {
+
+TEST_CASE("c_abi_uniformization_metric_of_a_genus_2_surface_has_area_4_pi") {
+    MeshHandle m;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_GENUS_G, 20, 2.0, 0.0, 0.0, &m.mesh) == SMAP_OK);
+    size_t n = 0, f = 0;
+    REQUIRE(smap_mesh_vertex_count(m.mesh, &n) == SMAP_OK);
+    REQUIRE(smap_mesh_triangle_count(m.mesh, &f) == SMAP_OK);
+    std::vector<double> u(n), lengths(3 * f);
+    smap_uniformization_info info;
+    int calls = 0;
+    REQUIRE(smap_uniformization_metric(m.mesh, nullptr, count_calls, &calls, u.data(), u.size(), lengths.data(),
+                                       lengths.size(), &info) == SMAP_OK);
+    CHECK(calls > 0);
+    CHECK(info.genus == 2);
+    CHECK(info.geometry == SMAP_GEOMETRY_HYPERBOLIC);
+    CHECK(info.converged == 1);
+    CHECK(info.residual <= 1e-10);
+    CHECK(info.total_area == doctest::Approx(4 * kPi).epsilon(1e-6));
+    // Small buffers and cancellation.
+    CHECK(smap_uniformization_metric(m.mesh, nullptr, nullptr, nullptr, u.data(), n - 1, nullptr, 0, nullptr) ==
+          SMAP_ERROR_BUFFER_TOO_SMALL);
+    CHECK(smap_uniformization_metric(m.mesh, nullptr, cancel_at_once, nullptr, u.data(), n, nullptr, 0, nullptr) ==
+          SMAP_ERROR_CANCELLED);
+    // Too few iterations: the best metric with NOT_CONVERGED.
+    smap_uniformization_options o;
+    REQUIRE(smap_uniformization_options_default(&o) == SMAP_OK);
+    CHECK(o.tolerance == 1e-10);
+    o.max_iterations = 1;
+    CHECK(smap_uniformization_metric(m.mesh, &o, nullptr, nullptr, u.data(), n, nullptr, 0, &info) == SMAP_ERROR_NOT_CONVERGED);
+    CHECK(info.converged == 0);
+    CHECK(info.iterations == 1);
+    CHECK(std::string(smap_last_error()).find("residual") != std::string::npos);
+}
+
+TEST_CASE("c_abi_uniformize_lays_out_a_torus_with_gluing_translations") {
+    MeshHandle m;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_TORUS, 32, 1.0, 0.4, 0.0, &m.mesh) == SMAP_OK);
+    LayoutHandle l;
+    REQUIRE(smap_uniformize(m.mesh, nullptr, nullptr, nullptr, &l.layout) == SMAP_OK);
+    smap_uniformization_info info;
+    REQUIRE(smap_layout_info(l.layout, &info) == SMAP_OK);
+    CHECK(info.genus == 1);
+    CHECK(info.geometry == SMAP_GEOMETRY_FLAT);
+    CHECK(info.side_count == 4);
+    CHECK(info.max_gluing_error < 1e-8);
+    CHECK(info.relation_error < 1e-8);
+    std::vector<double> corners(2 * info.side_count), deck(8 * info.side_count);
+    std::vector<int32_t> partners(info.side_count);
+    REQUIRE(smap_layout_copy_sides(l.layout, corners.data(), corners.size(), partners.data(), partners.size(), deck.data(),
+                                   deck.size()) == SMAP_OK);
+    // T_s takes the end of the partner side (its next corner) to the start of side s.
+    for (size_t s = 0; s < info.side_count; ++s) {
+        const size_t p = size_t(partners[s]), p_end = (p + 1) % info.side_count;
+        const Complex image = apply_moebius(&deck[8 * s], Complex(corners[2 * p_end], corners[2 * p_end + 1]));
+        CHECK(std::abs(image - Complex(corners[2 * s], corners[2 * s + 1])) < 1e-8);
+        CHECK(deck[8 * s + 4] == 0.0);  // c = 0: a translation
+    }
+    std::vector<double> uv(6 * info.face_count), xyz(3 * info.vertex_count), lengths(3 * info.face_count);
+    std::vector<int32_t> faces(3 * info.face_count);
+    REQUIRE(smap_layout_copy_corner_positions(l.layout, uv.data(), uv.size()) == SMAP_OK);
+    REQUIRE(smap_layout_copy_surface(l.layout, xyz.data(), xyz.size(), faces.data(), faces.size()) == SMAP_OK);
+    REQUIRE(smap_layout_copy_metric(l.layout, nullptr, 0, lengths.data(), lengths.size()) == SMAP_OK);
+    // The layout's triangles are congruent to the metric's.
+    double worst = 0.0;
+    for (size_t h = 0; h < 3 * info.face_count; ++h) {
+        const size_t f = h / 3, k = h % 3, k1 = (k + 1) % 3;
+        const double laid = std::hypot(uv[6 * f + 2 * k1] - uv[6 * f + 2 * k], uv[6 * f + 2 * k1 + 1] - uv[6 * f + 2 * k + 1]);
+        worst = std::max(worst, std::abs(laid - lengths[h]));
+    }
+    CHECK(worst < 1e-10);
+    // Edges on a side: their two layout copies differ by that side's translation.
+    std::vector<int32_t> edge_side(3 * info.face_count);
+    REQUIRE(smap_layout_copy_edge_sides(l.layout, edge_side.data(), edge_side.size()) == SMAP_OK);
+    size_t on_sides = 0;
+    for (int32_t s : edge_side) on_sides += s >= 0;
+    CHECK(on_sides > 0);
+    CHECK(on_sides % 2 == 0);  // every cut edge appears on a side and on its partner
+    const double w[3] = {1.0, 0.0, 0.0};
+    double at[2];
+    REQUIRE(smap_layout_locate(l.layout, 5, w, at) == SMAP_OK);
+    CHECK(at[0] == doctest::Approx(uv[30]));
+    CHECK(at[1] == doctest::Approx(uv[31]));
+    CHECK(smap_layout_locate(l.layout, int32_t(info.face_count), w, at) == SMAP_ERROR_INDEX_OUT_OF_RANGE);
+}
+
+TEST_CASE("c_abi_uniformize_refuses_genus_zero_and_stale_handles") {
+    MeshHandle sphere;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 2, 1.0, 0.0, 0.0, &sphere.mesh) == SMAP_OK);
+    smap_layout* layout = nullptr;
+    CHECK(smap_uniformize(sphere.mesh, nullptr, nullptr, nullptr, &layout) == SMAP_ERROR_WRONG_TOPOLOGY);
+    CHECK(layout == nullptr);
+    CHECK(std::string(smap_last_error()).find("sphere map") != std::string::npos);
+    smap_uniformization_info info;
+    CHECK(smap_layout_info(nullptr, &info) == SMAP_ERROR_INVALID_HANDLE);
+    MeshHandle torus;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_TORUS, 16, 1.0, 0.4, 0.0, &torus.mesh) == SMAP_OK);
+    REQUIRE(smap_uniformize(torus.mesh, nullptr, nullptr, nullptr, &layout) == SMAP_OK);
+    smap_layout_destroy(layout);
+    CHECK(smap_layout_info(layout, &info) == SMAP_ERROR_INVALID_HANDLE);
+    smap_layout_destroy(nullptr);
+    smap_uniformization_options o;
+    smap_uniformization_options_default(&o);
+    o.solver = 7;
+    CHECK(smap_uniformize(torus.mesh, &o, nullptr, nullptr, &layout) == SMAP_ERROR_INVALID_ARGUMENT);
+}
+
+}  // TEST_SUITE

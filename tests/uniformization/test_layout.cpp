@@ -1,0 +1,185 @@
+#include "mesh/geometry.h"
+#include "mesh/primitives.h"
+#include "uniformization/uniformization.h"
+
+#include <doctest.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace smap;
+using namespace smap::uniformization;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double max_gluing_error(const FundamentalDomain& d) {
+    return *std::max_element(d.side_gluing_error.begin(), d.side_gluing_error.end());
+}
+
+// Ratio of the shortest to the second shortest independent vector of the lattice spanned by
+// the deck translations (Gauss-Lagrange reduction), and the cosine of the angle between them.
+std::pair<double, double> reduced_lattice_shape(const FundamentalDomain& d) {
+    Complex a = d.deck[0].b / d.deck[0].d, b = 0.0;
+    for (int s = 1; s < d.side_count() && std::abs(b) == 0.0; ++s) {
+        const Complex t = d.deck[size_t(s)].b / d.deck[size_t(s)].d;
+        if (std::abs(std::imag(t * std::conj(a))) > 1e-9 * std::norm(a)) b = t;
+    }
+    REQUIRE(std::abs(b) > 0.0);
+    for (int round = 0; round < 100; ++round) {
+        if (std::abs(a) > std::abs(b)) std::swap(a, b);
+        const double m = std::round(std::real(b * std::conj(a)) / std::norm(a));
+        if (m == 0.0) break;
+        b -= m * a;
+    }
+    if (std::abs(a) > std::abs(b)) std::swap(a, b);
+    return {std::abs(a) / std::abs(b), std::real(a * std::conj(b)) / (std::abs(a) * std::abs(b))};
+}
+
+double torus_modulus_error(double R, double r, int resolution) {
+    const Uniformization u = uniformize(make_torus(R, r, resolution));
+    REQUIRE(u.metric.converged);
+    const double modulus = r / std::sqrt(R * R - r * r);
+    const double expected = std::min(modulus, 1.0 / modulus);
+    const auto shape = reduced_lattice_shape(u.domain);
+    CHECK(std::abs(shape.second) < 2e-3);  // rectangular
+    return std::abs(shape.first / expected - 1.0);
+}
+
+}  // namespace
+
+TEST_SUITE("uniformization") {
+
+TEST_CASE("uniformization_flat_torus_has_the_modulus_of_the_torus_of_revolution") {
+    for (auto Rr : {std::array<double, 2>{1.0, 0.5}, {1.0, 0.3}, {2.0, 1.2}}) {
+        const double coarse = torus_modulus_error(Rr[0], Rr[1], 64);
+        const double fine = torus_modulus_error(Rr[0], Rr[1], 128);
+        MESSAGE("R " << Rr[0] << " r " << Rr[1] << ": modulus relative error " << coarse << " (64), " << fine << " (128)");
+        CHECK(fine < 1e-3);
+        CHECK(fine < coarse);
+    }
+}
+
+TEST_CASE("uniformization_flat_layout_is_congruent_and_its_deck_translations_glue_the_sides") {
+    const Mesh torus = make_torus(1.0, 0.4, 40);
+    const Uniformization u = uniformize(torus);
+    const FundamentalDomain& d = u.domain;
+    CHECK(d.geometry == Geometry::Euclidean);
+    CHECK(d.side_count() == 4);
+    MESSAGE("flat: edge error " << d.edge_length_error << ", gluing " << max_gluing_error(d) << ", relation " << d.relation_error);
+    CHECK(d.edge_length_error < 1e-10);
+    CHECK(max_gluing_error(d) < 1e-8);
+    CHECK(d.relation_error < 1e-8);
+    for (int s = 0; s < 4; ++s) CHECK(d.deck[size_t(s)].distance(d.deck[size_t(d.cut.side_partner[size_t(s)])].inverse()) < 1e-8);
+}
+
+TEST_CASE("uniformization_hyperbolic_layout_glues_sides_by_disk_isometries_and_satisfies_the_relation") {
+    for (int g : {2, 3}) {
+        const Uniformization u = uniformize(make_genus_surface(g, 24));
+        const FundamentalDomain& d = u.domain;
+        INFO("genus " << g);
+        MESSAGE("genus " << g << ": " << u.metric.iterations << " iterations, edge error " << d.edge_length_error << ", gluing "
+                         << max_gluing_error(d) << ", relation " << d.relation_error << ", max |z| " << d.max_radius);
+        CHECK(d.geometry == Geometry::Hyperbolic);
+        CHECK(d.side_count() == 4 * g);
+        CHECK(d.max_radius < 1.0);
+        CHECK(d.edge_length_error < 1e-9);
+        CHECK(max_gluing_error(d) < 1e-8);
+        CHECK(d.relation_error < 1e-8);
+        CHECK(metric_area(u.loops.mesh, Geometry::Hyperbolic, u.metric.halfedge_length) ==
+              doctest::Approx(4 * kPi * (g - 1)).epsilon(1e-6));
+        for (const Moebius& T : d.deck) {
+            CHECK(T.disk_isometry_defect() < 1e-10);
+            // Deck transformations are hyperbolic (no fixed point inside): |trace| > 2.
+            CHECK(std::abs(T.a + T.d) > 2.0);
+        }
+    }
+}
+
+TEST_CASE("uniformization_walking_across_every_edge_meets_the_same_points_in_the_universal_cover") {
+    for (int g : {1, 2}) {
+        const Uniformization u = uniformize(g == 1 ? make_torus(1.0, 0.45, 30) : make_genus_surface(2, 20));
+        const FundamentalDomain& d = u.domain;
+        const Mesh& surface = u.loops.mesh;
+        double worst = 0.0;
+        int crossings = 0;
+        for (int f = 0; f < surface.face_count(); ++f)
+            for (int k = 0; k < 3; ++k) {
+                const CoverFace next = cross_edge(d, f, k, Moebius::identity());
+                if (!(next.copy.distance(Moebius::identity()) < 1e-12)) ++crossings;
+                // The shared edge's endpoints seen from both faces.
+                const int a = surface.faces[size_t(f)][size_t(k)], b = surface.faces[size_t(f)][size_t((k + 1) % 3)];
+                for (int corner = 0; corner < 3; ++corner) {
+                    const int v = surface.faces[size_t(next.face)][size_t(corner)];
+                    if (v != a && v != b) continue;
+                    std::array<double, 3> here = {0, 0, 0}, there = {0, 0, 0};
+                    here[size_t(v == a ? k : (k + 1) % 3)] = 1.0;
+                    there[size_t(corner)] = 1.0;
+                    const Complex p = cover_position(d, {f, here, Moebius::identity()});
+                    const Complex q = cover_position(d, {next.face, there, next.copy});
+                    worst = std::max(worst, std::abs(p - q));
+                }
+            }
+        MESSAGE("genus " << g << ": " << crossings << " half-edges cross the cut, worst mismatch " << worst);
+        CHECK(crossings > 0);
+        CHECK(worst < 1e-8);
+        // A point moved into the neighbouring copy and back returns.
+        const Complex z = domain_point(d, 0, {0.2, 0.3, 0.5});
+        const Complex there = to_neighbouring_copy(d, 0, z);
+        CHECK(std::abs(to_neighbouring_copy(d, d.cut.side_partner[0], there) - z) < 1e-10);
+    }
+}
+
+TEST_CASE("uniformization_isometric_inputs_give_the_same_closed_geodesic_lengths") {
+    // The translation length 2 acosh(|tr T| / 2) of a deck transformation is the length of the
+    // closed geodesic in its homotopy class: an invariant of the metric.
+    const Mesh surface = make_genus_surface(2, 20);
+    Mesh moved = surface;
+    const Eigen::Matrix3d rotation = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+    for (Vec3& p : moved.positions) p = 2.5 * (rotation * p) + Vec3(1, -2, 0.5);
+    const Uniformization a = uniformize(surface), b = uniformize(moved);
+    REQUIRE(a.domain.side_count() == b.domain.side_count());
+    for (int s = 0; s < a.domain.side_count(); ++s) {
+        const double la = 2 * std::acosh(std::abs(a.domain.deck[size_t(s)].a + a.domain.deck[size_t(s)].d) / 2);
+        const double lb = 2 * std::acosh(std::abs(b.domain.deck[size_t(s)].a + b.domain.deck[size_t(s)].d) / 2);
+        CHECK(la == doctest::Approx(lb).epsilon(1e-8));
+    }
+}
+
+TEST_CASE("uniformization_retriangulated_surface_has_the_same_shortest_geodesic_lengths") {
+    // Basis-independent invariants: the shortest translation lengths among the deck
+    // transformations and their products of two (words of length <= 2 in the generators and
+    // their inverses), which on these surfaces include the systole.
+    auto shortest = [](const FundamentalDomain& d) {
+        std::vector<double> lengths;
+        std::vector<Moebius> words = d.deck;
+        for (const Moebius& A : d.deck)
+            for (const Moebius& B : d.deck) words.push_back(A * B);
+        for (const Moebius& W : words) {
+            const double trace = std::abs(W.a + W.d);
+            if (trace > 2.0 + 1e-9) lengths.push_back(2 * std::acosh(trace / 2));
+        }
+        std::sort(lengths.begin(), lengths.end());
+        return lengths;
+    };
+    const auto coarse = shortest(uniformize(make_genus_surface(2, 40)).domain);
+    const auto fine = shortest(uniformize(make_genus_surface(2, 64)).domain);
+    MESSAGE("shortest closed geodesics: " << coarse[0] << " vs " << fine[0] << ", " << coarse[2] << " vs " << fine[2]);
+    CHECK(coarse[0] == doctest::Approx(fine[0]).epsilon(1e-2));
+    CHECK(coarse[2] == doctest::Approx(fine[2]).epsilon(1e-2));
+}
+
+TEST_CASE("uniformize_refuses_genus_zero_pointing_to_the_sphere_map") {
+    try {
+        uniformize(make_icosphere(1.0, 2));
+        FAIL("no error");
+    } catch (const Error& e) {
+        CHECK(e.status() == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(std::string(e.what()).find("sphere map") != std::string::npos);
+    }
+}
+
+}  // TEST_SUITE

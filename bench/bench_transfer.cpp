@@ -18,6 +18,7 @@
 #include "mesh/connectivity.h"
 #include "mesh/validation.h"
 #include "surfacemap/alignment.h"
+#include "surfacemap/genus0_map.h"
 #include "surfacemap/map_quality.h"
 #include "surfacemap/surface_map.h"
 
@@ -83,8 +84,9 @@ int main(int argc, char** argv) {
 
         conformal::SphereMapResult s1, s2;
         const Measurement spheres = measure([&] {
-            s1 = conformal::sphere_map(*source, Connectivity(*source));
-            s2 = conformal::sphere_map(*target, Connectivity(*target));
+            const surfacemap::Genus0Options defaults;  // the sphere method `smap transfer` uses
+            s1 = conformal::sphere_map(*source, Connectivity(*source), defaults.sphere);
+            s2 = conformal::sphere_map(*target, Connectivity(*target), defaults.sphere);
         });
         char text[160];
         std::snprintf(text, sizeof text, "residual %.1e / %.1e", s1.residual, s2.residual);

@@ -154,8 +154,10 @@ int run_param(const Args& arguments) {
         conformal::SphereMapOptions o;
         if (method == "heat-flow")
             o.method = conformal::SphereMethod::HeatFlow;
-        else if (!method.empty() && method != "fast")
-            fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown sphere method '" + method + "' (fast, heat-flow)");
+        else if (method == "fast")
+            o.method = conformal::SphereMethod::Fast;
+        else if (!method.empty() && method != "auto")
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown sphere method '" + method + "' (auto, fast, heat-flow)");
         if (marker >= 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "--marker is for disk and annulus maps");
         if (!tolerance_text.empty()) o.tolerance = parse_double(tolerance_text, "--tolerance");
         if (!iterations_text.empty()) o.max_iterations = parse_int(iterations_text, "--max-iterations");
@@ -192,7 +194,7 @@ int run_param(const Args& arguments) {
 const Registrar param_command({
     "param",
     std::string("param disk|sphere|annulus IN -o OUT [--method M] [--marker V] [--report R.json] ") + kMeshOptionsUsage,
-    "conformal map onto the disk (fast, double-cover, harmonic), sphere (fast, heat-flow) or annulus",
+    "conformal map onto the disk (fast, double-cover, harmonic), sphere (auto, fast, heat-flow) or annulus",
     run_param,
 });
 

@@ -13,7 +13,7 @@
 //       Writes SRC with its image on TGT as a glTF morph target (animated); with --frames N also
 //       N OBJ frames MORPH_000.obj ... beside it.
 //
-// All three also take --sphere-method fast|heat-flow and the mesh options of mesh_input.h. The
+// All three also take --sphere-method auto|fast|heat-flow and the mesh options of mesh_input.h. The
 // report (JSON) has the inputs, the alignment, the sphere maps, the map's quality figures
 // (surfacemap/map_quality.h), what the transfer did, and each stage's time in seconds.
 #include "commands.h"
@@ -56,9 +56,10 @@ int parse_int_option(const std::string& text, const char* name, int lo, int hi) 
 }
 
 conformal::SphereMethod parse_sphere_method(const std::string& text) {
-    if (text.empty() || text == "fast") return conformal::SphereMethod::Fast;
+    if (text.empty() || text == "auto") return conformal::SphereMethod::Auto;
+    if (text == "fast") return conformal::SphereMethod::Fast;
     if (text == "heat-flow") return conformal::SphereMethod::HeatFlow;
-    fail(SMAP_ERROR_INVALID_ARGUMENT, "--sphere-method must be fast or heat-flow, got '" + text + "'");
+    fail(SMAP_ERROR_INVALID_ARGUMENT, "--sphere-method must be auto, fast or heat-flow, got '" + text + "'");
 }
 
 // What every mapping command shares: the inputs, the map and the timings so far.
@@ -249,7 +250,7 @@ int run_morph(const Args& arguments) {
     return 0;
 }
 
-const std::string kCommon = "[--landmarks L.json] [--report R.json] [--sphere-method fast|heat-flow]";
+const std::string kCommon = "[--landmarks L.json] [--report R.json] [--sphere-method auto|fast|heat-flow]";
 
 const Registrar transfer_command({
     "transfer",

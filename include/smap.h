@@ -249,6 +249,8 @@ typedef enum smap_conformal_method {
     SMAP_DISK_DOUBLE_COVER = 1,  /* dissertation: double cover, spherical heat flow, stereographic projection */
     SMAP_SPHERE_FAST = 10,       /* puncture a face, conformal map to the plane, inverse stereographic, balance */
     SMAP_SPHERE_HEAT_FLOW = 11,  /* dissertation: Gauss map, tangential Laplacian flow, centring */
+    SMAP_SPHERE_AUTO = 12,       /* option only: heat flow (at most 100 steps), or the fast route where
+                                    the heat flow does not converge or flips a triangle */
     SMAP_ANNULUS_CONJUGATE = 20, /* harmonic function, conjugate through the period across a cut, exp */
     SMAP_HARMONIC_COTANGENT = 30,  /* fixed-boundary harmonic map, cotangent weights */
     SMAP_HARMONIC_MEAN_VALUE = 31, /* fixed-boundary harmonic map, mean-value weights */
@@ -281,7 +283,7 @@ typedef struct smap_disk_map_options {
 /* Sphere map onto the unit sphere, balanced (area-weighted centre of mass at the origin) or,
  * when markers[0] >= 0, with markers[k] sent to targets[3k .. 3k+2] (unit vectors). */
 typedef struct smap_sphere_map_options {
-    int32_t method;            /* SMAP_SPHERE_FAST or SMAP_SPHERE_HEAT_FLOW */
+    int32_t method;            /* SMAP_SPHERE_AUTO (default), SMAP_SPHERE_FAST or SMAP_SPHERE_HEAT_FLOW */
     double tolerance;          /* heat flow residual (default 1e-6) */
     int32_t max_iterations;    /* heat flow (default 1000) */
     double time_step;          /* heat flow implicit step, areas scaled to 4 pi; 0: default (10) */
@@ -341,9 +343,9 @@ SMAP_API smap_status smap_map_distortion(const smap_mesh* mesh, const double* im
  * for SMAP_LOOPS_SYSTEM, where the loops are pushed apart by edge splits; that mesh keeps the
  * input's vertices first and in order, appends the split vertices, and keeps the input's faces
  * first (split faces' other pieces appended). A sphere or disk gives an empty loop set, not an
- * error; non-manifold or non-orientable input gives the validation status; a closed surface is
- * needed for SMAP_LOOPS_SYSTEM (genus >= 1 with boundary: SMAP_ERROR_WRONG_TOPOLOGY) and for
- * SMAP_LOOPS_HANDLE_TUNNEL.
+ * error; non-manifold or non-orientable input gives the validation status. On a surface with
+ * holes the system of loops is that of the surface with its holes capped, traced off the
+ * boundary; handle and tunnel loops need a closed surface (else SMAP_ERROR_WRONG_TOPOLOGY).
  * ------------------------------------------------------------------------------------------- */
 
 typedef struct smap_loops smap_loops;
@@ -365,9 +367,9 @@ typedef enum smap_loop_role {
     SMAP_LOOP_ROLE_MAX_ENUM = 2147483647
 } smap_loop_role;
 
-/* base_vertex: root of the tree-cotree basis or base point of the system of loops; -1 chooses
- * (the first corner of face 0, resp. the vertex of highest valence). Ignored for handle and
- * tunnel loops. */
+/* base_vertex: root of the tree-cotree basis or base point of the system of loops (interior);
+ * -1 chooses (the first corner of face 0, resp. the interior vertex of highest valence).
+ * Ignored for handle and tunnel loops. */
 SMAP_API smap_status smap_loops_compute(const smap_mesh* mesh, int32_t kind, int32_t base_vertex,
                                         smap_progress_fn progress, void* user, smap_loops** out_loops);
 SMAP_API void smap_loops_destroy(smap_loops* loops);
@@ -393,7 +395,8 @@ SMAP_API smap_status smap_intersection_number(const smap_mesh* mesh, const int32
                                               const int32_t* b, size_t b_count, int32_t* out_number);
 
 /* Cuts the loop set's mesh along a system of loops (SMAP_LOOPS_SYSTEM only, else
- * SMAP_ERROR_INVALID_ARGUMENT) into one topological 4g-gon. The disk is returned as a new mesh
+ * SMAP_ERROR_INVALID_ARGUMENT) into one topological 4g-gon (holding the surface's holes, if
+ * any; SMAP_CUT_BOUNDARY is the polygon's loop). The disk is returned as a new mesh
  * handle (its face f is face f of the loop set's mesh, same corner order); the maps and the
  * polygon structure stay with the loop set, read with smap_loops_cut_count / _copy_cut. */
 SMAP_API smap_status smap_loops_cut_to_disk(smap_loops* loops, smap_progress_fn progress, void* user,
@@ -535,8 +538,9 @@ SMAP_API smap_status smap_layout_locate(const smap_layout* layout, int32_t face,
 typedef struct smap_map smap_map;
 
 typedef struct smap_map_options {
-    int sphere_method;         /* SMAP_SPHERE_FAST (or 0) or SMAP_SPHERE_HEAT_FLOW: the conformal
-                                  sphere maps the genus-0 construction uses */
+    int sphere_method;         /* SMAP_SPHERE_AUTO (or 0, the default), SMAP_SPHERE_FAST or
+                                  SMAP_SPHERE_HEAT_FLOW: the conformal sphere maps the genus-0
+                                  construction uses */
     double sphere_tolerance;   /* stopping tolerance of iterative sphere maps; 0 = default */
     int sphere_max_iterations; /* 0 = default */
     const int32_t* landmarks;  /* landmark_count pairs (source vertex, target vertex), or NULL */

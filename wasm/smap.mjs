@@ -553,7 +553,7 @@ function runConformalMap(smap, mesh, fnName, perVertex, optionsStruct, optionVal
 }
 
 const DISK_METHODS = { fast: 0, 'double-cover': 1 };
-const SPHERE_METHODS = { fast: 10, 'heat-flow': 11 };
+const SPHERE_METHODS = { auto: 12, fast: 10, 'heat-flow': 11 };  // the first is the default
 const HARMONIC_WEIGHTS = { automatic: 32, cotangent: 30, 'mean-value': 31 };
 
 function methodCode(table, value, what) {
@@ -686,14 +686,19 @@ export function createMapApi(smap) {
         }
 
         // Closed genus-0 source and target (smap.Mesh). options: landmarks [[s, t], ...],
-        // sphereMethod 'fast' | 'heat-flow'. onProgress(fraction) may return true to cancel.
+        // sphereMethod 'auto' (default) | 'fast' | 'heat-flow'. onProgress(fraction) may return true to cancel.
         static genus0(source, target, options = {}, onProgress) {
             const landmarks = (options.landmarks ?? []).flat();
             if (landmarks.length % 2 !== 0) {
                 throw new SmapError(constants.SMAP_ERROR_INVALID_ARGUMENT,
                     'landmarks must be [source_vertex, target_vertex] pairs', 'smap.mjs');
             }
-            const method = options.sphereMethod === 'heat-flow' ? constants.SMAP_SPHERE_HEAT_FLOW : constants.SMAP_SPHERE_FAST;
+            const methods = { auto: constants.SMAP_SPHERE_AUTO, fast: constants.SMAP_SPHERE_FAST, 'heat-flow': constants.SMAP_SPHERE_HEAT_FLOW };
+            const method = methods[options.sphereMethod ?? 'auto'];
+            if (method === undefined) {
+                throw new SmapError(constants.SMAP_ERROR_INVALID_ARGUMENT,
+                    `sphereMethod must be 'auto', 'fast' or 'heat-flow', got '${options.sphereMethod}'`, 'smap.mjs');
+            }
             return new SurfaceMap(newHandle((f, out) => {
                 const opts = f.inStruct(MAP_OPTIONS, {
                     sphereMethod: method, sphereTolerance: options.sphereTolerance ?? 0,

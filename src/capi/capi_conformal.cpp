@@ -82,7 +82,7 @@ SMAP_API smap_status smap_sphere_map_options_default(smap_sphere_map_options* op
         require_pointer(options, "options");
         const conformal::SphereMapOptions d;
         *options = smap_sphere_map_options{};
-        options->method = SMAP_SPHERE_FAST;
+        options->method = SMAP_SPHERE_AUTO;
         options->tolerance = d.tolerance;
         options->max_iterations = d.max_iterations;
         options->time_step = 0.0;
@@ -159,6 +159,8 @@ SMAP_API smap_status smap_sphere_map(const smap_mesh* mesh, const smap_sphere_ma
             s.method = conformal::SphereMethod::Fast;
         else if (o.method == SMAP_SPHERE_HEAT_FLOW)
             s.method = conformal::SphereMethod::HeatFlow;
+        else if (o.method == SMAP_SPHERE_AUTO)
+            s.method = conformal::SphereMethod::Auto;
         else
             fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere map method " + std::to_string(o.method) + " is not a sphere method");
         require_finite(o.tolerance, "options.tolerance");
@@ -177,7 +179,7 @@ SMAP_API smap_status smap_sphere_map(const smap_mesh* mesh, const smap_sphere_ma
         const conformal::SphereMapResult r = conformal::sphere_map(m.mesh, m.connectivity(), s, Progress(progress, user));
         smap_conformal_report rep = empty_report();
         rep.distortion = to_c(conformal::measure_distortion(m.mesh, m.connectivity(), r.positions).summary);
-        rep.method = o.method;
+        rep.method = r.method == "fast" ? SMAP_SPHERE_FAST : SMAP_SPHERE_HEAT_FLOW;  // the one that ran
         rep.iterations = r.iterations;
         rep.residual = r.residual;
         rep.converged = r.converged ? 1 : 0;

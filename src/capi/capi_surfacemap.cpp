@@ -105,7 +105,7 @@ extern "C" {
 SMAP_API smap_status smap_map_options_default(smap_map_options* options) {
     return guarded([&] {
         require_pointer(options, "options");
-        options->sphere_method = SMAP_SPHERE_FAST;
+        options->sphere_method = SMAP_SPHERE_AUTO;
         options->sphere_tolerance = 0.0;
         options->sphere_max_iterations = 0;
         options->landmarks = nullptr;
@@ -122,12 +122,15 @@ SMAP_API smap_status smap_map_create_genus0(const smap_mesh* source, const smap_
         require_pointer(out_map, "out_map");
         surfacemap::Genus0Options o;
         if (options) {
-            if (options->sphere_method == 0 || options->sphere_method == SMAP_SPHERE_FAST)
+            if (options->sphere_method == 0 || options->sphere_method == SMAP_SPHERE_AUTO)
+                o.sphere.method = conformal::SphereMethod::Auto;
+            else if (options->sphere_method == SMAP_SPHERE_FAST)
                 o.sphere.method = conformal::SphereMethod::Fast;
             else if (options->sphere_method == SMAP_SPHERE_HEAT_FLOW)
                 o.sphere.method = conformal::SphereMethod::HeatFlow;
             else
-                fail(SMAP_ERROR_INVALID_ARGUMENT, "options.sphere_method must be SMAP_SPHERE_FAST or SMAP_SPHERE_HEAT_FLOW");
+                fail(SMAP_ERROR_INVALID_ARGUMENT,
+                     "options.sphere_method must be SMAP_SPHERE_AUTO, SMAP_SPHERE_FAST or SMAP_SPHERE_HEAT_FLOW");
             if (options->sphere_tolerance != 0.0) {
                 if (!(options->sphere_tolerance > 0.0) || !std::isfinite(options->sphere_tolerance))
                     fail(SMAP_ERROR_INVALID_ARGUMENT, "options.sphere_tolerance must be positive");

@@ -267,8 +267,28 @@ SphereMapResult spherical_heat_flow(const Mesh& mesh, std::vector<Vec3> start, c
     return r;
 }
 
+int count_flipped_on_sphere(const Mesh& mesh, const std::vector<Vec3>& positions) {
+    int flipped = 0;
+    for (const Face& f : mesh.faces)
+        if (positions[size_t(f[0])].dot(positions[size_t(f[1])].cross(positions[size_t(f[2])])) <= 0.0) ++flipped;
+    return flipped;
+}
+
 SphereMapResult sphere_map(const Mesh& mesh, const Connectivity& c, const SphereMapOptions& o, const Progress& progress) {
     require_topology(mesh, c, 0, 0, "sphere map needs a closed genus-0 surface");
+    if (o.method == SphereMethod::Auto) {
+        SphereMapOptions heat = o;
+        heat.method = SphereMethod::HeatFlow;
+        heat.max_iterations = std::min(o.max_iterations, kAutoHeatFlowIterations);
+        SphereMapResult r = sphere_map(mesh, c, heat, progress.sub(0.0, 0.5));
+        if (r.converged && count_flipped_on_sphere(mesh, r.positions) == 0) {
+            progress.report(1.0);
+            return r;
+        }
+        SphereMapOptions fast = o;
+        fast.method = SphereMethod::Fast;
+        return sphere_map(mesh, c, fast, progress.sub(0.5, 1.0));
+    }
     if (!(o.tolerance > 0.0)) fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere map tolerance must be positive");
     if (o.max_iterations < 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere map max_iterations must be >= 0");
     if (!(o.time_step >= 0.0)) fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere map time step must be >= 0");

@@ -36,12 +36,18 @@ namespace smap::conformal {
 
 enum class SphereMethod {
     HeatFlow,  // dissertation: Gauss-map start, tangential Laplacian descent, centring, repeat
-    Fast       // puncture a face, conformal map of the disk to the plane, inverse stereographic
+    Fast,      // puncture a face, conformal map of the disk to the plane, inverse stereographic
                // projection, Moebius balancing
+    Auto       // the heat flow (at most kAutoHeatFlowIterations steps), and the fast route
+               // instead where it does not converge or leaves a flipped triangle. On smooth
+               // meshes the heat flow is both faster and more conformal (bench_conformal), but
+               // its Gauss-map start can fold on strongly non-convex shapes.
 };
 
+constexpr int kAutoHeatFlowIterations = 100;
+
 struct SphereMapOptions {
-    SphereMethod method = SphereMethod::Fast;
+    SphereMethod method = SphereMethod::Auto;
     double tolerance = 1e-6;    // stop when the tangential Laplacian residual falls below this
     int max_iterations = 1000;  // for iterative stages
     double time_step = 0.0;     // heat flow tau (areas scaled to 4 pi); 0: automatic (10)
@@ -57,8 +63,11 @@ struct SphereMapResult {
     double residual = 0.0;        // final tangential-Laplacian residual (method-specific scale)
     bool converged = true;        // false: best result after max_iterations (the C ABI reports
                                   // SMAP_ERROR_NOT_CONVERGED)
-    std::string method;           // "heat-flow" or "fast"
+    std::string method;           // "heat-flow" or "fast": the method that produced positions
 };
+
+// Image triangles whose orientation on the sphere is reversed or degenerate.
+int count_flipped_on_sphere(const Mesh& mesh, const std::vector<Vec3>& positions);
 
 SphereMapResult sphere_map(const Mesh& mesh, const Connectivity& connectivity, const SphereMapOptions& options = {},
                            const Progress& progress = {});

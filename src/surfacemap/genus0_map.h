@@ -19,6 +19,7 @@
 namespace smap::surfacemap {
 
 struct Genus0Options {
+    Genus0Options() { sphere.method = conformal::SphereMethod::Auto; }
     conformal::SphereMapOptions sphere;
     std::vector<Landmark> landmarks;
 };

@@ -42,13 +42,21 @@ DiskCut cut_to_disk(const SystemOfLoops& loops, const Progress& progress) {
     result.disk_to_surface = std::move(cut.vertex_to_original);
     const Connectivity disk_connectivity(result.disk);
     const TopologySummary summary = summarize_topology(result.disk, disk_connectivity);
-    if (summary.component_count != 1 || summary.boundary_loop_count != 1 || summary.euler_characteristic != 1)
+    // The surface's own holes survive the cut: one polygon plus them.
+    const int holes = summarize_topology(mesh, connectivity).boundary_loop_count;
+    if (summary.component_count != 1 || summary.boundary_loop_count != 1 + holes ||
+        summary.euler_characteristic != 1 - holes)
         fail(SMAP_ERROR_WRONG_TOPOLOGY,
              "cut_to_disk: cutting along the loops gives " + std::to_string(summary.component_count) +
                  " components, " + std::to_string(summary.boundary_loop_count) +
                  " boundary loops and Euler characteristic " + std::to_string(summary.euler_characteristic) +
-                 " instead of one disk (the loops are not independent in homology)");
-    std::vector<int> boundary = disk_connectivity.boundary_vertex_loops()[0];
+                 " instead of one disk" + (holes ? " with " + std::to_string(holes) + " holes" : std::string()) +
+                 " (the loops are not independent in homology)");
+    // The polygon is the boundary loop through the copies of the base point.
+    std::vector<int> boundary;
+    for (const std::vector<int>& loop : disk_connectivity.boundary_vertex_loops())
+        for (int v : loop)
+            if (result.disk_to_surface[size_t(v)] == loops.base_vertex) boundary = loop;
     size_t first = 0;
     while (first < boundary.size() && result.disk_to_surface[size_t(boundary[first])] != loops.base_vertex) ++first;
     result.boundary.assign(boundary.begin() + long(first), boundary.end());

@@ -9,6 +9,9 @@
 // the greedy system the sides need not be in canonical order a1 b1 a1^-1 b1^-1: side_partner
 // states the gluing whatever the order is.
 //
+// A surface with holes (b boundary loops) gives a disk with the same b holes: the polygon is the
+// boundary loop through the base copies, and `boundary` lists that loop only.
+//
 // Throws SMAP_ERROR_INVALID_ARGUMENT when the loops are not a system of loops
 // (check_system_of_loops fails) and SMAP_ERROR_WRONG_TOPOLOGY if the cut is not one disk (the
 // loops are not independent in homology).
@@ -23,7 +26,7 @@
 namespace smap::topology {
 
 struct DiskCut {
-    Mesh disk;                         // topological disk; disk face f is SystemOfLoops::mesh face f (same order, same corner order)
+    Mesh disk;                         // topological disk (with the surface's holes, if any); disk face f is SystemOfLoops::mesh face f (same order, same corner order)
     std::vector<int> disk_to_surface;  // disk vertex -> vertex of SystemOfLoops::mesh
     std::vector<int> boundary;         // disk boundary vertices in order, interior on the left, boundary[0] a base-point copy
     std::vector<int> corners;          // the 4g indices into `boundary` that are copies of the base point, increasing

@@ -38,6 +38,8 @@ public:
     const Connectivity& connectivity() const { return connectivity_; }
     int vertex_count() const { return int(positions_.size()); }
     int input_vertex_count() const { return input_vertex_count_; }
+    // The input face that face f lies in.
+    int face_origin(int f) const { return face_origin_[size_t(f)]; }
 
     // Splits every listed edge (vertex pairs joined by an edge; duplicates allowed) at its
     // midpoint and returns the new vertex of each entry. Throws SMAP_ERROR_INVALID_ARGUMENT for

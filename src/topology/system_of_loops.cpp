@@ -72,7 +72,7 @@ std::vector<int> wedge(const Connectivity& c, int v, int from, int to) {
 int default_base_vertex(const Connectivity& c) {
     int best = -1, best_valence = -1;
     for (int v = 0; v < c.vertex_count(); ++v) {
-        if (c.is_isolated(v)) continue;
+        if (c.is_isolated(v) || c.is_boundary_vertex(v)) continue;
         const int valence = c.valence(v);
         if (valence > best_valence) {
             best = v;
@@ -133,9 +133,10 @@ SystemOfLoops system_of_loops(const Mesh& surface, const LoopOptions& options, c
     SystemOfLoops result;
     result.genus = int(topology.genus);
     if (options.base_vertex >= 0) {
-        if (options.base_vertex >= surface.vertex_count() || input_connectivity.is_isolated(options.base_vertex))
+        if (options.base_vertex >= surface.vertex_count() || input_connectivity.is_isolated(options.base_vertex) ||
+            input_connectivity.is_boundary_vertex(options.base_vertex))
             fail(SMAP_ERROR_INVALID_ARGUMENT, "system_of_loops: base vertex " + std::to_string(options.base_vertex) +
-                                                  " is out of range or has no face");
+                                                  " is out of range, has no face or lies on the boundary");
         result.base_vertex = options.base_vertex;
     } else {
         result.base_vertex = default_base_vertex(input_connectivity);
@@ -144,32 +145,72 @@ SystemOfLoops system_of_loops(const Mesh& surface, const LoopOptions& options, c
         result.mesh = surface;
         return result;
     }
-    if (topology.boundary_loop_count > 0)
-        fail(SMAP_ERROR_WRONG_TOPOLOGY, "system_of_loops: the surface has " +
-                                            std::to_string(topology.boundary_loop_count) +
-                                            " boundary loops and genus " + std::to_string(result.genus) +
-                                            "; close the holes first or use the tree-cotree basis");
     const int base = result.base_vertex;
     const int loop_count = 2 * result.genus;
 
-    if (!options.separate_loops) {
-        result.loops = greedy_loops(input_connectivity, edge_lengths(surface, input_connectivity), base);
-        result.mesh = surface;
-        for (const auto& loop : result.loops) result.lengths.push_back(path_length(result.mesh, loop));
-        return result;
+    // Holes are capped by a cone over each boundary loop, so the greedy construction runs on a
+    // closed surface; the cones, the rims and their edges are made unattractive to the tree
+    // and the greedy edges (a weight beyond any path in the surface) and are blocked for every
+    // traced curve, so the loops stay inside the surface and off its boundary.
+    Mesh capped = surface;
+    std::vector<char> excluded(size_t(surface.vertex_count()), 0);
+    std::unordered_set<uint64_t> rim_edges;
+    const std::vector<std::vector<int>> holes = input_connectivity.boundary_vertex_loops();
+    for (const std::vector<int>& hole : holes) {
+        Vec3 centre = Vec3::Zero();
+        for (int v : hole) {
+            centre += surface.positions[size_t(v)];
+            excluded[size_t(v)] = 1;
+        }
+        const int cone = capped.vertex_count();
+        capped.positions.push_back(centre / double(hole.size()));
+        capped.vertex_attributes.append_copy(-1);
+        excluded.push_back(1);
+        for (size_t k = 0; k < hole.size(); ++k) {
+            const int a = hole[k], b = hole[(k + 1) % hole.size()];
+            capped.faces.push_back({b, a, cone});
+            for (int corner = 0; corner < 3; ++corner) capped.corner_attributes.append_copy(-1);
+            rim_edges.insert(edge_key(a, b));
+            rim_edges.insert(edge_key(a, cone));
+        }
     }
-    RefinableMesh refined(surface);
-    const Greedy greedy = greedy_edges(refined.connectivity(), refined.edge_lengths(), base);
+    RefinableMesh refined(capped);
+    std::vector<double> greedy_weights = refined.edge_lengths();
+    if (!holes.empty()) {
+        const double beyond = 1.0 + 2.0 * std::accumulate(greedy_weights.begin(), greedy_weights.end(), 0.0);
+        const Connectivity& c = refined.connectivity();
+        for (int e = 0; e < c.edge_count(); ++e) {
+            const int h = c.edge_halfedge(e);
+            if (rim_edges.count(edge_key(c.from(h), c.to(h)))) greedy_weights[size_t(e)] += beyond;
+        }
+    }
+    const Greedy greedy = greedy_edges(refined.connectivity(), greedy_weights, base);
     progress.report(0.2);
     if (int(greedy.edges.size()) != loop_count)
         fail(SMAP_ERROR_INTERNAL, "system_of_loops: found " + std::to_string(greedy.edges.size()) +
                                       " greedy edges for genus " + std::to_string(result.genus));
+
+    if (!options.separate_loops) {
+        // Tree paths never pass a cone (cones are leaves of the tree), so these loops index the input.
+        for (int e : greedy.edges) {
+            const int h = refined.connectivity().edge_halfedge(e);
+            std::vector<int> loop = greedy.tree.path_to(refined.connectivity().from(h));
+            const std::vector<int> back = greedy.tree.path_to(refined.connectivity().to(h));
+            loop.insert(loop.end(), back.rbegin(), back.rend());
+            result.lengths.push_back(path_length(surface, loop));
+            result.loops.push_back(std::move(loop));
+        }
+        result.mesh = surface;
+        return result;
+    }
 
     std::vector<int> ends_u, ends_v;
     for (int e : greedy.edges) {
         const int h = refined.connectivity().edge_halfedge(e);
         ends_u.push_back(refined.connectivity().from(h));
         ends_v.push_back(refined.connectivity().to(h));
+        if (rim_edges.count(edge_key(ends_u.back(), ends_v.back())))
+            fail(SMAP_ERROR_INTERNAL, "system_of_loops: a greedy edge lies on a hole's rim");
     }
     // The greedy cut graph G: the tree T' spanned by x and the ends of the e_i, and the e_i
     // split at their midpoints m_i.
@@ -189,6 +230,9 @@ SystemOfLoops system_of_loops(const Mesh& surface, const LoopOptions& options, c
         }
         on_g[size_t(mids[size_t(i)])] = 1;
     }
+    for (size_t v = 0; v < excluded.size(); ++v)
+        if (excluded[v]) on_g[v] = 1;
+    g_edges.insert(rim_edges.begin(), rim_edges.end());
 
     // G_c: shortest paths from a root far from G to both sides of every m_i, through vertices
     // off G. Where a side cannot be reached (G's vertices are joined by an edge across the
@@ -306,7 +350,10 @@ SystemOfLoops system_of_loops(const Mesh& surface, const LoopOptions& options, c
 
     // The chords, in boundary order, each a shortest path in what the earlier ones leave.
     std::vector<char> blocked = on_gc;
+    for (size_t v = 0; v < excluded.size(); ++v)
+        if (excluded[v]) blocked[v] = 1;
     std::unordered_set<uint64_t> protected_edges = gc_edges;
+    protected_edges.insert(rim_edges.begin(), rim_edges.end());
     std::vector<std::vector<int>> chord_u(static_cast<size_t>(loop_count)), chord_v(static_cast<size_t>(loop_count));
     const int max_rounds = 64;
     for (size_t t = 0; t < targets.size(); ++t) {
@@ -354,6 +401,33 @@ SystemOfLoops system_of_loops(const Mesh& surface, const LoopOptions& options, c
     }
 
     result.mesh = refined.to_mesh();
+    if (!holes.empty()) {
+        // Drop the caps: their faces (never split: all their edges are kept) and cones.
+        const int cones_begin = surface.vertex_count(), cone_count = int(holes.size());
+        std::vector<int> face_source, corner_source, vertex_source;
+        for (int f = 0; f < result.mesh.face_count(); ++f)
+            if (refined.face_origin(f) < surface.face_count()) {
+                face_source.push_back(f);
+                for (int k = 0; k < 3; ++k) corner_source.push_back(3 * f + k);
+            }
+        for (int v = 0; v < result.mesh.vertex_count(); ++v)
+            if (v < cones_begin || v >= cones_begin + cone_count) vertex_source.push_back(v);
+        auto renumber = [&](int v) { return v < cones_begin ? v : v - cone_count; };
+        Mesh stripped;
+        stripped.name = result.mesh.name;
+        stripped.base_color_texture = result.mesh.base_color_texture;
+        for (int v : vertex_source) stripped.positions.push_back(result.mesh.positions[size_t(v)]);
+        for (int f : face_source) {
+            const Face& face = result.mesh.faces[size_t(f)];
+            stripped.faces.push_back({renumber(face[0]), renumber(face[1]), renumber(face[2])});
+        }
+        stripped.vertex_attributes = result.mesh.vertex_attributes.gathered(vertex_source);
+        stripped.corner_attributes = result.mesh.corner_attributes.gathered(corner_source);
+        result.mesh = std::move(stripped);
+        for (auto* chords : {&chord_u, &chord_v})
+            for (auto& chord : *chords)
+                for (int& v : chord) v = renumber(v);
+    }
     for (int i = 0; i < loop_count; ++i) {
         std::vector<int> loop = chord_u[size_t(i)];
         const std::vector<int>& back = chord_v[size_t(i)];
@@ -367,6 +441,10 @@ SystemOfLoops system_of_loops(const Mesh& surface, const LoopOptions& options, c
 }
 
 std::vector<std::vector<int>> greedy_loops(const Connectivity& c, const std::vector<double>& edge_weights, int base) {
+    for (int h = 0; h < c.halfedge_count(); ++h)
+        if (c.is_boundary_halfedge(h))
+            fail(SMAP_ERROR_WRONG_TOPOLOGY, "greedy_loops: the surface has a boundary (edge " +
+                                                std::to_string(c.from(h)) + ", " + std::to_string(c.to(h)) + ")");
     const Greedy greedy = greedy_edges(c, edge_weights, base);
     std::vector<std::vector<int>> loops;
     for (int e : greedy.edges) {

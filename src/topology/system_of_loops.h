@@ -5,17 +5,24 @@
 // every edge e not in T its loop sigma(e) (tree path to one end, e, tree path back); a maximum
 // spanning tree T* of the dual of S \ T weighted by |sigma(e)|; the 2g edges neither in T nor
 // crossed by T* give the loops. On a mesh the tree paths of different loops share segments
-// (always near x, where all loops run together). The refinement pushes each later loop off
-// the earlier ones by splitting the edges it crosses, keeping it in its homotopy class, so the
-// returned loops are simple and pairwise disjoint except at x, and cutting along them gives
-// one topological 4g-gon (cut_to_disk.h). Splits only add vertices: the input's vertices come
-// first, in order, and the faces are the input's with split faces' halves appended (the
-// smap::split_edge convention).
+// (always near x, where all loops run together), and a loop's two tree paths share a tail. The
+// refinement (see system_of_loops.cpp for the argument) keeps every loop in its greedy homotopy
+// class and re-traces it as two chords of a disk from x, pairwise disjoint, splitting an edge
+// only where two traced curves would otherwise leave no room between them (the adaptive
+// bypassing of figures 27 and 28, also when x has low valence). The returned loops are simple
+// and pairwise disjoint except at x, and cutting along them gives one topological 4g-gon
+// (cut_to_disk.h). Splits only add vertices: the input's vertices come first, in order, and
+// the faces are the input's (a split face keeps its index for one piece) with the other pieces
+// appended.
 //
-// A sphere or a disk has no loops: the result is the input mesh, base_vertex chosen as usual
-// and no loops. Surfaces with boundary and genus > 0 give SMAP_ERROR_WRONG_TOPOLOGY (cut the
-// holes closed first, or use the tree-cotree basis, which handles them). Non-manifold or
-// non-orientable input gets the validation error of Connectivity.
+// Surfaces with holes: the 2g loops are a system of loops of the surface with its holes capped
+// (the greedy construction runs on cones over the boundary loops, made too long for any tree
+// path or greedy edge), traced inside the surface and off its boundary; cutting along them
+// leaves one 4g-gon with the b holes inside. The base vertex must be interior.
+//
+// A sphere or a disk (genus 0, with or without holes) has no loops: the result is the input
+// mesh, base_vertex chosen as usual and no loops. Non-manifold or non-orientable input gets the
+// validation error of Connectivity.
 #pragma once
 
 #include "core/progress.h"
@@ -28,7 +35,8 @@
 namespace smap::topology {
 
 struct LoopOptions {
-    // The base point x. -1 picks the vertex of highest valence (lowest index among ties), since
+    // The base point x (an interior vertex). -1 picks the interior vertex of highest valence
+    // (lowest index among ties), since
     // all 2g loops pass through it and a low valence forces more splits.
     int base_vertex = -1;
     // Run the refinement of 5.3.1 (on by default). Without it the loops are the raw greedy

@@ -61,7 +61,7 @@ std::vector<Complex> lay_out_disk(const Mesh& disk, const Connectivity& connecti
 
 // ---- Point location in the universal cover ----
 
-// Position of the point with barycentric coordinates w in face f of the domain (Klein-model
+// Position of the point with barycentric coordinates w in face f of the domain (hyperboloid-model
 // barycentric coordinates in the hyperbolic case, see poincare_disk.h).
 Complex domain_point(const FundamentalDomain& domain, int face, const std::array<double, 3>& w);
 

@@ -69,10 +69,6 @@ Complex place_third_vertex(Geometry geometry, Complex A, Complex B, double b, do
     return to_origin.inverse()(disk_radius_of_distance(b) * turn);
 }
 
-Complex poincare_to_klein(Complex z) { return 2.0 * z / (1.0 + std::norm(z)); }
-
-Complex klein_to_poincare(Complex k) { return k / (1.0 + std::sqrt(std::max(0.0, 1.0 - std::norm(k)))); }
-
 namespace {
 
 // Weighted sum of hyperboloid-model vectors (t, x, y) = (1 + |z|^2, 2 z) / (1 - |z|^2), projected

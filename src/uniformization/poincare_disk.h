@@ -65,8 +65,4 @@ Complex barycentric_point(Geometry geometry, const std::array<Complex, 3>& p, co
 // (so it commutes with isometries).
 Complex disk_centroid(const std::vector<Complex>& points);
 
-// Poincare <-> Klein model.
-Complex poincare_to_klein(Complex z);
-Complex klein_to_poincare(Complex k);
-
 }  // namespace smap::uniformization

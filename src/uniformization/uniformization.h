@@ -2,7 +2,7 @@
 // (dissertation 5.2.1, 5.2.4, 5.4, 5.5.1).
 //
 //   poincare_disk.h  the plane and the Poincare disk: Moebius rigid motions, hyperbolic
-//                    distance, triangle placement, Klein-model barycentric points
+//                    distance, triangle placement, barycentric points (hyperboloid model)
 //   ricci_flow.h     the uniformization metric: discrete conformal vertex scaling solved by
 //                    Newton's method (or the gradient flow du/dt = -K, for comparison)
 //   layout.h         the fundamental 4g-gon laid out isometrically, its deck transformations

@@ -103,6 +103,32 @@ if [ -d "$ROOT/node_modules/gltf-validator" ]; then
     node "$ROOT/tests/gltf_validate.mjs" transfer.glb baked.glb morph.glb || fail "the glTF validator rejected a GLB"
 fi
 
+# --- loops ------------------------------------------------------------------------------------
+run 0 generate genus genus2.obj --genus 2 --resolution 24
+if run 0 loops genus2.obj --kind system -o loops.json --cut disk2.obj --mesh loops_mesh.obj; then
+    json_file_check loops.json 'r["genus"] == 2 and r["loop_count"] == 4 and len(r["loops"]) == 4' \
+        'all(l["vertices"][0] == l["vertices"][-1] == r["base_vertex"] for l in r["loops"])' \
+        'all(l["length"] > 0 for l in r["loops"])' 'len(r["cut"]["corners"]) == 8' \
+        'sorted(s["partner"] for s in r["cut"]["sides"]) == list(range(8))' \
+        'all(r["cut"]["sides"][s["partner"]]["partner"] == i for i, s in enumerate(r["cut"]["sides"]))' \
+        'r["mesh_vertices"] >= r["vertices"]'
+    # The cut surface is one disk: Euler characteristic 1, one boundary loop.
+    if run 0 info disk2.obj --json; then
+        json_check 'r["euler_characteristic"] == 1 and r["boundary_loops"] == 1 and r["components"] == 1'
+    fi
+    # The mesh the loops live on keeps the input's vertices first.
+    checks=$((checks + 1))
+    cmp -s <(grep "^v " genus2.obj | head -n 100) <(grep "^v " loops_mesh.obj | head -n 100) ||
+        fail "loops --mesh reordered the input's vertices"
+fi
+if run 0 loops torus.obj --kind handle-tunnel -o handle_tunnel.json; then
+    json_file_check handle_tunnel.json 'sorted(l["kind"] for l in r["loops"]) == ["handle", "tunnel"]'
+fi
+if run 0 loops ellipsoid.obj --kind homology -o sphere_loops.json; then
+    json_file_check sphere_loops.json 'r["genus"] == 0 and r["loops"] == []'
+fi
+run 2 loops genus2.obj --kind pants -o x.json
+
 # --- volmap -----------------------------------------------------------------------------------
 # The boundary map x -> 2x + (1, 0, 0) is affine, so its harmonic extension is the same map.
 run 0 generate icosphere ball.obj --resolution 3

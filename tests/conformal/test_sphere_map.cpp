@@ -174,4 +174,32 @@ TEST_CASE("sphere_map_names_several_components") {
     }
 }
 
+TEST_CASE("auto_sphere_method_takes_the_heat_flow_and_falls_back_to_the_fast_route") {
+    const Mesh m = make_ellipsoid(1.0, 0.8, 0.6, 24);
+    const Connectivity c(m);
+    SphereMapOptions o;
+    o.method = SphereMethod::Auto;
+    const SphereMapResult heat = sphere_map(m, c, o);
+    CHECK(heat.method == "heat-flow");
+    CHECK(heat.converged);
+    CHECK(count_flipped_on_sphere(m, heat.positions) == 0);
+
+    // One heat-flow step cannot reach the tolerance, so the fast route answers instead.
+    o.max_iterations = 1;
+    o.tolerance = 1e-12;
+    const SphereMapResult fallback = sphere_map(m, c, o);
+    CHECK(fallback.method == "fast");
+    CHECK(fallback.converged);
+    CHECK(count_flipped_on_sphere(m, fallback.positions) == 0);
+    for (const Vec3& p : fallback.positions) CHECK(std::abs(p.norm() - 1.0) < 1e-12);
+}
+
+TEST_CASE("count_flipped_on_sphere_sees_a_reflected_map") {
+    const Mesh m = make_icosphere(1.0, 2);
+    std::vector<Vec3> mirrored = m.positions;
+    CHECK(count_flipped_on_sphere(m, mirrored) == 0);
+    for (Vec3& p : mirrored) p.x() = -p.x();
+    CHECK(count_flipped_on_sphere(m, mirrored) == m.face_count());
+}
+
 }  // TEST_SUITE

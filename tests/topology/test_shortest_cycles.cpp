@@ -240,3 +240,32 @@ TEST_CASE("topology_slicing_a_torus_along_its_handle_loop_gives_a_cylinder_that_
 }
 
 }  // TEST_SUITE
+
+TEST_SUITE("topology") {
+
+TEST_CASE("topology_shortest_paths_between_boundaries_and_from_a_point_to_a_loop_follow_the_tube") {
+    // A straight tube of radius 1 and height 4: the ends are 4 apart along a generator, and a
+    // vertex at height z is z from the bottom end. The rings are staggered by half a step and
+    // one equilateral height apart, so an edge path along a generator zigzags: every edge of
+    // length s rises s sqrt(3) / 2, and the shortest edge path is exactly 2 / sqrt(3) longer.
+    const Mesh tube = make_cylinder(1.0, 4.0, 64);
+    const Connectivity c(tube);
+    const int bottom = boundary_by(tube, c, [](const Vec3& p) { return p.z(); });
+    const int top = boundary_by(tube, c, [](const Vec3& p) { return -p.z(); });
+    const std::vector<int> across = shortest_path_between_boundaries(tube, c, bottom, top);
+    REQUIRE(across.size() >= 2);
+    CHECK(c.is_boundary_vertex(across.front()));
+    CHECK(c.is_boundary_vertex(across.back()));
+    for (size_t k = 1; k + 1 < across.size(); ++k) CHECK(!c.is_boundary_vertex(across[k]));
+    const double zigzag = 2.0 / std::sqrt(3.0);
+    CHECK(path_length(tube, across) == doctest::Approx(4.0 * zigzag).epsilon(0.01));
+    int middle = 0;
+    for (int v = 0; v < tube.vertex_count(); ++v)
+        if (std::abs(tube.positions[size_t(v)].z() - 3.0) < std::abs(tube.positions[size_t(middle)].z() - 3.0)) middle = v;
+    const std::vector<int> down = shortest_path_to_curve(tube, c, middle, c.boundary_vertex_loops()[size_t(bottom)]);
+    REQUIRE(!down.empty());
+    CHECK(down.front() == middle);
+    CHECK(path_length(tube, down) == doctest::Approx(tube.positions[size_t(middle)].z() * zigzag).epsilon(0.01));
+}
+
+}  // TEST_SUITE

@@ -1,3 +1,4 @@
+#include "mesh/editing.h"
 #include "mesh/primitives.h"
 #include "mesh/topology_summary.h"
 #include "topology/cut_to_disk.h"
@@ -33,9 +34,13 @@ void check_system_and_cut(const Mesh& surface, int genus, const LoopOptions& opt
     const DiskCut cut = cut_to_disk(system);
     const Connectivity disk_connectivity(cut.disk);
     const TopologySummary disk = summarize_topology(cut.disk, disk_connectivity);
+    const int holes = summarize_topology(surface, Connectivity(surface)).boundary_loop_count;
     CHECK(disk.component_count == 1);
-    CHECK(disk.boundary_loop_count == 1);
-    CHECK(disk.euler_characteristic == 1);
+    CHECK(disk.boundary_loop_count == 1 + holes);
+    CHECK(disk.euler_characteristic == 1 - holes);
+    // The loops stay off the surface's boundary.
+    for (const auto& loop : system.loops)
+        for (int v : loop) CHECK(!connectivity.is_boundary_vertex(v));
     CHECK(cut.disk.faces.size() == system.mesh.faces.size());
     CHECK(int(cut.corners.size()) == 4 * genus);
     CHECK(cut.disk_to_surface[size_t(cut.boundary[0])] == system.base_vertex);
@@ -90,6 +95,23 @@ TEST_CASE("topology_system_of_loops_is_close_to_the_raw_greedy_loops_in_length")
     CAPTURE(separated_total);
     CHECK(separated_total >= greedy_total * 0.999);  // the greedy system is optimal
     CHECK(separated_total <= greedy_total * 1.25);
+}
+
+TEST_CASE("topology_system_of_loops_on_genus_surfaces_with_holes_cuts_to_a_4g_gon_with_the_holes") {
+    for (int genus : {1, 2, 3}) {
+        CAPTURE(genus);
+        const Mesh closed = genus == 1 ? make_torus(2.0, 0.7, 40) : make_genus_surface(genus, 30);
+        const int f = closed.face_count();
+        const Mesh holed = remove_faces(closed, {f / 7, f / 2, (5 * f) / 6}).mesh;
+        check_system_and_cut(holed, genus);
+        // The raw greedy loops of the capped surface use the input's vertices only.
+        LoopOptions raw;
+        raw.separate_loops = false;
+        const SystemOfLoops greedy = system_of_loops(holed, raw);
+        CHECK(int(greedy.loops.size()) == 2 * genus);
+        for (const auto& loop : greedy.loops)
+            for (int v : loop) CHECK(v < holed.vertex_count());
+    }
 }
 
 TEST_CASE("topology_system_of_loops_of_sphere_and_disk_is_empty") {

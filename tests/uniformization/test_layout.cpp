@@ -133,6 +133,58 @@ TEST_CASE("uniformization_walking_across_every_edge_meets_the_same_points_in_the
     }
 }
 
+TEST_CASE("uniformization_local_charts_across_the_cut_agree_with_the_universal_cover_up_to_a_rigid_motion") {
+    for (int g : {1, 2}) {
+        const Uniformization u = uniformize(g == 1 ? make_torus(1.0, 0.45, 30) : make_genus_surface(2, 20));
+        const FundamentalDomain& d = u.domain;
+        const Mesh& surface = u.loops.mesh;
+        // A chart around a face on the cut, so that it spans two copies of the domain.
+        int centre = -1;
+        for (int h = 0; h < 3 * surface.face_count() && centre < 0; ++h)
+            if (d.side_of_halfedge[size_t(h)] >= 0) centre = h / 3;
+        const std::vector<int> faces = grow_disk_face_set(surface, centre, 120);
+        const Chart chart = build_chart(surface, u.metric, faces, centre);
+        // The same faces walked in the universal cover from the centre face (breadth first
+        // through cross_edge, staying inside the face set).
+        std::vector<int> local_face(size_t(surface.face_count()), -1);
+        for (size_t i = 0; i < faces.size(); ++i) local_face[size_t(faces[i])] = int(i);
+        std::vector<Moebius> copy(faces.size());
+        std::vector<char> reached(faces.size(), 0);
+        std::vector<int> queue = {centre};
+        reached[size_t(local_face[size_t(centre)])] = 1;
+        int crossed = 0;
+        for (size_t q = 0; q < queue.size(); ++q) {
+            const int f = queue[q];
+            for (int k = 0; k < 3; ++k) {
+                const CoverFace next = cross_edge(d, f, k, copy[size_t(local_face[size_t(f)])]);
+                const int i = local_face[size_t(next.face)];
+                if (i < 0 || reached[size_t(i)]) continue;
+                reached[size_t(i)] = 1;
+                copy[size_t(i)] = next.copy;
+                crossed += d.side_of_halfedge[size_t(3 * f + k)] >= 0;
+                queue.push_back(next.face);
+            }
+        }
+        REQUIRE(queue.size() == faces.size());
+        CHECK(crossed > 0);
+        // The rigid motion taking the centre face's cover positions onto the chart.
+        const Face& lc = chart.local_faces[0];
+        const Complex p0 = cover_position(d, {centre, {1, 0, 0}, Moebius::identity()});
+        const Complex p1 = cover_position(d, {centre, {0, 1, 0}, Moebius::identity()});
+        const Moebius M = rigid_motion(d.geometry, p0, p1, chart.position[size_t(lc[0])], chart.position[size_t(lc[1])]);
+        double worst = 0.0;
+        for (size_t i = 0; i < faces.size(); ++i)
+            for (int k = 0; k < 3; ++k) {
+                std::array<double, 3> w = {0, 0, 0};
+                w[size_t(k)] = 1.0;
+                const Complex in_cover = cover_position(d, {faces[i], w, copy[i]});
+                worst = std::max(worst, std::abs(M(in_cover) - chart.position[size_t(chart.local_faces[i][size_t(k)])]));
+            }
+        MESSAGE("genus " << g << ": chart of " << faces.size() << " faces, " << crossed << " cut crossings, worst mismatch " << worst);
+        CHECK(worst < 1e-9);
+    }
+}
+
 TEST_CASE("uniformization_isometric_inputs_give_the_same_closed_geodesic_lengths") {
     // The translation length 2 acosh(|tr T| / 2) of a deck transformation is the length of the
     // closed geodesic in its homotopy class: an invariant of the metric.

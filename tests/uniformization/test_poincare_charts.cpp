@@ -60,6 +60,11 @@ TEST_CASE("uniformization_placed_hyperbolic_triangle_has_the_prescribed_side_len
     CHECK(std::abs(barycentric_point(Geometry::Hyperbolic, {A, B, C}, {0, 1, 0}) - B) < 1e-14);
     const Complex mid = barycentric_point(Geometry::Hyperbolic, {A, B, C}, {0.5, 0.5, 0});
     CHECK(disk_distance(A, mid) + disk_distance(mid, B) == doctest::Approx(c).epsilon(1e-12));
+    // Barycentric points commute with isometries: the same point in every copy and chart.
+    const Moebius T = Moebius::disk_recentre({-0.4, 0.5}, std::polar(1.0, 1.1));
+    const std::array<double, 3> w = {0.2, 0.5, 0.3};
+    CHECK(std::abs(T(barycentric_point(Geometry::Hyperbolic, {A, B, C}, w)) -
+                   barycentric_point(Geometry::Hyperbolic, {T(A), T(B), T(C)}, w)) < 1e-14);
 }
 
 TEST_CASE("uniformization_local_chart_is_isometric_and_recentred_at_the_chosen_point") {

@@ -129,6 +129,25 @@ if run 0 loops ellipsoid.obj --kind homology -o sphere_loops.json; then
 fi
 run 2 loops genus2.obj --kind pants -o x.json
 
+# --- uniformize ----------------------------------------------------------------------------------
+if run 0 uniformize torus.obj -o torus_layout.obj --report torus_layout.json; then
+    json_file_check torus_layout.json 'r["genus"] == 1 and r["geometry"] == "flat"' 'r["converged"] is True' \
+        'r["curvature_residual"] <= 1e-10' 'r["max_gluing_error"] < 1e-8' 'r["relation_error"] < 1e-8' \
+        'len(r["sides"]) == 4'
+    checks=$((checks + 1))
+    [ "$(count_lines vt torus_layout.obj)" -gt 0 ] || fail "the torus layout has no vt lines"
+fi
+if run 0 uniformize genus2.obj -o genus2_layout.obj --report genus2_layout.json; then
+    # Gauss-Bonnet for curvature -1: the hyperbolic area of a genus-2 surface is 4 pi.
+    json_file_check genus2_layout.json 'r["geometry"] == "hyperbolic" and len(r["sides"]) == 8' \
+        'abs(r["total_area"] / (4 * 3.141592653589793) - 1) < 1e-6' 'r["max_gluing_error"] < 1e-8' \
+        'r["relation_error"] < 1e-8'
+    checks=$((checks + 1))
+    cmp -s <(grep "^v " genus2.obj) <(grep "^v " genus2_layout.obj | head -n "$(count_lines v genus2.obj)") ||
+        fail "uniformize changed the input's vertices or their order"
+fi
+run 1 uniformize ellipsoid.obj -o x.obj && expect_stderr 'genus 0.*sphere map'
+
 # --- volmap -----------------------------------------------------------------------------------
 # The boundary map x -> 2x + (1, 0, 0) is affine, so its harmonic extension is the same map.
 run 0 generate icosphere ball.obj --resolution 3

@@ -19,7 +19,6 @@
 namespace smap::surfacemap {
 
 struct Genus0Options {
-    Genus0Options() { sphere.method = conformal::SphereMethod::Auto; }
     conformal::SphereMapOptions sphere;
     std::vector<Landmark> landmarks;
 };

@@ -27,18 +27,6 @@ using namespace smap::conformal;
 
 namespace {
 
-// A primitive with about `vertices` vertices: the count grows with the square of the
-// resolution, so a small probe and one correction at the estimated size find the resolution.
-Mesh sized(const std::function<Mesh(int)>& make, double vertices) {
-    int resolution = 40;
-    Mesh m = make(resolution);
-    for (int round = 0; round < 2; ++round) {
-        resolution = std::max(8, int(std::lround(resolution * std::sqrt(vertices / double(m.vertex_count())))));
-        m = make(resolution);
-    }
-    return m;
-}
-
 std::string quality(int iterations, const DistortionSummary& d, const std::string& extra = "") {
     char text[160];
     std::snprintf(text, sizeof text, "it %d D' %.4f/%.3f flip %d%s", iterations, d.mean_dilatation, d.max_dilatation,
@@ -49,20 +37,8 @@ std::string quality(int iterations, const DistortionSummary& d, const std::strin
 }  // namespace
 
 int main(int argc, char** argv) {
-    double vertices = 1e5;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        if (a == "--vertices" && i + 1 < argc)
-            vertices = std::strtod(argv[++i], nullptr);
-        else {
-            std::fprintf(stderr, "usage: bench_conformal [--vertices N]\n");
-            return 2;
-        }
-    }
-    if (!(vertices >= 100)) {
-        std::fprintf(stderr, "bench_conformal: --vertices must be at least 100\n");
-        return 2;
-    }
+    const double vertices = vertices_option(argc, argv, "bench_conformal", 1e5);
+    if (vertices < 0) return 2;
     Table table("conformal", "vertices", "time/target");
     auto add = [&](const std::string& key, const std::string& input, const Mesh& m, const Measurement& t, double target,
                    const std::string& q) {

@@ -25,16 +25,6 @@ using namespace smap::uniformization;
 
 namespace {
 
-Mesh sized(const std::function<Mesh(int)>& make, double vertices) {
-    int resolution = 40;
-    Mesh m = make(resolution);
-    for (int round = 0; round < 2; ++round) {
-        resolution = std::max(8, int(std::lround(resolution * std::sqrt(vertices / double(m.vertex_count())))));
-        m = make(resolution);
-    }
-    return m;
-}
-
 std::string metric_quality(const UniformizationMetric& m) {
     char text[160];
     std::snprintf(text, sizeof text, "it %d |K| %.1e%s", m.iterations, m.residual, m.converged ? "" : " NOT CONVERGED");
@@ -44,20 +34,8 @@ std::string metric_quality(const UniformizationMetric& m) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    double vertices = 5e4;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        if (a == "--vertices" && i + 1 < argc)
-            vertices = std::strtod(argv[++i], nullptr);
-        else {
-            std::fprintf(stderr, "usage: bench_uniformization [--vertices N]\n");
-            return 2;
-        }
-    }
-    if (!(vertices >= 100)) {
-        std::fprintf(stderr, "bench_uniformization: --vertices must be at least 100\n");
-        return 2;
-    }
+    const double vertices = vertices_option(argc, argv, "bench_uniformization", 5e4);
+    if (vertices < 0) return 2;
     Table table("uniformization", "vertices", "time/2s");
     auto add = [&](const std::string& key, const std::string& input, const Mesh& m, const Measurement& t,
                    const std::string& q) {

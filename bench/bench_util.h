@@ -17,11 +17,15 @@
 // the high-water mark of the linear memory the module needed.
 #pragma once
 
+#include "mesh/mesh.h"
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -193,6 +197,38 @@ Measurement measure(F&& fn) {
     m.seconds = timer.seconds();
     m.cpu_seconds = timer.cpu_seconds();
     m.memory_mb = peak_memory_mb();
+    return m;
+}
+
+// Command line of the programs whose only option is --vertices N (at least 100): returns N, or
+// -1 after printing the usage to stderr.
+inline double vertices_option(int argc, char** argv, const char* program, double default_vertices) {
+    double vertices = default_vertices;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--vertices" && i + 1 < argc) {
+            vertices = std::strtod(argv[++i], nullptr);
+        } else {
+            std::fprintf(stderr, "usage: %s [--vertices N]\n", program);
+            return -1;
+        }
+    }
+    if (!(vertices >= 100)) {
+        std::fprintf(stderr, "%s: --vertices must be at least 100\n", program);
+        return -1;
+    }
+    return vertices;
+}
+
+// A primitive with about `vertices` vertices, for primitives whose vertex count grows with the
+// square of the resolution: a probe and two corrections at the estimated size find it.
+inline Mesh sized(const std::function<Mesh(int)>& make, double vertices) {
+    int resolution = 40;
+    Mesh m = make(resolution);
+    for (int round = 0; round < 2; ++round) {
+        resolution = std::max(8, int(std::lround(resolution * std::sqrt(vertices / double(m.vertex_count())))));
+        m = make(resolution);
+    }
     return m;
 }
 

@@ -1,6 +1,8 @@
 // Shared helpers for the doctest suite (native and under Node).
 #pragma once
 
+#include "core/error.h"
+
 #include <string>
 
 #ifndef SMAP_SOURCE_DIR
@@ -15,5 +17,17 @@ inline std::string source_path(const std::string& relative) { return std::string
 // A scratch directory for files a test writes (created on first use; shared by all tests).
 std::string scratch_dir();
 inline std::string scratch_path(const std::string& name) { return scratch_dir() + "/" + name; }
+
+// Runs `body` and returns the status of the smap::Error it threw (SMAP_OK if none), and its message.
+template <class F>
+smap_status status_of(F&& body, std::string* message = nullptr) {
+    try {
+        body();
+    } catch (const Error& e) {
+        if (message) *message = e.what();
+        return e.status();
+    }
+    return SMAP_OK;
+}
 
 }  // namespace smap::test

@@ -185,7 +185,10 @@ void append_double(std::string& out, double value) {
     // Shortest of 15, 16 or 17 significant digits that reads back exactly (17 always does).
     for (int digits = 15; digits <= 17; ++digits) {
         const int n = std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
-        if (digits == 17 || std::strtod(buffer, nullptr) == value) {
+        // parse_double, not strtod: correctly rounded too, and several times faster on musl.
+        const char* p = buffer;
+        double back = 0.0;
+        if (digits == 17 || (parse_double(p, buffer + n, back) && back == value)) {
             out.append(buffer, size_t(n));
             return;
         }

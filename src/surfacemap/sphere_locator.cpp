@@ -130,17 +130,14 @@ int SphereLocator::cell_of(const Vec3& d, int* cube_face, int* i, int* j) const 
     return (*cube_face * k_ + *i) * k_ + *j;
 }
 
-void SphereLocator::scan_cell(int cell, const Vec3& d, double& best, int& best_face, Vec3& best_bary) const {
-    for (int k = cell_start_[size_t(cell)]; k < cell_start_[size_t(cell) + 1]; ++k) {
-        const int f = cell_faces_[size_t(k)];
-        Vec3 bary = Vec3::Zero();
-        const double s = score(f, d, &bary);
-        if (s > best) {
-            best = s;
-            best_face = f;
-            best_bary = bary;
-        }
-    }
+void SphereLocator::consider(int f, const Vec3& d, Candidate& best) const {
+    Vec3 bary = Vec3::Zero();
+    const double s = score(f, d, &bary);
+    if (s > best.score) best = Candidate{s, f, bary};
+}
+
+void SphereLocator::scan_cell(int cell, const Vec3& d, Candidate& best) const {
+    for (int k = cell_start_[size_t(cell)]; k < cell_start_[size_t(cell) + 1]; ++k) consider(cell_faces_[size_t(k)], d, best);
 }
 
 Location SphereLocator::locate(const Vec3& direction) const {
@@ -149,21 +146,11 @@ Location SphereLocator::locate(const Vec3& direction) const {
         fail(SMAP_ERROR_BAD_GEOMETRY, "sphere locator: query direction is zero or not finite");
     const Vec3 d = direction / norm;
 
-    double best = -std::numeric_limits<double>::infinity();
-    int best_face = -1;
-    Vec3 best_bary(1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0);
+    Candidate best{-std::numeric_limits<double>::infinity(), -1, Vec3(1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0)};
     int cube_face = 0, ci = 0, cj = 0;
-    scan_cell(cell_of(d, &cube_face, &ci, &cj), d, best, best_face, best_bary);
-    for (int f : large_) {
-        Vec3 bary = Vec3::Zero();
-        const double s = score(f, d, &bary);
-        if (s > best) {
-            best = s;
-            best_face = f;
-            best_bary = bary;
-        }
-    }
-    if (best < -kInsideTolerance) {
+    scan_cell(cell_of(d, &cube_face, &ci, &cj), d, best);
+    for (int f : large_) consider(f, d, best);
+    if (best.score < -kInsideTolerance) {
         // Not contained in any listed triangle: d falls in a gap of a folded map. Widen to the
         // neighbouring cells for the nearest candidate; as a last resort (only for sphere maps
         // with gaps wider than a cell) scan everything.
@@ -171,28 +158,20 @@ Location SphereLocator::locate(const Vec3& direction) const {
             for (int dj = -1; dj <= 1; ++dj) {
                 const int i = ci + di, j = cj + dj;
                 if ((di == 0 && dj == 0) || i < 0 || j < 0 || i >= k_ || j >= k_) continue;
-                scan_cell((cube_face * k_ + i) * k_ + j, d, best, best_face, best_bary);
+                scan_cell((cube_face * k_ + i) * k_ + j, d, best);
             }
-        if (best_face < 0)
-            for (int f = 0; f < int(faces_.size()); ++f) {
-                Vec3 bary = Vec3::Zero();
-                const double s = score(f, d, &bary);
-                if (s > best) {
-                    best = s;
-                    best_face = f;
-                    best_bary = bary;
-                }
-            }
+        if (best.face < 0)
+            for (int f = 0; f < int(faces_.size()); ++f) consider(f, d, best);
     }
-    if (best_face < 0)
+    if (best.face < 0)
         fail(SMAP_ERROR_BAD_GEOMETRY, "sphere locator: no triangle faces the query direction (the sphere map does "
                                       "not cover the sphere)");
 
     Location result;
-    result.inside = best >= -kInsideTolerance;
-    Vec3 b = best_bary.cwiseMax(0.0);
+    result.inside = best.score >= -kInsideTolerance;
+    Vec3 b = best.bary.cwiseMax(0.0);
     const double sum = b.sum();
-    result.point.face = best_face;
+    result.point.face = best.face;
     result.point.bary = sum > 0.0 ? Vec3(b / sum) : Vec3(1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0);
     return result;
 }

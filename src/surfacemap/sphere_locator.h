@@ -45,7 +45,15 @@ private:
     // with the coordinates in *bary; -infinity if d is on the far hemisphere.
     double score(int f, const Vec3& d, Vec3* bary) const;
     int cell_of(const Vec3& d, int* cube_face, int* i, int* j) const;
-    void scan_cell(int cell, const Vec3& d, double& best, int& best_face, Vec3& best_bary) const;
+
+    struct Candidate {
+        double score;
+        int face;
+        Vec3 bary;
+    };
+    // Replaces `best` by face f if f scores higher for d.
+    void consider(int f, const Vec3& d, Candidate& best) const;
+    void scan_cell(int cell, const Vec3& d, Candidate& best) const;
 
     std::vector<Vec3> directions_;
     std::vector<Face> faces_;

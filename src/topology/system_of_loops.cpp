@@ -19,6 +19,7 @@
 
 #include "mesh/editing.h"
 #include "mesh/topology_summary.h"
+#include "topology/disjoint_sets.h"
 #include "topology/refinement.h"
 #include "topology/shortest_paths.h"
 
@@ -30,22 +31,6 @@
 namespace smap::topology {
 
 namespace {
-
-struct UnionFind {
-    std::vector<int> parent;
-    explicit UnionFind(int n) : parent(size_t(n)) { std::iota(parent.begin(), parent.end(), 0); }
-    int find(int a) {
-        while (parent[size_t(a)] != a) a = parent[size_t(a)] = parent[size_t(parent[size_t(a)])];
-        return a;
-    }
-    bool unite(int a, int b) {
-        a = find(a);
-        b = find(b);
-        if (a == b) return false;
-        parent[size_t(a)] = b;
-        return true;
-    }
-};
 
 // Neighbours of an interior vertex in counter-clockwise order.
 std::vector<int> ring(const Connectivity& c, int v) {
@@ -111,7 +96,7 @@ Greedy greedy_edges(const Connectivity& c, const std::vector<double>& lengths, i
     // Maximum spanning tree first by decreasing loop length; ties broken by edge id so the
     // result is deterministic.
     std::stable_sort(cotree.begin(), cotree.end(), [&](int a, int b) { return sigma[size_t(a)] > sigma[size_t(b)]; });
-    UnionFind faces(c.face_count());
+    DisjointSets faces(c.face_count());
     for (int e : cotree) {
         const int h = c.edge_halfedge(e);
         if (!faces.unite(Connectivity::face_of(h), Connectivity::face_of(c.opposite(h)))) g.edges.push_back(e);

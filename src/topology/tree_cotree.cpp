@@ -3,6 +3,7 @@
 
 #include "mesh/connectivity.h"
 #include "mesh/topology_summary.h"
+#include "topology/disjoint_sets.h"
 #include "topology/intersection_number.h"
 #include "topology/shortest_paths.h"
 
@@ -10,26 +11,6 @@
 #include <string>
 
 namespace smap::topology {
-
-namespace {
-
-struct DisjointSets {
-    std::vector<int> parent;
-    explicit DisjointSets(int n) : parent(size_t(n)) { std::iota(parent.begin(), parent.end(), 0); }
-    int find(int a) {
-        while (parent[size_t(a)] != a) a = parent[size_t(a)] = parent[size_t(parent[size_t(a)])];
-        return a;
-    }
-    bool unite(int a, int b) {
-        a = find(a);
-        b = find(b);
-        if (a == b) return false;
-        parent[size_t(a)] = b;
-        return true;
-    }
-};
-
-}  // namespace
 
 HomologyBasis homology_basis(const Mesh& surface, const HomologyOptions& options, const Progress& progress) {
     if (surface.face_count() == 0) fail(SMAP_ERROR_EMPTY_MESH, "homology_basis: the mesh has no faces");

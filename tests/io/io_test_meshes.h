@@ -2,6 +2,8 @@
 // (multiples of 1/8), so every format, float or double, text or binary, can store them exactly.
 #pragma once
 
+#include "test_support.h"
+
 #include "core/error.h"
 #include "io/image.h"
 #include "mesh/mesh.h"
@@ -67,17 +69,6 @@ inline std::shared_ptr<const Image> make_test_texture() {
     return std::make_shared<const Image>(io::make_png_image(4, 4, 4, std::move(pixels)));
 }
 
-// Runs `body` and returns the status it threw (SMAP_OK if none), and its message.
-template <class F>
-smap_status status_of(F&& body, std::string* message = nullptr) {
-    try {
-        body();
-    } catch (const Error& e) {
-        if (message) *message = e.what();
-        return e.status();
-    }
-    return SMAP_OK;
-}
 
 inline void check_same_positions(const Mesh& a, const Mesh& b) {
     REQUIRE(a.positions.size() == b.positions.size());

@@ -16,7 +16,7 @@
 
 using namespace smap;
 using namespace smap::volume;
-using smap::test::volume::status_of;
+using smap::test::status_of;
 
 namespace {
 

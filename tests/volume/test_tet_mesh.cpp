@@ -18,6 +18,7 @@
 using namespace smap;
 using namespace smap::volume;
 using namespace smap::test::volume;
+using smap::test::status_of;
 
 namespace {
 

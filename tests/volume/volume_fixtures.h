@@ -1,6 +1,8 @@
 // Shared solids, boundary conditions and interior samples for the volume tests.
 #pragma once
 
+#include "test_support.h"
+
 #include "core/error.h"
 #include "mesh/mesh.h"
 #include "mesh/primitives.h"
@@ -88,16 +90,6 @@ inline PointMatrix mapped_points(const PointMatrix& p, const std::function<Vec3(
     return out;
 }
 
-// The status an Error thrown by body carries (SMAP_OK if none), and its message.
-inline smap_status status_of(const std::function<void()>& body, std::string* message = nullptr) {
-    try {
-        body();
-    } catch (const Error& e) {
-        if (message) *message = e.what();
-        return e.status();
-    }
-    return SMAP_OK;
-}
 
 // max |actual - expected| / max |expected| over all entries.
 inline double relative_max_error(const Eigen::MatrixXd& actual, const Eigen::MatrixXd& expected) {

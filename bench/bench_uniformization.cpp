@@ -63,6 +63,15 @@ int main(int argc, char** argv) {
         const Measurement t = measure([&] { newton = uniformization_metric(input.mesh); });
         add(input.key + ".newton", input.name + ", Newton", input.mesh, t, metric_quality(newton));
 
+        // The same solve on the intrinsic Delaunay triangulation (Ptolemy flips, then the flips
+        // undone in the new metric), which Auto uses only where the mesh's own has no solution.
+        MetricOptions delaunay;
+        delaunay.flips = FlipPolicy::Always;
+        UniformizationMetric flipped;
+        const Measurement d = measure([&] { flipped = uniformization_metric(input.mesh, delaunay); });
+        add(input.key + ".newton_delaunay", input.name + ", Newton, Delaunay flips", input.mesh, d,
+            metric_quality(flipped) + " flips " + std::to_string(flipped.flips));
+
         MetricOptions flow;
         flow.solver = MetricSolver::GradientFlow;
         flow.max_iterations = 1 << 30;

@@ -63,6 +63,7 @@ int run_uniformize(const Args& arguments) {
     const std::string tolerance_text = take_option(args, "--tolerance");
     const std::string iterations_text = take_option(args, "--max-iterations");
     const std::string base_text = take_option(args, "--base-vertex");
+    const std::string flips = take_option(args, "--flips");
     reject_unknown_options(args);
     if (args.size() != 1) fail(SMAP_ERROR_INVALID_ARGUMENT, "expected one input file, got " + std::to_string(args.size()));
     if (out.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, "missing -o LAYOUT.obj");
@@ -72,6 +73,12 @@ int run_uniformize(const Args& arguments) {
         options.metric.solver = MetricSolver::GradientFlow;
     else if (!solver.empty() && solver != "newton")
         fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown solver '" + solver + "' (newton, gradient-flow)");
+    if (flips == "never")
+        options.metric.flips = FlipPolicy::Never;
+    else if (flips == "always")
+        options.metric.flips = FlipPolicy::Always;
+    else if (!flips.empty() && flips != "auto")
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown --flips '" + flips + "' (auto, never, always)");
     if (!tolerance_text.empty()) options.metric.tolerance = parse_double(tolerance_text, "--tolerance");
     if (!iterations_text.empty()) options.metric.max_iterations = parse_int(iterations_text, "--max-iterations");
     if (!base_text.empty()) options.loops.base_vertex = parse_int(base_text, "--base-vertex");
@@ -109,6 +116,9 @@ int run_uniformize(const Args& arguments) {
     report["iterations"] = m.iterations;
     report["converged"] = m.converged;
     report["degenerate_faces"] = m.degenerate_faces;
+    report["delaunay_flips"] = m.flips;
+    report["inexact_edges"] = int(m.inexact_edges.size());
+    report["refined_edges"] = u.refined_edges;
     Json history = Json::array();
     for (double r : m.residual_history) history.push_back(number_json(r));
     report["residual_history"] = history;
@@ -156,7 +166,7 @@ int run_uniformize(const Args& arguments) {
 const Registrar uniformize_command({
     "uniformize",
     std::string("uniformize IN -o LAYOUT.obj [--report R.json] [--solver newton|gradient-flow] [--tolerance T] "
-                "[--max-iterations N] [--base-vertex V] ") + kMeshOptionsUsage,
+                "[--max-iterations N] [--base-vertex V] [--flips auto|never|always] ") + kMeshOptionsUsage,
     "flat (genus 1) or hyperbolic (genus >= 2) uniformization: metric, fundamental domain, deck transformations",
     run_uniformize,
 });

@@ -459,6 +459,17 @@ typedef enum smap_geometry {
     SMAP_GEOMETRY_MAX_ENUM = 2147483647  /* not a value: makes every int a valid enum value for FFI */
 } smap_geometry;
 
+/* The triangulation the metric is solved on. The classical vertex scaling of the mesh's own
+ * triangulation has no solution on some meshes with angles near 180 degrees; keeping the
+ * triangulation intrinsically Delaunay with Ptolemy flips always has one, and the result is
+ * carried back to the mesh (its edges become geodesics of the new metric). */
+typedef enum smap_flip_policy {
+    SMAP_FLIPS_AUTO = 0,    /* the mesh's triangulation; if that does not converge, with flips */
+    SMAP_FLIPS_NEVER = 1,   /* the mesh's triangulation only */
+    SMAP_FLIPS_ALWAYS = 2,  /* intrinsic Delaunay triangulation */
+    SMAP_FLIP_POLICY_MAX_ENUM = 2147483647  /* not a value: makes every int a valid enum value for FFI */
+} smap_flip_policy;
+
 typedef struct smap_uniformization_options {
     int32_t solver;              /* smap_metric_solver (default Newton) */
     double tolerance;            /* max |K_i| in radians (default 1e-10) */
@@ -466,6 +477,9 @@ typedef struct smap_uniformization_options {
     double gradient_step;        /* gradient flow time step (default 0.1) */
     int32_t base_vertex;         /* base point of the loops; -1: automatic */
     int32_t accept_unconverged;  /* smap_uniformize: lay out an unconverged metric anyway */
+    int32_t flips;               /* smap_flip_policy (default auto) */
+    int32_t max_refinements;     /* smap_uniformize: edge-split rounds where the metric cannot straighten
+                                    a mesh edge (default 3; the surface's shape is unchanged) */
 } smap_uniformization_options;
 
 typedef struct smap_uniformization_info {
@@ -476,6 +490,9 @@ typedef struct smap_uniformization_info {
     int32_t converged;
     double residual;             /* max |K_i| reached, radians */
     int32_t degenerate_faces;    /* faces violating the triangle inequality (0 when converged) */
+    int32_t flips;               /* flips between the mesh's triangulation and the Delaunay one used (0: none) */
+    int32_t inexact_edges;       /* mesh edges with no straight realization in the metric (0 when converged) */
+    int32_t refined_edges;       /* smap_uniformize: edges split for that reason */
     double total_area;           /* of the metric: preserved (flat), 4 pi (g - 1) (hyperbolic) */
     double seconds;
     size_t vertex_count;         /* of the layout's surface */
@@ -691,7 +708,7 @@ typedef struct smap_volmap_options {
     int32_t method;                /* smap_volmap_method */
     double rank_tolerance;         /* relative; 0 = max(rows, cols) * DBL_EPSILON */
     int32_t allow_rank_deficient;  /* 1: use the minimum-norm solution on the numerical rank */
-    int32_t threads;               /* 0 = all cores (always 1 in WebAssembly) */
+    int32_t threads;               /* 0 = all cores (1 in WebAssembly unless built with threads) */
     uint64_t seed;                 /* for the random candidates of the point sampling */
 } smap_volmap_options;
 

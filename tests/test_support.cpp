@@ -1,6 +1,8 @@
 #include "test_support.h"
 
+#include <cmath>
 #include <cstdlib>
+#include <random>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -14,6 +16,26 @@ std::string scratch_dir() {
         return d;
     }();
     return dir;
+}
+
+Mesh jittered_torus(double R, double r, int nu, int nv, double jitter, unsigned seed) {
+    constexpr double kPi = 3.14159265358979323846;
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> offset(-jitter, jitter);
+    Mesh mesh;
+    for (int j = 0; j < nv; ++j)
+        for (int i = 0; i < nu; ++i) {
+            const double u = 2.0 * kPi * (i + offset(random)) / nu, v = 2.0 * kPi * (j + offset(random)) / nv;
+            const double rho = R + r * std::cos(v);
+            mesh.positions.emplace_back(rho * std::cos(u), rho * std::sin(u), r * std::sin(v));
+        }
+    auto id = [&](int i, int j) { return ((j + nv) % nv) * nu + (i + nu) % nu; };
+    for (int j = 0; j < nv; ++j)
+        for (int i = 0; i < nu; ++i) {
+            mesh.faces.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+            mesh.faces.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+        }
+    return mesh;
 }
 
 }  // namespace smap::test

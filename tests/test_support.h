@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/error.h"
+#include "mesh/mesh.h"
 
 #include <string>
 
@@ -29,5 +30,10 @@ smap_status status_of(F&& body, std::string* message = nullptr) {
     }
     return SMAP_OK;
 }
+
+// A torus of revolution (radii R > r) on a coarse nu x nv parameter grid whose points are moved
+// by up to `jitter` grid steps (seeded): many obtuse and sliver triangles, angles up to 179
+// degrees at jitter 0.49.
+Mesh jittered_torus(double R, double r, int nu, int nv, double jitter, unsigned seed);
 
 }  // namespace smap::test

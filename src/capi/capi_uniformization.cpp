@@ -37,6 +37,16 @@ UniformizeOptions options_from(const smap_uniformization_options* options) {
     if (!(o.gradient_step > 0.0) || !std::isfinite(o.gradient_step))
         fail(SMAP_ERROR_INVALID_ARGUMENT, "options.gradient_step must be positive and finite");
     if (o.max_iterations < 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "options.max_iterations is negative");
+    if (o.flips == SMAP_FLIPS_AUTO)
+        u.metric.flips = FlipPolicy::Auto;
+    else if (o.flips == SMAP_FLIPS_NEVER)
+        u.metric.flips = FlipPolicy::Never;
+    else if (o.flips == SMAP_FLIPS_ALWAYS)
+        u.metric.flips = FlipPolicy::Always;
+    else
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "options.flips " + std::to_string(o.flips) + " is not a flip policy");
+    if (o.max_refinements < 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "options.max_refinements is negative");
+    u.max_refinements = o.max_refinements;
     u.metric.tolerance = o.tolerance;
     u.metric.max_iterations = o.max_iterations;
     u.metric.gradient_step = o.gradient_step;
@@ -54,6 +64,8 @@ smap_uniformization_info metric_info(const UniformizationMetric& m, size_t verti
     info.converged = m.converged ? 1 : 0;
     info.residual = m.residual;
     info.degenerate_faces = m.degenerate_faces;
+    info.flips = m.flips;
+    info.inexact_edges = int32_t(m.inexact_edges.size());
     info.total_area = m.total_area;
     info.seconds = m.seconds;
     info.vertex_count = vertices;
@@ -87,6 +99,8 @@ SMAP_API smap_status smap_uniformization_options_default(smap_uniformization_opt
         options->gradient_step = d.gradient_step;
         options->base_vertex = -1;
         options->accept_unconverged = 0;
+        options->flips = SMAP_FLIPS_AUTO;
+        options->max_refinements = UniformizeOptions().max_refinements;
     });
 }
 
@@ -107,8 +121,9 @@ SMAP_API smap_status smap_uniformization_metric(const smap_mesh* mesh, const sma
         if (!metric.converged)
             fail(SMAP_ERROR_NOT_CONVERGED, "uniformization metric: residual " + std::to_string(metric.residual) +
                                                " after " + std::to_string(metric.iterations) + " iterations, " +
-                                               std::to_string(metric.degenerate_faces) +
-                                               " degenerate faces (the best metric was returned)");
+                                               std::to_string(metric.degenerate_faces) + " degenerate faces, " +
+                                               std::to_string(metric.inexact_edges.size()) +
+                                               " edges with no straight realization (the best metric was returned)");
     });
 }
 
@@ -131,6 +146,7 @@ SMAP_API smap_status smap_layout_info(const smap_layout* layout, smap_uniformiza
         require_pointer(out, "out");
         smap_uniformization_info info = metric_info(u.metric, u.loops.mesh.positions.size(), u.loops.mesh.faces.size());
         info.seconds = u.seconds;
+        info.refined_edges = u.refined_edges;
         info.side_count = size_t(u.domain.side_count());
         for (double e : u.domain.side_gluing_error) info.max_gluing_error = std::max(info.max_gluing_error, e);
         info.relation_error = u.domain.relation_error;

@@ -33,37 +33,192 @@ struct Evaluation {
     double norm2 = 0.0;
 };
 
+// The triangulation the metric lives on: the mesh's, or an intrinsic one reached from it by edge
+// flips. Half-edge h = 3 f + k runs from corner k of face f to corner k + 1; `length` is the
+// Penner length (the mesh's Euclidean length, replaced by the Ptolemy relation when the edge is
+// flipped), the same on both halves of an edge.
+struct Triangulation {
+    std::vector<Face> faces;
+    std::vector<int> twin;       // -1 on the boundary
+    std::vector<double> length;
+
+    int from(int h) const { return faces[size_t(h / 3)][size_t(h % 3)]; }
+    int to(int h) const { return faces[size_t(h / 3)][size_t((h + 1) % 3)]; }
+};
+
+// One flip of the diagonal of the quad made of faces f and g, as it was before the flip: the
+// diagonal was corner c of f (i -> j, apex k) and corner m of g (j -> i, apex l). After the flip
+// f = (l, j, k) and g = (k, i, l) with the new diagonal k -> l at corner 2 of f.
+struct FlipRecord {
+    int f = 0, c = 0, g = 0, m = 0;
+};
+
+// Re-links twins after faces f and g were rewritten: `outer[q]` is the old twin of the half-edge
+// that now sits at `slot[q]`, given as an old half-edge id (renamed through `renamed` if it is
+// one of the quad's own).
+void link_twins(Triangulation& t, const std::array<int, 4>& slot, std::array<int, 4> outer,
+                const std::array<std::pair<int, int>, 4>& renamed) {
+    for (int& o : outer)
+        for (const auto& r : renamed)
+            if (o == r.first) {
+                o = r.second;
+                break;
+            }
+    for (int q = 0; q < 4; ++q) {
+        t.twin[size_t(slot[size_t(q)])] = outer[size_t(q)];
+        if (outer[size_t(q)] >= 0) t.twin[size_t(outer[size_t(q)])] = slot[size_t(q)];
+    }
+}
+
+// Ptolemy flip of the edge of half-edge h (Penner coordinates: l_kl l_ij = l_ik l_jl + l_il l_jk,
+// which commutes with vertex scaling). Returns false, changing nothing, for a boundary edge or a
+// quad glued to itself (a vertex of degree 1 or 2 inside it).
+bool ptolemy_flip(Triangulation& t, int h, FlipRecord& record) {
+    const int th = t.twin[size_t(h)];
+    if (th < 0) return false;
+    const int f = h / 3, c = h % 3, g = th / 3, m = th % 3;
+    if (f == g) return false;
+    const int h_jk = 3 * f + (c + 1) % 3, h_ki = 3 * f + (c + 2) % 3;
+    const int t_il = 3 * g + (m + 1) % 3, t_lj = 3 * g + (m + 2) % 3;
+    for (int o : {t.twin[size_t(h_jk)], t.twin[size_t(h_ki)], t.twin[size_t(t_il)], t.twin[size_t(t_lj)]})
+        if (o >= 0 && (o / 3 == f || o / 3 == g)) return false;
+    const int i = t.faces[size_t(f)][size_t(c)], j = t.faces[size_t(f)][size_t((c + 1) % 3)];
+    const int k = t.faces[size_t(f)][size_t((c + 2) % 3)], l = t.faces[size_t(g)][size_t((m + 2) % 3)];
+    const double L_ij = t.length[size_t(h)], L_jk = t.length[size_t(h_jk)], L_ki = t.length[size_t(h_ki)];
+    const double L_il = t.length[size_t(t_il)], L_lj = t.length[size_t(t_lj)];
+    const std::array<int, 4> outer = {t.twin[size_t(t_lj)], t.twin[size_t(h_jk)], t.twin[size_t(h_ki)], t.twin[size_t(t_il)]};
+    t.faces[size_t(f)] = {l, j, k};
+    t.faces[size_t(g)] = {k, i, l};
+    const double L_kl = (L_ki * L_lj + L_jk * L_il) / L_ij;
+    t.length[size_t(3 * f)] = L_lj, t.length[size_t(3 * f + 1)] = L_jk, t.length[size_t(3 * f + 2)] = L_kl;
+    t.length[size_t(3 * g)] = L_ki, t.length[size_t(3 * g + 1)] = L_il, t.length[size_t(3 * g + 2)] = L_kl;
+    t.twin[size_t(3 * f + 2)] = 3 * g + 2;
+    t.twin[size_t(3 * g + 2)] = 3 * f + 2;
+    link_twins(t, {3 * f, 3 * f + 1, 3 * g, 3 * g + 1}, outer,
+               {{{t_lj, 3 * f}, {h_jk, 3 * f + 1}, {h_ki, 3 * g}, {t_il, 3 * g + 1}}});
+    record = {f, c, g, m};
+    return true;
+}
+
+// Exact inverse of ptolemy_flip on the labels (faces, corners and twins come back as they
+// were), with the restored diagonal given the length `diagonal`.
+void undo_flip(Triangulation& t, const FlipRecord& r, double diagonal) {
+    const int f = r.f, g = r.g, c = r.c, m = r.m;
+    const int l = t.faces[size_t(f)][0], j = t.faces[size_t(f)][1], k = t.faces[size_t(f)][2];
+    const int i = t.faces[size_t(g)][1];
+    const double L_lj = t.length[size_t(3 * f)], L_jk = t.length[size_t(3 * f + 1)];
+    const double L_ki = t.length[size_t(3 * g)], L_il = t.length[size_t(3 * g + 1)];
+    const std::array<int, 4> outer = {t.twin[size_t(3 * f + 1)], t.twin[size_t(3 * g)], t.twin[size_t(3 * g + 1)],
+                                      t.twin[size_t(3 * f)]};
+    const int h_ij = 3 * f + c, h_jk = 3 * f + (c + 1) % 3, h_ki = 3 * f + (c + 2) % 3;
+    const int t_ji = 3 * g + m, t_il = 3 * g + (m + 1) % 3, t_lj = 3 * g + (m + 2) % 3;
+    Face& F = t.faces[size_t(f)];
+    F[size_t(c)] = i, F[size_t((c + 1) % 3)] = j, F[size_t((c + 2) % 3)] = k;
+    Face& G = t.faces[size_t(g)];
+    G[size_t(m)] = j, G[size_t((m + 1) % 3)] = i, G[size_t((m + 2) % 3)] = l;
+    t.length[size_t(h_ij)] = t.length[size_t(t_ji)] = diagonal;
+    t.length[size_t(h_jk)] = L_jk, t.length[size_t(h_ki)] = L_ki, t.length[size_t(t_il)] = L_il, t.length[size_t(t_lj)] = L_lj;
+    t.twin[size_t(h_ij)] = t_ji;
+    t.twin[size_t(t_ji)] = h_ij;
+    link_twins(t, {h_jk, h_ki, t_il, t_lj}, outer,
+               {{{3 * f + 1, h_jk}, {3 * g, h_ki}, {3 * g + 1, t_il}, {3 * f, t_lj}}});
+}
+
 class VertexScaling {
 public:
-    VertexScaling(const Mesh& mesh, Geometry geometry, const std::vector<char>& on_boundary)
-        : mesh_(mesh), geometry_(geometry) {
+    VertexScaling(const Mesh& mesh, Geometry geometry, const std::vector<char>& on_boundary, bool flips)
+        : geometry_(geometry), flips_(flips) {
         // Target angle sums: 2 pi inside, pi on the boundary (geodesic curvature 0).
         target_.resize(mesh.positions.size());
         for (size_t v = 0; v < target_.size(); ++v) target_[v] = on_boundary[v] ? kPi : 2.0 * kPi;
-        original_.resize(mesh.faces.size());
+        const Connectivity connectivity(mesh);
+        tri_.faces = mesh.faces;
+        tri_.twin.resize(3 * mesh.faces.size());
+        tri_.length.resize(3 * mesh.faces.size());
         for (size_t f = 0; f < mesh.faces.size(); ++f)
             for (int k = 0; k < 3; ++k) {
+                const size_t h = 3 * f + size_t(k);
+                tri_.twin[h] = connectivity.opposite(int(h));
                 const Vec3& p = mesh.positions[size_t(mesh.faces[f][size_t(k)])];
                 const Vec3& q = mesh.positions[size_t(mesh.faces[f][size_t((k + 1) % 3)])];
-                original_[f][size_t(k)] = (q - p).norm();
-                if (!(original_[f][size_t(k)] > 0.0))
+                tri_.length[h] = (q - p).norm();
+                if (!(tri_.length[h] > 0.0))
                     fail(SMAP_ERROR_DEGENERATE_FACE, "face " + std::to_string(f) + " has an edge of zero length");
             }
+        if (flips_) mesh_triangulation_ = tri_;
     }
 
+    std::array<double, 3> original(size_t f) const {
+        return {tri_.length[3 * f], tri_.length[3 * f + 1], tri_.length[3 * f + 2]};
+    }
     std::array<double, 3> corner_u(const std::vector<double>& u, size_t f) const {
-        const Face& face = mesh_.faces[f];
+        const Face& face = tri_.faces[f];
         return {u[size_t(face[0])], u[size_t(face[1])], u[size_t(face[2])]};
     }
 
-    Evaluation evaluate(const std::vector<double>& u) const {
+    // Flips the triangulation until it is Delaunay for the scaled Penner lengths at u (opposite
+    // angles of every interior edge summing to at most pi in the Euclidean triangles of those
+    // lengths, a triangle beyond the triangle inequality counting as (pi, 0, 0)). Delaunay
+    // triangles satisfy the triangle inequality, so every face has a shape (Gillespie,
+    // Springborn and Crane 2021; for the hyperbolic target the same Penner cells, Springborn
+    // 2020). Flips happen where the two triangulations give the same metric, so the curvature
+    // stays a continuous function of u.
+    void make_delaunay(const std::vector<double>& u) {
+        if (!flips_) return;
+        const size_t halfedges = tri_.twin.size();
+        // A stack of half-edges to check, without "queued" marks: a flip renames the half-edges
+        // of its two faces, so a mark would stick to the wrong edge. The edges whose test a flip
+        // can change are its quad's (pushed under their new names); duplicates only cost a test.
+        std::vector<int> stack;
+        for (size_t h = 0; h < halfedges; ++h)
+            if (tri_.twin[h] > int(h)) stack.push_back(int(h));
+        // Rounding can make a cocircular quad look non-Delaunay both ways; the cap ends such a
+        // cycle (the metric is the same either way).
+        size_t budget = 20 * halfedges + 1000;
+        scale_.resize(u.size());
+        for (size_t v = 0; v < u.size(); ++v) scale_[v] = std::exp(0.5 * u[v]);
+        // cot of the angle opposite h in its face, from squared scaled lengths (no trigonometry:
+        // this runs on every edge at every evaluation); +inf or -inf for a face beyond the
+        // triangle inequality, whose angle opposite its longest edge counts as pi, the others 0.
+        auto opposite_cot = [&](int h) {
+            const size_t f = size_t(h / 3), k = size_t(h % 3);
+            const Face& face = tri_.faces[f];
+            std::array<double, 3> q;  // squared scaled length of edge k, k + 1, k + 2 (from h on)
+            for (size_t e = 0; e < 3; ++e) {
+                const size_t c = (k + e) % 3;
+                const double l = tri_.length[3 * f + c] * scale_[size_t(face[c])] * scale_[size_t(face[(c + 1) % 3])];
+                q[e] = l * l;
+            }
+            const double area16 = 2.0 * (q[0] * q[1] + q[1] * q[2] + q[2] * q[0]) - (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+            const double numerator = q[1] + q[2] - q[0];
+            if (!(area16 > 0.0)) return numerator < 0.0 ? -std::numeric_limits<double>::infinity()
+                                                        : std::numeric_limits<double>::infinity();
+            return numerator / std::sqrt(area16);  // 4 A cot = b^2 + c^2 - a^2, 16 A^2 = area16
+        };
+        while (!stack.empty() && budget > 0) {
+            const int h = stack.back();
+            stack.pop_back();
+            const int th = tri_.twin[size_t(h)];
+            if (th < 0) continue;
+            // alpha + beta <= pi  <=>  cot alpha + cot beta >= 0 (the scale of cot is 1 / 2 here).
+            if (opposite_cot(h) + opposite_cot(th) >= -1e-12) continue;
+            FlipRecord record;
+            if (!ptolemy_flip(tri_, h, record)) continue;
+            --budget;
+            history_.push_back(record);
+            for (int e : {3 * record.f, 3 * record.f + 1, 3 * record.g, 3 * record.g + 1}) stack.push_back(e);
+        }
+    }
+
+    Evaluation evaluate(const std::vector<double>& u) {
+        make_delaunay(u);
         Evaluation e;
         e.curvature = target_;
-        for (size_t f = 0; f < mesh_.faces.size(); ++f) {
+        for (size_t f = 0; f < tri_.faces.size(); ++f) {
             std::array<double, 3> angle;
-            if (!triangle_angles(geometry_, scaled_lengths(geometry_, original_[f], corner_u(u, f)), angle))
+            if (!triangle_angles(geometry_, scaled_lengths(geometry_, original(f), corner_u(u, f)), angle))
                 ++e.degenerate_faces;
-            for (int k = 0; k < 3; ++k) e.curvature[size_t(mesh_.faces[f][size_t(k)])] -= angle[size_t(k)];
+            for (int k = 0; k < 3; ++k) e.curvature[size_t(tri_.faces[f][size_t(k)])] -= angle[size_t(k)];
         }
         for (double k : e.curvature) {
             e.max_abs = std::max(e.max_abs, std::abs(k));
@@ -74,17 +229,18 @@ public:
         return e;
     }
 
-    // Hessian dK/du, lower triangle, with vertex `pinned` removed (-1: none).
+    // Hessian dK/du on the current triangulation, lower triangle, with vertex `pinned` removed
+    // (-1: none).
     SparseMatrix hessian(const std::vector<double>& u, int pinned) const {
-        const int n = int(mesh_.positions.size());
+        const int n = int(target_.size());
         auto index = [pinned](int v) { return pinned < 0 || v < pinned ? v : v == pinned ? -1 : v - 1; };
         std::vector<Eigen::Triplet<double>> triplets;
-        triplets.reserve(mesh_.faces.size() * 9);
-        for (size_t f = 0; f < mesh_.faces.size(); ++f) {
-            const auto J = angle_jacobian(geometry_, original_[f], corner_u(u, f));
+        triplets.reserve(tri_.faces.size() * 9);
+        for (size_t f = 0; f < tri_.faces.size(); ++f) {
+            const auto J = angle_jacobian(geometry_, original(f), corner_u(u, f));
             for (int i = 0; i < 3; ++i)
                 for (int m = 0; m < 3; ++m) {
-                    const int r = index(mesh_.faces[f][size_t(i)]), c = index(mesh_.faces[f][size_t(m)]);
+                    const int r = index(tri_.faces[f][size_t(i)]), c = index(tri_.faces[f][size_t(m)]);
                     if (r < 0 || c < 0 || r < c) continue;
                     triplets.emplace_back(r, c, -J[size_t(i)][size_t(m)]);
                 }
@@ -95,19 +251,75 @@ public:
         return H;
     }
 
-    std::vector<double> halfedge_lengths(const std::vector<double>& u) const {
-        std::vector<double> out(3 * mesh_.faces.size());
-        for (size_t f = 0; f < mesh_.faces.size(); ++f) {
-            const auto l = scaled_lengths(geometry_, original_[f], corner_u(u, f));
+    // Lengths of the metric at u on the current triangulation, per half-edge.
+    std::vector<double> current_lengths(const std::vector<double>& u) const {
+        std::vector<double> out(3 * tri_.faces.size());
+        for (size_t f = 0; f < tri_.faces.size(); ++f) {
+            const auto l = scaled_lengths(geometry_, original(f), corner_u(u, f));
             for (int k = 0; k < 3; ++k) out[3 * f + size_t(k)] = l[size_t(k)];
         }
         return out;
     }
 
+    // Back to the mesh's triangulation, forgetting the flips (see uniformization_metric).
+    void reset() {
+        if (!flips_) return;
+        tri_ = mesh_triangulation_;
+        history_.clear();
+    }
+
+    size_t flip_count() const { return history_.size(); }
+    bool on_mesh_triangulation() const { return history_.empty(); }
+
+    // The metric at u on the mesh's own triangulation: the flips are undone in reverse order in
+    // the new metric itself, each restored edge getting its geodesic length across the quad
+    // (law of cosines with the quad's angle at an end of the flipped diagonal), so the mesh's
+    // edges are geodesics of the same metric and its angle sums are the solver's. Where a quad
+    // is not convex in the new metric the mesh's edge has no straight realization; it gets the
+    // Ptolemy length (the vertex-scaling length) and is listed in `inexact` (as the undo left it:
+    // a later undo may change it again, so an edge can be listed when only its final state matters).
+    std::vector<double> mesh_lengths(const std::vector<double>& u, std::vector<std::array<int, 2>>& inexact) {
+        inexact.clear();
+        Triangulation metric = tri_;
+        metric.length = current_lengths(u);
+        for (size_t r = history_.size(); r-- > 0;) {
+            const FlipRecord& record = history_[r];
+            // Now f = (l, j, k), g = (k, i, l); the restored diagonal joins i and j.
+            const size_t f = size_t(record.f), g = size_t(record.g);
+            std::array<double, 3> af, ag;
+            triangle_angles(geometry_, {metric.length[3 * f], metric.length[3 * f + 1], metric.length[3 * f + 2]}, af);
+            triangle_angles(geometry_, {metric.length[3 * g], metric.length[3 * g + 1], metric.length[3 * g + 2]}, ag);
+            const double at_k = af[2] + ag[0], at_l = af[0] + ag[2];
+            const double a = metric.length[3 * f + 1], b = metric.length[3 * g];  // k - j and k - i
+            double diagonal;
+            if (at_k < kPi && at_l < kPi) {
+                const double s = std::sin(0.5 * at_k);
+                if (geometry_ == Geometry::Euclidean) {
+                    diagonal = 2.0 * std::sqrt(0.25 * (a - b) * (a - b) + a * b * s * s);
+                } else {
+                    const double half = std::sinh(0.5 * (a - b));
+                    diagonal = 2.0 * std::asinh(std::sqrt(half * half + std::sinh(a) * std::sinh(b) * s * s));
+                }
+            } else {
+                inexact.push_back({metric.faces[g][1], metric.faces[f][1]});
+                const double L_lj = metric.length[3 * f], L_kl = metric.length[3 * f + 2];
+                const double L_il = metric.length[3 * g + 1];
+                // Ptolemy on the scaled Penner lengths (Euclidean, or 2 sinh(l / 2) hyperbolic).
+                auto penner = [&](double l) { return geometry_ == Geometry::Euclidean ? l : 2.0 * std::sinh(0.5 * l); };
+                const double p = (penner(b) * penner(L_lj) + penner(a) * penner(L_il)) / penner(L_kl);
+                diagonal = geometry_ == Geometry::Euclidean ? p : 2.0 * std::asinh(0.5 * p);
+            }
+            undo_flip(metric, record, diagonal);
+        }
+        return metric.length;
+    }
+
 private:
-    const Mesh& mesh_;
     Geometry geometry_;
-    std::vector<std::array<double, 3>> original_;
+    bool flips_;
+    Triangulation tri_, mesh_triangulation_;
+    std::vector<FlipRecord> history_;
+    std::vector<double> scale_;  // e^{u / 2} per vertex, for the Delaunay test
     std::vector<double> target_;
 };
 
@@ -246,29 +458,15 @@ double metric_area(const Mesh& mesh, Geometry geometry, const std::vector<double
     return area;
 }
 
-UniformizationMetric uniformization_metric(const Mesh& mesh, const MetricOptions& options, const Progress& progress) {
-    if (!(options.tolerance > 0.0)) fail(SMAP_ERROR_INVALID_ARGUMENT, "uniformization metric: tolerance must be positive");
-    if (options.max_iterations < 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "uniformization metric: max_iterations is negative");
-    if (options.solver == MetricSolver::GradientFlow && !(options.gradient_step > 0.0))
-        fail(SMAP_ERROR_INVALID_ARGUMENT, "uniformization metric: gradient_step must be positive");
-    const auto start = std::chrono::steady_clock::now();
-    UniformizationMetric result;
-    const SurfaceTopology topology = surface_topology(mesh);
-    result.genus = topology.genus;
-    result.boundary_loops = topology.boundary_loops;
-    result.euler_characteristic = topology.euler_characteristic;
-    if (topology.euler_characteristic > 0) {
-        if (topology.boundary_loops == 0)
-            fail(SMAP_ERROR_WRONG_TOPOLOGY,
-                 "uniformization metric: the surface has genus 0; its uniformization is the sphere map "
-                 "(smap_sphere_map / conformal::sphere_map)");
-        fail(SMAP_ERROR_WRONG_TOPOLOGY,
-             "uniformization metric: the surface is a topological disk, which has no flat or hyperbolic metric with "
-             "geodesic boundary; use the disk map (smap_disk_map / conformal::disk_map)");
-    }
-    result.geometry = topology.euler_characteristic == 0 ? Geometry::Euclidean : Geometry::Hyperbolic;
+namespace {
+
+// One solve of the metric on the mesh's triangulation (flips false) or on the intrinsic
+// Delaunay triangulation (flips true); `result` comes with the topology filled in.
+UniformizationMetric solve_metric(const Mesh& mesh, const SurfaceTopology& topology, UniformizationMetric result,
+                                  bool flips, const MetricOptions& options, const Progress& progress,
+                                  std::chrono::steady_clock::time_point start) {
     const Geometry geometry = result.geometry;
-    const VertexScaling scaling(mesh, geometry, topology.on_boundary);
+    VertexScaling scaling(mesh, geometry, topology.on_boundary, flips);
     const int n = mesh.vertex_count();
     const double euclidean_area = total_area(mesh);
 
@@ -300,6 +498,7 @@ UniformizationMetric uniformization_metric(const Mesh& mesh, const MetricOptions
             ++result.iterations;
             continue;
         }
+        scaling.make_delaunay(u);  // a rejected trial of the line search may have flipped it
         const SparseMatrix H = scaling.hessian(u, pinned);
         if (!cholesky.compute(H)) break;  // cannot happen for a valid metric; keep the best so far
         Eigen::VectorXd rhs(H.rows());
@@ -335,22 +534,83 @@ UniformizationMetric uniformization_metric(const Mesh& mesh, const MetricOptions
     if (result.residual_history.empty() || result.residual_history.back() != current.max_abs)
         result.residual_history.push_back(current.max_abs);
 
+    // The Delaunay triangulation at the final u, reached again from the mesh's triangulation
+    // in one pass: the same triangulation and metric as the solver's (Delaunay triangulations
+    // of a decorated surface are unique up to ties, and Ptolemy flips do not depend on the
+    // path), but the shortest flip sequence to undo, without the back-and-forth of the search.
+    scaling.reset();
+    scaling.make_delaunay(u);
     if (geometry == Geometry::Euclidean) {
         // Curvature is invariant under a constant shift of u; choose it to preserve the area
-        // (a shift c scales lengths by e^c, areas by e^{2c}).
-        const double area = metric_area(mesh, geometry, scaling.halfedge_lengths(u));
+        // (a shift c scales lengths by e^c, areas by e^{2c}; the Delaunay triangulation stays).
+        const double area = metric_area(mesh, geometry, scaling.current_lengths(u));
         const double shift = 0.5 * std::log(euclidean_area / area);
         for (double& value : u) value += shift;
     }
     result.u = u;
-    result.halfedge_length = scaling.halfedge_lengths(u);
-    result.residual = current.max_abs;
-    result.degenerate_faces = current.degenerate_faces;
-    result.converged = current.max_abs <= options.tolerance && current.degenerate_faces == 0;
+    result.solver_residual = current.max_abs;
+    result.flips = int(scaling.flip_count());
+    result.halfedge_length = scaling.mesh_lengths(u, result.inexact_edges);
+    // What the caller gets is the metric on the mesh's own triangulation: measure it there.
+    const std::vector<double> sums = vertex_angle_sums(mesh, geometry, result.halfedge_length);
+    result.residual = 0.0;
+    for (size_t v = 0; v < sums.size(); ++v)
+        result.residual = std::max(result.residual, std::abs((topology.on_boundary[v] ? kPi : 2.0 * kPi) - sums[v]));
+    if (!std::isfinite(result.residual)) result.residual = std::numeric_limits<double>::infinity();
+    result.degenerate_faces = 0;
+    for (size_t f = 0; f < mesh.faces.size(); ++f) {
+        std::array<double, 3> angle;
+        if (!triangle_angles(geometry, {result.halfedge_length[3 * f], result.halfedge_length[3 * f + 1],
+                                        result.halfedge_length[3 * f + 2]}, angle))
+            ++result.degenerate_faces;
+    }
+    // Undoing the flips costs a few rounding errors per edge; they are not a failure to converge.
+    const double replay_slack = result.flips > 0 ? 1e-12 : 0.0;
+    result.converged = current.max_abs <= options.tolerance && result.residual <= options.tolerance + replay_slack &&
+                       result.degenerate_faces == 0;
     result.total_area = metric_area(mesh, geometry, result.halfedge_length);
     result.seconds = seconds_since(start);
     progress.report(1.0);
     return result;
+}
+
+}  // namespace
+
+UniformizationMetric uniformization_metric(const Mesh& mesh, const MetricOptions& options, const Progress& progress) {
+    if (!(options.tolerance > 0.0)) fail(SMAP_ERROR_INVALID_ARGUMENT, "uniformization metric: tolerance must be positive");
+    if (options.max_iterations < 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "uniformization metric: max_iterations is negative");
+    if (options.solver == MetricSolver::GradientFlow && !(options.gradient_step > 0.0))
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "uniformization metric: gradient_step must be positive");
+    const auto start = std::chrono::steady_clock::now();
+    UniformizationMetric result;
+    const SurfaceTopology topology = surface_topology(mesh);
+    result.genus = topology.genus;
+    result.boundary_loops = topology.boundary_loops;
+    result.euler_characteristic = topology.euler_characteristic;
+    if (topology.euler_characteristic > 0) {
+        if (topology.boundary_loops == 0)
+            fail(SMAP_ERROR_WRONG_TOPOLOGY,
+                 "uniformization metric: the surface has genus 0; its uniformization is the sphere map "
+                 "(smap_sphere_map / conformal::sphere_map)");
+        fail(SMAP_ERROR_WRONG_TOPOLOGY,
+             "uniformization metric: the surface is a topological disk, which has no flat or hyperbolic metric with "
+             "geodesic boundary; use the disk map (smap_disk_map / conformal::disk_map)");
+    }
+    result.geometry = topology.euler_characteristic == 0 ? Geometry::Euclidean : Geometry::Hyperbolic;
+    if (options.flips == FlipPolicy::Always)
+        return solve_metric(mesh, topology, result, true, options, progress, start);
+    UniformizationMetric classical = solve_metric(mesh, topology, result, false, options,
+                                                  options.flips == FlipPolicy::Auto ? progress.sub(0.0, 0.5) : progress, start);
+    // Auto: the classical vertex scaling of the mesh's triangulation has no solution on some
+    // meshes (faces pushed beyond the triangle inequality, or Newton stalls short of the
+    // tolerance); solve again with flips then. A stop at the iteration or time limit while
+    // still descending with proper triangles is not such a failure.
+    const bool timed_out = options.max_seconds > 0.0 && classical.seconds > options.max_seconds;
+    const bool ran_out = classical.iterations >= options.max_iterations && classical.degenerate_faces == 0;
+    if (options.flips == FlipPolicy::Never || classical.converged || timed_out || ran_out) return classical;
+    UniformizationMetric flipped = solve_metric(mesh, topology, result, true, options, progress.sub(0.5, 1.0), start);
+    flipped.classical_iterations = classical.iterations;
+    return flipped.converged || flipped.residual < classical.residual ? flipped : classical;
 }
 
 }  // namespace smap::uniformization

@@ -22,15 +22,25 @@
 // normalization asks). The step is damped by backtracking until the residual |K|_2 decreases
 // (the Newton direction is a descent direction of |K|^2, since d|K|^2 = -2 |K|^2 along it).
 //
-// Triangle inequality: a triangle whose scaled lengths violate it gets the angles (pi, 0, 0)
-// and no contribution to the Hessian. This is the convex C^1 extension of the energy of
-// Bobenko, Pinkall and Springborn, so Newton with the line search still descends through such
-// states; the count is reported, and a result that still has degenerate faces is a failure
-// (converged = false). That happens when the conformal metric of the given triangulation does
-// not exist (in the tests: jittered tori with input angles near 179 degrees; inputs up to 176
-// degrees converge). Intrinsic Delaunay edge flips (Gillespie, Springborn and Crane 2021) would
-// remove that case but change the triangulation the layout is drawn on; they are not
-// implemented yet.
+// Triangle inequality: on the mesh's own triangulation a triangle whose scaled lengths violate
+// it gets the angles (pi, 0, 0) and no contribution to the Hessian (the convex C^1 extension of
+// the energy of Bobenko, Pinkall and Springborn), so Newton with the line search still descends
+// through such states. But the conformal metric of a given triangulation need not exist (in the
+// tests: jittered tori with angles near 179 degrees), and then the solution keeps degenerate
+// faces. Intrinsic Delaunay flips remove that case (Gillespie, Springborn and Crane 2021; for
+// the hyperbolic target, Springborn 2020): the lengths are Penner coordinates of a decorated
+// surface, a non-Delaunay edge is flipped with the Ptolemy relation l_kl l_ij = l_ik l_jl +
+// l_il l_jk (which commutes with vertex scaling), and the Delaunay triangulation at every u has
+// only proper triangles. Flips happen where both triangulations give the same metric, so the
+// curvature stays continuous and the energy convex; a metric always exists and Newton finds it.
+// The result is then carried back to the mesh's triangulation: the flips from the mesh to the
+// final Delaunay triangulation are undone in reverse order in the new metric, each restored
+// edge getting its geodesic length across its quad, so the mesh's edges are geodesics of the
+// same metric (angle sums 2 pi on the mesh) and the layout can be drawn on the mesh. Where a
+// quad is not convex in the new metric the mesh edge has no straight realization: it is listed
+// in inexact_edges (uniformize() then splits the mesh there and solves again). The two
+// triangulations give slightly different discrete conformal structures of the same surface,
+// which is why Auto keeps the mesh's own when it works.
 //
 // The gradient flow du/dt = -K of the dissertation (explicit Euler) is kept for comparison.
 #pragma once
@@ -46,6 +56,12 @@ namespace smap::uniformization {
 
 enum class MetricSolver { Newton = 0, GradientFlow = 1 };
 
+// Which triangulation the metric is solved on (see above): Never, the mesh's own (classical
+// vertex scaling, which has no solution on some meshes with angles near 180 degrees); Always,
+// the intrinsic Delaunay triangulation kept by Ptolemy flips; Auto, the mesh's, and if that does
+// not converge, again with flips.
+enum class FlipPolicy { Auto = 0, Never = 1, Always = 2 };
+
 struct MetricOptions {
     MetricSolver solver = MetricSolver::Newton;
     double tolerance = 1e-10;     // stop when max_i |K_i| <= tolerance (radians)
@@ -56,6 +72,7 @@ struct MetricOptions {
     // the next step usually lands at rounding level (1e-14), which the hyperbolic layout needs
     // near the rim of the Poincare disk (holonomy errors grow like the enclosed curvature).
     int polish_steps = 0;
+    FlipPolicy flips = FlipPolicy::Auto;
 };
 
 struct UniformizationMetric {
@@ -65,10 +82,14 @@ struct UniformizationMetric {
     int euler_characteristic = 0;
     std::vector<double> u;                // per vertex log scale factor
     std::vector<double> halfedge_length;  // per half-edge h = 3 f + k (corner k to k + 1), new metric
-    double residual = 0.0;                // max_i |K_i| at the end (radians)
+    double residual = 0.0;                // max_i |K_i| at the end on the mesh's triangulation (radians)
+    double solver_residual = 0.0;         // max_i |K_i| on the Delaunay triangulation the solver used
+    int flips = 0;                        // flips from the mesh's triangulation to the final Delaunay one (0: none used)
+    std::vector<std::array<int, 2>> inexact_edges;  // mesh edges (vertex pairs) with no straight realization in the new metric
     int iterations = 0;
+    int classical_iterations = 0;         // Auto: iterations of the first solve, when it failed and flips were used
     bool converged = false;
-    int degenerate_faces = 0;             // faces violating the triangle inequality at the end
+    int degenerate_faces = 0;             // mesh faces violating the triangle inequality at the end
     double total_area = 0.0;              // of the new metric
     double seconds = 0.0;
     std::vector<double> residual_history; // max |K| before each iteration and at the end

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "topology/cut_to_disk.h"
+#include "topology/refinement.h"
 
 #include <chrono>
 #include <cstdio>
@@ -15,13 +16,46 @@ Uniformization uniformize(const Mesh& surface, const UniformizeOptions& options,
     // The metric's checks (closed, connected, genus >= 1) come first: they give the clearest
     // message for the inputs this pipeline refuses.
     closed_surface_genus(surface);
-    result.loops = topology::system_of_loops(surface, options.loops, progress.sub(0.0, 0.2));
-    // The loops live on a refined mesh (edge splits); its metric is the one the cut needs.
-    result.metric = uniformization_metric(result.loops.mesh, options.metric, progress.sub(0.2, 0.8));
+    if (options.max_refinements < 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "uniformize: max_refinements is negative");
+    Mesh refined;
+    const Mesh* base = &surface;
+    for (int attempt = 0;; ++attempt) {
+        const double begin = 0.8 * attempt / (options.max_refinements + 1.0);
+        const double end = 0.8 * (attempt + 1.0) / (options.max_refinements + 1.0);
+        const Progress part = progress.sub(begin, end);
+        result.loops = topology::system_of_loops(*base, options.loops, part.sub(0.0, 0.25));
+        // The loops live on a refined mesh (edge splits); its metric is the one the cut needs.
+        result.metric = uniformization_metric(result.loops.mesh, options.metric, part.sub(0.25, 1.0));
+        if (result.metric.inexact_edges.empty() || attempt == options.max_refinements) break;
+        // The inexact lengths leave curvature at the vertices around them. Split the base's
+        // edges joining two such vertices (the loops' mesh starts with the base's vertices):
+        // each new vertex gets its own scale factor, which gives the metric room there.
+        const std::vector<double> sums = vertex_angle_sums(result.loops.mesh, result.metric.geometry,
+                                                           result.metric.halfedge_length);
+        std::vector<char> curved(size_t(base->vertex_count()), 0);
+        for (int v = 0; v < base->vertex_count(); ++v)
+            curved[size_t(v)] = std::abs(sums[size_t(v)] - 2.0 * 3.14159265358979323846) > options.metric.tolerance;
+        topology::RefinableMesh refinable(*base);
+        std::vector<std::pair<int, int>> edges;
+        const Connectivity& connectivity = refinable.connectivity();
+        for (int e = 0; e < connectivity.edge_count(); ++e) {
+            const int h = connectivity.edge_halfedge(e), a = connectivity.from(h), b = connectivity.to(h);
+            if (curved[size_t(a)] && curved[size_t(b)]) edges.push_back({a, b});
+        }
+        if (edges.empty()) break;
+        const int before = refinable.vertex_count();
+        refinable.split_edges(edges);
+        result.refined_edges += refinable.vertex_count() - before;
+        refined = refinable.to_mesh();
+        base = &refined;
+    }
     if (!result.metric.converged && !options.accept_unconverged) {
-        char text[160];
-        std::snprintf(text, sizeof text, "uniformization metric did not converge: residual %.3g after %d iterations",
-                      result.metric.residual, result.metric.iterations);
+        char text[256];
+        std::snprintf(text, sizeof text,
+                      "uniformization metric did not converge: residual %.3g after %d iterations, %d faces beyond the "
+                      "triangle inequality, %d edges with no straight realization",
+                      result.metric.residual, result.metric.iterations, result.metric.degenerate_faces,
+                      int(result.metric.inexact_edges.size()));
         fail(SMAP_ERROR_NOT_CONVERGED, text);
     }
     const topology::DiskCut cut = topology::cut_to_disk(result.loops, progress.sub(0.8, 0.9));

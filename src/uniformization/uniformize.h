@@ -15,6 +15,11 @@ struct UniformizeOptions {
     UniformizeOptions() { metric.polish_steps = 1; }  // see MetricOptions::polish_steps
     MetricOptions metric;
     topology::LoopOptions loops;
+    // Mesh edges that have no straight realization in the new metric (the metric's
+    // inexact_edges: the mesh's quad around them is not convex there) are split at their
+    // midpoints, which leaves the surface's shape unchanged, and everything is solved again, at
+    // most this many times.
+    int max_refinements = 3;
     // Not converged: with false (the default) the pipeline throws SMAP_ERROR_NOT_CONVERGED naming
     // the residual; with true it lays out the best metric anyway (if it has no degenerate face).
     bool accept_unconverged = false;
@@ -22,6 +27,7 @@ struct UniformizeOptions {
 
 struct Uniformization {
     topology::SystemOfLoops loops;  // loops.mesh is the surface everything below refers to
+    int refined_edges = 0;          // input edges split because the metric could not straighten them
     UniformizationMetric metric;    // on loops.mesh
     FundamentalDomain domain;       // its cut and layout
     double seconds = 0.0;

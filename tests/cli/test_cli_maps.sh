@@ -147,6 +147,32 @@ if run 0 uniformize genus2.obj -o genus2_layout.obj --report genus2_layout.json;
         fail "uniformize changed the input's vertices or their order"
 fi
 run 1 uniformize ellipsoid.obj -o x.obj && expect_stderr 'genus 0.*sphere map'
+# A torus on a jittered grid, angles up to 179 degrees: the mesh's own triangulation has no
+# flat vertex-scaling metric, the intrinsic Delaunay one has, and the layout is still the mesh's.
+"$PYTHON" - >jittered_torus.obj <<'EOF'
+import math, random
+random.seed(1)
+nu, nv, jitter = 60, 20, 0.49
+for j in range(nv):
+    for i in range(nu):
+        u = 2 * math.pi * (i + random.uniform(-jitter, jitter)) / nu
+        v = 2 * math.pi * (j + random.uniform(-jitter, jitter)) / nv
+        rho = 1.0 + 0.4 * math.cos(v)
+        print("v %.17g %.17g %.17g" % (rho * math.cos(u), rho * math.sin(u), 0.4 * math.sin(v)))
+index = lambda i, j: (j % nv) * nu + i % nu + 1
+for j in range(nv):
+    for i in range(nu):
+        print("f %d %d %d" % (index(i, j), index(i + 1, j), index(i + 1, j + 1)))
+        print("f %d %d %d" % (index(i, j), index(i + 1, j + 1), index(i, j + 1)))
+EOF
+if run 0 uniformize jittered_torus.obj -o jittered_layout.obj --report jittered_layout.json; then
+    json_file_check jittered_layout.json 'r["converged"] is True' 'r["delaunay_flips"] > 0' \
+        'r["inexact_edges"] == 0' 'r["max_gluing_error"] < 1e-8' 'r["surface_faces"] >= 2400'
+fi
+run 1 uniformize jittered_torus.obj --flips never -o x.obj --report never.json &&
+    expect_stderr '[1-9][0-9]* faces beyond the triangle inequality' &&
+    json_file_check never.json 'r["converged"] is False'
+run 2 uniformize torus.obj --flips sometimes -o x.obj && expect_stderr 'auto, never, always'
 
 # --- volmap -----------------------------------------------------------------------------------
 # The boundary map x -> 2x + (1, 0, 0) is affine, so its harmonic extension is the same map.

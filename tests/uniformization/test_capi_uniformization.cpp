@@ -1,5 +1,7 @@
 #include <smap.h>
 
+#include "test_support.h"
+
 #include <doctest.h>
 
 #include <cmath>
@@ -70,6 +72,47 @@ TEST_CASE("c_abi_uniformization_metric_of_a_genus_2_surface_has_area_4_pi") {
     CHECK(info.converged == 0);
     CHECK(info.iterations == 1);
     CHECK(std::string(smap_last_error()).find("residual") != std::string::npos);
+}
+
+TEST_CASE("c_abi_uniformization_flip_policy_decides_whether_a_near_flat_mesh_converges") {
+    const smap::Mesh torus = smap::test::jittered_torus(1.0, 0.4, 60, 20, 0.49, 1);
+    std::vector<double> positions;
+    std::vector<int32_t> faces;
+    for (const auto& p : torus.positions) positions.insert(positions.end(), {p.x(), p.y(), p.z()});
+    for (const auto& f : torus.faces) faces.insert(faces.end(), {f[0], f[1], f[2]});
+    MeshHandle m;
+    REQUIRE(smap_mesh_create(positions.data(), torus.positions.size(), faces.data(), torus.faces.size(), nullptr,
+                             &m.mesh) == SMAP_OK);
+    smap_uniformization_options o;
+    REQUIRE(smap_uniformization_options_default(&o) == SMAP_OK);
+    CHECK(o.flips == SMAP_FLIPS_AUTO);
+    CHECK(o.max_refinements == 3);
+    std::vector<double> u(torus.positions.size()), lengths(3 * torus.faces.size());
+    smap_uniformization_info info;
+    o.flips = SMAP_FLIPS_NEVER;
+    CHECK(smap_uniformization_metric(m.mesh, &o, nullptr, nullptr, u.data(), u.size(), nullptr, 0, &info) ==
+          SMAP_ERROR_NOT_CONVERGED);
+    CHECK(info.degenerate_faces > 0);
+    CHECK(std::string(smap_last_error()).find("degenerate faces") != std::string::npos);
+    o.flips = SMAP_FLIPS_AUTO;
+    CHECK(smap_uniformization_metric(m.mesh, &o, nullptr, nullptr, u.data(), u.size(), lengths.data(), lengths.size(),
+                                     &info) == SMAP_OK);
+    CHECK(info.converged == 1);
+    CHECK(info.flips > 0);
+    CHECK(info.inexact_edges == 0);
+    CHECK(info.degenerate_faces == 0);
+    LayoutHandle layout;
+    REQUIRE(smap_uniformize(m.mesh, &o, nullptr, nullptr, &layout.layout) == SMAP_OK);
+    REQUIRE(smap_layout_info(layout.layout, &info) == SMAP_OK);
+    CHECK(info.side_count == 4);
+    CHECK(info.max_gluing_error < 1e-8);
+    o.flips = 7;
+    CHECK(smap_uniformization_metric(m.mesh, &o, nullptr, nullptr, u.data(), u.size(), nullptr, 0, nullptr) ==
+          SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(std::string(smap_last_error()).find("flip policy") != std::string::npos);
+    o.flips = SMAP_FLIPS_AUTO;
+    o.max_refinements = -1;
+    CHECK(smap_uniformize(m.mesh, &o, nullptr, nullptr, &layout.layout) == SMAP_ERROR_INVALID_ARGUMENT);
 }
 
 TEST_CASE("c_abi_uniformize_lays_out_a_torus_with_gluing_translations") {

@@ -1,6 +1,7 @@
 #include "mesh/geometry.h"
 #include "mesh/primitives.h"
 #include "uniformization/uniformization.h"
+#include "test_support.h"
 
 #include <doctest.h>
 
@@ -39,8 +40,8 @@ std::pair<double, double> reduced_lattice_shape(const FundamentalDomain& d) {
     return {std::abs(a) / std::abs(b), std::real(a * std::conj(b)) / (std::abs(a) * std::abs(b))};
 }
 
-double torus_modulus_error(double R, double r, int resolution) {
-    const Uniformization u = uniformize(make_torus(R, r, resolution));
+double torus_modulus_error(double R, double r, int resolution, const UniformizeOptions& options = {}) {
+    const Uniformization u = uniformize(make_torus(R, r, resolution), options);
     REQUIRE(u.metric.converged);
     const double modulus = r / std::sqrt(R * R - r * r);
     const double expected = std::min(modulus, 1.0 / modulus);
@@ -217,11 +218,51 @@ TEST_CASE("uniformization_retriangulated_surface_has_the_same_shortest_geodesic_
         std::sort(lengths.begin(), lengths.end());
         return lengths;
     };
+    // Two triangulations of the surface (polygonized at 64 and 96 cells per unit): invariants
+    // within 1e-3, and closer than those of a coarser one (40), as refinement converges.
     const auto coarse = shortest(uniformize(make_genus_surface(2, 40)).domain);
-    const auto fine = shortest(uniformize(make_genus_surface(2, 64)).domain);
-    MESSAGE("shortest closed geodesics: " << coarse[0] << " vs " << fine[0] << ", " << coarse[2] << " vs " << fine[2]);
-    CHECK(coarse[0] == doctest::Approx(fine[0]).epsilon(1e-2));
-    CHECK(coarse[2] == doctest::Approx(fine[2]).epsilon(1e-2));
+    const auto medium = shortest(uniformize(make_genus_surface(2, 64)).domain);
+    const auto fine = shortest(uniformize(make_genus_surface(2, 96)).domain);
+    MESSAGE("shortest closed geodesics (40, 64, 96): " << coarse[0] << ", " << medium[0] << ", " << fine[0] << "; "
+                                                       << coarse[2] << ", " << medium[2] << ", " << fine[2]);
+    for (size_t k : {size_t(0), size_t(2)}) {
+        CHECK(medium[k] == doctest::Approx(fine[k]).epsilon(1e-3));
+        CHECK(std::abs(medium[k] - fine[k]) < std::abs(coarse[k] - medium[k]));
+    }
+}
+
+TEST_CASE("uniformization_delaunay_flipped_metric_lays_out_the_torus_with_the_same_modulus") {
+    // Solving on the intrinsic Delaunay triangulation and carrying the metric back to the mesh
+    // discretizes the same conformal structure as the mesh's own triangulation.
+    UniformizeOptions always;
+    always.metric.flips = FlipPolicy::Always;
+    const Uniformization u = uniformize(make_torus(1.0, 0.5, 64), always);
+    CHECK(u.metric.converged);
+    CHECK(u.metric.flips > 0);
+    CHECK(max_gluing_error(u.domain) < 1e-8);
+    CHECK(u.domain.edge_length_error < 1e-8);
+    const double error = torus_modulus_error(1.0, 0.5, 64, always);
+    MESSAGE("modulus relative error with Delaunay flips " << error << " (64)");
+    CHECK(error < 2e-3);
+}
+
+TEST_CASE("uniformization_lays_out_jittered_tori_with_angles_near_180_degrees_on_their_own_mesh") {
+    // The metric comes from the intrinsic Delaunay triangulation (the mesh's own has none), and
+    // the layout is still drawn on the mesh: congruent triangles, sides glued by translations.
+    double worst_gluing = 0.0, worst_edge = 0.0;
+    for (int aspect : {1, 3})
+        for (unsigned seed = 0; seed < 4; ++seed) {
+            const Mesh torus = smap::test::jittered_torus(1.0, 0.4, 20 * aspect, 20, 0.49, seed);
+            const Uniformization u = uniformize(torus);
+            INFO("aspect " << aspect << " seed " << seed);
+            CHECK(u.metric.converged);
+            CHECK(u.domain.side_count() == 4);
+            worst_gluing = std::max(worst_gluing, max_gluing_error(u.domain));
+            worst_edge = std::max(worst_edge, u.domain.edge_length_error);
+        }
+    MESSAGE("jittered tori: worst gluing error " << worst_gluing << ", worst edge length error " << worst_edge);
+    CHECK(worst_gluing < 1e-8);
+    CHECK(worst_edge < 1e-8);
 }
 
 TEST_CASE("uniformize_refuses_genus_zero_pointing_to_the_sphere_map") {

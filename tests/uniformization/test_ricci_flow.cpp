@@ -3,6 +3,7 @@
 #include "mesh/geometry.h"
 #include "mesh/primitives.h"
 #include "uniformization/ricci_flow.h"
+#include "test_support.h"
 
 #include <doctest.h>
 
@@ -11,31 +12,11 @@
 
 using namespace smap;
 using namespace smap::uniformization;
+using smap::test::jittered_torus;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// A torus of revolution on a coarse, jittered, anisotropic parameter grid: many obtuse and
-// sliver triangles, the case the issue asks Newton to survive.
-Mesh jittered_torus(double R, double r, int nu, int nv, double jitter, unsigned seed) {
-    std::mt19937 random(seed);
-    std::uniform_real_distribution<double> offset(-jitter, jitter);
-    Mesh mesh;
-    for (int j = 0; j < nv; ++j)
-        for (int i = 0; i < nu; ++i) {
-            const double u = 2.0 * kPi * (i + offset(random)) / nu, v = 2.0 * kPi * (j + offset(random)) / nv;
-            const double rho = R + r * std::cos(v);
-            mesh.positions.emplace_back(rho * std::cos(u), rho * std::sin(u), r * std::sin(v));
-        }
-    auto id = [&](int i, int j) { return ((j + nv) % nv) * nu + (i + nu) % nu; };
-    for (int j = 0; j < nv; ++j)
-        for (int i = 0; i < nu; ++i) {
-            mesh.faces.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-            mesh.faces.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-        }
-    return mesh;
-}
 
 double max_angle_sum_error(const Mesh& mesh, const UniformizationMetric& metric) {
     double worst = 0.0;
@@ -142,15 +123,52 @@ TEST_CASE("uniformization_newton_converges_on_thirty_jittered_tori_with_angles_b
     CHECK(widest > 170 * kPi / 180);
 }
 
-TEST_CASE("uniformization_metric_without_a_solution_on_the_triangulation_reports_degenerate_faces") {
-    // With near-flat triangles (jitter 0.49: angles up to 179 degrees) the conformal metric of
-    // this triangulation needs triangles beyond the triangle inequality (no edge flips here): the
-    // best metric comes back, not converged, with the degenerate faces counted, and no throw.
+TEST_CASE("uniformization_metric_without_a_solution_on_the_mesh_triangulation_is_found_with_delaunay_flips") {
+    // With near-flat triangles (jitter 0.49: angles up to 179 degrees) the classical metric of
+    // this triangulation needs triangles beyond the triangle inequality: without flips the best
+    // metric comes back, not converged, with the degenerate faces counted, and no throw. Auto
+    // then solves on the intrinsic Delaunay triangulation and carries the metric back to the
+    // mesh, whose own angle sums become 2 pi.
     const Mesh torus = jittered_torus(1.0, 0.4, 60, 20, 0.49, 1);
+    MetricOptions never;
+    never.flips = FlipPolicy::Never;
+    const UniformizationMetric classical = uniformization_metric(torus, never);
+    CHECK_FALSE(classical.converged);
+    CHECK(classical.degenerate_faces > 0);
+    CHECK(classical.flips == 0);
+    CHECK(classical.u.size() == size_t(torus.vertex_count()));
+
     const UniformizationMetric metric = uniformization_metric(torus);
-    CHECK_FALSE(metric.converged);
-    CHECK(metric.degenerate_faces > 0);
-    CHECK(metric.u.size() == size_t(torus.vertex_count()));
+    INFO("flips " << metric.flips << ", residual " << metric.residual << ", first solve " << metric.classical_iterations
+                  << " iterations");
+    CHECK(metric.converged);
+    CHECK(metric.flips > 0);
+    CHECK(metric.classical_iterations > 0);
+    CHECK(metric.degenerate_faces == 0);
+    CHECK(metric.inexact_edges.empty());
+    CHECK(max_angle_sum_error(torus, metric) <= 1e-9);
+    CHECK(metric.total_area == doctest::Approx(total_area(torus)).epsilon(1e-9));
+}
+
+TEST_CASE("uniformization_delaunay_flips_solve_every_jittered_torus_the_classical_scaling_cannot") {
+    int classical_failures = 0, cases = 0, most_flips = 0;
+    for (double jitter : {0.45, 0.49})
+        for (int aspect : {1, 3, 6})
+            for (unsigned seed = 0; seed < 5; ++seed) {
+                const Mesh torus = jittered_torus(1.0, 0.4, 20 * aspect, 20, jitter, seed);
+                MetricOptions never;
+                never.flips = FlipPolicy::Never;
+                if (!uniformization_metric(torus, never).converged) ++classical_failures;
+                const UniformizationMetric metric = uniformization_metric(torus);
+                INFO("jitter " << jitter << " aspect " << aspect << " seed " << seed << ": residual " << metric.residual);
+                CHECK(metric.converged);
+                CHECK(max_angle_sum_error(torus, metric) <= 1e-9);
+                most_flips = std::max(most_flips, metric.flips);
+                ++cases;
+            }
+    MESSAGE(cases << " jittered tori: the mesh triangulation alone fails on " << classical_failures
+                  << ", with flips all converge (at most " << most_flips << " flips)");
+    CHECK(classical_failures >= cases / 2);
 }
 
 TEST_CASE("uniformization_gradient_flow_reduces_the_residual_but_far_slower_than_newton") {

@@ -74,11 +74,28 @@ std::vector<int> postorder(const std::vector<int>& parent) {
 
 }  // namespace
 
+bool SparseCholesky::same_pattern(const SparseMatrix& A) const {
+    if (int(A.rows()) != n_ || A.cols() != A.rows() || !A.isCompressed() ||
+        size_t(A.nonZeros()) != pattern_inner_.size() || pattern_outer_.size() != size_t(n_) + 1)
+        return false;
+    return std::equal(pattern_outer_.begin(), pattern_outer_.end(), A.outerIndexPtr()) &&
+           std::equal(pattern_inner_.begin(), pattern_inner_.end(), A.innerIndexPtr());
+}
+
 bool SparseCholesky::compute(const SparseMatrix& A) {
+    // Newton's method and other repeated solves factor matrices of one sparsity pattern many
+    // times: the ordering and the symbolic factorization depend on the pattern only.
+    if (!same_pattern(A)) analyze(A);
+    return factorize(A);
+}
+
+void SparseCholesky::analyze(const SparseMatrix& A) {
     n_ = int(A.rows());
     first_.clear();
     rows_.clear();
     blocks_.clear();
+    pattern_outer_.clear();
+    pattern_inner_.clear();
     // 1. Fill-reducing order, then the elimination tree's postorder (so that every subtree is a
     //    contiguous range of columns and fundamental supernodes are contiguous).
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> amd_inverse;
@@ -199,13 +216,24 @@ bool SparseCholesky::compute(const SparseMatrix& A) {
         super_parent = std::move(parent_new);
     }
     const int G = int(rows_.size());
-    std::vector<int> child_count(static_cast<size_t>(G), 0);
+    child_count_.assign(static_cast<size_t>(G), 0);
     for (int s = 0; s < G; ++s)
-        if (super_parent[size_t(s)] >= 0) ++child_count[size_t(super_parent[size_t(s)])];
+        if (super_parent[size_t(s)] >= 0) ++child_count_[size_t(super_parent[size_t(s)])];
+    super_parent_ = std::move(super_parent);
+    if (A.isCompressed()) {
+        pattern_outer_.assign(A.outerIndexPtr(), A.outerIndexPtr() + n_ + 1);
+        pattern_inner_.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
+    }
+}
 
+bool SparseCholesky::factorize(const SparseMatrix& A) {
     // 3. Numeric factorization, multifrontal: supernodes in postorder, children's update
     //    matrices on a stack.
-    blocks_.resize(static_cast<size_t>(G));
+    const SparseMatrix C = permuted_lower(A, new_of_old_);
+    const int G = int(rows_.size());
+    const std::vector<int>& child_count = child_count_;
+    const std::vector<int>& super_parent = super_parent_;
+    blocks_.assign(static_cast<size_t>(G), Eigen::MatrixXd());
     struct Update {
         Eigen::MatrixXd matrix;  // lower triangle used
         int supernode;

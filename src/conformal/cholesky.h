@@ -22,7 +22,8 @@ class SparseCholesky {
 public:
     SparseCholesky() = default;
     // Factors A (symmetric; only the lower triangle, row >= column, is read). Returns false if
-    // A is not numerically positive definite.
+    // A is not numerically positive definite. A matrix with the sparsity pattern of the previous
+    // call (compressed, the same index arrays) reuses its ordering and symbolic factorization.
     bool compute(const SparseMatrix& A);
 
     // Solves A x = b for each column of b.
@@ -33,7 +34,13 @@ public:
     long factor_nonzeros() const;
 
 private:
+    bool same_pattern(const SparseMatrix& A) const;
+    void analyze(const SparseMatrix& A);
+    bool factorize(const SparseMatrix& A);
+
     int n_ = 0;
+    std::vector<int> pattern_outer_, pattern_inner_;  // of the analyzed matrix
+    std::vector<int> super_parent_, child_count_;    // supernodal elimination tree
     std::vector<int> new_of_old_;              // permutation applied to rows and columns
     std::vector<int> first_;                   // supernode s has columns [first_[s], first_[s+1])
     std::vector<std::vector<int>> rows_;       // rows below the supernode's diagonal block

@@ -265,6 +265,29 @@ TEST_CASE("uniformization_lays_out_jittered_tori_with_angles_near_180_degrees_on
     CHECK(worst_edge < 1e-8);
 }
 
+TEST_CASE("uniformization_splits_mesh_edges_the_delaunay_metric_cannot_straighten_and_solves_again") {
+    // On this genus-3 surface, solved on the intrinsic Delaunay triangulation, a few quads of the
+    // loops' mesh (split vertices with straight angles) are not convex in the new metric, so
+    // their mesh edges have no straight realization. The pipeline splits them (the shape stays)
+    // and solves again; the result is exact on the refined mesh.
+    const Mesh surface = make_genus_surface(3, 40);
+    UniformizeOptions always;
+    always.metric.flips = FlipPolicy::Always;
+    const Uniformization u = uniformize(surface, always);
+    CHECK(u.refined_edges > 0);
+    CHECK(u.metric.converged);
+    CHECK(u.metric.inexact_edges.empty());
+    CHECK(u.metric.total_area == doctest::Approx(8 * kPi).epsilon(1e-6));
+    CHECK(max_gluing_error(u.domain) < 1e-8);
+    CHECK(u.domain.relation_error < 1e-8);
+    REQUIRE(u.loops.mesh.vertex_count() > surface.vertex_count());
+    for (int v = 0; v < surface.vertex_count(); ++v)
+        REQUIRE(u.loops.mesh.positions[size_t(v)] == surface.positions[size_t(v)]);
+    UniformizeOptions no_refinement = always;
+    no_refinement.max_refinements = 0;
+    CHECK_THROWS_AS(uniformize(surface, no_refinement), Error);
+}
+
 TEST_CASE("uniformize_refuses_genus_zero_pointing_to_the_sphere_map") {
     try {
         uniformize(make_icosphere(1.0, 2));

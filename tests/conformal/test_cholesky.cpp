@@ -1,0 +1,57 @@
+#include "conformal/cholesky.h"
+#include "mesh/geometry.h"
+#include "mesh/primitives.h"
+
+#include <doctest.h>
+
+#include <Eigen/SparseCholesky>
+
+using namespace smap;
+
+namespace {
+
+// L + diag(shift * mass): symmetric positive definite, with the pattern of the Laplacian.
+SparseMatrix shifted_laplacian(const Mesh& mesh, double shift) {
+    SparseMatrix A = cotan_laplacian(mesh) + shift * lumped_mass(mesh);
+    A.makeCompressed();
+    return SparseMatrix(A.triangularView<Eigen::Lower>());
+}
+
+double solve_error(const conformal::SparseCholesky& cholesky, const SparseMatrix& lower, const Eigen::VectorXd& x) {
+    const SparseMatrix full = lower.selfadjointView<Eigen::Lower>();
+    const Eigen::VectorXd b = full * x;
+    return (cholesky.solve(b) - x).lpNorm<Eigen::Infinity>() / x.lpNorm<Eigen::Infinity>();
+}
+
+}  // namespace
+
+TEST_SUITE("conformal") {
+
+TEST_CASE("cholesky_refactoring_a_matrix_of_the_same_pattern_solves_it_exactly") {
+    // The second and third factorizations reuse the first one's ordering and symbolic
+    // factorization; each must solve its own matrix, not the first one's.
+    const Mesh mesh = make_icosphere(1.0, 4);
+    const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(mesh.vertex_count(), -1.0, 2.0);
+    conformal::SparseCholesky reused;
+    for (double shift : {1.0, 10.0, 0.01}) {
+        const SparseMatrix A = shifted_laplacian(mesh, shift);
+        REQUIRE(reused.compute(A));
+        conformal::SparseCholesky fresh;
+        REQUIRE(fresh.compute(A));
+        CAPTURE(shift);
+        CHECK(solve_error(reused, A, x) < 1e-9);
+        CHECK((reused.solve(Eigen::VectorXd(x)) - fresh.solve(Eigen::VectorXd(x))).lpNorm<Eigen::Infinity>() <
+              1e-12 * fresh.solve(Eigen::VectorXd(x)).lpNorm<Eigen::Infinity>());
+    }
+    // A different pattern (another mesh) is analyzed afresh.
+    const Mesh other = make_torus(1.0, 0.4, 24);
+    const SparseMatrix B = shifted_laplacian(other, 1.0);
+    REQUIRE(reused.compute(B));
+    CHECK(reused.rows() == other.vertex_count());
+    CHECK(solve_error(reused, B, Eigen::VectorXd::Ones(other.vertex_count())) < 1e-9);
+    // Not positive definite: refused, also on a reused analysis.
+    REQUIRE(reused.compute(B));
+    CHECK_FALSE(reused.compute(SparseMatrix(-B)));
+}
+
+}  // TEST_SUITE

@@ -2,7 +2,8 @@
 //
 //   smap transfer SRC TGT -o OUT.glb [--landmarks L.json] [--bake N] [--report R.json]
 //                 [--preview P.png]
-//       Maps SRC onto TGT (closed genus-0 surfaces, through their conformal sphere maps) and
+//       Maps SRC onto TGT (closed genus-0 surfaces through their conformal sphere maps, closed
+//       genus-1 surfaces through their flat tori, surfacemap/torus_map.h) and
 //       writes TGT with SRC's texture: TEXCOORD_0 pulled back through the map and SRC's
 //       base-color image, seams split where SRC has them. With --bake N, TGT keeps its own
 //       texture coordinates and gets a new N x N image painted through the map instead.
@@ -28,6 +29,8 @@
 #include "surfacemap/genus0_map.h"
 #include "surfacemap/map_json.h"
 #include "surfacemap/map_quality.h"
+#include "surfacemap/torus_map.h"
+#include "mesh/topology_summary.h"
 
 #include <cerrno>
 #include <chrono>
@@ -68,7 +71,9 @@ struct MappingJob {
     MeshOptions mesh_options;
     surfacemap::Genus0Options map_options;
     std::shared_ptr<const Mesh> source, target;
-    std::unique_ptr<Genus0Map> result;
+    std::unique_ptr<surfacemap::SurfaceMap> map;
+    Json construction = Json::object();  // how the map was built (alignment and sphere maps, or flat tori)
+    std::string construction_summary;
     Json timings = Json::object();
 };
 
@@ -106,11 +111,35 @@ void run_mapping(MappingJob& job) {
     }
     job.timings["load"] = seconds_since(start);
     ProgressBar bar("mapping");
-    job.result = std::make_unique<Genus0Map>(surfacemap::map_genus0(job.source, job.target, job.map_options,
-                                                                    Progress(&ProgressBar::callback, &bar)));
-    job.timings["sphere_maps"] = job.result->stats.sphere_map_seconds;
-    job.timings["alignment"] = job.result->stats.alignment_seconds;
-    job.timings["point_location"] = job.result->stats.point_location_seconds;
+    const Progress progress(&ProgressBar::callback, &bar);
+    // Genus 1 goes through flat tori; everything else to the genus-0 construction, whose
+    // checks name what is wrong with either surface.
+    const TopologySummary topology = summarize_topology(*job.source, Connectivity(*job.source));
+    if (topology.component_count == 1 && topology.boundary_loop_count == 0 && topology.genus == 1) {
+        surfacemap::TorusMapOptions options;
+        options.landmarks = job.map_options.landmarks;
+        surfacemap::TorusMap r = surfacemap::map_genus1(job.source, job.target, options, progress);
+        job.map = std::make_unique<surfacemap::SurfaceMap>(std::move(r.map));
+        job.construction["construction"] = "flat-torus";
+        job.construction["source_modulus"] = r.source_modulus;
+        job.construction["target_modulus"] = r.target_modulus;
+        job.construction["conformal_distortion"] = r.conformal_distortion;
+        job.construction["basis_change"] = {{r.basis_change(0, 0), r.basis_change(0, 1)},
+                                            {r.basis_change(1, 0), r.basis_change(1, 1)}};
+        job.construction["landmarks"] = options.landmarks.size();
+        job.timings["flat_torus_map"] = r.seconds;
+        char text[96];
+        std::snprintf(text, sizeof text, "flat-torus map, conformal distortion %.4f", r.conformal_distortion);
+        job.construction_summary = text;
+        return;
+    }
+    Genus0Map r = surfacemap::map_genus0(job.source, job.target, job.map_options, progress);
+    job.map = std::make_unique<surfacemap::SurfaceMap>(std::move(r.map));
+    job.construction = surfacemap::genus0_json(r.alignment, r.stats, job.map_options.landmarks.size());
+    job.construction_summary = r.alignment.method + " alignment";
+    job.timings["sphere_maps"] = r.stats.sphere_map_seconds;
+    job.timings["alignment"] = r.stats.alignment_seconds;
+    job.timings["point_location"] = r.stats.point_location_seconds;
 }
 
 Json mesh_json(const std::string& path, const Mesh& mesh) {
@@ -124,19 +153,18 @@ Json mesh_json(const std::string& path, const Mesh& mesh) {
 }
 
 Json base_report(const char* command, const MappingJob& job, const surfacemap::MapQuality& quality) {
-    const Genus0Map& r = *job.result;
     Json report;
     report["command"] = command;
     report["source"] = mesh_json(job.source_path, *job.source);
     report["target"] = mesh_json(job.target_path, *job.target);
-    report.update(surfacemap::genus0_json(r.alignment, r.stats, job.map_options.landmarks.size()));
+    report.update(job.construction);
     report["quality"] = surfacemap::quality_json(quality);
     return report;
 }
 
 void print_summary(const MappingJob& job, const surfacemap::MapQuality& q) {
-    std::printf("%s (%d vertices) -> %s (%d vertices): %s alignment\n", job.source_path.c_str(), job.source->vertex_count(),
-                job.target_path.c_str(), job.target->vertex_count(), job.result->alignment.method.c_str());
+    std::printf("%s (%d vertices) -> %s (%d vertices): %s\n", job.source_path.c_str(), job.source->vertex_count(),
+                job.target_path.c_str(), job.target->vertex_count(), job.construction_summary.c_str());
     std::printf("  D' mean %.4f max %.4f, area ratio %.4f, flipped %d, round trip %.2e: %s\n", q.mean_dilatation,
                 q.max_dilatation, q.area_ratio, q.flipped_triangles, q.round_trip_error, q.verdict.c_str());
 }
@@ -162,14 +190,14 @@ int run_transfer(const Args& arguments) {
     if (bake_size > 0) {
         ProgressBar bar("baking");
         apps::BakeReport bake_report;
-        result = apps::bake_texture(job.result->map, bake_size, Progress(&ProgressBar::callback, &bar), &bake_report);
+        result = apps::bake_texture(*job.map, bake_size, Progress(&ProgressBar::callback, &bar), &bake_report);
         transfer["mode"] = "bake";
         transfer["size"] = bake_report.size;
         transfer["covered_texels"] = bake_report.covered_texels;
         transfer["coverage"] = double(bake_report.covered_texels) / (double(bake_size) * bake_size);
     } else {
         apps::TextureTransferReport t;
-        result = apps::transfer_texture(job.result->map, &t);
+        result = apps::transfer_texture(*job.map, &t);
         transfer["mode"] = "texture-coordinates";
         transfer["source_charts"] = t.uv.charts;
         transfer["direct_corners"] = t.uv.direct_corners;
@@ -185,7 +213,7 @@ int run_transfer(const Args& arguments) {
     io::save_mesh(result, job.output_path);
     job.timings["writing"] = seconds_since(start);
 
-    const surfacemap::MapQuality quality = surfacemap::map_quality(job.result->map);
+    const surfacemap::MapQuality quality = surfacemap::map_quality(*job.map);
     Json report = base_report("transfer", job, quality);
     report["transfer"] = transfer;
     report["output"] = job.output_path;
@@ -207,7 +235,7 @@ int run_map(const Args& arguments) {
     MappingJob job = parse_job(args);
     finish_parse(job, args, "MAP.json");
     run_mapping(job);
-    const surfacemap::SurfaceMap& map = job.result->map;
+    const surfacemap::SurfaceMap& map = *job.map;
     auto start = Clock::now();
     write_json(surfacemap::map_tables_json(surfacemap::map_tables(map)), job.output_path);
     job.timings["writing"] = seconds_since(start);
@@ -230,16 +258,16 @@ int run_morph(const Args& arguments) {
     if (format != io::Format::Glb) fail(SMAP_ERROR_UNSUPPORTED_FORMAT, "morph output must be a .glb file, got " + job.output_path);
     run_mapping(job);
     auto start = Clock::now();
-    const std::vector<uint8_t> glb = apps::morph_glb(job.result->map);
+    const std::vector<uint8_t> glb = apps::morph_glb(*job.map);
     io::write_file(job.output_path, glb.data(), glb.size());
     std::vector<std::string> frame_paths;
     if (frames > 0) {
         std::string prefix = job.output_path;
         prefix.erase(prefix.size() - 4);  // ".glb"
-        frame_paths = apps::write_morph_obj_frames(job.result->map, frames, prefix);
+        frame_paths = apps::write_morph_obj_frames(*job.map, frames, prefix);
     }
     job.timings["writing"] = seconds_since(start);
-    const surfacemap::MapQuality quality = surfacemap::map_quality(job.result->map);
+    const surfacemap::MapQuality quality = surfacemap::map_quality(*job.map);
     Json report = base_report("morph", job, quality);
     report["output"] = job.output_path;
     report["frames"] = frame_paths;
@@ -255,14 +283,14 @@ const std::string kCommon = "[--landmarks L.json] [--report R.json] [--sphere-me
 const Registrar transfer_command({
     "transfer",
     "transfer SRC TGT -o OUT.glb [--bake N] [--preview P.png] " + kCommon,
-    "map SRC onto TGT (genus 0) and give TGT SRC's texture",
+    "map SRC onto TGT (genus 0 or 1) and give TGT SRC's texture",
     run_transfer,
 });
 
 const Registrar map_command({
     "map",
     "map SRC TGT -o MAP.json " + kCommon,
-    "map SRC onto TGT (genus 0) and write the vertex tables",
+    "map SRC onto TGT (genus 0 or 1) and write the vertex tables",
     run_map,
 });
 

@@ -574,6 +574,15 @@ SMAP_API smap_status smap_map_options_default(smap_map_options* options);
 SMAP_API smap_status smap_map_create_genus0(const smap_mesh* source, const smap_mesh* target,
                                             const smap_map_options* options, smap_progress_fn progress,
                                             void* user, smap_map** out_map);
+/* The globally optimal map between two closed genus-1 meshes: both uniformized to flat tori,
+ * the map is the affine (harmonic) map between them in the homotopy class of least conformal
+ * distortion, which is then the same at every point (the ratio of the tori's moduli, 1 for
+ * conformally equivalent tori). Landmarks fix only the translation (their circular mean);
+ * without them source vertex 0 goes to target vertex 0. The sphere fields of options are
+ * ignored. SMAP_ERROR_WRONG_TOPOLOGY ("source: ..." / "target: ...") for other genera. */
+SMAP_API smap_status smap_map_create_torus(const smap_mesh* source, const smap_mesh* target,
+                                           const smap_map_options* options, smap_progress_fn progress,
+                                           void* user, smap_map** out_map);
 SMAP_API void smap_map_destroy(smap_map* map);
 /* f^-1: S2 -> S1. */
 SMAP_API smap_status smap_map_invert(const smap_map* map, smap_map** out_map);

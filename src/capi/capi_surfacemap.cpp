@@ -7,6 +7,7 @@
 #include "surfacemap/genus0_map.h"
 #include "surfacemap/map_json.h"
 #include "surfacemap/map_quality.h"
+#include "surfacemap/torus_map.h"
 
 #include <algorithm>
 #include <cmath>
@@ -149,6 +150,27 @@ SMAP_API smap_status smap_map_create_genus0(const smap_mesh* source, const smap_
                                              Progress(progress, user));
         auto object = std::make_unique<MapObject>(
             MapObject{std::move(result.map), std::move(result.alignment), result.stats, o.landmarks.size(), std::nullopt});
+        *out_map = make_handle<smap_map>(Kind::Map, std::move(object));
+    });
+}
+
+SMAP_API smap_status smap_map_create_torus(const smap_mesh* source, const smap_mesh* target,
+                                           const smap_map_options* options, smap_progress_fn progress, void* user,
+                                           smap_map** out_map) {
+    return guarded([&] {
+        const MeshObject& s = mesh_object(source, "source");
+        const MeshObject& t = mesh_object(target, "target");
+        require_pointer(out_map, "out_map");
+        surfacemap::TorusMapOptions o;
+        if (options && options->landmark_count > 0) {
+            require_pointer(options->landmarks, "options.landmarks");
+            for (size_t i = 0; i < options->landmark_count; ++i)
+                o.landmarks.push_back(surfacemap::Landmark{options->landmarks[2 * i], options->landmarks[2 * i + 1]});
+        }
+        auto result = surfacemap::map_genus1(std::make_shared<const Mesh>(s.mesh), std::make_shared<const Mesh>(t.mesh), o,
+                                             Progress(progress, user));
+        auto object = std::make_unique<MapObject>(
+            MapObject{std::move(result.map), std::nullopt, {}, o.landmarks.size(), std::nullopt});
         *out_map = make_handle<smap_map>(Kind::Map, std::move(object));
     });
 }

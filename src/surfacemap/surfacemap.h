@@ -9,6 +9,8 @@
 //   alignment.h       aligning two sphere maps: landmarks (Moebius fit and an exact warp) or
 //                     centring and principal axes
 //   genus0_map.h      the genus-0 construction: sphere maps, alignment, point location
+//   torus_map.h       the genus-1 construction: flat tori, the affine harmonic map between them
+//                     (least-distortion homotopy class), periodic point location
 //   map_quality.h     D', area ratio, flips, harmonic energy, round trip, bijectivity verdict
 //   map_json.h        the MAP.json and landmark file formats, and report sections
 #pragma once
@@ -21,3 +23,4 @@
 #include "surfacemap/sphere_locator.h"
 #include "surfacemap/surface_map.h"
 #include "surfacemap/surface_point.h"
+#include "surfacemap/torus_map.h"

@@ -41,9 +41,6 @@ struct Triangulation {
     std::vector<Face> faces;
     std::vector<int> twin;       // -1 on the boundary
     std::vector<double> length;
-
-    int from(int h) const { return faces[size_t(h / 3)][size_t(h % 3)]; }
-    int to(int h) const { return faces[size_t(h / 3)][size_t((h + 1) % 3)]; }
 };
 
 // One flip of the diagonal of the quad made of faces f and g, as it was before the flip: the
@@ -53,17 +50,10 @@ struct FlipRecord {
     int f = 0, c = 0, g = 0, m = 0;
 };
 
-// Re-links twins after faces f and g were rewritten: `outer[q]` is the old twin of the half-edge
-// that now sits at `slot[q]`, given as an old half-edge id (renamed through `renamed` if it is
-// one of the quad's own).
-void link_twins(Triangulation& t, const std::array<int, 4>& slot, std::array<int, 4> outer,
-                const std::array<std::pair<int, int>, 4>& renamed) {
-    for (int& o : outer)
-        for (const auto& r : renamed)
-            if (o == r.first) {
-                o = r.second;
-                break;
-            }
+// Re-links twins after faces f and g were rewritten: outer[q] is the outside half-edge across
+// the edge that now sits at slot[q]. (Flips of quads glued to themselves are refused, so no
+// outside half-edge is one of the quad's own.)
+void link_twins(Triangulation& t, const std::array<int, 4>& slot, const std::array<int, 4>& outer) {
     for (int q = 0; q < 4; ++q) {
         t.twin[size_t(slot[size_t(q)])] = outer[size_t(q)];
         if (outer[size_t(q)] >= 0) t.twin[size_t(outer[size_t(q)])] = slot[size_t(q)];
@@ -94,8 +84,7 @@ bool ptolemy_flip(Triangulation& t, int h, FlipRecord& record) {
     t.length[size_t(3 * g)] = L_ki, t.length[size_t(3 * g + 1)] = L_il, t.length[size_t(3 * g + 2)] = L_kl;
     t.twin[size_t(3 * f + 2)] = 3 * g + 2;
     t.twin[size_t(3 * g + 2)] = 3 * f + 2;
-    link_twins(t, {3 * f, 3 * f + 1, 3 * g, 3 * g + 1}, outer,
-               {{{t_lj, 3 * f}, {h_jk, 3 * f + 1}, {h_ki, 3 * g}, {t_il, 3 * g + 1}}});
+    link_twins(t, {3 * f, 3 * f + 1, 3 * g, 3 * g + 1}, outer);
     record = {f, c, g, m};
     return true;
 }
@@ -120,8 +109,7 @@ void undo_flip(Triangulation& t, const FlipRecord& r, double diagonal) {
     t.length[size_t(h_jk)] = L_jk, t.length[size_t(h_ki)] = L_ki, t.length[size_t(t_il)] = L_il, t.length[size_t(t_lj)] = L_lj;
     t.twin[size_t(h_ij)] = t_ji;
     t.twin[size_t(t_ji)] = h_ij;
-    link_twins(t, {h_jk, h_ki, t_il, t_lj}, outer,
-               {{{3 * f + 1, h_jk}, {3 * g, h_ki}, {3 * g + 1, t_il}, {3 * f, t_lj}}});
+    link_twins(t, {h_jk, h_ki, t_il, t_lj}, outer);
 }
 
 class VertexScaling {
@@ -200,7 +188,7 @@ public:
             stack.pop_back();
             const int th = tri_.twin[size_t(h)];
             if (th < 0) continue;
-            // alpha + beta <= pi  <=>  cot alpha + cot beta >= 0 (the scale of cot is 1 / 2 here).
+            // alpha + beta <= pi  <=>  cot alpha + cot beta >= 0.
             if (opposite_cot(h) + opposite_cot(th) >= -1e-12) continue;
             FlipRecord record;
             if (!ptolemy_flip(tri_, h, record)) continue;
@@ -269,7 +257,6 @@ public:
     }
 
     size_t flip_count() const { return history_.size(); }
-    bool on_mesh_triangulation() const { return history_.empty(); }
 
     // The metric at u on the mesh's own triangulation: the flips are undone in reverse order in
     // the new metric itself, each restored edge getting its geodesic length across the quad

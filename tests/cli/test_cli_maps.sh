@@ -96,11 +96,22 @@ if run 0 morph "$src" "$tgt" -o morph.glb --frames 3; then
     [ "$(head -c 4 morph.glb)" = glTF ] || fail "morph.glb is not a GLB"
 fi
 run 1 transfer "$src" torus.obj -o x.glb && expect_stderr 'genus'
+# Two tori of revolution: the flat-torus map, affine between the flat tori, so its conformal
+# distortion is the ratio of the moduli r / sqrt(R^2 - r^2): 0.4364 / 0.3145 = 1.3878.
+run 0 generate torus thin_torus.obj --resolution 40 --major-radius 2 --minor-radius 0.6
+if run 0 map torus.obj thin_torus.obj -o torus_map.json --report torus_map_report.json; then
+    json_file_check torus_map_report.json 'r["construction"] == "flat-torus"' \
+        'abs(r["conformal_distortion"] / 1.3878 - 1) < 2e-2' 'r["quality"]["bijective"] is True' \
+        'abs(r["quality"]["mean_dilatation"] / 1.3878 - 1) < 3e-2'
+fi
+run 0 morph torus.obj thin_torus.obj -o torus_morph.glb && expect_stdout 'flat-torus map'
+run 0 generate genus genus2_small.obj --genus 2 --resolution 16
+run 1 map torus.obj genus2_small.obj -o x.json && expect_stderr 'target: .*genus 2'
 
 # Every GLB the commands wrote passes the Khronos validator (when npm ci has installed it).
 if [ -d "$ROOT/node_modules/gltf-validator" ]; then
     checks=$((checks + 1))
-    node "$ROOT/tests/gltf_validate.mjs" transfer.glb baked.glb morph.glb || fail "the glTF validator rejected a GLB"
+    node "$ROOT/tests/gltf_validate.mjs" transfer.glb baked.glb morph.glb torus_morph.glb || fail "the glTF validator rejected a GLB"
 fi
 
 # --- loops ------------------------------------------------------------------------------------

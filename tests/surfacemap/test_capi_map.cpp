@@ -38,6 +38,37 @@ struct MapHandle {
 
 TEST_SUITE("surfacemap") {
 
+TEST_CASE("c_abi_torus_map_is_bijective_with_the_distortion_of_the_moduli_and_refuses_spheres") {
+    MeshHandle thick, thin, sphere;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_TORUS, 40, 1.0, 0.5, 0.0, &thick.mesh) == SMAP_OK);
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_TORUS, 40, 1.0, 0.3, 0.0, &thin.mesh) == SMAP_OK);
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 2, 1.0, 0, 0, &sphere.mesh) == SMAP_OK);
+    MapHandle map;
+    int calls = 0;
+    auto count = [](void* user, double) {
+        ++*static_cast<int*>(user);
+        return 0;
+    };
+    REQUIRE(smap_map_create_torus(thick.mesh, thin.mesh, nullptr, count, &calls, &map.map) == SMAP_OK);
+    CHECK(calls > 0);
+    smap_map_quality_info q;
+    REQUIRE(smap_map_quality(map.map, &q) == SMAP_OK);
+    // Moduli r / sqrt(R^2 - r^2): 0.5774 and 0.3145; the affine map stretches by their ratio.
+    const double expected = (0.5 / std::sqrt(0.75)) / (0.3 / std::sqrt(0.91));
+    CHECK(q.bijective == 1);
+    CHECK(q.flipped_triangles == 0);
+    CHECK(std::abs(q.mean_dilatation / expected - 1.0) < 3e-2);
+    MapHandle inverse;
+    REQUIRE(smap_map_invert(map.map, &inverse.map) == SMAP_OK);
+    REQUIRE(smap_map_quality(inverse.map, &q) == SMAP_OK);
+    CHECK(std::abs(q.mean_dilatation / expected - 1.0) < 3e-2);
+    MapHandle bad;
+    CHECK(smap_map_create_torus(sphere.mesh, thin.mesh, nullptr, nullptr, nullptr, &bad.map) == SMAP_ERROR_WRONG_TOPOLOGY);
+    CHECK(std::string(smap_last_error()).find("source: ") == 0);
+    CHECK(bad.map == nullptr);
+    CHECK(smap_map_create_torus(thick.mesh, nullptr, nullptr, nullptr, nullptr, &bad.map) == SMAP_ERROR_INVALID_HANDLE);
+}
+
 TEST_CASE("c_abi_map_round_trips_points_and_reports_quality") {
     MeshHandle sphere, ellipsoid;
     REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 3, 1.0, 0, 0, &sphere.mesh) == SMAP_OK);

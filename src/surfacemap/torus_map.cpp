@@ -1,0 +1,282 @@
+#include "surfacemap/torus_map.h"
+
+#include "core/error.h"
+#include "mesh/geometry.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace smap::surfacemap {
+
+namespace {
+
+using Vector2 = Eigen::Vector2d;
+using Plane = std::complex<double>;
+constexpr double kPi = 3.14159265358979323846;
+
+// Gauss-Lagrange reduction: |w1| <= |w2| <= |w2 - k w1| for every integer k, then oriented so
+// that Im(w2 / w1) > 0.
+std::array<Plane, 2> reduced_basis(Plane a, Plane b) {
+    for (int round = 0; round < 200; ++round) {
+        if (std::abs(a) > std::abs(b)) std::swap(a, b);
+        const double m = std::round(std::real(b * std::conj(a)) / std::norm(a));
+        if (m == 0.0) break;
+        b -= m * a;
+    }
+    if (std::abs(a) > std::abs(b)) std::swap(a, b);
+    if (std::imag(b / a) < 0.0) b = -b;
+    return {a, b};
+}
+
+double cross(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// Barycentric coordinates of c in triangle q (lattice coordinates; affine maps keep them).
+Vec3 barycentric(const std::array<Vector2, 3>& q, const Vector2& c) {
+    const double area = cross(q[1] - q[0], q[2] - q[0]);
+    if (!(std::abs(area) > 0.0)) return Vec3(-1.0, -1.0, -1.0);
+    const double w1 = cross(q[2] - q[1], c - q[1]) / area;
+    const double w2 = cross(q[0] - q[2], c - q[2]) / area;
+    return Vec3(w1, w2, 1.0 - w1 - w2);
+}
+
+Vector2 wrap(const Vector2& c) { return Vector2(c.x() - std::floor(c.x()), c.y() - std::floor(c.y())); }
+
+}  // namespace
+
+FlatTorus::FlatTorus(std::shared_ptr<const Mesh> mesh, const uniformization::UniformizeOptions& options,
+                     const Progress& progress)
+    : mesh_(std::move(mesh)) {
+    const uniformization::Uniformization u = uniformization::uniformize(*mesh_, options, progress.sub(0.0, 0.9));
+    if (u.metric.genus != 1)
+        fail(SMAP_ERROR_WRONG_TOPOLOGY, "the surface has genus " + std::to_string(u.metric.genus) +
+                                            "; the flat-torus map needs genus 1");
+    metric_ = u.metric;
+    // Periods: the deck translations z -> z + b / d of the sides; two independent ones span the
+    // lattice (the other two are their inverses).
+    const auto& deck = u.domain.deck;
+    Plane first = deck[0].b / deck[0].d, second = 0.0;
+    for (size_t s = 1; s < deck.size() && std::abs(second) == 0.0; ++s) {
+        const Plane t = deck[s].b / deck[s].d;
+        if (std::abs(std::imag(t * std::conj(first))) > 1e-9 * std::norm(first)) second = t;
+    }
+    if (std::abs(second) == 0.0) fail(SMAP_ERROR_NUMERICAL, "flat torus: the deck translations do not span a lattice");
+    basis_ = reduced_basis(first, second);
+    Eigen::Matrix2d to_lattice;
+    to_lattice << basis_[0].real(), basis_[1].real(), basis_[0].imag(), basis_[1].imag();
+    to_lattice = to_lattice.inverse().eval();
+
+    // The layout's surface starts with the mesh's vertices; any copy of each will do, since faces
+    // are unwrapped below.
+    const int n = mesh_->vertex_count();
+    coordinates_.assign(size_t(n), Vector2(std::numeric_limits<double>::quiet_NaN(), 0.0));
+    const auto& disk_to_surface = u.domain.cut.disk_to_surface;
+    for (size_t d = 0; d < disk_to_surface.size(); ++d) {
+        const int v = disk_to_surface[d];
+        if (v < n && std::isnan(coordinates_[size_t(v)].x())) {
+            const Plane z = u.domain.position[d];
+            coordinates_[size_t(v)] = wrap(to_lattice * Vector2(z.real(), z.imag()));
+        }
+    }
+    for (int v = 0; v < n; ++v)
+        if (std::isnan(coordinates_[size_t(v)].x()))
+            fail(SMAP_ERROR_NUMERICAL, "flat torus: vertex " + std::to_string(v) + " has no layout position");
+
+    // Unwrapped faces: orientation and area (in lattice units the torus has area 1), and the
+    // grid of their copies over [0, 1)^2.
+    const int faces = mesh_->face_count();
+    grid_ = std::max(1, int(std::sqrt(double(faces) / 2.0)));
+    std::vector<std::vector<Entry>> cells(size_t(grid_) * size_t(grid_));
+    double area = 0.0;
+    for (int f = 0; f < faces; ++f) {
+        const auto q = face_coordinates(f);
+        const double signed_area = 0.5 * cross(q[1] - q[0], q[2] - q[0]);
+        area += std::abs(signed_area);
+        if (!(signed_area > 0.0)) ++flipped_;
+        const Vector2 low = q[0].cwiseMin(q[1]).cwiseMin(q[2]), high = q[0].cwiseMax(q[1]).cwiseMax(q[2]);
+        for (int i = int(std::floor(low.x())); i <= int(std::floor(high.x())); ++i)
+            for (int j = int(std::floor(low.y())); j <= int(std::floor(high.y())); ++j) {
+                const Vector2 offset(-i, -j);  // brings this copy's overlap into [0, 1)^2
+                const Vector2 a = low + offset, b = high + offset;
+                const int x0 = std::clamp(int(std::floor(a.x() * grid_)), 0, grid_ - 1);
+                const int x1 = std::clamp(int(std::floor(b.x() * grid_)), 0, grid_ - 1);
+                const int y0 = std::clamp(int(std::floor(a.y() * grid_)), 0, grid_ - 1);
+                const int y1 = std::clamp(int(std::floor(b.y() * grid_)), 0, grid_ - 1);
+                for (int x = x0; x <= x1; ++x)
+                    for (int y = y0; y <= y1; ++y) cells[size_t(y) * size_t(grid_) + size_t(x)].push_back({f, offset});
+            }
+    }
+    area_error_ = std::abs(area - 1.0);
+    cell_start_.assign(cells.size() + 1, 0);
+    for (size_t c = 0; c < cells.size(); ++c) cell_start_[c + 1] = cell_start_[c] + int(cells[c].size());
+    entries_.reserve(size_t(cell_start_.back()));
+    for (auto& cell : cells) entries_.insert(entries_.end(), cell.begin(), cell.end());
+    progress.report(1.0);
+}
+
+std::array<Vector2, 3> FlatTorus::face_coordinates(int face) const {
+    const Face& f = mesh_->faces[size_t(face)];
+    std::array<Vector2, 3> q;
+    q[0] = coordinates_[size_t(f[0])];
+    for (int k = 1; k < 3; ++k) {
+        // The copy of the corner nearest to corner 0 in the plane (faces are far smaller than
+        // the shortest period); in the reduced basis the nearest copy is among the rounded
+        // offset's neighbours.
+        const Vector2 d = coordinates_[size_t(f[size_t(k)])] - q[0];
+        Vector2 best = d;
+        double best_length = std::numeric_limits<double>::infinity();
+        for (int i = -1; i <= 1; ++i)
+            for (int j = -1; j <= 1; ++j) {
+                const Vector2 c = d - Vector2(std::round(d.x()) + i, std::round(d.y()) + j);
+                const double length = std::norm(c.x() * basis_[0] + c.y() * basis_[1]);
+                if (length < best_length) best_length = length, best = c;
+            }
+        q[size_t(k)] = q[0] + best;
+    }
+    return q;
+}
+
+Location FlatTorus::locate(const Vector2& c) const {
+    const Vector2 w = wrap(c);
+    const int x = std::clamp(int(w.x() * grid_), 0, grid_ - 1), y = std::clamp(int(w.y() * grid_), 0, grid_ - 1);
+    const size_t cell = size_t(y) * size_t(grid_) + size_t(x);
+    Location best;
+    best.inside = false;
+    double best_outside = -std::numeric_limits<double>::infinity();
+    for (int e = cell_start_[cell]; e < cell_start_[cell + 1]; ++e) {
+        const Entry& entry = entries_[size_t(e)];
+        auto q = face_coordinates(entry.face);
+        for (auto& corner : q) corner += entry.offset;
+        const Vec3 b = barycentric(q, w);
+        const double smallest = b.minCoeff();
+        if (smallest >= -1e-12) {
+            best.point = {entry.face, b.cwiseMax(0.0) / b.cwiseMax(0.0).sum()};
+            best.inside = true;
+            return best;
+        }
+        if (smallest > best_outside) {
+            best_outside = smallest;
+            best.point = {entry.face, b.cwiseMax(0.0) / std::max(b.cwiseMax(0.0).sum(), 1e-300)};
+        }
+    }
+    if (best.point.face < 0) best.point = {0, Vec3(1.0 / 3, 1.0 / 3, 1.0 / 3)};
+    return best;
+}
+
+FlatTorusLink::FlatTorusLink(std::shared_ptr<const FlatTorus> a, std::shared_ptr<const FlatTorus> b,
+                             const Eigen::Matrix2d& change, const Vector2& shift)
+    : a_(std::move(a)), b_(std::move(b)), change_(change), inverse_(change.inverse()), shift_(shift) {}
+
+namespace {
+
+Vector2 point_coordinates(const FlatTorus& torus, const SurfacePoint& p) {
+    const auto q = torus.face_coordinates(p.face);
+    return p.bary[0] * q[0] + p.bary[1] * q[1] + p.bary[2] * q[2];
+}
+
+}  // namespace
+
+Location FlatTorusLink::a_to_b(const SurfacePoint& p) const {
+    return b_->locate(change_ * point_coordinates(*a_, p) + shift_);
+}
+
+Location FlatTorusLink::b_to_a(const SurfacePoint& p) const {
+    return a_->locate(inverse_ * (point_coordinates(*b_, p) - shift_));
+}
+
+DomainDiagnostics FlatTorusLink::diagnostics() const {
+    DomainDiagnostics d;
+    d.domain = "flat torus";
+    d.a_flipped_triangles = a_->flipped_triangles();
+    d.b_flipped_triangles = b_->flipped_triangles();
+    d.a_area_error = a_->area_error();
+    d.b_area_error = b_->area_error();
+    return d;
+}
+
+TorusMap map_genus1(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,
+                    const TorusMapOptions& options, const Progress& progress) {
+    const auto start = std::chrono::steady_clock::now();
+    if (!source || !target) fail(SMAP_ERROR_INVALID_ARGUMENT, "torus map: missing mesh");
+    auto flat = [&](const std::shared_ptr<const Mesh>& mesh, const char* which, const Progress& part) {
+        try {
+            return std::make_shared<const FlatTorus>(mesh, options.uniformize, part);
+        } catch (const Error& e) {
+            if (e.status() == SMAP_ERROR_CANCELLED) throw;
+            throw Error(e.status(), std::string(which) + ": " + e.what());
+        }
+    };
+    for (const Landmark& l : options.landmarks)
+        if (l.source_vertex < 0 || l.source_vertex >= source->vertex_count() || l.target_vertex < 0 ||
+            l.target_vertex >= target->vertex_count())
+            fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, "landmark (" + std::to_string(l.source_vertex) + ", " +
+                                                    std::to_string(l.target_vertex) + ") names a vertex out of range");
+    const auto a = flat(source, "source", progress.sub(0.0, 0.45));
+    const auto b = flat(target, "target", progress.sub(0.45, 0.9));
+
+    // The homotopy class of least distortion (see the header). M = B_b C B_a^-1 with the bases
+    // as columns and C the basis change in lattice coordinates.
+    auto columns = [](const std::array<Plane, 2>& w) {
+        Eigen::Matrix2d m;
+        m << w[0].real(), w[1].real(), w[0].imag(), w[1].imag();
+        return m;
+    };
+    const Eigen::Matrix2d Ba = columns(a->basis()), Bb = columns(b->basis());
+    struct {
+        Eigen::Matrix2d basis_change = Eigen::Matrix2d::Identity(), linear = Eigen::Matrix2d::Identity();
+        double conformal_distortion = 1.0;
+    } result;
+    double best = std::numeric_limits<double>::infinity(), best_from_identity = 0.0;
+    for (int p = -1; p <= 1; ++p)
+        for (int q = -1; q <= 1; ++q)
+            for (int r = -1; r <= 1; ++r)
+                for (int s = -1; s <= 1; ++s) {
+                    if (p * s - q * r != 1) continue;
+                    Eigen::Matrix2d C;
+                    C << p, q, r, s;
+                    // C maps a's lattice coordinates to b's, so M = Bb C Ba^-1.
+                    const Eigen::Matrix2d M = Bb * C * Ba.inverse();
+                    const Eigen::Vector2d sigma = Eigen::JacobiSVD<Eigen::Matrix2d>(M).singularValues();
+                    const double distortion = sigma(0) / sigma(1);
+                    // Ties (C and -C always, more on square and hexagonal lattices) go to the
+                    // change closest to the identity: it keeps the reduced bases' directions.
+                    const double from_identity = (C - Eigen::Matrix2d::Identity()).squaredNorm();
+                    if (distortion < best * (1.0 - 1e-9) ||
+                        (distortion < best * (1.0 + 1e-9) && from_identity < best_from_identity)) {
+                        best = distortion;
+                        best_from_identity = from_identity;
+                        result.basis_change = C;
+                        result.linear = M;
+                    }
+                }
+    result.conformal_distortion = best;
+
+    // Translation: circular mean of the landmark offsets per lattice direction, or vertex 0.
+    std::vector<Landmark> anchors = options.landmarks;
+    if (anchors.empty()) anchors.push_back({0, 0});
+    Eigen::Vector2d shift;
+    for (int axis = 0; axis < 2; ++axis) {
+        Plane sum = 0.0;
+        for (const Landmark& l : anchors) {
+            const double offset = b->vertex_coordinates()[size_t(l.target_vertex)](axis) -
+                                  (result.basis_change * a->vertex_coordinates()[size_t(l.source_vertex)])(axis);
+            sum += std::polar(1.0, 2.0 * kPi * offset);
+        }
+        shift(axis) = std::arg(sum) / (2.0 * kPi);
+    }
+    TorusMap map{SurfaceMap(std::make_shared<const FlatTorusLink>(a, b, result.basis_change, shift))};
+    map.source_modulus = a->modulus();
+    map.target_modulus = b->modulus();
+    map.linear = result.linear;
+    map.conformal_distortion = result.conformal_distortion;
+    map.basis_change = result.basis_change;
+    progress.report(1.0);
+    map.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return map;
+}
+
+}  // namespace smap::surfacemap

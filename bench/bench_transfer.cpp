@@ -16,11 +16,13 @@
 #include "conformal/sphere_map.h"
 #include "io/io.h"
 #include "mesh/connectivity.h"
+#include "mesh/primitives.h"
 #include "mesh/validation.h"
 #include "surfacemap/alignment.h"
 #include "surfacemap/genus0_map.h"
 #include "surfacemap/map_quality.h"
 #include "surfacemap/surface_map.h"
+#include "surfacemap/torus_map.h"
 
 #include <cmath>
 #include <cstdio>
@@ -127,6 +129,27 @@ int main(int argc, char** argv) {
         total.quality = text;
         total.ratio = total_time.cpu_seconds / 3.0;
         table.add(total);
+
+        // Genus 1: two tori of revolution of the same size, mapped through their flat tori (both
+        // uniformizations, the affine map, both vertex tables). Its distortion is known exactly.
+        const auto torus_a = std::make_shared<const Mesh>(sized([](int r) { return make_torus(1.0, 0.5, r); }, vertices));
+        const auto torus_b = std::make_shared<const Mesh>(sized([](int r) { return make_torus(2.0, 0.6, r); }, vertices));
+        std::unique_ptr<surfacemap::TorusMap> torus_map;
+        const Measurement torus = measure([&] {
+            torus_map = std::make_unique<surfacemap::TorusMap>(surfacemap::map_genus1(torus_a, torus_b));
+        });
+        const double expected = (0.5 / std::sqrt(0.75)) / (0.6 / std::sqrt(3.64));
+        std::snprintf(text, sizeof text, "K %.4f (exact %.4f)", torus_map->conformal_distortion, expected);
+        Row torus_row;
+        torus_row.key = "torus_map";
+        torus_row.input = "torus map (genus 1, both)";
+        torus_row.size = double(torus_a->vertex_count() + torus_b->vertex_count());
+        torus_row.seconds = torus.seconds;
+        torus_row.cpu_seconds = torus.cpu_seconds;
+        torus_row.memory_mb = torus.memory_mb;
+        torus_row.quality = text;
+        torus_row.ratio = torus.cpu_seconds / 3.0;
+        table.add(torus_row);
         table.print();
         return 0;
     } catch (const std::exception& e) {

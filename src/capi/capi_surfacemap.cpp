@@ -44,6 +44,15 @@ smap_map* new_map_handle(surfacemap::SurfaceMap map) {
     return make_handle<smap_map>(Kind::Map, std::move(object));
 }
 
+std::vector<surfacemap::Landmark> landmarks_of(const smap_map_options& options) {
+    std::vector<surfacemap::Landmark> landmarks;
+    if (options.landmark_count == 0) return landmarks;
+    require_pointer(options.landmarks, "options.landmarks");
+    for (size_t i = 0; i < options.landmark_count; ++i)
+        landmarks.push_back(surfacemap::Landmark{options.landmarks[2 * i], options.landmarks[2 * i + 1]});
+    return landmarks;
+}
+
 smap_mesh* mesh_handle_of(const Mesh& mesh) {
     auto object = std::make_unique<MeshObject>();
     object->mesh = mesh;
@@ -140,11 +149,7 @@ SMAP_API smap_status smap_map_create_genus0(const smap_mesh* source, const smap_
             if (options->sphere_max_iterations < 0)
                 fail(SMAP_ERROR_INVALID_ARGUMENT, "options.sphere_max_iterations must be >= 0");
             if (options->sphere_max_iterations > 0) o.sphere.max_iterations = options->sphere_max_iterations;
-            if (options->landmark_count > 0) {
-                require_pointer(options->landmarks, "options.landmarks");
-                for (size_t i = 0; i < options->landmark_count; ++i)
-                    o.landmarks.push_back(surfacemap::Landmark{options->landmarks[2 * i], options->landmarks[2 * i + 1]});
-            }
+            o.landmarks = landmarks_of(*options);
         }
         auto result = surfacemap::map_genus0(std::make_shared<const Mesh>(s.mesh), std::make_shared<const Mesh>(t.mesh), o,
                                              Progress(progress, user));
@@ -162,11 +167,7 @@ SMAP_API smap_status smap_map_create_torus(const smap_mesh* source, const smap_m
         const MeshObject& t = mesh_object(target, "target");
         require_pointer(out_map, "out_map");
         surfacemap::TorusMapOptions o;
-        if (options && options->landmark_count > 0) {
-            require_pointer(options->landmarks, "options.landmarks");
-            for (size_t i = 0; i < options->landmark_count; ++i)
-                o.landmarks.push_back(surfacemap::Landmark{options->landmarks[2 * i], options->landmarks[2 * i + 1]});
-        }
+        if (options) o.landmarks = landmarks_of(*options);
         auto result = surfacemap::map_genus1(std::make_shared<const Mesh>(s.mesh), std::make_shared<const Mesh>(t.mesh), o,
                                              Progress(progress, user));
         auto object = std::make_unique<MapObject>(

@@ -19,20 +19,6 @@ using Vector2 = Eigen::Vector2d;
 using Plane = std::complex<double>;
 constexpr double kPi = 3.14159265358979323846;
 
-// Gauss-Lagrange reduction: |w1| <= |w2| <= |w2 - k w1| for every integer k, then oriented so
-// that Im(w2 / w1) > 0.
-std::array<Plane, 2> reduced_basis(Plane a, Plane b) {
-    for (int round = 0; round < 200; ++round) {
-        if (std::abs(a) > std::abs(b)) std::swap(a, b);
-        const double m = std::round(std::real(b * std::conj(a)) / std::norm(a));
-        if (m == 0.0) break;
-        b -= m * a;
-    }
-    if (std::abs(a) > std::abs(b)) std::swap(a, b);
-    if (std::imag(b / a) < 0.0) b = -b;
-    return {a, b};
-}
-
 double cross(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // Barycentric coordinates of c in triangle q (lattice coordinates; affine maps keep them).
@@ -56,16 +42,7 @@ FlatTorus::FlatTorus(std::shared_ptr<const Mesh> mesh, const uniformization::Uni
         fail(SMAP_ERROR_WRONG_TOPOLOGY, "the surface has genus " + std::to_string(u.metric.genus) +
                                             "; the flat-torus map needs genus 1");
     metric_ = u.metric;
-    // Periods: the deck translations z -> z + b / d of the sides; two independent ones span the
-    // lattice (the other two are their inverses).
-    const auto& deck = u.domain.deck;
-    Plane first = deck[0].b / deck[0].d, second = 0.0;
-    for (size_t s = 1; s < deck.size() && std::abs(second) == 0.0; ++s) {
-        const Plane t = deck[s].b / deck[s].d;
-        if (std::abs(std::imag(t * std::conj(first))) > 1e-9 * std::norm(first)) second = t;
-    }
-    if (std::abs(second) == 0.0) fail(SMAP_ERROR_NUMERICAL, "flat torus: the deck translations do not span a lattice");
-    basis_ = reduced_basis(first, second);
+    basis_ = uniformization::reduced_periods(u.domain);
     Eigen::Matrix2d to_lattice;
     to_lattice << basis_[0].real(), basis_[1].real(), basis_[0].imag(), basis_[1].imag();
     to_lattice = to_lattice.inverse().eval();

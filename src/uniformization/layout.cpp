@@ -46,6 +46,28 @@ int deepest_face(const Mesh& disk, const Connectivity& connectivity) {
 
 }  // namespace
 
+std::array<Complex, 2> reduced_periods(const FundamentalDomain& domain) {
+    if (domain.geometry != Geometry::Euclidean || domain.deck.empty())
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "reduced_periods: the domain is not flat");
+    // Two independent side translations span the lattice (the others are their inverses).
+    Complex a = domain.deck[0].b / domain.deck[0].d, b = 0.0;
+    for (size_t s = 1; s < domain.deck.size() && std::abs(b) == 0.0; ++s) {
+        const Complex t = domain.deck[s].b / domain.deck[s].d;
+        if (std::abs(std::imag(t * std::conj(a))) > 1e-9 * std::norm(a)) b = t;
+    }
+    if (std::abs(b) == 0.0) fail(SMAP_ERROR_NUMERICAL, "reduced_periods: the deck translations do not span a lattice");
+    // Reduced when |w1| <= |w2| <= |w2 - k w1| for every integer k.
+    for (int round = 0; round < 200; ++round) {
+        if (std::abs(a) > std::abs(b)) std::swap(a, b);
+        const double m = std::round(std::real(b * std::conj(a)) / std::norm(a));
+        if (m == 0.0) break;
+        b -= m * a;
+    }
+    if (std::abs(a) > std::abs(b)) std::swap(a, b);
+    if (std::imag(b / a) < 0.0) b = -b;
+    return {a, b};
+}
+
 std::vector<Complex> lay_out_disk(const Mesh& disk, const Connectivity& connectivity, Geometry geometry,
                                   const std::vector<double>& halfedge_length, int start_face) {
     const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -52,6 +52,13 @@ struct FundamentalDomain {
 FundamentalDomain lay_out_fundamental_domain(const topology::DiskCut& cut, const UniformizationMetric& metric,
                                              const Progress& progress = {});
 
+// The period lattice of a flat domain (its deck translations z -> z + w) as a reduced basis
+// (Gauss-Lagrange): w1 a shortest period, w2 a shortest one independent of it, oriented so that
+// Im(w2 / w1) > 0. The torus is C / (w1 Z + w2 Z); |w1| / |w2| is its modulus. Throws
+// SMAP_ERROR_INVALID_ARGUMENT for a hyperbolic domain, SMAP_ERROR_NUMERICAL if the translations
+// do not span a lattice.
+std::array<Complex, 2> reduced_periods(const FundamentalDomain& domain);
+
 // Isometric layout of a topological disk (or any simply connected face set) from per-half-edge
 // lengths, breadth first across interior edges from start_face, whose corner 0 goes to the
 // origin and corner 1 onto the positive real axis. Returns per-vertex positions; vertices of

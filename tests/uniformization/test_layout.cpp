@@ -21,23 +21,11 @@ double max_gluing_error(const FundamentalDomain& d) {
     return *std::max_element(d.side_gluing_error.begin(), d.side_gluing_error.end());
 }
 
-// Ratio of the shortest to the second shortest independent vector of the lattice spanned by
-// the deck translations (Gauss-Lagrange reduction), and the cosine of the angle between them.
+// Ratio of the shortest to the second shortest independent period, and the cosine of the angle
+// between them.
 std::pair<double, double> reduced_lattice_shape(const FundamentalDomain& d) {
-    Complex a = d.deck[0].b / d.deck[0].d, b = 0.0;
-    for (int s = 1; s < d.side_count() && std::abs(b) == 0.0; ++s) {
-        const Complex t = d.deck[size_t(s)].b / d.deck[size_t(s)].d;
-        if (std::abs(std::imag(t * std::conj(a))) > 1e-9 * std::norm(a)) b = t;
-    }
-    REQUIRE(std::abs(b) > 0.0);
-    for (int round = 0; round < 100; ++round) {
-        if (std::abs(a) > std::abs(b)) std::swap(a, b);
-        const double m = std::round(std::real(b * std::conj(a)) / std::norm(a));
-        if (m == 0.0) break;
-        b -= m * a;
-    }
-    if (std::abs(a) > std::abs(b)) std::swap(a, b);
-    return {std::abs(a) / std::abs(b), std::real(a * std::conj(b)) / (std::abs(a) * std::abs(b))};
+    const auto w = reduced_periods(d);
+    return {std::abs(w[0]) / std::abs(w[1]), std::real(w[0] * std::conj(w[1])) / (std::abs(w[0]) * std::abs(w[1]))};
 }
 
 double torus_modulus_error(double R, double r, int resolution, const UniformizeOptions& options = {}) {

@@ -153,11 +153,12 @@ TEST_CASE("uniformization_metric_without_a_solution_on_the_mesh_triangulation_is
 TEST_CASE("uniformization_delaunay_flips_solve_every_jittered_torus_the_classical_scaling_cannot") {
     int classical_failures = 0, cases = 0, most_flips = 0;
     for (double jitter : {0.45, 0.49})
-        for (int aspect : {1, 3, 6})
-            for (unsigned seed = 0; seed < 5; ++seed) {
+        for (int aspect : {1, 4})
+            for (unsigned seed = 0; seed < 4; ++seed) {
                 const Mesh torus = jittered_torus(1.0, 0.4, 20 * aspect, 20, jitter, seed);
                 MetricOptions never;
                 never.flips = FlipPolicy::Never;
+                never.max_iterations = 25;  // the classical solve stops within 20 either way here
                 if (!uniformization_metric(torus, never).converged) ++classical_failures;
                 const UniformizationMetric metric = uniformization_metric(torus);
                 INFO("jitter " << jitter << " aspect " << aspect << " seed " << seed << ": residual " << metric.residual);

@@ -3,12 +3,13 @@
 // The files are generated, not authored, so they can be rebuilt exactly (`smap make-samples
 // data`): a textured source with UV seams and three genus-0 targets of other shapes and
 // resolutions (apps/sample_models.h), plus a landmark file pairing the source's six axis poles
-// with the blob's.
+// with the blob's; and for genus 1 a checker torus with a squashed torus as its target.
 #include "commands.h"
 
 #include "apps/sample_models.h"
 #include "core/error.h"
 #include "io/io.h"
+#include "mesh/primitives.h"
 
 #include <nlohmann/json.hpp>
 
@@ -63,6 +64,13 @@ int run_make_samples(const Args& arguments) {
     Mesh blob = apps::make_cube_sphere(18, apps::blob_radius);
     blob.name = "blob";
     write(blob, dir + "/blob.glb");
+
+    // Genus 1: a checker torus, and a squashed torus of other radii as its target.
+    write(apps::make_checker_torus(1.0, 0.45, 40, int(texture_size)), dir + "/checker_torus.glb");
+    Mesh squashed = make_torus(1.4, 0.5, 36);
+    squashed.name = "squashed_torus";
+    for (Vec3& p : squashed.positions) p = Vec3(1.15 * p.x(), 0.9 * p.y(), 0.8 * p.z());
+    write(squashed, dir + "/squashed_torus.glb");
 
     nlohmann::json landmarks = nlohmann::json::array();
     for (int axis = 0; axis < 6; ++axis) {

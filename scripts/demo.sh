@@ -47,7 +47,13 @@ demo_morph() {
   "$smap" morph "$source_mesh" "$target_mesh" "${landmarks[@]}" -o "$out/morph.glb"
 }
 
-demo_steps=(demo_build demo_sample_info demo_transfer demo_morph)
+# Genus 1: the checker torus onto a squashed torus through their flat tori.
+demo_torus_transfer() {
+  "$smap" transfer data/checker_torus.glb data/squashed_torus.glb -o "$out/torus_transfer.glb" \
+    --report "$out/torus_transfer.json" --preview "$out/torus_transfer.png"
+}
+
+demo_steps=(demo_build demo_sample_info demo_transfer demo_morph demo_torus_transfer)
 
 mkdir -p "$out"
 for step in "${demo_steps[@]}"; do

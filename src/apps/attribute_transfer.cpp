@@ -41,13 +41,31 @@ public:
         : map_(map), source_(map.source()), channel_(channel), connectivity_(source_) {
         check_channel(channel, 3 * source_.faces.size(), "source corner");
         chart_count_ = corner_channel_charts(source_, connectivity_, channel_, chart_);
+        // Per chart the diagonal of its values' bounding box: a chart can meet itself along a
+        // seam (the periodic coordinates of a torus, cut open to one chart), where its values
+        // jump by about that much.
+        std::vector<std::vector<double>> low(size_t(chart_count_), std::vector<double>(size_t(channel_.dimension), 1e300));
+        std::vector<std::vector<double>> high(size_t(chart_count_), std::vector<double>(size_t(channel_.dimension), -1e300));
+        for (int corner = 0; corner < 3 * source_.face_count(); ++corner) {
+            const size_t chart = size_t(chart_[size_t(corner / 3)]);
+            for (int c = 0; c < channel_.dimension; ++c) {
+                low[chart][size_t(c)] = std::min(low[chart][size_t(c)], double(corner_value(corner)[c]));
+                high[chart][size_t(c)] = std::max(high[chart][size_t(c)], double(corner_value(corner)[c]));
+            }
+        }
+        chart_extent_.assign(size_t(chart_count_), 0.0);
+        for (size_t chart = 0; chart < size_t(chart_count_); ++chart) {
+            double squared = 0.0;
+            for (int c = 0; c < channel_.dimension; ++c) squared += std::pow(high[chart][size_t(c)] - low[chart][size_t(c)], 2);
+            chart_extent_[chart] = std::sqrt(squared);
+        }
     }
 
     Channel run(CornerTransferStats& stats) {
         const Mesh& target = map_.target();
         const int d = channel_.dimension;
         Channel out{channel_.name, d, std::vector<float>(3 * target.faces.size() * size_t(d), 0.0f)};
-        std::vector<double> value(static_cast<size_t>(d));
+        std::vector<double> value(static_cast<size_t>(d)), continued(static_cast<size_t>(d));
         for (int t = 0; t < target.face_count(); ++t) {
             const SurfacePoint centre = map_.evaluate_inverse(SurfacePoint{t, Vec3::Constant(1.0 / 3.0)});
             std::array<SurfacePoint, 3> corners;
@@ -82,7 +100,18 @@ public:
                 const SurfacePoint& p = corners[size_t(k)];
                 if (found[size_t(k)]) {
                     interpolate_face(expressed[size_t(k)].face, expressed[size_t(k)].bary, value);
-                    ++(chart_[size_t(p.face)] == chart ? stats.direct_corners : stats.seam_corners);
+                    // Across a seam of the chart with itself the value jumps by a good part of
+                    // the chart's extent; the reference face's continuation is then the one that
+                    // keeps the target triangle's values together.
+                    extrapolate(p, reference_face, continued);
+                    double jump = 0.0;
+                    for (int c = 0; c < d; ++c) jump += std::pow(value[size_t(c)] - continued[size_t(c)], 2);
+                    if (std::sqrt(jump) > 0.25 * chart_extent_[size_t(chart)]) {
+                        value = continued;
+                        ++stats.extrapolated_corners;
+                    } else {
+                        ++(chart_[size_t(p.face)] == chart ? stats.direct_corners : stats.seam_corners);
+                    }
                 } else {
                     extrapolate(p, reference_face, value);
                     ++stats.extrapolated_corners;
@@ -184,6 +213,7 @@ private:
     Connectivity connectivity_;
     std::vector<int> chart_;
     int chart_count_ = 0;
+    std::vector<double> chart_extent_;
 };
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "io/image.h"
+#include "mesh/primitives.h"
 
 #include <algorithm>
 #include <array>
@@ -212,6 +213,54 @@ double blob_radius(const Vec3& d) {
     const double lobe_neg = std::exp(-3.0 * (d + Vec3::UnitX()).squaredNorm());
     const double dent = std::exp(-5.0 * (d - Vec3::UnitZ()).squaredNorm());
     return 0.75 + 0.55 * lobe_pos + 0.35 * lobe_neg - 0.2 * dent;
+}
+
+Mesh make_checker_torus(double major_radius, double minor_radius, int resolution, int texture_size) {
+    if (texture_size < 16 || texture_size > 4096)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "checker torus: texture size must be in [16, 4096], got " + std::to_string(texture_size));
+    Mesh mesh = make_torus(major_radius, minor_radius, resolution);
+    mesh.name = "checker_torus";
+    constexpr double kTau = 6.28318530717958647692;
+    auto angles = [&](const Vec3& p) {
+        const double u = std::atan2(p.y(), p.x()), rho = std::hypot(p.x(), p.y());
+        const double v = std::atan2(p.z(), rho - major_radius);
+        return Vec2(u / kTau - std::floor(u / kTau), v / kTau - std::floor(v / kTau));
+    };
+    std::vector<float> uvs;
+    uvs.reserve(6 * mesh.faces.size());
+    for (const Face& f : mesh.faces) {
+        const Vec2 first = angles(mesh.positions[size_t(f[0])]);
+        for (int k = 0; k < 3; ++k) {
+            Vec2 uv = angles(mesh.positions[size_t(f[size_t(k)])]);
+            for (int axis = 0; axis < 2; ++axis) uv[axis] -= std::round(uv[axis] - first[axis]);
+            uvs.push_back(float(uv.x()));
+            uvs.push_back(float(uv.y()));
+        }
+    }
+    mesh.corner_attributes.add(kChannelUV, 2, 0).values = std::move(uvs);
+
+    const int size = texture_size;
+    std::vector<uint8_t> pixels(size_t(size) * size_t(size) * 4);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const double u = (x + 0.5) / size, v = (y + 0.5) / size;
+            const int column = int(u * 12), row = int(v * 4);
+            // Hue around the core circle, light and dark squares, dark grid lines.
+            const double hue = 6.0 * u;
+            const double c = 1.0 - std::abs(std::fmod(hue, 2.0) - 1.0);
+            double rgb[3] = {0, 0, 0};
+            const int sector = int(hue) % 6;
+            const double table[6][3] = {{1, c, 0}, {c, 1, 0}, {0, 1, c}, {0, c, 1}, {c, 0, 1}, {1, 0, c}};
+            for (int k = 0; k < 3; ++k) rgb[k] = table[sector][k];
+            const double shade = (column + row) % 2 == 0 ? 0.95 : 0.45;
+            const double fu = u * 12 - column, fv = v * 4 - row;
+            const bool line = fu < 0.04 || fu > 0.96 || fv < 0.04 || fv > 0.96;
+            uint8_t* p = &pixels[(size_t(y) * size_t(size) + size_t(x)) * 4];
+            for (int k = 0; k < 3; ++k) p[k] = uint8_t(std::lround(255.0 * (line ? 0.1 : shade * (0.35 + 0.65 * rgb[k]))));
+            p[3] = 255;
+        }
+    mesh.base_color_texture = std::make_shared<Image>(io::make_png_image(size, size, 4, std::move(pixels)));
+    return mesh;
 }
 
 }  // namespace smap::apps

@@ -32,6 +32,12 @@ Image make_checker_atlas(int size, int squares = 8);
 
 Mesh make_checker_sphere(int cells, int texture_size);
 
+// A torus of revolution (radii R > r, `resolution` as make_torus) with the periodic texture
+// coordinates (u / 2 pi, v / 2 pi) of its two angles, unwrapped per face across the seams (so
+// they run past 1 there; the texture repeats), and a tileable checkerboard of 12 x 4 squares
+// whose hue turns once around the core circle: the source of the genus-1 demo.
+Mesh make_checker_torus(double major_radius, double minor_radius, int resolution, int texture_size);
+
 // Shapes for the targets (all star-shaped around the origin, so valid genus-0 surfaces).
 double ellipsoid_radius(const Vec3& d, double a, double b, double c);
 double bumpy_radius(const Vec3& d);  // 1 + bumps of amplitude 0.12

@@ -17,6 +17,7 @@
 #include "mesh/geometry.h"
 #include "mesh/primitives.h"
 #include "surfacemap/genus0_map.h"
+#include "surfacemap/torus_map.h"
 
 #include <nlohmann/json.hpp>
 
@@ -97,6 +98,29 @@ TEST_CASE("checkerboard_transfer_splits_target_vertices_along_source_seams_witho
     const Mesh back = io::load_mesh(test::scratch_path("transfer_checker_to_ellipsoid.glb"));
     CHECK(back.uvs() != nullptr);
     CHECK(back.base_color_texture != nullptr);
+}
+
+TEST_CASE("torus_transfer_keeps_the_periodic_texture_coordinates_together_across_their_seam") {
+    // The checker torus is one chart whose coordinates jump by 1 where it meets itself. A target
+    // triangle whose corners' preimages lie on both sides takes the continuation from one side,
+    // so no target UV triangle spans the texture (without it, corners at u = 0.98 and u = 0.02
+    // give a triangle smeared across the whole image).
+    const auto source = shared(make_checker_torus(1.0, 0.45, 24, 64));
+    const auto target = shared(make_torus(1.5, 0.5, 20));
+    const surfacemap::TorusMap m = surfacemap::map_genus1(source, target);
+    TextureTransferReport report;
+    const Mesh result = transfer_texture(m.map, &report);
+    CHECK(report.uv.charts == 1);
+    CHECK(report.uv.extrapolated_corners > 0);
+    CHECK(report.orientation.flipped == 0);
+    const double source_edge = max_uv_edge(*source);
+    MESSAGE("longest UV edge: source " << source_edge << ", transferred " << max_uv_edge(result));
+    CHECK(max_uv_edge(result) < 3.0 * source_edge);
+    CHECK(max_uv_edge(result) < 0.3);
+    // The transferred coordinates tile the texture once: total UV area 1 (the torus covers the
+    // periodic square exactly once), within the sampling of the target.
+    CHECK(std::abs(total_uv_area(result) - 1.0) < 2e-2);
+    io::save_mesh(result, test::scratch_path("torus_transfer.glb"));
 }
 
 TEST_CASE("identity_transfer_gives_every_target_corner_the_uv_of_the_matching_source_corner") {

@@ -105,13 +105,18 @@ if run 0 map torus.obj thin_torus.obj -o torus_map.json --report torus_map_repor
         'abs(r["quality"]["mean_dilatation"] / 1.3878 - 1) < 3e-2'
 fi
 run 0 morph torus.obj thin_torus.obj -o torus_morph.glb && expect_stdout 'flat-torus map'
+if run 0 transfer "$ROOT/data/checker_torus.glb" "$ROOT/data/squashed_torus.glb" -o torus_transfer.glb \
+    --report torus_transfer.json; then
+    json_file_check torus_transfer.json 'r["construction"] == "flat-torus"' 'r["quality"]["bijective"] is True' \
+        'r["transfer"]["flipped_uv_triangles"] == 0' 'r["transfer"]["extrapolated_corners"] > 0'
+fi
 run 0 generate genus genus2_small.obj --genus 2 --resolution 16
 run 1 map torus.obj genus2_small.obj -o x.json && expect_stderr 'target: .*genus 2'
 
 # Every GLB the commands wrote passes the Khronos validator (when npm ci has installed it).
 if [ -d "$ROOT/node_modules/gltf-validator" ]; then
     checks=$((checks + 1))
-    node "$ROOT/tests/gltf_validate.mjs" transfer.glb baked.glb morph.glb torus_morph.glb || fail "the glTF validator rejected a GLB"
+    node "$ROOT/tests/gltf_validate.mjs" transfer.glb baked.glb morph.glb torus_morph.glb torus_transfer.glb || fail "the glTF validator rejected a GLB"
 fi
 
 # --- loops ------------------------------------------------------------------------------------

@@ -58,6 +58,9 @@ int main(int argc, char** argv) {
     std::vector<Input> inputs;
     inputs.push_back({"genus1", "torus R=1 r=0.5", sized([](int r) { return make_torus(1.0, 0.5, r); }, vertices)});
     inputs.push_back({"genus3", "genus-3 surface", sized([](int r) { return make_genus_surface(3, r); }, vertices)});
+    // One untimed solve first: in wasm the first seconds run baseline-compiled code and grow
+    // the memory, which would be charged to whichever row came first.
+    uniformization_metric(inputs.front().mesh);
     for (const Input& input : inputs) {
         UniformizationMetric newton;
         const Measurement t = measure([&] { newton = uniformization_metric(input.mesh); });

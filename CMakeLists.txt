@@ -25,6 +25,10 @@ option(SMAP_BUILD_CLI "Build the smap command" ON)
 option(SMAP_BUILD_BENCH "Build the benchmarks" ON)
 option(SMAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SMAP_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+# A separate WebAssembly variant (its own build tree): a SharedArrayBuffer heap shared with Web
+# Workers, which browsers grant only to cross-origin isolated pages, so the default stays without.
+option(SMAP_WASM_THREADS "WebAssembly: build with threads (smap_core_mt.mjs)" OFF)
+set(SMAP_WASM_MAX_THREADS 4 CACHE STRING "WebAssembly with threads: most threads one parallel loop uses")
 
 # --- dependencies: Debian packages, found on the system, never downloaded -----------------
 find_package(Eigen3 3.3 QUIET NO_MODULE)
@@ -64,6 +68,21 @@ if(EMSCRIPTEN)
   # kernels (src/volume) and the auto-vectorizer, as SSE2 gives the native build.
   add_compile_options(-msimd128)
   add_link_options(-msimd128)
+  if(SMAP_WASM_THREADS)
+    if(NOT SMAP_WASM_MAX_THREADS MATCHES "^[1-9][0-9]*$")
+      message(FATAL_ERROR "SMAP_WASM_MAX_THREADS must be a positive integer, not '${SMAP_WASM_MAX_THREADS}'")
+    endif()
+    # Every object, not only src/volume: shared memory needs atomics and bulk memory throughout,
+    # and wasm-ld refuses to mix objects built with and without them.
+    add_compile_options(-pthread)
+    # A Worker started while the caller blocks in join would never start (a browser's main thread
+    # must return to its event loop first), so all of them are started with the module, and
+    # src/volume/parallel.h never asks for more: the pool plus the calling thread. STRICT=2 turns
+    # an exhausted pool into EAGAIN, which parallel.h absorbs, instead of a deadlock.
+    math(EXPR smap_wasm_pool "${SMAP_WASM_MAX_THREADS} - 1")
+    add_compile_definitions(SMAP_WASM_MAX_THREADS=${SMAP_WASM_MAX_THREADS})
+    add_link_options(-pthread -sPTHREAD_POOL_SIZE=${smap_wasm_pool} -sPTHREAD_POOL_SIZE_STRICT=2)
+  endif()
 endif()
 
 # --- the library ----------------------------------------------------------------------------
@@ -101,6 +120,9 @@ if(NOT EMSCRIPTEN)
 endif()
 
 # --- command line, tests, benchmarks, fuzzers ------------------------------------------------
+# The test and benchmark programs of a wasm build are Node programs reading the checkout's files.
+set(SMAP_NODE_PROGRAM_LINK_OPTIONS -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0
+    -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB -sTOTAL_STACK=4MB)
 if(SMAP_BUILD_CLI AND NOT EMSCRIPTEN)
   file(GLOB SMAP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.cpp)
   add_executable(smap_cli ${SMAP_CLI_SOURCES})
@@ -119,9 +141,22 @@ if(SMAP_BUILD_TESTS)
   target_compile_definitions(smap_tests PRIVATE SMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_compile_options(smap_tests PRIVATE ${SMAP_WARNINGS})
   if(EMSCRIPTEN)
-    target_link_options(smap_tests PRIVATE -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0
-                        -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB -sTOTAL_STACK=4MB)
+    target_link_options(smap_tests PRIVATE ${SMAP_NODE_PROGRAM_LINK_OPTIONS})
     add_test(NAME smap_tests_wasm COMMAND node --no-experimental-fetch $<TARGET_FILE:smap_tests>)
+    if(SMAP_WASM_THREADS)
+      # Threads change src/volume's parallel loop and nothing else: its tests alone check the
+      # variant (scripts/test.sh wasm-mt) without compiling the whole suite a second time.
+      file(GLOB SMAP_VOLUME_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/volume/*.cpp)
+      add_executable(smap_volume_tests ${CMAKE_SOURCE_DIR}/tests/main.cpp ${CMAKE_SOURCE_DIR}/tests/test_support.cpp
+                     ${SMAP_VOLUME_TEST_SOURCES})
+      target_link_libraries(smap_volume_tests PRIVATE smap_static)
+      target_include_directories(smap_volume_tests SYSTEM PRIVATE ${SMAP_DOCTEST_DIR})
+      target_include_directories(smap_volume_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+      target_compile_definitions(smap_volume_tests PRIVATE SMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+      target_compile_options(smap_volume_tests PRIVATE ${SMAP_WARNINGS})
+      target_link_options(smap_volume_tests PRIVATE ${SMAP_NODE_PROGRAM_LINK_OPTIONS})
+      add_test(NAME smap_volume_tests_wasm_mt COMMAND node --no-experimental-fetch $<TARGET_FILE:smap_volume_tests>)
+    endif()
   else()
     add_test(NAME smap_tests COMMAND smap_tests)
     if(TARGET smap_cli)
@@ -144,8 +179,7 @@ if(SMAP_BUILD_BENCH)
     target_link_libraries(${name} PRIVATE smap_static)
     target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/bench)
     if(EMSCRIPTEN)
-      target_link_options(${name} PRIVATE -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0
-                          -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB -sTOTAL_STACK=4MB)
+      target_link_options(${name} PRIVATE ${SMAP_NODE_PROGRAM_LINK_OPTIONS})
     endif()
   endforeach()
 endif()

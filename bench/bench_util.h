@@ -81,7 +81,9 @@ private:
 };
 
 inline const char* platform_name() {
-#ifdef __EMSCRIPTEN__
+#if defined(__EMSCRIPTEN_PTHREADS__)
+    return "wasm-mt";  // the SMAP_WASM_THREADS build: its rows must not pass for the default one's
+#elif defined(__EMSCRIPTEN__)
     return "wasm";
 #else
     return "native";

@@ -9,6 +9,9 @@
 # A missing benchmark program is built first in a configured tree (SMAP_BUILD_BENCH is switched
 # on there); BENCH_BUILD=0 skips that. BENCH_ARGS_<program> is passed to that program (e.g.
 # BENCH_ARGS_bench_load="--triangles 200000" for a quick run); BENCH_ONLY=bench_load runs one.
+# WASM_MT=DIR also runs the threaded WebAssembly build (emcmake cmake -DSMAP_WASM_THREADS=ON) of
+# DIR and compares it with native too, by wall time: threads buy wall time with more CPU time,
+# so its CPU ratio says nothing about them (run it on a quiet machine).
 # Exit status is non-zero if a program is missing or fails.
 set -u
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -23,6 +26,8 @@ cpu=$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //')
 echo "machine: ${cpu:-unknown cpu}, $(nproc) cores, $(uname -sr); node $(node --version 2>/dev/null || echo absent)"
 echo "native build: $NATIVE"
 echo "wasm build:   $WASM"
+WASM_MT=${WASM_MT:-}
+[ -n "$WASM_MT" ] && echo "wasm-mt build: $WASM_MT"
 
 # build_missing DIR TARGET FILE: builds TARGET in the configured tree DIR unless FILE exists.
 build_missing() {
@@ -30,6 +35,47 @@ build_missing() {
     [ "${BENCH_BUILD:-1}" = 1 ] && [ -f "$1/CMakeCache.txt" ] || return 0
     echo "building $2 in $1"
     cmake -DSMAP_BUILD_BENCH=ON "$1" >/dev/null && cmake --build "$1" --target "$2" -j2 >/dev/null
+}
+
+# compare cpu|wall NATIVE_OUTPUT WASM_OUTPUT: the ratio table of two runs' BENCH lines; the
+# first argument is the time the "within 2x" verdict is taken on.
+compare() {
+    awk -v decide="$1" '
+        function field(line, key,    n, i, parts, kv) {
+            n = split(line, parts, " ")
+            for (i = 2; i <= n; ++i) {
+                split(parts[i], kv, "=")
+                if (kv[1] == key) return substr(parts[i], length(key) + 2)
+            }
+            return ""
+        }
+        function ratio(a, b) { return b > 0 ? a / b : 0 }
+        /^BENCH / {
+            key = field($0, "bench") "/" field($0, "row")
+            if (!(key in seen)) { order[++rows] = key; seen[key] = 1 }
+            side = FILENAME == ARGV[1] ? "native" : "wasm"
+            wall[side, key] = field($0, "seconds")
+            cpu[side, key] = field($0, "cpu_seconds")
+            mb[side, key] = field($0, "memory_mb")
+            have[side, key] = 1
+        }
+        END {
+            # CPU time decides unless told otherwise: on a shared machine wall time also
+            # measures the other jobs.
+            printf "%-26s %11s %11s %9s %10s %11s %10s  %s\n", "row", "native cpu", "wasm cpu", "cpu ratio", "wall ratio", "native MB", "wasm MB", "wasm within 2x"
+            for (i = 1; i <= rows; ++i) {
+                k = order[i]
+                if (have["native", k] && have["wasm", k]) {
+                    r = ratio(cpu["wasm", k], cpu["native", k])
+                    w = ratio(wall["wasm", k], wall["native", k])
+                    printf "%-26s %11.4f %11.4f %9.2f %10.2f %11.1f %10.1f  %s\n", k, cpu["native", k], cpu["wasm", k], r,
+                           w, mb["native", k], mb["wasm", k], (decide == "wall" ? w : r) <= 2 ? "yes" : "NO"
+                } else {
+                    printf "%-26s %11s %11s  (only one platform ran this row)\n", k, have["native", k] ? cpu["native", k] : "-", have["wasm", k] ? cpu["wasm", k] : "-"
+                }
+            }
+        }
+    ' "$2" "$3"
 }
 
 status=0
@@ -58,44 +104,28 @@ for src in "$ROOT"/bench/*.cpp; do
         status=1
         : >"$OUT/$name.wasm"
     fi
+    if [ -n "$WASM_MT" ]; then
+        build_missing "$WASM_MT" "$name" "$WASM_MT/$name.js"
+        if [ -f "$WASM_MT/$name.js" ]; then
+            # shellcheck disable=SC2086
+            node --no-experimental-fetch "$WASM_MT/$name.js" $ARGS >"$OUT/$name.wasm-mt" || { echo "$name (wasm-mt) failed"; status=1; }
+        else
+            echo "missing $WASM_MT/$name.js (configure it: emcmake cmake -S $ROOT -B $WASM_MT -DSMAP_WASM_THREADS=ON -DSMAP_BUILD_BENCH=ON)"
+            status=1
+            : >"$OUT/$name.wasm-mt"
+        fi
+    fi
     grep -v '^BENCH ' "$OUT/$name.native"
     grep -v '^BENCH ' "$OUT/$name.wasm"
+    [ -n "$WASM_MT" ] && grep -v '^BENCH ' "$OUT/$name.wasm-mt"
 
     echo
     echo "$name: WebAssembly (Node) against native"
-    awk '
-        function field(line, key,    n, i, parts, kv) {
-            n = split(line, parts, " ")
-            for (i = 2; i <= n; ++i) {
-                split(parts[i], kv, "=")
-                if (kv[1] == key) return substr(parts[i], length(key) + 2)
-            }
-            return ""
-        }
-        function ratio(a, b) { return b > 0 ? a / b : 0 }
-        /^BENCH / {
-            key = field($0, "bench") "/" field($0, "row")
-            if (!(key in seen)) { order[++rows] = key; seen[key] = 1 }
-            side = FILENAME == ARGV[1] ? "native" : "wasm"
-            wall[side, key] = field($0, "seconds")
-            cpu[side, key] = field($0, "cpu_seconds")
-            mb[side, key] = field($0, "memory_mb")
-            have[side, key] = 1
-        }
-        END {
-            # CPU time decides: on a shared machine wall time also measures the other jobs.
-            printf "%-26s %11s %11s %9s %10s %11s %10s  %s\n", "row", "native cpu", "wasm cpu", "cpu ratio", "wall ratio", "native MB", "wasm MB", "wasm within 2x"
-            for (i = 1; i <= rows; ++i) {
-                k = order[i]
-                if (have["native", k] && have["wasm", k]) {
-                    r = ratio(cpu["wasm", k], cpu["native", k])
-                    printf "%-26s %11.4f %11.4f %9.2f %10.2f %11.1f %10.1f  %s\n", k, cpu["native", k], cpu["wasm", k], r,
-                           ratio(wall["wasm", k], wall["native", k]), mb["native", k], mb["wasm", k], r <= 2 ? "yes" : "NO"
-                } else {
-                    printf "%-26s %11s %11s  (only one platform ran this row)\n", k, have["native", k] ? cpu["native", k] : "-", have["wasm", k] ? cpu["wasm", k] : "-"
-                }
-            }
-        }
-    ' "$OUT/$name.native" "$OUT/$name.wasm"
+    compare cpu "$OUT/$name.native" "$OUT/$name.wasm"
+    if [ -n "$WASM_MT" ]; then
+        echo
+        echo "$name: threaded WebAssembly (Node) against native, by wall time"
+        compare wall "$OUT/$name.native" "$OUT/$name.wasm-mt"
+    fi
 done
 exit $status

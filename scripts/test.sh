@@ -8,14 +8,18 @@
 #   asan         RelWithDebInfo build with AddressSanitizer + UndefinedBehaviorSanitizer, and ctest
 #   wasm         Emscripten build: smap_core.mjs/.wasm + smap.mjs, and the doctest suite as wasm
 #   wasm-test    the doctest suite under Node (ctest), then the node:test suite of smap.mjs
+#   wasm-mt      the threaded Emscripten build (SMAP_WASM_THREADS): smap_core_mt.mjs, and the
+#                volume tests, whose kernels then run on worker threads, under Node
 #   python       the C ABI through ctypes, and the shared library's exported symbols
 #   install      cmake --install, then find_package(smap) and pkg-config consumers
 #   fuzz         scripts/fuzz.sh 20 (libFuzzer targets of the loaders), when present
-#   web          tests/web/*.mjs (headless-browser tests), when present
+#   web          tests/web/*.mjs (headless-browser tests), when present; the threaded module's
+#                test is skipped when there is no wasm-mt build
 #
 # Every stage runs even if an earlier one failed (a stage whose build failed fails quickly), so
 # one run reports everything; the exit status is non-zero if any stage failed. Build folders
-# are build-release, build-asan and build-wasm (reused, so a second run is incremental).
+# are build-release, build-asan, build-wasm and build-wasm-mt (reused, so a second run is
+# incremental).
 #
 #   scripts/test.sh [STAGE...]     run only the named stages (builds they need are not implied)
 set -euo pipefail
@@ -28,6 +32,7 @@ cd "$SMAP_ROOT"
 release="$SMAP_ROOT/build-release"
 asan="$SMAP_ROOT/build-asan"
 wasm="$SMAP_ROOT/build-wasm"
+wasm_mt="$SMAP_ROOT/build-wasm-mt"
 python="$(command -v /usr/bin/python3 || command -v python3)"
 ctest_args=(--output-on-failure --timeout 1200)
 
@@ -88,6 +93,15 @@ stage_wasm_test() {
   return "$rc"
 }
 
+stage_wasm_mt() {
+  # Only the module and the volume tests: the rest of the library has no threads, and the full
+  # suite already ran as wasm without them.
+  smap_configure_wasm "$wasm_mt" -DCMAKE_BUILD_TYPE=Release -DSMAP_WASM_THREADS=ON -DSMAP_BUILD_CLI=OFF \
+    -DSMAP_BUILD_BENCH=OFF -DSMAP_BUILD_TESTS=ON
+  smap_build "$wasm_mt" --target smap_wasm smap_volume_tests
+  ctest --test-dir "$wasm_mt" "${ctest_args[@]}" -R '^smap_volume_tests_wasm_mt$'
+}
+
 stage_python() {
   "$python" tests/python/test_ctypes.py "$release/libsmap.so"
 }
@@ -111,7 +125,7 @@ stage_web() {
   done
 }
 
-all_stages=(native native-test asan wasm wasm-test python install fuzz web)
+all_stages=(native native-test asan wasm wasm-test wasm-mt python install fuzz web)
 
 # --- runner --------------------------------------------------------------------------------------
 

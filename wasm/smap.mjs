@@ -7,7 +7,8 @@
 //
 // The wrapper copies typed arrays into the wasm heap, calls the C function, copies results out
 // (slice(), so nothing returned aliases wasm memory) and frees what it allocated in `finally`.
-// Every view of the heap is re-created after a call, because memory growth detaches old views.
+// Views of the heap are re-created whenever the memory has grown: growth detaches old views,
+// and on a threaded core (below) a Worker may have grown the shared memory during the call.
 // A non-zero status becomes a thrown SmapError carrying the status code, its C name and the
 // library's message. Meshes own wasm memory: call dispose() when done (a FinalizationRegistry
 // frees forgotten ones eventually, but do not rely on it).
@@ -17,7 +18,12 @@
 // inputs and out-pointers, rt.call throws on failure, f.read*/rt.copyOut read results. Structs
 // are described once with defineStruct (C layout rules of wasm32). Progress callbacks: pass
 // f.progress(onProgress) as the smap_progress_fn argument and 0 as its user pointer.
-import createSmapCore from './smap_core.mjs';
+//
+// Threads: a build configured with -DSMAP_WASM_THREADS=ON has smap_core_mt.mjs (+ .wasm and
+// .worker.js) in place of smap_core.mjs, and createSmap({ threads: true }) loads it: the
+// volumetric maps then factor and evaluate on Web Workers. Browsers only, and only on a cross-origin
+// isolated page (COOP same-origin + COEP require-corp), which SharedArrayBuffer needs; Node
+// cannot load it (Emscripten 3.1.6's ES module output has no Node path that starts workers).
 import { constants } from './smap_constants.mjs';
 
 export { constants };
@@ -45,8 +51,11 @@ const isNode = typeof process === 'object' && typeof process.versions?.node === 
 
 // Creates an instance of the library. options.wasmBinary: the bytes of smap_core.wasm (read from
 // beside this file in Node if omitted); options.locateFile: Emscripten's hook to find the .wasm
-// in a browser when it is not served next to smap_core.mjs.
+// (and the threaded core's worker script) in a browser when they are not served next to the
+// core; options.threads: load the threaded core smap_core_mt.mjs (see the top of this file).
 export async function createSmap(options = {}) {
+    if (options.threads) return makeApi(new Runtime(await createThreadedCore(options)));
+    const { default: createSmapCore } = await import('./smap_core.mjs');
     const moduleArgs = {};
     let wasmBinary = options.wasmBinary;
     if (!wasmBinary && isNode) {
@@ -59,6 +68,22 @@ export async function createSmap(options = {}) {
     if (options.locateFile) moduleArgs.locateFile = options.locateFile;
     const core = await createSmapCore(moduleArgs);
     return makeApi(new Runtime(core));
+}
+
+async function createThreadedCore(options) {
+    if (isNode) {
+        throw new Error('createSmap({ threads: true }) needs a browser: Emscripten 3.1.6 cannot start ' +
+            'the threaded core\'s workers from an ES module under Node');
+    }
+    if (typeof SharedArrayBuffer === 'undefined' || globalThis.crossOriginIsolated === false) {
+        throw new Error('createSmap({ threads: true }) needs SharedArrayBuffer: serve the page with ' +
+            'Cross-Origin-Opener-Policy: same-origin and Cross-Origin-Embedder-Policy: require-corp');
+    }
+    const { default: createSmapCore } = await import('./smap_core_mt.mjs');
+    const moduleArgs = {};
+    if (options.wasmBinary) moduleArgs.wasmBinary = options.wasmBinary;
+    if (options.locateFile) moduleArgs.locateFile = options.locateFile;
+    return createSmapCore(moduleArgs);
 }
 
 // --- runtime helpers shared by every API family --------------------------------------------
@@ -94,6 +119,21 @@ class Runtime {
     constructor(core) {
         this.core = core;
         this.pendingCallbackError = null;
+        this.heapViews = null;
+    }
+
+    // Typed-array views of the whole heap, current. The core's own HEAP* views are refreshed by
+    // the core only when this thread grew the memory; a threaded core's Workers grow the shared
+    // memory too, and then the old views (never detached) just end at the old size.
+    get heap() {
+        const buffer = this.core.wasmMemory ? this.core.wasmMemory.buffer : this.core.HEAPU8.buffer;
+        if (this.heapViews?.buffer !== buffer) {
+            this.heapViews = {
+                buffer, u8: new Uint8Array(buffer), i32: new Int32Array(buffer), u32: new Uint32Array(buffer),
+                f32: new Float32Array(buffer), f64: new Float64Array(buffer),
+            };
+        }
+        return this.heapViews;
     }
 
     // Calls smap_<name>(...args) and throws SmapError unless it returns SMAP_OK.
@@ -123,29 +163,29 @@ class Runtime {
 
     // Copies `length` elements of type Ctor at byte address ptr into a fresh array.
     read(Ctor, ptr, length) {
-        return new Ctor(this.core.HEAPU8.buffer, ptr, length).slice();
+        return new Ctor(this.heap.buffer, ptr, length).slice();
     }
 
     readScalar(type, ptr) {
-        const c = this.core;
+        const h = this.heap;
         switch (type) {
-            case 'i32': return c.HEAP32[ptr >> 2];
-            case 'u32': case 'size': case 'ptr': return c.HEAPU32[ptr >> 2];
-            case 'f32': return c.HEAPF32[ptr >> 2];
-            case 'f64': return c.HEAPF64[ptr >> 3];
-            case 'i64': return Number(new BigInt64Array(c.HEAPU8.buffer, ptr, 1)[0]);
+            case 'i32': return h.i32[ptr >> 2];
+            case 'u32': case 'size': case 'ptr': return h.u32[ptr >> 2];
+            case 'f32': return h.f32[ptr >> 2];
+            case 'f64': return h.f64[ptr >> 3];
+            case 'i64': return Number(new BigInt64Array(h.buffer, ptr, 1)[0]);
         }
         throw new TypeError(`unknown type ${type}`);
     }
 
     writeScalar(type, ptr, value) {
-        const c = this.core;
+        const h = this.heap;
         switch (type) {
-            case 'i32': c.HEAP32[ptr >> 2] = value; return;
-            case 'u32': case 'size': case 'ptr': c.HEAPU32[ptr >> 2] = value; return;
-            case 'f32': c.HEAPF32[ptr >> 2] = value; return;
-            case 'f64': c.HEAPF64[ptr >> 3] = value; return;
-            case 'i64': new BigInt64Array(c.HEAPU8.buffer, ptr, 1)[0] = BigInt(value); return;
+            case 'i32': h.i32[ptr >> 2] = value; return;
+            case 'u32': case 'size': case 'ptr': h.u32[ptr >> 2] = value; return;
+            case 'f32': h.f32[ptr >> 2] = value; return;
+            case 'f64': h.f64[ptr >> 3] = value; return;
+            case 'i64': new BigInt64Array(h.buffer, ptr, 1)[0] = BigInt(value); return;
         }
         throw new TypeError(`unknown type ${type}`);
     }
@@ -195,7 +235,7 @@ class Frame {
     // Copies an array-like of numbers into the heap as the given element type; returns the address.
     inArray(Ctor, values) {
         const ptr = this.alloc(values.length * Ctor.BYTES_PER_ELEMENT);
-        new Ctor(this.rt.core.HEAPU8.buffer, ptr, values.length).set(values);
+        new Ctor(this.rt.heap.buffer, ptr, values.length).set(values);
         return ptr;
     }
     inF64(values) { return this.inArray(Float64Array, values); }
@@ -214,7 +254,7 @@ class Frame {
     // A zeroed struct, optionally filled from values (an object with the struct's field names).
     inStruct(struct, values = {}) {
         const ptr = this.alloc(struct.size);
-        this.rt.core.HEAPU8.fill(0, ptr, ptr + struct.size);
+        this.rt.heap.u8.fill(0, ptr, ptr + struct.size);
         for (const f of struct.fields)
             if (values[f.name] !== undefined) this.rt.writeScalar(f.type, ptr + f.offset, values[f.name]);
         return ptr;
@@ -223,8 +263,8 @@ class Frame {
     // Out-pointers (zeroed), read back with readOut / rt.readScalar.
     out(type) {
         const ptr = this.alloc(8);
-        this.rt.core.HEAPU32[ptr >> 2] = 0;
-        this.rt.core.HEAPU32[(ptr >> 2) + 1] = 0;
+        this.rt.heap.u32[ptr >> 2] = 0;
+        this.rt.heap.u32[(ptr >> 2) + 1] = 0;
         return ptr;
     }
     outSize() { return this.out('size'); }
@@ -460,7 +500,7 @@ function makeApi(rt) {
     const heapStats = () => rt.frame((f) => {
         const info = f.outStruct(MALLINFO);
         rt.core._mallinfo(info);  // returns the struct through a hidden pointer (wasm32 C ABI)
-        return { heapBytes: rt.core.HEAPU8.byteLength, inUseBytes: rt.readStruct(MALLINFO, info).uordblks };
+        return { heapBytes: rt.heap.buffer.byteLength, inUseBytes: rt.readStruct(MALLINFO, info).uordblks };
     });
     return Object.freeze({
         Mesh: defineMesh(rt),
@@ -676,6 +716,15 @@ export function createMapApi(smap) {
         return rt.readString(dst);
     });
 
+    const landmarkPairs = (pairs) => {
+        const flat = (pairs ?? []).flat();
+        if (flat.length % 2 !== 0) {
+            throw new SmapError(constants.SMAP_ERROR_INVALID_ARGUMENT,
+                'landmarks must be [source_vertex, target_vertex] pairs', 'smap.mjs');
+        }
+        return flat;
+    };
+
     class SurfaceMap {
         #handle;
         #disposed = false;
@@ -688,11 +737,7 @@ export function createMapApi(smap) {
         // Closed genus-0 source and target (smap.Mesh). options: landmarks [[s, t], ...],
         // sphereMethod 'auto' (default) | 'fast' | 'heat-flow'. onProgress(fraction) may return true to cancel.
         static genus0(source, target, options = {}, onProgress) {
-            const landmarks = (options.landmarks ?? []).flat();
-            if (landmarks.length % 2 !== 0) {
-                throw new SmapError(constants.SMAP_ERROR_INVALID_ARGUMENT,
-                    'landmarks must be [source_vertex, target_vertex] pairs', 'smap.mjs');
-            }
+            const landmarks = landmarkPairs(options.landmarks);
             const methods = { auto: constants.SMAP_SPHERE_AUTO, fast: constants.SMAP_SPHERE_FAST, 'heat-flow': constants.SMAP_SPHERE_HEAT_FLOW };
             const method = methods[options.sphereMethod ?? 'auto'];
             if (method === undefined) {
@@ -706,6 +751,18 @@ export function createMapApi(smap) {
                     landmarks: landmarks.length ? f.inI32(landmarks) : 0, landmarkCount: landmarks.length / 2,
                 });
                 rt.call('smap_map_create_genus0', source.handle, target.handle, opts, f.progress(onProgress), 0, out);
+            }));
+        }
+
+        // Closed genus-1 source and target: the affine harmonic map between their flat tori
+        // (smap_map_create_torus). options: landmarks [[s, t], ...] fix only its translation.
+        static torus(source, target, options = {}, onProgress) {
+            const landmarks = landmarkPairs(options.landmarks);
+            return new SurfaceMap(newHandle((f, out) => {
+                const opts = f.inStruct(MAP_OPTIONS, {
+                    landmarks: landmarks.length ? f.inI32(landmarks) : 0, landmarkCount: landmarks.length / 2,
+                });
+                rt.call('smap_map_create_torus', source.handle, target.handle, opts, f.progress(onProgress), 0, out);
             }));
         }
 

@@ -6,6 +6,8 @@
 #   smap_constants.mjs              every SMAP_* enum constant of include/smap.h, by name
 #   smap.mjs                        the JavaScript wrapper (copied from wasm/smap.mjs)
 # The four files together are the distributable: `import { createSmap } from './smap.mjs'`.
+# With SMAP_WASM_THREADS (a build tree of its own) the module is smap_core_mt.mjs + .wasm +
+# .worker.js instead: the same C ABI on a shared heap, its volumetric kernels on Web Workers.
 #
 # The export list and the constants are generated from include/smap.h at configure time, so a
 # function or enum value another module declares there is exported without editing this file
@@ -52,8 +54,13 @@ configure_file(${CMAKE_BINARY_DIR}/smap_constants.mjs.tmp ${CMAKE_BINARY_DIR}/sm
 
 # --- the module --------------------------------------------------------------------------------
 # Linked straight from the library's objects (not the archive) so that nothing is dropped.
+if(SMAP_WASM_THREADS)
+  set(smap_core_name smap_core_mt)
+else()
+  set(smap_core_name smap_core)
+endif()
 add_executable(smap_wasm $<TARGET_OBJECTS:smap_objects>)
-set_target_properties(smap_wasm PROPERTIES OUTPUT_NAME smap_core SUFFIX ".mjs" LINKER_LANGUAGE CXX
+set_target_properties(smap_wasm PROPERTIES OUTPUT_NAME ${smap_core_name} SUFFIX ".mjs" LINKER_LANGUAGE CXX
                       LINK_DEPENDS ${SMAP_WASM_EXPORTS_FILE})
 target_link_options(smap_wasm PRIVATE
   -sMODULARIZE=1
@@ -62,6 +69,9 @@ target_link_options(smap_wasm PRIVATE
   # One artifact for browsers and Node: Node passes the .wasm bytes as wasmBinary (smap.mjs
   # does this), because Emscripten 3.1.6's Node path breaks with ES modules and Node's fetch.
   -sENVIRONMENT=web,worker
+  # With threads too: Emscripten then warns that its JavaScript reads the heap through a check
+  # for growth (-Wpthreads-mem-growth), which costs nothing here, since smap.mjs copies arrays
+  # through views of its own that it re-creates after growth by any thread.
   -sALLOW_MEMORY_GROWTH=1
   -sMAXIMUM_MEMORY=2GB            # keeps every pointer below 2^31, so none turns negative in JS
   -sTOTAL_STACK=1MB

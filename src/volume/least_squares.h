@@ -45,7 +45,7 @@ struct LeastSquaresOptions {
     // 0 selects max(m, n) * machine epsilon, the usual numerical-rank threshold.
     double rank_tolerance = 0.0;
     bool allow_rank_deficient = false;
-    int threads = 0;  // 0: all hardware threads (always 1 in wasm)
+    int threads = 0;  // 0: all hardware threads (1 in wasm without threads)
 };
 
 struct LeastSquaresInfo {

@@ -1,32 +1,48 @@
 // smap volume: a minimal parallel loop for the dense kernels (evaluation, factorization updates,
 // grid sampling).
 //
-// Natively the work is split into contiguous chunks run on std::thread; under Emscripten (no
-// threads in our wasm build) everything runs on the calling thread. Workers must not call
-// Progress::report (cancellation belongs to the caller, between calls); an exception thrown by a
-// worker (std::bad_alloc) is carried to the caller and rethrown there after all workers joined.
+// Natively, and in the threaded WebAssembly build (SMAP_WASM_THREADS: Emscripten pthreads, Web
+// Workers over a shared heap), the work is split into contiguous chunks run on std::thread. The
+// default WebAssembly build has no threads (pages without cross-origin isolation get no
+// SharedArrayBuffer), so everything runs on the calling thread there. A thread that cannot be
+// created (resource limits; an exhausted worker pool in wasm) is no error: its chunk runs on the
+// calling thread. Workers must not call Progress::report (cancellation belongs to the caller,
+// between calls); an exception thrown by a worker (std::bad_alloc) is carried to the caller and
+// rethrown there after all workers joined.
 #pragma once
 
 #include <algorithm>
 #include <cstddef>
 #include <exception>
 
-#ifndef __EMSCRIPTEN__
+#if !defined(__EMSCRIPTEN__) || defined(__EMSCRIPTEN_PTHREADS__)
+#define SMAP_PARALLEL_THREADS 1
+#include <system_error>
 #include <thread>
 #include <vector>
 #endif
 
 namespace smap::volume {
 
-// Number of worker threads to use for `requested` (0 = all hardware threads); always 1 in wasm.
+// Number of worker threads to use for `requested` (0 = all hardware threads); always 1 in the
+// wasm build without threads.
 inline int resolve_threads(int requested) {
+#ifdef SMAP_PARALLEL_THREADS
+    const unsigned hw = std::thread::hardware_concurrency();
+    int threads = requested > 0 ? requested : hw == 0 ? 1 : int(hw);
 #ifdef __EMSCRIPTEN__
+#ifndef SMAP_WASM_MAX_THREADS
+#error "the threaded wasm build defines SMAP_WASM_MAX_THREADS (CMake option SMAP_WASM_THREADS)"
+#endif
+    // Only the Workers started with the module can run a thread while the caller waits for it
+    // (CMakeLists.txt makes SMAP_WASM_MAX_THREADS - 1 of them): the chunks of more threads would
+    // fail to start and run on the caller after its own.
+    threads = std::min(threads, SMAP_WASM_MAX_THREADS);
+#endif
+    return threads;
+#else
     (void)requested;
     return 1;
-#else
-    if (requested > 0) return requested;
-    const unsigned hw = std::thread::hardware_concurrency();
-    return hw == 0 ? 1 : int(hw);
 #endif
 }
 
@@ -35,7 +51,7 @@ inline int resolve_threads(int requested) {
 template <class Body>
 void parallel_for(std::ptrdiff_t count, int threads, std::ptrdiff_t min_chunk, Body&& body) {
     if (count <= 0) return;
-#ifndef __EMSCRIPTEN__
+#ifdef SMAP_PARALLEL_THREADS
     const std::ptrdiff_t max_workers = std::max<std::ptrdiff_t>(1, count / std::max<std::ptrdiff_t>(1, min_chunk));
     const int workers = int(std::min<std::ptrdiff_t>(std::max(1, threads), max_workers));
     if (workers > 1) {
@@ -52,7 +68,12 @@ void parallel_for(std::ptrdiff_t count, int threads, std::ptrdiff_t min_chunk, B
         };
         for (int w = 1; w < workers; ++w) {
             const std::ptrdiff_t b = std::min(count, w * chunk), e = std::min(count, (w + 1) * chunk);
-            if (b < e) pool.emplace_back(run, w, b, e);
+            if (b >= e) continue;
+            try {
+                pool.emplace_back(run, w, b, e);
+            } catch (const std::system_error&) {
+                run(w, b, e);
+            }
         }
         run(0, std::ptrdiff_t(0), std::min(count, chunk));
         for (auto& t : pool) t.join();

@@ -22,8 +22,9 @@ const TYPES = {
 
 export const repositoryRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..', '..');
 
-// mounts: {'/build-wasm/': '/abs/dir'}; everything else resolves under root.
-export function startServer({ root = repositoryRoot, mounts = {}, port = 0, host = '127.0.0.1' } = {}) {
+// mounts: {'/build-wasm/': '/abs/dir'}; everything else resolves under root. headers: sent with
+// every file (the threaded module's test needs cross-origin isolation headers).
+export function startServer({ root = repositoryRoot, mounts = {}, port = 0, host = '127.0.0.1', headers = {} } = {}) {
     const resolve = (urlPath) => {
         for (const [prefix, dir] of Object.entries(mounts))
             if (urlPath.startsWith(prefix)) return [path.resolve(dir), urlPath.slice(prefix.length)];
@@ -49,6 +50,7 @@ export function startServer({ root = repositoryRoot, mounts = {}, port = 0, host
                 'Content-Type': TYPES[path.extname(file).toLowerCase()] ?? 'application/octet-stream',
                 'Content-Length': body.length,
                 'Cache-Control': 'no-store',
+                ...headers,
             });
             response.end(request.method === 'HEAD' ? undefined : body);
         } catch {

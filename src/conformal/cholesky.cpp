@@ -1,5 +1,7 @@
 #include "conformal/cholesky.h"
 
+#include "core/eigen_tuning.h"
+
 #include <Eigen/Dense>
 #include <Eigen/OrderingMethods>
 
@@ -227,6 +229,7 @@ void SparseCholesky::analyze(const SparseMatrix& A) {
 }
 
 bool SparseCholesky::factorize(const SparseMatrix& A) {
+    tune_eigen_blocking();  // the supernodes' dense kernels
     // 3. Numeric factorization, multifrontal: supernodes in postorder, children's update
     //    matrices on a stack.
     const SparseMatrix C = permuted_lower(A, new_of_old_);

@@ -7,7 +7,7 @@
 // the part of the ill-conditioning that only comes from sources at different distances.
 //
 // Methods, and why QR is the default (measured on 4000 x 3000 MFS matrices, bench_volume):
-//  - HouseholderQr: blocked Householder QR (compact WY, panels of 32 columns) whose trailing
+//  - HouseholderQr: blocked Householder QR (compact WY, panels of 96 columns) whose trailing
 //    updates run on all cores; backward stable, like the SVD, for the least-squares residual.
 //    Its condition number is estimated (Hager-Higham 1-norm estimator on R); when the estimate
 //    exceeds 1 / rank_tolerance, the numerical rank is measured by a rank-revealing complete

@@ -42,14 +42,7 @@ int main(int argc, char** argv) {
     Table table("conformal", "vertices", "time/target");
     auto add = [&](const std::string& key, const std::string& input, const Mesh& m, const Measurement& t, double target,
                    const std::string& q) {
-        Row row;
-        row.key = key;
-        row.input = input;
-        row.cpu_seconds = t.cpu_seconds;
-        row.size = m.vertex_count();
-        row.seconds = t.seconds;
-        row.memory_mb = t.memory_mb;
-        row.quality = q;
+        Row row = measured_row(key, input, m.vertex_count(), t, q);
         row.ratio = t.seconds / target;
         table.add(row);
     };

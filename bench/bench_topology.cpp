@@ -46,14 +46,7 @@ int main(int argc, char** argv) {
     Table table("topology", "vertices", "time/target");
     auto add = [&](const std::string& key, const std::string& input, double size, const Measurement& t, double target,
                    const std::string& q) {
-        Row row;
-        row.key = key;
-        row.input = input;
-        row.size = size;
-        row.seconds = t.seconds;
-        row.cpu_seconds = t.cpu_seconds;
-        row.memory_mb = t.memory_mb;
-        row.quality = q;
+        Row row = measured_row(key, input, size, t, q);
         row.ratio = t.cpu_seconds / target;
         table.add(row);
     };

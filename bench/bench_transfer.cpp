@@ -62,15 +62,7 @@ int main(int argc, char** argv) {
         Measurement total_time;
         auto add = [&](const std::string& key, const std::string& input, double size, const Measurement& m,
                        const std::string& quality) {
-            Row row;
-            row.key = key;
-            row.input = input;
-            row.size = size;
-            row.seconds = m.seconds;
-            row.cpu_seconds = m.cpu_seconds;
-            row.memory_mb = m.memory_mb;
-            row.quality = quality;
-            table.add(row);
+            table.add(measured_row(key, input, size, m, quality));
             total_time.seconds += m.seconds;
             total_time.cpu_seconds += m.cpu_seconds;
             total_time.memory_mb = std::max(total_time.memory_mb, m.memory_mb);
@@ -117,13 +109,7 @@ int main(int argc, char** argv) {
         add("writing", "write the result GLB", double(target->vertex_count()), write, "");
 
         const surfacemap::MapQuality q = surfacemap::map_quality(*map);
-        Row total;
-        total.key = "total";
-        total.input = "end to end";
-        total.size = both;
-        total.seconds = total_time.seconds;
-        total.cpu_seconds = total_time.cpu_seconds;
-        total.memory_mb = total_time.memory_mb;
+        Row total = measured_row("total", "end to end", both, total_time);
         std::snprintf(text, sizeof text, "D' %.4f/%.3f flip %d %s", q.mean_dilatation, q.max_dilatation, q.flipped_triangles,
                       q.bijective ? "bijective" : "NOT BIJECTIVE");
         total.quality = text;
@@ -140,14 +126,8 @@ int main(int argc, char** argv) {
         });
         const double expected = (0.5 / std::sqrt(0.75)) / (0.6 / std::sqrt(3.64));
         std::snprintf(text, sizeof text, "K %.4f (exact %.4f)", torus_map->conformal_distortion, expected);
-        Row torus_row;
-        torus_row.key = "torus_map";
-        torus_row.input = "torus map (genus 1, both)";
-        torus_row.size = double(torus_a->vertex_count() + torus_b->vertex_count());
-        torus_row.seconds = torus.seconds;
-        torus_row.cpu_seconds = torus.cpu_seconds;
-        torus_row.memory_mb = torus.memory_mb;
-        torus_row.quality = text;
+        Row torus_row = measured_row("torus_map", "torus map (genus 1, both)",
+                                     double(torus_a->vertex_count() + torus_b->vertex_count()), torus, text);
         torus_row.ratio = torus.cpu_seconds / 3.0;
         table.add(torus_row);
         table.print();

@@ -39,14 +39,7 @@ int main(int argc, char** argv) {
     Table table("uniformization", "vertices", "time/2s");
     auto add = [&](const std::string& key, const std::string& input, const Mesh& m, const Measurement& t,
                    const std::string& q) {
-        Row row;
-        row.key = key;
-        row.input = input;
-        row.size = m.vertex_count();
-        row.seconds = t.seconds;
-        row.cpu_seconds = t.cpu_seconds;
-        row.memory_mb = t.memory_mb;
-        row.quality = q;
+        Row row = measured_row(key, input, m.vertex_count(), t, q);
         row.ratio = t.seconds / 2.0;
         table.add(row);
     };

@@ -189,6 +189,20 @@ struct Measurement {
     double memory_mb = 0;    // peak during the run
 };
 
+// A row of what `m` measured.
+inline Row measured_row(const std::string& key, const std::string& input, double size, const Measurement& m,
+                        const std::string& quality = {}) {
+    Row row;
+    row.key = key;
+    row.input = input;
+    row.size = size;
+    row.seconds = m.seconds;
+    row.cpu_seconds = m.cpu_seconds;
+    row.memory_mb = m.memory_mb;
+    row.quality = quality;
+    return row;
+}
+
 // Runs fn in a fresh peak-memory window.
 template <class F>
 Measurement measure(F&& fn) {

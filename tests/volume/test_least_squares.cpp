@@ -58,15 +58,21 @@ TEST_CASE("every least-squares method matches the SVD solution of a well-conditi
 }
 
 TEST_CASE("blocked QR gives the same solution for any thread count and a ragged last panel") {
-    const Eigen::MatrixXd a = matrix_with_condition(150, 101, 1e3, 5);  // 101 = 3 panels + 5
-    const Eigen::MatrixXd b = Eigen::MatrixXd::Random(150, 20);
-    LeastSquaresOptions one, two;
+    // 200 = 2 panels of 96 + 8; the trailing updates are split over the threads (three is the
+    // threaded wasm build's limit).
+    const Eigen::MatrixXd a = matrix_with_condition(260, 200, 1e3, 5);
+    const Eigen::MatrixXd b = Eigen::MatrixXd::Random(260, 20);
+    LeastSquaresOptions one;
     one.threads = 1;
-    two.threads = 2;
     const Eigen::MatrixXd x1 = LeastSquares(a, one).solve(b);
-    const Eigen::MatrixXd x2 = LeastSquares(a, two).solve(b, 2);
-    CHECK((x1 - x2).norm() / x1.norm() < 1e-13);
     CHECK((x1 - reference_solution(a, b)).norm() / x1.norm() < 1e-10);
+    for (int threads : {2, 3}) {
+        CAPTURE(threads);
+        LeastSquaresOptions several;
+        several.threads = threads;
+        const Eigen::MatrixXd x = LeastSquares(a, several).solve(b, threads);
+        CHECK((x1 - x).norm() / x1.norm() < 1e-13);
+    }
 }
 
 // The solver reports the condition number of A with its columns scaled to unit norm.

@@ -1,14 +1,11 @@
 // The parallel loop under the volumetric kernels: every index is visited exactly once whatever
 // the thread count, the work really is spread over threads where the build has them (natively
 // and in the SMAP_WASM_THREADS build, where a silent fallback to one thread would pass every
-// other test), a worker's exception reaches the caller, and a factorization split over threads
-// gives the single-threaded answer.
+// other test), and a worker's exception reaches the caller. (test_least_squares.cpp checks that a
+// factorization split over threads gives the single-threaded answer.)
 #include <doctest.h>
 
-#include "volume/least_squares.h"
 #include "volume/parallel.h"
-
-#include <Eigen/Cholesky>
 
 #include <atomic>
 #include <chrono>
@@ -85,20 +82,6 @@ TEST_CASE("an exception thrown on a worker reaches the caller after every worker
                                  }),
                     std::runtime_error);
     CHECK(finished == (kHasThreads ? 3 : 1));
-}
-
-TEST_CASE("a QR factorization split over threads solves like the single-threaded one") {
-    // 300 columns in 64-column chunks: the trailing updates of the first panels are split.
-    const Eigen::MatrixXd a = Eigen::MatrixXd::Random(420, 300) + 3.0 * Eigen::MatrixXd::Identity(420, 300);
-    const Eigen::MatrixXd b = Eigen::MatrixXd::Random(420, 24);
-    LeastSquaresOptions one, three;
-    one.threads = 1;
-    three.threads = 3;
-    const Eigen::MatrixXd x1 = LeastSquares(a, one).solve(b);
-    const Eigen::MatrixXd x3 = LeastSquares(a, three).solve(b, 3);
-    CHECK((x1 - x3).norm() / x1.norm() < 1e-12);
-    const Eigen::MatrixXd normal = (a.transpose() * a).ldlt().solve(a.transpose() * b);
-    CHECK((x1 - normal).norm() / x1.norm() < 1e-9);
 }
 
 }  // TEST_SUITE

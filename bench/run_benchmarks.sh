@@ -78,6 +78,18 @@ compare() {
     ' "$2" "$3"
 }
 
+# run_wasm DIR LABEL EXTRA_CMAKE_FLAGS: runs $name from the wasm tree DIR into $OUT/$name.LABEL.
+run_wasm() {
+    if [ -f "$1/$name.js" ]; then
+        # shellcheck disable=SC2086
+        node --no-experimental-fetch "$1/$name.js" $ARGS >"$OUT/$name.$2" || { echo "$name ($2) failed"; status=1; }
+    else
+        echo "missing $1/$name.js (configure it: emcmake cmake -S $ROOT -B $1$3 -DSMAP_BUILD_BENCH=ON)"
+        status=1
+        : >"$OUT/$name.$2"
+    fi
+}
+
 status=0
 for src in "$ROOT"/bench/*.cpp; do
     name=$(basename "$src" .cpp)
@@ -96,24 +108,10 @@ for src in "$ROOT"/bench/*.cpp; do
         status=1
         : >"$OUT/$name.native"
     fi
-    if [ -f "$WASM/$name.js" ]; then
-        # shellcheck disable=SC2086
-        node --no-experimental-fetch "$WASM/$name.js" $ARGS >"$OUT/$name.wasm" || { echo "$name (wasm) failed"; status=1; }
-    else
-        echo "missing $WASM/$name.js (configure it: emcmake cmake -S $ROOT -B $WASM -DSMAP_BUILD_BENCH=ON)"
-        status=1
-        : >"$OUT/$name.wasm"
-    fi
+    run_wasm "$WASM" wasm ""
     if [ -n "$WASM_MT" ]; then
         build_missing "$WASM_MT" "$name" "$WASM_MT/$name.js"
-        if [ -f "$WASM_MT/$name.js" ]; then
-            # shellcheck disable=SC2086
-            node --no-experimental-fetch "$WASM_MT/$name.js" $ARGS >"$OUT/$name.wasm-mt" || { echo "$name (wasm-mt) failed"; status=1; }
-        else
-            echo "missing $WASM_MT/$name.js (configure it: emcmake cmake -S $ROOT -B $WASM_MT -DSMAP_WASM_THREADS=ON -DSMAP_BUILD_BENCH=ON)"
-            status=1
-            : >"$OUT/$name.wasm-mt"
-        fi
+        run_wasm "$WASM_MT" wasm-mt " -DSMAP_WASM_THREADS=ON"
     fi
     grep -v '^BENCH ' "$OUT/$name.native"
     grep -v '^BENCH ' "$OUT/$name.wasm"

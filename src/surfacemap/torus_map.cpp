@@ -37,10 +37,12 @@ Vector2 wrap(const Vector2& c) { return Vector2(c.x() - std::floor(c.x()), c.y()
 FlatTorus::FlatTorus(std::shared_ptr<const Mesh> mesh, const uniformization::UniformizeOptions& options,
                      const Progress& progress)
     : mesh_(std::move(mesh)) {
-    const uniformization::Uniformization u = uniformization::uniformize(*mesh_, options, progress.sub(0.0, 0.9));
-    if (u.metric.genus != 1)
-        fail(SMAP_ERROR_WRONG_TOPOLOGY, "the surface has genus " + std::to_string(u.metric.genus) +
+    // The genus first: it is cheap, and a hyperbolic uniformization would be wasted.
+    const int genus = uniformization::closed_surface_genus(*mesh_);
+    if (genus != 1)
+        fail(SMAP_ERROR_WRONG_TOPOLOGY, "the surface has genus " + std::to_string(genus) +
                                             "; the flat-torus map needs genus 1");
+    const uniformization::Uniformization u = uniformization::uniformize(*mesh_, options, progress.sub(0.0, 0.9));
     metric_ = u.metric;
     basis_ = uniformization::reduced_periods(u.domain);
     Eigen::Matrix2d to_lattice;

@@ -26,11 +26,11 @@
 #include "apps/texture_transfer.h"
 #include "core/error.h"
 #include "io/io.h"
+#include "mesh/topology_summary.h"
 #include "surfacemap/genus0_map.h"
 #include "surfacemap/map_json.h"
 #include "surfacemap/map_quality.h"
 #include "surfacemap/torus_map.h"
-#include "mesh/topology_summary.h"
 
 #include <cerrno>
 #include <chrono>
@@ -136,6 +136,7 @@ void run_mapping(MappingJob& job) {
     Genus0Map r = surfacemap::map_genus0(job.source, job.target, job.map_options, progress);
     job.map = std::make_unique<surfacemap::SurfaceMap>(std::move(r.map));
     job.construction = surfacemap::genus0_json(r.alignment, r.stats, job.map_options.landmarks.size());
+    job.construction["construction"] = "sphere";
     job.construction_summary = r.alignment.method + " alignment";
     job.timings["sphere_maps"] = r.stats.sphere_map_seconds;
     job.timings["alignment"] = r.stats.alignment_seconds;

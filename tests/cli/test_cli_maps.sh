@@ -87,7 +87,7 @@ if run 0 transfer "$src" "$tgt" -o baked.glb --bake 64; then
     [ -s baked.glb ] || fail "--bake wrote nothing"
 fi
 if run 0 map "$src" "$tgt" -o map.json --report map_report.json; then
-    json_file_check map_report.json 'r["quality"]["flipped_triangles"] == 0'
+    json_file_check map_report.json 'r["quality"]["flipped_triangles"] == 0' 'r["construction"] == "sphere"'
     checks=$((checks + 1))
     [ -s map.json ] || fail "map wrote no table"
 fi

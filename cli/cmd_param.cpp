@@ -23,21 +23,7 @@ namespace smap::cli {
 
 namespace {
 
-int parse_int(const std::string& text, const char* option) {
-    char* end = nullptr;
-    const long v = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || v < -1 || v > 2147483647L)
-        fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(option) + " needs an integer, got '" + text + "'");
-    return int(v);
-}
-
-double parse_double(const std::string& text, const char* option) {
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !std::isfinite(v))
-        fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(option) + " needs a number, got '" + text + "'");
-    return v;
-}
+constexpr int kMaxInt = 2147483647;
 
 Json distortion_json(const conformal::DistortionSummary& d) {
     Json j;
@@ -87,9 +73,9 @@ int run_param(const Args& arguments) {
         fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown map kind '" + kind + "' (disk, sphere or annulus)");
     if (out.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, "missing -o OUT");
     io::format_from_path(out);
-    const int marker = marker_text.empty() ? -1 : parse_int(marker_text, "--marker");
-    const int direction = direction_text.empty() ? -1 : parse_int(direction_text, "--direction");
-    const int inner = inner_text.empty() ? -1 : parse_int(inner_text, "--inner");
+    const int marker = marker_text.empty() ? -1 : parse_int_option(marker_text, "--marker", -1, kMaxInt);
+    const int direction = direction_text.empty() ? -1 : parse_int_option(direction_text, "--direction", -1, kMaxInt);
+    const int inner = inner_text.empty() ? -1 : parse_int_option(inner_text, "--inner", -1, kMaxInt);
     if (!direction_text.empty() && kind != "disk") fail(SMAP_ERROR_INVALID_ARGUMENT, "--direction is for disk maps");
     if (!inner_text.empty() && kind != "annulus") fail(SMAP_ERROR_INVALID_ARGUMENT, "--inner is for annulus maps");
 
@@ -123,8 +109,9 @@ int run_param(const Args& arguments) {
                 fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown disk method '" + method + "' (fast, double-cover, harmonic)");
             o.marker = marker;
             o.direction_vertex = direction;
-            if (!tolerance_text.empty()) o.tolerance = parse_double(tolerance_text, "--tolerance");
-            if (!iterations_text.empty()) o.max_iterations = parse_int(iterations_text, "--max-iterations");
+            if (!tolerance_text.empty()) o.tolerance = parse_number_option(tolerance_text, "--tolerance");
+            if (!iterations_text.empty())
+                o.max_iterations = parse_int_option(iterations_text, "--max-iterations", 0, kMaxInt);
             const conformal::DiskMapResult r = conformal::disk_map(mesh, connectivity, o, progress);
             uv = r.uv;
             converged = r.converged;
@@ -159,8 +146,9 @@ int run_param(const Args& arguments) {
         else if (!method.empty() && method != "auto")
             fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown sphere method '" + method + "' (auto, fast, heat-flow)");
         if (marker >= 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "--marker is for disk and annulus maps");
-        if (!tolerance_text.empty()) o.tolerance = parse_double(tolerance_text, "--tolerance");
-        if (!iterations_text.empty()) o.max_iterations = parse_int(iterations_text, "--max-iterations");
+        if (!tolerance_text.empty()) o.tolerance = parse_number_option(tolerance_text, "--tolerance");
+        if (!iterations_text.empty())
+            o.max_iterations = parse_int_option(iterations_text, "--max-iterations", 0, kMaxInt);
         const conformal::SphereMapResult r = conformal::sphere_map(mesh, connectivity, o, progress);
         distortion = conformal::measure_distortion(mesh, connectivity, r.positions).summary;
         converged = r.converged;

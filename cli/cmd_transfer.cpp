@@ -48,16 +48,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-int parse_int_option(const std::string& text, const char* name, int lo, int hi) {
-    char* end = nullptr;
-    errno = 0;
-    const long value = std::strtol(text.c_str(), &end, 10);
-    if (end == text.c_str() || *end != '\0' || errno != 0 || value < lo || value > hi)
-        fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(name) + " must be an integer in [" + std::to_string(lo) + ", " +
-                                              std::to_string(hi) + "], got '" + text + "'");
-    return int(value);
-}
-
 conformal::SphereMethod parse_sphere_method(const std::string& text) {
     if (text.empty() || text == "auto") return conformal::SphereMethod::Auto;
     if (text == "fast") return conformal::SphereMethod::Fast;

@@ -25,23 +25,10 @@ namespace smap::cli {
 
 namespace {
 
+constexpr int kMaxInt = 2147483647;
+constexpr double kSmallestPositive = 1e-300;
+
 using namespace smap::uniformization;
-
-int parse_int(const std::string& text, const char* option) {
-    char* end = nullptr;
-    const long v = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || v < -1 || v > 2147483647L)
-        fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(option) + " needs an integer, got '" + text + "'");
-    return int(v);
-}
-
-double parse_double(const std::string& text, const char* option) {
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !std::isfinite(v) || v <= 0.0)
-        fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(option) + " needs a positive number, got '" + text + "'");
-    return v;
-}
 
 Json complex_json(Complex z) { return Json::array({number_json(z.real()), number_json(z.imag())}); }
 
@@ -79,9 +66,11 @@ int run_uniformize(const Args& arguments) {
         options.metric.flips = FlipPolicy::Always;
     else if (!flips.empty() && flips != "auto")
         fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown --flips '" + flips + "' (auto, never, always)");
-    if (!tolerance_text.empty()) options.metric.tolerance = parse_double(tolerance_text, "--tolerance");
-    if (!iterations_text.empty()) options.metric.max_iterations = parse_int(iterations_text, "--max-iterations");
-    if (!base_text.empty()) options.loops.base_vertex = parse_int(base_text, "--base-vertex");
+    if (!tolerance_text.empty())
+        options.metric.tolerance = parse_number_option(tolerance_text, "--tolerance", kSmallestPositive);
+    if (!iterations_text.empty())
+        options.metric.max_iterations = parse_int_option(iterations_text, "--max-iterations", 0, kMaxInt);
+    if (!base_text.empty()) options.loops.base_vertex = parse_int_option(base_text, "--base-vertex", -1, kMaxInt);
     const std::string& in = args[0];
     const Mesh input = load_valid_mesh(in, mesh_options);
 

@@ -52,23 +52,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-double parse_number(const std::string& text, const char* name) {
-    char* end = nullptr;
-    errno = 0;
-    const double value = std::strtod(text.c_str(), &end);
-    if (end == text.c_str() || *end != '\0' || errno != 0 || !std::isfinite(value))
-        fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(name) + " must be a number, got '" + text + "'");
-    return value;
-}
-
-int parse_count(const std::string& text, const char* name, int lo, int hi) {
-    const double value = parse_number(text, name);
-    if (value != std::floor(value) || value < lo || value > hi)
-        fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(name) + " must be an integer in [" + std::to_string(lo) + ", " +
-                                              std::to_string(hi) + "], got '" + text + "'");
-    return int(value);
-}
-
 // Removes "--name VALUE [-o OUT]" and returns {VALUE, OUT}; OUT is required when VALUE is given.
 std::pair<std::string, std::string> take_with_output(Args& args, const std::string& name) {
     for (size_t i = 0; i < args.size(); ++i) {
@@ -94,14 +77,14 @@ Settings take_settings(Args& args) {
     s.mesh = take_mesh_options(args);
     if (take_flag(args, "--sphere")) s.mfs.placement = SourcePlacement::BoundingSphere;
     std::string v;
-    if (!(v = take_option(args, "--offset")).empty()) s.mfs.offset_ratio = parse_number(v, "--offset");
-    if (!(v = take_option(args, "--sphere-radius")).empty()) s.mfs.sphere_radius_ratio = parse_number(v, "--sphere-radius");
-    if (!(v = take_option(args, "--source-ratio")).empty()) s.mfs.source_ratio = parse_number(v, "--source-ratio");
+    if (!(v = take_option(args, "--offset")).empty()) s.mfs.offset_ratio = parse_number_option(v, "--offset");
+    if (!(v = take_option(args, "--sphere-radius")).empty()) s.mfs.sphere_radius_ratio = parse_number_option(v, "--sphere-radius");
+    if (!(v = take_option(args, "--source-ratio")).empty()) s.mfs.source_ratio = parse_number_option(v, "--source-ratio");
     if (!(v = take_option(args, "--collocation-ratio")).empty())
-        s.mfs.collocation_ratio = parse_number(v, "--collocation-ratio");
-    if (!(v = take_option(args, "--sources")).empty()) s.mfs.source_count = parse_count(v, "--sources", 1, 1 << 20);
+        s.mfs.collocation_ratio = parse_number_option(v, "--collocation-ratio");
+    if (!(v = take_option(args, "--sources")).empty()) s.mfs.source_count = parse_int_option(v, "--sources", 1, 1 << 20);
     if (!(v = take_option(args, "--collocation")).empty())
-        s.mfs.collocation_count = parse_count(v, "--collocation", 1, 1 << 20);
+        s.mfs.collocation_count = parse_int_option(v, "--collocation", 1, 1 << 20);
     if (!(v = take_option(args, "--method")).empty()) {
         if (v == "qr") s.mfs.method = LeastSquaresMethod::HouseholderQr;
         else if (v == "cod") s.mfs.method = LeastSquaresMethod::CompleteOrthogonal;
@@ -109,11 +92,11 @@ Settings take_settings(Args& args) {
         else fail(SMAP_ERROR_INVALID_ARGUMENT, "--method must be qr, cod or svd, got '" + v + "'");
     }
     s.mfs.allow_rank_deficient = take_flag(args, "--allow-rank-deficient");
-    if (!(v = take_option(args, "--threads")).empty()) s.mfs.threads = parse_count(v, "--threads", 0, 1024);
-    if (!(v = take_option(args, "--seed")).empty()) s.mfs.seed = uint64_t(parse_count(v, "--seed", 0, 1 << 30));
-    if (!(v = take_option(args, "--grid")).empty()) s.grid.resolution = parse_count(v, "--grid", 2, 1024);
-    if (!(v = take_option(args, "--lambda")).empty()) s.grid.material.lambda = parse_number(v, "--lambda");
-    if (!(v = take_option(args, "--mu")).empty()) s.grid.material.mu = parse_number(v, "--mu");
+    if (!(v = take_option(args, "--threads")).empty()) s.mfs.threads = parse_int_option(v, "--threads", 0, 1024);
+    if (!(v = take_option(args, "--seed")).empty()) s.mfs.seed = uint64_t(parse_int_option(v, "--seed", 0, 1 << 30));
+    if (!(v = take_option(args, "--grid")).empty()) s.grid.resolution = parse_int_option(v, "--grid", 2, 1024);
+    if (!(v = take_option(args, "--lambda")).empty()) s.grid.material.lambda = parse_number_option(v, "--lambda");
+    if (!(v = take_option(args, "--mu")).empty()) s.grid.material.mu = parse_number_option(v, "--mu");
     s.report = take_option(args, "--report");
     return s;
 }
@@ -249,7 +232,7 @@ int run_volmap(const Args& arguments) {
     if (!tets_in.empty()) {
         TetMesh tets;
         if (tets_in.rfind("voxel:", 0) == 0)
-            tets = voxel_tet_mesh(domain->solid(), parse_count(tets_in.substr(6), "voxel:N", 1, 512), domain->threads());
+            tets = voxel_tet_mesh(domain->solid(), parse_int_option(tets_in.substr(6), "voxel:N", 1, 512), domain->threads());
         else
             tets = read_tet_mesh(tets_in);
         TetQuality quality;

@@ -30,6 +30,10 @@ std::string take_option(Args& args, const std::string& name, const std::string& 
 bool take_flag(Args& args, const std::string& name);
 // Throws a usage error if any argument starting with "--" is left.
 void reject_unknown_options(const Args& args);
+// Option values: an integer, or a finite number, in [lo, hi]; anything else is a usage error
+// naming the option and the range.
+int parse_int_option(const std::string& text, const char* name, int lo, int hi);
+double parse_number_option(const std::string& text, const char* name, double lo = -1e308, double hi = 1e308);
 
 // Progress bar on stderr, drawn only when stderr is a terminal. Use as an smap_progress_fn:
 //   ProgressBar bar("sphere map"); fn(&bar, fraction) ...

@@ -4,6 +4,9 @@
 #include "core/error.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <exception>
 #include <unistd.h>
@@ -36,6 +39,30 @@ bool take_flag(Args& args, const std::string& name) {
 void reject_unknown_options(const Args& args) {
     for (const auto& a : args)
         if (a.size() > 2 && a.compare(0, 2, "--") == 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown option " + a);
+}
+
+int parse_int_option(const std::string& text, const char* name, int lo, int hi) {
+    char* end = nullptr;
+    errno = 0;
+    const long value = std::strtol(text.c_str(), &end, 10);
+    if (end == text.c_str() || *end != '\0' || errno != 0 || value < lo || value > hi)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(name) + " must be an integer in [" + std::to_string(lo) + ", " +
+                                              std::to_string(hi) + "], got '" + text + "'");
+    return int(value);
+}
+
+double parse_number_option(const std::string& text, const char* name, double lo, double hi) {
+    char* end = nullptr;
+    errno = 0;
+    const double value = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0' || errno != 0 || !std::isfinite(value))
+        fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(name) + " must be a number, got '" + text + "'");
+    if (value < lo || value > hi) {
+        char range[96];
+        std::snprintf(range, sizeof range, " must lie in [%g, %g], got '", lo, hi);
+        fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(name) + range + text + "'");
+    }
+    return value;
 }
 
 ProgressBar::ProgressBar(std::string label) : label_(std::move(label)), enabled_(isatty(2) != 0) {}

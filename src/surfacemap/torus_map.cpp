@@ -68,6 +68,9 @@ FlatTorus::FlatTorus(std::shared_ptr<const Mesh> mesh, const uniformization::Uni
     // Unwrapped faces: orientation and area (in lattice units the torus has area 1), and the
     // grid of their copies over [0, 1)^2.
     const int faces = mesh_->face_count();
+    // Unwrapped once: point location tests many candidate faces per query.
+    faces_.resize(size_t(faces));
+    for (int f = 0; f < faces; ++f) faces_[size_t(f)] = unwrapped_face(f);
     grid_ = std::max(1, int(std::sqrt(double(faces) / 2.0)));
     std::vector<std::vector<Entry>> cells(size_t(grid_) * size_t(grid_));
     double area = 0.0;
@@ -97,7 +100,7 @@ FlatTorus::FlatTorus(std::shared_ptr<const Mesh> mesh, const uniformization::Uni
     progress.report(1.0);
 }
 
-std::array<Vector2, 3> FlatTorus::face_coordinates(int face) const {
+std::array<Vector2, 3> FlatTorus::unwrapped_face(int face) const {
     const Face& f = mesh_->faces[size_t(face)];
     std::array<Vector2, 3> q;
     q[0] = coordinates_[size_t(f[0])];

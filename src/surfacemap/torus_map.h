@@ -44,7 +44,7 @@ public:
     std::array<std::complex<double>, 2> basis() const { return basis_; }
     double modulus() const { return std::abs(basis_[0]) / std::abs(basis_[1]); }
     // Lattice coordinates of the corners of face f, unwrapped into one copy (corner 0 in [0, 1)^2).
-    std::array<Eigen::Vector2d, 3> face_coordinates(int face) const;
+    const std::array<Eigen::Vector2d, 3>& face_coordinates(int face) const { return faces_[size_t(face)]; }
     const std::vector<Eigen::Vector2d>& vertex_coordinates() const { return coordinates_; }
     // The point at lattice coordinates c (any copy).
     Location locate(const Eigen::Vector2d& c) const;
@@ -55,7 +55,10 @@ public:
 private:
     std::shared_ptr<const Mesh> mesh_;
     std::array<std::complex<double>, 2> basis_;
+    std::array<Eigen::Vector2d, 3> unwrapped_face(int face) const;
+
     std::vector<Eigen::Vector2d> coordinates_;
+    std::vector<std::array<Eigen::Vector2d, 3>> faces_;  // per face, unwrapped
     uniformization::UniformizationMetric metric_;
     int flipped_ = 0;
     double area_error_ = 0.0;

@@ -1,6 +1,7 @@
 #include "uniformization/layout.h"
 
 #include "core/error.h"
+#include "topology/guiding_metric.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,23 +19,10 @@ double model_distance(Geometry geometry, Complex z, Complex w) {
 
 // The face whose vertices are farthest (in edge hops) from the boundary.
 int deepest_face(const Mesh& disk, const Connectivity& connectivity) {
-    std::vector<int> depth(size_t(disk.vertex_count()), -1);
-    std::deque<int> queue;
+    std::vector<int> boundary;
     for (int v = 0; v < disk.vertex_count(); ++v)
-        if (connectivity.is_boundary_vertex(v)) {
-            depth[size_t(v)] = 0;
-            queue.push_back(v);
-        }
-    while (!queue.empty()) {
-        const int v = queue.front();
-        queue.pop_front();
-        connectivity.for_each_neighbor(v, [&](int w) {
-            if (depth[size_t(w)] < 0) {
-                depth[size_t(w)] = depth[size_t(v)] + 1;
-                queue.push_back(w);
-            }
-        });
-    }
+        if (connectivity.is_boundary_vertex(v)) boundary.push_back(v);
+    const std::vector<int> depth = topology::hop_distance(connectivity, boundary);
     int best = 0, best_depth = -1;
     for (int f = 0; f < disk.face_count(); ++f) {
         const Face& face = disk.faces[size_t(f)];

@@ -551,8 +551,9 @@ UniformizationMetric solve_metric(const Mesh& mesh, const SurfaceTopology& topol
                                         result.halfedge_length[3 * f + 2]}, angle))
             ++result.degenerate_faces;
     }
-    // Undoing the flips costs a few rounding errors per edge; they are not a failure to converge.
-    const double replay_slack = result.flips > 0 ? 1e-12 : 0.0;
+    // Undoing the flips recomputes each restored edge from its quad's angles, a few rounding
+    // errors of an angle sum (2 pi) per vertex: not a failure to converge.
+    const double replay_slack = result.flips > 0 ? 64.0 * std::numeric_limits<double>::epsilon() * 2.0 * kPi : 0.0;
     result.converged = current.max_abs <= options.tolerance && result.residual <= options.tolerance + replay_slack &&
                        result.degenerate_faces == 0;
     result.total_area = metric_area(mesh, geometry, result.halfedge_length);

@@ -151,7 +151,7 @@ TEST_CASE("uniformization_metric_without_a_solution_on_the_mesh_triangulation_is
 }
 
 TEST_CASE("uniformization_delaunay_flips_solve_every_jittered_torus_the_classical_scaling_cannot") {
-    int classical_failures = 0, cases = 0, most_flips = 0;
+    int classical_failures = 0, cases = 0, most_flips = 0, most_iterations = 0;
     for (double jitter : {0.45, 0.49})
         for (int aspect : {1, 4})
             for (unsigned seed = 0; seed < 4; ++seed) {
@@ -165,10 +165,12 @@ TEST_CASE("uniformization_delaunay_flips_solve_every_jittered_torus_the_classica
                 CHECK(metric.converged);
                 CHECK(max_angle_sum_error(torus, metric) <= 1e-9);
                 most_flips = std::max(most_flips, metric.flips);
+                most_iterations = std::max(most_iterations, metric.iterations);
                 ++cases;
             }
     MESSAGE(cases << " jittered tori: the mesh triangulation alone fails on " << classical_failures
-                  << ", with flips all converge (at most " << most_flips << " flips)");
+                  << ", with flips all converge (at most " << most_flips << " flips and " << most_iterations
+                  << " Newton iterations)");
     CHECK(classical_failures >= cases / 2);
 }
 

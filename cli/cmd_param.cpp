@@ -2,7 +2,8 @@
 // conformal parameterization of a genus-0 mesh (src/conformal).
 //
 // Disk and annulus maps keep the input's 3D positions and write the parameter coordinates as
-// texture coordinates (`vt` in OBJ), so OUT opens in any 3D tool as a UV layout; the sphere
+// texture coordinates (`vt u v` in OBJ, exact doubles; glTF's (u, 1 - v) in GLB), so OUT opens
+// in any 3D tool as a UV layout; the sphere
 // map writes the positions on the unit sphere. Vertex and face order are kept. The report
 // holds the method, iterations, residual, time and the distortion metrics. A heat flow that
 // stops at its iteration cap still writes its best result, then exits with status 1.
@@ -39,17 +40,6 @@ Json distortion_json(const conformal::DistortionSummary& d) {
     j["boundary_injective"] = d.boundary_injective;
     j["bijective"] = d.bijective;
     return j;
-}
-
-// Per-corner texture coordinates from per-vertex parameter points.
-void set_corner_uvs(Mesh& mesh, const std::vector<Vec2>& uv) {
-    Channel& c = mesh.corner_attributes.add(kChannelUV, 2, 3 * mesh.faces.size());
-    for (size_t f = 0; f < mesh.faces.size(); ++f)
-        for (int k = 0; k < 3; ++k) {
-            const Vec2& p = uv[size_t(mesh.faces[f][size_t(k)])];
-            c.at(3 * f + size_t(k))[0] = float(p.x());
-            c.at(3 * f + size_t(k))[1] = float(p.y());
-        }
 }
 
 int run_param(const Args& arguments) {
@@ -93,6 +83,7 @@ int run_param(const Args& arguments) {
     report["faces"] = mesh.face_count();
     bool converged = true;
     conformal::DistortionSummary distortion;
+    std::vector<Vec2> corner_uv;  // disk and annulus layouts, written as texture coordinates
     if (kind == "disk") {
         std::vector<Vec2> uv;
         if (method == "harmonic") {
@@ -122,7 +113,7 @@ int run_param(const Args& arguments) {
             report["converged"] = r.converged;
         }
         distortion = conformal::measure_distortion(mesh, connectivity, uv).summary;
-        set_corner_uvs(mesh, uv);
+        corner_uv = io::corner_parameters(mesh, uv);
     } else if (kind == "annulus") {
         if (!method.empty() && method != "conjugate")
             fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown annulus method '" + method + "' (conjugate)");
@@ -136,7 +127,7 @@ int run_param(const Args& arguments) {
         report["modulus"] = number_json(r.modulus);
         report["period"] = number_json(r.period);
         report["residual"] = number_json(r.conjugate_residual);
-        set_corner_uvs(mesh, r.uv);
+        corner_uv = io::corner_parameters(mesh, r.uv);
     } else {
         conformal::SphereMapOptions o;
         if (method == "heat-flow")
@@ -165,7 +156,8 @@ int run_param(const Args& arguments) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     report["seconds"] = seconds;
     report["distortion"] = distortion_json(distortion);
-    io::save_mesh(mesh, out);
+    if (corner_uv.empty()) io::save_mesh(mesh, out);
+    else io::save_mesh_with_parameters(mesh, corner_uv, out);
     if (!report_path.empty()) write_json(report, report_path);
     std::printf("%s map of %s -> %s: %s, %.3f s, mean D' %.6f, max D' %.4f, %d flipped, %s\n", kind.c_str(), in.c_str(),
                 out.c_str(), report["method"].get<std::string>().c_str(), seconds, distortion.mean_dilatation,

@@ -4,8 +4,8 @@
 //
 // The OBJ keeps the 3D positions and the vertex and face order of the surface the layout
 // refers to (the input's vertices and faces first, then those that cutting along the loops
-// added by edge splits) and carries the layout as per-corner texture coordinates, so the cut
-// appears as seams. The report holds the genus, the curvature residual, the iterations, the
+// added by edge splits) and carries the layout as per-corner texture coordinates (exact `vt u v`
+// in OBJ), so the cut appears as seams. The report holds the genus, the curvature residual, the iterations, the
 // time, the fundamental domain's corners and the deck transformations with their gluing errors.
 // A metric that does not reach the tolerance exits with status 1 and writes nothing but the
 // report.
@@ -135,15 +135,14 @@ int run_uniformize(const Args& arguments) {
     report["relation_order"] = d.relation_order;
     report["relation_error"] = number_json(d.relation_error);
 
-    Mesh layout = u.loops.mesh;
-    Channel& uv = layout.corner_attributes.add(kChannelUV, 2, 3 * layout.faces.size());
+    const Mesh& layout = u.loops.mesh;
+    std::vector<Vec2> corner_uv(3 * layout.faces.size());
     for (size_t f = 0; f < layout.faces.size(); ++f)
-        for (int k = 0; k < 3; ++k) {
-            const Complex z = d.position[size_t(d.cut.disk.faces[f][size_t(k)])];
-            uv.at(3 * f + size_t(k))[0] = float(z.real());
-            uv.at(3 * f + size_t(k))[1] = float(z.imag());
+        for (size_t k = 0; k < 3; ++k) {
+            const Complex z = d.position[size_t(d.cut.disk.faces[f][k])];
+            corner_uv[3 * f + k] = Vec2(z.real(), z.imag());
         }
-    io::save_mesh(layout, out);
+    io::save_mesh_with_parameters(layout, corner_uv, out);
     if (!report_path.empty()) write_json(report, report_path);
     std::printf("uniformized %s -> %s: genus %d, %s, residual %.3g after %d Newton iterations, %.3f s, "
                 "gluing error %.3g, relation error %.3g\n",

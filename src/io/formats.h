@@ -26,7 +26,10 @@ Mesh load_ply(const uint8_t* data, size_t size);
 Mesh load_gltf(const uint8_t* data, size_t size, bool binary, const FileContext& context);
 
 // OBJ text; with a material library name, also "mtllib" and "usemtl" lines for `material`.
-std::vector<uint8_t> save_obj(const Mesh& mesh, const std::string& mtllib = "", const std::string& material = "");
+// With exact_uv (one point per corner, v up), vt lines hold those doubles instead of the
+// mesh's float uv channel (see io::save_mesh_with_parameters).
+std::vector<uint8_t> save_obj(const Mesh& mesh, const std::string& mtllib = "", const std::string& material = "",
+                              const std::vector<Vec2>* exact_uv = nullptr);
 std::vector<uint8_t> save_off(const Mesh& mesh);
 std::vector<uint8_t> save_ply(const Mesh& mesh);
 std::vector<uint8_t> save_gltf(const Mesh& mesh, bool binary);

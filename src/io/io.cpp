@@ -152,7 +152,21 @@ Mesh load_mesh_memory(const uint8_t* data, size_t size, Format format, const Loa
     return load_with_context(data ? data : &kNothing, size, format, options, detail::FileContext{});
 }
 
-void save_mesh(const Mesh& mesh, const std::string& path) {
+namespace {
+
+std::vector<uint8_t> encode(const Mesh& mesh, Format format, const std::vector<Vec2>* exact_uv) {
+    check_writable(mesh);
+    switch (format) {
+        case Format::Obj: return detail::save_obj(mesh, "", "", exact_uv);
+        case Format::Off: return detail::save_off(mesh);
+        case Format::Ply: return detail::save_ply(mesh);
+        case Format::Gltf: return detail::save_gltf(mesh, false);
+        case Format::Glb: return detail::save_gltf(mesh, true);
+    }
+    fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown format");
+}
+
+void save(const Mesh& mesh, const std::string& path, const std::vector<Vec2>* exact_uv) {
     const Format format = format_from_path(path);
     check_writable(mesh);
     std::vector<uint8_t> texture;
@@ -168,24 +182,59 @@ void save_mesh(const Mesh& mesh, const std::string& path) {
         const std::string mtl = "newmtl material0\nKd 1 1 1\nmap_Kd " + texture_name + "\n";
         write_file(detail::join_path(directory, texture_name), texture.data(), texture.size());
         write_file(detail::join_path(directory, mtl_name), reinterpret_cast<const uint8_t*>(mtl.data()), mtl.size());
-        const std::vector<uint8_t> obj = detail::save_obj(mesh, mtl_name, "material0");
+        const std::vector<uint8_t> obj = detail::save_obj(mesh, mtl_name, "material0", exact_uv);
         write_file(path, obj.data(), obj.size());
         return;
     }
-    const std::vector<uint8_t> bytes = save_mesh_memory(mesh, format);
+    const std::vector<uint8_t> bytes = encode(mesh, format, exact_uv);
     write_file(path, bytes.data(), bytes.size());
 }
 
-std::vector<uint8_t> save_mesh_memory(const Mesh& mesh, Format format) {
-    check_writable(mesh);
-    switch (format) {
-        case Format::Obj: return detail::save_obj(mesh);
-        case Format::Off: return detail::save_off(mesh);
-        case Format::Ply: return detail::save_ply(mesh);
-        case Format::Gltf: return detail::save_gltf(mesh, false);
-        case Format::Glb: return detail::save_gltf(mesh, true);
+// The mesh with corner_uv as its float uv channel in smap's (glTF) convention, v down.
+Mesh with_parameter_channel(const Mesh& mesh, const std::vector<Vec2>& corner_uv) {
+    if (corner_uv.size() != 3 * mesh.faces.size())
+        fail(SMAP_ERROR_SIZE_MISMATCH, "cannot write: " + std::to_string(corner_uv.size()) +
+                                           " parameter points for " + std::to_string(3 * mesh.faces.size()) +
+                                           " corners (3 per face)");
+    Mesh out = mesh;
+    Channel& uv = out.corner_attributes.add(kChannelUV, 2, corner_uv.size());
+    for (size_t c = 0; c < corner_uv.size(); ++c) {
+        uv.at(c)[0] = float(corner_uv[c].x());
+        uv.at(c)[1] = float(1.0 - corner_uv[c].y());
     }
-    fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown format");
+    return out;
+}
+
+}  // namespace
+
+void save_mesh(const Mesh& mesh, const std::string& path) { save(mesh, path, nullptr); }
+
+std::vector<uint8_t> save_mesh_memory(const Mesh& mesh, Format format) { return encode(mesh, format, nullptr); }
+
+void save_mesh_with_parameters(const Mesh& mesh, const std::vector<Vec2>& corner_uv, const std::string& path) {
+    save(with_parameter_channel(mesh, corner_uv), path, &corner_uv);
+}
+
+std::vector<uint8_t> save_mesh_with_parameters_memory(const Mesh& mesh, const std::vector<Vec2>& corner_uv,
+                                                      Format format) {
+    return encode(with_parameter_channel(mesh, corner_uv), format, &corner_uv);
+}
+
+std::vector<Vec2> corner_parameters(const Mesh& mesh, const std::vector<Vec2>& vertex_uv) {
+    if (vertex_uv.size() != mesh.positions.size())
+        fail(SMAP_ERROR_SIZE_MISMATCH, std::to_string(vertex_uv.size()) + " parameter points for " +
+                                           std::to_string(mesh.positions.size()) + " vertices");
+    std::vector<Vec2> corners(3 * mesh.faces.size());
+    for (size_t f = 0; f < mesh.faces.size(); ++f)
+        for (size_t k = 0; k < 3; ++k) {
+            const int v = mesh.faces[f][k];
+            if (v < 0 || size_t(v) >= vertex_uv.size())
+                fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, "face " + std::to_string(f) + " has vertex index " +
+                                                        std::to_string(v) + " outside [0, " +
+                                                        std::to_string(vertex_uv.size()) + ")");
+            corners[3 * f + k] = vertex_uv[size_t(v)];
+        }
+    return corners;
 }
 
 std::vector<uint8_t> read_file(const std::string& path) {

@@ -56,6 +56,19 @@ Mesh load_mesh_memory(const uint8_t* data, size_t size, Format format, const Loa
 void save_mesh(const Mesh& mesh, const std::string& path);
 std::vector<uint8_t> save_mesh_memory(const Mesh& mesh, Format format);
 
+// Saves `mesh` with parameter coordinates (a disk, annulus or hyperbolic layout, in the plane
+// with v up) as its texture coordinates, replacing any it has; corner_uv holds one point per
+// corner (3 per face). This is the one path for writing parameterizations: OBJ writes
+// `vt u v` exactly as given, in shortest round-trip double digits (OBJ's texture origin is
+// bottom-left, like the plane's, so nothing is flipped and nothing is rounded to float); glTF
+// stores TEXCOORD_0 = (u, 1 - v) as 32-bit floats (its origin is top-left); PLY and OFF
+// write what those floats give back, (u, v) to float precision.
+void save_mesh_with_parameters(const Mesh& mesh, const std::vector<Vec2>& corner_uv, const std::string& path);
+std::vector<uint8_t> save_mesh_with_parameters_memory(const Mesh& mesh, const std::vector<Vec2>& corner_uv,
+                                                      Format format);
+// Per-corner points of a per-vertex layout: corner 3 f + k takes vertex_uv[faces[f][k]].
+std::vector<Vec2> corner_parameters(const Mesh& mesh, const std::vector<Vec2>& vertex_uv);
+
 // Whole-file helpers with the library's error messages (SMAP_ERROR_IO names the path).
 std::vector<uint8_t> read_file(const std::string& path);
 void write_file(const std::string& path, const uint8_t* data, size_t size);

@@ -10,7 +10,8 @@
 //
 // OBJ puts the texture origin at the bottom-left of the image; smap's kChannelUV follows
 // glTF (origin top-left), so v is flipped on the way in and out (in double precision, which
-// keeps the flip exact for float texture coordinates).
+// keeps the flip exact for float texture coordinates). Parameterizations are written from
+// their doubles instead (io::save_mesh_with_parameters): vt u v as computed, unflipped.
 #include "core/error.h"
 #include "io/formats.h"
 #include "io/text.h"
@@ -488,7 +489,8 @@ Mesh load_obj(const uint8_t* data, size_t size, const LoadOptions& options, cons
 
 // ---------------------------------------------------------------------------------------------
 
-std::vector<uint8_t> save_obj(const Mesh& mesh, const std::string& mtllib, const std::string& material) {
+std::vector<uint8_t> save_obj(const Mesh& mesh, const std::string& mtllib, const std::string& material,
+                              const std::vector<Vec2>* exact_uv) {
     std::string out;
     out.reserve(64 * mesh.positions.size() + 48 * mesh.faces.size());
     out += "# written by smap\n";
@@ -517,25 +519,34 @@ std::vector<uint8_t> save_obj(const Mesh& mesh, const std::string& mtllib, const
     }
 
     const size_t corners = 3 * mesh.faces.size();
-    // Texture coordinates, one vt per distinct value (bitwise), in order of first use.
-    const Channel* uv = mesh.uvs();
+    // Texture coordinates, one vt per distinct value (bitwise), in order of first use: the exact
+    // parameter points as given, or the float channel with v flipped back to OBJ's origin.
+    const Channel* uv = exact_uv ? nullptr : mesh.uvs();
     if (uv && uv->dimension != 2) uv = nullptr;
     std::vector<int> corner_vt;
-    if (uv) {
+    if (exact_uv || uv) {
         corner_vt.resize(corners);
-        std::unordered_map<uint64_t, int> index_of;
+        std::unordered_map<std::string_view, int> index_of;
         index_of.reserve(corners / 2);
+        std::vector<double> flipped;  // the channel's texture coordinates in OBJ's convention
+        if (uv) {
+            flipped.resize(2 * corners);
+            for (size_t c = 0; c < corners; ++c) {
+                flipped[2 * c] = double(uv->at(c)[0]);
+                flipped[2 * c + 1] = 1.0 - double(uv->at(c)[1]);
+            }
+        }
         for (size_t c = 0; c < corners; ++c) {
-            uint32_t bits[2];
-            std::memcpy(bits, uv->at(c), 8);
-            const uint64_t key = (uint64_t(bits[0]) << 32) | bits[1];
+            const double* point = exact_uv ? (*exact_uv)[c].data() : &flipped[2 * c];
+            const std::string_view key(reinterpret_cast<const char*>(point), 2 * sizeof(double));
             const auto [it, inserted] = index_of.emplace(key, int(index_of.size()));
             corner_vt[c] = it->second;
             if (inserted) {
                 out += "vt ";
-                text::append_float(out, uv->at(c)[0]);
+                if (exact_uv) text::append_double(out, point[0]);
+                else text::append_float(out, uv->at(c)[0]);
                 out += ' ';
-                text::append_double(out, 1.0 - double(uv->at(c)[1]));
+                text::append_double(out, point[1]);
                 out += '\n';
             }
         }

@@ -182,6 +182,8 @@ if(SMAP_BUILD_BENCH)
       target_link_options(${name} PRIVATE ${SMAP_NODE_PROGRAM_LINK_OPTIONS})
     endif()
   endforeach()
+  # bench_corpus reads the real-mesh corpus beside the checkout, ../shared/meshes.
+  target_compile_definitions(bench_corpus PRIVATE SMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 
 if(SMAP_FUZZ AND NOT EMSCRIPTEN)

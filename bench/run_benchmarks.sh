@@ -12,6 +12,9 @@
 # WASM_MT=DIR also runs the threaded WebAssembly build (emcmake cmake -DSMAP_WASM_THREADS=ON) of
 # DIR and compares it with native too, by wall time: threads buy wall time with more CPU time,
 # so its CPU ratio says nothing about them (run it on a quiet machine).
+# bench_corpus measures the real meshes of ../shared/meshes beside the checkout (both platforms
+# read them: the wasm programs use Node's file system); without that folder it says so and
+# prints no rows. BENCH_ARGS_bench_corpus="--count 2" measures fewer meshes per operation.
 # Exit status is non-zero if a program is missing or fails.
 set -u
 ROOT=$(cd "$(dirname "$0")/.." && pwd)

@@ -5,6 +5,9 @@
 #   native       Release build: static + shared library, CLI, doctest suite, benchmarks
 #   native-test  the doctest suite through ctest; every .glb it writes (to $SMAP_TEST_SCRATCH)
 #                plus GLBs written by `smap generate` pass the Khronos glTF validator
+#   corpus       every mesh of ../shared/meshes through build-release's `smap` (tests/corpus/run.sh:
+#                info, the genus-0 maps, uniformize, loops, map, transfer, volmap): one table, and a
+#                failure on any row that is not certified; skipped where ../shared is absent
 #   asan         RelWithDebInfo build with AddressSanitizer + UndefinedBehaviorSanitizer, and ctest
 #   wasm         Emscripten build: smap_core.mjs/.wasm + smap.mjs, and the doctest suite as wasm
 #   wasm-test    the doctest suite under Node (ctest), then the node:test suite of smap.mjs
@@ -63,6 +66,10 @@ stage_native_test() {
   fi
   rm -rf "$scratch"
   return "$rc"
+}
+
+stage_corpus() {
+  tests/corpus/run.sh "$release"
 }
 
 stage_asan() {
@@ -125,7 +132,7 @@ stage_web() {
   done
 }
 
-all_stages=(native native-test asan wasm wasm-test wasm-mt python install fuzz web)
+all_stages=(native native-test corpus asan wasm wasm-test wasm-mt python install fuzz web)
 
 # --- runner --------------------------------------------------------------------------------------
 

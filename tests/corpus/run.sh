@@ -1,0 +1,143 @@
+#!/usr/bin/env bash
+# The corpus stage (issues 11, 12, 13): every mesh of ../shared/meshes through the `smap`
+# command, one table of the results, exit status 1 if any row FAILs.
+#
+#   tests/corpus/run.sh BUILD_DIR      (BUILD_DIR/smap is the command under test)
+#
+# Per mesh: `info --json` (its figures against the corpus README; an invalid file must exit 1
+# with a one-line message naming the element, and so must a map of it); the genus-0 map its
+# topology allows (param disk for one boundary loop, annulus for two, sphere for closed genus
+# 0); `uniformize` and `loops --kind handle-tunnel` for closed genus >= 1; `map` onto itself
+# (which must be the identity) and onto the next corpus mesh of its genus for the closed
+# surfaces of genus 0 and 1 that the command maps; one `transfer` per genus; `volmap` of closed
+# meshes with an affine boundary map, checked at interior points (or tests/volume/
+# corpus_volmap.sh when that exists). Every valid mesh must give a certified result (no flips,
+# bijective, converged), as tests/corpus/corpus.py judges from the reports.
+#
+# Exit status: 0 all rows ok, 1 a row FAILed, 2 usage, 100 skipped (no ../shared/meshes).
+# CORPUS_JOBS (2) commands run at once; CORPUS_TIMEOUT (600) seconds per command;
+# CORPUS_VOLMAP_MAX_VERTICES (6000): larger closed meshes skip volmap (see corpus.py);
+# CORPUS_KEEP=1 keeps the work folder (printed) with every command's output and report.
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+SMAP_ROOT="${SMAP_ROOT:-$(cd "$here/../.." && pwd)}"
+python="$(command -v /usr/bin/python3 || command -v python3)"
+
+# --- one job: run_job WORK SMAP SEQ MESH OPERATION [OTHER] -----------------------------------
+# Writes WORK/jobs/SEQ/{label,stdout,stderr,rc,seconds} and the command's report and outputs.
+run_job() {
+  local work="$1" smap="$2" seq="$3" mesh="$4" operation="$5" other="${6:-}"
+  local dir="$work/jobs/$seq" meshes="$CORPUS_MESHES"
+  local in="$meshes/$mesh"
+  mkdir -p "$dir"
+  echo "$operation" >"$dir/label"
+  local command=()
+  case "$operation" in
+    info) command=("$smap" info "$in" --json) ;;
+    param-*) command=("$smap" param "${operation#param-}" "$in" -o "$dir/out.obj" --report "$dir/report.json") ;;
+    uniformize) command=("$smap" uniformize "$in" -o "$dir/layout.obj" --report "$dir/report.json") ;;
+    loops)
+      "$smap" convert "$in" "$dir/mesh.off" >/dev/null 2>&1 || true  # positions, for the linking numbers
+      command=("$smap" loops "$in" --kind handle-tunnel -o "$dir/report.json") ;;
+    map-self)
+      "$smap" convert "$in" "$dir/mesh.off" >/dev/null 2>&1 || true  # faces, for the identity check
+      command=("$smap" map "$in" "$in" -o "$dir/map.json" --report "$dir/report.json") ;;
+    map-other)
+      echo "map onto $other" >"$dir/label"
+      command=("$smap" map "$in" "$meshes/$other" -o "$dir/map.json" --report "$dir/report.json") ;;
+    transfer)
+      local source="$meshes/$other"
+      if [[ "$other" == layout:* ]]; then
+        # No mesh of this genus has texture coordinates: its uniformization layout has.
+        source="$dir/layout-source.obj"
+        "$smap" uniformize "$meshes/${other#layout:}" -o "$source" >/dev/null 2>&1 || true
+      fi
+      echo "transfer from $other" >"$dir/label"
+      command=("$smap" transfer "$source" "$in" -o "$dir/out.glb" --report "$dir/report.json") ;;
+    volmap)
+      echo "volmap affine" >"$dir/label"
+      if [[ "$other" == skip ]]; then touch "$dir/skipped"; return 0; fi
+      "$smap" convert "$in" "$dir/source.off" >/dev/null 2>&1 &&
+        "$python" "$here/corpus.py" volmap-input "$dir/source.off" "$dir/target.off" "$dir/points.xyz" \
+          "$dir/expected.json" || true
+      command=("$smap" volmap "$dir/source.off" "$dir/target.off" --eval "$dir/points.xyz" -o "$dir/mapped.xyz"
+               --report "$dir/report.json") ;;
+    invalid-param)
+      echo "param sphere" >"$dir/label"
+      command=("$smap" param sphere "$in" -o "$dir/out.obj") ;;
+    *) echo "corpus: unknown operation $operation" >&2; return 2 ;;
+  esac
+  local start rc=0
+  start="$(date +%s.%N)"
+  timeout "${CORPUS_TIMEOUT:-600}" "${command[@]}" >"$dir/stdout" 2>"$dir/stderr" </dev/null || rc=$?
+  awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f\n", b - a }' >"$dir/seconds"
+  echo "$rc" >"$dir/rc"
+}
+
+if [[ "${1:-}" == --job ]]; then
+  shift
+  run_job "$@"
+  exit $?
+fi
+
+# --- the stage ---------------------------------------------------------------------------------
+if (($# != 1)); then
+  echo "usage: tests/corpus/run.sh BUILD_DIR" >&2
+  exit 2
+fi
+build="$(cd "$1" && pwd)"
+smap="$build/smap"
+meshes="$SMAP_ROOT/../shared/meshes"
+if [[ ! -d "$meshes" ]]; then
+  echo "corpus: ../shared/meshes not found, skipped"
+  exit 100
+fi
+if [[ ! -x "$smap" ]]; then
+  echo "corpus: no $smap (build the smap target first)" >&2
+  exit 1
+fi
+meshes="$(cd "$meshes" && pwd)"
+
+work="$(mktemp -d "${TMPDIR:-/tmp}/smap-corpus.XXXXXX")"
+if [[ "${CORPUS_KEEP:-0}" == 1 ]]; then
+  echo "corpus: work folder $work"
+else
+  trap 'rm -rf "$work"' EXIT
+fi
+mkdir -p "$work/jobs"
+export CORPUS_MESHES="$meshes"  # for the jobs
+jobs="${CORPUS_JOBS:-2}"
+volmap_script="$SMAP_ROOT/tests/volume/corpus_volmap.sh"
+
+# Runs the job lines of stdin ("SEQ MESH OPERATION [OTHER]"), $jobs at a time.
+run_jobs() {
+  xargs -P "$jobs" -L 1 bash "$here/run.sh" --job "$work" "$smap" || { echo "corpus: a job could not run" >&2; return 1; }
+}
+
+start="$(date +%s)"
+# Info first: the plan (which maps each mesh's topology allows) is made from its answers.
+"$python" -c '
+import sys
+sys.path.insert(0, sys.argv[1])
+import corpus
+for mesh in corpus.mesh_files(sys.argv[2]):
+    print(corpus.job_id(mesh, "info"), mesh, "info")
+' "$here" "$meshes" | run_jobs
+"$python" "$here/corpus.py" plan "$meshes" "$work" >"$work/plan.txt"
+if [[ -f "$volmap_script" ]]; then
+  grep -v ' volmap$' "$work/plan.txt" >"$work/plan-rest.txt" || true
+  mv "$work/plan-rest.txt" "$work/plan.txt"
+fi
+echo "corpus: $(ls "$meshes" | grep -c -v '^README') meshes, $(($(wc -l <"$work/plan.txt") + $(ls "$work/jobs" | wc -l))) commands, $jobs at a time"
+run_jobs <"$work/plan.txt"
+
+status=0
+"$python" "$here/corpus.py" table "$meshes" "$work" || status=$?
+if [[ -f "$volmap_script" ]]; then
+  echo
+  echo "corpus: volumetric maps by $volmap_script"
+  bash "$volmap_script" "$build" || status=1
+fi
+echo "corpus: $(($(date +%s) - start)) s"
+exit "$status"

@@ -271,7 +271,8 @@ class Row:
 
     def first_error(self):
         lines = [l for l in self.stderr.splitlines() if l.strip()]
-        return lines[-1] if lines else "no message"
+        message = lines[-1] if lines else "no message"
+        return message if len(message) <= 200 else message[:197] + "..."
 
     def succeeded(self):
         if self.rc == 124:
@@ -456,7 +457,7 @@ def judge_linking(row, handles, tunnels):
         vertices, faces = read_off(row.file("mesh.off"))
     except (OSError, ValueError, IndexError):
         row.failures.append("no mesh to measure the linking numbers on")
-        return
+        return None
     normals = vertex_normals(vertices, faces)
     edges = {tuple(sorted((t[k], t[(k + 1) % 3]))) for t in faces for k in range(3)}
     push = 0.1 * sum(math.dist(vertices[a], vertices[b]) for a, b in edges) / len(edges)
@@ -478,11 +479,12 @@ def judge_linking(row, handles, tunnels):
     tunnel_inside = sum(abs(lk(t, x)) for t in outer_t for x in inner_t)
     matrix = [[lk(t, h) for h in outer_h] for t in inner_t]
     if not row.require(worst < 0.1, "linking numbers %.2f from an integer (push-offs meet?)" % worst):
-        return
+        return None
     row.require(handle_outside == 0, "handles link the outside (sum |lk| %d)" % handle_outside)
     row.require(tunnel_inside == 0, "tunnels link the inside (sum |lk| %d)" % tunnel_inside)
     det = determinant(matrix)
     row.require(abs(det) == 1, "tunnel-by-handle linking matrix %s has determinant %d" % (matrix, det))
+    return matrix
 
 
 def judge_loops(row, genus):
@@ -494,12 +496,16 @@ def judge_loops(row, genus):
     tunnels = sum(1 for l in loops if l.get("kind") == "tunnel")
     row.require(r.get("genus") == genus, "genus %s, info says %s" % (r.get("genus"), genus))
     row.require(handles == genus and tunnels == genus, "%d handles and %d tunnels for genus %s" % (handles, tunnels, genus))
-    row.require(r.get("paired") is not False, "handles and tunnels not paired")
     closed = row.require(all(len(l.get("vertices", [])) >= 3 and l["vertices"][0] == l["vertices"][-1] for l in loops),
                          "a loop is not closed")
+    matrix = None
     if closed and handles == genus and tunnels == genus:
-        judge_linking(row, [l["vertices"] for l in loops if l["kind"] == "handle"],
-                      [l["vertices"] for l in loops if l["kind"] == "tunnel"])
+        matrix = judge_linking(row, [l["vertices"] for l in loops if l["kind"] == "handle"],
+                               [l["vertices"] for l in loops if l["kind"] == "tunnel"])
+    # Paired (section 4.4.7): h_i meets t_j once for i = j and not otherwise, so the
+    # tunnel-by-handle linking matrix is a signed permutation, not only unimodular.
+    row.require(r.get("paired") is True, "not paired (h_i . t_j != delta_ij)" +
+                (": tunnel-by-handle linking matrix %s" % matrix if matrix else ""))
 
 
 def judge_map(row, identity):
@@ -511,9 +517,12 @@ def judge_map(row, identity):
     row.require(row.flips == 0, "%s flipped image triangles" % row.flips)
     row.require(q.get("degenerate_triangles") == 0, "%s degenerate image triangles" % q.get("degenerate_triangles"))
     row.require(q.get("point_location_misses") == 0, "%s point-location misses" % q.get("point_location_misses"))
+    row.require(q.get("domain_flipped_triangles") == 0,
+                "%s triangles flipped in the common domain" % q.get("domain_flipped_triangles"))
     trip = q.get("round_trip_error")
     row.require(trip is not None and trip <= ROUND_TRIP_TOLERANCE, "round trip %.3g of the diagonal" % (trip or math.nan))
-    row.require(q.get("bijective") is True, "not bijective: %s" % q.get("verdict"))
+    # The library's verdict says why; its reasons are the ones above when those failed.
+    row.require(q.get("bijective") is True or row.failures, q.get("verdict") or "not bijective")
     if identity:
         judge_identity(row)
 
@@ -534,7 +543,8 @@ def judge_identity(row):
             if 1 - weight > IDENTITY_TOLERANCE:
                 moved += 1
                 worst = max(worst, 1 - weight)
-    row.require(moved == 0, "not the identity: %d vertices move (up to %.3g of a triangle)" % (moved, worst))
+    row.require(moved == 0, "not the identity: %d vertex images elsewhere (barycentric weight off by up to %.3g)" %
+                (moved, worst))
 
 
 def judge_transfer(row):

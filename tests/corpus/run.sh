@@ -48,12 +48,13 @@ run_job() {
       command=("$smap" map "$in" "$meshes/$other" -o "$dir/map.json" --report "$dir/report.json") ;;
     transfer)
       local source="$meshes/$other"
+      echo "transfer from $other" >"$dir/label"
       if [[ "$other" == layout:* ]]; then
         # No mesh of this genus has texture coordinates: its uniformization layout has.
         source="$dir/layout-source.obj"
         "$smap" uniformize "$meshes/${other#layout:}" -o "$source" >/dev/null 2>&1 || true
+        echo "transfer from its layout" >"$dir/label"
       fi
-      echo "transfer from $other" >"$dir/label"
       command=("$smap" transfer "$source" "$in" -o "$dir/out.glb" --report "$dir/report.json") ;;
     volmap)
       echo "volmap affine" >"$dir/label"

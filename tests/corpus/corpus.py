@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """The corpus stage's planning and judging (tests/corpus/run.sh runs the commands).
 
-    corpus.py plan MESH_DIR WORK          one job per line: "SEQ MESH OPERATION [OTHER]"
+    corpus.py info-jobs MESH_DIR          the info job of every mesh, one per line: "SEQ MESH info"
+    corpus.py plan MESH_DIR WORK [--no-volmap]  the other jobs, from the info answers in WORK:
+                                          "SEQ MESH OPERATION [OTHER]"
     corpus.py volmap-input SRC.off TGT.off POINTS.xyz EXPECTED.xyz
     corpus.py table MESH_DIR WORK         the table; exit status 1 if any row FAILs
 
@@ -196,7 +198,7 @@ def job_id(mesh, operation):
     return "%s.%02d" % (mesh, OPERATIONS.index(operation))
 
 
-def plan(mesh_dir, work):
+def plan(mesh_dir, work, volmap=True):
     expected = readme_table(mesh_dir)
     classes = {}  # (genus, boundaries) -> meshes of that topology, for the maps between two meshes
     valid = []
@@ -224,7 +226,7 @@ def plan(mesh_dir, work):
         # The CLI maps closed surfaces of genus 0 and 1 (sphere maps, flat tori).
         if boundaries == 0 and genus <= 1:
             jobs.append((mesh, "map-self"))
-        if boundaries == 0:
+        if boundaries == 0 and volmap:
             jobs.append((mesh, "volmap") if info["vertices"] <= VOLMAP_MAX_VERTICES else (mesh, "volmap", "skip"))
     for (genus, boundaries), members in sorted(classes.items()):
         if boundaries != 0 or genus > 1:
@@ -316,7 +318,8 @@ def judge_info(row, readme):
 
 
 def judge_expected_error(row, status):
-    lines = [l for l in row.stderr.splitlines() if l.strip()]
+    # One line says what is wrong; warnings (a missing material library) may come before it.
+    lines = [l for l in row.stderr.splitlines() if l.strip() and "warning" not in l.lower()]
     if row.rc == 124:
         row.failures.append("timed out after %s s" % row.seconds)
         return
@@ -535,6 +538,10 @@ def judge_identity(row):
         faces = None
     if not row.require(tables is not None and faces is not None, "no map tables or mesh to check the identity"):
         return
+    indexed = field(tables, "target", "face_count")
+    if not row.require(indexed == len(faces), "the tables index %s target faces, the mesh has %d: identity not checked" %
+                       (indexed, len(faces))):
+        return
     moved, worst = 0, 0.0
     for direction in ("forward", "inverse"):
         for v, (f, bary) in enumerate(zip(tables[direction]["face"], tables[direction]["barycentric"])):
@@ -630,8 +637,12 @@ def table(mesh_dir, work):
 
 
 def main(argv):
-    if len(argv) == 4 and argv[1] == "plan":
-        plan(argv[2], argv[3])
+    if len(argv) == 3 and argv[1] == "info-jobs":
+        for mesh in mesh_files(argv[2]):
+            print(job_id(mesh, "info"), mesh, "info")
+        return 0
+    if len(argv) in (4, 5) and argv[1] == "plan" and argv[4:] in ([], ["--no-volmap"]):
+        plan(argv[2], argv[3], volmap=not argv[4:])
         return 0
     if len(argv) == 6 and argv[1] == "volmap-input":
         volmap_input(*argv[2:])

@@ -59,9 +59,11 @@ run_job() {
     volmap)
       echo "volmap affine" >"$dir/label"
       if [[ "$other" == skip ]]; then touch "$dir/skipped"; return 0; fi
-      "$smap" convert "$in" "$dir/source.off" >/dev/null 2>&1 &&
+      # The target is the affine image of the source; the check reads expected.json.
+      if "$smap" convert "$in" "$dir/source.off" >/dev/null 2>&1; then
         "$python" "$here/corpus.py" volmap-input "$dir/source.off" "$dir/target.off" "$dir/points.xyz" \
           "$dir/expected.json" || true
+      fi
       command=("$smap" volmap "$dir/source.off" "$dir/target.off" --eval "$dir/points.xyz" -o "$dir/mapped.xyz"
                --report "$dir/report.json") ;;
     invalid-param)
@@ -118,19 +120,13 @@ run_jobs() {
 
 start="$(date +%s)"
 # Info first: the plan (which maps each mesh's topology allows) is made from its answers.
-"$python" -c '
-import sys
-sys.path.insert(0, sys.argv[1])
-import corpus
-for mesh in corpus.mesh_files(sys.argv[2]):
-    print(corpus.job_id(mesh, "info"), mesh, "info")
-' "$here" "$meshes" | run_jobs
-"$python" "$here/corpus.py" plan "$meshes" "$work" >"$work/plan.txt"
-if [[ -f "$volmap_script" ]]; then
-  grep -v ' volmap$' "$work/plan.txt" >"$work/plan-rest.txt" || true
-  mv "$work/plan-rest.txt" "$work/plan.txt"
-fi
-echo "corpus: $(ls "$meshes" | grep -c -v '^README') meshes, $(($(wc -l <"$work/plan.txt") + $(ls "$work/jobs" | wc -l))) commands, $jobs at a time"
+"$python" "$here/corpus.py" info-jobs "$meshes" >"$work/info.txt"
+run_jobs <"$work/info.txt"
+plan_options=()
+[[ -f "$volmap_script" ]] && plan_options=(--no-volmap)
+"$python" "$here/corpus.py" plan "$meshes" "$work" "${plan_options[@]}" >"$work/plan.txt"
+meshes_count="$(wc -l <"$work/info.txt")"
+echo "corpus: $meshes_count meshes, $((meshes_count + $(wc -l <"$work/plan.txt"))) commands, $jobs at a time"
 run_jobs <"$work/plan.txt"
 
 status=0

@@ -110,18 +110,47 @@ def write_off(path, vertices, faces):
 
 
 def read_obj_layout(path):
-    """Faces of an OBJ as lists of texture coordinates (u, v), one per corner."""
-    uvs, faces = [], []
+    """Positions, and faces as lists of (vertex, texture coordinates or None) per corner."""
+    positions, uvs, faces = [], [], []
     with open(path) as f:
         for line in f:
-            if line.startswith("vt "):
-                p = line.split()
+            p = line.split()
+            if not p:
+                continue
+            if p[0] == "v":
+                positions.append(tuple(float(x) for x in p[1:4]))
+            elif p[0] == "vt":
                 uvs.append((float(p[1]), float(p[2])))
-            elif line.startswith("f "):
-                corners = line.split()[1:]
-                faces.append([uvs[int(c.split("/")[1]) - 1] if c.count("/") >= 1 and c.split("/")[1] else None
-                              for c in corners])
-    return faces
+            elif p[0] == "f":
+                corners = []
+                for c in p[1:]:
+                    fields = c.split("/")
+                    uv = uvs[int(fields[1]) - 1] if len(fields) > 1 and fields[1] else None
+                    corners.append((int(fields[0]) - 1, uv))
+                faces.append(corners)
+    return positions, faces
+
+
+def dilatation(triangle, image):
+    """D' of the affine map of a 3D triangle onto a planar one: the ratio of the singular values
+    of its Jacobian (infinite for a collapsed image)."""
+    p0, p1, p2 = triangle
+    e1 = [p1[k] - p0[k] for k in range(3)]
+    e2 = [p2[k] - p0[k] for k in range(3)]
+    l1 = math.sqrt(sum(x * x for x in e1))
+    n = [e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]]
+    twice_area = math.sqrt(sum(x * x for x in n))
+    if l1 == 0 or twice_area == 0:
+        return math.inf, 0.0
+    # The triangle in its own plane: (0, 0), (l1, 0), (bx, by).
+    bx, by = sum(e1[k] * e2[k] for k in range(3)) / l1, twice_area / l1
+    (u0, v0), (u1, v1), (u2, v2) = image
+    # J maps (l1, 0) to (u1 - u0, v1 - v0) and (bx, by) to (u2 - u0, v2 - v0).
+    j00, j10 = (u1 - u0) / l1, (v1 - v0) / l1
+    j01, j11 = (u2 - u0 - j00 * bx) / by, (v2 - v0 - j10 * bx) / by
+    q = math.hypot((j00 + j11) / 2, (j10 - j01) / 2)
+    r = math.hypot((j00 - j11) / 2, (j10 + j01) / 2)
+    return ((q + r) / abs(q - r) if q != r else math.inf), twice_area / 2
 
 
 def bounding_box(vertices):
@@ -345,26 +374,32 @@ def judge_conformal(row):
     row.require(row.report.get("converged") is not False, "not converged (residual %s)" % row.report.get("residual"))
 
 
-def layout_flips(layout_path, hyperbolic):
-    """Triangles of the layout oriented against the majority, and those of zero area. The
-    hyperbolic layout's triangles are oriented as their vertices' images in the Klein model,
-    where geodesics are straight."""
-    faces = read_obj_layout(layout_path)
-    corners = [uv for face in faces for uv in face if uv is not None]
-    if hyperbolic and corners and max(math.hypot(u, v) for u, v in corners) > 1:
-        # OBJ's texture convention, (u, 1 - v), written where the layout itself belongs.
-        faces = [[(uv[0], 1 - uv[1]) if uv else None for uv in face] for face in faces]
-    areas = []
+def layout_measures(layout_path, hyperbolic):
+    """Of the layout: triangles oriented against the majority, triangles of zero area, the
+    area-weighted mean D' of the non-degenerate ones, and the largest |z| (hyperbolic).
+    Hyperbolic triangles are oriented as their vertices' images in the Klein model, where
+    geodesics are straight; D' is taken in the Poincare model, which is conformal, so it is the
+    angle distortion up to the triangles' size."""
+    positions, faces = read_obj_layout(layout_path)
+    areas, weighted, total = [], 0.0, 0.0
+    radius = 0.0
     for face in faces:
-        if len(face) != 3 or None in face:
-            return None, None
-        points = face
+        if len(face) != 3 or any(uv is None for _, uv in face):
+            return None
+        image = [uv for _, uv in face]
+        radius = max([radius] + [math.hypot(u, v) for u, v in image])
+        points = image
         if hyperbolic:
-            points = [(2 * u / (1 + u * u + v * v), 2 * v / (1 + u * u + v * v)) for u, v in face]
+            points = [(2 * u / (1 + u * u + v * v), 2 * v / (1 + u * u + v * v)) for u, v in image]
         (ax, ay), (bx, by), (cx, cy) = points
         areas.append((bx - ax) * (cy - ay) - (cx - ax) * (by - ay))
+        d, area = dilatation([positions[v] for v, _ in face], image)
+        if math.isfinite(d):
+            weighted += d * area
+            total += area
     majority = 1 if sum(areas) >= 0 else -1
-    return sum(1 for a in areas if a * majority < 0), sum(1 for a in areas if a == 0)
+    return {"flipped": sum(1 for a in areas if a * majority < 0), "degenerate": sum(1 for a in areas if a == 0),
+            "mean_dilatation": weighted / total if total > 0 else math.nan, "radius": radius}
 
 
 def judge_uniformize(row):
@@ -373,11 +408,18 @@ def judge_uniformize(row):
     r = row.report
     row.require(r.get("converged") is True, "not converged (residual %s)" % r.get("curvature_residual"))
     row.require(r.get("inexact_edges", 0) == 0, "%s mesh edges not straight in the layout" % r.get("inexact_edges"))
-    flips, degenerate = layout_flips(row.file("layout.obj"), r.get("geometry") == "hyperbolic")
-    row.flips = flips
-    if row.require(flips is not None, "layout has faces without texture coordinates"):
-        row.require(flips == 0, "%d layout triangles flipped" % flips)
-        row.require(degenerate == 0, "%d layout triangles of zero area" % degenerate)
+    hyperbolic = r.get("geometry") == "hyperbolic"
+    if not row.require(os.path.exists(row.file("layout.obj")), "no layout written"):
+        return
+    layout = layout_measures(row.file("layout.obj"), hyperbolic)
+    if not row.require(layout is not None, "layout has faces without texture coordinates"):
+        return
+    row.flips = layout["flipped"]
+    row.dilatation = layout["mean_dilatation"]
+    row.require(row.flips == 0, "%d layout triangles flipped" % row.flips)
+    row.require(layout["degenerate"] == 0, "%d layout triangles of zero area" % layout["degenerate"])
+    if hyperbolic:
+        row.require(layout["radius"] < 1, "layout leaves the Poincare disk (|z| %.6g)" % layout["radius"])
 
 
 def vertex_normals(vertices, faces):

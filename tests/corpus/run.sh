@@ -134,7 +134,7 @@ status=0
 if [[ -f "$volmap_script" ]]; then
   echo
   echo "corpus: volumetric maps by $volmap_script"
-  bash "$volmap_script" "$build" || status=1
+  bash "$volmap_script" "$smap" "$meshes" || status=1
 fi
 echo "corpus: $(($(date +%s) - start)) s"
 exit "$status"

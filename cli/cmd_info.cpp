@@ -3,7 +3,10 @@
 // A valid mesh gets its topology from the half-edge Connectivity. An invalid one still gets
 // what its faces determine without a manifold structure (edge count, components, Euler
 // characteristic, and orientability while every edge has at most two faces), so the report
-// helps to find out what is wrong with a file rather than just refusing it.
+// helps to find out what is wrong with a file rather than just refusing it. What loading
+// reported comes first ("load" lines; "warnings" and "welding" in JSON): warnings such as an
+// OBJ's missing material library, and for glTF how many of the file's vertices were welded and
+// which were kept apart because welding them would make the surface non-manifold.
 #include "commands.h"
 #include "json_report.h"
 #include "mesh_input.h"
@@ -158,10 +161,11 @@ int run_info(const Args& arguments) {
     report["file"] = path;
 
     Mesh mesh;
+    io::LoadReport load;
     try {
         const io::Format format = io::format_from_path(path);
         report["format"] = io::format_name(format);
-        mesh = io::load_mesh(path);
+        mesh = io::load_mesh(path, {}, &load);
     } catch (const Error& e) {
         if (json) {
             report["valid"] = false;
@@ -235,12 +239,25 @@ int run_info(const Args& arguments) {
             report["texture"] = nullptr;
         }
         report["bounding_box"] = mesh.positions.empty() ? Json(nullptr) : bounding_box_json(box);
+        report["warnings"] = load.warnings;
+        if (load.file_vertices > 0) {
+            // glTF: the file's own vertices, welded where the surface stays manifold.
+            Json welding;
+            welding["file_vertices"] = load.file_vertices;
+            welding["welded_vertices"] = load.welded_vertices;
+            welding["kept_apart_positions"] = load.kept_apart.size();
+            welding["kept_apart"] = load.kept_apart;
+            report["welding"] = welding;
+        } else {
+            report["welding"] = nullptr;
+        }
         report["repairs"] = repairs;
         report["problems"] = problems_json(problems);
         write_json(report);
     } else {
         std::printf("file                  %s\n", path.c_str());
         std::printf("format                %s\n", report["format"].get<std::string>().c_str());
+        for (const std::string& line : io::load_report_lines(load)) std::printf("load                  %s\n", line.c_str());
         std::printf("vertices              %d", mesh.vertex_count());
         if (topology && topology->referenced_vertices != mesh.vertex_count())
             std::printf(" (%d unreferenced)", mesh.vertex_count() - topology->referenced_vertices);

@@ -4,6 +4,7 @@
 #include "io/io.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace smap::cli {
@@ -26,9 +27,16 @@ MeshOptions take_mesh_options(Args& args) {
     return options;
 }
 
+void print_load_warnings(const std::string& path, const io::LoadReport& load) {
+    for (const std::string& warning : load.warnings) std::fprintf(stderr, "smap: warning: %s: %s\n", path.c_str(), warning.c_str());
+}
+
 Mesh load_valid_mesh(const std::string& path, const MeshOptions& options, std::string* report) {
     try {
-        return prepare_mesh(io::load_mesh(path), options, report);
+        io::LoadReport load;
+        Mesh mesh = io::load_mesh(path, {}, &load);
+        print_load_warnings(path, load);
+        return prepare_mesh(mesh, options, report);
     } catch (const Error& e) {
         const std::string message = e.what();
         // Loader messages usually name the file already; validation messages name elements only.

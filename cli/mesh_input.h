@@ -8,6 +8,7 @@
 #pragma once
 
 #include "commands.h"
+#include "io/io.h"
 #include "mesh/validation.h"
 
 #include <string>
@@ -21,7 +22,11 @@ MeshOptions take_mesh_options(Args& args);
 inline constexpr const char* kMeshOptionsUsage = "[--repair [--weld-tolerance T]]";
 
 // Loads `path` (format by extension), repairs as asked and validates; throws Error naming the
-// file. The repair lines go to *report when given.
+// file. The repair lines go to *report when given. Load warnings (a missing material library)
+// are printed to stderr.
 Mesh load_valid_mesh(const std::string& path, const MeshOptions& options, std::string* report = nullptr);
+
+// Prints the load report's warnings to stderr as "smap: warning: PATH: ...".
+void print_load_warnings(const std::string& path, const io::LoadReport& load);
 
 }  // namespace smap::cli

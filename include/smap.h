@@ -146,6 +146,25 @@ SMAP_API smap_status smap_mesh_save_memory(const smap_mesh* mesh, const char* fo
  * owned by the mesh and valid until it is destroyed or modified. */
 SMAP_API smap_status smap_mesh_repair_report(const smap_mesh* mesh, const char** out_text);
 
+/* What loading found besides the mesh (smap_mesh_load and smap_mesh_load_memory; all zero for
+ * meshes made otherwise). glTF splits vertices at texture seams, and the loader welds vertices
+ * at equal positions except where that would make the surface non-manifold (sheets of the file
+ * that touch at a point or along an edge keep their own vertices). */
+typedef struct smap_load_info {
+    size_t warning_count;             /* problems that did not stop loading (an OBJ's missing
+                                         material library); text by smap_mesh_load_warning */
+    size_t file_vertex_count;         /* glTF: vertices as the file lists them (0: other formats) */
+    size_t welded_vertex_count;       /* glTF: file vertices welded into another at their position */
+    size_t kept_apart_position_count; /* glTF: positions whose vertices were kept apart */
+    size_t kept_apart_vertex_count;   /* glTF: the loaded mesh's vertices at those positions */
+} smap_load_info;
+SMAP_API smap_status smap_mesh_load_info(const smap_mesh* mesh, smap_load_info* out_info);
+/* Warning index (< warning_count); the string is owned by the mesh, valid until it is destroyed. */
+SMAP_API smap_status smap_mesh_load_warning(const smap_mesh* mesh, size_t index, const char** out_text);
+/* The load report for people, one line each: warnings, what was welded, the vertices kept apart
+ * (indices of the mesh as loaded, before repairs); "" if nothing. Owned by the mesh. */
+SMAP_API smap_status smap_mesh_load_report(const smap_mesh* mesh, const char** out_text);
+
 SMAP_API smap_status smap_mesh_vertex_count(const smap_mesh* mesh, size_t* out_count);
 SMAP_API smap_status smap_mesh_triangle_count(const smap_mesh* mesh, size_t* out_count);
 SMAP_API smap_status smap_mesh_edge_count(const smap_mesh* mesh, size_t* out_count);

@@ -23,9 +23,13 @@ MeshOptions mesh_options_from(const smap_mesh_options* options) {
     return o;
 }
 
-smap_mesh* new_mesh_handle(const Mesh& mesh, const MeshOptions& options) {
+smap_mesh* new_mesh_handle(const Mesh& mesh, const MeshOptions& options, const io::LoadReport* load) {
     auto object = std::make_unique<MeshObject>();
     object->mesh = prepare_mesh(mesh, options, &object->repair_report);
+    if (load) {
+        object->load_report = *load;
+        for (const std::string& line : io::load_report_lines(*load)) object->load_report_text += line + "\n";
+    }
     return make_handle<smap_mesh>(Kind::Mesh, std::move(object));
 }
 
@@ -72,6 +76,8 @@ SMAP_API smap_status smap_mesh_clone(const smap_mesh* mesh, smap_mesh** out_mesh
         auto object = std::make_unique<MeshObject>();
         object->mesh = m.mesh;
         object->repair_report = m.repair_report;
+        object->load_report = m.load_report;
+        object->load_report_text = m.load_report_text;
         *out_mesh = make_handle<smap_mesh>(Kind::Mesh, std::move(object));
     });
 }
@@ -83,7 +89,9 @@ SMAP_API smap_status smap_mesh_load(const char* path, const smap_mesh_options* o
         require_pointer(path, "path");
         require_pointer(out_mesh, "out_mesh");
         const MeshOptions o = mesh_options_from(options);
-        *out_mesh = new_mesh_handle(io::load_mesh(path), o);
+        io::LoadReport load;
+        const Mesh mesh = io::load_mesh(path, {}, &load);
+        *out_mesh = new_mesh_handle(mesh, o, &load);
     });
 }
 
@@ -95,7 +103,9 @@ SMAP_API smap_status smap_mesh_load_memory(const void* data, size_t size, const 
         const MeshOptions o = mesh_options_from(options);
         const auto* bytes = static_cast<const uint8_t*>(data);
         const io::Format format = io::format_from_hint(format_hint ? format_hint : "", bytes, size);
-        *out_mesh = new_mesh_handle(io::load_mesh_memory(bytes, size, format), o);
+        io::LoadReport load;
+        const Mesh mesh = io::load_mesh_memory(bytes, size, format, {}, &load);
+        *out_mesh = new_mesh_handle(mesh, o, &load);
     });
 }
 
@@ -127,6 +137,41 @@ SMAP_API smap_status smap_mesh_repair_report(const smap_mesh* mesh, const char**
         const MeshObject& m = mesh_object(mesh);
         require_pointer(out_text, "out_text");
         *out_text = m.repair_report.c_str();
+    });
+}
+
+SMAP_API smap_status smap_mesh_load_info(const smap_mesh* mesh, smap_load_info* out_info) {
+    return guarded([&] {
+        const MeshObject& m = mesh_object(mesh);
+        require_pointer(out_info, "out_info");
+        const io::LoadReport& r = m.load_report;
+        smap_load_info info{};
+        info.warning_count = r.warnings.size();
+        info.file_vertex_count = size_t(r.file_vertices);
+        info.welded_vertex_count = size_t(r.welded_vertices);
+        info.kept_apart_position_count = r.kept_apart.size();
+        for (const std::vector<int>& vertices : r.kept_apart) info.kept_apart_vertex_count += vertices.size();
+        *out_info = info;
+    });
+}
+
+SMAP_API smap_status smap_mesh_load_warning(const smap_mesh* mesh, size_t index, const char** out_text) {
+    return guarded([&] {
+        const MeshObject& m = mesh_object(mesh);
+        require_pointer(out_text, "out_text");
+        const std::vector<std::string>& warnings = m.load_report.warnings;
+        if (index >= warnings.size())
+            fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, "warning index " + std::to_string(index) + " but the mesh has " +
+                                                    std::to_string(warnings.size()) + " load warnings");
+        *out_text = warnings[index].c_str();
+    });
+}
+
+SMAP_API smap_status smap_mesh_load_report(const smap_mesh* mesh, const char** out_text) {
+    return guarded([&] {
+        const MeshObject& m = mesh_object(mesh);
+        require_pointer(out_text, "out_text");
+        *out_text = m.load_report_text.c_str();
     });
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "capi/capi_internal.h"
+#include "io/io.h"
 #include "mesh/connectivity.h"
 #include "mesh/mesh.h"
 #include "mesh/validation.h"
@@ -17,6 +18,8 @@ namespace smap::capi {
 struct MeshObject {
     Mesh mesh;                     // always valid (passed prepare_mesh)
     std::string repair_report;
+    io::LoadReport load_report;     // from the file it was loaded from (empty otherwise)
+    std::string load_report_text;   // io::load_report_lines, one per line
     mutable std::unique_ptr<Connectivity> connectivity_cache;
 
     const Connectivity& connectivity() const {
@@ -30,8 +33,9 @@ inline MeshObject& mesh_object(const smap_mesh* handle, const char* argument = "
     return resolve<MeshObject>(handle, Kind::Mesh, argument);
 }
 
-// Validates `mesh` with `options` and returns a new caller-owned handle.
-smap_mesh* new_mesh_handle(const Mesh& mesh, const MeshOptions& options = {});
+// Validates `mesh` with `options` and returns a new caller-owned handle; `load` is what loading
+// the mesh reported, if it was loaded.
+smap_mesh* new_mesh_handle(const Mesh& mesh, const MeshOptions& options = {}, const io::LoadReport* load = nullptr);
 
 MeshOptions mesh_options_from(const smap_mesh_options* options);
 

@@ -20,10 +20,12 @@ struct FileContext {
     std::string directory;  // of the file being loaded ("" is the current directory)
 };
 
-Mesh load_obj(const uint8_t* data, size_t size, const LoadOptions& options, const FileContext& context);
+// `report` is never null here (io.cpp passes a scratch report when the caller gives none).
+Mesh load_obj(const uint8_t* data, size_t size, const LoadOptions& options, const FileContext& context,
+              LoadReport* report);
 Mesh load_off(const uint8_t* data, size_t size);
 Mesh load_ply(const uint8_t* data, size_t size);
-Mesh load_gltf(const uint8_t* data, size_t size, bool binary, const FileContext& context);
+Mesh load_gltf(const uint8_t* data, size_t size, bool binary, const FileContext& context, LoadReport* report);
 
 // OBJ text; with a material library name, also "mtllib" and "usemtl" lines for `material`.
 // With exact_uv (one point per corner, v up), vt lines hold those doubles instead of the

@@ -9,12 +9,14 @@
 // The mesh is every TRIANGLES primitive of every node of the default scene, with node
 // transforms applied (normals by the inverse transpose, and winding reversed under a mirroring
 // transform so faces keep facing out). glTF duplicates vertices at texture seams; vertices with
-// bitwise-equal transformed positions are welded, in order of first appearance, so the topology
-// is the surface's, while TEXCOORD_0, NORMAL and COLOR_0 become corner channels that keep the
-// seams. The base-color texture of the first primitive's material is kept encoded and decoded.
+// equal transformed positions are welded (weld_coincident_vertices, mesh/repair.h), in order of
+// first appearance, so the topology is the surface's, except where welding would make the
+// surface non-manifold (distinct sheets that touch): those stay apart, and the LoadReport says
+// where. TEXCOORD_0, NORMAL and COLOR_0 become corner channels that keep the seams. The base-color texture of the first primitive's material is kept encoded and decoded.
 #include "core/error.h"
 #include "io/formats.h"
 #include "io/image.h"
+#include "mesh/repair.h"
 
 #include <Eigen/Dense>
 
@@ -403,57 +405,6 @@ int attribute(const tinygltf::Primitive& primitive, const char* name) {
     return it == primitive.attributes.end() ? -1 : it->second;
 }
 
-// Welds vertices with bitwise-equal positions, numbering them in order of first appearance:
-// open addressing over the mesh's own position array (no per-entry allocation).
-class PositionWelder {
-public:
-    PositionWelder(std::vector<Vec3>& positions, size_t expected) : positions_(positions) {
-        size_t capacity = 16;
-        while (capacity < 2 * expected) capacity *= 2;
-        slots_.assign(capacity, -1);
-    }
-
-    int insert(const Vec3& p) {
-        if (2 * (positions_.size() + 1) > slots_.size()) grow();
-        const uint64_t h = hash(p);
-        for (size_t i = size_t(h) & (slots_.size() - 1);; i = (i + 1) & (slots_.size() - 1)) {
-            const int v = slots_[i];
-            if (v < 0) {
-                slots_[i] = int(positions_.size());
-                positions_.push_back(p);
-                return slots_[i];
-            }
-            if (std::memcmp(positions_[size_t(v)].data(), p.data(), 3 * sizeof(double)) == 0) return v;
-        }
-    }
-
-private:
-    static uint64_t hash(const Vec3& p) {
-        uint64_t bits[3];
-        std::memcpy(bits, p.data(), sizeof bits);
-        uint64_t h = 0x9E3779B97F4A7C15ull;
-        for (uint64_t b : bits) {
-            h ^= b;
-            h *= 0xFF51AFD7ED558CCDull;
-            h ^= h >> 32;
-        }
-        return h;
-    }
-    void grow() {
-        std::vector<int> old(slots_.size() * 2, -1);
-        old.swap(slots_);
-        for (int v : old) {
-            if (v < 0) continue;
-            size_t i = size_t(hash(positions_[size_t(v)])) & (slots_.size() - 1);
-            while (slots_[i] >= 0) i = (i + 1) & (slots_.size() - 1);
-            slots_[i] = v;
-        }
-    }
-
-    std::vector<Vec3>& positions_;
-    std::vector<int> slots_;
-};
-
 std::shared_ptr<const Image> base_color_texture(const tinygltf::Model& model, int material_index, const FileState& files) {
     if (material_index < 0) return nullptr;
     if (size_t(material_index) >= model.materials.size())
@@ -488,7 +439,7 @@ std::shared_ptr<const Image> base_color_texture(const tinygltf::Model& model, in
 
 }  // namespace
 
-Mesh load_gltf(const uint8_t* data, size_t size, bool binary, const FileContext& context) {
+Mesh load_gltf(const uint8_t* data, size_t size, bool binary, const FileContext& context, LoadReport* report) {
     if (size == 0) fail(SMAP_ERROR_EMPTY_MESH, std::string(binary ? "GLB" : "glTF") + " data is empty");
     if (binary) {
         size = checked_glb_length(data, size);
@@ -551,7 +502,7 @@ Mesh load_gltf(const uint8_t* data, size_t size, bool binary, const FileContext&
 
     Mesh mesh;
     std::vector<float> uvs, normals, colors;  // per corner
-    PositionWelder weld(mesh.positions, std::min(expected_vertices, size / 12 + 16));  // grows if instancing needs more
+    mesh.positions.reserve(std::min(expected_vertices, size / 12 + 16));  // grows if instancing needs more
     std::vector<int> remap;
     for (const Instance& instance : instances) {
         const tinygltf::Mesh& source = model.meshes[size_t(instance.mesh)];
@@ -587,11 +538,14 @@ Mesh load_gltf(const uint8_t* data, size_t size, bool binary, const FileContext&
                     gltf_fail(SMAP_ERROR_PARSE, name + " has " + std::to_string(view->count) + " values of an attribute but " +
                                                     std::to_string(positions.count) + " positions");
 
-            // Weld this primitive's vertices into the mesh.
+            // This primitive's vertices, as the file lists them (welded below).
+            if (positions.count > size_t(INT32_MAX) - mesh.positions.size())
+                gltf_fail(SMAP_ERROR_UNSUPPORTED_FORMAT, "the scene has more vertices than 32-bit indices can address");
             remap.resize(positions.count);
             for (size_t i = 0; i < positions.count; ++i) {
                 const Eigen::Vector4d local(positions.component(i, 0), positions.component(i, 1), positions.component(i, 2), 1.0);
-                remap[i] = weld.insert((instance.transform * local).head<3>());
+                remap[i] = int(mesh.positions.size());
+                mesh.positions.push_back((instance.transform * local).head<3>());
             }
 
             AccessorView index_view;
@@ -649,7 +603,11 @@ Mesh load_gltf(const uint8_t* data, size_t size, bool binary, const FileContext&
         const auto& primitives = model.meshes[size_t(instances[0].mesh)].primitives;
         if (!primitives.empty()) mesh.base_color_texture = base_color_texture(model, primitives[0].material, files);
     }
-    return mesh;
+    CoincidentWeld welded = weld_coincident_vertices(mesh);
+    report->file_vertices = mesh.vertex_count();
+    report->welded_vertices = welded.welded_count;
+    report->kept_apart = std::move(welded.kept_apart);
+    return std::move(welded.mesh);
 }
 
 }  // namespace smap::io::detail

@@ -102,16 +102,19 @@ const char* format_name(Format format) {
 namespace {
 
 Mesh load_with_context(const uint8_t* data, size_t size, Format format, const LoadOptions& options,
-                       const detail::FileContext& context) {
+                       const detail::FileContext& context, LoadReport* report) {
     if (!options.object.empty() && format != Format::Obj)
         fail(SMAP_ERROR_INVALID_ARGUMENT, std::string("selecting object '") + options.object + "' needs an OBJ file, not " +
                                               format_name(format));
+    LoadReport scratch;
+    LoadReport& r = report ? *report : scratch;
+    r = LoadReport{};
     switch (format) {
-        case Format::Obj: return detail::load_obj(data, size, options, context);
+        case Format::Obj: return detail::load_obj(data, size, options, context, &r);
         case Format::Off: return detail::load_off(data, size);
         case Format::Ply: return detail::load_ply(data, size);
-        case Format::Gltf: return detail::load_gltf(data, size, false, context);
-        case Format::Glb: return detail::load_gltf(data, size, true, context);
+        case Format::Gltf: return detail::load_gltf(data, size, false, context, &r);
+        case Format::Glb: return detail::load_gltf(data, size, true, context, &r);
     }
     fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown format");
 }
@@ -137,19 +140,44 @@ void check_writable(const Mesh& mesh) {
 
 }  // namespace
 
-Mesh load_mesh(const std::string& path, const LoadOptions& options) {
+Mesh load_mesh(const std::string& path, const LoadOptions& options, LoadReport* report) {
     const Format format = format_from_path(path);
     const std::vector<uint8_t> bytes = read_file(path);
     detail::FileContext context;
     context.from_path = true;
     context.directory = detail::directory_of(path);
-    return load_with_context(bytes.data(), bytes.size(), format, options, context);
+    return load_with_context(bytes.data(), bytes.size(), format, options, context, report);
 }
 
-Mesh load_mesh_memory(const uint8_t* data, size_t size, Format format, const LoadOptions& options) {
+Mesh load_mesh_memory(const uint8_t* data, size_t size, Format format, const LoadOptions& options, LoadReport* report) {
     if (!data && size > 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "data is NULL");
     static const uint8_t kNothing = 0;
-    return load_with_context(data ? data : &kNothing, size, format, options, detail::FileContext{});
+    return load_with_context(data ? data : &kNothing, size, format, options, detail::FileContext{}, report);
+}
+
+std::vector<std::string> load_report_lines(const LoadReport& report, size_t max_positions) {
+    std::vector<std::string> lines;
+    for (const std::string& warning : report.warnings) lines.push_back("warning: " + warning);
+    if (report.welded_vertices > 0)
+        lines.push_back("welded " + std::to_string(report.welded_vertices) + " of the file's " +
+                        std::to_string(report.file_vertices) + " vertices into others at the same position");
+    if (!report.kept_apart.empty()) {
+        size_t vertices = 0;
+        for (const std::vector<int>& group : report.kept_apart) vertices += group.size();
+        lines.push_back("kept " + std::to_string(vertices) + " vertices at " + std::to_string(report.kept_apart.size()) +
+                        (report.kept_apart.size() == 1 ? " position" : " positions") +
+                        " apart: welding them would make the surface non-manifold");
+        for (size_t i = 0; i < report.kept_apart.size() && i < max_positions; ++i) {
+            std::string line = "  vertices";
+            for (size_t k = 0; k < report.kept_apart[i].size(); ++k)
+                line += (k == 0 ? " " : k + 1 == report.kept_apart[i].size() ? " and " : ", ") +
+                        std::to_string(report.kept_apart[i][k]);
+            lines.push_back(line + " share a position");
+        }
+        if (report.kept_apart.size() > max_positions)
+            lines.push_back("  ... and " + std::to_string(report.kept_apart.size() - max_positions) + " more positions");
+    }
+    return lines;
 }
 
 namespace {

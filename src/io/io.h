@@ -6,9 +6,11 @@
 // both with the line, element or byte offset where it happened.
 //
 // Texture coordinates are corner channels (kChannelUV), so seams survive. glTF stores seams by
-// duplicating vertices; the glTF loader welds vertices with bitwise-equal (transformed)
-// positions across the whole file, numbered in order of first appearance, so that the topology
-// is the surface's, and the glTF writer splits vertices again where corner data differ,
+// duplicating vertices; the glTF loader welds vertices with equal (transformed) positions
+// across the whole file, numbered in order of first appearance, so that the topology is the
+// surface's, except where the weld would make the surface non-manifold (sheets of the file
+// that touch at a point or along an edge keep their own vertices; LoadReport lists them), and
+// the glTF writer splits vertices again where corner data differ,
 // emitting each original vertex first, in order, so a write-read round trip keeps vertex and
 // face order.
 //
@@ -21,6 +23,8 @@
 //  - Text formats print the shortest decimal that reads back to the same double, so OBJ, OFF and
 //    ASCII data round-trip bit for bit; PLY is written binary little-endian with double
 //    positions (exact); glTF stores 32-bit floats, as the format requires.
+//  - An OBJ whose material library (or its texture) cannot be read loads without the texture,
+//    with a warning in the LoadReport, as Blender and three.js do.
 //  - OBJ reads the texture of the first used material with a map_Kd, and save_mesh(path) writes
 //    <stem>.mtl and <stem>.png (or .jpg) beside the .obj; from memory no other file is touched.
 //  - PLY writes per-vertex u, v when no vertex has two UVs, else the per-corner face "texcoord"
@@ -50,8 +54,28 @@ struct LoadOptions {
     std::string object;
 };
 
-Mesh load_mesh(const std::string& path, const LoadOptions& options = {});
-Mesh load_mesh_memory(const uint8_t* data, size_t size, Format format, const LoadOptions& options = {});
+// What loading found besides the mesh: problems it worked around, and how glTF's vertices
+// were welded.
+struct LoadReport {
+    // Problems that did not stop loading (an OBJ's missing material library, glTF warnings).
+    std::vector<std::string> warnings;
+    // glTF: vertices as the file lists them (per node instance), and how many of them were
+    // welded into another vertex at the same position (0 for the other formats).
+    int file_vertices = 0;
+    int welded_vertices = 0;
+    // glTF: per position whose file vertices were kept apart because welding them would make
+    // the surface non-manifold, the loaded mesh's vertices there (ascending).
+    std::vector<std::vector<int>> kept_apart;
+};
+
+// With `report`, fills it (overwriting what it held).
+Mesh load_mesh(const std::string& path, const LoadOptions& options = {}, LoadReport* report = nullptr);
+Mesh load_mesh_memory(const uint8_t* data, size_t size, Format format, const LoadOptions& options = {},
+                      LoadReport* report = nullptr);
+// The report as lines for people: the warnings, what was welded and what was kept apart (the
+// first `max_positions` positions kept apart are listed with their vertices). None when
+// nothing happened.
+std::vector<std::string> load_report_lines(const LoadReport& report, size_t max_positions = 8);
 
 void save_mesh(const Mesh& mesh, const std::string& path);
 std::vector<uint8_t> save_mesh_memory(const Mesh& mesh, Format format);

@@ -3,7 +3,8 @@
 // Read: v (with optional r g b colours), vt, vn, f with any number of corners in the forms v,
 // v/vt, v//vn and v/vt/vn, positive and negative (relative) indices, o and g (merged, or one
 // selected by LoadOptions::object), usemtl and mtllib (the first used material with a map_Kd
-// gives the texture, read relative to the .mtl file, only when loading from a path), comments,
+// gives the texture, read relative to the .mtl file, only when loading from a path; a library
+// or texture file that cannot be read is a warning in the LoadReport, not an error), comments,
 // CRLF and backslash line continuations. Other statements (s, l, p, curves) are skipped.
 // Polygons are triangulated as fans from their first corner, which is exact for convex (and
 // star-shaped from that corner) polygons, the ones OBJ exporters write.
@@ -38,7 +39,7 @@ public:
     ObjParser(const uint8_t* data, size_t size, const LoadOptions& options)
         : p_(reinterpret_cast<const char*>(data)), end_(p_ + size), options_(options) {}
 
-    Mesh parse(const FileContext& context);
+    Mesh parse(const FileContext& context, LoadReport* report);
 
 private:
     // Skips blanks inside a statement, following "\" line continuations.
@@ -112,7 +113,8 @@ private:
     void parse_face();
     void parse_group(bool is_object);
     bool selected() const { return options_.object.empty() || object_selected_ || group_selected_; }
-    std::shared_ptr<const Image> texture_from_materials(const FileContext& context);
+    // Unreadable material libraries and texture files become warnings in `report`.
+    std::shared_ptr<const Image> texture_from_materials(const FileContext& context, LoadReport* report);
 
     const char* p_;
     const char* end_;
@@ -261,7 +263,7 @@ void ObjParser::parse_group(bool is_object) {
     name_seen_ = name_seen_ || group_selected_;
 }
 
-Mesh ObjParser::parse(const FileContext& context) {
+Mesh ObjParser::parse(const FileContext& context, LoadReport* report) {
     while (p_ != end_) {
         while (p_ != end_ && is_blank(*p_)) ++p_;
         if (p_ == end_) break;
@@ -358,7 +360,7 @@ Mesh ObjParser::parse(const FileContext& context) {
             if (corner_normal_[c] >= 0) std::copy_n(&normals_[3 * size_t(corner_normal_[c])], 3, n.at(c));
     }
     mesh.faces = std::move(faces_);
-    if (context.from_path) mesh.base_color_texture = texture_from_materials(context);
+    if (context.from_path) mesh.base_color_texture = texture_from_materials(context, report);
     return mesh;
 }
 
@@ -418,8 +420,9 @@ bool file_exists(const std::string& path) {
     return true;
 }
 
-std::shared_ptr<const Image> ObjParser::texture_from_materials(const FileContext& context) {
-    if (material_libraries_.empty() || used_materials_.empty()) return nullptr;
+std::shared_ptr<const Image> ObjParser::texture_from_materials(const FileContext& context, LoadReport* report) {
+    // Libraries are read even when no face uses a material, so that a missing one is reported.
+    if (material_libraries_.empty()) return nullptr;
     // material name -> texture path, from every library in order (the first definition wins).
     std::unordered_map<std::string, std::string> textures;
     for (const auto& [library_text, line] : material_libraries_) {
@@ -445,7 +448,11 @@ std::shared_ptr<const Image> ObjParser::texture_from_materials(const FileContext
             try {
                 bytes = read_file(path);
             } catch (const Error& e) {
-                obj_fail(e.status(), line, std::string("material library: ") + e.what());
+                if (e.status() != SMAP_ERROR_IO) throw;
+                // The geometry does not depend on materials: load without them, as Blender and three.js do.
+                report->warnings.push_back("OBJ line " + std::to_string(line) + ": material library '" + name +
+                                           "' cannot be read (" + e.what() + "); loaded without its materials");
+                continue;
             }
             const std::string library_directory = directory_of(path);
             const char* p = reinterpret_cast<const char*>(bytes.data());
@@ -475,16 +482,23 @@ std::shared_ptr<const Image> ObjParser::texture_from_materials(const FileContext
     }
     for (const std::string& material : used_materials_) {
         const auto it = textures.find(material);
-        if (it != textures.end()) return load_texture_file(it->second);
+        if (it == textures.end()) continue;
+        if (!file_exists(it->second)) {
+            report->warnings.push_back("texture '" + it->second + "' of material '" + material +
+                                       "' cannot be read; loaded without a texture");
+            return nullptr;
+        }
+        return load_texture_file(it->second);
     }
     return nullptr;
 }
 
 }  // namespace
 
-Mesh load_obj(const uint8_t* data, size_t size, const LoadOptions& options, const FileContext& context) {
+Mesh load_obj(const uint8_t* data, size_t size, const LoadOptions& options, const FileContext& context,
+              LoadReport* report) {
     ObjParser parser(data, size, options);
-    return parser.parse(context);
+    return parser.parse(context, report);
 }
 
 // ---------------------------------------------------------------------------------------------

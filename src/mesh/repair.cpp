@@ -2,12 +2,14 @@
 
 #include "core/error.h"
 #include "mesh/editing.h"
+#include "topology/disjoint_sets.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <utility>
 
 namespace smap {
 
@@ -219,7 +221,153 @@ int orient(Mesh& mesh) {
     return flipped_total;
 }
 
+// How the corners of welded vertex x (corners[i] = 3 f + k, cluster[faces[f][k]] == x) should
+// be regrouped: empty when x is manifold or cannot be split, else one part label per corner
+// (part 0 keeps x). Corners of faces with a second corner in x are left out (label -1).
+std::vector<int> split_of_welded_vertex(const Mesh& mesh, const std::vector<int>& cluster, int x,
+                                        const std::vector<int>& corners) {
+    const size_t count = corners.size();
+    std::vector<char> used(count, 1);
+    struct Side {
+        int neighbour;
+        bool outgoing;  // x -> neighbour in this face's winding
+        int corner;     // index into corners
+    };
+    std::vector<Side> sides;
+    sides.reserve(2 * count);
+    for (size_t i = 0; i < count; ++i) {
+        const Face& face = mesh.faces[size_t(corners[i]) / 3];
+        const int k = corners[i] % 3;
+        const int next = cluster[size_t(face[size_t((k + 1) % 3)])], prev = cluster[size_t(face[size_t((k + 2) % 3)])];
+        if (next == x || prev == x || next == prev) {
+            used[i] = 0;
+            continue;
+        }
+        sides.push_back({next, true, int(i)});
+        sides.push_back({prev, false, int(i)});
+    }
+    std::sort(sides.begin(), sides.end(), [](const Side& a, const Side& b) {
+        return a.neighbour != b.neighbour ? a.neighbour < b.neighbour : a.outgoing < b.outgoing;
+    });
+    // Faces joined across consistent two-face edges; the fan is one set when x is manifold.
+    topology::DisjointSets fans(static_cast<int>(count));
+    bool manifold = true;
+    for (size_t i = 0; i < sides.size();) {
+        size_t j = i;
+        int outgoing = 0, incoming = 0;
+        for (; j < sides.size() && sides[j].neighbour == sides[i].neighbour; ++j) (sides[j].outgoing ? outgoing : incoming)++;
+        if (outgoing > 1 || incoming > 1) manifold = false;
+        else if (outgoing == 1 && incoming == 1) fans.unite(sides[i].corner, sides[i + 1].corner);
+        i = j;
+    }
+    int fan_count = 0;
+    for (size_t i = 0; i < count; ++i) fan_count += used[i] && fans.find(int(i)) == int(i);
+    if (manifold && fan_count <= 1) return {};
+
+    // The input vertices at the corners, and a label per corner from `sets`.
+    std::vector<std::pair<int, int>> by_vertex;  // (input vertex, corner)
+    for (size_t i = 0; i < count; ++i)
+        if (used[i]) by_vertex.emplace_back(mesh.faces[size_t(corners[i]) / 3][size_t(corners[i] % 3)], int(i));
+    std::sort(by_vertex.begin(), by_vertex.end());
+    auto labels_of = [&](topology::DisjointSets& sets, int& part_count) {
+        std::vector<int> label(count, -1), label_of_root(count, -1);
+        part_count = 0;
+        for (const auto& [vertex, i] : by_vertex) {  // ascending vertex: part 0 holds the first
+            int& root_label = label_of_root[size_t(sets.find(i))];
+            if (root_label < 0) root_label = part_count++;
+            label[size_t(i)] = root_label;
+        }
+        return label;
+    };
+    // An input vertex stays whole: its corners are one part.
+    for (size_t i = 1; i < by_vertex.size(); ++i)
+        if (by_vertex[i].first == by_vertex[i - 1].first) fans.unite(by_vertex[i].second, by_vertex[i - 1].second);
+    int part_count = 0;
+    std::vector<int> label = labels_of(fans, part_count);
+    if (part_count > 1) return label;
+    // One input vertex joins the sheets (or an odd edge does): fall back to the input's vertices.
+    topology::DisjointSets by_input(static_cast<int>(count));
+    for (size_t i = 1; i < by_vertex.size(); ++i)
+        if (by_vertex[i].first == by_vertex[i - 1].first) by_input.unite(by_vertex[i].second, by_vertex[i - 1].second);
+    label = labels_of(by_input, part_count);
+    if (part_count > 1) return label;
+    return {};  // one input vertex: non-manifold in the input itself
+}
+
 }  // namespace
+
+CoincidentWeld weld_coincident_vertices(const Mesh& mesh) {
+    const WeldResult exact = weld_vertices(mesh, 0.0);  // also checks face indices and channels
+    const std::vector<int>& position_class = exact.old_to_new;
+    std::vector<int> cluster = position_class;  // the welded vertex of each input vertex
+    int cluster_count = exact.mesh.vertex_count();
+    const size_t corner_total = 3 * mesh.faces.size();
+    std::vector<int> offsets, incident, corners;
+    for (;;) {
+        offsets.assign(size_t(cluster_count) + 1, 0);
+        for (const Face& face : mesh.faces)
+            for (int v : face) ++offsets[size_t(cluster[size_t(v)]) + 1];
+        for (size_t x = 0; x < size_t(cluster_count); ++x) offsets[x + 1] += offsets[x];
+        incident.resize(corner_total);
+        std::vector<int> cursor(offsets.begin(), offsets.end() - 1);
+        for (size_t c = 0; c < corner_total; ++c)
+            incident[size_t(cursor[size_t(cluster[size_t(mesh.faces[c / 3][c % 3])])]++)] = int(c);
+
+        // Splits are decided on this pass's welding and applied together.
+        std::vector<std::pair<int, int>> moves;  // (input vertex, new welded vertex)
+        int next_cluster = cluster_count;
+        for (int x = 0; x < cluster_count; ++x) {
+            const int begin = offsets[size_t(x)], end = offsets[size_t(x) + 1];
+            if (end - begin < 2 || exact.welded_count == 0) continue;
+            corners.assign(incident.begin() + begin, incident.begin() + end);
+            const std::vector<int> label = split_of_welded_vertex(mesh, cluster, x, corners);
+            if (label.empty()) continue;
+            const int base = next_cluster - 1;  // part p > 0 becomes base + p
+            int parts = 0;
+            for (size_t i = 0; i < corners.size(); ++i) {
+                if (label[i] <= 0) continue;
+                parts = std::max(parts, label[i]);
+                moves.emplace_back(mesh.faces[size_t(corners[i]) / 3][size_t(corners[i] % 3)], base + label[i]);
+            }
+            next_cluster += parts;
+        }
+        if (moves.empty()) break;
+        for (const auto& [vertex, target] : moves) cluster[size_t(vertex)] = target;
+        cluster_count = next_cluster;
+    }
+
+    // Number the welded vertices by their first input vertex.
+    const size_t n = mesh.positions.size();
+    CoincidentWeld out;
+    out.old_to_new.assign(n, -1);
+    std::vector<int> new_of_cluster(size_t(cluster_count), -1), source;
+    for (size_t v = 0; v < n; ++v) {
+        int& id = new_of_cluster[size_t(cluster[v])];
+        if (id < 0) {
+            id = int(source.size());
+            source.push_back(int(v));
+        }
+        out.old_to_new[v] = id;
+    }
+    out.welded_count = int(n - source.size());
+    out.mesh.positions.reserve(source.size());
+    for (int v : source) out.mesh.positions.push_back(mesh.positions[size_t(v)]);
+    out.mesh.vertex_attributes = mesh.vertex_attributes.gathered(source);
+    out.mesh.faces = mesh.faces;
+    for (Face& face : out.mesh.faces)
+        for (int& v : face) v = out.old_to_new[size_t(v)];
+    out.mesh.corner_attributes = mesh.corner_attributes;
+    out.mesh.base_color_texture = mesh.base_color_texture;
+    out.mesh.name = mesh.name;
+
+    // Positions with more than one output vertex, by their first output vertex.
+    std::vector<std::vector<int>> at_position(exact.mesh.positions.size());
+    for (size_t w = 0; w < source.size(); ++w) at_position[size_t(position_class[size_t(source[w])])].push_back(int(w));
+    for (std::vector<int>& vertices : at_position)
+        if (vertices.size() > 1) out.kept_apart.push_back(std::move(vertices));
+    std::sort(out.kept_apart.begin(), out.kept_apart.end());
+    return out;
+}
 
 Mesh repair_mesh(const Mesh& mesh, const MeshOptions& options, std::string* report) {
     // Nothing is safe to repair in a mesh whose faces point outside its vertices.

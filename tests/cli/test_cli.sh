@@ -238,5 +238,65 @@ if run 0 convert flipped.obj fixed.ply --repair && run 0 info fixed.ply --json; 
     json_check 'r["valid"] is True and (r["vertices"], r["faces"], r["boundary_loops"]) == (4, 2, 1)'
 fi
 
+# --- load reports: glTF welding, OBJ warnings ------------------------------------------------
+# Two tetrahedra touching at one point: distinct vertices in the file, so the GLB keeps them apart.
+cat >touching.obj <<'EOF'
+v 0 0 0
+v 1 0 0
+v 0 1 0
+v 0 0 1
+v 0 0 0
+v -1 0 0
+v 0 -1 0
+v 0 0 -1
+f 1 3 2
+f 1 2 4
+f 1 4 3
+f 2 3 4
+f 5 6 7
+f 5 8 6
+f 5 7 8
+f 6 8 7
+EOF
+if run 0 convert touching.obj touching.glb && run 0 info touching.glb; then
+    expect_stdout '^load +kept 2 vertices at 1 position apart'
+    expect_stdout '^load +  vertices 0 and 4 share a position$'
+    expect_stdout '^vertices +8$'
+    expect_stdout '^euler characteristic +4$'
+    expect_stdout '^valid +yes$'
+fi
+if run 0 info touching.glb --json; then
+    json_check 'r["valid"] is True and r["components"] == 2 and r["euler_characteristic"] == 4' \
+        'r["welding"] == {"file_vertices": 8, "welded_vertices": 0, "kept_apart_positions": 1, "kept_apart": [[0, 4]]}' \
+        'r["warnings"] == []'
+fi
+# A missing material library: the geometry loads, with a warning (info and every command).
+{ echo "mtllib nowhere.mtl"; grep -v '^#' tetra.obj; } >unmaterialled.obj
+if run 0 info unmaterialled.obj; then
+    expect_stdout "^load +warning: OBJ line 1: material library 'nowhere.mtl' cannot be read"
+    expect_stdout '^valid +yes$'
+fi
+if run 0 info unmaterialled.obj --json; then
+    json_check 'len(r["warnings"]) == 1 and "nowhere.mtl" in r["warnings"][0] and r["welding"] is None' \
+        '(r["vertices"], r["faces"], r["genus"]) == (4, 4, 0)'
+fi
+if run 0 convert unmaterialled.obj unmaterialled.off; then
+    checks=$((checks + 1))
+    grep -q "warning: unmaterialled.obj: .*nowhere.mtl" err.txt || fail "convert did not warn: $(cat err.txt)"
+fi
+
+# --- parameterizations: OBJ vt are the parameter points, in round-trip digits ---------------
+if run 0 generate disk pdisk.obj --resolution 12 && run 0 param disk pdisk.obj -o pdisk_uv.obj; then
+    checks=$((checks + 1))
+    "$PYTHON" - pdisk_uv.obj <<'EOF' || fail "the disk layout's vt are not the unit disk in double precision"
+import sys
+vt = [tuple(float(x) for x in l.split()[1:3]) for l in open(sys.argv[1]) if l.startswith("vt ")]
+radii = [(u * u + v * v) ** 0.5 for u, v in vt]
+# the boundary (|vt| > 0.999) lies on the unit circle to double precision, not float
+boundary = [r for r in radii if r > 0.999]
+assert len(boundary) > 0 and max(abs(r - 1) for r in boundary) < 1e-15, boundary
+EOF
+fi
+
 echo "test_cli.sh: $checks checks, $failures failures"
 [ "$failures" -eq 0 ]

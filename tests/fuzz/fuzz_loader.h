@@ -4,7 +4,8 @@
 // smap::Error is the only exception a loader, validator or writer may throw on bad input;
 // anything else escapes LLVMFuzzerTestOneInput and libFuzzer reports it, as it does crashes,
 // sanitizer findings, leaks and time-outs. A valid mesh that its own writer's output cannot
-// reload is a finding too (abort).
+// reload is a finding too (abort), and so is one that reloads invalid from OBJ, OFF or PLY,
+// which store positions exactly (glTF's floats may collapse distinct positions).
 #pragma once
 
 #include "core/error.h"
@@ -37,6 +38,7 @@ inline int run_loader(const uint8_t* data, size_t size, io::Format format) {
             std::fprintf(stderr, "re-read %d faces of %d\n", again.face_count(), mesh.face_count());
             std::abort();
         }
+        if (format != io::Format::Gltf && format != io::Format::Glb) prepare_mesh(again, MeshOptions{});
     } catch (const Error& e) {
         std::fprintf(stderr, "smap could not re-read its own %s output: %s\n", io::format_name(format), e.what());
         std::abort();

@@ -7,6 +7,8 @@
 
 #include <doctest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 using namespace smap;
@@ -99,7 +101,7 @@ TEST_CASE("obj_errors_name_the_line") {
     CHECK(status_of([&] { load_obj_text("v 0 0 0\nf 0 1 1\n"); }) == SMAP_ERROR_INDEX_OUT_OF_RANGE);
 }
 
-TEST_CASE("obj_material_texture_is_read_relative_to_the_library_and_missing_files_are_io_errors") {
+TEST_CASE("obj_material_texture_is_read_relative_to_the_library_and_missing_files_are_warnings") {
     const Mesh textured = [] {
         Mesh mesh = test::make_textured_grid(2);
         mesh.base_color_texture = test::make_test_texture();
@@ -107,19 +109,74 @@ TEST_CASE("obj_material_texture_is_read_relative_to_the_library_and_missing_file
     }();
     const std::string path = test::scratch_path("material_grid.obj");
     io::save_mesh(textured, path);
-    const Mesh loaded = io::load_mesh(path);
+    io::LoadReport report;
+    const Mesh loaded = io::load_mesh(path, {}, &report);
     REQUIRE(loaded.base_color_texture != nullptr);
     CHECK(loaded.base_color_texture->encoded == textured.base_color_texture->encoded);
+    CHECK(report.warnings.empty());
     // From memory the material library is not resolved.
     const std::vector<uint8_t> bytes = io::read_file(path);
     CHECK(io::load_mesh_memory(bytes.data(), bytes.size(), Format::Obj).base_color_texture == nullptr);
 
-    const std::string broken = test::scratch_path("missing_library.obj");
-    const std::string text = "mtllib nowhere.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl m\nf 1 2 3\n";
-    io::write_file(broken, reinterpret_cast<const uint8_t*>(text.data()), text.size());
-    std::string message;
-    CHECK(status_of([&] { io::load_mesh(broken); }, &message) == SMAP_ERROR_IO);
-    CHECK(message.find("nowhere.mtl") != std::string::npos);
+    // A missing library: the geometry loads as usual, with a warning naming the file and line.
+    const std::string geometry = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl m\nf 1/1 2/2 3/3\n";
+    const std::string missing_library = test::scratch_path("missing_library.obj");
+    const std::string text = "# exported\nmtllib nowhere.mtl\n" + geometry;
+    io::write_file(missing_library, reinterpret_cast<const uint8_t*>(text.data()), text.size());
+    const Mesh without = io::load_mesh(missing_library, {}, &report);
+    const Mesh plain = load_obj_text(geometry);
+    CHECK(without.positions == plain.positions);
+    CHECK(without.faces == plain.faces);
+    CHECK(without.uvs()->values == plain.uvs()->values);
+    CHECK(without.base_color_texture == nullptr);
+    REQUIRE(report.warnings.size() == 1);
+    CHECK(report.warnings[0].find("nowhere.mtl") != std::string::npos);
+    CHECK(report.warnings[0].find("line 2") != std::string::npos);
+    CHECK(io::load_report_lines(report) == std::vector<std::string>{"warning: " + report.warnings[0]});
+
+    // A library whose texture is missing: the same, one warning naming the texture.
+    const std::string library = "newmtl m\nmap_Kd absent.png\n";
+    io::write_file(test::scratch_path("absent_texture.mtl"), reinterpret_cast<const uint8_t*>(library.data()),
+                   library.size());
+    const std::string missing_texture = test::scratch_path("missing_texture.obj");
+    const std::string text2 = "mtllib absent_texture.mtl\n" + geometry;
+    io::write_file(missing_texture, reinterpret_cast<const uint8_t*>(text2.data()), text2.size());
+    const Mesh untextured = io::load_mesh(missing_texture, {}, &report);
+    CHECK(untextured.faces == plain.faces);
+    CHECK(untextured.base_color_texture == nullptr);
+    REQUIRE(report.warnings.size() == 1);
+    CHECK(report.warnings[0].find("absent.png") != std::string::npos);
+}
+
+TEST_CASE("obj_corpus_file_with_a_missing_material_library_loads_with_a_warning") {
+    const std::string path = test::source_path("../shared/meshes/beetle-missing-mtl.obj");
+    if (!std::ifstream(path)) {
+        MESSAGE("skipped: ../shared/meshes/beetle-missing-mtl.obj is absent");
+        return;
+    }
+    io::LoadReport report;
+    const Mesh mesh = io::load_mesh(path, {}, &report);
+    // Its statements, counted independently of the loader: one vertex per "v ", and a polygon of
+    // k corners ("f " and k words) gives k - 2 triangles.
+    std::ifstream in(path);
+    std::string line;
+    int vertices = 0, triangles = 0;
+    while (std::getline(in, line)) {
+        if (line.rfind("v ", 0) == 0) ++vertices;
+        if (line.rfind("f ", 0) != 0) continue;
+        std::istringstream words(line.substr(2));
+        std::string corner;
+        int corners = 0;
+        while (words >> corner) ++corners;
+        triangles += corners - 2;
+    }
+    MESSAGE("beetle-missing-mtl.obj: " << vertices << " vertices, " << triangles
+                                       << " triangles; warning: " << (report.warnings.empty() ? "" : report.warnings[0]));
+    CHECK(mesh.vertex_count() == vertices);
+    CHECK(mesh.face_count() == triangles);
+    REQUIRE(report.warnings.size() == 1);
+    CHECK(report.warnings[0].find("VWBugMesh002.mtl") != std::string::npos);
+    // (The geometry itself has edges with three faces, which validation reports as for any file.)
 }
 
 TEST_CASE("format_detection_by_extension_and_content") {

@@ -30,6 +30,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #ifndef SMAP_SOURCE_DIR
@@ -83,6 +85,27 @@ std::string distortion_quality(const conformal::DistortionSummary& d, const std:
     std::snprintf(text, sizeof text, "D' %.4f flips %d%s%s", d.mean_dilatation, d.flipped_count,
                   d.bijective ? "" : " NOT BIJECTIVE", extra.c_str());
     return text;
+}
+
+// Whether a map result type carries a refinement: the common subdivision of the input that the
+// map was drawn on where the input's own faces could not hold it bijectively.
+template <class Result, class = void>
+struct carries_refinement : std::false_type {};
+template <class Result>
+struct carries_refinement<Result, std::void_t<decltype(std::declval<Result>().refinement)>> : std::true_type {};
+
+// D' and flips of a conformal map's image, on the mesh it indexes.
+template <class Result, class Image>
+std::string map_quality(const Mesh& input, const Connectivity& connectivity, const Result& r,
+                        const std::vector<Image>& image, const std::string& extra = "") {
+    if constexpr (carries_refinement<Result>::value) {
+        if (r.refinement) {
+            const Mesh& refined = r.refinement->mesh;
+            return distortion_quality(conformal::measure_distortion(refined, Connectivity(refined), image).summary,
+                                      extra + " added " + std::to_string(refined.vertex_count() - input.vertex_count()));
+        }
+    }
+    return distortion_quality(conformal::measure_distortion(input, connectivity, image).summary, extra);
 }
 
 // The layout's triangles as a planar map of the cut disk.
@@ -146,18 +169,17 @@ int main(int argc, char** argv) {
     each("disk", "disk map", genus0_with(1), [](const CorpusMesh& m) {
         const Connectivity c(m.mesh);
         const conformal::DiskMapResult r = conformal::disk_map(m.mesh, c);
-        return distortion_quality(conformal::measure_distortion(m.mesh, c, r.uv).summary);
+        return map_quality(m.mesh, c, r, r.uv);
     });
     each("annulus", "annulus map", genus0_with(2), [](const CorpusMesh& m) {
         const Connectivity c(m.mesh);
         const conformal::AnnulusMapResult r = conformal::annulus_map(m.mesh, c);
-        return distortion_quality(conformal::measure_distortion(m.mesh, c, r.uv).summary);
+        return map_quality(m.mesh, c, r, r.uv);
     });
     each("sphere", "sphere map", genus0_with(0), [](const CorpusMesh& m) {
         const Connectivity c(m.mesh);
         const conformal::SphereMapResult r = conformal::sphere_map(m.mesh, c);
-        return distortion_quality(conformal::measure_distortion(m.mesh, c, r.positions).summary,
-                                  " " + r.method + (r.converged ? "" : " NOT CONVERGED"));
+        return map_quality(m.mesh, c, r, r.positions, " " + r.method + (r.converged ? "" : " NOT CONVERGED"));
     });
     each("uniformize", "uniformize", closed_higher_genus, [](const CorpusMesh& m) {
         const uniformization::Uniformization u = uniformization::uniformize(m.mesh);
@@ -166,7 +188,7 @@ int main(int argc, char** argv) {
                       u.loops.mesh.vertex_count() - m.mesh.vertex_count(), u.metric.converged ? "" : " NOT CONVERGED");
         return distortion_quality(layout_distortion(u.domain), extra);
     });
-    each("loops", "handle-tunnel loops", closed_higher_genus, [](const CorpusMesh& m) {
+    each("loops", "loops", closed_higher_genus, [](const CorpusMesh& m) {
         const topology::HandleTunnelLoops l = topology::handle_tunnel_loops(m.mesh);
         char text[160];
         std::snprintf(text, sizeof text, "genus %d: %zu handles %zu tunnels%s", l.genus, l.handles.size(),

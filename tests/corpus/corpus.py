@@ -4,7 +4,7 @@
     corpus.py info-jobs MESH_DIR          the info job of every mesh, one per line: "SEQ MESH info"
     corpus.py plan MESH_DIR WORK [--no-volmap]  the other jobs, from the info answers in WORK:
                                           "SEQ MESH OPERATION [OTHER]"
-    corpus.py volmap-input SRC.off TGT.off POINTS.xyz EXPECTED.xyz
+    corpus.py volmap-input SRC.off TGT.off POINTS.xyz EXPECTED.json
     corpus.py table MESH_DIR WORK         the table; exit status 1 if any row FAILs
 
 The expectations come from two places that do not depend on the code under test: the corpus
@@ -230,7 +230,6 @@ def job_id(mesh, operation):
 def plan(mesh_dir, work, volmap=True):
     expected = readme_table(mesh_dir)
     classes = {}  # (genus, boundaries) -> meshes of that topology, for the maps between two meshes
-    valid = []
     jobs = []
     for mesh in mesh_files(mesh_dir):
         info = info_of(work, mesh)
@@ -242,7 +241,6 @@ def plan(mesh_dir, work, volmap=True):
         genus, boundaries = info.get("genus"), info.get("boundary_loops")
         if genus is None or info.get("components") != 1:
             continue
-        valid.append(mesh)
         classes.setdefault((genus, boundaries), []).append(mesh)
         if genus == 0 and boundaries == 1:
             jobs.append((mesh, "param-disk"))

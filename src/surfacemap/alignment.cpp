@@ -2,11 +2,16 @@
 
 #include "core/error.h"
 #include "mesh/geometry.h"
+#include "surfacemap/sphere_locator.h"
+#include "surfacemap/surface_point.h"
 
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <numeric>
 #include <set>
 #include <string>
 
@@ -14,23 +19,47 @@ namespace smap::surfacemap {
 
 namespace {
 
-// Two eigenvalues closer than this fraction of the largest leave the axes undetermined.
+constexpr double kDegree = M_PI / 180.0;
+// Two eigenvalues closer than this fraction of the largest leave their axes undetermined.
 constexpr double kEigenGap = 0.05;
-// A normalized third moment below this does not decide an axis's sign.
-constexpr double kSkewThreshold = 0.02;
+// Turns about a degenerate axis: steps below a quarter turn (the 24 axis candidates hold those).
+constexpr double kTurnStep = 15.0 * kDegree;
+// Rotations spread over SO(3) for surfaces whose axes are all undetermined.
+constexpr int kDenseRotations = 1000;
+// Sample vertices per surface for scoring all candidates, and for refining the best.
+constexpr int kCoarseSamples = 192;
+constexpr int kFineSamples = 512;
+// Candidates refined (besides the pose-keeping one), chosen at least this far apart; a
+// candidate is refined only while its coarse distance is within kRefineWindow of the best.
+constexpr int kRefinedCandidates = 2;
+constexpr double kDistinctAngle = 30.0 * kDegree;
+constexpr double kRefineWindow = 0.05;
+// Pattern search: first and last step, and a cap on distance evaluations per candidate.
+constexpr double kFirstStep = 8.0 * kDegree;
+constexpr double kLastStep = 0.01 * kDegree;
+constexpr int kMaxEvaluations = 300;
+// The pose-keeping candidate wins when its distance exceeds the best by less than this fraction
+// (where the distance cannot tell the candidates apart, as for a sphere, the candidates differ
+// by the discretization's noise, a fraction of a percent).
+constexpr double kPoseTie = 0.05;
+
+enum class AxesKind { Distinct, OneDegeneratePair, AllEqual };
+
+const char* axes_name(AxesKind kind) {
+    switch (kind) {
+        case AxesKind::Distinct: return "distinct";
+        case AxesKind::OneDegeneratePair: return "one degenerate pair";
+        case AxesKind::AllEqual: return "all equal";
+    }
+    return "";
+}
 
 struct PrincipalAxes {
     Eigen::Matrix3d axes;  // columns, by decreasing eigenvalue
     Vec3 eigenvalues;
-    Vec3 skew;             // third moment along each axis / eigenvalue^1.5
-    bool distinct = false;
+    AxesKind kind = AxesKind::Distinct;
+    int distinct_axis = -1;  // for OneDegeneratePair: the column that is well defined
 };
-
-// Complete homogeneous symmetric polynomial of degree 3: integrating a linear function t over a
-// triangle of area A gives integral t^3 = A / 10 * h3(t0, t1, t2).
-double h3(double a, double b, double c) {
-    return a * a * a + b * b * b + c * c * c + a * a * (b + c) + b * b * (a + c) + c * c * (a + b) + a * b * c;
-}
 
 PrincipalAxes principal_axes(const Mesh& mesh) {
     const std::vector<double> areas = face_areas(mesh);
@@ -62,18 +91,14 @@ PrincipalAxes principal_axes(const Mesh& mesh) {
         p.eigenvalues[k] = eigen.eigenvalues()[2 - k];
         p.axes.col(k) = eigen.eigenvectors().col(2 - k);
     }
+    if (p.axes.determinant() < 0.0) p.axes.col(2) *= -1.0;
     const double l0 = std::max(p.eigenvalues[0], 1e-300);
-    p.distinct = p.eigenvalues[0] - p.eigenvalues[1] > kEigenGap * l0 && p.eigenvalues[1] - p.eigenvalues[2] > kEigenGap * l0;
-    for (int k = 0; k < 3; ++k) {
-        const Vec3 axis = p.axes.col(k);
-        double moment = 0.0;
-        for (size_t f = 0; f < mesh.faces.size(); ++f) {
-            const Face& t = mesh.faces[f];
-            moment += areas[f] / 10.0 *
-                      h3(axis.dot(mesh.positions[size_t(t[0])] - centroid), axis.dot(mesh.positions[size_t(t[1])] - centroid),
-                         axis.dot(mesh.positions[size_t(t[2])] - centroid));
-        }
-        p.skew[k] = moment / total / std::pow(std::max(p.eigenvalues[k], 1e-300), 1.5);
+    const bool upper_equal = p.eigenvalues[0] - p.eigenvalues[1] < kEigenGap * l0;
+    const bool lower_equal = p.eigenvalues[1] - p.eigenvalues[2] < kEigenGap * l0;
+    if (upper_equal && lower_equal) p.kind = AxesKind::AllEqual;
+    else if (upper_equal || lower_equal) {
+        p.kind = AxesKind::OneDegeneratePair;
+        p.distinct_axis = upper_equal ? 2 : 0;
     }
     return p;
 }
@@ -103,6 +128,14 @@ Eigen::Matrix3d sphere_frame(const Mesh& mesh, const std::vector<Vec3>& sphere) 
     return U * svd.matrixV().transpose();
 }
 
+// Nearest rotation (orthogonal polar factor): undoes the drift of long products of rotations.
+Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& m) {
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d U = svd.matrixU();
+    if ((U * svd.matrixV().transpose()).determinant() < 0.0) U.col(2) *= -1.0;
+    return U * svd.matrixV().transpose();
+}
+
 Vec3 rotate(const Vec3& x, const Vec3& axis, double angle) {
     const double c = std::cos(angle), s = std::sin(angle);
     return x * c + axis.cross(x) * s + axis * (axis.dot(x) * (1.0 - c));
@@ -110,40 +143,338 @@ Vec3 rotate(const Vec3& x, const Vec3& axis, double angle) {
 
 double angle_between(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 
+double rotation_angle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+    const double c = 0.5 * ((a * b.transpose()).trace() - 1.0);
+    return std::acos(std::clamp(c, -1.0, 1.0));
+}
+
+// The canonical order of a pair (vertex count, face count, then coordinates and faces), so the
+// search runs the same way whichever surface is the source.
+bool precedes(const Mesh& a, const Mesh& b) {
+    if (a.vertex_count() != b.vertex_count()) return a.vertex_count() < b.vertex_count();
+    if (a.face_count() != b.face_count()) return a.face_count() < b.face_count();
+    for (size_t v = 0; v < a.positions.size(); ++v)
+        for (int k = 0; k < 3; ++k)
+            if (a.positions[v][k] != b.positions[v][k]) return a.positions[v][k] < b.positions[v][k];
+    for (size_t f = 0; f < a.faces.size(); ++f)
+        if (a.faces[f] != b.faces[f]) return a.faces[f] < b.faces[f];
+    return false;
+}
+
+// An area-weighted sample of vertices: `count` indices visited with a stride near the golden
+// ratio of the vertex count (coprime with it, so all distinct and spread over the vertex order),
+// weights proportional to the vertex areas, summing to 1.
+struct VertexSample {
+    std::vector<int> vertices;
+    std::vector<double> weights;
+};
+
+VertexSample sample_vertices(const std::vector<double>& areas, int count) {
+    const size_t n = areas.size();
+    VertexSample s;
+    if (size_t(count) >= n) {
+        s.vertices.resize(n);
+        std::iota(s.vertices.begin(), s.vertices.end(), 0);
+    } else {
+        size_t stride = std::max<size_t>(1, size_t(0.6180339887498949 * double(n)));
+        while (std::gcd(stride, n) != 1) ++stride;
+        for (size_t i = 0; i < size_t(count); ++i) s.vertices.push_back(int((i * stride) % n));
+    }
+    double total = 0.0;
+    for (int v : s.vertices) total += areas[size_t(v)];
+    for (int v : s.vertices) s.weights.push_back(total > 0.0 ? areas[size_t(v)] / total : 1.0 / double(s.vertices.size()));
+    return s;
+}
+
+// Residual of the best similarity b ~ s Q a + t (Q a rotation), both point sets centred and
+// scaled to unit weighted RMS radius first: in [0, 1], 0 when b is a similar copy of a.
+double similarity_residual(const std::vector<Vec3>& a, const std::vector<Vec3>& b, const std::vector<double>& w) {
+    Vec3 ca = Vec3::Zero(), cb = Vec3::Zero();
+    for (size_t i = 0; i < a.size(); ++i) {
+        ca += w[i] * a[i];
+        cb += w[i] * b[i];
+    }
+    double ra = 0.0, rb = 0.0;
+    for (size_t i = 0; i < a.size(); ++i) {
+        ra += w[i] * (a[i] - ca).squaredNorm();
+        rb += w[i] * (b[i] - cb).squaredNorm();
+    }
+    if (!(ra > 0.0) || !(rb > 0.0)) return 1.0;
+    ra = std::sqrt(ra);
+    rb = std::sqrt(rb);
+    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    for (size_t i = 0; i < a.size(); ++i) M += w[i] * ((b[i] - cb) / rb) * ((a[i] - ca) / ra).transpose();
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+    if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0) D(2, 2) = -1.0;
+    const Eigen::Matrix3d Q = svd.matrixU() * D * svd.matrixV().transpose();
+    const double scale = svd.singularValues().dot(D.diagonal());
+    double residual = 0.0;
+    for (size_t i = 0; i < a.size(); ++i)
+        residual += w[i] * ((b[i] - cb) / rb - scale * (Q * ((a[i] - ca) / ra))).squaredNorm();
+    return std::min(residual, 1.0);
+}
+
+// One surface as the distance sees it: mesh, sphere map, locator on it, vertex areas.
+struct ScoredSurface {
+    const Mesh& mesh;
+    const std::vector<Vec3>& sphere;
+    SphereLocator locator;
+    std::vector<double> areas;
+
+    ScoredSurface(const Mesh& m, const std::vector<Vec3>& s) : mesh(m), sphere(s), locator(s, m.faces), areas(vertex_areas(m)) {}
+};
+
+// The shape distance d(R) on fixed vertex samples of both surfaces.
+class ShapeDistance {
+public:
+    ShapeDistance(const ScoredSurface& a, const ScoredSurface& b, int samples)
+        : a_(a), b_(b), a_sample_(sample_vertices(a.areas, samples)), b_sample_(sample_vertices(b.areas, samples)) {}
+
+    double operator()(const Eigen::Matrix3d& rotation) const {
+        const double forward = one_way(a_, a_sample_, b_, rotation);
+        const double backward = one_way(b_, b_sample_, a_, rotation.transpose());
+        return std::sqrt(0.5 * (forward + backward));
+    }
+
+private:
+    // Residual of the sampled points of `from` against their images on `to`.
+    static double one_way(const ScoredSurface& from, const VertexSample& sample, const ScoredSurface& to,
+                          const Eigen::Matrix3d& rotation) {
+        std::vector<Vec3> points(sample.vertices.size()), images(sample.vertices.size());
+        for (size_t i = 0; i < sample.vertices.size(); ++i) {
+            const size_t v = size_t(sample.vertices[i]);
+            points[i] = from.mesh.positions[v];
+            images[i] = position_of(to.mesh, to.locator.locate((rotation * from.sphere[v]).normalized()).point);
+        }
+        return similarity_residual(points, images, sample.weights);
+    }
+
+    const ScoredSurface& a_;
+    const ScoredSurface& b_;
+    VertexSample a_sample_, b_sample_;
+};
+
+struct Candidate {
+    Eigen::Matrix3d rotation;  // of the sphere: R = Q2^T W Q1
+    std::string label;
+    double score = 0.0;
+};
+
+// The 24 proper signed permutation matrices: G(i, k) = +-1 takes axis k to axis i.
+std::vector<Eigen::Matrix3d> signed_permutations() {
+    std::vector<Eigen::Matrix3d> out;
+    std::array<int, 3> order = {0, 1, 2};
+    do {
+        for (int signs = 0; signs < 8; ++signs) {
+            Eigen::Matrix3d G = Eigen::Matrix3d::Zero();
+            for (int k = 0; k < 3; ++k) G(order[size_t(k)], k) = (signs >> k) & 1 ? -1.0 : 1.0;
+            if (G.determinant() > 0.0) out.push_back(G);
+        }
+    } while (std::next_permutation(order.begin(), order.end()));
+    return out;
+}
+
+// "principal axes 0->+1 1->-0 2->+2": where each source axis goes (G as seen from the source).
+std::string permutation_label(const Eigen::Matrix3d& G) {
+    std::string label = "principal axes";
+    for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < 3; ++i)
+            if (G(i, k) != 0.0) {
+                char text[16];
+                std::snprintf(text, sizeof text, " %d->%c%d", k, G(i, k) > 0.0 ? '+' : '-', i);
+                label += text;
+            }
+    return label;
+}
+
+// Rotations spread evenly over SO(3): the super-Fibonacci spiral of unit quaternions (Alexa,
+// CVPR 2022).
+std::vector<Eigen::Matrix3d> spread_rotations(int count) {
+    const double phi = std::sqrt(2.0), psi = 1.533751168755204288118041;
+    std::vector<Eigen::Matrix3d> out;
+    for (int i = 0; i < count; ++i) {
+        const double s = double(i) + 0.5;
+        const double r = std::sqrt(s / double(count)), big = std::sqrt(1.0 - s / double(count));
+        const double alpha = 2.0 * M_PI * s / phi, beta = 2.0 * M_PI * s / psi;
+        const Eigen::Quaterniond q(big * std::cos(beta), r * std::sin(alpha), r * std::cos(alpha), big * std::sin(beta));
+        out.push_back(q.normalized().toRotationMatrix());
+    }
+    return out;
+}
+
+struct Refined {
+    Eigen::Matrix3d rotation;
+    double score;
+};
+
+// Pattern search over small rotations about the coordinate axes, halving the step when no
+// move lowers the distance.
+Refined refine(const ShapeDistance& distance, const Eigen::Matrix3d& start) {
+    Refined r{start, distance(start)};
+    double step = kFirstStep;
+    int evaluations = 1;
+    while (step >= kLastStep && evaluations < kMaxEvaluations) {
+        bool moved = false;
+        for (int k = 0; k < 3; ++k)
+            for (double sign : {1.0, -1.0}) {
+                const Eigen::Matrix3d trial =
+                    Eigen::AngleAxisd(sign * step, Vec3::Unit(k)).toRotationMatrix() * r.rotation;
+                const double score = distance(trial);
+                ++evaluations;
+                if (score < r.score) {
+                    r = Refined{trial, score};
+                    moved = true;
+                }
+            }
+        if (!moved) step *= 0.5;
+    }
+    r.rotation = nearest_rotation(r.rotation);
+    return r;
+}
+
+// The search on the pair in canonical order. `swapped`: the pair is (target, source), so labels
+// are written from the real source's side (the permutations transposed).
+Eigen::Matrix3d search_rotation(const Mesh& first, const std::vector<Vec3>& first_sphere, const Mesh& second,
+                                const std::vector<Vec3>& second_sphere, bool swapped, AlignmentChoice& choice,
+                                bool& principal_axes_used) {
+    const Eigen::Matrix3d Q1 = sphere_frame(first, first_sphere);
+    const Eigen::Matrix3d Q2 = sphere_frame(second, second_sphere);
+    const PrincipalAxes p1 = principal_axes(first);
+    const PrincipalAxes p2 = principal_axes(second);
+    choice.source_axes = axes_name(swapped ? p2.kind : p1.kind);
+    choice.target_axes = axes_name(swapped ? p1.kind : p2.kind);
+    principal_axes_used = p1.kind == AxesKind::Distinct && p2.kind == AxesKind::Distinct;
+    auto sphere_rotation = [&](const Eigen::Matrix3d& W) { return nearest_rotation(Q2.transpose() * W * Q1); };
+
+    std::vector<Candidate> candidates;
+    candidates.push_back(Candidate{sphere_rotation(Eigen::Matrix3d::Identity()), "poses kept"});
+    const std::vector<Eigen::Matrix3d> permutations = signed_permutations();
+    for (const Eigen::Matrix3d& G : permutations)
+        candidates.push_back(Candidate{sphere_rotation(p2.axes * G * p1.axes.transpose()),
+                                       permutation_label(swapped ? Eigen::Matrix3d(G.transpose()) : G)});
+    const bool first_pair = p1.kind == AxesKind::OneDegeneratePair, second_pair = p2.kind == AxesKind::OneDegeneratePair;
+    const bool dense = p1.kind == AxesKind::AllEqual || p2.kind == AxesKind::AllEqual || (first_pair && second_pair);
+    if (!dense && (first_pair || second_pair)) {
+        const PrincipalAxes& p = first_pair ? p1 : p2;
+        const Vec3 axis = p.axes.col(p.distinct_axis);
+        const bool source_side = first_pair != swapped;
+        for (size_t g = 0; g < permutations.size(); ++g)
+            for (double angle = kTurnStep; angle < 0.5 * M_PI - 1e-9; angle += kTurnStep) {
+                const Eigen::Matrix3d turn = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+                const Eigen::Matrix3d W = p2.axes * permutations[g] * p1.axes.transpose();
+                char text[96];
+                std::snprintf(text, sizeof text, ", turned %.0f deg about the %s's axis %d", angle / kDegree,
+                              source_side ? "source" : "target", p.distinct_axis);
+                candidates.push_back(Candidate{sphere_rotation(first_pair ? Eigen::Matrix3d(W * turn) : Eigen::Matrix3d(turn * W)),
+                                               candidates[g + 1].label + text});
+            }
+    }
+    if (dense) {
+        const std::vector<Eigen::Matrix3d> spread = spread_rotations(kDenseRotations);
+        for (size_t i = 0; i < spread.size(); ++i)
+            candidates.push_back(Candidate{sphere_rotation(spread[i]), "spread rotation " + std::to_string(i) + " of " +
+                                                                           std::to_string(kDenseRotations)});
+    }
+
+    const ScoredSurface a(first, first_sphere), b(second, second_sphere);
+    const ShapeDistance coarse(a, b, kCoarseSamples);
+    for (Candidate& c : candidates) c.score = coarse(c.rotation);
+    choice.candidates = int(candidates.size());
+
+    std::vector<size_t> order(candidates.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](size_t i, size_t j) { return candidates[i].score < candidates[j].score; });
+    // The pose-keeping candidate is refined too when it is within reach of the best.
+    const double best_coarse = candidates[order[0]].score;
+    std::vector<size_t> starts;
+    if (candidates[0].score <= best_coarse + kRefineWindow) starts.push_back(0);
+    int picked = 0;
+    for (size_t i : order) {
+        if (picked == kRefinedCandidates || candidates[i].score > best_coarse + kRefineWindow) break;
+        bool far = true;
+        for (size_t s : starts)
+            if (s != i && rotation_angle(candidates[i].rotation, candidates[s].rotation) < kDistinctAngle) far = false;
+        if (!far) continue;
+        ++picked;
+        if (i != 0 || starts.empty() || starts[0] != 0) starts.push_back(i);
+    }
+
+    const ShapeDistance fine(a, b, kFineSamples);
+    std::vector<Refined> refined;
+    for (size_t s : starts) refined.push_back(refine(fine, candidates[s].rotation));
+    size_t best = 0;
+    for (size_t k = 1; k < refined.size(); ++k)
+        if (refined[k].score < refined[best].score) best = k;
+    // The poses as they are, unrefined, when the distance cannot tell them from the best (the
+    // refinement would only drift along the distance's flat directions).
+    const double pose_score = fine(candidates[0].rotation);
+    Eigen::Matrix3d chosen = refined[best].rotation;
+    choice.candidate = candidates[starts[best]].label;
+    choice.score = refined[best].score;
+    choice.pose_kept = starts[best] == 0;
+    choice.refinement_degrees = rotation_angle(chosen, candidates[starts[best]].rotation) / kDegree;
+    if (pose_score <= refined[best].score * (1.0 + kPoseTie)) {
+        chosen = candidates[0].rotation;
+        choice.candidate = candidates[0].label;
+        choice.score = pose_score;
+        choice.pose_kept = true;
+        choice.refinement_degrees = 0.0;
+    }
+
+    // Runner-up: the best alternative at least kDistinctAngle from the choice, refined if it was
+    // refined, else the best such candidate scored on the fine sample.
+    choice.runner_up_score = INFINITY;
+    for (size_t k = 0; k < refined.size(); ++k)
+        if (rotation_angle(refined[k].rotation, chosen) >= kDistinctAngle && refined[k].score < choice.runner_up_score) {
+            choice.runner_up_score = refined[k].score;
+            choice.runner_up = candidates[starts[k]].label + " (refined)";
+        }
+    for (size_t i : order)
+        if (rotation_angle(candidates[i].rotation, chosen) >= kDistinctAngle) {
+            if (std::find(starts.begin(), starts.end(), i) == starts.end()) {
+                const double score = fine(candidates[i].rotation);
+                if (score < choice.runner_up_score) {
+                    choice.runner_up_score = score;
+                    choice.runner_up = candidates[i].label;
+                }
+            }
+            break;
+        }
+    if (!std::isfinite(choice.runner_up_score)) choice.runner_up_score = NAN;
+    return chosen;
+}
+
 }  // namespace
 
+double shape_distance(const Mesh& source, const std::vector<Vec3>& source_sphere, const Mesh& target,
+                      const std::vector<Vec3>& target_sphere, const Eigen::Matrix3d& rotation, int samples) {
+    if (source_sphere.size() != source.positions.size() || target_sphere.size() != target.positions.size())
+        fail(SMAP_ERROR_SIZE_MISMATCH, "shape distance: a sphere map does not have one position per vertex");
+    if (samples < 1) fail(SMAP_ERROR_INVALID_ARGUMENT, "shape distance: samples must be at least 1");
+    const ScoredSurface a(source, source_sphere), b(target, target_sphere);
+    return ShapeDistance(a, b, samples)(rotation);
+}
+
 Eigen::Matrix3d default_alignment_rotation(const Mesh& source, const std::vector<Vec3>& source_sphere, const Mesh& target,
-                                           const std::vector<Vec3>& target_sphere, bool* principal_axes_used) {
-    const Eigen::Matrix3d Q1 = sphere_frame(source, source_sphere);
-    const Eigen::Matrix3d Q2 = sphere_frame(target, target_sphere);
-    const PrincipalAxes p1 = principal_axes(source);
-    const PrincipalAxes p2 = principal_axes(target);
-    Eigen::Matrix3d W = Eigen::Matrix3d::Identity();
-    const bool use_axes = p1.distinct && p2.distinct;
-    if (use_axes) {
-        double best = -1e300;
-        for (int signs = 0; signs < 8; ++signs) {
-            Eigen::Matrix3d D = Eigen::Matrix3d::Zero();
-            for (int k = 0; k < 3; ++k) D(k, k) = (signs >> k) & 1 ? -1.0 : 1.0;
-            const Eigen::Matrix3d candidate = p2.axes * D * p1.axes.transpose();
-            if (candidate.determinant() < 0.0) continue;
-            // Agreement with the third-moment signs dominates; the trace (closeness to the
-            // identity) decides what the moments leave open.
-            double score = candidate.trace();
-            for (int k = 0; k < 3; ++k) {
-                const double weight = std::min(std::abs(p1.skew[k]), std::abs(p2.skew[k]));
-                if (weight < kSkewThreshold) continue;
-                const double wanted = (p1.skew[k] > 0.0) == (p2.skew[k] > 0.0) ? 1.0 : -1.0;
-                if (D(k, k) == wanted) score += 100.0 * weight;
-            }
-            if (score > best) {
-                best = score;
-                W = candidate;
-            }
-        }
-    }
-    if (principal_axes_used) *principal_axes_used = use_axes;
-    return Q2.transpose() * W * Q1;
+                                           const std::vector<Vec3>& target_sphere, AlignmentChoice* choice,
+                                           bool* principal_axes_used) {
+    AlignmentChoice c;
+    bool used = false;
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    if (!precedes(source, target) && !precedes(target, source) && source_sphere == target_sphere) {
+        // One surface with one sphere map: the identity, exactly (a search would land on it up
+        // to rounding, which the sphere map's area distortion can amplify far beyond rounding).
+        c.candidate = "same surface";
+        c.pose_kept = true;
+        c.source_axes = c.target_axes = "not computed";
+    } else if (precedes(target, source))
+        R = search_rotation(target, target_sphere, source, source_sphere, true, c, used).transpose();
+    else
+        R = search_rotation(source, source_sphere, target, target_sphere, false, c, used);
+    if (choice) *choice = c;
+    if (principal_axes_used) *principal_axes_used = used;
+    return R;
 }
 
 int warp_to_targets(std::vector<Vec3>& points, const std::vector<int>& moving, const std::vector<Vec3>& targets) {
@@ -227,8 +558,10 @@ Alignment align_sphere_maps(const Mesh& source, std::vector<Vec3> source_sphere,
         for (Vec3& s : source_sphere) s = fit.transform.apply(s);
         result.method = "moebius-landmarks";
     } else {
-        result.rotation = default_alignment_rotation(source, source_sphere, target, target_sphere, &result.principal_axes_used);
-        for (Vec3& s : source_sphere) s = (result.rotation * s).normalized();
+        result.rotation = default_alignment_rotation(source, source_sphere, target, target_sphere, &result.choice,
+                                                     &result.principal_axes_used);
+        if (result.rotation != Eigen::Matrix3d::Identity())
+            for (Vec3& s : source_sphere) s = (result.rotation * s).normalized();
         result.method = landmarks.empty() ? "principal-axes" : "landmark-warp";
     }
     if (!landmarks.empty()) {

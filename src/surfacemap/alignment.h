@@ -10,17 +10,55 @@
 //    by a warp of the sphere: a composition of compactly supported twists, each one a
 //    diffeomorphism (its step is at most half its support radius, where the bump's slope keeps
 //    the Jacobian positive) and with pairwise disjoint supports, so the aligned sphere map stays
-//    a bijection and every landmark pair lands on the same point.
-//  - Default, without landmarks: centring plus principal axes. Each sphere map's rotation is
-//    first undone (the orthogonal polar factor of the area-weighted linear fit x ~ c + C s of the
-//    surface over its sphere map turns sphere directions into directions of the surface's own
-//    frame), then the source frame is turned onto the target frame by the rotation W between
-//    the surfaces' principal axes (eigenvectors of the area covariance, matched by rank, each
-//    axis's sign given by the sign of the third moment along it; axes along which a surface is
-//    symmetric take the sign that keeps W closest to the identity). When either surface has no
-//    well-defined principal axes (two eigenvalues within 5% of the largest: a sphere, a surface
-//    of revolution), W is the identity: the inputs' own poses are kept, which is what a pair of
-//    models authored in the same pose needs.
+//    a bijection and every landmark pair lands on the same point. Landmarks decide: the shape
+//    distance below plays no part once three pairs are given.
+//
+//  - Default, without landmarks: the rotation R of the sphere that minimizes a shape distance,
+//    searched among candidates built from the surfaces' principal axes and then refined.
+//
+//    Shape distance d(R): the map sends source point x to the target point y(x) whose sphere
+//    position is R times x's. Over an area-weighted sample of source vertices, both point sets
+//    are centred and scaled to unit RMS radius, and the best similarity (rotation and scale,
+//    Procrustes) is fitted from the source points to their images; the residual is the share of
+//    the images' spread that no similarity explains. The same is done from a sample of target
+//    vertices through the inverse, and d is the root of the mean of the two residuals: 0 for a
+//    map between congruent surfaces that is the congruence (a mesh onto a rotated, scaled,
+//    re-triangulated copy of itself), about the relative RMS misfit otherwise. It ignores the
+//    surfaces' poses (a model and its rotated copy score alike), so it picks the correspondence,
+//    not the pose.
+//
+//    Candidates, as rotations W between the surfaces' frames turned into sphere rotations
+//    R = Q2^T W Q1 (Q: the orthogonal polar factor of the area-weighted linear fit x ~ c + C s of
+//    a surface over its sphere map, which turns sphere directions into the surface's frame):
+//      * "poses kept": W = I (the surfaces as they are authored);
+//      * the 24 rotations taking the source's principal axes (eigenvectors of the area
+//        covariance) onto the target's in any order and with any signs: which axis goes where
+//        is decided by the distance, not by the eigenvalues' order, so near-equal moments and
+//        near-symmetric shapes (whose third moments do not fix the signs) cost nothing;
+//      * where a surface's axes are degenerate (two eigenvalues within 5% of the largest: an
+//        axis of near-revolution), those 24 turned about the surface's distinct axis in steps of
+//        15 degrees (the 24 already hold the quarter turns);
+//      * where all three of a surface's eigenvalues are within 5% (a sphere, a cube, a bumpy
+//        ball), or both surfaces have a degenerate pair, 1000 rotations spread evenly over all of
+//        SO(3) (a super-Fibonacci sample, spacing about 15 degrees) as well.
+//    All candidates are scored on 192 sample vertices per surface; the two best that are at
+//    least 30 degrees apart and the pose-keeping one, each if its distance is within 0.05 of the
+//    best, are refined on 512 samples per surface by a pattern search over small rotations
+//    (from 8 degrees down to 0.01, at most 300 evaluations). The lowest refined
+//    distance wins, except that the pose-keeping rotation itself (unrefined) is kept when its
+//    distance is within 5% of the best (shapes that the distance cannot tell apart, such as a sphere onto
+//    any surface, keep their poses, as a pair of models authored in the same pose needs).
+//    The runner-up is the best other candidate at least 30 degrees from the choice: when its
+//    distance is close to the winner's, the surfaces are (near-)symmetric and the choice was
+//    close; both are reported (AlignmentChoice).
+//
+//    A surface mapped onto itself (equal vertices, faces and sphere maps) is aligned by the
+//    identity without a search (candidate "same surface", distance 0).
+//
+//    The search is symmetric: the pair is always searched in one canonical order (by vertex
+//    count, face count, then coordinates) and the other order gets the inverse rotation, so the
+//    map built from target to source is exactly the inverse of the map from source to target,
+//    and a mesh mapped onto itself keeps the identity (up to rounding).
 #pragma once
 
 #include "mesh/mesh.h"
@@ -28,6 +66,7 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -38,22 +77,40 @@ struct Landmark {
     int target_vertex = -1;
 };
 
+// How the default alignment chose its rotation: the report's evidence.
+struct AlignmentChoice {
+    std::string candidate;           // e.g. "principal axes 0->+1 1->-0 2->+2, turned 30 deg"
+    double score = 0.0;              // shape distance d of the chosen rotation (after refinement)
+    std::string runner_up;           // best candidate at least 30 degrees from the choice
+    double runner_up_score = NAN;    // its distance (refined when it was among the refined)
+    double refinement_degrees = 0.0; // how far the refinement turned the chosen candidate
+    bool pose_kept = false;          // the pose-keeping candidate won (or tied within 5%)
+    int candidates = 0;              // how many were scored
+    std::string source_axes;         // "distinct", "one degenerate pair", "all equal" (or "not computed")
+    std::string target_axes;
+};
+
 struct Alignment {
     std::vector<Vec3> source_sphere;  // the source's sphere map, aligned to the target's
     std::string method;               // "principal-axes", "moebius-landmarks", "landmark-warp"
     Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // default alignment (else identity)
-    bool principal_axes_used = false;  // false: a surface had no distinct axes, poses kept
+    bool principal_axes_used = false;  // both surfaces had distinct principal axes
+    AlignmentChoice choice;            // default alignment (else empty)
     Moebius moebius;                   // landmark alignment (else identity)
     double landmark_rms_residual = 0.0;  // chordal, after the Moebius fit, before the warp
     double landmark_max_residual = 0.0;
     int warp_steps = 0;
 };
 
-// Rotation R so that R * source_sphere lines up with target_sphere (default alignment above).
-// *principal_axes_used tells whether the principal axes decided W.
+// Shape distance d(R) described above, on `samples` vertices per surface (all when fewer).
+double shape_distance(const Mesh& source, const std::vector<Vec3>& source_sphere, const Mesh& target,
+                      const std::vector<Vec3>& target_sphere, const Eigen::Matrix3d& rotation, int samples = 1024);
+
+// Rotation R so that R * source_sphere lines up with target_sphere (default alignment above);
+// *choice (optional) says how it was chosen.
 Eigen::Matrix3d default_alignment_rotation(const Mesh& source, const std::vector<Vec3>& source_sphere,
                                            const Mesh& target, const std::vector<Vec3>& target_sphere,
-                                           bool* principal_axes_used = nullptr);
+                                           AlignmentChoice* choice = nullptr, bool* principal_axes_used = nullptr);
 
 // Moves points[moving[i]] onto targets[i] exactly, warping all points by the diffeomorphism
 // described above; returns the number of steps. Throws SMAP_ERROR_NOT_CONVERGED if landmark

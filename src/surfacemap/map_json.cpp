@@ -100,6 +100,18 @@ nlohmann::ordered_json genus0_json(const Alignment& a, const Genus0Stats& stats,
         nlohmann::ordered_json rotation = nlohmann::ordered_json::array();
         for (int i = 0; i < 3; ++i) rotation.push_back({a.rotation(i, 0), a.rotation(i, 1), a.rotation(i, 2)});
         alignment["rotation"] = rotation;
+        // How the rotation was chosen (alignment.h): the winning candidate, its shape distance,
+        // and the best alternative at least 30 degrees away (close scores: a near-symmetric pair).
+        const AlignmentChoice& c = a.choice;
+        alignment["candidate"] = c.candidate;
+        alignment["shape_distance"] = number(c.score);
+        alignment["runner_up"] = c.runner_up;
+        alignment["runner_up_shape_distance"] = number(c.runner_up_score);
+        alignment["candidates"] = c.candidates;
+        alignment["refinement_degrees"] = number(c.refinement_degrees);
+        alignment["pose_kept"] = c.pose_kept;
+        alignment["source_axes"] = c.source_axes;
+        alignment["target_axes"] = c.target_axes;
     } else {
         alignment["landmark_rms_residual"] = number(a.landmark_rms_residual);
         alignment["landmark_max_residual"] = number(a.landmark_max_residual);

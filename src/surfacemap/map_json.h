@@ -43,7 +43,10 @@ MapTables parse_map_tables(const nlohmann::json& document);
 
 // The report sections shared by the CLI and the C ABI (non-finite numbers become null).
 nlohmann::ordered_json quality_json(const MapQuality& quality);
-// {"alignment": {...}, "sphere_maps": {"source": {...}, "target": {...}}}
+// {"alignment": {...}, "sphere_maps": {"source": {...}, "target": {...}}}; without landmarks the
+// alignment has the rotation and how it was chosen (AlignmentChoice: "candidate",
+// "shape_distance", "runner_up", "runner_up_shape_distance" (null when there was no search),
+// "candidates", "refinement_degrees", "pose_kept", "source_axes", "target_axes").
 nlohmann::ordered_json genus0_json(const Alignment& alignment, const Genus0Stats& stats, size_t landmark_count);
 
 // The tables of a map.

@@ -187,6 +187,9 @@ TEST_CASE("vertex_values_and_labels_transfer_by_interpolation_at_the_preimages")
     const auto source = shared(make_icosphere(1.0, 3));
     const auto target = shared(make_ellipsoid(1.4, 1.0, 0.8, 24));
     const Genus0Map g = map_genus0(source, target);
+    const surfacemap::AlignmentChoice& c = g.alignment.choice;
+    MESSAGE("alignment: '" << c.candidate << "' d " << c.score << ", runner-up '" << c.runner_up << "' d "
+                           << c.runner_up_score << ", pose kept " << c.pose_kept);
     // A linear function is reproduced exactly by linear interpolation: the value transferred to
     // each target vertex is the function at its preimage point.
     Channel height{"height", 1, {}};

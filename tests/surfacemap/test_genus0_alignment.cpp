@@ -1,0 +1,226 @@
+// The default alignment of genus-0 maps (issue 11): a surface mapped onto a rotated, scaled and
+// re-triangulated copy of itself is the identity, also for near-symmetric shapes whose principal
+// axes are degenerate, and round trips through two independently built maps come back.
+//
+// Identity is measured against the known congruence: the image of each source vertex, carried
+// back by the inverse of the rotation and scale, against the vertex itself, as a fraction of
+// the source's bounding-box diagonal. Re-triangulated copies are a different resolution of the
+// same generated shape, or (for the real meshes of ../shared/meshes) the input with every
+// triangle split into four at its edge midpoints, so both describe the same surface exactly
+// and what remains is the sphere maps' discretization error.
+#include <doctest.h>
+
+#include "test_support.h"
+
+#include "apps/sample_models.h"
+#include "io/io.h"
+#include "mesh/geometry.h"
+#include "mesh/validation.h"
+#include "conformal/sphere_map.h"
+#include "mesh/connectivity.h"
+#include "surfacemap/alignment.h"
+#include "surfacemap/genus0_map.h"
+#include "surfacemap/map_json.h"
+#include "surfacemap/map_quality.h"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <random>
+
+using namespace smap;
+using namespace smap::surfacemap;
+
+namespace {
+
+std::shared_ptr<const Mesh> shared(Mesh m) { return std::make_shared<const Mesh>(std::move(m)); }
+
+Eigen::Matrix3d random_rotation(unsigned seed) {
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> normal;
+    const Eigen::Quaterniond q(normal(rng), normal(rng), normal(rng), normal(rng));
+    return q.normalized().toRotationMatrix();
+}
+
+// The mesh moved by x -> scale * rotation * x.
+Mesh moved(Mesh mesh, const Eigen::Matrix3d& rotation, double scale) {
+    for (Vec3& p : mesh.positions) p = scale * (rotation * p);
+    return mesh;
+}
+
+// Every triangle split into four at its edge midpoints (the same surface, the input's vertices
+// first and in order).
+Mesh midpoint_subdivision(const Mesh& mesh) {
+    Mesh out;
+    out.positions = mesh.positions;
+    std::map<std::pair<int, int>, int> midpoint;
+    auto middle = [&](int a, int b) {
+        const std::pair<int, int> key(std::min(a, b), std::max(a, b));
+        const auto it = midpoint.find(key);
+        if (it != midpoint.end()) return it->second;
+        out.positions.push_back(0.5 * (mesh.positions[size_t(a)] + mesh.positions[size_t(b)]));
+        const int index = int(out.positions.size()) - 1;
+        midpoint.emplace(key, index);
+        return index;
+    };
+    for (const Face& f : mesh.faces) {
+        const int ab = middle(f[0], f[1]), bc = middle(f[1], f[2]), ca = middle(f[2], f[0]);
+        out.faces.push_back(Face{f[0], ab, ca});
+        out.faces.push_back(Face{f[1], bc, ab});
+        out.faces.push_back(Face{f[2], ca, bc});
+        out.faces.push_back(Face{ab, bc, ca});
+    }
+    return out;
+}
+
+struct IdentityError {
+    double max = 0.0, mean = 0.0;  // over source vertices, relative to the source's diagonal
+};
+
+// |T^-1(f(v)) - v| for the source's vertices, T the known congruence source -> target.
+IdentityError identity_error(const SurfaceMap& map, const Eigen::Matrix3d& rotation, double scale) {
+    const Mesh& source = map.source();
+    const double diagonal = bounding_box(source).diagonal();
+    const std::vector<Vec3> image = map.image_positions();
+    IdentityError e;
+    for (size_t v = 0; v < image.size(); ++v) {
+        const double d = ((rotation.transpose() * image[v]) / scale - source.positions[v]).norm() / diagonal;
+        e.max = std::max(e.max, d);
+        e.mean += d / double(image.size());
+    }
+    return e;
+}
+
+// Round trip source -> target -> source through two independently built maps.
+double round_trip_error(const SurfaceMap& forward, const SurfaceMap& backward) {
+    const SurfaceMap round = compose(forward, backward);
+    const Mesh& source = forward.source();
+    const std::vector<Vec3> image = round.image_positions();
+    double worst = 0.0;
+    for (size_t v = 0; v < image.size(); ++v) worst = std::max(worst, (image[v] - source.positions[v]).norm());
+    return worst / bounding_box(source).diagonal();
+}
+
+// Near-symmetric generated shapes, each with one small bump that makes the identity the only
+// congruence (without it a rotated copy of a symmetric shape has several equally good maps).
+double bump(const Vec3& d) { return 1.0 + 0.06 * std::exp(-10.0 * (d - Vec3(0.48, 0.6, 0.64)).squaredNorm()); }
+double spheroid_radius(const Vec3& d) { return apps::ellipsoid_radius(d, 1.0, 1.0, 0.6) * bump(d); }
+double bumpy_ball_radius(const Vec3& d) { return apps::bumpy_radius(d) * bump(d); }
+double rounded_cube_radius(const Vec3& d) {
+    const double p = 6.0;
+    return bump(d) / std::pow(std::pow(std::abs(d.x()), p) + std::pow(std::abs(d.y()), p) + std::pow(std::abs(d.z()), p), 1.0 / p);
+}
+
+std::string corpus_path(const std::string& name) { return test::source_path("../shared/meshes/" + name); }
+bool corpus_present() { return std::ifstream(corpus_path("README.md")).good(); }
+
+}  // namespace
+
+TEST_SUITE("surfacemap") {
+
+TEST_CASE("near_symmetric_shapes_map_onto_rotated_scaled_retriangulated_copies_by_the_identity") {
+    struct Shape {
+        std::string name;
+        double (*radius)(const Vec3&);
+    };
+    const Shape shapes[] = {{"spheroid (two equal axes)", spheroid_radius},
+                            {"bumpy ball", bumpy_ball_radius},
+                            {"rounded cube", rounded_cube_radius}};
+    unsigned seed = 11;
+    for (const Shape& shape : shapes) {
+        const auto source = shared(apps::make_cube_sphere(20, shape.radius));
+        const Eigen::Matrix3d rotation = random_rotation(seed++);
+        const double scale = 2.5;
+        const auto target = shared(moved(apps::make_cube_sphere(27, shape.radius), rotation, scale));
+        const Genus0Map f = map_genus0(source, target);
+        const Genus0Map g = map_genus0(target, source);
+        const IdentityError e = identity_error(f.map, rotation, scale);
+        const double round = round_trip_error(f.map, g.map);
+        const AlignmentChoice& c = f.alignment.choice;
+        MESSAGE(shape.name << ": identity error max " << e.max << " mean " << e.mean << ", round trip " << round
+                           << "; axes " << c.source_axes << " / " << c.target_axes << ", " << c.candidates
+                           << " candidates, chose '" << c.candidate << "' d " << c.score << " (refined "
+                           << c.refinement_degrees << " deg), runner-up '" << c.runner_up << "' d " << c.runner_up_score
+                           << ", alignment " << f.stats.alignment_seconds << " s");
+        CHECK(e.max < 5e-3);
+        CHECK(round < 1e-9);  // g is built as the exact inverse of f (canonical order)
+        // The choice is reported with its evidence: the winner's distance and the runner-up's.
+        CHECK(c.score < 2e-3);
+        CHECK(c.runner_up_score > 5.0 * c.score);
+        const nlohmann::ordered_json report = genus0_json(f.alignment, f.stats, 0)["alignment"];
+        CHECK(report["candidate"] == c.candidate);
+        CHECK(report["shape_distance"].get<double>() == c.score);
+        CHECK(report["runner_up_shape_distance"].get<double>() == c.runner_up_score);
+    }
+}
+
+TEST_CASE("real_meshes_map_onto_rotated_scaled_subdivided_copies_by_the_identity") {
+    if (!corpus_present()) {
+        MESSAGE("skipped: ../shared/meshes is absent");
+        return;
+    }
+    // Meshes whose sphere maps are bijective and locate every vertex today (issue 11: the sphere
+    // maps of elephant, horse_quad and arm compress parts so far that point location misses
+    // vertices even of a mesh mapped onto itself; those wait for the certified sphere map).
+    unsigned seed = 40;
+    for (const std::string name : {"spot.obj", "bunny.off", "bumpy-cube.obj", "fandisk.off"}) {
+        const auto source = shared(prepare_mesh(io::load_mesh(corpus_path(name)), {}));
+        const Eigen::Matrix3d rotation = random_rotation(seed++);
+        const double scale = 0.3;
+        const auto same = shared(moved(*source, rotation, scale));
+        const auto subdivided = shared(moved(midpoint_subdivision(*source), rotation, scale));
+        const Genus0Map self = map_genus0(source, source);
+        const Genus0Map rotated = map_genus0(source, same);
+        const Genus0Map f = map_genus0(source, subdivided);
+        const Genus0Map g = map_genus0(subdivided, source);
+        const IdentityError e_self = identity_error(self.map, Eigen::Matrix3d::Identity(), 1.0);
+        const IdentityError e_rotated = identity_error(rotated.map, rotation, scale);
+        const IdentityError e = identity_error(f.map, rotation, scale);
+        const double round = round_trip_error(f.map, g.map);
+
+        // What the sphere maps allow: the subdivided copy keeps the input's vertices first and in
+        // order, so the rotation fitted (least squares on the sphere) to the aligned source
+        // positions against the target's at those vertices is an independent estimate of the
+        // best rotation. The two sphere maps differ by more than a rotation (the discrete
+        // conformal maps of a mesh and of its subdivision), and that difference, not the
+        // alignment, bounds the identity error: the chosen rotation must do as well as the
+        // fitted one.
+        const auto link = std::dynamic_pointer_cast<const SphericalLink>(f.map.steps().front().link);
+        REQUIRE(link != nullptr);
+        Eigen::Matrix3d cross = Eigen::Matrix3d::Zero();
+        for (size_t v = 0; v < source->positions.size(); ++v) cross += link->b_sphere()[v] * link->a_sphere()[v].transpose();
+        Eigen::JacobiSVD<Eigen::Matrix3d> svd(cross, Eigen::ComputeFullU | Eigen::ComputeFullV);
+        const Eigen::Matrix3d residual_rotation = svd.matrixU() * svd.matrixV().transpose();
+        const double off_degrees = std::acos(std::clamp(0.5 * (residual_rotation.trace() - 1.0), -1.0, 1.0)) * 180.0 / M_PI;
+        std::vector<Vec3> fitted = link->a_sphere();
+        for (Vec3& p : fitted) p = (residual_rotation * p).normalized();
+        const SurfaceMap fitted_map(std::make_shared<SphericalLink>(source, fitted, subdivided, link->b_sphere()));
+        const IdentityError e_fitted = identity_error(fitted_map, rotation, scale);
+
+        const AlignmentChoice& c = f.alignment.choice;
+        MESSAGE(name << ": identity self " << e_self.max << ", rotated " << e_rotated.max << ", subdivided max " << e.max
+                     << " mean " << e.mean << ", round trip " << round << ", rotation off the correspondence's by "
+                     << off_degrees << " deg; axes " << c.source_axes << " / " << c.target_axes << ", chose '"
+                     << c.candidate << "' d " << c.score << ", runner-up '" << c.runner_up << "' d "
+                     << c.runner_up_score << ", alignment " << f.stats.alignment_seconds << " s; fitted rotation: max "
+                     << e_fitted.max << " mean " << e_fitted.mean);
+        CHECK(e_self.max < 1e-8);  // rounding, amplified by the sphere maps' area distortion
+        CHECK(self.alignment.choice.candidate == "same surface");
+        // Same triangulation: exact candidates give rounding; where the axes are degenerate the
+        // pattern search's last step (0.01 degree, 1.7e-4 of the radius) bounds it.
+        CHECK(e_rotated.max < 1e-4);
+        CHECK(off_degrees < 0.5);
+        // (slack: the pattern search's resolution, 1.7e-4 of the radius)
+        CHECK(e.mean <= 1.05 * e_fitted.mean + 2e-4);
+        CHECK(e.max <= 1.05 * e_fitted.max + 2e-4);
+        CHECK(e.mean < 5e-3);
+        if (name != "bunny.off") CHECK(e.max < 5e-3);  // bunny: 0.13 at the ears, 0.15 with the fitted rotation
+        CHECK(round < 1e-6);
+        CHECK(c.runner_up_score > c.score);
+    }
+}
+
+}  // TEST_SUITE

@@ -5,10 +5,17 @@
 // Target (issue 7): under 3 s natively end to end (the ratio column: total over 3 s), wasm within
 // 2x of native (bench/run_benchmarks.sh pairs the runs).
 //
-//   bench_transfer [--vertices N] [--dir DIR]
+//   bench_transfer [--vertices N] [--dir DIR] [--self-mesh PATH]
 //
 // Inputs (generated, written to DIR first, default /tmp): the checker-textured cube sphere of
 // data/ and a bumpy cube sphere of another resolution, each about N vertices.
+//
+// Self-map row (issue 11): a real mesh (default ../shared/meshes/bunny.off beside the source
+// tree, when SMAP_SOURCE_DIR is defined, else relative to the working directory) mapped onto a
+// rotated and uniformly scaled copy of itself: the time of the whole genus-0 map (both sphere
+// maps, the alignment's candidate search, point location) and its identity error, the largest
+// distance between a vertex's image (with the rotation and scale undone) and the vertex, over
+// the bounding-box diagonal. Skipped, with a message, when the mesh is absent.
 #include "bench_util.h"
 
 #include "apps/sample_models.h"
@@ -16,6 +23,7 @@
 #include "conformal/sphere_map.h"
 #include "io/io.h"
 #include "mesh/connectivity.h"
+#include "mesh/geometry.h"
 #include "mesh/primitives.h"
 #include "mesh/validation.h"
 #include "surfacemap/alignment.h"
@@ -27,6 +35,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <memory>
 #include <string>
 
@@ -36,12 +45,18 @@ using namespace smap::bench;
 int main(int argc, char** argv) {
     double vertices = 5e4;
     std::string dir = "/tmp";
+#ifdef SMAP_SOURCE_DIR
+    std::string self_mesh = std::string(SMAP_SOURCE_DIR) + "/../shared/meshes/bunny.off";
+#else
+    std::string self_mesh = "../shared/meshes/bunny.off";
+#endif
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--vertices" && i + 1 < argc) vertices = std::strtod(argv[++i], nullptr);
         else if (a == "--dir" && i + 1 < argc) dir = argv[++i];
+        else if (a == "--self-mesh" && i + 1 < argc) self_mesh = argv[++i];
         else {
-            std::fprintf(stderr, "usage: bench_transfer [--vertices N] [--dir DIR]\n");
+            std::fprintf(stderr, "usage: bench_transfer [--vertices N] [--dir DIR] [--self-mesh PATH]\n");
             return 2;
         }
     }
@@ -130,6 +145,34 @@ int main(int argc, char** argv) {
                                      double(torus_a->vertex_count() + torus_b->vertex_count()), torus, text);
         torus_row.ratio = torus.cpu_seconds / 3.0;
         table.add(torus_row);
+
+        if (std::ifstream(self_mesh).good()) {
+            const auto mesh = std::make_shared<const Mesh>(prepare_mesh(io::load_mesh(self_mesh), {}));
+            const Eigen::Matrix3d rotation =
+                Eigen::AngleAxisd(2.0, Vec3(0.3, -0.8, 0.5).normalized()).toRotationMatrix();
+            const double scale = 0.4;
+            Mesh copy = *mesh;
+            for (Vec3& p : copy.positions) p = scale * (rotation * p);
+            const auto moved = std::make_shared<const Mesh>(std::move(copy));
+            std::unique_ptr<surfacemap::Genus0Map> self;
+            const Measurement self_time =
+                measure([&] { self = std::make_unique<surfacemap::Genus0Map>(surfacemap::map_genus0(mesh, moved)); });
+            const std::vector<Vec3> image = self->map.image_positions();
+            const double diagonal = bounding_box(*mesh).diagonal();
+            double worst = 0.0;
+            for (size_t v = 0; v < image.size(); ++v)
+                worst = std::max(worst, ((rotation.transpose() * image[v]) / scale - mesh->positions[v]).norm() / diagonal);
+            const surfacemap::AlignmentChoice& c = self->alignment.choice;
+            std::snprintf(text, sizeof text, "identity %.1e, align %.2f s, d %.1e / %.1e", worst,
+                          self->stats.alignment_seconds, c.score, c.runner_up_score);
+            const std::string name = self_mesh.substr(self_mesh.find_last_of('/') + 1);
+            Row self_row = measured_row("self_map", "self map (" + name + ", rotated, scaled)",
+                                        double(2 * mesh->vertex_count()), self_time, text);
+            self_row.ratio = self_time.cpu_seconds / 3.0;
+            table.add(self_row);
+        } else {
+            std::printf("self-map row skipped: %s is absent (--self-mesh PATH)\n", self_mesh.c_str());
+        }
         table.print();
         return 0;
     } catch (const std::exception& e) {

@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -137,6 +138,41 @@ TEST_CASE("identity_transfer_gives_every_target_corner_the_uv_of_the_matching_so
     // chosen, so the UVs agree to float rounding of the interpolation.
     CHECK(worst < 1e-6);
     CHECK(report.uv.extrapolated_corners == 0);
+}
+
+TEST_CASE("transfer_onto_a_rotated_scaled_retriangulated_copy_of_a_near_symmetric_shape_keeps_the_texture") {
+    // Issue 11: a spheroid (two equal axes, so its principal axes do not fix a frame) with one
+    // small bump, as a cube sphere of two resolutions; the copy rotated and scaled. Both carry
+    // the same atlas (a function of the direction), so a correct map gives each target corner
+    // its own texture coordinates back, up to the map's error; a wrong frame (a turn about the
+    // axis, or a flip) moves most corners into other charts.
+    const auto radius = [](const Vec3& d) {
+        return ellipsoid_radius(d, 1.0, 1.0, 0.6) * (1.0 + 0.06 * std::exp(-10.0 * (d - Vec3(0.48, 0.6, 0.64)).squaredNorm()));
+    };
+    const auto source = shared(make_cube_sphere(18, radius));
+    Mesh copy = make_cube_sphere(25, radius);
+    const Eigen::Matrix3d rotation = Eigen::AngleAxisd(2.2, Vec3(0.6, -0.2, 0.77).normalized()).toRotationMatrix();
+    for (Vec3& p : copy.positions) p = 1.7 * (rotation * p);
+    const auto target = shared(std::move(copy));
+    const Genus0Map g = map_genus0(source, target);
+    const Mesh out = transfer_texture(g.map);
+    REQUIRE(out.faces.size() == target->faces.size());
+    std::vector<double> differences;
+    const std::vector<float>& got = out.uvs()->values;
+    const std::vector<float>& own = target->uvs()->values;
+    for (size_t c = 0; 2 * c + 1 < own.size(); ++c)
+        differences.push_back(std::hypot(double(got[2 * c] - own[2 * c]), double(got[2 * c + 1] - own[2 * c + 1])));
+    std::sort(differences.begin(), differences.end());
+    const double median = differences[differences.size() / 2];
+    const double p95 = differences[differences.size() * 95 / 100];
+    MESSAGE("UV difference per target corner: median " << median << ", 95th percentile " << p95 << ", largest "
+                                                        << differences.back() << " ('" << g.alignment.choice.candidate
+                                                        << "', d " << g.alignment.choice.score << ")");
+    // A chart spans about 0.3 of the atlas and the map's identity error is about 5e-4 of the
+    // diagonal: some 1e-3 of a chart at most (measured: median 5e-5, 95th percentile 3e-4).
+    // Corners at a seam may take the neighbouring chart (the largest differences).
+    CHECK(median < 5e-4);
+    CHECK(p95 < 3e-3);
 }
 
 TEST_CASE("baking_through_the_identity_reproduces_the_source_texture") {

@@ -223,4 +223,30 @@ TEST_CASE("real_meshes_map_onto_rotated_scaled_subdivided_copies_by_the_identity
     }
 }
 
+TEST_CASE("round_trips_between_different_real_meshes_come_back_and_report_how_close_the_choice_was") {
+    if (!corpus_present()) {
+        MESSAGE("skipped: ../shared/meshes is absent");
+        return;
+    }
+    const auto spot = shared(prepare_mesh(io::load_mesh(corpus_path("spot.obj")), {}));
+    const auto bunny = shared(prepare_mesh(io::load_mesh(corpus_path("bunny.off")), {}));
+    const Genus0Map f = map_genus0(spot, bunny);
+    const Genus0Map g = map_genus0(bunny, spot);
+    // Searched in one canonical order, so g is f's inverse: the round trip is rounding only
+    // (the sphere maps' area distortion amplifies it at the ears).
+    const double round = round_trip_error(f.map, g.map);
+    const double back = round_trip_error(g.map, f.map);
+    CHECK((g.alignment.rotation * f.alignment.rotation - Eigen::Matrix3d::Identity()).norm() < 1e-14);
+    const AlignmentChoice& c = f.alignment.choice;
+    MESSAGE("spot <-> bunny: round trips " << round << " / " << back << "; chose '" << c.candidate << "' d " << c.score
+                                            << ", runner-up '" << c.runner_up << "' d " << c.runner_up_score);
+    CHECK(round < 1e-6);
+    CHECK(back < 1e-6);
+    // A cow and a rabbit: no congruence, and the report shows the choice was close.
+    CHECK(c.score > 0.1);
+    CHECK(c.runner_up_score >= c.score);
+    CHECK(c.runner_up_score < 1.5 * c.score);
+    CHECK(g.alignment.choice.score == c.score);
+}
+
 }  // TEST_SUITE

@@ -1,10 +1,15 @@
 // Topology benchmarks of issue 4:
 //  - system of loops plus cut to disk on a 100k-vertex genus-3 surface (target < 1 s);
 //  - handle and tunnel loops on a 50k-vertex genus-4 surface (target < 3 s);
-//  - shortest cycle homotopic to a boundary on a 50k-vertex tube with a narrow waist.
+//  - shortest cycle homotopic to a boundary on a 50k-vertex tube with a narrow waist;
+//  - handle and tunnel loops (issue 12) on the corpus meshes of genus >= 1 in ../shared/meshes
+//    (3holes, fertility, rocker-arm; skipped when absent) and on a trefoil tube, whose tunnel
+//    class (the Seifert longitude) no sampled loop has: time against 1 s, loop lengths, the
+//    tunnel-by-handle linking determinant (must be +-1) and the classes built algebraically.
 // WebAssembly should stay within 2x of native. Ratios are CPU time over the target.
 //
-//   bench_topology [--scale S]   (vertex counts times S; 1 gives the issue's sizes)
+//   bench_topology [--scale S] [--corpus DIR]   (vertex counts times S; 1 gives the issue's
+//                                               sizes; DIR defaults to ../shared/meshes)
 //
 // Quality: loop counts and lengths; for the system of loops the ratio of its total length to
 // the raw greedy loops (which share segments; the separated loops can only be longer) and the
@@ -12,6 +17,7 @@
 // the vertices the divide and conquer settled over k * n (one full search per slice point).
 #include "bench_util.h"
 
+#include "io/io.h"
 #include "mesh/primitives.h"
 #include "topology/topology.h"
 
@@ -19,8 +25,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <numeric>
 #include <string>
+
+#ifndef SMAP_SOURCE_DIR
+#define SMAP_SOURCE_DIR "."
+#endif
 
 using namespace smap;
 using namespace smap::bench;
@@ -28,12 +39,15 @@ using namespace smap::topology;
 
 int main(int argc, char** argv) {
     double scale = 1.0;
+    std::string corpus = std::string(SMAP_SOURCE_DIR) + "/../shared/meshes";
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--scale" && i + 1 < argc)
             scale = std::strtod(argv[++i], nullptr);
+        else if (a == "--corpus" && i + 1 < argc)
+            corpus = argv[++i];
         else {
-            std::fprintf(stderr, "usage: bench_topology [--scale S]\n");
+            std::fprintf(stderr, "usage: bench_topology [--scale S] [--corpus DIR]\n");
             return 2;
         }
     }
@@ -89,6 +103,37 @@ int main(int argc, char** argv) {
         std::snprintf(q, sizeof q, "%zu+%zu loops, mean %.3f / %.3f%s", loops.handles.size(), loops.tunnels.size(),
                       handles / double(loops.genus), tunnels / double(loops.genus), loops.paired ? "" : " UNPAIRED");
         add("loops.handle_tunnel", "handle + tunnel loops, g=4", genus4.vertex_count(), t, 3.0, q);
+    }
+    {
+        // Real meshes and a knotted tube: lengths of every loop, the determinant that makes them dual bases.
+        auto handle_tunnel_row = [&](const std::string& key, const std::string& input, const Mesh& mesh) {
+            HandleTunnelLoops loops;
+            const Measurement t = measure([&] { loops = handle_tunnel_loops(mesh); });
+            std::string q = "det " + std::to_string(loops.linking_determinant) + ", h";
+            char number[32];
+            for (double l : loops.handle_lengths) {
+                std::snprintf(number, sizeof number, " %.3g", l);
+                q += number;
+            }
+            q += ", t";
+            for (double l : loops.tunnel_lengths) {
+                std::snprintf(number, sizeof number, " %.3g", l);
+                q += number;
+            }
+            q += ", " + std::to_string(loops.completed_classes) + " completed";
+            if (!loops.simple) q += " NOT SIMPLE";
+            add(key, input, mesh.vertex_count(), t, 1.0, q);
+        };
+        for (const char* name : {"rocker-arm.obj", "3holes.off", "fertility.off"}) {
+            const std::string path = corpus + "/" + name;
+            if (!std::ifstream(path).good()) {
+                std::fprintf(stderr, "bench_topology: %s absent, row skipped\n", path.c_str());
+                continue;
+            }
+            handle_tunnel_row(std::string("loops.ht.") + name, std::string("handle + tunnel, ") + name, io::load_mesh(path));
+        }
+        handle_tunnel_row("loops.ht.trefoil", "handle + tunnel, trefoil tube",
+                          make_trefoil_tube(0.35, std::max(60, int(std::lround(240.0 * std::sqrt(scale))))));
     }
     {
         // A tube of radius 1, z in [0, 4], pinched to radius 0.5 at z = 2 (circumference pi).

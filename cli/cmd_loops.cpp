@@ -4,7 +4,9 @@
 //   homology       tree-cotree basis: 2g cycles (+ b - 1 boundary generators)
 //   system         greedy system of loops meeting only at the base vertex; --cut writes the
 //                  surface cut along them into one 4g-gon (sides and gluing in the JSON)
-//   handle-tunnel  g handle loops and the g tunnel loops paired with them
+//   handle-tunnel  g handle loops and the g tunnel loops paired with them; the JSON adds
+//                  linking_determinant (of tunnel_handle_linking, lk(t_i^-, h_j^+), +-1 for dual
+//                  bases), simple, shortest_in_class and completed_classes
 //
 // The JSON lists each loop's vertex indices (first vertex repeated at the end), length and
 // kind. A system of loops may refine the mesh by edge splits: then the loops index the refined
@@ -93,6 +95,12 @@ int run_loops(const Args& arguments) {
         const HandleTunnelLoops ht = handle_tunnel_loops(input, {}, progress);
         report["genus"] = ht.genus;
         report["paired"] = ht.paired;
+        // |det| = 1 is what makes the handles and tunnels dual bases; a script checks it here.
+        report["linking_determinant"] = ht.linking_determinant;
+        report["tunnel_handle_linking"] = ht.tunnel_handle_linking;
+        report["simple"] = ht.simple;
+        report["shortest_in_class"] = ht.shortest;
+        report["completed_classes"] = ht.completed_classes;
         for (size_t i = 0; i < ht.handles.size(); ++i) loops.push_back(loop_json(ht.handles[i], ht.handle_lengths[i], "handle"));
         for (size_t i = 0; i < ht.tunnels.size(); ++i) loops.push_back(loop_json(ht.tunnels[i], ht.tunnel_lengths[i], "tunnel"));
     }

@@ -492,3 +492,51 @@ Mesh make_genus_surface(int genus, int resolution, const Progress& progress) {
 }
 
 }  // namespace smap
+
+namespace smap {
+
+Vec3 trefoil_core_point(double t) {
+    return Vec3(std::sin(t) + 2.0 * std::sin(2.0 * t), std::cos(t) - 2.0 * std::cos(2.0 * t), -std::sin(3.0 * t));
+}
+
+Mesh make_trefoil_tube(double tube_radius, int resolution) {
+    require_positive(tube_radius, "tube_radius");
+    require_less(tube_radius, "tube_radius", 0.5000001, "0.5 (half the core's strand separation)");
+    require_resolution(resolution);
+    const int rings = resolution + resolution % 2;  // even, so the stagger closes up
+    const double core_length = 28.8256;             // of the curve above, to 6 digits
+    const int count = rounded(2.0 * kPi * tube_radius * rings / core_length, 3);
+    require_size(double(rings) * count, "trefoil tube");
+    auto tangent = [](double t) {
+        const Vec3 d(std::cos(t) + 4.0 * std::cos(2.0 * t), -std::sin(t) + 4.0 * std::sin(2.0 * t), -3.0 * std::cos(3.0 * t));
+        return Vec3(d.normalized());
+    };
+    // Rotation-minimising normals by projecting each onto the next normal plane.
+    std::vector<Vec3> normals(size_t(rings) + 1);
+    Vec3 start = tangent(0.0).cross(Vec3(0, 0, 1));
+    normals[0] = start.normalized();
+    for (int j = 1; j <= rings; ++j) {
+        const Vec3 t = tangent(2.0 * kPi * j / rings);
+        normals[size_t(j)] = (normals[size_t(j - 1)] - normals[size_t(j - 1)].dot(t) * t).normalized();
+    }
+    const Vec3 t0 = tangent(0.0);
+    const double holonomy = std::atan2(normals[0].cross(normals[size_t(rings)]).dot(t0), normals[0].dot(normals[size_t(rings)]));
+    Mesh mesh;
+    mesh.name = "trefoil_tube";
+    std::vector<Ring> ring_list;
+    for (int j = 0; j < rings; ++j) {
+        const double s = 2.0 * kPi * j / rings;
+        const Vec3 centre = trefoil_core_point(s), t = tangent(s);
+        const double undo = -holonomy * double(j) / double(rings);
+        const Vec3 n0 = normals[size_t(j)], b0 = t.cross(n0);
+        const Vec3 n = std::cos(undo) * n0 + std::sin(undo) * b0, b = t.cross(n);
+        ring_list.push_back(add_ring(mesh, count, stagger(j, count), [&](double angle) {
+            return Vec3(centre + tube_radius * (std::cos(angle) * n + std::sin(angle) * b));
+        }));
+    }
+    // Ring j + 1 first: (-T) x (d/d angle) is the outward normal cos n + sin b.
+    for (int j = 0; j < rings; ++j) stitch(ring_list[size_t((j + 1) % rings)], ring_list[size_t(j)], mesh.faces);
+    return mesh;
+}
+
+}  // namespace smap

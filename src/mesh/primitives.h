@@ -57,3 +57,19 @@ Mesh make_torus(double major_radius, double minor_radius, int resolution);
 Mesh make_genus_surface(int genus, int resolution, const Progress& progress = {});
 
 }  // namespace smap
+
+namespace smap {
+
+// Tube of radius `tube_radius` (in (0, 0.5]) about the trefoil knot
+// (sin t + 2 sin 2t, cos t - 2 cos 2t, -sin 3t): a knotted genus-1 surface, whose tunnel loop
+// is the Seifert longitude (linking the core curve zero times). The strands of that core stay
+// more than 1.2 apart and it bends no tighter than radius 1.28, so the tube is embedded.
+// `resolution` (rounded up to even) rings along the knot, each with as many vertices as keeps
+// the cells near square; rings follow a rotation-minimising frame, its holonomy spread evenly
+// so the tube closes without a seam.
+Mesh make_trefoil_tube(double tube_radius, int resolution);
+
+// Point t in [0, 2 pi) of the trefoil core curve of make_trefoil_tube.
+Vec3 trefoil_core_point(double t);
+
+}  // namespace smap

@@ -1,9 +1,13 @@
-// smap topology: handle and tunnel loops by linking numbers.
+// smap topology: handle and tunnel loops by linking numbers, integer kernels and shortest
+// homologous cycles.
 #include "topology/handle_tunnel_loops.h"
 
 #include "mesh/connectivity.h"
 #include "mesh/geometry.h"
 #include "mesh/topology_summary.h"
+#include "topology/guiding_metric.h"
+#include "topology/homologous_cycles.h"
+#include "topology/integer_lattice.h"
 #include "topology/intersection_number.h"
 #include "topology/shortest_paths.h"
 #include "topology/system_of_loops.h"
@@ -12,14 +16,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <string>
+#include <tuple>
 
 namespace smap::topology {
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr int kTighteningRounds = 6;
 
 // Removes the tree tail a greedy loop shares with itself: [x, a, .., c, .., c, .., a, x] -> the
 // simple loop from c.
@@ -30,11 +37,187 @@ std::vector<int> strip_tail(const std::vector<int>& loop) {
     return std::vector<int>(loop.begin() + long(t), loop.end() - long(t));
 }
 
-struct Candidate {
+struct ClassedLoop {
     std::vector<int> loop;
     double length = 0.0;
-    Eigen::VectorXi coordinates;  // in the reference basis
+    IntegerVector coordinates;  // in the reference basis
 };
+
+std::string class_text(const IntegerVector& x) {
+    std::string text = "(";
+    for (long i = 0; i < x.size(); ++i) text += (i ? ", " : "") + std::to_string(x(i));
+    return text + ")";
+}
+
+// Sign-normalised class (first non-zero entry positive): a loop and its reverse share a key.
+std::vector<long long> class_key(const IntegerVector& x) {
+    std::vector<long long> key(x.data(), x.data() + x.size());
+    for (long long v : key)
+        if (v != 0) {
+            if (v < 0)
+                for (long long& w : key) w = -w;
+            break;
+        }
+    return key;
+}
+
+// Each vertex moves along its outward normal by a fraction of its shortest edge, so a push-off
+// stays in the vertex's own fan even where triangles are needles or resolution is uneven.
+std::vector<Vec3> push_offsets(const Mesh& surface, const Connectivity& c, const std::vector<double>& lengths,
+                               double fraction) {
+    double volume = 0.0;
+    for (const Face& f : surface.faces)
+        volume += surface.positions[size_t(f[0])].dot(surface.positions[size_t(f[1])].cross(surface.positions[size_t(f[2])]));
+    std::vector<Vec3> offsets = vertex_normals(surface);
+    std::vector<double> shortest(size_t(surface.vertex_count()), kUnreachable);
+    for (int e = 0; e < c.edge_count(); ++e) {
+        const int h = c.edge_halfedge(e);
+        for (int v : {c.from(h), c.to(h)}) shortest[size_t(v)] = std::min(shortest[size_t(v)], lengths[size_t(e)]);
+    }
+    const double sign = volume < 0 ? -1.0 : 1.0;
+    for (size_t v = 0; v < offsets.size(); ++v)
+        offsets[v] *= shortest[v] < kUnreachable ? sign * fraction * shortest[v] : 0.0;
+    return offsets;
+}
+
+std::vector<Vec3> pushed(const Mesh& surface, const std::vector<Vec3>& offsets, const std::vector<int>& loop, double sign) {
+    std::vector<Vec3> points;
+    for (size_t k = 0; k + 1 < loop.size(); ++k) points.push_back(surface.positions[size_t(loop[k])] + sign * offsets[size_t(loop[k])]);
+    return points;
+}
+
+int integral_linking(const std::vector<Vec3>& inner, const std::vector<Vec3>& outer, const std::string& what) {
+    const double lk = linking_number(inner, outer);
+    const double rounded = std::round(lk);
+    if (!(std::abs(lk - rounded) <= 0.1))
+        fail(SMAP_ERROR_BAD_GEOMETRY, "handle_tunnel_loops: linking number " + std::to_string(lk) + " of " + what +
+                                          " is not near an integer (self-intersecting surface?)");
+    return int(rounded);
+}
+
+// The reference basis and what names a class: intersection numbers with the basis (cocycle
+// sums) and their inverse under the intersection form.
+struct ReferenceFrame {
+    std::vector<std::vector<int>> loops;
+    IntegerMatrix omega;          // omega(i, j) = gamma_i . gamma_j
+    IntegerMatrix omega_inverse;  // exact: the form of a basis is unimodular
+    IntersectionCocycles cocycles;
+    IntegerMatrix linking;        // L(i, j) = lk(gamma_i^-, gamma_j^+)
+
+    // Coordinates x of a closed walk: its numbers are k = (gamma_j . walk)_j = omega x.
+    IntegerVector coordinates(const Connectivity& c, const std::vector<int>& walk) const {
+        const std::vector<int> k = cocycles.numbers(c, walk);
+        IntegerVector v(long(k.size()));
+        for (size_t j = 0; j < k.size(); ++j) v(long(j)) = k[j];
+        return omega_inverse * v;
+    }
+    std::vector<int> numbers(const IntegerVector& x) const {
+        const IntegerVector k = omega * x;
+        return std::vector<int>(k.data(), k.data() + k.size());
+    }
+    long long intersection(const IntegerVector& a, const IntegerVector& b) const { return a.dot(omega * b); }
+};
+
+ReferenceFrame reference_frame(const Mesh& surface, const Connectivity& c, const std::vector<double>& lengths,
+                               const std::vector<Vec3>& offsets) {
+    ReferenceFrame frame;
+    for (const auto& loop : greedy_loops(c, lengths, c.faces()[0][0])) frame.loops.push_back(strip_tail(loop));
+    const long n2 = long(frame.loops.size());
+    frame.omega.resize(n2, n2);
+    frame.linking.resize(n2, n2);
+    for (long i = 0; i < n2; ++i) {
+        const std::vector<Vec3> inner = pushed(surface, offsets, frame.loops[size_t(i)], -1.0);
+        for (long j = 0; j < n2; ++j) {
+            frame.omega(i, j) = intersection_number(c, frame.loops[size_t(i)], frame.loops[size_t(j)]);
+            frame.linking(i, j) = integral_linking(inner, pushed(surface, offsets, frame.loops[size_t(j)], +1.0),
+                                                   "reference loops " + std::to_string(i) + " and " + std::to_string(j));
+        }
+    }
+    if (std::llabs(integer_determinant(frame.omega)) != 1)
+        fail(SMAP_ERROR_INTERNAL, "handle_tunnel_loops: the reference loops are not a homology basis");
+    frame.omega_inverse = unimodular_inverse(frame.omega);
+    frame.cocycles = IntersectionCocycles(c, frame.loops);
+    return frame;
+}
+
+// Integer bases of the handle lattice {c : c^T L = 0} and the tunnel lattice {c : L c = 0};
+// Alexander duality says each has rank g and they pair unimodularly.
+void kernel_lattices(const ReferenceFrame& frame, int g, IntegerMatrix& handle_lattice, IntegerMatrix& tunnel_lattice) {
+    handle_lattice = integer_kernel(frame.linking.transpose());
+    tunnel_lattice = integer_kernel(frame.linking);
+    if (handle_lattice.cols() != g || tunnel_lattice.cols() != g)
+        fail(SMAP_ERROR_BAD_GEOMETRY, "handle_tunnel_loops: the linking matrix of the reference loops has kernels of rank " +
+                                          std::to_string(handle_lattice.cols()) + " and " +
+                                          std::to_string(tunnel_lattice.cols()) + ", not the genus " + std::to_string(g) +
+                                          " (the push-offs cross the surface: self-intersecting or too coarse?)");
+    const long long det = integer_determinant(tunnel_lattice.transpose() * frame.linking * handle_lattice);
+    if (std::llabs(det) != 1)
+        fail(SMAP_ERROR_BAD_GEOMETRY, "handle_tunnel_loops: handle and tunnel classes pair with determinant " +
+                                          std::to_string(det) + ", not +-1 (the push-offs cross the surface?)");
+}
+
+// Candidate loops: the simple greedy loops through spread base points, sorted into the two
+// kernels and kept once per class (the shortest).
+class CandidatePools {
+public:
+    std::vector<ClassedLoop> handles, tunnels, all;
+
+    void consider(const Mesh& surface, const Connectivity& c, const ReferenceFrame& frame, const std::vector<std::vector<int>>& loops) {
+        for (const auto& loop : loops) {
+            ClassedLoop candidate;
+            candidate.loop = loop;
+            candidate.length = path_length(surface, loop);
+            candidate.coordinates = frame.coordinates(c, loop);
+            if (candidate.coordinates.isZero()) continue;
+            const std::vector<long long> key = class_key(candidate.coordinates);
+            auto it = best_.find(key);
+            if (it != best_.end() && all[it->second].length <= candidate.length) continue;
+            if (it == best_.end()) {
+                best_.emplace(key, all.size());
+                all.push_back(candidate);
+            } else {
+                all[it->second] = candidate;
+            }
+        }
+    }
+    void classify(const ReferenceFrame& frame) {
+        handles.clear();
+        tunnels.clear();
+        for (const ClassedLoop& candidate : all) {
+            if ((candidate.coordinates.transpose() * frame.linking).isZero()) handles.push_back(candidate);
+            if ((frame.linking * candidate.coordinates).isZero()) tunnels.push_back(candidate);
+        }
+        auto by_length = [](const ClassedLoop& a, const ClassedLoop& b) { return a.length < b.length; };
+        std::stable_sort(handles.begin(), handles.end(), by_length);
+        std::stable_sort(tunnels.begin(), tunnels.end(), by_length);
+    }
+
+private:
+    std::map<std::vector<long long>, size_t> best_;
+};
+
+// The shortest candidate classes that stay part of a basis of the lattice, completed
+// algebraically when the candidates run out. Columns: classes in the reference basis.
+IntegerMatrix select_basis(const std::vector<ClassedLoop>& pool, const IntegerMatrix& lattice) {
+    const long g = lattice.cols();
+    IntegerMatrix chosen(g, 0);
+    for (const ClassedLoop& candidate : pool) {
+        if (chosen.cols() == g) break;
+        IntegerVector y;
+        if (!lattice_coordinates(lattice, candidate.coordinates, y))
+            fail(SMAP_ERROR_INTERNAL, "handle_tunnel_loops: class " + class_text(candidate.coordinates) + " is not in its kernel");
+        IntegerMatrix trial(g, chosen.cols() + 1);
+        trial << chosen, y;
+        if (is_primitive(trial)) chosen = trial;
+    }
+    if (chosen.cols() < g) {
+        const IntegerMatrix rest = complete_to_basis(chosen);
+        IntegerMatrix full(g, g);
+        full << chosen, rest;
+        chosen = full;
+    }
+    return lattice * chosen;
+}
 
 }  // namespace
 
@@ -84,6 +267,161 @@ void reorder_pairs(HandleTunnelLoops& loops, const std::vector<int>& order) {
     loops = std::move(r);
 }
 
+
+namespace {
+
+// The classes' shortest representatives (step 4), cached by class.
+class ClassRealizer {
+public:
+    ClassRealizer(const Connectivity& c, const std::vector<double>& lengths, const ReferenceFrame& frame,
+                  const CandidatePools& pools, long state_budget, int band_hops)
+        : c_(c), lengths_(lengths), frame_(frame), pools_(pools), state_budget_(state_budget), band_hops_(band_hops) {
+        for (size_t j = 0; j < frame.loops.size(); ++j) {
+            ClassedLoop reference;
+            reference.loop = frame.loops[j];
+            reference.coordinates = IntegerVector::Unit(long(frame.loops.size()), long(j));
+            known_.push_back(reference);
+        }
+        known_.insert(known_.end(), pools.all.begin(), pools.all.end());
+    }
+
+    struct Realized {
+        ClassedLoop loop;      // empty when the search ran out of budget and no loop was sampled
+        bool simple = false;
+        bool sampled = false;  // a sampled loop had the class (else it was built algebraically)
+        bool searched = false;  // the search finished: no shorter walk of the class in its region
+    };
+
+    Realized realize(const IntegerVector& x) {
+        const std::vector<long long> key = class_key(x);
+        auto it = cache_.find(key);
+        if (it == cache_.end()) it = cache_.emplace(key, search(class_key_vector(key))).first;
+        Realized r = it->second;
+        if (r.loop.coordinates != x) {  // the opposite orientation
+            std::reverse(r.loop.loop.begin(), r.loop.loop.end());
+            r.loop.coordinates = x;
+        }
+        return r;
+    }
+
+private:
+    static IntegerVector class_key_vector(const std::vector<long long>& key) {
+        IntegerVector x(long(key.size()));
+        for (size_t i = 0; i < key.size(); ++i) x(long(i)) = key[i];
+        return x;
+    }
+
+    // The loop with the fewest vertices that class x meets algebraically: every closed walk of
+    // the class passes through one of its vertices.
+    const ClassedLoop& meeting_loop(const IntegerVector& x) const {
+        const ClassedLoop* meeting = nullptr;
+        for (const ClassedLoop& k : known_)
+            if (frame_.intersection(k.coordinates, x) != 0 && (!meeting || k.loop.size() < meeting->loop.size())) meeting = &k;
+        if (!meeting) fail(SMAP_ERROR_INTERNAL, "handle_tunnel_loops: no loop meets class " + class_text(x));
+        return *meeting;
+    }
+
+    Realized search(const IntegerVector& x) {
+        const ClassedLoop& meeting = meeting_loop(x);
+        const ClassedLoop* sampled = nullptr;
+        for (const ClassedLoop& candidate : pools_.all)
+            if (class_key(candidate.coordinates) == class_key(x)) sampled = &candidate;
+        Realized r;
+        r.loop.coordinates = x;
+        r.sampled = sampled != nullptr;
+        if (sampled) {
+            r.loop.loop = sampled->loop;
+            if (sampled->coordinates != x) std::reverse(r.loop.loop.begin(), r.loop.loop.end());
+            r.loop.length = sampled->length;
+            r.simple = true;  // a sampled loop is a pair of tree paths
+        }
+        // Tighten: the shortest walk of the class within a few edges of the loop so far, again
+        // around the result while it gets shorter; with no sampled loop, over the whole mesh.
+        for (int round = 0; round < kTighteningRounds; ++round) {
+            std::vector<char> band;
+            if (!r.loop.loop.empty()) {
+                const std::vector<int> hops = hop_distance(c_, r.loop.loop);
+                band.assign(hops.size(), 0);
+                for (size_t v = 0; v < hops.size(); ++v) band[v] = hops[v] >= 0 && hops[v] <= band_hops_;
+            }
+            std::vector<int> starts;
+            for (size_t k = 0; k + 1 < meeting.loop.size(); ++k)
+                if (band.empty() || band[size_t(meeting.loop[k])]) starts.push_back(meeting.loop[k]);
+            const HomologousCycle cycle =
+                shortest_homologous_cycle(c_, lengths_, frame_.cocycles, frame_.numbers(x), starts, state_budget_, band);
+            // The loop so far is one of the walks searched, so a result is never longer (up to rounding).
+            const bool better = !cycle.cycle.empty() && (r.loop.loop.empty() || (cycle.simple && cycle.length < r.loop.length * (1.0 - 1e-12)));
+            if (!cycle.cycle.empty() && (cycle.simple || r.loop.loop.empty())) r.searched = cycle.shortest;
+            if (!better) break;
+            r.loop.loop = cycle.cycle;
+            r.loop.length = cycle.length;
+            r.simple = cycle.simple;
+        }
+        if (!r.loop.loop.empty()) known_.push_back(r.loop);
+        return r;
+    }
+
+    const Connectivity& c_;
+    const std::vector<double>& lengths_;
+    const ReferenceFrame& frame_;
+    const CandidatePools& pools_;
+    long state_budget_;
+    int band_hops_;
+    std::vector<ClassedLoop> known_;
+    std::map<std::vector<long long>, Realized> cache_;
+};
+
+struct LoopBases {
+    std::vector<ClassedLoop> handles, tunnels;
+    bool found = true;  // every class has a loop
+    bool simple = true, searched = true;
+    int unsampled = 0;  // classes no sampled loop had
+    double total_length = 0.0;
+};
+
+LoopBases realize_bases(ClassRealizer& realizer, const IntegerMatrix& handles, const IntegerMatrix& tunnels) {
+    LoopBases bases;
+    for (const auto* classes : {&handles, &tunnels})
+        for (long i = 0; i < classes->cols(); ++i) {
+            const ClassRealizer::Realized r = realizer.realize(classes->col(i));
+            (classes == &handles ? bases.handles : bases.tunnels).push_back(r.loop);
+            bases.found = bases.found && !r.loop.loop.empty();
+            bases.simple = bases.simple && r.simple;
+            bases.searched = bases.searched && r.searched;
+            bases.unsampled += r.sampled ? 0 : 1;
+            bases.total_length += r.loop.length;
+        }
+    return bases;
+}
+
+std::vector<int> default_pair_order(const Mesh& surface, const HandleTunnelLoops& loops) {
+    const size_t g = loops.handles.size();
+    std::vector<Vec2> centres(g);
+    Vec2 centroid = Vec2::Zero();
+    for (size_t i = 0; i < g; ++i) {
+        Vec2 sum = Vec2::Zero();
+        int count = 0;
+        for (const auto* loop : {&loops.handles[i], &loops.tunnels[i]})
+            for (int v : *loop) {
+                sum += surface.positions[size_t(v)].head<2>();
+                ++count;
+            }
+        centres[i] = sum / double(count);
+        centroid += centres[i] / double(g);
+    }
+    std::vector<int> order(g);
+    std::iota(order.begin(), order.end(), 0);
+    std::vector<double> angle(g);
+    for (size_t i = 0; i < g; ++i) {
+        const Vec2 d = centres[i] - centroid;
+        angle[i] = std::atan2(d.y(), d.x());
+    }
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return angle[size_t(a)] < angle[size_t(b)]; });
+    return order;
+}
+
+}  // namespace
+
 HandleTunnelLoops handle_tunnel_loops(const Mesh& surface, const HandleTunnelOptions& options, const Progress& progress) {
     if (surface.face_count() == 0) fail(SMAP_ERROR_EMPTY_MESH, "handle_tunnel_loops: the mesh has no faces");
     const Connectivity c(surface);
@@ -92,81 +430,32 @@ HandleTunnelLoops handle_tunnel_loops(const Mesh& surface, const HandleTunnelOpt
         fail(SMAP_ERROR_WRONG_TOPOLOGY, "handle_tunnel_loops: needs one closed surface (got " +
                                             std::to_string(topology.component_count) + " components, " +
                                             std::to_string(topology.boundary_loop_count) + " boundary loops)");
+    if (!(options.push_fraction > 0.0 && options.push_fraction < 0.5))
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "handle_tunnel_loops: push_fraction must be in (0, 0.5), got " +
+                                              std::to_string(options.push_fraction));
     HandleTunnelLoops result;
     result.genus = int(topology.genus);
     if (result.genus == 0) return result;
-    const int g = result.genus, n2 = 2 * g;
-
-    // Outward normals: the enclosed volume is positive when the faces wind outward.
-    double volume = 0.0;
-    for (const Face& f : surface.faces)
-        volume += surface.positions[size_t(f[0])].dot(surface.positions[size_t(f[1])].cross(surface.positions[size_t(f[2])]));
-    std::vector<Vec3> normals = vertex_normals(surface);
-    if (volume < 0)
-        for (Vec3& n : normals) n = -n;
+    const int g = result.genus;
     const std::vector<double> lengths = edge_lengths(surface, c);
-    const double mean_edge = std::accumulate(lengths.begin(), lengths.end(), 0.0) / double(lengths.size());
-    const double push = options.push_fraction * mean_edge;
+    const std::vector<Vec3> offsets = push_offsets(surface, c, lengths, options.push_fraction);
 
-    auto simple_greedy_loops = [&](int base) {
-        std::vector<std::vector<int>> loops;
-        for (const auto& loop : greedy_loops(c, lengths, base)) loops.push_back(strip_tail(loop));
-        return loops;
-    };
-    auto pushed = [&](const std::vector<int>& loop, double sign) {
-        std::vector<Vec3> points;
-        for (size_t k = 0; k + 1 < loop.size(); ++k)
-            points.push_back(surface.positions[size_t(loop[k])] + sign * push * normals[size_t(loop[k])]);
-        return points;
-    };
+    // 1-2. Reference basis, linking matrix, the two kernel lattices.
+    const ReferenceFrame frame = reference_frame(surface, c, lengths, offsets);
+    IntegerMatrix handle_lattice, tunnel_lattice;
+    kernel_lattices(frame, g, handle_lattice, tunnel_lattice);
+    result.linking_matrix.assign(size_t(2 * g), std::vector<int>(size_t(2 * g)));
+    for (int i = 0; i < 2 * g; ++i)
+        for (int j = 0; j < 2 * g; ++j) result.linking_matrix[size_t(i)][size_t(j)] = int(frame.linking(i, j));
+    progress.report(0.1);
 
-    // Reference basis, its intersection form and its linking matrix.
-    const std::vector<std::vector<int>> reference = simple_greedy_loops(c.faces()[0][0]);
-    Eigen::MatrixXd omega(n2, n2);
-    Eigen::MatrixXi linking(n2, n2);
-    for (int i = 0; i < n2; ++i) {
-        const std::vector<Vec3> inner = pushed(reference[size_t(i)], -1.0);
-        for (int j = 0; j < n2; ++j) {
-            omega(i, j) = intersection_number(c, reference[size_t(i)], reference[size_t(j)]);
-            const double lk = linking_number(inner, pushed(reference[size_t(j)], +1.0));
-            const double rounded = std::round(lk);
-            if (std::abs(lk - rounded) > 0.1)
-                fail(SMAP_ERROR_BAD_GEOMETRY, "handle_tunnel_loops: linking number " + std::to_string(lk) +
-                                                  " of reference loops " + std::to_string(i) + " and " +
-                                                  std::to_string(j) + " is not near an integer (self-intersecting surface?)");
-            linking(i, j) = int(rounded);
-        }
-    }
-    progress.report(0.2);
-    const Eigen::FullPivLU<Eigen::MatrixXd> omega_lu(omega.transpose());
-    if (omega_lu.rank() != n2)
-        fail(SMAP_ERROR_INTERNAL, "handle_tunnel_loops: the reference loops are not a homology basis");
-    result.linking_matrix.assign(size_t(n2), std::vector<int>(size_t(n2)));
-    for (int i = 0; i < n2; ++i)
-        for (int j = 0; j < n2; ++j) result.linking_matrix[size_t(i)][size_t(j)] = linking(i, j);
-
-    // Candidates and their classes.
-    std::vector<Candidate> handles_pool, tunnels_pool;
-    auto consider = [&](const std::vector<std::vector<int>>& loops) {
-        for (const auto& loop : loops) {
-            Eigen::VectorXd s(n2);
-            for (int j = 0; j < n2; ++j) s(j) = intersection_number(c, loop, reference[size_t(j)]);
-            const Eigen::VectorXd x = omega_lu.solve(s);
-            Candidate candidate;
-            candidate.loop = loop;
-            candidate.length = path_length(surface, loop);
-            candidate.coordinates = x.array().round().cast<int>();
-            if (candidate.coordinates.isZero()) continue;
-            const Eigen::VectorXi left = candidate.coordinates.transpose() * linking;
-            const Eigen::VectorXi right = linking * candidate.coordinates;
-            if (left.isZero()) handles_pool.push_back(candidate);
-            if (right.isZero()) tunnels_pool.push_back(candidate);
-        }
-    };
-    // Spread base points (farthest-point sampling in space).
+    // 3. Candidate classes from greedy loops at spread base points, then along the best loops
+    // (the shortest loop of a class crosses the shortest loops of the others).
+    CandidatePools pools;
+    pools.consider(surface, c, frame, frame.loops);
     std::vector<int> seeds{c.faces()[0][0]};
-    std::vector<double> distance(size_t(surface.vertex_count()), 1e300);
-    for (int round = 0; round < std::max(1, options.seed_count); ++round) {
+    std::vector<double> distance(size_t(surface.vertex_count()), kUnreachable);
+    for (int round = 0; round + 1 < std::max(1, options.seed_count); ++round) {
         const Vec3 p = surface.positions[size_t(seeds.back())];
         int far = seeds.back();
         for (int v = 0; v < surface.vertex_count(); ++v) {
@@ -174,107 +463,80 @@ HandleTunnelLoops handle_tunnel_loops(const Mesh& surface, const HandleTunnelOpt
             distance[size_t(v)] = std::min(distance[size_t(v)], (surface.positions[size_t(v)] - p).squaredNorm());
             if (distance[size_t(v)] > distance[size_t(far)]) far = v;
         }
-        if (round + 1 < options.seed_count) seeds.push_back(far);
+        seeds.push_back(far);
     }
-    consider(reference);
-    for (size_t k = 0; k < seeds.size(); ++k) {
-        consider(simple_greedy_loops(seeds[k]));
-        progress.report(0.2 + 0.4 * double(k + 1) / double(seeds.size()));
-    }
-
-    // The g shortest independent classes of each kernel.
-    auto select = [&](std::vector<Candidate>& pool) {
-        std::stable_sort(pool.begin(), pool.end(), [](const Candidate& a, const Candidate& b) { return a.length < b.length; });
-        std::vector<Candidate> chosen;
-        Eigen::MatrixXd span(n2, 0);
-        for (const Candidate& candidate : pool) {
-            Eigen::MatrixXd trial(n2, span.cols() + 1);
-            trial << span, candidate.coordinates.cast<double>();
-            if (Eigen::FullPivLU<Eigen::MatrixXd>(trial).rank() == trial.cols()) {
-                span = trial;
-                chosen.push_back(candidate);
-                if (int(chosen.size()) == g) break;
-            }
-        }
-        return chosen;
+    auto consider_base = [&](int base) {
+        std::vector<std::vector<int>> loops;
+        for (const auto& loop : greedy_loops(c, lengths, base)) loops.push_back(strip_tail(loop));
+        pools.consider(surface, c, frame, loops);
     };
-    std::vector<Candidate> handles = select(handles_pool), tunnels = select(tunnels_pool);
-    // Second round: base points along the best loops, where shorter loops of the other classes cross.
+    for (size_t k = 0; k < seeds.size(); ++k) {
+        consider_base(seeds[k]);
+        progress.report(0.1 + 0.3 * double(k + 1) / double(seeds.size()));
+    }
+    pools.classify(frame);
     std::vector<int> more;
-    for (const auto* chosen : {&handles, &tunnels})
-        for (const Candidate& candidate : *chosen) {
-            const size_t m = candidate.loop.size() - 1;
+    for (const auto* pool : {&pools.handles, &pools.tunnels})
+        for (size_t i = 0; i < std::min(pool->size(), size_t(g)); ++i) {
+            const std::vector<int>& loop = (*pool)[i].loop;
+            const size_t m = loop.size() - 1;
             const size_t step = std::max<size_t>(1, m / size_t(std::max(1, options.refine_seeds)));
-            for (size_t k = 0; k < m; k += step) more.push_back(candidate.loop[k]);
+            for (size_t k = 0; k < m; k += step) more.push_back(loop[k]);
         }
     for (size_t k = 0; k < more.size(); ++k) {
-        consider(simple_greedy_loops(more[k]));
-        progress.report(0.6 + 0.35 * double(k + 1) / double(more.size()));
+        consider_base(more[k]);
+        progress.report(0.4 + 0.2 * double(k + 1) / double(more.size()));
     }
-    handles = select(handles_pool);
-    tunnels = select(tunnels_pool);
-    if (int(handles.size()) != g || int(tunnels.size()) != g)
-        fail(SMAP_ERROR_INTERNAL, "handle_tunnel_loops: found " + std::to_string(handles.size()) + " handle and " +
-                                      std::to_string(tunnels.size()) + " tunnel classes for genus " + std::to_string(g));
+    pools.classify(frame);
+    const IntegerMatrix short_handles = select_basis(pools.handles, handle_lattice);
+    const IntegerMatrix short_tunnels = select_basis(pools.tunnels, tunnel_lattice);
 
-    // Pair each handle with the tunnel it crosses once; orient tunnels so h_i . t_i = +1.
-    std::vector<int> partner(static_cast<size_t>(g), -1);
-    std::vector<char> used(static_cast<size_t>(g), 0);
-    for (int i = 0; i < g; ++i)
-        for (int j = 0; j < g && partner[size_t(i)] < 0; ++j)
-            if (!used[size_t(j)] && std::abs(intersection_number(c, handles[size_t(i)].loop, tunnels[size_t(j)].loop)) == 1) {
-                partner[size_t(i)] = j;
-                used[size_t(j)] = 1;
-            }
-    for (int i = 0; i < g; ++i)
-        if (partner[size_t(i)] < 0)
-            for (int j = 0; j < g; ++j)
-                if (!used[size_t(j)]) {
-                    partner[size_t(i)] = j;
-                    used[size_t(j)] = 1;
-                    break;
-                }
-    std::vector<Candidate> paired_tunnels;
+    // Dual partners: lk(t_i^-, h_j^+) = (T^T L H)_ij = delta_ij.
+    const IntegerMatrix dual_tunnels =
+        tunnel_lattice * unimodular_inverse(tunnel_lattice.transpose() * frame.linking * short_handles).transpose();
+    const IntegerMatrix dual_handles = handle_lattice * unimodular_inverse(short_tunnels.transpose() * frame.linking * handle_lattice);
+
+    // 4. Shortest representatives of both pairs of dual bases; keep the better pair.
+    ClassRealizer realizer(c, lengths, frame, pools, options.state_budget_per_vertex * long(surface.vertex_count()),
+                           options.band_hops);
+    const LoopBases by_handles = realize_bases(realizer, short_handles, dual_tunnels);
+    progress.report(0.8);
+    const LoopBases by_tunnels = realize_bases(realizer, dual_handles, short_tunnels);
+    progress.report(0.95);
+    if (!by_handles.found && !by_tunnels.found)
+        fail(SMAP_ERROR_INTERNAL, "handle_tunnel_loops: a class built algebraically has no closed walk within the search "
+                                  "budget (raise state_budget_per_vertex)");
+    // Found beats missing, simple beats touching itself, then the shorter pair of bases.
+    auto rank = [](const LoopBases& b) { return std::make_tuple(!b.found, !b.simple, b.total_length); };
+    const LoopBases& bases = rank(by_handles) <= rank(by_tunnels) ? by_handles : by_tunnels;
+    result.completed_classes = bases.unsampled;
+    result.simple = bases.simple;
+    result.shortest = bases.searched;
+
+    // 5. Orientation h_i . t_i = +1, the output's own linking matrix, the default order.
     for (int i = 0; i < g; ++i) {
-        Candidate t = tunnels[size_t(partner[size_t(i)])];
-        if (intersection_number(c, handles[size_t(i)].loop, t.loop) < 0) std::reverse(t.loop.begin(), t.loop.end());
-        paired_tunnels.push_back(std::move(t));
+        result.handles.push_back(bases.handles[size_t(i)].loop);
+        result.handle_lengths.push_back(bases.handles[size_t(i)].length);
+        std::vector<int> tunnel = bases.tunnels[size_t(i)].loop;
+        if (intersection_number(c, result.handles.back(), tunnel) < 0) std::reverse(tunnel.begin(), tunnel.end());
+        result.tunnels.push_back(tunnel);
+        result.tunnel_lengths.push_back(bases.tunnels[size_t(i)].length);
     }
+    reorder_pairs(result, default_pair_order(surface, result));
     result.paired = true;
-    for (int i = 0; i < g; ++i)
-        for (int j = 0; j < g; ++j)
+    result.tunnel_handle_linking.assign(size_t(g), std::vector<int>(size_t(g)));
+    IntegerMatrix measured(g, g);
+    for (int i = 0; i < g; ++i) {
+        const std::vector<Vec3> inner = pushed(surface, offsets, result.tunnels[size_t(i)], -1.0);
+        for (int j = 0; j < g; ++j) {
             result.paired = result.paired &&
-                            intersection_number(c, handles[size_t(i)].loop, paired_tunnels[size_t(j)].loop) == (i == j ? 1 : 0);
-
-    // Default order (4.4.7): by the angle of each pair's centre in the xy-plane.
-    std::vector<Vec2> centres(static_cast<size_t>(g));
-    Vec2 centroid = Vec2::Zero();
-    for (int i = 0; i < g; ++i) {
-        Vec2 sum = Vec2::Zero();
-        int count = 0;
-        for (const auto* loop : {&handles[size_t(i)].loop, &paired_tunnels[size_t(i)].loop})
-            for (int v : *loop) {
-                sum += surface.positions[size_t(v)].head<2>();
-                ++count;
-            }
-        centres[size_t(i)] = sum / double(count);
-        centroid += centres[size_t(i)] / double(g);
+                            intersection_number(c, result.handles[size_t(j)], result.tunnels[size_t(i)]) == (i == j ? 1 : 0);
+            measured(i, j) = integral_linking(inner, pushed(surface, offsets, result.handles[size_t(j)], +1.0),
+                                              "tunnel " + std::to_string(i) + " and handle " + std::to_string(j));
+            result.tunnel_handle_linking[size_t(i)][size_t(j)] = int(measured(i, j));
+        }
     }
-    std::vector<int> order(static_cast<size_t>(g));
-    std::iota(order.begin(), order.end(), 0);
-    std::vector<double> angle(static_cast<size_t>(g));
-    for (int i = 0; i < g; ++i) {
-        const Vec2 d = centres[size_t(i)] - centroid;
-        angle[size_t(i)] = std::atan2(d.y(), d.x());
-    }
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return angle[size_t(a)] < angle[size_t(b)]; });
-    for (int i = 0; i < g; ++i) {
-        result.handles.push_back(handles[size_t(i)].loop);
-        result.handle_lengths.push_back(handles[size_t(i)].length);
-        result.tunnels.push_back(paired_tunnels[size_t(i)].loop);
-        result.tunnel_lengths.push_back(paired_tunnels[size_t(i)].length);
-    }
-    reorder_pairs(result, order);
+    result.linking_determinant = integer_determinant(measured);
     progress.report(1.0);
     return result;
 }

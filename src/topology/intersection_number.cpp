@@ -30,27 +30,24 @@ struct Strand {
     int previous, next;
 };
 
-}  // namespace
-
-int intersection_number(const Connectivity& c, const std::vector<int>& a, const std::vector<int>& b) {
-    require_closed_path(c, a, "a");
-    require_closed_path(c, b, "b");
-    std::unordered_map<int, std::vector<Strand>> strands;
-    const size_t na = a.size() - 1;  // distinct positions along the closed curve
-    for (size_t k = 0; k < na; ++k) strands[a[k]].push_back({a[(k + na - 1) % na], a[(k + 1) % na]});
-    std::vector<int> ring;
-    // Passes of `a` through p that have w strictly on their left: the left wedge runs
-    // counter-clockwise from the pass's next vertex to its previous one (all of the ring but
-    // the next vertex when `a` turns back at p).
-    auto left_passes = [&](int p, int w) {
-        auto it = strands.find(p);
-        if (it == strands.end()) return 0;
-        ring.clear();
-        c.for_each_neighbor(p, [&](int u) { ring.push_back(u); });
-        const int n = int(ring.size());
+// The passes of curve `a` through each of its vertices, and how many of them have a given
+// neighbour strictly on their left: the left wedge runs counter-clockwise from the pass's next
+// vertex to its previous one (all of the ring but the next vertex when `a` turns back at p).
+class LeftPasses {
+public:
+    LeftPasses(const Connectivity& c, const std::vector<int>& a) : c_(c) {
+        const size_t na = a.size() - 1;  // distinct positions along the closed curve
+        for (size_t k = 0; k < na; ++k) strands_[a[k]].push_back({a[(k + na - 1) % na], a[(k + 1) % na]});
+    }
+    int operator()(int p, int w) {
+        auto it = strands_.find(p);
+        if (it == strands_.end()) return 0;
+        ring_.clear();
+        c_.for_each_neighbor(p, [&](int u) { ring_.push_back(u); });
+        const int n = int(ring_.size());
         auto position = [&](int u) {
             for (int i = 0; i < n; ++i)
-                if (ring[size_t(i)] == u) return i;
+                if (ring_[size_t(i)] == u) return i;
             return -1;
         };
         const int pw = position(w);
@@ -62,10 +59,40 @@ int intersection_number(const Connectivity& c, const std::vector<int>& a, const 
             if (offset > 0 && offset < span) ++count;
         }
         return count;
-    };
+    }
+    const std::unordered_map<int, std::vector<Strand>>& strands() const { return strands_; }
+
+private:
+    const Connectivity& c_;
+    std::unordered_map<int, std::vector<Strand>> strands_;
+    std::vector<int> ring_;
+};
+
+}  // namespace
+
+int intersection_number(const Connectivity& c, const std::vector<int>& a, const std::vector<int>& b) {
+    require_closed_path(c, a, "a");
+    require_closed_path(c, b, "b");
+    LeftPasses left_passes(c, a);
     int total = 0;
     for (size_t k = 1; k < b.size(); ++k) total += left_passes(b[k - 1], b[k]) - left_passes(b[k], b[k - 1]);
     return total;
+}
+
+std::vector<int> intersection_cocycle(const Connectivity& c, const std::vector<int>& a) {
+    require_closed_path(c, a, "a");
+    LeftPasses left_passes(c, a);
+    std::vector<int> cocycle(size_t(c.edge_count()), 0);
+    for (const auto& entry : left_passes.strands()) {
+        const int p = entry.first;
+        c.for_each_neighbor(p, [&](int q) {
+            // w(p -> q) = left(p, q) - left(q, p): each end on `a` adds its own term.
+            const int e = find_edge(c, p, q);
+            const int along = c.from(c.edge_halfedge(e)) == p ? 1 : -1;
+            cocycle[size_t(e)] += along * left_passes(p, q);
+        });
+    }
+    return cocycle;
 }
 
 std::vector<std::vector<int>> intersection_matrix(const Connectivity& c, const std::vector<std::vector<int>>& curves) {

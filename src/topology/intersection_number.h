@@ -21,6 +21,11 @@ namespace smap::topology {
 // not joined by an edge (naming the curve and the vertices).
 int intersection_number(const Connectivity& connectivity, const std::vector<int>& a, const std::vector<int>& b);
 
+// The same count as a 1-cochain: value[e] for edge e of `connectivity`, read along its
+// edge_halfedge (from -> to), so that a . b is the sum of value[edge] * (+1 along, -1 against)
+// over the edges of b. Non-zero only on edges that touch a; for many curves b against one a.
+std::vector<int> intersection_cocycle(const Connectivity& connectivity, const std::vector<int>& a);
+
 // Matrix M[i][j] = curves[i] . curves[j] (antisymmetric).
 std::vector<std::vector<int>> intersection_matrix(const Connectivity& connectivity,
                                                   const std::vector<std::vector<int>>& curves);

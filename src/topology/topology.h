@@ -7,7 +7,9 @@
 //                          splitting (4.4.8)
 //   slice.h                slice along a path or cycle, keeping both sides and the map back
 //   tree_cotree.h          tree-cotree homology basis (2g + b - 1 cycles)
-//   intersection_number.h  algebraic intersection numbers of closed edge paths
+//   intersection_number.h  algebraic intersection numbers of closed edge paths (and as cocycles)
+//   integer_lattice.h      exact integer kernels, bases and inverses of homology lattices
+//   homologous_cycles.h    shortest closed walk in an integer homology class (homology cover)
 //   system_of_loops.h      greedy optimal system of loops meeting only at the base point (5.3.1)
 //   cut_to_disk.h          cut along a system of loops into one 4g-gon with its side pairing
 //   homotopic_cycles.h     shortest cycle homotopic to a boundary or a product of two (4.4.1-4.4.2)
@@ -17,7 +19,9 @@
 #include "topology/cut_to_disk.h"
 #include "topology/guiding_metric.h"
 #include "topology/handle_tunnel_loops.h"
+#include "topology/homologous_cycles.h"
 #include "topology/homotopic_cycles.h"
+#include "topology/integer_lattice.h"
 #include "topology/intersection_number.h"
 #include "topology/refinement.h"
 #include "topology/shortest_paths.h"

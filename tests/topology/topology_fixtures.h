@@ -5,7 +5,11 @@
 #include "mesh/mesh.h"
 #include "topology/intersection_number.h"
 
+#include <Eigen/Dense>
+
 #include <cmath>
+#include <fstream>
+#include <string>
 #include <vector>
 
 namespace smap::test {
@@ -49,6 +53,41 @@ inline bool antisymmetric(const std::vector<std::vector<int>>& m) {
         for (size_t j = 0; j < m.size(); ++j)
             if (m[i][j] != -m[j][i]) return false;
     return true;
+}
+
+// A mesh of the shared real-mesh corpus (../shared/meshes beside the checkout), or "" when the
+// corpus is absent (the caller skips with a message).
+inline std::string corpus_mesh_path(const std::string& name) {
+    const std::string path = std::string(SMAP_SOURCE_DIR) + "/../shared/meshes/" + name;
+    return std::ifstream(path).good() ? path : std::string();
+}
+
+// Linking number of two closed polygons counted from a generic projection: the signed
+// crossings where `a` passes over `b` (independent of the solid-angle Gauss integral the
+// library evaluates). Sign convention: +1 for a crossing whose directions (a', b') turn
+// counter-clockwise seen from the viewer.
+inline int crossing_linking_number(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+    const Vec3 view = Vec3(0.2718281828, 0.5772156649, 0.7390851332).normalized();  // generic direction
+    const Vec3 u = view.cross(Vec3(0.0, 0.0, 1.0)).normalized(), w = view.cross(u);
+    auto flat = [&](const Vec3& p) { return Eigen::Vector2d(p.dot(u), p.dot(w)); };
+    auto cross2 = [](const Eigen::Vector2d& x, const Eigen::Vector2d& y) { return x.x() * y.y() - x.y() * y.x(); };
+    int total = 0;
+    for (size_t i = 0; i < a.size(); ++i) {
+        const Vec3 &p0 = a[i], &p1 = a[(i + 1) % a.size()];
+        const Eigen::Vector2d P = flat(p0), dP = flat(p1) - P;
+        for (size_t j = 0; j < b.size(); ++j) {
+            const Vec3 &q0 = b[j], &q1 = b[(j + 1) % b.size()];
+            const Eigen::Vector2d Q = flat(q0), dQ = flat(q1) - Q;
+            const double denominator = cross2(dP, dQ);
+            if (denominator == 0.0) continue;
+            // Half-open segments [start, end) so a crossing at a shared end counts once.
+            const double s = cross2(Q - P, dQ) / denominator, t = cross2(Q - P, dP) / denominator;
+            if (s < 0.0 || s >= 1.0 || t < 0.0 || t >= 1.0) continue;
+            const double height_a = (p0 + s * (p1 - p0)).dot(view), height_b = (q0 + t * (q1 - q0)).dot(view);
+            if (height_a > height_b) total += denominator > 0 ? 1 : -1;
+        }
+    }
+    return total;
 }
 
 }  // namespace smap::test

@@ -34,10 +34,12 @@ constexpr int kFineSamples = 512;
 constexpr int kRefinedCandidates = 2;
 constexpr double kDistinctAngle = 30.0 * kDegree;
 constexpr double kRefineWindow = 0.05;
-// Pattern search: first and last step, and a cap on distance evaluations per candidate.
+// Pattern search: first step, the step where the coarse sample hands over to the fine one, the
+// last step, and a cap on distance evaluations per stage.
 constexpr double kFirstStep = 8.0 * kDegree;
+constexpr double kHandoverStep = 0.25 * kDegree;
 constexpr double kLastStep = 0.01 * kDegree;
-constexpr int kMaxEvaluations = 300;
+constexpr int kMaxEvaluations = 200;
 // The pose-keeping candidate wins when its distance exceeds the best by less than this fraction
 // (where the distance cannot tell the candidates apart, as for a sphere, the candidates differ
 // by the discretization's noise, a fraction of a percent).
@@ -308,18 +310,41 @@ struct Refined {
     double score;
 };
 
-// Pattern search over small rotations about the coordinate axes, halving the step when no
-// move lowers the distance.
-Refined refine(const ShapeDistance& distance, const Eigen::Matrix3d& start) {
+// One or two landmark pairs in the search's order: sphere positions on the first surface and
+// where they must go on the second's.
+struct Pins {
+    std::vector<Vec3> from, to;
+
+    // The rotation that carries the pins onto their targets, nearest to R: for one pair the
+    // shortest turn after R; for two the least-squares rotation of the pairs (R plays no part).
+    Eigen::Matrix3d snap(const Eigen::Matrix3d& R) const {
+        if (from.empty()) return R;
+        if (from.size() == 1)
+            return nearest_rotation(Eigen::Quaterniond::FromTwoVectors(R * from[0], to[0]).toRotationMatrix() * R);
+        Eigen::Matrix3d cross = Eigen::Matrix3d::Zero();
+        for (size_t i = 0; i < from.size(); ++i) cross += to[i] * from[i].transpose();
+        return nearest_rotation(cross);
+    }
+    // Axes the refinement may turn about without moving the pins.
+    std::vector<Vec3> free_axes() const {
+        if (from.empty()) return {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
+        if (from.size() == 1) return {to[0]};
+        return {};
+    }
+};
+
+// Pattern search over small rotations about `axes`, halving the step when no move lowers the
+// distance.
+Refined pattern_search(const ShapeDistance& distance, const Eigen::Matrix3d& start, const std::vector<Vec3>& axes,
+                       double first_step, double last_step) {
     Refined r{start, distance(start)};
-    double step = kFirstStep;
+    double step = first_step;
     int evaluations = 1;
-    while (step >= kLastStep && evaluations < kMaxEvaluations) {
+    while (!axes.empty() && step >= last_step && evaluations < kMaxEvaluations) {
         bool moved = false;
-        for (int k = 0; k < 3; ++k)
+        for (const Vec3& axis : axes)
             for (double sign : {1.0, -1.0}) {
-                const Eigen::Matrix3d trial =
-                    Eigen::AngleAxisd(sign * step, Vec3::Unit(k)).toRotationMatrix() * r.rotation;
+                const Eigen::Matrix3d trial = Eigen::AngleAxisd(sign * step, axis).toRotationMatrix() * r.rotation;
                 const double score = distance(trial);
                 ++evaluations;
                 if (score < r.score) {
@@ -333,11 +358,19 @@ Refined refine(const ShapeDistance& distance, const Eigen::Matrix3d& start) {
     return r;
 }
 
+// Coarse sample down to kHandoverStep, then the fine one down to kLastStep; the result is
+// scored on the fine sample.
+Refined refine(const ShapeDistance& coarse, const ShapeDistance& fine, const Eigen::Matrix3d& start, const Pins& pins) {
+    const std::vector<Vec3> axes = pins.free_axes();
+    const Refined rough = pattern_search(coarse, start, axes, kFirstStep, kHandoverStep);
+    return pattern_search(fine, rough.rotation, axes, 0.5 * kHandoverStep, kLastStep);
+}
+
 // The search on the pair in canonical order. `swapped`: the pair is (target, source), so labels
 // are written from the real source's side (the permutations transposed).
 Eigen::Matrix3d search_rotation(const Mesh& first, const std::vector<Vec3>& first_sphere, const Mesh& second,
-                                const std::vector<Vec3>& second_sphere, bool swapped, AlignmentChoice& choice,
-                                bool& principal_axes_used) {
+                                const std::vector<Vec3>& second_sphere, const Pins& pins, bool swapped,
+                                AlignmentChoice& choice, bool& principal_axes_used) {
     const Eigen::Matrix3d Q1 = sphere_frame(first, first_sphere);
     const Eigen::Matrix3d Q2 = sphere_frame(second, second_sphere);
     const PrincipalAxes p1 = principal_axes(first);
@@ -345,7 +378,18 @@ Eigen::Matrix3d search_rotation(const Mesh& first, const std::vector<Vec3>& firs
     choice.source_axes = axes_name(swapped ? p2.kind : p1.kind);
     choice.target_axes = axes_name(swapped ? p1.kind : p2.kind);
     principal_axes_used = p1.kind == AxesKind::Distinct && p2.kind == AxesKind::Distinct;
-    auto sphere_rotation = [&](const Eigen::Matrix3d& W) { return nearest_rotation(Q2.transpose() * W * Q1); };
+    auto sphere_rotation = [&](const Eigen::Matrix3d& W) { return pins.snap(nearest_rotation(Q2.transpose() * W * Q1)); };
+    const ScoredSurface a(first, first_sphere), b(second, second_sphere);
+    const ShapeDistance coarse(a, b, kCoarseSamples);
+    const ShapeDistance fine(a, b, kFineSamples);
+    if (pins.from.size() >= 2) {
+        // Two pairs leave no freedom: the least-squares rotation of the pairs.
+        const Eigen::Matrix3d R = pins.snap(Eigen::Matrix3d::Identity());
+        choice.candidate = "fitted to the landmark pairs";
+        choice.score = fine(R);
+        choice.candidates = 1;
+        return R;
+    }
 
     std::vector<Candidate> candidates;
     candidates.push_back(Candidate{sphere_rotation(Eigen::Matrix3d::Identity()), "poses kept"});
@@ -377,8 +421,6 @@ Eigen::Matrix3d search_rotation(const Mesh& first, const std::vector<Vec3>& firs
                                                                            std::to_string(kDenseRotations)});
     }
 
-    const ScoredSurface a(first, first_sphere), b(second, second_sphere);
-    const ShapeDistance coarse(a, b, kCoarseSamples);
     for (Candidate& c : candidates) c.score = coarse(c.rotation);
     choice.candidates = int(candidates.size());
 
@@ -400,9 +442,8 @@ Eigen::Matrix3d search_rotation(const Mesh& first, const std::vector<Vec3>& firs
         if (i != 0 || starts.empty() || starts[0] != 0) starts.push_back(i);
     }
 
-    const ShapeDistance fine(a, b, kFineSamples);
     std::vector<Refined> refined;
-    for (size_t s : starts) refined.push_back(refine(fine, candidates[s].rotation));
+    for (size_t s : starts) refined.push_back(refine(coarse, fine, candidates[s].rotation, pins));
     size_t best = 0;
     for (size_t k = 1; k < refined.size(); ++k)
         if (refined[k].score < refined[best].score) best = k;
@@ -457,21 +498,36 @@ double shape_distance(const Mesh& source, const std::vector<Vec3>& source_sphere
 }
 
 Eigen::Matrix3d default_alignment_rotation(const Mesh& source, const std::vector<Vec3>& source_sphere, const Mesh& target,
-                                           const std::vector<Vec3>& target_sphere, AlignmentChoice* choice,
-                                           bool* principal_axes_used) {
+                                           const std::vector<Vec3>& target_sphere, const std::vector<Landmark>& landmarks,
+                                           AlignmentChoice* choice, bool* principal_axes_used) {
+    if (landmarks.size() > 2)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "default alignment: at most two landmark pairs (three or more fit a Moebius transformation)");
+    for (const Landmark& l : landmarks)
+        if (l.source_vertex < 0 || l.source_vertex >= source.vertex_count() || l.target_vertex < 0 ||
+            l.target_vertex >= target.vertex_count())
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "default alignment: landmark pair (" + std::to_string(l.source_vertex) + ", " +
+                                                  std::to_string(l.target_vertex) + ") is out of range");
     AlignmentChoice c;
     bool used = false;
     Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-    if (!precedes(source, target) && !precedes(target, source) && source_sphere == target_sphere) {
+    bool pins_fixed = true;  // every pair pins a vertex to itself
+    for (const Landmark& l : landmarks) pins_fixed = pins_fixed && l.source_vertex == l.target_vertex;
+    const bool swapped = precedes(target, source);
+    Pins pins;
+    for (const Landmark& l : landmarks) {
+        pins.from.push_back(swapped ? target_sphere[size_t(l.target_vertex)] : source_sphere[size_t(l.source_vertex)]);
+        pins.to.push_back(swapped ? source_sphere[size_t(l.source_vertex)] : target_sphere[size_t(l.target_vertex)]);
+    }
+    if (pins_fixed && !precedes(source, target) && !swapped && source_sphere == target_sphere) {
         // One surface with one sphere map: the identity, exactly (a search would land on it up
         // to rounding, which the sphere map's area distortion can amplify far beyond rounding).
         c.candidate = "same surface";
         c.pose_kept = true;
         c.source_axes = c.target_axes = "not computed";
-    } else if (precedes(target, source))
-        R = search_rotation(target, target_sphere, source, source_sphere, true, c, used).transpose();
+    } else if (swapped)
+        R = search_rotation(target, target_sphere, source, source_sphere, pins, true, c, used).transpose();
     else
-        R = search_rotation(source, source_sphere, target, target_sphere, false, c, used);
+        R = search_rotation(source, source_sphere, target, target_sphere, pins, false, c, used);
     if (choice) *choice = c;
     if (principal_axes_used) *principal_axes_used = used;
     return R;
@@ -558,8 +614,8 @@ Alignment align_sphere_maps(const Mesh& source, std::vector<Vec3> source_sphere,
         for (Vec3& s : source_sphere) s = fit.transform.apply(s);
         result.method = "moebius-landmarks";
     } else {
-        result.rotation = default_alignment_rotation(source, source_sphere, target, target_sphere, &result.choice,
-                                                     &result.principal_axes_used);
+        result.rotation = default_alignment_rotation(source, source_sphere, target, target_sphere, landmarks,
+                                                     &result.choice, &result.principal_axes_used);
         if (result.rotation != Eigen::Matrix3d::Identity())
             for (Vec3& s : source_sphere) s = (result.rotation * s).normalized();
         result.method = landmarks.empty() ? "principal-axes" : "landmark-warp";

@@ -5,13 +5,15 @@
 // image at the origin). What is left is chosen here:
 //
 //  - Landmarks (pairs of source and target vertices): with three or more pairs, the Moebius
-//    transformation fitted by least squares (moebius.h; exact for three pairs); with one or two,
-//    the default below. Then the source landmarks are carried onto the target landmarks exactly
+//    transformation fitted by least squares (moebius.h; exact for three pairs); with two, the
+//    rotation fitted to the two pairs by least squares; with one, the default below restricted
+//    to rotations that carry the pair's source onto its target (each candidate turned the
+//    shortest way onto it, the refinement turning about it only). Then the source landmarks are carried onto the target landmarks exactly
 //    by a warp of the sphere: a composition of compactly supported twists, each one a
 //    diffeomorphism (its step is at most half its support radius, where the bump's slope keeps
 //    the Jacobian positive) and with pairwise disjoint supports, so the aligned sphere map stays
 //    a bijection and every landmark pair lands on the same point. Landmarks decide: the shape
-//    distance below plays no part once three pairs are given.
+//    distance below only chooses the turn about a single pair.
 //
 //  - Default, without landmarks: the rotation R of the sphere that minimizes a shape distance,
 //    searched among candidates built from the surfaces' principal axes and then refined.
@@ -43,8 +45,8 @@
 //        SO(3) (a super-Fibonacci sample, spacing about 15 degrees) as well.
 //    All candidates are scored on 192 sample vertices per surface; the two best that are at
 //    least 30 degrees apart and the pose-keeping one, each if its distance is within 0.05 of the
-//    best, are refined on 512 samples per surface by a pattern search over small rotations
-//    (from 8 degrees down to 0.01, at most 300 evaluations). The lowest refined
+//    best, are refined by a pattern search over small rotations (from 8 degrees down to 0.25 on
+//    the coarse sample, then down to 0.01 on 512 samples per surface). The lowest refined
 //    distance wins, except that the pose-keeping rotation itself (unrefined) is kept when its
 //    distance is within 5% of the best (shapes that the distance cannot tell apart, such as a sphere onto
 //    any surface, keep their poses, as a pair of models authored in the same pose needs).
@@ -106,10 +108,12 @@ struct Alignment {
 double shape_distance(const Mesh& source, const std::vector<Vec3>& source_sphere, const Mesh& target,
                       const std::vector<Vec3>& target_sphere, const Eigen::Matrix3d& rotation, int samples = 1024);
 
-// Rotation R so that R * source_sphere lines up with target_sphere (default alignment above);
-// *choice (optional) says how it was chosen.
+// Rotation R so that R * source_sphere lines up with target_sphere (default alignment above),
+// with at most two landmark pairs pinned as described (SMAP_ERROR_INVALID_ARGUMENT for more, or
+// for a vertex out of range); *choice (optional) says how it was chosen.
 Eigen::Matrix3d default_alignment_rotation(const Mesh& source, const std::vector<Vec3>& source_sphere,
                                            const Mesh& target, const std::vector<Vec3>& target_sphere,
+                                           const std::vector<Landmark>& landmarks = {},
                                            AlignmentChoice* choice = nullptr, bool* principal_axes_used = nullptr);
 
 // Moves points[moving[i]] onto targets[i] exactly, warping all points by the diffeomorphism

@@ -223,6 +223,47 @@ TEST_CASE("real_meshes_map_onto_rotated_scaled_subdivided_copies_by_the_identity
     }
 }
 
+TEST_CASE("one_or_two_landmark_pairs_decide_the_alignment_and_the_distance_picks_the_turn_about_one") {
+    const auto source = shared(apps::make_cube_sphere(16, spheroid_radius));
+    const Eigen::Matrix3d rotation = random_rotation(5);
+    const auto target = shared(moved(*source, rotation, 1.5));  // same vertices: pair i with i
+    auto extreme = [](const Mesh& m, const Vec3& d) {
+        int best = 0;
+        for (int v = 1; v < m.vertex_count(); ++v)
+            if (m.positions[size_t(v)].dot(d) > m.positions[size_t(best)].dot(d)) best = v;
+        return best;
+    };
+    const int bump_vertex = extreme(*source, Vec3(0.48, 0.6, 0.64));
+    const int pole = extreme(*source, Vec3::UnitZ());
+    // The right pair: the map is still the identity (one pair fixes all but the turn about it,
+    // which the distance chooses).
+    Genus0Options right;
+    right.landmarks = {{bump_vertex, bump_vertex}};
+    const Genus0Map r = map_genus0(source, target, right);
+    const IdentityError e = identity_error(r.map, rotation, 1.5);
+    MESSAGE("one right pair: identity error " << e.max << ", '" << r.alignment.choice.candidate << "' d "
+                                              << r.alignment.choice.score);
+    CHECK(e.max < 1e-4);
+    CHECK(r.alignment.landmark_max_residual < 1e-12);  // the rotation itself carries the pair
+    // A pair the shapes disagree with (the bump onto the pole): the landmark decides.
+    Genus0Options wrong;
+    wrong.landmarks = {{bump_vertex, pole}};
+    const Genus0Map w = map_genus0(source, target, wrong);
+    CHECK(w.alignment.landmark_max_residual < 1e-12);
+    CHECK((position_of(*target, w.map.forward()[size_t(bump_vertex)]) - target->positions[size_t(pole)]).norm() <
+          1e-12 * bounding_box(*target).diagonal());
+    CHECK(w.alignment.choice.score > 10.0 * r.alignment.choice.score);
+    // Two pairs: the least-squares rotation of the pairs, then the warp makes both exact.
+    Genus0Options two;
+    two.landmarks = {{bump_vertex, pole}, {pole, bump_vertex}};
+    const Genus0Map t = map_genus0(source, target, two);
+    CHECK(t.alignment.choice.candidate == "fitted to the landmark pairs");
+    for (const Landmark& l : two.landmarks)
+        CHECK((position_of(*target, t.map.forward()[size_t(l.source_vertex)]) - target->positions[size_t(l.target_vertex)]).norm() <
+              1e-12 * bounding_box(*target).diagonal());
+    CHECK(map_quality(t.map).domain_flipped_triangles == 0);
+}
+
 TEST_CASE("round_trips_between_different_real_meshes_come_back_and_report_how_close_the_choice_was") {
     if (!corpus_present()) {
         MESSAGE("skipped: ../shared/meshes is absent");

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -221,6 +222,48 @@ int orient(Mesh& mesh) {
     return flipped_total;
 }
 
+// Classes of bitwise-equal finite positions, numbered in order of first appearance (open
+// addressing over the positions themselves: no allocation per vertex). Non-finite positions are
+// never merged; validation reports them.
+std::vector<int> equal_position_classes(const std::vector<Vec3>& positions, int& class_count) {
+    auto hash = [](const Vec3& p) {
+        uint64_t bits[3];
+        std::memcpy(bits, p.data(), sizeof bits);
+        uint64_t h = 0x9E3779B97F4A7C15ull;
+        for (uint64_t b : bits) {
+            h ^= b;
+            h *= 0xFF51AFD7ED558CCDull;
+            h ^= h >> 32;
+        }
+        return h;
+    };
+    size_t capacity = 16;
+    while (capacity < 2 * positions.size()) capacity *= 2;
+    std::vector<int> slot(capacity, -1);  // a representative input vertex, or -1
+    std::vector<int> class_of(positions.size(), -1);
+    class_count = 0;
+    for (size_t v = 0; v < positions.size(); ++v) {
+        const Vec3& p = positions[v];
+        if (!p.allFinite()) {
+            class_of[v] = class_count++;
+            continue;
+        }
+        for (size_t i = size_t(hash(p)) & (capacity - 1);; i = (i + 1) & (capacity - 1)) {
+            const int r = slot[i];
+            if (r < 0) {
+                slot[i] = int(v);
+                class_of[v] = class_count++;
+                break;
+            }
+            if (std::memcmp(positions[size_t(r)].data(), p.data(), 3 * sizeof(double)) == 0) {
+                class_of[v] = class_of[size_t(r)];
+                break;
+            }
+        }
+    }
+    return class_of;
+}
+
 // How the corners of welded vertex x (corners[i] = 3 f + k, cluster[faces[f][k]] == x) should
 // be regrouped: empty when x is manifold or cannot be split, else one part label per corner
 // (part 0 keeps x). Corners of faces with a second corner in x are left out (label -1).
@@ -297,10 +340,13 @@ std::vector<int> split_of_welded_vertex(const Mesh& mesh, const std::vector<int>
 }  // namespace
 
 CoincidentWeld weld_coincident_vertices(const Mesh& mesh) {
-    const WeldResult exact = weld_vertices(mesh, 0.0);  // also checks face indices and channels
-    const std::vector<int>& position_class = exact.old_to_new;
+    require_face_indices(mesh, "weld_coincident_vertices");
+    require_channel_sizes(mesh, "weld_coincident_vertices");
+    int position_count = 0;
+    const std::vector<int> position_class = equal_position_classes(mesh.positions, position_count);
+    const bool any_shared = size_t(position_count) < mesh.positions.size();
     std::vector<int> cluster = position_class;  // the welded vertex of each input vertex
-    int cluster_count = exact.mesh.vertex_count();
+    int cluster_count = position_count;
     const size_t corner_total = 3 * mesh.faces.size();
     std::vector<int> offsets, incident, corners;
     for (;;) {
@@ -318,7 +364,7 @@ CoincidentWeld weld_coincident_vertices(const Mesh& mesh) {
         int next_cluster = cluster_count;
         for (int x = 0; x < cluster_count; ++x) {
             const int begin = offsets[size_t(x)], end = offsets[size_t(x) + 1];
-            if (end - begin < 2 || exact.welded_count == 0) continue;
+            if (end - begin < 2 || !any_shared) continue;
             corners.assign(incident.begin() + begin, incident.begin() + end);
             const std::vector<int> label = split_of_welded_vertex(mesh, cluster, x, corners);
             if (label.empty()) continue;
@@ -361,7 +407,7 @@ CoincidentWeld weld_coincident_vertices(const Mesh& mesh) {
     out.mesh.name = mesh.name;
 
     // Positions with more than one output vertex, by their first output vertex.
-    std::vector<std::vector<int>> at_position(exact.mesh.positions.size());
+    std::vector<std::vector<int>> at_position(static_cast<size_t>(position_count));
     for (size_t w = 0; w < source.size(); ++w) at_position[size_t(position_class[size_t(source[w])])].push_back(int(w));
     for (std::vector<int>& vertices : at_position)
         if (vertices.size() > 1) out.kept_apart.push_back(std::move(vertices));

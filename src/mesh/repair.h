@@ -14,8 +14,8 @@ namespace smap {
 // Returns the repaired copy; appends one human-readable line per repair done to *report.
 Mesh repair_mesh(const Mesh& mesh, const MeshOptions& options, std::string* report);
 
-// Welds vertices with equal positions wherever the welded surface stays manifold (for glTF,
-// which splits vertices at texture seams, and whose distinct vertices may also share a
+// Welds vertices with bitwise-equal positions wherever the welded surface stays manifold (for
+// glTF, which splits vertices at texture seams, and whose distinct vertices may also share a
 // position on purpose: two sheets touching at a point or along an edge).
 //
 // Every position's vertices are welded first; then each welded vertex whose faces do not form

@@ -8,12 +8,13 @@
 //    transformation fitted by least squares (moebius.h; exact for three pairs); with two, the
 //    rotation fitted to the two pairs by least squares; with one, the default below restricted
 //    to rotations that carry the pair's source onto its target (each candidate turned the
-//    shortest way onto it, the refinement turning about it only). Then the source landmarks are carried onto the target landmarks exactly
-//    by a warp of the sphere: a composition of compactly supported twists, each one a
-//    diffeomorphism (its step is at most half its support radius, where the bump's slope keeps
-//    the Jacobian positive) and with pairwise disjoint supports, so the aligned sphere map stays
-//    a bijection and every landmark pair lands on the same point. Landmarks decide: the shape
-//    distance below only chooses the turn about a single pair.
+//    shortest way onto it, the refinement turning about it only). Then the source landmarks are
+//    carried onto the target landmarks exactly by a warp of the sphere: a composition of
+//    compactly supported twists, each one a diffeomorphism (its step is at most half its support
+//    radius, where the bump's slope keeps the Jacobian positive) and with pairwise disjoint
+//    supports, so the aligned sphere map stays a bijection and every landmark pair lands on the
+//    same point. Landmarks decide: the shape distance below only chooses the turn about a single
+//    pair.
 //
 //  - Default, without landmarks: the rotation R of the sphere that minimizes a shape distance,
 //    searched among candidates built from the surfaces' principal axes and then refined.
@@ -48,11 +49,19 @@
 //    best, are refined by a pattern search over small rotations (from 8 degrees down to 0.25 on
 //    the coarse sample, then down to 0.01 on 512 samples per surface). The lowest refined
 //    distance wins, except that the pose-keeping rotation itself (unrefined) is kept when its
-//    distance is within 5% of the best (shapes that the distance cannot tell apart, such as a sphere onto
-//    any surface, keep their poses, as a pair of models authored in the same pose needs).
+//    distance is within 5% of the best (shapes that the distance cannot tell apart, such as a
+//    sphere onto any surface, keep their poses, as a pair of models authored in the same pose
+//    needs).
 //    The runner-up is the best other candidate at least 30 degrees from the choice: when its
 //    distance is close to the winner's, the surfaces are (near-)symmetric and the choice was
-//    close; both are reported (AlignmentChoice).
+//    close; both are reported (AlignmentChoice). Cost: about 0.1 s of CPU for distinct axes,
+//    up to 0.9 s for two 50k-vertex surfaces that take the SO(3) sample (bench_transfer).
+//
+//    Measured (tests/surfacemap/test_genus0_alignment.cpp): onto rotated, scaled copies at
+//    another resolution, near-symmetric shapes (spheroid, bumpy ball, rounded cube) err at most
+//    0.1% of the diagonal; real meshes onto rotated, scaled, subdivided copies as little as the
+//    rotation fitted to the known correspondence allows (spot 0.49% largest, 0.07% mean); the
+//    rest is the difference between the two sphere maps, not the alignment.
 //
 //    A surface mapped onto itself (equal vertices, faces and sphere maps) is aligned by the
 //    identity without a search (candidate "same surface", distance 0).

@@ -541,6 +541,9 @@ def judge_loops(row, genus):
     row.require(handles == genus and tunnels == genus, "%d handles and %d tunnels for genus %s" % (handles, tunnels, genus))
     closed = row.require(all(len(l.get("vertices", [])) >= 3 and l["vertices"][0] == l["vertices"][-1] for l in loops),
                          "a loop is not closed")
+    # The library's own verdicts, where the report has them.
+    row.require(r.get("simple") is not False, "a loop is not simple")
+    row.require(r.get("shortest_in_class") is not False, "a loop is not the shortest of its class")
     matrix = None
     if closed and handles == genus and tunnels == genus:
         matrix = judge_linking(row, [l["vertices"] for l in loops if l["kind"] == "handle"],

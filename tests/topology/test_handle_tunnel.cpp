@@ -252,7 +252,7 @@ TEST_CASE("topology_handle_and_tunnel_loops_of_genus_surfaces_are_dual_bases") {
 }
 
 TEST_CASE("topology_tunnel_of_trefoil_tube_is_the_seifert_longitude") {
-    const Mesh tube = make_trefoil_tube(0.35, 240);
+    const Mesh tube = make_trefoil_tube(0.35, 160);
     const HandleTunnelLoops loops = handle_tunnel_loops(tube);
     check_dual_bases(tube, loops, 1);
     std::vector<Vec3> core;
@@ -263,11 +263,14 @@ TEST_CASE("topology_tunnel_of_trefoil_tube_is_the_seifert_longitude") {
     // The meridian links the core once; the Seifert longitude not at all.
     CHECK(std::abs(crossing_linking_number(handle, core)) == 1);
     CHECK(crossing_linking_number(tunnel, core) == 0);
-    CHECK(loops.completed_classes >= 0);
+    // The case this test exists for: no sampled loop has the Seifert longitude's class, so it
+    // was built from the linking matrix.
+    CHECK(loops.completed_classes == 1);
     MESSAGE("trefoil tube: meridian " << loops.handle_lengths[0] << ", Seifert longitude " << loops.tunnel_lengths[0]
                                       << ", classes completed algebraically " << loops.completed_classes);
-    // The meridian is a circle of radius 0.35 (a zigzag at most 2 / sqrt(3) longer).
-    CHECK(loops.handle_lengths[0] > 2.0 * kPi * 0.35 * 0.99);
+    // The meridian is a circle of radius 0.35, drawn with the 12 vertices of a ring (an inscribed
+    // 12-gon is 1.1% short) or as a zigzag across rings (at most 2 / sqrt(3) longer).
+    CHECK(loops.handle_lengths[0] > 2.0 * kPi * 0.35 * 0.985);
     CHECK(loops.handle_lengths[0] < 2.0 * kPi * 0.35 * 1.16);
 }
 

@@ -12,8 +12,6 @@
 #include "topology/shortest_paths.h"
 #include "topology/system_of_loops.h"
 
-#include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 #include <map>

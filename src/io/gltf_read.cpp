@@ -606,6 +606,8 @@ Mesh load_gltf(const uint8_t* data, size_t size, bool binary, const FileContext&
     CoincidentWeld welded = weld_coincident_vertices(mesh);
     report->file_vertices = mesh.vertex_count();
     report->welded_vertices = welded.welded_count;
+    for (const std::vector<int>& vertices : welded.kept_apart)
+        report->kept_apart_positions.push_back(welded.mesh.positions[size_t(vertices[0])]);
     report->kept_apart = std::move(welded.kept_apart);
     return std::move(welded.mesh);
 }

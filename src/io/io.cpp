@@ -172,7 +172,17 @@ std::vector<std::string> load_report_lines(const LoadReport& report, size_t max_
             for (size_t k = 0; k < report.kept_apart[i].size(); ++k)
                 line += (k == 0 ? " " : k + 1 == report.kept_apart[i].size() ? " and " : ", ") +
                         std::to_string(report.kept_apart[i][k]);
-            lines.push_back(line + " share a position");
+            line += " share a position";
+            if (i < report.kept_apart_positions.size()) {
+                const Vec3& p = report.kept_apart_positions[i];
+                line += " (";
+                for (int k = 0; k < 3; ++k) {
+                    if (k) line += ", ";
+                    text::append_double(line, p[k]);
+                }
+                line += ")";
+            }
+            lines.push_back(line);
         }
         if (report.kept_apart.size() > max_positions)
             lines.push_back("  ... and " + std::to_string(report.kept_apart.size() - max_positions) + " more positions");

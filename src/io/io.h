@@ -66,6 +66,7 @@ struct LoadReport {
     // glTF: per position whose file vertices were kept apart because welding them would make
     // the surface non-manifold, the loaded mesh's vertices there (ascending).
     std::vector<std::vector<int>> kept_apart;
+    std::vector<Vec3> kept_apart_positions;  // the position of each entry of kept_apart
 };
 
 // With `report`, fills it (overwriting what it held).

@@ -260,7 +260,7 @@ f 6 8 7
 EOF
 if run 0 convert touching.obj touching.glb && run 0 info touching.glb; then
     expect_stdout '^load +kept 2 vertices at 1 position apart'
-    expect_stdout '^load +  vertices 0 and 4 share a position$'
+    expect_stdout '^load +  vertices 0 and 4 share a position \(0, 0, 0\)$'
     expect_stdout '^vertices +8$'
     expect_stdout '^euler characteristic +4$'
     expect_stdout '^valid +yes$'

@@ -33,7 +33,7 @@ TEST_CASE("capi_load_info_counts_welded_and_kept_apart_glb_vertices") {
     CHECK(info.kept_apart_vertex_count == 4);
     const char* text = nullptr;
     REQUIRE(smap_mesh_load_report(mesh, &text) == SMAP_OK);
-    CHECK(std::string(text).find("vertices 3 and 8 share a position") != std::string::npos);
+    CHECK(std::string(text).find("vertices 3 and 8 share a position (1, 1, 0)") != std::string::npos);
     CHECK(smap_mesh_load_warning(mesh, 0, &text) == SMAP_ERROR_INDEX_OUT_OF_RANGE);
     CHECK(std::string(smap_last_error()).find("warning index 0") != std::string::npos);
     CHECK(smap_mesh_load_info(mesh, nullptr) == SMAP_ERROR_INVALID_ARGUMENT);

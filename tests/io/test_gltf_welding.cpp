@@ -104,6 +104,7 @@ TEST_CASE("gltf_pinched_sphere_keeps_its_two_centre_vertices_apart_and_stays_a_s
     CHECK(report.welded_vertices == 4 * n);
     REQUIRE(report.kept_apart.size() == 1);
     CHECK(report.kept_apart[0] == std::vector<int>{pillow.top_centre, pillow.bottom_centre});
+    CHECK(report.kept_apart_positions == std::vector<Vec3>{Vec3(0.5, 0.5, 0.0)});
     CHECK(report.warnings.empty());
 
     // The writer emits the original vertices first, so vertex order is kept.
@@ -142,6 +143,7 @@ TEST_CASE("gltf_two_cubes_sharing_an_edge_stay_two_closed_surfaces") {
     CHECK(report.file_vertices == 16);
     CHECK(report.welded_vertices == 0);
     CHECK(report.kept_apart == std::vector<std::vector<int>>{{3, 8}, {7, 12}});
+    CHECK(report.kept_apart_positions == std::vector<Vec3>{Vec3(1, 1, 0), Vec3(1, 1, 1)});
     REQUIRE(validate(loaded, {}).empty());
     const Mesh valid = prepare_mesh(loaded, {});
     const TopologySummary topology = summarize_topology(valid, Connectivity(valid));

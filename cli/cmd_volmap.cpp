@@ -33,6 +33,7 @@
 #include "volume/measures.h"
 #include "volume/mfs_domain.h"
 #include "volume/point_file.h"
+#include "volume/reproduction.h"
 #include "volume/tet_mesh.h"
 
 #include <cerrno>
@@ -86,11 +87,14 @@ Settings take_settings(Args& args) {
     if (!(v = take_option(args, "--collocation")).empty())
         s.mfs.collocation_count = parse_int_option(v, "--collocation", 1, 1 << 20);
     if (!(v = take_option(args, "--method")).empty()) {
-        if (v == "qr") s.mfs.method = LeastSquaresMethod::HouseholderQr;
+        if (v == "regularized") s.mfs.method = LeastSquaresMethod::RegularizedQr;
+        else if (v == "qr") s.mfs.method = LeastSquaresMethod::HouseholderQr;
         else if (v == "cod") s.mfs.method = LeastSquaresMethod::CompleteOrthogonal;
         else if (v == "svd") s.mfs.method = LeastSquaresMethod::TruncatedSvd;
-        else fail(SMAP_ERROR_INVALID_ARGUMENT, "--method must be qr, cod or svd, got '" + v + "'");
+        else fail(SMAP_ERROR_INVALID_ARGUMENT, "--method must be regularized, qr, cod or svd, got '" + v + "'");
     }
+    if (!(v = take_option(args, "--regularization")).empty())
+        s.mfs.regularization = parse_number_option(v, "--regularization");
     s.mfs.allow_rank_deficient = take_flag(args, "--allow-rank-deficient");
     if (!(v = take_option(args, "--threads")).empty()) s.mfs.threads = parse_int_option(v, "--threads", 0, 1024);
     if (!(v = take_option(args, "--seed")).empty()) s.mfs.seed = uint64_t(parse_int_option(v, "--seed", 0, 1 << 30));
@@ -131,6 +135,9 @@ Json info_json(const MfsInfo& i) {
     j["min_source_distance"] = number_json(i.min_source_distance);
     j["method"] = method_name(i.factorization.method);
     j["rank"] = i.factorization.rank;
+    j["effective_rank"] = number_json(i.factorization.effective_rank);
+    if (i.factorization.method == LeastSquaresMethod::RegularizedQr)
+        j["regularization"] = number_json(i.factorization.regularization);
     j["condition_number"] = number_json(i.factorization.condition_number);
     j["condition_is_estimate"] = i.factorization.condition_is_estimate;
     j["rank_tolerance"] = number_json(i.factorization.rank_tolerance);
@@ -164,8 +171,8 @@ Json energy_json(const EnergyReport& e) {
 void print_summary(const MfsInfo& i) {
     std::printf("sources %d (%s), collocation points %d, boundary vertices %d\n", i.source_count,
                 i.custom_sources ? "custom" : placement_name(i.placement), i.collocation_count, i.boundary_vertex_count);
-    std::printf("factorization %s: rank %d of %d, condition %s %.3g, %.3f s (placement %.3f s)\n",
-                method_name(i.factorization.method), i.factorization.rank, i.source_count,
+    std::printf("factorization %s: effective rank %.0f of %d, condition %s %.3g, %.3f s (placement %.3f s)\n",
+                method_name(i.factorization.method), i.factorization.effective_rank, i.source_count,
                 i.factorization.condition_is_estimate ? "~" : "=", i.factorization.condition_number,
                 i.factorization.seconds, i.placement_seconds);
 }
@@ -175,8 +182,44 @@ void make_directory(const std::string& dir) {
         fail(SMAP_ERROR_IO, "cannot create directory '" + dir + "'");
 }
 
+// smap volmap SRC --check: the known-answer check of reproduction.h, one summary line and exit
+// status 1 if it fails.
+int run_check(const Mesh& source, const Settings& s, const std::string& name, int grid) {
+    const auto started = Clock::now();
+    const auto domain = build_domain(source, s.mfs);
+    const double build_seconds = seconds_since(started);
+    print_summary(domain->info());
+    const ReproductionCheck check = reproduction_check(*domain, grid);
+    const MfsInfo& i = domain->info();
+    std::printf("check %s: %d interior points; affine error %.3g of the model size (held-out %.3g, "
+                "collocation %.3g); harmonic polynomial error %.3g of its displacement (held-out %.3g); %s\n",
+                name.c_str(), check.interior_points, check.affine.interior_max, check.affine.held_out_max,
+                check.affine.collocation_max, check.harmonic_polynomial.interior_max,
+                check.harmonic_polynomial.held_out_max, check.passed() ? "pass" : "FAIL");
+    if (!s.report.empty()) {
+        auto error_json = [](const ReproductionError& e) {
+            return Json{{"interior_max", number_json(e.interior_max)}, {"interior_rms", number_json(e.interior_rms)},
+                        {"held_out_max", number_json(e.held_out_max)},
+                        {"collocation_max", number_json(e.collocation_max)}, {"scale", number_json(e.scale)}};
+        };
+        Json report;
+        report["source"] = name;
+        report["domain"] = info_json(i);
+        report["build_seconds"] = number_json(build_seconds);
+        report["check"] = {{"interior_points", check.interior_points},
+                           {"affine", error_json(check.affine)},
+                           {"harmonic_polynomial", error_json(check.harmonic_polynomial)},
+                           {"affine_tolerance", number_json(kAffineReproductionTolerance)},
+                           {"polynomial_tolerance", number_json(kPolynomialReproductionTolerance)},
+                           {"passed", check.passed()}};
+        write_json(report, s.report);
+    }
+    return check.passed() ? 0 : 1;
+}
+
 int run_volmap(const Args& arguments) {
     Args args = arguments;
+    const bool check = take_flag(args, "--check");
     const auto [eval_in, eval_out] = take_with_output(args, "--eval");
     const auto [tets_in, tets_out] = take_with_output(args, "--tets");
     const bool jacobians = take_flag(args, "--jacobians");
@@ -185,6 +228,11 @@ int run_volmap(const Args& arguments) {
     reject_unknown_options(args);
     for (const auto& a : args)
         if (a == "-o") fail(SMAP_ERROR_INVALID_ARGUMENT, "-o must follow --eval IN or --tets IN");
+    if (check) {
+        if (args.size() != 1 || !eval_in.empty() || !tets_in.empty() || !slices.empty())
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "--check takes SRC alone (no TGT, --eval, --tets or --slices)");
+        return run_check(load_valid_mesh(args[0], s.mesh), s, args[0], s.grid.resolution);
+    }
     if (args.size() != 2)
         fail(SMAP_ERROR_INVALID_ARGUMENT, "expected SRC and TGT, got " + std::to_string(args.size()) + " arguments");
     if (jacobians && eval_in.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, "--jacobians needs --eval");

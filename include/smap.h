@@ -705,9 +705,12 @@ SMAP_API smap_status smap_map_morph_glb(const smap_map* map, void* dst, size_t c
  * on the last boundary condition solved.
  * Bad input: an open boundary gives SMAP_ERROR_WRONG_TOPOLOGY; a component oriented against the
  * solid (or a face flipped) SMAP_ERROR_INCONSISTENT_ORIENTATION; a source point inside M1
- * SMAP_ERROR_BAD_GEOMETRY; a numerically rank-deficient system SMAP_ERROR_RANK_DEFICIENT with
- * the rank in the message (unless allow_rank_deficient); a boundary condition whose size does
- * not match the boundary SMAP_ERROR_SIZE_MISMATCH.
+ * SMAP_ERROR_BAD_GEOMETRY; with the QR, COD and SVD methods a numerically rank-deficient system
+ * SMAP_ERROR_RANK_DEFICIENT with the rank in the message (unless allow_rank_deficient); a
+ * system that misses the identity map at held-out boundary points (face centroids) by more
+ * than 1e-3 of the model size SMAP_ERROR_NUMERICAL with the figure in the message; a boundary
+ * condition whose size does not match the boundary SMAP_ERROR_SIZE_MISMATCH. Ratio-derived
+ * point counts stop at 3000 sources (and collocation points in proportion).
  * ------------------------------------------------------------------------------------------- */
 
 typedef struct smap_volmap smap_volmap;
@@ -719,9 +722,12 @@ typedef enum smap_volmap_placement {
 } smap_volmap_placement;
 
 typedef enum smap_volmap_method {
-    SMAP_VOLMAP_QR = 0,                   /* blocked Householder QR, multithreaded (default) */
+    SMAP_VOLMAP_QR = 0,                   /* blocked Householder QR, multithreaded */
     SMAP_VOLMAP_COMPLETE_ORTHOGONAL = 1,  /* column-pivoted complete orthogonal decomposition */
     SMAP_VOLMAP_TRUNCATED_SVD = 2,  /* singular value decomposition (slowest) */
+    /* Tikhonov-regularized least squares by the blocked QR of [A; lambda I] (default): always
+     * the well-conditioned solution, lambda = rank_tolerance * largest singular value */
+    SMAP_VOLMAP_REGULARIZED_QR = 3,
     SMAP_VOLMAP_METHOD_MAX_ENUM = 2147483647  /* not a value: makes every int a valid enum value for FFI */
 } smap_volmap_method;
 
@@ -734,7 +740,8 @@ typedef struct smap_volmap_options {
     int32_t source_count;          /* > 0 overrides source_ratio */
     int32_t collocation_count;     /* > 0 overrides collocation_ratio */
     int32_t method;                /* smap_volmap_method */
-    double rank_tolerance;         /* relative; 0 = max(rows, cols) * DBL_EPSILON */
+    double rank_tolerance;         /* relative; 0 = max(rows, cols) * DBL_EPSILON; for
+                                      SMAP_VOLMAP_REGULARIZED_QR lambda / sigma_max, 0 = 1e-8 */
     int32_t allow_rank_deficient;  /* 1: use the minimum-norm solution on the numerical rank */
     int32_t threads;               /* 0 = all cores (1 in WebAssembly unless built with threads) */
     uint64_t seed;                 /* for the random candidates of the point sampling */
@@ -772,6 +779,17 @@ typedef struct smap_volmap_info {
 } smap_volmap_info;
 
 SMAP_API smap_status smap_volmap_get_info(const smap_volmap* map, smap_volmap_info* out_info);
+
+/* How well the factorized system fits: the identity map solved at construction. */
+typedef struct smap_volmap_fit {
+    double effective_rank;           /* sum s^2 / (s^2 + lambda^2) (regularized) or the rank */
+    double regularization;           /* lambda / largest singular value; 0 for other methods */
+    double collocation_error;        /* identity map: max error at collocation points / model size */
+    double held_out_error;           /* the same at the held-out boundary points */
+    double held_out_tolerance;       /* construction refuses above it */
+} smap_volmap_fit;
+
+SMAP_API smap_status smap_volmap_get_fit(const smap_volmap* map, smap_volmap_fit* out_fit);
 /* 3 doubles per point; capacity in doubles. */
 SMAP_API smap_status smap_volmap_copy_sources(const smap_volmap* map, double* dst, size_t capacity);
 SMAP_API smap_status smap_volmap_copy_collocation_points(const smap_volmap* map, double* dst, size_t capacity);

@@ -915,6 +915,10 @@ const VOLMAP_INFO = defineStruct([
     ['rankTolerance', 'f64'], ['modelSize', 'f64'], ['offsetDistance', 'f64'], ['sphereRadius', 'f64'],
     ['minSourceDistance', 'f64'], ['placementSeconds', 'f64'], ['factorizationSeconds', 'f64'],
 ]);
+const VOLMAP_FIT = defineStruct([
+    ['effectiveRank', 'f64'], ['regularization', 'f64'], ['collocationError', 'f64'], ['heldOutError', 'f64'],
+    ['heldOutTolerance', 'f64'],
+]);
 const VOLMAP_MEASURE_OPTIONS = defineStruct([['gridResolution', 'i32'], ['lambda', 'f64'], ['mu', 'f64']]);
 const VOLMAP_MEASURES = defineStruct([
     ['cError', 'f64'], ['cErrorRms', 'f64'], ['cErrorMax', 'f64'], ['heldOutRms', 'f64'], ['heldOutMax', 'f64'],
@@ -968,8 +972,9 @@ export function createVolumeApi(smap) {
 
         // boundary: a closed smap.Mesh (the solid's surface). options: { placement:
         // 'offset_surface' | 'bounding_sphere', offsetRatio, sphereRadiusRatio, sourceRatio,
-        // collocationRatio, sourceCount, collocationCount, method: 'qr' | 'complete_orthogonal' |
-        // 'truncated_svd', rankTolerance, allowRankDeficient, threads, seed }.
+        // collocationRatio, sourceCount, collocationCount, method: 'regularized_qr' (default) |
+        // 'qr' | 'complete_orthogonal' | 'truncated_svd', rankTolerance (for 'regularized_qr' the
+        // relative Tikhonov parameter), allowRankDeficient, threads, seed }.
         static create(boundary, options = {}, onProgress) {
             return rt.frame((f) => {
                 const out = f.outPtr();
@@ -996,6 +1001,16 @@ export function createVolumeApi(smap) {
                 rt.call('smap_volmap_get_info', this.#handle, info);
                 const i = rt.readStruct(VOLMAP_INFO, info);
                 return { ...i, conditionIsEstimate: i.conditionIsEstimate !== 0 };
+            });
+        }
+
+        // The identity map's fit at construction: { effectiveRank, regularization,
+        // collocationError, heldOutError, heldOutTolerance } (errors relative to the model size).
+        fit() {
+            return rt.frame((f) => {
+                const fit = f.outStruct(VOLMAP_FIT);
+                rt.call('smap_volmap_get_fit', this.#handle, fit);
+                return rt.readStruct(VOLMAP_FIT, fit);
             });
         }
 

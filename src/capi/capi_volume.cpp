@@ -46,7 +46,7 @@ volume::MfsOptions mfs_options_from(const smap_volmap_options* o) {
     if (!o) return out;
     if (o->placement != SMAP_VOLMAP_OFFSET_SURFACE && o->placement != SMAP_VOLMAP_BOUNDING_SPHERE)
         fail(SMAP_ERROR_INVALID_ARGUMENT, "options.placement: unknown value " + std::to_string(o->placement));
-    if (o->method < SMAP_VOLMAP_QR || o->method > SMAP_VOLMAP_TRUNCATED_SVD)
+    if (o->method < SMAP_VOLMAP_QR || o->method > SMAP_VOLMAP_REGULARIZED_QR)
         fail(SMAP_ERROR_INVALID_ARGUMENT, "options.method: unknown value " + std::to_string(o->method));
     if (o->threads < 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "options.threads must be >= 0");
     out.placement = volume::SourcePlacement(o->placement);
@@ -57,7 +57,11 @@ volume::MfsOptions mfs_options_from(const smap_volmap_options* o) {
     out.source_count = o->source_count;
     out.collocation_count = o->collocation_count;
     out.method = volume::LeastSquaresMethod(o->method);
-    out.rank_tolerance = o->rank_tolerance;
+    if (out.method == volume::LeastSquaresMethod::RegularizedQr) {
+        if (o->rank_tolerance != 0.0) out.regularization = o->rank_tolerance;
+    } else {
+        out.rank_tolerance = o->rank_tolerance;
+    }
     out.allow_rank_deficient = o->allow_rank_deficient != 0;
     out.threads = o->threads;
     out.seed = o->seed;
@@ -189,6 +193,21 @@ SMAP_API smap_status smap_volmap_get_info(const smap_volmap* map, smap_volmap_in
         info.placement_seconds = i.placement_seconds;
         info.factorization_seconds = i.factorization.seconds;
         *out_info = info;
+    });
+}
+
+SMAP_API smap_status smap_volmap_get_fit(const smap_volmap* map, smap_volmap_fit* out_fit) {
+    return guarded([&] {
+        const VolMapObject& m = volmap_object(map);
+        require_pointer(out_fit, "out_fit");
+        const volume::MfsInfo& i = m.domain->info();
+        smap_volmap_fit fit;
+        fit.effective_rank = i.factorization.effective_rank;
+        fit.regularization = i.factorization.regularization;
+        fit.collocation_error = i.probe.collocation_max;
+        fit.held_out_error = i.probe.held_out_max;
+        fit.held_out_tolerance = i.held_out_tolerance;
+        *out_fit = fit;
     });
 }
 

@@ -20,6 +20,7 @@ const char* method_name(LeastSquaresMethod method) {
         case LeastSquaresMethod::HouseholderQr: return "householder-qr";
         case LeastSquaresMethod::CompleteOrthogonal: return "complete-orthogonal";
         case LeastSquaresMethod::TruncatedSvd: return "truncated-svd";
+        case LeastSquaresMethod::RegularizedQr: return "regularized-qr";
     }
     return "unknown";
 }
@@ -69,11 +70,56 @@ double inverse_one_norm_estimate(const Eigen::Ref<const MatrixXd>& r) {
 
 double one_norm(const Eigen::Ref<const MatrixXd>& a) { return a.cwiseAbs().colwise().sum().maxCoeff(); }
 
+// Largest singular value by power iteration on A^T A from a fixed start: 20 steps give it to a
+// few parts in a thousand on MFS matrices, whose top singular values are well separated (the
+// smooth kernel makes the first singular vector dominant); the regularization parameter only
+// needs its order of magnitude.
+double largest_singular_value(const MatrixXd& a) {
+    VectorXd x = VectorXd::Constant(a.cols(), 1.0 / std::sqrt(double(a.cols())));
+    double sigma = 0.0;
+    for (int iteration = 0; iteration < 20; ++iteration) {
+        const VectorXd y = a.transpose() * (a * x);
+        const double norm = y.norm();
+        if (!(norm > 0.0)) return 0.0;
+        sigma = std::sqrt(norm);
+        x = y / norm;
+    }
+    return sigma;
+}
+
+// Effective rank of a Tikhonov solution, sum_i s_i^2 / (s_i^2 + lambda^2) over the singular
+// values of A = n - lambda^2 trace((R^T R)^-1) with R the factor of [A; lambda I]. The trace is
+// exact for small n (the columns of R^-T) and otherwise Hutchinson's estimate with 32 fixed
+// Rademacher probes (E |R^-T z|^2 = trace), within a few percent of n - rank on MFS matrices.
+double tikhonov_effective_rank(const MatrixXd& r, double lambda) {
+    const Eigen::Index n = r.cols();
+    const auto lower = r.triangularView<Eigen::Upper>().transpose();
+    double trace = 0.0;
+    if (n <= 256) {
+        MatrixXd y = MatrixXd::Identity(n, n);
+        lower.solveInPlace(y);
+        trace = y.squaredNorm();
+    } else {
+        constexpr int kProbes = 32;
+        uint64_t state = 0x9e3779b97f4a7c15ull;
+        MatrixXd z(n, kProbes);
+        for (Eigen::Index j = 0; j < z.cols(); ++j)
+            for (Eigen::Index i = 0; i < n; ++i) {
+                state = state * 6364136223846793005ull + 1442695040888963407ull;
+                z(i, j) = (state >> 63) != 0 ? 1.0 : -1.0;
+            }
+        lower.solveInPlace(z);
+        trace = z.squaredNorm() / kProbes;
+    }
+    return std::clamp(double(n) - lambda * lambda * trace, 0.0, double(n));
+}
+
 }  // namespace
 
 struct LeastSquares::Impl {
     LeastSquaresMethod method = LeastSquaresMethod::HouseholderQr;
     int rows = 0, cols = 0;
+    int factored_rows = 0;  // rows + cols for RegularizedQr (the rows of lambda I), else rows
     VectorXd scale;  // column scaling: w = scale .* y
     int threads = 1;
 
@@ -115,7 +161,7 @@ struct LeastSquares::Impl {
     void apply_qt(MatrixXd& c) const {
         MatrixXd w;
         for (const Panel& p : panels) {
-            auto block = c.bottomRows(rows - p.start);
+            auto block = c.middleRows(p.start, p.v.rows());
             if (c.cols() <= 4) {
                 w.resize(p.v.cols(), c.cols());
                 for (Eigen::Index k = 0; k < c.cols(); ++k) w.col(k).noalias() = p.v.transpose() * block.col(k);
@@ -178,29 +224,52 @@ LeastSquares::LeastSquares(MatrixXd a, const LeastSquaresOptions& options, const
                  "); use fewer source points, a larger offset, or allow rank-deficient solutions");
     };
 
-    if (s.method == LeastSquaresMethod::HouseholderQr) {
-        const double total_work = double(m) * double(n) * double(n) - double(n) * double(n) * double(n) / 3.0;
+    const bool regularized = s.method == LeastSquaresMethod::RegularizedQr;
+    s.factored_rows = regularized ? m + n : m;
+    if (regularized) {
+        if (!(options.regularization > 0.0) || !std::isfinite(options.regularization) || options.regularization >= 1.0)
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "regularization must be in (0, 1), got " +
+                                                  message_number(options.regularization));
+        // [A; lambda I]: the QR of the stacked matrix solves min |A w - b|^2 + lambda^2 |w|^2
+        // without forming A^T A, so nothing is squared.
+        info_.largest_singular_value = largest_singular_value(a);
+        info_.regularization = options.regularization;
+        const double lambda = options.regularization * info_.largest_singular_value;
+        a.conservativeResize(m + n, n);
+        a.bottomRows(n).setZero();
+        a.bottomRows(n).diagonal().setConstant(lambda);
+    }
+
+    if (s.method == LeastSquaresMethod::HouseholderQr || regularized) {
+        // Rows the panel at column k touches: all of A's rows from k, and of the rows of
+        // lambda I only the first k + width, the others being still zero in these columns (row
+        // i of lambda I fills in only once column i is reached).
+        auto window_end = [&](int k, int width) { return regularized ? m + k + width : m; };
+        double total_work = 0.0;
+        for (int k = 0; k < n; k += kPanel)
+            total_work += double(window_end(k, std::min(kPanel, n - k)) - k) * double(n - k) * double(std::min(kPanel, n - k));
         double done_work = 0.0;
         std::vector<double> workspace(static_cast<size_t>(n));
         for (int k = 0; k < n; k += kPanel) {
             const int width = std::min(kPanel, n - k);
-            const int height = m - k;
+            const int end = window_end(k, width);
+            const int height = end - k;
             Eigen::VectorXd tau(width);
             for (int j = 0; j < width; ++j) {
                 const int c = k + j;
                 double beta = 0.0;
-                a.col(c).segment(c, m - c).makeHouseholderInPlace(tau(j), beta);
+                a.col(c).segment(c, end - c).makeHouseholderInPlace(tau(j), beta);
                 a(c, c) = beta;
                 if (j + 1 < width)
-                    a.block(c, c + 1, m - c, width - j - 1)
-                        .applyHouseholderOnTheLeft(a.col(c).segment(c + 1, m - c - 1), tau(j), workspace.data());
+                    a.block(c, c + 1, end - c, width - j - 1)
+                        .applyHouseholderOnTheLeft(a.col(c).segment(c + 1, end - c - 1), tau(j), workspace.data());
             }
             Impl::Panel panel;
             panel.start = k;
             panel.v = MatrixXd::Zero(height, width);
             for (int j = 0; j < width; ++j) {
                 panel.v(j, j) = 1.0;
-                panel.v.col(j).tail(height - j - 1) = a.col(k + j).tail(m - k - j - 1);
+                panel.v.col(j).tail(height - j - 1) = a.col(k + j).segment(k + j + 1, height - j - 1);
             }
             // H_1 ... H_w = I - V T V^T, built column by column: T(0:j, j) = -tau_j T V^T v_j.
             panel.t = MatrixXd::Zero(width, width);
@@ -233,10 +302,12 @@ LeastSquares::LeastSquares(MatrixXd a, const LeastSquaresOptions& options, const
         info_.condition_number = condition;
         info_.condition_is_estimate = true;
         info_.rank = n;
+        if (regularized)
+            info_.effective_rank = tikhonov_effective_rank(s.r, options.regularization * info_.largest_singular_value);
         // The estimate (within a small factor of the 2-norm condition number for these matrices)
         // only triggers the rank-revealing check, which costs as much again as the QR; the
         // check decides.
-        if (!(condition * tolerance < 1.0)) {
+        if (!regularized && !(condition * tolerance < 1.0)) {
             Eigen::CompleteOrthogonalDecomposition<MatrixXd> cod(n, n);
             cod.setThreshold(tolerance);
             cod.compute(s.r);
@@ -280,6 +351,7 @@ LeastSquares::LeastSquares(MatrixXd a, const LeastSquaresOptions& options, const
         s.svd_v = svd.matrixV().leftCols(rank);
         s.svd_inverse_sigma = sigma.head(rank).cwiseInverse();
     }
+    if (!regularized) info_.effective_rank = info_.rank;
     progress.report(1.0);
     info_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 }
@@ -295,8 +367,9 @@ MatrixXd LeastSquares::solve(const MatrixXd& b, int threads) const {
     // columns are memory bound, and splitting them only makes the threads compete for memory).
     parallel_for(b.cols(), workers, 8, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
         const int k0 = int(begin), count = int(end - begin);
-        if (s.method == LeastSquaresMethod::HouseholderQr) {
-            MatrixXd c = b.middleCols(k0, count);
+        if (s.method == LeastSquaresMethod::HouseholderQr || s.method == LeastSquaresMethod::RegularizedQr) {
+            MatrixXd c = MatrixXd::Zero(s.factored_rows, count);
+            c.topRows(s.rows) = b.middleCols(k0, count);
             s.apply_qt(c);
             if (s.r_cod) {
                 y.middleCols(k0, count) = s.r_cod->solve(c.topRows(s.cols));

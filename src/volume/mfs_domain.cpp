@@ -24,6 +24,10 @@ namespace {
 
 constexpr double kInverseFourPi = 0.079577471545947667884441881686257;
 constexpr int kMaxHeldOut = 20000;
+// Held-out error of the identity map (relative to the model size) below which a domain with
+// ratio-derived counts is not refined: with it the corpus's affine maps come back inside to
+// 1e-6 to 1e-9 of the model size.
+constexpr double kRefinementTarget = 1e-5;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -171,7 +175,6 @@ std::vector<Vec3> place_on_offset(const Solid& solid, const OffsetSurface& offse
 }  // namespace
 
 MfsDomain::MfsDomain(const Mesh& boundary, const MfsOptions& options, const Progress& progress) : solid_(boundary) {
-    const auto started = std::chrono::steady_clock::now();
     threads_ = resolve_threads(options.threads);
     const Mesh& mesh = solid_.boundary();
     const int vertex_count = mesh.vertex_count();
@@ -189,19 +192,52 @@ MfsDomain::MfsDomain(const Mesh& boundary, const MfsOptions& options, const Prog
     info_.placement = options.placement;
     info_.custom_sources = !options.sources.empty();
 
-    const int source_count = !options.sources.empty() ? int(options.sources.size())
-                             : options.source_count > 0
-                                 ? options.source_count
-                                 : std::max(4, int(std::lround(options.source_ratio * vertex_count)));
-    const int collocation_count = options.collocation_count > 0
-                                      ? options.collocation_count
-                                      : std::max(1, int(std::lround(options.collocation_ratio * vertex_count)));
-    if (options.method == LeastSquaresMethod::HouseholderQr && collocation_count < source_count)
-        fail(SMAP_ERROR_INVALID_ARGUMENT,
-             "fewer collocation points (" + std::to_string(collocation_count) + ") than source points (" +
-                 std::to_string(source_count) +
-                 "): the QR method fits an overdetermined system; raise collocation_ratio or use the COD or SVD method");
+    if (options.max_sources < 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "max_sources must be >= 0");
+    check_ratio(options.held_out_tolerance, "held_out_tolerance", true);
+    info_.held_out_tolerance = options.held_out_tolerance;
+    // Counts from the ratios, capped at max_sources; the cap scales both ratios alike, so the
+    // collocation points keep their proportion.
+    const bool derived_counts =
+        options.refine && options.sources.empty() && options.source_count == 0 && options.collocation_count == 0;
+    const double cap = options.max_sources > 0 ? double(options.max_sources) : std::numeric_limits<double>::infinity();
+    double ratio_scale = std::min(1.0, cap / (options.source_ratio * vertex_count));
+    for (int attempt = 0;; ++attempt) {
+        const int source_count = !options.sources.empty() ? int(options.sources.size())
+                                 : options.source_count > 0
+                                     ? options.source_count
+                                     : std::max(4, int(std::lround(ratio_scale * options.source_ratio * vertex_count)));
+        const int collocation_count =
+            options.collocation_count > 0
+                ? options.collocation_count
+                : std::max(1, int(std::lround(ratio_scale * options.collocation_ratio * vertex_count)));
+        if (options.method == LeastSquaresMethod::HouseholderQr && collocation_count < source_count)
+            fail(SMAP_ERROR_INVALID_ARGUMENT,
+                 "fewer collocation points (" + std::to_string(collocation_count) + ") than source points (" +
+                     std::to_string(source_count) +
+                     "): the QR method fits an overdetermined system; raise collocation_ratio or use the COD or SVD "
+                     "method");
+        build(options, source_count, collocation_count, attempt == 0 ? progress : Progress{});
+        // A coarse mesh (a few hundred vertices) has too few vertices for the ratios to resolve
+        // its shape: the identity then misses the held-out points between them. Such a solid
+        // gets twice the points, up to the cap, until the fit reaches kRefinementTarget.
+        const bool capped = double(source_count) >= cap;
+        if (!derived_counts || capped || info_.probe.held_out_max <= kRefinementTarget || attempt >= 4) break;
+        ratio_scale = std::min(2.0 * ratio_scale, cap / (options.source_ratio * vertex_count));
+    }
+    progress.report(1.0);
+    if (options.held_out_tolerance > 0.0 && !(info_.probe.held_out_max <= options.held_out_tolerance))
+        fail(SMAP_ERROR_NUMERICAL,
+             "the MFS fit misses the boundary between collocation points: the identity map comes back with an error of " +
+                 message_number(info_.probe.held_out_max) + " of the model size at " +
+                 std::to_string(info_.held_out_count) + " held-out boundary points (collocation residual " +
+                 message_number(info_.probe.collocation_max) + "), above the tolerance " +
+                 message_number(options.held_out_tolerance) + "; use more source and collocation points (source_ratio, collocation_ratio, max_sources)");
+}
 
+
+void MfsDomain::build(const MfsOptions& options, int source_count, int collocation_count, const Progress& progress) {
+    const auto started = std::chrono::steady_clock::now();
+    const Mesh& mesh = solid_.boundary();
     Random random(options.seed);
     collocation_samples_ = place_collocation(mesh, collocation_count, random);
     collocation_points_ = positions_of(collocation_samples_, mesh);
@@ -265,23 +301,62 @@ MfsDomain::MfsDomain(const Mesh& boundary, const MfsOptions& options, const Prog
 
     const auto matrix_started = std::chrono::steady_clock::now();
     const Eigen::Index m = collocation_points_.rows(), n = source_matrix->rows();
-    Eigen::MatrixXd a(m, n);
-    parallel_for(n, threads_, 32, [&](std::ptrdiff_t b, std::ptrdiff_t e) {
-        for (Eigen::Index j = Eigen::Index(b); j < Eigen::Index(e); ++j) {
-            const Eigen::RowVector3d s = source_matrix->row(j);
-            a.col(j) = kInverseFourPi * (collocation_points_.rowwise() - s).rowwise().norm().cwiseInverse();
-        }
-    });
+    auto kernel_matrix = [&]() {
+        Eigen::MatrixXd a(m, n);
+        parallel_for(n, threads_, 32, [&](std::ptrdiff_t b, std::ptrdiff_t e) {
+            for (Eigen::Index j = Eigen::Index(b); j < Eigen::Index(e); ++j) {
+                const Eigen::RowVector3d s = source_matrix->row(j);
+                a.col(j) = kInverseFourPi * (collocation_points_.rowwise() - s).rowwise().norm().cwiseInverse();
+            }
+        });
+        return a;
+    };
+    Eigen::MatrixXd a = kernel_matrix();
     info_.matrix_seconds = seconds_since(matrix_started);
     progress.report(0.25);
 
     LeastSquaresOptions solver;
     solver.method = options.method;
     solver.rank_tolerance = options.rank_tolerance;
+    solver.regularization = options.regularization;
     solver.allow_rank_deficient = options.allow_rank_deficient;
     solver.threads = threads_;
-    factorization_ = std::make_unique<LeastSquares>(std::move(a), solver, progress.sub(0.25, 1.0));
+    factorization_ = std::make_unique<LeastSquares>(std::move(a), solver, progress.sub(0.25, 0.9));
     info_.factorization = factorization_->info();
+    probe_identity();
+    // The default parameter suits every closed mesh of the corpus; a solid it does not suit
+    // (the identity missed between collocation points) gets the neighbouring parameters, a
+    // hundred times stronger and weaker, and keeps the one that fits best.
+    if (options.method == LeastSquaresMethod::RegularizedQr && options.held_out_tolerance > 0.0 &&
+        info_.probe.held_out_max > options.held_out_tolerance) {
+        for (const double factor : {1e2, 1e-2}) {
+            LeastSquaresOptions retry = solver;
+            retry.regularization = std::min(0.1, options.regularization * factor);
+            auto candidate = std::make_unique<LeastSquares>(kernel_matrix(), retry);
+            std::swap(candidate, factorization_);
+            const ProbeFit previous = info_.probe;
+            const LeastSquaresInfo previous_info = info_.factorization;
+            info_.factorization = factorization_->info();
+            probe_identity();
+            if (!(info_.probe.held_out_max < previous.held_out_max)) {
+                std::swap(candidate, factorization_);
+                info_.probe = previous;
+                info_.factorization = previous_info;
+            }
+        }
+    }
+}
+
+void MfsDomain::probe_identity() {
+    const Mesh& mesh = solid_.boundary();
+    Eigen::MatrixXd values(mesh.vertex_count(), 3);
+    for (int v = 0; v < mesh.vertex_count(); ++v) values.row(v) = mesh.positions[size_t(v)].transpose();
+    const HarmonicField identity(sources_, factorization_->solve(collocation_interpolation_ * values, threads_));
+    const double size = solid_.size();
+    info_.probe.collocation_max =
+        (identity.map_points(collocation_points_, threads_) - collocation_interpolation_ * values).rowwise().norm().maxCoeff() / size;
+    info_.probe.held_out_max =
+        (identity.map_points(held_out_points_, threads_) - held_out_interpolation_ * values).rowwise().norm().maxCoeff() / size;
 }
 
 void MfsDomain::check_values(const Eigen::MatrixXd& vertex_values) const {
@@ -307,6 +382,15 @@ Eigen::MatrixXd MfsDomain::held_out_values(const Eigen::MatrixXd& vertex_values)
 
 HarmonicField MfsDomain::solve(const Eigen::MatrixXd& vertex_values) const {
     return HarmonicField(sources_, factorization_->solve(collocation_values(vertex_values), threads_));
+}
+
+HarmonicField MfsDomain::solve_collocation_values(const Eigen::MatrixXd& values) const {
+    if (values.rows() != info_.collocation_count || values.cols() == 0)
+        fail(SMAP_ERROR_SIZE_MISMATCH, "the boundary condition has " + std::to_string(values.rows()) + " x " +
+                                           std::to_string(values.cols()) + " values; the domain has " +
+                                           std::to_string(info_.collocation_count) + " collocation points");
+    if (!values.allFinite()) fail(SMAP_ERROR_NON_FINITE_COORDINATE, "a boundary value is not finite");
+    return HarmonicField(sources_, factorization_->solve(values, threads_));
 }
 
 HarmonicField MfsDomain::solve_positions(const std::vector<Vec3>& targets) const {

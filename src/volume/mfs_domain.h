@@ -7,7 +7,15 @@
 //     sphere for comparison (figure 40(a)), or at points the caller gives;
 //  2. places collocation points uniformly on the boundary: a farthest-point subset of its
 //     vertices (and, if more points than vertices are asked, of area samples);
-//  3. factorizes the coefficient matrix A(u, v) = K(P_u, Q_v) once (least_squares.h).
+//  3. factorizes the coefficient matrix A(u, v) = K(P_u, Q_v) once (least_squares.h), by
+//     default Tikhonov-regularized (RegularizedQr): the MFS matrix is ill-conditioned by
+//     nature (condition numbers of 1e13 to 1e17 on real meshes), and the plain least-squares
+//     solution fits the collocation points with weights so large that they cancel badly in
+//     between (an affine map missed by 1e-2 of the model size inside, measured on spot.obj);
+//  4. checks the factorization on a known answer: the identity map is solved and compared
+//     with the boundary at held-out points (face centroids); above held_out_tolerance the
+//     neighbouring regularization parameters are tried, and if none fits, construction
+//     refuses with the error in the message (SMAP_ERROR_NUMERICAL).
 // A boundary condition is a value per boundary vertex, linear over each triangle (target
 // positions for a map, texture coordinates for solid textures, any data); solve() turns one into
 // a HarmonicField with one multiplication by the stored factorization, which is what makes
@@ -47,14 +55,34 @@ struct MfsOptions {
     double sphere_radius_ratio = 0.0;  // sphere radius / model size; 0: bounding radius + offset
     double source_ratio = 0.6;         // sRatio: sources per boundary vertex
     double collocation_ratio = 0.8;    // cRatio: collocation points per boundary vertex
+    // Ratio-derived counts stop at max_sources sources (and collocation points in proportion):
+    // the dense system costs sources^2 * collocation points, and 3000 sources already fit the
+    // maps of the corpus's meshes up to 50k vertices (0: no limit).
+    int max_sources = 3000;
+    // Ratio-derived counts double (up to max_sources) while the identity map misses the
+    // held-out points by more than 1e-5 of the model size: coarse meshes (a few hundred
+    // vertices) have too few vertices for the ratios to resolve their shape.
+    bool refine = true;
     int source_count = 0;              // > 0 overrides source_ratio
     int collocation_count = 0;         // > 0 overrides collocation_ratio
     std::vector<Vec3> sources;         // non-empty: use these source points (placement ignored)
-    LeastSquaresMethod method = LeastSquaresMethod::HouseholderQr;
+    LeastSquaresMethod method = LeastSquaresMethod::RegularizedQr;
+    double regularization = kDefaultRegularization;  // RegularizedQr: lambda / sigma_max
     double rank_tolerance = 0.0;       // 0: max(rows, cols) * machine epsilon
     bool allow_rank_deficient = false;
+    // Construction solves the identity map and refuses (SMAP_ERROR_NUMERICAL, the figure in the
+    // message) when it misses the held-out boundary points by more than this fraction of the
+    // model size (0: never refuse).
+    double held_out_tolerance = 1e-3;
     uint64_t seed = 1;
     int threads = 0;                   // 0: all cores (1 in wasm)
+};
+
+// How well the factorized system reproduces the identity map on the boundary, relative to the
+// model size: max error at the collocation points (the residual) and at the held-out points.
+struct ProbeFit {
+    double collocation_max = 0.0;
+    double held_out_max = 0.0;
 };
 
 struct MfsInfo {
@@ -75,6 +103,8 @@ struct MfsInfo {
     double placement_seconds = 0.0;
     double matrix_seconds = 0.0;
     LeastSquaresInfo factorization;
+    ProbeFit probe;
+    double held_out_tolerance = 0.0;
 };
 
 class MfsDomain {
@@ -85,6 +115,10 @@ public:
     HarmonicField solve(const Eigen::MatrixXd& vertex_values) const;
     // Target positions of the boundary vertices -> the volumetric map.
     HarmonicField solve_positions(const std::vector<Vec3>& targets) const;
+
+    // Values at the collocation points themselves (collocation_count x k), for boundary data
+    // known in closed form: nothing is interpolated from the vertices.
+    HarmonicField solve_collocation_values(const Eigen::MatrixXd& values) const;
 
     // Boundary values interpolated at the collocation (or held-out) points.
     Eigen::MatrixXd collocation_values(const Eigen::MatrixXd& vertex_values) const;
@@ -102,6 +136,8 @@ public:
 
 private:
     void check_values(const Eigen::MatrixXd& vertex_values) const;
+    void build(const MfsOptions& options, int source_count, int collocation_count, const Progress& progress);
+    void probe_identity();
 
     Solid solid_;
     std::shared_ptr<const PointMatrix> sources_;

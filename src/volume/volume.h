@@ -17,6 +17,7 @@
 //   tet_mesh.h          MEDIT / TetGen tetrahedral meshes, regular tet grids, remeshing
 //   applications.h      solid textures, information transfer, deformation-sequence energies
 //   point_file.h        .xyz point files for the command line
+//   reproduction.h      known-answer checks: affine and harmonic polynomial maps reproduced inside
 //
 // Typical use:
 //   MfsDomain domain(source_boundary);                 // places points, factorizes once
@@ -33,6 +34,7 @@
 #include "volume/mfs_domain.h"
 #include "volume/offset_surface.h"
 #include "volume/point_file.h"
+#include "volume/reproduction.h"
 #include "volume/sampling.h"
 #include "volume/solid.h"
 #include "volume/tet_mesh.h"

@@ -58,9 +58,22 @@ TEST_CASE("C ABI: a volmap is created, solved, evaluated with Jacobians and dest
     smap_volmap_info info;
     REQUIRE(smap_volmap_get_info(map, &info) == SMAP_OK);
     CHECK(info.boundary_vertex_count == ball.vertices);
-    CHECK(info.source_count == size_t(std::lround(0.6 * double(ball.vertices))));
-    CHECK(info.collocation_count == size_t(std::lround(0.8 * double(ball.vertices))));
+    // 0.6 and 0.8 points per vertex, doubled while the identity misses the held-out points by
+    // more than 1e-5 of the model size (a coarse ball of a few hundred vertices).
+    const double refinement = double(info.source_count) / std::lround(0.6 * double(ball.vertices));
+    CHECK(std::abs(std::log2(refinement) - std::round(std::log2(refinement))) < 0.01);
+    CHECK(double(info.collocation_count) / double(info.source_count) == doctest::Approx(0.8 / 0.6).epsilon(0.01));
+    CHECK(info.method == SMAP_VOLMAP_REGULARIZED_QR);
     CHECK(info.rank == info.source_count);
+    smap_volmap_fit fit;
+    REQUIRE(smap_volmap_get_fit(map, &fit) == SMAP_OK);
+    CHECK(fit.regularization == 1e-8);
+    CHECK(fit.effective_rank > 0.0);
+    CHECK(fit.effective_rank <= double(info.source_count));
+    CHECK(fit.held_out_error <= fit.held_out_tolerance);
+    CHECK(fit.collocation_error <= fit.held_out_error * 10.0);
+    CHECK(smap_volmap_get_fit(map, nullptr) == SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(smap_volmap_get_fit(nullptr, &fit) == SMAP_ERROR_INVALID_HANDLE);
     CHECK(info.dimension == 0);
     CHECK(info.offset_distance == doctest::Approx(0.3 * info.model_size));
     std::vector<double> sources(3 * info.source_count);
@@ -171,6 +184,7 @@ TEST_CASE("C ABI: volmap entry points refuse bad handles, NULL pointers, short b
     double inside[12] = {3, 0, 0, 0, 3, 0, 0, 0, 3, 0.1, 0.1, 0.1};
     CHECK(smap_volmap_create_with_sources(ball.mesh, inside, 4, &o, nullptr, nullptr, &map) == SMAP_ERROR_BAD_GEOMETRY);
     double twice[12] = {3, 0, 0, 0, 3, 0, 0, 0, 3, 3, 0, 0};
+    o.method = SMAP_VOLMAP_QR;  // the plain least squares reports rank deficiency
     CHECK(smap_volmap_create_with_sources(ball.mesh, twice, 4, &o, nullptr, nullptr, &map) == SMAP_ERROR_RANK_DEFICIENT);
     CHECK(std::string(smap_last_error()).find("rank 3 of 4") != std::string::npos);
 }

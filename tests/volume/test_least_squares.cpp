@@ -151,3 +151,53 @@ TEST_CASE("least squares refuses bad shapes and cancels through its progress cal
 }
 
 }  // TEST_SUITE
+
+TEST_SUITE("volume") {
+
+TEST_CASE("regularized QR gives the Tikhonov solution and its effective rank from the SVD") {
+    // Singular values from 1 down to 1e-14: the plain solution amplifies the last directions by
+    // 1e14, the Tikhonov one damps those below lambda by s^2 / (s^2 + lambda^2).
+    for (const int n : {60, 300}) {
+        CAPTURE(n);
+        const int m = n + n / 3;
+        const Eigen::MatrixXd a = matrix_with_condition(m, n, 1e14, 7);
+        const Eigen::MatrixXd b = Eigen::MatrixXd::Random(m, 2);
+        LeastSquaresOptions o;
+        o.method = LeastSquaresMethod::RegularizedQr;
+        o.regularization = 1e-6;
+        o.threads = 2;
+        const LeastSquares ls(a, o);
+
+        // Reference on the same column-scaled matrix the solver factors (w = D y).
+        const Eigen::VectorXd d = a.colwise().norm().cwiseInverse();
+        const Eigen::MatrixXd scaled = a * d.asDiagonal();
+        const Eigen::BDCSVD<Eigen::MatrixXd> svd(scaled, Eigen::ComputeThinU | Eigen::ComputeThinV);
+        const Eigen::VectorXd s = svd.singularValues();
+        // Power iteration: close to sigma_max, and the solver's lambda is the one to compare with.
+        CHECK(std::abs(ls.info().largest_singular_value - s(0)) < 1e-3 * s(0));
+        const double lambda = o.regularization * ls.info().largest_singular_value;
+        const Eigen::VectorXd filter = s.array() / (s.array().square() + lambda * lambda);
+        const Eigen::MatrixXd expected = d.asDiagonal() * (svd.matrixV() * (filter.asDiagonal() * (svd.matrixU().transpose() * b)));
+        // The regularized problem has condition about 1 / regularization = 1e6.
+        CHECK((ls.solve(b) - expected).norm() / expected.norm() < 1e6 * 1e-13);
+
+        const double effective = (s.array().square() / (s.array().square() + lambda * lambda)).sum();
+        // Exact for n <= 256; Hutchinson's estimate of the damped part otherwise.
+        const double tolerance = n <= 256 ? 1e-6 * n : 0.15 * (n - effective);
+        CHECK(std::abs(ls.info().effective_rank - effective) < tolerance);
+        CHECK(ls.info().rank == n);
+    }
+}
+
+TEST_CASE("regularized QR refuses a regularization outside (0, 1)") {
+    const Eigen::MatrixXd a = matrix_with_condition(20, 10, 10.0, 1);
+    for (const double bad : {0.0, -1e-8, 1.0, std::nan("")}) {
+        CAPTURE(bad);
+        LeastSquaresOptions o;
+        o.method = LeastSquaresMethod::RegularizedQr;
+        o.regularization = bad;
+        CHECK(status_of([&] { LeastSquares ls(a, o); }) == SMAP_ERROR_INVALID_ARGUMENT);
+    }
+}
+
+}  // TEST_SUITE

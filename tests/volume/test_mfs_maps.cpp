@@ -24,8 +24,14 @@ using smap::test::status_of;
 
 namespace {
 
+// The dissertation's method as these tests study it: fixed ratios, the plain least-squares
+// solution (the default regularized solve and refinement of coarse meshes are tested on real
+// meshes in test_corpus_volmap.cpp and in test_least_squares.cpp).
 MfsOptions options_with(double offset, double source_ratio = 0.6, double collocation_ratio = 0.8) {
     MfsOptions o;
+    o.method = LeastSquaresMethod::HouseholderQr;
+    o.refine = false;
+    o.held_out_tolerance = 0.0;
     o.offset_ratio = offset;
     o.source_ratio = source_ratio;
     o.collocation_ratio = collocation_ratio;

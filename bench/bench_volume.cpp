@@ -10,10 +10,15 @@
 // normal equations (A^T A + alpha I, Cholesky, the fastest dense option) and, at a quarter of
 // the size, by the SVD; their quality column is the fit they reach.
 //
+// Corpus rows (issue 13): the largest closed meshes of ../shared/meshes with default settings
+// (regularized QR, at most 3000 sources): factorization, re-solve of an affine map, evaluation
+// of 100k interior points with Jacobians, the effective rank and the identity's held-out error.
+//
 //   bench_volume [--vertices N] [--sources N] [--collocation N] [--points N] [--threads N]
-//                [--no-baselines]
+//                [--no-baselines] [--corpus DIR | --no-corpus]
 #include "bench_util.h"
 
+#include "io/io.h"
 #include "mesh/primitives.h"
 #include "volume/measures.h"
 #include "volume/mfs_domain.h"
@@ -40,6 +45,7 @@ struct Options {
     int points = 100000;
     int threads = 0;
     bool baselines = true;
+    std::string corpus = "../shared/meshes";
 };
 
 Options parse_options(int argc, char** argv) {
@@ -59,10 +65,12 @@ Options parse_options(int argc, char** argv) {
         else if (a == "--points") o.points = next();
         else if (a == "--threads") o.threads = next();
         else if (a == "--no-baselines") o.baselines = false;
+        else if (a == "--no-corpus") o.corpus.clear();
+        else if (a == "--corpus" && i + 1 < argc) o.corpus = argv[++i];
         else {
             std::fprintf(stderr,
                          "usage: bench_volume [--vertices N] [--sources N] [--collocation N] [--points N] "
-                         "[--threads N] [--no-baselines]\n");
+                         "[--threads N] [--no-baselines] [--corpus DIR | --no-corpus]\n");
             std::exit(2);
         }
     }
@@ -103,6 +111,59 @@ Eigen::MatrixXd kernel_matrix(const PointMatrix& collocation, const PointMatrix&
     return a;
 }
 
+PointMatrix interior_points(const Solid& solid, int count) {
+    PointMatrix points(count, 3);
+    Random random(17);
+    const Vec3 lo = solid.box().min, extent = solid.box().max - lo;
+    for (int i = 0; i < count;) {
+        const Vec3 q = lo + Vec3(random.uniform(), random.uniform(), random.uniform()).cwiseProduct(extent);
+        if (solid.contains(q)) points.row(i++) = q.transpose();
+    }
+    return points;
+}
+
+// One mesh of the corpus with default settings: four rows.
+void corpus_rows(Table& table, const std::string& folder, const std::string& name, const Options& o) {
+    Mesh mesh;
+    try {
+        mesh = io::load_mesh(folder + "/" + name);
+    } catch (const std::exception&) {
+        std::printf("bench_volume: %s/%s is absent; its rows are skipped\n", folder.c_str(), name.c_str());
+        return;
+    }
+    MfsOptions mfs;
+    mfs.threads = o.threads;
+    std::unique_ptr<MfsDomain> domain;
+    const Measurement build = measure([&] { domain = std::make_unique<MfsDomain>(mesh, mfs); });
+    const MfsInfo& info = domain->info();
+    const std::string label = "corpus." + name;
+    table.add({label + ".factor",
+               format("%.0f vertices, ", mesh.vertex_count()) + format("%.0f x %.0f", info.collocation_count, info.source_count),
+               double(info.collocation_count) * info.source_count, info.factorization.seconds, build.cpu_seconds,
+               build.memory_mb,
+               format("eff. rank %.0f, held-out %.2e", info.factorization.effective_rank, info.probe.held_out_max),
+               info.factorization.seconds / 5.0});
+    Eigen::Matrix3d a;
+    a << 1.1, 0.2, -0.1, 0.05, 0.9, 0.15, -0.1, 0.1, 1.2;
+    Eigen::MatrixXd bc(mesh.vertex_count(), 3);
+    for (int v = 0; v < mesh.vertex_count(); ++v) bc.row(v) = (a * mesh.positions[size_t(v)]).transpose();
+    HarmonicField map;
+    const int repeats = 10;
+    const Measurement resolve = measure([&] {
+        for (int r = 0; r < repeats; ++r) map = domain->solve(bc);
+    });
+    const PointMatrix points = interior_points(domain->solid(), o.points);
+    FieldEvaluation e;
+    const Measurement evaluation = measure([&] { e = map.evaluate(points, true, o.threads); });
+    const double error = (e.values - points * a.transpose()).rowwise().norm().maxCoeff() / info.model_size;
+    table.add({label + ".resolve", "re-solve (3 columns)", double(info.collocation_count), resolve.seconds / repeats,
+               resolve.cpu_seconds / repeats, resolve.memory_mb, "affine map", resolve.seconds / repeats / 0.02});
+    table.add({label + ".eval", "evaluate + Jacobians", double(o.points), evaluation.seconds, evaluation.cpu_seconds,
+               evaluation.memory_mb, format("affine error %.2e of size", error), evaluation.seconds / (o.points / 1e5)});
+    table.add({label + ".placement", "offset surface + points", double(info.source_count), info.placement_seconds, 0,
+               build.memory_mb, format("%.0f held-out points", info.held_out_count), std::nan("")});
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -120,9 +181,11 @@ int main(int argc, char** argv) {
     table.add({"build.placement", "place sources+collocation", double(info.source_count), info.placement_seconds, 0,
                build.memory_mb, format("offset %.3g, %.0f offset faces", info.offset_distance, info.offset_face_count),
                std::nan("")});
-    table.add({"build.factorization", "QR factorization", double(info.collocation_count) * info.source_count,
-               info.factorization.seconds, build.cpu_seconds, build.memory_mb,
-               format("rank %.0f, cond ~%.2g", info.factorization.rank, info.factorization.condition_number),
+    table.add({"build.factorization", method_name(info.factorization.method),
+               double(info.collocation_count) * info.source_count, info.factorization.seconds, build.cpu_seconds,
+               build.memory_mb,
+               format("eff. rank %.0f, cond ~%.2g", info.factorization.effective_rank, info.factorization.condition_number) +
+                   format(", held-out %.2e", info.probe.held_out_max),
                info.factorization.seconds / 5.0});
 
     // Re-solve: a new boundary condition is one application of the stored factorization.
@@ -204,6 +267,9 @@ int main(int argc, char** argv) {
                           same.info().factorization.seconds),
                    std::nan("")});
     }
+    if (!o.corpus.empty())
+        for (const char* name : {"nefertiti.obj", "bumpy-cube.obj", "rocker-arm.obj", "arm.obj"})
+            corpus_rows(table, o.corpus, name, o);
     table.print();
     return 0;
 }

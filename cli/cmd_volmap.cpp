@@ -13,14 +13,19 @@
 //       --slices writes PNG cross-sections through the centre along x, y and z of the harmonic
 //       density, the elastic density and det J (colour map: blue low, red high), and a PLY
 //       point cloud of the grid samples with those fields.
+//   smap volmap SRC --check [--report R.json]
+//       The known-answer check of volume/reproduction.h with these settings: an affine and a
+//       harmonic polynomial map reproduced at interior points; one line, exit status 1 if it
+//       misses 1e-5 of the model size or 1e-3 of the displacement.
 //   smap volmap-sequence SRC FRAME... [--report R.json]
 //       One factorization for SRC, one boundary condition per FRAME (same connectivity); prints
 //       the deformation energy of each frame (section 8.2).
 //
 // Both take the MFS options --offset R (offset distance / model size, 0.1), --sphere (sources on
 // a bounding sphere instead; --sphere-radius R as a ratio of the model size), --source-ratio S
-// (0.6), --collocation-ratio C (0.8), --sources N, --collocation N, --method qr|cod|svd,
-// --allow-rank-deficient, --grid N (energy grid cells along the longest side, 32), --lambda L,
+// (0.6), --collocation-ratio C (0.8), --sources N, --collocation N, --method
+// regularized|qr|cod|svd (regularized: Tikhonov, the default), --regularization T (lambda /
+// sigma_max, 1e-8), --allow-rank-deficient, --grid N (energy grid cells along the longest side, 32), --lambda L,
 // --mu M (Lame constants), --threads N, --seed N, and the mesh options of mesh_input.h.
 #include "commands.h"
 #include "json_report.h"
@@ -372,13 +377,13 @@ int run_volmap_sequence(const Args& arguments) {
 }
 
 constexpr const char* kMfsUsage =
-    "[--offset R | --sphere [--sphere-radius R]] [--source-ratio S] [--collocation-ratio C] [--method qr|cod|svd] "
-    "[--grid N]";
+    "[--offset R | --sphere [--sphere-radius R]] [--source-ratio S] [--collocation-ratio C] "
+    "[--method regularized|qr|cod|svd] [--regularization T] [--grid N]";
 
 const Registrar volmap_command({
     "volmap",
     std::string("volmap SRC TGT [--eval P.xyz -o M.xyz [--jacobians]] [--tets IN|voxel:N -o OUT] "
-                "[--report R.json] [--slices DIR] ") +
+                "[--report R.json] [--slices DIR] | volmap SRC --check ") +
         kMfsUsage,
     "harmonic volumetric map of the solid SRC onto TGT (same connectivity): quality, energies, mapped points and tets",
     run_volmap,

@@ -203,15 +203,7 @@ int main(int argc, char** argv) {
                resolve.seconds / repeats / 0.02});
 
     // Evaluation at interior points.
-    PointMatrix points(o.points, 3);
-    {
-        Random random(17);
-        const Vec3 lo = domain->solid().box().min, extent = domain->solid().box().max - lo;
-        for (int i = 0; i < o.points;) {
-            const Vec3 q = lo + Vec3(random.uniform(), random.uniform(), random.uniform()).cwiseProduct(extent);
-            if (domain->solid().contains(q)) points.row(i++) = q.transpose();
-        }
-    }
+    const PointMatrix points = interior_points(domain->solid(), o.points);
     FieldEvaluation e;
     const Measurement with_jacobians = measure([&] { e = map.evaluate(points, true, o.threads); });
     double det_min = 1e300;

@@ -433,7 +433,12 @@ HandleTunnelLoops handle_tunnel_loops(const Mesh& surface, const HandleTunnelOpt
                                               std::to_string(options.push_fraction));
     HandleTunnelLoops result;
     result.genus = int(topology.genus);
-    if (result.genus == 0) return result;
+    if (result.genus == 0) {
+        // No loops: every statement about them holds, and an empty matrix has determinant 1.
+        result.paired = result.simple = result.shortest = true;
+        result.linking_determinant = 1;
+        return result;
+    }
     const int g = result.genus;
     const std::vector<double> lengths = edge_lengths(surface, c);
     const std::vector<Vec3> offsets = push_offsets(surface, c, lengths, options.push_fraction);

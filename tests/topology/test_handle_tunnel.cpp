@@ -321,6 +321,7 @@ TEST_CASE("topology_handle_and_tunnel_loops_of_sphere_are_empty_and_of_open_surf
     const HandleTunnelLoops sphere = handle_tunnel_loops(make_icosphere(1.0, 2));
     CHECK(sphere.genus == 0);
     CHECK(sphere.handles.empty());
+    CHECK(sphere.linking_determinant == 1);  // of the empty 0 x 0 matrix
     CHECK_THROWS_AS(handle_tunnel_loops(make_cylinder(1.0, 2.0, 16)), Error);
     HandleTunnelOptions bad;
     bad.push_fraction = 0.0;

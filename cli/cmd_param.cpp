@@ -5,7 +5,12 @@
 // texture coordinates (`vt u v` in OBJ, exact doubles; glTF's (u, 1 - v) in GLB), so OUT opens
 // in any 3D tool as a UV layout; the sphere
 // map writes the positions on the unit sphere. Vertex and face order are kept. The report
-// holds the method, iterations, residual, time and the distortion metrics. A heat flow that
+// holds the method, iterations, residual, time, the distortion metrics and the certificate
+// (conformal/certificate.h). Where the map can be drawn bijectively only on the common
+// subdivision of the input and its intrinsic Delaunay triangulation, OUT holds that refined
+// surface (input vertices first, in order), and --mesh REFINED writes its 3D positions and faces
+// (for the sphere map, whose OUT holds the sphere points; for disk and annulus it is OUT's
+// geometry). A map that fails its certificate is an error (exit status 1), never a result. A heat flow that
 // stops at its iteration cap still writes its best result, then exits with status 1.
 #include "commands.h"
 #include "json_report.h"
@@ -53,6 +58,7 @@ int run_param(const Args& arguments) {
     const std::string tolerance_text = take_option(args, "--tolerance");
     const std::string iterations_text = take_option(args, "--max-iterations");
     const std::string report_path = take_option(args, "--report");
+    const std::string refined_path = take_option(args, "--mesh");
     reject_unknown_options(args);
     if (args.size() != 2)
         fail(SMAP_ERROR_INVALID_ARGUMENT, "expected the map kind (disk, sphere or annulus) and IN, got " +
@@ -63,6 +69,7 @@ int run_param(const Args& arguments) {
         fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown map kind '" + kind + "' (disk, sphere or annulus)");
     if (out.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, "missing -o OUT");
     io::format_from_path(out);
+    if (!refined_path.empty()) io::format_from_path(refined_path);
     const int marker = marker_text.empty() ? -1 : parse_int_option(marker_text, "--marker", -1, kMaxInt);
     const int direction = direction_text.empty() ? -1 : parse_int_option(direction_text, "--direction", -1, kMaxInt);
     const int inner = inner_text.empty() ? -1 : parse_int_option(inner_text, "--inner", -1, kMaxInt);
@@ -83,6 +90,10 @@ int run_param(const Args& arguments) {
     report["faces"] = mesh.face_count();
     bool converged = true;
     conformal::DistortionSummary distortion;
+    // The surface the map's output indexes: the input, or its common subdivision with the
+    // intrinsic Delaunay triangulation where the map could only be drawn bijectively on that.
+    std::shared_ptr<const CommonSubdivision> refinement;
+    conformal::Certificate certificate;
     std::vector<Vec2> corner_uv;  // disk and annulus layouts, written as texture coordinates
     if (kind == "disk") {
         std::vector<Vec2> uv;
@@ -105,6 +116,9 @@ int run_param(const Args& arguments) {
                 o.max_iterations = parse_int_option(iterations_text, "--max-iterations", 0, kMaxInt);
             const conformal::DiskMapResult r = conformal::disk_map(mesh, connectivity, o, progress);
             uv = r.uv;
+            refinement = r.refinement;
+            certificate = r.certificate;
+            report["crowded_boundary_vertices"] = r.crowded_boundary_vertices;
             converged = r.converged;
             report["method"] = r.method;
             report["marker"] = r.marker;
@@ -112,7 +126,8 @@ int run_param(const Args& arguments) {
             report["residual"] = number_json(r.residual);
             report["converged"] = r.converged;
         }
-        distortion = conformal::measure_distortion(mesh, connectivity, uv).summary;
+        if (refinement) mesh = refinement->mesh;
+        distortion = conformal::measure_distortion(mesh, Connectivity(mesh), uv).summary;
         corner_uv = io::corner_parameters(mesh, uv);
     } else if (kind == "annulus") {
         if (!method.empty() && method != "conjugate")
@@ -121,6 +136,7 @@ int run_param(const Args& arguments) {
         o.marker = marker;
         o.inner_vertex = inner;
         const conformal::AnnulusMapResult r = conformal::annulus_map(mesh, connectivity, o, progress);
+        certificate = r.certificate;
         distortion = conformal::measure_distortion(mesh, connectivity, r.uv).summary;
         report["method"] = "conjugate";
         report["marker"] = r.marker;
@@ -134,20 +150,26 @@ int run_param(const Args& arguments) {
             o.method = conformal::SphereMethod::HeatFlow;
         else if (method == "fast")
             o.method = conformal::SphereMethod::Fast;
+        else if (method == "punctured")
+            o.method = conformal::SphereMethod::Punctured;
         else if (!method.empty() && method != "auto")
-            fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown sphere method '" + method + "' (auto, fast, heat-flow)");
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown sphere method '" + method + "' (auto, fast, heat-flow, punctured)");
         if (marker >= 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "--marker is for disk and annulus maps");
         if (!tolerance_text.empty()) o.tolerance = parse_number_option(tolerance_text, "--tolerance");
         if (!iterations_text.empty())
             o.max_iterations = parse_int_option(iterations_text, "--max-iterations", 0, kMaxInt);
         const conformal::SphereMapResult r = conformal::sphere_map(mesh, connectivity, o, progress);
-        distortion = conformal::measure_distortion(mesh, connectivity, r.positions).summary;
+        refinement = r.refinement;
+        certificate = r.certificate;
+        if (refinement) mesh = refinement->mesh;
+        distortion = conformal::measure_distortion(mesh, Connectivity(mesh), r.positions).summary;
         converged = r.converged;
         report["method"] = r.method;
         report["iterations"] = r.iterations;
         report["residual"] = number_json(r.residual);
         report["tolerance"] = o.tolerance;
         report["converged"] = r.converged;
+        if (!refined_path.empty()) io::save_mesh(mesh, refined_path);
         mesh.positions = r.positions;
         // Normals of the input no longer describe the surface.
         mesh.vertex_attributes.remove(kChannelNormal);
@@ -156,6 +178,17 @@ int run_param(const Args& arguments) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     report["seconds"] = seconds;
     report["distortion"] = distortion_json(distortion);
+    Json cert;
+    cert["bijective"] = certificate.bijective;
+    cert["delaunay_flips"] = certificate.delaunay_flips;
+    cert["mesh_flips"] = certificate.mesh_flips;
+    cert["clamped_weights"] = certificate.clamped_weights;
+    cert["added_vertices"] = certificate.added_vertices;
+    cert["added_faces"] = certificate.added_faces;
+    report["certificate"] = cert;
+    report["output_vertices"] = mesh.vertex_count();
+    report["output_faces"] = mesh.face_count();
+    if (!refined_path.empty() && kind != "sphere") io::save_mesh(mesh, refined_path);
     if (corner_uv.empty()) io::save_mesh(mesh, out);
     else io::save_mesh_with_parameters(mesh, corner_uv, out);
     if (!report_path.empty()) write_json(report, report_path);
@@ -163,6 +196,10 @@ int run_param(const Args& arguments) {
                 out.c_str(), report["method"].get<std::string>().c_str(), seconds, distortion.mean_dilatation,
                 distortion.max_dilatation, distortion.flipped_count, distortion.bijective ? "bijective" : "not bijective");
     if (kind == "annulus") std::printf("conformal modulus R = %.9g\n", report["modulus"].get<double>());
+    if (refinement)
+        std::printf("drawn on the common subdivision with the intrinsic Delaunay triangulation: %d vertices and %d faces added "
+                    "(input vertices first%s)\n",
+                    certificate.added_vertices, certificate.added_faces, refined_path.empty() ? "; --mesh writes that surface" : "");
     if (!converged) {
         std::fprintf(stderr, "smap param: the heat flow did not reach its tolerance (residual %g); the best result was written\n",
                      report["residual"].get<double>());
@@ -173,8 +210,9 @@ int run_param(const Args& arguments) {
 
 const Registrar param_command({
     "param",
-    std::string("param disk|sphere|annulus IN -o OUT [--method M] [--marker V] [--report R.json] ") + kMeshOptionsUsage,
-    "conformal map onto the disk (fast, double-cover, harmonic), sphere (auto, fast, heat-flow) or annulus",
+    std::string("param disk|sphere|annulus IN -o OUT [--method M] [--marker V] [--report R.json] [--mesh REFINED.obj] ") +
+        kMeshOptionsUsage,
+    "conformal map onto the disk (fast, double-cover, harmonic), sphere (auto, fast, heat-flow, punctured) or annulus",
     run_param,
 });
 

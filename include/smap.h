@@ -79,6 +79,7 @@ typedef enum smap_status {
     SMAP_ERROR_RANK_DEFICIENT = 43,
     SMAP_ERROR_SIZE_MISMATCH = 44,       /* two inputs that must agree in size do not */
     SMAP_ERROR_BAD_GEOMETRY = 45,        /* input geometry that an algorithm cannot use */
+    SMAP_ERROR_NOT_BIJECTIVE = 46,       /* a map failed its certificate (flips, degree); counts in the message */
     SMAP_ERROR_INTERNAL = 99,
     SMAP_STATUS_MAX_ENUM = 2147483647  /* not a value: makes every int a valid enum value for FFI */
 } smap_status;
@@ -269,7 +270,10 @@ typedef enum smap_conformal_method {
     SMAP_SPHERE_FAST = 10,       /* puncture a face, conformal map to the plane, inverse stereographic, balance */
     SMAP_SPHERE_HEAT_FLOW = 11,  /* dissertation: Gauss map, tangential Laplacian flow, centring */
     SMAP_SPHERE_AUTO = 12,       /* option only: heat flow (at most 100 steps), or the fast route where
-                                    the heat flow does not converge or flips a triangle */
+                                    the heat flow does not converge or flips a triangle, or the
+                                    punctured route where both flip */
+    SMAP_SPHERE_PUNCTURED = 13,  /* remove a vertex star, harmonic disk map, inverse stereographic,
+                                    balancing that keeps every triangle oriented: bijective by construction */
     SMAP_ANNULUS_CONJUGATE = 20, /* harmonic function, conjugate through the period across a cut, exp */
     SMAP_HARMONIC_COTANGENT = 30,  /* fixed-boundary harmonic map, cotangent weights */
     SMAP_HARMONIC_MEAN_VALUE = 31, /* fixed-boundary harmonic map, mean-value weights */

@@ -8,6 +8,12 @@
 
 namespace smap::test {
 
+std::string corpus_path(const std::string& name) {
+    const std::string path = std::string(SMAP_SOURCE_DIR) + "/../shared/meshes/" + name;
+    struct stat info;
+    return stat(path.c_str(), &info) == 0 ? path : std::string();
+}
+
 std::string scratch_dir() {
     static const std::string dir = [] {
         const char* base = std::getenv("SMAP_TEST_SCRATCH");

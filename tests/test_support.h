@@ -15,6 +15,10 @@ namespace smap::test {
 // Path of a file in the source tree, e.g. source_path("data/checker_sphere.glb").
 inline std::string source_path(const std::string& relative) { return std::string(SMAP_SOURCE_DIR) + "/" + relative; }
 
+// A mesh of the shared real-mesh corpus (../shared/meshes beside the checkout), or "" when the
+// corpus is absent (the caller skips with a message).
+std::string corpus_path(const std::string& name);
+
 // A scratch directory for files a test writes (created on first use; shared by all tests).
 std::string scratch_dir();
 inline std::string scratch_path(const std::string& name) { return scratch_dir() + "/" + name; }

@@ -44,8 +44,16 @@ void require_output(const double* out, size_t capacity, size_t needed) {
 // Writes the result and the report; then reports non-convergence as its own status, the
 // best result having been delivered.
 template <class Point>
-void deliver(const std::vector<Point>& points, double* out, smap_conformal_report* report,
-             const smap_conformal_report& r) {
+void deliver(const std::vector<Point>& points, double* out, smap_conformal_report* report, const smap_conformal_report& r,
+             int added_vertices = 0) {
+    // The per-vertex buffers hold the input's vertices only; a map bijective only on the common
+    // subdivision (conformal/certificate.h) has more points and is not delivered half.
+    if (added_vertices > 0)
+        fail(SMAP_ERROR_NOT_BIJECTIVE, "the map is bijective only on a refinement of the mesh (" +
+                                           std::to_string(added_vertices) +
+                                           " vertices added by the common subdivision with its intrinsic Delaunay "
+                                           "triangulation), which a per-vertex buffer cannot hold; `smap param --mesh` "
+                                           "writes the refined surface and the map on it");
     for (size_t i = 0; i < points.size(); ++i)
         for (int k = 0; k < int(Point::RowsAtCompileTime); ++k)
             out[i * size_t(Point::RowsAtCompileTime) + size_t(k)] = points[i][k];
@@ -135,6 +143,7 @@ SMAP_API smap_status smap_disk_map(const smap_mesh* mesh, const smap_disk_map_op
         d.max_iterations = o.max_iterations;
         const conformal::DiskMapResult r = conformal::disk_map(m.mesh, m.connectivity(), d, Progress(progress, user));
         smap_conformal_report rep = empty_report();
+        if (r.refinement) deliver(r.uv, uv_out, report, empty_report(), r.certificate.added_vertices);
         rep.distortion = to_c(conformal::measure_distortion(m.mesh, m.connectivity(), r.uv).summary);
         rep.method = r.method == "fast" ? SMAP_DISK_FAST : SMAP_DISK_DOUBLE_COVER;
         rep.iterations = r.iterations;
@@ -161,6 +170,8 @@ SMAP_API smap_status smap_sphere_map(const smap_mesh* mesh, const smap_sphere_ma
             s.method = conformal::SphereMethod::HeatFlow;
         else if (o.method == SMAP_SPHERE_AUTO)
             s.method = conformal::SphereMethod::Auto;
+        else if (o.method == SMAP_SPHERE_PUNCTURED)
+            s.method = conformal::SphereMethod::Punctured;
         else
             fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere map method " + std::to_string(o.method) + " is not a sphere method");
         require_finite(o.tolerance, "options.tolerance");
@@ -178,8 +189,11 @@ SMAP_API smap_status smap_sphere_map(const smap_mesh* mesh, const smap_sphere_ma
         }
         const conformal::SphereMapResult r = conformal::sphere_map(m.mesh, m.connectivity(), s, Progress(progress, user));
         smap_conformal_report rep = empty_report();
+        if (r.refinement) deliver(r.positions, xyz_out, report, empty_report(), r.certificate.added_vertices);
         rep.distortion = to_c(conformal::measure_distortion(m.mesh, m.connectivity(), r.positions).summary);
-        rep.method = r.method == "fast" ? SMAP_SPHERE_FAST : SMAP_SPHERE_HEAT_FLOW;  // the one that ran
+        rep.method = r.method == "fast" ? SMAP_SPHERE_FAST
+                     : r.method == "punctured" ? SMAP_SPHERE_PUNCTURED
+                                               : SMAP_SPHERE_HEAT_FLOW;  // the one that ran
         rep.iterations = r.iterations;
         rep.residual = r.residual;
         rep.converged = r.converged ? 1 : 0;

@@ -112,6 +112,7 @@ SMAP_API const char* smap_status_string(smap_status status) {
         case SMAP_ERROR_RANK_DEFICIENT: return "rank-deficient system";
         case SMAP_ERROR_SIZE_MISMATCH: return "size mismatch";
         case SMAP_ERROR_BAD_GEOMETRY: return "unusable geometry";
+        case SMAP_ERROR_NOT_BIJECTIVE: return "map not bijective";
         case SMAP_ERROR_INTERNAL: return "internal error";
         case SMAP_STATUS_MAX_ENUM: break;
     }

@@ -1,5 +1,6 @@
 #include "conformal/annulus_map.h"
 
+#include "conformal/certificate.h"
 #include "conformal/conjugate.h"
 #include "conformal/moebius.h"
 #include "conformal/solvers.h"
@@ -58,6 +59,7 @@ AnnulusMapResult annulus_map(const Mesh& mesh, const Connectivity& c, const Annu
     r.uv = exponential_map(u, conj.v, conj.period);
     rotate_to_positive_real(r.uv, marker);
     r.marker = marker;
+    r.certificate = require_bijective(mesh, c, r.uv, "annulus map");
     progress.report(1.0);
     return r;
 }

@@ -8,6 +8,8 @@
 // a marker on the outer loop lands on R and one on the inner loop on 1.
 #pragma once
 
+#include "conformal/certificate.h"
+
 #include "core/progress.h"
 #include "mesh/connectivity.h"
 #include "mesh/mesh.h"
@@ -29,10 +31,12 @@ struct AnnulusMapResult {
     double period = 0.0;              // flux of grad u (the discrete Dirichlet energy of u)
     double conjugate_residual = 0.0;  // relative misfit of the least-squares conjugate
     std::vector<int> inner_loop, outer_loop, cut;
+    Certificate certificate;          // on the mesh's own faces (conformal/certificate.h)
 };
 
 // Throws SMAP_ERROR_WRONG_TOPOLOGY unless the mesh is one genus-0 component with two boundary
-// loops; SMAP_ERROR_INVALID_ARGUMENT for an inner vertex or marker that is not on the boundary.
+// loops; SMAP_ERROR_INVALID_ARGUMENT for an inner vertex or marker that is not on the boundary;
+// SMAP_ERROR_NOT_BIJECTIVE, with the counts, when the map folds a face.
 AnnulusMapResult annulus_map(const Mesh& mesh, const Connectivity& connectivity, const AnnulusMapOptions& options = {},
                              const Progress& progress = {});
 

@@ -6,9 +6,11 @@
 //   annulus_map.h   conformal map of a topological annulus onto {1 <= |z| <= R}
 //   moebius.h       Moebius normalization of disk, sphere and annulus maps
 //   distortion.h    per-face and per-map distortion of any piecewise-linear map
+//   certificate.h   the intrinsic Delaunay operators the maps use, and the bijectivity certificate
 #pragma once
 
 #include "conformal/annulus_map.h"
+#include "conformal/certificate.h"
 #include "conformal/disk_map.h"
 #include "conformal/distortion.h"
 #include "conformal/harmonic_map.h"

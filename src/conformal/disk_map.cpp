@@ -46,13 +46,14 @@ int deepest_interior_vertex(const Mesh& mesh, const Connectivity& c) {
 
 namespace {
 
-// Harmonic-measure route (see the header).
-std::vector<Vec2> harmonic_measure_disk(const Mesh& mesh, const Connectivity& c, int pole, const Progress& progress) {
+constexpr double kCrowdingFloor = 1e-4;
+
+}  // namespace
+
+std::vector<Vec2> riemann_map_onto_disk(const Mesh& mesh, const SparseMatrix& L, const std::vector<char>& fixed,
+                                        const std::vector<int>& loop, int pole, int& crowded, const Progress& progress) {
     const int n = mesh.vertex_count();
-    std::vector<char> boundary(static_cast<size_t>(n), 0);
-    for (int v = 0; v < n; ++v) boundary[size_t(v)] = c.is_boundary_vertex(v) ? 1 : 0;
-    const SparseMatrix L = cotan_laplacian(mesh);
-    const DirichletSystem system(L, boundary, "fast disk map");
+    const DirichletSystem system(L, fixed, "fast disk map");
     progress.report(0.5);
     Eigen::VectorXd delta = Eigen::VectorXd::Zero(n);
     delta[pole] = 1.0;
@@ -60,16 +61,39 @@ std::vector<Vec2> harmonic_measure_disk(const Mesh& mesh, const Connectivity& c,
     // Flux of the Green's function out through each boundary vertex's dual cell: the harmonic
     // measure of that cell seen from the pole (the fluxes sum to 1).
     const Eigen::VectorXd flux = -(L * g);
-    const std::vector<int> loop = c.boundary_vertex_loops().at(0);
     double total = 0.0;
     for (int v : loop) total += flux[v];
     if (!(total > 0.0)) fail(SMAP_ERROR_NUMERICAL, "fast disk map: the Green's function has no boundary flux");
-    // Each dual cell spans half of the two boundary edges at its vertex, so vertex i sits at the
-    // harmonic measure of the cells before it plus half of its own (trapezoid rule).
+    // Each dual cell spans half of the two boundary edges at its vertex, so the arc between
+    // boundary vertices i - 1 and i is the mean of their two cells' harmonic measures
+    // (trapezoid rule). Shapes with long appendages crowd: the measure of an appendage seen
+    // from the pole falls exponentially with its length, below what double precision can place
+    // on the circle (alligator.obj, camel_b.obj). No arc is allowed below kCrowdingFloor times
+    // its share of the boundary's length, which keeps the boundary strictly increasing, so the
+    // harmonic extension with the non-negative Delaunay weights embeds the disk (Tutte,
+    // Floater); the map is then conformal wherever the floor is not reached.
+    const size_t m = loop.size();
+    double perimeter = 0.0;
+    std::vector<double> arc(m), edge(m);
+    for (size_t i = 0; i < m; ++i) {
+        const size_t before = (i + m - 1) % m;
+        edge[i] = (mesh.positions[size_t(loop[i])] - mesh.positions[size_t(loop[before])]).norm();
+        perimeter += edge[i];
+        arc[i] = 0.5 * (flux[loop[before]] + flux[loop[i]]) / total;
+    }
+    double arc_sum = 0.0;
+    for (size_t i = 0; i < m; ++i) {
+        const double floor = kCrowdingFloor * edge[i] / perimeter;
+        if (!(arc[i] >= floor)) {
+            arc[i] = floor;
+            ++crowded;
+        }
+        arc_sum += arc[i];
+    }
     Eigen::VectorXd x = Eigen::VectorXd::Zero(n), y = Eigen::VectorXd::Zero(n);
     double measure = 0.0;
-    for (size_t i = 0; i < loop.size(); ++i) {
-        if (i > 0) measure += 0.5 * (flux[loop[i - 1]] + flux[loop[i]]) / total;
+    for (size_t i = 0; i < m; ++i) {
+        if (i > 0) measure += arc[i] / arc_sum;
         const double t = 2.0 * kPi * measure;
         x[loop[i]] = std::cos(t);
         y[loop[i]] = std::sin(t);
@@ -82,6 +106,8 @@ std::vector<Vec2> harmonic_measure_disk(const Mesh& mesh, const Connectivity& c,
     progress.report(1.0);
     return uv;
 }
+
+namespace {
 
 // The dissertation's route through the double cover (see the header).
 std::vector<Vec2> double_cover_disk(const Mesh& mesh, const Connectivity& c, const DiskMapOptions& o, DiskMapResult& r,
@@ -115,7 +141,9 @@ std::vector<Vec2> double_cover_disk(const Mesh& mesh, const Connectivity& c, con
     SphereMapOptions so;
     so.tolerance = o.tolerance;
     so.max_iterations = o.max_iterations;
-    const SphereMapResult flow = spherical_heat_flow(cover, lift, so, progress.sub(0.05, 0.95));
+    const Connectivity cover_connectivity(cover);
+    const LaplaceOperators cover_operators(cover, cover_connectivity);
+    const SphereMapResult flow = spherical_heat_flow(cover, cover_operators, lift, so, progress.sub(0.05, 0.95));
     r.iterations = flow.iterations;
     r.residual = flow.residual;
     r.converged = flow.converged;
@@ -163,13 +191,29 @@ DiskMapResult disk_map(const Mesh& mesh, const Connectivity& c, const DiskMapOpt
     if (r.marker >= mesh.vertex_count() || c.is_boundary_vertex(r.marker))
         fail(SMAP_ERROR_INVALID_ARGUMENT, "disk marker " + std::to_string(r.marker) + " is not an interior vertex");
     if (o.method == DiskMethod::Fast) {
-        r.method = "fast";
-        r.uv = harmonic_measure_disk(mesh, c, r.marker, progress.sub(0.0, 0.95));
+        std::vector<char> boundary(size_t(mesh.vertex_count()), 0);
+        for (int v = 0; v < mesh.vertex_count(); ++v) boundary[size_t(v)] = c.is_boundary_vertex(v) ? 1 : 0;
+        const std::vector<int> loop = c.boundary_vertex_loops().at(0);
+        int attempt = 0;
+        r = solve_certified(
+            mesh, c,
+            [&](const LaplaceOperators& operators) {
+                DiskMapResult s = r;
+                s.method = "fast";
+                const Progress part = attempt++ == 0 ? progress.sub(0.0, 0.6) : progress.sub(0.6, 0.95);
+                s.uv = riemann_map_onto_disk(mesh, operators.laplacian, boundary, loop, s.marker, s.crowded_boundary_vertices,
+                                             part);
+                normalize_disk(s.uv, mesh, c, norm);
+                return s;
+            },
+            &DiskMapResult::uv, "disk map");
     } else {
+        // Solved on the double cover's own triangulations, so certified on the mesh's faces only.
         r.method = "double-cover";
-        r.uv = double_cover_disk(mesh, c, o, r, progress.sub(0.0, 0.95));
+        r.uv = double_cover_disk(mesh, c, o, r, progress.sub(0.0, 0.9));
+        normalize_disk(r.uv, mesh, c, norm);
+        r.certificate = require_bijective(mesh, c, r.uv, "disk map (double cover)");
     }
-    normalize_disk(r.uv, mesh, c, norm);
     progress.report(1.0);
     return r;
 }

@@ -21,6 +21,7 @@
 //    linear map on the sphere is distorted by the final stereographic projection).
 #pragma once
 
+#include "conformal/certificate.h"
 #include "conformal/moebius.h"
 #include "core/progress.h"
 #include "mesh/connectivity.h"
@@ -46,17 +47,35 @@ struct DiskMapOptions {
 };
 
 struct DiskMapResult {
+    // Per vertex of the input, or of `refinement->mesh` (input vertices first) when the map could
+    // only be drawn bijectively on the common subdivision (conformal/certificate.h).
     std::vector<Vec2> uv;
+    std::shared_ptr<const CommonSubdivision> refinement;
+    Certificate certificate;
     std::string method;     // "fast" or "double-cover"
     int marker = -1;        // the vertex at the origin
     int iterations = 0;     // heat-flow steps (double cover)
     double residual = 0.0;  // heat-flow residual (double cover) or conjugate misfit (fast)
     bool converged = true;
+    // Fast method: boundary vertices whose arc was raised to the crowding floor (see
+    // disk_map.cpp); the map is not conformal near them. 0 on shapes without long appendages.
+    int crowded_boundary_vertices = 0;
 };
 
-// Throws SMAP_ERROR_WRONG_TOPOLOGY unless the mesh is a topological disk.
+// Solved with the intrinsic Delaunay Laplacian and certified (conformal/certificate.h). Throws
+// SMAP_ERROR_WRONG_TOPOLOGY unless the mesh is a topological disk, SMAP_ERROR_NOT_BIJECTIVE
+// when no certified map was found.
 DiskMapResult disk_map(const Mesh& mesh, const Connectivity& connectivity, const DiskMapOptions& options = {},
                        const Progress& progress = {});
+
+// The fast method's Riemann map f (f(pole) = 0) of the disk bounded by `loop` (counter-clockwise
+// around the disk) under the Laplacian L: the loop placed on the unit circle by harmonic
+// measure seen from the pole (with the crowding floor; `crowded` counts the vertices raised to
+// it), then harmonic extension. `fixed` marks the loop and any vertex outside the disk (given
+// the value 0). Also used for the punctured sphere (sphere_map.cpp).
+std::vector<Vec2> riemann_map_onto_disk(const Mesh& mesh, const SparseMatrix& L, const std::vector<char>& fixed,
+                                        const std::vector<int>& loop, int pole, int& crowded,
+                                        const Progress& progress = {});
 
 // The interior vertex farthest (by edge-path length) from the boundary.
 int deepest_interior_vertex(const Mesh& mesh, const Connectivity& connectivity);

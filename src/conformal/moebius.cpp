@@ -106,7 +106,7 @@ DiskMoebius normalize_disk(std::vector<Vec2>& uv, const Mesh& mesh, const Connec
 }
 
 BalanceResult balance_on_sphere(std::vector<Vec3>& points, const std::vector<double>& weights, double tolerance,
-                                int max_iterations) {
+                                int max_iterations, const std::function<bool(const std::vector<Vec3>&)>& admissible) {
     BalanceResult r;
     double total = 0.0;
     for (double w : weights) total += w;
@@ -140,11 +140,14 @@ BalanceResult balance_on_sphere(std::vector<Vec3>& points, const std::vector<dou
         const double limit = 0.9;
         if (b.norm() > limit) b *= limit / b.norm();
         // Backtrack until the centroid shrinks (the Newton model is first order in b).
+        bool moved = false;
         for (int tries = 0; tries < 30; ++tries) {
             std::vector<Vec3> y = translate(points, b);
             Eigen::Matrix3d s2;
             const Vec3 cy = centroid(y, &s2);
-            if (cy.norm() < r.residual || tries == 29) {
+            const bool allowed = !admissible || admissible(y);
+            if (allowed && (cy.norm() < r.residual || (tries == 29 && !admissible))) {
+                moved = true;
                 points.swap(y);
                 c = cy;
                 second = s2;
@@ -153,6 +156,7 @@ BalanceResult balance_on_sphere(std::vector<Vec3>& points, const std::vector<dou
             }
             b *= 0.5;
         }
+        if (!moved) break;
     }
     return r;
 }

@@ -14,6 +14,7 @@
 
 #include <array>
 #include <complex>
+#include <functional>
 #include <vector>
 
 namespace smap::conformal {
@@ -50,8 +51,12 @@ struct BalanceResult {
 // the ball) that puts their weighted centroid at the origin. Newton's method on the three
 // parameters of the translation; `weights` are the source areas of the vertices, so that the
 // pushed-forward area measure is centred.
+// `admissible`, when given, must accept every accepted step (the sphere map's guarded balancing
+// keeps a bijective start bijective); the balancing stops where no admissible step lowers the
+// residual.
 BalanceResult balance_on_sphere(std::vector<Vec3>& points, const std::vector<double>& weights,
-                                double tolerance = 1e-12, int max_iterations = 100);
+                                double tolerance = 1e-12, int max_iterations = 100,
+                                const std::function<bool(const std::vector<Vec3>&)>& admissible = {});
 
 // The Moebius transformation of the sphere taking the images of three distinct markers to
 // three distinct target points (unit vectors), applied to all points.

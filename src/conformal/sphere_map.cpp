@@ -1,6 +1,7 @@
 #include "conformal/sphere_map.h"
 
 #include "conformal/cholesky.h"
+#include "conformal/disk_map.h"
 #include "conformal/moebius.h"
 #include "conformal/solvers.h"
 #include "conformal/topology_check.h"
@@ -18,8 +19,8 @@ using Matrix3X = Eigen::Matrix<double, Eigen::Dynamic, 3>;
 
 // Lumped vertex areas scaled so that they sum to 4 pi, the area of the unit sphere: the map's
 // energy density is then about 1 and the time step and tolerance are scale-free.
-Eigen::VectorXd sphere_scaled_areas(const Mesh& mesh) {
-    const std::vector<double> a = vertex_areas(mesh);
+Eigen::VectorXd sphere_scaled_areas(const LaplaceOperators& operators) {
+    const std::vector<double>& a = operators.areas;
     double total = 0.0;
     for (double x : a) total += x;
     Eigen::VectorXd m(Eigen::Index(a.size()));
@@ -104,7 +105,8 @@ int farthest_vertex(const Connectivity& c, const Face& from) {
     return last;
 }
 
-std::vector<Vec3> fast_sphere(const Mesh& mesh, const Connectivity& c, const SphereMapOptions& o, const Progress& progress) {
+std::vector<Vec3> fast_sphere(const Mesh& mesh, const Connectivity& c, const LaplaceOperators& ops, const SphereMapOptions& o,
+                              const Progress& progress) {
     const int n = mesh.vertex_count();
     const int pf = o.puncture_face >= 0 ? o.puncture_face : best_shaped_face(mesh);
     if (pf >= mesh.face_count())
@@ -125,7 +127,7 @@ std::vector<Vec3> fast_sphere(const Mesh& mesh, const Connectivity& c, const Sph
     }
     std::vector<char> fixed(size_t(n), 0);
     fixed[size_t(farthest_vertex(c, t))] = 1;
-    const SparseMatrix L = cotan_laplacian(mesh);
+    const SparseMatrix& L = ops.laplacian;
     const DirichletSystem system(L, fixed, "fast sphere map");
     progress.report(0.5);
     const Eigen::VectorXd x = system.solve(Eigen::VectorXd::Zero(n), bx);
@@ -134,7 +136,7 @@ std::vector<Vec3> fast_sphere(const Mesh& mesh, const Connectivity& c, const Sph
 
     // Centre and scale the plane so that the inverse stereographic projection spreads the area
     // over both hemispheres; the balancing then starts close to its answer.
-    const Eigen::VectorXd m = sphere_scaled_areas(mesh);
+    const Eigen::VectorXd m = sphere_scaled_areas(ops);
     std::vector<char> pole(size_t(n), 0);
     for (int v : t) pole[size_t(v)] = 1;
     Complex centre = 0.0;
@@ -195,15 +197,17 @@ std::vector<Vec3> fast_sphere(const Mesh& mesh, const Connectivity& c, const Sph
 }  // namespace
 
 double sphere_map_residual(const Mesh& mesh, const std::vector<Vec3>& positions) {
+    const Connectivity c(mesh);
+    const LaplaceOperators ops(mesh, c);
     Matrix3X normal;
-    return tangential_laplacian(cotan_laplacian(mesh), sphere_scaled_areas(mesh), to_matrix(positions), normal);
+    return tangential_laplacian(ops.laplacian, sphere_scaled_areas(ops), to_matrix(positions), normal);
 }
 
-SphereMapResult spherical_heat_flow(const Mesh& mesh, std::vector<Vec3> start, const SphereMapOptions& o,
-                                    const Progress& progress) {
+SphereMapResult spherical_heat_flow(const Mesh& mesh, const LaplaceOperators& ops, std::vector<Vec3> start,
+                                    const SphereMapOptions& o, const Progress& progress) {
     const Eigen::Index n = Eigen::Index(mesh.vertex_count());
-    const SparseMatrix L = cotan_laplacian(mesh);
-    const Eigen::VectorXd mass = sphere_scaled_areas(mesh);
+    const SparseMatrix& L = ops.laplacian;
+    const Eigen::VectorXd mass = sphere_scaled_areas(ops);
     const double tau = o.time_step > 0.0 ? o.time_step : 10.0;
     SparseMatrix K = L * tau;
     for (Eigen::Index i = 0; i < n; ++i) K.coeffRef(i, i) += mass[i];
@@ -274,31 +278,169 @@ int count_flipped_on_sphere(const Mesh& mesh, const std::vector<Vec3>& positions
     return flipped;
 }
 
-SphereMapResult sphere_map(const Mesh& mesh, const Connectivity& c, const SphereMapOptions& o, const Progress& progress) {
-    require_topology(mesh, c, 0, 0, "sphere map needs a closed genus-0 surface");
+namespace {
+
+// Intrinsic triangles folded by a sphere map: these the common subdivision cannot repair.
+int intrinsic_flips_on_sphere(const LaplaceOperators& ops, const std::vector<Vec3>& p) {
+    int flipped = 0;
+    for (const Face& f : ops.triangulation.faces())
+        if (!(p[size_t(f[0])].dot(p[size_t(f[1])].cross(p[size_t(f[2])])) > 0.0)) ++flipped;
+    return flipped;
+}
+
+// The intrinsic link of v, counter-clockwise, when it is a simple cycle of at least 3 vertices
+// (intrinsic Delaunay triangulations can glue a vertex's star to itself); else empty.
+std::vector<int> simple_intrinsic_link(const LaplaceOperators& ops, int v) {
+    std::vector<std::pair<int, int>> edges;  // a -> b for each face (v, a, b)
+    for (const Face& f : ops.triangulation.faces())
+        for (int k = 0; k < 3; ++k)
+            if (f[size_t(k)] == v) edges.push_back({f[size_t((k + 1) % 3)], f[size_t((k + 2) % 3)]});
+    if (edges.size() < 3) return {};
+    std::vector<int> link = {edges[0].first};
+    std::vector<char> used(edges.size(), 0);
+    used[0] = 1;
+    int at = edges[0].second;
+    while (at != link[0]) {
+        if (std::find(link.begin(), link.end(), at) != link.end() || at == v) return {};
+        link.push_back(at);
+        bool found = false;
+        for (size_t e = 0; e < edges.size() && !found; ++e)
+            if (!used[e] && edges[e].first == at) {
+                used[e] = 1;
+                at = edges[e].second;
+                found = true;
+            }
+        if (!found) return {};
+    }
+    return link.size() == edges.size() ? link : std::vector<int>();
+}
+
+// The punctured route, bijective by construction: remove the intrinsic star of a vertex v, map
+// the remaining disk harmonically with the non-negative Delaunay weights onto the unit disk, its
+// boundary placed as the conformal map places the link of v (an embedding: Tutte, Floater), send it by inverse
+// stereographic projection into the sphere with v at the north pole, shrunk until no chord
+// triangle is turned, then balance only by steps that keep every intrinsic triangle turned the
+// right way. Conformal away from v; less balanced than the other routes where the guard stops
+// the balancing, which the residual reports.
+std::vector<Vec3> punctured_sphere(const Mesh& mesh, const LaplaceOperators& ops, const Eigen::VectorXd& mass,
+                                   const Progress& progress) {
+    const int n = mesh.vertex_count();
+    // The vertex whose intrinsic star is most even (its largest corner the smallest share of its
+    // angle sum), among those whose intrinsic link is simple.
+    std::vector<double> largest(static_cast<size_t>(n), 0.0), total(static_cast<size_t>(n), 0.0);
+    for (int h = 0; h < 3 * ops.triangulation.face_count(); ++h) {
+        const size_t at = size_t(ops.triangulation.from(h));
+        const double angle = ops.triangulation.corner_angle(h);
+        largest[at] = std::max(largest[at], angle);
+        total[at] += angle;
+    }
+    std::vector<int> order(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) order[size_t(i)] = i;
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+        return largest[size_t(a)] * total[size_t(b)] < largest[size_t(b)] * total[size_t(a)];
+    });
+    int v = -1;
+    std::vector<int> link;
+    for (int candidate : order) {
+        link = simple_intrinsic_link(ops, candidate);
+        if (!link.empty()) {
+            v = candidate;
+            break;
+        }
+    }
+    if (v < 0) fail(SMAP_ERROR_NOT_BIJECTIVE, "sphere map: no vertex has a simple intrinsic star to puncture");
+    // The link goes on the unit circle at the angles the conformal map has near v: the corner
+    // angles at v scaled to 2 pi (z ~ w^(2 pi / angle sum) in a polar chart at v). With v chosen
+    // as above every gap is below pi, so the fan triangles at v keep their orientation.
+    std::vector<char> fixed(static_cast<size_t>(n), 0);
+    fixed[size_t(v)] = 1;
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(n), y = Eigen::VectorXd::Zero(n);
+    {
+        std::vector<double> corner(link.size(), 0.0);
+        for (int h = 0; h < 3 * ops.triangulation.face_count(); ++h) {
+            if (ops.triangulation.from(h) != v) continue;
+            const auto at = std::find(link.begin(), link.end(), ops.triangulation.to(h));
+            corner[size_t(at - link.begin())] = ops.triangulation.corner_angle(h);
+        }
+        double angle = 0.0;
+        for (size_t i = 0; i < link.size(); ++i) {
+            const double t = -2.0 * kPi * angle / total[size_t(v)];
+            fixed[size_t(link[i])] = 1;
+            x[link[i]] = std::cos(t);
+            y[link[i]] = std::sin(t);
+            angle += corner[i];
+        }
+    }
+    const DirichletSystem system(ops.laplacian, fixed, "punctured sphere map");
+    progress.report(0.5);
+    const Eigen::VectorXd zx = system.solve(x), zy = system.solve(y);
+    std::vector<Vec2> z(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) z[size_t(i)] = Vec2(zx[i], zy[i]);
+    // Orientation: inverse stereographic projection from the north pole mirrors (the plane seen
+    // from above, the southern hemisphere from outside), so the disk must turn clockwise.
+    double signed_area = 0.0;
+    for (const Face& f : ops.triangulation.faces()) {
+        if (f[0] == v || f[1] == v || f[2] == v) continue;
+        const Vec2 a = z[size_t(f[1])] - z[size_t(f[0])], b = z[size_t(f[2])] - z[size_t(f[0])];
+        signed_area += a.x() * b.y() - a.y() * b.x();
+    }
+    if (signed_area > 0.0)
+        for (Vec2& w : z) w.y() = -w.y();
+    std::vector<Vec3> p(static_cast<size_t>(n));
+    for (double scale = 1.0;; scale *= 0.5) {
+        for (int i = 0; i < n; ++i) p[size_t(i)] = inverse_stereographic(scale * Complex(z[size_t(i)].x(), z[size_t(i)].y()));
+        p[size_t(v)] = Vec3(0.0, 0.0, 1.0);
+        if (intrinsic_flips_on_sphere(ops, p) == 0) break;
+        if (scale < 1e-6)
+            fail(SMAP_ERROR_NOT_BIJECTIVE, "sphere map: the punctured disk map of vertex " + std::to_string(v) +
+                                               " turns " + std::to_string(intrinsic_flips_on_sphere(ops, p)) +
+                                               " intrinsic triangles at every scale");
+    }
+    progress.report(0.8);
+    balance_on_sphere(p, mass_weights(mass), 1e-12, 200,
+                      [&](const std::vector<Vec3>& q) { return intrinsic_flips_on_sphere(ops, q) == 0; });
+    progress.report(1.0);
+    return p;
+}
+
+SphereMapResult uncertified_sphere_map(const Mesh& mesh, const Connectivity& c, const LaplaceOperators& ops,
+                                       const SphereMapOptions& o, const Progress& progress) {
     if (o.method == SphereMethod::Auto) {
         SphereMapOptions heat = o;
         heat.method = SphereMethod::HeatFlow;
         heat.max_iterations = std::min(o.max_iterations, kAutoHeatFlowIterations);
-        SphereMapResult r = sphere_map(mesh, c, heat, progress.sub(0.0, 0.5));
-        if (r.converged && count_flipped_on_sphere(mesh, r.positions) == 0) {
+        SphereMapResult r = uncertified_sphere_map(mesh, c, ops, heat, progress.sub(0.0, 0.5));
+        if (r.converged && intrinsic_flips_on_sphere(ops, r.positions) == 0) {
             progress.report(1.0);
             return r;
         }
         SphereMapOptions fast = o;
         fast.method = SphereMethod::Fast;
-        return sphere_map(mesh, c, fast, progress.sub(0.5, 1.0));
+        r = uncertified_sphere_map(mesh, c, ops, fast, progress.sub(0.5, 0.8));
+        if (intrinsic_flips_on_sphere(ops, r.positions) == 0) return r;
+        SphereMapOptions punctured = o;
+        punctured.method = SphereMethod::Punctured;
+        return uncertified_sphere_map(mesh, c, ops, punctured, progress.sub(0.8, 1.0));
     }
-    if (!(o.tolerance > 0.0)) fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere map tolerance must be positive");
-    if (o.max_iterations < 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere map max_iterations must be >= 0");
-    if (!(o.time_step >= 0.0)) fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere map time step must be >= 0");
     SphereMapResult r;
-    const Eigen::VectorXd mass = sphere_scaled_areas(mesh);
+    const Eigen::VectorXd mass = sphere_scaled_areas(ops);
+    if (o.method == SphereMethod::Punctured) {
+        r.method = "punctured";
+        r.positions = punctured_sphere(mesh, ops, mass, progress.sub(0.0, 0.95));
+        Matrix3X normal;
+        r.residual = tangential_laplacian(ops.laplacian, mass, to_matrix(r.positions), normal);
+        r.converged = true;
+        const bool markers = o.markers[0] >= 0 || o.markers[1] >= 0 || o.markers[2] >= 0;
+        if (markers) fail(SMAP_ERROR_NOT_BIJECTIVE, "sphere map: the three-point normalization would turn triangles of the "
+                                                    "only bijective map found (the punctured route); balance instead");
+        progress.report(1.0);
+        return r;
+    }
     if (o.method == SphereMethod::HeatFlow) {
-        r = spherical_heat_flow(mesh, vertex_normals(mesh), o, progress.sub(0.0, 0.95));
+        r = spherical_heat_flow(mesh, ops, vertex_normals(mesh), o, progress.sub(0.0, 0.95));
     } else {
         r.method = "fast";
-        r.positions = fast_sphere(mesh, c, o, progress.sub(0.0, 0.9));
+        r.positions = fast_sphere(mesh, c, ops, o, progress.sub(0.0, 0.9));
     }
     const bool three_points = o.markers[0] >= 0 || o.markers[1] >= 0 || o.markers[2] >= 0;
     if (three_points) {
@@ -308,9 +450,29 @@ SphereMapResult sphere_map(const Mesh& mesh, const Connectivity& c, const Sphere
         if (o.method == SphereMethod::Fast) r.iterations = b.iterations;
     }
     if (o.method == SphereMethod::Fast) {
-        r.residual = sphere_map_residual(mesh, r.positions);
+        Matrix3X normal;
+        r.residual = tangential_laplacian(ops.laplacian, mass, to_matrix(r.positions), normal);
         r.converged = true;
     }
+    progress.report(1.0);
+    return r;
+}
+
+}  // namespace
+
+SphereMapResult sphere_map(const Mesh& mesh, const Connectivity& c, const SphereMapOptions& o, const Progress& progress) {
+    require_topology(mesh, c, 0, 0, "sphere map needs a closed genus-0 surface");
+    if (!(o.tolerance > 0.0)) fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere map tolerance must be positive");
+    if (o.max_iterations < 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere map max_iterations must be >= 0");
+    if (!(o.time_step >= 0.0)) fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere map time step must be >= 0");
+    int attempt = 0;
+    SphereMapResult r = solve_certified(
+        mesh, c,
+        [&](const LaplaceOperators& ops) {
+            const Progress part = attempt++ == 0 ? progress.sub(0.0, 0.6) : progress.sub(0.6, 0.95);
+            return uncertified_sphere_map(mesh, c, ops, o, part);
+        },
+        &SphereMapResult::positions, "sphere map");
     progress.report(1.0);
     return r;
 }

@@ -24,6 +24,7 @@
 // stereographic projection and Moebius balancing finish. Two factorizations, four solves.
 #pragma once
 
+#include "conformal/certificate.h"
 #include "core/progress.h"
 #include "mesh/connectivity.h"
 #include "mesh/mesh.h"
@@ -38,10 +39,14 @@ enum class SphereMethod {
     HeatFlow,  // dissertation: Gauss-map start, tangential Laplacian descent, centring, repeat
     Fast,      // puncture a face, conformal map of the disk to the plane, inverse stereographic
                // projection, Moebius balancing
-    Auto       // the heat flow (at most kAutoHeatFlowIterations steps), and the fast route
+    Auto,      // the heat flow (at most kAutoHeatFlowIterations steps), and the fast route
                // instead where it does not converge or leaves a flipped triangle. On smooth
                // meshes the heat flow is both faster and more conformal (bench_conformal), but
-               // its Gauss-map start can fold on strongly non-convex shapes.
+               // its Gauss-map start can fold on strongly non-convex shapes. Where both
+               // leave an intrinsic triangle turned, the punctured route.
+    Punctured  // remove one vertex's star, fast disk map of the rest, inverse stereographic
+               // projection, balancing by steps that keep every triangle turned the right way:
+               // bijective by construction, conformal away from the removed vertex
 };
 
 constexpr int kAutoHeatFlowIterations = 100;
@@ -58,7 +63,12 @@ struct SphereMapOptions {
 };
 
 struct SphereMapResult {
-    std::vector<Vec3> positions;  // unit vectors, one per vertex, in the input's order
+    // Unit vectors, one per vertex of the input in its order, or of `refinement->mesh` (input
+    // vertices first) when the map could only be drawn bijectively on the common subdivision
+    // (conformal/certificate.h).
+    std::vector<Vec3> positions;
+    std::shared_ptr<const CommonSubdivision> refinement;
+    Certificate certificate;
     int iterations = 0;
     double residual = 0.0;        // final tangential-Laplacian residual (method-specific scale)
     bool converged = true;        // false: best result after max_iterations (the C ABI reports
@@ -69,16 +79,19 @@ struct SphereMapResult {
 // Image triangles whose orientation on the sphere is reversed or degenerate.
 int count_flipped_on_sphere(const Mesh& mesh, const std::vector<Vec3>& positions);
 
+// Solved with the intrinsic Delaunay Laplacian and certified (conformal/certificate.h);
+// SMAP_ERROR_NOT_BIJECTIVE when no certified map was found.
 SphereMapResult sphere_map(const Mesh& mesh, const Connectivity& connectivity, const SphereMapOptions& options = {},
                            const Progress& progress = {});
 
 // The heat flow from a given start (unit vectors), on any closed mesh (also the double cover
-// of a disk): returns the best iterate, its residual and whether it met the tolerance. No
-// topology check and no final balancing.
-SphereMapResult spherical_heat_flow(const Mesh& mesh, std::vector<Vec3> start, const SphereMapOptions& options,
-                                    const Progress& progress = {});
+// of a disk) with the given operators: returns the best iterate, its residual and whether it met
+// the tolerance. No topology check, no final balancing, no certificate.
+SphereMapResult spherical_heat_flow(const Mesh& mesh, const LaplaceOperators& operators, std::vector<Vec3> start,
+                                    const SphereMapOptions& options, const Progress& progress = {});
 
-// Tangential-Laplacian residual of a sphere map (the heat flow's stopping measure).
+// Tangential-Laplacian residual of a sphere map (the heat flow's stopping measure, with the
+// intrinsic Delaunay Laplacian).
 double sphere_map_residual(const Mesh& mesh, const std::vector<Vec3>& positions);
 
 }  // namespace smap::conformal

@@ -25,7 +25,7 @@ conformal::SphereMapResult sphere_map_of(const Mesh& mesh, const char* which, co
 }
 
 SphereMapSummary summary_of(const conformal::SphereMapResult& r) {
-    return SphereMapSummary{r.method, r.iterations, r.residual, r.converged};
+    return SphereMapSummary{r.method, r.iterations, r.residual, r.converged, r.certificate.added_vertices};
 }
 
 }  // namespace
@@ -40,6 +40,10 @@ Genus0Map map_genus0(std::shared_ptr<const Mesh> source, std::shared_ptr<const M
     stats.sphere_map_seconds = seconds_since(start);
     stats.source_sphere = summary_of(s1);
     stats.target_sphere = summary_of(s2);
+    // Where a sphere map is bijective only on the common subdivision, that refined surface (the
+    // same shape, carrying the input's channels and texture) is what the map joins.
+    if (s1.refinement) source = std::make_shared<const Mesh>(s1.refinement->mesh);
+    if (s2.refinement) target = std::make_shared<const Mesh>(s2.refinement->mesh);
 
     start = std::chrono::steady_clock::now();
     Alignment alignment = align_sphere_maps(*source, std::move(s1.positions), *target, s2.positions, options.landmarks);

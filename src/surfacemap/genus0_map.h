@@ -28,6 +28,9 @@ struct SphereMapSummary {
     int iterations = 0;
     double residual = 0.0;
     bool converged = true;
+    // Vertices the sphere map's common subdivision added (conformal/certificate.h): the map is
+    // then between the refined meshes, whose first vertices are the input's, in order.
+    int added_vertices = 0;
 };
 
 struct Genus0Stats {

@@ -66,6 +66,7 @@ nlohmann::ordered_json sphere_json(const SphereMapSummary& s) {
     j["iterations"] = s.iterations;
     j["residual"] = number(s.residual);
     j["converged"] = s.converged;
+    j["added_vertices"] = s.added_vertices;
     return j;
 }
 

@@ -1,0 +1,259 @@
+// The common subdivision of a mesh and an intrinsic triangulation of it (see
+// intrinsic_triangulation.h).
+#include "core/error.h"
+#include "mesh/intrinsic_triangulation.h"
+
+#include <algorithm>
+#include <map>
+#include <string>
+
+namespace smap {
+
+namespace {
+
+// A point of the refined mesh as a combination of at most three vertices (of one intrinsic
+// triangle, or of one input face).
+struct Combination {
+    std::array<int, 3> vertex = {0, 0, 0};
+    std::array<double, 3> weight = {1.0, 0.0, 0.0};
+};
+
+// The mean of several combinations that all lie in one triangle (so at most three vertices).
+Combination mean_of(const std::vector<Combination>& parts, const char* what) {
+    std::map<int, double> sum;
+    for (const Combination& c : parts)
+        for (int k = 0; k < 3; ++k)
+            if (c.weight[size_t(k)] != 0.0) sum[c.vertex[size_t(k)]] += c.weight[size_t(k)] / double(parts.size());
+    if (sum.size() > 3) fail(SMAP_ERROR_NUMERICAL, std::string("common subdivision: a cell spans more than one ") + what);
+    Combination out;
+    out.weight = {0.0, 0.0, 0.0};
+    int k = 0;
+    for (const auto& [v, w] : sum) {
+        out.vertex[size_t(k)] = v;
+        out.weight[size_t(k)] = w;
+        ++k;
+    }
+    for (; k < 3; ++k) out.vertex[size_t(k)] = out.vertex[0];
+    return out;
+}
+
+class Builder {
+public:
+    Builder(const Mesh& input, const IntrinsicTriangulation& intrinsic)
+        : input_(input), intrinsic_(intrinsic), mc_(input) {
+        const int n = input.vertex_count();
+        out_.input_vertices = n;
+        out_.mesh.positions = input.positions;
+        for (int v = 0; v < n; ++v) {
+            Combination c;
+            c.vertex = {v, v, v};
+            at_intrinsic_.push_back(c);
+            at_input_.push_back(c);
+        }
+        edge_points_.resize(size_t(mc_.edge_count()));
+        chords_.resize(input.faces.size());
+    }
+
+    CommonSubdivision build() {
+        trace_edges();
+        for (int f = 0; f < input_.face_count(); ++f) split_face(f);
+        finish();
+        return std::move(out_);
+    }
+
+private:
+    void trace_edges() {
+        for (int h = 0; h < 3 * intrinsic_.face_count(); ++h) {
+            const int t = intrinsic_.twin(h);
+            if (t >= 0 && t < h) continue;
+            const std::vector<IntrinsicTriangulation::Crossing> crossings = intrinsic_.trace(h);
+            if (crossings.empty()) continue;
+            int previous = intrinsic_.from(h);
+            for (const IntrinsicTriangulation::Crossing& c : crossings) {
+                const int x = c.mesh_halfedge;
+                const int id = out_.mesh.vertex_count();
+                const Vec3& p = input_.positions[size_t(mc_.from(x))];
+                const Vec3& q = input_.positions[size_t(mc_.to(x))];
+                out_.mesh.positions.push_back((1.0 - c.t) * p + c.t * q);
+                Combination on_intrinsic;
+                on_intrinsic.vertex = {intrinsic_.from(h), intrinsic_.to(h), intrinsic_.from(h)};
+                on_intrinsic.weight = {1.0 - c.s, c.s, 0.0};
+                at_intrinsic_.push_back(on_intrinsic);
+                Combination on_input;
+                on_input.vertex = {mc_.from(x), mc_.to(x), mc_.from(x)};
+                on_input.weight = {1.0 - c.t, c.t, 0.0};
+                at_input_.push_back(on_input);
+                const int e = mc_.edge_of(x);
+                const double along_edge = mc_.edge_halfedge(e) == x ? c.t : 1.0 - c.t;
+                edge_points_[size_t(e)].push_back({along_edge, id});
+                chords_[size_t(x / 3)].push_back({previous, id});
+                previous = id;
+            }
+            const int last = mc_.opposite(crossings.back().mesh_halfedge);
+            chords_[size_t(last / 3)].push_back({previous, intrinsic_.to(h)});
+        }
+    }
+
+    // The face's boundary, counter-clockwise: each corner followed by the points on its edge.
+    std::vector<int> boundary_of(int f) const {
+        std::vector<int> ring;
+        for (int k = 0; k < 3; ++k) {
+            const int x = 3 * f + k;
+            ring.push_back(mc_.from(x));
+            const int e = mc_.edge_of(x);
+            std::vector<std::pair<double, int>> pts = edge_points_[size_t(e)];
+            if (mc_.edge_halfedge(e) != x)
+                for (auto& p : pts) p.first = 1.0 - p.first;
+            std::sort(pts.begin(), pts.end());
+            for (const auto& p : pts) ring.push_back(p.second);
+        }
+        return ring;
+    }
+
+    // Non-crossing chords cut the face's boundary polygon into convex cells: taken innermost
+    // first (shortest span along the ring), each chord cuts off the ring's points between its
+    // ends.
+    void split_face(int f) {
+        const std::vector<int> ring = boundary_of(f);
+        const int m = int(ring.size());
+        std::map<int, int> slot;
+        for (int i = 0; i < m; ++i) slot[ring[size_t(i)]] = i;
+        std::vector<std::pair<int, int>> chords;
+        for (const auto& [p, q] : chords_[size_t(f)]) {
+            auto a = slot.find(p), b = slot.find(q);
+            if (a == slot.end() || b == slot.end())
+                fail(SMAP_ERROR_NUMERICAL, "common subdivision: a traced edge leaves face " + std::to_string(f) + " off its boundary");
+            chords.push_back({std::min(a->second, b->second), std::max(a->second, b->second)});
+        }
+        std::sort(chords.begin(), chords.end(),
+                  [](const std::pair<int, int>& x, const std::pair<int, int>& y) { return x.second - x.first < y.second - y.first; });
+        std::vector<int> after(static_cast<size_t>(m));
+        for (int i = 0; i < m; ++i) after[size_t(i)] = (i + 1) % m;
+        std::vector<char> removed(size_t(m), 0);
+        for (const auto& [p, q] : chords) {
+            if (removed[size_t(p)] || removed[size_t(q)])
+                fail(SMAP_ERROR_NUMERICAL, "common subdivision: traced edges cross in face " + std::to_string(f));
+            std::vector<int> cell = {ring[size_t(p)]};
+            int i = after[size_t(p)];
+            for (; i != q; i = after[size_t(i)]) {
+                cell.push_back(ring[size_t(i)]);
+                removed[size_t(i)] = 1;
+            }
+            cell.push_back(ring[size_t(q)]);
+            after[size_t(p)] = q;
+            emit_cell(f, cell);
+        }
+        std::vector<int> rest;
+        int i = 0;
+        do {
+            rest.push_back(ring[size_t(i)]);
+            i = after[size_t(i)];
+        } while (i != 0);
+        emit_cell(f, rest);
+    }
+
+    // Triangulates a convex cell: a fan from a vertex that sees every other edge at a positive
+    // angle, or from an added centroid when collinear points on the cell's sides leave none.
+    void emit_cell(int f, const std::vector<int>& cell) {
+        const int m = int(cell.size());
+        if (m < 3) fail(SMAP_ERROR_NUMERICAL, "common subdivision: a cell of face " + std::to_string(f) + " has fewer than 3 corners");
+        const Vec3 normal = face_normal(f);
+        const double scale = (position(cell[1]) - position(cell[0])).squaredNorm();
+        auto proper = [&](int a, int b, int c) {
+            const double area2 = (position(b) - position(a)).cross(position(c) - position(a)).dot(normal);
+            return area2 > 1e-12 * scale;
+        };
+        for (int apex = 0; apex < m; ++apex) {
+            bool ok = true;
+            for (int k = 1; k + 1 < m && ok; ++k)
+                ok = proper(cell[size_t(apex)], cell[size_t((apex + k) % m)], cell[size_t((apex + k + 1) % m)]);
+            if (!ok) continue;
+            for (int k = 1; k + 1 < m; ++k)
+                add_face(f, {cell[size_t(apex)], cell[size_t((apex + k) % m)], cell[size_t((apex + k + 1) % m)]});
+            return;
+        }
+        const int centre = out_.mesh.vertex_count();
+        Vec3 p = Vec3::Zero();
+        std::vector<Combination> on_intrinsic, on_input;
+        for (int v : cell) {
+            p += position(v) / double(m);
+            on_intrinsic.push_back(at_intrinsic_[size_t(v)]);
+            on_input.push_back(at_input_[size_t(v)]);
+        }
+        out_.mesh.positions.push_back(p);
+        at_intrinsic_.push_back(mean_of(on_intrinsic, "intrinsic triangle"));
+        at_input_.push_back(mean_of(on_input, "input face"));
+        for (int k = 0; k < m; ++k) add_face(f, {centre, cell[size_t(k)], cell[size_t((k + 1) % m)]});
+    }
+
+    const Vec3& position(int v) const { return out_.mesh.positions[size_t(v)]; }
+    Vec3 face_normal(int f) const {
+        const Face& t = input_.faces[size_t(f)];
+        const Vec3& a = input_.positions[size_t(t[0])];
+        return (input_.positions[size_t(t[1])] - a).cross(input_.positions[size_t(t[2])] - a).normalized();
+    }
+    void add_face(int f, const Face& face) {
+        out_.mesh.faces.push_back(face);
+        out_.parent_face.push_back(f);
+    }
+
+    // Channels: vertex channels by the input combinations, corner channels by the weights of
+    // each refined corner over its parent face's corners.
+    void finish() {
+        const size_t nv = out_.mesh.positions.size();
+        for (const Combination& c : at_intrinsic_) {
+            out_.intrinsic_vertices.push_back(c.vertex);
+            out_.intrinsic_weights.push_back(c.weight);
+        }
+        for (const Channel& ch : input_.vertex_attributes.channels()) {
+            Channel& dst = out_.mesh.vertex_attributes.add(ch.name, ch.dimension, nv);
+            for (size_t v = 0; v < nv; ++v)
+                for (int d = 0; d < ch.dimension; ++d) {
+                    double value = 0.0;
+                    for (int k = 0; k < 3; ++k)
+                        value += at_input_[v].weight[size_t(k)] * double(ch.at(size_t(at_input_[v].vertex[size_t(k)]))[d]);
+                    dst.at(v)[d] = float(value);
+                }
+        }
+        const size_t nc = 3 * out_.mesh.faces.size();
+        for (const Channel& ch : input_.corner_attributes.channels()) {
+            Channel& dst = out_.mesh.corner_attributes.add(ch.name, ch.dimension, nc);
+            for (size_t rf = 0; rf < out_.mesh.faces.size(); ++rf) {
+                const int f = out_.parent_face[rf];
+                const Face& parent = input_.faces[size_t(f)];
+                for (int k = 0; k < 3; ++k) {
+                    const Combination& c = at_input_[size_t(out_.mesh.faces[rf][size_t(k)])];
+                    for (int d = 0; d < ch.dimension; ++d) {
+                        double value = 0.0;
+                        for (int j = 0; j < 3; ++j) {
+                            if (c.weight[size_t(j)] == 0.0) continue;
+                            const auto corner = std::find(parent.begin(), parent.end(), c.vertex[size_t(j)]);
+                            if (corner == parent.end())
+                                fail(SMAP_ERROR_NUMERICAL, "common subdivision: a refined corner is outside its face " + std::to_string(f));
+                            value += c.weight[size_t(j)] * double(ch.at(3 * size_t(f) + size_t(corner - parent.begin()))[d]);
+                        }
+                        dst.at(3 * rf + size_t(k))[d] = float(value);
+                    }
+                }
+            }
+        }
+        out_.mesh.base_color_texture = input_.base_color_texture;
+        out_.mesh.name = input_.name;
+    }
+
+    const Mesh& input_;
+    const IntrinsicTriangulation& intrinsic_;
+    Connectivity mc_;
+    CommonSubdivision out_;
+    std::vector<Combination> at_intrinsic_, at_input_;
+    std::vector<std::vector<std::pair<double, int>>> edge_points_;
+    std::vector<std::vector<std::pair<int, int>>> chords_;
+};
+
+}  // namespace
+
+CommonSubdivision common_subdivision(const Mesh& input, const IntrinsicTriangulation& intrinsic) {
+    return Builder(input, intrinsic).build();
+}
+
+}  // namespace smap

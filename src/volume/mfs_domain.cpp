@@ -1,6 +1,7 @@
 #include "volume/mfs_domain.h"
 
 #include "core/error.h"
+#include "mesh/geometry.h"
 #include "volume/messages.h"
 #include "volume/parallel.h"
 
@@ -62,7 +63,25 @@ PointMatrix positions_of(const std::vector<SurfaceSample>& samples, const Mesh& 
     return p;
 }
 
-// Farthest-point subset of the vertices; with more points than vertices, all vertices plus a
+// Collocation density by curvature: a vertex whose mean curvature radius 1 / |H| is smaller than
+// the spacing h = sqrt(area / count) of uniform points gets weight sqrt(1 + (h H)^2), capped at
+// 3, so the farthest-point subset spaces points up to three times closer where the boundary
+// bends within one spacing (edges, ears, fingers) and leaves flat and gently curved parts
+// uniform.
+std::vector<double> curvature_weights(const Mesh& mesh, int count) {
+    double area = 0.0;
+    for (int f = 0; f < mesh.face_count(); ++f) area += face_area(mesh, f);
+    const double spacing = std::sqrt(area / std::max(1, count));
+    const std::vector<double> curvature = mean_curvature(mesh);
+    std::vector<double> weights(curvature.size(), 1.0);
+    for (size_t v = 0; v < curvature.size(); ++v) {
+        const double bend = std::isfinite(curvature[v]) ? spacing * curvature[v] : 0.0;
+        weights[v] = std::min(3.0, std::sqrt(1.0 + bend * bend));
+    }
+    return weights;
+}
+
+// Farthest-point subset of the vertices (denser where the boundary curves); with more points than vertices, all vertices plus a
 // farthest-point subset of area samples.
 std::vector<SurfaceSample> place_collocation(const Mesh& mesh, int count, Random& random) {
     std::vector<SurfaceSample> corner_of(static_cast<size_t>(mesh.vertex_count()));
@@ -74,7 +93,8 @@ std::vector<SurfaceSample> place_collocation(const Mesh& mesh, int count, Random
         }
     std::vector<SurfaceSample> out;
     if (count <= mesh.vertex_count()) {
-        for (int v : farthest_point_subset(mesh.positions, count)) out.push_back(corner_of[size_t(v)]);
+        for (int v : farthest_point_subset(mesh.positions, count, {}, curvature_weights(mesh, count)))
+            out.push_back(corner_of[size_t(v)]);
         return out;
     }
     out = corner_of;

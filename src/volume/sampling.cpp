@@ -42,16 +42,21 @@ std::vector<SurfaceSample> sample_by_area(const std::vector<Vec3>& positions, co
     return samples;
 }
 
-std::vector<int> farthest_point_subset(const std::vector<Vec3>& candidates, int count, const std::vector<Vec3>& fixed) {
+std::vector<int> farthest_point_subset(const std::vector<Vec3>& candidates, int count, const std::vector<Vec3>& fixed,
+                                       const std::vector<double>& weights) {
     const int n = int(candidates.size());
     count = std::clamp(count, 0, n);
     std::vector<int> chosen;
     if (count == 0) return chosen;
     chosen.reserve(size_t(count));
     std::vector<double> nearest(size_t(n), std::numeric_limits<double>::infinity());
+    // nearest holds (weight * distance)^2 to the points kept so far.
+    const bool weighted = weights.size() == candidates.size();
     auto absorb = [&](const Vec3& p) {
-        for (int i = 0; i < n; ++i)
-            nearest[size_t(i)] = std::min(nearest[size_t(i)], (candidates[size_t(i)] - p).squaredNorm());
+        for (int i = 0; i < n; ++i) {
+            const double w = weighted ? weights[size_t(i)] : 1.0;
+            nearest[size_t(i)] = std::min(nearest[size_t(i)], w * w * (candidates[size_t(i)] - p).squaredNorm());
+        }
     };
     int next = 0;
     if (fixed.empty()) {

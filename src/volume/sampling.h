@@ -46,8 +46,10 @@ std::vector<SurfaceSample> sample_by_area(const std::vector<Vec3>& positions, co
 // Indices of `count` candidates chosen by farthest-point sampling. Distances start from the
 // points in `fixed` (kept already, not candidates); if `fixed` is empty the first choice is
 // the candidate farthest from the candidates' centroid. count is clamped to the candidates.
+// With weights (one per candidate, >= 1), the next choice maximizes weight * distance instead,
+// so a candidate of weight w is taken where its neighbourhood is w times denser.
 std::vector<int> farthest_point_subset(const std::vector<Vec3>& candidates, int count,
-                                       const std::vector<Vec3>& fixed = {});
+                                       const std::vector<Vec3>& fixed = {}, const std::vector<double>& weights = {});
 
 // `count` nearly uniform points on a sphere (the Fibonacci lattice: equal-area latitude bands,
 // golden-angle longitudes).

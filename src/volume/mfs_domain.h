@@ -5,8 +5,9 @@
 //  1. places source points outside M1 (section 6.3.1): by default uniformly on the offset
 //     surface at distance offset_ratio * model size (0.1, section 6.3.7), or on a bounding
 //     sphere for comparison (figure 40(a)), or at points the caller gives;
-//  2. places collocation points uniformly on the boundary: a farthest-point subset of its
-//     vertices (and, if more points than vertices are asked, of area samples);
+//  2. places collocation points on the boundary: a farthest-point subset of its vertices,
+//     up to three times denser where the mean curvature radius is below the point spacing
+//     (and, if more points than vertices are asked, all vertices and area samples);
 //  3. factorizes the coefficient matrix A(u, v) = K(P_u, Q_v) once (least_squares.h), by
 //     default Tikhonov-regularized (RegularizedQr): the MFS matrix is ill-conditioned by
 //     nature (condition numbers of 1e13 to 1e17 on real meshes), and the plain least-squares
@@ -22,6 +23,11 @@
 // sequences of boundary conditions on one solid cheap (section 6.3.6). Every boundary condition
 // is treated the same way: nothing is special-cased.
 //
+// The offset distance is one global constant on purpose. Moving each source over a part thinner
+// than the offset (a leg, an ear) to twice the part's half-thickness, no nearer than a quarter
+// of the offset, was measured on the 15 closed meshes of ../shared/meshes: every one then missed
+// the identity at the held-out points by 1.6e-3 to 0.13 of its size (against 1e-9 to 7e-6 with
+// the global offset), because 3000 sources are spaced farther apart than that distance.
 // Sources on the offset surface are allotted to its components in proportion to the boundary
 // vertices nearest to each (so a hollow solid's cavity gets its share), capped at four times a
 // component's area share (a small cavity offset would otherwise crowd them into rank

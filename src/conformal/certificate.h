@@ -21,6 +21,7 @@
 #include "mesh/intrinsic_triangulation.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -68,36 +69,64 @@ CertifiedValues<Vec3> certify(const Mesh& mesh, const Connectivity& connectivity
 bool bijective_on_mesh(const Mesh& mesh, const Connectivity& connectivity, const std::vector<Vec2>& values);
 bool bijective_on_mesh(const Mesh& mesh, const Connectivity& connectivity, const std::vector<Vec3>& values);
 
-// The pipeline every genus-0 map runs: solve(operators) with the intrinsic Delaunay operators;
-// where that solution folds the mesh's faces and the mesh is not Delaunay already, solve again
-// with the mesh's own operators and keep that solution if it is bijective on the mesh; else
-// certify the Delaunay solution (drawn on the common subdivision). `values` names the result's
-// per-vertex member; the result must have `refinement` and `certificate` members.
+// The pipeline every genus-0 map runs. solve(operators, k) runs method k of `methods` (in order
+// of preference) and returns its values, or nothing when the method found no map (it may also
+// throw SMAP_ERROR_NOT_BIJECTIVE for that). The first method whose map, solved with the
+// intrinsic Delaunay operators, is bijective on the mesh's own faces wins; else, where the mesh
+// is not Delaunay already, the first that is bijective with the mesh's own operators; else the
+// first Delaunay map that passes the certificate on the common subdivision. `values` names the
+// result's per-vertex member; the result must have `refinement` and `certificate` members.
 template <class Result, class Value, class Solve>
-Result solve_certified(const Mesh& mesh, const Connectivity& connectivity, Solve&& solve,
+Result solve_certified(const Mesh& mesh, const Connectivity& connectivity, int methods, Solve&& solve,
                        std::vector<Value> Result::*values, const std::string& what) {
-    const LaplaceOperators delaunay(mesh, connectivity);
-    Result r = solve(delaunay);
-    if (delaunay.triangulation.flips() > 0 && !bijective_on_mesh(mesh, connectivity, r.*values)) {
-        const LaplaceOperators own(mesh, connectivity, false);
+    auto attempt = [&](const LaplaceOperators& ops, int k, std::string& failure) -> std::optional<Result> {
         try {
-            Result second = solve(own);
-            if (bijective_on_mesh(mesh, connectivity, second.*values)) {
-                second.certificate.bijective = true;
-                second.certificate.delaunay_flips = 0;
-                return second;
-            }
+            return solve(ops, k);
         } catch (const Error& e) {
-            // The mesh's own weights may be negative, which the methods need not survive; the
-            // Delaunay solution stands. Cancellation and resource errors still end the call.
-            if (e.status() == SMAP_ERROR_CANCELLED || e.status() == SMAP_ERROR_OUT_OF_MEMORY) throw;
+            if (e.status() != SMAP_ERROR_NOT_BIJECTIVE) throw;
+            failure = e.what();
+            return std::nullopt;
+        }
+    };
+    const LaplaceOperators delaunay(mesh, connectivity);
+    std::vector<Result> delaunay_results;
+    std::string failure = what + " found no map to certify";
+    for (int k = 0; k < methods; ++k) {
+        std::optional<Result> r = attempt(delaunay, k, failure);
+        if (!r) continue;
+        if (bijective_on_mesh(mesh, connectivity, (*r).*values)) {
+            r->certificate.bijective = true;
+            r->certificate.delaunay_flips = delaunay.triangulation.flips();
+            r->certificate.clamped_weights = delaunay.clamped_weights;
+            return std::move(*r);
+        }
+        delaunay_results.push_back(std::move(*r));
+    }
+    if (delaunay.triangulation.flips() > 0) {
+        const LaplaceOperators own(mesh, connectivity, false);
+        std::string ignored;
+        for (int k = 0; k < methods; ++k) {
+            // The mesh's own weights may be negative, which a method need not survive.
+            std::optional<Result> r = attempt(own, k, ignored);
+            if (r && bijective_on_mesh(mesh, connectivity, (*r).*values)) {
+                r->certificate.bijective = true;
+                return std::move(*r);
+            }
         }
     }
-    CertifiedValues<Value> certified = certify(mesh, connectivity, delaunay, std::move(r.*values), what);
-    r.*values = std::move(certified.values);
-    r.refinement = std::move(certified.refinement);
-    r.certificate = certified.certificate;
-    return r;
+    for (Result& r : delaunay_results) {
+        try {
+            CertifiedValues<Value> certified = certify(mesh, connectivity, delaunay, std::move(r.*values), what);
+            r.*values = std::move(certified.values);
+            r.refinement = std::move(certified.refinement);
+            r.certificate = certified.certificate;
+            return std::move(r);
+        } catch (const Error& e) {
+            if (e.status() != SMAP_ERROR_NOT_BIJECTIVE) throw;
+            failure = e.what();
+        }
+    }
+    fail(SMAP_ERROR_NOT_BIJECTIVE, failure);
 }
 
 // The certificate on the mesh's own faces alone, for maps not solved on the intrinsic

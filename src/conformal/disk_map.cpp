@@ -196,8 +196,8 @@ DiskMapResult disk_map(const Mesh& mesh, const Connectivity& c, const DiskMapOpt
         const std::vector<int> loop = c.boundary_vertex_loops().at(0);
         int attempt = 0;
         r = solve_certified(
-            mesh, c,
-            [&](const LaplaceOperators& operators) {
+            mesh, c, 1,
+            [&](const LaplaceOperators& operators, int) {
                 DiskMapResult s = r;
                 s.method = "fast";
                 const Progress part = attempt++ == 0 ? progress.sub(0.0, 0.6) : progress.sub(0.6, 0.95);

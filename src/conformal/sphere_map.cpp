@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <queue>
 
 namespace smap::conformal {
@@ -405,23 +406,6 @@ std::vector<Vec3> punctured_sphere(const Mesh& mesh, const LaplaceOperators& ops
 
 SphereMapResult uncertified_sphere_map(const Mesh& mesh, const Connectivity& c, const LaplaceOperators& ops,
                                        const SphereMapOptions& o, const Progress& progress) {
-    if (o.method == SphereMethod::Auto) {
-        SphereMapOptions heat = o;
-        heat.method = SphereMethod::HeatFlow;
-        heat.max_iterations = std::min(o.max_iterations, kAutoHeatFlowIterations);
-        SphereMapResult r = uncertified_sphere_map(mesh, c, ops, heat, progress.sub(0.0, 0.5));
-        if (r.converged && intrinsic_flips_on_sphere(ops, r.positions) == 0) {
-            progress.report(1.0);
-            return r;
-        }
-        SphereMapOptions fast = o;
-        fast.method = SphereMethod::Fast;
-        r = uncertified_sphere_map(mesh, c, ops, fast, progress.sub(0.5, 0.8));
-        if (intrinsic_flips_on_sphere(ops, r.positions) == 0) return r;
-        SphereMapOptions punctured = o;
-        punctured.method = SphereMethod::Punctured;
-        return uncertified_sphere_map(mesh, c, ops, punctured, progress.sub(0.8, 1.0));
-    }
     SphereMapResult r;
     const Eigen::VectorXd mass = sphere_scaled_areas(ops);
     if (o.method == SphereMethod::Punctured) {
@@ -465,12 +449,26 @@ SphereMapResult sphere_map(const Mesh& mesh, const Connectivity& c, const Sphere
     if (!(o.tolerance > 0.0)) fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere map tolerance must be positive");
     if (o.max_iterations < 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere map max_iterations must be >= 0");
     if (!(o.time_step >= 0.0)) fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere map time step must be >= 0");
+    // Auto: the heat flow (at most kAutoHeatFlowIterations steps, and only where it converges),
+    // then the fast route, then the punctured one (see SphereMethod).
+    std::vector<SphereMapOptions> methods;
+    if (o.method == SphereMethod::Auto) {
+        for (SphereMethod m : {SphereMethod::HeatFlow, SphereMethod::Fast, SphereMethod::Punctured}) {
+            methods.push_back(o);
+            methods.back().method = m;
+        }
+        methods[0].max_iterations = std::min(o.max_iterations, kAutoHeatFlowIterations);
+    } else {
+        methods.push_back(o);
+    }
     int attempt = 0;
     SphereMapResult r = solve_certified(
-        mesh, c,
-        [&](const LaplaceOperators& ops) {
-            const Progress part = attempt++ == 0 ? progress.sub(0.0, 0.6) : progress.sub(0.6, 0.95);
-            return uncertified_sphere_map(mesh, c, ops, o, part);
+        mesh, c, int(methods.size()),
+        [&](const LaplaceOperators& ops, int k) -> std::optional<SphereMapResult> {
+            const double begin = std::min(0.9, 0.15 * attempt++);
+            SphereMapResult s = uncertified_sphere_map(mesh, c, ops, methods[size_t(k)], progress.sub(begin, begin + 0.1));
+            if (o.method == SphereMethod::Auto && !s.converged) return std::nullopt;
+            return s;
         },
         &SphereMapResult::positions, "sphere map");
     progress.report(1.0);

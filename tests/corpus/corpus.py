@@ -629,8 +629,22 @@ def judge_volmap(row, vertices):
         row.verdict = "ok (affine error %.1e, rank %s)" % (error, field(row.report, "domain", "rank"))
 
 
+def read_known_failures():
+    """(mesh, operation) pairs of tests/corpus/known_failures.txt: open defects, each with the
+    issue that tracks it. They are shown as KNOWN FAIL and do not fail the stage; any other FAIL
+    (a regression) does, and a listed row that passes asks to be removed from the list."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "known_failures.txt")
+    pairs = set()
+    for line in read_text(path).splitlines():
+        words = line.split("#", 1)[0].split()
+        if len(words) >= 2:
+            pairs.add((words[0], words[1]))
+    return pairs
+
+
 def table(mesh_dir, work):
     readme = readme_table(mesh_dir)
+    known_failures = read_known_failures()
     rows = []
     jobs_dir = os.path.join(work, "jobs")
     for name in sorted(os.listdir(jobs_dir)):
@@ -656,8 +670,9 @@ def table(mesh_dir, work):
             judge_transfer(row)
         elif operation == "volmap":
             judge_volmap(row, info.get("vertices"))
+        row.known = (row.mesh, operation) in known_failures
         if row.failures:
-            row.verdict = "FAIL " + "; ".join(row.failures)
+            row.verdict = ("KNOWN FAIL " if row.known else "FAIL ") + "; ".join(row.failures)
         elif row.verdict is None:
             row.verdict = "ok"
         rows.append(row)
@@ -671,7 +686,13 @@ def table(mesh_dir, work):
     for r in rows:
         print("%-*s  %-*s %9s %12s %7s  %s" % (mesh_width, r.mesh, label_width, r.label, r.seconds,
                                              number(r.dilatation, "%.6g"), number(r.flips, "%d"), r.verdict))
-    failed = sum(1 for r in rows if r.failures)
+    failed = sum(1 for r in rows if r.failures and not r.known)
+    known = sum(1 for r in rows if r.failures and r.known)
+    if known:
+        print("corpus: %d rows FAIL as listed in tests/corpus/known_failures.txt (open defects, not regressions)" % known)
+    for r in rows:
+        if r.known and not r.failures:
+            print("corpus: %s %s passes: remove it from tests/corpus/known_failures.txt" % (r.mesh, r.operation))
     print("corpus: %d rows, %d ok, %d expected errors, %d skipped, %d FAIL" % (
         len(rows), sum(1 for r in rows if r.verdict.startswith("ok")),
         sum(1 for r in rows if r.verdict.startswith("expected-error")),

@@ -72,7 +72,7 @@ DiskMapResult disk_map(const Mesh& mesh, const Connectivity& connectivity, const
 // around the disk) under the Laplacian L: the loop placed on the unit circle by harmonic
 // measure seen from the pole (with the crowding floor; `crowded` counts the vertices raised to
 // it), then harmonic extension. `fixed` marks the loop and any vertex outside the disk (given
-// the value 0). Also used for the punctured sphere (sphere_map.cpp).
+// the value 0).
 std::vector<Vec2> riemann_map_onto_disk(const Mesh& mesh, const SparseMatrix& L, const std::vector<char>& fixed,
                                         const std::vector<int>& loop, int pole, int& crowded,
                                         const Progress& progress = {});

@@ -1,7 +1,6 @@
 #include "conformal/sphere_map.h"
 
 #include "conformal/cholesky.h"
-#include "conformal/disk_map.h"
 #include "conformal/moebius.h"
 #include "conformal/solvers.h"
 #include "conformal/topology_check.h"

@@ -192,6 +192,9 @@ if(SMAP_FUZZ AND NOT EMSCRIPTEN)
   # these keeps `cmake --build --target fuzz_obj ...` quick).
   set(SMAP_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   file(GLOB SMAP_FUZZ_LIBRARY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/io/*.cpp ${CMAKE_SOURCE_DIR}/src/mesh/*.cpp)
+  # Debian's stb_image calls memcpy(NULL, ..., 0) on empty chunks (stbi__getn), which UBSan's
+  # nonnull-attribute check stops on; the call copies nothing. Everything else stays checked.
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/io/image.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
   add_library(smap_fuzz_library STATIC ${SMAP_FUZZ_LIBRARY_SOURCES})
   target_include_directories(smap_fuzz_library PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src)
   target_include_directories(smap_fuzz_library SYSTEM PUBLIC ${SMAP_EIGEN_INCLUDE} ${SMAP_STAGED_INCLUDE} ${SMAP_STB_DIR})

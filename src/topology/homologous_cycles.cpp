@@ -118,7 +118,9 @@ HomologousCycle shortest_homologous_cycle(const Connectivity& c, const std::vect
         queue.push({0.0, 0});
         int reached = -1;
         while (!queue.empty()) {
-            const auto [d, s] = queue.top();
+            // No structured binding: clang 14 (Emscripten, the fuzzers) cannot capture one in a lambda.
+            const double d = queue.top().first;
+            const int s = queue.top().second;
             queue.pop();
             if (d > states[size_t(s)].distance) continue;
             if (d >= best_simple.length) break;  // nothing through this start beats the best simple walk

@@ -304,7 +304,11 @@ TEST_CASE("topology_handle_and_tunnel_loops_survive_uneven_resolution_and_needle
 }
 
 TEST_CASE("topology_handle_and_tunnel_loops_of_corpus_meshes_are_dual_bases") {
-    for (const auto& [name, genus] : {std::pair<std::string, int>{"rocker-arm.obj", 1}, {"3holes.off", 3}, {"fertility.off", 4}}) {
+    // No structured binding: CAPTURE is a lambda, and clang 14 (Emscripten) cannot capture one.
+    for (const std::pair<std::string, int>& item :
+         {std::pair<std::string, int>{"rocker-arm.obj", 1}, {"3holes.off", 3}, {"fertility.off", 4}}) {
+        const std::string& name = item.first;
+        const int genus = item.second;
         CAPTURE(name);
         const std::string path = smap::test::corpus_mesh_path(name);
         if (path.empty()) {

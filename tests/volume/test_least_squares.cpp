@@ -173,8 +173,11 @@ TEST_CASE("regularized QR gives the Tikhonov solution and its effective rank fro
         const Eigen::MatrixXd scaled = a * d.asDiagonal();
         const Eigen::BDCSVD<Eigen::MatrixXd> svd(scaled, Eigen::ComputeThinU | Eigen::ComputeThinV);
         const Eigen::VectorXd s = svd.singularValues();
-        // Power iteration: close to sigma_max, and the solver's lambda is the one to compare with.
-        CHECK(std::abs(ls.info().largest_singular_value - s(0)) < 1e-3 * s(0));
+        // Power iteration from below: within a few percent of sigma_max (how close depends on the
+        // gap to sigma_2 of this random matrix, which differs between libc's rand, e.g. 2% under
+        // Emscripten's musl); the solver's lambda is the one to compare with below.
+        CHECK(ls.info().largest_singular_value <= s(0) * (1.0 + 1e-12));
+        CHECK(ls.info().largest_singular_value > 0.95 * s(0));
         const double lambda = o.regularization * ls.info().largest_singular_value;
         const Eigen::VectorXd filter = s.array() / (s.array().square() + lambda * lambda);
         const Eigen::MatrixXd expected = d.asDiagonal() * (svd.matrixV() * (filter.asDiagonal() * (svd.matrixU().transpose() * b)));

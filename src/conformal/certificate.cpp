@@ -115,16 +115,19 @@ CertifiedValues<Value> certify_values(const Mesh& mesh, const Connectivity& c, c
 
 }  // namespace
 
-bool bijective_on_mesh(const Mesh& mesh, const Connectivity& c, const std::vector<Vec2>& values) {
+template <class Value>
+bool bijective_values(const Mesh& mesh, const Connectivity& c, const std::vector<Value>& values) {
     DistortionOptions summary_only;
     summary_only.keep_per_face = false;
     return measure_distortion(mesh, c, values, summary_only).summary.bijective;
 }
 
+bool bijective_on_mesh(const Mesh& mesh, const Connectivity& c, const std::vector<Vec2>& values) {
+    return bijective_values(mesh, c, values);
+}
+
 bool bijective_on_mesh(const Mesh& mesh, const Connectivity& c, const std::vector<Vec3>& values) {
-    DistortionOptions summary_only;
-    summary_only.keep_per_face = false;
-    return measure_distortion(mesh, c, values, summary_only).summary.bijective;
+    return bijective_values(mesh, c, values);
 }
 
 Certificate require_bijective(const Mesh& mesh, const Connectivity& c, const std::vector<Vec2>& values, const std::string& what) {

@@ -271,21 +271,19 @@ SphereMapResult spherical_heat_flow(const Mesh& mesh, const LaplaceOperators& op
     return r;
 }
 
-int count_flipped_on_sphere(const Mesh& mesh, const std::vector<Vec3>& positions) {
-    int flipped = 0;
-    for (const Face& f : mesh.faces)
-        if (positions[size_t(f[0])].dot(positions[size_t(f[1])].cross(positions[size_t(f[2])])) <= 0.0) ++flipped;
-    return flipped;
-}
 
 namespace {
 
-// Intrinsic triangles folded by a sphere map: these the common subdivision cannot repair.
-int intrinsic_flips_on_sphere(const LaplaceOperators& ops, const std::vector<Vec3>& p) {
+int flipped_on_sphere(const std::vector<Face>& faces, const std::vector<Vec3>& p) {
     int flipped = 0;
-    for (const Face& f : ops.triangulation.faces())
+    for (const Face& f : faces)
         if (!(p[size_t(f[0])].dot(p[size_t(f[1])].cross(p[size_t(f[2])])) > 0.0)) ++flipped;
     return flipped;
+}
+
+// Intrinsic triangles folded by a sphere map: these the common subdivision cannot repair.
+int intrinsic_flips_on_sphere(const LaplaceOperators& ops, const std::vector<Vec3>& p) {
+    return flipped_on_sphere(ops.triangulation.faces(), p);
 }
 
 // The intrinsic link of v, counter-clockwise, when it is a simple cycle of at least 3 vertices
@@ -442,6 +440,10 @@ SphereMapResult uncertified_sphere_map(const Mesh& mesh, const Connectivity& c, 
 }
 
 }  // namespace
+
+int count_flipped_on_sphere(const Mesh& mesh, const std::vector<Vec3>& positions) {
+    return flipped_on_sphere(mesh.faces, positions);
+}
 
 SphereMapResult sphere_map(const Mesh& mesh, const Connectivity& c, const SphereMapOptions& o, const Progress& progress) {
     require_topology(mesh, c, 0, 0, "sphere map needs a closed genus-0 surface");

@@ -114,8 +114,7 @@ double rounded_cube_radius(const Vec3& d) {
     return bump(d) / std::pow(std::pow(std::abs(d.x()), p) + std::pow(std::abs(d.y()), p) + std::pow(std::abs(d.z()), p), 1.0 / p);
 }
 
-std::string corpus_path(const std::string& name) { return test::source_path("../shared/meshes/" + name); }
-bool corpus_present() { return std::ifstream(corpus_path("README.md")).good(); }
+bool corpus_present() { return !test::corpus_path("README.md").empty(); }
 
 }  // namespace
 
@@ -167,7 +166,7 @@ TEST_CASE("real_meshes_map_onto_rotated_scaled_subdivided_copies_by_the_identity
     // vertices even of a mesh mapped onto itself; those wait for the certified sphere map).
     unsigned seed = 40;
     for (const std::string name : {"spot.obj", "bunny.off", "bumpy-cube.obj", "fandisk.off"}) {
-        const auto source = shared(prepare_mesh(io::load_mesh(corpus_path(name)), {}));
+        const auto source = shared(prepare_mesh(io::load_mesh(test::corpus_path(name)), {}));
         const Eigen::Matrix3d rotation = random_rotation(seed++);
         const double scale = 0.3;
         const auto same = shared(moved(*source, rotation, scale));
@@ -276,8 +275,8 @@ TEST_CASE("round_trips_between_different_real_meshes_come_back_and_report_how_cl
         MESSAGE("skipped: ../shared/meshes is absent");
         return;
     }
-    const auto spot = shared(prepare_mesh(io::load_mesh(corpus_path("spot.obj")), {}));
-    const auto bunny = shared(prepare_mesh(io::load_mesh(corpus_path("bunny.off")), {}));
+    const auto spot = shared(prepare_mesh(io::load_mesh(test::corpus_path("spot.obj")), {}));
+    const auto bunny = shared(prepare_mesh(io::load_mesh(test::corpus_path("bunny.off")), {}));
     const Genus0Map f = map_genus0(spot, bunny);
     const Genus0Map g = map_genus0(bunny, spot);
     // Searched in one canonical order, so g is f's inverse: the round trip is rounding only

@@ -12,6 +12,8 @@
 #include "topology/tree_cotree.h"
 #include "topology_fixtures.h"
 
+#include "test_support.h"
+
 #include <doctest.h>
 
 #include <algorithm>
@@ -310,7 +312,7 @@ TEST_CASE("topology_handle_and_tunnel_loops_of_corpus_meshes_are_dual_bases") {
         const std::string& name = item.first;
         const int genus = item.second;
         CAPTURE(name);
-        const std::string path = smap::test::corpus_mesh_path(name);
+        const std::string path = smap::test::corpus_path(name);
         if (path.empty()) {
             MESSAGE("skipped: ../shared/meshes/" << name << " is absent");
             continue;

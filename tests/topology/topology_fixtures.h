@@ -55,13 +55,6 @@ inline bool antisymmetric(const std::vector<std::vector<int>>& m) {
     return true;
 }
 
-// A mesh of the shared real-mesh corpus (../shared/meshes beside the checkout), or "" when the
-// corpus is absent (the caller skips with a message).
-inline std::string corpus_mesh_path(const std::string& name) {
-    const std::string path = std::string(SMAP_SOURCE_DIR) + "/../shared/meshes/" + name;
-    return std::ifstream(path).good() ? path : std::string();
-}
-
 // Linking number of two closed polygons counted from a generic projection: the signed
 // crossings where `a` passes over `b` (independent of the solid-angle Gauss integral the
 // library evaluates). Sign convention: +1 for a crossing whose directions (a', b') turn

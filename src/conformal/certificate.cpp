@@ -1,6 +1,7 @@
 #include "conformal/certificate.h"
 
 #include "core/error.h"
+#include "mesh/predicates.h"
 
 #include <algorithm>
 #include <string>
@@ -86,7 +87,7 @@ CertifiedValues<Value> certify_values(const Mesh& mesh, const Connectivity& c, c
             const Vec2 a = values[size_t(f[1])] - values[size_t(f[0])], b = values[size_t(f[2])] - values[size_t(f[0])];
             flipped = !(a.x() * b.y() - a.y() * b.x() > 0.0);
         } else {
-            flipped = !(values[size_t(f[0])].dot(values[size_t(f[1])].cross(values[size_t(f[2])])) > 0.0);
+            flipped = orientation(values[size_t(f[0])], values[size_t(f[1])], values[size_t(f[2])]) <= 0;
         }
         if (flipped) ++intrinsic_flips;
     }

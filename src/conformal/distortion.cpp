@@ -2,6 +2,7 @@
 
 #include "conformal/solvers.h"
 #include "core/error.h"
+#include "mesh/predicates.h"
 
 #include <algorithm>
 #include <cmath>
@@ -291,7 +292,7 @@ DistortionReport measure_distortion(const Mesh& source, const Connectivity& conn
         acc.image_tri[f] = flatten_oriented(a, b, c, reference);
         if (on_unit_sphere) {
             // Signed solid angle of the triangle seen from the origin (Van Oosterom-Strackee).
-            const double num = a.dot(b.cross(c));
+            const double num = triple_product(a, b, c);
             const double den = 1.0 + a.dot(b) + b.dot(c) + c.dot(a);
             solid_angle += 2.0 * std::atan2(num, den);
         }

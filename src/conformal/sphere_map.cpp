@@ -4,6 +4,7 @@
 #include "conformal/moebius.h"
 #include "conformal/solvers.h"
 #include "conformal/topology_check.h"
+#include "mesh/predicates.h"
 
 #include <algorithm>
 #include <cmath>
@@ -277,7 +278,7 @@ namespace {
 int flipped_on_sphere(const std::vector<Face>& faces, const std::vector<Vec3>& p) {
     int flipped = 0;
     for (const Face& f : faces)
-        if (!(p[size_t(f[0])].dot(p[size_t(f[1])].cross(p[size_t(f[2])])) > 0.0)) ++flipped;
+        if (orientation(p[size_t(f[0])], p[size_t(f[1])], p[size_t(f[2])]) <= 0) ++flipped;
     return flipped;
 }
 

@@ -581,24 +581,28 @@ int warp_to_targets(std::vector<Vec3>& points, const std::vector<int>& moving, c
     return steps;
 }
 
-Alignment align_sphere_maps(const Mesh& source, std::vector<Vec3> source_sphere, const Mesh& target,
-                            const std::vector<Vec3>& target_sphere, const std::vector<Landmark>& landmarks) {
+void check_landmarks(const std::vector<Landmark>& landmarks, int source_vertices, int target_vertices) {
     std::set<int> used_source, used_target;
     for (size_t i = 0; i < landmarks.size(); ++i) {
         const Landmark& l = landmarks[i];
         const std::string which = "landmark pair " + std::to_string(i) + " (" + std::to_string(l.source_vertex) +
                                   ", " + std::to_string(l.target_vertex) + ")";
-        if (l.source_vertex < 0 || l.source_vertex >= source.vertex_count())
+        if (l.source_vertex < 0 || l.source_vertex >= source_vertices)
             fail(SMAP_ERROR_INVALID_ARGUMENT, which + ": source vertex out of range (the source has " +
-                                                  std::to_string(source.vertex_count()) + " vertices)");
-        if (l.target_vertex < 0 || l.target_vertex >= target.vertex_count())
+                                                  std::to_string(source_vertices) + " vertices)");
+        if (l.target_vertex < 0 || l.target_vertex >= target_vertices)
             fail(SMAP_ERROR_INVALID_ARGUMENT, which + ": target vertex out of range (the target has " +
-                                                  std::to_string(target.vertex_count()) + " vertices)");
+                                                  std::to_string(target_vertices) + " vertices)");
         if (!used_source.insert(l.source_vertex).second)
             fail(SMAP_ERROR_INVALID_ARGUMENT, which + ": source vertex already used by another pair");
         if (!used_target.insert(l.target_vertex).second)
             fail(SMAP_ERROR_INVALID_ARGUMENT, which + ": target vertex already used by another pair");
     }
+}
+
+Alignment align_sphere_maps(const Mesh& source, std::vector<Vec3> source_sphere, const Mesh& target,
+                            const std::vector<Vec3>& target_sphere, const std::vector<Landmark>& landmarks) {
+    check_landmarks(landmarks, source.vertex_count(), target.vertex_count());
 
     Alignment result;
     if (landmarks.size() >= 3) {

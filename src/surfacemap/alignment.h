@@ -130,8 +130,11 @@ Eigen::Matrix3d default_alignment_rotation(const Mesh& source, const std::vector
 // paths collide (a source landmark would have to pass through another).
 int warp_to_targets(std::vector<Vec3>& points, const std::vector<int>& moving, const std::vector<Vec3>& targets);
 
-// Validates the landmarks (vertex indices in range, no vertex used twice on either side;
-// SMAP_ERROR_INVALID_ARGUMENT naming the pair) and aligns as described above.
+// Vertex indices in range, no vertex used twice on either side; else SMAP_ERROR_INVALID_ARGUMENT
+// naming the pair.
+void check_landmarks(const std::vector<Landmark>& landmarks, int source_vertices, int target_vertices);
+
+// Checks the landmarks (check_landmarks) and aligns as described above.
 Alignment align_sphere_maps(const Mesh& source, std::vector<Vec3> source_sphere, const Mesh& target,
                             const std::vector<Vec3>& target_sphere, const std::vector<Landmark>& landmarks);
 

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "mesh/connectivity.h"
+#include "surfacemap/refinement_link.h"
 
 #include <chrono>
 
@@ -33,6 +34,7 @@ SphereMapSummary summary_of(const conformal::SphereMapResult& r) {
 Genus0Map map_genus0(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target, const Genus0Options& options,
                      const Progress& progress) {
     if (!source || !target) fail(SMAP_ERROR_INVALID_ARGUMENT, "genus-0 map: missing mesh");
+    check_landmarks(options.landmarks, source->vertex_count(), target->vertex_count());
     Genus0Stats stats;
     auto start = std::chrono::steady_clock::now();
     conformal::SphereMapResult s1 = sphere_map_of(*source, "source", options.sphere, progress.sub(0.0, 0.45));
@@ -40,19 +42,35 @@ Genus0Map map_genus0(std::shared_ptr<const Mesh> source, std::shared_ptr<const M
     stats.sphere_map_seconds = seconds_since(start);
     stats.source_sphere = summary_of(s1);
     stats.target_sphere = summary_of(s2);
-    // Where a sphere map is bijective only on the common subdivision, that refined surface (the
-    // same shape, carrying the input's channels and texture) is what the map joins.
-    if (s1.refinement) source = std::make_shared<const Mesh>(s1.refinement->mesh);
-    if (s2.refinement) target = std::make_shared<const Mesh>(s2.refinement->mesh);
+    // Where a sphere map is bijective only on the common subdivision, the sphere maps are joined
+    // between the refined surfaces (the same shapes), and refinement links at both ends express
+    // the map on the input meshes.
+    std::vector<SurfaceMap::Step> steps;
+    std::shared_ptr<const Mesh> source_surface = source, target_surface = target;
+    if (s1.refinement) {
+        auto link = std::make_shared<RefinementLink>(source, s1.refinement);
+        source_surface = link->mesh_b();
+        steps.push_back({link, false});
+    }
+    std::shared_ptr<RefinementLink> target_link;
+    if (s2.refinement) {
+        target_link = std::make_shared<RefinementLink>(target, s2.refinement);
+        target_surface = target_link->mesh_b();
+    }
 
     start = std::chrono::steady_clock::now();
-    Alignment alignment = align_sphere_maps(*source, std::move(s1.positions), *target, s2.positions, options.landmarks);
+    // Landmarks name input vertices, which the refined meshes keep first and in order.
+    Alignment alignment =
+        align_sphere_maps(*source_surface, std::move(s1.positions), *target_surface, s2.positions, options.landmarks);
     stats.alignment_seconds = seconds_since(start);
     progress.report(0.93);
 
     start = std::chrono::steady_clock::now();
-    auto link = std::make_shared<SphericalLink>(source, alignment.source_sphere, target, std::move(s2.positions));
-    SurfaceMap map(link);
+    steps.push_back({std::make_shared<SphericalLink>(source_surface, alignment.source_sphere, target_surface,
+                                                     std::move(s2.positions)),
+                     false});
+    if (target_link) steps.push_back({target_link, true});
+    SurfaceMap map = SurfaceMap::chain(std::move(steps));
     stats.point_location_seconds = seconds_since(start);
     progress.report(1.0);
     return Genus0Map{std::move(map), std::move(alignment), stats};

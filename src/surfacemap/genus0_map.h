@@ -3,7 +3,10 @@
 // Both surfaces are mapped conformally onto the unit sphere (conformal/sphere_map.h), the
 // source's sphere map is aligned to the target's (alignment.h: landmarks or the default), and the
 // map is the SphericalLink between the two embeddings: a point of S1 goes to its aligned sphere
-// position, which point location finds on S2's spherical triangles. Errors name the surface:
+// position, which point location finds on S2's spherical triangles. Where a sphere map is
+// bijective only on a refinement of its mesh (conformal/certificate.h), the spherical link joins
+// the refined surfaces and refinement links (refinement_link.h) carry it back: the map's tables
+// always index the input meshes. Errors name the surface:
 // "target: ..." for a target that is not one closed genus-0 component, for example.
 #pragma once
 
@@ -28,8 +31,8 @@ struct SphereMapSummary {
     int iterations = 0;
     double residual = 0.0;
     bool converged = true;
-    // Vertices the sphere map's common subdivision added (conformal/certificate.h): the map is
-    // then between the refined meshes, whose first vertices are the input's, in order.
+    // Vertices the sphere map's common subdivision added (conformal/certificate.h): the spherical
+    // link then joins the refined surface, and a refinement link carries it to the input mesh.
     int added_vertices = 0;
 };
 

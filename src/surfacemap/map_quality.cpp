@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <sstream>
 
 namespace smap::surfacemap {
@@ -15,20 +16,74 @@ namespace {
 
 constexpr double kRoundTripTolerance = 1e-6;
 
-// Target surface normal at the image of each source face: the target's vertex normals
-// interpolated at the images of the face's corners, summed.
+// Faces of `mesh` whose closure holds p: p's face, and where p is on an edge or at a corner (zero
+// coordinates), every face around that edge or corner.
+class FaceSupport {
+public:
+    explicit FaceSupport(const Mesh& mesh) : mesh_(mesh), start_(size_t(mesh.vertex_count()) + 1, 0) {
+        for (const Face& f : mesh.faces)
+            for (int v : f) ++start_[size_t(v) + 1];
+        for (size_t v = 1; v < start_.size(); ++v) start_[v] += start_[v - 1];
+        faces_.resize(size_t(start_.back()));
+        std::vector<int> fill(start_.begin(), start_.end() - 1);
+        for (int f = 0; f < mesh.face_count(); ++f)
+            for (int v : mesh.faces[size_t(f)]) faces_[size_t(fill[size_t(v)]++)] = f;
+    }
+
+    // The faces holding p, sorted, in *out.
+    void of(const SurfacePoint& p, std::vector<int>* out) const {
+        out->clear();
+        const Face& face = mesh_.faces[size_t(p.face)];
+        int corners[3], count = 0;
+        for (int k = 0; k < 3; ++k)
+            if (p.bary[k] != 0.0) corners[count++] = face[size_t(k)];
+        if (count == 3 || count == 0) {
+            out->push_back(p.face);
+            return;
+        }
+        for (int i = start_[size_t(corners[0])]; i < start_[size_t(corners[0]) + 1]; ++i) {
+            const int f = faces_[size_t(i)];
+            const Face& t = mesh_.faces[size_t(f)];
+            if (count == 1 || std::find(t.begin(), t.end(), corners[1]) != t.end()) out->push_back(f);
+        }
+        std::sort(out->begin(), out->end());
+    }
+
+private:
+    const Mesh& mesh_;
+    std::vector<int> start_, faces_;
+};
+
+// Target surface orientation at the image of each source face. Where the images of the face's
+// corners lie in one target face (its closure: the map is the identity there, or a refinement of
+// it), the image triangle lies in that face's plane and that face's normal decides. Elsewhere the
+// image triangle spans target faces and leaves the surface; it is compared with the target's
+// vertex normals interpolated at the images of its corners, summed.
 std::vector<Vec3> image_reference_normals(const SurfaceMap& map) {
     const Mesh& target = map.target();
     const std::vector<Vec3> normals = vertex_normals(target);
-    std::vector<Vec3> at_vertex(map.forward().size());
-    for (size_t v = 0; v < at_vertex.size(); ++v) {
-        const SurfacePoint& p = map.forward()[v];
-        at_vertex[v] = interpolate(normals, target.faces[size_t(p.face)], p.bary);
-    }
+    const std::vector<Vec3> target_face_normals = face_normals(target);
+    const FaceSupport support(target);
+    std::vector<int> s0, s1, s2, common01, common;
     std::vector<Vec3> out(map.source().faces.size());
     for (size_t f = 0; f < out.size(); ++f) {
         const Face& t = map.source().faces[f];
-        out[f] = at_vertex[size_t(t[0])] + at_vertex[size_t(t[1])] + at_vertex[size_t(t[2])];
+        const SurfacePoint &p0 = map.forward()[size_t(t[0])], &p1 = map.forward()[size_t(t[1])],
+                           &p2 = map.forward()[size_t(t[2])];
+        support.of(p0, &s0);
+        support.of(p1, &s1);
+        support.of(p2, &s2);
+        common01.clear();
+        common.clear();
+        std::set_intersection(s0.begin(), s0.end(), s1.begin(), s1.end(), std::back_inserter(common01));
+        std::set_intersection(common01.begin(), common01.end(), s2.begin(), s2.end(), std::back_inserter(common));
+        if (!common.empty() && target_face_normals[size_t(common.front())] != Vec3::Zero()) {
+            out[f] = target_face_normals[size_t(common.front())];
+            continue;
+        }
+        out[f] = interpolate(normals, target.faces[size_t(p0.face)], p0.bary) +
+                 interpolate(normals, target.faces[size_t(p1.face)], p1.bary) +
+                 interpolate(normals, target.faces[size_t(p2.face)], p2.bary);
     }
     return out;
 }

@@ -6,7 +6,9 @@
 //    Jacobian (1 for a similarity, infinite for a collapse); mean (area-weighted) and max.
 //  - area ratio: total image area / area of S2 (1 when the image covers S2 once), and per face
 //    the normalized area distortion max(r, 1/r), r = (image area share) / (source area share).
-//  - flipped image triangles: oriented against S2's surface normal there; degenerate: zero area.
+//  - flipped image triangles: oriented against S2's surface normal there (the normal of the target
+//    face that holds all three corner images, where there is one; else the target's vertex
+//    normals interpolated at the corner images); degenerate: zero area.
 //  - harmonic energy of the image (1/2 the integral of |df|^2 over S1, cotangent formula), and
 //    its ratio to the image area, which is >= 1 with equality exactly for a conformal map
 //    (|df|^2 / 2 = (s1^2 + s2^2) / 2 >= s1 s2, the area element).

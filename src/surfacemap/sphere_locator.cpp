@@ -1,6 +1,7 @@
 #include "surfacemap/sphere_locator.h"
 
 #include "core/error.h"
+#include "mesh/predicates.h"
 
 #include <Eigen/Geometry>
 
@@ -22,8 +23,9 @@ constexpr double kHemisphereMargin = 1e-3;
 // Cell boxes are widened by this much (in projected units) so that rounding of a query on a cell
 // border cannot miss a triangle listed only in the neighbouring cell.
 constexpr double kCellSlack = 1e-9;
-// Barycentric tolerance for "inside": points on an edge belong to both faces.
-constexpr double kInsideTolerance = 1e-12;
+// Score ceiling of a triangle that does not contain the query, so that any containing one
+// (score >= 0) wins even where rounding puts its smallest coordinate a hair below zero.
+constexpr double kOutsideFloor = 1e-300;
 
 }  // namespace
 
@@ -101,21 +103,31 @@ SphereLocator::SphereLocator(const std::vector<Vec3>& directions, const std::vec
     for (const auto& e : entries) cell_faces_[size_t(fill[size_t(e.first)]++)] = e.second;
 }
 
-double SphereLocator::score(int f, const Vec3& d, Vec3* bary) const {
+double SphereLocator::score(int f, const Vec3& d, Vec3* bary, bool* contains) const {
     const Face& t = faces_[size_t(f)];
     const Vec3& a = directions_[size_t(t[0])];
     const Vec3& b = directions_[size_t(t[1])];
     const Vec3& c = directions_[size_t(t[2])];
-    // Central projection: d ~ b0 a + b1 b + b2 c with b_i proportional to the volumes below.
-    const double b0 = d.dot(b.cross(c));
-    const double b1 = d.dot(c.cross(a));
-    const double b2 = d.dot(a.cross(b));
+    // Central projection: d ~ B0 a + B1 b + B2 c, with B the volumes below; their signs are exact
+    // (mesh/predicates.h), so containment does not depend on how small the triangle is.
+    double b0, b1, b2;
+    const int s0 = orientation(d, b, c, &b0);
+    const int s1 = orientation(a, d, c, &b1);
+    const int s2 = orientation(a, b, d, &b2);
+    *contains = s0 >= 0 && s1 >= 0 && s2 >= 0 && (s0 | s1 | s2) != 0;
     const double sum = b0 + b1 + b2;
     // sum <= 0: d is on the far side of the triangle's plane through the origin (the antipodal
     // region, or an inverted triangle), where the projection does not reach the triangle.
-    if (!(sum > 0.0)) return -std::numeric_limits<double>::infinity();
+    if (!(sum > 0.0)) {
+        if (*contains) {  // on the great circle of a degenerate (zero-volume) triangle
+            *bary = Vec3(s0 > 0, s1 > 0, s2 > 0);
+            *bary /= bary->sum();
+            return 0.0;
+        }
+        return -std::numeric_limits<double>::infinity();
+    }
     *bary = Vec3(b0, b1, b2) / sum;
-    return bary->minCoeff();
+    return *contains ? std::max(bary->minCoeff(), 0.0) : std::min(bary->minCoeff(), -kOutsideFloor);
 }
 
 int SphereLocator::cell_of(const Vec3& d, int* cube_face, int* i, int* j) const {
@@ -130,45 +142,51 @@ int SphereLocator::cell_of(const Vec3& d, int* cube_face, int* i, int* j) const 
     return (*cube_face * k_ + *i) * k_ + *j;
 }
 
-void SphereLocator::consider(int f, const Vec3& d, Candidate& best) const {
+bool SphereLocator::consider(int f, const Vec3& d, Candidate& best) const {
     Vec3 bary = Vec3::Zero();
-    const double s = score(f, d, &bary);
-    if (s > best.score) best = Candidate{s, f, bary};
+    bool contains = false;
+    const double s = score(f, d, &bary, &contains);
+    if (s > best.score || contains) best = Candidate{s, f, bary, contains};
+    return contains;
 }
 
-void SphereLocator::scan_cell(int cell, const Vec3& d, Candidate& best) const {
-    for (int k = cell_start_[size_t(cell)]; k < cell_start_[size_t(cell) + 1]; ++k) consider(cell_faces_[size_t(k)], d, best);
+bool SphereLocator::scan_cell(int cell, const Vec3& d, Candidate& best) const {
+    for (int k = cell_start_[size_t(cell)]; k < cell_start_[size_t(cell) + 1]; ++k)
+        if (consider(cell_faces_[size_t(k)], d, best)) return true;
+    return false;
 }
 
 Location SphereLocator::locate(const Vec3& direction) const {
     const double norm = direction.norm();
     if (!(norm > 0.0) || !std::isfinite(norm))
         fail(SMAP_ERROR_BAD_GEOMETRY, "sphere locator: query direction is zero or not finite");
-    const Vec3 d = direction / norm;
+    // The predicates are invariant under scaling d, so a direction near the sphere is used as it
+    // is: a vertex's own direction then lies exactly on its triangles' edges.
+    const Vec3 d = norm > 0.5 && norm < 2.0 ? direction : Vec3(direction / norm);
 
-    Candidate best{-std::numeric_limits<double>::infinity(), -1, Vec3(1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0)};
+    Candidate best{-std::numeric_limits<double>::infinity(), -1, Vec3(1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0), false};
     int cube_face = 0, ci = 0, cj = 0;
-    scan_cell(cell_of(d, &cube_face, &ci, &cj), d, best);
-    for (int f : large_) consider(f, d, best);
-    if (best.score < -kInsideTolerance) {
+    bool found = scan_cell(cell_of(d, &cube_face, &ci, &cj), d, best);
+    for (size_t k = 0; !found && k < large_.size(); ++k) found = consider(large_[k], d, best);
+    if (!found) {
         // Not contained in any listed triangle: d falls in a gap of a folded map. Widen to the
         // neighbouring cells for the nearest candidate; as a last resort (only for sphere maps
         // with gaps wider than a cell) scan everything.
-        for (int di = -1; di <= 1; ++di)
-            for (int dj = -1; dj <= 1; ++dj) {
+        for (int di = -1; di <= 1 && !found; ++di)
+            for (int dj = -1; dj <= 1 && !found; ++dj) {
                 const int i = ci + di, j = cj + dj;
                 if ((di == 0 && dj == 0) || i < 0 || j < 0 || i >= k_ || j >= k_) continue;
-                scan_cell((cube_face * k_ + i) * k_ + j, d, best);
+                found = scan_cell((cube_face * k_ + i) * k_ + j, d, best);
             }
         if (best.face < 0)
-            for (int f = 0; f < int(faces_.size()); ++f) consider(f, d, best);
+            for (int f = 0; f < int(faces_.size()) && !found; ++f) found = consider(f, d, best);
     }
     if (best.face < 0)
         fail(SMAP_ERROR_BAD_GEOMETRY, "sphere locator: no triangle faces the query direction (the sphere map does "
                                       "not cover the sphere)");
 
     Location result;
-    result.inside = best.score >= -kInsideTolerance;
+    result.inside = best.contains;
     Vec3 b = best.bary.cwiseMax(0.0);
     const double sum = b.sum();
     result.point.face = best.face;

@@ -12,6 +12,9 @@
 // conservative) go to a short list checked on every query. With k^2 about F / 12 a cell holds a
 // few triangles: construction is O(F) and a query O(1) expected.
 //
+// Containment is decided by exact orientation predicates (mesh/predicates.h), so it holds on the
+// tiny triangles of a sphere map that squeezes a protrusion (edges of 1e-7 and less), and a
+// vertex's own direction is found on its own triangles, at barycentric coordinates (1, 0, 0).
 // Folded sphere maps (overlapping or inverted triangles) leave some directions covered twice or
 // not at all; the query then returns the candidate nearest to containing d, clamped into it,
 // and says so (`inside` false), so callers can count such misses instead of failing.
@@ -41,19 +44,20 @@ public:
     size_t large_triangle_count() const { return large_.size(); }
 
 private:
-    // Score of face f for direction d: the smallest barycentric coordinate (>= 0 inside),
-    // with the coordinates in *bary; -infinity if d is on the far hemisphere.
-    double score(int f, const Vec3& d, Vec3* bary) const;
+    // Score of face f for direction d: the smallest barycentric coordinate (>= 0 exactly when
+    // *contains), with the coordinates in *bary; -infinity if d is on the far hemisphere.
+    double score(int f, const Vec3& d, Vec3* bary, bool* contains) const;
     int cell_of(const Vec3& d, int* cube_face, int* i, int* j) const;
 
     struct Candidate {
         double score;
         int face;
         Vec3 bary;
+        bool contains;
     };
-    // Replaces `best` by face f if f scores higher for d.
-    void consider(int f, const Vec3& d, Candidate& best) const;
-    void scan_cell(int cell, const Vec3& d, Candidate& best) const;
+    // Replaces `best` by face f if f contains d or scores higher; true when f contains d.
+    bool consider(int f, const Vec3& d, Candidate& best) const;
+    bool scan_cell(int cell, const Vec3& d, Candidate& best) const;
 
     std::vector<Vec3> directions_;
     std::vector<Face> faces_;

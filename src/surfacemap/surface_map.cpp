@@ -1,6 +1,7 @@
 #include "surfacemap/surface_map.h"
 
 #include "core/error.h"
+#include "mesh/predicates.h"
 
 #include <Eigen/Geometry>
 
@@ -31,8 +32,8 @@ void embedding_quality(const Mesh& mesh, const std::vector<Vec3>& sphere, int& f
         const Vec3& a = sphere[size_t(f[0])];
         const Vec3& b = sphere[size_t(f[1])];
         const Vec3& c = sphere[size_t(f[2])];
-        const double det = a.dot(b.cross(c));
-        if (!(det > 0.0)) ++flipped;
+        double det;
+        if (orientation(a, b, c, &det) <= 0) ++flipped;
         // Solid angle (Van Oosterom and Strackee).
         const double omega = 2.0 * std::atan2(det, 1.0 + a.dot(b) + b.dot(c) + c.dot(a));
         total += std::abs(omega);
@@ -116,6 +117,23 @@ void SurfaceMap::build_tables() {
     };
     run(vertex_points(*source_), false, forward_, forward_misses_);
     run(vertex_points(*target_), true, inverse_, inverse_misses_);
+}
+
+SurfaceMap SurfaceMap::chain(std::vector<Step> steps) {
+    if (steps.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, "surface map: empty chain of links");
+    for (const Step& s : steps)
+        if (!s.link) fail(SMAP_ERROR_INVALID_ARGUMENT, "surface map: missing link");
+    for (size_t i = 1; i < steps.size(); ++i) {
+        const Step &before = steps[i - 1], &after = steps[i];
+        const auto& joined_from = before.reversed ? before.link->mesh_a() : before.link->mesh_b();
+        const auto& joined_to = after.reversed ? after.link->mesh_b() : after.link->mesh_a();
+        if (joined_from != joined_to)
+            fail(SMAP_ERROR_SIZE_MISMATCH, "surface map: link " + std::to_string(i) + " does not start on the mesh link " +
+                                               std::to_string(i - 1) + " ends on");
+    }
+    SurfaceMap m(std::move(steps));
+    m.build_tables();
+    return m;
 }
 
 SurfacePoint SurfaceMap::evaluate(const SurfacePoint& p) const {

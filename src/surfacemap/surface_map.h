@@ -98,6 +98,10 @@ public:
     };
     const std::vector<Step>& steps() const { return steps_; }
 
+    // The map along a chain of links, each step's target mesh the next step's source (the same
+    // object; else SMAP_ERROR_SIZE_MISMATCH); computes both vertex tables once.
+    static SurfaceMap chain(std::vector<Step> steps);
+
 private:
     explicit SurfaceMap(std::vector<Step> steps);
     void build_tables();

@@ -4,7 +4,10 @@
 //   surface_map.h     the map object: vertex tables both ways, evaluation of f and f^-1 anywhere,
 //                     composition and inversion; MapLink, the interface map constructions
 //                     implement (SphericalLink: both meshes embedded on the unit sphere)
-//   sphere_locator.h  point location on a triangulated sphere (cube-map grid, O(1) expected)
+//   sphere_locator.h  point location on a triangulated sphere (cube-map grid, O(1) expected,
+//                     exact containment)
+//   refinement_link.h the identity between a mesh and a refinement of it (a common subdivision),
+//                     so maps built on refined surfaces are expressed on the input meshes
 //   moebius.h         Moebius transformations of the sphere and their least-squares fit
 //   alignment.h       aligning two sphere maps: landmarks (Moebius fit and an exact warp) or
 //                     centring and principal axes
@@ -20,6 +23,7 @@
 #include "surfacemap/map_json.h"
 #include "surfacemap/map_quality.h"
 #include "surfacemap/moebius.h"
+#include "surfacemap/refinement_link.h"
 #include "surfacemap/sphere_locator.h"
 #include "surfacemap/surface_map.h"
 #include "surfacemap/surface_point.h"

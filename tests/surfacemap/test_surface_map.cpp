@@ -7,6 +7,7 @@
 #include "apps/sample_models.h"
 #include "core/error.h"
 #include "mesh/geometry.h"
+#include "mesh/predicates.h"
 #include "mesh/primitives.h"
 #include "surfacemap/alignment.h"
 #include "surfacemap/genus0_map.h"
@@ -70,6 +71,63 @@ TEST_CASE("sphere_locator_recovers_barycentric_coordinates_of_interpolated_point
         CHECK(wrong_face == 0);
         CHECK(worst < 1e-12);
     }
+}
+
+TEST_CASE("sphere_locator_is_exact_on_a_sphere_map_that_squeezes_a_hemisphere_to_edges_of_1e-8") {
+    // The Moebius dilation w -> w / 1e7 of the stereographic plane (from the north pole)
+    // squeezes the southern hemisphere into a cap of radius 2e-7: its triangles have edges near
+    // 1e-8 and areas near 1e-16, as on the sphere map of an arm at the hand (and smaller).
+    // Every vertex must be found at itself and every interior point in its own triangle.
+    const Mesh sphere = make_icosphere(1.0, 4);
+    std::vector<Vec3> dirs;
+    for (const Vec3& p : unit_directions(sphere)) {
+        if (!(p.z() < 1.0 - 1e-9)) {  // the north pole stays
+            dirs.push_back(p);
+            continue;
+        }
+        const double u = p.x() / (1.0 - p.z()) / 1e7, v = p.y() / (1.0 - p.z()) / 1e7, r2 = u * u + v * v;
+        dirs.push_back(Vec3(2.0 * u, 2.0 * v, r2 - 1.0) / (r2 + 1.0));
+    }
+    int flipped = 0, naive_flipped = 0;
+    double smallest_edge = INFINITY;
+    for (const Face& f : sphere.faces) {
+        const Vec3& a = dirs[size_t(f[0])], &b = dirs[size_t(f[1])], &c = dirs[size_t(f[2])];
+        if (orientation(a, b, c) <= 0) ++flipped;
+        if (!(a.dot(b.cross(c)) > 0.0)) ++naive_flipped;
+        smallest_edge = std::min(smallest_edge, (b - a).norm());
+    }
+    MESSAGE("smallest edge " << smallest_edge << ", naive triple product flips " << naive_flipped);
+    CHECK(smallest_edge < 3e-8);
+    REQUIRE(flipped == 0);
+
+    const SphereLocator locator(dirs, sphere.faces);
+    int vertices_elsewhere = 0;
+    for (int v = 0; v < sphere.vertex_count(); ++v) {
+        const Location l = locator.locate(dirs[size_t(v)]);
+        const Face& f = sphere.faces[size_t(l.point.face)];
+        const int corner = f[0] == v ? 0 : (f[1] == v ? 1 : (f[2] == v ? 2 : -1));
+        if (!l.inside || corner < 0 || l.point.bary[corner] != 1.0) ++vertices_elsewhere;
+    }
+    CHECK(vertices_elsewhere == 0);
+
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> uniform(0.02, 1.0);
+    int wrong_face = 0, outside = 0;
+    double worst = 0.0;
+    for (int f = 0; f < sphere.face_count(); ++f) {
+        Vec3 b(uniform(rng), uniform(rng), uniform(rng));
+        b /= b.sum();
+        const Location l = locator.locate(interpolate(dirs, sphere.faces[size_t(f)], b));
+        if (!l.inside) ++outside;
+        if (l.point.face != f)
+            ++wrong_face;
+        else
+            worst = std::max(worst, (l.point.bary - b).cwiseAbs().maxCoeff());
+    }
+    // The interpolated direction carries rounding of 1e-16 against edges of 1e-8: 1e-8 relative.
+    CHECK(outside == 0);
+    CHECK(wrong_face == 0);
+    CHECK(worst < 1e-6);
 }
 
 TEST_CASE("moebius_fit_is_exact_for_three_pairs_and_recovers_a_transformation_from_more") {

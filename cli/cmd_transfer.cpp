@@ -8,8 +8,10 @@
 //       base-color image, seams split where SRC has them. With --bake N, TGT keeps its own
 //       texture coordinates and gets a new N x N image painted through the map instead.
 //       --preview renders SRC and the result side by side into a PNG.
-//   smap map SRC TGT -o MAP.json [--report R.json] [--landmarks L.json]
-//       Writes the map's vertex tables (format in src/surfacemap/map_json.h).
+//   smap map SRC TGT -o MAP.json [--source-mesh S.obj] [--report R.json] [--landmarks L.json]
+//       Writes the map's vertex tables (format in src/surfacemap/map_json.h). Where SRC was
+//       refined because its image triangles folded (surfacemap/fold_refinement.h), the tables
+//       index the refined source, SRC's vertices first; --source-mesh writes the source they index.
 //   smap morph SRC TGT -o MORPH.glb [--frames N] [--landmarks L.json] [--report R.json]
 //       Writes SRC with its image on TGT as a glTF morph target (animated); with --frames N also
 //       N OBJ frames MORPH_000.obj ... beside it.
@@ -128,9 +130,34 @@ void run_mapping(MappingJob& job) {
     job.construction = surfacemap::genus0_json(r.alignment, r.stats, job.map_options.landmarks.size());
     job.construction["construction"] = "sphere";
     job.construction_summary = r.alignment.method + " alignment";
+    const surfacemap::AlignmentChoice& choice = r.alignment.choice;
+    if (!choice.candidate.empty()) {
+        // Near-symmetric shapes make the choice close: the runner-up's distance says how close.
+        char text[96];
+        std::snprintf(text, sizeof text, " (shape distance %.4g", choice.score);
+        job.construction_summary += ": " + choice.candidate + text;
+        if (!choice.runner_up.empty()) {
+            std::snprintf(text, sizeof text, "; runner-up %.4g, ", choice.runner_up_score);
+            job.construction_summary += text + choice.runner_up;
+        }
+        job.construction_summary += ")";
+    }
+    const surfacemap::FoldRefinement& folds = r.stats.fold_refinement;
+    if (folds.added_vertices > 0)
+        job.construction_summary += "; source refined where its image folded (" + std::to_string(folds.folded_before) +
+                                    " triangles, +" + std::to_string(folds.added_vertices) + " vertices in " +
+                                    std::to_string(folds.rounds) + " rounds" +
+                                    (folds.folded_after > 0 ? ", " + std::to_string(folds.folded_after) + " still folded" : "") +
+                                    ")";
+    for (const auto* sphere : {&r.stats.source_sphere, &r.stats.target_sphere})
+        if (sphere->added_vertices > 0)
+            job.construction_summary += std::string(sphere == &r.stats.source_sphere ? "; source" : "; target") +
+                                        " sphere map on a refinement (+" + std::to_string(sphere->added_vertices) +
+                                        " vertices)";
     job.timings["sphere_maps"] = r.stats.sphere_map_seconds;
     job.timings["alignment"] = r.stats.alignment_seconds;
     job.timings["point_location"] = r.stats.point_location_seconds;
+    job.timings["fold_refinement"] = r.stats.fold_refinement_seconds;
 }
 
 Json mesh_json(const std::string& path, const Mesh& mesh) {
@@ -224,18 +251,23 @@ int run_transfer(const Args& arguments) {
 int run_map(const Args& arguments) {
     Args args = arguments;
     MappingJob job = parse_job(args);
+    const std::string source_mesh_path = take_option(args, "--source-mesh");
     finish_parse(job, args, "MAP.json");
+    if (!source_mesh_path.empty()) io::format_from_path(source_mesh_path);  // a bad extension fails now
     run_mapping(job);
     const surfacemap::SurfaceMap& map = *job.map;
     auto start = Clock::now();
     write_json(surfacemap::map_tables_json(surfacemap::map_tables(map)), job.output_path);
+    if (!source_mesh_path.empty()) io::save_mesh(map.source(), source_mesh_path);
     job.timings["writing"] = seconds_since(start);
     const surfacemap::MapQuality quality = surfacemap::map_quality(map);
     Json report = base_report("map", job, quality);
     report["output"] = job.output_path;
+    if (!source_mesh_path.empty()) report["source_mesh"] = source_mesh_path;
     finish_report(report, job);
     print_summary(job, quality);
-    std::printf("  wrote %s\n", job.output_path.c_str());
+    std::printf("  wrote %s%s%s\n", job.output_path.c_str(), source_mesh_path.empty() ? "" : " and ",
+                source_mesh_path.c_str());
     return 0;
 }
 
@@ -280,7 +312,7 @@ const Registrar transfer_command({
 
 const Registrar map_command({
     "map",
-    "map SRC TGT -o MAP.json " + kCommon,
+    "map SRC TGT -o MAP.json [--source-mesh S.obj] " + kCommon,
     "map SRC onto TGT (genus 0 or 1) and write the vertex tables",
     run_map,
 });

@@ -37,6 +37,47 @@ Combination mean_of(const std::vector<Combination>& parts, const char* what) {
     return out;
 }
 
+// Channels of the refined mesh: vertex channels by the input combinations, corner channels by
+// the weights of each refined corner over its parent face's corners; texture and name shared.
+void carry_channels(const Mesh& input, const std::vector<Combination>& at_input, CommonSubdivision& out) {
+    const size_t nv = out.mesh.positions.size();
+    for (const Channel& ch : input.vertex_attributes.channels()) {
+        Channel& dst = out.mesh.vertex_attributes.add(ch.name, ch.dimension, nv);
+        for (size_t v = 0; v < nv; ++v)
+            for (int d = 0; d < ch.dimension; ++d) {
+                double value = 0.0;
+                for (int k = 0; k < 3; ++k)
+                    value += at_input[v].weight[size_t(k)] * double(ch.at(size_t(at_input[v].vertex[size_t(k)]))[d]);
+                dst.at(v)[d] = float(value);
+            }
+    }
+    const size_t nc = 3 * out.mesh.faces.size();
+    for (const Channel& ch : input.corner_attributes.channels()) {
+        Channel& dst = out.mesh.corner_attributes.add(ch.name, ch.dimension, nc);
+        for (size_t rf = 0; rf < out.mesh.faces.size(); ++rf) {
+            const int f = out.parent_face[rf];
+            const Face& parent = input.faces[size_t(f)];
+            for (int k = 0; k < 3; ++k) {
+                const Combination& c = at_input[size_t(out.mesh.faces[rf][size_t(k)])];
+                for (int d = 0; d < ch.dimension; ++d) {
+                    double value = 0.0;
+                    for (int j = 0; j < 3; ++j) {
+                        if (c.weight[size_t(j)] == 0.0) continue;
+                        const auto corner = std::find(parent.begin(), parent.end(), c.vertex[size_t(j)]);
+                        if (corner == parent.end())
+                            fail(SMAP_ERROR_NUMERICAL,
+                                 "common subdivision: a refined corner is outside its face " + std::to_string(f));
+                        value += c.weight[size_t(j)] * double(ch.at(3 * size_t(f) + size_t(corner - parent.begin()))[d]);
+                    }
+                    dst.at(3 * rf + size_t(k))[d] = float(value);
+                }
+            }
+        }
+    }
+    out.mesh.base_color_texture = input.base_color_texture;
+    out.mesh.name = input.name;
+}
+
 class Builder {
 public:
     Builder(const Mesh& input, const IntrinsicTriangulation& intrinsic)
@@ -197,48 +238,12 @@ private:
         out_.parent_face.push_back(f);
     }
 
-    // Channels: vertex channels by the input combinations, corner channels by the weights of
-    // each refined corner over its parent face's corners.
     void finish() {
-        const size_t nv = out_.mesh.positions.size();
         for (const Combination& c : at_intrinsic_) {
             out_.intrinsic_vertices.push_back(c.vertex);
             out_.intrinsic_weights.push_back(c.weight);
         }
-        for (const Channel& ch : input_.vertex_attributes.channels()) {
-            Channel& dst = out_.mesh.vertex_attributes.add(ch.name, ch.dimension, nv);
-            for (size_t v = 0; v < nv; ++v)
-                for (int d = 0; d < ch.dimension; ++d) {
-                    double value = 0.0;
-                    for (int k = 0; k < 3; ++k)
-                        value += at_input_[v].weight[size_t(k)] * double(ch.at(size_t(at_input_[v].vertex[size_t(k)]))[d]);
-                    dst.at(v)[d] = float(value);
-                }
-        }
-        const size_t nc = 3 * out_.mesh.faces.size();
-        for (const Channel& ch : input_.corner_attributes.channels()) {
-            Channel& dst = out_.mesh.corner_attributes.add(ch.name, ch.dimension, nc);
-            for (size_t rf = 0; rf < out_.mesh.faces.size(); ++rf) {
-                const int f = out_.parent_face[rf];
-                const Face& parent = input_.faces[size_t(f)];
-                for (int k = 0; k < 3; ++k) {
-                    const Combination& c = at_input_[size_t(out_.mesh.faces[rf][size_t(k)])];
-                    for (int d = 0; d < ch.dimension; ++d) {
-                        double value = 0.0;
-                        for (int j = 0; j < 3; ++j) {
-                            if (c.weight[size_t(j)] == 0.0) continue;
-                            const auto corner = std::find(parent.begin(), parent.end(), c.vertex[size_t(j)]);
-                            if (corner == parent.end())
-                                fail(SMAP_ERROR_NUMERICAL, "common subdivision: a refined corner is outside its face " + std::to_string(f));
-                            value += c.weight[size_t(j)] * double(ch.at(3 * size_t(f) + size_t(corner - parent.begin()))[d]);
-                        }
-                        dst.at(3 * rf + size_t(k))[d] = float(value);
-                    }
-                }
-            }
-        }
-        out_.mesh.base_color_texture = input_.base_color_texture;
-        out_.mesh.name = input_.name;
+        carry_channels(input_, at_input_, out_);
     }
 
     const Mesh& input_;
@@ -254,6 +259,93 @@ private:
 
 CommonSubdivision common_subdivision(const Mesh& input, const IntrinsicTriangulation& intrinsic) {
     return Builder(input, intrinsic).build();
+}
+
+CommonSubdivision identity_refinement(const Mesh& input) {
+    CommonSubdivision out;
+    out.input_vertices = input.vertex_count();
+    out.mesh = input;
+    out.parent_face.resize(input.faces.size());
+    for (size_t f = 0; f < input.faces.size(); ++f) out.parent_face[f] = int(f);
+    for (int v = 0; v < input.vertex_count(); ++v) {
+        out.intrinsic_vertices.push_back({v, v, v});
+        out.intrinsic_weights.push_back({1.0, 0.0, 0.0});
+    }
+    return out;
+}
+
+CommonSubdivision split_faces(const Mesh& input, const CommonSubdivision& refinement, const std::vector<int>& faces) {
+    const Mesh& m = refinement.mesh;
+    if (refinement.input_vertices != input.vertex_count() || refinement.intrinsic_vertices.size() != m.positions.size() ||
+        refinement.parent_face.size() != m.faces.size())
+        fail(SMAP_ERROR_SIZE_MISMATCH, "split faces: the refinement is not one of this mesh's own triangles");
+    std::vector<Combination> at_input(m.positions.size());
+    for (size_t v = 0; v < at_input.size(); ++v)
+        at_input[v] = Combination{refinement.intrinsic_vertices[v], refinement.intrinsic_weights[v]};
+
+    CommonSubdivision out;
+    out.input_vertices = refinement.input_vertices;
+    out.mesh.positions = m.positions;
+    std::map<std::pair<int, int>, int> midpoint;
+    auto key = [](int a, int b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
+    for (int f : faces) {
+        if (f < 0 || f >= m.face_count())
+            fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, "split faces: face " + std::to_string(f) + " is not one of the " +
+                                                    std::to_string(m.face_count()) + " faces");
+        const Face& t = m.faces[size_t(f)];
+        for (int k = 0; k < 3; ++k) {
+            const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
+            if (midpoint.count(key(a, b))) continue;
+            const Combination c = mean_of({at_input[size_t(a)], at_input[size_t(b)]}, "input face");
+            Vec3 position = Vec3::Zero();
+            for (int j = 0; j < 3; ++j) position += c.weight[size_t(j)] * input.positions[size_t(c.vertex[size_t(j)])];
+            midpoint[key(a, b)] = int(out.mesh.positions.size());
+            out.mesh.positions.push_back(position);
+            at_input.push_back(c);
+        }
+    }
+    // Marked faces into four; a neighbour with one or two split edges into two or three, so no
+    // vertex hangs on an edge.
+    auto add = [&](int parent, int a, int b, int c) {
+        out.mesh.faces.push_back({a, b, c});
+        out.parent_face.push_back(parent);
+    };
+    for (int f = 0; f < m.face_count(); ++f) {
+        const Face& t = m.faces[size_t(f)];
+        const int parent = refinement.parent_face[size_t(f)];
+        int mid[3], count = 0;
+        for (int k = 0; k < 3; ++k) {
+            const auto it = midpoint.find(key(t[size_t(k)], t[size_t((k + 1) % 3)]));
+            mid[k] = it == midpoint.end() ? -1 : it->second;
+            count += mid[k] >= 0;
+        }
+        if (count == 0) {
+            add(parent, t[0], t[1], t[2]);
+        } else if (count == 3) {
+            add(parent, t[0], mid[0], mid[2]);
+            add(parent, mid[0], t[1], mid[1]);
+            add(parent, mid[2], mid[1], t[2]);
+            add(parent, mid[0], mid[1], mid[2]);
+        } else if (count == 1) {
+            const int k = mid[0] >= 0 ? 0 : (mid[1] >= 0 ? 1 : 2);  // edge (x, y), apex z
+            const int x = t[size_t(k)], y = t[size_t((k + 1) % 3)], z = t[size_t((k + 2) % 3)];
+            add(parent, x, mid[k], z);
+            add(parent, mid[k], y, z);
+        } else {
+            const int k = mid[0] < 0 ? 1 : (mid[1] < 0 ? 2 : 0);  // split edges (x, y) and (y, z)
+            const int x = t[size_t(k)], y = t[size_t((k + 1) % 3)], z = t[size_t((k + 2) % 3)];
+            const int p = mid[k], q = mid[(k + 1) % 3];
+            add(parent, p, y, q);
+            add(parent, x, p, q);
+            add(parent, x, q, z);
+        }
+    }
+    for (const Combination& c : at_input) {
+        out.intrinsic_vertices.push_back(c.vertex);
+        out.intrinsic_weights.push_back(c.weight);
+    }
+    carry_channels(input, at_input, out);
+    return out;
 }
 
 }  // namespace smap

@@ -116,4 +116,13 @@ struct CommonSubdivision {
 // Vertex and corner channels of the input are carried over linearly within each input face.
 CommonSubdivision common_subdivision(const Mesh& input, const IntrinsicTriangulation& intrinsic);
 
+// Refinements of the input's own triangles, where the "intrinsic" triangles are the input faces
+// (so intrinsic_vertices and intrinsic_weights locate each vertex in its input face):
+//  - identity_refinement: the input itself;
+//  - split_faces: every edge of the listed faces of `refinement` split at its midpoint, those
+//    faces cut into four and their neighbours into two or three (no vertex hangs on an edge);
+//    vertices appended, channels carried as above.
+CommonSubdivision identity_refinement(const Mesh& input);
+CommonSubdivision split_faces(const Mesh& input, const CommonSubdivision& refinement, const std::vector<int>& faces);
+
 }  // namespace smap

@@ -17,10 +17,20 @@ inline void two_sum(double a, double b, double& s, double& e) {
     e = (a - av) + (b - bv);
 }
 
-// a * b = p + e exactly (fused multiply-add; correctly rounded in glibc and musl alike).
+// a * b = p + e exactly. With a hardware fused multiply-add, by it; else by Dekker's splitting
+// (Veltkamp's split into 26-bit halves), which needs no library call: WebAssembly has no fma
+// instruction, and the libm fallback that Emscripten links recursed without end. Without
+// hardware fma the compiler cannot contract the splitting's products either.
 inline void two_product(double a, double b, double& p, double& e) {
     p = a * b;
+#if defined(__FMA__) || defined(FP_FAST_FMA)
     e = std::fma(a, b, -p);
+#else
+    constexpr double kSplitter = 134217729.0;  // 2^27 + 1
+    const double ca = kSplitter * a, a_high = ca - (ca - a), a_low = a - a_high;
+    const double cb = kSplitter * b, b_high = cb - (cb - b), b_low = b - b_high;
+    e = ((a_high * b_high - p) + a_high * b_low + a_low * b_high) + a_low * b_low;
+#endif
 }
 
 // A sum of non-overlapping doubles in increasing magnitude (Shewchuk's expansions); the sign of the

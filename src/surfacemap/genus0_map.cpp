@@ -72,6 +72,11 @@ Genus0Map map_genus0(std::shared_ptr<const Mesh> source, std::shared_ptr<const M
     if (target_link) steps.push_back({target_link, true});
     SurfaceMap map = SurfaceMap::chain(std::move(steps));
     stats.point_location_seconds = seconds_since(start);
+    progress.report(0.96);
+
+    start = std::chrono::steady_clock::now();
+    map = refine_where_folded(map, options.fold_refinement_rounds, &stats.fold_refinement);
+    stats.fold_refinement_seconds = seconds_since(start);
     progress.report(1.0);
     return Genus0Map{std::move(map), std::move(alignment), stats};
 }

@@ -6,13 +6,16 @@
 // position, which point location finds on S2's spherical triangles. Where a sphere map is
 // bijective only on a refinement of its mesh (conformal/certificate.h), the spherical link joins
 // the refined surfaces and refinement links (refinement_link.h) carry it back: the map's tables
-// always index the input meshes. Errors name the surface:
+// index the input meshes. Where the straight image triangles of the source's faces fold, the
+// source is refined there (fold_refinement.h): the map's source() is then that refinement, the
+// input's vertices first and in order. Errors name the surface:
 // "target: ..." for a target that is not one closed genus-0 component, for example.
 #pragma once
 
 #include "conformal/sphere_map.h"
 #include "core/progress.h"
 #include "surfacemap/alignment.h"
+#include "surfacemap/fold_refinement.h"
 #include "surfacemap/surface_map.h"
 
 #include <memory>
@@ -24,6 +27,9 @@ namespace smap::surfacemap {
 struct Genus0Options {
     conformal::SphereMapOptions sphere;
     std::vector<Landmark> landmarks;
+    // Rounds of refine_where_folded (fold_refinement.h) on the source; 0 keeps the source as
+    // given even where its straight image triangles fold.
+    int fold_refinement_rounds = 6;
 };
 
 struct SphereMapSummary {
@@ -41,6 +47,8 @@ struct Genus0Stats {
     double sphere_map_seconds = 0.0;
     double alignment_seconds = 0.0;
     double point_location_seconds = 0.0;  // building the locators and both vertex tables
+    FoldRefinement fold_refinement;       // of the source, where its image triangles folded
+    double fold_refinement_seconds = 0.0;
 };
 
 struct Genus0Map {

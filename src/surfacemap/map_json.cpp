@@ -1,6 +1,7 @@
 #include "surfacemap/map_json.h"
 
 #include "core/error.h"
+#include "surfacemap/refinement_link.h"
 
 #include <cmath>
 
@@ -121,6 +122,11 @@ nlohmann::ordered_json genus0_json(const Alignment& a, const Genus0Stats& stats,
     nlohmann::ordered_json j;
     j["alignment"] = alignment;
     j["sphere_maps"] = {{"source", sphere_json(stats.source_sphere)}, {"target", sphere_json(stats.target_sphere)}};
+    const FoldRefinement& r = stats.fold_refinement;
+    j["fold_refinement"] = {{"folded_before", r.folded_before},
+                            {"folded_after", r.folded_after},
+                            {"rounds", r.rounds},
+                            {"added_vertices", r.added_vertices}};
     return j;
 }
 
@@ -128,6 +134,11 @@ MapTables map_tables(const SurfaceMap& map) {
     MapTables t;
     t.source_vertex_count = map.source().vertex_count();
     t.source_face_count = map.source().face_count();
+    t.source_input_vertex_count = t.source_vertex_count;
+    const SurfaceMap::Step& first = map.steps().front();
+    if (first.reversed)
+        if (const auto* refined = dynamic_cast<const RefinementLink*>(first.link.get()))
+            t.source_input_vertex_count = refined->mesh_a()->vertex_count();
     t.target_vertex_count = map.target().vertex_count();
     t.target_face_count = map.target().face_count();
     t.forward = map.forward();
@@ -139,7 +150,9 @@ nlohmann::ordered_json map_tables_json(const MapTables& t) {
     nlohmann::ordered_json j;
     j["format"] = "smap-map";
     j["version"] = 1;
-    j["source"] = {{"vertex_count", t.source_vertex_count}, {"face_count", t.source_face_count}};
+    j["source"] = {{"vertex_count", t.source_vertex_count},
+                   {"face_count", t.source_face_count},
+                   {"input_vertex_count", t.source_input_vertex_count}};
     j["target"] = {{"vertex_count", t.target_vertex_count}, {"face_count", t.target_face_count}};
     j["forward"] = points_json(t.forward);
     j["inverse"] = points_json(t.inverse);
@@ -154,6 +167,13 @@ MapTables parse_map_tables(const nlohmann::json& document) {
     MapTables t;
     t.source_vertex_count = count_of(document, "source", "vertex_count");
     t.source_face_count = count_of(document, "source", "face_count");
+    t.source_input_vertex_count = t.source_vertex_count;
+    if (document["source"].contains("input_vertex_count")) {
+        t.source_input_vertex_count = count_of(document, "source", "input_vertex_count");
+        if (t.source_input_vertex_count > t.source_vertex_count)
+            fail(SMAP_ERROR_PARSE, "MAP.json: source.input_vertex_count " + std::to_string(t.source_input_vertex_count) +
+                                       " exceeds source.vertex_count " + std::to_string(t.source_vertex_count));
+    }
     t.target_vertex_count = count_of(document, "target", "vertex_count");
     t.target_face_count = count_of(document, "target", "face_count");
     t.forward = parse_points(document, "forward", t.source_vertex_count, t.target_face_count);

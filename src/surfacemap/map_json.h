@@ -3,7 +3,7 @@
 // MAP.json (format version 1; stable, new keys may be added but none removed or changed):
 //   {
 //     "format": "smap-map", "version": 1,
-//     "source": {"vertex_count": V1, "face_count": F1},
+//     "source": {"vertex_count": V1, "face_count": F1, "input_vertex_count": N1},
 //     "target": {"vertex_count": V2, "face_count": F2},
 //     "forward": {"face": [f, ...], "barycentric": [[b0, b1, b2], ...]},
 //     "inverse": {"face": [f, ...], "barycentric": [[b0, b1, b2], ...]},
@@ -12,7 +12,9 @@
 // forward has one entry per source vertex, in the source's vertex order: the face of the
 // TARGET holding its image and the barycentric coordinates there (weights of that face's
 // corners 0, 1, 2). inverse has one entry per target vertex: a face of the SOURCE and
-// coordinates. Faces are 0-based indices into the meshes' face lists as loaded.
+// coordinates. Faces are 0-based indices into the meshes' face lists as loaded; where the map
+// refined its source (fold_refinement.h), into the refined source's, whose first N1 vertices are
+// the loaded source's, in order (N1 = V1 otherwise; a document without the key means N1 = V1).
 //
 // Landmarks L.json: [[source_vertex, target_vertex], ...], 0-based vertex indices.
 #pragma once
@@ -31,6 +33,7 @@ namespace smap::surfacemap {
 
 struct MapTables {
     int source_vertex_count = 0, source_face_count = 0;
+    int source_input_vertex_count = 0;  // leading source vertices that are the loaded mesh's
     int target_vertex_count = 0, target_face_count = 0;
     std::vector<SurfacePoint> forward;  // per source vertex, on the target
     std::vector<SurfacePoint> inverse;  // per target vertex, on the source
@@ -43,7 +46,8 @@ MapTables parse_map_tables(const nlohmann::json& document);
 
 // The report sections shared by the CLI and the C ABI (non-finite numbers become null).
 nlohmann::ordered_json quality_json(const MapQuality& quality);
-// {"alignment": {...}, "sphere_maps": {"source": {...}, "target": {...}}}; without landmarks the
+// {"alignment": {...}, "sphere_maps": {"source": {...}, "target": {...}}, "fold_refinement":
+// {"folded_before", "folded_after", "rounds", "added_vertices"}}; without landmarks the
 // alignment has the rotation and how it was chosen (AlignmentChoice: "candidate",
 // "shape_distance", "runner_up", "runner_up_shape_distance" (null when there was no search),
 // "candidates", "refinement_degrees", "pose_kept", "source_axes", "target_axes").

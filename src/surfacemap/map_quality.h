@@ -50,4 +50,7 @@ std::vector<double> face_dilatations(const Mesh& mesh, const std::vector<Vec3>& 
 
 MapQuality map_quality(const SurfaceMap& map);
 
+// Source faces whose image triangle is flipped or degenerate, as map_quality counts them.
+std::vector<int> folded_image_faces(const SurfaceMap& map);
+
 }  // namespace smap::surfacemap

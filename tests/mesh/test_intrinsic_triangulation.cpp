@@ -147,4 +147,49 @@ TEST_CASE("common_subdivision_is_the_input_surface_and_carries_linear_functions_
     CHECK(worst < 1e-12);
 }
 
+TEST_CASE("split_faces_is_a_conforming_refinement_that_carries_channels") {
+    Mesh m = make_icosphere(1.0, 2);
+    // A corner channel that is an affine function of the position: carried exactly (to float).
+    auto affine_uv = [](const Vec3& p) { return Vec2(0.2 + p.x() + 2.0 * p.y(), p.z() - 0.5 * p.y()); };
+    Channel& uv = m.corner_attributes.add(kChannelUV, 2, 3 * m.faces.size());
+    for (size_t f = 0; f < m.faces.size(); ++f)
+        for (int k = 0; k < 3; ++k) {
+            const Vec2 t = affine_uv(m.positions[size_t(m.faces[f][size_t(k)])]);
+            uv.at(3 * f + size_t(k))[0] = float(t.x());
+            uv.at(3 * f + size_t(k))[1] = float(t.y());
+        }
+    CommonSubdivision r = identity_refinement(m);
+    for (int round = 0; round < 3; ++round) {
+        std::vector<int> marked;
+        for (int f = round; f < r.mesh.face_count(); f += 3) marked.push_back(f);
+        r = split_faces(m, r, marked);
+    }
+    const Mesh& fine = r.mesh;
+    CHECK(fine.vertex_count() > 2 * m.vertex_count());
+    for (int v = 0; v < m.vertex_count(); ++v) CHECK(fine.positions[size_t(v)] == m.positions[size_t(v)]);
+    // Conforming: no vertex hangs on an edge, so the refinement is a closed manifold of genus 0.
+    const Connectivity fc(fine);
+    CHECK(fc.boundary_loops().empty());
+    CHECK(fine.vertex_count() - fc.edge_count() + fine.face_count() == 2);
+    CHECK(std::abs(total_area(fine) - total_area(m)) < 1e-12 * total_area(m));
+    const std::vector<Vec3> parent_normals = face_normals(m);
+    int against_parent = 0;
+    double worst_uv = 0.0;
+    const Channel* carried = fine.corner_attributes.find(kChannelUV);
+    REQUIRE(carried != nullptr);
+    for (size_t g = 0; g < fine.faces.size(); ++g) {
+        const Face& t = fine.faces[g];
+        const Vec3 n = (fine.positions[size_t(t[1])] - fine.positions[size_t(t[0])])
+                           .cross(fine.positions[size_t(t[2])] - fine.positions[size_t(t[0])]);
+        if (!(n.dot(parent_normals[size_t(r.parent_face[g])]) > 0.0)) ++against_parent;
+        for (int k = 0; k < 3; ++k) {
+            const Vec2 expected = affine_uv(fine.positions[size_t(t[size_t(k)])]);
+            const float* got = carried->at(3 * g + size_t(k));
+            worst_uv = std::max(worst_uv, std::max(std::abs(got[0] - expected.x()), std::abs(got[1] - expected.y())));
+        }
+    }
+    CHECK(against_parent == 0);
+    CHECK(worst_uv < 1e-6);  // float channels
+}
+
 }  // TEST_SUITE

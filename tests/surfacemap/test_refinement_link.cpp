@@ -116,4 +116,40 @@ TEST_CASE("a_genus0_map_through_refined_sphere_maps_is_expressed_on_the_input_me
     CHECK(q.forward_misses + q.inverse_misses == 0);
 }
 
+TEST_CASE("refining_the_source_where_its_image_folds_keeps_the_input_samples") {
+    // The bumpy cube's straight image triangles on the bunny fold at one face (a coarse triangle
+    // over the bunny's curved side): splitting it removes the fold, and the input's vertices keep
+    // exactly the images they had.
+    const std::string cube_path = test::corpus_path("bumpy-cube.obj"), bunny_path = test::corpus_path("bunny.off");
+    if (cube_path.empty() || bunny_path.empty()) {
+        MESSAGE("skipped: ../shared/meshes/bumpy-cube.obj or bunny.off not found");
+        return;
+    }
+    auto cube = std::make_shared<const Mesh>(io::load_mesh(cube_path));
+    auto bunny = std::make_shared<const Mesh>(io::load_mesh(bunny_path));
+    Genus0Options unrefined;
+    unrefined.fold_refinement_rounds = 0;
+    const Genus0Map plain = map_genus0(cube, bunny, unrefined);
+    const Genus0Map refined = map_genus0(cube, bunny);
+    const FoldRefinement& r = refined.stats.fold_refinement;
+    CHECK(int(folded_image_faces(plain.map).size()) == r.folded_before);
+    CHECK(r.folded_before > 0);
+    CHECK(r.folded_after == 0);
+    CHECK(r.added_vertices > 0);
+    CHECK(refined.map.source().vertex_count() == cube->vertex_count() + r.added_vertices);
+    CHECK(std::abs(total_area(refined.map.source()) - total_area(*cube)) < 1e-12 * total_area(*cube));
+    int changed = 0;
+    for (int v = 0; v < cube->vertex_count(); ++v) {
+        const SurfacePoint &a = plain.map.forward()[size_t(v)], &b = refined.map.forward()[size_t(v)];
+        if (refined.map.source().positions[size_t(v)] != cube->positions[size_t(v)] || a.face != b.face ||
+            a.bary != b.bary)
+            ++changed;
+    }
+    CHECK(changed == 0);
+    const MapQuality q = map_quality(refined.map);
+    CAPTURE(q.verdict);
+    CHECK(q.flipped_triangles == 0);
+    CHECK(q.bijective);
+}
+
 }  // TEST_SUITE

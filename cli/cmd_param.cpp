@@ -201,8 +201,8 @@ int run_param(const Args& arguments) {
                     "(input vertices first%s)\n",
                     certificate.added_vertices, certificate.added_faces, refined_path.empty() ? "; --mesh writes that surface" : "");
     if (!converged) {
-        std::fprintf(stderr, "smap param: the heat flow did not reach its tolerance (residual %g); the best result was written\n",
-                     report["residual"].get<double>());
+        std::fprintf(stderr, "smap param: the %s route did not reach its tolerance (residual %g); the best result was written\n",
+                     report["method"].get<std::string>().c_str(), report["residual"].get<double>());
         return 1;
     }
     return 0;

@@ -51,13 +51,15 @@ constexpr double kCrowdingFloor = 1e-4;
 }  // namespace
 
 std::vector<Vec2> riemann_map_onto_disk(const Mesh& mesh, const SparseMatrix& L, const std::vector<char>& fixed,
-                                        const std::vector<int>& loop, int pole, int& crowded, const Progress& progress) {
+                                        const std::vector<int>& loop, int pole, int& crowded, const Progress& progress,
+                                        double* solve_residual) {
     const int n = mesh.vertex_count();
     const DirichletSystem system(L, fixed, "fast disk map");
     progress.report(0.5);
     Eigen::VectorXd delta = Eigen::VectorXd::Zero(n);
     delta[pole] = 1.0;
-    const Eigen::VectorXd g = system.solve(Eigen::VectorXd::Zero(n), delta);
+    double residuals[3] = {0.0, 0.0, 0.0};
+    const Eigen::VectorXd g = system.solve(Eigen::VectorXd::Zero(n), delta, &residuals[0]);
     // Flux of the Green's function out through each boundary vertex's dual cell: the harmonic
     // measure of that cell seen from the pole (the fluxes sum to 1).
     const Eigen::VectorXd flux = -(L * g);
@@ -100,7 +102,8 @@ std::vector<Vec2> riemann_map_onto_disk(const Mesh& mesh, const SparseMatrix& L,
     }
     progress.report(0.7);
     // The real and imaginary parts of the Riemann map are harmonic: extend the boundary values.
-    const Eigen::VectorXd u = system.solve(x), v = system.solve(y);
+    const Eigen::VectorXd u = system.solve(x, {}, &residuals[1]), v = system.solve(y, {}, &residuals[2]);
+    if (solve_residual) *solve_residual = std::max({residuals[0], residuals[1], residuals[2]});
     std::vector<Vec2> uv(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) uv[size_t(i)] = Vec2(u[i], v[i]);
     progress.report(1.0);
@@ -202,7 +205,9 @@ DiskMapResult disk_map(const Mesh& mesh, const Connectivity& c, const DiskMapOpt
                 s.method = "fast";
                 const Progress part = attempt++ == 0 ? progress.sub(0.0, 0.6) : progress.sub(0.6, 0.95);
                 s.uv = riemann_map_onto_disk(mesh, operators.laplacian, boundary, loop, s.marker, s.crowded_boundary_vertices,
-                                             part);
+                                             part, &s.residual);
+                // A direct route: converged is the check of its three sparse solves.
+                s.converged = s.residual <= kDirectSolveTolerance;
                 normalize_disk(s.uv, mesh, c, norm);
                 return s;
             },

@@ -55,7 +55,9 @@ struct DiskMapResult {
     std::string method;     // "fast" or "double-cover"
     int marker = -1;        // the vertex at the origin
     int iterations = 0;     // heat-flow steps (double cover)
-    double residual = 0.0;  // heat-flow residual (double cover) or conjugate misfit (fast)
+    // Heat-flow residual (double cover), or the largest relative residual of the fast route's
+    // sparse solves (|A x - b| / |b|); converged: it met the method's tolerance.
+    double residual = 0.0;
     bool converged = true;
     // Fast method: boundary vertices whose arc was raised to the crowding floor (see
     // disk_map.cpp); the map is not conformal near them. 0 on shapes without long appendages.
@@ -75,7 +77,7 @@ DiskMapResult disk_map(const Mesh& mesh, const Connectivity& connectivity, const
 // the value 0).
 std::vector<Vec2> riemann_map_onto_disk(const Mesh& mesh, const SparseMatrix& L, const std::vector<char>& fixed,
                                         const std::vector<int>& loop, int pole, int& crowded,
-                                        const Progress& progress = {});
+                                        const Progress& progress = {}, double* solve_residual = nullptr);
 
 // The interior vertex farthest (by edge-path length) from the boundary.
 int deepest_interior_vertex(const Mesh& mesh, const Connectivity& connectivity);

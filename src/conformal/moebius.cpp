@@ -156,7 +156,10 @@ BalanceResult balance_on_sphere(std::vector<Vec3>& points, const std::vector<dou
             }
             b *= 0.5;
         }
-        if (!moved) break;
+        if (!moved) {
+            r.constrained = bool(admissible);
+            break;
+        }
     }
     return r;
 }

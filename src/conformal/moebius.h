@@ -44,7 +44,8 @@ DiskMoebius normalize_disk(std::vector<Vec2>& uv, const Mesh& mesh, const Connec
 
 struct BalanceResult {
     int iterations = 0;
-    double residual = 0.0;  // |weighted centroid| at the end
+    double residual = 0.0;     // |weighted centroid| at the end
+    bool constrained = false;  // stopped short because every further step failed `admissible`
 };
 
 // Moves unit vectors by the conformal automorphism of the sphere (a hyperbolic translation of

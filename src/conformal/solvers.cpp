@@ -28,13 +28,15 @@ DirichletSystem::DirichletSystem(const SparseMatrix& L, const std::vector<char>&
     A.setFromTriplets(a.begin(), a.end());
     coupling_.resize(m, n);
     coupling_.setFromTriplets(c.begin(), c.end());
+    free_block_ = A;
     if (m == 0) return;
     if (!solver_.compute(A))
         fail(SMAP_ERROR_NUMERICAL, what + ": the Laplacian is singular or indefinite (" + std::to_string(m) +
                                        " unknowns; degenerate triangles, or a component with no fixed vertex?)");
 }
 
-Eigen::VectorXd DirichletSystem::solve(const Eigen::VectorXd& values, const Eigen::VectorXd& source) const {
+Eigen::VectorXd DirichletSystem::solve(const Eigen::VectorXd& values, const Eigen::VectorXd& source,
+                                       double* relative_residual) const {
     const int n = int(index_.size());
     Eigen::VectorXd fixed_values = Eigen::VectorXd::Zero(n);
     for (int i = 0; i < n; ++i)
@@ -46,6 +48,12 @@ Eigen::VectorXd DirichletSystem::solve(const Eigen::VectorXd& values, const Eige
     if (!free_.empty()) {
         const Eigen::VectorXd y = solver_.solve(rhs);
         for (size_t k = 0; k < free_.size(); ++k) x[free_[k]] = y[Eigen::Index(k)];
+        if (relative_residual) {
+            const double norm = rhs.norm();
+            *relative_residual = norm > 0.0 ? (free_block_ * y - rhs).norm() / norm : (free_block_ * y).norm();
+        }
+    } else if (relative_residual) {
+        *relative_residual = 0.0;
     }
     return x;
 }

@@ -107,7 +107,7 @@ int farthest_vertex(const Connectivity& c, const Face& from) {
 }
 
 std::vector<Vec3> fast_sphere(const Mesh& mesh, const Connectivity& c, const LaplaceOperators& ops, const SphereMapOptions& o,
-                              const Progress& progress) {
+                              const Progress& progress, double* solve_residual) {
     const int n = mesh.vertex_count();
     const int pf = o.puncture_face >= 0 ? o.puncture_face : best_shaped_face(mesh);
     if (pf >= mesh.face_count())
@@ -131,8 +131,10 @@ std::vector<Vec3> fast_sphere(const Mesh& mesh, const Connectivity& c, const Lap
     const SparseMatrix& L = ops.laplacian;
     const DirichletSystem system(L, fixed, "fast sphere map");
     progress.report(0.5);
-    const Eigen::VectorXd x = system.solve(Eigen::VectorXd::Zero(n), bx);
-    const Eigen::VectorXd y = system.solve(Eigen::VectorXd::Zero(n), by);
+    double residual_x = 0.0, residual_y = 0.0;
+    const Eigen::VectorXd x = system.solve(Eigen::VectorXd::Zero(n), bx, &residual_x);
+    const Eigen::VectorXd y = system.solve(Eigen::VectorXd::Zero(n), by, &residual_y);
+    *solve_residual = std::max(residual_x, residual_y);
     progress.report(0.7);
 
     // Centre and scale the plane so that the inverse stereographic projection spreads the area
@@ -322,7 +324,7 @@ std::vector<int> simple_intrinsic_link(const LaplaceOperators& ops, int v) {
 // right way. Conformal away from v; less balanced than the other routes where the guard stops
 // the balancing, which the residual reports.
 std::vector<Vec3> punctured_sphere(const Mesh& mesh, const LaplaceOperators& ops, const Eigen::VectorXd& mass,
-                                   const Progress& progress) {
+                                   const Progress& progress, double* solve_residual, bool* centred) {
     const int n = mesh.vertex_count();
     // The vertex whose intrinsic star is most even (its largest corner the smallest share of its
     // angle sum), among those whose intrinsic link is simple.
@@ -372,7 +374,9 @@ std::vector<Vec3> punctured_sphere(const Mesh& mesh, const LaplaceOperators& ops
     }
     const DirichletSystem system(ops.laplacian, fixed, "punctured sphere map");
     progress.report(0.5);
-    const Eigen::VectorXd zx = system.solve(x), zy = system.solve(y);
+    double residual_x = 0.0, residual_y = 0.0;
+    const Eigen::VectorXd zx = system.solve(x, {}, &residual_x), zy = system.solve(y, {}, &residual_y);
+    *solve_residual = std::max(residual_x, residual_y);
     std::vector<Vec2> z(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) z[size_t(i)] = Vec2(zx[i], zy[i]);
     // Orientation: inverse stereographic projection from the north pole mirrors (the plane seen
@@ -396,8 +400,11 @@ std::vector<Vec3> punctured_sphere(const Mesh& mesh, const LaplaceOperators& ops
                                                " intrinsic triangles at every scale");
     }
     progress.report(0.8);
-    balance_on_sphere(p, mass_weights(mass), 1e-12, 200,
-                      [&](const std::vector<Vec3>& q) { return intrinsic_flips_on_sphere(ops, q) == 0; });
+    const BalanceResult b = balance_on_sphere(p, mass_weights(mass), 1e-12, 200, [&](const std::vector<Vec3>& q) {
+        return intrinsic_flips_on_sphere(ops, q) == 0;
+    });
+    // Stopping where a further step would turn a triangle is the route's design, not a failure.
+    *centred = b.residual <= kBalanceTolerance || b.constrained;
     progress.report(1.0);
     return p;
 }
@@ -408,33 +415,41 @@ SphereMapResult uncertified_sphere_map(const Mesh& mesh, const Connectivity& c, 
     const Eigen::VectorXd mass = sphere_scaled_areas(ops);
     if (o.method == SphereMethod::Punctured) {
         r.method = "punctured";
-        r.positions = punctured_sphere(mesh, ops, mass, progress.sub(0.0, 0.95));
+        double solve_residual = 0.0;
+        bool centred = false;
+        r.positions = punctured_sphere(mesh, ops, mass, progress.sub(0.0, 0.95), &solve_residual, &centred);
         Matrix3X normal;
         r.residual = tangential_laplacian(ops.laplacian, mass, to_matrix(r.positions), normal);
-        r.converged = true;
+        // Direct solves, then a balancing that may stop short of centred to keep every triangle
+        // oriented: converged says whether the solves met their tolerance and the balancing
+        // either centred the map or stopped at that constraint.
+        r.converged = solve_residual <= kDirectSolveTolerance && centred;
         const bool markers = o.markers[0] >= 0 || o.markers[1] >= 0 || o.markers[2] >= 0;
         if (markers) fail(SMAP_ERROR_NOT_BIJECTIVE, "sphere map: the three-point normalization would turn triangles of the "
                                                     "only bijective map found (the punctured route); balance instead");
         progress.report(1.0);
         return r;
     }
+    double solve_residual = 0.0;
     if (o.method == SphereMethod::HeatFlow) {
         r = spherical_heat_flow(mesh, ops, vertex_normals(mesh), o, progress.sub(0.0, 0.95));
     } else {
         r.method = "fast";
-        r.positions = fast_sphere(mesh, c, ops, o, progress.sub(0.0, 0.9));
+        r.positions = fast_sphere(mesh, c, ops, o, progress.sub(0.0, 0.9), &solve_residual);
     }
     const bool three_points = o.markers[0] >= 0 || o.markers[1] >= 0 || o.markers[2] >= 0;
+    double balance_residual = 0.0;  // the three-point normalization is a closed formula
     if (three_points) {
         three_point_normalize(r.positions, o.markers, o.targets);
     } else {
         const BalanceResult b = balance_on_sphere(r.positions, mass_weights(mass));
+        balance_residual = b.residual;
         if (o.method == SphereMethod::Fast) r.iterations = b.iterations;
     }
     if (o.method == SphereMethod::Fast) {
         Matrix3X normal;
         r.residual = tangential_laplacian(ops.laplacian, mass, to_matrix(r.positions), normal);
-        r.converged = true;
+        r.converged = solve_residual <= kDirectSolveTolerance && balance_residual <= kBalanceTolerance;
     }
     progress.report(1.0);
     return r;
@@ -469,7 +484,10 @@ SphereMapResult sphere_map(const Mesh& mesh, const Connectivity& c, const Sphere
         [&](const LaplaceOperators& ops, int k) -> std::optional<SphereMapResult> {
             const double begin = std::min(0.9, 0.15 * attempt++);
             SphereMapResult s = uncertified_sphere_map(mesh, c, ops, methods[size_t(k)], progress.sub(begin, begin + 0.1));
-            if (o.method == SphereMethod::Auto && !s.converged) return std::nullopt;
+            // Auto takes the heat flow only where it converged; the direct routes after it report
+            // their checks in `converged` and are taken as they are.
+            if (o.method == SphereMethod::Auto && methods[size_t(k)].method == SphereMethod::HeatFlow && !s.converged)
+                return std::nullopt;
             return s;
         },
         &SphereMapResult::positions, "sphere map");

@@ -71,8 +71,10 @@ struct SphereMapResult {
     Certificate certificate;
     int iterations = 0;
     double residual = 0.0;        // final tangential-Laplacian residual (method-specific scale)
-    bool converged = true;        // false: best result after max_iterations (the C ABI reports
-                                  // SMAP_ERROR_NOT_CONVERGED)
+    // false: the heat flow's best result after max_iterations, or a direct route whose sparse
+    // solves or balancing missed kDirectSolveTolerance or kBalanceTolerance (conformal/solvers.h);
+    // the C ABI reports SMAP_ERROR_NOT_CONVERGED
+    bool converged = true;
     std::string method;           // "heat-flow" or "fast": the method that produced positions
 };
 

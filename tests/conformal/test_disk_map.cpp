@@ -131,6 +131,9 @@ TEST_CASE("disk_map_fast_and_double_cover_routes_agree") {
         const DiskMapResult cover = disk_map(m, c, o);
         CHECK(fast.method == "fast");
         CHECK(cover.method == "double-cover");
+        // The fast route is direct: converged reports its solves' relative residual.
+        CHECK(fast.converged);
+        CHECK(fast.residual < 1e-12);
         const double difference = max_distance(fast.uv, cover.uv);
         CAPTURE(difference);
         CHECK(difference < 0.7 * previous);

@@ -124,6 +124,27 @@ TEST_CASE("sphere_map_balances_the_area_weighted_centre_of_mass") {
     }
 }
 
+TEST_CASE("direct_sphere_routes_set_converged_from_what_they_checked") {
+    // The fast and punctured routes are direct solves followed by a balancing; `converged` must
+    // say whether the result is centred (measured here from the positions) and the solves held.
+    const Mesh m = test::bumpy_sphere(3);
+    const std::vector<double> area = vertex_areas(m);
+    for (SphereMethod method : {SphereMethod::Fast, SphereMethod::Punctured}) {
+        const SphereMapResult r = map_sphere(m, method);
+        Vec3 centre = Vec3::Zero();
+        double total = 0.0;
+        for (size_t i = 0; i < area.size(); ++i) {
+            centre += area[i] * r.positions[i];
+            total += area[i];
+        }
+        const double offset = (centre / total).norm();
+        CAPTURE(r.method);
+        CAPTURE(offset);
+        CHECK(r.converged == (offset <= 1e-9));  // (the punctured route may also stop at its
+                                                 // orientation constraint; not on this smooth mesh)
+    }
+}
+
 TEST_CASE("sphere_map_three_point_normalization_hits_the_targets") {
     const Mesh m = test::bumpy_sphere(3);
     const Connectivity c(m);

@@ -187,9 +187,10 @@ TEST_CASE("real_meshes_map_onto_rotated_scaled_subdivided_copies_by_the_identity
         // conformal maps of a mesh and of its subdivision), and that difference, not the
         // alignment, bounds the identity error: the chosen rotation must do as well as the
         // fitted one.
-        // (The spherical link is the map's last step: a source refined where its image folded
-        // comes first, fold_refinement.h.)
-        const auto link = std::dynamic_pointer_cast<const SphericalLink>(f.map.steps().back().link);
+        // (Refinement links may come before and after the spherical link: fold_refinement.h.)
+        std::shared_ptr<const SphericalLink> link;
+        for (const SurfaceMap::Step& step : f.map.steps())
+            if (auto spherical = std::dynamic_pointer_cast<const SphericalLink>(step.link)) link = spherical;
         REQUIRE(link != nullptr);
         Eigen::Matrix3d cross = Eigen::Matrix3d::Zero();
         for (size_t v = 0; v < source->positions.size(); ++v) cross += link->b_sphere()[v] * link->a_sphere()[v].transpose();

@@ -150,7 +150,7 @@ TEST_CASE("disk_map_tangent_direction_goes_to_positive_x_axis") {
     o.tangent = Vec3(0.0, 1.0, 0.0);  // the plane's y axis becomes the image's x axis
     const DiskMapResult r = disk_map(m, c, o);
     const Vec2 image_of_top = r.uv[size_t(nearest_vertex(m, Vec3(0, 1, 0)))];
-    CHECK(image_of_top.x() == doctest::Approx(1.0).epsilon(1e-2));
+    CHECK(image_of_top.x() == doctest::Approx(1.0).epsilon(1e-2).scale(0));
     CHECK(std::abs(image_of_top.y()) < 1e-2);
 }
 

@@ -45,7 +45,7 @@ TEST_CASE("off_header_prefixes_announce_normals_colors_and_texture_coordinates")
     const Channel* colors = mesh.vertex_attributes.find(kChannelColor);
     REQUIRE(colors != nullptr);
     CHECK(colors->dimension == 4);
-    CHECK(colors->at(2)[2] == doctest::Approx(0.2).epsilon(1e-7));
+    CHECK(colors->at(2)[2] == doctest::Approx(0.2).epsilon(1e-7).scale(0));
     // Texture coordinate (1, 1) of vertex 2, at corner 2 of face 0, has v flipped to 0.
     REQUIRE(mesh.uvs() != nullptr);
     CHECK(mesh.uvs()->at(2)[0] == 1.0f);

@@ -248,7 +248,7 @@ TEST_CASE("open_primitives_have_the_boundary_of_their_shape") {
         radii.push_back(r);
     }
     std::sort(radii.begin(), radii.end());
-    CHECK(radii[0] == doctest::Approx(0.5).epsilon(1e-12));
+    CHECK(radii[0] == doctest::Approx(0.5).epsilon(1e-12).scale(0));
     CHECK(radii[1] == doctest::Approx(2.0).epsilon(1e-12));
 
     const Mesh cylinder = make_cylinder(1.0, 3.0, 20);
@@ -460,7 +460,7 @@ TEST_CASE("genus_surface_vertex_count_grows_with_the_square_of_resolution") {
     const int v2 = make_genus_surface(3, 96).vertex_count();
     CHECK(double(v2) / v1 == doctest::Approx(4.0).epsilon(0.15));
     // The documented density: about 0.5 g resolution^2.
-    CHECK(double(v2) / (3.0 * 96 * 96) == doctest::Approx(0.5).epsilon(0.15));
+    CHECK(double(v2) / (3.0 * 96 * 96) == doctest::Approx(0.5).epsilon(0.15).scale(0));
 }
 
 TEST_CASE("primitives_are_deterministic") {

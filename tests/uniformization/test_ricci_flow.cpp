@@ -235,7 +235,7 @@ TEST_CASE("uniformization_flat_metric_of_an_annulus_is_a_cylinder_of_the_conform
     CHECK(loop_length[0] == doctest::Approx(loop_length[1]).epsilon(1e-9));
     const double height = metric.total_area / loop_length[0];
     MESSAGE("annulus: height / circumference " << height / loop_length[0] << ", expected " << std::log(2.0) / (2 * kPi));
-    CHECK(height / loop_length[0] == doctest::Approx(std::log(2.0) / (2 * kPi)).epsilon(2e-3));
+    CHECK(height / loop_length[0] == doctest::Approx(std::log(2.0) / (2 * kPi)).epsilon(2e-3).scale(0));
     const auto sums = vertex_angle_sums(annulus, metric.geometry, metric.halfedge_length);
     for (int v = 0; v < annulus.vertex_count(); ++v)
         CHECK(sums[size_t(v)] == doctest::Approx(connectivity.is_boundary_vertex(v) ? kPi : 2 * kPi).epsilon(1e-10));

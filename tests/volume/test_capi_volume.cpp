@@ -94,10 +94,10 @@ TEST_CASE("C ABI: a volmap is created, solved, evaluated with Jacobians and dest
     double expected[3];
     affine(point, expected);
     // 642-vertex accuracy is 1e-7 with far sources; 162 vertices give about 1e-5.
-    for (int c = 0; c < 3; ++c) CHECK(value[c] == doctest::Approx(expected[c]).epsilon(1e-4));
-    CHECK(jacobian[0] == doctest::Approx(1.2).epsilon(1e-3));
-    CHECK(jacobian[5] == doctest::Approx(0.4).epsilon(1e-3));  // d f_1 / d z
-    CHECK(jacobian[6] == doctest::Approx(-0.3).epsilon(1e-3)); // d f_2 / d x
+    for (int c = 0; c < 3; ++c) CHECK(value[c] == doctest::Approx(expected[c]).epsilon(1e-4).scale(0));
+    CHECK(jacobian[0] == doctest::Approx(1.2).epsilon(1e-3).scale(0));
+    CHECK(jacobian[5] == doctest::Approx(0.4).epsilon(1e-3).scale(0));  // d f_1 / d z
+    CHECK(jacobian[6] == doctest::Approx(-0.3).epsilon(1e-3).scale(0)); // d f_2 / d x
     REQUIRE(smap_volmap_get_info(map, &info) == SMAP_OK);
     CHECK(info.dimension == 3);
 
@@ -252,7 +252,7 @@ TEST_CASE("C ABI: sequences, slices, sample clouds, remeshing and transfer") {
     CHECK(energy[0] < 1e-6);
     CHECK(energy[1] > 1e-2);  // eta = (3 / 2)(3 lambda + 2 mu)(1.1^2 - 1)^2 = 0.0096 per unit volume
     // A uniform scaling does not change the normalized harmonic energy.
-    CHECK(harmonic[1] == doctest::Approx(harmonic[0]).epsilon(1e-4));
+    CHECK(harmonic[1] == doctest::Approx(harmonic[0]).epsilon(1e-4).scale(0));
 
     size_t size = 0;
     CHECK(smap_volmap_slice_png(map, 2, 0.0, SMAP_VOLMAP_HARMONIC_DENSITY, 32, &mo, nullptr, 0, &size) ==
@@ -299,7 +299,7 @@ TEST_CASE("C ABI: sequences, slices, sample clouds, remeshing and transfer") {
     const double p[3] = {0.1, 0.2, 0.3};
     double transferred = 0;
     REQUIRE(smap_volmap_transfer_grid(map, p, 1, grid.data(), dims, origin, spacing, &transferred, 1) == SMAP_OK);
-    CHECK(transferred == doctest::Approx(0.33).epsilon(1e-4));
+    CHECK(transferred == doctest::Approx(0.33).epsilon(1e-4).scale(0));
     smap_volmap_destroy(map);
 }
 

@@ -106,8 +106,8 @@ TEST_CASE("the identity boundary map gives zero strain, zero deformation energy 
     CHECK(e.folded_count == 0);
     // |J|^2 = 3 at every sample, so the normalized energy is 3 * grid volume / volume exactly;
     // the grid volume approximates the solid's to the grid's resolution.
-    CHECK(e.normalized_harmonic_energy == doctest::Approx(3.0 * e.grid_volume / e.source_volume).epsilon(1e-6));
-    CHECK(e.grid_volume == doctest::Approx(e.source_volume).epsilon(0.05));
+    CHECK(e.normalized_harmonic_energy == doctest::Approx(3.0 * e.grid_volume / e.source_volume).epsilon(1e-6).scale(0));
+    CHECK(e.grid_volume == doctest::Approx(e.source_volume).epsilon(0.05).scale(0));
 }
 
 TEST_CASE("a rigid motion costs no deformation energy and a uniform stretch costs the elastic one") {
@@ -128,7 +128,7 @@ TEST_CASE("a rigid motion costs no deformation energy and a uniform stretch cost
     const EnergyReport stretched = map_energies(domain, domain.solve(stretch), stretch, grid);
     const ElasticMaterial m;
     const double eta = 1.5 * (3 * m.lambda + 2 * m.mu) * (s * s - 1) * (s * s - 1);
-    CHECK(stretched.deformation_energy == doctest::Approx(eta * stretched.grid_volume).epsilon(1e-5));
+    CHECK(stretched.deformation_energy == doctest::Approx(eta * stretched.grid_volume).epsilon(1e-5).scale(0));
 }
 
 TEST_CASE("the normalized harmonic energy of an affine map is |A|^2 / det(A)^(2/3)") {
@@ -142,7 +142,7 @@ TEST_CASE("the normalized harmonic energy of an affine map is |A|^2 / det(A)^(2/
     // vol(M2) = det(A) vol(M1) exactly for the mapped polyhedron.
     CHECK(e.target_volume == doctest::Approx(f.a.determinant() * e.source_volume).epsilon(1e-12));
     const double expected = f.a.squaredNorm() / std::pow(f.a.determinant(), 2.0 / 3.0) * e.grid_volume / e.source_volume;
-    CHECK(e.normalized_harmonic_energy == doctest::Approx(expected).epsilon(1e-6));
+    CHECK(e.normalized_harmonic_energy == doctest::Approx(expected).epsilon(1e-6).scale(0));
 }
 
 TEST_CASE("harmonic polynomials and a point-source potential are reproduced, better with more sources") {

@@ -44,7 +44,7 @@ TEST_CASE("a box grid is conforming, positively oriented and fills the box") {
     const TetQuality q = tet_quality(grid);
     CHECK(q.inverted_count == 0);
     CHECK(q.total_volume == doctest::Approx(2.0 * 1.0 * 0.5).epsilon(1e-14));
-    CHECK(q.min_volume == doctest::Approx(0.5 * 0.5 * 0.5 / 6.0).epsilon(1e-12));
+    CHECK(q.min_volume == doctest::Approx(0.5 * 0.5 * 0.5 / 6.0).epsilon(1e-12).scale(0));
     // Conforming: every triangle is shared by exactly two tetrahedra or lies on the box.
     std::map<std::array<int, 3>, int> faces;
     for (const Tet& t : grid.tets)

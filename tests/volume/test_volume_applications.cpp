@@ -171,7 +171,7 @@ TEST_CASE("information transfer samples target fields at the images of source po
     const PointMatrix p = interior_points(domain.solid(), 100);
     const std::vector<double> values = transfer_grid(doubled, p, grid);
     for (Eigen::Index i = 0; i < p.rows(); ++i)
-        CHECK(values[size_t(i)] == doctest::Approx(2 * (p(i, 0) + 2 * p(i, 1) - 3 * p(i, 2))).epsilon(1e-6));
+        CHECK(values[size_t(i)] == doctest::Approx(2 * (p(i, 0) + 2 * p(i, 1) - 3 * p(i, 2))).epsilon(1e-6).scale(0));
     CHECK(std::isnan(grid.sample(Vec3(3, 0, 0))));
     // The distance field of the target (the ball of radius 2) at f(p) = 2p: the map's error is
     // about 1e-7 and distances are 1-Lipschitz.
@@ -212,7 +212,7 @@ TEST_CASE("deformation energies along a sequence match frame-by-frame solves, wi
     const double s = 1.19, e = s * s - 1;
     const ElasticMaterial m;
     CHECK(sequence.back().energy.deformation_energy ==
-          doctest::Approx((m.lambda / 2 + m.mu) * e * e * sequence.back().energy.grid_volume).epsilon(1e-4));
+          doctest::Approx((m.lambda / 2 + m.mu) * e * e * sequence.back().energy.grid_volume).epsilon(1e-4).scale(0));
 }
 
 }  // TEST_SUITE

@@ -5,6 +5,7 @@
 #include <doctest.h>
 
 #include <cmath>
+#include <complex>
 
 using namespace smap;
 using namespace smap::conformal;
@@ -13,7 +14,7 @@ TEST_SUITE("conformal") {
 
 TEST_CASE("annulus_map_recovers_modulus_of_planar_annulus_with_shrinking_error") {
     // The annulus {1 <= |z| <= 2} is its own canonical annulus: R = r2 / r1 = 2.
-    double previous = 1.0;
+    double previous = 1.0, previous_map_error = 0.0;
     for (int resolution : {96, 192}) {
         const Mesh m = make_annulus(1.0, 2.0, resolution);
         const Connectivity c(m);
@@ -24,11 +25,21 @@ TEST_CASE("annulus_map_recovers_modulus_of_planar_annulus_with_shrinking_error")
         CHECK(error < 1e-3);
         CHECK(error < previous);
         previous = error;
-        // The map is z -> z / r1 up to a rotation, which the marker fixes: compare |z|.
-        double radius_error = 0.0;
-        for (int v = 0; v < m.vertex_count(); ++v)
-            radius_error = std::max(radius_error, std::abs(r.uv[size_t(v)].norm() - m.positions[size_t(v)].head<2>().norm()));
-        CHECK(radius_error < 2e-3);
+        // The exact map is z -> z / r1 turned so that the marker lands on the positive real
+        // axis: compared as complex numbers, so a twist (a spiral map) or a reflection fails.
+        REQUIRE(r.marker >= 0);
+        const Vec3& marker = m.positions[size_t(r.marker)];
+        const std::complex<double> turn = std::polar(1.0, -std::atan2(marker.y(), marker.x()));
+        double map_error = 0.0;
+        for (int v = 0; v < m.vertex_count(); ++v) {
+            const std::complex<double> exact = std::complex<double>(m.positions[size_t(v)].x(), m.positions[size_t(v)].y()) * turn;
+            map_error = std::max(map_error, std::abs(std::complex<double>(r.uv[size_t(v)].x(), r.uv[size_t(v)].y()) - exact));
+        }
+        CAPTURE(map_error);
+        CHECK(map_error < 2e-3);
+        // Second order in the mesh size (1.0e-3 at 96, 2.5e-4 at 192): at least a factor 3.
+        if (resolution > 96) CHECK(map_error < previous_map_error / 3.0);
+        previous_map_error = map_error;
         const DistortionSummary d = measure_distortion(m, c, r.uv).summary;
         CHECK(d.flipped_count == 0);
         CHECK(d.bijective);

@@ -55,6 +55,26 @@ TEST_CASE("c_abi_disk_map_writes_points_in_the_unit_disk") {
         CHECK(report.distortion.bijective == 1);
         for (size_t i = 0; i < uv.size() / 2; ++i) CHECK(std::hypot(uv[2 * i], uv[2 * i + 1]) <= 1.0 + 1e-12);
         CHECK(std::hypot(uv[2 * size_t(report.marker)], uv[2 * size_t(report.marker) + 1]) < 1e-12);
+        // The exact answer: z / 2 (the marker is the centre), turned by the normalization; the
+        // turn is read off the farthest vertex from the centre, then every vertex is compared.
+        std::vector<double> xyz(3 * vertex_count(m.mesh));
+        REQUIRE(smap_mesh_copy_positions(m.mesh, xyz.data(), xyz.size()) == SMAP_OK);
+        REQUIRE(std::hypot(xyz[3 * size_t(report.marker)], xyz[3 * size_t(report.marker) + 1]) < 1e-12);
+        size_t far = 0;
+        for (size_t i = 0; i < uv.size() / 2; ++i)
+            if (std::hypot(xyz[3 * i], xyz[3 * i + 1]) > std::hypot(xyz[3 * far], xyz[3 * far + 1])) far = i;
+        const double turn = std::atan2(uv[2 * far + 1], uv[2 * far]) - std::atan2(xyz[3 * far + 1], xyz[3 * far]);
+        double worst = 0.0;
+        for (size_t i = 0; i < uv.size() / 2; ++i) {
+            const double x = 0.5 * xyz[3 * i], y = 0.5 * xyz[3 * i + 1];
+            const double ex = std::cos(turn) * x - std::sin(turn) * y, ey = std::sin(turn) * x + std::cos(turn) * y;
+            worst = std::max(worst, std::hypot(uv[2 * i] - ex, uv[2 * i + 1] - ey));
+        }
+        CAPTURE(method);
+        CAPTURE(worst);
+        // At resolution 32: 8.2e-4 (fast) and 4.0e-3 (double cover, whose doubled mesh is
+        // coarser at the fold); twice that is allowed.
+        CHECK(worst < (method == SMAP_DISK_FAST ? 1.6e-3 : 8e-3));
     }
 }
 

@@ -72,8 +72,8 @@ TEST_CASE("c_abi_disk_map_writes_points_in_the_unit_disk") {
         }
         CAPTURE(method);
         CAPTURE(worst);
-        // At resolution 32: 8.2e-4 (fast) and 4.0e-3 (double cover, whose doubled mesh is
-        // coarser at the fold); twice that is allowed.
+        // Measured at resolution 32: 8.2e-4 (fast) and 4.0e-3 (double cover); twice that is
+        // allowed.
         CHECK(worst < (method == SMAP_DISK_FAST ? 1.6e-3 : 8e-3));
     }
 }

@@ -25,6 +25,24 @@ double max_angle_sum_error(const Mesh& mesh, const UniformizationMetric& metric)
     return worst;
 }
 
+// Total area of the metric from its edge lengths alone, by formulas that share nothing with the
+// solver's angle code: Heron's (flat) or L'Huilier's hyperbolic one,
+// tan(area / 4)^2 = tanh(s / 2) tanh((s - a) / 2) tanh((s - b) / 2) tanh((s - c) / 2).
+double area_from_lengths(const Mesh& mesh, const UniformizationMetric& metric) {
+    double total = 0.0;
+    for (int f = 0; f < mesh.face_count(); ++f) {
+        const double a = metric.halfedge_length[size_t(3 * f)], b = metric.halfedge_length[size_t(3 * f + 1)],
+                     c = metric.halfedge_length[size_t(3 * f + 2)];
+        const double s = 0.5 * (a + b + c);
+        if (metric.geometry == Geometry::Hyperbolic)
+            total += 4.0 * std::atan(std::sqrt(std::max(
+                               0.0, std::tanh(s / 2) * std::tanh((s - a) / 2) * std::tanh((s - b) / 2) * std::tanh((s - c) / 2))));
+        else
+            total += std::sqrt(std::max(0.0, s * (s - a) * (s - b) * (s - c)));
+    }
+    return total;
+}
+
 }  // namespace
 
 TEST_SUITE("uniformization") {
@@ -76,6 +94,8 @@ TEST_CASE("uniformization_flat_metric_of_tori_of_revolution_has_zero_curvature_a
         CHECK(metric.degenerate_faces == 0);
         CHECK(max_angle_sum_error(torus, metric) <= 1e-9);
         CHECK(metric.total_area == doctest::Approx(total_area(torus)).epsilon(1e-12));
+        // The lengths themselves have the surface's area (Heron), not only the solver's sum.
+        CHECK(std::abs(area_from_lengths(torus, metric) / total_area(torus) - 1.0) < 1e-10);
     }
 }
 
@@ -89,8 +109,12 @@ TEST_CASE("uniformization_hyperbolic_metric_has_gauss_bonnet_area_4_pi_g_minus_1
         CHECK(metric.converged);
         CHECK(metric.iterations <= 20);
         CHECK(max_angle_sum_error(surface, metric) <= 1e-9);
-        // Area from the lengths, independently of the solver's angle sums.
-        CHECK(metric.total_area == doctest::Approx(4 * kPi * (g - 1)).epsilon(1e-6));
+        // Gauss-Bonnet from the lengths (L'Huilier), independently of the solver's angle sums,
+        // and the solver's own figure.
+        const double area = area_from_lengths(surface, metric);
+        CAPTURE(area);
+        CHECK(std::abs(area / (4 * kPi * (g - 1)) - 1.0) < 1e-8);
+        CHECK(std::abs(metric.total_area / (4 * kPi * (g - 1)) - 1.0) < 1e-8);
     }
 }
 

@@ -2,7 +2,8 @@
 //
 // Sizes: the tests use icospheres of 642 vertices and tori and genus-3 solids of about a
 // thousand, so that the whole file runs in about a second natively. At that size, 0.6 sources
-// per vertex on the default offset (0.1 of the model size) resolve smooth data to about 1e-4;
+// per vertex on the default offset (0.1 of the model size) resolve smooth data to 2e-4 to 2e-3
+// (largest relative error inside, harmonic polynomials of degree 2 and 3, and a point source);
 // tests that need 1e-6 place the sources farther out (offset 0.3), which the MFS theory and
 // figure 41 predict to be more accurate (the error decays like (R / rho)^k with the source
 // radius rho) at the price of a larger condition number, still far from the rank tolerance.
@@ -163,11 +164,14 @@ TEST_CASE("harmonic polynomials and a point-source potential are reproduced, bet
             const double error = (values.col(c) - expected.col(c)).cwiseAbs().maxCoeff() / expected.col(c).cwiseAbs().maxCoeff();
             CAPTURE(ratio);
             CAPTURE(c);
-            CHECK(error < previous(c));
+            CAPTURE(error);
+            if (previous(c) < 1e300) CHECK(error < previous(c));
             previous(c) = error;
         }
     }
-    CHECK(previous.maxCoeff() < 1e-2);  // 385 sources at the default offset: within 1% everywhere
+    // 385 sources at the default offset: largest relative errors inside 1.8e-3 (x^2 - y^2),
+    // 3.8e-4, 7.7e-4 and 1.6e-4 (the point source), measured; 3e-3 allowed.
+    CHECK(previous.maxCoeff() < 3e-3);
 }
 
 TEST_CASE("sources on the offset surface fit better than as many on a bounding sphere") {

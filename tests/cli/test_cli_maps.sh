@@ -211,7 +211,9 @@ pts = [[float(t) for t in l.split()] for l in open("points.xyz")]
 out = [[float(t) for t in l.split()[:3]] for l in open("mapped.xyz")]
 err = max(abs(o[i] - (2 * p[i] + (1 if i == 0 else 0))) for p, o in zip(pts, out) for i in range(3))
 print("volmap affine error %.2e" % err)
-sys.exit(0 if len(out) == len(pts) and err < 1e-2 else 1)
+# 1.5e-8 measured (the suite reaches 1e-6 and better on affine maps); the written digits are
+# round-trip doubles, so this checks the solve, not the file format.
+sys.exit(0 if len(out) == len(pts) and err < 1e-6 else 1)
 PY
     json_file_check volmap.json 'r["energy"]["folded_samples"] == 0'
 fi

@@ -73,6 +73,23 @@ TEST_CASE("torus_map_between_different_tori_has_the_teichmueller_distortion_of_t
     CHECK(worst < 1e-2);
 }
 
+TEST_CASE("torus_map_dilatation_measured_on_its_vertex_tables_converges_to_the_ratio_of_moduli") {
+    // D' as a user measures it from the map's tables (the straight image triangles), not the
+    // lattice map's own sigma_max / sigma_min: its error against the ratio of the moduli must
+    // fall at second order (measured 3.5e-2, 9.9e-3, 2.2e-3 at resolutions 20, 40, 80).
+    const double expected = modulus(1.0, 0.5) / modulus(2.0, 0.6);
+    double previous = 0.0;
+    for (int resolution : {20, 40, 80}) {
+        const TorusMap m = map_genus1(torus(1.0, 0.5, resolution), torus(2.0, 0.6, resolution * 6 / 5));
+        const double error = std::abs(map_quality(m.map).mean_dilatation / expected - 1.0);
+        CAPTURE(resolution);
+        CAPTURE(error);
+        if (resolution > 20) CHECK(error < previous / 3.0);
+        previous = error;
+    }
+    CHECK(previous < 3e-3);
+}
+
 TEST_CASE("torus_map_puts_a_landmark_on_its_partner_and_refuses_other_genera") {
     const auto source = torus(1.0, 0.5, 32), target = torus(1.5, 0.5, 40);
     TorusMapOptions options;

@@ -17,6 +17,7 @@
 #include "surfacemap/sphere_locator.h"
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 
 #include <cmath>
 #include <memory>
@@ -207,6 +208,49 @@ TEST_CASE("round_trip_through_two_independent_maps_is_the_identity_within_1e-9")
     const SurfaceMap back = compose(f.map, f.map.inverted());
     CHECK(max_vertex_error(*sphere, back.image_positions()) < 1e-9 * bounding_box(*sphere).diagonal());
     CHECK(f.map.inverted().forward().size() == f.map.inverse().size());
+}
+
+TEST_CASE("vertex_tables_agree_with_a_brute_force_point_location_on_the_sphere") {
+    // Independent of the locator: each source vertex's aligned sphere direction is located by
+    // trying every target face (a 3x3 solve for the central projection's coordinates), and the
+    // image point it gives must be the table's, both ways.
+    const auto sphere = shared(make_icosphere(1.0, 2));
+    const auto ellipsoid = shared(make_ellipsoid(1.5, 1.0, 0.7, 16));
+    const Genus0Map g = map_genus0(sphere, ellipsoid);
+    REQUIRE(g.map.steps().size() == 1);
+    const auto link = std::dynamic_pointer_cast<const SphericalLink>(g.map.steps().front().link);
+    REQUIRE(link != nullptr);
+    auto brute_force = [](const Mesh& mesh, const std::vector<Vec3>& on_sphere, const Vec3& d) {
+        double best = -INFINITY;
+        Vec3 point = Vec3::Zero();
+        for (const Face& f : mesh.faces) {
+            Eigen::Matrix3d corners;
+            for (int k = 0; k < 3; ++k) corners.col(k) = on_sphere[size_t(f[size_t(k)])];
+            const Vec3 weights = corners.partialPivLu().solve(d);
+            if (!(weights.sum() > 0.0)) continue;  // the antipodal side
+            const Vec3 b = weights / weights.sum();
+            if (b.minCoeff() > best) {
+                best = b.minCoeff();
+                point = b[0] * mesh.positions[size_t(f[0])] + b[1] * mesh.positions[size_t(f[1])] +
+                        b[2] * mesh.positions[size_t(f[2])];
+            }
+        }
+        return point;
+    };
+    const double tolerance = 1e-9 * bounding_box(*ellipsoid).diagonal();
+    double worst_forward = 0.0, worst_inverse = 0.0;
+    for (int v = 0; v < sphere->vertex_count(); ++v)
+        worst_forward = std::max(worst_forward, (position_of(*ellipsoid, g.map.forward()[size_t(v)]) -
+                                                 brute_force(*ellipsoid, link->b_sphere(), link->a_sphere()[size_t(v)]))
+                                                    .norm());
+    for (int v = 0; v < ellipsoid->vertex_count(); ++v)
+        worst_inverse = std::max(worst_inverse, (position_of(*sphere, g.map.inverse()[size_t(v)]) -
+                                                 brute_force(*sphere, link->a_sphere(), link->b_sphere()[size_t(v)]))
+                                                    .norm());
+    CAPTURE(worst_forward);
+    CAPTURE(worst_inverse);
+    CHECK(worst_forward < tolerance);
+    CHECK(worst_inverse < tolerance);
 }
 
 TEST_CASE("sphere_to_ellipsoid_and_sphere_to_bumpy_sphere_have_no_flipped_image_triangles") {

@@ -51,7 +51,9 @@ TEST_CASE("disk_map_of_planar_disk_is_the_identity_with_error_shrinking_under_re
             CAPTURE(resolution);
             CAPTURE(error);
             CHECK(error < 1e-2);
-            CHECK(error < 0.6 * previous);  // second order: about a quarter per halving of h
+            // Observed order at least 1.5 (measured 0.0056 -> 0.00085 fast, 0.0036 -> 0.0006
+            // double cover: better than second order), so a first-order scheme would fail.
+            if (resolution > 48) CHECK(error < previous / std::pow(2.0, 1.5));
             previous = error;
             CHECK(r.converged);
         }
@@ -95,7 +97,7 @@ TEST_CASE("disk_map_is_invariant_under_isometric_bending") {
 
 TEST_CASE("disk_map_of_non_convex_disk_has_no_flips_and_dilatation_decreasing_under_refinement") {
     for (DiskMethod method : {DiskMethod::Fast, DiskMethod::DoubleCover}) {
-        double previous = 1e9;
+        double previous = 0.0;
         for (int resolution : {128, 256}) {
             const Mesh m = test::star_disk(resolution);
             const Connectivity c(m);
@@ -108,7 +110,8 @@ TEST_CASE("disk_map_of_non_convex_disk_has_no_flips_and_dilatation_decreasing_un
             CAPTURE(d.mean_dilatation);
             CHECK(d.flipped_count == 0);
             CHECK(d.bijective);
-            CHECK(d.mean_dilatation < previous);
+            // D' - 1 falls at first order in h (measured 0.089 -> 0.044 on both routes).
+            if (resolution > 128) CHECK(d.mean_dilatation - 1.0 < 0.6 * (previous - 1.0));
             previous = d.mean_dilatation;
             // Normalization: the marker at the origin, the boundary on the unit circle.
             CHECK(r.uv[size_t(r.marker)].norm() < 1e-12);

@@ -67,7 +67,7 @@ TEST_CASE("sphere_map_of_round_sphere_is_a_rotation") {
 TEST_CASE("sphere_map_of_ellipsoid_and_bumpy_sphere_has_no_flips_and_dilatation_decreasing_under_refinement") {
     for (int shape = 0; shape < 2; ++shape) {
         for (SphereMethod method : {SphereMethod::HeatFlow, SphereMethod::Fast}) {
-            double previous = 1e9;
+            double previous = 0.0;
             for (int subdivisions : {3, 4}) {
                 Mesh m = shape == 0 ? make_icosphere(1.0, subdivisions) : test::bumpy_sphere(subdivisions);
                 if (shape == 0)
@@ -82,7 +82,8 @@ TEST_CASE("sphere_map_of_ellipsoid_and_bumpy_sphere_has_no_flips_and_dilatation_
                 CHECK(r.converged);
                 CHECK(d.flipped_count == 0);
                 CHECK(d.bijective);
-                CHECK(d.mean_dilatation < previous);
+                // D' - 1 halves with h, first order (measured ratios 0.49 to 0.51).
+                if (subdivisions > 3) CHECK(d.mean_dilatation - 1.0 < 0.6 * (previous - 1.0));
                 previous = d.mean_dilatation;
             }
             CHECK(previous < 1.05);

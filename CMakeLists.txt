@@ -25,6 +25,7 @@ option(SMAP_BUILD_CLI "Build the smap command" ON)
 option(SMAP_BUILD_BENCH "Build the benchmarks" ON)
 option(SMAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SMAP_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(SMAP_BUILD_MUTANTS "Build the deliberately broken test programs of scripts/mutants.sh" OFF)
 # A separate WebAssembly variant (its own build tree): a SharedArrayBuffer heap shared with Web
 # Workers, which browsers grant only to cross-origin isolated pages, so the default stays without.
 option(SMAP_WASM_THREADS "WebAssembly: build with threads (smap_core_mt.mjs)" OFF)
@@ -169,6 +170,34 @@ if(SMAP_BUILD_TESTS)
     set_target_properties(smap_c99_check PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
     target_compile_options(smap_c99_check PRIVATE -Wall -Wextra -pedantic -Werror)
   endif()
+endif()
+
+if(SMAP_BUILD_MUTANTS AND SMAP_BUILD_TESTS AND NOT EMSCRIPTEN)
+  # Each mutant is one library source compiled with SMAP_MUTANT=k (a plausible bug, see the
+  # #if blocks in those files) and linked ahead of smap_static, so that object replaces the
+  # library's, with the test files that must catch it. scripts/mutants.sh runs them: every one
+  # must fail.
+  set(SMAP_MUTANTS
+      "1|src/conformal/annulus_map.cpp|tests/conformal/test_annulus_map.cpp"
+      "2|src/surfacemap/torus_map.cpp|tests/surfacemap/test_torus_map.cpp"
+      "3|src/uniformization/ricci_flow.cpp|tests/uniformization/test_ricci_flow.cpp"
+      "4|src/surfacemap/sphere_locator.cpp|tests/surfacemap/test_surface_map.cpp")
+  foreach(mutant ${SMAP_MUTANTS})
+    string(REPLACE "|" ";" fields "${mutant}")
+    list(GET fields 0 number)
+    list(GET fields 1 library_source)
+    list(GET fields 2 test_source)
+    set(target smap_mutant_${number})
+    add_executable(${target} ${CMAKE_SOURCE_DIR}/${library_source} ${CMAKE_SOURCE_DIR}/${test_source}
+                   ${CMAKE_SOURCE_DIR}/tests/main.cpp ${CMAKE_SOURCE_DIR}/tests/test_support.cpp)
+    target_link_libraries(${target} PRIVATE smap_static)
+    target_include_directories(${target} SYSTEM PRIVATE ${SMAP_DOCTEST_DIR})
+    target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+    target_compile_definitions(${target} PRIVATE SMAP_MUTANT=${number} SMAP_BUILDING_LIBRARY
+                               SMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    target_compile_options(${target} PRIVATE ${SMAP_WARNINGS})
+    set_target_properties(${target} PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  endforeach()
 endif()
 
 if(SMAP_BUILD_BENCH)

@@ -8,6 +8,8 @@
 #   corpus       every mesh of ../shared/meshes through build-release's `smap` (tests/corpus/run.sh:
 #                info, the genus-0 maps, uniformize, loops, map, transfer, volmap): one table, and a
 #                failure on any row that is not certified; skipped where ../shared is absent
+#   mutants      scripts/mutants.sh: four plausible bugs compiled into copies of the test programs
+#                (build-release, SMAP_BUILD_MUTANTS); the stage fails if the suite misses one
 #   asan         RelWithDebInfo build with AddressSanitizer + UndefinedBehaviorSanitizer, and ctest
 #   wasm         Emscripten build: smap_core.mjs/.wasm + smap.mjs, and the doctest suite as wasm
 #   wasm-test    the doctest suite under Node (ctest), then the node:test suite of smap.mjs
@@ -43,7 +45,7 @@ ctest_args=(--output-on-failure --timeout 1200)
 
 stage_native() {
   smap_configure_native "$release" -DCMAKE_BUILD_TYPE=Release -DSMAP_BUILD_TESTS=ON -DSMAP_BUILD_CLI=ON \
-    -DSMAP_BUILD_BENCH=ON -DSMAP_SANITIZE=OFF
+    -DSMAP_BUILD_BENCH=ON -DSMAP_SANITIZE=OFF -DSMAP_BUILD_MUTANTS=ON
   smap_build "$release"
 }
 
@@ -117,6 +119,10 @@ stage_install() {
   tests/install/run.sh "$release"
 }
 
+stage_mutants() {
+  scripts/mutants.sh "$release"
+}
+
 stage_fuzz() {
   if [[ ! -x scripts/fuzz.sh ]]; then echo "no scripts/fuzz.sh"; return 100; fi
   scripts/fuzz.sh 20
@@ -132,7 +138,7 @@ stage_web() {
   done
 }
 
-all_stages=(native native-test corpus asan wasm wasm-test wasm-mt python install fuzz web)
+all_stages=(native native-test corpus mutants asan wasm wasm-test wasm-mt python install fuzz web)
 
 # --- runner --------------------------------------------------------------------------------------
 

@@ -58,6 +58,12 @@ AnnulusMapResult annulus_map(const Mesh& mesh, const Connectivity& c, const Annu
     r.modulus = std::exp(2.0 * kPi / conj.period);
     r.uv = exponential_map(u, conj.v, conj.period);
     rotate_to_positive_real(r.uv, marker);
+#if defined(SMAP_MUTANT) && SMAP_MUTANT == 1  // scripts/mutants.sh only: a spiral twist
+    for (Vec2& z : r.uv) {
+        const double t = 0.05 * std::log(z.norm());
+        z = Vec2(std::cos(t) * z.x() - std::sin(t) * z.y(), std::sin(t) * z.x() + std::cos(t) * z.y());
+    }
+#endif
     r.marker = marker;
     r.certificate = require_bijective(mesh, c, r.uv, "annulus map");
     progress.report(1.0);

@@ -126,7 +126,11 @@ double SphereLocator::score(int f, const Vec3& d, Vec3* bary, bool* contains) co
         }
         return -std::numeric_limits<double>::infinity();
     }
+#if defined(SMAP_MUTANT) && SMAP_MUTANT == 4  // scripts/mutants.sh only: two coordinates transposed
+    *bary = Vec3(b1, b0, b2) / sum;
+#else
     *bary = Vec3(b0, b1, b2) / sum;
+#endif
     return *contains ? std::max(bary->minCoeff(), 0.0) : std::min(bary->minCoeff(), -kOutsideFloor);
 }
 

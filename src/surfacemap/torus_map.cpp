@@ -163,7 +163,11 @@ Vector2 point_coordinates(const FlatTorus& torus, const SurfacePoint& p) {
 }  // namespace
 
 Location FlatTorusLink::a_to_b(const SurfacePoint& p) const {
+#if defined(SMAP_MUTANT) && SMAP_MUTANT == 2  // scripts/mutants.sh only: the lattice map 1% off
+    return b_->locate(change_ * (Eigen::Vector2d(1.01, 1.0).asDiagonal() * point_coordinates(*a_, p)) + shift_);
+#else
     return b_->locate(change_ * point_coordinates(*a_, p) + shift_);
+#endif
 }
 
 Location FlatTorusLink::b_to_a(const SurfacePoint& p) const {

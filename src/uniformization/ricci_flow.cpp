@@ -375,8 +375,13 @@ bool triangle_angles(Geometry geometry, const std::array<double, 3>& l, std::arr
     // cancellation cosh b cosh c - cosh a in small hyperbolic triangles.
     for (int k = 0; k < 3; ++k) {
         const double b = gap[size_t((k + 1) % 3)], c = gap[size_t((k + 2) % 3)], a = gap[size_t(k)];
+#if defined(SMAP_MUTANT) && SMAP_MUTANT == 3  // scripts/mutants.sh only: cosh for sinh
+        const double t = geometry == Geometry::Euclidean ? std::sqrt(b * c / (s * a))
+                                                         : std::sqrt(std::sinh(b) * std::sinh(c) / (std::cosh(s) * std::sinh(a)));
+#else
         const double t = geometry == Geometry::Euclidean ? std::sqrt(b * c / (s * a))
                                                          : std::sqrt(std::sinh(b) * std::sinh(c) / (std::sinh(s) * std::sinh(a)));
+#endif
         angle[size_t(k)] = 2.0 * std::atan(t);
     }
     return true;

@@ -250,7 +250,25 @@ TEST_CASE("C ABI: sequences, slices, sample clouds, remeshing and transfer") {
                                           2) == SMAP_OK);
     // 162 vertices fit to about 1e-5, so strains of 1e-4 and densities of 1e-9 remain.
     CHECK(energy[0] < 1e-6);
-    CHECK(energy[1] > 1e-2);  // eta = (3 / 2)(3 lambda + 2 mu)(1.1^2 - 1)^2 = 0.0096 per unit volume
+    // A uniform stretch by 1.1 has the constant density eta = (3 / 2)(3 lambda + 2 mu)(1.1^2 - 1)^2
+    // (0.0096); the energy is eta times the volume the grid measures (12 cells a side), a few
+    // percent above the ball's polyhedral volume, computed here from the boundary.
+    size_t triangle_count = 0;
+    REQUIRE(smap_mesh_triangle_count(ball.mesh, &triangle_count) == SMAP_OK);
+    std::vector<int32_t> corners(3 * triangle_count);
+    REQUIRE(smap_mesh_copy_triangles(ball.mesh, corners.data(), corners.size()) == SMAP_OK);
+    double volume = 0.0;
+    for (size_t t = 0; t < triangle_count; ++t) {
+        const double* a = &ball.positions[3 * size_t(corners[3 * t])];
+        const double* b = &ball.positions[3 * size_t(corners[3 * t + 1])];
+        const double* c = &ball.positions[3 * size_t(corners[3 * t + 2])];
+        volume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                   a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0;
+    }
+    const double eta = 1.5 * (3.0 * mo.lambda + 2.0 * mo.mu) * std::pow(1.1 * 1.1 - 1.0, 2);
+    CAPTURE(energy[1]);
+    CAPTURE(eta * volume);
+    CHECK(std::abs(energy[1] / (eta * volume) - 1.0) < 0.06);  // measured 4.3% (the grid's volume)
     // A uniform scaling does not change the normalized harmonic energy.
     CHECK(harmonic[1] == doctest::Approx(harmonic[0]).epsilon(1e-4).scale(0));
 

@@ -213,7 +213,8 @@ TEST_CASE("C ABI: a surface map from the boundary gives the volmap its boundary 
             SMAP_OK);
     double error = 0.0;
     for (size_t i = 0; i < images.size(); ++i) error = std::max(error, std::abs(mapped[i] - images[i]));
-    CHECK(error < 0.05);  // the fit at the vertices of a 162-vertex boundary
+    // The fit at the vertices of a 162-vertex boundary, with the far sources: 1.2e-5 measured.
+    CHECK(error < 5e-5);
     smap_map* other = nullptr;  // a map from another mesh
     REQUIRE(smap_map_create_genus0(small.mesh, big, nullptr, nullptr, nullptr, &other) == SMAP_OK);
     CHECK(smap_volmap_solve_surface_map(map, other) == SMAP_ERROR_SIZE_MISMATCH);

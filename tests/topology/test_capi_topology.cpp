@@ -3,6 +3,7 @@
 #include <doctest.h>
 
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -60,21 +61,50 @@ TEST_CASE("topology_c_abi_system_of_loops_cuts_a_genus_2_surface_into_an_octagon
         int32_t role = -1;
         REQUIRE(smap_loops_length(loops.loops, i, &length) == SMAP_OK);
         REQUIRE(smap_loops_role(loops.loops, i, &role) == SMAP_OK);
-        CHECK(length > 0.0);
         CHECK(role == SMAP_LOOP_SYSTEM);
+        // The reported length is the loop's own: the sum of its edges in the loop set's mesh.
+        MeshHandle on;
+        REQUIRE(smap_loops_mesh(loops.loops, &on.mesh) == SMAP_OK);
+        size_t n = 0;
+        REQUIRE(smap_mesh_vertex_count(on.mesh, &n) == SMAP_OK);
+        std::vector<double> xyz(3 * n);
+        REQUIRE(smap_mesh_copy_positions(on.mesh, xyz.data(), xyz.size()) == SMAP_OK);
+        double walked = 0.0;
+        for (size_t k = 1; k < loop.size(); ++k) {
+            const double* a = &xyz[3 * size_t(loop[k - 1])];
+            const double* b = &xyz[3 * size_t(loop[k])];
+            walked += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+        }
+        CHECK(walked > 0.0);
+        CHECK(std::abs(length / walked - 1.0) < 1e-12);
     }
-    // The intersection form is unimodular: each loop meets some other loop once.
-    for (size_t i = 0; i < count; ++i) {
-        int nonzero = 0;
+    // The intersection form is unimodular: antisymmetric with determinant 1 (the square of its
+    // Pfaffian), computed here by cofactor expansion of the 4 x 4 matrix.
+    std::vector<std::vector<long>> form(count, std::vector<long>(count, 0));
+    for (size_t i = 0; i < count; ++i)
         for (size_t j = 0; j < count; ++j) {
             int32_t ij = 0, ji = 0;
             REQUIRE(smap_loops_intersection(loops.loops, i, j, &ij) == SMAP_OK);
             REQUIRE(smap_loops_intersection(loops.loops, j, i, &ji) == SMAP_OK);
             CHECK(ij == -ji);
-            nonzero += ij != 0;
+            form[i][j] = ij;
         }
-        CHECK(nonzero >= 1);
-    }
+    std::function<long(const std::vector<std::vector<long>>&)> determinant = [&](const std::vector<std::vector<long>>& m) {
+        if (m.size() == 1) return m[0][0];
+        long sum = 0;
+        for (size_t col = 0; col < m.size(); ++col) {
+            std::vector<std::vector<long>> minor;
+            for (size_t r = 1; r < m.size(); ++r) {
+                std::vector<long> row;
+                for (size_t k = 0; k < m.size(); ++k)
+                    if (k != col) row.push_back(m[r][k]);
+                minor.push_back(row);
+            }
+            sum += (col % 2 ? -1 : 1) * m[0][col] * determinant(minor);
+        }
+        return sum;
+    };
+    CHECK(determinant(form) == 1);
     // The loops index the loop set's mesh, which starts with the input's vertices.
     MeshHandle surface;
     REQUIRE(smap_loops_mesh(loops.loops, &surface.mesh) == SMAP_OK);

@@ -174,16 +174,19 @@ TEST_CASE("topology_intersection_cocycles_sum_to_intersection_numbers") {
     const HomologyBasis basis = homology_basis(m);
     REQUIRE(basis.cycles.size() == 4);
     const IntersectionCocycles cocycles(c, basis.cycles);
-    int mismatches = 0, nonzero = 0;
+    int mismatches = 0;
+    std::vector<std::vector<int>> form;
     for (const auto& walk : basis.cycles) {
         const std::vector<int> numbers = cocycles.numbers(c, walk);
-        for (size_t j = 0; j < basis.cycles.size(); ++j) {
+        for (size_t j = 0; j < basis.cycles.size(); ++j)
             mismatches += numbers[j] != intersection_number(c, basis.cycles[j], walk);
-            nonzero += numbers[j] != 0;
-        }
+        form.push_back(numbers);
     }
     CHECK(mismatches == 0);
-    CHECK(nonzero >= 4);  // a basis of H1 meets itself: the form is unimodular
+    // A basis of H1: the intersection form is unimodular (antisymmetric, determinant 1).
+    for (size_t i = 0; i < form.size(); ++i)
+        for (size_t j = 0; j < form.size(); ++j) CHECK(form[i][j] == -form[j][i]);
+    CHECK(smap::test::integer_determinant(form) == 1);
 }
 
 TEST_CASE("topology_shortest_homologous_cycle_of_torus_longitude_is_the_inner_equator") {

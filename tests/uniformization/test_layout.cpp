@@ -80,6 +80,23 @@ TEST_CASE("uniformization_hyperbolic_layout_glues_sides_by_disk_isometries_and_s
         CHECK(d.relation_error < 1e-8);
         CHECK(metric_area(u.loops.mesh, Geometry::Hyperbolic, u.metric.halfedge_length) ==
               doctest::Approx(4 * kPi * (g - 1)).epsilon(1e-6));
+        // Gauss-Bonnet from the layout itself: each disk triangle's hyperbolic side lengths from
+        // its Poincare-disk corners, d(z, w) = 2 artanh |z - w| / |1 - conj(w) z|, and its area
+        // by L'Huilier's formula, summed over the fundamental domain.
+        double layout_area = 0.0;
+        for (const Face& f : d.cut.disk.faces) {
+            double side[3];
+            for (int k = 0; k < 3; ++k) {
+                const Complex z = d.position[size_t(f[size_t(k)])], w = d.position[size_t(f[size_t((k + 1) % 3)])];
+                side[k] = 2.0 * std::atanh(std::abs(z - w) / std::abs(1.0 - std::conj(w) * z));
+            }
+            const double s = 0.5 * (side[0] + side[1] + side[2]);
+            layout_area += 4.0 * std::atan(std::sqrt(std::max(0.0, std::tanh(s / 2) * std::tanh((s - side[0]) / 2) *
+                                                                       std::tanh((s - side[1]) / 2) *
+                                                                       std::tanh((s - side[2]) / 2))));
+        }
+        CAPTURE(layout_area);
+        CHECK(std::abs(layout_area / (4 * kPi * (g - 1)) - 1.0) < 1e-8);
         for (const Moebius& T : d.deck) {
             CHECK(T.disk_isometry_defect() < 1e-10);
             // Deck transformations are hyperbolic (no fixed point inside): |trace| > 2.

@@ -4,6 +4,7 @@
 
 #include <doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <string>
@@ -58,6 +59,15 @@ TEST_CASE("c_abi_uniformization_metric_of_a_genus_2_surface_has_area_4_pi") {
     CHECK(info.converged == 1);
     CHECK(info.residual <= 1e-10);
     CHECK(info.total_area == doctest::Approx(4 * kPi).epsilon(1e-6));
+    // Gauss-Bonnet from the returned lengths alone (L'Huilier), not from the solver's figure.
+    double area = 0.0;
+    for (size_t t = 0; t < f; ++t) {
+        const double a = lengths[3 * t], b = lengths[3 * t + 1], c = lengths[3 * t + 2], s = 0.5 * (a + b + c);
+        area += 4.0 * std::atan(std::sqrt(
+                          std::max(0.0, std::tanh(s / 2) * std::tanh((s - a) / 2) * std::tanh((s - b) / 2) * std::tanh((s - c) / 2))));
+    }
+    CAPTURE(area);
+    CHECK(std::abs(area / (4 * kPi) - 1.0) < 1e-8);
     // Small buffers and cancellation.
     CHECK(smap_uniformization_metric(m.mesh, nullptr, nullptr, nullptr, u.data(), n - 1, nullptr, 0, nullptr) ==
           SMAP_ERROR_BUFFER_TOO_SMALL);

@@ -159,6 +159,25 @@ if run 0 uniformize genus2.obj -o genus2_layout.obj --report genus2_layout.json;
         'abs(r["total_area"] / (4 * 3.141592653589793) - 1) < 1e-6' 'r["max_gluing_error"] < 1e-8' \
         'r["relation_error"] < 1e-8'
     checks=$((checks + 1))
+    # The same from the written layout alone: each face's hyperbolic side lengths from its
+    # Poincare-disk texture coordinates, its area by L'Huilier's formula.
+    "$PYTHON" - <<'PY' || fail "uniformize: the layout's hyperbolic area is not 4 pi"
+import cmath, math, sys
+vt, area = [], 0.0
+for line in open("genus2_layout.obj"):
+    t = line.split()
+    if t and t[0] == "vt":
+        vt.append(complex(float(t[1]), float(t[2])))
+    elif t and t[0] == "f":
+        z = [vt[int(c.split("/")[1]) - 1] for c in t[1:4]]
+        d = [2 * math.atanh(abs(z[k] - z[(k + 1) % 3]) / abs(1 - z[(k + 1) % 3].conjugate() * z[k])) for k in range(3)]
+        s = sum(d) / 2
+        area += 4 * math.atan(math.sqrt(max(0.0, math.tanh(s / 2) * math.tanh((s - d[0]) / 2) *
+                                            math.tanh((s - d[1]) / 2) * math.tanh((s - d[2]) / 2))))
+print("layout hyperbolic area / 4 pi - 1 = %.2e" % (area / (4 * math.pi) - 1))
+sys.exit(0 if abs(area / (4 * math.pi) - 1) < 1e-8 else 1)
+PY
+    checks=$((checks + 1))
     cmp -s <(grep "^v " genus2.obj) <(grep "^v " genus2_layout.obj | head -n "$(count_lines v genus2.obj)") ||
         fail "uniformize changed the input's vertices or their order"
 fi

@@ -84,6 +84,26 @@ Mesh tube_with_hole(const Mesh& tube, double z) {
     return remove_faces(tube, faces).mesh;
 }
 
+// The closed polygon through the ring of vertices nearest to height z (by angle around the
+// axis): a candidate of the tube's boundary class, so a shortest cycle is at most this long.
+double ring_length(const Mesh& m, double z) {
+    double nearest = INFINITY;
+    for (const Vec3& p : m.positions) nearest = std::min(nearest, std::abs(p.z() - z));
+    std::vector<Vec3> ring;
+    for (const Vec3& p : m.positions)
+        if (std::abs(std::abs(p.z() - z) - nearest) < 1e-12 && (p.z() - z) * (nearest > 0 ? 1 : 1) >= -nearest - 1e-12)
+            ring.push_back(p);
+    // Keep one side when two rings are equally near.
+    const double side = ring.front().z();
+    ring.erase(std::remove_if(ring.begin(), ring.end(), [&](const Vec3& p) { return std::abs(p.z() - side) > 1e-12; }),
+               ring.end());
+    std::sort(ring.begin(), ring.end(),
+              [](const Vec3& a, const Vec3& b) { return std::atan2(a.y(), a.x()) < std::atan2(b.y(), b.x()); });
+    double length = 0.0;
+    for (size_t i = 0; i < ring.size(); ++i) length += (ring[(i + 1) % ring.size()] - ring[i]).norm();
+    return length;
+}
+
 }  // namespace
 
 TEST_SUITE("topology") {
@@ -98,7 +118,11 @@ TEST_CASE("topology_shortest_cycle_homotopic_to_tube_end_runs_through_the_narrow
     CAPTURE(w.length);
     CAPTURE(w.slice_points);
     CAPTURE(w.settled_vertices);
-    CHECK(std::abs(w.length / circumference - 1.0) < 0.05);
+    // The mesh ring at the waist is a candidate (1.0048 times the smooth waist's circumference):
+    // the shortest cycle is at most that long, and within 0.1% of it.
+    const double waist_ring = ring_length(tube, kWaistZ);
+    CHECK(w.length <= waist_ring * (1.0 + 1e-12));
+    CHECK(w.length > waist_ring * (1.0 - 1e-3));
     CHECK(std::abs(mean_z(tube, w.cycle) - kWaistZ) < 0.15);
     // Divide and conquer: one search per slice point, but far fewer settled vertices than k
     // full searches (each level of the recursion covers the disk about once).
@@ -148,15 +172,21 @@ TEST_CASE("topology_shortest_cycle_homotopic_to_product_of_two_boundaries_separa
     const HomotopicCycle upper = shortest_cycle_homotopic_to_boundary_product(pants, bottom, hole);
     CHECK(is_closed_edge_path(c, upper.cycle));
     CAPTURE(upper.length);
-    CHECK(std::abs(upper.length / (2.0 * kPi) - 1.0) < 0.05);
+    // A horizontal ring of the cylinder above the hole is a candidate (0.99982 times 2 pi).
+    const double ring = ring_length(pants, 2.0);
+    CHECK(upper.length <= ring * (1.0 + 1e-12));
+    CHECK(upper.length > ring * (1.0 - 1e-3));
     CHECK(extreme_z(pants, upper.cycle, -1.0) > 1.2);
     const HomotopicCycle lower = shortest_cycle_homotopic_to_boundary_product(pants, top, hole);
     CAPTURE(lower.length);
-    CHECK(std::abs(lower.length / (2.0 * kPi) - 1.0) < 0.05);
+    CHECK(lower.length <= ring * (1.0 + 1e-12));
+    CHECK(lower.length > ring * (1.0 - 1e-3));
     CHECK(extreme_z(pants, lower.cycle, 1.0) < 0.8);
     // The cycle around the hole alone is about the hole's circumference, 2 pi 0.25.
     const HomotopicCycle around_hole = shortest_cycle_homotopic_to_boundary(pants, hole);
     CAPTURE(around_hole.length);
+    // Cycles keep off every boundary's vertices, so the hole's own polygon (1.25 times the
+    // circumference) is no candidate; the cycle found is 1.5 times it on this coarse mesh.
     CHECK(around_hole.length > 2.0 * kPi * 0.25);
     CHECK(around_hole.length < 2.0 * kPi * 0.25 * 2.0);
 }

@@ -17,8 +17,10 @@
 #include "mesh/geometry.h"
 #include "mesh/primitives.h"
 #include "surfacemap/genus0_map.h"
+#include "surfacemap/surface_map.h"
 #include "surfacemap/torus_map.h"
 
+#include <Eigen/LU>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -95,6 +97,48 @@ TEST_CASE("checkerboard_transfer_splits_target_vertices_along_source_seams_witho
     MESSAGE("UV area source " << source_area << " target " << target_area << ", longest target UV edge " << max_uv_edge(out));
     CHECK(std::abs(target_area - source_area) < 0.05 * source_area);
     CHECK(max_uv_edge(out) < 0.1);
+    // Independently of the map's tables: each target vertex's preimage by a brute-force point
+    // location over every source triangle on the spheres, and the source UV interpolated there,
+    // must be the UV the transfer gave the vertex (wherever all its corners share one UV).
+    REQUIRE(g.map.steps().size() == 1);
+    const auto link = std::dynamic_pointer_cast<const surfacemap::SphericalLink>(g.map.steps().front().link);
+    REQUIRE(link != nullptr);
+    REQUIRE(out.face_count() == target->face_count());
+    const Channel& source_uv = *source->uvs();
+    const Channel& out_uv = *out.uvs();
+    std::vector<std::vector<int>> corners_of(size_t(target->vertex_count()));
+    for (int f = 0; f < target->face_count(); ++f)
+        for (int k = 0; k < 3; ++k) corners_of[size_t(target->faces[size_t(f)][size_t(k)])].push_back(3 * f + k);
+    int compared = 0;
+    double worst = 0.0;
+    for (int w = 0; w < target->vertex_count(); ++w) {
+        const float* first = out_uv.at(size_t(corners_of[size_t(w)].front()));
+        bool one_uv = true;
+        for (int corner : corners_of[size_t(w)])
+            one_uv = one_uv && out_uv.at(size_t(corner))[0] == first[0] && out_uv.at(size_t(corner))[1] == first[1];
+        if (!one_uv) continue;
+        const Vec3& d = link->b_sphere()[size_t(w)];
+        double best = -INFINITY;
+        Vec2 expected = Vec2::Zero();
+        for (int f = 0; f < source->face_count(); ++f) {
+            Eigen::Matrix3d m;
+            for (int k = 0; k < 3; ++k) m.col(k) = link->a_sphere()[size_t(source->faces[size_t(f)][size_t(k)])];
+            const Vec3 weights = m.partialPivLu().solve(d);
+            if (!(weights.sum() > 0.0)) continue;
+            const Vec3 b = weights / weights.sum();
+            if (b.minCoeff() <= best) continue;
+            best = b.minCoeff();
+            expected = Vec2::Zero();
+            for (int k = 0; k < 3; ++k)
+                expected += b[k] * Vec2(source_uv.at(3 * size_t(f) + size_t(k))[0], source_uv.at(3 * size_t(f) + size_t(k))[1]);
+        }
+        worst = std::max(worst, (Vec2(first[0], first[1]) - expected).norm());
+        ++compared;
+    }
+    CAPTURE(compared);
+    CAPTURE(worst);
+    CHECK(compared > target->vertex_count() / 2);
+    CHECK(worst < 1e-5);  // float texture coordinates
     io::save_mesh(out, test::scratch_path("transfer_checker_to_ellipsoid.glb"));
     const Mesh back = io::load_mesh(test::scratch_path("transfer_checker_to_ellipsoid.glb"));
     CHECK(back.uvs() != nullptr);

@@ -173,6 +173,18 @@ TEST_CASE("c_abi_uniformize_lays_out_a_torus_with_gluing_translations") {
     REQUIRE(smap_layout_locate(l.layout, 5, w, at) == SMAP_OK);
     CHECK(at[0] == doctest::Approx(uv[30]));
     CHECK(at[1] == doctest::Approx(uv[31]));
+    // A flat layout is affine on each face: an interior point is the same combination of the
+    // face's corner positions, in every face.
+    const double inside[3] = {0.2, 0.3, 0.5};
+    double worst_inside = 0.0;
+    for (size_t f = 0; f < info.face_count; ++f) {
+        REQUIRE(smap_layout_locate(l.layout, int32_t(f), inside, at) == SMAP_OK);
+        double expected[2] = {0.0, 0.0};
+        for (int k = 0; k < 3; ++k)
+            for (int c = 0; c < 2; ++c) expected[c] += inside[k] * uv[6 * f + 2 * size_t(k) + size_t(c)];
+        worst_inside = std::max(worst_inside, std::hypot(at[0] - expected[0], at[1] - expected[1]));
+    }
+    CHECK(worst_inside < 1e-12);
     CHECK(smap_layout_locate(l.layout, int32_t(info.face_count), w, at) == SMAP_ERROR_INDEX_OUT_OF_RANGE);
 }
 

@@ -40,4 +40,13 @@ smap_status status_of(F&& body, std::string* message = nullptr) {
 // degrees at jitter 0.49.
 Mesh jittered_torus(double R, double r, int nu, int nv, double jitter, unsigned seed);
 
+// Whether the point (face, bary) of `mesh` is exactly vertex v: v is a corner of the face and
+// carries weight 1.
+inline bool exactly_at_vertex(const Mesh& mesh, int face, const Vec3& bary, int v) {
+    const Face& f = mesh.faces[size_t(face)];
+    for (int k = 0; k < 3; ++k)
+        if (f[size_t(k)] == v) return bary[k] == 1.0;
+    return false;
+}
+
 }  // namespace smap::test

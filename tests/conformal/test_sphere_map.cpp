@@ -26,6 +26,17 @@ double rms_after_rotation(const std::vector<Vec3>& a, const std::vector<Vec3>& b
     return std::sqrt(sum / double(a.size()));
 }
 
+// Distance from the origin of the sphere map's centre of mass, weighted by the mesh's vertex areas.
+double centroid_offset(const std::vector<double>& area, const std::vector<Vec3>& positions) {
+    Vec3 centre = Vec3::Zero();
+    double total = 0.0;
+    for (size_t i = 0; i < area.size(); ++i) {
+        centre += area[i] * positions[i];
+        total += area[i];
+    }
+    return (centre / total).norm();
+}
+
 }  // namespace
 
 TEST_SUITE("conformal") {
@@ -114,14 +125,8 @@ TEST_CASE("sphere_map_balances_the_area_weighted_centre_of_mass") {
     const std::vector<double> area = vertex_areas(m);
     for (SphereMethod method : {SphereMethod::HeatFlow, SphereMethod::Fast}) {
         const SphereMapResult r = map_sphere(m, method);
-        Vec3 centre = Vec3::Zero();
-        double total = 0.0;
-        for (size_t i = 0; i < area.size(); ++i) {
-            centre += area[i] * r.positions[i];
-            total += area[i];
-            CHECK(r.positions[i].norm() == doctest::Approx(1.0).epsilon(1e-12));
-        }
-        CHECK((centre / total).norm() < 1e-10);
+        for (const Vec3& p : r.positions) CHECK(p.norm() == doctest::Approx(1.0).epsilon(1e-12));
+        CHECK(centroid_offset(area, r.positions) < 1e-10);
     }
 }
 
@@ -132,13 +137,7 @@ TEST_CASE("direct_sphere_routes_set_converged_from_what_they_checked") {
     const std::vector<double> area = vertex_areas(m);
     for (SphereMethod method : {SphereMethod::Fast, SphereMethod::Punctured}) {
         const SphereMapResult r = map_sphere(m, method);
-        Vec3 centre = Vec3::Zero();
-        double total = 0.0;
-        for (size_t i = 0; i < area.size(); ++i) {
-            centre += area[i] * r.positions[i];
-            total += area[i];
-        }
-        const double offset = (centre / total).norm();
+        const double offset = centroid_offset(area, r.positions);
         CAPTURE(r.method);
         CAPTURE(offset);
         CHECK(r.converged == (offset <= 1e-9));  // (the punctured route may also stop at its

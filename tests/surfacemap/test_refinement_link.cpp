@@ -37,9 +37,7 @@ TEST_CASE("refinement_link_is_the_identity_of_the_surface_both_ways") {
     int vertices_moved = 0;
     for (int v = 0; v < input->vertex_count(); ++v) {
         const Location l = link.a_to_b(corners[size_t(v)]);
-        const Face& f = fine.faces[size_t(l.point.face)];
-        const int k = f[0] == v ? 0 : (f[1] == v ? 1 : (f[2] == v ? 2 : -1));
-        if (!l.inside || k < 0 || l.point.bary[k] != 1.0) ++vertices_moved;
+        if (!l.inside || !test::exactly_at_vertex(fine, l.point.face, l.point.bary, v)) ++vertices_moved;
     }
     CHECK(vertices_moved == 0);
 

@@ -105,9 +105,7 @@ TEST_CASE("sphere_locator_is_exact_on_a_sphere_map_that_squeezes_a_hemisphere_to
     int vertices_elsewhere = 0;
     for (int v = 0; v < sphere.vertex_count(); ++v) {
         const Location l = locator.locate(dirs[size_t(v)]);
-        const Face& f = sphere.faces[size_t(l.point.face)];
-        const int corner = f[0] == v ? 0 : (f[1] == v ? 1 : (f[2] == v ? 2 : -1));
-        if (!l.inside || corner < 0 || l.point.bary[corner] != 1.0) ++vertices_elsewhere;
+        if (!l.inside || !test::exactly_at_vertex(sphere, l.point.face, l.point.bary, v)) ++vertices_elsewhere;
     }
     CHECK(vertices_elsewhere == 0);
 

@@ -123,6 +123,19 @@ void check_dual_bases(const Mesh& m, const HandleTunnelLoops& loops, int genus) 
 
 double relative_error(double value, double expected) { return std::abs(value / expected - 1.0); }
 
+// Length of a torus of revolution's inner equator ring (its vertices at radius `inner` from the
+// axis, in angular order): a closed edge loop, and no loop around the hole is shorter.
+double inner_equator_length(const Mesh& torus, double inner) {
+    std::vector<Vec3> ring;
+    for (const Vec3& p : torus.positions)
+        if (p.head<2>().norm() < inner + 1e-9) ring.push_back(p);
+    std::sort(ring.begin(), ring.end(),
+              [](const Vec3& a, const Vec3& b) { return std::atan2(a.y(), a.x()) < std::atan2(b.y(), b.x()); });
+    double length = 0.0;
+    for (size_t i = 0; i < ring.size(); ++i) length += (ring[(i + 1) % ring.size()] - ring[i]).norm();
+    return length;
+}
+
 // Splits edges near one end: each split leaves a needle triangle (an edge 1/50 of its neighbours).
 Mesh with_needles(Mesh m, int count) {
     for (int k = 0; k < count; ++k) {
@@ -229,17 +242,8 @@ TEST_CASE("topology_handle_and_tunnel_loops_of_torus_are_meridian_and_inner_equa
     // The inner equator is a ring of the mesh (an inscribed polygon, shorter by under 0.1%);
     // a meridian crosses the staggered rings on a zigzag, at most 2 / sqrt(3) longer.
     CHECK(relative_error(loops.tunnel_lengths[0], 2.0 * kPi * (R - r)) < 0.01);
-    // The discrete optimum of the tunnel class: the inner equator's ring of vertices, a closed
-    // edge loop of the mesh (no loop around the hole is shorter).
-    std::vector<Vec3> ring;
-    for (const Vec3& p : torus.positions)
-        if (p.head<2>().norm() < R - r + 1e-9) ring.push_back(p);
-    std::sort(ring.begin(), ring.end(),
-              [](const Vec3& a, const Vec3& b) { return std::atan2(a.y(), a.x()) < std::atan2(b.y(), b.x()); });
-    double ring_length = 0.0;
-    for (size_t i = 0; i < ring.size(); ++i) ring_length += (ring[(i + 1) % ring.size()] - ring[i]).norm();
-    CAPTURE(ring_length);
-    CHECK(relative_error(loops.tunnel_lengths[0], ring_length) < 1e-3);
+    // The discrete optimum of the tunnel class: the inner equator's ring of vertices.
+    CHECK(relative_error(loops.tunnel_lengths[0], inner_equator_length(torus, R - r)) < 1e-3);
     CHECK(loops.handle_lengths[0] > 2.0 * kPi * r * 0.99);
     CHECK(loops.handle_lengths[0] < 2.0 * kPi * r * 2.0 / std::sqrt(3.0));
     for (int v : loops.tunnels[0]) CHECK(torus.positions[size_t(v)].head<2>().norm() < R - r + 0.05);
@@ -296,17 +300,8 @@ TEST_CASE("topology_handle_and_tunnel_loops_of_long_thin_handle") {
     const HandleTunnelLoops loops = handle_tunnel_loops(torus);
     check_dual_bases(torus, loops, 1);
     CHECK(relative_error(loops.tunnel_lengths[0], 2.0 * kPi * (R - r)) < 0.01);
-    // The discrete optimum of the tunnel class: the inner equator's ring of vertices, a closed
-    // edge loop of the mesh (no loop around the hole is shorter).
-    std::vector<Vec3> ring;
-    for (const Vec3& p : torus.positions)
-        if (p.head<2>().norm() < R - r + 1e-9) ring.push_back(p);
-    std::sort(ring.begin(), ring.end(),
-              [](const Vec3& a, const Vec3& b) { return std::atan2(a.y(), a.x()) < std::atan2(b.y(), b.x()); });
-    double ring_length = 0.0;
-    for (size_t i = 0; i < ring.size(); ++i) ring_length += (ring[(i + 1) % ring.size()] - ring[i]).norm();
-    CAPTURE(ring_length);
-    CHECK(relative_error(loops.tunnel_lengths[0], ring_length) < 1e-3);
+    // The discrete optimum of the tunnel class: the inner equator's ring of vertices.
+    CHECK(relative_error(loops.tunnel_lengths[0], inner_equator_length(torus, R - r)) < 1e-3);
     CHECK(loops.handle_lengths[0] < 2.0 * kPi * r * 1.16);
 }
 

@@ -89,14 +89,16 @@ Mesh tube_with_hole(const Mesh& tube, double z) {
 double ring_length(const Mesh& m, double z) {
     double nearest = INFINITY;
     for (const Vec3& p : m.positions) nearest = std::min(nearest, std::abs(p.z() - z));
+    // One ring: the vertices at the height of the first nearest one (two rings may be as near).
+    double height = z;
+    for (const Vec3& p : m.positions)
+        if (std::abs(std::abs(p.z() - z) - nearest) < 1e-12) {
+            height = p.z();
+            break;
+        }
     std::vector<Vec3> ring;
     for (const Vec3& p : m.positions)
-        if (std::abs(std::abs(p.z() - z) - nearest) < 1e-12 && (p.z() - z) * (nearest > 0 ? 1 : 1) >= -nearest - 1e-12)
-            ring.push_back(p);
-    // Keep one side when two rings are equally near.
-    const double side = ring.front().z();
-    ring.erase(std::remove_if(ring.begin(), ring.end(), [&](const Vec3& p) { return std::abs(p.z() - side) > 1e-12; }),
-               ring.end());
+        if (std::abs(p.z() - height) < 1e-12) ring.push_back(p);
     std::sort(ring.begin(), ring.end(),
               [](const Vec3& a, const Vec3& b) { return std::atan2(a.y(), a.x()) < std::atan2(b.y(), b.x()); });
     double length = 0.0;

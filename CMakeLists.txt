@@ -30,6 +30,14 @@ option(SMAP_BUILD_MUTANTS "Build the deliberately broken test programs of script
 # Workers, which browsers grant only to cross-origin isolated pages, so the default stays without.
 option(SMAP_WASM_THREADS "WebAssembly: build with threads (smap_core_mt.mjs)" OFF)
 set(SMAP_WASM_MAX_THREADS 4 CACHE STRING "WebAssembly with threads: most threads one parallel loop uses")
+# Unity batches: most of a source's compile time is Eigen's headers and the templates it
+# instantiates, which eight sources compiled as one pay once. A full build takes about 40% less
+# CPU; an edit recompiles its batch. OFF compiles one source at a time.
+option(SMAP_UNITY_BUILD "Compile the library and the tests in batches of eight sources" ON)
+if(SMAP_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 # --- dependencies: Debian packages, found on the system, never downloaded -----------------
 find_package(Eigen3 3.3 QUIET NO_MODULE)
@@ -134,32 +142,38 @@ endif()
 
 if(SMAP_BUILD_TESTS)
   enable_testing()
+  # doctest's runner and the shared test helpers, compiled once for every test program.
+  add_library(smap_test_main OBJECT ${CMAKE_SOURCE_DIR}/tests/main.cpp ${CMAKE_SOURCE_DIR}/tests/test_support.cpp)
+  target_link_libraries(smap_test_main PUBLIC smap_static)
+  target_include_directories(smap_test_main SYSTEM PUBLIC ${SMAP_DOCTEST_DIR})
+  target_include_directories(smap_test_main PUBLIC ${CMAKE_SOURCE_DIR}/tests)
+  target_compile_definitions(smap_test_main PUBLIC SMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_options(smap_test_main PRIVATE ${SMAP_WARNINGS})
   file(GLOB_RECURSE SMAP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+  list(REMOVE_ITEM SMAP_TEST_SOURCES ${CMAKE_SOURCE_DIR}/tests/main.cpp ${CMAKE_SOURCE_DIR}/tests/test_support.cpp)
   add_executable(smap_tests ${SMAP_TEST_SOURCES})
-  target_link_libraries(smap_tests PRIVATE smap_static)
-  target_include_directories(smap_tests SYSTEM PRIVATE ${SMAP_DOCTEST_DIR})
-  target_include_directories(smap_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-  target_compile_definitions(smap_tests PRIVATE SMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_link_libraries(smap_tests PRIVATE smap_test_main)
   target_compile_options(smap_tests PRIVATE ${SMAP_WARNINGS})
+  # Two ctest shards of about equal time, so that `ctest --parallel 2` keeps both cores busy: the
+  # surface-map suites, and every other suite (a new suite lands there, so none is left out).
+  set(SMAP_TEST_MAP_SUITES "surfacemap,uniformization,apps")
   if(EMSCRIPTEN)
     target_link_options(smap_tests PRIVATE ${SMAP_NODE_PROGRAM_LINK_OPTIONS})
-    add_test(NAME smap_tests_wasm COMMAND node --no-experimental-fetch $<TARGET_FILE:smap_tests>)
+    add_test(NAME smap_tests_wasm_maps COMMAND node --no-experimental-fetch $<TARGET_FILE:smap_tests> -ts=${SMAP_TEST_MAP_SUITES})
+    add_test(NAME smap_tests_wasm_others COMMAND node --no-experimental-fetch $<TARGET_FILE:smap_tests> -tse=${SMAP_TEST_MAP_SUITES})
     if(SMAP_WASM_THREADS)
       # Threads change src/volume's parallel loop and nothing else: its tests alone check the
       # variant (scripts/test.sh wasm-mt) without compiling the whole suite a second time.
       file(GLOB SMAP_VOLUME_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/volume/*.cpp)
-      add_executable(smap_volume_tests ${CMAKE_SOURCE_DIR}/tests/main.cpp ${CMAKE_SOURCE_DIR}/tests/test_support.cpp
-                     ${SMAP_VOLUME_TEST_SOURCES})
-      target_link_libraries(smap_volume_tests PRIVATE smap_static)
-      target_include_directories(smap_volume_tests SYSTEM PRIVATE ${SMAP_DOCTEST_DIR})
-      target_include_directories(smap_volume_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-      target_compile_definitions(smap_volume_tests PRIVATE SMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+      add_executable(smap_volume_tests ${SMAP_VOLUME_TEST_SOURCES})
+      target_link_libraries(smap_volume_tests PRIVATE smap_test_main)
       target_compile_options(smap_volume_tests PRIVATE ${SMAP_WARNINGS})
       target_link_options(smap_volume_tests PRIVATE ${SMAP_NODE_PROGRAM_LINK_OPTIONS})
       add_test(NAME smap_volume_tests_wasm_mt COMMAND node --no-experimental-fetch $<TARGET_FILE:smap_volume_tests>)
     endif()
   else()
-    add_test(NAME smap_tests COMMAND smap_tests)
+    add_test(NAME smap_tests_maps COMMAND smap_tests -ts=${SMAP_TEST_MAP_SUITES})
+    add_test(NAME smap_tests_others COMMAND smap_tests -tse=${SMAP_TEST_MAP_SUITES})
     if(TARGET smap_cli)
       add_test(NAME smap_cli_tests COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli.sh $<TARGET_FILE:smap_cli>)
       add_test(NAME smap_cli_map_tests COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli_maps.sh $<TARGET_FILE:smap_cli>)
@@ -181,20 +195,20 @@ if(SMAP_BUILD_MUTANTS AND SMAP_BUILD_TESTS AND NOT EMSCRIPTEN)
       "1|src/conformal/annulus_map.cpp|tests/conformal/test_annulus_map.cpp"
       "2|src/surfacemap/torus_map.cpp|tests/surfacemap/test_torus_map.cpp"
       "3|src/uniformization/ricci_flow.cpp|tests/uniformization/test_ricci_flow.cpp"
-      "4|src/surfacemap/sphere_locator.cpp|tests/surfacemap/test_surface_map.cpp")
+      "4|src/surfacemap/sphere_locator.cpp|tests/surfacemap/test_surface_map.cpp"
+      "5|src/volume/mfs_domain.cpp|tests/volume/test_mfs_maps.cpp")
   foreach(mutant ${SMAP_MUTANTS})
     string(REPLACE "|" ";" fields "${mutant}")
     list(GET fields 0 number)
     list(GET fields 1 library_source)
     list(GET fields 2 test_source)
     set(target smap_mutant_${number})
-    add_executable(${target} ${CMAKE_SOURCE_DIR}/${library_source} ${CMAKE_SOURCE_DIR}/${test_source}
-                   ${CMAKE_SOURCE_DIR}/tests/main.cpp ${CMAKE_SOURCE_DIR}/tests/test_support.cpp)
-    target_link_libraries(${target} PRIVATE smap_static)
-    target_include_directories(${target} SYSTEM PRIVATE ${SMAP_DOCTEST_DIR})
-    target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-    target_compile_definitions(${target} PRIVATE SMAP_MUTANT=${number} SMAP_BUILDING_LIBRARY
-                               SMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    add_executable(${target} ${CMAKE_SOURCE_DIR}/${library_source} ${CMAKE_SOURCE_DIR}/${test_source})
+    # The library's own copy of that source must be an archive member of its own, or the linker
+    # pulls it in with the rest of a unity batch, next to the mutant's definitions.
+    set_source_files_properties(${CMAKE_SOURCE_DIR}/${library_source} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+    target_link_libraries(${target} PRIVATE smap_test_main)
+    target_compile_definitions(${target} PRIVATE SMAP_MUTANT=${number} SMAP_BUILDING_LIBRARY)
     target_compile_options(${target} PRIVATE ${SMAP_WARNINGS})
     set_target_properties(${target} PROPERTIES EXCLUDE_FROM_ALL TRUE)
   endforeach()

@@ -29,7 +29,6 @@ namespace smap::cli {
 
 namespace {
 
-constexpr int kMaxInt = 2147483647;
 
 Json distortion_json(const conformal::DistortionSummary& d) {
     Json j;

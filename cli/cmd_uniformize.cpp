@@ -25,7 +25,6 @@ namespace smap::cli {
 
 namespace {
 
-constexpr int kMaxInt = 2147483647;
 constexpr double kSmallestPositive = 1e-300;
 
 using namespace smap::uniformization;

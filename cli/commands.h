@@ -30,6 +30,8 @@ std::string take_option(Args& args, const std::string& name, const std::string& 
 bool take_flag(Args& args, const std::string& name);
 // Throws a usage error if any argument starting with "--" is left.
 void reject_unknown_options(const Args& args);
+inline constexpr int kMaxInt = 2147483647;  // the widest range an int option can allow
+
 // Option values: an integer, or a finite number, in [lo, hi]; anything else is a usage error
 // naming the option and the range.
 int parse_int_option(const std::string& text, const char* name, int lo, int hi);

@@ -9,9 +9,10 @@
 #   2  torus map: the lattice map scaled by 1% along one period
 #   3  uniformization: cosh for sinh in the hyperbolic half-angle formula
 #   4  sphere point location: two barycentric coordinates transposed
+#   5  MFS collocation: the boundary value's third corner term dropped
 set -uo pipefail
 build="${1:?usage: scripts/mutants.sh BUILD_DIR}"
-mutants=(1 2 3 4)
+mutants=(1 2 3 4 5)
 targets=()
 for k in "${mutants[@]}"; do targets+=("smap_mutant_$k"); done
 cmake --build "$build" --parallel "${SMAP_JOBS:-2}" --target "${targets[@]}" >/dev/null || {

@@ -8,7 +8,7 @@
 #   corpus       every mesh of ../shared/meshes through build-release's `smap` (tests/corpus/run.sh:
 #                info, the genus-0 maps, uniformize, loops, map, transfer, volmap): one table, and a
 #                failure on any row that is not certified; skipped where ../shared is absent
-#   mutants      scripts/mutants.sh: four plausible bugs compiled into copies of the test programs
+#   mutants      scripts/mutants.sh: five plausible bugs compiled into copies of the test programs
 #                (build-release, SMAP_BUILD_MUTANTS); the stage fails if the suite misses one
 #   asan         RelWithDebInfo build with AddressSanitizer + UndefinedBehaviorSanitizer, and ctest
 #   wasm         Emscripten build: smap_core.mjs/.wasm + smap.mjs, and the doctest suite as wasm
@@ -39,7 +39,8 @@ asan="$SMAP_ROOT/build-asan"
 wasm="$SMAP_ROOT/build-wasm"
 wasm_mt="$SMAP_ROOT/build-wasm-mt"
 python="$(command -v /usr/bin/python3 || command -v python3)"
-ctest_args=(--output-on-failure --timeout 1200)
+# The suite is registered as two ctest shards (CMakeLists.txt), so both cores run tests.
+ctest_args=(--output-on-failure --timeout 1200 --parallel "$SMAP_JOBS")
 
 # --- stages --------------------------------------------------------------------------------------
 
@@ -84,7 +85,9 @@ stage_asan() {
   local scratch
   scratch="$(mktemp -d /tmp/smap-test-scratch.XXXXXX)"
   SMAP_TEST_SCRATCH="$scratch" \
-  ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1" \
+  # No detect_stack_use_after_return: its fake stacks doubled the suite's time under ASan (a
+  # surface-map test: 14 s -> 27 s), and -Wreturn-local-addr catches the common case.
+  ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1" \
   UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
     ctest --test-dir "$asan" "${ctest_args[@]}"
   rm -rf "$scratch"

@@ -1,4 +1,5 @@
 #include "test_support.h"
+#include "core/numbers.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -25,7 +26,6 @@ std::string scratch_dir() {
 }
 
 Mesh jittered_torus(double R, double r, int nu, int nv, double jitter, unsigned seed) {
-    constexpr double kPi = 3.14159265358979323846;
     std::mt19937 random(seed);
     std::uniform_real_distribution<double> offset(-jitter, jitter);
     Mesh mesh;

@@ -2,8 +2,11 @@
 #pragma once
 
 #include "core/error.h"
+#include "mesh/connectivity.h"
 #include "mesh/mesh.h"
+#include "mesh/topology_summary.h"
 
+#include <memory>
 #include <string>
 
 #ifndef SMAP_SOURCE_DIR
@@ -22,6 +25,21 @@ std::string corpus_path(const std::string& name);
 // A scratch directory for files a test writes (created on first use; shared by all tests).
 std::string scratch_dir();
 inline std::string scratch_path(const std::string& name) { return scratch_dir() + "/" + name; }
+
+// Euler characteristic, genus, components and boundaries, from the library's summary.
+inline TopologySummary topology_of(const Mesh& mesh) { return summarize_topology(mesh, Connectivity(mesh)); }
+
+// Volume enclosed by a closed mesh (divergence theorem), positive when the faces are oriented
+// outward: measured here, not by the library.
+inline double signed_volume(const Mesh& mesh) {
+    double v = 0.0;
+    for (const Face& t : mesh.faces)
+        v += mesh.positions[size_t(t[0])].dot(mesh.positions[size_t(t[1])].cross(mesh.positions[size_t(t[2])])) / 6.0;
+    return v;
+}
+
+// A mesh as the shared, immutable handle the surface maps hold.
+inline std::shared_ptr<const Mesh> shared_mesh(Mesh m) { return std::make_shared<const Mesh>(std::move(m)); }
 
 // Runs `body` and returns the status of the smap::Error it threw (SMAP_OK if none), and its message.
 template <class F>

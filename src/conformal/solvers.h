@@ -7,6 +7,7 @@
 
 #include "conformal/cholesky.h"
 #include "core/error.h"
+#include "core/numbers.h"
 #include "mesh/geometry.h"
 
 #include <Eigen/Dense>
@@ -16,7 +17,6 @@
 
 namespace smap::conformal {
 
-inline constexpr double kPi = 3.14159265358979323846;
 // A direct sparse solve counts as converged when its relative residual is below this: the
 // Cholesky factorization reaches about condition number times 1e-16, and the Laplacians of real
 // meshes stay below 1e7.

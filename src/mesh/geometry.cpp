@@ -1,6 +1,7 @@
 #include "mesh/geometry.h"
 
 #include "core/error.h"
+#include "core/numbers.h"
 
 #include <cmath>
 
@@ -8,7 +9,6 @@ namespace smap {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct Corners {
     const Vec3& a;

@@ -1,6 +1,7 @@
 #include "mesh/implicit_surface.h"
 
 #include "core/error.h"
+#include "core/numbers.h"
 #include "mesh/connectivity.h"
 
 #include <Eigen/Geometry>
@@ -205,7 +206,6 @@ Mesh polygonize(const ScalarField& field, const Vec3& lo, const Vec3& hi, double
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Outgoing neighbours of every vertex of a closed mesh, in compressed rows.
 struct Neighbours {

@@ -1,6 +1,7 @@
 #include "mesh/intrinsic_triangulation.h"
 
 #include "core/error.h"
+#include "core/numbers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,6 @@ namespace smap {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Angle opposite side c in a triangle with sides a, b, c (clamped law of cosines).
 double angle_opposite(double a, double b, double c) {

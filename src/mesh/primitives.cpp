@@ -1,6 +1,7 @@
 #include "mesh/primitives.h"
 
 #include "core/error.h"
+#include "core/numbers.h"
 #include "mesh/connectivity.h"
 #include "mesh/implicit_surface.h"
 #include "mesh/topology_summary.h"
@@ -19,7 +20,6 @@ namespace smap {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kSqrt3 = 1.73205080756887729353;
 // Beyond this a primitive would need gigabytes; asking for it is almost surely a mistake.
 constexpr double kMaxVertices = double(1 << 25);

@@ -1,6 +1,7 @@
 #include "surfacemap/torus_map.h"
 
 #include "core/error.h"
+#include "core/numbers.h"
 #include "mesh/geometry.h"
 
 #include <Eigen/Dense>
@@ -17,7 +18,6 @@ namespace {
 
 using Vector2 = Eigen::Vector2d;
 using Plane = std::complex<double>;
-constexpr double kPi = 3.14159265358979323846;
 
 double cross(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
 

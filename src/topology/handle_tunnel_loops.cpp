@@ -2,6 +2,7 @@
 // homologous cycles.
 #include "topology/handle_tunnel_loops.h"
 
+#include "core/numbers.h"
 #include "mesh/connectivity.h"
 #include "mesh/geometry.h"
 #include "mesh/topology_summary.h"
@@ -23,7 +24,6 @@ namespace smap::topology {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kTighteningRounds = 6;
 
 // Removes the tree tail a greedy loop shares with itself: [x, a, .., c, .., c, .., a, x] -> the
@@ -345,8 +345,11 @@ private:
             std::vector<int> starts;
             for (size_t k = 0; k + 1 < meeting.loop.size(); ++k)
                 if (band.empty() || band[size_t(meeting.loop[k])]) starts.push_back(meeting.loop[k]);
+            CycleSearch local;
+            local.state_budget = state_budget_;
+            local.allowed = std::move(band);
             const HomologousCycle cycle =
-                shortest_homologous_cycle(c_, lengths_, frame_.cocycles, frame_.numbers(x), starts, state_budget_, band);
+                shortest_homologous_cycle(c_, lengths_, frame_.cocycles, frame_.numbers(x), starts, local);
             // The loop so far is one of the walks searched, so a result is never longer (up to rounding).
             const bool better = !cycle.cycle.empty() && (r.loop.loop.empty() || (cycle.simple && cycle.length < r.loop.length * (1.0 - 1e-12)));
             if (!cycle.cycle.empty() && (cycle.simple || r.loop.loop.empty())) r.searched = cycle.shortest;
@@ -354,6 +357,22 @@ private:
             r.loop.loop = cycle.cycle;
             r.loop.length = cycle.length;
             r.simple = cycle.simple;
+        }
+        // The band holds the best walk near the loop, not necessarily the best of the class:
+        // one search over the whole mesh, pruned at the loop's length, from every vertex of the
+        // meeting loop (which every walk of the class passes through) makes it the global one.
+        if (!r.loop.loop.empty() && r.simple) {
+            std::vector<int> starts(meeting.loop.begin(), meeting.loop.end() - 1);
+            CycleSearch global;
+            global.state_budget = state_budget_;
+            global.upper_bound = r.loop.length;
+            const HomologousCycle cycle =
+                shortest_homologous_cycle(c_, lengths_, frame_.cocycles, frame_.numbers(x), starts, global);
+            if (cycle.simple && !cycle.cycle.empty() && cycle.length < r.loop.length) {
+                r.loop.loop = cycle.cycle;
+                r.loop.length = cycle.length;
+            }
+            r.searched = cycle.shortest;
         }
         if (!r.loop.loop.empty()) known_.push_back(r.loop);
         return r;

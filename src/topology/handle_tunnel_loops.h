@@ -25,11 +25,12 @@
 //  4. Each class is realised by a short simple loop, shortened within its integer homology
 //     class (homologous_cycles.h, a Dijkstra on the homology cover): a class that a sampled
 //     loop has starts from the shortest such loop and is replaced by the shortest closed walk
-//     of the class within `band_hops` edges of it, repeatedly around each improvement; a class
-//     built algebraically (no sampled loop has it) gets the shortest closed walk of the class
-//     over the whole mesh. What is guaranteed: the loop is in its class exactly and no shorter
-//     closed edge walk of that class exists in the searched region (the band, or the whole
-//     mesh), Euclidean edge lengths; walks that touch themselves at a vertex are passed over, so
+//     of the class within `band_hops` edges of it, repeatedly around each improvement, and
+//     then by the shortest one over the whole mesh (a search pruned at the band's length, so
+//     it explores little); a class built algebraically (no sampled loop has it) gets the
+//     shortest closed walk of the class over the whole mesh at once. What is guaranteed: the
+//     loop is in its class exactly and no shorter simple closed edge walk of that class exists
+//     (Euclidean edge lengths); walks that touch themselves at a vertex are passed over, so
 //     loops are simple. This is "shortest homologous", not "shortest homotopic": on genus 1 the
 //     two agree; on higher genus a loop homologous to another can be shorter than any loop
 //     homotopic to it. `shortest` reports whether every search ran to the end within its state

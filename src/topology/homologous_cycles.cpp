@@ -1,4 +1,5 @@
-// smap topology: shortest walks in a homology class by Dijkstra on the lazily built homology cover.
+// smap topology: shortest walks in a homology class by Dijkstra on the lazily built homology cover,
+// meeting in the middle.
 #include "topology/homologous_cycles.h"
 
 #include "core/error.h"
@@ -37,6 +38,10 @@ public:
         return id;
     }
     const std::vector<int>& sums(int id) const { return sums_[size_t(id)]; }
+    int find(const std::vector<int>& sums) const {  // -1 when no state has these sums yet
+        auto it = ids_.find(sums);
+        return it == ids_.end() ? -1 : it->second;
+    }
 
 private:
     std::unordered_map<std::vector<int>, int, VectorHash> ids_;
@@ -93,64 +98,102 @@ std::vector<int> IntersectionCocycles::numbers(const Connectivity& c, const std:
 
 HomologousCycle shortest_homologous_cycle(const Connectivity& c, const std::vector<double>& lengths,
                                           const IntersectionCocycles& cocycles, const std::vector<int>& target,
-                                          const std::vector<int>& starts, long state_budget,
-                                          const std::vector<char>& allowed) {
-    if (int(target.size()) != cocycles.dimension)
+                                          const std::vector<int>& starts, const CycleSearch& search) {
+    const int dimension = cocycles.dimension;
+    if (int(target.size()) != dimension)
         fail(SMAP_ERROR_SIZE_MISMATCH, "shortest_homologous_cycle: the target has " + std::to_string(target.size()) +
-                                           " numbers for a basis of " + std::to_string(cocycles.dimension));
+                                           " numbers for a basis of " + std::to_string(dimension));
+    const std::vector<char>& allowed = search.allowed;
     if (!allowed.empty() && int(allowed.size()) != c.vertex_count())
         fail(SMAP_ERROR_SIZE_MISMATCH, "shortest_homologous_cycle: `allowed` needs one entry per vertex");
+    if (std::all_of(target.begin(), target.end(), [](int k) { return k == 0; }))
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "shortest_homologous_cycle: the target class is trivial");
     auto permitted = [&](int v) { return allowed.empty() || allowed[size_t(v)] != 0; };
     FibreTable fibres;
-    const int zero = fibres.id(std::vector<int>(size_t(cocycles.dimension), 0));
-    const int goal = fibres.id(target);
+    const int zero = fibres.id(std::vector<int>(size_t(dimension), 0));
     HomologousCycle best, best_simple;
-    best.length = best_simple.length = kUnreachable;
+    best.length = best_simple.length = std::min(kUnreachable, search.upper_bound);
     bool complete = true;
-    std::vector<int> sums;
     long explored = 0;
+    // The cocycle sums after crossing halfedge h, and the same shifted by `shift` times the target.
+    std::vector<int> after, paired;
+    auto step = [&](const std::vector<int>& sums, int h) {
+        after = sums;
+        const int e = c.edge_of(h), row = cocycles.edge_row[size_t(e)];
+        if (row < 0) return;
+        const int sign = c.edge_halfedge(e) == h ? 1 : -1;
+        for (int j = 0; j < dimension; ++j) after[size_t(j)] += sign * cocycles.rows[size_t(row)][size_t(j)];
+    };
+    auto shifted = [&](int shift) {
+        paired = after;
+        for (int j = 0; j < dimension; ++j) paired[size_t(j)] += shift * target[size_t(j)];
+        return fibres.find(paired);
+    };
+    auto key_of = [](int fibre, int vertex) { return (uint64_t(uint32_t(fibre)) << 32) | uint32_t(vertex); };
+
     for (int start : starts) {
         if (!permitted(start)) continue;
+        // Half-walks from the start, by Dijkstra on the cover, out to half the best length.
         std::vector<State> states{{start, zero, -1, 0.0}};
-        std::unordered_map<uint64_t, int> index{{(uint64_t(uint32_t(zero)) << 32) | uint32_t(start), 0}};
+        std::vector<char> settled{0};
+        std::unordered_map<uint64_t, int> index{{key_of(zero, start), 0}};
         using Entry = std::pair<double, int>;
         std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
         queue.push({0.0, 0});
-        int reached = -1;
+        // A closed walk of the class: the half-walk to `first`, the edge to `second`'s vertex,
+        // and `second`'s half-walk backwards.
+        auto consider = [&](int first, int second, double length) {
+            if (length >= best.length && length >= best_simple.length) return;
+            HomologousCycle found;
+            for (int t = first; t >= 0; t = states[size_t(t)].parent) found.cycle.push_back(states[size_t(t)].vertex);
+            std::reverse(found.cycle.begin(), found.cycle.end());
+            for (int t = second; t >= 0; t = states[size_t(t)].parent) found.cycle.push_back(states[size_t(t)].vertex);
+            found.length = length;
+            found.simple = !visits_a_vertex_twice(found.cycle, c.vertex_count());
+            if (found.length < best.length) best = found;
+            if (found.simple && found.length < best_simple.length) best_simple = found;
+        };
         while (!queue.empty()) {
             // No structured binding: clang 14 (Emscripten, the fuzzers) cannot capture one in a lambda.
             const double d = queue.top().first;
             const int s = queue.top().second;
             queue.pop();
-            if (d > states[size_t(s)].distance) continue;
-            if (d >= best_simple.length) break;  // nothing through this start beats the best simple walk
-            const State here = states[size_t(s)];
-            if (here.vertex == start && here.fibre == goal && s != 0) {
-                reached = s;
-                break;
-            }
-            if (explored + long(states.size()) > state_budget) {
+            if (settled[size_t(s)] || d > states[size_t(s)].distance) continue;
+            // A closed walk shorter than the best splits at an edge into two half-walks from the
+            // start, each shorter than half the best: both are settled before this bound.
+            if (2.0 * d >= best_simple.length) break;
+            settled[size_t(s)] = 1;
+            if (explored + long(states.size()) > search.state_budget) {
                 complete = false;
                 break;
             }
+            const State here = states[size_t(s)];
+            const std::vector<int> sums = fibres.sums(here.fibre);
             c.for_each_outgoing(here.vertex, [&](int h) {
-                const int v = c.to(h), e = c.edge_of(h);
+                const int v = c.to(h);
                 if (!permitted(v)) return;
-                const double nd = d + lengths[size_t(e)];
-                if (nd >= best_simple.length) return;
-                int fibre = here.fibre;
-                const int row = cocycles.edge_row[size_t(e)];
-                if (row >= 0) {
-                    const int sign = c.edge_halfedge(e) == h ? 1 : -1;
-                    sums = fibres.sums(here.fibre);
-                    for (int j = 0; j < cocycles.dimension; ++j) sums[size_t(j)] += sign * cocycles.rows[size_t(row)][size_t(j)];
-                    fibre = fibres.id(sums);
+                const double l = lengths[size_t(c.edge_of(h))];
+                step(sums, h);
+                // Pair with settled half-walks ending at v: this one then the edge then that one
+                // backwards closes with sums after - theirs = target; or theirs, the edge
+                // backwards and this one backwards, with theirs - after... = target.
+                for (const int shift : {-1, 1}) {
+                    const int fibre = shifted(shift);
+                    if (fibre < 0) continue;
+                    auto it = index.find(key_of(fibre, v));
+                    if (it == index.end() || !settled[size_t(it->second)]) continue;
+                    const double length = here.distance + l + states[size_t(it->second)].distance;
+                    if (shift < 0) consider(s, it->second, length);
+                    else consider(it->second, s, length);
                 }
-                const uint64_t key = (uint64_t(uint32_t(fibre)) << 32) | uint32_t(v);
-                auto [it, inserted] = index.emplace(key, int(states.size()));
+                const double nd = here.distance + l;
+                if (2.0 * nd >= best_simple.length) return;
+                const int fibre = fibres.id(after);
+                auto [it, inserted] = index.emplace(key_of(fibre, v), int(states.size()));
                 if (inserted) {
                     states.push_back({v, fibre, s, nd});
-                } else if (nd < states[size_t(it->second)].distance) {
+                    settled.push_back(0);
+                } else if (!settled[size_t(it->second)] && nd < states[size_t(it->second)].distance) {
                     states[size_t(it->second)].distance = nd;
                     states[size_t(it->second)].parent = s;
                 } else {
@@ -161,18 +204,14 @@ HomologousCycle shortest_homologous_cycle(const Connectivity& c, const std::vect
         }
         explored += long(states.size());
         if (!complete) break;
-        if (reached < 0) continue;
-        HomologousCycle found;
-        for (int s = reached; s >= 0; s = states[size_t(s)].parent) found.cycle.push_back(states[size_t(s)].vertex);
-        std::reverse(found.cycle.begin(), found.cycle.end());
-        found.length = states[size_t(reached)].distance;
-        found.simple = !visits_a_vertex_twice(found.cycle, c.vertex_count());
-        if (found.length < best.length) best = found;
-        if (found.simple && found.length < best_simple.length) best_simple = found;
     }
-    HomologousCycle result = best_simple.cycle.empty() ? best : best_simple;
+    const bool found_any = best.length < std::min(kUnreachable, search.upper_bound);
+    const bool found_simple = best_simple.length < std::min(kUnreachable, search.upper_bound);
+    HomologousCycle result = found_simple ? best_simple : (found_any ? best : HomologousCycle{});
     result.explored_states = explored;
-    result.shortest = complete && !best.cycle.empty() && result.length == best.length;
+    // With a finite bound and nothing below it, the caller's walk is the shortest.
+    const bool bounded = search.upper_bound < kUnreachable;
+    result.shortest = complete && (found_any ? result.length == best.length : bounded);
     if (result.cycle.empty()) result.length = 0.0;
     return result;
 }

@@ -5,8 +5,11 @@
 // b_j gives an intersection cocycle (intersection_number.h): summed over a walk's edges it is
 // b_j . walk. A closed walk is in the class with numbers k iff the cocycle sums are k, so the
 // shortest such walk is a shortest path in the homology cover of S (vertex v, cocycle sums so
-// far) from (s, 0) to (s, k), minimised over the start s. Only the part of the cover nearer than
-// the best walk found is explored (states are created lazily and hashed).
+// far) from (s, 0) to (s, k), minimised over the start s. The search meets in the middle: a walk
+// of length L splits at one of its edges into two half-walks from s, each at most L / 2 long,
+// whose sums differ by k across that edge, so Dijkstra from (s, 0) needs only the part of the
+// cover within half the best length found (states are created lazily and hashed). In a cover
+// that branches with every handle that is far less than the part within the whole length.
 //
 // Any walk with a . walk != 0 passes through a vertex of a (intersections happen at shared
 // vertices), so taking every vertex of such a loop a as a start gives the shortest walk of the
@@ -17,6 +20,7 @@
 
 #include "mesh/connectivity.h"
 
+#include <limits>
 #include <vector>
 
 namespace smap::topology {
@@ -42,15 +46,23 @@ struct HomologousCycle {
     long explored_states = 0;
 };
 
+// Where and how far shortest_homologous_cycle searches.
+struct CycleSearch {
+    long state_budget = 0;        // cover states over all starts; when it runs out, shortest = false
+    std::vector<char> allowed;    // per vertex, nonzero where walks may go; empty: everywhere
+    // Only walks shorter than this are searched (the length of a walk of the class the caller
+    // has): then no result with shortest = true says that no simple walk through the starts is
+    // shorter than the bound.
+    double upper_bound = std::numeric_limits<double>::infinity();
+};
+
 // Shortest closed walk with intersection numbers `target` with the cocycles' basis, starting
 // and ending at one of `starts` (pass the vertices of a loop that the class meets
-// algebraically for the global optimum), through `allowed` vertices only (empty: all; a band
-// around a known loop of the class makes the search local and cheap). `state_budget` caps
-// the cover states over all starts; when it runs out the result is the best walk so far
-// (possibly none) with shortest = false.
+// algebraically for the global optimum), through the allowed vertices only (a band around a
+// known loop of the class makes the search local and cheap). When the state budget runs out
+// the result is the best walk so far (possibly none) with shortest = false.
 HomologousCycle shortest_homologous_cycle(const Connectivity& connectivity, const std::vector<double>& edge_lengths,
                                           const IntersectionCocycles& cocycles, const std::vector<int>& target,
-                                          const std::vector<int>& starts, long state_budget,
-                                          const std::vector<char>& allowed = {});
+                                          const std::vector<int>& starts, const CycleSearch& search);
 
 }  // namespace smap::topology

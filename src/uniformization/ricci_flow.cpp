@@ -2,6 +2,7 @@
 
 #include "conformal/cholesky.h"
 #include "core/error.h"
+#include "core/numbers.h"
 #include "mesh/connectivity.h"
 #include "mesh/geometry.h"
 
@@ -16,7 +17,6 @@ namespace smap::uniformization {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Length of the edge opposite corner k (edge k runs from corner k to corner k + 1).
 inline double opposite_length(const std::array<double, 3>& l, int k) { return l[size_t((k + 1) % 3)]; }

@@ -1,6 +1,7 @@
 #include "volume/harmonic_field.h"
 
 #include "core/error.h"
+#include "core/numbers.h"
 #include "volume/parallel.h"
 
 #include <algorithm>
@@ -19,7 +20,6 @@ namespace smap::volume {
 
 namespace {
 
-constexpr double kInverseFourPi = 0.079577471545947667884441881686257;
 constexpr Eigen::Index kPointBlock = 64;
 constexpr Eigen::Index kSourceBlock = 256;
 

@@ -1,6 +1,7 @@
 #include "volume/mfs_domain.h"
 
 #include "core/error.h"
+#include "core/numbers.h"
 #include "mesh/geometry.h"
 #include "volume/messages.h"
 #include "volume/parallel.h"
@@ -23,7 +24,6 @@ const char* placement_name(SourcePlacement placement) {
 
 namespace {
 
-constexpr double kInverseFourPi = 0.079577471545947667884441881686257;
 constexpr int kMaxHeldOut = 20000;
 // Held-out error of the identity map (relative to the model size) below which a domain with
 // ratio-derived counts is not refined: with it the corpus's affine maps come back inside to
@@ -48,7 +48,11 @@ Eigen::SparseMatrix<double> interpolation_matrix(const std::vector<SurfaceSample
     std::vector<Eigen::Triplet<double>> entries;
     entries.reserve(3 * samples.size());
     for (size_t i = 0; i < samples.size(); ++i)
+#if defined(SMAP_MUTANT) && SMAP_MUTANT == 5  // scripts/mutants.sh only: a corner's term dropped
+        for (int k = 0; k < 2; ++k)
+#else
         for (int k = 0; k < 3; ++k)
+#endif
             if (samples[i].barycentric[k] != 0.0)
                 entries.emplace_back(int(i), mesh.faces[size_t(samples[i].face)][size_t(k)], samples[i].barycentric[k]);
     Eigen::SparseMatrix<double> m(int(samples.size()), mesh.vertex_count());

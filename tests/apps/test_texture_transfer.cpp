@@ -36,7 +36,7 @@ using surfacemap::map_genus0;
 
 namespace {
 
-std::shared_ptr<const Mesh> shared(Mesh m) { return std::make_shared<const Mesh>(std::move(m)); }
+using smap::test::shared_mesh;
 
 double total_uv_area(const Mesh& mesh) {
     const Channel& uv = *mesh.uvs();
@@ -75,8 +75,8 @@ TEST_SUITE("apps") {
 
 TEST_CASE("checkerboard_transfer_splits_target_vertices_along_source_seams_without_flipping_uv_triangles") {
     // The source's six charts meet along 12 seams; the target has other connectivity.
-    const auto source = shared(make_checker_sphere(12, 128));
-    const auto target = shared(make_cube_sphere(15, [](const Vec3& d) { return ellipsoid_radius(d, 1.5, 1.0, 0.7); }));
+    const auto source = shared_mesh(make_checker_sphere(12, 128));
+    const auto target = shared_mesh(make_cube_sphere(15, [](const Vec3& d) { return ellipsoid_radius(d, 1.5, 1.0, 0.7); }));
     const Genus0Map g = map_genus0(source, target);
     TextureTransferReport report;
     const Mesh out = transfer_texture(g.map, &report);
@@ -150,8 +150,8 @@ TEST_CASE("torus_transfer_keeps_the_periodic_texture_coordinates_together_across
     // triangle whose corners' preimages lie on both sides takes the continuation from one side,
     // so no target UV triangle spans the texture (without it, corners at u = 0.98 and u = 0.02
     // give a triangle smeared across the whole image).
-    const auto source = shared(make_checker_torus(1.0, 0.45, 24, 64));
-    const auto target = shared(make_torus(1.5, 0.5, 20));
+    const auto source = shared_mesh(make_checker_torus(1.0, 0.45, 24, 64));
+    const auto target = shared_mesh(make_torus(1.5, 0.5, 20));
     const surfacemap::TorusMap m = surfacemap::map_genus1(source, target);
     TextureTransferReport report;
     const Mesh result = transfer_texture(m.map, &report);
@@ -169,8 +169,8 @@ TEST_CASE("torus_transfer_keeps_the_periodic_texture_coordinates_together_across
 }
 
 TEST_CASE("identity_transfer_gives_every_target_corner_the_uv_of_the_matching_source_corner") {
-    const auto source = shared(make_checker_sphere(8, 64));
-    const auto copy = shared(Mesh(*source));
+    const auto source = shared_mesh(make_checker_sphere(8, 64));
+    const auto copy = shared_mesh(Mesh(*source));
     const Genus0Map g = map_genus0(source, copy);
     TextureTransferReport report;
     const Mesh out = transfer_texture(g.map, &report);
@@ -193,11 +193,11 @@ TEST_CASE("transfer_onto_a_rotated_scaled_retriangulated_copy_of_a_near_symmetri
     const auto radius = [](const Vec3& d) {
         return ellipsoid_radius(d, 1.0, 1.0, 0.6) * (1.0 + 0.06 * std::exp(-10.0 * (d - Vec3(0.48, 0.6, 0.64)).squaredNorm()));
     };
-    const auto source = shared(make_cube_sphere(18, radius));
+    const auto source = shared_mesh(make_cube_sphere(18, radius));
     Mesh copy = make_cube_sphere(25, radius);
     const Eigen::Matrix3d rotation = Eigen::AngleAxisd(2.2, Vec3(0.6, -0.2, 0.77).normalized()).toRotationMatrix();
     for (Vec3& p : copy.positions) p = 1.7 * (rotation * p);
-    const auto target = shared(std::move(copy));
+    const auto target = shared_mesh(std::move(copy));
     const Genus0Map g = map_genus0(source, target);
     const Mesh out = transfer_texture(g.map);
     REQUIRE(out.faces.size() == target->faces.size());
@@ -220,8 +220,8 @@ TEST_CASE("transfer_onto_a_rotated_scaled_retriangulated_copy_of_a_near_symmetri
 }
 
 TEST_CASE("baking_through_the_identity_reproduces_the_source_texture") {
-    const auto source = shared(make_checker_sphere(8, 64));
-    const auto copy = shared(Mesh(*source));
+    const auto source = shared_mesh(make_checker_sphere(8, 64));
+    const auto copy = shared_mesh(Mesh(*source));
     const Genus0Map g = map_genus0(source, copy);
     BakeReport report;
     const Mesh baked = bake_texture(g.map, 64, {}, &report);
@@ -254,7 +254,7 @@ TEST_CASE("baking_through_the_identity_reproduces_the_source_texture") {
 
     // Baking onto another shape: the target keeps its own layout, and the painted texels are the
     // ones its UV triangles cover (their total area, up to texels cut by triangle edges).
-    const auto bumpy = shared(make_cube_sphere(12, bumpy_radius));
+    const auto bumpy = shared_mesh(make_cube_sphere(12, bumpy_radius));
     const Mesh onto = bake_texture(map_genus0(source, bumpy).map, 96, {}, &report);
     CHECK(onto.uvs()->values == bumpy->uvs()->values);
     const double coverage = double(report.covered_texels) / (96.0 * 96.0);
@@ -264,8 +264,8 @@ TEST_CASE("baking_through_the_identity_reproduces_the_source_texture") {
 }
 
 TEST_CASE("vertex_values_and_labels_transfer_by_interpolation_at_the_preimages") {
-    const auto source = shared(make_icosphere(1.0, 3));
-    const auto target = shared(make_ellipsoid(1.4, 1.0, 0.8, 24));
+    const auto source = shared_mesh(make_icosphere(1.0, 3));
+    const auto target = shared_mesh(make_ellipsoid(1.4, 1.0, 0.8, 24));
     const Genus0Map g = map_genus0(source, target);
     const surfacemap::AlignmentChoice& c = g.alignment.choice;
     MESSAGE("alignment: '" << c.candidate << "' d " << c.score << ", runner-up '" << c.runner_up << "' d "
@@ -299,8 +299,8 @@ TEST_CASE("vertex_values_and_labels_transfer_by_interpolation_at_the_preimages")
 }
 
 TEST_CASE("morph_glb_carries_the_image_as_a_morph_target_and_obj_frames_reach_it") {
-    const auto source = shared(make_checker_sphere(8, 64));
-    const auto target = shared(make_cube_sphere(10, blob_radius));
+    const auto source = shared_mesh(make_checker_sphere(8, 64));
+    const auto target = shared_mesh(make_cube_sphere(10, blob_radius));
     const Genus0Map g = map_genus0(source, target);
     const std::vector<Vec3> start = morph_positions(g.map, 0.0), end = morph_positions(g.map, 1.0);
     const std::vector<Vec3> image = g.map.image_positions();
@@ -326,8 +326,8 @@ TEST_CASE("morph_glb_carries_the_image_as_a_morph_target_and_obj_frames_reach_it
 }
 
 TEST_CASE("preview_shows_the_transferred_texture_on_the_target") {
-    const auto source = shared(make_checker_sphere(8, 64));
-    const auto target = shared(make_cube_sphere(10, bumpy_radius));
+    const auto source = shared_mesh(make_checker_sphere(8, 64));
+    const auto target = shared_mesh(make_cube_sphere(10, bumpy_radius));
     const Mesh out = transfer_texture(map_genus0(source, target).map);
     PreviewOptions options;
     options.width = 200;

@@ -2,6 +2,8 @@
 
 #include <doctest.h>
 
+#include "capi/capi_handles.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -9,18 +11,14 @@
 
 namespace {
 
-struct MeshHandle {
-    smap_mesh* mesh = nullptr;
-    ~MeshHandle() { smap_mesh_destroy(mesh); }
-};
+using smap::test::MeshHandle;
+using smap::test::cancel_at_once;
 
 size_t vertex_count(const smap_mesh* m) {
     size_t n = 0;
     REQUIRE(smap_mesh_vertex_count(m, &n) == SMAP_OK);
     return n;
 }
-
-int cancel_at_once(void*, double) { return 1; }
 
 }  // namespace
 

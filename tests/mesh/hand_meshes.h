@@ -3,9 +3,11 @@
 // oriented (counter-clockwise seen from outside, or from +z for planar ones).
 #pragma once
 
+#include "core/numbers.h"
 #include "mesh/connectivity.h"
 #include "mesh/mesh.h"
 #include "mesh/topology_summary.h"
+#include "test_support.h"
 
 #include <cmath>
 #include <cstdint>
@@ -15,7 +17,6 @@
 
 namespace smap::test {
 
-inline constexpr double kPi = 3.14159265358979323846;
 
 // Deterministic uniform numbers in [-1, 1] (the same on every platform and standard library).
 class Jitter {
@@ -167,15 +168,6 @@ inline Mesh moebius_strip(int n) {
         m.faces.push_back({a, d, b});
     }
     return m;
-}
-
-inline TopologySummary topology(const Mesh& mesh) { return summarize_topology(mesh, Connectivity(mesh)); }
-
-inline double signed_volume(const Mesh& mesh) {
-    double v = 0.0;
-    for (const Face& t : mesh.faces)
-        v += mesh.positions[size_t(t[0])].dot(mesh.positions[size_t(t[1])].cross(mesh.positions[size_t(t[2])])) / 6.0;
-    return v;
 }
 
 inline bool same_geometry(const Mesh& a, const Mesh& b) {

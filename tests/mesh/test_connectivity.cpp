@@ -217,7 +217,7 @@ TEST_CASE("euler_characteristic_and_genus_of_hand_built_surfaces") {
                           {grid_torus(5, 4), 0, 1, 0},   {grid(3, 3), 1, 0, 1},    {fan(6), 1, 0, 1},
                           {grid_cylinder(6, 2), 0, 0, 2}};
     for (const Case& k : cases) {
-        const auto s = topology(k.mesh);
+        const auto s = topology_of(k.mesh);
         CHECK(s.euler_characteristic == k.chi);
         CHECK(s.genus == k.genus);
         CHECK(s.boundary_loop_count == k.loops);

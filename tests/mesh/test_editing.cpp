@@ -63,15 +63,6 @@ void check_maps_back(const Mesh& result, const Mesh& original, const std::vector
 
 int vertex_id(int nx, int i, int j) { return j * (nx + 1) + i; }
 
-template <class F>
-smap_status status_of(F&& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.status();
-    }
-    return SMAP_OK;
-}
 
 template <class F>
 std::string message_of(F&& f) {

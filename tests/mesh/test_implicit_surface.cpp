@@ -3,10 +3,12 @@
 #include <doctest.h>
 
 #include "core/error.h"
+#include "core/numbers.h"
 #include "mesh/connectivity.h"
 #include "mesh/implicit_surface.h"
 #include "mesh/topology_summary.h"
 #include "mesh/validation.h"
+#include "test_support.h"
 
 #include <Eigen/Geometry>
 
@@ -17,8 +19,9 @@
 namespace {
 
 using namespace smap;
+using smap::test::signed_volume;
+using smap::test::topology_of;
 
-constexpr double kPi = 3.14159265358979323846;
 
 class Sphere : public ScalarField {
 public:
@@ -49,19 +52,6 @@ public:
     double value(const Vec3&) const override { return std::numeric_limits<double>::quiet_NaN(); }
 };
 
-TopologySummary topology(const Mesh& mesh) {
-    const auto problems = validate(mesh);
-    CHECK_MESSAGE(problems.empty(), (problems.empty() ? "" : problems[0].message));
-    return summarize_topology(mesh, Connectivity(mesh));
-}
-
-double signed_volume(const Mesh& mesh) {
-    double sum = 0.0;
-    for (const Face& f : mesh.faces)
-        sum += mesh.positions[size_t(f[0])].dot(mesh.positions[size_t(f[1])].cross(mesh.positions[size_t(f[2])])) / 6.0;
-    return sum;
-}
-
 double min_angle_degrees(const Mesh& mesh) {
     double smallest = 180.0;
     for (const Face& f : mesh.faces)
@@ -82,7 +72,7 @@ TEST_CASE("marching_tetrahedra_of_a_sphere_is_a_closed_outward_sphere_near_the_l
     const Sphere sphere(Vec3(0.1, -0.2, 0.05), 1.0);
     const double h = 0.1;
     const Mesh mesh = polygonize(sphere, Vec3::Constant(-1.5), Vec3::Constant(1.5), h);
-    const TopologySummary s = topology(mesh);
+    const TopologySummary s = topology_of(mesh);
     CHECK(s.component_count == 1);
     CHECK(s.boundary_loop_count == 0);
     CHECK(s.euler_characteristic == 2);
@@ -93,13 +83,13 @@ TEST_CASE("marching_tetrahedra_of_a_sphere_is_a_closed_outward_sphere_near_the_l
 
 TEST_CASE("marching_tetrahedra_keeps_separate_pieces_and_closes_surfaces_at_the_box") {
     const Mesh two = polygonize(TwoSpheres(), Vec3(-2.0, -1.0, -1.0), Vec3(2.0, 1.0, 1.0), 0.1);
-    const TopologySummary s = topology(two);
+    const TopologySummary s = topology_of(two);
     CHECK(s.component_count == 2);
     CHECK(s.euler_characteristic == 4);
     CHECK(signed_volume(two) > 0.0);
     // The half-space is cut off by the box's outer layer: a closed slab, not an open sheet.
     const Mesh slab = polygonize(HalfSpace(), Vec3::Constant(-1.0), Vec3::Constant(1.0), 0.25);
-    const TopologySummary t = topology(slab);
+    const TopologySummary t = topology_of(slab);
     CHECK(t.boundary_loop_count == 0);
     CHECK(t.euler_characteristic == 2);
     CHECK(signed_volume(slab) > 0.0);
@@ -111,7 +101,7 @@ TEST_CASE("relaxation_puts_vertices_on_the_level_set_and_repairs_slivers") {
     const double raw_min_angle = min_angle_degrees(mesh);
     const long chi = summarize_topology(mesh, Connectivity(mesh)).euler_characteristic;
     relax_on_surface(mesh, sphere);
-    CHECK(topology(mesh).euler_characteristic == chi);  // flips keep the topology
+    CHECK(topology_of(mesh).euler_characteristic == chi);  // flips keep the topology
     for (const Vec3& p : mesh.positions) CHECK(std::abs(sphere.value(p)) < 1e-12);
     CHECK(raw_min_angle < 10.0);               // marching tetrahedra alone makes slivers
     CHECK(min_angle_degrees(mesh) > 25.0);     // measured 30

@@ -2,6 +2,7 @@
 // own geometry: same cone angles and area (the same metric), Delaunay edges, traced edges whose
 // 3D polylines have the intrinsic lengths, and a refined mesh that is the input surface.
 #include "mesh/geometry.h"
+#include "core/numbers.h"
 #include "mesh/intrinsic_triangulation.h"
 #include "mesh/primitives.h"
 #include "test_support.h"
@@ -15,7 +16,6 @@ using namespace smap;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // A planar disk whose interior points are jittered: many obtuse triangles, far from Delaunay.
 Mesh jittered_disk(int resolution, double jitter, unsigned seed) {

@@ -3,10 +3,12 @@
 #include <doctest.h>
 
 #include "core/error.h"
+#include "core/numbers.h"
 #include "mesh/connectivity.h"
 #include "mesh/primitives.h"
 #include "mesh/topology_summary.h"
 #include "mesh/validation.h"
+#include "test_support.h"
 
 #include <Eigen/Geometry>
 
@@ -22,8 +24,8 @@
 namespace {
 
 using namespace smap;
+using smap::test::signed_volume;
 
-constexpr double kPi = 3.14159265358979323846;
 
 TopologySummary checked_topology(const Mesh& mesh) {
     const auto problems = validate(mesh);
@@ -37,14 +39,6 @@ double area(const Mesh& mesh) {
         const Vec3& a = mesh.positions[size_t(f[0])];
         sum += 0.5 * (mesh.positions[size_t(f[1])] - a).cross(mesh.positions[size_t(f[2])] - a).norm();
     }
-    return sum;
-}
-
-// Volume enclosed by a closed mesh, positive when the faces are oriented outward.
-double signed_volume(const Mesh& mesh) {
-    double sum = 0.0;
-    for (const Face& f : mesh.faces)
-        sum += mesh.positions[size_t(f[0])].dot(mesh.positions[size_t(f[1])].cross(mesh.positions[size_t(f[2])])) / 6.0;
     return sum;
 }
 

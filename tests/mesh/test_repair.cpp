@@ -91,12 +91,12 @@ TEST_CASE("weld_merges_vertices_within_tolerance_and_reports_the_count") {
     }
     tag_corners(split);
     tag_vertices(split);
-    REQUIRE(topology(split).component_count == 2);
+    REQUIRE(topology_of(split).component_count == 2);
     std::string report;
     const Mesh out = prepare_mesh(split, repairs(SMAP_REPAIR_WELD_DUPLICATES, 1e-6), &report);
     CHECK(report == "welded 4 duplicate vertices (tolerance 1e-06)\n");
     CHECK(same_geometry(out, g));
-    CHECK(topology(out).component_count == 1);
+    CHECK(topology_of(out).component_count == 1);
     // Corner values are untouched by welding (texture seams survive), vertex values follow.
     CHECK(same_channels(out.corner_attributes, split.corner_attributes));
     REQUIRE(out.vertex_attributes.find("id")->values.size() == g.positions.size());
@@ -158,7 +158,7 @@ TEST_CASE("orient_makes_a_sphere_with_a_third_of_its_faces_flipped_valid") {
     CHECK(report == "flipped " + std::to_string(flipped) + " faces to orient the mesh consistently\n");
     CHECK(out.faces == sphere.faces);
     CHECK(signed_volume(out) > 0.0);
-    CHECK(topology(out).genus == 0);
+    CHECK(topology_of(out).genus == 0);
 
     // With two thirds flipped the majority wins: the mesh ends up consistently inward.
     Mesh most = sphere;
@@ -181,7 +181,7 @@ TEST_CASE("orient_treats_components_separately") {
     std::string report;
     const Mesh out = prepare_mesh(m, repairs(SMAP_REPAIR_ORIENT), &report);
     CHECK(report == "flipped 1 face to orient the mesh consistently\n");
-    CHECK(topology(out).component_count == 2);
+    CHECK(topology_of(out).component_count == 2);
 }
 
 TEST_CASE("orienting_a_moebius_strip_fails_as_non_orientable_naming_an_edge") {
@@ -244,7 +244,7 @@ TEST_CASE("a_polygon_soup_becomes_a_valid_sphere_with_one_line_per_repair") {
           "welded 18 duplicate vertices (tolerance 1e-09)\n"
           "removed 1 unreferenced vertex\n"
           "flipped 2 faces to orient the mesh consistently\n");
-    const auto s = topology(out);
+    const auto s = topology_of(out);
     CHECK(s.vertex_count == 6);
     CHECK(s.face_count == 8);
     CHECK(s.euler_characteristic == 2);
@@ -281,7 +281,7 @@ TEST_CASE("a_genus_two_surface_given_as_a_soup_with_random_flips_is_repaired_to_
     CHECK(report == "welded " + std::to_string(soup.vertex_count() - surface.vertex_count()) +
                         " duplicate vertices (tolerance 1e-09)\n"
                         "flipped " + std::to_string(flipped) + " faces to orient the mesh consistently\n");
-    const auto s = topology(out);
+    const auto s = topology_of(out);
     CHECK(s.vertex_count == surface.vertex_count());
     CHECK(s.face_count == surface.face_count());
     CHECK(s.genus == 2);

@@ -1,6 +1,8 @@
 // The C ABI of surface maps (smap_map_*): ownership, counts and copies, evaluation, errors.
 #include <doctest.h>
 
+#include "capi/capi_handles.h"
+
 #include "test_support.h"
 
 #include <smap.h>
@@ -12,10 +14,9 @@
 
 namespace {
 
-struct MeshHandle {
-    smap_mesh* mesh = nullptr;
-    ~MeshHandle() { smap_mesh_destroy(mesh); }
-};
+using smap::test::MeshHandle;
+using smap::test::MapHandle;
+
 // Index of the vertex farthest along direction d.
 int32_t extreme(smap_mesh* mesh, double dx, double dy, double dz) {
     size_t n = 0;
@@ -28,11 +29,6 @@ int32_t extreme(smap_mesh* mesh, double dx, double dy, double dz) {
             best = v;
     return int32_t(best);
 }
-
-struct MapHandle {
-    smap_map* map = nullptr;
-    ~MapHandle() { smap_map_destroy(map); }
-};
 
 }  // namespace
 

@@ -36,7 +36,7 @@ using namespace smap::surfacemap;
 
 namespace {
 
-std::shared_ptr<const Mesh> shared(Mesh m) { return std::make_shared<const Mesh>(std::move(m)); }
+using smap::test::shared_mesh;
 
 Eigen::Matrix3d random_rotation(unsigned seed) {
     std::mt19937 rng(seed);
@@ -130,10 +130,10 @@ TEST_CASE("near_symmetric_shapes_map_onto_rotated_scaled_retriangulated_copies_b
                             {"rounded cube", rounded_cube_radius}};
     unsigned seed = 11;
     for (const Shape& shape : shapes) {
-        const auto source = shared(apps::make_cube_sphere(20, shape.radius));
+        const auto source = shared_mesh(apps::make_cube_sphere(20, shape.radius));
         const Eigen::Matrix3d rotation = random_rotation(seed++);
         const double scale = 2.5;
-        const auto target = shared(moved(apps::make_cube_sphere(27, shape.radius), rotation, scale));
+        const auto target = shared_mesh(moved(apps::make_cube_sphere(27, shape.radius), rotation, scale));
         const Genus0Map f = map_genus0(source, target);
         const Genus0Map g = map_genus0(target, source);
         const IdentityError e = identity_error(f.map, rotation, scale);
@@ -166,11 +166,11 @@ TEST_CASE("real_meshes_map_onto_rotated_scaled_subdivided_copies_by_the_identity
     // vertices even of a mesh mapped onto itself; those wait for the certified sphere map).
     unsigned seed = 40;
     for (const std::string name : {"spot.obj", "bunny.off", "bumpy-cube.obj", "fandisk.off"}) {
-        const auto source = shared(prepare_mesh(io::load_mesh(test::corpus_path(name)), {}));
+        const auto source = shared_mesh(prepare_mesh(io::load_mesh(test::corpus_path(name)), {}));
         const Eigen::Matrix3d rotation = random_rotation(seed++);
         const double scale = 0.3;
-        const auto same = shared(moved(*source, rotation, scale));
-        const auto subdivided = shared(moved(midpoint_subdivision(*source), rotation, scale));
+        const auto same = shared_mesh(moved(*source, rotation, scale));
+        const auto subdivided = shared_mesh(moved(midpoint_subdivision(*source), rotation, scale));
         const Genus0Map self = map_genus0(source, source);
         const Genus0Map rotated = map_genus0(source, same);
         const Genus0Map f = map_genus0(source, subdivided);
@@ -233,9 +233,9 @@ TEST_CASE("real_meshes_map_onto_rotated_scaled_subdivided_copies_by_the_identity
 }
 
 TEST_CASE("one_or_two_landmark_pairs_decide_the_alignment_and_the_distance_picks_the_turn_about_one") {
-    const auto source = shared(apps::make_cube_sphere(16, spheroid_radius));
+    const auto source = shared_mesh(apps::make_cube_sphere(16, spheroid_radius));
     const Eigen::Matrix3d rotation = random_rotation(5);
-    const auto target = shared(moved(*source, rotation, 1.5));  // same vertices: pair i with i
+    const auto target = shared_mesh(moved(*source, rotation, 1.5));  // same vertices: pair i with i
     auto extreme = [](const Mesh& m, const Vec3& d) {
         int best = 0;
         for (int v = 1; v < m.vertex_count(); ++v)
@@ -278,8 +278,8 @@ TEST_CASE("round_trips_between_different_real_meshes_come_back_and_report_how_cl
         MESSAGE("skipped: ../shared/meshes is absent");
         return;
     }
-    const auto spot = shared(prepare_mesh(io::load_mesh(test::corpus_path("spot.obj")), {}));
-    const auto bunny = shared(prepare_mesh(io::load_mesh(test::corpus_path("bunny.off")), {}));
+    const auto spot = shared_mesh(prepare_mesh(io::load_mesh(test::corpus_path("spot.obj")), {}));
+    const auto bunny = shared_mesh(prepare_mesh(io::load_mesh(test::corpus_path("bunny.off")), {}));
     const Genus0Map f = map_genus0(spot, bunny);
     const Genus0Map g = map_genus0(bunny, spot);
     // Searched in one canonical order, so g is f's inverse: the round trip is rounding only

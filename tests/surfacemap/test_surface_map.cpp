@@ -28,7 +28,7 @@ using namespace smap::surfacemap;
 
 namespace {
 
-std::shared_ptr<const Mesh> shared(Mesh m) { return std::make_shared<const Mesh>(std::move(m)); }
+using smap::test::shared_mesh;
 
 std::vector<Vec3> unit_directions(const Mesh& mesh) {
     std::vector<Vec3> d;
@@ -173,7 +173,7 @@ TEST_CASE("landmark_warp_is_exact_and_keeps_the_sphere_mesh_unflipped") {
 }
 
 TEST_CASE("mapping_a_mesh_onto_itself_is_the_identity_within_1e-6") {
-    const auto mesh = shared(make_ellipsoid(1.3, 1.0, 0.8, 24));
+    const auto mesh = shared_mesh(make_ellipsoid(1.3, 1.0, 0.8, 24));
     const Genus0Map g = map_genus0(mesh, mesh);
     const double diagonal = bounding_box(*mesh).diagonal();
     const double forward = max_vertex_error(*mesh, g.map.image_positions());
@@ -194,8 +194,8 @@ TEST_CASE("round_trip_through_two_independent_maps_is_the_identity_within_1e-9")
     // alignment is symmetric (g's rotation is the transpose of f's), and both factor through
     // the same two sphere maps, so g o f is the identity up to rounding: bound 1e-9 of the
     // bounding-box diagonal.
-    const auto sphere = shared(make_icosphere(1.0, 3));
-    const auto ellipsoid = shared(make_ellipsoid(1.5, 1.0, 0.7, 28));
+    const auto sphere = shared_mesh(make_icosphere(1.0, 3));
+    const auto ellipsoid = shared_mesh(make_ellipsoid(1.5, 1.0, 0.7, 28));
     const Genus0Map f = map_genus0(sphere, ellipsoid);
     const Genus0Map g = map_genus0(ellipsoid, sphere);
     const SurfaceMap round = compose(f.map, g.map);
@@ -212,8 +212,8 @@ TEST_CASE("vertex_tables_agree_with_a_brute_force_point_location_on_the_sphere")
     // Independent of the locator: each source vertex's aligned sphere direction is located by
     // trying every target face (a 3x3 solve for the central projection's coordinates), and the
     // image point it gives must be the table's, both ways.
-    const auto sphere = shared(make_icosphere(1.0, 2));
-    const auto ellipsoid = shared(make_ellipsoid(1.5, 1.0, 0.7, 16));
+    const auto sphere = shared_mesh(make_icosphere(1.0, 2));
+    const auto ellipsoid = shared_mesh(make_ellipsoid(1.5, 1.0, 0.7, 16));
     const Genus0Map g = map_genus0(sphere, ellipsoid);
     REQUIRE(g.map.steps().size() == 1);
     const auto link = std::dynamic_pointer_cast<const SphericalLink>(g.map.steps().front().link);
@@ -252,8 +252,8 @@ TEST_CASE("vertex_tables_agree_with_a_brute_force_point_location_on_the_sphere")
 }
 
 TEST_CASE("sphere_to_ellipsoid_and_sphere_to_bumpy_sphere_have_no_flipped_image_triangles") {
-    const auto sphere = shared(make_icosphere(1.0, 3));
-    for (const auto& target : {shared(make_ellipsoid(1.5, 1.0, 0.7, 28)), shared(bumpy_sphere(14))}) {
+    const auto sphere = shared_mesh(make_icosphere(1.0, 3));
+    for (const auto& target : {shared_mesh(make_ellipsoid(1.5, 1.0, 0.7, 28)), shared_mesh(bumpy_sphere(14))}) {
         const Genus0Map g = map_genus0(sphere, target);
         const MapQuality q = map_quality(g.map);
         MESSAGE("D' mean " << q.mean_dilatation << " max " << q.max_dilatation << ", area ratio " << q.area_ratio
@@ -271,8 +271,8 @@ TEST_CASE("sphere_to_ellipsoid_and_sphere_to_bumpy_sphere_have_no_flipped_image_
 }
 
 TEST_CASE("landmark_pairs_land_on_each_other_exactly") {
-    const auto sphere = shared(make_icosphere(1.0, 3));
-    const auto blob = shared(apps::make_cube_sphere(12, apps::blob_radius));
+    const auto sphere = shared_mesh(make_icosphere(1.0, 3));
+    const auto blob = shared_mesh(apps::make_cube_sphere(12, apps::blob_radius));
     auto extreme = [](const Mesh& m, const Vec3& d) {
         int best = 0;
         for (int v = 1; v < m.vertex_count(); ++v)
@@ -307,8 +307,8 @@ TEST_CASE("landmark_pairs_land_on_each_other_exactly") {
 }
 
 TEST_CASE("map_json_round_trips_and_rejects_bad_tables") {
-    const auto sphere = shared(make_icosphere(1.0, 2));
-    const auto ellipsoid = shared(make_ellipsoid(1.2, 1.0, 0.9, 16));
+    const auto sphere = shared_mesh(make_icosphere(1.0, 2));
+    const auto ellipsoid = shared_mesh(make_ellipsoid(1.2, 1.0, 0.9, 16));
     const Genus0Map g = map_genus0(sphere, ellipsoid);
     MapTables t;
     t.source_vertex_count = sphere->vertex_count();
@@ -335,8 +335,8 @@ TEST_CASE("map_json_round_trips_and_rejects_bad_tables") {
 }
 
 TEST_CASE("genus0_map_names_the_surface_that_is_not_genus_0") {
-    const auto sphere = shared(make_icosphere(1.0, 2));
-    const auto torus = shared(make_torus(1.0, 0.4, 16));
+    const auto sphere = shared_mesh(make_icosphere(1.0, 2));
+    const auto torus = shared_mesh(make_torus(1.0, 0.4, 16));
     try {
         map_genus0(sphere, torus);
         FAIL("a torus target was accepted");

@@ -1,4 +1,5 @@
 #include "mesh/primitives.h"
+#include "core/numbers.h"
 #include "surfacemap/map_quality.h"
 #include "surfacemap/torus_map.h"
 #include "test_support.h"
@@ -13,7 +14,6 @@ using namespace smap::surfacemap;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 std::shared_ptr<const Mesh> torus(double R, double r, int resolution) {
     return std::make_shared<const Mesh>(make_torus(R, r, resolution));

@@ -2,6 +2,8 @@
 
 #include <doctest.h>
 
+#include "capi/capi_handles.h"
+
 #include <cmath>
 #include <functional>
 #include <string>
@@ -9,15 +11,9 @@
 
 namespace {
 
-struct MeshHandle {
-    smap_mesh* mesh = nullptr;
-    ~MeshHandle() { smap_mesh_destroy(mesh); }
-};
-
-struct LoopsHandle {
-    smap_loops* loops = nullptr;
-    ~LoopsHandle() { smap_loops_destroy(loops); }
-};
+using smap::test::MeshHandle;
+using smap::test::LoopsHandle;
+using smap::test::cancel_at_once;
 
 std::vector<int32_t> loop_at(const smap_loops* loops, size_t i) {
     size_t n = 0;
@@ -34,8 +30,6 @@ std::vector<int32_t> cut_array(const smap_loops* loops, int32_t which) {
     if (n) REQUIRE(smap_loops_copy_cut(loops, which, values.data(), values.size()) == SMAP_OK);
     return values;
 }
-
-int cancel_at_once(void*, double) { return 1; }
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 // Handle and tunnel loops: dual bases checked by an independent linking routine (signed
 // crossings in a generic projection, not the solid-angle Gauss integral under test).
 #include "io/io.h"
+#include "core/numbers.h"
 #include "mesh/editing.h"
 #include "mesh/geometry.h"
 #include "mesh/primitives.h"
@@ -18,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <queue>
 #include <string>
 
 using namespace smap;
@@ -26,7 +28,6 @@ using smap::test::crossing_linking_number;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 std::vector<Vec3> circle(const Vec3& centre, const Vec3& u, const Vec3& v, double radius, int n) {
     std::vector<Vec3> points;
@@ -136,6 +137,69 @@ double inner_equator_length(const Mesh& torus, double inner) {
     return length;
 }
 
+// The discrete optimum of a torus of revolution's meridian class, by brute force: the shortest
+// closed edge path whose angle around the tube's core circle (radius `major`) turns once, found
+// by Dijkstra on the cyclic cover of that angle. Every loop of the class crosses the outer
+// equator ring, and edge paths cross only at vertices, so starting from that ring's vertices
+// suffices. A path that also winds around the axis is longer than 2 pi (R - r), which the
+// caller checks the result against, so the cover's optimum lies in the class.
+double shortest_meridian_length(const Mesh& torus, double major) {
+    const int n = torus.vertex_count();
+    std::vector<double> angle(static_cast<size_t>(n));
+    double outer = 0.0;
+    for (int v = 0; v < n; ++v) {
+        const Vec3& p = torus.positions[size_t(v)];
+        angle[size_t(v)] = std::atan2(p.z(), p.head<2>().norm() - major);
+        outer = std::max(outer, p.head<2>().norm());
+    }
+    std::vector<std::vector<std::pair<int, double>>> adjacent(static_cast<size_t>(n));
+    for (const Face& f : torus.faces)
+        for (int k = 0; k < 3; ++k) {
+            const int a = f[size_t(k)], b = f[size_t((k + 1) % 3)];
+            const double l = (torus.positions[size_t(a)] - torus.positions[size_t(b)]).norm();
+            adjacent[size_t(a)].push_back({b, l});
+            adjacent[size_t(b)].push_back({a, l});
+        }
+    // Sheet of the cover reached by stepping from a to b: +1 or -1 where the step crosses the
+    // angle's branch cut at pi.
+    auto sheet_step = [&](int a, int b) {
+        const double turn = angle[size_t(b)] - angle[size_t(a)];
+        return turn > kPi ? -1 : (turn < -kPi ? 1 : 0);
+    };
+    constexpr int kSheets = 5;  // sheets -2 .. 2; a shortest path to sheet 1 never needs more
+    double best = 1e300;
+    for (int s = 0; s < n; ++s) {
+        const Vec3& p = torus.positions[size_t(s)];
+        if (std::abs(p.z()) > 1e-12 || p.head<2>().norm() < outer - 1e-9) continue;
+        std::vector<double> distance(static_cast<size_t>(n * kSheets), 1e300);
+        using Entry = std::pair<double, int>;
+        std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+        const int start = s * kSheets + 2, goal = s * kSheets + 3;
+        distance[size_t(start)] = 0.0;
+        queue.push({0.0, start});
+        while (!queue.empty()) {
+            const auto [d, state] = queue.top();
+            queue.pop();
+            if (d > distance[size_t(state)] || d >= best) continue;
+            if (state == goal) {
+                best = d;
+                break;
+            }
+            const int v = state / kSheets, sheet = state % kSheets;
+            for (const auto& [w, l] : adjacent[size_t(v)]) {
+                const int next_sheet = sheet + sheet_step(v, w);
+                if (next_sheet < 0 || next_sheet >= kSheets) continue;
+                const int next = w * kSheets + next_sheet;
+                if (d + l < distance[size_t(next)]) {
+                    distance[size_t(next)] = d + l;
+                    queue.push({d + l, next});
+                }
+            }
+        }
+    }
+    return best;
+}
+
 // Splits edges near one end: each split leaves a needle triangle (an edge 1/50 of its neighbours).
 Mesh with_needles(Mesh m, int count) {
     for (int k = 0; k < count; ++k) {
@@ -224,12 +288,24 @@ TEST_CASE("topology_shortest_homologous_cycle_of_torus_longitude_is_the_inner_eq
         if (intersection_number(c, cycle, equator) != 0) starts.assign(cycle.begin(), cycle.end() - 1);
     REQUIRE(!starts.empty());
     const HomologousCycle found =
-        shortest_homologous_cycle(c, edge_lengths(torus, c), cocycles, cocycles.numbers(c, equator), starts, 10000000);
+        shortest_homologous_cycle(c, edge_lengths(torus, c), cocycles, cocycles.numbers(c, equator), starts, {10000000});
     CHECK(found.shortest);
     CHECK(found.simple);
     CHECK(cocycles.numbers(c, found.cycle) == cocycles.numbers(c, equator));
     // No closed walk of the class is shorter than the inner equator (the shortest longitude).
     CHECK(std::abs(found.length / path_length(torus, equator) - 1.0) < 1e-12);
+    // Bounded just above the equator's length it finds the equator; just below, nothing, and
+    // says that the bound is the optimum.
+    CycleSearch bounded_search{10000000};
+    bounded_search.upper_bound = path_length(torus, equator) * (1.0 + 1e-9);
+    const HomologousCycle bounded = shortest_homologous_cycle(c, edge_lengths(torus, c), cocycles, cocycles.numbers(c, equator), starts, bounded_search);
+    CHECK(bounded.shortest);
+    CHECK(std::abs(bounded.length / found.length - 1.0) < 1e-12);
+    bounded_search.upper_bound = path_length(torus, equator) * (1.0 - 1e-9);
+    const HomologousCycle none = shortest_homologous_cycle(c, edge_lengths(torus, c), cocycles, cocycles.numbers(c, equator), starts, bounded_search);
+    CHECK(none.cycle.empty());
+    CHECK(none.shortest);
+    CHECK_THROWS_AS(shortest_homologous_cycle(c, edge_lengths(torus, c), cocycles, std::vector<int>(2, 0), starts, bounded_search), Error);
 }
 
 TEST_CASE("topology_handle_and_tunnel_loops_of_torus_are_meridian_and_inner_equator") {
@@ -246,6 +322,11 @@ TEST_CASE("topology_handle_and_tunnel_loops_of_torus_are_meridian_and_inner_equa
     CHECK(relative_error(loops.tunnel_lengths[0], inner_equator_length(torus, R - r)) < 1e-3);
     CHECK(loops.handle_lengths[0] > 2.0 * kPi * r * 0.99);
     CHECK(loops.handle_lengths[0] < 2.0 * kPi * r * 2.0 / std::sqrt(3.0));
+    // The discrete optimum of the handle class, by brute force over the cover.
+    const double meridian = shortest_meridian_length(torus, R);
+    CAPTURE(meridian);
+    CHECK(meridian < 2.0 * kPi * (R - r));
+    CHECK(relative_error(loops.handle_lengths[0], meridian) < 1e-3);
     for (int v : loops.tunnels[0]) CHECK(torus.positions[size_t(v)].head<2>().norm() < R - r + 0.05);
     CHECK(loops.shortest);
 }

@@ -1,4 +1,5 @@
 #include "mesh/editing.h"
+#include "core/numbers.h"
 #include "mesh/primitives.h"
 #include "topology/intersection_number.h"
 #include "topology/system_of_loops.h"
@@ -15,7 +16,6 @@ using namespace smap::topology;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Rank of an integer matrix (Gaussian elimination in doubles; entries are small integers).
 int rank(const std::vector<std::vector<int>>& m) {

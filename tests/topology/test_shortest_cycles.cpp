@@ -1,4 +1,5 @@
 #include "mesh/editing.h"
+#include "core/numbers.h"
 #include "mesh/hand_meshes.h"
 #include "mesh/primitives.h"
 #include "topology/guiding_metric.h"
@@ -17,7 +18,6 @@ using namespace smap::topology;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kWaistZ = 2.0;
 
 // A tube of radius 1 along z in [0, 4] pinched to radius 0.5 at z = 2 (a Gaussian waist).

@@ -1,8 +1,11 @@
 #include <smap.h>
 
 #include "test_support.h"
+#include "core/numbers.h"
 
 #include <doctest.h>
+
+#include "capi/capi_handles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,19 +15,10 @@
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using smap::test::MeshHandle;
+using smap::test::LayoutHandle;
+using smap::test::cancel_at_once;
 
-struct MeshHandle {
-    smap_mesh* mesh = nullptr;
-    ~MeshHandle() { smap_mesh_destroy(mesh); }
-};
-
-struct LayoutHandle {
-    smap_layout* layout = nullptr;
-    ~LayoutHandle() { smap_layout_destroy(layout); }
-};
-
-int cancel_at_once(void*, double) { return 1; }
 
 int count_calls(void* user, double) {
     ++*static_cast<int*>(user);
@@ -58,7 +52,7 @@ TEST_CASE("c_abi_uniformization_metric_of_a_genus_2_surface_has_area_4_pi") {
     CHECK(info.geometry == SMAP_GEOMETRY_HYPERBOLIC);
     CHECK(info.converged == 1);
     CHECK(info.residual <= 1e-10);
-    CHECK(info.total_area == doctest::Approx(4 * kPi).epsilon(1e-6));
+    CHECK(info.total_area == doctest::Approx(4 * smap::kPi).epsilon(1e-6));
     // Gauss-Bonnet from the returned lengths alone (L'Huilier), not from the solver's figure.
     double area = 0.0;
     for (size_t t = 0; t < f; ++t) {
@@ -67,7 +61,7 @@ TEST_CASE("c_abi_uniformization_metric_of_a_genus_2_surface_has_area_4_pi") {
                           std::max(0.0, std::tanh(s / 2) * std::tanh((s - a) / 2) * std::tanh((s - b) / 2) * std::tanh((s - c) / 2))));
     }
     CAPTURE(area);
-    CHECK(std::abs(area / (4 * kPi) - 1.0) < 1e-8);
+    CHECK(std::abs(area / (4 * smap::kPi) - 1.0) < 1e-8);
     // Small buffers and cancellation.
     CHECK(smap_uniformization_metric(m.mesh, nullptr, nullptr, nullptr, u.data(), n - 1, nullptr, 0, nullptr) ==
           SMAP_ERROR_BUFFER_TOO_SMALL);

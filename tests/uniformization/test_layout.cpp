@@ -1,4 +1,5 @@
 #include "mesh/geometry.h"
+#include "core/numbers.h"
 #include "mesh/primitives.h"
 #include "uniformization/uniformization.h"
 #include "test_support.h"
@@ -15,7 +16,6 @@ using namespace smap::uniformization;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 double max_gluing_error(const FundamentalDomain& d) {
     return *std::max_element(d.side_gluing_error.begin(), d.side_gluing_error.end());

@@ -1,4 +1,5 @@
 #include "mesh/primitives.h"
+#include "core/numbers.h"
 #include "uniformization/charts.h"
 #include "uniformization/poincare_disk.h"
 #include "uniformization/ricci_flow.h"
@@ -11,7 +12,6 @@ using namespace smap;
 using namespace smap::uniformization;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }
 
 TEST_SUITE("uniformization") {

@@ -1,4 +1,5 @@
 #include "mesh/connectivity.h"
+#include "core/numbers.h"
 #include "mesh/editing.h"
 #include "mesh/geometry.h"
 #include "mesh/primitives.h"
@@ -16,7 +17,6 @@ using smap::test::jittered_torus;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 double max_angle_sum_error(const Mesh& mesh, const UniformizationMetric& metric) {
     double worst = 0.0;

@@ -5,6 +5,7 @@
 
 #include "volume_fixtures.h"
 
+#include "core/numbers.h"
 #include "mesh/geometry.h"
 #include "volume/offset_surface.h"
 #include "volume/solid.h"
@@ -21,7 +22,6 @@ using smap::test::status_of;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 

@@ -3,6 +3,7 @@
 #include <doctest.h>
 
 #include "test_support.h"
+#include "core/numbers.h"
 #include "volume_fixtures.h"
 
 #include "volume/mfs_domain.h"
@@ -22,7 +23,6 @@ using smap::test::status_of;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 void check_same(const TetMesh& a, const TetMesh& b) {
     REQUIRE(a.vertices.size() == b.vertices.size());

@@ -144,9 +144,11 @@ void run_mapping(MappingJob& job) {
     }
     const surfacemap::FoldRefinement& folds = r.stats.fold_refinement;
     if (folds.added_vertices > 0)
-        job.construction_summary += "; source refined where its image folded (" + std::to_string(folds.folded_before) +
-                                    " triangles, +" + std::to_string(folds.added_vertices) + " vertices in " +
-                                    std::to_string(folds.rounds) + " rounds" +
+        job.construction_summary += "; source cut into overlay cells where its image folded (" +
+                                    std::to_string(folds.folded_before) + " triangles folded, " +
+                                    std::to_string(folds.cut_faces) + " faces cut, +" +
+                                    std::to_string(folds.added_vertices) + " vertices in " +
+                                    std::to_string(folds.rounds) + (folds.rounds == 1 ? " round" : " rounds") +
                                     (folds.folded_after > 0 ? ", " + std::to_string(folds.folded_after) + " still folded" : "") +
                                     ")";
     for (const auto* sphere : {&r.stats.source_sphere, &r.stats.target_sphere})

@@ -274,6 +274,47 @@ CommonSubdivision identity_refinement(const Mesh& input) {
     return out;
 }
 
+CommonSubdivision refinement_of_faces(const Mesh& input, const std::vector<FacePoint>& added, std::vector<Face> faces,
+                                      std::vector<int> parent_faces) {
+    const int n = input.vertex_count(), total = n + int(added.size());
+    if (faces.size() != parent_faces.size())
+        fail(SMAP_ERROR_SIZE_MISMATCH, "refinement: " + std::to_string(faces.size()) + " faces but " +
+                                           std::to_string(parent_faces.size()) + " parent faces");
+    CommonSubdivision out;
+    out.input_vertices = n;
+    out.mesh.positions = input.positions;
+    std::vector<Combination> at_input(static_cast<size_t>(n));
+    for (int v = 0; v < n; ++v) at_input[size_t(v)] = Combination{{v, v, v}, {1.0, 0.0, 0.0}};
+    for (size_t i = 0; i < added.size(); ++i) {
+        const FacePoint& p = added[i];
+        if (p.face < 0 || p.face >= input.face_count())
+            fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, "refinement: added vertex " + std::to_string(n + int(i)) + " names face " +
+                                                    std::to_string(p.face) + " of " + std::to_string(input.face_count()));
+        const Face& t = input.faces[size_t(p.face)];
+        Combination c{{t[0], t[1], t[2]}, p.weight};
+        out.mesh.positions.push_back(p.weight[0] * input.positions[size_t(t[0])] + p.weight[1] * input.positions[size_t(t[1])] +
+                                     p.weight[2] * input.positions[size_t(t[2])]);
+        at_input.push_back(c);
+    }
+    for (size_t f = 0; f < faces.size(); ++f) {
+        for (int v : faces[f])
+            if (v < 0 || v >= total)
+                fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, "refinement: face " + std::to_string(f) + " names vertex " +
+                                                        std::to_string(v) + " of " + std::to_string(total));
+        if (parent_faces[f] < 0 || parent_faces[f] >= input.face_count())
+            fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, "refinement: face " + std::to_string(f) + " has parent " +
+                                                    std::to_string(parent_faces[f]) + " of " + std::to_string(input.face_count()));
+    }
+    out.mesh.faces = std::move(faces);
+    out.parent_face = std::move(parent_faces);
+    for (const Combination& c : at_input) {
+        out.intrinsic_vertices.push_back(c.vertex);
+        out.intrinsic_weights.push_back(c.weight);
+    }
+    carry_channels(input, at_input, out);
+    return out;
+}
+
 CommonSubdivision split_faces(const Mesh& input, const CommonSubdivision& refinement, const std::vector<int>& faces) {
     const Mesh& m = refinement.mesh;
     if (refinement.input_vertices != input.vertex_count() || refinement.intrinsic_vertices.size() != m.positions.size() ||

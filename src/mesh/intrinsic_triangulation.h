@@ -123,6 +123,16 @@ CommonSubdivision common_subdivision(const Mesh& input, const IntrinsicTriangula
 //    faces cut into four and their neighbours into two or three (no vertex hangs on an edge);
 //    vertices appended, channels carried as above.
 CommonSubdivision identity_refinement(const Mesh& input);
+// A refinement given by its parts: the vertices it adds (each a point of an input face, by
+// barycentric weights; they follow the input's vertices) and its faces (over the input's vertices
+// and then the added ones, each with the input face it lies in). Positions, locations and
+// channels are filled in as for split_faces; SMAP_ERROR_INDEX_OUT_OF_RANGE for a bad index.
+struct FacePoint {
+    int face = -1;
+    std::array<double, 3> weight = {1.0, 0.0, 0.0};
+};
+CommonSubdivision refinement_of_faces(const Mesh& input, const std::vector<FacePoint>& added, std::vector<Face> faces,
+                                      std::vector<int> parent_faces);
 CommonSubdivision split_faces(const Mesh& input, const CommonSubdivision& refinement, const std::vector<int>& faces);
 
 }  // namespace smap

@@ -1,21 +1,27 @@
 // smap surfacemap: refining a map's source where the straight image triangles fold.
 //
 // A map's vertex tables are exact samples of a bijection, but the straight triangle spanned by
-// the images of a source triangle's corners can fold where that triangle is large against the
-// map's variation (a coarse source triangle whose image spans many target faces over a curved
-// region). Morphs and any other use of the piecewise-linear image then show the fold. Splitting
-// the source there and sampling the map at the new vertices removes such folds. It does not
-// remove all: the map is piecewise linear on the overlay of the two meshes' sphere maps, and a
-// straight triangle that straddles a crease between two strongly different pieces can fold at
-// any size (only source vertices on the crease, the overlay itself, avoid that).
+// the images of a source triangle's corners can fold: where the triangle is large against the
+// map's variation (its image spans many target faces over a curved region), and where it
+// straddles a crease between two strongly different linear pieces of the map, at any size. The
+// genus-0 map is linear exactly on the cells of the overlay of the two meshes on the sphere (each
+// cell is one source triangle's part of one target triangle's preimage), so a source cut into
+// those cells has straight image triangles that cannot fold: each lies in one target face,
+// oriented as its cell (a central projection between the two triangles' planes keeps
+// orientation).
 //
-// refine_where_folded splits every edge of each folded face (mesh/intrinsic_triangulation.h,
-// split_faces: folded faces into four, neighbours into two or three), rebuilds the map from the
-// refined source through a refinement link (refinement_link.h), and repeats for at most
-// `max_rounds` rounds while each round reduces the folds (a round that does not is dropped). The
-// refined source keeps the input's vertices first and in order, carries its channels (texture
-// coordinates, seams), and is the returned map's source(); a map without folds is returned as
-// it is.
+// refine_where_folded cuts every folded source face into its overlay cells, computed on the
+// sphere: the source triangle's corners inside the target triangle, the target's corners inside
+// the source triangle, and the crossings of their edges, each decided by exact orientation signs
+// (mesh/predicates.h), with a direction on a great circle counted on one fixed side so that
+// neighbouring cells agree. A neighbouring face that then has vertices on an edge is cut so that
+// none hangs (a fan, or a star about its centre); if one of those folds, it is overlaid in the
+// next round, for at most `max_rounds` rounds. The map is rebuilt from the refined source through
+// a refinement link (refinement_link.h): the refined source keeps the input's vertices first and
+// in order, carries its channels (texture coordinates, seams), and is the returned map's
+// source(). A map without folds, or not built on a spherical link (the genus-0 construction),
+// is returned as it is; so is one whose refinement would not be a closed surface of the input's
+// topology.
 #pragma once
 
 #include "surfacemap/surface_map.h"
@@ -24,8 +30,9 @@ namespace smap::surfacemap {
 
 struct FoldRefinement {
     int folded_before = 0;   // folded (flipped or degenerate) image triangles of the input map
-    int folded_after = 0;    // of the returned map (0 unless max_rounds ran out)
-    int rounds = 0;          // rounds tried (the last one dropped if it did not reduce the folds)
+    int folded_after = 0;    // of the returned map (0 unless the rounds ran out)
+    int rounds = 0;          // overlay rounds run
+    int cut_faces = 0;       // source faces cut into their overlay cells
     int added_vertices = 0;  // to the source
 };
 

@@ -126,6 +126,7 @@ nlohmann::ordered_json genus0_json(const Alignment& a, const Genus0Stats& stats,
     j["fold_refinement"] = {{"folded_before", r.folded_before},
                             {"folded_after", r.folded_after},
                             {"rounds", r.rounds},
+                            {"cut_faces", r.cut_faces},
                             {"added_vertices", r.added_vertices}};
     return j;
 }

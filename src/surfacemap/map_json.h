@@ -47,7 +47,7 @@ MapTables parse_map_tables(const nlohmann::json& document);
 // The report sections shared by the CLI and the C ABI (non-finite numbers become null).
 nlohmann::ordered_json quality_json(const MapQuality& quality);
 // {"alignment": {...}, "sphere_maps": {"source": {...}, "target": {...}}, "fold_refinement":
-// {"folded_before", "folded_after", "rounds", "added_vertices"}}; without landmarks the
+// {"folded_before", "folded_after", "rounds", "cut_faces", "added_vertices"}}; without landmarks the
 // alignment has the rotation and how it was chosen (AlignmentChoice: "candidate",
 // "shape_distance", "runner_up", "runner_up_shape_distance" (null when there was no search),
 // "candidates", "refinement_degrees", "pose_kept", "source_axes", "target_axes").

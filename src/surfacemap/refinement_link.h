@@ -33,6 +33,10 @@ public:
     Location b_to_a(const SurfacePoint& p) const override;
     DomainDiagnostics diagnostics() const override;
 
+    const CommonSubdivision& refinement() const { return *refinement_; }
+    // Columns: the barycentric coordinates of refined face g's corners in its parent face.
+    const Eigen::Matrix3d& in_parent(int g) const { return in_parent_[size_t(g)]; }
+
 private:
     std::shared_ptr<const Mesh> input_, refined_;
     std::shared_ptr<const CommonSubdivision> refinement_;

@@ -12,9 +12,12 @@
 #include "surfacemap/map_quality.h"
 #include "surfacemap/refinement_link.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <memory>
 #include <random>
+#include <set>
 
 using namespace smap;
 using namespace smap::surfacemap;
@@ -148,6 +151,108 @@ TEST_CASE("refining_the_source_where_its_image_folds_keeps_the_input_samples") {
     CAPTURE(q.verdict);
     CHECK(q.flipped_triangles == 0);
     CHECK(q.bijective);
+}
+
+}  // TEST_SUITE
+
+namespace {
+
+// The target faces whose closure holds a point: its face, and the faces across the edges and
+// around the corners it lies on (coordinates within 1e-9 of zero).
+std::set<int> faces_holding(const Connectivity& c, const SurfacePoint& p) {
+    std::set<int> out{p.face};
+    for (int k = 0; k < 3; ++k) {
+        if (p.bary[k] > 1e-9) continue;
+        // On the edge opposite corner k, that is half-edge k + 1 of the face.
+        const int h = c.opposite(3 * p.face + (k + 1) % 3);
+        if (h >= 0) out.insert(Connectivity::face_of(h));
+        for (int j = 0; j < 3; ++j)
+            if (j != k && p.bary[j] <= 1e-9) {
+                const int corner = c.from(3 * p.face + (3 - k - j) % 3);  // the corner not j, not k
+                c.for_each_outgoing(corner, [&](int e) { out.insert(Connectivity::face_of(e)); });
+            }
+    }
+    return out;
+}
+
+Vec3 triangle_normal(const Vec3& a, const Vec3& b, const Vec3& c) { return (b - a).cross(c - a); }
+
+}  // namespace
+
+TEST_SUITE("surfacemap") {
+
+TEST_CASE("folded_source_faces_are_cut_into_overlay_cells_whose_images_lie_in_one_target_face") {
+    // Decimated Max onto the elephant: 22 small source triangles straddle creases of the
+    // piecewise-linear map and fold at any size. Cut into the cells of the two sphere maps'
+    // overlay, every piece of those faces has its three corner images in one target face, and
+    // no image triangle folds, judged here against the target faces' own normals.
+    const std::string max_path = test::corpus_path("decimated-max.obj"), elephant_path = test::corpus_path("elephant.obj");
+    if (max_path.empty() || elephant_path.empty()) {
+        MESSAGE("skipped: ../shared/meshes/decimated-max.obj or elephant.obj not found");
+        return;
+    }
+    auto source = std::make_shared<const Mesh>(io::load_mesh(max_path));
+    auto target = std::make_shared<const Mesh>(io::load_mesh(elephant_path));
+    Genus0Options unrefined;
+    unrefined.fold_refinement_rounds = 0;
+    const Genus0Map plain = map_genus0(source, target, unrefined);
+    const std::vector<int> folded = folded_image_faces(plain.map);
+    REQUIRE(folded.size() >= 10);
+    const Genus0Map refined = map_genus0(source, target);
+    const FoldRefinement& r = refined.stats.fold_refinement;
+    CHECK(r.folded_before == int(folded.size()));
+    CHECK(r.folded_after == 0);
+    CHECK(r.cut_faces >= int(folded.size()));
+
+    const Mesh& fine = refined.map.source();
+    REQUIRE(fine.vertex_count() == source->vertex_count() + r.added_vertices);
+    const Connectivity fine_connectivity(fine);  // throws unless manifold
+    CHECK(test::topology_of(fine).euler_characteristic == 2);
+    CHECK(test::topology_of(fine).boundary_loop_count == 0);
+    CHECK(std::abs(total_area(fine) - total_area(*source)) < 1e-12 * total_area(*source));
+    int moved = 0;
+    for (int v = 0; v < source->vertex_count(); ++v) moved += fine.positions[size_t(v)] != source->positions[size_t(v)];
+    CHECK(moved == 0);
+
+    const auto* link = dynamic_cast<const RefinementLink*>(refined.map.steps().front().link.get());
+    REQUIRE(link);
+    const std::vector<int>& parent = link->refinement().parent_face;
+    const std::set<int> was_folded(folded.begin(), folded.end());
+    const Connectivity target_connectivity(*target);
+    const std::vector<Vec3> image = refined.map.image_positions();
+    int cells = 0, cells_across_faces = 0, flipped = 0, parent_flips = 0;
+    for (int g = 0; g < fine.face_count(); ++g) {
+        const Face& t = fine.faces[size_t(g)];
+        const Face& p = source->faces[size_t(parent[size_t(g)])];
+        // Each piece keeps its parent's orientation on the source.
+        parent_flips += triangle_normal(fine.positions[size_t(t[0])], fine.positions[size_t(t[1])], fine.positions[size_t(t[2])])
+                            .dot(triangle_normal(source->positions[size_t(p[0])], source->positions[size_t(p[1])],
+                                                 source->positions[size_t(p[2])])) <= 0.0;
+        std::set<int> common = faces_holding(target_connectivity, refined.map.forward()[size_t(t[0])]);
+        for (int k = 1; k < 3; ++k) {
+            const std::set<int> here = faces_holding(target_connectivity, refined.map.forward()[size_t(t[size_t(k)])]);
+            std::set<int> both;
+            std::set_intersection(common.begin(), common.end(), here.begin(), here.end(), std::inserter(both, both.end()));
+            common = both;
+        }
+        if (was_folded.count(parent[size_t(g)])) {
+            ++cells;
+            cells_across_faces += common.empty();
+        }
+        if (common.empty()) continue;  // the library's vertex-normal rule; the check below covers one face
+        const Face& q = target->faces[size_t(*common.begin())];
+        const Vec3 normal = triangle_normal(target->positions[size_t(q[0])], target->positions[size_t(q[1])], target->positions[size_t(q[2])]);
+        flipped += triangle_normal(image[size_t(t[0])], image[size_t(t[1])], image[size_t(t[2])]).dot(normal) <= 0.0;
+    }
+    CAPTURE(cells);
+    CHECK(cells > 2 * int(folded.size()));
+    CHECK(cells_across_faces == 0);
+    CHECK(flipped == 0);
+    CHECK(parent_flips == 0);
+    const MapQuality q = map_quality(refined.map);
+    CAPTURE(q.verdict);
+    CHECK(q.bijective);
+    CHECK(q.round_trip_error < 1e-9);
 }
 
 }  // TEST_SUITE

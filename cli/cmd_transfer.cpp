@@ -8,10 +8,12 @@
 //       base-color image, seams split where SRC has them. With --bake N, TGT keeps its own
 //       texture coordinates and gets a new N x N image painted through the map instead.
 //       --preview renders SRC and the result side by side into a PNG.
-//   smap map SRC TGT -o MAP.json [--source-mesh S.obj] [--report R.json] [--landmarks L.json]
-//       Writes the map's vertex tables (format in src/surfacemap/map_json.h). Where SRC was
-//       refined because its image triangles folded (surfacemap/fold_refinement.h), the tables
-//       index the refined source, SRC's vertices first; --source-mesh writes the source they index.
+//   smap map SRC TGT -o MAP.json [--source-mesh S.obj] [--target-mesh T.obj] [--report R.json]
+//            [--landmarks L.json]
+//       Writes the map's vertex tables (format in src/surfacemap/map_json.h). Where SRC (or TGT)
+//       was refined because straight image triangles folded (surfacemap/fold_refinement.h), the
+//       tables index the refined mesh, the input's vertices first; --source-mesh and
+//       --target-mesh write the meshes they index.
 //   smap morph SRC TGT -o MORPH.glb [--frames N] [--landmarks L.json] [--report R.json]
 //       Writes SRC with its image on TGT as a glTF morph target (animated); with --frames N also
 //       N OBJ frames MORPH_000.obj ... beside it.
@@ -142,15 +144,15 @@ void run_mapping(MappingJob& job) {
         }
         job.construction_summary += ")";
     }
-    const surfacemap::FoldRefinement& folds = r.stats.fold_refinement;
-    if (folds.added_vertices > 0)
-        job.construction_summary += "; source cut into overlay cells where its image folded (" +
-                                    std::to_string(folds.folded_before) + " triangles folded, " +
-                                    std::to_string(folds.cut_faces) + " faces cut, +" +
-                                    std::to_string(folds.added_vertices) + " vertices in " +
-                                    std::to_string(folds.rounds) + (folds.rounds == 1 ? " round" : " rounds") +
-                                    (folds.folded_after > 0 ? ", " + std::to_string(folds.folded_after) + " still folded" : "") +
-                                    ")";
+    for (const auto* folds : {&r.stats.fold_refinement, &r.stats.target_fold_refinement})
+        if (folds->added_vertices > 0)
+            job.construction_summary +=
+                std::string(folds == &r.stats.fold_refinement ? "; source" : "; target") +
+                " cut into overlay cells where its image folded (" + std::to_string(folds->folded_before) +
+                " triangles folded, " + std::to_string(folds->cut_faces) + " faces cut, +" +
+                std::to_string(folds->added_vertices) + " vertices in " + std::to_string(folds->rounds) +
+                (folds->rounds == 1 ? " round" : " rounds") +
+                (folds->folded_after > 0 ? ", " + std::to_string(folds->folded_after) + " still folded" : "") + ")";
     for (const auto* sphere : {&r.stats.source_sphere, &r.stats.target_sphere})
         if (sphere->added_vertices > 0)
             job.construction_summary += std::string(sphere == &r.stats.source_sphere ? "; source" : "; target") +
@@ -254,22 +256,28 @@ int run_map(const Args& arguments) {
     Args args = arguments;
     MappingJob job = parse_job(args);
     const std::string source_mesh_path = take_option(args, "--source-mesh");
+    const std::string target_mesh_path = take_option(args, "--target-mesh");
     finish_parse(job, args, "MAP.json");
-    if (!source_mesh_path.empty()) io::format_from_path(source_mesh_path);  // a bad extension fails now
+    for (const std::string* path : {&source_mesh_path, &target_mesh_path})
+        if (!path->empty()) io::format_from_path(*path);  // a bad extension fails now
     run_mapping(job);
     const surfacemap::SurfaceMap& map = *job.map;
     auto start = Clock::now();
     write_json(surfacemap::map_tables_json(surfacemap::map_tables(map)), job.output_path);
     if (!source_mesh_path.empty()) io::save_mesh(map.source(), source_mesh_path);
+    if (!target_mesh_path.empty()) io::save_mesh(map.target(), target_mesh_path);
     job.timings["writing"] = seconds_since(start);
     const surfacemap::MapQuality quality = surfacemap::map_quality(map);
     Json report = base_report("map", job, quality);
     report["output"] = job.output_path;
     if (!source_mesh_path.empty()) report["source_mesh"] = source_mesh_path;
+    if (!target_mesh_path.empty()) report["target_mesh"] = target_mesh_path;
     finish_report(report, job);
     print_summary(job, quality);
-    std::printf("  wrote %s%s%s\n", job.output_path.c_str(), source_mesh_path.empty() ? "" : " and ",
-                source_mesh_path.c_str());
+    std::string wrote = job.output_path;
+    for (const std::string* path : {&source_mesh_path, &target_mesh_path})
+        if (!path->empty()) wrote += " and " + *path;
+    std::printf("  wrote %s\n", wrote.c_str());
     return 0;
 }
 
@@ -314,7 +322,7 @@ const Registrar transfer_command({
 
 const Registrar map_command({
     "map",
-    "map SRC TGT -o MAP.json [--source-mesh S.obj] " + kCommon,
+    "map SRC TGT -o MAP.json [--source-mesh S.obj] [--target-mesh T.obj] " + kCommon,
     "map SRC onto TGT (genus 0 or 1) and write the vertex tables",
     run_map,
 });

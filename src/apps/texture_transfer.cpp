@@ -59,7 +59,21 @@ Mesh transfer_texture(const SurfaceMap& map, TextureTransferReport* report) {
     Mesh out = map.target();
     out.corner_attributes.add(kChannelUV, 2, 0).values = std::move(uv.values);
     out.base_color_texture = map.source().base_color_texture;
-    r.orientation = uv_orientation(out, uv_orientation(map.source()).sign);
+    // Each face against the orientation of the source's UV triangle where its centre comes from.
+    r.orientation = UvOrientation{};
+    r.orientation.sign = uv_orientation(map.source()).sign;
+    const Channel& out_uv = *out.uvs();
+    for (int f = 0; f < out.face_count(); ++f) {
+        const double a = uv_signed_area(out_uv, f);
+        if (std::abs(a) < 1e-14) {
+            ++r.orientation.degenerate;
+            continue;
+        }
+        const SurfacePoint preimage = map.evaluate_inverse(SurfacePoint{f, Vec3::Constant(1.0 / 3.0)});
+        const double own = uv_signed_area(source_uv, preimage.face);
+        const bool positive = own != 0.0 ? own > 0.0 : r.orientation.sign > 0;
+        if ((a > 0.0) != positive) ++r.orientation.flipped;
+    }
     return out;
 }
 

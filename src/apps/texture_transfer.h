@@ -26,7 +26,10 @@ UvOrientation uv_orientation(const Mesh& mesh, int reference_sign = 0);
 
 struct TextureTransferReport {
     CornerTransferStats uv;
-    UvOrientation orientation;  // of the target's new UVs, against the source's orientation
+    // Of the target's new UVs, each face against the source face its centre's preimage lies in:
+    // a source atlas may hold mirrored charts (UV triangles of both orientations), and a face
+    // drawn from one is not flipped; `sign` is the source's majority orientation.
+    UvOrientation orientation;
 };
 
 // Throws SMAP_ERROR_INVALID_ARGUMENT if the source has no texture coordinates.

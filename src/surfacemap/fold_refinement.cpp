@@ -41,13 +41,31 @@ struct CellVertex {
     Vec3 bary;  // in the source face the cell lies in
 };
 
+// The start of a map's chain that the overlay reads: the spherical link, the direction the map
+// takes it in, and the refinement link before it where the map's source needed one for its
+// sphere map.
+struct SphericalStart {
+    const SphericalLink* link = nullptr;
+    bool reversed = false;                      // the map goes from the link's mesh b to its mesh a
+    const RefinementLink* source_link = nullptr;
+};
+
 // The source's sphere-side mesh (the input, or the refinement its sphere map is bijective on),
 // its spherical link to the target's, and the target's connectivity for walking across it.
 class Overlay {
 public:
-    Overlay(const Mesh& input, const RefinementLink* source_link, const SphericalLink& link)
-        : input_(input), source_link_(source_link), link_(link), target_(*link.mesh_b()), target_connectivity_(target_) {
-        const Mesh& sphere_side = *link.mesh_a();
+    Overlay(const Mesh& input, const SphericalStart& start)
+        : input_(input),
+          source_link_(start.source_link),
+          link_(*start.link),
+          reversed_(start.reversed),
+          sphere_side_(reversed_ ? *link_.mesh_b() : *link_.mesh_a()),
+          sphere_side_directions_(reversed_ ? link_.b_sphere() : link_.a_sphere()),
+          target_(reversed_ ? *link_.mesh_a() : *link_.mesh_b()),
+          target_directions_(reversed_ ? link_.a_sphere() : link_.b_sphere()),
+          target_connectivity_(target_) {
+        const Mesh& sphere_side = sphere_side_;
+        const RefinementLink* source_link = source_link_;
         children_.resize(input.faces.size());
         for (int g = 0; g < sphere_side.face_count(); ++g)
             children_[size_t(source_link ? source_link->refinement().parent_face[size_t(g)] : g)].push_back(g);
@@ -88,11 +106,11 @@ private:
     // target face it overlaps, on the sphere, as convex polygons in counter-clockwise order.
     // False when the cells' areas do not add up to the face's.
     bool cells_of(int f, std::vector<std::vector<CellVertex>>& cells) const {
-        const Mesh& sphere_side = *link_.mesh_a();
         for (int g : children_[size_t(f)]) {
-            const Face& corners = sphere_side.faces[size_t(g)];
-            const std::array<Vec3, 3> a = {link_.a_sphere()[size_t(corners[0])], link_.a_sphere()[size_t(corners[1])],
-                                           link_.a_sphere()[size_t(corners[2])]};
+            const Face& corners = sphere_side_.faces[size_t(g)];
+            const std::vector<Vec3>& directions = sphere_side_directions_;
+            const std::array<Vec3, 3> a = {directions[size_t(corners[0])], directions[size_t(corners[1])],
+                                           directions[size_t(corners[2])]};
             const Eigen::Matrix3d in_parent = source_link_ ? source_link_->in_parent(g) : Eigen::Matrix3d::Identity();
             double area = 0.0;  // of the cells, in the child's barycentric plane, where the child has 1/2
             std::set<int> seen;
@@ -100,7 +118,7 @@ private:
             for (int k = 0; k < 3; ++k) {
                 SurfacePoint corner{g, Vec3::Zero()};
                 corner.bary[k] = 1.0;
-                const int start = link_.a_to_b(corner).point.face;
+                const int start = (reversed_ ? link_.b_to_a(corner) : link_.a_to_b(corner)).point.face;
                 if (start >= 0 && seen.insert(start).second) queue.push_back(start);
             }
             while (!queue.empty()) {
@@ -129,7 +147,7 @@ private:
     // decided by exact orientation signs (side()). Barycentric coordinates in the child.
     std::vector<CellVertex> cell_of(const Face& corners, const std::array<Vec3, 3>& a, int b) const {
         const Face& t = target_.faces[size_t(b)];
-        const std::vector<Vec3>& sphere = link_.b_sphere();
+        const std::vector<Vec3>& sphere = target_directions_;
         const std::array<Vec3, 3> p = {sphere[size_t(t[0])], sphere[size_t(t[1])], sphere[size_t(t[2])]};
         std::vector<CellVertex> cell;
         for (int k = 0; k < 3; ++k) {
@@ -251,7 +269,11 @@ private:
     const Mesh& input_;
     const RefinementLink* source_link_;
     const SphericalLink& link_;
+    bool reversed_;
+    const Mesh& sphere_side_;
+    const std::vector<Vec3>& sphere_side_directions_;
     const Mesh& target_;
+    const std::vector<Vec3>& target_directions_;
     Connectivity target_connectivity_;
     std::vector<std::vector<int>> children_;  // per input face, its faces on the sphere-side mesh
 
@@ -260,38 +282,41 @@ private:
     std::map<std::pair<int, int>, std::vector<std::pair<double, int>>> on_edge_;
 };
 
-// The map's spherical link and, before it, the refinement its source sphere map needed (if any),
-// when the chain starts that way (as map_genus0 builds it); else no link.
-const SphericalLink* spherical_start(const SurfaceMap& map, const RefinementLink** source_link) {
+// The map's spherical link (either way round) and, before it, the refinement its source's
+// sphere map needed (if any), when the chain starts that way (as map_genus0 builds it, and its
+// inverse); else no link.
+SphericalStart spherical_start(const SurfaceMap& map) {
     const auto& steps = map.steps();
-    *source_link = nullptr;
+    SphericalStart start;
     size_t i = 0;
-    if (!steps.empty() && !steps[0].reversed) {
+    if (!steps.empty() && !steps[0].reversed)
         if (const auto* refinement = dynamic_cast<const RefinementLink*>(steps[0].link.get())) {
-            *source_link = refinement;
+            start.source_link = refinement;
             i = 1;
         }
-    }
-    if (i >= steps.size() || steps[i].reversed) return nullptr;
-    return dynamic_cast<const SphericalLink*>(steps[i].link.get());
+    if (i >= steps.size()) return start;
+    start.link = dynamic_cast<const SphericalLink*>(steps[i].link.get());
+    start.reversed = steps[i].reversed;
+    return start;
 }
 
 }  // namespace
 
-SurfaceMap refine_where_folded(const SurfaceMap& map, int max_rounds, FoldRefinement* summary) {
+SurfaceMap refine_where_folded(const SurfaceMap& map, int max_rounds, FoldRefinement* summary,
+                               const FoldedFaces& folded_faces) {
+    const FoldedFaces judge = folded_faces ? folded_faces : FoldedFaces(folded_image_faces);
     FoldRefinement s;
-    std::vector<int> folded = folded_image_faces(map);
+    std::vector<int> folded = judge(map);
     s.folded_before = s.folded_after = int(folded.size());
-    const RefinementLink* source_link = nullptr;
-    const SphericalLink* link = spherical_start(map, &source_link);
-    if (folded.empty() || max_rounds <= 0 || !link) {
+    const SphericalStart start = spherical_start(map);
+    if (folded.empty() || max_rounds <= 0 || !start.link) {
         if (summary) *summary = s;
         return map;
     }
     const std::shared_ptr<const Mesh>& input = map.source_ptr();
     const Connectivity input_connectivity(*input);
     const TopologySummary topology = summarize_topology(*input, input_connectivity);
-    Overlay overlay(*input, source_link, *link);
+    Overlay overlay(*input, start);
     std::set<int> cut(folded.begin(), folded.end());
     SurfaceMap best = map;
     while (s.rounds < max_rounds) {
@@ -311,7 +336,7 @@ SurfaceMap refine_where_folded(const SurfaceMap& map, int max_rounds, FoldRefine
         std::vector<SurfaceMap::Step> steps{{refinement_link, true}};
         steps.insert(steps.end(), map.steps().begin(), map.steps().end());
         SurfaceMap refined = SurfaceMap::chain(std::move(steps));
-        folded = folded_image_faces(refined);
+        folded = judge(refined);
         if (int(folded.size()) < s.folded_after) {
             s.folded_after = int(folded.size());
             s.added_vertices = added;

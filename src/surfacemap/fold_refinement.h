@@ -26,6 +26,9 @@
 
 #include "surfacemap/surface_map.h"
 
+#include <functional>
+#include <vector>
+
 namespace smap::surfacemap {
 
 struct FoldRefinement {
@@ -36,6 +39,12 @@ struct FoldRefinement {
     int added_vertices = 0;  // to the source
 };
 
-SurfaceMap refine_where_folded(const SurfaceMap& map, int max_rounds, FoldRefinement* summary = nullptr);
+// Which source faces of a map count as folded: by default those whose straight image triangles
+// fold on the target (folded_image_faces, map_quality.h); a caller can judge by what it draws
+// with the map instead (texture transfer: the faces whose transferred UV triangles flip).
+using FoldedFaces = std::function<std::vector<int>(const SurfaceMap&)>;
+
+SurfaceMap refine_where_folded(const SurfaceMap& map, int max_rounds, FoldRefinement* summary = nullptr,
+                               const FoldedFaces& folded_faces = {});
 
 }  // namespace smap::surfacemap

@@ -93,6 +93,14 @@ nlohmann::ordered_json quality_json(const MapQuality& q) {
     return j;
 }
 
+nlohmann::ordered_json fold_refinement_json(const FoldRefinement& r) {
+    return nlohmann::ordered_json{{"folded_before", r.folded_before},
+                                  {"folded_after", r.folded_after},
+                                  {"rounds", r.rounds},
+                                  {"cut_faces", r.cut_faces},
+                                  {"added_vertices", r.added_vertices}};
+}
+
 nlohmann::ordered_json genus0_json(const Alignment& a, const Genus0Stats& stats, size_t landmark_count) {
     nlohmann::ordered_json alignment;
     alignment["method"] = a.method;
@@ -122,12 +130,8 @@ nlohmann::ordered_json genus0_json(const Alignment& a, const Genus0Stats& stats,
     nlohmann::ordered_json j;
     j["alignment"] = alignment;
     j["sphere_maps"] = {{"source", sphere_json(stats.source_sphere)}, {"target", sphere_json(stats.target_sphere)}};
-    const FoldRefinement& r = stats.fold_refinement;
-    j["fold_refinement"] = {{"folded_before", r.folded_before},
-                            {"folded_after", r.folded_after},
-                            {"rounds", r.rounds},
-                            {"cut_faces", r.cut_faces},
-                            {"added_vertices", r.added_vertices}};
+    j["fold_refinement"] = fold_refinement_json(stats.fold_refinement);
+    j["target_fold_refinement"] = fold_refinement_json(stats.target_fold_refinement);
     return j;
 }
 
@@ -142,6 +146,11 @@ MapTables map_tables(const SurfaceMap& map) {
             t.source_input_vertex_count = refined->mesh_a()->vertex_count();
     t.target_vertex_count = map.target().vertex_count();
     t.target_face_count = map.target().face_count();
+    t.target_input_vertex_count = t.target_vertex_count;
+    const SurfaceMap::Step& last = map.steps().back();
+    if (!last.reversed)
+        if (const auto* refined = dynamic_cast<const RefinementLink*>(last.link.get()))
+            t.target_input_vertex_count = refined->mesh_a()->vertex_count();
     t.forward = map.forward();
     t.inverse = map.inverse();
     return t;
@@ -154,7 +163,9 @@ nlohmann::ordered_json map_tables_json(const MapTables& t) {
     j["source"] = {{"vertex_count", t.source_vertex_count},
                    {"face_count", t.source_face_count},
                    {"input_vertex_count", t.source_input_vertex_count}};
-    j["target"] = {{"vertex_count", t.target_vertex_count}, {"face_count", t.target_face_count}};
+    j["target"] = {{"vertex_count", t.target_vertex_count},
+                   {"face_count", t.target_face_count},
+                   {"input_vertex_count", t.target_input_vertex_count}};
     j["forward"] = points_json(t.forward);
     j["inverse"] = points_json(t.inverse);
     return j;
@@ -177,6 +188,13 @@ MapTables parse_map_tables(const nlohmann::json& document) {
     }
     t.target_vertex_count = count_of(document, "target", "vertex_count");
     t.target_face_count = count_of(document, "target", "face_count");
+    t.target_input_vertex_count = t.target_vertex_count;
+    if (document["target"].contains("input_vertex_count")) {
+        t.target_input_vertex_count = count_of(document, "target", "input_vertex_count");
+        if (t.target_input_vertex_count > t.target_vertex_count)
+            fail(SMAP_ERROR_PARSE, "MAP.json: target.input_vertex_count " + std::to_string(t.target_input_vertex_count) +
+                                       " exceeds target.vertex_count " + std::to_string(t.target_vertex_count));
+    }
     t.forward = parse_points(document, "forward", t.source_vertex_count, t.target_face_count);
     t.inverse = parse_points(document, "inverse", t.target_vertex_count, t.source_face_count);
     return t;

@@ -4,7 +4,7 @@
 //   {
 //     "format": "smap-map", "version": 1,
 //     "source": {"vertex_count": V1, "face_count": F1, "input_vertex_count": N1},
-//     "target": {"vertex_count": V2, "face_count": F2},
+//     "target": {"vertex_count": V2, "face_count": F2, "input_vertex_count": N2},
 //     "forward": {"face": [f, ...], "barycentric": [[b0, b1, b2], ...]},
 //     "inverse": {"face": [f, ...], "barycentric": [[b0, b1, b2], ...]},
 //     "quality": {...}                         (optional, as in the report)
@@ -14,7 +14,8 @@
 // corners 0, 1, 2). inverse has one entry per target vertex: a face of the SOURCE and
 // coordinates. Faces are 0-based indices into the meshes' face lists as loaded; where the map
 // refined its source (fold_refinement.h), into the refined source's, whose first N1 vertices are
-// the loaded source's, in order (N1 = V1 otherwise; a document without the key means N1 = V1).
+// the loaded source's, in order (N1 = V1 otherwise; a document without the key means N1 = V1);
+// the same for a refined target and N2.
 //
 // Landmarks L.json: [[source_vertex, target_vertex], ...], 0-based vertex indices.
 #pragma once
@@ -35,6 +36,7 @@ struct MapTables {
     int source_vertex_count = 0, source_face_count = 0;
     int source_input_vertex_count = 0;  // leading source vertices that are the loaded mesh's
     int target_vertex_count = 0, target_face_count = 0;
+    int target_input_vertex_count = 0;  // leading target vertices that are the loaded mesh's
     std::vector<SurfacePoint> forward;  // per source vertex, on the target
     std::vector<SurfacePoint> inverse;  // per target vertex, on the source
 };
@@ -46,11 +48,14 @@ MapTables parse_map_tables(const nlohmann::json& document);
 
 // The report sections shared by the CLI and the C ABI (non-finite numbers become null).
 nlohmann::ordered_json quality_json(const MapQuality& quality);
-// {"alignment": {...}, "sphere_maps": {"source": {...}, "target": {...}}, "fold_refinement":
-// {"folded_before", "folded_after", "rounds", "cut_faces", "added_vertices"}}; without landmarks the
+// {"alignment": {...}, "sphere_maps": {"source": {...}, "target": {...}}, "fold_refinement" and
+// "target_fold_refinement": {"folded_before", "folded_after", "rounds", "cut_faces",
+// "added_vertices"}}; without landmarks the
 // alignment has the rotation and how it was chosen (AlignmentChoice: "candidate",
 // "shape_distance", "runner_up", "runner_up_shape_distance" (null when there was no search),
 // "candidates", "refinement_degrees", "pose_kept", "source_axes", "target_axes").
+// {"folded_before", "folded_after", "rounds", "cut_faces", "added_vertices"}.
+nlohmann::ordered_json fold_refinement_json(const FoldRefinement& refinement);
 nlohmann::ordered_json genus0_json(const Alignment& alignment, const Genus0Stats& stats, size_t landmark_count);
 
 // The tables of a map.

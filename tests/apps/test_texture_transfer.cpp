@@ -219,6 +219,46 @@ TEST_CASE("transfer_onto_a_rotated_scaled_retriangulated_copy_of_a_near_symmetri
     CHECK(p95 < 3e-3);
 }
 
+TEST_CASE("transfer_counts_uv_flips_against_the_source_triangle_each_face_comes_from") {
+    // Spot's atlas holds UV triangles of both orientations (mirrored charts): against the
+    // majority orientation, a faithful transfer onto the arm shows thousands of "flipped" faces.
+    // The report counts a face as flipped only against the source triangle under its centre,
+    // which this test finds again through the map's inverse with its own UV areas.
+    const std::string spot_path = test::corpus_path("spot.obj"), arm_path = test::corpus_path("arm.obj");
+    if (spot_path.empty() || arm_path.empty()) {
+        MESSAGE("skipped: ../shared/meshes/spot.obj or arm.obj not found");
+        return;
+    }
+    const auto spot = shared_mesh(io::load_mesh(spot_path));
+    const auto arm = shared_mesh(io::load_mesh(arm_path));
+    const Genus0Map g = map_genus0(spot, arm);
+    TextureTransferReport report;
+    const Mesh out = transfer_texture(g.map, &report);
+    auto uv_area = [](const Mesh& m, int f) {
+        const float* a = m.uvs()->at(3 * size_t(f));
+        const float* b = m.uvs()->at(3 * size_t(f) + 1);
+        const float* c = m.uvs()->at(3 * size_t(f) + 2);
+        return (double(b[0]) - a[0]) * (double(c[1]) - a[1]) - (double(c[0]) - a[0]) * (double(b[1]) - a[1]);
+    };
+    int positive = 0, negative = 0;
+    for (int f = 0; f < spot->face_count(); ++f) (uv_area(*spot, f) > 0.0 ? positive : negative) += 1;
+    const bool majority_positive = positive > negative;
+    int against_majority = 0, against_source = 0;
+    for (int f = 0; f < out.face_count(); ++f) {
+        const double a = uv_area(out, f);
+        if (std::abs(a) < 2e-14) continue;
+        against_majority += (a > 0.0) != majority_positive;
+        const surfacemap::SurfacePoint p = g.map.evaluate_inverse(surfacemap::SurfacePoint{f, Vec3::Constant(1.0 / 3.0)});
+        against_source += (a > 0.0) != (uv_area(*spot, p.face) > 0.0);
+    }
+    MESSAGE("spot's UV triangles: " << positive << " counter-clockwise, " << negative << " clockwise; the arm's: "
+                                    << against_majority << " against the majority, " << against_source
+                                    << " against their source triangle");
+    CHECK(std::min(positive, negative) > 0);
+    CHECK(against_source < against_majority);
+    CHECK(report.orientation.flipped == against_source);
+}
+
 TEST_CASE("baking_through_the_identity_reproduces_the_source_texture") {
     const auto source = shared_mesh(make_checker_sphere(8, 64));
     const auto copy = shared_mesh(Mesh(*source));

@@ -9,6 +9,7 @@
 #include "mesh/geometry.h"
 #include "mesh/intrinsic_triangulation.h"
 #include "surfacemap/genus0_map.h"
+#include "surfacemap/map_json.h"
 #include "surfacemap/map_quality.h"
 #include "surfacemap/refinement_link.h"
 
@@ -253,6 +254,36 @@ TEST_CASE("folded_source_faces_are_cut_into_overlay_cells_whose_images_lie_in_on
     CAPTURE(q.verdict);
     CHECK(q.bijective);
     CHECK(q.round_trip_error < 1e-9);
+}
+
+TEST_CASE("the_target_is_cut_into_overlay_cells_where_the_inverse_folds") {
+    // The elephant onto decimated Max: now Max is the target, and the inverse's straight image
+    // triangles (Max's faces pulled back onto the elephant) fold where they straddle creases.
+    const std::string max_path = test::corpus_path("decimated-max.obj"), elephant_path = test::corpus_path("elephant.obj");
+    if (max_path.empty() || elephant_path.empty()) {
+        MESSAGE("skipped: ../shared/meshes/decimated-max.obj or elephant.obj not found");
+        return;
+    }
+    auto max = std::make_shared<const Mesh>(io::load_mesh(max_path));
+    auto elephant = std::make_shared<const Mesh>(io::load_mesh(elephant_path));
+    const Genus0Map g = map_genus0(elephant, max);
+    const FoldRefinement& r = g.stats.target_fold_refinement;
+    CAPTURE(r.folded_before);
+    CHECK(r.folded_before > 0);
+    CHECK(r.folded_after == 0);
+    CHECK(folded_image_faces(g.map.inverted()).empty());
+    CHECK(folded_image_faces(g.map).empty());
+    const Mesh& target = g.map.target();
+    REQUIRE(target.vertex_count() == max->vertex_count() + r.added_vertices);
+    int moved = 0;
+    for (int v = 0; v < max->vertex_count(); ++v) moved += target.positions[size_t(v)] != max->positions[size_t(v)];
+    CHECK(moved == 0);
+    const MapTables tables = map_tables(g.map);
+    CHECK(tables.target_input_vertex_count == max->vertex_count());
+    CHECK(tables.target_vertex_count == target.vertex_count());
+    const MapTables parsed = parse_map_tables(nlohmann::json::parse(map_tables_json(tables).dump()));
+    CHECK(parsed.target_input_vertex_count == max->vertex_count());
+    CHECK(map_quality(g.map).bijective);
 }
 
 }  // TEST_SUITE

@@ -287,8 +287,10 @@ TEST_CASE("topology_shortest_homologous_cycle_of_torus_longitude_is_the_inner_eq
     for (const auto& cycle : basis.cycles)
         if (intersection_number(c, cycle, equator) != 0) starts.assign(cycle.begin(), cycle.end() - 1);
     REQUIRE(!starts.empty());
+    CycleSearch search;
+    search.state_budget = 10000000;
     const HomologousCycle found =
-        shortest_homologous_cycle(c, edge_lengths(torus, c), cocycles, cocycles.numbers(c, equator), starts, {10000000});
+        shortest_homologous_cycle(c, edge_lengths(torus, c), cocycles, cocycles.numbers(c, equator), starts, search);
     CHECK(found.shortest);
     CHECK(found.simple);
     CHECK(cocycles.numbers(c, found.cycle) == cocycles.numbers(c, equator));
@@ -296,7 +298,7 @@ TEST_CASE("topology_shortest_homologous_cycle_of_torus_longitude_is_the_inner_eq
     CHECK(std::abs(found.length / path_length(torus, equator) - 1.0) < 1e-12);
     // Bounded just above the equator's length it finds the equator; just below, nothing, and
     // says that the bound is the optimum.
-    CycleSearch bounded_search{10000000};
+    CycleSearch bounded_search = search;
     bounded_search.upper_bound = path_length(torus, equator) * (1.0 + 1e-9);
     const HomologousCycle bounded = shortest_homologous_cycle(c, edge_lengths(torus, c), cocycles, cocycles.numbers(c, equator), starts, bounded_search);
     CHECK(bounded.shortest);

@@ -228,6 +228,12 @@ int run_transfer(const Args& arguments) {
         transfer["split_vertices"] = t.uv.split_vertices;
         transfer["flipped_uv_triangles"] = t.orientation.flipped;
         transfer["degenerate_uv_triangles"] = t.orientation.degenerate;
+        transfer["target_refinement"] = surfacemap::fold_refinement_json(t.target_refinement);
+        const surfacemap::FoldRefinement& cut = t.target_refinement;
+        if (cut.added_vertices > 0)
+            std::printf("  target cut into overlay cells where its UVs flipped (%d triangles, %d faces cut, +%d vertices, "
+                        "%d still flipped)\n",
+                        cut.folded_before, cut.cut_faces, cut.added_vertices, cut.folded_after);
     }
     job.timings["transfer"] = seconds_since(start);
 

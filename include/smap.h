@@ -672,8 +672,11 @@ SMAP_API smap_status smap_map_tables_json(const smap_map* map, char* dst, size_t
 SMAP_API smap_status smap_map_report_json(const smap_map* map, char* dst, size_t capacity, size_t* out_size);
 
 /* Texture transfer: a copy of the target with the source's texture coordinates pulled back
- * through the map (seams split) and the source's base-color texture. The source needs texture
- * coordinates (SMAP_ERROR_INVALID_ARGUMENT otherwise). */
+ * through the map (seams split) and the source's base-color texture. Where a target triangle's
+ * texture coordinates would flip against the source triangle under it (it straddles a crease of
+ * the source's coordinates), the target is cut there into the overlay cells of the two meshes,
+ * so the copy can have more vertices than the target, its first ones the target's, in order. The
+ * source needs texture coordinates (SMAP_ERROR_INVALID_ARGUMENT otherwise). */
 SMAP_API smap_status smap_map_transfer_texture(const smap_map* map, smap_mesh** out_mesh);
 /* Baking: a copy of the target, keeping its own texture coordinates, with a new size x size
  * texture painted from the source's through the map (8 <= size <= 8192). */

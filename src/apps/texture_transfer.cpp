@@ -50,30 +50,65 @@ UvOrientation uv_orientation(const Mesh& mesh, int reference_sign) {
     return o;
 }
 
-Mesh transfer_texture(const SurfaceMap& map, TextureTransferReport* report) {
-    const Channel& source_uv = require_uvs(map.source(), "source");
-    TextureTransferReport local;
-    TextureTransferReport& r = report ? *report : local;
-    r = TextureTransferReport{};
-    Channel uv = transfer_corner_channel(map, source_uv, &r.uv);
-    Mesh out = map.target();
-    out.corner_attributes.add(kChannelUV, 2, 0).values = std::move(uv.values);
-    out.base_color_texture = map.source().base_color_texture;
-    // Each face against the orientation of the source's UV triangle where its centre comes from.
-    r.orientation = UvOrientation{};
-    r.orientation.sign = uv_orientation(map.source()).sign;
-    const Channel& out_uv = *out.uvs();
-    for (int f = 0; f < out.face_count(); ++f) {
-        const double a = uv_signed_area(out_uv, f);
+namespace {
+
+constexpr int kUvRefinementRounds = 6;
+
+// Target faces whose UV triangle (uv, over the target's corners) is oriented against the source's
+// UV triangle under the face's centre; zero-area ones are counted in *degenerate instead.
+std::vector<int> flipped_against_source(const SurfaceMap& map, const Channel& uv, const Channel& source_uv, int sign,
+                                        int* degenerate = nullptr) {
+    std::vector<int> out;
+    if (degenerate) *degenerate = 0;
+    for (int f = 0; f < map.target().face_count(); ++f) {
+        const double a = uv_signed_area(uv, f);
         if (std::abs(a) < 1e-14) {
-            ++r.orientation.degenerate;
+            if (degenerate) ++*degenerate;
             continue;
         }
         const SurfacePoint preimage = map.evaluate_inverse(SurfacePoint{f, Vec3::Constant(1.0 / 3.0)});
         const double own = uv_signed_area(source_uv, preimage.face);
-        const bool positive = own != 0.0 ? own > 0.0 : r.orientation.sign > 0;
-        if ((a > 0.0) != positive) ++r.orientation.flipped;
+        const bool positive = own != 0.0 ? own > 0.0 : sign > 0;
+        if ((a > 0.0) != positive) out.push_back(f);
     }
+    return out;
+}
+
+}  // namespace
+
+Mesh transfer_texture(const SurfaceMap& given, TextureTransferReport* report) {
+    const Channel& source_uv = require_uvs(given.source(), "source");
+    const int sign = uv_orientation(given.source()).sign;
+    CornerTransferStats stats;
+    Channel uv = transfer_corner_channel(given, source_uv, &stats);
+    // Where transferred UV triangles flip (a target face over a crease of the source's piecewise-
+    // linear texture coordinates), the target is cut into overlay cells there: the inverse map's
+    // source refined, judged by the UVs themselves.
+    surfacemap::FoldRefinement target_refinement;
+    SurfaceMap refined = given;
+    if (!flipped_against_source(given, uv, source_uv, sign).empty()) {
+        const SurfaceMap inverse = surfacemap::refine_where_folded(
+            given.inverted(), kUvRefinementRounds, &target_refinement, [&](const SurfaceMap& candidate) {
+                const SurfaceMap forward = candidate.inverted();
+                return flipped_against_source(forward, transfer_corner_channel(forward, source_uv), source_uv, sign);
+            });
+        if (target_refinement.added_vertices > 0) {
+            refined = inverse.inverted();
+            stats = CornerTransferStats{};
+            uv = transfer_corner_channel(refined, source_uv, &stats);
+        }
+    }
+    const SurfaceMap& map = refined;
+    TextureTransferReport local;
+    TextureTransferReport& r = report ? *report : local;
+    r = TextureTransferReport{};
+    r.uv = stats;
+    r.target_refinement = target_refinement;
+    r.orientation.sign = sign;
+    r.orientation.flipped = int(flipped_against_source(map, uv, source_uv, sign, &r.orientation.degenerate).size());
+    Mesh out = map.target();
+    out.corner_attributes.add(kChannelUV, 2, 0).values = std::move(uv.values);
+    out.base_color_texture = map.source().base_color_texture;
     return out;
 }
 

@@ -11,6 +11,7 @@
 
 #include "apps/attribute_transfer.h"
 #include "core/progress.h"
+#include "surfacemap/fold_refinement.h"
 #include "surfacemap/surface_map.h"
 
 namespace smap::apps {
@@ -30,9 +31,14 @@ struct TextureTransferReport {
     // a source atlas may hold mirrored charts (UV triangles of both orientations), and a face
     // drawn from one is not flipped; `sign` is the source's majority orientation.
     UvOrientation orientation;
+    // Of the target, where its transferred UV triangles flipped: those faces are cut into the
+    // cells of the two meshes' overlay (surfacemap/fold_refinement.h), so the returned mesh is
+    // that refinement of the target, its input vertices first and in order.
+    surfacemap::FoldRefinement target_refinement;
 };
 
-// Throws SMAP_ERROR_INVALID_ARGUMENT if the source has no texture coordinates.
+// Throws SMAP_ERROR_INVALID_ARGUMENT if the source has no texture coordinates. The result is the
+// target with the new texture coordinates, refined where they would flip (see above).
 Mesh transfer_texture(const surfacemap::SurfaceMap& map, TextureTransferReport* report = nullptr);
 
 struct BakeReport {

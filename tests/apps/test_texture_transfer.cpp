@@ -24,8 +24,10 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <memory>
 #include <set>
 
@@ -243,20 +245,63 @@ TEST_CASE("transfer_counts_uv_flips_against_the_source_triangle_each_face_comes_
     int positive = 0, negative = 0;
     for (int f = 0; f < spot->face_count(); ++f) (uv_area(*spot, f) > 0.0 ? positive : negative) += 1;
     const bool majority_positive = positive > negative;
+    // The returned mesh may be a refinement of the arm: each face's centre is located on the
+    // arm's own faces (a grid of their bounding boxes, then the closest), and pulled back to spot
+    // through the map.
+    const double cell = 0.02 * bounding_box(*arm).diagonal();
+    std::map<std::array<long, 3>, std::vector<int>> grid;
+    auto key = [&](const Vec3& p) {
+        return std::array<long, 3>{long(std::floor(p.x() / cell)), long(std::floor(p.y() / cell)), long(std::floor(p.z() / cell))};
+    };
+    for (int f = 0; f < arm->face_count(); ++f) {
+        Eigen::AlignedBox3d box;
+        for (int v : arm->faces[size_t(f)]) box.extend(arm->positions[size_t(v)]);
+        const auto lo = key(box.min()), hi = key(box.max());
+        for (long i = lo[0]; i <= hi[0]; ++i)
+            for (long j = lo[1]; j <= hi[1]; ++j)
+                for (long k = lo[2]; k <= hi[2]; ++k) grid[{i, j, k}].push_back(f);
+    }
+    auto locate_on_arm = [&](const Vec3& p) {
+        surfacemap::SurfacePoint best;
+        double nearest = 1e300;
+        for (int f : grid[key(p)]) {
+            const Face& t = arm->faces[size_t(f)];
+            const Vec3 a = arm->positions[size_t(t[0])], b = arm->positions[size_t(t[1])], c = arm->positions[size_t(t[2])];
+            const Vec3 n = (b - a).cross(c - a);
+            const Vec3 w((b - p).cross(c - p).dot(n), (c - p).cross(a - p).dot(n), (a - p).cross(b - p).dot(n));
+            const double distance = std::abs((p - a).dot(n.normalized())) + std::max(0.0, -w.minCoeff() / n.squaredNorm());
+            if (distance < nearest) {
+                nearest = distance;
+                best = surfacemap::SurfacePoint{f, w / w.sum()};
+            }
+        }
+        return best;
+    };
     int against_majority = 0, against_source = 0;
     for (int f = 0; f < out.face_count(); ++f) {
         const double a = uv_area(out, f);
         if (std::abs(a) < 2e-14) continue;
         against_majority += (a > 0.0) != majority_positive;
-        const surfacemap::SurfacePoint p = g.map.evaluate_inverse(surfacemap::SurfacePoint{f, Vec3::Constant(1.0 / 3.0)});
+        const Face& t = out.faces[size_t(f)];
+        const Vec3 centre = (out.positions[size_t(t[0])] + out.positions[size_t(t[1])] + out.positions[size_t(t[2])]) / 3.0;
+        const surfacemap::SurfacePoint p = g.map.evaluate_inverse(locate_on_arm(centre));
         against_source += (a > 0.0) != (uv_area(*spot, p.face) > 0.0);
     }
+    const surfacemap::FoldRefinement& r = report.target_refinement;
     MESSAGE("spot's UV triangles: " << positive << " counter-clockwise, " << negative << " clockwise; the arm's: "
                                     << against_majority << " against the majority, " << against_source
-                                    << " against their source triangle");
+                                    << " against their source triangle; " << r.folded_before << " flipped before the arm was cut ("
+                                    << r.cut_faces << " faces, +" << r.added_vertices << " vertices)");
     CHECK(std::min(positive, negative) > 0);
     CHECK(against_source < against_majority);
     CHECK(report.orientation.flipped == against_source);
+    CHECK(against_source == 0);
+    CHECK(r.folded_before > 0);
+    REQUIRE(out.vertex_count() == arm->vertex_count() + r.added_vertices);
+    int moved = 0;
+    for (int v = 0; v < arm->vertex_count(); ++v) moved += out.positions[size_t(v)] != arm->positions[size_t(v)];
+    CHECK(moved == 0);
+    CHECK(std::abs(total_area(out) - total_area(*arm)) < 1e-12 * total_area(*arm));
 }
 
 TEST_CASE("baking_through_the_identity_reproduces_the_source_texture") {

@@ -272,8 +272,14 @@ namespace {
 class ClassRealizer {
 public:
     ClassRealizer(const Connectivity& c, const std::vector<double>& lengths, const ReferenceFrame& frame,
-                  const CandidatePools& pools, long state_budget, int band_hops)
-        : c_(c), lengths_(lengths), frame_(frame), pools_(pools), state_budget_(state_budget), band_hops_(band_hops) {
+                  const CandidatePools& pools, long state_budget, int band_hops, bool global_search)
+        : c_(c),
+          lengths_(lengths),
+          frame_(frame),
+          pools_(pools),
+          state_budget_(state_budget),
+          band_hops_(band_hops),
+          global_search_(global_search) {
         for (size_t j = 0; j < frame.loops.size(); ++j) {
             ClassedLoop reference;
             reference.loop = frame.loops[j];
@@ -361,7 +367,7 @@ private:
         // The band holds the best walk near the loop, not necessarily the best of the class:
         // one search over the whole mesh, pruned at the loop's length, from every vertex of the
         // meeting loop (which every walk of the class passes through) makes it the global one.
-        if (!r.loop.loop.empty() && r.simple) {
+        if (global_search_ && !r.loop.loop.empty() && r.simple) {
             std::vector<int> starts(meeting.loop.begin(), meeting.loop.end() - 1);
             CycleSearch global;
             global.state_budget = state_budget_;
@@ -384,6 +390,7 @@ private:
     const CandidatePools& pools_;
     long state_budget_;
     int band_hops_;
+    bool global_search_;  // after the band, over the whole mesh
     std::vector<ClassedLoop> known_;
     std::map<std::vector<long long>, Realized> cache_;
 };
@@ -520,7 +527,7 @@ HandleTunnelLoops handle_tunnel_loops(const Mesh& surface, const HandleTunnelOpt
 
     // 4. Shortest representatives of both pairs of dual bases; keep the better pair.
     ClassRealizer realizer(c, lengths, frame, pools, options.state_budget_per_vertex * long(surface.vertex_count()),
-                           options.band_hops);
+                           options.band_hops, surface.vertex_count() <= options.global_search_max_vertices);
     const LoopBases by_handles = realize_bases(realizer, short_handles, dual_tunnels);
     progress.report(0.8);
     const LoopBases by_tunnels = realize_bases(realizer, dual_handles, short_tunnels);

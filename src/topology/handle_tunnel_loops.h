@@ -26,12 +26,13 @@
 //     class (homologous_cycles.h, a Dijkstra on the homology cover): a class that a sampled
 //     loop has starts from the shortest such loop and is replaced by the shortest closed walk
 //     of the class within `band_hops` edges of it, repeatedly around each improvement, and
-//     then by the shortest one over the whole mesh (a search pruned at the band's length, so
-//     it explores little); a class built algebraically (no sampled loop has it) gets the
-//     shortest closed walk of the class over the whole mesh at once. What is guaranteed: the
-//     loop is in its class exactly and no shorter simple closed edge walk of that class exists
-//     (Euclidean edge lengths); walks that touch themselves at a vertex are passed over, so
-//     loops are simple. This is "shortest homologous", not "shortest homotopic": on genus 1 the
+//     then (on meshes up to global_search_max_vertices) by the shortest one over the whole mesh,
+//     a search pruned at the band's length; a class built algebraically (no sampled loop has it)
+//     gets the shortest closed walk of the class over the whole mesh at once. What is
+//     guaranteed: the loop is in its class exactly and no shorter simple closed edge walk of that
+//     class exists in the searched region (the whole mesh, or the band on larger meshes),
+//     Euclidean edge lengths; walks that touch themselves at a vertex are passed over, so loops
+//     are simple. This is "shortest homologous", not "shortest homotopic": on genus 1 the
 //     two agree; on higher genus a loop homologous to another can be shorter than any loop
 //     homotopic to it. `shortest` reports whether every search ran to the end within its state
 //     budget (otherwise that loop is only the best found).
@@ -59,6 +60,11 @@ struct HandleTunnelOptions {
     double push_fraction = 0.1;  // push-off distance as a fraction of each vertex's shortest edge
     int band_hops = 4;         // step 4: sampled loops are tightened within this many edges of themselves
     long state_budget_per_vertex = 400;  // step 4: homology-cover states per mesh vertex, per class
+    // Step 4's search over the whole mesh after the band, on meshes up to this many vertices: its
+    // cost grows about as n^1.5 (a start per vertex of a meeting loop, each exploring the cover
+    // within half the loop's length), 0.3 to 2 s on the corpus's genus >= 1 meshes but 8 s more
+    // on a 50k-vertex genus-4 surface. Above it, each loop is the shortest within its band.
+    int global_search_max_vertices = 20000;
 };
 
 struct HandleTunnelLoops {

@@ -10,10 +10,10 @@
 //       --preview renders SRC and the result side by side into a PNG.
 //   smap map SRC TGT -o MAP.json [--source-mesh S.obj] [--target-mesh T.obj] [--report R.json]
 //            [--landmarks L.json]
-//       Writes the map's vertex tables (format in src/surfacemap/map_json.h). Where SRC (or TGT)
-//       was refined because straight image triangles folded (surfacemap/fold_refinement.h), the
-//       tables index the refined mesh, the input's vertices first; --source-mesh and
-//       --target-mesh write the meshes they index.
+//       Writes the map's vertex tables (format in src/surfacemap/map_json.h). Where SRC was
+//       refined because straight image triangles folded (surfacemap/fold_refinement.h), the
+//       tables index the refined source, SRC's vertices first; --source-mesh and --target-mesh
+//       write the meshes they index.
 //   smap morph SRC TGT -o MORPH.glb [--frames N] [--landmarks L.json] [--report R.json]
 //       Writes SRC with its image on TGT as a glTF morph target (animated); with --frames N also
 //       N OBJ frames MORPH_000.obj ... beside it.
@@ -144,11 +144,10 @@ void run_mapping(MappingJob& job) {
         }
         job.construction_summary += ")";
     }
-    for (const auto* folds : {&r.stats.fold_refinement, &r.stats.target_fold_refinement})
+    for (const auto* folds : {&r.stats.fold_refinement})
         if (folds->added_vertices > 0)
             job.construction_summary +=
-                std::string(folds == &r.stats.fold_refinement ? "; source" : "; target") +
-                " cut into overlay cells where its image folded (" + std::to_string(folds->folded_before) +
+                std::string("; source cut into overlay cells where its image folded (") + std::to_string(folds->folded_before) +
                 " triangles folded, " + std::to_string(folds->cut_faces) + " faces cut, +" +
                 std::to_string(folds->added_vertices) + " vertices in " + std::to_string(folds->rounds) +
                 (folds->rounds == 1 ? " round" : " rounds") +

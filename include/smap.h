@@ -594,8 +594,8 @@ SMAP_API smap_status smap_map_options_default(smap_map_options* options);
  * landmarks or, without them, by the rotation that minimizes a shape distance among the
  * principal-axes candidates. Where the straight image triangles of source faces fold, those
  * faces are cut into the cells of the two meshes' overlay: the map's source (and its vertex and
- * triangle counts) is then that refinement, whose first vertices are the given mesh's, in order;
- * the same for the target where the inverse's image triangles fold. Fails with
+ * triangle counts) is then that refinement, whose first vertices are the given mesh's, in order.
+ * The target is kept as given. Fails with
  * SMAP_ERROR_WRONG_TOPOLOGY (message "source: ..." or "target: ...") for anything but one closed
  * genus-0 component. options may be NULL. */
 SMAP_API smap_status smap_map_create_genus0(const smap_mesh* source, const smap_mesh* target,

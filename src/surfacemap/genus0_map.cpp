@@ -76,8 +76,6 @@ Genus0Map map_genus0(std::shared_ptr<const Mesh> source, std::shared_ptr<const M
 
     start = std::chrono::steady_clock::now();
     map = refine_where_folded(map, options.fold_refinement_rounds, &stats.fold_refinement);
-    const SurfaceMap inverse = refine_where_folded(map.inverted(), options.fold_refinement_rounds, &stats.target_fold_refinement);
-    if (stats.target_fold_refinement.added_vertices > 0) map = inverse.inverted();
     stats.fold_refinement_seconds = seconds_since(start);
     progress.report(1.0);
     return Genus0Map{std::move(map), std::move(alignment), stats};

@@ -8,9 +8,8 @@
 // the refined surfaces and refinement links (refinement_link.h) carry it back: the map's tables
 // index the input meshes. Where the straight image triangles of the source's faces fold, the
 // source is refined there (fold_refinement.h): the map's source() is then that refinement, the
-// input's vertices first and in order; and likewise the target where the inverse's straight
-// image triangles fold (what a texture transferred onto the target is drawn with), so target()
-// can be a refinement of the input target too. Errors name the surface:
+// input's vertices first and in order. The target stays as given, so the tables index it (texture
+// transfer refines its own copy where UVs would flip, apps/texture_transfer.h). Errors name the surface:
 // "target: ..." for a target that is not one closed genus-0 component, for example.
 #pragma once
 
@@ -29,8 +28,8 @@ namespace smap::surfacemap {
 struct Genus0Options {
     conformal::SphereMapOptions sphere;
     std::vector<Landmark> landmarks;
-    // Rounds of refine_where_folded (fold_refinement.h) on the source, and on the target for the
-    // inverse; 0 keeps both meshes as given even where straight image triangles fold.
+    // Rounds of refine_where_folded (fold_refinement.h) on the source; 0 keeps the source as
+    // given even where its straight image triangles fold.
     int fold_refinement_rounds = 6;
 };
 
@@ -49,9 +48,8 @@ struct Genus0Stats {
     double sphere_map_seconds = 0.0;
     double alignment_seconds = 0.0;
     double point_location_seconds = 0.0;  // building the locators and both vertex tables
-    FoldRefinement fold_refinement;         // of the source, where its image triangles folded
-    FoldRefinement target_fold_refinement;  // of the target, where the inverse's image triangles folded
-    double fold_refinement_seconds = 0.0;   // both
+    FoldRefinement fold_refinement;       // of the source, where its image triangles folded
+    double fold_refinement_seconds = 0.0;
 };
 
 struct Genus0Map {

@@ -131,7 +131,6 @@ nlohmann::ordered_json genus0_json(const Alignment& a, const Genus0Stats& stats,
     j["alignment"] = alignment;
     j["sphere_maps"] = {{"source", sphere_json(stats.source_sphere)}, {"target", sphere_json(stats.target_sphere)}};
     j["fold_refinement"] = fold_refinement_json(stats.fold_refinement);
-    j["target_fold_refinement"] = fold_refinement_json(stats.target_fold_refinement);
     return j;
 }
 

@@ -15,7 +15,7 @@
 // coordinates. Faces are 0-based indices into the meshes' face lists as loaded; where the map
 // refined its source (fold_refinement.h), into the refined source's, whose first N1 vertices are
 // the loaded source's, in order (N1 = V1 otherwise; a document without the key means N1 = V1);
-// the same for a refined target and N2.
+// the same for N2 where the target is such a refinement (the inverse of a refined map).
 //
 // Landmarks L.json: [[source_vertex, target_vertex], ...], 0-based vertex indices.
 #pragma once
@@ -48,9 +48,8 @@ MapTables parse_map_tables(const nlohmann::json& document);
 
 // The report sections shared by the CLI and the C ABI (non-finite numbers become null).
 nlohmann::ordered_json quality_json(const MapQuality& quality);
-// {"alignment": {...}, "sphere_maps": {"source": {...}, "target": {...}}, "fold_refinement" and
-// "target_fold_refinement": {"folded_before", "folded_after", "rounds", "cut_faces",
-// "added_vertices"}}; without landmarks the
+// {"alignment": {...}, "sphere_maps": {"source": {...}, "target": {...}}, "fold_refinement":
+// {"folded_before", "folded_after", "rounds", "cut_faces", "added_vertices"}}; without landmarks the
 // alignment has the rotation and how it was chosen (AlignmentChoice: "candidate",
 // "shape_distance", "runner_up", "runner_up_shape_distance" (null when there was no search),
 // "candidates", "refinement_degrees", "pose_kept", "source_axes", "target_axes").

@@ -86,10 +86,19 @@ if run 0 transfer "$src" "$tgt" -o baked.glb --bake 64; then
     checks=$((checks + 1))
     [ -s baked.glb ] || fail "--bake wrote nothing"
 fi
-if run 0 map "$src" "$tgt" -o map.json --report map_report.json; then
+if run 0 map "$src" "$tgt" -o map.json --report map_report.json --source-mesh map_source.obj --target-mesh map_target.obj; then
     json_file_check map_report.json 'r["quality"]["flipped_triangles"] == 0' 'r["construction"] == "sphere"'
     checks=$((checks + 1))
     [ -s map.json ] || fail "map wrote no table"
+    # The meshes the tables index: as many vertices as MAP.json says, the inputs' first.
+    checks=$((checks + 1))
+    "$PYTHON" - map.json map_source.obj map_target.obj <<'PY' || fail "map: --source-mesh / --target-mesh do not match MAP.json"
+import json, sys
+m = json.load(open(sys.argv[1]))
+counts = [sum(1 for line in open(p) if line.startswith("v ")) for p in sys.argv[2:4]]
+ok = all(counts[i] == m[k]["vertex_count"] >= m[k]["input_vertex_count"] > 0 for i, k in enumerate(("source", "target")))
+sys.exit(0 if ok else 1)
+PY
 fi
 if run 0 morph "$src" "$tgt" -o morph.glb --frames 3; then
     checks=$((checks + 1))

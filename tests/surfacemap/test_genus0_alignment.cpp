@@ -81,15 +81,18 @@ struct IdentityError {
 };
 
 // |T^-1(f(v)) - v| for the source's vertices, T the known congruence source -> target.
-IdentityError identity_error(const SurfaceMap& map, const Eigen::Matrix3d& rotation, double scale) {
+// Over the input's vertices (the first `input_vertices` of the map's source, which a fold
+// refinement may have extended), so maps with and without refinement are measured alike.
+IdentityError identity_error(const SurfaceMap& map, const Eigen::Matrix3d& rotation, double scale, size_t input_vertices) {
     const Mesh& source = map.source();
     const double diagonal = bounding_box(source).diagonal();
     const std::vector<Vec3> image = map.image_positions();
     IdentityError e;
-    for (size_t v = 0; v < image.size(); ++v) {
+    const size_t n = std::min(input_vertices, image.size());
+    for (size_t v = 0; v < n; ++v) {
         const double d = ((rotation.transpose() * image[v]) / scale - source.positions[v]).norm() / diagonal;
         e.max = std::max(e.max, d);
-        e.mean += d / double(image.size());
+        e.mean += d / double(n);
     }
     return e;
 }
@@ -136,7 +139,7 @@ TEST_CASE("near_symmetric_shapes_map_onto_rotated_scaled_retriangulated_copies_b
         const auto target = shared_mesh(moved(apps::make_cube_sphere(27, shape.radius), rotation, scale));
         const Genus0Map f = map_genus0(source, target);
         const Genus0Map g = map_genus0(target, source);
-        const IdentityError e = identity_error(f.map, rotation, scale);
+        const IdentityError e = identity_error(f.map, rotation, scale, source->positions.size());
         const double round = round_trip_error(f.map, g.map);
         const AlignmentChoice& c = f.alignment.choice;
         MESSAGE(shape.name << ": identity error max " << e.max << " mean " << e.mean << ", round trip " << round
@@ -175,9 +178,9 @@ TEST_CASE("real_meshes_map_onto_rotated_scaled_subdivided_copies_by_the_identity
         const Genus0Map rotated = map_genus0(source, same);
         const Genus0Map f = map_genus0(source, subdivided);
         const Genus0Map g = map_genus0(subdivided, source);
-        const IdentityError e_self = identity_error(self.map, Eigen::Matrix3d::Identity(), 1.0);
-        const IdentityError e_rotated = identity_error(rotated.map, rotation, scale);
-        const IdentityError e = identity_error(f.map, rotation, scale);
+        const IdentityError e_self = identity_error(self.map, Eigen::Matrix3d::Identity(), 1.0, source->positions.size());
+        const IdentityError e_rotated = identity_error(rotated.map, rotation, scale, source->positions.size());
+        const IdentityError e = identity_error(f.map, rotation, scale, source->positions.size());
         const double round = round_trip_error(f.map, g.map);
 
         // What the sphere maps allow: the subdivided copy keeps the input's vertices first and in
@@ -200,7 +203,7 @@ TEST_CASE("real_meshes_map_onto_rotated_scaled_subdivided_copies_by_the_identity
         std::vector<Vec3> fitted = link->a_sphere();
         for (Vec3& p : fitted) p = (residual_rotation * p).normalized();
         const SurfaceMap fitted_map(std::make_shared<SphericalLink>(source, fitted, subdivided, link->b_sphere()));
-        const IdentityError e_fitted = identity_error(fitted_map, rotation, scale);
+        const IdentityError e_fitted = identity_error(fitted_map, rotation, scale, source->positions.size());
 
         const AlignmentChoice& c = f.alignment.choice;
         MESSAGE(name << ": identity self " << e_self.max << ", rotated " << e_rotated.max << ", subdivided max " << e.max
@@ -249,7 +252,7 @@ TEST_CASE("one_or_two_landmark_pairs_decide_the_alignment_and_the_distance_picks
     Genus0Options right;
     right.landmarks = {{bump_vertex, bump_vertex}};
     const Genus0Map r = map_genus0(source, target, right);
-    const IdentityError e = identity_error(r.map, rotation, 1.5);
+    const IdentityError e = identity_error(r.map, rotation, 1.5, source->positions.size());
     MESSAGE("one right pair: identity error " << e.max << ", '" << r.alignment.choice.candidate << "' d "
                                               << r.alignment.choice.score);
     CHECK(e.max < 1e-4);

@@ -256,9 +256,11 @@ TEST_CASE("folded_source_faces_are_cut_into_overlay_cells_whose_images_lie_in_on
     CHECK(q.round_trip_error < 1e-9);
 }
 
-TEST_CASE("the_target_is_cut_into_overlay_cells_where_the_inverse_folds") {
-    // The elephant onto decimated Max: now Max is the target, and the inverse's straight image
-    // triangles (Max's faces pulled back onto the elephant) fold where they straddle creases.
+TEST_CASE("the_inverse_of_a_map_is_refined_on_its_own_source_and_its_tables_say_so") {
+    // The elephant onto decimated Max, inverted: Max is then the source, and its straight image
+    // triangles on the elephant fold where they straddle creases. The overlay works on the
+    // inverse's chain (the spherical link taken backwards) as on a map's own, and the tables of
+    // the refined map, inverted once more, say how many of the target's vertices are Max's.
     const std::string max_path = test::corpus_path("decimated-max.obj"), elephant_path = test::corpus_path("elephant.obj");
     if (max_path.empty() || elephant_path.empty()) {
         MESSAGE("skipped: ../shared/meshes/decimated-max.obj or elephant.obj not found");
@@ -267,23 +269,24 @@ TEST_CASE("the_target_is_cut_into_overlay_cells_where_the_inverse_folds") {
     auto max = std::make_shared<const Mesh>(io::load_mesh(max_path));
     auto elephant = std::make_shared<const Mesh>(io::load_mesh(elephant_path));
     const Genus0Map g = map_genus0(elephant, max);
-    const FoldRefinement& r = g.stats.target_fold_refinement;
+    CHECK(g.map.target().vertex_count() == max->vertex_count());  // the target is kept as given
+    FoldRefinement r;
+    const SurfaceMap inverse = refine_where_folded(g.map.inverted(), 6, &r);
     CAPTURE(r.folded_before);
     CHECK(r.folded_before > 0);
     CHECK(r.folded_after == 0);
-    CHECK(folded_image_faces(g.map.inverted()).empty());
-    CHECK(folded_image_faces(g.map).empty());
-    const Mesh& target = g.map.target();
-    REQUIRE(target.vertex_count() == max->vertex_count() + r.added_vertices);
+    CHECK(folded_image_faces(inverse).empty());
+    const Mesh& refined = inverse.source();
+    REQUIRE(refined.vertex_count() == max->vertex_count() + r.added_vertices);
     int moved = 0;
-    for (int v = 0; v < max->vertex_count(); ++v) moved += target.positions[size_t(v)] != max->positions[size_t(v)];
+    for (int v = 0; v < max->vertex_count(); ++v) moved += refined.positions[size_t(v)] != max->positions[size_t(v)];
     CHECK(moved == 0);
-    const MapTables tables = map_tables(g.map);
+    const MapTables tables = map_tables(inverse.inverted());
     CHECK(tables.target_input_vertex_count == max->vertex_count());
-    CHECK(tables.target_vertex_count == target.vertex_count());
+    CHECK(tables.target_vertex_count == refined.vertex_count());
     const MapTables parsed = parse_map_tables(nlohmann::json::parse(map_tables_json(tables).dump()));
     CHECK(parsed.target_input_vertex_count == max->vertex_count());
-    CHECK(map_quality(g.map).bijective);
+    CHECK(map_quality(inverse).bijective);
 }
 
 }  // TEST_SUITE

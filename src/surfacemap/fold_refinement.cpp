@@ -1,5 +1,6 @@
 #include "surfacemap/fold_refinement.h"
 
+#include "core/error.h"
 #include "mesh/connectivity.h"
 #include "mesh/intrinsic_triangulation.h"
 #include "mesh/predicates.h"
@@ -324,8 +325,13 @@ SurfaceMap refine_where_folded(const SurfaceMap& map, int max_rounds, FoldRefine
         CommonSubdivision refinement = overlay.refine(cut, &cut_faces);
         ++s.rounds;
         // A refinement that is not a closed surface of the input's topology (a configuration
-        // the exact rules leave ambiguous) is not used.
-        const TopologySummary refined_topology = summarize_topology(refinement.mesh, Connectivity(refinement.mesh));
+        // the exact rules leave ambiguous, even a non-manifold one) is not used.
+        TopologySummary refined_topology;
+        try {
+            refined_topology = summarize_topology(refinement.mesh, Connectivity(refinement.mesh));
+        } catch (const Error&) {
+            break;
+        }
         if (refined_topology.euler_characteristic != topology.euler_characteristic ||
             refined_topology.boundary_loop_count != topology.boundary_loop_count)
             break;

@@ -170,6 +170,21 @@ nlohmann::ordered_json map_tables_json(const MapTables& t) {
     return j;
 }
 
+namespace {
+
+// A side's input_vertex_count: its leading vertices that are the loaded mesh's (all of them when
+// the key is absent), never more than its vertex count.
+int input_count_of(const nlohmann::json& document, const char* side, int vertex_count) {
+    if (!document[side].contains("input_vertex_count")) return vertex_count;
+    const int count = count_of(document, side, "input_vertex_count");
+    if (count > vertex_count)
+        fail(SMAP_ERROR_PARSE, std::string("MAP.json: ") + side + ".input_vertex_count " + std::to_string(count) +
+                                   " exceeds " + side + ".vertex_count " + std::to_string(vertex_count));
+    return count;
+}
+
+}  // namespace
+
 MapTables parse_map_tables(const nlohmann::json& document) {
     if (!document.is_object() || document.value("format", "") != "smap-map")
         fail(SMAP_ERROR_PARSE, "MAP.json: not an smap map (\"format\" must be \"smap-map\")");
@@ -178,22 +193,10 @@ MapTables parse_map_tables(const nlohmann::json& document) {
     MapTables t;
     t.source_vertex_count = count_of(document, "source", "vertex_count");
     t.source_face_count = count_of(document, "source", "face_count");
-    t.source_input_vertex_count = t.source_vertex_count;
-    if (document["source"].contains("input_vertex_count")) {
-        t.source_input_vertex_count = count_of(document, "source", "input_vertex_count");
-        if (t.source_input_vertex_count > t.source_vertex_count)
-            fail(SMAP_ERROR_PARSE, "MAP.json: source.input_vertex_count " + std::to_string(t.source_input_vertex_count) +
-                                       " exceeds source.vertex_count " + std::to_string(t.source_vertex_count));
-    }
+    t.source_input_vertex_count = input_count_of(document, "source", t.source_vertex_count);
     t.target_vertex_count = count_of(document, "target", "vertex_count");
     t.target_face_count = count_of(document, "target", "face_count");
-    t.target_input_vertex_count = t.target_vertex_count;
-    if (document["target"].contains("input_vertex_count")) {
-        t.target_input_vertex_count = count_of(document, "target", "input_vertex_count");
-        if (t.target_input_vertex_count > t.target_vertex_count)
-            fail(SMAP_ERROR_PARSE, "MAP.json: target.input_vertex_count " + std::to_string(t.target_input_vertex_count) +
-                                       " exceeds target.vertex_count " + std::to_string(t.target_vertex_count));
-    }
+    t.target_input_vertex_count = input_count_of(document, "target", t.target_vertex_count);
     t.forward = parse_points(document, "forward", t.source_vertex_count, t.target_face_count);
     t.inverse = parse_points(document, "inverse", t.target_vertex_count, t.source_face_count);
     return t;

@@ -107,6 +107,7 @@ int run_uniformize(const Args& arguments) {
     report["delaunay_flips"] = m.flips;
     report["inexact_edges"] = int(m.inexact_edges.size());
     report["refined_edges"] = u.refined_edges;
+    report["subdivision_vertices"] = u.subdivision_vertices;
     Json history = Json::array();
     for (double r : m.residual_history) history.push_back(number_json(r));
     report["residual_history"] = history;

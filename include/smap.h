@@ -502,7 +502,9 @@ typedef struct smap_uniformization_options {
     int32_t accept_unconverged;  /* smap_uniformize: lay out an unconverged metric anyway */
     int32_t flips;               /* smap_flip_policy (default auto) */
     int32_t max_refinements;     /* smap_uniformize: edge-split rounds where the metric cannot straighten
-                                    a mesh edge (default 3; the surface's shape is unchanged) */
+                                    a mesh edge (default 0; the surface's shape is unchanged); what
+                                    remains is laid out on the common subdivision of the mesh and the
+                                    metric's Delaunay triangulation, which adds vertices */
 } smap_uniformization_options;
 
 typedef struct smap_uniformization_info {

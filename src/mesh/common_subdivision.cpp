@@ -78,10 +78,18 @@ void carry_channels(const Mesh& input, const std::vector<Combination>& at_input,
     out.mesh.name = input.name;
 }
 
+// A traced edge's piece inside one input face, between two points of the face's boundary, with
+// the intrinsic faces on its left and right (seen from `from` towards `to`).
+struct Chord {
+    int from, to, left_face, right_face;
+};
+
 class Builder {
 public:
-    Builder(const Mesh& input, const IntrinsicTriangulation& intrinsic)
-        : input_(input), intrinsic_(intrinsic), mc_(input) {
+    Builder(const Mesh& input, const std::vector<TracedEdge>& edges, const std::vector<int>& uncut_face_in)
+        : input_(input), edges_(edges), uncut_face_in_(uncut_face_in), mc_(input) {
+        if (uncut_face_in.size() != input.faces.size())
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "common subdivision: one intrinsic face per uncut input face is needed");
         const int n = input.vertex_count();
         out_.input_vertices = n;
         out_.mesh.positions = input.positions;
@@ -104,12 +112,10 @@ public:
 
 private:
     void trace_edges() {
-        for (int h = 0; h < 3 * intrinsic_.face_count(); ++h) {
-            const int t = intrinsic_.twin(h);
-            if (t >= 0 && t < h) continue;
-            const std::vector<IntrinsicTriangulation::Crossing> crossings = intrinsic_.trace(h);
+        for (const TracedEdge& edge : edges_) {
+            const std::vector<IntrinsicTriangulation::Crossing>& crossings = edge.crossings;
             if (crossings.empty()) continue;
-            int previous = intrinsic_.from(h);
+            int previous = edge.from;
             for (const IntrinsicTriangulation::Crossing& c : crossings) {
                 const int x = c.mesh_halfedge;
                 const int id = out_.mesh.vertex_count();
@@ -117,7 +123,7 @@ private:
                 const Vec3& q = input_.positions[size_t(mc_.to(x))];
                 out_.mesh.positions.push_back((1.0 - c.t) * p + c.t * q);
                 Combination on_intrinsic;
-                on_intrinsic.vertex = {intrinsic_.from(h), intrinsic_.to(h), intrinsic_.from(h)};
+                on_intrinsic.vertex = {edge.from, edge.to, edge.from};
                 on_intrinsic.weight = {1.0 - c.s, c.s, 0.0};
                 at_intrinsic_.push_back(on_intrinsic);
                 Combination on_input;
@@ -127,11 +133,12 @@ private:
                 const int e = mc_.edge_of(x);
                 const double along_edge = mc_.edge_halfedge(e) == x ? c.t : 1.0 - c.t;
                 edge_points_[size_t(e)].push_back({along_edge, id});
-                chords_[size_t(x / 3)].push_back({previous, id});
+                chords_[size_t(x / 3)].push_back({previous, id, edge.left_face, edge.right_face});
                 previous = id;
             }
             const int last = mc_.opposite(crossings.back().mesh_halfedge);
-            chords_[size_t(last / 3)].push_back({previous, intrinsic_.to(h)});
+            if (last < 0) fail(SMAP_ERROR_NUMERICAL, "common subdivision: a traced edge leaves the surface across its boundary");
+            chords_[size_t(last / 3)].push_back({previous, edge.to, edge.left_face, edge.right_face});
         }
     }
 
@@ -153,36 +160,45 @@ private:
 
     // Non-crossing chords cut the face's boundary polygon into convex cells: taken innermost
     // first (shortest span along the ring), each chord cuts off the ring's points between its
-    // ends.
+    // ends. A cell lies in the intrinsic face on its side of any of its chords.
     void split_face(int f) {
         const std::vector<int> ring = boundary_of(f);
         const int m = int(ring.size());
         std::map<int, int> slot;
         for (int i = 0; i < m; ++i) slot[ring[size_t(i)]] = i;
-        std::vector<std::pair<int, int>> chords;
-        for (const auto& [p, q] : chords_[size_t(f)]) {
-            auto a = slot.find(p), b = slot.find(q);
+        struct Cut {
+            int first, last;       // ring positions, first < last
+            int inside, outside;   // intrinsic faces of the cell cut off (first..last) and of the rest
+        };
+        std::vector<Cut> cuts;
+        for (const Chord& chord : chords_[size_t(f)]) {
+            auto a = slot.find(chord.from), b = slot.find(chord.to);
             if (a == slot.end() || b == slot.end())
                 fail(SMAP_ERROR_NUMERICAL, "common subdivision: a traced edge leaves face " + std::to_string(f) + " off its boundary");
-            chords.push_back({std::min(a->second, b->second), std::max(a->second, b->second)});
+            // The cell first..last runs counter-clockwise along the ring and closes along the
+            // chord from last to first, so it lies to the chord's left when the chord runs that way.
+            if (a->second > b->second) cuts.push_back({b->second, a->second, chord.left_face, chord.right_face});
+            else cuts.push_back({a->second, b->second, chord.right_face, chord.left_face});
         }
-        std::sort(chords.begin(), chords.end(),
-                  [](const std::pair<int, int>& x, const std::pair<int, int>& y) { return x.second - x.first < y.second - y.first; });
+        std::sort(cuts.begin(), cuts.end(),
+                  [](const Cut& x, const Cut& y) { return x.last - x.first < y.last - y.first; });
         std::vector<int> after(static_cast<size_t>(m));
         for (int i = 0; i < m; ++i) after[size_t(i)] = (i + 1) % m;
         std::vector<char> removed(size_t(m), 0);
-        for (const auto& [p, q] : chords) {
-            if (removed[size_t(p)] || removed[size_t(q)])
+        int rest_face = cuts.empty() ? uncut_face_in_[size_t(f)] : -1;
+        for (const Cut& cut : cuts) {
+            if (removed[size_t(cut.first)] || removed[size_t(cut.last)])
                 fail(SMAP_ERROR_NUMERICAL, "common subdivision: traced edges cross in face " + std::to_string(f));
-            std::vector<int> cell = {ring[size_t(p)]};
-            int i = after[size_t(p)];
-            for (; i != q; i = after[size_t(i)]) {
+            std::vector<int> cell = {ring[size_t(cut.first)]};
+            int i = after[size_t(cut.first)];
+            for (; i != cut.last; i = after[size_t(i)]) {
                 cell.push_back(ring[size_t(i)]);
                 removed[size_t(i)] = 1;
             }
-            cell.push_back(ring[size_t(q)]);
-            after[size_t(p)] = q;
-            emit_cell(f, cell);
+            cell.push_back(ring[size_t(cut.last)]);
+            after[size_t(cut.first)] = cut.last;
+            emit_cell(f, cell, cut.inside);
+            rest_face = cut.outside;  // the last chord taken is outermost: it borders the rest
         }
         std::vector<int> rest;
         int i = 0;
@@ -190,12 +206,12 @@ private:
             rest.push_back(ring[size_t(i)]);
             i = after[size_t(i)];
         } while (i != 0);
-        emit_cell(f, rest);
+        emit_cell(f, rest, rest_face);
     }
 
     // Triangulates a convex cell: a fan from a vertex that sees every other edge at a positive
     // angle, or from an added centroid when collinear points on the cell's sides leave none.
-    void emit_cell(int f, const std::vector<int>& cell) {
+    void emit_cell(int f, const std::vector<int>& cell, int intrinsic_face) {
         const int m = int(cell.size());
         if (m < 3) fail(SMAP_ERROR_NUMERICAL, "common subdivision: a cell of face " + std::to_string(f) + " has fewer than 3 corners");
         const Vec3 normal = face_normal(f);
@@ -210,7 +226,7 @@ private:
                 ok = proper(cell[size_t(apex)], cell[size_t((apex + k) % m)], cell[size_t((apex + k + 1) % m)]);
             if (!ok) continue;
             for (int k = 1; k + 1 < m; ++k)
-                add_face(f, {cell[size_t(apex)], cell[size_t((apex + k) % m)], cell[size_t((apex + k + 1) % m)]});
+                add_face(f, intrinsic_face, {cell[size_t(apex)], cell[size_t((apex + k) % m)], cell[size_t((apex + k + 1) % m)]});
             return;
         }
         const int centre = out_.mesh.vertex_count();
@@ -224,7 +240,7 @@ private:
         out_.mesh.positions.push_back(p);
         at_intrinsic_.push_back(mean_of(on_intrinsic, "intrinsic triangle"));
         at_input_.push_back(mean_of(on_input, "input face"));
-        for (int k = 0; k < m; ++k) add_face(f, {centre, cell[size_t(k)], cell[size_t((k + 1) % m)]});
+        for (int k = 0; k < m; ++k) add_face(f, intrinsic_face, {centre, cell[size_t(k)], cell[size_t((k + 1) % m)]});
     }
 
     const Vec3& position(int v) const { return out_.mesh.positions[size_t(v)]; }
@@ -233,12 +249,22 @@ private:
         const Vec3& a = input_.positions[size_t(t[0])];
         return (input_.positions[size_t(t[1])] - a).cross(input_.positions[size_t(t[2])] - a).normalized();
     }
-    void add_face(int f, const Face& face) {
+    void add_face(int f, int intrinsic_face, const Face& face) {
         out_.mesh.faces.push_back(face);
         out_.parent_face.push_back(f);
+        out_.intrinsic_face.push_back(intrinsic_face);
     }
 
     void finish() {
+        out_.halfedge_points.resize(3 * input_.faces.size());
+        for (int h = 0; h < 3 * input_.face_count(); ++h) {
+            const int e = mc_.edge_of(h);
+            std::vector<std::pair<double, int>> points = edge_points_[size_t(e)];
+            if (mc_.edge_halfedge(e) != h)
+                for (auto& p : points) p.first = 1.0 - p.first;
+            std::sort(points.begin(), points.end());
+            for (const auto& p : points) out_.halfedge_points[size_t(h)].push_back(p.second);
+        }
         for (const Combination& c : at_intrinsic_) {
             out_.intrinsic_vertices.push_back(c.vertex);
             out_.intrinsic_weights.push_back(c.weight);
@@ -247,18 +273,33 @@ private:
     }
 
     const Mesh& input_;
-    const IntrinsicTriangulation& intrinsic_;
+    const std::vector<TracedEdge>& edges_;
+    const std::vector<int>& uncut_face_in_;
     Connectivity mc_;
     CommonSubdivision out_;
     std::vector<Combination> at_intrinsic_, at_input_;
     std::vector<std::vector<std::pair<double, int>>> edge_points_;
-    std::vector<std::vector<std::pair<int, int>>> chords_;
+    std::vector<std::vector<Chord>> chords_;
 };
 
 }  // namespace
 
+CommonSubdivision common_subdivision(const Mesh& input, const std::vector<TracedEdge>& edges,
+                                     const std::vector<int>& uncut_face_in) {
+    return Builder(input, edges, uncut_face_in).build();
+}
+
 CommonSubdivision common_subdivision(const Mesh& input, const IntrinsicTriangulation& intrinsic) {
-    return Builder(input, intrinsic).build();
+    std::vector<TracedEdge> edges;
+    std::vector<int> uncut_face_in(input.faces.size(), -1);
+    for (int h = 0; h < 3 * intrinsic.face_count(); ++h) {
+        const int x = intrinsic.mesh_halfedge(h);
+        if (x >= 0) uncut_face_in[size_t(x / 3)] = h / 3;
+        const int t = intrinsic.twin(h);
+        if (t >= 0 && t < h) continue;
+        edges.push_back({intrinsic.from(h), intrinsic.to(h), intrinsic.trace(h), h / 3, t >= 0 ? t / 3 : -1});
+    }
+    return common_subdivision(input, edges, uncut_face_in);
 }
 
 CommonSubdivision identity_refinement(const Mesh& input) {

@@ -91,6 +91,9 @@ private:
 struct CommonSubdivision {
     Mesh mesh;                     // input vertices first, in order; positions and faces
     std::vector<int> parent_face;  // per refined face: the input face it lies in
+    std::vector<int> intrinsic_face;  // per refined face: the intrinsic triangle it lies in (by common_subdivision)
+    // Per input half-edge h = 3 f + k: the refined vertices inside it, from its tail to its head.
+    std::vector<std::vector<int>> halfedge_points;
     // Per refined vertex: the intrinsic triangle's vertices and barycentric weights that locate
     // it (a value linear on intrinsic triangles is the weighted sum of its vertex values).
     std::vector<std::array<int, 3>> intrinsic_vertices;
@@ -115,6 +118,20 @@ struct CommonSubdivision {
 // Cuts each input face by the traced edges of `intrinsic` (a triangulation of `input`'s metric).
 // Vertex and corner channels of the input are carried over linearly within each input face.
 CommonSubdivision common_subdivision(const Mesh& input, const IntrinsicTriangulation& intrinsic);
+
+// The same for any triangulation of the input's surface with the input's vertices whose edges
+// are traced across the input's faces by the caller (metric_subdivision.h traces those of a
+// conformally equivalent metric): each edge once, with its crossings of input edges in order
+// from `from` (t along the crossed input half-edge in the input's own geometry, s along the
+// edge in its own triangle's), none for an edge that is an input edge. uncut_face_in[f] names
+// the intrinsic face that input face f is when no edge crosses it.
+struct TracedEdge {
+    int from = -1, to = -1;
+    std::vector<IntrinsicTriangulation::Crossing> crossings;
+    int left_face = -1, right_face = -1;  // the edge's intrinsic faces, seen from `from` (-1: none)
+};
+CommonSubdivision common_subdivision(const Mesh& input, const std::vector<TracedEdge>& edges,
+                                     const std::vector<int>& uncut_face_in);
 
 // Refinements of the input's own triangles, where the "intrinsic" triangles are the input faces
 // (so intrinsic_vertices and intrinsic_weights locate each vertex in its input face):

@@ -13,10 +13,6 @@ namespace smap::uniformization {
 
 namespace {
 
-double model_distance(Geometry geometry, Complex z, Complex w) {
-    return geometry == Geometry::Euclidean ? std::abs(z - w) : disk_distance(z, w);
-}
-
 // The face whose vertices are farthest (in edge hops) from the boundary.
 int deepest_face(const Mesh& disk, const Connectivity& connectivity) {
     std::vector<int> boundary;

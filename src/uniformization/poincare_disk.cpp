@@ -46,6 +46,10 @@ double disk_distance(Complex z, Complex w) {
     return 2.0 * std::atanh(std::min(ratio, 1.0));
 }
 
+double model_distance(Geometry geometry, Complex z, Complex w) {
+    return geometry == Geometry::Euclidean ? std::abs(z - w) : disk_distance(z, w);
+}
+
 double disk_radius_of_distance(double r) { return std::tanh(0.5 * r); }
 
 Moebius rigid_motion(Geometry geometry, Complex p0, Complex p1, Complex q0, Complex q1) {

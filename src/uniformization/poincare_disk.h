@@ -41,6 +41,8 @@ struct Moebius {
 
 // Hyperbolic distance between two points of the Poincare disk.
 double disk_distance(Complex z, Complex w);
+// Distance in the model geometry: |z - w| in the plane, disk_distance in the disk.
+double model_distance(Geometry geometry, Complex z, Complex w);
 // |z| of the point at hyperbolic distance r from the origin: tanh(r / 2).
 double disk_radius_of_distance(double r);
 

@@ -5,6 +5,7 @@
 #include "core/numbers.h"
 #include "mesh/connectivity.h"
 #include "mesh/geometry.h"
+#include "uniformization/penner_flips.h"
 
 #include <Eigen/SparseCore>
 
@@ -33,85 +34,6 @@ struct Evaluation {
     double norm2 = 0.0;
 };
 
-// The triangulation the metric lives on: the mesh's, or an intrinsic one reached from it by edge
-// flips. Half-edge h = 3 f + k runs from corner k of face f to corner k + 1; `length` is the
-// Penner length (the mesh's Euclidean length, replaced by the Ptolemy relation when the edge is
-// flipped), the same on both halves of an edge.
-struct Triangulation {
-    std::vector<Face> faces;
-    std::vector<int> twin;       // -1 on the boundary
-    std::vector<double> length;
-};
-
-// One flip of the diagonal of the quad made of faces f and g, as it was before the flip: the
-// diagonal was corner c of f (i -> j, apex k) and corner m of g (j -> i, apex l). After the flip
-// f = (l, j, k) and g = (k, i, l) with the new diagonal k -> l at corner 2 of f.
-struct FlipRecord {
-    int f = 0, c = 0, g = 0, m = 0;
-};
-
-// Re-links twins after faces f and g were rewritten: outer[q] is the outside half-edge across
-// the edge that now sits at slot[q]. (Flips of quads glued to themselves are refused, so no
-// outside half-edge is one of the quad's own.)
-void link_twins(Triangulation& t, const std::array<int, 4>& slot, const std::array<int, 4>& outer) {
-    for (int q = 0; q < 4; ++q) {
-        t.twin[size_t(slot[size_t(q)])] = outer[size_t(q)];
-        if (outer[size_t(q)] >= 0) t.twin[size_t(outer[size_t(q)])] = slot[size_t(q)];
-    }
-}
-
-// Ptolemy flip of the edge of half-edge h (Penner coordinates: l_kl l_ij = l_ik l_jl + l_il l_jk,
-// which commutes with vertex scaling). Returns false, changing nothing, for a boundary edge or a
-// quad glued to itself (a vertex of degree 1 or 2 inside it).
-bool ptolemy_flip(Triangulation& t, int h, FlipRecord& record) {
-    const int th = t.twin[size_t(h)];
-    if (th < 0) return false;
-    const int f = h / 3, c = h % 3, g = th / 3, m = th % 3;
-    if (f == g) return false;
-    const int h_jk = 3 * f + (c + 1) % 3, h_ki = 3 * f + (c + 2) % 3;
-    const int t_il = 3 * g + (m + 1) % 3, t_lj = 3 * g + (m + 2) % 3;
-    for (int o : {t.twin[size_t(h_jk)], t.twin[size_t(h_ki)], t.twin[size_t(t_il)], t.twin[size_t(t_lj)]})
-        if (o >= 0 && (o / 3 == f || o / 3 == g)) return false;
-    const int i = t.faces[size_t(f)][size_t(c)], j = t.faces[size_t(f)][size_t((c + 1) % 3)];
-    const int k = t.faces[size_t(f)][size_t((c + 2) % 3)], l = t.faces[size_t(g)][size_t((m + 2) % 3)];
-    const double L_ij = t.length[size_t(h)], L_jk = t.length[size_t(h_jk)], L_ki = t.length[size_t(h_ki)];
-    const double L_il = t.length[size_t(t_il)], L_lj = t.length[size_t(t_lj)];
-    const std::array<int, 4> outer = {t.twin[size_t(t_lj)], t.twin[size_t(h_jk)], t.twin[size_t(h_ki)], t.twin[size_t(t_il)]};
-    t.faces[size_t(f)] = {l, j, k};
-    t.faces[size_t(g)] = {k, i, l};
-    const double L_kl = (L_ki * L_lj + L_jk * L_il) / L_ij;
-    t.length[size_t(3 * f)] = L_lj, t.length[size_t(3 * f + 1)] = L_jk, t.length[size_t(3 * f + 2)] = L_kl;
-    t.length[size_t(3 * g)] = L_ki, t.length[size_t(3 * g + 1)] = L_il, t.length[size_t(3 * g + 2)] = L_kl;
-    t.twin[size_t(3 * f + 2)] = 3 * g + 2;
-    t.twin[size_t(3 * g + 2)] = 3 * f + 2;
-    link_twins(t, {3 * f, 3 * f + 1, 3 * g, 3 * g + 1}, outer);
-    record = {f, c, g, m};
-    return true;
-}
-
-// Exact inverse of ptolemy_flip on the labels (faces, corners and twins come back as they
-// were), with the restored diagonal given the length `diagonal`.
-void undo_flip(Triangulation& t, const FlipRecord& r, double diagonal) {
-    const int f = r.f, g = r.g, c = r.c, m = r.m;
-    const int l = t.faces[size_t(f)][0], j = t.faces[size_t(f)][1], k = t.faces[size_t(f)][2];
-    const int i = t.faces[size_t(g)][1];
-    const double L_lj = t.length[size_t(3 * f)], L_jk = t.length[size_t(3 * f + 1)];
-    const double L_ki = t.length[size_t(3 * g)], L_il = t.length[size_t(3 * g + 1)];
-    const std::array<int, 4> outer = {t.twin[size_t(3 * f + 1)], t.twin[size_t(3 * g)], t.twin[size_t(3 * g + 1)],
-                                      t.twin[size_t(3 * f)]};
-    const int h_ij = 3 * f + c, h_jk = 3 * f + (c + 1) % 3, h_ki = 3 * f + (c + 2) % 3;
-    const int t_ji = 3 * g + m, t_il = 3 * g + (m + 1) % 3, t_lj = 3 * g + (m + 2) % 3;
-    Face& F = t.faces[size_t(f)];
-    F[size_t(c)] = i, F[size_t((c + 1) % 3)] = j, F[size_t((c + 2) % 3)] = k;
-    Face& G = t.faces[size_t(g)];
-    G[size_t(m)] = j, G[size_t((m + 1) % 3)] = i, G[size_t((m + 2) % 3)] = l;
-    t.length[size_t(h_ij)] = t.length[size_t(t_ji)] = diagonal;
-    t.length[size_t(h_jk)] = L_jk, t.length[size_t(h_ki)] = L_ki, t.length[size_t(t_il)] = L_il, t.length[size_t(t_lj)] = L_lj;
-    t.twin[size_t(h_ij)] = t_ji;
-    t.twin[size_t(t_ji)] = h_ij;
-    link_twins(t, {h_jk, h_ki, t_il, t_lj}, outer);
-}
-
 class VertexScaling {
 public:
     VertexScaling(const Mesh& mesh, Geometry geometry, const std::vector<char>& on_boundary, bool flips)
@@ -119,20 +41,7 @@ public:
         // Target angle sums: 2 pi inside, pi on the boundary (geodesic curvature 0).
         target_.resize(mesh.positions.size());
         for (size_t v = 0; v < target_.size(); ++v) target_[v] = on_boundary[v] ? kPi : 2.0 * kPi;
-        const Connectivity connectivity(mesh);
-        tri_.faces = mesh.faces;
-        tri_.twin.resize(3 * mesh.faces.size());
-        tri_.length.resize(3 * mesh.faces.size());
-        for (size_t f = 0; f < mesh.faces.size(); ++f)
-            for (int k = 0; k < 3; ++k) {
-                const size_t h = 3 * f + size_t(k);
-                tri_.twin[h] = connectivity.opposite(int(h));
-                const Vec3& p = mesh.positions[size_t(mesh.faces[f][size_t(k)])];
-                const Vec3& q = mesh.positions[size_t(mesh.faces[f][size_t((k + 1) % 3)])];
-                tri_.length[h] = (q - p).norm();
-                if (!(tri_.length[h] > 0.0))
-                    fail(SMAP_ERROR_DEGENERATE_FACE, "face " + std::to_string(f) + " has an edge of zero length");
-            }
+        tri_ = penner_triangulation(mesh);
         if (flips_) mesh_triangulation_ = tri_;
     }
 
@@ -257,6 +166,12 @@ public:
     }
 
     size_t flip_count() const { return history_.size(); }
+    // The flipped half-edges in order (see UniformizationMetric::flip_sequence).
+    std::vector<int> flip_sequence() const {
+        std::vector<int> out;
+        for (const FlipRecord& r : history_) out.push_back(3 * r.f + r.c);
+        return out;
+    }
 
     // The metric at u on the mesh's own triangulation: the flips are undone in reverse order in
     // the new metric itself, each restored edge getting its geodesic length across the quad
@@ -267,7 +182,7 @@ public:
     // a later undo may change it again, so an edge can be listed when only its final state matters).
     std::vector<double> mesh_lengths(const std::vector<double>& u, std::vector<std::array<int, 2>>& inexact) {
         inexact.clear();
-        Triangulation metric = tri_;
+        PennerTriangulation metric = tri_;
         metric.length = current_lengths(u);
         for (size_t r = history_.size(); r-- > 0;) {
             const FlipRecord& record = history_[r];
@@ -304,7 +219,7 @@ public:
 private:
     Geometry geometry_;
     bool flips_;
-    Triangulation tri_, mesh_triangulation_;
+    PennerTriangulation tri_, mesh_triangulation_;
     std::vector<FlipRecord> history_;
     std::vector<double> scale_;  // e^{u / 2} per vertex, for the Delaunay test
     std::vector<double> target_;
@@ -542,6 +457,7 @@ UniformizationMetric solve_metric(const Mesh& mesh, const SurfaceTopology& topol
     result.u = u;
     result.solver_residual = current.max_abs;
     result.flips = int(scaling.flip_count());
+    result.flip_sequence = scaling.flip_sequence();
     result.halfedge_length = scaling.mesh_lengths(u, result.inexact_edges);
     // What the caller gets is the metric on the mesh's own triangulation: measure it there.
     const std::vector<double> sums = vertex_angle_sums(mesh, geometry, result.halfedge_length);
@@ -603,7 +519,10 @@ UniformizationMetric uniformization_metric(const Mesh& mesh, const MetricOptions
     if (options.flips == FlipPolicy::Never || classical.converged || timed_out || ran_out) return classical;
     UniformizationMetric flipped = solve_metric(mesh, topology, result, true, options, progress.sub(0.5, 1.0), start);
     flipped.classical_iterations = classical.iterations;
-    return flipped.converged || flipped.residual < classical.residual ? flipped : classical;
+    // A metric solved on the Delaunay triangulation is kept even when the mesh's own triangles
+    // cannot carry it: the common subdivision draws it exactly (metric_subdivision.h).
+    const bool solved = flipped.solver_residual <= options.tolerance;
+    return flipped.converged || solved || flipped.residual < classical.residual ? flipped : classical;
 }
 
 }  // namespace smap::uniformization

@@ -85,6 +85,7 @@ struct UniformizationMetric {
     double residual = 0.0;                // max_i |K_i| at the end on the mesh's triangulation (radians)
     double solver_residual = 0.0;         // max_i |K_i| on the Delaunay triangulation the solver used
     int flips = 0;                        // flips from the mesh's triangulation to the final Delaunay one (0: none used)
+    std::vector<int> flip_sequence;       // those flips: the half-edge given to ptolemy_flip (penner_flips.h), in order
     std::vector<std::array<int, 2>> inexact_edges;  // mesh edges (vertex pairs) with no straight realization in the new metric
     int iterations = 0;
     int classical_iterations = 0;         // Auto: iterations of the first solve, when it failed and flips were used

@@ -1,14 +1,44 @@
 #include "uniformization/uniformize.h"
 
 #include "core/error.h"
+#include "core/numbers.h"
 #include "topology/cut_to_disk.h"
 #include "topology/refinement.h"
+#include "uniformization/metric_subdivision.h"
 
 #include <chrono>
 #include <cstdio>
 #include <string>
 
 namespace smap::uniformization {
+
+namespace {
+
+// The same loops on a refinement of their mesh: each of their edges runs through the refined
+// vertices inside it.
+topology::SystemOfLoops loops_on(const topology::SystemOfLoops& loops, const CommonSubdivision& refinement) {
+    const Connectivity connectivity(loops.mesh);
+    topology::SystemOfLoops out = loops;
+    out.mesh = refinement.mesh;
+    for (std::vector<int>& loop : out.loops) {
+        std::vector<int> path = {loop.front()};
+        for (size_t i = 0; i + 1 < loop.size(); ++i) {
+            int along = -1;
+            connectivity.for_each_outgoing(loop[i], [&](int h) {
+                if (connectivity.to(h) == loop[i + 1]) along = h;
+            });
+            if (along < 0)
+                fail(SMAP_ERROR_NUMERICAL, "uniformize: loop vertices " + std::to_string(loop[i]) + " and " +
+                                               std::to_string(loop[i + 1]) + " are not joined by an edge");
+            for (int v : refinement.halfedge_points[size_t(along)]) path.push_back(v);
+            path.push_back(loop[i + 1]);
+        }
+        loop = std::move(path);
+    }
+    return out;
+}
+
+}  // namespace
 
 Uniformization uniformize(const Mesh& surface, const UniformizeOptions& options, const Progress& progress) {
     const auto start = std::chrono::steady_clock::now();
@@ -34,7 +64,7 @@ Uniformization uniformize(const Mesh& surface, const UniformizeOptions& options,
                                                            result.metric.halfedge_length);
         std::vector<char> curved(size_t(base->vertex_count()), 0);
         for (int v = 0; v < base->vertex_count(); ++v)
-            curved[size_t(v)] = std::abs(sums[size_t(v)] - 2.0 * 3.14159265358979323846) > options.metric.tolerance;
+            curved[size_t(v)] = std::abs(sums[size_t(v)] - 2.0 * kPi) > options.metric.tolerance;
         topology::RefinableMesh refinable(*base);
         std::vector<std::pair<int, int>> edges;
         const Connectivity& connectivity = refinable.connectivity();
@@ -48,6 +78,15 @@ Uniformization uniformize(const Mesh& surface, const UniformizeOptions& options,
         result.refined_edges += refinable.vertex_count() - before;
         refined = refinable.to_mesh();
         base = &refined;
+    }
+    // Solved on the Delaunay triangulation but not straight on the mesh's triangles: draw it on
+    // the common subdivision of the two, where it is exact.
+    if (!result.metric.converged && !result.metric.flip_sequence.empty() &&
+        result.metric.solver_residual <= options.metric.tolerance) {
+        MetricSubdivision drawn = subdivide_for_metric(result.loops.mesh, result.metric, options.metric.tolerance);
+        result.loops = loops_on(result.loops, drawn.refinement);
+        result.metric = std::move(drawn.metric);
+        result.subdivision_vertices = drawn.refinement.added_vertices();
     }
     if (!result.metric.converged && !options.accept_unconverged) {
         char text[256];

@@ -1,6 +1,7 @@
 // smap uniformization: the whole pipeline for one closed surface of genus >= 1: the system of
-// loops (topology module), the uniformization metric on the surface the loops live on, the cut
-// into a 4g-gon and its isometric layout with deck transformations.
+// loops (topology module), the uniformization metric on the surface the loops live on (drawn on
+// a common subdivision where the mesh's own triangles cannot carry it), the cut into a 4g-gon
+// and its isometric layout with deck transformations.
 #pragma once
 
 #include "core/progress.h"
@@ -16,10 +17,13 @@ struct UniformizeOptions {
     MetricOptions metric;
     topology::LoopOptions loops;
     // Mesh edges that have no straight realization in the new metric (the metric's
-    // inexact_edges: the mesh's quad around them is not convex there) are split at their
-    // midpoints, which leaves the surface's shape unchanged, and everything is solved again, at
-    // most this many times.
-    int max_refinements = 3;
+    // inexact_edges: the mesh's quad around them is not convex there) can be split at their
+    // midpoints, which leaves the surface's shape unchanged, and everything solved again, at
+    // most this many times (the splits give the new vertices scale factors of their own, a
+    // finer conformal structure). Whatever remains inexact, with none by default, is drawn on
+    // the common subdivision of the mesh and the Delaunay triangulation (metric_subdivision.h),
+    // where the metric is exact.
+    int max_refinements = 0;
     // Not converged: with false (the default) the pipeline throws SMAP_ERROR_NOT_CONVERGED naming
     // the residual; with true it lays out the best metric anyway (if it has no degenerate face).
     bool accept_unconverged = false;
@@ -28,6 +32,7 @@ struct UniformizeOptions {
 struct Uniformization {
     topology::SystemOfLoops loops;  // loops.mesh is the surface everything below refers to
     int refined_edges = 0;          // input edges split because the metric could not straighten them
+    int subdivision_vertices = 0;   // vertices added by the common subdivision (crossings of the two triangulations)
     UniformizationMetric metric;    // on loops.mesh
     FundamentalDomain domain;       // its cut and layout
     double seconds = 0.0;

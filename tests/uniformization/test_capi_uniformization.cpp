@@ -90,7 +90,7 @@ TEST_CASE("c_abi_uniformization_flip_policy_decides_whether_a_near_flat_mesh_con
     smap_uniformization_options o;
     REQUIRE(smap_uniformization_options_default(&o) == SMAP_OK);
     CHECK(o.flips == SMAP_FLIPS_AUTO);
-    CHECK(o.max_refinements == 3);
+    CHECK(o.max_refinements == 0);
     std::vector<double> u(torus.positions.size()), lengths(3 * torus.faces.size());
     smap_uniformization_info info;
     o.flips = SMAP_FLIPS_NEVER;

@@ -21,6 +21,35 @@ double max_gluing_error(const FundamentalDomain& d) {
     return *std::max_element(d.side_gluing_error.begin(), d.side_gluing_error.end());
 }
 
+// Gauss-Bonnet from a hyperbolic layout itself: each disk triangle's hyperbolic side lengths from
+// its Poincare-disk corners, d(z, w) = 2 artanh |z - w| / |1 - conj(w) z|, and its area by
+// L'Huilier's formula, summed over the fundamental domain.
+double hyperbolic_layout_area(const FundamentalDomain& d) {
+    double area = 0.0;
+    for (const Face& f : d.cut.disk.faces) {
+        double side[3];
+        for (int k = 0; k < 3; ++k) {
+            const Complex z = d.position[size_t(f[size_t(k)])], w = d.position[size_t(f[size_t((k + 1) % 3)])];
+            side[k] = 2.0 * std::atanh(std::abs(z - w) / std::abs(1.0 - std::conj(w) * z));
+        }
+        const double s = 0.5 * (side[0] + side[1] + side[2]);
+        area += 4.0 * std::atan(std::sqrt(std::max(0.0, std::tanh(s / 2) * std::tanh((s - side[0]) / 2) *
+                                                            std::tanh((s - side[1]) / 2) * std::tanh((s - side[2]) / 2))));
+    }
+    return area;
+}
+
+// Layout triangles that are clockwise in the plane or the disk (the disk model is conformal, so
+// its orientation is the plane's).
+int clockwise_layout_triangles(const FundamentalDomain& d) {
+    int count = 0;
+    for (const Face& f : d.cut.disk.faces) {
+        const Complex a = d.position[size_t(f[0])], b = d.position[size_t(f[1])], c = d.position[size_t(f[2])];
+        count += std::imag(std::conj(b - a) * (c - a)) <= 0.0;
+    }
+    return count;
+}
+
 // Ratio of the shortest to the second shortest independent period, and the cosine of the angle
 // between them.
 std::pair<double, double> reduced_lattice_shape(const FundamentalDomain& d) {
@@ -80,21 +109,8 @@ TEST_CASE("uniformization_hyperbolic_layout_glues_sides_by_disk_isometries_and_s
         CHECK(d.relation_error < 1e-8);
         CHECK(metric_area(u.loops.mesh, Geometry::Hyperbolic, u.metric.halfedge_length) ==
               doctest::Approx(4 * kPi * (g - 1)).epsilon(1e-6));
-        // Gauss-Bonnet from the layout itself: each disk triangle's hyperbolic side lengths from
-        // its Poincare-disk corners, d(z, w) = 2 artanh |z - w| / |1 - conj(w) z|, and its area
-        // by L'Huilier's formula, summed over the fundamental domain.
-        double layout_area = 0.0;
-        for (const Face& f : d.cut.disk.faces) {
-            double side[3];
-            for (int k = 0; k < 3; ++k) {
-                const Complex z = d.position[size_t(f[size_t(k)])], w = d.position[size_t(f[size_t((k + 1) % 3)])];
-                side[k] = 2.0 * std::atanh(std::abs(z - w) / std::abs(1.0 - std::conj(w) * z));
-            }
-            const double s = 0.5 * (side[0] + side[1] + side[2]);
-            layout_area += 4.0 * std::atan(std::sqrt(std::max(0.0, std::tanh(s / 2) * std::tanh((s - side[0]) / 2) *
-                                                                       std::tanh((s - side[1]) / 2) *
-                                                                       std::tanh((s - side[2]) / 2))));
-        }
+        // Gauss-Bonnet from the layout itself (hyperbolic_layout_area).
+        const double layout_area = hyperbolic_layout_area(d);
         CAPTURE(layout_area);
         CHECK(std::abs(layout_area / (4 * kPi * (g - 1)) - 1.0) < 1e-8);
         for (const Moebius& T : d.deck) {
@@ -273,13 +289,15 @@ TEST_CASE("uniformization_lays_out_jittered_tori_with_angles_near_180_degrees_on
 TEST_CASE("uniformization_splits_mesh_edges_the_delaunay_metric_cannot_straighten_and_solves_again") {
     // On this genus-3 surface, solved on the intrinsic Delaunay triangulation, a few quads of the
     // loops' mesh (split vertices with straight angles) are not convex in the new metric, so
-    // their mesh edges have no straight realization. The pipeline splits them (the shape stays)
-    // and solves again; the result is exact on the refined mesh.
+    // their mesh edges have no straight realization. Asked to, the pipeline splits them (the
+    // shape stays) and solves again; the result is exact on the refined mesh.
     const Mesh surface = make_genus_surface(3, 40);
-    UniformizeOptions always;
-    always.metric.flips = FlipPolicy::Always;
-    const Uniformization u = uniformize(surface, always);
+    UniformizeOptions splits;
+    splits.metric.flips = FlipPolicy::Always;
+    splits.max_refinements = 3;
+    const Uniformization u = uniformize(surface, splits);
     CHECK(u.refined_edges > 0);
+    CHECK(u.subdivision_vertices == 0);
     CHECK(u.metric.converged);
     CHECK(u.metric.inexact_edges.empty());
     CHECK(u.metric.total_area == doctest::Approx(8 * kPi).epsilon(1e-6));
@@ -288,9 +306,37 @@ TEST_CASE("uniformization_splits_mesh_edges_the_delaunay_metric_cannot_straighte
     REQUIRE(u.loops.mesh.vertex_count() > surface.vertex_count());
     for (int v = 0; v < surface.vertex_count(); ++v)
         REQUIRE(u.loops.mesh.positions[size_t(v)] == surface.positions[size_t(v)]);
-    UniformizeOptions no_refinement = always;
-    no_refinement.max_refinements = 0;
-    CHECK_THROWS_AS(uniformize(surface, no_refinement), Error);
+}
+
+TEST_CASE("uniformization_draws_the_delaunay_metric_exactly_on_the_common_subdivision_with_the_mesh") {
+    // The same surface without splits: the metric is drawn on the common subdivision of the
+    // mesh and the Delaunay triangulation it was solved on. Checked from the layout alone: area
+    // 4 pi (g - 1) from its own hyperbolic triangles (Gauss-Bonnet), no clockwise triangle, the
+    // sides glued by isometries that satisfy the group relation; and the refined surface is the
+    // input's (its vertices first, every added one on the face it came from).
+    const Mesh surface = make_genus_surface(3, 40);
+    UniformizeOptions options;
+    options.metric.flips = FlipPolicy::Always;
+    const Uniformization u = uniformize(surface, options);
+    MESSAGE("genus 3: " << u.metric.flips << " flips, " << u.subdivision_vertices << " vertices added, residual "
+                        << u.metric.residual << ", edge error " << u.domain.edge_length_error);
+    CHECK(u.refined_edges == 0);
+    CHECK(u.subdivision_vertices > 0);
+    CHECK(u.metric.converged);
+    CHECK(u.metric.residual < 1e-9);
+    CHECK(u.metric.degenerate_faces == 0);
+    CHECK(std::abs(hyperbolic_layout_area(u.domain) / (8 * kPi) - 1.0) < 1e-8);
+    CHECK(clockwise_layout_triangles(u.domain) == 0);
+    CHECK(u.domain.edge_length_error < 1e-9);
+    CHECK(max_gluing_error(u.domain) < 1e-8);
+    CHECK(u.domain.relation_error < 1e-8);
+    const Mesh& refined = u.loops.mesh;
+    CHECK(refined.vertex_count() == topology::system_of_loops(surface).mesh.vertex_count() + u.subdivision_vertices);
+    for (int v = 0; v < surface.vertex_count(); ++v)
+        REQUIRE(refined.positions[size_t(v)] == surface.positions[size_t(v)]);
+    const TopologySummary topology = smap::test::topology_of(refined);
+    CHECK(topology.genus == 3);
+    CHECK(std::abs(total_area(refined) / total_area(surface) - 1.0) < 1e-12);
 }
 
 TEST_CASE("uniformize_refuses_genus_zero_pointing_to_the_sphere_map") {

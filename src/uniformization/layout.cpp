@@ -57,22 +57,32 @@ std::vector<Complex> lay_out_disk(const Mesh& disk, const Connectivity& connecti
     const double nan = std::numeric_limits<double>::quiet_NaN();
     std::vector<Complex> position(size_t(disk.vertex_count()), Complex(nan, nan));
     std::vector<char> placed(size_t(disk.vertex_count()), 0), done(size_t(disk.face_count()), 0);
-    auto angle_at = [&](int f, int k) {
+    // Each face in its own frame: corner 0 at the origin, corner 1 on the positive real axis.
+    auto own_frame = [&](int f) {
         std::array<double, 3> angle;
-        triangle_angles(geometry, {halfedge_length[size_t(3 * f)], halfedge_length[size_t(3 * f + 1)],
-                                   halfedge_length[size_t(3 * f + 2)]}, angle);
-        return angle[size_t(k)];
+        const std::array<double, 3> l = {halfedge_length[size_t(3 * f)], halfedge_length[size_t(3 * f + 1)],
+                                         halfedge_length[size_t(3 * f + 2)]};
+        triangle_angles(geometry, l, angle);
+        const Complex B = geometry == Geometry::Euclidean ? l[0] : disk_radius_of_distance(l[0]);
+        return std::array<Complex, 3>{0.0, B, place_third_vertex(geometry, 0.0, B, l[2], angle[0])};
     };
-    auto put = [&](int v, Complex z) {
-        if (!placed[size_t(v)]) position[size_t(v)] = z, placed[size_t(v)] = 1;
+    // The placement of a face is a rigid motion of its own frame, found from its neighbour's
+    // motion and the edge they share in the two frames. Placing a vertex from the positions of
+    // two others instead would turn their rounding into a direction error of about
+    // error / |AB|, which chains of short edges multiply (as in the slivers of a common
+    // subdivision); composed motions only add up their rounding.
+    std::vector<Moebius> motion(size_t(disk.face_count()));
+    auto place = [&](int f) {
+        const std::array<Complex, 3> frame = own_frame(f);
+        for (int k = 0; k < 3; ++k) {
+            const int v = disk.faces[size_t(f)][size_t(k)];
+            if (!placed[size_t(v)]) position[size_t(v)] = motion[size_t(f)](frame[size_t(k)]), placed[size_t(v)] = 1;
+        }
+        done[size_t(f)] = 1;
+        return frame;
     };
-    const Face& first = disk.faces[size_t(start_face)];
-    const double l0 = halfedge_length[size_t(3 * start_face)];
-    put(first[0], 0.0);
-    put(first[1], geometry == Geometry::Euclidean ? l0 : disk_radius_of_distance(l0));
-    put(first[2], place_third_vertex(geometry, position[size_t(first[0])], position[size_t(first[1])],
-                                     halfedge_length[size_t(3 * start_face + 2)], angle_at(start_face, 0)));
-    done[size_t(start_face)] = 1;
+    std::vector<std::array<Complex, 3>> frames(size_t(disk.face_count()));
+    frames[size_t(start_face)] = place(start_face);
     std::deque<int> queue = {start_face};
     while (!queue.empty()) {
         const int f = queue.front();
@@ -82,12 +92,13 @@ std::vector<Complex> lay_out_disk(const Mesh& disk, const Connectivity& connecti
             if (twin < 0) continue;
             const int g = Connectivity::face_of(twin);
             if (done[size_t(g)]) continue;
-            // In g the shared edge runs A -> B with the third vertex C on its left.
-            const int A = connectivity.from(twin), B = connectivity.to(twin), C = connectivity.apex(twin);
-            const int corner_a = twin % 3;
-            const double b = halfedge_length[size_t(Connectivity::prev(twin))];  // C -> A
-            put(C, place_third_vertex(geometry, position[size_t(A)], position[size_t(B)], b, angle_at(g, corner_a)));
-            done[size_t(g)] = 1;
+            // The shared edge runs A -> B in g (corners a, a + 1) and B -> A in f (corners k, k + 1).
+            const std::array<Complex, 3> frame_g = own_frame(g);
+            const int a = twin % 3;
+            const Moebius g_to_f = rigid_motion(geometry, frame_g[size_t(a)], frame_g[size_t((a + 1) % 3)],
+                                                frames[size_t(f)][size_t((k + 1) % 3)], frames[size_t(f)][size_t(k)]);
+            motion[size_t(g)] = motion[size_t(f)] * g_to_f;
+            frames[size_t(g)] = place(g);
             queue.push_back(g);
         }
     }

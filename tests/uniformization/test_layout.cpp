@@ -267,6 +267,56 @@ TEST_CASE("uniformization_delaunay_flipped_metric_lays_out_the_torus_with_the_sa
     CHECK(error < 2e-3);
 }
 
+TEST_CASE("uniformization_of_a_torus_with_uneven_resolution_keeps_the_modulus_on_the_common_subdivision") {
+    // Half the torus refined by three rounds of centroid insertion (needles and fans of slivers
+    // beside untouched cells): solved with flips, the metric has no straight realization on
+    // these triangles and is drawn on the common subdivision. The lattice must still be the
+    // torus of revolution's, the layout must cover the input's area once (the flat metric keeps
+    // the area) with every triangle counter-clockwise.
+    const double R = 1.0, r = 0.5;
+    Mesh torus = make_torus(R, r, 48);
+    for (int round = 0; round < 3; ++round) {
+        std::vector<Face> faces;
+        for (const Face& f : torus.faces) {
+            const Vec3 centre = (torus.positions[size_t(f[0])] + torus.positions[size_t(f[1])] + torus.positions[size_t(f[2])]) / 3.0;
+            if (centre.x() <= 0.0) {
+                faces.push_back(f);
+                continue;
+            }
+            const int c = torus.vertex_count();
+            torus.positions.push_back(centre);
+            faces.push_back({f[0], f[1], c});
+            faces.push_back({f[1], f[2], c});
+            faces.push_back({f[2], f[0], c});
+        }
+        torus.faces = faces;
+    }
+    UniformizeOptions always;
+    always.metric.flips = FlipPolicy::Always;
+    const Uniformization u = uniformize(torus, always);
+    const double modulus = r / std::sqrt(R * R - r * r);
+    const auto shape = reduced_lattice_shape(u.domain);
+    const double error = std::abs(shape.first / std::min(modulus, 1.0 / modulus) - 1.0);
+    double layout_area = 0.0;
+    for (const Face& f : u.domain.cut.disk.faces) {
+        const Complex a = u.domain.position[size_t(f[0])], b = u.domain.position[size_t(f[1])], c = u.domain.position[size_t(f[2])];
+        layout_area += 0.5 * std::imag(std::conj(b - a) * (c - a));
+    }
+    MESSAGE("uneven torus: " << u.metric.flips << " flips, " << u.subdivision_vertices << " vertices added, modulus error "
+                             << error << ", angle " << shape.second << ", area ratio " << layout_area / total_area(torus));
+    CHECK(u.subdivision_vertices > 0);
+    CHECK(u.metric.converged);
+    CHECK(clockwise_layout_triangles(u.domain) == 0);
+    CHECK(std::abs(layout_area / total_area(torus) - 1.0) < 1e-9);
+    CHECK(max_gluing_error(u.domain) < 1e-8);
+    CHECK(u.domain.edge_length_error < 1e-10);
+    // Vertex scaling gives each inserted vertex its own scale factor, a discrete conformal class
+    // that differs from the smooth torus's by about 1% on this mesh (the mesh's discretization,
+    // not the drawing's, which the checks above measure exactly).
+    CHECK(std::abs(shape.second) < 1e-3);
+    CHECK(error < 0.02);
+}
+
 TEST_CASE("uniformization_lays_out_jittered_tori_with_angles_near_180_degrees_on_their_own_mesh") {
     // The metric comes from the intrinsic Delaunay triangulation (the mesh's own has none), and
     // the layout is still drawn on the mesh: congruent triangles, sides glued by translations.

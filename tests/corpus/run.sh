@@ -108,33 +108,46 @@ if [[ "${CORPUS_KEEP:-0}" == 1 ]]; then
 else
   trap 'rm -rf "$work"' EXIT
 fi
-mkdir -p "$work/jobs"
-export CORPUS_MESHES="$meshes"  # for the jobs
 jobs="${CORPUS_JOBS:-2}"
 volmap_script="$SMAP_ROOT/tests/volume/corpus_volmap.sh"
 
-# Runs the job lines of stdin ("SEQ MESH OPERATION [OTHER]"), $jobs at a time.
-run_jobs() {
-  xargs -P "$jobs" -L 1 bash "$here/run.sh" --job "$work" "$smap" || { echo "corpus: a job could not run" >&2; return 1; }
+# run_corpus MESH_DIR WORK [PLAN_OPTION...]: every mesh of MESH_DIR (with its README table)
+# through the commands, and the table; its exit status is the table's.
+run_corpus() {
+  local mesh_dir="$1" folder="$2"
+  shift 2
+  mkdir -p "$folder/jobs"
+  export CORPUS_MESHES="$mesh_dir"  # for the jobs
+  # Runs the job lines of stdin ("SEQ MESH OPERATION [OTHER]"), $jobs at a time.
+  run_jobs() {
+    xargs -P "$jobs" -L 1 bash "$here/run.sh" --job "$folder" "$smap" || { echo "corpus: a job could not run" >&2; return 1; }
+  }
+  # Info first: the plan (which maps each mesh's topology allows) is made from its answers.
+  "$python" "$here/corpus.py" info-jobs "$mesh_dir" >"$folder/info.txt"
+  run_jobs <"$folder/info.txt"
+  "$python" "$here/corpus.py" plan "$mesh_dir" "$folder" "$@" >"$folder/plan.txt"
+  local count
+  count="$(wc -l <"$folder/info.txt")"
+  echo "corpus: $count meshes in $mesh_dir, $((count + $(wc -l <"$folder/plan.txt"))) commands, $jobs at a time"
+  run_jobs <"$folder/plan.txt"
+  "$python" "$here/corpus.py" table "$mesh_dir" "$folder"
 }
 
 start="$(date +%s)"
-# Info first: the plan (which maps each mesh's topology allows) is made from its answers.
-"$python" "$here/corpus.py" info-jobs "$meshes" >"$work/info.txt"
-run_jobs <"$work/info.txt"
+status=0
 plan_options=()
 [[ -f "$volmap_script" ]] && plan_options=(--no-volmap)
-"$python" "$here/corpus.py" plan "$meshes" "$work" "${plan_options[@]}" >"$work/plan.txt"
-meshes_count="$(wc -l <"$work/info.txt")"
-echo "corpus: $meshes_count meshes, $((meshes_count + $(wc -l <"$work/plan.txt"))) commands, $jobs at a time"
-run_jobs <"$work/plan.txt"
-
-status=0
-"$python" "$here/corpus.py" table "$meshes" "$work" || status=$?
+run_corpus "$meshes" "$work/real" "${plan_options[@]}" || status=$?
 if [[ -f "$volmap_script" ]]; then
   echo
   echo "corpus: volumetric maps by $volmap_script"
   bash "$volmap_script" "$smap" "$meshes" || status=1
 fi
+# Issue 12: generated surfaces of genus >= 1 with the features that break uniformization and
+# loops on real meshes (needles, fans of slivers, uneven resolution, thin handles), judged the
+# same way.
+echo
+"$python" "$here/hard_cases.py" "$work/generated" "$smap"
+run_corpus "$work/generated" "$work/generated-work" --no-volmap || status=1
 echo "corpus: $(($(date +%s) - start)) s"
 exit "$status"

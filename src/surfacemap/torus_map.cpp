@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "core/numbers.h"
 #include "mesh/geometry.h"
+#include "surfacemap/refinement_link.h"
 
 #include <Eigen/Dense>
 
@@ -43,6 +44,14 @@ FlatTorus::FlatTorus(std::shared_ptr<const Mesh> mesh, const uniformization::Uni
         fail(SMAP_ERROR_WRONG_TOPOLOGY, "the surface has genus " + std::to_string(genus) +
                                             "; the flat-torus map needs genus 1");
     const uniformization::Uniformization u = uniformization::uniformize(*mesh_, options, progress.sub(0.0, 0.9));
+    if (u.subdivision_vertices > 0) {
+        auto refinement = std::make_shared<CommonSubdivision>();
+        refinement->mesh = u.loops.mesh;
+        refinement->parent_face = u.loops.face_origin;
+        refinement->input_vertices = mesh_->vertex_count();
+        refinement_ = refinement;
+        mesh_ = std::shared_ptr<const Mesh>(refinement_, &refinement_->mesh);
+    }
     metric_ = u.metric;
     basis_ = uniformization::reduced_periods(u.domain);
     Eigen::Matrix2d to_lattice;
@@ -254,7 +263,13 @@ TorusMap map_genus1(std::shared_ptr<const Mesh> source, std::shared_ptr<const Me
         }
         shift(axis) = std::arg(sum) / (2.0 * kPi);
     }
-    TorusMap map{SurfaceMap(std::make_shared<const FlatTorusLink>(a, b, result.basis_change, shift))};
+    // Tori drawn on a common subdivision are joined between the refined surfaces, and refinement
+    // links at both ends express the map on the input meshes.
+    std::vector<SurfaceMap::Step> steps;
+    if (a->refinement()) steps.push_back({std::make_shared<const RefinementLink>(source, a->refinement()), false});
+    steps.push_back({std::make_shared<const FlatTorusLink>(a, b, result.basis_change, shift), false});
+    if (b->refinement()) steps.push_back({std::make_shared<const RefinementLink>(target, b->refinement()), true});
+    TorusMap map{SurfaceMap::chain(std::move(steps))};
     map.source_modulus = a->modulus();
     map.target_modulus = b->modulus();
     map.linear = result.linear;

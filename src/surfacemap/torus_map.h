@@ -18,6 +18,7 @@
 #pragma once
 
 #include "core/progress.h"
+#include "mesh/intrinsic_triangulation.h"
 #include "mesh/mesh.h"
 #include "surfacemap/alignment.h"
 #include "surfacemap/surface_map.h"
@@ -37,10 +38,15 @@ namespace smap::surfacemap {
 // (positively oriented, |w1| <= |w2|), and a point locator for the periodic triangulation.
 class FlatTorus {
 public:
+    // Where the flat metric cannot be drawn on the mesh's own triangles, the torus is the common
+    // subdivision the uniformization lays out (uniformization/metric_subdivision.h): mesh() is
+    // then that refinement, and refinement() says how it lies in the input's faces.
     FlatTorus(std::shared_ptr<const Mesh> mesh, const uniformization::UniformizeOptions& options,
               const Progress& progress = {});
 
     const std::shared_ptr<const Mesh>& mesh() const { return mesh_; }
+    // Null when the torus is the input mesh itself.
+    const std::shared_ptr<const CommonSubdivision>& refinement() const { return refinement_; }
     std::array<std::complex<double>, 2> basis() const { return basis_; }
     double modulus() const { return std::abs(basis_[0]) / std::abs(basis_[1]); }
     // Lattice coordinates of the corners of face f, unwrapped into one copy (corner 0 in [0, 1)^2).
@@ -54,6 +60,7 @@ public:
 
 private:
     std::shared_ptr<const Mesh> mesh_;
+    std::shared_ptr<const CommonSubdivision> refinement_;
     std::array<std::complex<double>, 2> basis_;
     std::array<Eigen::Vector2d, 3> unwrapped_face(int face) const;
 

@@ -126,8 +126,13 @@ SystemOfLoops system_of_loops(const Mesh& surface, const LoopOptions& options, c
     } else {
         result.base_vertex = default_base_vertex(input_connectivity);
     }
-    if (result.genus == 0) {
+    auto as_given = [&]() {
         result.mesh = surface;
+        result.face_origin.resize(surface.faces.size());
+        for (size_t f = 0; f < surface.faces.size(); ++f) result.face_origin[f] = int(f);
+    };
+    if (result.genus == 0) {
+        as_given();
         return result;
     }
     const int base = result.base_vertex;
@@ -185,7 +190,7 @@ SystemOfLoops system_of_loops(const Mesh& surface, const LoopOptions& options, c
             result.lengths.push_back(path_length(surface, loop));
             result.loops.push_back(std::move(loop));
         }
-        result.mesh = surface;
+        as_given();
         return result;
     }
 
@@ -386,6 +391,7 @@ SystemOfLoops system_of_loops(const Mesh& surface, const LoopOptions& options, c
     }
 
     result.mesh = refined.to_mesh();
+    for (int f = 0; f < result.mesh.face_count(); ++f) result.face_origin.push_back(refined.face_origin(f));
     if (!holes.empty()) {
         // Drop the caps: their faces (never split: all their edges are kept) and cones.
         const int cones_begin = surface.vertex_count(), cone_count = int(holes.size());
@@ -409,6 +415,9 @@ SystemOfLoops system_of_loops(const Mesh& surface, const LoopOptions& options, c
         stripped.vertex_attributes = result.mesh.vertex_attributes.gathered(vertex_source);
         stripped.corner_attributes = result.mesh.corner_attributes.gathered(corner_source);
         result.mesh = std::move(stripped);
+        std::vector<int> origin;
+        for (int f : face_source) origin.push_back(result.face_origin[size_t(f)]);
+        result.face_origin = std::move(origin);
         for (auto* chords : {&chord_u, &chord_v})
             for (auto& chord : *chords)
                 for (int& v : chord) v = renumber(v);

@@ -54,6 +54,7 @@ struct SystemOfLoops {
     std::vector<double> lengths;          // Euclidean lengths on `mesh`
     int genus = 0;
     int split_count = 0;  // vertices added by the refinement
+    std::vector<int> face_origin;  // per face of `mesh`: the input face it lies in
 };
 
 SystemOfLoops system_of_loops(const Mesh& surface, const LoopOptions& options = {}, const Progress& progress = {});

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/numbers.h"
+#include "mesh/editing.h"
 #include "topology/cut_to_disk.h"
 #include "topology/refinement.h"
 #include "uniformization/metric_subdivision.h"
@@ -20,13 +21,12 @@ topology::SystemOfLoops loops_on(const topology::SystemOfLoops& loops, const Com
     const Connectivity connectivity(loops.mesh);
     topology::SystemOfLoops out = loops;
     out.mesh = refinement.mesh;
+    out.face_origin.clear();
+    for (int parent : refinement.parent_face) out.face_origin.push_back(loops.face_origin[size_t(parent)]);
     for (std::vector<int>& loop : out.loops) {
         std::vector<int> path = {loop.front()};
         for (size_t i = 0; i + 1 < loop.size(); ++i) {
-            int along = -1;
-            connectivity.for_each_outgoing(loop[i], [&](int h) {
-                if (connectivity.to(h) == loop[i + 1]) along = h;
-            });
+            const int along = find_halfedge(connectivity, loop[i], loop[i + 1]);
             if (along < 0)
                 fail(SMAP_ERROR_NUMERICAL, "uniformize: loop vertices " + std::to_string(loop[i]) + " and " +
                                                std::to_string(loop[i + 1]) + " are not joined by an edge");
@@ -49,6 +49,8 @@ Uniformization uniformize(const Mesh& surface, const UniformizeOptions& options,
     if (options.max_refinements < 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "uniformize: max_refinements is negative");
     Mesh refined;
     const Mesh* base = &surface;
+    std::vector<int> base_origin(surface.faces.size());  // per face of *base: the input face it lies in
+    for (size_t f = 0; f < base_origin.size(); ++f) base_origin[f] = int(f);
     for (int attempt = 0;; ++attempt) {
         const double begin = 0.8 * attempt / (options.max_refinements + 1.0);
         const double end = 0.8 * (attempt + 1.0) / (options.max_refinements + 1.0);
@@ -77,8 +79,12 @@ Uniformization uniformize(const Mesh& surface, const UniformizeOptions& options,
         refinable.split_edges(edges);
         result.refined_edges += refinable.vertex_count() - before;
         refined = refinable.to_mesh();
+        std::vector<int> origin;
+        for (int f = 0; f < int(refinable.faces().size()); ++f) origin.push_back(base_origin[size_t(refinable.face_origin(f))]);
+        base_origin = std::move(origin);
         base = &refined;
     }
+    for (int& f : result.loops.face_origin) f = base_origin[size_t(f)];
     // Solved on the Delaunay triangulation but not straight on the mesh's triangles: draw it on
     // the common subdivision of the two, where it is exact.
     if (!result.metric.converged && !result.metric.flip_sequence.empty() &&

@@ -30,7 +30,8 @@ struct UniformizeOptions {
 };
 
 struct Uniformization {
-    topology::SystemOfLoops loops;  // loops.mesh is the surface everything below refers to
+    topology::SystemOfLoops loops;  // loops.mesh is the surface everything below refers to; its
+                                    // face_origin names the faces of the surface given to uniformize
     int refined_edges = 0;          // input edges split because the metric could not straighten them
     int subdivision_vertices = 0;   // vertices added by the common subdivision (crossings of the two triangulations)
     UniformizationMetric metric;    // on loops.mesh

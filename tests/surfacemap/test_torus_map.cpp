@@ -43,6 +43,47 @@ TEST_CASE("torus_map_between_two_triangulations_of_one_torus_is_the_identity") {
     CHECK(q.round_trip_error < 1e-6);
 }
 
+TEST_CASE("torus_map_of_a_mesh_whose_flat_metric_needs_the_common_subdivision_is_the_identity_onto_itself") {
+    // A jittered torus (angles near 180 degrees) with every second face split at a point 0.05%
+    // of its height off an edge: the flat metric exists only on the Delaunay triangulation and
+    // is drawn on the common subdivision. The map is still one between the input meshes (its
+    // tables index them), and onto itself it is the identity.
+    Mesh torus_mesh = smap::test::jittered_torus(1.0, 0.4, 60, 20, 0.49, 1);
+    const size_t faces = torus_mesh.faces.size();
+    for (size_t f = 0; f < faces; f += 2) {
+        const Face t = torus_mesh.faces[f];
+        const int p = torus_mesh.vertex_count();
+        torus_mesh.positions.push_back(0.49975 * (torus_mesh.positions[size_t(t[0])] + torus_mesh.positions[size_t(t[1])]) +
+                                       0.0005 * torus_mesh.positions[size_t(t[2])]);
+        torus_mesh.faces[f] = {t[0], t[1], p};
+        torus_mesh.faces.push_back({t[1], t[2], p});
+        torus_mesh.faces.push_back({t[2], t[0], p});
+    }
+    const auto source = std::make_shared<const Mesh>(torus_mesh);
+    const FlatTorus flat(source, {});
+    REQUIRE(flat.refinement());
+    CHECK(flat.mesh()->vertex_count() > source->vertex_count());
+    CHECK(flat.flipped_triangles() == 0);
+    const TorusMap m = map_genus1(source, source);
+    CHECK(&m.map.source() == source.get());
+    CHECK(&m.map.target() == source.get());
+    double worst = 0.0;
+    for (int v = 0; v < source->vertex_count(); ++v) {
+        const SurfacePoint& p = m.map.forward()[size_t(v)];
+        const Face& f = source->faces[size_t(p.face)];
+        const Vec3 image = p.bary[0] * source->positions[size_t(f[0])] + p.bary[1] * source->positions[size_t(f[1])] +
+                           p.bary[2] * source->positions[size_t(f[2])];
+        worst = std::max(worst, (image - source->positions[size_t(v)]).norm());
+    }
+    const MapQuality q = map_quality(m.map);
+    MESSAGE("subdivided torus onto itself: " << flat.mesh()->vertex_count() - source->vertex_count()
+                                             << " vertices added, worst displacement " << worst);
+    CHECK(worst < 1e-9);
+    CHECK(q.bijective);
+    CHECK(q.flipped_triangles == 0);
+    CHECK(q.round_trip_error < 1e-9);
+}
+
 TEST_CASE("torus_map_between_different_tori_has_the_teichmueller_distortion_of_their_moduli") {
     // The harmonic map between flat tori is affine, so its conformal distortion is the same at
     // every point: the ratio of the moduli (both rectangular, matched meridian to meridian),

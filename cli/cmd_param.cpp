@@ -18,6 +18,7 @@
 
 #include "conformal/conformal.h"
 #include "core/error.h"
+#include "core/timing.h"
 #include "io/io.h"
 
 #include <chrono>
@@ -28,7 +29,6 @@
 namespace smap::cli {
 
 namespace {
-
 
 Json distortion_json(const conformal::DistortionSummary& d) {
     Json j;
@@ -145,14 +145,7 @@ int run_param(const Args& arguments) {
         corner_uv = io::corner_parameters(mesh, r.uv);
     } else {
         conformal::SphereMapOptions o;
-        if (method == "heat-flow")
-            o.method = conformal::SphereMethod::HeatFlow;
-        else if (method == "fast")
-            o.method = conformal::SphereMethod::Fast;
-        else if (method == "punctured")
-            o.method = conformal::SphereMethod::Punctured;
-        else if (!method.empty() && method != "auto")
-            fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown sphere method '" + method + "' (auto, fast, heat-flow, punctured)");
+        o.method = conformal::sphere_method_named(method);
         if (marker >= 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "--marker is for disk and annulus maps");
         if (!tolerance_text.empty()) o.tolerance = parse_number_option(tolerance_text, "--tolerance");
         if (!iterations_text.empty())
@@ -174,7 +167,7 @@ int run_param(const Args& arguments) {
         mesh.vertex_attributes.remove(kChannelNormal);
         mesh.corner_attributes.remove(kChannelNormal);
     }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = seconds_since(start);
     report["seconds"] = seconds;
     report["distortion"] = distortion_json(distortion);
     Json cert;

@@ -18,9 +18,10 @@
 //       Writes SRC with its image on TGT as a glTF morph target (animated); with --frames N also
 //       N OBJ frames MORPH_000.obj ... beside it.
 //
-// All three also take --sphere-method auto|fast|heat-flow and the mesh options of mesh_input.h. The
-// report (JSON) has the inputs, the alignment, the sphere maps, the map's quality figures
-// (surfacemap/map_quality.h), what the transfer did, and each stage's time in seconds.
+// All three also take --sphere-method auto|fast|heat-flow|punctured and the mesh options of
+// mesh_input.h. The report (JSON) has the inputs, the alignment, the sphere maps, the map's
+// quality figures (surfacemap/map_quality.h), what the transfer did, and each stage's time in
+// seconds.
 #include "commands.h"
 #include "json_report.h"
 #include "mesh_input.h"
@@ -29,6 +30,7 @@
 #include "apps/preview.h"
 #include "apps/texture_transfer.h"
 #include "core/error.h"
+#include "core/timing.h"
 #include "io/io.h"
 #include "mesh/topology_summary.h"
 #include "surfacemap/genus0_map.h"
@@ -48,16 +50,6 @@ namespace smap::cli {
 namespace {
 
 using surfacemap::Genus0Map;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-conformal::SphereMethod parse_sphere_method(const std::string& text) {
-    if (text.empty() || text == "auto") return conformal::SphereMethod::Auto;
-    if (text == "fast") return conformal::SphereMethod::Fast;
-    if (text == "heat-flow") return conformal::SphereMethod::HeatFlow;
-    fail(SMAP_ERROR_INVALID_ARGUMENT, "--sphere-method must be auto, fast or heat-flow, got '" + text + "'");
-}
 
 // What every mapping command shares: the inputs, the map and the timings so far.
 struct MappingJob {
@@ -78,7 +70,7 @@ MappingJob parse_job(Args& args) {
     job.output_path = take_option(args, "-o");
     job.report_path = take_option(args, "--report");
     job.landmarks_path = take_option(args, "--landmarks");
-    job.map_options.sphere.method = parse_sphere_method(take_option(args, "--sphere-method"));
+    job.map_options.sphere.method = conformal::sphere_method_named(take_option(args, "--sphere-method"), "--sphere-method");
     return job;
 }
 
@@ -316,7 +308,7 @@ int run_morph(const Args& arguments) {
     return 0;
 }
 
-const std::string kCommon = "[--landmarks L.json] [--report R.json] [--sphere-method auto|fast|heat-flow]";
+const std::string kCommon = "[--landmarks L.json] [--report R.json] [--sphere-method auto|fast|heat-flow|punctured]";
 
 const Registrar transfer_command({
     "transfer",

@@ -32,6 +32,7 @@
 #include "mesh_input.h"
 
 #include "core/error.h"
+#include "core/timing.h"
 #include "io/io.h"
 #include "volume/applications.h"
 #include "volume/export.h"
@@ -54,9 +55,6 @@ namespace smap::cli {
 namespace {
 
 using namespace volume;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 // Removes "--name VALUE [-o OUT]" and returns {VALUE, OUT}; OUT is required when VALUE is given.
 std::pair<std::string, std::string> take_with_output(Args& args, const std::string& name) {

@@ -593,7 +593,11 @@ function runConformalMap(smap, mesh, fnName, perVertex, optionsStruct, optionVal
 }
 
 const DISK_METHODS = { fast: 0, 'double-cover': 1 };
-const SPHERE_METHODS = { auto: 12, fast: 10, 'heat-flow': 11 };  // the first is the default
+// The library's names for its sphere methods (conformal::sphere_method_name); the first is the default.
+const SPHERE_METHODS = {
+    auto: constants.SMAP_SPHERE_AUTO, fast: constants.SMAP_SPHERE_FAST,
+    'heat-flow': constants.SMAP_SPHERE_HEAT_FLOW, punctured: constants.SMAP_SPHERE_PUNCTURED,
+};
 const HARMONIC_WEIGHTS = { automatic: 32, cotangent: 30, 'mean-value': 31 };
 
 function methodCode(table, value, what) {
@@ -618,7 +622,7 @@ export function diskMap(smap, mesh, options = {}, onProgress) {
     return { uv: r.points, report: r.report };
 }
 
-// options: method 'fast' | 'heat-flow', tolerance, maxIterations, timeStep, punctureFace,
+// options: method 'auto' | 'fast' | 'heat-flow' | 'punctured', tolerance, maxIterations, timeStep, punctureFace,
 // markers [a, b, c] with targets [[x, y, z] x 3]. Returns { positions, report }.
 export function sphereMap(smap, mesh, options = {}, onProgress) {
     const markers = options.markers ?? [-1, -1, -1];
@@ -735,15 +739,10 @@ export function createMapApi(smap) {
         }
 
         // Closed genus-0 source and target (smap.Mesh). options: landmarks [[s, t], ...],
-        // sphereMethod 'auto' (default) | 'fast' | 'heat-flow'. onProgress(fraction) may return true to cancel.
+        // sphereMethod 'auto' (default) | 'fast' | 'heat-flow' | 'punctured'. onProgress(fraction) may return true to cancel.
         static genus0(source, target, options = {}, onProgress) {
             const landmarks = landmarkPairs(options.landmarks);
-            const methods = { auto: constants.SMAP_SPHERE_AUTO, fast: constants.SMAP_SPHERE_FAST, 'heat-flow': constants.SMAP_SPHERE_HEAT_FLOW };
-            const method = methods[options.sphereMethod ?? 'auto'];
-            if (method === undefined) {
-                throw new SmapError(constants.SMAP_ERROR_INVALID_ARGUMENT,
-                    `sphereMethod must be 'auto', 'fast' or 'heat-flow', got '${options.sphereMethod}'`, 'smap.mjs');
-            }
+            const method = methodCode(SPHERE_METHODS, options.sphereMethod, 'sphere method');
             return new SurfaceMap(newHandle((f, out) => {
                 const opts = f.inStruct(MAP_OPTIONS, {
                     sphereMethod: method, sphereTolerance: options.sphereTolerance ?? 0,

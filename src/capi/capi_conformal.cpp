@@ -70,6 +70,39 @@ void deliver(const std::vector<Point>& points, double* out, smap_conformal_repor
 using namespace smap;
 using namespace smap::capi;
 
+namespace smap::capi {
+
+namespace {
+
+struct SphereMethodCode {
+    conformal::SphereMethod method;
+    int code;
+};
+constexpr SphereMethodCode kSphereMethodCodes[] = {{conformal::SphereMethod::Auto, SMAP_SPHERE_AUTO},
+                                                   {conformal::SphereMethod::Fast, SMAP_SPHERE_FAST},
+                                                   {conformal::SphereMethod::HeatFlow, SMAP_SPHERE_HEAT_FLOW},
+                                                   {conformal::SphereMethod::Punctured, SMAP_SPHERE_PUNCTURED}};
+
+}  // namespace
+
+conformal::SphereMethod sphere_method_of_code(int code, const char* what) {
+    std::string known;
+    for (const SphereMethodCode& m : kSphereMethodCodes) {
+        if (m.code == code) return m.method;
+        known += std::string(known.empty() ? "" : ", ") + std::to_string(m.code) + " (" + conformal::sphere_method_name(m.method) + ")";
+    }
+    fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(what) + " " + std::to_string(code) + " is not a sphere method: " + known);
+}
+
+int sphere_method_code(const std::string& method_name) {
+    const conformal::SphereMethod method = conformal::sphere_method_named(method_name);
+    for (const SphereMethodCode& m : kSphereMethodCodes)
+        if (m.method == method) return m.code;
+    return SMAP_SPHERE_AUTO;
+}
+
+}  // namespace smap::capi
+
 extern "C" {
 
 SMAP_API smap_status smap_disk_map_options_default(smap_disk_map_options* options) {
@@ -164,16 +197,7 @@ SMAP_API smap_status smap_sphere_map(const smap_mesh* mesh, const smap_sphere_ma
         smap_sphere_map_options_default(&o);
         if (options) o = *options;
         conformal::SphereMapOptions s;
-        if (o.method == SMAP_SPHERE_FAST)
-            s.method = conformal::SphereMethod::Fast;
-        else if (o.method == SMAP_SPHERE_HEAT_FLOW)
-            s.method = conformal::SphereMethod::HeatFlow;
-        else if (o.method == SMAP_SPHERE_AUTO)
-            s.method = conformal::SphereMethod::Auto;
-        else if (o.method == SMAP_SPHERE_PUNCTURED)
-            s.method = conformal::SphereMethod::Punctured;
-        else
-            fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere map method " + std::to_string(o.method) + " is not a sphere method");
+        s.method = sphere_method_of_code(o.method, "options.method");
         require_finite(o.tolerance, "options.tolerance");
         require_finite(o.time_step, "options.time_step");
         s.tolerance = o.tolerance;
@@ -191,9 +215,7 @@ SMAP_API smap_status smap_sphere_map(const smap_mesh* mesh, const smap_sphere_ma
         smap_conformal_report rep = empty_report();
         if (r.refinement) deliver(r.positions, xyz_out, report, empty_report(), r.certificate.added_vertices);
         rep.distortion = to_c(conformal::measure_distortion(m.mesh, m.connectivity(), r.positions).summary);
-        rep.method = r.method == "fast" ? SMAP_SPHERE_FAST
-                     : r.method == "punctured" ? SMAP_SPHERE_PUNCTURED
-                                               : SMAP_SPHERE_HEAT_FLOW;  // the one that ran
+        rep.method = sphere_method_code(r.method);  // the one that ran
         rep.iterations = r.iterations;
         rep.residual = r.residual;
         rep.converged = r.converged ? 1 : 0;

@@ -8,6 +8,7 @@
 // holds no settings, only ownership, behind a mutex.
 #pragma once
 
+#include "conformal/sphere_map.h"
 #include "core/error.h"
 
 #include <smap.h>
@@ -80,5 +81,10 @@ inline void require_capacity(size_t capacity, size_t needed, const char* what) {
         fail(SMAP_ERROR_BUFFER_TOO_SMALL, std::string(what) + ": capacity " + std::to_string(capacity) +
                                               " is smaller than the " + std::to_string(needed) + " elements needed");
 }
+
+// The C codes of the sphere methods (SMAP_SPHERE_*) both ways: one table for the sphere map and
+// the surface maps. `what` names the option in the message that refuses an unknown code.
+conformal::SphereMethod sphere_method_of_code(int code, const char* what);
+int sphere_method_code(const std::string& method_name);
 
 }  // namespace smap::capi

@@ -132,15 +132,8 @@ SMAP_API smap_status smap_map_create_genus0(const smap_mesh* source, const smap_
         require_pointer(out_map, "out_map");
         surfacemap::Genus0Options o;
         if (options) {
-            if (options->sphere_method == 0 || options->sphere_method == SMAP_SPHERE_AUTO)
-                o.sphere.method = conformal::SphereMethod::Auto;
-            else if (options->sphere_method == SMAP_SPHERE_FAST)
-                o.sphere.method = conformal::SphereMethod::Fast;
-            else if (options->sphere_method == SMAP_SPHERE_HEAT_FLOW)
-                o.sphere.method = conformal::SphereMethod::HeatFlow;
-            else
-                fail(SMAP_ERROR_INVALID_ARGUMENT,
-                     "options.sphere_method must be SMAP_SPHERE_AUTO, SMAP_SPHERE_FAST or SMAP_SPHERE_HEAT_FLOW");
+            o.sphere.method = options->sphere_method == 0 ? conformal::SphereMethod::Auto
+                                                          : sphere_method_of_code(options->sphere_method, "options.sphere_method");
             if (options->sphere_tolerance != 0.0) {
                 if (!(options->sphere_tolerance > 0.0) || !std::isfinite(options->sphere_tolerance))
                     fail(SMAP_ERROR_INVALID_ARGUMENT, "options.sphere_tolerance must be positive");

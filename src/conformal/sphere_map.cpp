@@ -461,6 +461,35 @@ int count_flipped_on_sphere(const Mesh& mesh, const std::vector<Vec3>& positions
     return flipped_on_sphere(mesh.faces, positions);
 }
 
+namespace {
+
+struct NamedSphereMethod {
+    SphereMethod method;
+    const char* name;
+};
+constexpr NamedSphereMethod kSphereMethods[] = {{SphereMethod::Auto, "auto"},
+                                                {SphereMethod::Fast, "fast"},
+                                                {SphereMethod::HeatFlow, "heat-flow"},
+                                                {SphereMethod::Punctured, "punctured"}};
+
+}  // namespace
+
+const char* sphere_method_name(SphereMethod method) {
+    for (const NamedSphereMethod& m : kSphereMethods)
+        if (m.method == method) return m.name;
+    return "unknown";
+}
+
+SphereMethod sphere_method_named(const std::string& name, const std::string& what) {
+    if (name.empty()) return SphereMethod::Auto;
+    std::string known;
+    for (const NamedSphereMethod& m : kSphereMethods) {
+        if (name == m.name) return m.method;
+        known += std::string(known.empty() ? "" : ", ") + m.name;
+    }
+    fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown " + what + " '" + name + "' (" + known + ")");
+}
+
 SphereMapResult sphere_map(const Mesh& mesh, const Connectivity& c, const SphereMapOptions& o, const Progress& progress) {
     require_topology(mesh, c, 0, 0, "sphere map needs a closed genus-0 surface");
     if (!(o.tolerance > 0.0)) fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere map tolerance must be positive");

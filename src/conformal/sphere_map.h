@@ -51,6 +51,12 @@ enum class SphereMethod {
 
 constexpr int kAutoHeatFlowIterations = 100;
 
+// The methods' names, one table for every front end: "auto", "fast", "heat-flow", "punctured".
+// sphere_method_named takes "" for the default (Auto) and names the known ones when it refuses
+// (SMAP_ERROR_INVALID_ARGUMENT, `what` saying which option was given).
+const char* sphere_method_name(SphereMethod method);
+SphereMethod sphere_method_named(const std::string& name, const std::string& what = "sphere method");
+
 struct SphereMapOptions {
     SphereMethod method = SphereMethod::Auto;
     double tolerance = 1e-6;    // stop when the tangential Laplacian residual falls below this

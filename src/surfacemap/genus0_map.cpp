@@ -1,6 +1,7 @@
 #include "surfacemap/genus0_map.h"
 
 #include "core/error.h"
+#include "core/timing.h"
 #include "mesh/connectivity.h"
 #include "surfacemap/refinement_link.h"
 
@@ -9,10 +10,6 @@
 namespace smap::surfacemap {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 conformal::SphereMapResult sphere_map_of(const Mesh& mesh, const char* which, const conformal::SphereMapOptions& options,
                                          const Progress& progress) {

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/numbers.h"
+#include "core/timing.h"
 #include "mesh/geometry.h"
 #include "surfacemap/refinement_link.h"
 
@@ -276,7 +277,7 @@ TorusMap map_genus1(std::shared_ptr<const Mesh> source, std::shared_ptr<const Me
     map.conformal_distortion = result.conformal_distortion;
     map.basis_change = result.basis_change;
     progress.report(1.0);
-    map.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    map.seconds = seconds_since(start);
     return map;
 }
 

@@ -3,8 +3,10 @@
 #include "conformal/cholesky.h"
 #include "core/error.h"
 #include "core/numbers.h"
+#include "core/timing.h"
 #include "mesh/connectivity.h"
 #include "mesh/geometry.h"
+#include "mesh/topology_summary.h"
 #include "uniformization/penner_flips.h"
 
 #include <Eigen/SparseCore>
@@ -17,7 +19,6 @@
 namespace smap::uniformization {
 
 namespace {
-
 
 // Length of the edge opposite corner k (edge k runs from corner k to corner k + 1).
 inline double opposite_length(const std::array<double, 3>& l, int k) { return l[size_t((k + 1) % 3)]; }
@@ -233,13 +234,12 @@ SurfaceTopology surface_topology(const Mesh& mesh) {
     for (int v = 0; v < connectivity.vertex_count(); ++v)
         if (connectivity.is_isolated(v))
             fail(SMAP_ERROR_WRONG_TOPOLOGY, "uniformization metric: vertex " + std::to_string(v) + " is in no face");
-    std::vector<int> component;
-    if (connectivity.face_components(component) != 1)
-        fail(SMAP_ERROR_WRONG_TOPOLOGY, "uniformization metric: the mesh is not connected");
+    const TopologySummary summary = summarize_topology(mesh, connectivity);
+    if (summary.component_count != 1) fail(SMAP_ERROR_WRONG_TOPOLOGY, "uniformization metric: the mesh is not connected");
     SurfaceTopology t;
-    t.euler_characteristic = connectivity.vertex_count() - connectivity.edge_count() + connectivity.face_count();
-    t.boundary_loops = int(connectivity.boundary_loops().size());
-    t.genus = (2 - t.euler_characteristic - t.boundary_loops) / 2;
+    t.euler_characteristic = int(summary.euler_characteristic);
+    t.boundary_loops = summary.boundary_loop_count;
+    t.genus = int(summary.genus);
     t.on_boundary.resize(size_t(connectivity.vertex_count()));
     for (int v = 0; v < connectivity.vertex_count(); ++v) t.on_boundary[size_t(v)] = connectivity.is_boundary_vertex(v);
     return t;
@@ -256,14 +256,6 @@ int closed_surface_genus(const Mesh& mesh) {
              "(smap_sphere_map / conformal::sphere_map)");
     return t.genus;
 }
-
-namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
 
 std::array<double, 3> scaled_lengths(Geometry geometry, const std::array<double, 3>& original,
                                      const std::array<double, 3>& u) {

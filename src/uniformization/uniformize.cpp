@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/numbers.h"
+#include "core/timing.h"
 #include "mesh/editing.h"
 #include "topology/cut_to_disk.h"
 #include "topology/refinement.h"
@@ -105,7 +106,7 @@ Uniformization uniformize(const Mesh& surface, const UniformizeOptions& options,
     }
     const topology::DiskCut cut = topology::cut_to_disk(result.loops, progress.sub(0.8, 0.9));
     result.domain = lay_out_fundamental_domain(cut, result.metric, progress.sub(0.9, 1.0));
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.seconds = seconds_since(start);
     return result;
 }
 

@@ -2,6 +2,7 @@
 
 #include "core/eigen_tuning.h"
 #include "core/error.h"
+#include "core/timing.h"
 #include "volume/messages.h"
 #include "volume/parallel.h"
 
@@ -353,7 +354,7 @@ LeastSquares::LeastSquares(MatrixXd a, const LeastSquaresOptions& options, const
     }
     if (!regularized) info_.effective_rank = info_.rank;
     progress.report(1.0);
-    info_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    info_.seconds = seconds_since(started);
 }
 
 MatrixXd LeastSquares::solve(const MatrixXd& b, int threads) const {

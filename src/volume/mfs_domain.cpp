@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/numbers.h"
+#include "core/timing.h"
 #include "mesh/geometry.h"
 #include "volume/messages.h"
 #include "volume/parallel.h"
@@ -29,10 +30,6 @@ constexpr int kMaxHeldOut = 20000;
 // ratio-derived counts is not refined: with it the corpus's affine maps come back inside to
 // 1e-6 to 1e-9 of the model size.
 constexpr double kRefinementTarget = 1e-5;
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 std::string point_text(const Vec3& p) {
     return "(" + message_number(p.x()) + ", " + message_number(p.y()) + ", " + message_number(p.z()) + ")";
@@ -257,7 +254,6 @@ MfsDomain::MfsDomain(const Mesh& boundary, const MfsOptions& options, const Prog
                  message_number(info_.probe.collocation_max) + "), above the tolerance " +
                  message_number(options.held_out_tolerance) + "; use more source and collocation points (source_ratio, collocation_ratio, max_sources)");
 }
-
 
 void MfsDomain::build(const MfsOptions& options, int source_count, int collocation_count, const Progress& progress) {
     const auto started = std::chrono::steady_clock::now();

@@ -225,13 +225,6 @@ SMAP_API smap_status smap_mesh_primitive(smap_primitive_kind kind, int resolutio
                                          double p1, double p2, smap_mesh** out_mesh);
 
 /* ---------------------------------------------------------------------------------------------
- * Later modules add their sections below (conformal maps, topology, uniformization, surface
- * maps, volumetric maps). Keep one section per module.
- * ------------------------------------------------------------------------------------------- */
-
-/* @@SECTION conformal */
-
-/* ---------------------------------------------------------------------------------------------
  * Conformal maps of genus-0 surfaces and the distortion of a map
  *
  * Each map writes one parameter point per vertex, in the mesh's vertex order: 2 doubles (u, v)
@@ -356,8 +349,6 @@ SMAP_API smap_status smap_harmonic_map(const smap_mesh* mesh, const smap_harmoni
 SMAP_API smap_status smap_map_distortion(const smap_mesh* mesh, const double* image, int dimension, size_t count,
                                          smap_distortion* out);
 
-/* @@SECTION topology */
-
 /* ---------------------------------------------------------------------------------------------
  * Topology: homology bases, systems of loops, cutting to a disk, handle and tunnel loops
  *
@@ -439,8 +430,6 @@ typedef enum smap_cut_array {
 SMAP_API smap_status smap_loops_cut_count(const smap_loops* loops, int32_t array, size_t* out_count);
 SMAP_API smap_status smap_loops_copy_cut(const smap_loops* loops, int32_t array, int32_t* dst, size_t capacity);
 
-
-/* @@SECTION uniformization */
 
 /* ---------------------------------------------------------------------------------------------
  * Uniformization of closed surfaces of genus >= 1 (flat for genus 1, hyperbolic for genus >= 2)
@@ -562,8 +551,6 @@ SMAP_API smap_status smap_layout_copy_edge_sides(const smap_layout* layout, int3
 /* Position in the layout of the point with barycentric coordinates w[3] in face `face`
  * (hyperbolic: barycentric on the hyperboloid model, so the same in every copy). */
 SMAP_API smap_status smap_layout_locate(const smap_layout* layout, int32_t face, const double* w, double* position);
-
-/* @@SECTION surfacemap */
 
 /* ---------------------------------------------------------------------------------------------
  * Surface maps f: S1 -> S2 between two meshes, and what they are for: texture transfer,
@@ -701,8 +688,6 @@ SMAP_API smap_status smap_map_morph_positions(const smap_map* map, double t, dou
 /* The morph as a glTF binary: the source with its image as a morph target and an animation of
  * it. Size query (dst NULL) then copy. */
 SMAP_API smap_status smap_map_morph_glb(const smap_map* map, void* dst, size_t capacity, size_t* out_size);
-
-/* @@SECTION volume */
 
 /* ---------------------------------------------------------------------------------------------
  * Volumetric maps: harmonic maps of solids by the method of fundamental solutions.

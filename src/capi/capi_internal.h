@@ -20,7 +20,8 @@
 
 namespace smap::capi {
 
-enum class Kind : uint32_t { Mesh = 1, Map = 2, Decomposition = 3, VolMap = 4, Layout = 5, Loops = 6 };
+// 3 stays free for the pants decomposition handle, which has no C type yet.
+enum class Kind : uint32_t { Mesh = 1, Map = 2, VolMap = 4, Layout = 5, Loops = 6 };
 
 const char* kind_name(Kind kind);
 

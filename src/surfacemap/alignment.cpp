@@ -283,7 +283,7 @@ std::string permutation_label(const Eigen::Matrix3d& G) {
     for (int k = 0; k < 3; ++k)
         for (int i = 0; i < 3; ++i)
             if (G(i, k) != 0.0) {
-                char text[16];
+                char text[32];
                 std::snprintf(text, sizeof text, " %d->%c%d", k, G(i, k) > 0.0 ? '+' : '-', i);
                 label += text;
             }

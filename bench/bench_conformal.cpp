@@ -1,7 +1,7 @@
 // Conformal maps of 100k-vertex genus-0 meshes: disk (fast, double cover), annulus, sphere
 // (fast, heat flow), with time, iterations and the dilatation D' of each result.
 //
-// Targets (issue 3): disk and annulus maps under 1 s natively; sphere map under 3 s natively
+// Targets: disk and annulus maps under 1 s natively; sphere map under 3 s natively
 // with mean D' <= 1.05 on smooth meshes; WebAssembly within 2x of native.
 //
 //   bench_conformal [--vertices N]

@@ -1,5 +1,5 @@
 // The real-mesh corpus (../shared/meshes): per operation, time, mean D' and flips on the five
-// largest valid meshes of the kind it takes (issues 11 and 12).
+// largest valid meshes of the kind it takes.
 //
 //   bench_corpus [--corpus DIR] [--count N]
 //
@@ -11,7 +11,7 @@
 // Poincare disk (a conformal model, so D' is still the angle distortion of small triangles).
 // Invalid files are listed and left out; the corpus stage of scripts/test.sh judges them.
 //
-// For reference (issue 11, on this machine): libigl's LSCM, mean D' 1.036 to 1.072 on real disks
+// For reference (on this machine): libigl's LSCM, mean D' 1.036 to 1.072 on real disks
 // of 2k to 13k vertices in 22 to 117 ms; BFF's sphere map flips 2 to 1219 triangles on real
 // closed meshes. With no corpus (a clone outside CI) the program says so and exits 0.
 #include "bench_util.h"

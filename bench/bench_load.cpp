@@ -1,6 +1,6 @@
 // Load, validate and build connectivity of a ~1M-triangle mesh from OBJ and GLB.
 //
-// Target (issue 2): under 1 s per million triangles natively for the whole pipeline
+// Target: under 1 s per million triangles natively for the whole pipeline
 // (read + parse + validate + connectivity), WebAssembly under Node within 2x of native.
 // The topology summary (components, boundary loops) is timed too but is not part of the total.
 // Times are wall clock and CPU; the target is checked against CPU time (see bench_util.h).

@@ -1,8 +1,8 @@
-// Topology benchmarks of issue 4:
+// Topology benchmarks:
 //  - system of loops plus cut to disk on a 100k-vertex genus-3 surface (target < 1 s);
 //  - handle and tunnel loops on a 50k-vertex genus-4 surface (target < 3 s);
 //  - shortest cycle homotopic to a boundary on a 50k-vertex tube with a narrow waist;
-//  - handle and tunnel loops (issue 12) on the corpus meshes of genus >= 1 in ../shared/meshes
+//  - handle and tunnel loops on the corpus meshes of genus >= 1 in ../shared/meshes
 //    (3holes, fertility, rocker-arm; skipped when absent) and on a trefoil tube, whose tunnel
 //    class (the Seifert longitude) no sampled loop has: time against 1 s, loop lengths, the
 //    tunnel-by-handle linking determinant (must be +-1) and the classes built algebraically.

@@ -2,7 +2,7 @@
 // (GLB read and validation of both), sphere maps (both), alignment, point location (locators and
 // both vertex tables), texture transfer, writing the GLB.
 //
-// Target (issue 7): under 3 s natively end to end (the ratio column: total over 3 s), wasm within
+// Target: under 3 s natively end to end (the ratio column: total over 3 s), wasm within
 // 2x of native (bench/run_benchmarks.sh pairs the runs).
 //
 //   bench_transfer [--vertices N] [--dir DIR] [--self-mesh PATH]
@@ -10,7 +10,7 @@
 // Inputs (generated, written to DIR first, default /tmp): the checker-textured cube sphere of
 // data/ and a bumpy cube sphere of another resolution, each about N vertices.
 //
-// Self-map row (issue 11): a real mesh (default ../shared/meshes/bunny.off beside the source
+// Self-map row: a real mesh (default ../shared/meshes/bunny.off beside the source
 // tree, when SMAP_SOURCE_DIR is defined, else relative to the working directory) mapped onto a
 // rotated and uniformly scaled copy of itself: the time of the whole genus-0 map (both sphere
 // maps, the alignment's candidate search, point location) and its identity error, the largest

@@ -3,7 +3,7 @@
 // dissertation's gradient flow du/dt = -K given the same wall time, plus the whole pipeline
 // (loops, metric, cut, layout) with its gluing and relation errors.
 //
-// Targets (issue 5): the Newton metric under 2 s natively for each surface at 1e-10;
+// Targets: the Newton metric under 2 s natively for each surface at 1e-10;
 // WebAssembly within 2x of native. The ratio column is the wall time over the 2 s target.
 //
 //   bench_uniformization [--vertices N]

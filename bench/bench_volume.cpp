@@ -1,7 +1,7 @@
 // Harmonic volumetric maps by the MFS on a 5k-vertex boundary: factorization, re-solve for a
 // new boundary condition, and evaluation throughput with Jacobians.
 //
-// Targets (issue 6), natively: factorization of the 4000 x 3000 coefficient matrix under 5 s,
+// Targets, natively: factorization of the 4000 x 3000 coefficient matrix under 5 s,
 // re-solve under 20 ms, 100k interior points with Jacobians under 1 s; WebAssembly within 2x.
 // The ratio column is wall time over that target. The boundary is a torus (genus 1) with about
 // 5000 vertices, 3000 sources on its offset surface and 4000 collocation points.
@@ -10,7 +10,7 @@
 // normal equations (A^T A + alpha I, Cholesky, the fastest dense option) and, at a quarter of
 // the size, by the SVD; their quality column is the fit they reach.
 //
-// Corpus rows (issue 13): the largest closed meshes of ../shared/meshes with default settings
+// Corpus rows: the largest closed meshes of ../shared/meshes with default settings
 // (regularized QR, at most 3000 sources): factorization, re-solve of an affine map, evaluation
 // of 100k interior points with Jacobians, the effective rank and the identity's held-out error.
 //

@@ -1,4 +1,4 @@
-// smap transfer, smap map, smap morph: the surface-mapping main jobs (issue 7).
+// smap transfer, smap map, smap morph: the surface-mapping main jobs.
 //
 //   smap transfer SRC TGT -o OUT.glb [--landmarks L.json] [--bake N] [--report R.json]
 //                 [--preview P.png]

@@ -1,4 +1,4 @@
-// smap volmap, smap volmap-sequence: harmonic volumetric maps (issue 6).
+// smap volmap, smap volmap-sequence: harmonic volumetric maps.
 //
 //   smap volmap SRC TGT [--eval POINTS.xyz -o MAPPED.xyz [--jacobians]]
 //                       [--tets IN -o OUT] [--report R.json] [--slices DIR]

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The mutation check (issue 14): plausible bugs compiled into copies of the test programs
+# The mutation check: plausible bugs compiled into copies of the test programs
 # (SMAP_MUTANT=k in one library source, CMake option SMAP_BUILD_MUTANTS), each of which the
 # suite must catch. A mutant that passes its tests "survives", and the check fails.
 #

@@ -15,7 +15,7 @@
 
 namespace smap::volume {
 
-// What smap promises with default settings on closed real meshes (issue 13), in the units above.
+// What smap promises with default settings on closed real meshes, in the units above.
 constexpr double kAffineReproductionTolerance = 1e-5;
 constexpr double kPolynomialReproductionTolerance = 1e-3;
 

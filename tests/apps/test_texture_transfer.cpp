@@ -187,7 +187,7 @@ TEST_CASE("identity_transfer_gives_every_target_corner_the_uv_of_the_matching_so
 }
 
 TEST_CASE("transfer_onto_a_rotated_scaled_retriangulated_copy_of_a_near_symmetric_shape_keeps_the_texture") {
-    // Issue 11: a spheroid (two equal axes, so its principal axes do not fix a frame) with one
+    // A spheroid (two equal axes, so its principal axes do not fix a frame) with one
     // small bump, as a cube sphere of two resolutions; the copy rotated and scaled. Both carry
     // the same atlas (a function of the direction), so a correct map gives each target corner
     // its own texture coordinates back, up to the map's error; a wrong frame (a turn about the

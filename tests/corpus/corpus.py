@@ -28,9 +28,9 @@ OPERATIONS = ["info", "param-disk", "param-annulus", "param-sphere", "uniformize
 # verdict allows a round trip of 1e-6 of the diagonal; a vertex that lands within 1e-6 (in
 # barycentric weight) of itself is the identity to the same precision.
 IDENTITY_TOLERANCE = 1e-6
-# Issue 11: round trips of maps between real meshes within 0.5% of the diagonal.
+# Round trips of maps between real meshes within 0.5% of the diagonal.
 ROUND_TRIP_TOLERANCE = 5e-3
-# Issue 13: an affine boundary map reproduced at interior points to 1e-5 of the model's size.
+# An affine boundary map reproduced at interior points to 1e-5 of the model's size.
 AFFINE_TOLERANCE = 1e-5
 # The affine map of the volmap check: orientation preserving (det about 1.1), neither a
 # similarity nor axis-aligned, so no special structure of the solver can make it easy.
@@ -492,7 +492,7 @@ def determinant(matrix):
 
 
 def judge_linking(row, handles, tunnels):
-    """Issue 12's criteria, measured from the loops and the mesh alone: pushed off the surface
+    """The loops' criteria, measured from the loops and the mesh alone: pushed off the surface
     along the vertex normals (by a tenth of the mean edge length), handles link nothing outside
     (lk(h_i^-, x^+) = 0 for x every handle and tunnel), tunnels nothing inside
     (lk(t_i^+, t_j^-) = 0), and the tunnel-by-handle matrix lk(t_i^-, h_j^+) is unimodular."""

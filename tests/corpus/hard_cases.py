@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Generated hard cases for the corpus stage (issue 12): closed surfaces of genus >= 1 with the
+"""Generated hard cases for the corpus stage: closed surfaces of genus >= 1 with the
 features that break uniformization and loops on real meshes, written as OFF files with a README
 table in the corpus's own format, so that tests/corpus/run.sh judges them like the real ones.
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The corpus stage (issues 11, 12, 13): every mesh of ../shared/meshes through the `smap`
+# The corpus stage: every mesh of ../shared/meshes through the `smap`
 # command, one table of the results, exit status 1 if any row FAILs.
 #
 #   tests/corpus/run.sh BUILD_DIR      (BUILD_DIR/smap is the command under test)
@@ -143,7 +143,7 @@ if [[ -f "$volmap_script" ]]; then
   echo "corpus: volumetric maps by $volmap_script"
   bash "$volmap_script" "$smap" "$meshes" || status=1
 fi
-# Issue 12: generated surfaces of genus >= 1 with the features that break uniformization and
+# Generated surfaces of genus >= 1 with the features that break uniformization and
 # loops on real meshes (needles, fans of slivers, uneven resolution, thin handles), judged the
 # same way.
 echo

@@ -1,4 +1,4 @@
-// The default alignment of genus-0 maps (issue 11): a surface mapped onto a rotated, scaled and
+// The default alignment of genus-0 maps: a surface mapped onto a rotated, scaled and
 // re-triangulated copy of itself is the identity, also for near-symmetric shapes whose principal
 // axes are degenerate, and round trips through two independently built maps come back.
 //
@@ -164,7 +164,7 @@ TEST_CASE("real_meshes_map_onto_rotated_scaled_subdivided_copies_by_the_identity
         MESSAGE("skipped: ../shared/meshes is absent");
         return;
     }
-    // Meshes whose sphere maps are bijective and locate every vertex today (issue 11: the sphere
+    // Meshes whose sphere maps are bijective and locate every vertex today (the sphere
     // maps of elephant, horse_quad and arm compress parts so far that point location misses
     // vertices even of a mesh mapped onto itself; those wait for the certified sphere map).
     unsigned seed = 40;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Volumetric maps on the real-mesh corpus (issue 13): for every closed valid mesh of
+# Volumetric maps on the real-mesh corpus: for every closed valid mesh of
 # ../shared/meshes, `smap volmap MESH --check` with default settings builds the MFS domain and
 # checks that an affine boundary map comes back at interior points to 1e-5 of the model size and
 # a harmonic polynomial map to 1e-3 of its displacement. Prints one line per mesh and exits

@@ -1,4 +1,4 @@
-// Volumetric maps on real solids with default settings (issue 13): meshes of ../shared/meshes
+// Volumetric maps on real solids with default settings: meshes of ../shared/meshes
 // chosen for what breaks the MFS (a genus-0 scan, a genus-4 solid with thin handles, a
 // 500-vertex decimated mesh whose vertices are too few for the ratios, a quad mesh with thin
 // legs). The affine map is given per vertex (exact on every triangle), the harmonic polynomial

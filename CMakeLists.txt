@@ -10,19 +10,28 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_CXX_VISIBILITY_PRESET hidden)
 set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
-# Several build trees (native, sanitizers, wasm) compile the same Eigen-heavy sources: share them.
-find_program(SMAP_CCACHE ccache)
-if(SMAP_CCACHE AND NOT EMSCRIPTEN)
-  set(CMAKE_C_COMPILER_LAUNCHER ${SMAP_CCACHE})
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${SMAP_CCACHE})
+# As a subproject (add_subdirectory, FetchContent) smap builds its libraries only, and leaves
+# the parent's build type and compiler launcher alone.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(SMAP_TOP_LEVEL ON)
+else()
+  set(SMAP_TOP_LEVEL OFF)
 endif()
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+if(SMAP_TOP_LEVEL)
+  # Several build trees (native, sanitizers, wasm) compile the same Eigen-heavy sources: share them.
+  find_program(SMAP_CCACHE ccache)
+  if(SMAP_CCACHE AND NOT EMSCRIPTEN)
+    set(CMAKE_C_COMPILER_LAUNCHER ${SMAP_CCACHE})
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${SMAP_CCACHE})
+  endif()
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+  endif()
 endif()
 
-option(SMAP_BUILD_TESTS "Build the doctest suite" ON)
-option(SMAP_BUILD_CLI "Build the smap command" ON)
-option(SMAP_BUILD_BENCH "Build the benchmarks" ON)
+option(SMAP_BUILD_TESTS "Build the doctest suite" ${SMAP_TOP_LEVEL})
+option(SMAP_BUILD_CLI "Build the smap command" ${SMAP_TOP_LEVEL})
+option(SMAP_BUILD_BENCH "Build the benchmarks" ${SMAP_TOP_LEVEL})
 option(SMAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SMAP_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(SMAP_BUILD_MUTANTS "Build the deliberately broken test programs of scripts/mutants.sh" OFF)
@@ -53,7 +62,7 @@ find_path(SMAP_DOCTEST_DIR doctest.h PATHS /usr/include/doctest NO_CMAKE_FIND_RO
 
 # Debian puts tiny_gltf.h and nlohmann/ directly in /usr/include; adding /usr/include to a
 # wasm build would shadow Emscripten's libc++, so stage just those headers in the build tree.
-set(SMAP_STAGED_INCLUDE ${CMAKE_BINARY_DIR}/staged-include)
+set(SMAP_STAGED_INCLUDE ${PROJECT_BINARY_DIR}/staged-include)
 file(MAKE_DIRECTORY ${SMAP_STAGED_INCLUDE})
 file(CREATE_LINK ${SMAP_TINYGLTF_DIR}/tiny_gltf.h ${SMAP_STAGED_INCLUDE}/tiny_gltf.h SYMBOLIC)
 file(CREATE_LINK ${SMAP_NLOHMANN_DIR}/nlohmann ${SMAP_STAGED_INCLUDE}/nlohmann SYMBOLIC)
@@ -95,11 +104,11 @@ if(EMSCRIPTEN)
 endif()
 
 # --- the library ----------------------------------------------------------------------------
-file(GLOB_RECURSE SMAP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+file(GLOB_RECURSE SMAP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 add_library(smap_objects OBJECT ${SMAP_SOURCES})
 target_include_directories(smap_objects PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src>)
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)
 target_include_directories(smap_objects SYSTEM PUBLIC
   $<BUILD_INTERFACE:${SMAP_EIGEN_INCLUDE}>
   $<BUILD_INTERFACE:${SMAP_STAGED_INCLUDE}>
@@ -113,19 +122,26 @@ endif()
 
 add_library(smap_static STATIC $<TARGET_OBJECTS:smap_objects>)
 set_target_properties(smap_static PROPERTIES OUTPUT_NAME smap)
-target_link_libraries(smap_static PUBLIC smap_objects)
+# Inside the build the CLI, tests and benchmarks also see src/ and the header-only libraries;
+# installed, the static library offers smap.h and needs the thread library.
+target_link_libraries(smap_static PUBLIC $<BUILD_INTERFACE:smap_objects>)
+if(NOT EMSCRIPTEN)
+  target_link_libraries(smap_static INTERFACE $<INSTALL_INTERFACE:Threads::Threads>)
+endif()
 target_include_directories(smap_static INTERFACE $<INSTALL_INTERFACE:include>)
+add_library(smap::smap_static ALIAS smap_static)
 
 if(NOT EMSCRIPTEN)
   add_library(smap SHARED $<TARGET_OBJECTS:smap_objects>)
   set_target_properties(smap PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-  target_include_directories(smap INTERFACE $<INSTALL_INTERFACE:include> $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>)
+  target_include_directories(smap INTERFACE $<INSTALL_INTERFACE:include> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
   if(NOT SMAP_SANITIZE)
     # Only smap_* leaves the shared library; everything else (Eigen, tinygltf, stb) stays inside.
-    target_link_options(smap PRIVATE -Wl,--version-script=${CMAKE_SOURCE_DIR}/src/capi/exports.map -Wl,--no-undefined)
+    target_link_options(smap PRIVATE -Wl,--version-script=${PROJECT_SOURCE_DIR}/src/capi/exports.map -Wl,--no-undefined)
   endif()
   find_package(Threads REQUIRED)
   target_link_libraries(smap PRIVATE Threads::Threads)
+  add_library(smap::smap ALIAS smap)
 endif()
 
 # --- command line, tests, benchmarks, fuzzers ------------------------------------------------
@@ -133,7 +149,7 @@ endif()
 set(SMAP_NODE_PROGRAM_LINK_OPTIONS -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0
     -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB -sTOTAL_STACK=4MB)
 if(SMAP_BUILD_CLI AND NOT EMSCRIPTEN)
-  file(GLOB SMAP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.cpp)
+  file(GLOB SMAP_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp)
   add_executable(smap_cli ${SMAP_CLI_SOURCES})
   set_target_properties(smap_cli PROPERTIES OUTPUT_NAME smap)
   target_link_libraries(smap_cli PRIVATE smap_static)
@@ -143,14 +159,14 @@ endif()
 if(SMAP_BUILD_TESTS)
   enable_testing()
   # doctest's runner and the shared test helpers, compiled once for every test program.
-  add_library(smap_test_main OBJECT ${CMAKE_SOURCE_DIR}/tests/main.cpp ${CMAKE_SOURCE_DIR}/tests/test_support.cpp)
+  add_library(smap_test_main OBJECT ${PROJECT_SOURCE_DIR}/tests/main.cpp ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
   target_link_libraries(smap_test_main PUBLIC smap_static)
   target_include_directories(smap_test_main SYSTEM PUBLIC ${SMAP_DOCTEST_DIR})
-  target_include_directories(smap_test_main PUBLIC ${CMAKE_SOURCE_DIR}/tests)
-  target_compile_definitions(smap_test_main PUBLIC SMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_include_directories(smap_test_main PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(smap_test_main PUBLIC SMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_compile_options(smap_test_main PRIVATE ${SMAP_WARNINGS})
-  file(GLOB_RECURSE SMAP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
-  list(REMOVE_ITEM SMAP_TEST_SOURCES ${CMAKE_SOURCE_DIR}/tests/main.cpp ${CMAKE_SOURCE_DIR}/tests/test_support.cpp)
+  file(GLOB_RECURSE SMAP_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*.cpp)
+  list(REMOVE_ITEM SMAP_TEST_SOURCES ${PROJECT_SOURCE_DIR}/tests/main.cpp ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
   add_executable(smap_tests ${SMAP_TEST_SOURCES})
   target_link_libraries(smap_tests PRIVATE smap_test_main)
   target_compile_options(smap_tests PRIVATE ${SMAP_WARNINGS})
@@ -164,7 +180,7 @@ if(SMAP_BUILD_TESTS)
     if(SMAP_WASM_THREADS)
       # Threads change src/volume's parallel loop and nothing else: its tests alone check the
       # variant (scripts/test.sh wasm-mt) without compiling the whole suite a second time.
-      file(GLOB SMAP_VOLUME_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/volume/*.cpp)
+      file(GLOB SMAP_VOLUME_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/volume/*.cpp)
       add_executable(smap_volume_tests ${SMAP_VOLUME_TEST_SOURCES})
       target_link_libraries(smap_volume_tests PRIVATE smap_test_main)
       target_compile_options(smap_volume_tests PRIVATE ${SMAP_WARNINGS})
@@ -175,12 +191,12 @@ if(SMAP_BUILD_TESTS)
     add_test(NAME smap_tests_maps COMMAND smap_tests -ts=${SMAP_TEST_MAP_SUITES})
     add_test(NAME smap_tests_others COMMAND smap_tests -tse=${SMAP_TEST_MAP_SUITES})
     if(TARGET smap_cli)
-      add_test(NAME smap_cli_tests COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli.sh $<TARGET_FILE:smap_cli>)
-      add_test(NAME smap_cli_map_tests COMMAND bash ${CMAKE_SOURCE_DIR}/tests/cli/test_cli_maps.sh $<TARGET_FILE:smap_cli>)
+      add_test(NAME smap_cli_tests COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/test_cli.sh $<TARGET_FILE:smap_cli>)
+      add_test(NAME smap_cli_map_tests COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/test_cli_maps.sh $<TARGET_FILE:smap_cli>)
     endif()
     # The C header must stand alone as C99.
-    add_library(smap_c99_check OBJECT ${CMAKE_SOURCE_DIR}/tests/c/header_c99.c)
-    target_include_directories(smap_c99_check PRIVATE ${CMAKE_SOURCE_DIR}/include)
+    add_library(smap_c99_check OBJECT ${PROJECT_SOURCE_DIR}/tests/c/header_c99.c)
+    target_include_directories(smap_c99_check PRIVATE ${PROJECT_SOURCE_DIR}/include)
     set_target_properties(smap_c99_check PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
     target_compile_options(smap_c99_check PRIVATE -Wall -Wextra -pedantic -Werror)
   endif()
@@ -203,10 +219,10 @@ if(SMAP_BUILD_MUTANTS AND SMAP_BUILD_TESTS AND NOT EMSCRIPTEN)
     list(GET fields 1 library_source)
     list(GET fields 2 test_source)
     set(target smap_mutant_${number})
-    add_executable(${target} ${CMAKE_SOURCE_DIR}/${library_source} ${CMAKE_SOURCE_DIR}/${test_source})
+    add_executable(${target} ${PROJECT_SOURCE_DIR}/${library_source} ${PROJECT_SOURCE_DIR}/${test_source})
     # The library's own copy of that source must be an archive member of its own, or the linker
     # pulls it in with the rest of a unity batch, next to the mutant's definitions.
-    set_source_files_properties(${CMAKE_SOURCE_DIR}/${library_source} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/${library_source} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
     target_link_libraries(${target} PRIVATE smap_test_main)
     target_compile_definitions(${target} PRIVATE SMAP_MUTANT=${number} SMAP_BUILDING_LIBRARY)
     target_compile_options(${target} PRIVATE ${SMAP_WARNINGS})
@@ -215,18 +231,18 @@ if(SMAP_BUILD_MUTANTS AND SMAP_BUILD_TESTS AND NOT EMSCRIPTEN)
 endif()
 
 if(SMAP_BUILD_BENCH)
-  file(GLOB SMAP_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+  file(GLOB SMAP_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
   foreach(src ${SMAP_BENCH_SOURCES})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE smap_static)
-    target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/bench)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/bench)
     if(EMSCRIPTEN)
       target_link_options(${name} PRIVATE ${SMAP_NODE_PROGRAM_LINK_OPTIONS})
     endif()
   endforeach()
   # bench_corpus reads the real-mesh corpus beside the checkout, ../shared/meshes.
-  target_compile_definitions(bench_corpus PRIVATE SMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_definitions(bench_corpus PRIVATE SMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 if(SMAP_FUZZ AND NOT EMSCRIPTEN)
@@ -234,15 +250,15 @@ if(SMAP_FUZZ AND NOT EMSCRIPTEN)
   # src/io and src/mesh built with coverage instrumentation and AddressSanitizer (building only
   # these keeps `cmake --build --target fuzz_obj ...` quick).
   set(SMAP_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  file(GLOB SMAP_FUZZ_LIBRARY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/io/*.cpp ${CMAKE_SOURCE_DIR}/src/mesh/*.cpp)
+  file(GLOB SMAP_FUZZ_LIBRARY_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/*.cpp ${PROJECT_SOURCE_DIR}/src/mesh/*.cpp)
   # Debian's stb_image calls memcpy(NULL, ..., 0) on empty chunks (stbi__getn), which UBSan's
   # nonnull-attribute check stops on; the call copies nothing. Everything else stays checked.
-  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/io/image.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/io/image.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
   add_library(smap_fuzz_library STATIC ${SMAP_FUZZ_LIBRARY_SOURCES})
-  target_include_directories(smap_fuzz_library PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src)
+  target_include_directories(smap_fuzz_library PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
   target_include_directories(smap_fuzz_library SYSTEM PUBLIC ${SMAP_EIGEN_INCLUDE} ${SMAP_STAGED_INCLUDE} ${SMAP_STB_DIR})
   target_compile_options(smap_fuzz_library PRIVATE -fsanitize=fuzzer-no-link ${SMAP_FUZZ_FLAGS})
-  file(GLOB SMAP_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/fuzz/*.cc)
+  file(GLOB SMAP_FUZZ_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/fuzz/*.cc)
   foreach(src ${SMAP_FUZZ_SOURCES})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
@@ -254,15 +270,15 @@ endif()
 
 # --- WebAssembly module -----------------------------------------------------------------------
 if(EMSCRIPTEN)
-  include(${CMAKE_SOURCE_DIR}/wasm/wasm.cmake)
+  include(${PROJECT_SOURCE_DIR}/wasm/wasm.cmake)
 endif()
 
 # --- install: headers, libraries, CMake package, pkg-config ------------------------------------
 if(NOT EMSCRIPTEN)
   include(GNUInstallDirs)
   include(CMakePackageConfigHelpers)
-  install(FILES ${CMAKE_SOURCE_DIR}/include/smap.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(TARGETS smap EXPORT smapTargets
+  install(FILES ${PROJECT_SOURCE_DIR}/include/smap.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(TARGETS smap smap_static EXPORT smapTargets
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -270,10 +286,10 @@ if(NOT EMSCRIPTEN)
     install(TARGETS smap_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   endif()
   install(EXPORT smapTargets NAMESPACE smap:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smap)
-  configure_package_config_file(${CMAKE_SOURCE_DIR}/cmake/smapConfig.cmake.in
-    ${CMAKE_BINARY_DIR}/smapConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smap)
-  write_basic_package_version_file(${CMAKE_BINARY_DIR}/smapConfigVersion.cmake COMPATIBILITY SameMinorVersion)
-  install(FILES ${CMAKE_BINARY_DIR}/smapConfig.cmake ${CMAKE_BINARY_DIR}/smapConfigVersion.cmake
+  configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/smapConfig.cmake.in
+    ${PROJECT_BINARY_DIR}/smapConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smap)
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/smapConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+  install(FILES ${PROJECT_BINARY_DIR}/smapConfig.cmake ${PROJECT_BINARY_DIR}/smapConfigVersion.cmake
           DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smap)
   # The .pc file finds the prefix from its own location, so `cmake --install --prefix P` works.
   if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
@@ -283,6 +299,6 @@ if(NOT EMSCRIPTEN)
     string(REGEX REPLACE "/$" "" SMAP_PC_UP "${SMAP_PC_UP}")
     set(SMAP_PC_PREFIX "\${pcfiledir}/${SMAP_PC_UP}")
   endif()
-  configure_file(${CMAKE_SOURCE_DIR}/cmake/smap.pc.in ${CMAKE_BINARY_DIR}/smap.pc @ONLY)
-  install(FILES ${CMAKE_BINARY_DIR}/smap.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/smap.pc.in ${PROJECT_BINARY_DIR}/smap.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/smap.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endif()

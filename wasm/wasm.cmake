@@ -13,7 +13,7 @@
 # function or enum value another module declares there is exported without editing this file
 # (the header is a configure dependency: touching it re-runs the generation).
 
-set(SMAP_HEADER ${CMAKE_SOURCE_DIR}/include/smap.h)
+set(SMAP_HEADER ${PROJECT_SOURCE_DIR}/include/smap.h)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SMAP_HEADER})
 file(READ ${SMAP_HEADER} smap_header_text)
 
@@ -35,7 +35,7 @@ list(LENGTH SMAP_WASM_FUNCTIONS smap_wasm_function_count)
 if(smap_wasm_function_count EQUAL 0)
   message(FATAL_ERROR "wasm/wasm.cmake: found no SMAP_API functions in ${SMAP_HEADER}")
 endif()
-set(SMAP_WASM_EXPORTS_FILE ${CMAKE_BINARY_DIR}/smap_wasm_exports.json)
+set(SMAP_WASM_EXPORTS_FILE ${PROJECT_BINARY_DIR}/smap_wasm_exports.json)
 file(WRITE ${SMAP_WASM_EXPORTS_FILE}.tmp "[${smap_wasm_exports}]\n")
 # configure_file rewrites only on change, so the link does not re-run when the list is the same.
 configure_file(${SMAP_WASM_EXPORTS_FILE}.tmp ${SMAP_WASM_EXPORTS_FILE} COPYONLY)
@@ -49,8 +49,8 @@ foreach(item IN LISTS smap_enum_items)
   string(APPEND smap_constants_js "    ${item},\n")
 endforeach()
 string(APPEND smap_constants_js "});\n")
-file(WRITE ${CMAKE_BINARY_DIR}/smap_constants.mjs.tmp "${smap_constants_js}")
-configure_file(${CMAKE_BINARY_DIR}/smap_constants.mjs.tmp ${CMAKE_BINARY_DIR}/smap_constants.mjs COPYONLY)
+file(WRITE ${PROJECT_BINARY_DIR}/smap_constants.mjs.tmp "${smap_constants_js}")
+configure_file(${PROJECT_BINARY_DIR}/smap_constants.mjs.tmp ${PROJECT_BINARY_DIR}/smap_constants.mjs COPYONLY)
 
 # --- the module --------------------------------------------------------------------------------
 # Linked straight from the library's objects (not the archive) so that nothing is dropped.
@@ -84,9 +84,9 @@ target_link_options(smap_wasm PRIVATE
   -sEXPORTED_RUNTIME_METHODS=HEAPU8,HEAP32,HEAPU32,HEAPF32,HEAPF64,UTF8ToString,stringToUTF8,lengthBytesUTF8,addFunction,removeFunction)
 
 # The wrapper sits beside the module it imports; it is copied on every build that changed it.
-add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/smap.mjs
-  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_SOURCE_DIR}/wasm/smap.mjs ${CMAKE_BINARY_DIR}/smap.mjs
-  DEPENDS ${CMAKE_SOURCE_DIR}/wasm/smap.mjs
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/smap.mjs
+  COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/wasm/smap.mjs ${PROJECT_BINARY_DIR}/smap.mjs
+  DEPENDS ${PROJECT_SOURCE_DIR}/wasm/smap.mjs
   COMMENT "Copying the JavaScript wrapper smap.mjs")
-add_custom_target(smap_js ALL DEPENDS ${CMAKE_BINARY_DIR}/smap.mjs)
+add_custom_target(smap_js ALL DEPENDS ${PROJECT_BINARY_DIR}/smap.mjs)
 add_dependencies(smap_wasm smap_js)

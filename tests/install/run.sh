@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Install test: `cmake --install` a configured smap build into a fresh prefix, then build and run a
-# small consumer two ways, with find_package(smap) and with pkg-config, exactly as a user would.
+# small consumer the ways a user would: find_package(smap) with the shared and the static
+# library, pkg-config, and smap built as a subproject of the consumer (add_subdirectory).
 #
 #   tests/install/run.sh BUILD_DIR [WORK_DIR]
 #
@@ -24,6 +25,8 @@ test -f "$prefix/include/smap.h"
 cmake -S "$here" -B "$work/cmake-consumer" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release >"$work/cmake-consumer.log"
 cmake --build "$work/cmake-consumer" >>"$work/cmake-consumer.log"
 "$work/cmake-consumer/consumer"
+"$work/cmake-consumer/consumer_static"
+test -f "$(find "$prefix" -name libsmap.a -print -quit)"
 
 # 2. pkg-config, the .pc file found through PKG_CONFIG_PATH only.
 pcdir="$(dirname "$(find "$prefix" -name smap.pc -print -quit)")"
@@ -34,4 +37,9 @@ libdir="$(pkg-config --variable=libdir smap)"
 cc -std=c99 -Wall -Wextra -pedantic -Werror "$here/consumer.c" -o "$work/pkgconfig-consumer" \
    $(pkg-config --cflags --libs smap) -Wl,-rpath,"$libdir"
 "$work/pkgconfig-consumer"
-echo "install test: find_package and pkg-config consumers passed"
+# 3. A subproject: its own build of the libraries, nothing else of smap's.
+root="$(cd "$here/../.." && pwd)"
+cmake -S "$here/subproject" -B "$work/subproject" -DSMAP_SOURCE="$root" -DCMAKE_BUILD_TYPE=Release >"$work/subproject.log"
+cmake --build "$work/subproject" --target consumer -j "${SMAP_JOBS:-2}" >>"$work/subproject.log"
+"$work/subproject/consumer"
+echo "install test: find_package (shared and static), pkg-config and add_subdirectory consumers passed"

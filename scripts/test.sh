@@ -16,7 +16,7 @@
 #   wasm-mt      the threaded Emscripten build (SMAP_WASM_THREADS): smap_core_mt.mjs, and the
 #                volume tests, whose kernels then run on worker threads, under Node
 #   python       the C ABI through ctypes, and the shared library's exported symbols
-#   install      cmake --install, then find_package(smap) and pkg-config consumers
+#   install      cmake --install, then find_package(smap), pkg-config and add_subdirectory consumers
 #   fuzz         scripts/fuzz.sh 20 (libFuzzer targets of the loaders), when present
 #   web          tests/web/*.mjs (headless-browser tests), when present; the threaded module's
 #                test is skipped when there is no wasm-mt build

@@ -37,9 +37,10 @@ libdir="$(pkg-config --variable=libdir smap)"
 cc -std=c99 -Wall -Wextra -pedantic -Werror "$here/consumer.c" -o "$work/pkgconfig-consumer" \
    $(pkg-config --cflags --libs smap) -Wl,-rpath,"$libdir"
 "$work/pkgconfig-consumer"
-# 3. A subproject: its own build of the libraries, nothing else of smap's.
+# 3. A subproject: its own build of the libraries, nothing else of smap's. The consumer's build
+# type "None" (no optimization flags) must stand, and keeps this compile of the whole library short.
 root="$(cd "$here/../.." && pwd)"
-cmake -S "$here/subproject" -B "$work/subproject" -DSMAP_SOURCE="$root" -DCMAKE_BUILD_TYPE=Release >"$work/subproject.log"
+cmake -S "$here/subproject" -B "$work/subproject" -DSMAP_SOURCE="$root" -DCMAKE_BUILD_TYPE=None >"$work/subproject.log"
 cmake --build "$work/subproject" --target consumer -j "${SMAP_JOBS:-2}" >>"$work/subproject.log"
 "$work/subproject/consumer"
 echo "install test: find_package (shared and static), pkg-config and add_subdirectory consumers passed"

@@ -4,7 +4,11 @@
 cmake_minimum_required(VERSION 3.16)
 project(smap_subproject_consumer LANGUAGES C CXX)
 
+set(build_type "${CMAKE_BUILD_TYPE}")
 add_subdirectory(${SMAP_SOURCE} smap)
+if(NOT CMAKE_BUILD_TYPE STREQUAL build_type)
+  message(FATAL_ERROR "smap as a subproject changed the build type from '${build_type}' to '${CMAKE_BUILD_TYPE}'")
+endif()
 foreach(target smap_tests smap_cli bench_load)
   if(TARGET ${target})
     message(FATAL_ERROR "smap as a subproject defines ${target}: tests, CLI and benchmarks belong to the top level")

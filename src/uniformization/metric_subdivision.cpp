@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/numbers.h"
+#include "mesh/connectivity.h"
 #include "uniformization/penner_flips.h"
 #include "uniformization/poincare_disk.h"
 
@@ -17,15 +18,14 @@ namespace {
 // A vector of R^{2,1} in the basis of one face's light-like vectors, by corner.
 using Coefficients = std::array<double, 3>;
 
-int next_of(int h) { return h - h % 3 + (h % 3 + 1) % 3; }
-int prev_of(int h) { return h - h % 3 + (h % 3 + 2) % 3; }
+using smap::Connectivity;
 // Counter-clockwise around a vertex of a closed triangulation: the next outgoing half-edge.
-int rotate_ccw(const PennerTriangulation& t, int h) { return t.twin[size_t(prev_of(h))]; }
+int rotate_ccw(const PennerTriangulation& t, int h) { return t.twin[size_t(Connectivity::prev(h))]; }
 
 // The arc of the horocycle at from(h) that h's face spans, from h counter-clockwise to the
 // face's other edge there (Penner 1987: l_jk / (l_ij l_ik) in decorated lengths).
 double corner_arc(const PennerTriangulation& t, int h) {
-    return t.length[size_t(next_of(h))] / (t.length[size_t(h)] * t.length[size_t(prev_of(h))]);
+    return t.length[size_t(Connectivity::next(h))] / (t.length[size_t(h)] * t.length[size_t(Connectivity::prev(h))]);
 }
 
 // Per half-edge, where it leaves its tail's horocycle: the arc from the tail's reference
@@ -142,10 +142,10 @@ public:
 
         // First face: the geodesic from corner k leaves through the opposite side at the ray
         // (1 - tau) v_b / l_ab^2 + tau v_c / l_ac^2, tau the fraction of the corner's arc.
-        int face = first / 3, exit = next_of(first);
+        int face = first / 3, exit = Connectivity::next(first);
         const int k = first % 3;
         const double tau = std::clamp(offset / arc, 0.0, 1.0);
-        const double l_ab = m_.length[size_t(first)], l_ca = m_.length[size_t(prev_of(first))];
+        const double l_ab = m_.length[size_t(first)], l_ca = m_.length[size_t(Connectivity::prev(first))];
         Coefficients start = {0.0, 0.0, 0.0}, p = start, r = start;
         start[size_t(k)] = p[size_t(k)] = 1.0;
         r[size_t((k + 1) % 3)] = (1.0 - tau) / (l_ab * l_ab);

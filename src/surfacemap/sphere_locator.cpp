@@ -26,6 +26,8 @@ constexpr double kCellSlack = 1e-9;
 // Score ceiling of a triangle that does not contain the query, so that any containing one
 // (score >= 0) wins even where rounding puts its smallest coordinate a hair below zero.
 constexpr double kOutsideFloor = 1e-300;
+// A query whose norm is within this of 1 is taken as a unit vector as it is (a few ulps).
+constexpr double kUnitSlack = 1e-14;
 
 }  // namespace
 
@@ -164,9 +166,13 @@ Location SphereLocator::locate(const Vec3& direction) const {
     const double norm = direction.norm();
     if (!(norm > 0.0) || !std::isfinite(norm))
         fail(SMAP_ERROR_BAD_GEOMETRY, "sphere locator: query direction is zero or not finite");
-    // The predicates are invariant under scaling d, so a direction near the sphere is used as it
-    // is: a vertex's own direction then lies exactly on its triangles' edges.
-    const Vec3 d = norm > 0.5 && norm < 2.0 ? direction : Vec3(direction / norm);
+    // The signs are invariant under scaling d, but the barycentric values are not: the query is
+    // compared with the corners through differences, and a query off the sphere by more than a
+    // small triangle's size (an interpolated point lies inside the sphere by its chord's sag) has
+    // differences dominated by that radial offset, whose cross products cancel. So the query is
+    // put on the sphere, except a unit vector within rounding of it: a vertex's own direction
+    // then lies exactly on its triangles' edges.
+    const Vec3 d = std::abs(norm - 1.0) <= kUnitSlack ? direction : Vec3(direction / norm);
 
     Candidate best{-std::numeric_limits<double>::infinity(), -1, Vec3(1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0), false};
     int cube_face = 0, ci = 0, cj = 0;

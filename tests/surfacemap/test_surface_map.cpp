@@ -6,6 +6,7 @@
 
 #include "apps/sample_models.h"
 #include "core/error.h"
+#include "core/numbers.h"
 #include "mesh/geometry.h"
 #include "mesh/predicates.h"
 #include "mesh/primitives.h"
@@ -127,6 +128,56 @@ TEST_CASE("sphere_locator_is_exact_on_a_sphere_map_that_squeezes_a_hemisphere_to
     CHECK(outside == 0);
     CHECK(wrong_face == 0);
     CHECK(worst < 1e-6);
+}
+
+TEST_CASE("sphere_locator_keeps_full_precision_for_a_query_off_the_sphere_in_triangles_of_1e-10") {
+    // A map's inverse locates points interpolated in the other sphere's triangles: a point of a
+    // wide triangle lies inside the sphere by that triangle's sag (here 6%). Located in a sphere
+    // map squeezed to edges of 7e-11 (the fingers of a real arm reach 1e-11), the barycentric
+    // coordinates must still be those of the central projection to rounding: 1e-16 / 7e-11 is
+    // 1.4e-6. Off an axis, the query's radial offset dominates its differences with the corners,
+    // and cross products of those lose everything below sag^2 * 1e-16 (0.8 of a coordinate).
+    const Mesh sphere = make_icosphere(1.0, 4);
+    const Eigen::Matrix3d rotation = Eigen::AngleAxisd(1.0, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+    std::vector<Vec3> dirs;
+    for (const Vec3& p : unit_directions(sphere)) {
+        Vec3 squeezed = p;
+        if (p.z() < 1.0 - 1e-9) {
+            const double u = p.x() / (1.0 - p.z()) / 1e9, v = p.y() / (1.0 - p.z()) / 1e9, r2 = u * u + v * v;
+            squeezed = Vec3(2.0 * u, 2.0 * v, r2 - 1.0) / (r2 + 1.0);
+        }
+        dirs.push_back((rotation * squeezed).normalized());
+    }
+    const SphereLocator locator(dirs, sphere.faces);
+    Eigen::Matrix3d wide;  // corners 20 degrees from the squeezed cap's centre
+    for (int k = 0; k < 3; ++k) {
+        const double t = 20.0 * kPi / 180.0, a = 2.0 * kPi * k / 3.0;
+        wide.col(k) = rotation * Vec3(std::sin(t) * std::cos(a), std::sin(t) * std::sin(a), -std::cos(t));
+    }
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> uniform(0.02, 1.0);
+    int tried = 0, wrong_face = 0;
+    double worst = 0.0, smallest_edge = INFINITY;
+    for (int f = 0; f < sphere.face_count(); ++f) {
+        const Face& t = sphere.faces[size_t(f)];
+        if (!((rotation.transpose() * dirs[size_t(t[0])]).z() < -0.999)) continue;
+        smallest_edge = std::min(smallest_edge, (dirs[size_t(t[1])] - dirs[size_t(t[0])]).norm());
+        Vec3 b(uniform(rng), uniform(rng), uniform(rng));
+        b /= b.sum();
+        const Vec3 p = interpolate(dirs, t, b).normalized();
+        Vec3 w = wide.inverse() * p;  // p's central projection onto the wide triangle
+        w /= w.sum();
+        const Location l = locator.locate(wide * w);
+        ++tried;
+        if (l.point.face != f)
+            ++wrong_face;
+        else
+            worst = std::max(worst, (l.point.bary - b).cwiseAbs().maxCoeff());
+    }
+    REQUIRE(tried > 1000);
+    CHECK(smallest_edge < 1e-10);
+    CHECK(wrong_face == 0);
+    CHECK(worst < 3e-5);
 }
 
 TEST_CASE("moebius_fit_is_exact_for_three_pairs_and_recovers_a_transformation_from_more") {

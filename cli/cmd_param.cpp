@@ -135,8 +135,10 @@ int run_param(const Args& arguments) {
         o.marker = marker;
         o.inner_vertex = inner;
         const conformal::AnnulusMapResult r = conformal::annulus_map(mesh, connectivity, o, progress);
+        refinement = r.refinement;
         certificate = r.certificate;
-        distortion = conformal::measure_distortion(mesh, connectivity, r.uv).summary;
+        if (refinement) mesh = refinement->mesh;
+        distortion = conformal::measure_distortion(mesh, Connectivity(mesh), r.uv).summary;
         report["method"] = "conjugate";
         report["marker"] = r.marker;
         report["modulus"] = number_json(r.modulus);

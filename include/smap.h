@@ -339,6 +339,26 @@ SMAP_API smap_status smap_sphere_map(const smap_mesh* mesh, const smap_sphere_ma
 SMAP_API smap_status smap_annulus_map(const smap_mesh* mesh, const smap_annulus_map_options* options,
                                       smap_progress_fn progress, void* user, double* uv_out, size_t capacity,
                                       smap_conformal_report* report);
+/* The same maps where the mesh's own triangles cannot carry them. A map is certified bijective
+ * before it is returned: where its values at the vertices fold the mesh's triangles although
+ * they embed the intrinsic Delaunay triangulation's, it is drawn exactly on the common
+ * subdivision of the two, and the calls above then fail with SMAP_ERROR_NOT_BIJECTIVE (a
+ * per-vertex buffer cannot hold it). These return the surface the map is certified on, the
+ * mesh itself or that refinement (the mesh's vertices first and in order, then the added ones;
+ * every face lies in one face of the mesh), and the map's image on the same triangles: (u, v, 0)
+ * per vertex for the disk and annulus, the point on the unit sphere for the sphere. Both are new
+ * handles the caller destroys; smap_mesh_vertex_count of the surface minus that of the mesh is
+ * the number of vertices added, and the report's distortion is measured on the surface. On
+ * SMAP_ERROR_NOT_CONVERGED both handles hold the best result; on any other error both are NULL. */
+SMAP_API smap_status smap_disk_map_refined(const smap_mesh* mesh, const smap_disk_map_options* options,
+                                           smap_progress_fn progress, void* user, smap_mesh** surface_out,
+                                           smap_mesh** image_out, smap_conformal_report* report);
+SMAP_API smap_status smap_sphere_map_refined(const smap_mesh* mesh, const smap_sphere_map_options* options,
+                                             smap_progress_fn progress, void* user, smap_mesh** surface_out,
+                                             smap_mesh** image_out, smap_conformal_report* report);
+SMAP_API smap_status smap_annulus_map_refined(const smap_mesh* mesh, const smap_annulus_map_options* options,
+                                              smap_progress_fn progress, void* user, smap_mesh** surface_out,
+                                              smap_mesh** image_out, smap_conformal_report* report);
 SMAP_API smap_status smap_harmonic_map(const smap_mesh* mesh, const smap_harmonic_map_options* options,
                                        smap_progress_fn progress, void* user, double* uv_out, size_t capacity,
                                        smap_conformal_report* report);

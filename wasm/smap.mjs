@@ -592,6 +592,43 @@ function runConformalMap(smap, mesh, fnName, perVertex, optionsStruct, optionVal
     });
 }
 
+// The *_map_refined call: the surface the map is certified on (the mesh, or its common
+// subdivision with the intrinsic Delaunay triangulation: the mesh's vertices first) as a new
+// smap.Mesh the caller disposes, and the points per vertex of that surface.
+function runRefinedConformalMap(smap, mesh, fnName, perVertex, optionsStruct, optionValues, onProgress) {
+    const rt = smap.runtime;
+    return rt.frame((f) => {
+        const options = f.inStruct(optionsStruct, optionValues(f));
+        const surfaceOut = f.outPtr();
+        const imageOut = f.outPtr();
+        const report = f.outStruct(CONFORMAL_REPORT);
+        const read = () => {
+            const surface = new smap.Mesh(f.readOut('ptr', surfaceOut));
+            const image = new smap.Mesh(f.readOut('ptr', imageOut));
+            try {
+                const xyz = image.positions();
+                const points = perVertex === 3 ? xyz : xyz.filter((_, i) => i % 3 !== 2);
+                return { surface, points, report: conformalReport(rt.readStruct(CONFORMAL_REPORT, report)) };
+            } finally {
+                image.dispose();
+            }
+        };
+        try {
+            rt.call(`${fnName}_refined`, mesh.handle, options, f.progress(onProgress), 0, surfaceOut, imageOut, report);
+        } catch (e) {
+            if (e instanceof SmapError && e.status === constants.SMAP_ERROR_NOT_CONVERGED) e.result = read();
+            throw e;
+        }
+        return read();
+    });
+}
+
+// Both calls of one map: options.refined picks the one that returns its surface.
+function conformalMap(smap, mesh, fnName, perVertex, optionsStruct, optionValues, options, onProgress) {
+    const run = options.refined ? runRefinedConformalMap : runConformalMap;
+    return run(smap, mesh, fnName, perVertex, optionsStruct, optionValues, onProgress);
+}
+
 const DISK_METHODS = { fast: 0, 'double-cover': 1 };
 // The library's names for its sphere methods (conformal::sphere_method_name); the first is the default.
 const SPHERE_METHODS = {
@@ -611,23 +648,25 @@ function methodCode(table, value, what) {
 }
 
 // options: method 'fast' | 'double-cover', marker, directionVertex, tangent [x, y, z],
-// tolerance, maxIterations. Returns { uv, report }.
+// tolerance, maxIterations, refined. Returns { uv, report }; with refined: true, also surface
+// (an smap.Mesh to dispose), the surface the map is certified on, which uv then indexes (the
+// mesh's vertices first; more where the map had to be drawn on a refinement).
 export function diskMap(smap, mesh, options = {}, onProgress) {
     const tangent = options.tangent ?? [0, 0, 0];
-    const r = runConformalMap(smap, mesh, 'smap_disk_map', 2, DISK_MAP_OPTIONS, () => ({
+    const r = conformalMap(smap, mesh, 'smap_disk_map', 2, DISK_MAP_OPTIONS, () => ({
         method: methodCode(DISK_METHODS, options.method, 'disk method'), marker: options.marker ?? -1,
         directionVertex: options.directionVertex ?? -1, tangent0: tangent[0], tangent1: tangent[1], tangent2: tangent[2],
         tolerance: options.tolerance ?? 1e-6, maxIterations: options.maxIterations ?? 1000,
-    }), onProgress);
-    return { uv: r.points, report: r.report };
+    }), options, onProgress);
+    return { uv: r.points, report: r.report, ...(r.surface ? { surface: r.surface } : {}) };
 }
 
 // options: method 'auto' | 'fast' | 'heat-flow' | 'punctured', tolerance, maxIterations, timeStep, punctureFace,
-// markers [a, b, c] with targets [[x, y, z] x 3]. Returns { positions, report }.
+// markers [a, b, c] with targets [[x, y, z] x 3], refined (as for diskMap). Returns { positions, report }.
 export function sphereMap(smap, mesh, options = {}, onProgress) {
     const markers = options.markers ?? [-1, -1, -1];
     const targets = (options.targets ?? [[1, 0, 0], [0, 1, 0], [0, 0, 1]]).flat();
-    const r = runConformalMap(smap, mesh, 'smap_sphere_map', 3, SPHERE_MAP_OPTIONS, () => {
+    const r = conformalMap(smap, mesh, 'smap_sphere_map', 3, SPHERE_MAP_OPTIONS, () => {
         const v = {
             method: methodCode(SPHERE_METHODS, options.method, 'sphere method'), tolerance: options.tolerance ?? 1e-6,
             maxIterations: options.maxIterations ?? 1000, timeStep: options.timeStep ?? 0,
@@ -635,16 +674,16 @@ export function sphereMap(smap, mesh, options = {}, onProgress) {
         };
         targets.forEach((t, k) => { v[`target${k}`] = t; });
         return v;
-    }, onProgress);
-    return { positions: r.points, report: r.report };
+    }, options, onProgress);
+    return { positions: r.points, report: r.report, ...(r.surface ? { surface: r.surface } : {}) };
 }
 
-// options: innerVertex, marker. Returns { uv, report } with report.modulus = R.
+// options: innerVertex, marker, refined (as for diskMap). Returns { uv, report } with report.modulus = R.
 export function annulusMap(smap, mesh, options = {}, onProgress) {
-    const r = runConformalMap(smap, mesh, 'smap_annulus_map', 2, ANNULUS_MAP_OPTIONS, () => ({
+    const r = conformalMap(smap, mesh, 'smap_annulus_map', 2, ANNULUS_MAP_OPTIONS, () => ({
         innerVertex: options.innerVertex ?? -1, marker: options.marker ?? -1,
-    }), onProgress);
-    return { uv: r.points, report: r.report };
+    }), options, onProgress);
+    return { uv: r.points, report: r.report, ...(r.surface ? { surface: r.surface } : {}) };
 }
 
 // options: weights 'automatic' | 'cotangent' | 'mean-value', corners [v...] with

@@ -41,27 +41,83 @@ void require_output(const double* out, size_t capacity, size_t needed) {
     require_capacity(capacity, needed, "output buffer");
 }
 
-// Writes the result and the report; then reports non-convergence as its own status, the
-// best result having been delivered.
+// A genus-0 map as the library returned it: points per vertex of the input, or of its
+// refinement (conformal/certificate.h), and the report measured on that surface.
+struct ConformalRun {
+    std::vector<double> points;  // `dimension` per vertex
+    int dimension = 2;
+    std::shared_ptr<const CommonSubdivision> refinement;
+    int added_vertices = 0;
+    smap_conformal_report report = empty_report();
+};
+
 template <class Point>
-void deliver(const std::vector<Point>& points, double* out, smap_conformal_report* report, const smap_conformal_report& r,
-             int added_vertices = 0) {
-    // The per-vertex buffers hold the input's vertices only; a map bijective only on the common
-    // subdivision (conformal/certificate.h) has more points and is not delivered half.
-    if (added_vertices > 0)
-        fail(SMAP_ERROR_NOT_BIJECTIVE, "the map is bijective only on a refinement of the mesh (" +
-                                           std::to_string(added_vertices) +
-                                           " vertices added by the common subdivision with its intrinsic Delaunay "
-                                           "triangulation), which a per-vertex buffer cannot hold; `smap param --mesh` "
-                                           "writes the refined surface and the map on it");
-    for (size_t i = 0; i < points.size(); ++i)
-        for (int k = 0; k < int(Point::RowsAtCompileTime); ++k)
-            out[i * size_t(Point::RowsAtCompileTime) + size_t(k)] = points[i][k];
-    if (report) *report = r;
+ConformalRun conformal_run(const MeshObject& m, const std::vector<Point>& points,
+                           const std::shared_ptr<const CommonSubdivision>& refinement, const conformal::Certificate& certificate,
+                           smap_conformal_report report) {
+    ConformalRun run;
+    run.dimension = int(Point::RowsAtCompileTime);
+    run.points.reserve(points.size() * size_t(run.dimension));
+    for (const Point& p : points)
+        for (int k = 0; k < run.dimension; ++k) run.points.push_back(p[k]);
+    run.refinement = refinement;
+    run.added_vertices = certificate.added_vertices;
+    if (refinement) {
+        const Mesh& surface = refinement->mesh;
+        report.distortion = to_c(conformal::measure_distortion(surface, Connectivity(surface), points).summary);
+    } else {
+        report.distortion = to_c(conformal::measure_distortion(m.mesh, m.connectivity(), points).summary);
+    }
+    run.report = report;
+    return run;
+}
+
+void report_convergence(const smap_conformal_report& r) {
     if (!r.converged)
         fail(SMAP_ERROR_NOT_CONVERGED, "did not reach the tolerance in " + std::to_string(r.iterations) +
                                            " iterations; best residual " + std::to_string(r.residual) +
                                            " (the best result was returned)");
+}
+
+// Writes the per-vertex points and the report; then reports non-convergence as its own status,
+// the best result having been delivered.
+void deliver(const ConformalRun& run, double* out, size_t capacity, smap_conformal_report* report) {
+    // The per-vertex buffers hold the input's vertices only; a map bijective only on the common
+    // subdivision has more points and is not delivered half.
+    if (run.refinement)
+        fail(SMAP_ERROR_NOT_BIJECTIVE, "the map is bijective only on a refinement of the mesh (" +
+                                           std::to_string(run.added_vertices) +
+                                           " vertices added by the common subdivision with its intrinsic Delaunay "
+                                           "triangulation), which a per-vertex buffer cannot hold; the *_map_refined "
+                                           "call returns that surface and the map on it");
+    require_output(out, capacity, run.points.size());
+    std::copy(run.points.begin(), run.points.end(), out);
+    if (report) *report = run.report;
+    report_convergence(run.report);
+}
+
+// The surface the map is certified on and its image, as two new handles.
+void deliver_refined(const MeshObject& m, const ConformalRun& run, smap_mesh** surface_out, smap_mesh** image_out,
+                     smap_conformal_report* report) {
+    Mesh surface = run.refinement ? run.refinement->mesh : m.mesh;
+    Mesh image;
+    image.faces = surface.faces;
+    image.positions.resize(surface.positions.size());
+    for (size_t v = 0; v < image.positions.size(); ++v)
+        image.positions[v] = Vec3(run.points[size_t(run.dimension) * v], run.points[size_t(run.dimension) * v + 1],
+                                  run.dimension == 3 ? run.points[3 * v + 2] : 0.0);
+    smap_mesh* surface_handle = new_unchecked_mesh_handle(std::move(surface));
+    *image_out = new_unchecked_mesh_handle(std::move(image));
+    *surface_out = surface_handle;
+    if (report) *report = run.report;
+    report_convergence(run.report);
+}
+
+void require_handle_outputs(smap_mesh** surface_out, smap_mesh** image_out) {
+    require_pointer(surface_out, "surface_out");
+    require_pointer(image_out, "image_out");
+    *surface_out = nullptr;
+    *image_out = nullptr;
 }
 
 }  // namespace
@@ -100,6 +156,81 @@ int sphere_method_code(const std::string& method_name) {
         if (m.method == method) return m.code;
     return SMAP_SPHERE_AUTO;
 }
+
+namespace {
+
+ConformalRun run_disk_map(const MeshObject& m, const smap_disk_map_options* options, const Progress& progress) {
+    smap_disk_map_options o;
+    smap_disk_map_options_default(&o);
+    if (options) o = *options;
+    conformal::DiskMapOptions d;
+    if (o.method == SMAP_DISK_FAST)
+        d.method = conformal::DiskMethod::Fast;
+    else if (o.method == SMAP_DISK_DOUBLE_COVER)
+        d.method = conformal::DiskMethod::DoubleCover;
+    else
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "disk map method " + std::to_string(o.method) + " is not a disk method");
+    for (int k = 0; k < 3; ++k) require_finite(o.tangent[k], "options.tangent");
+    require_finite(o.tolerance, "options.tolerance");
+    d.marker = o.marker;
+    d.direction_vertex = o.direction_vertex;
+    d.tangent = Vec3(o.tangent[0], o.tangent[1], o.tangent[2]);
+    d.tolerance = o.tolerance;
+    d.max_iterations = o.max_iterations;
+    const conformal::DiskMapResult r = conformal::disk_map(m.mesh, m.connectivity(), d, progress);
+    smap_conformal_report rep = empty_report();
+    rep.method = r.method == "fast" ? SMAP_DISK_FAST : SMAP_DISK_DOUBLE_COVER;
+    rep.iterations = r.iterations;
+    rep.residual = r.residual;
+    rep.converged = r.converged ? 1 : 0;
+    rep.marker = r.marker;
+    return conformal_run(m, r.uv, r.refinement, r.certificate, rep);
+}
+
+ConformalRun run_sphere_map(const MeshObject& m, const smap_sphere_map_options* options, const Progress& progress) {
+    smap_sphere_map_options o;
+    smap_sphere_map_options_default(&o);
+    if (options) o = *options;
+    conformal::SphereMapOptions s;
+    s.method = sphere_method_of_code(o.method, "options.method");
+    require_finite(o.tolerance, "options.tolerance");
+    require_finite(o.time_step, "options.time_step");
+    s.tolerance = o.tolerance;
+    s.max_iterations = o.max_iterations;
+    s.time_step = o.time_step;
+    s.puncture_face = o.puncture_face;
+    if (o.markers[0] >= 0 || o.markers[1] >= 0 || o.markers[2] >= 0) {
+        for (int k = 0; k < 3; ++k) {
+            s.markers[size_t(k)] = o.markers[k];
+            for (int j = 0; j < 3; ++j) require_finite(o.targets[3 * k + j], "options.targets");
+            s.targets[size_t(k)] = Vec3(o.targets[3 * k], o.targets[3 * k + 1], o.targets[3 * k + 2]);
+        }
+    }
+    const conformal::SphereMapResult r = conformal::sphere_map(m.mesh, m.connectivity(), s, progress);
+    smap_conformal_report rep = empty_report();
+    rep.method = sphere_method_code(r.method);  // the one that ran
+    rep.iterations = r.iterations;
+    rep.residual = r.residual;
+    rep.converged = r.converged ? 1 : 0;
+    return conformal_run(m, r.positions, r.refinement, r.certificate, rep);
+}
+
+ConformalRun run_annulus_map(const MeshObject& m, const smap_annulus_map_options* options, const Progress& progress) {
+    conformal::AnnulusMapOptions a;
+    if (options) {
+        a.inner_vertex = options->inner_vertex;
+        a.marker = options->marker;
+    }
+    const conformal::AnnulusMapResult r = conformal::annulus_map(m.mesh, m.connectivity(), a, progress);
+    smap_conformal_report rep = empty_report();
+    rep.method = SMAP_ANNULUS_CONJUGATE;
+    rep.residual = r.conjugate_residual;
+    rep.modulus = r.modulus;
+    rep.marker = r.marker;
+    return conformal_run(m, r.uv, r.refinement, r.certificate, rep);
+}
+
+}  // namespace
 
 }  // namespace smap::capi
 
@@ -157,33 +288,17 @@ SMAP_API smap_status smap_disk_map(const smap_mesh* mesh, const smap_disk_map_op
     return guarded([&] {
         const MeshObject& m = mesh_object(mesh);
         require_output(uv_out, capacity, 2 * m.mesh.positions.size());
-        smap_disk_map_options o;
-        smap_disk_map_options_default(&o);
-        if (options) o = *options;
-        conformal::DiskMapOptions d;
-        if (o.method == SMAP_DISK_FAST)
-            d.method = conformal::DiskMethod::Fast;
-        else if (o.method == SMAP_DISK_DOUBLE_COVER)
-            d.method = conformal::DiskMethod::DoubleCover;
-        else
-            fail(SMAP_ERROR_INVALID_ARGUMENT, "disk map method " + std::to_string(o.method) + " is not a disk method");
-        for (int k = 0; k < 3; ++k) require_finite(o.tangent[k], "options.tangent");
-        require_finite(o.tolerance, "options.tolerance");
-        d.marker = o.marker;
-        d.direction_vertex = o.direction_vertex;
-        d.tangent = Vec3(o.tangent[0], o.tangent[1], o.tangent[2]);
-        d.tolerance = o.tolerance;
-        d.max_iterations = o.max_iterations;
-        const conformal::DiskMapResult r = conformal::disk_map(m.mesh, m.connectivity(), d, Progress(progress, user));
-        smap_conformal_report rep = empty_report();
-        if (r.refinement) deliver(r.uv, uv_out, report, empty_report(), r.certificate.added_vertices);
-        rep.distortion = to_c(conformal::measure_distortion(m.mesh, m.connectivity(), r.uv).summary);
-        rep.method = r.method == "fast" ? SMAP_DISK_FAST : SMAP_DISK_DOUBLE_COVER;
-        rep.iterations = r.iterations;
-        rep.residual = r.residual;
-        rep.converged = r.converged ? 1 : 0;
-        rep.marker = r.marker;
-        deliver(r.uv, uv_out, report, rep);
+        deliver(run_disk_map(m, options, Progress(progress, user)), uv_out, capacity, report);
+    });
+}
+
+SMAP_API smap_status smap_disk_map_refined(const smap_mesh* mesh, const smap_disk_map_options* options,
+                                           smap_progress_fn progress, void* user, smap_mesh** surface_out,
+                                           smap_mesh** image_out, smap_conformal_report* report) {
+    return guarded([&] {
+        const MeshObject& m = mesh_object(mesh);
+        require_handle_outputs(surface_out, image_out);
+        deliver_refined(m, run_disk_map(m, options, Progress(progress, user)), surface_out, image_out, report);
     });
 }
 
@@ -193,33 +308,17 @@ SMAP_API smap_status smap_sphere_map(const smap_mesh* mesh, const smap_sphere_ma
     return guarded([&] {
         const MeshObject& m = mesh_object(mesh);
         require_output(xyz_out, capacity, 3 * m.mesh.positions.size());
-        smap_sphere_map_options o;
-        smap_sphere_map_options_default(&o);
-        if (options) o = *options;
-        conformal::SphereMapOptions s;
-        s.method = sphere_method_of_code(o.method, "options.method");
-        require_finite(o.tolerance, "options.tolerance");
-        require_finite(o.time_step, "options.time_step");
-        s.tolerance = o.tolerance;
-        s.max_iterations = o.max_iterations;
-        s.time_step = o.time_step;
-        s.puncture_face = o.puncture_face;
-        if (o.markers[0] >= 0 || o.markers[1] >= 0 || o.markers[2] >= 0) {
-            for (int k = 0; k < 3; ++k) {
-                s.markers[size_t(k)] = o.markers[k];
-                for (int j = 0; j < 3; ++j) require_finite(o.targets[3 * k + j], "options.targets");
-                s.targets[size_t(k)] = Vec3(o.targets[3 * k], o.targets[3 * k + 1], o.targets[3 * k + 2]);
-            }
-        }
-        const conformal::SphereMapResult r = conformal::sphere_map(m.mesh, m.connectivity(), s, Progress(progress, user));
-        smap_conformal_report rep = empty_report();
-        if (r.refinement) deliver(r.positions, xyz_out, report, empty_report(), r.certificate.added_vertices);
-        rep.distortion = to_c(conformal::measure_distortion(m.mesh, m.connectivity(), r.positions).summary);
-        rep.method = sphere_method_code(r.method);  // the one that ran
-        rep.iterations = r.iterations;
-        rep.residual = r.residual;
-        rep.converged = r.converged ? 1 : 0;
-        deliver(r.positions, xyz_out, report, rep);
+        deliver(run_sphere_map(m, options, Progress(progress, user)), xyz_out, capacity, report);
+    });
+}
+
+SMAP_API smap_status smap_sphere_map_refined(const smap_mesh* mesh, const smap_sphere_map_options* options,
+                                             smap_progress_fn progress, void* user, smap_mesh** surface_out,
+                                             smap_mesh** image_out, smap_conformal_report* report) {
+    return guarded([&] {
+        const MeshObject& m = mesh_object(mesh);
+        require_handle_outputs(surface_out, image_out);
+        deliver_refined(m, run_sphere_map(m, options, Progress(progress, user)), surface_out, image_out, report);
     });
 }
 
@@ -229,19 +328,17 @@ SMAP_API smap_status smap_annulus_map(const smap_mesh* mesh, const smap_annulus_
     return guarded([&] {
         const MeshObject& m = mesh_object(mesh);
         require_output(uv_out, capacity, 2 * m.mesh.positions.size());
-        conformal::AnnulusMapOptions a;
-        if (options) {
-            a.inner_vertex = options->inner_vertex;
-            a.marker = options->marker;
-        }
-        const conformal::AnnulusMapResult r = conformal::annulus_map(m.mesh, m.connectivity(), a, Progress(progress, user));
-        smap_conformal_report rep = empty_report();
-        rep.distortion = to_c(conformal::measure_distortion(m.mesh, m.connectivity(), r.uv).summary);
-        rep.method = SMAP_ANNULUS_CONJUGATE;
-        rep.residual = r.conjugate_residual;
-        rep.modulus = r.modulus;
-        rep.marker = r.marker;
-        deliver(r.uv, uv_out, report, rep);
+        deliver(run_annulus_map(m, options, Progress(progress, user)), uv_out, capacity, report);
+    });
+}
+
+SMAP_API smap_status smap_annulus_map_refined(const smap_mesh* mesh, const smap_annulus_map_options* options,
+                                              smap_progress_fn progress, void* user, smap_mesh** surface_out,
+                                              smap_mesh** image_out, smap_conformal_report* report) {
+    return guarded([&] {
+        const MeshObject& m = mesh_object(mesh);
+        require_handle_outputs(surface_out, image_out);
+        deliver_refined(m, run_annulus_map(m, options, Progress(progress, user)), surface_out, image_out, report);
     });
 }
 
@@ -276,10 +373,9 @@ SMAP_API smap_status smap_harmonic_map(const smap_mesh* mesh, const smap_harmoni
         h.start_vertex = o.start_vertex;
         const conformal::HarmonicMapResult r = conformal::harmonic_map(m.mesh, m.connectivity(), h, Progress(progress, user));
         smap_conformal_report rep = empty_report();
-        rep.distortion = to_c(conformal::measure_distortion(m.mesh, m.connectivity(), r.uv).summary);
         rep.method = r.weights == "cotangent" ? SMAP_HARMONIC_COTANGENT : SMAP_HARMONIC_MEAN_VALUE;
         rep.cotangent_flips = r.cotangent_flips;
-        deliver(r.uv, uv_out, report, rep);
+        deliver(conformal_run(m, r.uv, nullptr, conformal::Certificate{}, rep), uv_out, capacity, report);
     });
 }
 

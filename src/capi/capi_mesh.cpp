@@ -33,6 +33,12 @@ smap_mesh* new_mesh_handle(const Mesh& mesh, const MeshOptions& options, const i
     return make_handle<smap_mesh>(Kind::Mesh, std::move(object));
 }
 
+smap_mesh* new_unchecked_mesh_handle(Mesh mesh) {
+    auto object = std::make_unique<MeshObject>();
+    object->mesh = std::move(mesh);
+    return make_handle<smap_mesh>(Kind::Mesh, std::move(object));
+}
+
 }  // namespace smap::capi
 
 using namespace smap;

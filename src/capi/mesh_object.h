@@ -37,6 +37,11 @@ inline MeshObject& mesh_object(const smap_mesh* handle, const char* argument = "
 // the mesh reported, if it was loaded.
 smap_mesh* new_mesh_handle(const Mesh& mesh, const MeshOptions& options = {}, const io::LoadReport* load = nullptr);
 
+// A new caller-owned handle for a mesh the library made and vouches for without validating it
+// again (a refinement of a valid mesh, whose cells can be far smaller than its triangles, or a
+// map's image on the same faces).
+smap_mesh* new_unchecked_mesh_handle(Mesh mesh);
+
 MeshOptions mesh_options_from(const smap_mesh_options* options);
 
 }  // namespace smap::capi

@@ -46,26 +46,32 @@ AnnulusMapResult annulus_map(const Mesh& mesh, const Connectivity& c, const Annu
     if (marker >= n || !(on_inner[size_t(marker)] || on_outer[size_t(marker)]))
         fail(SMAP_ERROR_INVALID_ARGUMENT, "annulus marker " + std::to_string(marker) + " is not a boundary vertex");
 
-    const SparseMatrix L = cotan_laplacian(mesh);
-    progress.report(0.05);
-    const Eigen::VectorXd u = DirichletSystem(L, fixed, "annulus map").solve(values);
-    progress.report(0.4);
-    r.cut = shortest_cut(mesh, c, on_inner, on_outer);
-    const Conjugate conj = harmonic_conjugate(mesh, c, L, u, on_outer, r.cut);
-    progress.report(0.9);
-    r.period = conj.period;
-    r.conjugate_residual = conj.residual;
-    r.modulus = std::exp(2.0 * kPi / conj.period);
-    r.uv = exponential_map(u, conj.v, conj.period);
-    rotate_to_positive_real(r.uv, marker);
+    int attempt = 0;
+    r = solve_certified(
+        mesh, c, 1,
+        [&](const LaplaceOperators& operators, int) {
+            AnnulusMapResult s = r;
+            const Progress part = attempt++ == 0 ? progress.sub(0.0, 0.6) : progress.sub(0.6, 0.95);
+            const Eigen::VectorXd u = DirichletSystem(operators.laplacian, fixed, "annulus map").solve(values);
+            part.report(0.4);
+            const std::vector<int> cut = shortest_cut(operators.triangulation, on_inner, on_outer);
+            const Conjugate conj = harmonic_conjugate(operators.triangulation, operators.laplacian, u, on_outer, cut);
+            part.report(0.9);
+            s.period = conj.period;
+            s.conjugate_residual = conj.residual;
+            s.modulus = std::exp(2.0 * kPi / conj.period);
+            s.uv = exponential_map(u, conj.v, conj.period);
+            rotate_to_positive_real(s.uv, marker);
 #if defined(SMAP_MUTANT) && SMAP_MUTANT == 1  // scripts/mutants.sh only: a spiral twist
-    for (Vec2& z : r.uv) {
-        const double t = 0.05 * std::log(z.norm());
-        z = Vec2(std::cos(t) * z.x() - std::sin(t) * z.y(), std::sin(t) * z.x() + std::cos(t) * z.y());
-    }
+            for (Vec2& z : s.uv) {
+                const double t = 0.05 * std::log(z.norm());
+                z = Vec2(std::cos(t) * z.x() - std::sin(t) * z.y(), std::sin(t) * z.x() + std::cos(t) * z.y());
+            }
 #endif
-    r.marker = marker;
-    r.certificate = require_bijective(mesh, c, r.uv, "annulus map");
+            s.marker = marker;
+            return s;
+        },
+        &AnnulusMapResult::uv, "annulus map");
     progress.report(1.0);
     return r;
 }

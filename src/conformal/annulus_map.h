@@ -5,7 +5,9 @@
 // comes through the period of *du across a cut (conformal/conjugate.h), and z = exp(2 pi (u + iv)
 // / P) maps onto the canonical annulus. R = exp(2 pi / P) is the surface's conformal modulus, an
 // output. Normalization (section 3.2.5): a boundary marker goes to the positive real axis, so
-// a marker on the outer loop lands on R and one on the inner loop on 1.
+// a marker on the outer loop lands on R and one on the inner loop on 1. Both functions are
+// solved with the intrinsic Delaunay Laplacian and the map certified like the disk and sphere
+// maps (conformal/certificate.h).
 #pragma once
 
 #include "conformal/certificate.h"
@@ -14,6 +16,7 @@
 #include "mesh/connectivity.h"
 #include "mesh/mesh.h"
 
+#include <memory>
 #include <vector>
 
 namespace smap::conformal {
@@ -29,9 +32,13 @@ struct AnnulusMapResult {
     double modulus = 1.0;             // R, outer radius of the canonical annulus
     int marker = -1;                  // the boundary vertex on the positive real axis
     double period = 0.0;              // flux of grad u (the discrete Dirichlet energy of u)
-    double conjugate_residual = 0.0;  // relative misfit of the least-squares conjugate
-    std::vector<int> inner_loop, outer_loop, cut;
-    Certificate certificate;          // on the mesh's own faces (conformal/certificate.h)
+    double conjugate_residual = 0.0;  // |E(v) - E(u)| / E(u), conjugate.h
+    std::vector<int> inner_loop, outer_loop;
+    // Set when the map is bijective only on the common subdivision of the input and its
+    // intrinsic Delaunay triangulation; uv then holds one point per vertex of refinement->mesh
+    // (the input's vertices first, in order).
+    std::shared_ptr<const CommonSubdivision> refinement;
+    Certificate certificate;
 };
 
 // Throws SMAP_ERROR_WRONG_TOPOLOGY unless the mesh is one genus-0 component with two boundary

@@ -76,6 +76,10 @@ double IntrinsicTriangulation::corner_angle(int h) const {
     return angle_opposite(length_[size_t(h)], length_[size_t(prev_h(h))], length_[size_t(next_h(h))]);
 }
 
+double IntrinsicTriangulation::cotan_weight(int h) const {
+    return 0.5 * cotangent_opposite(length_[size_t(next_h(h))], length_[size_t(prev_h(h))], length_[size_t(h)]);
+}
+
 bool IntrinsicTriangulation::is_delaunay(int h) const {
     const int t = twin_[size_t(h)];
     if (t < 0) return true;
@@ -201,8 +205,7 @@ SparseMatrix IntrinsicTriangulation::cotan_laplacian() const {
     std::vector<Eigen::Triplet<double>> triplets;
     triplets.reserve(12 * faces_.size());
     for (int h = 0; h < int(twin_.size()); ++h) {
-        // Half the cotangent of the angle opposite h, for the edge of h.
-        const double w = 0.5 * cotangent_opposite(length_[size_t(next_h(h))], length_[size_t(prev_h(h))], length_[size_t(h)]);
+        const double w = cotan_weight(h);
         const int i = from(h), j = to(h);
         triplets.emplace_back(i, j, -w);
         triplets.emplace_back(j, i, -w);

@@ -52,6 +52,9 @@ public:
     int to(int h) const { return faces_[size_t(h / 3)][size_t((h % 3 + 1) % 3)]; }
     // Interior angle at corner from(h) of h's face.
     double corner_angle(int h) const;
+    // Half the cotangent of the angle opposite h in h's face: h's face's share of its edge's
+    // cotangent weight.
+    double cotan_weight(int h) const;
     // The mesh half-edge this edge lies on (-1 when it crosses mesh faces).
     int mesh_halfedge(int h) const { return mesh_halfedge_[size_t(h)]; }
     int flips() const { return flips_; }

@@ -14,7 +14,7 @@ TEST_SUITE("conformal") {
 
 TEST_CASE("annulus_map_recovers_modulus_of_planar_annulus_with_shrinking_error") {
     // The annulus {1 <= |z| <= 2} is its own canonical annulus: R = r2 / r1 = 2.
-    double previous = 1.0, previous_map_error = 0.0;
+    double previous = 1.0, previous_map_error = 0.0, previous_residual = 1.0;
     for (int resolution : {96, 192}) {
         const Mesh m = make_annulus(1.0, 2.0, resolution);
         const Connectivity c(m);
@@ -25,6 +25,11 @@ TEST_CASE("annulus_map_recovers_modulus_of_planar_annulus_with_shrinking_error")
         CHECK(error < 1e-3);
         CHECK(error < previous);
         previous = error;
+        // The conjugate's energy equals u's smoothly; the gap shrinks under refinement.
+        CAPTURE(r.conjugate_residual);
+        CHECK(r.conjugate_residual < 0.01);
+        CHECK(r.conjugate_residual < previous_residual);
+        previous_residual = r.conjugate_residual;
         // The exact map is z -> z / r1 turned so that the marker lands on the positive real
         // axis: compared as complex numbers, so a twist (a spiral map) or a reflection fails.
         REQUIRE(r.marker >= 0);

@@ -3,6 +3,7 @@
 #include <doctest.h>
 
 #include "capi/capi_handles.h"
+#include "test_support.h"
 
 #include <algorithm>
 #include <cmath>
@@ -36,6 +37,76 @@ TEST_CASE("c_abi_annulus_map_reports_the_modulus") {
     CHECK(report.distortion.flipped_count == 0);
     CHECK(report.distortion.mean_dilatation < 1.01);
     CHECK(std::abs(uv[2 * size_t(report.marker) + 1]) < 1e-12);  // marker on the positive real axis
+}
+
+TEST_CASE("c_abi_refined_maps_return_the_surface_and_the_image_they_are_certified_on") {
+    // A mesh the sphere map embeds on its own triangles: the surface is the mesh and the image
+    // the buffer call's points.
+    {
+        MeshHandle m, surface, image;
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 2, 1.0, 0.0, 0.0, &m.mesh) == SMAP_OK);
+        const size_t n = vertex_count(m.mesh);
+        std::vector<double> xyz(3 * n), image_xyz(3 * n);
+        REQUIRE(smap_sphere_map(m.mesh, nullptr, nullptr, nullptr, xyz.data(), xyz.size(), nullptr) == SMAP_OK);
+        smap_conformal_report report;
+        REQUIRE(smap_sphere_map_refined(m.mesh, nullptr, nullptr, nullptr, &surface.mesh, &image.mesh, &report) == SMAP_OK);
+        REQUIRE(vertex_count(surface.mesh) == n);
+        REQUIRE(vertex_count(image.mesh) == n);
+        REQUIRE(smap_mesh_copy_positions(image.mesh, image_xyz.data(), image_xyz.size()) == SMAP_OK);
+        CHECK(image_xyz == xyz);
+        CHECK(report.distortion.bijective == 1);
+    }
+    // Missing outputs are an argument error, with both handles left NULL.
+    {
+        MeshHandle m;
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_DISK, 8, 1.0, 0.0, 0.0, &m.mesh) == SMAP_OK);
+        smap_mesh* surface = nullptr;
+        CHECK(smap_disk_map_refined(m.mesh, nullptr, nullptr, nullptr, &surface, nullptr, nullptr) ==
+              SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(surface == nullptr);
+        CHECK(std::string(smap_last_error()).find("image_out") != std::string::npos);
+    }
+    // The decimated knight (coarse, obtuse) is embedded only on the common subdivision: the
+    // buffer call refuses, the refined call returns the refined surface, checked here from the
+    // two meshes alone.
+    const std::string path = smap::test::corpus_path("decimated-knight.off");
+    if (path.empty()) {
+        MESSAGE("skipped: ../shared/meshes/decimated-knight.off not found");
+        return;
+    }
+    MeshHandle m, surface, image;
+    REQUIRE(smap_mesh_load(path.c_str(), nullptr, &m.mesh) == SMAP_OK);
+    const size_t n = vertex_count(m.mesh);
+    std::vector<double> xyz(3 * n);
+    CHECK(smap_sphere_map(m.mesh, nullptr, nullptr, nullptr, xyz.data(), xyz.size(), nullptr) == SMAP_ERROR_NOT_BIJECTIVE);
+    CHECK(std::string(smap_last_error()).find("_map_refined") != std::string::npos);
+    smap_conformal_report report;
+    REQUIRE(smap_sphere_map_refined(m.mesh, nullptr, nullptr, nullptr, &surface.mesh, &image.mesh, &report) == SMAP_OK);
+    const size_t refined = vertex_count(surface.mesh);
+    CAPTURE(refined);
+    CHECK(refined > n);
+    REQUIRE(vertex_count(image.mesh) == refined);
+    std::vector<double> input_positions(3 * n), surface_positions(3 * refined), image_positions(3 * refined);
+    REQUIRE(smap_mesh_copy_positions(m.mesh, input_positions.data(), input_positions.size()) == SMAP_OK);
+    REQUIRE(smap_mesh_copy_positions(surface.mesh, surface_positions.data(), surface_positions.size()) == SMAP_OK);
+    REQUIRE(smap_mesh_copy_positions(image.mesh, image_positions.data(), image_positions.size()) == SMAP_OK);
+    CHECK(std::equal(input_positions.begin(), input_positions.end(), surface_positions.begin()));  // input first
+    size_t surface_triangles = 0, image_triangles = 0;
+    REQUIRE(smap_mesh_triangle_count(surface.mesh, &surface_triangles) == SMAP_OK);
+    REQUIRE(smap_mesh_triangle_count(image.mesh, &image_triangles) == SMAP_OK);
+    REQUIRE(surface_triangles == image_triangles);
+    std::vector<int32_t> surface_faces(3 * surface_triangles), image_faces(3 * image_triangles);
+    REQUIRE(smap_mesh_copy_triangles(surface.mesh, surface_faces.data(), surface_faces.size()) == SMAP_OK);
+    REQUIRE(smap_mesh_copy_triangles(image.mesh, image_faces.data(), image_faces.size()) == SMAP_OK);
+    CHECK(surface_faces == image_faces);
+    for (size_t v = 0; v < refined; ++v)
+        CHECK(std::abs(std::hypot(image_positions[3 * v], image_positions[3 * v + 1], image_positions[3 * v + 2]) - 1.0) < 1e-12);
+    // Measured again from the two meshes: no flip, degree one.
+    smap_distortion d;
+    REQUIRE(smap_map_distortion(surface.mesh, image_positions.data(), 3, image_positions.size(), &d) == SMAP_OK);
+    CHECK(d.bijective == 1);
+    CHECK(d.flipped_count == 0);
+    CHECK(report.distortion.bijective == 1);
 }
 
 TEST_CASE("c_abi_disk_map_writes_points_in_the_unit_disk") {

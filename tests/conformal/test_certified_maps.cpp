@@ -1,11 +1,13 @@
 // Certified genus-0 maps (conformal/certificate.h) on real meshes and on shapes that defeat
 // the mesh's own cotangent weights: every returned map is bijective when measured here from
 // its output alone, and a refined output is the input surface with the input's vertices first.
+#include "conformal/annulus_map.h"
 #include "conformal/certificate.h"
 #include "conformal/disk_map.h"
 #include "conformal/distortion.h"
 #include "conformal/sphere_map.h"
 #include "io/io.h"
+#include "mesh/editing.h"
 #include "mesh/geometry.h"
 #include "mesh/primitives.h"
 #include "test_support.h"
@@ -101,6 +103,54 @@ TEST_CASE("genus0_maps_of_real_meshes_are_certified_bijective") {
             CHECK(s.flipped_count == 0);
             for (const Vec3& p : r.positions) CHECK(std::abs(p.norm() - 1.0) < 1e-12);
         }
+    }
+}
+
+TEST_CASE("annulus_maps_of_real_tubes_are_certified_bijective") {
+    // Closed real meshes with the stars of their two extreme vertices along an axis removed:
+    // coarse, obtuse tubes on which the mesh's own cotangent weights fold the annulus map (39,
+    // 37, 11 and 6 flipped triangles with the least-squares conjugate on the mesh's faces).
+    struct Case {
+        const char* file;
+        int axis;
+    };
+    for (const Case& k : {Case{"cheburashka.off", 0}, Case{"cheburashka.off", 1}, Case{"decimated-max.obj", 1},
+                          Case{"decimated-knight.off", 2}}) {
+        const std::string path = test::corpus_path(k.file);
+        if (path.empty()) {
+            MESSAGE("skipped: ../shared/meshes/" << k.file << " not found");
+            continue;
+        }
+        CAPTURE(k.file);
+        CAPTURE(k.axis);
+        const Mesh closed = io::load_mesh(path);
+        int lowest = 0, highest = 0;
+        for (int v = 0; v < closed.vertex_count(); ++v) {
+            if (closed.positions[size_t(v)][k.axis] < closed.positions[size_t(lowest)][k.axis]) lowest = v;
+            if (closed.positions[size_t(v)][k.axis] > closed.positions[size_t(highest)][k.axis]) highest = v;
+        }
+        std::vector<int> stars;
+        for (int f = 0; f < closed.face_count(); ++f)
+            for (int v : closed.faces[size_t(f)])
+                if (v == lowest || v == highest) {
+                    stars.push_back(f);
+                    break;
+                }
+        const Mesh m = remove_faces(closed, stars).mesh;
+        const Connectivity c(m);
+        const AnnulusMapResult r = annulus_map(m, c);
+        check_refinement_is_the_input(m, r.refinement);
+        const DistortionSummary s = measured(output_mesh(m, r.refinement), r.uv);
+        CHECK(s.bijective);
+        CHECK(s.flipped_count == 0);
+        CHECK(r.certificate.bijective);
+        // Inside the canonical annulus, its two loops on the two circles.
+        for (const Vec2& z : r.uv) {
+            CHECK(z.norm() >= 1.0 - 1e-12);
+            CHECK(z.norm() <= r.modulus * (1.0 + 1e-12));
+        }
+        for (int v : r.inner_loop) CHECK(std::abs(r.uv[size_t(v)].norm() - 1.0) < 1e-12);
+        for (int v : r.outer_loop) CHECK(std::abs(r.uv[size_t(v)].norm() / r.modulus - 1.0) < 1e-12);
     }
 }
 

@@ -27,7 +27,25 @@
 // than the offset (a leg, an ear) to twice the part's half-thickness, no nearer than a quarter
 // of the offset, was measured on the 15 closed meshes of ../shared/meshes: every one then missed
 // the identity at the held-out points by 1.6e-3 to 0.13 of its size (against 1e-9 to 7e-6 with
-// the global offset), because 3000 sources are spaced farther apart than that distance.
+// the global offset), because 3000 sources are spaced farther apart than that distance. Two
+// later attempts also adapted the spacing. Both took the inner medial radius h of every vertex
+// from shrinking balls (Ma, Bae and Choi 2012, with points within two edge lengths of the
+// vertex counted as the vertex), put candidate sources at clamp(4 h, offset / 4, offset) along
+// the normal, and thinned them by farthest-point sampling weighted by offset / distance, so
+// that spacing follows distance. The test field was 1 / |x - p| with p three inner radii
+// outside a thin part, compared at interior points under the thin parts:
+//  - Those candidates alone miss the identity at held-out points by ~1e-5 of the size
+//    (screwdriver 1.6e-5, against 1.6e-7), even with every distance at the offset: normals
+//    leave gaps in front of convex tips.
+//  - Joined to the offset surface's candidates, the identity stays at 1.2e-7 to 5.6e-6. The
+//    field near randomly chosen thin vertices is fitted better on screwdriver (1.9e-4 vs
+//    1.2e-3), fertility (1.9e-2 vs 0.11), bunny (1.2e-2 vs 1.8e-2) and spot (5.0e-2 vs
+//    6.6e-2), worse on the horse (2.9e-2 vs 2.5e-2). Under the screwdriver's thinnest
+//    vertices it is worse (3.2e-3 vs 1.8e-3), and under evenly spread thin vertices about the
+//    same (2.7e-4 vs 3.7e-4).
+// Not robust enough to replace the default. Collocation density matters as much: with twice
+// the collocation points, the near candidates alone took the arm's fingers from 9.3e-3 (offset
+// surface, same points) to 1.1e-5, at two and a half times the factorization's cost.
 // Sources on the offset surface are allotted to its components in proportion to the boundary
 // vertices nearest to each (so a hollow solid's cavity gets its share), capped at four times a
 // component's area share (a small cavity offset would otherwise crowd them into rank

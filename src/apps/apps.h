@@ -5,7 +5,6 @@
 //   morph.h               linear morphs: glTF morph target with animation, OBJ frames
 //   preview.h             a software rasterizer for PNG previews of textured meshes
 //   texture_sampling.h    bilinear, REPEAT-wrapped texture lookups (glTF conventions)
-//   glb_builder.h         glTF binary writing for morph targets and animations
 //   sample_models.h       the bundled demo models (cube spheres with a labelled checker atlas)
 #pragma once
 

@@ -1,7 +1,7 @@
 #include "apps/morph.h"
 
-#include "apps/glb_builder.h"
 #include "core/error.h"
+#include "io/gltf_builder.h"
 #include "io/io.h"
 #include "mesh/geometry.h"
 
@@ -15,6 +15,8 @@ namespace smap::apps {
 using surfacemap::SurfaceMap;
 
 namespace {
+
+using Json = io::GltfBuilder::Json;
 
 std::vector<Vec3> unit_normals(const Mesh& mesh) {
     std::vector<Vec3> n = vertex_normals(mesh);
@@ -73,56 +75,51 @@ std::vector<uint8_t> morph_glb(const SurfaceMap& map, const MorphGlbOptions& opt
         }
     }
 
-    GlbBuilder glb;
+    io::GltfBuilder glb;
     auto& doc = glb.document();
     doc["asset"] = {{"version", "2.0"}, {"generator", "smap morph"}};
-    GlbBuilder::Json attributes;
+    Json attributes;
     attributes["POSITION"] = glb.add_float_accessor(positions, 3, true);
     attributes["NORMAL"] = glb.add_float_accessor(normals, 3, false);
     if (uv) attributes["TEXCOORD_0"] = glb.add_float_accessor(uvs, 2, false);
-    GlbBuilder::Json target;
+    Json target;
     target["POSITION"] = glb.add_float_accessor(delta_positions, 3, true);
     target["NORMAL"] = glb.add_float_accessor(delta_normals, 3, false);
-    GlbBuilder::Json primitive;
+    Json primitive;
     primitive["attributes"] = attributes;
     primitive["indices"] = glb.add_index_accessor(indices, uint32_t(original.size()));
     primitive["mode"] = 4;
-    primitive["targets"] = GlbBuilder::Json::array({target});
+    primitive["targets"] = Json::array({target});
 
-    GlbBuilder::Json material;
+    Json material;
     material["name"] = "morph";
-    GlbBuilder::Json pbr = {{"metallicFactor", 0.0}, {"roughnessFactor", 0.8}};
+    Json pbr = {{"metallicFactor", 0.0}, {"roughnessFactor", 0.8}};
     if (source.base_color_texture && uv && !source.base_color_texture->encoded.empty()) {
         const auto& image = *source.base_color_texture;
-        const int view = glb.add_view(image.encoded.data(), image.encoded.size());
-        const std::string mime = image.mime_type.empty() ? "image/png" : image.mime_type;
-        doc["images"] = GlbBuilder::Json::array({{{"bufferView", view}, {"mimeType", mime}}});
-        doc["samplers"] = GlbBuilder::Json::array({{{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 10497}, {"wrapT", 10497}}});
-        doc["textures"] = GlbBuilder::Json::array({{{"sampler", 0}, {"source", 0}}});
-        pbr["baseColorTexture"] = {{"index", 0}};
+        pbr["baseColorTexture"] = {{"index", glb.add_texture(image.encoded, image.mime_type.empty() ? "image/png" : image.mime_type)}};
     }
     material["pbrMetallicRoughness"] = pbr;
-    doc["materials"] = GlbBuilder::Json::array({material});
+    doc["materials"] = Json::array({material});
     primitive["material"] = 0;
 
-    GlbBuilder::Json mesh;
+    Json mesh;
     mesh["name"] = source.name.empty() ? "morph" : source.name + "_morph";
-    mesh["primitives"] = GlbBuilder::Json::array({primitive});
+    mesh["primitives"] = Json::array({primitive});
     mesh["weights"] = {0.0};
     mesh["extras"] = {{"targetNames", {"image"}}};
-    doc["meshes"] = GlbBuilder::Json::array({mesh});
-    doc["nodes"] = GlbBuilder::Json::array({{{"mesh", 0}, {"name", "morph"}}});
-    doc["scenes"] = GlbBuilder::Json::array({{{"nodes", {0}}}});
+    doc["meshes"] = Json::array({mesh});
+    doc["nodes"] = Json::array({{{"mesh", 0}, {"name", "morph"}}});
+    doc["scenes"] = Json::array({{{"nodes", {0}}}});
     doc["scene"] = 0;
 
     const float half = float(options.seconds / 2.0);
     const int times = glb.add_float_accessor({0.0f, half, 2.0f * half}, 1, true, 0);
     const int weights = glb.add_float_accessor({0.0f, 1.0f, 0.0f}, 1, false, 0);
-    GlbBuilder::Json animation;
+    Json animation;
     animation["name"] = "morph";
-    animation["samplers"] = GlbBuilder::Json::array({{{"input", times}, {"output", weights}, {"interpolation", "LINEAR"}}});
-    animation["channels"] = GlbBuilder::Json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}});
-    doc["animations"] = GlbBuilder::Json::array({animation});
+    animation["samplers"] = Json::array({{{"input", times}, {"output", weights}, {"interpolation", "LINEAR"}}});
+    animation["channels"] = Json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}});
+    doc["animations"] = Json::array({animation});
     return glb.bytes();
 }
 

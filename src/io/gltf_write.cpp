@@ -1,4 +1,4 @@
-// glTF 2.0 writing (.gltf with data URIs, and .glb), with our own JSON (nlohmann).
+// glTF 2.0 writing of a mesh (.gltf with data URIs, and .glb).
 //
 // glTF attributes are per vertex, so a vertex whose corners carry different corner data (a
 // texture seam, a crease normal) is split: output vertex i < V is original vertex i with the
@@ -8,13 +8,12 @@
 //
 // Written: POSITION (float, with the exact min/max the specification requires), NORMAL (the
 // mesh's, or area-weighted vertex normals when it has none; unit length, as validators demand),
-// TEXCOORD_0 and COLOR_0 when present, u32 indices, and with texture coordinates the base-color
-// texture, embedded as a buffer view (GLB) or a data URI (.gltf). Positions are stored as
-// 32-bit floats, as glTF requires.
+// TEXCOORD_0 and COLOR_0 when present, u16 or u32 indices, and with texture coordinates the
+// base-color texture, embedded as a buffer view (GLB) or a data URI (.gltf); the file itself is
+// assembled by io/gltf_builder.h. Positions are stored as 32-bit floats, as glTF requires.
 #include "core/error.h"
 #include "io/formats.h"
-
-#include <nlohmann/json.hpp>
+#include "io/gltf_builder.h"
 
 #include <cmath>
 #include <cstring>
@@ -23,27 +22,7 @@ namespace smap::io::detail {
 
 namespace {
 
-using Json = nlohmann::ordered_json;
-
-constexpr int kFloat = 5126;
-constexpr int kUnsignedInt = 5125;
-constexpr int kArrayBuffer = 34962;
-constexpr int kElementArrayBuffer = 34963;
-
-std::string base64(const uint8_t* data, size_t size) {
-    static const char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    out.reserve((size + 2) / 3 * 4);
-    for (size_t i = 0; i < size; i += 3) {
-        const uint32_t b0 = data[i], b1 = i + 1 < size ? data[i + 1] : 0, b2 = i + 2 < size ? data[i + 2] : 0;
-        const uint32_t triple = b0 << 16 | b1 << 8 | b2;
-        out += kAlphabet[(triple >> 18) & 63];
-        out += kAlphabet[(triple >> 12) & 63];
-        out += i + 1 < size ? kAlphabet[(triple >> 6) & 63] : '=';
-        out += i + 2 < size ? kAlphabet[triple & 63] : '=';
-    }
-    return out;
-}
+using Json = GltfBuilder::Json;
 
 // The per-corner data written as vertex attributes, and where each comes from.
 struct Layout {
@@ -140,21 +119,6 @@ SplitMesh split_vertices(const Mesh& mesh, const Layout& layout) {
     return out;
 }
 
-class BinaryBuilder {
-public:
-    // Appends bytes as a new buffer view (4-byte aligned) and returns its index.
-    int add_view(const void* data, size_t size, int target, Json& views) {
-        while (bytes.size() % 4) bytes.push_back(0);
-        Json view = {{"buffer", 0}, {"byteOffset", bytes.size()}, {"byteLength", size}};
-        if (target) view["target"] = target;
-        const auto* b = static_cast<const uint8_t*>(data);
-        bytes.insert(bytes.end(), b, b + size);
-        views.push_back(view);
-        return int(views.size() - 1);
-    }
-    std::vector<uint8_t> bytes;
-};
-
 }  // namespace
 
 std::vector<uint8_t> save_gltf(const Mesh& mesh, bool binary) {
@@ -166,7 +130,6 @@ std::vector<uint8_t> save_gltf(const Mesh& mesh, bool binary) {
     std::vector<float> positions(3 * count), normals(3 * count), uvs, colors;
     if (layout.uv) uvs.resize(2 * count);
     if (layout.color_dimension) colors.resize(size_t(layout.color_dimension) * count);
-    float lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
     for (size_t o = 0; o < count; ++o) {
         const Vec3& p = mesh.positions[size_t(split.source[o])];
         const float* a = &split.attributes[o * width];
@@ -176,8 +139,6 @@ std::vector<uint8_t> save_gltf(const Mesh& mesh, bool binary) {
                 fail(SMAP_ERROR_INVALID_ARGUMENT, "vertex " + std::to_string(split.source[o]) + " has coordinate " +
                                                       std::to_string(p[k]) + ", outside the 32-bit float range glTF stores");
             positions[3 * o + size_t(k)] = x;
-            lo[k] = o == 0 ? x : std::min(lo[k], x);
-            hi[k] = o == 0 ? x : std::max(hi[k], x);
         }
         Vec3 n(a[layout.normal_offset], a[layout.normal_offset + 1], a[layout.normal_offset + 2]);
         const double length = n.norm();
@@ -188,86 +149,36 @@ std::vector<uint8_t> save_gltf(const Mesh& mesh, bool binary) {
             std::copy_n(a + layout.color_offset, layout.color_dimension, &colors[size_t(layout.color_dimension) * o]);
     }
 
-    Json views = Json::array(), accessors = Json::array();
-    BinaryBuilder bin;
-    auto add_accessor = [&](const std::vector<float>& data, int components, const char* type) {
-        const int view = bin.add_view(data.data(), data.size() * sizeof(float), kArrayBuffer, views);
-        accessors.push_back({{"bufferView", view}, {"componentType", kFloat}, {"count", data.size() / size_t(components)}, {"type", type}});
-        return int(accessors.size() - 1);
-    };
-    Json attributes;
-    const int position_accessor = add_accessor(positions, 3, "VEC3");
-    accessors[size_t(position_accessor)]["min"] = {lo[0], lo[1], lo[2]};
-    accessors[size_t(position_accessor)]["max"] = {hi[0], hi[1], hi[2]};
-    attributes["POSITION"] = position_accessor;
-    attributes["NORMAL"] = add_accessor(normals, 3, "VEC3");
-    if (layout.uv) attributes["TEXCOORD_0"] = add_accessor(uvs, 2, "VEC2");
-    if (layout.color_dimension) attributes["COLOR_0"] = add_accessor(colors, layout.color_dimension, layout.color_dimension == 4 ? "VEC4" : "VEC3");
-    const int index_view = bin.add_view(split.indices.data(), split.indices.size() * sizeof(uint32_t), kElementArrayBuffer, views);
-    accessors.push_back({{"bufferView", index_view}, {"componentType", kUnsignedInt}, {"count", split.indices.size()}, {"type", "SCALAR"}});
-    Json primitive = {{"attributes", attributes}, {"indices", int(accessors.size() - 1)}, {"mode", 4}};
-
-    Json gltf;
+    GltfBuilder out(binary);
+    Json& gltf = out.document();
     gltf["asset"] = {{"version", "2.0"}, {"generator", "smap"}};
-    gltf["scene"] = 0;
-    gltf["scenes"] = Json::array({Json{{"nodes", {0}}}});
+    Json attributes;
+    attributes["POSITION"] = out.add_float_accessor(positions, 3, true);
+    attributes["NORMAL"] = out.add_float_accessor(normals, 3, false);
+    if (layout.uv) attributes["TEXCOORD_0"] = out.add_float_accessor(uvs, 2, false);
+    if (layout.color_dimension) attributes["COLOR_0"] = out.add_float_accessor(colors, layout.color_dimension, false);
+    Json primitive = {{"attributes", attributes}, {"indices", out.add_index_accessor(split.indices, uint32_t(count))}, {"mode", 4}};
+    // A texture needs texture coordinates to be sampled (validators reject it otherwise).
+    std::vector<uint8_t> texture;
+    std::string mime;
+    if (layout.uv && texture_for_writing(mesh, texture, mime)) {
+        const int index = out.add_texture(texture, mime);
+        primitive["material"] = 0;
+        gltf["materials"] = Json::array({Json{
+            {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", index}}}, {"metallicFactor", 0.0}, {"roughnessFactor", 1.0}}}}});
+    }
+    Json mesh_json = Json::object();
     Json node = {{"mesh", 0}};
-    Json mesh_json;
     if (!mesh.name.empty()) {
         node["name"] = mesh.name;
         mesh_json["name"] = mesh.name;
     }
-    gltf["nodes"] = Json::array({node});
-
-    std::vector<uint8_t> texture;
-    std::string mime;
-    // A texture needs texture coordinates to be sampled (validators reject it otherwise).
-    if (layout.uv && texture_for_writing(mesh, texture, mime)) {
-        primitive["material"] = 0;
-        gltf["materials"] = Json::array({Json{
-            {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}, {"metallicFactor", 0.0}, {"roughnessFactor", 1.0}}}}});
-        gltf["samplers"] = Json::array({Json{{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 10497}, {"wrapT", 10497}}});
-        gltf["textures"] = Json::array({Json{{"sampler", 0}, {"source", 0}}});
-        if (binary) {
-            const int view = bin.add_view(texture.data(), texture.size(), 0, views);
-            gltf["images"] = Json::array({Json{{"bufferView", view}, {"mimeType", mime}}});
-        } else {
-            gltf["images"] = Json::array({Json{{"uri", "data:" + mime + ";base64," + base64(texture.data(), texture.size())}}});
-        }
-    }
     mesh_json["primitives"] = Json::array({primitive});
     gltf["meshes"] = Json::array({mesh_json});
-    gltf["accessors"] = accessors;
-    gltf["bufferViews"] = views;
-    Json buffer = {{"byteLength", bin.bytes.size()}};
-    if (!binary) buffer["uri"] = "data:application/octet-stream;base64," + base64(bin.bytes.data(), bin.bytes.size());
-    gltf["buffers"] = Json::array({buffer});
-
-    // Names come from other files and may not be UTF-8, which JSON requires: replace bad bytes.
-    std::string json = gltf.dump(-1, ' ', false, Json::error_handler_t::replace);
-    if (!binary) return std::vector<uint8_t>(json.begin(), json.end());
-
-    // GLB: 12-byte header, JSON chunk padded with spaces, BIN chunk padded with zeros.
-    while (json.size() % 4) json += ' ';
-    std::vector<uint8_t> payload = bin.bytes;
-    while (payload.size() % 4) payload.push_back(0);
-    const size_t total = 12 + 8 + json.size() + 8 + payload.size();
-    if (total > 0xFFFFFFFFull) fail(SMAP_ERROR_INVALID_ARGUMENT, "mesh too large for a GLB file (4 GiB limit)");
-    std::vector<uint8_t> out;
-    out.reserve(total);
-    auto put32 = [&](uint32_t v) {
-        for (int k = 0; k < 4; ++k) out.push_back(uint8_t(v >> (8 * k)));
-    };
-    put32(0x46546C67u);  // "glTF"
-    put32(2);
-    put32(uint32_t(total));
-    put32(uint32_t(json.size()));
-    put32(0x4E4F534Au);  // "JSON"
-    out.insert(out.end(), json.begin(), json.end());
-    put32(uint32_t(payload.size()));
-    put32(0x004E4942u);  // "BIN\0"
-    out.insert(out.end(), payload.begin(), payload.end());
-    return out;
+    gltf["nodes"] = Json::array({node});
+    gltf["scenes"] = Json::array({Json{{"nodes", {0}}}});
+    gltf["scene"] = 0;
+    return out.bytes();
 }
 
 }  // namespace smap::io::detail

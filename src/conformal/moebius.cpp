@@ -41,51 +41,24 @@ Complex push_forward_tangent(const std::vector<Vec2>& uv, const Mesh& mesh, cons
     return best;
 }
 
-using Mat2c = Eigen::Matrix<Complex, 2, 2>;
-using Vec2c = Eigen::Matrix<Complex, 2, 1>;
-
-// A point of the sphere as homogeneous coordinates of its stereographic image, [x + iy : 1 - z]
-// or, equivalently and better conditioned near the north pole, [1 + z : x - iy].
-Vec2c homogeneous(const Vec3& p) {
-    if (p.z() <= 0.0) return Vec2c(Complex(p.x(), p.y()), Complex(1.0 - p.z(), 0.0));
-    return Vec2c(Complex(1.0 + p.z(), 0.0), Complex(p.x(), -p.y()));
-}
-
-Vec3 from_homogeneous(const Vec2c& w) {
-    const Complex a = w[0], b = w[1];
-    const Complex ab = a * std::conj(b);
-    const double na = std::norm(a), nb = std::norm(b);
-    return Vec3(2.0 * ab.real(), 2.0 * ab.imag(), na - nb) / (na + nb);
-}
-
-// The Moebius matrix sending three distinct points to 0, 1 and infinity.
-Mat2c to_zero_one_infinity(const std::array<Vec2c, 3>& z) {
-    auto det = [](const Vec2c& p, const Vec2c& q) { return p[0] * q[1] - p[1] * q[0]; };
+// The Moebius transformation sending three distinct points of the sphere to 0, 1 and infinity.
+Moebius to_zero_one_infinity(const std::array<Homogeneous, 3>& z) {
+    auto det = [](const Homogeneous& p, const Homogeneous& q) { return p[0] * q[1] - p[1] * q[0]; };
     const Complex k1 = det(z[1], z[2]), k2 = det(z[1], z[0]);
-    Mat2c m;
-    m << k1 * z[0][1], -k1 * z[0][0], k2 * z[2][1], -k2 * z[2][0];
-    return m;
+    return Moebius::from_coefficients(k1 * z[0][1], -k1 * z[0][0], k2 * z[2][1], -k2 * z[2][0]);
 }
 
 }  // namespace
 
-Complex stereographic(const Vec3& p) {
-    const Vec2c w = homogeneous(p);
-    return w[0] / w[1];
-}
-
-Vec3 inverse_stereographic(Complex z) { return from_homogeneous(Vec2c(z, Complex(1.0, 0.0))); }
-
-DiskMoebius normalize_disk(std::vector<Vec2>& uv, const Mesh& mesh, const Connectivity& c, const DiskNormalization& n) {
+Moebius normalize_disk(std::vector<Vec2>& uv, const Mesh& mesh, const Connectivity& c, const DiskNormalization& n) {
     const int V = int(uv.size());
     if (n.marker < 0 || n.marker >= V)
         fail(SMAP_ERROR_INVALID_ARGUMENT, "disk marker " + std::to_string(n.marker) + " is not a vertex");
     if (c.is_boundary_vertex(n.marker))
         fail(SMAP_ERROR_INVALID_ARGUMENT,
              "disk marker " + std::to_string(n.marker) + " is on the boundary; it must be an interior vertex");
-    DiskMoebius m;
-    m.a = to_complex(uv[size_t(n.marker)]);
-    if (!(std::abs(m.a) < 1.0))
+    const Complex a = to_complex(uv[size_t(n.marker)]);
+    if (!(std::abs(a) < 1.0))
         fail(SMAP_ERROR_NUMERICAL, "the marker's image is not inside the unit disk");
     Complex direction;
     if (n.tangent.squaredNorm() > 0.0) {
@@ -97,10 +70,10 @@ DiskMoebius normalize_disk(std::vector<Vec2>& uv, const Mesh& mesh, const Connec
         if (q < 0) q = c.to(c.vertex_halfedge(n.marker));
         if (q >= V || q == n.marker)
             fail(SMAP_ERROR_INVALID_ARGUMENT, "direction vertex " + std::to_string(q) + " is not a vertex other than the marker");
-        direction = m(to_complex(uv[size_t(q)]));
+        direction = Moebius::disk_recentre(a)(to_complex(uv[size_t(q)]));
     }
     if (std::abs(direction) == 0.0) fail(SMAP_ERROR_NUMERICAL, "the direction at the disk marker has a zero image");
-    m.rotation = std::conj(direction) / std::abs(direction);
+    const Moebius m = Moebius::disk_recentre(a, std::conj(direction) / std::abs(direction));
     for (Vec2& p : uv) p = to_vec(m(to_complex(p)));
     return m;
 }
@@ -166,16 +139,16 @@ BalanceResult balance_on_sphere(std::vector<Vec3>& points, const std::vector<dou
 
 void three_point_normalize(std::vector<Vec3>& points, const std::array<int, 3>& markers,
                            const std::array<Vec3, 3>& targets) {
-    std::array<Vec2c, 3> from, to;
+    std::array<Homogeneous, 3> from, to;
     for (int k = 0; k < 3; ++k) {
         const int m = markers[size_t(k)];
         if (m < 0 || m >= int(points.size()))
             fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere marker " + std::to_string(m) + " is not a vertex");
-        from[size_t(k)] = homogeneous(points[size_t(m)]);
+        from[size_t(k)] = to_homogeneous(points[size_t(m)]);
         const Vec3& t = targets[size_t(k)];
         if (!(std::abs(t.norm() - 1.0) < 1e-9))
             fail(SMAP_ERROR_INVALID_ARGUMENT, "sphere target point " + std::to_string(k) + " is not a unit vector");
-        to[size_t(k)] = homogeneous(t);
+        to[size_t(k)] = to_homogeneous(t);
     }
     for (int i = 0; i < 3; ++i)
         for (int j = i + 1; j < 3; ++j) {
@@ -184,10 +157,8 @@ void three_point_normalize(std::vector<Vec3>& points, const std::array<int, 3>& 
             if ((targets[size_t(i)] - targets[size_t(j)]).norm() < 1e-9)
                 fail(SMAP_ERROR_INVALID_ARGUMENT, "the three sphere target points must be distinct");
         }
-    const Mat2c m = to_zero_one_infinity(to).inverse() * to_zero_one_infinity(from);
-    // Scale to unit determinant so that the homogeneous coordinates stay well scaled.
-    const Mat2c unit = m / std::sqrt(m.determinant());
-    for (Vec3& p : points) p = from_homogeneous(unit * homogeneous(p));
+    const Moebius m = to_zero_one_infinity(to).inverse() * to_zero_one_infinity(from);
+    for (Vec3& p : points) p = m(p);
     for (int k = 0; k < 3; ++k) points[size_t(markers[size_t(k)])] = targets[size_t(k)];
 }
 

@@ -7,26 +7,21 @@
 //  - sphere: the area-weighted centre of mass at the origin ("balanced"), leaving a rotation,
 //    or three marker vertices onto three given points, leaving nothing;
 //  - annulus: a boundary marker onto the positive real axis (a rotation).
+// The transformations themselves, and stereographic coordinates, are moebius/moebius.h's.
 #pragma once
 
 #include "mesh/connectivity.h"
 #include "mesh/mesh.h"
+#include "moebius/moebius.h"
 
 #include <array>
-#include <complex>
 #include <functional>
 #include <vector>
 
 namespace smap::conformal {
 
-using Complex = std::complex<double>;
-
-// Disk automorphism z -> rotation * (z - a) / (1 - conj(a) z), |a| < 1, |rotation| = 1.
-struct DiskMoebius {
-    Complex a = 0.0;
-    Complex rotation = 1.0;
-    Complex operator()(Complex z) const { return rotation * (z - a) / (1.0 - std::conj(a) * z); }
-};
+using smap::Complex;
+using smap::Moebius;
 
 // How the direction at the disk marker is given. A direction vertex q puts the image of q on
 // the positive x axis (after the marker is at the origin); a tangent vector t at the marker is
@@ -38,8 +33,9 @@ struct DiskNormalization {
     Vec3 tangent = Vec3::Zero();
 };
 
-// Applies the disk automorphism fixed by `n` to uv in place and returns it.
-DiskMoebius normalize_disk(std::vector<Vec2>& uv, const Mesh& mesh, const Connectivity& connectivity,
+// Applies the disk automorphism fixed by `n` (z -> e^{i theta} (z - a) / (1 - conj(a) z)) to uv
+// in place and returns it.
+Moebius normalize_disk(std::vector<Vec2>& uv, const Mesh& mesh, const Connectivity& connectivity,
                            const DiskNormalization& n);
 
 struct BalanceResult {
@@ -66,9 +62,5 @@ void three_point_normalize(std::vector<Vec3>& points, const std::array<int, 3>& 
 
 // Rotates the plane so that uv[marker] lies on the positive real axis.
 void rotate_to_positive_real(std::vector<Vec2>& uv, int marker);
-
-// Stereographic projection from the north pole (0, 0, 1) and its inverse.
-Complex stereographic(const Vec3& p);
-Vec3 inverse_stereographic(Complex z);
 
 }  // namespace smap::conformal

@@ -615,7 +615,7 @@ Alignment align_sphere_maps(const Mesh& source, std::vector<Vec3> source_sphere,
         result.moebius = fit.transform;
         result.landmark_rms_residual = fit.rms_residual;
         result.landmark_max_residual = fit.max_residual;
-        for (Vec3& s : source_sphere) s = fit.transform.apply(s);
+        for (Vec3& s : source_sphere) s = fit.transform(s);
         result.method = "moebius-landmarks";
     } else {
         result.rotation = default_alignment_rotation(source, source_sphere, target, target_sphere, landmarks,

@@ -11,23 +11,6 @@ namespace smap::surfacemap {
 
 namespace {
 
-using Homogeneous = Eigen::Vector2cd;
-
-// [z1 : z2] with z1 / z2 the stereographic coordinate of p, of unit norm. Of the two equal
-// ratios (x + iy) / (1 - z) and (1 + z) / (x - iy) the one away from 0 / 0 is taken.
-Homogeneous to_homogeneous(const Vec3& p) {
-    Homogeneous h = p.z() <= 0.0 ? Homogeneous(Complex(p.x(), p.y()), Complex(1.0 - p.z(), 0.0))
-                                 : Homogeneous(Complex(1.0 + p.z(), 0.0), Complex(p.x(), -p.y()));
-    return h / h.norm();
-}
-
-Vec3 from_homogeneous(const Homogeneous& h) {
-    const double n1 = std::norm(h[0]), n2 = std::norm(h[1]);
-    const double n = n1 + n2;
-    const Complex w = h[0] * std::conj(h[1]);
-    return Vec3(2.0 * w.real() / n, 2.0 * w.imag() / n, (n1 - n2) / n);
-}
-
 // Scales to determinant 1; false if the matrix is (numerically) singular.
 bool normalize(Moebius& m) {
     const Complex det = m.a * m.d - m.b * m.c;
@@ -53,7 +36,7 @@ Eigen::Matrix<double, 8, 1> parameters(const Moebius& m) {
 
 Eigen::VectorXd residuals(const Moebius& m, const std::vector<Vec3>& source, const std::vector<Vec3>& target) {
     Eigen::VectorXd r(3 * Eigen::Index(source.size()));
-    for (size_t i = 0; i < source.size(); ++i) r.segment<3>(3 * Eigen::Index(i)) = m.apply(source[i]) - target[i];
+    for (size_t i = 0; i < source.size(); ++i) r.segment<3>(3 * Eigen::Index(i)) = m(source[i]) - target[i];
     return r;
 }
 
@@ -67,17 +50,6 @@ void check_distinct(const std::vector<Vec3>& points, const char* which) {
 }
 
 }  // namespace
-
-Vec3 Moebius::apply(const Vec3& p) const {
-    const Homogeneous h = to_homogeneous(p);
-    return from_homogeneous(Homogeneous(a * h[0] + b * h[1], c * h[0] + d * h[1]));
-}
-
-Moebius Moebius::inverse() const { return Moebius{d, -b, -c, a}; }
-
-Moebius Moebius::operator*(const Moebius& f) const {
-    return Moebius{a * f.a + b * f.c, a * f.b + b * f.d, c * f.a + d * f.c, c * f.b + d * f.d};
-}
 
 MoebiusFit fit_moebius(const std::vector<Vec3>& source, const std::vector<Vec3>& target) {
     if (source.size() != target.size())

@@ -1,30 +1,20 @@
-// smap surfacemap: Moebius transformations of the unit sphere and their fit to point pairs.
+// smap surfacemap: the Moebius transformation of the sphere that best takes one set of points
+// onto another.
 //
-// The sphere is the Riemann sphere through stereographic projection from the north pole
-// (0, 0, 1): p -> z = (x + i y) / (1 - p_z). A Moebius transformation z -> (a z + b) / (c z + d)
-// (ad - bc = 1) is a conformal, orientation-preserving bijection of the sphere; they form the
-// six-dimensional group that relates any two conformal sphere maps of one surface, which is why
-// aligning two surfaces' sphere maps means choosing one of them. Points are handled in
-// homogeneous coordinates [z1 : z2] so the pole and infinity need no special case.
+// Moebius transformations (moebius/moebius.h) are the six-dimensional group that relates any
+// two conformal sphere maps of one surface, which is why aligning two surfaces' sphere maps
+// means choosing one of them; landmark pairs choose it by this fit.
 #pragma once
 
 #include "mesh/mesh.h"
+#include "moebius/moebius.h"
 
-#include <complex>
 #include <vector>
 
 namespace smap::surfacemap {
 
-using Complex = std::complex<double>;
-
-struct Moebius {
-    Complex a{1.0}, b{0.0}, c{0.0}, d{1.0};
-
-    Vec3 apply(const Vec3& p) const;  // p a unit vector; the result is one too
-    Moebius inverse() const;
-    // this after first: (this * first)(p) = this(first(p))
-    Moebius operator*(const Moebius& first) const;
-};
+using smap::Complex;
+using smap::Moebius;
 
 struct MoebiusFit {
     Moebius transform;

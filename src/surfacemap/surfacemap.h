@@ -8,7 +8,7 @@
 //                     exact containment)
 //   refinement_link.h the identity between a mesh and a refinement of it (a common subdivision),
 //                     so maps built on refined surfaces are expressed on the input meshes
-//   moebius.h         Moebius transformations of the sphere and their least-squares fit
+//   moebius.h         the least-squares Moebius fit of point pairs on the sphere
 //   alignment.h       aligning two sphere maps: landmarks (Moebius fit and an exact warp) or
 //                     centring and principal axes
 //   genus0_map.h      the genus-0 construction: sphere maps, alignment, point location

@@ -13,34 +13,6 @@ Complex unit(Complex z) { return z / std::abs(z); }
 
 }  // namespace
 
-Moebius Moebius::from_coefficients(Complex a, Complex b, Complex c, Complex d) {
-    const Complex det = a * d - b * c;
-    if (std::abs(det) == 0.0 || !std::isfinite(std::abs(det)))
-        fail(SMAP_ERROR_NUMERICAL, "Moebius transformation with zero or non-finite determinant");
-    const Complex s = std::sqrt(det);
-    return Moebius{a / s, b / s, c / s, d / s};
-}
-
-Moebius Moebius::disk_recentre(Complex z0, Complex rotation) {
-    return from_coefficients(rotation, -rotation * z0, -std::conj(z0), 1.0);
-}
-
-Moebius Moebius::operator*(const Moebius& r) const {
-    // The product of two determinant-1 matrices has determinant 1; renormalizing anyway stops
-    // rounding from drifting over long chains of compositions.
-    return from_coefficients(a * r.a + b * r.c, a * r.b + b * r.d, c * r.a + d * r.c, c * r.b + d * r.d);
-}
-
-double Moebius::distance(const Moebius& o) const {
-    const double same = std::max({std::abs(a - o.a), std::abs(b - o.b), std::abs(c - o.c), std::abs(d - o.d)});
-    const double flipped = std::max({std::abs(a + o.a), std::abs(b + o.b), std::abs(c + o.c), std::abs(d + o.d)});
-    return std::min(same, flipped);
-}
-
-double Moebius::disk_isometry_defect() const {
-    return std::max(std::abs(d - std::conj(a)), std::abs(c - std::conj(b)));
-}
-
 double disk_distance(Complex z, Complex w) {
     const double ratio = std::abs(z - w) / std::abs(1.0 - std::conj(w) * z);
     return 2.0 * std::atanh(std::min(ratio, 1.0));

@@ -2,11 +2,13 @@
 //
 // Flat metrics are laid out in the complex plane, hyperbolic ones in the Poincare disk
 // {|z| < 1} with ds = 2 |dz| / (1 - |z|^2) (curvature -1). Both kinds of rigid motion are
-// Moebius transformations z -> (a z + b) / (c z + d): translations z -> z + t in the plane, and
-// z -> e^{i theta} (z - z0) / (1 - conj(z0) z) in the disk (matrices [[p, q], [conj q, conj p]]).
-// Keeping them as normalized 2x2 complex matrices makes composition a matrix product, which is
-// how deck transformations and moves between copies of the fundamental domain are chained.
+// Moebius transformations (moebius/moebius.h): translations z -> z + t in the plane, and
+// z -> e^{i theta} (z - z0) / (1 - conj(z0) z) in the disk (matrices [[p, q], [conj q, conj p]]);
+// composition is a matrix product, which is how deck transformations and moves between copies
+// of the fundamental domain are chained.
 #pragma once
+
+#include "moebius/moebius.h"
 
 #include <array>
 #include <complex>
@@ -14,30 +16,12 @@
 
 namespace smap::uniformization {
 
-using Complex = std::complex<double>;
+using smap::Complex;
 
 enum class Geometry { Euclidean = 0, Hyperbolic = 1 };
 
-// A Moebius transformation, stored with determinant 1 (ad - bc = 1) so that two matrices of
-// the same map differ at most by a sign; distance() accounts for that sign.
-struct Moebius {
-    Complex a = 1.0, b = 0.0, c = 0.0, d = 1.0;
-
-    static Moebius identity() { return {}; }
-    static Moebius translation(Complex t) { return Moebius{1.0, t, 0.0, 1.0}; }
-    // The disk isometry z -> rotation * (z - z0) / (1 - conj(z0) z), |z0| < 1, |rotation| = 1.
-    static Moebius disk_recentre(Complex z0, Complex rotation = 1.0);
-    // Builds the normalized matrix of (a z + b) / (c z + d); throws if ad - bc is 0.
-    static Moebius from_coefficients(Complex a, Complex b, Complex c, Complex d);
-
-    Complex operator()(Complex z) const { return (a * z + b) / (c * z + d); }
-    Moebius operator*(const Moebius& right) const;  // (this o right)(z) = this(right(z))
-    Moebius inverse() const { return Moebius{d, -b, -c, a}; }
-    // Largest coefficient difference to `other`, minimized over the sign ambiguity.
-    double distance(const Moebius& other) const;
-    // How far the map is from an isometry of the Poincare disk: max(|d - conj a|, |c - conj b|).
-    double disk_isometry_defect() const;
-};
+// The rigid motions are the shared Moebius transformations (moebius/moebius.h).
+using smap::Moebius;
 
 // Hyperbolic distance between two points of the Poincare disk.
 double disk_distance(Complex z, Complex w);

@@ -37,10 +37,12 @@ TEST_CASE("disk_map_of_planar_disk_is_the_identity_with_error_shrinking_under_re
             const int marker = nearest_vertex(m, Vec3(0.1, 0.05, 0));
             const int direction = nearest_vertex(m, Vec3(1, 0, 0));
             const DiskMapResult r = map_disk(m, method, marker, direction);
-            DiskMoebius expected;
-            expected.a = Complex(m.positions[size_t(marker)].x(), m.positions[size_t(marker)].y());
-            const Complex d = expected(Complex(m.positions[size_t(direction)].x(), m.positions[size_t(direction)].y()));
-            expected.rotation = std::conj(d) / std::abs(d);
+            const Complex a(m.positions[size_t(marker)].x(), m.positions[size_t(marker)].y());
+            const Complex d = (Complex(m.positions[size_t(direction)].x(), m.positions[size_t(direction)].y()) - a) /
+                              (1.0 - std::conj(a) * Complex(m.positions[size_t(direction)].x(), m.positions[size_t(direction)].y()));
+            const Complex rotation = std::conj(d) / std::abs(d);
+            // The disk automorphism written out here, independently of the library's Moebius.
+            auto expected = [&](Complex z) { return rotation * (z - a) / (1.0 - std::conj(a) * z); };
             std::vector<Vec2> exact;
             for (const Vec3& p : m.positions) {
                 const Complex z = expected(Complex(p.x(), p.y()));

@@ -188,23 +188,23 @@ TEST_CASE("moebius_fit_is_exact_for_three_pairs_and_recovers_a_transformation_fr
     std::vector<Vec3> from, to;
     for (int i = 0; i < 3; ++i) {
         from.push_back(random_direction());
-        to.push_back(truth.apply(from.back()));
+        to.push_back(truth(from.back()));
     }
     const MoebiusFit three = fit_moebius(from, to);
     CHECK(three.max_residual < 1e-12);
     // Three pairs determine the transformation: it agrees with the truth everywhere.
     for (int i = 0; i < 20; ++i) {
         const Vec3 p = random_direction();
-        CHECK((three.transform.apply(p) - truth.apply(p)).norm() < 1e-9);
+        CHECK((three.transform(p) - truth(p)).norm() < 1e-9);
     }
     for (int i = 0; i < 5; ++i) {
         from.push_back(random_direction());
-        to.push_back(truth.apply(from.back()));
+        to.push_back(truth(from.back()));
     }
     const MoebiusFit eight = fit_moebius(from, to);
     CHECK(eight.max_residual < 1e-10);
     const Vec3 p = random_direction();
-    CHECK((eight.transform.apply(p) - truth.apply(p)).norm() < 1e-8);
+    CHECK((eight.transform(p) - truth(p)).norm() < 1e-8);
     CHECK_THROWS_AS(fit_moebius({from[0], from[1]}, {to[0], to[1]}), Error);
 }
 

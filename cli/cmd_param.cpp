@@ -39,8 +39,8 @@ Json distortion_json(const conformal::DistortionSummary& d) {
     j["mean_area_distortion"] = number_json(d.mean_area_distortion);
     j["max_area_distortion"] = number_json(d.max_area_distortion);
     j["harmonic_energy"] = number_json(d.harmonic_energy);
-    j["flipped"] = d.flipped_count;
-    j["degenerate"] = d.degenerate_count;
+    j["flipped_triangles"] = d.flipped_count;
+    j["degenerate_triangles"] = d.degenerate_count;
     j["boundary_injective"] = d.boundary_injective;
     j["bijective"] = d.bijective;
     return j;

@@ -214,8 +214,8 @@ function applyHeatmap(on) {
 function formatReport(report) {
     const q = report.quality;
     const rows = [
-        ['source', `${report.source.vertices} vertices, ${report.source.triangles} triangles`],
-        ['target', `${report.target.vertices} vertices, ${report.target.triangles} triangles`],
+        ['source', `${report.source.vertices} vertices, ${report.source.faces} triangles`],
+        ['target', `${report.target.vertices} vertices, ${report.target.faces} triangles`],
         ['alignment', report.alignment?.method ?? ''],
         ["D' (mean / max)", `${q.mean_dilatation.toFixed(3)} / ${q.max_dilatation.toFixed(3)}`],
         ['area ratio', q.area_ratio.toFixed(4)],

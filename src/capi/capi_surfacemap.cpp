@@ -308,8 +308,8 @@ SMAP_API smap_status smap_map_report_json(const smap_map* map, char* dst, size_t
     return guarded([&] {
         const MapObject& m = map_object(map);
         nlohmann::ordered_json report;
-        report["source"] = {{"vertices", m.map.source().vertex_count()}, {"triangles", m.map.source().face_count()}};
-        report["target"] = {{"vertices", m.map.target().vertex_count()}, {"triangles", m.map.target().face_count()}};
+        report["source"] = {{"vertices", m.map.source().vertex_count()}, {"faces", m.map.source().face_count()}};
+        report["target"] = {{"vertices", m.map.target().vertex_count()}, {"faces", m.map.target().face_count()}};
         if (m.alignment) report.update(surfacemap::genus0_json(*m.alignment, m.stats, m.landmark_count));
         report["quality"] = surfacemap::quality_json(m.measured());
         copy_text(report.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace), dst, capacity, out_size);

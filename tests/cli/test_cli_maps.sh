@@ -34,7 +34,7 @@ if run 0 param annulus annulus.obj -o annulus_param.obj --report annulus.json; t
     [ "$(count_lines vt annulus_param.obj)" -gt 0 ] || fail "the annulus layout has no vt lines"
     # The planar annulus 0.5 <= |z| <= 2 has conformal modulus exactly 4 (the polygonal boundaries
     # of this coarse mesh cost about 0.4%; the doctest suite checks convergence).
-    json_file_check annulus.json 'abs(r["modulus"] - 4) < 0.02' 'r["distortion"]["flipped"] == 0' \
+    json_file_check annulus.json 'abs(r["modulus"] - 4) < 0.02' 'r["distortion"]["flipped_triangles"] == 0' \
         'r["distortion"]["bijective"] is True' 'r["vertices"] > 0'
 fi
 run 0 generate cylinder cylinder.obj --radius 1 --height 2 --resolution 64
@@ -47,7 +47,7 @@ run 0 generate disk disk.obj --resolution 24
 for method in fast double-cover harmonic; do
     if run 0 param disk disk.obj -o "disk_$method.obj" --method "$method" --report "disk_$method.json"; then
         expect_same_counts disk.obj "disk_$method.obj"
-        json_file_check "disk_$method.json" 'r["distortion"]["flipped"] == 0' 'r["distortion"]["bijective"] is True'
+        json_file_check "disk_$method.json" 'r["distortion"]["flipped_triangles"] == 0' 'r["distortion"]["bijective"] is True'
     fi
 done
 
@@ -55,7 +55,7 @@ run 0 generate ellipsoid ellipsoid.obj --resolution 24
 for method in fast heat-flow; do
     if run 0 param sphere ellipsoid.obj -o "sphere_$method.obj" --method "$method" --report "sphere_$method.json"; then
         expect_same_counts ellipsoid.obj "sphere_$method.obj"
-        json_file_check "sphere_$method.json" 'r["distortion"]["flipped"] == 0' 'r["distortion"]["mean_dilatation"] < 1.1'
+        json_file_check "sphere_$method.json" 'r["distortion"]["flipped_triangles"] == 0' 'r["distortion"]["mean_dilatation"] < 1.1'
         checks=$((checks + 1))
         "$PYTHON" - "sphere_$method.obj" <<'PY' || fail "sphere_$method.obj: vertices are not on the unit sphere"
 import math, sys

@@ -364,9 +364,9 @@ def judge_conformal(row):
         return
     d = row.report.get("distortion", {})
     row.dilatation = d.get("mean_dilatation")
-    row.flips = d.get("flipped")
+    row.flips = d.get("flipped_triangles")
     row.require(row.flips == 0, "%s flipped triangles" % row.flips)
-    row.require(d.get("degenerate") == 0, "%s degenerate triangles" % d.get("degenerate"))
+    row.require(d.get("degenerate_triangles") == 0, "%s degenerate triangles" % d.get("degenerate_triangles"))
     row.require(d.get("boundary_injective") is not False, "boundary not injective")
     row.require(d.get("bijective") is True, "not bijective")
     row.require(row.report.get("converged") is not False, "not converged (residual %s)" % row.report.get("residual"))

@@ -706,7 +706,8 @@ SMAP_API smap_status smap_map_transfer_triangle_labels(const smap_map* map, cons
  * (1 - t) x + t f(x) (3 * source vertex count doubles). */
 SMAP_API smap_status smap_map_morph_positions(const smap_map* map, double t, double* dst, size_t capacity);
 /* The morph as a glTF binary: the source with its image as a morph target and an animation of
- * it. Size query (dst NULL) then copy. */
+ * it. Size query (dst NULL) then copy: the size query builds the file and keeps it on the handle
+ * until the copy (or another size query) takes it, so the work is done once. */
 SMAP_API smap_status smap_map_morph_glb(const smap_map* map, void* dst, size_t capacity, size_t* out_size);
 
 /* ---------------------------------------------------------------------------------------------
@@ -884,8 +885,10 @@ typedef enum smap_volmap_quantity {
 
 /* PNG of a quantity of the last map over the plane x_axis = coordinate (axis 0, 1 or 2), width
  * pixels along the longer side, outside pixels transparent; colour map blue (minimum) - cyan -
- * green - yellow - red (maximum). Call with dst NULL for *out_size, then with a buffer.
- * options (material) may be NULL. */
+ * green - yellow - red (maximum). Call with dst NULL for *out_size, then with a buffer: as for
+ * smap_map_morph_glb, the product of the size query waits on the handle for the copy with the
+ * same arguments (these three calls share one such slot per handle). options (material) may be
+ * NULL. */
 SMAP_API smap_status smap_volmap_slice_png(const smap_volmap* map, int32_t axis, double coordinate,
                                            int32_t quantity, int32_t width,
                                            const smap_volmap_measure_options* options, void* dst,

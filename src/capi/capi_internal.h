@@ -14,9 +14,11 @@
 #include <smap.h>
 
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <new>
 #include <string>
+#include <vector>
 
 namespace smap::capi {
 
@@ -81,6 +83,32 @@ inline void require_capacity(size_t capacity, size_t needed, const char* what) {
     if (capacity < needed)
         fail(SMAP_ERROR_BUFFER_TOO_SMALL, std::string(what) + ": capacity " + std::to_string(capacity) +
                                               " is smaller than the " + std::to_string(needed) + " elements needed");
+}
+
+// A product returned by the two-call pattern (a size query with dst NULL, then the copy): it is
+// kept on its handle between the two calls, so the work is done once. `key` names the call and
+// every argument that changes the product (and the handle's state, where it can change); a
+// copy into a large enough buffer releases it.
+struct PendingBytes {
+    std::string key;
+    std::vector<uint8_t> bytes;
+};
+
+template <class Make>
+void deliver_pending(PendingBytes& pending, const std::string& key, Make&& make, void* dst, size_t capacity,
+                     size_t* out_size) {
+    require_pointer(out_size, "out_size");
+    if (pending.key != key || pending.bytes.empty()) {
+        pending.bytes.clear();
+        pending.key.clear();
+        pending.bytes = make();
+        pending.key = key;
+    }
+    *out_size = pending.bytes.size();
+    if (!dst) return;
+    require_capacity(capacity, pending.bytes.size(), "dst");
+    std::memcpy(dst, pending.bytes.data(), pending.bytes.size());
+    pending = PendingBytes{};
 }
 
 // The C codes of the sphere methods (SMAP_SPHERE_*) both ways: one table for the sphere map and

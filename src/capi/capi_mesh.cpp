@@ -292,6 +292,7 @@ SMAP_API smap_status smap_mesh_set_uvs(smap_mesh* mesh, const float* uvs, size_t
                 fail(SMAP_ERROR_NON_FINITE_COORDINATE, "uv of corner " + std::to_string(i / 2) + " is not finite");
         Channel& c = m.mesh.corner_attributes.add(kChannelUV, 2, 3 * m.mesh.faces.size());
         std::copy(uvs, uvs + count, c.values.begin());
+        m.modified();
     });
 }
 
@@ -320,6 +321,7 @@ SMAP_API smap_status smap_mesh_set_texture(smap_mesh* mesh, const uint8_t* data,
         require_pointer(data, "data");
         auto image = std::make_shared<Image>(io::decode_image(std::vector<uint8_t>(data, data + size)));
         m.mesh.base_color_texture = std::move(image);
+        m.modified();
     });
 }
 

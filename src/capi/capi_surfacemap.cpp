@@ -28,6 +28,7 @@ struct MapObject {
     surfacemap::Genus0Stats stats;
     size_t landmark_count = 0;
     mutable std::optional<surfacemap::MapQuality> quality;
+    PendingBytes pending;  // smap_map_morph_glb between its size query and its copy
 
     const surfacemap::MapQuality& measured() const {
         if (!quality) quality = surfacemap::map_quality(map);
@@ -40,7 +41,7 @@ MapObject& map_object(const smap_map* handle, const char* argument = "map") {
 }
 
 smap_map* new_map_handle(surfacemap::SurfaceMap map) {
-    auto object = std::make_unique<MapObject>(MapObject{std::move(map), std::nullopt, {}, 0, std::nullopt});
+    auto object = std::make_unique<MapObject>(MapObject{std::move(map), std::nullopt, {}, 0, std::nullopt, {}});
     return make_handle<smap_map>(Kind::Map, std::move(object));
 }
 
@@ -147,7 +148,7 @@ SMAP_API smap_status smap_map_create_genus0(const smap_mesh* source, const smap_
         auto result = surfacemap::map_genus0(std::make_shared<const Mesh>(s.mesh), std::make_shared<const Mesh>(t.mesh), o,
                                              Progress(progress, user));
         auto object = std::make_unique<MapObject>(
-            MapObject{std::move(result.map), std::move(result.alignment), result.stats, o.landmarks.size(), std::nullopt});
+            MapObject{std::move(result.map), std::move(result.alignment), result.stats, o.landmarks.size(), std::nullopt, {}});
         *out_map = make_handle<smap_map>(Kind::Map, std::move(object));
     });
 }
@@ -164,7 +165,7 @@ SMAP_API smap_status smap_map_create_torus(const smap_mesh* source, const smap_m
         auto result = surfacemap::map_genus1(std::make_shared<const Mesh>(s.mesh), std::make_shared<const Mesh>(t.mesh), o,
                                              Progress(progress, user));
         auto object = std::make_unique<MapObject>(
-            MapObject{std::move(result.map), std::nullopt, {}, o.landmarks.size(), std::nullopt});
+            MapObject{std::move(result.map), std::nullopt, {}, o.landmarks.size(), std::nullopt, {}});
         *out_map = make_handle<smap_map>(Kind::Map, std::move(object));
     });
 }
@@ -387,14 +388,8 @@ SMAP_API smap_status smap_map_morph_positions(const smap_map* map, double t, dou
 
 SMAP_API smap_status smap_map_morph_glb(const smap_map* map, void* dst, size_t capacity, size_t* out_size) {
     return guarded([&] {
-        const MapObject& m = map_object(map);
-        require_pointer(out_size, "out_size");
-        const std::vector<uint8_t> bytes = apps::morph_glb(m.map);
-        if (dst) {
-            require_capacity(capacity, bytes.size(), "dst");
-            std::memcpy(dst, bytes.data(), bytes.size());
-        }
-        *out_size = bytes.size();
+        MapObject& m = map_object(map);
+        deliver_pending(m.pending, "morph_glb", [&] { return apps::morph_glb(m.map); }, dst, capacity, out_size);
     });
 }
 

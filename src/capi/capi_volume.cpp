@@ -20,6 +20,8 @@ struct VolMapObject {
     std::unique_ptr<volume::MfsDomain> domain;
     volume::HarmonicField field;      // last solution
     Eigen::MatrixXd boundary_values;  // its boundary condition (vertex count x dimension)
+    uint64_t solution = 0;            // counts solutions, so that a pending product knows its own
+    mutable PendingBytes pending;     // a slice or point cloud between its size query and its copy
 };
 
 VolMapObject& volmap_object(const smap_volmap* handle, const char* argument = "map") {
@@ -97,6 +99,7 @@ void set_solution(VolMapObject& m, Eigen::MatrixXd values) {
     volume::HarmonicField field = m.domain->solve(values);
     m.field = std::move(field);
     m.boundary_values = std::move(values);
+    ++m.solution;
 }
 
 void copy_points(const volume::PointMatrix& p, double* dst, size_t capacity, const char* what) {
@@ -106,13 +109,22 @@ void copy_points(const volume::PointMatrix& p, double* dst, size_t capacity, con
         for (int c = 0; c < 3; ++c) dst[3 * size_t(i) + size_t(c)] = p(i, c);
 }
 
-void deliver_bytes(const std::vector<uint8_t>& bytes, void* dst, size_t capacity, size_t* out_size) {
-    if (dst) {
-        require_capacity(capacity, bytes.size(), "dst");
-        std::memcpy(dst, bytes.data(), bytes.size());
+
+// The key of a pending product: the call, the solution it was made from, and its
+// arguments' bytes (options by value), so that any change makes it anew.
+struct PendingKey {
+    std::string text;
+    PendingKey(const char* call, const VolMapObject& m) : text(std::string(call) + "#" + std::to_string(m.solution)) {}
+    template <class T>
+    PendingKey& operator<<(const T& value) {
+        text.append(reinterpret_cast<const char*>(&value), sizeof(T));
+        return *this;
     }
-    *out_size = bytes.size();
-}
+    PendingKey& operator<<(const smap_volmap_measure_options* options) {
+        text += options ? "+" : "-";
+        return options ? *this << *options : *this;
+    }
+};
 
 volume::SlicePlane slice_plane(int32_t axis, double coordinate, int32_t width) {
     if (axis < 0 || axis > 2) fail(SMAP_ERROR_INVALID_ARGUMENT, "axis must be 0, 1 or 2, got " + std::to_string(axis));
@@ -395,11 +407,14 @@ SMAP_API smap_status smap_volmap_slice_png(const smap_volmap* map, int32_t axis,
         require_pointer(out_size, "out_size");
         if (quantity < SMAP_VOLMAP_HARMONIC_DENSITY || quantity > SMAP_VOLMAP_DISPLACEMENT)
             fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown quantity " + std::to_string(quantity));
-        volume::ColourRange range;
-        const auto png = volume::map_slice_png(m.domain->solid(), m.field, slice_plane(axis, coordinate, width),
-                                               volume::SliceQuantity(quantity), grid_options_from(options).material,
-                                               range, m.domain->threads());
-        deliver_bytes(png, dst, capacity, out_size);
+        const volume::SlicePlane plane = slice_plane(axis, coordinate, width);
+        const auto material = grid_options_from(options).material;
+        const PendingKey key = PendingKey("slice_png", m) << axis << coordinate << quantity << width << options;
+        deliver_pending(m.pending, key.text, [&] {
+            volume::ColourRange range;
+            return volume::map_slice_png(m.domain->solid(), m.field, plane, volume::SliceQuantity(quantity), material, range,
+                                         m.domain->threads());
+        }, dst, capacity, out_size);
     });
 }
 
@@ -408,10 +423,11 @@ SMAP_API smap_status smap_volmap_texture_slice_png(const smap_volmap* map, const
                                                    size_t* out_size) {
     return guarded([&] {
         const VolMapObject& m = volmap_object(map);
-        const Mesh& t = mesh_object(textured, "textured").mesh;
-        require_pointer(out_size, "out_size");
-        deliver_bytes(volume::solid_texture_slice_png(*m.domain, t, slice_plane(axis, coordinate, width)), dst, capacity,
-                      out_size);
+        const MeshObject& t = mesh_object(textured, "textured");
+        const volume::SlicePlane plane = slice_plane(axis, coordinate, width);
+        const PendingKey key = PendingKey("texture_slice_png", m) << textured << t.revision << axis << coordinate << width;
+        deliver_pending(m.pending, key.text, [&] { return volume::solid_texture_slice_png(*m.domain, t.mesh, plane); }, dst,
+                        capacity, out_size);
     });
 }
 
@@ -419,19 +435,21 @@ SMAP_API smap_status smap_volmap_samples_ply(const smap_volmap* map, const smap_
                                              void* dst, size_t capacity, size_t* out_size) {
     return guarded([&] {
         const VolMapObject& m = solved_map(map);
-        require_pointer(out_size, "out_size");
-        std::vector<volume::PointMeasures> per_point;
-        volume::SolidGrid grid;
-        volume::map_energies(*m.domain, m.field, m.boundary_values, grid_options_from(options), &per_point, &grid);
-        std::vector<volume::ScalarProperty> properties = {
-            {"harmonic", {}}, {"deformation", {}}, {"jacobian", {}}, {"strain", {}}};
-        for (const auto& p : per_point) {
-            properties[0].values.push_back(p.harmonic_density);
-            properties[1].values.push_back(p.elastic_density);
-            properties[2].values.push_back(p.jacobian_determinant);
-            properties[3].values.push_back(p.strain_norm);
-        }
-        deliver_bytes(volume::point_cloud_ply(grid.points, properties), dst, capacity, out_size);
+        const volume::GridOptions grid_options = grid_options_from(options);
+        deliver_pending(m.pending, (PendingKey("samples_ply", m) << options).text, [&] {
+            std::vector<volume::PointMeasures> per_point;
+            volume::SolidGrid grid;
+            volume::map_energies(*m.domain, m.field, m.boundary_values, grid_options, &per_point, &grid);
+            std::vector<volume::ScalarProperty> properties = {
+                {"harmonic", {}}, {"deformation", {}}, {"jacobian", {}}, {"strain", {}}};
+            for (const auto& p : per_point) {
+                properties[0].values.push_back(p.harmonic_density);
+                properties[1].values.push_back(p.elastic_density);
+                properties[2].values.push_back(p.jacobian_determinant);
+                properties[3].values.push_back(p.strain_norm);
+            }
+            return volume::point_cloud_ply(grid.points, properties);
+        }, dst, capacity, out_size);
     });
 }
 

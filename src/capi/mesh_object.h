@@ -21,12 +21,16 @@ struct MeshObject {
     io::LoadReport load_report;     // from the file it was loaded from (empty otherwise)
     std::string load_report_text;   // io::load_report_lines, one per line
     mutable std::unique_ptr<Connectivity> connectivity_cache;
+    uint64_t revision = 0;  // counts edits (smap_mesh_set_*), so that products made from the mesh know their own
 
     const Connectivity& connectivity() const {
         if (!connectivity_cache) connectivity_cache = std::make_unique<Connectivity>(mesh);
         return *connectivity_cache;
     }
-    void modified() { connectivity_cache.reset(); }
+    void modified() {
+        connectivity_cache.reset();
+        ++revision;
+    }
 };
 
 inline MeshObject& mesh_object(const smap_mesh* handle, const char* argument = "mesh") {

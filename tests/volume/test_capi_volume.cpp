@@ -285,6 +285,29 @@ TEST_CASE("C ABI: sequences, slices, sample clouds, remeshing and transfer") {
             SMAP_OK);
     const smap::Image image = smap::io::decode_image(png);
     CHECK(image.width == 32);
+    // The size query keeps its product for the copy; a copy without one, or after other
+    // arguments or another solution, makes the product it is asked for.
+    std::vector<uint8_t> direct(png.size() + 64);
+    size_t direct_size = 0;
+    REQUIRE(smap_volmap_slice_png(map, 2, 0.0, SMAP_VOLMAP_HARMONIC_DENSITY, 32, &mo, direct.data(), direct.size(),
+                                  &direct_size) == SMAP_OK);
+    CHECK(std::equal(png.begin(), png.end(), direct.begin(), direct.begin() + std::ptrdiff_t(direct_size)));
+    REQUIRE(smap_volmap_slice_png(map, 2, 0.0, SMAP_VOLMAP_HARMONIC_DENSITY, 32, &mo, nullptr, 0, &size) == SMAP_OK);
+    size_t other_size = 0;
+    REQUIRE(smap_volmap_slice_png(map, 2, 0.0, SMAP_VOLMAP_DISPLACEMENT, 48, &mo, nullptr, 0, &other_size) == SMAP_OK);
+    std::vector<uint8_t> other(other_size);
+    REQUIRE(smap_volmap_slice_png(map, 2, 0.0, SMAP_VOLMAP_DISPLACEMENT, 48, &mo, other.data(), other.size(), &other_size) ==
+            SMAP_OK);
+    CHECK(smap::io::decode_image(other).width == 48);
+    REQUIRE(smap_volmap_slice_png(map, 2, 0.0, SMAP_VOLMAP_DISPLACEMENT, 48, &mo, nullptr, 0, &size) == SMAP_OK);
+    REQUIRE(smap_volmap_solve(map, frames.data(), ball.positions.size()) == SMAP_OK);  // the identity: no displacement
+    std::vector<uint8_t> after(size + 4096);
+    size_t after_size = 0;
+    REQUIRE(smap_volmap_slice_png(map, 2, 0.0, SMAP_VOLMAP_DISPLACEMENT, 48, &mo, after.data(), after.size(), &after_size) ==
+            SMAP_OK);
+    after.resize(after_size);
+    CHECK(after != other);  // made from the new solution, not the size query's
+    REQUIRE(smap_volmap_solve(map, frames.data() + ball.positions.size(), ball.positions.size()) == SMAP_OK);
     CHECK(smap_volmap_slice_png(map, 3, 0.0, SMAP_VOLMAP_HARMONIC_DENSITY, 32, &mo, nullptr, 0, &size) ==
           SMAP_ERROR_INVALID_ARGUMENT);
     CHECK(smap_volmap_slice_png(map, 0, 0.0, 17, 32, &mo, nullptr, 0, &size) == SMAP_ERROR_INVALID_ARGUMENT);

@@ -16,7 +16,8 @@
  *    same handle must not overlap. The library has no global settings.
  *  - Long calls take a progress callback (may be NULL) and its user pointer. The callback gets a
  *    fraction in [0, 1]; returning non-zero cancels the call with SMAP_ERROR_CANCELLED.
- *  - Indices are 0-based and 32-bit; coordinates are doubles.
+ *  - Indices are 0-based; indices, enum values and flags are int32_t, sizes and counts of
+ *    elements size_t; coordinates are doubles.
  */
 #ifndef SMAP_H
 #define SMAP_H
@@ -85,14 +86,14 @@ typedef enum smap_status {
 } smap_status;
 
 /* Run-time version, to compare with SMAP_VERSION_NUMBER at compile time. */
-SMAP_API int smap_version(void);
+SMAP_API int32_t smap_version(void);
 /* Static text for a status code; never NULL. */
 SMAP_API const char* smap_status_string(smap_status status);
 /* Message of the last failed call on this thread ("" if none). Owned by the library. */
 SMAP_API const char* smap_last_error(void);
 
 /* Progress callback: fraction in [0, 1]; return non-zero to cancel. */
-typedef int (*smap_progress_fn)(void* user, double fraction);
+typedef int32_t (*smap_progress_fn)(void* user, double fraction);
 
 /* ---------------------------------------------------------------------------------------------
  * Meshes
@@ -184,14 +185,14 @@ typedef struct smap_topology_info {
     int64_t euler_characteristic;  /* V - E + F */
     int64_t genus;                 /* of a connected orientable mesh: (2 - chi - b) / 2; -1 if
                                       the mesh has several components */
-    int orientable;                /* 1 if orientable */
+    int32_t orientable;            /* 1 if orientable */
 } smap_topology_info;
 
 SMAP_API smap_status smap_mesh_topology(const smap_mesh* mesh, smap_topology_info* out_info);
 
 /* Per-corner texture coordinates (TEXCOORD_0): 6 floats per triangle (u, v for each corner).
  * smap_mesh_has_uvs sets *out_has to 0 or 1. */
-SMAP_API smap_status smap_mesh_has_uvs(const smap_mesh* mesh, int* out_has);
+SMAP_API smap_status smap_mesh_has_uvs(const smap_mesh* mesh, int32_t* out_has);
 SMAP_API smap_status smap_mesh_copy_uvs(const smap_mesh* mesh, float* dst, size_t capacity);
 SMAP_API smap_status smap_mesh_set_uvs(smap_mesh* mesh, const float* uvs, size_t count);
 
@@ -221,7 +222,7 @@ typedef enum smap_primitive_kind {
     SMAP_PRIMITIVE_KIND_MAX_ENUM = 2147483647  /* not a value: makes every int a valid enum value for FFI */
 } smap_primitive_kind;
 
-SMAP_API smap_status smap_mesh_primitive(smap_primitive_kind kind, int resolution, double p0,
+SMAP_API smap_status smap_mesh_primitive(int32_t kind, int32_t resolution, double p0,
                                          double p1, double p2, smap_mesh** out_mesh);
 
 /* ---------------------------------------------------------------------------------------------
@@ -252,8 +253,8 @@ typedef struct smap_distortion {
     double harmonic_energy;      /* 1/2 sum over faces of area |J|_F^2 (pi for a conformal map onto the unit disk) */
     size_t flipped_count;        /* image triangles turned over */
     size_t degenerate_count;     /* image triangles collapsed (gamma <= 1e-12 Gamma) */
-    int boundary_injective;      /* 1 if no two boundary edges of the image meet except at shared vertices */
-    int bijective;               /* 1 if no flipped or degenerate face and the boundary is injective (plane),
+    int32_t boundary_injective;  /* 1 if no two boundary edges of the image meet except at shared vertices */
+    int32_t bijective;           /* 1 if no flipped or degenerate face and the boundary is injective (plane),
                                     or the image covers the unit sphere exactly once (closed mesh) */
 } smap_distortion;
 
@@ -349,7 +350,8 @@ SMAP_API smap_status smap_annulus_map(const smap_mesh* mesh, const smap_annulus_
  * per vertex for the disk and annulus, the point on the unit sphere for the sphere. Both are new
  * handles the caller destroys; smap_mesh_vertex_count of the surface minus that of the mesh is
  * the number of vertices added, and the report's distortion is measured on the surface. On
- * SMAP_ERROR_NOT_CONVERGED both handles hold the best result; on any other error both are NULL. */
+ * SMAP_ERROR_NOT_CONVERGED both handles hold the best result; on any other error both
+ * out-pointers are left as they were. */
 SMAP_API smap_status smap_disk_map_refined(const smap_mesh* mesh, const smap_disk_map_options* options,
                                            smap_progress_fn progress, void* user, smap_mesh** surface_out,
                                            smap_mesh** image_out, smap_conformal_report* report);
@@ -366,7 +368,7 @@ SMAP_API smap_status smap_harmonic_map(const smap_mesh* mesh, const smap_harmoni
 /* Distortion of the map sending vertex i to image[dimension * i ...]; dimension is 2 (plane) or
  * 3 (space; faces turned against the radial direction count as flipped). count is in doubles
  * and must equal dimension * vertex count. */
-SMAP_API smap_status smap_map_distortion(const smap_mesh* mesh, const double* image, int dimension, size_t count,
+SMAP_API smap_status smap_map_distortion(const smap_mesh* mesh, const double* image, int32_t dimension, size_t count,
                                          smap_distortion* out);
 
 /* ---------------------------------------------------------------------------------------------
@@ -587,11 +589,11 @@ SMAP_API smap_status smap_layout_locate(const smap_layout* layout, int32_t face,
 typedef struct smap_map smap_map;
 
 typedef struct smap_map_options {
-    int sphere_method;         /* SMAP_SPHERE_AUTO (or 0, the default), SMAP_SPHERE_FAST or
+    int32_t sphere_method;     /* SMAP_SPHERE_AUTO (or 0, the default), SMAP_SPHERE_FAST or
                                   SMAP_SPHERE_HEAT_FLOW: the conformal sphere maps the genus-0
                                   construction uses */
     double sphere_tolerance;   /* stopping tolerance of iterative sphere maps; 0 = default */
-    int sphere_max_iterations; /* 0 = default */
+    int32_t sphere_max_iterations; /* 0 = default */
     const int32_t* landmarks;  /* landmark_count pairs (source vertex, target vertex), or NULL */
     size_t landmark_count;     /* 0: default alignment; >= 3: Moebius fit; every pair lands
                                   exactly on its partner */
@@ -672,7 +674,7 @@ typedef struct smap_map_quality_info {
 SMAP_API smap_status smap_map_quality(const smap_map* map, smap_map_quality_info* out_quality);
 /* Per-triangle D' of the map on the source's triangles (of_target 0) or of the inverse map on
  * the target's triangles (of_target 1); capacity >= that triangle count. */
-SMAP_API smap_status smap_map_triangle_dilatation(const smap_map* map, int of_target, double* dst, size_t capacity);
+SMAP_API smap_status smap_map_triangle_dilatation(const smap_map* map, int32_t of_target, double* dst, size_t capacity);
 
 /* JSON text, NUL-terminated, size query then copy (*out_size includes the NUL):
  * smap_map_tables_json gives the MAP.json document (vertex tables); smap_map_report_json the
@@ -689,7 +691,7 @@ SMAP_API smap_status smap_map_report_json(const smap_map* map, char* dst, size_t
 SMAP_API smap_status smap_map_transfer_texture(const smap_map* map, smap_mesh** out_mesh);
 /* Baking: a copy of the target, keeping its own texture coordinates, with a new size x size
  * texture painted from the source's through the map (8 <= size <= 8192). */
-SMAP_API smap_status smap_map_bake_texture(const smap_map* map, int size, smap_progress_fn progress, void* user,
+SMAP_API smap_status smap_map_bake_texture(const smap_map* map, int32_t size, smap_progress_fn progress, void* user,
                                            smap_mesh** out_mesh);
 /* Attribute transfer: values is source vertex count * dimension doubles; dst receives target
  * vertex count * dimension, interpolated at the preimages. */

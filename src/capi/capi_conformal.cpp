@@ -106,8 +106,15 @@ void deliver_refined(const MeshObject& m, const ConformalRun& run, smap_mesh** s
     for (size_t v = 0; v < image.positions.size(); ++v)
         image.positions[v] = Vec3(run.points[size_t(run.dimension) * v], run.points[size_t(run.dimension) * v + 1],
                                   run.dimension == 3 ? run.points[3 * v + 2] : 0.0);
-    smap_mesh* surface_handle = new_unchecked_mesh_handle(std::move(surface));
-    *image_out = new_unchecked_mesh_handle(std::move(image));
+    smap_mesh* image_handle = new_unchecked_mesh_handle(std::move(image));
+    smap_mesh* surface_handle = nullptr;
+    try {
+        surface_handle = new_unchecked_mesh_handle(std::move(surface));
+    } catch (...) {
+        smap_mesh_destroy(image_handle);  // both handles or neither
+        throw;
+    }
+    *image_out = image_handle;
     *surface_out = surface_handle;
     if (report) *report = run.report;
     report_convergence(run.report);
@@ -116,8 +123,6 @@ void deliver_refined(const MeshObject& m, const ConformalRun& run, smap_mesh** s
 void require_handle_outputs(smap_mesh** surface_out, smap_mesh** image_out) {
     require_pointer(surface_out, "surface_out");
     require_pointer(image_out, "image_out");
-    *surface_out = nullptr;
-    *image_out = nullptr;
 }
 
 }  // namespace
@@ -379,7 +384,7 @@ SMAP_API smap_status smap_harmonic_map(const smap_mesh* mesh, const smap_harmoni
     });
 }
 
-SMAP_API smap_status smap_map_distortion(const smap_mesh* mesh, const double* image, int dimension, size_t count,
+SMAP_API smap_status smap_map_distortion(const smap_mesh* mesh, const double* image, int32_t dimension, size_t count,
                                          smap_distortion* out) {
     return guarded([&] {
         const MeshObject& m = mesh_object(mesh);

@@ -80,7 +80,7 @@ using namespace smap::capi;
 
 extern "C" {
 
-SMAP_API int smap_version(void) { return SMAP_VERSION_NUMBER; }
+SMAP_API int32_t smap_version(void) { return SMAP_VERSION_NUMBER; }
 
 SMAP_API const char* smap_last_error(void) { return last_error.c_str(); }
 

@@ -260,7 +260,7 @@ SMAP_API smap_status smap_mesh_topology(const smap_mesh* mesh, smap_topology_inf
     });
 }
 
-SMAP_API smap_status smap_mesh_has_uvs(const smap_mesh* mesh, int* out_has) {
+SMAP_API smap_status smap_mesh_has_uvs(const smap_mesh* mesh, int32_t* out_has) {
     return guarded([&] {
         const MeshObject& m = mesh_object(mesh);
         require_pointer(out_has, "out_has");
@@ -325,7 +325,7 @@ SMAP_API smap_status smap_mesh_set_texture(smap_mesh* mesh, const uint8_t* data,
     });
 }
 
-SMAP_API smap_status smap_mesh_primitive(smap_primitive_kind kind, int resolution, double p0, double p1, double p2,
+SMAP_API smap_status smap_mesh_primitive(int32_t kind, int32_t resolution, double p0, double p1, double p2,
                                          smap_mesh** out_mesh) {
     return guarded([&] {
         require_pointer(out_mesh, "out_mesh");

@@ -286,7 +286,7 @@ SMAP_API smap_status smap_map_quality(const smap_map* map, smap_map_quality_info
     });
 }
 
-SMAP_API smap_status smap_map_triangle_dilatation(const smap_map* map, int of_target, double* dst, size_t capacity) {
+SMAP_API smap_status smap_map_triangle_dilatation(const smap_map* map, int32_t of_target, double* dst, size_t capacity) {
     return guarded([&] {
         const MapObject& m = map_object(map);
         require_pointer(dst, "dst");
@@ -325,7 +325,7 @@ SMAP_API smap_status smap_map_transfer_texture(const smap_map* map, smap_mesh** 
     });
 }
 
-SMAP_API smap_status smap_map_bake_texture(const smap_map* map, int size, smap_progress_fn progress, void* user,
+SMAP_API smap_status smap_map_bake_texture(const smap_map* map, int32_t size, smap_progress_fn progress, void* user,
                                            smap_mesh** out_mesh) {
     return guarded([&] {
         const MapObject& m = map_object(map);

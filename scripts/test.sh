@@ -12,7 +12,8 @@
 #                (build-release, SMAP_BUILD_MUTANTS); the stage fails if the suite misses one
 #   asan         RelWithDebInfo build with AddressSanitizer + UndefinedBehaviorSanitizer, and ctest
 #   wasm         Emscripten build: smap_core.mjs/.wasm + smap.mjs, and the doctest suite as wasm
-#   wasm-test    the doctest suite under Node (ctest), then the node:test suite of smap.mjs
+#   wasm-test    the doctest suite under Node (ctest), then the node:test suite of smap.mjs, then
+#                the TypeScript check of its declarations smap.d.mts (tsc -p tests/ts)
 #   wasm-mt      the threaded Emscripten build (SMAP_WASM_THREADS): smap_core_mt.mjs, and the
 #                volume tests, whose kernels then run on worker threads, under Node
 #   python       the C ABI through ctypes, and the shared library's exported symbols
@@ -102,6 +103,7 @@ stage_wasm_test() {
   local rc=0
   ctest --test-dir "$wasm" "${ctest_args[@]}" || rc=$?
   SMAP_WASM_DIR="$wasm" SMAP_CLI="$release/smap" node --test tests/js/ || rc=$?
+  node node_modules/typescript/bin/tsc -p tests/ts || rc=$?
   return "$rc"
 }
 

@@ -526,7 +526,7 @@ function makeApi(rt) {
 // per vertex on the unit sphere) and the report of smap_conformal_report, with
 // report.distortion as in smap_distortion. onProgress(fraction) may return true to cancel. A
 // heat flow that stops at its iteration cap throws SmapError SMAP_ERROR_NOT_CONVERGED with the
-// best result attached as error.result.
+// best result attached as error.result (the same object a success returns).
 
 const DISTORTION_FIELDS = [
     ['meanDilatation', 'f64'], ['maxDilatation', 'f64'], ['meanAngleError', 'f64'], ['maxAngleError', 'f64'],
@@ -554,9 +554,6 @@ const HARMONIC_MAP_OPTIONS = defineStruct([
     ['weights', 'i32'], ['corners', 'ptr'], ['cornerPositions', 'ptr'], ['cornerCount', 'size'], ['startVertex', 'i32'],
 ]);
 
-const METHOD_NAMES = {
-    0: 'fast', 1: 'double-cover', 10: 'fast', 11: 'heat-flow', 20: 'conjugate', 30: 'cotangent', 31: 'mean-value',
-};
 
 function conformalReport(raw) {
     const distortion = {};
@@ -570,8 +567,9 @@ function conformalReport(raw) {
     };
 }
 
-// Calls smap_<name>_map with an options struct built by fill(f) and returns the points.
-function runConformalMap(smap, mesh, fnName, perVertex, optionsStruct, optionValues, onProgress) {
+// Calls the C function fnName (smap_disk_map, ...) with an options struct built by
+// optionValues(f); returns { [pointsKey]: the points, report }.
+function runConformalMap(smap, mesh, fnName, perVertex, pointsKey, optionsStruct, optionValues, onProgress) {
     const rt = smap.runtime;
     const n = mesh.vertexCount;
     return rt.frame((f) => {
@@ -579,7 +577,7 @@ function runConformalMap(smap, mesh, fnName, perVertex, optionsStruct, optionVal
         const out = f.alloc(perVertex * n * 8);
         const report = f.outStruct(CONFORMAL_REPORT);
         const read = () => ({
-            points: rt.read(Float64Array, out, perVertex * n),
+            [pointsKey]: rt.read(Float64Array, out, perVertex * n),
             report: conformalReport(rt.readStruct(CONFORMAL_REPORT, report)),
         });
         try {
@@ -595,7 +593,7 @@ function runConformalMap(smap, mesh, fnName, perVertex, optionsStruct, optionVal
 // The *_map_refined call: the surface the map is certified on (the mesh, or its common
 // subdivision with the intrinsic Delaunay triangulation: the mesh's vertices first) as a new
 // smap.Mesh the caller disposes, and the points per vertex of that surface.
-function runRefinedConformalMap(smap, mesh, fnName, perVertex, optionsStruct, optionValues, onProgress) {
+function runRefinedConformalMap(smap, mesh, fnName, perVertex, pointsKey, optionsStruct, optionValues, onProgress) {
     const rt = smap.runtime;
     return rt.frame((f) => {
         const options = f.inStruct(optionsStruct, optionValues(f));
@@ -608,7 +606,10 @@ function runRefinedConformalMap(smap, mesh, fnName, perVertex, optionsStruct, op
             try {
                 const xyz = image.positions();
                 const points = perVertex === 3 ? xyz : xyz.filter((_, i) => i % 3 !== 2);
-                return { surface, points, report: conformalReport(rt.readStruct(CONFORMAL_REPORT, report)) };
+                return { [pointsKey]: points, report: conformalReport(rt.readStruct(CONFORMAL_REPORT, report)), surface };
+            } catch (e) {
+                surface.dispose();
+                throw e;
             } finally {
                 image.dispose();
             }
@@ -616,7 +617,13 @@ function runRefinedConformalMap(smap, mesh, fnName, perVertex, optionsStruct, op
         try {
             rt.call(`${fnName}_refined`, mesh.handle, options, f.progress(onProgress), 0, surfaceOut, imageOut, report);
         } catch (e) {
-            if (e instanceof SmapError && e.status === constants.SMAP_ERROR_NOT_CONVERGED) e.result = read();
+            if (e instanceof SmapError && e.status === constants.SMAP_ERROR_NOT_CONVERGED) {
+                try {
+                    e.result = read();
+                } catch {
+                    // The status says more than a failure to read the best result would.
+                }
+            }
             throw e;
         }
         return read();
@@ -624,18 +631,26 @@ function runRefinedConformalMap(smap, mesh, fnName, perVertex, optionsStruct, op
 }
 
 // Both calls of one map: options.refined picks the one that returns its surface.
-function conformalMap(smap, mesh, fnName, perVertex, optionsStruct, optionValues, options, onProgress) {
+function conformalMap(smap, mesh, fnName, perVertex, pointsKey, optionsStruct, optionValues, options, onProgress) {
     const run = options.refined ? runRefinedConformalMap : runConformalMap;
-    return run(smap, mesh, fnName, perVertex, optionsStruct, optionValues, onProgress);
+    return run(smap, mesh, fnName, perVertex, pointsKey, optionsStruct, optionValues, onProgress);
 }
 
-const DISK_METHODS = { fast: 0, 'double-cover': 1 };
+const DISK_METHODS = { fast: constants.SMAP_DISK_FAST, 'double-cover': constants.SMAP_DISK_DOUBLE_COVER };
 // The library's names for its sphere methods (conformal::sphere_method_name); the first is the default.
 const SPHERE_METHODS = {
     auto: constants.SMAP_SPHERE_AUTO, fast: constants.SMAP_SPHERE_FAST,
     'heat-flow': constants.SMAP_SPHERE_HEAT_FLOW, punctured: constants.SMAP_SPHERE_PUNCTURED,
 };
-const HARMONIC_WEIGHTS = { automatic: 32, cotangent: 30, 'mean-value': 31 };
+const HARMONIC_WEIGHTS = {
+    automatic: constants.SMAP_HARMONIC_AUTOMATIC, cotangent: constants.SMAP_HARMONIC_COTANGENT,
+    'mean-value': constants.SMAP_HARMONIC_MEAN_VALUE,
+};
+// The name of every method code a report can carry (report.method), from the tables above.
+const METHOD_NAMES = Object.fromEntries([
+    ...Object.entries(DISK_METHODS), ...Object.entries(SPHERE_METHODS),
+    ['conjugate', constants.SMAP_ANNULUS_CONJUGATE], ...Object.entries(HARMONIC_WEIGHTS),
+].map(([name, code]) => [code, name]));
 
 function methodCode(table, value, what) {
     if (value === undefined) return Object.values(table)[0];
@@ -653,12 +668,11 @@ function methodCode(table, value, what) {
 // mesh's vertices first; more where the map had to be drawn on a refinement).
 export function diskMap(smap, mesh, options = {}, onProgress) {
     const tangent = options.tangent ?? [0, 0, 0];
-    const r = conformalMap(smap, mesh, 'smap_disk_map', 2, DISK_MAP_OPTIONS, () => ({
+    return conformalMap(smap, mesh, 'smap_disk_map', 2, 'uv', DISK_MAP_OPTIONS, () => ({
         method: methodCode(DISK_METHODS, options.method, 'disk method'), marker: options.marker ?? -1,
         directionVertex: options.directionVertex ?? -1, tangent0: tangent[0], tangent1: tangent[1], tangent2: tangent[2],
         tolerance: options.tolerance ?? 1e-6, maxIterations: options.maxIterations ?? 1000,
     }), options, onProgress);
-    return { uv: r.points, report: r.report, ...(r.surface ? { surface: r.surface } : {}) };
 }
 
 // options: method 'auto' | 'fast' | 'heat-flow' | 'punctured', tolerance, maxIterations, timeStep, punctureFace,
@@ -666,7 +680,7 @@ export function diskMap(smap, mesh, options = {}, onProgress) {
 export function sphereMap(smap, mesh, options = {}, onProgress) {
     const markers = options.markers ?? [-1, -1, -1];
     const targets = (options.targets ?? [[1, 0, 0], [0, 1, 0], [0, 0, 1]]).flat();
-    const r = conformalMap(smap, mesh, 'smap_sphere_map', 3, SPHERE_MAP_OPTIONS, () => {
+    return conformalMap(smap, mesh, 'smap_sphere_map', 3, 'positions', SPHERE_MAP_OPTIONS, () => {
         const v = {
             method: methodCode(SPHERE_METHODS, options.method, 'sphere method'), tolerance: options.tolerance ?? 1e-6,
             maxIterations: options.maxIterations ?? 1000, timeStep: options.timeStep ?? 0,
@@ -675,28 +689,25 @@ export function sphereMap(smap, mesh, options = {}, onProgress) {
         targets.forEach((t, k) => { v[`target${k}`] = t; });
         return v;
     }, options, onProgress);
-    return { positions: r.points, report: r.report, ...(r.surface ? { surface: r.surface } : {}) };
 }
 
 // options: innerVertex, marker, refined (as for diskMap). Returns { uv, report } with report.modulus = R.
 export function annulusMap(smap, mesh, options = {}, onProgress) {
-    const r = conformalMap(smap, mesh, 'smap_annulus_map', 2, ANNULUS_MAP_OPTIONS, () => ({
+    return conformalMap(smap, mesh, 'smap_annulus_map', 2, 'uv', ANNULUS_MAP_OPTIONS, () => ({
         innerVertex: options.innerVertex ?? -1, marker: options.marker ?? -1,
     }), options, onProgress);
-    return { uv: r.points, report: r.report, ...(r.surface ? { surface: r.surface } : {}) };
 }
 
 // options: weights 'automatic' | 'cotangent' | 'mean-value', corners [v...] with
 // cornerPositions [[u, v]...] (a convex counter-clockwise polygon), startVertex.
 export function harmonicMap(smap, mesh, options = {}, onProgress) {
     const corners = options.corners ?? [];
-    const r = runConformalMap(smap, mesh, 'smap_harmonic_map', 2, HARMONIC_MAP_OPTIONS, (f) => ({
+    return runConformalMap(smap, mesh, 'smap_harmonic_map', 2, 'uv', HARMONIC_MAP_OPTIONS, (f) => ({
         weights: methodCode(HARMONIC_WEIGHTS, options.weights, 'harmonic weights'),
         corners: corners.length ? f.inI32(corners) : 0,
         cornerPositions: corners.length ? f.inF64((options.cornerPositions ?? []).flat()) : 0,
         cornerCount: corners.length, startVertex: options.startVertex ?? -1,
     }), onProgress);
-    return { uv: r.points, report: r.report };
 }
 
 // Distortion of the map sending vertex i to image[dimension * i ...] (dimension 2 or 3).

@@ -5,7 +5,8 @@
 #                                    (MODULARIZE + EXPORT_ES6) with growable memory
 #   smap_constants.mjs              every SMAP_* enum constant of include/smap.h, by name
 #   smap.mjs                        the JavaScript wrapper (copied from wasm/smap.mjs)
-# The four files together are the distributable: `import { createSmap } from './smap.mjs'`.
+#   smap.d.mts                      its TypeScript declarations (copied from wasm/smap.d.mts)
+# These files together are the distributable: `import { createSmap } from './smap.mjs'`.
 # With SMAP_WASM_THREADS (a build tree of its own) the module is smap_core_mt.mjs + .wasm +
 # .worker.js instead: the same C ABI on a shared heap, its volumetric kernels on Web Workers.
 #
@@ -83,10 +84,15 @@ target_link_options(smap_wasm PRIVATE
   # Heap views listed explicitly: later Emscripten releases stop exporting them by default.
   -sEXPORTED_RUNTIME_METHODS=HEAPU8,HEAP32,HEAPU32,HEAPF32,HEAPF64,UTF8ToString,stringToUTF8,lengthBytesUTF8,addFunction,removeFunction)
 
-# The wrapper sits beside the module it imports; it is copied on every build that changed it.
+# The wrapper sits beside the module it imports, and its declarations beside it (TypeScript
+# finds smap.d.mts next to smap.mjs); each is copied on every build that changed it.
 add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/smap.mjs
   COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/wasm/smap.mjs ${PROJECT_BINARY_DIR}/smap.mjs
   DEPENDS ${PROJECT_SOURCE_DIR}/wasm/smap.mjs
   COMMENT "Copying the JavaScript wrapper smap.mjs")
-add_custom_target(smap_js ALL DEPENDS ${PROJECT_BINARY_DIR}/smap.mjs)
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/smap.d.mts
+  COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/wasm/smap.d.mts ${PROJECT_BINARY_DIR}/smap.d.mts
+  DEPENDS ${PROJECT_SOURCE_DIR}/wasm/smap.d.mts
+  COMMENT "Copying the TypeScript declarations smap.d.mts")
+add_custom_target(smap_js ALL DEPENDS ${PROJECT_BINARY_DIR}/smap.mjs ${PROJECT_BINARY_DIR}/smap.d.mts)
 add_dependencies(smap_wasm smap_js)

@@ -589,9 +589,9 @@ SMAP_API smap_status smap_layout_locate(const smap_layout* layout, int32_t face,
 typedef struct smap_map smap_map;
 
 typedef struct smap_map_options {
-    int32_t sphere_method;     /* SMAP_SPHERE_AUTO (or 0, the default), SMAP_SPHERE_FAST or
-                                  SMAP_SPHERE_HEAT_FLOW: the conformal sphere maps the genus-0
-                                  construction uses */
+    int32_t sphere_method;     /* SMAP_SPHERE_AUTO (or 0, the default), SMAP_SPHERE_FAST,
+                                  SMAP_SPHERE_HEAT_FLOW or SMAP_SPHERE_PUNCTURED: the conformal
+                                  sphere maps the genus-0 construction uses */
     double sphere_tolerance;   /* stopping tolerance of iterative sphere maps; 0 = default */
     int32_t sphere_max_iterations; /* 0 = default */
     const int32_t* landmarks;  /* landmark_count pairs (source vertex, target vertex), or NULL */

@@ -24,7 +24,7 @@
 // volumetric maps then factor and evaluate on Web Workers. Browsers only, and only on a cross-origin
 // isolated page (COOP same-origin + COEP require-corp), which SharedArrayBuffer needs; Node
 // cannot load it (Emscripten 3.1.6's ES module output has no Node path that starts workers).
-import { constants } from './smap_constants.mjs';
+import { constants, enums } from './smap_constants.mjs';
 
 export { constants };
 
@@ -308,16 +308,20 @@ const TOPOLOGY_INFO = defineStruct([
 ]);
 
 // Looks a name up among the constants with a prefix: ('SMAP_PRIMITIVE_', 'torus') -> 6.
-function enumValue(prefix, value, what) {
+// The code of a name: prefix + the name in upper case (hyphens and spaces as underscores),
+// looked up among `values`, the header's values of one enum type (enums.smap_volmap_method:
+// smap_constants.mjs groups them by type, so that names of other enums with the same prefix
+// are refused), or, for the untyped flags, among the constants with that prefix.
+function enumValue(prefix, value, what, values = constants) {
     if (typeof value === 'number') return value;
     const key = prefix + String(value).toUpperCase().replace(/[- ]/g, '_');
-    if (!(key in constants)) {
-        const known = Object.keys(constants).filter((k) => k.startsWith(prefix))
-            .map((k) => k.slice(prefix.length).toLowerCase());
+    const valid = (k) => k.startsWith(prefix) && !k.endsWith('_MAX_ENUM');
+    if (!(key in values) || !valid(key)) {
+        const known = Object.keys(values).filter(valid).map((k) => k.slice(prefix.length).toLowerCase());
         throw new SmapError(constants.SMAP_ERROR_INVALID_ARGUMENT,
             `unknown ${what} '${value}' (known: ${known.join(', ')})`, 'smap.mjs');
     }
-    return constants[key];
+    return values[key];
 }
 
 // { repair: 'weld_duplicates' | ['orient', ...] | number, weldTolerance, areaEpsilon }
@@ -376,7 +380,7 @@ function defineMesh(rt) {
         // kind: 'uv_sphere', 'icosphere', 'disk', 'annulus', 'cylinder', 'ellipsoid', 'torus',
         // 'genus_g', 'rectangle' (or an SMAP_PRIMITIVE_* number); params as in smap.h.
         static primitive(kind, resolution, p0 = 0, p1 = 0, p2 = 0) {
-            const k = enumValue('SMAP_PRIMITIVE_', kind, 'primitive kind');
+            const k = enumValue('SMAP_PRIMITIVE_', kind, 'primitive kind', enums.smap_primitive_kind);
             return createMesh((f, out) => rt.call('smap_mesh_primitive', k, resolution, p0, p1, p2, out));
         }
 
@@ -993,8 +997,9 @@ export function createVolumeApi(smap) {
     const optionsPointer = (f, options = {}) => structWithDefaults(f, VOLMAP_OPTIONS, 'smap_volmap_options_default', {
         ...options,
         placement: options.placement === undefined ? undefined
-            : enumValue('SMAP_VOLMAP_', options.placement, 'placement'),
-        method: options.method === undefined ? undefined : enumValue('SMAP_VOLMAP_', options.method, 'method'),
+            : enumValue('SMAP_VOLMAP_', options.placement, 'placement', enums.smap_volmap_placement),
+        method: options.method === undefined ? undefined
+            : enumValue('SMAP_VOLMAP_', options.method, 'method', enums.smap_volmap_method),
         allowRankDeficient: options.allowRankDeficient === undefined ? undefined : (options.allowRankDeficient ? 1 : 0),
     });
     const measurePointer = (f, options) => (options
@@ -1128,7 +1133,7 @@ export function createVolumeApi(smap) {
 
         // PNG bytes of a cross-section x_axis = coordinate, `width` pixels along its longer side.
         slicePng({ axis = 2, coordinate = 0, quantity = 'harmonic_density', width = 256, material } = {}) {
-            const q = enumValue('SMAP_VOLMAP_', quantity, 'quantity');
+            const q = enumValue('SMAP_VOLMAP_', quantity, 'quantity', enums.smap_volmap_quantity);
             return bytes((f, dst, capacity, size) => rt.call('smap_volmap_slice_png', this.#handle, axis, coordinate, q,
                 width, measurePointer(f, material), dst, capacity, size));
         }

@@ -3,7 +3,8 @@
 # Produces, in the build directory:
 #   smap_core.mjs + smap_core.wasm  the C ABI compiled by Emscripten: an ES module factory
 #                                    (MODULARIZE + EXPORT_ES6) with growable memory
-#   smap_constants.mjs              every SMAP_* enum constant of include/smap.h, by name
+#   smap_constants.mjs              every SMAP_* enum constant of include/smap.h, by name, and
+#                                   grouped by enum type
 #   smap.mjs                        the JavaScript wrapper (copied from wasm/smap.mjs)
 #   smap.d.mts                      its TypeScript declarations (copied from wasm/smap.d.mts)
 # These files together are the distributable: `import { createSmap } from './smap.mjs'`.
@@ -48,6 +49,23 @@ set(smap_constants_js "// Generated from include/smap.h by wasm/wasm.cmake; do n
 foreach(item IN LISTS smap_enum_items)
   string(REGEX REPLACE "[ \t]*=[ \t]*" ": " item "${item}")
   string(APPEND smap_constants_js "    ${item},\n")
+endforeach()
+string(APPEND smap_constants_js "});\n")
+# --- the same grouped by the header's enum types, without their _MAX_ENUM sentinels, so that a
+# name is looked up among its own type's values only ----------------------------------------------
+string(REGEX MATCHALL "typedef enum smap_[a-z0-9_]+[ \t\n]*{[^}]*}" smap_enum_blocks "${smap_header_code}")
+string(APPEND smap_constants_js "export const enums = Object.freeze({\n")
+foreach(block IN LISTS smap_enum_blocks)
+  string(REGEX MATCH "typedef enum (smap_[a-z0-9_]+)" enum_head "${block}")
+  string(APPEND smap_constants_js "    ${CMAKE_MATCH_1}: Object.freeze({\n")
+  string(REGEX MATCHALL "SMAP_[A-Z0-9_]+[ \t]*=[ \t]*-?[0-9]+" block_items "${block}")
+  foreach(item IN LISTS block_items)
+    if(NOT item MATCHES "_MAX_ENUM")
+      string(REGEX REPLACE "[ \t]*=[ \t]*" ": " item "${item}")
+      string(APPEND smap_constants_js "        ${item},\n")
+    endif()
+  endforeach()
+  string(APPEND smap_constants_js "    }),\n")
 endforeach()
 string(APPEND smap_constants_js "});\n")
 file(WRITE ${PROJECT_BINARY_DIR}/smap_constants.mjs.tmp "${smap_constants_js}")

@@ -120,9 +120,27 @@ void deliver_refined(const MeshObject& m, const ConformalRun& run, smap_mesh** s
     report_convergence(run.report);
 }
 
-void require_handle_outputs(smap_mesh** surface_out, smap_mesh** image_out) {
-    require_pointer(surface_out, "surface_out");
-    require_pointer(image_out, "image_out");
+// The two forms of each genus-0 map: the arguments checked before run(mesh object) computes it,
+// then the result delivered into a per-vertex buffer, or as the surface and image handles.
+template <class Run>
+smap_status buffer_call(const smap_mesh* mesh, int dimension, double* out, size_t capacity, smap_conformal_report* report,
+                        Run&& run) {
+    return guarded([&] {
+        const MeshObject& m = mesh_object(mesh);
+        require_output(out, capacity, size_t(dimension) * m.mesh.positions.size());
+        deliver(run(m), out, capacity, report);
+    });
+}
+
+template <class Run>
+smap_status refined_call(const smap_mesh* mesh, smap_mesh** surface_out, smap_mesh** image_out,
+                         smap_conformal_report* report, Run&& run) {
+    return guarded([&] {
+        const MeshObject& m = mesh_object(mesh);
+        require_pointer(surface_out, "surface_out");
+        require_pointer(image_out, "image_out");
+        deliver_refined(m, run(m), surface_out, image_out, report);
+    });
 }
 
 }  // namespace
@@ -290,60 +308,48 @@ SMAP_API smap_status smap_harmonic_map_options_default(smap_harmonic_map_options
 
 SMAP_API smap_status smap_disk_map(const smap_mesh* mesh, const smap_disk_map_options* options, smap_progress_fn progress,
                                    void* user, double* uv_out, size_t capacity, smap_conformal_report* report) {
-    return guarded([&] {
-        const MeshObject& m = mesh_object(mesh);
-        require_output(uv_out, capacity, 2 * m.mesh.positions.size());
-        deliver(run_disk_map(m, options, Progress(progress, user)), uv_out, capacity, report);
+    return buffer_call(mesh, 2, uv_out, capacity, report, [&](const MeshObject& m) {
+        return run_disk_map(m, options, Progress(progress, user));
     });
 }
 
 SMAP_API smap_status smap_disk_map_refined(const smap_mesh* mesh, const smap_disk_map_options* options,
                                            smap_progress_fn progress, void* user, smap_mesh** surface_out,
                                            smap_mesh** image_out, smap_conformal_report* report) {
-    return guarded([&] {
-        const MeshObject& m = mesh_object(mesh);
-        require_handle_outputs(surface_out, image_out);
-        deliver_refined(m, run_disk_map(m, options, Progress(progress, user)), surface_out, image_out, report);
+    return refined_call(mesh, surface_out, image_out, report, [&](const MeshObject& m) {
+        return run_disk_map(m, options, Progress(progress, user));
     });
 }
 
 SMAP_API smap_status smap_sphere_map(const smap_mesh* mesh, const smap_sphere_map_options* options,
                                      smap_progress_fn progress, void* user, double* xyz_out, size_t capacity,
                                      smap_conformal_report* report) {
-    return guarded([&] {
-        const MeshObject& m = mesh_object(mesh);
-        require_output(xyz_out, capacity, 3 * m.mesh.positions.size());
-        deliver(run_sphere_map(m, options, Progress(progress, user)), xyz_out, capacity, report);
+    return buffer_call(mesh, 3, xyz_out, capacity, report, [&](const MeshObject& m) {
+        return run_sphere_map(m, options, Progress(progress, user));
     });
 }
 
 SMAP_API smap_status smap_sphere_map_refined(const smap_mesh* mesh, const smap_sphere_map_options* options,
                                              smap_progress_fn progress, void* user, smap_mesh** surface_out,
                                              smap_mesh** image_out, smap_conformal_report* report) {
-    return guarded([&] {
-        const MeshObject& m = mesh_object(mesh);
-        require_handle_outputs(surface_out, image_out);
-        deliver_refined(m, run_sphere_map(m, options, Progress(progress, user)), surface_out, image_out, report);
+    return refined_call(mesh, surface_out, image_out, report, [&](const MeshObject& m) {
+        return run_sphere_map(m, options, Progress(progress, user));
     });
 }
 
 SMAP_API smap_status smap_annulus_map(const smap_mesh* mesh, const smap_annulus_map_options* options,
                                       smap_progress_fn progress, void* user, double* uv_out, size_t capacity,
                                       smap_conformal_report* report) {
-    return guarded([&] {
-        const MeshObject& m = mesh_object(mesh);
-        require_output(uv_out, capacity, 2 * m.mesh.positions.size());
-        deliver(run_annulus_map(m, options, Progress(progress, user)), uv_out, capacity, report);
+    return buffer_call(mesh, 2, uv_out, capacity, report, [&](const MeshObject& m) {
+        return run_annulus_map(m, options, Progress(progress, user));
     });
 }
 
 SMAP_API smap_status smap_annulus_map_refined(const smap_mesh* mesh, const smap_annulus_map_options* options,
                                               smap_progress_fn progress, void* user, smap_mesh** surface_out,
                                               smap_mesh** image_out, smap_conformal_report* report) {
-    return guarded([&] {
-        const MeshObject& m = mesh_object(mesh);
-        require_handle_outputs(surface_out, image_out);
-        deliver_refined(m, run_annulus_map(m, options, Progress(progress, user)), surface_out, image_out, report);
+    return refined_call(mesh, surface_out, image_out, report, [&](const MeshObject& m) {
+        return run_annulus_map(m, options, Progress(progress, user));
     });
 }
 

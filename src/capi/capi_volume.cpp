@@ -120,9 +120,10 @@ struct PendingKey {
         text.append(reinterpret_cast<const char*>(&value), sizeof(T));
         return *this;
     }
+    // By field: the struct's padding bytes are not part of the options.
     PendingKey& operator<<(const smap_volmap_measure_options* options) {
         text += options ? "+" : "-";
-        return options ? *this << *options : *this;
+        return options ? *this << options->grid_resolution << options->lambda << options->mu : *this;
     }
 };
 

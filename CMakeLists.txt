@@ -211,7 +211,7 @@ if(SMAP_BUILD_MUTANTS AND SMAP_BUILD_TESTS AND NOT EMSCRIPTEN)
       "1|src/conformal/annulus_map.cpp|tests/conformal/test_annulus_map.cpp"
       "2|src/surfacemap/torus_map.cpp|tests/surfacemap/test_torus_map.cpp"
       "3|src/uniformization/ricci_flow.cpp|tests/uniformization/test_ricci_flow.cpp"
-      "4|src/surfacemap/sphere_locator.cpp|tests/surfacemap/test_surface_map.cpp"
+      "4|src/location/sphere_locator.cpp|tests/surfacemap/test_surface_map.cpp"
       "5|src/volume/mfs_domain.cpp|tests/volume/test_mfs_maps.cpp")
   foreach(mutant ${SMAP_MUTANTS})
     string(REPLACE "|" ";" fields "${mutant}")

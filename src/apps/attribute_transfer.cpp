@@ -13,7 +13,6 @@
 namespace smap::apps {
 
 using surfacemap::SurfaceMap;
-using surfacemap::SurfacePoint;
 
 namespace {
 
@@ -184,7 +183,7 @@ private:
         const Face& f = source_.faces[size_t(reference_face)];
         const Vec3 x0 = source_.positions[size_t(f[0])];
         const Vec3 e1 = source_.positions[size_t(f[1])] - x0, e2 = source_.positions[size_t(f[2])] - x0;
-        const Vec3 r = surfacemap::position_of(source_, p) - x0;
+        const Vec3 r = position_of(source_, p) - x0;
         Eigen::Matrix2d G;
         G << e1.dot(e1), e1.dot(e2), e1.dot(e2), e2.dot(e2);
         const Eigen::Vector2d beta = G.ldlt().solve(Eigen::Vector2d(e1.dot(r), e2.dot(r)));

@@ -11,7 +11,6 @@
 namespace smap::apps {
 
 using surfacemap::SurfaceMap;
-using surfacemap::SurfacePoint;
 
 namespace {
 

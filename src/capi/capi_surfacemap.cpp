@@ -60,7 +60,7 @@ smap_mesh* mesh_handle_of(const Mesh& mesh) {
     return make_handle<smap_mesh>(Kind::Mesh, std::move(object));
 }
 
-void copy_points(const std::vector<surfacemap::SurfacePoint>& points, int32_t* triangles, size_t triangles_capacity,
+void copy_points(const std::vector<SurfacePoint>& points, int32_t* triangles, size_t triangles_capacity,
                  double* barycentric, size_t barycentric_capacity) {
     require_pointer(triangles, "triangles");
     require_pointer(barycentric, "barycentric");
@@ -81,9 +81,9 @@ void evaluate_points(const Mesh& domain, const int32_t* triangles, const double*
     require_pointer(out_triangles, "out_triangles");
     require_pointer(out_barycentric, "out_barycentric");
     // Checked in full before anything is written, so a bad point leaves the outputs untouched.
-    std::vector<surfacemap::SurfacePoint> results(count);
+    std::vector<SurfacePoint> results(count);
     for (size_t i = 0; i < count; ++i) {
-        const surfacemap::SurfacePoint p{triangles[i], Vec3(barycentric[3 * i], barycentric[3 * i + 1], barycentric[3 * i + 2])};
+        const SurfacePoint p{triangles[i], Vec3(barycentric[3 * i], barycentric[3 * i + 1], barycentric[3 * i + 2])};
         if (p.face < 0 || p.face >= domain.face_count())
             fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, "point " + std::to_string(i) + ": triangle " + std::to_string(p.face) +
                                                     " is not below the mesh's " + std::to_string(domain.face_count()));
@@ -249,7 +249,7 @@ SMAP_API smap_status smap_map_evaluate(const smap_map* map, const int32_t* trian
     return guarded([&] {
         const MapObject& m = map_object(map);
         evaluate_points(m.map.source(), triangles, barycentric, count, out_triangles, out_barycentric,
-                        [&](const surfacemap::SurfacePoint& p) { return m.map.evaluate(p); });
+                        [&](const SurfacePoint& p) { return m.map.evaluate(p); });
     });
 }
 
@@ -259,7 +259,7 @@ SMAP_API smap_status smap_map_evaluate_inverse(const smap_map* map, const int32_
     return guarded([&] {
         const MapObject& m = map_object(map);
         evaluate_points(m.map.target(), triangles, barycentric, count, out_triangles, out_barycentric,
-                        [&](const surfacemap::SurfacePoint& p) { return m.map.evaluate_inverse(p); });
+                        [&](const SurfacePoint& p) { return m.map.evaluate_inverse(p); });
     });
 }
 

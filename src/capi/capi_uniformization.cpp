@@ -1,6 +1,7 @@
 // smap C ABI: uniformization metric, fundamental domain layout and deck transformations, a thin
 // layer over src/uniformization.
 #include "capi/mesh_object.h"
+#include "location/cover_location.h"
 #include "uniformization/uniformization.h"
 
 #include <cmath>
@@ -239,7 +240,7 @@ SMAP_API smap_status smap_layout_locate(const smap_layout* layout, int32_t face,
         require_pointer(position, "position");
         for (int k = 0; k < 3; ++k)
             if (!std::isfinite(w[k])) fail(SMAP_ERROR_INVALID_ARGUMENT, "barycentric coordinates are not finite");
-        const Complex z = domain_point(d, face, {w[0], w[1], w[2]});
+        const Complex z = location::domain_point(d, face, {w[0], w[1], w[2]});
         position[0] = z.real();
         position[1] = z.imag();
     });

@@ -2,8 +2,8 @@
 
 #include "core/error.h"
 #include "mesh/geometry.h"
-#include "surfacemap/sphere_locator.h"
-#include "surfacemap/surface_point.h"
+#include "location/sphere_locator.h"
+#include "mesh/surface_point.h"
 
 #include <Eigen/Dense>
 
@@ -221,7 +221,7 @@ double similarity_residual(const std::vector<Vec3>& a, const std::vector<Vec3>& 
 struct ScoredSurface {
     const Mesh& mesh;
     const std::vector<Vec3>& sphere;
-    SphereLocator locator;
+    location::SphereLocator locator;
     std::vector<double> areas;
 
     ScoredSurface(const Mesh& m, const std::vector<Vec3>& s) : mesh(m), sphere(s), locator(s, m.faces), areas(vertex_areas(m)) {}

@@ -23,7 +23,7 @@
 #include "surfacemap/alignment.h"
 #include "surfacemap/genus0_map.h"
 #include "surfacemap/map_quality.h"
-#include "surfacemap/surface_point.h"
+#include "mesh/surface_point.h"
 
 #include <nlohmann/json.hpp>
 

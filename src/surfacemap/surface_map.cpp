@@ -54,8 +54,8 @@ SphericalLink::SphericalLink(std::shared_ptr<const Mesh> a, std::vector<Vec3> a_
     if (!a_ || !b_) fail(SMAP_ERROR_INVALID_ARGUMENT, "spherical link: missing mesh");
     check_embedding(*a_, a_sphere_, "first");
     check_embedding(*b_, b_sphere_, "second");
-    a_locator_ = SphereLocator(a_sphere_, a_->faces);
-    b_locator_ = SphereLocator(b_sphere_, b_->faces);
+    a_locator_ = location::SphereLocator(a_sphere_, a_->faces);
+    b_locator_ = location::SphereLocator(b_sphere_, b_->faces);
 }
 
 Location SphericalLink::a_to_b(const SurfacePoint& p) const {

@@ -15,8 +15,8 @@
 #pragma once
 
 #include "mesh/mesh.h"
-#include "surfacemap/sphere_locator.h"
-#include "surfacemap/surface_point.h"
+#include "location/sphere_locator.h"
+#include "mesh/surface_point.h"
 
 #include <memory>
 #include <string>
@@ -64,7 +64,7 @@ public:
 private:
     std::shared_ptr<const Mesh> a_, b_;
     std::vector<Vec3> a_sphere_, b_sphere_;
-    SphereLocator a_locator_, b_locator_;
+    location::SphereLocator a_locator_, b_locator_;
 };
 
 class SurfaceMap {

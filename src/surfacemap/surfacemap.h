@@ -1,11 +1,9 @@
 // smap surfacemap: maps between two surfaces, f: S1 -> S2 (dissertation chapters 5.6-5.7, 7).
+// Points on meshes are mesh/surface_point.h; the point location the maps use is location/.
 //
-//   surface_point.h   a point on a mesh: face and barycentric coordinates
 //   surface_map.h     the map object: vertex tables both ways, evaluation of f and f^-1 anywhere,
 //                     composition and inversion; MapLink, the interface map constructions
 //                     implement (SphericalLink: both meshes embedded on the unit sphere)
-//   sphere_locator.h  point location on a triangulated sphere (cube-map grid, O(1) expected,
-//                     exact containment)
 //   refinement_link.h the identity between a mesh and a refinement of it (a common subdivision),
 //                     so maps built on refined surfaces are expressed on the input meshes
 //   moebius.h         the least-squares Moebius fit of point pairs on the sphere
@@ -13,7 +11,7 @@
 //                     centring and principal axes
 //   genus0_map.h      the genus-0 construction: sphere maps, alignment, point location
 //   torus_map.h       the genus-1 construction: flat tori, the affine harmonic map between them
-//                     (least-distortion homotopy class), periodic point location
+//                     (least-distortion homotopy class)
 //   map_quality.h     D', area ratio, flips, harmonic energy, round trip, bijectivity verdict
 //   map_json.h        the MAP.json and landmark file formats, and report sections
 #pragma once
@@ -24,7 +22,5 @@
 #include "surfacemap/map_quality.h"
 #include "surfacemap/moebius.h"
 #include "surfacemap/refinement_link.h"
-#include "surfacemap/sphere_locator.h"
 #include "surfacemap/surface_map.h"
-#include "surfacemap/surface_point.h"
 #include "surfacemap/torus_map.h"

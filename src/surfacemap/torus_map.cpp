@@ -23,17 +23,6 @@ using Plane = std::complex<double>;
 
 double cross(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-// Barycentric coordinates of c in triangle q (lattice coordinates; affine maps keep them).
-Vec3 barycentric(const std::array<Vector2, 3>& q, const Vector2& c) {
-    const double area = cross(q[1] - q[0], q[2] - q[0]);
-    if (!(std::abs(area) > 0.0)) return Vec3(-1.0, -1.0, -1.0);
-    const double w1 = cross(q[2] - q[1], c - q[1]) / area;
-    const double w2 = cross(q[0] - q[2], c - q[2]) / area;
-    return Vec3(w1, w2, 1.0 - w1 - w2);
-}
-
-Vector2 wrap(const Vector2& c) { return Vector2(c.x() - std::floor(c.x()), c.y() - std::floor(c.y())); }
-
 }  // namespace
 
 FlatTorus::FlatTorus(std::shared_ptr<const Mesh> mesh, const uniformization::UniformizeOptions& options,
@@ -68,45 +57,24 @@ FlatTorus::FlatTorus(std::shared_ptr<const Mesh> mesh, const uniformization::Uni
         const int v = disk_to_surface[d];
         if (v < n && std::isnan(coordinates_[size_t(v)].x())) {
             const Plane z = u.domain.position[d];
-            coordinates_[size_t(v)] = wrap(to_lattice * Vector2(z.real(), z.imag()));
+            coordinates_[size_t(v)] = location::PeriodicLocator::wrap(to_lattice * Vector2(z.real(), z.imag()));
         }
     }
     for (int v = 0; v < n; ++v)
         if (std::isnan(coordinates_[size_t(v)].x()))
             fail(SMAP_ERROR_NUMERICAL, "flat torus: vertex " + std::to_string(v) + " has no layout position");
 
-    // Unwrapped faces: orientation and area (in lattice units the torus has area 1), and the
-    // grid of their copies over [0, 1)^2.
-    const int faces = mesh_->face_count();
-    // Unwrapped once: point location tests many candidate faces per query.
-    faces_.resize(size_t(faces));
-    for (int f = 0; f < faces; ++f) faces_[size_t(f)] = unwrapped_face(f);
-    grid_ = std::max(1, int(std::sqrt(double(faces) / 2.0)));
-    std::vector<std::vector<Entry>> cells(size_t(grid_) * size_t(grid_));
+    // Unwrapped faces: orientation and area (in lattice units the torus has area 1).
+    std::vector<location::PeriodicLocator::Triangle> faces(size_t(mesh_->face_count()));
     double area = 0.0;
-    for (int f = 0; f < faces; ++f) {
-        const auto q = face_coordinates(f);
+    for (int f = 0; f < mesh_->face_count(); ++f) {
+        const auto& q = faces[size_t(f)] = unwrapped_face(f);
         const double signed_area = 0.5 * cross(q[1] - q[0], q[2] - q[0]);
         area += std::abs(signed_area);
         if (!(signed_area > 0.0)) ++flipped_;
-        const Vector2 low = q[0].cwiseMin(q[1]).cwiseMin(q[2]), high = q[0].cwiseMax(q[1]).cwiseMax(q[2]);
-        for (int i = int(std::floor(low.x())); i <= int(std::floor(high.x())); ++i)
-            for (int j = int(std::floor(low.y())); j <= int(std::floor(high.y())); ++j) {
-                const Vector2 offset(-i, -j);  // brings this copy's overlap into [0, 1)^2
-                const Vector2 a = low + offset, b = high + offset;
-                const int x0 = std::clamp(int(std::floor(a.x() * grid_)), 0, grid_ - 1);
-                const int x1 = std::clamp(int(std::floor(b.x() * grid_)), 0, grid_ - 1);
-                const int y0 = std::clamp(int(std::floor(a.y() * grid_)), 0, grid_ - 1);
-                const int y1 = std::clamp(int(std::floor(b.y() * grid_)), 0, grid_ - 1);
-                for (int x = x0; x <= x1; ++x)
-                    for (int y = y0; y <= y1; ++y) cells[size_t(y) * size_t(grid_) + size_t(x)].push_back({f, offset});
-            }
     }
     area_error_ = std::abs(area - 1.0);
-    cell_start_.assign(cells.size() + 1, 0);
-    for (size_t c = 0; c < cells.size(); ++c) cell_start_[c + 1] = cell_start_[c] + int(cells[c].size());
-    entries_.reserve(size_t(cell_start_.back()));
-    for (auto& cell : cells) entries_.insert(entries_.end(), cell.begin(), cell.end());
+    locator_ = location::PeriodicLocator(std::move(faces));
     progress.report(1.0);
 }
 
@@ -130,33 +98,6 @@ std::array<Vector2, 3> FlatTorus::unwrapped_face(int face) const {
         q[size_t(k)] = q[0] + best;
     }
     return q;
-}
-
-Location FlatTorus::locate(const Vector2& c) const {
-    const Vector2 w = wrap(c);
-    const int x = std::clamp(int(w.x() * grid_), 0, grid_ - 1), y = std::clamp(int(w.y() * grid_), 0, grid_ - 1);
-    const size_t cell = size_t(y) * size_t(grid_) + size_t(x);
-    Location best;
-    best.inside = false;
-    double best_outside = -std::numeric_limits<double>::infinity();
-    for (int e = cell_start_[cell]; e < cell_start_[cell + 1]; ++e) {
-        const Entry& entry = entries_[size_t(e)];
-        auto q = face_coordinates(entry.face);
-        for (auto& corner : q) corner += entry.offset;
-        const Vec3 b = barycentric(q, w);
-        const double smallest = b.minCoeff();
-        if (smallest >= -1e-12) {
-            best.point = {entry.face, b.cwiseMax(0.0) / b.cwiseMax(0.0).sum()};
-            best.inside = true;
-            return best;
-        }
-        if (smallest > best_outside) {
-            best_outside = smallest;
-            best.point = {entry.face, b.cwiseMax(0.0) / std::max(b.cwiseMax(0.0).sum(), 1e-300)};
-        }
-    }
-    if (best.point.face < 0) best.point = {0, Vec3(1.0 / 3, 1.0 / 3, 1.0 / 3)};
-    return best;
 }
 
 FlatTorusLink::FlatTorusLink(std::shared_ptr<const FlatTorus> a, std::shared_ptr<const FlatTorus> b,

@@ -18,6 +18,7 @@
 #pragma once
 
 #include "core/progress.h"
+#include "location/periodic_locator.h"
 #include "mesh/intrinsic_triangulation.h"
 #include "mesh/mesh.h"
 #include "surfacemap/alignment.h"
@@ -50,10 +51,10 @@ public:
     std::array<std::complex<double>, 2> basis() const { return basis_; }
     double modulus() const { return std::abs(basis_[0]) / std::abs(basis_[1]); }
     // Lattice coordinates of the corners of face f, unwrapped into one copy (corner 0 in [0, 1)^2).
-    const std::array<Eigen::Vector2d, 3>& face_coordinates(int face) const { return faces_[size_t(face)]; }
+    const std::array<Eigen::Vector2d, 3>& face_coordinates(int face) const { return locator_.face(face); }
     const std::vector<Eigen::Vector2d>& vertex_coordinates() const { return coordinates_; }
     // The point at lattice coordinates c (any copy).
-    Location locate(const Eigen::Vector2d& c) const;
+    Location locate(const Eigen::Vector2d& c) const { return locator_.locate(c); }
     int flipped_triangles() const { return flipped_; }
     double area_error() const { return area_error_; }
     const uniformization::UniformizationMetric& metric() const { return metric_; }
@@ -65,19 +66,10 @@ private:
     std::array<Eigen::Vector2d, 3> unwrapped_face(int face) const;
 
     std::vector<Eigen::Vector2d> coordinates_;
-    std::vector<std::array<Eigen::Vector2d, 3>> faces_;  // per face, unwrapped
+    location::PeriodicLocator locator_;  // over the faces unwrapped into one copy each
     uniformization::UniformizationMetric metric_;
     int flipped_ = 0;
     double area_error_ = 0.0;
-    // Uniform grid over [0, 1)^2: per cell the faces (with the copy offset that brings them over
-    // the cell) whose unwrapped triangle overlaps it.
-    int grid_ = 1;
-    std::vector<int> cell_start_;
-    struct Entry {
-        int face;
-        Eigen::Vector2d offset;
-    };
-    std::vector<Entry> entries_;
 };
 
 // The flat-torus link: lattice coordinates of a, times the basis change, plus the translation.

@@ -1,5 +1,5 @@
 // smap uniformization: the fundamental domain of a uniformized surface, its deck
-// transformations and point location in the universal cover (dissertation 5.3.2, 5.4, 5.5).
+// transformations (dissertation 5.3.2, 5.4). Points in the universal cover: location/cover_location.h.
 //
 // The surface is cut along a system of loops into a topological 4g-gon (topology/cut_to_disk.h)
 // and the disk is laid out isometrically, face by face across interior edges, with the
@@ -65,32 +65,5 @@ std::array<Complex, 2> reduced_periods(const FundamentalDomain& domain);
 // faces not reached stay NaN.
 std::vector<Complex> lay_out_disk(const Mesh& disk, const Connectivity& connectivity, Geometry geometry,
                                   const std::vector<double>& halfedge_length, int start_face);
-
-// ---- Point location in the universal cover ----
-
-// Position of the point with barycentric coordinates w in face f of the domain (hyperboloid-model
-// barycentric coordinates in the hyperbolic case, see poincare_disk.h).
-Complex domain_point(const FundamentalDomain& domain, int face, const std::array<double, 3>& w);
-
-// A point of the universal cover: a point of the domain, in the copy copy(P) of the domain.
-struct CoverPoint {
-    int face = -1;
-    std::array<double, 3> barycentric = {1.0 / 3, 1.0 / 3, 1.0 / 3};
-    Moebius copy;  // identity: the domain itself
-};
-Complex cover_position(const FundamentalDomain& domain, const CoverPoint& point);
-
-// The face across edge `corner` (corner k to k + 1) of face `face` in copy `copy` of the domain:
-// the surface's neighbouring face and the copy in which it is adjacent. Inside the domain the
-// copy is unchanged; across side s of the cut it becomes copy * T_s.
-struct CoverFace {
-    int face = -1;
-    Moebius copy;
-};
-CoverFace cross_edge(const FundamentalDomain& domain, int face, int corner, const Moebius& copy);
-
-// Moves a position from the domain P into its neighbouring copy T_s(P) across side s
-// (and, with T_{partner(s)}, back).
-Complex to_neighbouring_copy(const FundamentalDomain& domain, int side, Complex z);
 
 }  // namespace smap::uniformization

@@ -9,7 +9,7 @@
 //   metric_subdivision.h  the metric drawn exactly on the common subdivision of the mesh and
 //                    the Delaunay triangulation it was solved on
 //   layout.h         the fundamental 4g-gon laid out isometrically, its deck transformations
-//                    and the group relation, point location in the universal cover
+//                    and the group relation (points in its universal cover: location/)
 //   charts.h         local isometric charts of disk face sets, recentred at a point
 //   uniformize.h     the pipeline: loops, metric, cut, layout
 #pragma once

@@ -262,7 +262,7 @@ TEST_CASE("transfer_counts_uv_flips_against_the_source_triangle_each_face_comes_
                 for (long k = lo[2]; k <= hi[2]; ++k) grid[{i, j, k}].push_back(f);
     }
     auto locate_on_arm = [&](const Vec3& p) {
-        surfacemap::SurfacePoint best;
+        SurfacePoint best;
         double nearest = 1e300;
         for (int f : grid[key(p)]) {
             const Face& t = arm->faces[size_t(f)];
@@ -272,7 +272,7 @@ TEST_CASE("transfer_counts_uv_flips_against_the_source_triangle_each_face_comes_
             const double distance = std::abs((p - a).dot(n.normalized())) + std::max(0.0, -w.minCoeff() / n.squaredNorm());
             if (distance < nearest) {
                 nearest = distance;
-                best = surfacemap::SurfacePoint{f, w / w.sum()};
+                best = SurfacePoint{f, w / w.sum()};
             }
         }
         return best;
@@ -285,7 +285,7 @@ TEST_CASE("transfer_counts_uv_flips_against_the_source_triangle_each_face_comes_
         const Face& t = out.faces[size_t(f)];
         const Vec3 centre = (out.positions[size_t(t[0])] + out.positions[size_t(t[1])] + out.positions[size_t(t[2])]) / 3.0;
         // On the map's source: spot, or the refinement of it where its own images folded.
-        const surfacemap::SurfacePoint p = g.map.evaluate_inverse(locate_on_arm(centre));
+        const SurfacePoint p = g.map.evaluate_inverse(locate_on_arm(centre));
         against_source += (a > 0.0) != (uv_area(g.map.source(), p.face) > 0.0);
     }
     const surfacemap::FoldRefinement& r = report.target_refinement;
@@ -370,7 +370,7 @@ TEST_CASE("vertex_values_and_labels_transfer_by_interpolation_at_the_preimages")
     double worst = 0.0;
     for (int w = 0; w < target->vertex_count(); ++w)
         worst = std::max(worst, std::abs(moved.values[size_t(w)] -
-                                         surfacemap::position_of(*source, g.map.inverse()[size_t(w)]).z()));
+                                         position_of(*source, g.map.inverse()[size_t(w)]).z()));
     CHECK(worst < 1e-6);  // float channel
     const std::vector<int> labels = transfer_vertex_labels(g.map, hemisphere);
     // The default alignment keeps poses for a sphere source: the upper half maps to the upper half.

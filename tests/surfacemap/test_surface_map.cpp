@@ -15,7 +15,7 @@
 #include "surfacemap/map_json.h"
 #include "surfacemap/map_quality.h"
 #include "surfacemap/moebius.h"
-#include "surfacemap/sphere_locator.h"
+#include "location/sphere_locator.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -26,6 +26,7 @@
 
 using namespace smap;
 using namespace smap::surfacemap;
+using smap::location::SphereLocator;
 
 namespace {
 

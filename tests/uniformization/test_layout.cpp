@@ -1,6 +1,7 @@
 #include "mesh/geometry.h"
 #include "core/numbers.h"
 #include "mesh/primitives.h"
+#include "location/cover_location.h"
 #include "uniformization/uniformization.h"
 #include "test_support.h"
 
@@ -13,6 +14,7 @@
 
 using namespace smap;
 using namespace smap::uniformization;
+using namespace smap::location;
 
 namespace {
 

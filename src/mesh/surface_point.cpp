@@ -1,6 +1,6 @@
-#include "surfacemap/surface_point.h"
+#include "mesh/surface_point.h"
 
-namespace smap::surfacemap {
+namespace smap {
 
 std::vector<SurfacePoint> vertex_points(const Mesh& mesh) {
     std::vector<SurfacePoint> points(mesh.positions.size());
@@ -15,4 +15,4 @@ std::vector<SurfacePoint> vertex_points(const Mesh& mesh) {
     return points;
 }
 
-}  // namespace smap::surfacemap
+}  // namespace smap

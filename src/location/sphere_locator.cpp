@@ -1,4 +1,4 @@
-#include "surfacemap/sphere_locator.h"
+#include "location/sphere_locator.h"
 
 #include "core/error.h"
 #include "mesh/predicates.h"
@@ -10,7 +10,7 @@
 #include <limits>
 #include <utility>
 
-namespace smap::surfacemap {
+namespace smap::location {
 
 namespace {
 
@@ -204,4 +204,4 @@ Location SphereLocator::locate(const Vec3& direction) const {
     return result;
 }
 
-}  // namespace smap::surfacemap
+}  // namespace smap::location

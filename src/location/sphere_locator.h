@@ -1,4 +1,4 @@
-// smap surfacemap: point location on a triangulated unit sphere.
+// smap location: point location on a triangulated unit sphere.
 //
 // Input: unit vectors (a mesh's sphere map) and the faces over them. A query direction d is
 // located in the spherical triangle that contains it, with the barycentric coordinates of the
@@ -21,16 +21,11 @@
 #pragma once
 
 #include "mesh/mesh.h"
-#include "surfacemap/surface_point.h"
+#include "mesh/surface_point.h"
 
 #include <vector>
 
-namespace smap::surfacemap {
-
-struct Location {
-    SurfacePoint point;
-    bool inside = true;  // false: no triangle contained d; point is the nearest one, clamped
-};
+namespace smap::location {
 
 class SphereLocator {
 public:
@@ -67,4 +62,4 @@ private:
     std::vector<int> large_;       // faces checked on every query
 };
 
-}  // namespace smap::surfacemap
+}  // namespace smap::location

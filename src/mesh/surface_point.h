@@ -1,4 +1,5 @@
-// smap surfacemap: a point on a triangle mesh, given as a face and barycentric coordinates.
+// smap mesh: a point on a triangle mesh, given as a face and barycentric coordinates, and the
+// answer of a point query (location/).
 //
 // Barycentric coordinates (b0, b1, b2) weight corners 0, 1, 2 of the face; they are >= 0 and sum
 // to 1 for a point of the face. A vertex is a SurfacePoint too: any face around it with the
@@ -9,11 +10,19 @@
 
 #include <vector>
 
-namespace smap::surfacemap {
+namespace smap {
 
 struct SurfacePoint {
     int face = -1;
     Vec3 bary = Vec3(1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0);
+};
+
+// Where a query landed: a point, and whether a face contained the query. A locator that finds
+// no containing face (a folded domain leaves gaps) returns the face nearest to containing it,
+// clamped into it, so callers can count such misses instead of failing.
+struct Location {
+    SurfacePoint point;
+    bool inside = true;
 };
 
 inline Vec3 position_of(const Mesh& mesh, const SurfacePoint& p) {
@@ -31,4 +40,4 @@ inline Vec3 interpolate(const std::vector<Vec3>& values, const Face& f, const Ve
 // Vertices no face uses get face -1.
 std::vector<SurfacePoint> vertex_points(const Mesh& mesh);
 
-}  // namespace smap::surfacemap
+}  // namespace smap

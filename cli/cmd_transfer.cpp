@@ -2,9 +2,8 @@
 //
 //   smap transfer SRC TGT -o OUT.glb [--landmarks L.json] [--bake N] [--report R.json]
 //                 [--preview P.png]
-//       Maps SRC onto TGT (closed genus-0 surfaces through their conformal sphere maps, closed
-//       genus-1 surfaces through their flat tori, surfacemap/torus_map.h) and
-//       writes TGT with SRC's texture: TEXCOORD_0 pulled back through the map and SRC's
+//       Maps SRC onto TGT (surfacemap/map_surfaces.h chooses the construction by genus: conformal
+//       sphere maps for genus 0, flat tori for genus 1) and writes TGT with SRC's texture: TEXCOORD_0 pulled back through the map and SRC's
 //       base-color image, seams split where SRC has them. With --bake N, TGT keeps its own
 //       texture coordinates and gets a new N x N image painted through the map instead.
 //       --preview renders SRC and the result side by side into a PNG.
@@ -32,11 +31,9 @@
 #include "core/error.h"
 #include "core/timing.h"
 #include "io/io.h"
-#include "mesh/topology_summary.h"
-#include "surfacemap/genus0_map.h"
 #include "surfacemap/map_json.h"
 #include "surfacemap/map_quality.h"
-#include "surfacemap/torus_map.h"
+#include "surfacemap/map_surfaces.h"
 
 #include <cerrno>
 #include <chrono>
@@ -48,8 +45,6 @@
 namespace smap::cli {
 
 namespace {
-
-using surfacemap::Genus0Map;
 
 // What every mapping command shares: the inputs, the map and the timings so far.
 struct MappingJob {
@@ -98,61 +93,11 @@ void run_mapping(MappingJob& job) {
     job.timings["load"] = seconds_since(start);
     ProgressBar bar("mapping");
     const Progress progress(&ProgressBar::callback, &bar);
-    // Genus 1 goes through flat tori; everything else to the genus-0 construction, whose
-    // checks name what is wrong with either surface.
-    const TopologySummary topology = summarize_topology(*job.source, Connectivity(*job.source));
-    if (topology.component_count == 1 && topology.boundary_loop_count == 0 && topology.genus == 1) {
-        surfacemap::TorusMapOptions options;
-        options.landmarks = job.map_options.landmarks;
-        surfacemap::TorusMap r = surfacemap::map_genus1(job.source, job.target, options, progress);
-        job.map = std::make_unique<surfacemap::SurfaceMap>(std::move(r.map));
-        job.construction["construction"] = "flat-torus";
-        job.construction["source_modulus"] = r.source_modulus;
-        job.construction["target_modulus"] = r.target_modulus;
-        job.construction["conformal_distortion"] = r.conformal_distortion;
-        job.construction["basis_change"] = {{r.basis_change(0, 0), r.basis_change(0, 1)},
-                                            {r.basis_change(1, 0), r.basis_change(1, 1)}};
-        job.construction["landmarks"] = options.landmarks.size();
-        job.timings["flat_torus_map"] = r.seconds;
-        char text[96];
-        std::snprintf(text, sizeof text, "flat-torus map, conformal distortion %.4f", r.conformal_distortion);
-        job.construction_summary = text;
-        return;
-    }
-    Genus0Map r = surfacemap::map_genus0(job.source, job.target, job.map_options, progress);
-    job.map = std::make_unique<surfacemap::SurfaceMap>(std::move(r.map));
-    job.construction = surfacemap::genus0_json(r.alignment, r.stats, job.map_options.landmarks.size());
-    job.construction["construction"] = "sphere";
-    job.construction_summary = r.alignment.method + " alignment";
-    const surfacemap::AlignmentChoice& choice = r.alignment.choice;
-    if (!choice.candidate.empty()) {
-        // Near-symmetric shapes make the choice close: the runner-up's distance says how close.
-        char text[96];
-        std::snprintf(text, sizeof text, " (shape distance %.4g", choice.score);
-        job.construction_summary += ": " + choice.candidate + text;
-        if (!choice.runner_up.empty()) {
-            std::snprintf(text, sizeof text, "; runner-up %.4g, ", choice.runner_up_score);
-            job.construction_summary += text + choice.runner_up;
-        }
-        job.construction_summary += ")";
-    }
-    for (const auto* folds : {&r.stats.fold_refinement})
-        if (folds->added_vertices > 0)
-            job.construction_summary +=
-                std::string("; source cut into overlay cells where its image folded (") + std::to_string(folds->folded_before) +
-                " triangles folded, " + std::to_string(folds->cut_faces) + " faces cut, +" +
-                std::to_string(folds->added_vertices) + " vertices in " + std::to_string(folds->rounds) +
-                (folds->rounds == 1 ? " round" : " rounds") +
-                (folds->folded_after > 0 ? ", " + std::to_string(folds->folded_after) + " still folded" : "") + ")";
-    for (const auto* sphere : {&r.stats.source_sphere, &r.stats.target_sphere})
-        if (sphere->added_vertices > 0)
-            job.construction_summary += std::string(sphere == &r.stats.source_sphere ? "; source" : "; target") +
-                                        " sphere map on a refinement (+" + std::to_string(sphere->added_vertices) +
-                                        " vertices)";
-    job.timings["sphere_maps"] = r.stats.sphere_map_seconds;
-    job.timings["alignment"] = r.stats.alignment_seconds;
-    job.timings["point_location"] = r.stats.point_location_seconds;
-    job.timings["fold_refinement"] = r.stats.fold_refinement_seconds;
+    surfacemap::BuiltMap built = surfacemap::map_surfaces(job.source, job.target, job.map_options, progress);
+    job.map = std::make_unique<surfacemap::SurfaceMap>(std::move(built.map));
+    job.construction = std::move(built.construction);
+    job.construction_summary = std::move(built.summary);
+    job.timings.update(built.timings);
 }
 
 Json mesh_json(const std::string& path, const Mesh& mesh) {

@@ -18,6 +18,18 @@
  *    fraction in [0, 1]; returning non-zero cancels the call with SMAP_ERROR_CANCELLED.
  *  - Indices are 0-based; indices, enum values and flags are int32_t, sizes and counts of
  *    elements size_t; coordinates are doubles.
+ *  - Options structs (smap_*_options) start with struct_size, which their *_options_default
+ *    call sets to the struct's size in the header the caller was compiled with. Always fill one
+ *    with that call before setting fields. Later releases add fields only at the end and accept
+ *    the sizes of earlier headers (the fields such a caller lacks take their defaults); a size
+ *    the library does not know gives SMAP_ERROR_INVALID_ARGUMENT. A NULL options pointer means
+ *    the defaults. Output structs (*_info, *_report, *_fit, *_measures) never change: new
+ *    figures come with new calls.
+ *  - Text is returned as a NUL-terminated UTF-8 string owned by the library (const char**
+ *    out-pointers): it stays valid until the next call on the same handle, or for
+ *    smap_last_error until the next smap_* call on the thread; smap_status_string's text is
+ *    static. Binary products (GLB, PNG, PLY files) are copied into caller buffers with a size
+ *    query first, like arrays.
  */
 #ifndef SMAP_H
 #define SMAP_H
@@ -113,6 +125,7 @@ enum {
 };
 
 typedef struct smap_mesh_options {
+    size_t struct_size;       /* sizeof(smap_mesh_options); set by smap_mesh_options_default */
     uint32_t repair;          /* SMAP_REPAIR_* flags; 0 = strict validation */
     double weld_tolerance;    /* absolute distance for SMAP_REPAIR_WELD_DUPLICATES; 0 = exact */
     double area_epsilon;      /* faces with area <= area_epsilon * bbox_diagonal^2 are degenerate;
@@ -288,6 +301,7 @@ typedef struct smap_conformal_report {
 
 /* Disk map onto the unit disk: marker to the origin, direction to the positive x axis. */
 typedef struct smap_disk_map_options {
+    size_t struct_size;       /* sizeof(smap_disk_map_options); set by smap_disk_map_options_default */
     int32_t method;            /* SMAP_DISK_FAST or SMAP_DISK_DOUBLE_COVER */
     int32_t marker;            /* interior vertex to the origin; -1: the one farthest from the boundary */
     int32_t direction_vertex;  /* vertex whose image goes on the positive x axis; -1: use tangent */
@@ -300,6 +314,7 @@ typedef struct smap_disk_map_options {
 /* Sphere map onto the unit sphere, balanced (area-weighted centre of mass at the origin) or,
  * when markers[0] >= 0, with markers[k] sent to targets[3k .. 3k+2] (unit vectors). */
 typedef struct smap_sphere_map_options {
+    size_t struct_size;       /* sizeof(smap_sphere_map_options); set by smap_sphere_map_options_default */
     int32_t method;            /* SMAP_SPHERE_AUTO (default), SMAP_SPHERE_FAST or SMAP_SPHERE_HEAT_FLOW */
     double tolerance;          /* heat flow residual (default 1e-6) */
     int32_t max_iterations;    /* heat flow (default 1000) */
@@ -311,6 +326,7 @@ typedef struct smap_sphere_map_options {
 
 /* Annulus map onto {1 <= |z| <= R}; R is reported as modulus. */
 typedef struct smap_annulus_map_options {
+    size_t struct_size;       /* sizeof(smap_annulus_map_options); set by smap_annulus_map_options_default */
     int32_t inner_vertex;      /* a vertex of the loop that goes to |z| = 1; -1: the shorter loop */
     int32_t marker;            /* boundary vertex to the positive real axis; -1: the outer loop's lowest index */
 } smap_annulus_map_options;
@@ -318,6 +334,7 @@ typedef struct smap_annulus_map_options {
 /* Fixed-boundary harmonic map of a disk onto the unit circle (by arc length) or, with corners,
  * onto a strictly convex counter-clockwise polygon (arc length between corners). */
 typedef struct smap_harmonic_map_options {
+    size_t struct_size;       /* sizeof(smap_harmonic_map_options); set by smap_harmonic_map_options_default */
     int32_t weights;                 /* SMAP_HARMONIC_AUTOMATIC, _COTANGENT or _MEAN_VALUE */
     const int32_t* corners;          /* boundary vertices in the boundary loop's order, or NULL */
     const double* corner_positions;  /* 2 doubles per corner */
@@ -505,6 +522,7 @@ typedef enum smap_flip_policy {
 } smap_flip_policy;
 
 typedef struct smap_uniformization_options {
+    size_t struct_size;       /* sizeof(smap_uniformization_options); set by smap_uniformization_options_default */
     int32_t solver;              /* smap_metric_solver (default Newton) */
     double tolerance;            /* max |K_i| in radians (default 1e-10) */
     int32_t max_iterations;      /* default 100 (Newton steps, or gradient steps) */
@@ -589,6 +607,7 @@ SMAP_API smap_status smap_layout_locate(const smap_layout* layout, int32_t face,
 typedef struct smap_map smap_map;
 
 typedef struct smap_map_options {
+    size_t struct_size;       /* sizeof(smap_map_options); set by smap_map_options_default */
     int32_t sphere_method;     /* SMAP_SPHERE_AUTO (or 0, the default), SMAP_SPHERE_FAST,
                                   SMAP_SPHERE_HEAT_FLOW or SMAP_SPHERE_PUNCTURED: the conformal
                                   sphere maps the genus-0 construction uses */
@@ -601,26 +620,24 @@ typedef struct smap_map_options {
 
 SMAP_API smap_status smap_map_options_default(smap_map_options* options);
 
-/* The map between two closed genus-0 meshes through their conformal sphere maps, aligned by the
- * landmarks or, without them, by the rotation that minimizes a shape distance among the
- * principal-axes candidates. Where the straight image triangles of source faces fold, those
- * faces are cut into the cells of the two meshes' overlay: the map's source (and its vertex and
- * triangle counts) is then that refinement, whose first vertices are the given mesh's, in order.
- * The target is kept as given. Fails with
- * SMAP_ERROR_WRONG_TOPOLOGY (message "source: ..." or "target: ...") for anything but one closed
- * genus-0 component. options may be NULL. */
-SMAP_API smap_status smap_map_create_genus0(const smap_mesh* source, const smap_mesh* target,
-                                            const smap_map_options* options, smap_progress_fn progress,
-                                            void* user, smap_map** out_map);
-/* The globally optimal map between two closed genus-1 meshes: both uniformized to flat tori,
- * the map is the affine (harmonic) map between them in the homotopy class of least conformal
- * distortion, which is then the same at every point (the ratio of the tori's moduli, 1 for
- * conformally equivalent tori). Landmarks fix only the translation (their circular mean);
- * without them source vertex 0 goes to target vertex 0. The sphere fields of options are
- * ignored. SMAP_ERROR_WRONG_TOPOLOGY ("source: ..." / "target: ...") for other genera. */
-SMAP_API smap_status smap_map_create_torus(const smap_mesh* source, const smap_mesh* target,
-                                           const smap_map_options* options, smap_progress_fn progress,
-                                           void* user, smap_map** out_map);
+/* The map between two closed meshes of the same genus. The library chooses the construction
+ * by genus (the report's "construction" says which, with its figures):
+ *  - genus 0: through the conformal sphere maps, aligned by the landmarks or, without them, by
+ *    the rotation that minimizes a shape distance among the principal-axes candidates. Where
+ *    the straight image triangles of source faces fold, those faces are cut into the cells of
+ *    the two meshes' overlay: the map's source (and its vertex and triangle counts) is then
+ *    that refinement, whose first vertices are the given mesh's, in order. The target is kept
+ *    as given.
+ *  - genus 1: the globally optimal map. Both meshes are uniformized to flat tori and the map is
+ *    the affine (harmonic) map between them in the homotopy class of least conformal
+ *    distortion, which is then the same at every point (the ratio of the tori's moduli, 1 for
+ *    conformally equivalent tori). Landmarks fix only the translation (their circular mean);
+ *    without them source vertex 0 goes to target vertex 0. The sphere fields are ignored.
+ * SMAP_ERROR_WRONG_TOPOLOGY for surfaces of different genus or of genus >= 2 (not in yet),
+ * naming both genera, and for anything but one closed component ("source: ..." or
+ * "target: ..."). options may be NULL. */
+SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* target, const smap_map_options* options,
+                                     smap_progress_fn progress, void* user, smap_map** out_map);
 SMAP_API void smap_map_destroy(smap_map* map);
 /* f^-1: S2 -> S1. */
 SMAP_API smap_status smap_map_invert(const smap_map* map, smap_map** out_map);
@@ -676,11 +693,11 @@ SMAP_API smap_status smap_map_quality(const smap_map* map, smap_map_quality_info
  * the target's triangles (of_target 1); capacity >= that triangle count. */
 SMAP_API smap_status smap_map_triangle_dilatation(const smap_map* map, int32_t of_target, double* dst, size_t capacity);
 
-/* JSON text, NUL-terminated, size query then copy (*out_size includes the NUL):
- * smap_map_tables_json gives the MAP.json document (vertex tables); smap_map_report_json the
- * alignment, sphere maps and quality figures. */
-SMAP_API smap_status smap_map_tables_json(const smap_map* map, char* dst, size_t capacity, size_t* out_size);
-SMAP_API smap_status smap_map_report_json(const smap_map* map, char* dst, size_t capacity, size_t* out_size);
+/* JSON text owned by the map, valid until the next call on it: smap_map_tables_json gives the
+ * MAP.json document (vertex tables); smap_map_report_json the construction (alignment and
+ * sphere maps, or the flat tori) and the quality figures. */
+SMAP_API smap_status smap_map_tables_json(const smap_map* map, const char** out_json);
+SMAP_API smap_status smap_map_report_json(const smap_map* map, const char** out_json);
 
 /* Texture transfer: a copy of the target with the source's texture coordinates pulled back
  * through the map (seams split) and the source's base-color texture. Where a target triangle's
@@ -753,6 +770,7 @@ typedef enum smap_volmap_method {
 } smap_volmap_method;
 
 typedef struct smap_volmap_options {
+    size_t struct_size;       /* sizeof(smap_volmap_options); set by smap_volmap_options_default */
     int32_t placement;             /* smap_volmap_placement */
     double offset_ratio;           /* offset distance / model size (bounding-box diagonal); 0.1 */
     double sphere_radius_ratio;    /* sphere radius / model size; 0 = bounding radius + offset */
@@ -836,6 +854,7 @@ SMAP_API smap_status smap_volmap_evaluate(const smap_volmap* map, const double* 
                                           size_t jacobians_capacity);
 
 typedef struct smap_volmap_measure_options {
+    size_t struct_size;       /* sizeof(smap_volmap_measure_options); set by smap_volmap_measure_options_default */
     int32_t grid_resolution;  /* grid cells along the longest side of the solid's box; 32 */
     double lambda;            /* Lame constants of the linear isotropic stress; 0.0335 */
     double mu;                /* 0.0224 (rubber) */

@@ -183,9 +183,7 @@ int sphere_method_code(const std::string& method_name) {
 namespace {
 
 ConformalRun run_disk_map(const MeshObject& m, const smap_disk_map_options* options, const Progress& progress) {
-    smap_disk_map_options o;
-    smap_disk_map_options_default(&o);
-    if (options) o = *options;
+    const smap_disk_map_options o = options_or_default(options, smap_disk_map_options_default, "smap_disk_map_options");
     conformal::DiskMapOptions d;
     if (o.method == SMAP_DISK_FAST)
         d.method = conformal::DiskMethod::Fast;
@@ -211,9 +209,7 @@ ConformalRun run_disk_map(const MeshObject& m, const smap_disk_map_options* opti
 }
 
 ConformalRun run_sphere_map(const MeshObject& m, const smap_sphere_map_options* options, const Progress& progress) {
-    smap_sphere_map_options o;
-    smap_sphere_map_options_default(&o);
-    if (options) o = *options;
+    const smap_sphere_map_options o = options_or_default(options, smap_sphere_map_options_default, "smap_sphere_map_options");
     conformal::SphereMapOptions s;
     s.method = sphere_method_of_code(o.method, "options.method");
     require_finite(o.tolerance, "options.tolerance");
@@ -240,7 +236,7 @@ ConformalRun run_sphere_map(const MeshObject& m, const smap_sphere_map_options* 
 
 ConformalRun run_annulus_map(const MeshObject& m, const smap_annulus_map_options* options, const Progress& progress) {
     conformal::AnnulusMapOptions a;
-    if (options) {
+    if (checked_options(options, "smap_annulus_map_options")) {
         a.inner_vertex = options->inner_vertex;
         a.marker = options->marker;
     }
@@ -261,9 +257,8 @@ extern "C" {
 
 SMAP_API smap_status smap_disk_map_options_default(smap_disk_map_options* options) {
     return guarded([&] {
-        require_pointer(options, "options");
+        start_options(options);
         const conformal::DiskMapOptions d;
-        *options = smap_disk_map_options{};
         options->method = SMAP_DISK_FAST;
         options->marker = -1;
         options->direction_vertex = -1;
@@ -274,9 +269,8 @@ SMAP_API smap_status smap_disk_map_options_default(smap_disk_map_options* option
 
 SMAP_API smap_status smap_sphere_map_options_default(smap_sphere_map_options* options) {
     return guarded([&] {
-        require_pointer(options, "options");
+        start_options(options);
         const conformal::SphereMapOptions d;
-        *options = smap_sphere_map_options{};
         options->method = SMAP_SPHERE_AUTO;
         options->tolerance = d.tolerance;
         options->max_iterations = d.max_iterations;
@@ -291,7 +285,7 @@ SMAP_API smap_status smap_sphere_map_options_default(smap_sphere_map_options* op
 
 SMAP_API smap_status smap_annulus_map_options_default(smap_annulus_map_options* options) {
     return guarded([&] {
-        require_pointer(options, "options");
+        start_options(options);
         options->inner_vertex = -1;
         options->marker = -1;
     });
@@ -299,8 +293,7 @@ SMAP_API smap_status smap_annulus_map_options_default(smap_annulus_map_options* 
 
 SMAP_API smap_status smap_harmonic_map_options_default(smap_harmonic_map_options* options) {
     return guarded([&] {
-        require_pointer(options, "options");
-        *options = smap_harmonic_map_options{};
+        start_options(options);
         options->weights = SMAP_HARMONIC_AUTOMATIC;
         options->start_vertex = -1;
     });
@@ -359,9 +352,7 @@ SMAP_API smap_status smap_harmonic_map(const smap_mesh* mesh, const smap_harmoni
     return guarded([&] {
         const MeshObject& m = mesh_object(mesh);
         require_output(uv_out, capacity, 2 * m.mesh.positions.size());
-        smap_harmonic_map_options o;
-        smap_harmonic_map_options_default(&o);
-        if (options) o = *options;
+        const smap_harmonic_map_options o = options_or_default(options, smap_harmonic_map_options_default, "smap_harmonic_map_options");
         conformal::HarmonicMapOptions h;
         if (o.weights == SMAP_HARMONIC_AUTOMATIC)
             h.weights = conformal::HarmonicWeights::Automatic;

@@ -85,6 +85,37 @@ inline void require_capacity(size_t capacity, size_t needed, const char* what) {
                                               " is smaller than the " + std::to_string(needed) + " elements needed");
 }
 
+// Options structs start with struct_size (the header's conventions): a size this library does not
+// know means the caller was compiled against another header, so no field of it can be trusted.
+// Only this release's size is known yet; a release that adds fields also accepts the sizes of
+// earlier headers and gives the fields they lack their defaults.
+template <class Options>
+const Options* checked_options(const Options* options, const char* type_name) {
+    if (options && options->struct_size != sizeof(Options))
+        fail(SMAP_ERROR_INVALID_ARGUMENT,
+             std::string(type_name) + ".struct_size is " + std::to_string(options->struct_size) + ", but this library's " +
+                 type_name + " has " + std::to_string(sizeof(Options)) + " bytes: fill it with " + type_name +
+                 "_default before setting fields");
+    return options;
+}
+
+// The caller's options, checked, or for NULL the defaults.
+template <class Options>
+Options options_or_default(const Options* options, smap_status (*make_default)(Options*), const char* type_name) {
+    Options o;
+    make_default(&o);
+    if (checked_options(options, type_name)) o = *options;
+    return o;
+}
+
+// The start of every *_options_default: all fields zero, struct_size set.
+template <class Options>
+void start_options(Options* options) {
+    require_pointer(options, "options");
+    *options = Options{};
+    options->struct_size = sizeof(Options);
+}
+
 // A product returned by the two-call pattern (a size query with dst NULL, then the copy): it is
 // kept on its handle between the two calls, so the work is done once. `key` names the call and
 // every argument that changes the product (and the handle's state, where it can change); a

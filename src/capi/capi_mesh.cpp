@@ -12,7 +12,7 @@ namespace smap::capi {
 
 MeshOptions mesh_options_from(const smap_mesh_options* options) {
     MeshOptions o;
-    if (!options) return o;
+    if (!checked_options(options, "smap_mesh_options")) return o;
     o.repair = options->repair;
     if (!(options->weld_tolerance >= 0.0) || !std::isfinite(options->weld_tolerance))
         fail(SMAP_ERROR_INVALID_ARGUMENT, "options.weld_tolerance must be finite and >= 0");
@@ -48,7 +48,7 @@ extern "C" {
 
 SMAP_API smap_status smap_mesh_options_default(smap_mesh_options* options) {
     return guarded([&] {
-        require_pointer(options, "options");
+        start_options(options);
         options->repair = SMAP_REPAIR_NONE;
         options->weld_tolerance = 0.0;
         options->area_epsilon = 0.0;

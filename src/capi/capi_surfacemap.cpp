@@ -4,10 +4,9 @@
 #include "apps/attribute_transfer.h"
 #include "apps/morph.h"
 #include "apps/texture_transfer.h"
-#include "surfacemap/genus0_map.h"
 #include "surfacemap/map_json.h"
 #include "surfacemap/map_quality.h"
-#include "surfacemap/torus_map.h"
+#include "surfacemap/map_surfaces.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,13 +21,14 @@ namespace smap::capi {
 namespace {
 
 struct MapObject {
+    explicit MapObject(surfacemap::SurfaceMap made, nlohmann::ordered_json how = nullptr)
+        : map(std::move(made)), construction(std::move(how)) {}
     surfacemap::SurfaceMap map;
-    // Present for maps built by smap_map_create_genus0 (not for inverses and composites).
-    std::optional<surfacemap::Alignment> alignment;
-    surfacemap::Genus0Stats stats;
-    size_t landmark_count = 0;
+    // How smap_map_create built it (null for inverses and composites).
+    nlohmann::ordered_json construction;
     mutable std::optional<surfacemap::MapQuality> quality;
     PendingBytes pending;  // smap_map_morph_glb between its size query and its copy
+    std::string text;      // the last JSON text returned, valid until the next call on the handle
 
     const surfacemap::MapQuality& measured() const {
         if (!quality) quality = surfacemap::map_quality(map);
@@ -41,8 +41,7 @@ MapObject& map_object(const smap_map* handle, const char* argument = "map") {
 }
 
 smap_map* new_map_handle(surfacemap::SurfaceMap map) {
-    auto object = std::make_unique<MapObject>(MapObject{std::move(map), std::nullopt, {}, 0, std::nullopt, {}});
-    return make_handle<smap_map>(Kind::Map, std::move(object));
+    return make_handle<smap_map>(Kind::Map, std::make_unique<MapObject>(std::move(map)));
 }
 
 std::vector<surfacemap::Landmark> landmarks_of(const smap_map_options& options) {
@@ -95,15 +94,6 @@ void evaluate_points(const Mesh& domain, const int32_t* triangles, const double*
     copy_points(results, out_triangles, count, out_barycentric, 3 * count);
 }
 
-void copy_text(const std::string& text, char* dst, size_t capacity, size_t* out_size) {
-    require_pointer(out_size, "out_size");
-    if (dst) {
-        require_capacity(capacity, text.size() + 1, "dst");
-        std::memcpy(dst, text.c_str(), text.size() + 1);
-    }
-    *out_size = text.size() + 1;
-}
-
 }  // namespace
 
 }  // namespace smap::capi
@@ -115,7 +105,7 @@ extern "C" {
 
 SMAP_API smap_status smap_map_options_default(smap_map_options* options) {
     return guarded([&] {
-        require_pointer(options, "options");
+        start_options(options);
         options->sphere_method = SMAP_SPHERE_AUTO;
         options->sphere_tolerance = 0.0;
         options->sphere_max_iterations = 0;
@@ -124,15 +114,14 @@ SMAP_API smap_status smap_map_options_default(smap_map_options* options) {
     });
 }
 
-SMAP_API smap_status smap_map_create_genus0(const smap_mesh* source, const smap_mesh* target,
-                                            const smap_map_options* options, smap_progress_fn progress, void* user,
-                                            smap_map** out_map) {
+SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* target, const smap_map_options* options,
+                                     smap_progress_fn progress, void* user, smap_map** out_map) {
     return guarded([&] {
         const MeshObject& s = mesh_object(source, "source");
         const MeshObject& t = mesh_object(target, "target");
         require_pointer(out_map, "out_map");
         surfacemap::Genus0Options o;
-        if (options) {
+        if (checked_options(options, "smap_map_options")) {
             o.sphere.method = options->sphere_method == 0 ? conformal::SphereMethod::Auto
                                                           : sphere_method_of_code(options->sphere_method, "options.sphere_method");
             if (options->sphere_tolerance != 0.0) {
@@ -145,28 +134,10 @@ SMAP_API smap_status smap_map_create_genus0(const smap_mesh* source, const smap_
             if (options->sphere_max_iterations > 0) o.sphere.max_iterations = options->sphere_max_iterations;
             o.landmarks = landmarks_of(*options);
         }
-        auto result = surfacemap::map_genus0(std::make_shared<const Mesh>(s.mesh), std::make_shared<const Mesh>(t.mesh), o,
-                                             Progress(progress, user));
-        auto object = std::make_unique<MapObject>(
-            MapObject{std::move(result.map), std::move(result.alignment), result.stats, o.landmarks.size(), std::nullopt, {}});
-        *out_map = make_handle<smap_map>(Kind::Map, std::move(object));
-    });
-}
-
-SMAP_API smap_status smap_map_create_torus(const smap_mesh* source, const smap_mesh* target,
-                                           const smap_map_options* options, smap_progress_fn progress, void* user,
-                                           smap_map** out_map) {
-    return guarded([&] {
-        const MeshObject& s = mesh_object(source, "source");
-        const MeshObject& t = mesh_object(target, "target");
-        require_pointer(out_map, "out_map");
-        surfacemap::TorusMapOptions o;
-        if (options) o.landmarks = landmarks_of(*options);
-        auto result = surfacemap::map_genus1(std::make_shared<const Mesh>(s.mesh), std::make_shared<const Mesh>(t.mesh), o,
-                                             Progress(progress, user));
-        auto object = std::make_unique<MapObject>(
-            MapObject{std::move(result.map), std::nullopt, {}, o.landmarks.size(), std::nullopt, {}});
-        *out_map = make_handle<smap_map>(Kind::Map, std::move(object));
+        surfacemap::BuiltMap built = surfacemap::map_surfaces(std::make_shared<const Mesh>(s.mesh),
+                                                              std::make_shared<const Mesh>(t.mesh), o, Progress(progress, user));
+        *out_map = make_handle<smap_map>(Kind::Map,
+                                         std::make_unique<MapObject>(std::move(built.map), std::move(built.construction)));
     });
 }
 
@@ -298,22 +269,26 @@ SMAP_API smap_status smap_map_triangle_dilatation(const smap_map* map, int32_t o
     });
 }
 
-SMAP_API smap_status smap_map_tables_json(const smap_map* map, char* dst, size_t capacity, size_t* out_size) {
+SMAP_API smap_status smap_map_tables_json(const smap_map* map, const char** out_json) {
     return guarded([&] {
-        const MapObject& m = map_object(map);
-        copy_text(surfacemap::map_tables_json(surfacemap::map_tables(m.map)).dump(), dst, capacity, out_size);
+        MapObject& m = map_object(map);
+        require_pointer(out_json, "out_json");
+        m.text = surfacemap::map_tables_json(surfacemap::map_tables(m.map)).dump();
+        *out_json = m.text.c_str();
     });
 }
 
-SMAP_API smap_status smap_map_report_json(const smap_map* map, char* dst, size_t capacity, size_t* out_size) {
+SMAP_API smap_status smap_map_report_json(const smap_map* map, const char** out_json) {
     return guarded([&] {
-        const MapObject& m = map_object(map);
+        MapObject& m = map_object(map);
+        require_pointer(out_json, "out_json");
         nlohmann::ordered_json report;
         report["source"] = {{"vertices", m.map.source().vertex_count()}, {"faces", m.map.source().face_count()}};
         report["target"] = {{"vertices", m.map.target().vertex_count()}, {"faces", m.map.target().face_count()}};
-        if (m.alignment) report.update(surfacemap::genus0_json(*m.alignment, m.stats, m.landmark_count));
+        if (!m.construction.is_null()) report.update(m.construction);
         report["quality"] = surfacemap::quality_json(m.measured());
-        copy_text(report.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace), dst, capacity, out_size);
+        m.text = report.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+        *out_json = m.text.c_str();
     });
 }
 

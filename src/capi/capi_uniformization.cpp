@@ -23,9 +23,7 @@ const LayoutObject& layout_object(const smap_layout* handle) {
 }
 
 UniformizeOptions options_from(const smap_uniformization_options* options) {
-    smap_uniformization_options o;
-    smap_uniformization_options_default(&o);
-    if (options) o = *options;
+    const smap_uniformization_options o = options_or_default(options, smap_uniformization_options_default, "smap_uniformization_options");
     UniformizeOptions u;
     if (o.solver == SMAP_METRIC_NEWTON)
         u.metric.solver = MetricSolver::Newton;
@@ -91,9 +89,8 @@ extern "C" {
 
 SMAP_API smap_status smap_uniformization_options_default(smap_uniformization_options* options) {
     return guarded([&] {
-        require_pointer(options, "options");
+        start_options(options);
         const MetricOptions d;
-        *options = smap_uniformization_options{};
         options->solver = SMAP_METRIC_NEWTON;
         options->tolerance = d.tolerance;
         options->max_iterations = d.max_iterations;

@@ -45,7 +45,7 @@ const VolMapObject& solved_map(const smap_volmap* handle) {
 
 volume::MfsOptions mfs_options_from(const smap_volmap_options* o) {
     volume::MfsOptions out;
-    if (!o) return out;
+    if (!checked_options(o, "smap_volmap_options")) return out;
     if (o->placement != SMAP_VOLMAP_OFFSET_SURFACE && o->placement != SMAP_VOLMAP_BOUNDING_SPHERE)
         fail(SMAP_ERROR_INVALID_ARGUMENT, "options.placement: unknown value " + std::to_string(o->placement));
     if (o->method < SMAP_VOLMAP_QR || o->method > SMAP_VOLMAP_REGULARIZED_QR)
@@ -72,7 +72,7 @@ volume::MfsOptions mfs_options_from(const smap_volmap_options* o) {
 
 volume::GridOptions grid_options_from(const smap_volmap_measure_options* o) {
     volume::GridOptions g;
-    if (!o) return g;
+    if (!checked_options(o, "smap_volmap_measure_options")) return g;
     if (!std::isfinite(o->lambda) || !std::isfinite(o->mu))
         fail(SMAP_ERROR_INVALID_ARGUMENT, "options.lambda and options.mu must be finite");
     g.resolution = o->grid_resolution;
@@ -142,7 +142,7 @@ extern "C" {
 
 SMAP_API smap_status smap_volmap_options_default(smap_volmap_options* options) {
     return guarded([&] {
-        require_pointer(options, "options");
+        start_options(options);
         const volume::MfsOptions d;
         options->placement = int32_t(d.placement);
         options->offset_ratio = d.offset_ratio;
@@ -335,7 +335,7 @@ SMAP_API smap_status smap_volmap_evaluate(const smap_volmap* map, const double* 
 
 SMAP_API smap_status smap_volmap_measure_options_default(smap_volmap_measure_options* options) {
     return guarded([&] {
-        require_pointer(options, "options");
+        start_options(options);
         const volume::GridOptions d;
         options->grid_resolution = d.resolution;
         options->lambda = d.material.lambda;

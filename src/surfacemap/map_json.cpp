@@ -134,6 +134,16 @@ nlohmann::ordered_json genus0_json(const Alignment& a, const Genus0Stats& stats,
     return j;
 }
 
+nlohmann::ordered_json torus_json(const TorusMap& map, size_t landmark_count) {
+    nlohmann::ordered_json j;
+    j["source_modulus"] = number(map.source_modulus);
+    j["target_modulus"] = number(map.target_modulus);
+    j["conformal_distortion"] = number(map.conformal_distortion);
+    j["basis_change"] = {{map.basis_change(0, 0), map.basis_change(0, 1)}, {map.basis_change(1, 0), map.basis_change(1, 1)}};
+    j["landmarks"] = landmark_count;
+    return j;
+}
+
 MapTables map_tables(const SurfaceMap& map) {
     MapTables t;
     t.source_vertex_count = map.source().vertex_count();

@@ -23,6 +23,7 @@
 #include "surfacemap/alignment.h"
 #include "surfacemap/genus0_map.h"
 #include "surfacemap/map_quality.h"
+#include "surfacemap/torus_map.h"
 #include "mesh/surface_point.h"
 
 #include <nlohmann/json.hpp>
@@ -56,6 +57,9 @@ nlohmann::ordered_json quality_json(const MapQuality& quality);
 // {"folded_before", "folded_after", "rounds", "cut_faces", "added_vertices"}.
 nlohmann::ordered_json fold_refinement_json(const FoldRefinement& refinement);
 nlohmann::ordered_json genus0_json(const Alignment& alignment, const Genus0Stats& stats, size_t landmark_count);
+// {"source_modulus", "target_modulus", "conformal_distortion", "basis_change" (2 x 2, source to
+// target lattice coordinates), "landmarks"}.
+nlohmann::ordered_json torus_json(const TorusMap& map, size_t landmark_count);
 
 // The tables of a map.
 MapTables map_tables(const SurfaceMap& map);

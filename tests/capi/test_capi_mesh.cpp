@@ -774,3 +774,68 @@ TEST_CASE("distinct_handles_work_from_two_threads_at_once") {
 #endif
 
 }  // TEST_SUITE
+
+namespace {
+
+// Fills options with its default call, checks the size it set, then gives the entry point a
+// struct one size too small and checks it is refused by name before anything else is read.
+template <class Options, class Call>
+void check_struct_size(smap_status (*make_default)(Options*), const char* name, Call&& call) {
+    Options options;
+    std::memset(&options, 0xab, sizeof options);
+    REQUIRE(make_default(&options) == SMAP_OK);
+    CHECK(options.struct_size == sizeof(Options));
+    options.struct_size = sizeof(Options) - sizeof(double);
+    CHECK(call(&options) == SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(std::string(smap_last_error()).rfind(std::string(name) + ".struct_size is " + std::to_string(sizeof(Options) - 8), 0) == 0);
+}
+
+}  // namespace
+
+TEST_CASE("options_structs_carry_their_size_and_a_size_the_library_does_not_know_is_refused") {
+    smap_mesh* sphere = nullptr;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 1, 1.0, 0, 0, &sphere) == SMAP_OK);
+    smap_mesh* disk = nullptr;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_DISK, 4, 1.0, 0, 0, &disk) == SMAP_OK);
+    smap_mesh* annulus = nullptr;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ANNULUS, 8, 0.5, 1.0, 0, &annulus) == SMAP_OK);
+    smap_mesh* torus = nullptr;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_TORUS, 8, 1.0, 0.4, 0, &torus) == SMAP_OK);
+    std::vector<double> out(1 << 14);
+    const double positions[] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    const int32_t triangle[] = {0, 1, 2};
+    smap_mesh* made = nullptr;
+    check_struct_size(smap_mesh_options_default, "smap_mesh_options", [&](const smap_mesh_options* o) {
+        return smap_mesh_create(positions, 3, triangle, 1, o, &made);
+    });
+    CHECK(made == nullptr);
+    check_struct_size(smap_disk_map_options_default, "smap_disk_map_options", [&](const smap_disk_map_options* o) {
+        return smap_disk_map(disk, o, nullptr, nullptr, out.data(), out.size(), nullptr);
+    });
+    check_struct_size(smap_sphere_map_options_default, "smap_sphere_map_options", [&](const smap_sphere_map_options* o) {
+        return smap_sphere_map(sphere, o, nullptr, nullptr, out.data(), out.size(), nullptr);
+    });
+    check_struct_size(smap_annulus_map_options_default, "smap_annulus_map_options",
+                      [&](const smap_annulus_map_options* o) {
+                          return smap_annulus_map(annulus, o, nullptr, nullptr, out.data(), out.size(), nullptr);
+                      });
+    check_struct_size(smap_harmonic_map_options_default, "smap_harmonic_map_options",
+                      [&](const smap_harmonic_map_options* o) {
+                          return smap_harmonic_map(disk, o, nullptr, nullptr, out.data(), out.size(), nullptr);
+                      });
+    smap_layout* layout = nullptr;
+    check_struct_size(smap_uniformization_options_default, "smap_uniformization_options",
+                      [&](const smap_uniformization_options* o) { return smap_uniformize(torus, o, nullptr, nullptr, &layout); });
+    CHECK(layout == nullptr);
+    smap_volmap* volmap = nullptr;
+    check_struct_size(smap_volmap_options_default, "smap_volmap_options",
+                      [&](const smap_volmap_options* o) { return smap_volmap_create(sphere, o, nullptr, nullptr, &volmap); });
+    CHECK(volmap == nullptr);
+    smap_map_options map_options;
+    REQUIRE(smap_map_options_default(&map_options) == SMAP_OK);
+    CHECK(map_options.struct_size == sizeof map_options);
+    smap_volmap_measure_options measure_options;
+    REQUIRE(smap_volmap_measure_options_default(&measure_options) == SMAP_OK);
+    CHECK(measure_options.struct_size == sizeof measure_options);
+    for (smap_mesh* m : {sphere, disk, annulus, torus}) smap_mesh_destroy(m);
+}

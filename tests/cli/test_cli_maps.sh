@@ -120,7 +120,8 @@ if run 0 transfer "$ROOT/data/checker_torus.glb" "$ROOT/data/squashed_torus.glb"
         'r["transfer"]["flipped_uv_triangles"] == 0' 'r["transfer"]["extrapolated_corners"] > 0'
 fi
 run 0 generate genus genus2_small.obj --genus 2 --resolution 16
-run 1 map torus.obj genus2_small.obj -o x.json && expect_stderr 'target: .*genus 2'
+run 1 map torus.obj genus2_small.obj -o x.json && expect_stderr 'source has genus 1 and the target genus 2'
+run 1 map genus2_small.obj genus2_small.obj -o x.json && expect_stderr 'genus 2 or more are not in yet'
 
 # Every GLB the commands wrote passes the Khronos validator (when npm ci has installed it).
 if [ -d "$ROOT/node_modules/gltf-validator" ]; then

@@ -7,6 +7,8 @@
 
 #include <smap.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -45,8 +47,15 @@ TEST_CASE("c_abi_torus_map_is_bijective_with_the_distortion_of_the_moduli_and_re
         ++*static_cast<int*>(user);
         return 0;
     };
-    REQUIRE(smap_map_create_torus(thick.mesh, thin.mesh, nullptr, count, &calls, &map.map) == SMAP_OK);
+    REQUIRE(smap_map_create(thick.mesh, thin.mesh, nullptr, count, &calls, &map.map) == SMAP_OK);
     CHECK(calls > 0);
+    // The report says which construction the library chose, with the moduli it measured.
+    const char* report = nullptr;
+    REQUIRE(smap_map_report_json(map.map, &report) == SMAP_OK);
+    const nlohmann::json construction = nlohmann::json::parse(report);
+    CHECK(construction["construction"] == "flat-torus");
+    CHECK(std::abs(construction["source_modulus"].get<double>() / (0.5 / std::sqrt(0.75)) - 1.0) < 3e-2);
+    CHECK(construction["quality"]["bijective"] == true);
     smap_map_quality_info q;
     REQUIRE(smap_map_quality(map.map, &q) == SMAP_OK);
     // Moduli r / sqrt(R^2 - r^2): 0.5774 and 0.3145; the affine map stretches by their ratio.
@@ -59,10 +68,14 @@ TEST_CASE("c_abi_torus_map_is_bijective_with_the_distortion_of_the_moduli_and_re
     REQUIRE(smap_map_quality(inverse.map, &q) == SMAP_OK);
     CHECK(std::abs(q.mean_dilatation / expected - 1.0) < 3e-2);
     MapHandle bad;
-    CHECK(smap_map_create_torus(sphere.mesh, thin.mesh, nullptr, nullptr, nullptr, &bad.map) == SMAP_ERROR_WRONG_TOPOLOGY);
-    CHECK(std::string(smap_last_error()).find("source: ") == 0);
+    CHECK(smap_map_create(sphere.mesh, thin.mesh, nullptr, nullptr, nullptr, &bad.map) == SMAP_ERROR_WRONG_TOPOLOGY);
+    CHECK(std::string(smap_last_error()).find("the source has genus 0 and the target genus 1") == 0);
     CHECK(bad.map == nullptr);
-    CHECK(smap_map_create_torus(thick.mesh, nullptr, nullptr, nullptr, nullptr, &bad.map) == SMAP_ERROR_INVALID_HANDLE);
+    CHECK(smap_map_create(thick.mesh, nullptr, nullptr, nullptr, nullptr, &bad.map) == SMAP_ERROR_INVALID_HANDLE);
+    MeshHandle two;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_GENUS_G, 12, 2.0, 0, 0, &two.mesh) == SMAP_OK);
+    CHECK(smap_map_create(two.mesh, two.mesh, nullptr, nullptr, nullptr, &bad.map) == SMAP_ERROR_WRONG_TOPOLOGY);
+    CHECK(std::string(smap_last_error()).find("genus 2") != std::string::npos);
 }
 
 TEST_CASE("c_abi_map_round_trips_points_and_reports_quality") {
@@ -77,7 +90,7 @@ TEST_CASE("c_abi_map_round_trips_points_and_reports_quality") {
     options.landmarks = landmarks;
     options.landmark_count = 3;
     MapHandle map;
-    REQUIRE(smap_map_create_genus0(sphere.mesh, ellipsoid.mesh, &options, nullptr, nullptr, &map.map) == SMAP_OK);
+    REQUIRE(smap_map_create(sphere.mesh, ellipsoid.mesh, &options, nullptr, nullptr, &map.map) == SMAP_OK);
 
     size_t nv = 0, nt = 0, ntf = 0;
     REQUIRE(smap_map_source_vertex_count(map.map, &nv) == SMAP_OK);
@@ -122,13 +135,16 @@ TEST_CASE("c_abi_map_round_trips_points_and_reports_quality") {
     REQUIRE(smap_map_triangle_dilatation(map.map, 1, dilatation.data(), dilatation.size()) == SMAP_OK);
     for (double d : dilatation) CHECK(d >= 1.0);
 
-    size_t size = 0;
-    REQUIRE(smap_map_report_json(map.map, nullptr, 0, &size) == SMAP_OK);
-    std::string report(size, '\0');
-    REQUIRE(smap_map_report_json(map.map, &report[0], size, &size) == SMAP_OK);
+    const char* text = nullptr;
+    REQUIRE(smap_map_report_json(map.map, &text) == SMAP_OK);
+    const std::string report = text;
     CHECK(report.find("\"moebius-landmarks\"") != std::string::npos);
-    REQUIRE(smap_map_tables_json(map.map, nullptr, 0, &size) == SMAP_OK);
-    CHECK(size > nv * 10);
+    CHECK(report.find("\"construction\": \"sphere\"") != std::string::npos);
+    REQUIRE(smap_map_tables_json(map.map, &text) == SMAP_OK);
+    const nlohmann::json tables = nlohmann::json::parse(text);
+    CHECK(tables["forward"]["face"].size() == nv);
+    CHECK(report.find("moebius-landmarks") != std::string::npos);  // the first text is the caller's copy
+    size_t size = 0;
 
     // Inverse and composition: f^-1 o f sends each source vertex back onto itself.
     MapHandle inverse, round;
@@ -173,19 +189,29 @@ TEST_CASE("c_abi_map_rejects_bad_handles_and_names_the_surface_of_the_wrong_topo
     REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 2, 1.0, 0, 0, &sphere.mesh) == SMAP_OK);
     REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_TORUS, 16, 1.0, 0.4, 0, &torus.mesh) == SMAP_OK);
     MapHandle map;
-    CHECK(smap_map_create_genus0(sphere.mesh, torus.mesh, nullptr, nullptr, nullptr, &map.map) == SMAP_ERROR_WRONG_TOPOLOGY);
+    CHECK(smap_map_create(sphere.mesh, torus.mesh, nullptr, nullptr, nullptr, &map.map) == SMAP_ERROR_WRONG_TOPOLOGY);
+    CHECK(std::string(smap_last_error()).find("target genus 1") != std::string::npos);
+    MeshHandle disk;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_DISK, 8, 1.0, 0, 0, &disk.mesh) == SMAP_OK);
+    CHECK(smap_map_create(sphere.mesh, disk.mesh, nullptr, nullptr, nullptr, &map.map) == SMAP_ERROR_WRONG_TOPOLOGY);
     CHECK(std::string(smap_last_error()).rfind("target: ", 0) == 0);
     CHECK(map.map == nullptr);
-    CHECK(smap_map_create_genus0(nullptr, sphere.mesh, nullptr, nullptr, nullptr, &map.map) == SMAP_ERROR_INVALID_HANDLE);
+    CHECK(smap_map_create(nullptr, sphere.mesh, nullptr, nullptr, nullptr, &map.map) == SMAP_ERROR_INVALID_HANDLE);
     size_t count = 0;
     CHECK(smap_map_source_vertex_count(reinterpret_cast<smap_map*>(sphere.mesh), &count) == SMAP_ERROR_INVALID_HANDLE);
     smap_map_options options;
     smap_map_options_default(&options);
     options.sphere_method = 12345;
-    CHECK(smap_map_create_genus0(sphere.mesh, sphere.mesh, &options, nullptr, nullptr, &map.map) == SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(smap_map_create(sphere.mesh, sphere.mesh, &options, nullptr, nullptr, &map.map) == SMAP_ERROR_INVALID_ARGUMENT);
+    // A struct from another header (or not filled by the default call) is refused by its size.
+    smap_map_options_default(&options);
+    options.struct_size = sizeof(options) - 8;
+    CHECK(smap_map_create(sphere.mesh, sphere.mesh, &options, nullptr, nullptr, &map.map) == SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(std::string(smap_last_error()).find("smap_map_options.struct_size is") == 0);
+    CHECK(map.map == nullptr);
     // Cancelling from the progress callback.
     auto cancel = [](void*, double) { return 1; };
-    CHECK(smap_map_create_genus0(sphere.mesh, sphere.mesh, nullptr, cancel, nullptr, &map.map) == SMAP_ERROR_CANCELLED);
+    CHECK(smap_map_create(sphere.mesh, sphere.mesh, nullptr, cancel, nullptr, &map.map) == SMAP_ERROR_CANCELLED);
     smap_map_destroy(nullptr);
 }
 

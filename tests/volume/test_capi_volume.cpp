@@ -201,7 +201,7 @@ TEST_CASE("C ABI: a surface map from the boundary gives the volmap its boundary 
     REQUIRE(smap_mesh_copy_triangles(ball.mesh, triangles.data(), triangles.size()) == SMAP_OK);
     REQUIRE(smap_mesh_create(doubled.data(), ball.vertices, triangles.data(), triangle_count, nullptr, &big) == SMAP_OK);
     smap_map* surface = nullptr;
-    REQUIRE(smap_map_create_genus0(ball.mesh, big, nullptr, nullptr, nullptr, &surface) == SMAP_OK);
+    REQUIRE(smap_map_create(ball.mesh, big, nullptr, nullptr, nullptr, &surface) == SMAP_OK);
     smap_volmap_options o = far_options();
     smap_volmap* map = nullptr;
     REQUIRE(smap_volmap_create(ball.mesh, &o, nullptr, nullptr, &map) == SMAP_OK);
@@ -216,7 +216,7 @@ TEST_CASE("C ABI: a surface map from the boundary gives the volmap its boundary 
     // The fit at the vertices of a 162-vertex boundary, with the far sources: 1.2e-5 measured.
     CHECK(error < 5e-5);
     smap_map* other = nullptr;  // a map from another mesh
-    REQUIRE(smap_map_create_genus0(small.mesh, big, nullptr, nullptr, nullptr, &other) == SMAP_OK);
+    REQUIRE(smap_map_create(small.mesh, big, nullptr, nullptr, nullptr, &other) == SMAP_OK);
     CHECK(smap_volmap_solve_surface_map(map, other) == SMAP_ERROR_SIZE_MISMATCH);
     CHECK(smap_volmap_solve_surface_map(map, nullptr) == SMAP_ERROR_INVALID_HANDLE);
     smap_map_destroy(other);

@@ -43,6 +43,9 @@ std::string join_path(const std::string& directory, const std::string& relative)
 std::string sniff_image_mime_type(const uint8_t* data, size_t size);
 // Reads and decodes a texture file (for OBJ map_Kd and glTF external images).
 std::shared_ptr<const Image> load_texture_file(const std::string& path);
+// The corner channel kChannelUV from texture coordinates given per vertex (2 each, OFF and PLY);
+// a corner whose vertex index is out of range stays zero.
+void add_vertex_uv_as_corners(Mesh& mesh, const std::vector<float>& vertex_uv);
 // Area-weighted unit vertex normals (zero where no face with area touches the vertex).
 std::vector<Vec3> area_weighted_vertex_normals(const Mesh& mesh);
 // The texture to write: its encoded bytes (PNG-encoding decoded pixels if needed) and MIME type.

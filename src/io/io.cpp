@@ -5,6 +5,7 @@
 #include "io/image.h"
 #include "io/text.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -336,6 +337,15 @@ std::shared_ptr<const Image> load_texture_file(const std::string& path) {
         return std::make_shared<const Image>(decode_image(bytes));
     } catch (const Error& e) {
         fail(e.status(), "texture '" + path + "': " + e.what());
+    }
+}
+
+void add_vertex_uv_as_corners(Mesh& mesh, const std::vector<float>& vertex_uv) {
+    Channel& uv = mesh.corner_attributes.add(kChannelUV, 2, 3 * mesh.faces.size());
+    const size_t nv = mesh.positions.size();
+    for (size_t c = 0; c < 3 * mesh.faces.size(); ++c) {
+        const int v = mesh.faces[c / 3][c % 3];
+        if (v >= 0 && size_t(v) < nv) std::copy_n(&vertex_uv[2 * size_t(v)], 2, uv.at(c));
     }
 }
 

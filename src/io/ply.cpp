@@ -171,221 +171,325 @@ Role vertex_role(const std::string& name) {
     return Role::Skip;
 }
 
+[[noreturn]] void header_fail(int line, const std::string& message) {
+    fail(SMAP_ERROR_PARSE, "PLY header line " + std::to_string(line) + ": " + message);
+}
+
+std::vector<std::string> header_words(const char* p, const char* eol) {
+    const char* e = eol;
+    while (e > p && text::is_space(e[-1])) --e;
+    std::vector<std::string> words;
+    for (const char* q = p; q < e;) {
+        while (q < e && text::is_blank(*q)) ++q;
+        const char* w = q;
+        while (q < e && !text::is_blank(*q)) ++q;
+        if (q > w) words.emplace_back(w, q);
+    }
+    return words;
+}
+
+Encoding parse_format(const std::vector<std::string>& words, int line) {
+    if (words.size() != 3) header_fail(line, "expected 'format <encoding> 1.0'");
+    Encoding encoding = Encoding::Ascii;
+    if (words[1] == "ascii")
+        encoding = Encoding::Ascii;
+    else if (words[1] == "binary_little_endian")
+        encoding = Encoding::BinaryLittle;
+    else if (words[1] == "binary_big_endian")
+        encoding = Encoding::BinaryBig;
+    else
+        header_fail(line, "unknown encoding '" + words[1] + "'");
+    if (words[2] != "1.0" && words[2] != "1")
+        fail(SMAP_ERROR_UNSUPPORTED_FORMAT, "PLY version " + words[2] + " is not supported (only 1.0)");
+    return encoding;
+}
+
+PlyElement parse_element(const std::vector<std::string>& words, int line) {
+    if (words.size() != 3) header_fail(line, "expected 'element <name> <count>'");
+    const char* q = words[2].c_str();
+    long long count;
+    if (!text::parse_long(q, q + words[2].size(), count) || count < 0 || count > INT_MAX)
+        header_fail(line, "element '" + words[1] + "' has an invalid count '" + words[2] + "'");
+    return {words[1], size_t(count), {}};
+}
+
+// Gives the property its role in `element`; properties without one are skipped when the body is read.
+PlyProperty parse_property(const std::vector<std::string>& words, const PlyElement& element, int line) {
+    PlyProperty property;
+    if (words.size() == 5 && words[1] == "list") {
+        property.is_list = true;
+        if (!ply_type_from_name(words[2], property.count_type)) header_fail(line, "unknown type '" + words[2] + "'");
+        if (!ply_type_from_name(words[3], property.type)) header_fail(line, "unknown type '" + words[3] + "'");
+        if (property.count_type == PlyType::Float32 || property.count_type == PlyType::Float64)
+            header_fail(line, "list count type must be an integer type");
+        property.name = words[4];
+        if (element.name == "face" && (property.name == "vertex_indices" || property.name == "vertex_index"))
+            property.role = Role::Indices;
+        else if (element.name == "face" && property.name == "texcoord")
+            property.role = Role::Texcoords;
+    } else if (words.size() == 3) {
+        if (!ply_type_from_name(words[1], property.type)) header_fail(line, "unknown type '" + words[1] + "'");
+        property.name = words[2];
+        if (element.name == "vertex") property.role = vertex_role(property.name);
+    } else {
+        header_fail(line, "expected 'property <type> <name>' or 'property list <type> <type> <name>'");
+    }
+    for (const PlyProperty& other : element.properties)
+        if (other.role != Role::Skip && other.role == property.role)
+            header_fail(line, "element '" + element.name + "' has two properties for '" + property.name + "'");
+    return property;
+}
+
+struct PlyHeader {
+    Encoding encoding = Encoding::Ascii;
+    std::vector<PlyElement> elements;
+    const char* body = nullptr;  // just after the end_header line
+    int lines = 0;               // up to end_header, so that body messages count on from there
+};
+
+// One statement per line up to end_header.
+PlyHeader parse_header(const char* begin, const char* end) {
+    PlyHeader header;
+    bool have_format = false;
+    bool header_done = false;
+    const char* p = begin;
+    while (p < end && !header_done) {
+        const char* eol = static_cast<const char*>(std::memchr(p, '\n', size_t(end - p)));
+        if (!eol) break;  // a header line must end with a newline (the body follows it)
+        const int line = ++header.lines;
+        const std::vector<std::string> words = header_words(p, eol);
+        p = eol + 1;
+        if (words.empty()) continue;
+        const std::string& keyword = words[0];
+        if (line == 1) {
+            if (keyword != "ply" || words.size() != 1) header_fail(line, "expected 'ply'");
+        } else if (keyword == "format") {
+            header.encoding = parse_format(words, line);
+            have_format = true;
+        } else if (keyword == "comment" || keyword == "obj_info") {
+        } else if (keyword == "element") {
+            header.elements.push_back(parse_element(words, line));
+        } else if (keyword == "property") {
+            if (header.elements.empty()) header_fail(line, "property before any element");
+            PlyElement& element = header.elements.back();
+            element.properties.push_back(parse_property(words, element, line));
+        } else if (keyword == "end_header") {
+            header_done = true;
+        } else {
+            header_fail(line, "unknown statement '" + keyword + "'");
+        }
+    }
+    if (!header_done) fail(SMAP_ERROR_TRUNCATED, "PLY header ends without 'end_header'");
+    if (!have_format) fail(SMAP_ERROR_PARSE, "PLY header has no 'format' line");
+    header.body = p;
+    return header;
+}
+
+// The elements that make the mesh and which of its attributes the file carries.
+struct PlyLayout {
+    const PlyElement* vertex = nullptr;
+    const PlyElement* face = nullptr;
+    bool vertex_normals = false;
+    bool vertex_uv = false;
+    bool vertex_colors = false;
+    int color_dimension = 3;
+    bool face_texcoords = false;
+};
+
+void check_face_element(const PlyElement& face) {
+    bool indices = false;
+    for (const PlyProperty& property : face.properties) {
+        if ((property.role == Role::Indices || property.role == Role::Texcoords) && !property.is_list)
+            fail(SMAP_ERROR_PARSE, "PLY face property '" + property.name + "' must be a list");
+        indices = indices || property.role == Role::Indices;
+    }
+    if (!indices && face.count > 0) fail(SMAP_ERROR_PARSE, "PLY face element has no vertex_indices list");
+}
+
+PlyLayout check_layout(const std::vector<PlyElement>& elements) {
+    PlyLayout layout;
+    // Only the first element of each name counts; later ones are skipped like unknown elements.
+    for (const PlyElement& element : elements) {
+        if (element.name == "vertex" && !layout.vertex) layout.vertex = &element;
+        if (element.name == "face" && !layout.face) layout.face = &element;
+    }
+    if (!layout.vertex) fail(SMAP_ERROR_PARSE, "PLY has no 'vertex' element");
+    bool has[int(Role::Texcoords) + 1] = {};
+    for (const PlyProperty& property : layout.vertex->properties) has[int(property.role)] = true;
+    if (!has[int(Role::X)] || !has[int(Role::Y)] || !has[int(Role::Z)])
+        fail(SMAP_ERROR_PARSE, "PLY vertex element lacks x, y or z");
+    for (const PlyProperty& property : layout.vertex->properties)
+        if (property.is_list && property.role != Role::Skip)
+            fail(SMAP_ERROR_PARSE, "PLY vertex property '" + property.name + "' is a list");
+    if (layout.face) check_face_element(*layout.face);
+    layout.vertex_normals = has[int(Role::NX)] && has[int(Role::NY)] && has[int(Role::NZ)];
+    layout.vertex_uv = has[int(Role::U)] && has[int(Role::V)];
+    layout.vertex_colors = has[int(Role::Red)] && has[int(Role::Green)] && has[int(Role::Blue)];
+    layout.color_dimension = has[int(Role::Alpha)] ? 4 : 3;
+    layout.face_texcoords = layout.face && std::any_of(layout.face->properties.begin(), layout.face->properties.end(),
+                                                       [](const PlyProperty& q) { return q.role == Role::Texcoords; });
+    return layout;
+}
+
+// The scalar properties of one element, by role (colours are scaled by their declared type).
+struct PlyScalars {
+    double values[int(Role::Texcoords) + 1] = {};
+    PlyType types[int(Role::Texcoords) + 1] = {};
+};
+
+// Reads the body element by element into a mesh and its attributes.
+class PlyMeshReader {
+public:
+    PlyMeshReader(const PlyHeader& header, const char* end, const PlyLayout& layout)
+        : body_(header.body, end, header.encoding, header.lines + 1), layout_(layout) {}
+
+    Mesh read(const std::vector<PlyElement>& elements) {
+        for (const PlyElement& element : elements) read_element(element);
+        return finish();
+    }
+
+private:
+    void reserve(const PlyElement& element);
+    void read_element(const PlyElement& element);
+    void read_properties(const PlyElement& element, size_t i, PlyScalars& scalars);
+    void read_list(const PlyProperty& property, const PlyElement& element, size_t i, std::vector<double>& target);
+    void add_vertex(const PlyScalars& scalars);
+    void check_face(size_t i) const;
+    void add_face(size_t i);
+    Mesh finish();
+
+    PlyBody body_;
+    const PlyLayout& layout_;
+    Mesh mesh_;
+    std::vector<float> normals_, texcoords_, colors_;
+    std::vector<float> corner_texcoords_;            // 2 per triangle corner, when the faces carry texcoord lists
+    std::vector<double> indices_, pairs_, skipped_;  // the lists of the current element
+};
+
+void PlyMeshReader::reserve(const PlyElement& element) {
+    // Each element takes at least one byte per property (binary) or two characters (ASCII),
+    // so a count the file cannot hold never reserves memory.
+    const size_t min_size = std::max<size_t>(1, element.properties.size()) * (body_.binary() ? 1 : 2);
+    const size_t reservable = std::min(element.count, body_.remaining() / min_size + 1);
+    if (&element == layout_.vertex) {
+        mesh_.positions.reserve(reservable);
+        if (layout_.vertex_normals) normals_.reserve(3 * reservable);
+        if (layout_.vertex_uv) texcoords_.reserve(2 * reservable);
+        if (layout_.vertex_colors) colors_.reserve(size_t(layout_.color_dimension) * reservable);
+    }
+    if (&element == layout_.face) mesh_.faces.reserve(reservable);
+}
+
+void PlyMeshReader::read_element(const PlyElement& element) {
+    reserve(element);
+    PlyScalars scalars;
+    // An element without properties occupies no bytes: there is nothing to read however many.
+    const size_t count = element.properties.empty() ? 0 : element.count;
+    for (size_t i = 0; i < count; ++i) {
+        read_properties(element, i, scalars);
+        if (&element == layout_.vertex) add_vertex(scalars);
+        if (&element == layout_.face) add_face(i);
+    }
+}
+
+void PlyMeshReader::read_properties(const PlyElement& element, size_t i, PlyScalars& scalars) {
+    indices_.clear();
+    pairs_.clear();
+    const bool is_face = &element == layout_.face;
+    for (const PlyProperty& property : element.properties) {
+        if (!property.is_list) {
+            scalars.values[int(property.role)] = body_.read(property.type, element, i);
+            scalars.types[int(property.role)] = property.type;
+            continue;
+        }
+        std::vector<double>& target = !is_face                           ? skipped_
+                                      : property.role == Role::Indices   ? indices_
+                                      : property.role == Role::Texcoords ? pairs_
+                                                                         : skipped_;
+        read_list(property, element, i, target);
+    }
+}
+
+void PlyMeshReader::read_list(const PlyProperty& property, const PlyElement& element, size_t i,
+                              std::vector<double>& target) {
+    const double count = body_.read(property.count_type, element, i);
+    if (!(count >= 0))  // negative, or NaN from an ASCII "nan"
+        fail(SMAP_ERROR_PARSE, "PLY " + element.name + " " + std::to_string(i) + ": list '" + property.name +
+                                   "' has length " + std::to_string(count));
+    // Each value takes at least a byte: a longer list cannot be in the file (and an
+    // ASCII count need not fit its declared type, so compare before converting).
+    if (count > double(body_.remaining())) body_.truncated(element, i);
+    const size_t n = size_t(count);
+    target.clear();
+    for (size_t k = 0; k < n; ++k) target.push_back(body_.read(property.type, element, i));
+}
+
+void PlyMeshReader::add_vertex(const PlyScalars& scalars) {
+    const double* values = scalars.values;
+    mesh_.positions.emplace_back(values[int(Role::X)], values[int(Role::Y)], values[int(Role::Z)]);
+    if (layout_.vertex_normals)
+        for (Role r : {Role::NX, Role::NY, Role::NZ}) normals_.push_back(float(values[int(r)]));
+    if (layout_.vertex_uv) {
+        texcoords_.push_back(float(values[int(Role::U)]));
+        texcoords_.push_back(float(1.0 - values[int(Role::V)]));
+    }
+    if (layout_.vertex_colors)
+        for (int k = 0; k < layout_.color_dimension; ++k) {
+            const Role r = Role(int(Role::Red) + k);
+            colors_.push_back(float(values[int(r)] / ply_color_scale(scalars.types[int(r)])));
+        }
+}
+
+void PlyMeshReader::check_face(size_t i) const {
+    const size_t n = indices_.size();
+    if (n < 3)
+        fail(SMAP_ERROR_PARSE,
+             "PLY face " + std::to_string(i) + " has " + std::to_string(n) + " vertices (at least 3 needed)");
+    for (double index : indices_)
+        if (index != std::floor(index) || index < INT_MIN || index > INT_MAX)
+            fail(SMAP_ERROR_INDEX_OUT_OF_RANGE,
+                 "PLY face " + std::to_string(i) + " has vertex index " + std::to_string(index));
+    if (!pairs_.empty() && pairs_.size() != 2 * n)
+        fail(SMAP_ERROR_PARSE, "PLY face " + std::to_string(i) + " has " + std::to_string(pairs_.size()) +
+                                   " texcoord values for " + std::to_string(n) + " corners");
+}
+
+void PlyMeshReader::add_face(size_t i) {
+    check_face(i);
+    const size_t n = indices_.size();
+    for (size_t k = 1; k + 1 < n; ++k) {
+        const size_t corners[3] = {0, k, k + 1};
+        mesh_.faces.push_back({int(indices_[0]), int(indices_[k]), int(indices_[k + 1])});
+        if (layout_.face_texcoords)
+            for (size_t c : corners) {
+                corner_texcoords_.push_back(pairs_.empty() ? 0.0f : float(pairs_[2 * c]));
+                corner_texcoords_.push_back(pairs_.empty() ? 0.0f : float(1.0 - pairs_[2 * c + 1]));
+            }
+    }
+}
+
+Mesh PlyMeshReader::finish() {
+    if (layout_.vertex_normals) mesh_.vertex_attributes.add(kChannelNormal, 3, 0).values = std::move(normals_);
+    if (layout_.vertex_colors)
+        mesh_.vertex_attributes.add(kChannelColor, layout_.color_dimension, 0).values = std::move(colors_);
+    if (layout_.face_texcoords)
+        mesh_.corner_attributes.add(kChannelUV, 2, 0).values = std::move(corner_texcoords_);
+    else if (layout_.vertex_uv)
+        add_vertex_uv_as_corners(mesh_, texcoords_);
+    return std::move(mesh_);
+}
+
 }  // namespace
 
 Mesh load_ply(const uint8_t* data, size_t size) {
     const char* begin = reinterpret_cast<const char*>(data);
     const char* end = begin + size;
     if (size == 0) fail(SMAP_ERROR_EMPTY_MESH, "PLY file is empty");
-    if (size < 3 || std::memcmp(begin, "ply", 3) != 0) fail(SMAP_ERROR_PARSE, "not a PLY file (it does not start with 'ply')");
-
-    // Header: one statement per line up to end_header.
-    Encoding encoding = Encoding::Ascii;
-    bool have_format = false;
-    std::vector<PlyElement> elements;
-    const char* p = begin;
-    int line = 0;
-    bool header_done = false;
-    while (p < end) {
-        const char* eol = static_cast<const char*>(std::memchr(p, '\n', size_t(end - p)));
-        if (!eol) break;  // a header line must end with a newline (the body follows it)
-        ++line;
-        const char* e = eol;
-        while (e > p && text::is_space(e[-1])) --e;
-        std::vector<std::string> words;
-        for (const char* q = p; q < e;) {
-            while (q < e && text::is_blank(*q)) ++q;
-            const char* w = q;
-            while (q < e && !text::is_blank(*q)) ++q;
-            if (q > w) words.emplace_back(w, q);
-        }
-        p = eol + 1;
-        auto header_fail = [&](const std::string& message) {
-            fail(SMAP_ERROR_PARSE, "PLY header line " + std::to_string(line) + ": " + message);
-        };
-        if (words.empty()) continue;
-        const std::string& keyword = words[0];
-        if (line == 1) {
-            if (keyword != "ply" || words.size() != 1) header_fail("expected 'ply'");
-        } else if (keyword == "format") {
-            if (words.size() != 3) header_fail("expected 'format <encoding> 1.0'");
-            if (words[1] == "ascii") encoding = Encoding::Ascii;
-            else if (words[1] == "binary_little_endian") encoding = Encoding::BinaryLittle;
-            else if (words[1] == "binary_big_endian") encoding = Encoding::BinaryBig;
-            else header_fail("unknown encoding '" + words[1] + "'");
-            if (words[2] != "1.0" && words[2] != "1")
-                fail(SMAP_ERROR_UNSUPPORTED_FORMAT, "PLY version " + words[2] + " is not supported (only 1.0)");
-            have_format = true;
-        } else if (keyword == "comment" || keyword == "obj_info") {
-        } else if (keyword == "element") {
-            if (words.size() != 3) header_fail("expected 'element <name> <count>'");
-            const char* q = words[2].c_str();
-            long long count;
-            if (!text::parse_long(q, q + words[2].size(), count) || count < 0 || count > INT_MAX)
-                header_fail("element '" + words[1] + "' has an invalid count '" + words[2] + "'");
-            elements.push_back({words[1], size_t(count), {}});
-        } else if (keyword == "property") {
-            if (elements.empty()) header_fail("property before any element");
-            PlyProperty property;
-            PlyElement& element = elements.back();
-            if (words.size() == 5 && words[1] == "list") {
-                property.is_list = true;
-                if (!ply_type_from_name(words[2], property.count_type)) header_fail("unknown type '" + words[2] + "'");
-                if (!ply_type_from_name(words[3], property.type)) header_fail("unknown type '" + words[3] + "'");
-                if (property.count_type == PlyType::Float32 || property.count_type == PlyType::Float64)
-                    header_fail("list count type must be an integer type");
-                property.name = words[4];
-                if (element.name == "face" && (property.name == "vertex_indices" || property.name == "vertex_index"))
-                    property.role = Role::Indices;
-                else if (element.name == "face" && property.name == "texcoord")
-                    property.role = Role::Texcoords;
-            } else if (words.size() == 3) {
-                if (!ply_type_from_name(words[1], property.type)) header_fail("unknown type '" + words[1] + "'");
-                property.name = words[2];
-                if (element.name == "vertex") property.role = vertex_role(property.name);
-            } else {
-                header_fail("expected 'property <type> <name>' or 'property list <type> <type> <name>'");
-            }
-            for (const PlyProperty& other : element.properties)
-                if (other.role != Role::Skip && other.role == property.role)
-                    header_fail("element '" + element.name + "' has two properties for '" + property.name + "'");
-            element.properties.push_back(property);
-        } else if (keyword == "end_header") {
-            header_done = true;
-            break;
-        } else {
-            header_fail("unknown statement '" + keyword + "'");
-        }
-    }
-    if (!header_done) fail(SMAP_ERROR_TRUNCATED, "PLY header ends without 'end_header'");
-    if (!have_format) fail(SMAP_ERROR_PARSE, "PLY header has no 'format' line");
-
-    const PlyElement* vertex_element = nullptr;
-    const PlyElement* face_element = nullptr;
-    for (const PlyElement& element : elements) {
-        if (element.name == "vertex" && !vertex_element) vertex_element = &element;
-        if (element.name == "face" && !face_element) face_element = &element;
-    }
-    if (!vertex_element) fail(SMAP_ERROR_PARSE, "PLY has no 'vertex' element");
-    bool has[int(Role::Texcoords) + 1] = {};
-    for (const PlyProperty& property : vertex_element->properties) has[int(property.role)] = true;
-    if (!has[int(Role::X)] || !has[int(Role::Y)] || !has[int(Role::Z)])
-        fail(SMAP_ERROR_PARSE, "PLY vertex element lacks x, y or z");
-    for (const PlyProperty& property : vertex_element->properties)
-        if (property.is_list && property.role != Role::Skip)
-            fail(SMAP_ERROR_PARSE, "PLY vertex property '" + property.name + "' is a list");
-    if (face_element) {
-        bool indices = false;
-        for (const PlyProperty& property : face_element->properties) {
-            if ((property.role == Role::Indices || property.role == Role::Texcoords) && !property.is_list)
-                fail(SMAP_ERROR_PARSE, "PLY face property '" + property.name + "' must be a list");
-            indices = indices || property.role == Role::Indices;
-        }
-        if (!indices && face_element->count > 0) fail(SMAP_ERROR_PARSE, "PLY face element has no vertex_indices list");
-    }
-    const bool vertex_normals = has[int(Role::NX)] && has[int(Role::NY)] && has[int(Role::NZ)];
-    const bool vertex_uv = has[int(Role::U)] && has[int(Role::V)];
-    const bool vertex_colors = has[int(Role::Red)] && has[int(Role::Green)] && has[int(Role::Blue)];
-    const int color_dimension = has[int(Role::Alpha)] ? 4 : 3;
-
-    Mesh mesh;
-    std::vector<float> normals, texcoords, colors;
-    std::vector<float> corner_texcoords;  // 2 per triangle corner, when the faces carry texcoord lists
-    const bool face_texcoords = face_element && std::any_of(face_element->properties.begin(), face_element->properties.end(),
-                                                            [](const PlyProperty& q) { return q.role == Role::Texcoords; });
-    PlyBody body(p, end, encoding, line + 1);
-    std::vector<double> indices, pairs, skipped;
-    for (const PlyElement& element : elements) {
-        const bool is_vertex = &element == vertex_element, is_face = &element == face_element;
-        // Each element takes at least one byte per property (binary) or two characters (ASCII),
-        // so a count the file cannot hold never reserves memory.
-        const size_t min_size = std::max<size_t>(1, element.properties.size()) * (body.binary() ? 1 : 2);
-        const size_t reservable = std::min(element.count, body.remaining() / min_size + 1);
-        if (is_vertex) {
-            mesh.positions.reserve(reservable);
-            if (vertex_normals) normals.reserve(3 * reservable);
-            if (vertex_uv) texcoords.reserve(2 * reservable);
-            if (vertex_colors) colors.reserve(size_t(color_dimension) * reservable);
-        }
-        if (is_face) mesh.faces.reserve(reservable);
-        double values[int(Role::Texcoords) + 1] = {};
-        PlyType types[int(Role::Texcoords) + 1] = {};
-        // An element without properties occupies no bytes: there is nothing to read however many.
-        const size_t count = element.properties.empty() ? 0 : element.count;
-        for (size_t i = 0; i < count; ++i) {
-            indices.clear();
-            pairs.clear();
-            for (const PlyProperty& property : element.properties) {
-                if (!property.is_list) {
-                    values[int(property.role)] = body.read(property.type, element, i);
-                    types[int(property.role)] = property.type;
-                    continue;
-                }
-                const double count = body.read(property.count_type, element, i);
-                if (!(count >= 0))  // negative, or NaN from an ASCII "nan"
-                    fail(SMAP_ERROR_PARSE, "PLY " + element.name + " " + std::to_string(i) + ": list '" + property.name +
-                                               "' has length " + std::to_string(count));
-                // Each value takes at least a byte: a longer list cannot be in the file (and an
-                // ASCII count need not fit its declared type, so compare before converting).
-                if (count > double(body.remaining())) body.truncated(element, i);
-                const size_t n = size_t(count);
-                std::vector<double>& target =
-                    !is_face ? skipped : property.role == Role::Indices ? indices : property.role == Role::Texcoords ? pairs : skipped;
-                target.clear();
-                for (size_t k = 0; k < n; ++k) target.push_back(body.read(property.type, element, i));
-            }
-            if (is_vertex) {
-                mesh.positions.emplace_back(values[int(Role::X)], values[int(Role::Y)], values[int(Role::Z)]);
-                if (vertex_normals)
-                    for (Role r : {Role::NX, Role::NY, Role::NZ}) normals.push_back(float(values[int(r)]));
-                if (vertex_uv) {
-                    texcoords.push_back(float(values[int(Role::U)]));
-                    texcoords.push_back(float(1.0 - values[int(Role::V)]));
-                }
-                if (vertex_colors)
-                    for (int k = 0; k < color_dimension; ++k) {
-                        const Role r = Role(int(Role::Red) + k);
-                        colors.push_back(float(values[int(r)] / ply_color_scale(types[int(r)])));
-                    }
-            }
-            if (is_face) {
-                const size_t n = indices.size();
-                if (n < 3)
-                    fail(SMAP_ERROR_PARSE, "PLY face " + std::to_string(i) + " has " + std::to_string(n) +
-                                               " vertices (at least 3 needed)");
-                for (double index : indices)
-                    if (index != std::floor(index) || index < INT_MIN || index > INT_MAX)
-                        fail(SMAP_ERROR_INDEX_OUT_OF_RANGE,
-                             "PLY face " + std::to_string(i) + " has vertex index " + std::to_string(index));
-                if (!pairs.empty() && pairs.size() != 2 * n)
-                    fail(SMAP_ERROR_PARSE, "PLY face " + std::to_string(i) + " has " + std::to_string(pairs.size()) +
-                                               " texcoord values for " + std::to_string(n) + " corners");
-                for (size_t k = 1; k + 1 < n; ++k) {
-                    const size_t corners[3] = {0, k, k + 1};
-                    mesh.faces.push_back({int(indices[0]), int(indices[k]), int(indices[k + 1])});
-                    if (face_texcoords)
-                        for (size_t c : corners) {
-                            corner_texcoords.push_back(pairs.empty() ? 0.0f : float(pairs[2 * c]));
-                            corner_texcoords.push_back(pairs.empty() ? 0.0f : float(1.0 - pairs[2 * c + 1]));
-                        }
-                }
-            }
-        }
-    }
-
-    if (vertex_normals) mesh.vertex_attributes.add(kChannelNormal, 3, 0).values = std::move(normals);
-    if (vertex_colors) mesh.vertex_attributes.add(kChannelColor, color_dimension, 0).values = std::move(colors);
-    if (face_texcoords) {
-        mesh.corner_attributes.add(kChannelUV, 2, 0).values = std::move(corner_texcoords);
-    } else if (vertex_uv) {
-        Channel& uv = mesh.corner_attributes.add(kChannelUV, 2, 3 * mesh.faces.size());
-        const size_t nv = mesh.positions.size();
-        for (size_t c = 0; c < 3 * mesh.faces.size(); ++c) {
-            const int v = mesh.faces[c / 3][c % 3];
-            if (v >= 0 && size_t(v) < nv) std::copy_n(&texcoords[2 * size_t(v)], 2, uv.at(c));
-        }
-    }
-    return mesh;
+    if (size < 3 || std::memcmp(begin, "ply", 3) != 0)
+        fail(SMAP_ERROR_PARSE, "not a PLY file (it does not start with 'ply')");
+    const PlyHeader header = parse_header(begin, end);
+    const PlyLayout layout = check_layout(header.elements);
+    return PlyMeshReader(header, end, layout).read(header.elements);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -437,9 +437,10 @@ std::shared_ptr<const Image> base_color_texture(const tinygltf::Model& model, in
     }
 }
 
-}  // namespace
+// --- loading ------------------------------------------------------------------------------------
 
-Mesh load_gltf(const uint8_t* data, size_t size, bool binary, const FileContext& context, LoadReport* report) {
+// The byte count to parse: a GLB's declared length, once its container and JSON nesting are checked.
+size_t checked_input_size(const uint8_t* data, size_t size, bool binary) {
     if (size == 0) fail(SMAP_ERROR_EMPTY_MESH, std::string(binary ? "GLB" : "glTF") + " data is empty");
     if (binary) {
         size = checked_glb_length(data, size);
@@ -449,160 +450,266 @@ Mesh load_gltf(const uint8_t* data, size_t size, bool binary, const FileContext&
     }
     if (size > std::numeric_limits<unsigned int>::max())
         fail(SMAP_ERROR_UNSUPPORTED_FORMAT, "glTF files of 4 GiB or more are not supported");
+    return size;
+}
 
-    tinygltf::Model model;
+// A failure of an external file is reported as itself, not as tinygltf's text about it.
+[[noreturn]] void fail_parse(const FileState& files, const std::string& err) {
+    if (files.status != SMAP_OK) gltf_fail(files.status, files.message);
+    std::string message = err.substr(0, err.find('\n'));
+    if (message.empty()) message = "malformed file";
+    const bool truncated = err.find("unexpected end of input") != std::string::npos;
+    gltf_fail(truncated ? SMAP_ERROR_TRUNCATED : SMAP_ERROR_PARSE, message);
+}
+
+void check_required_extensions(const tinygltf::Model& model) {
+    if (model.extensionsRequired.empty()) return;
+    std::string names;
+    for (const auto& e : model.extensionsRequired) names += (names.empty() ? "" : ", ") + e;
+    gltf_fail(SMAP_ERROR_UNSUPPORTED_FORMAT, "the file requires extensions smap does not support: " + names);
+}
+
+// `files` keeps what the callbacks learnt, which the base-color texture needs later.
+void parse_model(tinygltf::Model& model, const uint8_t* data, size_t size, bool binary, FileState& files) {
     tinygltf::TinyGLTF loader;
-    FileState files;
-    files.context = &context;
     loader.SetFsCallbacks(tinygltf::FsCallbacks{&file_exists, &expand_file_path, &read_whole_file, &refuse_write, &files});
     ImageState images{&model};
     loader.SetImageLoader(&keep_encoded_image, &images);
+    const std::string& directory = files.context->directory;
     std::string err, warn;
     bool ok = false;
     try {
-        ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(size), context.directory,
+        ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(size), directory,
                                                   tinygltf::REQUIRE_VERSION)
-                    : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(data), unsigned(size),
-                                                 context.directory, tinygltf::REQUIRE_VERSION);
+                    : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(data),
+                                                 unsigned(size), directory, tinygltf::REQUIRE_VERSION);
     } catch (const std::bad_alloc&) {
         throw;
     } catch (const std::exception& e) {
         // tinygltf lets some std::vector::at and JSON conversion errors escape on malformed input.
         gltf_fail(SMAP_ERROR_PARSE, std::string("malformed file (") + e.what() + ")");
     }
-    if (!ok) {
-        if (files.status != SMAP_OK) gltf_fail(files.status, files.message);
-        std::string message = err.substr(0, err.find('\n'));
-        if (message.empty()) message = "malformed file";
-        const bool truncated = err.find("unexpected end of input") != std::string::npos;
-        gltf_fail(truncated ? SMAP_ERROR_TRUNCATED : SMAP_ERROR_PARSE, message);
-    }
-    if (!model.extensionsRequired.empty()) {
-        std::string names;
-        for (const auto& e : model.extensionsRequired) names += (names.empty() ? "" : ", ") + e;
-        gltf_fail(SMAP_ERROR_UNSUPPORTED_FORMAT, "the file requires extensions smap does not support: " + names);
-    }
+    if (!ok) fail_parse(files, err);
+    check_required_extensions(model);
+}
 
-    // First pass: what the primitives carry, so channels are made once.
-    const std::vector<Instance> instances = scene_instances(model);
-    bool any_uv = false, any_normal = false;
+// What the scene's primitives carry, gathered before any is read so that each channel is made once.
+struct SceneChannels {
+    bool uv = false;
+    bool normal = false;
     int color_dimension = 0;
-    size_t expected_vertices = 0;
+    size_t expected_vertices = 0;  // bounded by the file size, as a reservation
+};
+
+SceneChannels scene_channels(const tinygltf::Model& model, const std::vector<Instance>& instances, size_t size) {
+    SceneChannels channels;
     for (const Instance& instance : instances)
         for (const auto& primitive : model.meshes[size_t(instance.mesh)].primitives) {
-            any_uv = any_uv || attribute(primitive, "TEXCOORD_0") >= 0;
-            any_normal = any_normal || attribute(primitive, "NORMAL") >= 0;
+            channels.uv = channels.uv || attribute(primitive, "TEXCOORD_0") >= 0;
+            channels.normal = channels.normal || attribute(primitive, "NORMAL") >= 0;
             const int color = attribute(primitive, "COLOR_0");
             if (color >= 0 && size_t(color) < model.accessors.size())
-                color_dimension = std::max(color_dimension, component_count(model.accessors[size_t(color)].type) == 4 ? 4 : 3);
+                channels.color_dimension = std::max(channels.color_dimension,
+                                                    component_count(model.accessors[size_t(color)].type) == 4 ? 4 : 3);
             const int position = attribute(primitive, "POSITION");
             if (position >= 0 && size_t(position) < model.accessors.size())
-                expected_vertices += std::min<size_t>(model.accessors[size_t(position)].count, size);
+                channels.expected_vertices += std::min<size_t>(model.accessors[size_t(position)].count, size);
         }
+    return channels;
+}
 
-    Mesh mesh;
-    std::vector<float> uvs, normals, colors;  // per corner
-    mesh.positions.reserve(std::min(expected_vertices, size / 12 + 16));  // grows if instancing needs more
-    std::vector<int> remap;
-    for (const Instance& instance : instances) {
-        const tinygltf::Mesh& source = model.meshes[size_t(instance.mesh)];
-        if (mesh.name.empty()) mesh.name = source.name;
-        const Eigen::Matrix3d linear = instance.transform.topLeftCorner<3, 3>();
-        const Eigen::Matrix3d normal_matrix = linear.inverse().transpose();
-        const bool mirrored = linear.determinant() < 0.0;
-        for (size_t p = 0; p < source.primitives.size(); ++p) {
-            const tinygltf::Primitive& primitive = source.primitives[p];
-            const std::string name = "mesh " + std::to_string(instance.mesh) + " primitive " + std::to_string(p);
-            const int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
-            if (mode != TINYGLTF_MODE_TRIANGLES)
-                gltf_fail(SMAP_ERROR_UNSUPPORTED_FORMAT, name + " uses mode " + std::to_string(mode) + " (" + mode_name(mode) +
-                                                             "); only TRIANGLES (4) is supported");
-            const int position_index = attribute(primitive, "POSITION");
-            if (position_index < 0) gltf_fail(SMAP_ERROR_PARSE, name + " has no POSITION attribute");
-            const AccessorView positions = view_accessor(model, position_index, name + " POSITION", {3},
-                                                         {TINYGLTF_COMPONENT_TYPE_FLOAT}, false);
-            // Without a buffer view every position is zero; such a count is not backed by data.
-            if (!positions.data && positions.count > 0) gltf_fail(SMAP_ERROR_PARSE, name + " POSITION has no buffer view");
-            const std::initializer_list<int> unorm_types = {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-                                                            TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT};
-            AccessorView uv_view, normal_view, color_view;
-            const int uv_index = attribute(primitive, "TEXCOORD_0");
-            const int normal_index = attribute(primitive, "NORMAL");
-            const int color_index = attribute(primitive, "COLOR_0");
-            if (uv_index >= 0) uv_view = view_accessor(model, uv_index, name + " TEXCOORD_0", {2}, unorm_types, true);
-            if (normal_index >= 0)
-                normal_view = view_accessor(model, normal_index, name + " NORMAL", {3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false);
-            if (color_index >= 0) color_view = view_accessor(model, color_index, name + " COLOR_0", {3, 4}, unorm_types, true);
-            for (const auto* view : {&uv_view, &normal_view, &color_view})
-                if (view->components > 0 && view->count != positions.count)
-                    gltf_fail(SMAP_ERROR_PARSE, name + " has " + std::to_string(view->count) + " values of an attribute but " +
-                                                    std::to_string(positions.count) + " positions");
+// An instance's transform, with what it does to normals and to the winding of faces.
+struct Placement {
+    Matrix4 transform;
+    Eigen::Matrix3d normal_matrix;  // the inverse transpose of the linear part
+    bool mirrored = false;
+};
 
-            // This primitive's vertices, as the file lists them (welded below).
-            if (positions.count > size_t(INT32_MAX) - mesh.positions.size())
-                gltf_fail(SMAP_ERROR_UNSUPPORTED_FORMAT, "the scene has more vertices than 32-bit indices can address");
-            remap.resize(positions.count);
-            for (size_t i = 0; i < positions.count; ++i) {
-                const Eigen::Vector4d local(positions.component(i, 0), positions.component(i, 1), positions.component(i, 2), 1.0);
-                remap[i] = int(mesh.positions.size());
-                mesh.positions.push_back((instance.transform * local).head<3>());
-            }
+Placement placement_of(const Matrix4& transform) {
+    const Eigen::Matrix3d linear = transform.topLeftCorner<3, 3>();
+    return {transform, linear.inverse().transpose(), linear.determinant() < 0.0};
+}
 
-            AccessorView index_view;
-            size_t corner_count = positions.count;
-            if (primitive.indices >= 0) {
-                index_view = view_accessor(model, primitive.indices, name + " indices", {1},
-                                           {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-                                            TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
-                                           false);
-                corner_count = index_view.count;
-                if (!index_view.data && corner_count > 0) gltf_fail(SMAP_ERROR_PARSE, name + " indices have no buffer view");
-            }
-            if (corner_count % 3 != 0)
-                gltf_fail(SMAP_ERROR_PARSE, name + " has " + std::to_string(corner_count) + " corners, not a multiple of 3");
-            if (corner_count / 3 > size_t(INT32_MAX / 3) - mesh.faces.size())
-                gltf_fail(SMAP_ERROR_UNSUPPORTED_FORMAT, "the scene has more triangles than 32-bit corner indices can address");
-            const int order[2][3] = {{0, 1, 2}, {0, 2, 1}};
-            for (size_t t = 0; t < corner_count / 3; ++t) {
-                size_t corner_vertex[3];
-                for (int k = 0; k < 3; ++k) {
-                    const size_t c = 3 * t + size_t(order[mirrored][k]);
-                    const size_t v = primitive.indices >= 0 ? size_t(index_view.index(c)) : c;
-                    if (v >= positions.count)
-                        gltf_fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, name + " index " + std::to_string(c) + " is " +
-                                                                     std::to_string(v) + ", but there are " +
-                                                                     std::to_string(positions.count) + " vertices");
-                    corner_vertex[k] = v;
-                }
-                mesh.faces.push_back({remap[corner_vertex[0]], remap[corner_vertex[1]], remap[corner_vertex[2]]});
-                for (size_t v : corner_vertex) {
-                    if (any_uv)
-                        for (int k = 0; k < 2; ++k) uvs.push_back(uv_view.components ? float(uv_view.component(v, k)) : 0.0f);
-                    if (any_normal) {
-                        Vec3 n = Vec3::Zero();
-                        if (normal_view.components) {
-                            n = normal_matrix * Vec3(normal_view.component(v, 0), normal_view.component(v, 1),
-                                                     normal_view.component(v, 2));
-                            const double length = n.norm();
-                            if (length > 0.0) n /= length;
-                        }
-                        for (int k = 0; k < 3; ++k) normals.push_back(float(n[k]));
-                    }
-                    if (color_dimension > 0)
-                        for (int k = 0; k < color_dimension; ++k)
-                            colors.push_back(k < color_view.components ? float(color_view.component(v, k)) : 1.0f);
-                }
-            }
+// The vertex attributes of one primitive; an attribute it lacks has no components.
+struct PrimitiveViews {
+    AccessorView positions, uv, normal, color;
+};
+
+// A primitive's corners: through its index accessor, or its vertices in order.
+struct PrimitiveCorners {
+    bool indexed = false;
+    AccessorView indices;
+    size_t count = 0;
+
+    size_t vertex(size_t corner) const { return indexed ? size_t(indices.index(corner)) : corner; }
+};
+
+// Gathers every primitive of the scene's instances into one mesh with per-corner channels.
+class SceneMeshBuilder {
+public:
+    SceneMeshBuilder(const tinygltf::Model& model, const SceneChannels& channels, size_t size)
+        : model_(model), channels_(channels) {
+        mesh_.positions.reserve(
+            std::min(channels.expected_vertices, size / 12 + 16));  // grows if instancing needs more
+    }
+
+    void add_instance(const Instance& instance);
+    Mesh finish();
+
+private:
+    void add_primitive(const tinygltf::Primitive& primitive, const std::string& name, const Placement& placement);
+    PrimitiveViews view_attributes(const tinygltf::Primitive& primitive, const std::string& name) const;
+    void add_vertices(const AccessorView& positions, const Matrix4& transform);
+    PrimitiveCorners view_corners(const tinygltf::Primitive& primitive, const std::string& name,
+                                  size_t vertex_count) const;
+    void add_triangles(const std::string& name, const PrimitiveViews& views, const PrimitiveCorners& corners,
+                       const Placement& placement);
+    void add_corner_channels(size_t v, const PrimitiveViews& views, const Eigen::Matrix3d& normal_matrix);
+
+    const tinygltf::Model& model_;
+    const SceneChannels channels_;
+    Mesh mesh_;
+    std::vector<float> uvs_, normals_, colors_;  // per corner
+    std::vector<int> remap_;                     // the current primitive's vertices in mesh_
+};
+
+void SceneMeshBuilder::add_instance(const Instance& instance) {
+    const tinygltf::Mesh& source = model_.meshes[size_t(instance.mesh)];
+    if (mesh_.name.empty()) mesh_.name = source.name;
+    const Placement placement = placement_of(instance.transform);
+    for (size_t p = 0; p < source.primitives.size(); ++p)
+        add_primitive(source.primitives[p], "mesh " + std::to_string(instance.mesh) + " primitive " + std::to_string(p),
+                      placement);
+}
+
+void SceneMeshBuilder::add_primitive(const tinygltf::Primitive& primitive, const std::string& name,
+                                     const Placement& placement) {
+    const int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
+    if (mode != TINYGLTF_MODE_TRIANGLES)
+        gltf_fail(SMAP_ERROR_UNSUPPORTED_FORMAT, name + " uses mode " + std::to_string(mode) + " (" + mode_name(mode) +
+                                                     "); only TRIANGLES (4) is supported");
+    const PrimitiveViews views = view_attributes(primitive, name);
+    add_vertices(views.positions, placement.transform);
+    add_triangles(name, views, view_corners(primitive, name, views.positions.count), placement);
+}
+
+PrimitiveViews SceneMeshBuilder::view_attributes(const tinygltf::Primitive& primitive, const std::string& name) const {
+    const int position_index = attribute(primitive, "POSITION");
+    if (position_index < 0) gltf_fail(SMAP_ERROR_PARSE, name + " has no POSITION attribute");
+    PrimitiveViews views;
+    views.positions =
+        view_accessor(model_, position_index, name + " POSITION", {3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false);
+    // Without a buffer view every position is zero; such a count is not backed by data.
+    if (!views.positions.data && views.positions.count > 0)
+        gltf_fail(SMAP_ERROR_PARSE, name + " POSITION has no buffer view");
+    const std::initializer_list<int> unorm_types = {
+        TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT};
+    const int uv_index = attribute(primitive, "TEXCOORD_0");
+    const int normal_index = attribute(primitive, "NORMAL");
+    const int color_index = attribute(primitive, "COLOR_0");
+    if (uv_index >= 0) views.uv = view_accessor(model_, uv_index, name + " TEXCOORD_0", {2}, unorm_types, true);
+    if (normal_index >= 0)
+        views.normal =
+            view_accessor(model_, normal_index, name + " NORMAL", {3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false);
+    if (color_index >= 0)
+        views.color = view_accessor(model_, color_index, name + " COLOR_0", {3, 4}, unorm_types, true);
+    for (const auto* view : {&views.uv, &views.normal, &views.color})
+        if (view->components > 0 && view->count != views.positions.count)
+            gltf_fail(SMAP_ERROR_PARSE, name + " has " + std::to_string(view->count) + " values of an attribute but " +
+                                            std::to_string(views.positions.count) + " positions");
+    return views;
+}
+
+// The primitive's vertices as the file lists them; welding happens once the scene is complete.
+void SceneMeshBuilder::add_vertices(const AccessorView& positions, const Matrix4& transform) {
+    if (positions.count > size_t(INT32_MAX) - mesh_.positions.size())
+        gltf_fail(SMAP_ERROR_UNSUPPORTED_FORMAT, "the scene has more vertices than 32-bit indices can address");
+    remap_.resize(positions.count);
+    for (size_t i = 0; i < positions.count; ++i) {
+        const Eigen::Vector4d local(positions.component(i, 0), positions.component(i, 1), positions.component(i, 2),
+                                    1.0);
+        remap_[i] = int(mesh_.positions.size());
+        mesh_.positions.push_back((transform * local).head<3>());
+    }
+}
+
+PrimitiveCorners SceneMeshBuilder::view_corners(const tinygltf::Primitive& primitive, const std::string& name,
+                                                size_t vertex_count) const {
+    PrimitiveCorners corners;
+    corners.count = vertex_count;
+    if (primitive.indices >= 0) {
+        corners.indexed = true;
+        corners.indices = view_accessor(model_, primitive.indices, name + " indices", {1},
+                                        {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                                         TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
+                                        false);
+        corners.count = corners.indices.count;
+        if (!corners.indices.data && corners.count > 0)
+            gltf_fail(SMAP_ERROR_PARSE, name + " indices have no buffer view");
+    }
+    if (corners.count % 3 != 0)
+        gltf_fail(SMAP_ERROR_PARSE, name + " has " + std::to_string(corners.count) + " corners, not a multiple of 3");
+    if (corners.count / 3 > size_t(INT32_MAX / 3) - mesh_.faces.size())
+        gltf_fail(SMAP_ERROR_UNSUPPORTED_FORMAT, "the scene has more triangles than 32-bit corner indices can address");
+    return corners;
+}
+
+void SceneMeshBuilder::add_triangles(const std::string& name, const PrimitiveViews& views,
+                                     const PrimitiveCorners& corners, const Placement& placement) {
+    const int order[2][3] = {{0, 1, 2}, {0, 2, 1}};
+    for (size_t t = 0; t < corners.count / 3; ++t) {
+        size_t corner_vertex[3];
+        for (int k = 0; k < 3; ++k) {
+            const size_t c = 3 * t + size_t(order[placement.mirrored][k]);
+            const size_t v = corners.vertex(c);
+            if (v >= views.positions.count)
+                gltf_fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, name + " index " + std::to_string(c) + " is " +
+                                                             std::to_string(v) + ", but there are " +
+                                                             std::to_string(views.positions.count) + " vertices");
+            corner_vertex[k] = v;
         }
+        mesh_.faces.push_back({remap_[corner_vertex[0]], remap_[corner_vertex[1]], remap_[corner_vertex[2]]});
+        for (size_t v : corner_vertex) add_corner_channels(v, views, placement.normal_matrix);
     }
-    if (any_uv) mesh.corner_attributes.add(kChannelUV, 2, 0).values = std::move(uvs);
-    if (any_normal) mesh.corner_attributes.add(kChannelNormal, 3, 0).values = std::move(normals);
-    if (color_dimension > 0) mesh.corner_attributes.add(kChannelColor, color_dimension, 0).values = std::move(colors);
+}
 
-    if (!instances.empty()) {
-        const auto& primitives = model.meshes[size_t(instances[0].mesh)].primitives;
-        if (!primitives.empty()) mesh.base_color_texture = base_color_texture(model, primitives[0].material, files);
+// A primitive without a channel another one has fills it: zero uv and normal, opaque white.
+void SceneMeshBuilder::add_corner_channels(size_t v, const PrimitiveViews& views,
+                                           const Eigen::Matrix3d& normal_matrix) {
+    if (channels_.uv)
+        for (int k = 0; k < 2; ++k) uvs_.push_back(views.uv.components ? float(views.uv.component(v, k)) : 0.0f);
+    if (channels_.normal) {
+        Vec3 n = Vec3::Zero();
+        if (views.normal.components) {
+            n = normal_matrix *
+                Vec3(views.normal.component(v, 0), views.normal.component(v, 1), views.normal.component(v, 2));
+            const double length = n.norm();
+            if (length > 0.0) n /= length;
+        }
+        for (int k = 0; k < 3; ++k) normals_.push_back(float(n[k]));
     }
+    for (int k = 0; k < channels_.color_dimension; ++k)
+        colors_.push_back(k < views.color.components ? float(views.color.component(v, k)) : 1.0f);
+}
+
+Mesh SceneMeshBuilder::finish() {
+    if (channels_.uv) mesh_.corner_attributes.add(kChannelUV, 2, 0).values = std::move(uvs_);
+    if (channels_.normal) mesh_.corner_attributes.add(kChannelNormal, 3, 0).values = std::move(normals_);
+    if (channels_.color_dimension > 0)
+        mesh_.corner_attributes.add(kChannelColor, channels_.color_dimension, 0).values = std::move(colors_);
+    return std::move(mesh_);
+}
+
+// The mesh has one texture: the first primitive's.
+std::shared_ptr<const Image> first_base_color_texture(const tinygltf::Model& model,
+                                                      const std::vector<Instance>& instances, const FileState& files) {
+    if (instances.empty()) return nullptr;
+    const auto& primitives = model.meshes[size_t(instances[0].mesh)].primitives;
+    if (primitives.empty()) return nullptr;
+    return base_color_texture(model, primitives[0].material, files);
+}
+
+Mesh welded_with_report(const Mesh& mesh, LoadReport* report) {
     CoincidentWeld welded = weld_coincident_vertices(mesh);
     report->file_vertices = mesh.vertex_count();
     report->welded_vertices = welded.welded_count;
@@ -610,6 +717,22 @@ Mesh load_gltf(const uint8_t* data, size_t size, bool binary, const FileContext&
         report->kept_apart_positions.push_back(welded.mesh.positions[size_t(vertices[0])]);
     report->kept_apart = std::move(welded.kept_apart);
     return std::move(welded.mesh);
+}
+
+}  // namespace
+
+Mesh load_gltf(const uint8_t* data, size_t size, bool binary, const FileContext& context, LoadReport* report) {
+    size = checked_input_size(data, size, binary);
+    tinygltf::Model model;
+    FileState files;
+    files.context = &context;
+    parse_model(model, data, size, binary, files);
+    const std::vector<Instance> instances = scene_instances(model);
+    SceneMeshBuilder builder(model, scene_channels(model, instances, size), size);
+    for (const Instance& instance : instances) builder.add_instance(instance);
+    Mesh mesh = builder.finish();
+    mesh.base_color_texture = first_base_color_texture(model, instances, files);
+    return welded_with_report(mesh, report);
 }
 
 }  // namespace smap::io::detail

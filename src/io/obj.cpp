@@ -109,9 +109,18 @@ private:
         return value;
     }
 
+    void parse_statements();
+    void parse_statement(std::string_view word);
     void parse_vertex();
+    void parse_texcoord();
     void parse_face();
     void parse_group(bool is_object);
+    // After the last statement: what only the whole file can tell.
+    void check_object_found() const;
+    void check_vertex_references() const;
+    void take_all_vertices(Mesh& mesh);
+    void take_used_vertices(Mesh& mesh);
+    void add_corner_channels(Mesh& mesh) const;
     bool selected() const { return options_.object.empty() || object_selected_ || group_selected_; }
     // Unreadable material libraries and texture files become warnings in `report`.
     std::shared_ptr<const Image> texture_from_materials(const FileContext& context, LoadReport* report);
@@ -264,6 +273,22 @@ void ObjParser::parse_group(bool is_object) {
 }
 
 Mesh ObjParser::parse(const FileContext& context, LoadReport* report) {
+    parse_statements();
+    check_object_found();
+    check_vertex_references();
+    Mesh mesh;
+    mesh.name = options_.object.empty() ? first_object_name_ : options_.object;
+    if (options_.object.empty())
+        take_all_vertices(mesh);
+    else
+        take_used_vertices(mesh);
+    add_corner_channels(mesh);
+    mesh.faces = std::move(faces_);
+    if (context.from_path) mesh.base_color_texture = texture_from_materials(context, report);
+    return mesh;
+}
+
+void ObjParser::parse_statements() {
     while (p_ != end_) {
         while (p_ != end_ && is_blank(*p_)) ++p_;
         if (p_ == end_) break;
@@ -275,79 +300,95 @@ Mesh ObjParser::parse(const FileContext& context, LoadReport* report) {
         const char* keyword = p_;
         while (p_ != end_ && !is_space(*p_)) ++p_;
         const std::string_view word(keyword, size_t(p_ - keyword));
-        if (word[0] == '#') {
-            skip_line();
-        } else if (word == "v") {
-            parse_vertex();
-        } else if (word == "vt") {
-            const double u = number("a texture coordinate u");
-            double v = 0.0, w;
-            optional_number(v);
-            optional_number(w);
-            texcoords_.push_back(float(u));
-            texcoords_.push_back(float(1.0 - v));
-        } else if (word == "vn") {
-            for (const char* axis : {"a normal x", "a normal y", "a normal z"}) normals_.push_back(float(number(axis)));
-        } else if (word == "f") {
-            parse_face();
-        } else if (word == "o") {
-            parse_group(true);
-        } else if (word == "g") {
-            parse_group(false);
-        } else if (word == "usemtl") {
-            current_material_ = rest_of_line();
-            material_pending_ = true;
-        } else if (word == "mtllib") {
-            material_libraries_.emplace_back(rest_of_line(), line_);
-        } else {
-            skip_line();  // s, l, p, vp, curves and surfaces: not part of a triangle mesh
-        }
+        parse_statement(word);
         if (!at_statement_end())
             obj_fail(SMAP_ERROR_PARSE, line_, "unexpected " + text::token_for_message(p_, end_) + " after '" +
                                                   std::string(word.substr(0, 16)) + "' statement");
         skip_line();
     }
+}
 
-    if (!options_.object.empty() && !name_seen_) {
-        std::string known;
-        for (size_t i = 0; i < names_.size() && i < 20; ++i) {
-            bool repeated = false;
-            for (size_t j = 0; j < i; ++j) repeated = repeated || names_[j] == names_[i];
-            if (!repeated) known += (known.empty() ? "" : ", ") + ("'" + names_[i] + "'");
-        }
-        fail(SMAP_ERROR_INVALID_ARGUMENT, "OBJ has no object or group named '" + options_.object + "'" +
-                                              (known.empty() ? std::string(" (it names none)") : " (it has " + known + ")"));
+void ObjParser::parse_statement(std::string_view word) {
+    if (word[0] == '#') {
+        skip_line();
+    } else if (word == "v") {
+        parse_vertex();
+    } else if (word == "vt") {
+        parse_texcoord();
+    } else if (word == "vn") {
+        for (const char* axis : {"a normal x", "a normal y", "a normal z"}) normals_.push_back(float(number(axis)));
+    } else if (word == "f") {
+        parse_face();
+    } else if (word == "o") {
+        parse_group(true);
+    } else if (word == "g") {
+        parse_group(false);
+    } else if (word == "usemtl") {
+        current_material_ = rest_of_line();
+        material_pending_ = true;
+    } else if (word == "mtllib") {
+        material_libraries_.emplace_back(rest_of_line(), line_);
+    } else {
+        skip_line();  // s, l, p, vp, curves and surfaces: not part of a triangle mesh
     }
+}
+
+void ObjParser::parse_texcoord() {
+    const double u = number("a texture coordinate u");
+    double v = 0.0, w;
+    optional_number(v);
+    optional_number(w);
+    texcoords_.push_back(float(u));
+    texcoords_.push_back(float(1.0 - v));
+}
+
+void ObjParser::check_object_found() const {
+    if (options_.object.empty() || name_seen_) return;
+    std::string known;
+    for (size_t i = 0; i < names_.size() && i < 20; ++i) {
+        bool repeated = false;
+        for (size_t j = 0; j < i; ++j) repeated = repeated || names_[j] == names_[i];
+        if (!repeated) known += (known.empty() ? "" : ", ") + ("'" + names_[i] + "'");
+    }
+    fail(SMAP_ERROR_INVALID_ARGUMENT,
+         "OBJ has no object or group named '" + options_.object + "'" +
+             (known.empty() ? std::string(" (it names none)") : " (it has " + known + ")"));
+}
+
+void ObjParser::check_vertex_references() const {
     if (max_vertex_index_ > (long long)positions_.size())
         obj_fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, max_vertex_index_line_,
                  "vertex index " + std::to_string(max_vertex_index_) + " but the file defines " +
                      std::to_string(positions_.size()) + " vertices");
+}
 
-    Mesh mesh;
-    mesh.name = options_.object.empty() ? first_object_name_ : options_.object;
-    if (!options_.object.empty()) {
-        // Keep only the vertices the selected faces use, in file order.
-        std::vector<int> new_index(positions_.size(), -1);
-        for (const Face& f : faces_)
-            for (int v : f) new_index[size_t(v)] = 0;
-        std::vector<int> source;
-        for (size_t v = 0; v < positions_.size(); ++v)
-            if (new_index[v] == 0) {
-                new_index[v] = int(source.size());
-                source.push_back(int(v));
-            }
-        for (Face& f : faces_)
-            for (int& v : f) v = new_index[size_t(v)];
-        mesh.positions.reserve(source.size());
-        for (int v : source) mesh.positions.push_back(positions_[size_t(v)]);
-        if (!colors_.empty()) {
-            Channel& c = mesh.vertex_attributes.add(kChannelColor, 3, source.size());
-            for (size_t i = 0; i < source.size(); ++i) std::copy_n(&colors_[3 * size_t(source[i])], 3, c.at(i));
+void ObjParser::take_all_vertices(Mesh& mesh) {
+    mesh.positions = std::move(positions_);
+    if (!colors_.empty()) mesh.vertex_attributes.add(kChannelColor, 3, 0).values = std::move(colors_);
+}
+
+// Keeps only the vertices the selected faces use, in file order, and renumbers the faces.
+void ObjParser::take_used_vertices(Mesh& mesh) {
+    std::vector<int> new_index(positions_.size(), -1);
+    for (const Face& f : faces_)
+        for (int v : f) new_index[size_t(v)] = 0;
+    std::vector<int> source;
+    for (size_t v = 0; v < positions_.size(); ++v)
+        if (new_index[v] == 0) {
+            new_index[v] = int(source.size());
+            source.push_back(int(v));
         }
-    } else {
-        mesh.positions = std::move(positions_);
-        if (!colors_.empty()) mesh.vertex_attributes.add(kChannelColor, 3, 0).values = std::move(colors_);
+    for (Face& f : faces_)
+        for (int& v : f) v = new_index[size_t(v)];
+    mesh.positions.reserve(source.size());
+    for (int v : source) mesh.positions.push_back(positions_[size_t(v)]);
+    if (!colors_.empty()) {
+        Channel& c = mesh.vertex_attributes.add(kChannelColor, 3, source.size());
+        for (size_t i = 0; i < source.size(); ++i) std::copy_n(&colors_[3 * size_t(source[i])], 3, c.at(i));
     }
+}
+
+void ObjParser::add_corner_channels(Mesh& mesh) const {
     const size_t corners = 3 * faces_.size();
     if (has_texcoords_) {
         Channel& uv = mesh.corner_attributes.add(kChannelUV, 2, corners);
@@ -359,9 +400,6 @@ Mesh ObjParser::parse(const FileContext& context, LoadReport* report) {
         for (size_t c = 0; c < corners; ++c)
             if (corner_normal_[c] >= 0) std::copy_n(&normals_[3 * size_t(corner_normal_[c])], 3, n.at(c));
     }
-    mesh.faces = std::move(faces_);
-    if (context.from_path) mesh.base_color_texture = texture_from_materials(context, report);
-    return mesh;
 }
 
 // map_Kd options and how many arguments each takes (-o, -s and -t take one to three numbers).

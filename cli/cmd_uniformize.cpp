@@ -40,66 +40,64 @@ Json moebius_json(const Moebius& m) {
     return j;
 }
 
-int run_uniformize(const Args& arguments) {
+struct UniformizeRequest {
+    std::string in, out, report_path;
+    MeshOptions mesh_options;
+    UniformizeOptions options;
+};
+
+void parse_metric_options(const std::string& solver, const std::string& flips, MetricOptions& metric) {
+    if (solver == "gradient-flow")
+        metric.solver = MetricSolver::GradientFlow;
+    else if (!solver.empty() && solver != "newton")
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown solver '" + solver + "' (newton, gradient-flow)");
+    if (flips == "never")
+        metric.flips = FlipPolicy::Never;
+    else if (flips == "always")
+        metric.flips = FlipPolicy::Always;
+    else if (!flips.empty() && flips != "auto")
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown --flips '" + flips + "' (auto, never, always)");
+}
+
+UniformizeRequest parse_uniformize_request(const Args& arguments) {
     Args args = arguments;
-    const MeshOptions mesh_options = take_mesh_options(args);
-    const std::string out = take_option(args, "-o");
-    const std::string report_path = take_option(args, "--report");
+    UniformizeRequest r;
+    r.mesh_options = take_mesh_options(args);
+    r.out = take_option(args, "-o");
+    r.report_path = take_option(args, "--report");
     const std::string solver = take_option(args, "--solver");
     const std::string tolerance_text = take_option(args, "--tolerance");
     const std::string iterations_text = take_option(args, "--max-iterations");
     const std::string base_text = take_option(args, "--base-vertex");
     const std::string flips = take_option(args, "--flips");
     reject_unknown_options(args);
-    if (args.size() != 1) fail(SMAP_ERROR_INVALID_ARGUMENT, "expected one input file, got " + std::to_string(args.size()));
-    if (out.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, "missing -o LAYOUT.obj");
-    io::format_from_path(out);
-    UniformizeOptions options;
-    if (solver == "gradient-flow")
-        options.metric.solver = MetricSolver::GradientFlow;
-    else if (!solver.empty() && solver != "newton")
-        fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown solver '" + solver + "' (newton, gradient-flow)");
-    if (flips == "never")
-        options.metric.flips = FlipPolicy::Never;
-    else if (flips == "always")
-        options.metric.flips = FlipPolicy::Always;
-    else if (!flips.empty() && flips != "auto")
-        fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown --flips '" + flips + "' (auto, never, always)");
+    if (args.size() != 1)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "expected one input file, got " + std::to_string(args.size()));
+    if (r.out.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, "missing -o LAYOUT.obj");
+    io::format_from_path(r.out);
+    MetricOptions& metric = r.options.metric;
+    parse_metric_options(solver, flips, metric);
     if (!tolerance_text.empty())
-        options.metric.tolerance = parse_number_option(tolerance_text, "--tolerance", kSmallestPositive);
+        metric.tolerance = parse_number_option(tolerance_text, "--tolerance", kSmallestPositive);
     if (!iterations_text.empty())
-        options.metric.max_iterations = parse_int_option(iterations_text, "--max-iterations", 0, kMaxInt);
-    if (!base_text.empty()) options.loops.base_vertex = parse_int_option(base_text, "--base-vertex", -1, kMaxInt);
-    const std::string& in = args[0];
-    const Mesh input = load_valid_mesh(in, mesh_options);
+        metric.max_iterations = parse_int_option(iterations_text, "--max-iterations", 0, kMaxInt);
+    if (!base_text.empty()) r.options.loops.base_vertex = parse_int_option(base_text, "--base-vertex", -1, kMaxInt);
+    r.in = args[0];
+    return r;
+}
 
-    ProgressBar bar("uniformize");
-    Json report;
-    report["input"] = in;
-    report["output"] = out;
-    report["vertices"] = input.vertex_count();
-    report["faces"] = input.face_count();
-    Uniformization u;
-    try {
-        u = uniformize(input, options, Progress(&ProgressBar::callback, &bar));
-    } catch (const Error& e) {
-        if (e.status() != SMAP_ERROR_NOT_CONVERGED) throw;
-        report["converged"] = false;
-        report["error"] = e.what();
-        if (!report_path.empty()) write_json(report, report_path);
-        std::fprintf(stderr, "smap uniformize: %s\n", e.what());
-        return 1;
-    }
+const char* geometry_name(Geometry geometry) { return geometry == Geometry::Euclidean ? "flat" : "hyperbolic"; }
+
+void add_metric_json(Json& report, const Uniformization& u, const MetricOptions& options) {
     const UniformizationMetric& m = u.metric;
-    const FundamentalDomain& d = u.domain;
     report["genus"] = m.genus;
-    report["geometry"] = m.geometry == Geometry::Euclidean ? "flat" : "hyperbolic";
+    report["geometry"] = geometry_name(m.geometry);
     report["model"] = m.geometry == Geometry::Euclidean ? "plane" : "poincare_disk";
     report["surface_vertices"] = u.loops.mesh.vertex_count();
     report["surface_faces"] = u.loops.mesh.face_count();
     report["split_vertices"] = u.loops.split_count;
-    report["solver"] = options.metric.solver == MetricSolver::Newton ? "newton" : "gradient-flow";
-    report["tolerance"] = options.metric.tolerance;
+    report["solver"] = options.solver == MetricSolver::Newton ? "newton" : "gradient-flow";
+    report["tolerance"] = options.tolerance;
     report["curvature_residual"] = number_json(m.residual);
     report["iterations"] = m.iterations;
     report["converged"] = m.converged;
@@ -114,6 +112,10 @@ int run_uniformize(const Args& arguments) {
     report["total_area"] = number_json(m.total_area);
     report["metric_seconds"] = m.seconds;
     report["seconds"] = u.seconds;
+}
+
+// Returns the largest gluing error of a side, which the summary line states as well.
+double add_domain_json(Json& report, const FundamentalDomain& d) {
     report["edge_length_error"] = number_json(d.edge_length_error);
     Json corners = Json::array(), sides = Json::array();
     double worst_gluing = 0.0;
@@ -134,20 +136,53 @@ int run_uniformize(const Args& arguments) {
     report["max_gluing_error"] = number_json(worst_gluing);
     report["relation_order"] = d.relation_order;
     report["relation_error"] = number_json(d.relation_error);
+    return worst_gluing;
+}
 
-    const Mesh& layout = u.loops.mesh;
-    std::vector<Vec2> corner_uv(3 * layout.faces.size());
-    for (size_t f = 0; f < layout.faces.size(); ++f)
+// The layout per face corner: a vertex on the cut has one position for each side it lies on.
+std::vector<Vec2> layout_corner_uv(const Uniformization& u) {
+    const FundamentalDomain& d = u.domain;
+    std::vector<Vec2> corner_uv(3 * u.loops.mesh.faces.size());
+    for (size_t f = 0; f < u.loops.mesh.faces.size(); ++f)
         for (size_t k = 0; k < 3; ++k) {
             const Complex z = d.position[size_t(d.cut.disk.faces[f][k])];
             corner_uv[3 * f + k] = Vec2(z.real(), z.imag());
         }
-    io::save_mesh_with_parameters(layout, corner_uv, out);
-    if (!report_path.empty()) write_json(report, report_path);
-    std::printf("uniformized %s -> %s: genus %d, %s, residual %.3g after %d Newton iterations, %.3f s, "
-                "gluing error %.3g, relation error %.3g\n",
-                in.c_str(), out.c_str(), m.genus, m.geometry == Geometry::Euclidean ? "flat" : "hyperbolic", m.residual,
-                m.iterations, u.seconds, worst_gluing, d.relation_error);
+    return corner_uv;
+}
+
+int run_uniformize(const Args& arguments) {
+    const UniformizeRequest r = parse_uniformize_request(arguments);
+    const Mesh input = load_valid_mesh(r.in, r.mesh_options);
+
+    ProgressBar bar("uniformize");
+    Json report;
+    report["input"] = r.in;
+    report["output"] = r.out;
+    report["vertices"] = input.vertex_count();
+    report["faces"] = input.face_count();
+    Uniformization u;
+    try {
+        u = uniformize(input, r.options, Progress(&ProgressBar::callback, &bar));
+    } catch (const Error& e) {
+        if (e.status() != SMAP_ERROR_NOT_CONVERGED) throw;
+        report["converged"] = false;
+        report["error"] = e.what();
+        if (!r.report_path.empty()) write_json(report, r.report_path);
+        std::fprintf(stderr, "smap uniformize: %s\n", e.what());
+        return 1;
+    }
+    add_metric_json(report, u, r.options.metric);
+    const double worst_gluing = add_domain_json(report, u.domain);
+
+    io::save_mesh_with_parameters(u.loops.mesh, layout_corner_uv(u), r.out);
+    if (!r.report_path.empty()) write_json(report, r.report_path);
+    const UniformizationMetric& m = u.metric;
+    std::printf(
+        "uniformized %s -> %s: genus %d, %s, residual %.3g after %d Newton iterations, %.3f s, "
+        "gluing error %.3g, relation error %.3g\n",
+        r.in.c_str(), r.out.c_str(), m.genus, geometry_name(m.geometry), m.residual, m.iterations, u.seconds,
+        worst_gluing, u.domain.relation_error);
     return 0;
 }
 

@@ -49,6 +49,7 @@
 #include <cstdlib>
 #include <string>
 #include <sys/stat.h>
+#include <tuple>
 
 namespace smap::cli {
 
@@ -220,112 +221,152 @@ int run_check(const Mesh& source, const Settings& s, const std::string& name, in
     return check.passed() ? 0 : 1;
 }
 
-int run_volmap(const Args& arguments) {
+struct VolmapRequest {
+    Args files;  // SRC, and TGT unless --check
+    bool check = false, jacobians = false;
+    std::string eval_in, eval_out, tets_in, tets_out, slices;
+    Settings settings;
+};
+
+VolmapRequest parse_volmap_request(const Args& arguments) {
     Args args = arguments;
-    const bool check = take_flag(args, "--check");
-    const auto [eval_in, eval_out] = take_with_output(args, "--eval");
-    const auto [tets_in, tets_out] = take_with_output(args, "--tets");
-    const bool jacobians = take_flag(args, "--jacobians");
-    const std::string slices = take_option(args, "--slices");
-    Settings s = take_settings(args);
+    VolmapRequest r;
+    r.check = take_flag(args, "--check");
+    std::tie(r.eval_in, r.eval_out) = take_with_output(args, "--eval");
+    std::tie(r.tets_in, r.tets_out) = take_with_output(args, "--tets");
+    r.jacobians = take_flag(args, "--jacobians");
+    r.slices = take_option(args, "--slices");
+    r.settings = take_settings(args);
     reject_unknown_options(args);
     for (const auto& a : args)
         if (a == "-o") fail(SMAP_ERROR_INVALID_ARGUMENT, "-o must follow --eval IN or --tets IN");
-    if (check) {
-        if (args.size() != 1 || !eval_in.empty() || !tets_in.empty() || !slices.empty())
+    if (r.check) {
+        if (args.size() != 1 || !r.eval_in.empty() || !r.tets_in.empty() || !r.slices.empty())
             fail(SMAP_ERROR_INVALID_ARGUMENT, "--check takes SRC alone (no TGT, --eval, --tets or --slices)");
-        return run_check(load_valid_mesh(args[0], s.mesh), s, args[0], s.grid.resolution);
+    } else {
+        if (args.size() != 2)
+            fail(SMAP_ERROR_INVALID_ARGUMENT,
+                 "expected SRC and TGT, got " + std::to_string(args.size()) + " arguments");
+        if (r.jacobians && r.eval_in.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, "--jacobians needs --eval");
     }
-    if (args.size() != 2)
-        fail(SMAP_ERROR_INVALID_ARGUMENT, "expected SRC and TGT, got " + std::to_string(args.size()) + " arguments");
-    if (jacobians && eval_in.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, "--jacobians needs --eval");
+    r.files = args;
+    return r;
+}
 
-    const Mesh source = load_valid_mesh(args[0], s.mesh);
-    const Eigen::MatrixXd targets = targets_from(source, load_valid_mesh(args[1], s.mesh), "TGT");
-    const auto domain = build_domain(source, s.mfs);
-    print_summary(domain->info());
-
-    auto started = Clock::now();
-    const HarmonicField map = domain->solve(targets);
-    const double solve_seconds = seconds_since(started);
-    const BoundaryFit fit = boundary_fit(*domain, map, targets);
-    started = Clock::now();
-    const EnergyReport energy = map_energies(*domain, map, targets, s.grid);
+// Prints the map's fit at the boundary and its energies on the solid's grid, and adds them to the report.
+void measure_map(const MfsDomain& domain, const HarmonicField& map, const Eigen::MatrixXd& targets,
+                 const GridOptions& grid, double solve_seconds, Json& report) {
+    const BoundaryFit fit = boundary_fit(domain, map, targets);
+    const auto started = Clock::now();
+    const EnergyReport energy = map_energies(domain, map, targets, grid);
     const double energy_seconds = seconds_since(started);
     std::printf("solve %.4f s; C-Error %.4g (rms %.3g, max %.3g), held-out rms %.3g\n", solve_seconds,
                 fit.collocation.sum_squared, fit.collocation.rms, fit.collocation.max, fit.held_out.rms);
-    std::printf("grid %d samples: harmonic energy %.6g (normalized %.6g), deformation energy %.6g, "
-                "folded %d (%.3g%%), min det J %.4g\n",
-                energy.sample_count, energy.harmonic_energy, energy.normalized_harmonic_energy,
-                energy.deformation_energy, energy.folded_count, 100.0 * energy.fold_fraction,
-                energy.min_jacobian_determinant);
-
-    Json report;
-    report["source"] = args[0];
-    report["target"] = args[1];
-    report["domain"] = info_json(domain->info());
+    std::printf(
+        "grid %d samples: harmonic energy %.6g (normalized %.6g), deformation energy %.6g, "
+        "folded %d (%.3g%%), min det J %.4g\n",
+        energy.sample_count, energy.harmonic_energy, energy.normalized_harmonic_energy, energy.deformation_energy,
+        energy.folded_count, 100.0 * energy.fold_fraction, energy.min_jacobian_determinant);
     report["solve_seconds"] = number_json(solve_seconds);
     report["collocation_fit"] = fit_json(fit.collocation);
     report["held_out_fit"] = fit_json(fit.held_out);
     report["energy"] = energy_json(energy);
-    report["energy"]["lambda"] = number_json(s.grid.material.lambda);
-    report["energy"]["mu"] = number_json(s.grid.material.mu);
+    report["energy"]["lambda"] = number_json(grid.material.lambda);
+    report["energy"]["mu"] = number_json(grid.material.mu);
     report["energy"]["seconds"] = number_json(energy_seconds);
+}
 
-    if (!eval_in.empty()) {
-        const PointMatrix points = read_xyz(eval_in);
-        started = Clock::now();
-        const FieldEvaluation e = map.evaluate(points, jacobians, domain->threads());
-        write_xyz(eval_out, e.values, jacobians ? &e : nullptr);
-        std::printf("mapped %lld points -> %s (%.3f s)\n", (long long)points.rows(), eval_out.c_str(), seconds_since(started));
-        report["eval"] = {{"input", eval_in}, {"output", eval_out}, {"points", points.rows()}, {"jacobians", jacobians}};
+Json evaluate_points(const MfsDomain& domain, const HarmonicField& map, const VolmapRequest& r) {
+    const PointMatrix points = read_xyz(r.eval_in);
+    const auto started = Clock::now();
+    const FieldEvaluation e = map.evaluate(points, r.jacobians, domain.threads());
+    write_xyz(r.eval_out, e.values, r.jacobians ? &e : nullptr);
+    std::printf("mapped %lld points -> %s (%.3f s)\n", (long long)points.rows(), r.eval_out.c_str(),
+                seconds_since(started));
+    return {{"input", r.eval_in}, {"output", r.eval_out}, {"points", points.rows()}, {"jacobians", r.jacobians}};
+}
+
+Json map_tets(const MfsDomain& domain, const HarmonicField& map, const std::string& in, const std::string& out) {
+    TetMesh tets;
+    if (in.rfind("voxel:", 0) == 0)
+        tets = voxel_tet_mesh(domain.solid(), parse_int_option(in.substr(6), "voxel:N", 1, 512), domain.threads());
+    else
+        tets = read_tet_mesh(in);
+    TetQuality quality;
+    const TetMesh mapped = map_tet_mesh(tets, map, &quality, domain.threads());
+    write_tet_mesh(mapped, out);
+    std::printf("remeshed %d tetrahedra -> %s: %d inverted, volume %.6g\n", quality.tet_count, out.c_str(),
+                quality.inverted_count, quality.total_volume);
+    return {{"input", in},
+            {"output", out},
+            {"vertices", mapped.vertices.size()},
+            {"tetrahedra", quality.tet_count},
+            {"inverted", quality.inverted_count},
+            {"mapped_volume", number_json(quality.total_volume)}};
+}
+
+// The samples behind the energies, as a PLY point cloud, so the fields can be viewed in 3D;
+// returns the file's path.
+std::string write_sample_cloud(const MfsDomain& domain, const HarmonicField& map, const Eigen::MatrixXd& targets,
+                               const GridOptions& grid_options, const std::string& dir) {
+    std::vector<PointMeasures> per_point;
+    SolidGrid grid;
+    map_energies(domain, map, targets, grid_options, &per_point, &grid);
+    std::vector<ScalarProperty> properties = {{"harmonic", {}}, {"deformation", {}}, {"jacobian", {}}, {"strain", {}}};
+    for (const PointMeasures& p : per_point) {
+        properties[0].values.push_back(p.harmonic_density);
+        properties[1].values.push_back(p.elastic_density);
+        properties[2].values.push_back(p.jacobian_determinant);
+        properties[3].values.push_back(p.strain_norm);
     }
-    if (!tets_in.empty()) {
-        TetMesh tets;
-        if (tets_in.rfind("voxel:", 0) == 0)
-            tets = voxel_tet_mesh(domain->solid(), parse_int_option(tets_in.substr(6), "voxel:N", 1, 512), domain->threads());
-        else
-            tets = read_tet_mesh(tets_in);
-        TetQuality quality;
-        const TetMesh mapped = map_tet_mesh(tets, map, &quality, domain->threads());
-        write_tet_mesh(mapped, tets_out);
-        std::printf("remeshed %d tetrahedra -> %s: %d inverted, volume %.6g\n", quality.tet_count, tets_out.c_str(),
-                    quality.inverted_count, quality.total_volume);
-        report["tets"] = {{"input", tets_in}, {"output", tets_out}, {"vertices", mapped.vertices.size()},
-                          {"tetrahedra", quality.tet_count}, {"inverted", quality.inverted_count},
-                          {"mapped_volume", number_json(quality.total_volume)}};
-    }
-    if (!slices.empty()) {
-        make_directory(slices);
-        Json files = Json::array();
-        const char* axes = "xyz";
-        for (int axis = 0; axis < 3; ++axis)
-            for (SliceQuantity q : {SliceQuantity::HarmonicDensity, SliceQuantity::ElasticDensity,
-                                    SliceQuantity::JacobianDeterminant}) {
-                ColourRange range;
-                const auto png = map_slice_png(domain->solid(), map, central_slice(domain->solid(), axis, 256), q,
-                                               s.grid.material, range, domain->threads());
-                const std::string path = slices + "/" + quantity_name(q) + "_" + axes[axis] + ".png";
-                io::write_file(path, png.data(), png.size());
-                files.push_back({{"file", path}, {"min", number_json(range.min)}, {"max", number_json(range.max)}});
-            }
-        std::vector<PointMeasures> per_point;
-        SolidGrid grid;
-        map_energies(*domain, map, targets, s.grid, &per_point, &grid);
-        std::vector<ScalarProperty> properties = {{"harmonic", {}}, {"deformation", {}}, {"jacobian", {}}, {"strain", {}}};
-        for (const PointMeasures& p : per_point) {
-            properties[0].values.push_back(p.harmonic_density);
-            properties[1].values.push_back(p.elastic_density);
-            properties[2].values.push_back(p.jacobian_determinant);
-            properties[3].values.push_back(p.strain_norm);
+    const auto ply = point_cloud_ply(grid.points, properties);
+    const std::string ply_path = dir + "/samples.ply";
+    io::write_file(ply_path, ply.data(), ply.size());
+    return ply_path;
+}
+
+Json write_slices(const MfsDomain& domain, const HarmonicField& map, const Eigen::MatrixXd& targets,
+                  const GridOptions& grid, const std::string& dir) {
+    make_directory(dir);
+    Json files = Json::array();
+    const char* axes = "xyz";
+    for (int axis = 0; axis < 3; ++axis)
+        for (SliceQuantity q :
+             {SliceQuantity::HarmonicDensity, SliceQuantity::ElasticDensity, SliceQuantity::JacobianDeterminant}) {
+            ColourRange range;
+            const auto png = map_slice_png(domain.solid(), map, central_slice(domain.solid(), axis, 256), q,
+                                           grid.material, range, domain.threads());
+            const std::string path = dir + "/" + quantity_name(q) + "_" + axes[axis] + ".png";
+            io::write_file(path, png.data(), png.size());
+            files.push_back({{"file", path}, {"min", number_json(range.min)}, {"max", number_json(range.max)}});
         }
-        const auto ply = point_cloud_ply(grid.points, properties);
-        const std::string ply_path = slices + "/samples.ply";
-        io::write_file(ply_path, ply.data(), ply.size());
-        files.push_back({{"file", ply_path}});
-        std::printf("wrote 9 cross-sections and %s\n", ply_path.c_str());
-        report["slices"] = files;
-    }
+    const std::string ply_path = write_sample_cloud(domain, map, targets, grid, dir);
+    files.push_back({{"file", ply_path}});
+    std::printf("wrote 9 cross-sections and %s\n", ply_path.c_str());
+    return files;
+}
+
+int run_volmap(const Args& arguments) {
+    const VolmapRequest r = parse_volmap_request(arguments);
+    const Settings& s = r.settings;
+    if (r.check) return run_check(load_valid_mesh(r.files[0], s.mesh), s, r.files[0], s.grid.resolution);
+
+    const Mesh source = load_valid_mesh(r.files[0], s.mesh);
+    const Eigen::MatrixXd targets = targets_from(source, load_valid_mesh(r.files[1], s.mesh), "TGT");
+    const auto domain = build_domain(source, s.mfs);
+    print_summary(domain->info());
+
+    const auto started = Clock::now();
+    const HarmonicField map = domain->solve(targets);
+    const double solve_seconds = seconds_since(started);
+    Json report;
+    report["source"] = r.files[0];
+    report["target"] = r.files[1];
+    report["domain"] = info_json(domain->info());
+    measure_map(*domain, map, targets, s.grid, solve_seconds, report);
+    if (!r.eval_in.empty()) report["eval"] = evaluate_points(*domain, map, r);
+    if (!r.tets_in.empty()) report["tets"] = map_tets(*domain, map, r.tets_in, r.tets_out);
+    if (!r.slices.empty()) report["slices"] = write_slices(*domain, map, targets, s.grid, r.slices);
     if (!s.report.empty()) write_json(report, s.report);
     return 0;
 }

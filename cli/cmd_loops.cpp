@@ -37,102 +37,139 @@ Json loop_json(const std::vector<int>& loop, double length, const char* kind) {
     return j;
 }
 
-int run_loops(const Args& arguments) {
+struct LoopsRequest {
+    std::string in, kind, out, cut_path, mesh_path;
+    int base = -1;
+    MeshOptions mesh_options;
+};
+
+LoopsRequest parse_loops_request(const Args& arguments) {
     Args args = arguments;
-    const MeshOptions mesh_options = take_mesh_options(args);
-    const std::string kind = take_option(args, "--kind", "system");
-    const std::string out = take_option(args, "-o");
-    const std::string cut_path = take_option(args, "--cut");
-    const std::string mesh_path = take_option(args, "--mesh");
+    LoopsRequest r;
+    r.mesh_options = take_mesh_options(args);
+    r.kind = take_option(args, "--kind", "system");
+    r.out = take_option(args, "-o");
+    r.cut_path = take_option(args, "--cut");
+    r.mesh_path = take_option(args, "--mesh");
     const std::string base_text = take_option(args, "--base-vertex", "-1");
     reject_unknown_options(args);
     if (args.size() != 1) fail(SMAP_ERROR_INVALID_ARGUMENT, "expected one input file, got " + std::to_string(args.size()));
-    if (out.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, "missing -o LOOPS.json");
+    if (r.out.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, "missing -o LOOPS.json");
     char* end = nullptr;
     const long base = std::strtol(base_text.c_str(), &end, 10);
     if (base_text.empty() || *end != '\0' || base < -1 || base > 2147483647L)
         fail(SMAP_ERROR_INVALID_ARGUMENT, "--base-vertex needs a vertex index, got '" + base_text + "'");
-    if (kind != "homology" && kind != "system" && kind != "handle-tunnel")
-        fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown --kind '" + kind + "' (homology, system, handle-tunnel)");
-    if (!cut_path.empty() && kind != "system")
-        fail(SMAP_ERROR_INVALID_ARGUMENT, "--cut needs --kind system");
-    if (!cut_path.empty()) io::format_from_path(cut_path);
-    if (!mesh_path.empty()) io::format_from_path(mesh_path);
-    const std::string& in = args[0];
-    const Mesh input = load_valid_mesh(in, mesh_options);
+    r.base = int(base);
+    if (r.kind != "homology" && r.kind != "system" && r.kind != "handle-tunnel")
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown --kind '" + r.kind + "' (homology, system, handle-tunnel)");
+    if (!r.cut_path.empty() && r.kind != "system") fail(SMAP_ERROR_INVALID_ARGUMENT, "--cut needs --kind system");
+    if (!r.cut_path.empty()) io::format_from_path(r.cut_path);
+    if (!r.mesh_path.empty()) io::format_from_path(r.mesh_path);
+    r.in = args[0];
+    return r;
+}
+
+// Each kind adds its own figures to the report and returns its loops.
+Json homology_loops_json(const Mesh& input, int base, const Progress& progress, Json& report) {
+    HomologyOptions o;
+    o.root_vertex = base;
+    const HomologyBasis basis = homology_basis(input, o, progress);
+    report["genus"] = basis.genus;
+    report["boundary_loops"] = basis.boundary_count;
+    report["base_vertex"] = basis.root_vertex;
+    Json loops = Json::array();
+    for (size_t i = 0; i < basis.cycles.size(); ++i)
+        loops.push_back(
+            loop_json(basis.cycles[i], basis.lengths[i], int(i) < basis.handle_cycle_count ? "homology" : "boundary"));
+    return loops;
+}
+
+Json system_loops_json(const SystemOfLoops& system, Json& report) {
+    report["genus"] = system.genus;
+    report["base_vertex"] = system.base_vertex;
+    report["split_vertices"] = system.split_count;
+    Json loops = Json::array();
+    for (size_t i = 0; i < system.loops.size(); ++i)
+        loops.push_back(loop_json(system.loops[i], system.lengths[i], "system"));
+    return loops;
+}
+
+Json handle_tunnel_loops_json(const Mesh& input, const Progress& progress, Json& report) {
+    const HandleTunnelLoops ht = handle_tunnel_loops(input, {}, progress);
+    report["genus"] = ht.genus;
+    report["paired"] = ht.paired;
+    // |det| = 1 is what makes the handles and tunnels dual bases; a script checks it here.
+    report["linking_determinant"] = ht.linking_determinant;
+    report["tunnel_handle_linking"] = ht.tunnel_handle_linking;
+    report["simple"] = ht.simple;
+    report["shortest_in_class"] = ht.shortest;
+    report["completed_classes"] = ht.completed_classes;
+    Json loops = Json::array();
+    for (size_t i = 0; i < ht.handles.size(); ++i)
+        loops.push_back(loop_json(ht.handles[i], ht.handle_lengths[i], "handle"));
+    for (size_t i = 0; i < ht.tunnels.size(); ++i)
+        loops.push_back(loop_json(ht.tunnels[i], ht.tunnel_lengths[i], "tunnel"));
+    return loops;
+}
+
+// Writes the disk to `path` and returns its report entry: the polygon's sides and their gluing.
+Json write_cut(const SystemOfLoops& system, const std::string& path, const Progress& progress) {
+    if (system.loops.empty())
+        fail(SMAP_ERROR_WRONG_TOPOLOGY, "--cut: the surface has genus 0, there are no loops to cut along");
+    const DiskCut cut = cut_to_disk(system, progress);
+    io::save_mesh(cut.disk, path);
+    Json c;
+    c["path"] = path;
+    c["vertices"] = cut.disk.vertex_count();
+    c["disk_to_surface"] = cut.disk_to_surface;
+    c["boundary"] = cut.boundary;
+    c["corners"] = cut.corners;
+    Json sides = Json::array();
+    for (size_t s = 0; s < cut.corners.size(); ++s) {
+        Json side;
+        side["partner"] = cut.side_partner[s];
+        side["loop"] = cut.side_loop[s];
+        side["sign"] = cut.side_sign[s];
+        sides.push_back(side);
+    }
+    c["sides"] = sides;
+    return c;
+}
+
+int run_loops(const Args& arguments) {
+    const LoopsRequest r = parse_loops_request(arguments);
+    const Mesh input = load_valid_mesh(r.in, r.mesh_options);
 
     ProgressBar bar("loops");
     const Progress progress(&ProgressBar::callback, &bar);
     Json report;
-    report["input"] = in;
-    report["kind"] = kind;
+    report["input"] = r.in;
+    report["kind"] = r.kind;
     report["vertices"] = input.vertex_count();
     report["faces"] = input.face_count();
-    Json loops = Json::array();
+    Json loops;
+    // Only a system of loops may refine the mesh by edge splits.
     const Mesh* loop_mesh = &input;
     SystemOfLoops system;
-    if (kind == "homology") {
-        HomologyOptions o;
-        o.root_vertex = int(base);
-        const HomologyBasis basis = homology_basis(input, o, progress);
-        report["genus"] = basis.genus;
-        report["boundary_loops"] = basis.boundary_count;
-        report["base_vertex"] = basis.root_vertex;
-        for (size_t i = 0; i < basis.cycles.size(); ++i)
-            loops.push_back(loop_json(basis.cycles[i], basis.lengths[i],
-                                      int(i) < basis.handle_cycle_count ? "homology" : "boundary"));
-    } else if (kind == "system") {
+    if (r.kind == "homology") {
+        loops = homology_loops_json(input, r.base, progress, report);
+    } else if (r.kind == "system") {
         LoopOptions o;
-        o.base_vertex = int(base);
-        system = system_of_loops(input, o, progress.sub(0.0, cut_path.empty() ? 1.0 : 0.8));
+        o.base_vertex = r.base;
+        system = system_of_loops(input, o, progress.sub(0.0, r.cut_path.empty() ? 1.0 : 0.8));
         loop_mesh = &system.mesh;
-        report["genus"] = system.genus;
-        report["base_vertex"] = system.base_vertex;
-        report["split_vertices"] = system.split_count;
-        for (size_t i = 0; i < system.loops.size(); ++i)
-            loops.push_back(loop_json(system.loops[i], system.lengths[i], "system"));
+        loops = system_loops_json(system, report);
     } else {
-        const HandleTunnelLoops ht = handle_tunnel_loops(input, {}, progress);
-        report["genus"] = ht.genus;
-        report["paired"] = ht.paired;
-        // |det| = 1 is what makes the handles and tunnels dual bases; a script checks it here.
-        report["linking_determinant"] = ht.linking_determinant;
-        report["tunnel_handle_linking"] = ht.tunnel_handle_linking;
-        report["simple"] = ht.simple;
-        report["shortest_in_class"] = ht.shortest;
-        report["completed_classes"] = ht.completed_classes;
-        for (size_t i = 0; i < ht.handles.size(); ++i) loops.push_back(loop_json(ht.handles[i], ht.handle_lengths[i], "handle"));
-        for (size_t i = 0; i < ht.tunnels.size(); ++i) loops.push_back(loop_json(ht.tunnels[i], ht.tunnel_lengths[i], "tunnel"));
+        loops = handle_tunnel_loops_json(input, progress, report);
     }
     report["mesh_vertices"] = loop_mesh->vertex_count();
     report["mesh_faces"] = loop_mesh->face_count();
     report["loop_count"] = loops.size();
     report["loops"] = loops;
-    if (!cut_path.empty()) {
-        if (system.loops.empty())
-            fail(SMAP_ERROR_WRONG_TOPOLOGY, "--cut: the surface has genus 0, there are no loops to cut along");
-        const DiskCut cut = cut_to_disk(system, progress.sub(0.8, 1.0));
-        io::save_mesh(cut.disk, cut_path);
-        Json c;
-        c["path"] = cut_path;
-        c["vertices"] = cut.disk.vertex_count();
-        c["disk_to_surface"] = cut.disk_to_surface;
-        c["boundary"] = cut.boundary;
-        c["corners"] = cut.corners;
-        Json sides = Json::array();
-        for (size_t s = 0; s < cut.corners.size(); ++s) {
-            Json side;
-            side["partner"] = cut.side_partner[s];
-            side["loop"] = cut.side_loop[s];
-            side["sign"] = cut.side_sign[s];
-            sides.push_back(side);
-        }
-        c["sides"] = sides;
-        report["cut"] = c;
-    }
-    if (!mesh_path.empty()) io::save_mesh(*loop_mesh, mesh_path);
-    write_json(report, out);
-    std::printf("loops %s -> %s: %s, genus %d, %zu loops\n", in.c_str(), out.c_str(), kind.c_str(),
+    if (!r.cut_path.empty()) report["cut"] = write_cut(system, r.cut_path, progress.sub(0.8, 1.0));
+    if (!r.mesh_path.empty()) io::save_mesh(*loop_mesh, r.mesh_path);
+    write_json(report, r.out);
+    std::printf("loops %s -> %s: %s, genus %d, %zu loops\n", r.in.c_str(), r.out.c_str(), r.kind.c_str(),
                 report["genus"].get<int>(), loops.size());
     return 0;
 }

@@ -37,6 +37,11 @@ Json loop_json(const std::vector<int>& loop, double length, const char* kind) {
     return j;
 }
 
+void append_loops(Json& list, const std::vector<std::vector<int>>& loops, const std::vector<double>& lengths,
+                  const char* kind) {
+    for (size_t i = 0; i < loops.size(); ++i) list.push_back(loop_json(loops[i], lengths[i], kind));
+}
+
 struct LoopsRequest {
     std::string in, kind, out, cut_path, mesh_path;
     int base = -1;
@@ -89,8 +94,7 @@ Json system_loops_json(const SystemOfLoops& system, Json& report) {
     report["base_vertex"] = system.base_vertex;
     report["split_vertices"] = system.split_count;
     Json loops = Json::array();
-    for (size_t i = 0; i < system.loops.size(); ++i)
-        loops.push_back(loop_json(system.loops[i], system.lengths[i], "system"));
+    append_loops(loops, system.loops, system.lengths, "system");
     return loops;
 }
 
@@ -105,10 +109,8 @@ Json handle_tunnel_loops_json(const Mesh& input, const Progress& progress, Json&
     report["shortest_in_class"] = ht.shortest;
     report["completed_classes"] = ht.completed_classes;
     Json loops = Json::array();
-    for (size_t i = 0; i < ht.handles.size(); ++i)
-        loops.push_back(loop_json(ht.handles[i], ht.handle_lengths[i], "handle"));
-    for (size_t i = 0; i < ht.tunnels.size(); ++i)
-        loops.push_back(loop_json(ht.tunnels[i], ht.tunnel_lengths[i], "tunnel"));
+    append_loops(loops, ht.handles, ht.handle_lengths, "handle");
+    append_loops(loops, ht.tunnels, ht.tunnel_lengths, "tunnel");
     return loops;
 }
 

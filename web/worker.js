@@ -7,7 +7,6 @@
 // The glTF reading and all of the mapping are smap's own; nothing here parses files.
 
 let smap = null;
-let maps = null;
 
 function post(message, transfer = []) {
     self.postMessage(message, transfer);
@@ -26,7 +25,6 @@ async function init(wasmBase) {
     if (!response.ok) throw new Error(`could not fetch ${url('smap_core.wasm')}: HTTP ${response.status}`);
     const wasmBinary = new Uint8Array(await response.arrayBuffer());
     smap = await module.createSmap({ wasmBinary, locateFile: (name) => url(name) });
-    maps = module.createMapApi(smap);
     return smap.versionString;
 }
 
@@ -70,7 +68,7 @@ function run({ source, target }) {
         const t = load(target, 'target');
         owned.push(t);
         const started = performance.now();
-        const map = maps.SurfaceMap.genus0(s, t, {}, (fraction) => {
+        const map = smap.SurfaceMap.genus0(s, t, {}, (fraction) => {
             post({ type: 'progress', stage: 'mapping (sphere maps, alignment, point location)', fraction });
             return false;
         });

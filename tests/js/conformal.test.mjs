@@ -5,20 +5,19 @@ import assert from 'node:assert/strict';
 import { existsSync, readFileSync } from 'node:fs';
 import path from 'node:path';
 import { test } from 'node:test';
-import { fileURLToPath, pathToFileURL } from 'node:url';
+import { fileURLToPath } from 'node:url';
 
-import { loadSmap, wasmDir } from './support.mjs';
+import { loadSmap } from './support.mjs';
 
 const smap = await loadSmap();
-const { diskMap, sphereMap, annulusMap, mapDistortion } = await import(pathToFileURL(path.join(wasmDir, 'smap.mjs')).href);
 const corpus = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..', '..', 'shared', 'meshes');
 
 test('disk and annulus maps: the refined call returns the mesh itself and the same points', () => {
-    for (const [kind, map, p0, p1] of [['disk', diskMap, 1.0, 0], ['annulus', annulusMap, 1.0, 2.0]]) {
+    for (const [kind, map, p0, p1] of [['disk', smap.diskMap, 1.0, 0], ['annulus', smap.annulusMap, 1.0, 2.0]]) {
         const mesh = smap.Mesh.primitive(kind, 24, p0, p1);
         try {
-            const plain = map(smap, mesh);
-            const refined = map(smap, mesh, { refined: true });
+            const plain = map(mesh);
+            const refined = map(mesh, { refined: true });
             try {
                 assert.equal(refined.surface.vertexCount, mesh.vertexCount, kind);
                 assert.deepEqual(refined.uv, plain.uv, kind);
@@ -46,9 +45,9 @@ test('sphere map of the decimated knight: certified on the common subdivision, i
     }
     const mesh = smap.Mesh.fromBytes(new Uint8Array(readFileSync(file)), 'off');
     try {
-        assert.throws(() => sphereMap(smap, mesh), (e) => e.statusName === 'SMAP_ERROR_NOT_BIJECTIVE' &&
+        assert.throws(() => smap.sphereMap(mesh), (e) => e.statusName === 'SMAP_ERROR_NOT_BIJECTIVE' &&
             /_map_refined/.test(e.message));
-        const { surface, positions, report } = sphereMap(smap, mesh, { refined: true });
+        const { surface, positions, report } = smap.sphereMap(mesh, { refined: true });
         try {
             const n = mesh.vertexCount;
             assert.ok(surface.vertexCount > n, `${surface.vertexCount} vertices`);
@@ -58,7 +57,7 @@ test('sphere map of the decimated knight: certified on the common subdivision, i
                 const r = Math.hypot(positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]);
                 assert.ok(Math.abs(r - 1) < 1e-12, `|p| = ${r}`);
             }
-            const d = mapDistortion(smap, surface, positions, 3);
+            const d = smap.mapDistortion(surface, positions, 3);
             assert.equal(d.bijective, true);
             assert.equal(d.flippedCount, 0);
             assert.equal(report.distortion.bijective, true);

@@ -1,10 +1,8 @@
 // Failures surface as SmapError with the C status, its name and the library's own message.
 import assert from 'node:assert/strict';
-import path from 'node:path';
 import { test } from 'node:test';
-import { pathToFileURL } from 'node:url';
 
-import { loadSmap, octahedron, wasmDir } from './support.mjs';
+import { loadSmap, octahedron } from './support.mjs';
 
 const smap = await loadSmap();
 const { SmapError, constants } = smap;
@@ -85,15 +83,13 @@ test('statusName covers every status constant', () => {
     }
 });
 
-test('enum names are looked up among their own type: a volume method is no placement', async () => {
-    const { createVolumeApi } = await import(pathToFileURL(path.join(wasmDir, 'smap.mjs')).href);
-    const { VolMap } = createVolumeApi(smap);
+test('enum names are looked up among their own type: a volume method is no placement', () => {
     const ball = smap.Mesh.primitive('icosphere', 1, 1.0);
     try {
         // SMAP_VOLMAP_QR exists, but as a method; the message lists the placements.
-        expectSmapError(() => VolMap.create(ball, { placement: 'qr' }), 'SMAP_ERROR_INVALID_ARGUMENT',
+        expectSmapError(() => smap.VolumeMap.create(ball, { placement: 'qr' }), 'SMAP_ERROR_INVALID_ARGUMENT',
             /unknown placement 'qr' \(known: offset_surface, bounding_sphere\)/);
-        expectSmapError(() => VolMap.create(ball, { method: 'bounding_sphere' }), 'SMAP_ERROR_INVALID_ARGUMENT',
+        expectSmapError(() => smap.VolumeMap.create(ball, { method: 'bounding_sphere' }), 'SMAP_ERROR_INVALID_ARGUMENT',
             /unknown method/);
     } finally {
         ball.dispose();

@@ -2,14 +2,11 @@
 // conformal distortion of their moduli, and each construction refuses the other's genus.
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
-import path from 'node:path';
-import { pathToFileURL } from 'node:url';
 
-import { loadSmap, wasmDir } from './support.mjs';
+import { loadSmap } from './support.mjs';
 
 const smap = await loadSmap();
-const { createMapApi } = await import(pathToFileURL(path.join(wasmDir, 'smap.mjs')).href);
-const { SurfaceMap } = createMapApi(smap);
+const { SurfaceMap } = smap;
 
 const modulus = (R, r) => r / Math.sqrt(R * R - r * r);
 

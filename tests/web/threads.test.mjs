@@ -27,14 +27,13 @@ const ISOLATION = { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-E
 // Runs in the page: an affine map of the unit icosphere's vertices, extended inside by the MFS
 // (offset 0.3 as in tests/volume/test_mfs_maps.cpp), with all threads and with one.
 async function affineReproduction(base) {
-    const { createSmap, createVolumeApi } = await import(`${base}smap.mjs`);
+    const { createSmap } = await import(`${base}smap.mjs`);
     const smap = await createSmap({ threads: true });
-    const { VolMap } = createVolumeApi(smap);
     const a = [[1.2, 0.1, -0.2], [0.05, 0.9, 0.3], [0.1, -0.15, 1.1]], shift = [0.3, -0.2, 0.1];
     const affine = (p, i) => [0, 1, 2].map((r) => a[r][0] * p[i] + a[r][1] * p[i + 1] + a[r][2] * p[i + 2] + shift[r]);
     const ball = smap.Mesh.primitive('icosphere', 3, 1.0);
-    const map = VolMap.create(ball, { offsetRatio: 0.3, threads: 0 });
-    const serial = VolMap.create(ball, { offsetRatio: 0.3, threads: 1 });
+    const map = smap.VolumeMap.create(ball, { offsetRatio: 0.3, threads: 0 });
+    const serial = smap.VolumeMap.create(ball, { offsetRatio: 0.3, threads: 1 });
     try {
         const positions = ball.positions();
         const targets = new Float64Array(positions.length);

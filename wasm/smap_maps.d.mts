@@ -1,0 +1,128 @@
+// TypeScript declarations of smap_maps.mjs: smap.SurfaceMap.
+import type { SphereMethod } from './smap_conformal.mjs';
+import type { Mesh } from './smap_mesh.mjs';
+import { Handle } from './smap_runtime.mjs';
+import type { ProgressCallback, Vec2 } from './smap_runtime.mjs';
+
+/** Points on a mesh: a triangle and barycentric coordinates (3 per point) each. */
+export interface SurfacePoints {
+    /** The triangle of each point. */
+    triangles: Int32Array<ArrayBuffer>;
+    /** Barycentric coordinates, 3 per point. */
+    barycentric: Float64Array<ArrayBuffer>;
+}
+
+/** Points on a mesh as input: any array-likes of triangles and barycentric coordinates. */
+export interface SurfacePointsInput {
+    /** The triangle of each point. */
+    triangles: ArrayLike<number>;
+    /** Barycentric coordinates, 3 per point. */
+    barycentric: ArrayLike<number>;
+}
+
+/** Landmark pairs [[sourceVertex, targetVertex], ...]. */
+export type LandmarkPairs = readonly Vec2[];
+
+/** Options of SurfaceMap.genus0. */
+export interface Genus0MapOptions {
+    /** Landmark pairs [[s, t], ...] that land exactly on their partners (none: default alignment). */
+    landmarks?: LandmarkPairs;
+    /** The conformal sphere maps the construction uses (default 'auto'). */
+    sphereMethod?: SphereMethod | number;
+    /** Stopping tolerance of iterative sphere maps (default 0 = the library's). */
+    sphereTolerance?: number;
+    /** Iteration cap of iterative sphere maps (default 0 = the library's). */
+    sphereMaxIterations?: number;
+}
+
+/** Options of SurfaceMap.torus. */
+export interface TorusMapOptions {
+    /** Landmark pairs [[s, t], ...]: they fix only the map's translation. */
+    landmarks?: LandmarkPairs;
+}
+
+/** Quality figures of a surface map (smap_map_quality). */
+export interface MapQuality {
+    /** D' = ratio of the Jacobian's singular values, area-weighted. */
+    meanDilatation: number;
+    /** Maximum D'. */
+    maxDilatation: number;
+    /** Image area / target area. */
+    areaRatio: number;
+    /** Mean max(r, 1/r) of normalized per-face area ratios r. */
+    meanAreaDistortion: number;
+    /** Maximum area distortion. */
+    maxAreaDistortion: number;
+    /** Dirichlet energy of the piecewise-linear image. */
+    harmonicEnergy: number;
+    /** Harmonic energy / image area: >= 1, 1 for conformal maps. */
+    conformalEnergyRatio: number;
+    /** max |f^-1(f(v)) - v| / source bounding-box diagonal. */
+    roundTripError: number;
+    /** Image triangles oriented against the target surface. */
+    flippedTriangles: number;
+    /** Degenerate image triangles. */
+    degenerateTriangles: number;
+    /** Table entries located outside every domain triangle. */
+    pointLocationMisses: number;
+    /** Flipped triangles of the domain. */
+    domainFlippedTriangles: number;
+    /** True if every check above passed. */
+    bijective: boolean;
+}
+
+/** A map between two surfaces (smap.SurfaceMap, of smap_map); call dispose() when done. */
+export declare class SurfaceMap extends Handle {
+    /** Map between closed genus-0 source and target through their sphere maps. */
+    static genus0(source: Mesh, target: Mesh, options?: Genus0MapOptions, onProgress?: ProgressCallback): SurfaceMap;
+    /** Closed genus-1 source and target: the affine harmonic map between their flat tori. */
+    static torus(source: Mesh, target: Mesh, options?: TorusMapOptions, onProgress?: ProgressCallback): SurfaceMap;
+    /** Number of source vertices. */
+    get sourceVertexCount(): number;
+    /** Number of target vertices. */
+    get targetVertexCount(): number;
+    /** Number of source triangles. */
+    get sourceTriangleCount(): number;
+    /** Number of target triangles. */
+    get targetTriangleCount(): number;
+    /** f^-1: target -> source (a new SurfaceMap to dispose). */
+    invert(): SurfaceMap;
+    /** second after this; this map's target must be second's source (a new SurfaceMap to dispose). */
+    compose(second: SurfaceMap): SurfaceMap;
+    /** A copy of the map's source mesh (a new Mesh to dispose). */
+    source(): Mesh;
+    /** A copy of the map's target mesh (a new Mesh to dispose). */
+    target(): Mesh;
+    /** Per source vertex, its image on the target. */
+    forward(): SurfacePoints;
+    /** Per target vertex, its preimage on the source. */
+    inverse(): SurfacePoints;
+    /** 3D positions of the source vertices' images, 3 per vertex. */
+    imagePositions(): Float64Array<ArrayBuffer>;
+    /** Images on the target of points on the source. */
+    evaluate(points: SurfacePointsInput): SurfacePoints;
+    /** Preimages on the source of points on the target. */
+    evaluateInverse(points: SurfacePointsInput): SurfacePoints;
+    /** D', area ratio, flips, bijectivity. */
+    quality(): MapQuality;
+    /** D' per source triangle (ofTarget false) or, of the inverse map, per target triangle. */
+    triangleDilatation(ofTarget?: boolean): Float64Array<ArrayBuffer>;
+    /** The MAP.json document (vertex tables), parsed. */
+    tables(): Record<string, unknown>;
+    /** The report (alignment, sphere maps and quality figures), parsed. */
+    report(): Record<string, unknown>;
+    /** The target with the source's UVs and texture (a new Mesh to dispose). */
+    transferTexture(): Mesh;
+    /** A copy of the target, keeping its UVs, with a new size x size texture painted from the source's. */
+    bakeTexture(size: number, onProgress?: ProgressCallback): Mesh;
+    /** values: source vertex count * dimension numbers; returns target vertex count * dimension. */
+    transferVertexValues(values: ArrayLike<number>, dimension?: number): Float64Array<ArrayBuffer>;
+    /** Labels per source vertex to per target vertex (nearest source vertex of the preimage). */
+    transferVertexLabels(labels: ArrayLike<number>): Int32Array<ArrayBuffer>;
+    /** Labels per source triangle to per target triangle (source triangle under its centre's preimage). */
+    transferTriangleLabels(labels: ArrayLike<number>): Int32Array<ArrayBuffer>;
+    /** Source positions moved a fraction t of the way to their images, (1 - t) x + t f(x). */
+    morphPositions(t: number): Float64Array<ArrayBuffer>;
+    /** The morph as a glTF binary: the source with its image as a morph target and an animation of it. */
+    morphGlb(): Uint8Array<ArrayBuffer>;
+}

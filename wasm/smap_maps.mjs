@@ -1,0 +1,149 @@
+// Surface maps and transfer (src/surfacemap, src/apps; smap.h section "Surface maps"):
+// smap.SurfaceMap.
+//
+//   const map = smap.SurfaceMap.genus0(source, target, { landmarks: [[0, 12], ...] }, (f) => false);
+//   try { const textured = map.transferTexture(); ... } finally { map.dispose(); }
+//
+// Points on a mesh are { triangles: Int32Array, barycentric: Float64Array (3 per point) }.
+// Meshes returned (transferTexture, bakeTexture, source, target) are new smap.Mesh objects the
+// caller disposes.
+import { SPHERE_METHODS } from './smap_conformal.mjs';
+import { Handle, invalidArgument, methodCode, RUNTIME } from './smap_runtime.mjs';
+
+function landmarkPairs(pairs) {
+    const flat = (pairs ?? []).flat();
+    if (flat.length % 2 !== 0) throw invalidArgument('landmarks must be [source_vertex, target_vertex] pairs');
+    return flat;
+}
+
+// Builds the map with fnName(source, target, options, progress, user, out).
+function createMap(Class, fnName, source, target, values, landmarks, onProgress) {
+    const rt = Class[RUNTIME];
+    return rt.create('SurfaceMap', (f, out) => {
+        const options = f.inOptions('smap_map_options', {
+            ...values, landmarks: landmarks.length ? f.inI32(landmarks) : 0, landmarkCount: landmarks.length / 2,
+        });
+        rt.call(fnName, source.handle, target.handle, options, f.progress(onProgress), 0, out);
+    });
+}
+
+export class SurfaceMap extends Handle {
+    static destroyFunction = 'smap_map_destroy';
+
+    // Closed genus-0 source and target (smap.Mesh). options: landmarks [[s, t], ...],
+    // sphereMethod 'auto' (default) | 'fast' | 'heat-flow' | 'punctured', sphereTolerance,
+    // sphereMaxIterations. onProgress(fraction) may return true to cancel.
+    static genus0(source, target, options = {}, onProgress) {
+        const landmarks = landmarkPairs(options.landmarks);
+        const values = {
+            sphereMethod: methodCode(SPHERE_METHODS, options.sphereMethod, 'sphere method'),
+            sphereTolerance: options.sphereTolerance, sphereMaxIterations: options.sphereMaxIterations,
+        };
+        return createMap(this, 'smap_map_create_genus0', source, target, values, landmarks, onProgress);
+    }
+
+    // Closed genus-1 source and target: the affine harmonic map between their flat tori
+    // (smap_map_create_torus). options: landmarks [[s, t], ...] fix only its translation.
+    static torus(source, target, options = {}, onProgress) {
+        const landmarks = landmarkPairs(options.landmarks);
+        return createMap(this, 'smap_map_create_torus', source, target, {}, landmarks, onProgress);
+    }
+
+    #count(fn) { return this[RUNTIME].count(fn, this.handle); }
+    get sourceVertexCount() { return this.#count('smap_map_source_vertex_count'); }
+    get targetVertexCount() { return this.#count('smap_map_target_vertex_count'); }
+    get sourceTriangleCount() { return this.#count('smap_map_source_triangle_count'); }
+    get targetTriangleCount() { return this.#count('smap_map_target_triangle_count'); }
+
+    // A new object of class className from fn(this, ...args, out).
+    #create(className, fn, ...args) {
+        const rt = this[RUNTIME];
+        return rt.create(className, (f, out) => rt.call(fn, this.handle, ...args, out));
+    }
+    invert() { return this.#create('SurfaceMap', 'smap_map_invert'); }
+    // second after this.
+    compose(second) { return this.#create('SurfaceMap', 'smap_map_compose', second.handle); }
+    source() { return this.#create('Mesh', 'smap_map_source'); }
+    target() { return this.#create('Mesh', 'smap_map_target'); }
+
+    #points(fn, n) {
+        const rt = this[RUNTIME];
+        return rt.frame((f) => {
+            const triangles = f.alloc(4 * n), bary = f.alloc(24 * n);
+            rt.call(fn, this.handle, triangles, n, bary, 3 * n);
+            return { triangles: rt.read(Int32Array, triangles, n), barycentric: rt.read(Float64Array, bary, 3 * n) };
+        });
+    }
+    // Per source vertex, its image on the target.
+    forward() { return this.#points('smap_map_copy_forward', this.sourceVertexCount); }
+    // Per target vertex, its preimage on the source.
+    inverse() { return this.#points('smap_map_copy_inverse', this.targetVertexCount); }
+
+    // n numbers of Ctor that fn(this, ...args, dst, n) writes.
+    #output(Ctor, n, fn, ...args) {
+        const rt = this[RUNTIME];
+        return rt.output(Ctor, n, (f, dst) => rt.call(fn, this.handle, ...args, dst, n));
+    }
+    imagePositions() { return this.#output(Float64Array, 3 * this.sourceVertexCount, 'smap_map_copy_image_positions'); }
+
+    #evaluate(fn, points) {
+        const rt = this[RUNTIME];
+        const n = points.triangles.length;
+        return rt.frame((f) => {
+            const t = f.alloc(4 * n), b = f.alloc(24 * n);
+            rt.call(fn, this.handle, f.inI32(points.triangles), f.inF64(points.barycentric), n, t, b);
+            return { triangles: rt.read(Int32Array, t, n), barycentric: rt.read(Float64Array, b, 3 * n) };
+        });
+    }
+    evaluate(points) { return this.#evaluate('smap_map_evaluate', points); }
+    evaluateInverse(points) { return this.#evaluate('smap_map_evaluate_inverse', points); }
+
+    quality() {
+        const rt = this[RUNTIME];
+        const q = rt.structResult('smap_map_quality_info', (f, out) => rt.call('smap_map_quality', this.handle, out));
+        return { ...q, bijective: q.bijective !== 0 };
+    }
+    // D' per source triangle (ofTarget false) or, of the inverse map, per target triangle.
+    triangleDilatation(ofTarget = false) {
+        const n = ofTarget ? this.targetTriangleCount : this.sourceTriangleCount;
+        return this.#output(Float64Array, n, 'smap_map_triangle_dilatation', ofTarget ? 1 : 0);
+    }
+
+    #json(fn) {
+        const rt = this[RUNTIME];
+        return JSON.parse(rt.sized((f, dst, capacity, size) => rt.call(fn, this.handle, dst, capacity, size),
+            (dst) => rt.readString(dst)));
+    }
+    // The MAP.json document and the report, parsed.
+    tables() { return this.#json('smap_map_tables_json'); }
+    report() { return this.#json('smap_map_report_json'); }
+
+    transferTexture() { return this.#create('Mesh', 'smap_map_transfer_texture'); }
+    bakeTexture(size, onProgress) {
+        const rt = this[RUNTIME];
+        return rt.create('Mesh', (f, out) =>
+            rt.call('smap_map_bake_texture', this.handle, size, f.progress(onProgress), 0, out));
+    }
+
+    // values: source vertex count * dimension numbers; returns target vertex count * dimension.
+    transferVertexValues(values, dimension = 1) {
+        const rt = this[RUNTIME];
+        const n = this.targetVertexCount * dimension;
+        return rt.output(Float64Array, n, (f, dst) => rt.call('smap_map_transfer_vertex_values', this.handle,
+            f.inF64(values), values.length / dimension, dimension, dst, n));
+    }
+    #labels(fn, labels, n) {
+        const rt = this[RUNTIME];
+        return rt.output(Int32Array, n, (f, dst) => rt.call(fn, this.handle, f.inI32(labels), labels.length, dst, n));
+    }
+    transferVertexLabels(labels) { return this.#labels('smap_map_transfer_vertex_labels', labels, this.targetVertexCount); }
+    transferTriangleLabels(labels) {
+        return this.#labels('smap_map_transfer_triangle_labels', labels, this.targetTriangleCount);
+    }
+
+    morphPositions(t) { return this.#output(Float64Array, 3 * this.sourceVertexCount, 'smap_map_morph_positions', t); }
+    morphGlb() {
+        const rt = this[RUNTIME];
+        return rt.sized((f, dst, capacity, size) => rt.call('smap_map_morph_glb', this.handle, dst, capacity, size));
+    }
+}

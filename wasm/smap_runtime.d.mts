@@ -2,7 +2,7 @@
 // the objects that own a C handle. Returned typed arrays are fresh copies, never views of wasm
 // memory, hence their <ArrayBuffer> parameter (TypeScript 5.7 or later).
 import type { PlanarMapResult, RefinedSurface, SphereMapResult } from './smap_conformal.mjs';
-import type { ScalarType, StructLayout } from './smap_structs.mjs';
+import type { HeapLike, ScalarType, StructLayout } from './smap_structs.mjs';
 import type { UniformizationMetricResult } from './smap_uniformization.mjs';
 
 // --- shared shapes -------------------------------------------------------------------------------
@@ -120,20 +120,7 @@ export interface SmapCore {
 }
 
 /** Typed-array views of the whole heap, current (re-created when the memory has grown). */
-export interface HeapViews {
-    /** The heap's buffer (a SharedArrayBuffer on the threaded core). */
-    buffer: ArrayBufferLike;
-    /** The heap as bytes. */
-    u8: Uint8Array;
-    /** The heap as 32-bit signed integers. */
-    i32: Int32Array;
-    /** The heap as 32-bit unsigned integers. */
-    u32: Uint32Array;
-    /** The heap as 32-bit floats. */
-    f32: Float32Array;
-    /** The heap as 64-bit floats. */
-    f64: Float64Array;
-}
+export type HeapViews = HeapLike;
 
 /** The allocations of one call; everything is released together by SmapRuntime.frame. */
 export interface SmapFrame {

@@ -382,11 +382,11 @@ SMAP_API smap_status smap_harmonic_map(const smap_mesh* mesh, const smap_harmoni
                                        smap_progress_fn progress, void* user, double* uv_out, size_t capacity,
                                        smap_conformal_report* report);
 
-/* Distortion of the map sending vertex i to image[dimension * i ...]; dimension is 2 (plane) or
+/* Distortion of the map that sends the mesh's vertex i to image[dimension * i ...]; dimension is 2 (plane) or
  * 3 (space; faces turned against the radial direction count as flipped). count is in doubles
  * and must equal dimension * vertex count. */
-SMAP_API smap_status smap_map_distortion(const smap_mesh* mesh, const double* image, int32_t dimension, size_t count,
-                                         smap_distortion* out);
+SMAP_API smap_status smap_mesh_image_distortion(const smap_mesh* mesh, const double* image, int32_t dimension,
+                                                size_t count, smap_distortion* out);
 
 /* ---------------------------------------------------------------------------------------------
  * Topology: homology bases, systems of loops, cutting to a disk, handle and tunnel loops

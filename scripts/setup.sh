@@ -20,7 +20,7 @@ export SMAP_JOBS="${SMAP_JOBS:-2}"
 # Debian package -> how to tell it is there. Node and npm may come from another source (e.g.
 # NodeSource's nodejs bundles npm), so a working command counts as installed.
 smap_setup_packages=(cmake make g++ clang pkg-config binutils libeigen3-dev libtinygltf-dev libstb-dev
-                     nlohmann-json3-dev doctest-dev emscripten nodejs npm python3 chromium ccache)
+                     nlohmann-json3-dev doctest-dev emscripten nodejs npm python3 chromium ccache clang-format-14)
 
 smap_package_present() {
   case "$1" in

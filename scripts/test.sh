@@ -2,6 +2,8 @@
 # smap's test command (the README's, and CI's through .ci/run). On a fresh Debian 12 machine it
 # installs what is missing (scripts/setup.sh), then runs every stage below, each timed:
 #
+#   format       scripts/format.sh: the C/C++ lines changed since .clang-format-base follow
+#                .clang-format (clang-format-14)
 #   native       Release build: static + shared library, CLI, doctest suite, benchmarks
 #   native-test  the doctest suite through ctest; every .glb it writes (to $SMAP_TEST_SCRATCH)
 #                plus GLBs written by `smap generate` pass the Khronos glTF validator
@@ -133,6 +135,10 @@ stage_fuzz() {
   scripts/fuzz.sh 20
 }
 
+stage_format() {
+  scripts/format.sh
+}
+
 stage_web() {
   local tests=(tests/web/*.mjs)
   if [[ ! -e "${tests[0]}" ]]; then echo "no tests/web/*.mjs"; return 100; fi
@@ -143,7 +149,7 @@ stage_web() {
   done
 }
 
-all_stages=(native native-test corpus mutants asan wasm wasm-test wasm-mt python install fuzz web)
+all_stages=(format native native-test corpus mutants asan wasm wasm-test wasm-mt python install fuzz web)
 
 # --- runner --------------------------------------------------------------------------------------
 

@@ -15,7 +15,7 @@
 //   smap_runtime.mjs         calls, allocations, errors, the handle base class
 //   smap_structs.mjs         struct layouts (generated from smap.h: smap_layouts.mjs)
 //   smap_mesh.mjs            Mesh
-//   smap_conformal.mjs       diskMap, sphereMap, annulusMap, harmonicMap, mapDistortion
+//   smap_conformal.mjs       diskMap, sphereMap, annulusMap, harmonicMap, imageDistortion
 //   smap_topology.mjs        Loops, intersectionNumber
 //   smap_uniformization.mjs  Layout, uniformizationMetric
 //   smap_maps.mjs            SurfaceMap

@@ -1,5 +1,5 @@
 // TypeScript declarations of smap_conformal.mjs: smap.diskMap, sphereMap, annulusMap, harmonicMap,
-// mapDistortion.
+// imageDistortion.
 import type { Mesh } from './smap_mesh.mjs';
 import type { ProgressCallback, Vec2, Vec3 } from './smap_runtime.mjs';
 
@@ -165,5 +165,5 @@ export interface ConformalApi {
     harmonicMap(mesh: Mesh, options?: HarmonicMapOptions,
         onProgress?: ProgressCallback): PlanarMapResult;
     /** Distortion of the map sending vertex i to image[dimension * i ...] (dimension 2 or 3). */
-    mapDistortion(mesh: Mesh, image: ArrayLike<number>, dimension: 2 | 3): Distortion;
+    imageDistortion(mesh: Mesh, image: ArrayLike<number>, dimension: 2 | 3): Distortion;
 }

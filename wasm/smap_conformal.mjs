@@ -1,5 +1,5 @@
 // Conformal maps of genus-0 surfaces and the distortion of a map (src/conformal; smap.h section
-// "Conformal maps"): smap.diskMap, sphereMap, annulusMap, harmonicMap, mapDistortion.
+// "Conformal maps"): smap.diskMap, sphereMap, annulusMap, harmonicMap, imageDistortion.
 //
 //   const { uv, report } = smap.diskMap(mesh, { method: 'fast', marker: 12 });
 //
@@ -145,9 +145,9 @@ export function conformalApi(rt) {
         },
 
         // Distortion of the map sending vertex i to image[dimension * i ...] (dimension 2 or 3).
-        mapDistortion(mesh, image, dimension) {
+        imageDistortion(mesh, image, dimension) {
             return distortionOf(rt.structResult('smap_distortion', (f, out) =>
-                rt.call('smap_map_distortion', mesh.handle, f.inF64(image), dimension, image.length, out)));
+                rt.call('smap_mesh_image_distortion', mesh.handle, f.inF64(image), dimension, image.length, out)));
         },
     };
 }

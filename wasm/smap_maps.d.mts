@@ -23,9 +23,10 @@ export interface SurfacePointsInput {
 /** Landmark pairs [[sourceVertex, targetVertex], ...]. */
 export type LandmarkPairs = readonly Vec2[];
 
-/** Options of SurfaceMap.genus0. */
-export interface Genus0MapOptions {
-    /** Landmark pairs [[s, t], ...] that land exactly on their partners (none: default alignment). */
+/** Options of SurfaceMap.create. */
+export interface MapOptions {
+    /** Landmark pairs [[s, t], ...]. Genus 0: they land exactly on their partners (none: default
+     * alignment); genus 1: they fix only the map's translation. */
     landmarks?: LandmarkPairs;
     /** The conformal sphere maps the construction uses (default 'auto'). */
     sphereMethod?: SphereMethod | number;
@@ -33,12 +34,6 @@ export interface Genus0MapOptions {
     sphereTolerance?: number;
     /** Iteration cap of iterative sphere maps (default 0 = the library's). */
     sphereMaxIterations?: number;
-}
-
-/** Options of SurfaceMap.torus. */
-export interface TorusMapOptions {
-    /** Landmark pairs [[s, t], ...]: they fix only the map's translation. */
-    landmarks?: LandmarkPairs;
 }
 
 /** Quality figures of a surface map (smap_map_quality). */
@@ -73,10 +68,9 @@ export interface MapQuality {
 
 /** A map between two surfaces (smap.SurfaceMap, of smap_map); call dispose() when done. */
 export declare class SurfaceMap extends Handle {
-    /** Map between closed genus-0 source and target through their sphere maps. */
-    static genus0(source: Mesh, target: Mesh, options?: Genus0MapOptions, onProgress?: ProgressCallback): SurfaceMap;
-    /** Closed genus-1 source and target: the affine harmonic map between their flat tori. */
-    static torus(source: Mesh, target: Mesh, options?: TorusMapOptions, onProgress?: ProgressCallback): SurfaceMap;
+    /** Map between two closed meshes of the same genus; the library chooses the construction
+     * (genus 0: sphere maps, genus 1: flat tori; report().construction says which). */
+    static create(source: Mesh, target: Mesh, options?: MapOptions, onProgress?: ProgressCallback): SurfaceMap;
     /** Number of source vertices. */
     get sourceVertexCount(): number;
     /** Number of target vertices. */

@@ -1,7 +1,7 @@
 // Surface maps and transfer (src/surfacemap, src/apps; smap.h section "Surface maps"):
 // smap.SurfaceMap.
 //
-//   const map = smap.SurfaceMap.genus0(source, target, { landmarks: [[0, 12], ...] }, (f) => false);
+//   const map = smap.SurfaceMap.create(source, target, { landmarks: [[0, 12], ...] }, (f) => false);
 //   try { const textured = map.transferTexture(); ... } finally { map.dispose(); }
 //
 // Points on a mesh are { triangles: Int32Array, barycentric: Float64Array (3 per point) }.
@@ -30,23 +30,18 @@ function createMap(Class, fnName, source, target, values, landmarks, onProgress)
 export class SurfaceMap extends Handle {
     static destroyFunction = 'smap_map_destroy';
 
-    // Closed genus-0 source and target (smap.Mesh). options: landmarks [[s, t], ...],
-    // sphereMethod 'auto' (default) | 'fast' | 'heat-flow' | 'punctured', sphereTolerance,
-    // sphereMaxIterations. onProgress(fraction) may return true to cancel.
-    static genus0(source, target, options = {}, onProgress) {
+    // Two closed meshes (smap.Mesh) of the same genus; the library chooses the construction
+    // (genus 0: sphere maps, genus 1: flat tori; report().construction says which).
+    // options: landmarks [[s, t], ...], sphereMethod 'auto' (default) | 'fast' | 'heat-flow' |
+    // 'punctured', sphereTolerance, sphereMaxIterations (genus 0). onProgress(fraction) may
+    // return true to cancel.
+    static create(source, target, options = {}, onProgress) {
         const landmarks = landmarkPairs(options.landmarks);
         const values = {
             sphereMethod: methodCode(SPHERE_METHODS, options.sphereMethod, 'sphere method'),
             sphereTolerance: options.sphereTolerance, sphereMaxIterations: options.sphereMaxIterations,
         };
-        return createMap(this, 'smap_map_create_genus0', source, target, values, landmarks, onProgress);
-    }
-
-    // Closed genus-1 source and target: the affine harmonic map between their flat tori
-    // (smap_map_create_torus). options: landmarks [[s, t], ...] fix only its translation.
-    static torus(source, target, options = {}, onProgress) {
-        const landmarks = landmarkPairs(options.landmarks);
-        return createMap(this, 'smap_map_create_torus', source, target, {}, landmarks, onProgress);
+        return createMap(this, 'smap_map_create', source, target, values, landmarks, onProgress);
     }
 
     #count(fn) { return this[RUNTIME].count(fn, this.handle); }
@@ -111,8 +106,11 @@ export class SurfaceMap extends Handle {
 
     #json(fn) {
         const rt = this[RUNTIME];
-        return JSON.parse(rt.sized((f, dst, capacity, size) => rt.call(fn, this.handle, dst, capacity, size),
-            (dst) => rt.readString(dst)));
+        return JSON.parse(rt.frame((f) => {
+            const out = f.outPtr();
+            rt.call(fn, this.handle, out);
+            return rt.readString(f.readOut('ptr', out));
+        }));
     }
     // The MAP.json document and the report, parsed.
     tables() { return this.#json('smap_map_tables_json'); }

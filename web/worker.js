@@ -68,7 +68,7 @@ function run({ source, target }) {
         const t = load(target, 'target');
         owned.push(t);
         const started = performance.now();
-        const map = smap.SurfaceMap.genus0(s, t, {}, (fraction) => {
+        const map = smap.SurfaceMap.create(s, t, {}, (fraction) => {
             post({ type: 'progress', stage: 'mapping (sphere maps, alignment, point location)', fraction });
             return false;
         });

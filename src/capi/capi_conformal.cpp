@@ -381,8 +381,8 @@ SMAP_API smap_status smap_harmonic_map(const smap_mesh* mesh, const smap_harmoni
     });
 }
 
-SMAP_API smap_status smap_map_distortion(const smap_mesh* mesh, const double* image, int32_t dimension, size_t count,
-                                         smap_distortion* out) {
+SMAP_API smap_status smap_mesh_image_distortion(const smap_mesh* mesh, const double* image, int32_t dimension,
+                                                size_t count, smap_distortion* out) {
     return guarded([&] {
         const MeshObject& m = mesh_object(mesh);
         require_pointer(image, "image");

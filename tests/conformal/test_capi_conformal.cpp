@@ -103,7 +103,7 @@ TEST_CASE("c_abi_refined_maps_return_the_surface_and_the_image_they_are_certifie
         CHECK(std::abs(std::hypot(image_positions[3 * v], image_positions[3 * v + 1], image_positions[3 * v + 2]) - 1.0) < 1e-12);
     // Measured again from the two meshes: no flip, degree one.
     smap_distortion d;
-    REQUIRE(smap_map_distortion(surface.mesh, image_positions.data(), 3, image_positions.size(), &d) == SMAP_OK);
+    REQUIRE(smap_mesh_image_distortion(surface.mesh, image_positions.data(), 3, image_positions.size(), &d) == SMAP_OK);
     CHECK(d.bijective == 1);
     CHECK(d.flipped_count == 0);
     CHECK(report.distortion.bijective == 1);
@@ -200,10 +200,10 @@ TEST_CASE("c_abi_harmonic_map_onto_a_triangle_and_distortion_of_the_identity") {
         xy[2 * i + 1] = xyz[3 * i + 1];
     }
     smap_distortion d;
-    REQUIRE(smap_map_distortion(m.mesh, xy.data(), 2, xy.size(), &d) == SMAP_OK);
+    REQUIRE(smap_mesh_image_distortion(m.mesh, xy.data(), 2, xy.size(), &d) == SMAP_OK);
     CHECK(d.max_dilatation == doctest::Approx(1.0).epsilon(1e-12));
     CHECK(d.bijective == 1);
-    CHECK(smap_map_distortion(m.mesh, xy.data(), 4, xy.size(), &d) == SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(smap_mesh_image_distortion(m.mesh, xy.data(), 4, xy.size(), &d) == SMAP_ERROR_INVALID_ARGUMENT);
     // Three boundary corners onto a triangle.
     smap_harmonic_map_options o;
     REQUIRE(smap_harmonic_map_options_default(&o) == SMAP_OK);

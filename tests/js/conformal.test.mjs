@@ -57,7 +57,7 @@ test('sphere map of the decimated knight: certified on the common subdivision, i
                 const r = Math.hypot(positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]);
                 assert.ok(Math.abs(r - 1) < 1e-12, `|p| = ${r}`);
             }
-            const d = smap.mapDistortion(surface, positions, 3);
+            const d = smap.imageDistortion(surface, positions, 3);
             assert.equal(d.bijective, true);
             assert.equal(d.flippedCount, 0);
             assert.equal(report.distortion.bijective, true);

@@ -4,16 +4,12 @@
 // `size_t struct_size;` added to every options struct of the header is laid out and left to
 // the library: JS never writes it.
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { test } from 'node:test';
-import { fileURLToPath, pathToFileURL } from 'node:url';
+import { pathToFileURL } from 'node:url';
 
 import { loadSmap, wasmDir } from './support.mjs';
 
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const smap = await loadSmap();
 const { layouts } = await import(pathToFileURL(path.join(wasmDir, 'smap_layouts.mjs')).href);
 const structs = await import(pathToFileURL(path.join(wasmDir, 'smap_structs.mjs')).href);
@@ -34,7 +30,7 @@ test('every generated layout has the offsets and size the JS layout rules give',
         }
     }
     assert.deepEqual(layouts.smap_sphere_map_options.fields.map((f) => [f.name, f.count]),
-        [['method', 1], ['tolerance', 1], ['max_iterations', 1], ['time_step', 1], ['puncture_face', 1], ['markers', 3],
+        [['struct_size', 1], ['method', 1], ['tolerance', 1], ['max_iterations', 1], ['time_step', 1], ['puncture_face', 1], ['markers', 3],
             ['targets', 9]]);
     assert.equal(layouts.smap_conformal_report.fields[0].type, 'smap_distortion');
 });
@@ -50,43 +46,23 @@ test('options start from the library\'s defaults; only the fields given are writ
     assert.throws(() => rt.frame((f) => f.inOptions('smap_disk_map_options', { tangent: [1, 2, 3, 4] })), /at most 3/);
 });
 
-test('a leading struct_size in every options struct: laid out first, and never written from JS', async (t) => {
-    const work = mkdtempSync(path.join(tmpdir(), 'smap-layouts-'));
-    try {
-        const header = readFileSync(path.join(root, 'include', 'smap.h'), 'utf8')
-            .replace(/^(typedef struct smap_[a-z0-9_]*_options \{)$/gm, '$1\n    size_t struct_size;');
-        writeFileSync(path.join(work, 'smap.h'), header);
-        try {
-            execFileSync('cmake', [`-DSMAP_HEADER=${path.join(work, 'smap.h')}`, `-DSMAP_GENERATED_DIR=${work}`,
-                '-P', path.join(root, 'wasm', 'generate.cmake')], { stdio: 'pipe' });
-        } catch (e) {
-            if (e.code === 'ENOENT') return t.skip('no cmake');
-            throw e;
-        }
-        const { layouts: changed } = await import(pathToFileURL(path.join(work, 'smap_layouts.mjs')).href);
-        const options = Object.keys(changed).filter((n) => n.endsWith('_options'));
-        assert.ok(options.length >= 9, options.join(' '));
-        for (const name of options) {
-            const [first, ...rest] = changed[name].fields;
-            assert.deepEqual([first.name, first.type, first.offset], ['struct_size', 'size', 0], name);
-            assert.deepEqual(rest.map((f) => f.name), layouts[name].fields.map((f) => f.name), name);
-        }
-        // A fake heap holding the volume options as *_options_default would leave them.
-        const struct = structs.structFromLayouts(changed, 'smap_volmap_options');
-        const buffer = new ArrayBuffer(struct.size);
-        const heap = { buffer, u8: new Uint8Array(buffer), i32: new Int32Array(buffer), u32: new Uint32Array(buffer),
-            f32: new Float32Array(buffer), f64: new Float64Array(buffer) };
-        structs.initOutput(heap, struct, 0);
-        assert.equal(heap.u32[0], struct.size);
-        heap.u32[0] = 12345;  // whatever the library's default set
-        structs.writeFields(heap, struct, 0, { structSize: 1, offsetRatio: 0.25, seed: 7 });
-        const read = structs.readStruct(heap, struct, 0);
-        assert.equal(heap.u32[0], 12345);
-        assert.equal(read.offsetRatio, 0.25);
-        assert.equal(read.seed, 7);
-        assert.equal('structSize' in read, false);
-    } finally {
-        rmSync(work, { recursive: true, force: true });
+test('every options struct starts with struct_size, which the default call sets and JS never writes', () => {
+    const options = Object.keys(layouts).filter((n) => n.endsWith('_options'));
+    assert.ok(options.length >= 9, options.join(' '));
+    for (const name of options) {
+        const [first] = layouts[name].fields;
+        assert.deepEqual([first.name, first.type, first.offset], ['struct_size', 'size', 0], name);
     }
+    // Through the real module: the library's default fills the size, a caller's structSize is
+    // ignored, and results do not carry it.
+    const rt = smap.runtime;
+    const struct = structs.headerStruct('smap_volmap_options');
+    const [size, read] = rt.frame((f) => {
+        const ptr = f.inOptions('smap_volmap_options', { structSize: 1, offsetRatio: 0.25, seed: 7 });
+        return [rt.heap.u32[ptr >> 2], rt.readStruct(struct, ptr)];
+    });
+    assert.equal(size, layouts.smap_volmap_options.size);
+    assert.equal(read.offsetRatio, 0.25);
+    assert.equal(read.seed, 7);
+    assert.equal('structSize' in read, false);
 });
-

@@ -14,7 +14,7 @@ test('torus map between two tori of revolution stretches by the ratio of their m
     const a = smap.Mesh.primitive('torus', 32, 1.0, 0.5);
     const b = smap.Mesh.primitive('torus', 32, 1.0, 0.3);
     let calls = 0;
-    const map = SurfaceMap.torus(a, b, {}, () => { ++calls; return false; });
+    const map = SurfaceMap.create(a, b, {}, () => { ++calls; return false; });
     try {
         const q = map.quality();
         const expected = modulus(1.0, 0.5) / modulus(1.0, 0.3);
@@ -23,6 +23,9 @@ test('torus map between two tori of revolution stretches by the ratio of their m
         assert.equal(q.flippedTriangles, 0);
         assert.ok(Math.abs(q.meanDilatation / expected - 1) < 3e-2, `D' ${q.meanDilatation}, expected ${expected}`);
         assert.equal(map.sourceVertexCount, a.vertexCount);
+        const report = map.report();
+        assert.equal(report.construction, 'flat-torus');
+        assert.ok(Math.abs(report.source_modulus / modulus(1.0, 0.5) - 1) < 3e-2);
     } finally {
         map.dispose();
         a.dispose();
@@ -30,15 +33,15 @@ test('torus map between two tori of revolution stretches by the ratio of their m
     }
 });
 
-test('each map construction refuses the other genus with a message naming the surface', () => {
+test('a map between surfaces of different genus is refused naming both genera', () => {
     const torus = smap.Mesh.primitive('torus', 16, 1.0, 0.4);
     const sphere = smap.Mesh.primitive('icosphere', 2, 1.0);
     try {
-        assert.throws(() => SurfaceMap.torus(sphere, torus), (e) => e.statusName === 'SMAP_ERROR_WRONG_TOPOLOGY' &&
-            /^source: /.test(e.message));
-        assert.throws(() => SurfaceMap.genus0(sphere, torus), (e) => e.statusName === 'SMAP_ERROR_WRONG_TOPOLOGY' &&
-            /target/.test(e.message));
-        assert.throws(() => SurfaceMap.torus(torus, torus, { landmarks: [[0]] }), /pairs/);
+        assert.throws(() => SurfaceMap.create(sphere, torus), (e) => e.statusName === 'SMAP_ERROR_WRONG_TOPOLOGY' &&
+            /source has genus 0 and the target genus 1/.test(e.message));
+        assert.throws(() => SurfaceMap.create(torus, sphere), (e) => e.statusName === 'SMAP_ERROR_WRONG_TOPOLOGY' &&
+            /source has genus 1 and the target genus 0/.test(e.message));
+        assert.throws(() => SurfaceMap.create(torus, torus, { landmarks: [[0]] }), /pairs/);
     } finally {
         torus.dispose();
         sphere.dispose();

@@ -32,13 +32,13 @@ const plain = smap.diskMap(disk, { method: 'double-cover', tangent: [1, 0, 0] },
 const uv: Float64Array = plain.uv;
 const refined = smap.diskMap(disk, { refined: true });
 const surface: Mesh = refined.surface;             // present: refined is true
-console.log(uv.length, smap.mapDistortion(surface, refined.uv, 2).meanDilatation);
+console.log(uv.length, smap.imageDistortion(surface, refined.uv, 2).meanDilatation);
 surface.dispose();
 const refinedSphere = smap.sphereMap(source, { method: 'heat-flow', refined: true });
 refinedSphere.surface.dispose();
 
 // Surface maps between the two meshes.
-const map: SurfaceMap = smap.SurfaceMap.genus0(source, target, { landmarks: [[0, 12]] }, (fraction) => {
+const map: SurfaceMap = smap.SurfaceMap.create(source, target, { landmarks: [[0, 12]] }, (fraction) => {
     console.log(fraction);
     return false;                                   // true cancels
 });
@@ -105,9 +105,9 @@ smap.Mesh.primitive('sphere', 16);
 // @ts-expect-error without refined: true the result has no surface
 smap.diskMap(disk).surface.dispose();
 // @ts-expect-error a progress callback receives a number, not an object
-smap.SurfaceMap.genus0(source, target, {}, (progress: { fraction: number }) => false);
-// @ts-expect-error the sphere options are genus0's: torus maps take landmarks only
-smap.SurfaceMap.torus(source, target, { sphereMethod: 'fast' });
+smap.SurfaceMap.create(source, target, {}, (progress: { fraction: number }) => false);
+// @ts-expect-error a sphere method is one of the named methods or its code
+smap.SurfaceMap.create(source, target, { sphereMethod: 'slow' });
 // @ts-expect-error Mesh is exported as a type only: each smap instance has its own class
 import('../../wasm/smap.mjs').then((m) => m.Mesh);
 // @ts-expect-error 'tree' is not a kind of loop set

@@ -74,6 +74,152 @@ std::vector<int> postorder(const std::vector<int>& parent) {
     return order;
 }
 
+// AMD's fill-reducing order, then the elimination tree's postorder on top of it, so that every
+// subtree is a contiguous range of columns and fundamental supernodes are contiguous.
+std::vector<int> fill_reducing_order(const SparseMatrix& A) {
+    const int n = int(A.rows());
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> amd_inverse;
+    {
+        SparseMatrix full = A.selfadjointView<Eigen::Lower>();
+        Eigen::AMDOrdering<int> amd;
+        amd(full, amd_inverse);
+    }
+    std::vector<int> amd_new(static_cast<size_t>(n));
+    for (int k = 0; k < n; ++k) amd_new[size_t(amd_inverse.indices()[k])] = k;
+    const std::vector<int> post = postorder(elimination_tree(permuted_lower(A, amd_new)));
+    std::vector<int> post_new(static_cast<size_t>(n));
+    for (int k = 0; k < n; ++k) post_new[size_t(post[size_t(k)])] = k;
+    std::vector<int> new_of_old(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) new_of_old[size_t(i)] = post_new[size_t(amd_new[size_t(i)])];
+    return new_of_old;
+}
+
+// The supernodal elimination tree with each supernode's row structure.
+struct Supernodes {
+    std::vector<int> first;              // supernode s has columns [first[s], first[s + 1])
+    std::vector<std::vector<int>> rows;  // rows below the supernode's diagonal block
+    std::vector<int> parent;             // -1 for roots
+};
+
+// struct(j), sorted, from C(:, j) and the structures of j's children; mark[i] == j flags rows
+// already taken.
+std::vector<int> column_structure(const SparseMatrix& C, int j, const std::vector<int>& children,
+                                  const std::vector<std::vector<int>>& structure, std::vector<int>& mark) {
+    std::vector<int> s;
+    mark[size_t(j)] = j;
+    for (SparseMatrix::InnerIterator it(C, j); it; ++it)
+        if (it.row() > j && mark[size_t(it.row())] != j) {
+            mark[size_t(it.row())] = j;
+            s.push_back(int(it.row()));
+        }
+    for (int c : children) {
+        for (int i : structure[size_t(c)])
+            if (i > j && mark[size_t(i)] != j) {
+                mark[size_t(i)] = j;
+                s.push_back(i);
+            }
+    }
+    std::sort(s.begin(), s.end());
+    return s;
+}
+
+// Symbolic factorization: the row structure of each column below the diagonal,
+// struct(j) = rows of C(:, j) below j, united with struct(child) \ {j} over children, and the
+// fundamental supernodes: j joins j - 1's supernode when j - 1 is j's only child and
+// struct(j - 1) = {j} + struct(j).
+Supernodes fundamental_supernodes(const SparseMatrix& C, const std::vector<int>& parent) {
+    const int n = int(C.rows());
+    std::vector<std::vector<int>> structure(static_cast<size_t>(n));
+    std::vector<int> mark(size_t(n), -1);
+    std::vector<std::vector<int>> children(static_cast<size_t>(n));
+    for (int j = 0; j < n; ++j)
+        if (parent[size_t(j)] >= 0) children[size_t(parent[size_t(j)])].push_back(j);
+    std::vector<int> column_count(static_cast<size_t>(n));
+    std::vector<int> supernode_of(static_cast<size_t>(n));
+    Supernodes fundamental;
+    for (int j = 0; j < n; ++j) {
+        structure[size_t(j)] = column_structure(C, j, children[size_t(j)], structure, mark);
+        column_count[size_t(j)] = int(structure[size_t(j)].size());
+        const bool joins = j > 0 && parent[size_t(j - 1)] == j && children[size_t(j)].size() == 1 &&
+                           column_count[size_t(j - 1)] == column_count[size_t(j)] + 1;
+        if (joins) {
+            supernode_of[size_t(j)] = supernode_of[size_t(j - 1)];
+        } else {
+            supernode_of[size_t(j)] = int(fundamental.first.size());
+            fundamental.first.push_back(j);
+        }
+        // Children's structures are no longer needed once j is done, except the last column of
+        // each supernode (kept in rows below).
+        for (int c : children[size_t(j)])
+            if (supernode_of[size_t(c)] == supernode_of[size_t(j)]) std::vector<int>().swap(structure[size_t(c)]);
+    }
+    const int S = int(fundamental.first.size());
+    fundamental.first.push_back(n);
+    fundamental.rows.resize(static_cast<size_t>(S));
+    fundamental.parent.assign(static_cast<size_t>(S), -1);
+    for (int s = 0; s < S; ++s) {
+        const int last = fundamental.first[size_t(s) + 1] - 1;
+        fundamental.rows[size_t(s)] = std::move(structure[size_t(last)]);
+        if (parent[size_t(last)] >= 0) fundamental.parent[size_t(s)] = supernode_of[size_t(parent[size_t(last)])];
+    }
+    return fundamental;
+}
+
+// Whether a child supernode of kc columns and rc rows below them merges into its parent (kp, rp),
+// given the explicit zeros each already holds; `zeros` is set to those of the merged block.
+bool worth_merging(long kc, long rc, long zeros_c, long kp, long rp, long zeros_p, long& zeros) {
+    auto dense_size = [](long k, long r) { return k * (k + 1) / 2 + k * r; };
+    const long after = dense_size(kc + kp, rp);
+    zeros = zeros_c + zeros_p + after - dense_size(kc, rc) - dense_size(kp, rp);
+    const double fraction = double(zeros) / double(after);
+    const long k = kc + kp;
+    return k <= 4 || (k <= 16 && fraction < 0.8) || (k <= 48 && fraction < 0.1) || fraction < 0.05;
+}
+
+// Relaxed amalgamation: merge a supernode into its parent when it immediately precedes it
+// (the parent's last child, in postorder) and the merged dense block adds few explicit zeros.
+// Fewer, larger dense blocks run much faster than many tiny ones.
+Supernodes amalgamated(Supernodes fundamental, int n) {
+    const int S = int(fundamental.rows.size());
+    const std::vector<int>& first = fundamental.first;
+    std::vector<std::vector<int>>& rows = fundamental.rows;
+    std::vector<int> group_first(static_cast<size_t>(S)), absorbed_into(static_cast<size_t>(S), -1);
+    std::vector<long> zeros(static_cast<size_t>(S), 0);
+    std::vector<int> heads;  // group heads (topmost old supernode of each group), in column order
+    for (int s = 0; s < S; ++s) {
+        group_first[size_t(s)] = first[size_t(s)];
+        while (!heads.empty() && fundamental.parent[size_t(heads.back())] == s) {
+            const int c = heads.back();
+            long z = 0;
+            if (!worth_merging(first[size_t(c) + 1] - group_first[size_t(c)], long(rows[size_t(c)].size()),
+                               zeros[size_t(c)], first[size_t(s) + 1] - group_first[size_t(s)],
+                               long(rows[size_t(s)].size()), zeros[size_t(s)], z))
+                break;
+            group_first[size_t(s)] = group_first[size_t(c)];
+            zeros[size_t(s)] = z;
+            absorbed_into[size_t(c)] = s;
+            std::vector<int>().swap(rows[size_t(c)]);
+            heads.pop_back();
+        }
+        heads.push_back(s);
+    }
+    std::vector<int> group_index(static_cast<size_t>(S), -1);
+    for (size_t g = 0; g < heads.size(); ++g) group_index[size_t(heads[g])] = int(g);
+    auto head_of = [&](int x) {
+        while (absorbed_into[size_t(x)] >= 0) x = absorbed_into[size_t(x)];
+        return x;
+    };
+    Supernodes merged;
+    for (int h : heads) {
+        merged.first.push_back(group_first[size_t(h)]);
+        merged.rows.push_back(std::move(rows[size_t(h)]));
+        const int p = fundamental.parent[size_t(h)];
+        merged.parent.push_back(p >= 0 ? group_index[size_t(head_of(p))] : -1);
+    }
+    merged.first.push_back(n);
+    return merged;
+}
+
 }  // namespace
 
 bool SparseCholesky::same_pattern(const SparseMatrix& A) const {
@@ -93,135 +239,22 @@ bool SparseCholesky::compute(const SparseMatrix& A) {
 
 void SparseCholesky::analyze(const SparseMatrix& A) {
     n_ = int(A.rows());
+    // Released first so that the previous pattern's structure and the new one never coexist.
     first_.clear();
     rows_.clear();
     blocks_.clear();
     pattern_outer_.clear();
     pattern_inner_.clear();
-    // 1. Fill-reducing order, then the elimination tree's postorder (so that every subtree is a
-    //    contiguous range of columns and fundamental supernodes are contiguous).
-    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> amd_inverse;
-    {
-        SparseMatrix full = A.selfadjointView<Eigen::Lower>();
-        Eigen::AMDOrdering<int> amd;
-        amd(full, amd_inverse);
-    }
-    std::vector<int> amd_new(static_cast<size_t>(n_));
-    for (int k = 0; k < n_; ++k) amd_new[size_t(amd_inverse.indices()[k])] = k;
-    SparseMatrix C = permuted_lower(A, amd_new);
-    {
-        const std::vector<int> post = postorder(elimination_tree(C));
-        std::vector<int> post_new(static_cast<size_t>(n_));
-        for (int k = 0; k < n_; ++k) post_new[size_t(post[size_t(k)])] = k;
-        new_of_old_.resize(static_cast<size_t>(n_));
-        for (int i = 0; i < n_; ++i) new_of_old_[size_t(i)] = post_new[size_t(amd_new[size_t(i)])];
-        C = permuted_lower(A, new_of_old_);
-    }
-    const std::vector<int> parent = elimination_tree(C);
-
-    // 2. Symbolic factorization: the row structure of each column below the diagonal,
-    //    struct(j) = rows of C(:, j) below j, united with struct(child) \ {j} over children.
-    std::vector<std::vector<int>> structure(static_cast<size_t>(n_));
-    std::vector<int> mark(size_t(n_), -1);
-    std::vector<std::vector<int>> children(static_cast<size_t>(n_));
-    for (int j = 0; j < n_; ++j)
-        if (parent[size_t(j)] >= 0) children[size_t(parent[size_t(j)])].push_back(j);
-    std::vector<int> column_count(static_cast<size_t>(n_));
-    // Fundamental supernodes: j joins j - 1's supernode when j - 1 is j's only child and
-    // struct(j - 1) = {j} + struct(j).
-    std::vector<int> supernode_of(static_cast<size_t>(n_));
-    for (int j = 0; j < n_; ++j) {
-        std::vector<int>& s = structure[size_t(j)];
-        mark[size_t(j)] = j;
-        for (SparseMatrix::InnerIterator it(C, j); it; ++it)
-            if (it.row() > j && mark[size_t(it.row())] != j) {
-                mark[size_t(it.row())] = j;
-                s.push_back(int(it.row()));
-            }
-        for (int c : children[size_t(j)]) {
-            for (int i : structure[size_t(c)])
-                if (i > j && mark[size_t(i)] != j) {
-                    mark[size_t(i)] = j;
-                    s.push_back(i);
-                }
-        }
-        std::sort(s.begin(), s.end());
-        column_count[size_t(j)] = int(s.size());
-        const bool joins = j > 0 && parent[size_t(j - 1)] == j && children[size_t(j)].size() == 1 &&
-                           column_count[size_t(j - 1)] == column_count[size_t(j)] + 1;
-        if (joins) {
-            supernode_of[size_t(j)] = supernode_of[size_t(j - 1)];
-        } else {
-            supernode_of[size_t(j)] = int(first_.size());
-            first_.push_back(j);
-        }
-        // Children's structures are no longer needed once j is done, except the last column of
-        // each supernode (kept in rows_ below).
-        for (int c : children[size_t(j)])
-            if (supernode_of[size_t(c)] == supernode_of[size_t(j)]) std::vector<int>().swap(structure[size_t(c)]);
-    }
-    const int S = int(first_.size());
-    first_.push_back(n_);
-    rows_.resize(static_cast<size_t>(S));
-    std::vector<int> super_parent(static_cast<size_t>(S), -1);
-    for (int s = 0; s < S; ++s) {
-        const int last = first_[size_t(s) + 1] - 1;
-        rows_[size_t(s)] = std::move(structure[size_t(last)]);
-        if (parent[size_t(last)] >= 0) super_parent[size_t(s)] = supernode_of[size_t(parent[size_t(last)])];
-    }
-    structure.clear();
-    // Relaxed amalgamation: merge a supernode into its parent when it immediately precedes it
-    // (the parent's last child, in postorder) and the merged dense block adds few explicit
-    // zeros. Fewer, larger dense blocks run much faster than many tiny ones.
-    {
-        auto dense_size = [](long k, long r) { return k * (k + 1) / 2 + k * r; };
-        std::vector<int> group_first(static_cast<size_t>(S)), absorbed_into(static_cast<size_t>(S), -1);
-        std::vector<long> zeros(static_cast<size_t>(S), 0);
-        std::vector<int> heads;  // group heads (topmost old supernode of each group), in column order
-        for (int s = 0; s < S; ++s) {
-            group_first[size_t(s)] = first_[size_t(s)];
-            while (!heads.empty() && super_parent[size_t(heads.back())] == s) {
-                const int c = heads.back();
-                const long kc = first_[size_t(c) + 1] - group_first[size_t(c)];
-                const long kp = first_[size_t(s) + 1] - group_first[size_t(s)];
-                const long rc = long(rows_[size_t(c)].size()), rp = long(rows_[size_t(s)].size());
-                const long after = dense_size(kc + kp, rp);
-                const long z = zeros[size_t(c)] + zeros[size_t(s)] + after - dense_size(kc, rc) - dense_size(kp, rp);
-                const double fraction = double(z) / double(after);
-                const long k = kc + kp;
-                if (!(k <= 4 || (k <= 16 && fraction < 0.8) || (k <= 48 && fraction < 0.1) || fraction < 0.05)) break;
-                group_first[size_t(s)] = group_first[size_t(c)];
-                zeros[size_t(s)] = z;
-                absorbed_into[size_t(c)] = s;
-                std::vector<int>().swap(rows_[size_t(c)]);
-                heads.pop_back();
-            }
-            heads.push_back(s);
-        }
-        std::vector<int> group_index(static_cast<size_t>(S), -1);
-        for (size_t g = 0; g < heads.size(); ++g) group_index[size_t(heads[g])] = int(g);
-        auto head_of = [&](int x) {
-            while (absorbed_into[size_t(x)] >= 0) x = absorbed_into[size_t(x)];
-            return x;
-        };
-        std::vector<int> first_new, parent_new;
-        std::vector<std::vector<int>> rows_new;
-        for (int h : heads) {
-            first_new.push_back(group_first[size_t(h)]);
-            rows_new.push_back(std::move(rows_[size_t(h)]));
-            const int p = super_parent[size_t(h)];
-            parent_new.push_back(p >= 0 ? group_index[size_t(head_of(p))] : -1);
-        }
-        first_ = std::move(first_new);
-        first_.push_back(n_);
-        rows_ = std::move(rows_new);
-        super_parent = std::move(parent_new);
-    }
-    const int G = int(rows_.size());
-    child_count_.assign(static_cast<size_t>(G), 0);
-    for (int s = 0; s < G; ++s)
-        if (super_parent[size_t(s)] >= 0) ++child_count_[size_t(super_parent[size_t(s)])];
-    super_parent_ = std::move(super_parent);
+    // 1. Fill-reducing order in postorder; 2. symbolic factorization into supernodes.
+    new_of_old_ = fill_reducing_order(A);
+    const SparseMatrix C = permuted_lower(A, new_of_old_);
+    Supernodes supernodes = amalgamated(fundamental_supernodes(C, elimination_tree(C)), n_);
+    first_ = std::move(supernodes.first);
+    rows_ = std::move(supernodes.rows);
+    super_parent_ = std::move(supernodes.parent);
+    child_count_.assign(rows_.size(), 0);
+    for (int p : super_parent_)
+        if (p >= 0) ++child_count_[size_t(p)];
     if (A.isCompressed()) {
         pattern_outer_.assign(A.outerIndexPtr(), A.outerIndexPtr() + n_ + 1);
         pattern_inner_.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());

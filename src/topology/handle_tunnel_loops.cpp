@@ -140,18 +140,25 @@ ReferenceFrame reference_frame(const Mesh& surface, const Connectivity& c, const
 
 // Integer bases of the handle lattice {c : c^T L = 0} and the tunnel lattice {c : L c = 0};
 // Alexander duality says each has rank g and they pair unimodularly.
-void kernel_lattices(const ReferenceFrame& frame, int g, IntegerMatrix& handle_lattice, IntegerMatrix& tunnel_lattice) {
-    handle_lattice = integer_kernel(frame.linking.transpose());
-    tunnel_lattice = integer_kernel(frame.linking);
-    if (handle_lattice.cols() != g || tunnel_lattice.cols() != g)
-        fail(SMAP_ERROR_BAD_GEOMETRY, "handle_tunnel_loops: the linking matrix of the reference loops has kernels of rank " +
-                                          std::to_string(handle_lattice.cols()) + " and " +
-                                          std::to_string(tunnel_lattice.cols()) + ", not the genus " + std::to_string(g) +
-                                          " (the push-offs cross the surface: self-intersecting or too coarse?)");
-    const long long det = integer_determinant(tunnel_lattice.transpose() * frame.linking * handle_lattice);
+struct KernelLattices {
+    IntegerMatrix handles, tunnels;  // columns: classes in the reference basis
+};
+
+KernelLattices kernel_lattices(const ReferenceFrame& frame, int g) {
+    KernelLattices lattices;
+    lattices.handles = integer_kernel(frame.linking.transpose());
+    lattices.tunnels = integer_kernel(frame.linking);
+    if (lattices.handles.cols() != g || lattices.tunnels.cols() != g)
+        fail(SMAP_ERROR_BAD_GEOMETRY,
+             "handle_tunnel_loops: the linking matrix of the reference loops has kernels of rank " +
+                 std::to_string(lattices.handles.cols()) + " and " + std::to_string(lattices.tunnels.cols()) +
+                 ", not the genus " + std::to_string(g) +
+                 " (the push-offs cross the surface: self-intersecting or too coarse?)");
+    const long long det = integer_determinant(lattices.tunnels.transpose() * frame.linking * lattices.handles);
     if (std::llabs(det) != 1)
         fail(SMAP_ERROR_BAD_GEOMETRY, "handle_tunnel_loops: handle and tunnel classes pair with determinant " +
                                           std::to_string(det) + ", not +-1 (the push-offs cross the surface?)");
+    return lattices;
 }
 
 // Candidate loops: the simple greedy loops through spread base points, sorted into the two
@@ -444,11 +451,16 @@ std::vector<int> default_pair_order(const Mesh& surface, const HandleTunnelLoops
     return order;
 }
 
-}  // namespace
+std::vector<std::vector<int>> int_table(const IntegerMatrix& m) {
+    std::vector<std::vector<int>> table(size_t(m.rows()), std::vector<int>(size_t(m.cols())));
+    for (long i = 0; i < m.rows(); ++i)
+        for (long j = 0; j < m.cols(); ++j) table[size_t(i)][size_t(j)] = int(m(i, j));
+    return table;
+}
 
-HandleTunnelLoops handle_tunnel_loops(const Mesh& surface, const HandleTunnelOptions& options, const Progress& progress) {
-    if (surface.face_count() == 0) fail(SMAP_ERROR_EMPTY_MESH, "handle_tunnel_loops: the mesh has no faces");
-    const Connectivity c(surface);
+// The genus of a closed connected surface, after checking that it is one and that the options
+// make sense.
+int checked_genus(const Mesh& surface, const Connectivity& c, const HandleTunnelOptions& options) {
     const TopologySummary topology = summarize_topology(surface, c);
     if (topology.component_count != 1 || topology.boundary_loop_count != 0)
         fail(SMAP_ERROR_WRONG_TOPOLOGY, "handle_tunnel_loops: needs one closed surface (got " +
@@ -457,8 +469,128 @@ HandleTunnelLoops handle_tunnel_loops(const Mesh& surface, const HandleTunnelOpt
     if (!(options.push_fraction > 0.0 && options.push_fraction < 0.5))
         fail(SMAP_ERROR_INVALID_ARGUMENT, "handle_tunnel_loops: push_fraction must be in (0, 0.5), got " +
                                               std::to_string(options.push_fraction));
+    return int(topology.genus);
+}
+
+// Farthest-point sampling (Euclidean) from the first face's first vertex.
+std::vector<int> spread_seeds(const Mesh& surface, const Connectivity& c, int seed_count) {
+    std::vector<int> seeds{c.faces()[0][0]};
+    std::vector<double> distance(size_t(surface.vertex_count()), kUnreachable);
+    for (int round = 0; round + 1 < std::max(1, seed_count); ++round) {
+        const Vec3 p = surface.positions[size_t(seeds.back())];
+        int far = seeds.back();
+        for (int v = 0; v < surface.vertex_count(); ++v) {
+            if (c.is_isolated(v)) continue;
+            distance[size_t(v)] = std::min(distance[size_t(v)], (surface.positions[size_t(v)] - p).squaredNorm());
+            if (distance[size_t(v)] > distance[size_t(far)]) far = v;
+        }
+        seeds.push_back(far);
+    }
+    return seeds;
+}
+
+// About refine_seeds points along each of the g shortest loops of either pool.
+std::vector<int> seeds_along_best_loops(const CandidatePools& pools, int g, int refine_seeds) {
+    std::vector<int> seeds;
+    for (const auto* pool : {&pools.handles, &pools.tunnels})
+        for (size_t i = 0; i < std::min(pool->size(), size_t(g)); ++i) {
+            const std::vector<int>& loop = (*pool)[i].loop;
+            const size_t m = loop.size() - 1;
+            const size_t step = std::max<size_t>(1, m / size_t(std::max(1, refine_seeds)));
+            for (size_t k = 0; k < m; k += step) seeds.push_back(loop[k]);
+        }
+    return seeds;
+}
+
+// Step 3's candidate classes: greedy loops at spread base points, then at points along the best
+// loops (the shortest loop of a class crosses the shortest loops of the others).
+CandidatePools sample_candidates(const Mesh& surface, const Connectivity& c, const std::vector<double>& lengths,
+                                 const ReferenceFrame& frame, int g, const HandleTunnelOptions& options,
+                                 const Progress& progress) {
+    CandidatePools pools;
+    pools.consider(surface, c, frame, frame.loops);
+    auto consider_bases = [&](const std::vector<int>& bases, double begin, double span) {
+        for (size_t k = 0; k < bases.size(); ++k) {
+            std::vector<std::vector<int>> loops;
+            for (const auto& loop : greedy_loops(c, lengths, bases[k])) loops.push_back(strip_tail(loop));
+            pools.consider(surface, c, frame, loops);
+            progress.report(begin + span * double(k + 1) / double(bases.size()));
+        }
+        pools.classify(frame);
+    };
+    consider_bases(spread_seeds(surface, c, options.seed_count), 0.1, 0.3);
+    consider_bases(seeds_along_best_loops(pools, g, options.refine_seeds), 0.4, 0.2);
+    return pools;
+}
+
+// Step 4 on both pairs of dual bases, short handles with the tunnels dual to them and short
+// tunnels with the handles dual to them; returns the better pair.
+LoopBases shortest_dual_bases(const Connectivity& c, const std::vector<double>& lengths, const ReferenceFrame& frame,
+                              const CandidatePools& pools, const KernelLattices& lattices,
+                              const HandleTunnelOptions& options, const Progress& progress) {
+    const IntegerMatrix short_handles = select_basis(pools.handles, lattices.handles);
+    const IntegerMatrix short_tunnels = select_basis(pools.tunnels, lattices.tunnels);
+    // Dual partners: lk(t_i^-, h_j^+) = (T^T L H)_ij = delta_ij.
+    const IntegerMatrix dual_tunnels =
+        lattices.tunnels * unimodular_inverse(lattices.tunnels.transpose() * frame.linking * short_handles).transpose();
+    const IntegerMatrix dual_handles =
+        lattices.handles * unimodular_inverse(short_tunnels.transpose() * frame.linking * lattices.handles);
+
+    ClassRealizer realizer(c, lengths, frame, pools, options.state_budget_per_vertex * long(c.vertex_count()),
+                           options.band_hops, c.vertex_count() <= options.global_search_max_vertices);
+    const LoopBases by_handles = realize_bases(realizer, short_handles, dual_tunnels);
+    progress.report(0.8);
+    const LoopBases by_tunnels = realize_bases(realizer, dual_handles, short_tunnels);
+    progress.report(0.95);
+    if (!by_handles.found && !by_tunnels.found)
+        fail(SMAP_ERROR_INTERNAL, "handle_tunnel_loops: a class built algebraically has no closed walk within the search "
+                                  "budget (raise state_budget_per_vertex)");
+    // Found beats missing, simple beats touching itself, then the shorter pair of bases.
+    auto rank = [](const LoopBases& b) { return std::make_tuple(!b.found, !b.simple, b.total_length); };
+    return rank(by_handles) <= rank(by_tunnels) ? by_handles : by_tunnels;
+}
+
+// Step 5's orientation h_i . t_i = +1, in the default order of 4.4.7.
+void set_oriented_pairs(HandleTunnelLoops& result, const Mesh& surface, const Connectivity& c, const LoopBases& bases) {
+    for (size_t i = 0; i < bases.handles.size(); ++i) {
+        result.handles.push_back(bases.handles[i].loop);
+        result.handle_lengths.push_back(bases.handles[i].length);
+        std::vector<int> tunnel = bases.tunnels[i].loop;
+        if (intersection_number(c, result.handles.back(), tunnel) < 0) std::reverse(tunnel.begin(), tunnel.end());
+        result.tunnels.push_back(tunnel);
+        result.tunnel_lengths.push_back(bases.tunnels[i].length);
+    }
+    reorder_pairs(result, default_pair_order(surface, result));
+}
+
+// What the output loops themselves satisfy: their intersection numbers and the linking matrix
+// of their own push-offs.
+void measure_pairing(HandleTunnelLoops& result, const Mesh& surface, const Connectivity& c,
+                     const std::vector<Vec3>& offsets) {
+    const int g = int(result.handles.size());
+    result.paired = true;
+    IntegerMatrix measured(g, g);
+    for (int i = 0; i < g; ++i) {
+        const std::vector<Vec3> inner = pushed(surface, offsets, result.tunnels[size_t(i)], -1.0);
+        for (int j = 0; j < g; ++j) {
+            result.paired = result.paired &&
+                            intersection_number(c, result.handles[size_t(j)], result.tunnels[size_t(i)]) == (i == j ? 1 : 0);
+            measured(i, j) = integral_linking(inner, pushed(surface, offsets, result.handles[size_t(j)], +1.0),
+                                              "tunnel " + std::to_string(i) + " and handle " + std::to_string(j));
+        }
+    }
+    result.tunnel_handle_linking = int_table(measured);
+    result.linking_determinant = integer_determinant(measured);
+}
+
+}  // namespace
+
+HandleTunnelLoops handle_tunnel_loops(const Mesh& surface, const HandleTunnelOptions& options,
+                                      const Progress& progress) {
+    if (surface.face_count() == 0) fail(SMAP_ERROR_EMPTY_MESH, "handle_tunnel_loops: the mesh has no faces");
+    const Connectivity c(surface);
     HandleTunnelLoops result;
-    result.genus = int(topology.genus);
+    result.genus = checked_genus(surface, c, options);
     if (result.genus == 0) {
         // No loops: every statement about them holds, and an empty matrix has determinant 1.
         result.paired = result.simple = result.shortest = true;
@@ -471,101 +603,20 @@ HandleTunnelLoops handle_tunnel_loops(const Mesh& surface, const HandleTunnelOpt
 
     // 1-2. Reference basis, linking matrix, the two kernel lattices.
     const ReferenceFrame frame = reference_frame(surface, c, lengths, offsets);
-    IntegerMatrix handle_lattice, tunnel_lattice;
-    kernel_lattices(frame, g, handle_lattice, tunnel_lattice);
-    result.linking_matrix.assign(size_t(2 * g), std::vector<int>(size_t(2 * g)));
-    for (int i = 0; i < 2 * g; ++i)
-        for (int j = 0; j < 2 * g; ++j) result.linking_matrix[size_t(i)][size_t(j)] = int(frame.linking(i, j));
+    const KernelLattices lattices = kernel_lattices(frame, g);
+    result.linking_matrix = int_table(frame.linking);
     progress.report(0.1);
 
-    // 3. Candidate classes from greedy loops at spread base points, then along the best loops
-    // (the shortest loop of a class crosses the shortest loops of the others).
-    CandidatePools pools;
-    pools.consider(surface, c, frame, frame.loops);
-    std::vector<int> seeds{c.faces()[0][0]};
-    std::vector<double> distance(size_t(surface.vertex_count()), kUnreachable);
-    for (int round = 0; round + 1 < std::max(1, options.seed_count); ++round) {
-        const Vec3 p = surface.positions[size_t(seeds.back())];
-        int far = seeds.back();
-        for (int v = 0; v < surface.vertex_count(); ++v) {
-            if (c.is_isolated(v)) continue;
-            distance[size_t(v)] = std::min(distance[size_t(v)], (surface.positions[size_t(v)] - p).squaredNorm());
-            if (distance[size_t(v)] > distance[size_t(far)]) far = v;
-        }
-        seeds.push_back(far);
-    }
-    auto consider_base = [&](int base) {
-        std::vector<std::vector<int>> loops;
-        for (const auto& loop : greedy_loops(c, lengths, base)) loops.push_back(strip_tail(loop));
-        pools.consider(surface, c, frame, loops);
-    };
-    for (size_t k = 0; k < seeds.size(); ++k) {
-        consider_base(seeds[k]);
-        progress.report(0.1 + 0.3 * double(k + 1) / double(seeds.size()));
-    }
-    pools.classify(frame);
-    std::vector<int> more;
-    for (const auto* pool : {&pools.handles, &pools.tunnels})
-        for (size_t i = 0; i < std::min(pool->size(), size_t(g)); ++i) {
-            const std::vector<int>& loop = (*pool)[i].loop;
-            const size_t m = loop.size() - 1;
-            const size_t step = std::max<size_t>(1, m / size_t(std::max(1, options.refine_seeds)));
-            for (size_t k = 0; k < m; k += step) more.push_back(loop[k]);
-        }
-    for (size_t k = 0; k < more.size(); ++k) {
-        consider_base(more[k]);
-        progress.report(0.4 + 0.2 * double(k + 1) / double(more.size()));
-    }
-    pools.classify(frame);
-    const IntegerMatrix short_handles = select_basis(pools.handles, handle_lattice);
-    const IntegerMatrix short_tunnels = select_basis(pools.tunnels, tunnel_lattice);
-
-    // Dual partners: lk(t_i^-, h_j^+) = (T^T L H)_ij = delta_ij.
-    const IntegerMatrix dual_tunnels =
-        tunnel_lattice * unimodular_inverse(tunnel_lattice.transpose() * frame.linking * short_handles).transpose();
-    const IntegerMatrix dual_handles = handle_lattice * unimodular_inverse(short_tunnels.transpose() * frame.linking * handle_lattice);
-
-    // 4. Shortest representatives of both pairs of dual bases; keep the better pair.
-    ClassRealizer realizer(c, lengths, frame, pools, options.state_budget_per_vertex * long(surface.vertex_count()),
-                           options.band_hops, surface.vertex_count() <= options.global_search_max_vertices);
-    const LoopBases by_handles = realize_bases(realizer, short_handles, dual_tunnels);
-    progress.report(0.8);
-    const LoopBases by_tunnels = realize_bases(realizer, dual_handles, short_tunnels);
-    progress.report(0.95);
-    if (!by_handles.found && !by_tunnels.found)
-        fail(SMAP_ERROR_INTERNAL, "handle_tunnel_loops: a class built algebraically has no closed walk within the search "
-                                  "budget (raise state_budget_per_vertex)");
-    // Found beats missing, simple beats touching itself, then the shorter pair of bases.
-    auto rank = [](const LoopBases& b) { return std::make_tuple(!b.found, !b.simple, b.total_length); };
-    const LoopBases& bases = rank(by_handles) <= rank(by_tunnels) ? by_handles : by_tunnels;
+    // 3-4. Candidate classes, then shortest representatives of dual bases.
+    const CandidatePools pools = sample_candidates(surface, c, lengths, frame, g, options, progress);
+    const LoopBases bases = shortest_dual_bases(c, lengths, frame, pools, lattices, options, progress);
     result.completed_classes = bases.unsampled;
     result.simple = bases.simple;
     result.shortest = bases.searched;
 
-    // 5. Orientation h_i . t_i = +1, the output's own linking matrix, the default order.
-    for (int i = 0; i < g; ++i) {
-        result.handles.push_back(bases.handles[size_t(i)].loop);
-        result.handle_lengths.push_back(bases.handles[size_t(i)].length);
-        std::vector<int> tunnel = bases.tunnels[size_t(i)].loop;
-        if (intersection_number(c, result.handles.back(), tunnel) < 0) std::reverse(tunnel.begin(), tunnel.end());
-        result.tunnels.push_back(tunnel);
-        result.tunnel_lengths.push_back(bases.tunnels[size_t(i)].length);
-    }
-    reorder_pairs(result, default_pair_order(surface, result));
-    result.paired = true;
-    result.tunnel_handle_linking.assign(size_t(g), std::vector<int>(size_t(g)));
-    IntegerMatrix measured(g, g);
-    for (int i = 0; i < g; ++i) {
-        const std::vector<Vec3> inner = pushed(surface, offsets, result.tunnels[size_t(i)], -1.0);
-        for (int j = 0; j < g; ++j) {
-            result.paired = result.paired &&
-                            intersection_number(c, result.handles[size_t(j)], result.tunnels[size_t(i)]) == (i == j ? 1 : 0);
-            measured(i, j) = integral_linking(inner, pushed(surface, offsets, result.handles[size_t(j)], +1.0),
-                                              "tunnel " + std::to_string(i) + " and handle " + std::to_string(j));
-            result.tunnel_handle_linking[size_t(i)][size_t(j)] = int(measured(i, j));
-        }
-    }
-    result.linking_determinant = integer_determinant(measured);
+    // 5. Orientation, the default order, the output's own linking matrix.
+    set_oriented_pairs(result, surface, c, bases);
+    measure_pairing(result, surface, c, offsets);
     progress.report(1.0);
     return result;
 }

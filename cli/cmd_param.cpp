@@ -128,10 +128,7 @@ ParamMap map_disk(const ParamRequest& r, Mesh& mesh, const Connectivity& connect
         report["cotangent_flips"] = h.cotangent_flips;
     } else {
         conformal::DiskMapOptions o;
-        if (r.method == "double-cover")
-            o.method = conformal::DiskMethod::DoubleCover;
-        else if (!r.method.empty() && r.method != "fast")
-            fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown disk method '" + r.method + "' (fast, double-cover, harmonic)");
+        o.method = conformal::disk_method_named(r.method);
         o.marker = r.marker;
         o.direction_vertex = r.direction;
         apply_iteration_options(r, o);

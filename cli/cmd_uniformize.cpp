@@ -118,36 +118,28 @@ void add_metric_json(Json& report, const Uniformization& u, const MetricOptions&
 double add_domain_json(Json& report, const FundamentalDomain& d) {
     report["edge_length_error"] = number_json(d.edge_length_error);
     Json corners = Json::array(), sides = Json::array();
-    double worst_gluing = 0.0;
     for (int s = 0; s < d.side_count(); ++s) {
-        const int corner_vertex = d.cut.boundary[size_t(d.cut.corners[size_t(s)])];
-        corners.push_back(complex_json(d.position[size_t(corner_vertex)]));
+        corners.push_back(complex_json(d.side_start(s)));
         Json side;
         side["partner"] = d.cut.side_partner[size_t(s)];
         side["loop"] = d.cut.side_loop[size_t(s)];
         side["sign"] = d.cut.side_sign[size_t(s)];
         side["deck_transformation"] = moebius_json(d.deck[size_t(s)]);
         side["gluing_error"] = number_json(d.side_gluing_error[size_t(s)]);
-        worst_gluing = std::max(worst_gluing, d.side_gluing_error[size_t(s)]);
         sides.push_back(side);
     }
     report["fundamental_domain_corners"] = corners;
     report["sides"] = sides;
-    report["max_gluing_error"] = number_json(worst_gluing);
+    report["max_gluing_error"] = number_json(d.max_gluing_error());
     report["relation_order"] = d.relation_order;
     report["relation_error"] = number_json(d.relation_error);
-    return worst_gluing;
+    return d.max_gluing_error();
 }
 
 // The layout per face corner: a vertex on the cut has one position for each side it lies on.
 std::vector<Vec2> layout_corner_uv(const Uniformization& u) {
-    const FundamentalDomain& d = u.domain;
-    std::vector<Vec2> corner_uv(3 * u.loops.mesh.faces.size());
-    for (size_t f = 0; f < u.loops.mesh.faces.size(); ++f)
-        for (size_t k = 0; k < 3; ++k) {
-            const Complex z = d.position[size_t(d.cut.disk.faces[f][k])];
-            corner_uv[3 * f + k] = Vec2(z.real(), z.imag());
-        }
+    std::vector<Vec2> corner_uv;
+    for (const Complex& z : u.domain.corner_positions()) corner_uv.emplace_back(z.real(), z.imag());
     return corner_uv;
 }
 

@@ -90,13 +90,7 @@ Settings take_settings(Args& args) {
     if (!(v = take_option(args, "--sources")).empty()) s.mfs.source_count = parse_int_option(v, "--sources", 1, 1 << 20);
     if (!(v = take_option(args, "--collocation")).empty())
         s.mfs.collocation_count = parse_int_option(v, "--collocation", 1, 1 << 20);
-    if (!(v = take_option(args, "--method")).empty()) {
-        if (v == "regularized") s.mfs.method = LeastSquaresMethod::RegularizedQr;
-        else if (v == "qr") s.mfs.method = LeastSquaresMethod::HouseholderQr;
-        else if (v == "cod") s.mfs.method = LeastSquaresMethod::CompleteOrthogonal;
-        else if (v == "svd") s.mfs.method = LeastSquaresMethod::TruncatedSvd;
-        else fail(SMAP_ERROR_INVALID_ARGUMENT, "--method must be regularized, qr, cod or svd, got '" + v + "'");
-    }
+    if (!(v = take_option(args, "--method")).empty()) s.mfs.method = volume::method_named(v, "--method");
     if (!(v = take_option(args, "--regularization")).empty())
         s.mfs.regularization = parse_number_option(v, "--regularization");
     s.mfs.allow_rank_deficient = take_flag(args, "--allow-rank-deficient");

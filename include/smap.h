@@ -301,7 +301,7 @@ typedef struct smap_conformal_report {
 
 /* Disk map onto the unit disk: marker to the origin, direction to the positive x axis. */
 typedef struct smap_disk_map_options {
-    size_t struct_size;       /* sizeof(smap_disk_map_options); set by smap_disk_map_options_default */
+    size_t struct_size;        /* sizeof(smap_disk_map_options); set by smap_disk_map_options_default */
     int32_t method;            /* SMAP_DISK_FAST or SMAP_DISK_DOUBLE_COVER */
     int32_t marker;            /* interior vertex to the origin; -1: the one farthest from the boundary */
     int32_t direction_vertex;  /* vertex whose image goes on the positive x axis; -1: use tangent */
@@ -314,7 +314,7 @@ typedef struct smap_disk_map_options {
 /* Sphere map onto the unit sphere, balanced (area-weighted centre of mass at the origin) or,
  * when markers[0] >= 0, with markers[k] sent to targets[3k .. 3k+2] (unit vectors). */
 typedef struct smap_sphere_map_options {
-    size_t struct_size;       /* sizeof(smap_sphere_map_options); set by smap_sphere_map_options_default */
+    size_t struct_size;        /* sizeof(smap_sphere_map_options); set by smap_sphere_map_options_default */
     int32_t method;            /* SMAP_SPHERE_AUTO (default), SMAP_SPHERE_FAST or SMAP_SPHERE_HEAT_FLOW */
     double tolerance;          /* heat flow residual (default 1e-6) */
     int32_t max_iterations;    /* heat flow (default 1000) */
@@ -326,7 +326,7 @@ typedef struct smap_sphere_map_options {
 
 /* Annulus map onto {1 <= |z| <= R}; R is reported as modulus. */
 typedef struct smap_annulus_map_options {
-    size_t struct_size;       /* sizeof(smap_annulus_map_options); set by smap_annulus_map_options_default */
+    size_t struct_size;        /* sizeof(smap_annulus_map_options); set by smap_annulus_map_options_default */
     int32_t inner_vertex;      /* a vertex of the loop that goes to |z| = 1; -1: the shorter loop */
     int32_t marker;            /* boundary vertex to the positive real axis; -1: the outer loop's lowest index */
 } smap_annulus_map_options;
@@ -334,7 +334,7 @@ typedef struct smap_annulus_map_options {
 /* Fixed-boundary harmonic map of a disk onto the unit circle (by arc length) or, with corners,
  * onto a strictly convex counter-clockwise polygon (arc length between corners). */
 typedef struct smap_harmonic_map_options {
-    size_t struct_size;       /* sizeof(smap_harmonic_map_options); set by smap_harmonic_map_options_default */
+    size_t struct_size;              /* sizeof(smap_harmonic_map_options); set by smap_harmonic_map_options_default */
     int32_t weights;                 /* SMAP_HARMONIC_AUTOMATIC, _COTANGENT or _MEAN_VALUE */
     const int32_t* corners;          /* boundary vertices in the boundary loop's order, or NULL */
     const double* corner_positions;  /* 2 doubles per corner */
@@ -522,7 +522,7 @@ typedef enum smap_flip_policy {
 } smap_flip_policy;
 
 typedef struct smap_uniformization_options {
-    size_t struct_size;       /* sizeof(smap_uniformization_options); set by smap_uniformization_options_default */
+    size_t struct_size;          /* sizeof(smap_uniformization_options); set by smap_uniformization_options_default */
     int32_t solver;              /* smap_metric_solver (default Newton) */
     double tolerance;            /* max |K_i| in radians (default 1e-10) */
     int32_t max_iterations;      /* default 100 (Newton steps, or gradient steps) */
@@ -607,7 +607,7 @@ SMAP_API smap_status smap_layout_locate(const smap_layout* layout, int32_t face,
 typedef struct smap_map smap_map;
 
 typedef struct smap_map_options {
-    size_t struct_size;       /* sizeof(smap_map_options); set by smap_map_options_default */
+    size_t struct_size;        /* sizeof(smap_map_options); set by smap_map_options_default */
     int32_t sphere_method;     /* SMAP_SPHERE_AUTO (or 0, the default), SMAP_SPHERE_FAST,
                                   SMAP_SPHERE_HEAT_FLOW or SMAP_SPHERE_PUNCTURED: the conformal
                                   sphere maps the genus-0 construction uses */
@@ -770,7 +770,7 @@ typedef enum smap_volmap_method {
 } smap_volmap_method;
 
 typedef struct smap_volmap_options {
-    size_t struct_size;       /* sizeof(smap_volmap_options); set by smap_volmap_options_default */
+    size_t struct_size;            /* sizeof(smap_volmap_options); set by smap_volmap_options_default */
     int32_t placement;             /* smap_volmap_placement */
     double offset_ratio;           /* offset distance / model size (bounding-box diagonal); 0.1 */
     double sphere_radius_ratio;    /* sphere radius / model size; 0 = bounding radius + offset */

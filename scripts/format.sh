@@ -17,7 +17,7 @@ fi
 paths=(include src cli tests bench)
 args=(--binary clang-format-14 --extensions c,h,cc,cpp --style file)
 if [[ "${1:-}" == "--fix" ]]; then
-  git clang-format-14 "${args[@]}" "$base" -- "${paths[@]}" || true
+  git clang-format-14 "${args[@]}" --force "$base" -- "${paths[@]}" || true
   exit 0
 fi
 out="$(git clang-format-14 "${args[@]}" --diff "$base" -- "${paths[@]}" || true)"

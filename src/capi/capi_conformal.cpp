@@ -209,7 +209,8 @@ ConformalRun run_disk_map(const MeshObject& m, const smap_disk_map_options* opti
 }
 
 ConformalRun run_sphere_map(const MeshObject& m, const smap_sphere_map_options* options, const Progress& progress) {
-    const smap_sphere_map_options o = options_or_default(options, smap_sphere_map_options_default, "smap_sphere_map_options");
+    const smap_sphere_map_options o =
+        options_or_default(options, smap_sphere_map_options_default, "smap_sphere_map_options");
     conformal::SphereMapOptions s;
     s.method = sphere_method_of_code(o.method, "options.method");
     require_finite(o.tolerance, "options.tolerance");
@@ -352,7 +353,8 @@ SMAP_API smap_status smap_harmonic_map(const smap_mesh* mesh, const smap_harmoni
     return guarded([&] {
         const MeshObject& m = mesh_object(mesh);
         require_output(uv_out, capacity, 2 * m.mesh.positions.size());
-        const smap_harmonic_map_options o = options_or_default(options, smap_harmonic_map_options_default, "smap_harmonic_map_options");
+        const smap_harmonic_map_options o =
+            options_or_default(options, smap_harmonic_map_options_default, "smap_harmonic_map_options");
         conformal::HarmonicMapOptions h;
         if (o.weights == SMAP_HARMONIC_AUTOMATIC)
             h.weights = conformal::HarmonicWeights::Automatic;

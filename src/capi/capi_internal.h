@@ -92,10 +92,10 @@ inline void require_capacity(size_t capacity, size_t needed, const char* what) {
 template <class Options>
 const Options* checked_options(const Options* options, const char* type_name) {
     if (options && options->struct_size != sizeof(Options))
-        fail(SMAP_ERROR_INVALID_ARGUMENT,
-             std::string(type_name) + ".struct_size is " + std::to_string(options->struct_size) + ", but this library's " +
-                 type_name + " has " + std::to_string(sizeof(Options)) + " bytes: fill it with " + type_name +
-                 "_default before setting fields");
+        fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(type_name) + ".struct_size is " +
+                                              std::to_string(options->struct_size) + ", but this library's " +
+                                              type_name + " has " + std::to_string(sizeof(Options)) +
+                                              " bytes: fill it with " + type_name + "_default before setting fields");
     return options;
 }
 

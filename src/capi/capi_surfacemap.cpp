@@ -134,10 +134,10 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
             if (options->sphere_max_iterations > 0) o.sphere.max_iterations = options->sphere_max_iterations;
             o.landmarks = landmarks_of(*options);
         }
-        surfacemap::BuiltMap built = surfacemap::map_surfaces(std::make_shared<const Mesh>(s.mesh),
-                                                              std::make_shared<const Mesh>(t.mesh), o, Progress(progress, user));
-        *out_map = make_handle<smap_map>(Kind::Map,
-                                         std::make_unique<MapObject>(std::move(built.map), std::move(built.construction)));
+        surfacemap::BuiltMap built = surfacemap::map_surfaces(
+            std::make_shared<const Mesh>(s.mesh), std::make_shared<const Mesh>(t.mesh), o, Progress(progress, user));
+        *out_map = make_handle<smap_map>(
+            Kind::Map, std::make_unique<MapObject>(std::move(built.map), std::move(built.construction)));
     });
 }
 

@@ -23,7 +23,8 @@ const LayoutObject& layout_object(const smap_layout* handle) {
 }
 
 UniformizeOptions options_from(const smap_uniformization_options* options) {
-    const smap_uniformization_options o = options_or_default(options, smap_uniformization_options_default, "smap_uniformization_options");
+    const smap_uniformization_options o =
+        options_or_default(options, smap_uniformization_options_default, "smap_uniformization_options");
     UniformizeOptions u;
     if (o.solver == SMAP_METRIC_NEWTON)
         u.metric.solver = MetricSolver::Newton;
@@ -146,7 +147,7 @@ SMAP_API smap_status smap_layout_info(const smap_layout* layout, smap_uniformiza
         info.seconds = u.seconds;
         info.refined_edges = u.refined_edges;
         info.side_count = size_t(u.domain.side_count());
-        for (double e : u.domain.side_gluing_error) info.max_gluing_error = std::max(info.max_gluing_error, e);
+        info.max_gluing_error = u.domain.max_gluing_error();
         info.relation_error = u.domain.relation_error;
         info.edge_length_error = u.domain.edge_length_error;
         *out = info;
@@ -184,12 +185,11 @@ SMAP_API smap_status smap_layout_copy_corner_positions(const smap_layout* layout
         const FundamentalDomain& d = layout_object(layout).result.domain;
         require_pointer(uv, "uv");
         require_capacity(capacity, 6 * d.cut.disk.faces.size(), "uv");
-        for (size_t f = 0; f < d.cut.disk.faces.size(); ++f)
-            for (int k = 0; k < 3; ++k) {
-                const Complex z = d.position[size_t(d.cut.disk.faces[f][size_t(k)])];
-                uv[6 * f + 2 * size_t(k)] = z.real();
-                uv[6 * f + 2 * size_t(k) + 1] = z.imag();
-            }
+        const std::vector<Complex> corners = d.corner_positions();
+        for (size_t c = 0; c < corners.size(); ++c) {
+            uv[2 * c] = corners[c].real();
+            uv[2 * c + 1] = corners[c].imag();
+        }
     });
 }
 
@@ -204,7 +204,7 @@ SMAP_API smap_status smap_layout_copy_sides(const smap_layout* layout, double* c
         if (deck) require_capacity(deck_capacity, 8 * sides, "deck");
         for (size_t s = 0; s < sides; ++s) {
             if (corner_positions) {
-                const Complex z = d.position[size_t(d.cut.boundary[size_t(d.cut.corners[s])])];
+                const Complex z = d.side_start(int(s));
                 corner_positions[2 * s] = z.real();
                 corner_positions[2 * s + 1] = z.imag();
             }

@@ -14,6 +14,15 @@
 
 namespace smap::conformal {
 
+const char* disk_method_name(DiskMethod method) { return method == DiskMethod::DoubleCover ? "double-cover" : "fast"; }
+
+DiskMethod disk_method_named(const std::string& name, const std::string& what) {
+    for (DiskMethod m : {DiskMethod::Fast, DiskMethod::DoubleCover})
+        if (name == disk_method_name(m)) return m;
+    if (name.empty()) return DiskMethod::Fast;
+    fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown " + what + " '" + name + "' (fast, double-cover)");
+}
+
 int deepest_interior_vertex(const Mesh& mesh, const Connectivity& c) {
     const int n = mesh.vertex_count();
     std::vector<double> dist(size_t(n), std::numeric_limits<double>::infinity());
@@ -202,7 +211,7 @@ DiskMapResult disk_map(const Mesh& mesh, const Connectivity& c, const DiskMapOpt
             mesh, c, 1,
             [&](const LaplaceOperators& operators, int) {
                 DiskMapResult s = r;
-                s.method = "fast";
+                s.method = disk_method_name(DiskMethod::Fast);
                 const Progress part = attempt++ == 0 ? progress.sub(0.0, 0.6) : progress.sub(0.6, 0.95);
                 s.uv = riemann_map_onto_disk(mesh, operators.laplacian, boundary, loop, s.marker, s.crowded_boundary_vertices,
                                              part, &s.residual);
@@ -214,7 +223,7 @@ DiskMapResult disk_map(const Mesh& mesh, const Connectivity& c, const DiskMapOpt
             &DiskMapResult::uv, "disk map");
     } else {
         // Solved on the double cover's own triangulations, so certified on the mesh's faces only.
-        r.method = "double-cover";
+        r.method = disk_method_name(DiskMethod::DoubleCover);
         r.uv = double_cover_disk(mesh, c, o, r, progress.sub(0.0, 0.9));
         normalize_disk(r.uv, mesh, c, norm);
         r.certificate = require_bijective(mesh, c, r.uv, "disk map (double cover)");

@@ -34,6 +34,11 @@ namespace smap::conformal {
 
 enum class DiskMethod { Fast, DoubleCover };
 
+// The methods' names, one table for every front end: "fast", "double-cover". disk_method_named
+// takes "" for the default (Fast) and names the known ones when it refuses another.
+const char* disk_method_name(DiskMethod method);
+DiskMethod disk_method_named(const std::string& name, const std::string& what = "disk method");
+
 struct DiskMapOptions {
     DiskMethod method = DiskMethod::Fast;
     // Marker to the origin (-1: the interior vertex farthest from the boundary) and direction

@@ -10,8 +10,9 @@ Complex domain_point(const uniformization::FundamentalDomain& domain, int face, 
     if (face < 0 || face >= domain.cut.disk.face_count())
         fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, "domain point: face " + std::to_string(face) + " out of range");
     const Face& f = domain.cut.disk.faces[size_t(face)];
-    return uniformization::barycentric_point(domain.geometry,
-                             {domain.position[size_t(f[0])], domain.position[size_t(f[1])], domain.position[size_t(f[2])]}, w);
+    return uniformization::barycentric_point(
+        domain.geometry, {domain.position[size_t(f[0])], domain.position[size_t(f[1])], domain.position[size_t(f[2])]},
+        w);
 }
 
 Complex cover_position(const uniformization::FundamentalDomain& domain, const CoverPoint& point) {
@@ -21,8 +22,8 @@ Complex cover_position(const uniformization::FundamentalDomain& domain, const Co
 CoverFace cross_edge(const uniformization::FundamentalDomain& domain, int face, int corner,
                      const uniformization::Moebius& copy) {
     if (face < 0 || face >= domain.cut.disk.face_count() || corner < 0 || corner > 2)
-        fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, "cross edge: face " + std::to_string(face) + " corner " +
-                                                std::to_string(corner) + " out of range");
+        fail(SMAP_ERROR_INDEX_OUT_OF_RANGE,
+             "cross edge: face " + std::to_string(face) + " corner " + std::to_string(corner) + " out of range");
     const int h = 3 * face + corner;
     CoverFace next;
     next.face = Connectivity::face_of(domain.surface_opposite[size_t(h)]);

@@ -25,7 +25,9 @@ constexpr double kEdgeSlack = 1e-12;
 
 }  // namespace
 
-Vector2 PeriodicLocator::wrap(const Vector2& c) { return Vector2(c.x() - std::floor(c.x()), c.y() - std::floor(c.y())); }
+Vector2 PeriodicLocator::wrap(const Vector2& c) {
+    return Vector2(c.x() - std::floor(c.x()), c.y() - std::floor(c.y()));
+}
 
 PeriodicLocator::PeriodicLocator(std::vector<Triangle> faces) : faces_(std::move(faces)) {
     grid_ = std::max(1, int(std::sqrt(double(faces_.size()) / 2.0)));

@@ -192,8 +192,9 @@ Location SphereLocator::locate(const Vec3& direction) const {
             for (int f = 0; f < int(faces_.size()) && !found; ++f) found = consider(f, d, best);
     }
     if (best.face < 0)
-        fail(SMAP_ERROR_BAD_GEOMETRY, "sphere locator: no triangle faces the query direction (the sphere map does "
-                                      "not cover the sphere)");
+        fail(SMAP_ERROR_BAD_GEOMETRY,
+             "sphere locator: no triangle faces the query direction (the sphere map does "
+             "not cover the sphere)");
 
     Location result;
     result.inside = best.contains;

@@ -59,7 +59,7 @@ private:
     int k_ = 1;
     std::vector<int> cell_start_;  // CSR over 6 * k * k cells
     std::vector<int> cell_faces_;
-    std::vector<int> large_;       // faces checked on every query
+    std::vector<int> large_;  // faces checked on every query
 };
 
 }  // namespace smap::location

@@ -139,7 +139,8 @@ nlohmann::ordered_json torus_json(const TorusMap& map, size_t landmark_count) {
     j["source_modulus"] = number(map.source_modulus);
     j["target_modulus"] = number(map.target_modulus);
     j["conformal_distortion"] = number(map.conformal_distortion);
-    j["basis_change"] = {{map.basis_change(0, 0), map.basis_change(0, 1)}, {map.basis_change(1, 0), map.basis_change(1, 1)}};
+    j["basis_change"] = {{map.basis_change(0, 0), map.basis_change(0, 1)},
+                         {map.basis_change(1, 0), map.basis_change(1, 1)}};
     j["landmarks"] = landmark_count;
     return j;
 }

@@ -34,7 +34,8 @@ std::string genus0_summary(const Genus0Map& r) {
     if (!choice.candidate.empty()) {
         // Near-symmetric shapes make the choice close: the runner-up's distance says how close.
         summary += ": " + choice.candidate + format(" (shape distance %.4g", choice.score);
-        if (!choice.runner_up.empty()) summary += format("; runner-up %.4g, ", choice.runner_up_score) + choice.runner_up;
+        if (!choice.runner_up.empty())
+            summary += format("; runner-up %.4g, ", choice.runner_up_score) + choice.runner_up;
         summary += ")";
     }
     const FoldRefinement& folds = r.stats.fold_refinement;
@@ -54,7 +55,8 @@ std::string genus0_summary(const Genus0Map& r) {
 BuiltMap sphere_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,
                              const Genus0Options& options, const Progress& progress) {
     Genus0Map r = map_genus0(std::move(source), std::move(target), options, progress);
-    BuiltMap built{std::move(r.map), nlohmann::ordered_json::object(), genus0_summary(r), nlohmann::ordered_json::object()};
+    BuiltMap built{std::move(r.map), nlohmann::ordered_json::object(), genus0_summary(r),
+                   nlohmann::ordered_json::object()};
     built.construction["construction"] = "sphere";
     built.construction.update(genus0_json(r.alignment, r.stats, options.landmarks.size()));
     built.timings["sphere_maps"] = r.stats.sphere_map_seconds;
@@ -85,8 +87,8 @@ BuiltMap map_surfaces(std::shared_ptr<const Mesh> source, std::shared_ptr<const 
     if (!source || !target) fail(SMAP_ERROR_INVALID_ARGUMENT, "map_surfaces: missing mesh");
     const std::optional<long> source_genus = closed_genus(*source), target_genus = closed_genus(*target);
     if (source_genus && target_genus && *source_genus != *target_genus)
-        fail(SMAP_ERROR_WRONG_TOPOLOGY, "the source has genus " + std::to_string(*source_genus) + " and the target genus " +
-                                            std::to_string(*target_genus) +
+        fail(SMAP_ERROR_WRONG_TOPOLOGY, "the source has genus " + std::to_string(*source_genus) +
+                                            " and the target genus " + std::to_string(*target_genus) +
                                             ": a map between closed surfaces needs the same genus on both");
     if (source_genus && *source_genus == 1 && target_genus)
         return flat_torus_construction(std::move(source), std::move(target), options, progress);

@@ -26,7 +26,7 @@ struct BuiltMap {
     // {"construction": "sphere", "alignment", "sphere_maps", "fold_refinement"} (map_json.h's
     // genus0_json) or {"construction": "flat-torus", ...torus_json}.
     nlohmann::ordered_json construction;
-    std::string summary;            // e.g. "principal-axes alignment: ..." or "flat-torus map, ..."
+    std::string summary;             // e.g. "principal-axes alignment: ..." or "flat-torus map, ..."
     nlohmann::ordered_json timings;  // seconds per stage, by stage name
 };
 

@@ -223,4 +223,21 @@ FundamentalDomain lay_out_fundamental_domain(const topology::DiskCut& cut, const
     return domain;
 }
 
+double FundamentalDomain::max_gluing_error() const {
+    double worst = 0.0;
+    for (double e : side_gluing_error) worst = std::max(worst, e);
+    return worst;
+}
+
+Complex FundamentalDomain::side_start(int side) const {
+    return position[size_t(cut.boundary[size_t(cut.corners[size_t(side)])])];
+}
+
+std::vector<Complex> FundamentalDomain::corner_positions() const {
+    std::vector<Complex> corners(3 * cut.disk.faces.size());
+    for (size_t f = 0; f < cut.disk.faces.size(); ++f)
+        for (size_t k = 0; k < 3; ++k) corners[3 * f + k] = position[size_t(cut.disk.faces[f][k])];
+    return corners;
+}
+
 }  // namespace smap::uniformization

@@ -44,6 +44,12 @@ struct FundamentalDomain {
     double max_radius = 0.0;               // hyperbolic: largest |z| of the layout
 
     int side_count() const { return int(deck.size()); }
+    double max_gluing_error() const;
+    // Where side s starts on the polygon (its first corner).
+    Complex side_start(int side) const;
+    // Per face corner of the cut disk (3 per face): its position. A surface vertex on the cut
+    // has one position for each side it lies on, so the layout is per corner, not per vertex.
+    std::vector<Complex> corner_positions() const;
 };
 
 // Lays out `cut` with a metric computed on the cut's surface (SystemOfLoops::mesh: the

@@ -16,14 +16,33 @@
 
 namespace smap::volume {
 
+namespace {
+
+struct NamedMethod {
+    LeastSquaresMethod method;
+    const char* name;
+    const char* short_name;
+};
+constexpr NamedMethod kMethods[] = {{LeastSquaresMethod::RegularizedQr, "regularized-qr", "regularized"},
+                                    {LeastSquaresMethod::HouseholderQr, "householder-qr", "qr"},
+                                    {LeastSquaresMethod::CompleteOrthogonal, "complete-orthogonal", "cod"},
+                                    {LeastSquaresMethod::TruncatedSvd, "truncated-svd", "svd"}};
+
+}  // namespace
+
 const char* method_name(LeastSquaresMethod method) {
-    switch (method) {
-        case LeastSquaresMethod::HouseholderQr: return "householder-qr";
-        case LeastSquaresMethod::CompleteOrthogonal: return "complete-orthogonal";
-        case LeastSquaresMethod::TruncatedSvd: return "truncated-svd";
-        case LeastSquaresMethod::RegularizedQr: return "regularized-qr";
-    }
+    for (const NamedMethod& m : kMethods)
+        if (m.method == method) return m.name;
     return "unknown";
+}
+
+LeastSquaresMethod method_named(const std::string& name, const std::string& what) {
+    std::string known;
+    for (const NamedMethod& m : kMethods) {
+        if (name == m.name || name == m.short_name) return m.method;
+        known += std::string(known.empty() ? "" : ", ") + m.short_name + " (" + m.name + ")";
+    }
+    fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown " + what + " '" + name + "': " + known);
 }
 
 namespace {

@@ -54,6 +54,9 @@ enum class LeastSquaresMethod { HouseholderQr = 0, CompleteOrthogonal = 1, Trunc
 constexpr double kDefaultRegularization = 1e-8;
 
 const char* method_name(LeastSquaresMethod method);
+// The method of a name: method_name's, or its short form (regularized, qr, cod, svd). Refuses
+// others with SMAP_ERROR_INVALID_ARGUMENT naming `what` and the known names.
+LeastSquaresMethod method_named(const std::string& name, const std::string& what = "least-squares method");
 
 struct LeastSquaresOptions {
     LeastSquaresMethod method = LeastSquaresMethod::HouseholderQr;

@@ -369,8 +369,8 @@ TEST_CASE("vertex_values_and_labels_transfer_by_interpolation_at_the_preimages")
     const Channel moved = transfer_vertex_channel(g.map, height);
     double worst = 0.0;
     for (int w = 0; w < target->vertex_count(); ++w)
-        worst = std::max(worst, std::abs(moved.values[size_t(w)] -
-                                         position_of(*source, g.map.inverse()[size_t(w)]).z()));
+        worst =
+            std::max(worst, std::abs(moved.values[size_t(w)] - position_of(*source, g.map.inverse()[size_t(w)]).z()));
     CHECK(worst < 1e-6);  // float channel
     const std::vector<int> labels = transfer_vertex_labels(g.map, hemisphere);
     // The default alignment keeps poses for a sphere source: the upper half maps to the upper half.

@@ -787,7 +787,8 @@ void check_struct_size(smap_status (*make_default)(Options*), const char* name, 
     CHECK(options.struct_size == sizeof(Options));
     options.struct_size = sizeof(Options) - sizeof(double);
     CHECK(call(&options) == SMAP_ERROR_INVALID_ARGUMENT);
-    CHECK(std::string(smap_last_error()).rfind(std::string(name) + ".struct_size is " + std::to_string(sizeof(Options) - 8), 0) == 0);
+    CHECK(std::string(smap_last_error())
+              .rfind(std::string(name) + ".struct_size is " + std::to_string(sizeof(Options) - 8), 0) == 0);
 }
 
 }  // namespace
@@ -812,9 +813,10 @@ TEST_CASE("options_structs_carry_their_size_and_a_size_the_library_does_not_know
     check_struct_size(smap_disk_map_options_default, "smap_disk_map_options", [&](const smap_disk_map_options* o) {
         return smap_disk_map(disk, o, nullptr, nullptr, out.data(), out.size(), nullptr);
     });
-    check_struct_size(smap_sphere_map_options_default, "smap_sphere_map_options", [&](const smap_sphere_map_options* o) {
-        return smap_sphere_map(sphere, o, nullptr, nullptr, out.data(), out.size(), nullptr);
-    });
+    check_struct_size(smap_sphere_map_options_default, "smap_sphere_map_options",
+                      [&](const smap_sphere_map_options* o) {
+                          return smap_sphere_map(sphere, o, nullptr, nullptr, out.data(), out.size(), nullptr);
+                      });
     check_struct_size(smap_annulus_map_options_default, "smap_annulus_map_options",
                       [&](const smap_annulus_map_options* o) {
                           return smap_annulus_map(annulus, o, nullptr, nullptr, out.data(), out.size(), nullptr);
@@ -824,12 +826,14 @@ TEST_CASE("options_structs_carry_their_size_and_a_size_the_library_does_not_know
                           return smap_harmonic_map(disk, o, nullptr, nullptr, out.data(), out.size(), nullptr);
                       });
     smap_layout* layout = nullptr;
-    check_struct_size(smap_uniformization_options_default, "smap_uniformization_options",
-                      [&](const smap_uniformization_options* o) { return smap_uniformize(torus, o, nullptr, nullptr, &layout); });
+    check_struct_size(
+        smap_uniformization_options_default, "smap_uniformization_options",
+        [&](const smap_uniformization_options* o) { return smap_uniformize(torus, o, nullptr, nullptr, &layout); });
     CHECK(layout == nullptr);
     smap_volmap* volmap = nullptr;
-    check_struct_size(smap_volmap_options_default, "smap_volmap_options",
-                      [&](const smap_volmap_options* o) { return smap_volmap_create(sphere, o, nullptr, nullptr, &volmap); });
+    check_struct_size(smap_volmap_options_default, "smap_volmap_options", [&](const smap_volmap_options* o) {
+        return smap_volmap_create(sphere, o, nullptr, nullptr, &volmap);
+    });
     CHECK(volmap == nullptr);
     smap_map_options map_options;
     REQUIRE(smap_map_options_default(&map_options) == SMAP_OK);

@@ -202,11 +202,13 @@ TEST_CASE("c_abi_map_rejects_bad_handles_and_names_the_surface_of_the_wrong_topo
     smap_map_options options;
     smap_map_options_default(&options);
     options.sphere_method = 12345;
-    CHECK(smap_map_create(sphere.mesh, sphere.mesh, &options, nullptr, nullptr, &map.map) == SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(smap_map_create(sphere.mesh, sphere.mesh, &options, nullptr, nullptr, &map.map) ==
+          SMAP_ERROR_INVALID_ARGUMENT);
     // A struct from another header (or not filled by the default call) is refused by its size.
     smap_map_options_default(&options);
     options.struct_size = sizeof(options) - 8;
-    CHECK(smap_map_create(sphere.mesh, sphere.mesh, &options, nullptr, nullptr, &map.map) == SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(smap_map_create(sphere.mesh, sphere.mesh, &options, nullptr, nullptr, &map.map) ==
+          SMAP_ERROR_INVALID_ARGUMENT);
     CHECK(std::string(smap_last_error()).find("smap_map_options.struct_size is") == 0);
     CHECK(map.map == nullptr);
     // Cancelling from the progress callback.

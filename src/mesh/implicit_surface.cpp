@@ -77,9 +77,19 @@ constexpr int kPairFirst[16][4] = {
     {}, {0, 1, 2, 3}, {0, 2, 3, 1}, {0, 3, 1, 2}, {}, {}, {1, 2, 0, 3}, {1, 3, 2, 0},
     {}, {}, {}, {2, 3, 0, 1}, {}, {}, {}, {}};
 
-}  // namespace
+// The grid points of polygonize, nx + 1 by ny + 1 by nz + 1 from lo; a slice holds the points
+// of one x index.
+struct ContourLattice {
+    Vec3 lo;
+    double cell_size = 0.0;
+    int nx = 0, ny = 0, nz = 0;
 
-Mesh polygonize(const ScalarField& field, const Vec3& lo, const Vec3& hi, double cell_size, const Progress& progress) {
+    size_t slice_size() const { return size_t(ny + 1) * size_t(nz + 1); }
+    size_t slice_index(int j, int k) const { return size_t(j) * size_t(nz + 1) + size_t(k); }
+    Vec3 point(int i, int j, int k) const { return Vec3(lo + cell_size * Vec3(i, j, k)); }
+};
+
+ContourLattice contour_lattice(const Vec3& lo, const Vec3& hi, double cell_size) {
     if (!lo.allFinite() || !hi.allFinite() || !(hi.array() > lo.array()).all())
         fail(SMAP_ERROR_INVALID_ARGUMENT, "polygonize: the box must be finite with hi > lo on every axis");
     if (!(cell_size > 0.0) || !std::isfinite(cell_size))
@@ -95,113 +105,179 @@ Mesh polygonize(const ScalarField& field, const Vec3& lo, const Vec3& hi, double
         double(cells[1] + 1) * double(cells[2] + 1) > double(1 << 25))
         fail(SMAP_ERROR_INVALID_ARGUMENT,
              "polygonize: more than 2^31 grid points or 2^25 per slice; use a larger cell_size");
-    const int nx = int(cells[0]), ny = int(cells[1]), nz = int(cells[2]);
-    const int sz = nz + 1;
-    const size_t slice = size_t(ny + 1) * size_t(sz);
+    ContourLattice lattice;
+    lattice.lo = lo;
+    lattice.cell_size = cell_size;
+    lattice.nx = int(cells[0]);
+    lattice.ny = int(cells[1]);
+    lattice.nz = int(cells[2]);
+    return lattice;
+}
 
-    auto grid_point = [&](int i, int j, int k) { return Vec3(lo + cell_size * Vec3(i, j, k)); };
-    auto sample = [&](int i, std::vector<double>& values) {
-        for (int j = 0; j <= ny; ++j)
-            for (int k = 0; k <= nz; ++k) {
-                double f = field.value(grid_point(i, j, k));
-                if (!std::isfinite(f))
-                    fail(SMAP_ERROR_NUMERICAL, "polygonize: the field is not finite at grid point (" +
-                                                   std::to_string(i) + ", " + std::to_string(j) + ", " +
-                                                   std::to_string(k) + ")");
-                const bool on_box = i == 0 || i == nx || j == 0 || j == ny || k == 0 || k == nz;
-                if (on_box) f = std::max(f, 1.0);
-                values[size_t(j) * size_t(sz) + size_t(k)] = f;
+// The field on slice i. On the box's faces it is at least 1, outside, so that the surface
+// closes inside the box wherever the solid reaches it.
+void sample_slice(const ScalarField& field, const ContourLattice& lattice, int i, std::vector<double>& values) {
+    for (int j = 0; j <= lattice.ny; ++j)
+        for (int k = 0; k <= lattice.nz; ++k) {
+            double f = field.value(lattice.point(i, j, k));
+            if (!std::isfinite(f))
+                fail(SMAP_ERROR_NUMERICAL, "polygonize: the field is not finite at grid point (" + std::to_string(i) +
+                                               ", " + std::to_string(j) + ", " + std::to_string(k) + ")");
+            const bool on_box = i == 0 || i == lattice.nx || j == 0 || j == lattice.ny || k == 0 || k == lattice.nz;
+            if (on_box) f = std::max(f, 1.0);
+            values[lattice.slice_index(j, k)] = f;
+        }
+}
+
+// Marching tetrahedra one slab of cubes (between slices i and i + 1) at a time, so that only
+// two slices of field values and crossing vertex ids are held.
+class SlabContourer {
+public:
+    SlabContourer(const ScalarField& field, const ContourLattice& lattice)
+        : field_(field), lattice_(lattice), f_lower_(lattice.slice_size()), f_upper_(lattice.slice_size()) {
+        for (auto* ids : {&lower_, &upper_})
+            for (auto& v : *ids) v.assign(lattice.slice_size(), -1);
+        sample_slice(field_, lattice_, 0, f_lower_);
+    }
+
+    // The triangles of the cubes between slices i and i + 1. Slabs come in order from i = 0:
+    // each reuses the values and edge vertices of the one before.
+    void contour_slab(int i) {
+        slice_i_ = i;
+        sample_slice(field_, lattice_, i + 1, f_upper_);
+        for (int j = 0; j < lattice_.ny; ++j)
+            for (int k = 0; k < lattice_.nz; ++k) {
+                const Cube cube = load_cube(j, k);
+                if (cube.inside == 0 || cube.inside == 255) continue;
+                for (const auto& tet : tetrahedra_.corners) contour_tetrahedron(cube, tet);
             }
+        advance_slab();
+    }
+
+    Mesh take_mesh() { return std::move(mesh_); }
+
+private:
+    // The cube at (slice_i_, j, k): field values and inside mask by corner mask.
+    struct Cube {
+        int j = 0, k = 0;
+        std::array<double, 8> f{};
+        int inside = 0;
     };
 
-    // Vertex ids of lattice edges by lower grid point and direction mask; `lower` holds the
-    // slice at i (all seven directions), `upper` the slice at i + 1 (in-slice directions only).
-    std::array<std::vector<int>, 8> lower, upper;
-    for (auto* ids : {&lower, &upper})
-        for (auto& v : *ids) v.assign(slice, -1);
-    std::vector<double> f_lower(slice), f_upper(slice);
-    const Tetrahedra tetrahedra;
+    Cube load_cube(int j, int k) const {
+        Cube cube;
+        cube.j = j;
+        cube.k = k;
+        for (int c = 0; c < 8; ++c) {
+            const size_t index = lattice_.slice_index(j + ((c >> 1) & 1), k + ((c >> 2) & 1));
+            cube.f[size_t(c)] = (c & 1) ? f_upper_[index] : f_lower_[index];
+            if (cube.f[size_t(c)] < 0.0) cube.inside |= 1 << c;
+        }
+        return cube;
+    }
 
-    Mesh mesh;
-    int slice_i = 0;
-    // Where the surface crosses lattice edge (c0, c1) of the cube at (slice_i, j, k).
-    auto edge_vertex = [&](int j, int k, int c0, int c1, const std::array<double, 8>& f) {
+    void contour_tetrahedron(const Cube& cube, const std::array<int, 4>& tet) {
+        int in_count = 0;
+        for (int q = 0; q < 4; ++q) in_count += (cube.inside >> tet[size_t(q)]) & 1;
+        if (in_count == 0 || in_count == 4) return;
+        if (in_count == 1 || in_count == 3)
+            add_lone_corner_triangle(cube, tet, in_count == 1);
+        else
+            add_split_quad(cube, tet);
+    }
+
+    // One corner on its own side of the surface: one triangle across its three edges.
+    void add_lone_corner_triangle(const Cube& cube, const std::array<int, 4>& tet, bool lone_inside) {
+        int lone = 0;
+        for (int q = 0; q < 4; ++q)
+            if ((((cube.inside >> tet[size_t(q)]) & 1) != 0) == lone_inside) lone = q;
+        const int* order = kSingletonFirst[lone];
+        const int a = tet[size_t(order[0])];
+        const int p1 = edge_vertex(cube, a, tet[size_t(order[1])]);
+        const int p2 = edge_vertex(cube, a, tet[size_t(order[2])]);
+        const int p3 = edge_vertex(cube, a, tet[size_t(order[3])]);
+        // The triangle faces away from the lone corner: outward if it is inside.
+        if (lone_inside)
+            mesh_.faces.push_back({p1, p2, p3});
+        else
+            mesh_.faces.push_back({p1, p3, p2});
+    }
+
+    // Two corners inside, two outside: a quad across the four edges between them, split along
+    // its shorter diagonal.
+    void add_split_quad(const Cube& cube, const std::array<int, 4>& tet) {
+        int pair[2], n = 0;
+        for (int q = 0; q < 4; ++q)
+            if ((cube.inside >> tet[size_t(q)]) & 1) pair[n++] = q;
+        const int* order = kPairFirst[pair[0] * 4 + pair[1]];
+        const int a = tet[size_t(order[0])], b = tet[size_t(order[1])];
+        const int c = tet[size_t(order[2])], d = tet[size_t(order[3])];
+        // The quad (ac, ad, bd, bc) faces from the inside edge ab to the outside edge cd.
+        const int ac = edge_vertex(cube, a, c), ad = edge_vertex(cube, a, d);
+        const int bd = edge_vertex(cube, b, d), bc = edge_vertex(cube, b, c);
+        const auto& P = mesh_.positions;
+        if ((P[size_t(ac)] - P[size_t(bd)]).squaredNorm() <= (P[size_t(ad)] - P[size_t(bc)]).squaredNorm()) {
+            mesh_.faces.push_back({ac, ad, bd});
+            mesh_.faces.push_back({ac, bd, bc});
+        } else {
+            mesh_.faces.push_back({ad, bd, bc});
+            mesh_.faces.push_back({ad, bc, ac});
+        }
+    }
+
+    // Where the surface crosses lattice edge (c0, c1) of the cube; made once and shared by
+    // every tetrahedron and cube around the edge.
+    int edge_vertex(const Cube& cube, int c0, int c1) {
         const int from = c0 & c1, to = c0 | c1;
         const int direction = from ^ to;
-        const size_t index = size_t(j + ((from >> 1) & 1)) * size_t(sz) + size_t(k + ((from >> 2) & 1));
-        int& id = ((from & 1) ? upper : lower)[size_t(direction)][index];
+        const size_t index = lattice_.slice_index(cube.j + ((from >> 1) & 1), cube.k + ((from >> 2) & 1));
+        int& id = ((from & 1) ? upper_ : lower_)[size_t(direction)][index];
         if (id < 0) {
             // Keeping the crossing off the grid points keeps every output triangle non-degenerate;
             // relax_on_surface moves the vertex onto the surface afterwards.
-            const double t = std::clamp(f[size_t(from)] / (f[size_t(from)] - f[size_t(to)]), 0.02, 0.98);
-            const Vec3 a = grid_point(slice_i, j, k) + cell_size * Tetrahedra::corner_offset(from);
-            const Vec3 b = grid_point(slice_i, j, k) + cell_size * Tetrahedra::corner_offset(to);
-            id = mesh.vertex_count();
-            mesh.positions.push_back(a + t * (b - a));
+            const double t = std::clamp(cube.f[size_t(from)] / (cube.f[size_t(from)] - cube.f[size_t(to)]), 0.02, 0.98);
+            const Vec3 a =
+                lattice_.point(slice_i_, cube.j, cube.k) + lattice_.cell_size * Tetrahedra::corner_offset(from);
+            const Vec3 b =
+                lattice_.point(slice_i_, cube.j, cube.k) + lattice_.cell_size * Tetrahedra::corner_offset(to);
+            id = mesh_.vertex_count();
+            mesh_.positions.push_back(a + t * (b - a));
         }
         return id;
-    };
+    }
 
-    sample(0, f_lower);
-    for (slice_i = 0; slice_i < nx; ++slice_i) {
-        if ((slice_i & 15) == 0) progress.report(double(slice_i) / double(nx));
-        sample(slice_i + 1, f_upper);
-        for (int j = 0; j < ny; ++j)
-            for (int k = 0; k < nz; ++k) {
-                std::array<double, 8> f{};
-                int inside = 0;
-                for (int c = 0; c < 8; ++c) {
-                    const size_t index = size_t(j + ((c >> 1) & 1)) * size_t(sz) + size_t(k + ((c >> 2) & 1));
-                    f[size_t(c)] = (c & 1) ? f_upper[index] : f_lower[index];
-                    if (f[size_t(c)] < 0.0) inside |= 1 << c;
-                }
-                if (inside == 0 || inside == 255) continue;
-                for (const auto& tet : tetrahedra.corners) {
-                    int in_count = 0;
-                    for (int q = 0; q < 4; ++q) in_count += (inside >> tet[size_t(q)]) & 1;
-                    if (in_count == 0 || in_count == 4) continue;
-                    auto corner = [&](const int* order, int q) { return tet[size_t(order[q])]; };
-                    if (in_count == 1 || in_count == 3) {
-                        const bool lone_inside = in_count == 1;
-                        int lone = 0;
-                        for (int q = 0; q < 4; ++q)
-                            if ((((inside >> tet[size_t(q)]) & 1) != 0) == lone_inside) lone = q;
-                        const int* order = kSingletonFirst[lone];
-                        const int a = corner(order, 0);
-                        const int p1 = edge_vertex(j, k, a, corner(order, 1), f);
-                        const int p2 = edge_vertex(j, k, a, corner(order, 2), f);
-                        const int p3 = edge_vertex(j, k, a, corner(order, 3), f);
-                        // The triangle faces away from the lone corner: outward if it is inside.
-                        if (lone_inside) mesh.faces.push_back({p1, p2, p3});
-                        else mesh.faces.push_back({p1, p3, p2});
-                    } else {
-                        int pair[2], n = 0;
-                        for (int q = 0; q < 4; ++q)
-                            if ((inside >> tet[size_t(q)]) & 1) pair[n++] = q;
-                        const int* order = kPairFirst[pair[0] * 4 + pair[1]];
-                        const int a = corner(order, 0), b = corner(order, 1);
-                        const int c = corner(order, 2), d = corner(order, 3);
-                        // The quad (ac, ad, bd, bc) faces from the inside edge ab to the outside edge cd.
-                        const int ac = edge_vertex(j, k, a, c, f), ad = edge_vertex(j, k, a, d, f);
-                        const int bd = edge_vertex(j, k, b, d, f), bc = edge_vertex(j, k, b, c, f);
-                        const auto& P = mesh.positions;
-                        if ((P[size_t(ac)] - P[size_t(bd)]).squaredNorm() <= (P[size_t(ad)] - P[size_t(bc)]).squaredNorm()) {
-                            mesh.faces.push_back({ac, ad, bd});
-                            mesh.faces.push_back({ac, bd, bc});
-                        } else {
-                            mesh.faces.push_back({ad, bd, bc});
-                            mesh.faces.push_back({ad, bc, ac});
-                        }
-                    }
-                }
-            }
-        std::swap(f_lower, f_upper);
-        for (int direction : {2, 4, 6}) std::swap(lower[size_t(direction)], upper[size_t(direction)]);
-        for (int direction : {2, 4, 6}) std::fill(upper[size_t(direction)].begin(), upper[size_t(direction)].end(), -1);
-        for (int direction : {1, 3, 5, 7}) std::fill(lower[size_t(direction)].begin(), lower[size_t(direction)].end(), -1);
+    // The upper slice becomes the lower one: its values and its in-slice edge ids carry over.
+    void advance_slab() {
+        std::swap(f_lower_, f_upper_);
+        for (int direction : {2, 4, 6}) std::swap(lower_[size_t(direction)], upper_[size_t(direction)]);
+        for (int direction : {2, 4, 6})
+            std::fill(upper_[size_t(direction)].begin(), upper_[size_t(direction)].end(), -1);
+        for (int direction : {1, 3, 5, 7})
+            std::fill(lower_[size_t(direction)].begin(), lower_[size_t(direction)].end(), -1);
+    }
+
+    const ScalarField& field_;
+    const ContourLattice& lattice_;
+    const Tetrahedra tetrahedra_;
+    // Vertex ids of lattice edges by lower grid point and direction mask; `lower_` holds the
+    // slice at i (all seven directions), `upper_` the slice at i + 1 (in-slice directions only).
+    std::array<std::vector<int>, 8> lower_, upper_;
+    std::vector<double> f_lower_, f_upper_;
+    Mesh mesh_;
+    int slice_i_ = 0;
+};
+
+}  // namespace
+
+Mesh polygonize(const ScalarField& field, const Vec3& lo, const Vec3& hi, double cell_size, const Progress& progress) {
+    const ContourLattice lattice = contour_lattice(lo, hi, cell_size);
+    SlabContourer contourer(field, lattice);
+    for (int i = 0; i < lattice.nx; ++i) {
+        if ((i & 15) == 0) progress.report(double(i) / double(lattice.nx));
+        contourer.contour_slab(i);
     }
     progress.report(1.0);
-    return mesh;
+    return contourer.take_mesh();
 }
 
 namespace {

@@ -193,6 +193,87 @@ std::vector<Vec3> place_on_offset(const Solid& solid, const OffsetSurface& offse
     return sources;
 }
 
+// The caller's sources, or sources on the offset surface or a bounding sphere; records the
+// placement's figures in `info` and keeps the offset surface in `offset_mesh`.
+std::vector<Vec3> place_sources(const Solid& solid, const MfsOptions& options, int source_count, Random& random,
+                                int threads, const Progress& progress, MfsInfo& info, Mesh& offset_mesh) {
+    const double offset_distance = options.offset_ratio * solid.size();
+    if (!options.sources.empty()) return options.sources;
+    if (options.placement == SourcePlacement::OffsetSurface) {
+        const OffsetSurface offset = offset_surface(solid, offset_distance, progress.sub(0.0, 0.2));
+        info.offset_distance = offset_distance;
+        info.offset_component_count = offset.component_count;
+        info.offset_face_count = offset.mesh.face_count();
+        std::vector<Vec3> sources = place_on_offset(solid, offset, source_count, random, threads);
+        offset_mesh = offset.mesh;
+        return sources;
+    }
+    const Vec3 center = solid.box().center();
+    double radius = options.sphere_radius_ratio * solid.size();
+    if (!(radius > 0.0)) {
+        double far = 0.0;
+        for (const Vec3& v : solid.boundary().positions) far = std::max(far, (v - center).norm());
+        radius = far + offset_distance;
+    }
+    info.sphere_radius = radius;
+    return fibonacci_sphere(source_count, center, radius);
+}
+
+// Every source must be outside the solid: the field is harmonic only away from them. Returns
+// the distance of the closest source to the boundary.
+double check_sources_outside(const Solid& solid, const std::vector<Vec3>& sources, int threads) {
+    std::vector<double> winding(sources.size()), distance(sources.size());
+    parallel_for(std::ptrdiff_t(sources.size()), threads, 64, [&](std::ptrdiff_t b, std::ptrdiff_t e) {
+        for (std::ptrdiff_t i = b; i < e; ++i) {
+            winding[size_t(i)] = solid.winding_number(sources[size_t(i)]);
+            distance[size_t(i)] = solid.tree().closest(sources[size_t(i)]).distance;
+        }
+    });
+    double closest = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < sources.size(); ++i) {
+        if (!sources[i].allFinite())
+            fail(SMAP_ERROR_NON_FINITE_COORDINATE, "source point " + std::to_string(i) + " is not finite");
+        if (winding[i] > 0.5)
+            fail(SMAP_ERROR_BAD_GEOMETRY, "source point " + std::to_string(i) + " at " + point_text(sources[i]) +
+                                              " lies inside the solid (winding number " + message_number(winding[i]) +
+                                              "); sources must be outside M1");
+        if (!(distance[i] > 1e-9 * solid.size()))
+            fail(SMAP_ERROR_BAD_GEOMETRY, "source point " + std::to_string(i) + " at " + point_text(sources[i]) +
+                                              " lies on the boundary surface; sources must be outside M1");
+        closest = std::min(closest, distance[i]);
+    }
+    return closest;
+}
+
+std::shared_ptr<const PointMatrix> source_rows(const std::vector<Vec3>& sources) {
+    auto rows = std::make_shared<PointMatrix>(Eigen::Index(sources.size()), 3);
+    for (size_t i = 0; i < sources.size(); ++i) rows->row(Eigen::Index(i)) = sources[i].transpose();
+    return rows;
+}
+
+// A(u, v) = K(P_u, Q_v), the fundamental solution at collocation point u of source v.
+Eigen::MatrixXd kernel_matrix(const PointMatrix& collocation, const PointMatrix& sources, int threads) {
+    const Eigen::Index m = collocation.rows(), n = sources.rows();
+    Eigen::MatrixXd a(m, n);
+    parallel_for(n, threads, 32, [&](std::ptrdiff_t b, std::ptrdiff_t e) {
+        for (Eigen::Index j = Eigen::Index(b); j < Eigen::Index(e); ++j) {
+            const Eigen::RowVector3d s = sources.row(j);
+            a.col(j) = kInverseFourPi * (collocation.rowwise() - s).rowwise().norm().cwiseInverse();
+        }
+    });
+    return a;
+}
+
+LeastSquaresOptions solver_options(const MfsOptions& options, int threads) {
+    LeastSquaresOptions solver;
+    solver.method = options.method;
+    solver.rank_tolerance = options.rank_tolerance;
+    solver.regularization = options.regularization;
+    solver.allow_rank_deficient = options.allow_rank_deficient;
+    solver.threads = threads;
+    return solver;
+}
+
 }  // namespace
 
 MfsDomain::MfsDomain(const Mesh& boundary, const MfsOptions& options, const Progress& progress) : solid_(boundary) {
@@ -266,81 +347,22 @@ void MfsDomain::build(const MfsOptions& options, int source_count, int collocati
     held_out_points_ = positions_of(held_out, mesh);
     held_out_interpolation_ = interpolation_matrix(held_out, mesh);
 
-    std::vector<Vec3> sources;
-    const double offset_distance = options.offset_ratio * solid_.size();
-    if (!options.sources.empty()) {
-        sources = options.sources;
-    } else if (options.placement == SourcePlacement::OffsetSurface) {
-        const OffsetSurface offset = offset_surface(solid_, offset_distance, progress.sub(0.0, 0.2));
-        info_.offset_distance = offset_distance;
-        info_.offset_component_count = offset.component_count;
-        info_.offset_face_count = offset.mesh.face_count();
-        sources = place_on_offset(solid_, offset, source_count, random, threads_);
-        offset_mesh_ = offset.mesh;
-    } else {
-        const Vec3 center = solid_.box().center();
-        double radius = options.sphere_radius_ratio * solid_.size();
-        if (!(radius > 0.0)) {
-            double far = 0.0;
-            for (const Vec3& v : mesh.positions) far = std::max(far, (v - center).norm());
-            radius = far + offset_distance;
-        }
-        info_.sphere_radius = radius;
-        sources = fibonacci_sphere(source_count, center, radius);
-    }
+    const std::vector<Vec3> sources =
+        place_sources(solid_, options, source_count, random, threads_, progress, info_, offset_mesh_);
     progress.report(0.2);
-
-    // Every source must be outside the solid: the field is harmonic only away from them.
-    std::vector<double> winding(sources.size()), distance(sources.size());
-    parallel_for(std::ptrdiff_t(sources.size()), threads_, 64, [&](std::ptrdiff_t b, std::ptrdiff_t e) {
-        for (std::ptrdiff_t i = b; i < e; ++i) {
-            winding[size_t(i)] = solid_.winding_number(sources[size_t(i)]);
-            distance[size_t(i)] = solid_.tree().closest(sources[size_t(i)]).distance;
-        }
-    });
-    info_.min_source_distance = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < sources.size(); ++i) {
-        if (!sources[i].allFinite())
-            fail(SMAP_ERROR_NON_FINITE_COORDINATE, "source point " + std::to_string(i) + " is not finite");
-        if (winding[i] > 0.5)
-            fail(SMAP_ERROR_BAD_GEOMETRY, "source point " + std::to_string(i) + " at " + point_text(sources[i]) +
-                                              " lies inside the solid (winding number " + message_number(winding[i]) +
-                                              "); sources must be outside M1");
-        if (!(distance[i] > 1e-9 * solid_.size()))
-            fail(SMAP_ERROR_BAD_GEOMETRY, "source point " + std::to_string(i) + " at " + point_text(sources[i]) +
-                                              " lies on the boundary surface; sources must be outside M1");
-        info_.min_source_distance = std::min(info_.min_source_distance, distance[i]);
-    }
-    auto source_matrix = std::make_shared<PointMatrix>(Eigen::Index(sources.size()), 3);
-    for (size_t i = 0; i < sources.size(); ++i) source_matrix->row(Eigen::Index(i)) = sources[i].transpose();
-    sources_ = source_matrix;
+    info_.min_source_distance = check_sources_outside(solid_, sources, threads_);
+    sources_ = source_rows(sources);
     info_.source_count = int(sources.size());
     info_.collocation_count = int(collocation_samples_.size());
     info_.held_out_count = int(held_out.size());
     info_.placement_seconds = seconds_since(started);
 
     const auto matrix_started = std::chrono::steady_clock::now();
-    const Eigen::Index m = collocation_points_.rows(), n = source_matrix->rows();
-    auto kernel_matrix = [&]() {
-        Eigen::MatrixXd a(m, n);
-        parallel_for(n, threads_, 32, [&](std::ptrdiff_t b, std::ptrdiff_t e) {
-            for (Eigen::Index j = Eigen::Index(b); j < Eigen::Index(e); ++j) {
-                const Eigen::RowVector3d s = source_matrix->row(j);
-                a.col(j) = kInverseFourPi * (collocation_points_.rowwise() - s).rowwise().norm().cwiseInverse();
-            }
-        });
-        return a;
-    };
-    Eigen::MatrixXd a = kernel_matrix();
+    Eigen::MatrixXd a = kernel_matrix(collocation_points_, *sources_, threads_);
     info_.matrix_seconds = seconds_since(matrix_started);
     progress.report(0.25);
 
-    LeastSquaresOptions solver;
-    solver.method = options.method;
-    solver.rank_tolerance = options.rank_tolerance;
-    solver.regularization = options.regularization;
-    solver.allow_rank_deficient = options.allow_rank_deficient;
-    solver.threads = threads_;
+    const LeastSquaresOptions solver = solver_options(options, threads_);
     factorization_ = std::make_unique<LeastSquares>(std::move(a), solver, progress.sub(0.25, 0.9));
     info_.factorization = factorization_->info();
     probe_identity();
@@ -352,7 +374,8 @@ void MfsDomain::build(const MfsOptions& options, int source_count, int collocati
         for (const double factor : {1e2, 1e-2}) {
             LeastSquaresOptions retry = solver;
             retry.regularization = std::min(0.1, options.regularization * factor);
-            auto candidate = std::make_unique<LeastSquares>(kernel_matrix(), retry);
+            auto candidate =
+                std::make_unique<LeastSquares>(kernel_matrix(collocation_points_, *sources_, threads_), retry);
             std::swap(candidate, factorization_);
             const ProbeFit previous = info_.probe;
             const LeastSquaresInfo previous_info = info_.factorization;

@@ -541,10 +541,9 @@ Mesh load_obj(const uint8_t* data, size_t size, const LoadOptions& options, cons
 
 // ---------------------------------------------------------------------------------------------
 
-std::vector<uint8_t> save_obj(const Mesh& mesh, const std::string& mtllib, const std::string& material,
-                              const std::vector<Vec2>* exact_uv) {
-    std::string out;
-    out.reserve(64 * mesh.positions.size() + 48 * mesh.faces.size());
+namespace {
+
+void append_obj_header(std::string& out, const Mesh& mesh, const std::string& mtllib) {
     out += "# written by smap\n";
     if (!mtllib.empty()) out += "mtllib " + mtllib + "\n";
     if (!mesh.name.empty()) {
@@ -553,6 +552,9 @@ std::vector<uint8_t> save_obj(const Mesh& mesh, const std::string& mtllib, const
             if (c == '\n' || c == '\r') c = ' ';  // one statement per line
         out += "o " + name + "\n";
     }
+}
+
+void append_obj_vertices(std::string& out, const Mesh& mesh) {
     const Channel* colors = mesh.vertex_attributes.find(kChannelColor);
     if (colors && colors->dimension < 3) colors = nullptr;
     for (size_t v = 0; v < mesh.positions.size(); ++v) {
@@ -569,54 +571,65 @@ std::vector<uint8_t> save_obj(const Mesh& mesh, const std::string& mtllib, const
             }
         out += '\n';
     }
+}
 
+// Texture coordinates, one vt per distinct value (bitwise), in order of first use: the exact
+// parameter points as given, or the float channel with v flipped back to OBJ's origin. Returns
+// the vt index of every corner, or nothing without texture coordinates.
+std::vector<int> append_obj_texcoords(std::string& out, const Mesh& mesh, const std::vector<Vec2>* exact_uv) {
     const size_t corners = 3 * mesh.faces.size();
-    // Texture coordinates, one vt per distinct value (bitwise), in order of first use: the exact
-    // parameter points as given, or the float channel with v flipped back to OBJ's origin.
     const Channel* uv = exact_uv ? nullptr : mesh.uvs();
     if (uv && uv->dimension != 2) uv = nullptr;
     std::vector<int> corner_vt;
-    if (exact_uv || uv) {
-        corner_vt.resize(corners);
-        std::unordered_map<std::string_view, int> index_of;
-        index_of.reserve(corners / 2);
-        std::vector<double> flipped;  // the channel's texture coordinates in OBJ's convention
-        if (uv) {
-            flipped.resize(2 * corners);
-            for (size_t c = 0; c < corners; ++c) {
-                flipped[2 * c] = double(uv->at(c)[0]);
-                flipped[2 * c + 1] = 1.0 - double(uv->at(c)[1]);
-            }
-        }
+    if (!exact_uv && !uv) return corner_vt;
+    corner_vt.resize(corners);
+    std::unordered_map<std::string_view, int> index_of;
+    index_of.reserve(corners / 2);
+    std::vector<double> flipped;  // the channel's texture coordinates in OBJ's convention
+    if (uv) {
+        flipped.resize(2 * corners);
         for (size_t c = 0; c < corners; ++c) {
-            const double* point = exact_uv ? (*exact_uv)[c].data() : &flipped[2 * c];
-            const std::string_view key(reinterpret_cast<const char*>(point), 2 * sizeof(double));
-            const auto [it, inserted] = index_of.emplace(key, int(index_of.size()));
-            corner_vt[c] = it->second;
-            if (inserted) {
-                out += "vt ";
-                if (exact_uv) text::append_double(out, point[0]);
-                else text::append_float(out, uv->at(c)[0]);
-                out += ' ';
-                text::append_double(out, point[1]);
-                out += '\n';
-            }
+            flipped[2 * c] = double(uv->at(c)[0]);
+            flipped[2 * c + 1] = 1.0 - double(uv->at(c)[1]);
         }
     }
-    // Normals: corner normals deduplicated like texture coordinates, vertex normals one per vertex.
+    for (size_t c = 0; c < corners; ++c) {
+        const double* point = exact_uv ? (*exact_uv)[c].data() : &flipped[2 * c];
+        const std::string_view key(reinterpret_cast<const char*>(point), 2 * sizeof(double));
+        const auto [it, inserted] = index_of.emplace(key, int(index_of.size()));
+        corner_vt[c] = it->second;
+        if (inserted) {
+            out += "vt ";
+            if (exact_uv)
+                text::append_double(out, point[0]);
+            else
+                text::append_float(out, uv->at(c)[0]);
+            out += ' ';
+            text::append_double(out, point[1]);
+            out += '\n';
+        }
+    }
+    return corner_vt;
+}
+
+void append_obj_normal(std::string& out, const float* n) {
+    out += "vn ";
+    for (int k = 0; k < 3; ++k) {
+        if (k) out += ' ';
+        text::append_float(out, n[k]);
+    }
+    out += '\n';
+}
+
+// Normals: corner normals deduplicated like texture coordinates, vertex normals one per vertex.
+// Returns the vn index of every corner, or nothing without normals.
+std::vector<int> append_obj_normals(std::string& out, const Mesh& mesh) {
+    const size_t corners = 3 * mesh.faces.size();
     std::vector<int> corner_vn;
     const Channel* corner_normals = mesh.corner_attributes.find(kChannelNormal);
     const Channel* vertex_normals = mesh.vertex_attributes.find(kChannelNormal);
     if (corner_normals && corner_normals->dimension != 3) corner_normals = nullptr;
     if (vertex_normals && vertex_normals->dimension != 3) vertex_normals = nullptr;
-    auto append_normal = [&](const float* n) {
-        out += "vn ";
-        for (int k = 0; k < 3; ++k) {
-            if (k) out += ' ';
-            text::append_float(out, n[k]);
-        }
-        out += '\n';
-    };
     if (corner_normals) {
         corner_vn.resize(corners);
         std::unordered_map<std::string_view, int> index_of;
@@ -624,14 +637,18 @@ std::vector<uint8_t> save_obj(const Mesh& mesh, const std::string& mtllib, const
             const std::string_view key(reinterpret_cast<const char*>(corner_normals->at(c)), 12);
             const auto [it, inserted] = index_of.emplace(key, int(index_of.size()));
             corner_vn[c] = it->second;
-            if (inserted) append_normal(corner_normals->at(c));
+            if (inserted) append_obj_normal(out, corner_normals->at(c));
         }
     } else if (vertex_normals) {
         corner_vn.resize(corners);
-        for (size_t v = 0; v < mesh.positions.size(); ++v) append_normal(vertex_normals->at(v));
+        for (size_t v = 0; v < mesh.positions.size(); ++v) append_obj_normal(out, vertex_normals->at(v));
         for (size_t c = 0; c < corners; ++c) corner_vn[c] = mesh.faces[c / 3][c % 3];
     }
+    return corner_vn;
+}
 
+void append_obj_faces(std::string& out, const Mesh& mesh, const std::string& material,
+                      const std::vector<int>& corner_vt, const std::vector<int>& corner_vn) {
     if (!material.empty()) out += "usemtl " + material + "\n";
     for (size_t f = 0; f < mesh.faces.size(); ++f) {
         out += 'f';
@@ -650,6 +667,19 @@ std::vector<uint8_t> save_obj(const Mesh& mesh, const std::string& mtllib, const
         }
         out += '\n';
     }
+}
+
+}  // namespace
+
+std::vector<uint8_t> save_obj(const Mesh& mesh, const std::string& mtllib, const std::string& material,
+                              const std::vector<Vec2>* exact_uv) {
+    std::string out;
+    out.reserve(64 * mesh.positions.size() + 48 * mesh.faces.size());
+    append_obj_header(out, mesh, mtllib);
+    append_obj_vertices(out, mesh);
+    const std::vector<int> corner_vt = append_obj_texcoords(out, mesh, exact_uv);
+    const std::vector<int> corner_vn = append_obj_normals(out, mesh);
+    append_obj_faces(out, mesh, material, corner_vt, corner_vn);
     return std::vector<uint8_t>(out.begin(), out.end());
 }
 

@@ -111,57 +111,71 @@ Mesh transfer_texture(const SurfaceMap& given, TextureTransferReport* report) {
     return out;
 }
 
-Mesh bake_texture(const SurfaceMap& map, int size, const Progress& progress, BakeReport* report) {
-    const Mesh& source = map.source();
-    const Mesh& target = map.target();
-    const Channel& source_uv = require_uvs(source, "source");
-    const Channel& target_uv = require_uvs(target, "target");
-    if (!source.base_color_texture) fail(SMAP_ERROR_INVALID_ARGUMENT, "source has no base-color texture to bake from");
-    if (size < 8 || size > 8192) fail(SMAP_ERROR_INVALID_ARGUMENT, "bake size must be in [8, 8192], got " + std::to_string(size));
-    const std::shared_ptr<const Image> texture = decoded(source.base_color_texture);
+namespace {
 
-    const size_t texels = size_t(size) * size_t(size);
-    std::vector<std::array<float, 4>> colour(texels, {0.0f, 0.0f, 0.0f, 0.0f});
-    std::vector<char> covered(texels, 0);
-    for (int t = 0; t < target.face_count(); ++t) {
-        if (t % 256 == 0) progress.report(0.9 * t / std::max(1, target.face_count()));
-        std::array<Vec2, 3> p;
-        for (int k = 0; k < 3; ++k) {
-            const float* uv = target_uv.at(3 * size_t(t) + size_t(k));
-            p[size_t(k)] = Vec2(double(uv[0]) * size, double(uv[1]) * size);
-        }
-        const double area = (p[1] - p[0]).x() * (p[2] - p[0]).y() - (p[2] - p[0]).x() * (p[1] - p[0]).y();
-        if (!(std::abs(area) > 1e-12)) continue;
-        const Vec2 lo = p[0].cwiseMin(p[1]).cwiseMin(p[2]), hi = p[0].cwiseMax(p[1]).cwiseMax(p[2]);
-        // A texture larger than the layout's range wraps (REPEAT), so cap the box at one period.
-        const int x0 = int(std::floor(lo.x() - 0.5)), x1 = std::min(int(std::ceil(hi.x() - 0.5)), x0 + size);
-        const int y0 = int(std::floor(lo.y() - 0.5)), y1 = std::min(int(std::ceil(hi.y() - 0.5)), y0 + size);
-        for (int y = y0; y <= y1; ++y)
-            for (int x = x0; x <= x1; ++x) {
-                const Vec2 c(x + 0.5, y + 0.5);
-                auto edge = [&](const Vec2& a, const Vec2& b) {
-                    return ((b - a).x() * (c - a).y() - (c - a).x() * (b - a).y()) / area;
-                };
-                const Vec3 bary(edge(p[1], p[2]), edge(p[2], p[0]), edge(p[0], p[1]));
-                if (bary.minCoeff() < -1e-9) continue;
-                const SurfacePoint q = map.evaluate_inverse(SurfacePoint{t, bary / bary.sum()});
-                double u = 0.0, v = 0.0;
-                for (int k = 0; k < 3; ++k) {
-                    const float* uv = source_uv.at(3 * size_t(q.face) + size_t(k));
-                    u += q.bary[k] * uv[0];
-                    v += q.bary[k] * uv[1];
-                }
-                const int wx = ((x % size) + size) % size, wy = ((y % size) + size) % size;
-                const size_t index = size_t(wy) * size_t(size) + size_t(wx);
-                colour[index] = sample_bilinear(*texture, u, v);
-                covered[index] = 1;
-            }
+// The baked texture while it is painted: one colour per texel, and which texels a target
+// triangle covers.
+struct BakeCanvas {
+    int size = 0;
+    std::vector<std::array<float, 4>> colour;
+    std::vector<char> covered;
+
+    explicit BakeCanvas(int texture_size)
+        : size(texture_size),
+          colour(size_t(texture_size) * size_t(texture_size), {0.0f, 0.0f, 0.0f, 0.0f}),
+          covered(size_t(texture_size) * size_t(texture_size), 0) {}
+};
+
+// The source's texture coordinates under the target point (t, bary).
+Vec2 source_uv_under(const SurfaceMap& map, const Channel& source_uv, int t, const Vec3& bary) {
+    const SurfacePoint q = map.evaluate_inverse(SurfacePoint{t, bary / bary.sum()});
+    double u = 0.0, v = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        const float* uv = source_uv.at(3 * size_t(q.face) + size_t(k));
+        u += q.bary[k] * uv[0];
+        v += q.bary[k] * uv[1];
     }
-    const int covered_count = int(std::count(covered.begin(), covered.end(), 1));
+    return Vec2(u, v);
+}
 
-    // Gutter: grow the painted region by a few texels, each new texel the mean of its painted
-    // neighbours; anything still empty gets the mean colour.
-    std::vector<char> filled = covered;
+// Paints the texels whose centres lie in target face t's UV triangle with the source texture
+// under them.
+void paint_target_face(const SurfaceMap& map, const Channel& source_uv, const Channel& target_uv, const Image& texture,
+                       int t, BakeCanvas& canvas) {
+    const int size = canvas.size;
+    std::array<Vec2, 3> p;
+    for (int k = 0; k < 3; ++k) {
+        const float* uv = target_uv.at(3 * size_t(t) + size_t(k));
+        p[size_t(k)] = Vec2(double(uv[0]) * size, double(uv[1]) * size);
+    }
+    const double area = (p[1] - p[0]).x() * (p[2] - p[0]).y() - (p[2] - p[0]).x() * (p[1] - p[0]).y();
+    if (!(std::abs(area) > 1e-12)) return;
+    const Vec2 lo = p[0].cwiseMin(p[1]).cwiseMin(p[2]), hi = p[0].cwiseMax(p[1]).cwiseMax(p[2]);
+    // A texture larger than the layout's range wraps (REPEAT), so cap the box at one period.
+    const int x0 = int(std::floor(lo.x() - 0.5)), x1 = std::min(int(std::ceil(hi.x() - 0.5)), x0 + size);
+    const int y0 = int(std::floor(lo.y() - 0.5)), y1 = std::min(int(std::ceil(hi.y() - 0.5)), y0 + size);
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+            const Vec2 c(x + 0.5, y + 0.5);
+            auto edge = [&](const Vec2& a, const Vec2& b) {
+                return ((b - a).x() * (c - a).y() - (c - a).x() * (b - a).y()) / area;
+            };
+            const Vec3 bary(edge(p[1], p[2]), edge(p[2], p[0]), edge(p[0], p[1]));
+            if (bary.minCoeff() < -1e-9) continue;
+            const Vec2 uv = source_uv_under(map, source_uv, t, bary);
+            const int wx = ((x % size) + size) % size, wy = ((y % size) + size) % size;
+            const size_t index = size_t(wy) * size_t(size) + size_t(wx);
+            canvas.colour[index] = sample_bilinear(texture, uv.x(), uv.y());
+            canvas.covered[index] = 1;
+        }
+}
+
+// Gutter: grows the painted region by a few texels, each new texel the mean of its painted
+// neighbours, so that filtering at the target's seams does not reach unpainted texels.
+// Returns which texels are painted now.
+std::vector<char> grow_gutter(BakeCanvas& canvas) {
+    const int size = canvas.size;
+    std::vector<char> filled = canvas.covered;
     for (int round = 0; round < 8; ++round) {
         std::vector<char> next = filled;
         for (int y = 0; y < size; ++y)
@@ -176,26 +190,56 @@ Mesh bake_texture(const SurfaceMap& map, int size, const Progress& progress, Bak
                         if (nx < 0 || ny < 0 || nx >= size || ny >= size) continue;
                         const size_t j = size_t(ny) * size_t(size) + size_t(nx);
                         if (!filled[j]) continue;
-                        for (int k = 0; k < 4; ++k) sum[size_t(k)] += colour[j][size_t(k)];
+                        for (int k = 0; k < 4; ++k) sum[size_t(k)] += canvas.colour[j][size_t(k)];
                         ++n;
                     }
                 if (n == 0) continue;
-                for (int k = 0; k < 4; ++k) colour[i][size_t(k)] = sum[size_t(k)] / float(n);
+                for (int k = 0; k < 4; ++k) canvas.colour[i][size_t(k)] = sum[size_t(k)] / float(n);
                 next[i] = 1;
             }
         filled.swap(next);
     }
+    return filled;
+}
+
+// RGBA8 texels: the painted colours, and the mean covered colour (mid-grey if none) where the
+// gutter did not reach.
+std::vector<uint8_t> baked_pixels(const BakeCanvas& canvas, const std::vector<char>& filled, int covered_count) {
+    const size_t texels = canvas.colour.size();
     std::array<double, 4> mean{0, 0, 0, 0};
     for (size_t i = 0; i < texels; ++i)
-        if (covered[i])
-            for (int k = 0; k < 4; ++k) mean[size_t(k)] += colour[i][size_t(k)];
+        if (canvas.covered[i])
+            for (int k = 0; k < 4; ++k) mean[size_t(k)] += canvas.colour[i][size_t(k)];
     for (double& m : mean) m = covered_count > 0 ? m / covered_count : 0.5;
     std::vector<uint8_t> pixels(texels * 4);
     for (size_t i = 0; i < texels; ++i)
         for (int k = 0; k < 4; ++k) {
-            const double value = filled[i] ? colour[i][size_t(k)] : mean[size_t(k)];
+            const double value = filled[i] ? canvas.colour[i][size_t(k)] : mean[size_t(k)];
             pixels[4 * i + size_t(k)] = uint8_t(std::lround(std::clamp(value, 0.0, 1.0) * 255.0));
         }
+    return pixels;
+}
+
+}  // namespace
+
+Mesh bake_texture(const SurfaceMap& map, int size, const Progress& progress, BakeReport* report) {
+    const Mesh& source = map.source();
+    const Mesh& target = map.target();
+    const Channel& source_uv = require_uvs(source, "source");
+    const Channel& target_uv = require_uvs(target, "target");
+    if (!source.base_color_texture) fail(SMAP_ERROR_INVALID_ARGUMENT, "source has no base-color texture to bake from");
+    if (size < 8 || size > 8192)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "bake size must be in [8, 8192], got " + std::to_string(size));
+    const std::shared_ptr<const Image> texture = decoded(source.base_color_texture);
+
+    BakeCanvas canvas(size);
+    for (int t = 0; t < target.face_count(); ++t) {
+        if (t % 256 == 0) progress.report(0.9 * t / std::max(1, target.face_count()));
+        paint_target_face(map, source_uv, target_uv, *texture, t, canvas);
+    }
+    const int covered_count = int(std::count(canvas.covered.begin(), canvas.covered.end(), 1));
+    const std::vector<char> filled = grow_gutter(canvas);
+    std::vector<uint8_t> pixels = baked_pixels(canvas, filled, covered_count);
     progress.report(0.95);
 
     Mesh out = target;

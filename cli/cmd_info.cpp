@@ -54,66 +54,14 @@ InfoTopology topology_of_valid(const Mesh& mesh) {
     return t;
 }
 
-int find_root(std::vector<int>& parent, int v) {
-    while (parent[size_t(v)] != v) {
-        parent[size_t(v)] = parent[size_t(parent[size_t(v)])];
-        v = parent[size_t(v)];
-    }
-    return v;
-}
-
-// For faces that Connectivity rejects. Indices must be in range; faces that repeat a vertex
-// count as faces but contribute no edge between a vertex and itself.
 InfoTopology topology_of_invalid(const Mesh& mesh) {
+    const RawTopology raw = summarize_raw_topology(mesh);
     InfoTopology t;
-    const int nv = mesh.vertex_count();
-    const int nf = mesh.face_count();
-
-    std::vector<int> parent(static_cast<size_t>(nv));
-    std::iota(parent.begin(), parent.end(), 0);
-    std::vector<char> referenced(static_cast<size_t>(nv), 0);
-    std::vector<std::pair<int, int>> sides;  // (lower, upper) endpoint of each face side
-    sides.reserve(3 * size_t(nf));
-    for (int f = 0; f < nf; ++f) {
-        const Face& face = mesh.faces[size_t(f)];
-        for (int k = 0; k < 3; ++k) {
-            const int a = face[size_t(k)], b = face[size_t((k + 1) % 3)];
-            referenced[size_t(a)] = 1;
-            const int ra = find_root(parent, a), rb = find_root(parent, b);
-            if (ra != rb) parent[size_t(std::max(ra, rb))] = std::min(ra, rb);
-            if (a != b) sides.emplace_back(std::min(a, b), std::max(a, b));
-        }
-    }
-    std::sort(sides.begin(), sides.end());
-
-    bool every_edge_has_at_most_two_faces = true;
-    for (size_t i = 0; i < sides.size();) {
-        size_t j = i + 1;
-        while (j < sides.size() && sides[j] == sides[i]) ++j;
-        ++t.edges;
-        if (j - i > 2) every_edge_has_at_most_two_faces = false;
-        i = j;
-    }
-
-    for (int v = 0; v < nv; ++v) {
-        if (!referenced[size_t(v)]) continue;
-        ++t.referenced_vertices;
-        if (find_root(parent, v) == v) ++t.components;
-    }
-    t.euler_characteristic = long(t.referenced_vertices) - long(t.edges) + long(nf);
-
-    if (every_edge_has_at_most_two_faces) {
-        // Orientability is defined once every edge has at most two faces: it is exactly
-        // whether the orientation repair finds a consistent choice of face orientations.
-        MeshOptions orient_only;
-        orient_only.repair = SMAP_REPAIR_ORIENT;
-        try {
-            repair_mesh(mesh, orient_only, nullptr);
-            t.orientable = true;
-        } catch (const Error& e) {
-            if (e.status() == SMAP_ERROR_NON_ORIENTABLE) t.orientable = false;
-        }
-    }
+    t.referenced_vertices = raw.referenced_vertices;
+    t.edges = raw.edges;
+    t.components = raw.components;
+    t.euler_characteristic = raw.euler_characteristic;
+    t.orientable = raw.orientable;
     return t;
 }
 

@@ -2,7 +2,7 @@
 
 #include "core/error.h"
 #include "mesh/editing.h"
-#include "topology/disjoint_sets.h"
+#include "core/disjoint_sets.h"
 
 #include <algorithm>
 #include <cmath>
@@ -293,7 +293,7 @@ std::vector<int> split_of_welded_vertex(const Mesh& mesh, const std::vector<int>
         return a.neighbour != b.neighbour ? a.neighbour < b.neighbour : a.outgoing < b.outgoing;
     });
     // Faces joined across consistent two-face edges; the fan is one set when x is manifold.
-    topology::DisjointSets fans(static_cast<int>(count));
+    DisjointSets fans(static_cast<int>(count));
     bool manifold = true;
     for (size_t i = 0; i < sides.size();) {
         size_t j = i;
@@ -312,7 +312,7 @@ std::vector<int> split_of_welded_vertex(const Mesh& mesh, const std::vector<int>
     for (size_t i = 0; i < count; ++i)
         if (used[i]) by_vertex.emplace_back(mesh.faces[size_t(corners[i]) / 3][size_t(corners[i] % 3)], int(i));
     std::sort(by_vertex.begin(), by_vertex.end());
-    auto labels_of = [&](topology::DisjointSets& sets, int& part_count) {
+    auto labels_of = [&](DisjointSets& sets, int& part_count) {
         std::vector<int> label(count, -1), label_of_root(count, -1);
         part_count = 0;
         for (const auto& [vertex, i] : by_vertex) {  // ascending vertex: part 0 holds the first
@@ -329,7 +329,7 @@ std::vector<int> split_of_welded_vertex(const Mesh& mesh, const std::vector<int>
     std::vector<int> label = labels_of(fans, part_count);
     if (part_count > 1) return label;
     // One input vertex joins the sheets (or an odd edge does): fall back to the input's vertices.
-    topology::DisjointSets by_input(static_cast<int>(count));
+    DisjointSets by_input(static_cast<int>(count));
     for (size_t i = 1; i < by_vertex.size(); ++i)
         if (by_vertex[i].first == by_vertex[i - 1].first) by_input.unite(by_vertex[i].second, by_vertex[i - 1].second);
     label = labels_of(by_input, part_count);

@@ -4,6 +4,7 @@
 #include "mesh/connectivity.h"
 #include "mesh/mesh.h"
 
+#include <optional>
 #include <vector>
 
 namespace smap {
@@ -21,5 +22,19 @@ struct TopologySummary {
 };
 
 TopologySummary summarize_topology(const Mesh& mesh, const Connectivity& connectivity);
+
+// Topology as far as it is defined for faces that validation refused (indices must be in range;
+// a face that repeats a vertex counts as a face but adds no edge from a vertex to itself), for
+// reports on inputs that cannot become a Connectivity. Boundary loops and genus are undefined
+// there; orientability is defined once every edge has at most two faces.
+struct RawTopology {
+    int referenced_vertices = 0;
+    int edges = 0;
+    int components = 0;
+    long euler_characteristic = 0;
+    std::optional<bool> orientable;
+};
+
+RawTopology summarize_raw_topology(const Mesh& mesh);
 
 }  // namespace smap

@@ -19,7 +19,7 @@
 
 #include "mesh/editing.h"
 #include "mesh/topology_summary.h"
-#include "topology/disjoint_sets.h"
+#include "core/disjoint_sets.h"
 #include "topology/refinement.h"
 #include "topology/shortest_paths.h"
 

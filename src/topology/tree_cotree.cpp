@@ -3,7 +3,7 @@
 
 #include "mesh/connectivity.h"
 #include "mesh/topology_summary.h"
-#include "topology/disjoint_sets.h"
+#include "core/disjoint_sets.h"
 #include "topology/intersection_number.h"
 #include "topology/shortest_paths.h"
 

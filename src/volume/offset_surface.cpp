@@ -1,11 +1,11 @@
 #include "volume/offset_surface.h"
 
+#include "core/disjoint_sets.h"
 #include "core/error.h"
 #include "mesh/implicit_surface.h"
 #include "volume/messages.h"
 
 #include <cmath>
-#include <numeric>
 #include <string>
 
 namespace smap::volume {
@@ -30,14 +30,6 @@ private:
     double distance_, cap_;
 };
 
-int find_root(std::vector<int>& parent, int v) {
-    while (parent[size_t(v)] != v) {
-        parent[size_t(v)] = parent[size_t(parent[size_t(v)])];
-        v = parent[size_t(v)];
-    }
-    return v;
-}
-
 }  // namespace
 
 OffsetSurface offset_surface(const Solid& solid, double distance, const Progress& progress, int max_cells) {
@@ -57,17 +49,13 @@ OffsetSurface offset_surface(const Solid& solid, double distance, const Progress
     const OffsetField field(solid, distance, distance + 2.0 * out.cell_size);
     out.mesh = polygonize(field, lo, hi, out.cell_size, progress);
 
-    std::vector<int> parent(static_cast<size_t>(out.mesh.vertex_count()));
-    std::iota(parent.begin(), parent.end(), 0);
+    DisjointSets vertices(out.mesh.vertex_count());
     for (const Face& f : out.mesh.faces)
-        for (int k = 1; k < 3; ++k) {
-            const int a = find_root(parent, f[0]), b = find_root(parent, f[size_t(k)]);
-            if (a != b) parent[size_t(b)] = a;
-        }
-    std::vector<int> label(parent.size(), -1);
+        for (int k = 1; k < 3; ++k) vertices.unite(f[0], f[size_t(k)]);
+    std::vector<int> label(size_t(out.mesh.vertex_count()), -1);
     out.face_component.resize(out.mesh.faces.size());
     for (size_t f = 0; f < out.mesh.faces.size(); ++f) {
-        const int root = find_root(parent, out.mesh.faces[f][0]);
+        const int root = vertices.find(out.mesh.faces[f][0]);
         if (label[size_t(root)] < 0) label[size_t(root)] = out.component_count++;
         out.face_component[f] = label[size_t(root)];
     }

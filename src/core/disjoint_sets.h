@@ -1,11 +1,12 @@
-// smap topology internals: union-find over 0..n-1 with path halving, for the spanning trees of
-// tree-cotree decompositions and systems of loops.
+// smap core: union-find over 0..n-1 with path halving, the one of the library: spanning trees
+// of tree-cotree decompositions and systems of loops, connected components of meshes, fans of
+// vertices in repair.
 #pragma once
 
 #include <numeric>
 #include <vector>
 
-namespace smap::topology {
+namespace smap {
 
 struct DisjointSets {
     std::vector<int> parent;
@@ -24,4 +25,4 @@ struct DisjointSets {
     }
 };
 
-}  // namespace smap::topology
+}  // namespace smap

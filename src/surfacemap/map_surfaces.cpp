@@ -90,10 +90,12 @@ BuiltMap map_surfaces(std::shared_ptr<const Mesh> source, std::shared_ptr<const 
         fail(SMAP_ERROR_WRONG_TOPOLOGY, "the source has genus " + std::to_string(*source_genus) +
                                             " and the target genus " + std::to_string(*target_genus) +
                                             ": a map between closed surfaces needs the same genus on both");
-    if (source_genus && *source_genus == 1 && target_genus)
+    // A closed torus source goes to the flat tori, whose checks name what is wrong with the
+    // target; anything else but genus 0 has no construction yet.
+    if (source_genus && *source_genus == 1)
         return flat_torus_construction(std::move(source), std::move(target), options, progress);
     if (source_genus && *source_genus >= 2)
-        fail(SMAP_ERROR_WRONG_TOPOLOGY, "both surfaces have genus " + std::to_string(*source_genus) +
+        fail(SMAP_ERROR_WRONG_TOPOLOGY, "the source has genus " + std::to_string(*source_genus) +
                                             ": maps between closed surfaces of genus 2 or more are not in yet "
                                             "(genus 0 and 1 are)");
     return sphere_construction(std::move(source), std::move(target), options, progress);

@@ -1,10 +1,11 @@
 // smap surfacemap: the map between two closed surfaces of the same genus, whatever the genus.
 //
 // The one place that chooses the construction: genus 0 through the conformal sphere maps
-// (genus0_map.h), genus 1 through the flat tori (torus_map.h). Surfaces of genus >= 2 and pairs
-// of different genus are refused, naming both genera. Anything else (boundaries, several
-// components) goes to the genus-0 construction, whose checks name what is wrong with which
-// surface. The CLI, the C ABI and the JS wrapper call this and print what it says: how the map
+// (genus0_map.h), genus 1 through the flat tori (torus_map.h). Two closed surfaces of different
+// genus are refused naming both genera, a source of genus >= 2 naming its genus. Otherwise the
+// source decides: a closed torus goes to the flat tori, anything else (genus 0, boundaries,
+// several components) to the genus-0 construction, and their checks name what is wrong with
+// which surface. The CLI, the C ABI and the JS wrapper call this and print what it says: how the map
 // was made (the report's construction section, and one line for people) and what each stage
 // took.
 #pragma once

@@ -76,6 +76,11 @@ TEST_CASE("c_abi_torus_map_is_bijective_with_the_distortion_of_the_moduli_and_re
     REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_GENUS_G, 12, 2.0, 0, 0, &two.mesh) == SMAP_OK);
     CHECK(smap_map_create(two.mesh, two.mesh, nullptr, nullptr, nullptr, &bad.map) == SMAP_ERROR_WRONG_TOPOLOGY);
     CHECK(std::string(smap_last_error()).find("genus 2") != std::string::npos);
+    // A torus onto a surface with a boundary: the flat-torus construction names the target.
+    MeshHandle disk;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_DISK, 8, 1.0, 0, 0, &disk.mesh) == SMAP_OK);
+    CHECK(smap_map_create(thick.mesh, disk.mesh, nullptr, nullptr, nullptr, &bad.map) == SMAP_ERROR_WRONG_TOPOLOGY);
+    CHECK(std::string(smap_last_error()).rfind("target: ", 0) == 0);
 }
 
 TEST_CASE("c_abi_map_round_trips_points_and_reports_quality") {

@@ -29,15 +29,11 @@ namespace smap::cli {
 
 namespace {
 
-// Topology as far as it is defined; absent values could not be determined for this input.
-struct InfoTopology {
-    int referenced_vertices = 0;
-    int edges = 0;
-    int components = 0;
-    long euler_characteristic = 0;
+// Topology as far as it is defined; absent values could not be determined for this input (a
+// refused input has only the raw counts).
+struct InfoTopology : RawTopology {
     std::optional<int> boundary_loops;
     std::optional<long> genus;  // of a connected orientable surface
-    std::optional<bool> orientable;
 };
 
 InfoTopology topology_of_valid(const Mesh& mesh) {
@@ -55,13 +51,8 @@ InfoTopology topology_of_valid(const Mesh& mesh) {
 }
 
 InfoTopology topology_of_invalid(const Mesh& mesh) {
-    const RawTopology raw = summarize_raw_topology(mesh);
     InfoTopology t;
-    t.referenced_vertices = raw.referenced_vertices;
-    t.edges = raw.edges;
-    t.components = raw.components;
-    t.euler_characteristic = raw.euler_characteristic;
-    t.orientable = raw.orientable;
+    static_cast<RawTopology&>(t) = summarize_raw_topology(mesh);
     return t;
 }
 

@@ -9,25 +9,22 @@
 // (smap_*_map_options_default). onProgress(fraction) may return true to cancel. A heat flow
 // that stops at its iteration cap throws SmapError SMAP_ERROR_NOT_CONVERGED with the best
 // result attached as error.result (the same object a success returns).
-import { constants } from './smap_constants.mjs';
-import { methodCode } from './smap_runtime.mjs';
+import { enums } from './smap_constants.mjs';
+import { enumValue } from './smap_runtime.mjs';
 import { headerStruct } from './smap_structs.mjs';
 
-const DISK_METHODS = { fast: constants.SMAP_DISK_FAST, 'double-cover': constants.SMAP_DISK_DOUBLE_COVER };
-// The library's names for its sphere methods (conformal::sphere_method_name); the first is the default.
-export const SPHERE_METHODS = {
-    auto: constants.SMAP_SPHERE_AUTO, fast: constants.SMAP_SPHERE_FAST,
-    'heat-flow': constants.SMAP_SPHERE_HEAT_FLOW, punctured: constants.SMAP_SPHERE_PUNCTURED,
-};
-const HARMONIC_WEIGHTS = {
-    automatic: constants.SMAP_HARMONIC_AUTOMATIC, cotangent: constants.SMAP_HARMONIC_COTANGENT,
-    'mean-value': constants.SMAP_HARMONIC_MEAN_VALUE,
-};
-// The name of every method code a report can carry (report.method), from the tables above.
-const METHOD_NAMES = Object.fromEntries([
-    ...Object.entries(DISK_METHODS), ...Object.entries(SPHERE_METHODS),
-    ['conjugate', constants.SMAP_ANNULUS_CONJUGATE], ...Object.entries(HARMONIC_WEIGHTS),
-].map(([name, code]) => [code, name]));
+// Method names are the library's (conformal::sphere_method_name: 'heat-flow'), which are the
+// header's enum names of smap_conformal_method without their family prefix. An option left out
+// keeps the C default.
+export function methodOption(family, value, what) {
+    return value === undefined ? undefined : enumValue(`SMAP_${family}_`, value, what, enums.smap_conformal_method);
+}
+
+// The name of the method code a report carries (report.method).
+function methodName(code) {
+    const key = Object.keys(enums.smap_conformal_method).find((k) => enums.smap_conformal_method[k] === code);
+    return key ? key.replace(/^SMAP_[A-Z]+_/, '').toLowerCase().replace(/_/g, '-') : code;
+}
 
 function distortionOf(d) {
     return { ...d, boundaryInjective: d.boundaryInjective !== 0, bijective: d.bijective !== 0 };
@@ -35,7 +32,7 @@ function distortionOf(d) {
 
 function conformalReport(raw) {
     return {
-        distortion: distortionOf(raw.distortion), method: METHOD_NAMES[raw.method] ?? raw.method,
+        distortion: distortionOf(raw.distortion), method: methodName(raw.method),
         iterations: raw.iterations, residual: raw.residual, converged: raw.converged !== 0, marker: raw.marker,
         modulus: raw.modulus, cotangentFlips: raw.cotangentFlips,
     };
@@ -112,7 +109,7 @@ export function conformalApi(rt) {
         // indexes (the mesh's vertices first; more where the map had to be drawn on a refinement).
         diskMap(mesh, options = {}, onProgress) {
             return conformalMap(rt, mesh, DISK, () => ({
-                ...options, method: methodCode(DISK_METHODS, options.method, 'disk method'),
+                ...options, method: methodOption('DISK', options.method, 'disk method'),
             }), options, onProgress);
         },
 
@@ -121,7 +118,7 @@ export function conformalApi(rt) {
         // diskMap). Returns { positions, report }.
         sphereMap(mesh, options = {}, onProgress) {
             return conformalMap(rt, mesh, SPHERE, () => ({
-                ...options, method: methodCode(SPHERE_METHODS, options.method, 'sphere method'),
+                ...options, method: methodOption('SPHERE', options.method, 'sphere method'),
                 targets: options.targets?.flat(),
             }), options, onProgress);
         },
@@ -137,7 +134,7 @@ export function conformalApi(rt) {
         harmonicMap(mesh, options = {}, onProgress) {
             const corners = options.corners ?? [];
             return runConformalMap(rt, mesh, HARMONIC, (f) => ({
-                weights: methodCode(HARMONIC_WEIGHTS, options.weights, 'harmonic weights'),
+                weights: methodOption('HARMONIC', options.weights, 'harmonic weights'),
                 corners: corners.length ? f.inI32(corners) : 0,
                 cornerPositions: corners.length ? f.inF64((options.cornerPositions ?? []).flat()) : 0,
                 cornerCount: corners.length, startVertex: options.startVertex,

@@ -7,8 +7,8 @@
 // Points on a mesh are { triangles: Int32Array, barycentric: Float64Array (3 per point) }.
 // Meshes returned (transferTexture, bakeTexture, source, target) are new smap.Mesh objects the
 // caller disposes.
-import { SPHERE_METHODS } from './smap_conformal.mjs';
-import { Handle, invalidArgument, methodCode, RUNTIME } from './smap_runtime.mjs';
+import { methodOption } from './smap_conformal.mjs';
+import { Handle, invalidArgument, RUNTIME } from './smap_runtime.mjs';
 
 function landmarkPairs(pairs) {
     const flat = (pairs ?? []).flat();
@@ -38,7 +38,7 @@ export class SurfaceMap extends Handle {
     static create(source, target, options = {}, onProgress) {
         const landmarks = landmarkPairs(options.landmarks);
         const values = {
-            sphereMethod: methodCode(SPHERE_METHODS, options.sphereMethod, 'sphere method'),
+            sphereMethod: methodOption('SPHERE', options.sphereMethod, 'sphere method'),
             sphereTolerance: options.sphereTolerance, sphereMaxIterations: options.sphereMaxIterations,
         };
         return createMap(this, 'smap_map_create', source, target, values, landmarks, onProgress);

@@ -64,14 +64,6 @@ export function enumName(prefix, code, values) {
     return key ? key.slice(prefix.length).toLowerCase() : code;
 }
 
-// The code of a name in a table of the wrapper's own names; undefined gives the first entry.
-export function methodCode(table, value, what) {
-    if (value === undefined) return Object.values(table)[0];
-    if (typeof value === 'number') return value;
-    if (!(value in table)) throw invalidArgument(`unknown ${what} '${value}' (known: ${Object.keys(table).join(', ')})`);
-    return table[value];
-}
-
 export class Runtime {
     constructor(core) {
         this.core = core;

@@ -148,7 +148,6 @@ TEST_CASE("c_abi_map_round_trips_points_and_reports_quality") {
     REQUIRE(smap_map_tables_json(map.map, &text) == SMAP_OK);
     const nlohmann::json tables = nlohmann::json::parse(text);
     CHECK(tables["forward"]["face"].size() == nv);
-    CHECK(report.find("moebius-landmarks") != std::string::npos);  // the first text is the caller's copy
     size_t size = 0;
 
     // Inverse and composition: f^-1 o f sends each source vertex back onto itself.

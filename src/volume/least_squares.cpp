@@ -152,23 +152,8 @@ struct LeastSquares::Impl {
     std::vector<Panel> panels;
     MatrixXd r;  // cols x cols upper triangular
 
-    // c <- R^-1 c by blocks of rows from the bottom, the updates above each block done as
-    // matrix-vector products (for a few columns, as in apply_qt): about 1.7 times faster than
-    // Eigen's triangular solve for three right-hand sides.
-    void solve_r(Eigen::Ref<MatrixXd> c) const {
-        if (c.cols() > 4) {
-            r.triangularView<Eigen::Upper>().solveInPlace(c);
-            return;
-        }
-        constexpr int kBlock = 128;
-        for (int end = cols; end > 0; end -= kBlock) {
-            const int begin = std::max(0, end - kBlock), width = end - begin;
-            r.block(begin, begin, width, width).triangularView<Eigen::Upper>().solveInPlace(c.middleRows(begin, width));
-            if (begin > 0)
-                for (Eigen::Index k = 0; k < c.cols(); ++k)
-                    c.col(k).head(begin).noalias() -= r.block(0, begin, begin, width) * c.col(k).segment(begin, width);
-        }
-    }
+    // c <- R^-1 c (many columns).
+    void solve_r(Eigen::Ref<MatrixXd> c) const { r.triangularView<Eigen::Upper>().solveInPlace(c); }
     std::optional<Eigen::CompleteOrthogonalDecomposition<MatrixXd>> r_cod;  // rank-deficient R
 
     std::optional<Eigen::CompleteOrthogonalDecomposition<MatrixXd>> cod;  // CompleteOrthogonal
@@ -176,23 +161,68 @@ struct LeastSquares::Impl {
     MatrixXd svd_u, svd_v;  // TruncatedSvd, kept columns only
     VectorXd svd_inverse_sigma;
 
-    // c <- Q^T c, panel by panel. For a few columns matrix-vector products beat a matrix
-    // product, which would pack each panel (a full extra pass over it) to use it three times.
+    // c <- Q^T c, panel by panel (many columns: matrix products).
     void apply_qt(MatrixXd& c) const {
         MatrixXd w;
         for (const Panel& p : panels) {
             auto block = c.middleRows(p.start, p.v.rows());
-            if (c.cols() <= 4) {
-                w.resize(p.v.cols(), c.cols());
-                for (Eigen::Index k = 0; k < c.cols(); ++k) w.col(k).noalias() = p.v.transpose() * block.col(k);
-                w = p.t.triangularView<Eigen::Upper>().transpose() * w;
-                for (Eigen::Index k = 0; k < c.cols(); ++k) block.col(k).noalias() -= p.v * w.col(k);
-            } else {
-                w.noalias() = p.v.transpose() * block;
-                w = p.t.triangularView<Eigen::Upper>().transpose() * w;
-                block.noalias() -= p.v * w;
-            }
+            w.noalias() = p.v.transpose() * block;
+            w = p.t.triangularView<Eigen::Upper>().transpose() * w;
+            block.noalias() -= p.v * w;
         }
+    }
+
+    // c <- Q^T c, then R^-1 c unless R is rank deficient, for a few columns (a map's three
+    // coordinates). Matrix-vector products: a matrix product would pack each panel (a full extra
+    // pass over it) to use it three times. Both passes are memory bound, one read of the stored
+    // reflectors and of R, and two threads still read about twice as fast as one (a 96 MB
+    // transposed product measured 1.95 to 2.15 times faster on two cores), so the rows of every
+    // panel, and of every block of R above the diagonal, are split over a team that meets twice
+    // per panel: once to add up the partial V^T c, once before the next panel's rows are read.
+    // R^-1 goes by blocks of rows from the bottom, the updates above each block done as
+    // matrix-vector products (1.7 times faster than Eigen's triangular solve for three columns).
+    void apply_qt_solve_r_narrow(MatrixXd& c, int threads) const {
+        const Eigen::Index k = c.cols();
+        const int members = std::max(1, std::min(threads, 8));
+        std::vector<MatrixXd> partial(size_t(members), MatrixXd(kPanel, k));
+        const bool with_r = !r_cod;
+        parallel_team(members, [&](int member, int size, TeamBarrier& barrier) {
+            auto share = [&](Eigen::Index rows) {
+                return std::make_pair(rows * member / size, rows * (member + 1) / size);
+            };
+            MatrixXd w(kPanel, k);
+            for (const Panel& p : panels) {
+                const Eigen::Index width = p.v.cols();
+                const auto [b, e] = share(p.v.rows());
+                const auto v_rows = p.v.middleRows(b, e - b);
+                auto block = c.middleRows(p.start + b, e - b);
+                auto mine = partial[size_t(member)].topRows(width);
+                for (Eigen::Index j = 0; j < k; ++j) mine.col(j).noalias() = v_rows.transpose() * block.col(j);
+                barrier.arrive_and_wait();
+                auto sum = w.topRows(width);
+                sum = partial[0].topRows(width);
+                for (int other = 1; other < size; ++other) sum += partial[size_t(other)].topRows(width);
+                sum = p.t.triangularView<Eigen::Upper>().transpose() * sum;
+                for (Eigen::Index j = 0; j < k; ++j) block.col(j).noalias() -= v_rows * sum.col(j);
+                barrier.arrive_and_wait();
+            }
+            if (!with_r) return;
+            constexpr int kBlock = 128;
+            for (int end = cols; end > 0; end -= kBlock) {
+                const int begin = std::max(0, end - kBlock), width = end - begin;
+                if (member == 0)
+                    r.block(begin, begin, width, width)
+                        .triangularView<Eigen::Upper>()
+                        .solveInPlace(c.middleRows(begin, width));
+                barrier.arrive_and_wait();
+                if (begin == 0) break;
+                const auto [rb, re] = share(begin);
+                const auto r_rows = r.block(rb, begin, re - rb, width);
+                for (Eigen::Index j = 0; j < k; ++j)
+                    c.col(j).segment(rb, re - rb).noalias() -= r_rows * c.col(j).segment(begin, width);
+                barrier.arrive_and_wait();
+            }
+        });
     }
 };
 
@@ -383,20 +413,24 @@ MatrixXd LeastSquares::solve(const MatrixXd& b, int threads) const {
                                            " rows, the matrix " + std::to_string(s.rows));
     const int workers = threads > 0 ? resolve_threads(threads) : s.threads;
     MatrixXd y(s.cols, b.cols());
-    // Right-hand sides are independent: split them over the threads when there are many (a few
-    // columns are memory bound, and splitting them only makes the threads compete for memory).
-    parallel_for(b.cols(), workers, 8, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
+    // Right-hand sides are independent: split them over the threads when there are many. A few
+    // columns are split by rows instead (apply_qt_solve_r_narrow).
+    const bool narrow = b.cols() <= 4;
+    parallel_for(b.cols(), narrow ? 1 : workers, 8, [&](std::ptrdiff_t begin, std::ptrdiff_t end) {
         const int k0 = int(begin), count = int(end - begin);
         if (s.method == LeastSquaresMethod::HouseholderQr || s.method == LeastSquaresMethod::RegularizedQr) {
             MatrixXd c = MatrixXd::Zero(s.factored_rows, count);
             c.topRows(s.rows) = b.middleCols(k0, count);
-            s.apply_qt(c);
-            if (s.r_cod) {
-                y.middleCols(k0, count) = s.r_cod->solve(c.topRows(s.cols));
+            if (narrow) {
+                s.apply_qt_solve_r_narrow(c, workers);
             } else {
-                s.solve_r(c.topRows(s.cols));
-                y.middleCols(k0, count) = c.topRows(s.cols);
+                s.apply_qt(c);
+                if (!s.r_cod) s.solve_r(c.topRows(s.cols));
             }
+            if (s.r_cod)
+                y.middleCols(k0, count) = s.r_cod->solve(c.topRows(s.cols));
+            else
+                y.middleCols(k0, count) = c.topRows(s.cols);
         } else if (s.method == LeastSquaresMethod::CompleteOrthogonal) {
             y.middleCols(k0, count) = s.cod->solve(b.middleCols(k0, count));
         } else {

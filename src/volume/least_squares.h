@@ -31,7 +31,8 @@
 // factor is meaningless unless alpha is so large that the fit loses several digits.
 //
 // Reuse: solve() costs one application of Q^T (memory bound, one pass over the stored
-// reflectors) and one triangular solve; nothing is refactored.
+// reflectors) and one triangular solve, their rows split over the threads for a few right-hand
+// sides; nothing is refactored.
 #pragma once
 
 #include "core/progress.h"

@@ -1,5 +1,5 @@
 // smap volume: a minimal parallel loop for the dense kernels (evaluation, factorization updates,
-// grid sampling).
+// grid sampling), and a team of threads that meets at barriers (the re-solve of least_squares.h).
 //
 // Natively, and in the threaded WebAssembly build (SMAP_WASM_THREADS: Emscripten pthreads, Web
 // Workers over a shared heap), the work is split into contiguous chunks run on std::thread. The
@@ -12,8 +12,10 @@
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <exception>
+#include <memory>
 
 #if !defined(__EMSCRIPTEN__) || defined(__EMSCRIPTEN_PTHREADS__)
 #define SMAP_PARALLEL_THREADS 1
@@ -86,6 +88,85 @@ void parallel_for(std::ptrdiff_t count, int threads, std::ptrdiff_t min_chunk, B
     (void)min_chunk;
 #endif
     body(std::ptrdiff_t(0), count);
+}
+
+// The members of a team wait for each other at arrive_and_wait(). Spinning, not a condition
+// variable: the team's phases (one panel of a triangular factor, a millisecond) are too short
+// for a sleeping thread to be woken in time; after a while of spinning a waiter yields, so a
+// loaded machine (more threads than cores) still makes progress.
+class TeamBarrier {
+public:
+    explicit TeamBarrier(int size) : size_(size) {}
+    void arrive_and_wait() {
+        if (size_ <= 1) return;
+        const int generation = generation_.load(std::memory_order_acquire);
+        if (arrived_.fetch_add(1, std::memory_order_acq_rel) + 1 == size_) {
+            arrived_.store(0, std::memory_order_relaxed);
+            generation_.fetch_add(1, std::memory_order_acq_rel);
+            return;
+        }
+        for (int spins = 0; generation_.load(std::memory_order_acquire) == generation; ++spins) {
+#ifdef SMAP_PARALLEL_THREADS
+            if (spins > 4000) std::this_thread::yield();
+#endif
+        }
+    }
+    int size() const { return size_; }
+
+private:
+    int size_;
+    std::atomic<int> arrived_{0};
+    std::atomic<int> generation_{0};
+};
+
+// Runs body(member, team_size, barrier) on a team of up to `threads` threads, member 0 being the
+// calling thread. The team is as large as the threads that could be started (1 where none can,
+// and always in the wasm build without threads), so a body must split its work by team_size,
+// not by `threads`. Every member must pass the same barriers; an exception is rethrown on the
+// caller after all members finished, so a body that can throw must not leave the others waiting
+// (the bodies here only compute).
+template <class Body>
+void parallel_team(int threads, Body&& body) {
+#ifdef SMAP_PARALLEL_THREADS
+    if (threads > 1) {
+        // Members start only once the team's size is known: a thread that fails to start
+        // shrinks the team instead of leaving the barrier one short.
+        std::atomic<int> team_size{0};
+        std::vector<std::thread> pool;
+        pool.reserve(size_t(threads - 1));
+        std::vector<std::exception_ptr> errors(static_cast<size_t>(threads));
+        std::unique_ptr<TeamBarrier> barrier;
+        std::atomic<TeamBarrier*> shared_barrier{nullptr};
+        auto run = [&](int member) {
+            int size = 0;
+            while ((size = team_size.load(std::memory_order_acquire)) == 0) std::this_thread::yield();
+            try {
+                body(member, size, *shared_barrier.load(std::memory_order_acquire));
+            } catch (...) {
+                errors[size_t(member)] = std::current_exception();
+            }
+        };
+        for (int member = 1; member < threads; ++member) {
+            try {
+                pool.emplace_back(run, int(pool.size()) + 1);
+            } catch (const std::system_error&) {
+                break;
+            }
+        }
+        barrier = std::make_unique<TeamBarrier>(int(pool.size()) + 1);
+        shared_barrier.store(barrier.get(), std::memory_order_release);
+        team_size.store(int(pool.size()) + 1, std::memory_order_release);
+        run(0);
+        for (auto& t : pool) t.join();
+        for (auto& error : errors)
+            if (error) std::rethrow_exception(error);
+        return;
+    }
+#else
+    (void)threads;
+#endif
+    TeamBarrier alone(1);
+    body(0, 1, alone);
 }
 
 }  // namespace smap::volume

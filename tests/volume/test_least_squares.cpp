@@ -75,6 +75,33 @@ TEST_CASE("blocked QR gives the same solution for any thread count and a ragged 
     }
 }
 
+TEST_CASE("a few right-hand sides split by rows give the single-threaded answer") {
+    // Three columns go through the row-split Q^T and R^-1 (400 = 4 panels of 96 + 16, R in
+    // blocks of 128 + a ragged one), more columns through the matrix products; the regularized
+    // factor has the extra rows of lambda I.
+    const Eigen::MatrixXd a = matrix_with_condition(520, 400, 1e5, 9);
+    const Eigen::MatrixXd b = Eigen::MatrixXd::Random(520, 3);
+    for (auto method : {LeastSquaresMethod::HouseholderQr, LeastSquaresMethod::RegularizedQr}) {
+        CAPTURE(method_name(method));
+        LeastSquaresOptions o;
+        o.method = method;
+        o.threads = 1;
+        const LeastSquares ls(a, o);
+        const Eigen::MatrixXd x1 = ls.solve(b, 1);
+        if (method == LeastSquaresMethod::HouseholderQr)
+            CHECK((x1 - reference_solution(a, b)).norm() / x1.norm() < 1e5 * 1e-13);
+        // The same columns among ten take the matrix-product path.
+        Eigen::MatrixXd wide = Eigen::MatrixXd::Random(520, 10);
+        wide.leftCols(3) = b;
+        CHECK((ls.solve(wide, 1).leftCols(3) - x1).norm() / x1.norm() < 1e-12);
+        for (int threads : {2, 3, 5}) {
+            CAPTURE(threads);
+            CHECK((ls.solve(b, threads) - x1).norm() / x1.norm() < 1e-13);
+            CHECK((ls.solve(b.leftCols(1), threads) - x1.leftCols(1)).norm() / x1.leftCols(1).norm() < 1e-13);
+        }
+    }
+}
+
 // The solver reports the condition number of A with its columns scaled to unit norm.
 double scaled_condition(const Eigen::MatrixXd& a) {
     const Eigen::MatrixXd scaled = a * a.colwise().norm().cwiseInverse().asDiagonal();

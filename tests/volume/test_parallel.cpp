@@ -84,4 +84,29 @@ TEST_CASE("an exception thrown on a worker reaches the caller after every worker
     CHECK(finished == (kHasThreads ? 3 : 1));
 }
 
+TEST_CASE("a team's members all see each other's writes after every barrier") {
+    for (int threads : {1, 2, 3}) {
+        CAPTURE(threads);
+        std::vector<std::atomic<int>> slot(3);
+        for (auto& v : slot) v = -1;
+        std::atomic<int> stale{0}, sizes{0}, size_seen{0};
+        constexpr int kPhases = 2000;
+        parallel_team(threads, [&](int member, int size, TeamBarrier& barrier) {
+            ++sizes;
+            size_seen = size;
+            for (int phase = 0; phase < kPhases; ++phase) {
+                slot[size_t(member)].store(phase, std::memory_order_relaxed);
+                barrier.arrive_and_wait();
+                for (int other = 0; other < size; ++other)
+                    if (slot[size_t(other)].load(std::memory_order_relaxed) != phase) ++stale;
+                barrier.arrive_and_wait();
+            }
+        });
+        const int expected = kHasThreads ? threads : 1;
+        CHECK(sizes == expected);
+        CHECK(size_seen == expected);
+        CHECK(stale == 0);
+    }
+}
+
 }  // TEST_SUITE

@@ -50,7 +50,7 @@ namespace {
 struct MappingJob {
     std::string source_path, target_path, output_path, report_path, landmarks_path;
     MeshOptions mesh_options;
-    surfacemap::Genus0Options map_options;
+    surfacemap::MapOptions map_options;
     std::shared_ptr<const Mesh> source, target;
     std::unique_ptr<surfacemap::SurfaceMap> map;
     Json construction = Json::object();  // how the map was built (alignment and sphere maps, or flat tori)
@@ -65,7 +65,13 @@ MappingJob parse_job(Args& args) {
     job.output_path = take_option(args, "-o");
     job.report_path = take_option(args, "--report");
     job.landmarks_path = take_option(args, "--landmarks");
-    job.map_options.sphere.method = conformal::sphere_method_named(take_option(args, "--sphere-method"), "--sphere-method");
+    job.map_options.genus0.sphere.method =
+        conformal::sphere_method_named(take_option(args, "--sphere-method"), "--sphere-method");
+    job.map_options.method = surfacemap::map_method_named(take_option(args, "--method", "auto"), "--method");
+    const std::string tolerance = take_option(args, "--tolerance"), iterations = take_option(args, "--max-iterations");
+    if (!tolerance.empty()) job.map_options.relaxation_tolerance = parse_number_option(tolerance, "--tolerance", 1e-14, 1.0);
+    if (!iterations.empty())
+        job.map_options.relaxation_max_iterations = parse_int_option(iterations, "--max-iterations", 0, 100000);
     return job;
 }
 
@@ -85,7 +91,7 @@ void run_mapping(MappingJob& job) {
     if (!job.landmarks_path.empty()) {
         const std::vector<uint8_t> bytes = io::read_file(job.landmarks_path);
         try {
-            job.map_options.landmarks = surfacemap::parse_landmarks(std::string(bytes.begin(), bytes.end()));
+            job.map_options.genus0.landmarks = surfacemap::parse_landmarks(std::string(bytes.begin(), bytes.end()));
         } catch (const Error& e) {
             throw Error(e.status(), job.landmarks_path + ": " + e.what());
         }
@@ -253,19 +259,21 @@ int run_morph(const Args& arguments) {
     return 0;
 }
 
-const std::string kCommon = "[--landmarks L.json] [--report R.json] [--sphere-method auto|fast|heat-flow|punctured]";
+const std::string kCommon =
+    "[--landmarks L.json] [--report R.json] [--method auto|sphere|torus|hyperbolic] "
+    "[--sphere-method auto|fast|heat-flow|punctured] [--tolerance T] [--max-iterations N]";
 
 const Registrar transfer_command({
     "transfer",
     "transfer SRC TGT -o OUT.glb [--bake N] [--preview P.png] " + kCommon,
-    "map SRC onto TGT (genus 0 or 1) and give TGT SRC's texture",
+    "map SRC onto TGT (any genus) and give TGT SRC's texture",
     run_transfer,
 });
 
 const Registrar map_command({
     "map",
     "map SRC TGT -o MAP.json [--source-mesh S.obj] [--target-mesh T.obj] " + kCommon,
-    "map SRC onto TGT (genus 0 or 1) and write the vertex tables",
+    "map SRC onto TGT (any genus) and write the vertex tables",
     run_map,
 });
 

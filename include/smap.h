@@ -58,7 +58,7 @@ extern "C" {
  * ------------------------------------------------------------------------------------------- */
 
 #define SMAP_VERSION_MAJOR 0
-#define SMAP_VERSION_MINOR 1
+#define SMAP_VERSION_MINOR 2
 #define SMAP_VERSION_PATCH 0
 #define SMAP_VERSION_NUMBER (SMAP_VERSION_MAJOR * 10000 + SMAP_VERSION_MINOR * 100 + SMAP_VERSION_PATCH)
 
@@ -606,6 +606,14 @@ SMAP_API smap_status smap_layout_locate(const smap_layout* layout, int32_t face,
 
 typedef struct smap_map smap_map;
 
+typedef enum smap_map_method {
+    SMAP_MAP_AUTO = 0,        /* by genus: sphere (0), flat torus (1), hyperbolic (>= 2) */
+    SMAP_MAP_SPHERE = 1,      /* conformal sphere maps, aligned (genus 0) */
+    SMAP_MAP_FLAT_TORUS = 2,  /* affine map between flat tori (genus 1) */
+    SMAP_MAP_HYPERBOLIC = 3,  /* harmonic map under the target's hyperbolic metric (genus >= 2) */
+    SMAP_MAP_METHOD_MAX_ENUM = 2147483647  /* not a value: makes every int a valid enum value for FFI */
+} smap_map_method;
+
 typedef struct smap_map_options {
     size_t struct_size;        /* sizeof(smap_map_options); set by smap_map_options_default */
     int32_t sphere_method;     /* SMAP_SPHERE_AUTO (or 0, the default), SMAP_SPHERE_FAST,
@@ -616,6 +624,10 @@ typedef struct smap_map_options {
     const int32_t* landmarks;  /* landmark_count pairs (source vertex, target vertex), or NULL */
     size_t landmark_count;     /* 0: default alignment; >= 3: Moebius fit; every pair lands
                                   exactly on its partner */
+    int32_t method;            /* smap_map_method; SMAP_MAP_AUTO (0) by default */
+    double relaxation_tolerance;     /* genus >= 2: the relaxation stops when its largest vertex move
+                                        is below this fraction of the mean image edge; 0 = 1e-6 */
+    int32_t relaxation_max_iterations; /* genus >= 2: 0 = 200 */
 } smap_map_options;
 
 SMAP_API smap_status smap_map_options_default(smap_map_options* options);
@@ -633,9 +645,19 @@ SMAP_API smap_status smap_map_options_default(smap_map_options* options);
  *    distortion, which is then the same at every point (the ratio of the tori's moduli, 1 for
  *    conformally equivalent tori). Landmarks fix only the translation (their circular mean);
  *    without them source vertex 0 goes to target vertex 0. The sphere fields are ignored.
- * SMAP_ERROR_WRONG_TOPOLOGY for surfaces of different genus or of genus >= 2 (not in yet),
- * naming both genera, and for anything but one closed component ("source: ..." or
- * "target: ..."). options may be NULL. */
+ *  - genus >= 2: the globally optimal map. The target is uniformized in the Poincare disk and
+ *    the map is the harmonic map from the source under the target's hyperbolic metric, relaxed
+ *    from a closest-point initial map after laying the source over the target in space (its
+ *    homotopy class: a deformed, remeshed or moved copy of the target). Landmarks are held at
+ *    their target vertices. The map is certified (no flipped image triangle, image area equal
+ *    to the target's 4 pi (g - 1), every vertex wound once) or refused with
+ *    SMAP_ERROR_NOT_BIJECTIVE; shapes too far apart for a closest-point initial map are refused
+ *    with SMAP_ERROR_NOT_CONVERGED. The report's "history" holds the energy and D' of every
+ *    iteration.
+ * method other than SMAP_MAP_AUTO forces a construction, whose checks then refuse a surface of
+ * another genus. SMAP_ERROR_WRONG_TOPOLOGY for surfaces of different genus, naming both
+ * genera, and for anything but one closed component ("source: ..." or "target: ...").
+ * options may be NULL. */
 SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* target, const smap_map_options* options,
                                      smap_progress_fn progress, void* user, smap_map** out_map);
 SMAP_API void smap_map_destroy(smap_map* map);

@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <initializer_list>
 #include <memory>
 #include <new>
 #include <string>
@@ -99,11 +100,21 @@ const Options* checked_options(const Options* options, const char* type_name) {
     return options;
 }
 
-// The caller's options, checked, or for NULL the defaults.
+// The caller's options, checked, or for NULL the defaults. `earlier_sizes` are the sizes of the
+// struct in earlier headers: such a caller's fields are copied and the ones its header lacks
+// keep their defaults.
 template <class Options>
-Options options_or_default(const Options* options, smap_status (*make_default)(Options*), const char* type_name) {
+Options options_or_default(const Options* options, smap_status (*make_default)(Options*), const char* type_name,
+                           std::initializer_list<size_t> earlier_sizes = {}) {
     Options o;
     make_default(&o);
+    if (!options) return o;
+    for (size_t size : earlier_sizes)
+        if (options->struct_size == size && size < sizeof(Options)) {
+            std::memcpy(static_cast<void*>(&o), options, size);
+            o.struct_size = sizeof(Options);
+            return o;
+        }
     if (checked_options(options, type_name)) o = *options;
     return o;
 }

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <memory>
 #include <optional>
@@ -111,6 +112,9 @@ SMAP_API smap_status smap_map_options_default(smap_map_options* options) {
         options->sphere_max_iterations = 0;
         options->landmarks = nullptr;
         options->landmark_count = 0;
+        options->method = SMAP_MAP_AUTO;
+        options->relaxation_tolerance = 0.0;
+        options->relaxation_max_iterations = 0;
     });
 }
 
@@ -120,22 +124,37 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
         const MeshObject& s = mesh_object(source, "source");
         const MeshObject& t = mesh_object(target, "target");
         require_pointer(out_map, "out_map");
-        surfacemap::Genus0Options o;
-        if (checked_options(options, "smap_map_options")) {
-            o.sphere.method = options->sphere_method == 0 ? conformal::SphereMethod::Auto
-                                                          : sphere_method_of_code(options->sphere_method, "options.sphere_method");
-            if (options->sphere_tolerance != 0.0) {
-                if (!(options->sphere_tolerance > 0.0) || !std::isfinite(options->sphere_tolerance))
-                    fail(SMAP_ERROR_INVALID_ARGUMENT, "options.sphere_tolerance must be positive");
-                o.sphere.tolerance = options->sphere_tolerance;
-            }
-            if (options->sphere_max_iterations < 0)
-                fail(SMAP_ERROR_INVALID_ARGUMENT, "options.sphere_max_iterations must be >= 0");
-            if (options->sphere_max_iterations > 0) o.sphere.max_iterations = options->sphere_max_iterations;
-            o.landmarks = landmarks_of(*options);
+        // The struct before the method and relaxation fields (smap 0.1) is accepted too.
+        const smap_map_options given = options_or_default(options, smap_map_options_default, "smap_map_options",
+                                                          {offsetof(smap_map_options, method)});
+        surfacemap::MapOptions map_options;
+        surfacemap::Genus0Options& o = map_options.genus0;
+        o.sphere.method = given.sphere_method == 0 ? conformal::SphereMethod::Auto
+                                                   : sphere_method_of_code(given.sphere_method, "options.sphere_method");
+        if (given.sphere_tolerance != 0.0) {
+            if (!(given.sphere_tolerance > 0.0) || !std::isfinite(given.sphere_tolerance))
+                fail(SMAP_ERROR_INVALID_ARGUMENT, "options.sphere_tolerance must be positive");
+            o.sphere.tolerance = given.sphere_tolerance;
         }
-        surfacemap::BuiltMap built = surfacemap::map_surfaces(
-            std::make_shared<const Mesh>(s.mesh), std::make_shared<const Mesh>(t.mesh), o, Progress(progress, user));
+        if (given.sphere_max_iterations < 0)
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "options.sphere_max_iterations must be >= 0");
+        if (given.sphere_max_iterations > 0) o.sphere.max_iterations = given.sphere_max_iterations;
+        o.landmarks = landmarks_of(given);
+        if (given.method < SMAP_MAP_AUTO || given.method > SMAP_MAP_HYPERBOLIC)
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "options.method " + std::to_string(given.method) +
+                                                  " is not a smap_map_method");
+        map_options.method = surfacemap::MapMethod(given.method);
+        if (given.relaxation_tolerance != 0.0) {
+            if (!(given.relaxation_tolerance > 0.0) || !std::isfinite(given.relaxation_tolerance))
+                fail(SMAP_ERROR_INVALID_ARGUMENT, "options.relaxation_tolerance must be positive");
+            map_options.relaxation_tolerance = given.relaxation_tolerance;
+        }
+        if (given.relaxation_max_iterations < 0)
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "options.relaxation_max_iterations must be >= 0");
+        if (given.relaxation_max_iterations > 0) map_options.relaxation_max_iterations = given.relaxation_max_iterations;
+        surfacemap::BuiltMap built = surfacemap::map_surfaces(std::make_shared<const Mesh>(s.mesh),
+                                                              std::make_shared<const Mesh>(t.mesh), map_options,
+                                                              Progress(progress, user));
         *out_map = make_handle<smap_map>(
             Kind::Map, std::make_unique<MapObject>(std::move(built.map), std::move(built.construction)));
     });

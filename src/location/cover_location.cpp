@@ -32,6 +32,20 @@ CoverFace cross_edge(const uniformization::FundamentalDomain& domain, int face, 
     return next;
 }
 
+std::array<Complex, 3> DomainTiling::corners(int face) const {
+    const Face& f = domain_->cut.disk.faces[size_t(face)];
+    return {domain_->position[size_t(f[0])], domain_->position[size_t(f[1])], domain_->position[size_t(f[2])]};
+}
+
+TilingCrossing DomainTiling::cross(int face, int corner) const {
+    const int h = 3 * face + corner;
+    TilingCrossing next;
+    next.face = Connectivity::face_of(domain_->surface_opposite[size_t(h)]);
+    const int side = domain_->side_of_halfedge[size_t(h)];
+    if (side >= 0) next.change = domain_->deck[size_t(side)];
+    return next;
+}
+
 Complex to_neighbouring_copy(const uniformization::FundamentalDomain& domain, int side, Complex z) {
     if (side < 0 || side >= domain.side_count())
         fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, "side " + std::to_string(side) + " out of range");

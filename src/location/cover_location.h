@@ -8,6 +8,7 @@
 // location takes through the cover, one face at a time.
 #pragma once
 
+#include "location/disk_walk.h"
 #include "uniformization/layout.h"
 
 #include <array>
@@ -35,6 +36,21 @@ struct CoverFace {
 };
 CoverFace cross_edge(const uniformization::FundamentalDomain& domain, int face, int corner,
                      const uniformization::Moebius& copy);
+
+// The universal cover as a DiskTiling: face f of the cut disk at its layout positions, crossing
+// into copy T_s across side s. walk_to on it locates any point of the model: the result's frame
+// is the copy the point lies in (a CoverPoint's `copy`).
+class DomainTiling : public DiskTiling {
+public:
+    explicit DomainTiling(const uniformization::FundamentalDomain& domain) : domain_(&domain) {}
+    Geometry geometry() const override { return domain_->geometry; }
+    int face_count() const override { return domain_->cut.disk.face_count(); }
+    std::array<Complex, 3> corners(int face) const override;
+    TilingCrossing cross(int face, int corner) const override;
+
+private:
+    const uniformization::FundamentalDomain* domain_;
+};
 
 // Moves a position from the domain P into its neighbouring copy T_s(P) across side s
 // (and, with T_{partner(s)}, back).

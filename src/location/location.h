@@ -10,8 +10,14 @@
 //                       coordinates): uniform grid over the unit cell, O(1) expected
 //   cover_location.h    the universal cover of a fundamental domain (genus >= 1): cover
 //                       points, positions in copies of the domain, walking across edges
+//   disk_walk.h         walking to a point through a triangulation of the plane or the
+//                       Poincare disk given face by face in frames (the cover, a map's image)
+//   triangle_tree.h     a bounding-volume hierarchy over triangles in space: closest points
+//                       and generalized winding numbers (the solids of volume/, projections)
 #pragma once
 
 #include "location/cover_location.h"
+#include "location/disk_walk.h"
 #include "location/periodic_locator.h"
 #include "location/sphere_locator.h"
+#include "location/triangle_tree.h"

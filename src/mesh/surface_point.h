@@ -36,6 +36,10 @@ inline Vec3 interpolate(const std::vector<Vec3>& values, const Face& f, const Ve
     return bary[0] * values[size_t(f[0])] + bary[1] * values[size_t(f[1])] + bary[2] * values[size_t(f[2])];
 }
 
+// Barycentric coordinates of x in the plane of triangle (p0, p1, p2), for a point that lies in
+// it (the projection of x otherwise); the centroid's for a degenerate triangle.
+Vec3 barycentric_in_plane(const Vec3& x, const Vec3& p0, const Vec3& p1, const Vec3& p2);
+
 // For each vertex, a SurfacePoint at that vertex (the first face that has it as a corner).
 // Vertices no face uses get face -1.
 std::vector<SurfacePoint> vertex_points(const Mesh& mesh);

@@ -45,8 +45,6 @@ constexpr int kMaxEvaluations = 120;
 // by the discretization's noise, a fraction of a percent).
 constexpr double kPoseTie = 0.05;
 
-enum class AxesKind { Distinct, OneDegeneratePair, AllEqual };
-
 const char* axes_name(AxesKind kind) {
     switch (kind) {
         case AxesKind::Distinct: return "distinct";
@@ -56,12 +54,7 @@ const char* axes_name(AxesKind kind) {
     return "";
 }
 
-struct PrincipalAxes {
-    Eigen::Matrix3d axes;  // columns, by decreasing eigenvalue
-    Vec3 eigenvalues;
-    AxesKind kind = AxesKind::Distinct;
-    int distinct_axis = -1;  // for OneDegeneratePair: the column that is well defined
-};
+}  // namespace
 
 PrincipalAxes principal_axes(const Mesh& mesh) {
     const std::vector<double> areas = face_areas(mesh);
@@ -102,8 +95,12 @@ PrincipalAxes principal_axes(const Mesh& mesh) {
         p.kind = AxesKind::OneDegeneratePair;
         p.distinct_axis = upper_equal ? 2 : 0;
     }
+    p.centroid = centroid;
+    p.area = total;
     return p;
 }
+
+namespace {
 
 // Orthogonal polar factor of the area-weighted least-squares fit x ~ c + C s.
 Eigen::Matrix3d sphere_frame(const Mesh& mesh, const std::vector<Vec3>& sphere) {

@@ -88,6 +88,20 @@ struct Landmark {
     int target_vertex = -1;
 };
 
+// Area moments of a surface: its centroid and the eigenvectors of its area covariance.
+enum class AxesKind { Distinct, OneDegeneratePair, AllEqual };
+struct PrincipalAxes {
+    Eigen::Matrix3d axes;  // columns, by decreasing eigenvalue, a rotation (determinant +1)
+    Vec3 eigenvalues;
+    // Two eigenvalues within 5% of the largest leave their axes undetermined.
+    AxesKind kind = AxesKind::Distinct;
+    int distinct_axis = -1;  // for OneDegeneratePair: the column that is well defined
+    Vec3 centroid = Vec3::Zero();
+    double area = 0.0;
+};
+// SMAP_ERROR_BAD_GEOMETRY for a surface of zero area.
+PrincipalAxes principal_axes(const Mesh& mesh);
+
 // How the default alignment chose its rotation: the report's evidence.
 struct AlignmentChoice {
     std::string candidate;           // e.g. "principal axes 0->+1 1->-0 2->+2, turned 30 deg"

@@ -145,6 +145,38 @@ nlohmann::ordered_json torus_json(const TorusMap& map, size_t landmark_count) {
     return j;
 }
 
+nlohmann::ordered_json hyperbolic_json(const HyperbolicMapStats& stats, size_t landmark_count) {
+    nlohmann::ordered_json j;
+    j["genus"] = stats.genus;
+    j["initial_map"] = stats.initial_map;
+    j["alignment"] = {{"candidate", stats.alignment.candidate},
+                      {"relative_distance", number(stats.alignment.relative_distance)},
+                      {"scale", number(stats.alignment.scale)}};
+    j["clamped_weights"] = stats.clamped_weights;
+    j["iterations"] = stats.iterations;
+    j["converged"] = stats.converged;
+    j["tolerance"] = number(stats.tolerance);
+    j["energy"] = {{"initial", number(stats.history.front().energy)}, {"final", number(stats.history.back().energy)}};
+    j["dilatation"] = {{"mean", number(stats.history.back().mean_dilatation)},
+                       {"max", number(stats.history.back().max_dilatation)}};
+    nlohmann::ordered_json history = nlohmann::ordered_json::array();
+    for (const HyperbolicIteration& it : stats.history)
+        history.push_back({{"energy", number(it.energy)},
+                           {"mean_dilatation", number(it.mean_dilatation)},
+                           {"max_dilatation", number(it.max_dilatation)},
+                           {"step", number(it.step)}});
+    j["history"] = std::move(history);
+    j["certificate"] = {{"flipped_triangles", stats.flipped_triangles},
+                        {"degenerate_triangles", stats.degenerate_triangles},
+                        {"image_area", number(stats.image_area)},
+                        {"target_area", number(stats.target_area)},
+                        {"vertices_not_wound_once", stats.vertices_not_wound_once},
+                        {"bijective", stats.bijective}};
+    j["target_refined_vertices"] = stats.target_refined_vertices;
+    j["landmarks"] = landmark_count;
+    return j;
+}
+
 MapTables map_tables(const SurfaceMap& map) {
     MapTables t;
     t.source_vertex_count = map.source().vertex_count();

@@ -22,6 +22,7 @@
 
 #include "surfacemap/alignment.h"
 #include "surfacemap/genus0_map.h"
+#include "surfacemap/hyperbolic_map.h"
 #include "surfacemap/map_quality.h"
 #include "surfacemap/torus_map.h"
 #include "mesh/surface_point.h"
@@ -61,6 +62,13 @@ nlohmann::ordered_json genus0_json(const Alignment& alignment, const Genus0Stats
 // target lattice coordinates), "landmarks"}.
 nlohmann::ordered_json torus_json(const TorusMap& map, size_t landmark_count);
 
+// {"genus", "initial_map", "alignment": {"candidate", "relative_distance", "scale"},
+// "clamped_weights", "iterations", "converged", "tolerance", "energy": {"initial", "final"},
+// "dilatation": {"mean", "max"} (D' of the final map), "history": [{"energy", "mean_dilatation",
+// "max_dilatation", "step"}, ...] (entry 0: the initial map), "certificate": {"flipped_triangles",
+// "degenerate_triangles", "image_area", "target_area", "vertices_not_wound_once", "bijective"},
+// "target_refined_vertices", "landmarks"}.
+nlohmann::ordered_json hyperbolic_json(const HyperbolicMapStats& stats, size_t landmark_count);
 // The tables of a map.
 MapTables map_tables(const SurfaceMap& map);
 

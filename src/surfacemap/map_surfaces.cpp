@@ -4,6 +4,7 @@
 #include "mesh/connectivity.h"
 #include "mesh/topology_summary.h"
 #include "surfacemap/map_json.h"
+#include "surfacemap/hyperbolic_map.h"
 #include "surfacemap/torus_map.h"
 
 #include <cstdio>
@@ -80,25 +81,77 @@ BuiltMap flat_torus_construction(std::shared_ptr<const Mesh> source, std::shared
     return built;
 }
 
+BuiltMap hyperbolic_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,
+                                 const MapOptions& options, const Progress& progress) {
+    HyperbolicMapOptions hyperbolic;
+    hyperbolic.landmarks = options.genus0.landmarks;
+    hyperbolic.tolerance = options.relaxation_tolerance;
+    hyperbolic.max_iterations = options.relaxation_max_iterations;
+    HyperbolicMap r = map_hyperbolic(std::move(source), std::move(target), hyperbolic, progress);
+    const HyperbolicMapStats& s = r.stats;
+    BuiltMap built{std::move(r.map), nlohmann::ordered_json::object(),
+                   "hyperbolic harmonic map, genus " + std::to_string(s.genus) + ", " + std::to_string(s.iterations) +
+                       " iterations" + format(", mean D' %.4f", s.history.back().mean_dilatation) +
+                       format(", max D' %.4f", s.history.back().max_dilatation) +
+                       (s.converged ? "" : " (not converged)"),
+                   nlohmann::ordered_json::object()};
+    built.construction["construction"] = "hyperbolic";
+    built.construction.update(hyperbolic_json(s, options.genus0.landmarks.size()));
+    built.timings["uniformization"] = s.uniformization_seconds;
+    built.timings["initial_map"] = s.initial_map_seconds;
+    built.timings["relaxation"] = s.relaxation_seconds;
+    return built;
+}
+
+struct NamedMethod {
+    MapMethod method;
+    const char* name;
+};
+constexpr NamedMethod kMethods[] = {{MapMethod::Auto, "auto"},
+                                    {MapMethod::Sphere, "sphere"},
+                                    {MapMethod::FlatTorus, "torus"},
+                                    {MapMethod::Hyperbolic, "hyperbolic"}};
+
 }  // namespace
 
+const char* map_method_name(MapMethod method) {
+    for (const NamedMethod& m : kMethods)
+        if (m.method == method) return m.name;
+    return "unknown";
+}
+
+MapMethod map_method_named(const std::string& name, const std::string& what) {
+    if (name == "flat-torus") return MapMethod::FlatTorus;
+    std::string known;
+    for (const NamedMethod& m : kMethods) {
+        if (name == m.name) return m.method;
+        known += std::string(known.empty() ? "" : ", ") + m.name;
+    }
+    fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown " + what + " '" + name + "': " + known);
+}
+
 BuiltMap map_surfaces(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,
-                      const Genus0Options& options, const Progress& progress) {
+                      const MapOptions& options, const Progress& progress) {
     if (!source || !target) fail(SMAP_ERROR_INVALID_ARGUMENT, "map_surfaces: missing mesh");
     const std::optional<long> source_genus = closed_genus(*source), target_genus = closed_genus(*target);
     if (source_genus && target_genus && *source_genus != *target_genus)
         fail(SMAP_ERROR_WRONG_TOPOLOGY, "the source has genus " + std::to_string(*source_genus) +
                                             " and the target genus " + std::to_string(*target_genus) +
                                             ": a map between closed surfaces needs the same genus on both");
-    // A closed torus source goes to the flat tori, whose checks name what is wrong with the
-    // target; anything else but genus 0 has no construction yet.
+    switch (options.method) {
+        case MapMethod::Sphere: return sphere_construction(std::move(source), std::move(target), options.genus0, progress);
+        case MapMethod::FlatTorus:
+            return flat_torus_construction(std::move(source), std::move(target), options.genus0, progress);
+        case MapMethod::Hyperbolic: return hyperbolic_construction(std::move(source), std::move(target), options, progress);
+        case MapMethod::Auto: break;
+    }
+    // A closed torus source goes to the flat tori, a closed surface of higher genus to the
+    // hyperbolic map; their checks name what is wrong with the target.
     if (source_genus && *source_genus == 1)
-        return flat_torus_construction(std::move(source), std::move(target), options, progress);
+        return flat_torus_construction(std::move(source), std::move(target), options.genus0, progress);
     if (source_genus && *source_genus >= 2)
-        fail(SMAP_ERROR_WRONG_TOPOLOGY, "the source has genus " + std::to_string(*source_genus) +
-                                            ": maps between closed surfaces of genus 2 or more are not in yet "
-                                            "(genus 0 and 1 are)");
-    return sphere_construction(std::move(source), std::move(target), options, progress);
+        return hyperbolic_construction(std::move(source), std::move(target), options, progress);
+    return sphere_construction(std::move(source), std::move(target), options.genus0, progress);
 }
 
 }  // namespace smap::surfacemap

@@ -1,11 +1,12 @@
 // smap surfacemap: the map between two closed surfaces of the same genus, whatever the genus.
 //
 // The one place that chooses the construction: genus 0 through the conformal sphere maps
-// (genus0_map.h), genus 1 through the flat tori (torus_map.h). Two closed surfaces of different
-// genus are refused naming both genera, a source of genus >= 2 naming its genus. Otherwise the
-// source decides: a closed torus goes to the flat tori, anything else (genus 0, boundaries,
-// several components) to the genus-0 construction, and their checks name what is wrong with
-// which surface. The CLI, the C ABI and the JS wrapper call this and print what it says: how the map
+// (genus0_map.h), genus 1 through the flat tori (torus_map.h), genus >= 2 through the harmonic
+// map under the target's hyperbolic metric (hyperbolic_map.h). Two closed surfaces of different
+// genus are refused naming both genera. Otherwise the source decides: a closed torus goes to
+// the flat tori, a closed surface of higher genus to the hyperbolic map, anything else (genus 0,
+// boundaries, several components) to the genus-0 construction, and their checks name what is
+// wrong with which surface. The CLI, the C ABI and the JS wrapper call this and print what it says: how the map
 // was made (the report's construction section, and one line for people) and what each stage
 // took.
 #pragma once
@@ -31,9 +32,25 @@ struct BuiltMap {
     nlohmann::ordered_json timings;  // seconds per stage, by stage name
 };
 
-// options.sphere and options.fold_refinement_rounds apply to genus 0; the landmarks to both
-// (genus 1: only the translation is fitted to them).
+// The construction: by genus (Auto), or the one named, which then refuses surfaces of another
+// genus with its own checks.
+enum class MapMethod { Auto = 0, Sphere = 1, FlatTorus = 2, Hyperbolic = 3 };
+const char* map_method_name(MapMethod method);
+// "auto", "sphere", "torus" (or "flat-torus"), "hyperbolic"; SMAP_ERROR_INVALID_ARGUMENT naming
+// `what` and the known names otherwise.
+MapMethod map_method_named(const std::string& name, const std::string& what = "map method");
+
+struct MapOptions {
+    MapMethod method = MapMethod::Auto;
+    // genus0.sphere and genus0.fold_refinement_rounds apply to genus 0; genus0.landmarks to every
+    // construction (genus 1: only the translation is fitted to them; genus >= 2: held fixed).
+    Genus0Options genus0;
+    // The relaxation of genus >= 2 (hyperbolic_map.h).
+    double relaxation_tolerance = 1e-6;
+    int relaxation_max_iterations = 200;
+};
+
 BuiltMap map_surfaces(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,
-                      const Genus0Options& options = {}, const Progress& progress = {});
+                      const MapOptions& options = {}, const Progress& progress = {});
 
 }  // namespace smap::surfacemap

@@ -10,19 +10,6 @@
 
 namespace smap::surfacemap {
 
-namespace {
-
-// Barycentric coordinates of x in the plane of triangle (p0, p1, p2) (x lies in it).
-Vec3 barycentric_in(const Vec3& x, const Vec3& p0, const Vec3& p1, const Vec3& p2) {
-    const Vec3 v0 = p1 - p0, v1 = p2 - p0, v2 = x - p0;
-    const double d00 = v0.dot(v0), d01 = v0.dot(v1), d11 = v1.dot(v1), d20 = v2.dot(v0), d21 = v2.dot(v1);
-    const double denominator = d00 * d11 - d01 * d01;
-    if (!(denominator > 0.0)) return Vec3(1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0);
-    const double b1 = (d11 * d20 - d01 * d21) / denominator, b2 = (d00 * d21 - d01 * d20) / denominator;
-    return Vec3(1.0 - b1 - b2, b1, b2);
-}
-
-}  // namespace
 
 RefinementLink::RefinementLink(std::shared_ptr<const Mesh> input, std::shared_ptr<const CommonSubdivision> refinement)
     : input_(std::move(input)), refinement_(std::move(refinement)) {
@@ -72,7 +59,7 @@ RefinementLink::RefinementLink(std::shared_ptr<const Mesh> input, std::shared_pt
             if (corner != parent.end()) {
                 b[corner - parent.begin()] = 1.0;
             } else {
-                b = barycentric_in(fine.positions[size_t(w)], p0, p1, p2);
+                b = barycentric_in_plane(fine.positions[size_t(w)], p0, p1, p2);
                 for (int other : parents_of[size_t(w)]) {
                     if (other == f) continue;
                     const Face& o = in.faces[size_t(other)];

@@ -2,8 +2,11 @@
 
 #include "core/error.h"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace smap::uniformization {
 
@@ -67,6 +70,53 @@ Complex hyperboloid_mean(const Complex* p, size_t count, Weight weight) {
 Complex barycentric_point(Geometry geometry, const std::array<Complex, 3>& p, const std::array<double, 3>& w) {
     if (geometry == Geometry::Euclidean) return w[0] * p[0] + w[1] * p[1] + w[2] * p[2];
     return hyperboloid_mean(p.data(), 3, [&w](size_t k) { return w[k]; });
+}
+
+std::array<double, 3> disk_triangle_angles(Complex a, Complex b, Complex c) {
+    const std::array<Complex, 3> p = {a, b, c};
+    std::array<double, 3> angles;
+    for (int k = 0; k < 3; ++k) {
+        const Moebius to_origin = Moebius::disk_recentre(p[size_t(k)]);
+        const Complex next = to_origin(p[size_t((k + 1) % 3)]), previous = to_origin(p[size_t((k + 2) % 3)]);
+        // Counter-clockwise at every corner: from the ray to the next corner to the ray to the
+        // previous one.
+        angles[size_t(k)] = std::arg(previous / next);
+    }
+    return angles;
+}
+
+double disk_triangle_signed_area(Complex a, Complex b, Complex c) {
+    const std::array<double, 3> angles = disk_triangle_angles(a, b, c);
+    const double sum = angles[0] + angles[1] + angles[2];
+    if (sum == 0.0) return 0.0;
+    return (sum > 0.0 ? 1.0 : -1.0) * (M_PI - std::abs(sum));
+}
+
+std::array<double, 3> barycentric_coordinates(Geometry geometry, const std::array<Complex, 3>& p, Complex z) {
+    // Solve sum_k mu_k P_k = Z by Cramer's rule: affine coordinates (1, x, y) in the plane,
+    // hyperboloid vectors (1 + |z|^2, 2 x, 2 y) / (1 - |z|^2) in the disk (any positive scale
+    // of each column or of Z leaves the normalized weights unchanged, so the factors
+    // 1 / (1 - |z|^2) are left out of the columns and put back into the weights).
+    auto column = [geometry](Complex q) {
+        return geometry == Geometry::Euclidean ? Eigen::Vector3d(1.0, q.real(), q.imag())
+                                               : Eigen::Vector3d(1.0 + std::norm(q), 2.0 * q.real(), 2.0 * q.imag());
+    };
+    Eigen::Matrix3d m;
+    for (int k = 0; k < 3; ++k) m.col(k) = column(p[size_t(k)]);
+    const Eigen::Vector3d target = column(z);
+    const double determinant = m.determinant();
+    std::array<double, 3> w;
+    double sum = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        Eigen::Matrix3d replaced = m;
+        replaced.col(k) = target;
+        w[size_t(k)] = replaced.determinant() / determinant;
+        if (geometry == Geometry::Hyperbolic) w[size_t(k)] *= 1.0 - std::norm(p[size_t(k)]);
+        sum += w[size_t(k)];
+    }
+    const bool outside_model = geometry == Geometry::Hyperbolic && !(std::norm(z) < 1.0);
+    for (double& x : w) x = outside_model ? std::numeric_limits<double>::quiet_NaN() : x / sum;
+    return w;
 }
 
 Complex disk_centroid(const std::vector<Complex>& points) {

@@ -47,6 +47,18 @@ Complex place_third_vertex(Geometry geometry, Complex A, Complex B, double b, do
 // triangle and the edges (one zero weight) map onto geodesics.
 Complex barycentric_point(Geometry geometry, const std::array<Complex, 3>& p, const std::array<double, 3>& w);
 
+// Angles of the geodesic triangle (a, b, c) of the Poincare disk at its three corners, positive
+// when it is counter-clockwise and negative when clockwise (each computed at the origin after
+// moving its corner there, where the two sides are straight rays). The signed area is
+// sign * (pi - |sum of the angles|) (Gauss-Bonnet for curvature -1).
+std::array<double, 3> disk_triangle_angles(Complex a, Complex b, Complex c);
+double disk_triangle_signed_area(Complex a, Complex b, Complex c);
+// The inverse of barycentric_point: the weights (summing to 1) of z in the triangle p, all >= 0
+// exactly when z lies in the (geodesic) triangle. In the disk they are the weights of the
+// corners' hyperboloid-model vectors whose combination points at z's; like barycentric_point
+// they are the same in every copy and chart. A point outside the model, or a degenerate
+// triangle, gives NaN weights.
+std::array<double, 3> barycentric_coordinates(Geometry geometry, const std::array<Complex, 3>& p, Complex z);
 // Centre of mass of points of the Poincare disk with equal weights, taken on the hyperboloid
 // (so it commutes with isometries).
 Complex disk_centroid(const std::vector<Complex>& points);

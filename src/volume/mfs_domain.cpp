@@ -129,11 +129,11 @@ std::vector<Vec3> place_on_offset(const Solid& solid, const OffsetSurface& offse
     const int components = offset.component_count;
     std::vector<double> vertex_share(static_cast<size_t>(components), 0.0), area_share(static_cast<size_t>(components), 0.0);
     {
-        const TriangleTree offset_tree(surface.positions, surface.faces);
+        const location::TriangleTree offset_tree(surface.positions, surface.faces);
         std::vector<int> nearest(solid.boundary().positions.size(), -1);
         parallel_for(std::ptrdiff_t(nearest.size()), threads, 256, [&](std::ptrdiff_t b, std::ptrdiff_t e) {
             for (std::ptrdiff_t v = b; v < e; ++v) {
-                const ClosestPoint c = offset_tree.closest(solid.boundary().positions[size_t(v)]);
+                const location::ClosestPoint c = offset_tree.closest(solid.boundary().positions[size_t(v)]);
                 if (c.face >= 0) nearest[size_t(v)] = offset.face_component[size_t(c.face)];
             }
         });
@@ -179,7 +179,7 @@ std::vector<Vec3> place_on_offset(const Solid& solid, const OffsetSurface& offse
             for (std::ptrdiff_t i = b; i < e; ++i) {
                 // The polygonized surface is only as accurate as its grid: step onto the level set.
                 Vec3 p = sample_position(surface.positions, faces, samples[size_t(i)]);
-                const ClosestPoint near = solid.tree().closest(p);
+                const location::ClosestPoint near = solid.tree().closest(p);
                 const Vec3 direction = p - near.point;
                 if (near.face >= 0 && direction.norm() > 0.0) {
                     const Vec3 projected = near.point + offset.distance * direction.normalized();

@@ -17,7 +17,7 @@ public:
     OffsetField(const Solid& solid, double distance, double cap) : solid_(solid), distance_(distance), cap_(cap) {}
 
     double value(const Vec3& p) const override {
-        const ClosestPoint c = solid_.tree().closest(p, cap_);
+        const location::ClosestPoint c = solid_.tree().closest(p, cap_);
         const double unsigned_distance = c.face >= 0 ? c.distance : cap_;
         // Below the offset the sign is negative on both sides of the boundary; only farther
         // points need the inside test, and there the value only has to carry the sign.

@@ -24,7 +24,7 @@ std::string face_text(int f) { return "face " + std::to_string(f); }
 // solid's inside behind (winding 1) and outside in front (winding 0). Exact winding numbers:
 // the probes sit very close to one face, where the far-field approximation is not meant to be
 // used anyway, and there are only two probes per component.
-void check_orientation(const Mesh& mesh, const TriangleTree& tree, const std::vector<int>& face_component,
+void check_orientation(const Mesh& mesh, const location::TriangleTree& tree, const std::vector<int>& face_component,
                        int component_count) {
     std::vector<int> largest(size_t(component_count), -1);
     std::vector<double> largest_area(size_t(component_count), -1.0);
@@ -79,7 +79,7 @@ Solid::Solid(const Mesh& boundary) {
                  " edges through vertex " + std::to_string(loops.front().front()) +
                  "; a solid needs a closed boundary surface");
     component_count_ = connectivity.face_components(face_component_);
-    tree_ = TriangleTree(boundary_.positions, boundary_.faces);
+    tree_ = location::TriangleTree(boundary_.positions, boundary_.faces);
     check_orientation(boundary_, tree_, face_component_, component_count_);
     box_ = bounding_box(boundary_);
     volume_ = enclosed_volume(boundary_.positions, boundary_.faces);

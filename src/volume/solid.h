@@ -14,7 +14,7 @@
 
 #include "mesh/geometry.h"
 #include "mesh/mesh.h"
-#include "volume/triangle_tree.h"
+#include "location/triangle_tree.h"
 
 #include <vector>
 
@@ -25,7 +25,7 @@ public:
     explicit Solid(const Mesh& boundary);
 
     const Mesh& boundary() const { return boundary_; }
-    const TriangleTree& tree() const { return tree_; }
+    const location::TriangleTree& tree() const { return tree_; }
     const BoundingBox& box() const { return box_; }
     // Model size: the bounding-box diagonal. Offsets and tolerances are relative to it.
     double size() const { return box_.diagonal(); }
@@ -41,7 +41,7 @@ public:
 
 private:
     Mesh boundary_;  // positions and faces only
-    TriangleTree tree_;
+    location::TriangleTree tree_;
     BoundingBox box_;
     double volume_ = 0.0;
     int component_count_ = 0;

@@ -3,8 +3,8 @@
 //
 // What the module offers, one header each:
 //   solid.h             a solid from its closed boundary (any genus, hollow solids), inside test
-//                       (winding number), signed distance, and the checks that a boundary bounds one
-//   triangle_tree.h     the BVH behind them: closest points, fast winding numbers
+//                       (winding number, location/triangle_tree.h), signed distance, and the checks
+//                       that a boundary bounds one
 //   offset_surface.h    the outer offset surface {dist = d} where the sources live
 //   sampling.h          area sampling, farthest-point subsets, Fibonacci spheres
 //   least_squares.h     the dense factorization computed once (blocked QR, COD, truncated SVD)
@@ -38,4 +38,3 @@
 #include "volume/sampling.h"
 #include "volume/solid.h"
 #include "volume/tet_mesh.h"
-#include "volume/triangle_tree.h"

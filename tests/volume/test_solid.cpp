@@ -9,7 +9,7 @@
 #include "mesh/geometry.h"
 #include "volume/offset_surface.h"
 #include "volume/solid.h"
-#include "volume/triangle_tree.h"
+#include "location/triangle_tree.h"
 
 #include <cmath>
 #include <functional>
@@ -17,6 +17,7 @@
 
 using namespace smap;
 using namespace smap::volume;
+using namespace smap::location;
 using namespace smap::test::volume;
 using smap::test::status_of;
 

@@ -1,10 +1,10 @@
-#include "volume/triangle_tree.h"
+#include "location/triangle_tree.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
-namespace smap::volume {
+namespace smap::location {
 
 namespace {
 
@@ -213,4 +213,4 @@ double TriangleTree::winding_number_exact(const Vec3& q) const {
     return omega / kFourPi;
 }
 
-}  // namespace smap::volume
+}  // namespace smap::location

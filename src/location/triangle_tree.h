@@ -1,4 +1,4 @@
-// smap volume: a bounding-volume hierarchy over a triangle soup, for closest points and the
+// smap location: a bounding-volume hierarchy over a triangle soup, for closest points and the
 // generalized winding number.
 //
 // The winding number w(q) is the signed solid angle of the surface seen from q over 4 pi: 1
@@ -16,7 +16,7 @@
 #include <limits>
 #include <vector>
 
-namespace smap::volume {
+namespace smap::location {
 
 struct ClosestPoint {
     double distance = std::numeric_limits<double>::infinity();
@@ -70,4 +70,4 @@ double triangle_solid_angle(const Vec3& a, const Vec3& b, const Vec3& c, const V
 // Closest point to q on triangle (a, b, c).
 Vec3 closest_point_on_triangle(const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c);
 
-}  // namespace smap::volume
+}  // namespace smap::location

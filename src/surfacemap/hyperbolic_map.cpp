@@ -1,0 +1,639 @@
+#include "surfacemap/hyperbolic_map.h"
+
+#include "core/error.h"
+#include "core/timing.h"
+#include "location/triangle_tree.h"
+#include "mesh/connectivity.h"
+#include "mesh/geometry.h"
+#include "surfacemap/refinement_link.h"
+#include "uniformization/ricci_flow.h"
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <optional>
+#include <string>
+#include <unordered_map>
+
+namespace smap::surfacemap {
+
+using uniformization::Geometry;
+
+namespace {
+
+std::array<double, 3> as_array(const Vec3& v) { return {v[0], v[1], v[2]}; }
+Vec3 as_vec3(const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); }
+
+std::string message_figure(double x) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.3g", x);
+    return buffer;
+}
+
+bool is_identity(const Moebius& m) { return m.distance(Moebius::identity()) < 1e-9; }
+
+// The derivative of a determinant-1 Moebius transformation at z.
+Complex derivative(const Moebius& m, Complex z) {
+    const Complex denominator = m.c * z + m.d;
+    return 1.0 / (denominator * denominator);
+}
+
+// exp at the origin of the Poincare disk of a tangent vector v in hyperbolic units.
+Complex exp_at_origin(Complex v) {
+    const double length = std::abs(v);
+    if (length == 0.0) return 0.0;
+    return std::tanh(0.5 * length) * (v / length);
+}
+
+}  // namespace
+
+HyperbolicSurface::HyperbolicSurface(std::shared_ptr<const Mesh> input,
+                                     const uniformization::UniformizeOptions& options, const Progress& progress)
+    : input_(std::move(input)), tiling_(uniformization_.domain) {
+    if (!input_) fail(SMAP_ERROR_INVALID_ARGUMENT, "hyperbolic surface: missing mesh");
+    genus_ = uniformization::closed_surface_genus(*input_);
+    if (genus_ < 2)
+        fail(SMAP_ERROR_WRONG_TOPOLOGY, "the surface has genus " + std::to_string(genus_) +
+                                            "; the hyperbolic map needs genus >= 2");
+    uniformization_ = uniformization::uniformize(*input_, options, progress);
+    const Mesh& surface = uniformization_.loops.mesh;
+    if (surface.vertex_count() != input_->vertex_count() || surface.faces != input_->faces) {
+        auto refinement = std::make_shared<CommonSubdivision>();
+        refinement->mesh = surface;
+        refinement->parent_face = uniformization_.loops.face_origin;
+        refinement->input_vertices = input_->vertex_count();
+        refinement_ = refinement;
+        mesh_ = std::shared_ptr<const Mesh>(refinement_, &refinement_->mesh);
+    } else {
+        mesh_ = input_;
+    }
+    for (int f = 0; f < domain().cut.disk.face_count(); ++f) {
+        const auto p = tiling_.corners(f);
+        area_ += std::abs(uniformization::disk_triangle_signed_area(p[0], p[1], p[2]));
+    }
+}
+
+location::WalkResult HyperbolicSurface::locate(Complex z, int face, const Moebius& copy) const {
+    return location::walk_to(tiling_, z, face, copy);
+}
+
+Complex HyperbolicSurface::position(const SurfacePoint& p) const {
+    return location::domain_point(domain(), p.face, as_array(p.bary));
+}
+
+namespace {
+
+// The map's lift (see the header): per source vertex its point in P and the target face holding
+// it; per source half-edge tail -> head the deck element g with head's image next to tail's at
+// g(z_head).
+struct Lift {
+    std::vector<Complex> z;
+    std::vector<int> face;
+    std::vector<Vec3> bary;
+    std::vector<Moebius> g;
+};
+
+// The copy, relative to the copy of face `from` in which it lies, of the nearest copy of face
+// `to` reached across the cover (breadth first by faces: the lift of a short path between the
+// two faces, which is the right one for points much closer than the target's shortest loop).
+std::optional<Moebius> nearest_copy(const HyperbolicSurface& target, int from, int to, int max_faces,
+                                    std::vector<int>& visited_stamp, int stamp) {
+    if (from == to) return Moebius::identity();
+    std::deque<std::pair<int, Moebius>> queue;
+    queue.emplace_back(from, Moebius::identity());
+    visited_stamp[size_t(from)] = stamp;
+    int seen = 0;
+    while (!queue.empty() && seen < max_faces) {
+        auto [face, copy] = queue.front();
+        queue.pop_front();
+        ++seen;
+        for (int k = 0; k < 3; ++k) {
+            const location::TilingCrossing next = target.tiling().cross(face, k);
+            if (next.face < 0 || visited_stamp[size_t(next.face)] == stamp) continue;
+            visited_stamp[size_t(next.face)] = stamp;
+            const Moebius next_copy = copy * next.change;
+            if (next.face == to) return next_copy;
+            queue.emplace_back(next.face, next_copy);
+        }
+    }
+    return std::nullopt;
+}
+
+// The nearest lifts of all source edges, from the images of the vertices.
+void assign_transitions(const Connectivity& c, const HyperbolicSurface& target, Lift& lift) {
+    lift.g.assign(size_t(c.halfedge_count()), Moebius::identity());
+    std::vector<int> stamp(size_t(target.mesh()->face_count()), -1);
+    for (int h = 0; h < c.halfedge_count(); ++h) {
+        const int o = c.opposite(h);
+        if (o >= 0 && o < h) {
+            lift.g[size_t(h)] = lift.g[size_t(o)].inverse();
+            continue;
+        }
+        const int i = c.from(h), j = c.to(h);
+        const auto copy = nearest_copy(target, lift.face[size_t(i)], lift.face[size_t(j)], 1 << 16, stamp, h);
+        if (!copy)
+            fail(SMAP_ERROR_NOT_CONVERGED, "hyperbolic map: the images of source vertices " + std::to_string(i) +
+                                               " and " + std::to_string(j) + " are too far apart on the target");
+        lift.g[size_t(h)] = *copy;
+    }
+}
+
+// Source faces whose edges' deck elements do not compose to the identity.
+int discontinuous_faces(const Connectivity& c, const Lift& lift) {
+    int count = 0;
+    for (int f = 0; f < c.face_count(); ++f) {
+        const Moebius loop = lift.g[size_t(3 * f)] * lift.g[size_t(3 * f + 1)] * lift.g[size_t(3 * f + 2)];
+        if (!is_identity(loop)) ++count;
+    }
+    return count;
+}
+
+// Corner positions of source face f in the frame of its corner 0.
+std::array<Complex, 3> image_triangle(const Mesh& source, const Lift& lift, int f) {
+    const Face& t = source.faces[size_t(f)];
+    const Moebius& g01 = lift.g[size_t(3 * f)];
+    const Moebius g02 = g01 * lift.g[size_t(3 * f + 1)];
+    return {lift.z[size_t(t[0])], g01(lift.z[size_t(t[1])]), g02(lift.z[size_t(t[2])])};
+}
+
+class Relaxation {
+public:
+    Relaxation(const Mesh& source, const Connectivity& connectivity, const HyperbolicSurface& target, Lift lift,
+               std::vector<char> fixed)
+        : source_(source), c_(connectivity), target_(target), lift_(std::move(lift)), fixed_(std::move(fixed)) {
+        const auto cot = corner_cotangents(source_);
+        weight_.assign(size_t(c_.edge_count()), 0.0);
+        for (int e = 0; e < c_.edge_count(); ++e) {
+            const int h = c_.edge_halfedge(e), o = c_.opposite(h);
+            double w = 0.5 * cot[size_t(h / 3)][size_t((h + 2) % 3)];
+            if (o >= 0) w += 0.5 * cot[size_t(o / 3)][size_t((o + 2) % 3)];
+            if (!(w > 0.0)) {
+                ++clamped_;
+                w = 0.0;
+            }
+            weight_[size_t(e)] = w;
+        }
+        face_area_ = face_areas(source_);
+    }
+
+    int clamped() const { return clamped_; }
+    const Lift& lift() const { return lift_; }
+
+    double energy(const std::vector<Complex>& z) const {
+        double e = 0.0;
+        for (int edge = 0; edge < c_.edge_count(); ++edge) {
+            const int h = c_.edge_halfedge(edge);
+            const double d = uniformization::disk_distance(z[size_t(c_.from(h))], lift_.g[size_t(h)](z[size_t(c_.to(h))]));
+            e += weight_[size_t(edge)] * d * d;
+        }
+        return e;
+    }
+
+    HyperbolicIteration measure() const {
+        HyperbolicIteration r;
+        r.energy = energy(lift_.z);
+        double weighted = 0.0, total = 0.0;
+        for (int f = 0; f < source_.face_count(); ++f) {
+            const double d = dilatation(f);
+            weighted += face_area_[size_t(f)] * d;
+            total += face_area_[size_t(f)];
+            r.max_dilatation = std::max(r.max_dilatation, d);
+        }
+        r.mean_dilatation = total > 0.0 ? weighted / total : 0.0;
+        return r;
+    }
+
+    // One Newton-like step with backtracking; false when no step decreases the energy.
+    bool iterate(HyperbolicIteration& record) {
+        const int n = source_.vertex_count();
+        Eigen::VectorXcd b = Eigen::VectorXcd::Zero(n);
+        std::vector<Eigen::Triplet<Complex>> entries;
+        entries.reserve(size_t(n + 2 * c_.edge_count()));
+        std::vector<double> diagonal(size_t(n), 0.0);
+        double length_sum = 0.0;
+        for (int edge = 0; edge < c_.edge_count(); ++edge) {
+            const int h = c_.edge_halfedge(edge);
+            const int i = c_.from(h), j = c_.to(h);
+            const double w = weight_[size_t(edge)];
+            const Moebius to_i = Moebius::disk_recentre(lift_.z[size_t(i)]);
+            const Moebius to_j = Moebius::disk_recentre(lift_.z[size_t(j)]);
+            const Moebius& g = lift_.g[size_t(h)];
+            // j's image seen from i (at the origin), and i's seen from j.
+            const Moebius j_in_i = to_i * g, i_in_j = to_j * g.inverse();
+            const Complex q = j_in_i(lift_.z[size_t(j)]), p = i_in_j(lift_.z[size_t(i)]);
+            const double d = 2.0 * std::atanh(std::min(std::abs(q), 1.0 - 1e-16));
+            length_sum += d;
+            if (std::abs(q) > 0.0) {
+                b(i) += w * d * (q / std::abs(q));
+                b(j) += w * d * (p / std::abs(p));
+            }
+            // Frames: the disk's directions at each vertex (the recentring's derivative there is
+            // real), carried by j's recentring inverse, g, and i's recentring; parallel transport
+            // along a ray from the origin keeps directions.
+            const Complex turn = derivative(j_in_i * to_j.inverse(), 0.0);
+            const Complex rho = turn / std::abs(turn);
+            // Hessian of d^2 / 2: 1 along the geodesic, d coth d across it; the mean of the two.
+            const double curvature = d > 1e-8 ? 0.5 * (d / std::tanh(d) - 1.0) : 0.0;
+            diagonal[size_t(i)] += w * (1.0 + curvature);
+            diagonal[size_t(j)] += w * (1.0 + curvature);
+            if (!fixed_[size_t(i)] && !fixed_[size_t(j)]) {
+                entries.emplace_back(i, j, -w * rho);
+                entries.emplace_back(j, i, -w * std::conj(rho));
+            } else {
+                entries.emplace_back(i, j, 0.0);
+                entries.emplace_back(j, i, 0.0);
+            }
+        }
+        // A vertex of zero weights (all clamped) stays where it is.
+        for (int i = 0; i < n; ++i) {
+            if (fixed_[size_t(i)] || !(diagonal[size_t(i)] > 0.0)) {
+                diagonal[size_t(i)] = 1.0;
+                b(i) = 0.0;
+            }
+            entries.emplace_back(i, i, diagonal[size_t(i)]);
+        }
+        const double mean_length = length_sum / std::max(1, c_.edge_count());
+        Eigen::SparseMatrix<Complex> laplacian(n, n);
+        laplacian.setFromTriplets(entries.begin(), entries.end());
+        if (!analyzed_) {
+            solver_.analyzePattern(laplacian);
+            analyzed_ = true;
+        }
+        solver_.factorize(laplacian);
+        if (solver_.info() != Eigen::Success)
+            fail(SMAP_ERROR_NUMERICAL, "hyperbolic map: the connection Laplacian could not be factorized");
+        const Eigen::VectorXcd delta = solver_.solve(b);
+
+        // Directional derivative of E along delta: the gradient at i is -2 b_i.
+        const double slope = -2.0 * (b.conjugate().transpose() * delta)(0).real();
+        const double e0 = energy(lift_.z);
+        if (!(slope < 0.0)) return false;
+        std::vector<Complex> trial(static_cast<size_t>(n));
+        double t = 1.0;
+        for (int attempt = 0; attempt < 40; ++attempt, t *= 0.5) {
+            for (int i = 0; i < n; ++i)
+                trial[size_t(i)] =
+                    Moebius::disk_recentre(lift_.z[size_t(i)]).inverse()(exp_at_origin(t * delta(i)));
+            const double e = energy(trial);
+            if (e <= e0 + 1e-4 * t * slope) {
+                lift_.z = trial;
+                record.step = t;
+                record.largest_move = t * delta.cwiseAbs().maxCoeff() / std::max(mean_length, 1e-300);
+                rewrap();
+                return true;
+            }
+        }
+        return false;
+    }
+
+    // Moves every image back into P (its face and copy found by walking from its old face),
+    // passing the change of copy to the vertex's edges.
+    void rewrap() {
+        for (int i = 0; i < source_.vertex_count(); ++i) {
+            const location::WalkResult r = target_.locate(lift_.z[size_t(i)], lift_.face[size_t(i)], Moebius::identity());
+            if (!r.found)
+                fail(SMAP_ERROR_NUMERICAL, "hyperbolic map: the image of source vertex " + std::to_string(i) +
+                                               " left the target's cover");
+            lift_.face[size_t(i)] = r.face;
+            lift_.bary[size_t(i)] = as_vec3(r.barycentric);
+            if (is_identity(r.frame)) continue;
+            const Moebius back = r.frame.inverse();
+            lift_.z[size_t(i)] = back(lift_.z[size_t(i)]);
+            c_.for_each_outgoing(i, [&](int h) {
+                lift_.g[size_t(h)] = back * lift_.g[size_t(h)];
+                const int o = c_.opposite(h);
+                lift_.g[size_t(o)] = lift_.g[size_t(o)] * r.frame;
+            });
+        }
+    }
+
+    // D' of source face f: the singular value ratio of the linear map from the face (in its
+    // plane) to its image in the chart recentred at corner 0, where the Poincare metric is
+    // conformal to the Euclidean one.
+    double dilatation(int f) const {
+        const auto image = image_triangle(source_, lift_, f);
+        const Moebius to_origin = Moebius::disk_recentre(image[0]);
+        const Complex b = to_origin(image[1]), c = to_origin(image[2]);
+        const Face& t = source_.faces[size_t(f)];
+        const Vec3 e1 = source_.positions[size_t(t[1])] - source_.positions[size_t(t[0])];
+        const Vec3 e2 = source_.positions[size_t(t[2])] - source_.positions[size_t(t[0])];
+        const double l1 = e1.norm();
+        if (!(l1 > 0.0)) return std::numeric_limits<double>::infinity();
+        const Vec3 u = e1 / l1;
+        const double x2 = e2.dot(u), y2 = (e2 - x2 * u).norm();
+        Eigen::Matrix2d from, to;
+        from << l1, x2, 0.0, y2;
+        to << b.real(), c.real(), b.imag(), c.imag();
+        if (!(std::abs(from.determinant()) > 0.0)) return std::numeric_limits<double>::infinity();
+        const Eigen::Vector2d s = Eigen::JacobiSVD<Eigen::Matrix2d>(to * from.inverse()).singularValues();
+        return s(1) > 0.0 ? s(0) / s(1) : std::numeric_limits<double>::infinity();
+    }
+
+private:
+    const Mesh& source_;
+    const Connectivity& c_;
+    const HyperbolicSurface& target_;
+    Lift lift_;
+    std::vector<char> fixed_;
+    std::vector<double> weight_, face_area_;
+    int clamped_ = 0;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<Complex>, Eigen::Lower> solver_;
+    bool analyzed_ = false;
+};
+
+struct Certificate {
+    int flipped = 0, degenerate = 0, unwound = 0;
+    double area = 0.0;
+};
+
+Certificate certify(const Mesh& source, const Lift& lift) {
+    Certificate r;
+    std::vector<double> angle_sum(size_t(source.vertex_count()), 0.0);
+    for (int f = 0; f < source.face_count(); ++f) {
+        const auto p = image_triangle(source, lift, f);
+        const auto angles = uniformization::disk_triangle_angles(p[0], p[1], p[2]);
+        const double sum = angles[0] + angles[1] + angles[2];
+        const double area = sum == 0.0 ? 0.0 : (sum > 0.0 ? 1.0 : -1.0) * (M_PI - std::abs(sum));
+        r.area += area;
+        if (area == 0.0 || std::abs(area) < 1e-300) ++r.degenerate;
+        else if (!(angles[0] > 0.0 && angles[1] > 0.0 && angles[2] > 0.0)) ++r.flipped;
+        for (int k = 0; k < 3; ++k) angle_sum[size_t(source.faces[size_t(f)][size_t(k)])] += angles[size_t(k)];
+    }
+    for (double s : angle_sum)
+        if (std::abs(s - 2.0 * M_PI) > 1e-6) ++r.unwound;
+    return r;
+}
+
+// The lift as a triangulation of the disk: source face f's image in the frame of its corner 0,
+// its neighbour's frame through the deck elements of the shared corner.
+class ImageTiling : public location::DiskTiling {
+public:
+    ImageTiling(const Mesh& source, const Connectivity& c, const Lift& lift) : c_(c) {
+        corners_.resize(size_t(source.face_count()));
+        prefix_.resize(size_t(source.face_count()));
+        for (int f = 0; f < source.face_count(); ++f) {
+            corners_[size_t(f)] = image_triangle(source, lift, f);
+            prefix_[size_t(f)] = {Moebius::identity(), lift.g[size_t(3 * f)],
+                                  lift.g[size_t(3 * f)] * lift.g[size_t(3 * f + 1)]};
+        }
+    }
+    Geometry geometry() const override { return Geometry::Hyperbolic; }
+    int face_count() const override { return int(corners_.size()); }
+    std::array<Complex, 3> corners(int face) const override { return corners_[size_t(face)]; }
+    location::TilingCrossing cross(int face, int corner) const override {
+        const int o = c_.opposite(3 * face + corner);
+        location::TilingCrossing next;
+        if (o < 0) return next;
+        next.face = o / 3;
+        // The shared edge's first corner here is corner o + 1 of the neighbour.
+        next.change = prefix_[size_t(face)][size_t(corner)] * prefix_[size_t(next.face)][size_t((o % 3 + 1) % 3)].inverse();
+        return next;
+    }
+    // Frame of face f's corner 0 when its corner k is seen in `frame`.
+    Moebius corner0_frame(int f, int k, const Moebius& frame) const { return frame * prefix_[size_t(f)][size_t(k)].inverse(); }
+
+private:
+    const Connectivity& c_;
+    std::vector<std::array<Complex, 3>> corners_;
+    std::vector<std::array<Moebius, 3>> prefix_;
+};
+
+class HyperbolicLink : public MapLink {
+public:
+    HyperbolicLink(std::shared_ptr<const Mesh> source, std::shared_ptr<const HyperbolicSurface> target, Lift lift)
+        : source_(std::move(source)),
+          target_(std::move(target)),
+          connectivity_(*source_),
+          lift_(std::move(lift)),
+          image_(*source_, connectivity_, lift_) {
+        // Per target face, a source vertex whose image is near it and the copy that image is
+        // seen in from the face (multi-source breadth first search over the target's faces).
+        const int faces = target_->mesh()->face_count();
+        start_vertex_.assign(size_t(faces), -1);
+        start_copy_.assign(size_t(faces), Moebius::identity());
+        std::deque<int> queue;
+        for (int i = 0; i < source_->vertex_count(); ++i) {
+            const int f = lift_.face[size_t(i)];
+            if (start_vertex_[size_t(f)] >= 0) continue;
+            start_vertex_[size_t(f)] = i;
+            queue.push_back(f);
+        }
+        while (!queue.empty()) {
+            const int f = queue.front();
+            queue.pop_front();
+            for (int k = 0; k < 3; ++k) {
+                const location::TilingCrossing next = target_->tiling().cross(f, k);
+                if (next.face < 0 || start_vertex_[size_t(next.face)] >= 0) continue;
+                start_vertex_[size_t(next.face)] = start_vertex_[size_t(f)];
+                start_copy_[size_t(next.face)] = next.change.inverse() * start_copy_[size_t(f)];
+                queue.push_back(next.face);
+            }
+        }
+    }
+    const std::shared_ptr<const Mesh>& mesh_a() const override { return source_; }
+    const std::shared_ptr<const Mesh>& mesh_b() const override { return target_->mesh(); }
+
+    Location a_to_b(const SurfacePoint& p) const override {
+        const Complex z = uniformization::barycentric_point(Geometry::Hyperbolic, image_.corners(p.face), as_array(p.bary));
+        const int corner0 = source_->faces[size_t(p.face)][0];
+        const location::WalkResult r = target_->locate(z, lift_.face[size_t(corner0)], Moebius::identity());
+        return Location{SurfacePoint{r.face, as_vec3(r.barycentric)}, r.found};
+    }
+
+    Location b_to_a(const SurfacePoint& p) const override {
+        const Complex w = target_->position(p);
+        const int i = start_vertex_[size_t(p.face)];
+        const int h = connectivity_.vertex_halfedge(i);
+        const int f = h / 3, k = h % 3;
+        const Moebius frame = image_.corner0_frame(f, k, start_copy_[size_t(p.face)]);
+        const location::WalkResult r = location::walk_to(image_, w, f, frame);
+        return Location{SurfacePoint{r.face, as_vec3(r.barycentric)}, r.found};
+    }
+
+    DomainDiagnostics diagnostics() const override {
+        DomainDiagnostics d;
+        d.domain = "hyperbolic disk";
+        return d;
+    }
+
+private:
+    std::shared_ptr<const Mesh> source_;
+    std::shared_ptr<const HyperbolicSurface> target_;
+    Connectivity connectivity_;
+    Lift lift_;
+    ImageTiling image_;
+    std::vector<int> start_vertex_;
+    std::vector<Moebius> start_copy_;
+};
+
+// Initial map by proximity (see the header).
+Lift closest_point_lift(const Mesh& source, const Connectivity& c, const HyperbolicSurface& target,
+                        const SpatialAlignment& alignment) {
+    const Mesh& input = *target.input();
+    const location::TriangleTree tree(input.positions, input.faces);
+    std::unique_ptr<RefinementLink> to_refined;
+    if (target.refinement()) to_refined = std::make_unique<RefinementLink>(target.input(), target.refinement());
+    Lift lift;
+    const int n = source.vertex_count();
+    lift.z.resize(size_t(n));
+    lift.face.resize(size_t(n));
+    lift.bary.resize(size_t(n));
+    for (int i = 0; i < n; ++i) {
+        const location::ClosestPoint cp = tree.closest(alignment.apply(source.positions[size_t(i)]));
+        const Face& t = input.faces[size_t(cp.face)];
+        SurfacePoint on_input{cp.face, barycentric_in_plane(cp.point, input.positions[size_t(t[0])],
+                                                               input.positions[size_t(t[1])],
+                                                               input.positions[size_t(t[2])])};
+        const SurfacePoint on_mesh = to_refined ? to_refined->a_to_b(on_input).point : on_input;
+        lift.face[size_t(i)] = on_mesh.face;
+        lift.bary[size_t(i)] = on_mesh.bary;
+        lift.z[size_t(i)] = target.position(on_mesh);
+    }
+    assign_transitions(c, target, lift);
+    return lift;
+}
+
+// Holds each landmark's source vertex at its target vertex (the copy nearest to its image).
+std::vector<char> pin_landmarks(const std::vector<Landmark>& landmarks, const Connectivity& c,
+                                const HyperbolicSurface& target, Lift& lift) {
+    std::vector<char> fixed(lift.z.size(), 0);
+    const Mesh& mesh = *target.mesh();
+    const Connectivity target_connectivity(mesh);
+    std::vector<int> stamp(size_t(mesh.face_count()), -1);
+    int stamp_value = 0;
+    for (const Landmark& l : landmarks) {
+        const int s = l.source_vertex, t = l.target_vertex;
+        const int h = target_connectivity.vertex_halfedge(t);
+        const int face = h / 3;
+        const Face& corners = target.domain().cut.disk.faces[size_t(face)];
+        const Complex at = target.domain().position[size_t(corners[size_t(h % 3)])];
+        const auto copy = nearest_copy(target, lift.face[size_t(s)], face, 1 << 20, stamp, stamp_value++);
+        if (!copy) fail(SMAP_ERROR_INTERNAL, "hyperbolic map: landmark target " + std::to_string(t) + " not reached");
+        // Moving s inside the lift keeps its edges' deck elements; rewrapping follows.
+        lift.z[size_t(s)] = (*copy)(at);
+        const location::WalkResult r = target.locate(lift.z[size_t(s)], lift.face[size_t(s)], Moebius::identity());
+        lift.face[size_t(s)] = r.face;
+        lift.bary[size_t(s)] = as_vec3(r.barycentric);
+        if (!is_identity(r.frame)) {
+            const Moebius back = r.frame.inverse();
+            lift.z[size_t(s)] = back(lift.z[size_t(s)]);
+            c.for_each_outgoing(s, [&](int e) {
+                lift.g[size_t(e)] = back * lift.g[size_t(e)];
+                lift.g[size_t(c.opposite(e))] = lift.g[size_t(c.opposite(e))] * r.frame;
+            });
+        }
+        fixed[size_t(s)] = 1;
+    }
+    return fixed;
+}
+
+}  // namespace
+
+HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,
+                             const HyperbolicMapOptions& options, const Progress& progress) {
+    const auto start = std::chrono::steady_clock::now();
+    if (!source || !target) fail(SMAP_ERROR_INVALID_ARGUMENT, "hyperbolic map: missing mesh");
+    if (!(options.tolerance > 0.0) || !std::isfinite(options.tolerance))
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "hyperbolic map: tolerance must be positive, got " +
+                                              message_figure(options.tolerance));
+    if (options.max_iterations < 0)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "hyperbolic map: max_iterations must be >= 0");
+    auto named = [](const char* which, auto&& body) {
+        try {
+            return body();
+        } catch (const Error& e) {
+            if (e.status() == SMAP_ERROR_CANCELLED) throw;
+            throw Error(e.status(), std::string(which) + ": " + e.what());
+        }
+    };
+    const int source_genus = named("source", [&] { return uniformization::closed_surface_genus(*source); });
+    const int target_genus = named("target", [&] { return uniformization::closed_surface_genus(*target); });
+    if (source_genus != target_genus)
+        fail(SMAP_ERROR_WRONG_TOPOLOGY, "the source has genus " + std::to_string(source_genus) +
+                                            " and the target genus " + std::to_string(target_genus) +
+                                            "; a map needs surfaces of the same genus");
+    check_landmarks(options.landmarks, source->vertex_count(), target->vertex_count());
+
+    HyperbolicMapStats stats;
+    stats.genus = source_genus;
+    stats.tolerance = options.tolerance;
+    auto surface = named("target", [&] {
+        return std::make_shared<const HyperbolicSurface>(target, options.uniformize, progress.sub(0.0, 0.3));
+    });
+    stats.uniformization_seconds = seconds_since(start);
+    stats.target_area = surface->area();
+    stats.target_refined_vertices = surface->mesh()->vertex_count() - target->vertex_count();
+
+    const auto initial_start = std::chrono::steady_clock::now();
+    const Connectivity connectivity = named("source", [&] { return Connectivity(*source); });
+    stats.alignment = align_in_space(*source, *target);
+    stats.initial_map = "closest point";
+    Lift lift = closest_point_lift(*source, connectivity, *surface, stats.alignment);
+    const int broken = discontinuous_faces(connectivity, lift);
+    if (broken > 0)
+        fail(SMAP_ERROR_NOT_CONVERGED,
+             "hyperbolic map: the closest-point initial map is not continuous on " + std::to_string(broken) + " of " +
+                 std::to_string(source->face_count()) +
+                 " source faces (alignment distance " + message_figure(stats.alignment.relative_distance) +
+                 " of the diagonal): the shapes are too far apart for an initial map by proximity");
+    std::vector<char> fixed = pin_landmarks(options.landmarks, connectivity, *surface, lift);
+    stats.initial_map_seconds = seconds_since(initial_start);
+    progress.report(0.35);
+
+    const auto relax_start = std::chrono::steady_clock::now();
+    Relaxation relaxation(*source, connectivity, *surface, std::move(lift), std::move(fixed));
+    stats.clamped_weights = relaxation.clamped();
+    stats.history.push_back(relaxation.measure());
+    for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
+        HyperbolicIteration record;
+        if (!relaxation.iterate(record)) {
+            // No step decreases E: the gradient is at rounding level.
+            stats.converged = true;
+            break;
+        }
+        const HyperbolicIteration measured = relaxation.measure();
+        record.energy = measured.energy;
+        record.mean_dilatation = measured.mean_dilatation;
+        record.max_dilatation = measured.max_dilatation;
+        stats.history.push_back(record);
+        stats.iterations = iteration + 1;
+        progress.report(0.35 + 0.6 * double(iteration + 1) / double(std::max(1, options.max_iterations)));
+        if (record.largest_move < options.tolerance) {
+            stats.converged = true;
+            break;
+        }
+    }
+    stats.relaxation_seconds = seconds_since(relax_start);
+
+    const Certificate certificate = certify(*source, relaxation.lift());
+    stats.flipped_triangles = certificate.flipped;
+    stats.degenerate_triangles = certificate.degenerate;
+    stats.image_area = certificate.area;
+    stats.vertices_not_wound_once = certificate.unwound;
+    stats.bijective = certificate.flipped == 0 && certificate.degenerate == 0 && certificate.unwound == 0 &&
+                      std::abs(certificate.area - stats.target_area) < 1e-6 * stats.target_area;
+    if (!stats.bijective)
+        fail(SMAP_ERROR_NOT_BIJECTIVE,
+             "hyperbolic map: the relaxed map is not certified: " + std::to_string(certificate.flipped) +
+                 " flipped and " + std::to_string(certificate.degenerate) + " degenerate image triangles, " +
+                 std::to_string(certificate.unwound) + " vertices whose image angles do not sum to 2 pi, image area " +
+                 message_figure(certificate.area) + " of the target's " + message_figure(stats.target_area) +
+                 " after " + std::to_string(stats.iterations) + " iterations");
+
+    auto link = std::make_shared<const HyperbolicLink>(source, surface, relaxation.lift());
+    std::vector<SurfaceMap::Step> steps{{link, false}};
+    if (surface->refinement())
+        steps.push_back({std::make_shared<const RefinementLink>(target, surface->refinement()), true});
+    HyperbolicMap result{SurfaceMap::chain(std::move(steps)), std::move(stats)};
+    progress.report(1.0);
+    result.stats.seconds = seconds_since(start);
+    return result;
+}
+
+}  // namespace smap::surfacemap

@@ -1,0 +1,133 @@
+// smap surfacemap: the globally optimal map between two closed surfaces of genus g >= 2
+// (dissertation chapter 5): the harmonic map from the source onto the target under the target's
+// hyperbolic uniformization metric, in a given homotopy class.
+//
+// The target is uniformized (uniformization/uniformize.h): its fundamental domain P in the
+// Poincare disk with the deck group that tiles the disk by copies of P. A map is held as its
+// lift to the universal cover, equivariantly: per source vertex i a point z_i of P (a target
+// face and barycentric coordinates), and per source half-edge i -> j a deck element g_ij, so that
+// the image of j next to the image of i is g_ij(z_j). Around every source face the g's compose
+// to the identity; around a loop of the source they compose to the image of that loop in the
+// target's fundamental group, which is the homotopy class and does not change while the map is
+// relaxed.
+//
+// Energy: E = sum over source edges of w_ij d(z_i, g_ij z_j)^2, d the hyperbolic distance and
+// w_ij the source's cotangent weights (negative ones, across edges whose opposite angles sum past
+// pi, are clamped to zero so that E stays convex along geodesics; their count is reported). In
+// a negatively curved target E has one minimum in each homotopy class (5.2.3, appendix), so
+// the result depends on neither the initial map nor the cut. The dissertation's relaxation (each
+// vertex moved half its Laplacian in a chart recentred at it, 5.5.2) needs thousands of sweeps;
+// here every iteration takes the Riemannian gradient in the tangent plane of each vertex (a
+// chart recentred at the vertex, 5.5.1) and solves the source's connection Laplacian (the
+// cotangent Laplacian with each edge's turn between the two vertices' frames, plus the curvature
+// term of the hyperbolic distance's Hessian) for a Newton-like step, shortened by backtracking
+// until E decreases (Armijo), so E never increases. Convergence: the largest step is below
+// `tolerance` times the mean image edge length.
+//
+// The initial map is by proximity (this version): the source laid over the target in space
+// (spatial_alignment.h), each source vertex sent to its closest target point, and each edge's
+// deck element read from a shortest face path between its ends' images in the cover. That fixes
+// the homotopy class of a source that is a deformed, remeshed or moved copy of the target; where
+// the closest points are not continuous (a face whose deck elements do not compose to the
+// identity), the pair is refused with SMAP_ERROR_NOT_CONVERGED naming how many faces.
+//
+// Certification: no image triangle flipped or degenerate, the image triangles' hyperbolic areas
+// adding up to the target's area 4 pi (g - 1) (degree one), and the image angles around every
+// source vertex adding up to 2 pi; only then is the map reported bijective.
+#pragma once
+
+#include "core/progress.h"
+#include "location/cover_location.h"
+#include "mesh/intrinsic_triangulation.h"
+#include "mesh/mesh.h"
+#include "surfacemap/alignment.h"
+#include "surfacemap/spatial_alignment.h"
+#include "surfacemap/surface_map.h"
+#include "uniformization/uniformize.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace smap::surfacemap {
+
+// A closed surface of genus >= 2 uniformized in the Poincare disk: the mesh the domain is laid
+// out on (the input's vertices first; the system of loops splits edges, and the metric may need
+// a common subdivision, both recorded in refinement()), the fundamental domain and its tiling.
+class HyperbolicSurface {
+public:
+    HyperbolicSurface(std::shared_ptr<const Mesh> input, const uniformization::UniformizeOptions& options,
+                      const Progress& progress = {});
+    const std::shared_ptr<const Mesh>& input() const { return input_; }
+    const std::shared_ptr<const Mesh>& mesh() const { return mesh_; }
+    // How mesh() lies in the input's faces; null when mesh() is the input.
+    const std::shared_ptr<const CommonSubdivision>& refinement() const { return refinement_; }
+    const uniformization::FundamentalDomain& domain() const { return uniformization_.domain; }
+    const uniformization::Uniformization& uniformization() const { return uniformization_; }
+    const location::DomainTiling& tiling() const { return tiling_; }
+    int genus() const { return genus_; }
+    // Hyperbolic area of the laid-out triangles (Gauss-Bonnet: 4 pi (g - 1)).
+    double area() const { return area_; }
+    // Where a point of the disk lies: walking from `face` in copy `copy`.
+    location::WalkResult locate(Complex z, int face, const Moebius& copy) const;
+    // Position in P of a point of mesh().
+    Complex position(const SurfacePoint& p) const;
+
+private:
+    std::shared_ptr<const Mesh> input_, mesh_;
+    std::shared_ptr<const CommonSubdivision> refinement_;
+    uniformization::Uniformization uniformization_;
+    location::DomainTiling tiling_;
+    int genus_ = 0;
+    double area_ = 0.0;
+};
+
+struct HyperbolicMapOptions {
+    uniformization::UniformizeOptions uniformize;
+    // Source vertices whose images are held at target vertices through the relaxation.
+    std::vector<Landmark> landmarks;
+    double tolerance = 1e-6;   // largest step / mean image edge length
+    int max_iterations = 200;
+};
+
+struct HyperbolicIteration {
+    double energy = 0.0;
+    double mean_dilatation = 0.0;  // D' = larger / smaller singular value, area-weighted mean
+    double max_dilatation = 0.0;
+    double step = 0.0;             // the step length accepted by the line search (1: full step)
+    double largest_move = 0.0;     // largest vertex move / mean image edge length
+};
+
+struct HyperbolicMapStats {
+    int genus = 0;
+    std::string initial_map;             // "closest point"
+    SpatialAlignment alignment;
+    int clamped_weights = 0;             // source edges whose cotangent weight was negative
+    std::vector<HyperbolicIteration> history;  // [0]: the initial map, then one per iteration
+    int iterations = 0;
+    bool converged = false;
+    double tolerance = 0.0;
+    // Certificate of the final map.
+    int flipped_triangles = 0;
+    int degenerate_triangles = 0;
+    double image_area = 0.0;             // signed hyperbolic area of the image triangles
+    double target_area = 0.0;            // 4 pi (g - 1) from the target's metric
+    int vertices_not_wound_once = 0;     // source vertices whose image angles do not sum to 2 pi
+    bool bijective = false;
+    int target_refined_vertices = 0;     // vertices the target's uniformization added
+    double uniformization_seconds = 0.0, initial_map_seconds = 0.0, relaxation_seconds = 0.0;
+    double seconds = 0.0;
+};
+
+struct HyperbolicMap {
+    SurfaceMap map;
+    HyperbolicMapStats stats;
+};
+
+// Closed surfaces of the same genus >= 2; errors name the surface ("source: ..." / "target:
+// ..."). A map that fails its certificate is refused with SMAP_ERROR_NOT_BIJECTIVE and the
+// figures in the message.
+HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,
+                             const HyperbolicMapOptions& options = {}, const Progress& progress = {});
+
+}  // namespace smap::surfacemap

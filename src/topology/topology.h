@@ -12,10 +12,12 @@
 //   homologous_cycles.h    shortest closed walk in an integer homology class (homology cover)
 //   system_of_loops.h      greedy optimal system of loops meeting only at the base point (5.3.1)
 //   cut_to_disk.h          cut along a system of loops into one 4g-gon with its side pairing
+//   canonical_loops.h      canonical system of loops (word a1 b1 a1^-1 b1^-1 ...) by cut-and-paste
 //   homotopic_cycles.h     shortest cycle homotopic to a boundary or a product of two (4.4.1-4.4.2)
 //   handle_tunnel_loops.h  handle and tunnel loops by linking numbers, ordered as in 4.4.7
 #pragma once
 
+#include "topology/canonical_loops.h"
 #include "topology/cut_to_disk.h"
 #include "topology/guiding_metric.h"
 #include "topology/handle_tunnel_loops.h"

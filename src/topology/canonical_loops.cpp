@@ -30,6 +30,7 @@
 
 #include "core/disjoint_sets.h"
 #include "mesh/editing.h"
+#include "topology/guiding_metric.h"
 #include "topology/refinement.h"
 #include "topology/shortest_paths.h"
 
@@ -186,22 +187,39 @@ std::string corner_name(int s) { return "corner " + std::to_string(s); }
 constexpr int kMaxRoomRounds = 32;       // split batches for one diagonal (each opens one route)
 constexpr int kMaxAnchorCandidates = 8;  // faces tried per anchoring round
 constexpr int kMaxAnchorRounds = 8;      // re-tracings of the loop holding corner 0 before giving up
+constexpr double kRepelHops = 3.0, kRepelStrength = 2.0;
 
 // The cut disk with what tracing diagonals needs.
 struct DiskView {
     const DiskCut& cut;
     Connectivity connectivity;
     std::vector<char> on_boundary;  // per disk vertex: on the polygon or on a hole
-    std::vector<double> lengths;    // per disk edge
+    std::vector<double> lengths;    // per disk edge: what the diagonals minimize (see below)
 
+    // Diagonals are shortest paths for edge lengths scaled up within kRepelHops of the boundary:
+    // a plain shortest diagonal hugs the loops it runs along, and every later diagonal through
+    // that corridor would need an edge split at each step of it.
     explicit DiskView(const DiskCut& c) : cut(c), connectivity(c.disk) {
         on_boundary.resize(size_t(connectivity.vertex_count()));
-        for (int v = 0; v < connectivity.vertex_count(); ++v)
+        std::vector<int> boundary_vertices;
+        for (int v = 0; v < connectivity.vertex_count(); ++v) {
             on_boundary[size_t(v)] = connectivity.is_boundary_vertex(v) ? 1 : 0;
-        lengths = edge_lengths(cut.disk, connectivity);
+            if (on_boundary[size_t(v)]) boundary_vertices.push_back(v);
+        }
+        lengths = repelling_metric(cut.disk, connectivity, boundary_vertices, kRepelHops, 1.0, kRepelStrength);
     }
     int corner_vertex(int s) const { return cut.boundary[size_t(cut.corners[size_t(s)])]; }
     int side_count() const { return int(cut.corners.size()); }
+
+    std::unordered_set<uint64_t> boundary_edge_keys() const {
+        std::unordered_set<uint64_t> keys;
+        for (int e = 0; e < connectivity.edge_count(); ++e)
+            if (connectivity.is_boundary_edge(e)) {
+                const int h = connectivity.edge_halfedge(e);
+                keys.insert(edge_key(connectivity.from(h), connectivity.to(h)));
+            }
+        return keys;
+    }
 
     // Shortest path from `from` to `to` through interior vertices not in `avoid` (empty if none).
     std::vector<int> path(int from, int to, const std::vector<double>& weights,
@@ -246,12 +264,7 @@ void split_surface_edges(SystemOfLoops& system, const std::vector<std::pair<int,
 // edges_to_open), as surface vertex pairs.
 std::vector<std::pair<int, int>> edges_making_room(const DiskView& view, int from_corner, int to_corner) {
     const RefinableMesh disk(view.cut.disk);
-    std::unordered_set<uint64_t> boundary_edges;
-    for (int e = 0; e < view.connectivity.edge_count(); ++e)
-        if (view.connectivity.is_boundary_edge(e)) {
-            const int h = view.connectivity.edge_halfedge(e);
-            boundary_edges.insert(edge_key(view.connectivity.from(h), view.connectivity.to(h)));
-        }
+    const std::unordered_set<uint64_t> boundary_edges = view.boundary_edge_keys();
     bool found = false;
     const std::vector<std::pair<int, int>> disk_edges =
         edges_to_open(disk, view.on_boundary, view.corner_vertex(from_corner), {view.corner_vertex(to_corner)}, {},
@@ -411,18 +424,32 @@ DiskCut lift_lowest_loop(SystemOfLoops& system, DiskCut cut) {
         Connectivity::face_of(lowest) + 1);
 }
 
-// Splits every edge of the disk's inside that joins two boundary vertices (the dangerous edges of
-// 4.4.8), so that every face has a free vertex and the diagonals anchoring corner 0 find room
-// from every corner. Returns the number of edges split.
-int open_the_disk(SystemOfLoops& system, const DiskCut& cut) {
+// Gives the corners at the ends of the handles' b sides a way into the disk where the loops
+// leaving them run side by side (no vertex path between them): the dangerous edges on the
+// shortest route, through splits, from each such corner to a vertex with no boundary neighbour
+// (see edges_to_open) are split, so that the anchoring diagonals can reach the faces they
+// are traced through. Returns the number of edges split.
+int open_b_side_corners(SystemOfLoops& system, const DiskCut& cut, int offset) {
     const DiskView view(cut);
-    std::vector<std::pair<int, int>> edges;
-    for (int e = 0; e < view.connectivity.edge_count(); ++e) {
-        const int h = view.connectivity.edge_halfedge(e);
-        const int a = view.connectivity.from(h), b = view.connectivity.to(h);
-        if (!view.connectivity.is_boundary_edge(e) && view.on_boundary[size_t(a)] && view.on_boundary[size_t(b)])
-            edges.push_back({cut.disk_to_surface[size_t(a)], cut.disk_to_surface[size_t(b)]});
+    const Connectivity& c = view.connectivity;
+    std::vector<int> deep;
+    for (int v = 0; v < c.vertex_count(); ++v) {
+        bool near = view.on_boundary[size_t(v)] != 0;
+        c.for_each_neighbor(v, [&](int u) { near = near || view.on_boundary[size_t(u)]; });
+        if (!near) deep.push_back(v);
     }
+    if (deep.empty()) return 0;
+    const RefinableMesh disk(cut.disk);
+    const std::unordered_set<uint64_t> boundary_edges = view.boundary_edge_keys();
+    const int n = view.side_count();
+    std::vector<std::pair<int, int>> edges;
+    for (int p = offset; p < n + offset; p += 4)
+        for (int corner : {wrapped(p + 1, n), wrapped(p + 2, n)}) {
+            bool found = false;
+            for (const auto& ab :
+                 edges_to_open(disk, view.on_boundary, view.corner_vertex(corner), deep, {}, boundary_edges, found))
+                edges.push_back({cut.disk_to_surface[size_t(ab.first)], cut.disk_to_surface[size_t(ab.second)]});
+        }
     if (!edges.empty()) split_surface_edges(system, edges);
     return int(edges.size());
 }
@@ -430,20 +457,17 @@ int open_the_disk(SystemOfLoops& system, const DiskCut& cut) {
 // Makes cut_to_disk's corner 0 a handle boundary (see the top of the file). `cut` reads a
 // cyclically canonical word.
 DiskCut anchor_corner_zero(SystemOfLoops& system, DiskCut cut) {
-    bool opened = false;
     for (int round = 0; round < kMaxAnchorRounds; ++round) {
-        const SchemaWord word = schema_word(cut);
-        const int offset = canonical_block_offset(word);
+        SchemaWord word = schema_word(cut);
+        int offset = canonical_block_offset(word);
         if (offset < 0) fail(SMAP_ERROR_INTERNAL, "canonical_system_of_loops: the word stopped being canonical");
         if (offset == 0) return cut;
-        if (!opened) {
-            // Splits renumber faces, and so may move corner 0 themselves: read the cut again.
-            opened = true;
-            if (open_the_disk(system, cut) > 0) {
-                cut = cut_to_disk(system);
-                --round;
-                continue;
-            }
+        // Splits renumber faces, and so may move corner 0 themselves: read the cut again.
+        if (open_b_side_corners(system, cut, offset) > 0) {
+            cut = cut_to_disk(system);
+            word = schema_word(cut);
+            offset = canonical_block_offset(word);
+            if (offset == 0) return cut;
         }
         const DiskView view(cut);
         const std::vector<AnchorCandidate> candidates = anchor_candidates(view, word, offset);

@@ -14,8 +14,9 @@
 // x y x^-1 y^-1 grows by one handle in at most two steps, so at most 2(g - 1) steps in all.
 // cut_to_disk numbers the corners from the polygon's lowest-numbered boundary half-edge, which a
 // relabelling cannot move to a handle boundary when g >= 2; one more step re-traces the b loop of
-// one handle, in its own homotopy class, through the lowest-numbered face the other loops leave
-// that makes corner 0 a handle boundary. After that the loops are relabelled and oriented so that
+// one handle, in its own homotopy class, through a face numbered below every half-edge of the
+// other loops (the candidate giving the shortest loop), which makes corner 0 a handle boundary.
+// After that the loops are relabelled and oriented so that
 // cut_to_disk reads side 4i as a_i forward, 4i + 1 as b_i forward, 4i + 2 as a_i backward and
 // 4i + 3 as b_i backward: side_loop = {0, 1, 0, 1, 2, 3, 2, 3, ...}, side_sign = {+1, +1, -1, -1, ...},
 // side_partner[4i] = 4i + 2, side_partner[4i + 1] = 4i + 3.

@@ -89,15 +89,6 @@ Complex HyperbolicSurface::position(const SurfacePoint& p) const {
 
 namespace {
 
-// The map's lift (see the header): per source vertex its point in P and the target face holding
-// it; per source half-edge tail -> head the deck element g with head's image next to tail's at
-// g(z_head).
-struct Lift {
-    std::vector<Complex> z;
-    std::vector<int> face;
-    std::vector<Vec3> bary;
-    std::vector<Moebius> g;
-};
 
 // The copy, relative to the copy of face `from` in which it lies, of the nearest copy of face
 // `to` reached across the cover (breadth first by faces: the lift of a short path between the
@@ -126,7 +117,9 @@ std::optional<Moebius> nearest_copy(const HyperbolicSurface& target, int from, i
 }
 
 // The nearest lifts of all source edges, from the images of the vertices.
-void assign_transitions(const Connectivity& c, const HyperbolicSurface& target, Lift& lift) {
+}  // namespace
+
+void assign_nearest_transitions(const Connectivity& c, const HyperbolicSurface& target, HyperbolicLift& lift) {
     lift.g.assign(size_t(c.halfedge_count()), Moebius::identity());
     std::vector<int> stamp(size_t(target.mesh()->face_count()), -1);
     for (int h = 0; h < c.halfedge_count(); ++h) {
@@ -144,8 +137,7 @@ void assign_transitions(const Connectivity& c, const HyperbolicSurface& target, 
     }
 }
 
-// Source faces whose edges' deck elements do not compose to the identity.
-int discontinuous_faces(const Connectivity& c, const Lift& lift) {
+int discontinuous_faces(const Connectivity& c, const HyperbolicLift& lift) {
     int count = 0;
     for (int f = 0; f < c.face_count(); ++f) {
         const Moebius loop = lift.g[size_t(3 * f)] * lift.g[size_t(3 * f + 1)] * lift.g[size_t(3 * f + 2)];
@@ -154,8 +146,10 @@ int discontinuous_faces(const Connectivity& c, const Lift& lift) {
     return count;
 }
 
+namespace {
+
 // Corner positions of source face f in the frame of its corner 0.
-std::array<Complex, 3> image_triangle(const Mesh& source, const Lift& lift, int f) {
+std::array<Complex, 3> image_triangle(const Mesh& source, const HyperbolicLift& lift, int f) {
     const Face& t = source.faces[size_t(f)];
     const Moebius& g01 = lift.g[size_t(3 * f)];
     const Moebius g02 = g01 * lift.g[size_t(3 * f + 1)];
@@ -164,7 +158,7 @@ std::array<Complex, 3> image_triangle(const Mesh& source, const Lift& lift, int 
 
 class Relaxation {
 public:
-    Relaxation(const Mesh& source, const Connectivity& connectivity, const HyperbolicSurface& target, Lift lift,
+    Relaxation(const Mesh& source, const Connectivity& connectivity, const HyperbolicSurface& target, HyperbolicLift lift,
                std::vector<char> fixed)
         : source_(source), c_(connectivity), target_(target), lift_(std::move(lift)), fixed_(std::move(fixed)) {
         const auto cot = corner_cotangents(source_);
@@ -183,7 +177,7 @@ public:
     }
 
     int clamped() const { return clamped_; }
-    const Lift& lift() const { return lift_; }
+    const HyperbolicLift& lift() const { return lift_; }
 
     double energy(const std::vector<Complex>& z) const {
         double e = 0.0;
@@ -339,7 +333,7 @@ private:
     const Mesh& source_;
     const Connectivity& c_;
     const HyperbolicSurface& target_;
-    Lift lift_;
+    HyperbolicLift lift_;
     std::vector<char> fixed_;
     std::vector<double> weight_, face_area_;
     int clamped_ = 0;
@@ -352,7 +346,7 @@ struct Certificate {
     double area = 0.0;
 };
 
-Certificate certify(const Mesh& source, const Lift& lift) {
+Certificate certify(const Mesh& source, const HyperbolicLift& lift) {
     Certificate r;
     std::vector<double> angle_sum(size_t(source.vertex_count()), 0.0);
     for (int f = 0; f < source.face_count(); ++f) {
@@ -374,7 +368,7 @@ Certificate certify(const Mesh& source, const Lift& lift) {
 // its neighbour's frame through the deck elements of the shared corner.
 class ImageTiling : public location::DiskTiling {
 public:
-    ImageTiling(const Mesh& source, const Connectivity& c, const Lift& lift) : c_(c) {
+    ImageTiling(const Mesh& source, const Connectivity& c, const HyperbolicLift& lift) : c_(c) {
         corners_.resize(size_t(source.face_count()));
         prefix_.resize(size_t(source.face_count()));
         for (int f = 0; f < source.face_count(); ++f) {
@@ -406,7 +400,7 @@ private:
 
 class HyperbolicLink : public MapLink {
 public:
-    HyperbolicLink(std::shared_ptr<const Mesh> source, std::shared_ptr<const HyperbolicSurface> target, Lift lift)
+    HyperbolicLink(std::shared_ptr<const Mesh> source, std::shared_ptr<const HyperbolicSurface> target, HyperbolicLift lift)
         : source_(std::move(source)),
           target_(std::move(target)),
           connectivity_(*source_),
@@ -466,20 +460,20 @@ private:
     std::shared_ptr<const Mesh> source_;
     std::shared_ptr<const HyperbolicSurface> target_;
     Connectivity connectivity_;
-    Lift lift_;
+    HyperbolicLift lift_;
     ImageTiling image_;
     std::vector<int> start_vertex_;
     std::vector<Moebius> start_copy_;
 };
 
 // Initial map by proximity (see the header).
-Lift closest_point_lift(const Mesh& source, const Connectivity& c, const HyperbolicSurface& target,
+HyperbolicLift closest_point_lift(const Mesh& source, const Connectivity& c, const HyperbolicSurface& target,
                         const SpatialAlignment& alignment) {
     const Mesh& input = *target.input();
     const location::TriangleTree tree(input.positions, input.faces);
     std::unique_ptr<RefinementLink> to_refined;
     if (target.refinement()) to_refined = std::make_unique<RefinementLink>(target.input(), target.refinement());
-    Lift lift;
+    HyperbolicLift lift;
     const int n = source.vertex_count();
     lift.z.resize(size_t(n));
     lift.face.resize(size_t(n));
@@ -495,13 +489,13 @@ Lift closest_point_lift(const Mesh& source, const Connectivity& c, const Hyperbo
         lift.bary[size_t(i)] = on_mesh.bary;
         lift.z[size_t(i)] = target.position(on_mesh);
     }
-    assign_transitions(c, target, lift);
+    assign_nearest_transitions(c, target, lift);
     return lift;
 }
 
 // Holds each landmark's source vertex at its target vertex (the copy nearest to its image).
 std::vector<char> pin_landmarks(const std::vector<Landmark>& landmarks, const Connectivity& c,
-                                const HyperbolicSurface& target, Lift& lift) {
+                                const HyperbolicSurface& target, HyperbolicLift& lift) {
     std::vector<char> fixed(lift.z.size(), 0);
     const Mesh& mesh = *target.mesh();
     const Connectivity target_connectivity(mesh);
@@ -535,55 +529,40 @@ std::vector<char> pin_landmarks(const std::vector<Landmark>& landmarks, const Co
 
 }  // namespace
 
-HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,
-                             const HyperbolicMapOptions& options, const Progress& progress) {
-    const auto start = std::chrono::steady_clock::now();
-    if (!source || !target) fail(SMAP_ERROR_INVALID_ARGUMENT, "hyperbolic map: missing mesh");
+namespace {
+
+void check_options(const HyperbolicMapOptions& options) {
     if (!(options.tolerance > 0.0) || !std::isfinite(options.tolerance))
         fail(SMAP_ERROR_INVALID_ARGUMENT, "hyperbolic map: tolerance must be positive, got " +
                                               message_figure(options.tolerance));
-    if (options.max_iterations < 0)
-        fail(SMAP_ERROR_INVALID_ARGUMENT, "hyperbolic map: max_iterations must be >= 0");
-    auto named = [](const char* which, auto&& body) {
-        try {
-            return body();
-        } catch (const Error& e) {
-            if (e.status() == SMAP_ERROR_CANCELLED) throw;
-            throw Error(e.status(), std::string(which) + ": " + e.what());
-        }
-    };
-    const int source_genus = named("source", [&] { return uniformization::closed_surface_genus(*source); });
-    const int target_genus = named("target", [&] { return uniformization::closed_surface_genus(*target); });
-    if (source_genus != target_genus)
-        fail(SMAP_ERROR_WRONG_TOPOLOGY, "the source has genus " + std::to_string(source_genus) +
-                                            " and the target genus " + std::to_string(target_genus) +
-                                            "; a map needs surfaces of the same genus");
-    check_landmarks(options.landmarks, source->vertex_count(), target->vertex_count());
+    if (options.max_iterations < 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "hyperbolic map: max_iterations must be >= 0");
+}
 
-    HyperbolicMapStats stats;
-    stats.genus = source_genus;
-    stats.tolerance = options.tolerance;
-    auto surface = named("target", [&] {
-        return std::make_shared<const HyperbolicSurface>(target, options.uniformize, progress.sub(0.0, 0.3));
-    });
-    stats.uniformization_seconds = seconds_since(start);
-    stats.target_area = surface->area();
-    stats.target_refined_vertices = surface->mesh()->vertex_count() - target->vertex_count();
+// Runs body, prefixing its error's message with the surface it concerns.
+template <class Body>
+auto named(const char* which, Body&& body) {
+    try {
+        return body();
+    } catch (const Error& e) {
+        if (e.status() == SMAP_ERROR_CANCELLED) throw;
+        throw Error(e.status(), std::string(which) + ": " + e.what());
+    }
+}
 
-    const auto initial_start = std::chrono::steady_clock::now();
-    const Connectivity connectivity = named("source", [&] { return Connectivity(*source); });
-    stats.alignment = align_in_space(*source, *target);
-    stats.initial_map = "closest point";
-    Lift lift = closest_point_lift(*source, connectivity, *surface, stats.alignment);
+HyperbolicMap relax_and_certify(std::shared_ptr<const Mesh> source, std::shared_ptr<const HyperbolicSurface> surface,
+                                const Connectivity& connectivity, HyperbolicLift lift, HyperbolicMapStats stats,
+                                const HyperbolicMapOptions& options, const Progress& progress,
+                                std::chrono::steady_clock::time_point start) {
     const int broken = discontinuous_faces(connectivity, lift);
     if (broken > 0)
         fail(SMAP_ERROR_NOT_CONVERGED,
-             "hyperbolic map: the closest-point initial map is not continuous on " + std::to_string(broken) + " of " +
-                 std::to_string(source->face_count()) +
-                 " source faces (alignment distance " + message_figure(stats.alignment.relative_distance) +
-                 " of the diagonal): the shapes are too far apart for an initial map by proximity");
+             "hyperbolic map: the " + stats.initial_map + " initial map is not continuous on " + std::to_string(broken) +
+                 " of " + std::to_string(source->face_count()) + " source faces" +
+                 (stats.initial_map == "closest point"
+                      ? " (alignment distance " + message_figure(stats.alignment.relative_distance) +
+                            " of the diagonal): the shapes are too far apart for an initial map by proximity"
+                      : ""));
     std::vector<char> fixed = pin_landmarks(options.landmarks, connectivity, *surface, lift);
-    stats.initial_map_seconds = seconds_since(initial_start);
     progress.report(0.35);
 
     const auto relax_start = std::chrono::steady_clock::now();
@@ -629,11 +608,74 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
     auto link = std::make_shared<const HyperbolicLink>(source, surface, relaxation.lift());
     std::vector<SurfaceMap::Step> steps{{link, false}};
     if (surface->refinement())
-        steps.push_back({std::make_shared<const RefinementLink>(target, surface->refinement()), true});
+        steps.push_back({std::make_shared<const RefinementLink>(surface->input(), surface->refinement()), true});
     HyperbolicMap result{SurfaceMap::chain(std::move(steps)), std::move(stats)};
     progress.report(1.0);
     result.stats.seconds = seconds_since(start);
     return result;
+}
+
+HyperbolicMapStats initial_stats(const HyperbolicSurface& surface, const HyperbolicMapOptions& options) {
+    HyperbolicMapStats stats;
+    stats.genus = surface.genus();
+    stats.tolerance = options.tolerance;
+    stats.target_area = surface.area();
+    stats.target_refined_vertices = surface.mesh()->vertex_count() - surface.input()->vertex_count();
+    return stats;
+}
+
+}  // namespace
+
+HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,
+                             const HyperbolicMapOptions& options, const Progress& progress) {
+    const auto start = std::chrono::steady_clock::now();
+    if (!source || !target) fail(SMAP_ERROR_INVALID_ARGUMENT, "hyperbolic map: missing mesh");
+    check_options(options);
+    const int source_genus = named("source", [&] { return uniformization::closed_surface_genus(*source); });
+    const int target_genus = named("target", [&] { return uniformization::closed_surface_genus(*target); });
+    if (source_genus != target_genus)
+        fail(SMAP_ERROR_WRONG_TOPOLOGY, "the source has genus " + std::to_string(source_genus) +
+                                            " and the target genus " + std::to_string(target_genus) +
+                                            "; a map needs surfaces of the same genus");
+    check_landmarks(options.landmarks, source->vertex_count(), target->vertex_count());
+    auto surface = named("target", [&] {
+        return std::make_shared<const HyperbolicSurface>(target, options.uniformize, progress.sub(0.0, 0.3));
+    });
+    HyperbolicMapStats stats = initial_stats(*surface, options);
+    stats.uniformization_seconds = seconds_since(start);
+
+    const auto initial_start = std::chrono::steady_clock::now();
+    const Connectivity connectivity = named("source", [&] { return Connectivity(*source); });
+    stats.alignment = align_in_space(*source, *target);
+    stats.initial_map = "closest point";
+    HyperbolicLift lift = closest_point_lift(*source, connectivity, *surface, stats.alignment);
+    stats.initial_map_seconds = seconds_since(initial_start);
+    return relax_and_certify(std::move(source), std::move(surface), connectivity, std::move(lift), std::move(stats),
+                             options, progress, start);
+}
+
+HyperbolicMap relax_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr<const HyperbolicSurface> target,
+                               HyperbolicLift initial, std::string initial_map, const HyperbolicMapOptions& options,
+                               const Progress& progress) {
+    const auto start = std::chrono::steady_clock::now();
+    if (!source || !target) fail(SMAP_ERROR_INVALID_ARGUMENT, "hyperbolic map: missing mesh");
+    check_options(options);
+    const int source_genus = named("source", [&] { return uniformization::closed_surface_genus(*source); });
+    if (source_genus != target->genus())
+        fail(SMAP_ERROR_WRONG_TOPOLOGY, "the source has genus " + std::to_string(source_genus) +
+                                            " and the target genus " + std::to_string(target->genus()) +
+                                            "; a map needs surfaces of the same genus");
+    check_landmarks(options.landmarks, source->vertex_count(), target->input()->vertex_count());
+    const Connectivity connectivity = named("source", [&] { return Connectivity(*source); });
+    const size_t n = size_t(source->vertex_count()), h = size_t(connectivity.halfedge_count());
+    if (initial.z.size() != n || initial.face.size() != n || initial.bary.size() != n || initial.g.size() != h)
+        fail(SMAP_ERROR_SIZE_MISMATCH, "hyperbolic map: the initial lift has " + std::to_string(initial.z.size()) +
+                                           " vertices and " + std::to_string(initial.g.size()) +
+                                           " half-edges, the source " + std::to_string(n) + " and " + std::to_string(h));
+    HyperbolicMapStats stats = initial_stats(*target, options);
+    stats.initial_map = std::move(initial_map);
+    return relax_and_certify(std::move(source), std::move(target), connectivity, std::move(initial), std::move(stats),
+                             options, progress, start);
 }
 
 }  // namespace smap::surfacemap

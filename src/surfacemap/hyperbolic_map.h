@@ -38,6 +38,7 @@
 
 #include "core/progress.h"
 #include "location/cover_location.h"
+#include "mesh/connectivity.h"
 #include "mesh/intrinsic_triangulation.h"
 #include "mesh/mesh.h"
 #include "surfacemap/alignment.h"
@@ -123,6 +124,28 @@ struct HyperbolicMap {
     SurfaceMap map;
     HyperbolicMapStats stats;
 };
+
+// A map's lift into the target's cover (see the top of this header).
+struct HyperbolicLift {
+    std::vector<Complex> z;      // per source vertex: its image in P (the copy of the identity)
+    std::vector<int> face;       // the face of target.mesh() holding it
+    std::vector<Vec3> bary;      // and its barycentric coordinates there
+    std::vector<Moebius> g;      // per source half-edge tail -> head: head's image next to tail's is g(z_head)
+};
+
+// Deck elements of every source edge from the images of its ends: the nearest copies, found
+// across the cover breadth first (right where the images of neighbours are much closer than
+// the target's shortest loop). SMAP_ERROR_NOT_CONVERGED if two images are not within reach.
+void assign_nearest_transitions(const Connectivity& source, const HyperbolicSurface& target, HyperbolicLift& lift);
+// Source faces around which the deck elements do not compose to the identity (0 for a
+// continuous lift).
+int discontinuous_faces(const Connectivity& source, const HyperbolicLift& lift);
+
+// The relaxation and certificate above, from a given continuous lift, whose homotopy class the
+// map keeps; `initial_map` names it in the report. Errors as map_hyperbolic.
+HyperbolicMap relax_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr<const HyperbolicSurface> target,
+                               HyperbolicLift initial, std::string initial_map, const HyperbolicMapOptions& options = {},
+                               const Progress& progress = {});
 
 // Closed surfaces of the same genus >= 2; errors name the surface ("source: ..." / "target:
 // ..."). A map that fails its certificate is refused with SMAP_ERROR_NOT_BIJECTIVE and the

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -74,13 +75,53 @@ TEST_CASE("c_abi_torus_map_is_bijective_with_the_distortion_of_the_moduli_and_re
     CHECK(smap_map_create(thick.mesh, nullptr, nullptr, nullptr, nullptr, &bad.map) == SMAP_ERROR_INVALID_HANDLE);
     MeshHandle two;
     REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_GENUS_G, 12, 2.0, 0, 0, &two.mesh) == SMAP_OK);
-    CHECK(smap_map_create(two.mesh, two.mesh, nullptr, nullptr, nullptr, &bad.map) == SMAP_ERROR_WRONG_TOPOLOGY);
+    // The flat-torus construction forced on a genus-2 surface: its checks name the genus.
+    smap_map_options forced;
+    REQUIRE(smap_map_options_default(&forced) == SMAP_OK);
+    forced.method = SMAP_MAP_FLAT_TORUS;
+    CHECK(smap_map_create(two.mesh, two.mesh, &forced, nullptr, nullptr, &bad.map) == SMAP_ERROR_WRONG_TOPOLOGY);
     CHECK(std::string(smap_last_error()).find("genus 2") != std::string::npos);
+    forced.method = 7;
+    CHECK(smap_map_create(two.mesh, two.mesh, &forced, nullptr, nullptr, &bad.map) == SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(std::string(smap_last_error()).find("options.method 7") != std::string::npos);
     // A torus onto a surface with a boundary: the flat-torus construction names the target.
     MeshHandle disk;
     REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_DISK, 8, 1.0, 0, 0, &disk.mesh) == SMAP_OK);
     CHECK(smap_map_create(thick.mesh, disk.mesh, nullptr, nullptr, nullptr, &bad.map) == SMAP_ERROR_WRONG_TOPOLOGY);
     CHECK(std::string(smap_last_error()).rfind("target: ", 0) == 0);
+}
+
+TEST_CASE("c_abi_genus_2_map_is_hyperbolic_certified_and_accepts_the_options_of_the_earlier_header") {
+    MeshHandle coarse, fine;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_GENUS_G, 30, 2.0, 0, 0, &coarse.mesh) == SMAP_OK);
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_GENUS_G, 44, 2.0, 0, 0, &fine.mesh) == SMAP_OK);
+    // A caller compiled against smap 0.1's header: its struct ends before `method`.
+    smap_map_options old;
+    REQUIRE(smap_map_options_default(&old) == SMAP_OK);
+    old.struct_size = offsetof(smap_map_options, method);
+    old.method = 99;  // beyond the old struct: must not be read
+    MapHandle map;
+    REQUIRE(smap_map_create(coarse.mesh, fine.mesh, &old, nullptr, nullptr, &map.map) == SMAP_OK);
+    smap_map_quality_info q;
+    REQUIRE(smap_map_quality(map.map, &q) == SMAP_OK);
+    CHECK(q.bijective == 1);
+    CHECK(q.flipped_triangles == 0);
+    CHECK(q.round_trip_error < 1e-3);
+    const char* text = nullptr;
+    REQUIRE(smap_map_report_json(map.map, &text) == SMAP_OK);
+    const auto report = nlohmann::json::parse(text);
+    const auto& construction = report;  // the construction section is at the top level
+    CHECK(construction.at("construction") == "hyperbolic");
+    CHECK(construction.at("genus") == 2);
+    CHECK(construction.at("certificate").at("bijective") == true);
+    // Gauss-Bonnet: the target's hyperbolic area is 4 pi (g - 1), the image's the same.
+    CHECK(std::abs(construction.at("certificate").at("target_area").get<double>() - 4.0 * M_PI) < 1e-8);
+    CHECK(std::abs(construction.at("certificate").at("image_area").get<double>() - 4.0 * M_PI) < 1e-5);
+    CHECK(construction.at("history").size() == construction.at("iterations").get<size_t>() + 1);
+    // A struct size neither header had is refused.
+    old.struct_size = offsetof(smap_map_options, method) + 4;
+    MapHandle bad;
+    CHECK(smap_map_create(coarse.mesh, fine.mesh, &old, nullptr, nullptr, &bad.map) == SMAP_ERROR_INVALID_ARGUMENT);
 }
 
 TEST_CASE("c_abi_map_round_trips_points_and_reports_quality") {

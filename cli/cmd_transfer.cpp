@@ -69,7 +69,8 @@ MappingJob parse_job(Args& args) {
         conformal::sphere_method_named(take_option(args, "--sphere-method"), "--sphere-method");
     job.map_options.method = surfacemap::map_method_named(take_option(args, "--method", "auto"), "--method");
     const std::string tolerance = take_option(args, "--tolerance"), iterations = take_option(args, "--max-iterations");
-    if (!tolerance.empty()) job.map_options.relaxation_tolerance = parse_number_option(tolerance, "--tolerance", 1e-14, 1.0);
+    if (!tolerance.empty())
+        job.map_options.relaxation_tolerance = parse_number_option(tolerance, "--tolerance", 1e-14, 1.0);
     if (!iterations.empty())
         job.map_options.relaxation_max_iterations = parse_int_option(iterations, "--max-iterations", 0, 100000);
     return job;

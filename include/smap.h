@@ -607,11 +607,11 @@ SMAP_API smap_status smap_layout_locate(const smap_layout* layout, int32_t face,
 typedef struct smap_map smap_map;
 
 typedef enum smap_map_method {
-    SMAP_MAP_AUTO = 0,        /* by genus: sphere (0), flat torus (1), hyperbolic (>= 2) */
-    SMAP_MAP_SPHERE = 1,      /* conformal sphere maps, aligned (genus 0) */
-    SMAP_MAP_FLAT_TORUS = 2,  /* affine map between flat tori (genus 1) */
-    SMAP_MAP_HYPERBOLIC = 3,  /* harmonic map under the target's hyperbolic metric (genus >= 2) */
-    SMAP_MAP_METHOD_MAX_ENUM = 2147483647  /* not a value: makes every int a valid enum value for FFI */
+    SMAP_MAP_AUTO = 0,                    /* by genus: sphere (0), flat torus (1), hyperbolic (>= 2) */
+    SMAP_MAP_SPHERE = 1,                  /* conformal sphere maps, aligned (genus 0) */
+    SMAP_MAP_FLAT_TORUS = 2,              /* affine map between flat tori (genus 1) */
+    SMAP_MAP_HYPERBOLIC = 3,              /* harmonic map under the target's hyperbolic metric (genus >= 2) */
+    SMAP_MAP_METHOD_MAX_ENUM = 2147483647 /* not a value: makes every int a valid enum value for FFI */
 } smap_map_method;
 
 typedef struct smap_map_options {
@@ -625,7 +625,7 @@ typedef struct smap_map_options {
     size_t landmark_count;     /* 0: default alignment; >= 3: Moebius fit; every pair lands
                                   exactly on its partner */
     int32_t method;            /* smap_map_method; SMAP_MAP_AUTO (0) by default */
-    double relaxation_tolerance;     /* genus >= 2: the relaxation stops when its largest vertex move
+    double relaxation_tolerance;       /* genus >= 2: the relaxation stops when its largest vertex move
                                         is below this fraction of the mean image edge; 0 = 1e-6 */
     int32_t relaxation_max_iterations; /* genus >= 2: 0 = 200 */
 } smap_map_options;

@@ -129,8 +129,9 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
                                                           {offsetof(smap_map_options, method)});
         surfacemap::MapOptions map_options;
         surfacemap::Genus0Options& o = map_options.genus0;
-        o.sphere.method = given.sphere_method == 0 ? conformal::SphereMethod::Auto
-                                                   : sphere_method_of_code(given.sphere_method, "options.sphere_method");
+        o.sphere.method = given.sphere_method == 0
+                              ? conformal::SphereMethod::Auto
+                              : sphere_method_of_code(given.sphere_method, "options.sphere_method");
         if (given.sphere_tolerance != 0.0) {
             if (!(given.sphere_tolerance > 0.0) || !std::isfinite(given.sphere_tolerance))
                 fail(SMAP_ERROR_INVALID_ARGUMENT, "options.sphere_tolerance must be positive");
@@ -141,8 +142,8 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
         if (given.sphere_max_iterations > 0) o.sphere.max_iterations = given.sphere_max_iterations;
         o.landmarks = landmarks_of(given);
         if (given.method < SMAP_MAP_AUTO || given.method > SMAP_MAP_HYPERBOLIC)
-            fail(SMAP_ERROR_INVALID_ARGUMENT, "options.method " + std::to_string(given.method) +
-                                                  " is not a smap_map_method");
+            fail(SMAP_ERROR_INVALID_ARGUMENT,
+                 "options.method " + std::to_string(given.method) + " is not a smap_map_method");
         map_options.method = surfacemap::MapMethod(given.method);
         if (given.relaxation_tolerance != 0.0) {
             if (!(given.relaxation_tolerance > 0.0) || !std::isfinite(given.relaxation_tolerance))
@@ -151,10 +152,11 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
         }
         if (given.relaxation_max_iterations < 0)
             fail(SMAP_ERROR_INVALID_ARGUMENT, "options.relaxation_max_iterations must be >= 0");
-        if (given.relaxation_max_iterations > 0) map_options.relaxation_max_iterations = given.relaxation_max_iterations;
-        surfacemap::BuiltMap built = surfacemap::map_surfaces(std::make_shared<const Mesh>(s.mesh),
-                                                              std::make_shared<const Mesh>(t.mesh), map_options,
-                                                              Progress(progress, user));
+        if (given.relaxation_max_iterations > 0)
+            map_options.relaxation_max_iterations = given.relaxation_max_iterations;
+        surfacemap::BuiltMap built =
+            surfacemap::map_surfaces(std::make_shared<const Mesh>(s.mesh), std::make_shared<const Mesh>(t.mesh),
+                                     map_options, Progress(progress, user));
         *out_map = make_handle<smap_map>(
             Kind::Map, std::make_unique<MapObject>(std::move(built.map), std::move(built.construction)));
     });

@@ -20,7 +20,7 @@ namespace smap::location {
 
 struct ClosestPoint {
     double distance = std::numeric_limits<double>::infinity();
-    int face = -1;      // -1 if no face lies within the query radius
+    int face = -1;  // -1 if no face lies within the query radius
     Vec3 point = Vec3::Zero();
 };
 
@@ -46,10 +46,10 @@ public:
 
 private:
     struct Node {
-        Vec3 lo, hi;            // box of the node's triangles
-        Vec3 dipole_center;     // area-weighted centroid
-        Vec3 dipole_normal;     // sum of vector areas (half cross products)
-        double radius = 0;      // of the ball around dipole_center containing the triangles
+        Vec3 lo, hi;               // box of the node's triangles
+        Vec3 dipole_center;        // area-weighted centroid
+        Vec3 dipole_normal;        // sum of vector areas (half cross products)
+        double radius = 0;         // of the ball around dipole_center containing the triangles
         int first = 0, count = 0;  // range in order_ (leaves)
         int left = -1, right = -1;
     };

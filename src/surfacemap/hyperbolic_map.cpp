@@ -59,8 +59,8 @@ HyperbolicSurface::HyperbolicSurface(std::shared_ptr<const Mesh> input,
     if (!input_) fail(SMAP_ERROR_INVALID_ARGUMENT, "hyperbolic surface: missing mesh");
     genus_ = uniformization::closed_surface_genus(*input_);
     if (genus_ < 2)
-        fail(SMAP_ERROR_WRONG_TOPOLOGY, "the surface has genus " + std::to_string(genus_) +
-                                            "; the hyperbolic map needs genus >= 2");
+        fail(SMAP_ERROR_WRONG_TOPOLOGY,
+             "the surface has genus " + std::to_string(genus_) + "; the hyperbolic map needs genus >= 2");
     uniformization_ = uniformization::uniformize(*input_, options, progress);
     const Mesh& surface = uniformization_.loops.mesh;
     if (surface.vertex_count() != input_->vertex_count() || surface.faces != input_->faces) {
@@ -88,7 +88,6 @@ Complex HyperbolicSurface::position(const SurfacePoint& p) const {
 }
 
 namespace {
-
 
 // The copy, relative to the copy of face `from` in which it lies, of the nearest copy of face
 // `to` reached across the cover (breadth first by faces: the lift of a short path between the
@@ -158,8 +157,8 @@ std::array<Complex, 3> image_triangle(const Mesh& source, const HyperbolicLift& 
 
 class Relaxation {
 public:
-    Relaxation(const Mesh& source, const Connectivity& connectivity, const HyperbolicSurface& target, HyperbolicLift lift,
-               std::vector<char> fixed)
+    Relaxation(const Mesh& source, const Connectivity& connectivity, const HyperbolicSurface& target,
+               HyperbolicLift lift, std::vector<char> fixed)
         : source_(source), c_(connectivity), target_(target), lift_(std::move(lift)), fixed_(std::move(fixed)) {
         const auto cot = corner_cotangents(source_);
         weight_.assign(size_t(c_.edge_count()), 0.0);
@@ -183,7 +182,8 @@ public:
         double e = 0.0;
         for (int edge = 0; edge < c_.edge_count(); ++edge) {
             const int h = c_.edge_halfedge(edge);
-            const double d = uniformization::disk_distance(z[size_t(c_.from(h))], lift_.g[size_t(h)](z[size_t(c_.to(h))]));
+            const double d =
+                uniformization::disk_distance(z[size_t(c_.from(h))], lift_.g[size_t(h)](z[size_t(c_.to(h))]));
             e += weight_[size_t(edge)] * d * d;
         }
         return e;
@@ -272,8 +272,7 @@ public:
         double t = 1.0;
         for (int attempt = 0; attempt < 40; ++attempt, t *= 0.5) {
             for (int i = 0; i < n; ++i)
-                trial[size_t(i)] =
-                    Moebius::disk_recentre(lift_.z[size_t(i)]).inverse()(exp_at_origin(t * delta(i)));
+                trial[size_t(i)] = Moebius::disk_recentre(lift_.z[size_t(i)]).inverse()(exp_at_origin(t * delta(i)));
             const double e = energy(trial);
             if (e <= e0 + 1e-4 * t * slope) {
                 lift_.z = trial;
@@ -290,10 +289,11 @@ public:
     // passing the change of copy to the vertex's edges.
     void rewrap() {
         for (int i = 0; i < source_.vertex_count(); ++i) {
-            const location::WalkResult r = target_.locate(lift_.z[size_t(i)], lift_.face[size_t(i)], Moebius::identity());
+            const location::WalkResult r =
+                target_.locate(lift_.z[size_t(i)], lift_.face[size_t(i)], Moebius::identity());
             if (!r.found)
-                fail(SMAP_ERROR_NUMERICAL, "hyperbolic map: the image of source vertex " + std::to_string(i) +
-                                               " left the target's cover");
+                fail(SMAP_ERROR_NUMERICAL,
+                     "hyperbolic map: the image of source vertex " + std::to_string(i) + " left the target's cover");
             lift_.face[size_t(i)] = r.face;
             lift_.bary[size_t(i)] = as_vec3(r.barycentric);
             if (is_identity(r.frame)) continue;
@@ -355,8 +355,10 @@ Certificate certify(const Mesh& source, const HyperbolicLift& lift) {
         const double sum = angles[0] + angles[1] + angles[2];
         const double area = sum == 0.0 ? 0.0 : (sum > 0.0 ? 1.0 : -1.0) * (M_PI - std::abs(sum));
         r.area += area;
-        if (area == 0.0 || std::abs(area) < 1e-300) ++r.degenerate;
-        else if (!(angles[0] > 0.0 && angles[1] > 0.0 && angles[2] > 0.0)) ++r.flipped;
+        if (area == 0.0 || std::abs(area) < 1e-300)
+            ++r.degenerate;
+        else if (!(angles[0] > 0.0 && angles[1] > 0.0 && angles[2] > 0.0))
+            ++r.flipped;
         for (int k = 0; k < 3; ++k) angle_sum[size_t(source.faces[size_t(f)][size_t(k)])] += angles[size_t(k)];
     }
     for (double s : angle_sum)
@@ -386,11 +388,14 @@ public:
         if (o < 0) return next;
         next.face = o / 3;
         // The shared edge's first corner here is corner o + 1 of the neighbour.
-        next.change = prefix_[size_t(face)][size_t(corner)] * prefix_[size_t(next.face)][size_t((o % 3 + 1) % 3)].inverse();
+        next.change =
+            prefix_[size_t(face)][size_t(corner)] * prefix_[size_t(next.face)][size_t((o % 3 + 1) % 3)].inverse();
         return next;
     }
     // Frame of face f's corner 0 when its corner k is seen in `frame`.
-    Moebius corner0_frame(int f, int k, const Moebius& frame) const { return frame * prefix_[size_t(f)][size_t(k)].inverse(); }
+    Moebius corner0_frame(int f, int k, const Moebius& frame) const {
+        return frame * prefix_[size_t(f)][size_t(k)].inverse();
+    }
 
 private:
     const Connectivity& c_;
@@ -400,7 +405,8 @@ private:
 
 class HyperbolicLink : public MapLink {
 public:
-    HyperbolicLink(std::shared_ptr<const Mesh> source, std::shared_ptr<const HyperbolicSurface> target, HyperbolicLift lift)
+    HyperbolicLink(std::shared_ptr<const Mesh> source, std::shared_ptr<const HyperbolicSurface> target,
+                   HyperbolicLift lift)
         : source_(std::move(source)),
           target_(std::move(target)),
           connectivity_(*source_),
@@ -434,7 +440,8 @@ public:
     const std::shared_ptr<const Mesh>& mesh_b() const override { return target_->mesh(); }
 
     Location a_to_b(const SurfacePoint& p) const override {
-        const Complex z = uniformization::barycentric_point(Geometry::Hyperbolic, image_.corners(p.face), as_array(p.bary));
+        const Complex z =
+            uniformization::barycentric_point(Geometry::Hyperbolic, image_.corners(p.face), as_array(p.bary));
         const int corner0 = source_->faces[size_t(p.face)][0];
         const location::WalkResult r = target_->locate(z, lift_.face[size_t(corner0)], Moebius::identity());
         return Location{SurfacePoint{r.face, as_vec3(r.barycentric)}, r.found};
@@ -468,7 +475,7 @@ private:
 
 // Initial map by proximity (see the header).
 HyperbolicLift closest_point_lift(const Mesh& source, const Connectivity& c, const HyperbolicSurface& target,
-                        const SpatialAlignment& alignment) {
+                                  const SpatialAlignment& alignment) {
     const Mesh& input = *target.input();
     const location::TriangleTree tree(input.positions, input.faces);
     std::unique_ptr<RefinementLink> to_refined;
@@ -481,9 +488,9 @@ HyperbolicLift closest_point_lift(const Mesh& source, const Connectivity& c, con
     for (int i = 0; i < n; ++i) {
         const location::ClosestPoint cp = tree.closest(alignment.apply(source.positions[size_t(i)]));
         const Face& t = input.faces[size_t(cp.face)];
-        SurfacePoint on_input{cp.face, barycentric_in_plane(cp.point, input.positions[size_t(t[0])],
-                                                               input.positions[size_t(t[1])],
-                                                               input.positions[size_t(t[2])])};
+        SurfacePoint on_input{
+            cp.face, barycentric_in_plane(cp.point, input.positions[size_t(t[0])], input.positions[size_t(t[1])],
+                                          input.positions[size_t(t[2])])};
         const SurfacePoint on_mesh = to_refined ? to_refined->a_to_b(on_input).point : on_input;
         lift.face[size_t(i)] = on_mesh.face;
         lift.bary[size_t(i)] = on_mesh.bary;
@@ -533,8 +540,8 @@ namespace {
 
 void check_options(const HyperbolicMapOptions& options) {
     if (!(options.tolerance > 0.0) || !std::isfinite(options.tolerance))
-        fail(SMAP_ERROR_INVALID_ARGUMENT, "hyperbolic map: tolerance must be positive, got " +
-                                              message_figure(options.tolerance));
+        fail(SMAP_ERROR_INVALID_ARGUMENT,
+             "hyperbolic map: tolerance must be positive, got " + message_figure(options.tolerance));
     if (options.max_iterations < 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "hyperbolic map: max_iterations must be >= 0");
 }
 
@@ -556,8 +563,8 @@ HyperbolicMap relax_and_certify(std::shared_ptr<const Mesh> source, std::shared_
     const int broken = discontinuous_faces(connectivity, lift);
     if (broken > 0)
         fail(SMAP_ERROR_NOT_CONVERGED,
-             "hyperbolic map: the " + stats.initial_map + " initial map is not continuous on " + std::to_string(broken) +
-                 " of " + std::to_string(source->face_count()) + " source faces" +
+             "hyperbolic map: the " + stats.initial_map + " initial map is not continuous on " +
+                 std::to_string(broken) + " of " + std::to_string(source->face_count()) + " source faces" +
                  (stats.initial_map == "closest point"
                       ? " (alignment distance " + message_figure(stats.alignment.relative_distance) +
                             " of the diagonal): the shapes are too far apart for an initial map by proximity"
@@ -671,7 +678,8 @@ HyperbolicMap relax_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_p
     if (initial.z.size() != n || initial.face.size() != n || initial.bary.size() != n || initial.g.size() != h)
         fail(SMAP_ERROR_SIZE_MISMATCH, "hyperbolic map: the initial lift has " + std::to_string(initial.z.size()) +
                                            " vertices and " + std::to_string(initial.g.size()) +
-                                           " half-edges, the source " + std::to_string(n) + " and " + std::to_string(h));
+                                           " half-edges, the source " + std::to_string(n) + " and " +
+                                           std::to_string(h));
     HyperbolicMapStats stats = initial_stats(*target, options);
     stats.initial_map = std::move(initial_map);
     return relax_and_certify(std::move(source), std::move(target), connectivity, std::move(initial), std::move(stats),

@@ -87,7 +87,7 @@ struct HyperbolicMapOptions {
     uniformization::UniformizeOptions uniformize;
     // Source vertices whose images are held at target vertices through the relaxation.
     std::vector<Landmark> landmarks;
-    double tolerance = 1e-6;   // largest step / mean image edge length
+    double tolerance = 1e-6;  // largest step / mean image edge length
     int max_iterations = 200;
 };
 
@@ -95,15 +95,15 @@ struct HyperbolicIteration {
     double energy = 0.0;
     double mean_dilatation = 0.0;  // D' = larger / smaller singular value, area-weighted mean
     double max_dilatation = 0.0;
-    double step = 0.0;             // the step length accepted by the line search (1: full step)
-    double largest_move = 0.0;     // largest vertex move / mean image edge length
+    double step = 0.0;          // the step length accepted by the line search (1: full step)
+    double largest_move = 0.0;  // largest vertex move / mean image edge length
 };
 
 struct HyperbolicMapStats {
     int genus = 0;
-    std::string initial_map;             // "closest point"
+    std::string initial_map;  // "closest point"
     SpatialAlignment alignment;
-    int clamped_weights = 0;             // source edges whose cotangent weight was negative
+    int clamped_weights = 0;                   // source edges whose cotangent weight was negative
     std::vector<HyperbolicIteration> history;  // [0]: the initial map, then one per iteration
     int iterations = 0;
     bool converged = false;
@@ -111,11 +111,11 @@ struct HyperbolicMapStats {
     // Certificate of the final map.
     int flipped_triangles = 0;
     int degenerate_triangles = 0;
-    double image_area = 0.0;             // signed hyperbolic area of the image triangles
-    double target_area = 0.0;            // 4 pi (g - 1) from the target's metric
-    int vertices_not_wound_once = 0;     // source vertices whose image angles do not sum to 2 pi
+    double image_area = 0.0;          // signed hyperbolic area of the image triangles
+    double target_area = 0.0;         // 4 pi (g - 1) from the target's metric
+    int vertices_not_wound_once = 0;  // source vertices whose image angles do not sum to 2 pi
     bool bijective = false;
-    int target_refined_vertices = 0;     // vertices the target's uniformization added
+    int target_refined_vertices = 0;  // vertices the target's uniformization added
     double uniformization_seconds = 0.0, initial_map_seconds = 0.0, relaxation_seconds = 0.0;
     double seconds = 0.0;
 };
@@ -127,10 +127,10 @@ struct HyperbolicMap {
 
 // A map's lift into the target's cover (see the top of this header).
 struct HyperbolicLift {
-    std::vector<Complex> z;      // per source vertex: its image in P (the copy of the identity)
-    std::vector<int> face;       // the face of target.mesh() holding it
-    std::vector<Vec3> bary;      // and its barycentric coordinates there
-    std::vector<Moebius> g;      // per source half-edge tail -> head: head's image next to tail's is g(z_head)
+    std::vector<Complex> z;  // per source vertex: its image in P (the copy of the identity)
+    std::vector<int> face;   // the face of target.mesh() holding it
+    std::vector<Vec3> bary;  // and its barycentric coordinates there
+    std::vector<Moebius> g;  // per source half-edge tail -> head: head's image next to tail's is g(z_head)
 };
 
 // Deck elements of every source edge from the images of its ends: the nearest copies, found
@@ -144,8 +144,8 @@ int discontinuous_faces(const Connectivity& source, const HyperbolicLift& lift);
 // The relaxation and certificate above, from a given continuous lift, whose homotopy class the
 // map keeps; `initial_map` names it in the report. Errors as map_hyperbolic.
 HyperbolicMap relax_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr<const HyperbolicSurface> target,
-                               HyperbolicLift initial, std::string initial_map, const HyperbolicMapOptions& options = {},
-                               const Progress& progress = {});
+                               HyperbolicLift initial, std::string initial_map,
+                               const HyperbolicMapOptions& options = {}, const Progress& progress = {});
 
 // Closed surfaces of the same genus >= 2; errors name the surface ("source: ..." / "target:
 // ..."). A map that fails its certificate is refused with SMAP_ERROR_NOT_BIJECTIVE and the

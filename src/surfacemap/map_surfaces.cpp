@@ -130,8 +130,8 @@ MapMethod map_method_named(const std::string& name, const std::string& what) {
     fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown " + what + " '" + name + "': " + known);
 }
 
-BuiltMap map_surfaces(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,
-                      const MapOptions& options, const Progress& progress) {
+BuiltMap map_surfaces(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target, const MapOptions& options,
+                      const Progress& progress) {
     if (!source || !target) fail(SMAP_ERROR_INVALID_ARGUMENT, "map_surfaces: missing mesh");
     const std::optional<long> source_genus = closed_genus(*source), target_genus = closed_genus(*target);
     if (source_genus && target_genus && *source_genus != *target_genus)
@@ -139,11 +139,14 @@ BuiltMap map_surfaces(std::shared_ptr<const Mesh> source, std::shared_ptr<const 
                                             " and the target genus " + std::to_string(*target_genus) +
                                             ": a map between closed surfaces needs the same genus on both");
     switch (options.method) {
-        case MapMethod::Sphere: return sphere_construction(std::move(source), std::move(target), options.genus0, progress);
+        case MapMethod::Sphere:
+            return sphere_construction(std::move(source), std::move(target), options.genus0, progress);
         case MapMethod::FlatTorus:
             return flat_torus_construction(std::move(source), std::move(target), options.genus0, progress);
-        case MapMethod::Hyperbolic: return hyperbolic_construction(std::move(source), std::move(target), options, progress);
-        case MapMethod::Auto: break;
+        case MapMethod::Hyperbolic:
+            return hyperbolic_construction(std::move(source), std::move(target), options, progress);
+        case MapMethod::Auto:
+            break;
     }
     // A closed torus source goes to the flat tori, a closed surface of higher genus to the
     // hyperbolic map; their checks name what is wrong with the target.

@@ -10,7 +10,6 @@
 
 namespace smap::surfacemap {
 
-
 RefinementLink::RefinementLink(std::shared_ptr<const Mesh> input, std::shared_ptr<const CommonSubdivision> refinement)
     : input_(std::move(input)), refinement_(std::move(refinement)) {
     if (!input_ || !refinement_) fail(SMAP_ERROR_INVALID_ARGUMENT, "refinement link: missing mesh");

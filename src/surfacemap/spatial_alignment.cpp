@@ -125,7 +125,8 @@ SpatialAlignment align_in_space(const Mesh& source, const Mesh& target) {
             for (int k = 0; k < 3; ++k) {
                 const double sign = (signs >> k) & 1 ? -1.0 : 1.0;
                 image.col(k) = sign * t.axes.col(permutation[size_t(k)]);
-                label += " " + std::to_string(k) + "->" + (sign < 0 ? "-" : "+") + std::to_string(permutation[size_t(k)]);
+                label +=
+                    " " + std::to_string(k) + "->" + (sign < 0 ? "-" : "+") + std::to_string(permutation[size_t(k)]);
             }
             Pose p;
             p.rotation = image * s.axes.transpose();

@@ -39,25 +39,24 @@ std::pair<double, double> displacement(const SurfaceMap& map) {
 }  // namespace
 
 TEST_SUITE("surfacemap") {
-
-TEST_CASE("hyperbolic_map_between_two_triangulations_of_a_genus_2_surface_is_the_identity") {
-    const auto source = genus_surface(2, 40), target = genus_surface(2, 56);
-    const HyperbolicMap m = map_hyperbolic(source, target);
-    const auto& s = m.stats;
-    const auto [mean, worst] = displacement(m.map);
-    MESSAGE("genus 2 identity: " << source->vertex_count() << " -> " << target->vertex_count() << " vertices, "
-                                 << s.iterations << " iterations, energy " << s.history.front().energy << " -> "
-                                 << s.history.back().energy << ", mean D' " << s.history.back().mean_dilatation
-                                 << ", mean displacement " << mean << ", worst " << worst << ", "
-                                 << s.relaxation_seconds << " s relaxing");
-    CHECK(s.converged);
-    CHECK(s.bijective);
-    CHECK(std::abs(s.target_area - 4.0 * M_PI) < 1e-8 * 4.0 * M_PI);
-    for (size_t k = 1; k < s.history.size(); ++k) CHECK(s.history[k].energy <= s.history[k - 1].energy);
-    CHECK(mean < 5e-3);
-    const MapQuality q = map_quality(m.map);
-    CHECK(q.flipped_triangles == 0);
-    CHECK(q.round_trip_error < 1e-3);
-}
+    TEST_CASE("hyperbolic_map_between_two_triangulations_of_a_genus_2_surface_is_the_identity") {
+        const auto source = genus_surface(2, 40), target = genus_surface(2, 56);
+        const HyperbolicMap m = map_hyperbolic(source, target);
+        const auto& s = m.stats;
+        const auto [mean, worst] = displacement(m.map);
+        MESSAGE("genus 2 identity: " << source->vertex_count() << " -> " << target->vertex_count() << " vertices, "
+                                     << s.iterations << " iterations, energy " << s.history.front().energy << " -> "
+                                     << s.history.back().energy << ", mean D' " << s.history.back().mean_dilatation
+                                     << ", mean displacement " << mean << ", worst " << worst << ", "
+                                     << s.relaxation_seconds << " s relaxing");
+        CHECK(s.converged);
+        CHECK(s.bijective);
+        CHECK(std::abs(s.target_area - 4.0 * M_PI) < 1e-8 * 4.0 * M_PI);
+        for (size_t k = 1; k < s.history.size(); ++k) CHECK(s.history[k].energy <= s.history[k - 1].energy);
+        CHECK(mean < 5e-3);
+        const MapQuality q = map_quality(m.map);
+        CHECK(q.flipped_triangles == 0);
+        CHECK(q.round_trip_error < 1e-3);
+    }
 
 }  // TEST_SUITE

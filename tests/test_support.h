@@ -6,6 +6,8 @@
 #include "mesh/mesh.h"
 #include "mesh/topology_summary.h"
 
+#include <Eigen/Core>
+
 #include <memory>
 #include <string>
 
@@ -57,6 +59,14 @@ smap_status status_of(F&& body, std::string* message = nullptr) {
 // by up to `jitter` grid steps (seeded): many obtuse and sliver triangles, angles up to 179
 // degrees at jitter 0.49.
 Mesh jittered_torus(double R, double r, int nu, int nv, double jitter, unsigned seed);
+
+// A rotation drawn uniformly (a normalized Gaussian quaternion) from the seed.
+Eigen::Matrix3d random_rotation(unsigned seed);
+// The mesh moved by x -> scale * rotation * x.
+Mesh moved(Mesh mesh, const Eigen::Matrix3d& rotation, double scale);
+// Every triangle split into four at its edge midpoints (the same surface, the input's vertices
+// first and in order).
+Mesh midpoint_subdivision(const Mesh& mesh);
 
 // Whether the point (face, bary) of `mesh` is exactly vertex v: v is a corner of the face and
 // carries weight 1.

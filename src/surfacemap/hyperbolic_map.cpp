@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <limits>
 #include <optional>
@@ -36,7 +37,11 @@ std::string message_figure(double x) {
     return buffer;
 }
 
-bool is_identity(const Moebius& m) { return m.distance(Moebius::identity()) < 1e-9; }
+// Deck elements are products of the layout's, whose entries reach 50 and more where the domain
+// comes near the disk's rim (fertility: |z| up to 0.998), so a product that is the identity
+// carries rounding of 1e-9; a non-trivial element of translation length l is at least about
+// l^2 / 8 away, far above 1e-6 for any loop a mesh can resolve.
+bool is_identity(const Moebius& m) { return m.distance(Moebius::identity()) < 1e-6; }
 
 // The derivative of a determinant-1 Moebius transformation at z.
 Complex derivative(const Moebius& m, Complex z) {

@@ -250,15 +250,16 @@ def plan(mesh_dir, work, volmap=True):
             jobs.append((mesh, "param-sphere"))
         if boundaries == 0 and genus >= 1:
             jobs += [(mesh, "uniformize"), (mesh, "loops")]
-        # The CLI maps closed surfaces of genus 0 and 1 (sphere maps, flat tori).
-        if boundaries == 0 and genus <= 1:
+        # The CLI maps closed surfaces of every genus (sphere maps, flat tori, hyperbolic maps).
+        if boundaries == 0:
             jobs.append((mesh, "map-self"))
         if boundaries == 0 and volmap:
             jobs.append((mesh, "volmap") if info["vertices"] <= VOLMAP_MAX_VERTICES else (mesh, "volmap", "skip"))
     for (genus, boundaries), members in sorted(classes.items()):
-        if boundaries != 0 or genus > 1:
+        if boundaries != 0:
             continue
-        if len(members) > 1:
+        # Different shapes of genus >= 2 need the 4g-gon initial map; by proximity only copies map.
+        if len(members) > 1 and genus <= 1:
             for i, mesh in enumerate(members):
                 jobs.append((mesh, "map-other", members[(i + 1) % len(members)]))
         # One transfer per genus: from a mesh with texture coordinates, or (none has any) from

@@ -6,6 +6,7 @@
 #include "mesh/primitives.h"
 #include "surfacemap/hyperbolic_map.h"
 #include "surfacemap/map_quality.h"
+#include "io/io.h"
 #include "test_support.h"
 
 #include <doctest.h>
@@ -15,6 +16,9 @@
 
 using namespace smap;
 using namespace smap::surfacemap;
+using smap::test::midpoint_subdivision;
+using smap::test::moved;
+using smap::test::random_rotation;
 
 namespace {
 
@@ -34,6 +38,39 @@ std::pair<double, double> displacement(const SurfaceMap& map) {
     }
     const double diagonal = bounding_box(map.source()).diagonal();
     return {sum / map.source().vertex_count() / diagonal, worst / diagonal};
+}
+
+// The map's images against where each source vertex is known to go (`expected`, per source
+// vertex), relative to the target's diagonal: mean and largest.
+std::pair<double, double> error_against(const SurfaceMap& map, const std::vector<Vec3>& expected) {
+    const std::vector<Vec3> image = map.image_positions();
+    double sum = 0.0, worst = 0.0;
+    for (size_t v = 0; v < image.size(); ++v) {
+        const double d = (image[v] - expected[v]).norm();
+        sum += d;
+        worst = std::max(worst, d);
+    }
+    const double diagonal = bounding_box(map.target()).diagonal();
+    return {sum / double(image.size()) / diagonal, worst / diagonal};
+}
+
+// A few rounds of umbrella smoothing, a different surface near the input.
+Mesh smoothed(Mesh mesh, int rounds) {
+    const Connectivity c(mesh);
+    for (int round = 0; round < rounds; ++round) {
+        std::vector<Vec3> next = mesh.positions;
+        for (int v = 0; v < mesh.vertex_count(); ++v) {
+            Vec3 sum = Vec3::Zero();
+            int count = 0;
+            c.for_each_outgoing(v, [&](int h) {
+                sum += mesh.positions[size_t(c.to(h))];
+                ++count;
+            });
+            if (count > 0) next[size_t(v)] = 0.5 * mesh.positions[size_t(v)] + 0.5 * sum / count;
+        }
+        mesh.positions = std::move(next);
+    }
+    return mesh;
 }
 
 }  // namespace
@@ -57,6 +94,123 @@ TEST_SUITE("surfacemap") {
         const MapQuality q = map_quality(m.map);
         CHECK(q.flipped_triangles == 0);
         CHECK(q.round_trip_error < 1e-3);
+    }
+
+    TEST_CASE("hyperbolic_map_identity_error_falls_under_refinement_for_genus_3") {
+        double previous = 1.0;
+        for (int resolution : {32, 48}) {
+            const auto source = genus_surface(3, resolution), target = genus_surface(3, resolution + 14);
+            const HyperbolicMap m = map_hyperbolic(source, target);
+            const auto [mean, worst] = displacement(m.map);
+            MESSAGE("genus 3 identity at " << source->vertex_count() << " vertices: mean " << mean << ", worst "
+                                           << worst << ", " << m.stats.iterations << " iterations");
+            CHECK(m.stats.bijective);
+            CHECK(std::abs(m.stats.image_area - 8.0 * M_PI) < 1e-6 * 8.0 * M_PI);
+            CHECK(mean < 5e-3);
+            CHECK(mean < previous);
+            previous = mean;
+        }
+    }
+
+    TEST_CASE("hyperbolic_map_onto_a_moved_turned_scaled_copy_is_that_similarity") {
+        const auto source = genus_surface(2, 40);
+        const Eigen::Matrix3d rotation = random_rotation(7);
+        const double scale = 2.5;
+        Mesh copy = moved(*source, rotation, scale);
+        for (Vec3& p : copy.positions) p += Vec3(3.0, -1.0, 2.0);
+        const auto target = smap::test::shared_mesh(std::move(copy));
+        const HyperbolicMap m = map_hyperbolic(source, target);
+        std::vector<Vec3> expected = target->positions;
+        const auto [mean, worst] = error_against(m.map, expected);
+        const MapQuality q = map_quality(m.map);
+        MESSAGE("similarity: alignment '" << m.stats.alignment.candidate << "' scale " << m.stats.alignment.scale
+                                          << ", mean error " << mean << ", worst " << worst << ", D' mean "
+                                          << q.mean_dilatation << " max " << q.max_dilatation);
+        CHECK(std::abs(m.stats.alignment.scale / scale - 1.0) < 1e-9);
+        CHECK(m.stats.bijective);
+        CHECK(mean < 1e-3);
+        CHECK(std::abs(q.mean_dilatation - 1.0) < 1e-2);
+    }
+
+    TEST_CASE("hyperbolic_map_of_a_deformed_surface_decreases_the_energy_monotonically_to_a_certified_map") {
+        // Stretched along x, squeezed along y, bent in z: the closest points are far from harmonic.
+        Mesh deformed = make_genus_surface(2, 40);
+        for (Vec3& p : deformed.positions) p = Vec3(1.3 * p.x(), 0.75 * p.y(), p.z() + 0.25 * std::sin(p.x()));
+        const auto source = smap::test::shared_mesh(std::move(deformed)), target = genus_surface(2, 52);
+        const HyperbolicMap m = map_hyperbolic(source, target);
+        const auto& h = m.stats.history;
+        MESSAGE("deformed: energy " << h.front().energy << " -> " << h.back().energy << " in " << m.stats.iterations
+                                    << " iterations, D' mean " << h.front().mean_dilatation << " -> "
+                                    << h.back().mean_dilatation << ", " << m.stats.clamped_weights
+                                    << " clamped weights");
+        CHECK(m.stats.converged);
+        CHECK(m.stats.bijective);
+        CHECK(h.back().energy < 0.99 * h.front().energy);
+        for (size_t k = 1; k < h.size(); ++k) CHECK(h[k].energy <= h[k - 1].energy);
+        const MapQuality q = map_quality(m.map);
+        CHECK(q.flipped_triangles == 0);
+        CHECK(q.round_trip_error < 1e-3);
+    }
+
+    TEST_CASE("hyperbolic_map_keeps_landmarks_on_their_targets") {
+        const auto source = genus_surface(2, 40), target = genus_surface(2, 52);
+        HyperbolicMapOptions options;
+        // Two source vertices held at the target vertices nearest to them (a little away from where
+        // the harmonic map would send them).
+        auto nearest = [&](int v) {
+            int best = 0;
+            for (int w = 0; w < target->vertex_count(); ++w)
+                if ((target->positions[size_t(w)] - source->positions[size_t(v)]).squaredNorm() <
+                    (target->positions[size_t(best)] - source->positions[size_t(v)]).squaredNorm())
+                    best = w;
+            return best;
+        };
+        for (int v : {0, source->vertex_count() / 2}) options.landmarks.push_back({v, nearest(v)});
+        const HyperbolicMap m = map_hyperbolic(source, target, options);
+        const std::vector<Vec3> image = m.map.image_positions();
+        for (const Landmark& l : options.landmarks)
+            CHECK((image[size_t(l.source_vertex)] - target->positions[size_t(l.target_vertex)]).norm() < 1e-9);
+        CHECK(m.stats.bijective);
+    }
+
+    TEST_CASE("hyperbolic_map_refuses_what_it_cannot_map") {
+        const auto two = genus_surface(2, 24), three = genus_surface(3, 24);
+        std::string message;
+        CHECK(smap::test::status_of([&] { map_hyperbolic(two, three); }, &message) == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(message.find("genus 2") != std::string::npos);
+        const auto torus = smap::test::shared_mesh(make_torus(1.0, 0.4, 24));
+        CHECK(smap::test::status_of([&] { map_hyperbolic(torus, torus); }, &message) == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(message.rfind("target: ", 0) == 0);
+        HyperbolicMapOptions bad;
+        bad.tolerance = 0.0;
+        CHECK(smap::test::status_of([&] { map_hyperbolic(two, two, bad); }) == SMAP_ERROR_INVALID_ARGUMENT);
+    }
+
+    TEST_CASE("real_genus_3_and_4_meshes_map_onto_subdivided_and_smoothed_copies_by_the_identity") {
+        for (const char* name : {"3holes.off", "fertility.off"}) {
+            const std::string path = smap::test::corpus_path(name);
+            if (path.empty()) {
+                MESSAGE("skipped: ../shared/meshes/" << name << " is not there");
+                continue;
+            }
+            CAPTURE(name);
+            const auto source = smap::test::shared_mesh(io::load_mesh(path));
+            const auto subdivided = smap::test::shared_mesh(midpoint_subdivision(*source));
+            const auto smooth = smap::test::shared_mesh(smoothed(*subdivided, 3));
+            for (const auto& target : {subdivided, smooth}) {
+                const HyperbolicMap m = map_hyperbolic(source, target);
+                // The subdivision keeps the source's vertices first, so vertex v's image should be
+                // target vertex v (moved by the smoothing in the second case).
+                std::vector<Vec3> expected(target->positions.begin(),
+                                           target->positions.begin() + source->vertex_count());
+                const auto [mean, worst] = error_against(m.map, expected);
+                MESSAGE(std::string(name) << " onto " << std::string(target == subdivided ? "subdivided" : "smoothed")
+                                          << " copy: mean " << mean << ", worst " << worst << ", " << m.stats.iterations
+                                          << " iterations, " << m.stats.relaxation_seconds << " s");
+                CHECK(m.stats.bijective);
+                CHECK(mean < 1e-2);
+            }
+        }
     }
 
 }  // TEST_SUITE

@@ -167,6 +167,7 @@ public:
         : source_(source), c_(connectivity), target_(target), lift_(std::move(lift)), fixed_(std::move(fixed)) {
         const auto cot = corner_cotangents(source_);
         weight_.assign(size_t(c_.edge_count()), 0.0);
+        weight_sum_.assign(size_t(source_.vertex_count()), 0.0);
         for (int e = 0; e < c_.edge_count(); ++e) {
             const int h = c_.edge_halfedge(e), o = c_.opposite(h);
             double w = 0.5 * cot[size_t(h / 3)][size_t((h + 2) % 3)];
@@ -176,8 +177,27 @@ public:
                 w = 0.0;
             }
             weight_[size_t(e)] = w;
+            weight_sum_[size_t(c_.from(h))] += w;
+            weight_sum_[size_t(c_.to(h))] += w;
         }
         face_area_ = face_areas(source_);
+        frame_.assign(size_t(source_.vertex_count()), Complex(1.0, 0.0));
+        // Each source face in an orthonormal frame of its plane (edge 0 -> 1 along x), inverted
+        // once: D' needs the linear map from it to the image.
+        source_frame_inverse_.resize(size_t(source_.face_count()));
+        for (int f = 0; f < source_.face_count(); ++f) {
+            const Face& t = source_.faces[size_t(f)];
+            const Vec3 e1 = source_.positions[size_t(t[1])] - source_.positions[size_t(t[0])];
+            const Vec3 e2 = source_.positions[size_t(t[2])] - source_.positions[size_t(t[0])];
+            const double l1 = e1.norm();
+            const double x2 = l1 > 0.0 ? e2.dot(e1) / l1 : 0.0;
+            const double y2 = l1 > 0.0 ? (e2 - x2 * e1 / l1).norm() : 0.0;
+            Eigen::Matrix2d frame;
+            frame << l1, x2, 0.0, y2;
+            source_frame_inverse_[size_t(f)] = std::abs(frame.determinant()) > 0.0
+                                                   ? Eigen::Matrix2d(frame.inverse())
+                                                   : Eigen::Matrix2d::Constant(std::numeric_limits<double>::infinity());
+        }
     }
 
     int clamped() const { return clamped_; }
@@ -195,8 +215,14 @@ public:
     }
 
     HyperbolicIteration measure() const {
-        HyperbolicIteration r;
+        HyperbolicIteration r = dilatation_figures();
         r.energy = energy(lift_.z);
+        return r;
+    }
+
+    // D' of the current map (mean and max); the energy is left 0.
+    HyperbolicIteration dilatation_figures() const {
+        HyperbolicIteration r;
         double weighted = 0.0, total = 0.0;
         for (int f = 0; f < source_.face_count(); ++f) {
             const double d = dilatation(f);
@@ -211,6 +237,14 @@ public:
     // One Newton-like step with backtracking; false when no step decreases the energy.
     bool iterate(HyperbolicIteration& record) {
         const int n = source_.vertex_count();
+        // The factorization is the step's costliest part (two thirds of an iteration at 15k
+        // vertices) and the connection Laplacian changes little between steps once the map has
+        // settled, so it is kept as the preconditioner while steps go through whole: refactored
+        // after a step that had to be shortened and every kRefactorEvery steps (written in
+        // frames that follow the vertices into other copies of P, it does not jump there). Any
+        // Hermitian positive definite matrix gives a descent direction, so a kept factor costs
+        // at most some speed, never monotonicity.
+        const bool refactor = needs_factor_ || steps_since_factor_ >= kRefactorEvery;
         Eigen::VectorXcd b = Eigen::VectorXcd::Zero(n);
         std::vector<Eigen::Triplet<Complex>> entries;
         entries.reserve(size_t(n + 2 * c_.edge_count()));
@@ -232,11 +266,12 @@ public:
                 b(i) += w * d * (q / std::abs(q));
                 b(j) += w * d * (p / std::abs(p));
             }
+            if (!refactor) continue;
             // Frames: the disk's directions at each vertex (the recentring's derivative there is
             // real), carried by j's recentring inverse, g, and i's recentring; parallel transport
             // along a ray from the origin keeps directions.
             const Complex turn = derivative(j_in_i * to_j.inverse(), 0.0);
-            const Complex rho = turn / std::abs(turn);
+            const Complex rho = std::conj(frame_[size_t(i)]) * (turn / std::abs(turn)) * frame_[size_t(j)];
             // Hessian of d^2 / 2: 1 along the geodesic, d coth d across it; the mean of the two.
             const double curvature = d > 1e-8 ? 0.5 * (d / std::tanh(d) - 1.0) : 0.0;
             diagonal[size_t(i)] += w * (1.0 + curvature);
@@ -249,30 +284,45 @@ public:
                 entries.emplace_back(j, i, 0.0);
             }
         }
-        // A vertex of zero weights (all clamped) stays where it is.
+        // Fixed vertices, and vertices whose weights were all clamped, stay where they are.
         for (int i = 0; i < n; ++i) {
-            if (fixed_[size_t(i)] || !(diagonal[size_t(i)] > 0.0)) {
+            if (fixed_[size_t(i)] || !(weight_sum_[size_t(i)] > 0.0)) {
                 diagonal[size_t(i)] = 1.0;
                 b(i) = 0.0;
             }
-            entries.emplace_back(i, i, diagonal[size_t(i)]);
+            if (refactor) entries.emplace_back(i, i, diagonal[size_t(i)]);
         }
+        for (int i = 0; i < n; ++i) b(i) *= std::conj(frame_[size_t(i)]);  // into the vertices' frames
         const double mean_length = length_sum / std::max(1, c_.edge_count());
-        Eigen::SparseMatrix<Complex> laplacian(n, n);
-        laplacian.setFromTriplets(entries.begin(), entries.end());
-        if (!analyzed_) {
-            solver_.analyzePattern(laplacian);
-            analyzed_ = true;
+        if (refactor) {
+            Eigen::SparseMatrix<Complex> laplacian(n, n);
+            laplacian.setFromTriplets(entries.begin(), entries.end());
+            if (!analyzed_) {
+                solver_.analyzePattern(laplacian);
+                analyzed_ = true;
+            }
+            solver_.factorize(laplacian);
+            if (solver_.info() != Eigen::Success)
+                fail(SMAP_ERROR_NUMERICAL, "hyperbolic map: the connection Laplacian could not be factorized");
+            needs_factor_ = false;
+            steps_since_factor_ = 0;
         }
-        solver_.factorize(laplacian);
-        if (solver_.info() != Eigen::Success)
-            fail(SMAP_ERROR_NUMERICAL, "hyperbolic map: the connection Laplacian could not be factorized");
-        const Eigen::VectorXcd delta = solver_.solve(b);
-
-        // Directional derivative of E along delta: the gradient at i is -2 b_i.
+        ++steps_since_factor_;
+        Eigen::VectorXcd delta = solver_.solve(b);
         const double slope = -2.0 * (b.conjugate().transpose() * delta)(0).real();
+        for (int i = 0; i < n; ++i) delta(i) *= frame_[size_t(i)];  // back to the charts' directions
+
+        // (slope: the directional derivative of E along delta; the gradient at i is -2 b_i, and
+        // the frames' rotations leave the inner product unchanged.)
         const double e0 = energy(lift_.z);
-        if (!(slope < 0.0)) return false;
+        if (!(slope < 0.0)) {
+            if (steps_since_factor_ > 1) {
+                // A kept factor that no longer gives a descent direction: refactor and retry.
+                needs_factor_ = true;
+                return iterate(record);
+            }
+            return false;
+        }
         std::vector<Complex> trial(static_cast<size_t>(n));
         double t = 1.0;
         for (int attempt = 0; attempt < 40; ++attempt, t *= 0.5) {
@@ -280,7 +330,9 @@ public:
                 trial[size_t(i)] = Moebius::disk_recentre(lift_.z[size_t(i)]).inverse()(exp_at_origin(t * delta(i)));
             const double e = energy(trial);
             if (e <= e0 + 1e-4 * t * slope) {
+                if (attempt > 0) needs_factor_ = true;
                 lift_.z = trial;
+                record.energy = e;
                 record.step = t;
                 record.largest_move = t * delta.cwiseAbs().maxCoeff() / std::max(mean_length, 1e-300);
                 rewrap();
@@ -291,8 +343,9 @@ public:
     }
 
     // Moves every image back into P (its face and copy found by walking from its old face),
-    // passing the change of copy to the vertex's edges.
-    void rewrap() {
+    // passing the change of copy to the vertex's edges. Returns how many changed copy.
+    int rewrap() {
+        int moved = 0;
         for (int i = 0; i < source_.vertex_count(); ++i) {
             const location::WalkResult r =
                 target_.locate(lift_.z[size_t(i)], lift_.face[size_t(i)], Moebius::identity());
@@ -302,7 +355,10 @@ public:
             lift_.face[size_t(i)] = r.face;
             lift_.bary[size_t(i)] = as_vec3(r.barycentric);
             if (is_identity(r.frame)) continue;
+            ++moved;
             const Moebius back = r.frame.inverse();
+            const Complex turn = derivative(back, lift_.z[size_t(i)]);
+            frame_[size_t(i)] *= turn / std::abs(turn);
             lift_.z[size_t(i)] = back(lift_.z[size_t(i)]);
             c_.for_each_outgoing(i, [&](int h) {
                 lift_.g[size_t(h)] = back * lift_.g[size_t(h)];
@@ -310,6 +366,7 @@ public:
                 lift_.g[size_t(o)] = lift_.g[size_t(o)] * r.frame;
             });
         }
+        return moved;
     }
 
     // D' of source face f: the singular value ratio of the linear map from the face (in its
@@ -319,19 +376,14 @@ public:
         const auto image = image_triangle(source_, lift_, f);
         const Moebius to_origin = Moebius::disk_recentre(image[0]);
         const Complex b = to_origin(image[1]), c = to_origin(image[2]);
-        const Face& t = source_.faces[size_t(f)];
-        const Vec3 e1 = source_.positions[size_t(t[1])] - source_.positions[size_t(t[0])];
-        const Vec3 e2 = source_.positions[size_t(t[2])] - source_.positions[size_t(t[0])];
-        const double l1 = e1.norm();
-        if (!(l1 > 0.0)) return std::numeric_limits<double>::infinity();
-        const Vec3 u = e1 / l1;
-        const double x2 = e2.dot(u), y2 = (e2 - x2 * u).norm();
-        Eigen::Matrix2d from, to;
-        from << l1, x2, 0.0, y2;
+        Eigen::Matrix2d to;
         to << b.real(), c.real(), b.imag(), c.imag();
-        if (!(std::abs(from.determinant()) > 0.0)) return std::numeric_limits<double>::infinity();
-        const Eigen::Vector2d s = Eigen::JacobiSVD<Eigen::Matrix2d>(to * from.inverse()).singularValues();
-        return s(1) > 0.0 ? s(0) / s(1) : std::numeric_limits<double>::infinity();
+        const Eigen::Matrix2d j = to * source_frame_inverse_[size_t(f)];
+        // Singular values of a 2 x 2 matrix: sigma_max / sigma_min from |J|_F^2 and det J.
+        const double frobenius = j.squaredNorm(), determinant = std::abs(j.determinant());
+        if (!(determinant > 0.0)) return std::numeric_limits<double>::infinity();
+        const double root = std::sqrt(std::max(0.0, frobenius * frobenius - 4.0 * determinant * determinant));
+        return (frobenius + root) / (2.0 * determinant);
     }
 
 private:
@@ -340,10 +392,18 @@ private:
     const HyperbolicSurface& target_;
     HyperbolicLift lift_;
     std::vector<char> fixed_;
-    std::vector<double> weight_, face_area_;
+    std::vector<double> weight_, weight_sum_, face_area_;
+    std::vector<Eigen::Matrix2d> source_frame_inverse_;
     int clamped_ = 0;
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<Complex>, Eigen::Lower> solver_;
     bool analyzed_ = false;
+    bool needs_factor_ = true;
+    int steps_since_factor_ = 0;
+    static constexpr int kRefactorEvery = 8;
+    // Per vertex, the direction of its tangent frame relative to the disk's at z_i: carried
+    // along when the vertex moves into another copy, so that the connection Laplacian, written
+    // in these frames, changes only as much as the map does.
+    std::vector<Complex> frame_;
 };
 
 struct Certificate {
@@ -366,8 +426,10 @@ Certificate certify(const Mesh& source, const HyperbolicLift& lift) {
             ++r.flipped;
         for (int k = 0; k < 3; ++k) angle_sum[size_t(source.faces[size_t(f)][size_t(k)])] += angles[size_t(k)];
     }
+    // The image triangles around a vertex close up (their deck elements compose to the
+    // identity), so the angles add up to 2 pi k up to rounding; k is the vertex's winding.
     for (double s : angle_sum)
-        if (std::abs(s - 2.0 * M_PI) > 1e-6) ++r.unwound;
+        if (std::lround(s / (2.0 * M_PI)) != 1) ++r.unwound;
     return r;
 }
 
@@ -588,8 +650,7 @@ HyperbolicMap relax_and_certify(std::shared_ptr<const Mesh> source, std::shared_
             stats.converged = true;
             break;
         }
-        const HyperbolicIteration measured = relaxation.measure();
-        record.energy = measured.energy;
+        const HyperbolicIteration measured = relaxation.dilatation_figures();
         record.mean_dilatation = measured.mean_dilatation;
         record.max_dilatation = measured.max_dilatation;
         stats.history.push_back(record);

@@ -23,8 +23,19 @@ export interface SurfacePointsInput {
 /** Landmark pairs [[sourceVertex, targetVertex], ...]. */
 export type LandmarkPairs = readonly Vec2[];
 
+/** The construction of SurfaceMap.create ('auto': by genus). */
+export type MapMethod = 'auto' | 'sphere' | 'flat-torus' | 'hyperbolic';
+
 /** Options of SurfaceMap.create. */
 export interface MapOptions {
+    /** The construction (default 'auto': sphere maps for genus 0, flat tori for genus 1, the
+     * hyperbolic harmonic map for genus >= 2). */
+    method?: MapMethod | number;
+    /** Genus >= 2: the relaxation stops when its largest vertex move is below this fraction of
+     * the mean image edge (default 0 = 1e-6). */
+    relaxationTolerance?: number;
+    /** Genus >= 2: iteration cap (default 0 = 200). */
+    relaxationMaxIterations?: number;
     /** Landmark pairs [[s, t], ...]. Genus 0: they land exactly on their partners (none: default
      * alignment); genus 1: they fix only the map's translation. */
     landmarks?: LandmarkPairs;

@@ -8,7 +8,8 @@
 // Meshes returned (transferTexture, bakeTexture, source, target) are new smap.Mesh objects the
 // caller disposes.
 import { methodOption } from './smap_conformal.mjs';
-import { Handle, invalidArgument, RUNTIME } from './smap_runtime.mjs';
+import { enums } from './smap_constants.mjs';
+import { enumValue, Handle, invalidArgument, RUNTIME } from './smap_runtime.mjs';
 
 function landmarkPairs(pairs) {
     const flat = (pairs ?? []).flat();
@@ -31,15 +32,21 @@ export class SurfaceMap extends Handle {
     static destroyFunction = 'smap_map_destroy';
 
     // Two closed meshes (smap.Mesh) of the same genus; the library chooses the construction
-    // (genus 0: sphere maps, genus 1: flat tori; report().construction says which).
-    // options: landmarks [[s, t], ...], sphereMethod 'auto' (default) | 'fast' | 'heat-flow' |
-    // 'punctured', sphereTolerance, sphereMaxIterations (genus 0). onProgress(fraction) may
-    // return true to cancel.
+    // (genus 0: sphere maps, genus 1: flat tori, genus >= 2: the hyperbolic harmonic map;
+    // report().construction says which).
+    // options: method 'auto' (default) | 'sphere' | 'flat-torus' | 'hyperbolic', landmarks
+    // [[s, t], ...], sphereMethod 'auto' (default) | 'fast' | 'heat-flow' | 'punctured',
+    // sphereTolerance, sphereMaxIterations (genus 0), relaxationTolerance,
+    // relaxationMaxIterations (genus >= 2). onProgress(fraction) may return true to cancel.
     static create(source, target, options = {}, onProgress) {
         const landmarks = landmarkPairs(options.landmarks);
         const values = {
             sphereMethod: methodOption('SPHERE', options.sphereMethod, 'sphere method'),
             sphereTolerance: options.sphereTolerance, sphereMaxIterations: options.sphereMaxIterations,
+            method: options.method === undefined ? undefined
+                : enumValue('SMAP_MAP_', options.method, 'map method', enums.smap_map_method),
+            relaxationTolerance: options.relaxationTolerance,
+            relaxationMaxIterations: options.relaxationMaxIterations,
         };
         return createMap(this, 'smap_map_create', source, target, values, landmarks, onProgress);
     }

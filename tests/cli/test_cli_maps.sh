@@ -121,12 +121,23 @@ if run 0 transfer "$ROOT/data/checker_torus.glb" "$ROOT/data/squashed_torus.glb"
 fi
 run 0 generate genus genus2_small.obj --genus 2 --resolution 16
 run 1 map torus.obj genus2_small.obj -o x.json && expect_stderr 'source has genus 1 and the target genus 2'
-run 1 map genus2_small.obj genus2_small.obj -o x.json && expect_stderr 'genus 2 or more are not in yet'
+# Genus 2: the harmonic map under the target's hyperbolic metric, certified; onto another
+# triangulation of the same surface it is the identity, and its image covers 4 pi (g - 1).
+run 0 generate genus genus2_fine.obj --genus 2 --resolution 24
+if run 0 map genus2_small.obj genus2_fine.obj -o genus2_map.json --report genus2_report.json; then
+    json_file_check genus2_report.json 'r["construction"] == "hyperbolic"' 'r["certificate"]["bijective"] is True' \
+        'abs(r["certificate"]["image_area"] - 4 * 3.141592653589793) < 1e-5' 'r["quality"]["flipped_triangles"] == 0' \
+        'len(r["history"]) == r["iterations"] + 1' \
+        'all(b["energy"] <= a["energy"] for a, b in zip(r["history"], r["history"][1:]))'
+fi
+run 0 morph genus2_small.obj genus2_fine.obj -o genus2_morph.glb && expect_stdout 'hyperbolic harmonic map'
+run 1 map genus2_small.obj genus2_fine.obj -o x.json --method torus && expect_stderr 'genus 2'
+run 2 map genus2_small.obj genus2_fine.obj -o x.json --method conformal && expect_stderr "unknown --method 'conformal'"
 
 # Every GLB the commands wrote passes the Khronos validator (when npm ci has installed it).
 if [ -d "$ROOT/node_modules/gltf-validator" ]; then
     checks=$((checks + 1))
-    node "$ROOT/tests/gltf_validate.mjs" transfer.glb baked.glb morph.glb torus_morph.glb torus_transfer.glb || fail "the glTF validator rejected a GLB"
+    node "$ROOT/tests/gltf_validate.mjs" transfer.glb baked.glb morph.glb torus_morph.glb torus_transfer.glb genus2_morph.glb || fail "the glTF validator rejected a GLB"
 fi
 
 # --- loops ------------------------------------------------------------------------------------

@@ -33,6 +33,27 @@ test('torus map between two tori of revolution stretches by the ratio of their m
     }
 });
 
+test('a genus-2 map is the certified hyperbolic harmonic map, and a forced construction checks the genus', () => {
+    const a = smap.Mesh.primitive('genus_g', 24, 2);
+    const b = smap.Mesh.primitive('genus_g', 34, 2);
+    const map = SurfaceMap.create(a, b, { method: 'auto', relaxationMaxIterations: 50 });
+    try {
+        const report = map.report();
+        assert.equal(report.construction, 'hyperbolic');
+        assert.equal(report.certificate.bijective, true);
+        // Gauss-Bonnet: the image covers the target's hyperbolic area 4 pi (g - 1) once.
+        assert.ok(Math.abs(report.certificate.image_area - 4 * Math.PI) < 1e-5, `area ${report.certificate.image_area}`);
+        assert.equal(map.quality().flippedTriangles, 0);
+        assert.throws(() => SurfaceMap.create(a, b, { method: 'flat-torus' }),
+            (e) => e.statusName === 'SMAP_ERROR_WRONG_TOPOLOGY' && /genus 2/.test(e.message));
+        assert.throws(() => SurfaceMap.create(a, b, { method: 'conformal' }), /unknown map method 'conformal'/);
+    } finally {
+        map.dispose();
+        a.dispose();
+        b.dispose();
+    }
+});
+
 test('a map between surfaces of different genus is refused naming both genera', () => {
     const torus = smap.Mesh.primitive('torus', 16, 1.0, 0.4);
     const sphere = smap.Mesh.primitive('icosphere', 2, 1.0);

@@ -4,6 +4,7 @@
 #include "core/numbers.h"
 #include "core/timing.h"
 #include "mesh/editing.h"
+#include "topology/canonical_loops.h"
 #include "topology/cut_to_disk.h"
 #include "topology/refinement.h"
 #include "uniformization/metric_subdivision.h"
@@ -56,7 +57,9 @@ Uniformization uniformize(const Mesh& surface, const UniformizeOptions& options,
         const double begin = 0.8 * attempt / (options.max_refinements + 1.0);
         const double end = 0.8 * (attempt + 1.0) / (options.max_refinements + 1.0);
         const Progress part = progress.sub(begin, end);
-        result.loops = topology::system_of_loops(*base, options.loops, part.sub(0.0, 0.25));
+        result.loops = topology::system_of_loops(*base, options.loops, part.sub(0.0, 0.2));
+        if (options.canonical_loops)
+            result.loops = topology::canonical_system_of_loops(result.loops, part.sub(0.2, 0.25));
         // The loops live on a refined mesh (edge splits); its metric is the one the cut needs.
         result.metric = uniformization_metric(result.loops.mesh, options.metric, part.sub(0.25, 1.0));
         if (result.metric.inexact_edges.empty() || attempt == options.max_refinements) break;

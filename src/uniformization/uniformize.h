@@ -16,6 +16,12 @@ struct UniformizeOptions {
     UniformizeOptions() { metric.polish_steps = 1; }  // see MetricOptions::polish_steps
     MetricOptions metric;
     topology::LoopOptions loops;
+    // Normalize the system of loops into the canonical one (topology/canonical_loops.h), so that
+    // the fundamental polygon reads a1 b1 a1^-1 b1^-1 ...: side 4i is a_i forward, 4i + 1 b_i
+    // forward, 4i + 2 a_i backward, 4i + 3 b_i backward. Needed by maps that send one canonical
+    // polygon onto another (surfacemap/polygon_initial_map.h); off by default (the greedy loops
+    // are shorter, and every other consumer reads the side pairing whatever its order).
+    bool canonical_loops = false;
     // Mesh edges that have no straight realization in the new metric (the metric's
     // inexact_edges: the mesh's quad around them is not convex there) can be split at their
     // midpoints, which leaves the surface's shape unchanged, and everything solved again, at

@@ -1,0 +1,353 @@
+#include "surfacemap/polygon_initial_map.h"
+
+#include "core/error.h"
+#include "location/cover_location.h"
+#include "mesh/connectivity.h"
+#include "mesh/editing.h"
+#include "mesh/geometry.h"
+#include "topology/canonical_loops.h"
+#include "topology/cut_to_disk.h"
+#include "topology/system_of_loops.h"
+#include "uniformization/ricci_flow.h"
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace smap::surfacemap {
+
+using uniformization::Moebius;
+
+uniformization::UniformizeOptions polygon_target_options(uniformization::UniformizeOptions base) {
+    base.canonical_loops = true;
+    return base;
+}
+
+namespace {
+
+// The canonical side pattern of canonical_loops.h: a_i b_i a_i^-1 b_i^-1 from corner 0.
+bool reads_canonical_word(const topology::DiskCut& cut) {
+    const int sides = int(cut.side_partner.size());
+    if (sides == 0 || sides % 4 != 0) return false;
+    for (int s = 0; s < sides; ++s) {
+        const int i = s / 4, k = s % 4;
+        const int partner = k < 2 ? s + 2 : s - 2;
+        if (cut.side_partner[size_t(s)] != partner || cut.side_loop[size_t(s)] != 2 * i + k % 2 ||
+            cut.side_sign[size_t(s)] != (k < 2 ? +1 : -1))
+            return false;
+    }
+    return true;
+}
+
+bool is_forward_side(int side) { return side % 4 < 2; }
+
+// Boundary indices of side s, corners included (the last side ends at boundary[0]).
+std::vector<int> side_vertices(const topology::DiskCut& cut, int side) {
+    const int sides = int(cut.corners.size()), n = int(cut.boundary.size());
+    const int begin = cut.corners[size_t(side)];
+    const int end = side + 1 < sides ? cut.corners[size_t(side + 1)] : n;
+    std::vector<int> out;
+    for (int b = begin; b <= end; ++b) out.push_back(cut.boundary[size_t(b % n)]);
+    return out;
+}
+
+// Cumulative lengths along a polyline, divided by the total (0 .. 1).
+template <class Length>
+std::vector<double> arc_fractions(size_t count, Length&& segment_length) {
+    std::vector<double> t(count, 0.0);
+    for (size_t k = 1; k < count; ++k) t[k] = t[k - 1] + segment_length(k - 1, k);
+    const double total = t.back();
+    if (!(total > 0.0)) fail(SMAP_ERROR_NUMERICAL, "polygon initial map: a polygon side has zero length");
+    for (double& x : t) x /= total;
+    return t;
+}
+
+// One side of the target polygon: its boundary positions in the disk and their arc fractions
+// (Euclidean lengths in the disk coordinates).
+struct TargetSide {
+    std::vector<Complex> points;
+    std::vector<double> fraction;
+
+    Complex at(double t) const {
+        const auto upper = std::upper_bound(fraction.begin(), fraction.end(), t);
+        if (upper == fraction.begin()) return points.front();
+        if (upper == fraction.end()) return points.back();
+        const size_t k = size_t(upper - fraction.begin());
+        const double span = fraction[k] - fraction[k - 1];
+        const double s = span > 0.0 ? (t - fraction[k - 1]) / span : 0.0;
+        return points[k - 1] + s * (points[k] - points[k - 1]);
+    }
+};
+
+// Deck element D_c with corner c of P at D_c(corner 0), from the gluing of the sides: corner k
+// starts side k, which T_k glues to the end of side partner(k), i.e. corner partner(k) + 1, so
+// D_{partner(k) + 1} = T_k^-1 D_k; following k -> partner(k) + 1 from corner 0 visits every
+// corner once (one vertex class).
+std::vector<Moebius> corner_decks(const uniformization::FundamentalDomain& domain) {
+    const int sides = domain.side_count();
+    std::vector<Moebius> deck(static_cast<size_t>(sides));
+    std::vector<char> seen(size_t(sides), 0);
+    int corner = 0;
+    seen[0] = 1;
+    for (int step = 1; step < sides; ++step) {
+        const int next = (domain.cut.side_partner[size_t(corner)] + 1) % sides;
+        if (seen[size_t(next)])
+            fail(SMAP_ERROR_INTERNAL, "polygon initial map: the target's corners are not one vertex class (corner " +
+                                          std::to_string(next) + " reached twice)");
+        deck[size_t(next)] = domain.deck[size_t(corner)].inverse() * deck[size_t(corner)];
+        seen[size_t(next)] = 1;
+        corner = next;
+    }
+    return deck;
+}
+
+int side_shift(const std::vector<int>& pairing, int genus) {
+    if (pairing.empty()) return 0;
+    if (int(pairing.size()) != genus)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "polygon initial map: handle_pairing has " + std::to_string(pairing.size()) +
+                                              " entries for genus " + std::to_string(genus));
+    const int shift = pairing[0];
+    for (int i = 0; i < genus; ++i)
+        if (pairing[size_t(i)] != (shift + i) % genus || shift < 0 || shift >= genus)
+            fail(SMAP_ERROR_INVALID_ARGUMENT,
+                 "polygon initial map: handle_pairing is not a cyclic shift of the handles (entry " +
+                     std::to_string(i) + " is " + std::to_string(pairing[size_t(i)]) +
+                     "); other permutations tear the boundary map at the corners between handles");
+    return 4 * shift;
+}
+
+// The fixed-boundary harmonic map of the disk with clamped cotangent weights, in place on the
+// free entries of `w`.
+void solve_harmonic(const Mesh& disk, const std::vector<char>& fixed, std::vector<Complex>& w) {
+    const int n = disk.vertex_count();
+    std::vector<int> unknown(size_t(n), -1);
+    int free_count = 0;
+    for (int v = 0; v < n; ++v)
+        if (!fixed[size_t(v)]) unknown[size_t(v)] = free_count++;
+    if (free_count == 0) return;
+    const std::vector<std::array<double, 3>> cot = corner_cotangents(disk);
+    // A small floor keeps every edge in the graph (a Tutte embedding needs a connected,
+    // positively weighted graph); clamped weights are where the cotangent map would fold.
+    constexpr double kFloor = 1e-3;
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(free_count, 2);
+    for (int f = 0; f < disk.face_count(); ++f)
+        for (int k = 0; k < 3; ++k) {
+            const int a = disk.faces[size_t(f)][size_t((k + 1) % 3)], b = disk.faces[size_t(f)][size_t((k + 2) % 3)];
+            const double weight = std::max(0.5 * cot[size_t(f)][size_t(k)], kFloor);
+            for (const auto& [i, j] : {std::pair<int, int>{a, b}, std::pair<int, int>{b, a}}) {
+                const int row = unknown[size_t(i)];
+                if (row < 0) continue;
+                entries.emplace_back(row, row, weight);
+                if (unknown[size_t(j)] >= 0) {
+                    entries.emplace_back(row, unknown[size_t(j)], -weight);
+                } else {
+                    rhs(row, 0) += weight * w[size_t(j)].real();
+                    rhs(row, 1) += weight * w[size_t(j)].imag();
+                }
+            }
+        }
+    Eigen::SparseMatrix<double> matrix(free_count, free_count);
+    matrix.setFromTriplets(entries.begin(), entries.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(matrix);
+    if (solver.info() != Eigen::Success)
+        fail(SMAP_ERROR_NUMERICAL, "polygon initial map: the harmonic map's Laplacian could not be factored");
+    const Eigen::MatrixXd x = solver.solve(rhs);
+    if (solver.info() != Eigen::Success || !x.allFinite())
+        fail(SMAP_ERROR_NUMERICAL, "polygon initial map: the harmonic map's solve failed");
+    for (int v = 0; v < n; ++v)
+        if (unknown[size_t(v)] >= 0) w[size_t(v)] = Complex(x(unknown[size_t(v)], 0), x(unknown[size_t(v)], 1));
+}
+
+// The vertices of the loops' mesh from original vertex `from` to original vertex `to` along the
+// original edge between them (the splits lie on it, in order).
+std::vector<int> split_path(const Mesh& split, const Connectivity& c, int original_count, int from, int to) {
+    std::vector<int> path = {from};
+    const Vec3 a = split.positions[size_t(from)], b = split.positions[size_t(to)];
+    const Vec3 along = b - a;
+    const double length2 = along.squaredNorm();
+    double reached = 0.0;
+    while (path.back() != to) {
+        const int at = path.back();
+        int best = -1;
+        double best_t = 2.0;
+        c.for_each_outgoing(at, [&](int h) {
+            const int u = c.to(h);
+            if (u == to) {
+                best = u;
+                best_t = -1.0;  // the end itself, whenever it is adjacent
+                return;
+            }
+            if (u < original_count || best_t < 0.0) return;
+            const Vec3 p = split.positions[size_t(u)];
+            const double t = (p - a).dot(along) / length2;
+            const double off = (p - a - t * along).squaredNorm();
+            if (t > reached && t < best_t && off <= 1e-12 * length2) {
+                best = u;
+                best_t = t;
+            }
+        });
+        if (best < 0 || int(path.size()) > split.vertex_count())
+            fail(SMAP_ERROR_INTERNAL, "polygon initial map: source edge " + std::to_string(from) + " - " +
+                                          std::to_string(to) + " not found in the canonical loops' mesh");
+        if (best_t > 0.0) reached = best_t;
+        path.push_back(best);
+    }
+    return path;
+}
+
+}  // namespace
+
+HyperbolicLift polygon_initial_lift(const Mesh& source, const HyperbolicSurface& target,
+                                    const std::vector<int>& handle_pairing, PolygonInitialMapStats* stats) {
+    const uniformization::FundamentalDomain& domain = target.domain();
+    if (!reads_canonical_word(domain.cut))
+        fail(SMAP_ERROR_INVALID_ARGUMENT,
+             "polygon initial map: the target's fundamental polygon does not read a1 b1 a1^-1 b1^-1 ...; "
+             "uniformize it with polygon_target_options()");
+    const int genus = uniformization::closed_surface_genus(source);
+    if (genus != target.genus())
+        fail(SMAP_ERROR_WRONG_TOPOLOGY, "polygon initial map: the source has genus " + std::to_string(genus) +
+                                            " and the target genus " + std::to_string(target.genus()));
+    const int sides = 4 * genus;
+    const int shift = side_shift(handle_pairing, genus);
+    const auto sigma = [&](int side) { return (side + shift) % sides; };
+
+    const topology::SystemOfLoops loops = topology::canonical_system_of_loops(topology::system_of_loops(source));
+    const topology::DiskCut cut = topology::cut_to_disk(loops);
+    if (!reads_canonical_word(cut))
+        fail(SMAP_ERROR_INTERNAL, "polygon initial map: the source's canonical loops do not cut a canonical polygon");
+    const Mesh& split = loops.mesh;
+    const int disk_count = cut.disk.vertex_count();
+
+    // The target's forward sides, by arc length, and where its corners are relative to corner 0.
+    std::vector<TargetSide> target_side(static_cast<size_t>(sides));
+    for (int t = 0; t < sides; ++t) {
+        if (!is_forward_side(t)) continue;
+        TargetSide& side = target_side[size_t(t)];
+        for (int v : side_vertices(domain.cut, t)) side.points.push_back(domain.position[size_t(v)]);
+        side.fraction = arc_fractions(side.points.size(),
+                                      [&](size_t i, size_t j) { return std::abs(side.points[j] - side.points[i]); });
+    }
+    const std::vector<Moebius> corner_deck = corner_decks(domain);
+    const Complex corner0 = domain.position[size_t(domain.cut.boundary[0])];
+
+    // Per disk vertex: its image and the deck element taking the image of its surface vertex's
+    // canonical copy (interior, forward side, or corner 0) to it.
+    std::vector<Complex> w(size_t(disk_count), 0.0);
+    std::vector<Moebius> copy_deck(static_cast<size_t>(disk_count));
+    std::vector<char> fixed(size_t(disk_count), 0), canonical(size_t(disk_count), 1);
+    const Moebius base_deck_inverse = corner_deck[size_t(sigma(0))].inverse();
+    for (int k = 0; k < sides; ++k) {
+        const int v = cut.boundary[size_t(cut.corners[size_t(k)])];
+        w[size_t(v)] = corner_deck[size_t(sigma(k))](corner0);
+        copy_deck[size_t(v)] = corner_deck[size_t(sigma(k))] * base_deck_inverse;
+        fixed[size_t(v)] = 1;
+        canonical[size_t(v)] = k == 0;
+    }
+    for (int s = 0; s < sides; ++s) {
+        if (!is_forward_side(s)) continue;
+        const std::vector<int> forward = side_vertices(cut, s), backward = side_vertices(cut, s + 2);
+        if (forward.size() != backward.size())
+            fail(SMAP_ERROR_INTERNAL, "polygon initial map: source sides " + std::to_string(s) + " and " +
+                                          std::to_string(s + 2) + " have different lengths");
+        const std::vector<double> t = arc_fractions(forward.size(), [&](size_t i, size_t j) {
+            return (split.positions[size_t(cut.disk_to_surface[size_t(forward[j])])] -
+                    split.positions[size_t(cut.disk_to_surface[size_t(forward[i])])])
+                .norm();
+        });
+        const Moebius& glue = domain.deck[size_t(sigma(s + 2))];  // target side sigma(s) onto sigma(s + 2)
+        for (size_t m = 1; m + 1 < forward.size(); ++m) {
+            const int a = forward[m], b = backward[backward.size() - 1 - m];
+            if (cut.disk_to_surface[size_t(a)] != cut.disk_to_surface[size_t(b)])
+                fail(SMAP_ERROR_INTERNAL, "polygon initial map: source sides " + std::to_string(s) + " and " +
+                                              std::to_string(s + 2) + " are not glued vertex by vertex");
+            w[size_t(a)] = target_side[size_t(sigma(s))].at(t[m]);
+            w[size_t(b)] = glue(w[size_t(a)]);
+            copy_deck[size_t(b)] = glue;
+            fixed[size_t(a)] = fixed[size_t(b)] = 1;
+            canonical[size_t(b)] = 0;
+        }
+    }
+    {
+        Mesh disk = cut.disk;
+        disk.positions.resize(size_t(disk_count));
+        for (int v = 0; v < disk_count; ++v)
+            disk.positions[size_t(v)] = split.positions[size_t(cut.disk_to_surface[size_t(v)])];
+        solve_harmonic(disk, fixed, w);
+    }
+
+    // Each original vertex: its canonical copy located in the cover.
+    const int n = source.vertex_count();
+    std::vector<int> canonical_copy(size_t(split.vertex_count()), -1);
+    for (int v = 0; v < disk_count; ++v)
+        if (canonical[size_t(v)]) canonical_copy[size_t(cut.disk_to_surface[size_t(v)])] = v;
+    HyperbolicLift lift;
+    lift.z.resize(size_t(n));
+    lift.face.resize(size_t(n));
+    lift.bary.resize(size_t(n));
+    std::vector<Moebius> frame(static_cast<size_t>(split.vertex_count()));  // the copy each located vertex lies in
+    int walk_face = 0, unlocated = 0;
+    Moebius walk_frame;
+    for (int i = 0; i < n; ++i) {
+        const int d = canonical_copy[size_t(i)];
+        if (d < 0)
+            fail(SMAP_ERROR_INTERNAL, "polygon initial map: source vertex " + std::to_string(i) + " has no copy");
+        const location::WalkResult r = target.locate(w[size_t(d)], walk_face, walk_frame);
+        if (!r.found) ++unlocated;
+        walk_face = r.face;
+        walk_frame = r.frame;
+        frame[size_t(i)] = r.frame;
+        lift.face[size_t(i)] = r.face;
+        lift.bary[size_t(i)] = Vec3(r.barycentric[0], r.barycentric[1], r.barycentric[2]);
+        lift.z[size_t(i)] = location::domain_point(domain, r.face, r.barycentric);
+    }
+
+    // Deck elements: along each original edge, piece by piece through the loops' mesh; in a disk
+    // face from copy a to copy b the image of b next to a's is (D_a M_a)^-1 D_b M_b (D: copy_deck,
+    // M: the located frame, identity for split vertices, which cancel).
+    const Connectivity source_connectivity(source), split_connectivity(split);
+    lift.g.assign(size_t(source_connectivity.halfedge_count()), Moebius::identity());
+    for (int h = 0; h < source_connectivity.halfedge_count(); ++h) {
+        const int o = source_connectivity.opposite(h);
+        if (o >= 0 && o < h) {
+            lift.g[size_t(h)] = lift.g[size_t(o)].inverse();
+            continue;
+        }
+        const std::vector<int> path =
+            split_path(split, split_connectivity, n, source_connectivity.from(h), source_connectivity.to(h));
+        Moebius g;
+        for (size_t k = 0; k + 1 < path.size(); ++k) {
+            const int piece = find_halfedge(split_connectivity, path[k], path[k + 1]);
+            const Face& corners = cut.disk.faces[size_t(piece / 3)];
+            const int a = corners[size_t(piece % 3)], b = corners[size_t((piece % 3 + 1) % 3)];
+            g = g * (copy_deck[size_t(a)] * frame[size_t(path[k])]).inverse() *
+                (copy_deck[size_t(b)] * frame[size_t(path[k + 1])]);
+        }
+        lift.g[size_t(h)] = g;
+    }
+    const int broken = discontinuous_faces(source_connectivity, lift);
+    if (broken > 0)
+        fail(SMAP_ERROR_INTERNAL,
+             "polygon initial map: the lift is not continuous on " + std::to_string(broken) + " source faces");
+
+    if (stats) {
+        stats->source_split_vertices = split.vertex_count() - n;
+        stats->unlocated_vertices = unlocated;
+        stats->flipped_triangles = 0;
+        for (int f = 0; f < source.face_count(); ++f) {
+            const Face& t = source.faces[size_t(f)];
+            const Moebius& g01 = lift.g[size_t(3 * f)];
+            const Moebius g02 = g01 * lift.g[size_t(3 * f + 1)];
+            if (uniformization::disk_triangle_signed_area(lift.z[size_t(t[0])], g01(lift.z[size_t(t[1])]),
+                                                          g02(lift.z[size_t(t[2])])) < 0.0)
+                ++stats->flipped_triangles;
+        }
+    }
+    return lift;
+}
+
+}  // namespace smap::surfacemap

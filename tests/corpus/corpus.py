@@ -28,6 +28,9 @@ OPERATIONS = ["info", "param-disk", "param-annulus", "param-sphere", "uniformize
 # verdict allows a round trip of 1e-6 of the diagonal; a vertex that lands within 1e-6 (in
 # barycentric weight) of itself is the identity to the same precision.
 IDENTITY_TOLERANCE = 1e-6
+# Genus >= 2: the discrete harmonic self-map is the identity up to the discretization, measured
+# as the mean distance of vertex images from the vertices over the bounding-box diagonal.
+HYPERBOLIC_IDENTITY_TOLERANCE = 1e-2
 # Round trips of maps between real meshes within 0.5% of the diagonal.
 ROUND_TRIP_TOLERANCE = 5e-3
 # An affine boundary map reproduced at interior points to 1e-5 of the model's size.
@@ -577,14 +580,28 @@ def judge_map(row, identity):
 def judge_identity(row):
     tables = read_json(row.file("map.json"))
     try:
-        _, faces = read_off(row.file("mesh.off"))
+        vertices, faces = read_off(row.file("mesh.off"))
     except (OSError, ValueError, IndexError):
-        faces = None
+        vertices, faces = None, None
     if not row.require(tables is not None and faces is not None, "no map tables or mesh to check the identity"):
         return
     indexed = field(tables, "target", "face_count")
     if not row.require(indexed == len(faces), "the tables index %s target faces, the mesh has %d: identity not checked" %
                        (indexed, len(faces))):
+        return
+    if row.report and row.report.get("construction") == "hyperbolic":
+        # The harmonic map of a surface onto itself is the identity (the identity is conformal),
+        # but the discrete one only up to the discretization: judged by distance, not by vertex.
+        diagonal = bounding_box(vertices)[2]
+        total, count, worst = 0.0, 0, 0.0
+        for direction in ("forward", "inverse"):
+            for v, (f, bary) in enumerate(zip(tables[direction]["face"], tables[direction]["barycentric"])):
+                image = [sum(bary[k] * vertices[faces[f][k]][c] for k in range(3)) for c in range(3)]
+                d = math.dist(image, vertices[v]) / diagonal
+                total, count, worst = total + d, count + 1, max(worst, d)
+        row.require(count > 0 and total / count <= HYPERBOLIC_IDENTITY_TOLERANCE,
+                    "not the identity: mean distance %.3g, largest %.3g of the diagonal" %
+                    (total / max(count, 1), worst))
         return
     moved, worst = 0, 0.0
     for direction in ("forward", "inverse"):

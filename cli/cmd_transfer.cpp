@@ -68,6 +68,17 @@ MappingJob parse_job(Args& args) {
     job.map_options.genus0.sphere.method =
         conformal::sphere_method_named(take_option(args, "--sphere-method"), "--sphere-method");
     job.map_options.method = surfacemap::map_method_named(take_option(args, "--method", "auto"), "--method");
+    const std::string initial = take_option(args, "--initial", "auto");
+    if (initial == "auto")
+        job.map_options.initial_map = surfacemap::InitialMap::Auto;
+    else if (initial == "closest-point")
+        job.map_options.initial_map = surfacemap::InitialMap::ClosestPoint;
+    else if (initial == "polygon")
+        job.map_options.initial_map = surfacemap::InitialMap::Polygon;
+    else
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown --initial '" + initial + "': auto, closest-point, polygon");
+    const std::string shift = take_option(args, "--handle-shift");
+    if (!shift.empty()) job.map_options.handle_shift = parse_int_option(shift, "--handle-shift", 0, 63);
     const std::string tolerance = take_option(args, "--tolerance"), iterations = take_option(args, "--max-iterations");
     if (!tolerance.empty())
         job.map_options.relaxation_tolerance = parse_number_option(tolerance, "--tolerance", 1e-14, 1.0);
@@ -262,7 +273,8 @@ int run_morph(const Args& arguments) {
 
 const std::string kCommon =
     "[--landmarks L.json] [--report R.json] [--method auto|sphere|torus|hyperbolic] "
-    "[--sphere-method auto|fast|heat-flow|punctured] [--tolerance T] [--max-iterations N]";
+    "[--sphere-method auto|fast|heat-flow|punctured] [--tolerance T] [--max-iterations N] "
+    "[--initial auto|closest-point|polygon] [--handle-shift K]";
 
 const Registrar transfer_command({
     "transfer",

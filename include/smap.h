@@ -614,6 +614,13 @@ typedef enum smap_map_method {
     SMAP_MAP_METHOD_MAX_ENUM = 2147483647 /* not a value: makes every int a valid enum value for FFI */
 } smap_map_method;
 
+typedef enum smap_initial_map {
+    SMAP_INITIAL_AUTO = 0,                 /* closest points where continuous, else the 4g-gon */
+    SMAP_INITIAL_CLOSEST_POINT = 1,        /* the source laid over the target in space, closest points */
+    SMAP_INITIAL_POLYGON = 2,              /* canonical 4g-gon onto the target's canonical polygon (5.3.2) */
+    SMAP_INITIAL_MAP_MAX_ENUM = 2147483647 /* not a value: makes every int a valid enum value for FFI */
+} smap_initial_map;
+
 typedef struct smap_map_options {
     size_t struct_size;        /* sizeof(smap_map_options); set by smap_map_options_default */
     int32_t sphere_method;     /* SMAP_SPHERE_AUTO (or 0, the default), SMAP_SPHERE_FAST,
@@ -628,6 +635,9 @@ typedef struct smap_map_options {
     double relaxation_tolerance;       /* genus >= 2: the relaxation stops when its largest vertex move
                                         is below this fraction of the mean image edge; 0 = 1e-6 */
     int32_t relaxation_max_iterations; /* genus >= 2: 0 = 200 */
+    int32_t initial_map;               /* genus >= 2: smap_initial_map; SMAP_INITIAL_AUTO (0) by default */
+    int32_t handle_shift;              /* genus >= 2, 4g-gon: source handle i onto target handle (i + shift) mod g;
+                                  -1 (the default): every shift relaxed, the least energy kept */
 } smap_map_options;
 
 SMAP_API smap_status smap_map_options_default(smap_map_options* options);
@@ -648,8 +658,10 @@ SMAP_API smap_status smap_map_options_default(smap_map_options* options);
  *  - genus >= 2: the globally optimal map. The target is uniformized in the Poincare disk and
  *    the map is the harmonic map from the source under the target's hyperbolic metric, relaxed
  *    from a closest-point initial map after laying the source over the target in space (its
- *    homotopy class: a deformed, remeshed or moved copy of the target). Landmarks are held at
- *    their target vertices. The map is certified (no flipped image triangle, image area equal
+ *    homotopy class: a deformed, remeshed or moved copy of the target), or, where the closest
+ *    points are not continuous (shapes too different), from the canonical 4g-gon onto the
+ *    target's canonical polygon, in the handle shift of least energy (initial_map and
+ *    handle_shift choose). Landmarks are held at their target vertices. The map is certified (no flipped image triangle, image area equal
  *    to the target's 4 pi (g - 1), every vertex wound once) or refused with
  *    SMAP_ERROR_NOT_BIJECTIVE; shapes too far apart for a closest-point initial map are refused
  *    with SMAP_ERROR_NOT_CONVERGED. The report's "history" holds the energy and D' of every

@@ -36,6 +36,12 @@ export interface MapOptions {
     relaxationTolerance?: number;
     /** Genus >= 2: iteration cap (default 0 = 200). */
     relaxationMaxIterations?: number;
+    /** Genus >= 2: where the relaxation starts (default 'auto': closest points where they are
+     * continuous, else the canonical 4g-gon). */
+    initialMap?: 'auto' | 'closest-point' | 'polygon' | number;
+    /** Genus >= 2, 4g-gon: source handle i onto target handle (i + shift) mod g (default -1:
+     * the shift of least energy). */
+    handleShift?: number;
     /** Landmark pairs [[s, t], ...]. Genus 0: they land exactly on their partners (none: default
      * alignment); genus 1: they fix only the map's translation. */
     landmarks?: LandmarkPairs;

@@ -37,7 +37,8 @@ export class SurfaceMap extends Handle {
     // options: method 'auto' (default) | 'sphere' | 'flat-torus' | 'hyperbolic', landmarks
     // [[s, t], ...], sphereMethod 'auto' (default) | 'fast' | 'heat-flow' | 'punctured',
     // sphereTolerance, sphereMaxIterations (genus 0), relaxationTolerance,
-    // relaxationMaxIterations (genus >= 2). onProgress(fraction) may return true to cancel.
+    // relaxationMaxIterations, initialMap 'auto' | 'closest-point' | 'polygon', handleShift
+    // (genus >= 2). onProgress(fraction) may return true to cancel.
     static create(source, target, options = {}, onProgress) {
         const landmarks = landmarkPairs(options.landmarks);
         const values = {
@@ -47,6 +48,9 @@ export class SurfaceMap extends Handle {
                 : enumValue('SMAP_MAP_', options.method, 'map method', enums.smap_map_method),
             relaxationTolerance: options.relaxationTolerance,
             relaxationMaxIterations: options.relaxationMaxIterations,
+            initialMap: options.initialMap === undefined ? undefined
+                : enumValue('SMAP_INITIAL_', options.initialMap, 'initial map', enums.smap_initial_map),
+            handleShift: options.handleShift,
         };
         return createMap(this, 'smap_map_create', source, target, values, landmarks, onProgress);
     }

@@ -154,6 +154,11 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
             fail(SMAP_ERROR_INVALID_ARGUMENT, "options.relaxation_max_iterations must be >= 0");
         if (given.relaxation_max_iterations > 0)
             map_options.relaxation_max_iterations = given.relaxation_max_iterations;
+        if (given.initial_map < SMAP_INITIAL_AUTO || given.initial_map > SMAP_INITIAL_POLYGON)
+            fail(SMAP_ERROR_INVALID_ARGUMENT,
+                 "options.initial_map " + std::to_string(given.initial_map) + " is not a smap_initial_map");
+        map_options.initial_map = surfacemap::InitialMap(given.initial_map);
+        map_options.handle_shift = given.handle_shift;
         surfacemap::BuiltMap built =
             surfacemap::map_surfaces(std::make_shared<const Mesh>(s.mesh), std::make_shared<const Mesh>(t.mesh),
                                      map_options, Progress(progress, user));

@@ -5,7 +5,9 @@
 #include "location/triangle_tree.h"
 #include "mesh/connectivity.h"
 #include "mesh/geometry.h"
+#include "surfacemap/polygon_initial_map.h"
 #include "surfacemap/refinement_link.h"
+#include "topology/system_of_loops.h"
 #include "uniformization/ricci_flow.h"
 
 #include <Eigen/Dense>
@@ -25,6 +27,18 @@
 namespace smap::surfacemap {
 
 using uniformization::Geometry;
+
+const char* initial_map_name(InitialMap initial) {
+    switch (initial) {
+        case InitialMap::Auto:
+            return "auto";
+        case InitialMap::ClosestPoint:
+            return "closest-point";
+        case InitialMap::Polygon:
+            return "polygon";
+    }
+    return "unknown";
+}
 
 namespace {
 
@@ -142,10 +156,20 @@ void assign_nearest_transitions(const Connectivity& c, const HyperbolicSurface& 
 }
 
 int discontinuous_faces(const Connectivity& c, const HyperbolicLift& lift) {
+    // A product of deck elements that is the identity carries the rounding of its factors'
+    // entries (the 4g-gon's corners reach 1e5 for genus 3, so 1e-5 and more); a non-trivial
+    // element is at least about l^2 / 8 away (l its translation length). Whatever slips through
+    // still has to pass the certificate, whose angle sums would not close around such a face.
+    auto size = [](const Moebius& m) {
+        return std::max({std::abs(m.a), std::abs(m.b), std::abs(m.c), std::abs(m.d), 1.0});
+    };
     int count = 0;
     for (int f = 0; f < c.face_count(); ++f) {
-        const Moebius loop = lift.g[size_t(3 * f)] * lift.g[size_t(3 * f + 1)] * lift.g[size_t(3 * f + 2)];
-        if (!is_identity(loop)) ++count;
+        const Moebius& g0 = lift.g[size_t(3 * f)];
+        const Moebius& g1 = lift.g[size_t(3 * f + 1)];
+        const Moebius& g2 = lift.g[size_t(3 * f + 2)];
+        const double tolerance = std::max(1e-6, 1e-13 * size(g0) * size(g1) * size(g2));
+        if ((g0 * g1 * g2).distance(Moebius::identity()) > tolerance) ++count;
     }
     return count;
 }
@@ -711,20 +735,83 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
                                             " and the target genus " + std::to_string(target_genus) +
                                             "; a map needs surfaces of the same genus");
     check_landmarks(options.landmarks, source->vertex_count(), target->vertex_count());
-    auto surface = named("target", [&] {
-        return std::make_shared<const HyperbolicSurface>(target, options.uniformize, progress.sub(0.0, 0.3));
-    });
-    HyperbolicMapStats stats = initial_stats(*surface, options);
-    stats.uniformization_seconds = seconds_since(start);
-
-    const auto initial_start = std::chrono::steady_clock::now();
+    if (options.handle_shift < -1 || options.handle_shift >= source_genus)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "hyperbolic map: handle_shift " + std::to_string(options.handle_shift) +
+                                              " is not -1 or a shift 0 .. " + std::to_string(source_genus - 1));
     const Connectivity connectivity = named("source", [&] { return Connectivity(*source); });
-    stats.alignment = align_in_space(*source, *target);
-    stats.initial_map = "closest point";
-    HyperbolicLift lift = closest_point_lift(*source, connectivity, *surface, stats.alignment);
-    stats.initial_map_seconds = seconds_since(initial_start);
-    return relax_and_certify(std::move(source), std::move(surface), connectivity, std::move(lift), std::move(stats),
-                             options, progress, start);
+    const SpatialAlignment alignment = align_in_space(*source, *target);
+
+    int discontinuous = 0;
+    if (options.initial_map != InitialMap::Polygon) {
+        auto surface = named("target", [&] {
+            return std::make_shared<const HyperbolicSurface>(target, options.uniformize, progress.sub(0.0, 0.3));
+        });
+        HyperbolicMapStats stats = initial_stats(*surface, options);
+        stats.uniformization_seconds = seconds_since(start);
+        const auto initial_start = std::chrono::steady_clock::now();
+        stats.alignment = alignment;
+        stats.initial_map = "closest point";
+        HyperbolicLift lift = closest_point_lift(*source, connectivity, *surface, alignment);
+        stats.initial_map_seconds = seconds_since(initial_start);
+        discontinuous = discontinuous_faces(connectivity, lift);
+        if (discontinuous == 0 || options.initial_map == InitialMap::ClosestPoint)
+            return relax_and_certify(std::move(source), std::move(surface), connectivity, std::move(lift),
+                                     std::move(stats), options, progress, start);
+    }
+
+    // The 4g-gon: both canonical systems grown from corresponding base points.
+    const auto uniformize_start = std::chrono::steady_clock::now();
+    const int source_base = named("source", [&] { return topology::system_of_loops(*source).base_vertex; });
+    const Vec3 base_position = alignment.apply(source->positions[size_t(source_base)]);
+    int target_base = 0;
+    for (int v = 1; v < target->vertex_count(); ++v)
+        if ((target->positions[size_t(v)] - base_position).squaredNorm() <
+            (target->positions[size_t(target_base)] - base_position).squaredNorm())
+            target_base = v;
+    uniformization::UniformizeOptions canonical = polygon_target_options(options.uniformize);
+    canonical.loops.base_vertex = target_base;
+    auto surface = named(
+        "target", [&] { return std::make_shared<const HyperbolicSurface>(target, canonical, progress.sub(0.3, 0.4)); });
+    const double uniformization_seconds = seconds_since(uniformize_start);
+
+    std::vector<int> shifts;
+    if (options.handle_shift >= 0)
+        shifts.push_back(options.handle_shift);
+    else
+        for (int r = 0; r < source_genus; ++r) shifts.push_back(r);
+    std::optional<HyperbolicMap> best;
+    std::vector<double> energies;
+    std::optional<Error> last_failure;
+    for (size_t k = 0; k < shifts.size(); ++k) {
+        const int shift = shifts[k];
+        const auto initial_start = std::chrono::steady_clock::now();
+        std::vector<int> pairing(static_cast<size_t>(source_genus));
+        for (int i = 0; i < source_genus; ++i) pairing[size_t(i)] = (i + shift) % source_genus;
+        HyperbolicLift lift = named("source", [&] { return polygon_initial_lift(*source, *surface, pairing); });
+        HyperbolicMapStats stats = initial_stats(*surface, options);
+        stats.alignment = alignment;
+        stats.initial_map = "4g-gon";
+        stats.closest_point_discontinuous_faces = discontinuous;
+        stats.handle_shift = shift;
+        stats.uniformization_seconds = uniformization_seconds;
+        stats.initial_map_seconds = seconds_since(initial_start);
+        const double from = 0.4 + 0.6 * double(k) / double(shifts.size());
+        const Progress part = progress.sub(from, from + 0.6 / double(shifts.size()));
+        try {
+            HyperbolicMap result = relax_and_certify(source, surface, connectivity, std::move(lift), std::move(stats),
+                                                     options, part, start);
+            energies.push_back(result.stats.history.back().energy);
+            if (!best || energies.back() < best->stats.history.back().energy) best.emplace(std::move(result));
+        } catch (const Error& e) {
+            if (e.status() == SMAP_ERROR_CANCELLED || shifts.size() == 1) throw;
+            energies.push_back(std::numeric_limits<double>::quiet_NaN());
+            last_failure = e;
+        }
+    }
+    if (!best) throw *last_failure;
+    if (shifts.size() > 1) best->stats.shift_energies = energies;
+    best->stats.seconds = seconds_since(start);
+    return std::move(*best);
 }
 
 HyperbolicMap relax_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr<const HyperbolicSurface> target,

@@ -83,12 +83,28 @@ private:
     double area_ = 0.0;
 };
 
+// Where the relaxation starts (see the top of this header and polygon_initial_map.h).
+//  - ClosestPoint: the source laid over the target in space, each vertex at its closest point.
+//  - Polygon: the source's canonical 4g-gon onto the target's canonical fundamental polygon
+//    (dissertation 5.3.2), the two systems of loops grown from corresponding base points (the
+//    source's default base vertex and the target vertex nearest to it after the spatial
+//    alignment); the homotopy class is one of the g cyclic shifts of the handles.
+//  - Auto: the closest points where they are continuous (they then fix the class of a moved,
+//    deformed or remeshed copy), else the polygon.
+enum class InitialMap { Auto = 0, ClosestPoint = 1, Polygon = 2 };
+const char* initial_map_name(InitialMap initial);
+
 struct HyperbolicMapOptions {
     uniformization::UniformizeOptions uniformize;
     // Source vertices whose images are held at target vertices through the relaxation.
     std::vector<Landmark> landmarks;
     double tolerance = 1e-6;  // largest step / mean image edge length
     int max_iterations = 200;
+    InitialMap initial_map = InitialMap::Auto;
+    // Polygon: the handle shift r (source handle i onto target handle (i + r) mod g), or -1 to
+    // relax every shift and keep the one of least harmonic energy (the homotopy class whose
+    // optimal map stretches least, as the flat tori choose theirs).
+    int handle_shift = -1;
 };
 
 struct HyperbolicIteration {
@@ -101,7 +117,12 @@ struct HyperbolicIteration {
 
 struct HyperbolicMapStats {
     int genus = 0;
-    std::string initial_map;  // "closest point"
+    std::string initial_map;  // "closest point" or "4g-gon"
+    // Auto: source faces where the closest points were not continuous (why the polygon was used).
+    int closest_point_discontinuous_faces = 0;
+    int handle_shift = -1;               // the polygon's shift (-1: closest points)
+    std::vector<double> shift_energies;  // polygon, shift chosen by energy: each shift's
+                                         // relaxed energy (NaN where it failed its certificate)
     SpatialAlignment alignment;
     int clamped_weights = 0;                   // source edges whose cotangent weight was negative
     std::vector<HyperbolicIteration> history;  // [0]: the initial map, then one per iteration

@@ -149,6 +149,14 @@ nlohmann::ordered_json hyperbolic_json(const HyperbolicMapStats& stats, size_t l
     nlohmann::ordered_json j;
     j["genus"] = stats.genus;
     j["initial_map"] = stats.initial_map;
+    if (stats.closest_point_discontinuous_faces > 0)
+        j["closest_point_discontinuous_faces"] = stats.closest_point_discontinuous_faces;
+    if (stats.handle_shift >= 0) j["handle_shift"] = stats.handle_shift;
+    if (!stats.shift_energies.empty()) {
+        nlohmann::ordered_json energies = nlohmann::ordered_json::array();
+        for (double e : stats.shift_energies) energies.push_back(number(e));
+        j["shift_energies"] = std::move(energies);
+    }
     j["alignment"] = {{"candidate", stats.alignment.candidate},
                       {"relative_distance", number(stats.alignment.relative_distance)},
                       {"scale", number(stats.alignment.scale)}};

@@ -62,7 +62,9 @@ nlohmann::ordered_json genus0_json(const Alignment& alignment, const Genus0Stats
 // target lattice coordinates), "landmarks"}.
 nlohmann::ordered_json torus_json(const TorusMap& map, size_t landmark_count);
 
-// {"genus", "initial_map", "alignment": {"candidate", "relative_distance", "scale"},
+// {"genus", "initial_map" ("closest point" or "4g-gon"), "closest_point_discontinuous_faces" (why
+// the 4g-gon was used, when it was), "handle_shift" (the 4g-gon's), "shift_energies" (the relaxed
+// energy of every shift, when the least one was chosen), "alignment": {"candidate", "relative_distance", "scale"},
 // "clamped_weights", "iterations", "converged", "tolerance", "energy": {"initial", "final"},
 // "dilatation": {"mean", "max"} (D' of the final map), "history": [{"energy", "mean_dilatation",
 // "max_dilatation", "step"}, ...] (entry 0: the initial map), "certificate": {"flipped_triangles",

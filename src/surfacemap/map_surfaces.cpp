@@ -87,14 +87,17 @@ BuiltMap hyperbolic_construction(std::shared_ptr<const Mesh> source, std::shared
     hyperbolic.landmarks = options.genus0.landmarks;
     hyperbolic.tolerance = options.relaxation_tolerance;
     hyperbolic.max_iterations = options.relaxation_max_iterations;
+    hyperbolic.initial_map = options.initial_map;
+    hyperbolic.handle_shift = options.handle_shift;
     HyperbolicMap r = map_hyperbolic(std::move(source), std::move(target), hyperbolic, progress);
     const HyperbolicMapStats& s = r.stats;
-    BuiltMap built{std::move(r.map), nlohmann::ordered_json::object(),
-                   "hyperbolic harmonic map, genus " + std::to_string(s.genus) + ", " + std::to_string(s.iterations) +
-                       " iterations" + format(", mean D' %.4f", s.history.back().mean_dilatation) +
-                       format(", max D' %.4f", s.history.back().max_dilatation) +
-                       (s.converged ? "" : " (not converged)"),
-                   nlohmann::ordered_json::object()};
+    BuiltMap built{
+        std::move(r.map), nlohmann::ordered_json::object(),
+        "hyperbolic harmonic map, genus " + std::to_string(s.genus) + ", from the " + s.initial_map +
+            (s.handle_shift >= 0 ? " (handle shift " + std::to_string(s.handle_shift) + ")" : "") + " initial map, " +
+            std::to_string(s.iterations) + " iterations" + format(", mean D' %.4f", s.history.back().mean_dilatation) +
+            format(", max D' %.4f", s.history.back().max_dilatation) + (s.converged ? "" : " (not converged)"),
+        nlohmann::ordered_json::object()};
     built.construction["construction"] = "hyperbolic";
     built.construction.update(hyperbolic_json(s, options.genus0.landmarks.size()));
     built.timings["uniformization"] = s.uniformization_seconds;

@@ -14,6 +14,7 @@
 #include "core/progress.h"
 #include "mesh/mesh.h"
 #include "surfacemap/genus0_map.h"
+#include "surfacemap/hyperbolic_map.h"
 #include "surfacemap/surface_map.h"
 
 #include <nlohmann/json.hpp>
@@ -48,6 +49,8 @@ struct MapOptions {
     // The relaxation of genus >= 2 (hyperbolic_map.h).
     double relaxation_tolerance = 1e-6;
     int relaxation_max_iterations = 200;
+    InitialMap initial_map = InitialMap::Auto;
+    int handle_shift = -1;
 };
 
 BuiltMap map_surfaces(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,

@@ -120,8 +120,14 @@ int side_shift(const std::vector<int>& pairing, int genus) {
 }
 
 // The fixed-boundary harmonic map of the disk with clamped cotangent weights, in place on the
-// free entries of `w`.
+// free entries of `w`, solved in the Klein model: its straight lines are the geodesics, so the
+// interior stays in the geodesic convex hull of the boundary. (Solved in the Poincare disk's own
+// coordinates, it spills into the Euclidean hull, which for a polygon whose corners come within
+// 1e-4 of the rim, as canonical polygons of genus 3 and 4 do, reaches to within 1e-5 of it, out
+// in far copies of the domain where the cover walk loses its way.)
 void solve_harmonic(const Mesh& disk, const std::vector<char>& fixed, std::vector<Complex>& w) {
+    const auto to_klein = [](Complex z) { return 2.0 * z / (1.0 + std::norm(z)); };
+    const auto from_klein = [](Complex k) { return k / (1.0 + std::sqrt(std::max(0.0, 1.0 - std::norm(k)))); };
     const int n = disk.vertex_count();
     std::vector<int> unknown(size_t(n), -1);
     int free_count = 0;
@@ -145,8 +151,9 @@ void solve_harmonic(const Mesh& disk, const std::vector<char>& fixed, std::vecto
                 if (unknown[size_t(j)] >= 0) {
                     entries.emplace_back(row, unknown[size_t(j)], -weight);
                 } else {
-                    rhs(row, 0) += weight * w[size_t(j)].real();
-                    rhs(row, 1) += weight * w[size_t(j)].imag();
+                    const Complex k = to_klein(w[size_t(j)]);
+                    rhs(row, 0) += weight * k.real();
+                    rhs(row, 1) += weight * k.imag();
                 }
             }
         }
@@ -159,7 +166,8 @@ void solve_harmonic(const Mesh& disk, const std::vector<char>& fixed, std::vecto
     if (solver.info() != Eigen::Success || !x.allFinite())
         fail(SMAP_ERROR_NUMERICAL, "polygon initial map: the harmonic map's solve failed");
     for (int v = 0; v < n; ++v)
-        if (unknown[size_t(v)] >= 0) w[size_t(v)] = Complex(x(unknown[size_t(v)], 0), x(unknown[size_t(v)], 1));
+        if (unknown[size_t(v)] >= 0)
+            w[size_t(v)] = from_klein(Complex(x(unknown[size_t(v)], 0), x(unknown[size_t(v)], 1)));
 }
 
 // The vertices of the loops' mesh from original vertex `from` to original vertex `to` along the
@@ -331,8 +339,9 @@ HyperbolicLift polygon_initial_lift(const Mesh& source, const HyperbolicSurface&
     }
     const int broken = discontinuous_faces(source_connectivity, lift);
     if (broken > 0)
-        fail(SMAP_ERROR_INTERNAL,
-             "polygon initial map: the lift is not continuous on " + std::to_string(broken) + " source faces");
+        fail(SMAP_ERROR_INTERNAL, "polygon initial map: the lift is not continuous on " + std::to_string(broken) +
+                                      " source faces (" + std::to_string(unlocated) +
+                                      " vertices not located in the cover)");
 
     if (stats) {
         stats->source_split_vertices = split.vertex_count() - n;

@@ -92,7 +92,18 @@ double disk_triangle_signed_area(Complex a, Complex b, Complex c) {
     return (sum > 0.0 ? 1.0 : -1.0) * (M_PI - std::abs(sum));
 }
 
-std::array<double, 3> barycentric_coordinates(Geometry geometry, const std::array<Complex, 3>& p, Complex z) {
+std::array<double, 3> barycentric_coordinates(Geometry geometry, const std::array<Complex, 3>& given, Complex z_given) {
+    // In the disk the triangle is first moved to the origin (the coordinates are the same in
+    // every chart): near the rim, where a domain's far corners lie, the hyperboloid vectors of
+    // three close points are nearly parallel and their determinants lose every digit.
+    std::array<Complex, 3> p = given;
+    Complex z = z_given;
+    if (geometry == Geometry::Hyperbolic) {
+        const Moebius to_origin = Moebius::disk_recentre(given[0]);
+        for (Complex& q : p) q = to_origin(q);
+        p[0] = 0.0;
+        z = to_origin(z_given);
+    }
     // Solve sum_k mu_k P_k = Z by Cramer's rule: affine coordinates (1, x, y) in the plane,
     // hyperboloid vectors (1 + |z|^2, 2 x, 2 y) / (1 - |z|^2) in the disk (any positive scale
     // of each column or of Z leaves the normalized weights unchanged, so the factors
@@ -114,7 +125,7 @@ std::array<double, 3> barycentric_coordinates(Geometry geometry, const std::arra
         if (geometry == Geometry::Hyperbolic) w[size_t(k)] *= 1.0 - std::norm(p[size_t(k)]);
         sum += w[size_t(k)];
     }
-    const bool outside_model = geometry == Geometry::Hyperbolic && !(std::norm(z) < 1.0);
+    const bool outside_model = geometry == Geometry::Hyperbolic && !(std::norm(z_given) < 1.0);
     for (double& x : w) x = outside_model ? std::numeric_limits<double>::quiet_NaN() : x / sum;
     return w;
 }

@@ -213,4 +213,30 @@ TEST_SUITE("surfacemap") {
         }
     }
 
+    TEST_CASE("hyperbolic_map_from_the_4g_gon_chooses_the_class_of_least_energy_which_is_the_identity's") {
+        // Both canonical systems grown from corresponding base points; of the two handle shifts
+        // the identity's class has the least harmonic energy, and the harmonic map in it is the one
+        // the closest points reach (unique in its class).
+        const auto source = genus_surface(2, 40), target = genus_surface(2, 56);
+        HyperbolicMapOptions polygon;
+        polygon.initial_map = InitialMap::Polygon;
+        const HyperbolicMap from_polygon = map_hyperbolic(source, target, polygon);
+        const HyperbolicMap from_points = map_hyperbolic(source, target);
+        const auto& s = from_polygon.stats;
+        REQUIRE(s.shift_energies.size() == 2);
+        MESSAGE("4g-gon: shift energies " << s.shift_energies[0] << ", " << s.shift_energies[1] << "; chose "
+                                          << s.handle_shift << " after " << s.iterations << " iterations");
+        CHECK(s.initial_map == "4g-gon");
+        CHECK(s.handle_shift == 0);
+        CHECK(s.bijective);
+        CHECK(s.shift_energies[0] < s.shift_energies[1]);
+        const std::vector<Vec3> a = from_polygon.map.image_positions(), b = from_points.map.image_positions();
+        double worst = 0.0;
+        for (size_t v = 0; v < a.size(); ++v) worst = std::max(worst, (a[v] - b[v]).norm());
+        CHECK(worst / bounding_box(*source).diagonal() < 1e-2);
+        HyperbolicMapOptions bad;
+        bad.handle_shift = 2;
+        CHECK(smap::test::status_of([&] { map_hyperbolic(source, target, bad); }) == SMAP_ERROR_INVALID_ARGUMENT);
+    }
+
 }  // TEST_SUITE

@@ -288,7 +288,9 @@ if(NOT EMSCRIPTEN)
   install(EXPORT smapTargets NAMESPACE smap:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smap)
   configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/smapConfig.cmake.in
     ${PROJECT_BINARY_DIR}/smapConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smap)
-  write_basic_package_version_file(${PROJECT_BINARY_DIR}/smapConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+  # Any later 0.x satisfies a request for an earlier one: releases add calls and option fields
+  # only at the end, and accept the option structs of earlier headers (smap.h's conventions).
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/smapConfigVersion.cmake COMPATIBILITY SameMajorVersion)
   install(FILES ${PROJECT_BINARY_DIR}/smapConfig.cmake ${PROJECT_BINARY_DIR}/smapConfigVersion.cmake
           DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/smap)
   # The .pc file finds the prefix from its own location, so `cmake --install --prefix P` works.

@@ -243,8 +243,9 @@ TEST_SUITE("topology") {
     }
 
     TEST_CASE("topology_canonical_system_of_loops_on_corpus_meshes") {
-        for (const auto& [name, genus] :
-             std::vector<std::pair<std::string, int>>{{"3holes.off", 3}, {"fertility.off", 4}}) {
+        for (const auto& entry : std::vector<std::pair<std::string, int>>{{"3holes.off", 3}, {"fertility.off", 4}}) {
+            const std::string& name = entry.first;
+            const int genus = entry.second;
             CAPTURE(name);
             const std::string path = test::corpus_path(name);
             if (path.empty()) {

@@ -24,12 +24,13 @@
 // until E decreases (Armijo), so E never increases. Convergence: the largest step is below
 // `tolerance` times the mean image edge length.
 //
-// The initial map is by proximity (this version): the source laid over the target in space
-// (spatial_alignment.h), each source vertex sent to its closest target point, and each edge's
-// deck element read from a shortest face path between its ends' images in the cover. That fixes
-// the homotopy class of a source that is a deformed, remeshed or moved copy of the target; where
-// the closest points are not continuous (a face whose deck elements do not compose to the
-// identity), the pair is refused with SMAP_ERROR_NOT_CONVERGED naming how many faces.
+// Initial maps (InitialMap below): by proximity, the source laid over the target in space
+// (spatial_alignment.h), each source vertex sent to its closest target point and each edge's deck
+// element read from a shortest face path between its ends' images in the cover, which fixes the
+// homotopy class of a deformed, remeshed or moved copy of the target; or the canonical 4g-gon of
+// 5.3.2 (polygon_initial_map.h), which needs only the topology and offers the g cyclic shifts of
+// the handles as classes. A lift whose deck elements do not compose to the identity around some
+// face is refused with SMAP_ERROR_NOT_CONVERGED naming how many faces.
 //
 // Certification: no image triangle flipped or degenerate, the image triangles' hyperbolic areas
 // adding up to the target's area 4 pi (g - 1) (degree one), and the image angles around every
@@ -59,6 +60,9 @@ class HyperbolicSurface {
 public:
     HyperbolicSurface(std::shared_ptr<const Mesh> input, const uniformization::UniformizeOptions& options,
                       const Progress& progress = {});
+    // The tiling points into the domain it holds: shared, never copied.
+    HyperbolicSurface(const HyperbolicSurface&) = delete;
+    HyperbolicSurface& operator=(const HyperbolicSurface&) = delete;
     const std::shared_ptr<const Mesh>& input() const { return input_; }
     const std::shared_ptr<const Mesh>& mesh() const { return mesh_; }
     // How mesh() lies in the input's faces; null when mesh() is the input.

@@ -68,15 +68,7 @@ MappingJob parse_job(Args& args) {
     job.map_options.genus0.sphere.method =
         conformal::sphere_method_named(take_option(args, "--sphere-method"), "--sphere-method");
     job.map_options.method = surfacemap::map_method_named(take_option(args, "--method", "auto"), "--method");
-    const std::string initial = take_option(args, "--initial", "auto");
-    if (initial == "auto")
-        job.map_options.initial_map = surfacemap::InitialMap::Auto;
-    else if (initial == "closest-point")
-        job.map_options.initial_map = surfacemap::InitialMap::ClosestPoint;
-    else if (initial == "polygon")
-        job.map_options.initial_map = surfacemap::InitialMap::Polygon;
-    else
-        fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown --initial '" + initial + "': auto, closest-point, polygon");
+    job.map_options.initial_map = surfacemap::initial_map_named(take_option(args, "--initial", "auto"), "--initial");
     const std::string shift = take_option(args, "--handle-shift");
     if (!shift.empty()) job.map_options.handle_shift = parse_int_option(shift, "--handle-shift", 0, 63);
     const std::string tolerance = take_option(args, "--tolerance"), iterations = take_option(args, "--max-iterations");

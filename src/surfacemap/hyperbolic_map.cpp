@@ -40,6 +40,12 @@ const char* initial_map_name(InitialMap initial) {
     return "unknown";
 }
 
+InitialMap initial_map_named(const std::string& name, const std::string& what) {
+    for (InitialMap m : {InitialMap::Auto, InitialMap::ClosestPoint, InitialMap::Polygon})
+        if (name == initial_map_name(m)) return m;
+    fail(SMAP_ERROR_INVALID_ARGUMENT, "unknown " + what + " '" + name + "': auto, closest-point, polygon");
+}
+
 namespace {
 
 std::array<double, 3> as_array(const Vec3& v) { return {v[0], v[1], v[2]}; }

@@ -96,7 +96,9 @@ private:
 //  - Auto: the closest points where they are continuous (they then fix the class of a moved,
 //    deformed or remeshed copy), else the polygon.
 enum class InitialMap { Auto = 0, ClosestPoint = 1, Polygon = 2 };
-const char* initial_map_name(InitialMap initial);
+const char* initial_map_name(InitialMap initial);  // "auto", "closest-point", "polygon"
+// The initial map of a name; SMAP_ERROR_INVALID_ARGUMENT naming `what` and the known names.
+InitialMap initial_map_named(const std::string& name, const std::string& what = "initial map");
 
 struct HyperbolicMapOptions {
     uniformization::UniformizeOptions uniformize;

@@ -117,10 +117,12 @@ namespace {
 // The copy, relative to the copy of face `from` in which it lies, of the nearest copy of face
 // `to` reached across the cover (breadth first by faces: the lift of a short path between the
 // two faces, which is the right one for points much closer than the target's shortest loop).
+// `queue` and `visited_stamp` are the caller's, reused across calls (one search per source edge).
 std::optional<Moebius> nearest_copy(const HyperbolicSurface& target, int from, int to, int max_faces,
-                                    std::vector<int>& visited_stamp, int stamp) {
+                                    std::vector<int>& visited_stamp, int stamp,
+                                    std::deque<std::pair<int, Moebius>>& queue) {
     if (from == to) return Moebius::identity();
-    std::deque<std::pair<int, Moebius>> queue;
+    queue.clear();
     queue.emplace_back(from, Moebius::identity());
     visited_stamp[size_t(from)] = stamp;
     int seen = 0;
@@ -146,6 +148,7 @@ std::optional<Moebius> nearest_copy(const HyperbolicSurface& target, int from, i
 void assign_nearest_transitions(const Connectivity& c, const HyperbolicSurface& target, HyperbolicLift& lift) {
     lift.g.assign(size_t(c.halfedge_count()), Moebius::identity());
     std::vector<int> stamp(size_t(target.mesh()->face_count()), -1);
+    std::deque<std::pair<int, Moebius>> queue;
     for (int h = 0; h < c.halfedge_count(); ++h) {
         const int o = c.opposite(h);
         if (o >= 0 && o < h) {
@@ -153,7 +156,7 @@ void assign_nearest_transitions(const Connectivity& c, const HyperbolicSurface& 
             continue;
         }
         const int i = c.from(h), j = c.to(h);
-        const auto copy = nearest_copy(target, lift.face[size_t(i)], lift.face[size_t(j)], 1 << 16, stamp, h);
+        const auto copy = nearest_copy(target, lift.face[size_t(i)], lift.face[size_t(j)], 1 << 16, stamp, h, queue);
         if (!copy)
             fail(SMAP_ERROR_NOT_CONVERGED, "hyperbolic map: the images of source vertices " + std::to_string(i) +
                                                " and " + std::to_string(j) + " are too far apart on the target");
@@ -162,21 +165,9 @@ void assign_nearest_transitions(const Connectivity& c, const HyperbolicSurface& 
 }
 
 int discontinuous_faces(const Connectivity& c, const HyperbolicLift& lift) {
-    // A product of deck elements that is the identity carries the rounding of its factors'
-    // entries (the 4g-gon's corners reach 1e5 for genus 3, so 1e-5 and more); a non-trivial
-    // element is at least about l^2 / 8 away (l its translation length). Whatever slips through
-    // still has to pass the certificate, whose angle sums would not close around such a face.
-    auto size = [](const Moebius& m) {
-        return std::max({std::abs(m.a), std::abs(m.b), std::abs(m.c), std::abs(m.d), 1.0});
-    };
     int count = 0;
-    for (int f = 0; f < c.face_count(); ++f) {
-        const Moebius& g0 = lift.g[size_t(3 * f)];
-        const Moebius& g1 = lift.g[size_t(3 * f + 1)];
-        const Moebius& g2 = lift.g[size_t(3 * f + 2)];
-        const double tolerance = std::max(1e-6, 1e-13 * size(g0) * size(g1) * size(g2));
-        if ((g0 * g1 * g2).distance(Moebius::identity()) > tolerance) ++count;
-    }
+    for (int f = 0; f < c.face_count(); ++f)
+        if (!is_identity(lift.g[size_t(3 * f)] * lift.g[size_t(3 * f + 1)] * lift.g[size_t(3 * f + 2)])) ++count;
     return count;
 }
 
@@ -344,7 +335,10 @@ public:
 
         // (slope: the directional derivative of E along delta; the gradient at i is -2 b_i, and
         // the frames' rotations leave the inner product unchanged.)
-        const double e0 = energy(lift_.z);
+        // The energy of the accepted step (rewrapping moves vertices between copies of P with
+        // their edges' deck elements, which leaves every distance unchanged).
+        if (!current_energy_) current_energy_ = energy(lift_.z);
+        const double e0 = *current_energy_;
         if (!(slope < 0.0)) {
             if (steps_since_factor_ > 1) {
                 // A kept factor that no longer gives a descent direction: refactor and retry.
@@ -362,6 +356,7 @@ public:
             if (e <= e0 + 1e-4 * t * slope) {
                 if (attempt > 0) needs_factor_ = true;
                 lift_.z = trial;
+                current_energy_ = e;
                 record.energy = e;
                 record.step = t;
                 record.largest_move = t * delta.cwiseAbs().maxCoeff() / std::max(mean_length, 1e-300);
@@ -427,6 +422,7 @@ private:
     int clamped_ = 0;
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<Complex>, Eigen::Lower> solver_;
     bool analyzed_ = false;
+    std::optional<double> current_energy_;
     bool needs_factor_ = true;
     int steps_since_factor_ = 0;
     static constexpr int kRefactorEvery = 8;
@@ -604,6 +600,7 @@ std::vector<char> pin_landmarks(const std::vector<Landmark>& landmarks, const Co
     const Mesh& mesh = *target.mesh();
     const Connectivity target_connectivity(mesh);
     std::vector<int> stamp(size_t(mesh.face_count()), -1);
+    std::deque<std::pair<int, Moebius>> queue;
     int stamp_value = 0;
     for (const Landmark& l : landmarks) {
         const int s = l.source_vertex, t = l.target_vertex;
@@ -611,7 +608,7 @@ std::vector<char> pin_landmarks(const std::vector<Landmark>& landmarks, const Co
         const int face = h / 3;
         const Face& corners = target.domain().cut.disk.faces[size_t(face)];
         const Complex at = target.domain().position[size_t(corners[size_t(h % 3)])];
-        const auto copy = nearest_copy(target, lift.face[size_t(s)], face, 1 << 20, stamp, stamp_value++);
+        const auto copy = nearest_copy(target, lift.face[size_t(s)], face, 1 << 20, stamp, stamp_value++, queue);
         if (!copy) fail(SMAP_ERROR_INTERNAL, "hyperbolic map: landmark target " + std::to_string(t) + " not reached");
         // Moving s inside the lift keeps its edges' deck elements; rewrapping follows.
         lift.z[size_t(s)] = (*copy)(at);
@@ -749,11 +746,12 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
 
     int discontinuous = 0;
     if (options.initial_map != InitialMap::Polygon) {
+        const auto uniformize_start = std::chrono::steady_clock::now();
         auto surface = named("target", [&] {
             return std::make_shared<const HyperbolicSurface>(target, options.uniformize, progress.sub(0.0, 0.3));
         });
         HyperbolicMapStats stats = initial_stats(*surface, options);
-        stats.uniformization_seconds = seconds_since(start);
+        stats.uniformization_seconds = seconds_since(uniformize_start);
         const auto initial_start = std::chrono::steady_clock::now();
         stats.alignment = alignment;
         stats.initial_map = "closest point";

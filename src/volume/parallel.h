@@ -5,8 +5,8 @@
 // Workers over a shared heap), the work is split into contiguous chunks run on std::thread. The
 // default WebAssembly build has no threads (pages without cross-origin isolation get no
 // SharedArrayBuffer), so everything runs on the calling thread there. A thread that cannot be
-// created (resource limits; an exhausted worker pool in wasm) is no error: its chunk runs on the
-// calling thread. Workers must not call Progress::report (cancellation belongs to the caller,
+// created (resource limits; an exhausted worker pool in wasm) is no error: the team is smaller and
+// the work is split over the threads that did start. Workers must not call Progress::report (cancellation belongs to the caller,
 // between calls); an exception thrown by a worker (std::bad_alloc) is carried to the caller and
 // rethrown there after all workers joined.
 #pragma once
@@ -46,48 +46,6 @@ inline int resolve_threads(int requested) {
     (void)requested;
     return 1;
 #endif
-}
-
-// Calls body(begin, end) on disjoint chunks covering [0, count), each at least min_chunk long
-// (except possibly the last), on up to `threads` threads.
-template <class Body>
-void parallel_for(std::ptrdiff_t count, int threads, std::ptrdiff_t min_chunk, Body&& body) {
-    if (count <= 0) return;
-#ifdef SMAP_PARALLEL_THREADS
-    const std::ptrdiff_t max_workers = std::max<std::ptrdiff_t>(1, count / std::max<std::ptrdiff_t>(1, min_chunk));
-    const int workers = int(std::min<std::ptrdiff_t>(std::max(1, threads), max_workers));
-    if (workers > 1) {
-        std::vector<std::thread> pool;
-        std::vector<std::exception_ptr> errors(static_cast<size_t>(workers));
-        pool.reserve(size_t(workers - 1));
-        const std::ptrdiff_t chunk = (count + workers - 1) / workers;
-        auto run = [&body, &errors](int w, std::ptrdiff_t b, std::ptrdiff_t e) {
-            try {
-                body(b, e);
-            } catch (...) {
-                errors[size_t(w)] = std::current_exception();
-            }
-        };
-        for (int w = 1; w < workers; ++w) {
-            const std::ptrdiff_t b = std::min(count, w * chunk), e = std::min(count, (w + 1) * chunk);
-            if (b >= e) continue;
-            try {
-                pool.emplace_back(run, w, b, e);
-            } catch (const std::system_error&) {
-                run(w, b, e);
-            }
-        }
-        run(0, std::ptrdiff_t(0), std::min(count, chunk));
-        for (auto& t : pool) t.join();
-        for (auto& error : errors)
-            if (error) std::rethrow_exception(error);
-        return;
-    }
-#else
-    (void)threads;
-    (void)min_chunk;
-#endif
-    body(std::ptrdiff_t(0), count);
 }
 
 // The members of a team wait for each other at arrive_and_wait(). Spinning, not a condition
@@ -167,6 +125,21 @@ void parallel_team(int threads, Body&& body) {
 #endif
     TeamBarrier alone(1);
     body(0, 1, alone);
+}
+
+// Calls body(begin, end) on disjoint chunks covering [0, count), each at least min_chunk long
+// (except possibly the last), on up to `threads` threads: one chunk per member of a team
+// (parallel_team), so a thread that cannot start shrinks the chunking instead of failing.
+template <class Body>
+void parallel_for(std::ptrdiff_t count, int threads, std::ptrdiff_t min_chunk, Body&& body) {
+    if (count <= 0) return;
+    const std::ptrdiff_t max_workers = std::max<std::ptrdiff_t>(1, count / std::max<std::ptrdiff_t>(1, min_chunk));
+    const int workers = int(std::min<std::ptrdiff_t>(std::max(1, threads), max_workers));
+    parallel_team(workers, [&](int member, int size, TeamBarrier&) {
+        const std::ptrdiff_t chunk = (count + size - 1) / size;
+        const std::ptrdiff_t b = std::min(count, member * chunk), e = std::min(count, (member + 1) * chunk);
+        if (b < e) body(b, e);
+    });
 }
 
 }  // namespace smap::volume

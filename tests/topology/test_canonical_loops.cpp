@@ -87,12 +87,7 @@ void check_canonical(const Mesh& surface, const SystemOfLoops& input, const Syst
 
     // The cut is one disk (with the surface's holes) reading a_1 b_1 a_1^-1 b_1^-1 ... from corner 0.
     const DiskCut cut = cut_to_disk(canonical);
-    const Connectivity disk_connectivity(cut.disk);
-    const TopologySummary disk = summarize_topology(cut.disk, disk_connectivity);
-    const int holes = summarize_topology(surface, Connectivity(surface)).boundary_loop_count;
-    CHECK(disk.component_count == 1);
-    CHECK(disk.boundary_loop_count == 1 + holes);
-    CHECK(disk.euler_characteristic == 1 - holes);
+    CHECK(test::not_one_disk(surface, cut.disk) == "");
     REQUIRE(int(cut.corners.size()) == 4 * genus);
     std::vector<int> loops, signs, partners;
     for (int i = 0; i < genus; ++i) {

@@ -32,12 +32,7 @@ void check_system_and_cut(const Mesh& surface, int genus, const LoopOptions& opt
     CHECK(test::integer_determinant(matrix) == 1);
 
     const DiskCut cut = cut_to_disk(system);
-    const Connectivity disk_connectivity(cut.disk);
-    const TopologySummary disk = summarize_topology(cut.disk, disk_connectivity);
-    const int holes = summarize_topology(surface, Connectivity(surface)).boundary_loop_count;
-    CHECK(disk.component_count == 1);
-    CHECK(disk.boundary_loop_count == 1 + holes);
-    CHECK(disk.euler_characteristic == 1 - holes);
+    CHECK(test::not_one_disk(surface, cut.disk) == "");
     // The loops stay off the surface's boundary.
     for (const auto& loop : system.loops)
         for (int v : loop) CHECK(!connectivity.is_boundary_vertex(v));

@@ -3,6 +3,7 @@
 
 #include "mesh/connectivity.h"
 #include "mesh/mesh.h"
+#include "mesh/topology_summary.h"
 #include "topology/intersection_number.h"
 
 #include <Eigen/Dense>
@@ -13,6 +14,18 @@
 #include <vector>
 
 namespace smap::test {
+
+// What keeps `disk` (a cut of `surface`) from being one disk with the surface's holes: one
+// component, one boundary loop more than the surface has, Euler characteristic 1 - holes; "" if
+// nothing does.
+inline std::string not_one_disk(const Mesh& surface, const Mesh& disk) {
+    const TopologySummary d = summarize_topology(disk, Connectivity(disk));
+    const int holes = summarize_topology(surface, Connectivity(surface)).boundary_loop_count;
+    if (d.component_count == 1 && d.boundary_loop_count == 1 + holes && d.euler_characteristic == 1 - holes) return "";
+    return std::to_string(d.component_count) + " components, " + std::to_string(d.boundary_loop_count) +
+           " boundary loops, Euler characteristic " + std::to_string(d.euler_characteristic) + " for a surface with " +
+           std::to_string(holes) + " holes";
+}
 
 // Determinant of a small integer matrix by Gaussian elimination with partial pivoting, rounded.
 inline long integer_determinant(const std::vector<std::vector<int>>& m) {

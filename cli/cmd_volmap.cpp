@@ -21,8 +21,9 @@
 //       One factorization for SRC, one boundary condition per FRAME (same connectivity); prints
 //       the deformation energy of each frame (section 8.2).
 //
-// Both take the MFS options --offset R (offset distance / model size, 0.1), --sphere (sources on
-// a bounding sphere instead; --sphere-radius R as a ratio of the model size), --source-ratio S
+// Both take the MFS options --offset R (offset distance / model size, 0.1), --uniform-offset (every
+// source on the offset surface, none nearer to thin parts), --sphere (sources on a bounding sphere
+// instead; --sphere-radius R as a ratio of the model size), --source-ratio S
 // (0.6), --collocation-ratio C (0.8), --sources N, --collocation N, --method
 // regularized|qr|cod|svd (regularized: Tikhonov, the default), --regularization T (lambda /
 // sigma_max, 1e-8), --allow-rank-deficient, --grid N (energy grid cells along the longest side, 32), --lambda L,
@@ -81,6 +82,7 @@ Settings take_settings(Args& args) {
     Settings s;
     s.mesh = take_mesh_options(args);
     if (take_flag(args, "--sphere")) s.mfs.placement = SourcePlacement::BoundingSphere;
+    if (take_flag(args, "--uniform-offset")) s.mfs.placement = SourcePlacement::OffsetSurface;
     std::string v;
     if (!(v = take_option(args, "--offset")).empty()) s.mfs.offset_ratio = parse_number_option(v, "--offset");
     if (!(v = take_option(args, "--sphere-radius")).empty()) s.mfs.sphere_radius_ratio = parse_number_option(v, "--sphere-radius");
@@ -126,8 +128,11 @@ Json info_json(const MfsInfo& i) {
     j["boundary_components"] = i.boundary_component_count;
     j["placement"] = i.custom_sources ? "custom" : placement_name(i.placement);
     j["model_size"] = number_json(i.model_size);
-    if (i.placement == SourcePlacement::OffsetSurface) j["offset_distance"] = number_json(i.offset_distance);
-    else j["sphere_radius"] = number_json(i.sphere_radius);
+    if (i.placement == SourcePlacement::BoundingSphere)
+        j["sphere_radius"] = number_json(i.sphere_radius);
+    else
+        j["offset_distance"] = number_json(i.offset_distance);
+    if (i.placement == SourcePlacement::FeatureAdaptive) j["near_sources"] = i.near_source_count;
     j["sources"] = i.source_count;
     j["collocation_points"] = i.collocation_count;
     j["min_source_distance"] = number_json(i.min_source_distance);
@@ -410,7 +415,7 @@ int run_volmap_sequence(const Args& arguments) {
 }
 
 constexpr const char* kMfsUsage =
-    "[--offset R | --sphere [--sphere-radius R]] [--source-ratio S] [--collocation-ratio C] "
+    "[--offset R] [--uniform-offset | --sphere [--sphere-radius R]] [--source-ratio S] [--collocation-ratio C] "
     "[--method regularized|qr|cod|svd] [--regularization T] [--grid N]";
 
 const Registrar volmap_command({

@@ -789,8 +789,11 @@ typedef struct smap_volmap smap_volmap;
 
 typedef enum smap_volmap_placement {
     SMAP_VOLMAP_OFFSET_SURFACE = 0,  /* uniformly on the offset surface at offset_ratio */
-    SMAP_VOLMAP_BOUNDING_SPHERE = 1,  /* uniformly on a sphere around the solid */
-    SMAP_VOLMAP_PLACEMENT_MAX_ENUM = 2147483647  /* not a value: makes every int a valid enum value for FFI */
+    SMAP_VOLMAP_BOUNDING_SPHERE = 1, /* uniformly on a sphere around the solid */
+    /* the offset surface, plus a fifth of the sources nearer to thin parts (legs, ears, fingers):
+     * at three times their inner medial radius, with denser collocation points there (default) */
+    SMAP_VOLMAP_FEATURE_ADAPTIVE = 2,
+    SMAP_VOLMAP_PLACEMENT_MAX_ENUM = 2147483647 /* not a value: makes every int a valid enum value for FFI */
 } smap_volmap_placement;
 
 typedef enum smap_volmap_method {

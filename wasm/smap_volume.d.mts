@@ -5,7 +5,7 @@ import { Handle } from './smap_runtime.mjs';
 import type { ProgressCallback, Vec3 } from './smap_runtime.mjs';
 
 /** Placement of the source points (an SMAP_VOLMAP_* name in lower case). */
-export type VolumeMapPlacement = 'offset_surface' | 'bounding_sphere';
+export type VolumeMapPlacement = 'feature_adaptive' | 'offset_surface' | 'bounding_sphere';
 
 /** Solver of a volumetric map (an SMAP_VOLMAP_* name in lower case). */
 export type VolumeMapMethod = 'regularized_qr' | 'qr' | 'complete_orthogonal' | 'truncated_svd';

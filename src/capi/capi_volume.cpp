@@ -46,7 +46,7 @@ const VolMapObject& solved_map(const smap_volmap* handle) {
 volume::MfsOptions mfs_options_from(const smap_volmap_options* o) {
     volume::MfsOptions out;
     if (!checked_options(o, "smap_volmap_options")) return out;
-    if (o->placement != SMAP_VOLMAP_OFFSET_SURFACE && o->placement != SMAP_VOLMAP_BOUNDING_SPHERE)
+    if (o->placement < SMAP_VOLMAP_OFFSET_SURFACE || o->placement > SMAP_VOLMAP_FEATURE_ADAPTIVE)
         fail(SMAP_ERROR_INVALID_ARGUMENT, "options.placement: unknown value " + std::to_string(o->placement));
     if (o->method < SMAP_VOLMAP_QR || o->method > SMAP_VOLMAP_REGULARIZED_QR)
         fail(SMAP_ERROR_INVALID_ARGUMENT, "options.method: unknown value " + std::to_string(o->method));

@@ -4,6 +4,7 @@
 #include "core/numbers.h"
 #include "core/timing.h"
 #include "mesh/geometry.h"
+#include "volume/feature_size.h"
 #include "volume/messages.h"
 #include "volume/parallel.h"
 
@@ -19,6 +20,8 @@ const char* placement_name(SourcePlacement placement) {
     switch (placement) {
         case SourcePlacement::OffsetSurface: return "offset-surface";
         case SourcePlacement::BoundingSphere: return "bounding-sphere";
+        case SourcePlacement::FeatureAdaptive:
+            return "feature-adaptive";
     }
     return "unknown";
 }
@@ -39,6 +42,53 @@ void check_ratio(double value, const char* name, bool allow_zero) {
     if (!std::isfinite(value) || value < 0.0 || (!allow_zero && value == 0.0))
         fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(name) + " must be " + (allow_zero ? ">= 0" : "> 0") +
                                               " and finite, got " + message_number(value));
+}
+
+// Feature-adaptive placement. A part whose inner medial radius h is below a third of the offset
+// (a leg, an ear, a finger) gets sources at 3 h (no nearer than a tenth of the offset), spaced
+// in proportion to that distance as the offset surface's are to the offset: a source nearer
+// than its neighbours are apart makes a bump between them. They take what that spacing needs,
+// up to a quarter of the sources, the offset surface keeps the rest; collocation points there
+// are offset / distance times closer (at most 4). Chosen on the closed meshes of
+// ../shared/meshes with bench_volume_placement (mfs_domain.h has the figures).
+constexpr double kNearDistancePerRadius = 3.0;
+constexpr double kNearDistanceFloor = 0.1;  // of the offset distance
+constexpr double kNearSourceMaxShare = 0.25;
+constexpr double kNearCollocationDensityCap = 4.0;
+
+// Per boundary vertex, the source distance its part asks for (the offset distance where the
+// part is thick), and the outward normal along which a near source is put.
+struct FeatureScale {
+    std::vector<double> distance;
+    std::vector<Vec3> normals;
+};
+
+double mean_edge_length(const Mesh& mesh) {
+    double sum = 0.0;
+    for (const Face& f : mesh.faces)
+        for (size_t k = 0; k < 3; ++k)
+            sum += (mesh.positions[size_t(f[k])] - mesh.positions[size_t(f[(k + 1) % 3])]).norm();
+    return mesh.faces.empty() ? 0.0 : sum / double(3 * mesh.faces.size());
+}
+
+FeatureScale feature_scale(const Solid& solid, double offset_distance, int threads) {
+    const Mesh& mesh = solid.boundary();
+    FeatureScale scale;
+    scale.normals = vertex_normals(mesh);
+    const std::vector<double> radius = inner_medial_radii(
+        solid, scale.normals, offset_distance / kNearDistancePerRadius, mean_edge_length(mesh), threads);
+    scale.distance.resize(radius.size());
+    for (size_t v = 0; v < radius.size(); ++v)
+        scale.distance[v] =
+            std::clamp(kNearDistancePerRadius * radius[v], kNearDistanceFloor * offset_distance, offset_distance);
+    return scale;
+}
+
+std::vector<double> feature_collocation_weights(const FeatureScale& scale, double offset_distance) {
+    std::vector<double> weights(scale.distance.size());
+    for (size_t v = 0; v < weights.size(); ++v)
+        weights[v] = std::min(kNearCollocationDensityCap, offset_distance / scale.distance[v]);
+    return weights;
 }
 
 Eigen::SparseMatrix<double> interpolation_matrix(const std::vector<SurfaceSample>& samples, const Mesh& mesh) {
@@ -84,7 +134,8 @@ std::vector<double> curvature_weights(const Mesh& mesh, int count) {
 
 // Farthest-point subset of the vertices (denser where the boundary curves); with more points than vertices, all vertices plus a
 // farthest-point subset of area samples.
-std::vector<SurfaceSample> place_collocation(const Mesh& mesh, int count, Random& random) {
+std::vector<SurfaceSample> place_collocation(const Mesh& mesh, int count, Random& random,
+                                             const std::vector<double>& feature_weights) {
     std::vector<SurfaceSample> corner_of(static_cast<size_t>(mesh.vertex_count()));
     for (int f = mesh.face_count() - 1; f >= 0; --f)
         for (int k = 0; k < 3; ++k) {
@@ -94,8 +145,9 @@ std::vector<SurfaceSample> place_collocation(const Mesh& mesh, int count, Random
         }
     std::vector<SurfaceSample> out;
     if (count <= mesh.vertex_count()) {
-        for (int v : farthest_point_subset(mesh.positions, count, {}, curvature_weights(mesh, count)))
-            out.push_back(corner_of[size_t(v)]);
+        std::vector<double> weights = curvature_weights(mesh, count);
+        for (size_t v = 0; v < feature_weights.size(); ++v) weights[v] = std::max(weights[v], feature_weights[v]);
+        for (int v : farthest_point_subset(mesh.positions, count, {}, weights)) out.push_back(corner_of[size_t(v)]);
         return out;
     }
     out = corner_of;
@@ -193,30 +245,68 @@ std::vector<Vec3> place_on_offset(const Solid& solid, const OffsetSurface& offse
     return sources;
 }
 
+// Near sources for the thin parts: each thin vertex's point at its part's distance along the
+// normal, kept where the boundary's nearest point is still about that far (so that a concave
+// fold does not put it next to another part) and outside the solid.
+// Their weights make farthest-point sampling space them by their distance.
+struct NearCandidates {
+    std::vector<Vec3> points;
+    std::vector<double> weights;
+};
+
+NearCandidates near_candidates(const Solid& solid, const FeatureScale& scale, double offset_distance) {
+    const Mesh& mesh = solid.boundary();
+    NearCandidates near;
+    for (int v = 0; v < mesh.vertex_count(); ++v) {
+        const double d = scale.distance[size_t(v)];
+        if (!(d < offset_distance)) continue;
+        const Vec3 p = mesh.positions[size_t(v)] + d * scale.normals[size_t(v)];
+        if (solid.tree().closest(p).distance < 0.5 * d || solid.contains(p)) continue;
+        near.points.push_back(p);
+        near.weights.push_back(offset_distance / d);
+    }
+    return near;
+}
+
 // The caller's sources, or sources on the offset surface or a bounding sphere; records the
 // placement's figures in `info` and keeps the offset surface in `offset_mesh`.
 std::vector<Vec3> place_sources(const Solid& solid, const MfsOptions& options, int source_count, Random& random,
-                                int threads, const Progress& progress, MfsInfo& info, Mesh& offset_mesh) {
+                                int threads, const Progress& progress, MfsInfo& info, Mesh& offset_mesh,
+                                const FeatureScale& scale) {
     const double offset_distance = options.offset_ratio * solid.size();
     if (!options.sources.empty()) return options.sources;
-    if (options.placement == SourcePlacement::OffsetSurface) {
-        const OffsetSurface offset = offset_surface(solid, offset_distance, progress.sub(0.0, 0.2));
-        info.offset_distance = offset_distance;
-        info.offset_component_count = offset.component_count;
-        info.offset_face_count = offset.mesh.face_count();
-        std::vector<Vec3> sources = place_on_offset(solid, offset, source_count, random, threads);
-        offset_mesh = offset.mesh;
-        return sources;
+    if (options.placement == SourcePlacement::BoundingSphere) {
+        const Vec3 center = solid.box().center();
+        double radius = options.sphere_radius_ratio * solid.size();
+        if (!(radius > 0.0)) {
+            double far = 0.0;
+            for (const Vec3& v : solid.boundary().positions) far = std::max(far, (v - center).norm());
+            radius = far + offset_distance;
+        }
+        info.sphere_radius = radius;
+        return fibonacci_sphere(source_count, center, radius);
     }
-    const Vec3 center = solid.box().center();
-    double radius = options.sphere_radius_ratio * solid.size();
-    if (!(radius > 0.0)) {
-        double far = 0.0;
-        for (const Vec3& v : solid.boundary().positions) far = std::max(far, (v - center).norm());
-        radius = far + offset_distance;
-    }
-    info.sphere_radius = radius;
-    return fibonacci_sphere(source_count, center, radius);
+    const OffsetSurface offset = offset_surface(solid, offset_distance, progress.sub(0.0, 0.2));
+    info.offset_distance = offset_distance;
+    info.offset_component_count = offset.component_count;
+    info.offset_face_count = offset.mesh.face_count();
+    offset_mesh = offset.mesh;
+    if (options.placement == SourcePlacement::OffsetSurface)
+        return place_on_offset(solid, offset, source_count, random, threads);
+    const NearCandidates near = near_candidates(solid, scale, offset_distance);
+    std::vector<Vec3> sources = place_on_offset(solid, offset, source_count, random, threads);
+    if (near.points.empty()) return sources;
+    // Near sources as many as their spacing needs (given the offset sources they join), then
+    // the offset surface's again with that many fewer, and the near ones joined to those.
+    const double far_spacing = std::sqrt(total_area(offset.mesh) / double(source_count));
+    const int most = int(std::lround(kNearSourceMaxShare * source_count));
+    const int near_count = int(farthest_point_subset(near.points, most, sources, near.weights, far_spacing).size());
+    if (near_count == 0) return sources;
+    sources = place_on_offset(solid, offset, source_count - near_count, random, threads);
+    const std::vector<int> chosen = farthest_point_subset(near.points, near_count, sources, near.weights);
+    for (int i : chosen) sources.push_back(near.points[size_t(i)]);
+    info.near_source_count = near_count;
+    return sources;
 }
 
 // Every source must be outside the solid: the field is harmonic only away from them. Returns
@@ -340,7 +430,12 @@ void MfsDomain::build(const MfsOptions& options, int source_count, int collocati
     const auto started = std::chrono::steady_clock::now();
     const Mesh& mesh = solid_.boundary();
     Random random(options.seed);
-    collocation_samples_ = place_collocation(mesh, collocation_count, random);
+    const bool adaptive = options.placement == SourcePlacement::FeatureAdaptive && options.sources.empty();
+    const double offset_distance = options.offset_ratio * solid_.size();
+    const FeatureScale scale = adaptive ? feature_scale(solid_, offset_distance, threads_) : FeatureScale{};
+    collocation_samples_ =
+        place_collocation(mesh, collocation_count, random,
+                          adaptive ? feature_collocation_weights(scale, offset_distance) : std::vector<double>{});
     collocation_points_ = positions_of(collocation_samples_, mesh);
     collocation_interpolation_ = interpolation_matrix(collocation_samples_, mesh);
     const std::vector<SurfaceSample> held_out = place_held_out(mesh);
@@ -348,7 +443,7 @@ void MfsDomain::build(const MfsOptions& options, int source_count, int collocati
     held_out_interpolation_ = interpolation_matrix(held_out, mesh);
 
     const std::vector<Vec3> sources =
-        place_sources(solid_, options, source_count, random, threads_, progress, info_, offset_mesh_);
+        place_sources(solid_, options, source_count, random, threads_, progress, info_, offset_mesh_, scale);
     progress.report(0.2);
     info_.min_source_distance = check_sources_outside(solid_, sources, threads_);
     sources_ = source_rows(sources);

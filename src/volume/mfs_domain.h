@@ -2,12 +2,14 @@
 // solutions (chapter 6): source and collocation points, and the factorized coefficient matrix.
 //
 // Given the closed boundary of a solid M1, an MfsDomain
-//  1. places source points outside M1 (section 6.3.1): by default uniformly on the offset
-//     surface at distance offset_ratio * model size (0.1, section 6.3.7), or on a bounding
-//     sphere for comparison (figure 40(a)), or at points the caller gives;
+//  1. places source points outside M1 (section 6.3.1): by default on the offset surface at
+//     distance offset_ratio * model size (0.1, section 6.3.7) and nearer to thin parts (below),
+//     or only on the offset surface, or on a bounding sphere for comparison (figure 40(a)), or
+//     at points the caller gives;
 //  2. places collocation points on the boundary: a farthest-point subset of its vertices,
-//     up to three times denser where the mean curvature radius is below the point spacing
-//     (and, if more points than vertices are asked, all vertices and area samples);
+//     up to three times denser where the mean curvature radius is below the point spacing, up
+//     to four times in front of near sources (and, if more points than vertices are asked, all
+//     vertices and area samples);
 //  3. factorizes the coefficient matrix A(u, v) = K(P_u, Q_v) once (least_squares.h), by
 //     default Tikhonov-regularized (RegularizedQr): the MFS matrix is ill-conditioned by
 //     nature (condition numbers of 1e13 to 1e17 on real meshes), and the plain least-squares
@@ -23,29 +25,29 @@
 // sequences of boundary conditions on one solid cheap (section 6.3.6). Every boundary condition
 // is treated the same way: nothing is special-cased.
 //
-// The offset distance is one global constant on purpose. Moving each source over a part thinner
-// than the offset (a leg, an ear) to twice the part's half-thickness, no nearer than a quarter
-// of the offset, was measured on the 15 closed meshes of ../shared/meshes: every one then missed
-// the identity at the held-out points by 1.6e-3 to 0.13 of its size (against 1e-9 to 7e-6 with
-// the global offset), because 3000 sources are spaced farther apart than that distance. Two
-// later attempts also adapted the spacing. Both took the inner medial radius h of every vertex
-// from shrinking balls (Ma, Bae and Choi 2012, with points within two edge lengths of the
-// vertex counted as the vertex), put candidate sources at clamp(4 h, offset / 4, offset) along
-// the normal, and thinned them by farthest-point sampling weighted by offset / distance, so
-// that spacing follows distance. The test field was 1 / |x - p| with p three inner radii
-// outside a thin part, compared at interior points under the thin parts:
-//  - Those candidates alone miss the identity at held-out points by ~1e-5 of the size
-//    (screwdriver 1.6e-5, against 1.6e-7), even with every distance at the offset: normals
-//    leave gaps in front of convex tips.
-//  - Joined to the offset surface's candidates, the identity stays at 1.2e-7 to 5.6e-6. The
-//    field near randomly chosen thin vertices is fitted better on screwdriver (1.9e-4 vs
-//    1.2e-3), fertility (1.9e-2 vs 0.11), bunny (1.2e-2 vs 1.8e-2) and spot (5.0e-2 vs
-//    6.6e-2), worse on the horse (2.9e-2 vs 2.5e-2). Under the screwdriver's thinnest
-//    vertices it is worse (3.2e-3 vs 1.8e-3), and under evenly spread thin vertices about the
-//    same (2.7e-4 vs 3.7e-4).
-// Not robust enough to replace the default. Collocation density matters as much: with twice
-// the collocation points, the near candidates alone took the arm's fingers from 9.3e-3 (offset
-// surface, same points) to 1.1e-5, at two and a half times the factorization's cost.
+// Sources (section 6.3.7, with the distance adapted to the shape). By default
+// (FeatureAdaptive) the offset surface is joined by sources in front of thin parts: the inner
+// medial radius h of every boundary vertex (feature_size.h) marks a part thinner than a third of
+// the offset (a leg, an ear, a finger), whose boundary data varies on the scale of h and whose
+// harmonic continuation reaches only about that far out. Such a vertex offers a candidate at
+// 3 h along its normal (no nearer than a tenth of the offset); candidates are chosen by
+// farthest points weighted by offset / distance, so that they are spaced in proportion to their
+// distance as the offset surface's sources are to the offset (a source nearer than its
+// neighbours are apart makes a bump between them), as many as that spacing needs up to a
+// quarter of the sources; the offset surface keeps the rest. Collocation points there are up to
+// four times closer (offset / distance). Measured by bench_volume_placement on the 14 closed
+// meshes of ../shared/meshes up to 12k vertices, against the offset surface alone with the same
+// counts, for 1 / |x - p| with p 2 h and 5 h outside eight thin vertices (largest error at the
+// held-out points over the eight, relative to the field's largest value): better on 21 of 24
+// (arm 4.1e-2 -> 8.9e-4, elephant 9.2e-2 -> 5.0e-3, screwdriver 0.94 -> 0.20), worse on spot at
+// 2 h (0.36 -> 0.53) and bunny at 5 h (1.2e-3 -> 2.8e-3). Smooth data loses a little: the
+// affine map comes back to at most 3.7e-6 of the size (1.8e-6 before), the harmonic polynomial
+// map to 9.5e-5 of its displacement, within the 1e-5 and 1e-3 of reproduction.h. Meshes whose
+// identity fit then misses 1e-5 at the default counts are refined (twice the points), which
+// took bunny from 1.4 to 6.2 s and the horse from 0.5 to 5.8 s.
+// Earlier attempts moved sources over thin parts to twice the part's half-thickness without
+// denser spacing, and every mesh then missed the identity by 1.6e-3 to 0.13 of its size; tangent
+// shrinking balls gave radii 8% short on an icosphere (feature_size.h).
 // Sources on the offset surface are allotted to its components in proportion to the boundary
 // vertices nearest to each (so a hollow solid's cavity gets its share), capped at four times a
 // component's area share (a small cavity offset would otherwise crowd them into rank
@@ -69,12 +71,12 @@
 
 namespace smap::volume {
 
-enum class SourcePlacement { OffsetSurface = 0, BoundingSphere = 1 };
+enum class SourcePlacement { OffsetSurface = 0, BoundingSphere = 1, FeatureAdaptive = 2 };
 
 const char* placement_name(SourcePlacement placement);
 
 struct MfsOptions {
-    SourcePlacement placement = SourcePlacement::OffsetSurface;
+    SourcePlacement placement = SourcePlacement::FeatureAdaptive;
     double offset_ratio = 0.1;         // offset distance / model size (bounding-box diagonal)
     double sphere_radius_ratio = 0.0;  // sphere radius / model size; 0: bounding radius + offset
     double source_ratio = 0.6;         // sRatio: sources per boundary vertex
@@ -116,13 +118,14 @@ struct MfsInfo {
     int source_count = 0;
     int collocation_count = 0;
     int held_out_count = 0;
-    SourcePlacement placement = SourcePlacement::OffsetSurface;
+    SourcePlacement placement = SourcePlacement::FeatureAdaptive;
     bool custom_sources = false;
     double model_size = 0.0;        // bounding-box diagonal of the boundary
     double offset_distance = 0.0;   // offset placement
     double sphere_radius = 0.0;     // sphere placement
     int offset_component_count = 0;
     int offset_face_count = 0;
+    int near_source_count = 0;         // feature-adaptive: sources in front of thin parts
     double min_source_distance = 0.0;  // closest source to the boundary
     double placement_seconds = 0.0;
     double matrix_seconds = 0.0;

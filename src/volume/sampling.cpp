@@ -43,7 +43,7 @@ std::vector<SurfaceSample> sample_by_area(const std::vector<Vec3>& positions, co
 }
 
 std::vector<int> farthest_point_subset(const std::vector<Vec3>& candidates, int count, const std::vector<Vec3>& fixed,
-                                       const std::vector<double>& weights) {
+                                       const std::vector<double>& weights, double stop_radius) {
     const int n = int(candidates.size());
     count = std::clamp(count, 0, n);
     std::vector<int> chosen;
@@ -75,7 +75,9 @@ std::vector<int> farthest_point_subset(const std::vector<Vec3>& candidates, int 
         for (const Vec3& p : fixed) absorb(p);
         next = int(std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
     }
+    const double stop = stop_radius * stop_radius;
     for (int k = 0; k < count; ++k) {
+        if (stop > 0.0 && nearest[size_t(next)] <= stop) break;
         chosen.push_back(next);
         absorb(candidates[size_t(next)]);
         nearest[size_t(next)] = -1.0;  // never again

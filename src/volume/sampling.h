@@ -47,9 +47,12 @@ std::vector<SurfaceSample> sample_by_area(const std::vector<Vec3>& positions, co
 // points in `fixed` (kept already, not candidates); if `fixed` is empty the first choice is
 // the candidate farthest from the candidates' centroid. count is clamped to the candidates.
 // With weights (one per candidate, >= 1), the next choice maximizes weight * distance instead,
-// so a candidate of weight w is taken where its neighbourhood is w times denser.
+// so a candidate of weight w is taken where its neighbourhood is w times denser. With a
+// stop_radius > 0 the choice ends early, once every candidate lies within stop_radius (weighted)
+// of a point kept.
 std::vector<int> farthest_point_subset(const std::vector<Vec3>& candidates, int count,
-                                       const std::vector<Vec3>& fixed = {}, const std::vector<double>& weights = {});
+                                       const std::vector<Vec3>& fixed = {}, const std::vector<double>& weights = {},
+                                       double stop_radius = 0.0);
 
 // `count` nearly uniform points on a sphere (the Fibonacci lattice: equal-area latitude bands,
 // golden-angle longitudes).

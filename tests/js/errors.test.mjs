@@ -88,7 +88,7 @@ test('enum names are looked up among their own type: a volume method is no place
     try {
         // SMAP_VOLMAP_QR exists, but as a method; the message lists the placements.
         expectSmapError(() => smap.VolumeMap.create(ball, { placement: 'qr' }), 'SMAP_ERROR_INVALID_ARGUMENT',
-            /unknown placement 'qr' \(known: offset_surface, bounding_sphere\)/);
+            /unknown placement 'qr' \(known: offset_surface, bounding_sphere, feature_adaptive\)/);
         expectSmapError(() => smap.VolumeMap.create(ball, { method: 'bounding_sphere' }), 'SMAP_ERROR_INVALID_ARGUMENT',
             /unknown method/);
     } finally {

@@ -30,6 +30,7 @@ namespace {
 // meshes in test_corpus_volmap.cpp and in test_least_squares.cpp).
 MfsOptions options_with(double offset, double source_ratio = 0.6, double collocation_ratio = 0.8) {
     MfsOptions o;
+    o.placement = SourcePlacement::OffsetSurface;
     o.method = LeastSquaresMethod::HouseholderQr;
     o.refine = false;
     o.held_out_tolerance = 0.0;
@@ -192,6 +193,55 @@ TEST_CASE("sources on the offset surface fit better than as many on a bounding s
     CAPTURE(b.collocation.sum_squared);
     CHECK(a.collocation.sum_squared < 0.1 * b.collocation.sum_squared);
     CHECK(a.held_out.rms < b.held_out.rms);
+}
+
+TEST_CASE("sources in front of a thin part fit data singular near it better than the offset surface alone") {
+    // A torus whose tube (radius r = 0.06) is thinner than a third of the offset (0.3): the
+    // feature-adaptive placement puts up to a quarter of the sources 3 r from it, the offset
+    // surface's are 5 r away. The data, a point source 2 r above the tube, varies on the scale
+    // of r, which sources 5 r away resolve only by cancellation. Measured with 1.2 sources per
+    // vertex: 3.5e-4 against 1.1e-3 of the data's largest value (0.6 per vertex: 5.1e-3 against
+    // 7.6e-3, where the whole tube is thin and a quarter of the sources cannot cover it).
+    const double tube = 0.06;
+    const Mesh torus = make_torus(1.0, tube, 160);
+    const Vec3 pole(1.0, 0.0, 3.0 * tube);
+    const std::vector<ScalarFunction> potential = {[&](const Vec3& x) { return 1.0 / (x - pole).norm(); }};
+    MfsOptions adaptive;
+    adaptive.refine = false;
+    adaptive.held_out_tolerance = 0.0;
+    adaptive.source_ratio = 1.2;
+    adaptive.collocation_ratio = 1.6;
+    MfsOptions uniform = adaptive;
+    uniform.placement = SourcePlacement::OffsetSurface;
+    const MfsDomain near(torus, adaptive), far(torus, uniform);
+    REQUIRE(near.info().source_count == far.info().source_count);
+    CHECK(near.info().near_source_count > 0);
+    CHECK(near.info().near_source_count <= near.info().source_count / 4);
+    CHECK(far.info().near_source_count == 0);
+    // The nearest sources sit 3 r from the tube (within the polygon's inset), the offset's 5 r.
+    CHECK(std::abs(near.info().min_source_distance - 3.0 * tube) < 0.5 * tube);
+    CHECK(far.info().min_source_distance > 4.5 * tube);
+    // Exact values at the collocation points, errors at the held-out ones (face centroids),
+    // where a harmonic field's error is largest, relative to the data's largest value.
+    const auto held_out_error = [&](const MfsDomain& domain) {
+        const Eigen::MatrixXd fitted =
+            domain.solve_collocation_values(function_values(domain.collocation_points(), potential))
+                .evaluate(domain.held_out_points(), false, 1)
+                .values;
+        const Eigen::MatrixXd exact = function_values(domain.held_out_points(), potential);
+        return (fitted - exact).cwiseAbs().maxCoeff() / exact.maxCoeff();
+    };
+    const double with_near = held_out_error(near), offset_only = held_out_error(far);
+    CAPTURE(with_near);
+    CAPTURE(offset_only);
+    CHECK(with_near < 0.5 * offset_only);
+    // Smooth data loses nothing that matters: the affine map still comes back to 1e-5.
+    const Affine f = test_affine();
+    const PointMatrix inside = interior_points(near.solid(), 400);
+    const double affine =
+        relative_max_error(near.solve(mapped_vertices(torus, f)).map_points(inside), mapped_points(inside, f));
+    CAPTURE(affine);
+    CHECK(affine < 1e-5);
 }
 
 TEST_CASE("the boundary error falls as the source and collocation ratios grow") {

@@ -1,0 +1,33 @@
+"""smap for Python: the shape-mapping library's C ABI (libsmap.so) through ctypes, NumPy in and out.
+
+    import smap
+    with smap.Mesh.primitive(smap.Primitive.DISK, 32, 1.0) as disk:
+        uv, report = smap.disk_map(disk)
+
+Every failed call raises a subclass of smap.Error carrying the library's message. Handles close
+with ``with``, close(), or when garbage-collected. Long calls take ``progress=f``, called with
+the fraction done; f returning True, f raising, or Ctrl-C cancels the call.
+"""
+from ._lib import PACKAGE_VERSION, lib as _lib
+from .conformal import (ConformalMethod, annulus_map, annulus_map_refined, disk_map, disk_map_refined,
+                        harmonic_map, sphere_map, sphere_map_refined)
+from .errors import *  # noqa: F401,F403 - the exception classes are part of the API
+from .errors import ERRORS, Error, status_string
+from .mesh import Mesh, Primitive, Repair
+from .surface_map import InitialMap, MapMethod, SurfaceMap
+from .topology import CutArray, LoopRole, Loops, LoopsKind, intersection_number, loops
+from .uniformization import FlipPolicy, Geometry, Layout, MetricSolver, uniformization_metric, uniformize
+from .volume import Placement, Quantity, VolumeMap, VolumeMethod
+
+__version__ = "%d.%d.%d" % PACKAGE_VERSION
+
+
+def library_version() -> tuple[int, int, int]:
+    """smap_version of the loaded library as (major, minor, patch)."""
+    number = _lib.smap_version()
+    return number // 10000, number // 100 % 100, number % 100
+
+
+def library_path() -> str:
+    """The file the library was loaded from."""
+    return _lib._name

@@ -1,0 +1,199 @@
+"""Surface maps f: S1 -> S2 between closed meshes of the same genus, and what they are for."""
+from __future__ import annotations
+
+import ctypes
+import enum
+import json
+from typing import Any, Optional
+
+import numpy as np
+
+from . import _core
+from ._core import ProgressFunction
+from ._lib import MapOptions, MapQualityInfo, lib
+from .mesh import Mesh
+
+
+class MapMethod(enum.IntEnum):
+    AUTO = 0
+    SPHERE = 1
+    FLAT_TORUS = 2
+    HYPERBOLIC = 3
+
+
+class InitialMap(enum.IntEnum):
+    AUTO = 0
+    CLOSEST_POINT = 1
+    POLYGON = 2
+
+
+def _points(triangles: Any, barycentric: Any) -> tuple[np.ndarray, np.ndarray]:
+    t = _core.ints(triangles, name="triangles").ravel()
+    b = _core.doubles(barycentric, 3, "barycentric")
+    if len(b) != len(t):
+        raise ValueError(f"{len(t)} triangles but {len(b)} barycentric triples")
+    return t, b
+
+
+class SurfaceMap(_core.Handle):
+    """smap_map: per source vertex its image on the target, per target vertex its preimage."""
+
+    _destroy = "smap_map_destroy"
+
+    @classmethod
+    def create(cls, source: Mesh, target: Mesh, landmarks: Any = None,
+               progress: Optional[ProgressFunction] = None, **options: Any) -> "SurfaceMap":
+        """smap_map_create: the library chooses the construction by genus. landmarks: (k, 2) pairs
+        (source vertex, target vertex); options are smap_map_options' other fields."""
+        opts = _core.options(MapOptions, "smap_map_options_default", options, skip=("landmarks", "landmark_count"))
+        if landmarks is not None:
+            pairs = _core.ints(landmarks, 2, "landmarks")
+            opts.landmarks = _core.ptr(pairs, ctypes.c_int32)
+            opts.landmark_count = len(pairs)
+        out = _core.new_handle()
+        with _core.Progress(progress) as run:
+            status = lib.smap_map_create(source, target, ctypes.byref(opts), run.c_function, None,
+                                         ctypes.byref(out))
+        run.finish(status)
+        return cls(out)
+
+    def _derived(self, function: Any, *args: Any) -> Any:
+        out = _core.new_handle()
+        _core.call(function, self, *args, ctypes.byref(out))
+        return out
+
+    def invert(self) -> "SurfaceMap":
+        """smap_map_invert: f^-1 as a new map."""
+        return SurfaceMap(self._derived(lib.smap_map_invert))
+
+    def compose(self, second: "SurfaceMap") -> "SurfaceMap":
+        """smap_map_compose: second after self (S1 -> S2 -> S3)."""
+        return SurfaceMap(self._derived(lib.smap_map_compose, second))
+
+    def source(self) -> Mesh:
+        return Mesh._adopt(self._derived(lib.smap_map_source))
+
+    def target(self) -> Mesh:
+        return Mesh._adopt(self._derived(lib.smap_map_target))
+
+    @property
+    def source_vertex_count(self) -> int:
+        return _core.count(lib.smap_map_source_vertex_count, self)
+
+    @property
+    def target_vertex_count(self) -> int:
+        return _core.count(lib.smap_map_target_vertex_count, self)
+
+    @property
+    def source_triangle_count(self) -> int:
+        return _core.count(lib.smap_map_source_triangle_count, self)
+
+    @property
+    def target_triangle_count(self) -> int:
+        return _core.count(lib.smap_map_target_triangle_count, self)
+
+    def _table(self, function: Any, n: int) -> tuple[np.ndarray, np.ndarray]:
+        triangles = _core.empty_ints(n)
+        barycentric = _core.empty_doubles(n, 3)
+        _core.call(function, self, _core.ptr(triangles, ctypes.c_int32), n,
+                   _core.ptr(barycentric, ctypes.c_double), barycentric.size)
+        return triangles, barycentric
+
+    @property
+    def forward(self) -> tuple[np.ndarray, np.ndarray]:
+        """Per source vertex its image: (target triangle (n,), barycentric (n, 3))."""
+        return self._table(lib.smap_map_copy_forward, self.source_vertex_count)
+
+    @property
+    def inverse(self) -> tuple[np.ndarray, np.ndarray]:
+        """Per target vertex its preimage: (source triangle (n,), barycentric (n, 3))."""
+        return self._table(lib.smap_map_copy_inverse, self.target_vertex_count)
+
+    @property
+    def image_positions(self) -> np.ndarray:
+        """3D positions of the source vertices' images, (n, 3)."""
+        out = _core.empty_doubles(self.source_vertex_count, 3)
+        _core.call(lib.smap_map_copy_image_positions, self, _core.ptr(out, ctypes.c_double), out.size)
+        return out
+
+    def _evaluate(self, function: Any, triangles: Any, barycentric: Any) -> tuple[np.ndarray, np.ndarray]:
+        t, b = _points(triangles, barycentric)
+        out_t = _core.empty_ints(len(t))
+        out_b = _core.empty_doubles(len(t), 3)
+        _core.call(function, self, _core.ptr(t, ctypes.c_int32), _core.ptr(b, ctypes.c_double), len(t),
+                   _core.ptr(out_t, ctypes.c_int32), _core.ptr(out_b, ctypes.c_double))
+        return out_t, out_b
+
+    def evaluate(self, triangles: Any, barycentric: Any) -> tuple[np.ndarray, np.ndarray]:
+        """f at points on the source, as (triangles, barycentric) on the target."""
+        return self._evaluate(lib.smap_map_evaluate, triangles, barycentric)
+
+    def evaluate_inverse(self, triangles: Any, barycentric: Any) -> tuple[np.ndarray, np.ndarray]:
+        """f^-1 at points on the target."""
+        return self._evaluate(lib.smap_map_evaluate_inverse, triangles, barycentric)
+
+    def quality(self) -> Any:
+        """smap_map_quality_info."""
+        out = MapQualityInfo()
+        _core.call(lib.smap_map_quality, self, ctypes.byref(out))
+        return _core.record(out)
+
+    def triangle_dilatation(self, of_target: bool = False) -> np.ndarray:
+        n = self.target_triangle_count if of_target else self.source_triangle_count
+        out = _core.empty_doubles(n)
+        _core.call(lib.smap_map_triangle_dilatation, self, int(of_target), _core.ptr(out, ctypes.c_double), n)
+        return out
+
+    def tables_json(self) -> str:
+        return _core.text(lib.smap_map_tables_json, self)
+
+    def report_json(self) -> str:
+        return _core.text(lib.smap_map_report_json, self)
+
+    def report(self) -> dict:
+        """report_json parsed: the construction the library chose, its figures and the quality."""
+        return json.loads(self.report_json())
+
+    def transfer_texture(self) -> Mesh:
+        """smap_map_transfer_texture: the target with the source's texture coordinates and texture."""
+        return Mesh._adopt(self._derived(lib.smap_map_transfer_texture))
+
+    def bake_texture(self, size: int, progress: Optional[ProgressFunction] = None) -> Mesh:
+        """smap_map_bake_texture: the target, its own coordinates, a size x size texture painted."""
+        out = _core.new_handle()
+        with _core.Progress(progress) as run:
+            status = lib.smap_map_bake_texture(self, size, run.c_function, None, ctypes.byref(out))
+        run.finish(status)
+        return Mesh._adopt(out)
+
+    def transfer_vertex_values(self, values: Any) -> np.ndarray:
+        """Per source vertex values ((n,) or (n, d)) to the target's vertices."""
+        array = _core.doubles(values)
+        flat = array.ndim == 1
+        matrix = array.reshape(len(array), -1)
+        out = _core.empty_doubles(self.target_vertex_count, matrix.shape[1])
+        _core.call(lib.smap_map_transfer_vertex_values, self, _core.ptr(matrix, ctypes.c_double), matrix.size,
+                   matrix.shape[1], _core.ptr(out, ctypes.c_double), out.size)
+        return out.ravel() if flat else out
+
+    def _labels(self, function: Any, labels: Any, n: int) -> np.ndarray:
+        array = _core.ints(labels, name="labels").ravel()
+        out = _core.empty_ints(n)
+        _core.call(function, self, _core.ptr(array, ctypes.c_int32), array.size, _core.ptr(out, ctypes.c_int32), n)
+        return out
+
+    def transfer_vertex_labels(self, labels: Any) -> np.ndarray:
+        return self._labels(lib.smap_map_transfer_vertex_labels, labels, self.target_vertex_count)
+
+    def transfer_triangle_labels(self, labels: Any) -> np.ndarray:
+        return self._labels(lib.smap_map_transfer_triangle_labels, labels, self.target_triangle_count)
+
+    def morph(self, t: float) -> np.ndarray:
+        """Source positions moved a fraction t of the way to their images, (n, 3)."""
+        out = _core.empty_doubles(self.source_vertex_count, 3)
+        _core.call(lib.smap_map_morph_positions, self, t, _core.ptr(out, ctypes.c_double), out.size)
+        return out
+
+    def morph_glb(self) -> bytes:
+        """The morph as a glTF binary (morph target and animation)."""
+        return _core.sized_bytes(lib.smap_map_morph_glb, self)

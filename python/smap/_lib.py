@@ -310,11 +310,17 @@ def candidate_paths() -> list[str]:
     env = os.environ.get(LIBRARY_ENV)
     if env:
         found.append(env)
+    try:  # written into the installed package by cmake --install
+        from ._installed import LIBRARY_DIR
+    except ImportError:
+        pass
+    else:
+        installed = Path(LIBRARY_DIR) if os.path.isabs(LIBRARY_DIR) else unresolved / LIBRARY_DIR
+        found += [os.path.normpath(installed / name) for name in _SONAMES]
     for package_dir in dict.fromkeys([unresolved, here]):
         for folder in (
             package_dir,  # copied in beside the package
             package_dir.parent.parent,  # the build tree: BUILD/python/smap -> BUILD/libsmap.so
-            package_dir.parent.parent.parent,  # installed: LIBDIR/python3/dist-packages/smap -> LIBDIR
             package_dir.parent.parent / "build-release",  # the source tree: python/smap -> build-release
         ):
             found += [str(folder / name) for name in _SONAMES]

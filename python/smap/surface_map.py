@@ -172,7 +172,7 @@ class SurfaceMap(_core.Handle):
         flat = array.ndim == 1
         matrix = array.reshape(len(array), -1)
         out = _core.empty_doubles(self.target_vertex_count, matrix.shape[1])
-        _core.call(lib.smap_map_transfer_vertex_values, self, _core.ptr(matrix, ctypes.c_double), matrix.size,
+        _core.call(lib.smap_map_transfer_vertex_values, self, _core.ptr(matrix, ctypes.c_double), matrix.shape[0],
                    matrix.shape[1], _core.ptr(out, ctypes.c_double), out.size)
         return out.ravel() if flat else out
 

@@ -2,6 +2,7 @@
 """The C ABI used from another language: plain ctypes on the shared library, no bindings.
 
     python3 tests/python/test_ctypes.py path/to/libsmap.so
+    SMAP_LIBRARY=path/to/libsmap.so python3 -m pytest tests/python   (collected with the rest)
 
 Builds meshes from arrays, reads their topology through smap_mesh_topology (the struct is
 declared here as C lays it out), triggers errors and reads smap_last_error, checks the run-time
@@ -18,7 +19,8 @@ import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 HEADER = os.path.join(HERE, "..", "..", "include", "smap.h")
-LIBRARY_PATH = None  # set from the command line in __main__
+# The command line's argument in __main__; under pytest SMAP_LIBRARY or the checkout's build.
+LIBRARY_PATH = os.path.abspath(os.environ.get("SMAP_LIBRARY", os.path.join(HERE, "..", "..", "build-release", "libsmap.so")))
 
 SMAP_OK = 0
 SMAP_ERROR_INVALID_HANDLE = 2

@@ -1,0 +1,185 @@
+"""Surface and volume maps: known distortions, round trips, textures, and affine maps reproduced."""
+import math
+
+import numpy as np
+import pytest
+
+import smap
+from helpers import ROOT
+
+
+def points_on(mesh_vertices, mesh_triangles, triangles, barycentric):
+    return np.einsum("ij,ijk->ik", barycentric, mesh_vertices[mesh_triangles[triangles]])
+
+
+def test_torus_map_distortion_is_the_ratio_of_the_moduli():
+    thick = smap.Mesh.primitive(smap.Primitive.TORUS, 40, 1.0, 0.5)
+    thin = smap.Mesh.primitive(smap.Primitive.TORUS, 40, 1.0, 0.3)
+    calls = []
+    with smap.SurfaceMap.create(thick, thin, progress=calls.append) as f:
+        assert calls and all(0 <= x <= 1 for x in calls)
+        assert f.report()["construction"] == "flat-torus"
+        # A torus of revolution R, r is conformally the flat torus of modulus r / sqrt(R^2 - r^2);
+        # the optimal map between two stretches by the ratio, everywhere.
+        expected = (0.5 / math.sqrt(0.75)) / (0.3 / math.sqrt(0.91))
+        q = f.quality()
+        assert q.bijective == 1 and q.flipped_triangles == 0
+        assert q.mean_dilatation == pytest.approx(expected, rel=3e-2)
+        with f.invert() as g:
+            assert g.quality().mean_dilatation == pytest.approx(expected, rel=3e-2)
+            assert (g.source_vertex_count, g.target_vertex_count) == (f.target_vertex_count, f.source_vertex_count)
+
+
+def test_map_of_a_sphere_onto_itself_is_the_identity():
+    ico = smap.Mesh.primitive(smap.Primitive.ICOSPHERE, 3, 1.0)
+    f = smap.SurfaceMap.create(ico, ico)
+    np.testing.assert_allclose(f.image_positions, ico.vertices, atol=1e-9)
+    assert f.quality().mean_dilatation == pytest.approx(1.0, abs=1e-9)
+
+
+def test_genus_0_map_tables_agree_with_positions_morph_and_round_trip():
+    sphere = smap.Mesh.primitive(smap.Primitive.ICOSPHERE, 3, 1.0)
+    ellipsoid = smap.Mesh.primitive(smap.Primitive.ELLIPSOID, 24, 1.4, 1.0, 0.8)
+    f = smap.SurfaceMap.create(sphere, ellipsoid)
+    assert f.report()["construction"] == "sphere"
+    triangles, barycentric = f.forward
+    assert len(triangles) == f.source_vertex_count
+    assert ((0 <= triangles) & (triangles < f.target_triangle_count)).all()
+    np.testing.assert_allclose(barycentric.sum(axis=1), 1.0, atol=1e-12)
+    assert barycentric.min() > -1e-9
+    target = f.target()
+    images = points_on(target.vertices, target.triangles, triangles, barycentric)
+    np.testing.assert_allclose(f.image_positions, images, atol=1e-12)
+    # The images lie on the ellipsoid's mesh: inside the smooth ellipsoid, and no deeper than the
+    # chords of 24 segments sag (cos(pi / 24)^4 = 0.966 for the implicit function at worst).
+    implicit = (images[:, 0] / 1.4) ** 2 + images[:, 1] ** 2 + (images[:, 2] / 0.8) ** 2
+    assert implicit.max() <= 1 + 1e-9 and implicit.min() > 0.95
+    np.testing.assert_allclose(f.morph(0.0), sphere.vertices, atol=1e-15)
+    np.testing.assert_allclose(f.morph(1.0), images, atol=1e-12)
+    np.testing.assert_allclose(f.morph(0.5), 0.5 * (sphere.vertices + images), atol=1e-12)
+    # f^-1(f(v)) = v: vertex v is corner 0 of some face.
+    faces = sphere.triangles
+    first_face = np.full(sphere.vertex_count, -1)
+    first_face[faces[::-1, 0]] = np.arange(len(faces))[::-1]
+    has = first_face >= 0
+    t, b = f.evaluate(first_face[has], np.tile([1.0, 0, 0], (has.sum(), 1)))
+    back_t, back_b = f.evaluate_inverse(t, b)
+    back = points_on(sphere.vertices, faces, back_t, back_b)
+    np.testing.assert_allclose(back, sphere.vertices[has], atol=1e-6)
+    assert f.quality().round_trip_error < 1e-6
+    inverse_triangles, _ = f.inverse
+    assert len(inverse_triangles) == f.target_vertex_count
+    assert f.triangle_dilatation().shape == (f.source_triangle_count,)
+    assert (f.triangle_dilatation() >= 1 - 1e-12).all()
+    assert f.morph_glb()[:4] == b"glTF"
+    assert '"' in f.tables_json()
+
+
+def test_values_and_labels_transfer_along_the_map():
+    sphere = smap.Mesh.primitive(smap.Primitive.ICOSPHERE, 3, 1.0)
+    f = smap.SurfaceMap.create(sphere, sphere)  # the identity
+    heights = sphere.vertices[:, 2]
+    np.testing.assert_allclose(f.transfer_vertex_values(heights), heights, atol=1e-9)
+    both = f.transfer_vertex_values(sphere.vertices)
+    np.testing.assert_allclose(both, sphere.vertices, atol=1e-9)
+    labels = (heights > 0).astype(int)
+    np.testing.assert_array_equal(f.transfer_vertex_labels(labels), labels)
+    face_labels = np.arange(sphere.triangle_count)
+    np.testing.assert_array_equal(f.transfer_triangle_labels(face_labels), face_labels)
+
+
+def test_composition_of_a_map_with_its_inverse_is_the_identity():
+    sphere = smap.Mesh.primitive(smap.Primitive.ICOSPHERE, 3, 1.0)
+    ellipsoid = smap.Mesh.primitive(smap.Primitive.ELLIPSOID, 24, 1.4, 1.0, 0.8)
+    f = smap.SurfaceMap.create(sphere, ellipsoid)
+    with f.compose(f.invert()) as identity:
+        np.testing.assert_allclose(identity.image_positions, sphere.vertices, atol=1e-6)
+
+
+def test_texture_transfer_gives_the_target_the_sources_texture():
+    source = smap.Mesh.load(f"{ROOT}/data/checker_sphere.glb")
+    target = smap.Mesh.primitive(smap.Primitive.ELLIPSOID, 24, 1.4, 1.0, 0.8)
+    f = smap.SurfaceMap.create(source, target)
+    textured = f.transfer_texture()
+    assert textured.texture == source.texture
+    uvs = textured.uvs
+    assert uvs.shape == (textured.triangle_count, 3, 2)
+    assert np.isfinite(uvs).all()
+    # Its first vertices are the target's, in order.
+    np.testing.assert_allclose(textured.vertices[: target.vertex_count], target.vertices, atol=1e-12)
+    # Onto a copy of itself the map is the identity, and so the coordinates are the source's own.
+    with smap.SurfaceMap.create(source, source.clone()) as identity:
+        own = identity.transfer_texture()
+        assert own.triangle_count == source.triangle_count
+        np.testing.assert_allclose(own.uvs, source.uvs, atol=1e-5)
+        baked = identity.bake_texture(16)  # baking keeps the target's own coordinates
+        assert baked.texture[:8] == b"\x89PNG\r\n\x1a\n"
+        np.testing.assert_array_equal(baked.uvs, source.uvs)
+    with pytest.raises(smap.InvalidArgument, match="no texture coordinates"):
+        f.bake_texture(16)
+    with pytest.raises(smap.InvalidArgument):
+        smap.SurfaceMap.create(target, source).transfer_texture()  # the source has no uvs
+
+
+def test_wrong_genus_pair_names_both_genera():
+    sphere = smap.Mesh.primitive(smap.Primitive.ICOSPHERE, 2, 1.0)
+    torus = smap.Mesh.primitive(smap.Primitive.TORUS, 24, 1.0, 0.3)
+    with pytest.raises(smap.WrongTopology, match="the source has genus 0 and the target genus 1"):
+        smap.SurfaceMap.create(sphere, torus)
+    disk = smap.Mesh.primitive(smap.Primitive.DISK, 8, 1.0)
+    with pytest.raises(smap.WrongTopology, match="^target: "):
+        smap.SurfaceMap.create(torus, disk)
+    with pytest.raises(smap.WrongTopology, match="genus 1"):
+        smap.SurfaceMap.create(torus, torus, method=smap.MapMethod.SPHERE)
+
+
+def test_landmarks_land_on_their_partners():
+    sphere = smap.Mesh.primitive(smap.Primitive.ICOSPHERE, 3, 1.0)
+    ellipsoid = smap.Mesh.primitive(smap.Primitive.ELLIPSOID, 24, 1.4, 1.0, 0.8)
+    pairs = np.array([[0, 0], [5, 40], [100, 300], [200, 123]])
+    f = smap.SurfaceMap.create(sphere, ellipsoid, landmarks=pairs)
+    np.testing.assert_allclose(f.image_positions[pairs[:, 0]], ellipsoid.vertices[pairs[:, 1]], atol=1e-9)
+
+
+AFFINE = np.array([[1.2, 0.3, -0.1], [0.2, 0.9, 0.4], [-0.3, 0.1, 1.1]])
+SHIFT = np.array([0.5, -0.2, 0.3])
+
+
+def test_volume_map_reproduces_an_affine_boundary_map_inside():
+    ball = smap.Mesh.primitive(smap.Primitive.ICOSPHERE, 2, 1.0)
+    with smap.VolumeMap.create(ball, offset_ratio=0.3) as volume:
+        info = volume.info()
+        assert info.boundary_vertex_count == ball.vertex_count and info.dimension == 0
+        assert volume.sources.shape == (info.source_count, 3)
+        assert (np.linalg.norm(volume.sources, axis=1) > 1).all()  # every source outside the ball
+        assert volume.fit().held_out_error <= volume.fit().held_out_tolerance
+        volume.solve(ball.vertices @ AFFINE.T + SHIFT)
+        # A harmonic map with affine boundary values is that affine map: check inside the ball.
+        rng = np.random.default_rng(1)
+        inside = rng.uniform(-0.5, 0.5, (50, 3))
+        values, jacobians = volume.evaluate(inside, jacobians=True)
+        np.testing.assert_allclose(values, inside @ AFFINE.T + SHIFT, atol=1e-4)
+        np.testing.assert_allclose(jacobians, np.broadcast_to(AFFINE, (50, 3, 3)), atol=1e-3)
+        measures = volume.measure()
+        assert measures.folded_count == 0
+        assert measures.target_volume == pytest.approx(np.linalg.det(AFFINE) * measures.source_volume, rel=1e-9)
+        assert volume.slice_png(2, 0.0, smap.Quantity.JACOBIAN_DETERMINANT, 32)[:8] == b"\x89PNG\r\n\x1a\n"
+        assert volume.samples_ply()[:3] == b"ply"
+        # Per-vertex values: a linear function is reproduced too.
+        volume.solve_values(ball.vertices[:, 0] * 2.0)
+        np.testing.assert_allclose(volume.evaluate(inside)[:, 0], inside[:, 0] * 2.0, atol=1e-4)
+        frames = np.stack([ball.vertices, ball.vertices @ AFFINE.T])
+        deformation, harmonic = volume.sequence_energies(frames)
+        assert deformation[0] == pytest.approx(0, abs=1e-8) and deformation[1] > 0
+        assert harmonic[0] == pytest.approx(3.0, rel=1e-2)  # the identity's normalized energy
+
+
+def test_volume_map_refuses_an_open_boundary_and_a_wrong_size():
+    with pytest.raises(smap.WrongTopology):
+        smap.VolumeMap.create(smap.Mesh.primitive(smap.Primitive.DISK, 8, 1.0))
+    ball = smap.Mesh.primitive(smap.Primitive.ICOSPHERE, 1, 1.0)
+    volume = smap.VolumeMap.create(ball, offset_ratio=0.3)
+    with pytest.raises(smap.SizeMismatch):
+        volume.solve(ball.vertices[:-1])
+    with pytest.raises(smap.InvalidArgument):
+        volume.evaluate([[0, 0, 0]])  # nothing solved yet

@@ -8,7 +8,7 @@ Every failed call raises a subclass of smap.Error carrying the library's message
 with ``with``, close(), or when garbage-collected. Long calls take ``progress=f``, called with
 the fraction done; f returning True, f raising, or Ctrl-C cancels the call.
 """
-from ._lib import PACKAGE_VERSION, lib as _lib
+from ._lib import PACKAGE_VERSION, lib as _library
 from .conformal import (ConformalMethod, annulus_map, annulus_map_refined, disk_map, disk_map_refined,
                         harmonic_map, sphere_map, sphere_map_refined)
 from .errors import *  # noqa: F401,F403 - the exception classes are part of the API
@@ -24,10 +24,10 @@ __version__ = "%d.%d.%d" % PACKAGE_VERSION
 
 def library_version() -> tuple[int, int, int]:
     """smap_version of the loaded library as (major, minor, patch)."""
-    number = _lib.smap_version()
+    number = _library.smap_version()
     return number // 10000, number // 100 % 100, number % 100
 
 
 def library_path() -> str:
     """The file the library was loaded from."""
-    return _lib._name
+    return _library._name

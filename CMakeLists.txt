@@ -308,6 +308,13 @@ if(NOT EMSCRIPTEN)
   # Debian's sys.path for the prefixes /usr and /usr/local; elsewhere PYTHONPATH names it.
   set(SMAP_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
       "Folder (relative to the prefix) where cmake --install puts the Python package smap")
+  option(SMAP_INSTALL_PYTHON "cmake --install puts the Python package smap in SMAP_PYTHON_INSTALL_DIR" ON)
+  # In the build tree, BUILD/python/smap is the source package, and finds BUILD/libsmap.so two
+  # folders up: PYTHONPATH=BUILD/python imports it.
+  file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/python/smap ${PROJECT_BINARY_DIR}/python/smap SYMBOLIC)
+endif()
+if(NOT EMSCRIPTEN AND SMAP_INSTALL_PYTHON)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/smap DESTINATION ${SMAP_PYTHON_INSTALL_DIR}
           FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
   if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}" OR IS_ABSOLUTE "${SMAP_PYTHON_INSTALL_DIR}")
@@ -318,8 +325,4 @@ if(NOT EMSCRIPTEN)
   configure_file(${PROJECT_SOURCE_DIR}/cmake/smap_python_installed.py.in
                  ${PROJECT_BINARY_DIR}/python-install/_installed.py @ONLY)
   install(FILES ${PROJECT_BINARY_DIR}/python-install/_installed.py DESTINATION ${SMAP_PYTHON_INSTALL_DIR}/smap)
-  # In the build tree, BUILD/python/smap is the source package, and finds BUILD/libsmap.so two
-  # folders up: PYTHONPATH=BUILD/python imports it.
-  file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/python/smap ${PROJECT_BINARY_DIR}/python/smap SYMBOLIC)
 endif()

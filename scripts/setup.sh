@@ -2,8 +2,9 @@
 # Shared set-up of scripts/test.sh and scripts/demo.sh; run it alone or `source` it.
 #
 # - Installs, with apt-get, what a fresh Debian 12 machine lacks to build and test smap (compilers,
-#   header-only libraries, Emscripten, Node, Python, Chromium for browser tests, ccache). Nothing is
-#   installed when everything is present, so a warm machine pays only a few dpkg queries.
+#   header-only libraries, Emscripten, Node, Python with NumPy, pytest and Dask, Chromium for browser
+#   tests, ccache). Nothing is installed when everything is present, so a warm machine pays only a
+#   few dpkg queries.
 # - Runs `npm ci` when node_modules is missing or does not match package-lock.json.
 # - Exports what the builds need: NODE_PATH for Debian's Emscripten, ccache settings, and (when
 #   sourced) the helpers smap_configure_native, smap_configure_wasm and smap_build, shared so that
@@ -20,7 +21,8 @@ export SMAP_JOBS="${SMAP_JOBS:-2}"
 # Debian package -> how to tell it is there. Node and npm may come from another source (e.g.
 # NodeSource's nodejs bundles npm), so a working command counts as installed.
 smap_setup_packages=(cmake make g++ clang pkg-config binutils libeigen3-dev libtinygltf-dev libstb-dev
-                     nlohmann-json3-dev doctest-dev emscripten nodejs npm python3 chromium ccache clang-format-14)
+                     nlohmann-json3-dev doctest-dev emscripten nodejs npm python3 chromium ccache clang-format-14
+                     python3-numpy python3-pytest python3-dask python3-distributed)
 
 smap_package_present() {
   case "$1" in

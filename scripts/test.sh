@@ -18,8 +18,11 @@
 #                the TypeScript check of its declarations smap.d.mts (tsc -p tests/ts)
 #   wasm-mt      the threaded Emscripten build (SMAP_WASM_THREADS): smap_core_mt.mjs, and the
 #                volume tests, whose kernels then run on worker threads, under Node
-#   python       the C ABI through ctypes, and the shared library's exported symbols
-#   install      cmake --install, then find_package(smap), pkg-config and add_subdirectory consumers
+#   python       pytest on tests/python: the Python package (python/smap) over build-release's
+#                libsmap.so against known answers, its Dask batch jobs (python3 -m smap.batch), and
+#                the C ABI through plain ctypes with the shared library's exported symbols
+#   install      cmake --install, then find_package(smap), pkg-config and add_subdirectory consumers,
+#                and the Python package imported from the prefix
 #   fuzz         scripts/fuzz.sh 20 (libFuzzer targets of the loaders), when present
 #   web          tests/web/*.mjs (headless-browser tests), when present; the threaded module's
 #                test is skipped when there is no wasm-mt build
@@ -119,7 +122,9 @@ stage_wasm_mt() {
 }
 
 stage_python() {
-  "$python" tests/python/test_ctypes.py "$release/libsmap.so"
+  # -p no:cacheprovider: nothing written into the checkout.
+  SMAP_LIBRARY="$release/libsmap.so" PYTHONDONTWRITEBYTECODE=1 "$python" -m pytest -p no:cacheprovider -q \
+    --durations=5 tests/python
 }
 
 stage_install() {

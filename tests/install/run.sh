@@ -43,4 +43,14 @@ root="$(cd "$here/../.." && pwd)"
 cmake -S "$here/subproject" -B "$work/subproject" -DSMAP_SOURCE="$root" -DCMAKE_BUILD_TYPE=None >"$work/subproject.log"
 cmake --build "$work/subproject" --target consumer -j "${SMAP_JOBS:-2}" >>"$work/subproject.log"
 "$work/subproject/consumer"
-echo "install test: find_package (shared and static), pkg-config and add_subdirectory consumers passed"
+# 4. The Python package from the prefix alone: listed by the install, imported through PYTHONPATH
+# (not the checkout's python/), finding the prefix's library without SMAP_LIBRARY; the README's
+# example and the mesh tests run on it.
+grep -q "/python3/dist-packages/smap/__init__.py" "$work/install.log" || { echo "cmake --install did not install the Python package"; exit 1; }
+grep -q "/python3/dist-packages/smap/batch.py" "$work/install.log"
+pythonpath="$(dirname "$(dirname "$(find "$prefix" -path '*/dist-packages/smap/__init__.py' -print -quit)")")"
+python="$(command -v /usr/bin/python3 || command -v python3)"
+(cd "$work" && env -u SMAP_LIBRARY PYTHONPATH="$pythonpath" SMAP_TEST_INSTALLED=1 SMAP_TEST_PREFIX="$prefix" \
+  PYTHONDONTWRITEBYTECODE=1 "$python" -m pytest -p no:cacheprovider -q "$root/tests/python/test_readme.py" \
+  "$root/tests/python/test_mesh.py")
+echo "install test: find_package (shared and static), pkg-config, add_subdirectory and Python consumers passed"

@@ -1,0 +1,112 @@
+#!/usr/bin/env python3
+"""transfer-all on Dask against a plain loop over the C ABI.
+
+    SMAP_LIBRARY=build-release/libsmap.so PYTHONPATH=python python3 bench/bench_batch.py [--targets 40] [--vertices 20000]
+
+The texture of data/checker_sphere.glb onto TARGETS generated ellipsoids of about VERTICES vertices
+each: (1) a plain loop in this process doing each task's work (load, map, transfer, GLB, files)
+through smap's ctypes package, (2) smap.batch.transfer_all on a LocalCluster of one worker process,
+(3) the same on two. Prints the sizes, the times, the overhead per task of (2) against (1), and
+the speed-up of (3) over (2). Cluster start-up is timed apart: it is paid once per run, not per task.
+"""
+from __future__ import annotations
+
+import argparse
+import io
+import logging
+import os
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "python"))
+
+import smap  # noqa: E402
+from smap import batch  # noqa: E402
+
+
+def resolution_for(vertices: int) -> int:
+    """The ellipsoid primitive's resolution whose mesh has about that many vertices."""
+    low, high = 8, 2048
+    while high - low > 1:
+        middle = (low + high) // 2
+        with smap.Mesh.primitive(smap.Primitive.ELLIPSOID, middle, 1.0, 1.0, 1.0) as m:
+            low, high = (middle, high) if m.vertex_count < vertices else (low, middle)
+    return high
+
+
+def make_targets(folder: Path, count: int, vertices: int) -> list[int]:
+    resolution = resolution_for(vertices)
+    sizes = []
+    for i in range(count):
+        with smap.Mesh.primitive(smap.Primitive.ELLIPSOID, resolution, 1.0 + 0.02 * i, 0.8, 0.6 + 0.01 * i) as m:
+            m.save(folder / f"target_{i:02d}.glb")
+            sizes.append(m.vertex_count)
+    return sizes
+
+
+def plain_loop(source: Path, targets: list[Path], out_dir: Path) -> tuple[float, list[float]]:
+    out_dir.mkdir(parents=True, exist_ok=True)
+    start = time.perf_counter()
+    seconds = []
+    for target in targets:
+        result = batch.transfer_task(str(source), str(target))
+        assert result["status"] == "done", result["error"]
+        (out_dir / f"{target.stem}.glb").write_bytes(result["glb"])
+        seconds.append(result["seconds"])
+    return time.perf_counter() - start, seconds
+
+
+def on_cluster(workers: int, source: Path, target_dir: Path, out_dir: Path) -> tuple[float, float, batch.Summary]:
+    from distributed import Client, LocalCluster
+
+    start = time.perf_counter()
+    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
+                      silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
+        client.wait_for_workers(workers)
+        client.run(lambda: __import__("smap"))  # the library loaded on every worker: start-up, not task time
+        startup = time.perf_counter() - start
+        summary = batch.transfer_all(client, source, target_dir, out_dir, out_dir / "results.sqlite",
+                                     stream=io.StringIO())
+    assert summary.failed == 0 and summary.done == summary.total
+    return startup, summary.seconds, summary
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--targets", type=int, default=40)
+    parser.add_argument("--vertices", type=int, default=20000)
+    args = parser.parse_args()
+    source = ROOT / "data" / "checker_sphere.glb"
+    with tempfile.TemporaryDirectory() as scratch:
+        folder = Path(scratch)
+        target_dir = folder / "targets"
+        target_dir.mkdir()
+        sizes = make_targets(target_dir, args.targets, args.vertices)
+        targets = batch.mesh_files(target_dir)
+        with smap.Mesh.load(source) as s:
+            source_vertices = s.vertex_count
+        print(f"source {source.name}: {source_vertices} vertices; {len(targets)} targets of "
+              f"{min(sizes)}..{max(sizes)} vertices (mean {statistics.fmean(sizes):.0f}); "
+              f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f}")
+        plain, plain_tasks = plain_loop(source, targets, folder / "plain")
+        print(f"plain loop (C ABI through ctypes, one process): {plain:.2f} s, {plain / len(targets):.3f} s per task")
+        startup1, one, summary1 = on_cluster(1, source, target_dir, folder / "one")
+        print(f"Dask, 1 worker:  {one:.2f} s ({one / len(targets):.3f} s per task; start-up {startup1:.2f} s apart); "
+              f"task time on the worker {sum(summary1.task_seconds):.2f} s")
+        startup2, two, summary2 = on_cluster(2, source, target_dir, folder / "two")
+        print(f"Dask, 2 workers: {two:.2f} s ({two / len(targets):.3f} s per task; start-up {startup2:.2f} s apart); "
+              f"task time on the workers {sum(summary2.task_seconds):.2f} s")
+        overhead = (one - plain) / len(targets)
+        print(f"overhead per task, 1 worker against the plain loop: {overhead * 1000:+.1f} ms "
+              f"({100 * (one - plain) / plain:+.1f}% of {plain / len(targets) * 1000:.0f} ms)")
+        print(f"speed-up, 2 workers against 1: {one / two:.2f}x")
+        print(f"load average after the run: {os.getloadavg()[0]:.2f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -11,8 +11,12 @@ the fraction done; f returning True, f raising, or Ctrl-C cancels the call.
 from ._lib import PACKAGE_VERSION, lib as _library
 from .conformal import (ConformalMethod, annulus_map, annulus_map_refined, disk_map, disk_map_refined,
                         harmonic_map, sphere_map, sphere_map_refined)
-from .errors import *  # noqa: F401,F403 - the exception classes are part of the API
-from .errors import ERRORS, Error, status_string
+from .errors import (ERRORS, Error, MeshError, InvalidArgument, InvalidHandle, BufferTooSmall, Cancelled,
+                     OutOfMemory, IOFailure, UnsupportedFormat, ParseError, Truncated, EmptyMesh,
+                     IndexOutOfRange, NonFiniteCoordinate, DegenerateFace, DuplicateFace, NonManifoldEdge,
+                     NonManifoldVertex, InconsistentOrientation, NonOrientable, WrongTopology, NotConverged,
+                     Numerical, RankDeficient, SizeMismatch, BadGeometry, NotBijective, Internal,
+                     status_string)
 from .mesh import Mesh, Primitive, Repair
 from .surface_map import InitialMap, MapMethod, SurfaceMap
 from .topology import CutArray, LoopRole, Loops, LoopsKind, intersection_number, loops
@@ -20,6 +24,18 @@ from .uniformization import FlipPolicy, Geometry, Layout, MetricSolver, uniformi
 from .volume import Placement, Quantity, VolumeMap, VolumeMethod
 
 __version__ = "%d.%d.%d" % PACKAGE_VERSION
+
+__all__ = [
+    "__version__", "library_version", "library_path",
+    "Mesh", "Primitive", "Repair",
+    "ConformalMethod", "disk_map", "sphere_map", "annulus_map", "harmonic_map",
+    "disk_map_refined", "sphere_map_refined", "annulus_map_refined",
+    "Loops", "LoopsKind", "LoopRole", "CutArray", "loops", "intersection_number",
+    "Layout", "MetricSolver", "Geometry", "FlipPolicy", "uniformize", "uniformization_metric",
+    "SurfaceMap", "MapMethod", "InitialMap",
+    "VolumeMap", "Placement", "VolumeMethod", "Quantity",
+    "ERRORS", "status_string", "Error", "MeshError",
+] + [error.__name__ for error in ERRORS.values()]
 
 
 def library_version() -> tuple[int, int, int]:

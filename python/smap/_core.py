@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import ctypes
+import os
 import signal
 import threading
 import weakref
@@ -224,6 +225,4 @@ def as_dict(value: Any) -> Any:
 
 
 def path_bytes(path: Any) -> bytes:
-    import os
-
     return os.fsencode(path)

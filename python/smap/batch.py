@@ -240,6 +240,9 @@ def main(argv: Optional[list[str]] = None) -> int:
             client = Client(cluster)
     except KeyboardInterrupt:
         return 130
+    except OSError as error:  # no scheduler at that address
+        print(f"transfer-all: {error}", file=sys.stderr)
+        return 2
     try:
         summary = transfer_all(client, args.source.resolve(), args.target_dir, args.out_dir,
                                args.db or args.out_dir / "results.sqlite", retries=args.retries)

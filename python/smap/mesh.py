@@ -8,7 +8,7 @@ from typing import Any, Optional, Union
 
 import numpy as np
 
-from . import _core, errors
+from . import _core
 from ._lib import LoadInfo, MeshOptions, TopologyInfo, lib, Distortion
 
 PathLike = Union[str, "os.PathLike[str]"]

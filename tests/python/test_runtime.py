@@ -48,6 +48,11 @@ def test_every_error_status_of_the_header_has_its_exception():
     assert len(set(smap.ERRORS.values())) == len(statuses)
 
 
+def test_every_public_name_exists():
+    missing = [name for name in smap.__all__ if not hasattr(smap, name)]
+    assert missing == [] and len(smap.__all__) == len(set(smap.__all__))
+
+
 def test_library_version_matches_the_header_and_the_package():
     values = dict(re.findall(r"#define SMAP_VERSION_(MAJOR|MINOR|PATCH) (\d+)", header_text()))
     assert smap.library_version() == (int(values["MAJOR"]), int(values["MINOR"]), int(values["PATCH"]))

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import smap
-from helpers import corner_angles, triangle_areas, undirected_edges
+from helpers import triangle_areas, undirected_edges
 
 
 def check_closed_edge_paths(mesh, loop_set):

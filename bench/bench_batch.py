@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import argparse
 import io
-import logging
 import os
 import statistics
 import sys
@@ -28,44 +27,43 @@ import smap  # noqa: E402
 from smap import batch  # noqa: E402
 
 
-def resolution_for(vertices: int) -> int:
-    """The ellipsoid primitive's resolution whose mesh has about that many vertices."""
+def ellipsoid_of(vertices: int, a: float, b: float, c: float) -> smap.Mesh:
+    """The ellipsoid primitive at the resolution whose mesh has about that many vertices."""
     low, high = 8, 2048
     while high - low > 1:
         middle = (low + high) // 2
-        with smap.Mesh.primitive(smap.Primitive.ELLIPSOID, middle, 1.0, 1.0, 1.0) as m:
+        with smap.Mesh.primitive(smap.Primitive.ELLIPSOID, middle, a, b, c) as m:
             low, high = (middle, high) if m.vertex_count < vertices else (low, middle)
-    return high
+    return smap.Mesh.primitive(smap.Primitive.ELLIPSOID, high, a, b, c)
 
 
 def make_targets(folder: Path, count: int, vertices: int) -> list[int]:
-    resolution = resolution_for(vertices)
     sizes = []
     for i in range(count):
-        with smap.Mesh.primitive(smap.Primitive.ELLIPSOID, resolution, 1.0 + 0.02 * i, 0.8, 0.6 + 0.01 * i) as m:
+        with ellipsoid_of(vertices, 1.0 + 0.02 * i, 0.8, 0.6 + 0.01 * i) as m:
             m.save(folder / f"target_{i:02d}.glb")
             sizes.append(m.vertex_count)
     return sizes
 
 
-def plain_loop(source: Path, targets: list[Path], out_dir: Path) -> tuple[float, list[float]]:
+def plain_loop(source: Path, targets: list[Path], out_dir: Path) -> tuple[float, float]:
+    """(wall seconds, CPU seconds of the tasks) of the same work without Dask."""
     out_dir.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
-    seconds = []
+    cpu = 0.0
     for target in targets:
         result = batch.transfer_task(str(source), str(target))
         assert result["status"] == "done", result["error"]
         (out_dir / f"{target.stem}.glb").write_bytes(result["glb"])
-        seconds.append(result["seconds"])
-    return time.perf_counter() - start, seconds
+        cpu += result["cpu_seconds"]
+    return time.perf_counter() - start, cpu
 
 
 def on_cluster(workers: int, source: Path, target_dir: Path, out_dir: Path) -> tuple[float, float, batch.Summary]:
-    from distributed import Client, LocalCluster
+    from distributed import Client
 
     start = time.perf_counter()
-    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
-                      silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
+    with batch.local_cluster(workers) as cluster, Client(cluster) as client:
         client.wait_for_workers(workers)
         client.run(lambda: __import__("smap"))  # the library loaded on every worker: start-up, not task time
         startup = time.perf_counter() - start
@@ -92,14 +90,15 @@ def main() -> int:
         print(f"source {source.name}: {source_vertices} vertices; {len(targets)} targets of "
               f"{min(sizes)}..{max(sizes)} vertices (mean {statistics.fmean(sizes):.0f}); "
               f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f}")
-        plain, plain_tasks = plain_loop(source, targets, folder / "plain")
-        print(f"plain loop (C ABI through ctypes, one process): {plain:.2f} s, {plain / len(targets):.3f} s per task")
+        plain, plain_cpu = plain_loop(source, targets, folder / "plain")
+        print(f"plain loop (C ABI through ctypes, one process): {plain:.2f} s, {plain / len(targets):.3f} s per task; "
+              f"task CPU {plain_cpu:.2f} s")
         startup1, one, summary1 = on_cluster(1, source, target_dir, folder / "one")
         print(f"Dask, 1 worker:  {one:.2f} s ({one / len(targets):.3f} s per task; start-up {startup1:.2f} s apart); "
-              f"task time on the worker {sum(summary1.task_seconds):.2f} s")
+              f"task time on the worker {sum(summary1.task_seconds):.2f} s, CPU {sum(summary1.task_cpu_seconds):.2f} s")
         startup2, two, summary2 = on_cluster(2, source, target_dir, folder / "two")
         print(f"Dask, 2 workers: {two:.2f} s ({two / len(targets):.3f} s per task; start-up {startup2:.2f} s apart); "
-              f"task time on the workers {sum(summary2.task_seconds):.2f} s")
+              f"task time on the workers {sum(summary2.task_seconds):.2f} s, CPU {sum(summary2.task_cpu_seconds):.2f} s")
         overhead = (one - plain) / len(targets)
         print(f"overhead per task, 1 worker against the plain loop: {overhead * 1000:+.1f} ms "
               f"({100 * (one - plain) / plain:+.1f}% of {plain / len(targets) * 1000:.0f} ms)")

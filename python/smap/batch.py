@@ -46,7 +46,7 @@ def transfer_task(source_path: str, target_path: str) -> dict[str, Any]:
     """One target, run on a worker: the textured copy as GLB bytes and its report, or the error."""
     import smap  # on the worker
 
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.thread_time()
     try:
         with smap.Mesh.load(source_path) as source, smap.Mesh.load(target_path) as target, \
                 smap.SurfaceMap.create(source, target) as surface_map, \
@@ -57,8 +57,10 @@ def transfer_task(source_path: str, target_path: str) -> dict[str, Any]:
                                 "glb_bytes": len(glb)}
     except smap.Error as error:
         return {"status": "failed", "error": f"{type(error).__name__}: {error}",
-                "seconds": time.perf_counter() - start, "report": None, "glb": None}
-    return {"status": "done", "error": None, "seconds": time.perf_counter() - start, "report": report, "glb": glb}
+                "seconds": time.perf_counter() - start, "cpu_seconds": time.thread_time() - cpu_start,
+                "report": None, "glb": None}
+    return {"status": "done", "error": None, "seconds": time.perf_counter() - start,
+            "cpu_seconds": time.thread_time() - cpu_start, "report": report, "glb": glb}
 
 
 class Results:
@@ -95,6 +97,7 @@ class Summary:
     skipped: int = 0
     seconds: float = 0.0
     task_seconds: list[float] = field(default_factory=list)
+    task_cpu_seconds: list[float] = field(default_factory=list)
     interrupted: bool = False
 
     def lines(self) -> list[str]:
@@ -174,7 +177,7 @@ def transfer_all(client: Any, source: Path, target_dir: Path, out_dir: Path, db_
                 else:  # retries used up, or the worker died too often (KilledWorker)
                     exception = future.exception()
                     result = {"status": "failed", "error": f"{type(exception).__name__}: {exception}",
-                              "seconds": None, "report": None, "glb": None}
+                              "seconds": None, "cpu_seconds": None, "report": None, "glb": None}
                 output = None
                 if result["status"] == "done":
                     glb_path = out_dir / f"{output_name(target)}.glb"
@@ -187,6 +190,7 @@ def transfer_all(client: Any, source: Path, target_dir: Path, out_dir: Path, db_
                     summary.failed += 1
                 if result["seconds"] is not None:
                     summary.task_seconds.append(result["seconds"])
+                    summary.task_cpu_seconds.append(result["cpu_seconds"])
                 results.record(str(target), result["status"], result["error"], result["seconds"],
                                result["report"], output)
                 progress.advance(target.name, result["status"], result["seconds"])
@@ -198,6 +202,24 @@ def transfer_all(client: Any, source: Path, target_dir: Path, out_dir: Path, db_
         results.close()
         summary.seconds = time.perf_counter() - start
     return summary
+
+
+def local_cluster(workers: int) -> Any:
+    """A distributed.LocalCluster of worker processes, one thread each (the library's calls are the
+    unit of parallelism), with glibc's own heap trimming."""
+    import logging
+
+    import dask
+    from distributed import LocalCluster
+
+    # distributed sets MALLOC_TRIM_THRESHOLD_=65536 in its workers against fragmentation; glibc then
+    # returns memory to the system on almost every free, which doubled a transfer's CPU time here
+    # (0.52 -> 1.08 s onto 27k vertices). The library's large allocations are short-lived.
+    environ = {name: value for name, value in dask.config.get("distributed.nanny.pre-spawn-environ").items()
+               if name != "MALLOC_TRIM_THRESHOLD_"}
+    with dask.config.set({"distributed.nanny.pre-spawn-environ": environ}):
+        return LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
+                            silence_logs=logging.ERROR)
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -225,18 +247,14 @@ def main(argv: Optional[list[str]] = None) -> int:
     if not args.target_dir.is_dir():
         print(f"transfer-all: {args.target_dir}: not a folder", file=sys.stderr)
         return 2
-    import logging
-
-    from distributed import Client, LocalCluster
+    from distributed import Client
 
     cluster = None
     try:
         if args.scheduler:
             client = Client(args.scheduler)
         else:
-            # One thread per worker process: the library's calls are the unit of parallelism.
-            cluster = LocalCluster(n_workers=args.local or os.cpu_count() or 1, threads_per_worker=1,
-                                   processes=True, dashboard_address=None, silence_logs=logging.ERROR)
+            cluster = local_cluster(args.local or os.cpu_count() or 1)
             client = Client(cluster)
     except KeyboardInterrupt:
         return 130

@@ -94,3 +94,15 @@ def test_repair_welds_duplicates_and_says_so():
     welded = smap.Mesh(vertices, triangles, repair=smap.Repair.WELD_DUPLICATES)
     assert welded.vertex_count == 4 and welded.topology().component_count == 1
     assert "weld" in welded.repair_report.lower()
+
+
+def test_load_reports_warnings_and_what_the_gltf_loader_welded(tmp_path):
+    obj = tmp_path / "with_material.obj"
+    obj.write_text("mtllib missing.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    mesh = smap.Mesh.load(obj)
+    assert mesh.load_info().warning_count == 1
+    assert "missing.mtl" in mesh.load_warnings[0] and "missing.mtl" in mesh.load_report
+    sample = smap.Mesh.load(f"{ROOT}/data/checker_sphere.glb")
+    info = sample.load_info()
+    # glTF splits vertices at texture seams; the loader welds them back at equal positions.
+    assert info.file_vertex_count == sample.vertex_count + info.welded_vertex_count > sample.vertex_count

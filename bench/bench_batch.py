@@ -77,6 +77,8 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--targets", type=int, default=40)
     parser.add_argument("--vertices", type=int, default=20000)
+    parser.add_argument("--repeat", type=int, default=2,
+                        help="rounds of the three runs, interleaved; the fastest of each is compared")
     args = parser.parse_args()
     source = ROOT / "data" / "checker_sphere.glb"
     with tempfile.TemporaryDirectory() as scratch:
@@ -85,25 +87,32 @@ def main() -> int:
         target_dir.mkdir()
         sizes = make_targets(target_dir, args.targets, args.vertices)
         targets = batch.mesh_files(target_dir)
+        n = len(targets)
         with smap.Mesh.load(source) as s:
             source_vertices = s.vertex_count
-        print(f"source {source.name}: {source_vertices} vertices; {len(targets)} targets of "
+        print(f"source {source.name}: {source_vertices} vertices; {n} targets of "
               f"{min(sizes)}..{max(sizes)} vertices (mean {statistics.fmean(sizes):.0f}); "
               f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f}")
-        plain, plain_cpu = plain_loop(source, targets, folder / "plain")
-        print(f"plain loop (C ABI through ctypes, one process): {plain:.2f} s, {plain / len(targets):.3f} s per task; "
-              f"task CPU {plain_cpu:.2f} s")
-        startup1, one, summary1 = on_cluster(1, source, target_dir, folder / "one")
-        print(f"Dask, 1 worker:  {one:.2f} s ({one / len(targets):.3f} s per task; start-up {startup1:.2f} s apart); "
-              f"task time on the worker {sum(summary1.task_seconds):.2f} s, CPU {sum(summary1.task_cpu_seconds):.2f} s")
-        startup2, two, summary2 = on_cluster(2, source, target_dir, folder / "two")
-        print(f"Dask, 2 workers: {two:.2f} s ({two / len(targets):.3f} s per task; start-up {startup2:.2f} s apart); "
-              f"task time on the workers {sum(summary2.task_seconds):.2f} s, CPU {sum(summary2.task_cpu_seconds):.2f} s")
-        overhead = (one - plain) / len(targets)
-        print(f"overhead per task, 1 worker against the plain loop: {overhead * 1000:+.1f} ms "
-              f"({100 * (one - plain) / plain:+.1f}% of {plain / len(targets) * 1000:.0f} ms)")
+        runs: dict[str, list[tuple[float, float]]] = {"plain": [], "one": [], "two": []}
+        for round_ in range(args.repeat):
+            wall, cpu = plain_loop(source, targets, folder / f"plain{round_}")
+            runs["plain"].append((wall, cpu))
+            print(f"round {round_ + 1}: plain loop (C ABI through ctypes, one process) {wall:.2f} s, "
+                  f"task CPU {cpu:.2f} s")
+            for name, workers in (("one", 1), ("two", 2)):
+                startup, wall, summary = on_cluster(workers, source, target_dir, folder / f"{name}{round_}")
+                runs[name].append((wall, sum(summary.task_cpu_seconds)))
+                print(f"round {round_ + 1}: Dask, {workers} worker{'s' * (workers > 1)}: {wall:.2f} s "
+                      f"(start-up {startup:.2f} s apart), task time {sum(summary.task_seconds):.2f} s, "
+                      f"task CPU {sum(summary.task_cpu_seconds):.2f} s; load average {os.getloadavg()[0]:.2f}")
+        plain, plain_cpu = min(runs["plain"])
+        one, one_cpu = min(runs["one"])
+        two, _ = min(runs["two"])
+        print(f"fastest of {args.repeat}: plain {plain:.2f} s ({plain / n * 1000:.0f} ms per task), "
+              f"1 worker {one:.2f} s ({one / n * 1000:.0f} ms per task), 2 workers {two:.2f} s")
+        print(f"overhead per task, 1 worker against the plain loop: {(one - plain) / n * 1000:+.1f} ms "
+              f"({100 * (one - plain) / plain:+.1f}%); task CPU {100 * (one_cpu - plain_cpu) / plain_cpu:+.1f}%")
         print(f"speed-up, 2 workers against 1: {one / two:.2f}x")
-        print(f"load average after the run: {os.getloadavg()[0]:.2f}")
     return 0
 
 

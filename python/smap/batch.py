@@ -23,6 +23,7 @@ import sqlite3
 import statistics
 import sys
 import time
+import uuid
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterable, Optional, TextIO
@@ -166,8 +167,11 @@ def transfer_all(client: Any, source: Path, target_dir: Path, out_dir: Path, db_
         done = results.done()
         pending = [t for t in targets if not (str(t) in done and done[str(t)] and os.path.exists(done[str(t)]))]
         summary.skipped = len(targets) - len(pending)
-        futures = {client.submit(transfer_task, str(source), str(target), key=f"transfer-{target}",
-                                 retries=retries, pure=False): target for target in pending}
+        # Keys of this run only: an interrupted run's cancelled tasks may still be winding down on
+        # a shared cluster when the rerun submits the same targets.
+        run = uuid.uuid4().hex[:8]
+        futures = {client.submit(transfer_task, str(source), str(target), key=f"transfer-{target.name}-{run}-{i}",
+                                 retries=retries, pure=False): target for i, target in enumerate(pending)}
         progress = ProgressLine(len(pending), stream)
         try:
             for future in as_completed(futures):

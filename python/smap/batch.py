@@ -70,6 +70,10 @@ class Results:
     def __init__(self, path: Path):
         path.parent.mkdir(parents=True, exist_ok=True)
         self.connection = sqlite3.connect(str(path))
+        # Write-ahead log, synced at checkpoints: a commit survives the client's crash or Ctrl-C
+        # without an fsync per task (only a power loss could take the last few rows).
+        self.connection.execute("PRAGMA journal_mode=WAL")
+        self.connection.execute("PRAGMA synchronous=NORMAL")
         with self.connection:
             self.connection.execute(SCHEMA)
 

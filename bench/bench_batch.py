@@ -6,8 +6,10 @@
 The texture of data/checker_sphere.glb onto TARGETS generated ellipsoids of about VERTICES vertices
 each: (1) a plain loop in this process doing each task's work (load, map, transfer, GLB, files)
 through smap's ctypes package, (2) smap.batch.transfer_all on a LocalCluster of one worker process,
-(3) the same on two. Prints the sizes, the times, the overhead per task of (2) against (1), and
-the speed-up of (3) over (2). Cluster start-up is timed apart: it is paid once per run, not per task.
+(3) the same on two. Prints the sizes, the times, the overhead per task of (2) against (1) in wall
+and in the tasks' CPU time, Dask's own time per task, and the speed-up of (3) over (2). Cluster
+start-up is timed apart: it is paid once per run, not per task. On a machine others use, the
+rounds differ by their load (printed): the fastest round of each kind is compared.
 """
 from __future__ import annotations
 
@@ -94,6 +96,7 @@ def main() -> int:
               f"{min(sizes)}..{max(sizes)} vertices (mean {statistics.fmean(sizes):.0f}); "
               f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f}")
         runs: dict[str, list[tuple[float, float]]] = {"plain": [], "one": [], "two": []}
+        dispatch: list[float] = []  # 1 worker: the run's wall time outside the tasks
         for round_ in range(args.repeat):
             wall, cpu = plain_loop(source, targets, folder / f"plain{round_}")
             runs["plain"].append((wall, cpu))
@@ -102,6 +105,8 @@ def main() -> int:
             for name, workers in (("one", 1), ("two", 2)):
                 startup, wall, summary = on_cluster(workers, source, target_dir, folder / f"{name}{round_}")
                 runs[name].append((wall, sum(summary.task_cpu_seconds)))
+                if workers == 1:
+                    dispatch.append(wall - sum(summary.task_seconds))
                 print(f"round {round_ + 1}: Dask, {workers} worker{'s' * (workers > 1)}: {wall:.2f} s "
                       f"(start-up {startup:.2f} s apart), task time {sum(summary.task_seconds):.2f} s, "
                       f"task CPU {sum(summary.task_cpu_seconds):.2f} s; load average {os.getloadavg()[0]:.2f}")
@@ -112,6 +117,8 @@ def main() -> int:
               f"1 worker {one:.2f} s ({one / n * 1000:.0f} ms per task), 2 workers {two:.2f} s")
         print(f"overhead per task, 1 worker against the plain loop: {(one - plain) / n * 1000:+.1f} ms "
               f"({100 * (one - plain) / plain:+.1f}%); task CPU {100 * (one_cpu - plain_cpu) / plain_cpu:+.1f}%")
+        print(f"Dask's own time per task (1 worker: the run's wall time less the tasks' own): "
+              f"{min(dispatch) / n * 1000:.1f} ms ({100 * min(dispatch) / plain:.1f}% of the plain loop)")
         print(f"speed-up, 2 workers against 1: {one / two:.2f}x")
     return 0
 

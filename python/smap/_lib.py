@@ -363,7 +363,8 @@ def _check_struct_sizes(lib: ctypes.CDLL) -> None:
     if number // 100 != PACKAGE_VERSION[0] * 100 + PACKAGE_VERSION[1]:
         return  # a later library reports its own, larger sizes
     for struct, default_name in OPTIONS_DEFAULTS.items():
-        options = struct()
+        scratch = ctypes.create_string_buffer(max(4096, 4 * ctypes.sizeof(struct)))  # room if it drifted
+        options = ctypes.cast(scratch, POINTER(struct)).contents
         getattr(lib, default_name)(ctypes.byref(options))
         if options.struct_size != ctypes.sizeof(struct):
             raise ImportError(f"{struct.__name__}: the library's struct has {options.struct_size} bytes, "

@@ -48,6 +48,17 @@ def test_every_error_status_of_the_header_has_its_exception():
     assert len(set(smap.ERRORS.values())) == len(statuses)
 
 
+def test_options_carry_the_library_defaults_and_this_packages_size():
+    from smap import _core
+
+    for struct, default_name in _lib.OPTIONS_DEFAULTS.items():
+        options = _core.options(struct, default_name, {})
+        assert options.struct_size == ctypes.sizeof(struct)
+    disk = _core.options(_lib.DiskMapOptions, "smap_disk_map_options_default", {"marker": 5})
+    assert (disk.method, disk.marker, disk.direction_vertex, disk.max_iterations) == (0, 5, -1, 1000)
+    assert disk.tolerance == 1e-6  # smap.h: the double cover's defaults
+
+
 def test_every_public_name_exists():
     missing = [name for name in smap.__all__ if not hasattr(smap, name)]
     assert missing == [] and len(smap.__all__) == len(set(smap.__all__))

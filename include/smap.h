@@ -23,7 +23,11 @@
  *    with that call before setting fields. Later releases add fields only at the end and accept
  *    the sizes of earlier headers (the fields such a caller lacks take their defaults); a size
  *    the library does not know gives SMAP_ERROR_INVALID_ARGUMENT. A NULL options pointer means
- *    the defaults. Output structs (*_info, *_report, *_fit, *_measures) never change: new
+ *    the defaults. smap_*_options_default is a macro passing sizeof(*options) to
+ *    smap_*_options_default_sized, which writes that many bytes and no more, so a program built
+ *    with this header stays safe with later libraries; bindings that cannot use the macro call
+ *    the _sized function with their struct's size. The plain functions (for programs built
+ *    with headers before 0.3) write the struct as smap 0.2 has it. Output structs (*_info, *_report, *_fit, *_measures) never change: new
  *    figures come with new calls.
  *  - Text is returned as a NUL-terminated UTF-8 string owned by the library (const char**
  *    out-pointers): it stays valid until the next call on the same handle, or for
@@ -58,7 +62,7 @@ extern "C" {
  * ------------------------------------------------------------------------------------------- */
 
 #define SMAP_VERSION_MAJOR 0
-#define SMAP_VERSION_MINOR 2
+#define SMAP_VERSION_MINOR 3
 #define SMAP_VERSION_PATCH 0
 #define SMAP_VERSION_NUMBER (SMAP_VERSION_MAJOR * 10000 + SMAP_VERSION_MINOR * 100 + SMAP_VERSION_PATCH)
 
@@ -134,6 +138,10 @@ typedef struct smap_mesh_options {
 
 /* Fills options with the defaults (strict validation, no repair). */
 SMAP_API smap_status smap_mesh_options_default(smap_mesh_options* options);
+SMAP_API smap_status smap_mesh_options_default_sized(smap_mesh_options* options, size_t struct_size);
+#ifndef SMAP_BUILDING_LIBRARY
+#define smap_mesh_options_default(options) smap_mesh_options_default_sized((options), sizeof(*(options)))
+#endif
 
 /* Build a mesh from arrays: positions is 3*vertex_count doubles, triangles 3*triangle_count
  * indices. The input is validated (see smap_status codes 20-28); the arrays are copied.
@@ -343,9 +351,26 @@ typedef struct smap_harmonic_map_options {
 } smap_harmonic_map_options;
 
 SMAP_API smap_status smap_disk_map_options_default(smap_disk_map_options* options);
+SMAP_API smap_status smap_disk_map_options_default_sized(smap_disk_map_options* options, size_t struct_size);
+#ifndef SMAP_BUILDING_LIBRARY
+#define smap_disk_map_options_default(options) smap_disk_map_options_default_sized((options), sizeof(*(options)))
+#endif
 SMAP_API smap_status smap_sphere_map_options_default(smap_sphere_map_options* options);
+SMAP_API smap_status smap_sphere_map_options_default_sized(smap_sphere_map_options* options, size_t struct_size);
+#ifndef SMAP_BUILDING_LIBRARY
+#define smap_sphere_map_options_default(options) smap_sphere_map_options_default_sized((options), sizeof(*(options)))
+#endif
 SMAP_API smap_status smap_annulus_map_options_default(smap_annulus_map_options* options);
+SMAP_API smap_status smap_annulus_map_options_default_sized(smap_annulus_map_options* options, size_t struct_size);
+#ifndef SMAP_BUILDING_LIBRARY
+#define smap_annulus_map_options_default(options) smap_annulus_map_options_default_sized((options), sizeof(*(options)))
+#endif
 SMAP_API smap_status smap_harmonic_map_options_default(smap_harmonic_map_options* options);
+SMAP_API smap_status smap_harmonic_map_options_default_sized(smap_harmonic_map_options* options, size_t struct_size);
+#ifndef SMAP_BUILDING_LIBRARY
+#define smap_harmonic_map_options_default(options) \
+    smap_harmonic_map_options_default_sized((options), sizeof(*(options)))
+#endif
 
 /* options may be NULL (defaults); uv_out holds 2 doubles per vertex, xyz_out 3. */
 SMAP_API smap_status smap_disk_map(const smap_mesh* mesh, const smap_disk_map_options* options,
@@ -558,6 +583,12 @@ typedef struct smap_uniformization_info {
 } smap_uniformization_info;
 
 SMAP_API smap_status smap_uniformization_options_default(smap_uniformization_options* options);
+SMAP_API smap_status smap_uniformization_options_default_sized(smap_uniformization_options* options,
+                                                               size_t struct_size);
+#ifndef SMAP_BUILDING_LIBRARY
+#define smap_uniformization_options_default(options) \
+    smap_uniformization_options_default_sized((options), sizeof(*(options)))
+#endif
 
 /* The metric of the mesh itself (no cut). u_out: vertex count doubles; lengths_out (may be
  * NULL): 3 doubles per face. info may be NULL. */
@@ -641,6 +672,10 @@ typedef struct smap_map_options {
 } smap_map_options;
 
 SMAP_API smap_status smap_map_options_default(smap_map_options* options);
+SMAP_API smap_status smap_map_options_default_sized(smap_map_options* options, size_t struct_size);
+#ifndef SMAP_BUILDING_LIBRARY
+#define smap_map_options_default(options) smap_map_options_default_sized((options), sizeof(*(options)))
+#endif
 
 /* The map between two closed meshes of the same genus. The library chooses the construction
  * by genus (the report's "construction" says which, with its figures):
@@ -824,6 +859,10 @@ typedef struct smap_volmap_options {
 } smap_volmap_options;
 
 SMAP_API smap_status smap_volmap_options_default(smap_volmap_options* options);
+SMAP_API smap_status smap_volmap_options_default_sized(smap_volmap_options* options, size_t struct_size);
+#ifndef SMAP_BUILDING_LIBRARY
+#define smap_volmap_options_default(options) smap_volmap_options_default_sized((options), sizeof(*(options)))
+#endif
 
 /* Builds the map's source solid from a closed boundary mesh. options may be NULL (defaults). */
 SMAP_API smap_status smap_volmap_create(const smap_mesh* boundary, const smap_volmap_options* options,
@@ -898,6 +937,12 @@ typedef struct smap_volmap_measure_options {
 } smap_volmap_measure_options;
 
 SMAP_API smap_status smap_volmap_measure_options_default(smap_volmap_measure_options* options);
+SMAP_API smap_status smap_volmap_measure_options_default_sized(smap_volmap_measure_options* options,
+                                                               size_t struct_size);
+#ifndef SMAP_BUILDING_LIBRARY
+#define smap_volmap_measure_options_default(options) \
+    smap_volmap_measure_options_default_sized((options), sizeof(*(options)))
+#endif
 
 typedef struct smap_volmap_measures {
     double c_error;                     /* sum over collocation points of |f' - f|^2 */

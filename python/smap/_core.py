@@ -178,14 +178,10 @@ def empty_ints(*shape: int) -> np.ndarray:
 
 def options(struct: type, default_name: str, given: dict[str, Any], skip: tuple[str, ...] = ()) -> Any:
     """An options struct filled by the library's defaults, then with the given fields (C names)."""
-    # The library's *_options_default writes its own struct, which a later release makes longer
-    # than this package's: fill a roomy scratch copy, keep this package's part, and say its size
-    # in struct_size (the library accepts the sizes of earlier headers).
-    size = ctypes.sizeof(struct)
-    scratch = ctypes.create_string_buffer(max(4096, 4 * size))
-    errors.check(getattr(lib, default_name)(ctypes.cast(scratch, ctypes.POINTER(struct))))
-    value = struct.from_buffer_copy(scratch.raw[:size])
-    value.struct_size = size
+    # The _sized call writes the struct as this package declares it, however long a later
+    # library's is (the library accepts the sizes of earlier headers).
+    value = struct()
+    errors.check(getattr(lib, default_name + "_sized")(ctypes.byref(value), ctypes.sizeof(struct)))
     settable = {name for name, _ in struct._fields_} - {"struct_size", *skip}
     for name, field_value in given.items():
         if name not in settable:

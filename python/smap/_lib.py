@@ -13,8 +13,8 @@ from ctypes import (POINTER, Structure, c_char_p, c_double, c_float, c_int32, c_
                     c_uint8, c_uint32, c_uint64, c_void_p)
 from pathlib import Path
 
-#: The smap release whose header this package declares; the library must be 0.2 or a later 0.x.
-PACKAGE_VERSION = (0, 2, 0)
+#: The smap release whose header this package declares; the library must be 0.3 or a later 0.x.
+PACKAGE_VERSION = (0, 3, 0)
 LIBRARY_ENV = "SMAP_LIBRARY"
 _SONAMES = ("libsmap.so.0", "libsmap.so")
 
@@ -171,6 +171,7 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "smap_last_error": (c_char_p, []),
     # meshes
     "smap_mesh_options_default": (S, [POINTER(MeshOptions)]),
+    "smap_mesh_options_default_sized": (S, [POINTER(MeshOptions), c_size_t]),
     "smap_mesh_create": (S, [c_double_p, c_size_t, c_int32_p, c_size_t, POINTER(MeshOptions), handle_p]),
     "smap_mesh_clone": (S, [H, handle_p]),
     "smap_mesh_destroy": (None, [H]),
@@ -198,9 +199,13 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "smap_mesh_primitive": (S, [c_int32, c_int32, c_double, c_double, c_double, handle_p]),
     # conformal maps
     "smap_disk_map_options_default": (S, [POINTER(DiskMapOptions)]),
+    "smap_disk_map_options_default_sized": (S, [POINTER(DiskMapOptions), c_size_t]),
     "smap_sphere_map_options_default": (S, [POINTER(SphereMapOptions)]),
+    "smap_sphere_map_options_default_sized": (S, [POINTER(SphereMapOptions), c_size_t]),
     "smap_annulus_map_options_default": (S, [POINTER(AnnulusMapOptions)]),
+    "smap_annulus_map_options_default_sized": (S, [POINTER(AnnulusMapOptions), c_size_t]),
     "smap_harmonic_map_options_default": (S, [POINTER(HarmonicMapOptions)]),
+    "smap_harmonic_map_options_default_sized": (S, [POINTER(HarmonicMapOptions), c_size_t]),
     "smap_disk_map": (S, [H, POINTER(DiskMapOptions), PROGRESS, c_void_p, c_double_p, c_size_t,
                           POINTER(ConformalReport)]),
     "smap_sphere_map": (S, [H, POINTER(SphereMapOptions), PROGRESS, c_void_p, c_double_p, c_size_t,
@@ -234,6 +239,7 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "smap_loops_copy_cut": (S, [H, c_int32, c_int32_p, c_size_t]),
     # uniformization
     "smap_uniformization_options_default": (S, [POINTER(UniformizationOptions)]),
+    "smap_uniformization_options_default_sized": (S, [POINTER(UniformizationOptions), c_size_t]),
     "smap_uniformization_metric": (S, [H, POINTER(UniformizationOptions), PROGRESS, c_void_p, c_double_p,
                                        c_size_t, c_double_p, c_size_t, POINTER(UniformizationInfo)]),
     "smap_uniformize": (S, [H, POINTER(UniformizationOptions), PROGRESS, c_void_p, handle_p]),
@@ -247,6 +253,7 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "smap_layout_locate": (S, [H, c_int32, c_double_p, c_double_p]),
     # surface maps
     "smap_map_options_default": (S, [POINTER(MapOptions)]),
+    "smap_map_options_default_sized": (S, [POINTER(MapOptions), c_size_t]),
     "smap_map_create": (S, [H, H, POINTER(MapOptions), PROGRESS, c_void_p, handle_p]),
     "smap_map_destroy": (None, [H]),
     "smap_map_invert": (S, [H, handle_p]),
@@ -275,6 +282,7 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "smap_map_morph_glb": (S, [H, c_void_p, c_size_t, c_size_t_p]),
     # volumetric maps
     "smap_volmap_options_default": (S, [POINTER(VolmapOptions)]),
+    "smap_volmap_options_default_sized": (S, [POINTER(VolmapOptions), c_size_t]),
     "smap_volmap_create": (S, [H, POINTER(VolmapOptions), PROGRESS, c_void_p, handle_p]),
     "smap_volmap_create_with_sources": (S, [H, c_double_p, c_size_t, POINTER(VolmapOptions), PROGRESS,
                                             c_void_p, handle_p]),
@@ -289,6 +297,7 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "smap_volmap_solve_values": (S, [H, c_double_p, c_size_t, c_size_t]),
     "smap_volmap_evaluate": (S, [H, c_double_p, c_size_t, c_double_p, c_size_t, c_double_p, c_size_t]),
     "smap_volmap_measure_options_default": (S, [POINTER(VolmapMeasureOptions)]),
+    "smap_volmap_measure_options_default_sized": (S, [POINTER(VolmapMeasureOptions), c_size_t]),
     "smap_volmap_measure": (S, [H, POINTER(VolmapMeasureOptions), POINTER(VolmapMeasures)]),
     "smap_volmap_sequence_energies": (S, [H, c_double_p, c_size_t, c_size_t, POINTER(VolmapMeasureOptions),
                                           PROGRESS, c_void_p, c_double_p, c_double_p, c_size_t]),

@@ -17,6 +17,7 @@ from .surface_map import SurfaceMap
 class Placement(enum.IntEnum):
     OFFSET_SURFACE = 0
     BOUNDING_SPHERE = 1
+    FEATURE_ADAPTIVE = 2  # the default: the offset surface plus sources in front of thin parts
 
 
 class VolumeMethod(enum.IntEnum):

@@ -268,6 +268,10 @@ SMAP_API smap_status smap_disk_map_options_default(smap_disk_map_options* option
     });
 }
 
+SMAP_API smap_status smap_disk_map_options_default_sized(smap_disk_map_options* options, size_t struct_size) {
+    return default_options_sized(options, struct_size, smap_disk_map_options_default, "smap_disk_map_options");
+}
+
 SMAP_API smap_status smap_sphere_map_options_default(smap_sphere_map_options* options) {
     return guarded([&] {
         start_options(options);
@@ -284,6 +288,10 @@ SMAP_API smap_status smap_sphere_map_options_default(smap_sphere_map_options* op
     });
 }
 
+SMAP_API smap_status smap_sphere_map_options_default_sized(smap_sphere_map_options* options, size_t struct_size) {
+    return default_options_sized(options, struct_size, smap_sphere_map_options_default, "smap_sphere_map_options");
+}
+
 SMAP_API smap_status smap_annulus_map_options_default(smap_annulus_map_options* options) {
     return guarded([&] {
         start_options(options);
@@ -292,12 +300,20 @@ SMAP_API smap_status smap_annulus_map_options_default(smap_annulus_map_options* 
     });
 }
 
+SMAP_API smap_status smap_annulus_map_options_default_sized(smap_annulus_map_options* options, size_t struct_size) {
+    return default_options_sized(options, struct_size, smap_annulus_map_options_default, "smap_annulus_map_options");
+}
+
 SMAP_API smap_status smap_harmonic_map_options_default(smap_harmonic_map_options* options) {
     return guarded([&] {
         start_options(options);
         options->weights = SMAP_HARMONIC_AUTOMATIC;
         options->start_vertex = -1;
     });
+}
+
+SMAP_API smap_status smap_harmonic_map_options_default_sized(smap_harmonic_map_options* options, size_t struct_size) {
+    return default_options_sized(options, struct_size, smap_harmonic_map_options_default, "smap_harmonic_map_options");
 }
 
 SMAP_API smap_status smap_disk_map(const smap_mesh* mesh, const smap_disk_map_options* options, smap_progress_fn progress,

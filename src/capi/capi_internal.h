@@ -119,6 +119,30 @@ Options options_or_default(const Options* options, smap_status (*make_default)(O
     return o;
 }
 
+// smap_*_options_default_sized: the defaults of the struct as the caller's header has it, `size`
+// bytes (this library's size or one of `earlier_sizes`, the struct's sizes in earlier headers);
+// nothing beyond them is written. make_default, the plain smap_*_options_default, fills this
+// library's whole struct, which is smap 0.2's; when a field is added it must go on writing 0.2's
+// size, because programs built with earlier headers call it.
+template <class Options>
+smap_status default_options_sized(Options* options, size_t size, smap_status (*make_default)(Options*),
+                                  const char* type_name, std::initializer_list<size_t> earlier_sizes = {}) {
+    return guarded([&] {
+        require_pointer(options, "options");
+        bool known = size == sizeof(Options);
+        for (size_t s : earlier_sizes) known = known || (s == size && s < sizeof(Options));
+        if (!known)
+            fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(type_name) + ": struct_size " + std::to_string(size) +
+                                                  " is not the size of this struct in any header (this library's is " +
+                                                  std::to_string(sizeof(Options)) + ")");
+        Options full;
+        const smap_status status = make_default(&full);
+        if (status != SMAP_OK) fail(status, "the defaults of " + std::string(type_name) + " failed");
+        full.struct_size = size;
+        std::memcpy(static_cast<void*>(options), &full, size);
+    });
+}
+
 // The start of every *_options_default: all fields zero, struct_size set.
 template <class Options>
 void start_options(Options* options) {

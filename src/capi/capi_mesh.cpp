@@ -55,6 +55,10 @@ SMAP_API smap_status smap_mesh_options_default(smap_mesh_options* options) {
     });
 }
 
+SMAP_API smap_status smap_mesh_options_default_sized(smap_mesh_options* options, size_t struct_size) {
+    return default_options_sized(options, struct_size, smap_mesh_options_default, "smap_mesh_options");
+}
+
 SMAP_API smap_status smap_mesh_create(const double* positions, size_t vertex_count, const int32_t* triangles,
                                       size_t triangle_count, const smap_mesh_options* options, smap_mesh** out_mesh) {
     return guarded([&] {

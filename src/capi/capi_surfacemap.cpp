@@ -102,6 +102,11 @@ void evaluate_points(const Mesh& domain, const int32_t* triangles, const double*
 using namespace smap;
 using namespace smap::capi;
 
+namespace {
+// smap_map_options of smap 0.1, before the method and relaxation fields.
+constexpr size_t kMapOptionsSize_0_1 = offsetof(smap_map_options, method);
+}  // namespace
+
 extern "C" {
 
 SMAP_API smap_status smap_map_options_default(smap_map_options* options) {
@@ -118,15 +123,19 @@ SMAP_API smap_status smap_map_options_default(smap_map_options* options) {
     });
 }
 
+SMAP_API smap_status smap_map_options_default_sized(smap_map_options* options, size_t struct_size) {
+    return default_options_sized(options, struct_size, smap_map_options_default, "smap_map_options",
+                                 {kMapOptionsSize_0_1});
+}
+
 SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* target, const smap_map_options* options,
                                      smap_progress_fn progress, void* user, smap_map** out_map) {
     return guarded([&] {
         const MeshObject& s = mesh_object(source, "source");
         const MeshObject& t = mesh_object(target, "target");
         require_pointer(out_map, "out_map");
-        // The struct before the method and relaxation fields (smap 0.1) is accepted too.
-        const smap_map_options given = options_or_default(options, smap_map_options_default, "smap_map_options",
-                                                          {offsetof(smap_map_options, method)});
+        const smap_map_options given =
+            options_or_default(options, smap_map_options_default, "smap_map_options", {kMapOptionsSize_0_1});
         surfacemap::MapOptions map_options;
         surfacemap::Genus0Options& o = map_options.genus0;
         o.sphere.method = given.sphere_method == 0

@@ -103,6 +103,12 @@ SMAP_API smap_status smap_uniformization_options_default(smap_uniformization_opt
     });
 }
 
+SMAP_API smap_status smap_uniformization_options_default_sized(smap_uniformization_options* options,
+                                                               size_t struct_size) {
+    return default_options_sized(options, struct_size, smap_uniformization_options_default,
+                                 "smap_uniformization_options");
+}
+
 SMAP_API smap_status smap_uniformization_metric(const smap_mesh* mesh, const smap_uniformization_options* options,
                                                 smap_progress_fn progress, void* user, double* u_out,
                                                 size_t u_capacity, double* lengths_out, size_t lengths_capacity,

@@ -159,6 +159,10 @@ SMAP_API smap_status smap_volmap_options_default(smap_volmap_options* options) {
     });
 }
 
+SMAP_API smap_status smap_volmap_options_default_sized(smap_volmap_options* options, size_t struct_size) {
+    return default_options_sized(options, struct_size, smap_volmap_options_default, "smap_volmap_options");
+}
+
 SMAP_API smap_status smap_volmap_create(const smap_mesh* boundary, const smap_volmap_options* options,
                                         smap_progress_fn progress, void* user, smap_volmap** out_map) {
     return guarded([&] {
@@ -341,6 +345,12 @@ SMAP_API smap_status smap_volmap_measure_options_default(smap_volmap_measure_opt
         options->lambda = d.material.lambda;
         options->mu = d.material.mu;
     });
+}
+
+SMAP_API smap_status smap_volmap_measure_options_default_sized(smap_volmap_measure_options* options,
+                                                               size_t struct_size) {
+    return default_options_sized(options, struct_size, smap_volmap_measure_options_default,
+                                 "smap_volmap_measure_options");
 }
 
 SMAP_API smap_status smap_volmap_measure(const smap_volmap* map, const smap_volmap_measure_options* options,

@@ -270,7 +270,9 @@ TEST_CASE("destroy_of_null_is_a_no_op") {
 TEST_CASE("null_out_pointers_give_invalid_argument") {
     smap_mesh* mesh = create_ok(tetrahedron());
     const Arrays a = tetrahedron();
-    CHECK(smap_mesh_options_default(nullptr) == SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK((smap_mesh_options_default)(nullptr) ==
+          SMAP_ERROR_INVALID_ARGUMENT);  // the function: the macro needs a struct pointer
+    CHECK(smap_mesh_options_default_sized(nullptr, sizeof(smap_mesh_options)) == SMAP_ERROR_INVALID_ARGUMENT);
     CHECK(smap_mesh_create(a.positions.data(), 4, a.triangles.data(), 4, nullptr, nullptr) == SMAP_ERROR_INVALID_ARGUMENT);
     CHECK(contains(smap_last_error(), "out_mesh"));
     smap_mesh* out = kSentinel;

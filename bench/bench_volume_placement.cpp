@@ -121,22 +121,42 @@ PlacementRow measure_placement(const Mesh& mesh, SourcePlacement placement, cons
 
 int main(int argc, char** argv) {
     std::string corpus = "../shared/meshes";
-    int max_vertices = 6000;
+    int max_vertices = 12000;
     std::vector<std::string> names;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--corpus" && i + 1 < argc) corpus = argv[++i];
-        else if (a == "--max-vertices" && i + 1 < argc) max_vertices = std::atoi(argv[++i]);
-        else names.push_back(a);
+        if (a == "--corpus" && i + 1 < argc)
+            corpus = argv[++i];
+        else if (a == "--max-vertices" && i + 1 < argc)
+            max_vertices = std::atoi(argv[++i]);
+        else
+            names.push_back(a);
     }
     if (names.empty())
-        for (const char* n : {"3holes.off", "arm.obj", "beast.obj", "bunny.off", "camelhead.off", "cheburashka.off",
-                              "decimated-knight.off", "elephant.obj", "fandisk.off", "fertility.off", "horse_quad.obj",
-                              "rocker-arm.obj", "screwdriver.off", "spot.obj", "stanford-bunny.obj", "suzanne.obj",
-                              "teapot.obj", "woody.obj", "alligator.obj", "camel_b.obj", "ogre.obj"})
+        for (const char* n : {"3holes.off",
+                              "arm.obj",
+                              "beast.obj",
+                              "bunny.off",
+                              "camelhead.off",
+                              "cheburashka.off",
+                              "decimated-knight.off",
+                              "elephant.obj",
+                              "fandisk.off",
+                              "fertility.off",
+                              "horse_quad.obj",
+                              "rocker-arm.obj",
+                              "screwdriver.off",
+                              "spot.obj",
+                              "stanford-bunny.obj",
+                              "suzanne.obj",
+                              "teapot.obj",
+                              "woody.obj",
+                              "alligator.obj",
+                              "camel_b.obj",
+                              "ogre.obj"})
             names.push_back(n);
-    std::printf("%-20s %-16s %5s %5s %5s %8s %8s %8s %8s %8s %8s %8s %6s\n", "mesh", "placement", "src", "near",
-                "coll", "held-out", "affine", "poly", "2h-max", "2h-med", "5h-max", "5h-med", "sec");
+    std::printf("%-20s %-16s %5s %5s %5s %8s %8s %8s %8s %8s %8s %8s %6s\n", "mesh", "placement", "src", "near", "coll",
+                "held-out", "affine", "poly", "2h-max", "2h-med", "5h-max", "5h-med", "sec");
     for (const std::string& name : names) {
         Mesh mesh;
         try {
@@ -149,7 +169,8 @@ int main(int argc, char** argv) {
             const PlacementRow uniform = measure_placement(mesh, SourcePlacement::OffsetSurface, two, five);
             for (int variant = 0; variant < 3; ++variant) {
                 if (variant == 2 && adaptive.sources == uniform.sources) continue;  // the same as the row above
-                const SourcePlacement p = variant == 0 ? SourcePlacement::FeatureAdaptive : SourcePlacement::OffsetSurface;
+                const SourcePlacement p =
+                    variant == 0 ? SourcePlacement::FeatureAdaptive : SourcePlacement::OffsetSurface;
                 const PlacementRow r =
                     variant == 0   ? adaptive
                     : variant == 1 ? uniform

@@ -32,48 +32,46 @@ void check_sized_equals_plain(smap_status (*plain)(Options*), smap_status (*size
 }  // namespace
 
 TEST_SUITE("capi") {
+    TEST_CASE("the header's options_default passes its own size, and _sized writes no more than that") {
+        smap_map_options through_macro;
+        REQUIRE(smap_map_options_default(&through_macro) == SMAP_OK);
+        CHECK(through_macro.struct_size == sizeof(smap_map_options));
 
-TEST_CASE("the header's options_default passes its own size, and _sized writes no more than that") {
-    smap_map_options through_macro;
-    REQUIRE(smap_map_options_default(&through_macro) == SMAP_OK);
-    CHECK(through_macro.struct_size == sizeof(smap_map_options));
+        // An 0.1 caller's struct sits in a larger buffer: the bytes after it must stay as they were.
+        std::vector<unsigned char> buffer(sizeof(smap_map_options) + 32, kUntouchedByte);
+        auto* old = reinterpret_cast<smap_map_options*>(buffer.data());
+        REQUIRE(smap_map_options_default_sized(old, kMapOptionsSize_0_1) == SMAP_OK);
+        CHECK(old->struct_size == kMapOptionsSize_0_1);
+        CHECK(old->sphere_method == through_macro.sphere_method);
+        size_t touched = 0;
+        for (size_t i = kMapOptionsSize_0_1; i < buffer.size(); ++i) touched += buffer[i] != kUntouchedByte;
+        CHECK(touched == 0);
+    }
 
-    // An 0.1 caller's struct sits in a larger buffer: the bytes after it must stay as they were.
-    std::vector<unsigned char> buffer(sizeof(smap_map_options) + 32, kUntouchedByte);
-    auto* old = reinterpret_cast<smap_map_options*>(buffer.data());
-    REQUIRE(smap_map_options_default_sized(old, kMapOptionsSize_0_1) == SMAP_OK);
-    CHECK(old->struct_size == kMapOptionsSize_0_1);
-    CHECK(old->sphere_method == through_macro.sphere_method);
-    size_t touched = 0;
-    for (size_t i = kMapOptionsSize_0_1; i < buffer.size(); ++i) touched += buffer[i] != kUntouchedByte;
-    CHECK(touched == 0);
-}
+    TEST_CASE("a size no header ever had is refused and nothing is written") {
+        std::vector<unsigned char> buffer(sizeof(smap_map_options), kUntouchedByte);
+        auto* options = reinterpret_cast<smap_map_options*>(buffer.data());
+        CHECK(smap_map_options_default_sized(options, 12) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(std::string(smap_last_error()).find("struct_size 12") != std::string::npos);
+        CHECK(smap_volmap_options_default_sized(nullptr, sizeof(smap_volmap_options)) == SMAP_ERROR_INVALID_ARGUMENT);
+        // A later field's offset is no release's size of the volume options either.
+        CHECK(smap_volmap_options_default_sized(reinterpret_cast<smap_volmap_options*>(buffer.data()),
+                                                offsetof(smap_volmap_options, method)) == SMAP_ERROR_INVALID_ARGUMENT);
+        size_t touched = 0;
+        for (unsigned char byte : buffer) touched += byte != kUntouchedByte;
+        CHECK(touched == 0);
+    }
 
-TEST_CASE("a size no header ever had is refused and nothing is written") {
-    std::vector<unsigned char> buffer(sizeof(smap_map_options), kUntouchedByte);
-    auto* options = reinterpret_cast<smap_map_options*>(buffer.data());
-    CHECK(smap_map_options_default_sized(options, 12) == SMAP_ERROR_INVALID_ARGUMENT);
-    CHECK(std::string(smap_last_error()).find("struct_size 12") != std::string::npos);
-    CHECK(smap_volmap_options_default_sized(nullptr, sizeof(smap_volmap_options)) == SMAP_ERROR_INVALID_ARGUMENT);
-    // A later field's offset is no release's size of the volume options either.
-    CHECK(smap_volmap_options_default_sized(reinterpret_cast<smap_volmap_options*>(buffer.data()),
-                                            offsetof(smap_volmap_options, method)) == SMAP_ERROR_INVALID_ARGUMENT);
-    size_t touched = 0;
-    for (unsigned char byte : buffer) touched += byte != kUntouchedByte;
-    CHECK(touched == 0);
-}
-
-TEST_CASE("every _sized default at this header's size equals the plain call's") {
-    // The parentheses call the exported functions, not the header's macros.
-    check_sized_equals_plain(&(smap_mesh_options_default), &smap_mesh_options_default_sized);
-    check_sized_equals_plain(&(smap_disk_map_options_default), &smap_disk_map_options_default_sized);
-    check_sized_equals_plain(&(smap_sphere_map_options_default), &smap_sphere_map_options_default_sized);
-    check_sized_equals_plain(&(smap_annulus_map_options_default), &smap_annulus_map_options_default_sized);
-    check_sized_equals_plain(&(smap_harmonic_map_options_default), &smap_harmonic_map_options_default_sized);
-    check_sized_equals_plain(&(smap_uniformization_options_default), &smap_uniformization_options_default_sized);
-    check_sized_equals_plain(&(smap_map_options_default), &smap_map_options_default_sized);
-    check_sized_equals_plain(&(smap_volmap_options_default), &smap_volmap_options_default_sized);
-    check_sized_equals_plain(&(smap_volmap_measure_options_default), &smap_volmap_measure_options_default_sized);
-}
-
+    TEST_CASE("every _sized default at this header's size equals the plain call's") {
+        // The parentheses call the exported functions, not the header's macros.
+        check_sized_equals_plain(&(smap_mesh_options_default), &smap_mesh_options_default_sized);
+        check_sized_equals_plain(&(smap_disk_map_options_default), &smap_disk_map_options_default_sized);
+        check_sized_equals_plain(&(smap_sphere_map_options_default), &smap_sphere_map_options_default_sized);
+        check_sized_equals_plain(&(smap_annulus_map_options_default), &smap_annulus_map_options_default_sized);
+        check_sized_equals_plain(&(smap_harmonic_map_options_default), &smap_harmonic_map_options_default_sized);
+        check_sized_equals_plain(&(smap_uniformization_options_default), &smap_uniformization_options_default_sized);
+        check_sized_equals_plain(&(smap_map_options_default), &smap_map_options_default_sized);
+        check_sized_equals_plain(&(smap_volmap_options_default), &smap_volmap_options_default_sized);
+        check_sized_equals_plain(&(smap_volmap_measure_options_default), &smap_volmap_measure_options_default_sized);
+    }
 }

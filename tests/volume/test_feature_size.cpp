@@ -34,40 +34,39 @@ double worst_relative_error(const Mesh& m, double exact, double cap) {
 }  // namespace
 
 TEST_SUITE("volume") {
+    TEST_CASE("the inner medial radius of a torus is its tube's radius, closer under refinement") {
+        // The vertices lie on the exact torus; the error is the polygon's (its faces cut into the
+        // tube) and the normals' (their tilt makes the ray miss the core circle): 8.5% with 16
+        // vertices around the tube, 3.5% with 32.
+        const double tube = 0.3;
+        const double coarse = worst_relative_error(make_torus(1.0, tube, 48), tube, 1.0);
+        const double fine = worst_relative_error(make_torus(1.0, tube, 96), tube, 1.0);
+        CAPTURE(coarse);
+        CAPTURE(fine);
+        CHECK(coarse < 0.1);
+        CHECK(fine < 0.5 * coarse);
+    }
 
-TEST_CASE("the inner medial radius of a torus is its tube's radius, closer under refinement") {
-    // The vertices lie on the exact torus; the error is the polygon's (its faces cut into the
-    // tube) and the normals' (their tilt makes the ray miss the core circle): 8.5% with 16
-    // vertices around the tube, 3.5% with 32.
-    const double tube = 0.3;
-    const double coarse = worst_relative_error(make_torus(1.0, tube, 48), tube, 1.0);
-    const double fine = worst_relative_error(make_torus(1.0, tube, 96), tube, 1.0);
-    CAPTURE(coarse);
-    CAPTURE(fine);
-    CHECK(coarse < 0.1);
-    CHECK(fine < 0.5 * coarse);
-}
+    TEST_CASE("the inner medial radius of a ball is its radius, and the cap bounds it") {
+        const double radius = 2.0;
+        const double coarse = worst_relative_error(make_icosphere(radius, 3), radius, 10.0);
+        const double fine = worst_relative_error(make_icosphere(radius, 4), radius, 10.0);
+        CAPTURE(coarse);
+        CAPTURE(fine);
+        CHECK(coarse < 0.02);
+        CHECK(fine < 0.5 * coarse);
+        const Mesh ball = make_icosphere(radius, 3);
+        const std::vector<double> capped =
+            inner_medial_radii(Solid(ball), vertex_normals(ball), 0.5, mean_edge(ball), 1);
+        CHECK(*std::max_element(capped.begin(), capped.end()) == 0.5);
+    }
 
-TEST_CASE("the inner medial radius of a ball is its radius, and the cap bounds it") {
-    const double radius = 2.0;
-    const double coarse = worst_relative_error(make_icosphere(radius, 3), radius, 10.0);
-    const double fine = worst_relative_error(make_icosphere(radius, 4), radius, 10.0);
-    CAPTURE(coarse);
-    CAPTURE(fine);
-    CHECK(coarse < 0.02);
-    CHECK(fine < 0.5 * coarse);
-    const Mesh ball = make_icosphere(radius, 3);
-    const std::vector<double> capped = inner_medial_radii(Solid(ball), vertex_normals(ball), 0.5, mean_edge(ball), 1);
-    CHECK(*std::max_element(capped.begin(), capped.end()) == 0.5);
-}
-
-TEST_CASE("a vertex without a normal keeps the cap") {
-    const Mesh ball = make_icosphere(1.0, 2);
-    std::vector<Vec3> normals = vertex_normals(ball);
-    normals[3] = Vec3::Zero();
-    const std::vector<double> h = inner_medial_radii(Solid(ball), normals, 7.0, mean_edge(ball), 1);
-    CHECK(h[3] == 7.0);
-    CHECK(h[4] < 1.05);
-}
-
+    TEST_CASE("a vertex without a normal keeps the cap") {
+        const Mesh ball = make_icosphere(1.0, 2);
+        std::vector<Vec3> normals = vertex_normals(ball);
+        normals[3] = Vec3::Zero();
+        const std::vector<double> h = inner_medial_radii(Solid(ball), normals, 7.0, mean_edge(ball), 1);
+        CHECK(h[3] == 7.0);
+        CHECK(h[4] < 1.05);
+    }
 }

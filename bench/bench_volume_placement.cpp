@@ -42,10 +42,7 @@ struct NearFields {
 NearFields near_fields(const Mesh& mesh, double offset, double factor) {
     const Solid solid(mesh);
     const std::vector<Vec3> normals = vertex_normals(mesh);
-    double edge = 0.0;
-    for (const Face& f : mesh.faces) edge += (mesh.positions[size_t(f[0])] - mesh.positions[size_t(f[1])]).norm();
-    edge /= double(std::max<size_t>(1, mesh.faces.size()));
-    const std::vector<double> radius = inner_medial_radii(solid, normals, offset, edge, 0);
+    const std::vector<double> radius = inner_medial_radii(solid, normals, offset, mean_edge_length(mesh), 0);
     std::vector<Vec3> thin;
     std::vector<int> thin_vertex;
     for (int v = 0; v < mesh.vertex_count(); ++v)

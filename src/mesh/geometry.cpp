@@ -37,6 +37,14 @@ std::vector<double> face_areas(const Mesh& mesh) {
     return areas;
 }
 
+double mean_edge_length(const Mesh& mesh) {
+    double sum = 0.0;
+    for (const Face& f : mesh.faces)
+        for (size_t k = 0; k < 3; ++k)
+            sum += (mesh.positions[size_t(f[k])] - mesh.positions[size_t(f[(k + 1) % 3])]).norm();
+    return mesh.faces.empty() ? 0.0 : sum / double(3 * mesh.faces.size());
+}
+
 double total_area(const Mesh& mesh) {
     double sum = 0.0;
     for (int f = 0; f < mesh.face_count(); ++f) sum += face_area(mesh, f);

@@ -29,6 +29,8 @@ struct BoundingBox {
 double face_area(const Mesh& mesh, int face);
 std::vector<double> face_areas(const Mesh& mesh);
 double total_area(const Mesh& mesh);
+// Mean over the faces' sides (an interior edge counts once per face); 0 without faces.
+double mean_edge_length(const Mesh& mesh);
 std::vector<Vec3> face_normals(const Mesh& mesh);   // unit; zero for degenerate faces
 std::vector<Vec3> vertex_normals(const Mesh& mesh); // area-weighted face normals, unit
 // Interior angle at each corner: result[f][k] is the angle at corner k of face f.

@@ -63,14 +63,6 @@ struct FeatureScale {
     std::vector<Vec3> normals;
 };
 
-double mean_edge_length(const Mesh& mesh) {
-    double sum = 0.0;
-    for (const Face& f : mesh.faces)
-        for (size_t k = 0; k < 3; ++k)
-            sum += (mesh.positions[size_t(f[k])] - mesh.positions[size_t(f[(k + 1) % 3])]).norm();
-    return mesh.faces.empty() ? 0.0 : sum / double(3 * mesh.faces.size());
-}
-
 FeatureScale feature_scale(const Solid& solid, double offset_distance, int threads) {
     const Mesh& mesh = solid.boundary();
     FeatureScale scale;
@@ -268,8 +260,9 @@ NearCandidates near_candidates(const Solid& solid, const FeatureScale& scale, do
     return near;
 }
 
-// The caller's sources, or sources on the offset surface or a bounding sphere; records the
-// placement's figures in `info` and keeps the offset surface in `offset_mesh`.
+// The caller's sources, or sources on a bounding sphere, on the offset surface, or on it and in
+// front of thin parts; records the placement's figures in `info` and keeps the offset surface
+// in `offset_mesh`.
 std::vector<Vec3> place_sources(const Solid& solid, const MfsOptions& options, int source_count, Random& random,
                                 int threads, const Progress& progress, MfsInfo& info, Mesh& offset_mesh,
                                 const FeatureScale& scale) {

@@ -53,6 +53,13 @@ TEST_CASE("face_areas_and_corner_angles_of_known_triangles") {
     // Equilateral faces of side sqrt(2): area sqrt(3) / 2, angles pi / 3.
     for (double a : face_areas(o)) CHECK(a == doctest::Approx(std::sqrt(3.0) / 2).epsilon(1e-14));
     CHECK(total_area(o) == doctest::Approx(4 * std::sqrt(3.0)).epsilon(1e-14));
+    CHECK(std::abs(mean_edge_length(o) - std::sqrt(2.0)) < 1e-15);
+    // A unit square in two triangles: sides 1, 1 and the diagonal twice over.
+    Mesh square;
+    square.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)};
+    square.faces = {{0, 1, 2}, {0, 2, 3}};
+    CHECK(std::abs(mean_edge_length(square) - (2.0 + std::sqrt(2.0)) / 3.0) < 1e-15);
+    CHECK(mean_edge_length(Mesh{}) == 0.0);
     for (const auto& angles : corner_angles(o))
         for (double a : angles) CHECK(a == doctest::Approx(kPi / 3).epsilon(1e-14));
 

@@ -16,16 +16,10 @@ using namespace smap::volume;
 
 namespace {
 
-double mean_edge(const Mesh& m) {
-    double sum = 0.0;
-    for (const Face& f : m.faces) sum += (m.positions[size_t(f[0])] - m.positions[size_t(f[1])]).norm();
-    return sum / double(m.faces.size());
-}
-
 // Largest |h - exact| / exact over the vertices.
 double worst_relative_error(const Mesh& m, double exact, double cap) {
     const Solid solid(m);
-    const std::vector<double> h = inner_medial_radii(solid, vertex_normals(m), cap, mean_edge(m), 1);
+    const std::vector<double> h = inner_medial_radii(solid, vertex_normals(m), cap, mean_edge_length(m), 1);
     double worst = 0.0;
     for (double r : h) worst = std::max(worst, std::abs(r - exact) / exact);
     return worst;
@@ -57,7 +51,7 @@ TEST_SUITE("volume") {
         CHECK(fine < 0.5 * coarse);
         const Mesh ball = make_icosphere(radius, 3);
         const std::vector<double> capped =
-            inner_medial_radii(Solid(ball), vertex_normals(ball), 0.5, mean_edge(ball), 1);
+            inner_medial_radii(Solid(ball), vertex_normals(ball), 0.5, mean_edge_length(ball), 1);
         CHECK(*std::max_element(capped.begin(), capped.end()) == 0.5);
     }
 
@@ -65,7 +59,7 @@ TEST_SUITE("volume") {
         const Mesh ball = make_icosphere(1.0, 2);
         std::vector<Vec3> normals = vertex_normals(ball);
         normals[3] = Vec3::Zero();
-        const std::vector<double> h = inner_medial_radii(Solid(ball), normals, 7.0, mean_edge(ball), 1);
+        const std::vector<double> h = inner_medial_radii(Solid(ball), normals, 7.0, mean_edge_length(ball), 1);
         CHECK(h[3] == 7.0);
         CHECK(h[4] < 1.05);
     }

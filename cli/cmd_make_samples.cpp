@@ -3,7 +3,9 @@
 // The files are generated, not authored, so they can be rebuilt exactly (`smap make-samples
 // data`): a textured source with UV seams and three genus-0 targets of other shapes and
 // resolutions (apps/sample_models.h), plus a landmark file pairing the source's six axis poles
-// with the blob's; and for genus 1 a checker torus with a squashed torus as its target.
+// with the blob's; for genus 1 a checker torus with a squashed torus as its target; for genus 2
+// and 3 a box-textured chain of rings (make_ring_chain_surface) with a bent chain of other ring
+// sizes as its target.
 #include "commands.h"
 
 #include "apps/sample_models.h"
@@ -17,6 +19,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 #include <sys/stat.h>
 
 namespace smap::cli {
@@ -29,6 +32,11 @@ int extreme_vertex(const Mesh& mesh, const Vec3& d) {
     for (int v = 1; v < mesh.vertex_count(); ++v)
         if (mesh.positions[size_t(v)].dot(d) > mesh.positions[size_t(best)].dot(d)) best = v;
     return best;
+}
+
+Mesh named(Mesh mesh, const char* name) {
+    mesh.name = name;
+    return mesh;
 }
 
 void write(const Mesh& mesh, const std::string& path) {
@@ -72,6 +80,25 @@ int run_make_samples(const Args& arguments) {
     for (Vec3& p : squashed.positions) p = Vec3(1.15 * p.x(), 0.9 * p.y(), 0.8 * p.z());
     write(squashed, dir + "/squashed_torus.glb");
 
+    // Genus 2 and 3: per genus a checker source and a target of other hole sizes and placements
+    // (a bent chain, thicker or thinner tubes) and another resolution, so the map has to bend
+    // the handles onto each other. Sized to map in a few seconds in the browser.
+    using Rings = std::vector<HandleRing>;
+    write(apps::make_box_checker(
+              named(make_ring_chain_surface(Rings{{-0.9, 0.0, 1.0}, {0.85, 0.0, 0.8}}, 0.45, 40), "checker_genus2"),
+              int(texture_size)),
+          dir + "/checker_genus2.glb");
+    write(named(make_ring_chain_surface(Rings{{-0.85, -0.3, 0.75}, {0.85, 0.3, 1.15}}, 0.5, 46), "bent_genus2"),
+          dir + "/bent_genus2.glb");
+    write(apps::make_box_checker(
+              named(make_ring_chain_surface(Rings{{-1.65, 0.0, 0.9}, {0.0, 0.0, 0.8}, {1.65, 0.0, 0.9}}, 0.45, 36),
+                    "checker_genus3"),
+              int(texture_size)),
+          dir + "/checker_genus3.glb");
+    write(named(make_ring_chain_surface(Rings{{-1.65, 0.25, 0.95}, {0.0, -0.05, 0.75}, {1.6, 0.2, 0.95}}, 0.42, 46),
+                "bent_genus3"),
+          dir + "/bent_genus3.glb");
+
     nlohmann::json landmarks = nlohmann::json::array();
     for (int axis = 0; axis < 6; ++axis) {
         const Vec3 d = (axis % 2 == 0 ? 1.0 : -1.0) * Vec3::Unit(axis / 2);
@@ -87,7 +114,7 @@ int run_make_samples(const Args& arguments) {
 const Registrar make_samples_command({
     "make-samples",
     "make-samples DIR [--texture-size N]",
-    "write the bundled textured genus-0 demo models (data/)",
+    "write the bundled demo models of genus 0 to 3 (data/)",
     run_make_samples,
 });
 

@@ -200,6 +200,37 @@ Mesh make_checker_sphere(int cells, int texture_size) {
     return mesh;
 }
 
+Mesh make_box_checker(Mesh mesh, int texture_size) {
+    if (mesh.positions.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, "box checker: empty mesh");
+    Vec3 lo = mesh.positions[0], hi = lo;
+    for (const Vec3& p : mesh.positions) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
+    const Vec3 extent = (hi - lo).cwiseMax(Vec3::Constant(1e-12));
+    std::vector<float> uvs;
+    uvs.reserve(6 * mesh.faces.size());
+    for (const Face& f : mesh.faces) {
+        const Vec3& a = mesh.positions[size_t(f[0])];
+        const Vec3 normal = (mesh.positions[size_t(f[1])] - a).cross(mesh.positions[size_t(f[2])] - a);
+        const Vec3 m = normal.cwiseAbs();
+        const int axis = m[0] >= m[1] && m[0] >= m[2] ? 0 : (m[1] >= m[2] ? 1 : 2);
+        const int chart = 2 * axis + (normal[axis] >= 0.0 ? 0 : 1);
+        const CubeFace cf = cube_face(chart);
+        for (int k = 0; k < 3; ++k) {
+            const Vec3& p = mesh.positions[size_t(f[size_t(k)])];
+            const double s = (p[cf.u_axis] - lo[cf.u_axis]) / extent[cf.u_axis];
+            const double t = 1.0 - (p[cf.v_axis] - lo[cf.v_axis]) / extent[cf.v_axis];
+            const Vec2 uv = atlas_uv(chart, s, t);
+            uvs.push_back(float(uv.x()));
+            uvs.push_back(float(uv.y()));
+        }
+    }
+    mesh.corner_attributes.add(kChannelUV, 2, 0).values = std::move(uvs);
+    mesh.base_color_texture = std::make_shared<Image>(make_checker_atlas(texture_size));
+    return mesh;
+}
+
 double ellipsoid_radius(const Vec3& d, double a, double b, double c) {
     return 1.0 / std::sqrt(d.x() * d.x() / (a * a) + d.y() * d.y() / (b * b) + d.z() * d.z() / (c * c));
 }

@@ -38,6 +38,12 @@ Mesh make_checker_sphere(int cells, int texture_size);
 // whose hue turns once around the core circle: the source of the genus-1 demo.
 Mesh make_checker_torus(double major_radius, double minor_radius, int resolution, int texture_size);
 
+// `mesh` (any closed surface) with the checker atlas of make_checker_atlas projected onto it
+// like a box: each triangle to the chart of its normal's largest axis (so no triangle spans two
+// charts; seams run where that axis changes), scaled to the mesh's bounding box. The source of
+// the genus >= 2 demos, whose charts are too irregular for the cube sphere's layout.
+Mesh make_box_checker(Mesh mesh, int texture_size);
+
 // Shapes for the targets (all star-shaped around the origin, so valid genus-0 surfaces).
 double ellipsoid_radius(const Vec3& d, double a, double b, double c);
 double bumpy_radius(const Vec3& d);  // 1 + bumps of amplitude 0.12

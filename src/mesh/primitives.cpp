@@ -12,9 +12,11 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace smap {
 
@@ -239,6 +241,60 @@ private:
     }
 
     int genus_;
+};
+
+// The tori of a list of HandleRings, fused like HandleChain's. With a handful of rings every
+// torus is evaluated, except those whose bounding cylinder is a blend width farther than the
+// minimum so far, which smooth_min would ignore exactly.
+class RingChain : public ScalarField {
+public:
+    static constexpr double kBlend = 0.3;
+
+    RingChain(std::vector<HandleRing> rings, double tube) : rings_(std::move(rings)), tube_(tube) {}
+
+    double value(const Vec3& p) const override { return evaluate(p, nullptr); }
+    Vec3 gradient(const Vec3& p) const override {
+        Vec3 g;
+        evaluate(p, &g);
+        return g;
+    }
+    double value_and_gradient(const Vec3& p, Vec3& g) const override { return evaluate(p, &g); }
+
+private:
+    double planar_distance(const Vec3& p, const HandleRing& ring) const {
+        return std::hypot(p.x() - ring.x, p.y() - ring.y);
+    }
+
+    double torus(const Vec3& p, const HandleRing& ring, Vec3* gradient) const {
+        const double x = p.x() - ring.x, y = p.y() - ring.y, z = p.z();
+        const double rho = std::hypot(x, y);
+        const double q = rho - ring.core_radius;
+        const double length = std::sqrt(q * q + z * z);
+        if (gradient) {
+            const Vec3 radial = rho > 0.0 ? Vec3(x / rho, y / rho, 0.0) : Vec3(1.0, 0.0, 0.0);
+            *gradient = length > 0.0 ? Vec3(q / length * radial + Vec3(0.0, 0.0, z / length)) : Vec3(0.0, 0.0, 1.0);
+        }
+        return length - tube_;
+    }
+
+    double evaluate(const Vec3& p, Vec3* gradient) const {
+        Vec3 g_value(0.0, 0.0, 1.0);
+        double value = torus(p, rings_[0], gradient ? &g_value : nullptr);
+        for (size_t j = 1; j < rings_.size(); ++j) {
+            const HandleRing& ring = rings_[j];
+            if (planar_distance(p, ring) - (ring.core_radius + tube_) >= value + kBlend) continue;
+            Vec3 g_j;
+            const double d_j = torus(p, ring, gradient ? &g_j : nullptr);
+            double w = 0.0;
+            value = smooth_min(value, d_j, kBlend, w);
+            if (gradient) g_value = (1.0 - w) * g_value + w * g_j;
+        }
+        if (gradient) *gradient = g_value;
+        return value;
+    }
+
+    std::vector<HandleRing> rings_;
+    double tube_;
 };
 
 class EllipsoidField : public ScalarField {
@@ -488,6 +544,33 @@ Mesh make_genus_surface(int genus, int resolution, const Progress& progress) {
     const Vec3 hi(field.centre(genus - 1) + reach, reach, C::kTube + C::kBlend);
     Mesh mesh = contour_closed_surface(field, lo, hi, cell, 2 - 2 * long(genus), "genus surface", progress);
     mesh.name = "genus_" + std::to_string(genus);
+    return mesh;
+}
+
+Mesh make_ring_chain_surface(const std::vector<HandleRing>& rings, double tube_radius, int resolution,
+                             const Progress& progress) {
+    const int genus = int(rings.size());
+    if (genus < 1 || genus > 64)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "ring chain: 1 to 64 rings (got " + std::to_string(genus) + ")");
+    require_positive(tube_radius, "tube_radius");
+    require_resolution(resolution);
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    double area = 0.0;
+    for (const HandleRing& ring : rings) {
+        if (!std::isfinite(ring.x) || !std::isfinite(ring.y))
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "ring centres must be finite");
+        require_positive(ring.core_radius, "core_radius");
+        require_less(tube_radius, "tube_radius", ring.core_radius, "core_radius");
+        const double reach = ring.core_radius + tube_radius + RingChain::kBlend;
+        lo = lo.cwiseMin(Vec3(ring.x - reach, ring.y - reach, -tube_radius - RingChain::kBlend));
+        hi = hi.cwiseMax(Vec3(ring.x + reach, ring.y + reach, tube_radius + RingChain::kBlend));
+        area += 4.0 * kPi * kPi * ring.core_radius * tube_radius;
+    }
+    const double cell = std::min(2.0 * kPi / resolution / kEdgePerCell, 0.8 * tube_radius);
+    require_size(equilateral_vertex_count(area, kEdgePerCell * cell), "ring chain surface");
+    const RingChain field(rings, tube_radius);
+    Mesh mesh = contour_closed_surface(field, lo, hi, cell, 2 - 2 * long(genus), "ring chain surface", progress);
+    mesh.name = "ring_chain_" + std::to_string(genus);
     return mesh;
 }
 

@@ -12,6 +12,8 @@
 #include "core/progress.h"
 #include "mesh/mesh.h"
 
+#include <vector>
+
 namespace smap {
 
 // Latitude-longitude sphere about the origin: `resolution` vertices on each of
@@ -55,6 +57,23 @@ Mesh make_torus(double major_radius, double minor_radius, int resolution);
 // About 0.5 * g * resolution^2 vertices (g = 3, resolution 265: 102k). Minimum angles are
 // typically 24-30 degrees, maximum angles 100-116. About 0.35 s of CPU per 100k vertices.
 Mesh make_genus_surface(int genus, int resolution, const Progress& progress = {});
+
+// One ring of make_ring_chain_surface: a torus of revolution about the vertical line through
+// (x, y), its core circle of radius core_radius.
+struct HandleRing {
+    double x = 0.0, y = 0.0;
+    double core_radius = 1.0;
+};
+// Closed smooth surface of genus rings.size() (in [1, 64]): the rings' tori, all of minor radius
+// tube_radius (< every core radius), fused by the same smooth minimum as make_genus_surface. It
+// generalizes that slab to holes of different sizes and placements, for pairs of different shapes
+// of one genus. The rings must form a chain: each one's core circle meeting the next one's
+// (centre distance at most the sum of the core radii), and rings that are not neighbours in the
+// list kept apart (else they close extra holes; SMAP_ERROR_INTERNAL then says the topology was
+// not reached). `resolution` is the number of edges around a circle of radius 1; as
+// make_genus_surface, coarser than the tube is not resolved.
+Mesh make_ring_chain_surface(const std::vector<HandleRing>& rings, double tube_radius, int resolution,
+                             const Progress& progress = {});
 
 }  // namespace smap
 

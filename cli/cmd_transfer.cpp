@@ -18,10 +18,14 @@
 //       N OBJ frames MORPH_000.obj ... beside it.
 //
 // All three also take --sphere-method auto|fast|heat-flow|punctured and the mesh options of
-// mesh_input.h. The report (JSON) has the inputs, the alignment, the sphere maps, the map's
+// mesh_input.h, and --plot CURVE.png: the convergence curve of the report's "history" (energy,
+// mean and max D' per iteration; convergence_plot.h), 800 x 600. Only the genus >= 2
+// construction iterates; for the sphere and flat-torus maps --plot is an error, reported before
+// anything is written. The report (JSON) has the inputs, the alignment, the sphere maps, the map's
 // quality figures (surfacemap/map_quality.h), what the transfer did, and each stage's time in
 // seconds.
 #include "commands.h"
+#include "convergence_plot.h"
 #include "json_report.h"
 #include "mesh_input.h"
 
@@ -30,11 +34,13 @@
 #include "apps/texture_transfer.h"
 #include "core/error.h"
 #include "core/timing.h"
+#include "io/image.h"
 #include "io/io.h"
 #include "surfacemap/map_json.h"
 #include "surfacemap/map_quality.h"
 #include "surfacemap/map_surfaces.h"
 
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -48,7 +54,7 @@ namespace {
 
 // What every mapping command shares: the inputs, the map and the timings so far.
 struct MappingJob {
-    std::string source_path, target_path, output_path, report_path, landmarks_path;
+    std::string source_path, target_path, output_path, report_path, landmarks_path, plot_path;
     MeshOptions mesh_options;
     surfacemap::MapOptions map_options;
     std::shared_ptr<const Mesh> source, target;
@@ -65,6 +71,7 @@ MappingJob parse_job(Args& args) {
     job.output_path = take_option(args, "-o");
     job.report_path = take_option(args, "--report");
     job.landmarks_path = take_option(args, "--landmarks");
+    job.plot_path = take_option(args, "--plot");
     job.map_options.genus0.sphere.method =
         conformal::sphere_method_named(take_option(args, "--sphere-method"), "--sphere-method");
     job.map_options.method = surfacemap::map_method_named(take_option(args, "--method", "auto"), "--method");
@@ -79,13 +86,37 @@ MappingJob parse_job(Args& args) {
     return job;
 }
 
+bool ends_with_png(const std::string& path) {
+    if (path.size() < 4) return false;
+    std::string tail = path.substr(path.size() - 4);
+    for (char& c : tail) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return tail == ".png";
+}
+
 void finish_parse(MappingJob& job, Args& args, const char* output_what) {
     reject_unknown_options(args);
     if (args.size() != 2)
         fail(SMAP_ERROR_INVALID_ARGUMENT, "expected SRC and TGT, got " + std::to_string(args.size()) + " arguments");
     if (job.output_path.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, std::string("-o ") + output_what + " is required");
+    if (!job.plot_path.empty() && !ends_with_png(job.plot_path))
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "--plot must name a .png file, got " + job.plot_path);
     job.source_path = args[0];
     job.target_path = args[1];
+}
+
+// Before any output, so that a --plot the construction cannot serve fails without leaving
+// half of the outputs behind.
+void write_plot(MappingJob& job) {
+    const auto history = job.construction.find("history");
+    if (history == job.construction.end() || !history->is_array() || history->empty()) {
+        const std::string construction = job.construction.value("construction", std::string("this"));
+        fail(SMAP_ERROR_WRONG_TOPOLOGY, "--plot: the " + construction +
+                                            " construction is not iterative, so there is no convergence curve "
+                                            "(only genus >= 2 maps, relaxed by iterations, have one)");
+    }
+    const std::vector<uint8_t> pixels = plot_convergence(*history);
+    const std::vector<uint8_t> png = io::encode_png(kPlotWidth, kPlotHeight, 3, pixels.data());
+    io::write_file(job.plot_path, png.data(), png.size());
 }
 
 void run_mapping(MappingJob& job) {
@@ -108,6 +139,7 @@ void run_mapping(MappingJob& job) {
     job.construction = std::move(built.construction);
     job.construction_summary = std::move(built.summary);
     job.timings.update(built.timings);
+    if (!job.plot_path.empty()) write_plot(job);
 }
 
 Json mesh_json(const std::string& path, const Mesh& mesh) {
@@ -138,6 +170,7 @@ void print_summary(const MappingJob& job, const surfacemap::MapQuality& q) {
 }
 
 void finish_report(Json& report, const MappingJob& job) {
+    if (!job.plot_path.empty()) report["plot"] = job.plot_path;
     report["timings_seconds"] = job.timings;
     if (!job.report_path.empty()) write_json(report, job.report_path);
 }
@@ -266,7 +299,7 @@ int run_morph(const Args& arguments) {
 const std::string kCommon =
     "[--landmarks L.json] [--report R.json] [--method auto|sphere|torus|hyperbolic] "
     "[--sphere-method auto|fast|heat-flow|punctured] [--tolerance T] [--max-iterations N] "
-    "[--initial auto|closest-point|polygon] [--handle-shift K]";
+    "[--initial auto|closest-point|polygon] [--handle-shift K] [--plot CURVE.png]";
 
 const Registrar transfer_command({
     "transfer",

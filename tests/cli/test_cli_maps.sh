@@ -134,10 +134,94 @@ run 0 morph genus2_small.obj genus2_fine.obj -o genus2_morph.glb && expect_stdou
 run 1 map genus2_small.obj genus2_fine.obj -o x.json --method torus && expect_stderr 'genus 2'
 run 2 map genus2_small.obj genus2_fine.obj -o x.json --method conformal && expect_stderr "unknown --method 'conformal'"
 
+# --- make-samples: the genus-2 and genus-3 demo pairs ---------------------------------------------
+# Per genus a textured source and a target of another shape; each pair maps certified, and --plot
+# draws the relaxation's convergence curve.
+if run 0 make-samples samples --texture-size 64; then
+    for pair in "2 checker_genus2 bent_genus2" "3 checker_genus3 bent_genus3"; do
+        read -r genus source target <<<"$pair"
+        for mesh in "$source" "$target"; do
+            if run 0 info "samples/$mesh.glb" --json; then
+                json_check "r[\"genus\"] == $genus and r[\"components\"] == 1 and r[\"boundary_loops\"] == 0" \
+                    'r["vertices"] < 5000'
+            fi
+        done
+        if run 0 info "samples/$source.glb" --json; then
+            json_check 'r["has_uvs"] is True and r["has_texture"] is True'
+        fi
+        checks=$((checks + 1))
+        cmp -s "samples/$source.glb" "samples/$target.glb" && fail "make-samples wrote the same genus-$genus mesh twice"
+        if run 0 transfer "samples/$source.glb" "samples/$target.glb" -o "genus${genus}_transfer.glb" \
+            --report "genus${genus}_transfer.json" --plot "genus${genus}_curve.png"; then
+            json_file_check "genus${genus}_transfer.json" 'r["construction"] == "hyperbolic"' \
+                "r[\"genus\"] == $genus" 'r["certificate"]["bijective"] is True' \
+                'r["certificate"]["flipped_triangles"] == 0' 'r["quality"]["flipped_triangles"] == 0' \
+                'r["quality"]["bijective"] is True' 'r["iterations"] >= 1' \
+                "r[\"plot\"] == \"genus${genus}_curve.png\""
+        fi
+    done
+    # The plot: a PNG of the stated size (800 x 600) whose two panels carry curves. Decoded here
+    # (zlib and the PNG row filters), then counted: pixels of the energy colour inside the upper
+    # panel's frame and of the D' colours inside the lower one, and dark axis pixels.
+    checks=$((checks + 1))
+    "$PYTHON" - genus2_curve.png <<'PY' || fail "--plot did not draw the convergence curve"
+import struct, sys, zlib
+data = open(sys.argv[1], "rb").read()
+assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+pos, idat, header = 8, b"", None
+while pos < len(data):
+    length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+    body = data[pos + 8:pos + 8 + length]
+    if kind == b"IHDR":
+        header = struct.unpack(">IIBBBBB", body)
+    elif kind == b"IDAT":
+        idat += body
+    pos += 12 + length
+width, height, depth, colour_type = header[:4]
+assert (width, height) == (800, 600), (width, height)
+assert depth == 8 and colour_type in (2, 6), header
+channels = 3 if colour_type == 2 else 4
+raw, stride, rows, previous = zlib.decompress(idat), width * channels, [], bytearray(width * channels)
+for y in range(height):
+    kind, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+    for i in range(stride):
+        a = line[i - channels] if i >= channels else 0
+        b, c = previous[i], previous[i - channels] if i >= channels else 0
+        if kind == 1: line[i] = (line[i] + a) & 255
+        elif kind == 2: line[i] = (line[i] + b) & 255
+        elif kind == 3: line[i] = (line[i] + (a + b) // 2) & 255
+        elif kind == 4:
+            p = a + b - c
+            pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+            line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+    rows.append(line)
+    previous = line
+def pixel(x, y):
+    return tuple(rows[y][x * channels:x * channels + 3])
+def count(colour, x0, y0, x1, y1):
+    return sum(1 for y in range(y0, y1) for x in range(x0, x1) if pixel(x, y) == colour)
+energy = count((30, 90, 200), 152, 40, 768, 248)
+mean = count((20, 150, 60), 152, 330, 768, 538)
+worst = count((210, 50, 30), 152, 330, 768, 538)
+ink = count((30, 30, 30), 0, 0, 800, 600)
+print("plot: energy %d, mean D' %d, max D' %d, ink %d pixels" % (energy, mean, worst, ink))
+assert energy > 300 and mean > 300 and worst > 300 and ink > 2000
+assert pixel(5, 5) == (255, 255, 255), "the background is not white"
+PY
+    # Genus 1 has no iterations to plot: an error before anything is written.
+    run 1 transfer "$ROOT/data/checker_torus.glb" "$ROOT/data/squashed_torus.glb" -o no_plot.glb --plot no_plot.png &&
+        expect_stderr 'not iterative'
+    checks=$((checks + 1))
+    [ ! -e no_plot.glb ] && [ ! -e no_plot.png ] || fail "a refused --plot still wrote output"
+    run 2 transfer "samples/checker_genus2.glb" "samples/bent_genus2.glb" -o x.glb --plot curve.jpg &&
+        expect_stderr 'png'
+fi
+
 # Every GLB the commands wrote passes the Khronos validator (when npm ci has installed it).
 if [ -d "$ROOT/node_modules/gltf-validator" ]; then
     checks=$((checks + 1))
-    node "$ROOT/tests/gltf_validate.mjs" transfer.glb baked.glb morph.glb torus_morph.glb torus_transfer.glb genus2_morph.glb || fail "the glTF validator rejected a GLB"
+    node "$ROOT/tests/gltf_validate.mjs" transfer.glb baked.glb morph.glb torus_morph.glb torus_transfer.glb genus2_morph.glb \
+        samples/checker_genus2.glb samples/bent_genus3.glb genus2_transfer.glb genus3_transfer.glb || fail "the glTF validator rejected a GLB"
 fi
 
 # --- loops ------------------------------------------------------------------------------------

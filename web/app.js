@@ -10,7 +10,11 @@ const params = new URLSearchParams(location.search);
 const wasmBase = new URL(params.get('wasm') ?? '../build-wasm/', location.href).href;
 const dataBase = new URL(params.get('data') ?? '../data/', location.href).href;
 
-const demo = { state: 'loading', error: null, report: null, targetTextured: false, runs: 0 };
+const demo = {
+    state: 'loading', error: null, report: null, targetTextured: false, runs: 0,
+    loops: { source: 0, target: 0 },  // loops drawn per view
+    convergence: null,                // { iterations, curves } when a curve is drawn
+};
 window.smapDemo = demo;
 
 function setState(state) {
@@ -31,8 +35,8 @@ function explain(error) {
     const m = error.message;
     switch (error.statusName) {
         case 'SMAP_ERROR_WRONG_TOPOLOGY':
-            return `This pair cannot be mapped yet. ${m}\n\nThe sphere-based map needs two closed surfaces of genus 0, ` +
-                'each a single piece without holes or handles.';
+            return `This pair cannot be mapped. ${m}\n\nThe map needs two closed surfaces of the same genus, ` +
+                'each a single piece without holes (boundaries).';
         case 'SMAP_ERROR_NON_MANIFOLD_EDGE':
         case 'SMAP_ERROR_NON_MANIFOLD_VERTEX':
         case 'SMAP_ERROR_INCONSISTENT_ORIENTATION':
@@ -86,6 +90,7 @@ class View {
         this.camera.add(key);
         this.scene.add(this.camera);
         this.mesh = null;
+        this.overlay = null;  // drawn over the mesh: the loops
         new ResizeObserver(() => this.resize()).observe(canvas);
         this.resize();
         this.renderer.setAnimationLoop(() => {
@@ -99,6 +104,15 @@ class View {
         this.renderer.setSize(w, h, false);
         this.camera.aspect = w / h;
         this.camera.updateProjectionMatrix();
+    }
+
+    setOverlay(group) {
+        if (this.overlay) {
+            this.scene.remove(this.overlay);
+            this.overlay.traverse((o) => o.geometry?.dispose());
+        }
+        this.overlay = group;
+        if (group) this.scene.add(group);
     }
 
     show(geometry, material) {
@@ -188,12 +202,51 @@ function heatColours(dilatation) {
     return colours;
 }
 
+// Loop k and the loop it crosses share a hue (a_i and b_i of one handle), the second of the
+// two darker. Pure colours under MeshBasicMaterial (no shading), so a test can find them.
+const LOOP_HUES = [[255, 0, 200], [0, 200, 255], [255, 140, 0], [120, 0, 255], [0, 220, 90], [255, 40, 40]];
+
+function loopColours(loops) {
+    const colours = [];
+    let next = 0;
+    loops.forEach((loop, i) => {
+        if (colours[i]) return;
+        const hue = LOOP_HUES[next++ % LOOP_HUES.length];
+        colours[i] = hue;
+        if (loop.partner > i) colours[loop.partner] = hue.map((c) => Math.round(0.55 * c));
+    });
+    return colours;
+}
+
+// Tubes along the loops, thick enough to see at any zoom the page starts with.
+function loopGroup(loops, radius) {
+    const group = new THREE.Group();
+    const colours = loopColours(loops);
+    loops.forEach((loop, i) => {
+        const points = [];
+        for (let k = 0; k + 3 <= loop.points.length - 3; k += 3) points.push(new THREE.Vector3().fromArray(loop.points, k));
+        if (points.length < 3) return;
+        const curve = new THREE.CatmullRomCurve3(points, true, 'centripetal');
+        const geometry = new THREE.TubeGeometry(curve, Math.max(64, 2 * points.length), radius, 6, true);
+        const [r, g, b] = colours[i];
+        group.add(new THREE.Mesh(geometry, new THREE.MeshBasicMaterial({ color: new THREE.Color().setRGB(r / 255, g / 255, b / 255, THREE.SRGBColorSpace) })));
+    });
+    return group;
+}
+
+function boundingRadius(positions) {
+    const box = new THREE.Box3().setFromArray(positions);
+    return box.getSize(new THREE.Vector3()).length() / 2;
+}
+
 const sourceView = new View($('source-view'));
 const targetView = new View($('target-view'));
 let current = null;  // the last result
 
 function morphTo(t) {
     if (!current) return;
+    // The loops lie on the source as it is; while it moves they would float off it.
+    if (sourceView.overlay) sourceView.overlay.visible = t === 0 && $('loops').checked;
     const { source, image } = current;
     const p = new Float64Array(source.positions.length);
     for (let i = 0; i < p.length; ++i) p[i] = (1 - t) * source.positions[i] + t * image[i];
@@ -211,12 +264,96 @@ function applyHeatmap(on) {
     targetView.mesh.material = on ? current.heatMaterial : current.targetMaterial;
 }
 
+// --- the convergence curve -----------------------------------------------------------------
+
+const SVG = 'http://www.w3.org/2000/svg';
+function svg(name, attributes, text) {
+    const e = document.createElementNS(SVG, name);
+    for (const [k, v] of Object.entries(attributes)) e.setAttribute(k, String(v));
+    if (text !== undefined) e.textContent = text;
+    return e;
+}
+
+// About `count` ticks at 1, 2 or 5 times a power of ten.
+function niceTicks(lo, hi, count) {
+    const raw = (hi - lo) / count;
+    const power = 10 ** Math.floor(Math.log10(raw));
+    const step = [1, 2, 5, 10].map((m) => m * power).find((s) => s >= raw);
+    const ticks = [];
+    for (let t = Math.ceil(lo / step - 1e-9) * step; t <= hi + 1e-9 * step; t += step) ticks.push(Math.abs(t) < 1e-12 * step ? 0 : t);
+    return ticks;
+}
+
+const tickLabel = (v) => Number(v.toPrecision(6)).toString();
+
+// One panel of the figure: series [{ name, colour, values }] against the iteration.
+function curvePanel(x0, width, height, series, yLabel) {
+    const g = svg('g', { class: 'panel', transform: `translate(${x0},0)` });
+    const left = 62, right = width - 10, top = 24, bottom = height - 40;
+    const values = series.flatMap((s) => s.values).filter(Number.isFinite);
+    let lo = Math.min(...values), hi = Math.max(...values);
+    const pad = hi > lo ? 0.05 * (hi - lo) : Math.max(Math.abs(lo) * 0.01, 1e-9);
+    lo -= pad;
+    hi += pad;
+    const last = Math.max(1, Math.max(...series.map((s) => s.values.length)) - 1);
+    const px = (i) => left + (right - left) * i / last;
+    const py = (v) => bottom - (bottom - top) * (v - lo) / (hi - lo);
+    for (const t of niceTicks(lo, hi, 4)) {
+        g.append(svg('line', { x1: left, x2: right, y1: py(t), y2: py(t), stroke: '#e4e4e4' }));
+        g.append(svg('line', { x1: left - 5, x2: left, y1: py(t), y2: py(t), stroke: '#333' }));
+        g.append(svg('text', { x: left - 8, y: py(t) + 4, 'text-anchor': 'end' }, tickLabel(t)));
+    }
+    for (const t of niceTicks(0, last, 6).filter(Number.isInteger)) {
+        g.append(svg('line', { x1: px(t), x2: px(t), y1: bottom, y2: bottom + 5, stroke: '#333' }));
+        g.append(svg('text', { x: px(t), y: bottom + 17, 'text-anchor': 'middle' }, tickLabel(t)));
+    }
+    g.append(svg('path', { d: `M${left},${top}V${bottom}H${right}`, fill: 'none', stroke: '#333', class: 'axes' }));
+    g.append(svg('text', { x: (left + right) / 2, y: height - 8, 'text-anchor': 'middle', class: 'axis-label' }, 'iteration'));
+    g.append(svg('text', { x: 0, y: 0, 'text-anchor': 'middle', class: 'axis-label',
+                           transform: `translate(12,${(top + bottom) / 2}) rotate(-90)` }, yLabel));
+    let legendX = right;
+    for (const s of [...series].reverse()) {
+        legendX -= 8 * s.name.length + 30;
+        g.append(svg('line', { x1: legendX, x2: legendX + 18, y1: 12, y2: 12, stroke: s.colour, 'stroke-width': 3 }));
+        g.append(svg('text', { x: legendX + 22, y: 16, fill: s.colour }, s.name));
+    }
+    for (const s of series) {
+        const points = s.values.map((v, i) => (Number.isFinite(v) ? `${px(i).toFixed(1)},${py(v).toFixed(1)}` : null)).filter(Boolean);
+        g.append(svg('polyline', { points: points.join(' '), fill: 'none', stroke: s.colour, 'stroke-width': 2, class: 'curve',
+                                   'data-series': s.name }));
+    }
+    return g;
+}
+
+// The report's history (genus >= 2: the initial map, then one entry per iteration); other
+// constructions are not iterative and get a note instead of a figure.
+function showConvergence(report) {
+    const history = report.history;
+    const figure = $('convergence');
+    const plot = $('convergence-plot');
+    if (!Array.isArray(history) || history.length === 0) {
+        figure.hidden = true;
+        plot.replaceChildren();
+        demo.convergence = null;
+        return;
+    }
+    const energy = { name: 'energy', colour: '#1e5ac8', values: history.map((h) => h.energy ?? NaN) };
+    const mean = { name: "mean D'", colour: '#14963c', values: history.map((h) => h.mean_dilatation ?? NaN) };
+    const max = { name: "max D'", colour: '#d2321e', values: history.map((h) => h.max_dilatation ?? NaN) };
+    plot.replaceChildren(curvePanel(0, 380, 260, [energy], 'harmonic energy'), curvePanel(380, 380, 260, [mean, max], "D'"));
+    figure.hidden = false;
+    demo.convergence = { iterations: history.length - 1, curves: 3 };
+}
+
 function formatReport(report) {
     const q = report.quality;
     const rows = [
         ['source', `${report.source.vertices} vertices, ${report.source.faces} triangles`],
         ['target', `${report.target.vertices} vertices, ${report.target.faces} triangles`],
-        ['alignment', report.alignment?.method ?? ''],
+        ['construction', report.construction ?? ''],
+        ...(report.construction === 'sphere' ? [['alignment', report.alignment?.method ?? '']] : []),
+        ...(Array.isArray(report.history)
+            ? [['iterations', `${report.iterations}${report.converged ? ' (converged)' : ' (not converged)'}`]] : []),
         ["D' (mean / max)", `${q.mean_dilatation.toFixed(3)} / ${q.max_dilatation.toFixed(3)}`],
         ['area ratio', q.area_ratio.toFixed(4)],
         ['flipped triangles', String(q.flipped_triangles)],
@@ -246,8 +383,18 @@ async function showResult(message) {
     $('source-title').textContent = `source: ${message.sourceName}`;
     $('target-title').textContent = `target: ${message.targetName}, with the transferred texture`;
     $('morph').value = 0;
-    for (const id of ['morph', 'heatmap', 'download']) $(id).disabled = false;
+    for (const id of ['morph', 'heatmap', 'download', 'loops']) $(id).disabled = false;
+    const radius = 0.006 * Math.max(boundingRadius(message.source.positions), boundingRadius(message.target.positions));
+    sourceView.setOverlay(message.loops.source.length ? loopGroup(message.loops.source, radius) : null);
+    targetView.setOverlay(message.loops.target.length ? loopGroup(message.loops.target, radius) : null);
+    for (const view of [sourceView, targetView]) if (view.overlay) view.overlay.visible = $('loops').checked;
+    demo.loops = { source: message.loops.source.length, target: message.loops.target.length };
+    $('loops-note').hidden = demo.loops.source === 0;
+    $('loops-note').textContent = `Loops: each surface's own system of ${demo.loops.source} loops through one base point ` +
+        "(smap.Loops 'system'), a loop and the one it crosses in one hue. They show the handles; the map chooses its " +
+        'own correspondence of the handles, which these loops do not state.';
     formatReport(message.report);
+    showConvergence(message.report);
     demo.report = message.report;
     demo.targetTextured = Boolean(targetTexture && message.target.uvs);
     demo.runs += 1;
@@ -289,7 +436,8 @@ async function fetchSample(name) {
 
 $('run-sample').addEventListener('click', async () => {
     try {
-        const [source, target] = await Promise.all([fetchSample($('sample-source').value), fetchSample($('sample-target').value)]);
+        const [sourceName, targetName] = $('sample-pair').value.split(' ');
+        const [source, target] = await Promise.all([fetchSample(sourceName), fetchSample(targetName)]);
         run(source, target);
     } catch (e) {
         showError(e);
@@ -336,6 +484,10 @@ for (const role of ['source', 'target']) {
 
 $('morph').addEventListener('input', (e) => morphTo(Number(e.target.value)));
 $('heatmap').addEventListener('change', (e) => applyHeatmap(e.target.checked));
+$('loops').addEventListener('change', (e) => {
+    if (sourceView.overlay) sourceView.overlay.visible = e.target.checked && Number($('morph').value) === 0;
+    if (targetView.overlay) targetView.overlay.visible = e.target.checked;
+});
 $('download').addEventListener('click', () => {
     if (!current) return;
     const url = URL.createObjectURL(new Blob([current.glb], { type: 'model/gltf-binary' }));
@@ -363,6 +515,22 @@ demo.canvasStats = (which) => {
         colours.add(((data[i] >> 5) << 6) | ((data[i + 1] >> 5) << 3) | (data[i + 2] >> 5));
     }
     return { pixels: data.length / 4, covered, colours: colours.size };
+};
+
+// Test hook: pixels of a view drawn in a loop colour (exact, since the loops are unshaded).
+demo.loopPixels = (which) => {
+    const canvas = $(which === 'source' ? 'source-view' : 'target-view');
+    const probe = document.createElement('canvas');
+    probe.width = canvas.width;
+    probe.height = canvas.height;
+    const ctx = probe.getContext('2d');
+    ctx.drawImage(canvas, 0, 0);
+    const { data } = ctx.getImageData(0, 0, probe.width, probe.height);
+    const wanted = LOOP_HUES.flatMap((h) => [h, h.map((c) => Math.round(0.55 * c))]);
+    let count = 0;
+    for (let i = 0; i < data.length; i += 4)
+        if (wanted.some(([r, g, b]) => Math.abs(data[i] - r) <= 3 && Math.abs(data[i + 1] - g) <= 3 && Math.abs(data[i + 2] - b) <= 3)) ++count;
+    return count;
 };
 
 setState('loading');

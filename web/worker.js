@@ -4,7 +4,7 @@
 //   in  {type: 'run', source: {name, bytes}, target: {name, bytes}}
 //       -> out {type: 'progress', stage, fraction} ... then {type: 'result', ...} (see run)
 //   any failure -> out {type: 'error', message, status, statusName}
-// The glTF reading and all of the mapping are smap's own; nothing here parses files.
+// The glTF reading, the mapping and the loops are smap's own; nothing here parses files.
 
 let smap = null;
 
@@ -50,6 +50,33 @@ function buffersOf(data) {
     return [data.positions.buffer, data.triangles.buffer, data.uvs?.buffer, data.texture?.buffer].filter(Boolean);
 }
 
+// The surface's system of loops (smap.Loops 'system': 2g loops through one base vertex) as
+// polylines, each with the index of the loop it crosses (algebraic intersection non-zero), so
+// the page can colour a_i and b_i alike. The map does not expose the loops it cut along, so
+// these are each surface's own system from the topology API, not the map's correspondence.
+function loopPolylines(mesh) {
+    const loops = smap.Loops.compute(mesh, 'system');
+    try {
+        if (loops.count === 0) return [];
+        const loopMesh = loops.mesh();
+        try {
+            const positions = loopMesh.positions();
+            const list = loops.list();
+            return list.map(({ vertices }, i) => {
+                const points = new Float64Array(3 * vertices.length);
+                vertices.forEach((v, k) => points.set(positions.subarray(3 * v, 3 * v + 3), 3 * k));
+                let partner = -1;
+                for (let j = 0; j < list.length && partner < 0; ++j) if (j !== i && loops.intersection(i, j) !== 0) partner = j;
+                return { points, partner };
+            });
+        } finally {
+            loopMesh.dispose();
+        }
+    } finally {
+        loops.dispose();
+    }
+}
+
 function load(file, role) {
     try {
         return smap.Mesh.fromBytes(new Uint8Array(file.bytes), file.name);
@@ -69,7 +96,7 @@ function run({ source, target }) {
         owned.push(t);
         const started = performance.now();
         const map = smap.SurfaceMap.create(s, t, {}, (fraction) => {
-            post({ type: 'progress', stage: 'mapping (sphere maps, alignment, point location)', fraction });
+            post({ type: 'progress', stage: 'mapping', fraction });
             return false;
         });
         owned.push(map);
@@ -84,10 +111,14 @@ function run({ source, target }) {
         const targetData = renderData(result);
         const image = map.imagePositions();
         const dilatation = map.triangleDilatation(true);
+        // Genus 0 has no loops; the others are drawn on both surfaces.
+        const loops = report.construction === 'sphere' ? { source: [], target: [] }
+            : { source: loopPolylines(s), target: loopPolylines(t) };
+        const loopBuffers = [...loops.source, ...loops.target].map((l) => l.points.buffer);
         post({
-            type: 'result', source: sourceData, target: targetData, image, dilatation, glb, report,
+            type: 'result', source: sourceData, target: targetData, image, dilatation, glb, report, loops,
             sourceName: source.name, targetName: target.name,
-        }, [...buffersOf(sourceData), ...buffersOf(targetData), image.buffer, dilatation.buffer, glb.buffer]);
+        }, [...buffersOf(sourceData), ...buffersOf(targetData), image.buffer, dilatation.buffer, glb.buffer, ...loopBuffers]);
     } finally {
         for (const o of owned.reverse()) o.dispose();
     }

@@ -1,7 +1,9 @@
 // Browser test of the web demo (web/): headless Chromium (Debian's /usr/bin/chromium) driven by
 // playwright-core loads the page from a loopback server, runs the bundled sample, and checks
-// that the target is drawn with the transferred texture; then feeds it a broken file and a
-// torus and checks the page shows a readable message. Any page error fails the test.
+// that the target is drawn with the transferred texture; then runs the bundled genus-2 pair
+// (started from the keyboard) and checks both surfaces' loops and the convergence curve are
+// drawn; then feeds it a broken file and a torus and checks the page shows a readable message.
+// Any page error fails the test.
 //
 //   SMAP_WASM_DIR=build-wasm node tests/web/demo.test.mjs
 //
@@ -76,7 +78,7 @@ test('web demo maps the bundled sample and shows the transferred texture', { tim
     assert.equal(await page.evaluate(() => window.smapDemo.error), null, 'the wasm module loads');
 
     // The bundled sample: the checker sphere onto the blob.
-    await page.selectOption('#sample-target', 'blob.glb');
+    await page.selectOption('#sample-pair', 'checker_sphere.glb blob.glb');
     await page.click('#run-sample');
     await page.waitForFunction(() => ['done', 'error'].includes(document.body.dataset.state), null, { timeout: 120000 });
     const demo = await page.evaluate(() => ({ error: window.smapDemo.error, report: window.smapDemo.report,
@@ -111,10 +113,69 @@ test('web demo maps the bundled sample and shows the transferred texture', { tim
     assert.ok(heat.covered > 0.05 * heat.pixels, 'the heat map is drawn');
     await page.screenshot({ path: path.join(scratch, 'web-demo-morph-heatmap.png') });
     await page.uncheck('#heatmap');
+    assert.equal(await page.isHidden('#convergence'), true, 'the sphere maps have no convergence curve');
+
 
     // Download of the result.
     const [download] = await Promise.all([page.waitForEvent('download'), page.click('#download')]);
     assert.match(download.suggestedFilename(), /blob-textured\.glb$/);
+
+    // Genus 2: the hyperbolic harmonic map, started with the keyboard only.
+    await page.evaluate(() => {
+        const slider = document.getElementById('morph');
+        slider.value = '0';
+        slider.dispatchEvent(new Event('input'));
+    });
+    await page.focus('#sample-pair');
+    await page.selectOption('#sample-pair', 'checker_genus2.glb bent_genus2.glb');
+    await page.keyboard.press('Tab');
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'run-sample', 'Tab reaches the run button');
+    const genus2Started = Date.now();
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(() => window.smapDemo.runs === 2 || document.body.dataset.state === 'error', null,
+        { timeout: 120000 });
+    const genus2 = await page.evaluate(() => ({ error: window.smapDemo.error, report: window.smapDemo.report,
+                                                loops: window.smapDemo.loops, convergence: window.smapDemo.convergence,
+                                                textured: window.smapDemo.targetTextured }));
+    console.log(`genus-2 pair mapped in ${((Date.now() - genus2Started) / 1000).toFixed(1)} s (map ${genus2.report?.mapSeconds?.toFixed(2)} s), ` +
+                `${genus2.report?.iterations} iterations, loops ${JSON.stringify(genus2.loops)}`);
+    assert.equal(genus2.error, null, 'the genus-2 pair maps without an error');
+    assert.equal(genus2.report.construction, 'hyperbolic');
+    assert.equal(genus2.report.certificate.bijective, true);
+    assert.equal(genus2.report.quality.flipped_triangles, 0);
+    assert.equal(genus2.textured, true, 'the genus-2 target gets the texture');
+    assert.deepEqual(genus2.loops, { source: 4, target: 4 }, 'a system of 2g = 4 loops on each surface');
+    await page.waitForTimeout(800);
+    const loopPixels = await page.evaluate(() => [window.smapDemo.loopPixels('source'), window.smapDemo.loopPixels('target')]);
+    console.log(`loop pixels: source ${loopPixels[0]}, target ${loopPixels[1]}`);
+    assert.ok(loopPixels[0] > 100 && loopPixels[1] > 100, `the loops are drawn on both views (${loopPixels})`);
+    // The pixels counted are the loops': hiding them takes them away.
+    await page.uncheck('#loops');
+    await page.waitForTimeout(400);
+    const hidden = await page.evaluate(() => [window.smapDemo.loopPixels('source'), window.smapDemo.loopPixels('target')]);
+    assert.ok(hidden[0] < loopPixels[0] / 10 && hidden[1] < loopPixels[1] / 10, `hidden loops leave no pixels (${hidden})`);
+    await page.check('#loops');
+
+    // The convergence curve: one polyline per series, a point per history entry, labelled axes.
+    assert.equal(await page.isVisible('#convergence'), true, 'the convergence figure is shown');
+    const plot = await page.evaluate(() => {
+        const svg = document.getElementById('convergence-plot');
+        return {
+            curves: [...svg.querySelectorAll('polyline.curve')].map((l) => ({
+                series: l.dataset.series, points: l.getAttribute('points').trim().split(/\s+/).length })),
+            labels: [...svg.querySelectorAll('text.axis-label')].map((t) => t.textContent),
+            ticks: svg.querySelectorAll('text').length,
+        };
+    });
+    const entries = genus2.report.history.length;
+    assert.ok(entries >= 2, 'the relaxation took at least one iteration');
+    assert.deepEqual(plot.curves, [{ series: 'energy', points: entries }, { series: "mean D'", points: entries },
+                                   { series: "max D'", points: entries }]);
+    assert.ok(plot.labels.includes('iteration') && plot.labels.includes('harmonic energy') && plot.labels.includes("D'"),
+        `axis labels: ${plot.labels}`);
+    assert.ok(plot.ticks > 10, 'the axes have tick labels');
+    assert.equal(genus2.convergence.iterations, entries - 1);
+    await page.screenshot({ path: path.join(scratch, 'web-demo-genus2.png'), fullPage: true });
 
     // Bad input: readable messages in the page, no exceptions.
     const blob = await page.evaluate(async () => Array.from(new Uint8Array(await (await fetch('../data/blob.glb')).arrayBuffer())));
@@ -134,7 +195,7 @@ test('web demo maps the bundled sample and shows the transferred texture', { tim
         !document.getElementById('error').textContent.includes('broken.glb'), null, { timeout: 60000 });
     const topologyMessage = await page.textContent('#error');
     console.log(`error shown for a torus target: ${topologyMessage.split('\n')[0]}`);
-    assert.match(topologyMessage, /cannot be mapped yet/);
+    assert.match(topologyMessage, /cannot be mapped/);
     assert.match(topologyMessage, /genus/);
     await page.screenshot({ path: path.join(scratch, 'web-demo-error.png') });
 

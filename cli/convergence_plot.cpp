@@ -92,7 +92,8 @@ public:
                     for (int row = 0; row < 7; ++row)
                         for (int col = 0; col < 5; ++col)
                             if (g.rows[size_t(row)][col] == '#')
-                                fill(x + col * scale, y + row * scale, x + (col + 1) * scale - 1, y + (row + 1) * scale - 1, c);
+                                fill(x + col * scale, y + row * scale, x + (col + 1) * scale - 1,
+                                     y + (row + 1) * scale - 1, c);
             x += 6 * scale;
         }
     }

@@ -384,7 +384,7 @@ async function showResult(message) {
     $('target-title').textContent = `target: ${message.targetName}, with the transferred texture`;
     $('morph').value = 0;
     for (const id of ['morph', 'heatmap', 'download', 'loops']) $(id).disabled = false;
-    const radius = 0.006 * Math.max(boundingRadius(message.source.positions), boundingRadius(message.target.positions));
+    const radius = 0.009 * Math.max(boundingRadius(message.source.positions), boundingRadius(message.target.positions));
     sourceView.setOverlay(message.loops.source.length ? loopGroup(message.loops.source, radius) : null);
     targetView.setOverlay(message.loops.target.length ? loopGroup(message.loops.target, radius) : null);
     for (const view of [sourceView, targetView]) if (view.overlay) view.overlay.visible = $('loops').checked;

@@ -82,7 +82,10 @@ int run_make_samples(const Args& arguments) {
 
     // Genus 2 and 3: per genus a checker source and a target of other hole sizes and placements
     // (a bent chain, thicker or thinner tubes) and another resolution, so the map has to bend
-    // the handles onto each other. Sized to map in a few seconds in the browser.
+    // the handles onto each other. Sized to map in a few seconds in the browser. The genus-3
+    // target bends less than the genus-2 one: bent further (a V of 0.5 and rings of 0.75 to 1),
+    // the closest-point initial map was no longer continuous, and the 4g-gon route then went to
+    // a handle shift that was not bijective (README, "Genus >= 2 maps").
     using Rings = std::vector<HandleRing>;
     write(apps::make_box_checker(
               named(make_ring_chain_surface(Rings{{-0.9, 0.0, 1.0}, {0.85, 0.0, 0.8}}, 0.45, 40), "checker_genus2"),

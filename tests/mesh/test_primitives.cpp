@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "core/numbers.h"
 #include "mesh/connectivity.h"
+#include "mesh/geometry.h"
 #include "mesh/primitives.h"
 #include "mesh/topology_summary.h"
 #include "mesh/validation.h"
@@ -206,6 +207,23 @@ TEST_CASE("genus_surfaces_have_genus_g_at_three_resolutions") {
         }
     check_topology(make_genus_surface(1, 30), {0, 0});
     check_topology(make_genus_surface(64, 3), {-126, 0});
+}
+
+TEST_CASE("ring_chains_have_the_genus_of_their_ring_count_and_reject_bad_rings") {
+    // The demo samples' shapes (smap make-samples) and a one-ring chain, which is a torus.
+    check_topology(make_ring_chain_surface({{0.0, 0.0, 1.0}}, 0.4, 30), {0, 0});
+    check_topology(make_ring_chain_surface({{-0.9, 0.0, 1.0}, {0.85, 0.0, 0.8}}, 0.45, 40), {-2, 0});
+    check_topology(make_ring_chain_surface({{-1.65, 0.25, 0.95}, {0.0, -0.05, 0.75}, {1.6, 0.2, 0.95}}, 0.42, 46),
+                   {-4, 0});
+    // Rings of other sizes make another shape, not a copy: the bounding boxes differ.
+    const Mesh a = make_ring_chain_surface({{-0.9, 0.0, 1.0}, {0.85, 0.0, 0.8}}, 0.45, 40);
+    const Mesh b = make_ring_chain_surface({{-0.85, -0.3, 0.75}, {0.85, 0.3, 1.15}}, 0.5, 46);
+    const BoundingBox box_a = bounding_box(a), box_b = bounding_box(b);
+    CHECK((box_a.max - box_b.max).norm() > 0.2);
+    CHECK_THROWS_WITH_AS(make_ring_chain_surface({{0.0, 0.0, 0.3}}, 0.4, 30), doctest::Contains("tube_radius"), Error);
+    CHECK_THROWS_WITH_AS(make_ring_chain_surface({}, 0.4, 30), doctest::Contains("rings"), Error);
+    // Rings that do not meet give two pieces, not the promised genus.
+    CHECK_THROWS_AS(make_ring_chain_surface({{-3.0, 0.0, 1.0}, {3.0, 0.0, 1.0}}, 0.4, 20), Error);
 }
 
 TEST_CASE("open_primitives_have_the_boundary_of_their_shape") {

@@ -167,6 +167,9 @@ void print_summary(const MappingJob& job, const surfacemap::MapQuality& q) {
                 job.target_path.c_str(), job.target->vertex_count(), job.construction_summary.c_str());
     std::printf("  D' mean %.4f max %.4f, area ratio %.4f, flipped %d, round trip %.2e: %s\n", q.mean_dilatation,
                 q.max_dilatation, q.area_ratio, q.flipped_triangles, q.round_trip_error, q.verdict.c_str());
+    if (!job.plot_path.empty())
+        std::printf("  convergence curve of %zu iterations in %s\n", job.construction.at("history").size() - 1,
+                    job.plot_path.c_str());
 }
 
 void finish_report(Json& report, const MappingJob& job) {

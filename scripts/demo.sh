@@ -8,6 +8,9 @@
 #      as out/transfer.glb (opens in Blender and three.js), with the quality report
 #      out/transfer.json and a side-by-side preview image out/transfer.png
 #   3. the morph between the two as a glTF with a morph target, out/morph.glb
+#   4. genus 1: the checker torus onto the squashed torus, out/torus_transfer.*
+#   5. genus 2: the checker genus-2 sample onto the bent one (the hyperbolic harmonic map),
+#      out/genus2_transfer.*, with the relaxation's convergence curve out/genus2_curve.png
 #
 # Each step is a function named demo_*, listed in demo_steps. SMAP_DEMO_SOURCE and
 # SMAP_DEMO_TARGET replace the bundled pair (the landmarks are then not used).
@@ -53,7 +56,13 @@ demo_torus_transfer() {
     --report "$out/torus_transfer.json" --preview "$out/torus_transfer.png"
 }
 
-demo_steps=(demo_build demo_sample_info demo_transfer demo_morph demo_torus_transfer)
+# Genus 2: the hyperbolic harmonic map, the one construction that iterates, so it has a curve.
+demo_genus2_transfer() {
+  "$smap" transfer data/checker_genus2.glb data/bent_genus2.glb -o "$out/genus2_transfer.glb" \
+    --report "$out/genus2_transfer.json" --preview "$out/genus2_transfer.png" --plot "$out/genus2_curve.png"
+}
+
+demo_steps=(demo_build demo_sample_info demo_transfer demo_morph demo_torus_transfer demo_genus2_transfer)
 
 mkdir -p "$out"
 for step in "${demo_steps[@]}"; do

@@ -153,6 +153,7 @@ if run 0 make-samples samples --texture-size 64; then
         cmp -s "samples/$source.glb" "samples/$target.glb" && fail "make-samples wrote the same genus-$genus mesh twice"
         if run 0 transfer "samples/$source.glb" "samples/$target.glb" -o "genus${genus}_transfer.glb" \
             --report "genus${genus}_transfer.json" --plot "genus${genus}_curve.png"; then
+            expect_stdout "convergence curve of [0-9]+ iterations in genus${genus}_curve.png"
             json_file_check "genus${genus}_transfer.json" 'r["construction"] == "hyperbolic"' \
                 "r[\"genus\"] == $genus" 'r["certificate"]["bijective"] is True' \
                 'r["certificate"]["flipped_triangles"] == 0' 'r["quality"]["flipped_triangles"] == 0' \

@@ -498,15 +498,21 @@ $('download').addEventListener('click', () => {
     setTimeout(() => URL.revokeObjectURL(url), 10000);
 });
 
-// Test hook: pixel statistics of a view's canvas (how much is not background, how many colours).
-demo.canvasStats = (which) => {
+// The RGBA pixels of a view's canvas, copied through a 2D canvas (WebGL's own buffer is not
+// readable after compositing).
+function viewPixels(which) {
     const canvas = $(which === 'source' ? 'source-view' : 'target-view');
     const probe = document.createElement('canvas');
     probe.width = canvas.width;
     probe.height = canvas.height;
     const ctx = probe.getContext('2d');
     ctx.drawImage(canvas, 0, 0);
-    const { data } = ctx.getImageData(0, 0, probe.width, probe.height);
+    return ctx.getImageData(0, 0, probe.width, probe.height).data;
+}
+
+// Test hook: pixel statistics of a view's canvas (how much is not background, how many colours).
+demo.canvasStats = (which) => {
+    const data = viewPixels(which);
     let covered = 0;
     const colours = new Set();
     for (let i = 0; i < data.length; i += 4) {
@@ -519,13 +525,7 @@ demo.canvasStats = (which) => {
 
 // Test hook: pixels of a view drawn in a loop colour (exact, since the loops are unshaded).
 demo.loopPixels = (which) => {
-    const canvas = $(which === 'source' ? 'source-view' : 'target-view');
-    const probe = document.createElement('canvas');
-    probe.width = canvas.width;
-    probe.height = canvas.height;
-    const ctx = probe.getContext('2d');
-    ctx.drawImage(canvas, 0, 0);
-    const { data } = ctx.getImageData(0, 0, probe.width, probe.height);
+    const data = viewPixels(which);
     const wanted = LOOP_HUES.flatMap((h) => [h, h.map((c) => Math.round(0.55 * c))]);
     let count = 0;
     for (let i = 0; i < data.length; i += 4)

@@ -139,14 +139,18 @@ def sized_bytes(function: Callable[..., int], *args: Any) -> bytes:
     return buffer.raw[: size.value]
 
 
+def _rows(result: np.ndarray, columns: int | None, name: str, what: str) -> np.ndarray:
+    """result shaped (n, columns) when columns is given."""
+    if columns is None:
+        return result
+    if result.size % columns:
+        raise ValueError(f"{name}: {result.size} values are not a whole number of {columns}-{what}")
+    return result.reshape(-1, columns)
+
+
 def doubles(array: Any, columns: int | None = None, name: str = "array") -> np.ndarray:
     """A C-contiguous float64 copy-or-view of array; with columns, shaped (n, columns)."""
-    result = np.ascontiguousarray(array, dtype=np.float64)
-    if columns is not None:
-        if result.size % columns:
-            raise ValueError(f"{name}: {result.size} values are not a whole number of {columns}-vectors")
-        result = result.reshape(-1, columns)
-    return result
+    return _rows(np.ascontiguousarray(array, dtype=np.float64), columns, name, "vectors")
 
 
 def ints(array: Any, columns: int | None = None, name: str = "array") -> np.ndarray:
@@ -156,12 +160,7 @@ def ints(array: Any, columns: int | None = None, name: str = "array") -> np.ndar
             raise ValueError(f"{name}: indices must be integers")
     if source.size and (source.max() > np.iinfo(np.int32).max or source.min() < np.iinfo(np.int32).min):
         raise ValueError(f"{name}: indices do not fit in int32")
-    result = np.ascontiguousarray(source, dtype=np.int32)
-    if columns is not None:
-        if result.size % columns:
-            raise ValueError(f"{name}: {result.size} values are not a whole number of {columns}-tuples")
-        result = result.reshape(-1, columns)
-    return result
+    return _rows(np.ascontiguousarray(source, dtype=np.int32), columns, name, "tuples")
 
 
 def ptr(array: np.ndarray, ctype: type) -> Any:

@@ -287,3 +287,26 @@ def test_calls_release_the_gil():
     # an idle machine, and nothing on a shared one.)
     assert isinstance(_lib.lib, ctypes.CDLL) and not isinstance(_lib.lib, ctypes.PyDLL)
     assert not _lib.lib.smap_sphere_map._flags_ & ctypes._FUNCFLAG_PYTHONAPI
+
+
+def test_every_enum_of_the_package_has_the_headers_names_and_values():
+    # The package's IntEnums are hand-written copies of the header's enums: a value the header
+    # gains (SMAP_VOLMAP_FEATURE_ADAPTIVE) or renumbers must show up here.
+    text = re.sub(r"/\*.*?\*/", "", header_text(), flags=re.S)
+    header = {}
+    for name, body in re.findall(r"typedef enum (smap_\w+)\s*\{([^}]*)\}", text):
+        header[name] = {k: int(v) for k, v in re.findall(r"\b(SMAP_\w+)\s*=\s*(-?\d+)", body)
+                        if not k.endswith("MAX_ENUM")}
+    pairs = {
+        smap.ConformalMethod: "smap_conformal_method", smap.Primitive: "smap_primitive_kind",
+        smap.MapMethod: "smap_map_method", smap.InitialMap: "smap_initial_map",
+        smap.LoopsKind: "smap_loops_kind", smap.LoopRole: "smap_loop_role", smap.CutArray: "smap_cut_array",
+        smap.MetricSolver: "smap_metric_solver", smap.Geometry: "smap_geometry",
+        smap.FlipPolicy: "smap_flip_policy", smap.Placement: "smap_volmap_placement",
+        smap.VolumeMethod: "smap_volmap_method", smap.Quantity: "smap_volmap_quantity",
+    }
+    for python_enum, c_name in pairs.items():
+        values = header[c_name]
+        assert sorted(m.value for m in python_enum) == sorted(values.values()), python_enum.__name__
+        for member in python_enum:
+            assert any(k.endswith("_" + member.name) and v == member.value for k, v in values.items()), member

@@ -28,7 +28,8 @@ std::array<double, 3> clamped(std::array<double, 3> w) {
 
 }  // namespace
 
-WalkResult walk_to(const DiskTiling& tiling, Complex point, int face, const Moebius& frame, int max_steps) {
+WalkResult walk_to(const DiskTiling& tiling, Complex point, int face, const Moebius& frame, int max_steps,
+                   std::vector<int>* visited) {
     if (face < 0 || face >= tiling.face_count())
         fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, "walk: start face " + std::to_string(face) + " out of range");
     WalkResult best;
@@ -72,6 +73,7 @@ WalkResult walk_to(const DiskTiling& tiling, Complex point, int face, const Moeb
         current = current * next.change;
         const int previous = face;
         face = next.face;
+        if (visited) visited->push_back(face);
         came_through = -1;
         for (int k = 0; k < 3; ++k)
             if (tiling.cross(face, k).face == previous) {

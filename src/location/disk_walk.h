@@ -17,6 +17,7 @@
 #include "uniformization/poincare_disk.h"
 
 #include <array>
+#include <vector>
 
 namespace smap::location {
 
@@ -49,7 +50,10 @@ struct WalkResult {
     double violation = 0.0;  // -(most negative coordinate) before clamping; 0 when found
 };
 
-// Walks from `face` in `frame` to the face containing `point`.
-WalkResult walk_to(const DiskTiling& tiling, Complex point, int face, const Moebius& frame, int max_steps = 100000);
+// Walks from `face` in `frame` to the face containing `point`. With `visited`, appends every
+// face the walk enters after `face` (consecutive ones share an edge): a path through the tiling
+// whose projection is a face path on the surface (how a map's image curves are traced).
+WalkResult walk_to(const DiskTiling& tiling, Complex point, int face, const Moebius& frame, int max_steps = 100000,
+                   std::vector<int>* visited = nullptr);
 
 }  // namespace smap::location

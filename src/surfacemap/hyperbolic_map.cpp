@@ -5,6 +5,7 @@
 #include "location/triangle_tree.h"
 #include "mesh/connectivity.h"
 #include "mesh/geometry.h"
+#include "surfacemap/homotopy_class.h"
 #include "surfacemap/polygon_initial_map.h"
 #include "surfacemap/refinement_link.h"
 #include "topology/system_of_loops.h"
@@ -566,6 +567,41 @@ private:
     std::vector<Moebius> start_copy_;
 };
 
+// Every edge's deck element re-read as the copy of the tiling in which it puts the head's image:
+// a walk from the tail's face to g(z_head) ends in the head's face, in the frame of the exact
+// product of side transformations along the way. Long products of deck elements (a Dehn twist's)
+// drift from the group by rounding; this brings them back, the class unchanged, as long as the
+// drift is far below the distance between copies. Edges whose walk ends elsewhere keep theirs.
+void snap_transitions(const Connectivity& c, const HyperbolicSurface& target, HyperbolicLift& lift) {
+    for (int h = 0; h < c.halfedge_count(); ++h) {
+        const int o = c.opposite(h);
+        if (o < h) continue;
+        const int i = c.from(h), j = c.to(h);
+        const location::WalkResult r =
+            target.locate(lift.g[size_t(h)](lift.z[size_t(j)]), lift.face[size_t(i)], Moebius::identity());
+        if (!r.found || r.face != lift.face[size_t(j)]) continue;
+        lift.g[size_t(h)] = r.frame;
+        lift.g[size_t(o)] = r.frame.inverse();
+    }
+}
+
+// After a Dehn twist (homotopy_class.h): deck elements snapped to the group, the lift relaxed
+// until the images of neighbours are near again (a largest move under a thousandth of the mean
+// image edge), and snapped once more, so that the next twist starts from a precise lift.
+void settle(const Mesh& source, const Connectivity& c, const HyperbolicSurface& target, HyperbolicLift& lift) {
+    snap_transitions(c, target, lift);
+    if (const int broken = discontinuous_faces(c, lift); broken > 0)
+        fail(SMAP_ERROR_NOT_CONVERGED, "hyperbolic map: a twisted lift lost continuity on " + std::to_string(broken) +
+                                           " faces (its deck elements exceed double precision)");
+    Relaxation relaxation(source, c, target, std::move(lift), std::vector<char>(size_t(source.vertex_count()), 0));
+    int iteration = 0;
+    HyperbolicIteration record;
+    for (; iteration < 500; ++iteration)
+        if (!relaxation.iterate(record) || record.largest_move < 1e-3) break;
+    lift = relaxation.lift();
+    snap_transitions(c, target, lift);
+}
+
 // Initial map by proximity (see the header).
 HyperbolicLift closest_point_lift(const Mesh& source, const Connectivity& c, const HyperbolicSurface& target,
                                   const SpatialAlignment& alignment) {
@@ -709,7 +745,8 @@ HyperbolicMap relax_and_certify(std::shared_ptr<const Mesh> source, std::shared_
     std::vector<SurfaceMap::Step> steps{{link, false}};
     if (surface->refinement())
         steps.push_back({std::make_shared<const RefinementLink>(surface->input(), surface->refinement()), true});
-    HyperbolicMap result{SurfaceMap::chain(std::move(steps)), std::move(stats)};
+    HyperbolicMap result{SurfaceMap::chain(std::move(steps)), std::move(stats),
+                         std::make_shared<const HyperbolicLift>(relaxation.lift()), surface};
     progress.report(1.0);
     result.stats.seconds = seconds_since(start);
     return result;
@@ -741,10 +778,70 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
     if (options.handle_shift < -1 || options.handle_shift >= source_genus)
         fail(SMAP_ERROR_INVALID_ARGUMENT, "hyperbolic map: handle_shift " + std::to_string(options.handle_shift) +
                                               " is not -1 or a shift 0 .. " + std::to_string(source_genus - 1));
+    std::optional<topology::IntegerMatrix> wanted;
+    if (!options.pairing.empty()) wanted = pairing_action(pairing_from_signed(options.pairing, source_genus));
     const Connectivity connectivity = named("source", [&] { return Connectivity(*source); });
+    const Connectivity target_connectivity = named("target", [&] { return Connectivity(*target); });
     const SpatialAlignment alignment = align_in_space(*source, *target);
 
+    // The two homology bases, computed once when the class is measured or chosen.
+    std::optional<HomologyBasis> source_basis, target_basis;
+    auto bases = [&] {
+        if (!source_basis) {
+            source_basis = named("source", [&] { return homology_basis(*source, connectivity); });
+            target_basis = named("target", [&] { return homology_basis(*target, target_connectivity); });
+        }
+    };
+    auto measure = [&](const HyperbolicLift& lift, const HyperbolicSurface& surface) {
+        bases();
+        return homology_action(connectivity, *source_basis, lift, surface, target_connectivity, *target_basis);
+    };
+    auto record = [&](HyperbolicMapStats& stats, const topology::IntegerMatrix& action, const std::string& origin) {
+        stats.homology_action.assign(size_t(action.rows()), {});
+        for (long i = 0; i < action.rows(); ++i)
+            for (long j = 0; j < action.cols(); ++j) stats.homology_action[size_t(i)].push_back(action(i, j));
+        HandlePairing pairing;
+        stats.pairing = action_pairing(action, pairing) ? pairing_text(pairing) : "";
+        stats.pairing_origin = origin;
+        stats.source_loops = source_basis->loop_paths;
+        stats.target_loops = target_basis->loop_paths;
+    };
+    // An initial lift, its class, and how many twists take it into the class asked for.
+    struct Candidate {
+        std::shared_ptr<const HyperbolicSurface> surface;
+        HyperbolicLift lift;
+        HyperbolicMapStats stats;
+        topology::IntegerMatrix action;
+        size_t twists = 0;
+    };
+    auto candidate = [&](std::shared_ptr<const HyperbolicSurface> surface, HyperbolicLift lift,
+                         HyperbolicMapStats stats) {
+        Candidate c{std::move(surface), std::move(lift), std::move(stats), {}, 0};
+        c.action = measure(c.lift, *c.surface);
+        if (wanted && c.action != *wanted)
+            c.twists = transvection_factors(topology::unimodular_inverse(c.action) * *wanted).size();
+        return c;
+    };
+    // The candidate twisted into `wanted`, relaxed, and its class checked on the relaxed lift (where
+    // the images are near again and the walks of the measurement are precise).
+    auto realize = [&](Candidate c, const std::string& origin, const Progress& part) {
+        const auto twist_start = std::chrono::steady_clock::now();
+        c.stats.twists = named("source", [&] {
+            return twist_into_class(
+                *source, connectivity, *source_basis, c.action, *wanted, c.lift,
+                [&](HyperbolicLift& twisted) { settle(*source, connectivity, *c.surface, twisted); });
+        });
+        c.stats.initial_map_seconds += seconds_since(twist_start);
+        record(c.stats, *wanted, origin);
+        HyperbolicMap result = relax_and_certify(source, c.surface, connectivity, std::move(c.lift), std::move(c.stats),
+                                                 options, part, start);
+        if (result.stats.twists > 0 && measure(*result.lift, *result.surface) != *wanted)
+            fail(SMAP_ERROR_INTERNAL, "hyperbolic map: the twisted map is not in the class asked for");
+        return result;
+    };
+
     int discontinuous = 0;
+    std::optional<Candidate> closest;
     if (options.initial_map != InitialMap::Polygon) {
         const auto uniformize_start = std::chrono::steady_clock::now();
         auto surface = named("target", [&] {
@@ -756,11 +853,19 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
         stats.alignment = alignment;
         stats.initial_map = "closest point";
         HyperbolicLift lift = closest_point_lift(*source, connectivity, *surface, alignment);
-        stats.initial_map_seconds = seconds_since(initial_start);
         discontinuous = discontinuous_faces(connectivity, lift);
-        if (discontinuous == 0 || options.initial_map == InitialMap::ClosestPoint)
-            return relax_and_certify(std::move(source), std::move(surface), connectivity, std::move(lift),
-                                     std::move(stats), options, progress, start);
+        stats.initial_map_seconds = seconds_since(initial_start);
+        if (discontinuous == 0 && (wanted || options.report_class)) {
+            closest = candidate(surface, std::move(lift), std::move(stats));
+            if (!wanted || closest->twists == 0) {
+                record(closest->stats, closest->action, wanted ? "caller" : "closest point");
+                return relax_and_certify(source, std::move(closest->surface), connectivity, std::move(closest->lift),
+                                         std::move(closest->stats), options, progress, start);
+            }
+        } else if (discontinuous == 0 || options.initial_map == InitialMap::ClosestPoint) {
+            return relax_and_certify(source, std::move(surface), connectivity, std::move(lift), std::move(stats),
+                                     options, progress, start);
+        }
     }
 
     // The 4g-gon: both canonical systems grown from corresponding base points.
@@ -778,6 +883,55 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
         "target", [&] { return std::make_shared<const HyperbolicSurface>(target, canonical, progress.sub(0.3, 0.4)); });
     const double uniformization_seconds = seconds_since(uniformize_start);
 
+    auto polygon_stats = [&](int shift) {
+        HyperbolicMapStats stats = initial_stats(*surface, options);
+        stats.alignment = alignment;
+        stats.initial_map = "4g-gon";
+        stats.closest_point_discontinuous_faces = discontinuous;
+        stats.handle_shift = shift;
+        stats.uniformization_seconds = uniformization_seconds;
+        return stats;
+    };
+    auto polygon_lift = [&](int shift) {
+        std::vector<int> pairing(static_cast<size_t>(source_genus));
+        for (int i = 0; i < source_genus; ++i) pairing[size_t(i)] = (i + shift) % source_genus;
+        return named("source", [&] { return polygon_initial_lift(*source, *surface, pairing); });
+    };
+
+    // A class asked for, or (automatic initial map) the positional pairing: of the initial lifts
+    // (the closest points, each handle shift of the 4g-gon), the one fewest twists away from it.
+    std::optional<Error> positional_failure;
+    if (wanted || (options.initial_map == InitialMap::Auto && options.handle_shift < 0)) {
+        std::string origin = wanted ? "caller" : "positional";
+        try {
+            if (!wanted) {
+                bases();
+                wanted = pairing_action(positional_pairing(*source, *source_basis, *target, *target_basis, alignment));
+            }
+            std::optional<Candidate> best = std::move(closest);
+            for (int shift = 0; shift < source_genus; ++shift) {
+                if (options.handle_shift >= 0 && shift != options.handle_shift) continue;
+                if (best && best->twists == 0) break;
+                const auto initial_start = std::chrono::steady_clock::now();
+                HyperbolicLift lift = polygon_lift(shift);
+                HyperbolicMapStats stats = polygon_stats(shift);
+                stats.initial_map_seconds = seconds_since(initial_start);
+                Candidate c = candidate(surface, std::move(lift), std::move(stats));
+                if (!best || c.twists < best->twists) best = std::move(c);
+            }
+            return realize(std::move(*best), origin, progress.sub(0.4, 1.0));
+        } catch (const Error& e) {
+            if (e.status() == SMAP_ERROR_CANCELLED) throw;
+            if (origin == "caller") {
+                HandlePairing asked;
+                action_pairing(*wanted, asked);
+                throw Error(e.status(), "hyperbolic map: the class of pairing " + pairing_text(asked) +
+                                            " was not reached: " + e.what());
+            }
+            positional_failure = e;
+        }
+    }
+
     std::vector<int> shifts;
     if (options.handle_shift >= 0)
         shifts.push_back(options.handle_shift);
@@ -789,15 +943,10 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
     for (size_t k = 0; k < shifts.size(); ++k) {
         const int shift = shifts[k];
         const auto initial_start = std::chrono::steady_clock::now();
-        std::vector<int> pairing(static_cast<size_t>(source_genus));
-        for (int i = 0; i < source_genus; ++i) pairing[size_t(i)] = (i + shift) % source_genus;
-        HyperbolicLift lift = named("source", [&] { return polygon_initial_lift(*source, *surface, pairing); });
-        HyperbolicMapStats stats = initial_stats(*surface, options);
-        stats.alignment = alignment;
-        stats.initial_map = "4g-gon";
-        stats.closest_point_discontinuous_faces = discontinuous;
-        stats.handle_shift = shift;
-        stats.uniformization_seconds = uniformization_seconds;
+        HyperbolicLift lift = polygon_lift(shift);
+        HyperbolicMapStats stats = polygon_stats(shift);
+        if (options.report_class)
+            record(stats, measure(lift, *surface), positional_failure ? "least energy" : "handle shift");
         stats.initial_map_seconds = seconds_since(initial_start);
         const double from = 0.4 + 0.6 * double(k) / double(shifts.size());
         const Progress part = progress.sub(from, from + 0.6 / double(shifts.size()));
@@ -814,6 +963,7 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
     }
     if (!best) throw *last_failure;
     if (shifts.size() > 1) best->stats.shift_energies = energies;
+    if (positional_failure) best->stats.positional_pairing_failure = positional_failure->what();
     best->stats.seconds = seconds_since(start);
     return std::move(*best);
 }

@@ -111,6 +111,14 @@ struct HyperbolicMapOptions {
     // relax every shift and keep the one of least harmonic energy (the homotopy class whose
     // optimal map stretches least, as the flat tori choose theirs).
     int handle_shift = -1;
+    // The homotopy class by a pairing of handles (homotopy_class.h): per source handle its signed,
+    // 1-based target handle ("2,-1" is {2, -1}). Empty: the closest points' class where they are
+    // continuous, else the positional pairing. A pairing the initial map does not have is reached
+    // by Dehn twists of the initial lift before relaxation.
+    std::vector<int> pairing;
+    // Measure the class in the handle and tunnel bases and report it (costs the two surfaces'
+    // handle and tunnel loops); needed, and forced, when a pairing is given or chosen by position.
+    bool report_class = true;
 };
 
 struct HyperbolicIteration {
@@ -130,6 +138,17 @@ struct HyperbolicMapStats {
     std::vector<double> shift_energies;  // polygon, shift chosen by energy: each shift's
                                          // relaxed energy (NaN where it failed its certificate)
     SpatialAlignment alignment;
+    // The class (when measured): the action on H1 in the handle and tunnel bases (2g x 2g, column j
+    // the target coordinates of the image of source basis loop j: handles, then tunnels), the
+    // pairing it is ("" if the action is not a signed permutation of handles, with twists), where
+    // the class came from ("closest point", "caller", "positional", "least energy") and the Dehn
+    // twists applied to reach it. The loops are the two surfaces' basis loops (closed vertex paths
+    // on the input meshes, handles then tunnels).
+    std::vector<std::vector<long long>> homology_action;
+    std::string pairing, pairing_origin;
+    int twists = 0;
+    std::string positional_pairing_failure;  // why the positional pairing was not used (then least energy)
+    std::vector<std::vector<int>> source_loops, target_loops;
     int clamped_weights = 0;                   // source edges whose cotangent weight was negative
     std::vector<HyperbolicIteration> history;  // [0]: the initial map, then one per iteration
     int iterations = 0;
@@ -147,9 +166,13 @@ struct HyperbolicMapStats {
     double seconds = 0.0;
 };
 
+struct HyperbolicLift;
 struct HyperbolicMap {
     SurfaceMap map;
     HyperbolicMapStats stats;
+    // The relaxed lift into the target's cover, and the target it is in.
+    std::shared_ptr<const HyperbolicLift> lift;
+    std::shared_ptr<const HyperbolicSurface> surface;
 };
 
 // A map's lift into the target's cover (see the top of this header).

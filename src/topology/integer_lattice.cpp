@@ -60,6 +60,25 @@ IntegerEchelon integer_echelon(const IntegerMatrix& v) {
     return e;
 }
 
+bool integer_solve(const IntegerMatrix& a, const IntegerVector& b, IntegerVector& x) {
+    const long k = a.rows(), n = a.cols();
+    if (b.size() != k || k > n) return false;
+    const IntegerEchelon e = integer_echelon(a.transpose());
+    if (e.rank != k) return false;
+    // A W^T = R^T, whose first k columns are the lower triangular L = R(0..k-1, :)^T.
+    IntegerVector y = IntegerVector::Zero(n);
+    for (long c = 0; c < k; ++c) {
+        long long rest = b(c);
+        for (long j = 0; j < c; ++j) rest = checked_multiply_subtract(rest, e.reduced(j, c), y(j));
+        if (rest % e.reduced(c, c) != 0) return false;
+        y(c) = rest / e.reduced(c, c);
+    }
+    x = IntegerVector::Zero(n);
+    for (long i = 0; i < n; ++i)
+        for (long j = 0; j < k; ++j) x(i) = checked_multiply_subtract(x(i), -e.transform(j, i), y(j));
+    return true;
+}
+
 IntegerMatrix integer_kernel(const IntegerMatrix& a) {
     // W A^T = [R; 0]: the rows of W below the rank are orthogonal to every row of A, and being
     // rows of a unimodular matrix they are a basis of that lattice.

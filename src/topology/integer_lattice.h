@@ -38,6 +38,12 @@ IntegerMatrix complete_to_basis(const IntegerMatrix& v);
 // y with basis * y = x, if x lies in the lattice the columns of `basis` span (independent columns).
 bool lattice_coordinates(const IntegerMatrix& basis, const IntegerVector& x, IntegerVector& y);
 
+// An integer solution x of A x = b for A of full row rank (k x n, k <= n), if one exists: by the
+// echelon form of A^T, A W^T = [L 0] with L lower triangular, so every solution is W^T y and
+// L y_top = b decides (exactly) whether one is integral. False when none is, or A's rows are
+// dependent.
+bool integer_solve(const IntegerMatrix& a, const IntegerVector& b, IntegerVector& x);
+
 long long integer_determinant(const IntegerMatrix& a);
 // Exact inverse of a square matrix of determinant +-1; throws SMAP_ERROR_INVALID_ARGUMENT otherwise.
 IntegerMatrix unimodular_inverse(const IntegerMatrix& a);

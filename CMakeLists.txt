@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(smap VERSION 0.3.0 LANGUAGES C CXX)
+project(smap VERSION 0.4.0 LANGUAGES C CXX)
 
 # One source tree, two targets: native (static + shared library, CLI, tests, benchmarks) and
 # WebAssembly via `emcmake cmake` (ES module smap.mjs + .wasm, and the test suite under Node).

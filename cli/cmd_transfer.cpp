@@ -46,6 +46,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <algorithm>
 #include <string>
 
 namespace smap::cli {
@@ -78,6 +79,13 @@ MappingJob parse_job(Args& args) {
     job.map_options.initial_map = surfacemap::initial_map_named(take_option(args, "--initial", "auto"), "--initial");
     const std::string shift = take_option(args, "--handle-shift");
     if (!shift.empty()) job.map_options.handle_shift = parse_int_option(shift, "--handle-shift", 0, 63);
+    // --pairing 2,-1: per source handle its signed, 1-based target handle (the library checks it).
+    const std::string pairing = take_option(args, "--pairing");
+    for (size_t from = 0; !pairing.empty() && from <= pairing.size();) {
+        const size_t comma = std::min(pairing.find(',', from), pairing.size());
+        job.map_options.pairing.push_back(parse_int_option(pairing.substr(from, comma - from), "--pairing", -64, 64));
+        from = comma + 1;
+    }
     const std::string tolerance = take_option(args, "--tolerance"), iterations = take_option(args, "--max-iterations");
     if (!tolerance.empty())
         job.map_options.relaxation_tolerance = parse_number_option(tolerance, "--tolerance", 1e-14, 1.0);
@@ -302,7 +310,7 @@ int run_morph(const Args& arguments) {
 const std::string kCommon =
     "[--landmarks L.json] [--report R.json] [--method auto|sphere|torus|hyperbolic] "
     "[--sphere-method auto|fast|heat-flow|punctured] [--tolerance T] [--max-iterations N] "
-    "[--initial auto|closest-point|polygon] [--handle-shift K] [--plot CURVE.png]";
+    "[--initial auto|closest-point|polygon] [--handle-shift K] [--pairing H1,H2,...] [--plot CURVE.png]";
 
 const Registrar transfer_command({
     "transfer",

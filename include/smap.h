@@ -62,7 +62,7 @@ extern "C" {
  * ------------------------------------------------------------------------------------------- */
 
 #define SMAP_VERSION_MAJOR 0
-#define SMAP_VERSION_MINOR 3
+#define SMAP_VERSION_MINOR 4
 #define SMAP_VERSION_PATCH 0
 #define SMAP_VERSION_NUMBER (SMAP_VERSION_MAJOR * 10000 + SMAP_VERSION_MINOR * 100 + SMAP_VERSION_PATCH)
 
@@ -669,6 +669,12 @@ typedef struct smap_map_options {
     int32_t initial_map;               /* genus >= 2: smap_initial_map; SMAP_INITIAL_AUTO (0) by default */
     int32_t handle_shift;              /* genus >= 2, 4g-gon: source handle i onto target handle (i + shift) mod g;
                                   -1 (the default): every shift relaxed, the least energy kept */
+    /* smap 0.4: genus >= 2, the homotopy class by a pairing of handles: per source handle its
+       target handle, 1-based, negative when the pair (handle and tunnel loop) is reversed, e.g.
+       {2, -1}; the loops are the ones smap_map_copy_loop gives. NULL (the default): the closest
+       points' class where they are continuous, else the handles paired by position. */
+    const int32_t* pairing;
+    size_t pairing_count; /* the genus, or 0 */
 } smap_map_options;
 
 SMAP_API smap_status smap_map_options_default(smap_map_options* options);
@@ -765,6 +771,18 @@ SMAP_API smap_status smap_map_triangle_dilatation(const smap_map* map, int32_t o
 /* JSON text owned by the map, valid until the next call on it: smap_map_tables_json gives the
  * MAP.json document (vertex tables); smap_map_report_json the construction (alignment and
  * sphere maps, or the flat tori) and the quality figures. */
+/* Genus >= 2 maps made by smap_map_create (0 records and 0 loops for other maps): the
+ * relaxation's history, 4 doubles per record (harmonic energy, mean and max dilatation D', the
+ * accepted step; record 0 is the initial map), and the two surfaces' homology basis loops that
+ * the pairing refers to (of_target 0: the source's; handles 1..g, then their tunnels), each a
+ * closed vertex path whose first vertex is repeated at its end. */
+SMAP_API smap_status smap_map_history_count(const smap_map* map, size_t* out_count);
+SMAP_API smap_status smap_map_copy_history(const smap_map* map, double* dst, size_t capacity);
+SMAP_API smap_status smap_map_loop_count(const smap_map* map, int32_t of_target, size_t* out_count);
+SMAP_API smap_status smap_map_loop_length(const smap_map* map, int32_t of_target, size_t index, size_t* out_length);
+SMAP_API smap_status smap_map_copy_loop(const smap_map* map, int32_t of_target, size_t index, int32_t* dst,
+                                        size_t capacity);
+
 SMAP_API smap_status smap_map_tables_json(const smap_map* map, const char** out_json);
 SMAP_API smap_status smap_map_report_json(const smap_map* map, const char** out_json);
 

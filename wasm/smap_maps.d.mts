@@ -42,6 +42,10 @@ export interface MapOptions {
     /** Genus >= 2, 4g-gon: source handle i onto target handle (i + shift) mod g (default -1:
      * the shift of least energy). */
     handleShift?: number;
+    /** Genus >= 2: the homotopy class, per source handle its target handle (1-based, negative when
+     * the handle and its tunnel are reversed), e.g. [2, -1]; the loops are loops()'s (default:
+     * the closest points' class, else the handles paired by position). */
+    pairing?: ArrayLike<number>;
     /** Landmark pairs [[s, t], ...]. Genus 0: they land exactly on their partners (none: default
      * alignment); genus 1: they fix only the map's translation. */
     landmarks?: LandmarkPairs;
@@ -122,6 +126,12 @@ export declare class SurfaceMap extends Handle {
     tables(): Record<string, unknown>;
     /** The report (alignment, sphere maps and quality figures), parsed. */
     report(): Record<string, unknown>;
+    /** Genus >= 2 (empty otherwise): 4 numbers per relaxation record, the first the initial map:
+     * harmonic energy, mean D', max D', accepted step. */
+    history(): Float64Array<ArrayBuffer>;
+    /** Genus >= 2 (empty otherwise): the homology basis loops the pairing refers to (handles, then
+     * tunnels), closed vertex paths of the source or (ofTarget) the target. */
+    loops(ofTarget?: boolean): Int32Array<ArrayBuffer>[];
     /** The target with the source's UVs and texture (a new Mesh to dispose). */
     transferTexture(): Mesh;
     /** A copy of the target, keeping its UVs, with a new size x size texture painted from the source's. */

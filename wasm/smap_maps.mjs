@@ -18,11 +18,12 @@ function landmarkPairs(pairs) {
 }
 
 // Builds the map with fnName(source, target, options, progress, user, out).
-function createMap(Class, fnName, source, target, values, landmarks, onProgress) {
+function createMap(Class, fnName, source, target, values, landmarks, onProgress, pairing = []) {
     const rt = Class[RUNTIME];
     return rt.create('SurfaceMap', (f, out) => {
         const options = f.inOptions('smap_map_options', {
             ...values, landmarks: landmarks.length ? f.inI32(landmarks) : 0, landmarkCount: landmarks.length / 2,
+            pairing: pairing.length ? f.inI32(pairing) : 0, pairingCount: pairing.length,
         });
         rt.call(fnName, source.handle, target.handle, options, f.progress(onProgress), 0, out);
     });
@@ -37,8 +38,9 @@ export class SurfaceMap extends Handle {
     // options: method 'auto' (default) | 'sphere' | 'flat-torus' | 'hyperbolic', landmarks
     // [[s, t], ...], sphereMethod 'auto' (default) | 'fast' | 'heat-flow' | 'punctured',
     // sphereTolerance, sphereMaxIterations (genus 0), relaxationTolerance,
-    // relaxationMaxIterations, initialMap 'auto' | 'closest-point' | 'polygon', handleShift
-    // (genus >= 2). onProgress(fraction) may return true to cancel.
+    // relaxationMaxIterations, initialMap 'auto' | 'closest-point' | 'polygon', handleShift,
+    // pairing [2, -1] (per source handle its signed, 1-based target handle; genus >= 2).
+    // onProgress(fraction) may return true to cancel.
     static create(source, target, options = {}, onProgress) {
         const landmarks = landmarkPairs(options.landmarks);
         const values = {
@@ -52,7 +54,8 @@ export class SurfaceMap extends Handle {
                 : enumValue('SMAP_INITIAL_', options.initialMap, 'initial map', enums.smap_initial_map),
             handleShift: options.handleShift,
         };
-        return createMap(this, 'smap_map_create', source, target, values, landmarks, onProgress);
+        const pairing = Array.from(options.pairing ?? [], Number);
+        return createMap(this, 'smap_map_create', source, target, values, landmarks, onProgress, pairing);
     }
 
     #count(fn) { return this[RUNTIME].count(fn, this.handle); }
@@ -123,6 +126,32 @@ export class SurfaceMap extends Handle {
             return rt.readString(f.readOut('ptr', out));
         }));
     }
+    // Genus >= 2 (empty otherwise): 4 numbers per record, row 0 the initial map: harmonic energy,
+    // mean and max D', accepted step.
+    history() {
+        const rt = this[RUNTIME];
+        const n = 4 * rt.count('smap_map_history_count', this.handle);
+        if (n === 0) return new Float64Array(0);
+        return rt.output(Float64Array, n, (f, dst) => rt.call('smap_map_copy_history', this.handle, dst, n));
+    }
+    // Genus >= 2 (empty otherwise): the homology basis loops the pairing refers to, handles then
+    // tunnels, each a closed vertex path (first vertex repeated) of the source or the target.
+    loops(ofTarget = false) {
+        const rt = this[RUNTIME];
+        const which = ofTarget ? 1 : 0;
+        const size = (fn, ...args) => rt.frame((f) => {
+            const out = f.outSize();
+            rt.call(fn, this.handle, which, ...args, out);
+            return f.readOut('size', out);
+        });
+        const loops = [];
+        for (let i = 0, count = size('smap_map_loop_count'); i < count; ++i) {
+            const n = size('smap_map_loop_length', i);
+            loops.push(rt.output(Int32Array, n, (f, dst) => rt.call('smap_map_copy_loop', this.handle, which, i, dst, n)));
+        }
+        return loops;
+    }
+
     // The MAP.json document and the report, parsed.
     tables() { return this.#json('smap_map_tables_json'); }
     report() { return this.#json('smap_map_report_json'); }

@@ -14,7 +14,7 @@ from ctypes import (POINTER, Structure, c_char_p, c_double, c_float, c_int32, c_
 from pathlib import Path
 
 #: The smap release whose header this package declares; the library must be 0.3 or a later 0.x.
-PACKAGE_VERSION = (0, 3, 0)
+PACKAGE_VERSION = (0, 4, 0)
 LIBRARY_ENV = "SMAP_LIBRARY"
 _SONAMES = ("libsmap.so.0", "libsmap.so")
 
@@ -100,7 +100,8 @@ class MapOptions(Structure):
     _fields_ = [("struct_size", c_size_t), ("sphere_method", c_int32), ("sphere_tolerance", c_double),
                 ("sphere_max_iterations", c_int32), ("landmarks", c_int32_p), ("landmark_count", c_size_t),
                 ("method", c_int32), ("relaxation_tolerance", c_double),
-                ("relaxation_max_iterations", c_int32), ("initial_map", c_int32), ("handle_shift", c_int32)]
+                ("relaxation_max_iterations", c_int32), ("initial_map", c_int32), ("handle_shift", c_int32),
+                ("pairing", c_int32_p), ("pairing_count", c_size_t)]
 
 
 class MapQualityInfo(Structure):
@@ -271,6 +272,11 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "smap_map_evaluate_inverse": (S, [H, c_int32_p, c_double_p, c_size_t, c_int32_p, c_double_p]),
     "smap_map_quality": (S, [H, POINTER(MapQualityInfo)]),
     "smap_map_triangle_dilatation": (S, [H, c_int32, c_double_p, c_size_t]),
+    "smap_map_history_count": (S, [H, c_size_t_p]),
+    "smap_map_copy_history": (S, [H, c_double_p, c_size_t]),
+    "smap_map_loop_count": (S, [H, c_int32, c_size_t_p]),
+    "smap_map_loop_length": (S, [H, c_int32, c_size_t, c_size_t_p]),
+    "smap_map_copy_loop": (S, [H, c_int32, c_size_t, c_int32_p, c_size_t]),
     "smap_map_tables_json": (S, [H, POINTER(c_char_p)]),
     "smap_map_report_json": (S, [H, POINTER(c_char_p)]),
     "smap_map_transfer_texture": (S, [H, handle_p]),

@@ -41,15 +41,21 @@ class SurfaceMap(_core.Handle):
     _destroy = "smap_map_destroy"
 
     @classmethod
-    def create(cls, source: Mesh, target: Mesh, landmarks: Any = None,
+    def create(cls, source: Mesh, target: Mesh, landmarks: Any = None, pairing: Any = None,
                progress: Optional[ProgressFunction] = None, **options: Any) -> "SurfaceMap":
         """smap_map_create: the library chooses the construction by genus. landmarks: (k, 2) pairs
-        (source vertex, target vertex); options are smap_map_options' other fields."""
-        opts = _core.options(MapOptions, "smap_map_options_default", options, skip=("landmarks", "landmark_count"))
+        (source vertex, target vertex); pairing (genus >= 2): per source handle its signed, 1-based
+        target handle, e.g. [2, -1]; options are smap_map_options' other fields."""
+        opts = _core.options(MapOptions, "smap_map_options_default", options,
+                             skip=("landmarks", "landmark_count", "pairing", "pairing_count"))
         if landmarks is not None:
             pairs = _core.ints(landmarks, 2, "landmarks")
             opts.landmarks = _core.ptr(pairs, ctypes.c_int32)
             opts.landmark_count = len(pairs)
+        if pairing is not None:
+            handles = _core.ints(pairing, name="pairing").ravel()
+            opts.pairing = _core.ptr(handles, ctypes.c_int32)
+            opts.pairing_count = len(handles)
         out = _core.new_handle()
         with _core.Progress(progress) as run:
             status = lib.smap_map_create(source, target, ctypes.byref(opts), run.c_function, None,
@@ -143,6 +149,31 @@ class SurfaceMap(_core.Handle):
         out = _core.empty_doubles(n)
         _core.call(lib.smap_map_triangle_dilatation, self, int(of_target), _core.ptr(out, ctypes.c_double), n)
         return out
+
+    def history(self) -> np.ndarray:
+        """Genus >= 2: (iterations + 1, 4) rows of harmonic energy, mean D', max D', step; row 0 is
+        the initial map. Empty for other maps."""
+        n = _core.count(lib.smap_map_history_count, self)
+        out = _core.empty_doubles(n, 4)
+        if n == 0:
+            return out
+        _core.call(lib.smap_map_copy_history, self, _core.ptr(out, ctypes.c_double), out.size)
+        return out
+
+    def loops(self, of_target: bool = False) -> list[np.ndarray]:
+        """Genus >= 2: the homology basis loops the pairing refers to (handles, then tunnels), each a
+        closed vertex path with its first vertex repeated. Empty for other maps."""
+        count = ctypes.c_size_t()
+        _core.call(lib.smap_map_loop_count, self, int(of_target), ctypes.byref(count))
+        loops = []
+        for index in range(count.value):
+            length = ctypes.c_size_t()
+            _core.call(lib.smap_map_loop_length, self, int(of_target), index, ctypes.byref(length))
+            out = _core.empty_ints(length.value)
+            _core.call(lib.smap_map_copy_loop, self, int(of_target), index, _core.ptr(out, ctypes.c_int32),
+                       length.value)
+            loops.append(out)
+        return loops
 
     def tables_json(self) -> str:
         return _core.text(lib.smap_map_tables_json, self)

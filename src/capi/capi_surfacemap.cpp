@@ -25,8 +25,11 @@ struct MapObject {
     explicit MapObject(surfacemap::SurfaceMap made, nlohmann::ordered_json how = nullptr)
         : map(std::move(made)), construction(std::move(how)) {}
     surfacemap::SurfaceMap map;
-    // How smap_map_create built it (null for inverses and composites).
+    // How smap_map_create built it (null for inverses and composites), and for genus >= 2 the
+    // relaxation's history and the loops the pairing refers to.
     nlohmann::ordered_json construction;
+    std::vector<surfacemap::HyperbolicIteration> history;
+    std::vector<std::vector<int>> loops[2];
     mutable std::optional<surfacemap::MapQuality> quality;
     PendingBytes pending;  // smap_map_morph_glb between its size query and its copy
     std::string text;      // the last JSON text returned, valid until the next call on the handle
@@ -103,8 +106,15 @@ using namespace smap;
 using namespace smap::capi;
 
 namespace {
-// smap_map_options of smap 0.1, before the method and relaxation fields.
+// smap_map_options of smap 0.1, before the method and relaxation fields, and of 0.2 and 0.3,
+// before the pairing.
 constexpr size_t kMapOptionsSize_0_1 = offsetof(smap_map_options, method);
+constexpr size_t kMapOptionsSize_0_3 = offsetof(smap_map_options, pairing);
+
+const std::vector<std::vector<int>>& loops_of(const MapObject& m, int32_t of_target) {
+    if (of_target != 0 && of_target != 1) fail(SMAP_ERROR_INVALID_ARGUMENT, "of_target must be 0 or 1");
+    return m.loops[of_target];
+}
 }  // namespace
 
 extern "C" {
@@ -120,12 +130,16 @@ SMAP_API smap_status smap_map_options_default(smap_map_options* options) {
         options->method = SMAP_MAP_AUTO;
         options->relaxation_tolerance = 0.0;
         options->relaxation_max_iterations = 0;
+        options->initial_map = SMAP_INITIAL_AUTO;
+        options->handle_shift = -1;
+        options->pairing = nullptr;
+        options->pairing_count = 0;
     });
 }
 
 SMAP_API smap_status smap_map_options_default_sized(smap_map_options* options, size_t struct_size) {
     return default_options_sized(options, struct_size, smap_map_options_default, "smap_map_options",
-                                 {kMapOptionsSize_0_1});
+                                 {kMapOptionsSize_0_1, kMapOptionsSize_0_3});
 }
 
 SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* target, const smap_map_options* options,
@@ -134,8 +148,8 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
         const MeshObject& s = mesh_object(source, "source");
         const MeshObject& t = mesh_object(target, "target");
         require_pointer(out_map, "out_map");
-        const smap_map_options given =
-            options_or_default(options, smap_map_options_default, "smap_map_options", {kMapOptionsSize_0_1});
+        const smap_map_options given = options_or_default(options, smap_map_options_default, "smap_map_options",
+                                                          {kMapOptionsSize_0_1, kMapOptionsSize_0_3});
         surfacemap::MapOptions map_options;
         surfacemap::Genus0Options& o = map_options.genus0;
         o.sphere.method = given.sphere_method == 0
@@ -168,11 +182,74 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
                  "options.initial_map " + std::to_string(given.initial_map) + " is not a smap_initial_map");
         map_options.initial_map = surfacemap::InitialMap(given.initial_map);
         map_options.handle_shift = given.handle_shift;
+        if (given.pairing_count > 0) {
+            require_pointer(given.pairing, "options.pairing");
+            map_options.pairing.assign(given.pairing, given.pairing + given.pairing_count);
+        }
         surfacemap::BuiltMap built =
             surfacemap::map_surfaces(std::make_shared<const Mesh>(s.mesh), std::make_shared<const Mesh>(t.mesh),
                                      map_options, Progress(progress, user));
-        *out_map = make_handle<smap_map>(
-            Kind::Map, std::make_unique<MapObject>(std::move(built.map), std::move(built.construction)));
+        auto object = std::make_unique<MapObject>(std::move(built.map), std::move(built.construction));
+        object->history = std::move(built.history);
+        object->loops[0] = std::move(built.source_loops);
+        object->loops[1] = std::move(built.target_loops);
+        *out_map = make_handle<smap_map>(Kind::Map, std::move(object));
+    });
+}
+
+SMAP_API smap_status smap_map_history_count(const smap_map* map, size_t* out_count) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        require_pointer(out_count, "out_count");
+        *out_count = m.history.size();
+    });
+}
+
+SMAP_API smap_status smap_map_copy_history(const smap_map* map, double* dst, size_t capacity) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        require_pointer(dst, "dst");
+        require_capacity(capacity, 4 * m.history.size(), "dst");
+        for (const surfacemap::HyperbolicIteration& it : m.history) {
+            *dst++ = it.energy;
+            *dst++ = it.mean_dilatation;
+            *dst++ = it.max_dilatation;
+            *dst++ = it.step;
+        }
+    });
+}
+
+SMAP_API smap_status smap_map_loop_count(const smap_map* map, int32_t of_target, size_t* out_count) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        require_pointer(out_count, "out_count");
+        *out_count = loops_of(m, of_target).size();
+    });
+}
+
+SMAP_API smap_status smap_map_loop_length(const smap_map* map, int32_t of_target, size_t index, size_t* out_length) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        require_pointer(out_length, "out_length");
+        const auto& loops = loops_of(m, of_target);
+        if (index >= loops.size())
+            fail(SMAP_ERROR_INDEX_OUT_OF_RANGE,
+                 "loop " + std::to_string(index) + " of " + std::to_string(loops.size()));
+        *out_length = loops[index].size();
+    });
+}
+
+SMAP_API smap_status smap_map_copy_loop(const smap_map* map, int32_t of_target, size_t index, int32_t* dst,
+                                        size_t capacity) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        require_pointer(dst, "dst");
+        const auto& loops = loops_of(m, of_target);
+        if (index >= loops.size())
+            fail(SMAP_ERROR_INDEX_OUT_OF_RANGE,
+                 "loop " + std::to_string(index) + " of " + std::to_string(loops.size()));
+        require_capacity(capacity, loops[index].size(), "dst");
+        std::copy(loops[index].begin(), loops[index].end(), dst);
     });
 }
 

@@ -233,10 +233,11 @@ HomologyBasis homology_basis(const Mesh& surface, const Connectivity& connectivi
     for (int i = 0; i < 2 * basis.genus; ++i)
         for (int j = 0; j < 2 * basis.genus; ++j)
             if (form[size_t(i)][size_t(j)] != standard(i, j))
-                fail(SMAP_ERROR_BAD_GEOMETRY, "homotopy class: the handle and tunnel loops are not a symplectic basis "
-                                              "(intersection of loops " +
-                                                  std::to_string(i) + " and " + std::to_string(j) + " is " +
-                                                  std::to_string(form[size_t(i)][size_t(j)]) + ")");
+                fail(SMAP_ERROR_BAD_GEOMETRY,
+                     "homotopy class: the handle and tunnel loops are not a symplectic basis "
+                     "(intersection of loops " +
+                         std::to_string(i) + " and " + std::to_string(j) + " is " +
+                         std::to_string(form[size_t(i)][size_t(j)]) + ")");
     basis.cocycles = topology::IntersectionCocycles(connectivity, basis.loop_paths);
     return basis;
 }
@@ -350,7 +351,7 @@ HandlePairing positional_pairing(const Mesh& source, const HomologyBasis& source
             int pick = -1;
             for (int j = 0; j < g; ++j)
                 if (!taken[size_t(j)] && (pick < 0 || (a[size_t(i)].first - b[size_t(j)].first).norm() <
-                                                           (a[size_t(i)].first - b[size_t(pick)].first).norm()))
+                                                          (a[size_t(i)].first - b[size_t(pick)].first).norm()))
                     pick = j;
             taken[size_t(pick)] = 1;
             best.push_back(pick);
@@ -381,7 +382,8 @@ std::vector<Transvection> transvection_factors(const IntegerMatrix& a) {
         fail(SMAP_ERROR_INVALID_ARGUMENT, "transvection factors: the matrix is not square of even size");
     const long g = n / 2;
     const IntegerMatrix j = standard_form(int(g));
-    if (a.transpose() * j * a != j) fail(SMAP_ERROR_INVALID_ARGUMENT, "transvection factors: the matrix is not symplectic");
+    if (a.transpose() * j * a != j)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "transvection factors: the matrix is not symplectic");
     Reduction r;
     r.b = a;
     r.g = g;
@@ -426,8 +428,7 @@ int twist_into_class(const Mesh& source, const Connectivity& source_connectivity
                      const IntegerMatrix& current, const IntegerMatrix& wanted, HyperbolicLift& lift,
                      const std::function<void(HyperbolicLift&)>& settle) {
     if (current == wanted) return 0;
-    const std::vector<Transvection> factors =
-        transvection_factors(topology::unimodular_inverse(current) * wanted);
+    const std::vector<Transvection> factors = transvection_factors(topology::unimodular_inverse(current) * wanted);
     const std::vector<double> lengths = topology::edge_lengths(source, source_connectivity);
     const int g = source_basis.genus;
     for (const Transvection& t : factors) {
@@ -443,9 +444,9 @@ int twist_into_class(const Mesh& source, const Connectivity& source_connectivity
                     starts.insert(source_basis.loop_paths[size_t(k)].begin(), source_basis.loop_paths[size_t(k)].end());
             topology::CycleSearch search;
             search.state_budget = 400L * source.vertex_count();
-            const topology::HomologousCycle found = topology::shortest_homologous_cycle(
-                source_connectivity, lengths, source_basis.cocycles, wanted_numbers,
-                std::vector<int>(starts.begin(), starts.end()), search);
+            const topology::HomologousCycle found =
+                topology::shortest_homologous_cycle(source_connectivity, lengths, source_basis.cocycles, wanted_numbers,
+                                                    std::vector<int>(starts.begin(), starts.end()), search);
             if (found.cycle.empty() || !found.simple)
                 fail(SMAP_ERROR_INTERNAL, "homotopy class: no simple loop found for a twist");
             cycle = found.cycle;

@@ -803,6 +803,8 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
         HandlePairing pairing;
         stats.pairing = action_pairing(action, pairing) ? pairing_text(pairing) : "";
         stats.pairing_origin = origin;
+        stats.positional_pairing =
+            pairing_text(positional_pairing(*source, *source_basis, *target, *target_basis, alignment));
         stats.source_loops = source_basis->loop_paths;
         stats.target_loops = target_basis->loop_paths;
     };
@@ -908,18 +910,28 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
                 bases();
                 wanted = pairing_action(positional_pairing(*source, *source_basis, *target, *target_basis, alignment));
             }
-            std::optional<Candidate> best = std::move(closest);
+            std::vector<Candidate> candidates;
+            if (closest) candidates.push_back(std::move(*closest));
             for (int shift = 0; shift < source_genus; ++shift) {
                 if (options.handle_shift >= 0 && shift != options.handle_shift) continue;
-                if (best && best->twists == 0) break;
+                if (!candidates.empty() && candidates.front().twists == 0) break;
                 const auto initial_start = std::chrono::steady_clock::now();
                 HyperbolicLift lift = polygon_lift(shift);
                 HyperbolicMapStats stats = polygon_stats(shift);
                 stats.initial_map_seconds = seconds_since(initial_start);
-                Candidate c = candidate(surface, std::move(lift), std::move(stats));
-                if (!best || c.twists < best->twists) best = std::move(c);
+                candidates.push_back(candidate(surface, std::move(lift), std::move(stats)));
             }
-            return realize(std::move(*best), origin, progress.sub(0.4, 1.0));
+            // Fewest twists first; a chain of twists that outruns double precision (a lift whose
+            // deck elements drift off the group) gives way to the next candidate.
+            std::stable_sort(candidates.begin(), candidates.end(),
+                             [](const Candidate& a, const Candidate& b) { return a.twists < b.twists; });
+            for (size_t k = 0;; ++k) {
+                try {
+                    return realize(std::move(candidates[k]), origin, progress.sub(0.4, 1.0));
+                } catch (const Error& e) {
+                    if (e.status() != SMAP_ERROR_NOT_CONVERGED || k + 1 == candidates.size()) throw;
+                }
+            }
         } catch (const Error& e) {
             if (e.status() == SMAP_ERROR_CANCELLED) throw;
             if (origin == "caller") {

@@ -146,6 +146,7 @@ struct HyperbolicMapStats {
     // on the input meshes, handles then tunnels).
     std::vector<std::vector<long long>> homology_action;
     std::string pairing, pairing_origin;
+    std::string positional_pairing;  // the handles paired by position after the alignment, for comparison
     int twists = 0;
     std::string positional_pairing_failure;  // why the positional pairing was not used (then least energy)
     std::vector<std::vector<int>> source_loops, target_loops;

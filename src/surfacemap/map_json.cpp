@@ -160,6 +160,21 @@ nlohmann::ordered_json hyperbolic_json(const HyperbolicMapStats& stats, size_t l
     j["alignment"] = {{"candidate", stats.alignment.candidate},
                       {"relative_distance", number(stats.alignment.relative_distance)},
                       {"scale", number(stats.alignment.scale)}};
+    if (!stats.homology_action.empty()) {
+        nlohmann::ordered_json homotopy;
+        homotopy["pairing"] =
+            stats.pairing.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(stats.pairing);
+        homotopy["origin"] = stats.pairing_origin;
+        homotopy["positional_pairing"] = stats.positional_pairing;
+        homotopy["twists"] = stats.twists;
+        homotopy["homology_action"] = stats.homology_action;
+        homotopy["source_loop_lengths"] = nlohmann::ordered_json::array();
+        for (const auto& loop : stats.source_loops) homotopy["source_loop_lengths"].push_back(loop.size() - 1);
+        homotopy["target_loop_lengths"] = nlohmann::ordered_json::array();
+        for (const auto& loop : stats.target_loops) homotopy["target_loop_lengths"].push_back(loop.size() - 1);
+        j["homotopy_class"] = std::move(homotopy);
+    }
+    if (!stats.positional_pairing_failure.empty()) j["positional_pairing_failure"] = stats.positional_pairing_failure;
     j["clamped_weights"] = stats.clamped_weights;
     j["iterations"] = stats.iterations;
     j["converged"] = stats.converged;

@@ -89,6 +89,7 @@ BuiltMap hyperbolic_construction(std::shared_ptr<const Mesh> source, std::shared
     hyperbolic.max_iterations = options.relaxation_max_iterations;
     hyperbolic.initial_map = options.initial_map;
     hyperbolic.handle_shift = options.handle_shift;
+    hyperbolic.pairing = options.pairing;
     HyperbolicMap r = map_hyperbolic(std::move(source), std::move(target), hyperbolic, progress);
     const HyperbolicMapStats& s = r.stats;
     BuiltMap built{
@@ -96,13 +97,17 @@ BuiltMap hyperbolic_construction(std::shared_ptr<const Mesh> source, std::shared
         "hyperbolic harmonic map, genus " + std::to_string(s.genus) + ", from the " + s.initial_map +
             (s.handle_shift >= 0 ? " (handle shift " + std::to_string(s.handle_shift) + ")" : "") + " initial map, " +
             std::to_string(s.iterations) + " iterations" + format(", mean D' %.4f", s.history.back().mean_dilatation) +
-            format(", max D' %.4f", s.history.back().max_dilatation) + (s.converged ? "" : " (not converged)"),
+            format(", max D' %.4f", s.history.back().max_dilatation) + (s.converged ? "" : " (not converged)") +
+            (s.pairing.empty() ? "" : ", pairing " + s.pairing + " (" + s.pairing_origin + ")"),
         nlohmann::ordered_json::object()};
     built.construction["construction"] = "hyperbolic";
     built.construction.update(hyperbolic_json(s, options.genus0.landmarks.size()));
     built.timings["uniformization"] = s.uniformization_seconds;
     built.timings["initial_map"] = s.initial_map_seconds;
     built.timings["relaxation"] = s.relaxation_seconds;
+    built.history = s.history;
+    built.source_loops = s.source_loops;
+    built.target_loops = s.target_loops;
     return built;
 }
 

@@ -21,6 +21,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace smap::surfacemap {
 
@@ -31,6 +32,10 @@ struct BuiltMap {
     nlohmann::ordered_json construction;
     std::string summary;             // e.g. "principal-axes alignment: ..." or "flat-torus map, ..."
     nlohmann::ordered_json timings;  // seconds per stage, by stage name
+    // Genus >= 2: the relaxation's record per iteration ([0]: the initial map) and the two
+    // surfaces' homology basis loops (handles, then tunnels; closed vertex paths on the inputs).
+    std::vector<HyperbolicIteration> history;
+    std::vector<std::vector<int>> source_loops, target_loops;
 };
 
 // The construction: by genus (Auto), or the one named, which then refuses surfaces of another
@@ -51,6 +56,7 @@ struct MapOptions {
     int relaxation_max_iterations = 200;
     InitialMap initial_map = InitialMap::Auto;
     int handle_shift = -1;
+    std::vector<int> pairing;  // genus >= 2: signed 1-based target handle per source handle (homotopy_class.h)
 };
 
 BuiltMap map_surfaces(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,

@@ -128,8 +128,26 @@ if run 0 map genus2_small.obj genus2_fine.obj -o genus2_map.json --report genus2
     json_file_check genus2_report.json 'r["construction"] == "hyperbolic"' 'r["certificate"]["bijective"] is True' \
         'abs(r["certificate"]["image_area"] - 4 * 3.141592653589793) < 1e-5' 'r["quality"]["flipped_triangles"] == 0' \
         'len(r["history"]) == r["iterations"] + 1' \
-        'all(b["energy"] <= a["energy"] for a, b in zip(r["history"], r["history"][1:]))'
+        'all(b["energy"] <= a["energy"] for a, b in zip(r["history"], r["history"][1:]))' \
+        'r["homotopy_class"]["origin"] == "closest point" and r["homotopy_class"]["twists"] == 0' \
+        'r["homotopy_class"]["pairing"] == r["homotopy_class"]["positional_pairing"]' \
+        'len(r["homotopy_class"]["homology_action"]) == 4'
+    # The class asked for by its pairing: the one the closest points have (no twists), and the
+    # other handle order (reached by Dehn twists, then certified).
+    pairing="$("$PYTHON" -c 'import json,sys; print(json.load(open(sys.argv[1]))["homotopy_class"]["pairing"])' genus2_report.json)"
+    swapped="$("$PYTHON" -c 'import sys; a, b = sys.argv[1].split(","); print(b + "," + a)' "$pairing")"
+    if run 0 map genus2_small.obj genus2_fine.obj -o x.json --report paired.json --pairing "$pairing"; then
+        json_file_check paired.json 'r["homotopy_class"]["origin"] == "caller"' 'r["homotopy_class"]["twists"] == 0' \
+            "r[\"homotopy_class\"][\"pairing\"] == \"$pairing\""
+    fi
+    if run 0 map genus2_small.obj genus2_fine.obj -o x.json --report swapped.json --pairing "$swapped"; then
+        expect_stdout "pairing $swapped \\(caller\\)"
+        json_file_check swapped.json "r[\"homotopy_class\"][\"pairing\"] == \"$swapped\"" \
+            'r["homotopy_class"]["twists"] > 0' 'r["certificate"]["bijective"] is True'
+    fi
 fi
+run 2 map genus2_small.obj genus2_fine.obj -o x.json --pairing 1,1 && expect_stderr 'target handle 1 is named twice'
+run 2 map genus2_small.obj genus2_fine.obj -o x.json --pairing 1 && expect_stderr '1 handles given for a surface of genus 2'
 run 0 morph genus2_small.obj genus2_fine.obj -o genus2_morph.glb && expect_stdout 'hyperbolic harmonic map'
 run 1 map genus2_small.obj genus2_fine.obj -o x.json --method torus && expect_stderr 'genus 2'
 run 2 map genus2_small.obj genus2_fine.obj -o x.json --method conformal && expect_stderr "unknown --method 'conformal'"

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -122,6 +123,85 @@ TEST_CASE("c_abi_genus_2_map_is_hyperbolic_certified_and_accepts_the_options_of_
     old.struct_size = offsetof(smap_map_options, method) + 4;
     MapHandle bad;
     CHECK(smap_map_create(coarse.mesh, fine.mesh, &old, nullptr, nullptr, &bad.map) == SMAP_ERROR_INVALID_ARGUMENT);
+}
+
+TEST_CASE("c_abi_genus_2_map_reports_its_pairing_loops_and_history_and_takes_a_pairing") {
+    MeshHandle coarse, fine;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_GENUS_G, 30, 2.0, 0, 0, &coarse.mesh) == SMAP_OK);
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_GENUS_G, 44, 2.0, 0, 0, &fine.mesh) == SMAP_OK);
+    MapHandle map;
+    REQUIRE(smap_map_create(coarse.mesh, fine.mesh, nullptr, nullptr, nullptr, &map.map) == SMAP_OK);
+    const char* text = nullptr;
+    REQUIRE(smap_map_report_json(map.map, &text) == SMAP_OK);
+    const auto report = nlohmann::json::parse(text);
+    const auto& homotopy = report.at("homotopy_class");
+    CHECK(homotopy.at("origin") == "closest point");
+    CHECK(homotopy.at("twists") == 0);
+    REQUIRE(homotopy.at("pairing").is_string());
+    const std::string pairing = homotopy.at("pairing");
+    MESSAGE("pairing of the identity: " << pairing);
+
+    // The relaxation's history: one record per iteration and the initial map, energy non-increasing.
+    size_t records = 0;
+    REQUIRE(smap_map_history_count(map.map, &records) == SMAP_OK);
+    CHECK(records == report.at("iterations").get<size_t>() + 1);
+    std::vector<double> history(4 * records);
+    CHECK(smap_map_copy_history(map.map, history.data(), history.size() - 1) == SMAP_ERROR_BUFFER_TOO_SMALL);
+    REQUIRE(smap_map_copy_history(map.map, history.data(), history.size()) == SMAP_OK);
+    for (size_t k = 1; k < records; ++k) CHECK(history[4 * k] <= history[4 * (k - 1)]);
+    CHECK(std::abs(history[4 * (records - 1)] - report.at("energy").at("final").get<double>()) <=
+          1e-9 * history[4 * (records - 1)]);
+
+    // The loops the pairing refers to: 2g closed vertex paths per surface, along edges.
+    for (int of_target = 0; of_target < 2; ++of_target) {
+        size_t count = 0;
+        REQUIRE(smap_map_loop_count(map.map, of_target, &count) == SMAP_OK);
+        CHECK(count == 4);
+        for (size_t i = 0; i < count; ++i) {
+            size_t length = 0;
+            REQUIRE(smap_map_loop_length(map.map, of_target, i, &length) == SMAP_OK);
+            std::vector<int32_t> loop(length);
+            REQUIRE(smap_map_copy_loop(map.map, of_target, i, loop.data(), loop.size()) == SMAP_OK);
+            CHECK(length >= 4);
+            CHECK(loop.front() == loop.back());
+        }
+        size_t length = 0;
+        CHECK(smap_map_loop_length(map.map, of_target, count, &length) == SMAP_ERROR_INDEX_OUT_OF_RANGE);
+    }
+    size_t none = 0;
+    CHECK(smap_map_loop_count(map.map, 2, &none) == SMAP_ERROR_INVALID_ARGUMENT);
+
+    // Asking for the class it has: the same map, no twists.
+    std::vector<int32_t> handles;
+    for (size_t from = 0; from <= pairing.size();) {
+        const size_t comma = std::min(pairing.find(',', from), pairing.size());
+        handles.push_back(std::stoi(pairing.substr(from, comma - from)));
+        from = comma + 1;
+    }
+    smap_map_options options;
+    REQUIRE(smap_map_options_default(&options) == SMAP_OK);
+    CHECK(options.handle_shift == -1);
+    CHECK(options.pairing == nullptr);
+    options.pairing = handles.data();
+    options.pairing_count = handles.size();
+    MapHandle again;
+    REQUIRE(smap_map_create(coarse.mesh, fine.mesh, &options, nullptr, nullptr, &again.map) == SMAP_OK);
+    REQUIRE(smap_map_report_json(again.map, &text) == SMAP_OK);
+    const auto second = nlohmann::json::parse(text);
+    CHECK(second.at("homotopy_class").at("origin") == "caller");
+    CHECK(second.at("homotopy_class").at("pairing") == pairing);
+    CHECK(second.at("homotopy_class").at("twists") == 0);
+
+    // A pairing that names a handle twice is refused, naming it.
+    const int32_t twice[2] = {1, 1};
+    options.pairing = twice;
+    MapHandle bad;
+    CHECK(smap_map_create(coarse.mesh, fine.mesh, &options, nullptr, nullptr, &bad.map) == SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(std::string(smap_last_error()).find("target handle 1 is named twice") != std::string::npos);
+    // smap 0.3's struct (before the pairing) is accepted; the pairing beyond it is not read.
+    options.struct_size = offsetof(smap_map_options, pairing);
+    MapHandle old;
+    CHECK(smap_map_create(coarse.mesh, fine.mesh, &options, nullptr, nullptr, &old.map) == SMAP_OK);
 }
 
 TEST_CASE("c_abi_map_round_trips_points_and_reports_quality") {

@@ -79,7 +79,8 @@ TEST_SUITE("surfacemap") {
                     CHECK_NOTHROW_MESSAGE(factors = transvection_factors(s), pairing_text(p));
                     for (const Transvection& t : factors) product = product * transvection_matrix(t);
                     CHECK_MESSAGE(product == s, pairing_text(p));
-                    CHECK_MESSAGE(factors.size() <= size_t(7 * genus), pairing_text(p), ": ", factors.size(), " factors");
+                    CHECK_MESSAGE(factors.size() <= size_t(7 * genus), pairing_text(p), ": ", factors.size(),
+                                  " factors");
                 }
             } while (std::next_permutation(order.begin(), order.end()));
         }
@@ -118,8 +119,7 @@ TEST_SUITE("surfacemap") {
 
         // One twist along the first handle loop of the source, then relaxation in that class.
         HyperbolicLift lift = *identity.lift;
-        const IntegerMatrix before =
-            homology_action(c, source_basis, lift, *identity.surface, tc, target_basis);
+        const IntegerMatrix before = homology_action(c, source_basis, lift, *identity.surface, tc, target_basis);
         HandlePairing identity_pairing;
         REQUIRE(action_pairing(before, identity_pairing));
         CHECK(identity_pairing.handle == std::vector<int>{0, 1});
@@ -162,11 +162,14 @@ TEST_SUITE("surfacemap") {
         CHECK(induced.handle == std::vector<int>{1, 0});
 
         HyperbolicMapOptions options;
-        for (size_t i = 0; i < induced.handle.size(); ++i) options.pairing.push_back(induced.sign[i] * (induced.handle[i] + 1));
+        for (size_t i = 0; i < induced.handle.size(); ++i)
+            options.pairing.push_back(induced.sign[i] * (induced.handle[i] + 1));
         const HyperbolicMap paired = map_hyperbolic(source, target, options);
-        MESSAGE("by the pairing: " << paired.stats.twists << " twists from the " << paired.stats.initial_map << " (shift " << paired.stats.handle_shift << "), energy " << paired.stats.history.front().energy
-                                   << " -> " << paired.stats.history.back().energy << " in "
-                                   << paired.stats.iterations << " iterations");
+        MESSAGE("by the pairing: " << paired.stats.twists << " twists from the " << paired.stats.initial_map
+                                   << " (shift " << paired.stats.handle_shift << "), energy "
+                                   << paired.stats.history.front().energy << " -> "
+                                   << paired.stats.history.back().energy << " in " << paired.stats.iterations
+                                   << " iterations");
         CHECK(paired.stats.pairing_origin == "caller");
         CHECK(paired.stats.pairing == pairing_text(induced));
         CHECK(paired.stats.twists > 0);

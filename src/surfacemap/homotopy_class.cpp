@@ -224,7 +224,11 @@ IntegerVector HomologyBasis::intersections(const IntegerVector& x) const {
 
 HomologyBasis homology_basis(const Mesh& surface, const Connectivity& connectivity, const Progress& progress) {
     HomologyBasis basis;
-    basis.loops = topology::handle_tunnel_loops(surface, {}, progress);
+    // Short loops, not the shortest: the class needs only a basis, and the band search keeps the
+    // cost to about a third of the map's on 15k vertices (the whole-mesh search would double it).
+    topology::HandleTunnelOptions options;
+    options.global_search_max_vertices = 0;
+    basis.loops = topology::handle_tunnel_loops(surface, options, progress);
     basis.genus = basis.loops.genus;
     basis.loop_paths = basis.loops.handles;
     basis.loop_paths.insert(basis.loop_paths.end(), basis.loops.tunnels.begin(), basis.loops.tunnels.end());
@@ -329,8 +333,8 @@ HandlePairing positional_pairing(const Mesh& source, const HomologyBasis& source
     };
     std::vector<std::pair<Vec3, Vec3>> a, b;
     for (int i = 0; i < g; ++i) {
-        a.push_back(centre_and_area(source, source_basis.loops.handles[size_t(i)], &alignment));
-        b.push_back(centre_and_area(target, target_basis.loops.handles[size_t(i)], nullptr));
+        a.push_back(centre_and_area(source, source_basis.loops.tunnels[size_t(i)], &alignment));
+        b.push_back(centre_and_area(target, target_basis.loops.tunnels[size_t(i)], nullptr));
     }
     std::vector<int> order(static_cast<size_t>(g)), best;
     std::iota(order.begin(), order.end(), 0);
@@ -376,7 +380,7 @@ IntegerMatrix transvection_matrix(const Transvection& t) {
     return m;
 }
 
-std::vector<Transvection> transvection_factors(const IntegerMatrix& a) {
+std::vector<Transvection> transvection_factors(const IntegerMatrix& a, int first_pair) {
     const long n = a.rows();
     if (a.cols() != n || n % 2 != 0)
         fail(SMAP_ERROR_INVALID_ARGUMENT, "transvection factors: the matrix is not square of even size");
@@ -384,13 +388,22 @@ std::vector<Transvection> transvection_factors(const IntegerMatrix& a) {
     const IntegerMatrix j = standard_form(int(g));
     if (a.transpose() * j * a != j)
         fail(SMAP_ERROR_INVALID_ARGUMENT, "transvection factors: the matrix is not symplectic");
+    // Reduced in the pair order asked for: P A P^-1 with P the symplectic permutation of pairs
+    // that puts first_pair first, then each factor's vector moved back by P^-1.
+    IntegerMatrix p = IntegerMatrix::Zero(n, n);
+    for (long k = 0; k < g; ++k) {
+        const long from = (k + first_pair) % g;
+        p(k, from) = 1;
+        p(g + k, g + from) = 1;
+    }
     Reduction r;
-    r.b = a;
+    r.b = p * a * p.transpose();
     r.g = g;
     for (long k = 0; k < g; ++k) {
         r.carry_to_e(k);
         r.carry_to_f(k);
     }
+    for (Transvection& t : r.steps) t.v = p.transpose() * t.v;
     if (r.b != IntegerMatrix::Identity(n, n))
         fail(SMAP_ERROR_INTERNAL, "transvection factors: the reduction did not reach the identity");
     // S_m ... S_1 A = I, so A = S_1^-1 ... S_m^-1.
@@ -426,9 +439,10 @@ void twist_lift(const Connectivity& source, const std::vector<int>& cycle, int p
 
 int twist_into_class(const Mesh& source, const Connectivity& source_connectivity, const HomologyBasis& source_basis,
                      const IntegerMatrix& current, const IntegerMatrix& wanted, HyperbolicLift& lift,
-                     const std::function<void(HyperbolicLift&)>& settle) {
+                     const std::function<void(HyperbolicLift&)>& settle, int first_pair) {
     if (current == wanted) return 0;
-    const std::vector<Transvection> factors = transvection_factors(topology::unimodular_inverse(current) * wanted);
+    const std::vector<Transvection> factors =
+        transvection_factors(topology::unimodular_inverse(current) * wanted, first_pair);
     const std::vector<double> lengths = topology::edge_lengths(source, source_connectivity);
     const int g = source_basis.genus;
     for (const Transvection& t : factors) {
@@ -451,10 +465,15 @@ int twist_into_class(const Mesh& source, const Connectivity& source_connectivity
                 fail(SMAP_ERROR_INTERNAL, "homotopy class: no simple loop found for a twist");
             cycle = found.cycle;
         }
-        twist_lift(source_connectivity, cycle, t.power, lift);
-        settle(lift);
+        // One twist at a time: a k-fold twist's deck elements reach k times as far.
+        for (int k = 0; k < std::abs(t.power); ++k) {
+            twist_lift(source_connectivity, cycle, t.power > 0 ? 1 : -1, lift);
+            settle(lift);
+        }
     }
-    return int(factors.size());
+    int twists = 0;
+    for (const Transvection& t : factors) twists += std::abs(t.power);
+    return twists;
 }
 
 }  // namespace smap::surfacemap

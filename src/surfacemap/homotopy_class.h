@@ -18,9 +18,12 @@
 // tunnel reversed together, so orientation is kept) is the action h_i -> s_i h_sigma(i),
 // t_i -> s_i t_sigma(i). Written for users as one signed, 1-based target handle per source handle:
 // "2,-1" sends handle 1 onto handle 2 and handle 2 reversed onto handle 1. The positional pairing
-// matches handle loops by the distance of their centres after the rigid alignment of the two
-// shapes (all permutations up to genus 8, greedily above) and orients each by the sign of its
-// vector area against its partner's.
+// matches the pairs by the distance of their tunnel loops' centres after the rigid alignment of
+// the two shapes (all permutations up to genus 8, greedily above) and orients each by the sign of
+// its tunnel's vector area against its partner's. Tunnels, not handles: a tunnel runs round its
+// hole, so its centre and vector area (the hole's axis) do not depend on where on the ring the
+// loop lies; a handle loop's vector area follows the ring's tangent where it sits, which turns
+// over half way round, so two handle loops of one class can point apart.
 //
 // Choosing a class. Composing a map with a Dehn twist of the source along a simple closed curve c
 // changes its action by the transvection T_c: w -> w + (w . c) c. On a lift it is exact and
@@ -86,8 +89,10 @@ struct Transvection {
     int power = 1;
 };
 topology::IntegerMatrix transvection_matrix(const Transvection& t);
-// A = T_1 T_2 ... T_m for a symplectic A (SMAP_ERROR_INVALID_ARGUMENT if it is not).
-std::vector<Transvection> transvection_factors(const topology::IntegerMatrix& a);
+// A = T_1 T_2 ... T_m for a symplectic A (SMAP_ERROR_INVALID_ARGUMENT if it is not). The pairs are
+// reduced in the order first_pair, first_pair + 1, ... (cyclically): each order gives another
+// product, and so another path of intermediate classes for twist_into_class.
+std::vector<Transvection> transvection_factors(const topology::IntegerMatrix& a, int first_pair = 0);
 
 // Composes the lift's map with `power` Dehn twists of the source along the simple closed vertex
 // path `cycle` (front() == back()); the lift stays continuous. The action changes by
@@ -103,6 +108,6 @@ void twist_lift(const Connectivity& source, const std::vector<int>& cycle, int p
 // class has no simple loop within the search budget.
 int twist_into_class(const Mesh& source, const Connectivity& source_connectivity, const HomologyBasis& source_basis,
                      const topology::IntegerMatrix& current, const topology::IntegerMatrix& wanted,
-                     HyperbolicLift& lift, const std::function<void(HyperbolicLift&)>& settle);
+                     HyperbolicLift& lift, const std::function<void(HyperbolicLift&)>& settle, int first_pair = 0);
 
 }  // namespace smap::surfacemap

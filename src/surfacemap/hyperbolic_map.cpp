@@ -594,9 +594,8 @@ void settle(const Mesh& source, const Connectivity& c, const HyperbolicSurface& 
         fail(SMAP_ERROR_NOT_CONVERGED, "hyperbolic map: a twisted lift lost continuity on " + std::to_string(broken) +
                                            " faces (its deck elements exceed double precision)");
     Relaxation relaxation(source, c, target, std::move(lift), std::vector<char>(size_t(source.vertex_count()), 0));
-    int iteration = 0;
     HyperbolicIteration record;
-    for (; iteration < 500; ++iteration)
+    for (int iteration = 0; iteration < 500; ++iteration)
         if (!relaxation.iterate(record) || record.largest_move < 1e-3) break;
     lift = relaxation.lift();
     snap_transitions(c, target, lift);
@@ -786,15 +785,22 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
 
     // The two homology bases, computed once when the class is measured or chosen.
     std::optional<HomologyBasis> source_basis, target_basis;
+    double class_seconds = 0.0;
     auto bases = [&] {
         if (!source_basis) {
+            const auto bases_start = std::chrono::steady_clock::now();
             source_basis = named("source", [&] { return homology_basis(*source, connectivity); });
             target_basis = named("target", [&] { return homology_basis(*target, target_connectivity); });
+            class_seconds += seconds_since(bases_start);
         }
     };
     auto measure = [&](const HyperbolicLift& lift, const HyperbolicSurface& surface) {
         bases();
-        return homology_action(connectivity, *source_basis, lift, surface, target_connectivity, *target_basis);
+        const auto measure_start = std::chrono::steady_clock::now();
+        topology::IntegerMatrix action =
+            homology_action(connectivity, *source_basis, lift, surface, target_connectivity, *target_basis);
+        class_seconds += seconds_since(measure_start);
+        return action;
     };
     auto record = [&](HyperbolicMapStats& stats, const topology::IntegerMatrix& action, const std::string& origin) {
         stats.homology_action.assign(size_t(action.rows()), {});
@@ -807,6 +813,7 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
             pairing_text(positional_pairing(*source, *source_basis, *target, *target_basis, alignment));
         stats.source_loops = source_basis->loop_paths;
         stats.target_loops = target_basis->loop_paths;
+        stats.class_seconds = class_seconds;
     };
     // An initial lift, its class, and how many twists take it into the class asked for.
     struct Candidate {
@@ -828,11 +835,23 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
     // the images are near again and the walks of the measurement are precise).
     auto realize = [&](Candidate c, const std::string& origin, const Progress& part) {
         const auto twist_start = std::chrono::steady_clock::now();
-        c.stats.twists = named("source", [&] {
-            return twist_into_class(
-                *source, connectivity, *source_basis, c.action, *wanted, c.lift,
-                [&](HyperbolicLift& twisted) { settle(*source, connectivity, *c.surface, twisted); });
-        });
+        // Each pair order of the factorization is another path of intermediate classes; one whose
+        // twists outrun double precision gives way to the next.
+        const HyperbolicLift initial = c.lift;
+        for (int first_pair = 0;; ++first_pair) {
+            try {
+                c.stats.twists = named("source", [&] {
+                    return twist_into_class(
+                        *source, connectivity, *source_basis, c.action, *wanted, c.lift,
+                        [&](HyperbolicLift& twisted) { settle(*source, connectivity, *c.surface, twisted); },
+                        first_pair);
+                });
+                break;
+            } catch (const Error& e) {
+                if (e.status() != SMAP_ERROR_NOT_CONVERGED || first_pair + 1 >= source_genus) throw;
+                c.lift = initial;
+            }
+        }
         c.stats.initial_map_seconds += seconds_since(twist_start);
         record(c.stats, *wanted, origin);
         HyperbolicMap result = relax_and_certify(source, c.surface, connectivity, std::move(c.lift), std::move(c.stats),

@@ -164,6 +164,7 @@ struct HyperbolicMapStats {
     bool bijective = false;
     int target_refined_vertices = 0;  // vertices the target's uniformization added
     double uniformization_seconds = 0.0, initial_map_seconds = 0.0, relaxation_seconds = 0.0;
+    double class_seconds = 0.0;  // the two homology bases and the class measurements
     double seconds = 0.0;
 };
 

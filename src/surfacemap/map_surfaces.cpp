@@ -105,6 +105,7 @@ BuiltMap hyperbolic_construction(std::shared_ptr<const Mesh> source, std::shared
     built.timings["uniformization"] = s.uniformization_seconds;
     built.timings["initial_map"] = s.initial_map_seconds;
     built.timings["relaxation"] = s.relaxation_seconds;
+    built.timings["homotopy_class"] = s.class_seconds;
     built.history = s.history;
     built.source_loops = s.source_loops;
     built.target_loops = s.target_loops;

@@ -44,6 +44,24 @@ test('a genus-2 map is the certified hyperbolic harmonic map, and a forced const
         // Gauss-Bonnet: the image covers the target's hyperbolic area 4 pi (g - 1) once.
         assert.ok(Math.abs(report.certificate.image_area - 4 * Math.PI) < 1e-5, `area ${report.certificate.image_area}`);
         assert.equal(map.quality().flippedTriangles, 0);
+        // The class: its pairing of handles, the loops it refers to, and the relaxation's history.
+        const history = map.history();
+        assert.equal(history.length, 4 * (report.iterations + 1));
+        for (let k = 4; k < history.length; k += 4) assert.ok(history[k] <= history[k - 4], 'energy increased');
+        for (const ofTarget of [false, true]) {
+            const loops = map.loops(ofTarget);
+            assert.equal(loops.length, 4);
+            for (const loop of loops) assert.equal(loop[0], loop[loop.length - 1]);
+        }
+        const pairing = report.homotopy_class.pairing.split(',').map(Number);
+        const again = SurfaceMap.create(a, b, { pairing, relaxationMaxIterations: 50 });
+        try {
+            assert.equal(again.report().homotopy_class.origin, 'caller');
+            assert.equal(again.report().homotopy_class.twists, 0);
+        } finally {
+            again.dispose();
+        }
+        assert.throws(() => SurfaceMap.create(a, b, { pairing: [1, 1] }), /named twice/);
         assert.throws(() => SurfaceMap.create(a, b, { method: 'flat-torus' }),
             (e) => e.statusName === 'SMAP_ERROR_WRONG_TOPOLOGY' && /genus 2/.test(e.message));
         assert.throws(() => SurfaceMap.create(a, b, { method: 'conformal' }), /unknown map method 'conformal'/);

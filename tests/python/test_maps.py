@@ -183,3 +183,28 @@ def test_volume_map_refuses_an_open_boundary_and_a_wrong_size():
         volume.solve(ball.vertices[:-1])
     with pytest.raises(smap.InvalidArgument):
         volume.evaluate([[0, 0, 0]])  # nothing solved yet
+
+
+def test_genus_2_map_reports_its_pairing_loops_and_history_and_takes_a_pairing():
+    coarse = smap.Mesh.primitive(smap.Primitive.GENUS_G, 24, 2)
+    fine = smap.Mesh.primitive(smap.Primitive.GENUS_G, 34, 2)
+    with smap.SurfaceMap.create(coarse, fine) as f:
+        report = f.report()
+        homotopy = report["homotopy_class"]
+        assert homotopy["origin"] == "closest point" and homotopy["twists"] == 0
+        history = f.history()
+        assert history.shape == (report["iterations"] + 1, 4)
+        assert np.all(np.diff(history[:, 0]) <= 0)  # the energy never increases
+        for of_target, mesh in ((False, coarse), (True, fine)):
+            loops = f.loops(of_target)
+            assert len(loops) == 4
+            assert all(loop[0] == loop[-1] and loop.max() < len(mesh.vertices) for loop in loops)
+        pairing = [int(x) for x in homotopy["pairing"].split(",")]
+    with smap.SurfaceMap.create(coarse, fine, pairing=pairing) as again:
+        assert again.report()["homotopy_class"]["origin"] == "caller"
+        assert again.report()["homotopy_class"]["twists"] == 0
+    with pytest.raises(smap.InvalidArgument, match="named twice"):
+        smap.SurfaceMap.create(coarse, fine, pairing=[1, 1])
+    sphere = smap.Mesh.primitive(smap.Primitive.ICOSPHERE, 2, 1.0)
+    with smap.SurfaceMap.create(sphere, sphere) as g:
+        assert g.history().shape == (0, 4) and g.loops() == []

@@ -32,7 +32,7 @@ def test_every_function_of_the_header_is_declared_with_its_argument_count():
     for name, parameters in re.findall(r"SMAP_API[^;(]*?\b(smap_\w+)\s*\(([^)]*)\)\s*;", text, flags=re.S):
         parameters = parameters.strip()
         declared[name] = 0 if parameters in ("", "void") else parameters.count(",") + 1
-    assert len(declared) == 124
+    assert len(declared) == 129
     assert set(declared) == set(_lib.SIGNATURES)
     for name, count in declared.items():
         assert len(_lib.SIGNATURES[name][1]) == count, name
@@ -78,7 +78,7 @@ def test_a_library_of_another_release_is_refused(monkeypatch):
         def smap_version():
             return 100
 
-    with pytest.raises(ImportError, match="0.1.0 .* needs 0.3"):
+    with pytest.raises(ImportError, match="0.1.0 .* needs 0.4"):
         _lib._check_version(Older)
     monkeypatch.setenv(_lib.LIBRARY_ENV, "/nonexistent/libsmap.so")
     with pytest.raises(ImportError, match="no such file"):

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <random>
+#include <string>
 
 using namespace smap;
 using namespace smap::surfacemap;
@@ -44,6 +45,17 @@ IntegerMatrix random_symplectic(int genus, int factors, std::mt19937& random) {
         m = m * transvection_matrix({v, 2 * power(random) - 1});
     }
     return m;
+}
+
+// "2,-1" -> {2, -1}.
+std::vector<int> signed_handles(const std::string& text) {
+    std::vector<int> handles;
+    for (size_t from = 0; from <= text.size();) {
+        const size_t comma = std::min(text.find(',', from), text.size());
+        handles.push_back(std::stoi(text.substr(from, comma - from)));
+        from = comma + 1;
+    }
+    return handles;
 }
 
 double largest_distance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
@@ -162,8 +174,7 @@ TEST_SUITE("surfacemap") {
         CHECK(induced.handle == std::vector<int>{1, 0});
 
         HyperbolicMapOptions options;
-        for (size_t i = 0; i < induced.handle.size(); ++i)
-            options.pairing.push_back(induced.sign[i] * (induced.handle[i] + 1));
+        options.pairing = signed_handles(pairing_text(induced));
         const HyperbolicMap paired = map_hyperbolic(source, target, options);
         MESSAGE("by the pairing: " << paired.stats.twists << " twists from the " << paired.stats.initial_map
                                    << " (shift " << paired.stats.handle_shift << "), energy "

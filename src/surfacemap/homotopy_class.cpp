@@ -37,14 +37,6 @@ long long omega(const IntegerVector& x, const IntegerVector& y) {
     return sum;
 }
 
-// Row r with r z = omega(x, z).
-IntegerVector omega_row(const IntegerVector& x) {
-    const long g = x.size() / 2;
-    IntegerVector r(x.size());
-    for (long j = 0; j < g; ++j) r(g + j) = x(j), r(j) = -x(g + j);
-    return r;
-}
-
 IntegerMatrix standard_form(int genus) {
     const long n = 2 * genus;
     IntegerMatrix j = IntegerMatrix::Zero(n, n);

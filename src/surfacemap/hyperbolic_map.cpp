@@ -815,6 +815,19 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
         stats.target_loops = target_basis->loop_paths;
         stats.class_seconds = class_seconds;
     };
+    // The class of a lift where it is only reported: a surface whose handle and tunnel loops
+    // cannot be had (linking numbers off integers on a self-touching mesh) still gets its map,
+    // with the reason in the report instead of the class.
+    auto report_only_measure = [&](const HyperbolicLift& lift, const HyperbolicSurface& surface,
+                                   HyperbolicMapStats& stats) -> std::optional<topology::IntegerMatrix> {
+        try {
+            return measure(lift, surface);
+        } catch (const Error& e) {
+            if (e.status() == SMAP_ERROR_CANCELLED || wanted) throw;
+            stats.class_failure = e.what();
+            return std::nullopt;
+        }
+    };
     // An initial lift, its class, and how many twists take it into the class asked for.
     struct Candidate {
         std::shared_ptr<const HyperbolicSurface> surface;
@@ -876,8 +889,12 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
         HyperbolicLift lift = closest_point_lift(*source, connectivity, *surface, alignment);
         discontinuous = discontinuous_faces(connectivity, lift);
         stats.initial_map_seconds = seconds_since(initial_start);
-        if (discontinuous == 0 && (wanted || options.report_class)) {
-            closest = candidate(surface, std::move(lift), std::move(stats));
+        std::optional<topology::IntegerMatrix> action;
+        if (discontinuous == 0 && (wanted || options.report_class)) action = report_only_measure(lift, *surface, stats);
+        if (action) {
+            closest = Candidate{surface, std::move(lift), std::move(stats), *action, 0};
+            if (wanted && *action != *wanted)
+                closest->twists = transvection_factors(topology::unimodular_inverse(*action) * *wanted).size();
             if (!wanted || closest->twists == 0) {
                 record(closest->stats, closest->action, wanted ? "caller" : "closest point");
                 return relax_and_certify(source, std::move(closest->surface), connectivity, std::move(closest->lift),
@@ -887,6 +904,9 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
             return relax_and_certify(source, std::move(surface), connectivity, std::move(lift), std::move(stats),
                                      options, progress, start);
         }
+        // Closest points asked for, in a class they are not in: twisted there, no 4g-gon.
+        if (options.initial_map == InitialMap::ClosestPoint)
+            return realize(std::move(*closest), "caller", progress.sub(0.3, 1.0));
     }
 
     // The 4g-gon: both canonical systems grown from corresponding base points.
@@ -977,7 +997,8 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
         HyperbolicLift lift = polygon_lift(shift);
         HyperbolicMapStats stats = polygon_stats(shift);
         if (options.report_class)
-            record(stats, measure(lift, *surface), positional_failure ? "least energy" : "handle shift");
+            if (const auto action = report_only_measure(lift, *surface, stats))
+                record(stats, *action, positional_failure ? "least energy" : "handle shift");
         stats.initial_map_seconds = seconds_since(initial_start);
         const double from = 0.4 + 0.6 * double(k) / double(shifts.size());
         const Progress part = progress.sub(from, from + 0.6 / double(shifts.size()));

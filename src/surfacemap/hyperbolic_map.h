@@ -148,6 +148,7 @@ struct HyperbolicMapStats {
     std::string pairing, pairing_origin;
     std::string positional_pairing;  // the handles paired by position after the alignment, for comparison
     int twists = 0;
+    std::string class_failure;               // why the class was not measured (only reported, so the map stands)
     std::string positional_pairing_failure;  // why the positional pairing was not used (then least energy)
     std::vector<std::vector<int>> source_loops, target_loops;
     int clamped_weights = 0;                   // source edges whose cotangent weight was negative

@@ -174,6 +174,7 @@ nlohmann::ordered_json hyperbolic_json(const HyperbolicMapStats& stats, size_t l
         for (const auto& loop : stats.target_loops) homotopy["target_loop_lengths"].push_back(loop.size() - 1);
         j["homotopy_class"] = std::move(homotopy);
     }
+    if (!stats.class_failure.empty()) j["homotopy_class_failure"] = stats.class_failure;
     if (!stats.positional_pairing_failure.empty()) j["positional_pairing_failure"] = stats.positional_pairing_failure;
     j["clamped_weights"] = stats.clamped_weights;
     j["iterations"] = stats.iterations;

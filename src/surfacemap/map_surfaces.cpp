@@ -56,8 +56,13 @@ std::string genus0_summary(const Genus0Map& r) {
 BuiltMap sphere_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,
                              const Genus0Options& options, const Progress& progress) {
     Genus0Map r = map_genus0(std::move(source), std::move(target), options, progress);
-    BuiltMap built{std::move(r.map), nlohmann::ordered_json::object(), genus0_summary(r),
-                   nlohmann::ordered_json::object()};
+    BuiltMap built{std::move(r.map),
+                   nlohmann::ordered_json::object(),
+                   genus0_summary(r),
+                   nlohmann::ordered_json::object(),
+                   {},
+                   {},
+                   {}};
     built.construction["construction"] = "sphere";
     built.construction.update(genus0_json(r.alignment, r.stats, options.landmarks.size()));
     built.timings["sphere_maps"] = r.stats.sphere_map_seconds;
@@ -72,9 +77,13 @@ BuiltMap flat_torus_construction(std::shared_ptr<const Mesh> source, std::shared
     TorusMapOptions torus;
     torus.landmarks = options.landmarks;
     TorusMap r = map_genus1(std::move(source), std::move(target), torus, progress);
-    BuiltMap built{std::move(r.map), nlohmann::ordered_json::object(),
+    BuiltMap built{std::move(r.map),
+                   nlohmann::ordered_json::object(),
                    format("flat-torus map, conformal distortion %.4f", r.conformal_distortion),
-                   nlohmann::ordered_json::object()};
+                   nlohmann::ordered_json::object(),
+                   {},
+                   {},
+                   {}};
     built.construction["construction"] = "flat-torus";
     built.construction.update(torus_json(r, options.landmarks.size()));
     built.timings["flat_torus_map"] = r.seconds;
@@ -93,22 +102,23 @@ BuiltMap hyperbolic_construction(std::shared_ptr<const Mesh> source, std::shared
     HyperbolicMap r = map_hyperbolic(std::move(source), std::move(target), hyperbolic, progress);
     const HyperbolicMapStats& s = r.stats;
     BuiltMap built{
-        std::move(r.map), nlohmann::ordered_json::object(),
+        std::move(r.map),
+        nlohmann::ordered_json::object(),
         "hyperbolic harmonic map, genus " + std::to_string(s.genus) + ", from the " + s.initial_map +
             (s.handle_shift >= 0 ? " (handle shift " + std::to_string(s.handle_shift) + ")" : "") + " initial map, " +
             std::to_string(s.iterations) + " iterations" + format(", mean D' %.4f", s.history.back().mean_dilatation) +
             format(", max D' %.4f", s.history.back().max_dilatation) + (s.converged ? "" : " (not converged)") +
             (s.pairing.empty() ? "" : ", pairing " + s.pairing + " (" + s.pairing_origin + ")"),
-        nlohmann::ordered_json::object()};
+        nlohmann::ordered_json::object(),
+        s.history,
+        s.source_loops,
+        s.target_loops};
     built.construction["construction"] = "hyperbolic";
     built.construction.update(hyperbolic_json(s, options.genus0.landmarks.size()));
     built.timings["uniformization"] = s.uniformization_seconds;
     built.timings["initial_map"] = s.initial_map_seconds;
     built.timings["relaxation"] = s.relaxation_seconds;
     built.timings["homotopy_class"] = s.class_seconds;
-    built.history = s.history;
-    built.source_loops = s.source_loops;
-    built.target_loops = s.target_loops;
     return built;
 }
 

@@ -179,6 +179,14 @@ if run 0 make-samples samples --texture-size 64; then
                 "r[\"plot\"] == \"genus${genus}_curve.png\""
         fi
     done
+    # The README's pairing example: the sample pair's class, then the other handle order.
+    if run 0 map samples/checker_genus2.glb samples/bent_genus2.glb -o m.json --report r.json &&
+        run 0 map samples/checker_genus2.glb samples/bent_genus2.glb -o swapped.json --pairing 2,1 \
+            --report swapped_report.json; then
+        json_file_check r.json 'r["homotopy_class"]["pairing"] == r["homotopy_class"]["positional_pairing"]'
+        json_file_check swapped_report.json 'r["homotopy_class"]["pairing"] == "2,1"' \
+            'r["homotopy_class"]["origin"] == "caller"' 'r["certificate"]["bijective"] is True'
+    fi
     # The plot: a PNG of the stated size (800 x 600) whose two panels carry curves. Decoded here
     # (zlib and the PNG row filters), then counted: pixels of the energy colour inside the upper
     # panel's frame and of the D' colours inside the lower one, and dark axis pixels.

@@ -28,13 +28,6 @@ std::shared_ptr<const Mesh> genus_surface(int genus, int resolution) {
     return std::make_shared<const Mesh>(make_genus_surface(genus, resolution));
 }
 
-IntegerMatrix as_matrix(const std::vector<std::vector<long long>>& rows) {
-    IntegerMatrix m(long(rows.size()), long(rows.size()));
-    for (size_t i = 0; i < rows.size(); ++i)
-        for (size_t j = 0; j < rows.size(); ++j) m(long(i), long(j)) = rows[i][j];
-    return m;
-}
-
 // A random symplectic matrix: a product of random transvections.
 IntegerMatrix random_symplectic(int genus, int factors, std::mt19937& random) {
     std::uniform_int_distribution<int> entry(-1, 1), power(0, 1);

@@ -193,6 +193,7 @@ if(SMAP_BUILD_TESTS)
     if(TARGET smap_cli)
       add_test(NAME smap_cli_tests COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/test_cli.sh $<TARGET_FILE:smap_cli>)
       add_test(NAME smap_cli_map_tests COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/test_cli_maps.sh $<TARGET_FILE:smap_cli>)
+      add_test(NAME smap_cli_signature_tests COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/test_cli_signature.sh $<TARGET_FILE:smap_cli>)
     endif()
     # The C header must stand alone as C99.
     add_library(smap_c99_check OBJECT ${PROJECT_SOURCE_DIR}/tests/c/header_c99.c)

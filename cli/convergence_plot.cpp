@@ -3,6 +3,7 @@
 #include "core/error.h"
 
 #include <algorithm>
+#include <cctype>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -59,6 +60,15 @@ const Glyph kFont[] = {
     {'v', {".....", ".....", "#...#", "#...#", "#...#", ".#.#.", "..#.."}},
     {'x', {".....", ".....", "#...#", ".#.#.", "..#..", ".#.#.", "#...#"}},
     {'y', {".....", ".....", "#...#", "#...#", ".####", "....#", ".###."}},
+    {'b', {"#....", "#....", "#.##.", "##..#", "#...#", "#...#", "####."}},
+    {'f', {"..##.", ".#..#", ".#...", "###..", ".#...", ".#...", ".#..."}},
+    {'j', {"...#.", ".....", "..##.", "...#.", "...#.", "#..#.", ".##.."}},
+    {'k', {"#....", "#....", "#..#.", "#.#..", "##...", "#.#..", "#..#."}},
+    {'p', {".....", ".....", "####.", "#...#", "####.", "#....", "#...."}},
+    {'q', {".....", ".....", ".##.#", "#..##", ".####", "....#", "....#"}},
+    {'w', {".....", ".....", "#...#", "#...#", "#.#.#", "#.#.#", ".#.#."}},
+    {'z', {".....", ".....", "#####", "...#.", "..#..", ".#...", "#####"}},
+    {'_', {".....", ".....", ".....", ".....", ".....", ".....", "#####"}},
 };
 
 class Canvas {
@@ -145,9 +155,10 @@ struct Series {
     std::string name;
 };
 
-// One panel: frame [left, right] x [top, bottom] in pixels, x from 0 to last_iteration.
-void draw_panel(Canvas& canvas, int left, int top, int right, int bottom, int last_iteration,
-                const std::vector<Series>& series, const std::string& y_label) {
+// One panel: frame [left, right] x [top, bottom] in pixels, x from 0 to x_span; value i of a
+// series is drawn at x = i * x_step. whole_ticks: x ticks at whole numbers only (iterations).
+void draw_panel(Canvas& canvas, int left, int top, int right, int bottom, double x_span, double x_step,
+                bool whole_ticks, const std::vector<Series>& series, const std::string& y_label) {
     double lo = INFINITY, hi = -INFINITY;
     for (const Series& s : series)
         for (double v : s.values)
@@ -160,7 +171,6 @@ void draw_panel(Canvas& canvas, int left, int top, int right, int bottom, int la
     const double pad = hi > lo ? 0.05 * (hi - lo) : std::max(std::abs(lo) * 0.01, 1e-9);
     lo -= pad;
     hi += pad;
-    const double x_span = std::max(1, last_iteration);
     auto px = [&](double i) { return left + (right - left) * i / x_span; };
     auto py = [&](double v) { return bottom - (bottom - top) * (v - lo) / (hi - lo); };
 
@@ -172,7 +182,7 @@ void draw_panel(Canvas& canvas, int left, int top, int right, int bottom, int la
         canvas.text(left - 10 - Canvas::text_width(label, 2), y - 7, label, kInk);
     }
     for (double t : nice_ticks(0.0, x_span, 8)) {
-        if (t != std::floor(t)) continue;  // iterations are whole numbers
+        if (whole_ticks && t != std::floor(t)) continue;
         const int x = int(std::lround(px(t)));
         canvas.line(x, top, x, bottom, kGrid);
         canvas.line(x, bottom, x, bottom + 6, kInk);
@@ -199,7 +209,7 @@ void draw_panel(Canvas& canvas, int left, int top, int right, int bottom, int la
                 have_previous = false;
                 continue;
             }
-            const double x = px(double(i)), y = py(s.values[i]);
+            const double x = px(double(i) * x_step), y = py(s.values[i]);
             if (have_previous) canvas.line(x_prev, y_prev, x, y, s.colour, 3);
             canvas.fill(int(x) - 2, int(y) - 2, int(x) + 2, int(y) + 2, s.colour);  // a lone point still shows
             x_prev = x, y_prev = y;
@@ -227,11 +237,88 @@ std::vector<uint8_t> plot_convergence(const Json& history) {
     Canvas canvas(kPlotWidth, kPlotHeight);
     const int last = int(history.size()) - 1;
     constexpr int kLeft = 150, kRight = kPlotWidth - 30;
-    draw_panel(canvas, kLeft, 30, kRight, 250, last, {energy}, "harmonic energy");
-    draw_panel(canvas, kLeft, 320, kRight, 540, last, {mean, max}, "dilatation D'");
+    const double span = std::max(1, last);
+    draw_panel(canvas, kLeft, 30, kRight, 250, span, 1.0, true, {energy}, "harmonic energy");
+    draw_panel(canvas, kLeft, 320, kRight, 540, span, 1.0, true, {mean, max}, "dilatation D'");
     const std::string x_label = "iteration";
     canvas.text((kLeft + kRight - Canvas::text_width(x_label, 2)) / 2, kPlotHeight - 26, x_label, kInk);
     return canvas.take();
+}
+
+std::vector<uint8_t> plot_signatures(const std::vector<std::vector<double>>& signatures) {
+    if (signatures.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, "the signature plot needs at least one signature");
+    static const Rgb palette[] = {{30, 90, 200},  {210, 50, 30},  {20, 150, 60},   {150, 60, 170},
+                                  {230, 140, 20}, {20, 160, 170}, {120, 120, 120}, {180, 40, 110}};
+    std::vector<Series> series;
+    for (size_t i = 0; i < signatures.size(); ++i) {
+        Series s{signatures[i], palette[i % (sizeof palette / sizeof palette[0])], "curve " + std::to_string(i)};
+        if (!s.values.empty()) s.values.push_back(s.values.front() + 2.0 * M_PI);  // close the period
+        series.push_back(std::move(s));
+    }
+    const size_t n = signatures.front().size();
+    Canvas canvas(kPlotWidth, kPlotHeight);
+    constexpr int kLeft = 150, kRight = kPlotWidth - 30;
+    draw_panel(canvas, kLeft, 30, kRight, 540, 2.0 * M_PI, n > 0 ? 2.0 * M_PI / double(n) : 1.0, false, series,
+               "psi(t)");
+    const std::string x_label = "t (radians)";
+    canvas.text((kLeft + kRight - Canvas::text_width(x_label, 2)) / 2, kPlotHeight - 26, x_label, kInk);
+    return canvas.take();
+}
+
+HeatMap plot_heat_map(const std::vector<std::string>& names, const std::vector<double>& matrix) {
+    const size_t n = names.size();
+    if (n == 0 || matrix.size() != n * n)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "the heat map needs an n x n matrix for n names");
+    std::vector<std::string> labels;
+    size_t longest = 0;
+    for (const std::string& name : names) {
+        std::string label;
+        for (char c : name) label += char(std::tolower(static_cast<unsigned char>(c)));
+        if (label.size() > 16) label = label.substr(0, 16);
+        longest = std::max(longest, label.size());
+        labels.push_back(label);
+    }
+    const int cell = int(std::clamp<size_t>(640 / n, 6, 40));
+    const int scale = cell >= 16 ? 2 : 1;
+    const int margin = Canvas::text_width(std::string(longest, 'm'), scale) + 20;
+    const int grid = cell * int(n);
+    HeatMap h;
+    h.width = margin + grid + 140;
+    h.height = margin + grid + 30;
+    Canvas canvas(h.width, h.height);
+    double lo = INFINITY, hi = -INFINITY;
+    for (double v : matrix)
+        if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+    if (!std::isfinite(lo)) lo = 0.0, hi = 1.0;
+    if (hi <= lo) hi = lo + 1.0;
+    // Blue (smallest) - cyan - green - yellow - red (largest), the project's colour map.
+    const auto colour = [&](double v) -> Rgb {
+        if (!std::isfinite(v)) return kGrid;
+        const double t = std::clamp((v - lo) / (hi - lo), 0.0, 1.0) * 4.0;
+        const int k = std::min(3, int(t));
+        const double f = t - k;
+        static const double stops[5][3] = {{0, 0, 255}, {0, 255, 255}, {0, 200, 0}, {255, 230, 0}, {230, 0, 0}};
+        Rgb c;
+        for (int j = 0; j < 3; ++j) c[size_t(j)] = uint8_t(std::lround((1 - f) * stops[k][j] + f * stops[k + 1][j]));
+        return c;
+    };
+    for (size_t i = 0; i < n; ++i) {
+        for (size_t j = 0; j < n; ++j)
+            canvas.fill(margin + int(j) * cell, margin + int(i) * cell, margin + int(j + 1) * cell - 1,
+                        margin + int(i + 1) * cell - 1, colour(matrix[i * n + j]));
+        const int middle = margin + int(i) * cell + cell / 2;
+        canvas.text(margin - 10 - Canvas::text_width(labels[i], scale), middle - 7 * scale / 2, labels[i], kInk, scale);
+        canvas.vertical_text(middle, margin / 2, labels[i], kInk, scale);
+    }
+    // Colour bar with the range.
+    const int bar_left = margin + grid + 30;
+    for (int y = 0; y < grid; ++y)
+        canvas.fill(bar_left, margin + y, bar_left + 20, margin + y,
+                    colour(hi - (hi - lo) * y / std::max(1, grid - 1)));
+    canvas.text(bar_left + 26, margin, tick_label(hi), kInk, 1);
+    canvas.text(bar_left + 26, margin + grid - 7, tick_label(lo), kInk, 1);
+    h.pixels = canvas.take();
+    return h;
 }
 
 }  // namespace smap::cli

@@ -1019,6 +1019,155 @@ SMAP_API smap_status smap_volmap_transfer_grid(const smap_volmap* map, const dou
                                                const double origin[3], const double spacing[3], double* out,
                                                size_t capacity);
 
+/* ---------------------------------------------------------------------------------------------
+ * Curve signatures, curve matching and conformal shape comparison (dissertation chapter 3,
+ * sections 3.1 to 3.3, and section 7.4)
+ *
+ * The signature of a simple closed curve on a genus-0 surface (closed, or with one boundary
+ * loop): the surface is cut along the curve, each side mapped conformally (two disks, or a disk
+ * and an annulus when one side holds the boundary), and the two maps' images of the curve give a
+ * diffeomorphism Psi of the unit circle, from the normalized (+) side to the free (-) side. The
+ * + side is the one holding the marker vertex (sent to the origin, the direction vertex onto the
+ * positive x axis), or on an open surface the annulus (the boundary marker on its outer radius
+ * R). Psi is sampled at N angles 2 pi k / N, lifted to an increasing function with
+ * Psi(t + 2 pi) = Psi(t) + 2 pi and samples[0] in [0, 2 pi); the density is Psi'. A curve is
+ * its vertex indices in order, consecutive ones joined by an edge, the first one not repeated.
+ * Bad curves give SMAP_ERROR_INDEX_OUT_OF_RANGE (a vertex outside the mesh) or
+ * SMAP_ERROR_INVALID_ARGUMENT (fewer than 3 vertices, a repeated vertex, consecutive vertices
+ * not joined by an edge, a vertex on the boundary), naming the curve position and vertex; a
+ * surface of another topology SMAP_ERROR_WRONG_TOPOLOGY naming its genus.
+ *
+ * The signature distance is the RMS chordal distance between e^{i tau(Psi1)} and e^{i Psi2}
+ * minimized over the disk automorphisms tau (the Moebius equivalence of the dissertation's
+ * equation (3)); about the RMS angle in radians for close signatures. Curve matching fills the
+ * cost matrix of A's curves (rows) against B's and solves the one-to-one assignment of least
+ * total cost (Hungarian algorithm).
+ *
+ * The shape distance of two closed genus-0 meshes: both are scaled to area 4 pi and mapped
+ * conformally onto the unit sphere (centred); the conformal factor lambda (one-ring area ratio)
+ * and mean curvature H are resampled on a latitude-longitude grid, and
+ * E = min over rotations R of the integral over the sphere of |lambda1 - lambda2 o R|^2 +
+ * beta |H1 - H2 o R|^2; distance = sqrt(E). Invariant to rigid motion and uniform scale,
+ * symmetric. Genus >= 1 or a boundary gives SMAP_ERROR_WRONG_TOPOLOGY naming the genus.
+ * ------------------------------------------------------------------------------------------- */
+
+typedef struct smap_signature smap_signature;
+
+typedef struct smap_signature_options {
+    size_t struct_size;       /* sizeof(smap_signature_options); set by smap_signature_options_default */
+    int32_t samples;          /* N >= 8 (default 512) */
+    int32_t marker;           /* closed surface: + side marker, a vertex off the curve; -1: the vertex
+                                  of the curve's left side farthest from it */
+    int32_t direction_vertex; /* closed surface: vertex whose image goes on the positive x axis; -1:
+                                  the marker's first neighbour */
+    int32_t boundary_marker;  /* open surface: boundary vertex sent to R; -1: the lowest-numbered */
+} smap_signature_options;
+
+typedef struct smap_signature_info {
+    size_t sample_count;
+    int32_t closed_surface;  /* 1: two disks; 0: annulus (+) and disk (-); -1: made from samples */
+    int32_t plus_side_left;  /* 1 if the + side is left of the curve's direction */
+    int32_t marker;          /* closed: the + marker used; else -1 */
+    int32_t minus_marker;    /* the - side's marker used (its normalization is divided out); -1 */
+    int32_t boundary_marker; /* open: the boundary vertex on R; else -1 */
+    double modulus;          /* open: R; else 0 */
+    size_t plus_vertices;    /* vertices of the two sides, the curve's included */
+    size_t minus_vertices;
+} smap_signature_info;
+
+typedef struct smap_signature_distance_options {
+    size_t struct_size;     /* sizeof(...); set by smap_signature_distance_options_default */
+    int32_t starts;         /* rotations the fit starts from besides the algebraic fit (default 8) */
+    int32_t max_iterations; /* Levenberg-Marquardt steps per start (default 100) */
+    double tolerance;       /* relative cost change that stops a run (default 1e-12) */
+    int32_t fit_rotation;   /* 1: also minimize over a rotation of the first signature's domain */
+    int32_t symmetric;      /* 1: the mean of both orders */
+} smap_signature_distance_options;
+
+typedef struct smap_signature_fit {
+    double distance;
+    double centre[2]; /* tau(z) = e^{i rotation} (z - a) / (1 - conj(a) z), a = centre */
+    double rotation;
+    double domain_shift; /* with fit_rotation: the domain rotation, else 0 */
+    int32_t iterations;
+    int32_t converged; /* 0: the best run stopped at max_iterations */
+} smap_signature_fit;
+
+typedef struct smap_shape_distance_options {
+    size_t struct_size;       /* sizeof(...); set by smap_shape_distance_options_default */
+    double beta;              /* weight of the mean-curvature term (default 1) */
+    int32_t latitudes;        /* grid rows, a multiple of 4 >= 8 (default 64); columns twice as many */
+    int32_t spread_rotations; /* candidate rotations spread over SO(3) (default 300) */
+    int32_t refined;          /* candidates refined by pattern search (default 3) */
+    int32_t sphere_method;    /* SMAP_SPHERE_AUTO (default), _FAST, _HEAT_FLOW or _PUNCTURED */
+} smap_shape_distance_options;
+
+typedef struct smap_shape_distance_report {
+    double distance;         /* sqrt(energy) */
+    double energy;           /* E at the chosen rotation */
+    double lambda_energy;    /* the conformal-factor part of E */
+    double curvature_energy; /* the mean-curvature part, before beta */
+    double rotation[9];      /* row-major: the first shape's sphere to the second's */
+    int32_t converged;       /* 0 if a sphere map missed its tolerance (the distance is still computed) */
+} smap_shape_distance_report;
+
+SMAP_API smap_status smap_signature_options_default(smap_signature_options* options);
+SMAP_API smap_status smap_signature_options_default_sized(smap_signature_options* options, size_t struct_size);
+#ifndef SMAP_BUILDING_LIBRARY
+#define smap_signature_options_default(options) smap_signature_options_default_sized((options), sizeof(*(options)))
+#endif
+SMAP_API smap_status smap_signature_distance_options_default(smap_signature_distance_options* options);
+SMAP_API smap_status smap_signature_distance_options_default_sized(smap_signature_distance_options* options,
+                                                                   size_t struct_size);
+#ifndef SMAP_BUILDING_LIBRARY
+#define smap_signature_distance_options_default(options) \
+    smap_signature_distance_options_default_sized((options), sizeof(*(options)))
+#endif
+SMAP_API smap_status smap_shape_distance_options_default(smap_shape_distance_options* options);
+SMAP_API smap_status smap_shape_distance_options_default_sized(smap_shape_distance_options* options,
+                                                               size_t struct_size);
+#ifndef SMAP_BUILDING_LIBRARY
+#define smap_shape_distance_options_default(options) \
+    smap_shape_distance_options_default_sized((options), sizeof(*(options)))
+#endif
+
+/* The signature of the curve curve[0 .. curve_count - 1] on the mesh; options may be NULL. */
+SMAP_API smap_status smap_signature_compute(const smap_mesh* mesh, const int32_t* curve, size_t curve_count,
+                                            const smap_signature_options* options, smap_progress_fn progress,
+                                            void* user, smap_signature** out_signature);
+/* A signature from samples (at least 8, finite, increasing, spanning less than 2 pi), e.g. one
+ * read back from a file. */
+SMAP_API smap_status smap_signature_from_samples(const double* samples, size_t count, smap_signature** out_signature);
+SMAP_API void smap_signature_destroy(smap_signature* signature);
+SMAP_API smap_status smap_signature_get_info(const smap_signature* signature, smap_signature_info* out);
+/* count doubles each (info.sample_count). */
+SMAP_API smap_status smap_signature_samples(const smap_signature* signature, double* out, size_t capacity);
+SMAP_API smap_status smap_signature_density(const smap_signature* signature, double* out, size_t capacity);
+
+/* Distance of two signatures (handles), or of two sample arrays of `count` doubles each;
+ * options may be NULL. Different sample counts: SMAP_ERROR_SIZE_MISMATCH. */
+SMAP_API smap_status smap_signature_distance(const smap_signature* first, const smap_signature* second,
+                                             const smap_signature_distance_options* options, smap_signature_fit* out);
+SMAP_API smap_status smap_signature_distance_samples(const double* first, const double* second, size_t count,
+                                                     const smap_signature_distance_options* options,
+                                                     smap_signature_fit* out);
+
+/* Curve matching: cost_out gets a_count * b_count doubles (row-major, rows A's curves; capacity
+ * in doubles), assignment_out a_count entries (B's curve of each of A's curves, -1 where B has
+ * fewer curves); out_total_cost (may be NULL) the assignment's total. */
+SMAP_API smap_status smap_match_curves(const smap_signature* const* a, size_t a_count, const smap_signature* const* b,
+                                       size_t b_count, const smap_signature_distance_options* options, double* cost_out,
+                                       size_t cost_capacity, int32_t* assignment_out, size_t assignment_capacity,
+                                       double* out_total_cost);
+/* The assignment alone, for any rows x columns cost matrix (row-major, finite). */
+SMAP_API smap_status smap_assignment_solve(const double* cost, size_t rows, size_t columns, int32_t* assignment_out,
+                                           size_t capacity, double* out_total_cost);
+
+/* The shape distance of two closed genus-0 meshes; options may be NULL. */
+SMAP_API smap_status smap_shape_distance(const smap_mesh* first, const smap_mesh* second,
+                                         const smap_shape_distance_options* options, smap_progress_fn progress,
+                                         void* user, smap_shape_distance_report* out);
+
 #ifdef __cplusplus
 }
 #endif

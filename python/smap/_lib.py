@@ -150,6 +150,37 @@ class VolmapMeasures(Structure):
 
 
 # Options structs and the call that fills each with its defaults.
+
+class SignatureOptions(Structure):
+    _fields_ = [("struct_size", c_size_t), ("samples", c_int32), ("marker", c_int32),
+                ("direction_vertex", c_int32), ("boundary_marker", c_int32)]
+
+
+class SignatureInfo(Structure):
+    _fields_ = [("sample_count", c_size_t), ("closed_surface", c_int32), ("plus_side_left", c_int32),
+                ("marker", c_int32), ("minus_marker", c_int32), ("boundary_marker", c_int32),
+                ("modulus", c_double), ("plus_vertices", c_size_t), ("minus_vertices", c_size_t)]
+
+
+class SignatureDistanceOptions(Structure):
+    _fields_ = [("struct_size", c_size_t), ("starts", c_int32), ("max_iterations", c_int32),
+                ("tolerance", c_double), ("fit_rotation", c_int32), ("symmetric", c_int32)]
+
+
+class SignatureFit(Structure):
+    _fields_ = [("distance", c_double), ("centre", c_double * 2), ("rotation", c_double),
+                ("domain_shift", c_double), ("iterations", c_int32), ("converged", c_int32)]
+
+
+class ShapeDistanceOptions(Structure):
+    _fields_ = [("struct_size", c_size_t), ("beta", c_double), ("latitudes", c_int32),
+                ("spread_rotations", c_int32), ("refined", c_int32), ("sphere_method", c_int32)]
+
+
+class ShapeDistanceReport(Structure):
+    _fields_ = [("distance", c_double), ("energy", c_double), ("lambda_energy", c_double),
+                ("curvature_energy", c_double), ("rotation", c_double * 9), ("converged", c_int32)]
+
 OPTIONS_DEFAULTS = {
     MeshOptions: "smap_mesh_options_default",
     DiskMapOptions: "smap_disk_map_options_default",
@@ -160,6 +191,9 @@ OPTIONS_DEFAULTS = {
     MapOptions: "smap_map_options_default",
     VolmapOptions: "smap_volmap_options_default",
     VolmapMeasureOptions: "smap_volmap_measure_options_default",
+    SignatureOptions: "smap_signature_options_default",
+    SignatureDistanceOptions: "smap_signature_distance_options_default",
+    ShapeDistanceOptions: "smap_shape_distance_options_default",
 }
 
 S = c_int32  # smap_status (an int-sized enum)
@@ -308,6 +342,29 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "smap_volmap_remesh_file": (S, [H, c_char_p, c_char_p, c_size_t_p]),
     "smap_volmap_transfer_grid": (S, [H, c_double_p, c_size_t, c_double_p, c_int32_p, c_double_p, c_double_p,
                                       c_double_p, c_size_t]),
+    # curve signatures, curve matching, shape comparison
+    "smap_signature_options_default": (S, [POINTER(SignatureOptions)]),
+    "smap_signature_options_default_sized": (S, [POINTER(SignatureOptions), c_size_t]),
+    "smap_signature_distance_options_default": (S, [POINTER(SignatureDistanceOptions)]),
+    "smap_signature_distance_options_default_sized": (S, [POINTER(SignatureDistanceOptions), c_size_t]),
+    "smap_shape_distance_options_default": (S, [POINTER(ShapeDistanceOptions)]),
+    "smap_shape_distance_options_default_sized": (S, [POINTER(ShapeDistanceOptions), c_size_t]),
+    "smap_signature_compute": (S, [H, c_int32_p, c_size_t, POINTER(SignatureOptions), PROGRESS, c_void_p,
+                                   handle_p]),
+    "smap_signature_from_samples": (S, [c_double_p, c_size_t, handle_p]),
+    "smap_signature_destroy": (None, [H]),
+    "smap_signature_get_info": (S, [H, POINTER(SignatureInfo)]),
+    "smap_signature_samples": (S, [H, c_double_p, c_size_t]),
+    "smap_signature_density": (S, [H, c_double_p, c_size_t]),
+    "smap_signature_distance": (S, [H, H, POINTER(SignatureDistanceOptions), POINTER(SignatureFit)]),
+    "smap_signature_distance_samples": (S, [c_double_p, c_double_p, c_size_t, POINTER(SignatureDistanceOptions),
+                                            POINTER(SignatureFit)]),
+    "smap_match_curves": (S, [POINTER(c_void_p), c_size_t, POINTER(c_void_p), c_size_t,
+                              POINTER(SignatureDistanceOptions), c_double_p, c_size_t, c_int32_p, c_size_t,
+                              c_double_p]),
+    "smap_assignment_solve": (S, [c_double_p, c_size_t, c_size_t, c_int32_p, c_size_t, c_double_p]),
+    "smap_shape_distance": (S, [H, H, POINTER(ShapeDistanceOptions), PROGRESS, c_void_p,
+                                POINTER(ShapeDistanceReport)]),
 }
 
 

@@ -34,6 +34,8 @@ const char* kind_name(Kind kind) {
         case Kind::VolMap: return "smap_volmap";
         case Kind::Layout: return "smap_layout";
         case Kind::Loops: return "smap_loops";
+        case Kind::Signature:
+            return "smap_signature";
     }
     return "handle";
 }

@@ -100,9 +100,6 @@ PrincipalAxes principal_axes(const Mesh& mesh) {
     return p;
 }
 
-namespace {
-
-// Orthogonal polar factor of the area-weighted least-squares fit x ~ c + C s.
 Eigen::Matrix3d sphere_frame(const Mesh& mesh, const std::vector<Vec3>& sphere) {
     const std::vector<double> areas = vertex_areas(mesh);
     double total = 0.0;
@@ -126,6 +123,8 @@ Eigen::Matrix3d sphere_frame(const Mesh& mesh, const std::vector<Vec3>& sphere) 
     if ((U * svd.matrixV().transpose()).determinant() < 0.0) U.col(2) *= -1.0;
     return U * svd.matrixV().transpose();
 }
+
+namespace {
 
 // Nearest rotation (orthogonal polar factor): undoes the drift of long products of rotations.
 Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& m) {
@@ -260,20 +259,6 @@ struct Candidate {
     double score = 0.0;
 };
 
-// The 24 proper signed permutation matrices: G(i, k) = +-1 takes axis k to axis i.
-std::vector<Eigen::Matrix3d> signed_permutations() {
-    std::vector<Eigen::Matrix3d> out;
-    std::array<int, 3> order = {0, 1, 2};
-    do {
-        for (int signs = 0; signs < 8; ++signs) {
-            Eigen::Matrix3d G = Eigen::Matrix3d::Zero();
-            for (int k = 0; k < 3; ++k) G(order[size_t(k)], k) = (signs >> k) & 1 ? -1.0 : 1.0;
-            if (G.determinant() > 0.0) out.push_back(G);
-        }
-    } while (std::next_permutation(order.begin(), order.end()));
-    return out;
-}
-
 // "principal axes 0->+1 1->-0 2->+2": where each source axis goes (G as seen from the source).
 std::string permutation_label(const Eigen::Matrix3d& G) {
     std::string label = "principal axes";
@@ -285,21 +270,6 @@ std::string permutation_label(const Eigen::Matrix3d& G) {
                 label += text;
             }
     return label;
-}
-
-// Rotations spread evenly over SO(3): the super-Fibonacci spiral of unit quaternions (Alexa,
-// CVPR 2022).
-std::vector<Eigen::Matrix3d> spread_rotations(int count) {
-    const double phi = std::sqrt(2.0), psi = 1.533751168755204288118041;
-    std::vector<Eigen::Matrix3d> out;
-    for (int i = 0; i < count; ++i) {
-        const double s = double(i) + 0.5;
-        const double r = std::sqrt(s / double(count)), big = std::sqrt(1.0 - s / double(count));
-        const double alpha = 2.0 * M_PI * s / phi, beta = 2.0 * M_PI * s / psi;
-        const Eigen::Quaterniond q(big * std::cos(beta), r * std::sin(alpha), r * std::cos(alpha), big * std::sin(beta));
-        out.push_back(q.normalized().toRotationMatrix());
-    }
-    return out;
 }
 
 struct Refined {
@@ -330,29 +300,10 @@ struct Pins {
     }
 };
 
-// Pattern search over small rotations about `axes`, halving the step when no move lowers the
-// distance.
 Refined pattern_search(const ShapeDistance& distance, const Eigen::Matrix3d& start, const std::vector<Vec3>& axes,
                        double first_step, double last_step) {
-    Refined r{start, distance(start)};
-    double step = first_step;
-    int evaluations = 1;
-    while (!axes.empty() && step >= last_step && evaluations < kMaxEvaluations) {
-        bool moved = false;
-        for (const Vec3& axis : axes)
-            for (double sign : {1.0, -1.0}) {
-                const Eigen::Matrix3d trial = Eigen::AngleAxisd(sign * step, axis).toRotationMatrix() * r.rotation;
-                const double score = distance(trial);
-                ++evaluations;
-                if (score < r.score) {
-                    r = Refined{trial, score};
-                    moved = true;
-                }
-            }
-        if (!moved) step *= 0.5;
-    }
-    r.rotation = nearest_rotation(r.rotation);
-    return r;
+    const RotationSearch r = pattern_search_rotation(distance, start, axes, first_step, last_step, kMaxEvaluations);
+    return Refined{r.rotation, r.score};
 }
 
 // Coarse sample down to kHandoverStep, then the fine one down to kLastStep; the result is
@@ -484,6 +435,33 @@ Eigen::Matrix3d search_rotation(const Mesh& first, const std::vector<Vec3>& firs
 }
 
 }  // namespace
+
+std::vector<Eigen::Matrix3d> signed_permutations() {
+    std::vector<Eigen::Matrix3d> out;
+    std::array<int, 3> order = {0, 1, 2};
+    do {
+        for (int signs = 0; signs < 8; ++signs) {
+            Eigen::Matrix3d G = Eigen::Matrix3d::Zero();
+            for (int k = 0; k < 3; ++k) G(order[size_t(k)], k) = (signs >> k) & 1 ? -1.0 : 1.0;
+            if (G.determinant() > 0.0) out.push_back(G);
+        }
+    } while (std::next_permutation(order.begin(), order.end()));
+    return out;
+}
+
+std::vector<Eigen::Matrix3d> spread_rotations(int count) {
+    const double phi = std::sqrt(2.0), psi = 1.533751168755204288118041;
+    std::vector<Eigen::Matrix3d> out;
+    for (int i = 0; i < count; ++i) {
+        const double s = double(i) + 0.5;
+        const double r = std::sqrt(s / double(count)), big = std::sqrt(1.0 - s / double(count));
+        const double alpha = 2.0 * M_PI * s / phi, beta = 2.0 * M_PI * s / psi;
+        const Eigen::Quaterniond q(big * std::cos(beta), r * std::sin(alpha), r * std::cos(alpha),
+                                   big * std::sin(beta));
+        out.push_back(q.normalized().toRotationMatrix());
+    }
+    return out;
+}
 
 double shape_distance(const Mesh& source, const std::vector<Vec3>& source_sphere, const Mesh& target,
                       const std::vector<Vec3>& target_sphere, const Eigen::Matrix3d& rotation, int samples) {

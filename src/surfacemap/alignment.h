@@ -76,6 +76,8 @@
 #include "surfacemap/moebius.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
 
 #include <cmath>
 #include <string>
@@ -147,6 +149,53 @@ int warp_to_targets(std::vector<Vec3>& points, const std::vector<int>& moving, c
 // Vertex indices in range, no vertex used twice on either side; else SMAP_ERROR_INVALID_ARGUMENT
 // naming the pair.
 void check_landmarks(const std::vector<Landmark>& landmarks, int source_vertices, int target_vertices);
+
+// Rotation-search primitives of the default alignment, shared with the shape comparison
+// (signature/shape_distance.h).
+// Orthogonal polar factor Q of the area-weighted least-squares fit x ~ c + C s of a surface over
+// its sphere map: it turns sphere directions into the surface's frame.
+Eigen::Matrix3d sphere_frame(const Mesh& mesh, const std::vector<Vec3>& sphere);
+// The 24 proper signed permutation matrices: G(i, k) = +-1 takes axis k to axis i.
+std::vector<Eigen::Matrix3d> signed_permutations();
+// `count` rotations spread evenly over SO(3): the super-Fibonacci spiral of unit quaternions
+// (Alexa, CVPR 2022).
+std::vector<Eigen::Matrix3d> spread_rotations(int count);
+
+struct RotationSearch {
+    Eigen::Matrix3d rotation;
+    double score = 0.0;
+    int evaluations = 0;
+};
+// Pattern search over small rotations about `axes` (applied on the left), from first_step,
+// halving the step when no move lowers objective(R), until it is below last_step or
+// max_evaluations were spent; the result is re-orthonormalized.
+template <class Objective>
+RotationSearch pattern_search_rotation(const Objective& objective, const Eigen::Matrix3d& start,
+                                       const std::vector<Vec3>& axes, double first_step, double last_step,
+                                       int max_evaluations) {
+    RotationSearch r{start, objective(start), 1};
+    double step = first_step;
+    while (!axes.empty() && step >= last_step && r.evaluations < max_evaluations) {
+        bool moved = false;
+        for (const Vec3& axis : axes)
+            for (double sign : {1.0, -1.0}) {
+                const Eigen::Matrix3d trial = Eigen::AngleAxisd(sign * step, axis).toRotationMatrix() * r.rotation;
+                const double score = objective(trial);
+                ++r.evaluations;
+                if (score < r.score) {
+                    r.rotation = trial;
+                    r.score = score;
+                    moved = true;
+                }
+            }
+        if (!moved) step *= 0.5;
+    }
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(r.rotation, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d U = svd.matrixU();
+    if ((U * svd.matrixV().transpose()).determinant() < 0.0) U.col(2) *= -1.0;
+    r.rotation = U * svd.matrixV().transpose();
+    return r;
+}
 
 // Checks the landmarks (check_landmarks) and aligns as described above.
 Alignment align_sphere_maps(const Mesh& source, std::vector<Vec3> source_sphere, const Mesh& target,

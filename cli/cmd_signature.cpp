@@ -1,0 +1,201 @@
+// smap signature MESH CURVES.json -o SIG.json [--plot SIG.png] [--samples N]
+// smap match-curves A CURVES_A.json B CURVES_B.json -o MATCH.json [--samples N] [--fit-rotation]
+//
+// Curve signatures (src/signature, dissertation section 3.2) of simple closed vertex cycles on a
+// genus-0 mesh, and the matching of two surfaces' curves by signature distance (section 3.3.1).
+//
+// CURVES.json: {"curves": [[v0, v1, ...], ...]}, each a closed vertex cycle (consecutive
+// vertices joined by an edge, the first vertex not repeated), optionally "markers": [m0, ...],
+// one + side marker vertex per curve (-1: the default).
+// SIG.json: {"mesh", "sample_count", "curves": [{"samples", "density", "closed_surface",
+// "plus_side", "marker", "direction_vertex", "minus_marker", "boundary_marker", "modulus"}]},
+// samples being Psi at the angles 2 pi k / N. MATCH.json: {"cost": rows A's curves, "assignment":
+// B's curve for each of A's (-1: left out), "total_cost", "converged"}.
+#include "commands.h"
+#include "convergence_plot.h"
+#include "json_report.h"
+#include "mesh_input.h"
+
+#include "core/error.h"
+#include "io/image.h"
+#include "io/io.h"
+#include "signature/signature.h"
+
+#include <cstdio>
+
+namespace smap::cli {
+
+namespace {
+
+struct CurveFile {
+    std::vector<std::vector<int>> curves;
+    std::vector<int> markers;  // per curve, -1: default
+};
+
+CurveFile read_curves(const std::string& path) {
+    const std::vector<uint8_t> bytes = io::read_file(path);
+    Json j;
+    try {
+        j = Json::parse(bytes.begin(), bytes.end());
+    } catch (const std::exception& e) {
+        fail(SMAP_ERROR_PARSE, path + ": not JSON (" + e.what() + ")");
+    }
+    const auto curves = j.find("curves");
+    if (!j.is_object() || curves == j.end() || !curves->is_array() || curves->empty())
+        fail(SMAP_ERROR_PARSE, path + ": expected {\"curves\": [[v0, v1, ...], ...]} with at least one curve");
+    CurveFile f;
+    for (size_t i = 0; i < curves->size(); ++i) {
+        const Json& c = (*curves)[i];
+        if (!c.is_array()) fail(SMAP_ERROR_PARSE, path + ": curve " + std::to_string(i) + " is not an array");
+        std::vector<int> vertices;
+        for (const Json& v : c) {
+            if (!v.is_number_integer() || v.get<long long>() < -2147483647LL || v.get<long long>() > 2147483647LL)
+                fail(SMAP_ERROR_PARSE,
+                     path + ": curve " + std::to_string(i) + " holds a value that is not a vertex index");
+            vertices.push_back(int(v.get<long long>()));
+        }
+        f.curves.push_back(std::move(vertices));
+    }
+    f.markers.assign(f.curves.size(), -1);
+    const auto markers = j.find("markers");
+    if (markers != j.end()) {
+        if (!markers->is_array() || markers->size() != f.curves.size())
+            fail(SMAP_ERROR_PARSE, path + ": \"markers\" must hold one vertex per curve");
+        for (size_t i = 0; i < markers->size(); ++i) {
+            if (!(*markers)[i].is_number_integer())
+                fail(SMAP_ERROR_PARSE, path + ": marker " + std::to_string(i) + " is not an integer");
+            f.markers[i] = (*markers)[i].get<int>();
+        }
+    }
+    return f;
+}
+
+std::vector<signature::CurveSignature> signatures_of(const std::string& mesh_path, const std::string& curves_path,
+                                                     const MeshOptions& mesh_options, int samples) {
+    const Mesh mesh = load_valid_mesh(mesh_path, mesh_options);
+    const CurveFile file = read_curves(curves_path);
+    std::vector<signature::CurveSignature> out;
+    ProgressBar bar("signatures");
+    for (size_t i = 0; i < file.curves.size(); ++i) {
+        signature::SignatureOptions o;
+        o.samples = samples;
+        o.marker = file.markers[i];
+        const double begin = double(i) / double(file.curves.size()), end = double(i + 1) / double(file.curves.size());
+        try {
+            out.push_back(signature::curve_signature(mesh, file.curves[i], o,
+                                                     Progress(ProgressBar::callback, &bar).sub(begin, end)));
+        } catch (const Error& e) {
+            throw Error(e.status(), curves_path + ": curve " + std::to_string(i) + ": " + e.what());
+        }
+    }
+    return out;
+}
+
+Json signature_json(const signature::CurveSignature& s) {
+    Json j;
+    j["closed_surface"] = s.closed_surface;
+    j["plus_side"] = s.plus_side;
+    j["marker"] = s.marker;
+    j["direction_vertex"] = s.direction_vertex;
+    j["minus_marker"] = s.minus_marker;
+    j["boundary_marker"] = s.boundary_marker;
+    j["modulus"] = number_json(s.modulus);
+    Json samples = Json::array(), density = Json::array();
+    for (double v : s.samples) samples.push_back(number_json(v));
+    for (double v : s.density) density.push_back(number_json(v));
+    j["samples"] = std::move(samples);
+    j["density"] = std::move(density);
+    return j;
+}
+
+int take_samples(Args& args) {
+    const std::string text = take_option(args, "--samples");
+    return text.empty() ? signature::kDefaultSamples : parse_int_option(text, "--samples", 8, 1 << 20);
+}
+
+int run_signature(const Args& arguments) {
+    Args args = arguments;
+    const MeshOptions mesh_options = take_mesh_options(args);
+    const std::string out = take_option(args, "-o");
+    const std::string plot = take_option(args, "--plot");
+    const int samples = take_samples(args);
+    reject_unknown_options(args);
+    if (args.size() != 2)
+        fail(SMAP_ERROR_INVALID_ARGUMENT,
+             "expected MESH and CURVES.json, got " + std::to_string(args.size()) + " arguments");
+    if (out.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, "missing -o SIG.json");
+    if (!plot.empty() && (plot.size() < 4 || plot.compare(plot.size() - 4, 4, ".png") != 0))
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "--plot must name a .png file, got " + plot);
+    const std::vector<signature::CurveSignature> signatures = signatures_of(args[0], args[1], mesh_options, samples);
+    Json report;
+    report["mesh"] = args[0];
+    report["sample_count"] = samples;
+    Json curves = Json::array();
+    std::vector<std::vector<double>> values;
+    for (const auto& s : signatures) {
+        curves.push_back(signature_json(s));
+        values.push_back(s.samples);
+    }
+    report["curves"] = std::move(curves);
+    if (!plot.empty()) {
+        const std::vector<uint8_t> pixels = plot_signatures(values);
+        const std::vector<uint8_t> png = io::encode_png(kPlotWidth, kPlotHeight, 3, pixels.data());
+        io::write_file(plot, png.data(), png.size());
+    }
+    write_json(report, out);
+    std::printf("%s: %zu signature(s) of %d samples -> %s\n", args[0].c_str(), signatures.size(), samples, out.c_str());
+    return 0;
+}
+
+int run_match_curves(const Args& arguments) {
+    Args args = arguments;
+    const MeshOptions mesh_options = take_mesh_options(args);
+    const std::string out = take_option(args, "-o");
+    const int samples = take_samples(args);
+    signature::SignatureDistanceOptions options;
+    options.fit_rotation = take_flag(args, "--fit-rotation");
+    reject_unknown_options(args);
+    if (args.size() != 4)
+        fail(SMAP_ERROR_INVALID_ARGUMENT,
+             "expected A CURVES_A.json B CURVES_B.json, got " + std::to_string(args.size()) + " arguments");
+    if (out.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, "missing -o MATCH.json");
+    std::vector<std::vector<double>> a, b;
+    for (const auto& s : signatures_of(args[0], args[1], mesh_options, samples)) a.push_back(s.samples);
+    for (const auto& s : signatures_of(args[2], args[3], mesh_options, samples)) b.push_back(s.samples);
+    const signature::CurveMatching m = signature::match_curves(a, b, options);
+    Json report;
+    report["a"] = args[0];
+    report["b"] = args[2];
+    Json cost = Json::array();
+    for (int i = 0; i < m.rows; ++i) {
+        Json row = Json::array();
+        for (int j = 0; j < m.columns; ++j) row.push_back(number_json(m.cost[size_t(i * m.columns + j)]));
+        cost.push_back(std::move(row));
+    }
+    report["cost"] = std::move(cost);
+    report["assignment"] = m.assignment.column_of_row;
+    report["total_cost"] = number_json(m.assignment.total_cost);
+    report["converged"] = m.converged;
+    write_json(report, out);
+    std::printf("matched %d curve(s) of %s with %d of %s, total cost %.6g -> %s\n", m.rows, args[0].c_str(), m.columns,
+                args[2].c_str(), m.assignment.total_cost, out.c_str());
+    return 0;
+}
+
+const Registrar signature_command({
+    "signature",
+    std::string("signature MESH CURVES.json -o SIG.json [--plot SIG.png] [--samples N] ") + kMeshOptionsUsage,
+    "conformal signatures of closed vertex cycles on a genus-0 mesh",
+    run_signature,
+});
+
+const Registrar match_curves_command({
+    "match-curves",
+    std::string("match-curves A CURVES_A.json B CURVES_B.json -o MATCH.json [--fit-rotation] ") + kMeshOptionsUsage,
+    "match two meshes' curves by signature distance (optimal assignment)",
+    run_match_curves,
+});
+
+}  // namespace
+
+}  // namespace smap::cli

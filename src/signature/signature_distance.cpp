@@ -1,0 +1,187 @@
+#include "signature/signature_distance.h"
+
+#include "core/error.h"
+#include "core/numbers.h"
+#include "signature/curve_signature.h"
+#include "surfacemap/moebius.h"
+
+#include <Eigen/Dense>
+
+#include <cmath>
+
+namespace smap::signature {
+
+namespace {
+
+constexpr double kLargestCentre = 0.999;  // |a| beyond this squeezes the circle to a point
+
+struct Parameters {
+    Complex a = 0.0;
+    double t = 0.0, s = 0.0;
+};
+
+Complex unit(double angle) { return Complex(std::cos(angle), std::sin(angle)); }
+
+class Fit {
+public:
+    Fit(const std::vector<double>& psi1, const std::vector<double>& psi2, bool fit_rotation)
+        : psi1_(psi1), psi2_(psi2), density1_(signature_density(psi1)), fit_rotation_(fit_rotation) {}
+
+    int unknowns() const { return fit_rotation_ ? 4 : 3; }
+
+    double cost(const Parameters& p, Eigen::MatrixXd* jtj = nullptr, Eigen::VectorXd* jtr = nullptr) const {
+        const int n = unknowns();
+        if (jtj) *jtj = Eigen::MatrixXd::Zero(n, n);
+        if (jtr) *jtr = Eigen::VectorXd::Zero(n);
+        const size_t N = psi1_.size();
+        const Complex rotation = unit(p.t);
+        double total = 0.0;
+        for (size_t k = 0; k < N; ++k) {
+            const double theta = kTwoPi * double(k) / double(N);
+            const double value = p.s == 0.0 ? psi1_[k] : evaluate_signature(psi1_, theta + p.s);
+            const Complex u = unit(value);
+            const Complex D = 1.0 - std::conj(p.a) * u;
+            const Complex tau = rotation * (u - p.a) / D;
+            const Complex r = tau - unit(psi2_[k]);
+            total += std::norm(r);
+            if (!jtj) continue;
+            const Complex d_a = -rotation / D, d_conj_a = rotation * (u - p.a) * u / (D * D);
+            Complex column[4];
+            column[0] = d_a + d_conj_a;
+            column[1] = Complex(0.0, 1.0) * (d_a - d_conj_a);
+            column[2] = Complex(0.0, 1.0) * tau;
+            if (fit_rotation_) {
+                const double slope = p.s == 0.0 ? density1_[k] : evaluate_density(density1_, theta + p.s);
+                column[3] = rotation * (1.0 - std::norm(p.a)) / (D * D) * Complex(0.0, 1.0) * u * slope;
+            }
+            for (int i = 0; i < n; ++i) {
+                (*jtr)(i) += column[i].real() * r.real() + column[i].imag() * r.imag();
+                for (int j = 0; j < n; ++j)
+                    (*jtj)(i, j) += column[i].real() * column[j].real() + column[i].imag() * column[j].imag();
+            }
+        }
+        return total;
+    }
+
+    struct Run {
+        Parameters p;
+        double cost = 0.0;
+        int iterations = 0;
+        bool converged = false;
+    };
+
+    Run levenberg_marquardt(Parameters p, int max_iterations, double tolerance) const {
+        Run run;
+        Eigen::MatrixXd jtj;
+        Eigen::VectorXd jtr;
+        double current = cost(p, &jtj, &jtr);
+        double lambda = 1e-3;
+        for (int it = 0; it < max_iterations; ++it) {
+            run.iterations = it + 1;
+            Eigen::MatrixXd damped = jtj;
+            for (int i = 0; i < unknowns(); ++i) damped(i, i) += lambda * std::max(jtj(i, i), 1e-12);
+            const Eigen::VectorXd step = damped.ldlt().solve(-jtr);
+            Parameters q = p;
+            q.a += Complex(step(0), step(1));
+            q.t += step(2);
+            if (fit_rotation_) q.s += step(3);
+            const double trial = std::abs(q.a) < kLargestCentre ? cost(q) : INFINITY;
+            if (trial < current) {
+                const double decrease = current - trial;
+                p = q;
+                current = cost(p, &jtj, &jtr);
+                lambda = std::max(lambda / 3.0, 1e-12);
+                if (decrease <= tolerance * std::max(current, 1e-300) || current == 0.0) {
+                    run.converged = true;
+                    break;
+                }
+            } else {
+                lambda *= 4.0;
+                if (lambda > 1e12) {  // no step lowers the cost: a minimum to rounding
+                    run.converged = true;
+                    break;
+                }
+            }
+        }
+        run.p = p;
+        run.cost = current;
+        return run;
+    }
+
+private:
+    const std::vector<double>& psi1_;
+    const std::vector<double>& psi2_;
+    std::vector<double> density1_;
+    bool fit_rotation_;
+};
+
+// The disk automorphism nearest the algebraic Moebius fit of the sample pairs, as a start.
+bool algebraic_start(const std::vector<double>& psi1, const std::vector<double>& psi2, Parameters& p) {
+    std::vector<Vec3> source, target;
+    for (size_t k = 0; k < psi1.size(); ++k) {
+        source.push_back(inverse_stereographic(unit(psi1[k])));
+        target.push_back(inverse_stereographic(unit(psi2[k])));
+    }
+    try {
+        const Moebius m = surfacemap::fit_moebius(source, target).transform;
+        const Complex alpha = 0.5 * (m.a + std::conj(m.d)), beta = 0.5 * (m.b + std::conj(m.c));
+        if (std::abs(alpha) == 0.0) return false;
+        p.a = -beta / alpha;
+        p.t = std::arg(alpha / std::conj(alpha));
+        return std::abs(p.a) < kLargestCentre;
+    } catch (const Error&) {
+        return false;  // coincident samples: the rotation starts remain
+    }
+}
+
+SignatureDistance one_way(const std::vector<double>& psi1, const std::vector<double>& psi2,
+                          const SignatureDistanceOptions& o) {
+    const Fit fit(psi1, psi2, o.fit_rotation);
+    std::vector<Parameters> starts;
+    Parameters algebraic;
+    if (algebraic_start(psi1, psi2, algebraic)) starts.push_back(algebraic);
+    for (int j = 0; j < o.starts; ++j) {
+        Parameters p;
+        p.t = kTwoPi * j / o.starts;
+        starts.push_back(p);
+    }
+    Fit::Run best;
+    best.cost = INFINITY;
+    for (const Parameters& start : starts) {
+        const Fit::Run run = fit.levenberg_marquardt(start, o.max_iterations, o.tolerance);
+        if (run.cost < best.cost) best = run;
+    }
+    SignatureDistance d;
+    d.distance = std::sqrt(best.cost / double(psi1.size()));
+    d.a = best.p.a;
+    d.rotation = std::remainder(best.p.t, kTwoPi);
+    d.domain_shift = std::remainder(best.p.s, kTwoPi);
+    d.tau = Moebius::disk_recentre(d.a, unit(d.rotation));
+    d.iterations = best.iterations;
+    d.converged = best.converged;
+    return d;
+}
+
+}  // namespace
+
+SignatureDistance signature_distance(const std::vector<double>& psi1, const std::vector<double>& psi2,
+                                     const SignatureDistanceOptions& o) {
+    check_signature_samples(psi1, "the first signature");
+    check_signature_samples(psi2, "the second signature");
+    if (psi1.size() != psi2.size())
+        fail(SMAP_ERROR_SIZE_MISMATCH, "the signatures have " + std::to_string(psi1.size()) + " and " +
+                                           std::to_string(psi2.size()) + " samples; resample them to one count");
+    if (o.starts < 1 || o.max_iterations < 1 || !(o.tolerance > 0.0))
+        fail(SMAP_ERROR_INVALID_ARGUMENT,
+             "signature distance: starts and max_iterations must be >= 1 and the "
+             "tolerance positive");
+    SignatureDistance d = one_way(psi1, psi2, o);
+    if (o.symmetric) {
+        const SignatureDistance back = one_way(psi2, psi1, o);
+        d.distance = 0.5 * (d.distance + back.distance);
+        d.converged = d.converged && back.converged;
+    }
+    return d;
+}
+
+}  // namespace smap::signature

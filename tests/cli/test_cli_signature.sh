@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# The signature and comparison commands as a user meets them: `signature` writes one monotone
+# signature per curve (and a PNG plot), `match-curves` finds the counterpart of every curve,
+# `compare` and `compare-all` give a small distance for a rescaled copy, a symmetric matrix with a
+# zero diagonal and a heat map, and bad curves and higher genus are one line on stderr.
+#
+#   tests/cli/test_cli_signature.sh PATH/TO/smap
+set -u
+SMAP=${1:?usage: test_cli_signature.sh PATH/TO/smap}
+case $SMAP in /*) ;; *) SMAP=$PWD/$SMAP ;; esac
+[ -x "$SMAP" ] || { echo "test_cli_signature.sh: $SMAP is not an executable" >&2; exit 1; }
+PYTHON=${PYTHON:-python3}
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/smap-cli-signature-XXXXXX")
+trap 'rm -rf "$WORK"' EXIT
+cd "$WORK" || exit 1
+source "$ROOT/tests/cli/cli_lib.sh"
+
+# A uv sphere stretched along x: its parallels (rings of 32 vertices after the north pole) are
+# curves with distinct signatures.
+run 0 generate uv_sphere sphere.obj --resolution 32
+"$PYTHON" - <<'PY'
+import json
+lines = open("sphere.obj").read().splitlines()
+out = []
+for l in lines:
+    if l.startswith("v "):
+        x, y, z = (float(t) for t in l.split()[1:4])
+        l = "v %.17g %.17g %.17g" % (2 * x, y, z)
+    out.append(l)
+open("stretched.obj", "w").write("\n".join(out) + "\n")
+ring = lambda band: [1 + (band - 1) * 32 + k for k in range(32)]
+json.dump({"curves": [ring(4), ring(9)]}, open("curves.json", "w"))
+json.dump({"curves": [ring(9), ring(4)]}, open("swapped.json", "w"))
+json.dump({"curves": [ring(4)[:5] + ring(4)[6:]]}, open("broken.json", "w"))
+PY
+
+if run 0 signature stretched.obj curves.json -o sig.json --plot sig.png; then
+    json_file_check sig.json 'len(r["curves"]) == 2' 'r["sample_count"] == 512' \
+        'all(len(c["samples"]) == 512 for c in r["curves"])' \
+        'all(all(b > a for a, b in zip(c["samples"], c["samples"][1:])) for c in r["curves"])' \
+        'all(c["closed_surface"] and c["marker"] >= 0 for c in r["curves"])' \
+        'all(abs(sum(c["density"]) / 512 - 1) < 1e-6 for c in r["curves"])'
+    checks=$((checks + 1))
+    head -c 8 sig.png | od -An -c | grep -q 'P   N   G' || fail "sig.png is not a PNG"
+fi
+if run 0 match-curves stretched.obj curves.json stretched.obj swapped.json -o match.json; then
+    json_file_check match.json 'r["assignment"] == [1, 0]' 'len(r["cost"]) == 2 and len(r["cost"][0]) == 2' \
+        'r["cost"][0][1] < 1e-6 and r["cost"][0][0] > 10 * r["cost"][0][1]'
+fi
+run 2 signature stretched.obj broken.json -o bad.json && expect_stderr 'curve 0: .*not joined by an edge'
+
+# Comparison: a rescaled, re-triangulated sphere is close, an ellipsoid is not.
+mkdir shapes
+run 0 generate icosphere shapes/ball.obj --resolution 3
+run 0 generate icosphere big_ball.obj --resolution 4 --radius 3
+run 0 generate ellipsoid shapes/egg.obj --a 2 --b 1 --c 1
+cp stretched.obj shapes/stretched.obj
+if run 0 compare shapes/ball.obj big_ball.obj --report same.json && run 0 compare shapes/ball.obj shapes/egg.obj --report other.json; then
+    json_file_check same.json 'r["distance"] >= 0' 'abs(r["distance"] ** 2 - r["energy"]) < 1e-9 * max(1, r["energy"])'
+    checks=$((checks + 1))
+    "$PYTHON" -c 'import json, sys; a = json.load(open("same.json")); b = json.load(open("other.json"))
+sys.exit(0 if a["distance"] < 0.2 * b["distance"] else 1)' || fail "the rescaled copy is not much closer than the ellipsoid"
+fi
+if run 0 compare-all shapes -o matrix.csv --plot matrix.png; then
+    checks=$((checks + 1))
+    "$PYTHON" - <<'PY' || fail "matrix.csv is not a symmetric distance matrix with a zero diagonal"
+import csv, sys
+rows = list(csv.reader(open("matrix.csv")))
+names = rows[0][1:]
+d = [[float(x) for x in row[1:]] for row in rows[1:]]
+ok = names == ["ball", "egg", "stretched"] and [row[0] for row in rows[1:]] == names
+ok = ok and all(d[i][i] == 0 and d[i][j] == d[j][i] and (i == j or d[i][j] > 0) for i in range(3) for j in range(3))
+sys.exit(0 if ok else 1)
+PY
+    checks=$((checks + 1))
+    head -c 8 matrix.png | od -An -c | grep -q 'P   N   G' || fail "matrix.png is not a PNG"
+fi
+run 0 generate torus torus.obj
+run 1 compare shapes/ball.obj torus.obj && expect_stderr 'genus 1'
+run 1 signature torus.obj curves.json -o bad.json && expect_stderr 'genus 1'
+
+echo "test_cli_signature.sh: $checks checks, $failures failures"
+[ "$failures" -eq 0 ]

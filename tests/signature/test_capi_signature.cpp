@@ -1,0 +1,181 @@
+// The C ABI of the signature module (include/smap.h, "Curve signatures, curve matching and
+// conformal shape comparison").
+#include <smap.h>
+
+#include <doctest.h>
+
+#include "capi/capi_handles.h"
+#include "mesh/primitives.h"
+#include "signature/signature.h"
+#include "signature_fixtures.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace {
+
+using smap::test::MeshHandle;
+
+struct SignatureHandle {
+    smap_signature* signature = nullptr;
+    ~SignatureHandle() { smap_signature_destroy(signature); }
+};
+
+std::vector<int32_t> parallel(int resolution, int band) {
+    std::vector<int32_t> ring;
+    for (int v : smap::test::uv_sphere_parallel(resolution, band)) ring.push_back(v);
+    return ring;
+}
+
+}  // namespace
+
+TEST_SUITE("signature") {
+    TEST_CASE("c_abi_signature_agrees_with_the_library_and_round_trips_through_samples") {
+        MeshHandle m;
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_UV_SPHERE, 32, 1.0, 0.0, 0.0, &m.mesh) == SMAP_OK);
+        const std::vector<int32_t> curve = parallel(32, 5);
+        smap_signature_options o;
+        REQUIRE(smap_signature_options_default(&o) == SMAP_OK);
+        CHECK(o.samples == 512);
+        o.samples = 256;
+        o.marker = 0;
+        SignatureHandle s;
+        REQUIRE(smap_signature_compute(m.mesh, curve.data(), curve.size(), &o, nullptr, nullptr, &s.signature) ==
+                SMAP_OK);
+        smap_signature_info info;
+        REQUIRE(smap_signature_get_info(s.signature, &info) == SMAP_OK);
+        CHECK(info.sample_count == 256);
+        CHECK(info.closed_surface == 1);
+        CHECK(info.plus_side_left == 1);
+        CHECK(info.marker == 0);
+        std::vector<double> samples(256), density(256);
+        REQUIRE(smap_signature_samples(s.signature, samples.data(), samples.size()) == SMAP_OK);
+        REQUIRE(smap_signature_density(s.signature, density.data(), density.size()) == SMAP_OK);
+        smap::signature::SignatureOptions so;
+        so.samples = 256;
+        so.marker = 0;
+        const smap::signature::CurveSignature direct = smap::signature::curve_signature(
+            smap::make_uv_sphere(1.0, 32), std::vector<int>(curve.begin(), curve.end()), so);
+        CHECK(samples == direct.samples);
+        CHECK(density == direct.density);
+        // Too small a buffer: the status, and the buffer untouched.
+        std::vector<double> small(10, -7.0);
+        CHECK(smap_signature_samples(s.signature, small.data(), small.size()) == SMAP_ERROR_BUFFER_TOO_SMALL);
+        CHECK(small == std::vector<double>(10, -7.0));
+
+        SignatureHandle copy;
+        REQUIRE(smap_signature_from_samples(samples.data(), samples.size(), &copy.signature) == SMAP_OK);
+        smap_signature_fit fit, fit_samples;
+        REQUIRE(smap_signature_distance(s.signature, copy.signature, nullptr, &fit) == SMAP_OK);
+        CHECK(fit.distance < 1e-9);
+        CHECK(fit.converged == 1);
+        const std::vector<int32_t> other_curve = parallel(32, 10);
+        SignatureHandle other;
+        REQUIRE(smap_signature_compute(m.mesh, other_curve.data(), other_curve.size(), &o, nullptr, nullptr,
+                                       &other.signature) == SMAP_OK);
+        std::vector<double> other_samples(256);
+        REQUIRE(smap_signature_samples(other.signature, other_samples.data(), other_samples.size()) == SMAP_OK);
+        REQUIRE(smap_signature_distance(s.signature, other.signature, nullptr, &fit) == SMAP_OK);
+        REQUIRE(smap_signature_distance_samples(samples.data(), other_samples.data(), 256, nullptr, &fit_samples) ==
+                SMAP_OK);
+        CHECK(fit.distance == fit_samples.distance);
+        CHECK(fit.distance < 0.05);  // both are circles on a round sphere: Moebius equivalent
+    }
+
+    TEST_CASE("c_abi_matching_and_assignment_fill_the_callers_buffers") {
+        MeshHandle m;
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_RECTANGLE, 32, 2.0, 1.0, 0.0, &m.mesh) == SMAP_OK);
+        const smap::Mesh flat = smap::make_rectangle(2.0, 1.0, 32);
+        const std::vector<int> box = smap::test::region_boundary(
+            flat, [](const smap::Vec3& p) { return std::abs(p.x() - 1.0) < 0.5 && std::abs(p.y() - 0.5) < 0.3; });
+        const std::vector<int> thin = smap::test::region_boundary(
+            flat, [](const smap::Vec3& p) { return std::abs(p.x() - 1.0) < 0.8 && std::abs(p.y() - 0.5) < 0.12; });
+        SignatureHandle a0, a1;
+        const std::vector<int32_t> c0(box.begin(), box.end()), c1(thin.begin(), thin.end());
+        REQUIRE(smap_signature_compute(m.mesh, c0.data(), c0.size(), nullptr, nullptr, nullptr, &a0.signature) ==
+                SMAP_OK);
+        REQUIRE(smap_signature_compute(m.mesh, c1.data(), c1.size(), nullptr, nullptr, nullptr, &a1.signature) ==
+                SMAP_OK);
+        smap_signature_info info;
+        REQUIRE(smap_signature_get_info(a0.signature, &info) == SMAP_OK);
+        CHECK(info.closed_surface == 0);
+        CHECK(info.modulus > 1.0);
+        const smap_signature* a[] = {a0.signature, a1.signature};
+        const smap_signature* b[] = {a1.signature, a0.signature};
+        std::vector<double> cost(4, -1.0);
+        std::vector<int32_t> assignment(2, -5);
+        double total = -1.0;
+        CHECK(smap_match_curves(a, 2, b, 2, nullptr, cost.data(), 3, assignment.data(), 2, &total) ==
+              SMAP_ERROR_BUFFER_TOO_SMALL);
+        CHECK(cost == std::vector<double>(4, -1.0));
+        CHECK(assignment == std::vector<int32_t>(2, -5));
+        REQUIRE(smap_match_curves(a, 2, b, 2, nullptr, cost.data(), 4, assignment.data(), 2, &total) == SMAP_OK);
+        CHECK(assignment == std::vector<int32_t>{1, 0});
+        CHECK(cost[1] < 1e-9);
+        CHECK(cost[0] > 0.01);
+        CHECK(total < 1e-8);
+        const double matrix[] = {4, 1, 3, 2, 0, 5, 3, 2, 2};
+        std::vector<int32_t> rows(3);
+        REQUIRE(smap_assignment_solve(matrix, 3, 3, rows.data(), rows.size(), &total) == SMAP_OK);
+        CHECK(rows == std::vector<int32_t>{1, 0, 2});
+        CHECK(total == 5.0);
+    }
+
+    TEST_CASE("c_abi_signature_bad_input_names_the_element_and_leaves_outputs_untouched") {
+        MeshHandle m;
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_UV_SPHERE, 32, 1.0, 0.0, 0.0, &m.mesh) == SMAP_OK);
+        std::vector<int32_t> curve = parallel(32, 5);
+        std::swap(curve[3], curve[7]);
+        smap_signature* untouched = reinterpret_cast<smap_signature*>(uintptr_t(12345));
+        smap_signature* out = untouched;
+        CHECK(smap_signature_compute(m.mesh, curve.data(), curve.size(), nullptr, nullptr, nullptr, &out) ==
+              SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(std::string(smap_last_error()).find("not joined by an edge") != std::string::npos);
+        CHECK(std::string(smap_last_error()).find("curve position 2") != std::string::npos);
+        CHECK(out == untouched);
+        smap_signature_options o;
+        REQUIRE(smap_signature_options_default(&o) == SMAP_OK);
+        o.struct_size = 3;
+        curve = parallel(32, 5);
+        CHECK(smap_signature_compute(m.mesh, curve.data(), curve.size(), &o, nullptr, nullptr, &out) ==
+              SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(smap_signature_compute(m.mesh, curve.data(), curve.size(), nullptr, smap::test::cancel_at_once, nullptr,
+                                     &out) == SMAP_ERROR_CANCELLED);
+        CHECK(out == untouched);
+        smap_signature_info info;
+        CHECK(smap_signature_get_info(nullptr, &info) == SMAP_ERROR_INVALID_HANDLE);
+        CHECK(smap_signature_get_info(reinterpret_cast<smap_signature*>(m.mesh), &info) == SMAP_ERROR_INVALID_HANDLE);
+        const double decreasing[8] = {0, 1, 2, 3, 2.5, 4, 5, 6};
+        CHECK(smap_signature_from_samples(decreasing, 8, &out) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(std::string(smap_last_error()).find("sample 4") != std::string::npos);
+
+        MeshHandle torus, sphere;
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_TORUS, 24, 1.0, 0.4, 0.0, &torus.mesh) == SMAP_OK);
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 3, 1.0, 0.0, 0.0, &sphere.mesh) == SMAP_OK);
+        smap_shape_distance_report report;
+        report.distance = -3.0;
+        CHECK(smap_shape_distance(sphere.mesh, torus.mesh, nullptr, nullptr, nullptr, &report) ==
+              SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(std::string(smap_last_error()).find("genus 1") != std::string::npos);
+        CHECK(report.distance == -3.0);
+    }
+
+    TEST_CASE("c_abi_shape_distance_of_two_spheres_is_small_and_of_a_sphere_and_an_ellipsoid_is_not") {
+        MeshHandle a, b, c;
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 3, 1.0, 0.0, 0.0, &a.mesh) == SMAP_OK);
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 4, 2.0, 0.0, 0.0, &b.mesh) == SMAP_OK);
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ELLIPSOID, 32, 2.0, 1.0, 1.0, &c.mesh) == SMAP_OK);
+        smap_shape_distance_options o;
+        REQUIRE(smap_shape_distance_options_default(&o) == SMAP_OK);
+        CHECK(o.beta == 1.0);
+        smap_shape_distance_report same, other;
+        REQUIRE(smap_shape_distance(a.mesh, b.mesh, &o, nullptr, nullptr, &same) == SMAP_OK);
+        REQUIRE(smap_shape_distance(a.mesh, c.mesh, &o, nullptr, nullptr, &other) == SMAP_OK);
+        CHECK(same.distance < 0.2 * other.distance);
+        CHECK(std::abs(same.distance - std::sqrt(same.energy)) < 1e-12);
+        o.beta = -1.0;
+        CHECK(smap_shape_distance(a.mesh, b.mesh, &o, nullptr, nullptr, &same) == SMAP_ERROR_INVALID_ARGUMENT);
+    }
+
+}  // TEST_SUITE

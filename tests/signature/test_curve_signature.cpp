@@ -1,0 +1,293 @@
+#include "signature/signature.h"
+
+#include "mesh/primitives.h"
+#include "signature_fixtures.h"
+#include "test_support.h"
+
+#include <doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <numeric>
+#include <random>
+
+using namespace smap;
+using namespace smap::signature;
+using smap::test::region_boundary;
+using smap::test::rolled;
+using smap::test::status_of;
+using smap::test::uv_sphere_parallel;
+
+namespace {
+
+int nearest(const Mesh& m, const Vec3& q) {
+    int best = 0;
+    for (int v = 1; v < m.vertex_count(); ++v)
+        if ((m.positions[size_t(v)] - q).squaredNorm() < (m.positions[size_t(best)] - q).squaredNorm()) best = v;
+    return best;
+}
+
+// Curves on the 2 x 1 rectangle: boxes and discs of cells, all off the boundary.
+std::vector<std::function<bool(const Vec3&)>> rectangle_regions() {
+    return {
+        [](const Vec3& p) { return std::abs(p.x() - 1.0) < 0.4 && std::abs(p.y() - 0.5) < 0.3; },
+        [](const Vec3& p) { return std::abs(p.x() - 0.5) < 0.3 && std::abs(p.y() - 0.5) < 0.15; },
+        [](const Vec3& p) { return (p - Vec3(1.4, 0.45, 0)).norm() < 0.3; },
+        [](const Vec3& p) { return std::abs(p.x() - 1.0) < 0.8 && std::abs(p.y() - 0.5) < 0.12; },
+        [](const Vec3& p) { return (p - Vec3(0.5, 0.5, 0)).norm() < 0.35 && p.x() < 0.6; },
+    };
+}
+
+}  // namespace
+
+TEST_SUITE("signature") {
+    TEST_CASE("a_circle_on_a_round_sphere_has_a_moebius_signature_and_off_centre_markers_give_the_known_moebius_map") {
+        // On the unit sphere the caps of a parallel at polar angle phi project (stereographically
+        // from the south pole) onto |w| < r and |w| > r, r = tan(phi / 2). With the + marker at the
+        // north pole the signature is a rotation; with a + marker at polar angle beta the + map is
+        // recentred by the disk automorphism that sends the marker's image, of modulus
+        // tan(beta / 2) / r, to 0, so that signature is a Moebius map too (its distance modulo
+        // Moebius to the centred one is 0) and the fitted tau has exactly that |a|.
+        double previous_fit = 1.0, previous_centre = 1.0;
+        for (int resolution : {32, 64, 128}) {
+            const Mesh m = make_uv_sphere(1.0, resolution);
+            const int bands = resolution / 2;
+            const int band = bands / 3;  // polar angle about 60 degrees
+            const std::vector<int> curve = uv_sphere_parallel(resolution, band);
+            const double phi = std::acos(m.positions[size_t(curve[0])].z());
+            SignatureOptions centred;
+            centred.marker = 0;       // the north pole
+            centred.balance = false;  // the - side's own normalization (its marker, the south pole)
+            const CurveSignature c = curve_signature(m, curve, centred);
+            CHECK(c.closed_surface);
+            CHECK(c.plus_side == "left");
+            REQUIRE(c.samples.size() == 512);
+            // The uv sphere is symmetric under the rotations by 2 pi / resolution about the axis, and
+            // so are both discrete maps: the centred signature is a rotation to rounding.
+            std::vector<double> identity(512);
+            for (size_t k = 0; k < identity.size(); ++k) identity[k] = 2.0 * M_PI * double(k) / 512.0;
+            const SignatureDistance to_rotation = signature_distance(identity, c.samples);
+            CHECK(to_rotation.distance < 1e-9);
+            CHECK(std::abs(to_rotation.a) < 1e-9);
+
+            const double beta = 25.0 * M_PI / 180.0;
+            SignatureOptions off = centred;
+            off.marker = nearest(m, Vec3(std::sin(beta), 0.0, std::cos(beta)));
+            const double marker_beta = std::acos(m.positions[size_t(off.marker)].z());
+            const CurveSignature o = curve_signature(m, curve, off);
+            const SignatureDistance fit = signature_distance(o.samples, c.samples);
+            const double expected = std::tan(marker_beta / 2.0) / std::tan(phi / 2.0);
+            const double centre_error = std::abs(std::abs(fit.a) - expected);
+            std::printf(
+                "circle on a uv sphere, %d vertices: off-centre signature's distance modulo Moebius to the "
+                "centred one %.2e; fitted |a| %.5f (analytic %.5f, error %.2e)\n",
+                m.vertex_count(), fit.distance, std::abs(fit.a), expected, centre_error);
+            CHECK(fit.converged);
+            CHECK(fit.distance < 0.005);
+            CHECK(centre_error < 0.005);
+            CHECK(fit.distance < 0.5 * previous_fit);
+            CHECK(centre_error < 0.5 * previous_centre);
+            previous_fit = fit.distance;
+            previous_centre = centre_error;
+            // The signature is monotone and its density positive, averaging 1.
+            const double mean_density = std::accumulate(o.density.begin(), o.density.end(), 0.0) / 512.0;
+            CHECK(std::abs(mean_density - 1.0) < 1e-9);
+            CHECK(*std::min_element(o.density.begin(), o.density.end()) > 0.0);
+            // Balanced, a Moebius map of the circle becomes a rotation.
+            SignatureOptions balanced = off;
+            balanced.balance = true;
+            CHECK(std::abs(signature_distance(identity, curve_signature(m, curve, balanced).samples).a) < 1e-6);
+        }
+    }
+
+    TEST_CASE("signature_distance_recovers_a_known_moebius_map_and_is_zero_only_on_the_moebius_family") {
+        // Psi2 = tau o Psi1 for a chosen tau: the fit finds tau, the distance is 0 to rounding.
+        const int N = 512;
+        std::vector<double> psi1(N), psi2(N), bent(N);
+        for (int k = 0; k < N; ++k) {
+            const double t = 2.0 * M_PI * k / N;
+            psi1[size_t(k)] = t + 0.3 * std::sin(t) + 0.1 * std::sin(2.0 * t);
+        }
+        const Complex a(0.35, -0.2);
+        const double rotation = 1.1;
+        const Moebius tau = Moebius::disk_recentre(a, std::polar(1.0, rotation));
+        double lift = 0.0;
+        for (int k = 0; k < N; ++k) {
+            const double value = std::arg(tau(std::polar(1.0, psi1[size_t(k)])));
+            lift = k == 0 ? value : lift + std::remainder(value - lift, 2.0 * M_PI);
+            psi2[size_t(k)] = lift;
+        }
+        while (psi2[0] < 0.0)
+            for (double& v : psi2) v += 2.0 * M_PI;
+        const SignatureDistance d = signature_distance(psi1, psi2);
+        CHECK(d.distance < 1e-9);
+        CHECK(std::abs(d.a - a) < 1e-7);
+        CHECK(std::abs(std::remainder(d.rotation - rotation, 2.0 * M_PI)) < 1e-7);
+        // A change that no Moebius map undoes (a third harmonic) keeps a distance of its size.
+        for (int k = 0; k < N; ++k) bent[size_t(k)] = psi1[size_t(k)] + 0.05 * std::sin(3.0 * 2.0 * M_PI * k / N);
+        const SignatureDistance e = signature_distance(psi1, bent);
+        CHECK(e.distance > 0.02);
+        CHECK(e.distance < 0.05);
+    }
+
+    TEST_CASE("isometric_bending_of_a_rectangle_onto_a_cylinder_keeps_the_signatures") {
+        double previous = 1.0;
+        for (int resolution : {48, 96, 192}) {
+            const Mesh flat = make_rectangle(2.0, 1.0, resolution);
+            const Mesh bent = rolled(flat, 2.0);
+            double worst = 0.0;
+            for (const auto& region : rectangle_regions()) {
+                const std::vector<int> curve = region_boundary(flat, region);
+                const CurveSignature a = curve_signature(flat, curve);
+                const CurveSignature b = curve_signature(bent, curve);
+                CHECK_FALSE(a.closed_surface);
+                CHECK(a.modulus > 1.0);
+                CHECK(std::abs(a.modulus - b.modulus) < 0.02 * a.modulus);
+                worst = std::max(worst, signature_distance(a.samples, b.samples).distance);
+            }
+            std::printf("rectangle rolled onto a cylinder, %d vertices: largest signature distance %.2e (5 curves)\n",
+                        flat.vertex_count(), worst);
+            CHECK(worst < 0.02);
+            CHECK(worst < 0.75 * previous);
+            previous = worst;
+        }
+    }
+
+    TEST_CASE("a_one_percent_perturbation_moves_the_signature_by_about_one_percent_and_curves_stay_apart") {
+        const Mesh flat = make_rectangle(2.0, 1.0, 64);
+        Mesh perturbed = flat;
+        // Smooth, of 1% of the rectangle's height: an in-plane stretch (metric change 1% to first
+        // order) and an out-of-plane bump.
+        constexpr double kAmplitude = 0.01;
+        for (Vec3& p : perturbed.positions) {
+            const Vec3 q = p;
+            p.x() += kAmplitude * std::sin(M_PI * q.y()) * std::sin(M_PI * q.x() / 2.0);
+            p.y() += 0.5 * kAmplitude * std::sin(M_PI * q.x());
+            p.z() += kAmplitude * std::sin(M_PI * q.x()) * std::sin(M_PI * q.y());
+        }
+        std::vector<CurveSignature> base, moved;
+        for (const auto& region : rectangle_regions()) {
+            const std::vector<int> curve = region_boundary(flat, region);
+            base.push_back(curve_signature(flat, curve));
+            moved.push_back(curve_signature(perturbed, curve));
+        }
+        double largest_change = 0.0, smallest_separation = INFINITY;
+        for (size_t i = 0; i < base.size(); ++i) {
+            largest_change = std::max(largest_change, signature_distance(base[i].samples, moved[i].samples).distance);
+            for (size_t j = 0; j < base.size(); ++j)
+                if (i != j)
+                    smallest_separation =
+                        std::min(smallest_separation, signature_distance(base[i].samples, base[j].samples).distance);
+        }
+        const double ratio = smallest_separation / largest_change;
+        std::printf(
+            "1%% perturbation: largest signature change %.2e rad (%.2f x the amplitude); smallest distance "
+            "between different curves %.2e; separation ratio %.1f\n",
+            largest_change, largest_change / kAmplitude, smallest_separation, ratio);
+        CHECK(largest_change > 0.1 * kAmplitude);  // the perturbation is seen
+        CHECK(largest_change < 5.0 * kAmplitude);  // O(1%)
+        CHECK(ratio > 3.0);
+    }
+
+    TEST_CASE("curves_of_a_rectangle_match_their_counterparts_on_the_rolled_rectangle") {
+        const Mesh flat = make_rectangle(2.0, 1.0, 48);
+        const Mesh bent = rolled(flat, 2.0);
+        std::vector<std::vector<double>> a, b;
+        const auto regions = rectangle_regions();
+        const std::vector<int> order = {3, 0, 4, 1, 2};  // B's curve k is A's curve order[k]
+        for (const auto& region : regions) a.push_back(curve_signature(flat, region_boundary(flat, region)).samples);
+        for (int k : order) b.push_back(curve_signature(bent, region_boundary(flat, regions[size_t(k)])).samples);
+        const CurveMatching m = match_curves(a, b);
+        REQUIRE(m.assignment.column_of_row.size() == a.size());
+        for (size_t k = 0; k < order.size(); ++k) CHECK(m.assignment.column_of_row[size_t(order[k])] == int(k));
+    }
+
+    TEST_CASE("the_hungarian_algorithm_agrees_with_brute_force_on_random_matrices") {
+        std::mt19937 random(7);
+        std::uniform_real_distribution<double> cost(0.0, 10.0);
+        for (int trial = 0; trial < 60; ++trial) {
+            const int rows = 1 + trial % 6, columns = 1 + (trial / 6) % 6;
+            std::vector<double> c(size_t(rows * columns));
+            for (double& x : c) x = trial % 5 == 0 ? std::floor(cost(random) / 3.0) : cost(random);  // ties too
+            const Assignment h = solve_assignment(c, rows, columns);
+            // Brute force over injections of the smaller side into the larger.
+            const int small = std::min(rows, columns), large = std::max(rows, columns);
+            std::vector<int> p(static_cast<size_t>(large));
+            std::iota(p.begin(), p.end(), 0);
+            double best = INFINITY;
+            do {
+                double total = 0.0;
+                for (int i = 0; i < small; ++i)
+                    total +=
+                        rows <= columns ? c[size_t(i * columns + p[size_t(i)])] : c[size_t(p[size_t(i)] * columns + i)];
+                best = std::min(best, total);
+            } while (std::next_permutation(p.begin(), p.end()));
+            CHECK(std::abs(h.total_cost - best) < 1e-9);
+            std::vector<int> used(size_t(columns), 0);
+            int assigned = 0;
+            for (int j : h.column_of_row)
+                if (j >= 0) {
+                    ++used[size_t(j)];
+                    ++assigned;
+                }
+            CHECK(assigned == small);
+            CHECK(*std::max_element(used.begin(), used.end()) <= 1);
+        }
+        CHECK(status_of([] { solve_assignment({1.0, NAN}, 1, 2); }) == SMAP_ERROR_INVALID_ARGUMENT);
+    }
+
+    TEST_CASE("bad_curves_and_surfaces_are_refused_with_the_element_named") {
+        const Mesh sphere = make_icosphere(1.0, 2);
+        const std::vector<int> good = region_boundary(sphere, [](const Vec3& p) { return p.z() > 0.3; });
+        REQUIRE(good.size() >= 5);
+        const std::vector<int> kept = good;
+        std::string message;
+        // A repeated vertex (not simple).
+        std::vector<int> repeated = good;
+        repeated.push_back(good[2]);
+        CHECK(status_of([&] { curve_signature(sphere, repeated); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("repeats curve position 2") != std::string::npos);
+        // Consecutive vertices not joined by an edge.
+        std::vector<int> skipping = good;
+        std::swap(skipping[1], skipping[skipping.size() / 2]);  // far apart on the cycle: no edge
+        CHECK(status_of([&] { curve_signature(sphere, skipping); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("curve position 0 (vertex " + std::to_string(good[0]) + ") and curve position 1") !=
+              std::string::npos);
+        CHECK(message.find("not joined by an edge") != std::string::npos);
+        // Out of range, too short.
+        std::vector<int> outside = good;
+        outside[3] = sphere.vertex_count();
+        CHECK(status_of([&] { curve_signature(sphere, outside); }, &message) == SMAP_ERROR_INDEX_OUT_OF_RANGE);
+        CHECK(message.find("curve position 3") != std::string::npos);
+        CHECK(status_of([&] { curve_signature(sphere, {good[0], good[1]}); }) == SMAP_ERROR_INVALID_ARGUMENT);
+        // A marker on the curve, too few samples.
+        SignatureOptions o;
+        o.marker = good[0];
+        CHECK(status_of([&] { curve_signature(sphere, good, o); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("on the curve") != std::string::npos);
+        o = {};
+        o.samples = 4;
+        CHECK(status_of([&] { curve_signature(sphere, good, o); }) == SMAP_ERROR_INVALID_ARGUMENT);
+        // A curve on the boundary of an open surface.
+        const Mesh disk = make_disk(1.0, 16);
+        const std::vector<int> rim = Connectivity(disk).boundary_vertex_loops().at(0);
+        CHECK(status_of([&] { curve_signature(disk, rim); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("boundary") != std::string::npos);
+        // A torus: genus 1 is named.
+        const Mesh torus = make_torus(1.0, 0.4, 24);
+        CHECK(status_of([&] { curve_signature(torus, {0, 1, 2}); }, &message) == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(message.find("genus 1") != std::string::npos);
+        CHECK(good == kept);
+        // Signatures of different sample counts.
+        const CurveSignature s = curve_signature(sphere, good);
+        std::vector<double> shorter(s.samples.begin(), s.samples.begin() + 256);
+        CHECK(status_of([&] { signature_distance(s.samples, shorter); }) == SMAP_ERROR_SIZE_MISMATCH);
+        std::vector<double> decreasing = s.samples;
+        std::swap(decreasing[5], decreasing[6]);
+        CHECK(status_of([&] { signature_distance(s.samples, decreasing); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("sample 6") != std::string::npos);
+    }
+
+}  // TEST_SUITE

@@ -1,0 +1,95 @@
+#include "signature/signature.h"
+
+#include "mesh/primitives.h"
+#include "test_support.h"
+
+#include <doctest.h>
+
+#include <cmath>
+#include <cstdio>
+
+using namespace smap;
+using namespace smap::signature;
+using smap::test::status_of;
+
+namespace {
+
+ConformalRepresentation representation_of(Mesh m, const char* name) {
+    m.name = name;
+    return conformal_representation(m);
+}
+
+// A genus-0 shape unlike an ellipsoid: a sphere with three bumps.
+Mesh bumpy(int subdivisions) {
+    Mesh m = make_icosphere(1.0, subdivisions);
+    for (Vec3& p : m.positions)
+        p *= 1.0 + 0.25 * std::exp(-8.0 * (p - Vec3(1, 0, 0)).squaredNorm()) +
+             0.2 * std::exp(-8.0 * (p - Vec3(0, 1, 0)).squaredNorm()) +
+             0.15 * std::exp(-8.0 * (p - Vec3(0, 0, 1)).squaredNorm());
+    return m;
+}
+
+}  // namespace
+
+TEST_SUITE("signature") {
+    TEST_CASE("shape_distance_is_near_zero_for_a_moved_scaled_retriangulated_copy_and_symmetric") {
+        // Another tessellation of the same ellipsoid (its own vertices on the surface), turned and scaled.
+        const Mesh shape = make_ellipsoid(1.6, 1.0, 0.7, 40);
+        const Mesh copy = test::moved(make_ellipsoid(1.6, 1.0, 0.7, 56), test::random_rotation(3), 2.5);
+        const ConformalRepresentation a = representation_of(shape, "ellipsoid");
+        const ConformalRepresentation b = representation_of(copy, "copy");
+        const ConformalRepresentation c = representation_of(bumpy(4), "bumpy");
+        const ShapeDistance same = shape_distance(a, b);
+        const ShapeDistance other = shape_distance(a, c);
+        std::printf(
+            "shape distance: re-triangulated, rotated, scaled copy %.4f (lambda %.2e, H %.2e, %d and %d "
+            "vertices); a different shape %.4f (lambda %.2e, H %.2e); ratio %.1f\n",
+            same.distance, same.lambda_energy, same.curvature_energy, a.vertices, b.vertices, other.distance,
+            other.lambda_energy, other.curvature_energy, other.distance / same.distance);
+        CHECK(same.distance < 0.15 * other.distance);
+        CHECK(shape_distance(b, a).distance == same.distance);
+        CHECK(shape_distance(c, a).distance == other.distance);
+        CHECK(shape_distance(a, a).distance < 1e-6);
+    }
+
+    TEST_CASE("shape_distance_grows_with_the_aspect_ratio_and_obeys_the_triangle_inequality") {
+        std::vector<ConformalRepresentation> family;
+        const std::vector<double> stretch = {1.0, 1.3, 1.7, 2.2};
+        for (double s : stretch) family.push_back(representation_of(make_ellipsoid(s, 1.0, 1.0, 36), "ellipsoid"));
+        family.push_back(representation_of(bumpy(4), "bumpy"));
+        const size_t n = family.size();
+        std::vector<double> d(n * n, 0.0);
+        for (size_t i = 0; i < n; ++i)
+            for (size_t j = i + 1; j < n; ++j)
+                d[i * n + j] = d[j * n + i] = shape_distance(family[i], family[j]).distance;
+        for (size_t j = 1; j < stretch.size(); ++j) {
+            std::printf("ellipsoid aspect %.1f: distance to the sphere %.4f\n", stretch[j], d[j]);
+            CHECK(d[j] > d[j - 1]);
+            if (j >= 2) CHECK(d[1 * n + j] > d[1 * n + j - 1]);
+        }
+        double worst_slack = INFINITY;
+        for (size_t i = 0; i < n; ++i)
+            for (size_t j = 0; j < n; ++j)
+                for (size_t k = 0; k < n; ++k)
+                    if (i != j && j != k && i != k)
+                        worst_slack = std::min(worst_slack, d[i * n + k] + d[k * n + j] - d[i * n + j]);
+        std::printf("triangle inequality: smallest slack d(i,k) + d(k,j) - d(i,j) = %.2e\n", worst_slack);
+        CHECK(worst_slack > -1e-3);
+    }
+
+    TEST_CASE("shape_comparison_refuses_higher_genus_and_open_surfaces_naming_them") {
+        std::string message;
+        CHECK(status_of([] { conformal_representation(make_torus(1.0, 0.4, 24)); }, &message) ==
+              SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(message.find("genus 1") != std::string::npos);
+        CHECK(status_of([] { conformal_representation(make_genus_surface(2, 24)); }, &message) ==
+              SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(message.find("genus 2") != std::string::npos);
+        CHECK(status_of([] { conformal_representation(make_disk(1.0, 16)); }, &message) == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(message.find("1 boundary loop") != std::string::npos);
+        RepresentationOptions o;
+        o.latitudes = 10;
+        CHECK(status_of([&] { conformal_representation(make_icosphere(1.0, 2), o); }) == SMAP_ERROR_INVALID_ARGUMENT);
+    }
+
+}  // TEST_SUITE

@@ -137,9 +137,12 @@ ConformalRepresentation conformal_representation(const Mesh& input, const Repres
 
     const location::SphereLocator locator(sphere.positions, surface.faces);
     r.fine = make_grid(options.latitudes);
+    r.medium = make_grid(options.latitudes / 2);
     r.coarse = make_grid(options.latitudes / 4);
     fill_grid(r.fine, locator, surface.faces, r.vertex_lambda, r.vertex_mean_curvature, r.outside_samples);
-    fill_grid(r.coarse, locator, surface.faces, r.vertex_lambda, r.vertex_mean_curvature, r.outside_samples);
+    int outside_coarser = 0;  // the same directions' neighbourhoods: counted once, on the fine grid
+    fill_grid(r.medium, locator, surface.faces, r.vertex_lambda, r.vertex_mean_curvature, outside_coarser);
+    fill_grid(r.coarse, locator, surface.faces, r.vertex_lambda, r.vertex_mean_curvature, outside_coarser);
     r.frame = surfacemap::sphere_frame(surface, sphere.positions);
     r.axes = surfacemap::principal_axes(surface);
     progress.report(1.0);

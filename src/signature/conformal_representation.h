@@ -12,8 +12,8 @@
 //    the surface's area density over the sphere and averages to 1;
 //  - the mean curvature H (mesh/geometry.h, mixed Voronoi areas, signed by the outward normal).
 // Both are interpolated (barycentrically on the sphere map's triangles, location/sphere_locator.h)
-// at the centres of a latitude-longitude grid of `latitudes` x 2 `latitudes` cells, and at a
-// coarse grid of a quarter of that for the rotation search. Also kept: the sphere frame and the
+// at the centres of a latitude-longitude grid of `latitudes` x 2 `latitudes` cells, and of grids
+// of a half and a quarter of that for the rotation search. Also kept: the sphere frame and the
 // principal axes of the surface (surfacemap/alignment.h), which give the search its candidates.
 //
 // Genus >= 1, a boundary, or several components: SMAP_ERROR_WRONG_TOPOLOGY naming the genus,
@@ -53,7 +53,7 @@ struct SphereGrid {
 
 struct ConformalRepresentation {
     std::string name;
-    SphereGrid fine, coarse;
+    SphereGrid fine, medium, coarse;                      // latitudes, latitudes / 2, latitudes / 4 rows
     Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();  // sphere_frame of the normalized shape
     surfacemap::PrincipalAxes axes;                       // of the normalized shape
     int vertices = 0, faces = 0;

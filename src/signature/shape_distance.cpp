@@ -11,7 +11,7 @@ namespace {
 
 constexpr double kSignatureDegree = M_PI / 180.0;
 constexpr double kDistinctRotation = 30.0 * kSignatureDegree;
-constexpr int kMaxSearchEvaluations = 150;
+constexpr int kMaxSearchEvaluations = 60;
 
 struct Terms {
     double lambda = 0.0, curvature = 0.0;
@@ -63,7 +63,6 @@ ShapeDistance shape_distance(const ConformalRepresentation& a, const ConformalRe
         };
     };
     const auto coarse = energy(first.coarse, second.coarse);
-    const auto fine = energy(first.fine, second.fine);
 
     struct Candidate {
         Eigen::Matrix3d rotation;
@@ -81,7 +80,8 @@ ShapeDistance shape_distance(const ConformalRepresentation& a, const ConformalRe
 
     ShapeDistance result;
     result.evaluations = int(candidates.size());
-    double best = INFINITY;
+    const std::vector<Vec3> axes = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
+    surfacemap::RotationSearch best{Eigen::Matrix3d::Identity(), INFINITY, 0};
     std::vector<Eigen::Matrix3d> refined;
     for (const Candidate& c : candidates) {
         if (int(refined.size()) >= o.refined) break;
@@ -90,17 +90,17 @@ ShapeDistance shape_distance(const ConformalRepresentation& a, const ConformalRe
             distinct = distinct && angle_between(R, c.rotation) >= kDistinctRotation;
         if (!distinct) continue;
         refined.push_back(c.rotation);
-        const std::vector<Vec3> axes = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
         const surfacemap::RotationSearch rough = surfacemap::pattern_search_rotation(
             coarse, c.rotation, axes, 8.0 * kSignatureDegree, 1.0 * kSignatureDegree, kMaxSearchEvaluations);
-        const surfacemap::RotationSearch close = surfacemap::pattern_search_rotation(
-            fine, rough.rotation, axes, 1.0 * kSignatureDegree, 0.05 * kSignatureDegree, kMaxSearchEvaluations);
-        result.evaluations += rough.evaluations + close.evaluations;
-        if (close.score < best) {
-            best = close.score;
-            result.rotation = close.rotation;
-        }
+        result.evaluations += rough.evaluations;
+        if (rough.score < best.score) best = rough;
     }
+    // Only the best is refined further, on the medium grid.
+    const auto medium = energy(first.medium, second.medium);
+    const surfacemap::RotationSearch close = surfacemap::pattern_search_rotation(
+        medium, best.rotation, axes, 1.0 * kSignatureDegree, 0.1 * kSignatureDegree, kMaxSearchEvaluations);
+    result.evaluations += close.evaluations;
+    result.rotation = close.rotation;
     const Terms t = integrate(first.fine, second.fine, result.rotation);
     result.lambda_energy = t.lambda;
     result.curvature_energy = t.curvature;

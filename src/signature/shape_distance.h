@@ -17,8 +17,9 @@
 // axis correspondences of the default alignment) and `spread_rotations` rotations spread over
 // SO(3), all scored on the coarse grids; the best `refined` candidates at least 30 degrees apart
 // are refined by pattern search (surfacemap::pattern_search_rotation) on the coarse grid from 8
-// down to 1 degree and on the fine grid down to 0.05 degree; the integral is the fine grid's
-// quadrature (cell areas, bilinear interpolation of the second shape). The pair is always
+// down to 1 degree, and the best of them on the medium grid down to 0.1 degree (at most 60
+// evaluations per stage); the integral is the fine grid's quadrature (cell areas, bilinear
+// interpolation of the second shape) at that rotation. The pair is always
 // evaluated in one canonical order, so d(S1, S2) == d(S2, S1) exactly.
 #pragma once
 

@@ -7,11 +7,11 @@
 #include "mesh/editing.h"
 #include "moebius/moebius.h"
 #include "mesh/topology_summary.h"
-#include "topology/slice.h"
 
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <memory>
 
 namespace smap::signature {
 
@@ -35,33 +35,30 @@ void check_surface(const Mesh& mesh, const Connectivity& connectivity) {
                  std::to_string(t.boundary_loop_count) + " boundary loop(s)");
 }
 
-// One side of the sliced surface as its own mesh, and where the original vertices went.
+// One side of the curve as its own mesh, and where the surface's vertices went.
 struct Side {
     Mesh mesh;
+    Connectivity connectivity;       // of mesh, built once
     std::vector<int> to_original;    // per side vertex
     std::vector<int> curve;          // side vertex of each curve position
     std::vector<int> from_original;  // per original vertex: the side vertex off the curve, or -1
     bool holds_boundary = false;
 };
 
-Side extract_side(const topology::Slice& slice, const Connectivity& sliced, const std::vector<int>& faces,
-                  const std::vector<int>& curve_in_slice, int original_vertices) {
-    SubMesh sub = extract_faces(slice.mesh, sliced, faces);
+Side extract_side(const Mesh& surface, const Connectivity& connectivity, const std::vector<int>& faces,
+                  const std::vector<int>& curve) {
+    SubMesh sub = extract_faces(surface, connectivity, faces);
     Side side;
-    side.to_original.resize(sub.vertex_to_parent.size());
-    std::vector<int> from_slice(size_t(slice.mesh.vertex_count()), -1);
-    for (size_t v = 0; v < sub.vertex_to_parent.size(); ++v) {
-        from_slice[size_t(sub.vertex_to_parent[v])] = int(v);
-        side.to_original[v] = slice.vertex_to_original[size_t(sub.vertex_to_parent[v])];
-    }
-    side.curve.resize(curve_in_slice.size());
-    for (size_t i = 0; i < curve_in_slice.size(); ++i) side.curve[i] = from_slice[size_t(curve_in_slice[i])];
-    side.from_original.assign(size_t(original_vertices), -1);
-    std::vector<char> on_curve(size_t(sub.mesh.vertex_count()), 0);
-    for (int v : side.curve) on_curve[size_t(v)] = 1;
-    for (size_t v = 0; v < side.to_original.size(); ++v)
-        if (!on_curve[v]) side.from_original[size_t(side.to_original[v])] = int(v);
+    side.to_original = std::move(sub.vertex_to_parent);
+    std::vector<int> from_surface(size_t(surface.vertex_count()), -1);
+    for (size_t v = 0; v < side.to_original.size(); ++v) from_surface[size_t(side.to_original[v])] = int(v);
+    side.curve.resize(curve.size());
+    for (size_t i = 0; i < curve.size(); ++i) side.curve[i] = from_surface[size_t(curve[i])];
+    side.from_original = std::move(from_surface);
+    for (int v : curve) side.from_original[size_t(v)] = -1;
     side.mesh = std::move(sub.mesh);
+    side.connectivity = Connectivity(side.mesh);
+    side.holds_boundary = side.connectivity.boundary_vertex_loops().size() > 1;
     return side;
 }
 
@@ -191,38 +188,37 @@ CurveSignature curve_signature(const Mesh& mesh, const std::vector<int>& curve, 
             surface = &split;
         }
     }
-    const topology::Slice slice = topology::slice_along_path(*surface, curve, true);
-    const Connectivity sliced(slice.mesh);
-    // The sliced surface's two components: faces reached from face 0 without crossing a boundary.
-    std::vector<int> component(size_t(slice.mesh.face_count()), -1);
-    std::vector<int> stack = {0};
-    component[0] = 0;
+    std::unique_ptr<Connectivity> split_connectivity;
+    if (surface != &mesh) split_connectivity = std::make_unique<Connectivity>(*surface);
+    const Connectivity& around = split_connectivity ? *split_connectivity : connectivity;
+    // The two sides: the faces reached from the face left of the curve's first edge without
+    // crossing the curve, and the rest. Each side's faces, extracted, are one patch bounded by
+    // the curve (every curve vertex is in one fan of each side), so no cut is needed.
+    std::vector<char> crossing(size_t(around.edge_count()), 0);
+    for (size_t i = 0; i < curve.size(); ++i)
+        crossing[size_t(find_edge(around, curve[i], curve[(i + 1) % curve.size()]))] = 1;
+    const int first_edge = find_halfedge(around, curve[0], curve[1]);
+    std::vector<char> on_left(size_t(surface->face_count()), 0);
+    std::vector<int> stack = {Connectivity::face_of(first_edge)};
+    on_left[size_t(stack[0])] = 1;
     while (!stack.empty()) {
         const int f = stack.back();
         stack.pop_back();
         for (int k = 0; k < 3; ++k) {
-            const int o = sliced.opposite(3 * f + k);
-            if (o >= 0 && component[size_t(Connectivity::face_of(o))] < 0) {
-                component[size_t(Connectivity::face_of(o))] = 0;
-                stack.push_back(Connectivity::face_of(o));
+            const int o = around.opposite(3 * f + k);
+            if (o < 0 || crossing[size_t(around.edge_of(3 * f + k))]) continue;
+            const int g = Connectivity::face_of(o);
+            if (!on_left[size_t(g)]) {
+                on_left[size_t(g)] = 1;
+                stack.push_back(g);
             }
         }
     }
-    // The faces left of the curve keep the original vertices: the component holding the face on
-    // the left of the curve's first edge is the left side.
-    const int h = find_halfedge(sliced, slice.left[0], slice.left[1]);
-    if (h < 0) fail(SMAP_ERROR_INTERNAL, "the slice lost the curve's first edge");
-    const int left_label = component[size_t(Connectivity::face_of(h))] == 0 ? 0 : -1;
     std::vector<int> left_faces, right_faces;
-    for (int f = 0; f < slice.mesh.face_count(); ++f)
-        (component[size_t(f)] == left_label ? left_faces : right_faces).push_back(f);
-    if (right_faces.empty() || left_faces.empty()) fail(SMAP_ERROR_INTERNAL, "the curve does not separate the surface");
-    Side left = extract_side(slice, sliced, left_faces, slice.left, surface->vertex_count());
-    Side right = extract_side(slice, sliced, right_faces, slice.right, surface->vertex_count());
-    for (Side* s : {&left, &right}) {
-        const Connectivity c(s->mesh);
-        s->holds_boundary = c.boundary_vertex_loops().size() > 1;
-    }
+    for (int f = 0; f < surface->face_count(); ++f) (on_left[size_t(f)] ? left_faces : right_faces).push_back(f);
+    if (right_faces.empty()) fail(SMAP_ERROR_INTERNAL, "the curve does not separate the surface");
+    Side left = extract_side(*surface, around, left_faces, curve);
+    Side right = extract_side(*surface, around, right_faces, curve);
     progress.report(0.1);
 
     CurveSignature r;
@@ -258,7 +254,7 @@ CurveSignature curve_signature(const Mesh& mesh, const std::vector<int>& curve, 
                                                       " is not on the marker's side of the curve");
             plus_options.direction_vertex = d;
         }
-        const Connectivity plus_c(plus->mesh);
+        const Connectivity& plus_c = plus->connectivity;
         const conformal::DiskMapResult pm =
             conformal::disk_map(plus->mesh, plus_c, plus_options, progress.sub(0.1, 0.45));
         for (size_t i = 0; i < curve.size(); ++i) {
@@ -271,7 +267,7 @@ CurveSignature curve_signature(const Mesh& mesh, const std::vector<int>& curve, 
         if (right.holds_boundary) std::swap(plus, minus);  // + is the annulus
         r.plus_side = plus == &left ? "left" : "right";
         no_interior_vertex(*minus, "disk");
-        const Connectivity plus_c(plus->mesh);
+        const Connectivity& plus_c = plus->connectivity;
         conformal::AnnulusMapOptions annulus_options;
         annulus_options.inner_vertex = plus->curve[0];
         if (options.boundary_marker >= 0) {
@@ -311,7 +307,7 @@ CurveSignature curve_signature(const Mesh& mesh, const std::vector<int>& curve, 
         const double previous = i > 0 ? r.plus_angles[i - 1] : r.plus_angles[m - 1] - kTwoPi;
         plus_arcs[i] = 0.5 * (next - previous);
     }
-    const Connectivity minus_c(minus->mesh);
+    const Connectivity& minus_c = minus->connectivity;
     conformal::DiskMapOptions minus_options;
     conformal::DiskMapResult mm = conformal::disk_map(minus->mesh, minus_c, minus_options, progress.sub(0.45, 0.7));
     const auto take_minus = [&] {

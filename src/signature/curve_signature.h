@@ -5,7 +5,8 @@
 // given as a closed cycle of its vertices (consecutive vertices joined by an edge, the last one
 // joined to the first, no vertex twice, none on the surface's boundary).
 //
-// The surface is sliced along the curve (topology/slice.h) into its two sides and each side is
+// The surface is split along the curve into its two sides (the faces on either side, extracted
+// with mesh/editing.h; no cut is needed since each side is one patch bounded by the curve) and each side is
 // mapped conformally (src/conformal):
 //  - closed surface: both sides are disks (disk_map.h, the fast Riemann map). The + side is the
 //    one holding the marker p; its map sends p to the origin and the direction vertex onto the

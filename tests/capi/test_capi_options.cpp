@@ -73,5 +73,9 @@ TEST_SUITE("capi") {
         check_sized_equals_plain(&(smap_map_options_default), &smap_map_options_default_sized);
         check_sized_equals_plain(&(smap_volmap_options_default), &smap_volmap_options_default_sized);
         check_sized_equals_plain(&(smap_volmap_measure_options_default), &smap_volmap_measure_options_default_sized);
+        check_sized_equals_plain(&(smap_signature_options_default), &smap_signature_options_default_sized);
+        check_sized_equals_plain(&(smap_signature_distance_options_default),
+                                 &smap_signature_distance_options_default_sized);
+        check_sized_equals_plain(&(smap_shape_distance_options_default), &smap_shape_distance_options_default_sized);
     }
 }

@@ -204,6 +204,45 @@ TEST_SUITE("signature") {
         for (size_t k = 0; k < order.size(); ++k) CHECK(m.assignment.column_of_row[size_t(order[k])] == int(k));
     }
 
+    TEST_CASE("curves_of_a_closed_shape_match_their_counterparts_on_a_moved_and_slightly_stretched_copy") {
+        // A closed genus-0 shape and a copy turned, scaled and stretched by 1% along one axis; six
+        // curves cut by planes, given to B in another order.
+        Mesh a = make_ellipsoid(1.6, 1.0, 0.8, 40);
+        for (Vec3& p : a.positions) p *= 1.0 + 0.1 * std::sin(3.0 * p.x()) * std::cos(2.0 * p.y());
+        Mesh b = a;
+        for (Vec3& p : b.positions) p.x() *= 1.01;
+        b = test::moved(b, test::random_rotation(11), 1.7);
+        const std::vector<Vec3> normals = {Vec3(1, 0, 0),
+                                           Vec3(0, 1, 0),
+                                           Vec3(0, 0, 1),
+                                           Vec3(1, 1, 0).normalized(),
+                                           Vec3(1, 0, 1).normalized(),
+                                           Vec3(0, 1, -1).normalized()};
+        const std::vector<double> offsets = {0.8, 0.2, -0.3, 0.5, -0.6, 0.1};
+        std::vector<std::vector<int>> curves;
+        for (size_t k = 0; k < normals.size(); ++k)
+            curves.push_back(region_boundary(a, [&](const Vec3& p) { return p.dot(normals[k]) > offsets[k]; }));
+        const std::vector<int> order = {4, 2, 0, 5, 1, 3};
+        std::vector<std::vector<double>> sa, sb;
+        for (const auto& c : curves) sa.push_back(curve_signature(a, c).samples);
+        for (int k : order) sb.push_back(curve_signature(b, curves[size_t(k)]).samples);
+        const CurveMatching m = match_curves(sa, sb);
+        double largest_match = 0.0, smallest_other = INFINITY;
+        for (size_t k = 0; k < order.size(); ++k) {
+            CHECK(m.assignment.column_of_row[size_t(order[k])] == int(k));
+            for (size_t j = 0; j < order.size(); ++j) {
+                const double c = m.cost[size_t(order[k]) * order.size() + j];
+                if (j == k)
+                    largest_match = std::max(largest_match, c);
+                else
+                    smallest_other = std::min(smallest_other, c);
+            }
+        }
+        std::printf("closed shape, moved and stretched 1%%: largest matched cost %.2e, smallest other cost %.2e\n",
+                    largest_match, smallest_other);
+        CHECK(largest_match < 0.2 * smallest_other);
+    }
+
     TEST_CASE("the_hungarian_algorithm_agrees_with_brute_force_on_random_matrices") {
         std::mt19937 random(7);
         std::uniform_real_distribution<double> cost(0.0, 10.0);

@@ -1,5 +1,6 @@
-// smap compare A B [--report R.json] [--beta B] [--latitudes L]
-// smap compare-all DIR -o MATRIX.csv [--plot MATRIX.png] [--beta B] [--latitudes L]
+// smap compare A B [--report R.json] [--beta B] [--latitudes L] [--linear-lambda]
+// smap compare-all DIR -o MATRIX.csv [--plot MATRIX.png] [--beta B] [--latitudes L] [--linear-lambda]
+// (--linear-lambda: compare lambda itself, the dissertation's term, instead of log lambda)
 //
 // The conformal shape distance of dissertation section 7.4 between closed genus-0 meshes
 // (src/signature/shape_distance.h): each shape's conformal representation (conformal factor and
@@ -42,6 +43,7 @@ CompareOptions take_compare_options(Args& args) {
     const std::string latitudes = take_option(args, "--latitudes");
     if (!beta.empty()) o.distance.beta = parse_number_option(beta, "--beta", 0.0);
     if (!latitudes.empty()) o.representation.latitudes = parse_int_option(latitudes, "--latitudes", 8, 1024);
+    o.representation.log_conformal_factor = !take_flag(args, "--linear-lambda");
     return o;
 }
 
@@ -81,6 +83,7 @@ int run_compare(const Args& arguments) {
         r["curvature_energy"] = number_json(d.curvature_energy);
         r["beta"] = o.distance.beta;
         r["latitudes"] = o.representation.latitudes;
+        r["conformal_factor"] = o.representation.log_conformal_factor ? "log lambda" : "lambda";
         Json rotation = Json::array();
         for (int i = 0; i < 3; ++i) rotation.push_back({d.rotation(i, 0), d.rotation(i, 1), d.rotation(i, 2)});
         r["rotation"] = std::move(rotation);
@@ -178,14 +181,15 @@ int run_compare_all(const Args& arguments) {
 
 const Registrar compare_command({
     "compare",
-    std::string("compare A B [--report R.json] [--beta B] [--latitudes L] ") + kMeshOptionsUsage,
+    std::string("compare A B [--report R.json] [--beta B] [--latitudes L] [--linear-lambda] ") + kMeshOptionsUsage,
     "conformal shape distance of two closed genus-0 meshes",
     run_compare,
 });
 
 const Registrar compare_all_command({
     "compare-all",
-    std::string("compare-all DIR -o MATRIX.csv [--plot MATRIX.png] [--beta B] [--latitudes L] ") + kMeshOptionsUsage,
+    std::string("compare-all DIR -o MATRIX.csv [--plot MATRIX.png] [--beta B] [--latitudes L] [--linear-lambda] ") +
+        kMeshOptionsUsage,
     "distance matrix of the closed genus-0 meshes in a folder",
     run_compare_all,
 });

@@ -1044,10 +1044,10 @@ SMAP_API smap_status smap_volmap_transfer_grid(const smap_volmap* map, const dou
  * total cost (Hungarian algorithm).
  *
  * The shape distance of two closed genus-0 meshes: both are scaled to area 4 pi and mapped
- * conformally onto the unit sphere (centred); the conformal factor lambda (one-ring area ratio)
- * and mean curvature H are resampled on a latitude-longitude grid, and
- * E = min over rotations R of the integral over the sphere of |lambda1 - lambda2 o R|^2 +
- * beta |H1 - H2 o R|^2; distance = sqrt(E). Invariant to rigid motion and uniform scale,
+ * conformally onto the unit sphere (centred); the conformal factor lambda (one-ring area ratio,
+ * compared as log lambda by default) and mean curvature H are resampled on a latitude-longitude
+ * grid, and E = min over rotations R of the integral over the sphere of |f1 - f2 o R|^2 +
+ * beta |H1 - H2 o R|^2, f = log lambda or lambda; distance = sqrt(E). Invariant to rigid motion and uniform scale,
  * symmetric. Genus >= 1 or a boundary gives SMAP_ERROR_WRONG_TOPOLOGY naming the genus.
  * ------------------------------------------------------------------------------------------- */
 
@@ -1094,12 +1094,13 @@ typedef struct smap_signature_fit {
 } smap_signature_fit;
 
 typedef struct smap_shape_distance_options {
-    size_t struct_size;       /* sizeof(...); set by smap_shape_distance_options_default */
-    double beta;              /* weight of the mean-curvature term (default 1) */
-    int32_t latitudes;        /* grid rows, a multiple of 4 >= 8 (default 64); columns twice as many */
-    int32_t spread_rotations; /* candidate rotations spread over SO(3) (default 300) */
-    int32_t refined;          /* candidates refined by pattern search (default 3) */
-    int32_t sphere_method;    /* SMAP_SPHERE_AUTO (default), _FAST, _HEAT_FLOW or _PUNCTURED */
+    size_t struct_size;           /* sizeof(...); set by smap_shape_distance_options_default */
+    double beta;                  /* weight of the mean-curvature term (default 1) */
+    int32_t latitudes;            /* grid rows, a multiple of 4 >= 8 (default 64); columns twice as many */
+    int32_t spread_rotations;     /* candidate rotations spread over SO(3) (default 300) */
+    int32_t refined;              /* candidates refined by pattern search (default 3) */
+    int32_t sphere_method;        /* SMAP_SPHERE_AUTO (default), _FAST, _HEAT_FLOW or _PUNCTURED */
+    int32_t log_conformal_factor; /* 1 (default): compare log lambda; 0: lambda itself (the dissertation's) */
 } smap_shape_distance_options;
 
 typedef struct smap_shape_distance_report {

@@ -174,7 +174,8 @@ class SignatureFit(Structure):
 
 class ShapeDistanceOptions(Structure):
     _fields_ = [("struct_size", c_size_t), ("beta", c_double), ("latitudes", c_int32),
-                ("spread_rotations", c_int32), ("refined", c_int32), ("sphere_method", c_int32)]
+                ("spread_rotations", c_int32), ("refined", c_int32), ("sphere_method", c_int32),
+                ("log_conformal_factor", c_int32)]
 
 
 class ShapeDistanceReport(Structure):

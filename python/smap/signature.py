@@ -115,7 +115,7 @@ def shape_distance(first: Mesh, second: Mesh, progress: Optional[ProgressFunctio
                    **options: Any) -> Any:
     """smap_shape_distance of two closed genus-0 meshes: the report record (distance, energy,
     lambda_energy, curvature_energy, rotation, converged). Options: beta, latitudes,
-    spread_rotations, refined, sphere_method."""
+    spread_rotations, refined, sphere_method, log_conformal_factor."""
     opts = _core.options(ShapeDistanceOptions, "smap_shape_distance_options_default", options)
     report = ShapeDistanceReport()
     with _core.Progress(progress) as run:

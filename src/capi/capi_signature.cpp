@@ -112,6 +112,7 @@ SMAP_API smap_status smap_shape_distance_options_default(smap_shape_distance_opt
         options->spread_rotations = d.spread_rotations;
         options->refined = d.refined;
         options->sphere_method = SMAP_SPHERE_AUTO;
+        options->log_conformal_factor = r.log_conformal_factor ? 1 : 0;
     });
 }
 
@@ -251,6 +252,7 @@ SMAP_API smap_status smap_shape_distance(const smap_mesh* first, const smap_mesh
             options_or_default(options, smap_shape_distance_options_default, "smap_shape_distance_options");
         signature::RepresentationOptions r;
         r.latitudes = o.latitudes;
+        r.log_conformal_factor = o.log_conformal_factor != 0;
         r.sphere.method = sphere_method_of_code(o.sphere_method, "options.sphere_method");
         signature::ShapeDistanceOptions d;
         d.beta = o.beta;

@@ -14,6 +14,8 @@ namespace smap::signature {
 
 namespace {
 
+constexpr double kSmallestFactor = 1e-300;  // a collapsed image one-ring: log stays finite
+
 SphereGrid make_grid(int rows) {
     SphereGrid g;
     g.rows = rows;
@@ -135,14 +137,17 @@ ConformalRepresentation conformal_representation(const Mesh& input, const Repres
     r.vertex_mean_curvature = mean_curvature(surface);
     progress.report(0.85);
 
+    std::vector<double> factor = r.vertex_lambda;
+    if (options.log_conformal_factor)
+        for (double& f : factor) f = std::log(std::max(f, kSmallestFactor));
     const location::SphereLocator locator(sphere.positions, surface.faces);
     r.fine = make_grid(options.latitudes);
     r.medium = make_grid(options.latitudes / 2);
     r.coarse = make_grid(options.latitudes / 4);
-    fill_grid(r.fine, locator, surface.faces, r.vertex_lambda, r.vertex_mean_curvature, r.outside_samples);
+    fill_grid(r.fine, locator, surface.faces, factor, r.vertex_mean_curvature, r.outside_samples);
     int outside_coarser = 0;  // the same directions' neighbourhoods: counted once, on the fine grid
-    fill_grid(r.medium, locator, surface.faces, r.vertex_lambda, r.vertex_mean_curvature, outside_coarser);
-    fill_grid(r.coarse, locator, surface.faces, r.vertex_lambda, r.vertex_mean_curvature, outside_coarser);
+    fill_grid(r.medium, locator, surface.faces, factor, r.vertex_mean_curvature, outside_coarser);
+    fill_grid(r.coarse, locator, surface.faces, factor, r.vertex_mean_curvature, outside_coarser);
     r.frame = surfacemap::sphere_frame(surface, sphere.positions);
     r.axes = surfacemap::principal_axes(surface);
     progress.report(1.0);

@@ -16,6 +16,13 @@
 // of a half and a quarter of that for the rotation search. Also kept: the sphere frame and the
 // principal axes of the surface (surfacemap/alignment.h), which give the search its candidates.
 //
+// The conformal-factor term: lambda itself is the dissertation's, but since the integral over the
+// sphere of lambda^2 is the integral over the surface of lambda, it weighs each protrusion by how
+// much the sphere map squeezes it (lambda reaches 6,000 on spot.obj's horns), on sphere areas no
+// fixed grid resolves: a turned copy of spot was at E = 28 at the exact rotation. log lambda
+// (twice the log-scale u of the metric e^{2u} |dz|^2) is bounded where lambda is not and treats
+// stretching and squeezing alike; it is the default.
+//
 // Genus >= 1, a boundary, or several components: SMAP_ERROR_WRONG_TOPOLOGY naming the genus,
 // boundaries and components found (the comparison on higher-genus canonical domains is not
 // available). A sphere map that misses its tolerance is reported (converged false), not fatal.
@@ -35,6 +42,8 @@ namespace smap::signature {
 
 struct RepresentationOptions {
     int latitudes = 64;  // fine grid rows (>= 8, a multiple of 4); columns are twice as many
+    // The grids hold log lambda (true) or lambda itself (false, the dissertation's term); see above.
+    bool log_conformal_factor = true;
     conformal::SphereMapOptions sphere;
 };
 
@@ -42,7 +51,7 @@ struct RepresentationOptions {
 // from the north pole (0, 0, 1), column j at longitude 2 pi (j + 1/2) / columns.
 struct SphereGrid {
     int rows = 0, columns = 0;
-    std::vector<double> lambda, mean_curvature;  // row-major
+    std::vector<double> lambda, mean_curvature;  // row-major; lambda or log lambda (options)
     std::vector<double> weights;                 // cell areas, summing to 4 pi
     std::vector<Vec3> centres;
 

@@ -21,6 +21,11 @@ struct LoopsHandle {
     ~LoopsHandle() { smap_loops_destroy(loops); }
 };
 
+struct SignatureHandle {
+    smap_signature* signature = nullptr;
+    ~SignatureHandle() { smap_signature_destroy(signature); }
+};
+
 struct LayoutHandle {
     smap_layout* layout = nullptr;
     ~LayoutHandle() { smap_layout_destroy(layout); }

@@ -16,11 +16,7 @@
 namespace {
 
 using smap::test::MeshHandle;
-
-struct SignatureHandle {
-    smap_signature* signature = nullptr;
-    ~SignatureHandle() { smap_signature_destroy(signature); }
-};
+using smap::test::SignatureHandle;
 
 std::vector<int32_t> parallel(int resolution, int band) {
     std::vector<int32_t> ring;

@@ -1,5 +1,7 @@
 #include "signature/signature.h"
 
+#include "io/io.h"
+#include "mesh/geometry.h"
 #include "mesh/primitives.h"
 #include "signature_fixtures.h"
 #include "test_support.h"
@@ -327,6 +329,39 @@ TEST_SUITE("signature") {
         std::swap(decreasing[5], decreasing[6]);
         CHECK(status_of([&] { signature_distance(s.samples, decreasing); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
         CHECK(message.find("sample 6") != std::string::npos);
+    }
+
+    TEST_CASE("signatures_on_real_meshes_ignore_rigid_motion_and_scale_and_tell_curves_apart") {
+        // ../shared/meshes: spot (closed, 2,930 vertices) and the face scan (one boundary, 25,905).
+        for (const char* name : {"spot.obj", "face.obj"}) {
+            const std::string path = test::corpus_path(name);
+            if (path.empty()) {
+                MESSAGE("skipped: ../shared/meshes/" << name << " not found");
+                continue;
+            }
+            CAPTURE(name);
+            const Mesh m = io::load_mesh(path);
+            const BoundingBox box = bounding_box(m);
+            const Vec3 centre = box.center(), size = box.max - box.min;
+            // Two curves: the boundaries of the faces within 20% and 30% of the box around two points.
+            const std::vector<int> near = region_boundary(m, [&](const Vec3& p) {
+                return (p - centre - Vec3(0.1 * size.x(), 0, 0)).cwiseQuotient(size).norm() < 0.2;
+            });
+            const std::vector<int> far = region_boundary(m, [&](const Vec3& p) {
+                return (p - centre + Vec3(0, 0.1 * size.y(), 0)).cwiseQuotient(size).norm() < 0.3;
+            });
+            const Mesh turned = test::moved(m, test::random_rotation(5), 3.0);
+            const CurveSignature a = curve_signature(m, near), b = curve_signature(turned, near);
+            const CurveSignature c = curve_signature(m, far);
+            CHECK(a.closed_surface == (std::string(name) == "spot.obj"));
+            CHECK(*std::min_element(a.density.begin(), a.density.end()) > 0.0);
+            const double same = signature_distance(a.samples, b.samples).distance;
+            const double other = signature_distance(a.samples, c.samples).distance;
+            std::printf("%s: signature distance to the turned, scaled copy %.2e; to another curve %.2e\n", name, same,
+                        other);
+            CHECK(same < 1e-6);
+            CHECK(other > 0.01);
+        }
     }
 
 }  // TEST_SUITE

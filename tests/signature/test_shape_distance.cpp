@@ -1,5 +1,6 @@
 #include "signature/signature.h"
 
+#include "io/io.h"
 #include "mesh/primitives.h"
 #include "test_support.h"
 
@@ -90,6 +91,33 @@ TEST_SUITE("signature") {
         RepresentationOptions o;
         o.latitudes = 10;
         CHECK(status_of([&] { conformal_representation(make_icosphere(1.0, 2), o); }) == SMAP_ERROR_INVALID_ARGUMENT);
+    }
+
+    TEST_CASE("shape_distance_of_real_meshes_is_near_zero_for_a_moved_copy_and_not_between_different_models") {
+        const std::string spot_path = test::corpus_path("spot.obj"), other_path = test::corpus_path("cheburashka.off");
+        if (spot_path.empty() || other_path.empty()) {
+            MESSAGE("skipped: ../shared/meshes/spot.obj or cheburashka.off not found");
+            return;
+        }
+        const Mesh spot = io::load_mesh(spot_path);
+        const ConformalRepresentation a = representation_of(spot, "spot");
+        const ConformalRepresentation b =
+            representation_of(test::moved(spot, test::random_rotation(9), 0.3), "moved spot");
+        const ConformalRepresentation c = representation_of(io::load_mesh(other_path), "cheburashka");
+        // beta = 0, the bending-invariant comparison: the conformal factor alone.
+        ShapeDistanceOptions bending_invariant;
+        bending_invariant.beta = 0.0;
+        const double same = shape_distance(a, b, bending_invariant).distance;
+        const double other = shape_distance(a, c, bending_invariant).distance;
+        // beta = 1: spot's sharp creases put |H| up to 61 on sphere areas finer than the grid, whose
+        // point samples then differ between the two poses (see the README's limits).
+        const double same_h = shape_distance(a, b).distance, other_h = shape_distance(a, c).distance;
+        std::printf(
+            "spot: shape distance (beta 0) to its turned, scaled copy %.4f, to cheburashka %.4f; with beta 1 "
+            "%.4f and %.4f\n",
+            same, other, same_h, other_h);
+        CHECK(same < 0.1 * other);
+        CHECK(same_h < other_h);
     }
 
 }  // TEST_SUITE

@@ -24,7 +24,7 @@ using smap::topology::IntegerVector;
 
 namespace {
 
-std::shared_ptr<const Mesh> genus_surface(int genus, int resolution) {
+std::shared_ptr<const Mesh> slab_surface(int genus, int resolution) {
     return std::make_shared<const Mesh>(make_genus_surface(genus, resolution));
 }
 
@@ -51,7 +51,7 @@ std::vector<int> signed_handles(const std::string& text) {
     return handles;
 }
 
-double largest_distance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+double largest_image_distance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
     double worst = 0.0;
     for (size_t v = 0; v < a.size(); ++v) worst = std::max(worst, (a[v] - b[v]).norm());
     return worst;
@@ -110,7 +110,7 @@ TEST_SUITE("surfacemap") {
     }
 
     TEST_CASE("the_identity_between_two_triangulations_has_the_identity_pairing_and_a_twist_is_its_transvection") {
-        const auto source = genus_surface(2, 40), target = genus_surface(2, 56);
+        const auto source = slab_surface(2, 40), target = slab_surface(2, 56);
         const HyperbolicMap identity = map_hyperbolic(source, target);
         MESSAGE("identity: pairing " << identity.stats.pairing << " (" << identity.stats.pairing_origin << "), energy "
                                      << identity.stats.history.back().energy);
@@ -139,7 +139,7 @@ TEST_SUITE("surfacemap") {
         CHECK(relaxed.stats.bijective);
         CHECK(relaxed.stats.history.back().energy > 1.02 * identity.stats.history.back().energy);
         // A different map: the twisted class's harmonic map moves vertices around the handle.
-        const double moved = largest_distance(relaxed.map.image_positions(), identity.map.image_positions()) /
+        const double moved = largest_image_distance(relaxed.map.image_positions(), identity.map.image_positions()) /
                              bounding_box(*source).diagonal();
         MESSAGE("twisted map differs from the identity by up to " << moved << " of the diagonal");
         CHECK(moved > 0.05);
@@ -152,7 +152,7 @@ TEST_SUITE("surfacemap") {
         // pairing; mapping the source in that class by the pairing gives the half turn (the
         // harmonic map in its class, as an isometry), reached from the identity's closest points
         // by twists alone.
-        const auto source = genus_surface(2, 40), target = genus_surface(2, 56);
+        const auto source = slab_surface(2, 40), target = slab_surface(2, 56);
         Mesh turned = *source;
         for (Vec3& p : turned.positions) p = Vec3(-p.x(), -p.y(), p.z());
         HyperbolicMapOptions unmeasured;
@@ -178,7 +178,7 @@ TEST_SUITE("surfacemap") {
         CHECK(paired.stats.pairing == pairing_text(induced));
         CHECK(paired.stats.twists > 0);
         CHECK(paired.stats.bijective);
-        const double error = largest_distance(paired.map.image_positions(), half_turn.map.image_positions()) /
+        const double error = largest_image_distance(paired.map.image_positions(), half_turn.map.image_positions()) /
                              bounding_box(*source).diagonal();
         MESSAGE("half turn reproduced to " << error << " of the diagonal (largest)");
         CHECK(error < 1e-2);

@@ -69,10 +69,11 @@ int main(int argc, char** argv) {
         const HyperbolicMapStats s = result ? result->stats : HyperbolicMapStats{};
         char text[256];
         if (ok)
-            std::snprintf(text, sizeof text, "it %d%s D' %.3f uniformize %.2fs initial %.2fs relax %.2fs %s",
-                          s.iterations, s.converged ? "" : " NOT CONVERGED", s.history.back().mean_dilatation,
-                          s.uniformization_seconds, s.initial_map_seconds, s.relaxation_seconds,
-                          s.bijective ? "certified" : "NOT CERTIFIED");
+            std::snprintf(
+                text, sizeof text, "it %d%s D' %.3f uniformize %.2fs initial %.2fs relax %.2fs class %.2fs (%s) %s",
+                s.iterations, s.converged ? "" : " NOT CONVERGED", s.history.back().mean_dilatation,
+                s.uniformization_seconds, s.initial_map_seconds, s.relaxation_seconds, s.class_seconds,
+                s.pairing.empty() ? "no pairing" : s.pairing.c_str(), s.bijective ? "certified" : "NOT CERTIFIED");
         else
             std::snprintf(text, sizeof text, "FAILED: %.200s", failure.c_str());
         Row row = measured_row(p.key + (p.per_iteration ? ".iteration" : ".converged"), p.name, source->vertex_count(),

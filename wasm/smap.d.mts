@@ -9,6 +9,7 @@ import type { SurfaceMap } from './smap_maps.mjs';
 import type { Mesh } from './smap_mesh.mjs';
 import type { SmapConstants, SmapCore, SmapError, SmapRuntime, statusName } from './smap_runtime.mjs';
 import type { Loops, TopologyApi } from './smap_topology.mjs';
+import type { Signature, SignatureApi } from './smap_signature.mjs';
 import type { Layout, UniformizationApi } from './smap_uniformization.mjs';
 import type { VolumeMap } from './smap_volume.mjs';
 
@@ -43,7 +44,7 @@ export interface HeapStats {
 
 /** An instance of the library (frozen), as createSmap resolves it: the classes of the objects
  * that own wasm memory, and the functions that return plain data. */
-export interface Smap extends ConformalApi, TopologyApi, UniformizationApi {
+export interface Smap extends ConformalApi, TopologyApi, UniformizationApi, SignatureApi {
     /** The mesh class of this instance. */
     readonly Mesh: typeof Mesh;
     /** The surface map class of this instance. */
@@ -54,6 +55,8 @@ export interface Smap extends ConformalApi, TopologyApi, UniformizationApi {
     readonly Loops: typeof Loops;
     /** The uniformization layout class of this instance. */
     readonly Layout: typeof Layout;
+    /** The curve signature class of this instance. */
+    readonly Signature: typeof Signature;
     /** The error class thrown for non-zero statuses. */
     readonly SmapError: typeof SmapError;
     /** The SMAP_* constants by name. */

@@ -6,7 +6,7 @@
 //   try { console.log(disk.topology().genus, smap.diskMap(disk).uv); } finally { disk.dispose(); }
 //
 // One shape for the whole API, on the object createSmap returns: what owns wasm memory is an
-// object of a class there (smap.Mesh, SurfaceMap, VolumeMap, Loops, Layout), made by that
+// object of a class there (smap.Mesh, SurfaceMap, VolumeMap, Loops, Layout, Signature), made by that
 // class's static methods or by methods of other such objects, and freed by dispose(); what
 // returns plain data is a method of smap itself (smap.diskMap(mesh, options), ...). Each
 // instance has its own classes, so objects of two instances never mix. The modules, one per
@@ -19,6 +19,7 @@
 //   smap_topology.mjs        Loops, intersectionNumber
 //   smap_uniformization.mjs  Layout, uniformizationMetric
 //   smap_maps.mjs            SurfaceMap
+//   smap_signature.mjs       Signature, signatureDistance, matchCurves, shapeDistance
 //   smap_volume.mjs          VolumeMap
 //
 // A non-zero status becomes a thrown SmapError carrying the status code, its C name and the
@@ -34,6 +35,7 @@ import { SurfaceMap } from './smap_maps.mjs';
 import { Mesh } from './smap_mesh.mjs';
 import { bindHandleClass, constants, Runtime, SmapError, statusName } from './smap_runtime.mjs';
 import { defineStruct, headerStruct } from './smap_structs.mjs';
+import { Signature, signatureApi } from './smap_signature.mjs';
 import { Loops, topologyApi } from './smap_topology.mjs';
 import { Layout, uniformizationApi } from './smap_uniformization.mjs';
 import { VolumeMap } from './smap_volume.mjs';
@@ -101,9 +103,11 @@ function makeApi(rt) {
         VolumeMap: bindHandleClass(VolumeMap, rt),
         Loops: bindHandleClass(Loops, rt),
         Layout: bindHandleClass(Layout, rt),
+        Signature: bindHandleClass(Signature, rt),
         ...conformalApi(rt),
         ...topologyApi(rt),
         ...uniformizationApi(rt),
+        ...signatureApi(rt),
         SmapError,
         constants,
         statusName,

@@ -115,4 +115,14 @@ smap.Loops.compute(torus, 'tree');
 // @ts-expect-error the free functions of the old shape are gone: maps are methods of the instance
 import('../../wasm/smap.mjs').then((m) => m.diskMap(smap, disk));
 
+const ring = smap.Signature.compute(torus, [0, 1, 2], { samples: 64 });
+const fit: number = smap.signatureDistance(ring, ring).distance;
+const matched: Int32Array = smap.matchCurves([ring], [ring]).assignment;
+const shapes: number = smap.shapeDistance(disk, disk, { beta: 0 }).distance;
+const pairing: number[] = [2, -1];
+smap.SurfaceMap.create(source, target, { pairing }).loops(true).forEach((loop: Int32Array) => loop.length);
+// @ts-expect-error a curve is vertex indices, not points
+smap.Signature.compute(torus, [[0, 0, 0]]);
+ring.dispose();
+
 for (const m of [textured, map, volume, disk, source, target, loops, disk4g, layout, torus]) m.dispose();

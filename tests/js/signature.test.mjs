@@ -1,0 +1,66 @@
+// Curve signatures and shape comparison from JavaScript (smap.Signature, signatureDistance,
+// matchCurves, shapeDistance): two circles on a round sphere have Moebius-equivalent signatures,
+// a signature read back from its samples is itself, and a re-triangulated sphere is nearer to
+// the sphere than an ellipsoid is.
+import assert from 'node:assert/strict';
+import { test } from 'node:test';
+
+import { loadSmap } from './support.mjs';
+
+const smap = await loadSmap();
+
+// The ring of a UV sphere nearest to height z, in order around the axis.
+function latitudeRing(mesh, z) {
+    const p = mesh.positions();
+    let nearest = Infinity;
+    for (let v = 0; v < p.length / 3; ++v) nearest = Math.min(nearest, Math.abs(p[3 * v + 2] - z));
+    const ring = [];
+    for (let v = 0; v < p.length / 3; ++v) if (Math.abs(Math.abs(p[3 * v + 2] - z) - nearest) < 1e-9) ring.push(v);
+    return ring.sort((a, b) => Math.atan2(p[3 * a + 1], p[3 * a]) - Math.atan2(p[3 * b + 1], p[3 * b]));
+}
+
+test('two circles on a round sphere have signatures equal modulo Moebius; samples round-trip', () => {
+    const sphere = smap.Mesh.primitive('uv_sphere', 32, 1.0);
+    const equator = smap.Signature.compute(sphere, latitudeRing(sphere, 0.0), { samples: 256 });
+    const north = smap.Signature.compute(sphere, latitudeRing(sphere, 0.5), { samples: 256 });
+    try {
+        const info = equator.info();
+        assert.equal(info.sampleCount, 256);
+        assert.equal(info.closedSurface, 1);
+        const psi = equator.samples();
+        for (let k = 1; k < psi.length; ++k) assert.ok(psi[k] > psi[k - 1], 'Psi increases');
+        assert.ok(psi[psi.length - 1] - psi[0] < 2 * Math.PI);
+        assert.equal(equator.density().length, 256);
+        const fit = smap.signatureDistance(equator, north);
+        assert.ok(fit.distance < 1e-2, `circles differ by ${fit.distance}`);
+        const copy = smap.Signature.fromSamples(psi);
+        try {
+            assert.ok(smap.signatureDistance(equator, copy).distance < 1e-9);
+            const matching = smap.matchCurves([equator, north], [copy]);
+            assert.equal(matching.cost.length, 2);
+            assert.deepEqual(Array.from(matching.assignment), [0, -1]);
+        } finally {
+            copy.dispose();
+        }
+        assert.throws(() => smap.Signature.compute(sphere, [0, 1]), /3/);
+    } finally {
+        equator.dispose();
+        north.dispose();
+        sphere.dispose();
+    }
+});
+
+test('shape distance: a re-triangulated sphere is nearer than an ellipsoid, and a torus is refused', () => {
+    const uv = smap.Mesh.primitive('uv_sphere', 32, 1.0);
+    const ico = smap.Mesh.primitive('icosphere', 3, 2.0);
+    const ellipsoid = smap.Mesh.primitive('ellipsoid', 32, 1.6, 1.0, 0.7);
+    const torus = smap.Mesh.primitive('torus', 24, 1.0, 0.4);
+    try {
+        const near = smap.shapeDistance(uv, ico).distance;
+        const far = smap.shapeDistance(uv, ellipsoid).distance;
+        assert.ok(near < 0.5 * far, `sphere copy ${near}, ellipsoid ${far}`);
+        assert.throws(() => smap.shapeDistance(uv, torus), (e) => e.statusName === 'SMAP_ERROR_WRONG_TOPOLOGY');
+    } finally {
+        for (const m of [uv, ico, ellipsoid, torus]) m.dispose();
+    }
+});

@@ -36,6 +36,7 @@
 #include "core/timing.h"
 #include "io/image.h"
 #include "io/io.h"
+#include "surfacemap/connectivity_refinement.h"
 #include "surfacemap/map_json.h"
 #include "surfacemap/map_quality.h"
 #include "surfacemap/map_surfaces.h"
@@ -63,6 +64,9 @@ struct MappingJob {
     Json construction = Json::object();  // how the map was built (alignment and sphere maps, or flat tori)
     std::string construction_summary;
     Json timings = Json::object();
+    std::string refined_image_path;  // --refined-image: the image refined by 5.6.5
+    double refine_tolerance = 1e-3;
+    Json refined_image;
 };
 
 // Takes SRC TGT -o OUT and the shared options from args (leaving command-specific options).
@@ -73,6 +77,9 @@ MappingJob parse_job(Args& args) {
     job.report_path = take_option(args, "--report");
     job.landmarks_path = take_option(args, "--landmarks");
     job.plot_path = take_option(args, "--plot");
+    job.refined_image_path = take_option(args, "--refined-image");
+    const std::string refine = take_option(args, "--refine-tolerance");
+    if (!refine.empty()) job.refine_tolerance = parse_number_option(refine, "--refine-tolerance", 1e-8, 1.0);
     job.map_options.genus0.sphere.method =
         conformal::sphere_method_named(take_option(args, "--sphere-method"), "--sphere-method");
     job.map_options.method = surfacemap::map_method_named(take_option(args, "--method", "auto"), "--method");
@@ -148,6 +155,18 @@ void run_mapping(MappingJob& job) {
     job.construction_summary = std::move(built.summary);
     job.timings.update(built.timings);
     if (!job.plot_path.empty()) write_plot(job);
+    if (!job.refined_image_path.empty()) {
+        start = Clock::now();
+        surfacemap::ConnectivityRefinementOptions refine;
+        refine.tolerance = job.refine_tolerance;
+        const surfacemap::RefinedImage r = surfacemap::refine_connectivity(*job.map, refine);
+        io::save_mesh(r.mesh, job.refined_image_path);
+        job.refined_image = {{"path", job.refined_image_path},       {"vertices", r.mesh.vertex_count()},
+                             {"added_vertices", r.added_vertices},   {"rounds", r.rounds},
+                             {"tolerance", job.refine_tolerance},    {"initial_deviation", r.initial_deviation},
+                             {"final_deviation", r.final_deviation}, {"reached", r.reached}};
+        job.timings["refined_image"] = seconds_since(start);
+    }
 }
 
 Json mesh_json(const std::string& path, const Mesh& mesh) {
@@ -178,10 +197,19 @@ void print_summary(const MappingJob& job, const surfacemap::MapQuality& q) {
     if (!job.plot_path.empty())
         std::printf("  convergence curve of %zu iterations in %s\n", job.construction.at("history").size() - 1,
                     job.plot_path.c_str());
+    if (!job.refined_image.is_null())
+        std::printf(
+            "  refined image: %d vertices added in %d rounds, deviation %.2e -> %.2e of the diagonal%s, in %s\n",
+            job.refined_image.at("added_vertices").get<int>(), job.refined_image.at("rounds").get<int>(),
+            job.refined_image.at("initial_deviation").get<double>(),
+            job.refined_image.at("final_deviation").get<double>(),
+            job.refined_image.at("reached").get<bool>() ? "" : " (tolerance not reached)",
+            job.refined_image_path.c_str());
 }
 
 void finish_report(Json& report, const MappingJob& job) {
     if (!job.plot_path.empty()) report["plot"] = job.plot_path;
+    if (!job.refined_image.is_null()) report["refined_image"] = job.refined_image;
     report["timings_seconds"] = job.timings;
     if (!job.report_path.empty()) write_json(report, job.report_path);
 }
@@ -310,7 +338,8 @@ int run_morph(const Args& arguments) {
 const std::string kCommon =
     "[--landmarks L.json] [--report R.json] [--method auto|sphere|torus|hyperbolic] "
     "[--sphere-method auto|fast|heat-flow|punctured] [--tolerance T] [--max-iterations N] "
-    "[--initial auto|closest-point|polygon] [--handle-shift K] [--pairing H1,H2,...] [--plot CURVE.png]";
+    "[--initial auto|closest-point|polygon] [--handle-shift K] [--pairing H1,H2,...] [--plot CURVE.png] "
+    "[--refined-image OUT.obj [--refine-tolerance T]]";
 
 const Registrar transfer_command({
     "transfer",

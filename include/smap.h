@@ -783,6 +783,23 @@ SMAP_API smap_status smap_map_loop_length(const smap_map* map, int32_t of_target
 SMAP_API smap_status smap_map_copy_loop(const smap_map* map, int32_t of_target, size_t index, int32_t* dst,
                                         size_t capacity);
 
+/* Connectivity refinement of the map's image (dissertation 5.6.5, smap 0.4): the source's
+ * connectivity with each vertex at its image on the target (the mapped mesh a morph ends on),
+ * source edges split where the image of their midpoint strays from the chord of their ends'
+ * images by more than `tolerance` (> 0) of the target's bounding-box diagonal, for at most
+ * max_rounds (>= 0) rounds and max_growth (>= 0) times the source's vertex count added. The new
+ * mesh (source vertices first) is the caller's to destroy; out_info (may be NULL) says how far it
+ * got. Works for maps of every construction. */
+typedef struct smap_refined_image_info {
+    int32_t added_vertices;
+    int32_t rounds;
+    double initial_deviation; /* largest edge deviation before and after, over the diagonal */
+    double final_deviation;
+    int32_t reached; /* 1 if final_deviation <= tolerance */
+} smap_refined_image_info;
+SMAP_API smap_status smap_map_refined_image(const smap_map* map, double tolerance, int32_t max_rounds,
+                                            double max_growth, smap_mesh** out_mesh, smap_refined_image_info* out_info);
+
 SMAP_API smap_status smap_map_tables_json(const smap_map* map, const char** out_json);
 SMAP_API smap_status smap_map_report_json(const smap_map* map, const char** out_json);
 

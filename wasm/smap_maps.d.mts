@@ -126,6 +126,13 @@ export declare class SurfaceMap extends Handle {
     tables(): Record<string, unknown>;
     /** The report (alignment, sphere maps and quality figures), parsed. */
     report(): Record<string, unknown>;
+    /** The source's connectivity at the images, edges split where the image strays from the
+     * target by more than tolerance (default 1e-3) of its diagonal (5.6.5); the mesh is the
+     * caller's to dispose. */
+    refinedImage(options?: { tolerance?: number; maxRounds?: number; maxGrowth?: number }): {
+        mesh: Mesh;
+        info: { addedVertices: number; rounds: number; initialDeviation: number; finalDeviation: number; reached: boolean };
+    };
     /** Genus >= 2 (empty otherwise): 4 numbers per relaxation record, the first the initial map:
      * harmonic energy, mean D', max D', accepted step. */
     history(): Float64Array<ArrayBuffer>;

@@ -126,6 +126,19 @@ export class SurfaceMap extends Handle {
             return rt.readString(f.readOut('ptr', out));
         }));
     }
+    // The source's connectivity at the images, edges split where the image strays from the target
+    // by more than tolerance of its diagonal (5.6.5). Returns { mesh (an smap.Mesh to dispose),
+    // info: { addedVertices, rounds, initialDeviation, finalDeviation, reached } }.
+    refinedImage({ tolerance = 1e-3, maxRounds = 10, maxGrowth = 1.0 } = {}) {
+        const rt = this[RUNTIME];
+        let mesh = null;
+        const info = rt.structResult('smap_refined_image_info', (f, out) => {
+            mesh = rt.create('Mesh', (g, meshOut) => rt.call('smap_map_refined_image', this.handle, tolerance, maxRounds,
+                maxGrowth, meshOut, out));
+        });
+        return { mesh, info: { ...info, reached: info.reached !== 0 } };
+    }
+
     // Genus >= 2 (empty otherwise): 4 numbers per record, row 0 the initial map: harmonic energy,
     // mean and max D', accepted step.
     history() {

@@ -104,6 +104,11 @@ class MapOptions(Structure):
                 ("pairing", c_int32_p), ("pairing_count", c_size_t)]
 
 
+class RefinedImageInfo(Structure):
+    _fields_ = [("added_vertices", c_int32), ("rounds", c_int32), ("initial_deviation", c_double),
+                ("final_deviation", c_double), ("reached", c_int32)]
+
+
 class MapQualityInfo(Structure):
     _fields_ = [("mean_dilatation", c_double), ("max_dilatation", c_double), ("area_ratio", c_double),
                 ("mean_area_distortion", c_double), ("max_area_distortion", c_double),
@@ -307,6 +312,7 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "smap_map_evaluate_inverse": (S, [H, c_int32_p, c_double_p, c_size_t, c_int32_p, c_double_p]),
     "smap_map_quality": (S, [H, POINTER(MapQualityInfo)]),
     "smap_map_triangle_dilatation": (S, [H, c_int32, c_double_p, c_size_t]),
+    "smap_map_refined_image": (S, [H, c_double, c_int32, c_double, handle_p, POINTER(RefinedImageInfo)]),
     "smap_map_history_count": (S, [H, c_size_t_p]),
     "smap_map_copy_history": (S, [H, c_double_p, c_size_t]),
     "smap_map_loop_count": (S, [H, c_int32, c_size_t_p]),

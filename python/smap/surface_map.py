@@ -10,7 +10,7 @@ import numpy as np
 
 from . import _core
 from ._core import ProgressFunction
-from ._lib import MapOptions, MapQualityInfo, lib
+from ._lib import MapOptions, MapQualityInfo, RefinedImageInfo, lib
 from .mesh import Mesh
 
 
@@ -149,6 +149,17 @@ class SurfaceMap(_core.Handle):
         out = _core.empty_doubles(n)
         _core.call(lib.smap_map_triangle_dilatation, self, int(of_target), _core.ptr(out, ctypes.c_double), n)
         return out
+
+    def refined_image(self, tolerance: float = 1e-3, max_rounds: int = 10,
+                      max_growth: float = 1.0) -> tuple[Mesh, Any]:
+        """smap_map_refined_image: the source's connectivity at the images, edges split where the
+        image strays from the target by more than tolerance of its diagonal (5.6.5). Returns the new
+        mesh and its smap_refined_image_info."""
+        out = _core.new_handle()
+        info = RefinedImageInfo()
+        _core.call(lib.smap_map_refined_image, self, tolerance, max_rounds, max_growth, ctypes.byref(out),
+                   ctypes.byref(info))
+        return Mesh._adopt(out), _core.record(info)
 
     def history(self) -> np.ndarray:
         """Genus >= 2: (iterations + 1, 4) rows of harmonic energy, mean D', max D', step; row 0 is

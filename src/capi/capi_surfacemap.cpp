@@ -4,6 +4,7 @@
 #include "apps/attribute_transfer.h"
 #include "apps/morph.h"
 #include "apps/texture_transfer.h"
+#include "surfacemap/connectivity_refinement.h"
 #include "surfacemap/map_json.h"
 #include "surfacemap/map_quality.h"
 #include "surfacemap/map_surfaces.h"
@@ -194,6 +195,28 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
         object->loops[0] = std::move(built.source_loops);
         object->loops[1] = std::move(built.target_loops);
         *out_map = make_handle<smap_map>(Kind::Map, std::move(object));
+    });
+}
+
+SMAP_API smap_status smap_map_refined_image(const smap_map* map, double tolerance, int32_t max_rounds,
+                                            double max_growth, smap_mesh** out_mesh,
+                                            smap_refined_image_info* out_info) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        require_pointer(out_mesh, "out_mesh");
+        surfacemap::ConnectivityRefinementOptions options;
+        options.tolerance = tolerance;
+        options.max_rounds = max_rounds;
+        options.max_growth = max_growth;
+        const surfacemap::RefinedImage r = surfacemap::refine_connectivity(m.map, options);
+        if (out_info) {
+            out_info->added_vertices = r.added_vertices;
+            out_info->rounds = r.rounds;
+            out_info->initial_deviation = r.initial_deviation;
+            out_info->final_deviation = r.final_deviation;
+            out_info->reached = r.reached ? 1 : 0;
+        }
+        *out_mesh = mesh_handle_of(r.mesh);
     });
 }
 

@@ -146,6 +146,17 @@ if run 0 map genus2_small.obj genus2_fine.obj -o genus2_map.json --report genus2
             'r["homotopy_class"]["twists"] > 0' 'r["certificate"]["bijective"] is True'
     fi
 fi
+# The refined image (5.6.5): the coarse slab's connectivity at its images, split until its chords
+# keep within the tolerance of the fine slab.
+if run 0 map genus2_small.obj genus2_fine.obj -o x.json --report refined.json --refined-image refined.obj \
+    --refine-tolerance 2e-4; then
+    expect_stdout 'refined image: [0-9]+ vertices added in [0-9]+ rounds'
+    json_file_check refined.json 'r["refined_image"]["reached"] is True' 'r["refined_image"]["added_vertices"] > 0' \
+        'r["refined_image"]["final_deviation"] <= 2e-4 < r["refined_image"]["initial_deviation"]' \
+        "r[\"refined_image\"][\"vertices\"] == $(count_lines v genus2_small.obj) + r[\"refined_image\"][\"added_vertices\"]"
+    [[ "$(count_lines v refined.obj)" -gt "$(count_lines v genus2_small.obj)" ]] || fail "refined.obj has no new vertices"
+    checks=$((checks + 1))
+fi
 run 2 map genus2_small.obj genus2_fine.obj -o x.json --pairing 1,1 && expect_stderr 'target handle 1 is named twice'
 run 2 map genus2_small.obj genus2_fine.obj -o x.json --pairing 1 && expect_stderr '1 handles given for a surface of genus 2'
 run 0 morph genus2_small.obj genus2_fine.obj -o genus2_morph.glb && expect_stdout 'hyperbolic harmonic map'

@@ -86,3 +86,26 @@ test('a map between surfaces of different genus is refused naming both genera', 
         sphere.dispose();
     }
 });
+
+test('the refined image of a coarse sphere on a fine one is the next subdivision, on the target', () => {
+    const coarse = smap.Mesh.primitive('icosphere', 1, 1.0);
+    const fine = smap.Mesh.primitive('icosphere', 5, 1.0);
+    const map = SurfaceMap.create(coarse, fine);
+    try {
+        const { mesh, info } = map.refinedImage({ tolerance: 0.007, maxGrowth: 3 });
+        try {
+            assert.equal(info.rounds, 1);
+            assert.equal(info.addedVertices, 120);
+            assert.equal(info.reached, true);
+            const p = mesh.positions();
+            assert.equal(p.length, 3 * 162);
+            for (let v = 0; v < p.length / 3; ++v) assert.ok(Math.abs(Math.hypot(p[3 * v], p[3 * v + 1], p[3 * v + 2]) - 1) < 1e-3);
+        } finally {
+            mesh.dispose();
+        }
+    } finally {
+        map.dispose();
+        coarse.dispose();
+        fine.dispose();
+    }
+});

@@ -208,3 +208,17 @@ def test_genus_2_map_reports_its_pairing_loops_and_history_and_takes_a_pairing()
     sphere = smap.Mesh.primitive(smap.Primitive.ICOSPHERE, 2, 1.0)
     with smap.SurfaceMap.create(sphere, sphere) as g:
         assert g.history().shape == (0, 4) and g.loops() == []
+
+
+def test_refined_image_of_a_coarse_sphere_is_its_subdivision_on_the_target():
+    coarse = smap.Mesh.primitive(smap.Primitive.ICOSPHERE, 1, 1.0)
+    fine = smap.Mesh.primitive(smap.Primitive.ICOSPHERE, 5, 1.0)
+    with smap.SurfaceMap.create(coarse, fine) as f:
+        mesh, info = f.refined_image(tolerance=0.007, max_growth=3.0)
+        with mesh:
+            # one round splits all 120 edges: the next icosphere, its new vertices on the sphere
+            assert (info.rounds, info.added_vertices, info.reached) == (1, 120, 1)
+            assert len(mesh.vertices) == 162 and len(mesh.triangles) == 320
+            np.testing.assert_allclose(np.linalg.norm(mesh.vertices, axis=1), 1.0, atol=1e-3)
+        with pytest.raises(smap.InvalidArgument, match="tolerance"):
+            f.refined_image(tolerance=0.0)

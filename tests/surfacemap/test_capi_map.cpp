@@ -204,6 +204,28 @@ TEST_CASE("c_abi_genus_2_map_reports_its_pairing_loops_and_history_and_takes_a_p
     CHECK(smap_map_create(coarse.mesh, fine.mesh, &options, nullptr, nullptr, &old.map) == SMAP_OK);
 }
 
+TEST_CASE("c_abi_refined_image_of_a_coarse_sphere_is_the_next_subdivision_on_the_target") {
+    MeshHandle coarse, fine;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 1, 1.0, 0, 0, &coarse.mesh) == SMAP_OK);
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 5, 1.0, 0, 0, &fine.mesh) == SMAP_OK);
+    MapHandle map;
+    REQUIRE(smap_map_create(coarse.mesh, fine.mesh, nullptr, nullptr, nullptr, &map.map) == SMAP_OK);
+    MeshHandle refined;
+    smap_refined_image_info info;
+    REQUIRE(smap_map_refined_image(map.map, 0.007, 10, 3.0, &refined.mesh, &info) == SMAP_OK);
+    CHECK(info.rounds == 1);
+    CHECK(info.added_vertices == 120);
+    CHECK(info.reached == 1);
+    CHECK(info.final_deviation < 0.007);
+    size_t vertices = 0;
+    REQUIRE(smap_mesh_vertex_count(refined.mesh, &vertices) == SMAP_OK);
+    CHECK(vertices == 162);
+    MeshHandle none;
+    CHECK(smap_map_refined_image(map.map, -1.0, 10, 1.0, &none.mesh, nullptr) == SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(none.mesh == nullptr);
+    CHECK(smap_map_refined_image(map.map, 1e-3, 10, 1.0, nullptr, nullptr) == SMAP_ERROR_INVALID_ARGUMENT);
+}
+
 TEST_CASE("c_abi_map_round_trips_points_and_reports_quality") {
     MeshHandle sphere, ellipsoid;
     REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 3, 1.0, 0, 0, &sphere.mesh) == SMAP_OK);

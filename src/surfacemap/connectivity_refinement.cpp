@@ -28,8 +28,8 @@ VertexWeights weights_of(const Mesh& mesh, const SurfacePoint& p) {
 
 // The midpoint of two source points that share a source face (a refined edge lies in one), in
 // that face's coordinates.
-SurfacePoint source_midpoint(const Mesh& source, const std::vector<std::vector<int>>& vertex_faces, const SurfacePoint& p,
-                      const SurfacePoint& q) {
+SurfacePoint source_midpoint(const Mesh& source, const std::vector<std::vector<int>>& vertex_faces,
+                             const SurfacePoint& p, const SurfacePoint& q) {
     const VertexWeights wp = weights_of(source, p), wq = weights_of(source, q);
     std::vector<int> support;
     for (const VertexWeights* w : {&wp, &wq})
@@ -89,7 +89,8 @@ RefinedImage refine_connectivity(const SurfaceMap& map, const ConnectivityRefine
         double worst = 0.0, mean_length = 0.0;
         size_t edges = 0;
         for (const Face& f : faces)
-            for (int k = 0; k < 3; ++k) mean_length += (image[size_t(f[size_t(k)])] - image[size_t(f[(k + 1) % 3])]).norm();
+            for (int k = 0; k < 3; ++k)
+                mean_length += (image[size_t(f[size_t(k)])] - image[size_t(f[(k + 1) % 3])]).norm();
         mean_length /= std::max<size_t>(1, 3 * faces.size());
         for (const Face& f : faces)
             for (int k = 0; k < 3; ++k) {
@@ -98,15 +99,18 @@ RefinedImage refine_connectivity(const SurfaceMap& map, const ConnectivityRefine
                 ++edges;
                 SplitCandidate c;
                 c.key = undirected_edge_key(a, b);
-                c.source_point = source_midpoint(source, vertex_faces, r.source_points[size_t(a)], r.source_points[size_t(b)]);
+                c.source_point =
+                    source_midpoint(source, vertex_faces, r.source_points[size_t(a)], r.source_points[size_t(b)]);
                 c.target_point = map.evaluate(c.source_point);
-                c.deviation = (position_of(target, c.target_point) - 0.5 * (image[size_t(a)] + image[size_t(b)])).norm() /
-                              diagonal;
+                c.deviation =
+                    (position_of(target, c.target_point) - 0.5 * (image[size_t(a)] + image[size_t(b)])).norm() /
+                    diagonal;
                 worst = std::max(worst, c.deviation);
                 if (c.deviation <= options.tolerance) continue;
                 const double length = (image[size_t(a)] - image[size_t(b)]).norm() / std::max(mean_length, 1e-300);
-                c.error = length + 0.5 * (1.0 - normal_at(r.target_points[size_t(a)])
-                                                    .dot(normal_at(r.target_points[size_t(b)])));
+                c.error =
+                    length +
+                    0.5 * (1.0 - normal_at(r.target_points[size_t(a)]).dot(normal_at(r.target_points[size_t(b)])));
                 over.push_back(std::move(c));
             }
         return worst;
@@ -115,7 +119,8 @@ RefinedImage refine_connectivity(const SurfaceMap& map, const ConnectivityRefine
     std::vector<SplitCandidate> over;
     r.initial_deviation = r.final_deviation = measure(over);
     while (!over.empty() && r.rounds < options.max_rounds && size_t(image.size()) < cap) {
-        std::sort(over.begin(), over.end(), [](const SplitCandidate& x, const SplitCandidate& y) { return x.error > y.error; });
+        std::sort(over.begin(), over.end(),
+                  [](const SplitCandidate& x, const SplitCandidate& y) { return x.error > y.error; });
         over.resize(std::min(over.size(), cap - image.size()));
         std::unordered_map<uint64_t, int> split;  // edge -> its new vertex
         for (SplitCandidate& c : over) {

@@ -32,9 +32,9 @@ struct ConnectivityRefinementOptions {
 };
 
 struct RefinedImage {
-    Mesh mesh;                                 // the refined connectivity at the images (S2'); source vertices first
-    std::vector<SurfacePoint> source_points;   // per vertex of `mesh`: where it lies on the source
-    std::vector<SurfacePoint> target_points;   // and its image on the target
+    Mesh mesh;                                // the refined connectivity at the images (S2'); source vertices first
+    std::vector<SurfacePoint> source_points;  // per vertex of `mesh`: where it lies on the source
+    std::vector<SurfacePoint> target_points;  // and its image on the target
     int added_vertices = 0;
     int rounds = 0;
     double initial_deviation = 0.0, final_deviation = 0.0;  // largest edge deviation before and after

@@ -76,9 +76,9 @@ TEST_SUITE("surfacemap") {
         ConnectivityRefinementOptions options;
         options.tolerance = 2e-3;
         const RefinedImage r = refine_connectivity(h.map, options);
-        MESSAGE("genus 2: deviation " << r.initial_deviation << " -> " << r.final_deviation << ", "
-                                      << r.added_vertices << " vertices added to " << coarse->vertex_count()
-                                      << " in " << r.rounds << " rounds");
+        MESSAGE("genus 2: deviation " << r.initial_deviation << " -> " << r.final_deviation << ", " << r.added_vertices
+                                      << " vertices added to " << coarse->vertex_count() << " in " << r.rounds
+                                      << " rounds");
         CHECK(r.initial_deviation > options.tolerance);
         CHECK(r.reached);
         CHECK(r.added_vertices > 0);

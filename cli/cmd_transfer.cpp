@@ -41,13 +41,13 @@
 #include "surfacemap/map_quality.h"
 #include "surfacemap/map_surfaces.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
-#include <algorithm>
 #include <string>
 
 namespace smap::cli {
@@ -78,6 +78,7 @@ MappingJob parse_job(Args& args) {
     job.landmarks_path = take_option(args, "--landmarks");
     job.plot_path = take_option(args, "--plot");
     job.refined_image_path = take_option(args, "--refined-image");
+    if (!job.refined_image_path.empty()) io::format_from_path(job.refined_image_path);  // before the long work
     const std::string refine = take_option(args, "--refine-tolerance");
     if (!refine.empty()) job.refine_tolerance = parse_number_option(refine, "--refine-tolerance", 1e-8, 1.0);
     job.map_options.genus0.sphere.method =

@@ -202,20 +202,16 @@ function heatColours(dilatation) {
     return colours;
 }
 
-// Loop k and the loop it crosses share a hue (a_i and b_i of one handle), the second of the
-// two darker. Pure colours under MeshBasicMaterial (no shading), so a test can find them.
+// The loops of one handle pair share a hue (on the source and, through the map's pairing, on the
+// target), the second of the two darker. Pure colours under MeshBasicMaterial (no shading), so a
+// test can find them.
 const LOOP_HUES = [[255, 0, 200], [0, 200, 255], [255, 140, 0], [120, 0, 255], [0, 220, 90], [255, 40, 40]];
 
 function loopColours(loops) {
-    const colours = [];
-    let next = 0;
-    loops.forEach((loop, i) => {
-        if (colours[i]) return;
-        const hue = LOOP_HUES[next++ % LOOP_HUES.length];
-        colours[i] = hue;
-        if (loop.partner > i) colours[loop.partner] = hue.map((c) => Math.round(0.55 * c));
+    return loops.map(({ hue, dark }) => {
+        const colour = LOOP_HUES[hue % LOOP_HUES.length];
+        return dark ? colour.map((c) => Math.round(0.55 * c)) : colour;
     });
-    return colours;
 }
 
 // Tubes along the loops, thick enough to see at any zoom the page starts with.
@@ -390,9 +386,13 @@ async function showResult(message) {
     for (const view of [sourceView, targetView]) if (view.overlay) view.overlay.visible = $('loops').checked;
     demo.loops = { source: message.loops.source.length, target: message.loops.target.length };
     $('loops-note').hidden = demo.loops.source === 0;
-    $('loops-note').textContent = `Loops: each surface's own system of ${demo.loops.source} loops through one base point ` +
-        "(smap.Loops 'system'), a loop and the one it crosses in one hue. They show the handles; the map chooses its " +
-        'own correspondence of the handles, which these loops do not state.';
+    const homotopy = message.report.homotopy_class;
+    $('loops-note').textContent = homotopy
+        ? `Loops: each handle's handle loop (bright) and tunnel loop (dark) on both surfaces; the map sends each ` +
+          `source handle onto the target handle of the same hue (pairing ${homotopy.pairing ?? 'with twists'}, ` +
+          `from the ${homotopy.origin}).`
+        : `Loops: each surface's own system of ${demo.loops.source} loops through one base point ` +
+          "(smap.Loops 'system'), a loop and the one it crosses in one hue; the flat-torus map states no loops.";
     formatReport(message.report);
     showConvergence(message.report);
     demo.report = message.report;
@@ -531,6 +531,18 @@ demo.loopPixels = (which) => {
     for (let i = 0; i < data.length; i += 4)
         if (wanted.some(([r, g, b]) => Math.abs(data[i] - r) <= 3 && Math.abs(data[i + 1] - g) <= 3 && Math.abs(data[i + 2] - b) <= 3)) ++count;
     return count;
+};
+
+// Test hook: the loop hues drawn in a view (a hue counts with more than 20 pixels, bright or dark).
+demo.loopHues = (which) => {
+    const data = viewPixels(which);
+    const counts = LOOP_HUES.map(() => 0);
+    for (let i = 0; i < data.length; i += 4)
+        LOOP_HUES.forEach((h, k) => {
+            for (const [r, g, b] of [h, h.map((c) => Math.round(0.55 * c))])
+                if (Math.abs(data[i] - r) <= 3 && Math.abs(data[i + 1] - g) <= 3 && Math.abs(data[i + 2] - b) <= 3) ++counts[k];
+        });
+    return counts.flatMap((n, k) => (n > 20 ? [k] : []));
 };
 
 setState('loading');

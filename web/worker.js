@@ -50,25 +50,56 @@ function buffersOf(data) {
     return [data.positions.buffer, data.triangles.buffer, data.uvs?.buffer, data.texture?.buffer].filter(Boolean);
 }
 
-// The surface's system of loops (smap.Loops 'system': 2g loops through one base vertex) as
-// polylines, each with the index of the loop it crosses (algebraic intersection non-zero), so
-// the page can colour a_i and b_i alike. The map does not expose the loops it cut along, so
-// these are each surface's own system from the topology API, not the map's correspondence.
-function loopPolylines(mesh) {
+// Loops as polylines for the page: each with `hue`, the handle pair it belongs to (the page gives
+// a pair one hue), and `dark` for the second loop of the pair.
+function polylines(positions, loops) {
+    return loops.map(({ vertices, hue, dark }) => {
+        const points = new Float64Array(3 * vertices.length);
+        vertices.forEach((v, k) => points.set(positions.subarray(3 * v, 3 * v + 3), 3 * k));
+        return { points, hue, dark };
+    });
+}
+
+// Genus >= 2: the loops the map's pairing refers to (map.loops: handles 1..g, then their
+// tunnels). Source pair i and the target pair the pairing sends it to share a hue, so the page
+// shows the map's correspondence of the handles; without a plain pairing (a class with twists),
+// each surface's pairs are coloured by their own index.
+function pairedLoops(map, source, target, pairing) {
+    const signed = typeof pairing === 'string' ? pairing.split(',').map(Number) : null;
+    const ofSource = map.loops(false), ofTarget = map.loops(true);
+    const g = ofSource.length / 2;
+    const hueOfTarget = new Array(g).fill(-1);
+    if (signed) signed.forEach((t, i) => { hueOfTarget[Math.abs(t) - 1] = i; });
+    const tag = (loops, hueOf) => loops.map((vertices, i) => ({ vertices, hue: hueOf(i % g), dark: i >= g }));
+    return {
+        source: polylines(source.positions(), tag(ofSource, (i) => i)),
+        target: polylines(target.positions(), tag(ofTarget, (j) => (hueOfTarget[j] >= 0 ? hueOfTarget[j] : j))),
+    };
+}
+
+// Genus 1 (the flat tori cut along no loops the map states): the surface's own system of loops
+// (smap.Loops 'system'), a loop and the one it crosses in one hue.
+function systemLoops(mesh) {
     const loops = smap.Loops.compute(mesh, 'system');
     try {
         if (loops.count === 0) return [];
         const loopMesh = loops.mesh();
         try {
-            const positions = loopMesh.positions();
             const list = loops.list();
-            return list.map(({ vertices }, i) => {
-                const points = new Float64Array(3 * vertices.length);
-                vertices.forEach((v, k) => points.set(positions.subarray(3 * v, 3 * v + 3), 3 * k));
-                let partner = -1;
-                for (let j = 0; j < list.length && partner < 0; ++j) if (j !== i && loops.intersection(i, j) !== 0) partner = j;
-                return { points, partner };
+            const hues = new Array(list.length).fill(-1);
+            let next = 0;
+            const tagged = list.map(({ vertices }, i) => {
+                let dark = false;
+                if (hues[i] < 0) {
+                    hues[i] = next++;
+                    for (let j = i + 1; j < list.length; ++j)
+                        if (hues[j] < 0 && loops.intersection(i, j) !== 0) { hues[j] = hues[i]; break; }
+                } else {
+                    dark = true;
+                }
+                return { vertices, hue: hues[i], dark };
             });
+            return polylines(loopMesh.positions(), tagged);
         } finally {
             loopMesh.dispose();
         }
@@ -111,9 +142,11 @@ function run({ source, target }) {
         const targetData = renderData(result);
         const image = map.imagePositions();
         const dilatation = map.triangleDilatation(true);
-        // Genus 0 has no loops; the others are drawn on both surfaces.
+        // Genus 0 has no loops; genus 1 draws each surface's own, genus >= 2 the map's pairs.
         const loops = report.construction === 'sphere' ? { source: [], target: [] }
-            : { source: loopPolylines(s), target: loopPolylines(t) };
+            : report.construction === 'hyperbolic' && report.homotopy_class
+                ? pairedLoops(map, s, t, report.homotopy_class.pairing)
+                : { source: systemLoops(s), target: systemLoops(t) };
         const loopBuffers = [...loops.source, ...loops.target].map((l) => l.points.buffer);
         post({
             type: 'result', source: sourceData, target: targetData, image, dilatation, glb, report, loops,

@@ -119,8 +119,10 @@ std::vector<int> image_walk(const Connectivity& source, const HyperbolicLift& li
 // in `steps`); see transvection_factors. Pair by pair: column e_k is reduced by Euclid's algorithm
 // inside each pair (powers of T_e: a -= p c, and of T_f: c += p a), then across pairs (along
 // f_j - e_l, which takes g_j's multiples off g_l), and moved onto e_k; column f_k then needs two
-// more. Every step only uses vectors of the pairs not yet fixed, so fixed columns stay, and
-// entries never grow beyond the input's.
+// more. Every step only uses vectors of the pairs not yet fixed, so fixed columns stay. The column
+// being reduced shrinks (nearest quotients), but the columns after it can grow: on products of a
+// few random transvections of genus 4 they outgrow 64 bits, which is reported, never wrapped;
+// pairings and the classes of real maps have small entries.
 struct Reduction {
     IntegerMatrix b;
     std::vector<Transvection> steps;

@@ -29,10 +29,11 @@
 // changes its action by the transvection T_c: w -> w + (w . c) c. On a lift it is exact and
 // combinatorial (twist_lift): the deck element of every edge leaving c to its right is multiplied
 // by the deck element of the image of c. Any symplectic change of basis is a product of
-// transvections (transvection_factors: the columns are reduced pair by pair, each vector carried
-// onto the next by at most three transvections through integer intermediates), and every primitive
-// class has a simple loop, found as the shortest simple walk of the class; so any lift is twisted
-// into the class of any pairing, and relaxation then finds the harmonic map in that class.
+// transvections (transvection_factors: the columns are reduced pair by pair by Euclid's algorithm
+// with powers of the transvections of the basis vectors and of f_j - e_l), and every primitive
+// class has a simple loop, found as the shortest simple walk of the class; so a lift can be
+// twisted into the class of any pairing, and relaxation then finds the harmonic map in that
+// class. In floating point the twists' deck elements limit how far that goes (twist_into_class).
 #pragma once
 
 #include "core/progress.h"

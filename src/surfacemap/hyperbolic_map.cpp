@@ -980,6 +980,7 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
                                             " was not reached: " + e.what());
             }
             positional_failure = e;
+            wanted.reset();  // the shifts below are only measured, not held to the positional class
         }
     }
 

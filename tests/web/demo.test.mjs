@@ -149,6 +149,13 @@ test('web demo maps the bundled sample and shows the transferred texture', { tim
     const loopPixels = await page.evaluate(() => [window.smapDemo.loopPixels('source'), window.smapDemo.loopPixels('target')]);
     console.log(`loop pixels: source ${loopPixels[0]}, target ${loopPixels[1]}`);
     assert.ok(loopPixels[0] > 100 && loopPixels[1] > 100, `the loops are drawn on both views (${loopPixels})`);
+    // The map's pairing colours its handle pairs: both handles' hues on both views, and the note
+    // names the pairing.
+    const hues = await page.evaluate(() => [window.smapDemo.loopHues('source'), window.smapDemo.loopHues('target')]);
+    console.log(`loop hues: source ${hues[0]}, target ${hues[1]}`);
+    assert.deepEqual(hues[0], [0, 1], 'two handle pairs in two hues on the source');
+    assert.deepEqual(hues[1], hues[0], 'the target shows the hues of the source pairs it receives');
+    assert.match(await page.textContent('#loops-note'), /pairing -?\d,-?\d/);
     // The pixels counted are the loops': hiding them takes them away.
     await page.uncheck('#loops');
     await page.waitForTimeout(400);

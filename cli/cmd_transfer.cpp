@@ -37,11 +37,11 @@
 #include "io/image.h"
 #include "io/io.h"
 #include "surfacemap/connectivity_refinement.h"
+#include "surfacemap/homotopy_class.h"
 #include "surfacemap/map_json.h"
 #include "surfacemap/map_quality.h"
 #include "surfacemap/map_surfaces.h"
 
-#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <chrono>
@@ -89,11 +89,7 @@ MappingJob parse_job(Args& args) {
     if (!shift.empty()) job.map_options.handle_shift = parse_int_option(shift, "--handle-shift", 0, 63);
     // --pairing 2,-1: per source handle its signed, 1-based target handle (the library checks it).
     const std::string pairing = take_option(args, "--pairing");
-    for (size_t from = 0; !pairing.empty() && from <= pairing.size();) {
-        const size_t comma = std::min(pairing.find(',', from), pairing.size());
-        job.map_options.pairing.push_back(parse_int_option(pairing.substr(from, comma - from), "--pairing", -64, 64));
-        from = comma + 1;
-    }
+    if (!pairing.empty()) job.map_options.pairing = surfacemap::signed_handles_of(pairing);
     const std::string tolerance = take_option(args, "--tolerance"), iterations = take_option(args, "--max-iterations");
     if (!tolerance.empty())
         job.map_options.relaxation_tolerance = parse_number_option(tolerance, "--tolerance", 1e-14, 1.0);

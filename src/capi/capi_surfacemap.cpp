@@ -116,6 +116,13 @@ const std::vector<std::vector<int>>& loops_of(const MapObject& m, int32_t of_tar
     if (of_target != 0 && of_target != 1) fail(SMAP_ERROR_INVALID_ARGUMENT, "of_target must be 0 or 1");
     return m.loops[of_target];
 }
+
+const std::vector<int>& loop_of(const MapObject& m, int32_t of_target, size_t index) {
+    const auto& loops = loops_of(m, of_target);
+    if (index >= loops.size())
+        fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, "loop " + std::to_string(index) + " of " + std::to_string(loops.size()));
+    return loops[index];
+}
 }  // namespace
 
 extern "C" {
@@ -254,11 +261,7 @@ SMAP_API smap_status smap_map_loop_length(const smap_map* map, int32_t of_target
     return guarded([&] {
         const MapObject& m = map_object(map);
         require_pointer(out_length, "out_length");
-        const auto& loops = loops_of(m, of_target);
-        if (index >= loops.size())
-            fail(SMAP_ERROR_INDEX_OUT_OF_RANGE,
-                 "loop " + std::to_string(index) + " of " + std::to_string(loops.size()));
-        *out_length = loops[index].size();
+        *out_length = loop_of(m, of_target, index).size();
     });
 }
 
@@ -267,12 +270,9 @@ SMAP_API smap_status smap_map_copy_loop(const smap_map* map, int32_t of_target, 
     return guarded([&] {
         const MapObject& m = map_object(map);
         require_pointer(dst, "dst");
-        const auto& loops = loops_of(m, of_target);
-        if (index >= loops.size())
-            fail(SMAP_ERROR_INDEX_OUT_OF_RANGE,
-                 "loop " + std::to_string(index) + " of " + std::to_string(loops.size()));
-        require_capacity(capacity, loops[index].size(), "dst");
-        std::copy(loops[index].begin(), loops[index].end(), dst);
+        const std::vector<int>& loop = loop_of(m, of_target, index);
+        require_capacity(capacity, loop.size(), "dst");
+        std::copy(loop.begin(), loop.end(), dst);
     });
 }
 

@@ -83,11 +83,12 @@ RefinedImage refine_connectivity(const SurfaceMap& map, const ConnectivityRefine
     };
     const size_t cap = size_t(std::floor(double(source.vertex_count()) * (1.0 + options.max_growth)));
 
-    // Every edge's deviation (and, for those over the tolerance, its split), once per round.
+    // Every edge's deviation (and, for those over the tolerance, its split), once per round; an
+    // edge that a round leaves whole keeps its ends and images, so its midpoint is evaluated once.
+    std::unordered_map<uint64_t, SplitCandidate> evaluated;
     auto measure = [&](std::vector<SplitCandidate>& over) {
         std::unordered_map<uint64_t, char> seen;
         double worst = 0.0, mean_length = 0.0;
-        size_t edges = 0;
         for (const Face& f : faces)
             for (int k = 0; k < 3; ++k)
                 mean_length += (image[size_t(f[size_t(k)])] - image[size_t(f[(k + 1) % 3])]).norm();
@@ -95,16 +96,21 @@ RefinedImage refine_connectivity(const SurfaceMap& map, const ConnectivityRefine
         for (const Face& f : faces)
             for (int k = 0; k < 3; ++k) {
                 const int a = f[size_t(k)], b = f[(k + 1) % 3];
-                if (!seen.emplace(undirected_edge_key(a, b), 1).second) continue;
-                ++edges;
-                SplitCandidate c;
-                c.key = undirected_edge_key(a, b);
-                c.source_point =
-                    source_midpoint(source, vertex_faces, r.source_points[size_t(a)], r.source_points[size_t(b)]);
-                c.target_point = map.evaluate(c.source_point);
-                c.deviation =
-                    (position_of(target, c.target_point) - 0.5 * (image[size_t(a)] + image[size_t(b)])).norm() /
-                    diagonal;
+                const uint64_t key = undirected_edge_key(a, b);
+                if (!seen.emplace(key, 1).second) continue;
+                auto found = evaluated.find(key);
+                if (found == evaluated.end()) {
+                    SplitCandidate fresh;
+                    fresh.key = key;
+                    fresh.source_point =
+                        source_midpoint(source, vertex_faces, r.source_points[size_t(a)], r.source_points[size_t(b)]);
+                    fresh.target_point = map.evaluate(fresh.source_point);
+                    fresh.deviation =
+                        (position_of(target, fresh.target_point) - 0.5 * (image[size_t(a)] + image[size_t(b)])).norm() /
+                        diagonal;
+                    found = evaluated.emplace(key, fresh).first;
+                }
+                SplitCandidate c = found->second;
                 worst = std::max(worst, c.deviation);
                 if (c.deviation <= options.tolerance) continue;
                 const double length = (image[size_t(a)] - image[size_t(b)]).norm() / std::max(mean_length, 1e-300);

@@ -289,6 +289,27 @@ std::string pairing_text(const HandlePairing& pairing) {
     return text;
 }
 
+std::vector<int> signed_handles_of(const std::string& text) {
+    std::vector<int> handles;
+    for (size_t from = 0; from <= text.size();) {
+        const size_t comma = std::min(text.find(',', from), text.size());
+        const std::string entry = text.substr(from, comma - from);
+        size_t used = 0;
+        int value = 0;
+        try {
+            value = std::stoi(entry, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (entry.empty() || used != entry.size())
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "pairing: entry " + std::to_string(handles.size() + 1) + " '" + entry +
+                                                  "' of '" + text + "' is not a signed handle number");
+        handles.push_back(value);
+        from = comma + 1;
+    }
+    return handles;
+}
+
 HandlePairing pairing_from_signed(const std::vector<int>& signed_handles, int genus) {
     if (int(signed_handles.size()) != genus)
         fail(SMAP_ERROR_INVALID_ARGUMENT, "pairing: " + std::to_string(signed_handles.size()) +

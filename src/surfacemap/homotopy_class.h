@@ -81,6 +81,9 @@ bool action_pairing(const topology::IntegerMatrix& action, HandlePairing& pairin
 // once.
 std::string pairing_text(const HandlePairing& pairing);
 HandlePairing pairing_from_signed(const std::vector<int>& signed_handles, int genus);
+// "2,-1" -> {2, -1}: the text's signed handles, checked against a genus by pairing_from_signed.
+// SMAP_ERROR_INVALID_ARGUMENT naming the entry that is not an integer.
+std::vector<int> signed_handles_of(const std::string& text);
 HandlePairing positional_pairing(const Mesh& source, const HomologyBasis& source_basis, const Mesh& target,
                                  const HomologyBasis& target_basis, const SpatialAlignment& alignment);
 

@@ -785,12 +785,14 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
 
     // The two homology bases, computed once when the class is measured or chosen.
     std::optional<HomologyBasis> source_basis, target_basis;
+    HandlePairing by_position;
     double class_seconds = 0.0;
     auto bases = [&] {
         if (!source_basis) {
             const auto bases_start = std::chrono::steady_clock::now();
             source_basis = named("source", [&] { return homology_basis(*source, connectivity); });
             target_basis = named("target", [&] { return homology_basis(*target, target_connectivity); });
+            by_position = positional_pairing(*source, *source_basis, *target, *target_basis, alignment);
             class_seconds += seconds_since(bases_start);
         }
     };
@@ -809,8 +811,7 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
         HandlePairing pairing;
         stats.pairing = action_pairing(action, pairing) ? pairing_text(pairing) : "";
         stats.pairing_origin = origin;
-        stats.positional_pairing =
-            pairing_text(positional_pairing(*source, *source_basis, *target, *target_basis, alignment));
+        stats.positional_pairing = pairing_text(by_position);
         stats.source_loops = source_basis->loop_paths;
         stats.target_loops = target_basis->loop_paths;
         stats.class_seconds = class_seconds;
@@ -836,12 +837,19 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
         topology::IntegerMatrix action;
         size_t twists = 0;
     };
+    // Twists from a class to the one asked for, counted as twist_into_class counts them.
+    auto twists_to = [&](const topology::IntegerMatrix& action) {
+        size_t twists = 0;
+        if (wanted && action != *wanted)
+            for (const Transvection& t : transvection_factors(topology::unimodular_inverse(action) * *wanted))
+                twists += size_t(std::abs(t.power));
+        return twists;
+    };
     auto candidate = [&](std::shared_ptr<const HyperbolicSurface> surface, HyperbolicLift lift,
                          HyperbolicMapStats stats) {
         Candidate c{std::move(surface), std::move(lift), std::move(stats), {}, 0};
         c.action = measure(c.lift, *c.surface);
-        if (wanted && c.action != *wanted)
-            c.twists = transvection_factors(topology::unimodular_inverse(c.action) * *wanted).size();
+        c.twists = twists_to(c.action);
         return c;
     };
     // The candidate twisted into `wanted`, relaxed, and its class checked on the relaxed lift (where
@@ -892,9 +900,7 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
         std::optional<topology::IntegerMatrix> action;
         if (discontinuous == 0 && (wanted || options.report_class)) action = report_only_measure(lift, *surface, stats);
         if (action) {
-            closest = Candidate{surface, std::move(lift), std::move(stats), *action, 0};
-            if (wanted && *action != *wanted)
-                closest->twists = transvection_factors(topology::unimodular_inverse(*action) * *wanted).size();
+            closest = Candidate{surface, std::move(lift), std::move(stats), *action, twists_to(*action)};
             if (!wanted || closest->twists == 0) {
                 record(closest->stats, closest->action, wanted ? "caller" : "closest point");
                 return relax_and_certify(source, std::move(closest->surface), connectivity, std::move(closest->lift),
@@ -947,7 +953,7 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
         try {
             if (!wanted) {
                 bases();
-                wanted = pairing_action(positional_pairing(*source, *source_basis, *target, *target_basis, alignment));
+                wanted = pairing_action(by_position);
             }
             std::vector<Candidate> candidates;
             if (closest) candidates.push_back(std::move(*closest));

@@ -2,6 +2,7 @@
 #include <doctest.h>
 
 #include "capi/capi_handles.h"
+#include "surfacemap/homotopy_class.h"
 
 #include "test_support.h"
 
@@ -172,12 +173,7 @@ TEST_CASE("c_abi_genus_2_map_reports_its_pairing_loops_and_history_and_takes_a_p
     CHECK(smap_map_loop_count(map.map, 2, &none) == SMAP_ERROR_INVALID_ARGUMENT);
 
     // Asking for the class it has: the same map, no twists.
-    std::vector<int32_t> handles;
-    for (size_t from = 0; from <= pairing.size();) {
-        const size_t comma = std::min(pairing.find(',', from), pairing.size());
-        handles.push_back(std::stoi(pairing.substr(from, comma - from)));
-        from = comma + 1;
-    }
+    std::vector<int32_t> handles = smap::surfacemap::signed_handles_of(pairing);
     smap_map_options options;
     REQUIRE(smap_map_options_default(&options) == SMAP_OK);
     CHECK(options.handle_shift == -1);

@@ -40,17 +40,6 @@ IntegerMatrix random_symplectic(int genus, int factors, std::mt19937& random) {
     return m;
 }
 
-// "2,-1" -> {2, -1}.
-std::vector<int> signed_handles(const std::string& text) {
-    std::vector<int> handles;
-    for (size_t from = 0; from <= text.size();) {
-        const size_t comma = std::min(text.find(',', from), text.size());
-        handles.push_back(std::stoi(text.substr(from, comma - from)));
-        from = comma + 1;
-    }
-    return handles;
-}
-
 double largest_image_distance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
     double worst = 0.0;
     for (size_t v = 0; v < a.size(); ++v) worst = std::max(worst, (a[v] - b[v]).norm());
@@ -99,6 +88,9 @@ TEST_SUITE("surfacemap") {
         CHECK(p.handle == std::vector<int>{1, 0});
         CHECK(p.sign == std::vector<int>{1, -1});
         CHECK(pairing_text(p) == "2,-1");
+        CHECK(signed_handles_of("2,-1") == std::vector<int>{2, -1});
+        CHECK(smap::test::status_of([] { signed_handles_of("2,x"); }) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(smap::test::status_of([] { signed_handles_of("1,,2"); }) == SMAP_ERROR_INVALID_ARGUMENT);
         HandlePairing back;
         REQUIRE(action_pairing(pairing_action(p), back));
         CHECK(pairing_text(back) == "2,-1");
@@ -167,7 +159,7 @@ TEST_SUITE("surfacemap") {
         CHECK(induced.handle == std::vector<int>{1, 0});
 
         HyperbolicMapOptions options;
-        options.pairing = signed_handles(pairing_text(induced));
+        options.pairing = signed_handles_of(pairing_text(induced));
         const HyperbolicMap paired = map_hyperbolic(source, target, options);
         MESSAGE("by the pairing: " << paired.stats.twists << " twists from the " << paired.stats.initial_map
                                    << " (shift " << paired.stats.handle_shift << "), energy "

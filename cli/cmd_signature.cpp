@@ -198,4 +198,6 @@ const Registrar match_curves_command({
 
 }  // namespace
 
+std::vector<std::vector<int>> read_curve_cycles(const std::string& path) { return read_curves(path).curves; }
+
 }  // namespace smap::cli

@@ -17,6 +17,10 @@
 //       Writes SRC with its image on TGT as a glTF morph target (animated); with --frames N also
 //       N OBJ frames MORPH_000.obj ... beside it.
 //
+// With --source-curves A.json --target-curves B.json (CURVES.json as for smap signature: closed
+// vertex cycles) the map is the piecewise map by feature curves (surfacemap/curve_patch_map.h),
+// the curves paired by their signatures or by --curve-pairing J1,J2,... (per curve of A, 0-based,
+// its curve of B).
 // All three also take --sphere-method auto|fast|heat-flow|punctured and the mesh options of
 // mesh_input.h, and --plot CURVE.png: the convergence curve of the report's "history" (energy,
 // mean and max D' per iteration; convergence_plot.h), 800 x 600. Only the genus >= 2
@@ -90,6 +94,15 @@ MappingJob parse_job(Args& args) {
     // --pairing 2,-1: per source handle its signed, 1-based target handle (the library checks it).
     const std::string pairing = take_option(args, "--pairing");
     if (!pairing.empty()) job.map_options.pairing = surfacemap::signed_handles_of(pairing);
+    // --source-curves A.json --target-curves B.json: the piecewise map by feature curves;
+    // --curve-pairing 1,0: per source curve its target curve (default: by their signatures).
+    const std::string source_curves = take_option(args, "--source-curves");
+    const std::string target_curves = take_option(args, "--target-curves");
+    if (!source_curves.empty()) job.map_options.source_curves = read_curve_cycles(source_curves);
+    if (!target_curves.empty()) job.map_options.target_curves = read_curve_cycles(target_curves);
+    const std::string curve_pairing = take_option(args, "--curve-pairing");
+    if (!curve_pairing.empty())
+        job.map_options.curve_pairing = parse_int_list_option(curve_pairing, "--curve-pairing", 0, 1 << 20);
     const std::string tolerance = take_option(args, "--tolerance"), iterations = take_option(args, "--max-iterations");
     if (!tolerance.empty())
         job.map_options.relaxation_tolerance = parse_number_option(tolerance, "--tolerance", 1e-14, 1.0);
@@ -333,9 +346,10 @@ int run_morph(const Args& arguments) {
 }
 
 const std::string kCommon =
-    "[--landmarks L.json] [--report R.json] [--method auto|sphere|torus|hyperbolic] "
+    "[--landmarks L.json] [--report R.json] [--method auto|sphere|torus|hyperbolic|curves] "
     "[--sphere-method auto|fast|heat-flow|punctured] [--tolerance T] [--max-iterations N] "
-    "[--initial auto|closest-point|polygon] [--handle-shift K] [--pairing H1,H2,...] [--plot CURVE.png] "
+    "[--initial auto|closest-point|polygon] [--handle-shift K] [--pairing H1,H2,...] "
+    "[--source-curves A.json --target-curves B.json [--curve-pairing J1,J2,...]] [--plot CURVE.png] "
     "[--refined-image OUT.obj [--refine-tolerance T]]";
 
 const Registrar transfer_command({

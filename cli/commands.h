@@ -36,6 +36,11 @@ inline constexpr int kMaxInt = 2147483647;  // the widest range an int option ca
 // naming the option and the range.
 int parse_int_option(const std::string& text, const char* name, int lo, int hi);
 double parse_number_option(const std::string& text, const char* name, double lo = -1e308, double hi = 1e308);
+// A comma-separated list of integers in [lo, hi], e.g. "1,0,2" (SMAP_ERROR_INVALID_ARGUMENT naming the entry).
+std::vector<int> parse_int_list_option(const std::string& text, const char* name, int lo, int hi);
+
+// The closed vertex cycles of a CURVES.json file (the format of smap signature, cmd_signature.cpp).
+std::vector<std::vector<int>> read_curve_cycles(const std::string& path);
 
 // Progress bar on stderr, drawn only when stderr is a terminal. Use as an smap_progress_fn:
 //   ProgressBar bar("sphere map"); fn(&bar, fraction) ...

@@ -65,6 +65,19 @@ double parse_number_option(const std::string& text, const char* name, double lo,
     return value;
 }
 
+std::vector<int> parse_int_list_option(const std::string& text, const char* name, int lo, int hi) {
+    std::vector<int> values;
+    size_t begin = 0;
+    for (;;) {
+        const size_t comma = text.find(',', begin);
+        const std::string entry = text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+        const std::string label = std::string(name) + " entry " + std::to_string(values.size() + 1);
+        values.push_back(parse_int_option(entry, label.c_str(), lo, hi));
+        if (comma == std::string::npos) return values;
+        begin = comma + 1;
+    }
+}
+
 ProgressBar::ProgressBar(std::string label) : label_(std::move(label)), enabled_(isatty(2) != 0) {}
 
 ProgressBar::~ProgressBar() {

@@ -642,6 +642,7 @@ typedef enum smap_map_method {
     SMAP_MAP_SPHERE = 1,                  /* conformal sphere maps, aligned (genus 0) */
     SMAP_MAP_FLAT_TORUS = 2,              /* affine map between flat tori (genus 1) */
     SMAP_MAP_HYPERBOLIC = 3,              /* harmonic map under the target's hyperbolic metric (genus >= 2) */
+    SMAP_MAP_CURVES = 4,                  /* smap 0.5: piecewise map by feature curves (genus 0) */
     SMAP_MAP_METHOD_MAX_ENUM = 2147483647 /* not a value: makes every int a valid enum value for FFI */
 } smap_map_method;
 
@@ -675,6 +676,17 @@ typedef struct smap_map_options {
        points' class where they are continuous, else the handles paired by position. */
     const int32_t* pairing;
     size_t pairing_count; /* the genus, or 0 */
+    /* smap 0.5: feature curves, closed vertex cycles (first vertex not repeated), all of one
+       surface's curves one after another with their lengths: given on both surfaces, they make
+       the piecewise map by curves (SMAP_MAP_CURVES, chosen by SMAP_MAP_AUTO). curve_pairing: per
+       source curve its target curve (0-based), or NULL: paired by their signatures. */
+    const int32_t* source_curves;
+    const size_t* source_curve_lengths;
+    size_t source_curve_count;
+    const int32_t* target_curves;
+    const size_t* target_curve_lengths;
+    size_t target_curve_count;
+    const int32_t* curve_pairing; /* source_curve_count entries, or NULL */
 } smap_map_options;
 
 SMAP_API smap_status smap_map_options_default(smap_map_options* options);
@@ -707,6 +719,14 @@ SMAP_API smap_status smap_map_options_default_sized(smap_map_options* options, s
  *    SMAP_ERROR_NOT_BIJECTIVE; shapes too far apart for a closest-point initial map are refused
  *    with SMAP_ERROR_NOT_CONVERGED. The report's "history" holds the energy and D' of every
  *    iteration.
+ *  - feature curves on both surfaces (genus 0): the piecewise map by curves. Each surface is cut
+ *    by its curves into disks and annuli; corresponding patches (through the curve pairing) are
+ *    laid out on the unit disk or the flat cylinder with the curves fixed by arc length from
+ *    their first vertices, so the map is continuous across every curve, and composed by point
+ *    location. Edges joining two vertices of one curve off it are split first: the map's source
+ *    is then that refinement, the given vertices first. The report's "patches" lists each patch,
+ *    "pairing" and "reversed" how the curves were matched; smap_map_copy_loop gives the curves
+ *    (the target's in the source's order and matched direction).
  * method other than SMAP_MAP_AUTO forces a construction, whose checks then refuse a surface of
  * another genus. SMAP_ERROR_WRONG_TOPOLOGY for surfaces of different genus, naming both
  * genera, and for anything but one closed component ("source: ..." or "target: ...").

@@ -24,7 +24,7 @@ export interface SurfacePointsInput {
 export type LandmarkPairs = readonly Vec2[];
 
 /** The construction of SurfaceMap.create ('auto': by genus). */
-export type MapMethod = 'auto' | 'sphere' | 'flat-torus' | 'hyperbolic';
+export type MapMethod = 'auto' | 'sphere' | 'flat-torus' | 'hyperbolic' | 'curves';
 
 /** Options of SurfaceMap.create. */
 export interface MapOptions {
@@ -46,6 +46,13 @@ export interface MapOptions {
      * the handle and its tunnel are reversed), e.g. [2, -1]; the loops are loops()'s (default:
      * the closest points' class, else the handles paired by position). */
     pairing?: ArrayLike<number>;
+    /** Feature curves, closed vertex cycles (first vertex not repeated) on the source and on the
+     * target: the piecewise map by curves (genus 0; patches between the curves onto the disk or
+     * the flat cylinder, continuous across every curve). */
+    sourceCurves?: ArrayLike<ArrayLike<number>>;
+    targetCurves?: ArrayLike<ArrayLike<number>>;
+    /** Per source curve its target curve (0-based; default: paired by their signatures). */
+    curvePairing?: ArrayLike<number>;
     /** Landmark pairs [[s, t], ...]. Genus 0: they land exactly on their partners (none: default
      * alignment); genus 1: they fix only the map's translation. */
     landmarks?: LandmarkPairs;

@@ -17,13 +17,29 @@ function landmarkPairs(pairs) {
     return flat;
 }
 
+// Curves as the C ABI takes them: all vertices one after another, and each curve's length.
+function curveArrays(f, curves) {
+    const list = Array.from(curves ?? [], (curve) => Array.from(curve, Number));
+    const vertices = list.flat();
+    return {
+        vertices: vertices.length ? f.inI32(vertices) : 0,
+        lengths: list.length ? f.inArray(Uint32Array, list.map((curve) => curve.length)) : 0,
+        count: list.length,
+    };
+}
+
 // Builds the map with fnName(source, target, options, progress, user, out).
-function createMap(Class, fnName, source, target, values, landmarks, onProgress, pairing = []) {
+function createMap(Class, fnName, source, target, values, landmarks, onProgress, pairing = [], curves = {}) {
     const rt = Class[RUNTIME];
     return rt.create('SurfaceMap', (f, out) => {
+        const s = curveArrays(f, curves.source), t = curveArrays(f, curves.target);
+        const curvePairing = Array.from(curves.pairing ?? [], Number);
         const options = f.inOptions('smap_map_options', {
             ...values, landmarks: landmarks.length ? f.inI32(landmarks) : 0, landmarkCount: landmarks.length / 2,
             pairing: pairing.length ? f.inI32(pairing) : 0, pairingCount: pairing.length,
+            sourceCurves: s.vertices, sourceCurveLengths: s.lengths, sourceCurveCount: s.count,
+            targetCurves: t.vertices, targetCurveLengths: t.lengths, targetCurveCount: t.count,
+            curvePairing: curvePairing.length ? f.inI32(curvePairing) : 0,
         });
         rt.call(fnName, source.handle, target.handle, options, f.progress(onProgress), 0, out);
     });
@@ -35,12 +51,14 @@ export class SurfaceMap extends Handle {
     // Two closed meshes (smap.Mesh) of the same genus; the library chooses the construction
     // (genus 0: sphere maps, genus 1: flat tori, genus >= 2: the hyperbolic harmonic map;
     // report().construction says which).
-    // options: method 'auto' (default) | 'sphere' | 'flat-torus' | 'hyperbolic', landmarks
+    // options: method 'auto' (default) | 'sphere' | 'flat-torus' | 'hyperbolic' | 'curves', landmarks
     // [[s, t], ...], sphereMethod 'auto' (default) | 'fast' | 'heat-flow' | 'punctured',
     // sphereTolerance, sphereMaxIterations (genus 0), relaxationTolerance,
     // relaxationMaxIterations, initialMap 'auto' | 'closest-point' | 'polygon', handleShift,
-    // pairing [2, -1] (per source handle its signed, 1-based target handle; genus >= 2).
-    // onProgress(fraction) may return true to cancel.
+    // pairing [2, -1] (per source handle its signed, 1-based target handle; genus >= 2),
+    // sourceCurves and targetCurves [[v0, v1, ...], ...] (closed vertex cycles: the piecewise map
+    // by feature curves, genus 0) and curvePairing [1, 0] (per source curve its target curve;
+    // default: by their signatures). onProgress(fraction) may return true to cancel.
     static create(source, target, options = {}, onProgress) {
         const landmarks = landmarkPairs(options.landmarks);
         const values = {
@@ -55,7 +73,8 @@ export class SurfaceMap extends Handle {
             handleShift: options.handleShift,
         };
         const pairing = Array.from(options.pairing ?? [], Number);
-        return createMap(this, 'smap_map_create', source, target, values, landmarks, onProgress, pairing);
+        const curves = { source: options.sourceCurves, target: options.targetCurves, pairing: options.curvePairing };
+        return createMap(this, 'smap_map_create', source, target, values, landmarks, onProgress, pairing, curves);
     }
 
     #count(fn) { return this[RUNTIME].count(fn, this.handle); }

@@ -101,7 +101,11 @@ class MapOptions(Structure):
                 ("sphere_max_iterations", c_int32), ("landmarks", c_int32_p), ("landmark_count", c_size_t),
                 ("method", c_int32), ("relaxation_tolerance", c_double),
                 ("relaxation_max_iterations", c_int32), ("initial_map", c_int32), ("handle_shift", c_int32),
-                ("pairing", c_int32_p), ("pairing_count", c_size_t)]
+                ("pairing", c_int32_p), ("pairing_count", c_size_t),
+                ("source_curves", c_int32_p), ("source_curve_lengths", POINTER(c_size_t)),
+                ("source_curve_count", c_size_t), ("target_curves", c_int32_p),
+                ("target_curve_lengths", POINTER(c_size_t)), ("target_curve_count", c_size_t),
+                ("curve_pairing", c_int32_p)]
 
 
 class RefinedImageInfo(Structure):

@@ -19,6 +19,7 @@ class MapMethod(enum.IntEnum):
     SPHERE = 1
     FLAT_TORUS = 2
     HYPERBOLIC = 3
+    CURVES = 4
 
 
 class InitialMap(enum.IntEnum):
@@ -42,12 +43,33 @@ class SurfaceMap(_core.Handle):
 
     @classmethod
     def create(cls, source: Mesh, target: Mesh, landmarks: Any = None, pairing: Any = None,
-               progress: Optional[ProgressFunction] = None, **options: Any) -> "SurfaceMap":
+               progress: Optional[ProgressFunction] = None, source_curves: Any = None,
+               target_curves: Any = None, curve_pairing: Any = None, **options: Any) -> "SurfaceMap":
         """smap_map_create: the library chooses the construction by genus. landmarks: (k, 2) pairs
         (source vertex, target vertex); pairing (genus >= 2): per source handle its signed, 1-based
-        target handle, e.g. [2, -1]; options are smap_map_options' other fields."""
+        target handle, e.g. [2, -1]; source_curves and target_curves: feature curves (lists of
+        closed vertex cycles) for the piecewise map by curves (genus 0), curve_pairing: per source
+        curve its target curve (default: by their signatures); options are smap_map_options'
+        other fields."""
+        curve_fields = ("source_curves", "source_curve_lengths", "source_curve_count", "target_curves",
+                        "target_curve_lengths", "target_curve_count", "curve_pairing")
         opts = _core.options(MapOptions, "smap_map_options_default", options,
-                             skip=("landmarks", "landmark_count", "pairing", "pairing_count"))
+                             skip=("landmarks", "landmark_count", "pairing", "pairing_count") + curve_fields)
+        keep = []  # arrays the options point into, alive until the call returns
+        for prefix, curves in (("source", source_curves), ("target", target_curves)):
+            if curves is None:
+                continue
+            cycles = [_core.ints(c, name=f"{prefix}_curves").ravel() for c in curves]
+            vertices = np.concatenate(cycles).astype(np.int32) if cycles else np.zeros(0, np.int32)
+            lengths = np.array([len(c) for c in cycles], dtype=np.uintp)
+            keep += [vertices, lengths]
+            setattr(opts, f"{prefix}_curves", _core.ptr(vertices, ctypes.c_int32))
+            setattr(opts, f"{prefix}_curve_lengths", lengths.ctypes.data_as(ctypes.POINTER(ctypes.c_size_t)))
+            setattr(opts, f"{prefix}_curve_count", len(cycles))
+        if curve_pairing is not None:
+            partners = _core.ints(curve_pairing, name="curve_pairing").ravel()
+            keep.append(partners)
+            opts.curve_pairing = _core.ptr(partners, ctypes.c_int32)
         if landmarks is not None:
             pairs = _core.ints(landmarks, 2, "landmarks")
             opts.landmarks = _core.ptr(pairs, ctypes.c_int32)

@@ -107,10 +107,25 @@ using namespace smap;
 using namespace smap::capi;
 
 namespace {
-// smap_map_options of smap 0.1, before the method and relaxation fields, and of 0.2 and 0.3,
-// before the pairing.
+// smap_map_options of smap 0.1, before the method and relaxation fields, of 0.2 and 0.3, before
+// the pairing, and of 0.4, before the feature curves.
 constexpr size_t kMapOptionsSize_0_1 = offsetof(smap_map_options, method);
 constexpr size_t kMapOptionsSize_0_3 = offsetof(smap_map_options, pairing);
+constexpr size_t kMapOptionsSize_0_4 = offsetof(smap_map_options, source_curves);
+
+// Curves given as one array of vertices and their lengths.
+std::vector<std::vector<int>> curves_of(const int32_t* vertices, const size_t* lengths, size_t count,
+                                        const char* what) {
+    std::vector<std::vector<int>> curves;
+    if (count == 0) return curves;
+    require_pointer(lengths, (std::string(what) + "_lengths").c_str());
+    size_t total = 0;
+    for (size_t i = 0; i < count; ++i) total += lengths[i];
+    if (total > 0) require_pointer(vertices, what);
+    for (size_t i = 0, at = 0; i < count; at += lengths[i], ++i)
+        curves.emplace_back(vertices + at, vertices + at + lengths[i]);
+    return curves;
+}
 
 const std::vector<std::vector<int>>& loops_of(const MapObject& m, int32_t of_target) {
     if (of_target != 0 && of_target != 1) fail(SMAP_ERROR_INVALID_ARGUMENT, "of_target must be 0 or 1");
@@ -142,12 +157,19 @@ SMAP_API smap_status smap_map_options_default(smap_map_options* options) {
         options->handle_shift = -1;
         options->pairing = nullptr;
         options->pairing_count = 0;
+        options->source_curves = nullptr;
+        options->source_curve_lengths = nullptr;
+        options->source_curve_count = 0;
+        options->target_curves = nullptr;
+        options->target_curve_lengths = nullptr;
+        options->target_curve_count = 0;
+        options->curve_pairing = nullptr;
     });
 }
 
 SMAP_API smap_status smap_map_options_default_sized(smap_map_options* options, size_t struct_size) {
     return default_options_sized(options, struct_size, smap_map_options_default, "smap_map_options",
-                                 {kMapOptionsSize_0_1, kMapOptionsSize_0_3});
+                                 {kMapOptionsSize_0_1, kMapOptionsSize_0_3, kMapOptionsSize_0_4});
 }
 
 SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* target, const smap_map_options* options,
@@ -156,8 +178,9 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
         const MeshObject& s = mesh_object(source, "source");
         const MeshObject& t = mesh_object(target, "target");
         require_pointer(out_map, "out_map");
-        const smap_map_options given = options_or_default(options, smap_map_options_default, "smap_map_options",
-                                                          {kMapOptionsSize_0_1, kMapOptionsSize_0_3});
+        const smap_map_options given =
+            options_or_default(options, smap_map_options_default, "smap_map_options",
+                               {kMapOptionsSize_0_1, kMapOptionsSize_0_3, kMapOptionsSize_0_4});
         surfacemap::MapOptions map_options;
         surfacemap::Genus0Options& o = map_options.genus0;
         o.sphere.method = given.sphere_method == 0
@@ -172,7 +195,7 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
             fail(SMAP_ERROR_INVALID_ARGUMENT, "options.sphere_max_iterations must be >= 0");
         if (given.sphere_max_iterations > 0) o.sphere.max_iterations = given.sphere_max_iterations;
         o.landmarks = landmarks_of(given);
-        if (given.method < SMAP_MAP_AUTO || given.method > SMAP_MAP_HYPERBOLIC)
+        if (given.method < SMAP_MAP_AUTO || given.method > SMAP_MAP_CURVES)
             fail(SMAP_ERROR_INVALID_ARGUMENT,
                  "options.method " + std::to_string(given.method) + " is not a smap_map_method");
         map_options.method = surfacemap::MapMethod(given.method);
@@ -194,6 +217,12 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
             require_pointer(given.pairing, "options.pairing");
             map_options.pairing.assign(given.pairing, given.pairing + given.pairing_count);
         }
+        map_options.source_curves = curves_of(given.source_curves, given.source_curve_lengths, given.source_curve_count,
+                                              "options.source_curves");
+        map_options.target_curves = curves_of(given.target_curves, given.target_curve_lengths, given.target_curve_count,
+                                              "options.target_curves");
+        if (given.curve_pairing && given.source_curve_count > 0)
+            map_options.curve_pairing.assign(given.curve_pairing, given.curve_pairing + given.source_curve_count);
         surfacemap::BuiltMap built =
             surfacemap::map_surfaces(std::make_shared<const Mesh>(s.mesh), std::make_shared<const Mesh>(t.mesh),
                                      map_options, Progress(progress, user));

@@ -115,7 +115,87 @@ std::vector<Vec2> solve_mean_value(const Mesh& mesh, const std::vector<char>& fi
     return uv;
 }
 
+// Solves the periodic Laplace system from Laplacian rows (triplets over all vertices).
+std::vector<Vec2> solve_periodic(const std::vector<Eigen::Triplet<double>>& rows, const std::vector<char>& fixed,
+                                 const std::vector<Vec2>& values, const std::vector<int>& translate_of,
+                                 const Vec2& period) {
+    const int n = int(fixed.size());
+    std::vector<int> index(size_t(n), -1);
+    int m = 0;
+    for (int i = 0; i < n; ++i)
+        if (!fixed[size_t(i)] && translate_of[size_t(i)] < 0) index[size_t(i)] = m++;
+    const auto unknown = [&](int i) {
+        return translate_of[size_t(i)] >= 0 ? index[size_t(translate_of[size_t(i)])] : index[size_t(i)];
+    };
+    std::vector<Eigen::Triplet<double>> a;
+    a.reserve(rows.size());
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(m, 2);
+    for (const auto& t : rows) {
+        const int r = fixed[size_t(t.row())] ? -1 : unknown(t.row());
+        if (r < 0) continue;
+        const int j = t.col();
+        if (fixed[size_t(j)]) {
+            rhs(r, 0) -= t.value() * values[size_t(j)].x();
+            rhs(r, 1) -= t.value() * values[size_t(j)].y();
+            continue;
+        }
+        a.emplace_back(r, unknown(j), t.value());
+        if (translate_of[size_t(j)] >= 0) {
+            rhs(r, 0) -= t.value() * period.x();
+            rhs(r, 1) -= t.value() * period.y();
+        }
+    }
+    std::vector<Vec2> uv = values;
+    if (m == 0) return uv;
+    SparseMatrix A(m, m);
+    A.setFromTriplets(a.begin(), a.end());
+    Eigen::SparseLU<SparseMatrix> lu;
+    lu.compute(A);
+    if (lu.info() != Eigen::Success) fail(SMAP_ERROR_NUMERICAL, "periodic harmonic system could not be factored");
+    const Eigen::MatrixXd x = lu.solve(rhs);
+    for (int i = 0; i < n; ++i) {
+        const int u = fixed[size_t(i)] ? -1 : unknown(i);
+        if (u < 0) continue;
+        uv[size_t(i)] = Vec2(x(u, 0), x(u, 1));
+        if (translate_of[size_t(i)] >= 0) uv[size_t(i)] += period;
+    }
+    return uv;
+}
+
 }  // namespace
+
+HarmonicMapResult periodic_harmonic_map(const Mesh& mesh, const std::vector<char>& fixed,
+                                        const std::vector<Vec2>& values, const std::vector<int>& translate_of,
+                                        const Vec2& period, HarmonicWeights weights) {
+    const int n = mesh.vertex_count();
+    if (int(fixed.size()) != n || int(values.size()) != n || int(translate_of.size()) != n)
+        fail(SMAP_ERROR_INVALID_ARGUMENT,
+             "periodic harmonic map: fixed, values and translate_of need one entry per vertex");
+    for (int i = 0; i < n; ++i) {
+        const int j = translate_of[size_t(i)];
+        if (j < 0) continue;
+        if (j >= n || fixed[size_t(i)] || fixed[size_t(j)] || translate_of[size_t(j)] >= 0)
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "periodic harmonic map: vertex " + std::to_string(i) +
+                                                  " is the translate of " + std::to_string(j) +
+                                                  ", which must be a free vertex that is no translate itself");
+    }
+    HarmonicMapResult r;
+    if (weights != HarmonicWeights::MeanValue) {
+        const SparseMatrix laplacian = cotan_laplacian(mesh);
+        std::vector<Eigen::Triplet<double>> rows;
+        rows.reserve(size_t(laplacian.nonZeros()));
+        for (int k = 0; k < laplacian.outerSize(); ++k)
+            for (SparseMatrix::InnerIterator it(laplacian, k); it; ++it)
+                rows.emplace_back(int(it.row()), int(it.col()), it.value());
+        r.uv = solve_periodic(rows, fixed, values, translate_of, period);
+        r.weights = "cotangent";
+        r.cotangent_flips = count_flips(mesh, r.uv);
+        if (weights == HarmonicWeights::Cotangent || r.cotangent_flips == 0) return r;
+    }
+    r.uv = solve_periodic(mean_value_rows(mesh), fixed, values, translate_of, period);
+    r.weights = "mean-value";
+    return r;
+}
 
 int count_flips(const Mesh& mesh, const std::vector<Vec2>& uv) {
     int flips = 0;

@@ -46,6 +46,19 @@ HarmonicMapResult harmonic_map(const Mesh& mesh, const Connectivity& connectivit
 // (-1: the loop's first vertex). Returns the loop and fills uv at its vertices.
 std::vector<int> circle_boundary(const Mesh& mesh, const Connectivity& connectivity, int start, std::vector<Vec2>& uv);
 
+// The harmonic map of a disk onto a periodic domain of the plane, such as an annulus cut open
+// along a seam onto the flat cylinder (R / Z) x [0, 1]: vertices with fixed[i] take values[i];
+// a vertex with translate_of[i] = j >= 0 is the copy of j across the seam, placed at
+// uv[j] + period (so the seam itself is free, and the map is harmonic across it); every other
+// vertex solves the discrete Laplace equation, with the copies' rows summed so that a seam
+// vertex is balanced by its neighbours on both sides. Weights as harmonic_map's: cotangent, and
+// mean-value where those fold (positive weights, so the lift of the map to the periodic strip is
+// a Tutte embedding onto a convex domain). SMAP_ERROR_INVALID_ARGUMENT for sizes that disagree
+// or a translate that is fixed or itself a translate.
+HarmonicMapResult periodic_harmonic_map(const Mesh& mesh, const std::vector<char>& fixed,
+                                        const std::vector<Vec2>& values, const std::vector<int>& translate_of,
+                                        const Vec2& period, HarmonicWeights weights = HarmonicWeights::Automatic);
+
 // Number of faces of a planar map with non-positive signed area.
 int count_flips(const Mesh& mesh, const std::vector<Vec2>& uv);
 

@@ -145,6 +145,40 @@ nlohmann::ordered_json torus_json(const TorusMap& map, size_t landmark_count) {
     return j;
 }
 
+nlohmann::ordered_json curve_patch_json(const CurvePatchMapStats& stats) {
+    nlohmann::ordered_json j;
+    j["pairing"] = stats.pairing;
+    j["pairing_origin"] = stats.pairing_origin;
+    if (!stats.cost.empty()) {
+        const size_t k = stats.pairing.size();
+        nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+        for (size_t i = 0; i < k; ++i) {
+            nlohmann::ordered_json row = nlohmann::ordered_json::array();
+            for (size_t c = 0; c < k; ++c) row.push_back(number(stats.cost[i * k + c]));
+            rows.push_back(std::move(row));
+        }
+        j["signature_distances"] = std::move(rows);
+    }
+    nlohmann::ordered_json reversed = nlohmann::ordered_json::array();
+    for (char r : stats.reversed) reversed.push_back(r != 0);
+    j["reversed"] = std::move(reversed);
+    j["split_edges"] = {{"source", stats.source_split_edges}, {"target", stats.target_split_edges}};
+    nlohmann::ordered_json patches = nlohmann::ordered_json::array();
+    for (const CurvePatch& p : stats.patches) {
+        nlohmann::ordered_json patch;
+        patch["kind"] = p.kind;
+        patch["source_curves"] = p.source_curves;
+        patch["source_faces"] = p.source_faces;
+        patch["target_faces"] = p.target_faces;
+        patch["weights"] = {{"source", p.source_weights}, {"target", p.target_weights}};
+        patch["layout_flips"] = {{"source", p.source_layout_flips}, {"target", p.target_layout_flips}};
+        if (p.kind == "annulus") patch["twist"] = {{"source", number(p.twist)}, {"target", number(p.target_twist)}};
+        patches.push_back(std::move(patch));
+    }
+    j["patches"] = std::move(patches);
+    return j;
+}
+
 nlohmann::ordered_json hyperbolic_json(const HyperbolicMapStats& stats, size_t landmark_count) {
     nlohmann::ordered_json j;
     j["genus"] = stats.genus;

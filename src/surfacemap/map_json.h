@@ -21,6 +21,7 @@
 #pragma once
 
 #include "surfacemap/alignment.h"
+#include "surfacemap/curve_patch_map.h"
 #include "surfacemap/genus0_map.h"
 #include "surfacemap/hyperbolic_map.h"
 #include "surfacemap/map_quality.h"
@@ -71,6 +72,13 @@ nlohmann::ordered_json torus_json(const TorusMap& map, size_t landmark_count);
 // "degenerate_triangles", "image_area", "target_area", "vertices_not_wound_once", "bijective"},
 // "target_refined_vertices", "landmarks"}.
 nlohmann::ordered_json hyperbolic_json(const HyperbolicMapStats& stats, size_t landmark_count);
+// {"pairing" (per source curve its target curve), "pairing_origin" ("caller" or "signatures"),
+// "signature_distances" (the cost matrix, rows the source's curves; signatures only),
+// "reversed" (per source curve: its target curve runs the other way), "split_edges": {"source",
+// "target"} (edges split before the layouts), "patches": [{"kind"
+// ("disk" or "annulus"), "source_curves", "source_faces", "target_faces", "weights": {"source",
+// "target"}, "layout_flips": {"source", "target"}, "twist": {"source", "target"} (annuli)}, ...]}.
+nlohmann::ordered_json curve_patch_json(const CurvePatchMapStats& stats);
 // The tables of a map.
 MapTables map_tables(const SurfaceMap& map);
 

@@ -3,10 +3,12 @@
 #include "core/error.h"
 #include "mesh/connectivity.h"
 #include "mesh/topology_summary.h"
+#include "surfacemap/curve_patch_map.h"
 #include "surfacemap/map_json.h"
 #include "surfacemap/hyperbolic_map.h"
 #include "surfacemap/torus_map.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -122,6 +124,47 @@ BuiltMap hyperbolic_construction(std::shared_ptr<const Mesh> source, std::shared
     return built;
 }
 
+BuiltMap curve_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,
+                            const MapOptions& options, const Progress& progress) {
+    if (!options.genus0.landmarks.empty())
+        fail(SMAP_ERROR_INVALID_ARGUMENT,
+             "the map by feature curves takes no landmarks: the curves' first vertices fix where each curve goes");
+    CurvePatchMapOptions curves;
+    curves.source_curves = options.source_curves;
+    curves.target_curves = options.target_curves;
+    curves.pairing = options.curve_pairing;
+    CurvePatchMap r = map_by_curves(std::move(source), std::move(target), curves, progress);
+    const CurvePatchMapStats& s = r.stats;
+    int disks = 0;
+    for (const CurvePatch& p : s.patches) disks += p.kind == "disk";
+    // The curves as loops (first vertex repeated), the target's in the source's order and run
+    // the way they were matched, so loop i of both surfaces is one pair.
+    std::vector<std::vector<int>> source_loops, target_loops;
+    for (size_t i = 0; i < s.pairing.size(); ++i) {
+        source_loops.push_back(options.source_curves[i]);
+        std::vector<int> partner = options.target_curves[size_t(s.pairing[i])];
+        if (s.reversed[i]) std::reverse(partner.begin() + 1, partner.end());
+        target_loops.push_back(std::move(partner));
+    }
+    for (auto* loops : {&source_loops, &target_loops})
+        for (std::vector<int>& loop : *loops) loop.push_back(loop.front());
+    BuiltMap built{std::move(r.map),
+                   nlohmann::ordered_json::object(),
+                   "piecewise map by " + std::to_string(s.pairing.size()) + " feature curves (" +
+                       std::to_string(disks) + " disks, " + std::to_string(int(s.patches.size()) - disks) +
+                       " annuli), curves paired by " + s.pairing_origin,
+                   nlohmann::ordered_json::object(),
+                   {},
+                   std::move(source_loops),
+                   std::move(target_loops)};
+    built.construction["construction"] = "curves";
+    built.construction.update(curve_patch_json(s));
+    built.timings["signatures"] = s.signature_seconds;
+    built.timings["patch_layouts"] = s.layout_seconds;
+    built.timings["point_location"] = s.table_seconds;
+    return built;
+}
+
 struct NamedMethod {
     MapMethod method;
     const char* name;
@@ -129,7 +172,8 @@ struct NamedMethod {
 constexpr NamedMethod kMethods[] = {{MapMethod::Auto, "auto"},
                                     {MapMethod::Sphere, "sphere"},
                                     {MapMethod::FlatTorus, "torus"},
-                                    {MapMethod::Hyperbolic, "hyperbolic"}};
+                                    {MapMethod::Hyperbolic, "hyperbolic"},
+                                    {MapMethod::Curves, "curves"}};
 
 }  // namespace
 
@@ -164,9 +208,13 @@ BuiltMap map_surfaces(std::shared_ptr<const Mesh> source, std::shared_ptr<const 
             return flat_torus_construction(std::move(source), std::move(target), options.genus0, progress);
         case MapMethod::Hyperbolic:
             return hyperbolic_construction(std::move(source), std::move(target), options, progress);
+        case MapMethod::Curves:
+            return curve_construction(std::move(source), std::move(target), options, progress);
         case MapMethod::Auto:
             break;
     }
+    if (!options.source_curves.empty() || !options.target_curves.empty())
+        return curve_construction(std::move(source), std::move(target), options, progress);
     // A closed torus source goes to the flat tori, a closed surface of higher genus to the
     // hyperbolic map; their checks name what is wrong with the target.
     if (source_genus && *source_genus == 1)

@@ -3,7 +3,8 @@
 // The one place that chooses the construction: genus 0 through the conformal sphere maps
 // (genus0_map.h), genus 1 through the flat tori (torus_map.h), genus >= 2 through the harmonic
 // map under the target's hyperbolic metric (hyperbolic_map.h). Two closed surfaces of different
-// genus are refused naming both genera. Otherwise the source decides: a closed torus goes to
+// genus are refused naming both genera. Feature curves given on both surfaces choose the
+// piecewise map by curves (curve_patch_map.h, genus 0). Otherwise the source decides: a closed torus goes to
 // the flat tori, a closed surface of higher genus to the hyperbolic map, anything else (genus 0,
 // boundaries, several components) to the genus-0 construction, and their checks name what is
 // wrong with which surface. The CLI, the C ABI and the JS wrapper call this and print what it says: how the map
@@ -34,15 +35,17 @@ struct BuiltMap {
     nlohmann::ordered_json timings;  // seconds per stage, by stage name
     // Genus >= 2: the relaxation's record per iteration ([0]: the initial map) and the two
     // surfaces' homology basis loops (handles, then tunnels; closed vertex paths on the inputs).
+    // Curves: the feature curves as loops, the target's in the order and direction they were
+    // matched to the source's.
     std::vector<HyperbolicIteration> history;
     std::vector<std::vector<int>> source_loops, target_loops;
 };
 
 // The construction: by genus (Auto), or the one named, which then refuses surfaces of another
 // genus with its own checks.
-enum class MapMethod { Auto = 0, Sphere = 1, FlatTorus = 2, Hyperbolic = 3 };
+enum class MapMethod { Auto = 0, Sphere = 1, FlatTorus = 2, Hyperbolic = 3, Curves = 4 };
 const char* map_method_name(MapMethod method);
-// "auto", "sphere", "torus" (or "flat-torus"), "hyperbolic"; SMAP_ERROR_INVALID_ARGUMENT naming
+// "auto", "sphere", "torus" (or "flat-torus"), "hyperbolic", "curves"; SMAP_ERROR_INVALID_ARGUMENT naming
 // `what` and the known names otherwise.
 MapMethod map_method_named(const std::string& name, const std::string& what = "map method");
 
@@ -57,6 +60,11 @@ struct MapOptions {
     InitialMap initial_map = InitialMap::Auto;
     int handle_shift = -1;
     std::vector<int> pairing;  // genus >= 2: signed 1-based target handle per source handle (homotopy_class.h)
+    // Feature curves (closed vertex cycles) on both surfaces: given, Auto makes the piecewise map
+    // by curves (curve_patch_map.h); curve_pairing: per source curve its target curve, or empty
+    // for the signatures' assignment.
+    std::vector<std::vector<int>> source_curves, target_curves;
+    std::vector<int> curve_pairing;
 };
 
 BuiltMap map_surfaces(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,

@@ -1,0 +1,683 @@
+#include "surfacemap/curve_patch_map.h"
+
+#include "conformal/harmonic_map.h"
+#include "core/error.h"
+#include "core/timing.h"
+#include "location/periodic_locator.h"
+#include "mesh/connectivity.h"
+#include "mesh/editing.h"
+#include "mesh/intrinsic_triangulation.h"
+#include "mesh/topology_summary.h"
+#include "signature/curve_matching.h"
+#include "signature/curve_signature.h"
+#include "surfacemap/refinement_link.h"
+#include "topology/shortest_paths.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <deque>
+
+namespace smap::surfacemap {
+
+namespace {
+
+using Point2 = Eigen::Vector2d;
+
+// Layouts are placed inside the unit cell of the periodic locator: a disk of this radius about
+// (1/2, 1/2), and the cylinder's height [0, 1] onto [1/4, 3/4] (only x wraps).
+constexpr double kDiskRadius = 0.45;
+constexpr double kCylinderBottom = 0.25, kCylinderHeight = 0.5;
+// Barycentric coordinates within this of 0 or 1 put a point on an edge or at a vertex.
+constexpr double kOnCurve = 1e-12;
+
+// One boundary loop of a patch: a curve, run with the patch on its left, from the curve's first
+// vertex; u is the arc-length fraction (u[n] = 1 closes it), segment_face[j] the patch's face on
+// the edge from vertices[j] to vertices[j + 1].
+struct PatchLoop {
+    int curve = -1;
+    bool along_curve = true;  // the loop runs the curve's own direction
+    std::vector<int> vertices;
+    std::vector<double> u;
+    std::vector<int> segment_face;
+};
+
+struct PatchLayout {
+    bool disk = true;
+    SubMesh sub;
+    std::vector<PatchLoop> loops;  // disk: one; annulus: y = 0, then y = 1
+    std::vector<location::PeriodicLocator::Triangle> corners;  // per patch face, in the locator's cell
+    location::PeriodicLocator locator;
+    double boundary_gap = 0.0;  // disk: the widest gap between the circle and a boundary chord
+    std::string weights;
+    int flips = 0;
+    double twist = 0.0;
+    double area_error = 0.0;  // overlap: (covered area - enclosed area) / enclosed area
+};
+
+// One surface cut by its curves.
+struct Segmentation {
+    std::string name;  // "source" or "target"
+    std::shared_ptr<const Mesh> mesh;
+    Connectivity connectivity;
+    std::vector<std::vector<int>> curves;
+    std::vector<int> patch_of_face, local_face;
+    std::vector<std::vector<int>> patch_faces;
+    std::vector<std::vector<int>> curves_of_patch;  // ascending
+    std::vector<int> left, right;                   // per curve, its patches
+    std::vector<int> curve_of_vertex, position_on_curve;
+    std::vector<PatchLayout> layouts;  // per patch
+    std::vector<int> partner;          // per patch, the other surface's patch
+};
+
+std::string curve_label(const Segmentation& s, int c) { return s.name + " curve " + std::to_string(c); }
+
+std::string patch_label(const Segmentation& s, int p) {
+    std::string text = s.name + " patch bounded by curve";
+    const std::vector<int>& curves = s.curves_of_patch[size_t(p)];
+    text += curves.size() == 1 ? " " : "s ";
+    for (size_t i = 0; i < curves.size(); ++i) text += (i ? ", " : "") + std::to_string(curves[i]);
+    return text;
+}
+
+void require_closed_genus0(const Mesh& mesh, const Connectivity& connectivity, const std::string& name) {
+    const TopologySummary t = summarize_topology(mesh, connectivity);
+    if (t.component_count != 1 || t.boundary_loop_count != 0 || t.genus != 0)
+        fail(SMAP_ERROR_WRONG_TOPOLOGY, name + ": the map by feature curves needs one closed genus-0 surface, found " +
+                                            std::to_string(t.component_count) + " components, " +
+                                            std::to_string(t.boundary_loop_count) + " boundary loops, genus " +
+                                            std::to_string(t.genus));
+}
+
+// The surface and its curves as map_by_curves needs them (errors in the header).
+void check_feature_curves(const std::string& name, const Mesh& mesh, const Connectivity& connectivity,
+                          const std::vector<std::vector<int>>& curves) {
+    require_closed_genus0(mesh, connectivity, name);
+    std::vector<int> curve_of(size_t(mesh.vertex_count()), -1);
+    for (size_t c = 0; c < curves.size(); ++c) {
+        const std::string label = name + " curve " + std::to_string(c);
+        try {
+            signature::check_curve(mesh, connectivity, curves[c]);
+        } catch (const Error& e) {
+            fail(e.status(), label + ": " + e.what());
+        }
+        for (int v : curves[c]) {
+            if (curve_of[size_t(v)] >= 0)
+                fail(SMAP_ERROR_INVALID_ARGUMENT, label + " shares vertex " + std::to_string(v) + " with " + name +
+                                                      " curve " + std::to_string(curve_of[size_t(v)]) +
+                                                      ": feature curves must be disjoint");
+            curve_of[size_t(v)] = int(c);
+        }
+    }
+}
+
+Segmentation segment(const std::string& name, std::shared_ptr<const Mesh> mesh, std::vector<std::vector<int>> curves) {
+    Segmentation s;
+    s.name = name;
+    s.mesh = std::move(mesh);
+    s.connectivity = Connectivity(*s.mesh);
+    s.curves = std::move(curves);
+    const int n = s.mesh->vertex_count();
+    s.curve_of_vertex.assign(size_t(n), -1);
+    s.position_on_curve.assign(size_t(n), -1);
+    std::vector<char> cut(size_t(s.connectivity.edge_count()), 0);
+    for (size_t c = 0; c < s.curves.size(); ++c) {
+        const std::vector<int>& curve = s.curves[c];
+        for (size_t i = 0; i < curve.size(); ++i) {
+            s.curve_of_vertex[size_t(curve[i])] = int(c);
+            s.position_on_curve[size_t(curve[i])] = int(i);
+            cut[size_t(find_edge(s.connectivity, curve[i], curve[(i + 1) % curve.size()]))] = 1;
+        }
+    }
+    // Patches: faces joined across edges that no curve runs along.
+    const int faces = s.mesh->face_count();
+    s.patch_of_face.assign(size_t(faces), -1);
+    s.local_face.assign(size_t(faces), -1);
+    for (int seed = 0; seed < faces; ++seed) {
+        if (s.patch_of_face[size_t(seed)] >= 0) continue;
+        const int patch = int(s.patch_faces.size());
+        s.patch_faces.emplace_back();
+        std::vector<int> stack{seed};
+        s.patch_of_face[size_t(seed)] = patch;
+        while (!stack.empty()) {
+            const int f = stack.back();
+            stack.pop_back();
+            s.local_face[size_t(f)] = int(s.patch_faces[size_t(patch)].size());
+            s.patch_faces[size_t(patch)].push_back(f);
+            for (int k = 0; k < 3; ++k) {
+                const int h = 3 * f + k, o = s.connectivity.opposite(h);
+                if (o < 0 || cut[size_t(s.connectivity.edge_of(h))]) continue;
+                const int g = Connectivity::face_of(o);
+                if (s.patch_of_face[size_t(g)] >= 0) continue;
+                s.patch_of_face[size_t(g)] = patch;
+                stack.push_back(g);
+            }
+        }
+    }
+    // Faces of the patches come out in flood order; keep them in mesh order, as extract_faces does.
+    for (std::vector<int>& list : s.patch_faces) std::sort(list.begin(), list.end());
+    for (const std::vector<int>& list : s.patch_faces)
+        for (size_t i = 0; i < list.size(); ++i) s.local_face[size_t(list[i])] = int(i);
+    s.curves_of_patch.assign(s.patch_faces.size(), {});
+    s.left.assign(s.curves.size(), -1);
+    s.right.assign(s.curves.size(), -1);
+    for (size_t c = 0; c < s.curves.size(); ++c) {
+        const std::vector<int>& curve = s.curves[c];
+        const int h = find_halfedge(s.connectivity, curve[0], curve[1]);
+        s.left[c] = s.patch_of_face[size_t(Connectivity::face_of(h))];
+        s.right[c] = s.patch_of_face[size_t(Connectivity::face_of(s.connectivity.opposite(h)))];
+        // On a closed genus-0 surface every simple closed curve separates.
+        for (int p : {s.left[c], s.right[c]}) s.curves_of_patch[size_t(p)].push_back(int(c));
+    }
+    return s;
+}
+
+// The patches of the two surfaces that correspond through the pairing, and which target curves
+// run the other way; empty with `why` set if the curves' sides cannot correspond.
+struct PatchCorrespondence {
+    std::vector<int> target_of_source;
+    std::vector<char> reversed;
+    std::string why;
+};
+
+PatchCorrespondence correspond_patches(const Segmentation& s, const Segmentation& t, const std::vector<int>& pairing,
+                                       bool first_reversed) {
+    PatchCorrespondence r;
+    r.target_of_source.assign(s.patch_faces.size(), -1);
+    std::vector<int> source_of_target(t.patch_faces.size(), -1);
+    std::vector<int> orientation(s.curves.size(), -1);
+    std::deque<int> queue;
+    auto pair_up = [&](int p, int q) {
+        if (r.target_of_source[size_t(p)] < 0 && source_of_target[size_t(q)] < 0) {
+            r.target_of_source[size_t(p)] = q;
+            source_of_target[size_t(q)] = p;
+            queue.push_back(p);
+            return true;
+        }
+        return r.target_of_source[size_t(p)] == q;
+    };
+    auto sides_onto = [&](int c, bool reversed) {
+        const int j = pairing[size_t(c)];
+        orientation[size_t(c)] = reversed ? 1 : 0;
+        return pair_up(s.left[size_t(c)], reversed ? t.right[size_t(j)] : t.left[size_t(j)]) &&
+               pair_up(s.right[size_t(c)], reversed ? t.left[size_t(j)] : t.right[size_t(j)]);
+    };
+    if (!sides_onto(0, first_reversed)) {
+        r.why = "curve 0's sides";
+        return r;
+    }
+    while (!queue.empty()) {
+        const int p = queue.front(), q = r.target_of_source[size_t(p)];
+        queue.pop_front();
+        if (s.curves_of_patch[size_t(p)].size() != t.curves_of_patch[size_t(q)].size()) {
+            r.why = patch_label(s, p) + " would go onto the " + patch_label(t, q);
+            return r;
+        }
+        for (int c : s.curves_of_patch[size_t(p)]) {
+            const int j = pairing[size_t(c)];
+            const bool on_left = s.left[size_t(c)] == p;
+            bool reversed;
+            if (t.left[size_t(j)] == q)
+                reversed = !on_left;
+            else if (t.right[size_t(j)] == q)
+                reversed = on_left;
+            else {
+                r.why = curve_label(s, c) + " bounds the " + patch_label(s, p) + " but its partner, " + curve_label(t, j) +
+                        ", does not bound the " + patch_label(t, q);
+                return r;
+            }
+            if (orientation[size_t(c)] >= 0 && orientation[size_t(c)] != (reversed ? 1 : 0)) {
+                r.why = curve_label(s, c) + "'s sides";
+                return r;
+            }
+            if (!sides_onto(c, reversed)) {
+                r.why = curve_label(s, c) + "'s sides";
+                return r;
+            }
+        }
+    }
+    r.reversed.resize(s.curves.size());
+    for (size_t c = 0; c < s.curves.size(); ++c) r.reversed[c] = char(orientation[c] == 1);
+    return r;
+}
+
+PatchLoop patch_loop(const Segmentation& s, int patch, int curve) {
+    PatchLoop loop;
+    loop.curve = curve;
+    loop.along_curve = s.left[size_t(curve)] == patch;
+    const std::vector<int>& vertices = s.curves[size_t(curve)];
+    const size_t n = vertices.size();
+    for (size_t i = 0; i < n; ++i) loop.vertices.push_back(vertices[loop.along_curve ? i : (n - i) % n]);
+    loop.u.assign(n + 1, 0.0);
+    for (size_t i = 0; i < n; ++i) {
+        const int a = loop.vertices[i], b = loop.vertices[(i + 1) % n];
+        loop.u[i + 1] = loop.u[i] + (s.mesh->positions[size_t(b)] - s.mesh->positions[size_t(a)]).norm();
+        loop.segment_face.push_back(Connectivity::face_of(find_halfedge(s.connectivity, a, b)));
+    }
+    const double total = loop.u[n];
+    if (!(total > 0.0)) fail(SMAP_ERROR_BAD_GEOMETRY, curve_label(s, curve) + " has zero length");
+    for (double& u : loop.u) u /= total;
+    loop.u[n] = 1.0;
+    return loop;
+}
+
+double fraction_of_loop_vertex(const PatchLoop& loop, int index_on_curve) {
+    const int n = int(loop.vertices.size());
+    return loop.u[size_t(loop.along_curve ? index_on_curve : (n - index_on_curve) % n)];
+}
+
+int loop_index(const PatchLoop& loop, int index_on_curve) {
+    const int n = int(loop.vertices.size());
+    return loop.along_curve ? index_on_curve : (n - index_on_curve) % n;
+}
+
+std::vector<int> sub_index_of_parent(const SubMesh& sub, int parent_vertices) {
+    std::vector<int> index(size_t(parent_vertices), -1);
+    for (size_t v = 0; v < sub.vertex_to_parent.size(); ++v) index[size_t(sub.vertex_to_parent[v])] = int(v);
+    return index;
+}
+
+// The layout's overlap: the area its triangles cover beyond the area they enclose (their signed
+// sum), relative; 0 exactly for an embedding, whatever the boundary polygon.
+void finish_layout(PatchLayout& layout, const Mesh& laid_out, const std::vector<Point2>& cell_uv) {
+    layout.corners.resize(laid_out.faces.size());
+    double signed_area = 0.0, covered = 0.0;
+    for (size_t f = 0; f < laid_out.faces.size(); ++f) {
+        for (int k = 0; k < 3; ++k) layout.corners[f][size_t(k)] = cell_uv[size_t(laid_out.faces[f][size_t(k)])];
+        const Point2 e1 = layout.corners[f][1] - layout.corners[f][0], e2 = layout.corners[f][2] - layout.corners[f][0];
+        const double area = 0.5 * (e1.x() * e2.y() - e1.y() * e2.x());
+        signed_area += area;
+        covered += std::abs(area);
+    }
+    layout.area_error = signed_area > 0.0 ? (covered - signed_area) / signed_area : 1.0;
+    layout.locator = location::PeriodicLocator(layout.corners);
+}
+
+void lay_out_disk(const Segmentation& s, int patch, PatchLayout& layout) {
+    const int curve = s.curves_of_patch[size_t(patch)][0];
+    layout.loops.push_back(patch_loop(s, patch, curve));
+    const Connectivity connectivity(layout.sub.mesh);
+    const std::vector<int> sub_of = sub_index_of_parent(layout.sub, s.mesh->vertex_count());
+    conformal::HarmonicMapOptions options;
+    options.start_vertex = sub_of[size_t(layout.loops[0].vertices[0])];
+    const conformal::HarmonicMapResult r = conformal::harmonic_map(layout.sub.mesh, connectivity, options);
+    layout.weights = r.weights;
+    layout.flips = conformal::count_flips(layout.sub.mesh, r.uv);
+    std::vector<Point2> cell(r.uv.size());
+    for (size_t v = 0; v < r.uv.size(); ++v) cell[v] = Point2(0.5, 0.5) + kDiskRadius * r.uv[v];
+    const PatchLoop& loop = layout.loops[0];
+    for (size_t j = 0; j + 1 < loop.u.size(); ++j)
+        layout.boundary_gap = std::max(layout.boundary_gap, kDiskRadius * (1.0 - std::cos(kPi * (loop.u[j + 1] - loop.u[j]))));
+    layout.boundary_gap = 1.01 * layout.boundary_gap + 1e-12;
+    finish_layout(layout, layout.sub.mesh, cell);
+}
+
+// `curves`: the patch's two curves, the one at y = 0 first.
+void lay_out_annulus(const Segmentation& s, int patch, const std::array<int, 2>& curves, PatchLayout& layout) {
+    layout.disk = false;
+    for (int c : curves) layout.loops.push_back(patch_loop(s, patch, c));
+    const Connectivity connectivity(layout.sub.mesh);
+    const TopologySummary topology = summarize_topology(layout.sub.mesh, connectivity);
+    if (topology.component_count != 1 || topology.boundary_loop_count != 2 || topology.genus != 0)
+        fail(SMAP_ERROR_WRONG_TOPOLOGY, "the " + patch_label(s, patch) + " is not an annulus (" +
+                                            std::to_string(topology.boundary_loop_count) + " boundary loops, genus " +
+                                            std::to_string(topology.genus) + ")");
+    const std::vector<int> sub_of = sub_index_of_parent(layout.sub, s.mesh->vertex_count());
+    std::array<std::vector<int>, 2> ends;
+    std::vector<char> blocked(size_t(layout.sub.mesh.vertex_count()), 0);
+    for (int side = 0; side < 2; ++side)
+        for (int v : layout.loops[size_t(side)].vertices) {
+            ends[size_t(side)].push_back(sub_of[size_t(v)]);
+            blocked[size_t(sub_of[size_t(v)])] = 1;
+        }
+    const std::vector<int> seam = topology::shortest_path(
+        connectivity, topology::edge_lengths(layout.sub.mesh, connectivity), ends[0], ends[1], blocked);
+    if (seam.size() < 2)
+        fail(SMAP_ERROR_BAD_GEOMETRY, "no edge path joins the two curves of the " + patch_label(s, patch));
+    const MeshEdit opened = cut_along_path(layout.sub.mesh, connectivity, seam, false);
+    const Connectivity opened_connectivity(opened.mesh);
+    const std::vector<std::vector<int>> boundary = opened_connectivity.boundary_vertex_loops();
+    if (boundary.size() != 1)
+        fail(SMAP_ERROR_WRONG_TOPOLOGY, "the " + patch_label(s, patch) + " did not open into a disk along its seam");
+    const std::vector<int>& loop = boundary[0];
+    const int start = seam.front(), end = seam.back();
+    std::vector<char> on_bottom(size_t(layout.sub.mesh.vertex_count()), 0);
+    for (int v : ends[0]) on_bottom[size_t(v)] = 1;
+    const auto original = [&](int v) { return opened.vertex_to_original[size_t(v)]; };
+    // Walking the opened disk's boundary counter-clockwise from the seam's start where the bottom
+    // curve follows: bottom curve, the other copy of the start, up the seam, a copy of the end,
+    // the top curve, the other copy of the end, down the seam.
+    const size_t n = loop.size();
+    size_t first = n;
+    for (size_t i = 0; i < n && first == n; ++i)
+        if (original(loop[i]) == start && original(loop[(i + 1) % n]) != end && on_bottom[size_t(original(loop[(i + 1) % n]))])
+            first = i;
+    // The corners (a, 0), (a + 1, 0), (b + 1, 1), (b, 1) as positions along the loop from `first`.
+    std::vector<size_t> corner;
+    for (size_t step = 0; step < n && first < n && corner.size() < 4; ++step)
+        if (original(loop[(first + step) % n]) == (corner.size() < 2 ? start : end)) corner.push_back(step);
+    if (corner.size() != 4)
+        fail(SMAP_ERROR_BAD_GEOMETRY, "the " + patch_label(s, patch) + "'s seam did not open into a disk");
+    const int start_index = s.position_on_curve[size_t(layout.sub.vertex_to_parent[size_t(start)])];
+    const int end_index = s.position_on_curve[size_t(layout.sub.vertex_to_parent[size_t(end)])];
+    const double a = fraction_of_loop_vertex(layout.loops[0], start_index);
+    const double b0 = -fraction_of_loop_vertex(layout.loops[1], end_index);
+    const double b = b0 + std::round(a - b0);
+    layout.twist = b - a;
+    // Both curves fixed by arc length (bottom: x from a to a + 1; top: from b + 1 back to b); the
+    // seam is free, its copy on the right the translate by (1, 0) of its copy on the left.
+    const int opened_vertices = opened.mesh.vertex_count();
+    std::vector<char> fixed(size_t(opened_vertices), 0);
+    std::vector<Vec2> values(size_t(opened_vertices), Vec2::Zero());
+    std::vector<int> translate_of(size_t(opened_vertices), -1);
+    const auto along = [&](size_t from, size_t to, const Vec2& p, const Vec2& q) {
+        std::vector<double> length{0.0};
+        for (size_t step = from; step < to; ++step)
+            length.push_back(length.back() + (opened.mesh.positions[size_t(loop[(first + step + 1) % n])] -
+                                              opened.mesh.positions[size_t(loop[(first + step) % n])])
+                                                 .norm());
+        for (size_t step = from; step <= to; ++step) {
+            const int v = loop[(first + step) % n];
+            fixed[size_t(v)] = 1;
+            values[size_t(v)] = p + (q - p) * (length[step - from] / length.back());
+        }
+    };
+    along(0, corner[1], Vec2(a, 0.0), Vec2(a + 1.0, 0.0));
+    along(corner[2], corner[3], Vec2(b + 1.0, 1.0), Vec2(b, 1.0));
+    std::vector<int> left_copy(size_t(layout.sub.mesh.vertex_count()), -1);
+    for (size_t step = corner[3] + 1; step < n; ++step) left_copy[size_t(original(loop[(first + step) % n]))] = loop[(first + step) % n];
+    for (size_t step = corner[1] + 1; step < corner[2]; ++step) {
+        const int v = loop[(first + step) % n];
+        translate_of[size_t(v)] = left_copy[size_t(original(v))];
+    }
+    const conformal::HarmonicMapResult r =
+        conformal::periodic_harmonic_map(opened.mesh, fixed, values, translate_of, Vec2(1.0, 0.0));
+    layout.weights = r.weights;
+    layout.flips = conformal::count_flips(opened.mesh, r.uv);
+    std::vector<Point2> cell(r.uv.size());
+    for (size_t v = 0; v < r.uv.size(); ++v)
+        cell[v] = Point2(r.uv[v].x(), kCylinderBottom + kCylinderHeight * r.uv[v].y());
+    finish_layout(layout, opened.mesh, cell);
+}
+
+// A point at a vertex of a curve or on one of its edges: the curve, the loop of `patch` that
+// runs along it and the arc-length fraction there.
+bool on_curve(const Segmentation& s, int patch, const SurfacePoint& p, int& loop_number, double& u) {
+    const Face& f = s.mesh->faces[size_t(p.face)];
+    const PatchLayout& layout = s.layouts[size_t(patch)];
+    auto loop_of = [&](int curve) {
+        for (size_t l = 0; l < layout.loops.size(); ++l)
+            if (layout.loops[l].curve == curve) return int(l);
+        return -1;
+    };
+    for (int k = 0; k < 3; ++k) {
+        const int v = f[size_t(k)], c = s.curve_of_vertex[size_t(v)];
+        if (p.bary[k] >= 1.0 - kOnCurve && c >= 0 && (loop_number = loop_of(c)) >= 0) {
+            u = fraction_of_loop_vertex(layout.loops[size_t(loop_number)], s.position_on_curve[size_t(v)]);
+            return true;
+        }
+    }
+    for (int k = 0; k < 3; ++k) {
+        if (p.bary[k] > kOnCurve) continue;
+        const int v = f[size_t((k + 1) % 3)], w = f[size_t((k + 2) % 3)];
+        const int c = s.curve_of_vertex[size_t(v)];
+        if (c < 0 || s.curve_of_vertex[size_t(w)] != c || (loop_number = loop_of(c)) < 0) continue;
+        const PatchLoop& loop = layout.loops[size_t(loop_number)];
+        const int n = int(loop.vertices.size());
+        const int i = loop_index(loop, s.position_on_curve[size_t(v)]), j = loop_index(loop, s.position_on_curve[size_t(w)]);
+        const double wv = p.bary[(k + 1) % 3], ww = p.bary[(k + 2) % 3], total = wv + ww;
+        if ((i + 1) % n == j) {
+            u = loop.u[size_t(i)] + (ww / total) * (loop.u[size_t(i) + 1] - loop.u[size_t(i)]);
+            return true;
+        }
+        if ((j + 1) % n == i) {
+            u = loop.u[size_t(j)] + (wv / total) * (loop.u[size_t(j) + 1] - loop.u[size_t(j)]);
+            return true;
+        }
+    }
+    return false;
+}
+
+SurfacePoint point_at_fraction(const Segmentation& s, const PatchLoop& loop, double u) {
+    const size_t n = loop.vertices.size();
+    size_t j = size_t(std::upper_bound(loop.u.begin(), loop.u.end(), u) - loop.u.begin());
+    j = std::min(std::max<size_t>(j, 1), n) - 1;
+    const double span = loop.u[j + 1] - loop.u[j];
+    const double t = span > 0.0 ? std::clamp((u - loop.u[j]) / span, 0.0, 1.0) : 0.0;
+    SurfacePoint p;
+    p.face = loop.segment_face[j];
+    p.bary = Vec3::Zero();
+    const Face& f = s.mesh->faces[size_t(p.face)];
+    for (int k = 0; k < 3; ++k) {
+        if (f[size_t(k)] == loop.vertices[j]) p.bary[k] += 1.0 - t;
+        if (f[size_t(k)] == loop.vertices[(j + 1) % n]) p.bary[k] += t;
+    }
+    return p;
+}
+
+Location carry(const Segmentation& from, const Segmentation& to, const SurfacePoint& p) {
+    const int patch = from.patch_of_face[size_t(p.face)];
+    const int partner = from.partner[size_t(patch)];
+    const PatchLayout& source = from.layouts[size_t(patch)];
+    const PatchLayout& target = to.layouts[size_t(partner)];
+    int loop_number = -1;
+    double u = 0.0;
+    if (on_curve(from, patch, p, loop_number, u)) return Location{point_at_fraction(to, target.loops[size_t(loop_number)], u), true};
+    const location::PeriodicLocator::Triangle& c = source.corners[size_t(from.local_face[size_t(p.face)])];
+    const Point2 q = p.bary[0] * c[0] + p.bary[1] * c[1] + p.bary[2] * c[2];
+    Location found = target.locator.locate(q);
+    if (!found.inside && target.disk) {
+        // A point near the circle may fall between it and the partner's boundary chords.
+        const location::PeriodicLocator::Triangle& d = target.locator.face(found.point.face);
+        const Point2 clamped = found.point.bary[0] * d[0] + found.point.bary[1] * d[1] + found.point.bary[2] * d[2];
+        found.inside = (clamped - q).norm() <= target.boundary_gap;
+    }
+    found.point.face = to.patch_faces[size_t(partner)][size_t(found.point.face)];
+    return found;
+}
+
+class CurvePatchLink : public MapLink {
+public:
+    CurvePatchLink(std::shared_ptr<const Segmentation> a, std::shared_ptr<const Segmentation> b)
+        : a_(std::move(a)), b_(std::move(b)) {}
+    const std::shared_ptr<const Mesh>& mesh_a() const override { return a_->mesh; }
+    const std::shared_ptr<const Mesh>& mesh_b() const override { return b_->mesh; }
+    Location a_to_b(const SurfacePoint& p) const override { return carry(*a_, *b_, p); }
+    Location b_to_a(const SurfacePoint& p) const override { return carry(*b_, *a_, p); }
+    DomainDiagnostics diagnostics() const override {
+        DomainDiagnostics d;
+        d.domain = "curve patches";
+        for (const PatchLayout& l : a_->layouts) {
+            d.a_flipped_triangles += l.flips;
+            d.a_area_error = std::max(d.a_area_error, l.area_error);
+        }
+        for (const PatchLayout& l : b_->layouts) {
+            d.b_flipped_triangles += l.flips;
+            d.b_area_error = std::max(d.b_area_error, l.area_error);
+        }
+        return d;
+    }
+
+private:
+    std::shared_ptr<const Segmentation> a_, b_;
+};
+
+// Splits, at its midpoint, every edge that joins two vertices of one curve without running along
+// it. On the cylinder a curve is a straight side, and such an edge (the third side of a face
+// whose other two run along the curve, say) would lay a triangle flat on it; the layout is a
+// bijection only once none is left (Floater's condition on a convex boundary). The midpoints are
+// off every curve and add no such edge. Nothing when there is none; else the refinement, the
+// input's vertices first.
+std::shared_ptr<const CommonSubdivision> split_dividing_edges(const Mesh& mesh, const std::vector<std::vector<int>>& curves,
+                                                              int& split_count) {
+    std::vector<int> curve_of(size_t(mesh.vertex_count()), -1);
+    for (size_t c = 0; c < curves.size(); ++c)
+        for (int v : curves[c]) curve_of[size_t(v)] = int(c);
+    const auto along_curve = [&](int u, int v) {
+        const std::vector<int>& curve = curves[size_t(curve_of[size_t(u)])];
+        const auto at = std::find(curve.begin(), curve.end(), u) - curve.begin();
+        const size_t n = curve.size();
+        return curve[(size_t(at) + 1) % n] == v || curve[(size_t(at) + n - 1) % n] == v;
+    };
+    std::vector<std::array<int, 2>> dividing;
+    const Connectivity connectivity(mesh);
+    for (int e = 0; e < connectivity.edge_count(); ++e) {
+        const int h = connectivity.edge_halfedge(e), u = connectivity.from(h), v = connectivity.to(h);
+        if (curve_of[size_t(u)] >= 0 && curve_of[size_t(u)] == curve_of[size_t(v)] && !along_curve(u, v))
+            dividing.push_back({u, v});
+    }
+    split_count = int(dividing.size());
+    if (dividing.empty()) return nullptr;
+    auto refined = std::make_shared<CommonSubdivision>();
+    refined->mesh = mesh;
+    refined->input_vertices = mesh.vertex_count();
+    refined->parent_face.resize(mesh.faces.size());
+    for (size_t f = 0; f < mesh.faces.size(); ++f) refined->parent_face[f] = int(f);
+    for (const std::array<int, 2>& edge : dividing) {
+        SplitResult split = split_edge(refined->mesh, edge[0], edge[1], 0.5);
+        std::vector<int> parents(split.mesh.faces.size());
+        for (size_t f = 0; f < parents.size(); ++f)
+            parents[f] = refined->parent_face[size_t(split.face_to_original[f])];
+        refined->mesh = std::move(split.mesh);
+        refined->parent_face = std::move(parents);
+    }
+    return refined;
+}
+
+std::vector<int> reversed_curve(const std::vector<int>& curve) {
+    std::vector<int> r{curve[0]};
+    r.insert(r.end(), curve.rbegin(), curve.rend() - 1);
+    return r;
+}
+
+}  // namespace
+
+CurvePatchMap map_by_curves(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,
+                            const CurvePatchMapOptions& options, const Progress& progress) {
+    if (!source || !target) fail(SMAP_ERROR_INVALID_ARGUMENT, "map_by_curves: missing mesh");
+    const size_t k = options.source_curves.size();
+    if (k == 0) fail(SMAP_ERROR_INVALID_ARGUMENT, "the map by feature curves needs at least one curve on each surface");
+    if (options.target_curves.size() != k)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "the source has " + std::to_string(k) + " feature curves and the target " +
+                                              std::to_string(options.target_curves.size()) + ": they must correspond");
+    // The curves are checked on the inputs, so that errors name the caller's vertices; the
+    // patches are laid out on the inputs with their dividing edges split, if they have any. The
+    // source's refinement stays the map's source: a face of the input with all three corners on
+    // one curve would have a flat image.
+    CurvePatchMapStats stats;
+    std::vector<SurfaceMap::Step> steps;
+    std::shared_ptr<const RefinementLink> source_refinement, target_refinement;
+    const auto refine = [](const std::string& name, const std::shared_ptr<const Mesh>& mesh,
+                           const std::vector<std::vector<int>>& curves, int& split_count) {
+        check_feature_curves(name, *mesh, Connectivity(*mesh), curves);
+        const std::shared_ptr<const CommonSubdivision> refined = split_dividing_edges(*mesh, curves, split_count);
+        return refined ? std::make_shared<const RefinementLink>(mesh, refined) : nullptr;
+    };
+    source_refinement = refine("source", source, options.source_curves, stats.source_split_edges);
+    target_refinement = refine("target", target, options.target_curves, stats.target_split_edges);
+    auto s = std::make_shared<Segmentation>(
+        segment("source", source_refinement ? source_refinement->mesh_b() : source, options.source_curves));
+    auto t = std::make_shared<Segmentation>(
+        segment("target", target_refinement ? target_refinement->mesh_b() : target, options.target_curves));
+    progress.report(0.05);
+
+    std::vector<char> nearer_reversed(k, 0);
+    const auto signature_start = Clock::now();
+    if (options.pairing.empty()) {
+        stats.pairing_origin = "signatures";
+        std::vector<std::vector<double>> a, b, b_reversed;
+        for (const std::vector<int>& curve : s->curves) a.push_back(signature::curve_signature(*s->mesh, curve).samples);
+        for (const std::vector<int>& curve : t->curves) {
+            b.push_back(signature::curve_signature(*t->mesh, curve).samples);
+            b_reversed.push_back(signature::curve_signature(*t->mesh, reversed_curve(curve)).samples);
+        }
+        signature::SignatureDistanceOptions distance;
+        distance.fit_rotation = true;  // the default direction vertices do not correspond across shapes
+        const signature::CurveMatching forward = signature::match_curves(a, b, distance);
+        const signature::CurveMatching backward = signature::match_curves(a, b_reversed, distance);
+        stats.cost.resize(k * k);
+        for (size_t i = 0; i < k * k; ++i) stats.cost[i] = std::min(forward.cost[i], backward.cost[i]);
+        const signature::Assignment assignment = signature::solve_assignment(stats.cost, int(k), int(k));
+        stats.pairing = assignment.column_of_row;
+        for (size_t i = 0; i < k; ++i)
+            nearer_reversed[i] = char(backward.cost[i * k + size_t(stats.pairing[i])] < forward.cost[i * k + size_t(stats.pairing[i])]);
+    } else {
+        stats.pairing_origin = "caller";
+        stats.pairing = options.pairing;
+        if (stats.pairing.size() != k)
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "the curve pairing has " + std::to_string(stats.pairing.size()) +
+                                                  " entries for " + std::to_string(k) + " source curves");
+        std::vector<char> used(k, 0);
+        for (size_t i = 0; i < k; ++i) {
+            const int j = stats.pairing[i];
+            if (j < 0 || size_t(j) >= k || used[size_t(j)])
+                fail(SMAP_ERROR_INVALID_ARGUMENT, "the curve pairing is not a permutation of the target's " +
+                                                      std::to_string(k) + " curves: entry " + std::to_string(i) +
+                                                      " is " + std::to_string(j));
+            used[size_t(j)] = 1;
+        }
+    }
+    stats.signature_seconds = seconds_since(signature_start);
+    progress.report(0.4);
+
+    PatchCorrespondence match = correspond_patches(*s, *t, stats.pairing, nearer_reversed[0] != 0);
+    if (match.reversed.empty()) {
+        const PatchCorrespondence other = correspond_patches(*s, *t, stats.pairing, nearer_reversed[0] == 0);
+        if (other.reversed.empty())
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "the feature curves' patches do not correspond under the pairing: " +
+                                                  match.why + " (either way round)");
+        match = other;
+    }
+    stats.reversed = match.reversed;
+    s->partner = match.target_of_source;
+    t->partner.assign(t->patch_faces.size(), -1);
+    for (size_t p = 0; p < s->partner.size(); ++p) t->partner[size_t(s->partner[p])] = int(p);
+
+    const auto layout_start = Clock::now();
+    s->layouts.resize(s->patch_faces.size());
+    t->layouts.resize(t->patch_faces.size());
+    for (size_t p = 0; p < s->patch_faces.size(); ++p) {
+        const int q = s->partner[p];
+        const std::vector<int>& curves = s->curves_of_patch[p];
+        if (curves.size() > 2)
+            fail(SMAP_ERROR_WRONG_TOPOLOGY, "the " + patch_label(*s, int(p)) +
+                                                " is a sphere with " + std::to_string(curves.size()) +
+                                                " holes: the map by feature curves handles disks and annuli");
+        PatchLayout& a = s->layouts[p];
+        PatchLayout& b = t->layouts[size_t(q)];
+        a.sub = extract_faces(*s->mesh, s->connectivity, s->patch_faces[p]);
+        b.sub = extract_faces(*t->mesh, t->connectivity, t->patch_faces[size_t(q)]);
+        CurvePatch info;
+        info.source_curves = curves;
+        info.source_faces = int(s->patch_faces[p].size());
+        info.target_faces = int(t->patch_faces[size_t(q)].size());
+        if (curves.size() == 1) {
+            info.kind = "disk";
+            lay_out_disk(*s, int(p), a);
+            lay_out_disk(*t, q, b);
+        } else {
+            info.kind = "annulus";
+            lay_out_annulus(*s, int(p), {curves[0], curves[1]}, a);
+            lay_out_annulus(*t, q, {stats.pairing[size_t(curves[0])], stats.pairing[size_t(curves[1])]}, b);
+            info.twist = a.twist;
+            info.target_twist = b.twist;
+        }
+        info.source_weights = a.weights;
+        info.target_weights = b.weights;
+        info.source_layout_flips = a.flips;
+        info.target_layout_flips = b.flips;
+        stats.patches.push_back(info);
+        progress.report(0.4 + 0.4 * double(p + 1) / double(s->patch_faces.size()));
+    }
+    stats.layout_seconds = seconds_since(layout_start);
+
+    const auto table_start = Clock::now();
+    steps.push_back({std::make_shared<const CurvePatchLink>(s, t), false});
+    if (target_refinement) steps.push_back({target_refinement, true});
+    SurfaceMap map = SurfaceMap::chain(std::move(steps));
+    stats.table_seconds = seconds_since(table_start);
+    progress.report(1.0);
+    return CurvePatchMap{std::move(map), std::move(stats)};
+}
+
+}  // namespace smap::surfacemap

@@ -472,6 +472,14 @@ SMAP_API smap_status smap_loops_intersection(const smap_loops* loops, size_t i, 
 SMAP_API smap_status smap_intersection_number(const smap_mesh* mesh, const int32_t* a, size_t a_count,
                                               const int32_t* b, size_t b_count, int32_t* out_number);
 
+/* A shortest vertex path along the mesh's edges (Euclidean edge lengths, Dijkstra) from vertex
+ * `from` to vertex `to`, both included (from == to: that one vertex). *out_count gets its vertex
+ * count; dst NULL asks for the count only, and a capacity of the mesh's vertex count always
+ * suffices. A vertex outside the mesh gives SMAP_ERROR_INDEX_OUT_OF_RANGE, `to` in another
+ * component SMAP_ERROR_INVALID_ARGUMENT. */
+SMAP_API smap_status smap_shortest_path(const smap_mesh* mesh, int32_t from, int32_t to, int32_t* dst, size_t capacity,
+                                        size_t* out_count);
+
 /* Cuts the loop set's mesh along a system of loops (SMAP_LOOPS_SYSTEM only, else
  * SMAP_ERROR_INVALID_ARGUMENT) into one topological 4g-gon (holding the surface's holes, if
  * any; SMAP_CUT_BOUNDARY is the polygon's loop). The disk is returned as a new mesh
@@ -1198,6 +1206,17 @@ SMAP_API smap_status smap_match_curves(const smap_signature* const* a, size_t a_
 /* The assignment alone, for any rows x columns cost matrix (row-major, finite). */
 SMAP_API smap_status smap_assignment_solve(const double* cost, size_t rows, size_t columns, int32_t* assignment_out,
                                            size_t capacity, double* out_total_cost);
+
+/* A ready-made curve: the section of the mesh by the plane through its area centroid normal to
+ * principal axis `axis` of its area moments (0: of the largest moment, the longest direction;
+ * 2: of the smallest; the axes the genus-0 alignment uses), snapped to a simple closed vertex
+ * cycle (the boundary of the faces wholly on the positive side, a vertex it would pass twice
+ * moved to the negative side, the surface's boundary avoided; of several cycles the longest),
+ * as smap_signature_compute takes it: the first vertex not repeated. *out_count gets its vertex
+ * count; dst NULL asks for the count only, a capacity of the vertex count always suffices.
+ * SMAP_ERROR_INVALID_ARGUMENT for an axis outside 0..2 or a plane that leaves no cycle. */
+SMAP_API smap_status smap_plane_section(const smap_mesh* mesh, int32_t axis, int32_t* dst, size_t capacity,
+                                        size_t* out_count);
 
 /* The shape distance of two closed genus-0 meshes; options may be NULL. */
 SMAP_API smap_status smap_shape_distance(const smap_mesh* first, const smap_mesh* second,

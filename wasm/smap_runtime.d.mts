@@ -189,6 +189,9 @@ export interface SmapRuntime {
     /** length elements of Ctor that fill(frame, dst, length) writes at the heap address dst. */
     output<C extends HeapArrayConstructor>(Ctor: C, length: number,
         fill: (f: SmapFrame, dst: number, length: number) => void): HeapArrayOf<C>;
+    /** A vertex path or cycle: fn(mesh, ...args, dst, capacity, size_t* count) called once with the vertex count as capacity. */
+    vertexList(mesh: { readonly handle: number; readonly vertexCount: number }, fn: `smap_${string}`,
+        ...args: number[]): Int32Array<ArrayBuffer>;
     /** The size-query pattern: query(frame, dst, capacity, outSize) with dst 0, then with a buffer; the bytes. */
     sized(query: (f: SmapFrame, dst: number, capacity: number, outSize: number) => void): Uint8Array<ArrayBuffer>;
     /** The same, the result read by read(dst, size). */

@@ -164,6 +164,17 @@ export class Runtime {
         return this.output(Ctor, length, (f, dst) => this.call(copyFn, handle, dst, length));
     }
 
+    // A vertex path or cycle of mesh: fn(mesh, ...args, dst, capacity, size_t* count) with a
+    // capacity of the vertex count, which always suffices; one call, no size query.
+    vertexList(mesh, fn, ...args) {
+        const capacity = mesh.vertexCount;
+        return this.frame((f) => {
+            const dst = f.alloc(4 * capacity), count = f.outSize();
+            this.call(fn, mesh.handle, ...args, dst, capacity, count);
+            return this.read(Int32Array, dst, f.readOut('size', count));
+        });
+    }
+
     // The size-query pattern: query(f, dst, capacity, outSize) once with dst 0 for the size, then
     // with a buffer of that size; read(dst, size) takes the result (default: the bytes).
     sized(query, read = (dst, size) => this.read(Uint8Array, dst, size)) {

@@ -1,5 +1,5 @@
-// TypeScript declarations of smap_signature.mjs: smap.Signature, signatureDistance, matchCurves
-// and shapeDistance.
+// TypeScript declarations of smap_signature.mjs: smap.Signature, signatureDistance, matchCurves,
+// planeSection and shapeDistance.
 import type { Mesh } from './smap_mesh.mjs';
 import { Handle } from './smap_runtime.mjs';
 import type { ProgressCallback } from './smap_runtime.mjs';
@@ -82,6 +82,8 @@ export interface ShapeDistanceReport {
 export interface SignatureApi {
     signatureDistance(first: Signature, second: Signature, options?: SignatureDistanceOptions): SignatureFit;
     matchCurves(a: Signature[], b: Signature[], options?: SignatureDistanceOptions): CurveMatching;
+    /** The section by the plane through the centroid normal to principal axis 0, 1 or 2, as a simple closed vertex cycle. */
+    planeSection(mesh: Mesh, axis: number): Int32Array<ArrayBuffer>;
     shapeDistance(first: Mesh, second: Mesh, options?: ShapeDistanceOptions,
         onProgress?: ProgressCallback): ShapeDistanceReport;
 }

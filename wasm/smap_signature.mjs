@@ -9,6 +9,7 @@
 //   } finally { a.dispose(); }
 //   const { cost, assignment } = smap.matchCurves([a1, a2], [b1, b2]);
 //   const { distance } = smap.shapeDistance(meshA, meshB, { beta: 0 });
+//   const waist = smap.planeSection(mesh, 0);                // a curve to start from
 import { Handle, RUNTIME } from './smap_runtime.mjs';
 
 export class Signature extends Handle {
@@ -75,6 +76,11 @@ export function signatureApi(rt) {
                 };
             });
         },
+
+        // A ready-made curve: the section by the plane through the area centroid normal to
+        // principal axis `axis` (0: of the largest area moment ... 2: the smallest), as a simple
+        // closed vertex cycle (Int32Array, the first vertex not repeated) that compute() takes.
+        planeSection(mesh, axis) { return rt.vertexList(mesh, 'smap_plane_section', axis); },
 
         // Two closed genus-0 meshes. options: beta (default 1), latitudes, spreadRotations, refined,
         // sphereMethod, logConformalFactor. Returns { distance, energy, lambdaEnergy,

@@ -1,4 +1,4 @@
-// TypeScript declarations of smap_topology.mjs: smap.Loops and smap.intersectionNumber.
+// TypeScript declarations of smap_topology.mjs: smap.Loops, smap.intersectionNumber and smap.shortestPath.
 import type { Mesh } from './smap_mesh.mjs';
 import { Handle } from './smap_runtime.mjs';
 import type { ProgressCallback } from './smap_runtime.mjs';
@@ -60,4 +60,6 @@ export declare class Loops extends Handle {
 export interface TopologyApi {
     /** Algebraic intersection number of two closed vertex paths on a mesh (first vertex repeated at the end). */
     intersectionNumber(mesh: Mesh, a: ArrayLike<number>, b: ArrayLike<number>): number;
+    /** A shortest vertex path along the mesh's edges (Euclidean lengths) from `from` to `to`, both included. */
+    shortestPath(mesh: Mesh, from: number, to: number): Int32Array<ArrayBuffer>;
 }

@@ -1,5 +1,6 @@
 // Topology (src/topology; smap.h section "Topology"): homology bases, systems of loops, the cut
-// to a disk, handle and tunnel loops as smap.Loops, and smap.intersectionNumber.
+// to a disk, handle and tunnel loops as smap.Loops, smap.intersectionNumber and
+// smap.shortestPath.
 //
 //   const loops = smap.Loops.compute(torus, 'system');
 //   try {
@@ -96,5 +97,9 @@ export function topologyApi(rt) {
                 return f.readOut('i32', out);
             });
         },
+
+        // A shortest vertex path along the mesh's edges (Euclidean lengths) from vertex `from` to
+        // vertex `to`, both included (Int32Array).
+        shortestPath(mesh, from, to) { return rt.vertexList(mesh, 'smap_shortest_path', from, to); },
     };
 }

@@ -275,6 +275,7 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "smap_loops_mesh": (S, [H, handle_p]),
     "smap_loops_intersection": (S, [H, c_size_t, c_size_t, c_int32_p]),
     "smap_intersection_number": (S, [H, c_int32_p, c_size_t, c_int32_p, c_size_t, c_int32_p]),
+    "smap_shortest_path": (S, [H, c_int32, c_int32, c_int32_p, c_size_t, c_size_t_p]),
     "smap_loops_cut_to_disk": (S, [H, PROGRESS, c_void_p, handle_p]),
     "smap_loops_cut_count": (S, [H, c_int32, c_size_t_p]),
     "smap_loops_copy_cut": (S, [H, c_int32, c_int32_p, c_size_t]),
@@ -376,6 +377,7 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
                               POINTER(SignatureDistanceOptions), c_double_p, c_size_t, c_int32_p, c_size_t,
                               c_double_p]),
     "smap_assignment_solve": (S, [c_double_p, c_size_t, c_size_t, c_int32_p, c_size_t, c_double_p]),
+    "smap_plane_section": (S, [H, c_int32, c_int32_p, c_size_t, c_size_t_p]),
     "smap_shape_distance": (S, [H, H, POINTER(ShapeDistanceOptions), PROGRESS, c_void_p,
                                 POINTER(ShapeDistanceReport)]),
 }

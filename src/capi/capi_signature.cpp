@@ -3,6 +3,7 @@
 #include "capi/mesh_object.h"
 #include "signature/signature.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -193,6 +194,19 @@ SMAP_API smap_status smap_signature_distance(const smap_signature* first, const 
         const SignatureObject& b = signature_object(second, "second");
         require_pointer(out, "out");
         *out = to_c(signature::signature_distance(a.signature.samples, b.signature.samples, distance_options(options)));
+    });
+}
+
+SMAP_API smap_status smap_plane_section(const smap_mesh* mesh, int32_t axis, int32_t* dst, size_t capacity,
+                                        size_t* out_count) {
+    return guarded([&] {
+        const MeshObject& m = mesh_object(mesh);
+        require_pointer(out_count, "out_count");
+        const std::vector<int> cycle = signature::plane_section_cycle(m.mesh, axis);
+        *out_count = cycle.size();
+        if (!dst) return;
+        require_capacity(capacity, cycle.size(), "dst");
+        std::copy(cycle.begin(), cycle.end(), dst);
     });
 }
 

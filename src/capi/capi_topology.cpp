@@ -4,9 +4,11 @@
 #include "topology/cut_to_disk.h"
 #include "topology/handle_tunnel_loops.h"
 #include "topology/intersection_number.h"
+#include "topology/shortest_paths.h"
 #include "topology/system_of_loops.h"
 #include "topology/tree_cotree.h"
 
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -195,6 +197,31 @@ SMAP_API smap_status smap_intersection_number(const smap_mesh* mesh, const int32
         const MeshObject& m = mesh_object(mesh);
         require_pointer(out_number, "out_number");
         *out_number = topology::intersection_number(m.connectivity(), path_from(a, a_count, "a"), path_from(b, b_count, "b"));
+    });
+}
+
+SMAP_API smap_status smap_shortest_path(const smap_mesh* mesh, int32_t from, int32_t to, int32_t* dst, size_t capacity,
+                                        size_t* out_count) {
+    return guarded([&] {
+        const MeshObject& m = mesh_object(mesh);
+        require_pointer(out_count, "out_count");
+        const auto require_vertex = [&](int32_t v, const char* name) {
+            if (v < 0 || v >= m.mesh.vertex_count())
+                fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, std::string("smap_shortest_path: ") + name + " vertex " +
+                                                        std::to_string(v) + " is outside the mesh's " +
+                                                        std::to_string(m.mesh.vertex_count()) + " vertices");
+        };
+        require_vertex(from, "from");
+        require_vertex(to, "to");
+        const Connectivity& c = m.connectivity();
+        const std::vector<int> path = topology::shortest_path(c, topology::edge_lengths(m.mesh, c), {from}, {to});
+        if (path.empty())
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "smap_shortest_path: vertex " + std::to_string(to) +
+                                                  " cannot be reached from vertex " + std::to_string(from));
+        *out_count = path.size();
+        if (!dst) return;
+        require_capacity(capacity, path.size(), "dst");
+        std::copy(path.begin(), path.end(), dst);
     });
 }
 

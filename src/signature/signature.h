@@ -8,6 +8,8 @@
 //                              transformations of the disk (the equivalence of equation (3))
 //   assignment.h               optimal one-to-one assignment of a cost matrix (Hungarian algorithm)
 //   curve_matching.h           matching two sets of curves by signature distance
+//   plane_section.h            a ready-made curve: the section by a plane through the centroid
+//                              normal to a principal axis, as a simple vertex cycle
 //   conformal_representation.h a closed genus-0 shape's conformal factor and mean curvature on the
 //                              unit sphere, resampled on a fixed grid
 //   shape_distance.h           the matching energy E(S1, S2) of section 7.4 between two
@@ -18,5 +20,6 @@
 #include "signature/conformal_representation.h"
 #include "signature/curve_matching.h"
 #include "signature/curve_signature.h"
+#include "signature/plane_section.h"
 #include "signature/shape_distance.h"
 #include "signature/signature_distance.h"

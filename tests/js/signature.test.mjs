@@ -64,3 +64,33 @@ test('shape distance: a re-triangulated sphere is nearer than an ellipsoid, and 
         for (const m of [uv, ico, ellipsoid, torus]) m.dispose();
     }
 });
+
+test('a plane section of an ellipsoid is a simple cycle the signature takes; shortest paths join its vertices', () => {
+    // Semi-axes 2, 1, 0.7: principal axis 0 is x, so the section lies on x = 0, within an edge.
+    const ellipsoid = smap.Mesh.primitive('ellipsoid', 32, 2.0, 1.0, 0.7);
+    try {
+        const cycle = smap.planeSection(ellipsoid, 0);
+        const p = ellipsoid.positions();
+        assert.ok(cycle.length >= 16, `${cycle.length} vertices`);
+        assert.equal(new Set(cycle).size, cycle.length, 'no vertex twice');
+        const xs = Array.from(cycle, (v) => p[3 * v]);
+        assert.ok(Math.max(...xs) - Math.min(...xs) < 0.3, `x within an edge of the plane: ${Math.min(...xs)}..${Math.max(...xs)}`);
+        // Consecutive vertices are neighbours: the shortest path between them is that edge.
+        for (let k = 0; k < cycle.length; ++k)
+            assert.deepEqual(Array.from(smap.shortestPath(ellipsoid, cycle[k], cycle[(k + 1) % cycle.length])),
+                [cycle[k], cycle[(k + 1) % cycle.length]]);
+        const path = smap.shortestPath(ellipsoid, cycle[0], cycle[cycle.length >> 1]);
+        assert.equal(path[0], cycle[0]);
+        assert.equal(path[path.length - 1], cycle[cycle.length >> 1]);
+        const signature = smap.Signature.compute(ellipsoid, cycle);
+        try {
+            assert.equal(signature.samples().length, 512);
+        } finally {
+            signature.dispose();
+        }
+        assert.throws(() => smap.planeSection(ellipsoid, 3), (e) => e.statusName === 'SMAP_ERROR_INVALID_ARGUMENT' && /axis 3/.test(e.message));
+        assert.throws(() => smap.shortestPath(ellipsoid, 0, ellipsoid.vertexCount), (e) => e.statusName === 'SMAP_ERROR_INDEX_OUT_OF_RANGE');
+    } finally {
+        ellipsoid.dispose();
+    }
+});

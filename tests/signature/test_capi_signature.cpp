@@ -9,6 +9,7 @@
 #include "signature/signature.h"
 #include "signature_fixtures.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -172,6 +173,87 @@ TEST_SUITE("signature") {
         CHECK(std::abs(same.distance - std::sqrt(same.energy)) < 1e-12);
         o.beta = -1.0;
         CHECK(smap_shape_distance(a.mesh, b.mesh, &o, nullptr, nullptr, &same) == SMAP_ERROR_INVALID_ARGUMENT);
+    }
+
+    TEST_CASE("c_abi_plane_section_of_an_ellipsoid_is_a_simple_cycle_along_its_principal_ellipse") {
+        // Semi-axes 2, 1, 0.7 along x, y, z: principal axis 0 is x, axis 2 is z. The section by
+        // the plane normal to axis k is the ellipse of the other two semi-axes; the cycle is
+        // snapped to vertices within an edge of the plane, on its positive side, and goes once
+        // around the axis. Its length is at least the ellipse's, less the chords' shortfall and
+        // the narrowing within an edge of the plane (under 2% here), and at most a staircase's,
+        // sqrt(2) times it.
+        MeshHandle m;
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ELLIPSOID, 32, 2.0, 1.0, 0.7, &m.mesh) == SMAP_OK);
+        size_t n = 0, t = 0;
+        REQUIRE(smap_mesh_vertex_count(m.mesh, &n) == SMAP_OK);
+        REQUIRE(smap_mesh_triangle_count(m.mesh, &t) == SMAP_OK);
+        std::vector<double> p(3 * n);
+        std::vector<int32_t> faces(3 * t);
+        REQUIRE(smap_mesh_copy_positions(m.mesh, p.data(), p.size()) == SMAP_OK);
+        REQUIRE(smap_mesh_copy_triangles(m.mesh, faces.data(), faces.size()) == SMAP_OK);
+        const auto distance = [&](int32_t a, int32_t b) {
+            return std::hypot(p[3 * size_t(a)] - p[3 * size_t(b)], p[3 * size_t(a) + 1] - p[3 * size_t(b) + 1],
+                              p[3 * size_t(a) + 2] - p[3 * size_t(b) + 2]);
+        };
+        double longest_edge = 0.0;
+        for (size_t f = 0; f < t; ++f)
+            for (size_t k = 0; k < 3; ++k)
+                longest_edge = std::max(longest_edge, distance(faces[3 * f + k], faces[3 * f + (k + 1) % 3]));
+        // Ramanujan's perimeter of the ellipse with semi-axes a, b.
+        const auto perimeter = [](double a, double b) {
+            return M_PI * (3.0 * (a + b) - std::sqrt((3.0 * a + b) * (a + 3.0 * b)));
+        };
+        const struct {
+            int32_t axis;
+            int coordinate;
+            double expected;
+        } cases[] = {{0, 0, perimeter(1.0, 0.7)}, {2, 2, perimeter(2.0, 1.0)}};
+        const auto winding = [&](const std::vector<int32_t>& cycle, int coordinate) {
+            const size_t u = size_t(coordinate + 1) % 3, w = size_t(coordinate + 2) % 3;
+            double turn = 0.0;
+            for (size_t k = 0; k < cycle.size(); ++k) {
+                const size_t a = 3 * size_t(cycle[k]), b = 3 * size_t(cycle[(k + 1) % cycle.size()]);
+                double step = std::atan2(p[b + w], p[b + u]) - std::atan2(p[a + w], p[a + u]);
+                if (step > M_PI) step -= 2.0 * M_PI;
+                if (step < -M_PI) step += 2.0 * M_PI;
+                turn += step;
+            }
+            return std::lround(turn / (2.0 * M_PI));
+        };
+        for (const auto& c : cases) {
+            CAPTURE(c.axis);
+            size_t count = 0;
+            REQUIRE(smap_plane_section(m.mesh, c.axis, nullptr, 0, &count) == SMAP_OK);
+            std::vector<int32_t> cycle(n, -1);
+            size_t copied = 0;
+            REQUIRE(smap_plane_section(m.mesh, c.axis, cycle.data(), cycle.size(), &copied) == SMAP_OK);
+            REQUIRE(copied == count);
+            cycle.resize(count);
+            // The axis's sign is the eigenvector's: the vertices are all on one side, within an edge.
+            double lo = INFINITY, hi = -INFINITY, length = 0.0;
+            for (size_t k = 0; k < count; ++k) {
+                lo = std::min(lo, p[3 * size_t(cycle[k]) + size_t(c.coordinate)]);
+                hi = std::max(hi, p[3 * size_t(cycle[k]) + size_t(c.coordinate)]);
+                length += distance(cycle[k], cycle[(k + 1) % count]);
+            }
+            MESSAGE("axis " << c.axis << ": " << count << " vertices, length " << length << ", ellipse " << c.expected
+                            << ", coordinate in [" << lo << ", " << hi << "], longest edge " << longest_edge);
+            CHECK((lo >= -1e-12 || hi <= 1e-12));
+            CHECK(hi - lo <= longest_edge);
+            CHECK(length > 0.98 * c.expected);
+            CHECK(length < std::sqrt(2.0) * c.expected);
+            CHECK(std::abs(winding(cycle, c.coordinate)) == 1);
+            // A simple cycle of edges: the signature takes it.
+            SignatureHandle s;
+            REQUIRE(smap_signature_compute(m.mesh, cycle.data(), cycle.size(), nullptr, nullptr, nullptr,
+                                           &s.signature) == SMAP_OK);
+            CHECK(smap_plane_section(m.mesh, c.axis, cycle.data(), count - 1, &copied) == SMAP_ERROR_BUFFER_TOO_SMALL);
+        }
+        size_t count = 0;
+        CHECK(smap_plane_section(m.mesh, 3, nullptr, 0, &count) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(std::string(smap_last_error()).find("axis 3") != std::string::npos);
+        CHECK(smap_plane_section(nullptr, 0, nullptr, 0, &count) == SMAP_ERROR_INVALID_HANDLE);
+        CHECK(smap_plane_section(m.mesh, 0, nullptr, 0, nullptr) == SMAP_ERROR_INVALID_ARGUMENT);
     }
 
 }  // TEST_SUITE

@@ -4,6 +4,7 @@
 
 #include "capi/capi_handles.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -127,6 +128,58 @@ TEST_CASE("topology_c_abi_system_of_loops_cuts_a_genus_2_surface_into_an_octagon
     CHECK(cut_array(loops.loops, SMAP_CUT_DISK_TO_SURFACE).size() == disk_vertices);
     std::vector<int32_t> small(2);
     CHECK(smap_loops_copy_cut(loops.loops, SMAP_CUT_CORNERS, small.data(), small.size()) == SMAP_ERROR_BUFFER_TOO_SMALL);
+}
+
+TEST_CASE("topology_c_abi_shortest_path_runs_along_a_straight_row_of_a_flat_grid") {
+    MeshHandle m;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_RECTANGLE, 12, 3.0, 2.0, 0.0, &m.mesh) == SMAP_OK);
+    size_t n = 0;
+    REQUIRE(smap_mesh_vertex_count(m.mesh, &n) == SMAP_OK);
+    std::vector<double> p(3 * n);
+    REQUIRE(smap_mesh_copy_positions(m.mesh, p.data(), p.size()) == SMAP_OK);
+    // The two ends of the bottom row: no edge path between them is shorter than the row itself.
+    double bottom = INFINITY;
+    for (size_t v = 0; v < n; ++v) bottom = std::min(bottom, p[3 * v + 1]);
+    int32_t left = -1, right = -1;
+    for (size_t v = 0; v < n; ++v) {
+        if (p[3 * v + 1] > bottom + 1e-12) continue;
+        if (left < 0 || p[3 * v] < p[3 * size_t(left)]) left = int32_t(v);
+        if (right < 0 || p[3 * v] > p[3 * size_t(right)]) right = int32_t(v);
+    }
+    size_t count = 0;
+    REQUIRE(smap_shortest_path(m.mesh, left, right, nullptr, 0, &count) == SMAP_OK);
+    std::vector<int32_t> path(n, -1);
+    size_t copied = 0;
+    REQUIRE(smap_shortest_path(m.mesh, left, right, path.data(), path.size(), &copied) == SMAP_OK);
+    REQUIRE(copied == count);
+    CHECK(path.front() == left);
+    CHECK(path[count - 1] == right);
+    double length = 0.0;
+    for (size_t k = 0; k < count; ++k) {
+        CHECK(p[3 * size_t(path[k]) + 1] == doctest::Approx(bottom).epsilon(1e-12));
+        if (k > 0) length += std::abs(p[3 * size_t(path[k])] - p[3 * size_t(path[k - 1])]);
+    }
+    CHECK(length == doctest::Approx(3.0).epsilon(1e-12));
+    CHECK(count >= 13);  // at least the 12 edges along the width
+
+    REQUIRE(smap_shortest_path(m.mesh, left, left, path.data(), path.size(), &count) == SMAP_OK);
+    CHECK(count == 1);
+    CHECK(path[0] == left);
+    REQUIRE(smap_shortest_path(m.mesh, left, right, nullptr, 0, &count) == SMAP_OK);
+    CHECK(smap_shortest_path(m.mesh, left, right, path.data(), count - 1, &copied) == SMAP_ERROR_BUFFER_TOO_SMALL);
+    CHECK(smap_shortest_path(m.mesh, left, int32_t(n), path.data(), path.size(), &copied) ==
+          SMAP_ERROR_INDEX_OUT_OF_RANGE);
+    CHECK(std::string(smap_last_error()).find("to vertex") != std::string::npos);
+    CHECK(smap_shortest_path(m.mesh, -1, right, path.data(), path.size(), &copied) == SMAP_ERROR_INDEX_OUT_OF_RANGE);
+    CHECK(smap_shortest_path(nullptr, left, right, path.data(), path.size(), &copied) == SMAP_ERROR_INVALID_HANDLE);
+
+    // Two separate triangles: no path from one to the other.
+    const double two[18] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 5, 0, 0, 6, 0, 0, 5, 1, 0};
+    const int32_t faces[6] = {0, 1, 2, 3, 4, 5};
+    MeshHandle apart;
+    REQUIRE(smap_mesh_create(two, 6, faces, 2, nullptr, &apart.mesh) == SMAP_OK);
+    CHECK(smap_shortest_path(apart.mesh, 0, 4, path.data(), path.size(), &copied) == SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(std::string(smap_last_error()).find("cannot be reached") != std::string::npos);
 }
 
 TEST_CASE("topology_c_abi_handle_tunnel_and_homology_loops_and_errors") {

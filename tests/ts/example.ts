@@ -119,6 +119,8 @@ const ring = smap.Signature.compute(torus, [0, 1, 2], { samples: 64 });
 const fit: number = smap.signatureDistance(ring, ring).distance;
 const matched: Int32Array = smap.matchCurves([ring], [ring]).assignment;
 const shapes: number = smap.shapeDistance(disk, disk, { beta: 0 }).distance;
+const waist: Int32Array = smap.planeSection(source, 0);
+const joined: Int32Array = smap.shortestPath(source, waist[0], waist[1]);
 const pairing: number[] = [2, -1];
 smap.SurfaceMap.create(source, target, { pairing }).loops(true).forEach((loop: Int32Array) => loop.length);
 // @ts-expect-error a curve is vertex indices, not points

@@ -1,9 +1,11 @@
-// smap demo page: picks the inputs, talks to the worker (worker.js) and draws with three.js.
+// smap demo page: picks the inputs, talks to the worker (worker.js) and draws with three.js
+// (rendering.js); the curve-signature view under the views is signature_view.js.
 //
 // The page's state is mirrored in document.body.dataset.state ('loading', 'ready', 'running',
 // 'done', 'error') and in window.smapDemo, so automated tests can wait for a result and check it.
 import * as THREE from 'three';
-import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { boundingRadius, buildGeometry, canvasPixels, colourCount, cornerArrays, tubeMesh, View } from './rendering.js';
+import { setupSignatureView } from './signature_view.js';
 
 const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);
@@ -16,6 +18,7 @@ const demo = {
     convergence: null,                // { iterations, curves } when a curve is drawn
 };
 window.smapDemo = demo;
+const signatureView = setupSignatureView({ wasmBase, dataBase });
 
 function setState(state) {
     demo.state = state;
@@ -72,107 +75,6 @@ window.addEventListener('unhandledrejection', (e) => showError({ message: e.reas
 
 // --- rendering ------------------------------------------------------------------------------
 
-class View {
-    constructor(canvas) {
-        this.canvas = canvas;
-        // preserveDrawingBuffer: the canvas can be read back (tests, screenshots).
-        this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
-        this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
-        this.renderer.setClearColor(0xffffff);
-        this.scene = new THREE.Scene();
-        this.camera = new THREE.PerspectiveCamera(35, 1, 0.01, 100);
-        this.camera.position.set(0, 0, 4);
-        this.controls = new OrbitControls(this.camera, canvas);
-        this.controls.enableDamping = true;
-        this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8090a0, 1.6));
-        const key = new THREE.DirectionalLight(0xffffff, 1.6);
-        key.position.set(1, 1.5, 2);
-        this.camera.add(key);
-        this.scene.add(this.camera);
-        this.mesh = null;
-        this.overlay = null;  // drawn over the mesh: the loops
-        new ResizeObserver(() => this.resize()).observe(canvas);
-        this.resize();
-        this.renderer.setAnimationLoop(() => {
-            this.controls.update();
-            this.renderer.render(this.scene, this.camera);
-        });
-    }
-
-    resize() {
-        const w = this.canvas.clientWidth || 300, h = this.canvas.clientHeight || 300;
-        this.renderer.setSize(w, h, false);
-        this.camera.aspect = w / h;
-        this.camera.updateProjectionMatrix();
-    }
-
-    setOverlay(group) {
-        if (this.overlay) {
-            this.scene.remove(this.overlay);
-            this.overlay.traverse((o) => o.geometry?.dispose());
-        }
-        this.overlay = group;
-        if (group) this.scene.add(group);
-    }
-
-    show(geometry, material) {
-        if (this.mesh) {
-            this.scene.remove(this.mesh);
-            this.mesh.geometry.dispose();
-        }
-        this.mesh = new THREE.Mesh(geometry, material);
-        this.scene.add(this.mesh);
-        geometry.computeBoundingSphere();
-        const { center, radius } = geometry.boundingSphere;
-        this.controls.target.copy(center);
-        const distance = radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 1.1;
-        this.camera.position.copy(center).add(new THREE.Vector3(0.55, 0.35, 0.75).normalize().multiplyScalar(distance));
-        this.camera.near = distance / 100;
-        this.camera.far = distance * 10;
-        this.camera.updateProjectionMatrix();
-    }
-}
-
-// Area-weighted smooth normals per vertex, then both expanded to one vertex per triangle corner
-// (texture coordinates are per corner, so seams need no special case).
-function cornerArrays(positions, triangles) {
-    const n = positions.length / 3;
-    const normals = new Float64Array(3 * n);
-    const a = new THREE.Vector3(), b = new THREE.Vector3(), c = new THREE.Vector3();
-    for (let f = 0; f < triangles.length; f += 3) {
-        const [i, j, k] = [triangles[f], triangles[f + 1], triangles[f + 2]];
-        a.fromArray(positions, 3 * i);
-        b.fromArray(positions, 3 * j).sub(a);
-        c.fromArray(positions, 3 * k).sub(a);
-        b.cross(c);
-        for (const v of [i, j, k]) {
-            normals[3 * v] += b.x;
-            normals[3 * v + 1] += b.y;
-            normals[3 * v + 2] += b.z;
-        }
-    }
-    const cornerPositions = new Float32Array(3 * triangles.length);
-    const cornerNormals = new Float32Array(3 * triangles.length);
-    for (let c2 = 0; c2 < triangles.length; ++c2) {
-        const v = triangles[c2];
-        const l = Math.hypot(normals[3 * v], normals[3 * v + 1], normals[3 * v + 2]) || 1;
-        for (let k = 0; k < 3; ++k) {
-            cornerPositions[3 * c2 + k] = positions[3 * v + k];
-            cornerNormals[3 * c2 + k] = normals[3 * v + k] / l;
-        }
-    }
-    return { cornerPositions, cornerNormals };
-}
-
-function buildGeometry(data, positions = data.positions) {
-    const geometry = new THREE.BufferGeometry();
-    const { cornerPositions, cornerNormals } = cornerArrays(positions, data.triangles);
-    geometry.setAttribute('position', new THREE.BufferAttribute(cornerPositions, 3));
-    geometry.setAttribute('normal', new THREE.BufferAttribute(cornerNormals, 3));
-    if (data.uvs) geometry.setAttribute('uv', new THREE.BufferAttribute(data.uvs, 2));
-    return geometry;
-}
-
 async function textureOf(data) {
     if (!data.texture || !data.uvs) return null;
     const bitmap = await createImageBitmap(new Blob([data.texture], { type: data.textureType || 'image/png' }));
@@ -221,18 +123,9 @@ function loopGroup(loops, radius) {
     loops.forEach((loop, i) => {
         const points = [];
         for (let k = 0; k + 3 <= loop.points.length - 3; k += 3) points.push(new THREE.Vector3().fromArray(loop.points, k));
-        if (points.length < 3) return;
-        const curve = new THREE.CatmullRomCurve3(points, true, 'centripetal');
-        const geometry = new THREE.TubeGeometry(curve, Math.max(64, 2 * points.length), radius, 6, true);
-        const [r, g, b] = colours[i];
-        group.add(new THREE.Mesh(geometry, new THREE.MeshBasicMaterial({ color: new THREE.Color().setRGB(r / 255, g / 255, b / 255, THREE.SRGBColorSpace) })));
+        if (points.length >= 3) group.add(tubeMesh(points, true, radius, colours[i]));
     });
     return group;
-}
-
-function boundingRadius(positions) {
-    const box = new THREE.Box3().setFromArray(positions);
-    return box.getSize(new THREE.Vector3()).length() / 2;
 }
 
 const sourceView = new View($('source-view'));
@@ -423,6 +316,7 @@ worker.postMessage({ type: 'init', wasmBase });
 
 function run(source, target) {
     clearError();
+    signatureView.setSource(source.name, source.bytes.slice(0));  // the bytes go to the worker
     setState('running');
     setStatus('starting', 0);
     worker.postMessage({ type: 'run', source, target }, [source.bytes, target.bytes]);
@@ -498,17 +392,7 @@ $('download').addEventListener('click', () => {
     setTimeout(() => URL.revokeObjectURL(url), 10000);
 });
 
-// The RGBA pixels of a view's canvas, copied through a 2D canvas (WebGL's own buffer is not
-// readable after compositing).
-function viewPixels(which) {
-    const canvas = $(which === 'source' ? 'source-view' : 'target-view');
-    const probe = document.createElement('canvas');
-    probe.width = canvas.width;
-    probe.height = canvas.height;
-    const ctx = probe.getContext('2d');
-    ctx.drawImage(canvas, 0, 0);
-    return ctx.getImageData(0, 0, probe.width, probe.height).data;
-}
+const viewPixels = (which) => canvasPixels($(which === 'source' ? 'source-view' : 'target-view'));
 
 // Test hook: pixel statistics of a view's canvas (how much is not background, how many colours).
 demo.canvasStats = (which) => {
@@ -536,12 +420,7 @@ demo.loopPixels = (which) => {
 // Test hook: the loop hues drawn in a view (a hue counts with more than 20 pixels, bright or dark).
 demo.loopHues = (which) => {
     const data = viewPixels(which);
-    const counts = LOOP_HUES.map(() => 0);
-    for (let i = 0; i < data.length; i += 4)
-        LOOP_HUES.forEach((h, k) => {
-            for (const [r, g, b] of [h, h.map((c) => Math.round(0.55 * c))])
-                if (Math.abs(data[i] - r) <= 3 && Math.abs(data[i + 1] - g) <= 3 && Math.abs(data[i + 2] - b) <= 3) ++counts[k];
-        });
+    const counts = LOOP_HUES.map((h) => colourCount(data, h) + colourCount(data, h.map((c) => Math.round(0.55 * c))));
     return counts.flatMap((n, k) => (n > 20 ? [k] : []));
 };
 

@@ -3,8 +3,18 @@
 //   in  {type: 'init', wasmBase}                         -> out {type: 'ready', version}
 //   in  {type: 'run', source: {name, bytes}, target: {name, bytes}}
 //       -> out {type: 'progress', stage, fraction} ... then {type: 'result', ...} (see run)
-//   any failure -> out {type: 'error', message, status, statusName}
-// The glTF reading, the mapping and the loops are smap's own; nothing here parses files.
+//   any failure -> out {type: 'error', request, message, status, statusName} (request: the
+//   message type that failed)
+// The signature view (signature_view.js) runs its own worker with this script, on one surface:
+//   in  {type: 'surface', name, bytes}      -> out {type: 'surface', name, positions, triangles, topology}
+//   in  {type: 'curve', picks}              -> out {type: 'curve', source: 'picks', picks, cycle, points}
+//   in  {type: 'preset', axis}              -> out {type: 'curve', source: 'preset', axis, cycle, points}
+//   in  {type: 'signature', id, cycle}      -> out {type: 'progress', stage, fraction} ... then
+//                                              {type: 'signature', id, cycle, samples, density, info}
+//   in  {type: 'distance', first, second}   -> out {type: 'distance', first, second, fit} (first and
+//                                              second: {id, samples})
+// The glTF reading, the mapping, the loops, the paths, the plane sections, the signatures and
+// their distances are smap's own; nothing here parses files or computes geometry.
 
 let smap = null;
 
@@ -157,14 +167,91 @@ function run({ source, target }) {
     }
 }
 
+// --- the signature view --------------------------------------------------------------------
+
+let surface = null;  // the signature view's mesh, kept between its messages
+
+function points(cycle) {
+    const positions = surface.positions();
+    const p = new Float64Array(3 * cycle.length);
+    cycle.forEach((v, k) => p.set(positions.subarray(3 * v, 3 * v + 3), 3 * k));
+    return p;
+}
+
+function loadSurface({ name, bytes }) {
+    surface?.dispose();
+    surface = null;
+    surface = load({ name, bytes }, 'surface');
+    const positions = surface.positions(), triangles = surface.triangles();
+    post({ type: 'surface', name, positions, triangles, topology: surface.topology() },
+        [positions.buffer, triangles.buffer]);
+}
+
+function requireSurface() {
+    if (!surface) throw new Error('load a surface first');
+    return surface;
+}
+
+// The closed curve through the picked vertices: each pick joined to the next, and the last to the
+// first, by smap.shortestPath; the vertex cycle with its first vertex not repeated, as
+// smap.Signature.compute takes it. Whether it is simple is the signature's to say.
+function pickedCurve({ picks }) {
+    const mesh = requireSurface();
+    const cycle = [];
+    picks.forEach((from, i) => {
+        const path = smap.shortestPath(mesh, from, picks[(i + 1) % picks.length]);
+        for (let k = 0; k + 1 < path.length; ++k) cycle.push(path[k]);
+    });
+    const p = points(cycle);
+    post({ type: 'curve', source: 'picks', picks, cycle: Int32Array.from(cycle), points: p }, [p.buffer]);
+}
+
+function presetCurve({ axis }) {
+    const cycle = smap.planeSection(requireSurface(), axis);
+    const p = points(cycle);
+    post({ type: 'curve', source: 'preset', axis, cycle, points: p }, [cycle.buffer, p.buffer]);
+}
+
+function signatureOf({ id, cycle }) {
+    const s = smap.Signature.compute(requireSurface(), cycle, {}, (fraction) => {
+        post({ type: 'progress', stage: 'signature', fraction });
+        return false;
+    });
+    try {
+        const samples = s.samples(), density = s.density();
+        post({ type: 'signature', id, cycle, samples, density, info: s.info() }, [samples.buffer, density.buffer]);
+    } finally {
+        s.dispose();
+    }
+}
+
+// The library's signature distance of two kept curves, from their samples (what it depends on).
+function distanceOf({ first, second }) {
+    const a = smap.Signature.fromSamples(first.samples);
+    try {
+        const b = smap.Signature.fromSamples(second.samples);
+        try {
+            post({ type: 'distance', first: first.id, second: second.id, fit: smap.signatureDistance(a, b) });
+        } finally {
+            b.dispose();
+        }
+    } finally {
+        a.dispose();
+    }
+}
+
+const handlers = { run, surface: loadSurface, curve: pickedCurve, preset: presetCurve, signature: signatureOf,
+                   distance: distanceOf };
+
 self.onmessage = async (event) => {
     const message = event.data;
     try {
         if (message.type === 'init') post({ type: 'ready', version: await init(message.wasmBase) });
-        else if (message.type === 'run') run(message);
+        else handlers[message.type](message);
     } catch (e) {
         post({
             type: 'error',
+            request: message.type,
             message: e?.message ?? String(e),
             status: e?.status ?? null,
             statusName: e?.statusName ?? (e?.name || 'Error'),

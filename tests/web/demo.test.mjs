@@ -10,34 +10,9 @@
 // The screenshots go to $SMAP_TEST_SCRATCH (or a fresh folder under the system's temp dir).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync } from 'node:fs';
-import { mkdir, mkdtemp, rm } from 'node:fs/promises';
-import os from 'node:os';
 import path from 'node:path';
-import process from 'node:process';
 import { pathToFileURL } from 'node:url';
-import { chromium } from 'playwright-core';
-import { repositoryRoot, startServer } from './lib/static_server.mjs';
-
-const wasmDir = path.resolve(process.env.SMAP_WASM_DIR ?? path.join(repositoryRoot, 'build-wasm'));
-const chromiumPath = process.env.SMAP_CHROMIUM ?? '/usr/bin/chromium';
-
-const FLAGS = [
-    '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-    '--disable-background-networking', '--disable-component-update', '--disable-sync',
-    // WebGL without a GPU: Chromium's software rasterizer, which newer releases only enable
-    // when asked.
-    '--enable-unsafe-swiftshader', '--use-angle=swiftshader',
-];
-
-async function scratchDir() {
-    const base = process.env.SMAP_TEST_SCRATCH;
-    if (base) {
-        await mkdir(base, { recursive: true });
-        return base;
-    }
-    return mkdtemp(path.join(os.tmpdir(), 'smap-web-'));
-}
+import { openDemo, wasmDir } from './lib/browser.mjs';
 
 // A GLB of a torus, made by the wasm module itself (a genus-1 target the genus-0 map refuses).
 async function torusGlb() {
@@ -52,30 +27,7 @@ async function torusGlb() {
 }
 
 test('web demo maps the bundled sample and shows the transferred texture', { timeout: 240000 }, async (t) => {
-    assert.ok(existsSync(path.join(wasmDir, 'smap_core.wasm')),
-        `no wasm module in ${wasmDir}: build it first (scripts/test.sh wasm)`);
-    assert.ok(existsSync(chromiumPath), `no Chromium at ${chromiumPath} (apt-get install chromium)`);
-    const scratch = await scratchDir();
-    const server = await startServer({ mounts: { '/build-wasm/': wasmDir } });
-    const profile = await mkdtemp(path.join(os.tmpdir(), 'smap-chromium-'));
-    const context = await chromium.launchPersistentContext(profile, {
-        executablePath: chromiumPath, headless: true, args: FLAGS, viewport: { width: 1280, height: 900 },
-    });
-    t.after(async () => {
-        await context.close();
-        await server.close();
-        await rm(profile, { recursive: true, force: true });
-    });
-
-    const page = await context.newPage();
-    const pageErrors = [];
-    page.on('pageerror', (e) => pageErrors.push(`page error: ${e.message}`));
-    page.on('console', (m) => { if (m.type() === 'error') pageErrors.push(`console error: ${m.text()}`); });
-    page.on('requestfailed', (r) => pageErrors.push(`request failed: ${r.url()} (${r.failure()?.errorText})`));
-
-    await page.goto(`${server.url}/web/?wasm=/build-wasm/`);
-    await page.waitForFunction(() => ['ready', 'error'].includes(document.body.dataset.state), null, { timeout: 60000 });
-    assert.equal(await page.evaluate(() => window.smapDemo.error), null, 'the wasm module loads');
+    const { page, pageErrors, scratch } = await openDemo(t);
 
     // The bundled sample: the checker sphere onto the blob.
     await page.selectOption('#sample-pair', 'checker_sphere.glb blob.glb');

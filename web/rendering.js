@@ -1,0 +1,142 @@
+// smap demo: the three.js drawing shared by the page's views (web/app.js: the map's source and
+// target; web/signature_view.js: the surface curves are picked on). Nothing here computes
+// geometry the library decides; it turns positions and triangles into what WebGL draws.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+
+// A canvas with its renderer, camera, orbit controls and lights; show() puts a mesh in it and
+// frames it, setOverlay() draws a group (loops, curves) over it.
+export class View {
+    constructor(canvas) {
+        this.canvas = canvas;
+        // preserveDrawingBuffer: the canvas can be read back (tests, screenshots).
+        this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+        this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+        this.renderer.setClearColor(0xffffff);
+        this.scene = new THREE.Scene();
+        this.camera = new THREE.PerspectiveCamera(35, 1, 0.01, 100);
+        this.camera.position.set(0, 0, 4);
+        this.controls = new OrbitControls(this.camera, canvas);
+        this.controls.enableDamping = true;
+        this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8090a0, 1.6));
+        const key = new THREE.DirectionalLight(0xffffff, 1.6);
+        key.position.set(1, 1.5, 2);
+        this.camera.add(key);
+        this.scene.add(this.camera);
+        this.mesh = null;
+        this.overlay = null;  // drawn over the mesh: the loops
+        new ResizeObserver(() => this.resize()).observe(canvas);
+        this.resize();
+        this.renderer.setAnimationLoop(() => {
+            this.controls.update();
+            this.renderer.render(this.scene, this.camera);
+        });
+    }
+
+    resize() {
+        const w = this.canvas.clientWidth || 300, h = this.canvas.clientHeight || 300;
+        this.renderer.setSize(w, h, false);
+        this.camera.aspect = w / h;
+        this.camera.updateProjectionMatrix();
+    }
+
+    setOverlay(group) {
+        if (this.overlay) {
+            this.scene.remove(this.overlay);
+            this.overlay.traverse((o) => o.geometry?.dispose());
+        }
+        this.overlay = group;
+        if (group) this.scene.add(group);
+    }
+
+    show(geometry, material) {
+        if (this.mesh) {
+            this.scene.remove(this.mesh);
+            this.mesh.geometry.dispose();
+        }
+        this.mesh = new THREE.Mesh(geometry, material);
+        this.scene.add(this.mesh);
+        geometry.computeBoundingSphere();
+        const { center, radius } = geometry.boundingSphere;
+        this.controls.target.copy(center);
+        const distance = radius / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 1.1;
+        this.camera.position.copy(center).add(new THREE.Vector3(0.55, 0.35, 0.75).normalize().multiplyScalar(distance));
+        this.camera.near = distance / 100;
+        this.camera.far = distance * 10;
+        this.camera.updateProjectionMatrix();
+    }
+}
+
+// Area-weighted smooth normals per vertex, then both expanded to one vertex per triangle corner
+// (texture coordinates are per corner, so seams need no special case).
+export function cornerArrays(positions, triangles) {
+    const n = positions.length / 3;
+    const normals = new Float64Array(3 * n);
+    const a = new THREE.Vector3(), b = new THREE.Vector3(), c = new THREE.Vector3();
+    for (let f = 0; f < triangles.length; f += 3) {
+        const [i, j, k] = [triangles[f], triangles[f + 1], triangles[f + 2]];
+        a.fromArray(positions, 3 * i);
+        b.fromArray(positions, 3 * j).sub(a);
+        c.fromArray(positions, 3 * k).sub(a);
+        b.cross(c);
+        for (const v of [i, j, k]) {
+            normals[3 * v] += b.x;
+            normals[3 * v + 1] += b.y;
+            normals[3 * v + 2] += b.z;
+        }
+    }
+    const cornerPositions = new Float32Array(3 * triangles.length);
+    const cornerNormals = new Float32Array(3 * triangles.length);
+    for (let c2 = 0; c2 < triangles.length; ++c2) {
+        const v = triangles[c2];
+        const l = Math.hypot(normals[3 * v], normals[3 * v + 1], normals[3 * v + 2]) || 1;
+        for (let k = 0; k < 3; ++k) {
+            cornerPositions[3 * c2 + k] = positions[3 * v + k];
+            cornerNormals[3 * c2 + k] = normals[3 * v + k] / l;
+        }
+    }
+    return { cornerPositions, cornerNormals };
+}
+
+export function buildGeometry(data, positions = data.positions) {
+    const geometry = new THREE.BufferGeometry();
+    const { cornerPositions, cornerNormals } = cornerArrays(positions, data.triangles);
+    geometry.setAttribute('position', new THREE.BufferAttribute(cornerPositions, 3));
+    geometry.setAttribute('normal', new THREE.BufferAttribute(cornerNormals, 3));
+    if (data.uvs) geometry.setAttribute('uv', new THREE.BufferAttribute(data.uvs, 2));
+    return geometry;
+}
+
+export function boundingRadius(positions) {
+    const box = new THREE.Box3().setFromArray(positions);
+    return box.getSize(new THREE.Vector3()).length() / 2;
+}
+
+// An unshaded tube through points (THREE.Vector3, at least 3; closed: back to the first) in the
+// sRGB colour [r, g, b] (0..255): MeshBasicMaterial, so a test can find its exact colour.
+export function tubeMesh(points, closed, radius, [r, g, b]) {
+    const curve = new THREE.CatmullRomCurve3(points, closed, 'centripetal');
+    const geometry = new THREE.TubeGeometry(curve, Math.max(64, 2 * points.length), radius, 6, closed);
+    const colour = new THREE.Color().setRGB(r / 255, g / 255, b / 255, THREE.SRGBColorSpace);
+    return new THREE.Mesh(geometry, new THREE.MeshBasicMaterial({ color: colour }));
+}
+
+// The RGBA pixels of a WebGL canvas, copied through a 2D canvas (WebGL's own buffer is not
+// readable after compositing).
+export function canvasPixels(canvas) {
+    const probe = document.createElement('canvas');
+    probe.width = canvas.width;
+    probe.height = canvas.height;
+    const ctx = probe.getContext('2d');
+    ctx.drawImage(canvas, 0, 0);
+    return ctx.getImageData(0, 0, probe.width, probe.height).data;
+}
+
+// How many pixels of RGBA data are within `tolerance` of the sRGB colour [r, g, b] in every
+// channel (the tests find unshaded curves by their exact colour).
+export function colourCount(data, [r, g, b], tolerance = 3) {
+    let n = 0;
+    for (let i = 0; i < data.length; i += 4)
+        if (Math.abs(data[i] - r) <= tolerance && Math.abs(data[i + 1] - g) <= tolerance && Math.abs(data[i + 2] - b) <= tolerance) ++n;
+    return n;
+}

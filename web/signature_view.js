@@ -24,7 +24,7 @@ function explain(error) {
     const m = error.message;
     switch (error.statusName) {
         case 'SMAP_ERROR_WRONG_TOPOLOGY':
-            return `This surface has no curve signatures: ${m}.\n\nSignatures need a genus-0 surface: one piece, closed or with one boundary loop.`;
+            return `This surface has no curve signatures: ${m}.`;
         case 'SMAP_ERROR_INVALID_ARGUMENT':
         case 'SMAP_ERROR_INDEX_OUT_OF_RANGE':
             return error.request === 'signature'

@@ -6,7 +6,8 @@
 // Node with the JS API (to 1e-9); that the library's distance of the two curves is not zero and
 // of a curve against itself is; that both are drawn on the surface and in the plot; that Cancel
 // stops a computation; that too few points, a curve that is not simple and a torus get readable
-// messages; and that the page fits a phone's width. Any page error fails the test.
+// messages; that the last map's source can be loaded; and that the page fits a phone's width. Any
+// page error fails the test.
 //
 //   SMAP_WASM_DIR=build-wasm node tests/web/signature.test.mjs
 //
@@ -224,6 +225,22 @@ test('the signature view computes, plots and compares curve signatures on a genu
         assert.match(genusMessage, /no curve signatures/);
         assert.match(genusMessage, /genus 1/);
         await page.screenshot({ path: path.join(scratch, 'signature-view-error.png'), fullPage: true });
+
+        // The source of the last map is offered as a surface once a map has run.
+        assert.equal(await page.isDisabled('#sig-surface-source'), true, 'no map source before a map ran');
+        await page.selectOption('#sample-pair', 'checker_sphere.glb blob.glb');
+        await page.click('#run-sample');
+        await page.waitForFunction(() => ['done', 'error'].includes(document.body.dataset.state), null, { timeout: 120000 });
+        assert.equal(await page.evaluate(() => window.smapDemo.error), null, 'the sample maps');
+        await page.selectOption('#sig-surface', 'source');
+        await page.click('#sig-load');
+        await page.waitForFunction(() => window.smapDemo.signature.surface?.name === 'checker_sphere.glb', null,
+            { timeout: 60000 });
+        await settled(page);
+        s = await view(page);
+        assert.equal(s.error, null);
+        assert.equal(s.surface.genus, 0);
+        assert.equal(s.curves.length, 0, 'a new surface starts without curves');
 
         // A phone's width: nothing wider than the screen, the view and the plot on it.
         await page.setViewportSize({ width: 390, height: 844 });

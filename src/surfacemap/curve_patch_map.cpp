@@ -45,7 +45,7 @@ struct PatchLoop {
 struct PatchLayout {
     bool disk = true;
     SubMesh sub;
-    std::vector<PatchLoop> loops;  // disk: one; annulus: y = 0, then y = 1
+    std::vector<PatchLoop> loops;                              // disk: one; annulus: y = 0, then y = 1
     std::vector<location::PeriodicLocator::Triangle> corners;  // per patch face, in the locator's cell
     location::PeriodicLocator locator;
     double boundary_gap = 0.0;  // disk: the widest gap between the circle and a boundary chord
@@ -222,8 +222,8 @@ PatchCorrespondence correspond_patches(const Segmentation& s, const Segmentation
             else if (t.right[size_t(j)] == q)
                 reversed = on_left;
             else {
-                r.why = curve_label(s, c) + " bounds the " + patch_label(s, p) + " but its partner, " + curve_label(t, j) +
-                        ", does not bound the " + patch_label(t, q);
+                r.why = curve_label(s, c) + " bounds the " + patch_label(s, p) + " but its partner, " +
+                        curve_label(t, j) + ", does not bound the " + patch_label(t, q);
                 return r;
             }
             if (orientation[size_t(c)] >= 0 && orientation[size_t(c)] != (reversed ? 1 : 0)) {
@@ -307,7 +307,8 @@ void lay_out_disk(const Segmentation& s, int patch, PatchLayout& layout) {
     for (size_t v = 0; v < r.uv.size(); ++v) cell[v] = Point2(0.5, 0.5) + kDiskRadius * r.uv[v];
     const PatchLoop& loop = layout.loops[0];
     for (size_t j = 0; j + 1 < loop.u.size(); ++j)
-        layout.boundary_gap = std::max(layout.boundary_gap, kDiskRadius * (1.0 - std::cos(kPi * (loop.u[j + 1] - loop.u[j]))));
+        layout.boundary_gap =
+            std::max(layout.boundary_gap, kDiskRadius * (1.0 - std::cos(kPi * (loop.u[j + 1] - loop.u[j]))));
     layout.boundary_gap = 1.01 * layout.boundary_gap + 1e-12;
     finish_layout(layout, layout.sub.mesh, cell);
 }
@@ -350,7 +351,8 @@ void lay_out_annulus(const Segmentation& s, int patch, const std::array<int, 2>&
     const size_t n = loop.size();
     size_t first = n;
     for (size_t i = 0; i < n && first == n; ++i)
-        if (original(loop[i]) == start && original(loop[(i + 1) % n]) != end && on_bottom[size_t(original(loop[(i + 1) % n]))])
+        if (original(loop[i]) == start && original(loop[(i + 1) % n]) != end &&
+            on_bottom[size_t(original(loop[(i + 1) % n]))])
             first = i;
     // The corners (a, 0), (a + 1, 0), (b + 1, 1), (b, 1) as positions along the loop from `first`.
     std::vector<size_t> corner;
@@ -385,7 +387,8 @@ void lay_out_annulus(const Segmentation& s, int patch, const std::array<int, 2>&
     along(0, corner[1], Vec2(a, 0.0), Vec2(a + 1.0, 0.0));
     along(corner[2], corner[3], Vec2(b + 1.0, 1.0), Vec2(b, 1.0));
     std::vector<int> left_copy(size_t(layout.sub.mesh.vertex_count()), -1);
-    for (size_t step = corner[3] + 1; step < n; ++step) left_copy[size_t(original(loop[(first + step) % n]))] = loop[(first + step) % n];
+    for (size_t step = corner[3] + 1; step < n; ++step)
+        left_copy[size_t(original(loop[(first + step) % n]))] = loop[(first + step) % n];
     for (size_t step = corner[1] + 1; step < corner[2]; ++step) {
         const int v = loop[(first + step) % n];
         translate_of[size_t(v)] = left_copy[size_t(original(v))];
@@ -424,7 +427,8 @@ bool on_curve(const Segmentation& s, int patch, const SurfacePoint& p, int& loop
         if (c < 0 || s.curve_of_vertex[size_t(w)] != c || (loop_number = loop_of(c)) < 0) continue;
         const PatchLoop& loop = layout.loops[size_t(loop_number)];
         const int n = int(loop.vertices.size());
-        const int i = loop_index(loop, s.position_on_curve[size_t(v)]), j = loop_index(loop, s.position_on_curve[size_t(w)]);
+        const int i = loop_index(loop, s.position_on_curve[size_t(v)]),
+                  j = loop_index(loop, s.position_on_curve[size_t(w)]);
         const double wv = p.bary[(k + 1) % 3], ww = p.bary[(k + 2) % 3], total = wv + ww;
         if ((i + 1) % n == j) {
             u = loop.u[size_t(i)] + (ww / total) * (loop.u[size_t(i) + 1] - loop.u[size_t(i)]);
@@ -462,7 +466,8 @@ Location carry(const Segmentation& from, const Segmentation& to, const SurfacePo
     const PatchLayout& target = to.layouts[size_t(partner)];
     int loop_number = -1;
     double u = 0.0;
-    if (on_curve(from, patch, p, loop_number, u)) return Location{point_at_fraction(to, target.loops[size_t(loop_number)], u), true};
+    if (on_curve(from, patch, p, loop_number, u))
+        return Location{point_at_fraction(to, target.loops[size_t(loop_number)], u), true};
     const location::PeriodicLocator::Triangle& c = source.corners[size_t(from.local_face[size_t(p.face)])];
     const Point2 q = p.bary[0] * c[0] + p.bary[1] * c[1] + p.bary[2] * c[2];
     Location found = target.locator.locate(q);
@@ -508,7 +513,8 @@ private:
 // bijection only once none is left (Floater's condition on a convex boundary). The midpoints are
 // off every curve and add no such edge. Nothing when there is none; else the refinement, the
 // input's vertices first.
-std::shared_ptr<const CommonSubdivision> split_dividing_edges(const Mesh& mesh, const std::vector<std::vector<int>>& curves,
+std::shared_ptr<const CommonSubdivision> split_dividing_edges(const Mesh& mesh,
+                                                              const std::vector<std::vector<int>>& curves,
                                                               int& split_count) {
     std::vector<int> curve_of(size_t(mesh.vertex_count()), -1);
     for (size_t c = 0; c < curves.size(); ++c)
@@ -586,7 +592,8 @@ CurvePatchMap map_by_curves(std::shared_ptr<const Mesh> source, std::shared_ptr<
     if (options.pairing.empty()) {
         stats.pairing_origin = "signatures";
         std::vector<std::vector<double>> a, b, b_reversed;
-        for (const std::vector<int>& curve : s->curves) a.push_back(signature::curve_signature(*s->mesh, curve).samples);
+        for (const std::vector<int>& curve : s->curves)
+            a.push_back(signature::curve_signature(*s->mesh, curve).samples);
         for (const std::vector<int>& curve : t->curves) {
             b.push_back(signature::curve_signature(*t->mesh, curve).samples);
             b_reversed.push_back(signature::curve_signature(*t->mesh, reversed_curve(curve)).samples);
@@ -600,7 +607,8 @@ CurvePatchMap map_by_curves(std::shared_ptr<const Mesh> source, std::shared_ptr<
         const signature::Assignment assignment = signature::solve_assignment(stats.cost, int(k), int(k));
         stats.pairing = assignment.column_of_row;
         for (size_t i = 0; i < k; ++i)
-            nearer_reversed[i] = char(backward.cost[i * k + size_t(stats.pairing[i])] < forward.cost[i * k + size_t(stats.pairing[i])]);
+            nearer_reversed[i] =
+                char(backward.cost[i * k + size_t(stats.pairing[i])] < forward.cost[i * k + size_t(stats.pairing[i])]);
     } else {
         stats.pairing_origin = "caller";
         stats.pairing = options.pairing;
@@ -640,8 +648,8 @@ CurvePatchMap map_by_curves(std::shared_ptr<const Mesh> source, std::shared_ptr<
         const int q = s->partner[p];
         const std::vector<int>& curves = s->curves_of_patch[p];
         if (curves.size() > 2)
-            fail(SMAP_ERROR_WRONG_TOPOLOGY, "the " + patch_label(*s, int(p)) +
-                                                " is a sphere with " + std::to_string(curves.size()) +
+            fail(SMAP_ERROR_WRONG_TOPOLOGY, "the " + patch_label(*s, int(p)) + " is a sphere with " +
+                                                std::to_string(curves.size()) +
                                                 " holes: the map by feature curves handles disks and annuli");
         PatchLayout& a = s->layouts[p];
         PatchLayout& b = t->layouts[size_t(q)];

@@ -67,8 +67,8 @@ struct CurvePatchMapOptions {
 };
 
 struct CurvePatch {
-    std::string kind;                  // "disk" or "annulus"
-    std::vector<int> source_curves;    // bounding it (one or two, ascending)
+    std::string kind;                // "disk" or "annulus"
+    std::vector<int> source_curves;  // bounding it (one or two, ascending)
     int source_faces = 0, target_faces = 0;
     std::string source_weights, target_weights;  // "cotangent" or "mean-value"
     int source_layout_flips = 0, target_layout_flips = 0;
@@ -77,10 +77,10 @@ struct CurvePatch {
 };
 
 struct CurvePatchMapStats {
-    std::vector<int> pairing;      // per source curve its target curve
-    std::string pairing_origin;    // "caller" or "signatures"
-    std::vector<double> cost;      // signatures only: the distance matrix, row-major, source rows
-    std::vector<char> reversed;    // per source curve: its target curve runs the other way
+    std::vector<int> pairing;    // per source curve its target curve
+    std::string pairing_origin;  // "caller" or "signatures"
+    std::vector<double> cost;    // signatures only: the distance matrix, row-major, source rows
+    std::vector<char> reversed;  // per source curve: its target curve runs the other way
     std::vector<CurvePatch> patches;
     // Edges joining two vertices of one curve off it, split at their midpoints before the layouts
     // (the source's refinement is the map's source; the target's is composed back onto it).

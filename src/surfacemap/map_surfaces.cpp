@@ -31,6 +31,10 @@ std::string format(const char* pattern, double value) {
     return text;
 }
 
+std::string counted(int n, const char* one, const char* many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
 std::string genus0_summary(const Genus0Map& r) {
     std::string summary = r.alignment.method + " alignment";
     const AlignmentChoice& choice = r.alignment.choice;
@@ -151,8 +155,9 @@ BuiltMap curve_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
     BuiltMap built{std::move(r.map),
                    nlohmann::ordered_json::object(),
                    "piecewise map by " + std::to_string(s.pairing.size()) + " feature curves (" +
-                       std::to_string(disks) + " disks, " + std::to_string(int(s.patches.size()) - disks) +
-                       " annuli), curves paired by " + s.pairing_origin,
+                       counted(disks, "disk", "disks") + ", " +
+                       counted(int(s.patches.size()) - disks, "annulus", "annuli") + "), curves paired by " +
+                       s.pairing_origin,
                    nlohmann::ordered_json::object(),
                    {},
                    std::move(source_loops),

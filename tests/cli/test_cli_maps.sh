@@ -163,6 +163,21 @@ run 0 morph genus2_small.obj genus2_fine.obj -o genus2_morph.glb && expect_stdou
 run 1 map genus2_small.obj genus2_fine.obj -o x.json --method torus && expect_stderr 'genus 2'
 run 2 map genus2_small.obj genus2_fine.obj -o x.json --method conformal && expect_stderr "unknown --method 'conformal'"
 
+# --- the map by feature curves ----------------------------------------------------------------
+# Parallels 4 and 8 of a 24-vertex UV sphere cut it into two caps and a band; the sphere onto
+# itself by them is the identity, and a morph onto a turned copy ends on the copy.
+run 0 generate uv_sphere uv.obj --resolution 24
+"$PYTHON" -c 'import json; print(json.dumps({"curves": [[1 + (b - 1) * 24 + k for k in range(24)] for b in (4, 8)]}))' >parallels.json
+if run 0 map uv.obj uv.obj -o curves_map.json --source-curves parallels.json --target-curves parallels.json \
+    --curve-pairing 0,1 --report curves.json; then
+    json_file_check curves.json 'r["construction"] == "curves"' 'r["pairing"] == [0, 1]' 'r["pairing_origin"] == "caller"' \
+        'sorted(p["kind"] for p in r["patches"]) == ["annulus", "disk", "disk"]' \
+        'r["quality"]["bijective"] is True' 'r["quality"]["max_dilatation"] < 1 + 1e-9'
+fi
+run 2 map uv.obj uv.obj -o x.json --source-curves parallels.json --target-curves parallels.json --curve-pairing 0,0 &&
+    expect_stderr 'not a permutation'
+run 2 map uv.obj uv.obj -o x.json --source-curves parallels.json && expect_stderr '2 feature curves and the target 0'
+
 # --- make-samples: the genus-2 and genus-3 demo pairs ---------------------------------------------
 # Per genus a textured source and a target of another shape; each pair maps certified, and --plot
 # draws the relaxation's convergence curve.

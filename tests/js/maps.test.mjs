@@ -109,3 +109,28 @@ test('the refined image of a coarse sphere on a fine one is the next subdivision
         fine.dispose();
     }
 });
+
+test('the map by feature curves of a sphere onto itself is the identity, with the curves as its loops', () => {
+    // Parallels 4 and 8 of a 24-vertex UV sphere: two caps and a band.
+    const sphere = smap.Mesh.primitive('uv_sphere', 24, 1.0);
+    const parallels = [4, 8].map((band) => Array.from({ length: 24 }, (_, k) => 1 + (band - 1) * 24 + k));
+    const map = SurfaceMap.create(sphere, sphere, { sourceCurves: parallels, targetCurves: parallels, curvePairing: [0, 1] });
+    try {
+        const report = map.report();
+        assert.equal(report.construction, 'curves');
+        assert.deepEqual(report.patches.map((p) => p.kind).sort(), ['annulus', 'disk', 'disk']);
+        assert.equal(map.quality().bijective, true);
+        const images = map.imagePositions(), positions = sphere.positions();
+        let worst = 0;
+        for (let i = 0; i < positions.length; ++i) worst = Math.max(worst, Math.abs(images[i] - positions[i]));
+        assert.ok(worst < 1e-9, `largest displacement ${worst}`);
+        const loops = map.loops(true);
+        assert.equal(loops.length, 2);
+        assert.deepEqual(Array.from(loops[1]).slice(0, -1), parallels[1]);
+    } finally {
+        map.dispose();
+    }
+    assert.throws(() => SurfaceMap.create(sphere, sphere, { sourceCurves: parallels, targetCurves: parallels.slice(1) }),
+        /2 feature curves and the target 1/);
+    sphere.dispose();
+});

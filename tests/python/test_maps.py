@@ -222,3 +222,18 @@ def test_refined_image_of_a_coarse_sphere_is_its_subdivision_on_the_target():
             np.testing.assert_allclose(np.linalg.norm(mesh.vertices, axis=1), 1.0, atol=1e-3)
         with pytest.raises(smap.InvalidArgument, match="tolerance"):
             f.refined_image(tolerance=0.0)
+
+
+def test_map_by_feature_curves_of_a_sphere_onto_itself_is_the_identity():
+    """Parallels 4 and 8 of a 24-vertex UV sphere cut it into two caps and a band."""
+    sphere = smap.Mesh.primitive(smap.Primitive.UV_SPHERE, 24, 1.0)
+    parallels = [[1 + (band - 1) * 24 + k for k in range(24)] for band in (4, 8)]
+    with smap.SurfaceMap.create(sphere, sphere, source_curves=parallels, target_curves=parallels,
+                                curve_pairing=[0, 1]) as f:
+        report = f.report()
+        assert report["construction"] == "curves"
+        assert sorted(p["kind"] for p in report["patches"]) == ["annulus", "disk", "disk"]
+        assert np.max(np.abs(f.image_positions - sphere.vertices)) < 1e-9
+        assert [list(loop[:-1]) for loop in f.loops(True)] == parallels
+    with pytest.raises(smap.InvalidArgument, match="2 feature curves and the target 1"):
+        smap.SurfaceMap.create(sphere, sphere, source_curves=parallels, target_curves=parallels[:1])

@@ -360,4 +360,68 @@ TEST_CASE("c_abi_map_rejects_bad_handles_and_names_the_surface_of_the_wrong_topo
     smap_map_destroy(nullptr);
 }
 
+TEST_CASE("c_abi_map_by_feature_curves_of_a_sphere_onto_itself_is_the_identity_and_a_0_4_caller_is_unchanged") {
+    // Parallels 4 and 8 of a 24-vertex UV sphere (polar angles pi / 3 and 2 pi / 3).
+    MeshHandle sphere;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_UV_SPHERE, 24, 1.0, 0, 0, &sphere.mesh) == SMAP_OK);
+    std::vector<int32_t> curves;
+    for (int band : {4, 8})
+        for (int k = 0; k < 24; ++k) curves.push_back(1 + (band - 1) * 24 + k);
+    const size_t lengths[] = {24, 24};
+    const int32_t pairing[] = {0, 1};
+    smap_map_options options;
+    REQUIRE(smap_map_options_default(&options) == SMAP_OK);
+    options.source_curves = options.target_curves = curves.data();
+    options.source_curve_lengths = options.target_curve_lengths = lengths;
+    options.source_curve_count = options.target_curve_count = 2;
+    options.curve_pairing = pairing;
+    MapHandle map;
+    REQUIRE(smap_map_create(sphere.mesh, sphere.mesh, &options, nullptr, nullptr, &map.map) == SMAP_OK);
+    const char* report = nullptr;
+    REQUIRE(smap_map_report_json(map.map, &report) == SMAP_OK);
+    const nlohmann::json r = nlohmann::json::parse(report);
+    CHECK(r["construction"] == "curves");
+    CHECK(r["patches"].size() == 3);
+    size_t n = 0;
+    REQUIRE(smap_map_source_vertex_count(map.map, &n) == SMAP_OK);
+    std::vector<double> positions(3 * n), images(3 * n);
+    REQUIRE(smap_mesh_copy_positions(sphere.mesh, positions.data(), positions.size()) == SMAP_OK);
+    REQUIRE(smap_map_copy_image_positions(map.map, images.data(), images.size()) == SMAP_OK);
+    double worst = 0.0;
+    for (size_t i = 0; i < positions.size(); ++i) worst = std::max(worst, std::abs(images[i] - positions[i]));
+    CHECK(worst < 1e-9);
+    smap_map_quality_info quality;
+    REQUIRE(smap_map_quality(map.map, &quality) == SMAP_OK);
+    CHECK(quality.bijective == 1);
+    // The curves come back as the map's loops, closed.
+    size_t loops = 0, length = 0;
+    REQUIRE(smap_map_loop_count(map.map, 1, &loops) == SMAP_OK);
+    CHECK(loops == 2);
+    REQUIRE(smap_map_loop_length(map.map, 1, 1, &length) == SMAP_OK);
+    CHECK(length == 25);
+
+    // A curve of the target named twice in the pairing; curves on one surface only.
+    const int32_t twice[] = {1, 1};
+    options.curve_pairing = twice;
+    MapHandle refused;
+    CHECK(smap_map_create(sphere.mesh, sphere.mesh, &options, nullptr, nullptr, &refused.map) ==
+          SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(std::string(smap_last_error()).find("not a permutation") != std::string::npos);
+    CHECK(refused.map == nullptr);
+    options.curve_pairing = nullptr;
+    options.target_curve_count = 0;
+    CHECK(smap_map_create(sphere.mesh, sphere.mesh, &options, nullptr, nullptr, &refused.map) ==
+          SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(std::string(smap_last_error()).find("2 feature curves and the target 0") != std::string::npos);
+
+    // A caller built against smap 0.4 passes the shorter struct: the curves are not read.
+    smap_map_options old;
+    std::memset(&old, 0x5a, sizeof old);  // what lies beyond the 0.4 fields must not matter
+    REQUIRE(smap_map_options_default_sized(&old, offsetof(smap_map_options, source_curves)) == SMAP_OK);
+    MapHandle plain;
+    REQUIRE(smap_map_create(sphere.mesh, sphere.mesh, &old, nullptr, nullptr, &plain.map) == SMAP_OK);
+    REQUIRE(smap_map_report_json(plain.map, &report) == SMAP_OK);
+    CHECK(nlohmann::json::parse(report)["construction"] == "sphere");
+}
+
 }  // TEST_SUITE

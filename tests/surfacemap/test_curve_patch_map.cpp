@@ -29,9 +29,8 @@ std::vector<int> parallel_near(const Mesh& sphere, int resolution, double theta)
         const Vec3& p = sphere.positions[size_t(v)];
         return std::abs(std::atan2(p.y(), p.x()));
     };
-    std::rotate(ring.begin(), std::min_element(ring.begin(), ring.end(), [&](int a, int b) {
-                    return longitude(a) < longitude(b);
-                }),
+    std::rotate(ring.begin(),
+                std::min_element(ring.begin(), ring.end(), [&](int a, int b) { return longitude(a) < longitude(b); }),
                 ring.end());
     return ring;
 }
@@ -88,184 +87,194 @@ std::string failure_of(const std::function<void()>& call, smap_status& status) {
 }  // namespace
 
 TEST_SUITE("surfacemap") {
-
-TEST_CASE("curve map: a sphere onto itself by two parallels is the identity, cap, band and cap") {
-    const Mesh sphere = make_uv_sphere(1.0, 32);
-    const std::vector<std::vector<int>> curves{parallel_near(sphere, 32, kPi / 3), parallel_near(sphere, 32, 2 * kPi / 3)};
-    const BuiltMap built = map_by(sphere, sphere, curves, curves, {0, 1});
-    CHECK(built.construction["construction"] == "curves");
-    CHECK(built.construction["pairing_origin"] == "caller");
-    const auto& patches = built.construction["patches"];
-    REQUIRE(patches.size() == 3);
-    int disks = 0;
-    for (const auto& p : patches) disks += p["kind"] == "disk";
-    CHECK(disks == 2);
-    CHECK(largest_displacement(built.map, [](const Vec3& p) { return p; }) < 1e-9);
-    const MapQuality q = map_quality(built.map);
-    CHECK(q.flipped_triangles == 0);
-    CHECK(q.bijective);
-    CHECK(q.round_trip_error < 1e-9);
-}
-
-TEST_CASE("curve map: a moved, turned and scaled copy is the similarity, curves paired by their signatures") {
-    const Mesh source = lumpy_copy(make_uv_sphere(1.0, 32));
-    const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
-    const auto similarity = [&](const Vec3& p) { return Vec3(1.7 * (turn * p) + Vec3(3, -1, 2)); };
-    Mesh target = source;
-    for (Vec3& p : target.positions) p = similarity(p);
-    const std::vector<int> north = parallel_near(source, 32, kPi / 3), south = parallel_near(source, 32, 2 * kPi / 3);
-    std::vector<int> south_reversed{south[0]};
-    south_reversed.insert(south_reversed.end(), south.rbegin(), south.rend() - 1);
-
-    // The target's curves listed the other way round, and its south parallel run backwards.
-    const BuiltMap built = map_by(source, target, {north, south}, {south_reversed, north});
-    CHECK(built.construction["pairing_origin"] == "signatures");
-    CHECK(built.construction["pairing"] == nlohmann::json::array({1, 0}));
-    CHECK(built.construction["reversed"] == nlohmann::json::array({false, true}));
-    // Corresponding curves are Moebius-equivalent (distance 0 up to the conformal maps' tolerance); the
-    // others are not.
-    const auto& d = built.construction["signature_distances"];
-    const double matched = std::max(double(d[0][1]), double(d[1][0]));
-    const double unmatched = std::min(double(d[0][0]), double(d[1][1]));
-    MESSAGE("signature distances: matched " << matched << ", unmatched " << unmatched);
-    CHECK(matched < 2e-3);
-    CHECK(unmatched > 10 * matched);
-    CHECK(largest_displacement(built.map, similarity) < 1e-9);
-    // The loops of the map are the pairs, in the source's order and the matched direction.
-    REQUIRE(built.target_loops.size() == 2);
-    CHECK(std::vector<int>(built.target_loops[1].begin(), built.target_loops[1].end() - 1) == south);
-}
-
-TEST_CASE("curve map: a finer triangulation of the sphere converges to the identity") {
-    // Patches bounded by parallels are symmetric under rotation, so the exact map is the identity;
-    // what is left is the discretization.
-    double previous = 1.0;
-    for (int resolution : {24, 48, 96}) {
-        const Mesh source = make_uv_sphere(1.0, resolution), target = make_uv_sphere(1.0, 2 * resolution);
-        const BuiltMap built = map_by(
-            source, target, {parallel_near(source, resolution, kPi / 3), parallel_near(source, resolution, 2 * kPi / 3)},
-            {parallel_near(target, 2 * resolution, kPi / 3), parallel_near(target, 2 * resolution, 2 * kPi / 3)},
-            {0, 1});
-        const double error = largest_displacement(built.map, [](const Vec3& p) { return p; });
+    TEST_CASE("curve map: a sphere onto itself by two parallels is the identity, cap, band and cap") {
+        const Mesh sphere = make_uv_sphere(1.0, 32);
+        const std::vector<std::vector<int>> curves{parallel_near(sphere, 32, kPi / 3),
+                                                   parallel_near(sphere, 32, 2 * kPi / 3)};
+        const BuiltMap built = map_by(sphere, sphere, curves, curves, {0, 1});
+        CHECK(built.construction["construction"] == "curves");
+        CHECK(built.construction["pairing_origin"] == "caller");
+        const auto& patches = built.construction["patches"];
+        REQUIRE(patches.size() == 3);
+        int disks = 0;
+        for (const auto& p : patches) disks += p["kind"] == "disk";
+        CHECK(disks == 2);
+        CHECK(largest_displacement(built.map, [](const Vec3& p) { return p; }) < 1e-9);
         const MapQuality q = map_quality(built.map);
-        MESSAGE(resolution << " -> " << 2 * resolution << " vertices per parallel: largest displacement " << error
-                           << " of the diagonal, flips " << q.flipped_triangles);
+        CHECK(q.flipped_triangles == 0);
         CHECK(q.bijective);
-        CHECK(error < 0.35 * previous);  // second order: a quarter per halving of the edges
-        previous = error;
+        CHECK(q.round_trip_error < 1e-9);
     }
-    CHECK(previous < 1e-5);
-}
 
-TEST_CASE("curve map: continuous across the curves, and each patch onto its partner (segmentation transfer)") {
-    const Mesh plain = make_uv_sphere(1.0, 40);
-    const Mesh target = lumpy_copy(plain);
-    const Mesh source = make_icosphere(1.0, 4);
-    const double z_north = 0.45, z_south = -0.3;
-    // Each curve starts at its vertex nearest longitude 0, so that their first vertices correspond.
-    const auto curve_of = [](const Mesh& m, const std::function<bool(const Vec3&)>& inside) {
-        std::vector<int> curve = test::region_boundary(m, inside);
-        const auto longitude = [&](int v) { return std::abs(std::atan2(m.positions[size_t(v)].y(), m.positions[size_t(v)].x())); };
-        std::rotate(curve.begin(),
-                    std::min_element(curve.begin(), curve.end(), [&](int a, int b) { return longitude(a) < longitude(b); }),
-                    curve.end());
-        return curve;
-    };
-    const std::vector<int> source_north = curve_of(source, [&](const Vec3& c) { return c.z() > z_north; });
-    const std::vector<int> source_south = curve_of(source, [&](const Vec3& c) { return c.z() < z_south; });
-    const std::vector<int> target_north = curve_of(plain, [&](const Vec3& c) { return c.z() > z_north; });
-    const std::vector<int> target_south = curve_of(plain, [&](const Vec3& c) { return c.z() < z_south; });
-    const BuiltMap built = map_by(source, target, {source_north, source_south}, {target_north, target_south}, {0, 1});
-    const SurfaceMap& map = built.map;
-    const MapQuality q = map_quality(map);
-    MESSAGE("icosphere onto a lumpy UV sphere by two curves: flips " << q.flipped_triangles << ", mean D' "
-                                                                     << q.mean_dilatation);
-    CHECK(q.flipped_triangles == 0);
-    CHECK(q.bijective);
+    TEST_CASE("curve map: a moved, turned and scaled copy is the similarity, curves paired by their signatures") {
+        const Mesh source = lumpy_copy(make_uv_sphere(1.0, 32));
+        const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+        const auto similarity = [&](const Vec3& p) { return Vec3(1.7 * (turn * p) + Vec3(3, -1, 2)); };
+        Mesh target = source;
+        for (Vec3& p : target.positions) p = similarity(p);
+        const std::vector<int> north = parallel_near(source, 32, kPi / 3),
+                               south = parallel_near(source, 32, 2 * kPi / 3);
+        std::vector<int> south_reversed{south[0]};
+        south_reversed.insert(south_reversed.end(), south.rbegin(), south.rend() - 1);
 
-    // Every source vertex strictly inside a cap lands in the corresponding cap of the target
-    // (classified on the target's undeformed copy, by the region the target's curves bound).
-    std::vector<char> on_curve(size_t(source.vertex_count()), 0);
-    for (const auto* c : {&source_north, &source_south})
-        for (int v : *c) on_curve[size_t(v)] = 1;
-    const auto region_of = [&](const Mesh& m, const SurfacePoint& p) {
-        const Vec3 c = (m.positions[size_t(m.faces[size_t(p.face)][0])] + m.positions[size_t(m.faces[size_t(p.face)][1])] +
-                        m.positions[size_t(m.faces[size_t(p.face)][2])]) /
-                       3.0;
-        return c.z() > z_north ? 0 : c.z() < z_south ? 2 : 1;
-    };
-    int wrong = 0;
-    for (int v = 0; v < source.vertex_count(); ++v) {
-        if (on_curve[size_t(v)]) continue;
-        const double z = source.positions[size_t(v)].z();
-        const int expected = z > z_north + 0.1 ? 0 : z < z_south - 0.1 ? 2 : (z < z_north - 0.1 && z > z_south + 0.1) ? 1 : -1;
-        if (expected >= 0 && region_of(plain, map.forward()[size_t(v)]) != expected) ++wrong;
+        // The target's curves listed the other way round, and its south parallel run backwards.
+        const BuiltMap built = map_by(source, target, {north, south}, {south_reversed, north});
+        CHECK(built.construction["pairing_origin"] == "signatures");
+        CHECK(built.construction["pairing"] == nlohmann::json::array({1, 0}));
+        CHECK(built.construction["reversed"] == nlohmann::json::array({false, true}));
+        // Corresponding curves are Moebius-equivalent (distance 0 up to the conformal maps' tolerance); the
+        // others are not.
+        const auto& d = built.construction["signature_distances"];
+        const double matched = std::max(double(d[0][1]), double(d[1][0]));
+        const double unmatched = std::min(double(d[0][0]), double(d[1][1]));
+        MESSAGE("signature distances: matched " << matched << ", unmatched " << unmatched);
+        CHECK(matched < 2e-3);
+        CHECK(unmatched > 10 * matched);
+        CHECK(largest_displacement(built.map, similarity) < 1e-9);
+        // The loops of the map are the pairs, in the source's order and the matched direction.
+        REQUIRE(built.target_loops.size() == 2);
+        CHECK(std::vector<int>(built.target_loops[1].begin(), built.target_loops[1].end() - 1) == south);
     }
-    CHECK(wrong == 0);
 
-    // A point of a curve, seen from the faces on either side, has one image. (The map's source is
-    // the icosphere with the edges that join two vertices of one curve split: its first vertices
-    // are the icosphere's.)
-    const Mesh& refined = map.source();
-    CHECK(refined.vertex_count() - source.vertex_count() == built.construction["split_edges"]["source"]);
-    const Connectivity connectivity(refined);
-    double largest_gap = 0.0;
-    for (const auto* curve : {&source_north, &source_south})
-        for (size_t i = 0; i < curve->size(); ++i) {
-            const int a = (*curve)[i], b = (*curve)[(i + 1) % curve->size()];
-            const int h = find_halfedge(connectivity, a, b), o = connectivity.opposite(h);
-            Vec3 images[2];
-            for (int side = 0; side < 2; ++side) {
-                const int f = Connectivity::face_of(side == 0 ? h : o);
-                SurfacePoint p{f, Vec3::Zero()};
-                for (int k = 0; k < 3; ++k) {
-                    if (refined.faces[size_t(f)][size_t(k)] == a) p.bary[k] = 0.7;
-                    if (refined.faces[size_t(f)][size_t(k)] == b) p.bary[k] = 0.3;
-                }
-                images[side] = position_of(target, map.evaluate(p));
-            }
-            largest_gap = std::max(largest_gap, (images[0] - images[1]).norm());
+    TEST_CASE("curve map: a finer triangulation of the sphere converges to the identity") {
+        // Patches bounded by parallels are symmetric under rotation, so the exact map is the identity;
+        // what is left is the discretization.
+        double previous = 1.0;
+        for (int resolution : {24, 48, 96}) {
+            const Mesh source = make_uv_sphere(1.0, resolution), target = make_uv_sphere(1.0, 2 * resolution);
+            const BuiltMap built = map_by(
+                source, target,
+                {parallel_near(source, resolution, kPi / 3), parallel_near(source, resolution, 2 * kPi / 3)},
+                {parallel_near(target, 2 * resolution, kPi / 3), parallel_near(target, 2 * resolution, 2 * kPi / 3)},
+                {0, 1});
+            const double error = largest_displacement(built.map, [](const Vec3& p) { return p; });
+            const MapQuality q = map_quality(built.map);
+            MESSAGE(resolution << " -> " << 2 * resolution << " vertices per parallel: largest displacement " << error
+                               << " of the diagonal, flips " << q.flipped_triangles);
+            CHECK(q.bijective);
+            CHECK(error < 0.35 * previous);  // second order: a quarter per halving of the edges
+            previous = error;
         }
-    CHECK(largest_gap < 1e-12);
-}
+        CHECK(previous < 1e-5);
+    }
 
-TEST_CASE("curve map: refusals name the problem") {
-    const Mesh sphere = make_uv_sphere(1.0, 24);
-    const std::vector<int> a = parallel_near(sphere, 24, kPi / 4), b = parallel_near(sphere, 24, kPi / 2),
-                           c = parallel_near(sphere, 24, 3 * kPi / 4);
-    smap_status status = SMAP_OK;
-    std::string message = failure_of([&] { map_by(sphere, sphere, {a, b}, {a}); }, status);
-    CHECK(status == SMAP_ERROR_INVALID_ARGUMENT);
-    CHECK(message.find("2 feature curves and the target 1") != std::string::npos);
+    TEST_CASE("curve map: continuous across the curves, and each patch onto its partner (segmentation transfer)") {
+        const Mesh plain = make_uv_sphere(1.0, 40);
+        const Mesh target = lumpy_copy(plain);
+        const Mesh source = make_icosphere(1.0, 4);
+        const double z_north = 0.45, z_south = -0.3;
+        // Each curve starts at its vertex nearest longitude 0, so that their first vertices correspond.
+        const auto curve_of = [](const Mesh& m, const std::function<bool(const Vec3&)>& inside) {
+            std::vector<int> curve = test::region_boundary(m, inside);
+            const auto longitude = [&](int v) {
+                return std::abs(std::atan2(m.positions[size_t(v)].y(), m.positions[size_t(v)].x()));
+            };
+            std::rotate(
+                curve.begin(),
+                std::min_element(curve.begin(), curve.end(), [&](int a, int b) { return longitude(a) < longitude(b); }),
+                curve.end());
+            return curve;
+        };
+        const std::vector<int> source_north = curve_of(source, [&](const Vec3& c) { return c.z() > z_north; });
+        const std::vector<int> source_south = curve_of(source, [&](const Vec3& c) { return c.z() < z_south; });
+        const std::vector<int> target_north = curve_of(plain, [&](const Vec3& c) { return c.z() > z_north; });
+        const std::vector<int> target_south = curve_of(plain, [&](const Vec3& c) { return c.z() < z_south; });
+        const BuiltMap built =
+            map_by(source, target, {source_north, source_south}, {target_north, target_south}, {0, 1});
+        const SurfaceMap& map = built.map;
+        const MapQuality q = map_quality(map);
+        MESSAGE("icosphere onto a lumpy UV sphere by two curves: flips " << q.flipped_triangles << ", mean D' "
+                                                                         << q.mean_dilatation);
+        CHECK(q.flipped_triangles == 0);
+        CHECK(q.bijective);
 
-    message = failure_of([&] { map_by(sphere, sphere, {a, b}, {a, b}, {0, 0}); }, status);
-    CHECK(status == SMAP_ERROR_INVALID_ARGUMENT);
-    CHECK(message.find("not a permutation") != std::string::npos);
+        // Every source vertex strictly inside a cap lands in the corresponding cap of the target
+        // (classified on the target's undeformed copy, by the region the target's curves bound).
+        std::vector<char> on_curve(size_t(source.vertex_count()), 0);
+        for (const auto* c : {&source_north, &source_south})
+            for (int v : *c) on_curve[size_t(v)] = 1;
+        const auto region_of = [&](const Mesh& m, const SurfacePoint& p) {
+            const Vec3 c =
+                (m.positions[size_t(m.faces[size_t(p.face)][0])] + m.positions[size_t(m.faces[size_t(p.face)][1])] +
+                 m.positions[size_t(m.faces[size_t(p.face)][2])]) /
+                3.0;
+            return c.z() > z_north ? 0 : c.z() < z_south ? 2 : 1;
+        };
+        int wrong = 0;
+        for (int v = 0; v < source.vertex_count(); ++v) {
+            if (on_curve[size_t(v)]) continue;
+            const double z = source.positions[size_t(v)].z();
+            const int expected = z > z_north + 0.1                          ? 0
+                                 : z < z_south - 0.1                        ? 2
+                                 : (z < z_north - 0.1 && z > z_south + 0.1) ? 1
+                                                                            : -1;
+            if (expected >= 0 && region_of(plain, map.forward()[size_t(v)]) != expected) ++wrong;
+        }
+        CHECK(wrong == 0);
 
-    // The middle parallel's partner is an end one: a band would go onto a cap.
-    message = failure_of([&] { map_by(sphere, sphere, {a, b, c}, {a, b, c}, {1, 0, 2}); }, status);
-    CHECK(status == SMAP_ERROR_INVALID_ARGUMENT);
-    CHECK(message.find("do not correspond") != std::string::npos);
+        // A point of a curve, seen from the faces on either side, has one image. (The map's source is
+        // the icosphere with the edges that join two vertices of one curve split: its first vertices
+        // are the icosphere's.)
+        const Mesh& refined = map.source();
+        CHECK(refined.vertex_count() - source.vertex_count() == built.construction["split_edges"]["source"]);
+        const Connectivity connectivity(refined);
+        double largest_gap = 0.0;
+        for (const auto* curve : {&source_north, &source_south})
+            for (size_t i = 0; i < curve->size(); ++i) {
+                const int a = (*curve)[i], b = (*curve)[(i + 1) % curve->size()];
+                const int h = find_halfedge(connectivity, a, b), o = connectivity.opposite(h);
+                Vec3 images[2];
+                for (int side = 0; side < 2; ++side) {
+                    const int f = Connectivity::face_of(side == 0 ? h : o);
+                    SurfacePoint p{f, Vec3::Zero()};
+                    for (int k = 0; k < 3; ++k) {
+                        if (refined.faces[size_t(f)][size_t(k)] == a) p.bary[k] = 0.7;
+                        if (refined.faces[size_t(f)][size_t(k)] == b) p.bary[k] = 0.3;
+                    }
+                    images[side] = position_of(target, map.evaluate(p));
+                }
+                largest_gap = std::max(largest_gap, (images[0] - images[1]).norm());
+            }
+        CHECK(largest_gap < 1e-12);
+    }
 
-    std::vector<int> shifted = b;
-    shifted[3] = a[3];
-    message = failure_of([&] { map_by(sphere, sphere, {a, shifted}, {a, b}, {0, 1}); }, status);
-    CHECK(status == SMAP_ERROR_INVALID_ARGUMENT);
-    CHECK(message.find("source curve 1") != std::string::npos);
+    TEST_CASE("curve map: refusals name the problem") {
+        const Mesh sphere = make_uv_sphere(1.0, 24);
+        const std::vector<int> a = parallel_near(sphere, 24, kPi / 4), b = parallel_near(sphere, 24, kPi / 2),
+                               c = parallel_near(sphere, 24, 3 * kPi / 4);
+        smap_status status = SMAP_OK;
+        std::string message = failure_of([&] { map_by(sphere, sphere, {a, b}, {a}); }, status);
+        CHECK(status == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("2 feature curves and the target 1") != std::string::npos);
 
-    // Three curves around one patch: a pair of pants.
-    const Mesh ball = make_icosphere(1.0, 3);
-    std::vector<std::vector<int>> three;
-    for (const Vec3& axis : {Vec3(1, 0, 0), Vec3(-0.5, 0.866, 0), Vec3(-0.5, -0.866, 0)})
-        three.push_back(test::region_boundary(ball, [&](const Vec3& p) { return p.dot(axis) > 0.7; }));
-    message = failure_of([&] { map_by(ball, ball, three, three, {0, 1, 2}); }, status);
-    CHECK(status == SMAP_ERROR_WRONG_TOPOLOGY);
-    CHECK(message.find("3 holes") != std::string::npos);
+        message = failure_of([&] { map_by(sphere, sphere, {a, b}, {a, b}, {0, 0}); }, status);
+        CHECK(status == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("not a permutation") != std::string::npos);
 
-    const Mesh torus = make_torus(2.0, 0.7, 24);
-    message = failure_of([&] { map_by(torus, torus, {{0, 1, 2}}, {{0, 1, 2}}); }, status);
-    CHECK(status == SMAP_ERROR_WRONG_TOPOLOGY);
-    CHECK(message.find("genus 1") != std::string::npos);
-}
+        // The middle parallel's partner is an end one: a band would go onto a cap.
+        message = failure_of([&] { map_by(sphere, sphere, {a, b, c}, {a, b, c}, {1, 0, 2}); }, status);
+        CHECK(status == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("do not correspond") != std::string::npos);
+
+        std::vector<int> shifted = b;
+        shifted[3] = a[3];
+        message = failure_of([&] { map_by(sphere, sphere, {a, shifted}, {a, b}, {0, 1}); }, status);
+        CHECK(status == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("source curve 1") != std::string::npos);
+
+        // Three curves around one patch: a pair of pants.
+        const Mesh ball = make_icosphere(1.0, 3);
+        std::vector<std::vector<int>> three;
+        for (const Vec3& axis : {Vec3(1, 0, 0), Vec3(-0.5, 0.866, 0), Vec3(-0.5, -0.866, 0)})
+            three.push_back(test::region_boundary(ball, [&](const Vec3& p) { return p.dot(axis) > 0.7; }));
+        message = failure_of([&] { map_by(ball, ball, three, three, {0, 1, 2}); }, status);
+        CHECK(status == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(message.find("3 holes") != std::string::npos);
+
+        const Mesh torus = make_torus(2.0, 0.7, 24);
+        message = failure_of([&] { map_by(torus, torus, {{0, 1, 2}}, {{0, 1, 2}}); }, status);
+        CHECK(status == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(message.find("genus 1") != std::string::npos);
+    }
 
 }  // TEST_SUITE

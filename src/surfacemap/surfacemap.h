@@ -10,6 +10,8 @@
 //   alignment.h       aligning two sphere maps: landmarks (Moebius fit and an exact warp) or
 //                     centring and principal axes
 //   genus0_map.h      the genus-0 construction: sphere maps, alignment, point location
+//   curve_patch_map.h the piecewise map through matched feature curves: patches onto the disk
+//                     and the flat cylinder (segmentation transfer)
 //   torus_map.h       the genus-1 construction: flat tori, the affine harmonic map between them
 //                     (least-distortion homotopy class)
 //   map_quality.h     D', area ratio, flips, harmonic energy, round trip, bijectivity verdict
@@ -17,6 +19,7 @@
 #pragma once
 
 #include "surfacemap/alignment.h"
+#include "surfacemap/curve_patch_map.h"
 #include "surfacemap/genus0_map.h"
 #include "surfacemap/map_json.h"
 #include "surfacemap/map_quality.h"

@@ -1,6 +1,9 @@
-// smap compare A B [--report R.json] [--beta B] [--latitudes L] [--linear-lambda]
+// smap compare A B [--report R.json] [--difference A_DIFF.glb] [--beta B] [--latitudes L] [--linear-lambda]
 // smap compare-all DIR -o MATRIX.csv [--plot MATRIX.png] [--beta B] [--latitudes L] [--linear-lambda]
-// (--linear-lambda: compare lambda itself, the dissertation's term, instead of log lambda)
+// (--linear-lambda: compare lambda itself, the dissertation's term, instead of log lambda;
+// --difference: A with vertex colours showing where the shapes differ, the integrand of the energy
+// at each vertex (shape_distance.h's difference_field) from 0 (blue) to its largest value (red),
+// in any mesh format; with --beta 0 the bending-invariant field of figure 10)
 //
 // The conformal shape distance of dissertation section 7.4 between closed genus-0 meshes
 // (src/signature/shape_distance.h): each shape's conformal representation (conformal factor and
@@ -47,9 +50,10 @@ CompareOptions take_compare_options(Args& args) {
     return o;
 }
 
-signature::ConformalRepresentation represent(const std::string& path, const CompareOptions& o,
-                                             const Progress& progress) {
+signature::ConformalRepresentation represent(const std::string& path, const CompareOptions& o, const Progress& progress,
+                                             Mesh* loaded = nullptr) {
     Mesh mesh = load_valid_mesh(path, o.mesh);
+    if (loaded) *loaded = mesh;
     mesh.name = std::filesystem::path(path).stem().string();
     try {
         return signature::conformal_representation(mesh, o.representation, progress);
@@ -62,17 +66,36 @@ int run_compare(const Args& arguments) {
     Args args = arguments;
     CompareOptions o = take_compare_options(args);
     const std::string report_path = take_option(args, "--report");
+    const std::string difference_path = take_option(args, "--difference");
     reject_unknown_options(args);
     if (args.size() != 2)
         fail(SMAP_ERROR_INVALID_ARGUMENT, "expected A and B, got " + std::to_string(args.size()) + " arguments");
+    if (!difference_path.empty()) io::format_from_path(difference_path);  // before the work
     const auto start = Clock::now();
     ProgressBar bar("representations");
     const Progress progress(ProgressBar::callback, &bar);
-    const signature::ConformalRepresentation a = represent(args[0], o, progress.sub(0.0, 0.5));
+    Mesh first;
+    const signature::ConformalRepresentation a = represent(args[0], o, progress.sub(0.0, 0.5), &first);
     const signature::ConformalRepresentation b = represent(args[1], o, progress.sub(0.5, 1.0));
     const signature::ShapeDistance d = signature::shape_distance(a, b, o.distance);
     std::printf("distance %.6g (energy %.6g: conformal factor %.6g, mean curvature %.6g x beta %g)\n", d.distance,
                 d.energy, d.lambda_energy, d.curvature_energy, o.distance.beta);
+    Json difference;
+    if (!difference_path.empty()) {
+        const std::vector<double> field = signature::difference_field(a, b, d, o.distance.beta);
+        const double largest = std::max(*std::max_element(field.begin(), field.begin() + first.vertex_count()), 1e-300);
+        double mean = 0.0;
+        Channel& colours = first.vertex_attributes.add(kChannelColor, 3, size_t(first.vertex_count()));
+        for (int v = 0; v < first.vertex_count(); ++v) {
+            const std::array<uint8_t, 3> c = heat_colour(field[size_t(v)] / largest);
+            for (int k = 0; k < 3; ++k) colours.at(size_t(v))[k] = float(c[size_t(k)] / 255.0);
+            mean += field[size_t(v)] / first.vertex_count();
+        }
+        io::save_mesh(first, difference_path);
+        std::printf("wrote %s: the difference at each vertex, 0 (blue) to %.4g (red)\n", difference_path.c_str(),
+                    largest);
+        difference = {{"file", difference_path}, {"largest", number_json(largest)}, {"mean", number_json(mean)}};
+    }
     if (!report_path.empty()) {
         Json r;
         r["a"] = args[0];
@@ -88,6 +111,7 @@ int run_compare(const Args& arguments) {
         for (int i = 0; i < 3; ++i) rotation.push_back({d.rotation(i, 0), d.rotation(i, 1), d.rotation(i, 2)});
         r["rotation"] = std::move(rotation);
         r["sphere_maps_converged"] = a.sphere_converged && b.sphere_converged;
+        if (!difference.is_null()) r["difference"] = difference;
         r["seconds"] = seconds_since(start);
         write_json(r, report_path);
     }

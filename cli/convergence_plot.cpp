@@ -265,6 +265,16 @@ std::vector<uint8_t> plot_signatures(const std::vector<std::vector<double>>& sig
     return canvas.take();
 }
 
+std::array<uint8_t, 3> heat_colour(double value) {
+    const double t = std::clamp(std::isfinite(value) ? value : 0.0, 0.0, 1.0) * 4.0;
+    const int k = std::min(3, int(t));
+    const double f = t - k;
+    static const double stops[5][3] = {{0, 0, 255}, {0, 255, 255}, {0, 200, 0}, {255, 230, 0}, {230, 0, 0}};
+    Rgb c;
+    for (int j = 0; j < 3; ++j) c[size_t(j)] = uint8_t(std::lround((1 - f) * stops[k][j] + f * stops[k + 1][j]));
+    return c;
+}
+
 HeatMap plot_heat_map(const std::vector<std::string>& names, const std::vector<double>& matrix) {
     const size_t n = names.size();
     if (n == 0 || matrix.size() != n * n)
@@ -291,17 +301,7 @@ HeatMap plot_heat_map(const std::vector<std::string>& names, const std::vector<d
         if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
     if (!std::isfinite(lo)) lo = 0.0, hi = 1.0;
     if (hi <= lo) hi = lo + 1.0;
-    // Blue (smallest) - cyan - green - yellow - red (largest), the project's colour map.
-    const auto colour = [&](double v) -> Rgb {
-        if (!std::isfinite(v)) return kGrid;
-        const double t = std::clamp((v - lo) / (hi - lo), 0.0, 1.0) * 4.0;
-        const int k = std::min(3, int(t));
-        const double f = t - k;
-        static const double stops[5][3] = {{0, 0, 255}, {0, 255, 255}, {0, 200, 0}, {255, 230, 0}, {230, 0, 0}};
-        Rgb c;
-        for (int j = 0; j < 3; ++j) c[size_t(j)] = uint8_t(std::lround((1 - f) * stops[k][j] + f * stops[k + 1][j]));
-        return c;
-    };
+    const auto colour = [&](double v) -> Rgb { return std::isfinite(v) ? heat_colour((v - lo) / (hi - lo)) : kGrid; };
     for (size_t i = 0; i < n; ++i) {
         for (size_t j = 0; j < n; ++j)
             canvas.fill(margin + int(j) * cell, margin + int(i) * cell, margin + int(j + 1) * cell - 1,

@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <string>
+#include <array>
 #include <vector>
 
 namespace smap::cli {
@@ -29,6 +30,9 @@ std::vector<uint8_t> plot_convergence(const Json& history);
 
 // RGB pixels, kPlotWidth x kPlotHeight: each signature's samples over [0, 2 pi).
 std::vector<uint8_t> plot_signatures(const std::vector<std::vector<double>>& signatures);
+
+// The project's colour map at t in [0, 1] (clamped): blue - cyan - green - yellow - red.
+std::array<uint8_t, 3> heat_colour(double t);
 
 struct HeatMap {
     int width = 0, height = 0;

@@ -135,6 +135,7 @@ ConformalRepresentation conformal_representation(const Mesh& input, const Repres
         r.vertex_lambda[v] = image > 0.0 ? surface_areas[v] / image : 0.0;
     }
     r.vertex_mean_curvature = mean_curvature(surface);
+    r.vertex_sphere = sphere.positions;
     progress.report(0.85);
 
     std::vector<double> factor = r.vertex_lambda;

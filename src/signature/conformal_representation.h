@@ -72,6 +72,7 @@ struct ConformalRepresentation {
     int outside_samples = 0;  // grid centres the sphere locator found in no triangle (folds)
     // Per vertex of the input (and the sphere map's refinement, if any, after it).
     std::vector<double> vertex_lambda, vertex_mean_curvature;
+    std::vector<Vec3> vertex_sphere;  // each vertex's point on the (centred) sphere map, the grids' frame
 };
 
 ConformalRepresentation conformal_representation(const Mesh& mesh, const RepresentationOptions& options = {},

@@ -110,4 +110,19 @@ ShapeDistance shape_distance(const ConformalRepresentation& a, const ConformalRe
     return result;
 }
 
+std::vector<double> difference_field(const ConformalRepresentation& first, const ConformalRepresentation& second,
+                                     const ShapeDistance& distance, double beta) {
+    if (!(beta >= 0.0) || !std::isfinite(beta))
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "difference field: beta must be a finite number >= 0");
+    std::vector<double> field(first.vertex_sphere.size());
+    for (size_t v = 0; v < field.size(); ++v) {
+        const Vec3& x = first.vertex_sphere[v];
+        double l1, h1, l2, h2;
+        first.fine.sample(x, l1, h1);
+        second.fine.sample(distance.rotation * x, l2, h2);
+        field[v] = (l1 - l2) * (l1 - l2) + beta * (h1 - h2) * (h1 - h2);
+    }
+    return field;
+}
+
 }  // namespace smap::signature

@@ -48,4 +48,12 @@ struct ShapeDistance {
 ShapeDistance shape_distance(const ConformalRepresentation& first, const ConformalRepresentation& second,
                              const ShapeDistanceOptions& options = {});
 
+// Where two shapes differ (figure 10): per vertex of the first shape (its input vertices first,
+// then those of its sphere map's refinement, if any), the integrand of E at the vertex's sphere
+// point x, |f1(x) - f2(R x)|^2 + beta |H1(x) - H2(R x)|^2, with R the distance's rotation and
+// both shapes' values interpolated from their fine grids as E's quadrature takes them; beta = 0
+// gives the bending-invariant field. Its integral over the sphere is E.
+std::vector<double> difference_field(const ConformalRepresentation& first, const ConformalRepresentation& second,
+                                     const ShapeDistance& distance, double beta);
+
 }  // namespace smap::signature

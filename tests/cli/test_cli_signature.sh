@@ -76,6 +76,23 @@ PY
     checks=$((checks + 1))
     head -c 8 matrix.png | od -An -c | grep -q 'P   N   G' || fail "matrix.png is not a PNG"
 fi
+# Where the egg differs from the ball, as vertex colours: reddest at the egg's pointed ends (|x|
+# near 2), bluest about its waist.
+if run 0 compare shapes/egg.obj shapes/ball.obj --difference egg_difference.obj --report difference.json; then
+    json_file_check difference.json 'r["difference"]["largest"] > 0' 'r["difference"]["mean"] < r["difference"]["largest"]'
+    checks=$((checks + 1))
+    "$PYTHON" - <<'PY' || fail "egg_difference.obj: the colours do not follow the egg's ends"
+import sys
+rows = [[float(x) for x in l.split()[1:]] for l in open("egg_difference.obj") if l.startswith("v ")]
+# OBJ vertex colours: x y z r g b.
+ends = [r for r in rows if abs(r[0]) > 1.8]
+waist = [r for r in rows if abs(r[0]) < 0.2]
+red = lambda rs: sum(r[3] for r in rs) / len(rs)
+blue = lambda rs: sum(r[5] for r in rs) / len(rs)
+sys.exit(0 if ends and waist and all(len(r) == 6 for r in rows) and red(ends) > red(waist) and blue(waist) > blue(ends) else 1)
+PY
+fi
+run 1 compare shapes/ball.obj shapes/egg.obj --difference out.xyz && expect_stderr 'unknown mesh format'
 run 0 generate torus torus.obj
 run 1 compare shapes/ball.obj torus.obj && expect_stderr 'genus 1'
 run 1 signature torus.obj curves.json -o bad.json && expect_stderr 'genus 1'

@@ -6,6 +6,7 @@
 
 #include <doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -33,6 +34,43 @@ Mesh bumpy(int subdivisions) {
 }  // namespace
 
 TEST_SUITE("signature") {
+    TEST_CASE("difference_field_is_zero_on_a_copy_sits_on_a_bump_and_integrates_to_the_energy") {
+        const Mesh plain = make_icosphere(1.0, 4);
+        Mesh bumped = make_icosphere(1.0, 4);
+        const Vec3 bump(1, 0, 0);
+        for (Vec3& p : bumped.positions) p *= 1.0 + 0.3 * std::exp(-10.0 * (p - bump).squaredNorm());
+        const ConformalRepresentation a = representation_of(bumped, "bumped"), b = representation_of(plain, "plain");
+        for (double beta : {0.0, 1.0}) {
+            ShapeDistanceOptions options;
+            options.beta = beta;
+            const ShapeDistance d = shape_distance(a, b, options);
+            const std::vector<double> field = difference_field(a, b, d, beta);
+            REQUIRE(field.size() == size_t(bumped.vertex_count()));
+            // The quadrature of the field over the sphere map's triangles is E (both interpolate
+            // the same grids; they differ by the sampling of the field).
+            double integral = 0.0;
+            size_t worst = 0;
+            for (const Face& f : bumped.faces) {
+                const Vec3 &x = a.vertex_sphere[size_t(f[0])], &y = a.vertex_sphere[size_t(f[1])],
+                           &z = a.vertex_sphere[size_t(f[2])];
+                integral += 0.5 * (y - x).cross(z - x).norm() *
+                            (field[size_t(f[0])] + field[size_t(f[1])] + field[size_t(f[2])]) / 3.0;
+            }
+            for (size_t v = 0; v < field.size(); ++v)
+                if (field[v] > field[worst]) worst = v;
+            MESSAGE("beta " << beta << ": E " << d.energy << ", field integral " << integral << ", largest at "
+                            << bumped.positions[worst].normalized().transpose());
+            CHECK(std::abs(integral / d.energy - 1.0) < 0.1);
+            // Where the shapes differ: on the bump (within 35 degrees of its centre).
+            CHECK(bumped.positions[worst].normalized().dot(bump) > std::cos(35.0 * M_PI / 180.0));
+            // Against itself the field vanishes.
+            const ShapeDistance self = shape_distance(a, a, options);
+            const std::vector<double> none = difference_field(a, a, self, beta);
+            CHECK(*std::max_element(none.begin(), none.end()) < 1e-12);
+        }
+        CHECK(status_of([&] { difference_field(a, b, ShapeDistance{}, -1.0); }) == SMAP_ERROR_INVALID_ARGUMENT);
+    }
+
     TEST_CASE("shape_distance_is_near_zero_for_a_moved_scaled_retriangulated_copy_and_symmetric") {
         // Another tessellation of the same ellipsoid (its own vertices on the surface), turned and scaled.
         const Mesh shape = make_ellipsoid(1.6, 1.0, 0.7, 40);

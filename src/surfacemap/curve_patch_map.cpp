@@ -1,5 +1,6 @@
 #include "surfacemap/curve_patch_map.h"
 
+#include "conformal/annulus_map.h"
 #include "conformal/harmonic_map.h"
 #include "core/error.h"
 #include "core/timing.h"
@@ -313,6 +314,104 @@ void lay_out_disk(const Segmentation& s, int patch, PatchLayout& layout) {
     finish_layout(layout, layout.sub.mesh, cell);
 }
 
+// The shortest edge path through an annulus patch from its first loop to its second, off the
+// loops in between (vertices of `sub`).
+std::vector<int> patch_seam(const Segmentation& s, int patch, const SubMesh& sub, const Connectivity& connectivity,
+                            const std::vector<PatchLoop>& loops) {
+    const std::vector<int> sub_of = sub_index_of_parent(sub, s.mesh->vertex_count());
+    std::array<std::vector<int>, 2> ends;
+    std::vector<char> blocked(size_t(sub.mesh.vertex_count()), 0);
+    for (int side = 0; side < 2; ++side)
+        for (int v : loops[size_t(side)].vertices) {
+            ends[size_t(side)].push_back(sub_of[size_t(v)]);
+            blocked[size_t(sub_of[size_t(v)])] = 1;
+        }
+    std::vector<int> seam = topology::shortest_path(connectivity, topology::edge_lengths(sub.mesh, connectivity),
+                                                    ends[0], ends[1], blocked);
+    if (seam.size() < 2)
+        fail(SMAP_ERROR_BAD_GEOMETRY, "no edge path joins the two curves of the " + patch_label(s, patch));
+    return seam;
+}
+
+// The top curve's lift b at the seam's end, within half a period of the bottom one's, a: the
+// cylinder layout's corners are (a, 0) and (b, 1).
+double top_lift(double a, double top_fraction) {
+    const double b0 = -top_fraction;
+    return b0 + std::round(a - b0);
+}
+
+// The conformal angle, in turns, of every vertex of an annulus patch's two loops (in the loops'
+// order): the patch mapped onto the canonical annulus (conformal/annulus_map.h), its first loop
+// inside. Empty where that map fails.
+std::array<std::vector<double>, 2> conformal_turns(const Segmentation& s, int patch,
+                                                   const std::vector<PatchLoop>& loops) {
+    const SubMesh sub = extract_faces(*s.mesh, s.connectivity, s.patch_faces[size_t(patch)]);
+    const std::vector<int> sub_of = sub_index_of_parent(sub, s.mesh->vertex_count());
+    std::array<std::vector<double>, 2> turns;
+    conformal::AnnulusMapOptions options;
+    options.inner_vertex = sub_of[size_t(loops[0].vertices[0])];
+    conformal::AnnulusMapResult map;
+    try {
+        map = conformal::annulus_map(sub.mesh, Connectivity(sub.mesh), options);
+    } catch (const Error&) {
+        return turns;
+    }
+    for (int side = 0; side < 2; ++side)
+        for (int v : loops[size_t(side)].vertices) {
+            const Vec2& z = map.uv[size_t(sub_of[size_t(v)])];
+            turns[size_t(side)].push_back(std::atan2(z.y(), z.x()) / (2.0 * kPi));
+        }
+    return turns;
+}
+
+double circular_gap(double a, double b) { return std::abs(a - b - std::round(a - b)); }
+
+// Where the target's curves start, chosen so that every annulus goes onto its partner without
+// twist: the conformal angle from the start of its first curve to the start of its second is the
+// source's (to the nearest vertex). From target curve pairing[0], which keeps the caller's
+// start, outwards through the annuli; returns the curves it could not turn (an annulus whose
+// conformal map failed keeps the caller's start).
+int turn_target_curves(const Segmentation& s, Segmentation& t, const std::vector<int>& pairing) {
+    std::vector<char> settled(t.curves.size(), 0);
+    settled[size_t(pairing[0])] = 1;
+    int unturned = 0;
+    for (bool progress = true; progress;) {
+        progress = false;
+        for (size_t p = 0; p < s.patch_faces.size(); ++p) {
+            const std::vector<int>& curves = s.curves_of_patch[p];
+            if (curves.size() != 2) continue;
+            const std::array<int, 2> theirs{pairing[size_t(curves[0])], pairing[size_t(curves[1])]};
+            const bool first = settled[size_t(theirs[0])] != 0, second = settled[size_t(theirs[1])] != 0;
+            if (first == second) continue;
+            settled[size_t(theirs[first ? 1 : 0])] = 1;
+            progress = true;
+            const int q = s.partner[p];
+            const std::vector<PatchLoop> mine{patch_loop(s, int(p), curves[0]), patch_loop(s, int(p), curves[1])};
+            const std::vector<PatchLoop> loops{patch_loop(t, q, theirs[0]), patch_loop(t, q, theirs[1])};
+            const std::array<std::vector<double>, 2> a = conformal_turns(s, int(p), mine),
+                                                     b = conformal_turns(t, q, loops);
+            if (a[0].empty() || b[0].empty()) {
+                ++unturned;
+                continue;
+            }
+            const double twist = a[1][0] - a[0][0];
+            const int free_side = first ? 1 : 0;
+            size_t best = 0;
+            double nearest = 2.0;
+            for (size_t i = 0; i < b[size_t(free_side)].size(); ++i) {
+                const double candidate = first ? b[1][i] - b[0][0] : b[1][0] - b[0][i];
+                const double gap = circular_gap(candidate, twist);
+                if (gap < nearest) nearest = gap, best = i;
+            }
+            std::vector<int>& curve = t.curves[size_t(theirs[size_t(free_side)])];
+            std::rotate(curve.begin(), std::find(curve.begin(), curve.end(), loops[size_t(free_side)].vertices[best]),
+                        curve.end());
+            for (size_t i = 0; i < curve.size(); ++i) t.position_on_curve[size_t(curve[i])] = int(i);
+        }
+    }
+    return unturned;
+}
+
 // `curves`: the patch's two curves, the one at y = 0 first.
 void lay_out_annulus(const Segmentation& s, int patch, const std::array<int, 2>& curves, PatchLayout& layout) {
     layout.disk = false;
@@ -323,18 +422,11 @@ void lay_out_annulus(const Segmentation& s, int patch, const std::array<int, 2>&
         fail(SMAP_ERROR_WRONG_TOPOLOGY, "the " + patch_label(s, patch) + " is not an annulus (" +
                                             std::to_string(topology.boundary_loop_count) + " boundary loops, genus " +
                                             std::to_string(topology.genus) + ")");
-    const std::vector<int> sub_of = sub_index_of_parent(layout.sub, s.mesh->vertex_count());
+    const std::vector<int> seam = patch_seam(s, patch, layout.sub, connectivity, layout.loops);
     std::array<std::vector<int>, 2> ends;
-    std::vector<char> blocked(size_t(layout.sub.mesh.vertex_count()), 0);
+    const std::vector<int> sub_of = sub_index_of_parent(layout.sub, s.mesh->vertex_count());
     for (int side = 0; side < 2; ++side)
-        for (int v : layout.loops[size_t(side)].vertices) {
-            ends[size_t(side)].push_back(sub_of[size_t(v)]);
-            blocked[size_t(sub_of[size_t(v)])] = 1;
-        }
-    const std::vector<int> seam = topology::shortest_path(
-        connectivity, topology::edge_lengths(layout.sub.mesh, connectivity), ends[0], ends[1], blocked);
-    if (seam.size() < 2)
-        fail(SMAP_ERROR_BAD_GEOMETRY, "no edge path joins the two curves of the " + patch_label(s, patch));
+        for (int v : layout.loops[size_t(side)].vertices) ends[size_t(side)].push_back(sub_of[size_t(v)]);
     const MeshEdit opened = cut_along_path(layout.sub.mesh, connectivity, seam, false);
     const Connectivity opened_connectivity(opened.mesh);
     const std::vector<std::vector<int>> boundary = opened_connectivity.boundary_vertex_loops();
@@ -363,8 +455,7 @@ void lay_out_annulus(const Segmentation& s, int patch, const std::array<int, 2>&
     const int start_index = s.position_on_curve[size_t(layout.sub.vertex_to_parent[size_t(start)])];
     const int end_index = s.position_on_curve[size_t(layout.sub.vertex_to_parent[size_t(end)])];
     const double a = fraction_of_loop_vertex(layout.loops[0], start_index);
-    const double b0 = -fraction_of_loop_vertex(layout.loops[1], end_index);
-    const double b = b0 + std::round(a - b0);
+    const double b = top_lift(a, fraction_of_loop_vertex(layout.loops[1], end_index));
     layout.twist = b - a;
     // Both curves fixed by arc length (bottom: x from a to a + 1; top: from b + 1 back to b); the
     // seam is free, its copy on the right the translate by (1, 0) of its copy on the left.
@@ -640,7 +731,8 @@ CurvePatchMap map_by_curves(std::shared_ptr<const Mesh> source, std::shared_ptr<
     s->partner = match.target_of_source;
     t->partner.assign(t->patch_faces.size(), -1);
     for (size_t p = 0; p < s->partner.size(); ++p) t->partner[size_t(s->partner[p])] = int(p);
-
+    if (options.turn_target_curves) stats.unturned_curves = turn_target_curves(*s, *t, stats.pairing);
+    stats.target_curves = t->curves;
     const auto layout_start = Clock::now();
     s->layouts.resize(s->patch_faces.size());
     t->layouts.resize(t->patch_faces.size());

@@ -20,7 +20,14 @@
 // fixed by arc length along the curves, so that a point of a curve has the same position in the
 // layouts of both patches it bounds, on both surfaces: the two sides agree and the map is
 // continuous across every curve. Corresponding points of two curves are those at equal fractions
-// of arc length from the curves' first vertices, in the directions fixed above.
+// of arc length from the curves' starts, in the directions fixed above. The first source curve's
+// first vertex goes onto its partner's first vertex; the partners of the others are turned (by
+// default) so that each annulus goes onto its partner without twist: the conformal angle
+// (conformal/annulus_map.h) from the start of the annulus's first curve to the start of its
+// second is the same on both surfaces, to the nearest vertex. A twist would shear the whole band,
+// which, on curves whose first vertices are arbitrary (the boundary of a region, say), is the
+// rule and folds thin triangles. With turn_target_curves false every curve's first vertices
+// correspond instead.
 //  - A disk patch goes onto the unit disk, the curve's first vertex at angle 0, by the harmonic
 //    map with the boundary fixed (conformal/harmonic_map.h: cotangent weights, mean-value
 //    weights where those fold, which are a bijection onto a convex domain by Floater's theorem).
@@ -64,6 +71,9 @@ struct CurvePatchMapOptions {
     std::vector<std::vector<int>> source_curves, target_curves;
     // Per source curve its target curve (0-based); empty: the signatures' assignment.
     std::vector<int> pairing;
+    // Where the target's curves start (below): turned so that the annuli go onto their partners
+    // without twist (true), or as given (false: every curve's first vertices correspond).
+    bool turn_target_curves = true;
 };
 
 struct CurvePatch {
@@ -81,6 +91,10 @@ struct CurvePatchMapStats {
     std::string pairing_origin;  // "caller" or "signatures"
     std::vector<double> cost;    // signatures only: the distance matrix, row-major, source rows
     std::vector<char> reversed;  // per source curve: its target curve runs the other way
+    // The target's curves as the map uses them (in the target's order and direction, each started
+    // at the vertex the source curve's first vertex goes onto).
+    std::vector<std::vector<int>> target_curves;
+    int unturned_curves = 0;  // target curves left as given because an annulus's conformal map failed
     std::vector<CurvePatch> patches;
     // Edges joining two vertices of one curve off it, split at their midpoints before the layouts
     // (the source's refinement is the map's source; the target's is composed back onto it).

@@ -162,6 +162,11 @@ nlohmann::ordered_json curve_patch_json(const CurvePatchMapStats& stats) {
     nlohmann::ordered_json reversed = nlohmann::ordered_json::array();
     for (char r : stats.reversed) reversed.push_back(r != 0);
     j["reversed"] = std::move(reversed);
+    nlohmann::ordered_json starts = nlohmann::ordered_json::array();
+    for (size_t i = 0; i < stats.pairing.size() && !stats.target_curves.empty(); ++i)
+        starts.push_back(stats.target_curves[size_t(stats.pairing[i])].front());
+    j["target_starts"] = std::move(starts);
+    j["unturned_curves"] = stats.unturned_curves;
     j["split_edges"] = {{"source", stats.source_split_edges}, {"target", stats.target_split_edges}};
     nlohmann::ordered_json patches = nlohmann::ordered_json::array();
     for (const CurvePatch& p : stats.patches) {

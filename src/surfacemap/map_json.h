@@ -74,7 +74,8 @@ nlohmann::ordered_json torus_json(const TorusMap& map, size_t landmark_count);
 nlohmann::ordered_json hyperbolic_json(const HyperbolicMapStats& stats, size_t landmark_count);
 // {"pairing" (per source curve its target curve), "pairing_origin" ("caller" or "signatures"),
 // "signature_distances" (the cost matrix, rows the source's curves; signatures only),
-// "reversed" (per source curve: its target curve runs the other way), "split_edges": {"source",
+// "reversed" (per source curve: its target curve runs the other way), "target_starts" (per
+// source curve, the target vertex its first vertex goes onto), "split_edges": {"source",
 // "target"} (edges split before the layouts), "patches": [{"kind"
 // ("disk" or "annulus"), "source_curves", "source_faces", "target_faces", "weights": {"source",
 // "target"}, "layout_flips": {"source", "target"}, "twist": {"source", "target"} (annuli)}, ...]}.

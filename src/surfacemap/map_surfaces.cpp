@@ -137,6 +137,7 @@ BuiltMap curve_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
     curves.source_curves = options.source_curves;
     curves.target_curves = options.target_curves;
     curves.pairing = options.curve_pairing;
+    curves.turn_target_curves = options.turn_target_curves;
     CurvePatchMap r = map_by_curves(std::move(source), std::move(target), curves, progress);
     const CurvePatchMapStats& s = r.stats;
     int disks = 0;
@@ -146,7 +147,7 @@ BuiltMap curve_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
     std::vector<std::vector<int>> source_loops, target_loops;
     for (size_t i = 0; i < s.pairing.size(); ++i) {
         source_loops.push_back(options.source_curves[i]);
-        std::vector<int> partner = options.target_curves[size_t(s.pairing[i])];
+        std::vector<int> partner = s.target_curves[size_t(s.pairing[i])];
         if (s.reversed[i]) std::reverse(partner.begin() + 1, partner.end());
         target_loops.push_back(std::move(partner));
     }

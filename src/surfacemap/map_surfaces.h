@@ -65,6 +65,7 @@ struct MapOptions {
     // for the signatures' assignment.
     std::vector<std::vector<int>> source_curves, target_curves;
     std::vector<int> curve_pairing;
+    bool turn_target_curves = true;  // curve_patch_map.h
 };
 
 BuiltMap map_surfaces(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,

@@ -46,8 +46,9 @@ Mesh lumpy_copy(Mesh m) {
 }
 
 BuiltMap map_by(const Mesh& source, const Mesh& target, std::vector<std::vector<int>> source_curves,
-                std::vector<std::vector<int>> target_curves, std::vector<int> pairing = {}) {
+                std::vector<std::vector<int>> target_curves, std::vector<int> pairing = {}, bool turn = true) {
     MapOptions options;
+    options.turn_target_curves = turn;
     options.source_curves = std::move(source_curves);
     options.target_curves = std::move(target_curves);
     options.curve_pairing = std::move(pairing);
@@ -236,6 +237,29 @@ TEST_SUITE("surfacemap") {
                 largest_gap = std::max(largest_gap, (images[0] - images[1]).norm());
             }
         CHECK(largest_gap < 1e-12);
+    }
+
+    TEST_CASE("curve map: curves started anywhere are turned so that the band goes on without twist") {
+        // The boundaries of regions start wherever the loop happens to; kept as given, the band between
+        // the two curves is sheared by the difference of the starts and its thin triangles fold.
+        const Mesh source = make_icosphere(1.0, 4), plain = make_uv_sphere(1.0, 40), target = lumpy_copy(plain);
+        const auto north = [](const Vec3& c) { return c.z() > 0.45; };
+        const auto south = [](const Vec3& c) { return c.z() < -0.3; };
+        const std::vector<std::vector<int>> source_curves{test::region_boundary(source, north),
+                                                          test::region_boundary(source, south)};
+        const std::vector<std::vector<int>> target_curves{test::region_boundary(plain, north),
+                                                          test::region_boundary(plain, south)};
+        const MapQuality kept = map_quality(map_by(source, target, source_curves, target_curves, {0, 1}, false).map);
+        const BuiltMap turned = map_by(source, target, source_curves, target_curves, {0, 1}, true);
+        const MapQuality q = map_quality(turned.map);
+        MESSAGE("starts as given: " << kept.flipped_triangles << " flips, mean D' " << kept.mean_dilatation
+                                    << "; turned: " << q.flipped_triangles << " flips, mean D' " << q.mean_dilatation);
+        CHECK(turned.construction["unturned_curves"] == 0);
+        CHECK(q.bijective);
+        CHECK(q.mean_dilatation < kept.mean_dilatation);
+        // The first curve keeps its start; the second's start is where the turn put it.
+        CHECK(turned.construction["target_starts"][0] == target_curves[0][0]);
+        CHECK(turned.target_loops[1].front() == turned.construction["target_starts"][1]);
     }
 
     TEST_CASE("curve map: refusals name the problem") {

@@ -3,9 +3,12 @@
 #include "core/error.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <limits>
+#include <unordered_map>
 #include <utility>
 
 namespace smap {
@@ -424,6 +427,381 @@ SplitResult split_face(const Mesh& mesh, int face, const Vec3& barycentric) {
     assign_blend(m.corner_attributes, 3 * g1 + 2, centre);
     assign_blend(m.corner_attributes, 3 * g2 + 2, centre);
     assign_blend(m.corner_attributes, c0 + 2, centre);
+    return out;
+}
+
+// --- split_along_path ---------------------------------------------------------------------------
+
+std::string describe_path_point(size_t index, const PathPoint& point) {
+    const std::string head = "point " + std::to_string(index) + " (";
+    if (point.b == -1) return head + "vertex " + std::to_string(point.a) + ")";
+    char t[40];
+    std::snprintf(t, sizeof t, "%.9g", point.t);
+    return head + "edge " + pair_name(point.a, point.b) + " at t = " + t + ")";
+}
+
+namespace {
+
+// A path point on an edge: s runs from the edge's lower-numbered end.
+struct PathEdgePoint {
+    double s = 0.0;
+    int point = -1;   // path index
+    int vertex = -1;  // result vertex
+};
+
+// A corner of the polygon a re-triangulated face becomes, in the face's winding.
+struct PathRingCorner {
+    int vertex = -1;  // result vertex
+    Vec3 bary;        // in the input face
+    Vec3 position;
+    int point = -1;  // path index, -1 if the corner is no path point
+};
+
+double path_area2(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& normal) {
+    return (q - p).cross(r - p).dot(normal);
+}
+
+// Triangulates a convex polygon (ring: corner indices in winding order; sides may hold collinear
+// corners) by ears: each step cuts off the ear of best shape (area over squared edge lengths)
+// among those of positive area that leave a polygon of positive area, so no triangle of zero
+// area is cut off a side holding several points. Where rounding leaves no such ear (a degenerate
+// input face), the largest ear goes.
+void path_triangulate_convex(std::vector<int> ring, const std::vector<PathRingCorner>& corners, const Vec3& normal,
+                             std::vector<std::array<int, 3>>& out) {
+    const auto at = [&](int k) -> const Vec3& { return corners[size_t(k)].position; };
+    double total = 0.0;
+    for (size_t k = 1; k + 1 < ring.size(); ++k) total += path_area2(at(ring[0]), at(ring[k]), at(ring[k + 1]), normal);
+    const double floor = 1e-12 * std::abs(total);
+    while (ring.size() > 3) {
+        const size_t count = ring.size();
+        size_t best = count, largest = 0;
+        double best_shape = -1.0, largest_area = -std::numeric_limits<double>::infinity(), best_area = 0.0;
+        for (size_t k = 0; k < count; ++k) {
+            const Vec3& p = at(ring[(k + count - 1) % count]);
+            const Vec3& v = at(ring[k]);
+            const Vec3& q = at(ring[(k + 1) % count]);
+            const double area = path_area2(p, v, q, normal);
+            if (area > largest_area) {
+                largest_area = area;
+                largest = k;
+            }
+            if (!(area > floor) || !(total - area > floor)) continue;
+            const double shape = area / ((v - p).squaredNorm() + (q - v).squaredNorm() + (p - q).squaredNorm());
+            if (shape > best_shape) {
+                best_shape = shape;
+                best = k;
+                best_area = area;
+            }
+        }
+        if (best == count) {
+            best = largest;
+            best_area = largest_area;
+        }
+        out.push_back({ring[(best + count - 1) % count], ring[best], ring[(best + 1) % count]});
+        if (std::isfinite(best_area)) total -= best_area;
+        ring.erase(ring.begin() + std::ptrdiff_t(best));
+    }
+    out.push_back({ring[0], ring[1], ring[2]});
+}
+
+// Triangulates the polygon `corners` (a face with the path's points on its sides) so that every
+// chord (pairs of corner indices, diagonals that do not cross) is an edge: the chords cut it into
+// convex pieces, each triangulated by ears.
+std::vector<std::array<int, 3>> path_triangulate_face(const std::vector<PathRingCorner>& corners,
+                                                      const std::vector<std::pair<int, int>>& chords,
+                                                      const Vec3& normal) {
+    std::vector<std::array<int, 3>> triangles;
+    struct Piece {
+        std::vector<int> ring;
+        std::vector<std::pair<int, int>> chords;
+    };
+    std::vector<Piece> pieces(1);
+    for (int k = 0; k < int(corners.size()); ++k) pieces[0].ring.push_back(k);
+    pieces[0].chords = chords;
+    while (!pieces.empty()) {
+        Piece piece = std::move(pieces.back());
+        pieces.pop_back();
+        if (piece.chords.empty()) {
+            path_triangulate_convex(std::move(piece.ring), corners, normal, triangles);
+            continue;
+        }
+        const auto [i, j] = piece.chords.back();
+        piece.chords.pop_back();
+        const auto where = [&](int k) {
+            return size_t(std::find(piece.ring.begin(), piece.ring.end(), k) - piece.ring.begin());
+        };
+        const size_t pi = where(i), pj = where(j), count = piece.ring.size();
+        Piece first, second;
+        for (size_t k = pi;; k = (k + 1) % count) {
+            first.ring.push_back(piece.ring[k]);
+            if (k == pj) break;
+        }
+        for (size_t k = pj;; k = (k + 1) % count) {
+            second.ring.push_back(piece.ring[k]);
+            if (k == pi) break;
+        }
+        for (const auto& chord : piece.chords) {
+            const auto in = [&](const Piece& p, int k) {
+                return std::find(p.ring.begin(), p.ring.end(), k) != p.ring.end();
+            };
+            (in(first, chord.first) && in(first, chord.second) ? first : second).chords.push_back(chord);
+        }
+        pieces.push_back(std::move(first));
+        pieces.push_back(std::move(second));
+    }
+    return triangles;
+}
+
+// Overwrites corner `target` of every channel of `out` with the blend of face f's corners in `in`
+// by barycentric coordinates (out's channels are in's, gathered).
+void path_blend_corner(Attributes& out, const Attributes& in, int target, int f, const Vec3& bary) {
+    for (size_t c = 0; c < in.channels().size(); ++c) {
+        const Channel& source = in.channels()[c];
+        Channel& channel = out.channels()[c];
+        for (int d = 0; d < source.dimension; ++d) {
+            double value = 0.0;
+            for (int k = 0; k < 3; ++k) value += bary[k] * double(source.at(size_t(3 * f + k))[d]);
+            channel.at(size_t(target))[d] = float(value);
+        }
+    }
+}
+
+}  // namespace
+
+PathSplit split_along_path(const Mesh& mesh, const Connectivity& c, const std::vector<PathPoint>& path, bool closed) {
+    const char* op = "split_along_path";
+    require_channel_sizes(mesh, op);
+    require_matching(mesh, c, op);
+    const size_t m = path.size();
+    if (m < (closed ? 3u : 2u))
+        fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(op) + ": a" + (closed ? " closed" : "n open") +
+                                              " path needs at least " + (closed ? "3" : "2") + " points, got " +
+                                              std::to_string(m));
+    const int n = mesh.vertex_count();
+    const auto name = [&](size_t i) { return describe_path_point(i, path[i]); };
+
+    // The points: vertices stay, each point on an edge becomes a vertex, appended in path order.
+    std::vector<int> vertex_of(m, -1), edge_of_point(m, -1), point_at_vertex(size_t(n), -1);
+    std::unordered_map<int, std::vector<PathEdgePoint>> on_edge;
+    std::vector<int> edges_with_points;  // in order of first appearance
+    int next_vertex = n;
+    for (size_t i = 0; i < m; ++i) {
+        const PathPoint& p = path[i];
+        if (p.b == -1) {
+            if (p.a < 0 || p.a >= n)
+                fail(SMAP_ERROR_INDEX_OUT_OF_RANGE,
+                     name(i) + " is outside the mesh's " + std::to_string(n) + " vertices");
+            if (point_at_vertex[size_t(p.a)] >= 0)
+                fail(SMAP_ERROR_INVALID_ARGUMENT,
+                     name(i) + " repeats " + name(size_t(point_at_vertex[size_t(p.a)])) + ": the path must be simple");
+            point_at_vertex[size_t(p.a)] = int(i);
+            vertex_of[i] = p.a;
+            continue;
+        }
+        for (int v : {p.a, p.b})
+            if (v < 0 || v >= n)
+                fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, name(i) + ": vertex " + std::to_string(v) +
+                                                        " is outside the mesh's " + std::to_string(n) + " vertices");
+        if (!(p.t > 0.0 && p.t < 1.0))
+            fail(SMAP_ERROR_INVALID_ARGUMENT,
+                 name(i) + ": t must lie inside (0, 1) (a point at an end is that vertex)");
+        const int e = p.a == p.b ? -1 : find_edge(c, p.a, p.b);
+        if (e < 0)
+            fail(SMAP_ERROR_INVALID_ARGUMENT, name(i) + " is on no edge: vertices " + std::to_string(p.a) + " and " +
+                                                  std::to_string(p.b) + " are not joined by an edge");
+        edge_of_point[i] = e;
+        vertex_of[i] = next_vertex++;
+        std::vector<PathEdgePoint>& list = on_edge[e];
+        if (list.empty()) edges_with_points.push_back(e);
+        list.push_back({p.a < p.b ? p.t : 1.0 - p.t, int(i), vertex_of[i]});
+    }
+    for (int e : edges_with_points) {
+        std::vector<PathEdgePoint>& list = on_edge[e];
+        std::stable_sort(list.begin(), list.end(),
+                         [](const PathEdgePoint& x, const PathEdgePoint& y) { return x.s < y.s; });
+        for (size_t k = 1; k < list.size(); ++k)
+            if (list[k].s == list[k - 1].s) {
+                const size_t a = size_t(std::min(list[k].point, list[k - 1].point));
+                const size_t b = size_t(std::max(list[k].point, list[k - 1].point));
+                fail(SMAP_ERROR_INVALID_ARGUMENT, name(b) + " repeats " + name(a) + ": the path must be simple");
+            }
+    }
+
+    // The segments: along an edge (nothing to do but check that no other point lies on it), or a
+    // chord of the one face both ends lie in.
+    const auto faces_of = [&](size_t i) {
+        std::vector<int> faces;
+        if (edge_of_point[i] >= 0) {
+            const int h = c.edge_halfedge(edge_of_point[i]);
+            faces.push_back(Connectivity::face_of(h));
+            if (c.opposite(h) >= 0) faces.push_back(Connectivity::face_of(c.opposite(h)));
+        } else {
+            c.for_each_outgoing(vertex_of[i], [&](int h) { faces.push_back(Connectivity::face_of(h)); });
+        }
+        return faces;
+    };
+    // The edge both points lie on (ends included), or -1.
+    const auto common_edge = [&](size_t i, size_t j) {
+        const bool vi = edge_of_point[i] < 0, vj = edge_of_point[j] < 0;
+        if (vi && vj) return find_edge(c, path[i].a, path[j].a);
+        if (vi || vj) {
+            const size_t v = vi ? i : j, e = vi ? j : i;
+            return path[v].a == path[e].a || path[v].a == path[e].b ? edge_of_point[e] : -1;
+        }
+        return edge_of_point[i] == edge_of_point[j] ? edge_of_point[i] : -1;
+    };
+    // Where point i is along edge e (0 at its lower-numbered end, 1 at the other).
+    const auto along = [&](size_t i, int e) {
+        if (edge_of_point[i] >= 0) return path[i].a < path[i].b ? path[i].t : 1.0 - path[i].t;
+        const int h = c.edge_halfedge(e);
+        return path[i].a == std::min(c.from(h), c.to(h)) ? 0.0 : 1.0;
+    };
+    std::unordered_map<int, std::vector<std::pair<int, int>>> chords;  // face -> pairs of path indices
+    std::vector<int> chord_faces;
+    const size_t segments = closed ? m : m - 1;
+    for (size_t i = 0; i < segments; ++i) {
+        const size_t j = (i + 1) % m;
+        const int e = common_edge(i, j);
+        if (e >= 0) {
+            const double si = along(i, e), sj = along(j, e);
+            const auto it = on_edge.find(e);
+            if (it != on_edge.end())
+                for (const PathEdgePoint& q : it->second)
+                    if (q.s > std::min(si, sj) && q.s < std::max(si, sj))
+                        fail(SMAP_ERROR_INVALID_ARGUMENT, "the segment from " + name(i) + " to " + name(j) +
+                                                              " runs along their edge over " + name(size_t(q.point)) +
+                                                              ": the path must be simple");
+            continue;
+        }
+        const std::vector<int> fi = faces_of(i), fj = faces_of(j);
+        std::vector<int> common;
+        for (int f : fi)
+            if (std::find(fj.begin(), fj.end(), f) != fj.end()) common.push_back(f);
+        if (common.empty())
+            fail(SMAP_ERROR_INVALID_ARGUMENT,
+                 name(i) + " and " + name(j) + " share no face: consecutive points must lie in a common face");
+        if (common.size() > 1)
+            fail(SMAP_ERROR_INVALID_ARGUMENT, name(i) + " and " + name(j) + " share faces " +
+                                                  std::to_string(common[0]) + " and " + std::to_string(common[1]) +
+                                                  ": the segment between them is ambiguous");
+        std::vector<std::pair<int, int>>& list = chords[common[0]];
+        if (list.empty()) chord_faces.push_back(common[0]);
+        list.push_back({int(i), int(j)});
+    }
+
+    // The faces to re-triangulate: those around an edge with points, and those chords cross.
+    const int face_count = mesh.face_count();
+    std::vector<char> affected(size_t(face_count), 0);
+    for (int e : edges_with_points) {
+        const int h = c.edge_halfedge(e);
+        affected[size_t(Connectivity::face_of(h))] = 1;
+        if (c.opposite(h) >= 0) affected[size_t(Connectivity::face_of(c.opposite(h)))] = 1;
+    }
+    for (int f : chord_faces) affected[size_t(f)] = 1;
+
+    PathSplit out;
+    Mesh& r = out.mesh;
+    r = shell_of(mesh);
+    r.positions = mesh.positions;
+    r.vertex_attributes = mesh.vertex_attributes;
+    for (size_t i = 0; i < m; ++i) {
+        if (edge_of_point[i] < 0) continue;
+        const PathPoint& p = path[i];
+        r.positions.push_back((1.0 - p.t) * mesh.positions[size_t(p.a)] + p.t * mesh.positions[size_t(p.b)]);
+        append_blend(r.vertex_attributes, {{p.a, 1.0 - p.t}, {p.b, p.t}});
+    }
+    out.added_vertices = next_vertex - n;
+    out.path_vertices = vertex_of;
+    out.vertex_to_original.resize(size_t(next_vertex), -1);
+    for (int v = 0; v < n; ++v) out.vertex_to_original[size_t(v)] = v;
+
+    r.faces = mesh.faces;
+    out.face_to_original.resize(size_t(face_count));
+    for (int f = 0; f < face_count; ++f) out.face_to_original[size_t(f)] = f;
+    struct NewCorner {
+        int corner, face;
+        Vec3 bary;
+    };
+    std::vector<NewCorner> blended;
+    std::vector<Face> appended;
+    std::vector<int> appended_parent;
+    std::vector<std::array<Vec3, 3>> appended_bary;
+    const Vec3 unit[3] = {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
+    for (int f = 0; f < face_count; ++f) {
+        if (!affected[size_t(f)]) continue;
+        const Face& t = mesh.faces[size_t(f)];
+        std::vector<PathRingCorner> ring;
+        for (int k = 0; k < 3; ++k) {
+            const int x = t[size_t(k)];
+            ring.push_back({x, unit[k], mesh.positions[size_t(x)], point_at_vertex[size_t(x)]});
+            const auto it = on_edge.find(c.edge_of(3 * f + k));
+            if (it == on_edge.end()) continue;
+            const std::vector<PathEdgePoint>& list = it->second;
+            const bool forward = x < t[size_t((k + 1) % 3)];
+            for (size_t q = 0; q < list.size(); ++q) {
+                const PathEdgePoint& point = list[forward ? q : list.size() - 1 - q];
+                const double u = forward ? point.s : 1.0 - point.s;
+                ring.push_back({point.vertex, (1.0 - u) * unit[k] + u * unit[(k + 1) % 3],
+                                r.positions[size_t(point.vertex)], point.point});
+            }
+        }
+        std::vector<std::pair<int, int>> face_chords;
+        const auto slot = [&](int point) {
+            for (size_t k = 0; k < ring.size(); ++k)
+                if (ring[k].point == point) return int(k);
+            fail(SMAP_ERROR_INTERNAL,
+                 std::string(op) + ": " + name(size_t(point)) + " is not on face " + std::to_string(f));
+        };
+        const auto it = chords.find(f);
+        if (it != chords.end())
+            for (const auto& [i, j] : it->second) {
+                const int a = slot(i), b = slot(j);
+                for (size_t q = 0; q < face_chords.size(); ++q) {
+                    const int x = std::min(face_chords[q].first, face_chords[q].second);
+                    const int y = std::max(face_chords[q].first, face_chords[q].second);
+                    if (a == x || a == y || b == x || b == y) continue;
+                    const bool a_inside = a > x && a<y, b_inside = b> x && b < y;
+                    if (a_inside != b_inside) {
+                        const auto& other = it->second[q];
+                        fail(SMAP_ERROR_INVALID_ARGUMENT, "the segment from " + name(size_t(i)) + " to " +
+                                                              name(size_t(j)) + " crosses the segment from " +
+                                                              name(size_t(other.first)) + " to " +
+                                                              name(size_t(other.second)) + " inside face " +
+                                                              std::to_string(f) + ": the path must be simple");
+                    }
+                }
+                face_chords.push_back({a, b});
+            }
+        const Vec3& p0 = mesh.positions[size_t(t[0])];
+        const Vec3 normal = (mesh.positions[size_t(t[1])] - p0).cross(mesh.positions[size_t(t[2])] - p0);
+        const std::vector<std::array<int, 3>> triangles = path_triangulate_face(ring, face_chords, normal);
+        for (size_t q = 0; q < triangles.size(); ++q) {
+            const std::array<int, 3>& tri = triangles[q];
+            const Face face = {ring[size_t(tri[0])].vertex, ring[size_t(tri[1])].vertex, ring[size_t(tri[2])].vertex};
+            const std::array<Vec3, 3> bary = {ring[size_t(tri[0])].bary, ring[size_t(tri[1])].bary,
+                                              ring[size_t(tri[2])].bary};
+            if (q == 0) {
+                r.faces[size_t(f)] = face;
+                for (int k = 0; k < 3; ++k) blended.push_back({3 * f + k, f, bary[size_t(k)]});
+            } else {
+                appended.push_back(face);
+                appended_parent.push_back(f);
+                appended_bary.push_back(bary);
+            }
+        }
+    }
+    std::vector<int> corner_source(3 * (size_t(face_count) + appended.size()), -1);
+    for (size_t k = 0; k < 3 * size_t(face_count); ++k) corner_source[k] = int(k);
+    for (size_t q = 0; q < appended.size(); ++q) {
+        const int g = face_count + int(q);
+        r.faces.push_back(appended[q]);
+        out.face_to_original.push_back(appended_parent[q]);
+        for (int k = 0; k < 3; ++k) blended.push_back({3 * g + k, appended_parent[q], appended_bary[q][size_t(k)]});
+    }
+    r.corner_attributes = mesh.corner_attributes.gathered(corner_source);
+    if (!mesh.corner_attributes.empty())
+        for (const NewCorner& b : blended)
+            path_blend_corner(r.corner_attributes, mesh.corner_attributes, b.corner, b.face, b.bary);
     return out;
 }
 

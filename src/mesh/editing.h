@@ -1,4 +1,4 @@
-// smap mesh: topological edits (cut, split, punch, extract, glue, weld).
+// smap mesh: topological edits (cut, split, lay a path in, punch, extract, glue, weld).
 //
 // Every edit takes a mesh and returns a new one together with maps from the new elements back
 // to the elements they came from, so that results computed on the edited mesh can be carried
@@ -18,6 +18,7 @@
 #include "mesh/connectivity.h"
 #include "mesh/mesh.h"
 
+#include <string>
 #include <vector>
 
 namespace smap {
@@ -77,6 +78,44 @@ SplitResult split_edge(const Mesh& mesh, int a, int b, double t);
 // Inserts a vertex inside face f at the given barycentric coordinates (all > 0, summing to 1)
 // and splits f into three: f keeps its first edge, the other two faces are appended.
 SplitResult split_face(const Mesh& mesh, int face, const Vec3& barycentric);
+
+// A point of a path drawn on the surface: vertex `a` (b = -1), or the point (1 - t) a + t b of
+// the edge joining a and b, 0 < t < 1.
+struct PathPoint {
+    int a = -1;
+    int b = -1;
+    double t = 0.0;
+};
+
+// "point 3 (vertex 7)" or "point 3 (edge (4, 9) at t = 0.25)", as the errors below name them.
+std::string describe_path_point(size_t index, const PathPoint& point);
+
+// The mesh a path was laid into: one vertex per path point, one edge per segment.
+struct PathSplit {
+    Mesh mesh;
+    std::vector<int> vertex_to_original;  // identity on the input's vertices, then -1 per added vertex
+    std::vector<int> face_to_original;    // per result face, the input face it lies in
+    std::vector<int> path_vertices;       // per path point, its vertex in `mesh`
+    int added_vertices = 0;               // one per point on an edge, appended in path order
+};
+
+// Lays a path of surface points into the mesh (`connectivity` built from it): every point on an
+// edge becomes a vertex there (an edge may hold several), and every face a segment crosses or
+// whose edges gained points is re-triangulated so that each segment between consecutive points
+// (and, when `closed`, from the last point to the first) is an edge. The path is straight inside
+// each face, so consecutive points must lie in a common face: two vertices joined by an edge, a
+// vertex and a point on an edge of one of its faces, or two points on edges of one face. Inside a
+// face the segments cut the triangle into convex pieces; each piece is triangulated by ears,
+// the widest first, never cutting a triangle of zero area off a side holding several points.
+// Vertex and corner channels are interpolated; faces and vertices keep their order (the first
+// triangle of a re-triangulated face keeps its index, the others are appended).
+// Errors, each naming the point (describe_path_point) and the elements: SMAP_ERROR_INDEX_OUT_OF_RANGE
+// for a vertex outside the mesh; SMAP_ERROR_INVALID_ARGUMENT for a point on no edge (a and b not
+// joined), t outside (0, 1) or not finite, consecutive points that share no face, and a path
+// that is not simple: a point repeated, two segments crossing inside a face, a segment along an
+// edge passing over another point of the path; fewer than 2 points (3 when closed).
+PathSplit split_along_path(const Mesh& mesh, const Connectivity& connectivity, const std::vector<PathPoint>& path,
+                           bool closed);
 
 // Removes faces (punches holes). Vertices left without faces are dropped; vertices that had no
 // face before are kept. Where the remaining faces around a vertex no longer form one fan (two

@@ -35,6 +35,16 @@ void check_surface(const Mesh& mesh, const Connectivity& connectivity) {
                  std::to_string(t.boundary_loop_count) + " boundary loop(s)");
 }
 
+// The options' vertices are -1 or vertices of the mesh (of n vertices).
+void check_option_vertices(const SignatureOptions& options, int n) {
+    for (const auto& [vertex, name] :
+         {std::pair{options.marker, "marker"}, std::pair{options.direction_vertex, "direction vertex"},
+          std::pair{options.boundary_marker, "boundary marker"}})
+        if (vertex < -1 || vertex >= n)
+            fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, std::string(name) + " " + std::to_string(vertex) +
+                                                    " is outside the mesh's " + std::to_string(n) + " vertices");
+}
+
 // One side of the curve as its own mesh, and where the surface's vertices went.
 struct Side {
     Mesh mesh;
@@ -159,12 +169,7 @@ CurveSignature curve_signature(const Mesh& mesh, const std::vector<int>& curve, 
     check_surface(mesh, connectivity);
     check_curve(mesh, connectivity, curve);
     const int n = mesh.vertex_count();
-    for (const auto& [vertex, name] :
-         {std::pair{options.marker, "marker"}, std::pair{options.direction_vertex, "direction vertex"},
-          std::pair{options.boundary_marker, "boundary marker"}})
-        if (vertex < -1 || vertex >= n)
-            fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, std::string(name) + " " + std::to_string(vertex) +
-                                                    " is outside the mesh's " + std::to_string(n) + " vertices");
+    check_option_vertices(options, n);
 
     // On a surface with a boundary the curve is the inner circle of the annulus map, and an
     // interior edge between two of its vertices (a chord) would be drawn inside that circle,
@@ -373,6 +378,31 @@ CurveSignature curve_signature(const Mesh& mesh, const std::vector<int>& curve, 
     for (double& v : r.samples) v -= sample_base;
     r.density = signature_density(r.samples);
     progress.report(1.0);
+    return r;
+}
+
+CurveSignature polyline_signature(const Mesh& mesh, const std::vector<PathPoint>& curve,
+                                  const SignatureOptions& options, const Progress& progress) {
+    if (options.samples < 8)
+        fail(SMAP_ERROR_INVALID_ARGUMENT,
+             "a signature needs at least 8 samples, got " + std::to_string(options.samples));
+    const Connectivity connectivity(mesh);
+    check_surface(mesh, connectivity);
+    if (curve.size() < 3)
+        fail(SMAP_ERROR_INVALID_ARGUMENT,
+             "a closed curve needs at least 3 points, got " + std::to_string(curve.size()));
+    const PathSplit split = split_along_path(mesh, connectivity, curve, true);
+    for (size_t i = 0; i < curve.size(); ++i) {
+        const PathPoint& p = curve[i];
+        const bool on_boundary = p.b == -1 ? connectivity.is_boundary_vertex(p.a)
+                                           : connectivity.is_boundary_edge(find_edge(connectivity, p.a, p.b));
+        if (on_boundary) fail(SMAP_ERROR_INVALID_ARGUMENT, describe_path_point(i, p) + " is on the surface's boundary");
+    }
+    const int n = mesh.vertex_count();
+    check_option_vertices(options, n);
+    CurveSignature r = curve_signature(split.mesh, split.path_vertices, options, progress);
+    for (int* v : {&r.marker, &r.direction_vertex, &r.minus_marker, &r.boundary_marker})
+        if (*v >= n) *v = -1;
     return r;
 }
 

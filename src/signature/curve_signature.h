@@ -55,6 +55,7 @@
 
 #include "core/progress.h"
 #include "mesh/connectivity.h"
+#include "mesh/editing.h"
 #include "mesh/mesh.h"
 
 #include <string>
@@ -94,6 +95,23 @@ struct CurveSignature {
     double modulus = 0.0;                       // open: R, the annulus's outer radius; closed: 0
     int plus_vertices = 0, minus_vertices = 0;  // vertices of the two sides (curve included)
 };
+
+// The signature of a curve given as a closed polyline of surface points (mesh/editing.h's
+// PathPoint: a vertex, or a point at parameter t of an edge, consecutive points in a common face,
+// the first point not repeated). The mesh is split along the polyline (split_along_path: each
+// point on an edge becomes a vertex, appended after the input's, and each face a segment crosses
+// is re-triangulated so that the polyline is a vertex cycle), and the signature is that cycle's
+// on the split mesh. Results are reported on the input: markers are input vertices (the split
+// adds vertices on the curve only, which no marker rule picks; a vertex the open-surface chord
+// splits add is reported as -1), and plus_angles / minus_angles hold one angle per polyline
+// point, in its order. A polyline of vertices only leaves the mesh as it is (the split adds
+// nothing), so its signature is the vertex cycle's bit for bit. The caller's mesh is not modified. Errors: those of curve_signature, the polyline's
+// own (split_along_path: a vertex outside the mesh, a point on no edge, t outside (0, 1),
+// consecutive points sharing no face, a polyline that repeats a point or crosses itself), and
+// SMAP_ERROR_INVALID_ARGUMENT for a point on the surface's boundary; each names the point as
+// "point i (vertex v)" or "point i (edge (a, b) at t = ...)".
+CurveSignature polyline_signature(const Mesh& mesh, const std::vector<PathPoint>& curve,
+                                  const SignatureOptions& options = {}, const Progress& progress = {});
 
 // Checks that `curve` is a simple closed vertex cycle of `mesh` off its boundary (errors above).
 void check_curve(const Mesh& mesh, const Connectivity& connectivity, const std::vector<int>& curve);

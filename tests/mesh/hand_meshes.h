@@ -5,6 +5,7 @@
 
 #include "core/numbers.h"
 #include "mesh/connectivity.h"
+#include "mesh/editing.h"
 #include "mesh/mesh.h"
 #include "mesh/topology_summary.h"
 #include "test_support.h"
@@ -194,6 +195,55 @@ inline bool same_channels(const Attributes& a, const Attributes& b) {
 inline bool identical(const Mesh& a, const Mesh& b) {
     return same_geometry(a, b) && same_channels(a.vertex_attributes, b.vertex_attributes) &&
            same_channels(a.corner_attributes, b.corner_attributes);
+}
+
+// The zero set of the piecewise-linear interpolant of per-vertex `values`, as a closed path of
+// surface points (mesh/editing.h): vertices where the value is exactly 0, and the crossing of
+// every edge whose ends have strictly opposite signs (t = v_a / (v_a - v_b)). Each face whose
+// closure meets the zero set in exactly two points gives a segment. Meant for one closed curve
+// without faces that are zero throughout; the result is empty if the segments do not chain into
+// one cycle through every point.
+inline std::vector<PathPoint> level_set_path(const Mesh& mesh, const std::vector<double>& values) {
+    std::map<std::pair<int, int>, int> index;  // (a, -1) a vertex, (a, b) a < b an edge
+    std::vector<PathPoint> points;
+    const auto point = [&](int a, int b) {
+        std::pair<int, int> key = b < 0 ? std::pair{a, -1} : std::pair{std::min(a, b), std::max(a, b)};
+        auto it = index.find(key);
+        if (it != index.end()) return it->second;
+        PathPoint p;
+        p.a = key.first;
+        p.b = key.second;
+        if (b >= 0) p.t = values[size_t(p.a)] / (values[size_t(p.a)] - values[size_t(p.b)]);
+        points.push_back(p);
+        return index[key] = int(points.size()) - 1;
+    };
+    std::map<std::pair<int, int>, int> segments;
+    for (const Face& f : mesh.faces) {
+        std::vector<int> on;
+        for (int k = 0; k < 3; ++k) {
+            const int a = f[size_t(k)], b = f[size_t((k + 1) % 3)];
+            const double va = values[size_t(a)], vb = values[size_t(b)];
+            if (va == 0.0) on.push_back(point(a, -1));
+            if ((va < 0.0 && vb > 0.0) || (va > 0.0 && vb < 0.0)) on.push_back(point(a, b));
+        }
+        if (on.size() == 2) segments[{std::min(on[0], on[1]), std::max(on[0], on[1])}] = 1;
+    }
+    std::vector<std::vector<int>> next(points.size());
+    for (const auto& s : segments) {
+        next[size_t(s.first.first)].push_back(s.first.second);
+        next[size_t(s.first.second)].push_back(s.first.first);
+    }
+    for (const auto& n : next)
+        if (n.size() != 2) return {};
+    std::vector<PathPoint> path = {points[0]};
+    for (int previous = 0, at = next[0][0]; at != 0;) {
+        path.push_back(points[size_t(at)]);
+        const int step = next[size_t(at)][0] == previous ? next[size_t(at)][1] : next[size_t(at)][0];
+        previous = at;
+        at = step;
+    }
+    if (path.size() != points.size()) return {};
+    return path;
 }
 
 }  // namespace smap::test

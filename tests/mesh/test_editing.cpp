@@ -6,6 +6,7 @@
 #include "hand_meshes.h"
 #include "mesh/editing.h"
 #include "mesh/geometry.h"
+#include "mesh/surface_point.h"
 
 #include <algorithm>
 #include <string>
@@ -576,4 +577,153 @@ TEST_CASE("welding_the_two_halves_of_a_sphere_restores_it") {
     CHECK(k.E == 12);
     CHECK(k.F == 8);
     CHECK(k.chi == 2);
+}
+
+namespace {
+
+// 2 |x - 5| + |y - 5| - 4 on the grid's plane: a diamond through the vertices (5 +- 1, 5 +- 2),
+// (5 +- 2, 5), (5, 5 +- 4) and across edges elsewhere.
+double diamond(const Vec3& p) { return 2.0 * std::abs(p.x() - 5.0) + std::abs(p.y() - 5.0) - 4.0; }
+
+PathPoint on_vertex(int v) { return PathPoint{v, -1, 0.0}; }
+PathPoint on_edge(int a, int b, double t) { return PathPoint{a, b, t}; }
+
+}  // namespace
+
+TEST_CASE("laying_a_path_into_a_grid_makes_each_segment_an_edge_and_no_face_crosses_it") {
+    Mesh g = grid(10, 10);
+    add_linear_channels(g);
+    const Mesh before = g;
+    std::vector<double> values;
+    for (const Vec3& p : g.positions) values.push_back(diamond(p));
+    const std::vector<PathPoint> path = level_set_path(g, values);
+    REQUIRE(!path.empty());
+    int on_vertices = 0;
+    for (const PathPoint& p : path) on_vertices += p.b == -1;
+    const int on_edges = int(path.size()) - on_vertices;
+    CHECK(on_vertices == 8);  // (3, 5), (7, 5), (4, 3), (6, 3), (4, 7), (6, 7), (5, 1), (5, 9)
+    CHECK(on_edges > 10);
+    const PathSplit split = split_along_path(g, Connectivity(g), path, true);
+    CHECK(identical(g, before));
+    const Counts c0 = counts(g), c1 = counts(split.mesh);
+    CHECK(c1.V == c0.V + on_edges);
+    CHECK(split.added_vertices == on_edges);
+    CHECK(c1.chi == c0.chi);
+    CHECK(c1.loops == 1);
+    const Connectivity c(split.mesh);
+    REQUIRE(split.path_vertices.size() == path.size());
+    for (size_t i = 0; i < path.size(); ++i) {
+        const int v = split.path_vertices[i], w = split.path_vertices[(i + 1) % path.size()];
+        CHECK(find_edge(c, v, w) >= 0);
+        // Every path vertex is on the diamond, where the path's points are.
+        CHECK(std::abs(diamond(split.mesh.positions[size_t(v)])) < 1e-12);
+        if (path[i].b >= 0)
+            CHECK((split.mesh.positions[size_t(v)] -
+                   ((1.0 - path[i].t) * g.positions[size_t(path[i].a)] + path[i].t * g.positions[size_t(path[i].b)]))
+                      .norm() < 1e-15);
+        else
+            CHECK(v == path[i].a);
+    }
+    // No face crosses the diamond: each lies inside or outside it. Every face is counter-clockwise
+    // with an area well above rounding, the area is kept, and each face lies in its parent.
+    double smallest = 1.0;
+    for (size_t f = 0; f < split.mesh.faces.size(); ++f) {
+        const Face& t = split.mesh.faces[f];
+        double low = 0.0, high = 0.0;
+        for (int v : t) {
+            low = std::min(low, diamond(split.mesh.positions[size_t(v)]));
+            high = std::max(high, diamond(split.mesh.positions[size_t(v)]));
+        }
+        CHECK((low > -1e-12 || high < 1e-12));
+        const Vec3 u = split.mesh.positions[size_t(t[1])] - split.mesh.positions[size_t(t[0])];
+        const Vec3 w = split.mesh.positions[size_t(t[2])] - split.mesh.positions[size_t(t[0])];
+        smallest = std::min(smallest, 0.5 * (u.x() * w.y() - u.y() * w.x()));
+        const Face& parent = g.faces[size_t(split.face_to_original[f])];
+        const Vec3 centroid = (split.mesh.positions[size_t(t[0])] + split.mesh.positions[size_t(t[1])] +
+                               split.mesh.positions[size_t(t[2])]) /
+                              3.0;
+        const Vec3 b = barycentric_in_plane(centroid, g.positions[size_t(parent[0])], g.positions[size_t(parent[1])],
+                                            g.positions[size_t(parent[2])]);
+        CHECK(b.minCoeff() > -1e-12);
+    }
+    CHECK(smallest > 1e-3);
+    CHECK(std::abs(total_area(split.mesh) - total_area(g)) < 1e-13 * total_area(g));
+    check_linear_channels(split.mesh);
+}
+
+TEST_CASE("points_on_the_edges_of_a_vertex_cycle_split_only_those_edges") {
+    Mesh g = grid(6, 6);
+    add_linear_channels(g);
+    std::vector<int> cycle;  // the square's boundary walked along grid edges
+    for (int i = 2; i < 4; ++i) cycle.push_back(vertex_id(6, i, 2));
+    for (int j = 2; j < 4; ++j) cycle.push_back(vertex_id(6, 4, j));
+    for (int i = 4; i > 2; --i) cycle.push_back(vertex_id(6, i, 4));
+    for (int j = 4; j > 2; --j) cycle.push_back(vertex_id(6, 2, j));
+    std::vector<PathPoint> path;
+    for (size_t i = 0; i < cycle.size(); ++i) {
+        path.push_back(on_vertex(cycle[i]));
+        path.push_back(on_edge(cycle[i], cycle[(i + 1) % cycle.size()], 0.25));
+    }
+    const PathSplit split = split_along_path(g, Connectivity(g), path, true);
+    const Counts c0 = counts(g), c1 = counts(split.mesh);
+    // Each of the 8 edges split once: one vertex, three edges and two faces more per edge.
+    CHECK(c1.V == c0.V + 8);
+    CHECK(c1.E == c0.E + 24);
+    CHECK(c1.F == c0.F + 16);
+    int changed = 0;
+    for (int f = 0; f < g.face_count(); ++f) changed += split.mesh.faces[size_t(f)] != g.faces[size_t(f)];
+    CHECK(changed == 14);  // two faces, at the corners (4, 2) and (2, 4), hold two of the edges
+    const Connectivity c(split.mesh);
+    for (size_t i = 0; i < path.size(); ++i)
+        CHECK(find_edge(c, split.path_vertices[i], split.path_vertices[(i + 1) % path.size()]) >= 0);
+    CHECK(std::abs(total_area(split.mesh) - total_area(g)) < 1e-13 * total_area(g));
+    check_linear_channels(split.mesh);
+}
+
+TEST_CASE("split_along_path_refuses_bad_paths_naming_the_point_and_its_elements") {
+    const Mesh g = grid(3, 3);
+    const Connectivity c(g);
+    const auto v = [](int i, int j) { return vertex_id(3, i, j); };
+    const auto error = [&](const std::vector<PathPoint>& path, smap_status status) {
+        std::string message;
+        CHECK(status_of([&] { (void)split_along_path(g, c, path, true); }, &message) == status);
+        return message;
+    };
+    // A point on no edge: (0, 0) and (2, 2) are not joined.
+    std::string m =
+        error({on_vertex(v(1, 1)), on_edge(v(0, 0), v(2, 2), 0.5), on_vertex(v(1, 0))}, SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(m.find("point 1 (edge (0, 10) at t = 0.5) is on no edge") != std::string::npos);
+    // Consecutive points sharing no face.
+    m = error({on_vertex(v(0, 0)), on_vertex(v(2, 0)), on_vertex(v(2, 2))}, SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(m.find("point 0 (vertex 0) and point 1 (vertex 2) share no face") != std::string::npos);
+    // Two segments crossing inside face ((1, 1), (2, 1), (2, 2)).
+    const std::vector<PathPoint> crossing = {on_vertex(v(1, 1)), on_edge(v(2, 1), v(2, 2), 0.5),
+                                             on_edge(v(1, 1), v(2, 1), 0.5), on_edge(v(2, 2), v(1, 1), 0.5)};
+    m = error(crossing, SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(m.find("the segment from point 2 (edge (5, 6) at t = 0.5) to point 3 (edge (10, 5) at t = 0.5) crosses "
+                 "the segment from point 0 (vertex 5) to point 1 (edge (6, 10) at t = 0.5) inside face") !=
+          std::string::npos);
+    // A segment along an edge passing over another point of the path.
+    m = error({on_vertex(v(1, 1)), on_vertex(v(2, 1)), on_vertex(v(2, 2)), on_edge(v(1, 1), v(2, 1), 0.5)},
+              SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(m.find("the segment from point 0 (vertex 5) to point 1 (vertex 6) runs along their edge over point 3") !=
+          std::string::npos);
+    // A repeated point, also given the other way round along its edge.
+    m = error(
+        {on_vertex(v(1, 1)), on_edge(v(1, 1), v(2, 1), 0.25), on_vertex(v(2, 2)), on_edge(v(2, 1), v(1, 1), 0.75)},
+        SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(m.find("point 3 (edge (6, 5) at t = 0.75) repeats point 1") != std::string::npos);
+    m = error({on_vertex(v(1, 1)), on_vertex(v(2, 1)), on_vertex(v(1, 1))}, SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(m.find("point 2 (vertex 5) repeats point 0 (vertex 5)") != std::string::npos);
+    // Parameters and indices.
+    for (double t : {0.0, 1.0, -0.5, std::nan("")}) {
+        m = error({on_vertex(v(1, 1)), on_edge(v(2, 1), v(2, 2), t), on_vertex(v(2, 2))}, SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(m.find("point 1 (edge (6, 10)") != std::string::npos);
+    }
+    m = error({on_vertex(v(1, 1)), on_vertex(99), on_vertex(v(2, 2))}, SMAP_ERROR_INDEX_OUT_OF_RANGE);
+    CHECK(m.find("point 1 (vertex 99) is outside the mesh's 16 vertices") != std::string::npos);
+    CHECK(error({on_vertex(v(1, 1)), on_edge(v(1, 1), 77, 0.5), on_vertex(v(2, 2))}, SMAP_ERROR_INDEX_OUT_OF_RANGE)
+              .find("vertex 77") != std::string::npos);
+    CHECK(error({on_vertex(v(1, 1)), on_vertex(v(2, 1))}, SMAP_ERROR_INVALID_ARGUMENT).find("at least 3") !=
+          std::string::npos);
 }

@@ -2,6 +2,7 @@
 
 #include "io/io.h"
 #include "mesh/geometry.h"
+#include "mesh/hand_meshes.h"
 #include "mesh/primitives.h"
 #include "signature_fixtures.h"
 #include "test_support.h"
@@ -365,3 +366,160 @@ TEST_SUITE("signature") {
     }
 
 }  // TEST_SUITE
+
+namespace {
+
+std::vector<double> identity_samples(int n) {
+    std::vector<double> out(static_cast<size_t>(n));
+    for (int k = 0; k < n; ++k) out[size_t(k)] = 2.0 * M_PI * k / n;
+    return out;
+}
+
+}  // namespace
+
+TEST_SUITE("signature") {
+    TEST_CASE("polylines_across_the_edges_of_a_round_sphere_have_moebius_signatures_under_refinement") {
+        // Every plane section of the unit sphere is a circle, whose two caps are conformally two
+        // round disks of the Riemann sphere: the signature is a Moebius map of the circle, at
+        // distance 0 modulo Moebius from the identity. A polyline across the mesh's edges (the
+        // plane section of the polyhedron: every point inside an edge, none at a vertex)
+        // approaches it as the mesh is refined. Two sections: a tilted plane across an
+        // icosphere, and on a uv sphere the plane midway between two parallels, which crosses
+        // every edge between them at its midpoint.
+        const Vec3 normal = Vec3(0.3, 0.2, 1.0).normalized();
+        double previous = 1.0;
+        for (int subdivisions : {3, 4, 5}) {
+            const Mesh m = make_icosphere(1.0, subdivisions);
+            const Mesh kept = m;
+            std::vector<double> values;
+            for (const Vec3& p : m.positions) values.push_back(normal.dot(p) - 0.3);
+            const std::vector<PathPoint> path = smap::test::level_set_path(m, values);
+            REQUIRE(!path.empty());
+            for (const PathPoint& p : path) CHECK(p.b >= 0);
+            const CurveSignature s = polyline_signature(m, path);
+            CHECK(smap::test::identical(m, kept));
+            CHECK(s.closed_surface);
+            CHECK(s.plus_angles.size() == path.size());
+            CHECK(s.minus_angles.size() == path.size());
+            CHECK(s.marker >= 0);
+            CHECK(s.marker < m.vertex_count());
+            const SignatureDistance d = signature_distance(identity_samples(512), s.samples);
+            std::printf(
+                "plane section of an icosphere, %d vertices, %zu points on edges: distance modulo Moebius "
+                "to the identity %.2e\n",
+                m.vertex_count(), path.size(), d.distance);
+            CHECK(d.distance < 0.01);
+            CHECK(d.distance < 0.6 * previous);
+            previous = d.distance;
+        }
+        previous = 1.0;
+        for (int resolution : {32, 64, 128}) {
+            const Mesh m = make_uv_sphere(1.0, resolution);
+            const int band = resolution / 6;
+            const double z = 0.5 * (m.positions[size_t(uv_sphere_parallel(resolution, band)[0])].z() +
+                                    m.positions[size_t(uv_sphere_parallel(resolution, band + 1)[0])].z());
+            std::vector<double> values;
+            for (const Vec3& p : m.positions) values.push_back(p.z() - z);
+            const std::vector<PathPoint> path = smap::test::level_set_path(m, values);
+            REQUIRE(path.size() == size_t(2 * resolution));  // the meridian edges and the diagonals between
+            for (const PathPoint& p : path) CHECK(std::abs(p.t - 0.5) < 1e-12);
+            SignatureOptions o;
+            o.marker = 0;  // the north pole
+            const CurveSignature s = polyline_signature(m, path, o);
+            const SignatureDistance d = signature_distance(identity_samples(512), s.samples);
+            std::printf(
+                "circle of latitude through edge midpoints of a uv sphere, %d vertices: distance modulo "
+                "Moebius to the identity %.2e\n",
+                m.vertex_count(), d.distance);
+            CHECK(d.distance < 0.01);
+            CHECK(d.distance < 0.6 * previous);
+            previous = d.distance;
+        }
+    }
+
+    TEST_CASE("a_polyline_of_vertices_is_the_vertex_cycle_and_points_on_its_edges_converge_to_it") {
+        // Through vertices only, nothing is split: the signature is the vertex cycle's, bit for
+        // bit. With a point inside every edge of the cycle the curve is the same and the mesh
+        // finer along it: both discretize the signature of one curve, so they differ by the
+        // discretization error, which falls under refinement. The cycle is a staircase of the
+        // icosphere's edges, whose corners the two sides see under very different angles; there
+        // the split point's image (at its fraction of the arc the edge's harmonic measure gives)
+        // and the chord interpolation of the vertex form differ to first order in the arcs, so
+        // the difference halves with the edge length.
+        double previous = 1.0;
+        for (int subdivisions : {3, 4, 5}) {
+            const Mesh m = make_icosphere(1.0, subdivisions);
+            const std::vector<int> cycle = region_boundary(m, [](const Vec3& p) { return p.z() + 0.3 * p.x() > 0.2; });
+            SignatureOptions o;
+            const CurveSignature vertex_form = curve_signature(m, cycle, o);
+            std::vector<PathPoint> through, between;
+            for (size_t i = 0; i < cycle.size(); ++i) {
+                through.push_back(PathPoint{cycle[i], -1, 0.0});
+                between.push_back(PathPoint{cycle[i], -1, 0.0});
+                between.push_back(PathPoint{cycle[i], cycle[(i + 1) % cycle.size()], 0.3});
+            }
+            const CurveSignature same = polyline_signature(m, through, o);
+            CHECK(same.samples == vertex_form.samples);
+            CHECK(same.plus_angles == vertex_form.plus_angles);
+            CHECK(same.marker == vertex_form.marker);
+            const CurveSignature finer = polyline_signature(m, between, o);
+            REQUIRE(finer.plus_angles.size() == between.size());
+            // The vertices' angles are in their polyline places; the + side is the same.
+            CHECK(finer.plus_side == vertex_form.plus_side);
+            for (size_t i = 0; i + 1 < finer.plus_angles.size(); ++i)
+                CHECK(finer.plus_angles[i] < finer.plus_angles[i + 1]);
+            const double d = signature_distance(vertex_form.samples, finer.samples).distance;
+            std::printf(
+                "icosphere, %d vertices: a vertex cycle with a point inside each edge against the vertex "
+                "cycle, distance modulo Moebius %.2e\n",
+                m.vertex_count(), d);
+            CHECK(d < 0.05);
+            CHECK(d < 0.6 * previous);
+            previous = d;
+        }
+    }
+
+    TEST_CASE("bad_polylines_are_refused_naming_the_point") {
+        const Mesh sphere = make_icosphere(1.0, 2);
+        const Connectivity c(sphere);
+        const std::vector<int> good = region_boundary(sphere, [](const Vec3& p) { return p.z() > 0.3; });
+        std::vector<PathPoint> path;
+        for (int v : good) path.push_back(PathPoint{v, -1, 0.0});
+        std::string message;
+        // A point on no edge: the curve's first vertex and its third are not neighbours.
+        std::vector<PathPoint> bad = path;
+        bad[1] = PathPoint{good[0], good[good.size() / 2], 0.5};
+        CHECK(status_of([&] { polyline_signature(sphere, bad); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("point 1 (edge (" + std::to_string(good[0]) + ", " + std::to_string(good[good.size() / 2]) +
+                           ") at t = 0.5) is on no edge") != std::string::npos);
+        // Consecutive points in no common face.
+        bad = path;
+        std::swap(bad[1], bad[bad.size() / 2]);
+        CHECK(status_of([&] { polyline_signature(sphere, bad); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("point 0 (vertex " + std::to_string(good[0]) + ") and point 1") != std::string::npos);
+        CHECK(message.find("share no face") != std::string::npos);
+        // A point repeated.
+        bad = path;
+        bad.push_back(bad[2]);
+        CHECK(status_of([&] { polyline_signature(sphere, bad); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("repeats point 2") != std::string::npos);
+        // A marker outside the input (the split mesh has more vertices).
+        std::vector<PathPoint> split = path;
+        split.insert(split.begin() + 1, PathPoint{good[0], good[1], 0.5});
+        SignatureOptions o;
+        o.marker = sphere.vertex_count();
+        CHECK(status_of([&] { polyline_signature(sphere, split, o); }, &message) == SMAP_ERROR_INDEX_OUT_OF_RANGE);
+        CHECK(message.find("marker " + std::to_string(sphere.vertex_count())) != std::string::npos);
+        // A point on the boundary of an open surface.
+        const Mesh disk = make_disk(1.0, 16);
+        const std::vector<int> rim = Connectivity(disk).boundary_vertex_loops().at(0);
+        std::vector<PathPoint> on_rim;
+        for (size_t i = 0; i < rim.size(); ++i) {
+            on_rim.push_back(PathPoint{rim[i], -1, 0.0});
+            on_rim.push_back(PathPoint{rim[i], rim[(i + 1) % rim.size()], 0.5});
+        }
+        CHECK(status_of([&] { polyline_signature(disk, on_rim); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("point 0 (vertex " + std::to_string(rim[0]) + ") is on the surface's boundary") !=
+              std::string::npos);
+    }
+}

@@ -1,15 +1,19 @@
 // smap signature MESH CURVES.json -o SIG.json [--plot SIG.png] [--samples N]
 // smap match-curves A CURVES_A.json B CURVES_B.json -o MATCH.json [--samples N] [--fit-rotation]
 //
-// Curve signatures (src/signature, dissertation section 3.2) of simple closed vertex cycles on a
-// genus-0 mesh, and the matching of two surfaces' curves by signature distance (section 3.3.1).
+// Curve signatures (src/signature, dissertation section 3.2) of simple closed curves (vertex
+// cycles, or polylines through points on edges) on a genus-0 mesh, and the matching of two surfaces' curves by signature distance (section 3.3.1).
 //
-// CURVES.json: {"curves": [[v0, v1, ...], ...]}, each a closed vertex cycle (consecutive
-// vertices joined by an edge, the first vertex not repeated), optionally "markers": [m0, ...],
-// one + side marker vertex per curve (-1: the default).
+// CURVES.json: {"curves": [...]}, each curve either a closed vertex cycle [v0, v1, ...]
+// (consecutive vertices joined by an edge, the first vertex not repeated) or a closed polyline
+// {"points": [{"vertex": 3}, {"edge": [4, 9], "t": 0.25}, ...]} of points on vertices and on edges
+// ((1 - t) x4 + t x9, 0 < t < 1; consecutive points in a common face, the first not repeated;
+// signature/curve_signature.h's polyline_signature), optionally "markers": [m0, ...], one + side
+// marker vertex per curve (-1: the default).
 // SIG.json: {"mesh", "sample_count", "curves": [{"samples", "density", "closed_surface",
-// "plus_side", "marker", "direction_vertex", "minus_marker", "boundary_marker", "modulus"}]},
-// samples being Psi at the angles 2 pi k / N. MATCH.json: {"cost": rows A's curves, "assignment":
+// "plus_side", "marker", "direction_vertex", "minus_marker", "boundary_marker", "modulus",
+// "plus_angles", "minus_angles"}]}, samples being Psi at the angles 2 pi k / N and the angles one
+// per curve vertex or polyline point (its image on the + and on the - circle). MATCH.json: {"cost": rows A's curves, "assignment":
 // B's curve for each of A's (-1: left out), "total_cost", "converged"}.
 #include "commands.h"
 #include "convergence_plot.h"
@@ -28,9 +32,37 @@ namespace smap::cli {
 namespace {
 
 struct CurveFile {
-    std::vector<std::vector<int>> curves;
-    std::vector<int> markers;  // per curve, -1: default
+    std::vector<std::vector<int>> curves;           // vertex cycles (empty for a polyline)
+    std::vector<std::vector<PathPoint>> polylines;  // polylines (empty for a vertex cycle)
+    std::vector<int> markers;                       // per curve, -1: default
 };
+
+int vertex_index_of(const Json& v, const std::string& where) {
+    if (!v.is_number_integer() || v.get<long long>() < -2147483647LL || v.get<long long>() > 2147483647LL)
+        fail(SMAP_ERROR_PARSE, where + " holds a value that is not a vertex index");
+    return int(v.get<long long>());
+}
+
+// One polyline point: {"vertex": v} or {"edge": [a, b], "t": t}.
+PathPoint polyline_point(const Json& p, const std::string& where) {
+    PathPoint point;
+    if (!p.is_object())
+        fail(SMAP_ERROR_PARSE, where + " is not an object {\"vertex\": v} or {\"edge\": [a, b], \"t\": t}");
+    const auto vertex = p.find("vertex"), edge = p.find("edge"), t = p.find("t");
+    if (vertex != p.end() && edge == p.end() && t == p.end()) {
+        point.a = vertex_index_of(*vertex, where);
+        return point;
+    }
+    if (vertex == p.end() && edge != p.end() && t != p.end() && edge->is_array() && edge->size() == 2 &&
+        t->is_number()) {
+        point.a = vertex_index_of((*edge)[0], where);
+        point.b = vertex_index_of((*edge)[1], where);
+        if (point.b == -1) fail(SMAP_ERROR_PARSE, where + ": -1 is not a vertex of an edge");
+        point.t = t->get<double>();
+        return point;
+    }
+    fail(SMAP_ERROR_PARSE, where + " must be {\"vertex\": v} or {\"edge\": [a, b], \"t\": t}");
+}
 
 CurveFile read_curves(const std::string& path) {
     const std::vector<uint8_t> bytes = io::read_file(path);
@@ -42,19 +74,27 @@ CurveFile read_curves(const std::string& path) {
     }
     const auto curves = j.find("curves");
     if (!j.is_object() || curves == j.end() || !curves->is_array() || curves->empty())
-        fail(SMAP_ERROR_PARSE, path + ": expected {\"curves\": [[v0, v1, ...], ...]} with at least one curve");
+        fail(SMAP_ERROR_PARSE, path +
+                                   ": expected {\"curves\": [[v0, v1, ...] or {\"points\": [...]}, ...]} with at "
+                                   "least one curve");
     CurveFile f;
     for (size_t i = 0; i < curves->size(); ++i) {
         const Json& c = (*curves)[i];
-        if (!c.is_array()) fail(SMAP_ERROR_PARSE, path + ": curve " + std::to_string(i) + " is not an array");
+        const std::string where = path + ": curve " + std::to_string(i);
         std::vector<int> vertices;
-        for (const Json& v : c) {
-            if (!v.is_number_integer() || v.get<long long>() < -2147483647LL || v.get<long long>() > 2147483647LL)
-                fail(SMAP_ERROR_PARSE,
-                     path + ": curve " + std::to_string(i) + " holds a value that is not a vertex index");
-            vertices.push_back(int(v.get<long long>()));
+        std::vector<PathPoint> points;
+        if (c.is_array()) {
+            for (const Json& v : c) vertices.push_back(vertex_index_of(v, where));
+        } else if (c.is_object() && c.find("points") != c.end() && c["points"].is_array()) {
+            const Json& list = c["points"];
+            for (size_t k = 0; k < list.size(); ++k)
+                points.push_back(polyline_point(list[k], where + " point " + std::to_string(k)));
+            if (points.empty()) fail(SMAP_ERROR_PARSE, where + ": \"points\" is empty");
+        } else {
+            fail(SMAP_ERROR_PARSE, where + " is neither a vertex cycle [v0, v1, ...] nor {\"points\": [...]}");
         }
         f.curves.push_back(std::move(vertices));
+        f.polylines.push_back(std::move(points));
     }
     f.markers.assign(f.curves.size(), -1);
     const auto markers = j.find("markers");
@@ -82,8 +122,10 @@ std::vector<signature::CurveSignature> signatures_of(const std::string& mesh_pat
         o.marker = file.markers[i];
         const double begin = double(i) / double(file.curves.size()), end = double(i + 1) / double(file.curves.size());
         try {
-            out.push_back(signature::curve_signature(mesh, file.curves[i], o,
-                                                     Progress(ProgressBar::callback, &bar).sub(begin, end)));
+            const Progress progress = Progress(ProgressBar::callback, &bar).sub(begin, end);
+            out.push_back(file.polylines[i].empty()
+                              ? signature::curve_signature(mesh, file.curves[i], o, progress)
+                              : signature::polyline_signature(mesh, file.polylines[i], o, progress));
         } catch (const Error& e) {
             throw Error(e.status(), curves_path + ": curve " + std::to_string(i) + ": " + e.what());
         }
@@ -105,6 +147,11 @@ Json signature_json(const signature::CurveSignature& s) {
     for (double v : s.density) density.push_back(number_json(v));
     j["samples"] = std::move(samples);
     j["density"] = std::move(density);
+    Json plus = Json::array(), minus = Json::array();
+    for (double v : s.plus_angles) plus.push_back(number_json(v));
+    for (double v : s.minus_angles) minus.push_back(number_json(v));
+    j["plus_angles"] = std::move(plus);
+    j["minus_angles"] = std::move(minus);
     return j;
 }
 
@@ -185,7 +232,7 @@ int run_match_curves(const Args& arguments) {
 const Registrar signature_command({
     "signature",
     std::string("signature MESH CURVES.json -o SIG.json [--plot SIG.png] [--samples N] ") + kMeshOptionsUsage,
-    "conformal signatures of closed vertex cycles on a genus-0 mesh",
+    "conformal signatures of closed vertex cycles or polylines on a genus-0 mesh",
     run_signature,
 });
 

@@ -1066,7 +1066,8 @@ SMAP_API smap_status smap_volmap_transfer_grid(const smap_volmap* map, const dou
  * positive x axis), or on an open surface the annulus (the boundary marker on its outer radius
  * R). Psi is sampled at N angles 2 pi k / N, lifted to an increasing function with
  * Psi(t + 2 pi) = Psi(t) + 2 pi and samples[0] in [0, 2 pi); the density is Psi'. A curve is
- * its vertex indices in order, consecutive ones joined by an edge, the first one not repeated.
+ * its vertex indices in order, consecutive ones joined by an edge, the first one not repeated,
+ * or a closed polyline of points on vertices and edges (smap_signature_create_polyline).
  * Bad curves give SMAP_ERROR_INDEX_OUT_OF_RANGE (a vertex outside the mesh) or
  * SMAP_ERROR_INVALID_ARGUMENT (fewer than 3 vertices, a repeated vertex, consecutive vertices
  * not joined by an edge, a vertex on the boundary), naming the curve position and vertex; a
@@ -1171,6 +1172,31 @@ SMAP_API smap_status smap_shape_distance_options_default_sized(smap_shape_distan
 SMAP_API smap_status smap_signature_compute(const smap_mesh* mesh, const int32_t* curve, size_t curve_count,
                                             const smap_signature_options* options, smap_progress_fn progress,
                                             void* user, smap_signature** out_signature);
+/* The signature of a curve given as a closed polyline of point_count surface points: point i is
+ * vertex point_a[i] where point_b[i] == -1 (point_b and point_t may be NULL when every point is
+ * a vertex), else the point (1 - t) a + t b of the edge joining a = point_a[i] and
+ * b = point_b[i], t = point_t[i] in (0, 1); consecutive points, and the last and the first, lie
+ * in a common face (the polyline is straight inside each face). The library splits a copy of
+ * the mesh along the polyline (each point on an edge becomes a vertex, each face a segment
+ * crosses is re-triangulated), computes the signature there and reports it on the input: the
+ * info's markers are input vertices (-1 for a vertex the split added), its plus_vertices and
+ * minus_vertices count the split sides, and smap_signature_curve_angles gives one angle per
+ * polyline point. The mesh is not modified; a polyline of vertices only gives the signature
+ * smap_signature_compute gives for that vertex cycle. Errors name the point, as "point 3
+ * (vertex 7)" or "point 3 (edge (4, 9) at t = 0.25)": SMAP_ERROR_INDEX_OUT_OF_RANGE (a vertex
+ * outside the mesh), SMAP_ERROR_INVALID_ARGUMENT (a point on no edge, t outside (0, 1),
+ * consecutive points sharing no face, a polyline that repeats a point or crosses itself, a
+ * point on the surface's boundary, fewer than 3 points). */
+SMAP_API smap_status smap_signature_create_polyline(const smap_mesh* mesh, const int32_t* point_a,
+                                                    const int32_t* point_b, const double* point_t, size_t point_count,
+                                                    const smap_signature_options* options, smap_progress_fn progress,
+                                                    void* user, smap_signature** out_signature);
+/* The curve's points (its vertices, or its polyline points; 0 for a signature from samples) and
+ * their angles on the + and - circles, in the curve's order, lifted and increasing: capacity
+ * doubles each (the point count); either output may be NULL. */
+SMAP_API smap_status smap_signature_curve_point_count(const smap_signature* signature, size_t* out_count);
+SMAP_API smap_status smap_signature_curve_angles(const smap_signature* signature, double* plus_out, double* minus_out,
+                                                 size_t capacity);
 /* A signature from samples (at least 8, finite, increasing, spanning less than 2 pi), e.g. one
  * read back from a file. */
 SMAP_API smap_status smap_signature_from_samples(const double* samples, size_t count, smap_signature** out_signature);

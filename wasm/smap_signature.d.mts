@@ -29,13 +29,24 @@ export interface SignatureInfo {
     minusVertices: number;
 }
 
+/** A polyline point: a vertex, or the point (1 - t) a + t b of the edge [a, b], 0 < t < 1. */
+export type PolylinePoint = { vertex: number } | { edge: [number, number]; t: number };
+
+export interface CurveAngles {
+    plus: Float64Array<ArrayBuffer>;
+    minus: Float64Array<ArrayBuffer>;
+}
+
 export declare class Signature extends Handle {
     static compute(mesh: Mesh, curve: ArrayLike<number>, options?: SignatureOptions,
+        onProgress?: ProgressCallback): Signature;
+    static computePolyline(mesh: Mesh, points: ArrayLike<PolylinePoint>, options?: SignatureOptions,
         onProgress?: ProgressCallback): Signature;
     static fromSamples(samples: ArrayLike<number>): Signature;
     info(): SignatureInfo;
     samples(): Float64Array<ArrayBuffer>;
     density(): Float64Array<ArrayBuffer>;
+    curveAngles(): CurveAngles;
 }
 
 export interface SignatureDistanceOptions {

@@ -2,6 +2,7 @@
 // "Curve signatures, curve matching and conformal shape comparison"):
 //
 //   const a = smap.Signature.compute(mesh, [v0, v1, ...]);   // a closed vertex cycle, not repeated
+//   const p = smap.Signature.computePolyline(mesh, [{ vertex: 3 }, { edge: [4, 9], t: 0.25 }, ...]);
 //   try {
 //       const { sampleCount, closedSurface } = a.info();
 //       const psi = a.samples();                               // Float64Array, Psi at 2 pi k / N
@@ -22,6 +23,31 @@ export class Signature extends Handle {
         return rt.create('Signature', (f, out) => {
             const o = f.inOptions('smap_signature_options', options);
             rt.call('smap_signature_compute', mesh.handle, f.inI32(vertices), vertices.length, o,
+                f.progress(onProgress), 0, out);
+        });
+    }
+
+    // points: a closed polyline, each point { vertex: v } or { edge: [a, b], t } (the point
+    // (1 - t) a + t b, 0 < t < 1), consecutive points in a common face, the first not repeated
+    // (the polyline form of CURVES.json). The mesh is split along it (not modified); info()'s
+    // markers are its vertices and curveAngles() has one entry per point.
+    static computePolyline(mesh, points, options = {}, onProgress) {
+        const rt = this[RUNTIME];
+        const n = points.length;
+        const a = new Int32Array(n), b = new Int32Array(n), t = new Float64Array(n);
+        Array.from(points).forEach((p, i) => {
+            if (p.edge !== undefined) {
+                a[i] = Number(p.edge[0]);
+                b[i] = Number(p.edge[1]);
+                t[i] = Number(p.t);
+            } else {
+                a[i] = Number(p.vertex);
+                b[i] = -1;
+            }
+        });
+        return rt.create('Signature', (f, out) => {
+            const o = f.inOptions('smap_signature_options', options);
+            rt.call('smap_signature_create_polyline', mesh.handle, f.inI32(a), f.inI32(b), f.inF64(t), n, o,
                 f.progress(onProgress), 0, out);
         });
     }
@@ -48,6 +74,20 @@ export class Signature extends Handle {
     samples() { return this.#values('smap_signature_samples'); }
     // Psi', the fingerprint density.
     density() { return this.#values('smap_signature_density'); }
+
+    // Per curve vertex or polyline point, in the curve's order: its angle on the + and on the
+    // - circle ({ plus, minus }, Float64Arrays; empty for a signature from samples).
+    curveAngles() {
+        const rt = this[RUNTIME];
+        return rt.frame((f) => {
+            const count = f.out('size');
+            rt.call('smap_signature_curve_point_count', this.handle, count);
+            const n = f.readOut('size', count);
+            const plus = f.alloc(8 * Math.max(n, 1)), minus = f.alloc(8 * Math.max(n, 1));
+            rt.call('smap_signature_curve_angles', this.handle, plus, minus, n);
+            return { plus: rt.read(Float64Array, plus, n), minus: rt.read(Float64Array, minus, n) };
+        });
+    }
 }
 
 export function signatureApi(rt) {

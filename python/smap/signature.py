@@ -34,6 +34,50 @@ class Signature(_core.Handle):
         return cls(out)
 
     @classmethod
+    def compute_polyline(cls, mesh: Mesh, points: Sequence[Any], progress: Optional[ProgressFunction] = None,
+                         **options: Any) -> "Signature":
+        """smap_signature_create_polyline: points is a closed polyline (the first point not
+        repeated), each point {"vertex": v} or {"edge": (a, b), "t": t} (the point (1 - t) a + t b,
+        0 < t < 1; CURVES.json's polyline form), consecutive points in a common face. The mesh
+        is split along it (not modified); info's markers are its vertices, and curve_angles has
+        one entry per point. Options as for compute."""
+        a, b, t = [], [], []
+        for i, p in enumerate(points):
+            if "edge" in p:
+                edge = tuple(p["edge"])
+                if len(edge) != 2 or "t" not in p:
+                    raise ValueError(f"point {i}: an edge point is {{'edge': (a, b), 't': t}}")
+                a.append(edge[0])
+                b.append(edge[1])
+                t.append(p["t"])
+            else:
+                a.append(p["vertex"])
+                b.append(-1)
+                t.append(0.0)
+        first = _core.ints(a, name="points").ravel()
+        second = _core.ints(b, name="points").ravel()
+        parameters = _core.doubles(t, name="points").ravel()
+        opts = _core.options(SignatureOptions, "smap_signature_options_default", options)
+        out = _core.new_handle()
+        with _core.Progress(progress) as run:
+            status = lib.smap_signature_create_polyline(
+                mesh, _core.ptr(first, ctypes.c_int32), _core.ptr(second, ctypes.c_int32),
+                _core.ptr(parameters, ctypes.c_double), len(first), ctypes.byref(opts), run.c_function, None,
+                ctypes.byref(out))
+        run.finish(status)
+        return cls(out)
+
+    @property
+    def curve_angles(self) -> tuple[np.ndarray, np.ndarray]:
+        """(plus, minus): per curve vertex or polyline point, its angle on the + and - circles."""
+        count = ctypes.c_size_t(0)
+        _core.call(lib.smap_signature_curve_point_count, self, ctypes.byref(count))
+        plus, minus = _core.empty_doubles(count.value), _core.empty_doubles(count.value)
+        _core.call(lib.smap_signature_curve_angles, self, _core.ptr(plus, ctypes.c_double),
+                   _core.ptr(minus, ctypes.c_double), count.value)
+        return plus, minus
+
+    @classmethod
     def from_samples(cls, samples: Any) -> "Signature":
         """smap_signature_from_samples: increasing samples spanning less than 2 pi."""
         values = _core.doubles(samples, name="samples").ravel()

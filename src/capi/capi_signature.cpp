@@ -20,6 +20,17 @@ const SignatureObject& signature_object(const smap_signature* handle, const char
     return resolve<SignatureObject>(handle, Kind::Signature, argument);
 }
 
+signature::SignatureOptions signature_options(const smap_signature_options* options) {
+    const smap_signature_options o =
+        options_or_default(options, smap_signature_options_default, "smap_signature_options");
+    signature::SignatureOptions s;
+    s.samples = o.samples;
+    s.marker = o.marker;
+    s.direction_vertex = o.direction_vertex;
+    s.boundary_marker = o.boundary_marker;
+    return s;
+}
+
 signature::SignatureDistanceOptions distance_options(const smap_signature_distance_options* options) {
     const smap_signature_distance_options o =
         options_or_default(options, smap_signature_distance_options_default, "smap_signature_distance_options");
@@ -129,18 +140,59 @@ SMAP_API smap_status smap_signature_compute(const smap_mesh* mesh, const int32_t
         const MeshObject& m = mesh_object(mesh);
         require_pointer(out_signature, "out_signature");
         if (curve_count > 0) require_pointer(curve, "curve");
-        const smap_signature_options o =
-            options_or_default(options, smap_signature_options_default, "smap_signature_options");
-        signature::SignatureOptions s;
-        s.samples = o.samples;
-        s.marker = o.marker;
-        s.direction_vertex = o.direction_vertex;
-        s.boundary_marker = o.boundary_marker;
         const std::vector<int> vertices(curve, curve + curve_count);
         auto object = std::make_unique<SignatureObject>();
-        object->signature = signature::curve_signature(m.mesh, vertices, s, Progress(progress, user));
+        object->signature =
+            signature::curve_signature(m.mesh, vertices, signature_options(options), Progress(progress, user));
         object->closed_surface = object->signature.closed_surface ? 1 : 0;
         *out_signature = make_handle<smap_signature>(Kind::Signature, std::move(object));
+    });
+}
+
+SMAP_API smap_status smap_signature_create_polyline(const smap_mesh* mesh, const int32_t* point_a,
+                                                    const int32_t* point_b, const double* point_t, size_t point_count,
+                                                    const smap_signature_options* options, smap_progress_fn progress,
+                                                    void* user, smap_signature** out_signature) {
+    return guarded([&] {
+        const MeshObject& m = mesh_object(mesh);
+        require_pointer(out_signature, "out_signature");
+        if (point_count > 0) require_pointer(point_a, "point_a");
+        std::vector<PathPoint> points(point_count);
+        for (size_t i = 0; i < point_count; ++i) {
+            points[i].a = point_a[i];
+            points[i].b = point_b ? point_b[i] : -1;
+            if (points[i].b != -1) {
+                if (!point_t)
+                    fail(SMAP_ERROR_INVALID_ARGUMENT, "point_t is NULL but point " + std::to_string(i) +
+                                                          " is on an edge (point_b[" + std::to_string(i) +
+                                                          "] = " + std::to_string(points[i].b) + ")");
+                points[i].t = point_t[i];
+            }
+        }
+        auto object = std::make_unique<SignatureObject>();
+        object->signature =
+            signature::polyline_signature(m.mesh, points, signature_options(options), Progress(progress, user));
+        object->closed_surface = object->signature.closed_surface ? 1 : 0;
+        *out_signature = make_handle<smap_signature>(Kind::Signature, std::move(object));
+    });
+}
+
+SMAP_API smap_status smap_signature_curve_point_count(const smap_signature* handle, size_t* out_count) {
+    return guarded([&] {
+        const SignatureObject& o = signature_object(handle, "signature");
+        require_pointer(out_count, "out_count");
+        *out_count = o.signature.plus_angles.size();
+    });
+}
+
+SMAP_API smap_status smap_signature_curve_angles(const smap_signature* handle, double* plus_out, double* minus_out,
+                                                 size_t capacity) {
+    return guarded([&] {
+        const signature::CurveSignature& s = signature_object(handle, "signature").signature;
+        if (plus_out || minus_out)
+            require_capacity(capacity, s.plus_angles.size(), plus_out ? "plus_out" : "minus_out");
+        if (plus_out) std::copy(s.plus_angles.begin(), s.plus_angles.end(), plus_out);
+        if (minus_out) std::copy(s.minus_angles.begin(), s.minus_angles.end(), minus_out);
     });
 }
 

@@ -50,6 +50,63 @@ if run 0 match-curves stretched.obj curves.json stretched.obj swapped.json -o ma
 fi
 run 2 signature stretched.obj broken.json -o bad.json && expect_stderr 'curve 0: .*not joined by an edge'
 
+# Polylines: the circle midway between parallels 4 and 5, through the midpoints of the edges
+# between them (the plane section of the mesh, traced from the OBJ's faces), and parallel 4 given
+# as a polyline of vertices, which is the vertex cycle: the same samples.
+"$PYTHON" - <<'PY'
+import json
+v, faces = [], []
+for l in open("stretched.obj"):
+    t = l.split()
+    if t and t[0] == "v":
+        v.append([float(x) for x in t[1:4]])
+    elif t and t[0] == "f":
+        faces.append([int(x.split("/")[0]) - 1 for x in t[1:4]])
+ring = lambda band: [1 + (band - 1) * 32 + k for k in range(32)]
+z = 0.5 * (v[ring(4)[0]][2] + v[ring(5)[0]][2])
+crossing = lambda a, b: (v[a][2] - z) * (v[b][2] - z) < 0
+key = lambda a, b: (min(a, b), max(a, b))
+segments = {}
+for f in faces:
+    on = [key(f[k], f[(k + 1) % 3]) for k in range(3) if crossing(f[k], f[(k + 1) % 3])]
+    if len(on) == 2:
+        segments.setdefault(on[0], []).append(on[1])
+        segments.setdefault(on[1], []).append(on[0])
+path, previous = [next(iter(segments))], None
+while True:
+    nxt = [e for e in segments[path[-1]] if e != previous][0]
+    if nxt == path[0]:
+        break
+    previous = path[-1]
+    path.append(nxt)
+point = lambda e: {"edge": list(e), "t": (v[e[0]][2] - z) / (v[e[0]][2] - v[e[1]][2])}
+json.dump({"curves": [{"points": [point(e) for e in path]}, ring(9)]}, open("polyline.json", "w"))
+json.dump({"curves": [{"points": [{"vertex": i} for i in ring(4)]}]}, open("vertices.json", "w"))
+json.dump({"curves": [ring(4)]}, open("cycle.json", "w"))
+bad = [point(e) for e in path]
+bad[1] = {"edge": [1, 200], "t": 0.5}
+json.dump({"curves": [{"points": bad}]}, open("bad_polyline.json", "w"))
+json.dump({"curves": [{"points": [{"vertex": 1}, {"edge": [1, 2]}]}]}, open("no_t.json", "w"))
+PY
+if run 0 signature stretched.obj polyline.json -o poly.json; then
+    json_file_check poly.json 'len(r["curves"][0]["plus_angles"]) == 64' 'len(r["curves"][0]["minus_angles"]) == 64' \
+        'all(b > a for a, b in zip(r["curves"][0]["plus_angles"], r["curves"][0]["plus_angles"][1:]))' \
+        'len(r["curves"][1]["plus_angles"]) == 32' 'r["curves"][0]["marker"] < 32 * 15 + 2'
+fi
+if run 0 signature stretched.obj vertices.json -o vertices_sig.json && run 0 signature stretched.obj cycle.json -o cycle_sig.json; then
+    checks=$((checks + 1))
+    "$PYTHON" -c 'import json, sys; a = json.load(open("vertices_sig.json")); b = json.load(open("cycle_sig.json"))
+sys.exit(0 if a["curves"][0]["samples"] == b["curves"][0]["samples"] else 1)' ||
+        fail "a polyline of vertices does not give the vertex cycle's signature"
+fi
+# The polyline between parallels 4 and 5 is matched to parallel 4, parallel 9 to itself.
+if run 0 match-curves stretched.obj polyline.json stretched.obj swapped.json -o poly_match.json; then
+    json_file_check poly_match.json 'r["assignment"] == [1, 0]'
+fi
+run 2 signature stretched.obj bad_polyline.json -o bad.json &&
+    expect_stderr 'curve 0: point 1 \(edge \(1, 200\) at t = 0.5\) is on no edge: vertices 1 and 200 are not joined'
+run 1 signature stretched.obj no_t.json -o bad.json && expect_stderr 'curve 0 point 1 must be .+"edge": \[a, b\], "t": t'
+
 # Comparison: a rescaled, re-triangulated sphere is close, an ellipsoid is not.
 mkdir shapes
 run 0 generate icosphere shapes/ball.obj --resolution 3

@@ -50,6 +50,63 @@ test('two circles on a round sphere have signatures equal modulo Moebius; sample
     }
 });
 
+// The plane section n . p = c of a mesh whose vertices are all off the plane: one point on every
+// edge it crosses, in order along the section.
+function planeSection(mesh, n, c) {
+    const p = mesh.positions(), t = mesh.triangles();
+    const h = (v) => n[0] * p[3 * v] + n[1] * p[3 * v + 1] + n[2] * p[3 * v + 2] - c;
+    const key = (a, b) => (a < b ? `${a},${b}` : `${b},${a}`);
+    const next = new Map();
+    for (let f = 0; f < t.length / 3; ++f) {
+        const on = [];
+        for (let k = 0; k < 3; ++k) {
+            const a = t[3 * f + k], b = t[3 * f + (k + 1) % 3];
+            if (h(a) * h(b) < 0) on.push(key(a, b));
+        }
+        if (on.length !== 2) continue;
+        for (const [x, y] of [[on[0], on[1]], [on[1], on[0]]]) next.set(x, [...(next.get(x) ?? []), y]);
+    }
+    const first = next.keys().next().value;
+    const path = [first];
+    for (let previous = null; ;) {
+        const step = next.get(path[path.length - 1]).find((e) => e !== previous);
+        if (step === first) break;
+        previous = path[path.length - 1];
+        path.push(step);
+    }
+    return path.map((e) => {
+        const [a, b] = e.split(',').map(Number);
+        return { edge: [a, b], t: h(a) / (h(a) - h(b)) };
+    });
+}
+
+test('a polyline across the edges of a round sphere has a Moebius signature; a point on no edge is named', () => {
+    const sphere = smap.Mesh.primitive('icosphere', 3, 1.0);
+    const norm = Math.hypot(0.3, 0.2, 1.0);
+    const points = planeSection(sphere, [0.3 / norm, 0.2 / norm, 1.0 / norm], 0.3);
+    const section = smap.Signature.computePolyline(sphere, points);
+    const identity = smap.Signature.fromSamples(Array.from({ length: 512 }, (_, k) => 2 * Math.PI * k / 512));
+    try {
+        // Every plane section of a round sphere is a circle: a Moebius map of the circle (the C++
+        // suite measures 4.7e-4 at these 642 vertices, falling under refinement).
+        const fit = smap.signatureDistance(identity, section);
+        assert.ok(fit.distance < 2e-3, `distance modulo Moebius ${fit.distance}`);
+        const { plus, minus } = section.curveAngles();
+        assert.equal(plus.length, points.length);
+        assert.equal(minus.length, points.length);
+        for (let i = 1; i < plus.length; ++i) assert.ok(plus[i] > plus[i - 1]);
+        assert.ok(section.info().marker < 642);
+        const bad = points.slice();
+        bad[2] = { edge: [points[2].edge[0], points[40].edge[1] === points[2].edge[0] ? points[40].edge[0] : points[40].edge[1]], t: 0.5 };
+        assert.throws(() => smap.Signature.computePolyline(sphere, bad), /point 2 \(edge/);
+        assert.equal(identity.curveAngles().plus.length, 0);
+    } finally {
+        section.dispose();
+        identity.dispose();
+        sphere.dispose();
+    }
+});
+
 test('shape distance: a re-triangulated sphere is nearer than an ellipsoid, and a torus is refused', () => {
     const uv = smap.Mesh.primitive('uv_sphere', 32, 1.0);
     const ico = smap.Mesh.primitive('icosphere', 3, 2.0);

@@ -65,3 +65,47 @@ def test_shape_distance_is_small_for_a_rescaled_sphere_and_refuses_a_torus():
     torus = smap.Mesh.primitive(smap.Primitive.TORUS, 24, 1.0, 0.4)
     with pytest.raises(smap.WrongTopology, match="genus 1"):
         smap.shape_distance(a, torus)
+
+
+def plane_section(mesh, normal, offset):
+    """The section normal . p = offset of a mesh with no vertex on the plane: one point on every
+    edge it crosses, in order along it."""
+    p, t = mesh.vertices, mesh.triangles
+    h = p @ np.asarray(normal) - offset
+    neighbours = {}
+    for f in t:
+        on = [tuple(sorted((int(f[k]), int(f[(k + 1) % 3])))) for k in range(3) if h[f[k]] * h[f[(k + 1) % 3]] < 0]
+        if len(on) == 2:
+            neighbours.setdefault(on[0], []).append(on[1])
+            neighbours.setdefault(on[1], []).append(on[0])
+    path, previous = [next(iter(neighbours))], None
+    while True:
+        step = [e for e in neighbours[path[-1]] if e != previous][0]
+        if step == path[0]:
+            break
+        previous, path = path[-1], path + [step]
+    return [{"edge": e, "t": h[e[0]] / (h[e[0]] - h[e[1]])} for e in path]
+
+
+def test_a_polyline_across_the_edges_of_a_round_sphere_has_a_moebius_signature():
+    # Every plane section of a round sphere is a circle, whose signature is a Moebius map (the C++
+    # suite measures 4.7e-4 at these 642 vertices, falling under refinement).
+    sphere = smap.Mesh.primitive(smap.Primitive.ICOSPHERE, 3, 1.0)
+    normal = np.array([0.3, 0.2, 1.0]) / np.linalg.norm([0.3, 0.2, 1.0])
+    points = plane_section(sphere, normal, 0.3)
+    section = smap.Signature.compute_polyline(sphere, points)
+    identity = smap.Signature.from_samples(2 * math.pi * np.arange(512) / 512)
+    assert smap.signature_distance(identity, section).distance < 2e-3
+    plus, minus = section.curve_angles
+    assert len(plus) == len(points) and len(minus) == len(points) and np.all(np.diff(plus) > 0)
+    assert 0 <= section.info.marker < 642
+    # Through vertices only it is the vertex cycle's signature, bit for bit.
+    ring = uv_sphere_parallel(32, 5)
+    uv = smap.Mesh.primitive(smap.Primitive.UV_SPHERE, 32, 1.0)
+    cycle = smap.Signature.compute(uv, ring)
+    polyline = smap.Signature.compute_polyline(uv, [{"vertex": int(v)} for v in ring])
+    assert np.array_equal(cycle.samples, polyline.samples)
+    bad = list(points)
+    bad[2] = {"edge": (points[2]["edge"][0], 641 if points[2]["edge"][0] != 641 else 640), "t": 0.5}
+    with pytest.raises(smap.InvalidArgument, match=r"point 2 \(edge"):
+        smap.Signature.compute_polyline(sphere, bad)

@@ -7,6 +7,7 @@
 #include "capi/capi_handles.h"
 #include "mesh/primitives.h"
 #include "signature/signature.h"
+#include "mesh/hand_meshes.h"
 #include "signature_fixtures.h"
 
 #include <cmath>
@@ -155,6 +156,72 @@ TEST_SUITE("signature") {
               SMAP_ERROR_WRONG_TOPOLOGY);
         CHECK(std::string(smap_last_error()).find("genus 1") != std::string::npos);
         CHECK(report.distance == -3.0);
+    }
+
+    TEST_CASE("c_abi_polyline_signature_agrees_with_the_library_and_names_a_bad_point") {
+        // The circle of latitude midway between parallels 5 and 6 of the 32-resolution uv sphere,
+        // through the midpoints of the edges between them (a meridian edge, then a diagonal).
+        MeshHandle m;
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_UV_SPHERE, 32, 1.0, 0.0, 0.0, &m.mesh) == SMAP_OK);
+        const smap::Mesh mesh = smap::make_uv_sphere(1.0, 32);
+        const double z =
+            0.5 * (mesh.positions[size_t(parallel(32, 5)[0])].z() + mesh.positions[size_t(parallel(32, 6)[0])].z());
+        std::vector<double> values;
+        for (const smap::Vec3& p : mesh.positions) values.push_back(p.z() - z);
+        const std::vector<smap::PathPoint> path = smap::test::level_set_path(mesh, values);
+        REQUIRE(path.size() == 64);
+        std::vector<int32_t> a, b;
+        std::vector<double> t;
+        for (const smap::PathPoint& p : path) {
+            a.push_back(p.a);
+            b.push_back(p.b);
+            t.push_back(p.t);
+        }
+        SignatureHandle s;
+        REQUIRE(smap_signature_create_polyline(m.mesh, a.data(), b.data(), t.data(), a.size(), nullptr, nullptr,
+                                               nullptr, &s.signature) == SMAP_OK);
+        const smap::signature::CurveSignature direct = smap::signature::polyline_signature(mesh, path);
+        std::vector<double> samples(512);
+        REQUIRE(smap_signature_samples(s.signature, samples.data(), samples.size()) == SMAP_OK);
+        CHECK(samples == direct.samples);
+        size_t count = 0;
+        REQUIRE(smap_signature_curve_point_count(s.signature, &count) == SMAP_OK);
+        CHECK(count == 64);
+        std::vector<double> plus(64), minus(64);
+        REQUIRE(smap_signature_curve_angles(s.signature, plus.data(), minus.data(), 64) == SMAP_OK);
+        CHECK(plus == direct.plus_angles);
+        CHECK(minus == direct.minus_angles);
+        smap_signature_info info;
+        REQUIRE(smap_signature_get_info(s.signature, &info) == SMAP_OK);
+        CHECK(info.marker >= 0);
+        CHECK(info.marker < int32_t(mesh.vertex_count()));
+        // The vertex form through the same API: every point a vertex, point_b NULL.
+        const std::vector<int32_t> ring = parallel(32, 5);
+        SignatureHandle cycle, polyline;
+        REQUIRE(smap_signature_compute(m.mesh, ring.data(), ring.size(), nullptr, nullptr, nullptr, &cycle.signature) ==
+                SMAP_OK);
+        REQUIRE(smap_signature_create_polyline(m.mesh, ring.data(), nullptr, nullptr, ring.size(), nullptr, nullptr,
+                                               nullptr, &polyline.signature) == SMAP_OK);
+        std::vector<double> x(512), y(512);
+        REQUIRE(smap_signature_samples(cycle.signature, x.data(), x.size()) == SMAP_OK);
+        REQUIRE(smap_signature_samples(polyline.signature, y.data(), y.size()) == SMAP_OK);
+        CHECK(x == y);
+        // A point on no edge: the error names it; the output is untouched.
+        b[3] = a[40];
+        smap_signature* untouched = reinterpret_cast<smap_signature*>(uintptr_t(12345));
+        smap_signature* out = untouched;
+        CHECK(smap_signature_create_polyline(m.mesh, a.data(), b.data(), t.data(), a.size(), nullptr, nullptr, nullptr,
+                                             &out) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(std::string(smap_last_error())
+                  .find("point 3 (edge (" + std::to_string(a[3]) + ", " + std::to_string(a[40]) + ")") !=
+              std::string::npos);
+        CHECK(std::string(smap_last_error()).find("is on no edge") != std::string::npos);
+        CHECK(smap_signature_create_polyline(m.mesh, a.data(), b.data(), nullptr, a.size(), nullptr, nullptr, nullptr,
+                                             &out) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(out == untouched);
+        std::vector<double> tiny(3, -1.0);
+        CHECK(smap_signature_curve_angles(s.signature, tiny.data(), nullptr, 3) == SMAP_ERROR_BUFFER_TOO_SMALL);
+        CHECK(tiny == std::vector<double>(3, -1.0));
     }
 
     TEST_CASE("c_abi_shape_distance_of_two_spheres_is_small_and_of_a_sphere_and_an_ellipsoid_is_not") {

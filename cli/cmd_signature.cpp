@@ -1,5 +1,5 @@
 // smap signature MESH CURVES.json -o SIG.json [--plot SIG.png] [--samples N]
-// smap match-curves A CURVES_A.json B CURVES_B.json -o MATCH.json [--samples N] [--fit-rotation]
+// smap match-curves A CURVES_A.json B CURVES_B.json -o MATCH.json [--samples N] [--fit-rotation] [--metric l2|wp]
 //
 // Curve signatures (src/signature, dissertation section 3.2) of simple closed curves (vertex
 // cycles, or polylines through points on edges) on a genus-0 mesh, and the matching of two surfaces' curves by signature distance (section 3.3.1).
@@ -14,7 +14,9 @@
 // "plus_side", "marker", "direction_vertex", "minus_marker", "boundary_marker", "modulus",
 // "plus_angles", "minus_angles"}]}, samples being Psi at the angles 2 pi k / N and the angles one
 // per curve vertex or polyline point (its image on the + and on the - circle). MATCH.json: {"cost": rows A's curves, "assignment":
-// B's curve for each of A's (-1: left out), "total_cost", "converged"}.
+// B's curve for each of A's (-1: left out), "total_cost", "converged", "metric"}: --metric wp fills
+// the cost matrix with the Weil-Petersson-type distance (signature_distance.h), l2 (default) with
+// the RMS chordal distance modulo Moebius.
 #include "commands.h"
 #include "convergence_plot.h"
 #include "json_report.h"
@@ -201,6 +203,11 @@ int run_match_curves(const Args& arguments) {
     const int samples = take_samples(args);
     signature::SignatureDistanceOptions options;
     options.fit_rotation = take_flag(args, "--fit-rotation");
+    const std::string metric = take_option(args, "--metric");
+    if (metric == "wp")
+        options.metric = signature::SignatureMetric::WeilPetersson;
+    else if (!metric.empty() && metric != "l2")
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "--metric must be l2 or wp, got " + metric);
     reject_unknown_options(args);
     if (args.size() != 4)
         fail(SMAP_ERROR_INVALID_ARGUMENT,
@@ -223,6 +230,7 @@ int run_match_curves(const Args& arguments) {
     report["assignment"] = m.assignment.column_of_row;
     report["total_cost"] = number_json(m.assignment.total_cost);
     report["converged"] = m.converged;
+    report["metric"] = options.metric == signature::SignatureMetric::WeilPetersson ? "wp" : "l2";
     write_json(report, out);
     std::printf("matched %d curve(s) of %s with %d of %s, total cost %.6g -> %s\n", m.rows, args[0].c_str(), m.columns,
                 args[2].c_str(), m.assignment.total_cost, out.c_str());
@@ -238,7 +246,8 @@ const Registrar signature_command({
 
 const Registrar match_curves_command({
     "match-curves",
-    std::string("match-curves A CURVES_A.json B CURVES_B.json -o MATCH.json [--fit-rotation] ") + kMeshOptionsUsage,
+    std::string("match-curves A CURVES_A.json B CURVES_B.json -o MATCH.json [--fit-rotation] [--metric l2|wp] ") +
+        kMeshOptionsUsage,
     "match two meshes' curves by signature distance (optimal assignment)",
     run_match_curves,
 });

@@ -1079,6 +1079,16 @@ SMAP_API smap_status smap_volmap_transfer_grid(const smap_volmap* map, const dou
  * cost matrix of A's curves (rows) against B's and solves the one-to-one assignment of least
  * total cost (Hungarian algorithm).
  *
+ * The Weil-Petersson-type distance (options.metric = SMAP_SIGNATURE_METRIC_WEIL_PETERSSON) is the
+ * first-order (tangent-space) approximation of Sharon and Mumford's right-invariant metric on
+ * the circle diffeomorphisms modulo Moebius: with phi = tau^-1 o Psi2 o Psi1^-1 (tau the L2
+ * fit's) and v = phi - id, sqrt(sum_{n >= 2} (n^3 - n) |v_n|^2), v_n the Fourier coefficients
+ * (1 / 2 pi) int v e^{-i n theta}, summed up to n < N / 2; the Moebius modes n = 0, +-1 do not
+ * count. For phi = id + eps sin(k theta) it is eps sqrt((k^3 - k) / 4). It weighs fine wiggles
+ * by n^{3/2}; it is symmetric only to first order (the two orders differ by O(d^2)), and on
+ * signatures of meshes it also sees the kinks at the curve's vertices, so compare values at one
+ * sample count. The fit's other fields are the L2 fit's.
+ *
  * The shape distance of two closed genus-0 meshes: both are scaled to area 4 pi and mapped
  * conformally onto the unit sphere (centred); the conformal factor lambda (one-ring area ratio,
  * compared as log lambda by default) and mean curvature H are resampled on a latitude-longitude
@@ -1111,6 +1121,14 @@ typedef struct smap_signature_info {
     size_t minus_vertices;
 } smap_signature_info;
 
+/* What smap_signature_distance measures. */
+typedef enum smap_signature_metric {
+    SMAP_SIGNATURE_METRIC_L2 = 0,            /* RMS chordal distance modulo Moebius (the default) */
+    SMAP_SIGNATURE_METRIC_WEIL_PETERSSON = 1 /* the Weil-Petersson norm of phi - id, phi = Psi2 o Psi1^{-1}
+                                                 after the L2 fit: sqrt(sum_{n >= 2} (n^3 - n) |v_n|^2),
+                                                 first order (see above) */
+} smap_signature_metric;
+
 typedef struct smap_signature_distance_options {
     size_t struct_size;     /* sizeof(...); set by smap_signature_distance_options_default */
     int32_t starts;         /* rotations the fit starts from besides the algebraic fit (default 8) */
@@ -1118,6 +1136,7 @@ typedef struct smap_signature_distance_options {
     double tolerance;       /* relative cost change that stops a run (default 1e-12) */
     int32_t fit_rotation;   /* 1: also minimize over a rotation of the first signature's domain */
     int32_t symmetric;      /* 1: the mean of both orders */
+    int32_t metric;         /* smap 0.4: smap_signature_metric, SMAP_SIGNATURE_METRIC_L2 by default */
 } smap_signature_distance_options;
 
 typedef struct smap_signature_fit {

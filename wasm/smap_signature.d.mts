@@ -55,6 +55,8 @@ export interface SignatureDistanceOptions {
     tolerance?: number;
     fitRotation?: number;
     symmetric?: number;
+    /** 0 (smap.constants.SMAP_SIGNATURE_METRIC_L2, the default) or 1 (SMAP_SIGNATURE_METRIC_WEIL_PETERSSON). */
+    metric?: number;
 }
 
 export interface SignatureFit {

@@ -92,7 +92,8 @@ export class Signature extends Handle {
 
 export function signatureApi(rt) {
     return {
-        // options: starts, maxIterations, tolerance, fitRotation, symmetric. Returns the fit:
+        // options: starts, maxIterations, tolerance, fitRotation, symmetric, metric (0: L2 modulo
+        // Moebius, the default; 1: Weil-Petersson, smap_signature_distance.h). Returns the fit:
         // { distance, centre, rotation, domainShift, iterations, converged }.
         signatureDistance(first, second, options = {}) {
             return rt.structResult('smap_signature_fit', (f, out) => rt.call('smap_signature_distance', first.handle,

@@ -170,7 +170,8 @@ class SignatureInfo(Structure):
 
 class SignatureDistanceOptions(Structure):
     _fields_ = [("struct_size", c_size_t), ("starts", c_int32), ("max_iterations", c_int32),
-                ("tolerance", c_double), ("fit_rotation", c_int32), ("symmetric", c_int32)]
+                ("tolerance", c_double), ("fit_rotation", c_int32), ("symmetric", c_int32),
+                ("metric", c_int32)]
 
 
 class SignatureFit(Structure):

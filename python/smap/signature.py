@@ -3,6 +3,7 @@ section 7.4): smap_signature_*, smap_match_curves, smap_assignment_solve, smap_s
 from __future__ import annotations
 
 import ctypes
+import enum
 from typing import Any, Optional, Sequence
 
 import numpy as np
@@ -12,6 +13,13 @@ from ._core import ProgressFunction
 from ._lib import (ShapeDistanceOptions, ShapeDistanceReport, SignatureDistanceOptions, SignatureFit,
                    SignatureInfo, SignatureOptions, lib)
 from .mesh import Mesh
+
+
+class SignatureMetric(enum.IntEnum):
+    """smap_signature_metric: what signature_distance and match_curves measure (metric=...)."""
+
+    L2 = 0
+    WEIL_PETERSSON = 1
 
 
 class Signature(_core.Handle):
@@ -112,7 +120,9 @@ def _distance_options(options: dict[str, Any]) -> Any:
 
 def signature_distance(first: Any, second: Any, **options: Any) -> Any:
     """smap_signature_distance (Signature handles) or smap_signature_distance_samples (arrays):
-    the fit record (distance, centre, rotation, domain_shift, iterations, converged)."""
+    the fit record (distance, centre, rotation, domain_shift, iterations, converged). Options:
+    starts, max_iterations, tolerance, fit_rotation, symmetric, metric (SignatureMetric; L2 by
+    default, WEIL_PETERSSON for the Weil-Petersson norm of phi - id)."""
     fit = SignatureFit()
     opts = _distance_options(options)
     if isinstance(first, Signature) and isinstance(second, Signature):

@@ -4,12 +4,16 @@
 #include "signature/signature.h"
 
 #include <cmath>
+#include <cstddef>
 #include <string>
 
 struct smap_signature;  // opaque in the header; never defined: handles are registry ids
 
 namespace smap::capi {
 namespace {
+
+// The struct before `metric` was added (the first 0.4 header with signatures).
+constexpr size_t kSignatureDistanceOptionsSize_0_4_0 = offsetof(smap_signature_distance_options, metric);
 
 struct SignatureObject {
     signature::CurveSignature signature;
@@ -33,7 +37,8 @@ signature::SignatureOptions signature_options(const smap_signature_options* opti
 
 signature::SignatureDistanceOptions distance_options(const smap_signature_distance_options* options) {
     const smap_signature_distance_options o =
-        options_or_default(options, smap_signature_distance_options_default, "smap_signature_distance_options");
+        options_or_default(options, smap_signature_distance_options_default, "smap_signature_distance_options",
+                           {kSignatureDistanceOptionsSize_0_4_0});
     if (!std::isfinite(o.tolerance)) fail(SMAP_ERROR_INVALID_ARGUMENT, "options.tolerance is not finite");
     signature::SignatureDistanceOptions d;
     d.starts = o.starts;
@@ -41,6 +46,13 @@ signature::SignatureDistanceOptions distance_options(const smap_signature_distan
     d.tolerance = o.tolerance;
     d.fit_rotation = o.fit_rotation != 0;
     d.symmetric = o.symmetric != 0;
+    if (o.metric == SMAP_SIGNATURE_METRIC_L2)
+        d.metric = signature::SignatureMetric::MoebiusL2;
+    else if (o.metric == SMAP_SIGNATURE_METRIC_WEIL_PETERSSON)
+        d.metric = signature::SignatureMetric::WeilPetersson;
+    else
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "options.metric " + std::to_string(o.metric) +
+                                              " is not an smap_signature_metric (0: L2, 1: Weil-Petersson)");
     return d;
 }
 
@@ -104,13 +116,14 @@ SMAP_API smap_status smap_signature_distance_options_default(smap_signature_dist
         options->tolerance = d.tolerance;
         options->fit_rotation = d.fit_rotation ? 1 : 0;
         options->symmetric = d.symmetric ? 1 : 0;
+        options->metric = SMAP_SIGNATURE_METRIC_L2;
     });
 }
 
 SMAP_API smap_status smap_signature_distance_options_default_sized(smap_signature_distance_options* options,
                                                                    size_t struct_size) {
     return default_options_sized(options, struct_size, smap_signature_distance_options_default,
-                                 "smap_signature_distance_options");
+                                 "smap_signature_distance_options", {kSignatureDistanceOptionsSize_0_4_0});
 }
 
 SMAP_API smap_status smap_shape_distance_options_default(smap_shape_distance_options* options) {

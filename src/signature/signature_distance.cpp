@@ -1,12 +1,14 @@
 #include "signature/signature_distance.h"
 
 #include "core/error.h"
+#include "core/fourier.h"
 #include "core/numbers.h"
 #include "signature/curve_signature.h"
 #include "surfacemap/moebius.h"
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 
 namespace smap::signature {
@@ -162,7 +164,53 @@ SignatureDistance one_way(const std::vector<double>& psi1, const std::vector<dou
     return d;
 }
 
+// v = phi - id at the angles theta_k, phi = tau^{-1} o Psi2 o (Psi1 o R_s)^{-1} (the tangent
+// vector whose Weil-Petersson norm is d_WP, signature_distance.h). The samples give phi's graph
+// exactly at the nodes x_j = Psi1(theta_j): phi(x_j) = tau^{-1}(Psi2(theta_j - s)); v is known
+// there and interpolated linearly (periodically) onto the uniform angles. A Moebius image of
+// Psi1 thus gives v = 0 at every node, and no composition of interpolants is needed.
+std::vector<double> wp_tangent_samples(const std::vector<double>& psi1, const std::vector<double>& psi2,
+                                       const SignatureDistance& fit) {
+    const size_t N = psi1.size();
+    const double h = kTwoPi / double(N);
+    const Moebius back = fit.tau.inverse();
+    std::vector<double> node(N), value(N);
+    double lifted = 0.0, previous_angle = 0.0;
+    for (size_t j = 0; j < N; ++j) {
+        const double psi =
+            fit.domain_shift == 0.0 ? psi2[j] : evaluate_signature(psi2, h * double(j) - fit.domain_shift);
+        const double angle = std::arg(back(unit(psi)));
+        lifted = j == 0 ? psi1[0] + std::remainder(angle - psi1[0], kTwoPi)
+                        : lifted + std::remainder(angle - previous_angle, kTwoPi);
+        previous_angle = angle;
+        node[j] = psi1[j];
+        value[j] = lifted - psi1[j];
+    }
+    // v is periodic: v(x + 2 pi) = v(x). Interpolate at theta_k brought into [x_0, x_0 + 2 pi).
+    std::vector<double> v(N);
+    for (size_t k = 0; k < N; ++k) {
+        const double theta = h * double(k);
+        const double target = theta - std::floor((theta - node[0]) / kTwoPi) * kTwoPi;
+        const size_t j = size_t(std::upper_bound(node.begin(), node.end(), target) - node.begin()) - 1;
+        const double low = node[j], high = j + 1 < N ? node[j + 1] : node[0] + kTwoPi;
+        const double next = j + 1 < N ? value[j + 1] : value[0];
+        const double f = high > low ? (target - low) / (high - low) : 0.0;
+        v[k] = (1.0 - f) * value[j] + f * next;
+    }
+    return v;
+}
+
 }  // namespace
+
+double weil_petersson_norm(const std::vector<double>& v) {
+    const std::vector<Complex> c = fourier_coefficients(v);
+    double total = 0.0;
+    for (size_t n = 2; 2 * n < c.size(); ++n) {
+        const double f = double(n);
+        total += (f * f * f - f) * std::norm(c[n]);
+    }
+    return std::sqrt(total);
+}
 
 SignatureDistance signature_distance(const std::vector<double>& psi1, const std::vector<double>& psi2,
                                      const SignatureDistanceOptions& o) {
@@ -175,10 +223,17 @@ SignatureDistance signature_distance(const std::vector<double>& psi1, const std:
         fail(SMAP_ERROR_INVALID_ARGUMENT,
              "signature distance: starts and max_iterations must be >= 1 and the "
              "tolerance positive");
-    SignatureDistance d = one_way(psi1, psi2, o);
+    const auto measured = [&](const std::vector<double>& a, const std::vector<double>& b) {
+        SignatureDistance d = one_way(a, b, o);
+        d.l2_distance = d.distance;
+        if (o.metric == SignatureMetric::WeilPetersson) d.distance = weil_petersson_norm(wp_tangent_samples(a, b, d));
+        return d;
+    };
+    SignatureDistance d = measured(psi1, psi2);
     if (o.symmetric) {
-        const SignatureDistance back = one_way(psi2, psi1, o);
+        const SignatureDistance back = measured(psi2, psi1);
         d.distance = 0.5 * (d.distance + back.distance);
+        d.l2_distance = 0.5 * (d.l2_distance + back.l2_distance);
         d.converged = d.converged && back.converged;
     }
     return d;

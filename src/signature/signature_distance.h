@@ -1,5 +1,5 @@
-// smap signature: distance between two curve signatures modulo the Moebius equivalence of the
-// dissertation's equation (3).
+// smap signature: distances between two curve signatures modulo the Moebius equivalence of the
+// dissertation's equation (3): the L2 distance (default) and a Weil-Petersson-type distance.
 //
 // Two signatures Psi1, Psi2 (sampled at the same N angles theta_k, curve_signature.h) are
 // equivalent when Psi2 = tau o Psi1 for a disk automorphism tau(z) = e^{i t} (z - a) / (1 - conj(a) z),
@@ -25,6 +25,43 @@
 // automorphisms) and from `starts` rotations with a = 0; the best result wins. Each run stops
 // when a step changes the cost by less than `tolerance` relative (default 1e-12) or after
 // max_iterations; `converged` says whether the winning run met the tolerance.
+//
+// The Weil-Petersson-type distance (metric = WeilPetersson; Sharon and Mumford 2006, section 3):
+// signatures are points of PSL(2, R) \ Diff(S^1) (here the Moebius group acts on the values,
+// Psi ~ tau o Psi), and Sharon and Mumford's metric there is right-invariant, so the distance of
+// [Psi1] and [Psi2] is that of [id] and [phi], phi = Psi2 o Psi1^{-1}. (With the Moebius group on
+// the domain, as in their paper, phi = Psi1^{-1} o Psi2 instead; the value action is the one this
+// library's signatures have.) To first order at the identity phi = id + v, v(theta) =
+// phi(theta) - theta periodic, and the metric is the Weil-Petersson norm of that tangent vector:
+//
+//     d_WP(Psi1, Psi2) = sqrt( sum_{n >= 2} (n^3 - n) |v_n|^2 ),   v_n = (1 / 2 pi) int v e^{-i n theta},
+//
+// (v real: the negative frequencies are counted once, by their positive twins), which kills the
+// Moebius modes n = 0, +-1 (the Lie algebra of the disk automorphisms) exactly. For
+// v = eps sin(k theta), d_WP = eps sqrt((k^3 - k) / 4). It is an H^{3/2} seminorm: it weighs a
+// wiggle of frequency n by n^{3/2}, where the L2 distance weighs all alike, so it tells smooth
+// differences from fine ones.
+// Computed as: the L2 fit above first (tau, and s with fit_rotation), so that
+// phi = tau^{-1} o Psi2 o (Psi1 o R_s)^{-1} is near the identity (this only removes the Moebius
+// part, which the norm kills anyway, from the linearization: a Moebius image of Psi1 is at
+// distance 0 to the fit's tolerance, not to second order); v known exactly at the nodes
+// Psi1(theta_j), where the samples give phi's graph (phi(Psi1(theta_j)) = tau^{-1}(Psi2(theta_j))),
+// and interpolated linearly onto the N angles theta_k; v's coefficients by the FFT
+// (core/fourier.h); the sum up to n < N / 2.
+// What it is not, and its errors:
+//  - First order: it is the norm of the tangent vector phi - id, not the geodesic distance of
+//    the right-invariant metric; for a pair at distance d the two differ by O(d^2) (relative
+//    O(d)), and d(Psi1, Psi2) and d(Psi2, Psi1) differ by as much (v and phi^{-1} - id agree to
+//    first order). Use it for close signatures, as matching does.
+//  - Interpolation: v is exact at the nodes and linear between them, an error of
+//    O(dx^2 |v''|) (dx the node spacing, 2 pi / N times Psi1's density) that the n^3 weight
+//    amplifies: on analytic signatures at N = 512 (tests/signature) the WP distance of a wiggle
+//    eps sin(k theta) is within 3e-4 relative of its exact value for k = 2 to 8.
+//  - Spectral truncation: frequencies n >= N / 2 are not summed and alias onto lower ones; for a
+//    smooth v that costs sum_{n >= N/2} n^3 |v_n|^2. Signatures of mesh curves are only
+//    piecewise smooth (their density jumps at the curve's vertices, |v_n| ~ 1 / n^2 up to the
+//    mesh scale), so their WP distance grows like sqrt(log N) with the sample count instead of
+//    converging: compare WP distances at one N.
 #pragma once
 
 #include "moebius/moebius.h"
@@ -33,7 +70,12 @@
 
 namespace smap::signature {
 
+// The distance measured: the RMS chordal distance modulo Moebius (the default), or the
+// Weil-Petersson-type distance above.
+enum class SignatureMetric { MoebiusL2, WeilPetersson };
+
 struct SignatureDistanceOptions {
+    SignatureMetric metric = SignatureMetric::MoebiusL2;
     int starts = 8;
     int max_iterations = 100;
     double tolerance = 1e-12;
@@ -42,7 +84,8 @@ struct SignatureDistanceOptions {
 };
 
 struct SignatureDistance {
-    double distance = 0.0;
+    double distance = 0.0;      // in the metric asked for
+    double l2_distance = 0.0;   // the RMS chordal distance modulo Moebius (the fit's), whichever metric
     Complex a = 0.0;            // tau's centre
     double rotation = 0.0;      // tau's angle t
     double domain_shift = 0.0;  // s (0 unless fit_rotation)
@@ -55,5 +98,9 @@ struct SignatureDistance {
 // samples that are not a signature (check_signature_samples) or bad options.
 SignatureDistance signature_distance(const std::vector<double>& psi1, const std::vector<double>& psi2,
                                      const SignatureDistanceOptions& options = {});
+
+// The Weil-Petersson norm sqrt(sum_{n >= 2} (n^3 - n) |v_n|^2) of the periodic samples v_k =
+// v(2 pi k / N) (the sum up to n < N / 2), the part of d_WP after phi is sampled.
+double weil_petersson_norm(const std::vector<double>& v);
 
 }  // namespace smap::signature

@@ -103,6 +103,13 @@ fi
 if run 0 match-curves stretched.obj polyline.json stretched.obj swapped.json -o poly_match.json; then
     json_file_check poly_match.json 'r["assignment"] == [1, 0]'
 fi
+# The Weil-Petersson-type metric matches them too; an unknown metric is a usage error.
+if run 0 match-curves stretched.obj curves.json stretched.obj swapped.json -o wp_match.json --metric wp; then
+    json_file_check wp_match.json 'r["assignment"] == [1, 0]' 'r["metric"] == "wp"' \
+        'r["cost"][0][1] < 1e-6 and r["cost"][0][0] > 0.01'
+fi
+run 2 match-curves stretched.obj curves.json stretched.obj swapped.json -o bad.json --metric h1 &&
+    expect_stderr 'metric must be l2 or wp, got h1'
 run 2 signature stretched.obj bad_polyline.json -o bad.json &&
     expect_stderr 'curve 0: point 1 \(edge \(1, 200\) at t = 0.5\) is on no edge: vertices 1 and 200 are not joined'
 run 1 signature stretched.obj no_t.json -o bad.json && expect_stderr 'curve 0 point 1 must be .+"edge": \[a, b\], "t": t'

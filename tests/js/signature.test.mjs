@@ -33,6 +33,16 @@ test('two circles on a round sphere have signatures equal modulo Moebius; sample
         assert.equal(equator.density().length, 256);
         const fit = smap.signatureDistance(equator, north);
         assert.ok(fit.distance < 1e-2, `circles differ by ${fit.distance}`);
+        // The Weil-Petersson-type metric: a smooth wiggle eps sin(3 theta) after Psi has the
+        // norm eps sqrt((27 - 3) / 4).
+        const wiggled = smap.Signature.fromSamples(Array.from(psi, (x) => x + 0.01 * Math.sin(3 * x)));
+        try {
+            const wp = smap.signatureDistance(equator, wiggled,
+                { metric: smap.constants.SMAP_SIGNATURE_METRIC_WEIL_PETERSSON }).distance;
+            assert.ok(Math.abs(wp - 0.01 * Math.sqrt(6)) < 1e-3 * 0.01 * Math.sqrt(6), `WP distance ${wp}`);
+        } finally {
+            wiggled.dispose();
+        }
         const copy = smap.Signature.fromSamples(psi);
         try {
             assert.ok(smap.signatureDistance(equator, copy).distance < 1e-9);

@@ -29,6 +29,19 @@ def test_circles_on_a_round_sphere_have_moebius_equivalent_signatures():
     assert smap.signature_distance(a, copy).distance < 1e-9
 
 
+def test_weil_petersson_metric_gives_the_known_norm_of_a_wiggle():
+    # Psi2 = Psi1 + eps sin(k Psi1): phi - id = eps sin(k theta), d_WP = eps sqrt((k^3 - k) / 4).
+    t = 2 * math.pi * np.arange(512) / 512
+    psi1 = t + 0.3 * np.sin(t)
+    for k in (2, 5):
+        psi2 = psi1 + 0.01 * np.sin(k * psi1)
+        wp = smap.signature_distance(psi1, psi2, metric=smap.SignatureMetric.WEIL_PETERSSON).distance
+        expected = 0.01 * math.sqrt((k ** 3 - k) / 4)
+        assert abs(wp - expected) < 1e-3 * expected
+    with pytest.raises(smap.InvalidArgument, match="options.metric 9"):
+        smap.signature_distance(psi1, psi2, metric=9)
+
+
 def test_bad_curves_raise_with_the_position_named():
     sphere = smap.Mesh.primitive(smap.Primitive.UV_SPHERE, 32, 1.0)
     curve = uv_sphere_parallel(32, 5)

@@ -11,6 +11,7 @@
 #include "signature_fixtures.h"
 
 #include <cmath>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -222,6 +223,36 @@ TEST_SUITE("signature") {
         std::vector<double> tiny(3, -1.0);
         CHECK(smap_signature_curve_angles(s.signature, tiny.data(), nullptr, 3) == SMAP_ERROR_BUFFER_TOO_SMALL);
         CHECK(tiny == std::vector<double>(3, -1.0));
+    }
+
+    TEST_CASE("c_abi_weil_petersson_metric_gives_the_known_norm_of_a_wiggle_and_refuses_an_unknown_metric") {
+        // Psi2 = Psi1 + eps sin(3 Psi1): phi - id = eps sin(3 theta), d_WP = eps sqrt((27 - 3) / 4).
+        const int N = 512;
+        std::vector<double> a(N), b(N);
+        for (int k = 0; k < N; ++k) {
+            const double t = 2.0 * M_PI * k / N;
+            a[size_t(k)] = t + 0.3 * std::sin(t);
+            b[size_t(k)] = a[size_t(k)] + 0.01 * std::sin(3.0 * a[size_t(k)]);
+        }
+        smap_signature_distance_options o;
+        REQUIRE(smap_signature_distance_options_default(&o) == SMAP_OK);
+        CHECK(o.metric == SMAP_SIGNATURE_METRIC_L2);
+        smap_signature_fit l2, wp;
+        REQUIRE(smap_signature_distance_samples(a.data(), b.data(), N, &o, &l2) == SMAP_OK);
+        o.metric = SMAP_SIGNATURE_METRIC_WEIL_PETERSSON;
+        REQUIRE(smap_signature_distance_samples(a.data(), b.data(), N, &o, &wp) == SMAP_OK);
+        const double expected = 0.01 * std::sqrt(6.0);
+        CHECK(std::abs(wp.distance - expected) < 1e-3 * expected);
+        CHECK(std::abs(wp.distance - l2.distance) > 0.5 * l2.distance);
+        CHECK(wp.centre[0] == l2.centre[0]);  // the fit is the L2 fit's
+        o.metric = 7;
+        CHECK(smap_signature_distance_samples(a.data(), b.data(), N, &o, &wp) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(std::string(smap_last_error()).find("options.metric 7") != std::string::npos);
+        // A caller built before `metric` existed: its size is accepted and gets the default, L2.
+        o.struct_size = offsetof(smap_signature_distance_options, metric);
+        smap_signature_fit old;
+        REQUIRE(smap_signature_distance_samples(a.data(), b.data(), N, &o, &old) == SMAP_OK);
+        CHECK(old.distance == l2.distance);
     }
 
     TEST_CASE("c_abi_shape_distance_of_two_spheres_is_small_and_of_a_sphere_and_an_ellipsoid_is_not") {

@@ -1,5 +1,6 @@
 #include "signature/signature.h"
 
+#include "core/fourier.h"
 #include "io/io.h"
 #include "mesh/geometry.h"
 #include "mesh/hand_meshes.h"
@@ -521,5 +522,129 @@ TEST_SUITE("signature") {
         CHECK(status_of([&] { polyline_signature(disk, on_rim); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
         CHECK(message.find("point 0 (vertex " + std::to_string(rim[0]) + ") is on the surface's boundary") !=
               std::string::npos);
+    }
+}
+
+namespace {
+
+// Psi(theta) = theta + 0.3 sin(theta) + 0.1 sin(2 theta): a smooth signature far from a rotation.
+double analytic_signature(double t) { return t + 0.3 * std::sin(t) + 0.1 * std::sin(2.0 * t); }
+
+std::vector<double> sampled(const std::function<double(double)>& f, int n) {
+    std::vector<double> out;
+    for (int k = 0; k < n; ++k) out.push_back(f(2.0 * M_PI * k / n));
+    return out;
+}
+
+SignatureDistanceOptions weil_petersson() {
+    SignatureDistanceOptions o;
+    o.metric = SignatureMetric::WeilPetersson;
+    return o;
+}
+
+}  // namespace
+
+TEST_SUITE("signature") {
+    TEST_CASE("the_fourier_coefficients_of_sampled_harmonics_are_exact_for_every_length") {
+        // x_k = 2 cos(3 theta_k) + sin(5 theta_k) - 0.5: c_0 = -0.5, c_3 = c_{-3} = 1, c_5 = -i/2,
+        // c_{-5} = i/2, the rest 0; radix 2 (64) and Bluestein (63, 100).
+        for (int n : {64, 63, 100}) {
+            std::vector<double> x;
+            for (int k = 0; k < n; ++k) {
+                const double t = 2.0 * M_PI * k / n;
+                x.push_back(2.0 * std::cos(3.0 * t) + std::sin(5.0 * t) - 0.5);
+            }
+            const std::vector<std::complex<double>> c = fourier_coefficients(x);
+            REQUIRE(c.size() == size_t(n));
+            double worst = 0.0;
+            for (int m = 0; m < n; ++m) {
+                std::complex<double> expected = 0.0;
+                if (m == 0) expected = -0.5;
+                if (m == 3 || m == n - 3) expected = 1.0;
+                if (m == 5) expected = std::complex<double>(0.0, -0.5);
+                if (m == n - 5) expected = std::complex<double>(0.0, 0.5);
+                worst = std::max(worst, std::abs(c[size_t(m)] - expected));
+            }
+            CHECK(worst < 1e-13);
+        }
+    }
+
+    TEST_CASE("weil_petersson_distance_is_zero_on_moebius_images_and_known_on_a_harmonic_wiggle") {
+        const int N = 512;
+        const std::vector<double> psi1 = sampled(analytic_signature, N);
+        // A Moebius image of Psi1 (values moved by tau): 0 to the fit's tolerance, large in L2.
+        const Moebius tau = Moebius::disk_recentre(Complex(0.3, -0.2), std::polar(1.0, 0.7));
+        std::vector<double> image(N);
+        double lift = 0.0;
+        for (int k = 0; k < N; ++k) {
+            const double value = std::arg(tau(std::polar(1.0, psi1[size_t(k)])));
+            lift = k == 0 ? value : lift + std::remainder(value - lift, 2.0 * M_PI);
+            image[size_t(k)] = lift;
+        }
+        while (image[0] < 0.0)
+            for (double& v : image) v += 2.0 * M_PI;
+        CHECK(signature_distance(psi1, image, weil_petersson()).distance < 1e-7);
+        // phi = id + eps sin(k theta) after Psi1: d_WP = eps sqrt((k^3 - k) / 4), first order.
+        // Psi2 = Psi1 + eps sin(k Psi1), so phi = Psi2 o Psi1^{-1} is exactly that wiggle; the
+        // linear interpolation of Psi1's inverse errs by O((k h)^2) relative.
+        for (int k : {2, 3, 5, 8}) {
+            for (double eps : {1e-3, 1e-2}) {
+                const std::vector<double> psi2 = sampled(
+                    [&](double t) { return analytic_signature(t) + eps * std::sin(k * analytic_signature(t)); }, N);
+                const double expected = eps * std::sqrt((k * k * k - k) / 4.0);
+                const SignatureDistance d = signature_distance(psi1, psi2, weil_petersson());
+                const SignatureDistance back = signature_distance(psi2, psi1, weil_petersson());
+                const double error = std::abs(d.distance - expected) / expected;
+                const double asymmetry = std::abs(d.distance - back.distance) / expected;
+                std::printf(
+                    "WP distance of a wiggle eps %.0e sin(%d theta): %.6e (exact %.6e, relative error "
+                    "%.1e; the reverse order differs by %.1e relative)\n",
+                    eps, k, d.distance, expected, error, asymmetry);
+                // v is the wiggle exactly, so only the interpolation between nodes errs (measured
+                // at most 3e-4); the reverse order's v, phi^{-1} - id, agrees to first order: they
+                // differ by O(eps k) relative (measured 0.54 eps k at most).
+                CHECK(error < 1e-3);
+                CHECK(asymmetry < eps * k);
+                CHECK(d.l2_distance > 0.0);
+            }
+        }
+        // Straight from samples of the tangent vector: exact to rounding.
+        std::vector<double> v = sampled([](double t) { return 0.01 * std::sin(3.0 * t) + 0.2 * std::cos(t) + 1.0; }, N);
+        CHECK(std::abs(weil_petersson_norm(v) - 0.01 * std::sqrt(6.0)) < 1e-15);
+        // The Moebius modes alone: 0.
+        v = sampled([](double t) { return 0.3 + 0.2 * std::cos(t) - 0.1 * std::sin(t); }, N);
+        CHECK(weil_petersson_norm(v) < 1e-12);
+    }
+
+    TEST_CASE("weil_petersson_distance_of_circles_on_a_sphere_falls_under_refinement_and_weighs_fine_wiggles") {
+        // Plane sections of icospheres are Moebius-trivial (above): their WP distance to the
+        // identity falls under refinement too, but slowly (4.5e-2, 3.7e-2, 2.3e-2 where L2 falls
+        // by 3.4 per step): the signature's density jumps at the polyline's points, kinks whose
+        // coefficients the weight n^3 does not let fade.
+        const Vec3 normal = Vec3(0.3, 0.2, 1.0).normalized();
+        double previous = 1.0;
+        for (int subdivisions : {3, 4, 5}) {
+            const Mesh m = make_icosphere(1.0, subdivisions);
+            std::vector<double> values;
+            for (const Vec3& p : m.positions) values.push_back(normal.dot(p) - 0.3);
+            const CurveSignature s = polyline_signature(m, smap::test::level_set_path(m, values));
+            const SignatureDistance d = signature_distance(identity_samples(512), s.samples, weil_petersson());
+            std::printf("plane section of an icosphere, %d vertices: WP distance to the identity %.2e (L2 %.2e)\n",
+                        m.vertex_count(), d.distance, d.l2_distance);
+            CHECK(d.distance < 0.06);
+            CHECK(d.distance < 0.9 * previous);
+            previous = d.distance;
+        }
+        // Two wiggles of equal L2 size, frequencies 3 and 12: WP tells them apart by about
+        // sqrt((12^3 - 12) / (3^3 - 3)) = 8.5.
+        const int N = 512;
+        const std::vector<double> psi1 = sampled(analytic_signature, N);
+        const auto wiggled = [&](int k) {
+            return sampled(
+                [&](double t) { return analytic_signature(t) + 0.002 * std::sin(k * analytic_signature(t)); }, N);
+        };
+        const double low = signature_distance(psi1, wiggled(3), weil_petersson()).distance;
+        const double high = signature_distance(psi1, wiggled(12), weil_petersson()).distance;
+        CHECK(std::abs(high / low / std::sqrt((1728.0 - 12.0) / 24.0) - 1.0) < 0.02);
     }
 }

@@ -11,18 +11,35 @@ namespace smap::conformal {
 
 namespace {
 
-// Lower triangle (row >= column) of P A P^T, with new index new_of_old[old].
+// Lower triangle (row >= column) of P A P^T, with new index new_of_old[old], assembled straight
+// into compressed storage (count, fill, sort each column) rather than through triplets: this
+// runs three times per factorization of a new pattern.
 SparseMatrix permuted_lower(const SparseMatrix& A, const std::vector<int>& new_of_old) {
-    std::vector<Eigen::Triplet<double>> t;
-    t.reserve(size_t(A.nonZeros()));
+    const int n = int(A.rows());
+    SparseMatrix B(A.rows(), A.cols());
+    int* outer = B.outerIndexPtr();
+    for (int c = 0; c < A.outerSize(); ++c)
+        for (SparseMatrix::InnerIterator it(A, c); it; ++it)
+            if (it.row() >= c) ++outer[std::min(new_of_old[size_t(it.row())], new_of_old[size_t(c)]) + 1];
+    for (int j = 0; j < n; ++j) outer[j + 1] += outer[j];
+    B.resizeNonZeros(outer[n]);
+    int* rows = B.innerIndexPtr();
+    double* values = B.valuePtr();
+    std::vector<int> cursor(outer, outer + n);
     for (int c = 0; c < A.outerSize(); ++c)
         for (SparseMatrix::InnerIterator it(A, c); it; ++it) {
             if (it.row() < c) continue;
             const int i = new_of_old[size_t(it.row())], j = new_of_old[size_t(c)];
-            t.emplace_back(std::max(i, j), std::min(i, j), it.value());
+            const int at = cursor[size_t(std::min(i, j))]++;
+            rows[at] = std::max(i, j);
+            values[at] = it.value();
         }
-    SparseMatrix B(A.rows(), A.cols());
-    B.setFromTriplets(t.begin(), t.end());
+    for (int j = 0; j < n; ++j)  // insertion sort of each (short) column by row
+        for (int a = outer[j] + 1; a < outer[j + 1]; ++a)
+            for (int b = a; b > outer[j] && rows[b - 1] > rows[b]; --b) {
+                std::swap(rows[b - 1], rows[b]);
+                std::swap(values[b - 1], values[b]);
+            }
     return B;
 }
 
@@ -80,9 +97,10 @@ std::vector<int> fill_reducing_order(const SparseMatrix& A) {
     const int n = int(A.rows());
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> amd_inverse;
     {
-        SparseMatrix full = A.selfadjointView<Eigen::Lower>();
+        // The self-adjoint overload copies the pattern once; the general one would symmetrize a
+        // full copy as A^T + A, three matrices' worth of fresh memory.
         Eigen::AMDOrdering<int> amd;
-        amd(full, amd_inverse);
+        amd(A.selfadjointView<Eigen::Lower>(), amd_inverse);
     }
     std::vector<int> amd_new(static_cast<size_t>(n));
     for (int k = 0; k < n; ++k) amd_new[size_t(amd_inverse.indices()[k])] = k;
@@ -276,13 +294,21 @@ bool SparseCholesky::factorize(const SparseMatrix& A) {
     };
     std::vector<Update> stack;
     std::vector<int> position(size_t(n_), -1);
+    // One workspace for every frontal matrix, sized for the largest: a front per supernode
+    // would be an allocation each, and the large ones (near the root) fresh pages each time.
+    Eigen::Index largest = 0;
+    for (int s = 0; s < G; ++s)
+        largest = std::max<Eigen::Index>(
+            largest, first_[size_t(s) + 1] - first_[size_t(s)] + Eigen::Index(rows_[size_t(s)].size()));
+    std::vector<double> workspace(size_t(largest * largest));
     for (int s = 0; s < G; ++s) {
         const int f = first_[size_t(s)], l = first_[size_t(s) + 1], k = l - f;
         const std::vector<int>& R = rows_[size_t(s)];
         const int r = int(R.size()), m = k + r;
         for (int t = 0; t < k; ++t) position[size_t(f + t)] = t;
         for (int t = 0; t < r; ++t) position[size_t(R[size_t(t)])] = k + t;
-        Eigen::MatrixXd F = Eigen::MatrixXd::Zero(m, m);
+        Eigen::Map<Eigen::MatrixXd> F(workspace.data(), m, m);
+        F.setZero();
         for (int j = f; j < l; ++j)
             for (SparseMatrix::InnerIterator it(C, j); it; ++it) F(position[size_t(it.row())], j - f) += it.value();
         for (int c = 0; c < child_count[size_t(s)]; ++c) {
@@ -304,7 +330,7 @@ bool SparseCholesky::factorize(const SparseMatrix& A) {
             Update u;
             u.supernode = s;
             u.matrix = F.bottomRightCorner(r, r);
-            u.matrix.selfadjointView<Eigen::Lower>().rankUpdate(Eigen::MatrixXd(L21), -1.0);
+            u.matrix.selfadjointView<Eigen::Lower>().rankUpdate(L21, -1.0);
             if (super_parent[size_t(s)] >= 0) stack.push_back(std::move(u));
         }
         blocks_[size_t(s)] = F.leftCols(k);

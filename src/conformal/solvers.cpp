@@ -2,6 +2,39 @@
 
 namespace smap::conformal {
 
+namespace {
+
+// The entries of the compressed L in rows with row_index[row] >= 0 and columns with
+// column_index[col] >= 0, renumbered by those indices (both increasing where >= 0, so the rows
+// stay sorted): rows x columns, assembled straight into compressed storage, no triplet list.
+SparseMatrix dirichlet_block(const SparseMatrix& L, const std::vector<int>& row_index, int rows,
+                             const std::vector<int>& column_index, int columns) {
+    SparseMatrix block(rows, columns);
+    std::vector<int> outer(size_t(columns) + 1, 0);
+    for (int col = 0; col < L.outerSize(); ++col) {
+        const int c = column_index[size_t(col)];
+        if (c < 0) continue;
+        for (SparseMatrix::InnerIterator it(L, col); it; ++it) outer[size_t(c) + 1] += row_index[size_t(it.row())] >= 0;
+    }
+    for (size_t c = 0; c < size_t(columns); ++c) outer[c + 1] += outer[c];
+    block.resizeNonZeros(outer[size_t(columns)]);
+    std::copy(outer.begin(), outer.end(), block.outerIndexPtr());
+    for (int col = 0; col < L.outerSize(); ++col) {
+        const int c = column_index[size_t(col)];
+        if (c < 0) continue;
+        int at = outer[size_t(c)];
+        for (SparseMatrix::InnerIterator it(L, col); it; ++it) {
+            const int r = row_index[size_t(it.row())];
+            if (r < 0) continue;
+            block.innerIndexPtr()[at] = r;
+            block.valuePtr()[at++] = it.value();
+        }
+    }
+    return block;
+}
+
+}  // namespace
+
 DirichletSystem::DirichletSystem(const SparseMatrix& L, const std::vector<char>& fixed, const std::string& what) {
     const int n = int(L.rows());
     if (int(fixed.size()) != n) fail(SMAP_ERROR_INTERNAL, what + ": fixed mask size mismatch");
@@ -12,25 +45,22 @@ DirichletSystem::DirichletSystem(const SparseMatrix& L, const std::vector<char>&
             free_.push_back(i);
         }
     const int m = int(free_.size());
-    std::vector<Eigen::Triplet<double>> a, c;
-    a.reserve(size_t(L.nonZeros()));
-    for (int col = 0; col < L.outerSize(); ++col)
-        for (SparseMatrix::InnerIterator it(L, col); it; ++it) {
-            const int r = index_[size_t(it.row())];
-            if (r < 0) continue;
-            const int cf = index_[size_t(it.col())];
-            if (cf >= 0)
-                a.emplace_back(r, cf, it.value());
-            else
-                c.emplace_back(r, int(it.col()), it.value());
-        }
-    SparseMatrix A(m, m);
-    A.setFromTriplets(a.begin(), a.end());
-    coupling_.resize(m, n);
-    coupling_.setFromTriplets(c.begin(), c.end());
-    free_block_ = A;
+    // The free block and the coupling to the fixed columns, read straight out of L (whose rows
+    // must be sorted within columns, as Eigen's compressed matrices keep them).
+    SparseMatrix sorted;
+    const SparseMatrix* source = &L;
+    if (!L.isCompressed()) {
+        sorted = L;
+        sorted.makeCompressed();
+        source = &sorted;
+    }
+    std::vector<int> fixed_column(size_t(n), -1);
+    for (int i = 0; i < n; ++i)
+        if (index_[size_t(i)] < 0) fixed_column[size_t(i)] = i;
+    free_block_ = dirichlet_block(*source, index_, m, index_, m);
+    coupling_ = dirichlet_block(*source, index_, m, fixed_column, n);
     if (m == 0) return;
-    if (!solver_.compute(A))
+    if (!solver_.compute(free_block_))
         fail(SMAP_ERROR_NUMERICAL, what + ": the Laplacian is singular or indefinite (" + std::to_string(m) +
                                        " unknowns; degenerate triangles, or a component with no fixed vertex?)");
 }

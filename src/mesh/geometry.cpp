@@ -115,30 +115,17 @@ std::vector<std::array<double, 3>> corner_cotangents(const Mesh& mesh) {
 }
 
 SparseMatrix cotan_laplacian(const Mesh& mesh) {
-    const int nv = mesh.vertex_count();
     const auto cot = corner_cotangents(mesh);
-    std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(mesh.faces.size() * 6 + size_t(nv));
     // The diagonal is accumulated from the same weights as the off-diagonal entries, so each
     // row sums to zero up to the rounding of one addition per neighbour.
-    std::vector<double> diagonal(size_t(nv), 0.0);
-    for (int f = 0; f < mesh.face_count(); ++f) {
-        const Face& t = mesh.faces[size_t(f)];
-        for (int k = 0; k < 3; ++k) {
+    return assemble_laplacian(mesh.vertex_count(), [&](auto&& emit) {
+        for (int f = 0; f < mesh.face_count(); ++f) {
+            const Face& t = mesh.faces[size_t(f)];
             // The angle at corner k faces the edge between the other two corners.
-            const int i = t[size_t((k + 1) % 3)];
-            const int j = t[size_t((k + 2) % 3)];
-            const double w = 0.5 * cot[size_t(f)][size_t(k)];
-            triplets.emplace_back(i, j, -w);
-            triplets.emplace_back(j, i, -w);
-            diagonal[size_t(i)] += w;
-            diagonal[size_t(j)] += w;
+            for (int k = 0; k < 3; ++k)
+                emit(t[size_t((k + 1) % 3)], t[size_t((k + 2) % 3)], 0.5 * cot[size_t(f)][size_t(k)]);
         }
-    }
-    for (int v = 0; v < nv; ++v) triplets.emplace_back(v, v, diagonal[size_t(v)]);
-    SparseMatrix L(nv, nv);
-    L.setFromTriplets(triplets.begin(), triplets.end());
-    return L;
+    });
 }
 
 std::vector<double> vertex_areas(const Mesh& mesh) {

@@ -12,7 +12,9 @@
 
 #include <Eigen/SparseCore>
 
+#include <algorithm>
 #include <array>
+#include <utility>
 #include <vector>
 
 namespace smap {
@@ -39,6 +41,16 @@ std::vector<std::array<double, 3>> corner_angles(const Mesh& mesh);
 std::vector<std::array<double, 3>> corner_cotangents(const Mesh& mesh);
 
 SparseMatrix cotan_laplacian(const Mesh& mesh);
+
+// The symmetric Laplacian of weighted vertex pairs: L_ij = -(sum of the weights listed for the
+// pair {i, j}, in either order), L_ii = the sum of the weights of i's pairs; columns compressed,
+// rows sorted, every diagonal entry stored. for_each_pair(emit) must call emit(i, j, w) for the
+// same pairs in the same order each time: it is called twice, to count the entries per column
+// and to fill them, so no triplet list is built (setFromTriplets takes its triplets, 16 bytes an
+// entry, plus a row-major copy: three times the memory, most of it touched for the first time
+// in a process, where a page fault is the dearest part of assembly).
+template <class ForEachPair>
+SparseMatrix assemble_laplacian(int vertex_count, ForEachPair&& for_each_pair);
 // Lumped (barycentric) mass matrix: a third of the incident face areas on the diagonal.
 SparseMatrix lumped_mass(const Mesh& mesh);
 std::vector<double> vertex_areas(const Mesh& mesh);
@@ -59,5 +71,59 @@ BoundingBox bounding_box(const Mesh& mesh);
 double normalize_unit_area(Mesh& mesh);
 // Translate and scale uniformly so the bounding box fits [-1/2, 1/2]^3 centred at the origin.
 double normalize_unit_box(Mesh& mesh);
+
+template <class ForEachPair>
+SparseMatrix assemble_laplacian(int vertex_count, ForEachPair&& for_each_pair) {
+    const size_t n = size_t(vertex_count);
+    // Column c gets a slot for its diagonal and one per pair with an end at c, in the matrix's
+    // own storage; each column is then sorted and merged, and the columns compacted in place
+    // (a column never grows, so writing never overtakes reading).
+    std::vector<int> start(n + 1, 0);
+    for_each_pair([&](int i, int j, double) {
+        ++start[size_t(i) + 1];
+        ++start[size_t(j) + 1];
+    });
+    for (size_t v = 0; v < n; ++v) start[v + 1] += start[v] + 1;
+    SparseMatrix L(vertex_count, vertex_count);
+    L.resizeNonZeros(start[n]);
+    int* rows = L.innerIndexPtr();
+    double* values = L.valuePtr();
+    std::vector<int> cursor(n);
+    for (size_t c = 0; c < n; ++c) {
+        rows[start[c]] = int(c);
+        values[start[c]] = 0.0;
+        cursor[c] = start[c] + 1;
+    }
+    for_each_pair([&](int i, int j, double w) {
+        rows[cursor[size_t(i)]] = j;
+        values[cursor[size_t(i)]++] = -w;
+        rows[cursor[size_t(j)]] = i;
+        values[cursor[size_t(j)]++] = -w;
+        values[start[size_t(i)]] += w;
+        values[start[size_t(j)]] += w;
+    });
+    int* outer = L.outerIndexPtr();
+    int write = 0;
+    for (size_t c = 0; c < n; ++c) {
+        const int first = start[c], last = start[c + 1];
+        for (int a = first + 1; a < last; ++a)  // insertion sort by row: columns are short
+            for (int b = a; b > first && rows[b - 1] > rows[b]; --b) {
+                std::swap(rows[b - 1], rows[b]);
+                std::swap(values[b - 1], values[b]);
+            }
+        outer[c] = write;
+        for (int a = first; a < last; ++a) {
+            if (write > outer[c] && rows[write - 1] == rows[a]) {
+                values[write - 1] += values[a];  // the pair listed twice, or (c, c) on the diagonal
+            } else {
+                rows[write] = rows[a];
+                values[write++] = values[a];
+            }
+        }
+    }
+    outer[n] = write;
+    L.data().resize(write);
+    return L;
+}
 
 }  // namespace smap

@@ -201,20 +201,9 @@ int IntrinsicTriangulation::flip_to_delaunay() {
 }
 
 SparseMatrix IntrinsicTriangulation::cotan_laplacian() const {
-    const int n = vertex_count();
-    std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(12 * faces_.size());
-    for (int h = 0; h < int(twin_.size()); ++h) {
-        const double w = cotan_weight(h);
-        const int i = from(h), j = to(h);
-        triplets.emplace_back(i, j, -w);
-        triplets.emplace_back(j, i, -w);
-        triplets.emplace_back(i, i, w);
-        triplets.emplace_back(j, j, w);
-    }
-    SparseMatrix L(n, n);
-    L.setFromTriplets(triplets.begin(), triplets.end());
-    return L;
+    return assemble_laplacian(vertex_count(), [&](auto&& emit) {
+        for (int h = 0; h < int(twin_.size()); ++h) emit(from(h), to(h), cotan_weight(h));
+    });
 }
 
 std::vector<double> IntrinsicTriangulation::vertex_areas() const {

@@ -277,3 +277,47 @@ TEST_CASE("bounding_box_and_normalization") {
     CHECK_THROWS_AS(normalize_unit_area(point), Error);
     CHECK_THROWS_AS(normalize_unit_box(point), Error);
 }
+
+TEST_CASE("assemble_laplacian_sums_repeated_pairs_cancels_self_pairs_and_stores_every_diagonal") {
+    // Pairs (0, 1) w = 1 and (1, 0) w = 2 (one pair, 3 in all), (2, 2) w = 5 (cancels), (1, 3)
+    // w = 0.5; vertex 4 has no pair. By hand: L = [[3, -3, 0, 0, 0], [-3, 3.5, 0, -0.5, 0],
+    // [0, 0, 0, 0, 0], [0, -0.5, 0, 0.5, 0], [0, 0, 0, 0, 0]].
+    const SparseMatrix L = assemble_laplacian(5, [](auto&& emit) {
+        emit(0, 1, 1.0);
+        emit(2, 2, 5.0);
+        emit(1, 3, 0.5);
+        emit(1, 0, 2.0);
+    });
+    Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(5, 5);
+    expected(0, 0) = 3.0;
+    expected(0, 1) = expected(1, 0) = -3.0;
+    expected(1, 1) = 3.5;
+    expected(1, 3) = expected(3, 1) = -0.5;
+    expected(3, 3) = 0.5;
+    CHECK(L.isCompressed());
+    CHECK((Eigen::MatrixXd(L) - expected).norm() == 0.0);
+    CHECK(L.nonZeros() == 5 + 4);  // every diagonal, and the two off-diagonal pairs
+    for (int c = 0; c < 5; ++c) {
+        int previous = -1;
+        for (SparseMatrix::InnerIterator it(L, c); it; ++it) {
+            CHECK(it.row() > previous);  // rows sorted, no repeat
+            previous = int(it.row());
+        }
+    }
+    // The mesh Laplacian agrees with the triplet assembly of its corner cotangents.
+    const Mesh m = grid(4, 3, 0.2, 7);
+    const auto cot = corner_cotangents(m);
+    std::vector<Eigen::Triplet<double>> t;
+    for (int f = 0; f < m.face_count(); ++f)
+        for (int k = 0; k < 3; ++k) {
+            const int i = m.faces[size_t(f)][size_t((k + 1) % 3)], j = m.faces[size_t(f)][size_t((k + 2) % 3)];
+            const double w = 0.5 * cot[size_t(f)][size_t(k)];
+            t.emplace_back(i, j, -w);
+            t.emplace_back(j, i, -w);
+            t.emplace_back(i, i, w);
+            t.emplace_back(j, j, w);
+        }
+    SparseMatrix reference(m.vertex_count(), m.vertex_count());
+    reference.setFromTriplets(t.begin(), t.end());
+    CHECK((Eigen::MatrixXd(cotan_laplacian(m)) - Eigen::MatrixXd(reference)).cwiseAbs().maxCoeff() < 1e-14);
+}

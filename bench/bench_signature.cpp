@@ -69,8 +69,8 @@ int main(int argc, char** argv) {
         Row row = measured_row("signature", "one signature (ellipsoid)", surface.vertex_count(), t, q);
         row.ratio = t.seconds / 0.5;
         table.add(row);
-        // The first call pays for first touching the memory its factorizations fill (with glibc's
-        // mmap threshold raised it took 0.58 s instead of 0.70 s); a process computing several
+        // The first call pays a page fault for every page its assembly and factorizations touch
+        // first (about 10 us each on the development machine); a process computing several
         // signatures pays that once.
         const Measurement again = measure([&] { s = curve_signature(surface, curve); });
         Row repeated = measured_row("signature.repeated", "the same signature again", surface.vertex_count(), again, q);

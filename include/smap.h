@@ -1094,7 +1094,8 @@ SMAP_API smap_status smap_volmap_transfer_grid(const smap_volmap* map, const dou
  * positive x axis), or on an open surface the annulus (the boundary marker on its outer radius
  * R). Psi is sampled at N angles 2 pi k / N, lifted to an increasing function with
  * Psi(t + 2 pi) = Psi(t) + 2 pi and samples[0] in [0, 2 pi); the density is Psi'. A curve is
- * its vertex indices in order, consecutive ones joined by an edge, the first one not repeated.
+ * its vertex indices in order, consecutive ones joined by an edge, the first one not repeated,
+ * or a closed polyline of points on vertices and edges (smap_signature_create_polyline).
  * Bad curves give SMAP_ERROR_INDEX_OUT_OF_RANGE (a vertex outside the mesh) or
  * SMAP_ERROR_INVALID_ARGUMENT (fewer than 3 vertices, a repeated vertex, consecutive vertices
  * not joined by an edge, a vertex on the boundary), naming the curve position and vertex; a
@@ -1105,6 +1106,16 @@ SMAP_API smap_status smap_volmap_transfer_grid(const smap_volmap* map, const dou
  * equation (3)); about the RMS angle in radians for close signatures. Curve matching fills the
  * cost matrix of A's curves (rows) against B's and solves the one-to-one assignment of least
  * total cost (Hungarian algorithm).
+ *
+ * The Weil-Petersson-type distance (options.metric = SMAP_SIGNATURE_METRIC_WEIL_PETERSSON) is the
+ * first-order (tangent-space) approximation of Sharon and Mumford's right-invariant metric on
+ * the circle diffeomorphisms modulo Moebius: with phi = tau^-1 o Psi2 o Psi1^-1 (tau the L2
+ * fit's) and v = phi - id, sqrt(sum_{n >= 2} (n^3 - n) |v_n|^2), v_n the Fourier coefficients
+ * (1 / 2 pi) int v e^{-i n theta}, summed up to n < N / 2; the Moebius modes n = 0, +-1 do not
+ * count. For phi = id + eps sin(k theta) it is eps sqrt((k^3 - k) / 4). It weighs fine wiggles
+ * by n^{3/2}; it is symmetric only to first order (the two orders differ by O(d^2)), and on
+ * signatures of meshes it also sees the kinks at the curve's vertices, so compare values at one
+ * sample count. The fit's other fields are the L2 fit's.
  *
  * The shape distance of two closed genus-0 meshes: both are scaled to area 4 pi and mapped
  * conformally onto the unit sphere (centred); the conformal factor lambda (one-ring area ratio,
@@ -1138,6 +1149,14 @@ typedef struct smap_signature_info {
     size_t minus_vertices;
 } smap_signature_info;
 
+/* What smap_signature_distance measures. */
+typedef enum smap_signature_metric {
+    SMAP_SIGNATURE_METRIC_L2 = 0,            /* RMS chordal distance modulo Moebius (the default) */
+    SMAP_SIGNATURE_METRIC_WEIL_PETERSSON = 1 /* the Weil-Petersson norm of phi - id, phi = Psi2 o Psi1^{-1}
+                                                 after the L2 fit: sqrt(sum_{n >= 2} (n^3 - n) |v_n|^2),
+                                                 first order (see above) */
+} smap_signature_metric;
+
 typedef struct smap_signature_distance_options {
     size_t struct_size;     /* sizeof(...); set by smap_signature_distance_options_default */
     int32_t starts;         /* rotations the fit starts from besides the algebraic fit (default 8) */
@@ -1145,6 +1164,7 @@ typedef struct smap_signature_distance_options {
     double tolerance;       /* relative cost change that stops a run (default 1e-12) */
     int32_t fit_rotation;   /* 1: also minimize over a rotation of the first signature's domain */
     int32_t symmetric;      /* 1: the mean of both orders */
+    int32_t metric;         /* smap 0.4: smap_signature_metric, SMAP_SIGNATURE_METRIC_L2 by default */
 } smap_signature_distance_options;
 
 typedef struct smap_signature_fit {
@@ -1199,6 +1219,31 @@ SMAP_API smap_status smap_shape_distance_options_default_sized(smap_shape_distan
 SMAP_API smap_status smap_signature_compute(const smap_mesh* mesh, const int32_t* curve, size_t curve_count,
                                             const smap_signature_options* options, smap_progress_fn progress,
                                             void* user, smap_signature** out_signature);
+/* The signature of a curve given as a closed polyline of point_count surface points: point i is
+ * vertex point_a[i] where point_b[i] == -1 (point_b and point_t may be NULL when every point is
+ * a vertex), else the point (1 - t) a + t b of the edge joining a = point_a[i] and
+ * b = point_b[i], t = point_t[i] in (0, 1); consecutive points, and the last and the first, lie
+ * in a common face (the polyline is straight inside each face). The library splits a copy of
+ * the mesh along the polyline (each point on an edge becomes a vertex, each face a segment
+ * crosses is re-triangulated), computes the signature there and reports it on the input: the
+ * info's markers are input vertices (-1 for a vertex the split added), its plus_vertices and
+ * minus_vertices count the split sides, and smap_signature_curve_angles gives one angle per
+ * polyline point. The mesh is not modified; a polyline of vertices only gives the signature
+ * smap_signature_compute gives for that vertex cycle. Errors name the point, as "point 3
+ * (vertex 7)" or "point 3 (edge (4, 9) at t = 0.25)": SMAP_ERROR_INDEX_OUT_OF_RANGE (a vertex
+ * outside the mesh), SMAP_ERROR_INVALID_ARGUMENT (a point on no edge, t outside (0, 1),
+ * consecutive points sharing no face, a polyline that repeats a point or crosses itself, a
+ * point on the surface's boundary, fewer than 3 points). */
+SMAP_API smap_status smap_signature_create_polyline(const smap_mesh* mesh, const int32_t* point_a,
+                                                    const int32_t* point_b, const double* point_t, size_t point_count,
+                                                    const smap_signature_options* options, smap_progress_fn progress,
+                                                    void* user, smap_signature** out_signature);
+/* The curve's points (its vertices, or its polyline points; 0 for a signature from samples) and
+ * their angles on the + and - circles, in the curve's order, lifted and increasing: capacity
+ * doubles each (the point count); either output may be NULL. */
+SMAP_API smap_status smap_signature_curve_point_count(const smap_signature* signature, size_t* out_count);
+SMAP_API smap_status smap_signature_curve_angles(const smap_signature* signature, double* plus_out, double* minus_out,
+                                                 size_t capacity);
 /* A signature from samples (at least 8, finite, increasing, spanning less than 2 pi), e.g. one
  * read back from a file. */
 SMAP_API smap_status smap_signature_from_samples(const double* samples, size_t count, smap_signature** out_signature);

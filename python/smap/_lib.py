@@ -174,7 +174,8 @@ class SignatureInfo(Structure):
 
 class SignatureDistanceOptions(Structure):
     _fields_ = [("struct_size", c_size_t), ("starts", c_int32), ("max_iterations", c_int32),
-                ("tolerance", c_double), ("fit_rotation", c_int32), ("symmetric", c_int32)]
+                ("tolerance", c_double), ("fit_rotation", c_int32), ("symmetric", c_int32),
+                ("metric", c_int32)]
 
 
 class SignatureFit(Structure):
@@ -369,6 +370,10 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "smap_shape_distance_options_default_sized": (S, [POINTER(ShapeDistanceOptions), c_size_t]),
     "smap_signature_compute": (S, [H, c_int32_p, c_size_t, POINTER(SignatureOptions), PROGRESS, c_void_p,
                                    handle_p]),
+    "smap_signature_create_polyline": (S, [H, c_int32_p, c_int32_p, c_double_p, c_size_t, POINTER(SignatureOptions),
+                                           PROGRESS, c_void_p, handle_p]),
+    "smap_signature_curve_point_count": (S, [H, c_size_t_p]),
+    "smap_signature_curve_angles": (S, [H, c_double_p, c_double_p, c_size_t]),
     "smap_signature_from_samples": (S, [c_double_p, c_size_t, handle_p]),
     "smap_signature_destroy": (None, [H]),
     "smap_signature_get_info": (S, [H, POINTER(SignatureInfo)]),

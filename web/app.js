@@ -1,10 +1,12 @@
 // smap demo page: picks the inputs, talks to the worker (worker.js) and draws with three.js
-// (rendering.js); the curve-signature view under the views is signature_view.js.
+// (rendering.js); the feature curves of the map by curves are feature_curves.js, the
+// curve-signature view under the views is signature_view.js.
 //
 // The page's state is mirrored in document.body.dataset.state ('loading', 'ready', 'running',
 // 'done', 'error') and in window.smapDemo, so automated tests can wait for a result and check it.
 import * as THREE from 'three';
 import { boundingRadius, buildGeometry, canvasPixels, colourCount, cornerArrays, tubeMesh, View } from './rendering.js';
+import { setupFeatureCurves } from './feature_curves.js';
 import { setupSignatureView } from './signature_view.js';
 
 const $ = (id) => document.getElementById(id);
@@ -16,9 +18,11 @@ const demo = {
     state: 'loading', error: null, report: null, targetTextured: false, runs: 0,
     loops: { source: 0, target: 0 },  // loops drawn per view
     convergence: null,                // { iterations, curves } when a curve is drawn
+    forward: null,                    // the last map's forward table: { triangles, barycentric }
 };
 window.smapDemo = demo;
 const signatureView = setupSignatureView({ wasmBase, dataBase });
+let featureCurves = null;  // feature_curves.js, set up once the views and the worker exist
 
 function setState(state) {
     demo.state = state;
@@ -26,6 +30,8 @@ function setState(state) {
     const busy = state === 'running' || state === 'loading';
     $('run-sample').disabled = busy;
     $('run-files').disabled = busy || !(files.source && files.target);
+    $('cancel').disabled = state !== 'running';
+    featureCurves?.update();
 }
 
 function setStatus(text, fraction) {
@@ -36,6 +42,7 @@ function setStatus(text, fraction) {
 // Readable text for a failure, with what to do about it.
 function explain(error) {
     const m = error.message;
+    if (error.curves) return explainCurves(error);
     switch (error.statusName) {
         case 'SMAP_ERROR_WRONG_TOPOLOGY':
             return `This pair cannot be mapped. ${m}\n\nThe map needs two closed surfaces of the same genus, ` +
@@ -54,6 +61,22 @@ function explain(error) {
             return `The file could not be read: ${m}\n\nUse a .glb file or a self-contained .gltf (buffers and images embedded).`;
         default:
             return error.statusName && error.statusName !== 'Error' ? `${m} (${error.statusName})` : m;
+    }
+}
+
+// A failure of the map by feature curves: the library's words, and what the curves need.
+function explainCurves(error) {
+    const m = error.message;
+    switch (error.statusName) {
+        case 'SMAP_ERROR_WRONG_TOPOLOGY':
+            return `The map by feature curves cannot be made: ${m}\n\nIt needs two closed genus-0 surfaces whose ` +
+                'curves cut each into disks and annuli: every patch bounded by one or two curves.';
+        case 'SMAP_ERROR_INVALID_ARGUMENT':
+        case 'SMAP_ERROR_INDEX_OUT_OF_RANGE':
+            return `These curves cannot be used: ${m}\n\nPut as many curves on the target as on the source, each a simple ` +
+                'closed curve apart from the others.';
+        default:
+            return `The map by feature curves failed: ${m}` + (error.statusName && error.statusName !== 'Error' ? ` (${error.statusName})` : '');
     }
 }
 
@@ -136,6 +159,7 @@ function morphTo(t) {
     if (!current) return;
     // The loops lie on the source as it is; while it moves they would float off it.
     if (sourceView.overlay) sourceView.overlay.visible = t === 0 && $('loops').checked;
+    if (sourceView.curves) sourceView.curves.visible = t === 0;
     const { source, image } = current;
     const p = new Float64Array(source.positions.length);
     for (let i = 0; i < p.length; ++i) p[i] = (1 - t) * source.positions[i] + t * image[i];
@@ -241,6 +265,8 @@ function formatReport(report) {
         ['target', `${report.target.vertices} vertices, ${report.target.faces} triangles`],
         ['construction', report.construction ?? ''],
         ...(report.construction === 'sphere' ? [['alignment', report.alignment?.method ?? '']] : []),
+        ...(report.construction === 'curves'
+            ? [['patches', report.patches.map((p) => p.kind).join(', ')], ['curves paired by', report.pairing_origin]] : []),
         ...(Array.isArray(report.history)
             ? [['iterations', `${report.iterations}${report.converged ? ' (converged)' : ' (not converged)'}`]] : []),
         ["D' (mean / max)", `${q.mean_dilatation.toFixed(3)} / ${q.max_dilatation.toFixed(3)}`],
@@ -286,9 +312,13 @@ async function showResult(message) {
           `from the ${homotopy.origin}).`
         : `Loops: each surface's own system of ${demo.loops.source} loops through one base point ` +
           "(smap.Loops 'system'), a loop and the one it crosses in one hue; the flat-torus map states no loops.";
+    if (message.report.construction === 'curves')
+        $('loops-note').textContent = 'Loops: the feature curves, a source curve and the target curve it is paired with in one hue.';
     formatReport(message.report);
     showConvergence(message.report);
+    featureCurves.onResult(message);
     demo.report = message.report;
+    demo.forward = message.forward;
     demo.targetTextured = Boolean(targetTexture && message.target.uvs);
     demo.runs += 1;
     setStatus(`done: ${message.sourceName} -> ${message.targetName}`, 1);
@@ -297,30 +327,64 @@ async function showResult(message) {
 
 // --- the worker -------------------------------------------------------------------------------
 
-const worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
-worker.onerror = (e) => showError({ message: `the worker failed: ${e.message || 'could not start (see the browser console)'}` });
-worker.onmessage = (event) => {
-    const m = event.data;
-    if (m.type === 'ready') {
-        setStatus(`smap ${m.version} ready: pick a sample or two files`, 0);
-        setState('ready');
-    } else if (m.type === 'progress') {
-        setStatus(`${m.stage}: ${Math.round(100 * m.fraction)}%`, m.fraction);
-    } else if (m.type === 'result') {
-        showResult(m).catch(showError);
-    } else if (m.type === 'error') {
-        showError(m);
-    }
-};
-worker.postMessage({ type: 'init', wasmBase });
+// The worker: started at load and again after Cancel, which ends it (inside the library it cannot
+// read messages) and loads the last pair into the new one, for its feature curves.
+let worker = null;
+let lastPair = null;  // { source, target }: the names and bytes of the last pair mapped
+function startWorker(reload = null) {
+    worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+    worker.onerror = (e) => showError({ message: `the worker failed: ${e.message || 'could not start (see the browser console)'}` });
+    worker.onmessage = (event) => {
+        const m = event.data;
+        if (m.type === 'ready') {
+            // The pair goes to the worker once it is ready (it handles nothing before).
+            if (reload) worker.postMessage({ type: 'pair', source: copyOf(reload.source), target: copyOf(reload.target) });
+            else setStatus(`smap ${m.version} ready: pick a sample or two files`, 0);
+            setState(current ? 'done' : 'ready');
+        } else if (m.type === 'progress') {
+            setStatus(`${m.stage}: ${Math.round(100 * m.fraction)}%`, m.fraction);
+        } else if (m.type === 'result') {
+            showResult(m).catch(showError);
+        } else if (m.type === 'curve' || m.type === 'curve-points') {
+            featureCurves.onMessage(m);
+        } else if (m.type === 'error') {
+            if (m.role) featureCurves.onFailure();
+            showError(m);
+        }
+    };
+    worker.postMessage({ type: 'init', wasmBase });
+}
 
-function run(source, target) {
+const copyOf = ({ name, bytes }) => ({ name, bytes: bytes.slice(0) });
+
+function run(source, target, curves = null) {
     clearError();
+    lastPair = { source: copyOf(source), target: copyOf(target) };
     signatureView.setSource(source.name, source.bytes.slice(0));  // the bytes go to the worker
     setState('running');
-    setStatus('starting', 0);
-    worker.postMessage({ type: 'run', source, target }, [source.bytes, target.bytes]);
+    setStatus(curves ? 'mapping by feature curves' : 'starting', 0);
+    worker.postMessage({ type: 'run', source, target, curves }, [source.bytes, target.bytes]);
 }
+
+function cancel() {
+    worker.terminate();
+    featureCurves.state.waiting = 0;
+    startWorker(lastPair);
+    setStatus('cancelled; the last result stays shown', 0);
+    setState('loading');
+}
+
+featureCurves = setupFeatureCurves({
+    views: { source: sourceView, target: targetView },
+    request: (message) => worker.postMessage(message),
+    busy: () => demo.state === 'running' || demo.state === 'loading',
+    mapByCurves: (curves) => {
+        if (!lastPair) return;
+        run(copyOf(lastPair.source), copyOf(lastPair.target), curves);
+    },
+    onError: showError,
+});
+startWorker();
 
 async function fetchSample(name) {
     const response = await fetch(new URL(name, dataBase));
@@ -376,6 +440,7 @@ for (const role of ['source', 'target']) {
     });
 }
 
+$('cancel').addEventListener('click', cancel);
 $('morph').addEventListener('input', (e) => morphTo(Number(e.target.value)));
 $('heatmap').addEventListener('change', (e) => applyHeatmap(e.target.checked));
 $('loops').addEventListener('change', (e) => {

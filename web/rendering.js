@@ -5,7 +5,8 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
 // A canvas with its renderer, camera, orbit controls and lights; show() puts a mesh in it and
-// frames it, setOverlay() draws a group (loops, curves) over it.
+// frames it, setOverlay() draws a group over it (one per slot: 'overlay' the loops, 'curves' the
+// feature curves being edited).
 export class View {
     constructor(canvas) {
         this.canvas = canvas;
@@ -25,6 +26,7 @@ export class View {
         this.scene.add(this.camera);
         this.mesh = null;
         this.overlay = null;  // drawn over the mesh: the loops
+        this.curves = null;   // and the feature curves
         new ResizeObserver(() => this.resize()).observe(canvas);
         this.resize();
         this.renderer.setAnimationLoop(() => {
@@ -40,12 +42,12 @@ export class View {
         this.camera.updateProjectionMatrix();
     }
 
-    setOverlay(group) {
-        if (this.overlay) {
-            this.scene.remove(this.overlay);
-            this.overlay.traverse((o) => o.geometry?.dispose());
+    setOverlay(group, slot = 'overlay') {
+        if (this[slot]) {
+            this.scene.remove(this[slot]);
+            this[slot].traverse((o) => o.geometry?.dispose());
         }
-        this.overlay = group;
+        this[slot] = group;
         if (group) this.scene.add(group);
     }
 

@@ -9,15 +9,11 @@
 // smap.Signature.compute and smap.signatureDistance); this file picks vertices, draws and plots.
 // Its state is mirrored in window.smapDemo.signature for the tests.
 import * as THREE from 'three';
-import { boundingRadius, buildGeometry, canvasPixels, colourCount, tubeMesh, View } from './rendering.js';
+import { AXIS_NAMES, CURVE_HUES as HUES, css, curveOverlay, VertexPicker } from './curve_picking.js';
+import { boundingRadius, buildGeometry, canvasPixels, colourCount, View } from './rendering.js';
 
 const $ = (id) => document.getElementById(id);
 
-// The kept curves' hues (sRGB), and the curve being picked.
-const HUES = [[216, 27, 96], [30, 136, 229], [67, 160, 71], [251, 140, 0], [142, 36, 170], [0, 137, 123]];
-const PICKING = [20, 20, 20];
-const css = ([r, g, b]) => `rgb(${r}, ${g}, ${b})`;
-const AXIS_NAMES = ['longest', 'middle', 'shortest'];
 
 // Readable text for a failure of the view's worker, with what to do about it.
 function explain(error) {
@@ -244,22 +240,8 @@ export function setupSignatureView({ wasmBase, dataBase }) {
     // --- drawing on the surface
 
     function curveGroup() {
-        const group = new THREE.Group();
-        const add = (points, hue, closed) => {
-            const list = [];
-            for (let k = 0; k < points.length; k += 3) list.push(new THREE.Vector3().fromArray(points, k));
-            if (list.length >= 3) group.add(tubeMesh(list, closed, radius, hue));
-        };
-        for (const c of state.curves) if (c.shown) add(c.points, c.hue, true);
-        if (state.cyclePoints) add(state.cyclePoints, PICKING, true);
-        const positions = state.surface?.positions;
-        for (const v of state.picks) {
-            const marker = new THREE.Mesh(new THREE.SphereGeometry(2.5 * radius, 12, 8),
-                new THREE.MeshBasicMaterial({ color: new THREE.Color().setRGB(1, 0.8, 0, THREE.SRGBColorSpace) }));
-            marker.position.fromArray(positions, 3 * v);
-            group.add(marker);
-        }
-        return group;
+        return curveOverlay({ curves: state.curves.filter((c) => c.shown), pending: state.cyclePoints, picks: state.picks,
+                              positions: state.surface?.positions, radius });
     }
 
     function redraw() {
@@ -339,6 +321,7 @@ export function setupSignatureView({ wasmBase, dataBase }) {
         named = { picks: 0 };
         radius = 0.006 * boundingRadius(m.positions);
         view.show(buildGeometry(m), new THREE.MeshStandardMaterial({ color: 0xc8c8d0, roughness: 0.7 }));
+        picker.setSurface(m.positions, m.triangles);
         $('sig-title').textContent = `${m.name}: ${m.topology.vertices} vertices, genus ${m.topology.genus}`;
         showDistance();
         redraw();
@@ -441,31 +424,16 @@ export function setupSignatureView({ wasmBase, dataBase }) {
 
     // --- picking: a click (not a drag) on the surface adds its nearest corner of the hit triangle
 
-    const raycaster = new THREE.Raycaster();
-    let down = null;
     const canvas = $('sig-view');
-    canvas.addEventListener('pointerdown', (e) => { down = { x: e.clientX, y: e.clientY }; });
-    canvas.addEventListener('pointerup', (e) => {
-        if (!down || Math.hypot(e.clientX - down.x, e.clientY - down.y) > 4) return;
-        down = null;
-        if (!view.mesh || !state.surface || state.state === 'busy' || state.state === 'loading') return;
-        const rect = canvas.getBoundingClientRect();
-        const ndc = new THREE.Vector2(2 * (e.clientX - rect.left) / rect.width - 1, 1 - 2 * (e.clientY - rect.top) / rect.height);
-        raycaster.setFromCamera(ndc, view.camera);
-        const hit = raycaster.intersectObject(view.mesh)[0];
-        if (!hit) return;
-        const { triangles, positions } = state.surface;
-        let best = -1, bestDistance = Infinity;
-        for (let k = 0; k < 3; ++k) {
-            const v = triangles[3 * hit.faceIndex + k];
-            const d = hit.point.distanceTo(new THREE.Vector3().fromArray(positions, 3 * v));
-            if (d < bestDistance) [best, bestDistance] = [v, d];
-        }
-        clearError();
-        if (state.curveSource === 'preset') state.curveSource = null;
-        state.picks.push(best);
-        setState('busy');
-        guard(updateCurve)();
+    const picker = new VertexPicker(view, {
+        enabled: () => Boolean(view.mesh && state.surface) && state.state !== 'busy' && state.state !== 'loading',
+        onPick(vertex) {
+            clearError();
+            if (state.curveSource === 'preset') state.curveSource = null;
+            state.picks.push(vertex);
+            setState('busy');
+            guard(updateCurve)();
+        },
     });
 
     async function fetchSample(name) {

@@ -1,11 +1,17 @@
 // smap demo worker: loads the wasm module and does all the mapping off the main thread, so the
 // page stays responsive. Protocol (postMessage):
 //   in  {type: 'init', wasmBase}                         -> out {type: 'ready', version}
-//   in  {type: 'run', source: {name, bytes}, target: {name, bytes}}
-//       -> out {type: 'progress', stage, fraction} ... then {type: 'result', ...} (see run)
+//   in  {type: 'run', source: {name, bytes}, target: {name, bytes}, curves?: {source, target}}
+//       -> out {type: 'progress', stage, fraction} ... then {type: 'result', ...} (see run); with
+//       curves ([[v0, v1, ...], ...] on each, as CURVES.json holds them) the map by feature curves
+//   in  {type: 'pair', source, target}     -> out {type: 'pair'}: only loads the two meshes
+//   in  {type: 'curve-points', role, cycles} -> out {type: 'curve-points', role, cycles, points}
+//   The last pair loaded stays in the worker for its feature curves: 'curve' and 'preset' below
+//   with role 'source' or 'target' work on it (and their answers carry the role).
 //   any failure -> out {type: 'error', request, message, status, statusName} (request: the
 //   message type that failed)
-// The signature view (signature_view.js) runs its own worker with this script, on one surface:
+// The signature view (signature_view.js) runs its own worker with this script, on one surface
+// (role absent):
 //   in  {type: 'surface', name, bytes}      -> out {type: 'surface', name, positions, triangles, topology}
 //   in  {type: 'curve', picks}              -> out {type: 'curve', source: 'picks', picks, cycle, points}
 //   in  {type: 'preset', axis}              -> out {type: 'curve', source: 'preset', axis, cycle, points}
@@ -17,6 +23,7 @@
 // their distances are smap's own; nothing here parses files or computes geometry.
 
 let smap = null;
+let pair = null;  // the main view's source and target, kept for picking feature curves on them
 
 function post(message, transfer = []) {
     self.postMessage(message, transfer);
@@ -127,16 +134,40 @@ function load(file, role) {
     }
 }
 
-function run({ source, target }) {
+// Loads the pair the main view shows and keeps it (the previous one is freed).
+function loadPair({ source, target }) {
+    pair?.source.dispose();
+    pair?.target.dispose();
+    pair = null;
+    const s = load(source, 'source');
+    try {
+        pair = { source: s, target: load(target, 'target') };
+    } catch (e) {
+        s.dispose();
+        throw e;
+    }
+    return pair;
+}
+
+// The loops of a map by feature curves: the curves, the target's in the source's order
+// (map.loops), so source loop i and target loop i are one pair and share a hue.
+function curveLoops(map, s, t) {
+    const tag = (loops) => loops.map((vertices, i) => ({ vertices, hue: i, dark: false }));
+    return { source: polylines(s.positions(), tag(map.loops(false))), target: polylines(t.positions(), tag(map.loops(true))) };
+}
+
+function surfaceOf(mesh) {
+    return { positions: mesh.positions(), triangles: mesh.triangles() };
+}
+
+function run({ source, target, curves }) {
     const owned = [];
     try {
         post({ type: 'progress', stage: 'reading the meshes', fraction: 0 });
-        const s = load(source, 'source');
-        owned.push(s);
-        const t = load(target, 'target');
-        owned.push(t);
+        const { source: s, target: t } = loadPair({ source, target });
         const started = performance.now();
-        const map = smap.SurfaceMap.create(s, t, {}, (fraction) => {
+        const options = curves ? { method: 'curves', sourceCurves: curves.source, targetCurves: curves.target } : {};
+        const map = smap.SurfaceMap.create(s, t, options, (fraction) => {
             post({ type: 'progress', stage: 'mapping', fraction });
             return false;
         });
@@ -154,25 +185,47 @@ function run({ source, target }) {
         const dilatation = map.triangleDilatation(true);
         // Genus 0 has no loops; genus 1 draws each surface's own, genus >= 2 the map's pairs.
         const loops = report.construction === 'sphere' ? { source: [], target: [] }
-            : report.construction === 'hyperbolic' && report.homotopy_class
-                ? pairedLoops(map, s, t, report.homotopy_class.pairing)
-                : { source: systemLoops(s), target: systemLoops(t) };
+            : report.construction === 'curves' ? curveLoops(map, s, t)
+                : report.construction === 'hyperbolic' && report.homotopy_class
+                    ? pairedLoops(map, s, t, report.homotopy_class.pairing)
+                    : { source: systemLoops(s), target: systemLoops(t) };
         const loopBuffers = [...loops.source, ...loops.target].map((l) => l.points.buffer);
+        // The given pair, which the feature curves index (the map's source may be a refinement,
+        // the result a textured copy), and the map's forward table.
+        const surfaces = { source: surfaceOf(s), target: surfaceOf(t) };
+        const forward = map.forward();
         post({
-            type: 'result', source: sourceData, target: targetData, image, dilatation, glb, report, loops,
-            sourceName: source.name, targetName: target.name,
-        }, [...buffersOf(sourceData), ...buffersOf(targetData), image.buffer, dilatation.buffer, glb.buffer, ...loopBuffers]);
+            type: 'result', source: sourceData, target: targetData, image, dilatation, glb, report, loops, surfaces, forward,
+            curves: curves ?? null, sourceName: source.name, targetName: target.name,
+        }, [...buffersOf(sourceData), ...buffersOf(targetData), image.buffer, dilatation.buffer, glb.buffer, ...loopBuffers,
+            ...[surfaces.source, surfaces.target].flatMap((x) => [x.positions.buffer, x.triangles.buffer]),
+            forward.triangles.buffer, forward.barycentric.buffer]);
     } finally {
         for (const o of owned.reverse()) o.dispose();
     }
+}
+
+function pairOnly(message) {
+    loadPair(message);
+    post({ type: 'pair' });
 }
 
 // --- the signature view --------------------------------------------------------------------
 
 let surface = null;  // the signature view's mesh, kept between its messages
 
-function points(cycle) {
-    const positions = surface.positions();
+// The mesh a curve request is about: the main view's source or target, or the signature view's.
+function meshOf(role) {
+    if (role) {
+        if (!pair) throw new Error('map a pair first: its source and target are the surfaces curves are put on');
+        return pair[role];
+    }
+    if (!surface) throw new Error('load a surface first');
+    return surface;
+}
+
+function points(mesh, cycle) {
+    const positions = mesh.positions();
     const p = new Float64Array(3 * cycle.length);
     cycle.forEach((v, k) => p.set(positions.subarray(3 * v, 3 * v + 3), 3 * k));
     return p;
@@ -187,33 +240,38 @@ function loadSurface({ name, bytes }) {
         [positions.buffer, triangles.buffer]);
 }
 
-function requireSurface() {
-    if (!surface) throw new Error('load a surface first');
-    return surface;
-}
-
 // The closed curve through the picked vertices: each pick joined to the next, and the last to the
 // first, by smap.shortestPath; the vertex cycle with its first vertex not repeated, as
 // smap.Signature.compute takes it. Whether it is simple is the signature's to say.
-function pickedCurve({ picks }) {
-    const mesh = requireSurface();
+function pickedCurve({ picks, role }) {
+    const mesh = meshOf(role);
     const cycle = [];
     picks.forEach((from, i) => {
         const path = smap.shortestPath(mesh, from, picks[(i + 1) % picks.length]);
         for (let k = 0; k + 1 < path.length; ++k) cycle.push(path[k]);
     });
-    const p = points(cycle);
-    post({ type: 'curve', source: 'picks', picks, cycle: Int32Array.from(cycle), points: p }, [p.buffer]);
+    const p = points(mesh, cycle);
+    post({ type: 'curve', source: 'picks', role, picks, cycle: Int32Array.from(cycle), points: p }, [p.buffer]);
 }
 
-function presetCurve({ axis }) {
-    const cycle = smap.planeSection(requireSurface(), axis);
-    const p = points(cycle);
-    post({ type: 'curve', source: 'preset', axis, cycle, points: p }, [cycle.buffer, p.buffer]);
+function presetCurve({ axis, role }) {
+    const mesh = meshOf(role);
+    const cycle = smap.planeSection(mesh, axis);
+    const p = points(mesh, cycle);
+    post({ type: 'curve', source: 'preset', role, axis, cycle, points: p }, [cycle.buffer, p.buffer]);
+}
+
+// Points of given cycles (loaded from a CURVES.json) on the main view's source or target.
+function curvePoints({ role, cycles }) {
+    const mesh = meshOf(role), n = mesh.vertexCount;
+    const bad = cycles.flat().find((v) => v < 0 || v >= n);
+    if (bad !== undefined) throw new Error(`vertex ${bad} is not a vertex of the ${role} (${n} vertices)`);
+    const list = cycles.map((c) => points(mesh, c));
+    post({ type: 'curve-points', role, cycles, points: list }, list.map((p) => p.buffer));
 }
 
 function signatureOf({ id, cycle }) {
-    const s = smap.Signature.compute(requireSurface(), cycle, {}, (fraction) => {
+    const s = smap.Signature.compute(meshOf(), cycle, {}, (fraction) => {
         post({ type: 'progress', stage: 'signature', fraction });
         return false;
     });
@@ -240,7 +298,7 @@ function distanceOf({ first, second }) {
     }
 }
 
-const handlers = { run, surface: loadSurface, curve: pickedCurve, preset: presetCurve, signature: signatureOf,
+const handlers = { run, pair: pairOnly, 'curve-points': curvePoints, surface: loadSurface, curve: pickedCurve, preset: presetCurve, signature: signatureOf,
                    distance: distanceOf };
 
 self.onmessage = async (event) => {
@@ -252,6 +310,8 @@ self.onmessage = async (event) => {
         post({
             type: 'error',
             request: message.type,
+            role: message.role ?? null,
+            curves: Boolean(message.curves),
             message: e?.message ?? String(e),
             status: e?.status ?? null,
             statusName: e?.statusName ?? (e?.name || 'Error'),

@@ -6,7 +6,8 @@
 // certified bijective, the texture shows on the target, the curves are drawn in the pairs' hues
 // and the pairing is worded; that the CURVES.json files the page saves reproduce the page's map
 // through the JS API in Node (the same forward table, to 1e-12); that Cancel stops a map by
-// curves; and that different curve counts get the library's message. Any page error fails it.
+// curves; and that different curve counts, a patch bounded by three curves and a torus get the
+// library's messages. Any page error fails it.
 //
 //   SMAP_WASM_DIR=build-wasm node tests/web/curves.test.mjs
 //
@@ -40,43 +41,66 @@ async function addSection(page, role) {
     await idle(page);
 }
 
-// A loop of three clicked points on the role's view, around the drawn point of the surface
-// farthest (in space) from the curves already on it.
+// A loop of three clicked points on the role's view, around a point of the view far from the
+// curves already drawn on it (each of the three on the surface and off those curves). Spots are
+// tried from the farthest on until the three shortest paths close into a simple curve apart from
+// the others (paths between picks can run over each other near a pick).
 async function addClickedLoop(page, role) {
     const canvas = page.locator(`#${role}-view`);
+    await canvas.scrollIntoViewIfNeeded();  // the clicks below are in the viewport's coordinates
     const box = await canvas.boundingBox();
-    const radius = 30;
-    const spot = await page.evaluate(([r, w, h, radius]) => {
+    const radius = 35;
+    const spots = await page.evaluate(([r, w, h, radius]) => {
         const s = window.smapDemo.featureCurves;
         const taken = new Set(s[r].curves.flatMap((c) => c.cycle));
         const drawn = s[r].curves.flatMap((c) => c.cycle.map((u) => s.screenOf(r, u)));
-        let best = null;
+        const found = [];
         for (let y = 0.1 * h; y < 0.9 * h; y += h / 40)
             for (let x = 0.1 * w; x < 0.9 * w; x += w / 40) {
-                // Three points on a circle around (x, y), each on the surface, apart from the curves.
                 const ring = [90, 210, 330].map((angle) => [x + radius * Math.cos(angle * Math.PI / 180),
                                                              y - radius * Math.sin(angle * Math.PI / 180)]);
                 const vertices = ring.map(([px, py]) => s.vertexAt(r, px, py));
                 if (vertices.some((v) => v < 0 || taken.has(v)) || new Set(vertices).size < 3) continue;
-                // The screen distance to the nearest drawn vertex of a kept curve.
-                const d = Math.min(...ring.flatMap(([px, py]) => drawn.map((p) => Math.hypot(p.x - px, p.y - py))));
-                if (!best || d > best.d) best = { x, y, d };
+                // The screen distance to the nearest drawn vertex of a kept curve (without
+                // curves: the nearer the middle of the view, the better).
+                const d = drawn.length ? Math.min(...ring.flatMap(([px, py]) => drawn.map((p) => Math.hypot(p.x - px, p.y - py))))
+                    : -Math.hypot(x - w / 2, y - h / 2);
+                found.push({ ring, d });
             }
-        return best;
+        // The best spots, each two radii from the ones before.
+        const spread = [];
+        for (const f of found.sort((p, q) => q.d - p.d))
+            if (spread.every((g) => Math.hypot(g.ring[0][0] - f.ring[0][0], g.ring[0][1] - f.ring[0][1]) > 2 * radius))
+                spread.push(f);
+        return spread.slice(0, 8);
     }, [role, box.width, box.height, radius]);
-    assert.ok(spot, `the ${role} is drawn`);
-    for (const angle of [90, 210, 330]) {
-        const a = angle * Math.PI / 180;
-        const before = (await curvesState(page))[role].picks.length;
-        await page.mouse.click(box.x + spot.x + radius * Math.cos(a), box.y + spot.y - radius * Math.sin(a));
-        await page.waitForFunction(([r, n]) => window.smapDemo.featureCurves[r].picks.length === n + 1, [role, before],
-            { timeout: 30000 });
-        await idle(page);
-    }
-    assert.ok((await curvesState(page))[role].pending, `the ${role}'s three picks close into a curve`);
+    assert.ok(spots.length > 0, `the ${role} is drawn`);
     await page.selectOption('#curve-role', role);
-    await page.click('#curve-add-picked');
-    await idle(page);
+    for (const { ring } of spots) {
+        for (const [x, y] of ring) {
+            const before = (await curvesState(page))[role].picks.length;
+            await page.mouse.click(box.x + x, box.y + y);
+            await page.waitForFunction(([r, n]) => window.smapDemo.featureCurves[r].picks.length === n + 1, [role, before],
+                { timeout: 30000 });
+            await idle(page);
+        }
+        const side = (await curvesState(page))[role];
+        const taken = new Set(side.curves.flat());
+        const cycle = side.pending ?? [];
+        if (cycle.length >= 3 && new Set(cycle).size === cycle.length && !cycle.some((v) => taken.has(v))) {
+            await page.click('#curve-add-picked');
+            await idle(page);
+            return;
+        }
+        console.log(`${role}: the clicks at ${ring.map(([x, y]) => `(${x.toFixed(0)}, ${y.toFixed(0)})`)} close into ` +
+                    `${cycle.length} vertices, ${new Set(cycle).size} distinct; trying another spot`);
+        for (let k = 0; k < 3; ++k) {
+            await page.click('#curve-undo');
+            await idle(page);
+        }
+        await canvas.scrollIntoViewIfNeeded();
+    }
+    assert.fail(`no simple loop of three clicks found on the ${role}`);
 }
 
 async function mapByCurves(page) {
@@ -230,7 +254,36 @@ test('the demo maps a genus-0 pair by feature curves picked on both surfaces', {
     console.log(`error shown for 2 curves against 1: ${message.split('\n')[0]}`);
     assert.match(message, /2 feature curves and the target 1/);
     assert.match(message, /cannot be used/);
+
+    // A patch bounded by three curves (three loops on each sphere: three disks and a pants).
+    for (const role of ['source', 'target']) {
+        await page.selectOption('#curve-role', role);
+        while ((await curvesState(page))[role].curves.length > 0) await page.click('#curve-remove');
+        for (let k = 0; k < 3; ++k) await addClickedLoop(page, role);
+    }
+    s = await curvesState(page);
+    assert.deepEqual([s.source.curves.length, s.target.curves.length], [3, 3]);
+    await mapByCurves(page);
+    const pants = await page.textContent('#error');
+    console.log(`error shown for three loops: ${pants.split('\n')[0]}`);
+    assert.match(pants, /sphere with 3 holes/);
+    assert.match(pants, /cannot be made/);
     await page.screenshot({ path: path.join(scratch, 'curves-error.png'), fullPage: true });
+
+    // Genus 1: the torus pair maps through its flat tori, but not by curves.
+    await page.selectOption('#sample-pair', 'checker_torus.glb squashed_torus.glb');
+    const runs = await page.evaluate(() => window.smapDemo.runs);
+    await page.click('#run-sample');
+    await page.waitForFunction((n) => window.smapDemo.runs > n || document.body.dataset.state === 'error', runs,
+        { timeout: 120000 });
+    assert.equal(await page.evaluate(() => window.smapDemo.error), null, 'the torus pair maps');
+    s = await curvesState(page);
+    assert.deepEqual([s.source.curves.length, s.target.curves.length], [0, 0], 'another pair starts without curves');
+    for (const role of ['source', 'target']) await addSection(page, role);
+    await mapByCurves(page);
+    const genus = await page.textContent('#error');
+    console.log(`error shown for a torus: ${genus.split('\n')[0]}`);
+    assert.match(genus, /genus-0 surface, found .*genus 1/);
 
     assert.deepEqual(pageErrors, [], 'no page errors');
     console.log(`screenshots in ${scratch}`);

@@ -317,6 +317,7 @@ async function showResult(message) {
     formatReport(message.report);
     showConvergence(message.report);
     featureCurves.onResult(message);
+    lastPair = runningPair;
     demo.report = message.report;
     demo.forward = message.forward;
     demo.targetTextured = Boolean(targetTexture && message.target.uvs);
@@ -330,7 +331,8 @@ async function showResult(message) {
 // The worker: started at load and again after Cancel, which ends it (inside the library it cannot
 // read messages) and loads the last pair into the new one, for its feature curves.
 let worker = null;
-let lastPair = null;  // { source, target }: the names and bytes of the last pair mapped
+let lastPair = null;     // { source, target }: the names and bytes of the pair shown
+let runningPair = null;  // and of the pair being mapped
 function startWorker(reload = null) {
     worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
     worker.onerror = (e) => showError({ message: `the worker failed: ${e.message || 'could not start (see the browser console)'}` });
@@ -359,7 +361,7 @@ const copyOf = ({ name, bytes }) => ({ name, bytes: bytes.slice(0) });
 
 function run(source, target, curves = null) {
     clearError();
-    lastPair = { source: copyOf(source), target: copyOf(target) };
+    runningPair = { source: copyOf(source), target: copyOf(target) };
     signatureView.setSource(source.name, source.bytes.slice(0));  // the bytes go to the worker
     setState('running');
     setStatus(curves ? 'mapping by feature curves' : 'starting', 0);

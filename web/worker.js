@@ -5,8 +5,9 @@
 //       -> out {type: 'progress', stage, fraction} ... then {type: 'result', ...} (see run); with
 //       curves ([[v0, v1, ...], ...] on each, as CURVES.json holds them) the map by feature curves
 //   in  {type: 'pair', source, target}     -> out {type: 'pair'}: only loads the two meshes
+//   (after Cancel, into a new worker)
 //   in  {type: 'curve-points', role, cycles} -> out {type: 'curve-points', role, cycles, points}
-//   The last pair loaded stays in the worker for its feature curves: 'curve' and 'preset' below
+//   The pair of the last map shown stays in the worker for its feature curves: 'curve' and 'preset' below
 //   with role 'source' or 'target' work on it (and their answers carry the role).
 //   any failure -> out {type: 'error', request, message, status, statusName} (request: the
 //   message type that failed)
@@ -134,19 +135,21 @@ function load(file, role) {
     }
 }
 
-// Loads the pair the main view shows and keeps it (the previous one is freed).
-function loadPair({ source, target }) {
+// Keeps the pair of the map the page shows (the previous one is freed).
+function keepPair(source, target) {
     pair?.source.dispose();
     pair?.target.dispose();
-    pair = null;
+    pair = { source, target };
+}
+
+function loadPair({ source, target }) {
     const s = load(source, 'source');
     try {
-        pair = { source: s, target: load(target, 'target') };
+        keepPair(s, load(target, 'target'));
     } catch (e) {
         s.dispose();
         throw e;
     }
-    return pair;
 }
 
 // The loops of a map by feature curves: the curves, the target's in the source's order
@@ -164,7 +167,10 @@ function run({ source, target, curves }) {
     const owned = [];
     try {
         post({ type: 'progress', stage: 'reading the meshes', fraction: 0 });
-        const { source: s, target: t } = loadPair({ source, target });
+        const s = load(source, 'source');
+        owned.push(s);
+        const t = load(target, 'target');
+        owned.push(t);
         const started = performance.now();
         const options = curves ? { method: 'curves', sourceCurves: curves.source, targetCurves: curves.target } : {};
         const map = smap.SurfaceMap.create(s, t, options, (fraction) => {
@@ -200,6 +206,10 @@ function run({ source, target, curves }) {
         }, [...buffersOf(sourceData), ...buffersOf(targetData), image.buffer, dilatation.buffer, glb.buffer, ...loopBuffers,
             ...[surfaces.source, surfaces.target].flatMap((x) => [x.positions.buffer, x.triangles.buffer]),
             forward.triangles.buffer, forward.barycentric.buffer]);
+        // The page shows this pair now: its curves are picked on these meshes.
+        owned.splice(owned.indexOf(s), 1);
+        owned.splice(owned.indexOf(t), 1);
+        keepPair(s, t);
     } finally {
         for (const o of owned.reverse()) o.dispose();
     }

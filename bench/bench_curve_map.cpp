@@ -26,23 +26,9 @@ using namespace smap::bench;
 
 namespace {
 
-std::vector<int> boundary_of_region(const Mesh& mesh, const std::function<bool(const Vec3&)>& inside) {
-    std::vector<int> faces;
-    for (int f = 0; f < mesh.face_count(); ++f) {
-        const Face& t = mesh.faces[size_t(f)];
-        if (inside((mesh.positions[size_t(t[0])] + mesh.positions[size_t(t[1])] + mesh.positions[size_t(t[2])]) / 3.0))
-            faces.push_back(f);
-    }
-    const SubMesh sub = extract_faces(mesh, faces);
-    const std::vector<std::vector<int>> loops = Connectivity(sub.mesh).boundary_vertex_loops();
-    std::vector<int> cycle;
-    for (int v : loops.at(0)) cycle.push_back(sub.vertex_to_parent[size_t(v)]);
-    return cycle;
-}
-
 std::vector<std::vector<int>> two_curves(const Mesh& m) {
-    return {boundary_of_region(m, [](const Vec3& p) { return p.z() > 0.6; }),
-            boundary_of_region(m, [](const Vec3& p) { return p.z() < -0.6; })};
+    return {region_boundary(m, [](const Vec3& p) { return p.z() > 0.6; }),
+            region_boundary(m, [](const Vec3& p) { return p.z() < -0.6; })};
 }
 
 }  // namespace
@@ -72,9 +58,11 @@ int main(int argc, char** argv) {
     });
     const surfacemap::MapQuality q = surfacemap::map_quality(curves->map);
     char quality[160];
-    std::snprintf(quality, sizeof quality, "%s, mean D' %.3f, %d flips, paired %s", q.bijective ? "bijective" : "NOT bijective",
-                  q.mean_dilatation, q.flipped_triangles, curves->construction["pairing"].dump().c_str());
-    Row row = measured_row("curve_map.total", "map by two curves (5 signatures, 6 layouts, tables)", size, whole, quality);
+    std::snprintf(quality, sizeof quality, "%s, mean D' %.3f, %d flips, paired %s",
+                  q.bijective ? "bijective" : "NOT bijective", q.mean_dilatation, q.flipped_triangles,
+                  curves->construction["pairing"].dump().c_str());
+    Row row =
+        measured_row("curve_map.total", "map by two curves (5 signatures, 6 layouts, tables)", size, whole, quality);
     row.ratio = whole.seconds / baseline.seconds;
     table.add(row);
     for (const char* stage : {"signatures", "patch_layouts", "point_location"}) {
@@ -87,8 +75,10 @@ int main(int argc, char** argv) {
         table.add(part);
     }
     const surfacemap::MapQuality sq = surfacemap::map_quality(sphere->map);
-    std::snprintf(quality, sizeof quality, "%s, mean D' %.3f", sq.bijective ? "bijective" : "NOT bijective", sq.mean_dilatation);
-    Row base = measured_row("curve_map.sphere_baseline", "sphere map of the same pair (baseline)", size, baseline, quality);
+    std::snprintf(quality, sizeof quality, "%s, mean D' %.3f", sq.bijective ? "bijective" : "NOT bijective",
+                  sq.mean_dilatation);
+    Row base =
+        measured_row("curve_map.sphere_baseline", "sphere map of the same pair (baseline)", size, baseline, quality);
     base.ratio = 1.0;
     table.add(base);
     table.print();

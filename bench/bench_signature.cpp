@@ -28,21 +28,6 @@ using namespace smap::signature;
 
 namespace {
 
-// The boundary of the faces whose centroids satisfy `inside`, region on the left.
-std::vector<int> region_boundary(const Mesh& mesh, const std::function<bool(const Vec3&)>& inside) {
-    std::vector<int> faces;
-    for (int f = 0; f < mesh.face_count(); ++f) {
-        const Face& t = mesh.faces[size_t(f)];
-        if (inside((mesh.positions[size_t(t[0])] + mesh.positions[size_t(t[1])] + mesh.positions[size_t(t[2])]) / 3.0))
-            faces.push_back(f);
-    }
-    const SubMesh sub = extract_faces(mesh, faces);
-    const std::vector<std::vector<int>> loops = Connectivity(sub.mesh).boundary_vertex_loops();
-    std::vector<int> cycle;
-    for (int v : loops.at(0)) cycle.push_back(sub.vertex_to_parent[size_t(v)]);
-    return cycle;
-}
-
 Mesh bumped(Mesh m, double height) {
     for (Vec3& p : m.positions) {
         const Vec3 u = p.normalized();

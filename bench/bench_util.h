@@ -17,6 +17,8 @@
 // the high-water mark of the linear memory the module needed.
 #pragma once
 
+#include "mesh/connectivity.h"
+#include "mesh/editing.h"
 #include "mesh/mesh.h"
 
 #include <algorithm>
@@ -246,6 +248,23 @@ inline Mesh sized(const std::function<Mesh(int)>& make, double vertices) {
         m = make(resolution);
     }
     return m;
+}
+
+// The boundary of the faces whose centroids satisfy `inside`, as a vertex cycle with the region
+// on its left (one region, one loop expected): the curves the signature and curve-map benchmarks
+// measure.
+inline std::vector<int> region_boundary(const Mesh& mesh, const std::function<bool(const Vec3&)>& inside) {
+    std::vector<int> faces;
+    for (int f = 0; f < mesh.face_count(); ++f) {
+        const Face& t = mesh.faces[size_t(f)];
+        if (inside((mesh.positions[size_t(t[0])] + mesh.positions[size_t(t[1])] + mesh.positions[size_t(t[2])]) / 3.0))
+            faces.push_back(f);
+    }
+    const SubMesh sub = extract_faces(mesh, faces);
+    const std::vector<std::vector<int>> loops = Connectivity(sub.mesh).boundary_vertex_loops();
+    std::vector<int> cycle;
+    for (int v : loops.at(0)) cycle.push_back(sub.vertex_to_parent[size_t(v)]);
+    return cycle;
 }
 
 }  // namespace smap::bench

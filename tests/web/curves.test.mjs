@@ -103,10 +103,12 @@ async function addClickedLoop(page, role) {
     assert.fail(`no simple loop of three clicks found on the ${role}`);
 }
 
+// Waits for the map's result or for a new error (the page may still show the last one).
 async function mapByCurves(page) {
-    const runs = await page.evaluate(() => window.smapDemo.runs);
+    const [runs, before] = await page.evaluate(() => [window.smapDemo.runs, JSON.stringify(window.smapDemo.error)]);
     await page.click('#map-curves');
-    await page.waitForFunction((n) => window.smapDemo.runs > n || document.body.dataset.state === 'error', runs,
+    await page.waitForFunction(([n, shown]) => window.smapDemo.runs > n ||
+        (document.body.dataset.state === 'error' && JSON.stringify(window.smapDemo.error) !== shown), [runs, before],
         { timeout: 180000 });
 }
 
@@ -272,9 +274,11 @@ test('the demo maps a genus-0 pair by feature curves picked on both surfaces', {
 
     // Genus 1: the torus pair maps through its flat tori, but not by curves.
     await page.selectOption('#sample-pair', 'checker_torus.glb squashed_torus.glb');
-    const runs = await page.evaluate(() => window.smapDemo.runs);
+    // The page still shows the pants error: wait for this map's result or for another error.
+    const [runs, before] = await page.evaluate(() => [window.smapDemo.runs, JSON.stringify(window.smapDemo.error)]);
     await page.click('#run-sample');
-    await page.waitForFunction((n) => window.smapDemo.runs > n || document.body.dataset.state === 'error', runs,
+    await page.waitForFunction(([n, shown]) => window.smapDemo.runs > n ||
+        (document.body.dataset.state === 'error' && JSON.stringify(window.smapDemo.error) !== shown), [runs, before],
         { timeout: 120000 });
     assert.equal(await page.evaluate(() => window.smapDemo.error), null, 'the torus pair maps');
     s = await curvesState(page);

@@ -662,18 +662,19 @@ CurvePatchMap map_by_curves(std::shared_ptr<const Mesh> source, std::shared_ptr<
     // source's refinement stays the map's source: a face of the input with all three corners on
     // one curve would have a flat image.
     CurvePatchMapStats stats;
-    std::vector<SurfaceMap::Step> steps;
-    std::shared_ptr<const RefinementLink> source_refinement, target_refinement;
     const auto refine = [](const std::string& name, const std::shared_ptr<const Mesh>& mesh,
                            const std::vector<std::vector<int>>& curves, int& split_count) {
         check_feature_curves(name, *mesh, Connectivity(*mesh), curves);
-        const std::shared_ptr<const CommonSubdivision> refined = split_dividing_edges(*mesh, curves, split_count);
-        return refined ? std::make_shared<const RefinementLink>(mesh, refined) : nullptr;
+        return split_dividing_edges(*mesh, curves, split_count);
     };
-    source_refinement = refine("source", source, options.source_curves, stats.source_split_edges);
-    target_refinement = refine("target", target, options.target_curves, stats.target_split_edges);
+    const auto refined_source = refine("source", source, options.source_curves, stats.source_split_edges);
+    const auto refined_target = refine("target", target, options.target_curves, stats.target_split_edges);
+    // Only the target's refinement is composed back onto its input.
+    const std::shared_ptr<const RefinementLink> target_refinement =
+        refined_target ? std::make_shared<const RefinementLink>(target, refined_target) : nullptr;
     auto s = std::make_shared<Segmentation>(
-        segment("source", source_refinement ? source_refinement->mesh_b() : source, options.source_curves));
+        segment("source", refined_source ? std::shared_ptr<const Mesh>(refined_source, &refined_source->mesh) : source,
+                options.source_curves));
     auto t = std::make_shared<Segmentation>(
         segment("target", target_refinement ? target_refinement->mesh_b() : target, options.target_curves));
     progress.report(0.05);
@@ -772,7 +773,7 @@ CurvePatchMap map_by_curves(std::shared_ptr<const Mesh> source, std::shared_ptr<
     stats.layout_seconds = seconds_since(layout_start);
 
     const auto table_start = Clock::now();
-    steps.push_back({std::make_shared<const CurvePatchLink>(s, t), false});
+    std::vector<SurfaceMap::Step> steps{{std::make_shared<const CurvePatchLink>(s, t), false}};
     if (target_refinement) steps.push_back({target_refinement, true});
     SurfaceMap map = SurfaceMap::chain(std::move(steps));
     stats.table_seconds = seconds_since(table_start);

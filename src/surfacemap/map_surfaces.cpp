@@ -132,7 +132,7 @@ BuiltMap curve_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
                             const MapOptions& options, const Progress& progress) {
     if (!options.genus0.landmarks.empty())
         fail(SMAP_ERROR_INVALID_ARGUMENT,
-             "the map by feature curves takes no landmarks: the curves' first vertices fix where each curve goes");
+             "the map by feature curves takes no landmarks: the curves and where they start fix the correspondence");
     CurvePatchMapOptions curves;
     curves.source_curves = options.source_curves;
     curves.target_curves = options.target_curves;

@@ -9,8 +9,10 @@
 // Inputs: an ellipsoid (semi-axes 1, 1.5, 2) with a curve around it (the boundary of the faces
 // above z = 0.3); ten curves on each of two 20k-vertex ellipsoids, one a copy stretched by 1%
 // (matching 10 against 10: twenty signatures and 100 distances); fifty ellipsoids of growing
-// aspect ratio with three bumps of varying height, each about 20k vertices. The ratio column is
-// the wall time over the target.
+// aspect ratio with three bumps of varying height, each about 20k vertices; twenty tori of
+// revolution of growing minor radius and ten genus-2 chains of two rings, the second widening,
+// each about 20k vertices (compare-all on the flat torus and the canonical genus-2 surface). The
+// ratio column is the wall time over the target.
 #include "bench_util.h"
 
 #include "mesh/editing.h"
@@ -35,6 +37,37 @@ Mesh bumped(Mesh m, double height) {
                              0.7 * std::exp(-6.0 * (u - Vec3(0, 0.6, 0.8)).squaredNorm()));
     }
     return m;
+}
+
+// compare-all over `shapes`: their representations, every pair's distance, how many steps of
+// `stride` along the list increase the distance to the first shape, and the ratio to `target`
+// seconds (none if 0).
+void compare_all_rows(Table& table, const std::string& key, const std::vector<Mesh>& shapes, int stride,
+                      double target) {
+    const size_t n = shapes.size();
+    double size = 0;
+    for (const Mesh& m : shapes) size += m.vertex_count();
+    std::vector<ConformalRepresentation> reps;
+    const Measurement tr = measure([&] {
+        for (const Mesh& m : shapes) reps.push_back(conformal_representation(m));
+    });
+    const std::string domain = reps.front().domain;
+    table.add(
+        measured_row(key + ".representations", std::to_string(n) + " representations (" + domain + ")", size, tr));
+    std::vector<double> d(n * n, 0.0);
+    const Measurement tc = measure([&] {
+        for (size_t i = 0; i < n; ++i)
+            for (size_t j = i + 1; j < n; ++j) d[i * n + j] = d[j * n + i] = shape_distance(reps[i], reps[j]).distance;
+    });
+    int monotone = 0, steps = 0;
+    for (size_t k = 2 * size_t(stride); k < n; k += size_t(stride), ++steps) monotone += d[k] > d[k - size_t(stride)];
+    char q[96];
+    std::snprintf(q, sizeof q, "%zu pairs; %d/%d steps monotone", n * (n - 1) / 2, monotone, steps);
+    table.add(measured_row(key + ".comparisons", std::to_string(n * (n - 1) / 2) + " comparisons", size, tc, q));
+    Measurement total{tr.seconds + tc.seconds, tr.cpu_seconds + tc.cpu_seconds, std::max(tr.memory_mb, tc.memory_mb)};
+    Row row = measured_row(key, "compare-all, " + std::to_string(n) + " shapes", size, total);
+    if (target > 0.0) row.ratio = total.seconds / target;
+    table.add(row);
 }
 
 }  // namespace
@@ -95,29 +128,24 @@ int main(int argc, char** argv) {
             m.name = "shape" + std::to_string(k);
             shapes.push_back(std::move(m));
         }
-        double size = 0;
-        for (const Mesh& m : shapes) size += m.vertex_count();
-        std::vector<ConformalRepresentation> reps;
-        const Measurement tr = measure([&] {
-            for (const Mesh& m : shapes) reps.push_back(conformal_representation(m));
-        });
-        table.add(measured_row("compare_all.representations", "50 representations", size, tr));
-        std::vector<double> d(50 * 50, 0.0);
-        const Measurement tc = measure([&] {
-            for (size_t i = 0; i < 50; ++i)
-                for (size_t j = i + 1; j < 50; ++j)
-                    d[i * 50 + j] = d[j * 50 + i] = shape_distance(reps[i], reps[j]).distance;
-        });
-        int monotone = 0;  // along the family of equal bump height: distance to the first grows
-        for (int k = 10; k < 50; k += 5) monotone += d[size_t(k)] > d[size_t(k - 5)];
-        char q[96];
-        std::snprintf(q, sizeof q, "1225 pairs; %d/8 steps monotone", monotone);
-        table.add(measured_row("compare_all.comparisons", "1225 comparisons", size, tc, q));
-        Measurement total{tr.seconds + tc.seconds, tr.cpu_seconds + tc.cpu_seconds,
-                          std::max(tr.memory_mb, tc.memory_mb)};
-        Row row = measured_row("compare_all", "compare-all, 50 shapes", size, total);
-        row.ratio = total.seconds / 60.0;
-        table.add(row);
+        // Along the family of equal bump height the distance to the first grows.
+        compare_all_rows(table, "compare_all", shapes, 5, 60.0);
+    }
+    {
+        std::vector<Mesh> tori;
+        for (int k = 0; k < 20; ++k)
+            tori.push_back(sized([&](int r) { return make_torus(1.0, 0.22 + 0.012 * k, r); }, 2e4));
+        compare_all_rows(table, "compare_all_genus1", tori, 1, 0.0);
+    }
+    {
+        std::vector<Mesh> chains;
+        for (int k = 0; k < 10; ++k)
+            chains.push_back(sized(
+                [&](int r) {
+                    return make_ring_chain_surface({{-0.9, 0.0, 0.9}, {0.95, 0.0, 0.8 + 0.04 * k}}, 0.45, r);
+                },
+                2e4));
+        compare_all_rows(table, "compare_all_genus2", chains, 1, 0.0);
     }
     table.print();
     return 0;

@@ -5,14 +5,15 @@
 // at each vertex (shape_distance.h's difference_field) from 0 (blue) to its largest value (red),
 // in any mesh format; with --beta 0 the bending-invariant field of figure 10)
 //
-// The conformal shape distance of dissertation section 7.4 between closed genus-0 meshes
+// The conformal shape distance of dissertation section 7.4 between closed meshes of one genus
 // (src/signature/shape_distance.h): each shape's conformal representation (conformal factor and
-// mean curvature on its centred sphere map, resampled on a fixed grid) is computed once, and a
-// pair's distance is sqrt of the matching energy minimized over the rotations of the sphere.
+// mean curvature on the canonical domain of its genus: the sphere, the flat torus, a canonical
+// genus-g surface) is computed once, and a pair's distance is sqrt of the matching energy
+// minimized over what the domain leaves free.
 // compare-all takes every mesh file of DIR (.obj .off .ply .gltf .glb, in name order): n
 // representations and n (n - 1) / 2 comparisons; the CSV has a header row and column of the
-// file names (without extension). Meshes of genus >= 1 or with a boundary are refused, naming
-// the file and its genus.
+// file names (without extension). Meshes with a boundary, and a folder of several genera, are
+// refused, naming the files and their genera.
 #include "commands.h"
 #include "convergence_plot.h"
 #include "json_report.h"
@@ -100,17 +101,8 @@ int run_compare(const Args& arguments) {
         Json r;
         r["a"] = args[0];
         r["b"] = args[1];
-        r["distance"] = number_json(d.distance);
-        r["energy"] = number_json(d.energy);
-        r["lambda_energy"] = number_json(d.lambda_energy);
-        r["curvature_energy"] = number_json(d.curvature_energy);
-        r["beta"] = o.distance.beta;
+        r.update(signature::shape_distance_json(a, b, d, o.distance.beta, o.representation.log_conformal_factor));
         r["latitudes"] = o.representation.latitudes;
-        r["conformal_factor"] = o.representation.log_conformal_factor ? "log lambda" : "lambda";
-        Json rotation = Json::array();
-        for (int i = 0; i < 3; ++i) rotation.push_back({d.rotation(i, 0), d.rotation(i, 1), d.rotation(i, 2)});
-        r["rotation"] = std::move(rotation);
-        r["sphere_maps_converged"] = a.sphere_converged && b.sphere_converged;
         if (!difference.is_null()) r["difference"] = difference;
         r["seconds"] = seconds_since(start);
         write_json(r, report_path);
@@ -163,6 +155,13 @@ int run_compare_all(const Args& arguments) {
                           progress.sub(double(i) / double(files.size()), double(i + 1) / double(files.size()))));
     }
     const double representation_seconds = seconds_since(start);
+    for (size_t i = 1; i < shapes.size(); ++i)
+        if (shapes[i].genus != shapes[0].genus)
+            fail(SMAP_ERROR_WRONG_TOPOLOGY,
+                 "compare-all: the shapes must share one genus (each genus has its own "
+                 "canonical domain), but " +
+                     files[0].filename().string() + " has genus " + std::to_string(shapes[0].genus) + " and " +
+                     files[i].filename().string() + " genus " + std::to_string(shapes[i].genus));
     const size_t n = shapes.size();
     std::vector<double> matrix(n * n, 0.0);
     {
@@ -206,7 +205,7 @@ int run_compare_all(const Args& arguments) {
 const Registrar compare_command({
     "compare",
     std::string("compare A B [--report R.json] [--beta B] [--latitudes L] [--linear-lambda] ") + kMeshOptionsUsage,
-    "conformal shape distance of two closed genus-0 meshes",
+    "conformal shape distance of two closed meshes of one genus",
     run_compare,
 });
 
@@ -214,7 +213,7 @@ const Registrar compare_all_command({
     "compare-all",
     std::string("compare-all DIR -o MATRIX.csv [--plot MATRIX.png] [--beta B] [--latitudes L] [--linear-lambda] ") +
         kMeshOptionsUsage,
-    "distance matrix of the closed genus-0 meshes in a folder",
+    "distance matrix of the closed meshes of one genus in a folder",
     run_compare_all,
 });
 

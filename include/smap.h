@@ -1191,8 +1191,8 @@ typedef struct smap_shape_distance_report {
     double energy;           /* E at the chosen rotation */
     double lambda_energy;    /* the conformal-factor part of E */
     double curvature_energy; /* the mean-curvature part, before beta */
-    double rotation[9];      /* row-major: the first shape's sphere to the second's */
-    int32_t converged;       /* 0 if a sphere map missed its tolerance (the distance is still computed) */
+    double rotation[9];      /* row-major: the first shape's sphere to the second's (genus 0) */
+    int32_t converged;       /* 0 if a domain map missed its tolerance (the distance is still computed) */
 } smap_shape_distance_report;
 
 SMAP_API smap_status smap_signature_options_default(smap_signature_options* options);
@@ -1283,7 +1283,10 @@ SMAP_API smap_status smap_assignment_solve(const double* cost, size_t rows, size
 SMAP_API smap_status smap_plane_section(const smap_mesh* mesh, int32_t axis, int32_t* dst, size_t capacity,
                                         size_t* out_count);
 
-/* The shape distance of two closed genus-0 meshes; options may be NULL. */
+/* The shape distance of two closed meshes of one genus, on the canonical domain of that genus
+ * (the sphere, the flat torus, a canonical genus-g surface reached by the genus >= 2 map); options
+ * may be NULL. Meshes of different genus, or with a boundary: SMAP_ERROR_WRONG_TOPOLOGY naming
+ * them. The report's rotation is the genus-0 alignment (the identity for genus >= 1). */
 SMAP_API smap_status smap_shape_distance(const smap_mesh* first, const smap_mesh* second,
                                          const smap_shape_distance_options* options, smap_progress_fn progress,
                                          void* user, smap_shape_distance_report* out);

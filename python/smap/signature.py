@@ -167,7 +167,7 @@ def assignment(cost: Any) -> tuple[np.ndarray, float]:
 
 def shape_distance(first: Mesh, second: Mesh, progress: Optional[ProgressFunction] = None,
                    **options: Any) -> Any:
-    """smap_shape_distance of two closed genus-0 meshes: the report record (distance, energy,
+    """smap_shape_distance of two closed meshes of one genus: the report record (distance, energy,
     lambda_energy, curvature_energy, rotation, converged). Options: beta, latitudes,
     spread_rotations, refined, sphere_method, log_conformal_factor."""
     opts = _core.options(ShapeDistanceOptions, "smap_shape_distance_options_default", options)

@@ -2,6 +2,7 @@
 
 #include "core/numbers.h"
 
+#include <algorithm>
 #include <cstdint>
 
 namespace smap {
@@ -73,6 +74,21 @@ std::vector<Complex> fourier_coefficients(const std::vector<Complex>& x) {
 
 std::vector<Complex> fourier_coefficients(const std::vector<double>& x) {
     return fourier_coefficients(std::vector<Complex>(x.begin(), x.end()));
+}
+
+std::vector<Complex> fourier_coefficients_2d(std::vector<Complex> values, int n) {
+    std::vector<Complex> line(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        std::copy_n(values.begin() + ptrdiff_t(i) * n, n, line.begin());
+        const std::vector<Complex> c = fourier_coefficients(line);
+        std::copy(c.begin(), c.end(), values.begin() + ptrdiff_t(i) * n);
+    }
+    for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) line[size_t(i)] = values[size_t(i) * size_t(n) + size_t(j)];
+        const std::vector<Complex> c = fourier_coefficients(line);
+        for (int i = 0; i < n; ++i) values[size_t(i) * size_t(n) + size_t(j)] = c[size_t(i)];
+    }
+    return values;
 }
 
 }  // namespace smap

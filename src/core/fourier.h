@@ -17,4 +17,8 @@ namespace smap {
 std::vector<std::complex<double>> fourier_coefficients(const std::vector<std::complex<double>>& x);
 std::vector<std::complex<double>> fourier_coefficients(const std::vector<double>& x);
 
+// The same in two dimensions for an n x n row-major grid (x[i n + j]): c[k n + l] =
+// (1 / n^2) sum_{i, j} x[i n + j] e^{-2 pi i (k i + l j) / n}, rows then columns.
+std::vector<std::complex<double>> fourier_coefficients_2d(std::vector<std::complex<double>> x, int n);
+
 }  // namespace smap

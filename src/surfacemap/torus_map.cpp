@@ -135,6 +135,20 @@ DomainDiagnostics FlatTorusLink::diagnostics() const {
     return d;
 }
 
+std::vector<Eigen::Matrix2d> small_unimodular_changes() {
+    std::vector<Eigen::Matrix2d> changes;
+    for (int p = -1; p <= 1; ++p)
+        for (int q = -1; q <= 1; ++q)
+            for (int r = -1; r <= 1; ++r)
+                for (int s = -1; s <= 1; ++s)
+                    if (p * s - q * r == 1) {
+                        Eigen::Matrix2d C;
+                        C << p, q, r, s;
+                        changes.push_back(C);
+                    }
+    return changes;
+}
+
 TorusMap map_genus1(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,
                     const TorusMapOptions& options, const Progress& progress) {
     const auto start = std::chrono::steady_clock::now();
@@ -168,28 +182,22 @@ TorusMap map_genus1(std::shared_ptr<const Mesh> source, std::shared_ptr<const Me
         double conformal_distortion = 1.0;
     } result;
     double best = std::numeric_limits<double>::infinity(), best_from_identity = 0.0;
-    for (int p = -1; p <= 1; ++p)
-        for (int q = -1; q <= 1; ++q)
-            for (int r = -1; r <= 1; ++r)
-                for (int s = -1; s <= 1; ++s) {
-                    if (p * s - q * r != 1) continue;
-                    Eigen::Matrix2d C;
-                    C << p, q, r, s;
-                    // C maps a's lattice coordinates to b's, so M = Bb C Ba^-1.
-                    const Eigen::Matrix2d M = Bb * C * Ba.inverse();
-                    const Eigen::Vector2d sigma = Eigen::JacobiSVD<Eigen::Matrix2d>(M).singularValues();
-                    const double distortion = sigma(0) / sigma(1);
-                    // Ties (C and -C always, more on square and hexagonal lattices) go to the
-                    // change closest to the identity: it keeps the reduced bases' directions.
-                    const double from_identity = (C - Eigen::Matrix2d::Identity()).squaredNorm();
-                    if (distortion < best * (1.0 - 1e-9) ||
-                        (distortion < best * (1.0 + 1e-9) && from_identity < best_from_identity)) {
-                        best = distortion;
-                        best_from_identity = from_identity;
-                        result.basis_change = C;
-                        result.linear = M;
-                    }
-                }
+    for (const Eigen::Matrix2d& C : small_unimodular_changes()) {
+        // C maps a's lattice coordinates to b's, so M = Bb C Ba^-1.
+        const Eigen::Matrix2d M = Bb * C * Ba.inverse();
+        const Eigen::Vector2d sigma = Eigen::JacobiSVD<Eigen::Matrix2d>(M).singularValues();
+        const double distortion = sigma(0) / sigma(1);
+        // Ties (C and -C always, more on square and hexagonal lattices) go to the
+        // change closest to the identity: it keeps the reduced bases' directions.
+        const double from_identity = (C - Eigen::Matrix2d::Identity()).squaredNorm();
+        if (distortion < best * (1.0 - 1e-9) ||
+            (distortion < best * (1.0 + 1e-9) && from_identity < best_from_identity)) {
+            best = distortion;
+            best_from_identity = from_identity;
+            result.basis_change = C;
+            result.linear = M;
+        }
+    }
     result.conformal_distortion = best;
 
     // Translation: circular mean of the landmark offsets per lattice direction, or vertex 0.

@@ -92,6 +92,10 @@ private:
     Eigen::Vector2d shift_;
 };
 
+// The 20 integer matrices of determinant 1 with entries in {-1, 0, 1}: the basis changes between
+// two reduced lattice bases that the torus map and the shape comparison on flat tori search.
+std::vector<Eigen::Matrix2d> small_unimodular_changes();
+
 struct TorusMapOptions {
     uniformization::UniformizeOptions uniformize;
     std::vector<Landmark> landmarks;  // only the translation is fitted to them

@@ -158,7 +158,27 @@ PY
 fi
 run 1 compare shapes/ball.obj shapes/egg.obj --difference out.xyz && expect_stderr 'unknown mesh format'
 run 0 generate torus torus.obj
-run 1 compare shapes/ball.obj torus.obj && expect_stderr 'genus 1'
+run 1 compare shapes/ball.obj torus.obj && expect_stderr 'the shapes have genus 0 and 1'
+# Genus 1 on the flat torus, genus 2 on the canonical surface: a re-triangulated copy is much
+# closer than another shape, and the report names the domain and the alignment.
+run 0 generate torus fine_torus.obj --resolution 72
+run 0 generate torus thin_torus.obj --minor-radius 0.25
+if run 0 compare torus.obj fine_torus.obj --report torus_same.json && run 0 compare torus.obj thin_torus.obj --report torus_other.json; then
+    json_file_check torus_same.json 'r["domain"] == "flat torus"' 'r["genus"] == 1' 'len(r["lattice_change"]) == 2' \
+        'r["domain_maps_converged"]'
+    checks=$((checks + 1))
+    "$PYTHON" -c 'import json, sys; a = json.load(open("torus_same.json")); b = json.load(open("torus_other.json"))
+sys.exit(0 if a["distance"] < 0.2 * b["distance"] else 1)' || fail "the re-triangulated torus is not much closer than the thin one"
+fi
+run 0 generate genus slab.obj --genus 2 --resolution 48
+run 0 generate genus fine_slab.obj --genus 2 --resolution 72
+if run 0 compare slab.obj fine_slab.obj --report slab_same.json --difference slab_difference.obj; then
+    json_file_check slab_same.json 'r["domain"] == "canonical genus-2 surface"' 'r["symmetry"] in ("identity", "half turn about x", "half turn about y", "half turn about z")' \
+        'len(r["pairings"]) == 2' 'r["difference"]["largest"] > 0'
+fi
+mkdir mixed
+cp torus.obj mixed/ && cp shapes/ball.obj mixed/
+run 1 compare-all mixed -o mixed.csv && expect_stderr 'must share one genus.+ball.obj has genus 0 and torus.obj genus 1'
 run 1 signature torus.obj curves.json -o bad.json && expect_stderr 'genus 1'
 
 echo "test_cli_signature.sh: $checks checks, $failures failures"

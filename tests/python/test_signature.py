@@ -68,15 +68,18 @@ def test_assignment_matches_brute_force_and_match_curves_finds_the_identity():
     assert cost.shape == (2, 2) and list(matched) == [0, 1] and total < 1e-8
 
 
-def test_shape_distance_is_small_for_a_rescaled_sphere_and_refuses_a_torus():
+def test_shape_distance_is_small_for_a_rescaled_copy_of_each_genus_and_refuses_mixed_genera():
     a = smap.Mesh.primitive(smap.Primitive.ICOSPHERE, 3, 1.0)
     b = smap.Mesh.primitive(smap.Primitive.ICOSPHERE, 4, 3.0)
     c = smap.Mesh.primitive(smap.Primitive.ELLIPSOID, 32, 2.0, 1.0, 1.0)
     same, other = smap.shape_distance(a, b), smap.shape_distance(a, c)
     assert same.distance < 0.2 * other.distance
     assert same.distance == pytest.approx(math.sqrt(same.energy))
-    torus = smap.Mesh.primitive(smap.Primitive.TORUS, 24, 1.0, 0.4)
-    with pytest.raises(smap.WrongTopology, match="genus 1"):
+    torus = smap.Mesh.primitive(smap.Primitive.TORUS, 48, 1.0, 0.4)
+    fine_torus = smap.Mesh.primitive(smap.Primitive.TORUS, 72, 2.0, 0.8)
+    thin_torus = smap.Mesh.primitive(smap.Primitive.TORUS, 48, 1.0, 0.25)
+    assert smap.shape_distance(torus, fine_torus).distance < 0.2 * smap.shape_distance(torus, thin_torus).distance
+    with pytest.raises(smap.WrongTopology, match="genus 0 and 1"):
         smap.shape_distance(a, torus)
 
 

@@ -156,7 +156,7 @@ TEST_SUITE("signature") {
         report.distance = -3.0;
         CHECK(smap_shape_distance(sphere.mesh, torus.mesh, nullptr, nullptr, nullptr, &report) ==
               SMAP_ERROR_WRONG_TOPOLOGY);
-        CHECK(std::string(smap_last_error()).find("genus 1") != std::string::npos);
+        CHECK(std::string(smap_last_error()).find("genus 0 and 1") != std::string::npos);
         CHECK(report.distance == -3.0);
     }
 

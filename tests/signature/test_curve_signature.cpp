@@ -569,6 +569,26 @@ TEST_SUITE("signature") {
         }
     }
 
+    TEST_CASE("the_2d_fourier_coefficients_equal_the_brute_force_sum_for_every_size") {
+        // Against the defining double sum, on grids of a power of two (8) and not (6, 10).
+        for (int n : {8, 6, 10}) {
+            std::vector<std::complex<double>> x(size_t(n) * size_t(n));
+            for (size_t k = 0; k < x.size(); ++k) x[k] = {std::sin(1.7 * double(k) + 0.3), std::cos(0.9 * double(k))};
+            const std::vector<std::complex<double>> c = fourier_coefficients_2d(x, n);
+            double worst = 0.0;
+            for (int k = 0; k < n; ++k)
+                for (int l = 0; l < n; ++l) {
+                    std::complex<double> sum = 0.0;
+                    for (int i = 0; i < n; ++i)
+                        for (int j = 0; j < n; ++j)
+                            sum += x[size_t(i) * size_t(n) + size_t(j)] *
+                                   std::polar(1.0, -2.0 * M_PI * double((k * i + l * j) % n) / n);
+                    worst = std::max(worst, std::abs(c[size_t(k) * size_t(n) + size_t(l)] - sum / double(n * n)));
+                }
+            CHECK(worst < 1e-13);
+        }
+    }
+
     TEST_CASE("weil_petersson_distance_is_zero_on_moebius_images_and_known_on_a_harmonic_wiggle") {
         const int N = 512;
         const std::vector<double> psi1 = sampled(analytic_signature, N);

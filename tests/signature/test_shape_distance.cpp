@@ -7,6 +7,7 @@
 #include <doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -31,9 +32,132 @@ Mesh bumpy(int subdivisions) {
     return m;
 }
 
+// The exact genus-1 energy between tori of revolution about z of major radius R and minor radii
+// r1, r2 (the representation's conventions: area scaled to 4 pi, the unit torus of lattice
+// coordinates of area 4 pi, log lambda), from the conformal coordinate of a torus of revolution,
+// independently of the library: with psi = integral r dphi / (R + r cos phi) along the meridian,
+// the metric is (R + r cos phi)^2 (dtheta^2 + dpsi^2), so lambda(u) ~ (R + r cos phi)^2 at the
+// meridian fraction u = psi / L, L = 2 pi r / sqrt(R^2 - r^2), and
+// H = (R + 2 r cos phi) / (2 r (R + r cos phi)). Both tori have the meridian as their shorter
+// period, and both functions decrease from the outer equator on either side, so the energy is
+// least with the outer equators on each other: E = 4 pi integral over u of the squared
+// differences.
+struct TorusTerms {
+    double lambda = 0.0, curvature = 0.0;
+};
+TorusTerms exact_torus_energy(double R, double r1, double r2) {
+    const auto values = [R](double r, double u, double& log_lambda, double& h) {
+        const double root = std::sqrt(R * R - r * r), period = 2.0 * M_PI * r / root;
+        const double phi = 2.0 * std::atan(std::sqrt((R + r) / (R - r)) * std::tan(u * period * root / (2.0 * r)));
+        const double scale = 1.0 / std::sqrt(M_PI * R * r);  // area 4 pi^2 R r -> 4 pi
+        const double mean_density = 2.0 * M_PI * R * r / period;
+        const double ring = R + r * std::cos(phi);
+        log_lambda = std::log(ring * ring / mean_density);
+        h = (R + 2.0 * r * std::cos(phi)) / (2.0 * r * ring) / scale;
+    };
+    TorusTerms t;
+    const int n = 20000;
+    for (int k = 0; k < n; ++k) {
+        const double u = (k + 0.5) / n;
+        double l1, h1, l2, h2;
+        values(r1, u, l1, h1);
+        values(r2, u, l2, h2);
+        t.lambda += 4.0 * M_PI / n * (l1 - l2) * (l1 - l2);
+        t.curvature += 4.0 * M_PI / n * (h1 - h2) * (h1 - h2);
+    }
+    return t;
+}
+
+// A torus of revolution with a bump, so that no symmetry hides a wrong alignment.
+Mesh bumped_torus(int resolution) {
+    Mesh m = make_torus(1.0, 0.4, resolution);
+    const Vec3 bump(0.8, 0.9, 0.3);
+    for (Vec3& p : m.positions) {
+        const Vec3 core = 1.0 * Vec3(p.x(), p.y(), 0.0).normalized();
+        p += 0.12 * std::exp(-12.0 * (p - bump).squaredNorm()) * (p - core).normalized();
+    }
+    return m;
+}
+
 }  // namespace
 
 TEST_SUITE("signature") {
+    TEST_CASE("torus_shape_distance_matches_the_exact_energy_of_tori_of_revolution_and_falls_under_refinement") {
+        const TorusTerms exact = exact_torus_energy(1.0, 0.4, 0.3);
+        std::vector<double> errors;
+        for (const int resolution : {48, 96, 192}) {
+            const ConformalRepresentation a = representation_of(make_torus(1.0, 0.4, resolution), "torus 0.4");
+            const ConformalRepresentation b = representation_of(make_torus(1.0, 0.3, resolution), "torus 0.3");
+            CHECK(a.domain == "flat torus");
+            const ShapeDistance d = shape_distance(a, b);
+            const double lambda_error = std::abs(d.lambda_energy - exact.lambda) / exact.lambda;
+            const double h_error = std::abs(d.curvature_energy - exact.curvature) / exact.curvature;
+            std::printf(
+                "tori of revolution r = 0.4 and 0.3, resolution %d (%d and %d vertices): lambda energy %.5f "
+                "(exact %.5f, error %.2e), H energy %.5f (exact %.5f, error %.2e)\n",
+                resolution, a.vertices, b.vertices, d.lambda_energy, exact.lambda, lambda_error, d.curvature_energy,
+                exact.curvature, h_error);
+            errors.push_back(std::max(lambda_error, h_error));
+        }
+        CHECK(errors.back() < 0.005);
+        CHECK(errors[2] < 0.1 * errors[0]);
+    }
+
+    TEST_CASE("torus_shape_distance_is_near_zero_for_a_moved_retriangulated_copy_monotone_and_metric") {
+        const ConformalRepresentation a = representation_of(bumped_torus(96), "bumped torus");
+        const ConformalRepresentation b =
+            representation_of(test::moved(bumped_torus(128), test::random_rotation(5), 1.7), "moved copy");
+        const ConformalRepresentation plain = representation_of(make_torus(1.0, 0.4, 96), "plain torus");
+        const ShapeDistance same = shape_distance(a, b), other = shape_distance(a, plain);
+        std::printf(
+            "bumped torus: distance to its turned, scaled, re-triangulated copy %.4f (%d and %d vertices), to the "
+            "torus without the bump %.4f; ratio %.1f\n",
+            same.distance, a.vertices, b.vertices, other.distance, other.distance / same.distance);
+        CHECK(same.distance < 0.2 * other.distance);
+        CHECK(shape_distance(b, a).distance == same.distance);
+        CHECK(shape_distance(a, a).distance < 1e-6);
+        // The difference field's quadrature over the flat torus (each face's lattice triangle,
+        // unwrapped to its first corner's copy) is the energy.
+        const Mesh bumped = bumped_torus(96);
+        REQUIRE(int(a.vertex_torus.size()) == bumped.vertex_count());
+        const std::vector<double> field = difference_field(a, plain, other, 1.0);
+        double quadrature = 0.0;
+        for (const Face& f : bumped.faces) {
+            std::array<Eigen::Vector2d, 3> q;
+            for (int k = 0; k < 3; ++k) {
+                q[size_t(k)] = a.vertex_torus[size_t(f[size_t(k)])];
+                if (k > 0) q[size_t(k)] -= (q[size_t(k)] - q[0]).array().round().matrix();
+            }
+            const Eigen::Vector2d e1 = q[1] - q[0], e2 = q[2] - q[0];
+            const double area = 4.0 * M_PI * 0.5 * std::abs(e1.x() * e2.y() - e1.y() * e2.x());
+            for (const int v : f) quadrature += area / 3.0 * field[size_t(v)];
+        }
+        std::printf("difference field over the torus: quadrature %.5f, energy %.5f\n", quadrature, other.energy);
+        CHECK(std::abs(quadrature - other.energy) < 0.03 * other.energy);
+
+        // A family of tori of revolution thinning out: distances from the thickest grow along it,
+        // and the matrix obeys the triangle inequality.
+        std::vector<ConformalRepresentation> family;
+        for (const double r : {0.45, 0.4, 0.35, 0.3, 0.25})
+            family.push_back(representation_of(make_torus(1.0, r, 96), "torus"));
+        family.push_back(a);
+        const size_t n = family.size();
+        std::vector<double> d(n * n, 0.0);
+        for (size_t i = 0; i < n; ++i)
+            for (size_t j = i + 1; j < n; ++j)
+                d[i * n + j] = d[j * n + i] = shape_distance(family[i], family[j]).distance;
+        for (size_t j = 2; j + 1 < n; ++j) CHECK(d[j] > d[j - 1]);
+        double worst_slack = INFINITY;
+        for (size_t i = 0; i < n; ++i)
+            for (size_t j = 0; j < n; ++j)
+                for (size_t k = 0; k < n; ++k)
+                    if (i != j && j != k && i != k)
+                        worst_slack = std::min(worst_slack, d[i * n + k] + d[k * n + j] - d[i * n + j]);
+        std::printf("tori: distance from r = 0.45 to 0.4 .. 0.25: %.4f %.4f %.4f %.4f; smallest triangle slack %.2e\n",
+                    d[1], d[2], d[3], d[4], worst_slack);
+        CHECK(worst_slack > -1e-3);
+    }
+
     TEST_CASE("difference_field_is_zero_on_a_copy_sits_on_a_bump_and_integrates_to_the_energy") {
         const Mesh plain = make_icosphere(1.0, 4);
         Mesh bumped = make_icosphere(1.0, 4);
@@ -116,14 +240,67 @@ TEST_SUITE("signature") {
         CHECK(worst_slack > -1e-3);
     }
 
-    TEST_CASE("shape_comparison_refuses_higher_genus_and_open_surfaces_naming_them") {
+    TEST_CASE("genus2_shape_distance_on_the_canonical_surface_is_near_zero_for_a_copy_monotone_and_metric") {
+        // The same slab at two resolutions, the finer one turned and scaled: near zero against a
+        // clearly different genus-2 shape; the gap between the resolutions falls as they grow.
+        const ConformalRepresentation coarse = representation_of(make_genus_surface(2, 50), "slab 50");
+        const ConformalRepresentation a = representation_of(make_genus_surface(2, 64), "slab 64");
+        const ConformalRepresentation b =
+            representation_of(test::moved(make_genus_surface(2, 96), test::random_rotation(7), 2.2), "moved slab 96");
+        CHECK(a.domain == "canonical genus-2 surface");
+        const ShapeDistance coarse_gap = shape_distance(coarse, a), same = shape_distance(a, b);
+        // A family: the second hole widening.
+        std::vector<ConformalRepresentation> family;
+        for (const double radius : {0.8, 0.9, 1.0, 1.1})
+            family.push_back(
+                representation_of(make_ring_chain_surface({{-0.9, 0.0, 0.9}, {0.95, 0.0, radius}}, 0.45, 64), "rings"));
+        const ShapeDistance other = shape_distance(a, family.back());
+        std::printf(
+            "genus 2 on the canonical surface: slab at 50 / 64 vertices per hole %.4f, at 64 / 96 (turned, "
+            "scaled) %.4f (%d and %d vertices, pairing %s), to a chain of rings %.4f; ratio %.1f\n",
+            coarse_gap.distance, same.distance, a.vertices, b.vertices, a.canonical.pairing.c_str(), other.distance,
+            other.distance / same.distance);
+        CHECK(same.distance < coarse_gap.distance);
+        CHECK(same.distance < 0.2 * other.distance);
+        CHECK(shape_distance(b, a).distance == same.distance);
+        CHECK(shape_distance(a, a).distance < 1e-9);
+        CHECK(a.sphere_converged);
+        CHECK(b.sphere_converged);
+
+        family.push_back(a);
+        const size_t n = family.size();
+        std::vector<double> d(n * n, 0.0);
+        for (size_t i = 0; i < n; ++i)
+            for (size_t j = i + 1; j < n; ++j)
+                d[i * n + j] = d[j * n + i] = shape_distance(family[i], family[j]).distance;
+        std::printf("rings, second core radius 0.8 -> 0.9, 1.0, 1.1: %.4f %.4f %.4f\n", d[1], d[2], d[3]);
+        for (size_t j = 2; j + 1 < n; ++j) CHECK(d[j] > d[j - 1]);
+        double worst_slack = INFINITY;
+        for (size_t i = 0; i < n; ++i)
+            for (size_t j = 0; j < n; ++j)
+                for (size_t k = 0; k < n; ++k)
+                    if (i != j && j != k && i != k)
+                        worst_slack = std::min(worst_slack, d[i * n + k] + d[k * n + j] - d[i * n + j]);
+        std::printf("genus 2: smallest triangle slack %.2e\n", worst_slack);
+        CHECK(worst_slack > -1e-3);
+
+        // The difference field vanishes against itself and sits where the shapes differ.
+        const std::vector<double> field = difference_field(a, family.back(), other, 1.0);
+        CHECK(int(field.size()) == a.vertices);
+        CHECK(*std::max_element(field.begin(), field.end()) > 0.0);
+    }
+
+    TEST_CASE("shape_comparison_refuses_different_genera_and_open_surfaces_naming_them") {
         std::string message;
-        CHECK(status_of([] { conformal_representation(make_torus(1.0, 0.4, 24)); }, &message) ==
-              SMAP_ERROR_WRONG_TOPOLOGY);
-        CHECK(message.find("genus 1") != std::string::npos);
-        CHECK(status_of([] { conformal_representation(make_genus_surface(2, 24)); }, &message) ==
-              SMAP_ERROR_WRONG_TOPOLOGY);
-        CHECK(message.find("genus 2") != std::string::npos);
+        const ConformalRepresentation sphere = conformal_representation(make_icosphere(1.0, 2));
+        const ConformalRepresentation torus = conformal_representation(make_torus(1.0, 0.4, 24));
+        CHECK(status_of([&] { shape_distance(sphere, torus); }, &message) == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(message.find("genus 0 and 1") != std::string::npos);
+        RepresentationOptions coarse_canonical;
+        coarse_canonical.canonical_resolution = 12;
+        CHECK(status_of([&] { conformal_representation(make_genus_surface(2, 24), coarse_canonical); }, &message) ==
+              SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("canonical_resolution") != std::string::npos);
         CHECK(status_of([] { conformal_representation(make_disk(1.0, 16)); }, &message) == SMAP_ERROR_WRONG_TOPOLOGY);
         CHECK(message.find("1 boundary loop") != std::string::npos);
         RepresentationOptions o;

@@ -95,7 +95,7 @@ if(EMSCRIPTEN)
     add_compile_options(-pthread)
     # A Worker started while the caller blocks in join would never start (a browser's main thread
     # must return to its event loop first), so all of them are started with the module, and
-    # src/volume/parallel.h never asks for more: the pool plus the calling thread. STRICT=2 turns
+    # src/core/parallel.h never asks for more: the pool plus the calling thread. STRICT=2 turns
     # an exhausted pool into EAGAIN, which parallel.h absorbs, instead of a deadlock.
     math(EXPR smap_wasm_pool "${SMAP_WASM_MAX_THREADS} - 1")
     add_compile_definitions(SMAP_WASM_MAX_THREADS=${SMAP_WASM_MAX_THREADS})

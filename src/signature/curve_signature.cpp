@@ -3,6 +3,7 @@
 #include "conformal/annulus_map.h"
 #include "conformal/disk_map.h"
 #include "core/error.h"
+#include "core/parallel.h"
 #include "core/numbers.h"
 #include "mesh/editing.h"
 #include "moebius/moebius.h"
@@ -11,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <functional>
 #include <memory>
 
 namespace smap::signature {
@@ -222,8 +224,14 @@ CurveSignature curve_signature(const Mesh& mesh, const std::vector<int>& curve, 
     std::vector<int> left_faces, right_faces;
     for (int f = 0; f < surface->face_count(); ++f) (on_left[size_t(f)] ? left_faces : right_faces).push_back(f);
     if (right_faces.empty()) fail(SMAP_ERROR_INTERNAL, "the curve does not separate the surface");
-    Side left = extract_side(*surface, around, left_faces, curve);
-    Side right = extract_side(*surface, around, right_faces, curve);
+    // The two sides are independent until the - side's balancing: each is extracted and mapped
+    // on its own thread where there are two (core/parallel.h; progress is reported from the
+    // calling thread only).
+    Side left, right;
+    parallel_team(2, [&](int member, int team, TeamBarrier&) {
+        if (member == 0) left = extract_side(*surface, around, left_faces, curve);
+        if (member == 1 || team == 1) right = extract_side(*surface, around, right_faces, curve);
+    });
     progress.report(0.1);
 
     CurveSignature r;
@@ -236,6 +244,7 @@ CurveSignature curve_signature(const Mesh& mesh, const std::vector<int>& curve, 
         fail(SMAP_ERROR_BAD_GEOMETRY,
              std::string("the ") + which + " side of the curve has no vertex off the curve; refine the mesh there");
     };
+    std::function<void()> map_plus;  // the + side's map, set by the case below
     if (r.closed_surface) {
         if (options.marker >= 0) {
             if (right.from_original[size_t(options.marker)] >= 0)
@@ -259,20 +268,20 @@ CurveSignature curve_signature(const Mesh& mesh, const std::vector<int>& curve, 
                                                       " is not on the marker's side of the curve");
             plus_options.direction_vertex = d;
         }
-        const Connectivity& plus_c = plus->connectivity;
-        const conformal::DiskMapResult pm =
-            conformal::disk_map(plus->mesh, plus_c, plus_options, progress.sub(0.1, 0.45));
-        for (size_t i = 0; i < curve.size(); ++i) {
-            const Vec2& p = pm.uv[size_t(plus->curve[i])];
-            plus_z[i] = Complex(p.x(), p.y());
-        }
-        r.marker = plus->to_original[size_t(pm.marker)];
-        r.direction_vertex = options.direction_vertex;
+        map_plus = [&, plus_options] {
+            const conformal::DiskMapResult pm =
+                conformal::disk_map(plus->mesh, plus->connectivity, plus_options, progress.sub(0.1, 0.45));
+            for (size_t i = 0; i < curve.size(); ++i) {
+                const Vec2& p = pm.uv[size_t(plus->curve[i])];
+                plus_z[i] = Complex(p.x(), p.y());
+            }
+            r.marker = plus->to_original[size_t(pm.marker)];
+            r.direction_vertex = options.direction_vertex;
+        };
     } else {
         if (right.holds_boundary) std::swap(plus, minus);  // + is the annulus
         r.plus_side = plus == &left ? "left" : "right";
         no_interior_vertex(*minus, "disk");
-        const Connectivity& plus_c = plus->connectivity;
         conformal::AnnulusMapOptions annulus_options;
         annulus_options.inner_vertex = plus->curve[0];
         if (options.boundary_marker >= 0) {
@@ -289,15 +298,26 @@ CurveSignature curve_signature(const Mesh& mesh, const std::vector<int>& curve, 
                     lowest = int(v);
             annulus_options.marker = lowest;
         }
-        const conformal::AnnulusMapResult am =
-            conformal::annulus_map(plus->mesh, plus_c, annulus_options, progress.sub(0.1, 0.45));
-        for (size_t i = 0; i < curve.size(); ++i) {
-            const Vec2& p = am.uv[size_t(plus->curve[i])];
-            plus_z[i] = Complex(p.x(), p.y()) / std::abs(Complex(p.x(), p.y()));
-        }
-        r.boundary_marker = plus->to_original[size_t(am.marker)];
-        r.modulus = am.modulus;
+        map_plus = [&, annulus_options] {
+            const conformal::AnnulusMapResult am =
+                conformal::annulus_map(plus->mesh, plus->connectivity, annulus_options, progress.sub(0.1, 0.45));
+            for (size_t i = 0; i < curve.size(); ++i) {
+                const Vec2& p = am.uv[size_t(plus->curve[i])];
+                plus_z[i] = Complex(p.x(), p.y()) / std::abs(Complex(p.x(), p.y()));
+            }
+            r.boundary_marker = plus->to_original[size_t(am.marker)];
+            r.modulus = am.modulus;
+        };
     }
+    // The - side's first disk map does not depend on the + side's.
+    const Connectivity& minus_c = minus->connectivity;
+    conformal::DiskMapOptions minus_options;
+    conformal::DiskMapResult mm;
+    parallel_team(2, [&](int member, int team, TeamBarrier&) {
+        if (member == 0) map_plus();
+        if (member == 1 || team == 1) mm = conformal::disk_map(minus->mesh, minus_c, minus_options, Progress());
+    });
+    progress.report(0.7);
     r.plus_angles = oriented_angles(plus_z);
 
     // The - side: a disk map from its deepest vertex, then, where the + side's measure seen
@@ -312,9 +332,6 @@ CurveSignature curve_signature(const Mesh& mesh, const std::vector<int>& curve, 
         const double previous = i > 0 ? r.plus_angles[i - 1] : r.plus_angles[m - 1] - kTwoPi;
         plus_arcs[i] = 0.5 * (next - previous);
     }
-    const Connectivity& minus_c = minus->connectivity;
-    conformal::DiskMapOptions minus_options;
-    conformal::DiskMapResult mm = conformal::disk_map(minus->mesh, minus_c, minus_options, progress.sub(0.45, 0.7));
     const auto take_minus = [&] {
         for (size_t i = 0; i < m; ++i) {
             const Vec2& q = mm.uv[size_t(minus->curve[i])];

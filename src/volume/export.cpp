@@ -2,7 +2,7 @@
 
 #include "core/error.h"
 #include "io/image.h"
-#include "volume/parallel.h"
+#include "core/parallel.h"
 
 #include <algorithm>
 #include <cctype>

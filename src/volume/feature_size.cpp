@@ -1,6 +1,6 @@
 #include "volume/feature_size.h"
 
-#include "volume/parallel.h"
+#include "core/parallel.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 #include "core/error.h"
 #include "core/timing.h"
 #include "volume/messages.h"
-#include "volume/parallel.h"
+#include "core/parallel.h"
 
 #include <Eigen/SVD>
 

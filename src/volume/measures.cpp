@@ -1,7 +1,7 @@
 #include "volume/measures.h"
 
 #include "core/error.h"
-#include "volume/parallel.h"
+#include "core/parallel.h"
 
 #include <algorithm>
 #include <cmath>

@@ -6,7 +6,7 @@
 #include "mesh/geometry.h"
 #include "volume/feature_size.h"
 #include "volume/messages.h"
-#include "volume/parallel.h"
+#include "core/parallel.h"
 
 #include <algorithm>
 #include <chrono>

@@ -3,7 +3,7 @@
 #include "core/error.h"
 #include "io/io.h"
 #include "io/text.h"
-#include "volume/parallel.h"
+#include "core/parallel.h"
 
 #include <algorithm>
 #include <cctype>

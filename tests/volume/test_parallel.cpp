@@ -5,7 +5,7 @@
 // factorization split over threads gives the single-threaded answer.)
 #include <doctest.h>
 
-#include "volume/parallel.h"
+#include "core/parallel.h"
 
 #include <atomic>
 #include <chrono>
@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+using namespace smap;
 using namespace smap::volume;
 
 #if !defined(__EMSCRIPTEN__) || defined(__EMSCRIPTEN_PTHREADS__)

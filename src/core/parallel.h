@@ -1,5 +1,6 @@
-// smap volume: a minimal parallel loop for the dense kernels (evaluation, factorization updates,
-// grid sampling), and a team of threads that meets at barriers (the re-solve of least_squares.h).
+// smap core: a minimal parallel loop for the dense kernels (evaluation, factorization updates,
+// grid sampling), and a team of threads that meets at barriers (the re-solve of
+// volume/least_squares.h, the two sides of a curve signature).
 //
 // Natively, and in the threaded WebAssembly build (SMAP_WASM_THREADS: Emscripten pthreads, Web
 // Workers over a shared heap), the work is split into contiguous chunks run on std::thread. The
@@ -24,7 +25,7 @@
 #include <vector>
 #endif
 
-namespace smap::volume {
+namespace smap {
 
 // Number of worker threads to use for `requested` (0 = all hardware threads); always 1 in the
 // wasm build without threads.
@@ -142,4 +143,4 @@ void parallel_for(std::ptrdiff_t count, int threads, std::ptrdiff_t min_chunk, B
     });
 }
 
-}  // namespace smap::volume
+}  // namespace smap

@@ -6,8 +6,10 @@
 // Inputs: an ellipsoid (semi-axes 1, 1.5, 2) and a bumped copy tessellated at about 0.8 N, each
 // cut by two curves (the boundaries of the faces above z = 0.6 and below z = -0.6: two caps and a
 // band), paired by their signatures. Rows: the whole map (signatures of the five curves, the three
-// patch layouts per surface, both vertex tables), each stage of it, and the genus-0 sphere map of
-// the same pair (map_surfaces without curves). The ratio column is the time over the sphere map's.
+// patch layouts per surface, both vertex tables, the overlay refinement where straight image
+// triangles folded), each stage of it (the refinement's row: folded image triangles before and
+// after it, faces cut, vertices added, rounds), and the genus-0 sphere map of the same pair
+// (map_surfaces without curves). The ratio column is the time over the sphere map's.
 #include "bench_util.h"
 
 #include "mesh/editing.h"
@@ -58,20 +60,28 @@ int main(int argc, char** argv) {
     });
     const surfacemap::MapQuality q = surfacemap::map_quality(curves->map);
     char quality[160];
-    std::snprintf(quality, sizeof quality, "%s, mean D' %.3f, %d flips, paired %s",
-                  q.bijective ? "bijective" : "NOT bijective", q.mean_dilatation, q.flipped_triangles,
-                  curves->construction["pairing"].dump().c_str());
-    Row row =
-        measured_row("curve_map.total", "map by two curves (5 signatures, 6 layouts, tables)", size, whole, quality);
+    std::snprintf(quality, sizeof quality, "%s, mean D' %.3f, %d flips, %d degenerate, paired %s",
+                  q.bijective ? "certified bijective" : "NOT bijective", q.mean_dilatation, q.flipped_triangles,
+                  q.degenerate_triangles, curves->construction["pairing"].dump().c_str());
+    Row row = measured_row("curve_map.total", "map by two curves (5 signatures, 6 layouts, tables, fold refinement)",
+                           size, whole, quality);
     row.ratio = whole.seconds / baseline.seconds;
     table.add(row);
-    for (const char* stage : {"signatures", "patch_layouts", "point_location"}) {
+    const auto& folds = curves->construction["fold_refinement"];
+    for (const char* stage : {"signatures", "patch_layouts", "point_location", "fold_refinement"}) {
         Row part;
         part.key = std::string("curve_map.") + stage;
         part.input = std::string("  stage: ") + stage;
         part.size = size;
         part.seconds = curves->timings[stage].get<double>();
         part.ratio = part.seconds / baseline.seconds;
+        if (std::string(stage) == "fold_refinement") {
+            std::snprintf(quality, sizeof quality, "folded %d -> %d, %d faces cut, +%d vertices, %d rounds",
+                          folds["folded_before"].get<int>(), folds["folded_after"].get<int>(),
+                          folds["cut_faces"].get<int>(), folds["added_vertices"].get<int>(),
+                          folds["rounds"].get<int>());
+            part.quality = quality;
+        }
         table.add(part);
     }
     const surfacemap::MapQuality sq = surfacemap::map_quality(sphere->map);

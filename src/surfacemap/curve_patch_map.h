@@ -48,6 +48,15 @@
 // A point of a patch is carried across by its layout position, located among the partner
 // layout's triangles (location/periodic_locator.h); a point on a curve by its arc-length
 // fraction, exactly.
+// Where straight image triangles still fold (beside curves drawn as jagged region boundaries,
+// whose partners bend inside a source face's side along them), those faces are cut into their
+// overlay cells with the partner layout (fold_refinement.h, as the genus-0 construction does on
+// the sphere): each cell is one source layout triangle's part of one partner layout triangle,
+// where the map is linear, and a source side along a curve is cut at the fractions of the
+// partner curve's vertices, which go onto those vertices exactly. The cells spread to the
+// neighbouring faces whose sides along a curve the partner curve bends; other neighbours are cut
+// around the new vertices on their edges. The map's source is then that refinement, the input's
+// vertices first (stats.fold_refinement; options.fold_refinement_rounds 0 keeps it as laid out).
 //
 // Errors (smap::Error): SMAP_ERROR_WRONG_TOPOLOGY for a surface that is not one closed genus-0
 // component, or a patch that is neither a disk nor an annulus (naming the patch by its curves);
@@ -59,6 +68,7 @@
 
 #include "core/progress.h"
 #include "mesh/mesh.h"
+#include "surfacemap/fold_refinement.h"
 #include "surfacemap/surface_map.h"
 
 #include <memory>
@@ -74,6 +84,9 @@ struct CurvePatchMapOptions {
     // Where the target's curves start (below): turned so that the annuli go onto their partners
     // without twist (true), or as given (false: every curve's first vertices correspond).
     bool turn_target_curves = true;
+    // Rounds of refine_where_folded (fold_refinement.h) on the source, cut into its overlay cells
+    // with the partner layouts where straight image triangles fold; 0 keeps the source as laid out.
+    int fold_refinement_rounds = 6;
 };
 
 struct CurvePatch {
@@ -99,7 +112,8 @@ struct CurvePatchMapStats {
     // Edges joining two vertices of one curve off it, split at their midpoints before the layouts
     // (the source's refinement is the map's source; the target's is composed back onto it).
     int source_split_edges = 0, target_split_edges = 0;
-    double signature_seconds = 0.0, layout_seconds = 0.0, table_seconds = 0.0;
+    FoldRefinement fold_refinement;  // of the source, where its straight image triangles folded
+    double signature_seconds = 0.0, layout_seconds = 0.0, table_seconds = 0.0, fold_refinement_seconds = 0.0;
 };
 
 struct CurvePatchMap {

@@ -19,11 +19,6 @@ namespace smap::surfacemap {
 
 namespace {
 
-// A vertex of the overlay, named by what it is, so that every cell that has it finds the same one:
-// {0, v}: vertex v of the sphere-side source mesh; {1, w}: target vertex w; {2, a, b, c, d}: where
-// the source edge (a, b) crosses the target edge (c, d), both smaller index first.
-using OverlayKey = std::array<int, 5>;
-
 // Which side of the great circle through p and q (vertex indices pi, qi) the direction x lies on:
 // the exact sign of det[p, q, x], with the circle oriented from its smaller index. A direction on
 // the circle counts as left of the oriented circle: the same answer for the two faces that share
@@ -37,11 +32,6 @@ int side(const Vec3& p, int pi, const Vec3& q, int qi, const Vec3& x) {
     return s == 0 ? -1 : -s;
 }
 
-struct CellVertex {
-    OverlayKey key;
-    Vec3 bary;  // in the source face the cell lies in
-};
-
 // The start of a map's chain that the overlay reads: the spherical link, the direction the map
 // takes it in, and the refinement link before it where the map's source needed one for its
 // sphere map.
@@ -53,11 +43,10 @@ struct SphericalStart {
 
 // The source's sphere-side mesh (the input, or the refinement its sphere map is bijective on),
 // its spherical link to the target's, and the target's connectivity for walking across it.
-class Overlay {
+class SphereOverlay {
 public:
-    Overlay(const Mesh& input, const SphericalStart& start)
-        : input_(input),
-          source_link_(start.source_link),
+    SphereOverlay(const Mesh& input, const SphericalStart& start)
+        : source_link_(start.source_link),
           link_(*start.link),
           reversed_(start.reversed),
           sphere_side_(reversed_ ? *link_.mesh_b() : *link_.mesh_a()),
@@ -72,41 +61,10 @@ public:
             children_[size_t(source_link ? source_link->refinement().parent_face[size_t(g)] : g)].push_back(g);
     }
 
-    // The refinement of the input in which every face of `cut` is cut into its overlay cells,
-    // and every other face that then has vertices on its edges is cut so that none hangs. A face
-    // whose cells do not tile it (a degenerate configuration the rules below leave ambiguous) is
-    // left whole; `cut_faces` counts the faces that were cut.
-    CommonSubdivision refine(const std::set<int>& cut, int* cut_faces) {
-        added_.clear();
-        index_.clear();
-        on_edge_.clear();
-        std::vector<Face> faces;
-        std::vector<int> parents;
-        std::set<int> done;
-        for (int f : cut) {
-            std::vector<std::vector<CellVertex>> cells;
-            if (!cells_of(f, cells)) continue;
-            done.insert(f);
-            for (const auto& cell : cells) {
-                std::vector<int> ids;
-                for (const CellVertex& v : cell) ids.push_back(vertex_of(v.key, f, v.bary));
-                for (size_t i = 1; i + 1 < ids.size(); ++i) {
-                    faces.push_back({ids[0], ids[i], ids[i + 1]});
-                    parents.push_back(f);
-                }
-            }
-        }
-        if (cut_faces) *cut_faces = int(done.size());
-        for (int f = 0; f < input_.face_count(); ++f)
-            if (!done.count(f)) cut_around_edge_vertices(f, faces, parents);
-        return refinement_of_faces(input_, added_, std::move(faces), std::move(parents));
-    }
-
-private:
     // The cells of input face f: each child face of the sphere-side mesh intersected with every
     // target face it overlaps, on the sphere, as convex polygons in counter-clockwise order.
     // False when the cells' areas do not add up to the face's.
-    bool cells_of(int f, std::vector<std::vector<CellVertex>>& cells) const {
+    bool cells_of(int f, std::vector<std::vector<OverlayPoint>>& cells) const {
         for (int g : children_[size_t(f)]) {
             const Face& corners = sphere_side_.faces[size_t(g)];
             const std::vector<Vec3>& directions = sphere_side_directions_;
@@ -125,7 +83,7 @@ private:
             while (!queue.empty()) {
                 const int b = queue.back();
                 queue.pop_back();
-                std::vector<CellVertex> cell = cell_of(corners, a, b);
+                std::vector<OverlayPoint> cell = cell_of(corners, a, b);
                 if (cell.size() < 3) continue;
                 for (int k = 0; k < 3; ++k) {
                     const int h = target_connectivity_.opposite(3 * b + k);
@@ -135,7 +93,7 @@ private:
                     const Vec3 u = cell[i].bary - cell[0].bary, v = cell[i + 1].bary - cell[0].bary;
                     area += 0.5 * (u[1] * v[2] - u[2] * v[1]);
                 }
-                for (CellVertex& v : cell) v.bary = in_parent * v.bary;
+                for (OverlayPoint& v : cell) v.bary = in_parent * v.bary;
                 cells.push_back(std::move(cell));
             }
             if (!(std::abs(area - 0.5) < 1e-9)) return false;
@@ -143,14 +101,15 @@ private:
         return true;
     }
 
+private:
     // Child face (corners, directions a) intersected with target face b: the child's corners
     // inside b, b's corners inside the child, and the crossings of their edges, every one of them
     // decided by exact orientation signs (side()). Barycentric coordinates in the child.
-    std::vector<CellVertex> cell_of(const Face& corners, const std::array<Vec3, 3>& a, int b) const {
+    std::vector<OverlayPoint> cell_of(const Face& corners, const std::array<Vec3, 3>& a, int b) const {
         const Face& t = target_.faces[size_t(b)];
         const std::vector<Vec3>& sphere = target_directions_;
         const std::array<Vec3, 3> p = {sphere[size_t(t[0])], sphere[size_t(t[1])], sphere[size_t(t[2])]};
-        std::vector<CellVertex> cell;
+        std::vector<OverlayPoint> cell;
         for (int k = 0; k < 3; ++k) {
             bool inside = true;
             for (int j = 0; j < 3 && inside; ++j) inside = side(p[j], t[j], p[(j + 1) % 3], t[(j + 1) % 3], a[k]) > 0;
@@ -194,12 +153,87 @@ private:
         // Convex: counter-clockwise by angle about the mean, in the child's (b1, b2) plane, which
         // keeps the child's orientation.
         Vec3 mean = Vec3::Zero();
-        for (const CellVertex& v : cell) mean += v.bary;
+        for (const OverlayPoint& v : cell) mean += v.bary;
         mean /= double(cell.size());
-        std::sort(cell.begin(), cell.end(), [&](const CellVertex& x, const CellVertex& y) {
+        std::sort(cell.begin(), cell.end(), [&](const OverlayPoint& x, const OverlayPoint& y) {
             return std::atan2(x.bary[2] - mean[2], x.bary[1] - mean[1]) < std::atan2(y.bary[2] - mean[2], y.bary[1] - mean[1]);
         });
         return cell;
+    }
+
+    const RefinementLink* source_link_;
+    const SphericalLink& link_;
+    bool reversed_;
+    const Mesh& sphere_side_;
+    const std::vector<Vec3>& sphere_side_directions_;
+    const Mesh& target_;
+    const std::vector<Vec3>& target_directions_;
+    Connectivity target_connectivity_;
+    std::vector<std::vector<int>> children_;  // per input face, its faces on the sphere-side mesh
+};
+
+// The refinement of a map's source in which chosen faces are cut into their overlay cells.
+class OverlayRefiner {
+public:
+    OverlayRefiner(const Mesh& input, const Connectivity& connectivity, OverlayCells cells, OverlaySpreads spreads)
+        : input_(input), connectivity_(connectivity), cells_(std::move(cells)), spreads_(std::move(spreads)) {}
+
+    // The refinement of the input in which every face of `cut` is cut into its overlay cells,
+    // and every other face that then has vertices on its edges is cut so that none hangs. A face
+    // whose cells do not tile it (a degenerate configuration the rules below leave ambiguous) is
+    // left whole; `cut_faces` counts the faces that were cut.
+    CommonSubdivision refine(const std::set<int>& cut, int* cut_faces) {
+        added_.clear();
+        index_.clear();
+        on_edge_.clear();
+        std::vector<Face> faces;
+        std::vector<int> parents;
+        std::set<int> done;
+        const auto overlay = [&](int f) {
+            std::vector<std::vector<OverlayPoint>> cells;
+            if (!cells_(f, cells)) return false;
+            done.insert(f);
+            for (const auto& cell : cells) {
+                std::vector<int> ids;
+                for (const OverlayPoint& v : cell) ids.push_back(vertex_of(v.key, f, v.bary));
+                for (size_t i = 1; i + 1 < ids.size(); ++i) {
+                    faces.push_back({ids[0], ids[i], ids[i + 1]});
+                    parents.push_back(f);
+                }
+            }
+            return true;
+        };
+        // Faces that then have vertices on their edges (neighbours of cut faces) and that the
+        // construction wants in cells too, and so on for theirs.
+        std::vector<int> queue;
+        const auto cut_with_neighbours = [&](int f) {
+            if (!overlay(f)) return;
+            for (int k = 0; k < 3; ++k) {
+                const int h = connectivity_.opposite(3 * f + k);
+                if (h >= 0) queue.push_back(Connectivity::face_of(h));
+            }
+        };
+        for (int f : cut) cut_with_neighbours(f);
+        std::set<int> tried;
+        while (spreads_ && !queue.empty()) {
+            const int f = queue.back();
+            queue.pop_back();
+            if (done.count(f) || tried.count(f) || !has_edge_vertices(f)) continue;
+            tried.insert(f);
+            if (spreads_(f)) cut_with_neighbours(f);
+        }
+        if (cut_faces) *cut_faces = int(done.size());
+        for (int f = 0; f < input_.face_count(); ++f)
+            if (!done.count(f)) cut_around_edge_vertices(f, faces, parents);
+        return refinement_of_faces(input_, added_, std::move(faces), std::move(parents));
+    }
+
+private:
+    bool has_edge_vertices(int f) const {
+        const Face& t = input_.faces[size_t(f)];
+        for (int k = 0; k < 3; ++k)
+            if (on_edge_.count({std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])})) return true;
+        return false;
     }
 
     // The refined mesh's vertex for a key: an input vertex keeps its index; any other is added
@@ -268,16 +302,9 @@ private:
     }
 
     const Mesh& input_;
-    const RefinementLink* source_link_;
-    const SphericalLink& link_;
-    bool reversed_;
-    const Mesh& sphere_side_;
-    const std::vector<Vec3>& sphere_side_directions_;
-    const Mesh& target_;
-    const std::vector<Vec3>& target_directions_;
-    Connectivity target_connectivity_;
-    std::vector<std::vector<int>> children_;  // per input face, its faces on the sphere-side mesh
-
+    const Connectivity& connectivity_;
+    OverlayCells cells_;
+    OverlaySpreads spreads_;
     std::vector<FacePoint> added_;
     std::map<OverlayKey, int> index_;
     std::map<std::pair<int, int>, std::vector<std::pair<double, int>>> on_edge_;
@@ -305,19 +332,33 @@ SphericalStart spherical_start(const SurfaceMap& map) {
 
 SurfaceMap refine_where_folded(const SurfaceMap& map, int max_rounds, FoldRefinement* summary,
                                const FoldedFaces& folded_faces) {
+    const SphericalStart start = spherical_start(map);
+    if (!start.link) return refine_where_folded(map, OverlayCells{}, max_rounds, summary, folded_faces);
+    std::unique_ptr<SphereOverlay> overlay;  // built only where something folds
+    return refine_where_folded(
+        map,
+        [&](int f, std::vector<std::vector<OverlayPoint>>& cells) {
+            if (!overlay) overlay = std::make_unique<SphereOverlay>(map.source(), start);
+            return overlay->cells_of(f, cells);
+        },
+        max_rounds, summary, folded_faces);
+}
+
+SurfaceMap refine_where_folded(const SurfaceMap& map, const OverlayCells& cells_of, int max_rounds,
+                               FoldRefinement* summary, const FoldedFaces& folded_faces,
+                               const OverlaySpreads& spreads) {
     const FoldedFaces judge = folded_faces ? folded_faces : FoldedFaces(folded_image_faces);
     FoldRefinement s;
     std::vector<int> folded = judge(map);
     s.folded_before = s.folded_after = int(folded.size());
-    const SphericalStart start = spherical_start(map);
-    if (folded.empty() || max_rounds <= 0 || !start.link) {
+    if (folded.empty() || max_rounds <= 0 || !cells_of) {
         if (summary) *summary = s;
         return map;
     }
     const std::shared_ptr<const Mesh>& input = map.source_ptr();
     const Connectivity input_connectivity(*input);
     const TopologySummary topology = summarize_topology(*input, input_connectivity);
-    Overlay overlay(*input, start);
+    OverlayRefiner overlay(*input, input_connectivity, cells_of, spreads);
     std::set<int> cut(folded.begin(), folded.end());
     SurfaceMap best = map;
     while (s.rounds < max_rounds) {

@@ -21,11 +21,15 @@
 // in order, carries its channels (texture coordinates, seams), and is the returned map's
 // source(). A map without folds, or not built on a spherical link (the genus-0 construction),
 // is returned as it is; so is one whose refinement would not be a closed surface of the input's
-// topology.
+// topology. Other constructions that are linear on known cells give them to the second overload
+// (the map by feature curves: each source face's layout triangle against its partner patch's
+// layout triangles, curve_patch_map.h); the rounds, the cuts around edge vertices and the judge
+// are the same.
 #pragma once
 
 #include "surfacemap/surface_map.h"
 
+#include <array>
 #include <functional>
 #include <vector>
 
@@ -44,7 +48,37 @@ struct FoldRefinement {
 // with the map instead (texture transfer: the faces whose transferred UV triangles flip).
 using FoldedFaces = std::function<std::vector<int>(const SurfaceMap&)>;
 
+// A vertex of the overlay, named by what it is, so that every cell that has it finds the same
+// one: {0, v}: vertex v of the source (an input vertex when v is below the input's vertex count;
+// else one of the refinement the overlay is computed on, the genus-0 sphere map's); {1, w}: target
+// vertex w; {2, a, b, c, d}: where the source edge (a, b) crosses the target edge (c, d), both
+// smaller index first. Other first entries are the caller's.
+using OverlayKey = std::array<int, 5>;
+
+struct OverlayPoint {
+    OverlayKey key;
+    Vec3 bary;  // in the source face the cell lies in
+};
+
+// The overlay cells of source face f (each a convex polygon, counter-clockwise, of points named by
+// their keys, so that neighbouring faces' cells share their vertices); false when they do not
+// tile the face, which is then left whole.
+using OverlayCells = std::function<bool(int face, std::vector<std::vector<OverlayPoint>>& cells)>;
+
+// The genus-0 construction's map: its cells computed on the sphere (above).
 SurfaceMap refine_where_folded(const SurfaceMap& map, int max_rounds, FoldRefinement* summary = nullptr,
                                const FoldedFaces& folded_faces = {});
+
+// Whether a face that is not among those cut into cells, but has overlay vertices on its edges,
+// is cut into its cells too (and then so on for its neighbours) rather than around those
+// vertices: the map by curves spreads the cells along a curve over the faces whose side along it
+// the partner curve bends, where a fan or a star would keep a straight image across the bend.
+using OverlaySpreads = std::function<bool(int face)>;
+
+// Any map, with the cells its construction knows (the map by curves: its patch layouts,
+// curve_patch_map.h): the same rounds, refinement and judge as above.
+SurfaceMap refine_where_folded(const SurfaceMap& map, const OverlayCells& cells, int max_rounds,
+                               FoldRefinement* summary = nullptr, const FoldedFaces& folded_faces = {},
+                               const OverlaySpreads& spreads = {});
 
 }  // namespace smap::surfacemap

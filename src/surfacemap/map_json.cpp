@@ -181,6 +181,7 @@ nlohmann::ordered_json curve_patch_json(const CurvePatchMapStats& stats) {
         patches.push_back(std::move(patch));
     }
     j["patches"] = std::move(patches);
+    j["fold_refinement"] = fold_refinement_json(stats.fold_refinement);
     return j;
 }
 

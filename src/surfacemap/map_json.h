@@ -78,7 +78,9 @@ nlohmann::ordered_json hyperbolic_json(const HyperbolicMapStats& stats, size_t l
 // source curve, the target vertex its first vertex goes onto), "split_edges": {"source",
 // "target"} (edges split before the layouts), "patches": [{"kind"
 // ("disk" or "annulus"), "source_curves", "source_faces", "target_faces", "weights": {"source",
-// "target"}, "layout_flips": {"source", "target"}, "twist": {"source", "target"} (annuli)}, ...]}.
+// "target"}, "layout_flips": {"source", "target"}, "twist": {"source", "target"} (annuli)}, ...],
+// "fold_refinement": {"folded_before", "folded_after", "rounds", "cut_faces", "added_vertices"} (the
+// source cut into overlay cells where its straight image triangles folded)}.
 nlohmann::ordered_json curve_patch_json(const CurvePatchMapStats& stats);
 // The tables of a map.
 MapTables map_tables(const SurfaceMap& map);

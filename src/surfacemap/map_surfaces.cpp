@@ -35,6 +35,16 @@ std::string counted(int n, const char* one, const char* many) {
     return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
+// "; source cut into overlay cells where its image folded (...)", or nothing when it was not.
+std::string fold_refinement_summary(const FoldRefinement& folds) {
+    if (folds.added_vertices == 0) return "";
+    return "; source cut into overlay cells where its image folded (" + std::to_string(folds.folded_before) +
+           " triangles folded, " + std::to_string(folds.cut_faces) + " faces cut, +" +
+           std::to_string(folds.added_vertices) + " vertices in " + std::to_string(folds.rounds) +
+           (folds.rounds == 1 ? " round" : " rounds") +
+           (folds.folded_after > 0 ? ", " + std::to_string(folds.folded_after) + " still folded" : "") + ")";
+}
+
 std::string genus0_summary(const Genus0Map& r) {
     std::string summary = r.alignment.method + " alignment";
     const AlignmentChoice& choice = r.alignment.choice;
@@ -45,13 +55,7 @@ std::string genus0_summary(const Genus0Map& r) {
             summary += format("; runner-up %.4g, ", choice.runner_up_score) + choice.runner_up;
         summary += ")";
     }
-    const FoldRefinement& folds = r.stats.fold_refinement;
-    if (folds.added_vertices > 0)
-        summary += "; source cut into overlay cells where its image folded (" + std::to_string(folds.folded_before) +
-                   " triangles folded, " + std::to_string(folds.cut_faces) + " faces cut, +" +
-                   std::to_string(folds.added_vertices) + " vertices in " + std::to_string(folds.rounds) +
-                   (folds.rounds == 1 ? " round" : " rounds") +
-                   (folds.folded_after > 0 ? ", " + std::to_string(folds.folded_after) + " still folded" : "") + ")";
+    summary += fold_refinement_summary(r.stats.fold_refinement);
     for (const auto* sphere : {&r.stats.source_sphere, &r.stats.target_sphere})
         if (sphere->added_vertices > 0)
             summary += std::string(sphere == &r.stats.source_sphere ? "; source" : "; target") +
@@ -138,6 +142,7 @@ BuiltMap curve_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
     curves.target_curves = options.target_curves;
     curves.pairing = options.curve_pairing;
     curves.turn_target_curves = options.turn_target_curves;
+    curves.fold_refinement_rounds = options.genus0.fold_refinement_rounds;
     CurvePatchMap r = map_by_curves(std::move(source), std::move(target), curves, progress);
     const CurvePatchMapStats& s = r.stats;
     int disks = 0;
@@ -158,7 +163,7 @@ BuiltMap curve_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
                    "piecewise map by " + std::to_string(s.pairing.size()) + " feature curves (" +
                        counted(disks, "disk", "disks") + ", " +
                        counted(int(s.patches.size()) - disks, "annulus", "annuli") + "), curves paired by " +
-                       s.pairing_origin,
+                       s.pairing_origin + fold_refinement_summary(s.fold_refinement),
                    nlohmann::ordered_json::object(),
                    {},
                    std::move(source_loops),
@@ -168,6 +173,7 @@ BuiltMap curve_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
     built.timings["signatures"] = s.signature_seconds;
     built.timings["patch_layouts"] = s.layout_seconds;
     built.timings["point_location"] = s.table_seconds;
+    built.timings["fold_refinement"] = s.fold_refinement_seconds;
     return built;
 }
 

@@ -5,6 +5,7 @@
 #include "signature/signature_fixtures.h"
 #include "surfacemap/map_quality.h"
 #include "surfacemap/map_surfaces.h"
+#include "surfacemap/refinement_link.h"
 #include "test_support.h"
 
 #include <doctest.h>
@@ -72,6 +73,32 @@ double largest_displacement(const SurfaceMap& map, Expected&& expected) {
     for (size_t v = 0; v < images.size(); ++v)
         worst = std::max(worst, (images[v] - expected(map.source().positions[v])).norm());
     return worst / diagonal_of(map.target());
+}
+
+// The largest distance between the images of a point of a curve edge (0.7 of the way from its
+// first vertex), seen from the faces of `mesh` on either side: the map's source, or the mesh that
+// `refinement` (the map's first step) refines.
+double largest_gap_across_curves(const SurfaceMap& map, const Mesh& mesh, const std::vector<std::vector<int>>& curves,
+                                 const RefinementLink* refinement = nullptr) {
+    const Connectivity connectivity(mesh);
+    double largest = 0.0;
+    for (const std::vector<int>& curve : curves)
+        for (size_t i = 0; i < curve.size(); ++i) {
+            const int a = curve[i], b = curve[(i + 1) % curve.size()];
+            const int h = find_halfedge(connectivity, a, b), o = connectivity.opposite(h);
+            Vec3 images[2];
+            for (int side = 0; side < 2; ++side) {
+                const int f = Connectivity::face_of(side == 0 ? h : o);
+                SurfacePoint p{f, Vec3::Zero()};
+                for (int k = 0; k < 3; ++k) {
+                    if (mesh.faces[size_t(f)][size_t(k)] == a) p.bary[k] = 0.7;
+                    if (mesh.faces[size_t(f)][size_t(k)] == b) p.bary[k] = 0.3;
+                }
+                images[side] = position_of(map.target(), map.evaluate(refinement ? refinement->a_to_b(p).point : p));
+            }
+            largest = std::max(largest, (images[0] - images[1]).norm());
+        }
+    return largest;
 }
 
 std::string failure_of(const std::function<void()>& call, smap_status& status) {
@@ -218,24 +245,7 @@ TEST_SUITE("surfacemap") {
         // are the icosphere's.)
         const Mesh& refined = map.source();
         CHECK(refined.vertex_count() - source.vertex_count() == built.construction["split_edges"]["source"]);
-        const Connectivity connectivity(refined);
-        double largest_gap = 0.0;
-        for (const auto* curve : {&source_north, &source_south})
-            for (size_t i = 0; i < curve->size(); ++i) {
-                const int a = (*curve)[i], b = (*curve)[(i + 1) % curve->size()];
-                const int h = find_halfedge(connectivity, a, b), o = connectivity.opposite(h);
-                Vec3 images[2];
-                for (int side = 0; side < 2; ++side) {
-                    const int f = Connectivity::face_of(side == 0 ? h : o);
-                    SurfacePoint p{f, Vec3::Zero()};
-                    for (int k = 0; k < 3; ++k) {
-                        if (refined.faces[size_t(f)][size_t(k)] == a) p.bary[k] = 0.7;
-                        if (refined.faces[size_t(f)][size_t(k)] == b) p.bary[k] = 0.3;
-                    }
-                    images[side] = position_of(target, map.evaluate(p));
-                }
-                largest_gap = std::max(largest_gap, (images[0] - images[1]).norm());
-            }
+        const double largest_gap = largest_gap_across_curves(map, refined, {source_north, source_south});
         CHECK(largest_gap < 1e-12);
     }
 
@@ -260,6 +270,62 @@ TEST_SUITE("surfacemap") {
         // The first curve keeps its start; the second's start is where the turn put it.
         CHECK(turned.construction["target_starts"][0] == target_curves[0][0]);
         CHECK(turned.target_loops[1].front() == turned.construction["target_starts"][1]);
+    }
+
+    TEST_CASE("curve map: where straight images fold beside jagged curves, overlay cells make it bijective") {
+        // bench_curve_map's pair at 3000 vertices: an ellipsoid onto a bumped one, each cut by the
+        // boundaries of the faces above z = 0.6 and below z = -0.6 (jagged vertex cycles: two caps
+        // and a band). Laid out as it is, a few straight image triangles beside the curves fold.
+        const Mesh source = make_ellipsoid(1.0, 1.5, 2.0, 105);
+        Mesh bumped = make_ellipsoid(1.0, 1.5, 2.0, 95);
+        for (Vec3& p : bumped.positions)
+            p *= 1.0 + 0.15 * std::exp(-4.0 * (p.normalized() - Vec3(1, 0, 0)).squaredNorm());
+        const auto curves = [](const Mesh& m) {
+            return std::vector<std::vector<int>>{test::region_boundary(m, [](const Vec3& c) { return c.z() > 0.6; }),
+                                                 test::region_boundary(m, [](const Vec3& c) { return c.z() < -0.6; })};
+        };
+        MapOptions options;
+        options.source_curves = curves(source);
+        options.target_curves = curves(bumped);
+        options.genus0.fold_refinement_rounds = 0;
+        const auto source_ptr = std::make_shared<const Mesh>(source);
+        const auto target_ptr = std::make_shared<const Mesh>(bumped);
+        const BuiltMap kept = map_surfaces(source_ptr, target_ptr, options);
+        options.genus0.fold_refinement_rounds = MapOptions{}.genus0.fold_refinement_rounds;
+        const BuiltMap built = map_surfaces(source_ptr, target_ptr, options);
+        const MapQuality before = map_quality(kept.map), q = map_quality(built.map);
+        const auto& refinement = built.construction["fold_refinement"];
+        MESSAGE("folded image triangles: " << before.flipped_triangles + before.degenerate_triangles << " as laid out, "
+                                           << q.flipped_triangles + q.degenerate_triangles << " refined ("
+                                           << refinement.dump() << "); " << built.summary);
+        const int folded = before.flipped_triangles + before.degenerate_triangles;
+        CHECK(folded > 0);
+        CHECK_FALSE(before.bijective);
+        CHECK(kept.construction["fold_refinement"]["cut_faces"] == 0);
+        CHECK(refinement["folded_before"] == folded);
+        CHECK(refinement["folded_after"] == 0);
+        CHECK(refinement["cut_faces"] > 0);
+        CHECK(built.timings.contains("fold_refinement"));
+        CHECK(q.flipped_triangles == 0);
+        CHECK(q.degenerate_triangles == 0);
+        CHECK(q.bijective);
+        CHECK(folded_image_faces(built.map).empty());
+
+        // The refinement only adds vertices: those of the map as laid out come first and keep their images.
+        const Mesh& laid_out = kept.map.source();
+        REQUIRE(built.map.source().vertex_count() == laid_out.vertex_count() + int(refinement["added_vertices"]));
+        const std::vector<Vec3> old_images = kept.map.image_positions(), new_images = built.map.image_positions();
+        double moved = 0.0;
+        for (int v = 0; v < laid_out.vertex_count(); ++v)
+            moved = std::max(moved, (new_images[size_t(v)] - old_images[size_t(v)]).norm());
+        CHECK(moved < 1e-12);
+
+        // Continuous across the curves: a point of a curve edge, seen from the refined faces on
+        // either side, has one image.
+        const auto* link = dynamic_cast<const RefinementLink*>(built.map.steps().front().link.get());
+        REQUIRE(link != nullptr);
+        const double largest_gap = largest_gap_across_curves(built.map, laid_out, options.source_curves, link);
+        CHECK(largest_gap < 1e-12);
     }
 
     TEST_CASE("curve map: refusals name the problem") {

@@ -7,6 +7,7 @@
 #include "location/periodic_locator.h"
 #include "mesh/connectivity.h"
 #include "mesh/editing.h"
+#include "mesh/geometry.h"
 #include "mesh/intrinsic_triangulation.h"
 #include "mesh/predicates.h"
 #include "mesh/topology_summary.h"
@@ -576,6 +577,90 @@ Location carry(const Segmentation& from, const Segmentation& to, const SurfacePo
     return found;
 }
 
+// One patch's conformal representation per vertex of its layout (header): log lambda from the
+// one-ring areas within the patch (a curve vertex's ring is cut there on both sides alike), H,
+// and the layout one-ring areas (the quadrature weights).
+struct PatchValues {
+    std::vector<double> log_lambda, mean_curvature, weight;
+};
+
+PatchValues patch_values(const Segmentation& g, const PatchLayout& layout, const std::vector<double>& h,
+                         double to_4pi) {
+    const Mesh& mesh = *g.mesh;
+    const size_t n = layout.sub.mesh.positions.size();
+    const double scale = layout.disk ? 1.0 / (kDiskRadius * kDiskRadius) : 1.0 / kCylinderHeight;
+    PatchValues r;
+    std::vector<double> surface(n, 0.0);
+    r.weight.assign(n, 0.0);
+    for (size_t f = 0; f < layout.sub.mesh.faces.size(); ++f) {
+        const auto& q = layout.corners[f];
+        const Point2 e1 = q[1] - q[0], e2 = q[2] - q[0];
+        const double flat = 0.5 * std::abs(e1.x() * e2.y() - e1.y() * e2.x()) * scale;
+        const Face& parent = mesh.faces[size_t(layout.sub.face_to_parent[f])];
+        const Vec3& a = mesh.positions[size_t(parent[0])];
+        const double curved =
+            0.5 * (mesh.positions[size_t(parent[1])] - a).cross(mesh.positions[size_t(parent[2])] - a).norm() * to_4pi;
+        for (const int v : layout.sub.mesh.faces[f]) {
+            surface[size_t(v)] += curved / 3.0;
+            r.weight[size_t(v)] += flat / 3.0;
+        }
+    }
+    r.log_lambda.resize(n);
+    r.mean_curvature.resize(n);
+    for (size_t v = 0; v < n; ++v) {
+        r.log_lambda[v] = std::log(std::max(surface[v], 1e-300) / std::max(r.weight[v], 1e-300));
+        r.mean_curvature[v] = h[size_t(layout.sub.vertex_to_parent[v])];
+    }
+    return r;
+}
+
+// The patches compared on their canonical domains (header): each term per patch, and its
+// integrand per vertex of the source.
+void compare_patches(const Segmentation& s, const Segmentation& t, CurvePatchMapStats& stats) {
+    // Both surfaces scaled to area 4 pi: areas by to_4pi, lengths by its root, H by its inverse.
+    const auto scaled_curvature = [](const Mesh& mesh, double& to_4pi) {
+        const double area = total_area(mesh);
+        to_4pi = area > 0.0 ? 4.0 * kPi / area : 1.0;
+        std::vector<double> h = mean_curvature(mesh);
+        for (double& x : h) x /= std::sqrt(to_4pi);
+        return h;
+    };
+    double source_scale = 1.0, target_scale = 1.0;
+    const std::vector<double> source_h = scaled_curvature(*s.mesh, source_scale);
+    const std::vector<double> target_h = scaled_curvature(*t.mesh, target_scale);
+    const size_t n = size_t(s.mesh->vertex_count());
+    stats.lambda_difference.assign(n, 0.0);
+    stats.curvature_difference.assign(n, 0.0);
+    for (size_t p = 0; p < s.layouts.size(); ++p) {
+        const PatchLayout& a = s.layouts[p];
+        const PatchLayout& b = t.layouts[size_t(s.partner[p])];
+        const PatchValues from = patch_values(s, a, source_h, source_scale);
+        const PatchValues onto = patch_values(t, b, target_h, target_scale);
+        std::vector<Point2> at(a.sub.mesh.positions.size());
+        for (size_t f = 0; f < a.sub.mesh.faces.size(); ++f)
+            for (int k = 0; k < 3; ++k) at[size_t(a.sub.mesh.faces[f][size_t(k)])] = a.corners[f][size_t(k)];
+        CurvePatch& info = stats.patches[p];
+        for (size_t v = 0; v < at.size(); ++v) {
+            const Location found = b.locator.locate(at[v]);
+            const Face& corners = b.sub.mesh.faces[size_t(found.point.face)];
+            double f = 0.0, h = 0.0;
+            for (int k = 0; k < 3; ++k) {
+                f += found.point.bary[k] * onto.log_lambda[size_t(corners[size_t(k)])];
+                h += found.point.bary[k] * onto.mean_curvature[size_t(corners[size_t(k)])];
+            }
+            const double dl = (from.log_lambda[v] - f) * (from.log_lambda[v] - f);
+            const double dh = (from.mean_curvature[v] - h) * (from.mean_curvature[v] - h);
+            info.lambda_energy += from.weight[v] * dl;
+            info.curvature_energy += from.weight[v] * dh;
+            // A curve vertex belongs to two patches; its field is the mean of the two sides'.
+            const size_t u = size_t(a.sub.vertex_to_parent[v]);
+            const double share = s.curve_of_vertex[u] >= 0 ? 0.5 : 1.0;
+            stats.lambda_difference[u] += share * dl;
+            stats.curvature_difference[u] += share * dh;
+        }
+    }
+}
+
 class CurvePatchLink : public MapLink {
 public:
     CurvePatchLink(std::shared_ptr<const Segmentation> a, std::shared_ptr<const Segmentation> b)
@@ -1061,6 +1146,7 @@ CurvePatchMap map_by_curves(std::shared_ptr<const Mesh> source, std::shared_ptr<
         stats.patches.push_back(info);
         progress.report(0.4 + 0.4 * double(p + 1) / double(s->patch_faces.size()));
     }
+    compare_patches(*s, *t, stats);
     stats.layout_seconds = seconds_since(layout_start);
 
     const auto table_start = Clock::now();

@@ -48,6 +48,17 @@
 // A point of a patch is carried across by its layout position, located among the partner
 // layout's triangles (location/periodic_locator.h); a point on a curve by its arc-length
 // fraction, exactly.
+//
+// Corresponding patches are compared on their common canonical domain (section 3.3.2), the unit
+// disk or the cylinder of circumference and height 1: with both surfaces scaled to area 4 pi, the
+// conformal factor lambda of a vertex is its one-ring area over the one-ring area of its layout,
+// H its mean curvature (mesh/geometry.h), and the matching energy of a patch pair is
+//     E = integral over the domain of |log lambda_s - log lambda_t|^2 + beta |H_s - H_t|^2,
+// by quadrature at the source patch's vertices (their layout one-ring areas), the target's values
+// interpolated where each lies in the target's layout. log lambda, as in the shape comparison
+// (signature/conformal_representation.h): bounded where lambda is not. The harmonic layouts are
+// conformal only where the patch is (a rotationally symmetric cap, say), so lambda is the layout's
+// area density.
 // Where straight image triangles still fold (beside curves drawn as jagged region boundaries,
 // whose partners bend inside a source face's side along them), those faces are cut into their
 // overlay cells with the partner layout (fold_refinement.h, as the genus-0 construction does on
@@ -97,6 +108,9 @@ struct CurvePatch {
     int source_layout_flips = 0, target_layout_flips = 0;
     double twist = 0.0;  // annulus: b - a of the source layout, then of the target's (|.| <= 1/2)
     double target_twist = 0.0;
+    // The patches compared on their common canonical domain (below): the two terms of the matching
+    // energy, E = lambda_energy + beta curvature_energy.
+    double lambda_energy = 0.0, curvature_energy = 0.0;
 };
 
 struct CurvePatchMapStats {
@@ -112,6 +126,10 @@ struct CurvePatchMapStats {
     // Edges joining two vertices of one curve off it, split at their midpoints before the layouts
     // (the source's refinement is the map's source; the target's is composed back onto it).
     int source_split_edges = 0, target_split_edges = 0;
+    // Per vertex of the laid-out source (the map's source before the fold refinement, whose
+    // vertices come first in the map's source): the integrand of each term of the matching energy
+    // at its domain point, the difference field of figure 10.
+    std::vector<double> lambda_difference, curvature_difference;
     FoldRefinement fold_refinement;  // of the source, where its straight image triangles folded
     double signature_seconds = 0.0, layout_seconds = 0.0, table_seconds = 0.0, fold_refinement_seconds = 0.0;
 };

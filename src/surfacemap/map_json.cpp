@@ -169,6 +169,7 @@ nlohmann::ordered_json curve_patch_json(const CurvePatchMapStats& stats) {
     j["unturned_curves"] = stats.unturned_curves;
     j["split_edges"] = {{"source", stats.source_split_edges}, {"target", stats.target_split_edges}};
     nlohmann::ordered_json patches = nlohmann::ordered_json::array();
+    double lambda_energy = 0.0, curvature_energy = 0.0;
     for (const CurvePatch& p : stats.patches) {
         nlohmann::ordered_json patch;
         patch["kind"] = p.kind;
@@ -178,9 +179,13 @@ nlohmann::ordered_json curve_patch_json(const CurvePatchMapStats& stats) {
         patch["weights"] = {{"source", p.source_weights}, {"target", p.target_weights}};
         patch["layout_flips"] = {{"source", p.source_layout_flips}, {"target", p.target_layout_flips}};
         if (p.kind == "annulus") patch["twist"] = {{"source", number(p.twist)}, {"target", number(p.target_twist)}};
+        patch["matching_energy"] = {{"lambda", number(p.lambda_energy)}, {"curvature", number(p.curvature_energy)}};
         patches.push_back(std::move(patch));
+        lambda_energy += p.lambda_energy;
+        curvature_energy += p.curvature_energy;
     }
     j["patches"] = std::move(patches);
+    j["matching_energy"] = {{"lambda", number(lambda_energy)}, {"curvature", number(curvature_energy)}};
     j["fold_refinement"] = fold_refinement_json(stats.fold_refinement);
     return j;
 }

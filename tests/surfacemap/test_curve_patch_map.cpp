@@ -186,6 +186,48 @@ TEST_SUITE("surfacemap") {
         CHECK(previous < 1e-5);
     }
 
+    TEST_CASE("curve map: the caps of two parallels are compared on the disk to their exact matching energy") {
+        // A spherical cap of angular radius a goes onto the unit disk conformally by
+        // r = tan(theta / 2) / tan(a / 2) (a rotationally symmetric cap: the harmonic layout is that
+        // map), so on the unit sphere (area 4 pi) lambda(r) = 4 t^2 / (1 + t^2 r^2)^2, t = tan(a / 2),
+        // and H = 1: two caps' energy is 2 pi integral_0^1 (log lambda_a - log lambda_b)^2 r dr, and
+        // the H term vanishes. The equator against the parallel nearest theta = 1.2: the northern
+        // caps and the southern caps.
+        const auto log_lambda = [](double a, double r) {
+            const double t = std::tan(0.5 * a);
+            return std::log(4.0 * t * t / ((1.0 + t * t * r * r) * (1.0 + t * t * r * r)));
+        };
+        const auto exact = [&](double a, double b) {
+            double e = 0.0;
+            const int steps = 20000;
+            for (int k = 0; k < steps; ++k) {
+                const double r = (k + 0.5) / steps, d = log_lambda(a, r) - log_lambda(b, r);
+                e += 2.0 * kPi * d * d * r / steps;
+            }
+            return e;
+        };
+        std::vector<double> errors;
+        for (int resolution : {32, 64, 128, 256}) {
+            const Mesh sphere = make_uv_sphere(1.0, resolution);
+            const std::vector<int> equator = parallel_near(sphere, resolution, kPi / 2);
+            const std::vector<int> north = parallel_near(sphere, resolution, 1.2);
+            const double theta = std::acos(sphere.positions[size_t(north[0])].z());
+            const BuiltMap built = map_by(sphere, sphere, {equator}, {north}, {0});
+            const nlohmann::ordered_json& energy = built.construction["matching_energy"];
+            const double expected = exact(kPi / 2, theta) + exact(kPi / 2, kPi - theta);
+            const double lambda = energy["lambda"].get<double>(), curvature = energy["curvature"].get<double>();
+            errors.push_back(std::abs(lambda - expected) / expected);
+            MESSAGE(resolution << " vertices per parallel: matching energy " << lambda << " (exact " << expected
+                               << ", relative error " << errors.back() << "), H term " << curvature);
+            CHECK(curvature < 0.02 * expected);
+            // The same surface and curve on both sides: nothing differs.
+            const BuiltMap same = map_by(sphere, sphere, {equator}, {equator}, {0});
+            CHECK(same.construction["matching_energy"]["lambda"].get<double>() < 1e-20);
+        }
+        CHECK(errors.back() < 5e-4);
+        CHECK(errors.back() < 0.5 * errors.front());
+    }
+
     TEST_CASE("curve map: continuous across the curves, and each patch onto its partner (segmentation transfer)") {
         const Mesh plain = make_uv_sphere(1.0, 40);
         const Mesh target = lumpy_copy(plain);

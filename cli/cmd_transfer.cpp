@@ -46,6 +46,8 @@
 #include "surfacemap/map_quality.h"
 #include "surfacemap/map_surfaces.h"
 
+#include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <chrono>
@@ -69,9 +71,31 @@ struct MappingJob {
     std::string construction_summary;
     Json timings = Json::object();
     std::string refined_image_path;  // --refined-image: the image refined by 5.6.5
+    std::string difference_path;     // --difference: the map by curves' difference field as colours
     double refine_tolerance = 1e-3;
     Json refined_image;
 };
+
+// --difference: the source as given, coloured by where its patches differ from their partners
+// (the patches' matching-energy integrand, beta 1), from 0 (blue) to the largest value (red).
+void write_difference(MappingJob& job, const surfacemap::BuiltMap& built) {
+    if (built.source_lambda_difference.empty())
+        fail(SMAP_ERROR_INVALID_ARGUMENT,
+             "--difference needs the map by feature curves (--source-curves and "
+             "--target-curves): it compares corresponding patches");
+    Mesh coloured = *job.source;
+    const size_t n = size_t(coloured.vertex_count());
+    std::vector<double> field(n);
+    for (size_t v = 0; v < n; ++v) field[v] = built.source_lambda_difference[v] + built.source_curvature_difference[v];
+    const double largest = std::max(*std::max_element(field.begin(), field.end()), 1e-300);
+    Channel& colours = coloured.vertex_attributes.add(kChannelColor, 3, n);
+    for (size_t v = 0; v < n; ++v) {
+        const std::array<uint8_t, 3> c = heat_colour(field[v] / largest);
+        for (int k = 0; k < 3; ++k) colours.at(v)[k] = float(c[size_t(k)] / 255.0);
+    }
+    io::save_mesh(coloured, job.difference_path);
+    std::printf("wrote %s: where the patches differ, 0 (blue) to %.4g (red)\n", job.difference_path.c_str(), largest);
+}
 
 // Takes SRC TGT -o OUT and the shared options from args (leaving command-specific options).
 MappingJob parse_job(Args& args) {
@@ -82,6 +106,8 @@ MappingJob parse_job(Args& args) {
     job.landmarks_path = take_option(args, "--landmarks");
     job.plot_path = take_option(args, "--plot");
     job.refined_image_path = take_option(args, "--refined-image");
+    job.difference_path = take_option(args, "--difference");
+    if (!job.difference_path.empty()) io::format_from_path(job.difference_path);        // before the work
     if (!job.refined_image_path.empty()) io::format_from_path(job.refined_image_path);  // before the long work
     const std::string refine = take_option(args, "--refine-tolerance");
     if (!refine.empty()) job.refine_tolerance = parse_number_option(refine, "--refine-tolerance", 1e-8, 1.0);
@@ -165,6 +191,7 @@ void run_mapping(MappingJob& job) {
     job.construction_summary = std::move(built.summary);
     job.timings.update(built.timings);
     if (!job.plot_path.empty()) write_plot(job);
+    if (!job.difference_path.empty()) write_difference(job, built);
     if (!job.refined_image_path.empty()) {
         start = Clock::now();
         surfacemap::ConnectivityRefinementOptions refine;
@@ -350,7 +377,7 @@ const std::string kCommon =
     "[--sphere-method auto|fast|heat-flow|punctured] [--tolerance T] [--max-iterations N] "
     "[--initial auto|closest-point|polygon] [--handle-shift K] [--pairing H1,H2,...] "
     "[--source-curves A.json --target-curves B.json [--curve-pairing J1,J2,...]] [--plot CURVE.png] "
-    "[--refined-image OUT.obj [--refine-tolerance T]]";
+    "[--refined-image OUT.obj [--refine-tolerance T]] [--difference SRC_DIFF.glb]";
 
 const Registrar transfer_command({
     "transfer",

@@ -143,6 +143,7 @@ BuiltMap curve_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
     curves.pairing = options.curve_pairing;
     curves.turn_target_curves = options.turn_target_curves;
     curves.fold_refinement_rounds = options.genus0.fold_refinement_rounds;
+    const int options_source_vertices = source->vertex_count();
     CurvePatchMap r = map_by_curves(std::move(source), std::move(target), curves, progress);
     const CurvePatchMapStats& s = r.stats;
     int disks = 0;
@@ -168,6 +169,10 @@ BuiltMap curve_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
                    {},
                    std::move(source_loops),
                    std::move(target_loops)};
+    const size_t given = size_t(options_source_vertices);
+    built.source_lambda_difference.assign(s.lambda_difference.begin(), s.lambda_difference.begin() + ptrdiff_t(given));
+    built.source_curvature_difference.assign(s.curvature_difference.begin(),
+                                             s.curvature_difference.begin() + ptrdiff_t(given));
     built.construction["construction"] = "curves";
     built.construction.update(curve_patch_json(s));
     built.timings["signatures"] = s.signature_seconds;

@@ -39,6 +39,9 @@ struct BuiltMap {
     // matched to the source's.
     std::vector<HyperbolicIteration> history;
     std::vector<std::vector<int>> source_loops, target_loops;
+    // Curves: per vertex of the source as given, the two terms of the patches' matching-energy
+    // integrand (curve_patch_map.h), the difference field of figure 10.
+    std::vector<double> source_lambda_difference, source_curvature_difference;
 };
 
 // The construction: by genus (Auto), or the one named, which then refuses surfaces of another

@@ -176,6 +176,18 @@ if run 0 map uv.obj uv.obj -o curves_map.json --source-curves parallels.json --t
 fi
 run 2 map uv.obj uv.obj -o x.json --source-curves parallels.json --target-curves parallels.json --curve-pairing 0,0 &&
     expect_stderr 'not a permutation'
+# The patches compared: nothing differs between the sphere and itself by the same parallels; by
+# parallels 5 and 8 on the target the caps and the band differ, and --difference colours the source.
+json_file_check curves.json 'r["matching_energy"]["lambda"] < 1e-12' 'len(r["patches"][0]["matching_energy"]) == 2'
+"$PYTHON" -c 'import json; print(json.dumps({"curves": [[1 + (b - 1) * 24 + k for k in range(24)] for b in (5, 8)]}))' >other_parallels.json
+if run 0 map uv.obj uv.obj -o other_map.json --source-curves parallels.json --target-curves other_parallels.json \
+    --curve-pairing 0,1 --report other_curves.json --difference uv_difference.obj; then
+    json_file_check other_curves.json 'r["matching_energy"]["lambda"] > 1e-3'
+    expect_stdout 'wrote uv_difference.obj: where the patches differ'
+    checks=$((checks + 1))
+    grep -Eq '^v( [-0-9.e]+){6}$' uv_difference.obj || fail "uv_difference.obj has no vertex colours"
+fi
+run 2 map uv.obj uv.obj -o x.json --difference d.obj && expect_stderr 'difference needs the map by feature curves'
 run 2 map uv.obj uv.obj -o x.json --source-curves parallels.json && expect_stderr '2 feature curves and the target 0'
 
 # --- make-samples: the genus-2 and genus-3 demo pairs ---------------------------------------------

@@ -254,6 +254,21 @@ const Registrar match_curves_command({
 
 }  // namespace
 
-std::vector<std::vector<int>> read_curve_cycles(const std::string& path) { return read_curves(path).curves; }
+MapCurves read_map_curves(const std::string& path) {
+    CurveFile f = read_curves(path);
+    MapCurves r;
+    bool any_polyline = false;
+    for (const auto& p : f.polylines) any_polyline = any_polyline || !p.empty();
+    if (!any_polyline) {
+        r.cycles = std::move(f.curves);
+        return r;
+    }
+    for (size_t i = 0; i < f.curves.size(); ++i) {
+        std::vector<PathPoint> line = f.polylines[i];
+        for (int v : f.curves[i]) line.push_back(PathPoint{v, -1, 0.0});
+        r.polylines.push_back(std::move(line));
+    }
+    return r;
+}
 
 }  // namespace smap::cli

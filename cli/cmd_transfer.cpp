@@ -124,8 +124,16 @@ MappingJob parse_job(Args& args) {
     // --curve-pairing 1,0: per source curve its target curve (default: by their signatures).
     const std::string source_curves = take_option(args, "--source-curves");
     const std::string target_curves = take_option(args, "--target-curves");
-    if (!source_curves.empty()) job.map_options.source_curves = read_curve_cycles(source_curves);
-    if (!target_curves.empty()) job.map_options.target_curves = read_curve_cycles(target_curves);
+    if (!source_curves.empty()) {
+        MapCurves c = read_map_curves(source_curves);
+        job.map_options.source_curves = std::move(c.cycles);
+        job.map_options.source_curve_points = std::move(c.polylines);
+    }
+    if (!target_curves.empty()) {
+        MapCurves c = read_map_curves(target_curves);
+        job.map_options.target_curves = std::move(c.cycles);
+        job.map_options.target_curve_points = std::move(c.polylines);
+    }
     const std::string curve_pairing = take_option(args, "--curve-pairing");
     if (!curve_pairing.empty())
         job.map_options.curve_pairing = parse_int_list_option(curve_pairing, "--curve-pairing", 0, 1 << 20);

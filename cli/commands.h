@@ -2,6 +2,8 @@
 // so adding a command never touches main.cpp.
 #pragma once
 
+#include "mesh/editing.h"
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -39,8 +41,13 @@ double parse_number_option(const std::string& text, const char* name, double lo 
 // A comma-separated list of integers in [lo, hi], e.g. "1,0,2" (SMAP_ERROR_INVALID_ARGUMENT naming the entry).
 std::vector<int> parse_int_list_option(const std::string& text, const char* name, int lo, int hi);
 
-// The closed vertex cycles of a CURVES.json file (the format of smap signature, cmd_signature.cpp).
-std::vector<std::vector<int>> read_curve_cycles(const std::string& path);
+// The curves of a CURVES.json for the map by curves: all as vertex cycles, or, when any curve is a
+// polyline ({"points": [...]}), all as polylines (a vertex cycle as the polyline of its vertices).
+struct MapCurves {
+    std::vector<std::vector<int>> cycles;
+    std::vector<std::vector<PathPoint>> polylines;
+};
+MapCurves read_map_curves(const std::string& path);
 
 // Progress bar on stderr, drawn only when stderr is a terminal. Use as an smap_progress_fn:
 //   ProgressBar bar("sphere map"); fn(&bar, fraction) ...

@@ -695,6 +695,16 @@ typedef struct smap_map_options {
     const size_t* target_curve_lengths;
     size_t target_curve_count;
     const int32_t* curve_pairing; /* source_curve_count entries, or NULL */
+    /* smap 0.5: curve points on edges. NULL (the default), or per entry of source_curves the other
+       end b of the edge its point lies on (-1: the point is the vertex itself) and, in
+       source_curve_edge_t, its parameter t in (0, 1) from the vertex towards b: each curve is then
+       a closed polyline of surface points, as smap_signature_create_polyline takes them, laid into
+       the surface first; the map is between the split surfaces (their first vertices are the
+       input's). The same for the target. */
+    const int32_t* source_curve_edge_ends;
+    const double* source_curve_edge_t;
+    const int32_t* target_curve_edge_ends;
+    const double* target_curve_edge_t;
 } smap_map_options;
 
 SMAP_API smap_status smap_map_options_default(smap_map_options* options);

@@ -105,7 +105,9 @@ class MapOptions(Structure):
                 ("source_curves", c_int32_p), ("source_curve_lengths", POINTER(c_size_t)),
                 ("source_curve_count", c_size_t), ("target_curves", c_int32_p),
                 ("target_curve_lengths", POINTER(c_size_t)), ("target_curve_count", c_size_t),
-                ("curve_pairing", c_int32_p)]
+                ("curve_pairing", c_int32_p), ("source_curve_edge_ends", c_int32_p),
+                ("source_curve_edge_t", POINTER(c_double)), ("target_curve_edge_ends", c_int32_p),
+                ("target_curve_edge_t", POINTER(c_double))]
 
 
 class RefinedImageInfo(Structure):

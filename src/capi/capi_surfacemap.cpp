@@ -113,6 +113,31 @@ constexpr size_t kMapOptionsSize_0_1 = offsetof(smap_map_options, method);
 constexpr size_t kMapOptionsSize_0_3 = offsetof(smap_map_options, pairing);
 constexpr size_t kMapOptionsSize_0_4 = offsetof(smap_map_options, source_curves);
 
+// With edge ends given, the curves (their first points, `cycles`) become polylines: point k on the
+// edge from cycles' vertex to edge_ends[k] at edge_t[k], or the vertex itself where -1.
+void polylines_of(std::vector<std::vector<int>>& cycles, const int32_t* edge_ends, const double* edge_t,
+                  std::vector<std::vector<PathPoint>>& polylines, const std::string& what) {
+    if (!edge_ends) return;
+    size_t k = 0;
+    for (const std::vector<int>& cycle : cycles) {
+        std::vector<PathPoint> line;
+        for (const int v : cycle) {
+            PathPoint p{v, edge_ends[k], 0.0};
+            if (p.b != -1) {
+                if (!edge_t)
+                    fail(SMAP_ERROR_INVALID_ARGUMENT, what + "_edge_t is NULL but point " + std::to_string(k) +
+                                                          " is on an edge (" + what + "_edge_ends[" +
+                                                          std::to_string(k) + "] = " + std::to_string(p.b) + ")");
+                p.t = edge_t[k];
+            }
+            line.push_back(p);
+            ++k;
+        }
+        polylines.push_back(std::move(line));
+    }
+    cycles.clear();
+}
+
 // Curves given as one array of vertices and their lengths.
 std::vector<std::vector<int>> curves_of(const int32_t* vertices, const size_t* lengths, size_t count,
                                         const char* what) {
@@ -164,6 +189,10 @@ SMAP_API smap_status smap_map_options_default(smap_map_options* options) {
         options->target_curve_lengths = nullptr;
         options->target_curve_count = 0;
         options->curve_pairing = nullptr;
+        options->source_curve_edge_ends = nullptr;
+        options->source_curve_edge_t = nullptr;
+        options->target_curve_edge_ends = nullptr;
+        options->target_curve_edge_t = nullptr;
     });
 }
 
@@ -221,6 +250,10 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
                                               "options.source_curves");
         map_options.target_curves = curves_of(given.target_curves, given.target_curve_lengths, given.target_curve_count,
                                               "options.target_curves");
+        polylines_of(map_options.source_curves, given.source_curve_edge_ends, given.source_curve_edge_t,
+                     map_options.source_curve_points, "options.source_curve");
+        polylines_of(map_options.target_curves, given.target_curve_edge_ends, given.target_curve_edge_t,
+                     map_options.target_curve_points, "options.target_curve");
         if (given.curve_pairing && given.source_curve_count > 0)
             map_options.curve_pairing.assign(given.curve_pairing, given.curve_pairing + given.source_curve_count);
         surfacemap::BuiltMap built =

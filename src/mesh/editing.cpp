@@ -3,6 +3,7 @@
 #include "core/error.h"
 
 #include <algorithm>
+#include <map>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -1076,6 +1077,70 @@ WeldResult weld_vertices(const Mesh& mesh, double tolerance) {
         for (int& v : t) v = out.old_to_new[size_t(v)];
     out.mesh.corner_attributes = mesh.corner_attributes;
     return out;
+}
+
+PathsSplit split_along_closed_paths(const Mesh& mesh, const std::vector<std::vector<PathPoint>>& paths) {
+    PathsSplit r;
+    r.mesh = mesh;
+    r.face_to_original.resize(size_t(mesh.face_count()));
+    for (int f = 0; f < mesh.face_count(); ++f) r.face_to_original[size_t(f)] = f;
+    // Per input edge (smaller vertex first): the path vertices laid on it, at their parameter
+    // from the smaller vertex, and which path each belongs to.
+    struct OnEdge {
+        double t;
+        int vertex, path;
+    };
+    std::map<std::pair<int, int>, std::vector<OnEdge>> laid;
+    std::vector<int> path_of_vertex(size_t(mesh.vertex_count()), -1);
+    const int n = mesh.vertex_count();
+    for (size_t k = 0; k < paths.size(); ++k) {
+        const std::string curve = "curve " + std::to_string(k) + ": ";
+        std::vector<PathPoint> path = paths[k];
+        std::vector<std::pair<std::pair<int, int>, double>> edge_of_point(path.size(), {{-1, -1}, 0.0});
+        for (size_t i = 0; i < path.size(); ++i) {
+            PathPoint& p = path[i];
+            if (p.a >= 0 && p.a < n && p.b < 0 && path_of_vertex[size_t(p.a)] >= 0)
+                fail(SMAP_ERROR_INVALID_ARGUMENT, "curves " + std::to_string(path_of_vertex[size_t(p.a)]) + " and " +
+                                                      std::to_string(k) + " share " + describe_path_point(i, p));
+            if (p.b < 0 || p.a < 0 || p.b >= n || p.a >= n || !(p.t > 0.0 && p.t < 1.0)) continue;
+            const std::pair<int, int> key{std::min(p.a, p.b), std::max(p.a, p.b)};
+            const double t = p.a < p.b ? p.t : 1.0 - p.t;
+            edge_of_point[i] = {key, t};
+            const auto found = laid.find(key);
+            if (found == laid.end()) continue;
+            // The piece of the edge that holds t, between laid vertices (or the edge's ends).
+            int from = key.first, to = key.second;
+            double lo = 0.0, hi = 1.0;
+            for (const OnEdge& e : found->second) {
+                if (std::abs(e.t - t) < 1e-12)
+                    fail(SMAP_ERROR_INVALID_ARGUMENT, "curves " + std::to_string(e.path) + " and " + std::to_string(k) +
+                                                          " share " + describe_path_point(i, p));
+                if (e.t < t && e.t > lo) lo = e.t, from = e.vertex;
+                if (e.t > t && e.t < hi) hi = e.t, to = e.vertex;
+            }
+            p = PathPoint{from, to, (t - lo) / (hi - lo)};
+        }
+        PathSplit split;
+        try {
+            split = split_along_path(r.mesh, Connectivity(r.mesh), path, true);
+        } catch (const Error& e) {
+            throw Error(e.status(), curve + e.what());
+        }
+        for (size_t i = 0; i < path.size(); ++i) {
+            const int v = split.path_vertices[i];
+            if (size_t(v) >= path_of_vertex.size()) path_of_vertex.resize(size_t(v) + 1, -1);
+            path_of_vertex[size_t(v)] = int(k);
+            if (edge_of_point[i].first.first >= 0)
+                laid[edge_of_point[i].first].push_back({edge_of_point[i].second, v, int(k)});
+        }
+        std::vector<int> faces(split.face_to_original.size());
+        for (size_t f = 0; f < faces.size(); ++f) faces[f] = r.face_to_original[size_t(split.face_to_original[f])];
+        r.face_to_original = std::move(faces);
+        r.added_vertices += split.added_vertices;
+        r.cycles.push_back(split.path_vertices);
+        r.mesh = std::move(split.mesh);
+    }
+    return r;
 }
 
 }  // namespace smap

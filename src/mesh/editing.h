@@ -117,6 +117,21 @@ struct PathSplit {
 PathSplit split_along_path(const Mesh& mesh, const Connectivity& connectivity, const std::vector<PathPoint>& path,
                            bool closed);
 
+// Several disjoint closed paths laid into the mesh one after another (split_along_path), each
+// path's points given on the input: a point on an input edge that an earlier path has already
+// cut is found on its piece of the edge. The result's cycles are the paths' vertex cycles in the
+// result (input vertices keep their indices). Errors as split_along_path's, prefixed by
+// "curve k: "; two paths through one point are SMAP_ERROR_INVALID_ARGUMENT ("curves 0 and 2 share
+// ..."), and so are two paths through one face whose second segment no longer lies in one
+// triangle of the first's re-triangulation (add a point where it crosses).
+struct PathsSplit {
+    Mesh mesh;
+    std::vector<int> face_to_original;
+    std::vector<std::vector<int>> cycles;
+    int added_vertices = 0;
+};
+PathsSplit split_along_closed_paths(const Mesh& mesh, const std::vector<std::vector<PathPoint>>& paths);
+
 // Removes faces (punches holes). Vertices left without faces are dropped; vertices that had no
 // face before are kept. Where the remaining faces around a vertex no longer form one fan (two
 // holes touching at a vertex), the vertex is split into one copy per fan, appended, so the

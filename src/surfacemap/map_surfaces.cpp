@@ -137,13 +137,35 @@ BuiltMap curve_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
     if (!options.genus0.landmarks.empty())
         fail(SMAP_ERROR_INVALID_ARGUMENT,
              "the map by feature curves takes no landmarks: the curves and where they start fix the correspondence");
+    // Polylines are laid into their surface first; the map is then between the split surfaces.
+    int laid_vertices[2] = {0, 0};
+    const auto lay_in = [](std::shared_ptr<const Mesh>& mesh, const std::vector<std::vector<int>>& cycles,
+                           const std::vector<std::vector<PathPoint>>& polylines, const char* name, int& added) {
+        if (polylines.empty()) return cycles;
+        if (!cycles.empty())
+            fail(SMAP_ERROR_INVALID_ARGUMENT,
+                 std::string(name) + ": feature curves are given both as vertex cycles and as polylines");
+        PathsSplit split;
+        try {
+            split = split_along_closed_paths(*mesh, polylines);
+        } catch (const Error& e) {
+            throw Error(e.status(), std::string(name) + " " + e.what());
+        }
+        added = split.added_vertices;
+        auto laid = std::make_shared<Mesh>(std::move(split.mesh));
+        laid->name = mesh->name;
+        mesh = std::move(laid);
+        return split.cycles;
+    };
+    const int options_source_vertices = source->vertex_count();
     CurvePatchMapOptions curves;
-    curves.source_curves = options.source_curves;
-    curves.target_curves = options.target_curves;
+    curves.source_curves =
+        lay_in(source, options.source_curves, options.source_curve_points, "source", laid_vertices[0]);
+    curves.target_curves =
+        lay_in(target, options.target_curves, options.target_curve_points, "target", laid_vertices[1]);
     curves.pairing = options.curve_pairing;
     curves.turn_target_curves = options.turn_target_curves;
     curves.fold_refinement_rounds = options.genus0.fold_refinement_rounds;
-    const int options_source_vertices = source->vertex_count();
     CurvePatchMap r = map_by_curves(std::move(source), std::move(target), curves, progress);
     const CurvePatchMapStats& s = r.stats;
     int disks = 0;
@@ -152,7 +174,7 @@ BuiltMap curve_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
     // the way they were matched, so loop i of both surfaces is one pair.
     std::vector<std::vector<int>> source_loops, target_loops;
     for (size_t i = 0; i < s.pairing.size(); ++i) {
-        source_loops.push_back(options.source_curves[i]);
+        source_loops.push_back(curves.source_curves[i]);
         std::vector<int> partner = s.target_curves[size_t(s.pairing[i])];
         if (s.reversed[i]) std::reverse(partner.begin() + 1, partner.end());
         target_loops.push_back(std::move(partner));
@@ -175,6 +197,7 @@ BuiltMap curve_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
                                              s.curvature_difference.begin() + ptrdiff_t(given));
     built.construction["construction"] = "curves";
     built.construction.update(curve_patch_json(s));
+    built.construction["polyline_vertices"] = {{"source", laid_vertices[0]}, {"target", laid_vertices[1]}};
     built.timings["signatures"] = s.signature_seconds;
     built.timings["patch_layouts"] = s.layout_seconds;
     built.timings["point_location"] = s.table_seconds;
@@ -230,7 +253,8 @@ BuiltMap map_surfaces(std::shared_ptr<const Mesh> source, std::shared_ptr<const 
         case MapMethod::Auto:
             break;
     }
-    if (!options.source_curves.empty() || !options.target_curves.empty())
+    if (!options.source_curves.empty() || !options.target_curves.empty() || !options.source_curve_points.empty() ||
+        !options.target_curve_points.empty())
         return curve_construction(std::move(source), std::move(target), options, progress);
     // A closed torus source goes to the flat tori, a closed surface of higher genus to the
     // hyperbolic map; their checks name what is wrong with the target.

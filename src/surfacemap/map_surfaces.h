@@ -13,6 +13,7 @@
 #pragma once
 
 #include "core/progress.h"
+#include "mesh/editing.h"
 #include "mesh/mesh.h"
 #include "surfacemap/genus0_map.h"
 #include "surfacemap/hyperbolic_map.h"
@@ -68,6 +69,11 @@ struct MapOptions {
     // by curves (curve_patch_map.h); curve_pairing: per source curve its target curve, or empty
     // for the signatures' assignment.
     std::vector<std::vector<int>> source_curves, target_curves;
+    // Or the curves as closed polylines of surface points (points on edges allowed, mesh/editing.h's
+    // PathPoint), in place of the vertex cycles of that surface: the surface is split along them
+    // first (split_along_closed_paths), and the map is between the split surfaces, whose first
+    // vertices are the input's.
+    std::vector<std::vector<PathPoint>> source_curve_points, target_curve_points;
     std::vector<int> curve_pairing;
     bool turn_target_curves = true;  // curve_patch_map.h
 };

@@ -188,6 +188,25 @@ if run 0 map uv.obj uv.obj -o other_map.json --source-curves parallels.json --ta
     grep -Eq '^v( [-0-9.e]+){6}$' uv_difference.obj || fail "uv_difference.obj has no vertex colours"
 fi
 run 2 map uv.obj uv.obj -o x.json --difference d.obj && expect_stderr 'difference needs the map by feature curves'
+# Curves as polylines through edges: the equator of the 24-vertex UV sphere has vertices, so the
+# circle halfway between parallels 4 and 5 (points at t = 0.5 of the edges between them) is a
+# polyline; the sphere onto itself by it and parallel 8 is the identity on the laid-in mesh.
+"$PYTHON" - <<'PY' >polylines.json
+import json
+ring = lambda b, k: 1 + (b - 1) * 24 + k % 24
+# Each quad between parallels 4 and 5 is cut along a diagonal; crossing the vertical edges and
+# the diagonals keeps consecutive points in one face.
+points = []
+for k in range(24):
+    points.append({"edge": [ring(4, k), ring(5, k)], "t": 0.5})
+    points.append({"edge": [ring(4, k + 1), ring(5, k)], "t": 0.5})
+print(json.dumps({"curves": [{"points": points}, [ring(8, k) for k in range(24)]]}))
+PY
+if run 0 map uv.obj uv.obj -o poly_map.json --source-curves polylines.json --target-curves polylines.json \
+    --curve-pairing 0,1 --report poly_curves.json; then
+    json_file_check poly_curves.json 'r["construction"] == "curves"' 'r["polyline_vertices"]["source"] == 48' \
+        'r["quality"]["bijective"] is True' 'r["quality"]["max_dilatation"] < 1 + 1e-6'
+fi
 run 2 map uv.obj uv.obj -o x.json --source-curves parallels.json && expect_stderr '2 feature curves and the target 0'
 
 # --- make-samples: the genus-2 and genus-3 demo pairs ---------------------------------------------

@@ -424,4 +424,55 @@ TEST_CASE("c_abi_map_by_feature_curves_of_a_sphere_onto_itself_is_the_identity_a
     CHECK(nlohmann::json::parse(report)["construction"] == "sphere");
 }
 
+TEST_CASE("c_abi_map_by_polyline_curves_lays_them_into_the_surfaces_and_names_a_missing_parameter") {
+    // The circle halfway between parallels 4 and 5 of the 24-vertex UV sphere: the midpoints of
+    // the edges between them (vertical ones and the quads' diagonals), and parallel 8 as vertices.
+    MeshHandle sphere;
+    REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_UV_SPHERE, 24, 1.0, 0, 0, &sphere.mesh) == SMAP_OK);
+    const auto ring = [](int band, int k) { return int32_t(1 + (band - 1) * 24 + k % 24); };
+    std::vector<int32_t> from, to;
+    std::vector<double> t;
+    for (int k = 0; k < 24; ++k) {
+        from.insert(from.end(), {ring(4, k), ring(4, k + 1)});
+        to.insert(to.end(), {ring(5, k), ring(5, k)});
+        t.insert(t.end(), {0.5, 0.5});
+    }
+    for (int k = 0; k < 24; ++k) {
+        from.push_back(ring(8, k));
+        to.push_back(-1);
+        t.push_back(0.0);
+    }
+    const size_t lengths[] = {48, 24};
+    const int32_t pairing[] = {0, 1};
+    smap_map_options options;
+    REQUIRE(smap_map_options_default(&options) == SMAP_OK);
+    options.source_curves = options.target_curves = from.data();
+    options.source_curve_edge_ends = options.target_curve_edge_ends = to.data();
+    options.source_curve_edge_t = options.target_curve_edge_t = t.data();
+    options.source_curve_lengths = options.target_curve_lengths = lengths;
+    options.source_curve_count = options.target_curve_count = 2;
+    options.curve_pairing = pairing;
+    MapHandle map;
+    REQUIRE(smap_map_create(sphere.mesh, sphere.mesh, &options, nullptr, nullptr, &map.map) == SMAP_OK);
+    const char* report = nullptr;
+    REQUIRE(smap_map_report_json(map.map, &report) == SMAP_OK);
+    const nlohmann::json r = nlohmann::json::parse(report);
+    CHECK(r["polyline_vertices"]["source"] == 48);
+    size_t n = 0, given = 0;
+    REQUIRE(smap_map_source_vertex_count(map.map, &n) == SMAP_OK);
+    REQUIRE(smap_mesh_vertex_count(sphere.mesh, &given) == SMAP_OK);
+    CHECK(n == given + 48);
+    smap_map_quality_info quality;
+    REQUIRE(smap_map_quality(map.map, &quality) == SMAP_OK);
+    CHECK(quality.bijective == 1);
+    CHECK(quality.max_dilatation < 1.0 + 1e-6);
+
+    options.source_curve_edge_t = nullptr;
+    MapHandle refused;
+    CHECK(smap_map_create(sphere.mesh, sphere.mesh, &options, nullptr, nullptr, &refused.map) ==
+          SMAP_ERROR_INVALID_ARGUMENT);
+    CHECK(std::string(smap_last_error()).find("options.source_curve_edge_t is NULL but point 0") != std::string::npos);
+    CHECK(refused.map == nullptr);
+}
+
 }  // TEST_SUITE

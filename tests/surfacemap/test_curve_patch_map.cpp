@@ -1,6 +1,7 @@
 // The piecewise map by feature curves (surfacemap/curve_patch_map.h), through the one entry point.
 #include "core/error.h"
 #include "core/numbers.h"
+#include "mesh/hand_meshes.h"
 #include "mesh/primitives.h"
 #include "signature/signature_fixtures.h"
 #include "surfacemap/map_quality.h"
@@ -226,6 +227,75 @@ TEST_SUITE("surfacemap") {
         }
         CHECK(errors.back() < 5e-4);
         CHECK(errors.back() < 0.5 * errors.front());
+    }
+
+    TEST_CASE("curve map: curves given as polylines through edges are laid into the surfaces first") {
+        // Plane sections z = 0.3 and z = -0.35 of an icosphere: points on edges. The sphere onto
+        // itself by the same polylines is the identity; onto a lumpy copy of a finer sphere by its
+        // sections it is certified bijective; a polyline of vertices only is the vertex cycle.
+        const auto section = [](const Mesh& m, double z) {
+            std::vector<double> values;
+            for (const Vec3& p : m.positions) values.push_back(p.z() - z);
+            return test::level_set_path(m, values);
+        };
+        const Mesh sphere = make_icosphere(1.0, 3);
+        const std::vector<std::vector<PathPoint>> polylines = {section(sphere, 0.3), section(sphere, -0.35)};
+        REQUIRE(!polylines[0].empty());
+        REQUIRE(!polylines[1].empty());
+        int on_edges = 0;
+        for (const auto& line : polylines)
+            for (const PathPoint& p : line) on_edges += p.b >= 0;
+        CHECK(on_edges > 20);
+        MapOptions options;
+        options.source_curve_points = polylines;
+        options.target_curve_points = polylines;
+        options.curve_pairing = {0, 1};
+        const auto shared = std::make_shared<const Mesh>(sphere);
+        const BuiltMap self = map_surfaces(shared, shared, options);
+        CHECK(self.map.source().vertex_count() > sphere.vertex_count());
+        CHECK(self.construction["polyline_vertices"]["source"].get<int>() == on_edges);
+        CHECK(largest_displacement(self.map, [](const Vec3& p) { return p; }) < 1e-9);
+        CHECK(map_quality(self.map).bijective);
+
+        const Mesh fine = make_icosphere(1.0, 4), lumpy_fine = lumpy_copy(fine);
+        MapOptions other = options;
+        other.target_curve_points = {section(fine, 0.3), section(fine, -0.35)};
+        const BuiltMap onto = map_surfaces(shared, std::make_shared<const Mesh>(lumpy_fine), other);
+        const MapQuality q = map_quality(onto.map);
+        MESSAGE("icosphere onto a lumpy finer one by two plane sections: " << q.flipped_triangles << " flips, mean D' "
+                                                                           << q.mean_dilatation);
+        CHECK(q.bijective);
+
+        // Vertex points only: the polyline is the vertex cycle, and the map the same.
+        const std::vector<int> ring = parallel_near(make_uv_sphere(1.0, 24), 24, kPi / 2);
+        std::vector<PathPoint> vertices;
+        for (int v : ring) vertices.push_back(PathPoint{v, -1, 0.0});
+        const Mesh uv = make_uv_sphere(1.0, 24);
+        const BuiltMap by_cycle = map_by(uv, uv, {ring}, {ring}, {0});
+        MapOptions by_points;
+        by_points.source_curve_points = {vertices};
+        by_points.target_curve_points = {vertices};
+        by_points.curve_pairing = {0};
+        const auto uv_shared = std::make_shared<const Mesh>(uv);
+        const BuiltMap by_polyline = map_surfaces(uv_shared, uv_shared, by_points);
+        REQUIRE(by_polyline.map.source().vertex_count() == by_cycle.map.source().vertex_count());
+        double gap = 0.0;
+        for (int v = 0; v < uv.vertex_count(); ++v)
+            gap = std::max(gap, (position_of(by_polyline.map.target(), by_polyline.map.forward()[size_t(v)]) -
+                                 position_of(by_cycle.map.target(), by_cycle.map.forward()[size_t(v)]))
+                                    .norm());
+        CHECK(gap < 1e-12);
+
+        // Both forms for one surface, and crossing polylines, are refused naming the problem.
+        MapOptions both = options;
+        both.source_curves = {ring};
+        std::string message;
+        CHECK(test::status_of([&] { map_surfaces(shared, shared, both); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("both as vertex cycles and as polylines") != std::string::npos);
+        MapOptions twice = options;
+        twice.source_curve_points = {polylines[0], polylines[0]};
+        CHECK(test::status_of([&] { map_surfaces(shared, shared, twice); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("curves 0 and 1 share") != std::string::npos);
     }
 
     TEST_CASE("curve map: continuous across the curves, and each patch onto its partner (segmentation transfer)") {

@@ -27,34 +27,43 @@ Complex unit(double angle) { return Complex(std::cos(angle), std::sin(angle)); }
 class Fit {
 public:
     Fit(const std::vector<double>& psi1, const std::vector<double>& psi2, bool fit_rotation)
-        : psi1_(psi1), psi2_(psi2), density1_(signature_density(psi1)), fit_rotation_(fit_rotation) {}
+        : psi1_(psi1), density1_(signature_density(psi1)), fit_rotation_(fit_rotation) {
+        // The fixed side of the residual and the unshifted source, on the circle once.
+        target_.reserve(psi2.size());
+        for (const double x : psi2) target_.push_back(unit(x));
+        source_.reserve(psi1.size());
+        for (const double x : psi1) source_.push_back(unit(x));
+    }
 
     int unknowns() const { return fit_rotation_ ? 4 : 3; }
 
-    double cost(const Parameters& p, Eigen::MatrixXd* jtj = nullptr, Eigen::VectorXd* jtr = nullptr) const {
+    // The normal equations are at most 4 x 4: fixed-size, no allocation per evaluation (the fit
+    // runs 100 times per matching of 10 curves against 10).
+    double cost(const Parameters& p, Eigen::Matrix4d* jtj = nullptr, Eigen::Vector4d* jtr = nullptr) const {
         const int n = unknowns();
-        if (jtj) *jtj = Eigen::MatrixXd::Zero(n, n);
-        if (jtr) *jtr = Eigen::VectorXd::Zero(n);
+        if (jtj) jtj->setZero();
+        if (jtr) jtr->setZero();
         const size_t N = psi1_.size();
         const Complex rotation = unit(p.t);
         double total = 0.0;
         for (size_t k = 0; k < N; ++k) {
             const double theta = kTwoPi * double(k) / double(N);
-            const double value = p.s == 0.0 ? psi1_[k] : evaluate_signature(psi1_, theta + p.s);
-            const Complex u = unit(value);
+            const Complex u = p.s == 0.0 ? source_[k] : unit(evaluate_signature(psi1_, theta + p.s));
             const Complex D = 1.0 - std::conj(p.a) * u;
-            const Complex tau = rotation * (u - p.a) / D;
-            const Complex r = tau - unit(psi2_[k]);
+            // Division by D as multiplication by its conjugate: |D| >= 1 - |a| > 1e-3 here.
+            const Complex inverse_D = std::conj(D) / std::norm(D);
+            const Complex tau = rotation * (u - p.a) * inverse_D;
+            const Complex r = tau - target_[k];
             total += std::norm(r);
             if (!jtj) continue;
-            const Complex d_a = -rotation / D, d_conj_a = rotation * (u - p.a) * u / (D * D);
+            const Complex d_a = -rotation * inverse_D, d_conj_a = rotation * (u - p.a) * u * inverse_D * inverse_D;
             Complex column[4];
             column[0] = d_a + d_conj_a;
             column[1] = Complex(0.0, 1.0) * (d_a - d_conj_a);
             column[2] = Complex(0.0, 1.0) * tau;
             if (fit_rotation_) {
                 const double slope = p.s == 0.0 ? density1_[k] : evaluate_density(density1_, theta + p.s);
-                column[3] = rotation * (1.0 - std::norm(p.a)) / (D * D) * Complex(0.0, 1.0) * u * slope;
+                column[3] = rotation * (1.0 - std::norm(p.a)) * inverse_D * inverse_D * Complex(0.0, 1.0) * u * slope;
             }
             for (int i = 0; i < n; ++i) {
                 (*jtr)(i) += column[i].real() * r.real() + column[i].imag() * r.imag();
@@ -74,15 +83,16 @@ public:
 
     Run levenberg_marquardt(Parameters p, int max_iterations, double tolerance) const {
         Run run;
-        Eigen::MatrixXd jtj;
-        Eigen::VectorXd jtr;
+        Eigen::Matrix4d jtj;
+        Eigen::Vector4d jtr;
         double current = cost(p, &jtj, &jtr);
         double lambda = 1e-3;
+        const int n = unknowns();
         for (int it = 0; it < max_iterations; ++it) {
             run.iterations = it + 1;
-            Eigen::MatrixXd damped = jtj;
-            for (int i = 0; i < unknowns(); ++i) damped(i, i) += lambda * std::max(jtj(i, i), 1e-12);
-            const Eigen::VectorXd step = damped.ldlt().solve(-jtr);
+            Eigen::MatrixXd damped = jtj.topLeftCorner(n, n);
+            for (int i = 0; i < n; ++i) damped(i, i) += lambda * std::max(jtj(i, i), 1e-12);
+            const Eigen::VectorXd step = damped.ldlt().solve(-jtr.head(n));
             Parameters q = p;
             q.a += Complex(step(0), step(1));
             q.t += step(2);
@@ -112,8 +122,8 @@ public:
 
 private:
     const std::vector<double>& psi1_;
-    const std::vector<double>& psi2_;
     std::vector<double> density1_;
+    std::vector<Complex> target_, source_;
     bool fit_rotation_;
 };
 

@@ -79,6 +79,25 @@ Mesh bumped_torus(int resolution) {
     return m;
 }
 
+// The symmetric distance matrix of a family, row-major.
+std::vector<double> distance_matrix(const std::vector<ConformalRepresentation>& family) {
+    const size_t n = family.size();
+    std::vector<double> d(n * n, 0.0);
+    for (size_t i = 0; i < n; ++i)
+        for (size_t j = i + 1; j < n; ++j) d[i * n + j] = d[j * n + i] = shape_distance(family[i], family[j]).distance;
+    return d;
+}
+
+// min over distinct i, j, k of d(i, k) + d(k, j) - d(i, j): negative where the triangle inequality fails.
+double smallest_triangle_slack(const std::vector<double>& d, size_t n) {
+    double worst = INFINITY;
+    for (size_t i = 0; i < n; ++i)
+        for (size_t j = 0; j < n; ++j)
+            for (size_t k = 0; k < n; ++k)
+                if (i != j && j != k && i != k) worst = std::min(worst, d[i * n + k] + d[k * n + j] - d[i * n + j]);
+    return worst;
+}
+
 }  // namespace
 
 TEST_SUITE("signature") {
@@ -142,17 +161,9 @@ TEST_SUITE("signature") {
             family.push_back(representation_of(make_torus(1.0, r, 96), "torus"));
         family.push_back(a);
         const size_t n = family.size();
-        std::vector<double> d(n * n, 0.0);
-        for (size_t i = 0; i < n; ++i)
-            for (size_t j = i + 1; j < n; ++j)
-                d[i * n + j] = d[j * n + i] = shape_distance(family[i], family[j]).distance;
+        const std::vector<double> d = distance_matrix(family);
         for (size_t j = 2; j + 1 < n; ++j) CHECK(d[j] > d[j - 1]);
-        double worst_slack = INFINITY;
-        for (size_t i = 0; i < n; ++i)
-            for (size_t j = 0; j < n; ++j)
-                for (size_t k = 0; k < n; ++k)
-                    if (i != j && j != k && i != k)
-                        worst_slack = std::min(worst_slack, d[i * n + k] + d[k * n + j] - d[i * n + j]);
+        const double worst_slack = smallest_triangle_slack(d, n);
         std::printf("tori: distance from r = 0.45 to 0.4 .. 0.25: %.4f %.4f %.4f %.4f; smallest triangle slack %.2e\n",
                     d[1], d[2], d[3], d[4], worst_slack);
         CHECK(worst_slack > -1e-3);
@@ -221,21 +232,13 @@ TEST_SUITE("signature") {
         for (double s : stretch) family.push_back(representation_of(make_ellipsoid(s, 1.0, 1.0, 36), "ellipsoid"));
         family.push_back(representation_of(bumpy(4), "bumpy"));
         const size_t n = family.size();
-        std::vector<double> d(n * n, 0.0);
-        for (size_t i = 0; i < n; ++i)
-            for (size_t j = i + 1; j < n; ++j)
-                d[i * n + j] = d[j * n + i] = shape_distance(family[i], family[j]).distance;
+        const std::vector<double> d = distance_matrix(family);
         for (size_t j = 1; j < stretch.size(); ++j) {
             std::printf("ellipsoid aspect %.1f: distance to the sphere %.4f\n", stretch[j], d[j]);
             CHECK(d[j] > d[j - 1]);
             if (j >= 2) CHECK(d[1 * n + j] > d[1 * n + j - 1]);
         }
-        double worst_slack = INFINITY;
-        for (size_t i = 0; i < n; ++i)
-            for (size_t j = 0; j < n; ++j)
-                for (size_t k = 0; k < n; ++k)
-                    if (i != j && j != k && i != k)
-                        worst_slack = std::min(worst_slack, d[i * n + k] + d[k * n + j] - d[i * n + j]);
+        const double worst_slack = smallest_triangle_slack(d, n);
         std::printf("triangle inequality: smallest slack d(i,k) + d(k,j) - d(i,j) = %.2e\n", worst_slack);
         CHECK(worst_slack > -1e-3);
     }
@@ -269,22 +272,14 @@ TEST_SUITE("signature") {
 
         family.push_back(a);
         const size_t n = family.size();
-        std::vector<double> d(n * n, 0.0);
-        for (size_t i = 0; i < n; ++i)
-            for (size_t j = i + 1; j < n; ++j)
-                d[i * n + j] = d[j * n + i] = shape_distance(family[i], family[j]).distance;
+        const std::vector<double> d = distance_matrix(family);
         std::printf("rings, second core radius 0.8 -> 0.9, 1.0, 1.1: %.4f %.4f %.4f\n", d[1], d[2], d[3]);
         for (size_t j = 2; j + 1 < n; ++j) CHECK(d[j] > d[j - 1]);
-        double worst_slack = INFINITY;
-        for (size_t i = 0; i < n; ++i)
-            for (size_t j = 0; j < n; ++j)
-                for (size_t k = 0; k < n; ++k)
-                    if (i != j && j != k && i != k)
-                        worst_slack = std::min(worst_slack, d[i * n + k] + d[k * n + j] - d[i * n + j]);
+        const double worst_slack = smallest_triangle_slack(d, n);
         std::printf("genus 2: smallest triangle slack %.2e\n", worst_slack);
         CHECK(worst_slack > -1e-3);
 
-        // The difference field vanishes against itself and sits where the shapes differ.
+        // The difference field: one value per shape vertex, not zero everywhere.
         const std::vector<double> field = difference_field(a, family.back(), other, 1.0);
         CHECK(int(field.size()) == a.vertices);
         CHECK(*std::max_element(field.begin(), field.end()) > 0.0);

@@ -1293,6 +1293,26 @@ SMAP_API smap_status smap_assignment_solve(const double* cost, size_t rows, size
 SMAP_API smap_status smap_plane_section(const smap_mesh* mesh, int32_t axis, int32_t* dst, size_t capacity,
                                         size_t* out_count);
 
+/* A shape's conformal representation on the canonical domain of its genus (the sphere, the flat
+ * torus, a canonical genus-g surface), computed once: n shapes compared pairwise cost n
+ * representations and n (n - 1) / 2 cheap comparisons, not n^2 maps. The options' latitudes,
+ * sphere_method and log_conformal_factor are read here; beta, spread_rotations and refined by
+ * smap_representation_distance. A mesh with a boundary or several components:
+ * SMAP_ERROR_WRONG_TOPOLOGY naming them. */
+typedef struct smap_representation smap_representation;
+SMAP_API smap_status smap_representation_create(const smap_mesh* mesh, const smap_shape_distance_options* options,
+                                                smap_progress_fn progress, void* user,
+                                                smap_representation** out_representation);
+SMAP_API void smap_representation_destroy(smap_representation* representation);
+/* The genus of the represented shape (its canonical domain). */
+SMAP_API smap_status smap_representation_genus(const smap_representation* representation, int32_t* out_genus);
+/* The distance of two representations of one genus, made with the same latitudes and conformal
+ * factor (else SMAP_ERROR_WRONG_TOPOLOGY or SMAP_ERROR_SIZE_MISMATCH naming both); the same
+ * figures as smap_shape_distance of their meshes. */
+SMAP_API smap_status smap_representation_distance(const smap_representation* first, const smap_representation* second,
+                                                  const smap_shape_distance_options* options,
+                                                  smap_shape_distance_report* out);
+
 /* The shape distance of two closed meshes of one genus, on the canonical domain of that genus
  * (the sphere, the flat torus, a canonical genus-g surface reached by the genus >= 2 map); options
  * may be NULL. Meshes of different genus, or with a boundary: SMAP_ERROR_WRONG_TOPOLOGY naming

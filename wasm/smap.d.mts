@@ -9,7 +9,7 @@ import type { SurfaceMap } from './smap_maps.mjs';
 import type { Mesh } from './smap_mesh.mjs';
 import type { SmapConstants, SmapCore, SmapError, SmapRuntime, statusName } from './smap_runtime.mjs';
 import type { Loops, TopologyApi } from './smap_topology.mjs';
-import type { Signature, SignatureApi } from './smap_signature.mjs';
+import type { Representation, Signature, SignatureApi } from './smap_signature.mjs';
 import type { Layout, UniformizationApi } from './smap_uniformization.mjs';
 import type { VolumeMap } from './smap_volume.mjs';
 
@@ -57,6 +57,8 @@ export interface Smap extends ConformalApi, TopologyApi, UniformizationApi, Sign
     readonly Layout: typeof Layout;
     /** The curve signature class of this instance. */
     readonly Signature: typeof Signature;
+    /** The conformal representation class of this instance (shape comparison). */
+    readonly Representation: typeof Representation;
     /** The error class thrown for non-zero statuses. */
     readonly SmapError: typeof SmapError;
     /** The SMAP_* constants by name. */

@@ -19,7 +19,7 @@
 //   smap_topology.mjs        Loops, intersectionNumber
 //   smap_uniformization.mjs  Layout, uniformizationMetric
 //   smap_maps.mjs            SurfaceMap
-//   smap_signature.mjs       Signature, signatureDistance, matchCurves, shapeDistance
+//   smap_signature.mjs       Signature, Representation, signatureDistance, matchCurves, shapeDistance
 //   smap_volume.mjs          VolumeMap
 //
 // A non-zero status becomes a thrown SmapError carrying the status code, its C name and the
@@ -35,7 +35,7 @@ import { SurfaceMap } from './smap_maps.mjs';
 import { Mesh } from './smap_mesh.mjs';
 import { bindHandleClass, constants, Runtime, SmapError, statusName } from './smap_runtime.mjs';
 import { defineStruct, headerStruct } from './smap_structs.mjs';
-import { Signature, signatureApi } from './smap_signature.mjs';
+import { Representation, Signature, signatureApi } from './smap_signature.mjs';
 import { Loops, topologyApi } from './smap_topology.mjs';
 import { Layout, uniformizationApi } from './smap_uniformization.mjs';
 import { VolumeMap } from './smap_volume.mjs';
@@ -104,6 +104,7 @@ function makeApi(rt) {
         Loops: bindHandleClass(Loops, rt),
         Layout: bindHandleClass(Layout, rt),
         Signature: bindHandleClass(Signature, rt),
+        Representation: bindHandleClass(Representation, rt),
         ...conformalApi(rt),
         ...topologyApi(rt),
         ...uniformizationApi(rt),

@@ -92,6 +92,13 @@ export interface ShapeDistanceReport {
     converged: number;
 }
 
+/** A shape's conformal representation on the canonical domain of its genus, computed once. */
+export declare class Representation extends Handle {
+    static create(mesh: Mesh, options?: ShapeDistanceOptions, onProgress?: ProgressCallback): Representation;
+    genus(): number;
+    distance(other: Representation, options?: ShapeDistanceOptions): ShapeDistanceReport;
+}
+
 export interface SignatureApi {
     signatureDistance(first: Signature, second: Signature, options?: SignatureDistanceOptions): SignatureFit;
     matchCurves(a: Signature[], b: Signature[], options?: SignatureDistanceOptions): CurveMatching;

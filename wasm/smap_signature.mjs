@@ -91,6 +91,35 @@ export class Signature extends Handle {
     }
 }
 
+// A shape's conformal representation on the canonical domain of its genus, computed once, so
+// that n shapes compare with n representations and n (n - 1) / 2 distances.
+export class Representation extends Handle {
+    static destroyFunction = 'smap_representation_destroy';
+
+    // options: latitudes, sphereMethod, logConformalFactor (as shapeDistance's).
+    static create(mesh, options = {}, onProgress) {
+        const rt = this[RUNTIME];
+        return rt.create('Representation', (f, out) => rt.call('smap_representation_create', mesh.handle,
+            f.inOptions('smap_shape_distance_options', options), f.progress(onProgress), 0, out));
+    }
+
+    genus() {
+        const rt = this[RUNTIME];
+        return rt.frame((f) => {
+            const genus = f.out('i32');
+            rt.call('smap_representation_genus', this.handle, genus);
+            return f.readOut('i32', genus);
+        });
+    }
+
+    // options: beta, spreadRotations, refined. The report of shapeDistance.
+    distance(other, options = {}) {
+        const rt = this[RUNTIME];
+        return rt.structResult('smap_shape_distance_report', (f, out) => rt.call('smap_representation_distance',
+            this.handle, other.handle, f.inOptions('smap_shape_distance_options', options), out));
+    }
+}
+
 export function signatureApi(rt) {
     return {
         // options: starts, maxIterations, tolerance, fitRotation, symmetric, metric (0: L2 modulo
@@ -123,7 +152,7 @@ export function signatureApi(rt) {
         // closed vertex cycle (Int32Array, the first vertex not repeated) that compute() takes.
         planeSection(mesh, axis) { return rt.vertexList(mesh, 'smap_plane_section', axis); },
 
-        // Two closed genus-0 meshes. options: beta (default 1), latitudes, spreadRotations, refined,
+        // Two closed meshes of one genus. options: beta (default 1), latitudes, spreadRotations, refined,
         // sphereMethod, logConformalFactor. Returns { distance, energy, lambdaEnergy,
         // curvatureEnergy, rotation (9, row-major), converged }.
         shapeDistance(first, second, options = {}, onProgress) {

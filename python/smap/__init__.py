@@ -18,7 +18,8 @@ from .errors import (ERRORS, Error, MeshError, InvalidArgument, InvalidHandle, B
                      Numerical, RankDeficient, SizeMismatch, BadGeometry, NotBijective, Internal,
                      status_string)
 from .mesh import Mesh, Primitive, Repair
-from .signature import Signature, SignatureMetric, assignment, match_curves, shape_distance, signature_distance
+from .signature import (Representation, Signature, SignatureMetric, assignment, match_curves, shape_distance,
+                        signature_distance)
 from .surface_map import InitialMap, MapMethod, SurfaceMap
 from .topology import CutArray, LoopRole, Loops, LoopsKind, intersection_number, loops
 from .uniformization import FlipPolicy, Geometry, Layout, MetricSolver, uniformization_metric, uniformize
@@ -34,7 +35,7 @@ __all__ = [
     "Loops", "LoopsKind", "LoopRole", "CutArray", "loops", "intersection_number",
     "Layout", "MetricSolver", "Geometry", "FlipPolicy", "uniformize", "uniformization_metric",
     "SurfaceMap", "MapMethod", "InitialMap",
-    "Signature", "SignatureMetric", "signature_distance", "match_curves", "assignment", "shape_distance",
+    "Representation", "Signature", "SignatureMetric", "signature_distance", "match_curves", "assignment", "shape_distance",
     "VolumeMap", "Placement", "VolumeMethod", "Quantity",
     "ERRORS", "status_string", "Error", "MeshError",
 ] + [error.__name__ for error in ERRORS.values()]

@@ -391,6 +391,10 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "smap_plane_section": (S, [H, c_int32, c_int32_p, c_size_t, c_size_t_p]),
     "smap_shape_distance": (S, [H, H, POINTER(ShapeDistanceOptions), PROGRESS, c_void_p,
                                 POINTER(ShapeDistanceReport)]),
+    "smap_representation_create": (S, [H, POINTER(ShapeDistanceOptions), PROGRESS, c_void_p, POINTER(c_void_p)]),
+    "smap_representation_destroy": (None, [H]),
+    "smap_representation_genus": (S, [H, c_int32_p]),
+    "smap_representation_distance": (S, [H, H, POINTER(ShapeDistanceOptions), POINTER(ShapeDistanceReport)]),
 }
 
 

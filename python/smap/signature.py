@@ -177,3 +177,36 @@ def shape_distance(first: Mesh, second: Mesh, progress: Optional[ProgressFunctio
                                          ctypes.byref(report))
     run.finish(status)
     return _core.record(report)
+
+
+class Representation(_core.Handle):
+    """A shape's conformal representation on the canonical domain of its genus
+    (smap_representation), computed once: compare n shapes with n representations and
+    n (n - 1) / 2 distances."""
+
+    _destroy = "smap_representation_destroy"
+
+    @classmethod
+    def create(cls, mesh: Mesh, progress: Optional[ProgressFunction] = None, **options: Any) -> "Representation":
+        """smap_representation_create; options as shape_distance's (latitudes, sphere_method and
+        log_conformal_factor are read here)."""
+        opts = _core.options(ShapeDistanceOptions, "smap_shape_distance_options_default", options)
+        out = _core.new_handle()
+        with _core.Progress(progress) as run:
+            status = lib.smap_representation_create(mesh, ctypes.byref(opts), run.c_function, None, ctypes.byref(out))
+        run.finish(status)
+        return cls(out)
+
+    @property
+    def genus(self) -> int:
+        genus = ctypes.c_int32()
+        _core.call(lib.smap_representation_genus, self, ctypes.byref(genus))
+        return genus.value
+
+    def distance(self, other: "Representation", **options: Any) -> Any:
+        """smap_representation_distance: the report record of shape_distance (beta,
+        spread_rotations and refined are read here)."""
+        opts = _core.options(ShapeDistanceOptions, "smap_shape_distance_options_default", options)
+        report = ShapeDistanceReport()
+        _core.call(lib.smap_representation_distance, self, other, ctypes.byref(opts), ctypes.byref(report))
+        return _core.record(report)

@@ -36,6 +36,8 @@ const char* kind_name(Kind kind) {
         case Kind::Loops: return "smap_loops";
         case Kind::Signature:
             return "smap_signature";
+        case Kind::Representation:
+            return "smap_representation";
     }
     return "handle";
 }

@@ -91,6 +91,42 @@ void copy_out(const std::vector<double>& values, double* out, size_t capacity) {
 using namespace smap;
 using namespace smap::capi;
 
+namespace {
+
+signature::RepresentationOptions representation_options(const smap_shape_distance_options& o) {
+    signature::RepresentationOptions r;
+    r.latitudes = o.latitudes;
+    r.log_conformal_factor = o.log_conformal_factor != 0;
+    r.sphere.method = sphere_method_of_code(o.sphere_method, "options.sphere_method");
+    return r;
+}
+
+smap_shape_distance_report distance_report(const signature::ConformalRepresentation& a,
+                                           const signature::ConformalRepresentation& b,
+                                           const smap_shape_distance_options& o) {
+    signature::ShapeDistanceOptions d;
+    d.beta = o.beta;
+    d.spread_rotations = o.spread_rotations;
+    d.refined = o.refined;
+    const signature::ShapeDistance s = signature::shape_distance(a, b, d);
+    smap_shape_distance_report report{};
+    report.distance = s.distance;
+    report.energy = s.energy;
+    report.lambda_energy = s.lambda_energy;
+    report.curvature_energy = s.curvature_energy;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) report.rotation[3 * i + j] = s.rotation(i, j);
+    report.converged = a.sphere_converged && b.sphere_converged ? 1 : 0;
+    return report;
+}
+
+const signature::ConformalRepresentation& representation_object(const smap_representation* handle,
+                                                                const char* argument) {
+    return resolve<signature::ConformalRepresentation>(handle, Kind::Representation, argument);
+}
+
+}  // namespace
+
 extern "C" {
 
 SMAP_API smap_status smap_signature_options_default(smap_signature_options* options) {
@@ -329,28 +365,52 @@ SMAP_API smap_status smap_shape_distance(const smap_mesh* first, const smap_mesh
         require_pointer(out, "out");
         const smap_shape_distance_options o =
             options_or_default(options, smap_shape_distance_options_default, "smap_shape_distance_options");
-        signature::RepresentationOptions r;
-        r.latitudes = o.latitudes;
-        r.log_conformal_factor = o.log_conformal_factor != 0;
-        r.sphere.method = sphere_method_of_code(o.sphere_method, "options.sphere_method");
-        signature::ShapeDistanceOptions d;
-        d.beta = o.beta;
-        d.spread_rotations = o.spread_rotations;
-        d.refined = o.refined;
+        const signature::RepresentationOptions r = representation_options(o);
         const Progress p(progress, user);
         const signature::ConformalRepresentation ra = signature::conformal_representation(a.mesh, r, p.sub(0.0, 0.45));
         const signature::ConformalRepresentation rb = signature::conformal_representation(b.mesh, r, p.sub(0.45, 0.9));
-        const signature::ShapeDistance s = signature::shape_distance(ra, rb, d);
+        const smap_shape_distance_report report = distance_report(ra, rb, o);
         p.report(1.0);
-        smap_shape_distance_report report{};
-        report.distance = s.distance;
-        report.energy = s.energy;
-        report.lambda_energy = s.lambda_energy;
-        report.curvature_energy = s.curvature_energy;
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) report.rotation[3 * i + j] = s.rotation(i, j);
-        report.converged = ra.sphere_converged && rb.sphere_converged ? 1 : 0;
         *out = report;
+    });
+}
+
+SMAP_API smap_status smap_representation_create(const smap_mesh* mesh, const smap_shape_distance_options* options,
+                                                smap_progress_fn progress, void* user,
+                                                smap_representation** out_representation) {
+    return guarded([&] {
+        const MeshObject& m = mesh_object(mesh, "mesh");
+        require_pointer(out_representation, "out_representation");
+        const smap_shape_distance_options o =
+            options_or_default(options, smap_shape_distance_options_default, "smap_shape_distance_options");
+        auto object = std::make_unique<signature::ConformalRepresentation>(
+            signature::conformal_representation(m.mesh, representation_options(o), Progress(progress, user)));
+        *out_representation = make_handle<smap_representation>(Kind::Representation, std::move(object));
+    });
+}
+
+SMAP_API void smap_representation_destroy(smap_representation* representation) {
+    destroy_handle(representation, Kind::Representation);
+}
+
+SMAP_API smap_status smap_representation_genus(const smap_representation* representation, int32_t* out_genus) {
+    return guarded([&] {
+        const signature::ConformalRepresentation& r = representation_object(representation, "representation");
+        require_pointer(out_genus, "out_genus");
+        *out_genus = r.genus;
+    });
+}
+
+SMAP_API smap_status smap_representation_distance(const smap_representation* first, const smap_representation* second,
+                                                  const smap_shape_distance_options* options,
+                                                  smap_shape_distance_report* out) {
+    return guarded([&] {
+        const signature::ConformalRepresentation& a = representation_object(first, "first");
+        const signature::ConformalRepresentation& b = representation_object(second, "second");
+        require_pointer(out, "out");
+        const smap_shape_distance_options o =
+            options_or_default(options, smap_shape_distance_options_default, "smap_shape_distance_options");
+        *out = distance_report(a, b, o);
     });
 }
 

@@ -310,6 +310,7 @@ ConformalRepresentation conformal_representation(const Mesh& input, const Repres
         fail(SMAP_ERROR_INVALID_ARGUMENT,
              "representation canonical_resolution must be >= 16, got " + std::to_string(options.canonical_resolution));
     r.name = input.name;
+    r.log_conformal_factor = options.log_conformal_factor;
     r.vertices = input.vertex_count();
     r.faces = input.face_count();
     r.input_area = total_area(input);

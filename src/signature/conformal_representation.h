@@ -116,7 +116,8 @@ struct CanonicalSurfaceValues {
 struct ConformalRepresentation {
     std::string name;
     int genus = 0;
-    std::string domain;  // "sphere", "flat torus" or "canonical genus-g surface"
+    std::string domain;                // "sphere", "flat torus" or "canonical genus-g surface"
+    bool log_conformal_factor = true;  // the grids hold log lambda (options)
     // Genus 0:
     SphereGrid fine, medium, coarse;                      // latitudes, latitudes / 2, latitudes / 4 rows
     Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();  // sphere_frame of the normalized shape

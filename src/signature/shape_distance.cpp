@@ -213,6 +213,10 @@ ShapeDistance shape_distance(const ConformalRepresentation& a, const ConformalRe
         fail(SMAP_ERROR_WRONG_TOPOLOGY, "shape distance: the shapes have genus " + std::to_string(a.genus) + " and " +
                                             std::to_string(b.genus) +
                                             "; shapes are compared on the canonical domain of their common genus");
+    if (a.log_conformal_factor != b.log_conformal_factor)
+        fail(SMAP_ERROR_INVALID_ARGUMENT,
+             "shape distance: one representation holds log lambda, the other lambda; "
+             "compute them with the same log_conformal_factor");
     const auto latitudes = [](const ConformalRepresentation& r) {
         return r.genus == 0 ? r.fine.rows : r.genus == 1 ? r.torus.size / 2 : r.canonical.resolution;
     };

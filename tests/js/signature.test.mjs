@@ -117,18 +117,25 @@ test('a polyline across the edges of a round sphere has a Moebius signature; a p
     }
 });
 
-test('shape distance: a re-triangulated sphere is nearer than an ellipsoid, and a torus is refused', () => {
+test('shape distance: a re-triangulated sphere is nearer than an ellipsoid, and a sphere and a torus are refused', () => {
     const uv = smap.Mesh.primitive('uv_sphere', 32, 1.0);
     const ico = smap.Mesh.primitive('icosphere', 3, 2.0);
     const ellipsoid = smap.Mesh.primitive('ellipsoid', 32, 1.6, 1.0, 0.7);
     const torus = smap.Mesh.primitive('torus', 24, 1.0, 0.4);
+    const handles = [];
     try {
         const near = smap.shapeDistance(uv, ico).distance;
         const far = smap.shapeDistance(uv, ellipsoid).distance;
         assert.ok(near < 0.5 * far, `sphere copy ${near}, ellipsoid ${far}`);
         assert.throws(() => smap.shapeDistance(uv, torus), (e) => e.statusName === 'SMAP_ERROR_WRONG_TOPOLOGY');
+        // Representations computed once compare as the meshes do.
+        const [a, b, t] = [uv, ico, torus].map((m) => smap.Representation.create(m));
+        handles.push(a, b, t);
+        assert.equal(t.genus(), 1);
+        assert.equal(a.distance(b).distance, near);
+        assert.throws(() => a.distance(t), (e) => e.statusName === 'SMAP_ERROR_WRONG_TOPOLOGY');
     } finally {
-        for (const m of [uv, ico, ellipsoid, torus]) m.dispose();
+        for (const h of [...handles, uv, ico, ellipsoid, torus]) h.dispose();
     }
 });
 

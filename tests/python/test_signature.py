@@ -81,6 +81,12 @@ def test_shape_distance_is_small_for_a_rescaled_copy_of_each_genus_and_refuses_m
     assert smap.shape_distance(torus, fine_torus).distance < 0.2 * smap.shape_distance(torus, thin_torus).distance
     with pytest.raises(smap.WrongTopology, match="genus 0 and 1"):
         smap.shape_distance(a, torus)
+    # Representations computed once give the same distances.
+    ra, rb, rt = (smap.Representation.create(m) for m in (a, b, torus))
+    assert rt.genus == 1 and ra.genus == 0
+    assert ra.distance(rb).distance == same.distance
+    with pytest.raises(smap.WrongTopology, match="genus 0 and 1"):
+        ra.distance(rt)
 
 
 def plane_section(mesh, normal, offset):

@@ -273,6 +273,48 @@ TEST_SUITE("signature") {
         CHECK(smap_shape_distance(a.mesh, b.mesh, &o, nullptr, nullptr, &same) == SMAP_ERROR_INVALID_ARGUMENT);
     }
 
+    TEST_CASE("c_abi_representations_are_computed_once_and_compare_as_the_meshes_do_for_each_genus") {
+        MeshHandle ball, big_ball, torus, thin_torus;
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 3, 1.0, 0.0, 0.0, &ball.mesh) == SMAP_OK);
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 4, 2.0, 0.0, 0.0, &big_ball.mesh) == SMAP_OK);
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_TORUS, 48, 1.0, 0.4, 0.0, &torus.mesh) == SMAP_OK);
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_TORUS, 48, 1.0, 0.25, 0.0, &thin_torus.mesh) == SMAP_OK);
+        const auto represent = [](const smap_mesh* mesh) {
+            smap_representation* r = nullptr;
+            REQUIRE(smap_representation_create(mesh, nullptr, nullptr, nullptr, &r) == SMAP_OK);
+            return r;
+        };
+        smap_representation *a = represent(ball.mesh), *b = represent(big_ball.mesh), *t = represent(torus.mesh),
+                            *u = represent(thin_torus.mesh);
+        int32_t genus = -1;
+        REQUIRE(smap_representation_genus(t, &genus) == SMAP_OK);
+        CHECK(genus == 1);
+        // The same figures as the distance of the meshes, which computes the same representations.
+        smap_shape_distance_report by_handles, by_meshes;
+        REQUIRE(smap_representation_distance(a, b, nullptr, &by_handles) == SMAP_OK);
+        REQUIRE(smap_shape_distance(ball.mesh, big_ball.mesh, nullptr, nullptr, nullptr, &by_meshes) == SMAP_OK);
+        CHECK(by_handles.distance == by_meshes.distance);
+        REQUIRE(smap_representation_distance(t, u, nullptr, &by_handles) == SMAP_OK);
+        REQUIRE(smap_shape_distance(torus.mesh, thin_torus.mesh, nullptr, nullptr, nullptr, &by_meshes) == SMAP_OK);
+        CHECK(by_handles.distance == by_meshes.distance);
+        CHECK(by_handles.distance > 0.5);
+        // Different genera, a representation with lambda against one with log lambda, a stale handle.
+        by_handles.distance = -3.0;
+        CHECK(smap_representation_distance(a, t, nullptr, &by_handles) == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(std::string(smap_last_error()).find("genus 0 and 1") != std::string::npos);
+        CHECK(by_handles.distance == -3.0);
+        smap_shape_distance_options linear;
+        REQUIRE(smap_shape_distance_options_default(&linear) == SMAP_OK);
+        linear.log_conformal_factor = 0;
+        smap_representation* l = nullptr;
+        REQUIRE(smap_representation_create(big_ball.mesh, &linear, nullptr, nullptr, &l) == SMAP_OK);
+        CHECK(smap_representation_distance(a, l, nullptr, &by_handles) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(std::string(smap_last_error()).find("log lambda, the other lambda") != std::string::npos);
+        for (smap_representation* r : {a, b, t, u, l}) smap_representation_destroy(r);
+        CHECK(smap_representation_genus(a, &genus) == SMAP_ERROR_INVALID_HANDLE);
+        CHECK(smap_representation_create(nullptr, nullptr, nullptr, nullptr, &l) == SMAP_ERROR_INVALID_HANDLE);
+    }
+
     TEST_CASE("c_abi_plane_section_of_an_ellipsoid_is_a_simple_cycle_along_its_principal_ellipse") {
         // Semi-axes 2, 1, 0.7 along x, y, z: principal axis 0 is x, axis 2 is z. The section by
         // the plane normal to axis k is the ellipse of the other two semi-axes; the cycle is

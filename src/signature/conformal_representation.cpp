@@ -194,15 +194,14 @@ void represent_on_canonical_surface(std::shared_ptr<const Mesh> shape, const Rep
             area_sum[size_t(f[size_t(k)])] += at.bary[k] * target_areas[w];
         }
     }
-    const double target_total = 4.0 * M_PI;
     values.lambda.resize(size_t(n));
     values.mean_curvature.resize(size_t(n));
     for (int v = 0; v < n; ++v) {
         const double density = image_areas[size_t(v)] * 4.0 * M_PI / image_total / values.weights[size_t(v)];
         values.lambda[size_t(v)] =
             options.log_conformal_factor ? std::log(std::max(density, kSmallestFactor)) : density;
-        const double expected = values.weights[size_t(v)] * density * target_total / (4.0 * M_PI);
-        if (area_sum[size_t(v)] >= 0.5 * expected) {
+        // Both surfaces have area 4 pi, so the shape area a vertex of C should receive is its own times the density.
+        if (area_sum[size_t(v)] >= 0.5 * values.weights[size_t(v)] * density) {
             values.mean_curvature[size_t(v)] = h_sum[size_t(v)] / area_sum[size_t(v)];
         } else {
             const SurfacePoint& at = map.forward()[size_t(v)];

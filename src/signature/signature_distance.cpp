@@ -24,6 +24,26 @@ struct Parameters {
 
 Complex unit(double angle) { return Complex(std::cos(angle), std::sin(angle)); }
 
+// The plain product and i z. std::complex's operator* also recovers infinities from NaN
+// products (C99 Annex G), which the fit's finite values never need and which costs the inner
+// loop a factor of about 2 in wasm.
+Complex plain_product(Complex a, Complex b) {
+    return Complex(a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real());
+}
+Complex quarter_turn(Complex z) { return Complex(-z.imag(), z.real()); }
+
+// e^{ix} for the small turns between neighbouring samples: the series to x^11 is exact to
+// rounding for |x| < 0.1 (the next term is below 2e-20), and cos and sin are several times
+// slower than this in wasm, where the fit spends most of its time.
+Complex small_turn(double x) {
+    if (std::abs(x) >= 0.1) return unit(x);
+    const double x2 = x * x;
+    const double c = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0 * (1.0 - x2 / 90.0))));
+    const double s =
+        x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0 * (1.0 - x2 / 72.0 * (1.0 - x2 / 110.0)))));
+    return Complex(c, s);
+}
+
 class Fit {
 public:
     Fit(const std::vector<double>& psi1, const std::vector<double>& psi2, bool fit_rotation)
@@ -31,8 +51,21 @@ public:
         // The fixed side of the residual and the unshifted source, on the circle once.
         target_.reserve(psi2.size());
         for (const double x : psi2) target_.push_back(unit(x));
-        source_.reserve(psi1.size());
-        for (const double x : psi1) source_.push_back(unit(x));
+        const size_t N = psi1.size();
+        source_.reserve(N);
+        step_.reserve(N);
+        for (size_t k = 0; k < N; ++k) {
+            source_.push_back(unit(psi1[k]));
+            step_.push_back(k + 1 < N ? psi1[k + 1] - psi1[k] : psi1[0] + kTwoPi - psi1[k]);
+        }
+    }
+
+    // unit(evaluate_signature(psi1, theta_k + s)) for every k: the shift is the same number of
+    // samples plus the same fraction everywhere, so the interpolated angle is a neighbour's
+    // point turned by a fraction of its step.
+    Complex shifted_source(size_t k, size_t whole_steps, double fraction) const {
+        const size_t j = (k + whole_steps) % source_.size();
+        return plain_product(source_[j], small_turn(fraction * step_[j]));
     }
 
     int unknowns() const { return fit_rotation_ ? 4 : 3; }
@@ -45,32 +78,44 @@ public:
         if (jtr) jtr->setZero();
         const size_t N = psi1_.size();
         const Complex rotation = unit(p.t);
+        const double shift_in_steps = p.s / kTwoPi * double(N);
+        const double whole = std::floor(shift_in_steps);
+        const double fraction = shift_in_steps - whole;
+        const double wrapped = std::fmod(whole, double(N));
+        const size_t whole_steps = size_t(wrapped < 0.0 ? wrapped + double(N) : wrapped) % N;
         double total = 0.0;
         for (size_t k = 0; k < N; ++k) {
             const double theta = kTwoPi * double(k) / double(N);
-            const Complex u = p.s == 0.0 ? source_[k] : unit(evaluate_signature(psi1_, theta + p.s));
-            const Complex D = 1.0 - std::conj(p.a) * u;
+            const Complex u = p.s == 0.0 ? source_[k] : shifted_source(k, whole_steps, fraction);
+            const Complex D = 1.0 - plain_product(std::conj(p.a), u);
             // Division by D as multiplication by its conjugate: |D| >= 1 - |a| > 1e-3 here.
-            const Complex inverse_D = std::conj(D) / std::norm(D);
-            const Complex tau = rotation * (u - p.a) * inverse_D;
+            const double norm_D = std::norm(D);
+            const Complex inverse_D(D.real() / norm_D, -D.imag() / norm_D);
+            const Complex tau = plain_product(rotation, plain_product(u - p.a, inverse_D));
             const Complex r = tau - target_[k];
             total += std::norm(r);
             if (!jtj) continue;
-            const Complex d_a = -rotation * inverse_D, d_conj_a = rotation * (u - p.a) * u * inverse_D * inverse_D;
+            const Complex d_a = -plain_product(rotation, inverse_D),
+                          d_conj_a = plain_product(plain_product(tau, u), inverse_D);
             Complex column[4];
             column[0] = d_a + d_conj_a;
-            column[1] = Complex(0.0, 1.0) * (d_a - d_conj_a);
-            column[2] = Complex(0.0, 1.0) * tau;
+            column[1] = quarter_turn(d_a - d_conj_a);
+            column[2] = quarter_turn(tau);
             if (fit_rotation_) {
                 const double slope = p.s == 0.0 ? density1_[k] : evaluate_density(density1_, theta + p.s);
-                column[3] = rotation * (1.0 - std::norm(p.a)) * inverse_D * inverse_D * Complex(0.0, 1.0) * u * slope;
+                column[3] =
+                    quarter_turn(plain_product(plain_product(rotation, plain_product(inverse_D, inverse_D)), u)) *
+                    ((1.0 - std::norm(p.a)) * slope);
             }
             for (int i = 0; i < n; ++i) {
                 (*jtr)(i) += column[i].real() * r.real() + column[i].imag() * r.imag();
-                for (int j = 0; j < n; ++j)
+                for (int j = i; j < n; ++j)
                     (*jtj)(i, j) += column[i].real() * column[j].real() + column[i].imag() * column[j].imag();
             }
         }
+        if (jtj)
+            for (int i = 0; i < n; ++i)
+                for (int j = 0; j < i; ++j) (*jtj)(i, j) = (*jtj)(j, i);
         return total;
     }
 
@@ -93,6 +138,16 @@ public:
             Eigen::MatrixXd damped = jtj.topLeftCorner(n, n);
             for (int i = 0; i < n; ++i) damped(i, i) += lambda * std::max(jtj(i, i), 1e-12);
             const Eigen::VectorXd step = damped.ldlt().solve(-jtr.head(n));
+            // The Gauss-Newton model's decrease for this step: below the tolerance, no step can
+            // lower the cost by more than rounding, so the run has converged. Deciding on the
+            // model rather than on trial evaluations stops every platform at the same point
+            // (libm's last bits differ between native and wasm) and saves the tail of rejected
+            // trials that a purely trial-based test pays at every minimum.
+            const double predicted = -step.dot(jtr.head(n)) - 0.5 * step.dot(jtj.topLeftCorner(n, n) * step);
+            if (predicted <= tolerance * std::max(current, 1e-300)) {
+                run.converged = true;
+                break;
+            }
             Parameters q = p;
             q.a += Complex(step(0), step(1));
             q.t += step(2);
@@ -124,26 +179,28 @@ private:
     const std::vector<double>& psi1_;
     std::vector<double> density1_;
     std::vector<Complex> target_, source_;
+    std::vector<double> step_;  // psi1[k + 1] - psi1[k], the last one across the seam (+2 pi)
     bool fit_rotation_;
 };
 
-// The disk automorphism nearest the algebraic Moebius fit of the sample pairs, as a start.
+// A start from the linearized fit: Psi2 = tau(Psi1) with tau(z) = e^{it} (z - a) / (1 - conj(a) z)
+// is w - conj(a) w z - e^{it} z + e^{it} a = 0 for z = e^{i Psi1}, w = e^{i Psi2}, which is linear
+// in (conj(a), e^{it}, e^{it} a): a 3 x 3 complex least-squares problem, O(N). Its solution need
+// not have |e^{it}| = 1; only a and the argument of e^{it} are kept.
 bool algebraic_start(const std::vector<double>& psi1, const std::vector<double>& psi2, Parameters& p) {
-    std::vector<Vec3> source, target;
+    Eigen::Matrix3cd normal = Eigen::Matrix3cd::Zero();
+    Eigen::Vector3cd right = Eigen::Vector3cd::Zero();
     for (size_t k = 0; k < psi1.size(); ++k) {
-        source.push_back(inverse_stereographic(unit(psi1[k])));
-        target.push_back(inverse_stereographic(unit(psi2[k])));
+        const Complex z = unit(psi1[k]), w = unit(psi2[k]);
+        const Eigen::Vector3cd row(-w * z, -z, Complex(1.0));
+        normal += row.conjugate() * row.transpose();
+        right += row.conjugate() * (-w);
     }
-    try {
-        const Moebius m = surfacemap::fit_moebius(source, target).transform;
-        const Complex alpha = 0.5 * (m.a + std::conj(m.d)), beta = 0.5 * (m.b + std::conj(m.c));
-        if (std::abs(alpha) == 0.0) return false;
-        p.a = -beta / alpha;
-        p.t = std::arg(alpha / std::conj(alpha));
-        return std::abs(p.a) < kLargestCentre;
-    } catch (const Error&) {
-        return false;  // coincident samples: the rotation starts remain
-    }
+    const Eigen::Vector3cd x = normal.ldlt().solve(right);
+    if (!x.allFinite() || std::abs(x(1)) < 1e-12) return false;
+    p.a = x(2) / x(1);
+    p.t = std::arg(x(1));
+    return std::abs(p.a) < kLargestCentre;
 }
 
 SignatureDistance one_way(const std::vector<double>& psi1, const std::vector<double>& psi2,

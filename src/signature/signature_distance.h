@@ -21,10 +21,11 @@
 // tests/signature (it falls under refinement).
 //
 // Minimization: Levenberg-Marquardt over (Re a, Im a, t[, s]) on the 2N real residuals, from
-// the algebraic Moebius fit of the sample pairs (surfacemap/moebius.h, projected onto the disk
-// automorphisms) and from `starts` rotations with a = 0; the best result wins. Each run stops
-// when a step changes the cost by less than `tolerance` relative (default 1e-12) or after
-// max_iterations; `converged` says whether the winning run met the tolerance.
+// the linearized fit of the sample pairs (w (1 - conj(a) z) = e^{it} (z - a), linear least
+// squares) and from `starts` rotations with a = 0; the best result wins. Each run stops when a
+// step changes the cost, or the Gauss-Newton model predicts it would change it, by less than
+// `tolerance` relative (default 1e-12), or after max_iterations; `converged` says whether the
+// winning run met the tolerance.
 //
 // The Weil-Petersson-type distance (metric = WeilPetersson; Sharon and Mumford 2006, section 3):
 // signatures are points of PSL(2, R) \ Diff(S^1) (here the Moebius group acts on the values,

@@ -136,6 +136,43 @@ TEST_SUITE("signature") {
         CHECK(e.distance < 0.05);
     }
 
+    TEST_CASE("with_fit_rotation_the_distance_finds_a_turn_of_the_domain_between_sample_nodes") {
+        // Psi2(theta) = tau(Psi1(theta + s)), Psi1 known in closed form and s not a multiple of
+        // the sample step: the fit interpolates Psi1 linearly between samples, so it recovers s
+        // and tau to O(h^2) and the distance is O(h^2) where the fixed-domain fit stays far off.
+        const double s = 0.37, rotation = -0.6;
+        const Complex a(-0.2, 0.25);
+        const Moebius tau = Moebius::disk_recentre(a, std::polar(1.0, rotation));
+        const auto exact = [](double t) { return t + 0.3 * std::sin(t) + 0.1 * std::sin(2.0 * t); };
+        SignatureDistanceOptions turned;
+        turned.fit_rotation = true;
+        double previous_distance = INFINITY;
+        for (const int N : {256, 512, 1024}) {
+            std::vector<double> psi1(static_cast<size_t>(N)), psi2(static_cast<size_t>(N));
+            double lift = 0.0;
+            for (int k = 0; k < N; ++k) {
+                const double t = 2.0 * M_PI * k / N;
+                psi1[size_t(k)] = exact(t);
+                const double value = std::arg(tau(std::polar(1.0, exact(t + s))));
+                lift = k == 0 ? value : lift + std::remainder(value - lift, 2.0 * M_PI);
+                psi2[size_t(k)] = lift;
+            }
+            while (psi2[0] < 0.0)
+                for (double& v : psi2) v += 2.0 * M_PI;
+            const double h = 2.0 * M_PI / N;
+            const SignatureDistance d = signature_distance(psi1, psi2, turned);
+            INFO("N = " << N << ": distance " << d.distance << ", shift " << d.domain_shift << ", centre " << d.a);
+            CHECK(d.converged);
+            // Linear interpolation is off by at most h^2 / 8 max |Psi1''| (about 0.09 h^2 here).
+            CHECK(d.distance < 0.05 * h * h);
+            CHECK(std::abs(d.domain_shift - s) < 0.05 * h * h);
+            CHECK(std::abs(d.a - a) < 0.05 * h * h);
+            CHECK(d.distance < previous_distance);
+            previous_distance = d.distance;
+            CHECK(signature_distance(psi1, psi2).distance > 0.02);
+        }
+    }
+
     TEST_CASE("isometric_bending_of_a_rectangle_onto_a_cylinder_keeps_the_signatures") {
         double previous = 1.0;
         for (int resolution : {48, 96, 192}) {

@@ -2,7 +2,7 @@
 import type { SphereMethod } from './smap_conformal.mjs';
 import type { Mesh } from './smap_mesh.mjs';
 import { Handle } from './smap_runtime.mjs';
-import type { ProgressCallback, Vec2 } from './smap_runtime.mjs';
+import type { CurvePoint, ProgressCallback, Vec2 } from './smap_runtime.mjs';
 
 /** Points on a mesh: a triangle and barycentric coordinates (3 per point) each. */
 export interface SurfacePoints {
@@ -46,11 +46,12 @@ export interface MapOptions {
      * the handle and its tunnel are reversed), e.g. [2, -1]; the loops are loops()'s (default:
      * the closest points' class, else the handles paired by position). */
     pairing?: ArrayLike<number>;
-    /** Feature curves, closed vertex cycles (first vertex not repeated) on the source and on the
-     * target: the piecewise map by curves (genus 0; patches between the curves onto the disk or
-     * the flat cylinder, continuous across every curve). */
-    sourceCurves?: ArrayLike<ArrayLike<number>>;
-    targetCurves?: ArrayLike<ArrayLike<number>>;
+    /** Feature curves, closed vertex cycles (first vertex not repeated) or polylines with points
+     * on edges (the surfaces are split along them first; the map is between the split surfaces),
+     * on the source and on the target: the piecewise map by curves (genus 0; patches between the
+     * curves onto the disk or the flat cylinder, continuous across every curve). */
+    sourceCurves?: ArrayLike<ArrayLike<CurvePoint>>;
+    targetCurves?: ArrayLike<ArrayLike<CurvePoint>>;
     /** Per source curve its target curve (0-based; default: paired by their signatures). */
     curvePairing?: ArrayLike<number>;
     /** Landmark pairs [[s, t], ...]. Genus 0: they land exactly on their partners (none: default

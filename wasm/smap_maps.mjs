@@ -9,7 +9,7 @@
 // caller disposes.
 import { methodOption } from './smap_conformal.mjs';
 import { enums } from './smap_constants.mjs';
-import { enumValue, Handle, invalidArgument, RUNTIME } from './smap_runtime.mjs';
+import { enumValue, Handle, invalidArgument, polylineArrays, RUNTIME } from './smap_runtime.mjs';
 
 function landmarkPairs(pairs) {
     const flat = (pairs ?? []).flat();
@@ -17,14 +17,27 @@ function landmarkPairs(pairs) {
     return flat;
 }
 
-// Curves as the C ABI takes them: all vertices one after another, and each curve's length.
-function curveArrays(f, curves) {
-    const list = Array.from(curves ?? [], (curve) => Array.from(curve, Number));
-    const vertices = list.flat();
+// Curves as the C ABI takes them: all points one after another, each curve's length, and the
+// edge ends and parameters when some point lies inside an edge.
+function curveArrays(f, curves, what) {
+    const list = Array.from(curves ?? [], (curve) => polylineArrays(curve, what));
+    const join = (Ctor, key) => {
+        const all = new Ctor(list.reduce((n, c) => n + c[key].length, 0));
+        let at = 0;
+        for (const c of list) {
+            all.set(c[key], at);
+            at += c[key].length;
+        }
+        return all;
+    };
+    const vertices = join(Int32Array, 'a');
+    const onEdges = list.some((c) => c.b.some((end) => end >= 0));
     return {
         vertices: vertices.length ? f.inI32(vertices) : 0,
-        lengths: list.length ? f.inArray(Uint32Array, list.map((curve) => curve.length)) : 0,
+        lengths: list.length ? f.inArray(Uint32Array, list.map((c) => c.a.length)) : 0,
         count: list.length,
+        edgeEnds: onEdges ? f.inI32(join(Int32Array, 'b')) : 0,
+        edgeT: onEdges ? f.inF64(join(Float64Array, 't')) : 0,
     };
 }
 
@@ -32,13 +45,15 @@ function curveArrays(f, curves) {
 function createMap(Class, fnName, source, target, values, landmarks, onProgress, pairing = [], curves = {}) {
     const rt = Class[RUNTIME];
     return rt.create('SurfaceMap', (f, out) => {
-        const s = curveArrays(f, curves.source), t = curveArrays(f, curves.target);
+        const s = curveArrays(f, curves.source, 'sourceCurves'), t = curveArrays(f, curves.target, 'targetCurves');
         const curvePairing = Array.from(curves.pairing ?? [], Number);
         const options = f.inOptions('smap_map_options', {
             ...values, landmarks: landmarks.length ? f.inI32(landmarks) : 0, landmarkCount: landmarks.length / 2,
             pairing: pairing.length ? f.inI32(pairing) : 0, pairingCount: pairing.length,
             sourceCurves: s.vertices, sourceCurveLengths: s.lengths, sourceCurveCount: s.count,
             targetCurves: t.vertices, targetCurveLengths: t.lengths, targetCurveCount: t.count,
+            sourceCurveEdgeEnds: s.edgeEnds, sourceCurveEdgeT: s.edgeT, targetCurveEdgeEnds: t.edgeEnds,
+            targetCurveEdgeT: t.edgeT,
             curvePairing: curvePairing.length ? f.inI32(curvePairing) : 0,
         });
         rt.call(fnName, source.handle, target.handle, options, f.progress(onProgress), 0, out);
@@ -56,8 +71,9 @@ export class SurfaceMap extends Handle {
     // sphereTolerance, sphereMaxIterations (genus 0), relaxationTolerance,
     // relaxationMaxIterations, initialMap 'auto' | 'closest-point' | 'polygon', handleShift,
     // pairing [2, -1] (per source handle its signed, 1-based target handle; genus >= 2),
-    // sourceCurves and targetCurves [[v0, v1, ...], ...] (closed vertex cycles: the piecewise map
-    // by feature curves, genus 0) and curvePairing [1, 0] (per source curve its target curve;
+    // sourceCurves and targetCurves [[v0, v1, ...], ...] (closed vertex cycles, or polylines of
+    // { vertex } and { edge: [a, b], t } points along which the surfaces are split first: the
+    // piecewise map by feature curves, genus 0) and curvePairing [1, 0] (per source curve its target curve;
     // default: by their signatures). onProgress(fraction) may return true to cancel.
     static create(source, target, options = {}, onProgress) {
         const landmarks = landmarkPairs(options.landmarks);

@@ -41,6 +41,20 @@ export interface SmapConstants {
 /** The SMAP_* constants of include/smap.h, by name (frozen). */
 export declare const constants: SmapConstants;
 
+/** A polyline point: a vertex, or the point (1 - t) a + t b of the edge [a, b], 0 < t < 1. */
+export type PolylinePoint = { vertex: number } | { edge: [number, number]; t: number };
+
+/** A point of a curve: a vertex number or a polyline point (CURVES.json's two forms). */
+export type CurvePoint = number | PolylinePoint;
+
+/** A closed curve as the C ABI takes it: per point the vertex a, the other end b of its edge (-1
+ * for the vertex itself) and t. `what` names the curve in the error for a malformed point. */
+export declare function polylineArrays(points: ArrayLike<CurvePoint> | undefined, what?: string): {
+    a: Int32Array<ArrayBuffer>;
+    b: Int32Array<ArrayBuffer>;
+    t: Float64Array<ArrayBuffer>;
+};
+
 /** The C name of a status code, e.g. 'SMAP_ERROR_NON_MANIFOLD_EDGE' ('SMAP_STATUS_<n>' if unknown). */
 export declare function statusName(status: number): string;
 

@@ -48,6 +48,27 @@ const isName = (prefix) => (k) => k.startsWith(prefix) && !k.endsWith('_MAX_ENUM
 // looked up among `values`, the header's values of one enum type (enums.smap_volmap_method:
 // smap_constants.mjs groups them by type, so that names of other enums with the same prefix
 // are refused), or, for the untyped flags, among the constants with that prefix.
+// A closed curve as the C ABI takes it: per point the vertex a, the other end b of the edge it
+// lies on (-1: the vertex itself) and t. Points are vertex numbers, { vertex: v } or
+// { edge: [a, b], t } (CURVES.json's two forms), mixed as needed.
+export function polylineArrays(points, what = 'points') {
+    const list = Array.from(points ?? []);
+    const a = new Int32Array(list.length), b = new Int32Array(list.length), t = new Float64Array(list.length);
+    list.forEach((p, i) => {
+        if (p !== null && typeof p === 'object' && p.edge !== undefined) {
+            if (p.edge.length !== 2 || p.t === undefined)
+                throw invalidArgument(`${what}: point ${i}: an edge point is { edge: [a, b], t }`);
+            a[i] = Number(p.edge[0]);
+            b[i] = Number(p.edge[1]);
+            t[i] = Number(p.t);
+        } else {
+            a[i] = Number(p !== null && typeof p === 'object' ? p.vertex : p);
+            b[i] = -1;
+        }
+    });
+    return { a, b, t };
+}
+
 export function enumValue(prefix, value, what, values = constants) {
     if (typeof value === 'number') return value;
     const key = enumKey(prefix, value);

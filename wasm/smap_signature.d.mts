@@ -2,7 +2,7 @@
 // planeSection and shapeDistance.
 import type { Mesh } from './smap_mesh.mjs';
 import { Handle } from './smap_runtime.mjs';
-import type { ProgressCallback } from './smap_runtime.mjs';
+import type { PolylinePoint, ProgressCallback } from './smap_runtime.mjs';
 
 export interface SignatureOptions {
     /** N >= 8 samples of Psi (default 512). */
@@ -28,9 +28,6 @@ export interface SignatureInfo {
     plusVertices: number;
     minusVertices: number;
 }
-
-/** A polyline point: a vertex, or the point (1 - t) a + t b of the edge [a, b], 0 < t < 1. */
-export type PolylinePoint = { vertex: number } | { edge: [number, number]; t: number };
 
 export interface CurveAngles {
     plus: Float64Array<ArrayBuffer>;

@@ -11,7 +11,7 @@
 //   const { cost, assignment } = smap.matchCurves([a1, a2], [b1, b2]);
 //   const { distance } = smap.shapeDistance(meshA, meshB, { beta: 0 });
 //   const waist = smap.planeSection(mesh, 0);                // a curve to start from
-import { Handle, RUNTIME } from './smap_runtime.mjs';
+import { Handle, polylineArrays, RUNTIME } from './smap_runtime.mjs';
 
 export class Signature extends Handle {
     static destroyFunction = 'smap_signature_destroy';
@@ -34,18 +34,8 @@ export class Signature extends Handle {
     // markers are its vertices and curveAngles() has one entry per point.
     static computePolyline(mesh, points, options = {}, onProgress) {
         const rt = this[RUNTIME];
-        const n = points.length;
-        const a = new Int32Array(n), b = new Int32Array(n), t = new Float64Array(n);
-        Array.from(points).forEach((p, i) => {
-            if (p.edge !== undefined) {
-                a[i] = Number(p.edge[0]);
-                b[i] = Number(p.edge[1]);
-                t[i] = Number(p.t);
-            } else {
-                a[i] = Number(p.vertex);
-                b[i] = -1;
-            }
-        });
+        const { a, b, t } = polylineArrays(points);
+        const n = a.length;
         return rt.create('Signature', (f, out) => {
             const o = f.inOptions('smap_signature_options', options);
             rt.call('smap_signature_create_polyline', mesh.handle, f.inI32(a), f.inI32(b), f.inF64(t), n, o,

@@ -163,6 +163,26 @@ def ints(array: Any, columns: int | None = None, name: str = "array") -> np.ndar
     return _rows(np.ascontiguousarray(source, dtype=np.int32), columns, name, "tuples")
 
 
+def polyline(points: Any, name: str = "points") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A closed curve as the C ABI takes it: per point the vertex a, the edge's other end b (-1
+    for the vertex itself) and t. points are vertex indices, {"vertex": v} or {"edge": (a, b),
+    "t": t} (CURVES.json's two forms), mixed as needed."""
+    a, b, t = [], [], []
+    for i, p in enumerate(points):
+        if isinstance(p, dict) and "edge" in p:
+            edge = tuple(p["edge"])
+            if len(edge) != 2 or "t" not in p:
+                raise ValueError(f"{name}: point {i}: an edge point is {{'edge': (a, b), 't': t}}")
+            a.append(edge[0])
+            b.append(edge[1])
+            t.append(p["t"])
+        else:
+            a.append(p["vertex"] if isinstance(p, dict) else p)
+            b.append(-1)
+            t.append(0.0)
+    return ints(a, name=name).ravel(), ints(b, name=name).ravel(), doubles(t, name=name).ravel()
+
+
 def ptr(array: np.ndarray, ctype: type) -> Any:
     return array.ctypes.data_as(ctypes.POINTER(ctype))
 

@@ -49,22 +49,7 @@ class Signature(_core.Handle):
         0 < t < 1; CURVES.json's polyline form), consecutive points in a common face. The mesh
         is split along it (not modified); info's markers are its vertices, and curve_angles has
         one entry per point. Options as for compute."""
-        a, b, t = [], [], []
-        for i, p in enumerate(points):
-            if "edge" in p:
-                edge = tuple(p["edge"])
-                if len(edge) != 2 or "t" not in p:
-                    raise ValueError(f"point {i}: an edge point is {{'edge': (a, b), 't': t}}")
-                a.append(edge[0])
-                b.append(edge[1])
-                t.append(p["t"])
-            else:
-                a.append(p["vertex"])
-                b.append(-1)
-                t.append(0.0)
-        first = _core.ints(a, name="points").ravel()
-        second = _core.ints(b, name="points").ravel()
-        parameters = _core.doubles(t, name="points").ravel()
+        first, second, parameters = _core.polyline(points)
         opts = _core.options(SignatureOptions, "smap_signature_options_default", options)
         out = _core.new_handle()
         with _core.Progress(progress) as run:

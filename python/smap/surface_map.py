@@ -47,25 +47,34 @@ class SurfaceMap(_core.Handle):
                target_curves: Any = None, curve_pairing: Any = None, **options: Any) -> "SurfaceMap":
         """smap_map_create: the library chooses the construction by genus. landmarks: (k, 2) pairs
         (source vertex, target vertex); pairing (genus >= 2): per source handle its signed, 1-based
-        target handle, e.g. [2, -1]; source_curves and target_curves: feature curves (lists of
-        closed vertex cycles) for the piecewise map by curves (genus 0), curve_pairing: per source
+        target handle, e.g. [2, -1]; source_curves and target_curves: feature curves (closed vertex
+        cycles, or polylines of {"vertex": v} and {"edge": (a, b), "t": t} points, CURVES.json's two
+        forms: the surface is split along them and the map is between the split surfaces) for
+        the piecewise map by curves (genus 0), curve_pairing: per source
         curve its target curve (default: by their signatures); options are smap_map_options'
         other fields."""
         curve_fields = ("source_curves", "source_curve_lengths", "source_curve_count", "target_curves",
-                        "target_curve_lengths", "target_curve_count", "curve_pairing")
+                        "target_curve_lengths", "target_curve_count", "curve_pairing", "source_curve_edge_ends",
+                        "source_curve_edge_t", "target_curve_edge_ends", "target_curve_edge_t")
         opts = _core.options(MapOptions, "smap_map_options_default", options,
                              skip=("landmarks", "landmark_count", "pairing", "pairing_count") + curve_fields)
         keep = []  # arrays the options point into, alive until the call returns
         for prefix, curves in (("source", source_curves), ("target", target_curves)):
             if curves is None:
                 continue
-            cycles = [_core.ints(c, name=f"{prefix}_curves").ravel() for c in curves]
-            vertices = np.concatenate(cycles).astype(np.int32) if cycles else np.zeros(0, np.int32)
-            lengths = np.array([len(c) for c in cycles], dtype=np.uintp)
+            lines = [_core.polyline(c, name=f"{prefix}_curves") for c in curves]
+            vertices = np.concatenate([a for a, _, _ in lines]).astype(np.int32) if lines else np.zeros(0, np.int32)
+            lengths = np.array([len(a) for a, _, _ in lines], dtype=np.uintp)
             keep += [vertices, lengths]
             setattr(opts, f"{prefix}_curves", _core.ptr(vertices, ctypes.c_int32))
             setattr(opts, f"{prefix}_curve_lengths", lengths.ctypes.data_as(ctypes.POINTER(ctypes.c_size_t)))
-            setattr(opts, f"{prefix}_curve_count", len(cycles))
+            setattr(opts, f"{prefix}_curve_count", len(lines))
+            if any((b >= 0).any() for _, b, _ in lines):
+                ends = np.concatenate([b for _, b, _ in lines]).astype(np.int32)
+                parameters = np.concatenate([t for _, _, t in lines])
+                keep += [ends, parameters]
+                setattr(opts, f"{prefix}_curve_edge_ends", _core.ptr(ends, ctypes.c_int32))
+                setattr(opts, f"{prefix}_curve_edge_t", _core.ptr(parameters, ctypes.c_double))
         if curve_pairing is not None:
             partners = _core.ints(curve_pairing, name="curve_pairing").ravel()
             keep.append(partners)

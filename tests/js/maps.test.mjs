@@ -3,7 +3,7 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { loadSmap } from './support.mjs';
+import { loadSmap, planeSection } from './support.mjs';
 
 const smap = await loadSmap();
 const { SurfaceMap } = smap;
@@ -132,5 +132,36 @@ test('the map by feature curves of a sphere onto itself is the identity, with th
     }
     assert.throws(() => SurfaceMap.create(sphere, sphere, { sourceCurves: parallels, targetCurves: parallels.slice(1) }),
         /2 feature curves and the target 1/);
+    sphere.dispose();
+});
+
+test('the map by polyline curves splits both surfaces along them and maps a sphere onto itself as the identity', () => {
+    // Two plane sections of an icosphere, points on its edges, the same on both sides.
+    const sphere = smap.Mesh.primitive('icosphere', 3, 1.0);
+    const norm = Math.hypot(0.2, -0.1, 1.0);
+    const n = [0.2 / norm, -0.1 / norm, 1.0 / norm];
+    const curves = [planeSection(sphere, n, 0.45), planeSection(sphere, n, -0.3)];
+    const onEdges = curves[0].length + curves[1].length;
+    const map = SurfaceMap.create(sphere, sphere, { sourceCurves: curves, targetCurves: curves, curvePairing: [0, 1] });
+    const split = map.source();
+    try {
+        const report = map.report();
+        assert.equal(report.construction, 'curves');
+        assert.deepEqual(report.polyline_vertices, { source: onEdges, target: onEdges });
+        assert.equal(map.quality().bijective, true);
+        assert.equal(map.sourceVertexCount, 642 + onEdges);
+        const images = map.imagePositions(), positions = split.positions(), original = sphere.positions();
+        assert.deepEqual(Array.from(positions.subarray(0, original.length)), Array.from(original));
+        let worst = 0;
+        for (let i = 0; i < positions.length; ++i) worst = Math.max(worst, Math.abs(images[i] - positions[i]));
+        assert.ok(worst < 1e-9, `largest displacement ${worst}`);
+    } finally {
+        split.dispose();
+        map.dispose();
+    }
+    const bad = [curves[0].slice(), curves[1]];
+    bad[0][3] = { edge: [0, 1] };
+    assert.throws(() => SurfaceMap.create(sphere, sphere, { sourceCurves: bad, targetCurves: curves }),
+        /sourceCurves: point 3/);
     sphere.dispose();
 });

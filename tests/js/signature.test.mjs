@@ -5,7 +5,7 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { loadSmap } from './support.mjs';
+import { loadSmap, planeSection } from './support.mjs';
 
 const smap = await loadSmap();
 
@@ -59,36 +59,6 @@ test('two circles on a round sphere have signatures equal modulo Moebius; sample
         sphere.dispose();
     }
 });
-
-// The plane section n . p = c of a mesh whose vertices are all off the plane: one point on every
-// edge it crosses, in order along the section.
-function planeSection(mesh, n, c) {
-    const p = mesh.positions(), t = mesh.triangles();
-    const h = (v) => n[0] * p[3 * v] + n[1] * p[3 * v + 1] + n[2] * p[3 * v + 2] - c;
-    const key = (a, b) => (a < b ? `${a},${b}` : `${b},${a}`);
-    const next = new Map();
-    for (let f = 0; f < t.length / 3; ++f) {
-        const on = [];
-        for (let k = 0; k < 3; ++k) {
-            const a = t[3 * f + k], b = t[3 * f + (k + 1) % 3];
-            if (h(a) * h(b) < 0) on.push(key(a, b));
-        }
-        if (on.length !== 2) continue;
-        for (const [x, y] of [[on[0], on[1]], [on[1], on[0]]]) next.set(x, [...(next.get(x) ?? []), y]);
-    }
-    const first = next.keys().next().value;
-    const path = [first];
-    for (let previous = null; ;) {
-        const step = next.get(path[path.length - 1]).find((e) => e !== previous);
-        if (step === first) break;
-        previous = path[path.length - 1];
-        path.push(step);
-    }
-    return path.map((e) => {
-        const [a, b] = e.split(',').map(Number);
-        return { edge: [a, b], t: h(a) / (h(a) - h(b)) };
-    });
-}
 
 test('a polyline across the edges of a round sphere has a Moebius signature; a point on no edge is named', () => {
     const sphere = smap.Mesh.primitive('icosphere', 3, 1.0);

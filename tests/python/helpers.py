@@ -61,3 +61,23 @@ def torus_grid(n: int, m: int, major: float = 2.0, minor: float = 0.7):
 def rss_bytes() -> int:
     with open("/proc/self/statm") as f:
         return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+
+
+def plane_section(mesh, normal, offset):
+    """The section normal . p = offset of a mesh with no vertex on the plane: one point on every
+    edge it crosses, in order along it."""
+    p, t = mesh.vertices, mesh.triangles
+    h = p @ np.asarray(normal) - offset
+    neighbours = {}
+    for f in t:
+        on = [tuple(sorted((int(f[k]), int(f[(k + 1) % 3])))) for k in range(3) if h[f[k]] * h[f[(k + 1) % 3]] < 0]
+        if len(on) == 2:
+            neighbours.setdefault(on[0], []).append(on[1])
+            neighbours.setdefault(on[1], []).append(on[0])
+    path, previous = [next(iter(neighbours))], None
+    while True:
+        step = [e for e in neighbours[path[-1]] if e != previous][0]
+        if step == path[0]:
+            break
+        previous, path = path[-1], path + [step]
+    return [{"edge": e, "t": h[e[0]] / (h[e[0]] - h[e[1]])} for e in path]

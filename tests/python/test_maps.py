@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import smap
-from helpers import ROOT
+from helpers import ROOT, plane_section
 
 
 def points_on(mesh_vertices, mesh_triangles, triangles, barycentric):
@@ -237,3 +237,26 @@ def test_map_by_feature_curves_of_a_sphere_onto_itself_is_the_identity():
         assert [list(loop[:-1]) for loop in f.loops(True)] == parallels
     with pytest.raises(smap.InvalidArgument, match="2 feature curves and the target 1"):
         smap.SurfaceMap.create(sphere, sphere, source_curves=parallels, target_curves=parallels[:1])
+
+
+def test_map_by_polyline_curves_splits_both_surfaces_and_maps_a_sphere_onto_itself_as_the_identity():
+    """Two plane sections of an icosphere, points on its edges: both surfaces are split along
+    them the same way, so the map is the identity of the split sphere."""
+    sphere = smap.Mesh.primitive(smap.Primitive.ICOSPHERE, 3, 1.0)
+    normal = np.array([0.2, -0.1, 1.0]) / np.linalg.norm([0.2, -0.1, 1.0])
+    curves = [plane_section(sphere, normal, 0.45), plane_section(sphere, normal, -0.3)]
+    on_edges = sum(len(c) for c in curves)
+    with smap.SurfaceMap.create(sphere, sphere, source_curves=curves, target_curves=curves,
+                                curve_pairing=[0, 1]) as f:
+        report = f.report()
+        assert report["construction"] == "curves"
+        assert report["polyline_vertices"] == {"source": on_edges, "target": on_edges}
+        assert f.quality().bijective
+        with f.source() as split:
+            assert len(split.vertices) == 642 + on_edges
+            np.testing.assert_array_equal(split.vertices[:642], sphere.vertices)
+            assert np.max(np.abs(f.image_positions - split.vertices)) < 1e-9
+    bad = [list(curves[0]), curves[1]]
+    bad[0][3] = {"edge": (0, 1)}
+    with pytest.raises(ValueError, match=r"source_curves: point 3"):
+        smap.SurfaceMap.create(sphere, sphere, source_curves=bad, target_curves=curves)

@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 import smap
+from helpers import plane_section
 
 
 def uv_sphere_parallel(resolution, band):
@@ -87,26 +88,6 @@ def test_shape_distance_is_small_for_a_rescaled_copy_of_each_genus_and_refuses_m
     assert ra.distance(rb).distance == same.distance
     with pytest.raises(smap.WrongTopology, match="genus 0 and 1"):
         ra.distance(rt)
-
-
-def plane_section(mesh, normal, offset):
-    """The section normal . p = offset of a mesh with no vertex on the plane: one point on every
-    edge it crosses, in order along it."""
-    p, t = mesh.vertices, mesh.triangles
-    h = p @ np.asarray(normal) - offset
-    neighbours = {}
-    for f in t:
-        on = [tuple(sorted((int(f[k]), int(f[(k + 1) % 3])))) for k in range(3) if h[f[k]] * h[f[(k + 1) % 3]] < 0]
-        if len(on) == 2:
-            neighbours.setdefault(on[0], []).append(on[1])
-            neighbours.setdefault(on[1], []).append(on[0])
-    path, previous = [next(iter(neighbours))], None
-    while True:
-        step = [e for e in neighbours[path[-1]] if e != previous][0]
-        if step == path[0]:
-            break
-        previous, path = path[-1], path + [step]
-    return [{"edge": e, "t": h[e[0]] / (h[e[0]] - h[e[1]])} for e in path]
 
 
 def test_a_polyline_across_the_edges_of_a_round_sphere_has_a_moebius_signature():

@@ -123,6 +123,12 @@ const waist: Int32Array = smap.planeSection(source, 0);
 const joined: Int32Array = smap.shortestPath(source, waist[0], waist[1]);
 const pairing: number[] = [2, -1];
 smap.SurfaceMap.create(source, target, { pairing }).loops(true).forEach((loop: Int32Array) => loop.length);
+smap.SurfaceMap.create(source, target, {
+    sourceCurves: [[0, { vertex: 1 }, { edge: [2, 3], t: 0.5 }]],
+    targetCurves: [[4, 5, 6]],
+}).dispose();
+// @ts-expect-error an edge point needs its parameter t
+smap.SurfaceMap.create(source, target, { sourceCurves: [[{ edge: [2, 3] }]] });
 // @ts-expect-error a curve is vertex indices, not points
 smap.Signature.compute(torus, [[0, 0, 0]]);
 ring.dispose();

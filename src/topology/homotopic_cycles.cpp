@@ -15,6 +15,63 @@ namespace smap::topology {
 
 namespace {
 
+// The vertices next to the listed loops (but on none of them): a path kept off them leaves a
+// cycle room to pass between the path and those loops.
+std::vector<char> beside_loops(const Connectivity& c, const std::vector<std::vector<int>>& loops,
+                               const std::vector<int>& which) {
+    std::vector<char> on(size_t(c.vertex_count()), 0), beside(size_t(c.vertex_count()), 0);
+    for (const std::vector<int>& loop : loops)
+        for (const int v : loop) on[size_t(v)] = 1;
+    for (const int i : which)
+        for (const int v : loops[size_t(i)])
+            c.for_each_neighbor(v, [&](int u) {
+                if (!on[size_t(u)]) beside[size_t(u)] = 1;
+            });
+    return beside;
+}
+
+// Shortest vertex path from a vertex of `from` to one of `to` with at least one vertex between
+// them and none of its interior blocked. A plain shortest path may be a single edge where the
+// two sets touch; gamma needs an interior point to slice, and any path from c to c' serves, so
+// this takes the shortest one that has one. Empty if there is none.
+std::vector<int> path_through_interior(const Connectivity& c, const std::vector<double>& w,
+                                       const std::vector<int>& from, const std::vector<int>& to,
+                                       const std::vector<char>& blocked) {
+    std::vector<int> sources, entry;
+    std::vector<double> offsets;
+    for (const int x : from)
+        c.for_each_outgoing(x, [&](int h) {
+            const int u = c.to(h);
+            if (blocked[size_t(u)]) return;
+            sources.push_back(u);
+            entry.push_back(x);
+            offsets.push_back(w[size_t(c.edge_of(h))]);
+        });
+    if (sources.empty()) return {};
+    DijkstraOptions options;
+    options.blocked = blocked;
+    options.source_offsets = offsets;
+    const ShortestPathTree tree = dijkstra(c, w, sources, options);
+    double best = kUnreachable;
+    int last = -1, end = -1;
+    for (const int z : to)
+        c.for_each_outgoing(z, [&](int h) {
+            const int y = c.to(h);
+            if (blocked[size_t(y)] || !tree.reached(y)) return;
+            const double total = tree.distance[size_t(y)] + w[size_t(c.edge_of(h))];
+            if (total < best) {
+                best = total;
+                last = y;
+                end = z;
+            }
+        });
+    if (last < 0) return {};
+    std::vector<int> path{entry[size_t(tree.source[size_t(last)])]};
+    for (const int v : tree.path_to(last)) path.push_back(v);
+    path.push_back(end);
+    return path;
+}
+
 // Edge weights of a mesh derived from the input by cuts: an edge (a, b) weighs what input edge
 // (orig[a], orig[b]) weighs (Euclidean length when no metric is given).
 class DerivedMetric {
@@ -126,12 +183,17 @@ HomotopicCycle shortest_cycle_homotopic_to_boundary(const Mesh& mesh, int bounda
         if (i != boundary) others.push_back(i);
     std::vector<char> joined(loops.size(), 0);
     joined[size_t(others[0])] = 1;
+    const std::vector<char> near_c = beside_loops(c0, loops, {boundary});
     std::vector<int> cut_edges;
     for (size_t round = 1; round < others.size(); ++round) {
         std::vector<int> from, to;
         for (int i : others)
             for (int v : loops[size_t(i)]) (joined[size_t(i)] ? from : to).push_back(v);
-        const std::vector<int> path = shortest_path(c0, w0, from, to, blocked);
+        // Kept off c where it can be, so that the cycle around c has room between them.
+        std::vector<char> off_c = blocked;
+        for (size_t v = 0; v < off_c.size(); ++v) off_c[v] = off_c[v] || near_c[v];
+        std::vector<int> path = shortest_path(c0, w0, from, to, off_c);
+        if (path.empty()) path = shortest_path(c0, w0, from, to, blocked);
         if (path.empty())
             fail(SMAP_ERROR_BAD_GEOMETRY, std::string(what) + ": cannot join the boundary loops other than " +
                                               std::to_string(boundary) + " without touching a boundary");
@@ -152,7 +214,7 @@ HomotopicCycle shortest_cycle_homotopic_to_boundary(const Mesh& mesh, int bounda
     for (int v = 0; v < cylinder.mesh.vertex_count(); ++v)
         if (boundary1[size_t(v)]) (loop_of[size_t(to_input1[size_t(v)])] == boundary ? on_c : on_other).push_back(v);
     const std::vector<double> w1 = metric.weights(cylinder.mesh, c1, to_input1);
-    const std::vector<int> gamma = shortest_path(c1, w1, on_c, on_other, boundary1);
+    const std::vector<int> gamma = path_through_interior(c1, w1, on_c, on_other, boundary1);
     if (gamma.size() < 3)
         fail(SMAP_ERROR_BAD_GEOMETRY, std::string(what) + ": no interior path from boundary " +
                                           std::to_string(boundary) + " to the others (split_dangerous_edges first)");
@@ -252,7 +314,13 @@ HomotopicCycle shortest_cycle_homotopic_to_boundary_product(const Mesh& mesh, in
     require_boundary_index(loops, boundary_a, what);
     require_boundary_index(loops, boundary_b, what);
     if (boundary_a == boundary_b) fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(what) + ": the two boundaries are the same");
-    const std::vector<int> bridge = shortest_path_between_boundaries(mesh, c0, boundary_a, boundary_b, {}, edge_metric);
+    // The bridge is kept off the other boundaries where it can be: the cycle passes between them.
+    std::vector<int> others;
+    for (int i = 0; i < int(loops.size()); ++i)
+        if (i != boundary_a && i != boundary_b) others.push_back(i);
+    std::vector<int> bridge = shortest_path_between_boundaries(mesh, c0, boundary_a, boundary_b,
+                                                               beside_loops(c0, loops, others), edge_metric);
+    if (bridge.empty()) bridge = shortest_path_between_boundaries(mesh, c0, boundary_a, boundary_b, {}, edge_metric);
     if (bridge.empty())
         fail(SMAP_ERROR_BAD_GEOMETRY, std::string(what) + ": boundaries " + std::to_string(boundary_a) + " and " +
                                           std::to_string(boundary_b) + " cannot be joined through the interior");

@@ -1,0 +1,97 @@
+// smap pants: a surface cut into pairs of pants (dissertation 4.3 and 4.4.2).
+//
+// Low topology (4.3): the Euler characteristic chi = 2 - 2G - B must be negative; feature
+// points (markers) are punched, each as the closed one-ring of its vertex (a small disk, its
+// cap), whose link becomes a boundary: 3 markers for a closed sphere, 2 for a disk, 1 for an
+// annulus. Markers are also how a caller pins points exactly (4.4.5): a marker's cap corresponds
+// to its partner's on the other surface.
+//
+// Base patch (4.4.2): the boundaries (the surface's, in the order of
+// Connectivity::boundary_vertex_loops, then the punches in marker order) form a queue; the first
+// two, w_i and w_j, are taken off it and the shortest cycle homotopic to w_i w_j on what is
+// left of the surface (topology/homotopic_cycles.h) cuts off one pants bounded by w_i, w_j and
+// the new cycle, which joins the end of the queue. When three boundaries are left, what is left
+// is the last pants. The caller may give the queue's order (4.4.7, figure 24: the order chooses
+// the homotopy type of the decomposition); the same markers and order on two surfaces give the
+// same indexed structure on both: pants k bounded by the same numbered cycles, adjacent to the
+// same neighbours.
+//
+// Robustness (4.4.8): cycles never touch a boundary or each other (the homotopic-cycle search
+// blocks boundary vertices), and where two of them are joined by an edge no path could pass
+// between, that edge is split at its midpoint first (topology/refinement.h), so the result
+// lives on a refinement of the input whose first vertices are the input's.
+//
+// Limits: genus 0 only for now. The handle patches of 4.4.1 and 4.4.3 (one per handle of a
+// genus >= 1 surface) are not in yet, and a genus >= 1 surface is refused with
+// SMAP_ERROR_WRONG_TOPOLOGY. The metric is Euclidean edge length (no guiding or push-away
+// metric yet).
+//
+// Errors (smap::Error): SMAP_ERROR_WRONG_TOPOLOGY for a surface that is not one connected
+// genus-0 component, or whose chi stays >= 0 after the punches (saying how many markers more it
+// needs); SMAP_ERROR_INDEX_OUT_OF_RANGE for a marker outside the vertices;
+// SMAP_ERROR_INVALID_ARGUMENT for a marker repeated, on the boundary, with a one-ring touching
+// the boundary or another marker's (naming both), and for an order that is not a permutation of
+// the boundaries; SMAP_ERROR_BAD_GEOMETRY where no cycle can be traced.
+#pragma once
+
+#include "core/progress.h"
+#include "mesh/mesh.h"
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <vector>
+
+namespace smap::pants {
+
+struct DecompositionOptions {
+    std::vector<int> markers;  // vertices to punch, in the order they are numbered
+    // The queue of boundaries: boundary b of the surface is b, marker k is B + k. Empty: that
+    // order (0, 1, ..., B + K - 1).
+    std::vector<int> order;
+};
+
+enum class CycleKind { Boundary = 0, Punch = 1, Cut = 2 };
+
+struct Cycle {
+    CycleKind kind = CycleKind::Cut;
+    int origin = 0;             // the boundary loop's index, the marker's number, or the cut's
+    std::vector<int> vertices;  // closed vertex cycle on the decomposition's mesh, first not repeated
+    double length = 0.0;        // Euclidean
+    // Pants on the left and on the right of the cycle as listed (the side of the half-edges that
+    // run along it). A boundary has the surface on its left and -1 on its right; a punch has
+    // its marker's cap on its right, as -1 - marker; a cut has the pants it cut off on its left.
+    int left = -1, right = -1;
+};
+
+struct Pants {
+    std::array<int, 3> cycles{};  // its three boundary cycles, in the order they were joined
+    int face_count = 0;
+    double area = 0.0;
+};
+
+struct PantsDecomposition {
+    Mesh mesh;  // the input refined by dangerous-edge splits: its first vertices are the input's
+    int input_vertex_count = 0;
+    int genus = 0;
+    int boundary_count = 0;  // B, the surface's own boundary loops
+    std::vector<int> markers;
+    std::vector<int> order;     // the queue order used
+    std::vector<Cycle> cycles;  // boundaries, then punches, then cuts in the order they were made
+    std::vector<Pants> pants;   // 2G + B + K - 2 of them
+    // Per face of `mesh`: its pants, or -1 - k inside marker k's cap.
+    std::vector<int> face_pants;
+    int dangerous_splits = 0;  // edges joining two cycles, split so that a cycle can pass between
+    int room_splits = 0;       // edges split around cycles where a search found no room (4.4.8)
+    double seconds = 0.0;
+};
+
+PantsDecomposition decompose_into_pants(const Mesh& mesh, const DecompositionOptions& options = {},
+                                        const Progress& progress = {});
+
+// The report: counts, every cycle (kind, origin, length, vertex count, sides) and every pants.
+nlohmann::json decomposition_json(const PantsDecomposition& decomposition);
+
+const char* cycle_kind_name(CycleKind kind);
+
+}  // namespace smap::pants

@@ -1,0 +1,305 @@
+#include "mesh/connectivity.h"
+#include "mesh/editing.h"
+#include "mesh/primitives.h"
+#include "pants/pants.h"
+#include "test_support.h"
+
+#include <doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+using namespace smap;
+using namespace smap::pants;
+
+namespace {
+
+constexpr int kUvResolution = 32;  // 16 bands: ring b (1..15) is vertices 1 + 32 (b - 1) + k
+
+int uv_vertex(int band, int k) { return 1 + kUvResolution * (band - 1) + k; }
+
+std::vector<int> uv_parallel(int band) {
+    std::vector<int> ring;
+    for (int k = 0; k < kUvResolution; ++k) ring.push_back(uv_vertex(band, k));
+    return ring;
+}
+
+double polygon_length(const Mesh& mesh, const std::vector<int>& cycle) {
+    double total = 0.0;
+    for (size_t i = 0; i < cycle.size(); ++i)
+        total += (mesh.positions[size_t(cycle[i])] - mesh.positions[size_t(cycle[(i + 1) % cycle.size()])]).norm();
+    return total;
+}
+
+// The faces reachable from `start` without crossing an edge of `cycle`, counted by hand.
+std::set<int> side_of(const Mesh& mesh, int start, const std::vector<int>& cycle) {
+    std::set<std::pair<int, int>> barrier;
+    for (size_t i = 0; i < cycle.size(); ++i) {
+        const int a = cycle[i], b = cycle[(i + 1) % cycle.size()];
+        barrier.insert({std::min(a, b), std::max(a, b)});
+    }
+    std::map<std::pair<int, int>, std::vector<int>> faces_of_edge;
+    for (size_t f = 0; f < mesh.faces.size(); ++f)
+        for (int k = 0; k < 3; ++k) {
+            const int a = mesh.faces[f][size_t(k)], b = mesh.faces[f][size_t((k + 1) % 3)];
+            faces_of_edge[{std::min(a, b), std::max(a, b)}].push_back(int(f));
+        }
+    std::set<int> reached{start};
+    std::vector<int> stack{start};
+    while (!stack.empty()) {
+        const int f = stack.back();
+        stack.pop_back();
+        for (int k = 0; k < 3; ++k) {
+            const int a = mesh.faces[size_t(f)][size_t(k)], b = mesh.faces[size_t(f)][size_t((k + 1) % 3)];
+            const std::pair<int, int> e{std::min(a, b), std::max(a, b)};
+            if (barrier.count(e)) continue;
+            for (const int g : faces_of_edge[e])
+                if (reached.insert(g).second) stack.push_back(g);
+        }
+    }
+    return reached;
+}
+
+int nearest_vertex(const Mesh& mesh, const Vec3& p) {
+    int best = 0;
+    for (int v = 1; v < mesh.vertex_count(); ++v)
+        if ((mesh.positions[size_t(v)] - p).squaredNorm() < (mesh.positions[size_t(best)] - p).squaredNorm()) best = v;
+    return best;
+}
+
+int a_face_at(const Mesh& mesh, int v) {
+    for (size_t f = 0; f < mesh.faces.size(); ++f)
+        if (std::count(mesh.faces[f].begin(), mesh.faces[f].end(), v)) return int(f);
+    return -1;
+}
+
+// Everything a pants decomposition must be, measured on the faces and cycles it reports: the
+// counts, each pants a sphere with three holes (Euler characteristic -1, three boundary loops,
+// counted here), the caps exactly the markers' one-rings, cycles disjoint edge cycles.
+void check_decomposition(const Mesh& input, const PantsDecomposition& d, int expected_pants) {
+    const int boundaries = d.boundary_count + int(d.markers.size());
+    CHECK(int(d.pants.size()) == expected_pants);
+    CHECK(int(d.pants.size()) == 2 * d.genus + boundaries - 2);
+    CHECK(int(d.cycles.size()) == boundaries + int(d.pants.size()) - 1);  // 3G + B - 3 cuts
+    for (int v = 0; v < input.vertex_count(); ++v)
+        REQUIRE(d.mesh.positions[size_t(v)] == input.positions[size_t(v)]);
+    REQUIRE(d.face_pants.size() == d.mesh.faces.size());
+    for (size_t k = 0; k < d.pants.size(); ++k) {
+        std::vector<int> faces;
+        std::set<int> vertices;
+        std::set<std::pair<int, int>> edges;
+        for (size_t f = 0; f < d.mesh.faces.size(); ++f) {
+            if (d.face_pants[f] != int(k)) continue;
+            faces.push_back(int(f));
+            const Face& t = d.mesh.faces[f];
+            for (int i = 0; i < 3; ++i) {
+                vertices.insert(t[size_t(i)]);
+                edges.insert({std::min(t[size_t(i)], t[size_t((i + 1) % 3)]), std::max(t[size_t(i)], t[size_t((i + 1) % 3)])});
+            }
+        }
+        INFO("pants " << k);
+        CHECK(long(vertices.size()) - long(edges.size()) + long(faces.size()) == -1);
+        const SubMesh part = extract_faces(d.mesh, faces);
+        CHECK(Connectivity(part.mesh).boundary_vertex_loops().size() == 3);
+        CHECK(int(faces.size()) == d.pants[k].face_count);
+    }
+    for (size_t k = 0; k < d.markers.size(); ++k) {
+        const int m = d.markers[k];
+        for (size_t f = 0; f < d.mesh.faces.size(); ++f) {
+            const bool incident = std::count(d.mesh.faces[f].begin(), d.mesh.faces[f].end(), m) > 0;
+            if (incident) CHECK(d.face_pants[f] == -1 - int(k));
+            if (!incident) CHECK(d.face_pants[f] != -1 - int(k));
+        }
+    }
+    std::vector<int> owner(size_t(d.mesh.vertex_count()), -1);
+    for (size_t c = 0; c < d.cycles.size(); ++c) {
+        const Cycle& cycle = d.cycles[c];
+        CHECK(cycle.vertices.size() >= 3);
+        for (const int v : cycle.vertices) {
+            INFO("cycle " << c << " and cycle " << owner[size_t(v)] << " share vertex " << v);
+            CHECK(owner[size_t(v)] < 0);
+            owner[size_t(v)] = int(c);
+        }
+        CHECK(cycle.length == doctest::Approx(polygon_length(d.mesh, cycle.vertices)));
+        // The pants on its left really is there: the face of its first half-edge.
+        const Connectivity c0(d.mesh);
+        const int h = find_halfedge(c0, cycle.vertices[0], cycle.vertices[1]);
+        REQUIRE(h >= 0);
+        CHECK(d.face_pants[size_t(Connectivity::face_of(h))] == cycle.left);
+    }
+}
+
+}  // namespace
+
+TEST_SUITE("pants") {
+    TEST_CASE("a_sphere_with_k_markers_is_cut_into_k_minus_2_pants_of_euler_characteristic_minus_1") {
+        const Mesh sphere = make_icosphere(1.0, 3);
+        // Six well-separated vertices: the icosahedron's own vertices 0..5.
+        for (int k = 3; k <= 6; ++k) {
+            DecompositionOptions o;
+            for (int m = 0; m < k; ++m) o.markers.push_back(m);
+            const PantsDecomposition d = decompose_into_pants(sphere, o);
+            INFO(k << " markers");
+            check_decomposition(sphere, d, k - 2);
+            CHECK(d.genus == 0);
+            CHECK(d.boundary_count == 0);
+            int cuts = 0;
+            for (const Cycle& c : d.cycles) cuts += c.kind == CycleKind::Cut;
+            CHECK(cuts == k - 3);
+            const nlohmann::json r = decomposition_json(d);
+            CHECK(r["pants_count"] == k - 2);
+            CHECK(r["cut_count"] == k - 3);
+        }
+    }
+
+    TEST_CASE("the_queue_order_chooses_which_markers_a_cut_separates_and_the_cut_is_shortest") {
+        // Two markers near the north pole of a UV sphere and two near the south pole.
+        const Mesh sphere = make_uv_sphere(1.0, kUvResolution);
+        const std::vector<int> markers{uv_vertex(3, 0), uv_vertex(3, 16), uv_vertex(13, 0), uv_vertex(13, 16)};
+        DecompositionOptions poles;
+        poles.markers = markers;
+        const PantsDecomposition d = decompose_into_pants(sphere, poles);
+        check_decomposition(sphere, d, 2);
+        const Cycle& cut = d.cycles.back();
+        REQUIRE(cut.kind == CycleKind::Cut);
+        // The cut separates the north pair from the south pair (measured by a flood fill here).
+        const std::set<int> north = side_of(d.mesh, a_face_at(d.mesh, markers[0]), cut.vertices);
+        CHECK(north.count(a_face_at(d.mesh, markers[1])) == 1);
+        CHECK(north.count(a_face_at(d.mesh, markers[2])) == 0);
+        CHECK(north.count(a_face_at(d.mesh, markers[3])) == 0);
+        // Shortest: no longer than parallel 5, a separating cycle clear of both north one-rings
+        // (bands 2 to 4), and far shorter than the equator.
+        const double parallel = polygon_length(sphere, uv_parallel(5));
+        const double equator = polygon_length(sphere, uv_parallel(8));
+        CHECK(cut.length <= parallel + 1e-12);
+        CHECK(cut.length < 0.85 * equator);
+
+        // The order (0, 2, 1, 3) joins a north marker with a south one: the cut passes between
+        // the two north markers and between the two south ones, so it is at least twice the
+        // distance between those pairs' segments, and it separates {0, 2} from {1, 3}.
+        DecompositionOptions across = poles;
+        across.order = {0, 2, 1, 3};
+        const PantsDecomposition e = decompose_into_pants(sphere, across);
+        check_decomposition(sphere, e, 2);
+        const Cycle& long_cut = e.cycles.back();
+        const std::set<int> side = side_of(e.mesh, a_face_at(e.mesh, markers[0]), long_cut.vertices);
+        CHECK(side.count(a_face_at(e.mesh, markers[2])) == 1);
+        CHECK(side.count(a_face_at(e.mesh, markers[1])) == 0);
+        CHECK(side.count(a_face_at(e.mesh, markers[3])) == 0);
+        const double gap = sphere.positions[size_t(uv_vertex(3, 0))].z() - sphere.positions[size_t(uv_vertex(13, 0))].z();
+        CHECK(long_cut.length >= 2.0 * gap);
+        CHECK(long_cut.length > cut.length);
+        CHECK(e.pants[0].cycles == std::array<int, 3>{0, 2, 4});
+    }
+
+    TEST_CASE("surfaces_with_boundaries_need_fewer_markers_and_keep_their_boundaries") {
+        // A disk with 2 markers and an annulus with 1 are each one pants; an annulus with 3
+        // markers is three.
+        const Mesh disk = make_disk(1.0, 48);
+        DecompositionOptions two;
+        two.markers = {nearest_vertex(disk, Vec3(0.5, 0.0, 0.0)), nearest_vertex(disk, Vec3(-0.5, 0.0, 0.0))};
+        const PantsDecomposition d = decompose_into_pants(disk, two);
+        check_decomposition(disk, d, 1);
+        CHECK(d.boundary_count == 1);
+        CHECK(d.cycles[0].kind == CycleKind::Boundary);
+        CHECK(d.cycles[0].right == -1);
+
+        const Mesh annulus = make_annulus(0.5, 1.0, 32);
+        DecompositionOptions three;
+        for (const double angle : {0.0, 2.1, 4.2})
+            three.markers.push_back(nearest_vertex(annulus, Vec3(0.75 * std::cos(angle), 0.75 * std::sin(angle), 0.0)));
+        check_decomposition(annulus, decompose_into_pants(annulus, three), 3);
+        DecompositionOptions one;
+        one.markers = {three.markers[0]};
+        check_decomposition(annulus, decompose_into_pants(annulus, one), 1);
+    }
+
+    TEST_CASE("markers_whose_one_rings_are_joined_by_edges_get_those_edges_split") {
+        // Markers two edges apart on a coarse sphere: their links are joined by edges, which a
+        // cycle cannot pass between until they are split.
+        const Mesh sphere = make_icosphere(1.0, 2);
+        const Connectivity c(sphere);
+        // Vertex 0 and a vertex three edges from it (their links are then joined by an edge),
+        // and two far ones.
+        std::vector<int> hops(size_t(sphere.vertex_count()), -1);
+        std::vector<int> frontier{0};
+        hops[0] = 0;
+        for (int level = 1; level <= 3; ++level) {
+            std::vector<int> next;
+            for (const int v : frontier)
+                c.for_each_neighbor(v, [&](int u) {
+                    if (hops[size_t(u)] < 0) {
+                        hops[size_t(u)] = level;
+                        next.push_back(u);
+                    }
+                });
+            frontier = next;
+        }
+        REQUIRE(!frontier.empty());
+        const int second = frontier.front();
+        int far = 0, farther = 0;
+        for (int v = 0; v < sphere.vertex_count(); ++v) {
+            if (sphere.positions[size_t(v)].dot(sphere.positions[0]) < sphere.positions[size_t(far)].dot(sphere.positions[0])) far = v;
+        }
+        for (int v = 0; v < sphere.vertex_count(); ++v)
+            if (std::abs(sphere.positions[size_t(v)].dot(sphere.positions[0])) <
+                std::abs(sphere.positions[size_t(farther)].dot(sphere.positions[0])))
+                farther = v;
+        DecompositionOptions o;
+        o.markers = {0, far, second, farther};
+        const PantsDecomposition d = decompose_into_pants(sphere, o);
+        check_decomposition(sphere, d, 2);
+        CHECK(d.dangerous_splits > 0);
+        CHECK(d.mesh.vertex_count() == sphere.vertex_count() + d.dangerous_splits + d.room_splits);
+    }
+
+    TEST_CASE("bad_markers_orders_and_surfaces_are_refused_with_the_element_named") {
+        const Mesh sphere = make_icosphere(1.0, 2);
+        std::string message;
+        DecompositionOptions few;
+        few.markers = {0, 1};
+        CHECK(status_of([&] { decompose_into_pants(sphere, few); }, &message) == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(message.find("chi = 0; give 1 more marker") != std::string::npos);
+        DecompositionOptions outside;
+        outside.markers = {0, 1, 9999};
+        CHECK(status_of([&] { decompose_into_pants(sphere, outside); }, &message) == SMAP_ERROR_INDEX_OUT_OF_RANGE);
+        CHECK(message.find("marker 2 (vertex 9999)") != std::string::npos);
+        DecompositionOptions twice;
+        twice.markers = {0, 1, 0};
+        CHECK(status_of([&] { decompose_into_pants(sphere, twice); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("the same vertex twice") != std::string::npos);
+        const Connectivity c(sphere);
+        const int neighbour = c.to(c.vertex_halfedge(0));
+        DecompositionOptions close;
+        close.markers = {0, 1, neighbour};
+        CHECK(status_of([&] { decompose_into_pants(sphere, close); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("the one-rings of marker 0 (vertex 0) and marker 2 (vertex " + std::to_string(neighbour) + ")") !=
+              std::string::npos);
+        DecompositionOptions order;
+        order.markers = {0, 1, 2};
+        order.order = {0, 1, 1};
+        CHECK(status_of([&] { decompose_into_pants(sphere, order); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("lists marker 1 (vertex 1) twice") != std::string::npos);
+        order.order = {0, 1};
+        CHECK(status_of([&] { decompose_into_pants(sphere, order); }) == SMAP_ERROR_INVALID_ARGUMENT);
+
+        const Mesh disk = make_disk(1.0, 12);
+        const Connectivity dc(disk);
+        int edge_vertex = 0;
+        while (!dc.is_boundary_vertex(edge_vertex)) ++edge_vertex;
+        DecompositionOptions on_boundary;
+        on_boundary.markers = {edge_vertex, 0};
+        CHECK(status_of([&] { decompose_into_pants(disk, on_boundary); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("is on the boundary") != std::string::npos);
+
+        DecompositionOptions torus_markers;
+        torus_markers.markers = {0};
+        CHECK(status_of([&] { decompose_into_pants(make_torus(2.0, 0.5, 24), torus_markers); }, &message) ==
+              SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(message.find("genus 1") != std::string::npos);
+    }
+}

@@ -651,6 +651,8 @@ typedef enum smap_map_method {
     SMAP_MAP_FLAT_TORUS = 2,              /* affine map between flat tori (genus 1) */
     SMAP_MAP_HYPERBOLIC = 3,              /* harmonic map under the target's hyperbolic metric (genus >= 2) */
     SMAP_MAP_CURVES = 4,                  /* smap 0.5: piecewise map by feature curves (genus 0) */
+    SMAP_MAP_PANTS = 5,                   /* smap 0.5: piecewise map through consistent pants decompositions,
+                                             the landmarks punched as markers (genus 0) */
     SMAP_MAP_METHOD_MAX_ENUM = 2147483647 /* not a value: makes every int a valid enum value for FFI */
 } smap_map_method;
 

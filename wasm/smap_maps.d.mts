@@ -24,7 +24,7 @@ export interface SurfacePointsInput {
 export type LandmarkPairs = readonly Vec2[];
 
 /** The construction of SurfaceMap.create ('auto': by genus). */
-export type MapMethod = 'auto' | 'sphere' | 'flat-torus' | 'hyperbolic' | 'curves';
+export type MapMethod = 'auto' | 'sphere' | 'flat-torus' | 'hyperbolic' | 'curves' | 'pants';
 
 /** Options of SurfaceMap.create. */
 export interface MapOptions {

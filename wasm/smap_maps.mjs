@@ -66,7 +66,7 @@ export class SurfaceMap extends Handle {
     // Two closed meshes (smap.Mesh) of the same genus; the library chooses the construction
     // (genus 0: sphere maps, genus 1: flat tori, genus >= 2: the hyperbolic harmonic map;
     // report().construction says which).
-    // options: method 'auto' (default) | 'sphere' | 'flat-torus' | 'hyperbolic' | 'curves', landmarks
+    // options: method 'auto' (default) | 'sphere' | 'flat-torus' | 'hyperbolic' | 'curves' | 'pants', landmarks
     // [[s, t], ...], sphereMethod 'auto' (default) | 'fast' | 'heat-flow' | 'punctured',
     // sphereTolerance, sphereMaxIterations (genus 0), relaxationTolerance,
     // relaxationMaxIterations, initialMap 'auto' | 'closest-point' | 'polygon', handleShift,

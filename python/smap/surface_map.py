@@ -20,6 +20,7 @@ class MapMethod(enum.IntEnum):
     FLAT_TORUS = 2
     HYPERBOLIC = 3
     CURVES = 4
+    PANTS = 5
 
 
 class InitialMap(enum.IntEnum):

@@ -224,7 +224,7 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
             fail(SMAP_ERROR_INVALID_ARGUMENT, "options.sphere_max_iterations must be >= 0");
         if (given.sphere_max_iterations > 0) o.sphere.max_iterations = given.sphere_max_iterations;
         o.landmarks = landmarks_of(given);
-        if (given.method < SMAP_MAP_AUTO || given.method > SMAP_MAP_CURVES)
+        if (given.method < SMAP_MAP_AUTO || given.method > SMAP_MAP_PANTS)
             fail(SMAP_ERROR_INVALID_ARGUMENT,
                  "options.method " + std::to_string(given.method) + " is not a smap_map_method");
         map_options.method = surfacemap::MapMethod(given.method);

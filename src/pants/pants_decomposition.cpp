@@ -66,7 +66,8 @@ Pieces cut_into_pieces(const Connectivity& c, const std::vector<Cycle>& cycles) 
     DisjointSets sets(c.face_count());
     for (int h = 0; h < c.halfedge_count(); ++h) {
         const int o = c.opposite(h);
-        if (o > h && p.edge_cycle[size_t(c.edge_of(h))] < 0) sets.unite(Connectivity::face_of(h), Connectivity::face_of(o));
+        if (o > h && p.edge_cycle[size_t(c.edge_of(h))] < 0)
+            sets.unite(Connectivity::face_of(h), Connectivity::face_of(o));
     }
     p.of_face.assign(size_t(c.face_count()), -1);
     std::vector<int> id(size_t(c.face_count()), -1);
@@ -106,12 +107,13 @@ void check_markers(const Mesh& mesh, const Connectivity& c, const std::vector<in
                                                     std::to_string(mesh.vertex_count()) + " vertices");
         if (c.is_isolated(m)) fail(SMAP_ERROR_INVALID_ARGUMENT, "pants decomposition: " + name + " is in no face");
         if (c.is_boundary_vertex(m))
-            fail(SMAP_ERROR_INVALID_ARGUMENT, "pants decomposition: " + name + " is on the boundary; a marker is punched as its one-ring");
+            fail(SMAP_ERROR_INVALID_ARGUMENT,
+                 "pants decomposition: " + name + " is on the boundary; a marker is punched as its one-ring");
         std::vector<int> star = vertex_link(c, m);
         for (const int u : star)
             if (c.is_boundary_vertex(u))
-                fail(SMAP_ERROR_INVALID_ARGUMENT, "pants decomposition: the one-ring of " + name +
-                                                      " touches the boundary at " + vertex_name(u));
+                fail(SMAP_ERROR_INVALID_ARGUMENT,
+                     "pants decomposition: the one-ring of " + name + " touches the boundary at " + vertex_name(u));
         star.push_back(m);
         for (const int u : star) {
             const int other = owner[size_t(u)];
@@ -139,10 +141,11 @@ std::vector<int> checked_order(const std::vector<int>& given, int count, int bou
         const int b = order[i];
         if (b < 0 || b >= count)
             fail(SMAP_ERROR_INVALID_ARGUMENT, "pants decomposition: order entry " + std::to_string(i) + " is " +
-                                                  std::to_string(b) + ", not a boundary in 0.." + std::to_string(count - 1));
+                                                  std::to_string(b) + ", not a boundary in 0.." +
+                                                  std::to_string(count - 1));
         if (seen[size_t(b)])
-            fail(SMAP_ERROR_INVALID_ARGUMENT, "pants decomposition: the order lists " +
-                                                  boundary_name(b, boundary_count, markers) + " twice");
+            fail(SMAP_ERROR_INVALID_ARGUMENT,
+                 "pants decomposition: the order lists " + boundary_name(b, boundary_count, markers) + " twice");
         seen[size_t(b)] = 1;
     }
     return order;
@@ -179,8 +182,9 @@ std::vector<int> trace_cut(const PantsDecomposition& d, int a, int b, const std:
         if (all) rest = p;
     }
     if (rest < 0)
-        fail(SMAP_ERROR_BAD_GEOMETRY, "pants decomposition: no piece of the surface borders every queued boundary at step " +
-                          std::to_string(step));
+        fail(SMAP_ERROR_BAD_GEOMETRY,
+             "pants decomposition: no piece of the surface borders every queued boundary at step " +
+                 std::to_string(step));
     std::vector<int> faces;
     for (int f = 0; f < c.face_count(); ++f)
         if (pieces.of_face[size_t(f)] == rest) faces.push_back(f);
@@ -197,9 +201,11 @@ std::vector<int> trace_cut(const PantsDecomposition& d, int a, int b, const std:
         if (k == b) loop_b = int(i);
     }
     if (loop_a < 0 || loop_b < 0)
-        fail(SMAP_ERROR_BAD_GEOMETRY, "pants decomposition: " + boundary_name(loop_a < 0 ? a : b, d.boundary_count, d.markers) +
-                          " is not a boundary of what is left of the surface");
-    const topology::HomotopicCycle found = topology::shortest_cycle_homotopic_to_boundary_product(part.mesh, loop_a, loop_b);
+        fail(SMAP_ERROR_BAD_GEOMETRY,
+             "pants decomposition: " + boundary_name(loop_a < 0 ? a : b, d.boundary_count, d.markers) +
+                 " is not a boundary of what is left of the surface");
+    const topology::HomotopicCycle found =
+        topology::shortest_cycle_homotopic_to_boundary_product(part.mesh, loop_a, loop_b);
     std::vector<int> cycle;
     for (size_t i = 0; i + 1 < found.cycle.size(); ++i) cycle.push_back(part.vertex_to_parent[size_t(found.cycle[i])]);
     return cycle;
@@ -235,9 +241,12 @@ int open_around_cycles(Mesh& mesh, const std::vector<Cycle>& cycles, const std::
 
 const char* cycle_kind_name(CycleKind kind) {
     switch (kind) {
-    case CycleKind::Boundary: return "boundary";
-    case CycleKind::Punch: return "punch";
-    case CycleKind::Cut: return "cut";
+        case CycleKind::Boundary:
+            return "boundary";
+        case CycleKind::Punch:
+            return "punch";
+        case CycleKind::Cut:
+            return "cut";
     }
     return "cut";
 }
@@ -266,11 +275,12 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
         const int punched = d.boundary_count + int(options.markers.size());
         const int chi = 2 - 2 * d.genus - punched;
         if (chi >= 0)
-            fail(SMAP_ERROR_WRONG_TOPOLOGY,
-                 "pants decomposition needs a negative Euler characteristic: genus " + std::to_string(d.genus) + " with " +
-                     std::to_string(d.boundary_count) + " boundaries and " + std::to_string(options.markers.size()) +
-                     " markers has chi = " + std::to_string(chi) + "; give " + std::to_string(chi + 1) +
-                     " more marker" + (chi + 1 == 1 ? "" : "s") + " (feature points to punch)");
+            fail(SMAP_ERROR_WRONG_TOPOLOGY, "pants decomposition needs a negative Euler characteristic: genus " +
+                                                std::to_string(d.genus) + " with " + std::to_string(d.boundary_count) +
+                                                " boundaries and " + std::to_string(options.markers.size()) +
+                                                " markers has chi = " + std::to_string(chi) + "; give " +
+                                                std::to_string(chi + 1) + " more marker" + (chi + 1 == 1 ? "" : "s") +
+                                                " (feature points to punch)");
         const std::vector<std::vector<int>> loops = c.boundary_vertex_loops();
         for (size_t b = 0; b < loops.size(); ++b) {
             Cycle cycle;
@@ -348,7 +358,8 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
         for (int p = 0; p < pieces.count; ++p)
             if (label[size_t(p)] == -1000000 && borders[size_t(p)] == expected) found = p;
         if (found < 0)
-            fail(SMAP_ERROR_BAD_GEOMETRY, "pants decomposition: pants " + std::to_string(k) + " is not bounded by its three cycles");
+            fail(SMAP_ERROR_BAD_GEOMETRY,
+                 "pants decomposition: pants " + std::to_string(k) + " is not bounded by its three cycles");
         label[size_t(found)] = int(k);
         Pants pants;
         pants.cycles = wanted[k];
@@ -402,7 +413,8 @@ nlohmann::json decomposition_json(const PantsDecomposition& d) {
                           {"right", c.right}});
     nlohmann::json pants = nlohmann::json::array();
     for (const Pants& p : d.pants)
-        pants.push_back({{"cycles", {p.cycles[0], p.cycles[1], p.cycles[2]}}, {"faces", p.face_count}, {"area", p.area}});
+        pants.push_back(
+            {{"cycles", {p.cycles[0], p.cycles[1], p.cycles[2]}}, {"faces", p.face_count}, {"area", p.area}});
     int cuts = 0;
     for (const Cycle& c : d.cycles) cuts += c.kind == CycleKind::Cut;
     return {{"genus", d.genus},

@@ -1,10 +1,12 @@
 #include "surfacemap/map_surfaces.h"
 
 #include "core/error.h"
+#include "core/timing.h"
 #include "mesh/connectivity.h"
 #include "mesh/topology_summary.h"
 #include "surfacemap/curve_patch_map.h"
 #include "surfacemap/map_json.h"
+#include "surfacemap/pants_map.h"
 #include "surfacemap/hyperbolic_map.h"
 #include "surfacemap/torus_map.h"
 
@@ -205,15 +207,41 @@ BuiltMap curve_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
     return built;
 }
 
+BuiltMap pants_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,
+                            const MapOptions& options, const Progress& progress) {
+    const Clock::time_point start = Clock::now();
+    PantsMapOptions pants;
+    for (const Landmark& l : options.genus0.landmarks) pants.markers.push_back({l.source_vertex, l.target_vertex});
+    pants.order = options.pants_order;
+    PantsMap r = map_by_pants(*source, *target, pants, progress);
+    int cuts = 0;
+    for (const pants::Cycle& c : r.source.cycles) cuts += c.kind == pants::CycleKind::Cut;
+    BuiltMap built{std::move(r.map),
+                   nlohmann::ordered_json::object(),
+                   "pants map: " + std::to_string(r.source.pants.size()) + " pants and " + std::to_string(cuts) +
+                       " cuts per surface, " + std::to_string(pants.markers.size()) + " markers, " +
+                       std::to_string(2 * r.source.pants.size()) + " hexagons on each",
+                   nlohmann::ordered_json::object(),
+                   {},
+                   {},
+                   {}};
+    built.construction["construction"] = "pants";
+    built.construction.update(r.report);
+    for (const pants::Cycle& c : r.source.cycles) built.source_loops.push_back(c.vertices);
+    for (const pants::Cycle& c : r.target.cycles) built.target_loops.push_back(c.vertices);
+    for (auto* loops : {&built.source_loops, &built.target_loops})
+        for (std::vector<int>& loop : *loops) loop.push_back(loop.front());
+    built.timings["pants_map"] = seconds_since(start);
+    return built;
+}
+
 struct NamedMethod {
     MapMethod method;
     const char* name;
 };
-constexpr NamedMethod kMethods[] = {{MapMethod::Auto, "auto"},
-                                    {MapMethod::Sphere, "sphere"},
-                                    {MapMethod::FlatTorus, "torus"},
-                                    {MapMethod::Hyperbolic, "hyperbolic"},
-                                    {MapMethod::Curves, "curves"}};
+constexpr NamedMethod kMethods[] = {{MapMethod::Auto, "auto"},       {MapMethod::Sphere, "sphere"},
+                                    {MapMethod::FlatTorus, "torus"}, {MapMethod::Hyperbolic, "hyperbolic"},
+                                    {MapMethod::Curves, "curves"},   {MapMethod::Pants, "pants"}};
 
 }  // namespace
 
@@ -250,6 +278,8 @@ BuiltMap map_surfaces(std::shared_ptr<const Mesh> source, std::shared_ptr<const 
             return hyperbolic_construction(std::move(source), std::move(target), options, progress);
         case MapMethod::Curves:
             return curve_construction(std::move(source), std::move(target), options, progress);
+        case MapMethod::Pants:
+            return pants_construction(std::move(source), std::move(target), options, progress);
         case MapMethod::Auto:
             break;
     }

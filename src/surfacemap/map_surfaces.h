@@ -4,7 +4,8 @@
 // (genus0_map.h), genus 1 through the flat tori (torus_map.h), genus >= 2 through the harmonic
 // map under the target's hyperbolic metric (hyperbolic_map.h). Two closed surfaces of different
 // genus are refused naming both genera. Feature curves given on both surfaces choose the
-// piecewise map by curves (curve_patch_map.h, genus 0). Otherwise the source decides: a closed torus goes to
+// piecewise map by curves (curve_patch_map.h, genus 0). The pants map (pants_map.h) is made
+// when it is asked for, with the landmarks as its markers. Otherwise the source decides: a closed torus goes to
 // the flat tori, a closed surface of higher genus to the hyperbolic map, anything else (genus 0,
 // boundaries, several components) to the genus-0 construction, and their checks name what is
 // wrong with which surface. The CLI, the C ABI and the JS wrapper call this and print what it says: how the map
@@ -47,9 +48,9 @@ struct BuiltMap {
 
 // The construction: by genus (Auto), or the one named, which then refuses surfaces of another
 // genus with its own checks.
-enum class MapMethod { Auto = 0, Sphere = 1, FlatTorus = 2, Hyperbolic = 3, Curves = 4 };
+enum class MapMethod { Auto = 0, Sphere = 1, FlatTorus = 2, Hyperbolic = 3, Curves = 4, Pants = 5 };
 const char* map_method_name(MapMethod method);
-// "auto", "sphere", "torus" (or "flat-torus"), "hyperbolic", "curves"; SMAP_ERROR_INVALID_ARGUMENT naming
+// "auto", "sphere", "torus" (or "flat-torus"), "hyperbolic", "curves", "pants"; SMAP_ERROR_INVALID_ARGUMENT naming
 // `what` and the known names otherwise.
 MapMethod map_method_named(const std::string& name, const std::string& what = "map method");
 
@@ -76,6 +77,9 @@ struct MapOptions {
     std::vector<std::vector<PathPoint>> source_curve_points, target_curve_points;
     std::vector<int> curve_pairing;
     bool turn_target_curves = true;  // curve_patch_map.h
+    // Pants: the decompositions' queue order (pants/pants_decomposition.h); the markers are
+    // genus0.landmarks.
+    std::vector<int> pants_order;
 };
 
 BuiltMap map_surfaces(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,

@@ -30,48 +30,6 @@ std::vector<char> beside_loops(const Connectivity& c, const std::vector<std::vec
     return beside;
 }
 
-// Shortest vertex path from a vertex of `from` to one of `to` with at least one vertex between
-// them and none of its interior blocked. A plain shortest path may be a single edge where the
-// two sets touch; gamma needs an interior point to slice, and any path from c to c' serves, so
-// this takes the shortest one that has one. Empty if there is none.
-std::vector<int> path_through_interior(const Connectivity& c, const std::vector<double>& w,
-                                       const std::vector<int>& from, const std::vector<int>& to,
-                                       const std::vector<char>& blocked) {
-    std::vector<int> sources, entry;
-    std::vector<double> offsets;
-    for (const int x : from)
-        c.for_each_outgoing(x, [&](int h) {
-            const int u = c.to(h);
-            if (blocked[size_t(u)]) return;
-            sources.push_back(u);
-            entry.push_back(x);
-            offsets.push_back(w[size_t(c.edge_of(h))]);
-        });
-    if (sources.empty()) return {};
-    DijkstraOptions options;
-    options.blocked = blocked;
-    options.source_offsets = offsets;
-    const ShortestPathTree tree = dijkstra(c, w, sources, options);
-    double best = kUnreachable;
-    int last = -1, end = -1;
-    for (const int z : to)
-        c.for_each_outgoing(z, [&](int h) {
-            const int y = c.to(h);
-            if (blocked[size_t(y)] || !tree.reached(y)) return;
-            const double total = tree.distance[size_t(y)] + w[size_t(c.edge_of(h))];
-            if (total < best) {
-                best = total;
-                last = y;
-                end = z;
-            }
-        });
-    if (last < 0) return {};
-    std::vector<int> path{entry[size_t(tree.source[size_t(last)])]};
-    for (const int v : tree.path_to(last)) path.push_back(v);
-    path.push_back(end);
-    return path;
-}
-
 // Edge weights of a mesh derived from the input by cuts: an edge (a, b) weighs what input edge
 // (orig[a], orig[b]) weighs (Euclidean length when no metric is given).
 class DerivedMetric {
@@ -214,7 +172,7 @@ HomotopicCycle shortest_cycle_homotopic_to_boundary(const Mesh& mesh, int bounda
     for (int v = 0; v < cylinder.mesh.vertex_count(); ++v)
         if (boundary1[size_t(v)]) (loop_of[size_t(to_input1[size_t(v)])] == boundary ? on_c : on_other).push_back(v);
     const std::vector<double> w1 = metric.weights(cylinder.mesh, c1, to_input1);
-    const std::vector<int> gamma = path_through_interior(c1, w1, on_c, on_other, boundary1);
+    const std::vector<int> gamma = shortest_interior_path(c1, w1, on_c, on_other, boundary1);
     if (gamma.size() < 3)
         fail(SMAP_ERROR_BAD_GEOMETRY, std::string(what) + ": no interior path from boundary " +
                                           std::to_string(boundary) + " to the others (split_dangerous_edges first)");

@@ -145,6 +145,44 @@ std::vector<int> shortest_path(const Connectivity& connectivity, const std::vect
     return best < 0 ? std::vector<int>{} : tree.path_to(best);
 }
 
+std::vector<int> shortest_interior_path(const Connectivity& c, const std::vector<double>& w,
+                                        const std::vector<int>& from, const std::vector<int>& to,
+                                        const std::vector<char>& blocked) {
+    std::vector<int> sources, entry;
+    std::vector<double> offsets;
+    for (const int x : from)
+        c.for_each_outgoing(x, [&](int h) {
+            const int u = c.to(h);
+            if (blocked[size_t(u)]) return;
+            sources.push_back(u);
+            entry.push_back(x);
+            offsets.push_back(w[size_t(c.edge_of(h))]);
+        });
+    if (sources.empty()) return {};
+    DijkstraOptions options;
+    options.blocked = blocked;
+    options.source_offsets = offsets;
+    const ShortestPathTree tree = dijkstra(c, w, sources, options);
+    double best = kUnreachable;
+    int last = -1, end = -1;
+    for (const int z : to)
+        c.for_each_outgoing(z, [&](int h) {
+            const int y = c.to(h);
+            if (blocked[size_t(y)] || !tree.reached(y)) return;
+            const double total = tree.distance[size_t(y)] + w[size_t(c.edge_of(h))];
+            if (total < best) {
+                best = total;
+                last = y;
+                end = z;
+            }
+        });
+    if (last < 0) return {};
+    std::vector<int> path{entry[size_t(tree.source[size_t(last)])]};
+    for (const int v : tree.path_to(last)) path.push_back(v);
+    path.push_back(end);
+    return path;
+}
+
 double path_length(const Mesh& mesh, const std::vector<int>& path) {
     double length = 0.0;
     for (size_t i = 1; i < path.size(); ++i)

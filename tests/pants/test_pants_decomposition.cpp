@@ -85,8 +85,7 @@ void check_decomposition(const Mesh& input, const PantsDecomposition& d, int exp
     CHECK(int(d.pants.size()) == expected_pants);
     CHECK(int(d.pants.size()) == 2 * d.genus + boundaries - 2);
     CHECK(int(d.cycles.size()) == boundaries + int(d.pants.size()) - 1);  // 3G + B - 3 cuts
-    for (int v = 0; v < input.vertex_count(); ++v)
-        REQUIRE(d.mesh.positions[size_t(v)] == input.positions[size_t(v)]);
+    for (int v = 0; v < input.vertex_count(); ++v) REQUIRE(d.mesh.positions[size_t(v)] == input.positions[size_t(v)]);
     REQUIRE(d.face_pants.size() == d.mesh.faces.size());
     for (size_t k = 0; k < d.pants.size(); ++k) {
         std::vector<int> faces;
@@ -98,7 +97,8 @@ void check_decomposition(const Mesh& input, const PantsDecomposition& d, int exp
             const Face& t = d.mesh.faces[f];
             for (int i = 0; i < 3; ++i) {
                 vertices.insert(t[size_t(i)]);
-                edges.insert({std::min(t[size_t(i)], t[size_t((i + 1) % 3)]), std::max(t[size_t(i)], t[size_t((i + 1) % 3)])});
+                edges.insert(
+                    {std::min(t[size_t(i)], t[size_t((i + 1) % 3)]), std::max(t[size_t(i)], t[size_t((i + 1) % 3)])});
             }
         }
         INFO("pants " << k);
@@ -190,7 +190,8 @@ TEST_SUITE("pants") {
         CHECK(side.count(a_face_at(e.mesh, markers[2])) == 1);
         CHECK(side.count(a_face_at(e.mesh, markers[1])) == 0);
         CHECK(side.count(a_face_at(e.mesh, markers[3])) == 0);
-        const double gap = sphere.positions[size_t(uv_vertex(3, 0))].z() - sphere.positions[size_t(uv_vertex(13, 0))].z();
+        const double gap =
+            sphere.positions[size_t(uv_vertex(3, 0))].z() - sphere.positions[size_t(uv_vertex(13, 0))].z();
         CHECK(long_cut.length >= 2.0 * gap);
         CHECK(long_cut.length > cut.length);
         CHECK(e.pants[0].cycles == std::array<int, 3>{0, 2, 4});
@@ -243,7 +244,9 @@ TEST_SUITE("pants") {
         const int second = frontier.front();
         int far = 0, farther = 0;
         for (int v = 0; v < sphere.vertex_count(); ++v) {
-            if (sphere.positions[size_t(v)].dot(sphere.positions[0]) < sphere.positions[size_t(far)].dot(sphere.positions[0])) far = v;
+            if (sphere.positions[size_t(v)].dot(sphere.positions[0]) <
+                sphere.positions[size_t(far)].dot(sphere.positions[0]))
+                far = v;
         }
         for (int v = 0; v < sphere.vertex_count(); ++v)
             if (std::abs(sphere.positions[size_t(v)].dot(sphere.positions[0])) <
@@ -277,8 +280,8 @@ TEST_SUITE("pants") {
         DecompositionOptions close;
         close.markers = {0, 1, neighbour};
         CHECK(status_of([&] { decompose_into_pants(sphere, close); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
-        CHECK(message.find("the one-rings of marker 0 (vertex 0) and marker 2 (vertex " + std::to_string(neighbour) + ")") !=
-              std::string::npos);
+        CHECK(message.find("the one-rings of marker 0 (vertex 0) and marker 2 (vertex " + std::to_string(neighbour) +
+                           ")") != std::string::npos);
         DecompositionOptions order;
         order.markers = {0, 1, 2};
         order.order = {0, 1, 1};

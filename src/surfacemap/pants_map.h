@@ -1,0 +1,65 @@
+// smap surfacemap: the piecewise map between two surfaces through consistent pants
+// decompositions (dissertation 4.5), genus 0 for now.
+//
+// Both surfaces are decomposed with corresponding markers (the landmark pairs: marker i of the
+// source is landmark i's source vertex, of the target its target vertex) and the same queue
+// order (pants/pants_decomposition.h), so pants k, cycle i and marker i correspond. Then:
+//  - Seams (4.5): every pants is sliced into two topological hexagons by three shortest seams
+//    between its boundaries, disjoint and off the cycles. The seams' ends on a cycle are shared
+//    by the pants on both sides: pants are visited from pants 0 across the cuts (the pants graph
+//    of a genus-0 surface is a tree), and a pants whose cycle was reached from a neighbour starts
+//    its seams there at that neighbour's ends (the seam towards its lower-numbered other cycle at
+//    the end of the neighbour's seam towards its own lower-numbered other cycle). The two ends
+//    split each cycle into two arcs.
+//  - Hexagons: each hexagon goes onto the regular hexagon, its six sides (three arcs of cycles,
+//    three seams) by arc length, the interior by the fixed-boundary harmonic map
+//    (conformal/harmonic_map.h; mean-value weights where cotangent ones fold, a bijection onto
+//    the convex hexagon). Hexagon 0 of a pants is the one whose boundary, after the arc on the
+//    pants's first cycle, follows the seam to its second; the same rule on both surfaces makes
+//    the hexagons correspond. A point of a hexagon is carried across by its layout position,
+//    located in the partner hexagon's layout (location/periodic_locator.h).
+//  - Cycles: a point on a cycle goes to the point of the partner arc at the same fraction of arc
+//    length, exactly, so the map is continuous across every cycle and seam.
+//  - Caps: a marker's one-ring goes onto its partner's radially: the marker onto the marker
+//    exactly, a point of the fan triangle (m, u, w) with weights (b_m, b_u, b_w) onto the partner
+//    fan's point at the same b_m along the spoke through the image of its boundary point.
+// The map is between the two decompositions' meshes: the inputs refined where cycles needed room
+// (their first vertices are the inputs'), so that every cycle is an edge cycle on both.
+//
+// Errors (smap::Error): the decomposition's (genus >= 1 surfaces, too few markers, markers too
+// close) naming the surface; SMAP_ERROR_INVALID_ARGUMENT for landmark pairs given on one surface
+// only; SMAP_ERROR_BAD_GEOMETRY naming the pants where no seam can be traced.
+#pragma once
+
+#include "core/progress.h"
+#include "mesh/mesh.h"
+#include "pants/pants_decomposition.h"
+#include "surfacemap/surface_map.h"
+
+#include <nlohmann/json.hpp>
+
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace smap::surfacemap {
+
+struct PantsMapOptions {
+    std::vector<std::pair<int, int>> markers;  // (source vertex, target vertex), punched on both
+    std::vector<int> order;                    // the decompositions' queue order (empty: by index)
+};
+
+struct PantsMap {
+    SurfaceMap map;
+    pants::PantsDecomposition source, target;
+    // Per pants its three seams on each surface (vertex paths on the decomposition meshes, from the
+    // pants's cycles[0] to cycles[1], cycles[1] to cycles[2], cycles[2] to cycles[0]).
+    std::vector<std::array<std::vector<int>, 3>> source_seams, target_seams;
+    int cotangent_hexagons = 0, mean_value_hexagons = 0;  // weights the hexagon layouts used
+    nlohmann::ordered_json report;  // {"decompositions", "hexagons", "seams"}
+};
+
+PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOptions& options,
+                      const Progress& progress = {});
+
+}  // namespace smap::surfacemap

@@ -1,0 +1,151 @@
+// The piecewise map through consistent pants decompositions (surfacemap/pants_map.h), through the
+// one entry point.
+#include "core/error.h"
+#include "mesh/connectivity.h"
+#include "mesh/primitives.h"
+#include "surfacemap/map_quality.h"
+#include "surfacemap/map_surfaces.h"
+#include "test_support.h"
+
+#include <doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+using namespace smap;
+using namespace smap::surfacemap;
+
+namespace {
+
+int nearest_to(const Mesh& mesh, const Vec3& p) {
+    int best = 0;
+    for (int v = 1; v < mesh.vertex_count(); ++v)
+        if ((mesh.positions[size_t(v)] - p).squaredNorm() < (mesh.positions[size_t(best)] - p).squaredNorm()) best = v;
+    return best;
+}
+
+// Five directions, none of them special to the meshes below, in pairs that the default queue
+// order joins first (0 with 1, then 2 with 3): each cut then has one natural class on both
+// surfaces (two markers far apart leave shortest cycles of two classes of nearly equal length,
+// which two triangulations may choose differently).
+std::vector<Vec3> marker_directions(int count = 5) {
+    std::vector<Vec3> all{Vec3(0.3, 0.2, 1.0).normalized(), Vec3(-0.4, 0.1, 0.9).normalized(),
+                          Vec3(0.9, -0.3, 0.1).normalized(), Vec3(0.6, -0.7, -0.4).normalized(),
+                          Vec3(-0.5, 0.6, -0.7).normalized()};
+    all.resize(size_t(count));
+    return all;
+}
+
+MapOptions pants_options(const Mesh& source, const Mesh& target, const std::vector<Vec3>& source_points,
+                         const std::vector<Vec3>& target_points) {
+    MapOptions o;
+    o.method = MapMethod::Pants;
+    for (size_t i = 0; i < source_points.size(); ++i)
+        o.genus0.landmarks.push_back({nearest_to(source, source_points[i]), nearest_to(target, target_points[i])});
+    return o;
+}
+
+// The image of vertex v computed through each face around it: the same point from every side of
+// every cycle and seam it lies on, if the map is continuous there.
+double largest_disagreement_at_vertices(const SurfaceMap& map) {
+    const Mesh& source = map.source();
+    const Mesh& target = map.target();
+    double worst = 0.0;
+    std::vector<Vec3> first(size_t(source.vertex_count()));
+    std::vector<char> seen(size_t(source.vertex_count()), 0);
+    for (size_t f = 0; f < source.faces.size(); ++f)
+        for (int k = 0; k < 3; ++k) {
+            SurfacePoint p;
+            p.face = int(f);
+            p.bary = Vec3::Zero();
+            p.bary[k] = 1.0;
+            const Vec3 image = position_of(target, map.evaluate(p));
+            const int v = source.faces[f][size_t(k)];
+            if (!seen[size_t(v)]) {
+                first[size_t(v)] = image;
+                seen[size_t(v)] = 1;
+            }
+            worst = std::max(worst, (image - first[size_t(v)]).norm());
+        }
+    return worst;
+}
+
+}  // namespace
+
+TEST_SUITE("pants map") {
+    TEST_CASE("a_sphere_onto_itself_through_five_markers_is_the_identity_continuous_across_every_cycle_and_seam") {
+        const auto sphere = shared_mesh(make_icosphere(1.0, 3));
+        const MapOptions o = pants_options(*sphere, *sphere, marker_directions(), marker_directions());
+        const BuiltMap built = map_surfaces(sphere, sphere, o);
+        CHECK(built.construction["construction"] == "pants");
+        CHECK(built.construction["hexagons"]["count"] == 6);
+        const SurfaceMap& map = built.map;
+        REQUIRE(map.source().vertex_count() >= sphere->vertex_count());
+        const std::vector<Vec3> images = map.image_positions();
+        double worst = 0.0;
+        for (int v = 0; v < map.source().vertex_count(); ++v)
+            worst = std::max(worst, (images[size_t(v)] - map.source().positions[size_t(v)]).norm());
+        CHECK(worst < 1e-9);
+        CHECK(largest_disagreement_at_vertices(map) < 1e-9);
+        const MapQuality q = map_quality(map);
+        CHECK(q.bijective);
+        CHECK(q.flipped_triangles == 0);
+        CHECK(q.mean_dilatation == doctest::Approx(1.0).epsilon(1e-9));
+        CHECK(built.source_loops.size() == 5 + 2);  // 5 punches and 2 cuts
+    }
+
+    TEST_CASE("a_sphere_onto_a_turned_ellipsoid_and_onto_a_finer_sphere_sends_each_marker_onto_its_partner_certified") {
+        const auto sphere = shared_mesh(make_icosphere(1.0, 3));
+        const Eigen::Matrix3d turn = random_rotation(7);
+        Mesh stretched = make_ellipsoid(1.0, 1.4, 0.8, 40);
+        for (Vec3& p : stretched.positions) p = turn * p;
+        const auto ellipsoid = shared_mesh(stretched);
+        const auto finer = shared_mesh(make_icosphere(1.0, 4));
+        struct Case {
+            std::shared_ptr<const Mesh> target;
+            int markers;
+            const char* name;
+        };
+        for (const Case& c : {Case{ellipsoid, 3, "turned ellipsoid, 3 markers (one pants)"},
+                              Case{finer, 4, "finer sphere, 4 markers (two pants)"}}) {
+            INFO(std::string(c.name));
+            std::vector<Vec3> partners;
+            for (const Vec3& d : marker_directions(c.markers))
+                partners.push_back(c.target == ellipsoid ? Vec3(turn * d.cwiseProduct(Vec3(1.0, 1.4, 0.8))) : d);
+            const MapOptions o = pants_options(*sphere, *c.target, marker_directions(c.markers), partners);
+            const BuiltMap built = map_surfaces(sphere, c.target, o);
+            const SurfaceMap& map = built.map;
+            const std::vector<Vec3> images = map.image_positions();
+            for (const Landmark& l : o.genus0.landmarks) {
+                INFO("marker " << l.source_vertex << " -> " << l.target_vertex);
+                CHECK((images[size_t(l.source_vertex)] - map.target().positions[size_t(l.target_vertex)]).norm() < 1e-12);
+            }
+            CHECK(largest_disagreement_at_vertices(map) < 1e-9);
+            const MapQuality q = map_quality(map);
+            INFO(q.verdict);
+            CHECK(q.forward_misses == 0);
+            CHECK(q.inverse_misses == 0);
+            CHECK(q.round_trip_error < 1e-6);
+            CHECK(q.flipped_triangles == 0);
+            CHECK(q.bijective);
+            CHECK(std::abs(q.area_ratio - 1.0) < 2e-2);
+            CHECK(q.mean_dilatation < 1.5);
+            MESSAGE(std::string(c.name) << ": mean D' " << q.mean_dilatation << ", max D' " << q.max_dilatation << ", area ratio "
+                           << q.area_ratio);
+        }
+    }
+
+    TEST_CASE("the_pants_map_refuses_too_few_markers_and_names_the_surface") {
+        const auto sphere = shared_mesh(make_icosphere(1.0, 2));
+        MapOptions o;
+        o.method = MapMethod::Pants;
+        o.genus0.landmarks = {{0, 0}, {1, 1}};
+        std::string message;
+        CHECK(status_of([&] { map_surfaces(sphere, sphere, o); }, &message) == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(message.find("the source: pants decomposition needs a negative Euler characteristic") != std::string::npos);
+        CHECK(map_method_named("pants") == MapMethod::Pants);
+    }
+}

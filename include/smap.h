@@ -1323,6 +1323,81 @@ SMAP_API smap_status smap_shape_distance(const smap_mesh* first, const smap_mesh
                                          const smap_shape_distance_options* options, smap_progress_fn progress,
                                          void* user, smap_shape_distance_report* out);
 
+/* ---------------------------------------------------------------------------------------------
+ * Pants decompositions (smap 0.5; dissertation 4.3 and 4.4.2)
+ *
+ * A genus-0 surface cut into pairs of pants. Markers (feature points) are punched, each as the
+ * one-ring of its vertex (its cap), so that chi = 2 - B - markers is negative: 3 markers for a
+ * closed sphere, 2 for a disk, 1 for an annulus. The boundaries (the surface's B loops in order,
+ * then the punches in marker order; the caller's order if given) form a queue: the first two are
+ * joined by the shortest cycle homotopic to their product, which cuts off one pants and joins the
+ * queue, until three are left. The same markers and order on two surfaces give the same indexed
+ * structure on both; a map through it is smap_map_create's SMAP_MAP_PANTS.
+ *
+ * Cycles: the B boundaries, then the punches, then the cuts in the order they were made; each a
+ * closed vertex cycle (first vertex not repeated) on the decomposition's mesh, which is the input
+ * refined where cycles needed room (its first vertices are the input's). Pants: B + markers - 2,
+ * each bounded by three cycles. Genus >= 1 (its handle patches) is not in yet:
+ * SMAP_ERROR_WRONG_TOPOLOGY; so is a chi that stays >= 0 (the message says how many markers more).
+ * Markers out of range: SMAP_ERROR_INDEX_OUT_OF_RANGE; repeated, on the boundary, or with one-rings
+ * touching the boundary or each other: SMAP_ERROR_INVALID_ARGUMENT naming both.
+ * ------------------------------------------------------------------------------------------- */
+
+typedef struct smap_decomposition smap_decomposition;
+
+typedef enum smap_cycle_kind {
+    SMAP_CYCLE_BOUNDARY = 0,              /* a boundary loop of the surface */
+    SMAP_CYCLE_PUNCH = 1,                 /* the link of a marker, its cap on the right */
+    SMAP_CYCLE_CUT = 2,                   /* a cut, the pants it cut off on its left */
+    SMAP_CYCLE_KIND_MAX_ENUM = 2147483647 /* not a value: makes every int a valid enum value for FFI */
+} smap_cycle_kind;
+
+typedef struct smap_decomposition_options {
+    size_t struct_size;     /* sizeof(smap_decomposition_options); set by smap_decomposition_options_default */
+    const int32_t* markers; /* marker_count vertices to punch, or NULL */
+    size_t marker_count;
+    const int32_t* order; /* the queue: boundary b is b, marker k is B + k; NULL: that order */
+    size_t order_count;
+} smap_decomposition_options;
+
+typedef struct smap_cycle_info {
+    int32_t kind;   /* smap_cycle_kind */
+    int32_t origin; /* the boundary loop's index, the marker's number, or the cut's */
+    int32_t left;   /* the pants on the cycle's left */
+    int32_t right;  /* and on its right; -1 outside a boundary, -1 - k in marker k's cap */
+    double length;  /* Euclidean */
+    size_t vertex_count;
+} smap_cycle_info;
+
+SMAP_API smap_status smap_decomposition_options_default(smap_decomposition_options* options);
+SMAP_API smap_status smap_decomposition_options_default_sized(smap_decomposition_options* options, size_t struct_size);
+#ifndef SMAP_BUILDING_LIBRARY
+#define smap_decomposition_options_default(options) \
+    smap_decomposition_options_default_sized((options), sizeof(*(options)))
+#endif
+SMAP_API smap_status smap_decomposition_create(const smap_mesh* mesh, const smap_decomposition_options* options,
+                                               smap_progress_fn progress, void* user,
+                                               smap_decomposition** out_decomposition);
+SMAP_API void smap_decomposition_destroy(smap_decomposition* decomposition);
+SMAP_API smap_status smap_decomposition_pants_count(const smap_decomposition* decomposition, size_t* out_count);
+SMAP_API smap_status smap_decomposition_cycle_count(const smap_decomposition* decomposition, size_t* out_count);
+SMAP_API smap_status smap_decomposition_cycle_info(const smap_decomposition* decomposition, size_t index,
+                                                   smap_cycle_info* out_info);
+/* The vertices of cycle `index` (its info's vertex_count of them) into dst. */
+SMAP_API smap_status smap_decomposition_copy_cycle(const smap_decomposition* decomposition, size_t index, int32_t* dst,
+                                                   size_t capacity);
+/* The three cycles bounding pants `index`, in the order they were joined. */
+SMAP_API smap_status smap_decomposition_pants_cycles(const smap_decomposition* decomposition, size_t index,
+                                                     int32_t out_cycles[3]);
+/* Per face of the decomposition's mesh its pants, or -1 - k inside marker k's cap. */
+SMAP_API smap_status smap_decomposition_copy_face_pants(const smap_decomposition* decomposition, int32_t* dst,
+                                                        size_t capacity);
+/* The decomposition's mesh, as a new caller-owned handle. */
+SMAP_API smap_status smap_decomposition_mesh(const smap_decomposition* decomposition, smap_mesh** out_mesh);
+/* The report (counts, cycles, pants, splits, time) as JSON, owned by the handle until the next
+ * call on it or its destruction. */
+SMAP_API smap_status smap_decomposition_report_json(const smap_decomposition* decomposition, const char** out_json);
+
 #ifdef __cplusplus
 }
 #endif

@@ -9,6 +9,7 @@ import type { SurfaceMap } from './smap_maps.mjs';
 import type { Mesh } from './smap_mesh.mjs';
 import type { SmapConstants, SmapCore, SmapError, SmapRuntime, statusName } from './smap_runtime.mjs';
 import type { Loops, TopologyApi } from './smap_topology.mjs';
+import type { Decomposition } from './smap_pants.mjs';
 import type { Representation, Signature, SignatureApi } from './smap_signature.mjs';
 import type { Layout, UniformizationApi } from './smap_uniformization.mjs';
 import type { VolumeMap } from './smap_volume.mjs';
@@ -16,6 +17,7 @@ import type { VolumeMap } from './smap_volume.mjs';
 export type * from './smap_conformal.mjs';
 export type * from './smap_maps.mjs';
 export type * from './smap_mesh.mjs';
+export type * from './smap_pants.mjs';
 export type * from './smap_runtime.mjs';
 export type * from './smap_structs.mjs';
 export type * from './smap_topology.mjs';
@@ -59,6 +61,8 @@ export interface Smap extends ConformalApi, TopologyApi, UniformizationApi, Sign
     readonly Signature: typeof Signature;
     /** The conformal representation class of this instance (shape comparison). */
     readonly Representation: typeof Representation;
+    /** The pants decomposition class of this instance. */
+    readonly Decomposition: typeof Decomposition;
     /** The error class thrown for non-zero statuses. */
     readonly SmapError: typeof SmapError;
     /** The SMAP_* constants by name. */

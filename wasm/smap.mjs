@@ -20,6 +20,7 @@
 //   smap_uniformization.mjs  Layout, uniformizationMetric
 //   smap_maps.mjs            SurfaceMap
 //   smap_signature.mjs       Signature, Representation, signatureDistance, matchCurves, shapeDistance
+//   smap_pants.mjs           Decomposition
 //   smap_volume.mjs          VolumeMap
 //
 // A non-zero status becomes a thrown SmapError carrying the status code, its C name and the
@@ -35,6 +36,7 @@ import { SurfaceMap } from './smap_maps.mjs';
 import { Mesh } from './smap_mesh.mjs';
 import { bindHandleClass, constants, Runtime, SmapError, statusName } from './smap_runtime.mjs';
 import { defineStruct, headerStruct } from './smap_structs.mjs';
+import { Decomposition } from './smap_pants.mjs';
 import { Representation, Signature, signatureApi } from './smap_signature.mjs';
 import { Loops, topologyApi } from './smap_topology.mjs';
 import { Layout, uniformizationApi } from './smap_uniformization.mjs';
@@ -105,6 +107,7 @@ function makeApi(rt) {
         Layout: bindHandleClass(Layout, rt),
         Signature: bindHandleClass(Signature, rt),
         Representation: bindHandleClass(Representation, rt),
+        Decomposition: bindHandleClass(Decomposition, rt),
         ...conformalApi(rt),
         ...topologyApi(rt),
         ...uniformizationApi(rt),

@@ -58,7 +58,7 @@ target_link_options(smap_wasm PRIVATE
 # The wrapper's modules sit beside the core they import, and their declarations beside them
 # (TypeScript finds smap_x.d.mts next to smap_x.mjs); each is copied on every build that changed it.
 set(SMAP_JS_MODULES smap smap_runtime smap_structs smap_mesh smap_conformal smap_topology smap_uniformization
-    smap_maps smap_signature smap_volume)
+    smap_maps smap_signature smap_pants smap_volume)
 set(smap_js_outputs "")
 foreach(module IN LISTS SMAP_JS_MODULES)
   foreach(file ${module}.mjs ${module}.d.mts)

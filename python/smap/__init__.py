@@ -18,6 +18,7 @@ from .errors import (ERRORS, Error, MeshError, InvalidArgument, InvalidHandle, B
                      Numerical, RankDeficient, SizeMismatch, BadGeometry, NotBijective, Internal,
                      status_string)
 from .mesh import Mesh, Primitive, Repair
+from .pants import CycleKind, Decomposition
 from .signature import (Representation, Signature, SignatureMetric, assignment, match_curves, shape_distance,
                         signature_distance)
 from .surface_map import InitialMap, MapMethod, SurfaceMap
@@ -34,7 +35,7 @@ __all__ = [
     "disk_map_refined", "sphere_map_refined", "annulus_map_refined",
     "Loops", "LoopsKind", "LoopRole", "CutArray", "loops", "intersection_number",
     "Layout", "MetricSolver", "Geometry", "FlipPolicy", "uniformize", "uniformization_metric",
-    "SurfaceMap", "MapMethod", "InitialMap",
+    "SurfaceMap", "MapMethod", "InitialMap", "Decomposition", "CycleKind",
     "Representation", "Signature", "SignatureMetric", "signature_distance", "match_curves", "assignment", "shape_distance",
     "VolumeMap", "Placement", "VolumeMethod", "Quantity",
     "ERRORS", "status_string", "Error", "MeshError",

@@ -195,6 +195,15 @@ class ShapeDistanceReport(Structure):
     _fields_ = [("distance", c_double), ("energy", c_double), ("lambda_energy", c_double),
                 ("curvature_energy", c_double), ("rotation", c_double * 9), ("converged", c_int32)]
 
+class DecompositionOptions(Structure):
+    _fields_ = [("struct_size", c_size_t), ("markers", c_int32_p), ("marker_count", c_size_t),
+                ("order", c_int32_p), ("order_count", c_size_t)]
+
+
+class CycleInfo(Structure):
+    _fields_ = [("kind", c_int32), ("origin", c_int32), ("left", c_int32), ("right", c_int32),
+                ("length", c_double), ("vertex_count", c_size_t)]
+
 OPTIONS_DEFAULTS = {
     MeshOptions: "smap_mesh_options_default",
     DiskMapOptions: "smap_disk_map_options_default",
@@ -208,6 +217,7 @@ OPTIONS_DEFAULTS = {
     SignatureOptions: "smap_signature_options_default",
     SignatureDistanceOptions: "smap_signature_distance_options_default",
     ShapeDistanceOptions: "smap_shape_distance_options_default",
+    DecompositionOptions: "smap_decomposition_options_default",
 }
 
 S = c_int32  # smap_status (an int-sized enum)
@@ -395,6 +405,18 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "smap_representation_destroy": (None, [H]),
     "smap_representation_genus": (S, [H, c_int32_p]),
     "smap_representation_distance": (S, [H, H, POINTER(ShapeDistanceOptions), POINTER(ShapeDistanceReport)]),
+    "smap_decomposition_options_default": (S, [POINTER(DecompositionOptions)]),
+    "smap_decomposition_options_default_sized": (S, [POINTER(DecompositionOptions), c_size_t]),
+    "smap_decomposition_create": (S, [H, POINTER(DecompositionOptions), PROGRESS, c_void_p, POINTER(c_void_p)]),
+    "smap_decomposition_destroy": (None, [H]),
+    "smap_decomposition_pants_count": (S, [H, c_size_t_p]),
+    "smap_decomposition_cycle_count": (S, [H, c_size_t_p]),
+    "smap_decomposition_cycle_info": (S, [H, c_size_t, POINTER(CycleInfo)]),
+    "smap_decomposition_copy_cycle": (S, [H, c_size_t, c_int32_p, c_size_t]),
+    "smap_decomposition_pants_cycles": (S, [H, c_size_t, c_int32_p]),
+    "smap_decomposition_copy_face_pants": (S, [H, c_int32_p, c_size_t]),
+    "smap_decomposition_mesh": (S, [H, POINTER(c_void_p)]),
+    "smap_decomposition_report_json": (S, [H, POINTER(c_char_p)]),
 }
 
 

@@ -31,6 +31,8 @@ const char* kind_name(Kind kind) {
     switch (kind) {
         case Kind::Mesh: return "smap_mesh";
         case Kind::Map: return "smap_map";
+        case Kind::Decomposition:
+            return "smap_decomposition";
         case Kind::VolMap: return "smap_volmap";
         case Kind::Layout: return "smap_layout";
         case Kind::Loops: return "smap_loops";

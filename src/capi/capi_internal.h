@@ -24,7 +24,16 @@
 namespace smap::capi {
 
 // 3 stays free for the pants decomposition handle, which has no C type yet.
-enum class Kind : uint32_t { Mesh = 1, Map = 2, VolMap = 4, Layout = 5, Loops = 6, Signature = 7, Representation = 8 };
+enum class Kind : uint32_t {
+    Mesh = 1,
+    Map = 2,
+    Decomposition = 3,
+    VolMap = 4,
+    Layout = 5,
+    Loops = 6,
+    Signature = 7,
+    Representation = 8
+};
 
 const char* kind_name(Kind kind);
 

@@ -109,6 +109,10 @@ void check_markers(const Mesh& mesh, const Connectivity& c, const std::vector<in
         if (c.is_boundary_vertex(m))
             fail(SMAP_ERROR_INVALID_ARGUMENT,
                  "pants decomposition: " + name + " is on the boundary; a marker is punched as its one-ring");
+        for (size_t j = 0; j < k; ++j)
+            if (markers[j] == m)
+                fail(SMAP_ERROR_INVALID_ARGUMENT,
+                     "pants decomposition: " + name + " repeats marker " + std::to_string(j));
         std::vector<int> star = vertex_link(c, m);
         for (const int u : star)
             if (c.is_boundary_vertex(u))
@@ -118,10 +122,10 @@ void check_markers(const Mesh& mesh, const Connectivity& c, const std::vector<in
         for (const int u : star) {
             const int other = owner[size_t(u)];
             if (other >= 0)
-                fail(SMAP_ERROR_INVALID_ARGUMENT,
-                     "pants decomposition: the one-rings of marker " + std::to_string(other) + " (" +
-                         vertex_name(markers[size_t(other)]) + ") and " + name + " share " + vertex_name(u) +
-                         (markers[size_t(other)] == m ? " (the same vertex twice)" : "; pick markers further apart"));
+                fail(SMAP_ERROR_INVALID_ARGUMENT, "pants decomposition: the one-rings of marker " +
+                                                      std::to_string(other) + " (" +
+                                                      vertex_name(markers[size_t(other)]) + ") and " + name +
+                                                      " share " + vertex_name(u) + "; pick markers further apart");
             owner[size_t(u)] = int(k);
         }
     }
@@ -409,6 +413,7 @@ nlohmann::json decomposition_json(const PantsDecomposition& d) {
                           {"origin", c.origin},
                           {"length", c.length},
                           {"vertices", c.vertices.size()},
+                          {"path", c.vertices},
                           {"left", c.left},
                           {"right", c.right}});
     nlohmann::json pants = nlohmann::json::array();
@@ -426,6 +431,7 @@ nlohmann::json decomposition_json(const PantsDecomposition& d) {
             {"cycles", cycles},
             {"pants", pants},
             {"vertices", d.mesh.vertex_count()},
+            {"faces", d.mesh.face_count()},
             {"input_vertices", d.input_vertex_count},
             {"dangerous_splits", d.dangerous_splits},
             {"room_splits", d.room_splits},

@@ -89,7 +89,8 @@ struct PantsDecomposition {
 PantsDecomposition decompose_into_pants(const Mesh& mesh, const DecompositionOptions& options = {},
                                         const Progress& progress = {});
 
-// The report: counts, every cycle (kind, origin, length, vertex count, sides) and every pants.
+// The report: counts, every cycle (kind, origin, length, vertex count, its vertices as "path",
+// sides) and every pants (its cycles, face count, area).
 nlohmann::json decomposition_json(const PantsDecomposition& decomposition);
 
 const char* cycle_kind_name(CycleKind kind);

@@ -3,6 +3,7 @@
 #include "conformal/annulus_map.h"
 #include "conformal/harmonic_map.h"
 #include "core/error.h"
+#include "core/numbers.h"
 #include "core/timing.h"
 #include "location/periodic_locator.h"
 #include "mesh/connectivity.h"

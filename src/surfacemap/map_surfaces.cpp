@@ -74,6 +74,8 @@ BuiltMap sphere_construction(std::shared_ptr<const Mesh> source, std::shared_ptr
                    nlohmann::ordered_json::object(),
                    {},
                    {},
+                   {},
+                   {},
                    {}};
     built.construction["construction"] = "sphere";
     built.construction.update(genus0_json(r.alignment, r.stats, options.landmarks.size()));
@@ -93,6 +95,8 @@ BuiltMap flat_torus_construction(std::shared_ptr<const Mesh> source, std::shared
                    nlohmann::ordered_json::object(),
                    format("flat-torus map, conformal distortion %.4f", r.conformal_distortion),
                    nlohmann::ordered_json::object(),
+                   {},
+                   {},
                    {},
                    {},
                    {}};
@@ -124,7 +128,9 @@ BuiltMap hyperbolic_construction(std::shared_ptr<const Mesh> source, std::shared
         nlohmann::ordered_json::object(),
         s.history,
         s.source_loops,
-        s.target_loops};
+        s.target_loops,
+        {},
+        {}};
     built.construction["construction"] = "hyperbolic";
     built.construction.update(hyperbolic_json(s, options.genus0.landmarks.size()));
     built.timings["uniformization"] = s.uniformization_seconds;
@@ -192,7 +198,9 @@ BuiltMap curve_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
                    nlohmann::ordered_json::object(),
                    {},
                    std::move(source_loops),
-                   std::move(target_loops)};
+                   std::move(target_loops),
+                   {},
+                   {}};
     const size_t given = size_t(options_source_vertices);
     built.source_lambda_difference.assign(s.lambda_difference.begin(), s.lambda_difference.begin() + ptrdiff_t(given));
     built.source_curvature_difference.assign(s.curvature_difference.begin(),
@@ -222,6 +230,8 @@ BuiltMap pants_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
                        " cuts per surface, " + std::to_string(pants.markers.size()) + " markers, " +
                        std::to_string(2 * r.source.pants.size()) + " hexagons on each",
                    nlohmann::ordered_json::object(),
+                   {},
+                   {},
                    {},
                    {},
                    {}};

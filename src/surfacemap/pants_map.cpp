@@ -77,7 +77,8 @@ public:
             for (size_t f = 0; f < hexagon.mesh.faces.size(); ++f) {
                 const int g = hexagon.face_to_global[f];
                 Cell cell;
-                for (int i = 0; i < 3; ++i) cell[size_t(i)] = in_cell(layout.uv[size_t(hexagon.mesh.faces[f][size_t(i)])]);
+                for (int i = 0; i < 3; ++i)
+                    cell[size_t(i)] = in_cell(layout.uv[size_t(hexagon.mesh.faces[f][size_t(i)])]);
                 face_patch_[size_t(g)] = int(patch);
                 corners_[size_t(g)] = cell;
                 cells.push_back(cell);
@@ -184,7 +185,8 @@ public:
         rim.bary[k] = 0.0;
         rim.bary /= rim.bary.sum();
         if (!on_arc(rim, cycle, arc, fraction))
-            fail(SMAP_ERROR_INTERNAL, std::string("pants map: a cap face of the ") + which_ + " leaves its punch cycle");
+            fail(SMAP_ERROR_INTERNAL,
+                 std::string("pants map: a cap face of the ") + which_ + " leaves its punch cycle");
     }
 
     // The point of marker `marker`'s cap at weight b_m towards the marker on the spoke through the
@@ -199,7 +201,8 @@ public:
         int h = find_halfedge(c_, u, w);
         if (h < 0 || c_.apex(h) != m) h = find_halfedge(c_, w, u);
         if (h < 0 || c_.apex(h) != m)
-            fail(SMAP_ERROR_INTERNAL, std::string("pants map: a punch cycle edge of the ") + which_ + " is off its cap");
+            fail(SMAP_ERROR_INTERNAL,
+                 std::string("pants map: a punch cycle edge of the ") + which_ + " is off its cap");
         SurfacePoint q = on_face(Connectivity::face_of(h), {{u, (1.0 - b_m) * (1.0 - s)}, {w, (1.0 - b_m) * s}});
         const Face& f = mesh_->faces[size_t(q.face)];
         for (int k = 0; k < 3; ++k)
@@ -209,8 +212,8 @@ public:
 
 private:
     struct Arcs {
-        int p = -1, q = -1;  // the seams' ends: arc 0 runs from p to q along the cycle, arc 1 back
-        int p_position = 0;  // p's index in the cycle
+        int p = -1, q = -1;          // the seams' ends: arc 0 runs from p to q along the cycle, arc 1 back
+        int p_position = 0;          // p's index in the cycle
         std::vector<double> length;  // from p to the i-th vertex after it, i = 0..n
         double at_q = 0.0, total = 0.0;
     };
@@ -309,8 +312,9 @@ private:
                 const int n = int(v.size());
                 std::vector<double> along(size_t(n + 1), 0.0);
                 for (int i = 1; i <= n; ++i)
-                    along[size_t(i)] = along[size_t(i - 1)] +
-                                       (mesh_->positions[size_t(v[size_t(i % n)])] - mesh_->positions[size_t(v[size_t(i - 1)])]).norm();
+                    along[size_t(i)] = along[size_t(i - 1)] + (mesh_->positions[size_t(v[size_t(i % n)])] -
+                                                               mesh_->positions[size_t(v[size_t(i - 1)])])
+                                                                  .norm();
                 const double total = along[size_t(n)];
                 std::vector<int> free, far;
                 for (int i = 0; i < n; ++i) {
@@ -383,9 +387,10 @@ private:
             const int q_steps = (cycle_position_[size_t(a.q)] - a.p_position + n) % n;
             a.length.assign(size_t(n + 1), 0.0);
             for (int i = 1; i <= n; ++i)
-                a.length[size_t(i)] = a.length[size_t(i - 1)] + (mesh_->positions[size_t(v[size_t((a.p_position + i) % n)])] -
-                                                                 mesh_->positions[size_t(v[size_t((a.p_position + i - 1) % n)])])
-                                                                    .norm();
+                a.length[size_t(i)] =
+                    a.length[size_t(i - 1)] + (mesh_->positions[size_t(v[size_t((a.p_position + i) % n)])] -
+                                               mesh_->positions[size_t(v[size_t((a.p_position + i - 1) % n)])])
+                                                  .norm();
             a.at_q = a.length[size_t(q_steps)];
             a.total = a.length[size_t(n)];
         }
@@ -423,7 +428,8 @@ private:
         const Connectivity cc(cut);
         std::vector<int> component;
         if (cc.face_components(component) != 2)
-            fail(SMAP_ERROR_BAD_GEOMETRY, "pants map: the seams of " + pants_name(k) + " do not cut it into two hexagons");
+            fail(SMAP_ERROR_BAD_GEOMETRY,
+                 "pants map: the seams of " + pants_name(k) + " do not cut it into two hexagons");
         for (int h = 0; h < 2; ++h) {
             std::vector<int> hexagon_faces;
             for (int f = 0; f < cc.face_count(); ++f)
@@ -444,14 +450,17 @@ private:
             // The side from corner i to corner i + 1 is a seam if both are the ends of one seam.
             int first = -1, label = -1;
             for (int i = 0; i < 6 && first < 0; ++i) {
-                const int a = global(loop[size_t(corner_at[size_t(i)])]), b = global(loop[size_t(corner_at[size_t((i + 1) % 6)])]);
+                const int a = global(loop[size_t(corner_at[size_t(i)])]),
+                          b = global(loop[size_t(corner_at[size_t((i + 1) % 6)])]);
                 const bool seam_side = seam_of_end[size_t(a)] == seam_of_end[size_t(b)];
                 if (seam_side || on_cycle_[size_t(a)] != cycles[0]) continue;
                 const int next = seam_of_end[size_t(b)];
                 first = i;
                 label = next == 0 ? 0 : 1;
             }
-            if (first < 0) fail(SMAP_ERROR_INTERNAL, "pants map: a hexagon of " + pants_name(k) + " has no side on its first cycle");
+            if (first < 0)
+                fail(SMAP_ERROR_INTERNAL,
+                     "pants map: a hexagon of " + pants_name(k) + " has no side on its first cycle");
             Hexagon& out = hexagons_[size_t(2 * k + label)];
             for (int i = 0; i < 6; ++i) {
                 const int from = corner_at[size_t((first + i) % 6)], to = corner_at[size_t((first + i + 1) % 6)];
@@ -469,7 +478,7 @@ private:
     }
 
     struct Hexagon {
-        Mesh mesh;                       // the hexagon cut out of its pants
+        Mesh mesh;                        // the hexagon cut out of its pants
         std::vector<int> face_to_global;  // per face, the face of mesh_ it is
         std::array<int, 6> corners{};     // boundary vertices, counter-clockwise from the first cycle's arc
         std::array<double, 6> sides{};    // from corner i to corner i + 1, along the boundary
@@ -534,8 +543,9 @@ std::vector<std::array<Vec2, 6>> shared_polygons(const std::vector<std::array<do
         std::array<double, 6> share{};
         double total = 0.0;
         for (int i = 0; i < 6; ++i) {
-            share[size_t(i)] = 0.5 * (a[h][size_t(i)] / std::max(1e-300, a[h][0] + a[h][1] + a[h][2] + a[h][3] + a[h][4] + a[h][5]) +
-                                      b[h][size_t(i)] / std::max(1e-300, b[h][0] + b[h][1] + b[h][2] + b[h][3] + b[h][4] + b[h][5]));
+            share[size_t(i)] =
+                0.5 * (a[h][size_t(i)] / std::max(1e-300, a[h][0] + a[h][1] + a[h][2] + a[h][3] + a[h][4] + a[h][5]) +
+                       b[h][size_t(i)] / std::max(1e-300, b[h][0] + b[h][1] + b[h][2] + b[h][3] + b[h][4] + b[h][5]));
             share[size_t(i)] = std::clamp(share[size_t(i)], 1.0 / 24.0, 1.0 / 3.0);
             total += share[size_t(i)];
         }
@@ -560,7 +570,8 @@ nlohmann::ordered_json seam_lengths(const Mesh& mesh, const std::vector<std::arr
 
 }  // namespace
 
-PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOptions& options, const Progress& progress) {
+PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOptions& options,
+                      const Progress& progress) {
     pants::DecompositionOptions so, to;
     for (const auto& [s, t] : options.markers) {
         so.markers.push_back(s);
@@ -579,17 +590,23 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
     PantsDecomposition dt = decompose(target, to, "target");
     progress.report(0.6);
     if (ds.boundary_count != dt.boundary_count)
-        fail(SMAP_ERROR_WRONG_TOPOLOGY, "the source has " + std::to_string(ds.boundary_count) + " boundaries and the target " +
-                                            std::to_string(dt.boundary_count) + ": the pants map needs the same on both");
+        fail(SMAP_ERROR_WRONG_TOPOLOGY, "the source has " + std::to_string(ds.boundary_count) +
+                                            " boundaries and the target " + std::to_string(dt.boundary_count) +
+                                            ": the pants map needs the same on both");
     auto a = std::make_shared<PantsSurface>(std::move(ds), "source");
     auto b = std::make_shared<PantsSurface>(std::move(dt), "target");
     const std::vector<std::array<Vec2, 6>> polygons = shared_polygons(a->side_lengths(), b->side_lengths());
     a->lay_out(polygons);
     b->lay_out(polygons);
     progress.report(0.8);
-    PantsMap result{SurfaceMap(std::make_shared<PantsLink>(a, b)), a->decomposition(), b->decomposition(),
-                    a->seams(), b->seams(), a->cotangent_hexagons() + b->cotangent_hexagons(),
-                    a->mean_value_hexagons() + b->mean_value_hexagons(), nlohmann::ordered_json::object()};
+    PantsMap result{SurfaceMap(std::make_shared<PantsLink>(a, b)),
+                    a->decomposition(),
+                    b->decomposition(),
+                    a->seams(),
+                    b->seams(),
+                    a->cotangent_hexagons() + b->cotangent_hexagons(),
+                    a->mean_value_hexagons() + b->mean_value_hexagons(),
+                    nlohmann::ordered_json::object()};
     result.report["decompositions"] = {{"source", pants::decomposition_json(result.source)},
                                        {"target", pants::decomposition_json(result.target)}};
     result.report["hexagons"] = {{"count", 2 * result.source.pants.size()},

@@ -56,7 +56,7 @@ struct PantsMap {
     // pants's cycles[0] to cycles[1], cycles[1] to cycles[2], cycles[2] to cycles[0]).
     std::vector<std::array<std::vector<int>, 3>> source_seams, target_seams;
     int cotangent_hexagons = 0, mean_value_hexagons = 0;  // weights the hexagon layouts used
-    nlohmann::ordered_json report;  // {"decompositions", "hexagons", "seams"}
+    nlohmann::ordered_json report;                        // {"decompositions", "hexagons", "seams"}
 };
 
 PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOptions& options,

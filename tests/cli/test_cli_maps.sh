@@ -209,6 +209,25 @@ if run 0 map uv.obj uv.obj -o poly_map.json --source-curves polylines.json --tar
 fi
 run 2 map uv.obj uv.obj -o x.json --source-curves parallels.json && expect_stderr '2 feature curves and the target 0'
 
+# --- pants: decompose at markers, and the pants map through them ----------------------------------
+# Five icosahedron vertices of an icosphere: 3 pants and 2 cuts; two markers are refused naming the
+# one more a sphere needs; the pants map onto itself by the same four markers is the identity.
+run 0 generate icosphere ico3.obj --resolution 3
+if run 0 decompose ico3.obj --markers 0,1,2,3,4 -o dec.json --glb pants.glb; then
+    json_file_check dec.json 'r["pants_count"] == 3' 'r["cut_count"] == 2' 'len(r["cycles"]) == 7' \
+        'r["cycles"][0]["kind"] == "punch"' 'r["cycles"][6]["kind"] == "cut"' 'len(r["cycles"][6]["path"]) == r["cycles"][6]["vertices"]' \
+        'sum(p["faces"] for p in r["pants"]) < r["faces"]'
+    checks=$((checks + 1))
+    [ -s pants.glb ] || fail "decompose --glb wrote no file"
+fi
+run 1 decompose ico3.obj --markers 0,1 -o dec2.json && expect_stderr 'give 1 more marker'
+run 2 decompose ico3.obj --markers 0,1,0 -o dec2.json && expect_stderr 'repeats marker 0'
+printf '[[0, 0], [1, 1], [2, 2], [3, 3]]' > pants_landmarks.json
+if run 0 map ico3.obj ico3.obj -o pants_map.json --method pants --landmarks pants_landmarks.json --report pants_report.json; then
+    json_file_check pants_report.json 'r["construction"] == "pants"' 'r["hexagons"]["count"] == 4' \
+        'r["quality"]["bijective"] is True' 'r["quality"]["max_dilatation"] < 1 + 1e-6'
+fi
+
 # --- make-samples: the genus-2 and genus-3 demo pairs ---------------------------------------------
 # Per genus a textured source and a target of another shape; each pair maps certified, and --plot
 # draws the relaxation's convergence curve.

@@ -165,3 +165,60 @@ test('the map by polyline curves splits both surfaces along them and maps a sphe
         /sourceCurves: point 3/);
     sphere.dispose();
 });
+
+test('a sphere cut into pants at five markers, and the pants map onto itself is the identity', () => {
+    const sphere = smap.Mesh.primitive('icosphere', 3, 1.0);
+    const p = sphere.positions();
+    const directions = [[0.3, 0.2, 1.0], [-0.4, 0.1, 0.9], [0.9, -0.3, 0.1], [0.6, -0.7, -0.4], [-0.5, 0.6, -0.7]];
+    const markers = directions.map((d) => {
+        const n = Math.hypot(...d);
+        let best = 0;
+        for (let v = 0; v < p.length / 3; ++v) {
+            const dot = (w) => (p[3 * w] * d[0] + p[3 * w + 1] * d[1] + p[3 * w + 2] * d[2]) / n;
+            if (dot(v) > dot(best)) best = v;
+        }
+        return best;
+    });
+    const d = smap.Decomposition.create(sphere, { markers });
+    const surface = d.mesh();
+    try {
+        assert.equal(d.pantsCount, 3);
+        assert.deepEqual(d.cycles().map((c) => c.kind), ['punch', 'punch', 'punch', 'punch', 'punch', 'cut', 'cut']);
+        assert.deepEqual(d.pantsCycles(0), [0, 1, 5]);
+        // Each pants has Euler characteristic -1, counted here from the faces.
+        const labels = d.facePants(), t = surface.triangles();
+        assert.equal(labels.length, t.length / 3);
+        for (let k = 0; k < 3; ++k) {
+            const vertices = new Set(), edges = new Set();
+            let faces = 0;
+            for (let f = 0; f < labels.length; ++f) {
+                if (labels[f] !== k) continue;
+                ++faces;
+                for (let i = 0; i < 3; ++i) {
+                    const a = t[3 * f + i], b = t[3 * f + (i + 1) % 3];
+                    vertices.add(a);
+                    edges.add(a < b ? `${a},${b}` : `${b},${a}`);
+                }
+            }
+            assert.equal(vertices.size - edges.size + faces, -1, `pants ${k}`);
+        }
+    } finally {
+        surface.dispose();
+        d.dispose();
+    }
+    assert.throws(() => smap.Decomposition.create(sphere, { markers: markers.slice(0, 2) }), /give 1 more marker/);
+    const map = SurfaceMap.create(sphere, sphere, { method: 'pants', landmarks: markers.map((m) => [m, m]) });
+    const split = map.source();
+    try {
+        assert.equal(map.report().construction, 'pants');
+        assert.equal(map.quality().bijective, true);
+        const images = map.imagePositions(), positions = split.positions();
+        let worst = 0;
+        for (let i = 0; i < positions.length; ++i) worst = Math.max(worst, Math.abs(images[i] - positions[i]));
+        assert.ok(worst < 1e-9, `largest displacement ${worst}`);
+    } finally {
+        split.dispose();
+        map.dispose();
+        sphere.dispose();
+    }
+});

@@ -15,6 +15,7 @@
 
 using namespace smap;
 using namespace smap::pants;
+using namespace smap::test;
 
 namespace {
 
@@ -274,7 +275,7 @@ TEST_SUITE("pants") {
         DecompositionOptions twice;
         twice.markers = {0, 1, 0};
         CHECK(status_of([&] { decompose_into_pants(sphere, twice); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
-        CHECK(message.find("the same vertex twice") != std::string::npos);
+        CHECK(message.find("marker 2 (vertex 0) repeats marker 0") != std::string::npos);
         const Connectivity c(sphere);
         const int neighbour = c.to(c.vertex_halfedge(0));
         DecompositionOptions close;

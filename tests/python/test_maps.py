@@ -260,3 +260,36 @@ def test_map_by_polyline_curves_splits_both_surfaces_and_maps_a_sphere_onto_itse
     bad[0][3] = {"edge": (0, 1)}
     with pytest.raises(ValueError, match=r"source_curves: point 3"):
         smap.SurfaceMap.create(sphere, sphere, source_curves=bad, target_curves=curves)
+
+
+def test_pants_decomposition_and_the_pants_map_of_a_sphere_onto_itself():
+    """Five markers on an icosphere: 3 pants, 2 cuts, each pants of Euler characteristic -1
+    (counted here); the pants map through them onto the same sphere is the identity."""
+    sphere = smap.Mesh.primitive(smap.Primitive.ICOSPHERE, 3, 1.0)
+    directions = np.array([[0.3, 0.2, 1.0], [-0.4, 0.1, 0.9], [0.9, -0.3, 0.1], [0.6, -0.7, -0.4], [-0.5, 0.6, -0.7]])
+    directions /= np.linalg.norm(directions, axis=1)[:, None]
+    markers = [int(np.argmax(sphere.vertices @ d)) for d in directions]
+    with smap.Decomposition.create(sphere, markers=markers) as d:
+        assert d.pants_count == 3 and d.cycle_count == 7
+        kinds = [d.cycle_info(i).kind for i in range(d.cycle_count)]
+        assert kinds == [smap.CycleKind.PUNCH] * 5 + [smap.CycleKind.CUT] * 2
+        assert d.pants_cycles(0) == (0, 1, 5)
+        with d.mesh() as surface:
+            labels = d.face_pants
+            assert len(labels) == len(surface.triangles)
+            for k in range(3):
+                faces = surface.triangles[labels == k]
+                edges = {tuple(sorted(e)) for f in faces for e in ((f[0], f[1]), (f[1], f[2]), (f[2], f[0]))}
+                assert len(np.unique(faces)) - len(edges) + len(faces) == -1
+            assert np.all(np.isin(d.cycle(5), np.unique(surface.triangles[labels == 0])))
+        assert d.report()["pants_count"] == 3
+    with pytest.raises(smap.WrongTopology, match="give 1 more marker"):
+        smap.Decomposition.create(sphere, markers=markers[:2])
+    landmarks = [[m, m] for m in markers]
+    with smap.SurfaceMap.create(sphere, sphere, landmarks=landmarks, method=smap.MapMethod.PANTS) as f:
+        report = f.report()
+        assert report["construction"] == "pants"
+        assert report["hexagons"]["count"] == 6
+        assert f.quality().bijective
+        with f.source() as split:
+            assert np.max(np.abs(f.image_positions - split.vertices)) < 1e-9

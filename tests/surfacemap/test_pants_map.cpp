@@ -17,6 +17,7 @@
 
 using namespace smap;
 using namespace smap::surfacemap;
+using namespace smap::test;
 
 namespace {
 
@@ -121,7 +122,8 @@ TEST_SUITE("pants map") {
             const std::vector<Vec3> images = map.image_positions();
             for (const Landmark& l : o.genus0.landmarks) {
                 INFO("marker " << l.source_vertex << " -> " << l.target_vertex);
-                CHECK((images[size_t(l.source_vertex)] - map.target().positions[size_t(l.target_vertex)]).norm() < 1e-12);
+                CHECK((images[size_t(l.source_vertex)] - map.target().positions[size_t(l.target_vertex)]).norm() <
+                      1e-12);
             }
             CHECK(largest_disagreement_at_vertices(map) < 1e-9);
             const MapQuality q = map_quality(map);
@@ -133,8 +135,8 @@ TEST_SUITE("pants map") {
             CHECK(q.bijective);
             CHECK(std::abs(q.area_ratio - 1.0) < 2e-2);
             CHECK(q.mean_dilatation < 1.5);
-            MESSAGE(std::string(c.name) << ": mean D' " << q.mean_dilatation << ", max D' " << q.max_dilatation << ", area ratio "
-                           << q.area_ratio);
+            MESSAGE(std::string(c.name) << ": mean D' " << q.mean_dilatation << ", max D' " << q.max_dilatation
+                                        << ", area ratio " << q.area_ratio);
         }
     }
 
@@ -145,7 +147,8 @@ TEST_SUITE("pants map") {
         o.genus0.landmarks = {{0, 0}, {1, 1}};
         std::string message;
         CHECK(status_of([&] { map_surfaces(sphere, sphere, o); }, &message) == SMAP_ERROR_WRONG_TOPOLOGY);
-        CHECK(message.find("the source: pants decomposition needs a negative Euler characteristic") != std::string::npos);
+        CHECK(message.find("the source: pants decomposition needs a negative Euler characteristic") !=
+              std::string::npos);
         CHECK(map_method_named("pants") == MapMethod::Pants);
     }
 }

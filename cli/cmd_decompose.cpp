@@ -1,0 +1,81 @@
+// smap decompose MESH --markers V,V,... [--order I,J,...] -o DEC.json [--glb PANTS.glb]
+// [--mesh MESH.obj]: a genus-0 surface cut into pairs of pants (src/pants).
+//
+// Markers are vertices punched as their one-rings (3 for a closed sphere, 2 for a disk, 1 for an
+// annulus); --order is the queue of boundaries (boundary b is b, marker k is B + k). DEC.json is
+// the library's report: per cycle its kind, sides, length and vertices ("path"), per pants its
+// three cycles. The cycles index the decomposition's mesh (the input refined where cycles needed
+// room, its first vertices the input's), which --mesh writes; --glb writes it with each pants in
+// its own colour and the markers' caps grey.
+#include "commands.h"
+#include "convergence_plot.h"
+#include "json_report.h"
+#include "mesh_input.h"
+
+#include "core/error.h"
+#include "io/io.h"
+#include "pants/pants.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace smap::cli {
+
+namespace {
+
+void write_pants_glb(const pants::PantsDecomposition& d, const std::string& path) {
+    Mesh coloured = d.mesh;
+    Channel& colours = coloured.corner_attributes.add(kChannelColor, 3, 3 * size_t(coloured.face_count()));
+    const double count = std::max<double>(1.0, double(d.pants.size()));
+    for (size_t f = 0; f < coloured.faces.size(); ++f) {
+        const int label = d.face_pants[f];
+        // Pants spread over the heat scale, golden-ratio steps so that neighbours differ.
+        const std::array<uint8_t, 3> c =
+            label < 0 ? std::array<uint8_t, 3>{160, 160, 160} : heat_colour(std::fmod(0.618034 * label, 1.0) * (count > 1 ? 1.0 : 0.5));
+        for (int k = 0; k < 3; ++k)
+            for (int i = 0; i < 3; ++i) colours.at(3 * f + size_t(k))[i] = float(c[size_t(i)] / 255.0);
+    }
+    io::save_mesh(coloured, path);
+}
+
+int run_decompose(const Args& arguments) {
+    Args args = arguments;
+    const MeshOptions mesh_options = take_mesh_options(args);
+    const std::string out = take_option(args, "-o");
+    const std::string markers_text = take_option(args, "--markers");
+    const std::string order_text = take_option(args, "--order");
+    const std::string glb_path = take_option(args, "--glb");
+    const std::string mesh_path = take_option(args, "--mesh");
+    reject_unknown_options(args);
+    if (args.size() != 1) fail(SMAP_ERROR_INVALID_ARGUMENT, "expected one mesh, got " + std::to_string(args.size()));
+    if (out.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, "missing -o DEC.json");
+    if (!glb_path.empty()) io::format_from_path(glb_path);
+    if (!mesh_path.empty()) io::format_from_path(mesh_path);
+    pants::DecompositionOptions o;
+    if (!markers_text.empty()) o.markers = parse_int_list_option(markers_text, "--markers", 0, kMaxInt);
+    if (!order_text.empty()) o.order = parse_int_list_option(order_text, "--order", 0, kMaxInt);
+    const Mesh input = load_valid_mesh(args[0], mesh_options);
+    ProgressBar bar("pants");
+    const pants::PantsDecomposition d = pants::decompose_into_pants(input, o, Progress(&ProgressBar::callback, &bar));
+    Json report;
+    report["input"] = args[0];
+    report.update(Json(pants::decomposition_json(d)));
+    write_json(report, out);
+    if (!glb_path.empty()) write_pants_glb(d, glb_path);
+    if (!mesh_path.empty()) io::save_mesh(d.mesh, mesh_path);
+    std::printf("decompose %s -> %s: %zu pants, %zu cycles, %d edges split\n", args[0].c_str(), out.c_str(),
+                d.pants.size(), d.cycles.size(), d.dangerous_splits + d.room_splits);
+    return 0;
+}
+
+const Registrar decompose_command({
+    "decompose",
+    std::string("decompose MESH --markers V,V,... [--order I,J,...] -o DEC.json [--glb PANTS.glb] [--mesh MESH.obj] ") +
+        kMeshOptionsUsage,
+    "cut a genus-0 surface into pairs of pants at feature points (markers)",
+    run_decompose,
+});
+
+}  // namespace
+
+}  // namespace smap::cli

@@ -1,0 +1,73 @@
+// The C ABI of pants decompositions (include/smap.h, "Pants decompositions").
+#include <smap.h>
+
+#include <doctest.h>
+
+#include "capi/capi_handles.h"
+
+#include <set>
+#include <string>
+#include <vector>
+
+TEST_SUITE("pants") {
+    TEST_CASE("c_abi_decomposition_of_a_sphere_at_five_markers_and_its_refusals") {
+        smap::test::MeshHandle m;
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 3, 1.0, 0.0, 0.0, &m.mesh) == SMAP_OK);
+        const int32_t markers[5] = {0, 1, 2, 3, 4};
+        smap_decomposition_options o;
+        REQUIRE(smap_decomposition_options_default(&o) == SMAP_OK);
+        CHECK(o.markers == nullptr);
+        o.markers = markers;
+        o.marker_count = 5;
+        smap_decomposition* d = nullptr;
+        REQUIRE(smap_decomposition_create(m.mesh, &o, nullptr, nullptr, &d) == SMAP_OK);
+        size_t pants = 0, cycles = 0;
+        CHECK(smap_decomposition_pants_count(d, &pants) == SMAP_OK);
+        CHECK(smap_decomposition_cycle_count(d, &cycles) == SMAP_OK);
+        CHECK(pants == 3);
+        CHECK(cycles == 7);
+        smap_cycle_info info;
+        REQUIRE(smap_decomposition_cycle_info(d, 6, &info) == SMAP_OK);
+        CHECK(info.kind == SMAP_CYCLE_CUT);
+        CHECK(info.left == 1);  // cut 1 cut off pants 1
+        std::vector<int32_t> cycle(info.vertex_count);
+        CHECK(smap_decomposition_copy_cycle(d, 6, cycle.data(), cycle.size() - 1) == SMAP_ERROR_BUFFER_TOO_SMALL);
+        REQUIRE(smap_decomposition_copy_cycle(d, 6, cycle.data(), cycle.size()) == SMAP_OK);
+        CHECK(std::set<int32_t>(cycle.begin(), cycle.end()).size() == cycle.size());
+        int32_t three[3];
+        REQUIRE(smap_decomposition_pants_cycles(d, 1, three) == SMAP_OK);
+        CHECK(three[2] == 6);
+        CHECK(smap_decomposition_pants_cycles(d, 3, three) == SMAP_ERROR_INDEX_OUT_OF_RANGE);
+        CHECK(std::string(smap_last_error()).find("pants 3 is out of range (3)") != std::string::npos);
+        smap_mesh* surface = nullptr;
+        REQUIRE(smap_decomposition_mesh(d, &surface) == SMAP_OK);
+        size_t faces = 0;
+        REQUIRE(smap_mesh_triangle_count(surface, &faces) == SMAP_OK);
+        std::vector<int32_t> labels(faces);
+        REQUIRE(smap_decomposition_copy_face_pants(d, labels.data(), labels.size()) == SMAP_OK);
+        int caps = 0;
+        for (const int32_t l : labels) caps += l < 0;
+        CHECK(caps > 0);
+        smap_mesh_destroy(surface);
+        const char* json = nullptr;
+        REQUIRE(smap_decomposition_report_json(d, &json) == SMAP_OK);
+        CHECK(std::string(json).find("\"pants_count\": 3") != std::string::npos);
+        smap_decomposition_destroy(d);
+        // A destroyed handle, a handle of another kind, and NULL are refused.
+        CHECK(smap_decomposition_pants_count(d, &pants) == SMAP_ERROR_INVALID_HANDLE);
+        CHECK(smap_decomposition_pants_count(reinterpret_cast<smap_decomposition*>(m.mesh), &pants) ==
+              SMAP_ERROR_INVALID_HANDLE);
+        CHECK(std::string(smap_last_error()).find("is a smap_mesh, not a smap_decomposition") != std::string::npos);
+        CHECK(smap_decomposition_pants_count(nullptr, &pants) == SMAP_ERROR_INVALID_HANDLE);
+        smap_decomposition_destroy(nullptr);
+
+        o.marker_count = 2;
+        d = nullptr;
+        CHECK(smap_decomposition_create(m.mesh, &o, nullptr, nullptr, &d) == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(d == nullptr);
+        CHECK(std::string(smap_last_error()).find("give 1 more marker") != std::string::npos);
+        o.markers = nullptr;
+        CHECK(smap_decomposition_create(m.mesh, &o, nullptr, nullptr, &d) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(std::string(smap_last_error()).find("options.markers is NULL") != std::string::npos);
+    }
+}

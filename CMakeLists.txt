@@ -244,6 +244,7 @@ if(SMAP_BUILD_BENCH)
   endforeach()
   # bench_corpus reads the real-mesh corpus beside the checkout, ../shared/meshes.
   target_compile_definitions(bench_corpus PRIVATE SMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(bench_pants PRIVATE SMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 if(SMAP_FUZZ AND NOT EMSCRIPTEN)

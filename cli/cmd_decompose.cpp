@@ -30,8 +30,9 @@ void write_pants_glb(const pants::PantsDecomposition& d, const std::string& path
     for (size_t f = 0; f < coloured.faces.size(); ++f) {
         const int label = d.face_pants[f];
         // Pants spread over the heat scale, golden-ratio steps so that neighbours differ.
-        const std::array<uint8_t, 3> c =
-            label < 0 ? std::array<uint8_t, 3>{160, 160, 160} : heat_colour(std::fmod(0.618034 * label, 1.0) * (count > 1 ? 1.0 : 0.5));
+        const std::array<uint8_t, 3> c = label < 0
+                                             ? std::array<uint8_t, 3>{160, 160, 160}
+                                             : heat_colour(std::fmod(0.618034 * label, 1.0) * (count > 1 ? 1.0 : 0.5));
         for (int k = 0; k < 3; ++k)
             for (int i = 0; i < 3; ++i) colours.at(3 * f + size_t(k))[i] = float(c[size_t(i)] / 255.0);
     }

@@ -747,6 +747,15 @@ SMAP_API smap_status smap_map_options_default_sized(smap_map_options* options, s
  *    is then that refinement, the given vertices first. The report's "patches" lists each patch,
  *    "pairing" and "reversed" how the curves were matched; smap_map_copy_loop gives the curves
  *    (the target's in the source's order and matched direction).
+ *  - SMAP_MAP_PANTS (genus 0, asked for only): the map through consistent pants decompositions
+ *    (section "Pants decompositions"), the landmarks' source and target vertices punched as the
+ *    markers, in landmark order (which is the decomposition's queue order after the surfaces'
+ *    boundaries: reorder the pairs to choose it). Both the source and the target of the map are
+ *    the decomposition meshes (each refined where cycles needed room, its first vertices the
+ *    given mesh's). Surfaces with boundaries are accepted with the same number of boundaries, paired
+ *    in the order of their boundary loops. The report's "decompositions", "hexagons" and "seams"
+ *    describe it; smap_map_copy_loop gives every cycle. Not fold-refined: where the two
+ *    decompositions' cuts hug different groups of markers the quality report says not bijective.
  * method other than SMAP_MAP_AUTO forces a construction, whose checks then refuse a surface of
  * another genus. SMAP_ERROR_WRONG_TOPOLOGY for surfaces of different genus, naming both
  * genera, and for anything but one closed component ("source: ..." or "target: ...").
@@ -1340,7 +1349,9 @@ SMAP_API smap_status smap_shape_distance(const smap_mesh* first, const smap_mesh
  * each bounded by three cycles. Genus >= 1 (its handle patches) is not in yet:
  * SMAP_ERROR_WRONG_TOPOLOGY; so is a chi that stays >= 0 (the message says how many markers more).
  * Markers out of range: SMAP_ERROR_INDEX_OUT_OF_RANGE; repeated, on the boundary, or with one-rings
- * touching the boundary or each other: SMAP_ERROR_INVALID_ARGUMENT naming both.
+ * touching the boundary or each other: SMAP_ERROR_INVALID_ARGUMENT naming both; an order that is
+ * not a permutation of the boundaries: SMAP_ERROR_INVALID_ARGUMENT naming the entry; a surface
+ * where no cycle can be traced: SMAP_ERROR_BAD_GEOMETRY.
  * ------------------------------------------------------------------------------------------- */
 
 typedef struct smap_decomposition smap_decomposition;
@@ -1364,7 +1375,8 @@ typedef struct smap_cycle_info {
     int32_t kind;   /* smap_cycle_kind */
     int32_t origin; /* the boundary loop's index, the marker's number, or the cut's */
     int32_t left;   /* the pants on the cycle's left */
-    int32_t right;  /* and on its right; -1 outside a boundary, -1 - k in marker k's cap */
+    int32_t right;  /* and on its right: -1 outside a boundary, -1 - k in marker k's cap (kind
+                       tells a boundary from marker 0's punch) */
     double length;  /* Euclidean */
     size_t vertex_count;
 } smap_cycle_info;

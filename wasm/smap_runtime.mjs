@@ -41,6 +41,37 @@ export function invalidArgument(message, functionName = 'smap.mjs') {
     return new SmapError(constants.SMAP_ERROR_INVALID_ARGUMENT, message, functionName);
 }
 
+// A closed curve as the C ABI takes it: per point the vertex a, the other end b of the edge it
+// lies on (-1: the vertex itself) and t. Points are vertex numbers, { vertex: v } or
+// { edge: [a, b], t } (CURVES.json's two forms), mixed as needed; anything else is refused
+// naming the point.
+export function polylineArrays(points, what = 'points') {
+    const list = Array.from(points ?? []);
+    const a = new Int32Array(list.length), b = new Int32Array(list.length), t = new Float64Array(list.length);
+    const index = (value, i) => {
+        const n = Number(value);
+        if (!Number.isInteger(n) || n < -2147483648 || n > 2147483647)
+            throw invalidArgument(`${what}: point ${i}: '${value}' is not a vertex index`);
+        return n;
+    };
+    list.forEach((p, i) => {
+        if (p !== null && typeof p === 'object' && p.edge !== undefined) {
+            if (p.edge.length !== 2 || p.t === undefined)
+                throw invalidArgument(`${what}: point ${i}: an edge point is { edge: [a, b], t }`);
+            a[i] = index(p.edge[0], i);
+            b[i] = index(p.edge[1], i);
+            t[i] = Number(p.t);
+            if (!Number.isFinite(t[i])) throw invalidArgument(`${what}: point ${i}: t '${p.t}' is not a number`);
+        } else {
+            if (p !== null && typeof p === 'object' && p.vertex === undefined)
+                throw invalidArgument(`${what}: point ${i}: a point is a vertex number, { vertex } or { edge: [a, b], t }`);
+            a[i] = index(p !== null && typeof p === 'object' ? p.vertex : p, i);
+            b[i] = -1;
+        }
+    });
+    return { a, b, t };
+}
+
 const enumKey = (prefix, value) => prefix + String(value).toUpperCase().replace(/[- ]/g, '_');
 const isName = (prefix) => (k) => k.startsWith(prefix) && !k.endsWith('_MAX_ENUM');
 
@@ -48,27 +79,6 @@ const isName = (prefix) => (k) => k.startsWith(prefix) && !k.endsWith('_MAX_ENUM
 // looked up among `values`, the header's values of one enum type (enums.smap_volmap_method:
 // smap_constants.mjs groups them by type, so that names of other enums with the same prefix
 // are refused), or, for the untyped flags, among the constants with that prefix.
-// A closed curve as the C ABI takes it: per point the vertex a, the other end b of the edge it
-// lies on (-1: the vertex itself) and t. Points are vertex numbers, { vertex: v } or
-// { edge: [a, b], t } (CURVES.json's two forms), mixed as needed.
-export function polylineArrays(points, what = 'points') {
-    const list = Array.from(points ?? []);
-    const a = new Int32Array(list.length), b = new Int32Array(list.length), t = new Float64Array(list.length);
-    list.forEach((p, i) => {
-        if (p !== null && typeof p === 'object' && p.edge !== undefined) {
-            if (p.edge.length !== 2 || p.t === undefined)
-                throw invalidArgument(`${what}: point ${i}: an edge point is { edge: [a, b], t }`);
-            a[i] = Number(p.edge[0]);
-            b[i] = Number(p.edge[1]);
-            t[i] = Number(p.t);
-        } else {
-            a[i] = Number(p !== null && typeof p === 'object' ? p.vertex : p);
-            b[i] = -1;
-        }
-    });
-    return { a, b, t };
-}
-
 export function enumValue(prefix, value, what, values = constants) {
     if (typeof value === 'number') return value;
     const key = enumKey(prefix, value);

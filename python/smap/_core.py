@@ -177,6 +177,8 @@ def polyline(points: Any, name: str = "points") -> tuple[np.ndarray, np.ndarray,
             b.append(edge[1])
             t.append(p["t"])
         else:
+            if isinstance(p, dict) and "vertex" not in p:
+                raise ValueError(f"{name}: point {i}: a point is a vertex, {{'vertex': v}} or {{'edge': (a, b), 't': t}}")
             a.append(p["vertex"] if isinstance(p, dict) else p)
             b.append(-1)
             t.append(0.0)

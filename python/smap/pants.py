@@ -56,7 +56,7 @@ class Decomposition(_core.Handle):
         return _core.count(lib.smap_decomposition_cycle_count, self)
 
     def cycle_info(self, index: int) -> Any:
-        """smap_cycle_info of cycle `index`: kind (CycleKind), origin, left, right, length."""
+        """smap_cycle_info of cycle `index`: kind (a CycleKind value), origin, left, right, length."""
         info = CycleInfo()
         _core.call(lib.smap_decomposition_cycle_info, self, index, ctypes.byref(info))
         return _core.record(info)

@@ -23,7 +23,6 @@
 
 namespace smap::capi {
 
-// 3 stays free for the pants decomposition handle, which has no C type yet.
 enum class Kind : uint32_t {
     Mesh = 1,
     Map = 2,

@@ -26,7 +26,8 @@ size_t checked_index(size_t index, size_t count, const char* what) {
 }
 
 std::vector<int> int_list(const int32_t* values, size_t count, const char* what) {
-    if (count > 0 && !values) fail(SMAP_ERROR_INVALID_ARGUMENT, std::string("options.") + what + " is NULL with a count");
+    if (count > 0 && !values)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, std::string("options.") + what + " is NULL with a count");
     return std::vector<int>(values, values + count);
 }
 
@@ -48,8 +49,7 @@ SMAP_API smap_status smap_decomposition_options_default(smap_decomposition_optio
     });
 }
 
-SMAP_API smap_status smap_decomposition_options_default_sized(smap_decomposition_options* options,
-                                                              size_t struct_size) {
+SMAP_API smap_status smap_decomposition_options_default_sized(smap_decomposition_options* options, size_t struct_size) {
     return default_options_sized(options, struct_size, smap_decomposition_options_default,
                                  "smap_decomposition_options");
 }
@@ -96,8 +96,7 @@ SMAP_API smap_status smap_decomposition_cycle_info(const smap_decomposition* dec
     return guarded([&] {
         const DecompositionObject& o = decomposition_object(decomposition);
         require_pointer(out_info, "out_info");
-        const pants::Cycle& c =
-            o.decomposition.cycles[checked_index(index, o.decomposition.cycles.size(), "cycle")];
+        const pants::Cycle& c = o.decomposition.cycles[checked_index(index, o.decomposition.cycles.size(), "cycle")];
         out_info->kind = int32_t(c.kind);
         out_info->origin = c.origin;
         out_info->left = c.left;
@@ -107,12 +106,11 @@ SMAP_API smap_status smap_decomposition_cycle_info(const smap_decomposition* dec
     });
 }
 
-SMAP_API smap_status smap_decomposition_copy_cycle(const smap_decomposition* decomposition, size_t index,
-                                                   int32_t* dst, size_t capacity) {
+SMAP_API smap_status smap_decomposition_copy_cycle(const smap_decomposition* decomposition, size_t index, int32_t* dst,
+                                                   size_t capacity) {
     return guarded([&] {
         const DecompositionObject& o = decomposition_object(decomposition);
-        const pants::Cycle& c =
-            o.decomposition.cycles[checked_index(index, o.decomposition.cycles.size(), "cycle")];
+        const pants::Cycle& c = o.decomposition.cycles[checked_index(index, o.decomposition.cycles.size(), "cycle")];
         require_pointer(dst, "dst");
         require_capacity(capacity, c.vertices.size(), "cycle");
         std::copy(c.vertices.begin(), c.vertices.end(), dst);

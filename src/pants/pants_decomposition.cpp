@@ -8,6 +8,7 @@
 #include "mesh/topology_summary.h"
 #include "topology/homotopic_cycles.h"
 #include "topology/refinement.h"
+#include "topology/shortest_paths.h"
 
 #include <algorithm>
 #include <deque>
@@ -34,11 +35,9 @@ std::vector<int> vertex_link(const Connectivity& c, int v) {
     return ring;
 }
 
-double cycle_length(const Mesh& mesh, const std::vector<int>& cycle) {
-    double total = 0.0;
-    for (size_t i = 0; i < cycle.size(); ++i)
-        total += (mesh.positions[size_t(cycle[i])] - mesh.positions[size_t(cycle[(i + 1) % cycle.size()])]).norm();
-    return total;
+double cycle_length(const Mesh& mesh, std::vector<int> cycle) {
+    cycle.push_back(cycle.front());
+    return topology::path_length(mesh, cycle);
 }
 
 // Faces joined across every edge that is on no cycle: the pieces the cycles cut the surface

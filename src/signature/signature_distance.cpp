@@ -133,18 +133,21 @@ public:
         double current = cost(p, &jtj, &jtr);
         double lambda = 1e-3;
         const int n = unknowns();
+        bool fresh = true;  // jtj and jtr are at p, and no trial has been refused since
         for (int it = 0; it < max_iterations; ++it) {
             run.iterations = it + 1;
             Eigen::MatrixXd damped = jtj.topLeftCorner(n, n);
             for (int i = 0; i < n; ++i) damped(i, i) += lambda * std::max(jtj(i, i), 1e-12);
             const Eigen::VectorXd step = damped.ldlt().solve(-jtr.head(n));
-            // The Gauss-Newton model's decrease for this step: below the tolerance, no step can
-            // lower the cost by more than rounding, so the run has converged. Deciding on the
-            // model rather than on trial evaluations stops every platform at the same point
-            // (libm's last bits differ between native and wasm) and saves the tail of rejected
-            // trials that a purely trial-based test pays at every minimum.
-            const double predicted = -step.dot(jtr.head(n)) - 0.5 * step.dot(jtj.topLeftCorner(n, n) * step);
-            if (predicted <= tolerance * std::max(current, 1e-300)) {
+            // The Gauss-Newton model's decrease of sum |r|^2 for this step (gradient 2 J^T r,
+            // Hessian 2 J^T J), judged only on the lightly damped step after an accepted one:
+            // below the tolerance, no step can lower the cost by more than rounding, so the run
+            // has converged. Deciding on the model rather than on trial evaluations stops every
+            // platform at the same point (libm's last bits differ between native and wasm) and
+            // saves the tail of refused trials at every minimum; after a refusal the damping
+            // alone shrinks the step, so the test waits for the next accepted one.
+            const double predicted = -2.0 * step.dot(jtr.head(n)) - step.dot(jtj.topLeftCorner(n, n) * step);
+            if (fresh && predicted <= tolerance * std::max(current, 1e-300)) {
                 run.converged = true;
                 break;
             }
@@ -158,12 +161,14 @@ public:
                 p = q;
                 current = cost(p, &jtj, &jtr);
                 lambda = std::max(lambda / 3.0, 1e-12);
+                fresh = true;
                 if (decrease <= tolerance * std::max(current, 1e-300) || current == 0.0) {
                     run.converged = true;
                     break;
                 }
             } else {
                 lambda *= 4.0;
+                fresh = false;
                 if (lambda > 1e12) {  // no step lowers the cost: a minimum to rounding
                     run.converged = true;
                     break;

@@ -103,8 +103,9 @@ public:
                 zero = k;
                 ++zeros;
             }
-        double position = -1.0;  // along the cycle in vertex steps from its first vertex
-        if (zeros >= 2) {
+        double position = -1.0;        // along the cycle in vertex steps from its first vertex
+        if (zeros == 3) return false;  // not a point of the face
+        if (zeros == 2) {
             int k = 0;
             while (k < 3 && p.bary[k] <= kOnCycleEdge) ++k;
             const int v = f[size_t(k)];
@@ -172,7 +173,9 @@ public:
         const Face& f = mesh_->faces[size_t(p.face)];
         const int m = d_.markers[size_t(marker)];
         int k = 0;
-        while (f[size_t(k)] != m) ++k;
+        while (k < 3 && f[size_t(k)] != m) ++k;
+        if (k == 3)
+            fail(SMAP_ERROR_INTERNAL, std::string("pants map: a cap face of the ") + which_ + " misses its marker");
         b_m = p.bary[k];
         cycle = d_.boundary_count + marker;
         if (1.0 - b_m <= kOnCycleEdge) {
@@ -383,6 +386,9 @@ private:
             Arcs& a = arcs_[k];
             a.p = pins_[k][0];
             a.q = pins_[k][1];
+            if (a.p < 0 || a.q < 0)
+                fail(SMAP_ERROR_INTERNAL, "pants map: cycle " + std::to_string(k) + " of the " + which_ +
+                                              " got no seam ends (its pants was not reached)");
             a.p_position = cycle_position_[size_t(a.p)];
             const int q_steps = (cycle_position_[size_t(a.q)] - a.p_position + n) % n;
             a.length.assign(size_t(n + 1), 0.0);
@@ -399,6 +405,10 @@ private:
     void cut_into_hexagons() {
         hexagons_.resize(2 * d_.pants.size());
         for (int k = 0; k < int(d_.pants.size()); ++k) cut_pants(k);
+        for (size_t h = 0; h < hexagons_.size(); ++h)
+            if (hexagons_[h].mesh.faces.empty())
+                fail(SMAP_ERROR_INTERNAL,
+                     "pants map: both hexagons of " + pants_name(int(h / 2)) + " got the same label");
     }
 
     void cut_pants(int k) {
@@ -578,17 +588,16 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
         to.markers.push_back(t);
     }
     so.order = to.order = options.order;
-    const auto decompose = [&](const Mesh& mesh, const pants::DecompositionOptions& o, const char* which) {
+    const auto decompose = [&](const Mesh& mesh, const pants::DecompositionOptions& o, const char* which,
+                               const Progress& part) {
         try {
-            return pants::decompose_into_pants(mesh, o);
+            return pants::decompose_into_pants(mesh, o, part);
         } catch (const Error& e) {
             fail(e.status(), std::string("the ") + which + ": " + e.what());
         }
     };
-    PantsDecomposition ds = decompose(source, so, "source");
-    progress.report(0.3);
-    PantsDecomposition dt = decompose(target, to, "target");
-    progress.report(0.6);
+    PantsDecomposition ds = decompose(source, so, "source", progress.sub(0.0, 0.3));
+    PantsDecomposition dt = decompose(target, to, "target", progress.sub(0.3, 0.6));
     if (ds.boundary_count != dt.boundary_count)
         fail(SMAP_ERROR_WRONG_TOPOLOGY, "the source has " + std::to_string(ds.boundary_count) +
                                             " boundaries and the target " + std::to_string(dt.boundary_count) +

@@ -27,8 +27,8 @@
 // (their first vertices are the inputs'), so that every cycle is an edge cycle on both.
 //
 // Errors (smap::Error): the decomposition's (genus >= 1 surfaces, too few markers, markers too
-// close) naming the surface; SMAP_ERROR_INVALID_ARGUMENT for landmark pairs given on one surface
-// only; SMAP_ERROR_BAD_GEOMETRY naming the pants where no seam can be traced.
+// close) naming the surface; SMAP_ERROR_WRONG_TOPOLOGY for surfaces with different numbers of
+// boundaries; SMAP_ERROR_BAD_GEOMETRY naming the pants where no seam can be traced.
 #pragma once
 
 #include "core/progress.h"

@@ -147,7 +147,21 @@ std::vector<int> shortest_path(const Connectivity& connectivity, const std::vect
 
 std::vector<int> shortest_interior_path(const Connectivity& c, const std::vector<double>& w,
                                         const std::vector<int>& from, const std::vector<int>& to,
-                                        const std::vector<char>& blocked) {
+                                        const std::vector<char>& blocked_or_none) {
+    if (int(w.size()) != c.edge_count())
+        fail(SMAP_ERROR_SIZE_MISMATCH, "shortest_interior_path: " + std::to_string(w.size()) + " edge weights for " +
+                                           std::to_string(c.edge_count()) + " edges");
+    if (!blocked_or_none.empty() && int(blocked_or_none.size()) != c.vertex_count())
+        fail(SMAP_ERROR_SIZE_MISMATCH, "shortest_interior_path: the blocked mask has " +
+                                           std::to_string(blocked_or_none.size()) + " entries for " +
+                                           std::to_string(c.vertex_count()) + " vertices");
+    const std::vector<char> blocked =
+        blocked_or_none.empty() ? std::vector<char>(size_t(c.vertex_count()), 0) : blocked_or_none;
+    for (const std::vector<int>* ends : {&from, &to})
+        for (const int v : *ends)
+            if (v < 0 || v >= c.vertex_count())
+                fail(SMAP_ERROR_INVALID_ARGUMENT,
+                     "shortest_interior_path: vertex " + std::to_string(v) + " is out of range");
     std::vector<int> sources, entry;
     std::vector<double> offsets;
     for (const int x : from)

@@ -53,7 +53,7 @@ std::vector<int> shortest_path(const Connectivity& connectivity, const std::vect
 // Shortest vertex path from a vertex of `from` to one of `to` with at least one vertex between
 // them and no blocked vertex in its interior (the ends may be blocked, as boundary vertices
 // are): where the two sets touch, a plain shortest path may be the single edge between them.
-// Empty if there is none.
+// An empty `blocked` blocks nothing. Empty if there is none.
 std::vector<int> shortest_interior_path(const Connectivity& connectivity, const std::vector<double>& edge_weights,
                                         const std::vector<int>& from, const std::vector<int>& to,
                                         const std::vector<char>& blocked);

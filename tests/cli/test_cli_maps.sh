@@ -215,7 +215,7 @@ run 2 map uv.obj uv.obj -o x.json --source-curves parallels.json && expect_stder
 run 0 generate icosphere ico3.obj --resolution 3
 if run 0 decompose ico3.obj --markers 0,1,2,3,4 -o dec.json --glb pants.glb; then
     json_file_check dec.json 'r["pants_count"] == 3' 'r["cut_count"] == 2' 'len(r["cycles"]) == 7' \
-        'r["cycles"][0]["kind"] == "punch"' 'r["cycles"][6]["kind"] == "cut"' 'len(r["cycles"][6]["path"]) == r["cycles"][6]["vertices"]' \
+        'r["cycles"][0]["kind"] == "punch"' 'r["cycles"][6]["kind"] == "cut"' 'len(set(r["cycles"][6]["path"])) == len(r["cycles"][6]["path"]) > 2' 'max(r["cycles"][6]["path"]) < r["vertices"]' \
         'sum(p["faces"] for p in r["pants"]) < r["faces"]'
     checks=$((checks + 1))
     [ -s pants.glb ] || fail "decompose --glb wrote no file"

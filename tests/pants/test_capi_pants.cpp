@@ -5,6 +5,7 @@
 
 #include "capi/capi_handles.h"
 
+#include <cmath>
 #include <set>
 #include <string>
 #include <vector>
@@ -69,5 +70,51 @@ TEST_SUITE("pants") {
         o.markers = nullptr;
         CHECK(smap_decomposition_create(m.mesh, &o, nullptr, nullptr, &d) == SMAP_ERROR_INVALID_ARGUMENT);
         CHECK(std::string(smap_last_error()).find("options.markers is NULL") != std::string::npos);
+        const int32_t order[5] = {0, 1, 2, 3, 3};
+        o.markers = markers;
+        o.marker_count = 5;
+        o.order = order;
+        o.order_count = 5;
+        CHECK(smap_decomposition_create(m.mesh, &o, nullptr, nullptr, &d) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(std::string(smap_last_error()).find("lists marker 3 (vertex 3) twice") != std::string::npos);
+        CHECK(smap_decomposition_create(m.mesh, &o, nullptr, nullptr, nullptr) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(smap_decomposition_cycle_info(d, 0, nullptr) == SMAP_ERROR_INVALID_HANDLE);
+    }
+
+    TEST_CASE("c_abi_pants_map_through_smap_map_create_sends_the_landmarks_onto_their_partners") {
+        smap::test::MeshHandle a, b;
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 3, 1.0, 0.0, 0.0, &a.mesh) == SMAP_OK);
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 4, 1.0, 0.0, 0.0, &b.mesh) == SMAP_OK);
+        // Icosphere vertices 0..11 are the icosahedron's on every level: the same points.
+        const int32_t landmarks[8] = {0, 0, 1, 1, 2, 2, 3, 3};
+        smap_map_options o;
+        REQUIRE(smap_map_options_default(&o) == SMAP_OK);
+        o.method = SMAP_MAP_PANTS;
+        o.landmarks = landmarks;
+        o.landmark_count = 4;
+        smap::test::MapHandle map;
+        REQUIRE(smap_map_create(a.mesh, b.mesh, &o, nullptr, nullptr, &map.map) == SMAP_OK);
+        smap_map_quality_info q;
+        REQUIRE(smap_map_quality(map.map, &q) == SMAP_OK);
+        CHECK(q.bijective == 1);
+        CHECK(q.flipped_triangles == 0);
+        size_t n = 0;
+        REQUIRE(smap_map_source_vertex_count(map.map, &n) == SMAP_OK);
+        std::vector<double> images(3 * n);
+        REQUIRE(smap_map_copy_image_positions(map.map, images.data(), images.size()) == SMAP_OK);
+        smap_mesh* target = nullptr;
+        REQUIRE(smap_map_target(map.map, &target) == SMAP_OK);
+        size_t tn = 0;
+        REQUIRE(smap_mesh_vertex_count(target, &tn) == SMAP_OK);
+        std::vector<double> positions(3 * tn);
+        REQUIRE(smap_mesh_copy_positions(target, positions.data(), positions.size()) == SMAP_OK);
+        smap_mesh_destroy(target);
+        for (int i = 0; i < 4; ++i)
+            for (int k = 0; k < 3; ++k)
+                CHECK(std::abs(images[size_t(3 * i + k)] - positions[size_t(3 * i + k)]) < 1e-12);
+        o.landmark_count = 2;
+        smap_map* refused = nullptr;
+        CHECK(smap_map_create(a.mesh, b.mesh, &o, nullptr, nullptr, &refused) == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(std::string(smap_last_error()).find("the source: pants decomposition") != std::string::npos);
     }
 }

@@ -1,4 +1,5 @@
 #include "mesh/connectivity.h"
+#include "io/io.h"
 #include "mesh/editing.h"
 #include "mesh/primitives.h"
 #include "pants/pants.h"
@@ -117,6 +118,7 @@ void check_decomposition(const Mesh& input, const PantsDecomposition& d, int exp
         }
     }
     std::vector<int> owner(size_t(d.mesh.vertex_count()), -1);
+    const Connectivity c0(d.mesh);
     for (size_t c = 0; c < d.cycles.size(); ++c) {
         const Cycle& cycle = d.cycles[c];
         CHECK(cycle.vertices.size() >= 3);
@@ -127,7 +129,6 @@ void check_decomposition(const Mesh& input, const PantsDecomposition& d, int exp
         }
         CHECK(cycle.length == doctest::Approx(polygon_length(d.mesh, cycle.vertices)));
         // The pants on its left really is there: the face of its first half-edge.
-        const Connectivity c0(d.mesh);
         const int h = find_halfedge(c0, cycle.vertices[0], cycle.vertices[1]);
         REQUIRE(h >= 0);
         CHECK(d.face_pants[size_t(Connectivity::face_of(h))] == cycle.left);
@@ -259,6 +260,27 @@ TEST_SUITE("pants") {
         check_decomposition(sphere, d, 2);
         CHECK(d.dangerous_splits > 0);
         CHECK(d.mesh.vertex_count() == sphere.vertex_count() + d.dangerous_splits + d.room_splits);
+    }
+
+    TEST_CASE("real_meshes_with_three_or_more_boundaries_are_cut_into_b_minus_2_pants") {
+        // The corpus's genus-0 meshes with holes (its README: halftunnel 3 boundaries, the bunny
+        // 5, the beetle 11) need no markers.
+        struct Case {
+            const char* file;
+            int boundaries;
+        };
+        for (const Case& k : {Case{"halftunnel.off", 3}, Case{"stanford-bunny.obj", 5}, Case{"beetle.off", 11}}) {
+            const std::string path = test::corpus_path(k.file);
+            if (path.empty()) {
+                MESSAGE("skipped: ../shared/meshes/" << k.file << " not found");
+                continue;
+            }
+            CAPTURE(k.file);
+            const Mesh m = io::load_mesh(path);
+            const PantsDecomposition d = decompose_into_pants(m);
+            CHECK(d.boundary_count == k.boundaries);
+            check_decomposition(m, d, k.boundaries - 2);
+        }
     }
 
     TEST_CASE("bad_markers_orders_and_surfaces_are_refused_with_the_element_named") {

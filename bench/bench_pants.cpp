@@ -1,0 +1,96 @@
+// Pants benchmarks (chapter 4, genus 0 as it stands):
+//  - the decomposition of the corpus's genus-0 meshes with holes (the bunny, 5 boundaries; the
+//    beetle, 11), and of a 40k-vertex sphere at 5 markers;
+//  - the pants map between a 40k-vertex sphere and a 40k-vertex turned ellipsoid through 3
+//    markers (one pants, two hexagons a side), against the 5 s for a 40k-vertex pair.
+// WebAssembly should stay within 2x of native.
+//
+//   bench_pants [--corpus DIR]   (DIR defaults to ../shared/meshes beside the checkout)
+#include "bench_util.h"
+
+#include "io/io.h"
+#include "mesh/primitives.h"
+#include "pants/pants.h"
+#include "surfacemap/map_quality.h"
+#include "surfacemap/pants_map.h"
+
+#include <cstdio>
+#include <fstream>
+#include <optional>
+#include <string>
+
+#ifndef SMAP_SOURCE_DIR
+#define SMAP_SOURCE_DIR "."
+#endif
+
+using namespace smap;
+using namespace smap::bench;
+
+namespace {
+
+int nearest_vertex(const Mesh& mesh, const Vec3& p) {
+    int best = 0;
+    for (int v = 1; v < mesh.vertex_count(); ++v)
+        if ((mesh.positions[size_t(v)] - p).squaredNorm() < (mesh.positions[size_t(best)] - p).squaredNorm()) best = v;
+    return best;
+}
+
+const Vec3 kDirections[5] = {Vec3(0.3, 0.2, 1.0), Vec3(-0.4, 0.1, 0.9), Vec3(0.9, -0.3, 0.1), Vec3(0.6, -0.7, -0.4),
+                             Vec3(-0.5, 0.6, -0.7)};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string corpus = std::string(SMAP_SOURCE_DIR) + "/../shared/meshes";
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--corpus" && i + 1 < argc) {
+            corpus = argv[++i];
+        } else {
+            std::fprintf(stderr, "usage: bench_pants [--corpus DIR]\n");
+            return 2;
+        }
+    }
+    Table table("pants", "vertices", "time/target");
+    for (const char* name : {"stanford-bunny.obj", "beetle.off"}) {
+        const std::string path = corpus + "/" + name;
+        if (!std::ifstream(path)) {
+            std::printf("skipped %s: not found\n", path.c_str());
+            continue;
+        }
+        const Mesh mesh = io::load_mesh(path);
+        pants::PantsDecomposition d;
+        const Measurement t = measure([&] { d = pants::decompose_into_pants(mesh); });
+        char q[96];
+        std::snprintf(q, sizeof q, "%zu pants, %d edges split", d.pants.size(), d.dangerous_splits + d.room_splits);
+        table.add(measured_row(std::string("decompose.") + name, std::string("decompose ") + name, mesh.vertex_count(), t, q));
+    }
+    const Mesh sphere = make_icosphere(1.0, 6);
+    {
+        pants::DecompositionOptions o;
+        for (const Vec3& d : kDirections) o.markers.push_back(nearest_vertex(sphere, d.normalized()));
+        pants::PantsDecomposition d;
+        const Measurement t = measure([&] { d = pants::decompose_into_pants(sphere, o); });
+        char q[96];
+        std::snprintf(q, sizeof q, "%zu pants, %d edges split", d.pants.size(), d.dangerous_splits + d.room_splits);
+        table.add(measured_row("decompose.sphere", "decompose sphere, 5 markers", sphere.vertex_count(), t, q));
+    }
+    {
+        const Mesh ellipsoid = sized([](int r) { return make_ellipsoid(1.0, 1.4, 0.8, r); }, 4e4);
+        surfacemap::PantsMapOptions o;
+        for (int i = 0; i < 3; ++i)
+            o.markers.push_back({nearest_vertex(sphere, kDirections[i].normalized()),
+                                 nearest_vertex(ellipsoid, kDirections[i].normalized().cwiseProduct(Vec3(1.0, 1.4, 0.8)))});
+        std::optional<surfacemap::PantsMap> m;
+        const Measurement t = measure([&] { m.emplace(surfacemap::map_by_pants(sphere, ellipsoid, o)); });
+        const surfacemap::MapQuality quality = surfacemap::map_quality(m->map);
+        char q[96];
+        std::snprintf(q, sizeof q, "%d flips, mean D' %.3f, %s", quality.flipped_triangles, quality.mean_dilatation,
+                      quality.bijective ? "bijective" : "not certified");
+        Row row = measured_row("map", "pants map sphere -> ellipsoid", sphere.vertex_count() + ellipsoid.vertex_count(), t, q);
+        row.ratio = t.seconds / 5.0;
+        table.add(row);
+    }
+    table.print();
+    return 0;
+}

@@ -63,7 +63,8 @@ int main(int argc, char** argv) {
         const Measurement t = measure([&] { d = pants::decompose_into_pants(mesh); });
         char q[96];
         std::snprintf(q, sizeof q, "%zu pants, %d edges split", d.pants.size(), d.dangerous_splits + d.room_splits);
-        table.add(measured_row(std::string("decompose.") + name, std::string("decompose ") + name, mesh.vertex_count(), t, q));
+        table.add(measured_row(std::string("decompose.") + name, std::string("decompose ") + name, mesh.vertex_count(),
+                               t, q));
     }
     const Mesh sphere = make_icosphere(1.0, 6);
     {
@@ -79,15 +80,17 @@ int main(int argc, char** argv) {
         const Mesh ellipsoid = sized([](int r) { return make_ellipsoid(1.0, 1.4, 0.8, r); }, 4e4);
         surfacemap::PantsMapOptions o;
         for (int i = 0; i < 3; ++i)
-            o.markers.push_back({nearest_vertex(sphere, kDirections[i].normalized()),
-                                 nearest_vertex(ellipsoid, kDirections[i].normalized().cwiseProduct(Vec3(1.0, 1.4, 0.8)))});
+            o.markers.push_back(
+                {nearest_vertex(sphere, kDirections[i].normalized()),
+                 nearest_vertex(ellipsoid, kDirections[i].normalized().cwiseProduct(Vec3(1.0, 1.4, 0.8)))});
         std::optional<surfacemap::PantsMap> m;
         const Measurement t = measure([&] { m.emplace(surfacemap::map_by_pants(sphere, ellipsoid, o)); });
         const surfacemap::MapQuality quality = surfacemap::map_quality(m->map);
         char q[96];
         std::snprintf(q, sizeof q, "%d flips, mean D' %.3f, %s", quality.flipped_triangles, quality.mean_dilatation,
                       quality.bijective ? "bijective" : "not certified");
-        Row row = measured_row("map", "pants map sphere -> ellipsoid", sphere.vertex_count() + ellipsoid.vertex_count(), t, q);
+        Row row = measured_row("map", "pants map sphere -> ellipsoid", sphere.vertex_count() + ellipsoid.vertex_count(),
+                               t, q);
         row.ratio = t.seconds / 5.0;
         table.add(row);
     }

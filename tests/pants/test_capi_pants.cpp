@@ -85,13 +85,33 @@ TEST_SUITE("pants") {
         smap::test::MeshHandle a, b;
         REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 3, 1.0, 0.0, 0.0, &a.mesh) == SMAP_OK);
         REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 4, 1.0, 0.0, 0.0, &b.mesh) == SMAP_OK);
-        // Icosphere vertices 0..11 are the icosahedron's on every level: the same points.
-        const int32_t landmarks[8] = {0, 0, 1, 1, 2, 2, 3, 3};
+        // Three markers at directions special to neither mesh (the icosahedron's own vertices tie
+        // many shortest paths, which native and wasm rounding break differently), the vertex
+        // furthest along each on both spheres: one pants, two hexagons a side.
+        const double directions[3][3] = {{0.3, 0.2, 1.0}, {-0.9, 0.3, -0.2}, {0.6, -0.8, 0.1}};
+        int32_t landmarks[6];
+        for (int side = 0; side < 2; ++side) {
+            smap_mesh* mesh = side == 0 ? a.mesh : b.mesh;
+            size_t count = 0;
+            REQUIRE(smap_mesh_vertex_count(mesh, &count) == SMAP_OK);
+            std::vector<double> p(3 * count);
+            REQUIRE(smap_mesh_copy_positions(mesh, p.data(), p.size()) == SMAP_OK);
+            for (int i = 0; i < 3; ++i) {
+                const double* d = directions[i];
+                const auto along = [&](size_t v) {
+                    return p[3 * v] * d[0] + p[3 * v + 1] * d[1] + p[3 * v + 2] * d[2];
+                };
+                size_t best = 0;
+                for (size_t v = 1; v < count; ++v)
+                    if (along(v) > along(best)) best = v;
+                landmarks[2 * i + side] = int32_t(best);
+            }
+        }
         smap_map_options o;
         REQUIRE(smap_map_options_default(&o) == SMAP_OK);
         o.method = SMAP_MAP_PANTS;
         o.landmarks = landmarks;
-        o.landmark_count = 4;
+        o.landmark_count = 3;
         smap::test::MapHandle map;
         REQUIRE(smap_map_create(a.mesh, b.mesh, &o, nullptr, nullptr, &map.map) == SMAP_OK);
         smap_map_quality_info q;
@@ -109,9 +129,10 @@ TEST_SUITE("pants") {
         std::vector<double> positions(3 * tn);
         REQUIRE(smap_mesh_copy_positions(target, positions.data(), positions.size()) == SMAP_OK);
         smap_mesh_destroy(target);
-        for (int i = 0; i < 4; ++i)
+        for (int i = 0; i < 3; ++i)
             for (int k = 0; k < 3; ++k)
-                CHECK(std::abs(images[size_t(3 * i + k)] - positions[size_t(3 * i + k)]) < 1e-12);
+                CHECK(std::abs(images[size_t(3 * landmarks[2 * i] + k)] -
+                               positions[size_t(3 * landmarks[2 * i + 1] + k)]) < 1e-12);
         o.landmark_count = 2;
         smap_map* refused = nullptr;
         CHECK(smap_map_create(a.mesh, b.mesh, &o, nullptr, nullptr, &refused) == SMAP_ERROR_WRONG_TOPOLOGY);

@@ -6,6 +6,13 @@ import { test } from 'node:test';
 import { loadSmap, planeSection } from './support.mjs';
 
 const smap = await loadSmap();
+
+// A map onto its own source: every vertex image at the vertex, to rounding.
+function assertIdentity(images, positions) {
+    let worst = 0;
+    for (let i = 0; i < positions.length; ++i) worst = Math.max(worst, Math.abs(images[i] - positions[i]));
+    assert.ok(worst < 1e-9, `largest displacement ${worst}`);
+}
 const { SurfaceMap } = smap;
 
 const modulus = (R, r) => r / Math.sqrt(R * R - r * r);
@@ -121,9 +128,7 @@ test('the map by feature curves of a sphere onto itself is the identity, with th
         assert.deepEqual(report.patches.map((p) => p.kind).sort(), ['annulus', 'disk', 'disk']);
         assert.equal(map.quality().bijective, true);
         const images = map.imagePositions(), positions = sphere.positions();
-        let worst = 0;
-        for (let i = 0; i < positions.length; ++i) worst = Math.max(worst, Math.abs(images[i] - positions[i]));
-        assert.ok(worst < 1e-9, `largest displacement ${worst}`);
+        assertIdentity(images, positions);
         const loops = map.loops(true);
         assert.equal(loops.length, 2);
         assert.deepEqual(Array.from(loops[1]).slice(0, -1), parallels[1]);
@@ -152,9 +157,7 @@ test('the map by polyline curves splits both surfaces along them and maps a sphe
         assert.equal(map.sourceVertexCount, 642 + onEdges);
         const images = map.imagePositions(), positions = split.positions(), original = sphere.positions();
         assert.deepEqual(Array.from(positions.subarray(0, original.length)), Array.from(original));
-        let worst = 0;
-        for (let i = 0; i < positions.length; ++i) worst = Math.max(worst, Math.abs(images[i] - positions[i]));
-        assert.ok(worst < 1e-9, `largest displacement ${worst}`);
+        assertIdentity(images, positions);
     } finally {
         split.dispose();
         map.dispose();
@@ -213,9 +216,7 @@ test('a sphere cut into pants at five markers, and the pants map onto itself is 
         assert.equal(map.report().construction, 'pants');
         assert.equal(map.quality().bijective, true);
         const images = map.imagePositions(), positions = split.positions();
-        let worst = 0;
-        for (let i = 0; i < positions.length; ++i) worst = Math.max(worst, Math.abs(images[i] - positions[i]));
-        assert.ok(worst < 1e-9, `largest displacement ${worst}`);
+        assertIdentity(images, positions);
     } finally {
         split.dispose();
         map.dispose();

@@ -1,4 +1,5 @@
 #include "mesh/connectivity.h"
+#include "conformal/conformal_fixtures.h"
 #include "io/io.h"
 #include "mesh/editing.h"
 #include "mesh/primitives.h"
@@ -64,13 +65,6 @@ std::set<int> side_of(const Mesh& mesh, int start, const std::vector<int>& cycle
         }
     }
     return reached;
-}
-
-int nearest_vertex(const Mesh& mesh, const Vec3& p) {
-    int best = 0;
-    for (int v = 1; v < mesh.vertex_count(); ++v)
-        if ((mesh.positions[size_t(v)] - p).squaredNorm() < (mesh.positions[size_t(best)] - p).squaredNorm()) best = v;
-    return best;
 }
 
 int a_face_at(const Mesh& mesh, int v) {

@@ -58,10 +58,10 @@ std::string message_figure(double x) {
     return buffer;
 }
 
-// Deck elements are products of the layout's, whose entries reach 50 and more where the domain
-// comes near the disk's rim (fertility: |z| up to 0.998), so a product that is the identity
-// carries rounding of 1e-9; a non-trivial element of translation length l is at least about
-// l^2 / 8 away, far above 1e-6 for any loop a mesh can resolve.
+// A walk's frame: a short product of the layout's deck elements, whose entries reach 50 and more
+// where the domain comes near the disk's rim (fertility: |z| up to 0.998), so the identity carries
+// rounding of 1e-9; a non-trivial element of translation length l is at least about l^2 / 8 away,
+// far above 1e-6 for any loop a mesh can resolve.
 bool is_identity(const Moebius& m) { return m.distance(Moebius::identity()) < 1e-6; }
 
 // The derivative of a determinant-1 Moebius transformation at z.
@@ -165,10 +165,22 @@ void assign_nearest_transitions(const Connectivity& c, const HyperbolicSurface& 
     }
 }
 
+bool face_closes(const Connectivity& c, const HyperbolicLift& lift, int f) {
+    // The deck elements around a face compose to a deck element; the identity fixes every point,
+    // any other moves every point by at least the target's shortest loop. Applied one after the
+    // other to the image of the face's corner 0 (a point of P, where the disk is well resolved),
+    // they measure that move without the cancellation of multiplying matrices whose entries reach
+    // 1e3 near a domain's corners.
+    constexpr double kClosed = 1e-5;  // hyperbolic units; loops a mesh resolves are 1e-2 and longer
+    const Complex z = lift.z[size_t(c.from(3 * f))];
+    const Complex around = lift.g[size_t(3 * f)](lift.g[size_t(3 * f + 1)](lift.g[size_t(3 * f + 2)](z)));
+    return uniformization::disk_distance(z, around) < kClosed;
+}
+
 int discontinuous_faces(const Connectivity& c, const HyperbolicLift& lift) {
     int count = 0;
     for (int f = 0; f < c.face_count(); ++f)
-        if (!is_identity(lift.g[size_t(3 * f)] * lift.g[size_t(3 * f + 1)] * lift.g[size_t(3 * f + 2)])) ++count;
+        if (!face_closes(c, lift, f)) ++count;
     return count;
 }
 
@@ -567,23 +579,68 @@ private:
     std::vector<Moebius> start_copy_;
 };
 
-// Every edge's deck element re-read as the copy of the tiling in which it puts the head's image:
-// a walk from the tail's face to g(z_head) ends in the head's face, in the frame of the exact
-// product of side transformations along the way. Long products of deck elements (a Dehn twist's)
-// drift from the group by rounding; this brings them back, the class unchanged, as long as the
-// drift is far below the distance between copies. Edges whose walk ends elsewhere keep theirs.
+}  // namespace
+
+CoverTransfer::CoverTransfer(const HyperbolicSurface& from, const HyperbolicSurface& to) : to_(to) {
+    const Mesh &input = *from.input(), &other = *to.input();
+    if (from.input() != to.input() && (input.faces != other.faces || input.positions != other.positions))
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "hyperbolic map: paths can move only between uniformizations of one mesh");
+    if (from.refinement()) from_link_ = std::make_unique<RefinementLink>(from.input(), from.refinement());
+    if (to.refinement()) to_link_ = std::make_unique<RefinementLink>(to.input(), to.refinement());
+    to_face_.resize(size_t(from.mesh()->face_count()));
+    for (size_t f = 0; f < to_face_.size(); ++f)
+        to_face_[f] = point(SurfacePoint{int(f), Vec3::Constant(1.0 / 3.0)}).face;
+    stamp_.assign(size_t(to.mesh()->face_count()), -1);
+}
+
+CoverTransfer::~CoverTransfer() = default;
+
+SurfacePoint CoverTransfer::point(const SurfacePoint& on_from) const {
+    const SurfacePoint on_input = from_link_ ? from_link_->b_to_a(on_from).point : on_from;
+    return to_link_ ? to_link_->a_to_b(on_input).point : on_input;
+}
+
+std::optional<Moebius> CoverTransfer::follow(int start, const std::vector<int>& path, int end) {
+    Moebius copy;
+    int at = start;
+    const auto step_to = [&](int next) {
+        if (next == at) return true;
+        const auto step = nearest_copy(to_, at, next, 1 << 16, stamp_, stamp_value_++, queue_);
+        if (!step) return false;
+        copy = copy * *step;
+        at = next;
+        return true;
+    };
+    for (int f : path)
+        if (!step_to(to_face_[size_t(f)])) return std::nullopt;
+    if (!step_to(end)) return std::nullopt;
+    return copy;
+}
+
 void snap_transitions(const Connectivity& c, const HyperbolicSurface& target, HyperbolicLift& lift) {
+    std::vector<int> stamp(size_t(target.mesh()->face_count()), -1);
+    std::deque<std::pair<int, Moebius>> queue;
+    int stamp_value = 0;
     for (int h = 0; h < c.halfedge_count(); ++h) {
         const int o = c.opposite(h);
         if (o < h) continue;
         const int i = c.from(h), j = c.to(h);
         const location::WalkResult r =
             target.locate(lift.g[size_t(h)](lift.z[size_t(j)]), lift.face[size_t(i)], Moebius::identity());
-        if (!r.found || r.face != lift.face[size_t(j)]) continue;
-        lift.g[size_t(h)] = r.frame;
-        lift.g[size_t(o)] = r.frame.inverse();
+        if (!r.found) continue;
+        Moebius g = r.frame;
+        if (r.face != lift.face[size_t(j)]) {
+            // The head on an edge or a corner of its face: the walk ends in a neighbour.
+            const auto step = nearest_copy(target, r.face, lift.face[size_t(j)], 64, stamp, stamp_value++, queue);
+            if (!step) continue;
+            g = g * *step;
+        }
+        lift.g[size_t(h)] = g;
+        lift.g[size_t(o)] = g.inverse();
     }
 }
+
+namespace {
 
 // After a Dehn twist (homotopy_class.h): deck elements snapped to the group, the lift relaxed
 // until the images of neighbours are near again (a largest move under a thousandth of the mean
@@ -884,13 +941,15 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
 
     int discontinuous = 0;
     std::optional<Candidate> closest;
+    // The target in the greedy loops' domain, where every map is relaxed.
+    const auto uniformize_start = std::chrono::steady_clock::now();
+    const auto surface = named("target", [&] {
+        return std::make_shared<const HyperbolicSurface>(target, options.uniformize, progress.sub(0.0, 0.3));
+    });
+    const double uniformization_seconds = seconds_since(uniformize_start);
     if (options.initial_map != InitialMap::Polygon) {
-        const auto uniformize_start = std::chrono::steady_clock::now();
-        auto surface = named("target", [&] {
-            return std::make_shared<const HyperbolicSurface>(target, options.uniformize, progress.sub(0.0, 0.3));
-        });
         HyperbolicMapStats stats = initial_stats(*surface, options);
-        stats.uniformization_seconds = seconds_since(uniformize_start);
+        stats.uniformization_seconds = uniformization_seconds;
         const auto initial_start = std::chrono::steady_clock::now();
         stats.alignment = alignment;
         stats.initial_map = "closest point";
@@ -907,16 +966,17 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
                                          std::move(closest->stats), options, progress, start);
             }
         } else if (discontinuous == 0 || options.initial_map == InitialMap::ClosestPoint) {
-            return relax_and_certify(source, std::move(surface), connectivity, std::move(lift), std::move(stats),
-                                     options, progress, start);
+            return relax_and_certify(source, surface, connectivity, std::move(lift), std::move(stats), options,
+                                     progress, start);
         }
         // Closest points asked for, in a class they are not in: twisted there, no 4g-gon.
         if (options.initial_map == InitialMap::ClosestPoint)
             return realize(std::move(*closest), "caller", progress.sub(0.3, 1.0));
     }
 
-    // The 4g-gon: both canonical systems grown from corresponding base points.
-    const auto uniformize_start = std::chrono::steady_clock::now();
+    // The 4g-gon: both canonical systems grown from corresponding base points; the lift is
+    // written in the greedy loops' domain.
+    const auto canonical_start = std::chrono::steady_clock::now();
     const int source_base = named("source", [&] { return topology::system_of_loops(*source).base_vertex; });
     const Vec3 base_position = alignment.apply(source->positions[size_t(source_base)]);
     int target_base = 0;
@@ -926,9 +986,9 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
             target_base = v;
     uniformization::UniformizeOptions canonical = polygon_target_options(options.uniformize);
     canonical.loops.base_vertex = target_base;
-    auto surface = named(
+    const auto polygon = named(
         "target", [&] { return std::make_shared<const HyperbolicSurface>(target, canonical, progress.sub(0.3, 0.4)); });
-    const double uniformization_seconds = seconds_since(uniformize_start);
+    const double polygon_seconds = uniformization_seconds + seconds_since(canonical_start);
 
     auto polygon_stats = [&](int shift) {
         HyperbolicMapStats stats = initial_stats(*surface, options);
@@ -936,13 +996,14 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
         stats.initial_map = "4g-gon";
         stats.closest_point_discontinuous_faces = discontinuous;
         stats.handle_shift = shift;
-        stats.uniformization_seconds = uniformization_seconds;
+        stats.uniformization_seconds = polygon_seconds;
         return stats;
     };
     auto polygon_lift = [&](int shift) {
         std::vector<int> pairing(static_cast<size_t>(source_genus));
         for (int i = 0; i < source_genus; ++i) pairing[size_t(i)] = (i + shift) % source_genus;
-        return named("source", [&] { return polygon_initial_lift(*source, *surface, pairing); });
+        return named("source",
+                     [&] { return polygon_initial_lift(*source, *polygon, pairing, nullptr, surface.get()); });
     };
 
     // A class asked for, or (automatic initial map) the positional pairing: of the initial lifts

@@ -29,8 +29,9 @@
 // element read from a shortest face path between its ends' images in the cover, which fixes the
 // homotopy class of a deformed, remeshed or moved copy of the target; or the canonical 4g-gon of
 // 5.3.2 (polygon_initial_map.h), which needs only the topology and offers the g cyclic shifts of
-// the handles as classes. A lift whose deck elements do not compose to the identity around some
-// face is refused with SMAP_ERROR_NOT_CONVERGED naming how many faces.
+// the handles as classes; every map is relaxed in the domain of the target's greedy loops, the
+// polygon's lift carried there by CoverTransfer (below). A lift whose deck elements do not compose
+// to the identity around some face is refused with SMAP_ERROR_NOT_CONVERGED naming how many faces.
 //
 // Certification: no image triangle flipped or degenerate, the image triangles' hyperbolic areas
 // adding up to the target's area 4 pi (g - 1) (degree one), and the image angles around every
@@ -47,7 +48,9 @@
 #include "surfacemap/surface_map.h"
 #include "uniformization/uniformize.h"
 
+#include <deque>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -190,9 +193,47 @@ struct HyperbolicLift {
 // across the cover breadth first (right where the images of neighbours are much closer than
 // the target's shortest loop). SMAP_ERROR_NOT_CONVERGED if two images are not within reach.
 void assign_nearest_transitions(const Connectivity& source, const HyperbolicSurface& target, HyperbolicLift& lift);
+// Every edge's deck element re-read as the copy of the tiling in which it puts the head's image:
+// a walk from the tail's face to g(z_head) ends in the head's face, in the frame of the exact
+// product of side transformations along the way. Long products of deck elements (a Dehn twist's,
+// a long path's) drift from the group by rounding; this brings them back, the class unchanged, as
+// long as the drift is far below the distance between copies. A walk that ends next to the
+// head's face (the head on an edge or corner) goes on to it; one that fails keeps the edge's.
+void snap_transitions(const Connectivity& source, const HyperbolicSurface& target, HyperbolicLift& lift);
+// Whether the deck elements around source face f compose to the identity (their composition
+// moves the image of f's corner 0 by less than 1e-5 hyperbolic units).
+bool face_closes(const Connectivity& source, const HyperbolicLift& lift, int f);
 // Source faces around which the deck elements do not compose to the identity (0 for a
 // continuous lift).
 int discontinuous_faces(const Connectivity& source, const HyperbolicLift& lift);
+
+// Paths of one uniformization `from` followed through the cover of another, `to`, of the same
+// input mesh (another cut and layout). The canonical 4g-gon's domain of genus >= 3 has its
+// corners within 1e-4 of the disk's rim, where products of its deck elements lose 1e-5 to
+// rounding; the greedy loops' domain is far better conditioned. A face path walked in `from`'s
+// cover is a sequence of faces, each sharing an edge with the next, and is carried face by face
+// (at their centroids, far closer than any loop of the target) as nearest copies in `to`: the
+// homotopy class of the path is kept exactly, whatever the rounding of `from`'s matrices.
+class RefinementLink;
+class CoverTransfer {
+public:
+    // SMAP_ERROR_INVALID_ARGUMENT if the two surfaces are not uniformizations of one mesh.
+    CoverTransfer(const HyperbolicSurface& from, const HyperbolicSurface& to);
+    ~CoverTransfer();
+    // A point of from.mesh() on to.mesh().
+    SurfacePoint point(const SurfacePoint& on_from) const;
+    // The copy of `to`'s face `end` (relative to the copy of face `start`) reached along the
+    // faces of `from` in `path`; nullopt if two consecutive faces are not within reach.
+    std::optional<Moebius> follow(int start, const std::vector<int>& path, int end);
+
+private:
+    const HyperbolicSurface& to_;
+    std::unique_ptr<RefinementLink> from_link_, to_link_;
+    std::vector<int> to_face_;  // per face of from.mesh(): the face of to.mesh() under its centroid
+    std::vector<int> stamp_;
+    int stamp_value_ = 0;
+    std::deque<std::pair<int, Moebius>> queue_;
+};
 
 // The relaxation and certificate above, from a given continuous lift, whose homotopy class the
 // map keeps; `initial_map` names it in the report. Errors as map_hyperbolic.

@@ -207,10 +207,44 @@ std::vector<int> split_path(const Mesh& split, const Connectivity& c, int origin
     return path;
 }
 
+// A walk that stalls among the sliver faces near a genus >= 3 polygon's corners can give one long
+// edge the wrong copy; then exactly its two faces fail to close. Such an isolated edge takes the
+// deck element its faces' other edges determine, where that closes both. Returns how many.
+int close_isolated_edges(const Connectivity& c, HyperbolicLift& lift) {
+    int repaired = 0;
+    for (int round = 0; round < 3; ++round) {
+        bool changed = false;
+        for (int h = 0; h < c.halfedge_count(); ++h) {
+            const int o = c.opposite(h);
+            if (o < 0 || o < h) continue;
+            const int f = h / 3, g = o / 3;
+            if (face_closes(c, lift, f) || face_closes(c, lift, g)) continue;
+            // Around f from h: g_h g_next g_previous = 1, so g_h = (g_next g_previous)^-1; the
+            // same from the other face for g_o.
+            const Moebius keep = lift.g[size_t(h)];
+            for (const int e : {h, o}) {
+                const int face = e / 3, next = 3 * face + (e + 1) % 3, previous = 3 * face + (e + 2) % 3;
+                lift.g[size_t(e)] = (lift.g[size_t(next)] * lift.g[size_t(previous)]).inverse();
+                lift.g[size_t(e == h ? o : h)] = lift.g[size_t(e)].inverse();
+                if (face_closes(c, lift, f) && face_closes(c, lift, g)) break;
+                lift.g[size_t(h)] = keep;
+                lift.g[size_t(o)] = keep.inverse();
+            }
+            if (face_closes(c, lift, f) && face_closes(c, lift, g)) {
+                ++repaired;
+                changed = true;
+            }
+        }
+        if (!changed) break;
+    }
+    return repaired;
+}
+
 }  // namespace
 
 HyperbolicLift polygon_initial_lift(const Mesh& source, const HyperbolicSurface& target,
-                                    const std::vector<int>& handle_pairing, PolygonInitialMapStats* stats) {
+                                    const std::vector<int>& handle_pairing, PolygonInitialMapStats* stats,
+                                    const HyperbolicSurface* lift_on) {
     const uniformization::FundamentalDomain& domain = target.domain();
     if (!reads_canonical_word(domain.cut))
         fail(SMAP_ERROR_INVALID_ARGUMENT,
@@ -293,57 +327,86 @@ HyperbolicLift polygon_initial_lift(const Mesh& source, const HyperbolicSurface&
     std::vector<int> canonical_copy(size_t(split.vertex_count()), -1);
     for (int v = 0; v < disk_count; ++v)
         if (canonical[size_t(v)]) canonical_copy[size_t(cut.disk_to_surface[size_t(v)])] = v;
+    // Each original vertex located in the cover (walking on from the previous one), and carried
+    // into the cover of `on`.
+    const HyperbolicSurface& on = lift_on ? *lift_on : target;
+    CoverTransfer transfer(target, on);
     HyperbolicLift lift;
     lift.z.resize(size_t(n));
     lift.face.resize(size_t(n));
     lift.bary.resize(size_t(n));
-    std::vector<Moebius> frame(static_cast<size_t>(split.vertex_count()));  // the copy each located vertex lies in
+    std::vector<Moebius> frame(static_cast<size_t>(n));
+    std::vector<int> located_face(static_cast<size_t>(n));
     int walk_face = 0, unlocated = 0;
     Moebius walk_frame;
     for (int i = 0; i < n; ++i) {
         const int d = canonical_copy[size_t(i)];
         if (d < 0)
             fail(SMAP_ERROR_INTERNAL, "polygon initial map: source vertex " + std::to_string(i) + " has no copy");
-        const location::WalkResult r = target.locate(w[size_t(d)], walk_face, walk_frame);
+        // From the previous vertex's face in P itself, so that a frame is a short product of side
+        // transformations; near the corners of a genus >= 3 polygon, whose faces shrink to 1e-6,
+        // such a walk can stall, and then it goes on from the previous vertex's copy.
+        location::WalkResult r = target.locate(w[size_t(d)], walk_face, Moebius::identity());
+        if (!r.found) r = target.locate(w[size_t(d)], walk_face, walk_frame);
         if (!r.found) ++unlocated;
         walk_face = r.face;
         walk_frame = r.frame;
         frame[size_t(i)] = r.frame;
-        lift.face[size_t(i)] = r.face;
-        lift.bary[size_t(i)] = Vec3(r.barycentric[0], r.barycentric[1], r.barycentric[2]);
-        lift.z[size_t(i)] = location::domain_point(domain, r.face, r.barycentric);
+        located_face[size_t(i)] = r.face;
+        const SurfacePoint p =
+            transfer.point(SurfacePoint{r.face, Vec3(r.barycentric[0], r.barycentric[1], r.barycentric[2])});
+        lift.face[size_t(i)] = p.face;
+        lift.bary[size_t(i)] = p.bary;
+        lift.z[size_t(i)] = on.position(p);
     }
 
-    // Deck elements: along each original edge, piece by piece through the loops' mesh; in a disk
-    // face from copy a to copy b the image of b next to a's is (D_a M_a)^-1 D_b M_b (D: copy_deck,
-    // M: the located frame, identity for split vertices, which cancel).
+    // Deck elements. Source edge i -> j runs through the loops' mesh piece by piece; piece k, in
+    // a disk face from copy a_k to copy b_k, is drawn from w[a_k] to w[b_k], and where the edge
+    // crosses a loop (b_k and a_{k+1} are two copies of one split vertex) the drawing jumps by
+    // the glue C_{b_k} C_{a_{k+1}}^-1 (C: copy_deck). So the head's image seen from the tail's
+    // copy S = C_{a_0} F_i (F: the located frame) is S^-1 J (w[b_last]), J the product of the
+    // jumps, and walking from the tail's face in frame S to J (w[b_last]) traces the edge's image
+    // as a face path, which `transfer` follows into the cover of `on`. Multiplying the pieces'
+    // matrices instead cancels entries of 1e4 near the corners of a genus-4 polygon, 1e-5 off.
     const Connectivity source_connectivity(source), split_connectivity(split);
     lift.g.assign(size_t(source_connectivity.halfedge_count()), Moebius::identity());
+    std::vector<int> faces;
     for (int h = 0; h < source_connectivity.halfedge_count(); ++h) {
         const int o = source_connectivity.opposite(h);
         if (o >= 0 && o < h) {
             lift.g[size_t(h)] = lift.g[size_t(o)].inverse();
             continue;
         }
-        const std::vector<int> path =
-            split_path(split, split_connectivity, n, source_connectivity.from(h), source_connectivity.to(h));
-        Moebius g;
+        const int i = source_connectivity.from(h), j = source_connectivity.to(h);
+        const std::vector<int> path = split_path(split, split_connectivity, n, i, j);
+        std::vector<std::pair<int, int>> pieces;  // (a_k, b_k)
         for (size_t k = 0; k + 1 < path.size(); ++k) {
             const int piece = find_halfedge(split_connectivity, path[k], path[k + 1]);
             const Face& corners = cut.disk.faces[size_t(piece / 3)];
-            const int a = corners[size_t(piece % 3)], b = corners[size_t((piece % 3 + 1) % 3)];
-            g = g * (copy_deck[size_t(a)] * frame[size_t(path[k])]).inverse() *
-                (copy_deck[size_t(b)] * frame[size_t(path[k + 1])]);
+            pieces.emplace_back(corners[size_t(piece % 3)], corners[size_t((piece % 3 + 1) % 3)]);
         }
-        lift.g[size_t(h)] = g;
+        Complex head = w[size_t(pieces.back().second)];
+        for (size_t k = pieces.size() - 1; k-- > 0;)
+            head = copy_deck[size_t(pieces[k].second)](copy_deck[size_t(pieces[k + 1].first)].inverse()(head));
+        const Moebius tail_copy = copy_deck[size_t(pieces.front().first)] * frame[size_t(i)];
+        faces.assign(1, located_face[size_t(i)]);
+        const location::WalkResult r =
+            location::walk_to(target.tiling(), head, located_face[size_t(i)], tail_copy, 100000, &faces);
+        // The frames' rounding can put the head a hair beyond the shared edge of two faces, which
+        // stops the walk next to its face; the path is whole all the same.
+        const bool reached = r.found || r.violation < 0.5;
+        const std::optional<Moebius> g =
+            reached ? transfer.follow(lift.face[size_t(i)], faces, lift.face[size_t(j)]) : std::nullopt;
+        if (!g)
+            fail(SMAP_ERROR_NOT_CONVERGED, "polygon initial map: the image of source edge " + std::to_string(i) +
+                                               " - " + std::to_string(j) + " could not be followed through the cover");
+        lift.g[size_t(h)] = *g;
     }
-    const int broken = discontinuous_faces(source_connectivity, lift);
-    if (broken > 0)
-        fail(SMAP_ERROR_INTERNAL, "polygon initial map: the lift is not continuous on " + std::to_string(broken) +
-                                      " source faces (" + std::to_string(unlocated) +
-                                      " vertices not located in the cover)");
+    snap_transitions(source_connectivity, on, lift);
+    const int repaired = close_isolated_edges(source_connectivity, lift);
 
     if (stats) {
+        stats->repaired_edges = repaired;
         stats->source_split_vertices = split.vertex_count() - n;
         stats->unlocated_vertices = unlocated;
         stats->flipped_triangles = 0;

@@ -46,16 +46,21 @@ struct PolygonInitialMapStats {
     int source_split_vertices = 0;  // vertices the source's canonical loops added (not in the lift)
     int flipped_triangles = 0;      // source faces whose image triangle is negatively oriented
     int unlocated_vertices = 0;     // vertices whose walk in the cover ended off the target (clamped)
+    int repaired_edges = 0;         // edges whose walked copy was replaced by the one their faces determine
 };
 
 // The initial map above, as a continuous HyperbolicLift on `source` as given (the harmonic map is
-// solved on the cut of the loops' refined mesh, whose first vertices are the source's). Throws
-// SMAP_ERROR_INVALID_ARGUMENT if the target's polygon is not canonical (uniformize it with
+// solved on the cut of the loops' refined mesh, whose first vertices are the source's), written
+// in the cover of `lift_on` (another uniformization of the target's input mesh, through
+// CoverTransfer: map_hyperbolic relaxes in the greedy loops' domain, whose deck elements are far
+// better conditioned than the canonical polygon's for genus >= 3), or of `target` when null.
+// Throws SMAP_ERROR_INVALID_ARGUMENT if the target's polygon is not canonical (uniformize it with
 // polygon_target_options()) or handle_pairing is not a cyclic shift of 0 .. g - 1 (empty: the
 // identity), SMAP_ERROR_WRONG_TOPOLOGY if the genera differ, SMAP_ERROR_NUMERICAL if the harmonic
-// solve fails.
+// solve fails, SMAP_ERROR_NOT_CONVERGED if an edge's image cannot be walked in the cover.
 HyperbolicLift polygon_initial_lift(const Mesh& source, const HyperbolicSurface& target,
                                     const std::vector<int>& handle_pairing = {},
-                                    PolygonInitialMapStats* stats = nullptr);
+                                    PolygonInitialMapStats* stats = nullptr,
+                                    const HyperbolicSurface* lift_on = nullptr);
 
 }  // namespace smap::surfacemap

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <string>
 
 using namespace smap;
 using namespace smap::surfacemap;
@@ -86,6 +87,41 @@ TEST_SUITE("surfacemap") {
         // The other shift is another class, with a harmonic map of its own.
         CHECK(distance[1] > 0.1);
         CHECK(energy[1] > energy[0]);
+    }
+
+    // Genus 3 and 4: the canonical polygons' corners come within 2e-3 and 3e-4 of the disk's rim,
+    // where products of their deck elements lose 1e-5 to rounding. The lift is written in the
+    // greedy loops' domain (CoverTransfer), and of the g classes the one of least energy relaxes
+    // to the closest-point map, the identity's class: the map does not depend on the initial cut.
+    TEST_CASE("polygon_initial_map_of_genus_3_and_4_relaxes_to_the_closest_point_map") {
+        for (const int genus : {3, 4}) {
+            CAPTURE(genus);
+            const auto source = std::make_shared<const Mesh>(make_genus_surface(genus, 30));
+            const auto target = std::make_shared<const Mesh>(make_genus_surface(genus, 40));
+            HyperbolicMapOptions options;
+            options.report_class = false;
+            const HyperbolicMap closest = map_hyperbolic(source, target, options);
+            options.initial_map = InitialMap::Polygon;
+            const HyperbolicMap polygon = map_hyperbolic(source, target, options);
+            const auto& s = polygon.stats;
+            const double distance = largest_image_distance(polygon.map, closest.map);
+            std::string energies;
+            for (double e : s.shift_energies) energies += " " + std::to_string(e);
+            MESSAGE("genus " << genus << ": relaxed energy per handle shift" << energies << "; shift " << s.handle_shift
+                             << " kept, " << s.iterations << " iterations, energy " << s.history.back().energy
+                             << " (closest point " << closest.stats.history.back().energy
+                             << "), largest image distance " << distance << " of the diagonal");
+            CHECK(s.initial_map == "4g-gon");
+            CHECK(s.shift_energies.size() == size_t(genus));
+            CHECK(s.converged);
+            CHECK(s.bijective);
+            CHECK(s.flipped_triangles == 0);
+            CHECK(std::abs(s.image_area - s.target_area) < 1e-6 * s.target_area);
+            for (size_t k = 1; k < s.history.size(); ++k) CHECK(s.history[k].energy <= s.history[k - 1].energy);
+            CHECK(distance < 0.01);
+            CHECK(std::abs(s.history.back().energy - closest.stats.history.back().energy) <
+                  1e-5 * closest.stats.history.back().energy);
+        }
     }
 
     TEST_CASE("polygon_initial_map_rejects_a_pairing_of_the_wrong_size_and_a_genus_mismatch") {

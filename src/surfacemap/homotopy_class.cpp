@@ -329,6 +329,56 @@ HandlePairing pairing_from_signed(const std::vector<int>& signed_handles, int ge
     return p;
 }
 
+std::vector<int> nearest_handles(const Mesh& surface, const Connectivity& connectivity, const HomologyBasis& basis,
+                                 const std::vector<int>& vertices) {
+    const std::vector<double> lengths = topology::edge_lengths(surface, connectivity);
+    std::vector<std::vector<double>> distance;  // per handle, per asked vertex
+    for (int i = 0; i < basis.genus; ++i) {
+        std::vector<int> loop_vertices = basis.loop_paths[size_t(i)];
+        const std::vector<int>& tunnel = basis.loop_paths[size_t(basis.genus + i)];
+        loop_vertices.insert(loop_vertices.end(), tunnel.begin(), tunnel.end());
+        topology::DijkstraOptions options;
+        options.targets = vertices;
+        const topology::ShortestPathTree tree = topology::dijkstra(connectivity, lengths, loop_vertices, options);
+        distance.emplace_back();
+        for (int v : vertices) distance.back().push_back(tree.distance[size_t(v)]);
+    }
+    std::vector<int> handle(vertices.size(), -1);
+    for (size_t k = 0; k < vertices.size(); ++k) {
+        int nearest = -1;
+        double best = topology::kUnreachable, second = topology::kUnreachable;
+        for (int i = 0; i < basis.genus; ++i) {
+            const double d = distance[size_t(i)][k];
+            if (d < best) {
+                second = best;
+                best = d;
+                nearest = i;
+            } else if (d < second) {
+                second = d;
+            }
+        }
+        if (nearest >= 0 && 2.0 * best <= second) handle[k] = nearest;
+    }
+    return handle;
+}
+
+void check_landmark_handles(const std::vector<Landmark>& landmarks, const std::vector<int>& source_handles,
+                            const std::vector<int>& target_handles, const HandlePairing& pairing,
+                            const std::string& origin) {
+    for (size_t k = 0; k < landmarks.size(); ++k) {
+        const int from = source_handles[k], to = target_handles[k];
+        if (from < 0 || to < 0 || pairing.handle[size_t(from)] == to) continue;
+        const Landmark& l = landmarks[k];
+        fail(SMAP_ERROR_INVALID_ARGUMENT,
+             "landmark pair " + std::to_string(k) + " (" + std::to_string(l.source_vertex) + ", " +
+                 std::to_string(l.target_vertex) + ") puts source handle " + std::to_string(from + 1) +
+                 " on target handle " + std::to_string(to + 1) + ", but the " + origin + " pairing " +
+                 pairing_text(pairing) + " sends it to target handle " +
+                 std::to_string(pairing.handle[size_t(from)] + 1) + "; ask for a pairing that sends handle " +
+                 std::to_string(from + 1) + " to " + std::to_string(to + 1));
+    }
+}
+
 HandlePairing positional_pairing(const Mesh& source, const HomologyBasis& source_basis, const Mesh& target,
                                  const HomologyBasis& target_basis, const SpatialAlignment& alignment) {
     const int g = source_basis.genus;

@@ -87,6 +87,19 @@ std::vector<int> signed_handles_of(const std::string& text);
 HandlePairing positional_pairing(const Mesh& source, const HomologyBasis& source_basis, const Mesh& target,
                                  const HomologyBasis& target_basis, const SpatialAlignment& alignment);
 
+// Per vertex of `vertices`, the handle (0-based) whose handle and tunnel loops are nearest along
+// the mesh's edges, or -1 where another handle's loops are less than twice as far: a point of the
+// body between two handles lies on neither.
+std::vector<int> nearest_handles(const Mesh& surface, const Connectivity& connectivity, const HomologyBasis& basis,
+                                 const std::vector<int>& vertices);
+// Landmarks and a class (dissertation 5.6.3: a landmark pair must not contradict the pairing):
+// SMAP_ERROR_INVALID_ARGUMENT naming the first pair whose source vertex lies on a handle that
+// `pairing` (named by `origin`: "caller", "positional", ...) sends to another target handle than
+// the one its target vertex lies on. Handles per landmark as nearest_handles gives them.
+void check_landmark_handles(const std::vector<Landmark>& landmarks, const std::vector<int>& source_handles,
+                            const std::vector<int>& target_handles, const HandlePairing& pairing,
+                            const std::string& origin);
+
 // w -> w + power (w . v) v with the standard form of the basis above.
 struct Transvection {
     topology::IntegerVector v;

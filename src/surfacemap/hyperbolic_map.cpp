@@ -861,12 +861,28 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
         class_seconds += seconds_since(measure_start);
         return action;
     };
+    // The handles the landmarks lie on, once the bases are known.
+    std::optional<std::pair<std::vector<int>, std::vector<int>>> landmark_handles;
     auto record = [&](HyperbolicMapStats& stats, const topology::IntegerMatrix& action, const std::string& origin) {
         stats.homology_action.assign(size_t(action.rows()), {});
         for (long i = 0; i < action.rows(); ++i)
             for (long j = 0; j < action.cols(); ++j) stats.homology_action[size_t(i)].push_back(action(i, j));
         HandlePairing pairing;
-        stats.pairing = action_pairing(action, pairing) ? pairing_text(pairing) : "";
+        const bool is_pairing = action_pairing(action, pairing);
+        if (is_pairing && !options.landmarks.empty()) {
+            if (!landmark_handles) {
+                std::vector<int> from, to;
+                for (const Landmark& l : options.landmarks) {
+                    from.push_back(l.source_vertex);
+                    to.push_back(l.target_vertex);
+                }
+                landmark_handles.emplace(nearest_handles(*source, connectivity, *source_basis, from),
+                                         nearest_handles(*target, target_connectivity, *target_basis, to));
+            }
+            check_landmark_handles(options.landmarks, landmark_handles->first, landmark_handles->second, pairing,
+                                   origin);
+        }
+        stats.pairing = is_pairing ? pairing_text(pairing) : "";
         stats.pairing_origin = origin;
         stats.positional_pairing = pairing_text(by_position);
         stats.source_loops = source_basis->loop_paths;
@@ -1061,16 +1077,18 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
     std::optional<Error> last_failure;
     for (size_t k = 0; k < shifts.size(); ++k) {
         const int shift = shifts[k];
-        const auto initial_start = std::chrono::steady_clock::now();
-        HyperbolicLift lift = polygon_lift(shift);
-        HyperbolicMapStats stats = polygon_stats(shift);
-        if (options.report_class)
-            if (const auto action = report_only_measure(lift, *surface, stats))
-                record(stats, *action, positional_failure ? "least energy" : "handle shift");
-        stats.initial_map_seconds = seconds_since(initial_start);
         const double from = 0.4 + 0.6 * double(k) / double(shifts.size());
         const Progress part = progress.sub(from, from + 0.6 / double(shifts.size()));
+        // A shift whose lift cannot be walked, whose class contradicts the landmarks, or whose
+        // map fails its certificate gives way to the others.
         try {
+            const auto initial_start = std::chrono::steady_clock::now();
+            HyperbolicLift lift = polygon_lift(shift);
+            HyperbolicMapStats stats = polygon_stats(shift);
+            if (options.report_class || !options.landmarks.empty())
+                if (const auto action = report_only_measure(lift, *surface, stats))
+                    record(stats, *action, positional_failure ? "least energy" : "handle shift");
+            stats.initial_map_seconds = seconds_since(initial_start);
             HyperbolicMap result = relax_and_certify(source, surface, connectivity, std::move(lift), std::move(stats),
                                                      options, part, start);
             energies.push_back(result.stats.history.back().energy);

@@ -4,6 +4,7 @@
 // from the image triangles alone (orientation, hyperbolic area against 4 pi (g - 1), angle sums).
 #include "mesh/geometry.h"
 #include "mesh/primitives.h"
+#include "surfacemap/homotopy_class.h"
 #include "surfacemap/hyperbolic_map.h"
 #include "surfacemap/map_quality.h"
 #include "io/io.h"
@@ -171,6 +172,38 @@ TEST_SUITE("surfacemap") {
         for (const Landmark& l : options.landmarks)
             CHECK((image[size_t(l.source_vertex)] - target->positions[size_t(l.target_vertex)]).norm() < 1e-9);
         CHECK(m.stats.bijective);
+    }
+
+    TEST_CASE("hyperbolic_map_refuses_landmarks_that_contradict_the_pairing") {
+        // A landmark on handle 1 of the source, held at its place on the target: the identity's
+        // class (closest points) keeps it on handle 1; the pairing 2,1 sends handle 1
+        // onto handle 2 and contradicts it, which is refused before anything is relaxed.
+        const auto source = genus_surface(2, 40), target = genus_surface(2, 52);
+        const Connectivity c(*source), tc(*target);
+        const HomologyBasis source_basis = homology_basis(*source, c), target_basis = homology_basis(*target, tc);
+        const int on_handle = source_basis.loop_paths[2].front();  // on the tunnel loop of handle 1
+        int partner = 0;
+        for (int w = 0; w < target->vertex_count(); ++w)
+            if ((target->positions[size_t(w)] - source->positions[size_t(on_handle)]).squaredNorm() <
+                (target->positions[size_t(partner)] - source->positions[size_t(on_handle)]).squaredNorm())
+                partner = w;
+        CHECK(nearest_handles(*source, c, source_basis, {on_handle}) == std::vector<int>{0});
+        CHECK(nearest_handles(*target, tc, target_basis, {partner}) == std::vector<int>{0});
+
+        HyperbolicMapOptions options;
+        options.landmarks = {{on_handle, partner}};
+        const HyperbolicMap kept = map_hyperbolic(source, target, options);
+        REQUIRE(!kept.stats.pairing.empty());  // handle 1 onto handle 1 (either orientation)
+        CHECK(std::abs(signed_handles_of(kept.stats.pairing)[0]) == 1);
+        CHECK(kept.stats.bijective);
+        options.pairing = {2, 1};
+        std::string message;
+        CHECK(smap::test::status_of([&] { map_hyperbolic(source, target, options); }, &message) ==
+              SMAP_ERROR_INVALID_ARGUMENT);
+        MESSAGE(message);
+        CHECK(message.find("landmark pair 0 (" + std::to_string(on_handle) + ", " + std::to_string(partner) + ")") !=
+              std::string::npos);
+        CHECK(message.find("target handle 2") != std::string::npos);
     }
 
     TEST_CASE("hyperbolic_map_refuses_what_it_cannot_map") {

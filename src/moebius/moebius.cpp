@@ -35,7 +35,13 @@ Moebius Moebius::from_coefficients(Complex a, Complex b, Complex c, Complex d) {
 }
 
 Moebius Moebius::disk_recentre(Complex z0, Complex rotation) {
-    return from_coefficients(rotation, -rotation * z0, -std::conj(z0), 1.0);
+    // Determinant rotation (1 - |z0|^2): for a unit rotation its square root is
+    // sqrt(rotation) sqrt(1 - |z0|^2), and for the plain recentring (rotation 1) real.
+    const double radial = 1.0 - std::norm(z0);
+    if (rotation != Complex(1.0, 0.0) || !(radial > 0.0))
+        return from_coefficients(rotation, -plain_product(rotation, z0), -std::conj(z0), 1.0);
+    const double scale = 1.0 / std::sqrt(radial);
+    return Moebius{scale, -scale * z0, -scale * std::conj(z0), scale};
 }
 
 Moebius Moebius::cayley() {
@@ -45,8 +51,18 @@ Moebius Moebius::cayley() {
 
 Moebius Moebius::operator*(const Moebius& r) const {
     // The product of two determinant-1 matrices has determinant 1; renormalizing anyway stops
-    // rounding from drifting over long chains of compositions.
-    return from_coefficients(a * r.a + b * r.c, a * r.b + b * r.d, c * r.a + d * r.c, c * r.b + d * r.d);
+    // rounding from drifting over long chains of compositions. Its determinant is 1 + e with e
+    // at rounding level, so 1 / sqrt(1 + e) = 1 - e / 2 + 3 e^2 / 8 exactly to rounding (the next
+    // term is below 1e-16 for |e| < 1e-5), without a complex square root and four quotients.
+    const Complex pa = plain_product(a, r.a) + plain_product(b, r.c),
+                  pb = plain_product(a, r.b) + plain_product(b, r.d);
+    const Complex pc = plain_product(c, r.a) + plain_product(d, r.c),
+                  pd = plain_product(c, r.b) + plain_product(d, r.d);
+    const Complex e = plain_product(pa, pd) - plain_product(pb, pc) - 1.0;
+    if (!(std::norm(e) < 1e-10)) return from_coefficients(pa, pb, pc, pd);
+    const Complex scale = 1.0 - 0.5 * e + 0.375 * plain_product(e, e);
+    return Moebius{plain_product(pa, scale), plain_product(pb, scale), plain_product(pc, scale),
+                   plain_product(pd, scale)};
 }
 
 double Moebius::distance(const Moebius& o) const {

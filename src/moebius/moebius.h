@@ -12,6 +12,7 @@
 // transformations, moves between copies of a fundamental domain) do not drift.
 #pragma once
 
+#include "core/complex_arithmetic.h"
 #include "mesh/mesh.h"
 
 #include <Eigen/Core>
@@ -45,7 +46,7 @@ struct Moebius {
     // not finite.
     static Moebius from_coefficients(Complex a, Complex b, Complex c, Complex d);
 
-    Complex operator()(Complex z) const { return (a * z + b) / (c * z + d); }
+    Complex operator()(Complex z) const { return plain_quotient(plain_product(a, z) + b, plain_product(c, z) + d); }
     Homogeneous operator()(const Homogeneous& h) const { return Homogeneous(a * h[0] + b * h[1], c * h[0] + d * h[1]); }
     // On the sphere: a unit vector to a unit vector.
     Vec3 operator()(const Vec3& p) const { return from_homogeneous((*this)(to_homogeneous(p))); }

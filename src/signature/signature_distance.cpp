@@ -1,5 +1,6 @@
 #include "signature/signature_distance.h"
 
+#include "core/complex_arithmetic.h"
 #include "core/error.h"
 #include "core/fourier.h"
 #include "core/numbers.h"
@@ -24,12 +25,7 @@ struct Parameters {
 
 Complex unit(double angle) { return Complex(std::cos(angle), std::sin(angle)); }
 
-// The plain product and i z. std::complex's operator* also recovers infinities from NaN
-// products (C99 Annex G), which the fit's finite values never need and which costs the inner
-// loop a factor of about 2 in wasm.
-Complex plain_product(Complex a, Complex b) {
-    return Complex(a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real());
-}
+// i z (products: core/complex_arithmetic.h, a factor of about 2 on the fit's inner loop in wasm).
 Complex quarter_turn(Complex z) { return Complex(-z.imag(), z.real()); }
 
 // e^{ix} for the small turns between neighbouring samples: the series to x^11 is exact to

@@ -1,5 +1,6 @@
 #include "surfacemap/hyperbolic_map.h"
 
+#include "core/complex_arithmetic.h"
 #include "core/error.h"
 #include "core/timing.h"
 #include "location/triangle_tree.h"
@@ -288,12 +289,14 @@ public:
             const int h = c_.edge_halfedge(edge);
             const int i = c_.from(h), j = c_.to(h);
             const double w = weight_[size_t(edge)];
-            const Moebius to_i = Moebius::disk_recentre(lift_.z[size_t(i)]);
-            const Moebius to_j = Moebius::disk_recentre(lift_.z[size_t(j)]);
+            const Complex zi = lift_.z[size_t(i)], zj = lift_.z[size_t(j)];
             const Moebius& g = lift_.g[size_t(h)];
-            // j's image seen from i (at the origin), and i's seen from j.
-            const Moebius j_in_i = to_i * g, i_in_j = to_j * g.inverse();
-            const Complex q = j_in_i(lift_.z[size_t(j)]), p = i_in_j(lift_.z[size_t(i)]);
+            // j's image seen from i (recentred at the origin: w -> (w - zi) / (1 - conj(zi) w)),
+            // and i's seen from j; the points are moved, no transformation is composed.
+            const Complex j_next_to_i = g(zj), i_next_to_j = g.inverse()(zi);
+            const Complex i_denominator = 1.0 - plain_product(std::conj(zi), j_next_to_i);
+            const Complex q = plain_quotient(j_next_to_i - zi, i_denominator);
+            const Complex p = plain_quotient(i_next_to_j - zj, 1.0 - plain_product(std::conj(zj), i_next_to_j));
             const double d = 2.0 * std::atanh(std::min(std::abs(q), 1.0 - 1e-16));
             length_sum += d;
             if (std::abs(q) > 0.0) {
@@ -304,7 +307,10 @@ public:
             // Frames: the disk's directions at each vertex (the recentring's derivative there is
             // real), carried by j's recentring inverse, g, and i's recentring; parallel transport
             // along a ray from the origin keeps directions.
-            const Complex turn = derivative(j_in_i * to_j.inverse(), 0.0);
+            // The derivative at 0 of (recentring at i) o g o (recentring at j)^-1 is, up to a
+            // positive factor, 1 / ((1 - conj(zi) g(zj)) (c zj + d))^2 (g = (a z + b) / (c z + d)).
+            const Complex chain = plain_product(i_denominator, plain_product(g.c, zj) + g.d);
+            const Complex turn = std::conj(plain_product(chain, chain));
             const Complex rho = std::conj(frame_[size_t(i)]) * (turn / std::abs(turn)) * frame_[size_t(j)];
             // Hessian of d^2 / 2: 1 along the geodesic, d coth d across it; the mean of the two.
             const double curvature = d > 1e-8 ? 0.5 * (d / std::tanh(d) - 1.0) : 0.0;

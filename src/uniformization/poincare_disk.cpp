@@ -1,5 +1,6 @@
 #include "uniformization/poincare_disk.h"
 
+#include "core/complex_arithmetic.h"
 #include "core/error.h"
 
 #include <Eigen/Dense>
@@ -17,7 +18,7 @@ Complex unit(Complex z) { return z / std::abs(z); }
 }  // namespace
 
 double disk_distance(Complex z, Complex w) {
-    const double ratio = std::abs(z - w) / std::abs(1.0 - std::conj(w) * z);
+    const double ratio = std::sqrt(std::norm(z - w) / std::norm(1.0 - plain_product(std::conj(w), z)));
     return 2.0 * std::atanh(std::min(ratio, 1.0));
 }
 

@@ -344,6 +344,9 @@ SurfaceMap refine_where_folded(const SurfaceMap& map, int max_rounds, FoldRefine
         max_rounds, summary, folded_faces);
 }
 
+// The most vertices a refinement may add, per vertex of the input.
+constexpr int kMaxAddedPerVertex = 2;
+
 SurfaceMap refine_where_folded(const SurfaceMap& map, const OverlayCells& cells_of, int max_rounds,
                                FoldRefinement* summary, const FoldedFaces& folded_faces,
                                const OverlaySpreads& spreads) {
@@ -378,6 +381,10 @@ SurfaceMap refine_where_folded(const SurfaceMap& map, const OverlayCells& cells_
             break;
         const std::vector<int> parent_face = refinement.parent_face;
         const int added = refinement.added_vertices();
+        // Cells are for creases, where few faces fold: a map that folds all over (slivers whose
+        // cotangent weights were clamped) would be cut into a mesh many times its size, and is
+        // better reported folded as it is.
+        if (added > kMaxAddedPerVertex * input->vertex_count()) break;
         auto refinement_link =
             std::make_shared<const RefinementLink>(input, std::make_shared<const CommonSubdivision>(std::move(refinement)));
         std::vector<SurfaceMap::Step> steps{{refinement_link, true}};

@@ -21,7 +21,8 @@
 // in order, carries its channels (texture coordinates, seams), and is the returned map's
 // source(). A map without folds, or not built on a spherical link (the genus-0 construction),
 // is returned as it is; so is one whose refinement would not be a closed surface of the input's
-// topology. Other constructions that are linear on known cells give them to the second overload
+// topology, or one that would add more than twice the input's vertices (a map folding all over,
+// not along a few creases). Other constructions that are linear on known cells give them to the second overload
 // (the map by feature curves: each source face's layout triangle against its partner patch's
 // layout triangles, curve_patch_map.h); the rounds, the cuts around edge vertices and the judge
 // are the same.

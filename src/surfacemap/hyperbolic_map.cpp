@@ -6,6 +6,8 @@
 #include "location/triangle_tree.h"
 #include "mesh/connectivity.h"
 #include "mesh/geometry.h"
+#include "mesh/predicates.h"
+#include "surfacemap/fold_refinement.h"
 #include "surfacemap/homotopy_class.h"
 #include "surfacemap/polygon_initial_map.h"
 #include "surfacemap/refinement_link.h"
@@ -22,6 +24,8 @@
 #include <cstdio>
 #include <deque>
 #include <limits>
+#include <map>
+#include <set>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -451,6 +455,193 @@ private:
     std::vector<Complex> frame_;
 };
 
+// The overlay of a source face's image triangle with the target's faces in the cover
+// (fold_refinement.h's cells), in the Klein model of a chart recentred at the image of the face's
+// corner 0: there geodesics are straight, each cell a convex polygon, and the map is projective
+// on it (hyperboloid barycentric coordinates on both sides), so a source face cut into its cells
+// has straight image triangles inside one target face each, oriented as their cells. Every
+// decision is the side of a line through two vertices that a third vertex lies on, an exact sign
+// (mesh/predicates.h) with a point on the line counted on one fixed side; each is computed once
+// and kept, so the two faces beside an edge, which see it in different charts, decide alike. A
+// face whose cells do not tile it is left whole.
+class HyperbolicOverlay {
+public:
+    HyperbolicOverlay(const Mesh& source, const HyperbolicSurface& target, const HyperbolicLift& lift)
+        : source_(source), target_(target), lift_(lift), disk_(target.domain().cut) {}
+
+    bool cells_of(int f, std::vector<std::vector<OverlayPoint>>& cells) {
+        const auto image = image_triangle(source_, lift_, f);
+        const Moebius chart = Moebius::disk_recentre(image[0]);
+        Triangle a;
+        for (int k = 0; k < 3; ++k) {
+            a.vertex[size_t(k)] = source_.faces[size_t(f)][size_t(k)];
+            a.corner[size_t(k)] = klein(chart(image[size_t(k)]));
+            a.key[size_t(k)] = 2 * a.vertex[size_t(k)];  // even: source vertices; odd: target
+        }
+        if (orientation(lifted(a.corner[0]), lifted(a.corner[1]), lifted(a.corner[2])) <= 0) return false;
+        // Per corner, the hyperboloid weight 1 / X_0 that turns Klein barycentric coordinates
+        // into the map's (X_0 = (1 + |w|^2) / (1 - |w|^2) at the chart point w).
+        std::array<double, 3> weight{};
+        for (int k = 0; k < 3; ++k) {
+            const double r2 = std::norm(chart(image[size_t(k)]));
+            weight[size_t(k)] = (1.0 - r2) / (1.0 + r2);
+        }
+        const int start = lift_.face[size_t(a.vertex[0])];
+        std::deque<std::pair<int, Moebius>> queue{{start, chart}};
+        std::set<int> seen{start};
+        double area = 0.0;  // of the cells in Klein coordinates, against the face's
+        const double face_area = signed_area(a.corner[0], a.corner[1], a.corner[2]);
+        while (!queue.empty()) {
+            const auto [face, copy] = queue.front();
+            queue.pop_front();
+            const std::array<Complex, 3> p = target_.tiling().corners(face);
+            Triangle b;
+            for (int k = 0; k < 3; ++k) {
+                b.vertex[size_t(k)] = disk_.disk_to_surface[size_t(disk_.disk.faces[size_t(face)][size_t(k)])];
+                b.corner[size_t(k)] = klein(copy(p[size_t(k)]));
+                b.key[size_t(k)] = 2 * b.vertex[size_t(k)] + 1;
+            }
+            std::vector<Point> cell;
+            if (!cell_of(a, b, cell)) return false;
+            // (The face under corner 0 has it on its boundary or inside: its neighbours are
+            // searched even when its cell is empty.)
+            if (cell.size() < 3 && face != start) continue;
+            if (seen.size() > 4096) return false;  // an image far larger than any face: leave it whole
+            for (int k = 0; k < 3; ++k) {
+                const location::TilingCrossing next = target_.tiling().cross(face, k);
+                if (next.face >= 0 && seen.insert(next.face).second) queue.emplace_back(next.face, copy * next.change);
+            }
+            if (cell.size() < 3) continue;
+            std::vector<OverlayPoint> out;
+            for (size_t i = 0; i < cell.size(); ++i) {
+                Vec3 w;
+                double sum = 0.0;
+                for (int k = 0; k < 3; ++k) sum += (w[k] = std::max(0.0, cell[i].klein[size_t(k)]) * weight[size_t(k)]);
+                out.push_back({cell[i].key, w / sum});
+                if (i >= 2) area += signed_area(cell[0].position, cell[i - 1].position, cell[i].position);
+            }
+            cells.push_back(std::move(out));
+        }
+        return std::abs(area - face_area) < 1e-9 * std::abs(face_area) + 1e-15;
+    }
+
+private:
+    using Point2 = Eigen::Vector2d;
+    struct Triangle {
+        std::array<int, 3> vertex{}, key{};
+        std::array<Point2, 3> corner;
+    };
+    struct Point {
+        OverlayKey key;
+        Point2 position;
+        std::array<double, 3> klein;  // barycentric in the source triangle, Klein model
+    };
+
+    static Point2 klein(Complex w) {
+        const Complex k = 2.0 * w / (1.0 + std::norm(w));
+        return Point2(k.real(), k.imag());
+    }
+    static Vec3 lifted(const Point2& p) { return Vec3(p.x(), p.y(), 1.0); }
+    static double signed_area(const Point2& a, const Point2& b, const Point2& c) {
+        return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+    }
+
+    // The side of the line through the vertices with keys p and q that the vertex with key x lies
+    // on, oriented from the smaller key, a point on the line counted on its left: computed once.
+    int side(int pk, const Point2& p, int qk, const Point2& q, int xk, const Point2& x) {
+        const bool forward = pk < qk;
+        const std::array<int, 3> key = {forward ? pk : qk, forward ? qk : pk, xk};
+        const auto known = sides_.find(key);
+        int s;
+        if (known != sides_.end()) {
+            s = known->second;
+        } else {
+            const int r =
+                forward ? orientation(lifted(p), lifted(q), lifted(x)) : orientation(lifted(q), lifted(p), lifted(x));
+            s = r == 0 ? 1 : r;
+            sides_.emplace(key, s);
+        }
+        return forward ? s : -s;
+    }
+    // x (key xk) strictly inside triangle t, by the rule above.
+    bool inside(const Triangle& t, int xk, const Point2& x) {
+        for (int k = 0; k < 3; ++k) {
+            const int k1 = (k + 1) % 3;
+            if (side(t.key[size_t(k)], t.corner[size_t(k)], t.key[size_t(k1)], t.corner[size_t(k1)], xk, x) <= 0)
+                return false;
+        }
+        return true;
+    }
+    static std::array<double, 3> klein_coordinates(const Triangle& a, const Point2& x) {
+        const double total = signed_area(a.corner[0], a.corner[1], a.corner[2]);
+        return {signed_area(x, a.corner[1], a.corner[2]) / total, signed_area(a.corner[0], x, a.corner[2]) / total,
+                signed_area(a.corner[0], a.corner[1], x) / total};
+    }
+
+    // The cell of source triangle a in target triangle b: its corners (not yet in order), then
+    // sorted counter-clockwise about their mean.
+    bool cell_of(const Triangle& a, const Triangle& b, std::vector<Point>& cell) {
+        for (int k = 0; k < 3; ++k)
+            if (inside(b, a.key[size_t(k)], a.corner[size_t(k)])) {
+                std::array<double, 3> w{};
+                w[size_t(k)] = 1.0;
+                cell.push_back({{0, a.vertex[size_t(k)], 0, 0, 0}, a.corner[size_t(k)], w});
+            }
+        for (int j = 0; j < 3; ++j)
+            if (inside(a, b.key[size_t(j)], b.corner[size_t(j)]))
+                cell.push_back({{1, b.vertex[size_t(j)], 0, 0, 0},
+                                b.corner[size_t(j)],
+                                klein_coordinates(a, b.corner[size_t(j)])});
+        for (int k = 0; k < 3; ++k) {
+            const int k1 = (k + 1) % 3;
+            const int ak = a.key[size_t(k)], ak1 = a.key[size_t(k1)];
+            for (int j = 0; j < 3; ++j) {
+                const int j1 = (j + 1) % 3;
+                const int bj = b.key[size_t(j)], bj1 = b.key[size_t(j1)];
+                const Point2 &p = b.corner[size_t(j)], &q = b.corner[size_t(j1)];
+                if (side(bj, p, bj1, q, ak, a.corner[size_t(k)]) == side(bj, p, bj1, q, ak1, a.corner[size_t(k1)]))
+                    continue;
+                if (side(ak, a.corner[size_t(k)], ak1, a.corner[size_t(k1)], bj, p) ==
+                    side(ak, a.corner[size_t(k)], ak1, a.corner[size_t(k1)], bj1, q))
+                    continue;
+                // Along the source side from its smaller key, where the target side's line cuts it.
+                const bool forward = ak < ak1;
+                const int from_corner = forward ? k : k1, to_corner = forward ? k1 : k;
+                const Point2& from = a.corner[size_t(from_corner)];
+                const Point2& to = a.corner[size_t(to_corner)];
+                const Point2& origin = bj < bj1 ? p : q;
+                const Point2 e = bj < bj1 ? Point2(q - p) : Point2(p - q);
+                const auto cross = [&](const Point2& x) { return e.x() * (x - origin).y() - e.y() * (x - origin).x(); };
+                const double nf = cross(from), nt = cross(to);
+                const double along = std::clamp(nf / (nf - nt), 0.0, 1.0);
+                std::array<double, 3> w{};
+                w[size_t(from_corner)] = 1.0 - along;
+                w[size_t(to_corner)] = along;
+                const int s0 = std::min(a.vertex[size_t(k)], a.vertex[size_t(k1)]),
+                          s1 = std::max(a.vertex[size_t(k)], a.vertex[size_t(k1)]);
+                const int t0 = std::min(b.vertex[size_t(j)], b.vertex[size_t(j1)]),
+                          t1 = std::max(b.vertex[size_t(j)], b.vertex[size_t(j1)]);
+                cell.push_back({{2, s0, s1, t0, t1}, from + along * (to - from), w});
+            }
+        }
+        if (cell.size() < 3) return true;
+        Point2 mean = Point2::Zero();
+        for (const Point& x : cell) mean += x.position;
+        mean /= double(cell.size());
+        std::sort(cell.begin(), cell.end(), [&](const Point& x, const Point& y) {
+            return std::atan2(x.position.y() - mean.y(), x.position.x() - mean.x()) <
+                   std::atan2(y.position.y() - mean.y(), y.position.x() - mean.x());
+        });
+        return true;
+    }
+
+    const Mesh& source_;
+    const HyperbolicSurface& target_;
+    const HyperbolicLift& lift_;
+    const topology::DiskCut& disk_;
+    std::map<std::array<int, 3>, int> sides_;
+};
+
 struct Certificate {
     int flipped = 0, degenerate = 0, unwound = 0;
     double area = 0.0;
@@ -807,8 +998,20 @@ HyperbolicMap relax_and_certify(std::shared_ptr<const Mesh> source, std::shared_
     std::vector<SurfaceMap::Step> steps{{link, false}};
     if (surface->refinement())
         steps.push_back({std::make_shared<const RefinementLink>(surface->input(), surface->refinement()), true});
-    HyperbolicMap result{SurfaceMap::chain(std::move(steps)), std::move(stats),
-                         std::make_shared<const HyperbolicLift>(relaxation.lift()), surface};
+    SurfaceMap map = SurfaceMap::chain(std::move(steps));
+    // Certified in the disk, the map can still fold where a straight 3D image triangle spans a
+    // crease of the target (a needle's vertex just off its edge): there the source is cut into
+    // its overlay cells.
+    const auto fold_start = std::chrono::steady_clock::now();
+    {
+        HyperbolicOverlay overlay(*source, *surface, relaxation.lift());
+        map = refine_where_folded(
+            map, [&](int f, std::vector<std::vector<OverlayPoint>>& cells) { return overlay.cells_of(f, cells); },
+            options.fold_refinement_rounds, &stats.fold_refinement);
+    }
+    stats.fold_refinement_seconds = seconds_since(fold_start);
+    HyperbolicMap result{std::move(map), std::move(stats), std::make_shared<const HyperbolicLift>(relaxation.lift()),
+                         surface};
     progress.report(1.0);
     result.stats.seconds = seconds_since(start);
     return result;

@@ -44,6 +44,7 @@
 #include "mesh/intrinsic_triangulation.h"
 #include "mesh/mesh.h"
 #include "surfacemap/alignment.h"
+#include "surfacemap/fold_refinement.h"
 #include "surfacemap/spatial_alignment.h"
 #include "surfacemap/surface_map.h"
 #include "uniformization/uniformize.h"
@@ -122,6 +123,9 @@ struct HyperbolicMapOptions {
     // Measure the class in the handle and tunnel bases and report it (costs the two surfaces'
     // handle and tunnel loops); needed, and forced, when a pairing is given or chosen by position.
     bool report_class = true;
+    // Rounds of refine_where_folded (fold_refinement.h) on the source where straight 3D image
+    // triangles fold although the map is certified in the disk; 0 keeps the source as given.
+    int fold_refinement_rounds = 6;
 };
 
 struct HyperbolicIteration {
@@ -167,6 +171,10 @@ struct HyperbolicMapStats {
     int vertices_not_wound_once = 0;  // source vertices whose image angles do not sum to 2 pi
     bool bijective = false;
     int target_refined_vertices = 0;  // vertices the target's uniformization added
+    // The source cut into its overlay cells with the target where straight image triangles folded
+    // (the map's source() is then that refinement, the input's vertices first).
+    FoldRefinement fold_refinement;
+    double fold_refinement_seconds = 0.0;
     double uniformization_seconds = 0.0, initial_map_seconds = 0.0, relaxation_seconds = 0.0;
     double class_seconds = 0.0;  // the two homology bases and the class measurements
     double seconds = 0.0;

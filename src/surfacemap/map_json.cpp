@@ -193,6 +193,7 @@ nlohmann::ordered_json curve_patch_json(const CurvePatchMapStats& stats) {
 nlohmann::ordered_json hyperbolic_json(const HyperbolicMapStats& stats, size_t landmark_count) {
     nlohmann::ordered_json j;
     j["genus"] = stats.genus;
+    j["fold_refinement"] = fold_refinement_json(stats.fold_refinement);
     j["initial_map"] = stats.initial_map;
     if (stats.closest_point_discontinuous_faces > 0)
         j["closest_point_discontinuous_faces"] = stats.closest_point_discontinuous_faces;

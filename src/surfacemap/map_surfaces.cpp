@@ -115,6 +115,7 @@ BuiltMap hyperbolic_construction(std::shared_ptr<const Mesh> source, std::shared
     hyperbolic.initial_map = options.initial_map;
     hyperbolic.handle_shift = options.handle_shift;
     hyperbolic.pairing = options.pairing;
+    hyperbolic.fold_refinement_rounds = options.genus0.fold_refinement_rounds;
     HyperbolicMap r = map_hyperbolic(std::move(source), std::move(target), hyperbolic, progress);
     const HyperbolicMapStats& s = r.stats;
     BuiltMap built{

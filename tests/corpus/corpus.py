@@ -594,8 +594,13 @@ def judge_identity(row):
         # but the discrete one only up to the discretization: judged by distance, not by vertex.
         diagonal = bounding_box(vertices)[2]
         total, count, worst = 0.0, 0, 0.0
-        for direction in ("forward", "inverse"):
-            for v, (f, bary) in enumerate(zip(tables[direction]["face"], tables[direction]["barycentric"])):
+        # Where the map cut its source into overlay cells (folds), the forward table's first
+        # entries are the input's vertices, and the inverse's faces are the refined source's,
+        # which the file does not hold: only the input vertices' images are judged then.
+        refined = field(tables, "source", "face_count") != len(faces)
+        for direction in ("forward",) if refined else ("forward", "inverse"):
+            entries = list(zip(tables[direction]["face"], tables[direction]["barycentric"]))[:len(vertices)]
+            for v, (f, bary) in enumerate(entries):
                 image = [sum(bary[k] * vertices[faces[f][k]][c] for k in range(3)) for c in range(3)]
                 d = math.dist(image, vertices[v]) / diagonal
                 total, count, worst = total + d, count + 1, max(worst, d)

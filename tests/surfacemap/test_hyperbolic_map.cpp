@@ -206,6 +206,51 @@ TEST_SUITE("surfacemap") {
         CHECK(message.find("target handle 2") != std::string::npos);
     }
 
+    TEST_CASE("hyperbolic_map_cuts_needles_whose_straight_images_fold_into_overlay_cells") {
+        // Every fifth face of the genus-2 surface split at a point 0.2% off the middle of its first
+        // edge (a needle with an angle near 180 degrees): certified in the disk, the straight 3D
+        // image triangles of some needles turn over; cut into their overlay cells, none does.
+        Mesh needles = make_genus_surface(2, 24);
+        const std::vector<Face> faces = needles.faces;
+        needles.faces.clear();
+        for (size_t f = 0; f < faces.size(); ++f) {
+            const auto [a, b, c] = faces[f];
+            if (f % 5) {
+                needles.faces.push_back(faces[f]);
+                continue;
+            }
+            needles.positions.push_back(0.499 * (needles.positions[size_t(a)] + needles.positions[size_t(b)]) +
+                                        0.002 * needles.positions[size_t(c)]);
+            const int p = needles.vertex_count() - 1;
+            for (const Face& t : {Face{a, b, p}, Face{b, c, p}, Face{c, a, p}}) needles.faces.push_back(t);
+        }
+        const auto mesh = smap::test::shared_mesh(std::move(needles));
+        HyperbolicMapOptions options;
+        options.fold_refinement_rounds = 0;
+        const HyperbolicMap kept = map_hyperbolic(mesh, mesh, options);
+        const int folded = int(folded_image_faces(kept.map).size());
+        options.fold_refinement_rounds = 6;
+        const HyperbolicMap cut = map_hyperbolic(mesh, mesh, options);
+        const FoldRefinement& r = cut.stats.fold_refinement;
+        MESSAGE(folded << " folded image triangles; cut: " << r.folded_before << " -> " << r.folded_after << " in "
+                       << r.rounds << " rounds, " << r.cut_faces << " faces cut, " << r.added_vertices
+                       << " vertices added");
+        CHECK(folded > 0);
+        CHECK(r.folded_before == folded);
+        CHECK(r.folded_after == 0);
+        CHECK(folded_image_faces(cut.map).empty());
+        CHECK(cut.map.source().vertex_count() == mesh->vertex_count() + r.added_vertices);
+        // The input's vertices keep their images.
+        const std::vector<Vec3> before = kept.map.image_positions(), after = cut.map.image_positions();
+        double moved = 0.0;
+        for (int v = 0; v < mesh->vertex_count(); ++v)
+            moved = std::max(moved, (before[size_t(v)] - after[size_t(v)]).norm());
+        CHECK(moved < 1e-9);
+        const MapQuality q = map_quality(cut.map);
+        CHECK(q.flipped_triangles == 0);
+        CHECK(q.round_trip_error < 1e-6);
+    }
+
     TEST_CASE("hyperbolic_map_refuses_what_it_cannot_map") {
         const auto two = genus_surface(2, 24), three = genus_surface(3, 24);
         std::string message;

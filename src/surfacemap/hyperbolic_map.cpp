@@ -1211,8 +1211,18 @@ HyperbolicMap map_hyperbolic(std::shared_ptr<const Mesh> source, std::shared_ptr
             target_base = v;
     uniformization::UniformizeOptions canonical = polygon_target_options(options.uniformize);
     canonical.loops.base_vertex = target_base;
-    const auto polygon = named(
-        "target", [&] { return std::make_shared<const HyperbolicSurface>(target, canonical, progress.sub(0.3, 0.4)); });
+    const auto polygon = named("target", [&] {
+        try {
+            return std::make_shared<const HyperbolicSurface>(target, canonical, progress.sub(0.3, 0.4));
+        } catch (const Error& e) {
+            // The canonical loops are longer than the greedy ones, and their polygon's corners
+            // can come nearer the disk's rim than double precision resolves (fertility.off).
+            if (e.status() != SMAP_ERROR_NUMERICAL) throw;
+            throw Error(SMAP_ERROR_NUMERICAL, std::string("the canonical 4g-gon could not be laid out in double "
+                                                          "precision (its corners reach the disk's rim: ") +
+                                                  e.what() + "); the closest-point initial map needs no 4g-gon");
+        }
+    });
     const double polygon_seconds = uniformization_seconds + seconds_since(canonical_start);
 
     auto polygon_stats = [&](int shift) {

@@ -12,8 +12,8 @@
 // (clamped cotangent weights: a Tutte-like embedding, which may fold where P is not convex; the
 // relaxation removes the folds). Equivariance is exact: the images on the backward sides
 // (4i + 2, 4i + 3) and on the corners are the forward sides' images moved by the target's deck
-// transformations, and each edge's deck element is read from the cut sides its copies lie on,
-// not from proximity.
+// transformations, and each edge's deck element is read from its image, walked through the cover
+// from the tail's copy to the head's (the copies the cut sides give), not from proximity.
 //
 // The homotopy class: sigma sends source handle i to target handle handle_pairing[i] (a to a, b to
 // b). Only cyclic shifts of the handles, handle_pairing[i] = (i + r) mod g, keep the polygon's
@@ -49,8 +49,11 @@ struct PolygonInitialMapStats {
     int repaired_edges = 0;         // edges whose walked copy was replaced by the one their faces determine
 };
 
-// The initial map above, as a continuous HyperbolicLift on `source` as given (the harmonic map is
-// solved on the cut of the loops' refined mesh, whose first vertices are the source's), written
+// The initial map above, as a HyperbolicLift on `source` as given (the harmonic map is solved on
+// the cut of the loops' refined mesh, whose first vertices are the source's). It is continuous
+// unless a walk among the polygon's sliver faces gave edges copies that their faces could not
+// mend (stats->repaired_edges counts the mended ones; discontinuous_faces finds the rest, and
+// relax_hyperbolic refuses such a lift, naming how many faces). It is written
 // in the cover of `lift_on` (another uniformization of the target's input mesh, through
 // CoverTransfer: map_hyperbolic relaxes in the greedy loops' domain, whose deck elements are far
 // better conditioned than the canonical polygon's for genus >= 3), or of `target` when null.

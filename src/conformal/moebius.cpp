@@ -75,6 +75,13 @@ Moebius normalize_disk(std::vector<Vec2>& uv, const Mesh& mesh, const Connectivi
     if (std::abs(direction) == 0.0) fail(SMAP_ERROR_NUMERICAL, "the direction at the disk marker has a zero image");
     const Moebius m = Moebius::disk_recentre(a, std::conj(direction) / std::abs(direction));
     for (Vec2& p : uv) p = to_vec(m(to_complex(p)));
+    // The boundary stays on the unit circle, but rounding can put a point a unit in the last
+    // place outside it; back on the circle by its angle (|cos|, |sin| <= 1 exactly).
+    for (int v = 0; v < V; ++v)
+        if (c.is_boundary_vertex(v)) {
+            const double angle = std::atan2(uv[size_t(v)].y(), uv[size_t(v)].x());
+            uv[size_t(v)] = Vec2(std::cos(angle), std::sin(angle));
+        }
     return m;
 }
 

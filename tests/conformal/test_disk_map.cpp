@@ -58,6 +58,14 @@ TEST_CASE("disk_map_of_planar_disk_is_the_identity_with_error_shrinking_under_re
             if (resolution > 48) CHECK(error < previous / std::pow(2.0, 1.5));
             previous = error;
             CHECK(r.converged);
+            // Inside the closed unit disk to the last bit, coordinate by coordinate, and the
+            // boundary on the circle (to rounding of its angle).
+            const Connectivity c(m);
+            for (int v = 0; v < m.vertex_count(); ++v) {
+                const Vec2& p = r.uv[size_t(v)];
+                CHECK(std::max(std::abs(p.x()), std::abs(p.y())) <= 1.0);
+                if (c.is_boundary_vertex(v)) CHECK(std::abs(p.norm() - 1.0) < 1e-15);
+            }
         }
     }
 }

@@ -546,12 +546,13 @@ namespace {
 void append_obj_header(std::string& out, const Mesh& mesh, const std::string& mtllib) {
     out += "# written by smap\n";
     if (!mtllib.empty()) out += "mtllib " + mtllib + "\n";
-    if (!mesh.name.empty()) {
-        std::string name = mesh.name;
-        for (char& c : name)
-            if (c == '\n' || c == '\r') c = ' ';  // one statement per line
-        out += "o " + name + "\n";
-    }
+    std::string name = mesh.name;
+    for (char& c : name)
+        if (c == '\n' || c == '\r') c = ' ';  // one statement per line
+    // A backslash at the end of a line continues it onto the next (the reader joins them), which
+    // would swallow the first vertex; trailing blanks go with it.
+    while (!name.empty() && (name.back() == '\\' || name.back() == ' ' || name.back() == '\t')) name.pop_back();
+    if (!name.empty()) out += "o " + name + "\n";
 }
 
 void append_obj_vertices(std::string& out, const Mesh& mesh) {

@@ -46,6 +46,20 @@ TEST_CASE("obj_relative_indices_and_polygons_become_fans_with_corner_uvs_and_nor
     CHECK(mesh.name == "square");
 }
 
+TEST_CASE("obj_writer_keeps_an_object_name_ending_in_a_backslash_off_the_next_line") {
+    // Found by fuzz_obj: "o \\" read back as a line continuation and swallowed the first vertex.
+    Mesh mesh = load_obj_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    for (const char* name : {"\\", "part \\ \\", "a\\b\\"}) {
+        CAPTURE(name);
+        mesh.name = name;
+        const std::vector<uint8_t> written = io::save_mesh_memory(mesh, Format::Obj);
+        const Mesh again = load_obj_text(std::string(written.begin(), written.end()));
+        CHECK(again.vertex_count() == 3);
+        CHECK(again.positions == mesh.positions);
+        CHECK(again.faces == mesh.faces);
+    }
+}
+
 TEST_CASE("obj_reads_crlf_comments_and_all_index_forms_alike") {
     const std::string unix_text = "# comment\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 1\n"
                                   "f 1/1/1 2/2/1 3/3/1\nf 1/1 3/3 2/2 # a comment after a face\nf 1//1 2//1 3//1\n";

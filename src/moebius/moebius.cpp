@@ -35,8 +35,8 @@ Moebius Moebius::from_coefficients(Complex a, Complex b, Complex c, Complex d) {
 }
 
 Moebius Moebius::disk_recentre(Complex z0, Complex rotation) {
-    // Determinant rotation (1 - |z0|^2): for a unit rotation its square root is
-    // sqrt(rotation) sqrt(1 - |z0|^2), and for the plain recentring (rotation 1) real.
+    // Determinant rotation (1 - |z0|^2): for the plain recentring (rotation 1) its square root is
+    // the real sqrt(1 - |z0|^2), which needs no complex root; other rotations take the general way.
     const double radial = 1.0 - std::norm(z0);
     if (rotation != Complex(1.0, 0.0) || !(radial > 0.0))
         return from_coefficients(rotation, -plain_product(rotation, z0), -std::conj(z0), 1.0);

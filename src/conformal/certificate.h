@@ -71,10 +71,10 @@ bool bijective_on_mesh(const Mesh& mesh, const Connectivity& connectivity, const
 
 // The pipeline every genus-0 map runs. solve(operators, k) runs method k of `methods` (in order
 // of preference) and returns its values, or nothing when the method found no map (it may also
-// throw SMAP_ERROR_NOT_BIJECTIVE for that). The first method whose map, solved with the
-// intrinsic Delaunay operators, is bijective on the mesh's own faces wins; else, where the mesh
-// is not Delaunay already, the first that is bijective with the mesh's own operators; else the
-// first Delaunay map that passes the certificate on the common subdivision. `values` names the
+// throw SMAP_ERROR_NOT_BIJECTIVE for that). Method by method, the first map bijective on the
+// mesh's own faces wins, solved with the intrinsic Delaunay operators or, where the mesh is not
+// Delaunay already, with the mesh's own; else the first Delaunay map that passes the
+// certificate on the common subdivision. `values` names the
 // result's per-vertex member; the result must have `refinement` and `certificate` members.
 template <class Result, class Value, class Solve>
 Result solve_certified(const Mesh& mesh, const Connectivity& connectivity, int methods, Solve&& solve,
@@ -91,26 +91,32 @@ Result solve_certified(const Mesh& mesh, const Connectivity& connectivity, int m
     const LaplaceOperators delaunay(mesh, connectivity);
     std::vector<Result> delaunay_results;
     std::string failure = what + " found no map to certify";
+    std::unique_ptr<LaplaceOperators> own;
     for (int k = 0; k < methods; ++k) {
         std::optional<Result> r = attempt(delaunay, k, failure);
-        if (!r) continue;
-        if (bijective_on_mesh(mesh, connectivity, (*r).*values)) {
+        if (r && bijective_on_mesh(mesh, connectivity, (*r).*values)) {
             r->certificate.bijective = true;
             r->certificate.delaunay_flips = delaunay.triangulation.flips();
             r->certificate.clamped_weights = delaunay.clamped_weights;
             return std::move(*r);
         }
-        delaunay_results.push_back(std::move(*r));
-    }
-    if (delaunay.triangulation.flips() > 0) {
-        const LaplaceOperators own(mesh, connectivity, false);
-        std::string ignored;
-        for (int k = 0; k < methods; ++k) {
-            // The mesh's own weights may be negative, which a method need not survive.
-            std::optional<Result> r = attempt(own, k, ignored);
-            if (r && bijective_on_mesh(mesh, connectivity, (*r).*values)) {
-                r->certificate.bijective = true;
-                return std::move(*r);
+        if (r) delaunay_results.push_back(std::move(*r));
+        // The same method with the mesh's own weights before the next method: a preferred
+        // method's map certified on the mesh's faces beats a later one's, and the second solve
+        // of a method can start from the first's answer (the solver's state, captured by solve).
+        if (delaunay.triangulation.flips() > 0) {
+            if (!own) own = std::make_unique<LaplaceOperators>(mesh, connectivity, false);
+            // The mesh's own weights may be negative, which a method need not survive: any
+            // failure here only means this attempt found nothing.
+            std::optional<Result> o;
+            try {
+                o = solve(*own, k);
+            } catch (const Error& e) {
+                if (e.status() == SMAP_ERROR_CANCELLED) throw;
+            }
+            if (o && bijective_on_mesh(mesh, connectivity, (*o).*values)) {
+                o->certificate.bijective = true;
+                return std::move(*o);
             }
         }
     }

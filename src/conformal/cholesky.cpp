@@ -344,7 +344,90 @@ long SparseCholesky::factor_nonzeros() const {
     return nnz;
 }
 
+namespace {
+
+// Forward and backward substitution for C right-hand sides in one pass over the factor each
+// way. Eigen's matrix products would pack every supernode's block for a product with C columns,
+// which costs as much as the product; here each entry of L is read once and used C times, and
+// the right-hand sides are rows of C contiguous values.
+template <int C>
+void substitute_few(const std::vector<int>& first, const std::vector<std::vector<int>>& rows,
+                    const std::vector<Eigen::MatrixXd>& blocks, double* y) {
+    const int S = int(blocks.size());
+    std::vector<double> buffer;
+    for (int s = 0; s < S; ++s) {
+        const int f = first[size_t(s)], k = first[size_t(s) + 1] - f;
+        const std::vector<int>& R = rows[size_t(s)];
+        const int r = int(R.size()), m = k + r;
+        buffer.assign(size_t(r) * C, 0.0);
+        const double* B = blocks[size_t(s)].data();
+        for (int j = 0; j < k; ++j) {
+            const double* column = B + size_t(j) * size_t(m);
+            double* xj = y + size_t(f + j) * C;
+            double x[C];
+            for (int q = 0; q < C; ++q) x[q] = xj[q] / column[j];
+            for (int q = 0; q < C; ++q) xj[q] = x[q];
+            for (int i = j + 1; i < k; ++i)
+                for (int q = 0; q < C; ++q) y[size_t(f + i) * C + q] -= column[i] * x[q];
+            double* acc = buffer.data();
+            for (int t = 0; t < r; ++t)
+                for (int q = 0; q < C; ++q) acc[size_t(t) * C + q] -= column[k + t] * x[q];
+        }
+        for (int t = 0; t < r; ++t)
+            for (int q = 0; q < C; ++q) y[size_t(R[size_t(t)]) * C + q] += buffer[size_t(t) * C + q];
+    }
+    for (int s = S - 1; s >= 0; --s) {
+        const int f = first[size_t(s)], k = first[size_t(s) + 1] - f;
+        const std::vector<int>& R = rows[size_t(s)];
+        const int r = int(R.size()), m = k + r;
+        buffer.resize(size_t(r) * C);
+        for (int t = 0; t < r; ++t)
+            for (int q = 0; q < C; ++q) buffer[size_t(t) * C + q] = y[size_t(R[size_t(t)]) * C + q];
+        const double* B = blocks[size_t(s)].data();
+        for (int j = k - 1; j >= 0; --j) {
+            const double* column = B + size_t(j) * size_t(m);
+            double x[C];
+            for (int q = 0; q < C; ++q) x[q] = y[size_t(f + j) * C + q];
+            for (int i = j + 1; i < k; ++i)
+                for (int q = 0; q < C; ++q) x[q] -= column[i] * y[size_t(f + i) * C + q];
+            const double* g = buffer.data();
+            for (int t = 0; t < r; ++t)
+                for (int q = 0; q < C; ++q) x[q] -= column[k + t] * g[size_t(t) * C + q];
+            for (int q = 0; q < C; ++q) y[size_t(f + j) * C + q] = x[q] / column[j];
+        }
+    }
+}
+
+template <int C>
+Eigen::MatrixXd solve_few(const std::vector<int>& new_of_old, const std::vector<int>& first,
+                          const std::vector<std::vector<int>>& rows, const std::vector<Eigen::MatrixXd>& blocks,
+                          const Eigen::MatrixXd& b) {
+    const int n = int(b.rows());
+    std::vector<double> y(size_t(n) * C);
+    for (int i = 0; i < n; ++i)
+        for (int q = 0; q < C; ++q) y[size_t(new_of_old[size_t(i)]) * C + q] = b(i, q);
+    substitute_few<C>(first, rows, blocks, y.data());
+    Eigen::MatrixXd out(n, C);
+    for (int i = 0; i < n; ++i)
+        for (int q = 0; q < C; ++q) out(i, q) = y[size_t(new_of_old[size_t(i)]) * C + q];
+    return out;
+}
+
+}  // namespace
+
 Eigen::MatrixXd SparseCholesky::solve(const Eigen::MatrixXd& b) const {
+    switch (b.cols()) {
+        case 1:
+            return solve_few<1>(new_of_old_, first_, rows_, blocks_, b);
+        case 2:
+            return solve_few<2>(new_of_old_, first_, rows_, blocks_, b);
+        case 3:
+            return solve_few<3>(new_of_old_, first_, rows_, blocks_, b);
+        case 4:
+            return solve_few<4>(new_of_old_, first_, rows_, blocks_, b);
+        default:
+            break;
+    }
     const int S = int(blocks_.size());
     Eigen::MatrixXd y(n_, b.cols());
     for (int i = 0; i < n_; ++i) y.row(new_of_old_[size_t(i)]) = b.row(i);

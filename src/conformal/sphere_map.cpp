@@ -409,8 +409,11 @@ std::vector<Vec3> punctured_sphere(const Mesh& mesh, const LaplaceOperators& ops
     return p;
 }
 
+// heat_flow_start: where the heat flow starts (the Gauss map when empty); it keeps the flow's
+// result, so the same flow with other operators starts from it.
 SphereMapResult uncertified_sphere_map(const Mesh& mesh, const Connectivity& c, const LaplaceOperators& ops,
-                                       const SphereMapOptions& o, const Progress& progress) {
+                                       const SphereMapOptions& o, const Progress& progress,
+                                       std::vector<Vec3>& heat_flow_start) {
     SphereMapResult r;
     const Eigen::VectorXd mass = sphere_scaled_areas(ops);
     if (o.method == SphereMethod::Punctured) {
@@ -432,7 +435,9 @@ SphereMapResult uncertified_sphere_map(const Mesh& mesh, const Connectivity& c, 
     }
     double solve_residual = 0.0;
     if (o.method == SphereMethod::HeatFlow) {
-        r = spherical_heat_flow(mesh, ops, vertex_normals(mesh), o, progress.sub(0.0, 0.95));
+        r = spherical_heat_flow(mesh, ops, heat_flow_start.empty() ? vertex_normals(mesh) : heat_flow_start, o,
+                                progress.sub(0.0, 0.95));
+        heat_flow_start = r.positions;
     } else {
         r.method = "fast";
         r.positions = fast_sphere(mesh, c, ops, o, progress.sub(0.0, 0.9), &solve_residual);
@@ -508,11 +513,13 @@ SphereMapResult sphere_map(const Mesh& mesh, const Connectivity& c, const Sphere
         methods.push_back(o);
     }
     int attempt = 0;
+    std::vector<Vec3> heat_flow_start;
     SphereMapResult r = solve_certified(
         mesh, c, int(methods.size()),
         [&](const LaplaceOperators& ops, int k) -> std::optional<SphereMapResult> {
             const double begin = std::min(0.9, 0.15 * attempt++);
-            SphereMapResult s = uncertified_sphere_map(mesh, c, ops, methods[size_t(k)], progress.sub(begin, begin + 0.1));
+            SphereMapResult s = uncertified_sphere_map(mesh, c, ops, methods[size_t(k)],
+                                                       progress.sub(begin, begin + 0.1), heat_flow_start);
             // Auto takes the heat flow only where it converged; the direct routes after it report
             // their checks in `converged` and are taken as they are.
             if (o.method == SphereMethod::Auto && methods[size_t(k)].method == SphereMethod::HeatFlow && !s.converged)

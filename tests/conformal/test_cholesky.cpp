@@ -6,6 +6,8 @@
 
 #include <Eigen/SparseCholesky>
 
+#include <cmath>
+
 using namespace smap;
 
 namespace {
@@ -52,6 +54,31 @@ TEST_CASE("cholesky_refactoring_a_matrix_of_the_same_pattern_solves_it_exactly")
     // Not positive definite: refused, also on a reused analysis.
     REQUIRE(reused.compute(B));
     CHECK_FALSE(reused.compute(SparseMatrix(-B)));
+}
+
+TEST_CASE("cholesky_solves_every_number_of_right_hand_sides_as_a_reference_factorization") {
+    // One to four columns take the substitution that reads the factor once for all of them,
+    // more take the blocked products; both must agree with Eigen's simplicial factorization,
+    // column by column, to the conditioning of the system.
+    const Mesh mesh = make_icosphere(1.0, 5);
+    const SparseMatrix A = shifted_laplacian(mesh, 0.1);
+    conformal::SparseCholesky cholesky;
+    REQUIRE(cholesky.compute(A));
+    Eigen::SimplicialLLT<SparseMatrix, Eigen::Lower> reference(A);
+    REQUIRE(reference.info() == Eigen::Success);
+    const int n = mesh.vertex_count();
+    for (int columns : {1, 2, 3, 4, 6}) {
+        Eigen::MatrixXd b(n, columns);
+        for (int q = 0; q < columns; ++q)
+            for (int i = 0; i < n; ++i) b(i, q) = std::sin(0.37 * i + q) + 0.1 * q;
+        const Eigen::MatrixXd x = cholesky.solve(b);
+        const Eigen::MatrixXd expected = reference.solve(b);
+        CAPTURE(columns);
+        REQUIRE(x.cols() == columns);
+        CHECK((x - expected).lpNorm<Eigen::Infinity>() < 1e-10 * expected.lpNorm<Eigen::Infinity>());
+        const SparseMatrix full = A.selfadjointView<Eigen::Lower>();
+        CHECK((full * x - b).lpNorm<Eigen::Infinity>() < 1e-10 * b.lpNorm<Eigen::Infinity>());
+    }
 }
 
 }  // TEST_SUITE

@@ -199,6 +199,72 @@ std::vector<Vec3> fast_sphere(const Mesh& mesh, const Connectivity& c, const Lap
 
 }  // namespace
 
+namespace {
+
+// Anderson acceleration (type II, Walker and Ni 2011) of a fixed-point iteration x <- G(x):
+// the next iterate combines the last few images so as to cancel the last few residuals
+// G(x) - x in least squares. The heat flow's tail converges linearly with a rate near 0.7,
+// set by a few slow modes that the combination removes.
+class AndersonMixing {
+public:
+    explicit AndersonMixing(int window) : window_(window) {}
+
+    // The accelerated successor of x, whose plain image is g.
+    Matrix3X next(const Matrix3X& x, const Matrix3X& g) {
+        const Matrix3X difference = g - x;
+        const Eigen::VectorXd f = Eigen::Map<const Eigen::VectorXd>(difference.data(), difference.size());
+        const Eigen::VectorXd gv = Eigen::Map<const Eigen::VectorXd>(g.data(), g.size());
+        if (previous_f_.size() == f.size()) {
+            residual_steps_.push_back(f - previous_f_);
+            image_steps_.push_back(gv - previous_g_);
+            if (int(residual_steps_.size()) > window_) {
+                residual_steps_.erase(residual_steps_.begin());
+                image_steps_.erase(image_steps_.begin());
+            }
+        }
+        previous_f_ = f;
+        previous_g_ = gv;
+        const int k = int(residual_steps_.size());
+        if (k == 0) return g;
+        Eigen::MatrixXd gram(k, k);
+        Eigen::VectorXd rhs(k);
+        for (int a = 0; a < k; ++a) {
+            rhs[a] = residual_steps_[size_t(a)].dot(f);
+            for (int b = 0; b <= a; ++b)
+                gram(a, b) = gram(b, a) = residual_steps_[size_t(a)].dot(residual_steps_[size_t(b)]);
+        }
+        // A relative ridge keeps nearly dependent steps from blowing the combination up.
+        gram.diagonal().array() += 1e-12 * gram.diagonal().maxCoeff() + std::numeric_limits<double>::min();
+        const Eigen::VectorXd gamma = gram.ldlt().solve(rhs);
+        Eigen::VectorXd mixed = gv;
+        for (int a = 0; a < k; ++a) mixed -= gamma[a] * image_steps_[size_t(a)];
+        return Eigen::Map<const Matrix3X>(mixed.data(), x.rows(), 3);
+    }
+
+    void restart() {
+        residual_steps_.clear();
+        image_steps_.clear();
+        previous_f_.resize(0);
+    }
+
+private:
+    int window_;
+    std::vector<Eigen::VectorXd> residual_steps_, image_steps_;
+    Eigen::VectorXd previous_f_, previous_g_;
+};
+
+void normalize_rows(Matrix3X& phi, const Matrix3X& fallback) {
+    for (Eigen::Index i = 0; i < phi.rows(); ++i) {
+        const double len = phi.row(i).norm();
+        if (len > 0.0 && std::isfinite(len))
+            phi.row(i) /= len;
+        else
+            phi.row(i) = fallback.row(i);
+    }
+}
+
+}  // namespace
+
 double sphere_map_residual(const Mesh& mesh, const std::vector<Vec3>& positions) {
     const Connectivity c(mesh);
     const LaplaceOperators ops(mesh, c);
@@ -227,11 +293,20 @@ SphereMapResult spherical_heat_flow(const Mesh& mesh, const LaplaceOperators& op
     }
     SphereMapResult r;
     r.method = "heat-flow";
-    Matrix3X best = phi, normal;
+    Matrix3X best = phi, normal, plain;
     double best_residual = std::numeric_limits<double>::infinity();
-    double first_residual = -1.0;
+    double first_residual = -1.0, previous_residual = std::numeric_limits<double>::infinity();
+    AndersonMixing anderson(5);
+    bool accelerated = false;
     for (int it = 0;; ++it) {
-        const double residual = tangential_laplacian(L, mass, phi, normal);
+        double residual = tangential_laplacian(L, mass, phi, normal);
+        // An accelerated step must lower the residual; else the plain step is taken and the
+        // acceleration starts over, so the flow is never worse than without it.
+        if (accelerated && !(residual < previous_residual)) {
+            phi = plain;
+            residual = tangential_laplacian(L, mass, phi, normal);
+            anderson.restart();
+        }
         if (!std::isfinite(residual)) fail(SMAP_ERROR_NUMERICAL, "heat flow diverged");
         if (first_residual < 0.0) first_residual = residual;
         if (residual < best_residual) {
@@ -254,12 +329,17 @@ SphereMapResult spherical_heat_flow(const Mesh& mesh, const LaplaceOperators& op
             const Eigen::RowVector3d p = phi.row(i);
             rhs.row(i) += tau * mass[i] * (lambda.transpose() - lambda.dot(p.transpose()) * p);
         }
-        Matrix3X next = solver.solve(Eigen::MatrixXd(rhs));
-        for (Eigen::Index i = 0; i < n; ++i) {
-            const double len = next.row(i).norm();
-            if (len > 0.0) next.row(i) /= len;
-            else next.row(i) = phi.row(i);
+        plain = solver.solve(Eigen::MatrixXd(rhs));
+        normalize_rows(plain, phi);
+        // Far from the fixed point the flow's steps are large and nonlinear, where mixing them
+        // would not help; it starts once the residual is a thousandth of the first.
+        Matrix3X next = plain;
+        accelerated = residual < 1e-3 * first_residual;
+        if (accelerated) {
+            next = anderson.next(phi, plain);
+            normalize_rows(next, plain);
         }
+        previous_residual = residual;
         phi.swap(next);
         const double by_iterations = double(it + 1) / double(std::max(o.max_iterations, 1));
         const double by_residual = first_residual > o.tolerance && residual > 0.0

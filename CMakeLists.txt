@@ -242,9 +242,11 @@ if(SMAP_BUILD_BENCH)
       target_link_options(${name} PRIVATE ${SMAP_NODE_PROGRAM_LINK_OPTIONS})
     endif()
   endforeach()
-  # bench_corpus reads the real-mesh corpus beside the checkout, ../shared/meshes.
+  # bench_corpus, bench_pants and bench_scale read the real-mesh corpus beside the checkout,
+  # ../shared/meshes.
   target_compile_definitions(bench_corpus PRIVATE SMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_compile_definitions(bench_pants PRIVATE SMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(bench_scale PRIVATE SMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 if(SMAP_FUZZ AND NOT EMSCRIPTEN)

@@ -1,11 +1,11 @@
 #include "test_support.h"
 #include "core/numbers.h"
+#include "mesh/editing.h"
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <cstdlib>
 #include <random>
 #include <sys/stat.h>
@@ -61,29 +61,6 @@ Mesh moved(Mesh mesh, const Eigen::Matrix3d& rotation, double scale) {
     return mesh;
 }
 
-// Every triangle split into four at its edge midpoints (the same surface, the input's vertices
-// first and in order).
-Mesh midpoint_subdivision(const Mesh& mesh) {
-    Mesh out;
-    out.positions = mesh.positions;
-    std::map<std::pair<int, int>, int> midpoint;
-    auto middle = [&](int a, int b) {
-        const std::pair<int, int> key(std::min(a, b), std::max(a, b));
-        const auto it = midpoint.find(key);
-        if (it != midpoint.end()) return it->second;
-        out.positions.push_back(0.5 * (mesh.positions[size_t(a)] + mesh.positions[size_t(b)]));
-        const int index = int(out.positions.size()) - 1;
-        midpoint.emplace(key, index);
-        return index;
-    };
-    for (const Face& f : mesh.faces) {
-        const int ab = middle(f[0], f[1]), bc = middle(f[1], f[2]), ca = middle(f[2], f[0]);
-        out.faces.push_back(Face{f[0], ab, ca});
-        out.faces.push_back(Face{f[1], bc, ab});
-        out.faces.push_back(Face{f[2], ca, bc});
-        out.faces.push_back(Face{ab, bc, ca});
-    }
-    return out;
-}
+Mesh midpoint_subdivision(const Mesh& mesh) { return subdivide_midpoints(mesh, Connectivity(mesh)); }
 
 }  // namespace smap::test

@@ -1143,4 +1143,52 @@ PathsSplit split_along_closed_paths(const Mesh& mesh, const std::vector<std::vec
     return r;
 }
 
+Mesh subdivide_midpoints(const Mesh& mesh, const Connectivity& connectivity) {
+    require_channel_sizes(mesh, "subdivide_midpoints");
+    Mesh out = shell_of(mesh);
+    out.positions = mesh.positions;
+    out.vertex_attributes = mesh.vertex_attributes;
+    std::vector<int> midpoint(size_t(connectivity.edge_count()), -1);
+    out.faces.reserve(4 * mesh.faces.size());
+    std::vector<int> corner_source;  // per output corner: input corner a, b (equal at a vertex)
+    corner_source.reserve(24 * mesh.faces.size());
+    for (int f = 0; f < mesh.face_count(); ++f) {
+        const Face& t = mesh.faces[size_t(f)];
+        int m[3];
+        for (int k = 0; k < 3; ++k) {
+            const int e = connectivity.edge_of(3 * f + k);  // halfedge t[k] -> t[k + 1]
+            if (midpoint[size_t(e)] < 0) {
+                const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
+                midpoint[size_t(e)] = int(out.positions.size());
+                out.positions.push_back(0.5 * (mesh.positions[size_t(a)] + mesh.positions[size_t(b)]));
+                append_blend(out.vertex_attributes, {{a, 0.5}, {b, 0.5}});
+            }
+            m[k] = midpoint[size_t(e)];
+        }
+        const int c = 3 * f;
+        auto corner = [&](int a, int b) {
+            corner_source.push_back(c + a);
+            corner_source.push_back(c + b);
+        };
+        out.faces.push_back(Face{t[0], m[0], m[2]});
+        corner(0, 0), corner(0, 1), corner(2, 0);
+        out.faces.push_back(Face{t[1], m[1], m[0]});
+        corner(1, 1), corner(1, 2), corner(0, 1);
+        out.faces.push_back(Face{t[2], m[2], m[1]});
+        corner(2, 2), corner(2, 0), corner(1, 2);
+        out.faces.push_back(Face{m[0], m[1], m[2]});
+        corner(0, 1), corner(1, 2), corner(2, 0);
+    }
+    for (const Channel& source : mesh.corner_attributes.channels()) {
+        Channel& channel = out.corner_attributes.add(source.name, source.dimension, corner_source.size() / 2);
+        const size_t d = size_t(source.dimension);
+        for (size_t corner = 0; corner < corner_source.size() / 2; ++corner)
+            for (size_t i = 0; i < d; ++i)
+                channel.values[corner * d + i] =
+                    float(0.5 * (double(source.values[size_t(corner_source[2 * corner]) * d + i]) +
+                                 double(source.values[size_t(corner_source[2 * corner + 1]) * d + i])));
+    }
+    return out;
+}
+
 }  // namespace smap

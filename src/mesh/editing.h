@@ -1,4 +1,4 @@
-// smap mesh: topological edits (cut, split, lay a path in, punch, extract, glue, weld).
+// smap mesh: topological edits (cut, split, lay a path in, punch, extract, glue, weld, subdivide).
 //
 // Every edit takes a mesh and returns a new one together with maps from the new elements back
 // to the elements they came from, so that results computed on the edited mesh can be carried
@@ -189,5 +189,11 @@ struct WeldResult {
     int welded_count = 0;         // input vertices merged into another one
 };
 WeldResult weld_vertices(const Mesh& mesh, double tolerance);
+
+// Every triangle split into four at its edge midpoints: the same surface at four times the
+// faces, the input's vertices first and in order, then one vertex per edge (in the order the
+// faces first meet them); face f's four are faces 4f .. 4f + 3, the last the middle one.
+// Vertex and corner channels are blended at the midpoints (a seam stays a seam).
+Mesh subdivide_midpoints(const Mesh& mesh, const Connectivity& connectivity);
 
 }  // namespace smap

@@ -6,6 +6,8 @@
 #include "hand_meshes.h"
 #include "mesh/editing.h"
 #include "mesh/geometry.h"
+#include "mesh/primitives.h"
+#include "mesh/topology_summary.h"
 #include "mesh/surface_point.h"
 
 #include <algorithm>
@@ -107,6 +109,39 @@ void check_linear_channels(const Mesh& m) {
 }
 
 }  // namespace
+
+TEST_CASE("midpoint_subdivision_keeps_the_surface_adds_one_vertex_per_edge_and_blends_seamed_uvs") {
+    const Mesh torus = make_torus(1.0, 0.4, 12);
+    const Connectivity c(torus);
+    Mesh textured = torus;
+    Channel& uv = textured.corner_attributes.add(kChannelUV, 2, 3 * textured.faces.size());
+    for (size_t corner = 0; corner < 3 * textured.faces.size(); ++corner) {
+        // Per-corner values that differ between the faces of a vertex: a seam everywhere.
+        uv.values[2 * corner] = float(corner);
+        uv.values[2 * corner + 1] = float(corner % 7);
+    }
+    const Mesh fine = subdivide_midpoints(textured, c);
+    CHECK(fine.vertex_count() == torus.vertex_count() + c.edge_count());
+    CHECK(fine.face_count() == 4 * torus.face_count());
+    const TopologySummary before = summarize_topology(torus, c), after = summarize_topology(fine, Connectivity(fine));
+    CHECK(after.euler_characteristic == before.euler_characteristic);
+    CHECK(after.genus == 1);
+    CHECK(std::equal(torus.positions.begin(), torus.positions.end(), fine.positions.begin()));
+    // The same surface: every new vertex is the midpoint of an input edge, and the areas agree.
+    CHECK(total_area(fine) == doctest::Approx(total_area(torus)).epsilon(1e-12));
+    const Channel* fine_uv = fine.uvs();
+    REQUIRE(fine_uv != nullptr);
+    for (int f = 0; f < torus.face_count(); ++f) {
+        // The middle face 4f + 3 has the three midpoints of face f, corner k on edge k -> k + 1.
+        for (int k = 0; k < 3; ++k) {
+            const double expected = 0.5 * (double(3 * f + k) + double(3 * f + (k + 1) % 3));
+            CHECK(fine_uv->values[2 * size_t(3 * (4 * f + 3) + k)] == doctest::Approx(expected).epsilon(1e-6));
+            const Vec3 mid = 0.5 * (torus.positions[size_t(torus.faces[size_t(f)][size_t(k)])] +
+                                    torus.positions[size_t(torus.faces[size_t(f)][size_t((k + 1) % 3)])]);
+            CHECK((fine.positions[size_t(fine.faces[size_t(4 * f + 3)][size_t(k)])] - mid).norm() < 1e-15);
+        }
+    }
+}
 
 TEST_CASE("cutting_a_non_separating_cycle_on_a_torus_adds_k_vertices_k_edges_and_two_loops") {
     const int n = 6, m = 5;

@@ -1,6 +1,7 @@
 #include "conformal/cholesky.h"
 
 #include "core/eigen_tuning.h"
+#include "core/parallel.h"
 
 #include <Eigen/Dense>
 #include <Eigen/OrderingMethods>
@@ -273,68 +274,181 @@ void SparseCholesky::analyze(const SparseMatrix& A) {
     child_count_.assign(rows_.size(), 0);
     for (int p : super_parent_)
         if (p >= 0) ++child_count_[size_t(p)];
+    schedule_subtrees();
     if (A.isCompressed()) {
         pattern_outer_.assign(A.outerIndexPtr(), A.outerIndexPtr() + n_ + 1);
         pattern_inner_.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
     }
 }
 
-bool SparseCholesky::factorize(const SparseMatrix& A) {
-    tune_eigen_blocking();  // the supernodes' dense kernels
-    // 3. Numeric factorization, multifrontal: supernodes in postorder, children's update
-    //    matrices on a stack.
-    const SparseMatrix C = permuted_lower(A, new_of_old_);
+namespace {
+
+// Flops of factoring supernode s's front (k columns, r rows below): LLT, solve, rank-k update.
+double front_work(long k, long r) {
+    return double(k) * double(k) * double(k) / 3.0 + double(k) * double(k) * double(r) +
+           double(k) * double(r) * double(r);
+}
+
+}  // namespace
+
+// Picks subtrees for the threads: starting from the roots, the heaviest subtree is replaced by
+// its children (its root joins the supernodes done last) until it weighs less than a third of
+// all subtrees left, and those are dealt to the threads heaviest first, each to the least
+// loaded. Matrices too small to gain from threads keep one subtree list.
+void SparseCholesky::schedule_subtrees() {
     const int G = int(rows_.size());
-    const std::vector<int>& child_count = child_count_;
-    const std::vector<int>& super_parent = super_parent_;
-    blocks_.assign(static_cast<size_t>(G), Eigen::MatrixXd());
+    std::vector<double> work(static_cast<size_t>(G));
+    subtree_first_.resize(size_t(G));
+    for (int s = 0; s < G; ++s) subtree_first_[size_t(s)] = s;
+    double total = 0.0;
+    for (int s = 0; s < G; ++s) {
+        work[size_t(s)] += front_work(first_[size_t(s) + 1] - first_[size_t(s)], long(rows_[size_t(s)].size()));
+        total += front_work(first_[size_t(s) + 1] - first_[size_t(s)], long(rows_[size_t(s)].size()));
+        const int p = super_parent_[size_t(s)];
+        if (p >= 0) {
+            work[size_t(p)] += work[size_t(s)];  // children precede parents: work becomes the subtree's
+            subtree_first_[size_t(p)] = std::min(subtree_first_[size_t(p)], subtree_first_[size_t(s)]);
+        }
+    }
+    std::vector<std::vector<int>> children(static_cast<size_t>(G));
+    std::vector<int> candidates;
+    for (int s = 0; s < G; ++s) {
+        const int p = super_parent_[size_t(s)];
+        if (p >= 0)
+            children[size_t(p)].push_back(s);
+        else
+            candidates.push_back(s);
+    }
+    const int threads = resolve_threads(0);
+    thread_subtrees_.assign(size_t(threads), {});
+    above_subtrees_.clear();
+    subtree_root_.assign(size_t(G), 0);
+    constexpr double kParallelFlops = 2e7;  // below this a thread would start for too little work
+    if (threads <= 1 || total < kParallelFlops) {
+        for (int root : candidates) thread_subtrees_[0].push_back(root);
+    } else {
+        double left = 0.0;
+        for (int c : candidates) left += work[size_t(c)];
+        for (int round = 0; round < 4 * G; ++round) {
+            const auto heaviest = std::max_element(candidates.begin(), candidates.end(),
+                                                   [&](int a, int b) { return work[size_t(a)] < work[size_t(b)]; });
+            const int h = *heaviest;
+            if (work[size_t(h)] <= left / 3.0 || children[size_t(h)].empty()) break;
+            candidates.erase(heaviest);
+            above_subtrees_.push_back(h);
+            left -= work[size_t(h)];
+            for (int c : children[size_t(h)]) {
+                candidates.push_back(c);
+                left += work[size_t(c)];
+            }
+        }
+        std::sort(candidates.begin(), candidates.end(),
+                  [&](int a, int b) { return work[size_t(a)] > work[size_t(b)]; });
+        std::vector<double> load(static_cast<size_t>(threads), 0.0);
+        for (int c : candidates) {
+            const size_t t = size_t(std::min_element(load.begin(), load.end()) - load.begin());
+            load[t] += work[size_t(c)];
+            thread_subtrees_[t].push_back(c);
+        }
+        std::sort(above_subtrees_.begin(), above_subtrees_.end());  // postorder among themselves
+    }
+    subtree_children_.assign(size_t(G), 0);
+    for (const std::vector<int>& roots : thread_subtrees_)
+        for (int root : roots)
+            if (super_parent_[size_t(root)] >= 0) {
+                subtree_root_[size_t(root)] = 1;
+                ++subtree_children_[size_t(super_parent_[size_t(root)])];
+            }
+}
+
+// One thread's state: its frontal workspace, the row positions of the current front, and the
+// update matrices of the supernodes it factored whose parents it has not reached yet.
+struct SparseCholesky::Front {
     struct Update {
         Eigen::MatrixXd matrix;  // lower triangle used
         int supernode;
     };
+    std::vector<double> workspace;
+    std::vector<int> position;
     std::vector<Update> stack;
-    std::vector<int> position(size_t(n_), -1);
-    // One workspace for every frontal matrix, sized for the largest: a front per supernode
-    // would be an allocation each, and the large ones (near the root) fresh pages each time.
-    Eigen::Index largest = 0;
-    for (int s = 0; s < G; ++s)
-        largest = std::max<Eigen::Index>(
-            largest, first_[size_t(s) + 1] - first_[size_t(s)] + Eigen::Index(rows_[size_t(s)].size()));
-    std::vector<double> workspace(size_t(largest * largest));
-    for (int s = 0; s < G; ++s) {
-        const int f = first_[size_t(s)], l = first_[size_t(s) + 1], k = l - f;
-        const std::vector<int>& R = rows_[size_t(s)];
-        const int r = int(R.size()), m = k + r;
-        for (int t = 0; t < k; ++t) position[size_t(f + t)] = t;
-        for (int t = 0; t < r; ++t) position[size_t(R[size_t(t)])] = k + t;
-        Eigen::Map<Eigen::MatrixXd> F(workspace.data(), m, m);
-        F.setZero();
-        for (int j = f; j < l; ++j)
-            for (SparseMatrix::InnerIterator it(C, j); it; ++it) F(position[size_t(it.row())], j - f) += it.value();
-        for (int c = 0; c < child_count[size_t(s)]; ++c) {
-            Update& u = stack.back();
-            const std::vector<int>& Rc = rows_[size_t(u.supernode)];
-            const int rc = int(Rc.size());
-            for (int b = 0; b < rc; ++b) {
-                const int pb = position[size_t(Rc[size_t(b)])];
-                for (int a = b; a < rc; ++a) F(position[size_t(Rc[size_t(a)])], pb) += u.matrix(a, b);
-            }
-            stack.pop_back();
+};
+
+bool SparseCholesky::factor_supernode(int s, const SparseMatrix& C, Front& front) {
+    const int f = first_[size_t(s)], l = first_[size_t(s) + 1], k = l - f;
+    const std::vector<int>& R = rows_[size_t(s)];
+    const int r = int(R.size()), m = k + r;
+    std::vector<int>& position = front.position;
+    for (int t = 0; t < k; ++t) position[size_t(f + t)] = t;
+    for (int t = 0; t < r; ++t) position[size_t(R[size_t(t)])] = k + t;
+    if (front.workspace.size() < size_t(m) * size_t(m)) front.workspace.resize(size_t(m) * size_t(m));
+    Eigen::Map<Eigen::MatrixXd> F(front.workspace.data(), m, m);
+    F.setZero();
+    for (int j = f; j < l; ++j)
+        for (SparseMatrix::InnerIterator it(C, j); it; ++it) F(position[size_t(it.row())], j - f) += it.value();
+    auto assemble = [&](const Eigen::MatrixXd& update, int child) {
+        const std::vector<int>& Rc = rows_[size_t(child)];
+        const int rc = int(Rc.size());
+        for (int b = 0; b < rc; ++b) {
+            const int pb = position[size_t(Rc[size_t(b)])];
+            for (int a = b; a < rc; ++a) F(position[size_t(Rc[size_t(a)])], pb) += update(a, b);
         }
-        Eigen::Ref<Eigen::MatrixXd> diagonal = F.topLeftCorner(k, k);
-        Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(diagonal);
-        if (llt.info() != Eigen::Success) return false;
-        if (r > 0) {
-            auto L21 = F.bottomLeftCorner(r, k);
-            F.topLeftCorner(k, k).triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(L21);
-            Update u;
-            u.supernode = s;
-            u.matrix = F.bottomRightCorner(r, r);
-            u.matrix.selfadjointView<Eigen::Lower>().rankUpdate(L21, -1.0);
-            if (super_parent[size_t(s)] >= 0) stack.push_back(std::move(u));
-        }
-        blocks_[size_t(s)] = F.leftCols(k);
+    };
+    // Children in this thread's subtree are on its stack, the last ones pushed; the roots of
+    // other threads' subtrees left theirs in root_updates_.
+    int stacked = child_count_[size_t(s)] - subtree_children_[size_t(s)];
+    for (int c = 0; c < stacked; ++c) {
+        assemble(front.stack.back().matrix, front.stack.back().supernode);
+        front.stack.pop_back();
     }
+    if (subtree_children_[size_t(s)] > 0)
+        for (int c = subtree_first_[size_t(s)]; c < s; ++c)
+            if (subtree_root_[size_t(c)] && super_parent_[size_t(c)] == s) {
+                assemble(root_updates_[size_t(c)], c);
+                Eigen::MatrixXd().swap(root_updates_[size_t(c)]);
+            }
+    Eigen::Ref<Eigen::MatrixXd> diagonal = F.topLeftCorner(k, k);
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(diagonal);
+    if (llt.info() != Eigen::Success) return false;
+    if (r > 0) {
+        auto L21 = F.bottomLeftCorner(r, k);
+        F.topLeftCorner(k, k).triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(L21);
+        if (super_parent_[size_t(s)] >= 0) {
+            Eigen::MatrixXd update = F.bottomRightCorner(r, r);
+            update.selfadjointView<Eigen::Lower>().rankUpdate(L21, -1.0);
+            if (subtree_root_[size_t(s)])
+                root_updates_[size_t(s)] = std::move(update);
+            else
+                front.stack.push_back({std::move(update), s});
+        }
+    }
+    blocks_[size_t(s)] = F.leftCols(k);
+    return true;
+}
+
+bool SparseCholesky::factorize(const SparseMatrix& A) {
+    tune_eigen_blocking();  // the supernodes' dense kernels
+    // 3. Numeric factorization, multifrontal: supernodes in postorder, children's update
+    //    matrices on a stack; the scheduled subtrees first, one list per thread, then the
+    //    supernodes above them.
+    const SparseMatrix C = permuted_lower(A, new_of_old_);
+    const int G = int(rows_.size());
+    blocks_.assign(static_cast<size_t>(G), Eigen::MatrixXd());
+    root_updates_.assign(static_cast<size_t>(G), Eigen::MatrixXd());
+    const int lists = int(thread_subtrees_.size());
+    std::vector<char> ok(static_cast<size_t>(lists), 1);
+    parallel_team(lists, [&](int member, int team, TeamBarrier&) {
+        Front front;
+        front.position.assign(size_t(n_), -1);
+        for (int list = member; list < lists; list += team)
+            for (int root : thread_subtrees_[size_t(list)])
+                for (int s = subtree_first_[size_t(root)]; s <= root && ok[size_t(list)]; ++s)
+                    if (!factor_supernode(s, C, front)) ok[size_t(list)] = 0;
+    });
+    if (std::find(ok.begin(), ok.end(), 0) != ok.end()) return false;
+    Front front;
+    front.position.assign(size_t(n_), -1);
+    for (int s : above_subtrees_)
+        if (!factor_supernode(s, C, front)) return false;
     return true;
 }
 

@@ -7,7 +7,10 @@
 // classical multifrontal method: Eigen's AMD ordering, the elimination tree in postorder,
 // fundamental supernodes merged with small parents (relaxed amalgamation), and for each
 // supernode a dense frontal matrix factored with Eigen's dense LLT, triangular solve and
-// rank-k update, so that almost all flops run in dense kernels.
+// rank-k update, so that almost all flops run in dense kernels. Disjoint subtrees of the
+// elimination tree share no data until their parents: natively (and in the threaded wasm
+// build) the largest are split between the cores, then the supernodes above them run on the
+// calling thread.
 #pragma once
 
 #include "mesh/geometry.h"
@@ -32,11 +35,17 @@ public:
 
     int rows() const { return n_; }
     long factor_nonzeros() const;
+    // How many threads the numeric factorization of the analyzed pattern splits its subtrees
+    // between (1 for small matrices and without threads).
+    int factorization_threads() const { return int(thread_subtrees_.size()); }
 
 private:
     bool same_pattern(const SparseMatrix& A) const;
     void analyze(const SparseMatrix& A);
     bool factorize(const SparseMatrix& A);
+    void schedule_subtrees();
+    struct Front;
+    bool factor_supernode(int s, const SparseMatrix& C, Front& front);
 
     int n_ = 0;
     std::vector<int> pattern_outer_, pattern_inner_;  // of the analyzed matrix
@@ -45,6 +54,14 @@ private:
     std::vector<int> first_;                   // supernode s has columns [first_[s], first_[s+1])
     std::vector<std::vector<int>> rows_;       // rows below the supernode's diagonal block
     std::vector<Eigen::MatrixXd> blocks_;      // (k + r) x k: L11 (lower) stacked on L21
+    // The schedule: subtrees (given by their roots, each the contiguous supernodes
+    // [subtree_first_[root], root]) handed to each thread, and the supernodes above them.
+    std::vector<int> subtree_first_;
+    std::vector<std::vector<int>> thread_subtrees_;
+    std::vector<int> above_subtrees_;
+    std::vector<char> subtree_root_;     // its update matrix is passed to the parent by hand, not on a stack
+    std::vector<int> subtree_children_;  // per supernode: how many of its children are such roots
+    std::vector<Eigen::MatrixXd> root_updates_;
 };
 
 }  // namespace smap::conformal

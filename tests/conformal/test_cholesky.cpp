@@ -1,4 +1,5 @@
 #include "conformal/cholesky.h"
+#include "core/parallel.h"
 #include "mesh/geometry.h"
 #include "mesh/primitives.h"
 
@@ -79,6 +80,30 @@ TEST_CASE("cholesky_solves_every_number_of_right_hand_sides_as_a_reference_facto
         const SparseMatrix full = A.selfadjointView<Eigen::Lower>();
         CHECK((full * x - b).lpNorm<Eigen::Infinity>() < 1e-10 * b.lpNorm<Eigen::Infinity>());
     }
+}
+
+TEST_CASE("cholesky_split_between_threads_solves_as_the_reference_and_refuses_an_indefinite_matrix") {
+    // Large enough for the subtrees of the elimination tree to be factored on every core.
+    const Mesh mesh = make_icosphere(1.0, 6);
+    const SparseMatrix A = shifted_laplacian(mesh, 0.1);
+    conformal::SparseCholesky cholesky;
+    REQUIRE(cholesky.compute(A));
+    CHECK(cholesky.factorization_threads() == smap::resolve_threads(0));
+    Eigen::SimplicialLLT<SparseMatrix, Eigen::Lower> reference(A);
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(mesh.vertex_count(), -1.0, 3.0);
+    const Eigen::VectorXd expected = reference.solve(b);
+    for (int round = 0; round < 3; ++round) {  // a refactorization reuses the schedule
+        CAPTURE(round);
+        CHECK((cholesky.solve(b) - expected).lpNorm<Eigen::Infinity>() < 1e-10 * expected.lpNorm<Eigen::Infinity>());
+        REQUIRE(cholesky.compute(A));
+    }
+    // Indefinite matrices are refused, whichever thread meets the first bad pivot.
+    CHECK_FALSE(cholesky.compute(SparseMatrix(-A)));
+    SparseMatrix last_bad = A;
+    last_bad.coeffRef(mesh.vertex_count() - 1, mesh.vertex_count() - 1) = -1e6;
+    CHECK_FALSE(cholesky.compute(last_bad));
+    REQUIRE(cholesky.compute(A));
+    CHECK((cholesky.solve(b) - expected).lpNorm<Eigen::Infinity>() < 1e-10 * expected.lpNorm<Eigen::Infinity>());
 }
 
 }  // TEST_SUITE

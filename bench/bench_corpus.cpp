@@ -34,10 +34,6 @@
 #include <utility>
 #include <vector>
 
-#ifndef SMAP_SOURCE_DIR
-#define SMAP_SOURCE_DIR "."
-#endif
-
 using namespace smap;
 using namespace smap::bench;
 
@@ -120,7 +116,7 @@ conformal::DistortionSummary layout_distortion(const uniformization::Fundamental
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string corpus = std::string(SMAP_SOURCE_DIR) + "/../shared/meshes";
+    std::string corpus = default_corpus_directory();
     int count = 5;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -133,11 +129,7 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    std::error_code missing;
-    if (!std::filesystem::is_directory(corpus, missing)) {
-        std::printf("bench_corpus: %s not found, skipped\n", corpus.c_str());
-        return 0;
-    }
+    if (!corpus_present(corpus, "bench_corpus")) return 0;
     const std::vector<CorpusMesh> meshes = load_corpus(corpus);
     Table table("corpus", "vertices", "-");
 

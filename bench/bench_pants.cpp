@@ -19,10 +19,6 @@
 #include <optional>
 #include <string>
 
-#ifndef SMAP_SOURCE_DIR
-#define SMAP_SOURCE_DIR "."
-#endif
-
 using namespace smap;
 using namespace smap::bench;
 
@@ -41,7 +37,7 @@ const Vec3 kDirections[5] = {Vec3(0.3, 0.2, 1.0), Vec3(-0.4, 0.1, 0.9), Vec3(0.9
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string corpus = std::string(SMAP_SOURCE_DIR) + "/../shared/meshes";
+    std::string corpus = default_corpus_directory();
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--corpus" && i + 1 < argc) {

@@ -28,10 +28,6 @@
 #include <filesystem>
 #include <string>
 
-#ifndef SMAP_SOURCE_DIR
-#define SMAP_SOURCE_DIR "."
-#endif
-
 using namespace smap;
 using namespace smap::bench;
 
@@ -120,7 +116,7 @@ void measure_stages(Table& table, const Family& family, const std::string& path,
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string corpus = std::string(SMAP_SOURCE_DIR) + "/../shared/meshes";
+    std::string corpus = default_corpus_directory();
     int levels = 2, uniformization_levels = 2;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -135,11 +131,7 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    std::error_code missing;
-    if (!std::filesystem::is_directory(corpus, missing)) {
-        std::printf("bench_scale: %s not found, skipped\n", corpus.c_str());
-        return 0;
-    }
+    if (!corpus_present(corpus, "bench_scale")) return 0;
     const std::string scratch = (std::filesystem::temp_directory_path() / "smap-bench-scale").string();
     std::filesystem::create_directories(scratch);
     const Family families[] = {{Job::sphere, "sphere", "nefertiti.obj", 3.0},
@@ -156,7 +148,8 @@ int main(int argc, char** argv) {
             measure_stages(table, family, path, scratch);
         }
     }
-    std::filesystem::remove_all(scratch, missing);
+    std::error_code ignored;
+    std::filesystem::remove_all(scratch, ignored);
     table.print();
     return 0;
 }

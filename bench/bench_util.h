@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <string>
@@ -236,6 +237,20 @@ inline double vertices_option(int argc, char** argv, const char* program, double
         return -1;
     }
     return vertices;
+}
+
+// The real-mesh corpus: ../shared/meshes beside the checkout, for the programs whose CMake
+// target defines SMAP_SOURCE_DIR (bench_corpus, bench_pants, bench_scale).
+#ifdef SMAP_SOURCE_DIR
+inline std::string default_corpus_directory() { return std::string(SMAP_SOURCE_DIR) + "/../shared/meshes"; }
+#endif
+
+// Whether the corpus folder is there; if not, says that `program` skipped its rows.
+inline bool corpus_present(const std::string& directory, const char* program) {
+    std::error_code missing;
+    if (std::filesystem::is_directory(directory, missing)) return true;
+    std::printf("%s: %s not found, skipped\n", program, directory.c_str());
+    return false;
 }
 
 // A primitive with about `vertices` vertices, for primitives whose vertex count grows with the

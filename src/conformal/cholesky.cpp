@@ -352,6 +352,10 @@ void SparseCholesky::schedule_subtrees() {
         }
         std::sort(above_subtrees_.begin(), above_subtrees_.end());  // postorder among themselves
     }
+    above_index_.assign(size_t(n_), -1);
+    above_columns_ = 0;
+    for (int a : above_subtrees_)
+        for (int j = first_[size_t(a)]; j < first_[size_t(a) + 1]; ++j) above_index_[size_t(j)] = above_columns_++;
     subtree_children_.assign(size_t(G), 0);
     for (const std::vector<int>& roots : thread_subtrees_)
         for (int root : roots)
@@ -458,23 +462,21 @@ long SparseCholesky::factor_nonzeros() const {
     return nnz;
 }
 
-namespace {
-
 // Forward and backward substitution for C right-hand sides in one pass over the factor each
 // way. Eigen's matrix products would pack every supernode's block for a product with C columns,
 // which costs as much as the product; here each entry of L is read once and used C times, and
-// the right-hand sides are rows of C contiguous values.
+// the right-hand sides are rows of C contiguous values. The scheduled subtrees run on the
+// threads as in the factorization: going forward, a subtree's updates to the rows of the
+// supernodes above all subtrees are summed in a buffer per thread, added in after; going
+// backward, the supernodes above come first and every subtree only reads them.
 template <int C>
-void substitute_few(const std::vector<int>& first, const std::vector<std::vector<int>>& rows,
-                    const std::vector<Eigen::MatrixXd>& blocks, double* y) {
-    const int S = int(blocks.size());
-    std::vector<double> buffer;
-    for (int s = 0; s < S; ++s) {
-        const int f = first[size_t(s)], k = first[size_t(s) + 1] - f;
-        const std::vector<int>& R = rows[size_t(s)];
+void SparseCholesky::substitute(double* y) const {
+    auto forward = [&](int s, double* above_delta, std::vector<double>& buffer) {
+        const int f = first_[size_t(s)], k = first_[size_t(s) + 1] - f;
+        const std::vector<int>& R = rows_[size_t(s)];
         const int r = int(R.size()), m = k + r;
         buffer.assign(size_t(r) * C, 0.0);
-        const double* B = blocks[size_t(s)].data();
+        const double* B = blocks_[size_t(s)].data();
         for (int j = 0; j < k; ++j) {
             const double* column = B + size_t(j) * size_t(m);
             double* xj = y + size_t(f + j) * C;
@@ -487,17 +489,20 @@ void substitute_few(const std::vector<int>& first, const std::vector<std::vector
             for (int t = 0; t < r; ++t)
                 for (int q = 0; q < C; ++q) acc[size_t(t) * C + q] -= column[k + t] * x[q];
         }
-        for (int t = 0; t < r; ++t)
-            for (int q = 0; q < C; ++q) y[size_t(R[size_t(t)]) * C + q] += buffer[size_t(t) * C + q];
-    }
-    for (int s = S - 1; s >= 0; --s) {
-        const int f = first[size_t(s)], k = first[size_t(s) + 1] - f;
-        const std::vector<int>& R = rows[size_t(s)];
+        for (int t = 0; t < r; ++t) {
+            const int row = R[size_t(t)], above = above_delta ? above_index_[size_t(row)] : -1;
+            double* target = above >= 0 ? above_delta + size_t(above) * C : y + size_t(row) * C;
+            for (int q = 0; q < C; ++q) target[q] += buffer[size_t(t) * C + q];
+        }
+    };
+    auto backward = [&](int s, std::vector<double>& buffer) {
+        const int f = first_[size_t(s)], k = first_[size_t(s) + 1] - f;
+        const std::vector<int>& R = rows_[size_t(s)];
         const int r = int(R.size()), m = k + r;
         buffer.resize(size_t(r) * C);
         for (int t = 0; t < r; ++t)
             for (int q = 0; q < C; ++q) buffer[size_t(t) * C + q] = y[size_t(R[size_t(t)]) * C + q];
-        const double* B = blocks[size_t(s)].data();
+        const double* B = blocks_[size_t(s)].data();
         for (int j = k - 1; j >= 0; --j) {
             const double* column = B + size_t(j) * size_t(m);
             double x[C];
@@ -509,36 +514,57 @@ void substitute_few(const std::vector<int>& first, const std::vector<std::vector
                 for (int q = 0; q < C; ++q) x[q] -= column[k + t] * g[size_t(t) * C + q];
             for (int q = 0; q < C; ++q) y[size_t(f + j) * C + q] = x[q] / column[j];
         }
+    };
+    const int lists = int(thread_subtrees_.size());
+    std::vector<std::vector<double>> above_delta(static_cast<size_t>(lists));
+    parallel_team(lists, [&](int member, int team, TeamBarrier&) {
+        std::vector<double> buffer;
+        for (int list = member; list < lists; list += team) {
+            std::vector<double>& delta = above_delta[size_t(list)];
+            delta.assign(size_t(above_columns_) * C, 0.0);
+            for (int root : thread_subtrees_[size_t(list)])
+                for (int s = subtree_first_[size_t(root)]; s <= root; ++s) forward(s, delta.data(), buffer);
+        }
+    });
+    for (int column = 0; column < n_; ++column) {
+        const int above = above_index_[size_t(column)];
+        if (above < 0) continue;
+        for (const std::vector<double>& delta : above_delta)
+            for (int q = 0; q < C; ++q) y[size_t(column) * C + q] += delta[size_t(above) * C + q];
     }
+    std::vector<double> buffer;
+    for (int s : above_subtrees_) forward(s, nullptr, buffer);
+    for (auto s = above_subtrees_.rbegin(); s != above_subtrees_.rend(); ++s) backward(*s, buffer);
+    parallel_team(lists, [&](int member, int team, TeamBarrier&) {
+        std::vector<double> own;
+        for (int list = member; list < lists; list += team)
+            for (int root : thread_subtrees_[size_t(list)])
+                for (int s = root; s >= subtree_first_[size_t(root)]; --s) backward(s, own);
+    });
 }
 
 template <int C>
-Eigen::MatrixXd solve_few(const std::vector<int>& new_of_old, const std::vector<int>& first,
-                          const std::vector<std::vector<int>>& rows, const std::vector<Eigen::MatrixXd>& blocks,
-                          const Eigen::MatrixXd& b) {
-    const int n = int(b.rows());
-    std::vector<double> y(size_t(n) * C);
-    for (int i = 0; i < n; ++i)
-        for (int q = 0; q < C; ++q) y[size_t(new_of_old[size_t(i)]) * C + q] = b(i, q);
-    substitute_few<C>(first, rows, blocks, y.data());
-    Eigen::MatrixXd out(n, C);
-    for (int i = 0; i < n; ++i)
-        for (int q = 0; q < C; ++q) out(i, q) = y[size_t(new_of_old[size_t(i)]) * C + q];
+Eigen::MatrixXd SparseCholesky::solve_few(const Eigen::MatrixXd& b) const {
+    std::vector<double> y(size_t(n_) * C);
+    for (int i = 0; i < n_; ++i)
+        for (int q = 0; q < C; ++q) y[size_t(new_of_old_[size_t(i)]) * C + q] = b(i, q);
+    substitute<C>(y.data());
+    Eigen::MatrixXd out(n_, C);
+    for (int i = 0; i < n_; ++i)
+        for (int q = 0; q < C; ++q) out(i, q) = y[size_t(new_of_old_[size_t(i)]) * C + q];
     return out;
 }
-
-}  // namespace
 
 Eigen::MatrixXd SparseCholesky::solve(const Eigen::MatrixXd& b) const {
     switch (b.cols()) {
         case 1:
-            return solve_few<1>(new_of_old_, first_, rows_, blocks_, b);
+            return solve_few<1>(b);
         case 2:
-            return solve_few<2>(new_of_old_, first_, rows_, blocks_, b);
+            return solve_few<2>(b);
         case 3:
-            return solve_few<3>(new_of_old_, first_, rows_, blocks_, b);
+            return solve_few<3>(b);
         case 4:
-            return solve_few<4>(new_of_old_, first_, rows_, blocks_, b);
+            return solve_few<4>(b);
         default:
             break;
     }

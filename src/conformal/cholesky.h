@@ -46,6 +46,10 @@ private:
     void schedule_subtrees();
     struct Front;
     bool factor_supernode(int s, const SparseMatrix& C, Front& front);
+    template <int C>
+    void substitute(double* y) const;
+    template <int C>
+    Eigen::MatrixXd solve_few(const Eigen::MatrixXd& b) const;
 
     int n_ = 0;
     std::vector<int> pattern_outer_, pattern_inner_;  // of the analyzed matrix
@@ -61,6 +65,8 @@ private:
     std::vector<int> above_subtrees_;
     std::vector<char> subtree_root_;     // its update matrix is passed to the parent by hand, not on a stack
     std::vector<int> subtree_children_;  // per supernode: how many of its children are such roots
+    std::vector<int> above_index_;       // per column of a supernode above all subtrees: its index among them, else -1
+    int above_columns_ = 0;
     std::vector<Eigen::MatrixXd> root_updates_;
 };
 

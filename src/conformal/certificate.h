@@ -74,8 +74,8 @@ bool bijective_on_mesh(const Mesh& mesh, const Connectivity& connectivity, const
 // throw SMAP_ERROR_NOT_BIJECTIVE for that). Method by method, the first map bijective on the
 // mesh's own faces wins, solved with the intrinsic Delaunay operators or, where the mesh is not
 // Delaunay already, with the mesh's own; else the first Delaunay map that passes the
-// certificate on the common subdivision. `values` names the
-// result's per-vertex member; the result must have `refinement` and `certificate` members.
+// certificate on the common subdivision. `values` names the result's per-vertex member; the
+// result must have `refinement` and `certificate` members.
 template <class Result, class Value, class Solve>
 Result solve_certified(const Mesh& mesh, const Connectivity& connectivity, int methods, Solve&& solve,
                        std::vector<Value> Result::*values, const std::string& what) {

@@ -320,11 +320,12 @@ void SparseCholesky::schedule_subtrees() {
             candidates.push_back(s);
     }
     const int threads = resolve_threads(0);
-    thread_subtrees_.assign(size_t(threads), {});
+    constexpr double kParallelFlops = 2e7;  // below this a thread would start for too little work
+    const bool parallel = threads > 1 && total >= kParallelFlops;
+    thread_subtrees_.assign(size_t(parallel ? threads : 1), {});
     above_subtrees_.clear();
     subtree_root_.assign(size_t(G), 0);
-    constexpr double kParallelFlops = 2e7;  // below this a thread would start for too little work
-    if (threads <= 1 || total < kParallelFlops) {
+    if (!parallel) {
         for (int root : candidates) thread_subtrees_[0].push_back(root);
     } else {
         double left = 0.0;
@@ -366,8 +367,10 @@ void SparseCholesky::schedule_subtrees() {
 }
 
 // One thread's state: its frontal workspace, the row positions of the current front, and the
-// update matrices of the supernodes it factored whose parents it has not reached yet.
+// update matrices of the supernodes it factored whose parents it has not reached yet; the
+// subtree roots' update matrices go to the shared `root_updates` (one slot per supernode).
 struct SparseCholesky::Front {
+    std::vector<Eigen::MatrixXd>* root_updates = nullptr;
     struct Update {
         Eigen::MatrixXd matrix;  // lower triangle used
         int supernode;
@@ -398,8 +401,8 @@ bool SparseCholesky::factor_supernode(int s, const SparseMatrix& C, Front& front
         }
     };
     // Children in this thread's subtree are on its stack, the last ones pushed; the roots of
-    // other threads' subtrees left theirs in root_updates_.
-    int stacked = child_count_[size_t(s)] - subtree_children_[size_t(s)];
+    // other threads' subtrees left theirs in root_updates.
+    const int stacked = child_count_[size_t(s)] - subtree_children_[size_t(s)];
     for (int c = 0; c < stacked; ++c) {
         assemble(front.stack.back().matrix, front.stack.back().supernode);
         front.stack.pop_back();
@@ -407,8 +410,9 @@ bool SparseCholesky::factor_supernode(int s, const SparseMatrix& C, Front& front
     if (subtree_children_[size_t(s)] > 0)
         for (int c = subtree_first_[size_t(s)]; c < s; ++c)
             if (subtree_root_[size_t(c)] && super_parent_[size_t(c)] == s) {
-                assemble(root_updates_[size_t(c)], c);
-                Eigen::MatrixXd().swap(root_updates_[size_t(c)]);
+                std::vector<Eigen::MatrixXd>& root_updates = *front.root_updates;
+                assemble(root_updates[size_t(c)], c);
+                Eigen::MatrixXd().swap(root_updates[size_t(c)]);
             }
     Eigen::Ref<Eigen::MatrixXd> diagonal = F.topLeftCorner(k, k);
     Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(diagonal);
@@ -420,7 +424,7 @@ bool SparseCholesky::factor_supernode(int s, const SparseMatrix& C, Front& front
             Eigen::MatrixXd update = F.bottomRightCorner(r, r);
             update.selfadjointView<Eigen::Lower>().rankUpdate(L21, -1.0);
             if (subtree_root_[size_t(s)])
-                root_updates_[size_t(s)] = std::move(update);
+                (*front.root_updates)[size_t(s)] = std::move(update);
             else
                 front.stack.push_back({std::move(update), s});
         }
@@ -437,11 +441,12 @@ bool SparseCholesky::factorize(const SparseMatrix& A) {
     const SparseMatrix C = permuted_lower(A, new_of_old_);
     const int G = int(rows_.size());
     blocks_.assign(static_cast<size_t>(G), Eigen::MatrixXd());
-    root_updates_.assign(static_cast<size_t>(G), Eigen::MatrixXd());
+    std::vector<Eigen::MatrixXd> root_updates(static_cast<size_t>(G));
     const int lists = int(thread_subtrees_.size());
     std::vector<char> ok(static_cast<size_t>(lists), 1);
     parallel_team(lists, [&](int member, int team, TeamBarrier&) {
         Front front;
+        front.root_updates = &root_updates;
         front.position.assign(size_t(n_), -1);
         for (int list = member; list < lists; list += team)
             for (int root : thread_subtrees_[size_t(list)])
@@ -450,6 +455,7 @@ bool SparseCholesky::factorize(const SparseMatrix& A) {
     });
     if (std::find(ok.begin(), ok.end(), 0) != ok.end()) return false;
     Front front;
+    front.root_updates = &root_updates;
     front.position.assign(size_t(n_), -1);
     for (int s : above_subtrees_)
         if (!factor_supernode(s, C, front)) return false;

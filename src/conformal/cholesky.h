@@ -9,8 +9,8 @@
 // supernode a dense frontal matrix factored with Eigen's dense LLT, triangular solve and
 // rank-k update, so that almost all flops run in dense kernels. Disjoint subtrees of the
 // elimination tree share no data until their parents: natively (and in the threaded wasm
-// build) the largest are split between the cores, then the supernodes above them run on the
-// calling thread.
+// build) the factorization and the solves split the largest between the cores, then run the
+// supernodes above them on the calling thread.
 #pragma once
 
 #include "mesh/geometry.h"
@@ -67,7 +67,6 @@ private:
     std::vector<int> subtree_children_;  // per supernode: how many of its children are such roots
     std::vector<int> above_index_;       // per column of a supernode above all subtrees: its index among them, else -1
     int above_columns_ = 0;
-    std::vector<Eigen::MatrixXd> root_updates_;
 };
 
 }  // namespace smap::conformal

@@ -39,6 +39,7 @@ TEST_CASE("cholesky_refactoring_a_matrix_of_the_same_pattern_solves_it_exactly")
     for (double shift : {1.0, 10.0, 0.01}) {
         const SparseMatrix A = shifted_laplacian(mesh, shift);
         REQUIRE(reused.compute(A));
+        CHECK(reused.factorization_threads() == 1);  // too little work to start a thread for
         conformal::SparseCholesky fresh;
         REQUIRE(fresh.compute(A));
         CAPTURE(shift);

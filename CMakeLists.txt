@@ -171,10 +171,10 @@ if(SMAP_BUILD_TESTS)
   target_link_libraries(smap_tests PRIVATE smap_test_main)
   target_compile_options(smap_tests PRIVATE ${SMAP_WARNINGS})
   # Two ctest shards of about equal time, so that `ctest --parallel 2` keeps both cores busy: the
-  # surface-map suites with the signatures, and every other suite (a new suite lands there, so
-  # none is left out). Balanced under AddressSanitizer, the slowest run: there the volume suite
-  # alone weighs about as much as the surface maps.
-  set(SMAP_TEST_MAP_SUITES "surfacemap,uniformization,apps,signature")
+  # surface-map suites, and every other suite (a new suite lands there, so none is left out).
+  # Balanced under AddressSanitizer, the slowest run: there the surface maps take 470 s of CPU,
+  # the volume suite 340 s and the signatures 80 s.
+  set(SMAP_TEST_MAP_SUITES "surfacemap,uniformization,apps")
   if(EMSCRIPTEN)
     target_link_options(smap_tests PRIVATE ${SMAP_NODE_PROGRAM_LINK_OPTIONS})
     add_test(NAME smap_tests_wasm_maps COMMAND node --no-experimental-fetch $<TARGET_FILE:smap_tests> -ts=${SMAP_TEST_MAP_SUITES})

@@ -27,7 +27,8 @@
  *    smap_*_options_default_sized, which writes that many bytes and no more, so a program built
  *    with this header stays safe with later libraries; bindings that cannot use the macro call
  *    the _sized function with their struct's size. The plain functions (for programs built
- *    with headers before 0.3) write the struct as smap 0.2 has it. Output structs (*_info, *_report, *_fit, *_measures) never change: new
+ *    with headers before 0.3) write the struct as smap 0.2 has it (a struct added later: as its
+ *    first header has it). Output structs (*_info, *_report, *_fit, *_measures) never change: new
  *    figures come with new calls.
  *  - Text is returned as a NUL-terminated UTF-8 string owned by the library (const char**
  *    out-pointers): it stays valid until the next call on the same handle, or for

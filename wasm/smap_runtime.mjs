@@ -284,12 +284,13 @@ class Frame {
         return ptr;
     }
 
-    // The options struct `cName` of smap.h as the library's defaults (cName + '_default' fills
-    // it), then the fields `values` names: a field the header gains keeps its default.
+    // The options struct `cName` of smap.h as the library's defaults (cName + '_default_sized'
+    // fills it at this header's size), then the fields `values` names: a field the header gains
+    // keeps its default.
     inOptions(cName, values = {}) {
         const struct = headerStruct(cName);
         const ptr = this.outStruct(struct);
-        this.rt.call(`${cName}_default`, ptr);
+        this.rt.call(`${cName}_default_sized`, ptr, struct.size);
         writeFields(this.rt.heap, struct, ptr, values);
         return ptr;
     }

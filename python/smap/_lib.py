@@ -480,13 +480,16 @@ def _check_struct_sizes(lib: ctypes.CDLL) -> None:
     number = lib.smap_version()
     if number // 100 != PACKAGE_VERSION[0] * 100 + PACKAGE_VERSION[1]:
         return  # a later library reports its own, larger sizes
+    # The library's struct is the largest size its _sized call accepts (the others are earlier
+    # headers'): probed up to four times this package's size, in steps of the struct's alignment.
     for struct, default_name in OPTIONS_DEFAULTS.items():
-        scratch = ctypes.create_string_buffer(max(4096, 4 * ctypes.sizeof(struct)))  # room if it drifted
-        options = ctypes.cast(scratch, POINTER(struct)).contents
-        getattr(lib, default_name)(ctypes.byref(options))
-        if options.struct_size != ctypes.sizeof(struct):
-            raise ImportError(f"{struct.__name__}: the library's struct has {options.struct_size} bytes, "
-                              f"this package's {ctypes.sizeof(struct)}")
+        size, step = ctypes.sizeof(struct), ctypes.alignment(struct)
+        scratch = ctypes.cast(ctypes.create_string_buffer(4 * size), POINTER(struct))
+        sized = getattr(lib, default_name + "_sized")
+        accepted = [n for n in range(step, 4 * size + 1, step) if sized(scratch, n) == 0]
+        if not accepted or accepted[-1] != size:
+            found = accepted[-1] if accepted else "no"
+            raise ImportError(f"{struct.__name__}: the library's struct has {found} bytes, this package's {size}")
 
 
 def load() -> ctypes.CDLL:

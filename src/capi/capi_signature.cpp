@@ -36,9 +36,23 @@ signature::SignatureOptions signature_options(const smap_signature_options* opti
     return s;
 }
 
+// This library's whole smap_signature_distance_options.
+smap_status full_signature_distance_options_default(smap_signature_distance_options* options) {
+    return guarded([&] {
+        start_options(options);
+        const signature::SignatureDistanceOptions d;
+        options->starts = d.starts;
+        options->max_iterations = d.max_iterations;
+        options->tolerance = d.tolerance;
+        options->fit_rotation = d.fit_rotation ? 1 : 0;
+        options->symmetric = d.symmetric ? 1 : 0;
+        options->metric = SMAP_SIGNATURE_METRIC_L2;
+    });
+}
+
 signature::SignatureDistanceOptions distance_options(const smap_signature_distance_options* options) {
     const smap_signature_distance_options o =
-        options_or_default(options, smap_signature_distance_options_default, "smap_signature_distance_options",
+        options_or_default(options, full_signature_distance_options_default, "smap_signature_distance_options",
                            {kSignatureDistanceOptionsSize_0_4_0});
     if (!std::isfinite(o.tolerance)) fail(SMAP_ERROR_INVALID_ARGUMENT, "options.tolerance is not finite");
     signature::SignatureDistanceOptions d;
@@ -144,22 +158,15 @@ SMAP_API smap_status smap_signature_options_default_sized(smap_signature_options
     return default_options_sized(options, struct_size, smap_signature_options_default, "smap_signature_options");
 }
 
+// The plain call writes the struct as first released (0.4.0), as the other plain calls do theirs.
 SMAP_API smap_status smap_signature_distance_options_default(smap_signature_distance_options* options) {
-    return guarded([&] {
-        start_options(options);
-        const signature::SignatureDistanceOptions d;
-        options->starts = d.starts;
-        options->max_iterations = d.max_iterations;
-        options->tolerance = d.tolerance;
-        options->fit_rotation = d.fit_rotation ? 1 : 0;
-        options->symmetric = d.symmetric ? 1 : 0;
-        options->metric = SMAP_SIGNATURE_METRIC_L2;
-    });
+    return default_options_sized(options, kSignatureDistanceOptionsSize_0_4_0, full_signature_distance_options_default,
+                                 "smap_signature_distance_options", {kSignatureDistanceOptionsSize_0_4_0});
 }
 
 SMAP_API smap_status smap_signature_distance_options_default_sized(smap_signature_distance_options* options,
                                                                    size_t struct_size) {
-    return default_options_sized(options, struct_size, smap_signature_distance_options_default,
+    return default_options_sized(options, struct_size, full_signature_distance_options_default,
                                  "smap_signature_distance_options", {kSignatureDistanceOptionsSize_0_4_0});
 }
 

@@ -163,11 +163,9 @@ const std::vector<int>& loop_of(const MapObject& m, int32_t of_target, size_t in
         fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, "loop " + std::to_string(index) + " of " + std::to_string(loops.size()));
     return loops[index];
 }
-}  // namespace
 
-extern "C" {
-
-SMAP_API smap_status smap_map_options_default(smap_map_options* options) {
+// This library's whole smap_map_options.
+smap_status full_map_options_default(smap_map_options* options) {
     return guarded([&] {
         start_options(options);
         options->sphere_method = SMAP_SPHERE_AUTO;
@@ -196,8 +194,19 @@ SMAP_API smap_status smap_map_options_default(smap_map_options* options) {
     });
 }
 
+}  // namespace
+
+extern "C" {
+
+// Programs built with headers before 0.3 call this one, with the struct of 0.2 (which 0.3 kept):
+// it writes that much and no more, whatever fields later releases add.
+SMAP_API smap_status smap_map_options_default(smap_map_options* options) {
+    return default_options_sized(options, kMapOptionsSize_0_3, full_map_options_default, "smap_map_options",
+                                 {kMapOptionsSize_0_1, kMapOptionsSize_0_3, kMapOptionsSize_0_4});
+}
+
 SMAP_API smap_status smap_map_options_default_sized(smap_map_options* options, size_t struct_size) {
-    return default_options_sized(options, struct_size, smap_map_options_default, "smap_map_options",
+    return default_options_sized(options, struct_size, full_map_options_default, "smap_map_options",
                                  {kMapOptionsSize_0_1, kMapOptionsSize_0_3, kMapOptionsSize_0_4});
 }
 
@@ -208,7 +217,7 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
         const MeshObject& t = mesh_object(target, "target");
         require_pointer(out_map, "out_map");
         const smap_map_options given =
-            options_or_default(options, smap_map_options_default, "smap_map_options",
+            options_or_default(options, full_map_options_default, "smap_map_options",
                                {kMapOptionsSize_0_1, kMapOptionsSize_0_3, kMapOptionsSize_0_4});
         surfacemap::MapOptions map_options;
         surfacemap::Genus0Options& o = map_options.genus0;

@@ -40,10 +40,6 @@ constexpr double kFirstStep = 8.0 * kDegree;
 constexpr double kHandoverStep = 0.25 * kDegree;
 constexpr double kLastStep = 0.01 * kDegree;
 constexpr int kMaxEvaluations = 120;
-// The pose-keeping candidate wins when its distance exceeds the best by less than this fraction
-// (where the distance cannot tell the candidates apart, as for a sphere, the candidates differ
-// by the discretization's noise, a fraction of a percent).
-constexpr double kPoseTie = 0.05;
 
 const char* axes_name(AxesKind kind) {
     switch (kind) {

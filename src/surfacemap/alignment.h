@@ -85,6 +85,12 @@
 
 namespace smap::surfacemap {
 
+// Both alignments (on the sphere, and in space for surfaces of higher genus) keep the authored
+// pose when its distance exceeds the best by less than this fraction: where the distance cannot
+// tell the candidates apart, as for a sphere, they differ by the discretization's noise, a
+// fraction of a percent.
+inline constexpr double kPoseTie = 0.05;
+
 struct Landmark {
     int source_vertex = -1;
     int target_vertex = -1;

@@ -19,7 +19,6 @@ namespace {
 constexpr int kSamples = 384;
 constexpr int kRefined = 3;
 constexpr int kIcpRounds = 20;
-constexpr double kPoseTie = 0.05;
 
 // Every k-th vertex, about `count` of them.
 std::vector<Vec3> sample_vertices(const Mesh& mesh, int count) {

@@ -4,39 +4,67 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace smap::volume {
 
 namespace {
 
-// Golden sections shrink the bracket (a quarter of the distance wide) to 0.618^20 of its width:
-// far below the discretization's error.
-constexpr int kGoldenSteps = 20;
+// The bracket of the first maximum is refined until the maximum is known to this fraction of an
+// edge (far below the discretization's error), in at most kMaxRefinements distance queries.
+constexpr double kRadiusTolerance = 1e-3;
+constexpr int kMaxRefinements = 40;
 constexpr int kMaxMarchSteps = 200;
 
+struct RaySample {
+    double t, d;
+};
+
+// The largest value of the upper envelope min_i (d_i + |t - t_i|) between neighbouring samples,
+// and where it lies: a 1-Lipschitz function stays below it.
+struct EnvelopePeak {
+    double t, bound;
+    size_t after;  // the peak lies between samples after and after + 1
+};
+
+EnvelopePeak envelope_peak(const std::vector<RaySample>& samples) {
+    EnvelopePeak best{samples[0].t, samples[0].d, 0};
+    for (size_t i = 0; i + 1 < samples.size(); ++i) {
+        const RaySample& a = samples[i];
+        const RaySample& b = samples[i + 1];
+        const double bound = 0.5 * (a.d + b.d + (b.t - a.t));
+        if (bound > best.bound) best = {std::clamp(0.5 * (a.t + b.t + b.d - a.d), a.t, b.t), bound, i};
+    }
+    return best;
+}
+
+// The distance to the boundary along the ray is 1-Lipschitz in t, so its maximum over a bracket
+// is found by Piyavskii's method: sample where the envelope of the samples peaks until that
+// peak exceeds the best sample by at most the tolerance. Near the medial axis the distance is a
+// kink with slopes near 1 and -1, which the envelope meets in one or two samples, where golden
+// sections took twenty; those queries are the expensive ones (there much of the boundary is
+// nearly as close as the nearest point, and the tree must look at all of it).
 double radius_along_ray(const Solid& solid, const Vec3& v, const Vec3& inward, double cap, double edge) {
     const auto distance = [&](double t) { return std::min(cap, solid.tree().closest(v + t * inward, cap).distance); };
-    double lo = 0.0, mid = 0.0, mid_distance = 0.0;
+    double lo = 0.0, mid = 0.0, mid_distance = 0.0, lo_distance = 0.0;
     for (int step = 0; step < kMaxMarchSteps; ++step) {
         const double t = mid + std::max(0.25 * mid_distance, 0.5 * edge);
         const double d = distance(t);
         if (d >= cap) return cap;
         if (d < mid_distance) {
-            // The first maximum lies in [lo, t]: golden-section search for it.
-            double a = lo, b = t;
-            const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-            double x1 = b - g * (b - a), x2 = a + g * (b - a);
-            double f1 = distance(x1), f2 = distance(x2);
-            for (int k = 0; k < kGoldenSteps; ++k) {
-                if (f1 < f2) {
-                    a = x1, x1 = x2, f1 = f2, x2 = a + g * (b - a), f2 = distance(x2);
-                } else {
-                    b = x2, x2 = x1, f2 = f1, x1 = b - g * (b - a), f1 = distance(x1);
-                }
+            // The first maximum lies in [lo, t].
+            std::vector<RaySample> samples{{lo, lo_distance}, {mid, mid_distance}, {t, d}};
+            double best = mid_distance;
+            for (int k = 0; k < kMaxRefinements; ++k) {
+                const EnvelopePeak peak = envelope_peak(samples);
+                if (peak.bound - best <= kRadiusTolerance * edge) break;
+                const double value = distance(peak.t);
+                best = std::max(best, value);
+                samples.insert(samples.begin() + std::ptrdiff_t(peak.after) + 1, RaySample{peak.t, value});
             }
-            return std::max({mid_distance, f1, f2});
+            return best;
         }
-        lo = mid, mid = t, mid_distance = d;
+        lo = mid, lo_distance = mid_distance, mid = t, mid_distance = d;
     }
     return mid_distance;
 }

@@ -11,7 +11,9 @@
 //
 // The distance along the ray is 1-Lipschitz: it grows like t up to the medial axis and falls
 // behind it. We march with steps of a quarter of the distance (no faster than half an edge),
-// then refine the bracket of the first maximum by golden sections.
+// then find the maximum in the bracket of the first one by Piyavskii's method for 1-Lipschitz
+// functions, to a thousandth of an edge (at most 40 more distance queries; usually one to three,
+// the distance being a kink at the medial axis).
 #pragma once
 
 #include "volume/solid.h"

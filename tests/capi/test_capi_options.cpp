@@ -15,8 +15,12 @@ namespace {
 
 constexpr unsigned char kUntouchedByte = 0xAB;
 
-// The 0.1 smap_map_options: everything before the method field.
+// The 0.1 smap_map_options: everything before the method field; 0.2's and 0.3's, before the
+// pairing.
 constexpr size_t kMapOptionsSize_0_1 = offsetof(smap_map_options, method);
+constexpr size_t kMapOptionsSize_0_3 = offsetof(smap_map_options, pairing);
+// smap_signature_distance_options as first released, before the metric.
+constexpr size_t kSignatureDistanceOptionsSize_0_4_0 = offsetof(smap_signature_distance_options, metric);
 
 template <class Options>
 void check_sized_equals_plain(smap_status (*plain)(Options*), smap_status (*sized)(Options*, size_t)) {
@@ -27,6 +31,23 @@ void check_sized_equals_plain(smap_status (*plain)(Options*), smap_status (*size
     REQUIRE(sized(&b, sizeof b) == SMAP_OK);
     CHECK(a.struct_size == sizeof(Options));
     CHECK(std::memcmp(&a, &b, sizeof a) == 0);
+}
+
+// A struct that grew after its plain call shipped: the plain call (which programs built with
+// that older header use) writes the struct as it was then, `first_size` bytes and no more, the
+// same bytes as _sized at that size.
+template <class Options>
+void check_plain_writes_its_first_size(smap_status (*plain)(Options*), smap_status (*sized)(Options*, size_t),
+                                       size_t first_size) {
+    REQUIRE(first_size < sizeof(Options));
+    std::vector<unsigned char> a(sizeof(Options) + 16, kUntouchedByte), b(a);
+    REQUIRE((plain)(reinterpret_cast<Options*>(a.data())) == SMAP_OK);
+    REQUIRE(sized(reinterpret_cast<Options*>(b.data()), first_size) == SMAP_OK);
+    CHECK(reinterpret_cast<Options*>(a.data())->struct_size == first_size);
+    CHECK(std::memcmp(a.data(), b.data(), a.size()) == 0);
+    size_t touched = 0;
+    for (size_t i = first_size; i < a.size(); ++i) touched += a[i] != kUntouchedByte;
+    CHECK(touched == 0);
 }
 
 }  // namespace
@@ -62,7 +83,15 @@ TEST_SUITE("capi") {
         CHECK(touched == 0);
     }
 
-    TEST_CASE("every _sized default at this header's size equals the plain call's") {
+    TEST_CASE("the plain defaults of structs that grew write them as their first header had them") {
+        check_plain_writes_its_first_size(&(smap_map_options_default), &smap_map_options_default_sized,
+                                          kMapOptionsSize_0_3);
+        check_plain_writes_its_first_size(&(smap_signature_distance_options_default),
+                                          &smap_signature_distance_options_default_sized,
+                                          kSignatureDistanceOptionsSize_0_4_0);
+    }
+
+    TEST_CASE("every other _sized default at this header's size equals the plain call's") {
         // The parentheses call the exported functions, not the header's macros.
         check_sized_equals_plain(&(smap_mesh_options_default), &smap_mesh_options_default_sized);
         check_sized_equals_plain(&(smap_disk_map_options_default), &smap_disk_map_options_default_sized);
@@ -70,12 +99,9 @@ TEST_SUITE("capi") {
         check_sized_equals_plain(&(smap_annulus_map_options_default), &smap_annulus_map_options_default_sized);
         check_sized_equals_plain(&(smap_harmonic_map_options_default), &smap_harmonic_map_options_default_sized);
         check_sized_equals_plain(&(smap_uniformization_options_default), &smap_uniformization_options_default_sized);
-        check_sized_equals_plain(&(smap_map_options_default), &smap_map_options_default_sized);
         check_sized_equals_plain(&(smap_volmap_options_default), &smap_volmap_options_default_sized);
         check_sized_equals_plain(&(smap_volmap_measure_options_default), &smap_volmap_measure_options_default_sized);
         check_sized_equals_plain(&(smap_signature_options_default), &smap_signature_options_default_sized);
-        check_sized_equals_plain(&(smap_signature_distance_options_default),
-                                 &smap_signature_distance_options_default_sized);
         check_sized_equals_plain(&(smap_shape_distance_options_default), &smap_shape_distance_options_default_sized);
     }
 }

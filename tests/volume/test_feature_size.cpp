@@ -43,11 +43,15 @@ TEST_SUITE("volume") {
 
     TEST_CASE("the inner medial radius of a ball is its radius, and the cap bounds it") {
         const double radius = 2.0;
-        const double coarse = worst_relative_error(make_icosphere(radius, 3), radius, 10.0);
-        const double fine = worst_relative_error(make_icosphere(radius, 4), radius, 10.0);
+        // 3.8% with 162 vertices, 1.5% with 642. Every ray here ends at the centre, where all the
+        // boundary is equally near, so each distance query there visits every triangle: a finer
+        // ball costs the square of its size.
+        const double coarse = worst_relative_error(make_icosphere(radius, 2), radius, 10.0);
+        const double fine = worst_relative_error(make_icosphere(radius, 3), radius, 10.0);
         CAPTURE(coarse);
         CAPTURE(fine);
-        CHECK(coarse < 0.02);
+        CHECK(coarse < 0.05);
+        CHECK(fine < 0.02);
         CHECK(fine < 0.5 * coarse);
         const Mesh ball = make_icosphere(radius, 3);
         const std::vector<double> capped =

@@ -6,8 +6,8 @@
 // certified bijective, the texture shows on the target, the curves are drawn in the pairs' hues
 // and the pairing is worded; that the CURVES.json files the page saves reproduce the page's map
 // through the JS API in Node (the same forward table, to 1e-12); that Cancel stops a map by
-// curves; and that different curve counts, a patch bounded by three curves and a torus get the
-// library's messages. Any page error fails it.
+// curves; and that different curve counts, a patch bounded by three curves (loaded from a
+// CURVES.json of three vertex links) and a torus get the library's messages. Any page error fails it.
 //
 //   SMAP_WASM_DIR=build-wasm node tests/web/curves.test.mjs
 //
@@ -94,13 +94,39 @@ async function addClickedLoop(page, role) {
         }
         console.log(`${role}: the clicks at ${ring.map(([x, y]) => `(${x.toFixed(0)}, ${y.toFixed(0)})`)} close into ` +
                     `${cycle.length} vertices, ${new Set(cycle).size} distinct; trying another spot`);
+        // The button's own click handler, without Playwright scrolling the page to it and back.
         for (let k = 0; k < 3; ++k) {
-            await page.click('#curve-undo');
+            await page.evaluate(() => document.getElementById('curve-undo').click());
             await idle(page);
         }
-        await canvas.scrollIntoViewIfNeeded();
     }
     assert.fail(`no simple loop of three clicks found on the ${role}`);
+}
+
+// The links of the vertices farthest along +x, -x and +y: three simple closed vertex cycles, apart
+// from each other on a closed surface of a few hundred vertices or more.
+function farApartVertexLinks(positions, triangles) {
+    const n = positions.length / 3;
+    const extreme = (axis, sign) => {
+        let best = 0;
+        for (let v = 1; v < n; ++v) if (sign * positions[3 * v + axis] > sign * positions[3 * best + axis]) best = v;
+        return best;
+    };
+    const link = (v) => {
+        const next = new Map();
+        for (let t = 0; t < triangles.length; t += 3)
+            for (let k = 0; k < 3; ++k)
+                if (triangles[t + k] === v) next.set(triangles[t + (k + 1) % 3], triangles[t + (k + 2) % 3]);
+        const start = next.keys().next().value;
+        const cycle = [start];
+        for (let u = next.get(start); u !== start; u = next.get(u)) cycle.push(u);
+        assert.equal(cycle.length, next.size, `the link of vertex ${v} is one cycle`);
+        return cycle;
+    };
+    const loops = [extreme(0, 1), extreme(0, -1), extreme(1, 1)].map(link);
+    const all = loops.flat();
+    assert.equal(new Set(all).size, all.length, 'the three links are disjoint');
+    return loops;
 }
 
 // Waits for the map's result or for a new error (the page may still show the last one).
@@ -121,6 +147,9 @@ async function saveCurves(page, role) {
 }
 
 test('the demo maps a genus-0 pair by feature curves picked on both surfaces', { timeout: 600000 }, async (t) => {
+    const { createSmap } = await import(pathToFileURL(path.join(wasmDir, 'smap.mjs')).href);
+    const smap = await createSmap();
+    const loadMesh = async (name) => smap.Mesh.fromBytes(new Uint8Array(await readFile(path.join(repositoryRoot, 'data', name))), name);
     const { page, pageErrors, scratch } = await openDemo(t);
 
     // A map first: its source and target are the surfaces the curves go on.
@@ -209,10 +238,7 @@ test('the demo maps a genus-0 pair by feature curves picked on both surfaces', {
     s = await curvesState(page);
     assert.deepEqual(saved.source.doc, { curves: s.source.curves });
     assert.deepEqual(saved.target.doc, { curves: s.target.curves });
-    const { createSmap } = await import(pathToFileURL(path.join(wasmDir, 'smap.mjs')).href);
-    const smap = await createSmap();
-    const load = async (name) => smap.Mesh.fromBytes(new Uint8Array(await readFile(path.join(repositoryRoot, 'data', name))), name);
-    const sphere = await load('checker_sphere.glb'), blob = await load('blob.glb');
+    const sphere = await loadMesh('checker_sphere.glb'), blob = await loadMesh('blob.glb');
     const map = smap.SurfaceMap.create(sphere, blob, { sourceCurves: saved.source.doc.curves, targetCurves: saved.target.doc.curves });
     try {
         const forward = map.forward();
@@ -257,11 +283,22 @@ test('the demo maps a genus-0 pair by feature curves picked on both surfaces', {
     assert.match(message, /2 feature curves and the target 1/);
     assert.match(message, /cannot be used/);
 
-    // A patch bounded by three curves (three loops on each sphere: three disks and a pants).
-    for (const role of ['source', 'target']) {
+    // A patch bounded by three curves (three loops on each sphere: three disks and a pants), loaded
+    // as CURVES.json: the links of three vertices far apart.
+    for (const [role, name] of [['source', 'checker_sphere.glb'], ['target', 'blob.glb']]) {
+        const mesh = await loadMesh(name);
+        let loops;
+        try {
+            loops = farApartVertexLinks(mesh.positions(), mesh.triangles());
+        } finally {
+            mesh.dispose();
+        }
         await page.selectOption('#curve-role', role);
-        while ((await curvesState(page))[role].curves.length > 0) await page.click('#curve-remove');
-        for (let k = 0; k < 3; ++k) await addClickedLoop(page, role);
+        await page.setInputFiles('#curve-load', { name: `${role}.curves.json`, mimeType: 'application/json',
+                                                  buffer: Buffer.from(JSON.stringify({ curves: loops })) });
+        await page.waitForFunction(([r, n]) => window.smapDemo.featureCurves[r].curves.length === n, [role, loops.length],
+                                   { timeout: 30000 });
+        await idle(page);
     }
     s = await curvesState(page);
     assert.deepEqual([s.source.curves.length, s.target.curves.length], [3, 3]);

@@ -74,6 +74,9 @@ endif()
 if(SMAP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options(-fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/cmake/sanitizer-ignorelist.txt)
+  endif()
 endif()
 if(EMSCRIPTEN)
   # The library throws smap::Error internally and catches it at the C ABI. Native wasm
@@ -148,6 +151,10 @@ endif()
 # The test and benchmark programs of a wasm build are Node programs reading the checkout's files.
 set(SMAP_NODE_PROGRAM_LINK_OPTIONS -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sWASM_ASYNC_COMPILATION=0
     -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB -sTOTAL_STACK=4MB)
+# The test programs link at -O1 (their objects are compiled as the library's): binaryen's -O3 pass
+# over the 6 MB suite took 43 s of the link and changed nothing measurable in its run time. The
+# module users load and the benchmarks keep -O3.
+set(SMAP_NODE_TEST_LINK_OPTIONS ${SMAP_NODE_PROGRAM_LINK_OPTIONS} -O1)
 if(SMAP_BUILD_CLI AND NOT EMSCRIPTEN)
   file(GLOB SMAP_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cli/*.cpp)
   add_executable(smap_cli ${SMAP_CLI_SOURCES})
@@ -171,12 +178,12 @@ if(SMAP_BUILD_TESTS)
   target_link_libraries(smap_tests PRIVATE smap_test_main)
   target_compile_options(smap_tests PRIVATE ${SMAP_WARNINGS})
   # Two ctest shards of about equal time, so that `ctest --parallel 2` keeps both cores busy: the
-  # surface-map suites, and every other suite (a new suite lands there, so none is left out).
-  # Balanced under AddressSanitizer, the slowest run: there the surface maps take 470 s of CPU,
-  # the volume suite 340 s and the signatures 80 s.
-  set(SMAP_TEST_MAP_SUITES "surfacemap,uniformization,apps")
+  # surface-map suite, and every other suite (a new suite lands there, so none is left out).
+  # Balanced under AddressSanitizer, the slowest run: there the surface maps take 156 s and the
+  # rest 165 s (uniformization 14 s, apps 12 s).
+  set(SMAP_TEST_MAP_SUITES "surfacemap")
   if(EMSCRIPTEN)
-    target_link_options(smap_tests PRIVATE ${SMAP_NODE_PROGRAM_LINK_OPTIONS})
+    target_link_options(smap_tests PRIVATE ${SMAP_NODE_TEST_LINK_OPTIONS})
     add_test(NAME smap_tests_wasm_maps COMMAND node --no-experimental-fetch $<TARGET_FILE:smap_tests> -ts=${SMAP_TEST_MAP_SUITES})
     add_test(NAME smap_tests_wasm_others COMMAND node --no-experimental-fetch $<TARGET_FILE:smap_tests> -tse=${SMAP_TEST_MAP_SUITES})
     if(SMAP_WASM_THREADS)
@@ -186,7 +193,7 @@ if(SMAP_BUILD_TESTS)
       add_executable(smap_volume_tests ${SMAP_VOLUME_TEST_SOURCES})
       target_link_libraries(smap_volume_tests PRIVATE smap_test_main)
       target_compile_options(smap_volume_tests PRIVATE ${SMAP_WARNINGS})
-      target_link_options(smap_volume_tests PRIVATE ${SMAP_NODE_PROGRAM_LINK_OPTIONS})
+      target_link_options(smap_volume_tests PRIVATE ${SMAP_NODE_TEST_LINK_OPTIONS})
       add_test(NAME smap_volume_tests_wasm_mt COMMAND node --no-experimental-fetch $<TARGET_FILE:smap_volume_tests>)
     endif()
   else()

@@ -12,7 +12,7 @@
 #                failure on any row that is not certified; skipped where ../shared is absent
 #   mutants      scripts/mutants.sh: five plausible bugs compiled into copies of the test programs
 #                (build-release, SMAP_BUILD_MUTANTS); the stage fails if the suite misses one
-#   asan         RelWithDebInfo build with AddressSanitizer + UndefinedBehaviorSanitizer, and ctest
+#   asan         RelWithDebInfo build (clang) with AddressSanitizer + UndefinedBehaviorSanitizer, and ctest
 #   wasm         Emscripten build: smap_core.mjs/.wasm + smap.mjs, and the doctest suite as wasm
 #   wasm-test    the doctest suite under Node (ctest), then the node:test suite of smap.mjs, then
 #                the TypeScript check of its declarations smap.d.mts (tsc -p tests/ts)
@@ -82,9 +82,13 @@ stage_corpus() {
 }
 
 stage_asan() {
-  # RelWithDebInfo at -O1 -g1: with both sanitizers, -O2 -g costs four times the compile time
-  # (240 s instead of 57 s of CPU for the glTF reader), and line tables are all a report needs.
-  smap_configure_native "$asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSMAP_SANITIZE=ON -DSMAP_BUILD_TESTS=ON \
+  # Clang, whose ignore list (cmake/sanitizer-ignorelist.txt) leaves Eigen's kernels
+  # uninstrumented: against GCC's build of the same suite, 500 s of CPU to build instead of 1270
+  # and 190 s to test instead of 630 s, on two cores. The release build stays GCC's, so both
+  # compilers build the whole library. RelWithDebInfo at -O1 -g1: with both sanitizers, -O2 -g
+  # costs four times the compile time, and line tables are all a report needs.
+  smap_configure_native "$asan" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSMAP_SANITIZE=ON -DSMAP_BUILD_TESTS=ON \
     -DSMAP_BUILD_CLI=OFF -DSMAP_BUILD_BENCH=OFF \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG"
   smap_build "$asan"
@@ -92,7 +96,7 @@ stage_asan() {
   scratch="$(mktemp -d /tmp/smap-test-scratch.XXXXXX)"
   SMAP_TEST_SCRATCH="$scratch" \
   # No detect_stack_use_after_return: its fake stacks doubled the suite's time under ASan (a
-  # surface-map test: 14 s -> 27 s), and -Wreturn-local-addr catches the common case.
+  # surface-map test: 14 s -> 27 s), and -Wreturn-stack-address catches the common case.
   ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1" \
   UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
     ctest --test-dir "$asan" "${ctest_args[@]}"

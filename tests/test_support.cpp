@@ -51,7 +51,7 @@ Mesh jittered_torus(double R, double r, int nu, int nv, double jitter, unsigned 
 Eigen::Matrix3d random_rotation(unsigned seed) {
     std::mt19937 rng(seed);
     std::normal_distribution<double> normal;
-    const Eigen::Quaterniond q(normal(rng), normal(rng), normal(rng), normal(rng));
+    const Eigen::Quaterniond q{normal(rng), normal(rng), normal(rng), normal(rng)};
     return q.normalized().toRotationMatrix();
 }
 

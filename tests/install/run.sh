@@ -38,9 +38,14 @@ cc -std=c99 -Wall -Wextra -pedantic -Werror "$here/consumer.c" -o "$work/pkgconf
    $(pkg-config --cflags --libs smap) -Wl,-rpath,"$libdir"
 "$work/pkgconfig-consumer"
 # 3. A subproject: its own build of the libraries, nothing else of smap's. The consumer's build
-# type "None" (no optimization flags) must stand, and keeps this compile of the whole library short.
+# type "None" (no optimization flags) must stand, and keeps this compile of the whole library short;
+# clang where there is one (a consumer with the other compiler than the release build's), whose
+# unoptimized build of the library takes 106 s of CPU where GCC's takes 240 s.
 root="$(cd "$here/../.." && pwd)"
-cmake -S "$here/subproject" -B "$work/subproject" -DSMAP_SOURCE="$root" -DCMAKE_BUILD_TYPE=None >"$work/subproject.log"
+subproject_compilers=()
+command -v clang++ >/dev/null && subproject_compilers=(-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++)
+cmake -S "$here/subproject" -B "$work/subproject" -DSMAP_SOURCE="$root" -DCMAKE_BUILD_TYPE=None \
+  "${subproject_compilers[@]}" >"$work/subproject.log"
 cmake --build "$work/subproject" --target consumer -j "${SMAP_JOBS:-2}" >>"$work/subproject.log"
 "$work/subproject/consumer"
 # 4. The Python package from the prefix alone: listed by the install, imported through PYTHONPATH

@@ -25,7 +25,7 @@ Mesh jittered_disk(int resolution, double jitter, unsigned seed) {
     std::uniform_real_distribution<double> offset(-jitter, jitter);
     const double h = 1.0 / resolution;
     for (int v = 0; v < m.vertex_count(); ++v)
-        if (!c.is_boundary_vertex(v)) m.positions[size_t(v)] += Vec3(offset(random) * h, offset(random) * h, 0.0);
+        if (!c.is_boundary_vertex(v)) m.positions[size_t(v)] += Vec3{offset(random) * h, offset(random) * h, 0.0};
     return m;
 }
 

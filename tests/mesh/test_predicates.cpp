@@ -43,9 +43,10 @@ TEST_CASE("orientation_matches_exact_integer_determinants_on_near_coplanar_tripl
     std::uniform_int_distribution<long long> factor(-3, 3), noise(-1, 1);
     int checked = 0, zero = 0, naive_wrong = 0, wrong = 0;
     for (int i = 0; i < 20000; ++i) {
-        const Int3 a(coordinate(rng), coordinate(rng), coordinate(rng));
-        const Int3 b(coordinate(rng), coordinate(rng), coordinate(rng));
-        const Int3 c = factor(rng) * a + factor(rng) * b + Int3(noise(rng), noise(rng), noise(rng));
+        const Int3 a{coordinate(rng), coordinate(rng), coordinate(rng)};
+        const Int3 b{coordinate(rng), coordinate(rng), coordinate(rng)};
+        const long long fa = factor(rng), fb = factor(rng);
+        const Int3 c = fa * a + fb * b + Int3{noise(rng), noise(rng), noise(rng)};
         if (c.cwiseAbs().maxCoeff() >= (1 << 20)) continue;
         const int expected = integer_orientation(a, b, c);
         const Vec3 x = scaled(a), y = scaled(b), z = scaled(c);
@@ -74,7 +75,7 @@ TEST_CASE("orientation_is_exact_on_tiny_spherical_triangles") {
     int wrong = 0, naive_wrong = 0, total = 0;
     for (double e : {1e-9, 1e-11, 1e-13})
         for (int i = 0; i < 2000; ++i) {
-            const Vec3 p = Vec3(normal(rng), normal(rng), normal(rng)).normalized();
+            const Vec3 p = Vec3{normal(rng), normal(rng), normal(rng)}.normalized();
             const Vec3 t1 = p.unitOrthogonal(), t2 = p.cross(t1);
             const double angle = 0.3 + 2.5 * (i % 97) / 97.0;  // between the two edges
             const Vec3 a = p;

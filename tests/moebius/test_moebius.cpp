@@ -16,7 +16,7 @@ namespace {
 
 Vec3 random_unit(std::mt19937& rng) {
     std::normal_distribution<double> g;
-    return Vec3(g(rng), g(rng), g(rng)).normalized();
+    return Vec3{g(rng), g(rng), g(rng)}.normalized();
 }
 
 }  // namespace

@@ -51,7 +51,7 @@ TEST_CASE("refinement_link_is_the_identity_of_the_surface_both_ways") {
     double worst_position = 0.0, worst_back = 0.0;
     int outside = 0, wrong_face = 0;
     for (int f = 0; f < input->face_count(); ++f) {
-        Vec3 b(uniform(rng), uniform(rng), uniform(rng));
+        Vec3 b{uniform(rng), uniform(rng), uniform(rng)};
         b /= b.sum();
         const SurfacePoint p{f, b};
         const Location l = link.a_to_b(p);

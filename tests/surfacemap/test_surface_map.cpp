@@ -62,7 +62,7 @@ TEST_CASE("sphere_locator_recovers_barycentric_coordinates_of_interpolated_point
         int wrong_face = 0;
         for (int i = 0; i < 2000; ++i) {
             const int f = int(rng() % sphere.faces.size());
-            Vec3 b(uniform(rng), uniform(rng), uniform(rng));
+            Vec3 b{uniform(rng), uniform(rng), uniform(rng)};
             b /= b.sum();
             const Location l = locator.locate(interpolate(dirs, sphere.faces[size_t(f)], b).normalized());
             CHECK(l.inside);
@@ -116,7 +116,7 @@ TEST_CASE("sphere_locator_is_exact_on_a_sphere_map_that_squeezes_a_hemisphere_to
     int wrong_face = 0, outside = 0;
     double worst = 0.0;
     for (int f = 0; f < sphere.face_count(); ++f) {
-        Vec3 b(uniform(rng), uniform(rng), uniform(rng));
+        Vec3 b{uniform(rng), uniform(rng), uniform(rng)};
         b /= b.sum();
         const Location l = locator.locate(interpolate(dirs, sphere.faces[size_t(f)], b));
         if (!l.inside) ++outside;
@@ -163,7 +163,7 @@ TEST_CASE("sphere_locator_keeps_full_precision_for_a_query_off_the_sphere_in_tri
         const Face& t = sphere.faces[size_t(f)];
         if (!((rotation.transpose() * dirs[size_t(t[0])]).z() < -0.999)) continue;
         smallest_edge = std::min(smallest_edge, (dirs[size_t(t[1])] - dirs[size_t(t[0])]).norm());
-        Vec3 b(uniform(rng), uniform(rng), uniform(rng));
+        Vec3 b{uniform(rng), uniform(rng), uniform(rng)};
         b /= b.sum();
         const Vec3 p = interpolate(dirs, t, b).normalized();
         Vec3 w = wide.inverse() * p;  // p's central projection onto the wide triangle
@@ -185,7 +185,7 @@ TEST_CASE("moebius_fit_is_exact_for_three_pairs_and_recovers_a_transformation_fr
     const Moebius truth{Complex(1.2, 0.3), Complex(-0.4, 0.5), Complex(0.2, -0.1), Complex(0.9, 0.2)};
     std::mt19937 rng(3);
     std::normal_distribution<double> normal;
-    auto random_direction = [&] { return Vec3(normal(rng), normal(rng), normal(rng)).normalized(); };
+    auto random_direction = [&] { return Vec3{normal(rng), normal(rng), normal(rng)}.normalized(); };
     std::vector<Vec3> from, to;
     for (int i = 0; i < 3; ++i) {
         from.push_back(random_direction());

@@ -42,7 +42,7 @@ TEST_CASE("closest points on triangles and through the tree agree with brute for
     const TriangleTree tree(m.positions, m.faces);
     Random random(5);
     for (int i = 0; i < 200; ++i) {
-        const Vec3 q = 3.0 * Vec3(random.uniform() - 0.5, random.uniform() - 0.5, random.uniform() - 0.5);
+        const Vec3 q = 3.0 * Vec3{random.uniform() - 0.5, random.uniform() - 0.5, random.uniform() - 0.5};
         double best = 1e300;
         for (const Face& f : m.faces)
             best = std::min(best, (closest_point_on_triangle(q, m.positions[size_t(f[0])], m.positions[size_t(f[1])],
@@ -65,7 +65,7 @@ TEST_CASE("winding numbers are one inside, zero outside, and survive a hole in t
     const TriangleTree holed_tree(holed.positions, holed.faces);
     Random random(3);
     for (int i = 0; i < 300; ++i) {
-        const Vec3 q = 2.4 * Vec3(random.uniform() - 0.5, random.uniform() - 0.5, random.uniform() - 0.5);
+        const Vec3 q = 2.4 * Vec3{random.uniform() - 0.5, random.uniform() - 0.5, random.uniform() - 0.5};
         const double r = q.norm();
         if (std::abs(r - 1.0) < 0.05) continue;  // the polyhedron is not quite the sphere
         const double expected = r < 1.0 ? 1.0 : 0.0;

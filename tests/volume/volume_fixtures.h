@@ -42,7 +42,7 @@ inline PointMatrix interior_points(const smap::volume::Solid& solid, int count, 
     PointMatrix p(count, 3);
     const Vec3 lo = solid.box().min, extent = solid.box().max - solid.box().min;
     for (int i = 0; i < count;) {
-        const Vec3 q = lo + Vec3(random.uniform(), random.uniform(), random.uniform()).cwiseProduct(extent);
+        const Vec3 q = lo + Vec3{random.uniform(), random.uniform(), random.uniform()}.cwiseProduct(extent);
         if (solid.contains(q)) p.row(i++) = q.transpose();
     }
     return p;

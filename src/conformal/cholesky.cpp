@@ -120,66 +120,97 @@ struct Supernodes {
     std::vector<int> parent;             // -1 for roots
 };
 
-// struct(j), sorted, from C(:, j) and the structures of j's children; mark[i] == j flags rows
-// already taken.
-std::vector<int> column_structure(const SparseMatrix& C, int j, const std::vector<int>& children,
-                                  const std::vector<std::vector<int>>& structure, std::vector<int>& mark) {
-    std::vector<int> s;
-    mark[size_t(j)] = j;
-    for (SparseMatrix::InnerIterator it(C, j); it; ++it)
-        if (it.row() > j && mark[size_t(it.row())] != j) {
-            mark[size_t(it.row())] = j;
-            s.push_back(int(it.row()));
-        }
-    for (int c : children) {
-        for (int i : structure[size_t(c)])
-            if (i > j && mark[size_t(i)] != j) {
-                mark[size_t(i)] = j;
-                s.push_back(i);
-            }
+// Nonzeros of each column of L, diagonal included, without forming L: a column's count is the
+// number of row subtrees of the elimination tree that hold it, counted by the leaves of each row
+// subtree and the least common ancestors of consecutive leaves (Gilbert, Ng and Peyton), in
+// O(nnz(C) alpha(n)). C is given by its lower triangle with its columns in a postorder of the
+// tree (as fill_reducing_order leaves them), so that each subtree is a range of columns.
+std::vector<int> column_counts(const SparseMatrix& C, const std::vector<int>& parent) {
+    const int n = int(C.rows());
+    std::vector<int> count(size_t(n), 0), first_descendant(size_t(n), -1), max_first(size_t(n), -1),
+        previous_leaf(size_t(n), -1), ancestor(static_cast<size_t>(n));
+    for (int k = 0; k < n; ++k) {
+        if (first_descendant[size_t(k)] == -1) count[size_t(k)] = 1;  // a leaf of the tree
+        for (int j = k; j != -1 && first_descendant[size_t(j)] == -1; j = parent[size_t(j)])
+            first_descendant[size_t(j)] = k;
+        ancestor[size_t(k)] = k;
     }
-    std::sort(s.begin(), s.end());
-    return s;
+    for (int j = 0; j < n; ++j) {
+        if (parent[size_t(j)] != -1) --count[size_t(parent[size_t(j)])];
+        for (SparseMatrix::InnerIterator it(C, j); it; ++it) {
+            const int i = int(it.row());
+            // j is a leaf of row i's subtree unless one of its descendants came before it.
+            if (i <= j || first_descendant[size_t(j)] <= max_first[size_t(i)]) continue;
+            max_first[size_t(i)] = first_descendant[size_t(j)];
+            const int previous = previous_leaf[size_t(i)];
+            previous_leaf[size_t(i)] = j;
+            ++count[size_t(j)];
+            if (previous == -1) continue;
+            int lca = previous;  // of the previous leaf and j: the root of the previous leaf's set
+            while (lca != ancestor[size_t(lca)]) lca = ancestor[size_t(lca)];
+            for (int x = previous; x != lca;) {
+                const int up = ancestor[size_t(x)];
+                ancestor[size_t(x)] = lca;
+                x = up;
+            }
+            --count[size_t(lca)];
+        }
+        if (parent[size_t(j)] != -1) ancestor[size_t(j)] = parent[size_t(j)];
+    }
+    for (int j = 0; j < n; ++j)  // children precede their parents
+        if (parent[size_t(j)] != -1) count[size_t(parent[size_t(j)])] += count[size_t(j)];
+    return count;
 }
 
-// Symbolic factorization: the row structure of each column below the diagonal,
-// struct(j) = rows of C(:, j) below j, united with struct(child) \ {j} over children, and the
-// fundamental supernodes: j joins j - 1's supernode when j - 1 is j's only child and
-// struct(j - 1) = {j} + struct(j).
+// Symbolic factorization into fundamental supernodes: column j joins j - 1's supernode when
+// j - 1 is j's only child and L(:, j - 1) has one entry more than L(:, j), which the column
+// counts decide. Only the supernodes' row structures are formed: supernode s of columns
+// [f, l] holds the rows below l of C(:, f..l) and of its children's structures. That is the
+// size of the supernodal factor's index, a small fraction of L's entries.
 Supernodes fundamental_supernodes(const SparseMatrix& C, const std::vector<int>& parent) {
     const int n = int(C.rows());
-    std::vector<std::vector<int>> structure(static_cast<size_t>(n));
-    std::vector<int> mark(size_t(n), -1);
-    std::vector<std::vector<int>> children(static_cast<size_t>(n));
+    const std::vector<int> count = column_counts(C, parent);
+    std::vector<int> child_count(size_t(n), 0);
     for (int j = 0; j < n; ++j)
-        if (parent[size_t(j)] >= 0) children[size_t(parent[size_t(j)])].push_back(j);
-    std::vector<int> column_count(static_cast<size_t>(n));
-    std::vector<int> supernode_of(static_cast<size_t>(n));
+        if (parent[size_t(j)] >= 0) ++child_count[size_t(parent[size_t(j)])];
     Supernodes fundamental;
+    std::vector<int> supernode_of(static_cast<size_t>(n));
     for (int j = 0; j < n; ++j) {
-        structure[size_t(j)] = column_structure(C, j, children[size_t(j)], structure, mark);
-        column_count[size_t(j)] = int(structure[size_t(j)].size());
-        const bool joins = j > 0 && parent[size_t(j - 1)] == j && children[size_t(j)].size() == 1 &&
-                           column_count[size_t(j - 1)] == column_count[size_t(j)] + 1;
-        if (joins) {
-            supernode_of[size_t(j)] = supernode_of[size_t(j - 1)];
-        } else {
-            supernode_of[size_t(j)] = int(fundamental.first.size());
-            fundamental.first.push_back(j);
-        }
-        // Children's structures are no longer needed once j is done, except the last column of
-        // each supernode (kept in rows below).
-        for (int c : children[size_t(j)])
-            if (supernode_of[size_t(c)] == supernode_of[size_t(j)]) std::vector<int>().swap(structure[size_t(c)]);
+        const bool joins = j > 0 && parent[size_t(j - 1)] == j && child_count[size_t(j)] == 1 &&
+                           count[size_t(j - 1)] == count[size_t(j)] + 1;
+        if (!joins) fundamental.first.push_back(j);
+        supernode_of[size_t(j)] = int(fundamental.first.size()) - 1;
     }
     const int S = int(fundamental.first.size());
     fundamental.first.push_back(n);
     fundamental.rows.resize(static_cast<size_t>(S));
     fundamental.parent.assign(static_cast<size_t>(S), -1);
+    // Children of each supernode as linked lists; a child always precedes its parent.
+    std::vector<int> first_child(size_t(S), -1), next_sibling(size_t(S), -1);
     for (int s = 0; s < S; ++s) {
         const int last = fundamental.first[size_t(s) + 1] - 1;
-        fundamental.rows[size_t(s)] = std::move(structure[size_t(last)]);
-        if (parent[size_t(last)] >= 0) fundamental.parent[size_t(s)] = supernode_of[size_t(parent[size_t(last)])];
+        if (parent[size_t(last)] < 0) continue;
+        const int p = supernode_of[size_t(parent[size_t(last)])];
+        fundamental.parent[size_t(s)] = p;
+        next_sibling[size_t(s)] = first_child[size_t(p)];
+        first_child[size_t(p)] = s;
+    }
+    std::vector<int> mark(size_t(n), -1);
+    for (int s = 0; s < S; ++s) {
+        const int last = fundamental.first[size_t(s) + 1] - 1;
+        std::vector<int>& rows = fundamental.rows[size_t(s)];
+        rows.reserve(size_t(count[size_t(last)] - 1));
+        auto take = [&](int i) {
+            if (i > last && mark[size_t(i)] != s) {
+                mark[size_t(i)] = s;
+                rows.push_back(i);
+            }
+        };
+        for (int j = fundamental.first[size_t(s)]; j <= last; ++j)
+            for (SparseMatrix::InnerIterator it(C, j); it; ++it) take(int(it.row()));
+        for (int c = first_child[size_t(s)]; c != -1; c = next_sibling[size_t(c)])
+            for (int i : fundamental.rows[size_t(c)]) take(i);
+        std::sort(rows.begin(), rows.end());
     }
     return fundamental;
 }
@@ -240,6 +271,20 @@ Supernodes amalgamated(Supernodes fundamental, int n) {
 }
 
 }  // namespace
+
+std::vector<int> factor_column_counts(const SparseMatrix& lower) {
+    const int n = int(lower.rows());
+    // Relabelled in a postorder of the elimination tree, which column_counts needs; the
+    // relabelling is an equivalent ordering, so every column keeps its count.
+    const std::vector<int> post = postorder(elimination_tree(lower));
+    std::vector<int> new_of_old(static_cast<size_t>(n));
+    for (int k = 0; k < n; ++k) new_of_old[size_t(post[size_t(k)])] = k;
+    const SparseMatrix C = permuted_lower(lower, new_of_old);
+    const std::vector<int> counts = column_counts(C, elimination_tree(C));
+    std::vector<int> by_old(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) by_old[size_t(i)] = counts[size_t(new_of_old[size_t(i)])];
+    return by_old;
+}
 
 bool SparseCholesky::same_pattern(const SparseMatrix& A) const {
     if (int(A.rows()) != n_ || A.cols() != A.rows() || !A.isCompressed() ||

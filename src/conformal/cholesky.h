@@ -21,6 +21,11 @@
 
 namespace smap::conformal {
 
+// Nonzeros of each column of the Cholesky factor L of the matrix given by its lower triangle,
+// diagonal included, in its own column order (no fill-reducing permutation): the column counts
+// the symbolic factorization finds its supernodes by, exposed for testing against a reference.
+std::vector<int> factor_column_counts(const SparseMatrix& lower);
+
 class SparseCholesky {
 public:
     SparseCholesky() = default;

@@ -8,6 +8,10 @@
 #include <Eigen/SparseCholesky>
 
 #include <cmath>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
 
 using namespace smap;
 
@@ -105,6 +109,75 @@ TEST_CASE("cholesky_split_between_threads_solves_as_the_reference_and_refuses_an
     CHECK_FALSE(cholesky.compute(last_bad));
     REQUIRE(cholesky.compute(A));
     CHECK((cholesky.solve(b) - expected).lpNorm<Eigen::Infinity>() < 1e-10 * expected.lpNorm<Eigen::Infinity>());
+}
+
+TEST_CASE("cholesky_of_patterns_unlike_a_mesh_solves_as_the_reference") {
+    // The symbolic factorization counts the columns of L from the elimination tree: a forest of
+    // several components, a path (one supernode), an arrow (a dense last row) and random patterns
+    // each give it another tree shape; every one must solve as Eigen's simplicial factorization.
+    auto diagonally_dominant = [](int n, const std::vector<std::pair<int, int>>& edges) {
+        std::vector<Eigen::Triplet<double>> t;
+        Eigen::VectorXd diagonal = Eigen::VectorXd::Constant(n, 1.0);
+        for (const auto& [i, j] : edges) {
+            if (i == j) continue;
+            const double w = -0.5 - 0.01 * ((i * 7 + j * 13) % 17);
+            t.emplace_back(std::max(i, j), std::min(i, j), w);
+            diagonal[i] -= w;
+            diagonal[j] -= w;
+        }
+        for (int i = 0; i < n; ++i) t.emplace_back(i, i, diagonal[i]);
+        SparseMatrix lower(n, n);
+        lower.setFromTriplets(t.begin(), t.end());
+        lower.makeCompressed();
+        return lower;
+    };
+    std::vector<std::pair<std::string, SparseMatrix>> cases;
+    {
+        std::vector<std::pair<int, int>> e;  // three separate paths and an isolated vertex
+        for (int c = 0; c < 3; ++c)
+            for (int i = 0; i < 39; ++i) e.emplace_back(40 * c + i, 40 * c + i + 1);
+        cases.emplace_back("forest", diagonally_dominant(121, e));
+    }
+    {
+        std::vector<std::pair<int, int>> e;
+        for (int i = 0; i + 1 < 500; ++i) e.emplace_back(i, i + 1);
+        cases.emplace_back("path", diagonally_dominant(500, e));
+    }
+    {
+        std::vector<std::pair<int, int>> e;
+        for (int i = 0; i + 1 < 300; ++i) e.emplace_back(i, 299);
+        cases.emplace_back("arrow", diagonally_dominant(300, e));
+    }
+    std::mt19937 rng(5);
+    for (int density : {2, 6, 20}) {
+        const int n = 700;
+        std::uniform_int_distribution<int> vertex(0, n - 1);
+        std::vector<std::pair<int, int>> e;
+        for (int k = 0; k < density * n / 2; ++k) {
+            const int i = vertex(rng);
+            e.emplace_back(i, vertex(rng));
+        }
+        cases.emplace_back("random, " + std::to_string(density) + " per row", diagonally_dominant(n, e));
+    }
+    for (const auto& [name, A] : cases) {
+        CAPTURE(name);
+        conformal::SparseCholesky cholesky;
+        REQUIRE(cholesky.compute(A));
+        Eigen::SimplicialLLT<SparseMatrix, Eigen::Lower> reference(A);
+        REQUIRE(reference.info() == Eigen::Success);
+        const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 2.0);
+        const Eigen::VectorXd expected = reference.solve(b);
+        CHECK((cholesky.solve(b) - expected).lpNorm<Eigen::Infinity>() < 1e-12 * expected.lpNorm<Eigen::Infinity>());
+        // The column counts, from the tree alone, against L's columns in Eigen's factor of the
+        // same matrix in its own order (Eigen keeps the symbolic pattern, cancellations too).
+        Eigen::SimplicialLLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>> natural(A);
+        REQUIRE(natural.info() == Eigen::Success);
+        const SparseMatrix L = natural.matrixL();
+        const std::vector<int> counts = conformal::factor_column_counts(A);
+        int wrong = 0;
+        for (int j = 0; j < int(A.cols()); ++j) wrong += counts[size_t(j)] != int(L.col(j).nonZeros());
+        CHECK(wrong == 0);
+    }
 }
 
 }  // TEST_SUITE

@@ -159,7 +159,9 @@ TEST_CASE("cholesky_of_patterns_unlike_a_mesh_solves_as_the_reference") {
         }
         cases.emplace_back("random, " + std::to_string(density) + " per row", diagonally_dominant(n, e));
     }
-    for (const auto& [name, A] : cases) {
+    for (const auto& named : cases) {
+        const std::string& name = named.first;  // not a structured binding: CAPTURE's lambda takes it
+        const SparseMatrix& A = named.second;
         CAPTURE(name);
         conformal::SparseCholesky cholesky;
         REQUIRE(cholesky.compute(A));

@@ -224,6 +224,10 @@ SMAP_API smap_status smap_mesh_texture_size(const smap_mesh* mesh, size_t* out_s
 SMAP_API smap_status smap_mesh_copy_texture(const smap_mesh* mesh, uint8_t* dst, size_t capacity);
 /* Attach an encoded PNG or JPEG image (it is decoded to check it; the bytes are copied). */
 SMAP_API smap_status smap_mesh_set_texture(smap_mesh* mesh, const uint8_t* data, size_t size);
+/* smap 0.5: how texture coordinates outside [0, 1] read the texture, as glTF's sampler codes:
+ * 10497 REPEAT (also for meshes without a texture, and for textures set or read from OBJ),
+ * 33071 CLAMP_TO_EDGE, 33648 MIRRORED_REPEAT; along u (s) and v (t). glTF files keep them. */
+SMAP_API smap_status smap_mesh_texture_wrap(const smap_mesh* mesh, int32_t* out_wrap_s, int32_t* out_wrap_t);
 
 /* ---------------------------------------------------------------------------------------------
  * Primitives. Every primitive is watertight or has the stated boundary, consistently oriented

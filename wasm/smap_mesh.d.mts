@@ -21,6 +21,7 @@ export type PrimitiveKind =
 
 /** A format Mesh.save encodes. */
 export type MeshFormat = 'glb' | 'gltf' | 'obj' | 'off' | 'ply';
+export type TextureWrap = 'repeat' | 'clamp-to-edge' | 'mirrored-repeat';
 
 /** Counts and invariants of a mesh (smap_topology_info). */
 export interface TopologyInfo {
@@ -64,6 +65,8 @@ export declare class Mesh extends Handle {
     uvs(): Float32Array<ArrayBuffer> | null;
     /** The base-color texture as encoded bytes (PNG or JPEG), or null. */
     texture(): Uint8Array<ArrayBuffer> | null;
+    /** How the texture wraps along u (s) and v (t), as its glTF sampler says ('repeat' without a texture). */
+    textureWrap(): { s: TextureWrap; t: TextureWrap };
     /** Counts, Euler characteristic, genus and orientability. */
     topology(): TopologyInfo;
     /** Text of the repairs applied when the mesh was built ('' if none). */

@@ -5,6 +5,9 @@
 import { enums } from './smap_constants.mjs';
 import { enumValue, Handle, invalidArgument, RUNTIME } from './smap_runtime.mjs';
 
+// glTF sampler wrap codes (smap_mesh_texture_wrap).
+const WRAP_NAMES = { 10497: 'repeat', 33071: 'clamp-to-edge', 33648: 'mirrored-repeat' };
+
 // { repair: 'weld_duplicates' | ['orient', ...] | number, weldTolerance, areaEpsilon } on top
 // of the library's defaults; no options: NULL (strict).
 function meshOptions(f, options) {
@@ -77,6 +80,17 @@ export class Mesh extends Handle {
         const size = rt.count('smap_mesh_texture_size', this.handle);
         if (size === 0) return null;
         return rt.output(Uint8Array, size, (f, dst) => rt.call('smap_mesh_copy_texture', this.handle, dst, size));
+    }
+
+    // How the texture wraps along u and v: { s, t }, each 'repeat', 'clamp-to-edge' or
+    // 'mirrored-repeat' (glTF's sampler; 'repeat' without a texture).
+    textureWrap() {
+        const rt = this[RUNTIME];
+        return rt.frame((f) => {
+            const s = f.out('i32'), t = f.out('i32');
+            rt.call('smap_mesh_texture_wrap', this.handle, s, t);
+            return { s: WRAP_NAMES[f.readOut('i32', s)], t: WRAP_NAMES[f.readOut('i32', t)] };
+        });
     }
 
     // { vertices, edges, faces, components, boundaryLoops, euler, genus, orientable }

@@ -254,6 +254,7 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "smap_mesh_texture_size": (S, [H, c_size_t_p]),
     "smap_mesh_copy_texture": (S, [H, c_uint8_p, c_size_t]),
     "smap_mesh_set_texture": (S, [H, c_uint8_p, c_size_t]),
+    "smap_mesh_texture_wrap": (S, [H, c_int32_p, c_int32_p]),
     "smap_mesh_primitive": (S, [c_int32, c_int32, c_double, c_double, c_double, handle_p]),
     # conformal maps
     "smap_disk_map_options_default": (S, [POINTER(DiskMapOptions)]),

@@ -4,7 +4,7 @@ from __future__ import annotations
 import ctypes
 import enum
 import os
-from typing import Any, Optional, Union
+from typing import Any, Optional, Tuple, Union
 
 import numpy as np
 
@@ -12,6 +12,10 @@ from . import _core
 from ._lib import LoadInfo, MeshOptions, TopologyInfo, lib, Distortion
 
 PathLike = Union[str, "os.PathLike[str]"]
+
+
+# glTF sampler wrap codes (smap_mesh_texture_wrap).
+_WRAP_NAMES = {10497: "repeat", 33071: "clamp-to-edge", 33648: "mirrored-repeat"}
 
 
 class Repair(enum.IntFlag):
@@ -171,6 +175,13 @@ class Mesh(_core.Handle):
         data = bytes(data)
         buffer = (ctypes.c_uint8 * len(data)).from_buffer_copy(data)
         _core.call(lib.smap_mesh_set_texture, self, buffer, len(data))
+
+    @property
+    def texture_wrap(self) -> Tuple[str, str]:
+        """How the texture wraps along u and v: 'repeat', 'clamp-to-edge' or 'mirrored-repeat'."""
+        s, t = ctypes.c_int32(), ctypes.c_int32()
+        _core.call(lib.smap_mesh_texture_wrap, self, ctypes.byref(s), ctypes.byref(t))
+        return _WRAP_NAMES[s.value], _WRAP_NAMES[t.value]
 
     @property
     def repair_report(self) -> str:

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "io/image.h"
+#include "mesh/editing.h"
 #include "mesh/primitives.h"
 
 #include <algorithm>
@@ -198,6 +199,34 @@ Mesh make_checker_sphere(int cells, int texture_size) {
     mesh.name = "checker_sphere";
     mesh.base_color_texture = std::make_shared<Image>(make_checker_atlas(texture_size));
     return mesh;
+}
+
+FigureScene make_figure_scene(int cells, int texture_size) {
+    // Tall, with a neck at about half the height of the upper half and the head above it.
+    Mesh figure = make_cube_sphere(cells, [](const Vec3& d) {
+        const double neck = std::exp(-std::pow((d.y() - 0.72) / 0.07, 2));
+        return ellipsoid_radius(d, 0.55, 1.25, 0.42) * (1.0 - 0.3 * neck);
+    });
+    const Image atlas = make_checker_atlas(texture_size);
+    auto jpeg = std::make_shared<Image>(
+        io::decode_image(io::encode_jpeg(atlas.width, atlas.height, atlas.channels, atlas.pixels.data(), 90)));
+    figure.base_color_texture = jpeg;
+    std::vector<int> body_faces, head_faces;
+    for (int f = 0; f < figure.face_count(); ++f) {
+        const Face& face = figure.faces[size_t(f)];
+        const double height = (figure.positions[size_t(face[0])].y() + figure.positions[size_t(face[1])].y() +
+                               figure.positions[size_t(face[2])].y()) / 3.0;
+        (height > 0.62 ? head_faces : body_faces).push_back(f);
+    }
+    FigureScene scene;
+    scene.body = extract_faces(figure, body_faces).mesh;
+    scene.body.name = "body";
+    scene.head = extract_faces(figure, head_faces).mesh;
+    scene.head.name = "head";
+    // world = 2 R local with R the quarter turn (x, y, z) -> (z, y, -x): local = (-z, y, x) / 2.
+    scene.head_matrix << 0, 0, 2, 0, 0, 2, 0, 0, -2, 0, 0, 0, 0, 0, 0, 1;
+    for (Vec3& p : scene.head.positions) p = Vec3(-p.z(), p.y(), p.x()) / 2.0;
+    return scene;
 }
 
 Mesh make_box_checker(Mesh mesh, int texture_size) {

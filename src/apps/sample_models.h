@@ -44,6 +44,18 @@ Mesh make_checker_torus(double major_radius, double minor_radius, int resolution
 // the genus >= 2 demos, whose charts are too irregular for the cube sphere's layout.
 Mesh make_box_checker(Mesh mesh, int texture_size);
 
+// A scene as modelling tools write one, for the loaders and the demo: a standing figure (a cube
+// sphere of `cells`, stretched along y, a neck and a head) with the checker atlas as a JPEG, cut
+// into a body and a head. The head's positions are in the frame of its node, whose matrix turns
+// them a quarter turn about y and scales by 2, exactly in floating point, so the file's two
+// meshes weld back along the neck into one closed surface.
+struct FigureScene {
+    Mesh body;
+    Mesh head;                // in its node's frame
+    Eigen::Matrix4d head_matrix;  // the node's transform
+};
+FigureScene make_figure_scene(int cells, int texture_size);
+
 // Shapes for the targets (all star-shaped around the origin, so valid genus-0 surfaces).
 double ellipsoid_radius(const Vec3& d, double a, double b, double c);
 double bumpy_radius(const Vec3& d);  // 1 + bumps of amplitude 0.12

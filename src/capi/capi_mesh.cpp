@@ -329,6 +329,17 @@ SMAP_API smap_status smap_mesh_set_texture(smap_mesh* mesh, const uint8_t* data,
     });
 }
 
+SMAP_API smap_status smap_mesh_texture_wrap(const smap_mesh* mesh, int32_t* out_wrap_s, int32_t* out_wrap_t) {
+    return guarded([&] {
+        const MeshObject& m = mesh_object(mesh);
+        require_pointer(out_wrap_s, "out_wrap_s");
+        require_pointer(out_wrap_t, "out_wrap_t");
+        const Image* image = m.mesh.base_color_texture.get();
+        *out_wrap_s = image ? image->wrap_s : Image::kWrapRepeat;
+        *out_wrap_t = image ? image->wrap_t : Image::kWrapRepeat;
+    });
+}
+
 SMAP_API smap_status smap_mesh_primitive(int32_t kind, int32_t resolution, double p0, double p1, double p2,
                                          smap_mesh** out_mesh) {
     return guarded([&] {

@@ -31,9 +31,11 @@ public:
     // Triangle indices, as uint16 when every index fits below 65535 (the reserved restart
     // value), else uint32; returns the accessor index.
     int add_index_accessor(const std::vector<uint32_t>& indices, uint32_t vertex_count);
-    // An encoded image (PNG or JPEG) as the source of a repeating, linearly filtered texture;
-    // returns the texture index, for a material's baseColorTexture.
-    int add_texture(const std::vector<uint8_t>& encoded, const std::string& mime_type);
+    // An encoded image (PNG or JPEG) as the source of a linearly filtered texture with the
+    // sampler's wrap modes (glTF's codes; 10497 is REPEAT); returns the texture index, for a
+    // material's baseColorTexture.
+    int add_texture(const std::vector<uint8_t>& encoded, const std::string& mime_type, int wrap_s = 10497,
+                    int wrap_t = 10497);
 
     Json& document() { return document_; }
     // The finished file: a .glb, or the .gltf's JSON text, as the constructor chose.

@@ -12,7 +12,13 @@
 // equal transformed positions are welded (weld_coincident_vertices, mesh/repair.h), in order of
 // first appearance, so the topology is the surface's, except where welding would make the
 // surface non-manifold (distinct sheets that touch): those stay apart, and the LoadReport says
-// where. TEXCOORD_0, NORMAL and COLOR_0 become corner channels that keep the seams. The base-color texture of the first primitive's material is kept encoded and decoded.
+// where. TEXCOORD_0, NORMAL and COLOR_0 become corner channels that keep the seams.
+//
+// Scenes from modelling tools carry more than one surface can: as viewers do, primitives that
+// are not triangles (points, lines, strips of an outline) are skipped, and the mesh keeps one
+// texture, the base-color texture (with its sampler's wrap modes) of the first triangle
+// primitive whose material has one. Everything skipped or left out is a warning in the
+// LoadReport, which also counts the primitives and nodes that were merged.
 #include "core/error.h"
 #include "io/formats.h"
 #include "io/image.h"
@@ -501,10 +507,21 @@ struct SceneChannels {
     size_t expected_vertices = 0;  // bounded by the file size, as a reservation
 };
 
+int mode_of(const tinygltf::Primitive& primitive) {
+    return primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
+}
+
+// Triangle lists, strips and fans make faces; points and lines do not.
+bool is_triangles(const tinygltf::Primitive& primitive) {
+    const int mode = mode_of(primitive);
+    return mode == TINYGLTF_MODE_TRIANGLES || mode == TINYGLTF_MODE_TRIANGLE_STRIP || mode == TINYGLTF_MODE_TRIANGLE_FAN;
+}
+
 SceneChannels scene_channels(const tinygltf::Model& model, const std::vector<Instance>& instances, size_t size) {
     SceneChannels channels;
     for (const Instance& instance : instances)
         for (const auto& primitive : model.meshes[size_t(instance.mesh)].primitives) {
+            if (!is_triangles(primitive)) continue;
             channels.uv = channels.uv || attribute(primitive, "TEXCOORD_0") >= 0;
             channels.normal = channels.normal || attribute(primitive, "NORMAL") >= 0;
             const int color = attribute(primitive, "COLOR_0");
@@ -535,13 +552,29 @@ struct PrimitiveViews {
     AccessorView positions, uv, normal, color;
 };
 
-// A primitive's corners: through its index accessor, or its vertices in order.
+// A primitive's corners: through its index accessor, or its vertices in order; a list of
+// triangles, or a strip or fan read as the specification orders its triangles' corners.
 struct PrimitiveCorners {
     bool indexed = false;
     AccessorView indices;
     size_t count = 0;
+    int mode = TINYGLTF_MODE_TRIANGLES;
 
     size_t vertex(size_t corner) const { return indexed ? size_t(indices.index(corner)) : corner; }
+    size_t triangle_count() const {
+        if (mode == TINYGLTF_MODE_TRIANGLES) return count / 3;
+        return count >= 3 ? count - 2 : 0;
+    }
+    // Position in the index stream of corner k of triangle t.
+    size_t stream_position(size_t t, int k) const {
+        if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+            // {v_t, v_t+1, v_t+2} for even t, {v_t+1, v_t, v_t+2} for odd t: every face keeps the winding.
+            const size_t odd = t % 2;
+            return t + (k == 0 ? odd : k == 1 ? 1 - odd : 2);
+        }
+        if (mode == TINYGLTF_MODE_TRIANGLE_FAN) return k == 2 ? 0 : t + 1 + size_t(k);
+        return 3 * t + size_t(k);
+    }
 };
 
 // Gathers every primitive of the scene's instances into one mesh with per-corner channels.
@@ -555,6 +588,9 @@ public:
 
     void add_instance(const Instance& instance);
     Mesh finish();
+    // Primitives that are not triangles, named with their mode; and how many were read.
+    const std::vector<std::string>& skipped() const { return skipped_; }
+    int merged_primitives() const { return merged_primitives_; }
 
 private:
     void add_primitive(const tinygltf::Primitive& primitive, const std::string& name, const Placement& placement);
@@ -571,6 +607,8 @@ private:
     Mesh mesh_;
     std::vector<float> uvs_, normals_, colors_;  // per corner
     std::vector<int> remap_;                     // the current primitive's vertices in mesh_
+    std::vector<std::string> skipped_;
+    int merged_primitives_ = 0;
 };
 
 void SceneMeshBuilder::add_instance(const Instance& instance) {
@@ -584,10 +622,11 @@ void SceneMeshBuilder::add_instance(const Instance& instance) {
 
 void SceneMeshBuilder::add_primitive(const tinygltf::Primitive& primitive, const std::string& name,
                                      const Placement& placement) {
-    const int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
-    if (mode != TINYGLTF_MODE_TRIANGLES)
-        gltf_fail(SMAP_ERROR_UNSUPPORTED_FORMAT, name + " uses mode " + std::to_string(mode) + " (" + mode_name(mode) +
-                                                     "); only TRIANGLES (4) is supported");
+    if (!is_triangles(primitive)) {
+        skipped_.push_back(name + " (mode " + std::to_string(primitive.mode) + ", " + mode_name(primitive.mode) + ")");
+        return;
+    }
+    ++merged_primitives_;
     const PrimitiveViews views = view_attributes(primitive, name);
     add_vertices(views.positions, placement.transform);
     add_triangles(name, views, view_corners(primitive, name, views.positions.count), placement);
@@ -637,6 +676,7 @@ PrimitiveCorners SceneMeshBuilder::view_corners(const tinygltf::Primitive& primi
                                                 size_t vertex_count) const {
     PrimitiveCorners corners;
     corners.count = vertex_count;
+    corners.mode = mode_of(primitive);
     if (primitive.indices >= 0) {
         corners.indexed = true;
         corners.indices = view_accessor(model_, primitive.indices, name + " indices", {1},
@@ -647,9 +687,9 @@ PrimitiveCorners SceneMeshBuilder::view_corners(const tinygltf::Primitive& primi
         if (!corners.indices.data && corners.count > 0)
             gltf_fail(SMAP_ERROR_PARSE, name + " indices have no buffer view");
     }
-    if (corners.count % 3 != 0)
+    if (corners.mode == TINYGLTF_MODE_TRIANGLES && corners.count % 3 != 0)
         gltf_fail(SMAP_ERROR_PARSE, name + " has " + std::to_string(corners.count) + " corners, not a multiple of 3");
-    if (corners.count / 3 > size_t(INT32_MAX / 3) - mesh_.faces.size())
+    if (corners.triangle_count() > size_t(INT32_MAX / 3) - mesh_.faces.size())
         gltf_fail(SMAP_ERROR_UNSUPPORTED_FORMAT, "the scene has more triangles than 32-bit corner indices can address");
     return corners;
 }
@@ -657,10 +697,11 @@ PrimitiveCorners SceneMeshBuilder::view_corners(const tinygltf::Primitive& primi
 void SceneMeshBuilder::add_triangles(const std::string& name, const PrimitiveViews& views,
                                      const PrimitiveCorners& corners, const Placement& placement) {
     const int order[2][3] = {{0, 1, 2}, {0, 2, 1}};
-    for (size_t t = 0; t < corners.count / 3; ++t) {
+    const bool listed = corners.mode == TINYGLTF_MODE_TRIANGLES;
+    for (size_t t = 0; t < corners.triangle_count(); ++t) {
         size_t corner_vertex[3];
         for (int k = 0; k < 3; ++k) {
-            const size_t c = 3 * t + size_t(order[placement.mirrored][k]);
+            const size_t c = corners.stream_position(t, order[placement.mirrored][k]);
             const size_t v = corners.vertex(c);
             if (v >= views.positions.count)
                 gltf_fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, name + " index " + std::to_string(c) + " is " +
@@ -668,6 +709,10 @@ void SceneMeshBuilder::add_triangles(const std::string& name, const PrimitiveVie
                                                              std::to_string(views.positions.count) + " vertices");
             corner_vertex[k] = v;
         }
+        // Strips join their runs by repeating an index; those joints are not faces.
+        if (!listed && (corner_vertex[0] == corner_vertex[1] || corner_vertex[1] == corner_vertex[2] ||
+                        corner_vertex[0] == corner_vertex[2]))
+            continue;
         mesh_.faces.push_back({remap_[corner_vertex[0]], remap_[corner_vertex[1]], remap_[corner_vertex[2]]});
         for (size_t v : corner_vertex) add_corner_channels(v, views, placement.normal_matrix);
     }
@@ -700,13 +745,56 @@ Mesh SceneMeshBuilder::finish() {
     return std::move(mesh_);
 }
 
-// The mesh has one texture: the first primitive's.
+// The mesh has one texture: that of the first triangle primitive, in scene order, whose material
+// has a base-color texture with an image; what that leaves out is said in `warnings`.
 std::shared_ptr<const Image> first_base_color_texture(const tinygltf::Model& model,
-                                                      const std::vector<Instance>& instances, const FileState& files) {
-    if (instances.empty()) return nullptr;
-    const auto& primitives = model.meshes[size_t(instances[0].mesh)].primitives;
-    if (primitives.empty()) return nullptr;
-    return base_color_texture(model, primitives[0].material, files);
+                                                      const std::vector<Instance>& instances, const FileState& files,
+                                                      std::vector<std::string>& warnings) {
+    std::shared_ptr<Image> chosen;
+    int chosen_texture = -1;
+    std::string chosen_name;
+    for (const Instance& instance : instances) {
+        const auto& primitives = model.meshes[size_t(instance.mesh)].primitives;
+        for (size_t p = 0; p < primitives.size(); ++p) {
+            const tinygltf::Primitive& primitive = primitives[p];
+            if (!is_triangles(primitive) || primitive.material < 0) continue;
+            const std::string name = "mesh " + std::to_string(instance.mesh) + " primitive " + std::to_string(p);
+            std::shared_ptr<const Image> image = base_color_texture(model, primitive.material, files);
+            if (!image) continue;
+            const tinygltf::TextureInfo& info =
+                model.materials[size_t(primitive.material)].pbrMetallicRoughness.baseColorTexture;
+            if (chosen) {
+                if (info.index != chosen_texture &&
+                    model.textures[size_t(info.index)].source != model.textures[size_t(chosen_texture)].source)
+                    warnings.push_back(name + "'s base-color texture (texture " + std::to_string(info.index) +
+                                       ") is not used: the surface keeps one texture, " + chosen_name + "'s");
+                continue;
+            }
+            chosen = std::make_shared<Image>(*image);
+            chosen_texture = info.index;
+            chosen_name = name;
+            const int sampler = model.textures[size_t(info.index)].sampler;
+            if (sampler >= 0 && size_t(sampler) < model.samplers.size()) {
+                const auto known = [](int wrap) {
+                    return wrap == Image::kWrapRepeat || wrap == Image::kWrapClampToEdge || wrap == Image::kWrapMirroredRepeat;
+                };
+                const tinygltf::Sampler& modes = model.samplers[size_t(sampler)];
+                if (known(modes.wrapS) && known(modes.wrapT)) {
+                    chosen->wrap_s = modes.wrapS;
+                    chosen->wrap_t = modes.wrapT;
+                } else {
+                    warnings.push_back("sampler " + std::to_string(sampler) + " has an unknown wrap mode (" +
+                                       std::to_string(modes.wrapS) + ", " + std::to_string(modes.wrapT) + "); REPEAT is used");
+                }
+            }
+            if (info.texCoord != 0)
+                warnings.push_back(name + "'s base-color texture reads TEXCOORD_" + std::to_string(info.texCoord) +
+                                   "; smap reads TEXCOORD_0");
+            if (info.extensions.count("KHR_texture_transform"))
+                warnings.push_back(name + "'s base-color texture has a KHR_texture_transform, which is ignored");
+        }
+    }
+    return chosen;
 }
 
 Mesh welded_with_report(const Mesh& mesh, LoadReport* report) {
@@ -731,7 +819,21 @@ Mesh load_gltf(const uint8_t* data, size_t size, bool binary, const FileContext&
     SceneMeshBuilder builder(model, scene_channels(model, instances, size), size);
     for (const Instance& instance : instances) builder.add_instance(instance);
     Mesh mesh = builder.finish();
-    mesh.base_color_texture = first_base_color_texture(model, instances, files);
+    if (mesh.faces.empty() && !builder.skipped().empty())
+        gltf_fail(SMAP_ERROR_UNSUPPORTED_FORMAT,
+                  "the scene has no surface: every primitive draws points or lines (" + builder.skipped().front() +
+                      (builder.skipped().size() > 1 ? ", and " + std::to_string(builder.skipped().size() - 1) + " more" : "") +
+                      "); only TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN make faces");
+    for (const std::string& name : builder.skipped())
+        report->warnings.push_back(name + " is skipped: it draws points or lines, not a surface");
+    mesh.base_color_texture = first_base_color_texture(model, instances, files, report->warnings);
+    if (!model.extensionsUsed.empty()) {
+        std::string names;
+        for (const auto& e : model.extensionsUsed) names += (names.empty() ? "" : ", ") + e;
+        report->warnings.push_back("extensions used by the file are ignored: " + names);
+    }
+    report->nodes = int(instances.size());
+    report->primitives = builder.merged_primitives();
     return welded_with_report(mesh, report);
 }
 

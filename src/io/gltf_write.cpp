@@ -11,9 +11,12 @@
 // TEXCOORD_0 and COLOR_0 when present, u16 or u32 indices, and with texture coordinates the
 // base-color texture, embedded as a buffer view (GLB) or a data URI (.gltf); the file itself is
 // assembled by io/gltf_builder.h. Positions are stored as 32-bit floats, as glTF requires.
+// A scene (save_gltf_scene) writes each part so, as its own mesh and node, with one material per
+// texture image.
 #include "core/error.h"
 #include "io/formats.h"
 #include "io/gltf_builder.h"
+#include "io/io.h"
 
 #include <cmath>
 #include <cstring>
@@ -121,7 +124,37 @@ SplitMesh split_vertices(const Mesh& mesh, const Layout& layout) {
 
 }  // namespace
 
-std::vector<uint8_t> save_gltf(const Mesh& mesh, bool binary) {
+namespace {
+
+// The scene's materials: one per texture image (parts that share an image share it).
+struct SceneMaterials {
+    std::vector<const Image*> images;
+    std::vector<int> textures;
+
+    int material_for(GltfBuilder& out, const Mesh& mesh) {
+        const Image* image = mesh.base_color_texture.get();
+        for (size_t m = 0; m < images.size(); ++m)
+            if (images[m] == image) return int(m);
+        std::vector<uint8_t> texture;
+        std::string mime;
+        if (!texture_for_writing(mesh, texture, mime)) return -1;
+        images.push_back(image);
+        textures.push_back(out.add_texture(texture, mime, image->wrap_s, image->wrap_t));
+        return int(images.size()) - 1;
+    }
+
+    void write(GltfBuilder& out) const {
+        if (textures.empty()) return;
+        Json& list = out.document()["materials"];
+        list = Json::array();
+        for (int texture : textures)
+            list.push_back(Json{{"pbrMetallicRoughness",
+                                 {{"baseColorTexture", {{"index", texture}}}, {"metallicFactor", 0.0}, {"roughnessFactor", 1.0}}}});
+    }
+};
+
+// One glTF mesh of one primitive: the mesh's vertices split where corner data differ.
+Json mesh_primitive(GltfBuilder& out, const Mesh& mesh, SceneMaterials& materials) {
     if (mesh.faces.empty()) fail(SMAP_ERROR_EMPTY_MESH, "cannot write a mesh without faces as glTF");
     const Layout layout = make_layout(mesh);
     const SplitMesh split = split_vertices(mesh, layout);
@@ -149,9 +182,6 @@ std::vector<uint8_t> save_gltf(const Mesh& mesh, bool binary) {
             std::copy_n(a + layout.color_offset, layout.color_dimension, &colors[size_t(layout.color_dimension) * o]);
     }
 
-    GltfBuilder out(binary);
-    Json& gltf = out.document();
-    gltf["asset"] = {{"version", "2.0"}, {"generator", "smap"}};
     Json attributes;
     attributes["POSITION"] = out.add_float_accessor(positions, 3, true);
     attributes["NORMAL"] = out.add_float_accessor(normals, 3, false);
@@ -159,26 +189,61 @@ std::vector<uint8_t> save_gltf(const Mesh& mesh, bool binary) {
     if (layout.color_dimension) attributes["COLOR_0"] = out.add_float_accessor(colors, layout.color_dimension, false);
     Json primitive = {{"attributes", attributes}, {"indices", out.add_index_accessor(split.indices, uint32_t(count))}, {"mode", 4}};
     // A texture needs texture coordinates to be sampled (validators reject it otherwise).
-    std::vector<uint8_t> texture;
-    std::string mime;
-    if (layout.uv && texture_for_writing(mesh, texture, mime)) {
-        const int index = out.add_texture(texture, mime);
-        primitive["material"] = 0;
-        gltf["materials"] = Json::array({Json{
-            {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", index}}}, {"metallicFactor", 0.0}, {"roughnessFactor", 1.0}}}}});
+    if (layout.uv) {
+        const int material = materials.material_for(out, mesh);
+        if (material >= 0) primitive["material"] = material;
     }
-    Json mesh_json = Json::object();
-    Json node = {{"mesh", 0}};
-    if (!mesh.name.empty()) {
-        node["name"] = mesh.name;
-        mesh_json["name"] = mesh.name;
+    return primitive;
+}
+
+}  // namespace
+
+}  // namespace smap::io::detail
+
+namespace smap::io {
+
+std::vector<uint8_t> save_gltf_scene(const std::vector<ScenePart>& parts, bool binary) {
+    if (parts.empty()) fail(SMAP_ERROR_EMPTY_MESH, "cannot write a glTF scene without meshes");
+    GltfBuilder out(binary);
+    Json& gltf = out.document();
+    gltf["asset"] = {{"version", "2.0"}, {"generator", "smap"}};
+    detail::SceneMaterials materials;
+    Json meshes = Json::array(), nodes = Json::array(), roots = Json::array();
+    for (size_t i = 0; i < parts.size(); ++i) {
+        const ScenePart& part = parts[i];
+        if (!part.mesh) fail(SMAP_ERROR_INVALID_ARGUMENT, "scene part " + std::to_string(i) + " has no mesh");
+        Json mesh_json = Json::object();
+        Json node = {{"mesh", i}};
+        const std::string& name = part.name.empty() ? part.mesh->name : part.name;
+        if (!name.empty()) {
+            node["name"] = name;
+            mesh_json["name"] = name;
+        }
+        if (!part.matrix.isIdentity(0.0)) {
+            if (!part.matrix.allFinite() || part.matrix.row(3) != Eigen::RowVector4d(0, 0, 0, 1))
+                fail(SMAP_ERROR_INVALID_ARGUMENT, "scene part " + std::to_string(i) + "'s matrix is not a finite affine transform");
+            Json matrix = Json::array();
+            for (int c = 0; c < 4; ++c)
+                for (int r = 0; r < 4; ++r) matrix.push_back(part.matrix(r, c));  // column-major
+            node["matrix"] = matrix;
+        }
+        mesh_json["primitives"] = Json::array({detail::mesh_primitive(out, *part.mesh, materials)});
+        meshes.push_back(mesh_json);
+        nodes.push_back(node);
+        roots.push_back(i);
     }
-    mesh_json["primitives"] = Json::array({primitive});
-    gltf["meshes"] = Json::array({mesh_json});
-    gltf["nodes"] = Json::array({node});
-    gltf["scenes"] = Json::array({Json{{"nodes", {0}}}});
+    materials.write(out);
+    gltf["meshes"] = meshes;
+    gltf["nodes"] = nodes;
+    gltf["scenes"] = Json::array({Json{{"nodes", roots}}});
     gltf["scene"] = 0;
     return out.bytes();
 }
+
+}  // namespace smap::io
+
+namespace smap::io::detail {
+
+std::vector<uint8_t> save_gltf(const Mesh& mesh, bool binary) { return save_gltf_scene({ScenePart{&mesh, Eigen::Matrix4d::Identity(), {}}}, binary); }
 
 }  // namespace smap::io::detail

@@ -68,22 +68,41 @@ Image decode_image(const std::vector<uint8_t>& encoded) {
     return image;
 }
 
-std::vector<uint8_t> encode_png(int width, int height, int channels, const uint8_t* pixels) {
+namespace {
+
+void check_pixels_to_encode(int width, int height, int channels, const uint8_t* pixels, const char* format) {
     if (width <= 0 || height <= 0 || channels < 1 || channels > 4)
-        fail(SMAP_ERROR_INVALID_ARGUMENT, "cannot encode a PNG of " + std::to_string(width) + " x " +
-                                              std::to_string(height) + " pixels with " + std::to_string(channels) +
-                                              " channels");
-    if (!pixels) fail(SMAP_ERROR_INVALID_ARGUMENT, "PNG pixels are NULL");
+        fail(SMAP_ERROR_INVALID_ARGUMENT, std::string("cannot encode a ") + format + " of " + std::to_string(width) +
+                                              " x " + std::to_string(height) + " pixels with " +
+                                              std::to_string(channels) + " channels");
+    if (!pixels) fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(format) + " pixels are NULL");
     if (uint64_t(width) * uint64_t(height) * uint64_t(channels) > kMaxPixelBytes)
-        fail(SMAP_ERROR_INVALID_ARGUMENT, "image too large to encode as PNG");
+        fail(SMAP_ERROR_INVALID_ARGUMENT, std::string("image too large to encode as ") + format);
+}
+
+void append_bytes(void* context, void* data, int size) {
+    auto* bytes = static_cast<std::vector<uint8_t>*>(context);
+    const auto* begin = static_cast<const uint8_t*>(data);
+    bytes->insert(bytes->end(), begin, begin + size);
+}
+
+}  // namespace
+
+std::vector<uint8_t> encode_png(int width, int height, int channels, const uint8_t* pixels) {
+    check_pixels_to_encode(width, height, channels, pixels, "PNG");
     std::vector<uint8_t> out;
-    auto sink = [](void* context, void* data, int size) {
-        auto* bytes = static_cast<std::vector<uint8_t>*>(context);
-        const auto* begin = static_cast<const uint8_t*>(data);
-        bytes->insert(bytes->end(), begin, begin + size);
-    };
-    if (!stbi_write_png_to_func(sink, &out, width, height, channels, pixels, width * channels))
+    if (!stbi_write_png_to_func(append_bytes, &out, width, height, channels, pixels, width * channels))
         fail(SMAP_ERROR_INTERNAL, "PNG encoding failed");
+    return out;
+}
+
+std::vector<uint8_t> encode_jpeg(int width, int height, int channels, const uint8_t* pixels, int quality) {
+    check_pixels_to_encode(width, height, channels, pixels, "JPEG");
+    if (quality < 1 || quality > 100)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "JPEG quality " + std::to_string(quality) + " is outside 1-100");
+    std::vector<uint8_t> out;
+    if (!stbi_write_jpg_to_func(append_bytes, &out, width, height, channels, pixels, quality))
+        fail(SMAP_ERROR_INTERNAL, "JPEG encoding failed");
     return out;
 }
 

@@ -1,4 +1,4 @@
-// smap io: decoding and encoding texture images (PNG and JPEG in, PNG out) with stb.
+// smap io: decoding and encoding texture images (PNG and JPEG, in and out) with stb.
 #pragma once
 
 #include "mesh/mesh.h"
@@ -13,6 +13,8 @@ namespace smap::io {
 Image decode_image(const std::vector<uint8_t>& encoded);
 // Encodes RGBA or RGB pixels as PNG.
 std::vector<uint8_t> encode_png(int width, int height, int channels, const uint8_t* pixels);
+// Encodes grey, RGB or RGBA pixels as baseline JPEG of `quality` 1-100 (alpha is dropped).
+std::vector<uint8_t> encode_jpeg(int width, int height, int channels, const uint8_t* pixels, int quality = 90);
 // An Image with both encoded PNG bytes and decoded pixels.
 Image make_png_image(int width, int height, int channels, std::vector<uint8_t> pixels);
 

@@ -35,6 +35,8 @@
 
 #include "mesh/mesh.h"
 
+#include <Eigen/Core>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -63,6 +65,9 @@ struct LoadReport {
     // welded into another vertex at the same position (0 for the other formats).
     int file_vertices = 0;
     int welded_vertices = 0;
+    // glTF: the scene's nodes with a mesh and their triangle primitives, merged into one mesh.
+    int nodes = 0;
+    int primitives = 0;
     // glTF: per position whose file vertices were kept apart because welding them would make
     // the surface non-manifold, the loaded mesh's vertices there (ascending).
     std::vector<std::vector<int>> kept_apart;
@@ -80,6 +85,18 @@ std::vector<std::string> load_report_lines(const LoadReport& report, size_t max_
 
 void save_mesh(const Mesh& mesh, const std::string& path);
 std::vector<uint8_t> save_mesh_memory(const Mesh& mesh, Format format);
+
+// One mesh of a glTF scene: its own glTF mesh and node, the positions in the node's frame, which
+// `matrix` (column vectors: the node's transform) places in the scene; `name` (or the mesh's)
+// names both. What modelling tools write, and what the loader merges back into one surface.
+struct ScenePart {
+    const Mesh* mesh = nullptr;
+    Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();
+    std::string name;
+};
+// A .glb (binary) or .gltf of the parts as root nodes of one scene; parts that share a texture
+// image share its material.
+std::vector<uint8_t> save_gltf_scene(const std::vector<ScenePart>& parts, bool binary = true);
 
 // Saves `mesh` with parameter coordinates (a disk, annulus or hyperbolic layout, in the plane
 // with v up) as its texture coordinates, replacing any it has; corner_uv holds one point per

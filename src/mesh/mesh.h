@@ -68,6 +68,13 @@ struct Image {
     int height = 0;
     int channels = 0;              // of `pixels`, 8 bits each
     std::vector<uint8_t> pixels;   // row-major, top row first; may be empty until decoded
+    // How texture coordinates outside [0, 1] read it, as glTF's sampler says: kWrapRepeat,
+    // kWrapClampToEdge or kWrapMirroredRepeat, along u (s) and v (t).
+    static constexpr int kWrapRepeat = 10497;
+    static constexpr int kWrapClampToEdge = 33071;
+    static constexpr int kWrapMirroredRepeat = 33648;
+    int wrap_s = kWrapRepeat;
+    int wrap_t = kWrapRepeat;
 };
 
 struct Mesh {

@@ -437,4 +437,40 @@ TEST_CASE("preview_shows_the_transferred_texture_on_the_target") {
     CHECK(colours.size() > 12);
 }
 
+TEST_CASE("texture_sampling_follows_the_samplers_wrap_modes") {
+    // A 4 x 1 image of texels 0, 1, 2, 3 (red = 60 k): at texel centres u = (i + 0.5) / 4 the
+    // bilinear sample is the texel itself, so each wrap mode's reading of outside coordinates
+    // is the texel its rule names.
+    std::vector<uint8_t> pixels(16, 0);
+    for (int i = 0; i < 4; ++i) {
+        pixels[size_t(4 * i)] = uint8_t(60 * i);
+        pixels[size_t(4 * i + 3)] = 255;
+    }
+    Image image = io::make_png_image(4, 1, 4, pixels);
+    const auto red_at = [&](double u) { return std::lround(255.0 * apps::sample_bilinear(image, u, 0.5)[0] / 60.0); };
+    const double centre[] = {0.125, 0.375, 0.625, 0.875};
+    for (int i = 0; i < 4; ++i) CHECK(red_at(centre[i]) == i);
+    // u = -0.125 is texel -1, u = 1.125 texel 4, u = -1.625 texel -7 and u = 1e9 + 0.375 texel
+    // 4e9 + 1: repeat reads them mod 4, mirroring reflects them at the edges (period 8),
+    // clamping takes the nearest edge texel.
+    const double outside[] = {-0.125, 1.125, -1.625, 1e9 + 0.375};
+    const long repeat[] = {3, 0, 1, 1}, mirrored[] = {0, 3, 1, 1}, clamped[] = {0, 3, 0, 3};
+    for (int k = 0; k < 4; ++k) {
+        CAPTURE(outside[k]);
+        image.wrap_s = Image::kWrapRepeat;
+        CHECK(red_at(outside[k]) == repeat[k]);
+        image.wrap_s = Image::kWrapMirroredRepeat;
+        CHECK(red_at(outside[k]) == mirrored[k]);
+        image.wrap_s = Image::kWrapClampToEdge;
+        CHECK(red_at(outside[k]) == clamped[k]);
+    }
+    // decoded() keeps the modes of the image it decodes.
+    auto encoded_only = std::make_shared<Image>(image);
+    encoded_only->pixels.clear();
+    encoded_only->wrap_t = Image::kWrapMirroredRepeat;
+    const std::shared_ptr<const Image> pixels_again = apps::decoded(encoded_only);
+    CHECK(pixels_again->wrap_s == Image::kWrapClampToEdge);
+    CHECK(pixels_again->wrap_t == Image::kWrapMirroredRepeat);
+}
+
 }  // TEST_SUITE

@@ -141,6 +141,7 @@ std::vector<HandleCall> handle_calls() {
     static uint8_t bytes[4096];
     static size_t count;
     static int flag;
+    static int32_t wrap;
     static const char* text;
     static smap_topology_info info;
     static smap_mesh* out;
@@ -163,6 +164,7 @@ std::vector<HandleCall> handle_calls() {
         {"texture_size", [](smap_mesh* m) { return smap_mesh_texture_size(m, &count); }},
         {"copy_texture", [](smap_mesh* m) { return smap_mesh_copy_texture(m, bytes, sizeof bytes); }},
         {"set_texture", [](smap_mesh* m) { return smap_mesh_set_texture(m, bytes, sizeof bytes); }},
+        {"texture_wrap", [](smap_mesh* m) { return smap_mesh_texture_wrap(m, &wrap, &wrap); }},
     };
 }
 
@@ -699,6 +701,12 @@ TEST_CASE("set_texture_accepts_png_and_rejects_garbage_with_parse") {
     std::vector<uint8_t> back(size);
     REQUIRE(smap_mesh_copy_texture(mesh, back.data(), back.size()) == SMAP_OK);
     CHECK(back == png);
+    // A texture set from bytes repeats, as glTF's default sampler does.
+    int32_t wrap_s = 0, wrap_t = 0;
+    REQUIRE(smap_mesh_texture_wrap(mesh, &wrap_s, &wrap_t) == SMAP_OK);
+    CHECK(wrap_s == 10497);
+    CHECK(wrap_t == 10497);
+    CHECK(smap_mesh_texture_wrap(mesh, nullptr, &wrap_t) == SMAP_ERROR_INVALID_ARGUMENT);
     // A later garbage call keeps the texture already attached.
     CHECK(smap_mesh_set_texture(mesh, garbage, sizeof garbage) == SMAP_ERROR_PARSE);
     REQUIRE(smap_mesh_texture_size(mesh, &size) == SMAP_OK);

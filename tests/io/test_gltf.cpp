@@ -1,6 +1,7 @@
 // glTF reading: node transforms, instancing, index types, external buffers, and the checks
 // that keep malformed files from reading outside their buffers.
 #include "core/error.h"
+#include "apps/sample_models.h"
 #include "io/io.h"
 #include "io_test_meshes.h"
 #include "test_support.h"
@@ -214,6 +215,174 @@ TEST_CASE("glb_written_by_smap_has_exact_position_bounds_and_aligned_views") {
     CHECK(position["max"] == Json({1.0, 1.0, 0.125}));
     for (const Json& view : glb.json["bufferViews"]) CHECK(view["byteOffset"].get<size_t>() % 4 == 0);
     CHECK(glb.json["buffers"][0]["byteLength"].get<size_t>() <= glb.bin.size());
+}
+
+// --- scenes as modelling tools write them: strips and fans, outlines, several materials -------
+
+namespace {
+
+// glb with `bytes` appended to its buffer as a new view; returns the view's index.
+int append_view(Glb& glb, const std::vector<uint8_t>& bytes) {
+    while (glb.bin.size() % 4) glb.bin.push_back(0);
+    const size_t offset = glb.bin.size();
+    glb.bin.insert(glb.bin.end(), bytes.begin(), bytes.end());
+    while (glb.bin.size() % 4) glb.bin.push_back(0);  // GLB's BIN chunk ends on a 4-byte boundary
+    glb.json["buffers"][0]["byteLength"] = glb.bin.size();
+    glb.json["bufferViews"].push_back(Json{{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes.size()}});
+    return int(glb.json["bufferViews"].size()) - 1;
+}
+
+// A primitive of mode `mode` over the cube's positions with uint8 indices.
+Json primitive_over_cube_positions(Glb& glb, int mode, const std::vector<uint8_t>& indices) {
+    const int view = append_view(glb, indices);
+    glb.json["accessors"].push_back(Json{{"bufferView", view}, {"componentType", 5121}, {"count", indices.size()}, {"type", "SCALAR"}});
+    const int accessor = int(glb.json["accessors"].size()) - 1;
+    return Json{{"attributes", {{"POSITION", glb.json["meshes"][0]["primitives"][0]["attributes"]["POSITION"]}}},
+                {"indices", accessor},
+                {"mode", mode}};
+}
+
+Mesh load_glb_reporting(const Glb& glb, io::LoadReport& report) {
+    const std::vector<uint8_t> bytes = join_glb(glb);
+    return io::load_mesh_memory(bytes.data(), bytes.size(), Format::Glb, {}, &report);
+}
+
+bool has_line_containing(const std::vector<std::string>& lines, const std::string& text) {
+    for (const std::string& line : lines)
+        if (line.find(text) != std::string::npos) return true;
+    return false;
+}
+
+}  // namespace
+
+TEST_CASE("gltf_triangle_strips_and_fans_read_as_the_specification_orders_their_corners") {
+    // Strip 0 1 2 2 3 4: (0 1 2), then (2 1 2) and (2 2 3) join runs (skipped), then the odd
+    // triangle 3 read as (v4, v3, v5) = (3 2 4), so both faces keep one winding.
+    Glb glb = cube_glb();
+    glb.json["meshes"][0]["primitives"] = Json::array({primitive_over_cube_positions(glb, 5, {0, 1, 2, 2, 3, 4})});
+    Mesh mesh = load_glb(glb);
+    REQUIRE(mesh.face_count() == 2);
+    CHECK(mesh.faces[0] == Face{0, 1, 2});
+    CHECK(mesh.faces[1] == Face{3, 2, 4});
+    // Fan 0 1 2 3: (v1, v2, v0) and (v2, v3, v0).
+    glb = cube_glb();
+    glb.json["meshes"][0]["primitives"] = Json::array({primitive_over_cube_positions(glb, 6, {0, 1, 2, 3})});
+    mesh = load_glb(glb);
+    REQUIRE(mesh.face_count() == 2);
+    CHECK(mesh.faces[0] == Face{1, 2, 0});
+    CHECK(mesh.faces[1] == Face{2, 3, 0});
+    // A strip of the cube's face 0 2 3 1 as a quad: (0 2 3) and (3 2 1) -> the cube's own
+    // triangles of that side up to rotation of corners, the same orientation.
+    glb = cube_glb();
+    glb.json["meshes"][0]["primitives"] = Json::array({primitive_over_cube_positions(glb, 5, {0, 2, 1, 3})});
+    mesh = load_glb(glb);
+    REQUIRE(mesh.face_count() == 2);
+    const Vec3 n0 = (mesh.positions[size_t(mesh.faces[0][1])] - mesh.positions[size_t(mesh.faces[0][0])])
+                        .cross(mesh.positions[size_t(mesh.faces[0][2])] - mesh.positions[size_t(mesh.faces[0][0])]);
+    const Vec3 n1 = (mesh.positions[size_t(mesh.faces[1][1])] - mesh.positions[size_t(mesh.faces[1][0])])
+                        .cross(mesh.positions[size_t(mesh.faces[1][2])] - mesh.positions[size_t(mesh.faces[1][0])]);
+    CHECK(n0.dot(n1) > 0.0);  // both faces of the strip face the same way
+}
+
+TEST_CASE("gltf_scene_skips_outlines_merges_nodes_and_says_so") {
+    Glb glb = cube_glb();
+    // The cube and an outline of one side drawn as LINES, as exporters add edges or guides.
+    const Json surface = glb.json["meshes"][0]["primitives"][0];
+    glb.json["meshes"][0]["primitives"].push_back(primitive_over_cube_positions(glb, 1, {0, 1, 1, 3, 3, 2, 2, 0}));
+    io::LoadReport report;
+    Mesh mesh = load_glb_reporting(glb, report);
+    CHECK(mesh.face_count() == 12);
+    CHECK(report.primitives == 1);
+    CHECK(report.nodes == 1);
+    std::vector<std::string> lines = io::load_report_lines(report);
+    CAPTURE(lines.size());
+    CHECK(has_line_containing(lines, "mesh 0 primitive 1 (mode 1, LINES) is skipped"));
+    CHECK_FALSE(has_line_containing(lines, "merged"));
+
+    // Two nodes, each with the cube: 2 primitives of 2 nodes merged.
+    glb.json["meshes"][0]["primitives"] = Json::array({surface});
+    glb.json["nodes"] = Json::array({Json{{"mesh", 0}}, Json{{"mesh", 0}, {"translation", {5, 0, 0}}}});
+    glb.json["scenes"] = Json::array({Json{{"nodes", {0, 1}}}});
+    glb.json["extensionsUsed"] = Json::array({"KHR_materials_clearcoat"});
+    mesh = load_glb_reporting(glb, report);
+    CHECK(mesh.face_count() == 24);
+    lines = io::load_report_lines(report);
+    CHECK(has_line_containing(lines, "merged 2 primitives of 2 nodes into one surface"));
+    CHECK(has_line_containing(lines, "extensions used by the file are ignored: KHR_materials_clearcoat"));
+
+    // Nothing but lines: refused, naming the primitive.
+    glb.json.erase("extensionsUsed");
+    glb.json["meshes"][0]["primitives"] = Json::array({primitive_over_cube_positions(glb, 3, {0, 1, 3, 2})});
+    std::string message;
+    CHECK(status_of([&] { load_glb(glb); }, &message) == SMAP_ERROR_UNSUPPORTED_FORMAT);
+    CHECK(message.find("mesh 0 primitive 0 (mode 3, LINE_STRIP)") != std::string::npos);
+}
+
+TEST_CASE("gltf_texture_is_the_first_textured_primitives_with_its_sampler_and_the_rest_is_named") {
+    Mesh grid = test::make_textured_grid();
+    grid.base_color_texture = test::make_test_texture();
+    Glb glb = split_glb(io::save_mesh_memory(grid, Format::Glb));
+    REQUIRE(glb.json["materials"].size() == 1);
+    // Primitive 0 untextured, primitive 1 the grid again with the texture under a clamping and
+    // mirroring sampler, primitive 2 with a second image: the mesh keeps primitive 1's texture.
+    Json textured = glb.json["meshes"][0]["primitives"][0];
+    Json plain = textured;
+    plain.erase("material");
+    glb.json["samplers"][0]["wrapS"] = 33071;
+    glb.json["samplers"][0]["wrapT"] = 33648;
+    glb.json["images"].push_back(glb.json["images"][0]);
+    glb.json["textures"].push_back(Json{{"source", 1}});
+    glb.json["materials"].push_back(Json{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 1}}}}}});
+    Json second = textured;
+    second["material"] = 1;
+    glb.json["meshes"][0]["primitives"] = Json::array({plain, textured, second});
+    io::LoadReport report;
+    const Mesh mesh = load_glb_reporting(glb, report);
+    REQUIRE(mesh.base_color_texture != nullptr);
+    CHECK(mesh.base_color_texture->wrap_s == Image::kWrapClampToEdge);
+    CHECK(mesh.base_color_texture->wrap_t == Image::kWrapMirroredRepeat);
+    CHECK(mesh.base_color_texture->encoded == grid.base_color_texture->encoded);
+    const std::vector<std::string> lines = io::load_report_lines(report);
+    CHECK(has_line_containing(lines, "mesh 0 primitive 2's base-color texture (texture 1) is not used: the surface "
+                                     "keeps one texture, mesh 0 primitive 1's"));
+    CHECK(has_line_containing(lines, "merged 3 primitives of 1 node"));
+
+    // The sampler survives a round trip through the writer.
+    Mesh copy = grid;
+    copy.base_color_texture = mesh.base_color_texture;
+    const Glb written = split_glb(io::save_mesh_memory(copy, Format::Glb));
+    CHECK(written.json["samplers"][0]["wrapS"] == 33071);
+    CHECK(written.json["samplers"][0]["wrapT"] == 33648);
+}
+
+TEST_CASE("gltf_scene_of_two_nodes_welds_back_into_the_surface_it_was_cut_from") {
+    const apps::FigureScene figure = apps::make_figure_scene(6, 64);
+    const std::vector<uint8_t> bytes =
+        io::save_gltf_scene({{&figure.body, Eigen::Matrix4d::Identity(), "body"}, {&figure.head, figure.head_matrix, "head"}});
+    const Glb glb = split_glb(bytes);
+    REQUIRE(glb.json["nodes"].size() == 2);
+    CHECK(glb.json["nodes"][1]["name"] == "head");
+    CHECK(glb.json["nodes"][1]["matrix"].size() == 16);
+    CHECK(glb.json["materials"].size() == 1);  // one image, one material for both meshes
+    CHECK(glb.json["images"][0]["mimeType"] == "image/jpeg");
+    io::LoadReport report;
+    const Mesh mesh = io::load_mesh_memory(bytes.data(), bytes.size(), Format::Glb, {}, &report);
+    CHECK(report.nodes == 2);
+    CHECK(report.primitives == 2);
+    CHECK(report.kept_apart.empty());
+    // The cube sphere of 6 cells: 6 * 36 faces of 2 triangles, V = F / 2 + 2; closed, genus 0.
+    CHECK(mesh.face_count() == 432);
+    CHECK(mesh.vertex_count() == 218);
+    const Mesh unsplit = apps::make_cube_sphere(6);
+    CHECK(mesh.vertex_count() == unsplit.vertex_count());
+    // Every position comes back on the figure (the head through its node's matrix), to float
+    // precision, and the figure's top vertex is among them.
+    double top = -1.0;
+    for (const Vec3& p : mesh.positions) top = std::max(top, p.y());
+    CHECK(std::abs(top - 1.25) < 1e-6);
+    REQUIRE(mesh.base_color_texture != nullptr);
+    CHECK(mesh.base_color_texture->mime_type == "image/jpeg");
+    CHECK(mesh.base_color_texture->width == 64);
 }
 
 }  // TEST_SUITE

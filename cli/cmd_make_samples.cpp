@@ -115,10 +115,17 @@ int run_make_samples(const Args& arguments) {
         const Vec3 d = (axis % 2 == 0 ? 1.0 : -1.0) * Vec3::Unit(axis / 2);
         landmarks.push_back({extreme_vertex(source, d), extreme_vertex(blob, d)});
     }
-    const std::string text = landmarks.dump() + "\n";
-    const std::string path = dir + "/checker_sphere_to_blob.landmarks.json";
-    io::write_file(path, reinterpret_cast<const uint8_t*>(text.data()), text.size());
-    std::printf("wrote %s (%zu landmark pairs)\n", path.c_str(), landmarks.size());
+    // All six poles, and the four along x and y for the pants map (whose seams find no room in
+    // one pants of the six-marker decomposition of this 1.5k-vertex source).
+    const auto write_landmarks = [&](const nlohmann::json& pairs, const std::string& name) {
+        const std::string text = pairs.dump() + "\n";
+        const std::string path = dir + "/" + name;
+        io::write_file(path, reinterpret_cast<const uint8_t*>(text.data()), text.size());
+        std::printf("wrote %s (%zu landmark pairs)\n", path.c_str(), pairs.size());
+    };
+    write_landmarks(landmarks, "checker_sphere_to_blob.landmarks.json");
+    write_landmarks(nlohmann::json(std::vector<nlohmann::json>(landmarks.begin(), landmarks.begin() + 4)),
+                    "checker_sphere_to_blob.four_poles.landmarks.json");
     return 0;
 }
 

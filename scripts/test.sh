@@ -154,7 +154,7 @@ stage_web() {
   local t
   for t in "${tests[@]}"; do
     echo "-- $t"
-    SMAP_WASM_DIR="$wasm" node "$t"
+    SMAP_WASM_DIR="$wasm" SMAP_CLI="$release/smap" node "$t"
   done
 }
 

@@ -71,6 +71,8 @@ export declare class Mesh extends Handle {
     topology(): TopologyInfo;
     /** Text of the repairs applied when the mesh was built ('' if none). */
     repairReport(): string;
+    /** What loading did besides the mesh, one line each ('' if nothing): glTF primitives and nodes merged, skipped parts, welds. */
+    loadReport(): string;
     /** Replaces the vertex positions (3 per vertex). */
     setPositions(positions: ArrayLike<number>): void;
     /** Sets per-corner texture coordinates (6 per triangle). */

@@ -114,6 +114,17 @@ export class Mesh extends Handle {
         });
     }
 
+    // What loading did besides the mesh, one line each ('' if nothing): for glTF the primitives
+    // and nodes merged into one surface, what was skipped or left out, what was welded.
+    loadReport() {
+        const rt = this[RUNTIME];
+        return rt.frame((f) => {
+            const out = f.outPtr();
+            rt.call('smap_mesh_load_report', this.handle, out);
+            return rt.readString(f.readOut('ptr', out));
+        });
+    }
+
     setPositions(positions) {
         const rt = this[RUNTIME];
         rt.frame((f) => rt.call('smap_mesh_set_positions', this.handle, f.inF64(positions), positions.length));

@@ -1,12 +1,14 @@
 // smap demo page: picks the inputs, talks to the worker (worker.js) and draws with three.js
-// (rendering.js); the feature curves of the map by curves are feature_curves.js, the
-// curve-signature view under the views is signature_view.js.
+// (rendering.js); the landmarks clicked on the views are landmarks.js, the feature curves of the
+// map by curves are feature_curves.js, the curve-signature view under the views is
+// signature_view.js.
 //
 // The page's state is mirrored in document.body.dataset.state ('loading', 'ready', 'running',
 // 'done', 'error') and in window.smapDemo, so automated tests can wait for a result and check it.
 import * as THREE from 'three';
 import { boundingRadius, buildGeometry, canvasPixels, colourCount, cornerArrays, tubeMesh, View } from './rendering.js';
 import { setupFeatureCurves } from './feature_curves.js';
+import { parseLandmarksJson, setupLandmarks } from './landmarks.js';
 import { setupSignatureView } from './signature_view.js';
 
 const $ = (id) => document.getElementById(id);
@@ -19,10 +21,15 @@ const demo = {
     loops: { source: 0, target: 0 },  // loops drawn per view
     convergence: null,                // { iterations, curves } when a curve is drawn
     forward: null,                    // the last map's forward table: { triangles, barycentric }
+    image: null,                      // and its image positions (3 per source vertex)
+    targetPositions: null,            // the given target's positions and triangles (what the
+    targetTriangles: null,            // landmarks and the forward table index)
 };
 window.smapDemo = demo;
 const signatureView = setupSignatureView({ wasmBase, dataBase });
 let featureCurves = null;  // feature_curves.js, set up once the views and the worker exist
+let landmarks = null;      // landmarks.js, likewise
+const clickMode = () => document.querySelector('input[name="click-mode"]:checked').value;
 
 function setState(state) {
     demo.state = state;
@@ -32,6 +39,7 @@ function setState(state) {
     $('run-files').disabled = busy || !(files.source && files.target);
     $('cancel').disabled = state !== 'running';
     featureCurves?.update();
+    landmarks?.update();
 }
 
 function setStatus(text, fraction) {
@@ -104,7 +112,10 @@ async function textureOf(data) {
     const texture = new THREE.Texture(bitmap);
     texture.flipY = false;  // glTF texture coordinates: origin at the top-left
     texture.colorSpace = THREE.SRGBColorSpace;
-    texture.wrapS = texture.wrapT = THREE.RepeatWrapping;
+    const wrap = { repeat: THREE.RepeatWrapping, 'clamp-to-edge': THREE.ClampToEdgeWrapping,
+                   'mirrored-repeat': THREE.MirroredRepeatWrapping };
+    texture.wrapS = wrap[data.textureWrap?.s] ?? THREE.RepeatWrapping;  // the glTF sampler's, as the library read it
+    texture.wrapT = wrap[data.textureWrap?.t] ?? THREE.RepeatWrapping;
     texture.anisotropy = 4;
     texture.needsUpdate = true;
     return texture;
@@ -170,6 +181,30 @@ function morphTo(t) {
     g.attributes.position.needsUpdate = true;
     g.attributes.normal.needsUpdate = true;
     g.computeBoundingSphere();
+    landmarks.onMorph(t === 0 ? null : p);
+}
+
+// Overlay: the source's mesh (the same geometry, so the morph slider moves it) drawn as a
+// wireframe in the target's view, and the source's own view hidden.
+function applyLayout(layout) {
+    document.querySelector('.views').classList.toggle('overlay', layout === 'overlay');
+    if (!current) return;
+    if (layout === 'overlay') {
+        const ghost = new THREE.Mesh(sourceView.mesh.geometry,
+            new THREE.MeshBasicMaterial({ color: 0x263238, wireframe: true, transparent: true, opacity: 0.35 }));
+        const group = new THREE.Group();
+        group.add(ghost);
+        targetView.setOverlay(group, 'ghost');
+        if (Number($('morph').value) === 0) {
+            $('morph').value = 1;
+            morphTo(1);
+        }
+    } else if (targetView.ghost) {
+        // The ghost shares the source's geometry: only its material is the overlay's to free.
+        targetView.ghost.children[0].material.dispose();
+        targetView.scene.remove(targetView.ghost);
+        targetView.ghost = null;
+    }
 }
 
 function applyHeatmap(on) {
@@ -258,6 +293,35 @@ function showConvergence(report) {
     demo.convergence = { iterations: history.length - 1, curves: 3 };
 }
 
+const percent = (x) => `${(100 * x).toFixed(x < 0.1 ? 1 : 0)}%`;
+
+// The quality report in words a non-specialist can act on.
+function verdictWords(report, landmarkErrors) {
+    const q = report.quality;
+    const sentences = [];
+    if (q.bijective)
+        sentences.push('The map is one-to-one: every point of the target is covered exactly once and no triangle is turned ' +
+                       'over, so the transferred texture has no folds, tears or gaps.');
+    else
+        sentences.push(`The map is not one-to-one (${q.verdict}): ` +
+                       (q.flipped_triangles > 0 ? `${q.flipped_triangles} triangles are turned over, and the texture folds there. `
+                                                : 'parts of the target are covered twice or not at all. ') +
+                       'Pinning a few corresponding points with landmarks usually helps.');
+    sentences.push(`Shapes are stretched by ${percent(q.mean_dilatation - 1)} on average and by ${percent(q.max_dilatation - 1)} ` +
+                   "at worst (D' 1 would keep every small circle a circle; the distortion heat map shows where).");
+    if (landmarkErrors.length)
+        sentences.push(`All ${landmarkErrors.length} pinned points land on their partners, the farthest ` +
+                       `${(100 * Math.max(...landmarkErrors)).toFixed(2)}% of the target's size away.`);
+    return sentences.join(' ');
+}
+
+// What loading merged, skipped or welded (the library's load reports), where it did anything.
+function loadNoteWords(notes, names) {
+    const parts = ['source', 'target'].filter((r) => notes[r].trim())
+        .map((r) => `${r} ${names[r]}:\n  ${notes[r].trim().split('\n').join('\n  ')}`);
+    return parts.length ? `Reading the files: ${parts.join('\n')}` : '';
+}
+
 function formatReport(report) {
     const q = report.quality;
     const rows = [
@@ -317,9 +381,18 @@ async function showResult(message) {
     formatReport(message.report);
     showConvergence(message.report);
     featureCurves.onResult(message);
+    landmarks.onResult(message);
+    $('verdict').textContent = verdictWords(message.report, landmarks.state.errors);
+    const notes = loadNoteWords(message.loadNotes, { source: message.sourceName, target: message.targetName });
+    $('load-notes').textContent = notes;
+    $('load-notes').hidden = !notes;
+    applyLayout($('layout').value);
     lastPair = runningPair;
     demo.report = message.report;
     demo.forward = message.forward;
+    demo.image = message.image;
+    demo.targetPositions = message.surfaces.target.positions;
+    demo.targetTriangles = message.surfaces.target.triangles;
     demo.targetTextured = Boolean(targetTexture && message.target.uvs);
     demo.runs += 1;
     setStatus(`done: ${message.sourceName} -> ${message.targetName}`, 1);
@@ -359,13 +432,15 @@ function startWorker(reload = null) {
 
 const copyOf = ({ name, bytes }) => ({ name, bytes: bytes.slice(0) });
 
-function run(source, target, curves = null) {
+// curves: the map by feature curves; otherwise landmarks ([[s, t], ...]) and the method chosen.
+function run(source, target, curves = null, pairs = []) {
     clearError();
     runningPair = { source: copyOf(source), target: copyOf(target) };
     signatureView.setSource(source.name, source.bytes.slice(0));  // the bytes go to the worker
     setState('running');
-    setStatus(curves ? 'mapping by feature curves' : 'starting', 0);
-    worker.postMessage({ type: 'run', source, target, curves }, [source.bytes, target.bytes]);
+    setStatus(curves ? 'mapping by feature curves' : pairs.length ? `mapping with ${pairs.length} landmark pairs` : 'starting', 0);
+    worker.postMessage({ type: 'run', source, target, curves, landmarks: pairs, method: $('method').value },
+                       [source.bytes, target.bytes]);
 }
 
 function cancel() {
@@ -376,10 +451,20 @@ function cancel() {
     setState('loading');
 }
 
+const busy = () => demo.state === 'running' || demo.state === 'loading';
+landmarks = setupLandmarks({
+    views: { source: sourceView, target: targetView },
+    enabled: () => clickMode() === 'landmarks' && !busy(),
+    remap: (pairs) => {
+        if (lastPair) run(copyOf(lastPair.source), copyOf(lastPair.target), null, pairs);
+    },
+    onError: showError,
+});
 featureCurves = setupFeatureCurves({
     views: { source: sourceView, target: targetView },
     request: (message) => worker.postMessage(message),
-    busy: () => demo.state === 'running' || demo.state === 'loading',
+    busy,
+    clicksPick: () => clickMode() === 'curves',
     mapByCurves: (curves) => {
         if (!lastPair) return;
         run(copyOf(lastPair.source), copyOf(lastPair.target), curves);
@@ -394,11 +479,19 @@ async function fetchSample(name) {
     return { name, bytes: await response.arrayBuffer() };
 }
 
+// A sample is 'SOURCE TARGET [landmarks=FILE] [method=NAME]'.
 $('run-sample').addEventListener('click', async () => {
     try {
-        const [sourceName, targetName] = $('sample-pair').value.split(' ');
+        const [sourceName, targetName, ...extras] = $('sample-pair').value.split(' ');
+        const extra = Object.fromEntries(extras.map((e) => e.split('=')));
         const [source, target] = await Promise.all([fetchSample(sourceName), fetchSample(targetName)]);
-        run(source, target);
+        let pairs = [];
+        if (extra.landmarks) {
+            const file = await fetchSample(extra.landmarks);
+            pairs = parseLandmarksJson(new TextDecoder().decode(file.bytes)).map((p) => [p.source, p.target]);
+        }
+        $('method').value = extra.method ?? 'auto';
+        run(source, target, null, pairs);
     } catch (e) {
         showError(e);
     }
@@ -445,6 +538,7 @@ for (const role of ['source', 'target']) {
 $('cancel').addEventListener('click', cancel);
 $('morph').addEventListener('input', (e) => morphTo(Number(e.target.value)));
 $('heatmap').addEventListener('change', (e) => applyHeatmap(e.target.checked));
+$('layout').addEventListener('change', (e) => applyLayout(e.target.value));
 $('loops').addEventListener('change', (e) => {
     if (sourceView.overlay) sourceView.overlay.visible = e.target.checked && Number($('morph').value) === 0;
     if (targetView.overlay) targetView.overlay.visible = e.target.checked;
@@ -458,6 +552,9 @@ $('download').addEventListener('click', () => {
     a.click();
     setTimeout(() => URL.revokeObjectURL(url), 10000);
 });
+
+// Test hook: where a vertex of the given source or target is drawn, CSS pixels inside its canvas.
+demo.screenOf = (role, vertex) => landmarks.screenOf(role, vertex);
 
 const viewPixels = (which) => canvasPixels($(which === 'source' ? 'source-view' : 'target-view'));
 

@@ -14,9 +14,10 @@ const $ = (id) => document.getElementById(id);
 const ROLES = ['source', 'target'];
 
 // views: { source, target } (rendering.js Views); request(message): posts to the page's worker;
-// busy(): whether the page is mapping; mapByCurves({ source, target }): runs the map with these
-// cycles; onError(error): shows a failure.
-export function setupFeatureCurves({ views, request, busy, mapByCurves, onError }) {
+// busy(): whether the page is mapping; clicksPick(): whether clicks on the views pick curve
+// points now (they may place landmarks instead); mapByCurves({ source, target }): runs the map
+// with these cycles; onError(error): shows a failure.
+export function setupFeatureCurves({ views, request, busy, clicksPick, mapByCurves, onError }) {
     const blank = () => ({ name: null, curves: [], picks: [], pending: null, radius: 0.01 });
     const state = { source: blank(), target: blank(), mapped: null, waiting: 0 };
     window.smapDemo.featureCurves = state;
@@ -25,7 +26,7 @@ export function setupFeatureCurves({ views, request, busy, mapByCurves, onError 
     const pickers = {};
     for (const r of ROLES) {
         pickers[r] = new VertexPicker(views[r], {
-            enabled: () => Boolean(pickers[r].surface) && !busy() && state.waiting === 0,
+            enabled: () => Boolean(pickers[r].surface) && !busy() && state.waiting === 0 && clicksPick(),
             onPick(vertex) {
                 $('curve-role').value = r;
                 state[r].picks.push(vertex);

@@ -1,9 +1,11 @@
 // smap demo worker: loads the wasm module and does all the mapping off the main thread, so the
 // page stays responsive. Protocol (postMessage):
 //   in  {type: 'init', wasmBase}                         -> out {type: 'ready', version}
-//   in  {type: 'run', source: {name, bytes}, target: {name, bytes}, curves?: {source, target}}
+//   in  {type: 'run', source: {name, bytes}, target: {name, bytes}, curves?: {source, target},
+//        landmarks?: [[sourceVertex, targetVertex], ...], method?: 'auto' | 'pants'}
 //       -> out {type: 'progress', stage, fraction} ... then {type: 'result', ...} (see run); with
-//       curves ([[v0, v1, ...], ...] on each, as CURVES.json holds them) the map by feature curves
+//       curves ([[v0, v1, ...], ...] on each, as CURVES.json holds them) the map by feature curves,
+//       with landmarks the map that holds them (the CLI's --landmarks)
 //   in  {type: 'pair', source, target}     -> out {type: 'pair'}: only loads the two meshes
 //   (after Cancel, into a new worker)
 //   in  {type: 'curve-points', role, cycles} -> out {type: 'curve-points', role, cycles, points}
@@ -61,6 +63,7 @@ function renderData(mesh) {
         uvs: mesh.uvs(),
         texture,
         textureType: texture ? mimeOf(texture) : '',
+        textureWrap: mesh.textureWrap(),
     };
 }
 
@@ -163,7 +166,7 @@ function surfaceOf(mesh) {
     return { positions: mesh.positions(), triangles: mesh.triangles() };
 }
 
-function run({ source, target, curves }) {
+function run({ source, target, curves, landmarks, method }) {
     const owned = [];
     try {
         post({ type: 'progress', stage: 'reading the meshes', fraction: 0 });
@@ -172,7 +175,8 @@ function run({ source, target, curves }) {
         const t = load(target, 'target');
         owned.push(t);
         const started = performance.now();
-        const options = curves ? { method: 'curves', sourceCurves: curves.source, targetCurves: curves.target } : {};
+        const options = curves ? { method: 'curves', sourceCurves: curves.source, targetCurves: curves.target }
+            : { method: method ?? 'auto', landmarks: landmarks ?? [] };
         const map = smap.SurfaceMap.create(s, t, options, (fraction) => {
             post({ type: 'progress', stage: 'mapping', fraction });
             return false;
@@ -200,9 +204,12 @@ function run({ source, target, curves }) {
         // the result a textured copy), and the map's forward table.
         const surfaces = { source: surfaceOf(s), target: surfaceOf(t) };
         const forward = map.forward();
+        // What loading merged, skipped or welded, in the library's words.
+        const loadNotes = { source: s.loadReport(), target: t.loadReport() };
         post({
             type: 'result', source: sourceData, target: targetData, image, dilatation, glb, report, loops, surfaces, forward,
-            curves: curves ?? null, sourceName: source.name, targetName: target.name,
+            curves: curves ?? null, landmarks: curves ? null : landmarks ?? [], method: method ?? 'auto', loadNotes,
+            sourceName: source.name, targetName: target.name,
         }, [...buffersOf(sourceData), ...buffersOf(targetData), image.buffer, dilatation.buffer, glb.buffer, ...loopBuffers,
             ...[surfaces.source, surfaces.target].flatMap((x) => [x.positions.buffer, x.triangles.buffer]),
             forward.triangles.buffer, forward.barycentric.buffer]);

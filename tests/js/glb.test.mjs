@@ -8,7 +8,7 @@ import { test } from 'node:test';
 
 import { validateBytes } from 'gltf-validator';
 
-import { cliPath, encodePng, hasCli, loadSmap } from './support.mjs';
+import { cliPath, encodePng, hasCli, loadSmap, repositoryRoot } from './support.mjs';
 
 const smap = await loadSmap();
 
@@ -90,5 +90,24 @@ test('a GLB written by the native CLI loads in wasm with the same topology', { s
         }
     } finally {
         rmSync(dir, { recursive: true, force: true });
+    }
+});
+
+test('the bundled two-node scene loads as one closed surface, says what it merged, and keeps its JPEG texture', async () => {
+    const bytes = new Uint8Array(readFileSync(path.join(repositoryRoot, 'data', 'figure_scene.glb')));
+    assert.deepEqual(await validatorErrors(bytes), [], 'the scene is valid glTF');
+    const mesh = smap.Mesh.fromBytes(bytes, 'figure_scene.glb');
+    try {
+        const t = mesh.topology();
+        assert.equal(t.components, 1);
+        assert.equal(t.boundaryLoops, 0);
+        assert.equal(t.genus, 0);
+        assert.match(mesh.loadReport(), /^merged 2 primitives of 2 nodes into one surface$/m);
+        assert.match(mesh.loadReport(), /welded \d+ of the file's \d+ vertices/);
+        const texture = mesh.texture();
+        assert.deepEqual([texture[0], texture[1]], [0xff, 0xd8], 'a JPEG');
+        assert.deepEqual(mesh.textureWrap(), { s: 'repeat', t: 'repeat' });
+    } finally {
+        mesh.dispose();
     }
 });

@@ -8,9 +8,9 @@ import path from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import zlib from 'node:zlib';
 
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
-export const wasmDir = path.resolve(process.env.SMAP_WASM_DIR ?? path.join(root, 'build-wasm'));
-export const cliPath = path.resolve(process.env.SMAP_CLI ?? path.join(root, 'build-release', 'smap'));
+export const repositoryRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+export const wasmDir = path.resolve(process.env.SMAP_WASM_DIR ?? path.join(repositoryRoot, 'build-wasm'));
+export const cliPath = path.resolve(process.env.SMAP_CLI ?? path.join(repositoryRoot, 'build-release', 'smap'));
 export const hasCli = existsSync(cliPath);
 
 export async function loadSmap(options) {

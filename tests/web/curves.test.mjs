@@ -159,6 +159,8 @@ test('the demo maps a genus-0 pair by feature curves picked on both surfaces', {
     assert.equal(await page.evaluate(() => window.smapDemo.error), null, 'the sample maps');
     assert.equal(await page.evaluate(() => window.smapDemo.report.construction), 'sphere');
 
+    // Clicks on the views pick curve points (by default they place landmarks).
+    await page.check('input[name="click-mode"][value="curves"]');
     for (const role of ['source', 'target']) {
         await addSection(page, role);
         await addClickedLoop(page, role);

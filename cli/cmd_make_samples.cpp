@@ -104,11 +104,11 @@ int run_make_samples(const Args& arguments) {
 
     // A glTF scene of two nodes, one with a transform, and a JPEG texture (apps/sample_models.h).
     const apps::FigureScene figure = apps::make_figure_scene(18, int(texture_size));
-    const std::vector<uint8_t> scene =
-        io::save_gltf_scene({{&figure.body, Eigen::Matrix4d::Identity(), "body"}, {&figure.head, figure.head_matrix, "head"}});
+    const std::vector<uint8_t> scene = io::save_gltf_scene(
+        {{&figure.body, Eigen::Matrix4d::Identity(), "body"}, {&figure.head, figure.head_matrix, "head"}});
     io::write_file(dir + "/figure_scene.glb", scene.data(), scene.size());
-    std::printf("wrote %s/figure_scene.glb (2 nodes: %d + %d faces, JPEG texture)\n", dir.c_str(), figure.body.face_count(),
-                figure.head.face_count());
+    std::printf("wrote %s/figure_scene.glb (2 nodes: %d + %d faces, JPEG texture)\n", dir.c_str(),
+                figure.body.face_count(), figure.head.face_count());
 
     nlohmann::json landmarks = nlohmann::json::array();
     for (int axis = 0; axis < 6; ++axis) {

@@ -96,7 +96,9 @@ std::vector<uint8_t> morph_glb(const SurfaceMap& map, const MorphGlbOptions& opt
     Json pbr = {{"metallicFactor", 0.0}, {"roughnessFactor", 0.8}};
     if (source.base_color_texture && uv && !source.base_color_texture->encoded.empty()) {
         const auto& image = *source.base_color_texture;
-        pbr["baseColorTexture"] = {{"index", glb.add_texture(image.encoded, image.mime_type.empty() ? "image/png" : image.mime_type, image.wrap_s, image.wrap_t)}};
+        pbr["baseColorTexture"] = {
+            {"index", glb.add_texture(image.encoded, image.mime_type.empty() ? "image/png" : image.mime_type,
+                                      image.wrap_s, image.wrap_t)}};
     }
     material["pbrMetallicRoughness"] = pbr;
     doc["materials"] = Json::array({material});

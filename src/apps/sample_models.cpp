@@ -215,7 +215,8 @@ FigureScene make_figure_scene(int cells, int texture_size) {
     for (int f = 0; f < figure.face_count(); ++f) {
         const Face& face = figure.faces[size_t(f)];
         const double height = (figure.positions[size_t(face[0])].y() + figure.positions[size_t(face[1])].y() +
-                               figure.positions[size_t(face[2])].y()) / 3.0;
+                               figure.positions[size_t(face[2])].y()) /
+                              3.0;
         (height > 0.62 ? head_faces : body_faces).push_back(f);
     }
     FigureScene scene;

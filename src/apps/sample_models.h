@@ -51,7 +51,7 @@ Mesh make_box_checker(Mesh mesh, int texture_size);
 // meshes weld back along the neck into one closed surface.
 struct FigureScene {
     Mesh body;
-    Mesh head;                // in its node's frame
+    Mesh head;                    // in its node's frame
     Eigen::Matrix4d head_matrix;  // the node's transform
 };
 FigureScene make_figure_scene(int cells, int texture_size);

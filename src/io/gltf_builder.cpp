@@ -105,7 +105,8 @@ int GltfBuilder::add_index_accessor(const std::vector<uint32_t>& indices, uint32
     return int(accessors.size()) - 1;
 }
 
-int GltfBuilder::add_texture(const std::vector<uint8_t>& encoded, const std::string& mime_type, int wrap_s, int wrap_t) {
+int GltfBuilder::add_texture(const std::vector<uint8_t>& encoded, const std::string& mime_type, int wrap_s,
+                             int wrap_t) {
     Json image;
     if (binary_) {
         image["bufferView"] = add_view(encoded.data(), encoded.size());
@@ -116,7 +117,8 @@ int GltfBuilder::add_texture(const std::vector<uint8_t>& encoded, const std::str
     // One member at a time: adding a member to the ordered document moves the others.
     array_member(document_, "images").push_back(image);
     const int source = int(document_["images"].size()) - 1;
-    array_member(document_, "samplers").push_back({{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", wrap_s}, {"wrapT", wrap_t}});
+    array_member(document_, "samplers")
+        .push_back({{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", wrap_s}, {"wrapT", wrap_t}});
     const int sampler = int(document_["samplers"].size()) - 1;
     array_member(document_, "textures").push_back({{"sampler", sampler}, {"source", source}});
     return int(document_["textures"].size()) - 1;

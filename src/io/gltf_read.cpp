@@ -514,7 +514,8 @@ int mode_of(const tinygltf::Primitive& primitive) {
 // Triangle lists, strips and fans make faces; points and lines do not.
 bool is_triangles(const tinygltf::Primitive& primitive) {
     const int mode = mode_of(primitive);
-    return mode == TINYGLTF_MODE_TRIANGLES || mode == TINYGLTF_MODE_TRIANGLE_STRIP || mode == TINYGLTF_MODE_TRIANGLE_FAN;
+    return mode == TINYGLTF_MODE_TRIANGLES || mode == TINYGLTF_MODE_TRIANGLE_STRIP ||
+           mode == TINYGLTF_MODE_TRIANGLE_FAN;
 }
 
 SceneChannels scene_channels(const tinygltf::Model& model, const std::vector<Instance>& instances, size_t size) {
@@ -776,7 +777,8 @@ std::shared_ptr<const Image> first_base_color_texture(const tinygltf::Model& mod
             const int sampler = model.textures[size_t(info.index)].sampler;
             if (sampler >= 0 && size_t(sampler) < model.samplers.size()) {
                 const auto known = [](int wrap) {
-                    return wrap == Image::kWrapRepeat || wrap == Image::kWrapClampToEdge || wrap == Image::kWrapMirroredRepeat;
+                    return wrap == Image::kWrapRepeat || wrap == Image::kWrapClampToEdge ||
+                           wrap == Image::kWrapMirroredRepeat;
                 };
                 const tinygltf::Sampler& modes = model.samplers[size_t(sampler)];
                 if (known(modes.wrapS) && known(modes.wrapT)) {
@@ -784,7 +786,8 @@ std::shared_ptr<const Image> first_base_color_texture(const tinygltf::Model& mod
                     chosen->wrap_t = modes.wrapT;
                 } else {
                     warnings.push_back("sampler " + std::to_string(sampler) + " has an unknown wrap mode (" +
-                                       std::to_string(modes.wrapS) + ", " + std::to_string(modes.wrapT) + "); REPEAT is used");
+                                       std::to_string(modes.wrapS) + ", " + std::to_string(modes.wrapT) +
+                                       "); REPEAT is used");
                 }
             }
             if (info.texCoord != 0)
@@ -822,7 +825,8 @@ Mesh load_gltf(const uint8_t* data, size_t size, bool binary, const FileContext&
     if (mesh.faces.empty() && !builder.skipped().empty())
         gltf_fail(SMAP_ERROR_UNSUPPORTED_FORMAT,
                   "the scene has no surface: every primitive draws points or lines (" + builder.skipped().front() +
-                      (builder.skipped().size() > 1 ? ", and " + std::to_string(builder.skipped().size() - 1) + " more" : "") +
+                      (builder.skipped().size() > 1 ? ", and " + std::to_string(builder.skipped().size() - 1) + " more"
+                                                    : "") +
                       "); only TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN make faces");
     for (const std::string& name : builder.skipped())
         report->warnings.push_back(name + " is skipped: it draws points or lines, not a surface");

@@ -148,8 +148,9 @@ struct SceneMaterials {
         Json& list = out.document()["materials"];
         list = Json::array();
         for (int texture : textures)
-            list.push_back(Json{{"pbrMetallicRoughness",
-                                 {{"baseColorTexture", {{"index", texture}}}, {"metallicFactor", 0.0}, {"roughnessFactor", 1.0}}}});
+            list.push_back(Json{
+                {"pbrMetallicRoughness",
+                 {{"baseColorTexture", {{"index", texture}}}, {"metallicFactor", 0.0}, {"roughnessFactor", 1.0}}}});
     }
 };
 
@@ -221,7 +222,8 @@ std::vector<uint8_t> save_gltf_scene(const std::vector<ScenePart>& parts, bool b
         }
         if (!part.matrix.isIdentity(0.0)) {
             if (!part.matrix.allFinite() || part.matrix.row(3) != Eigen::RowVector4d(0, 0, 0, 1))
-                fail(SMAP_ERROR_INVALID_ARGUMENT, "scene part " + std::to_string(i) + "'s matrix is not a finite affine transform");
+                fail(SMAP_ERROR_INVALID_ARGUMENT,
+                     "scene part " + std::to_string(i) + "'s matrix is not a finite affine transform");
             Json matrix = Json::array();
             for (int c = 0; c < 4; ++c)
                 for (int r = 0; r < 4; ++r) matrix.push_back(part.matrix(r, c));  // column-major
@@ -244,6 +246,8 @@ std::vector<uint8_t> save_gltf_scene(const std::vector<ScenePart>& parts, bool b
 
 namespace smap::io::detail {
 
-std::vector<uint8_t> save_gltf(const Mesh& mesh, bool binary) { return save_gltf_scene({ScenePart{&mesh, Eigen::Matrix4d::Identity(), {}}}, binary); }
+std::vector<uint8_t> save_gltf(const Mesh& mesh, bool binary) {
+    return save_gltf_scene({ScenePart{&mesh, Eigen::Matrix4d::Identity(), {}}}, binary);
+}
 
 }  // namespace smap::io::detail

@@ -159,8 +159,8 @@ Mesh load_mesh_memory(const uint8_t* data, size_t size, Format format, const Loa
 std::vector<std::string> load_report_lines(const LoadReport& report, size_t max_positions) {
     std::vector<std::string> lines;
     if (report.primitives > 1)
-        lines.push_back("merged " + std::to_string(report.primitives) + " primitives of " + std::to_string(report.nodes) +
-                        (report.nodes == 1 ? " node" : " nodes") + " into one surface");
+        lines.push_back("merged " + std::to_string(report.primitives) + " primitives of " +
+                        std::to_string(report.nodes) + (report.nodes == 1 ? " node" : " nodes") + " into one surface");
     for (const std::string& warning : report.warnings) lines.push_back("warning: " + warning);
     if (report.welded_vertices > 0)
         lines.push_back("welded " + std::to_string(report.welded_vertices) + " of the file's " +

@@ -235,7 +235,8 @@ int append_view(Glb& glb, const std::vector<uint8_t>& bytes) {
 // A primitive of mode `mode` over the cube's positions with uint8 indices.
 Json primitive_over_cube_positions(Glb& glb, int mode, const std::vector<uint8_t>& indices) {
     const int view = append_view(glb, indices);
-    glb.json["accessors"].push_back(Json{{"bufferView", view}, {"componentType", 5121}, {"count", indices.size()}, {"type", "SCALAR"}});
+    glb.json["accessors"].push_back(
+        Json{{"bufferView", view}, {"componentType", 5121}, {"count", indices.size()}, {"type", "SCALAR"}});
     const int accessor = int(glb.json["accessors"].size()) - 1;
     return Json{{"attributes", {{"POSITION", glb.json["meshes"][0]["primitives"][0]["attributes"]["POSITION"]}}},
                 {"indices", accessor},
@@ -343,8 +344,9 @@ TEST_CASE("gltf_texture_is_the_first_textured_primitives_with_its_sampler_and_th
     CHECK(mesh.base_color_texture->wrap_t == Image::kWrapMirroredRepeat);
     CHECK(mesh.base_color_texture->encoded == grid.base_color_texture->encoded);
     const std::vector<std::string> lines = io::load_report_lines(report);
-    CHECK(has_line_containing(lines, "mesh 0 primitive 2's base-color texture (texture 1) is not used: the surface "
-                                     "keeps one texture, mesh 0 primitive 1's"));
+    CHECK(has_line_containing(lines,
+                              "mesh 0 primitive 2's base-color texture (texture 1) is not used: the surface "
+                              "keeps one texture, mesh 0 primitive 1's"));
     CHECK(has_line_containing(lines, "merged 3 primitives of 1 node"));
 
     // The sampler survives a round trip through the writer.
@@ -357,8 +359,8 @@ TEST_CASE("gltf_texture_is_the_first_textured_primitives_with_its_sampler_and_th
 
 TEST_CASE("gltf_scene_of_two_nodes_welds_back_into_the_surface_it_was_cut_from") {
     const apps::FigureScene figure = apps::make_figure_scene(6, 64);
-    const std::vector<uint8_t> bytes =
-        io::save_gltf_scene({{&figure.body, Eigen::Matrix4d::Identity(), "body"}, {&figure.head, figure.head_matrix, "head"}});
+    const std::vector<uint8_t> bytes = io::save_gltf_scene(
+        {{&figure.body, Eigen::Matrix4d::Identity(), "body"}, {&figure.head, figure.head_matrix, "head"}});
     const Glb glb = split_glb(bytes);
     REQUIRE(glb.json["nodes"].size() == 2);
     CHECK(glb.json["nodes"][1]["name"] == "head");

@@ -85,6 +85,15 @@ def test_textured_sample_carries_uvs_and_its_png():
         plain.texture = b"not an image"
 
 
+def test_two_node_gltf_scene_loads_as_one_surface_with_its_jpeg_and_sampler():
+    mesh = smap.Mesh.load(f"{ROOT}/data/figure_scene.glb")
+    topology = mesh.topology()
+    assert topology.component_count == 1 and topology.genus == 0
+    assert "merged 2 primitives of 2 nodes into one surface" in mesh.load_report
+    assert mesh.texture[:2] == b"\xff\xd8"  # JPEG
+    assert mesh.texture_wrap == ("repeat", "repeat")
+
+
 def test_repair_welds_duplicates_and_says_so():
     # Two triangles of a square with the shared corners duplicated: welding makes one edge of them.
     vertices = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [1, 1, 0], [0, 1, 0], [0, 0, 0]]

@@ -309,9 +309,15 @@ function verdictWords(report, landmarkErrors) {
                        'Pinning a few corresponding points with landmarks usually helps.');
     sentences.push(`Shapes are stretched by ${percent(q.mean_dilatation - 1)} on average and by ${percent(q.max_dilatation - 1)} ` +
                    "at worst (D' 1 would keep every small circle a circle; the distortion heat map shows where).");
-    if (landmarkErrors.length)
-        sentences.push(`All ${landmarkErrors.length} pinned points land on their partners, the farthest ` +
-                       `${(100 * Math.max(...landmarkErrors)).toFixed(2)}% of the target's size away.`);
+    if (landmarkErrors.length) {
+        // Within 1% of the target's size a pinned point is on its partner, as far as the eye can tell.
+        const worst = Math.max(...landmarkErrors);
+        sentences.push(worst < 0.01
+            ? `All ${landmarkErrors.length} pinned points land on their partners, the farthest ${(100 * worst).toFixed(2)}% ` +
+              "of the target's size away."
+            : `The pinned points land up to ${(100 * worst).toFixed(1)}% of the target's size from their partners ` +
+              '(the list under the views gives each).');
+    }
     return sentences.join(' ');
 }
 

@@ -291,7 +291,7 @@ export function setupLandmarks({ views, enabled, remap, onError }) {
             redraw();
             if (state.pairs.length) {
                 const worst = Math.max(...state.errors);
-                setHint(`${state.pairs.length} landmark pair${state.pairs.length === 1 ? '' : 's'} held: the farthest lands ` +
+                setHint(`${state.pairs.length} landmark pair${state.pairs.length === 1 ? '' : 's'}: the farthest lands ` +
                         `${(100 * worst).toFixed(2)}% of the target's size from its partner`);
             } else {
                 setHint('click a point on the source, then its partner on the target, to pin them together');

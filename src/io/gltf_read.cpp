@@ -14,9 +14,9 @@
 // surface non-manifold (distinct sheets that touch): those stay apart, and the LoadReport says
 // where. TEXCOORD_0, NORMAL and COLOR_0 become corner channels that keep the seams.
 //
-// Scenes from modelling tools carry more than one surface can: as viewers do, primitives that
-// are not triangles (points, lines, strips of an outline) are skipped, and the mesh keeps one
-// texture, the base-color texture (with its sampler's wrap modes) of the first triangle
+// Scenes from modelling tools carry more than one surface can: as viewers do, triangle strips
+// and fans are read as their triangles, primitives that draw points or lines (outlines, guides)
+// are skipped, and the mesh keeps one texture, the base-color texture (with its sampler's wrap modes) of the first triangle
 // primitive whose material has one. Everything skipped or left out is a warning in the
 // LoadReport, which also counts the primitives and nodes that were merged.
 #include "core/error.h"

@@ -115,8 +115,9 @@ int run_make_samples(const Args& arguments) {
         const Vec3 d = (axis % 2 == 0 ? 1.0 : -1.0) * Vec3::Unit(axis / 2);
         landmarks.push_back({extreme_vertex(source, d), extreme_vertex(blob, d)});
     }
-    // All six poles, and the four along x and y for the pants map (whose seams find no room in
-    // one pants of the six-marker decomposition of this 1.5k-vertex source).
+    // All six poles, and the three positive ones for the pants map: with them its decompositions
+    // agree and the map is certified; with four or more of these poles the two decompositions'
+    // cuts hug different groups and the map folds (README, "Pants decompositions").
     const auto write_landmarks = [&](const nlohmann::json& pairs, const std::string& name) {
         const std::string text = pairs.dump() + "\n";
         const std::string path = dir + "/" + name;
@@ -124,8 +125,8 @@ int run_make_samples(const Args& arguments) {
         std::printf("wrote %s (%zu landmark pairs)\n", path.c_str(), pairs.size());
     };
     write_landmarks(landmarks, "checker_sphere_to_blob.landmarks.json");
-    write_landmarks(nlohmann::json(std::vector<nlohmann::json>(landmarks.begin(), landmarks.begin() + 4)),
-                    "checker_sphere_to_blob.four_poles.landmarks.json");
+    write_landmarks(nlohmann::json::array({landmarks[0], landmarks[2], landmarks[4]}),
+                    "checker_sphere_to_blob.three_poles.landmarks.json");
     return 0;
 }
 

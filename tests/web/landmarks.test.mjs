@@ -6,7 +6,7 @@
 // within 1% of the target's diagonal of its partner, the target shows the texture, the page says
 // what it merged when reading the scene, and the saved landmark file gives the same map through
 // the native CLI (`smap map --landmarks`). The overlay layout, the bundled pants-map sample (its
-// four landmark pairs held) and a phone-sized viewport are checked to draw. Any page error fails
+// three landmark pairs held, certified) and a phone-sized viewport are checked to draw. Any page error fails
 // the test.
 //
 //   SMAP_WASM_DIR=build-wasm SMAP_CLI=build-release/smap node tests/web/landmarks.test.mjs
@@ -189,15 +189,16 @@ test('landmarks clicked on both surfaces pin the map, and the saved file repeats
     await page.screenshot({ path: path.join(scratch, 'landmarks-3-overlay.png'), fullPage: true });
     await page.selectOption('#layout', 'side-by-side');
 
-    // The bundled pants-map sample: four poles pinned, through consistent pants decompositions.
+    // The bundled pants-map sample: three poles pinned, through consistent pants decompositions.
     await page.selectOption('#sample-pair',
-                            'checker_sphere.glb blob.glb landmarks=checker_sphere_to_blob.four_poles.landmarks.json method=pants');
+                            'checker_sphere.glb blob.glb landmarks=checker_sphere_to_blob.three_poles.landmarks.json method=pants');
     runs = await page.evaluate(() => window.smapDemo.runs);
     await page.click('#run-sample');
     await remapped(page, runs);
     assert.equal(await page.evaluate(() => window.smapDemo.report.construction), 'pants');
     const pantsErrors = await landmarkErrors(page);
-    assert.equal(pantsErrors.length, 4, 'the sample\'s four landmark pairs');
+    assert.equal(pantsErrors.length, 3, 'the sample\'s three landmark pairs');
+    assert.equal(await page.evaluate(() => window.smapDemo.report.quality.bijective), true, 'the pants map is certified');
     for (const [i, e] of pantsErrors.entries()) assert.ok(e < 0.01, `pants map, landmark ${i + 1}: ${e} of the diagonal`);
     await page.screenshot({ path: path.join(scratch, 'landmarks-4-pants.png'), fullPage: true });
 

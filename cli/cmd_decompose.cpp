@@ -4,7 +4,8 @@
 // Markers are vertices punched as their one-rings (3 for a closed sphere, 2 for a disk, 1 for an
 // annulus); --order is the queue of boundaries (boundary b is b, marker k is B + k). DEC.json is
 // the library's report: per cycle its kind, sides, length and vertices ("path"), per pants its
-// three cycles. The cycles index the decomposition's mesh (the input refined where cycles needed
+// three cycles, the pants graph ("adjacency") and per face its pants ("face_pants"). The cycles
+// and faces index the decomposition's mesh (the input refined where cycles needed
 // room, its first vertices the input's), which --mesh writes; --glb writes it with each pants in
 // its own colour and the markers' caps grey.
 #include "commands.h"
@@ -60,7 +61,7 @@ int run_decompose(const Args& arguments) {
     const pants::PantsDecomposition d = pants::decompose_into_pants(input, o, Progress(&ProgressBar::callback, &bar));
     Json report;
     report["input"] = args[0];
-    report.update(Json(pants::decomposition_json(d)));
+    report.update(Json(pants::decomposition_json(d, /*face_labels=*/true)));
     write_json(report, out);
     if (!glb_path.empty()) write_pants_glb(d, glb_path);
     if (!mesh_path.empty()) io::save_mesh(d.mesh, mesh_path);

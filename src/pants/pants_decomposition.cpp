@@ -405,7 +405,7 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
     return d;
 }
 
-nlohmann::json decomposition_json(const PantsDecomposition& d) {
+nlohmann::json decomposition_json(const PantsDecomposition& d, bool face_labels) {
     nlohmann::json cycles = nlohmann::json::array();
     for (const Cycle& c : d.cycles)
         cycles.push_back({{"kind", cycle_kind_name(c.kind)},
@@ -420,8 +420,14 @@ nlohmann::json decomposition_json(const PantsDecomposition& d) {
         pants.push_back(
             {{"cycles", {p.cycles[0], p.cycles[1], p.cycles[2]}}, {"faces", p.face_count}, {"area", p.area}});
     int cuts = 0;
-    for (const Cycle& c : d.cycles) cuts += c.kind == CycleKind::Cut;
-    return {{"genus", d.genus},
+    nlohmann::json adjacency = nlohmann::json::array();
+    for (size_t i = 0; i < d.cycles.size(); ++i) {
+        const Cycle& c = d.cycles[i];
+        if (c.kind != CycleKind::Cut) continue;
+        ++cuts;
+        adjacency.push_back({{"cycle", i}, {"pants", {c.left, c.right}}});
+    }
+    nlohmann::json report = {{"genus", d.genus},
             {"boundaries", d.boundary_count},
             {"markers", d.markers},
             {"order", d.order},
@@ -429,12 +435,15 @@ nlohmann::json decomposition_json(const PantsDecomposition& d) {
             {"cut_count", cuts},
             {"cycles", cycles},
             {"pants", pants},
+            {"adjacency", adjacency},
             {"vertices", d.mesh.vertex_count()},
             {"faces", d.mesh.face_count()},
             {"input_vertices", d.input_vertex_count},
             {"dangerous_splits", d.dangerous_splits},
             {"room_splits", d.room_splits},
             {"seconds", d.seconds}};
+    if (face_labels) report["face_pants"] = d.face_pants;
+    return report;
 }
 
 }  // namespace smap::pants

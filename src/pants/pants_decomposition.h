@@ -90,8 +90,11 @@ PantsDecomposition decompose_into_pants(const Mesh& mesh, const DecompositionOpt
                                         const Progress& progress = {});
 
 // The report: counts, every cycle (kind, origin, length, vertex count, its vertices as "path",
-// sides) and every pants (its cycles, face count, area).
-nlohmann::json decomposition_json(const PantsDecomposition& decomposition);
+// sides), every pants (its cycles, face count, area), and "adjacency", the pants graph: per cut
+// cycle the two pants it joins. With face_labels also "face_pants", per face of the
+// decomposition's mesh its pants (-1 - k on marker k's cap), which files for tools want and map
+// reports need not repeat.
+nlohmann::json decomposition_json(const PantsDecomposition& decomposition, bool face_labels = false);
 
 const char* cycle_kind_name(CycleKind kind);
 

@@ -216,7 +216,9 @@ run 0 generate icosphere ico3.obj --resolution 3
 if run 0 decompose ico3.obj --markers 0,1,2,3,4 -o dec.json --glb pants.glb; then
     json_file_check dec.json 'r["pants_count"] == 3' 'r["cut_count"] == 2' 'len(r["cycles"]) == 7' \
         'r["cycles"][0]["kind"] == "punch"' 'r["cycles"][6]["kind"] == "cut"' 'len(set(r["cycles"][6]["path"])) == len(r["cycles"][6]["path"]) > 2' 'max(r["cycles"][6]["path"]) < r["vertices"]' \
-        'sum(p["faces"] for p in r["pants"]) < r["faces"]'
+        'sum(p["faces"] for p in r["pants"]) < r["faces"]' \
+        'len(r["face_pants"]) == r["faces"]' 'sorted(set(r["face_pants"])) == [-5, -4, -3, -2, -1, 0, 1, 2]' \
+        'sorted(a["cycle"] for a in r["adjacency"]) == [5, 6]' 'all(len(set(a["pants"])) == 2 for a in r["adjacency"])'
     checks=$((checks + 1))
     [ -s pants.glb ] || fail "decompose --glb wrote no file"
 fi

@@ -146,9 +146,23 @@ TEST_SUITE("pants") {
             int cuts = 0;
             for (const Cycle& c : d.cycles) cuts += c.kind == CycleKind::Cut;
             CHECK(cuts == k - 3);
-            const nlohmann::json r = decomposition_json(d);
+            const nlohmann::json r = decomposition_json(d, true);
             CHECK(r["pants_count"] == k - 2);
             CHECK(r["cut_count"] == k - 3);
+            // The pants graph of a sphere is a tree: k - 3 cuts join k - 2 pants, each cut two
+            // pants whose cycle lists hold it.
+            REQUIRE(r["adjacency"].size() == size_t(k - 3));
+            for (const auto& edge : r["adjacency"]) {
+                const int cycle = edge["cycle"], a = edge["pants"][0], b = edge["pants"][1];
+                CHECK(a != b);
+                for (const int p : {a, b}) {
+                    const auto& c = d.pants[size_t(p)].cycles;
+                    CHECK(std::find(c.begin(), c.end(), cycle) != c.end());
+                }
+            }
+            CHECK(r["face_pants"].size() == size_t(d.mesh.face_count()));
+            CHECK(r["face_pants"].get<std::vector<int>>() == d.face_pants);
+            CHECK_FALSE(decomposition_json(d).contains("face_pants"));
         }
     }
 

@@ -428,20 +428,20 @@ nlohmann::json decomposition_json(const PantsDecomposition& d, bool face_labels)
         adjacency.push_back({{"cycle", i}, {"pants", {c.left, c.right}}});
     }
     nlohmann::json report = {{"genus", d.genus},
-            {"boundaries", d.boundary_count},
-            {"markers", d.markers},
-            {"order", d.order},
-            {"pants_count", d.pants.size()},
-            {"cut_count", cuts},
-            {"cycles", cycles},
-            {"pants", pants},
-            {"adjacency", adjacency},
-            {"vertices", d.mesh.vertex_count()},
-            {"faces", d.mesh.face_count()},
-            {"input_vertices", d.input_vertex_count},
-            {"dangerous_splits", d.dangerous_splits},
-            {"room_splits", d.room_splits},
-            {"seconds", d.seconds}};
+                             {"boundaries", d.boundary_count},
+                             {"markers", d.markers},
+                             {"order", d.order},
+                             {"pants_count", d.pants.size()},
+                             {"cut_count", cuts},
+                             {"cycles", cycles},
+                             {"pants", pants},
+                             {"adjacency", adjacency},
+                             {"vertices", d.mesh.vertex_count()},
+                             {"faces", d.mesh.face_count()},
+                             {"input_vertices", d.input_vertex_count},
+                             {"dangerous_splits", d.dangerous_splits},
+                             {"room_splits", d.room_splits},
+                             {"seconds", d.seconds}};
     if (face_labels) report["face_pants"] = d.face_pants;
     return report;
 }

@@ -307,8 +307,10 @@ function verdictWords(report, landmarkErrors) {
                        (q.flipped_triangles > 0 ? `${q.flipped_triangles} triangles are turned over, and the texture folds there. `
                                                 : 'parts of the target are covered twice or not at all. ') +
                        'Pinning a few corresponding points with landmarks usually helps.');
-    sentences.push(`Shapes are stretched by ${percent(q.mean_dilatation - 1)} on average and by ${percent(q.max_dilatation - 1)} ` +
-                   "at worst (D' 1 would keep every small circle a circle; the distortion heat map shows where).");
+    // D' is how much longer than wide a small circle's image is.
+    const stretch = (d) => (d < 2 ? `by ${percent(d - 1)}` : `${d.toFixed(d < 10 ? 1 : 0)}-fold`);
+    sentences.push(`Small circles become ellipses stretched ${stretch(q.mean_dilatation)} on average and ` +
+                   `${stretch(q.max_dilatation)} at worst (D' 1 would keep them round; the distortion heat map shows where).`);
     if (landmarkErrors.length) {
         // Within 1% of the target's size a pinned point is on its partner, as far as the eye can tell.
         const worst = Math.max(...landmarkErrors);

@@ -104,26 +104,22 @@ export class Mesh extends Handle {
         };
     }
 
-    // Text of the repairs applied when the mesh was built ('' if none).
-    repairReport() {
+    // A string the mesh owns, from fn(mesh, const char**).
+    #text(fn) {
         const rt = this[RUNTIME];
         return rt.frame((f) => {
             const out = f.outPtr();
-            rt.call('smap_mesh_repair_report', this.handle, out);
+            rt.call(fn, this.handle, out);
             return rt.readString(f.readOut('ptr', out));
         });
     }
 
+    // Text of the repairs applied when the mesh was built ('' if none).
+    repairReport() { return this.#text('smap_mesh_repair_report'); }
+
     // What loading did besides the mesh, one line each ('' if nothing): for glTF the primitives
     // and nodes merged into one surface, what was skipped or left out, what was welded.
-    loadReport() {
-        const rt = this[RUNTIME];
-        return rt.frame((f) => {
-            const out = f.outPtr();
-            rt.call('smap_mesh_load_report', this.handle, out);
-            return rt.readString(f.readOut('ptr', out));
-        });
-    }
+    loadReport() { return this.#text('smap_mesh_load_report'); }
 
     setPositions(positions) {
         const rt = this[RUNTIME];

@@ -6,9 +6,10 @@
 // The page's state is mirrored in document.body.dataset.state ('loading', 'ready', 'running',
 // 'done', 'error') and in window.smapDemo, so automated tests can wait for a result and check it.
 import * as THREE from 'three';
-import { boundingRadius, buildGeometry, canvasPixels, colourCount, cornerArrays, tubeMesh, View } from './rendering.js';
+import { boundingRadius, buildGeometry, canvasPixels, colourCount, cornerArrays, drawnBox, isBackground, tubeMesh, View } from './rendering.js';
 import { setupFeatureCurves } from './feature_curves.js';
 import { parseLandmarksJson, setupLandmarks } from './landmarks.js';
+import { saveFile } from './save_file.js';
 import { setupSignatureView } from './signature_view.js';
 
 const $ = (id) => document.getElementById(id);
@@ -186,24 +187,19 @@ function morphTo(t) {
 
 // Overlay: the source's mesh (the same geometry, so the morph slider moves it) drawn as a
 // wireframe in the target's view, and the source's own view hidden.
+// The ghost shares the source view's geometry (freed by that view), so it is kept out of the
+// views' overlay slots, which free their geometries; one material serves every result.
+const ghost = new THREE.Mesh(undefined, new THREE.MeshBasicMaterial({ color: 0x263238, wireframe: true, transparent: true,
+                                                                      opacity: 0.35 }));
 function applyLayout(layout) {
     document.querySelector('.views').classList.toggle('overlay', layout === 'overlay');
-    if (!current) return;
-    if (layout === 'overlay') {
-        const ghost = new THREE.Mesh(sourceView.mesh.geometry,
-            new THREE.MeshBasicMaterial({ color: 0x263238, wireframe: true, transparent: true, opacity: 0.35 }));
-        const group = new THREE.Group();
-        group.add(ghost);
-        targetView.setOverlay(group, 'ghost');
-        if (Number($('morph').value) === 0) {
-            $('morph').value = 1;
-            morphTo(1);
-        }
-    } else if (targetView.ghost) {
-        // The ghost shares the source's geometry: only its material is the overlay's to free.
-        targetView.ghost.children[0].material.dispose();
-        targetView.scene.remove(targetView.ghost);
-        targetView.ghost = null;
+    targetView.scene.remove(ghost);
+    if (!current || layout !== 'overlay') return;
+    ghost.geometry = sourceView.mesh.geometry;
+    targetView.scene.add(ghost);
+    if (Number($('morph').value) === 0) {
+        $('morph').value = 1;
+        morphTo(1);
     }
 }
 
@@ -553,12 +549,7 @@ $('loops').addEventListener('change', (e) => {
 });
 $('download').addEventListener('click', () => {
     if (!current) return;
-    const url = URL.createObjectURL(new Blob([current.glb], { type: 'model/gltf-binary' }));
-    const a = document.createElement('a');
-    a.href = url;
-    a.download = current.targetName.replace(/\.(glb|gltf)$/i, '') + '-textured.glb';
-    a.click();
-    setTimeout(() => URL.revokeObjectURL(url), 10000);
+    saveFile(current.glb, current.targetName.replace(/\.(glb|gltf)$/i, '') + '-textured.glb', 'model/gltf-binary');
 });
 
 // Test hook: where a vertex of the given source or target is drawn, CSS pixels inside its canvas.
@@ -572,11 +563,29 @@ demo.canvasStats = (which) => {
     let covered = 0;
     const colours = new Set();
     for (let i = 0; i < data.length; i += 4) {
-        if (data[i] > 250 && data[i + 1] > 250 && data[i + 2] > 250) continue;
+        if (isBackground(data, i)) continue;
         ++covered;
         colours.add(((data[i] >> 5) << 6) | ((data[i + 1] >> 5) << 3) | (data[i + 2] >> 5));
     }
     return { pixels: data.length / 4, covered, colours: colours.size };
+};
+
+// Test hook: points where a view draws the surface, in CSS pixels inside its canvas: per
+// fraction (fx, fy) of the bounding box of the pixels that are not background, the drawn pixel
+// nearest that spot along the rows and columns through it.
+demo.drawnPoints = (which, fractions) => {
+    const canvas = $(which === 'source' ? 'source-view' : 'target-view');
+    const { box, data, scale } = drawnBox(canvas);
+    if (!box) return [];
+    const w = canvas.width, h = canvas.height;
+    const drawn = (x, y) => x >= 0 && y >= 0 && x < w && y < h && !isBackground(data, 4 * (y * w + x));
+    return fractions.map(([fx, fy]) => {
+        const px = Math.round(box.x0 + fx * (box.x1 - box.x0)), py = Math.round(box.y0 + fy * (box.y1 - box.y0));
+        for (let d = 0; d < 40; ++d)
+            for (const [dx, dy] of [[d, 0], [-d, 0], [0, d], [0, -d]])
+                if (drawn(px + dx, py + dy)) return { x: (px + dx) * scale, y: (py + dy) * scale };
+        return { x: px * scale, y: py * scale };
+    });
 };
 
 // Test hook: pixels of a view drawn in a loop colour (exact, since the loops are unshaded).

@@ -9,6 +9,7 @@
 // Its state is mirrored in window.smapDemo.featureCurves for the tests.
 import { AXIS_NAMES, CURVE_HUES, curveOverlay, curvesJson, parseCurvesJson, VertexPicker } from './curve_picking.js';
 import { boundingRadius } from './rendering.js';
+import { saveFile } from './save_file.js';
 
 const $ = (id) => document.getElementById(id);
 const ROLES = ['source', 'target'];
@@ -172,12 +173,8 @@ export function setupFeatureCurves({ views, request, busy, clicksPick, mapByCurv
     });
     $('curve-save').addEventListener('click', () => {
         const s = state[role()];
-        const url = URL.createObjectURL(new Blob([curvesJson(s.curves.map((c) => c.cycle))], { type: 'application/json' }));
-        const a = document.createElement('a');
-        a.href = url;
-        a.download = `${(s.name ?? role()).replace(/\.(glb|gltf)$/i, '')}.curves.json`;
-        a.click();
-        setTimeout(() => URL.revokeObjectURL(url), 10000);
+        saveFile(curvesJson(s.curves.map((c) => c.cycle)), `${(s.name ?? role()).replace(/\.(glb|gltf)$/i, '')}.curves.json`,
+                 'application/json');
     });
     $('curve-load').addEventListener('change', async (e) => {
         const file = e.target.files[0];

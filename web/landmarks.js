@@ -11,6 +11,7 @@
 // is mirrored in window.smapDemo.landmarks for the tests.
 import * as THREE from 'three';
 import { VertexPicker } from './curve_picking.js';
+import { saveFile } from './save_file.js';
 
 const $ = (id) => document.getElementById(id);
 const ROLES = ['source', 'target'];
@@ -34,9 +35,9 @@ export function parseLandmarksJson(text) {
     return doc.map(([source, target]) => ({ source, target }));
 }
 
-// A round numbered badge, drawn over the surface (no depth test, so a pin behind a bulge still
-// shows where it is).
-function badge(number, pending) {
+// The look of a round numbered badge, drawn over the surface (no depth test, so a pin behind a
+// bulge still shows where it is).
+function badgeMaterial(number, pending) {
     const size = 64;
     const canvas = document.createElement('canvas');
     canvas.width = canvas.height = size;
@@ -55,9 +56,7 @@ function badge(number, pending) {
     ctx.fillText(String(number), size / 2, size / 2 + 2);
     const texture = new THREE.CanvasTexture(canvas);
     texture.colorSpace = THREE.SRGBColorSpace;
-    const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: texture, depthTest: false, depthWrite: false }));
-    sprite.renderOrder = 10;
-    return sprite;
+    return new THREE.SpriteMaterial({ map: texture, depthTest: false, depthWrite: false });
 }
 
 // views: { source, target } (rendering.js Views); enabled(): whether clicks place landmarks now;
@@ -66,13 +65,25 @@ export function setupLandmarks({ views, enabled, remap, onError }) {
     const state = { pairs: [], pending: null, errors: [], mapped: null };
     window.smapDemo.landmarks = state;
     const pickers = {};
-    const markers = { source: [], target: [] };
+    const markers = { source: [], target: [] };  // per role, the badge sprite of each pair
+    // Badge sprites live in a group of each view's scene; the sprites share three.js's sprite
+    // geometry and one material per number and colour, made once, so redrawing allocates no
+    // textures (it happens on every step of a drag and of the morph slider).
+    const groups = {};
+    const materials = new Map();
+    const materialOf = (number, pending) => {
+        const key = `${number}:${pending}`;
+        if (!materials.has(key)) materials.set(key, badgeMaterial(number, pending));
+        return materials.get(key);
+    };
     let morphed = null;  // source positions as the morph slider shows them
     let markerScale = 0.05;
     let dragging = null;  // { role, index, moved }
 
     for (const role of ROLES) {
         const view = views[role];
+        groups[role] = new THREE.Group();
+        view.scene.add(groups[role]);
         pickers[role] = new VertexPicker(view, { enabled: () => false, onPick() {} });
         const canvas = view.canvas;
         let down = null;
@@ -97,7 +108,8 @@ export function setupLandmarks({ views, enabled, remap, onError }) {
             dragging.moved = true;
             const pair = dragging.index < state.pairs.length ? state.pairs[dragging.index] : state.pending;
             pair[role] = v;
-            redraw();
+            markers[role][dragging.index].position.copy(positionOf(role, v));
+            list();
         });
         canvas.addEventListener('pointerup', (e) => {
             if (dragging && dragging.role === role) {
@@ -159,24 +171,24 @@ export function setupLandmarks({ views, enabled, remap, onError }) {
         return new THREE.Vector3().fromArray(positions, 3 * v);
     }
 
+    const allPairs = () => [...state.pairs, ...(state.pending ? [state.pending] : [])];
+
     function redraw() {
         for (const role of ROLES) {
-            const group = new THREE.Group();
+            groups[role].clear();
             markers[role] = [];
-            if (pickers[role].surface) {
-                const all = [...state.pairs, ...(state.pending ? [state.pending] : [])];
-                all.forEach((pair, index) => {
-                    const v = pair[role];
-                    if (v === null || v === undefined) return;
-                    const sprite = badge(index + 1, index >= state.pairs.length);
-                    sprite.position.copy(positionOf(role, v));
-                    sprite.scale.setScalar(markerScale);
-                    sprite.userData.index = index;
-                    markers[role][index] = sprite;
-                    group.add(sprite);
-                });
-            }
-            views[role].setOverlay(group, 'landmarks');
+            if (!pickers[role].surface) continue;
+            allPairs().forEach((pair, index) => {
+                const v = pair[role];
+                if (v === null || v === undefined) return;
+                const sprite = new THREE.Sprite(materialOf(index + 1, index >= state.pairs.length));
+                sprite.renderOrder = 10;
+                sprite.position.copy(positionOf(role, v));
+                sprite.scale.setScalar(markerScale);
+                sprite.userData.index = index;
+                markers[role][index] = sprite;
+                groups[role].add(sprite);
+            });
         }
         list();
     }
@@ -239,12 +251,8 @@ export function setupLandmarks({ views, enabled, remap, onError }) {
     });
     $('landmark-map').addEventListener('click', () => remap(state.pairs.map((p) => [p.source, p.target])));
     $('landmark-save').addEventListener('click', () => {
-        const url = URL.createObjectURL(new Blob([landmarksJson(state.pairs)], { type: 'application/json' }));
-        const a = document.createElement('a');
-        a.href = url;
-        a.download = `${state.names?.source ?? 'source'}-to-${state.names?.target ?? 'target'}.landmarks.json`;
-        a.click();
-        setTimeout(() => URL.revokeObjectURL(url), 10000);
+        saveFile(landmarksJson(state.pairs), `${state.names?.source ?? 'source'}-to-${state.names?.target ?? 'target'}.landmarks.json`,
+                 'application/json');
     });
     $('landmark-load').addEventListener('change', async (e) => {
         const file = e.target.files[0];
@@ -300,7 +308,7 @@ export function setupLandmarks({ views, enabled, remap, onError }) {
         // The morph slider moved the source (positions: 3 per vertex of the given source, or null).
         onMorph(positions) {
             morphed = positions;
-            redraw();
+            allPairs().forEach((pair, index) => markers.source[index]?.position.copy(positionOf('source', pair.source)));
         },
         update,
         setPairs,

@@ -134,6 +134,25 @@ export function canvasPixels(canvas) {
     return ctx.getImageData(0, 0, probe.width, probe.height).data;
 }
 
+// Views clear to white: pixel i (RGBA index) of canvasPixels' data is background when all its
+// channels are above 250.
+export const isBackground = (data, i) => data[i] > 250 && data[i + 1] > 250 && data[i + 2] > 250;
+
+// The box of a canvas's pixels that are not background, in canvas pixels ({ x0, y0, x1, y1 },
+// inclusive; null when nothing is drawn), with the pixels it was measured on and the factor from
+// canvas to CSS pixels (tests click at what they find).
+export function drawnBox(canvas) {
+    const data = canvasPixels(canvas);
+    const w = canvas.width, h = canvas.height;
+    let x0 = w, y0 = h, x1 = -1, y1 = -1;
+    for (let y = 0; y < h; ++y)
+        for (let x = 0; x < w; ++x) {
+            if (isBackground(data, 4 * (y * w + x))) continue;
+            x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
+        }
+    return { box: x1 < 0 ? null : { x0, y0, x1, y1 }, data, scale: canvas.clientWidth / w };
+}
+
 // How many pixels of RGBA data are within `tolerance` of the sRGB colour [r, g, b] in every
 // channel (the tests find unshaded curves by their exact colour).
 export function colourCount(data, [r, g, b], tolerance = 3) {

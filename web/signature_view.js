@@ -10,7 +10,7 @@
 // Its state is mirrored in window.smapDemo.signature for the tests.
 import * as THREE from 'three';
 import { AXIS_NAMES, CURVE_HUES as HUES, css, curveOverlay, VertexPicker } from './curve_picking.js';
-import { boundingRadius, buildGeometry, canvasPixels, colourCount, View } from './rendering.js';
+import { boundingRadius, buildGeometry, canvasPixels, colourCount, drawnBox, View } from './rendering.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -461,16 +461,8 @@ export function setupSignatureView({ wasmBase, dataBase }) {
 
     // Test hook: the box (CSS pixels, relative to the canvas) of the pixels the surface covers.
     state.coverage = () => {
-        const data = canvasPixels(canvas);
-        const w = canvas.width, h = canvas.height, scale = canvas.clientWidth / w;
-        let x0 = w, y0 = h, x1 = -1, y1 = -1;
-        for (let y = 0; y < h; ++y)
-            for (let x = 0; x < w; ++x) {
-                const i = 4 * (y * w + x);
-                if (data[i] > 250 && data[i + 1] > 250 && data[i + 2] > 250) continue;
-                x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
-            }
-        return x1 < 0 ? null : { left: x0 * scale, top: y0 * scale, right: x1 * scale, bottom: y1 * scale };
+        const { box, scale } = drawnBox(canvas);
+        return box && { left: box.x0 * scale, top: box.y0 * scale, right: box.x1 * scale, bottom: box.y1 * scale };
     };
     // Test hook: pixels of the surface view in a kept curve's hue.
     state.hueCount = (index) => colourCount(canvasPixels(canvas), HUES[index % HUES.length]);

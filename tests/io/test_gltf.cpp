@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "apps/sample_models.h"
 #include "io/io.h"
+#include "mesh/geometry.h"
 #include "io_test_meshes.h"
 #include "test_support.h"
 
@@ -272,17 +273,15 @@ TEST_CASE("gltf_triangle_strips_and_fans_read_as_the_specification_orders_their_
     REQUIRE(mesh.face_count() == 2);
     CHECK(mesh.faces[0] == Face{1, 2, 0});
     CHECK(mesh.faces[1] == Face{2, 3, 0});
-    // A strip of the cube's face 0 2 3 1 as a quad: (0 2 3) and (3 2 1) -> the cube's own
-    // triangles of that side up to rotation of corners, the same orientation.
+    // The cube's side z = 0 as the strip 0 2 1 3: (0 2 1), then the odd (v2, v1, v3) = (1 2 3); both
+    // face -z, outwards, as the cube's own triangles of that side do.
     glb = cube_glb();
     glb.json["meshes"][0]["primitives"] = Json::array({primitive_over_cube_positions(glb, 5, {0, 2, 1, 3})});
     mesh = load_glb(glb);
     REQUIRE(mesh.face_count() == 2);
-    const Vec3 n0 = (mesh.positions[size_t(mesh.faces[0][1])] - mesh.positions[size_t(mesh.faces[0][0])])
-                        .cross(mesh.positions[size_t(mesh.faces[0][2])] - mesh.positions[size_t(mesh.faces[0][0])]);
-    const Vec3 n1 = (mesh.positions[size_t(mesh.faces[1][1])] - mesh.positions[size_t(mesh.faces[1][0])])
-                        .cross(mesh.positions[size_t(mesh.faces[1][2])] - mesh.positions[size_t(mesh.faces[1][0])]);
-    CHECK(n0.dot(n1) > 0.0);  // both faces of the strip face the same way
+    CHECK(mesh.faces[0] == Face{0, 2, 1});
+    CHECK(mesh.faces[1] == Face{1, 2, 3});
+    for (const Vec3& n : face_normals(mesh)) CHECK(n == Vec3(0, 0, -1));
 }
 
 TEST_CASE("gltf_scene_skips_outlines_merges_nodes_and_says_so") {

@@ -37,35 +37,9 @@ async function remapped(page, runsBefore) {
     assert.equal(await page.evaluate(() => window.smapDemo.error), null, 'the map with landmarks succeeds');
 }
 
-// Points of a view's canvas where the surface is drawn: the bounding box of the pixels that are
-// not background, sampled at the given fractions of it, each moved to the nearest drawn pixel.
-async function drawnPoints(page, role, fractions) {
-    return page.evaluate(([r, fs]) => {
-        const canvas = document.getElementById(`${r}-view`);
-        const probe = document.createElement('canvas');
-        probe.width = canvas.width;
-        probe.height = canvas.height;
-        const ctx = probe.getContext('2d');
-        ctx.drawImage(canvas, 0, 0);
-        const data = ctx.getImageData(0, 0, probe.width, probe.height).data;
-        const drawn = (x, y) => {
-            const i = 4 * (y * probe.width + x);
-            return !(data[i] > 250 && data[i + 1] > 250 && data[i + 2] > 250);
-        };
-        let x0 = probe.width, x1 = 0, y0 = probe.height, y1 = 0;
-        for (let y = 0; y < probe.height; ++y)
-            for (let x = 0; x < probe.width; ++x)
-                if (drawn(x, y)) [x0, x1, y0, y1] = [Math.min(x0, x), Math.max(x1, x), Math.min(y0, y), Math.max(y1, y)];
-        const scale = canvas.clientWidth / probe.width;  // canvas pixels to CSS pixels
-        return fs.map(([fx, fy]) => {
-            const px = Math.round(x0 + fx * (x1 - x0)), py = Math.round(y0 + fy * (y1 - y0));
-            for (let d = 0; d < 40; ++d)
-                for (const [dx, dy] of [[d, 0], [-d, 0], [0, d], [0, -d]])
-                    if (drawn(px + dx, py + dy)) return { x: (px + dx) * scale, y: (py + dy) * scale };
-            return { x: px * scale, y: py * scale };
-        });
-    }, [role, fractions]);
-}
+// Points of a view's canvas where the surface is drawn (the page's test hook).
+const drawnPoints = (page, role, fractions) =>
+    page.evaluate(([r, fs]) => window.smapDemo.drawnPoints(r, fs), [role, fractions]);
 
 async function clickOn(page, role, point) {
     await page.locator(`#${role}-view`).scrollIntoViewIfNeeded();  // mouse coordinates are the viewport's

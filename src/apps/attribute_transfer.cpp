@@ -18,6 +18,11 @@ namespace {
 
 // Barycentric coordinates below this put a point on the face's edge or vertex.
 constexpr double kOnBoundary = 1e-9;
+// A preimage that should lie on a face's closure (a corner of an overlay cell, computed through
+// a hyperbolic map's chains of deck elements) is off it by up to 2.4e-6 in barycentric
+// coordinates (fertility.off, genus 4); snapping it there moves the value by that fraction of
+// the face's.
+constexpr double kOnClosure = 1e-5;
 
 int find_root(std::vector<int>& parent, int x) {
     while (parent[size_t(x)] != x) {
@@ -43,8 +48,10 @@ public:
         // Per chart the diagonal of its values' bounding box: a chart can meet itself along a
         // seam (the periodic coordinates of a torus, cut open to one chart), where its values
         // jump by about that much.
-        std::vector<std::vector<double>> low(size_t(chart_count_), std::vector<double>(size_t(channel_.dimension), 1e300));
-        std::vector<std::vector<double>> high(size_t(chart_count_), std::vector<double>(size_t(channel_.dimension), -1e300));
+        std::vector<std::vector<double>> low(size_t(chart_count_),
+                                             std::vector<double>(size_t(channel_.dimension), 1e300));
+        std::vector<std::vector<double>> high(size_t(chart_count_),
+                                              std::vector<double>(size_t(channel_.dimension), -1e300));
         for (int corner = 0; corner < 3 * source_.face_count(); ++corner) {
             const size_t chart = size_t(chart_[size_t(corner / 3)]);
             for (int c = 0; c < channel_.dimension; ++c) {
@@ -55,7 +62,8 @@ public:
         chart_extent_.assign(size_t(chart_count_), 0.0);
         for (size_t chart = 0; chart < size_t(chart_count_); ++chart) {
             double squared = 0.0;
-            for (int c = 0; c < channel_.dimension; ++c) squared += std::pow(high[chart][size_t(c)] - low[chart][size_t(c)], 2);
+            for (int c = 0; c < channel_.dimension; ++c)
+                squared += std::pow(high[chart][size_t(c)] - low[chart][size_t(c)], 2);
             chart_extent_[chart] = std::sqrt(squared);
         }
     }
@@ -64,7 +72,7 @@ public:
         const Mesh& target = map_.target();
         const int d = channel_.dimension;
         Channel out{channel_.name, d, std::vector<float>(3 * target.faces.size() * size_t(d), 0.0f)};
-        std::vector<double> value(static_cast<size_t>(d)), continued(static_cast<size_t>(d));
+        std::vector<double> value(static_cast<size_t>(d));
         for (int t = 0; t < target.face_count(); ++t) {
             const SurfacePoint centre = map_.evaluate_inverse(SurfacePoint{t, Vec3::Constant(1.0 / 3.0)});
             std::array<SurfacePoint, 3> corners;
@@ -80,7 +88,8 @@ public:
                 std::array<SurfacePoint, 3> e;
                 std::array<bool, 3> ok{};
                 int count = 0;
-                for (int k = 0; k < 3; ++k) count += (ok[size_t(k)] = express(corners[size_t(k)], candidate, e[size_t(k)])) ? 1 : 0;
+                for (int k = 0; k < 3; ++k)
+                    count += (ok[size_t(k)] = express(corners[size_t(k)], candidate, e[size_t(k)])) ? 1 : 0;
                 if (count > best) {
                     best = count;
                     chart = candidate;
@@ -95,24 +104,38 @@ public:
                         reference_face = expressed[size_t(k)].face;
                         break;
                     }
+            // The reference face's affine continuation at the three corners, and the size of the
+            // triangle it spans: a corner whose own value is further from its continuation than
+            // that lies across a seam of the chart with itself (the continuation's error within a
+            // chart is second order in the triangle's size).
+            std::array<std::vector<double>, 3> continuation;
+            continuation.fill(std::vector<double>(size_t(d)));
+            for (int k = 0; k < 3; ++k) extrapolate(corners[size_t(k)], reference_face, continuation[size_t(k)]);
+            double span = 0.0;
+            for (int k = 0; k < 3; ++k)
+                span = std::max(span, distance(continuation[size_t(k)], continuation[size_t((k + 1) % 3)]));
+            const double extent = chart_extent_[size_t(chart)];
+            const double seam_jump = std::min(0.25 * extent, std::max(2.0 * span, 1e-6 * extent));
             for (int k = 0; k < 3; ++k) {
                 const SurfacePoint& p = corners[size_t(k)];
-                if (found[size_t(k)]) {
+                SurfacePoint on_reference;
+                if (chart_[size_t(reference_face)] == chart && on_face(p, reference_face, on_reference)) {
+                    // On the reference face's closure (a corner of a cell of the overlay, which lies
+                    // in one source face): that face's own value, on whichever side of a seam.
+                    interpolate_face(on_reference.face, on_reference.bary, value);
+                    ++(p.face == reference_face ? stats.direct_corners : stats.seam_corners);
+                } else if (found[size_t(k)]) {
                     interpolate_face(expressed[size_t(k)].face, expressed[size_t(k)].bary, value);
-                    // Across a seam of the chart with itself the value jumps by a good part of
-                    // the chart's extent; the reference face's continuation is then the one that
-                    // keeps the target triangle's values together.
-                    extrapolate(p, reference_face, continued);
-                    double jump = 0.0;
-                    for (int c = 0; c < d; ++c) jump += std::pow(value[size_t(c)] - continued[size_t(c)], 2);
-                    if (std::sqrt(jump) > 0.25 * chart_extent_[size_t(chart)]) {
-                        value = continued;
+                    // Across a seam of the chart with itself the reference face's continuation is
+                    // the value that keeps the target triangle's values together.
+                    if (distance(value, continuation[size_t(k)]) > seam_jump) {
+                        value = continuation[size_t(k)];
                         ++stats.extrapolated_corners;
                     } else {
                         ++(chart_[size_t(p.face)] == chart ? stats.direct_corners : stats.seam_corners);
                     }
                 } else {
-                    extrapolate(p, reference_face, value);
+                    value = continuation[size_t(k)];
                     ++stats.extrapolated_corners;
                 }
                 float* dst = out.at(3 * size_t(t) + size_t(k));
@@ -127,11 +150,40 @@ public:
 private:
     const float* corner_value(int corner) const { return channel_.at(size_t(corner)); }
 
+    static double distance(const std::vector<double>& x, const std::vector<double>& y) {
+        double squared = 0.0;
+        for (size_t c = 0; c < x.size(); ++c) squared += (x[c] - y[c]) * (x[c] - y[c]);
+        return std::sqrt(squared);
+    }
+
     void interpolate_face(int face, const Vec3& bary, std::vector<double>& value) const {
         for (int c = 0; c < channel_.dimension; ++c) {
             value[size_t(c)] = 0.0;
             for (int k = 0; k < 3; ++k) value[size_t(c)] += bary[k] * corner_value(3 * face + k)[c];
         }
+    }
+
+    // p as a point of `face`: p itself, or, when p lies on an edge or vertex of its face that
+    // `face` shares, the same point in `face`'s coordinates.
+    bool on_face(const SurfacePoint& p, int face, SurfacePoint& out) const {
+        if (p.face == face) {
+            out = p;
+            return true;
+        }
+        const Face& from = source_.faces[size_t(p.face)];
+        const Face& to = source_.faces[size_t(face)];
+        out = SurfacePoint{face, Vec3::Zero()};
+        double covered = 0.0;
+        for (int k = 0; k < 3; ++k) {
+            if (p.bary[k] < kOnClosure) continue;
+            const auto corner = std::find(to.begin(), to.end(), from[size_t(k)]);
+            if (corner == to.end()) return false;
+            out.bary[corner - to.begin()] = p.bary[k];
+            covered += p.bary[k];
+        }
+        if (!(covered > 0.0)) return false;
+        out.bary /= covered;
+        return true;
     }
 
     // p as a point of a face of `chart`: its own face, or, when p lies on an edge or vertex of
@@ -170,7 +222,7 @@ private:
             const double wa = p.bary[(zero + 1) % 3], wb = p.bary[(zero + 2) % 3];
             out.face = o / 3;
             out.bary = Vec3::Zero();
-            out.bary[o % 3] = wb / (wa + wb);            // o runs from b to a
+            out.bary[o % 3] = wb / (wa + wb);  // o runs from b to a
             out.bary[(o % 3 + 1) % 3] = wa / (wa + wb);
             return true;
         }
@@ -253,8 +305,7 @@ int corner_channel_charts(const Mesh& mesh, const Connectivity& connectivity, co
 Channel transfer_corner_channel(const SurfaceMap& map, const Channel& source_channel, CornerTransferStats* stats) {
     CornerTransferStats local;
     CornerTransfer transfer(map, source_channel);
-    Channel out = transfer.run(stats ? *stats : local);
-    return out;
+    return transfer.run(stats ? *stats : local);
 }
 
 std::vector<double> transfer_vertex_values(const SurfaceMap& map, const std::vector<double>& values, int dimension) {
@@ -276,9 +327,8 @@ std::vector<double> transfer_vertex_values(const SurfaceMap& map, const std::vec
 
 Channel transfer_vertex_channel(const SurfaceMap& map, const Channel& source_channel) {
     check_channel(source_channel, map.source().positions.size(), "source vertex");
-    const std::vector<double> out =
-        transfer_vertex_values(map, std::vector<double>(source_channel.values.begin(), source_channel.values.end()),
-                               source_channel.dimension);
+    const std::vector<double> out = transfer_vertex_values(
+        map, std::vector<double>(source_channel.values.begin(), source_channel.values.end()), source_channel.dimension);
     return Channel{source_channel.name, source_channel.dimension, std::vector<float>(out.begin(), out.end())};
 }
 

@@ -9,7 +9,13 @@
 // which most of its corners' preimages can be expressed (inside it or on its seams), the chart
 // of the preimage of the face's centre on a tie. So a target triangle never interpolates across
 // a seam:
-//  - a corner whose preimage lies in that chart interpolates it directly;
+//  - a corner whose preimage lies on the closure of the reference face (the face of the centre's
+//    preimage when it is in that chart) takes that face's value: a target face inside one source
+//    face, as the cells of the overlay are, gets exactly that face's values;
+//  - a corner whose preimage lies in that chart interpolates it directly, unless its value is
+//    further from the reference face's affine continuation than twice the size of the triangle
+//    that continuation spans (a chart meeting itself across a seam, as the periodic coordinates
+//    of a torus or a hyperbolic fundamental polygon do): it then takes the continuation;
 //  - a corner whose preimage lies on a seam edge or vertex of that chart takes the value of the
 //    chart's own face corner there (the "right face corner");
 //  - a corner whose preimage lies beyond the chart (the target triangle straddles the seam) takes

@@ -43,8 +43,10 @@ UvOrientation uv_orientation(const Mesh& mesh, int reference_sign) {
     o.sign = reference_sign != 0 ? (reference_sign > 0 ? 1 : -1) : (negative > positive ? -1 : 1);
     for (double a : areas) {
         // Zero in float texture coordinates: below a float's resolution for unit-sized charts.
-        if (std::abs(a) < 1e-14) ++o.degenerate;
-        else if ((a > 0.0) != (o.sign > 0)) ++o.flipped;
+        if (std::abs(a) < 1e-14)
+            ++o.degenerate;
+        else if ((a > 0.0) != (o.sign > 0))
+            ++o.flipped;
     }
     return o;
 }
@@ -82,7 +84,8 @@ Mesh transfer_texture(const SurfaceMap& given, TextureTransferReport* report) {
     Channel uv = transfer_corner_channel(given, source_uv, &stats);
     // Where transferred UV triangles flip (a target face over a crease of the source's piecewise-
     // linear texture coordinates), the target is cut into overlay cells there: the inverse map's
-    // source refined, judged by the UVs themselves.
+    // source refined, judged by the UVs themselves. Each cell lies in one source face, so its
+    // UVs are that face's own.
     surfacemap::FoldRefinement target_refinement;
     SurfaceMap refined = given;
     if (!flipped_against_source(given, uv, source_uv, sign).empty()) {

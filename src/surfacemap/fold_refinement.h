@@ -10,24 +10,30 @@
 // oriented as its cell (a central projection between the two triangles' planes keeps
 // orientation).
 //
-// refine_where_folded cuts every folded source face into its overlay cells, computed on the
-// sphere: the source triangle's corners inside the target triangle, the target's corners inside
-// the source triangle, and the crossings of their edges, each decided by exact orientation signs
-// (mesh/predicates.h), with a direction on a great circle counted on one fixed side so that
-// neighbouring cells agree. A neighbouring face that then has vertices on an edge is cut so that
-// none hangs (a fan, or a star about its centre); if one of those folds, it is overlaid in the
-// next round, for at most `max_rounds` rounds. The map is rebuilt from the refined source through
-// a refinement link (refinement_link.h): the refined source keeps the input's vertices first and
-// in order, carries its channels (texture coordinates, seams), and is the returned map's
-// source(). A map without folds, or not built on a spherical link (the genus-0 construction),
-// is returned as it is; so is one whose refinement would not be a closed surface of the input's
-// topology, or one that would add more than twice the input's vertices (a map folding all over,
-// not along a few creases). Other constructions that are linear on known cells give them to the second overload
-// (the map by feature curves: each source face's layout triangle against its partner patch's
-// layout triangles, curve_patch_map.h); the rounds, the cuts around edge vertices and the judge
-// are the same.
+// refine_where_folded cuts every folded source face into its overlay cells, which the map's link
+// computes (MapLink::overlay_cells): the sphere map's on the sphere (sphere_overlay.cpp), the
+// hyperbolic map's in the Klein model of a chart of the cover (hyperbolic_map.cpp), either way
+// round, so the inverse of either map cuts its target. Both take the source triangle's corners
+// inside the target triangle, the target's corners inside the source triangle, and the crossings
+// of their edges, each decided by exact orientation signs (mesh/predicates.h), with a point on a
+// line counted on one fixed side so that neighbouring cells agree. A neighbouring face that then
+// has vertices on an edge is cut so that none hangs (a fan, or a star about its centre); if one
+// of those folds, it is overlaid in the next round, for at most `max_rounds` rounds. The map is
+// rebuilt from the refined source through a refinement link (refinement_link.h): the refined
+// source keeps the input's vertices first and in order, carries its channels (texture
+// coordinates, seams), and is the returned map's source(). Where the chain starts with the
+// refinement its source needed (the genus-0 sphere map's, the target's uniformization refinement
+// at the start of a hyperbolic map's inverse), the cells of that refinement's faces make up the
+// input's. A map without folds, or whose link offers no cells, is returned as it is; so is one
+// whose refinement would not be a closed surface of the input's topology, or one that would add
+// more than twice the input's vertices (a map folding all over, not along a few creases). Other
+// constructions that are linear on known cells give them to the second overload (the map by
+// feature curves: each source face's layout triangle against its partner patch's layout
+// triangles, curve_patch_map.h); the rounds, the cuts around edge vertices and the judge are the
+// same.
 #pragma once
 
+#include "surfacemap/overlay_cells.h"
 #include "surfacemap/surface_map.h"
 
 #include <array>
@@ -49,24 +55,7 @@ struct FoldRefinement {
 // with the map instead (texture transfer: the faces whose transferred UV triangles flip).
 using FoldedFaces = std::function<std::vector<int>(const SurfaceMap&)>;
 
-// A vertex of the overlay, named by what it is, so that every cell that has it finds the same
-// one: {0, v}: vertex v of the source (an input vertex when v is below the input's vertex count;
-// else one of the refinement the overlay is computed on, the genus-0 sphere map's); {1, w}: target
-// vertex w; {2, a, b, c, d}: where the source edge (a, b) crosses the target edge (c, d), both
-// smaller index first. Other first entries are the caller's.
-using OverlayKey = std::array<int, 5>;
-
-struct OverlayPoint {
-    OverlayKey key;
-    Vec3 bary;  // in the source face the cell lies in
-};
-
-// The overlay cells of source face f (each a convex polygon, counter-clockwise, of points named by
-// their keys, so that neighbouring faces' cells share their vertices); false when they do not
-// tile the face, which is then left whole.
-using OverlayCells = std::function<bool(int face, std::vector<std::vector<OverlayPoint>>& cells)>;
-
-// The genus-0 construction's map: its cells computed on the sphere (above).
+// A map whose first link knows its cells (above).
 SurfaceMap refine_where_folded(const SurfaceMap& map, int max_rounds, FoldRefinement* summary = nullptr,
                                const FoldedFaces& folded_faces = {});
 

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <map>
 #include <set>
@@ -455,28 +456,38 @@ private:
     std::vector<Complex> frame_;
 };
 
-// The overlay of a source face's image triangle with the target's faces in the cover
-// (fold_refinement.h's cells), in the Klein model of a chart recentred at the image of the face's
-// corner 0: there geodesics are straight, each cell a convex polygon, and the map is projective
-// on it (hyperboloid barycentric coordinates on both sides), so a source face cut into its cells
-// has straight image triangles inside one target face each, oriented as their cells. Every
-// decision is the side of a line through two vertices that a third vertex lies on, an exact sign
-// (mesh/predicates.h) with a point on the line counted on one fixed side; each is computed once
-// and kept, so the two faces beside an edge, which see it in different charts, decide alike. A
-// face whose cells do not tile it is left whole.
+// The overlay of two triangulations of the cover (fold_refinement.h's cells): the image of the
+// source (ImageTiling below) and the target's tiling, either one cut by the other. A face is
+// seen in the Klein model of a chart recentred at its corner 0: there geodesics are straight,
+// each cell a convex polygon, and the map is projective on it (hyperboloid barycentric
+// coordinates on both sides), so a face cut into its cells has straight image triangles inside
+// one face of the other side each, oriented as their cells. Every decision is the side of a line
+// through two vertices that a third vertex lies on, an exact sign (mesh/predicates.h) with a
+// point on the line counted on one fixed side; each is computed once and kept, so the two faces
+// beside an edge, which see it in different charts, decide alike. A face whose cells do not tile
+// it is left whole.
 class HyperbolicOverlay {
 public:
-    HyperbolicOverlay(const Mesh& source, const HyperbolicSurface& target, const HyperbolicLift& lift)
-        : source_(source), target_(target), lift_(lift), disk_(target.domain().cut) {}
+    // One side: its faces as a tiling of the disk, and the mesh vertex at each face corner.
+    struct Side {
+        const location::DiskTiling& tiling;
+        std::function<int(int face, int corner)> vertex;
+    };
+    // For a face of the cut side, a face of the other side that meets its corner 0, and that
+    // face's frame in the cut face's (its corners at frame(corners)); none when not found.
+    using Start = std::function<std::optional<std::pair<int, Moebius>>(int face)>;
+
+    HyperbolicOverlay(Side cut, Side other, Start start)
+        : cut_(std::move(cut)), other_(std::move(other)), start_(std::move(start)) {}
 
     bool cells_of(int f, std::vector<std::vector<OverlayPoint>>& cells) {
-        const auto image = image_triangle(source_, lift_, f);
+        const std::array<Complex, 3> image = cut_.tiling.corners(f);
         const Moebius chart = Moebius::disk_recentre(image[0]);
         Triangle a;
         for (int k = 0; k < 3; ++k) {
-            a.vertex[size_t(k)] = source_.faces[size_t(f)][size_t(k)];
+            a.vertex[size_t(k)] = cut_.vertex(f, k);
             a.corner[size_t(k)] = klein(chart(image[size_t(k)]));
-            a.key[size_t(k)] = 2 * a.vertex[size_t(k)];  // even: source vertices; odd: target
+            a.key[size_t(k)] = 2 * a.vertex[size_t(k)];  // even: the cut side's vertices; odd: the other's
         }
         if (orientation(lifted(a.corner[0]), lifted(a.corner[1]), lifted(a.corner[2])) <= 0) return false;
         // Per corner, the hyperboloid weight 1 / X_0 that turns Klein barycentric coordinates
@@ -486,18 +497,20 @@ public:
             const double r2 = std::norm(chart(image[size_t(k)]));
             weight[size_t(k)] = (1.0 - r2) / (1.0 + r2);
         }
-        const int start = lift_.face[size_t(a.vertex[0])];
-        std::deque<std::pair<int, Moebius>> queue{{start, chart}};
+        const auto begin = start_(f);
+        if (!begin) return false;
+        const int start = begin->first;
+        std::deque<std::pair<int, Moebius>> queue{{start, chart * begin->second}};
         std::set<int> seen{start};
         double area = 0.0;  // of the cells in Klein coordinates, against the face's
         const double face_area = signed_area(a.corner[0], a.corner[1], a.corner[2]);
         while (!queue.empty()) {
             const auto [face, copy] = queue.front();
             queue.pop_front();
-            const std::array<Complex, 3> p = target_.tiling().corners(face);
+            const std::array<Complex, 3> p = other_.tiling.corners(face);
             Triangle b;
             for (int k = 0; k < 3; ++k) {
-                b.vertex[size_t(k)] = disk_.disk_to_surface[size_t(disk_.disk.faces[size_t(face)][size_t(k)])];
+                b.vertex[size_t(k)] = other_.vertex(face, k);
                 b.corner[size_t(k)] = klein(copy(p[size_t(k)]));
                 b.key[size_t(k)] = 2 * b.vertex[size_t(k)] + 1;
             }
@@ -506,9 +519,9 @@ public:
             // (The face under corner 0 has it on its boundary or inside: its neighbours are
             // searched even when its cell is empty.)
             if (cell.size() < 3 && face != start) continue;
-            if (seen.size() > 4096) return false;  // an image far larger than any face: leave it whole
+            if (seen.size() > 4096) return false;  // a face far larger than the other side's: leave it whole
             for (int k = 0; k < 3; ++k) {
-                const location::TilingCrossing next = target_.tiling().cross(face, k);
+                const location::TilingCrossing next = other_.tiling.cross(face, k);
                 if (next.face >= 0 && seen.insert(next.face).second) queue.emplace_back(next.face, copy * next.change);
             }
             if (cell.size() < 3) continue;
@@ -522,7 +535,10 @@ public:
             }
             cells.push_back(std::move(out));
         }
-        return std::abs(area - face_area) < 1e-9 * std::abs(face_area) + 1e-15;
+        // The other side's corners come through chains of deck elements, which round: on
+        // fertility.off (genus 4) the cells' area is off by up to 4.2e-8 of the face's. A lost cell
+        // leaves a hole, which the refinement's topology check refuses.
+        return std::abs(area - face_area) < 1e-6 * std::abs(face_area) + 1e-15;
     }
 
 private:
@@ -635,10 +651,8 @@ private:
         return true;
     }
 
-    const Mesh& source_;
-    const HyperbolicSurface& target_;
-    const HyperbolicLift& lift_;
-    const topology::DiskCut& disk_;
+    Side cut_, other_;
+    Start start_;
     std::map<std::array<int, 3>, int> sides_;
 };
 
@@ -751,12 +765,7 @@ public:
     }
 
     Location b_to_a(const SurfacePoint& p) const override {
-        const Complex w = target_->position(p);
-        const int i = start_vertex_[size_t(p.face)];
-        const int h = connectivity_.vertex_halfedge(i);
-        const int f = h / 3, k = h % 3;
-        const Moebius frame = image_.corner0_frame(f, k, start_copy_[size_t(p.face)]);
-        const location::WalkResult r = location::walk_to(image_, w, f, frame);
+        const location::WalkResult r = walk_to_image(target_->position(p), p.face);
         return Location{SurfacePoint{r.face, as_vec3(r.barycentric)}, r.found};
     }
 
@@ -766,7 +775,42 @@ public:
         return d;
     }
 
+    // A source face's image cut by the target's faces, or a target face cut by the source's
+    // images (the inverse map's cells, where texture transfer cuts the target).
+    OverlayCells overlay_cells(bool b_side) const override {
+        const topology::DiskCut& disk = target_->domain().cut;
+        HyperbolicOverlay::Side image{image_, [this](int f, int k) { return source_->faces[size_t(f)][size_t(k)]; }};
+        HyperbolicOverlay::Side target{
+            target_->tiling(), [&disk](int face, int k) {
+                return disk.disk_to_surface[size_t(disk.disk.faces[size_t(face)][size_t(k)])];
+            }};
+        std::shared_ptr<HyperbolicOverlay> overlay;
+        if (!b_side) {
+            overlay = std::make_shared<HyperbolicOverlay>(image, target, [this](int f) {
+                return std::optional<std::pair<int, Moebius>>(
+                    {lift_.face[size_t(source_->faces[size_t(f)][0])], Moebius::identity()});
+            });
+        } else {
+            overlay = std::make_shared<HyperbolicOverlay>(target, image, [this](int t) {
+                const location::WalkResult r = walk_to_image(target_->tiling().corners(t)[0], t);
+                return r.found ? std::optional<std::pair<int, Moebius>>({r.face, r.frame}) : std::nullopt;
+            });
+        }
+        return [overlay](int face, std::vector<std::vector<OverlayPoint>>& cells) {
+            return overlay->cells_of(face, cells);
+        };
+    }
+
 private:
+    // The source face whose image holds w, a point of target face t's frame, walking from the
+    // image of a source vertex near t.
+    location::WalkResult walk_to_image(Complex w, int t) const {
+        const int i = start_vertex_[size_t(t)];
+        const int h = connectivity_.vertex_halfedge(i);
+        const Moebius frame = image_.corner0_frame(h / 3, h % 3, start_copy_[size_t(t)]);
+        return location::walk_to(image_, w, h / 3, frame);
+    }
+
     std::shared_ptr<const Mesh> source_;
     std::shared_ptr<const HyperbolicSurface> target_;
     Connectivity connectivity_;
@@ -1003,12 +1047,7 @@ HyperbolicMap relax_and_certify(std::shared_ptr<const Mesh> source, std::shared_
     // crease of the target (a needle's vertex just off its edge): there the source is cut into
     // its overlay cells.
     const auto fold_start = std::chrono::steady_clock::now();
-    {
-        HyperbolicOverlay overlay(*source, *surface, relaxation.lift());
-        map = refine_where_folded(
-            map, [&](int f, std::vector<std::vector<OverlayPoint>>& cells) { return overlay.cells_of(f, cells); },
-            options.fold_refinement_rounds, &stats.fold_refinement);
-    }
+    map = refine_where_folded(map, options.fold_refinement_rounds, &stats.fold_refinement);
     stats.fold_refinement_seconds = seconds_since(fold_start);
     HyperbolicMap result{std::move(map), std::move(stats), std::make_shared<const HyperbolicLift>(relaxation.lift()),
                          surface};

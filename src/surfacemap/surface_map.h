@@ -17,6 +17,7 @@
 #include "mesh/mesh.h"
 #include "location/sphere_locator.h"
 #include "mesh/surface_point.h"
+#include "surfacemap/overlay_cells.h"
 
 #include <memory>
 #include <string>
@@ -26,10 +27,10 @@ namespace smap::surfacemap {
 
 // Diagnostics of a link's common domain: how far each mesh's embedding is from a bijection.
 struct DomainDiagnostics {
-    std::string domain;              // "sphere"
-    int a_flipped_triangles = 0;     // of mesh a's embedding (inverted or degenerate)
+    std::string domain;           // "sphere"
+    int a_flipped_triangles = 0;  // of mesh a's embedding (inverted or degenerate)
     int b_flipped_triangles = 0;
-    double a_area_error = 0.0;       // |embedded area - domain area| / domain area
+    double a_area_error = 0.0;  // |embedded area - domain area| / domain area
     double b_area_error = 0.0;
 };
 
@@ -43,6 +44,13 @@ public:
     virtual Location a_to_b(const SurfacePoint& p) const = 0;
     virtual Location b_to_a(const SurfacePoint& p) const = 0;
     virtual DomainDiagnostics diagnostics() const = 0;
+    // The overlay cells of each face of mesh a against mesh b (of mesh b against mesh a when
+    // b_side), where the link's construction knows them (fold_refinement.h cuts folded faces into
+    // them); empty otherwise. The function refers to the link and is used while it lives.
+    virtual OverlayCells overlay_cells(bool b_side) const {
+        (void)b_side;
+        return {};
+    }
 };
 
 // Both meshes embedded on the unit sphere (one unit vector per vertex); a point of one mesh maps
@@ -57,6 +65,8 @@ public:
     Location a_to_b(const SurfacePoint& p) const override;
     Location b_to_a(const SurfacePoint& p) const override;
     DomainDiagnostics diagnostics() const override;
+    // A face cut by the other mesh's faces on the sphere (sphere_overlay.cpp).
+    OverlayCells overlay_cells(bool b_side) const override;
 
     const std::vector<Vec3>& a_sphere() const { return a_sphere_; }
     const std::vector<Vec3>& b_sphere() const { return b_sphere_; }

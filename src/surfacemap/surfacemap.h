@@ -16,6 +16,8 @@
 //                     (least-distortion homotopy class)
 //   map_quality.h     D', area ratio, flips, harmonic energy, round trip, bijectivity verdict
 //   map_json.h        the MAP.json and landmark file formats, and report sections
+//   fold_refinement.h cutting a map's source into the overlay cells of the two meshes where its
+//                     straight image triangles fold (overlay_cells.h: what a link offers)
 #pragma once
 
 #include "surfacemap/alignment.h"

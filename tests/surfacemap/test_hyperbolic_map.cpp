@@ -4,6 +4,7 @@
 // from the image triangles alone (orientation, hyperbolic area against 4 pi (g - 1), angle sums).
 #include "mesh/geometry.h"
 #include "mesh/primitives.h"
+#include "surfacemap/fold_refinement.h"
 #include "surfacemap/homotopy_class.h"
 #include "surfacemap/hyperbolic_map.h"
 #include "surfacemap/map_quality.h"
@@ -14,6 +15,7 @@
 
 #include <cmath>
 #include <memory>
+#include <set>
 
 using namespace smap;
 using namespace smap::surfacemap;
@@ -249,6 +251,85 @@ TEST_SUITE("surfacemap") {
         const MapQuality q = map_quality(cut.map);
         CHECK(q.flipped_triangles == 0);
         CHECK(q.round_trip_error < 1e-6);
+    }
+
+    TEST_CASE("the_inverse_of_a_hyperbolic_map_cuts_target_faces_into_cells_inside_one_source_face_each") {
+        // Texture transfer cuts the target where its UVs fold, through the inverse map's overlay
+        // cells: every cell of a target face is its part of one source face's image. Checked here
+        // on chosen target faces, from the refined map's own tables against the source's faces
+        // (not the cells' construction): the three corners of each cell have preimages on one
+        // source face's closure, the cells tile their faces, and the surface keeps its topology.
+        const auto source = genus_surface(2, 24), target = genus_surface(2, 33);
+        const HyperbolicMap m = map_hyperbolic(source, target);
+        REQUIRE(m.stats.bijective);
+        const SurfaceMap inverse = m.map.inverted();
+        std::set<int> chosen;
+        for (int t = 0; t < target->face_count(); t += 7) chosen.insert(t);
+        FoldRefinement r;
+        const SurfaceMap cut = refine_where_folded(inverse, 1, &r, [&](const SurfaceMap& candidate) {
+            // The given map: the chosen faces; a refinement: none (one round).
+            return candidate.source().vertex_count() == target->vertex_count()
+                       ? std::vector<int>(chosen.begin(), chosen.end())
+                       : std::vector<int>{};
+        });
+        const Mesh& refined = cut.source();
+        MESSAGE(chosen.size() << " target faces chosen (target refined by " << m.stats.target_refined_vertices
+                              << " vertices for its uniformization): " << r.cut_faces << " cut, " << r.added_vertices
+                              << " vertices added, " << refined.face_count() << " faces");
+        REQUIRE(r.cut_faces == int(chosen.size()));
+        CHECK(refined.vertex_count() == target->vertex_count() + r.added_vertices);
+        for (int v = 0; v < target->vertex_count(); ++v)
+            CHECK(refined.positions[size_t(v)] == target->positions[size_t(v)]);
+        const TopologySummary topology = test::topology_of(refined);
+        CHECK(topology.euler_characteristic == -2);
+        CHECK(topology.boundary_loop_count == 0);
+
+        const Connectivity source_connectivity(*source);
+        int cells = 0, cells_in_one_face = 0;
+        std::vector<double> tiled(size_t(target->face_count()), 0.0);
+        for (int g = 0; g < refined.face_count(); ++g) {
+            const Face& corners = refined.faces[size_t(g)];
+            const Vec3 centre = (refined.positions[size_t(corners[0])] + refined.positions[size_t(corners[1])] +
+                                 refined.positions[size_t(corners[2])]) /
+                                3.0;
+            int parent = -1;
+            for (int t : chosen) {
+                const Face& f = target->faces[size_t(t)];
+                const Vec3 b = barycentric_in_plane(centre, target->positions[size_t(f[0])],
+                                                    target->positions[size_t(f[1])], target->positions[size_t(f[2])]);
+                const Vec3 back = b[0] * target->positions[size_t(f[0])] + b[1] * target->positions[size_t(f[1])] +
+                                  b[2] * target->positions[size_t(f[2])];
+                if (b.minCoeff() > -1e-9 && (back - centre).norm() < 1e-9) parent = t;
+            }
+            if (parent < 0) continue;
+            ++cells;
+            tiled[size_t(parent)] += face_area(refined, g);
+            // The source vertices each corner's preimage has weight on: together at most one face's.
+            std::set<int> support;
+            for (int k = 0; k < 3; ++k) {
+                const SurfacePoint& p = cut.forward()[size_t(corners[size_t(k)])];
+                for (int j = 0; j < 3; ++j)
+                    if (p.bary[j] > 1e-5) support.insert(source->faces[size_t(p.face)][size_t(j)]);
+            }
+            bool one_face = support.size() < 3;
+            if (support.size() == 3)
+                source_connectivity.for_each_outgoing(*support.begin(), [&](int h) {
+                    const Face& f = source->faces[size_t(h / 3)];
+                    one_face = one_face || std::all_of(support.begin(), support.end(), [&](int v) {
+                                   return std::find(f.begin(), f.end(), v) != f.end();
+                               });
+                });
+            if (one_face) ++cells_in_one_face;
+        }
+        MESSAGE(cells << " cells, " << cells_in_one_face << " of them inside one source face");
+        CHECK(cells > 2 * int(chosen.size()));  // the source's images do cut the chosen faces
+        CHECK(cells_in_one_face == cells);
+        double worst = 0.0;
+        for (int t : chosen)
+            worst = std::max(worst, std::abs(tiled[size_t(t)] - face_area(*target, t)) / face_area(*target, t));
+        CAPTURE(worst);
+        CHECK(worst < 1e-9);
+        CHECK(map_quality(cut).round_trip_error < 1e-6);
     }
 
     TEST_CASE("hyperbolic_map_refuses_what_it_cannot_map") {

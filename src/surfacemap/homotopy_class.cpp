@@ -69,28 +69,31 @@ std::vector<int> image_walk(const Connectivity& source, const HyperbolicLift& li
     const int start_face = lift.face[size_t(loop.front())];
     std::vector<int> faces{start_face};
     int face = start_face;
-    // The walk's frame and the loop's copy grow with the loop (far copies crowd the disk's rim),
-    // so each leg is walked relative to the current frame, where its end is near.
-    Moebius frame = Moebius::identity(), copy = Moebius::identity();
+    // The walk's frame and the loop's copy grow with the loop (far copies crowd the disk's rim,
+    // where their entries reach 1e3 for genus 4), so only the copy relative to the current frame
+    // is carried, leg by leg: there each leg's end is near, and the product stays small.
+    Moebius relative = Moebius::identity();
     auto walk = [&](Complex z) {
-        const Moebius relative = frame.inverse() * copy;
         const location::WalkResult r =
             location::walk_to(target.tiling(), relative(z), face, Moebius::identity(), 100000, &faces);
         if (!r.found) fail(SMAP_ERROR_INTERNAL, "homotopy class: an image point was not reached in the cover");
         face = r.face;
-        frame = frame * r.frame;
+        relative = r.frame.inverse() * relative;
     };
     for (size_t k = 0; k + 1 < loop.size(); ++k) {
-        copy = copy * lift.g[size_t(halfedge_between(source, loop[k], loop[k + 1]))];
+        relative = relative * lift.g[size_t(halfedge_between(source, loop[k], loop[k + 1]))];
         walk(lift.z[size_t(loop[k + 1])]);
     }
     // Close through the start face's centre in the copy the loop ends in (an interior point, so
-    // the walk ends in that face and copy exactly).
-    walk(location::domain_point(target.domain(), start_face, {1.0 / 3, 1.0 / 3, 1.0 / 3}));
-    if (face != start_face || (frame.inverse() * copy).distance(Moebius::identity()) > 1e-6)
+    // the walk ends in that face and copy exactly): the copy left is the identity, which moves no
+    // point (any other deck element moves every point by at least the shortest loop).
+    const Complex centre = location::domain_point(target.domain(), start_face, {1.0 / 3, 1.0 / 3, 1.0 / 3});
+    walk(centre);
+    const double off = uniformization::disk_distance(centre, relative(centre));
+    if (face != start_face || !(off < 1e-5))
         fail(SMAP_ERROR_INTERNAL, "homotopy class: the image of a loop did not close in the cover (face " +
-                                      std::to_string(face) + " for " + std::to_string(start_face) + ", copy off by " +
-                                      std::to_string((frame.inverse() * copy).distance(Moebius::identity())) + ")");
+                                      std::to_string(face) + " for " + std::to_string(start_face) +
+                                      ", copy moves its centre by " + std::to_string(off) + " hyperbolic units)");
 
     const Mesh& input = *target.input();
     std::vector<int> input_faces;

@@ -1,9 +1,13 @@
 // Surface maps from JavaScript: the genus-1 map between two tori of revolution has the
 // conformal distortion of their moduli, and each construction refuses the other's genus.
 import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
 import { test } from 'node:test';
 
-import { loadSmap, planeSection } from './support.mjs';
+import { cliPath, hasCli, loadSmap, planeSection, repositoryRoot } from './support.mjs';
 
 const smap = await loadSmap();
 
@@ -39,6 +43,43 @@ test('torus map between two tori of revolution stretches by the ratio of their m
         b.dispose();
     }
 });
+
+// The homotopy class is integers (the action on homology, the handle pairing with its signs),
+// so wasm and native must agree on it exactly for the same files. (The benchmark pairs, which
+// each platform generates with its own libm's sin, can differ in a sign: their inputs differ.)
+test('wasm and the native CLI give the same homotopy class for the same genus-3 and genus-4 files',
+    { skip: !hasCli && `no native CLI at ${cliPath}` }, () => {
+        const dir = mkdtempSync(path.join(tmpdir(), 'smap-js-'));
+        try {
+            const pairs = [[path.join(repositoryRoot, 'data', 'checker_genus3.glb'), path.join(repositoryRoot, 'data', 'bent_genus3.glb')]];
+            const genus4 = [26, 32].map((resolution) => {
+                const file = path.join(dir, `genus4_${resolution}.off`);
+                execFileSync(cliPath, ['generate', 'genus', file, '--genus', '4', '--resolution', String(resolution)]);
+                return file;
+            });
+            pairs.push(genus4);
+            for (const [from, to] of pairs) {
+                const reportFile = path.join(dir, 'report.json');
+                execFileSync(cliPath, ['map', from, to, '-o', path.join(dir, 'map.json'), '--report', reportFile]);
+                const native = JSON.parse(readFileSync(reportFile, 'utf8')).homotopy_class;
+                const load = (file) => smap.Mesh.fromBytes(new Uint8Array(readFileSync(file)), path.extname(file).slice(1));
+                const a = load(from), b = load(to);
+                const map = SurfaceMap.create(a, b, {});
+                try {
+                    const wasm = map.report().homotopy_class;
+                    assert.equal(wasm.pairing, native.pairing, `${path.basename(from)} -> ${path.basename(to)}`);
+                    assert.deepEqual(wasm.homology_action, native.homology_action);
+                    assert.deepEqual(wasm.source_loop_lengths, native.source_loop_lengths);
+                } finally {
+                    map.dispose();
+                    a.dispose();
+                    b.dispose();
+                }
+            }
+        } finally {
+            rmSync(dir, { recursive: true, force: true });
+        }
+    });
 
 test('a genus-2 map is the certified hyperbolic harmonic map, and a forced construction checks the genus', () => {
     const a = smap.Mesh.primitive('genus_g', 24, 2);

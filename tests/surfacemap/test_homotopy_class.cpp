@@ -138,6 +138,29 @@ TEST_SUITE("surfacemap") {
         CHECK(homology_action(c, source_basis, *relaxed.lift, *identity.surface, tc, target_basis) == twisted);
     }
 
+    TEST_CASE("the_class_of_a_genus_4_identity_is_measured_though_its_far_copies_crowd_the_rim") {
+        // The images of genus-4 basis loops pass copies whose deck elements have entries near 1e3;
+        // their walks through the cover closed only to 1e-6 in matrix entries, so the class was
+        // not measured. It is the positional pairing (the identity between two triangulations),
+        // and its action preserves the intersection form (A^T J A = J).
+        const auto source = slab_surface(4, 26), target = slab_surface(4, 32);
+        const HyperbolicMap m = map_hyperbolic(source, target);
+        MESSAGE("genus 4 identity: pairing " << m.stats.pairing << " (" << m.stats.pairing_origin << "), positional "
+                                             << m.stats.positional_pairing);
+        CHECK(m.stats.class_failure.empty());
+        CHECK(m.stats.bijective);
+        CHECK(m.stats.pairing == m.stats.positional_pairing);
+        REQUIRE(m.stats.homology_action.size() == 8);
+        IntegerMatrix a(8, 8), j = IntegerMatrix::Zero(8, 8);
+        for (int r = 0; r < 8; ++r)
+            for (int c = 0; c < 8; ++c) a(r, c) = m.stats.homology_action[size_t(r)][size_t(c)];
+        for (int i = 0; i < 4; ++i) {
+            j(i, 4 + i) = 1;
+            j(4 + i, i) = -1;
+        }
+        CHECK(IntegerMatrix(a.transpose() * j * a) == j);
+    }
+
     TEST_CASE("a_pairing_that_a_symmetry_induces_is_mapped_to_that_symmetry") {
         // The slab's half turn about z swaps its two handles. Its class, read in the source's own
         // basis (the closest-point lift of the turned copy lives on the same connectivity), is a

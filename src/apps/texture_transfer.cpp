@@ -53,7 +53,10 @@ UvOrientation uv_orientation(const Mesh& mesh, int reference_sign) {
 
 namespace {
 
-constexpr int kUvRefinementRounds = 6;
+// Each round cuts the faces still flipped with their neighbours; the needles of the corpus's
+// needle-genus2 take 9 (78 flips, +2360 vertices). A map that flips all over stops at the fold
+// refinement's cap on added vertices first.
+constexpr int kUvRefinementRounds = 12;
 
 // Target faces whose UV triangle (uv, over the target's corners) is oriented against the source's
 // UV triangle under the face's centre; zero-area ones are counted in *degenerate instead.

@@ -14,6 +14,7 @@
 #include <Eigen/SparseCore>
 
 #include <algorithm>
+#include <deque>
 #include <cmath>
 #include <string>
 
@@ -240,6 +241,66 @@ int close_isolated_edges(const Connectivity& c, HyperbolicLift& lift) {
     return repaired;
 }
 
+// Where the wrong copies lie along a chain of edges (a walk that stalled at each of them the same
+// way), the faces inside the chain close, since each has two wrong edges that cancel, and only
+// its two end faces stay open. Starting at one of them, each face is closed in turn by giving
+// the edge towards the next face of the shortest dual path the element its other two edges
+// determine, which opens that next face instead; when the path reaches the other open face, that
+// one closes too (the chain's defect has gone round). A lift so repaired may lie in another
+// class than the walks meant, which the relaxation and the choice among the shifts then judge.
+// Kept only where every face of the path closes; returns the edges changed.
+int close_open_face_pairs(const Connectivity& c, HyperbolicLift& lift) {
+    std::vector<int> open;
+    for (int f = 0; f < c.face_count(); ++f)
+        if (!face_closes(c, lift, f)) open.push_back(f);
+    if (open.empty() || open.size() % 2 != 0) return 0;
+    int changed = 0;
+    std::vector<char> is_open(size_t(c.face_count()), 0);
+    for (int f : open) is_open[size_t(f)] = 1;
+    for (int start : open) {
+        if (!is_open[size_t(start)]) continue;
+        // Shortest dual path to another open face (through the halfedge entering each face).
+        std::vector<int> entered_by(size_t(c.face_count()), -2);
+        entered_by[size_t(start)] = -1;
+        std::deque<int> queue{start};
+        int end = -1;
+        while (!queue.empty() && end < 0) {
+            const int f = queue.front();
+            queue.pop_front();
+            for (int k = 0; k < 3 && end < 0; ++k) {
+                const int o = c.opposite(3 * f + k);
+                if (o < 0 || entered_by[size_t(o / 3)] != -2) continue;
+                entered_by[size_t(o / 3)] = o;
+                if (is_open[size_t(o / 3)]) end = o / 3;
+                queue.push_back(o / 3);
+            }
+        }
+        if (end < 0) return changed;
+        std::vector<int> path;  // halfedges leaving each face of the path towards the next
+        for (int f = end; f != start;) {
+            const int o = entered_by[size_t(f)];
+            path.push_back(c.opposite(o));
+            f = c.opposite(o) / 3;
+        }
+        std::reverse(path.begin(), path.end());
+        const HyperbolicLift before = lift;
+        for (const int h : path) {
+            const int f = h / 3, next = 3 * f + (h + 1) % 3, previous = 3 * f + (h + 2) % 3;
+            lift.g[size_t(h)] = (lift.g[size_t(next)] * lift.g[size_t(previous)]).inverse();
+            lift.g[size_t(c.opposite(h))] = lift.g[size_t(h)].inverse();
+        }
+        bool closed = face_closes(c, lift, end);
+        for (const int h : path) closed = closed && face_closes(c, lift, h / 3);
+        if (!closed) {
+            lift = before;
+            continue;
+        }
+        is_open[size_t(start)] = is_open[size_t(end)] = 0;
+        changed += int(path.size());
+    }
+    return changed;
+}
+
 }  // namespace
 
 HyperbolicLift polygon_initial_lift(const Mesh& source, const HyperbolicSurface& target,
@@ -403,7 +464,8 @@ HyperbolicLift polygon_initial_lift(const Mesh& source, const HyperbolicSurface&
         lift.g[size_t(h)] = *g;
     }
     snap_transitions(source_connectivity, on, lift);
-    const int repaired = close_isolated_edges(source_connectivity, lift);
+    const int repaired =
+        close_isolated_edges(source_connectivity, lift) + close_open_face_pairs(source_connectivity, lift);
 
     if (stats) {
         stats->repaired_edges = repaired;

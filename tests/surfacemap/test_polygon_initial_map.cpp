@@ -11,6 +11,7 @@
 #include <doctest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <memory>
 #include <string>
@@ -113,6 +114,12 @@ TEST_SUITE("surfacemap") {
                              << "), largest image distance " << distance << " of the diagonal");
             CHECK(s.initial_map == "4g-gon");
             CHECK(s.shift_energies.size() == size_t(genus));
+            // Relaxed shifts: all 3 for genus 3 (shift 2's lift closes once its two open faces are
+            // joined by a dual path), 3 of 4 for genus 4 (shift 3 keeps two open faces whose deck
+            // elements reach 6e4).
+            const long relaxed = std::count_if(s.shift_energies.begin(), s.shift_energies.end(),
+                                               [](double e) { return std::isfinite(e); });
+            CHECK(relaxed == 3);
             CHECK(s.converged);
             CHECK(s.bijective);
             CHECK(s.flipped_triangles == 0);

@@ -15,6 +15,7 @@
 #include "signature/curve_matching.h"
 #include "signature/curve_signature.h"
 #include "surfacemap/fold_refinement.h"
+#include "surfacemap/layout_overlay.h"
 #include "surfacemap/refinement_link.h"
 #include "topology/shortest_paths.h"
 
@@ -35,8 +36,6 @@ constexpr double kDiskRadius = 0.45;
 constexpr double kCylinderBottom = 0.25, kCylinderHeight = 0.5;
 // Barycentric coordinates within this of 0 or 1 put a point on an edge or at a vertex.
 constexpr double kOnCurve = 1e-12;
-// Arc-length fractions this close are one point of a curve (the overlay's cells).
-constexpr double kSameFraction = 1e-12;
 
 // One boundary loop of a patch: a curve, run with the patch on its left, from the curve's first
 // vertex; u is the arc-length fraction (u[n] = 1 closes it), segment_face[j] the patch's face on
@@ -689,15 +688,9 @@ private:
 };
 
 // The overlay of a source face's layout triangle with the partner patch's layout triangles
-// (fold_refinement.h's cells): the map is linear on each cell, so a face cut into them has
-// straight image triangles inside one target face each. Inside the patches every decision is an
-// exact orientation sign (mesh/predicates.h, on the layout lifted to z = 1) with a point on a line
-// counted on one fixed side, as on the sphere. On the curves it is combinatorial: both layouts
-// run a curve by arc length, so a source corner on a curve is in the target triangles whose side
-// along it spans its fraction (or, at the same fraction as a target corner, whose angle there
-// overlaps its own), and a target corner on a curve is the point of the source's side along it at
-// its fraction, which the map carries onto that corner exactly. The sides along the curves bound
-// both layouts alike and cut nothing. A face whose cells do not tile it is left whole.
+// (fold_refinement.h's cells, layout_overlay.h's rules, each patch's loops its curves): the map is
+// linear on each cell, so a face cut into them has straight image triangles inside one target
+// face each. A face whose cells do not tile it is left whole.
 class CurveOverlay {
 public:
     CurveOverlay(std::shared_ptr<const Segmentation> s, std::shared_ptr<const Segmentation> t)
@@ -746,7 +739,7 @@ public:
             LayoutTriangle b;
             if (!triangle_of(t, theirs, t.patch_faces[size_t(partner)][size_t(local)], corners, b)) return false;
             std::vector<OverlayPoint> cell;
-            if (!cell_of(a, b, cell)) return false;
+            if (!layout_cell(a, b, cell)) return false;
             if (cell.size() < 3) continue;
             neighbours(local);
             for (size_t i = 1; i + 1 < cell.size(); ++i) {
@@ -772,23 +765,13 @@ public:
             if (l < 0) continue;
             const std::vector<double>& u = theirs.loops[size_t(l)].u;
             const double from = a.edge_from[size_t(k)], to = a.edge_to[size_t(k)];
-            const auto j = std::upper_bound(u.begin(), u.end() - 1, from + kSameFraction);
-            if (j != u.end() - 1 && *j < to - kSameFraction) return true;
+            const auto j = std::upper_bound(u.begin(), u.end() - 1, from + kSameLoopFraction);
+            if (j != u.end() - 1 && *j < to - kSameLoopFraction) return true;
         }
         return false;
     }
 
 private:
-    // One layout triangle: its corners (vertex indices, positions), per corner its loop (-1 off
-    // the curves) and fraction there, per side (corner k to k + 1) its loop (-1 unless it runs along
-    // a curve) and the fractions at its ends.
-    struct LayoutTriangle {
-        std::array<int, 3> vertex{};
-        location::PeriodicLocator::Triangle corner;
-        std::array<int, 3> loop{}, edge_loop{};
-        std::array<double, 3> u{}, edge_from{}, edge_to{};
-    };
-
     static bool triangle_of(const Segmentation& s, const PatchLayout& layout, int f,
                             const location::PeriodicLocator::Triangle& corners, LayoutTriangle& side) {
         side.corner = corners;
@@ -820,155 +803,6 @@ private:
             side.edge_from[size_t(k)] = loop.u[size_t(i)];
             side.edge_to[size_t(k)] = loop.u[size_t(i) + 1];
         }
-        return true;
-    }
-
-    static Vec3 lifted(const Point2& p) { return Vec3(p.x(), p.y(), 1.0); }
-
-    // The exact side of the line through p and q (indices pi, qi) that x lies on, a point on the
-    // line counted left of the line oriented from its smaller index (the sphere's rule).
-    static int line_side(const Point2& p, int pi, const Point2& q, int qi, const Point2& x) {
-        if (pi < qi) {
-            const int r = orientation(lifted(p), lifted(q), lifted(x));
-            return r == 0 ? 1 : r;
-        }
-        const int r = orientation(lifted(q), lifted(p), lifted(x));
-        return r == 0 ? -1 : -r;
-    }
-
-    // x strictly inside the triangle as far as its sides off the curves say.
-    static bool inside(const LayoutTriangle& t, const Point2& x) {
-        for (int k = 0; k < 3; ++k) {
-            const int k1 = (k + 1) % 3;
-            if (t.edge_loop[size_t(k)] < 0 &&
-                line_side(t.corner[size_t(k)], t.vertex[size_t(k)], t.corner[size_t(k1)], t.vertex[size_t(k1)], x) <= 0)
-                return false;
-        }
-        return true;
-    }
-
-    // A direction out of a corner on a curve: along the curve forwards (the least angle, the
-    // patch being on its left), into the patch, or along it backwards (the greatest).
-    struct Direction {
-        int kind;  // 0 forwards, 1 into the patch, 2 backwards
-        Point2 d;
-    };
-    static bool before(const Direction& x, const Direction& y) {
-        if (x.kind != y.kind) return x.kind < y.kind;
-        return x.kind == 1 && x.d.x() * y.d.y() - x.d.y() * y.d.x() > 0.0;
-    }
-    // The angle of triangle `t` at its corner k, from its side to the next corner to its side
-    // from the previous one.
-    static std::array<Direction, 2> angle_at(const LayoutTriangle& t, int k) {
-        const int next = (k + 1) % 3, previous = (k + 2) % 3;
-        return {
-            Direction{t.edge_loop[size_t(k)] >= 0 ? 0 : 1, t.corner[size_t(next)] - t.corner[size_t(k)]},
-            Direction{t.edge_loop[size_t(previous)] >= 0 ? 2 : 1, t.corner[size_t(previous)] - t.corner[size_t(k)]}};
-    }
-
-    static bool same_fraction(double u, double v) { return std::abs(u - v) < kSameFraction; }
-
-    // The cell of source triangle a in target triangle b, counter-clockwise, barycentric in a;
-    // false for a point that falls outside a (the layouts' curves disagreeing beyond rounding).
-    static bool cell_of(const LayoutTriangle& a, const LayoutTriangle& b, std::vector<OverlayPoint>& cell) {
-        // Source corners.
-        for (int k = 0; k < 3; ++k) {
-            bool in = false;
-            const int l = a.loop[size_t(k)];
-            if (l < 0) {
-                in = inside(b, a.corner[size_t(k)]);
-            } else {
-                bool at_corner = false;
-                for (int j = 0; j < 3 && !at_corner; ++j)
-                    if (b.loop[size_t(j)] == l && same_fraction(b.u[size_t(j)], a.u[size_t(k)])) {
-                        at_corner = true;
-                        const std::array<Direction, 2> x = angle_at(a, k), y = angle_at(b, j);
-                        in = before(x[0], y[1]) && before(y[0], x[1]);
-                    }
-                for (int j = 0; j < 3 && !at_corner && !in; ++j)
-                    in = b.edge_loop[size_t(j)] == l && b.edge_from[size_t(j)] < a.u[size_t(k)] &&
-                         a.u[size_t(k)] < b.edge_to[size_t(j)];
-            }
-            if (!in) continue;
-            Vec3 bary = Vec3::Zero();
-            bary[k] = 1.0;
-            cell.push_back({{0, a.vertex[size_t(k)], 0, 0, 0}, bary});
-        }
-        // Target corners.
-        for (int j = 0; j < 3; ++j) {
-            const int l = b.loop[size_t(j)];
-            const OverlayKey key{1, b.vertex[size_t(j)], 0, 0, 0};
-            if (l >= 0) {
-                bool at_corner = false;
-                for (int k = 0; k < 3; ++k)
-                    at_corner = at_corner || (a.loop[size_t(k)] == l && same_fraction(a.u[size_t(k)], b.u[size_t(j)]));
-                if (at_corner) continue;
-                for (int k = 0; k < 3; ++k) {
-                    if (a.edge_loop[size_t(k)] != l) continue;
-                    const double from = a.edge_from[size_t(k)], to = a.edge_to[size_t(k)], v = b.u[size_t(j)];
-                    if (!(from < v && v < to)) continue;
-                    const double along = (v - from) / (to - from);
-                    Vec3 bary = Vec3::Zero();
-                    bary[k] = 1.0 - along;
-                    bary[(k + 1) % 3] = along;
-                    cell.push_back({key, bary});
-                }
-                continue;
-            }
-            const Point2& x = b.corner[size_t(j)];
-            if (!inside(a, x)) continue;
-            const Point2 e1 = a.corner[1] - a.corner[0], e2 = a.corner[2] - a.corner[0], d = x - a.corner[0];
-            const double det = e1.x() * e2.y() - e1.y() * e2.x();
-            const double b1 = (d.x() * e2.y() - d.y() * e2.x()) / det, b2 = (e1.x() * d.y() - e1.y() * d.x()) / det;
-            const Vec3 bary(1.0 - b1 - b2, b1, b2);
-            if (bary.minCoeff() < -1e-9) return false;
-            cell.push_back({key, bary});
-        }
-        // Crossings of the sides off the curves.
-        for (int k = 0; k < 3; ++k) {
-            const int k1 = (k + 1) % 3;
-            if (a.edge_loop[size_t(k)] >= 0) continue;
-            for (int j = 0; j < 3; ++j) {
-                const int j1 = (j + 1) % 3;
-                if (b.edge_loop[size_t(j)] >= 0) continue;
-                // Sides that meet at one point of a curve cross nowhere else.
-                bool meet = false;
-                for (int x : {k, k1})
-                    for (int y : {j, j1})
-                        meet = meet || (a.loop[size_t(x)] >= 0 && a.loop[size_t(x)] == b.loop[size_t(y)] &&
-                                        same_fraction(a.u[size_t(x)], b.u[size_t(y)]));
-                if (meet) continue;
-                const Point2 &p = b.corner[size_t(j)], &q = b.corner[size_t(j1)];
-                const int pi = b.vertex[size_t(j)], qi = b.vertex[size_t(j1)];
-                if (line_side(p, pi, q, qi, a.corner[size_t(k)]) == line_side(p, pi, q, qi, a.corner[size_t(k1)]))
-                    continue;
-                const int ai = a.vertex[size_t(k)], bi = a.vertex[size_t(k1)];
-                if (line_side(a.corner[size_t(k)], ai, a.corner[size_t(k1)], bi, p) ==
-                    line_side(a.corner[size_t(k)], ai, a.corner[size_t(k1)], bi, q))
-                    continue;
-                // Along the source side from its smaller index, where the target side's line cuts it.
-                const bool forward = ai < bi;
-                const Point2& from = a.corner[size_t(forward ? k : k1)];
-                const Point2& to = a.corner[size_t(forward ? k1 : k)];
-                const Point2 e = pi < qi ? Point2(q - p) : Point2(p - q);
-                const Point2& origin = pi < qi ? p : q;
-                const auto cross = [&](const Point2& x) { return e.x() * (x - origin).y() - e.y() * (x - origin).x(); };
-                const double nf = cross(from), nt = cross(to);
-                const double along = std::clamp(nf / (nf - nt), 0.0, 1.0);
-                Vec3 bary = Vec3::Zero();
-                bary[forward ? k : k1] = 1.0 - along;
-                bary[forward ? k1 : k] = along;
-                cell.push_back({{2, std::min(ai, bi), std::max(ai, bi), std::min(pi, qi), std::max(pi, qi)}, bary});
-            }
-        }
-        if (cell.size() < 3) return true;
-        Vec3 mean = Vec3::Zero();
-        for (const OverlayPoint& v : cell) mean += v.bary;
-        mean /= double(cell.size());
-        std::sort(cell.begin(), cell.end(), [&](const OverlayPoint& x, const OverlayPoint& y) {
-            return std::atan2(x.bary[2] - mean[2], x.bary[1] - mean[1]) <
-                   std::atan2(y.bary[2] - mean[2], y.bary[1] - mean[1]);
-        });
         return true;
     }
 

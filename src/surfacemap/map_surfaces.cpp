@@ -222,6 +222,7 @@ BuiltMap pants_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
     PantsMapOptions pants;
     for (const Landmark& l : options.genus0.landmarks) pants.markers.push_back({l.source_vertex, l.target_vertex});
     pants.order = options.pants_order;
+    pants.fold_refinement_rounds = options.genus0.fold_refinement_rounds;
     PantsMap r = map_by_pants(*source, *target, pants, progress);
     int cuts = 0;
     for (const pants::Cycle& c : r.source.cycles) cuts += c.kind == pants::CycleKind::Cut;

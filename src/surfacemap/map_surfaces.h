@@ -56,8 +56,8 @@ MapMethod map_method_named(const std::string& name, const std::string& what = "m
 
 struct MapOptions {
     MapMethod method = MapMethod::Auto;
-    // genus0.sphere and genus0.fold_refinement_rounds apply to genus 0 (the rounds to the map by
-    // curves as well); genus0.landmarks to every construction (genus 1: only the translation is
+    // genus0.sphere and genus0.fold_refinement_rounds apply to genus 0 (the rounds to the maps by
+    // curves and by pants as well); genus0.landmarks to every construction (genus 1: only the translation is
     // fitted to them; genus >= 2: held fixed).
     Genus0Options genus0;
     // The relaxation of genus >= 2 (hyperbolic_map.h).

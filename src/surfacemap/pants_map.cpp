@@ -6,6 +6,9 @@
 #include "location/periodic_locator.h"
 #include "mesh/connectivity.h"
 #include "mesh/editing.h"
+#include "surfacemap/fold_refinement.h"
+#include "surfacemap/layout_overlay.h"
+#include "surfacemap/map_json.h"
 #include "topology/shortest_paths.h"
 
 #include <algorithm>
@@ -14,6 +17,8 @@
 #include <deque>
 #include <initializer_list>
 #include <string>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace smap::surfacemap {
 
@@ -166,6 +171,32 @@ public:
         found.point.face = hexagon_faces_[size_t(hexagon)][size_t(found.point.face)];
         return found;
     }
+
+    // Face g of hexagon h's layout, with its corners and sides on the hexagon's boundary loop
+    // (layout_overlay.h); a chord between two boundary vertices is not along the loop.
+    LayoutTriangle layout_triangle(int g) const {
+        const Hexagon& hexagon = hexagons_[size_t(face_patch_[size_t(g)])];
+        LayoutTriangle t;
+        t.corner = corners_[size_t(g)];
+        std::array<int, 3> position{};
+        for (int k = 0; k < 3; ++k) {
+            t.vertex[size_t(k)] = mesh_->faces[size_t(g)][size_t(k)];
+            const auto found = hexagon.boundary_position.find(t.vertex[size_t(k)]);
+            position[size_t(k)] = found == hexagon.boundary_position.end() ? -1 : found->second;
+            t.loop[size_t(k)] = position[size_t(k)] < 0 ? -1 : 0;
+            if (position[size_t(k)] >= 0) t.u[size_t(k)] = hexagon.boundary_u[size_t(position[size_t(k)])];
+        }
+        const int n = int(hexagon.boundary.size());
+        for (int k = 0; k < 3; ++k) {
+            const int p = position[size_t(k)], q = position[size_t((k + 1) % 3)];
+            t.edge_loop[size_t(k)] = p >= 0 && q == (p + 1) % n ? 0 : -1;
+            if (t.edge_loop[size_t(k)] < 0) continue;
+            t.edge_from[size_t(k)] = hexagon.boundary_u[size_t(p)];
+            t.edge_to[size_t(k)] = hexagon.boundary_u[size_t(p) + 1];
+        }
+        return t;
+    }
+    const Connectivity& connectivity() const { return c_; }
 
     // A cap point as (b_m, cycle arc, fraction): its weight at the marker and where the spoke
     // through it meets the punch cycle. At the marker itself the arc is -1.
@@ -482,6 +513,24 @@ private:
                                   .norm();
                 out.sides[size_t(i)] = length;
             }
+            // The boundary from corner 0, counter-clockwise, by global vertex, and each vertex's
+            // place on it: side i plus its arc-length fraction of the side, as the layout puts it.
+            const int n = int(loop.size());
+            out.boundary.clear();
+            out.boundary_u.clear();
+            for (int i = 0; i < 6; ++i) {
+                const int from = corner_at[size_t((first + i) % 6)], to = corner_at[size_t((first + i + 1) % 6)];
+                double along = 0.0;
+                for (int at = from; at != to; at = (at + 1) % n) {
+                    out.boundary_position[global(loop[size_t(at)])] = int(out.boundary.size());
+                    out.boundary.push_back(global(loop[size_t(at)]));
+                    out.boundary_u.push_back(i + (out.sides[size_t(i)] > 0.0 ? along / out.sides[size_t(i)] : 0.0));
+                    along += (hexagon.mesh.positions[size_t(loop[size_t(at)])] -
+                              hexagon.mesh.positions[size_t(loop[size_t((at + 1) % n)])])
+                                 .norm();
+                }
+            }
+            out.boundary_u.push_back(6.0);
             for (const int f : hexagon.face_to_parent) out.face_to_global.push_back(part.face_to_parent[size_t(f)]);
             out.mesh = hexagon.mesh;
         }
@@ -492,6 +541,11 @@ private:
         std::vector<int> face_to_global;  // per face, the face of mesh_ it is
         std::array<int, 6> corners{};     // boundary vertices, counter-clockwise from the first cycle's arc
         std::array<double, 6> sides{};    // from corner i to corner i + 1, along the boundary
+        // The boundary loop by vertex of mesh_, from corner 0; per vertex its place in [0, 6)
+        // (side index plus fraction), and 6 once more at the end, where the loop closes.
+        std::vector<int> boundary;
+        std::vector<double> boundary_u;
+        std::unordered_map<int, int> boundary_position;
     };
 
     PantsDecomposition d_;
@@ -524,6 +578,58 @@ Location carry(const PantsSurface& from, const PantsSurface& to, const SurfacePo
     return to.locate(patch, from.layout_point(p));
 }
 
+// The overlay of a source face's hexagon layout triangle with the partner hexagon's layout
+// triangles (fold_refinement.h's cells, layout_overlay.h's rules, the hexagon's boundary its one
+// loop): the map is linear on each cell, so a face cut into them has straight image triangles
+// inside one target face each. A cap face is left whole (its radial map is not linear on layout
+// cells), and so is a face whose cells do not tile it.
+class PantsOverlay {
+public:
+    PantsOverlay(const PantsSurface& from, const PantsSurface& to) : from_(from), to_(to) {}
+
+    bool cells_of(int f, std::vector<std::vector<OverlayPoint>>& cells) const {
+        const int patch = from_.patch_of(f);
+        if (patch < 0) return false;
+        const LayoutTriangle a = from_.layout_triangle(f);
+        std::vector<int> queue;
+        std::unordered_set<int> seen;
+        const auto visit = [&](int g) {
+            if (g >= 0 && to_.patch_of(g) == patch && seen.insert(g).second) queue.push_back(g);
+        };
+        const auto neighbours = [&](int g) {
+            for (int k = 0; k < 3; ++k) {
+                const int o = to_.connectivity().opposite(3 * g + k);
+                if (o >= 0) visit(Connectivity::face_of(o));
+            }
+        };
+        // From the target faces under the corners and their neighbours (a corner on the
+        // hexagon's boundary can lie just outside the partner's layout).
+        for (int k = 0; k < 3; ++k) {
+            const int g = to_.locate(patch, a.corner[size_t(k)]).point.face;
+            visit(g);
+            if (g >= 0) neighbours(g);
+        }
+        double area = 0.0;  // of the cells, in the face's barycentric plane, where the face has 1/2
+        for (size_t next = 0; next < queue.size(); ++next) {
+            const int g = queue[next];
+            std::vector<OverlayPoint> cell;
+            if (!layout_cell(a, to_.layout_triangle(g), cell)) return false;
+            if (cell.size() < 3) continue;
+            neighbours(g);
+            for (size_t i = 1; i + 1 < cell.size(); ++i) {
+                const Vec3 u = cell[i].bary - cell[0].bary, v = cell[i + 1].bary - cell[0].bary;
+                area += 0.5 * (u[1] * v[2] - u[2] * v[1]);
+            }
+            cells.push_back(std::move(cell));
+        }
+        return std::abs(area - 0.5) < 1e-9;
+    }
+
+private:
+    const PantsSurface& from_;
+    const PantsSurface& to_;
+};
+
 class PantsLink : public MapLink {
 public:
     PantsLink(std::shared_ptr<const PantsSurface> a, std::shared_ptr<const PantsSurface> b)
@@ -536,6 +642,12 @@ public:
         DomainDiagnostics d;
         d.domain = "pants hexagons";  // every hexagon layout is checked unfolded when it is made
         return d;
+    }
+    OverlayCells overlay_cells(bool b_side) const override {
+        auto overlay = std::make_shared<const PantsOverlay>(b_side ? *b_ : *a_, b_side ? *a_ : *b_);
+        return [overlay](int face, std::vector<std::vector<OverlayPoint>>& cells) {
+            return overlay->cells_of(face, cells);
+        };
     }
 
 private:
@@ -608,7 +720,11 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
     a->lay_out(polygons);
     b->lay_out(polygons);
     progress.report(0.8);
-    PantsMap result{SurfaceMap(std::make_shared<PantsLink>(a, b)),
+    FoldRefinement refinement;
+    SurfaceMap map =
+        refine_where_folded(SurfaceMap(std::make_shared<PantsLink>(a, b)), options.fold_refinement_rounds, &refinement);
+    progress.report(0.9);
+    PantsMap result{std::move(map),
                     a->decomposition(),
                     b->decomposition(),
                     a->seams(),
@@ -623,6 +739,7 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
                                  {"mean_value_layouts", result.mean_value_hexagons}};
     result.report["seams"] = {{"source", seam_lengths(result.source.mesh, result.source_seams)},
                               {"target", seam_lengths(result.target.mesh, result.target_seams)}};
+    result.report["fold_refinement"] = fold_refinement_json(refinement);
     progress.report(1.0);
     return result;
 }

@@ -24,7 +24,10 @@
 //    exactly, a point of the fan triangle (m, u, w) with weights (b_m, b_u, b_w) onto the partner
 //    fan's point at the same b_m along the spoke through the image of its boundary point.
 // The map is between the two decompositions' meshes: the inputs refined where cycles needed room
-// (their first vertices are the inputs'), so that every cycle is an edge cycle on both.
+// (their first vertices are the inputs'), so that every cycle is an edge cycle on both. Where a
+// straight image triangle folds (a source triangle over a crease of the piecewise-linear map, as
+// in thin pants), the source is then cut into its overlay cells (fold_refinement.h), its
+// vertices still first.
 //
 // Errors (smap::Error): the decomposition's (genus >= 1 surfaces, too few markers, markers too
 // close) naming the surface; SMAP_ERROR_WRONG_TOPOLOGY for surfaces with different numbers of
@@ -47,6 +50,10 @@ namespace smap::surfacemap {
 struct PantsMapOptions {
     std::vector<std::pair<int, int>> markers;  // (source vertex, target vertex), punched on both
     std::vector<int> order;                    // the decompositions' queue order (empty: by index)
+    // Rounds of refine_where_folded (fold_refinement.h) on the source where straight 3D image
+    // triangles fold: a hexagon face is cut into its cells with the partner hexagon's layout
+    // triangles (cap faces are not cut); 0 keeps the map as laid out.
+    int fold_refinement_rounds = 6;
 };
 
 struct PantsMap {
@@ -56,7 +63,8 @@ struct PantsMap {
     // pants's cycles[0] to cycles[1], cycles[1] to cycles[2], cycles[2] to cycles[0]).
     std::vector<std::array<std::vector<int>, 3>> source_seams, target_seams;
     int cotangent_hexagons = 0, mean_value_hexagons = 0;  // weights the hexagon layouts used
-    nlohmann::ordered_json report;                        // {"decompositions", "hexagons", "seams"}
+    // {"decompositions", "hexagons", "seams", "fold_refinement"}
+    nlohmann::ordered_json report;
 };
 
 PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOptions& options,

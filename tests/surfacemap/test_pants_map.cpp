@@ -140,6 +140,44 @@ TEST_SUITE("pants map") {
         }
     }
 
+    TEST_CASE("a_pants_map_whose_straight_image_triangles_fold_is_cut_into_its_hexagon_cells_and_certified") {
+        // Onto an ellipsoid of axes 1 : 2 : 0.6 through five markers the hexagon layouts stretch
+        // by up to two orders of magnitude, and straight image triangles of source faces across
+        // their creases turn over. Cut into their cells with the partner hexagons' layout
+        // triangles (layout_overlay.h), none does; the markers, the cycles and seams and the
+        // input's vertices keep their images.
+        const auto sphere = shared_mesh(make_icosphere(1.0, 3));
+        const auto ellipsoid = shared_mesh(make_ellipsoid(1.0, 2.0, 0.6, 60));
+        std::vector<Vec3> partners;
+        for (const Vec3& d : marker_directions(5)) partners.push_back(d.cwiseProduct(Vec3(1.0, 2.0, 0.6)));
+        MapOptions o = pants_options(*sphere, *ellipsoid, marker_directions(5), partners);
+        o.genus0.fold_refinement_rounds = 0;
+        const BuiltMap laid = map_surfaces(sphere, ellipsoid, o);
+        const int folded = int(folded_image_faces(laid.map).size());
+        o.genus0.fold_refinement_rounds = 6;
+        const BuiltMap cut = map_surfaces(sphere, ellipsoid, o);
+        const auto& r = cut.construction["fold_refinement"];
+        MESSAGE(folded << " folded image triangles as laid out; cut: " << r.dump());
+        CHECK(folded > 0);
+        CHECK(r["folded_before"].get<int>() == folded);
+        CHECK(r["folded_after"].get<int>() == 0);
+        CHECK(r["added_vertices"].get<int>() > 0);
+        const MapQuality q = map_quality(cut.map);
+        INFO(q.verdict);
+        CHECK(q.flipped_triangles == 0);
+        CHECK(q.bijective);
+        CHECK(largest_disagreement_at_vertices(cut.map) < 1e-9);
+        const std::vector<Vec3> before = laid.map.image_positions(), after = cut.map.image_positions();
+        REQUIRE(cut.map.source().vertex_count() == laid.map.source().vertex_count() + r["added_vertices"].get<int>());
+        double moved = 0.0;
+        for (int v = 0; v < laid.map.source().vertex_count(); ++v)
+            moved = std::max(moved, (before[size_t(v)] - after[size_t(v)]).norm());
+        CHECK(moved < 1e-12);
+        for (const Landmark& l : o.genus0.landmarks)
+            CHECK((after[size_t(l.source_vertex)] - cut.map.target().positions[size_t(l.target_vertex)]).norm() <
+                  1e-12);
+    }
+
     TEST_CASE("the_pants_map_refuses_too_few_markers_and_names_the_surface") {
         const auto sphere = shared_mesh(make_icosphere(1.0, 2));
         MapOptions o;

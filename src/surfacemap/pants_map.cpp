@@ -172,8 +172,8 @@ public:
         return found;
     }
 
-    // Face g of hexagon h's layout, with its corners and sides on the hexagon's boundary loop
-    // (layout_overlay.h); a chord between two boundary vertices is not along the loop.
+    // Face g's triangle in its hexagon's layout, with its corners and sides on the hexagon's
+    // boundary loop (layout_overlay.h); a chord between two boundary vertices is not along it.
     LayoutTriangle layout_triangle(int g) const {
         const Hexagon& hexagon = hexagons_[size_t(face_patch_[size_t(g)])];
         LayoutTriangle t;
@@ -516,8 +516,6 @@ private:
             // The boundary from corner 0, counter-clockwise, by global vertex, and each vertex's
             // place on it: side i plus its arc-length fraction of the side, as the layout puts it.
             const int n = int(loop.size());
-            out.boundary.clear();
-            out.boundary_u.clear();
             for (int i = 0; i < 6; ++i) {
                 const int from = corner_at[size_t((first + i) % 6)], to = corner_at[size_t((first + i + 1) % 6)];
                 double along = 0.0;

@@ -188,16 +188,20 @@ OverlayCells through_refinement(const RefinementLink& link, OverlayCells child_c
     auto children = std::make_shared<std::vector<std::vector<int>>>(size_t(link.mesh_a()->face_count()));
     const std::vector<int>& parents = link.refinement().parent_face;
     for (int g = 0; g < int(parents.size()); ++g) (*children)[size_t(parents[size_t(g)])].push_back(g);
-    return
-        [&link, children, child_cells = std::move(child_cells)](int f, std::vector<std::vector<OverlayPoint>>& cells) {
-            for (int g : (*children)[size_t(f)]) {
-                const size_t first = cells.size();
-                if (!child_cells(g, cells)) return false;
-                for (size_t c = first; c < cells.size(); ++c)
-                    for (OverlayPoint& v : cells[c]) v.bary = link.in_parent(g) * v.bary;
-            }
-            return true;
-        };
+    return [refinement = &link, children, child_cells = std::move(child_cells)](
+               int f, std::vector<std::vector<OverlayPoint>>& cells) {
+        for (int g : (*children)[size_t(f)]) {
+            const size_t first = cells.size();
+            if (!child_cells(g, cells)) return false;
+            // The matrix copied first, as the sphere overlay always did: multiplying through the
+            // link's reference in place gave a wrong first coordinate in the wasm build (0.45 for
+            // 0.11 on decimated Max's refinement, test_refinement_link.cpp).
+            const Eigen::Matrix3d in_parent = refinement->in_parent(g);
+            for (size_t c = first; c < cells.size(); ++c)
+                for (OverlayPoint& v : cells[c]) v.bary = in_parent * v.bary;
+        }
+        return true;
+    };
 }
 
 }  // namespace

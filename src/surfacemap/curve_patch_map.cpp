@@ -742,10 +742,7 @@ public:
             if (!layout_cell(a, b, cell)) return false;
             if (cell.size() < 3) continue;
             neighbours(local);
-            for (size_t i = 1; i + 1 < cell.size(); ++i) {
-                const Vec3 u = cell[i].bary - cell[0].bary, v = cell[i + 1].bary - cell[0].bary;
-                area += 0.5 * (u[1] * v[2] - u[2] * v[1]);
-            }
+            area += cell_area(cell);
             cells.push_back(std::move(cell));
         }
         return std::abs(area - 0.5) < 1e-9;

@@ -206,6 +206,26 @@ OverlayCells through_refinement(const RefinementLink& link, OverlayCells child_c
 
 }  // namespace
 
+void order_counter_clockwise(std::vector<OverlayPoint>& cell) {
+    if (cell.empty()) return;
+    Vec3 mean = Vec3::Zero();
+    for (const OverlayPoint& v : cell) mean += v.bary;
+    mean /= double(cell.size());
+    std::sort(cell.begin(), cell.end(), [&](const OverlayPoint& x, const OverlayPoint& y) {
+        return std::atan2(x.bary[2] - mean[2], x.bary[1] - mean[1]) <
+               std::atan2(y.bary[2] - mean[2], y.bary[1] - mean[1]);
+    });
+}
+
+double cell_area(const std::vector<OverlayPoint>& cell) {
+    double area = 0.0;
+    for (size_t i = 1; i + 1 < cell.size(); ++i) {
+        const Vec3 u = cell[i].bary - cell[0].bary, v = cell[i + 1].bary - cell[0].bary;
+        area += 0.5 * (u[1] * v[2] - u[2] * v[1]);
+    }
+    return area;
+}
+
 SurfaceMap refine_where_folded(const SurfaceMap& map, int max_rounds, FoldRefinement* summary,
                                const FoldedFaces& folded_faces) {
     const ChainStart start = chain_start(map);

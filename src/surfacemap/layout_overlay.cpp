@@ -148,13 +148,7 @@ bool layout_cell(const LayoutTriangle& a, const LayoutTriangle& b, std::vector<O
         }
     }
     if (cell.size() < 3) return true;
-    Vec3 mean = Vec3::Zero();
-    for (const OverlayPoint& v : cell) mean += v.bary;
-    mean /= double(cell.size());
-    std::sort(cell.begin(), cell.end(), [&](const OverlayPoint& x, const OverlayPoint& y) {
-        return std::atan2(x.bary[2] - mean[2], x.bary[1] - mean[1]) <
-               std::atan2(y.bary[2] - mean[2], y.bary[1] - mean[1]);
-    });
+    order_counter_clockwise(cell);
     return true;
 }
 

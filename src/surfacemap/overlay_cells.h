@@ -32,4 +32,12 @@ struct OverlayPoint {
 // tile the face, which is then left whole.
 using OverlayCells = std::function<bool(int face, std::vector<std::vector<OverlayPoint>>& cells)>;
 
+// Puts a convex cell's points in counter-clockwise order, by angle about their mean in the face's
+// (b1, b2) barycentric plane, which keeps the face's orientation.
+void order_counter_clockwise(std::vector<OverlayPoint>& cell);
+
+// A cell's area in the face's (b1, b2) barycentric plane, where the whole face has 1/2: the
+// cells of a face tile it when theirs add up to that.
+double cell_area(const std::vector<OverlayPoint>& cell);
+
 }  // namespace smap::surfacemap

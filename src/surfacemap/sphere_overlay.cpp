@@ -66,10 +66,7 @@ public:
                 const int h = target_connectivity_.opposite(3 * b + k);
                 if (h >= 0 && seen.insert(Connectivity::face_of(h)).second) queue.push_back(Connectivity::face_of(h));
             }
-            for (size_t i = 1; i + 1 < cell.size(); ++i) {
-                const Vec3 u = cell[i].bary - cell[0].bary, v = cell[i + 1].bary - cell[0].bary;
-                area += 0.5 * (u[1] * v[2] - u[2] * v[1]);
-            }
+            area += cell_area(cell);
             cells.push_back(std::move(cell));
         }
         return std::abs(area - 0.5) < 1e-9;
@@ -127,15 +124,7 @@ private:
             }
         }
         if (cell.size() < 3) return cell;
-        // Convex: counter-clockwise by angle about the mean, in the face's (b1, b2) plane, which
-        // keeps the face's orientation.
-        Vec3 mean = Vec3::Zero();
-        for (const OverlayPoint& v : cell) mean += v.bary;
-        mean /= double(cell.size());
-        std::sort(cell.begin(), cell.end(), [&](const OverlayPoint& x, const OverlayPoint& y) {
-            return std::atan2(x.bary[2] - mean[2], x.bary[1] - mean[1]) <
-                   std::atan2(y.bary[2] - mean[2], y.bary[1] - mean[1]);
-        });
+        order_counter_clockwise(cell);
         return cell;
     }
 

@@ -1,5 +1,5 @@
 // smap decompose MESH --markers V,V,... [--order I,J,...] -o DEC.json [--glb PANTS.glb]
-// [--mesh MESH.obj]: a genus-0 surface cut into pairs of pants (src/pants).
+// [--mesh MESH.obj]: a surface cut into pairs of pants (src/pants).
 //
 // Markers are vertices punched as their one-rings (3 for a closed sphere, 2 for a disk, 1 for an
 // annulus); --order is the queue of boundaries (boundary b is b, marker k is B + k). DEC.json is
@@ -74,7 +74,7 @@ const Registrar decompose_command({
     "decompose",
     std::string("decompose MESH --markers V,V,... [--order I,J,...] -o DEC.json [--glb PANTS.glb] [--mesh MESH.obj] ") +
         kMeshOptionsUsage,
-    "cut a genus-0 surface into pairs of pants at feature points (markers)",
+    "cut a surface into pairs of pants: its handles, then at feature points (markers)",
     run_decompose,
 });
 

@@ -1338,20 +1338,25 @@ SMAP_API smap_status smap_shape_distance(const smap_mesh* first, const smap_mesh
                                          void* user, smap_shape_distance_report* out);
 
 /* ---------------------------------------------------------------------------------------------
- * Pants decompositions (smap 0.5; dissertation 4.3 and 4.4.2)
+ * Pants decompositions (smap 0.5; dissertation 4.3 and 4.4.1 to 4.4.3)
  *
- * A genus-0 surface cut into pairs of pants. Markers (feature points) are punched, each as the
- * one-ring of its vertex (its cap), so that chi = 2 - B - markers is negative: 3 markers for a
- * closed sphere, 2 for a disk, 1 for an annulus. The boundaries (the surface's B loops in order,
- * then the punches in marker order; the caller's order if given) form a queue: the first two are
- * joined by the shortest cycle homotopic to their product, which cuts off one pants and joins the
- * queue, until three are left. The same markers and order on two surfaces give the same indexed
- * structure on both; a map through it is smap_map_create's SMAP_MAP_PANTS.
+ * A surface cut into pairs of pants. Markers (feature points) are punched, each as the one-ring
+ * of its vertex (its cap), so that chi = 2 - 2G - B - markers is negative: 3 markers for a closed
+ * sphere, 2 for a disk, 1 for an annulus or a closed torus. On a closed genus-G surface each
+ * handle is cut off by its waist (the shortest cycle around a disjoint pair of its handle and
+ * tunnel loops) and its patch cut into a pants by its handle cycle (the shortest cycle homotopic
+ * to its handle loop there), whose two legs that cycle is. The boundaries (the surface's B loops
+ * in order, then the punches in marker order, then the waists in handle order; the caller's order
+ * if given) form a queue: the first two are joined by the shortest cycle homotopic to their
+ * product, which cuts off one pants and joins the queue, until three are left. The same markers
+ * and order on two surfaces give the same indexed structure on both; a map through it is
+ * smap_map_create's SMAP_MAP_PANTS (genus 0 for now).
  *
- * Cycles: the B boundaries, then the punches, then the cuts in the order they were made; each a
- * closed vertex cycle (first vertex not repeated) on the decomposition's mesh, which is the input
- * refined where cycles needed room (its first vertices are the input's). Pants: B + markers - 2,
- * each bounded by three cycles. Genus >= 1 (its handle patches) is not in yet:
+ * Cycles: the B boundaries, then the punches, then the waists, then the cuts in the order they
+ * were made, then the handle cycles; each a closed vertex cycle (first vertex not repeated) on the
+ * decomposition's mesh, which is the input refined where cycles needed room (its first vertices
+ * are the input's). Pants: 2G + B + markers - 2: the base patch's, then one per handle (its waist,
+ * then its handle cycle twice). Genus >= 1 with boundaries is not in yet:
  * SMAP_ERROR_WRONG_TOPOLOGY; so is a chi that stays >= 0 (the message says how many markers more).
  * Markers out of range: SMAP_ERROR_INDEX_OUT_OF_RANGE; repeated, on the boundary, or with one-rings
  * touching the boundary or each other: SMAP_ERROR_INVALID_ARGUMENT naming both; an order that is
@@ -1365,6 +1370,8 @@ typedef enum smap_cycle_kind {
     SMAP_CYCLE_BOUNDARY = 0,              /* a boundary loop of the surface */
     SMAP_CYCLE_PUNCH = 1,                 /* the link of a marker, its cap on the right */
     SMAP_CYCLE_CUT = 2,                   /* a cut, the pants it cut off on its left */
+    SMAP_CYCLE_WAIST = 3,                 /* a handle's waist, its handle's pants on its left */
+    SMAP_CYCLE_HANDLE = 4,                /* a handle cycle, its handle's pants on both sides */
     SMAP_CYCLE_KIND_MAX_ENUM = 2147483647 /* not a value: makes every int a valid enum value for FFI */
 } smap_cycle_kind;
 

@@ -10,7 +10,7 @@ export interface DecompositionOptions {
     order?: ArrayLike<number>;
 }
 
-export type CycleKind = 'boundary' | 'punch' | 'cut';
+export type CycleKind = 'boundary' | 'punch' | 'cut' | 'waist' | 'handle';
 
 export interface PantsCycle {
     kind: CycleKind;
@@ -24,7 +24,7 @@ export interface PantsCycle {
     vertices: Int32Array<ArrayBuffer>;
 }
 
-/** A genus-0 surface cut into pairs of pants (smap_decomposition). */
+/** A surface cut into pairs of pants (smap_decomposition). */
 export declare class Decomposition extends Handle {
     static create(mesh: Mesh, options?: DecompositionOptions, onProgress?: ProgressCallback): Decomposition;
     readonly pantsCount: number;

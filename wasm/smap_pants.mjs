@@ -39,7 +39,7 @@ export class Decomposition extends Handle {
     get pantsCount() { return this.#size('smap_decomposition_pants_count'); }
     get cycleCount() { return this.#size('smap_decomposition_cycle_count'); }
 
-    // Cycle `index`: { kind ('boundary' | 'punch' | 'cut'), origin, left, right, length, vertices }.
+    // Cycle `index`: { kind ('boundary' | 'punch' | 'cut' | 'waist' | 'handle'), origin, left, right, length, vertices }.
     cycle(index) {
         const rt = this[RUNTIME];
         const info = rt.structResult('smap_cycle_info', (f, out) => rt.call('smap_decomposition_cycle_info', this.handle, index, out));

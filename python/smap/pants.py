@@ -18,10 +18,12 @@ class CycleKind(enum.IntEnum):
     BOUNDARY = 0
     PUNCH = 1
     CUT = 2
+    WAIST = 3
+    HANDLE = 4
 
 
 class Decomposition(_core.Handle):
-    """smap_decomposition: a genus-0 surface cut into pairs of pants."""
+    """smap_decomposition: a surface cut into pairs of pants."""
 
     _destroy = "smap_decomposition_destroy"
 

@@ -155,15 +155,21 @@ std::vector<int> checked_order(const std::vector<int>& given, int count, int bou
 }
 
 // Splits every edge joining two cycles (or one cycle to itself off it), so that the next cycle
-// can pass between them; the cycles' own edges are kept.
-int open_dangerous_edges(Mesh& mesh, const std::vector<Cycle>& cycles) {
+// can pass between them; the cycles' own edges are kept. The handle pairs count as cycles here:
+// their slices must not be joined across by an edge either.
+int open_dangerous_edges(Mesh& mesh, const std::vector<Cycle>& cycles, const std::vector<HandlePair>& handles) {
     std::vector<char> blocked(size_t(mesh.vertex_count()), 0);
     std::vector<std::vector<int>> kept;
-    for (const Cycle& cycle : cycles) {
-        for (const int v : cycle.vertices) blocked[size_t(v)] = 1;
-        std::vector<int> closed = cycle.vertices;
+    const auto keep = [&](const std::vector<int>& loop) {
+        for (const int v : loop) blocked[size_t(v)] = 1;
+        std::vector<int> closed = loop;
         closed.push_back(closed.front());
         kept.push_back(std::move(closed));
+    };
+    for (const Cycle& cycle : cycles) keep(cycle.vertices);
+    for (const HandlePair& pair : handles) {
+        keep(pair.a);
+        keep(pair.b);
     }
     topology::DangerousSplit split = topology::split_dangerous_edges(mesh, blocked, kept);
     if (split.split_count > 0) mesh = std::move(split.mesh);
@@ -214,6 +220,43 @@ std::vector<int> trace_cut(const PantsDecomposition& d, int a, int b, const std:
     return cycle;
 }
 
+// The piece of the surface cut along d's cycles that holds vertex v, extracted, and the map
+// from d.mesh's vertices into it (-1 outside).
+struct ExtractedPiece {
+    SubMesh part;
+    std::vector<int> from_parent;
+};
+
+ExtractedPiece piece_holding(const PantsDecomposition& d, int v) {
+    const Connectivity c(d.mesh);
+    const Pieces pieces = cut_into_pieces(c, d.cycles);
+    const int piece = pieces.of_face[size_t(Connectivity::face_of(c.vertex_halfedge(v)))];
+    std::vector<int> faces;
+    for (int f = 0; f < c.face_count(); ++f)
+        if (pieces.of_face[size_t(f)] == piece) faces.push_back(f);
+    ExtractedPiece e{extract_faces(d.mesh, c, faces), std::vector<int>(size_t(d.mesh.vertex_count()), -1)};
+    for (size_t i = 0; i < e.part.vertex_to_parent.size(); ++i)
+        e.from_parent[size_t(e.part.vertex_to_parent[i])] = int(i);
+    return e;
+}
+
+std::vector<int> into_piece(const ExtractedPiece& e, const std::vector<int>& loop, const std::string& what) {
+    std::vector<int> mapped;
+    for (const int v : loop) {
+        const int u = e.from_parent[size_t(v)];
+        if (u < 0)
+            fail(SMAP_ERROR_BAD_GEOMETRY, "pants decomposition: " + what + " leaves the piece of the surface it is in");
+        mapped.push_back(u);
+    }
+    return mapped;
+}
+
+std::vector<int> out_of_piece(const ExtractedPiece& e, const std::vector<int>& cycle) {
+    std::vector<int> mapped;
+    for (const int v : cycle) mapped.push_back(e.part.vertex_to_parent[size_t(v)]);
+    return mapped;
+}
+
 // Splits every edge with one end on a cycle (but not a cycle's own edges, nor the edges inside a
 // marker's cap, which would change its one-ring): a ring of new vertices along every cycle.
 int open_around_cycles(Mesh& mesh, const std::vector<Cycle>& cycles, const std::vector<int>& markers) {
@@ -250,6 +293,10 @@ const char* cycle_kind_name(CycleKind kind) {
             return "punch";
         case CycleKind::Cut:
             return "cut";
+        case CycleKind::Waist:
+            return "waist";
+        case CycleKind::Handle:
+            return "handle";
     }
     return "cut";
 }
@@ -269,11 +316,11 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
                                                 std::to_string(t.component_count) + " components");
         d.genus = int(t.genus);
         d.boundary_count = t.boundary_loop_count;
-        if (d.genus != 0)
+        if (d.genus != 0 && d.boundary_count != 0)
             fail(SMAP_ERROR_WRONG_TOPOLOGY,
-                 "pants decomposition of genus >= 1 surfaces (their handle patches, dissertation 4.4.1) is not in yet; "
-                 "got genus " +
-                     std::to_string(d.genus));
+                 "pants decomposition of genus >= 1 surfaces with boundaries is not in yet (the handle and tunnel "
+                 "loops need a closed surface); got genus " +
+                     std::to_string(d.genus) + " with " + std::to_string(d.boundary_count) + " boundaries");
         check_markers(input, c, options.markers);
         const int punched = d.boundary_count + int(options.markers.size());
         const int chi = 2 - 2 * d.genus - punched;
@@ -299,7 +346,80 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
             cycle.vertices = vertex_link(c, options.markers[k]);
             d.cycles.push_back(std::move(cycle));
         }
-        d.order = checked_order(options.order, punched, d.boundary_count, d.markers);
+    }
+    // Where the whole surface has two boundaries or handles, the last handle's patch is bounded
+    // by the other one (the first waist, or the one punch) and there is no base patch.
+    const int punched = d.boundary_count + int(options.markers.size());
+    const int waist_count = d.genus + punched >= 3 ? d.genus : (d.genus == 2 ? 1 : 0);
+    {
+        std::vector<int> order = options.order;
+        if (!order.empty() && int(order.size()) == punched)
+            for (int i = 0; i < waist_count; ++i) order.push_back(punched + i);
+        d.order = checked_order(order, punched + waist_count, d.boundary_count, d.markers);
+    }
+    const auto with_room = [&](auto&& trace) {
+        for (int attempt = 0;; ++attempt) {
+            try {
+                return trace();
+            } catch (const Error& e) {
+                // The search blocks the paths it joins the other boundaries by, and one of them
+                // may take the only lane between two boundaries: give every cycle a ring of room
+                // and try again.
+                if (e.status() != SMAP_ERROR_BAD_GEOMETRY || attempt == 3) throw;
+                const int added = open_around_cycles(d.mesh, d.cycles, d.markers);
+                d.room_splits += added;
+                d.dangerous_splits += open_dangerous_edges(d.mesh, d.cycles, d.handles);
+                if (added == 0) throw;
+            }
+        }
+    };
+
+    // Handles (4.4.1): disjoint pairs of loops clear of the caps, then each one's waist on what
+    // the earlier waists left.
+    if (d.genus > 0) {
+        const Connectivity c(d.mesh);
+        std::vector<char> forbidden(size_t(d.mesh.vertex_count()), 0);
+        for (const int m : d.markers) {
+            std::vector<int> near{m};
+            for (int hop = 0; hop < 2; ++hop) {
+                std::vector<int> next;
+                for (const int u : near) {
+                    forbidden[size_t(u)] = 1;
+                    c.for_each_outgoing(u, [&](int h) { next.push_back(c.to(h)); });
+                }
+                near = std::move(next);
+            }
+            for (const int u : near) forbidden[size_t(u)] = 1;
+        }
+        d.handles = disjoint_handle_pairs(d.mesh, forbidden, progress.sub(0.0, 0.4));
+        d.dangerous_splits += open_dangerous_edges(d.mesh, d.cycles, d.handles);
+        for (int i = 0; i < d.genus; ++i) {
+            progress.report(0.4 + 0.1 * double(i) / double(d.genus));
+            if (i >= waist_count) {
+                d.handle_boundary.push_back(waist_count > 0 ? punched : 0);
+                continue;
+            }
+            std::vector<int> traced = with_room([&] {
+                const ExtractedPiece piece = piece_holding(d, d.handles[size_t(i)].a.front());
+                std::vector<HandlePair> remaining;
+                for (int j = i; j < d.genus; ++j) {
+                    HandlePair pair = d.handles[size_t(j)];
+                    const std::string what = "the loops of handle " + std::to_string(j);
+                    pair.a = into_piece(piece, pair.a, what);
+                    pair.b = into_piece(piece, pair.b, what);
+                    pair.crossing = piece.from_parent[size_t(pair.crossing)];
+                    remaining.push_back(std::move(pair));
+                }
+                return out_of_piece(piece, trace_waist(piece.part.mesh, remaining));
+            });
+            Cycle waist;
+            waist.kind = CycleKind::Waist;
+            waist.origin = i;
+            waist.vertices = std::move(traced);
+            d.cycles.push_back(std::move(waist));
+            d.handle_boundary.push_back(int(d.cycles.size()) - 1);
+            d.dangerous_splits += open_dangerous_edges(d.mesh, d.cycles, d.handles);
+        }
     }
 
     const int boundaries = int(d.cycles.size());
@@ -309,29 +429,14 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
     std::vector<Joined> joined;
     std::deque<int> queue(d.order.begin(), d.order.end());
     const int steps = std::max(boundaries - 3, 0);
-    d.dangerous_splits += open_dangerous_edges(d.mesh, d.cycles);
+    d.dangerous_splits += open_dangerous_edges(d.mesh, d.cycles, d.handles);
     for (int step = 0; step < steps; ++step) {
         progress.report(double(step) / double(steps + 1));
         const int a = queue.front();
         queue.pop_front();
         const int b = queue.front();
         queue.pop_front();
-        std::vector<int> traced;
-        for (int attempt = 0;; ++attempt) {
-            try {
-                traced = trace_cut(d, a, b, queue, step);
-                break;
-            } catch (const Error& e) {
-                // The search blocks the paths it joins the other boundaries by, and one of them
-                // may take the only lane between two boundaries: give every cycle a ring of room
-                // and try again.
-                if (e.status() != SMAP_ERROR_BAD_GEOMETRY || attempt == 3) throw;
-                const int added = open_around_cycles(d.mesh, d.cycles, d.markers);
-                d.room_splits += added;
-                d.dangerous_splits += open_dangerous_edges(d.mesh, d.cycles);
-                if (added == 0) throw;
-            }
-        }
+        std::vector<int> traced = with_room([&] { return trace_cut(d, a, b, queue, step); });
         Cycle cut;
         cut.kind = CycleKind::Cut;
         cut.origin = step;
@@ -339,9 +444,28 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
         d.cycles.push_back(std::move(cut));
         joined.push_back({a, b, int(d.cycles.size()) - 1});
         queue.push_back(int(d.cycles.size()) - 1);
-        d.dangerous_splits += open_dangerous_edges(d.mesh, d.cycles);
+        d.dangerous_splits += open_dangerous_edges(d.mesh, d.cycles, d.handles);
     }
     std::vector<int> last(queue.begin(), queue.end());
+
+    // Handle patches (4.4.3): each cut into a pair of pants by its handle cycle.
+    std::vector<int> handle_cycle;
+    for (int i = 0; i < d.genus; ++i) {
+        progress.report(0.9 + 0.1 * double(i) / double(d.genus));
+        std::vector<int> traced = with_room([&] {
+            const ExtractedPiece piece = piece_holding(d, d.handles[size_t(i)].a.front());
+            const std::vector<int> a =
+                into_piece(piece, d.handles[size_t(i)].a, "the handle loop of handle " + std::to_string(i));
+            return out_of_piece(piece, trace_handle_cycle(piece.part.mesh, a));
+        });
+        Cycle cycle;
+        cycle.kind = CycleKind::Handle;
+        cycle.origin = i;
+        cycle.vertices = std::move(traced);
+        d.cycles.push_back(std::move(cycle));
+        handle_cycle.push_back(int(d.cycles.size()) - 1);
+        d.dangerous_splits += open_dangerous_edges(d.mesh, d.cycles, d.handles);
+    }
 
     // Label the pieces: caps by their marker, pants by the cycles they border.
     const Connectivity c(d.mesh);
@@ -355,6 +479,9 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
     std::vector<std::array<int, 3>> wanted;
     for (const Joined& j : joined) wanted.push_back({j.a, j.b, j.cycle});
     if (last.size() == 3) wanted.push_back({last[0], last[1], last[2]});
+    const int base_pants = int(wanted.size());
+    for (int i = 0; i < d.genus; ++i)
+        wanted.push_back({d.handle_boundary[size_t(i)], handle_cycle[size_t(i)], handle_cycle[size_t(i)]});
     for (size_t k = 0; k < wanted.size(); ++k) {
         const std::set<int> expected(wanted[k].begin(), wanted[k].end());
         int found = -1;
@@ -385,7 +512,8 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
         }
     }
     // Orient every cycle: boundaries as the surface's loops (the surface on their left), punches
-    // with the cap on their right, cuts with the pants they cut off on their left.
+    // with the cap on their right, cuts with the pants they cut off on their left, waists with
+    // their handle's pants on their left (handle cycles have it on both sides).
     for (size_t k = 0; k < d.cycles.size(); ++k) {
         Cycle& cycle = d.cycles[k];
         auto [left, right] = sides_of(c, pieces, cycle.vertices);
@@ -394,6 +522,7 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
         if (cycle.kind == CycleKind::Boundary) reverse = left < 0;
         if (cycle.kind == CycleKind::Punch) reverse = l < 0;
         if (cycle.kind == CycleKind::Cut) reverse = l != cycle.origin;
+        if (cycle.kind == CycleKind::Waist) reverse = l != base_pants + cycle.origin;
         if (reverse) std::reverse(cycle.vertices.begin() + 1, cycle.vertices.end());
         cycle.left = reverse ? r : l;
         cycle.right = reverse ? l : r;
@@ -419,13 +548,25 @@ nlohmann::json decomposition_json(const PantsDecomposition& d, bool face_labels)
     for (const Pants& p : d.pants)
         pants.push_back(
             {{"cycles", {p.cycles[0], p.cycles[1], p.cycles[2]}}, {"faces", p.face_count}, {"area", p.area}});
+    // Every cycle inside the surface (cuts, waists, handle cycles) joins two pants, or one pants
+    // to itself across a handle cycle.
     int cuts = 0;
     nlohmann::json adjacency = nlohmann::json::array();
     for (size_t i = 0; i < d.cycles.size(); ++i) {
         const Cycle& c = d.cycles[i];
-        if (c.kind != CycleKind::Cut) continue;
+        if (c.kind == CycleKind::Boundary || c.kind == CycleKind::Punch) continue;
         ++cuts;
         adjacency.push_back({{"cycle", i}, {"pants", {c.left, c.right}}});
+    }
+    nlohmann::json handles = nlohmann::json::array();
+    for (size_t i = 0; i < d.handles.size(); ++i) {
+        const HandlePair& h = d.handles[i];
+        handles.push_back({{"boundary", d.handle_boundary[i]},
+                           {"a_length", h.a_length},
+                           {"b_length", h.b_length},
+                           {"b_in_tunnel_class", h.b_in_tunnel_class},
+                           {"a", h.a},
+                           {"b", h.b}});
     }
     nlohmann::json report = {{"genus", d.genus},
                              {"boundaries", d.boundary_count},
@@ -436,6 +577,7 @@ nlohmann::json decomposition_json(const PantsDecomposition& d, bool face_labels)
                              {"cycles", cycles},
                              {"pants", pants},
                              {"adjacency", adjacency},
+                             {"handles", handles},
                              {"vertices", d.mesh.vertex_count()},
                              {"faces", d.mesh.face_count()},
                              {"input_vertices", d.input_vertex_count},

@@ -1,10 +1,19 @@
-// smap pants: a surface cut into pairs of pants (dissertation 4.3 and 4.4.2).
+// smap pants: a surface cut into pairs of pants (dissertation 4.3, 4.4.1 to 4.4.3).
 //
 // Low topology (4.3): the Euler characteristic chi = 2 - 2G - B must be negative; feature
 // points (markers) are punched, each as the closed one-ring of its vertex (a small disk, its
 // cap), whose link becomes a boundary: 3 markers for a closed sphere, 2 for a disk, 1 for an
-// annulus. Markers are also how a caller pins points exactly (4.4.5): a marker's cap corresponds
-// to its partner's on the other surface.
+// annulus or a closed torus. Markers are also how a caller pins points exactly (4.4.5): a
+// marker's cap corresponds to its partner's on the other surface.
+//
+// Handles (4.4.1, 4.4.3; pants/handle_patches.h): on a closed genus-G surface, each handle's
+// pair of loops (disjoint from the other pairs and the caps) is cut around by its waist, the
+// shortest cycle homotopic to a_i b_i a_i^-1 b_i^-1 on what the earlier waists left, and the
+// handle patch is cut into a pair of pants by the shortest cycle homotopic to a_i in it. The
+// waists then join the base patch's queue (after the surface's boundaries and the punches).
+// Where the whole surface has only two boundaries or handles (G + B + K = 2: a closed genus-2
+// surface, a torus with one marker) there is no base patch: the genus-2 surface has one waist
+// shared by its two handle patches, and the torus's patch is bounded by the punch.
 //
 // Base patch (4.4.2): the boundaries (the surface's, in the order of
 // Connectivity::boundary_vertex_loops, then the punches in marker order) form a queue; the first
@@ -21,13 +30,12 @@
 // between, that edge is split at its midpoint first (topology/refinement.h), so the result
 // lives on a refinement of the input whose first vertices are the input's.
 //
-// Limits: genus 0 only for now. The handle patches of 4.4.1 and 4.4.3 (one per handle of a
-// genus >= 1 surface) are not in yet, and a genus >= 1 surface is refused with
-// SMAP_ERROR_WRONG_TOPOLOGY. The metric is Euclidean edge length (no guiding or push-away
-// metric yet).
+// Limits: genus >= 1 surfaces must be closed (the handle and tunnel loops need a closed
+// surface; one with boundaries is refused with SMAP_ERROR_WRONG_TOPOLOGY). The metric is
+// Euclidean edge length (no guiding or push-away metric yet). No surgery points (4.4.4).
 //
 // Errors (smap::Error): SMAP_ERROR_WRONG_TOPOLOGY for a surface that is not one connected
-// genus-0 component, or whose chi stays >= 0 after the punches (saying how many markers more it
+// component, of genus >= 1 with boundaries, or whose chi stays >= 0 after the punches (saying how many markers more it
 // needs); SMAP_ERROR_INDEX_OUT_OF_RANGE for a marker outside the vertices;
 // SMAP_ERROR_INVALID_ARGUMENT for a marker repeated, on the boundary, with a one-ring touching
 // the boundary or another marker's (naming both), and for an order that is not a permutation of
@@ -36,6 +44,7 @@
 
 #include "core/progress.h"
 #include "mesh/mesh.h"
+#include "pants/handle_patches.h"
 
 #include <nlohmann/json.hpp>
 
@@ -46,26 +55,32 @@ namespace smap::pants {
 
 struct DecompositionOptions {
     std::vector<int> markers;  // vertices to punch, in the order they are numbered
-    // The queue of boundaries: boundary b of the surface is b, marker k is B + k. Empty: that
-    // order (0, 1, ..., B + K - 1).
+    // The queue of boundaries: boundary b of the surface is b, marker k is B + k, the waist of
+    // handle i is B + K + i. Empty: that order (0, 1, ...). An order of the B + K boundaries and
+    // markers alone is followed by the waists in handle order.
     std::vector<int> order;
 };
 
-enum class CycleKind { Boundary = 0, Punch = 1, Cut = 2 };
+// A waist bounds a handle patch (4.4.1); a handle cycle cuts a handle patch into a pair of pants
+// whose two legs it is (4.4.3).
+enum class CycleKind { Boundary = 0, Punch = 1, Cut = 2, Waist = 3, Handle = 4 };
 
 struct Cycle {
     CycleKind kind = CycleKind::Cut;
-    int origin = 0;             // the boundary loop's index, the marker's number, or the cut's
+    int origin = 0;             // the boundary loop's index, the marker's number, the cut's, or the handle's
     std::vector<int> vertices;  // closed vertex cycle on the decomposition's mesh, first not repeated
     double length = 0.0;        // Euclidean
     // Pants on the left and on the right of the cycle as listed (the side of the half-edges that
     // run along it). A boundary has the surface on its left and -1 on its right; a punch has
-    // its marker's cap on its right, as -1 - marker; a cut has the pants it cut off on its left.
+    // its marker's cap on its right, as -1 - marker; a cut has the pants it cut off on its left;
+    // a waist its handle's pants; a handle cycle has its handle's pants on both sides.
     int left = -1, right = -1;
 };
 
 struct Pants {
-    std::array<int, 3> cycles{};  // its three boundary cycles, in the order they were joined
+    // Its three boundary cycles, in the order they were joined; a handle's pants lists its waist
+    // (or the one boundary of its patch) and then its handle cycle twice, once per leg.
+    std::array<int, 3> cycles{};
     int face_count = 0;
     double area = 0.0;
 };
@@ -76,9 +91,18 @@ struct PantsDecomposition {
     int genus = 0;
     int boundary_count = 0;  // B, the surface's own boundary loops
     std::vector<int> markers;
-    std::vector<int> order;     // the queue order used
-    std::vector<Cycle> cycles;  // boundaries, then punches, then cuts in the order they were made
-    std::vector<Pants> pants;   // 2G + B + K - 2 of them
+    std::vector<int> order;  // the queue order used (cycle indices)
+    // Boundaries, then punches, then waists (handle order), then cuts in the order they were
+    // made, then handle cycles (handle order).
+    std::vector<Cycle> cycles;
+    // 2G + B + K - 2 of them: the base patch's (pants k cut off by cut k, then the last), then
+    // one per handle.
+    std::vector<Pants> pants;
+    // Per handle (genus >= 1): the disjoint pair of loops (a_i, b_i) its patch was cut around, on
+    // `mesh`, and the cycle that bounds its patch (its waist, or the surface's one other
+    // boundary where there is no base patch).
+    std::vector<HandlePair> handles;
+    std::vector<int> handle_boundary;
     // Per face of `mesh`: its pants, or -1 - k inside marker k's cap.
     std::vector<int> face_pants;
     int dangerous_splits = 0;  // edges joining two cycles, split so that a cycle can pass between

@@ -6,6 +6,7 @@
 #include "location/periodic_locator.h"
 #include "mesh/connectivity.h"
 #include "mesh/editing.h"
+#include "mesh/topology_summary.h"
 #include "surfacemap/fold_refinement.h"
 #include "surfacemap/layout_overlay.h"
 #include "surfacemap/map_json.h"
@@ -695,6 +696,15 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
         to.markers.push_back(t);
     }
     so.order = to.order = options.order;
+    for (const Mesh* mesh : {&source, &target}) {
+        const Connectivity c(*mesh);
+        const TopologySummary t = summarize_topology(*mesh, c);
+        if (t.component_count == 1 && t.genus > 0)
+            fail(SMAP_ERROR_WRONG_TOPOLOGY,
+                 std::string("the pants map of genus >= 1 surfaces is not in yet (the ") +
+                     (mesh == &source ? "source" : "target") + " has genus " + std::to_string(t.genus) +
+                     "; `smap decompose` cuts it into pants, and the uniformization maps of genus >= 1 map it)");
+    }
     const auto decompose = [&](const Mesh& mesh, const pants::DecompositionOptions& o, const char* which,
                                const Progress& part) {
         try {

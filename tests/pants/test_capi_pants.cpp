@@ -81,6 +81,47 @@ TEST_SUITE("pants") {
         CHECK(smap_decomposition_cycle_info(d, 0, nullptr) == SMAP_ERROR_INVALID_HANDLE);
     }
 
+    TEST_CASE("c_abi_decomposition_of_a_closed_genus_2_surface_has_one_waist_and_two_handle_pants") {
+        smap::test::MeshHandle m;
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_GENUS_G, 24, 2.0, 0.0, 0.0, &m.mesh) == SMAP_OK);
+        smap_decomposition_options o;
+        REQUIRE(smap_decomposition_options_default(&o) == SMAP_OK);
+        smap_decomposition* d = nullptr;
+        REQUIRE(smap_decomposition_create(m.mesh, &o, nullptr, nullptr, &d) == SMAP_OK);
+        size_t pants = 0, cycles = 0;
+        CHECK(smap_decomposition_pants_count(d, &pants) == SMAP_OK);
+        CHECK(smap_decomposition_cycle_count(d, &cycles) == SMAP_OK);
+        CHECK(pants == 2);   // 2G - 2
+        CHECK(cycles == 3);  // 3G - 3: the waist and the two handle cycles
+        smap_cycle_info info;
+        REQUIRE(smap_decomposition_cycle_info(d, 0, &info) == SMAP_OK);
+        CHECK(info.kind == SMAP_CYCLE_WAIST);
+        CHECK(info.left == 0);
+        CHECK(info.right == 1);
+        for (size_t k = 1; k < 3; ++k) {
+            REQUIRE(smap_decomposition_cycle_info(d, k, &info) == SMAP_OK);
+            CHECK(info.kind == SMAP_CYCLE_HANDLE);
+            CHECK(info.left == int32_t(k - 1));
+            CHECK(info.right == info.left);
+            int32_t three[3];
+            REQUIRE(smap_decomposition_pants_cycles(d, k - 1, three) == SMAP_OK);
+            CHECK(three[0] == 0);
+            CHECK(three[1] == int32_t(k));
+            CHECK(three[2] == int32_t(k));
+        }
+        smap_decomposition_destroy(d);
+
+        // The pants map of genus >= 1 is not in yet, and says so.
+        smap_map_options mo;
+        REQUIRE(smap_map_options_default(&mo) == SMAP_OK);
+        mo.method = SMAP_MAP_PANTS;
+        smap_map* refused = nullptr;
+        CHECK(smap_map_create(m.mesh, m.mesh, &mo, nullptr, nullptr, &refused) == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(refused == nullptr);
+        CHECK(std::string(smap_last_error()).find("pants map of genus >= 1 surfaces is not in yet") !=
+              std::string::npos);
+    }
+
     TEST_CASE("c_abi_pants_map_through_smap_map_create_sends_the_landmarks_onto_their_partners") {
         smap::test::MeshHandle a, b;
         REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_ICOSPHERE, 3, 1.0, 0.0, 0.0, &a.mesh) == SMAP_OK);

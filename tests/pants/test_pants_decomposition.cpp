@@ -75,12 +75,15 @@ int a_face_at(const Mesh& mesh, int v) {
 
 // Everything a pants decomposition must be, measured on the faces and cycles it reports: the
 // counts, each pants a sphere with three holes (Euler characteristic -1, three boundary loops,
-// counted here), the caps exactly the markers' one-rings, cycles disjoint edge cycles.
+// counted here; a handle's pants has its two legs glued along its handle cycle, so in the
+// surface it is a genus-1 piece with one boundary loop), the caps exactly the markers'
+// one-rings, cycles disjoint edge cycles.
 void check_decomposition(const Mesh& input, const PantsDecomposition& d, int expected_pants) {
     const int boundaries = d.boundary_count + int(d.markers.size());
     CHECK(int(d.pants.size()) == expected_pants);
     CHECK(int(d.pants.size()) == 2 * d.genus + boundaries - 2);
-    CHECK(int(d.cycles.size()) == boundaries + int(d.pants.size()) - 1);  // 3G + B - 3 cuts
+    // The boundaries, and 3G + B - 3 cycles inside (B counting the punches).
+    CHECK(int(d.cycles.size()) == boundaries + 3 * d.genus + boundaries - 3);
     for (int v = 0; v < input.vertex_count(); ++v) REQUIRE(d.mesh.positions[size_t(v)] == input.positions[size_t(v)]);
     REQUIRE(d.face_pants.size() == d.mesh.faces.size());
     for (size_t k = 0; k < d.pants.size(); ++k) {
@@ -100,7 +103,8 @@ void check_decomposition(const Mesh& input, const PantsDecomposition& d, int exp
         INFO("pants " << k);
         CHECK(long(vertices.size()) - long(edges.size()) + long(faces.size()) == -1);
         const SubMesh part = extract_faces(d.mesh, faces);
-        CHECK(Connectivity(part.mesh).boundary_vertex_loops().size() == 3);
+        const bool handle = d.pants[k].cycles[1] == d.pants[k].cycles[2];
+        CHECK(Connectivity(part.mesh).boundary_vertex_loops().size() == (handle ? 1u : 3u));
         CHECK(int(faces.size()) == d.pants[k].face_count);
     }
     for (size_t k = 0; k < d.markers.size(); ++k) {
@@ -126,7 +130,29 @@ void check_decomposition(const Mesh& input, const PantsDecomposition& d, int exp
         const int h = find_halfedge(c0, cycle.vertices[0], cycle.vertices[1]);
         REQUIRE(h >= 0);
         CHECK(d.face_pants[size_t(Connectivity::face_of(h))] == cycle.left);
+        if (cycle.kind == CycleKind::Handle || cycle.kind == CycleKind::Waist || cycle.kind == CycleKind::Cut) {
+            const int back = find_halfedge(c0, cycle.vertices[1], cycle.vertices[0]);
+            REQUIRE(back >= 0);
+            CHECK(d.face_pants[size_t(Connectivity::face_of(back))] == cycle.right);
+        }
+        if (cycle.kind == CycleKind::Handle) CHECK(cycle.left == cycle.right);
+        if (cycle.kind != CycleKind::Handle) CHECK(cycle.left != cycle.right);
     }
+}
+
+// The pants graph as labels: per pants its cycles' (kind, origin), per cycle its two sides.
+std::vector<std::vector<int>> labelled_graph(const PantsDecomposition& d) {
+    std::vector<std::vector<int>> graph;
+    for (const Pants& p : d.pants) {
+        std::vector<int> row;
+        for (const int c : p.cycles) {
+            row.push_back(int(d.cycles[size_t(c)].kind));
+            row.push_back(d.cycles[size_t(c)].origin);
+        }
+        graph.push_back(row);
+    }
+    for (const Cycle& c : d.cycles) graph.push_back({int(c.kind), c.origin, c.left, c.right});
+    return graph;
 }
 
 }  // namespace
@@ -330,10 +356,108 @@ TEST_SUITE("pants") {
         CHECK(status_of([&] { decompose_into_pants(disk, on_boundary); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
         CHECK(message.find("is on the boundary") != std::string::npos);
 
-        DecompositionOptions torus_markers;
-        torus_markers.markers = {0};
-        CHECK(status_of([&] { decompose_into_pants(make_torus(2.0, 0.5, 24), torus_markers); }, &message) ==
-              SMAP_ERROR_WRONG_TOPOLOGY);
-        CHECK(message.find("genus 1") != std::string::npos);
+        // A closed torus needs one marker; a torus with a hole is not in yet.
+        const Mesh torus = make_torus(2.0, 0.5, 24);
+        CHECK(status_of([&] { decompose_into_pants(torus); }, &message) == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(message.find("give 1 more marker") != std::string::npos);
+        std::vector<int> most;
+        for (int f = 1; f < torus.face_count(); ++f) most.push_back(f);
+        const Mesh holed = extract_faces(torus, most).mesh;
+        CHECK(status_of([&] { decompose_into_pants(holed); }, &message) == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(message.find("with 1 boundaries") != std::string::npos);
+    }
+
+    TEST_CASE("closed_surfaces_of_genus_1_to_4_are_cut_around_their_handles_into_2g_plus_markers_minus_2_pants") {
+        struct Case {
+            const char* name;
+            Mesh mesh;
+            std::vector<int> markers;
+        };
+        std::vector<Case> cases;
+        cases.push_back({"torus, 1 marker", make_torus(2.0, 0.5, 24), {0}});
+        cases.push_back({"torus, 2 markers", make_torus(2.0, 0.5, 24), {0, 70}});
+        cases.push_back({"genus 2", make_genus_surface(2, 24), {}});
+        cases.push_back({"genus 3", make_genus_surface(3, 24), {}});
+        cases.push_back({"genus 3, 1 marker", make_genus_surface(3, 24), {5}});
+        cases.push_back({"genus 4", make_genus_surface(4, 24), {}});
+        for (const Case& k : cases) {
+            INFO(k.name);
+            DecompositionOptions o;
+            o.markers = k.markers;
+            const PantsDecomposition d = decompose_into_pants(k.mesh, o);
+            const int genus = d.genus;
+            check_decomposition(k.mesh, d, 2 * genus + int(k.markers.size()) - 2);
+            REQUIRE(int(d.handles.size()) == genus);
+            int waists = 0, handles = 0;
+            for (const Cycle& c : d.cycles) {
+                waists += c.kind == CycleKind::Waist;
+                handles += c.kind == CycleKind::Handle;
+                // A waist splits the surface in two; a handle cycle does not (flood fills).
+                if (c.kind != CycleKind::Waist && c.kind != CycleKind::Handle) continue;
+                const int h = find_halfedge(Connectivity(d.mesh), c.vertices[0], c.vertices[1]);
+                const size_t reached = side_of(d.mesh, Connectivity::face_of(h), c.vertices).size();
+                if (c.kind == CycleKind::Waist) CHECK(reached < d.mesh.faces.size());
+                if (c.kind == CycleKind::Handle) CHECK(reached == d.mesh.faces.size());
+            }
+            CHECK(handles == genus);
+            CHECK(waists == (genus + int(k.markers.size()) >= 3 ? genus : genus - 1));
+            // Each handle's pants holds its pair of loops, and no other pants does.
+            for (int i = 0; i < genus; ++i) {
+                const int pants = 2 * genus + int(k.markers.size()) - 2 - genus + i;
+                for (const int v : d.handles[size_t(i)].a) {
+                    const int f = a_face_at(d.mesh, v);
+                    CHECK(d.face_pants[size_t(f)] == pants);
+                }
+            }
+        }
+    }
+
+    TEST_CASE("the_waist_between_the_two_handles_of_a_symmetric_genus_2_surface_lies_on_its_symmetry_plane") {
+        // make_genus_surface(2) is symmetric about x = 0, its holes centred at x = -1 and 1.
+        // Edge paths zigzag about the plane by up to about an edge; the holes' rims are 0.5 from it.
+        for (const int resolution : {24, 32, 48}) {
+            INFO("resolution " << resolution);
+            const Mesh surface = make_genus_surface(2, resolution);
+            const PantsDecomposition d = decompose_into_pants(surface);
+            const Cycle* waist = nullptr;
+            for (const Cycle& c : d.cycles)
+                if (c.kind == CycleKind::Waist) waist = &c;
+            REQUIRE(waist != nullptr);
+            double edge = 0.0, off_plane = 0.0;
+            for (size_t i = 0; i < waist->vertices.size(); ++i) {
+                const Vec3& p = d.mesh.positions[size_t(waist->vertices[i])];
+                off_plane = std::max(off_plane, std::abs(p.x()));
+                edge = std::max(
+                    edge, (p - d.mesh.positions[size_t(waist->vertices[(i + 1) % waist->vertices.size()])]).norm());
+            }
+            MESSAGE("waist: " << waist->vertices.size() << " vertices, length " << waist->length << ", furthest "
+                              << off_plane << " off x = 0 (longest edge " << edge << ")");
+            CHECK(off_plane <= 1.5 * edge);
+            CHECK(off_plane < 0.4);
+            // Both handle pants border the one waist, each on one side of x = 0.
+            REQUIRE(d.pants.size() == 2);
+            for (size_t k = 0; k < 2; ++k) {
+                double x = 0.0;
+                int count = 0;
+                for (size_t f = 0; f < d.mesh.faces.size(); ++f)
+                    if (d.face_pants[f] == int(k)) {
+                        x += d.mesh.positions[size_t(d.mesh.faces[f][0])].x();
+                        ++count;
+                    }
+                CHECK(std::abs(x / count) > 0.5);
+            }
+            CHECK(d.face_pants.size() == d.mesh.faces.size());
+        }
+    }
+
+    TEST_CASE("two_shapes_of_one_genus_get_decompositions_isomorphic_as_labelled_graphs") {
+        // Genus 3 as the even slab and as a chain of rings of different sizes, each at two resolutions.
+        const std::vector<HandleRing> rings = {{-2.2, 0.0, 1.2}, {0.0, 0.3, 0.9}, {1.9, 0.0, 1.1}};
+        const PantsDecomposition first = decompose_into_pants(make_genus_surface(3, 24));
+        for (const Mesh& other : {make_genus_surface(3, 32), make_ring_chain_surface(rings, 0.45, 24)}) {
+            const PantsDecomposition second = decompose_into_pants(other);
+            check_decomposition(other, second, 4);
+            CHECK(labelled_graph(first) == labelled_graph(second));
+        }
     }
 }

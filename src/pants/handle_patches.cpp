@@ -1,0 +1,295 @@
+#include "pants/handle_patches.h"
+
+#include "core/error.h"
+#include "mesh/connectivity.h"
+#include "mesh/editing.h"
+#include "mesh/topology_summary.h"
+#include "topology/handle_tunnel_loops.h"
+#include "topology/homologous_cycles.h"
+#include "topology/homotopic_cycles.h"
+#include "topology/shortest_paths.h"
+#include "topology/slice.h"
+
+#include <algorithm>
+#include <limits>
+#include <string>
+#include <unordered_map>
+
+namespace smap::pants {
+
+namespace {
+
+// Homology-cover states per mesh vertex for one representative (the handle and tunnel loops'
+// own search uses 400; a re-trace around blocked pairs explores about as much).
+constexpr long kStatesPerVertex = 400;
+// Starting vertices tried for the path across a sliced handle loop.
+constexpr int kAcrossCandidates = 8;
+
+std::vector<int> without_repeat(std::vector<int> closed) {
+    if (closed.size() > 1 && closed.front() == closed.back()) closed.pop_back();
+    return closed;
+}
+
+std::vector<int> with_repeat(std::vector<int> open) {
+    if (!open.empty()) open.push_back(open.front());
+    return open;
+}
+
+bool stays_clear(const std::vector<int>& cycle, const std::vector<char>& blocked) {
+    for (const int v : cycle)
+        if (blocked[size_t(v)]) return false;
+    return true;
+}
+
+bool visits_each_once(const std::vector<int>& cycle) {
+    std::vector<int> sorted = cycle;
+    std::sort(sorted.begin(), sorted.end());
+    return std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
+}
+
+double handle_loop_length(const Mesh& mesh, const std::vector<int>& cycle) {
+    return topology::path_length(mesh, with_repeat(cycle));
+}
+
+std::string handle_name(int i) { return "handle " + std::to_string(i); }
+
+// A simple loop of `loop`'s integer homology class through the unblocked vertices: the loop
+// itself where it is clear, otherwise the shortest walk of the class there, which passes
+// through a vertex of `meeting` (a loop it crosses algebraically).
+std::vector<int> class_representative(const Connectivity& c, const std::vector<double>& lengths,
+                                      const topology::IntersectionCocycles& cocycles, const std::vector<int>& loop,
+                                      const std::vector<int>& meeting, const std::vector<char>& blocked,
+                                      const std::string& what) {
+    const std::vector<int> open = without_repeat(loop);
+    if (stays_clear(open, blocked) && visits_each_once(open)) return open;
+    topology::CycleSearch search;
+    search.state_budget = kStatesPerVertex * long(c.vertex_count());
+    search.allowed.resize(blocked.size());
+    for (size_t v = 0; v < blocked.size(); ++v) search.allowed[v] = !blocked[v];
+    std::vector<int> starts;
+    for (const int v : without_repeat(meeting))
+        if (!blocked[size_t(v)]) starts.push_back(v);
+    topology::HomologousCycle found;
+    if (!starts.empty())
+        found = topology::shortest_homologous_cycle(c, lengths, cocycles, cocycles.numbers(c, with_repeat(open)),
+                                                    starts, search);
+    if (found.cycle.empty() || !found.simple)
+        fail(SMAP_ERROR_BAD_GEOMETRY, "pants decomposition: no simple " + what +
+                                          " of its class stays clear of the handles before it and of the markers' "
+                                          "caps (the mesh is too coarse between them)");
+    return without_repeat(found.cycle);
+}
+
+// Whether b meets a at exactly one vertex and passes from one side of a to the other there.
+bool crosses_once(const Connectivity& c, const std::vector<int>& a, const std::vector<int>& b, int& crossing) {
+    std::unordered_map<int, int> on_a;
+    for (size_t k = 0; k < a.size(); ++k) on_a[a[k]] = int(k);
+    int count = 0, at = -1;
+    for (size_t k = 0; k < b.size(); ++k)
+        if (on_a.count(b[k])) {
+            ++count;
+            at = int(k);
+        }
+    if (count != 1) return false;
+    const int v = b[size_t(at)], ia = on_a[v];
+    const int na = int(a.size()), nb = int(b.size());
+    const int a_prev = a[size_t((ia + na - 1) % na)], a_next = a[size_t((ia + 1) % na)];
+    const int b_prev = b[size_t((at + nb - 1) % nb)], b_next = b[size_t((at + 1) % nb)];
+    std::vector<int> ring;
+    c.for_each_outgoing(v, [&](int h) { ring.push_back(c.to(h)); });
+    const auto position = [&](int x) { return int(std::find(ring.begin(), ring.end(), x) - ring.begin()); };
+    const int m = int(ring.size());
+    const int from = position(a_next), to = position(a_prev), p = position(b_prev), q = position(b_next);
+    if (from == m || to == m || p == m || q == m) return false;
+    // The ring from a_next round to a_prev is one side of a.
+    const auto on_first_side = [&](int x) { return (x - from + m) % m < (to - from + m) % m; };
+    if (on_first_side(p) == on_first_side(q)) return false;
+    crossing = v;
+    return true;
+}
+
+// Shortest loop crossing `a` once, as a path on the surface sliced along a between the two
+// copies of one of its vertices, whose class meets no other pair (intersection number 0 with
+// every other basis loop, so the later pairs still fit beside it).
+std::vector<int> path_across(const Mesh& surface, const Connectivity& c, const std::vector<int>& a,
+                             const std::vector<char>& blocked, const topology::IntersectionCocycles& cocycles, int pair,
+                             int genus, int& crossing) {
+    const topology::Slice s = topology::slice_along_path(surface, a, true);
+    const Connectivity sc(s.mesh);
+    const std::vector<double> lengths = topology::edge_lengths(s.mesh, sc);
+    std::vector<char> sblocked(size_t(s.mesh.vertex_count()), 0);
+    for (int v = 0; v < s.mesh.vertex_count(); ++v)
+        sblocked[size_t(v)] = blocked[size_t(s.vertex_to_original[size_t(v)])];
+    for (const int v : s.left) sblocked[size_t(v)] = 1;
+    for (const int v : s.right) sblocked[size_t(v)] = 1;
+    std::vector<int> best;
+    double best_length = std::numeric_limits<double>::infinity();
+    const int n = int(a.size());
+    for (int t = 0; t < std::min(n, kAcrossCandidates); ++t) {
+        const int k = t * n / std::min(n, kAcrossCandidates);
+        const std::vector<int> path =
+            topology::shortest_interior_path(sc, lengths, {s.left[size_t(k)]}, {s.right[size_t(k)]}, sblocked);
+        if (path.empty()) continue;
+        std::vector<int> loop;
+        for (size_t i = 0; i + 1 < path.size(); ++i) loop.push_back(s.vertex_to_original[size_t(path[i])]);
+        const std::vector<int> numbers = cocycles.numbers(c, with_repeat(loop));
+        bool clear = true;
+        for (int j = 0; j < genus; ++j)
+            if (j != pair && (numbers[size_t(j)] != 0 || numbers[size_t(genus + j)] != 0)) clear = false;
+        const double length = handle_loop_length(surface, loop);
+        if (clear && length < best_length) {
+            best = loop;
+            best_length = length;
+            crossing = a[size_t(k)];
+        }
+    }
+    return best;
+}
+
+void block_with_ring(const Connectivity& c, const std::vector<int>& cycle, std::vector<char>& blocked) {
+    for (const int v : cycle) {
+        blocked[size_t(v)] = 1;
+        c.for_each_outgoing(v, [&](int h) { blocked[size_t(c.to(h))] = 1; });
+    }
+}
+
+// Slices `mesh` along one pair: along a (closed), then along what is left of b, an open path
+// between the two copies of the crossing. The pair's indices are `mesh`'s; `to_piece` maps the
+// vertices of `mesh` to the piece's and is updated.
+void slice_pair(Mesh& mesh, std::vector<int>& to_piece, const HandlePair& pair, int index) {
+    const topology::Slice first = topology::slice_along_path(mesh, pair.a, true);
+    int copy = -1;
+    for (size_t k = 0; k < first.left.size(); ++k)
+        if (first.left[k] == pair.crossing) copy = first.right[k];
+    std::vector<int> b = pair.b;
+    std::rotate(b.begin(), std::find(b.begin(), b.end(), pair.crossing), b.end());
+    const Connectivity fc(first.mesh);
+    const int start = find_edge(fc, b[1], pair.crossing) >= 0 ? pair.crossing : copy;
+    const int end = find_edge(fc, b.back(), pair.crossing) >= 0 ? pair.crossing : copy;
+    if (copy < 0 || start == end)
+        fail(SMAP_ERROR_BAD_GEOMETRY,
+             "pants decomposition: the tunnel loop of " + handle_name(index) + " does not cross its handle loop");
+    std::vector<int> across{start};
+    across.insert(across.end(), b.begin() + 1, b.end());
+    across.push_back(end);
+    const topology::Slice second = topology::slice_along_path(first.mesh, across, false);
+    std::vector<int> composed(size_t(second.mesh.vertex_count()));
+    for (size_t v = 0; v < composed.size(); ++v)
+        composed[v] = to_piece[size_t(first.vertex_to_original[size_t(second.vertex_to_original[v])])];
+    to_piece = std::move(composed);
+    mesh = second.mesh;
+}
+
+// The index of the boundary loop of `c` holding a vertex whose piece index is in `wanted`.
+int loop_holding(const std::vector<std::vector<int>>& loops, const std::vector<int>& to_piece,
+                 const std::vector<int>& wanted) {
+    for (size_t i = 0; i < loops.size(); ++i)
+        for (const int v : loops[i])
+            if (std::find(wanted.begin(), wanted.end(), to_piece[size_t(v)]) != wanted.end()) return int(i);
+    return -1;
+}
+
+}  // namespace
+
+std::vector<HandlePair> disjoint_handle_pairs(const Mesh& surface, const std::vector<char>& forbidden,
+                                              const Progress& progress) {
+    const topology::HandleTunnelLoops loops = topology::handle_tunnel_loops(surface, {}, progress.sub(0.0, 0.8));
+    const Connectivity c(surface);
+    const std::vector<double> lengths = topology::edge_lengths(surface, c);
+    std::vector<std::vector<int>> basis = loops.handles;
+    basis.insert(basis.end(), loops.tunnels.begin(), loops.tunnels.end());
+    const topology::IntersectionCocycles cocycles(c, basis);
+    std::vector<char> blocked = forbidden;
+    blocked.resize(size_t(surface.vertex_count()), 0);
+    std::vector<HandlePair> pairs;
+    for (int i = 0; i < loops.genus; ++i) {
+        progress.report(0.8 + 0.2 * double(i) / double(loops.genus));
+        HandlePair pair;
+        pair.a = class_representative(c, lengths, cocycles, loops.handles[size_t(i)], loops.tunnels[size_t(i)], blocked,
+                                      "handle loop of " + handle_name(i));
+        // The tunnel's class through the clear vertices, crossing a once: the tunnel itself, or
+        // the shortest walk of its class, or else the shortest path across the sliced a.
+        bool found = false;
+        const std::vector<int> tunnel = without_repeat(loops.tunnels[size_t(i)]);
+        if (stays_clear(tunnel, blocked) && visits_each_once(tunnel) &&
+            crosses_once(c, pair.a, tunnel, pair.crossing)) {
+            pair.b = tunnel;
+            found = true;
+        }
+        if (!found) {
+            try {
+                std::vector<int> b = class_representative(c, lengths, cocycles, loops.tunnels[size_t(i)],
+                                                          with_repeat(pair.a), blocked, "tunnel loop");
+                if (crosses_once(c, pair.a, b, pair.crossing)) {
+                    pair.b = std::move(b);
+                    found = true;
+                }
+            } catch (const Error& e) {
+                if (e.status() != SMAP_ERROR_BAD_GEOMETRY) throw;
+            }
+        }
+        if (!found) {
+            pair.b = path_across(surface, c, pair.a, blocked, cocycles, i, loops.genus, pair.crossing);
+            pair.b_in_tunnel_class = false;
+            if (pair.b.empty())
+                fail(SMAP_ERROR_BAD_GEOMETRY, "pants decomposition: no loop crosses the handle loop of " +
+                                                  handle_name(i) +
+                                                  " once and stays clear of the other handles and the markers' caps");
+        }
+        pair.a_length = handle_loop_length(surface, pair.a);
+        pair.b_length = handle_loop_length(surface, pair.b);
+        block_with_ring(c, pair.a, blocked);
+        block_with_ring(c, pair.b, blocked);
+        pairs.push_back(std::move(pair));
+    }
+    return pairs;
+}
+
+std::vector<int> trace_waist(const Mesh& piece, const std::vector<HandlePair>& remaining) {
+    Mesh sliced = piece;
+    std::vector<int> to_piece(size_t(piece.vertex_count()));
+    for (size_t v = 0; v < to_piece.size(); ++v) to_piece[v] = int(v);
+    for (size_t i = 0; i < remaining.size(); ++i) slice_pair(sliced, to_piece, remaining[i], int(i));
+    const Connectivity sc(sliced);
+    const TopologySummary t = summarize_topology(sliced, sc);
+    if (t.component_count != 1 || t.genus != 0)
+        fail(SMAP_ERROR_BAD_GEOMETRY, "pants decomposition: slicing the handle pairs left " +
+                                          std::to_string(t.component_count) + " pieces of genus " +
+                                          std::to_string(t.genus) + ", not one of genus 0");
+    const std::vector<std::vector<int>> loops = sc.boundary_vertex_loops();
+    const int loop = loop_holding(loops, to_piece, remaining.front().a);
+    if (loop < 0) fail(SMAP_ERROR_INTERNAL, "pants decomposition: a sliced handle pair is no boundary");
+    const topology::HomotopicCycle found = topology::shortest_cycle_homotopic_to_boundary(sliced, loop);
+    std::vector<int> cycle;
+    for (size_t i = 0; i + 1 < found.cycle.size(); ++i) cycle.push_back(to_piece[size_t(found.cycle[i])]);
+    return cycle;
+}
+
+std::vector<int> trace_handle_cycle(const Mesh& patch, const std::vector<int>& a) {
+    const topology::Slice s = topology::slice_along_path(patch, a, true);
+    const Connectivity sc(s.mesh);
+    const TopologySummary t = summarize_topology(s.mesh, sc);
+    if (t.component_count != 1 || t.genus != 0 || t.boundary_loop_count != 3)
+        fail(SMAP_ERROR_BAD_GEOMETRY, "pants decomposition: a handle patch sliced along its handle loop has genus " +
+                                          std::to_string(t.genus) + " and " + std::to_string(t.boundary_loop_count) +
+                                          " boundaries, not a pair of pants");
+    const std::vector<std::vector<int>> loops = sc.boundary_vertex_loops();
+    std::vector<int> best;
+    double best_length = std::numeric_limits<double>::infinity();
+    for (const std::vector<int>* side : {&s.left, &s.right}) {
+        int loop = -1;
+        for (size_t i = 0; i < loops.size(); ++i)
+            if (std::find(loops[i].begin(), loops[i].end(), side->front()) != loops[i].end()) loop = int(i);
+        if (loop < 0) continue;
+        const topology::HomotopicCycle found = topology::shortest_cycle_homotopic_to_boundary(s.mesh, loop);
+        if (found.cycle.empty() || found.length >= best_length) continue;
+        best_length = found.length;
+        best.clear();
+        for (size_t i = 0; i + 1 < found.cycle.size(); ++i)
+            best.push_back(s.vertex_to_original[size_t(found.cycle[i])]);
+    }
+    if (best.empty()) fail(SMAP_ERROR_BAD_GEOMETRY, "pants decomposition: no cycle homotopic to a handle loop");
+    return best;
+}
+
+}  // namespace smap::pants

@@ -1,0 +1,53 @@
+// smap pants: the handle patches of a genus >= 1 surface (dissertation 4.4.1 and 4.4.3).
+//
+// A handle is given by a pair of loops (a_i, b_i) crossing once: the topology module's handle
+// and tunnel loops (topology/handle_tunnel_loops.h), which pair as h_i . t_j = delta_ij but
+// may cross each other anywhere. For the slicing of 4.4.1 the pairs must be disjoint, so each
+// pair is re-traced away from the pairs before it (and from the markers' caps) within its own
+// integer homology class (topology/homologous_cycles.h): disjoint representatives exist
+// because handles and tunnels of different pairs have intersection number 0. Where the shortest
+// walk of the tunnel's class crosses the handle loop more than once, b_i is the shortest path
+// across the sliced a_i between the two copies of one of its vertices, kept only if it meets
+// no other pair's classes (so the later pairs still fit beside it).
+//
+// The waist w_i (4.4.1): slicing a piece of the surface along every pair still in it leaves a
+// genus-0 surface on which a_i b_i a_i^-1 b_i^-1 is the boundary loop c_i; w_i is the shortest
+// cycle homotopic to c_i there (topology/homotopic_cycles.h), which cuts the genus-1 handle
+// patch off. The handle cycle (4.4.3): slicing the handle patch along a_i leaves a pair of
+// pants (w_i and the two sides of a_i); the shortest cycle homotopic to either side, which
+// never touches a_i, cuts the patch into a pair of pants whose two legs are that one cycle.
+//
+// Errors (smap::Error): SMAP_ERROR_BAD_GEOMETRY where no disjoint representative can be traced
+// (handles too close for the mesh's resolution) or a slice does not give the topology it must.
+#pragma once
+
+#include "core/progress.h"
+#include "mesh/mesh.h"
+
+#include <vector>
+
+namespace smap::pants {
+
+struct HandlePair {
+    std::vector<int> a, b;  // closed vertex cycles, first vertex not repeated, meeting only at `crossing`
+    int crossing = -1;      // the one vertex a and b share; b crosses a there
+    double a_length = 0.0, b_length = 0.0;
+    bool b_in_tunnel_class = true;  // false where b is the path across the sliced a (other class)
+};
+
+// Disjoint handle pairs of a closed genus >= 1 surface, in the order of the handle and tunnel
+// loops (4.4.7), avoiding the `forbidden` vertices (per vertex, nonzero: the caps and a ring
+// of room around them). Each pair stays one ring of vertices away from the pairs before it.
+std::vector<HandlePair> disjoint_handle_pairs(const Mesh& surface, const std::vector<char>& forbidden,
+                                              const Progress& progress = {});
+
+// The waist of remaining[0] on `piece`, a connected surface holding every pair of `remaining`
+// (their indices are the piece's): a closed vertex cycle of the piece, first not repeated.
+std::vector<int> trace_waist(const Mesh& piece, const std::vector<HandlePair>& remaining);
+
+// The handle cycle of a genus-1 handle patch with one boundary, homotopic to its loop `a` (a
+// closed cycle of the patch, first not repeated): a closed vertex cycle of the patch that
+// touches neither `a` nor the boundary.
+std::vector<int> trace_handle_cycle(const Mesh& patch, const std::vector<int>& a);
+
+}  // namespace smap::pants

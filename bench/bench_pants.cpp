@@ -1,6 +1,10 @@
-// Pants benchmarks (chapter 4, genus 0 as it stands):
+// Pants benchmarks (chapter 4):
 //  - the decomposition of the corpus's genus-0 meshes with holes (the bunny, 5 boundaries; the
 //    beetle, 11), and of a 40k-vertex sphere at 5 markers;
+//  - the decomposition of closed genus >= 1 surfaces: the corpus's 3holes (genus 3) and
+//    fertility (genus 4), and a generated 43k-vertex genus-4 surface against the 2 s
+//    (the dissertation's Table 1: its 43k-vertex genus-4 statue in 380 s), with the time per
+//    stage (handle pairs, waists, base patch, handle cycles);
 //  - the pants map between a 40k-vertex sphere and a 40k-vertex turned ellipsoid through 3
 //    markers (one pants, two hexagons a side), against the 5 s for a 40k-vertex pair.
 // WebAssembly should stay within 2x of native.
@@ -48,7 +52,14 @@ int main(int argc, char** argv) {
         }
     }
     Table table("pants", "vertices", "time/target");
-    for (const char* name : {"stanford-bunny.obj", "beetle.off"}) {
+    const auto stages = [](const pants::PantsDecomposition& d) {
+        char q[160];
+        std::snprintf(q, sizeof q, "%zu pants; pairs %.2f s, waists %.2f s, base %.2f s, handle cycles %.2f s",
+                      d.pants.size(), d.handle_pair_seconds, d.waist_seconds, d.base_patch_seconds,
+                      d.handle_cycle_seconds);
+        return std::string(q);
+    };
+    for (const char* name : {"stanford-bunny.obj", "beetle.off", "3holes.off", "fertility.off"}) {
         const std::string path = corpus + "/" + name;
         if (!std::ifstream(path)) {
             std::printf("skipped %s: not found\n", path.c_str());
@@ -60,7 +71,15 @@ int main(int argc, char** argv) {
         char q[96];
         std::snprintf(q, sizeof q, "%zu pants, %d edges split", d.pants.size(), d.dangerous_splits + d.room_splits);
         table.add(measured_row(std::string("decompose.") + name, std::string("decompose ") + name, mesh.vertex_count(),
-                               t, q));
+                               t, d.genus > 0 ? stages(d) : std::string(q)));
+    }
+    {
+        const Mesh surface = sized([](int r) { return make_genus_surface(4, r); }, 4.3e4);
+        pants::PantsDecomposition d;
+        const Measurement t = measure([&] { d = pants::decompose_into_pants(surface); });
+        Row row = measured_row("decompose.genus4", "decompose genus 4", surface.vertex_count(), t, stages(d));
+        row.ratio = t.seconds / 2.0;
+        table.add(row);
     }
     const Mesh sphere = make_icosphere(1.0, 6);
     {

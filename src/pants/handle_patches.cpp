@@ -153,33 +153,6 @@ void block_with_ring(const Connectivity& c, const std::vector<int>& cycle, std::
     }
 }
 
-// Slices `mesh` along one pair: along a (closed), then along what is left of b, an open path
-// between the two copies of the crossing. The pair's indices are `mesh`'s; `to_piece` maps the
-// vertices of `mesh` to the piece's and is updated.
-void slice_pair(Mesh& mesh, std::vector<int>& to_piece, const HandlePair& pair, int index) {
-    const topology::Slice first = topology::slice_along_path(mesh, pair.a, true);
-    int copy = -1;
-    for (size_t k = 0; k < first.left.size(); ++k)
-        if (first.left[k] == pair.crossing) copy = first.right[k];
-    std::vector<int> b = pair.b;
-    std::rotate(b.begin(), std::find(b.begin(), b.end(), pair.crossing), b.end());
-    const Connectivity fc(first.mesh);
-    const int start = find_edge(fc, b[1], pair.crossing) >= 0 ? pair.crossing : copy;
-    const int end = find_edge(fc, b.back(), pair.crossing) >= 0 ? pair.crossing : copy;
-    if (copy < 0 || start == end)
-        fail(SMAP_ERROR_BAD_GEOMETRY,
-             "pants decomposition: the tunnel loop of " + handle_name(index) + " does not cross its handle loop");
-    std::vector<int> across{start};
-    across.insert(across.end(), b.begin() + 1, b.end());
-    across.push_back(end);
-    const topology::Slice second = topology::slice_along_path(first.mesh, across, false);
-    std::vector<int> composed(size_t(second.mesh.vertex_count()));
-    for (size_t v = 0; v < composed.size(); ++v)
-        composed[v] = to_piece[size_t(first.vertex_to_original[size_t(second.vertex_to_original[v])])];
-    to_piece = std::move(composed);
-    mesh = second.mesh;
-}
-
 // The index of the boundary loop of `c` holding a vertex whose piece index is in `wanted`.
 int loop_holding(const std::vector<std::vector<int>>& loops, const std::vector<int>& to_piece,
                  const std::vector<int>& wanted) {
@@ -246,10 +219,20 @@ std::vector<HandlePair> disjoint_handle_pairs(const Mesh& surface, const std::ve
 }
 
 std::vector<int> trace_waist(const Mesh& piece, const std::vector<HandlePair>& remaining) {
-    Mesh sliced = piece;
-    std::vector<int> to_piece(size_t(piece.vertex_count()));
-    for (size_t v = 0; v < to_piece.size(); ++v) to_piece[v] = int(v);
-    for (size_t i = 0; i < remaining.size(); ++i) slice_pair(sliced, to_piece, remaining[i], int(i));
+    // One cut along every pair's edges: at a crossing the four edges split the fan into four
+    // wedges, so each pair opens into one boundary loop, a b a^-1 b^-1.
+    const Connectivity pc(piece);
+    std::vector<int> edges;
+    for (const HandlePair& pair : remaining)
+        for (const std::vector<int>* loop : {&pair.a, &pair.b})
+            for (size_t k = 0; k < loop->size(); ++k) {
+                const int e = find_edge(pc, (*loop)[k], (*loop)[(k + 1) % loop->size()]);
+                if (e < 0) fail(SMAP_ERROR_INTERNAL, "pants decomposition: a handle loop is not an edge cycle");
+                edges.push_back(e);
+            }
+    const MeshEdit cut = cut_along_edges(piece, pc, edges);
+    const Mesh& sliced = cut.mesh;
+    const std::vector<int>& to_piece = cut.vertex_to_original;
     const Connectivity sc(sliced);
     const TopologySummary t = summarize_topology(sliced, sc);
     if (t.component_count != 1 || t.genus != 0)

@@ -391,7 +391,10 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
             }
             for (const int u : near) forbidden[size_t(u)] = 1;
         }
+        Clock::time_point stage = Clock::now();
         d.handles = disjoint_handle_pairs(d.mesh, forbidden, progress.sub(0.0, 0.4));
+        d.handle_pair_seconds = seconds_since(stage);
+        stage = Clock::now();
         d.dangerous_splits += open_dangerous_edges(d.mesh, d.cycles, d.handles);
         for (int i = 0; i < d.genus; ++i) {
             progress.report(0.4 + 0.1 * double(i) / double(d.genus));
@@ -420,6 +423,7 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
             d.handle_boundary.push_back(int(d.cycles.size()) - 1);
             d.dangerous_splits += open_dangerous_edges(d.mesh, d.cycles, d.handles);
         }
+        d.waist_seconds = seconds_since(stage);
     }
 
     const int boundaries = int(d.cycles.size());
@@ -429,6 +433,7 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
     std::vector<Joined> joined;
     std::deque<int> queue(d.order.begin(), d.order.end());
     const int steps = std::max(boundaries - 3, 0);
+    Clock::time_point stage = Clock::now();
     d.dangerous_splits += open_dangerous_edges(d.mesh, d.cycles, d.handles);
     for (int step = 0; step < steps; ++step) {
         progress.report(double(step) / double(steps + 1));
@@ -447,6 +452,8 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
         d.dangerous_splits += open_dangerous_edges(d.mesh, d.cycles, d.handles);
     }
     std::vector<int> last(queue.begin(), queue.end());
+    d.base_patch_seconds = seconds_since(stage);
+    stage = Clock::now();
 
     // Handle patches (4.4.3): each cut into a pair of pants by its handle cycle.
     std::vector<int> handle_cycle;
@@ -466,6 +473,7 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
         handle_cycle.push_back(int(d.cycles.size()) - 1);
         d.dangerous_splits += open_dangerous_edges(d.mesh, d.cycles, d.handles);
     }
+    d.handle_cycle_seconds = seconds_since(stage);
 
     // Label the pieces: caps by their marker, pants by the cycles they border.
     const Connectivity c(d.mesh);
@@ -583,7 +591,12 @@ nlohmann::json decomposition_json(const PantsDecomposition& d, bool face_labels)
                              {"input_vertices", d.input_vertex_count},
                              {"dangerous_splits", d.dangerous_splits},
                              {"room_splits", d.room_splits},
-                             {"seconds", d.seconds}};
+                             {"seconds", d.seconds},
+                             {"stage_seconds",
+                              {{"handle_pairs", d.handle_pair_seconds},
+                               {"waists", d.waist_seconds},
+                               {"base_patch", d.base_patch_seconds},
+                               {"handle_cycles", d.handle_cycle_seconds}}}};
     if (face_labels) report["face_pants"] = d.face_pants;
     return report;
 }

@@ -108,6 +108,9 @@ struct PantsDecomposition {
     int dangerous_splits = 0;  // edges joining two cycles, split so that a cycle can pass between
     int room_splits = 0;       // edges split around cycles where a search found no room (4.4.8)
     double seconds = 0.0;
+    // Where the time went: the disjoint handle pairs (the handle and tunnel loops and their
+    // re-tracing), the waists, the base patch's cuts, and the handle cycles.
+    double handle_pair_seconds = 0.0, waist_seconds = 0.0, base_patch_seconds = 0.0, handle_cycle_seconds = 0.0;
 };
 
 PantsDecomposition decompose_into_pants(const Mesh& mesh, const DecompositionOptions& options = {},

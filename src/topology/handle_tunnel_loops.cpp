@@ -3,6 +3,7 @@
 #include "topology/handle_tunnel_loops.h"
 
 #include "core/numbers.h"
+#include "core/parallel.h"
 #include "mesh/connectivity.h"
 #include "mesh/geometry.h"
 #include "mesh/topology_summary.h"
@@ -509,11 +510,17 @@ CandidatePools sample_candidates(const Mesh& surface, const Connectivity& c, con
                                  const Progress& progress) {
     CandidatePools pools;
     pools.consider(surface, c, frame, frame.loops);
+    // The greedy systems of the bases are independent: they are computed on all threads, then
+    // considered in base order, so the pools are the same however many threads ran.
     auto consider_bases = [&](const std::vector<int>& bases, double begin, double span) {
+        std::vector<std::vector<std::vector<int>>> systems(bases.size());
+        parallel_for(std::ptrdiff_t(bases.size()), resolve_threads(0), 1, [&](std::ptrdiff_t from, std::ptrdiff_t to) {
+            for (std::ptrdiff_t k = from; k < to; ++k)
+                for (const auto& loop : greedy_loops(c, lengths, bases[size_t(k)]))
+                    systems[size_t(k)].push_back(strip_tail(loop));
+        });
         for (size_t k = 0; k < bases.size(); ++k) {
-            std::vector<std::vector<int>> loops;
-            for (const auto& loop : greedy_loops(c, lengths, bases[k])) loops.push_back(strip_tail(loop));
-            pools.consider(surface, c, frame, loops);
+            pools.consider(surface, c, frame, systems[k]);
             progress.report(begin + span * double(k + 1) / double(bases.size()));
         }
         pools.classify(frame);

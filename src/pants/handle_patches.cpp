@@ -146,13 +146,6 @@ std::vector<int> path_across(const Mesh& surface, const Connectivity& c, const s
     return best;
 }
 
-void block_with_ring(const Connectivity& c, const std::vector<int>& cycle, std::vector<char>& blocked) {
-    for (const int v : cycle) {
-        blocked[size_t(v)] = 1;
-        c.for_each_outgoing(v, [&](int h) { blocked[size_t(c.to(h))] = 1; });
-    }
-}
-
 // The index of the boundary loop of `c` holding a vertex whose piece index is in `wanted`.
 int loop_holding(const std::vector<std::vector<int>>& loops, const std::vector<int>& to_piece,
                  const std::vector<int>& wanted) {
@@ -211,8 +204,8 @@ std::vector<HandlePair> disjoint_handle_pairs(const Mesh& surface, const std::ve
         }
         pair.a_length = handle_loop_length(surface, pair.a);
         pair.b_length = handle_loop_length(surface, pair.b);
-        block_with_ring(c, pair.a, blocked);
-        block_with_ring(c, pair.b, blocked);
+        for (const std::vector<int>* loop : {&pair.a, &pair.b})
+            for (const int v : *loop) blocked[size_t(v)] = 1;
         pairs.push_back(std::move(pair));
     }
     return pairs;

@@ -36,8 +36,8 @@ struct HandlePair {
 };
 
 // Disjoint handle pairs of a closed genus >= 1 surface, in the order of the handle and tunnel
-// loops (4.4.7), avoiding the `forbidden` vertices (per vertex, nonzero: the caps and a ring
-// of room around them). Each pair stays one ring of vertices away from the pairs before it.
+// loops (4.4.7), avoiding the `forbidden` vertices (per vertex, nonzero: the caps) and the
+// pairs before it. Edges joining two pairs are the caller's to split (4.4.8).
 std::vector<HandlePair> disjoint_handle_pairs(const Mesh& surface, const std::vector<char>& forbidden,
                                               const Progress& progress = {});
 

@@ -378,18 +378,12 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
     // the earlier waists left.
     if (d.genus > 0) {
         const Connectivity c(d.mesh);
+        // The pairs stay off the caps; edges between a pair and a punch are split below, which
+        // gives the cuts room without closing a coarse mesh's only lane with a wider margin.
         std::vector<char> forbidden(size_t(d.mesh.vertex_count()), 0);
         for (const int m : d.markers) {
-            std::vector<int> near{m};
-            for (int hop = 0; hop < 2; ++hop) {
-                std::vector<int> next;
-                for (const int u : near) {
-                    forbidden[size_t(u)] = 1;
-                    c.for_each_outgoing(u, [&](int h) { next.push_back(c.to(h)); });
-                }
-                near = std::move(next);
-            }
-            for (const int u : near) forbidden[size_t(u)] = 1;
+            forbidden[size_t(m)] = 1;
+            c.for_each_outgoing(m, [&](int h) { forbidden[size_t(c.to(h))] = 1; });
         }
         Clock::time_point stage = Clock::now();
         d.handles = disjoint_handle_pairs(d.mesh, forbidden, progress.sub(0.0, 0.4));

@@ -21,7 +21,7 @@ import re
 import sys
 
 # Operations in the order the table lists them for one mesh.
-OPERATIONS = ["info", "param-disk", "param-annulus", "param-sphere", "uniformize", "loops", "map-self",
+OPERATIONS = ["info", "param-disk", "param-annulus", "param-sphere", "uniformize", "loops", "decompose", "map-self",
               "map-other", "transfer", "volmap", "invalid-param"]
 
 # A map of a mesh onto itself must send every vertex to itself. The library's own bijectivity
@@ -253,6 +253,12 @@ def plan(mesh_dir, work, volmap=True):
             jobs.append((mesh, "param-sphere"))
         if boundaries == 0 and genus >= 1:
             jobs += [(mesh, "uniformize"), (mesh, "loops")]
+        # Pants decompositions of what needs no markers but a torus's one (vertex 0): closed
+        # genus >= 1, and genus 0 with three boundaries or more.
+        if boundaries == 0 and genus == 1:
+            jobs.append((mesh, "decompose", "0"))
+        elif (boundaries == 0 and genus >= 2) or (genus == 0 and boundaries >= 3):
+            jobs.append((mesh, "decompose"))
         # The CLI maps closed surfaces of every genus (sphere maps, flat tori, hyperbolic maps).
         if boundaries == 0:
             jobs.append((mesh, "map-self"))
@@ -558,6 +564,63 @@ def judge_loops(row, genus):
                 (": tunnel-by-handle linking matrix %s" % matrix if matrix else ""))
 
 
+def read_obj_faces(path):
+    faces = []
+    for line in read_text(path).splitlines():
+        if line.startswith("f "):
+            faces.append([int(w.split("/")[0]) - 1 for w in line.split()[1:]])
+    return faces
+
+
+def judge_decompose(row, genus, boundaries):
+    """Counts from the report, and each pants measured on the written mesh: V - E + F = -1 and
+    three boundary loops, or one for a handle's pants (its legs glued along its handle cycle)."""
+    if not row.succeeded():
+        return
+    r = row.report
+    markers = len(r.get("markers", []))
+    holes = boundaries + markers
+    pants, cycles = r.get("pants", []), r.get("cycles", [])
+    row.require(len(pants) == 2 * genus + holes - 2, "%d pants, not 2G + B - 2 = %d" % (len(pants), 2 * genus + holes - 2))
+    row.require(len(cycles) == holes + 3 * genus + holes - 3, "%d cycles, not B + 3G + B - 3" % len(cycles))
+    owner = {}
+    for k, c in enumerate(cycles):
+        for v in c.get("path", []):
+            if not row.require(v not in owner, "cycles %s and %d share vertex %d" % (owner.get(v), k, v)):
+                return
+            owner[v] = k
+    faces = read_obj_faces(row.file("pants.obj"))
+    labels = r.get("face_pants", [])
+    if not row.require(len(faces) == len(labels) and faces, "face_pants has %d labels for %d faces" % (len(labels), len(faces))):
+        return
+    by_pants = {}
+    for face, label in zip(faces, labels):
+        by_pants.setdefault(label, []).append(face)
+    for k, p in enumerate(pants):
+        mine = by_pants.get(k, [])
+        edges = {}
+        for f in mine:
+            for i in range(3):
+                e = (min(f[i], f[(i + 1) % 3]), max(f[i], f[(i + 1) % 3]))
+                edges[e] = edges.get(e, 0) + 1
+        vertices = {v for f in mine for v in f}
+        chi = len(vertices) - len(edges) + len(mine)
+        row.require(chi == -1, "pants %d has Euler characteristic %d" % (k, chi))
+        # Boundary loops: components of the edges with one face in the pants.
+        parent = {}
+        def find(x):
+            while parent.setdefault(x, x) != x:
+                parent[x] = parent[parent[x]]
+                x = parent[x]
+            return x
+        for (a, b), n in edges.items():
+            if n == 1:
+                parent[find(a)] = find(b)
+        loops = len({find(v) for v in list(parent)})
+        wanted = 1 if p["cycles"][1] == p["cycles"][2] else 3
+        row.require(loops == wanted, "pants %d has %d boundary loops, not %d" % (k, loops, wanted))
+
+
 def judge_map(row, identity):
     if not row.succeeded():
         return
@@ -685,6 +748,8 @@ def table(mesh_dir, work):
             judge_uniformize(row)
         elif operation == "loops":
             judge_loops(row, info.get("genus"))
+        elif operation == "decompose":
+            judge_decompose(row, info.get("genus"), info.get("boundary_loops"))
         elif operation == "map-self":
             judge_map(row, identity=True)
         elif operation == "map-other":

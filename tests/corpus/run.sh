@@ -7,7 +7,9 @@
 # Per mesh: `info --json` (its figures against the corpus README; an invalid file must exit 1
 # with a one-line message naming the element, and so must a map of it); the genus-0 map its
 # topology allows (param disk for one boundary loop, annulus for two, sphere for closed genus
-# 0); `uniformize` and `loops --kind handle-tunnel` for closed genus >= 1; `map` onto itself
+# 0); `uniformize` and `loops --kind handle-tunnel` for closed genus >= 1; `decompose` into
+# pants for closed genus >= 1 (a torus punched at vertex 0) and genus 0 with three boundaries or
+# more, each pants measured on the written mesh; `map` onto itself
 # (which must be the identity) and onto the next corpus mesh of its genus for the closed
 # surfaces of genus 0 and 1 that the command maps; one `transfer` per genus; `volmap` of closed
 # meshes with an affine boundary map, checked at interior points (or tests/volume/
@@ -40,6 +42,10 @@ run_job() {
     loops)
       "$smap" convert "$in" "$dir/mesh.off" >/dev/null 2>&1 || true  # positions, for the linking numbers
       command=("$smap" loops "$in" --kind handle-tunnel -o "$dir/report.json") ;;
+    decompose)
+      local markers=()
+      [[ -n "$other" ]] && markers=(--markers "$other") && echo "decompose, markers $other" >"$dir/label"
+      command=("$smap" decompose "$in" "${markers[@]}" -o "$dir/report.json" --mesh "$dir/pants.obj") ;;
     map-self)
       "$smap" convert "$in" "$dir/mesh.off" >/dev/null 2>&1 || true  # faces, for the identity check
       command=("$smap" map "$in" "$in" -o "$dir/map.json" --report "$dir/report.json") ;;

@@ -223,6 +223,23 @@ if run 0 decompose ico3.obj --markers 0,1,2,3,4 -o dec.json --glb pants.glb; the
     [ -s pants.glb ] || fail "decompose --glb wrote no file"
 fi
 run 1 decompose ico3.obj --markers 0,1 -o dec2.json && expect_stderr 'give 1 more marker'
+# Genus 2 and 3: one waist per handle (one shared by genus 2's two), a handle cycle per handle
+# with its pants on both sides, and a torus punched once.
+run 0 generate genus genus2_dec.obj --genus 2 --resolution 16
+if run 0 decompose genus2_dec.obj -o dec_g2.json --glb pants_g2.glb; then
+    json_file_check dec_g2.json 'r["genus"] == 2 and r["pants_count"] == 2 and len(r["cycles"]) == 3' \
+        '[c["kind"] for c in r["cycles"]] == ["waist", "handle", "handle"]' \
+        '[p["cycles"] for p in r["pants"]] == [[0, 1, 1], [0, 2, 2]]' \
+        'all(c["left"] == c["right"] for c in r["cycles"][1:])' 'len(r["handles"]) == 2' \
+        'sorted(set(r["face_pants"])) == [0, 1]'
+fi
+run 0 generate torus torus_dec.obj --resolution 24
+run 1 decompose torus_dec.obj -o dec_t.json && expect_stderr 'give 1 more marker'
+if run 0 decompose torus_dec.obj --markers 0 -o dec_t.json; then
+    json_file_check dec_t.json 'r["pants_count"] == 1' '[c["kind"] for c in r["cycles"]] == ["punch", "handle"]' \
+        'r["pants"][0]["cycles"] == [0, 1, 1]'
+fi
+run 1 map genus2_dec.obj genus2_dec.obj -o x.json --method pants && expect_stderr 'pants map of genus >= 1 surfaces is not in yet'
 run 2 decompose ico3.obj --markers 0,1,0 -o dec2.json && expect_stderr 'repeats marker 0'
 printf '[[0, 0], [1, 1], [2, 2], [3, 3]]' > pants_landmarks.json
 if run 0 map ico3.obj ico3.obj -o pants_map.json --method pants --landmarks pants_landmarks.json --report pants_report.json; then

@@ -251,6 +251,17 @@ test('a sphere cut into pants at five markers, and the pants map onto itself is 
         d.dispose();
     }
     assert.throws(() => smap.Decomposition.create(sphere, { markers: markers.slice(0, 2) }), /give 1 more marker/);
+    // Genus 2: one waist shared by the two handle pants, each bounded by it and its handle cycle twice.
+    const genus2 = smap.Mesh.primitive('genus_g', 16, 2);
+    const g = smap.Decomposition.create(genus2);
+    try {
+        assert.deepEqual(g.cycles().map((c) => c.kind), ['waist', 'handle', 'handle']);
+        assert.deepEqual([g.pantsCycles(0), g.pantsCycles(1)], [[0, 1, 1], [0, 2, 2]]);
+        assert.equal(g.cycles()[1].left, g.cycles()[1].right);
+    } finally {
+        g.dispose();
+        genus2.dispose();
+    }
     const map = SurfaceMap.create(sphere, sphere, { method: 'pants', landmarks: markers.map((m) => [m, m]) });
     const split = map.source();
     try {

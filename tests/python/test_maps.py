@@ -262,6 +262,33 @@ def test_map_by_polyline_curves_splits_both_surfaces_and_maps_a_sphere_onto_itse
         smap.SurfaceMap.create(sphere, sphere, source_curves=bad, target_curves=curves)
 
 
+def test_pants_decomposition_of_a_closed_genus_2_surface_cuts_around_its_two_handles():
+    """Genus 2: one waist shared by two handle pants, each bounded by the waist and its handle
+    cycle twice; each pants, counted here, has Euler characteristic -1 and one boundary loop."""
+    surface = smap.Mesh.primitive(smap.Primitive.GENUS_G, 16, 2.0)
+    with smap.Decomposition.create(surface) as d:
+        assert d.pants_count == 2 and d.cycle_count == 3
+        kinds = [d.cycle_info(i).kind for i in range(d.cycle_count)]
+        assert kinds == [smap.CycleKind.WAIST, smap.CycleKind.HANDLE, smap.CycleKind.HANDLE]
+        assert [d.pants_cycles(k) for k in range(2)] == [(0, 1, 1), (0, 2, 2)]
+        assert d.cycle_info(1).left == d.cycle_info(1).right == 0
+        with d.mesh() as split:
+            labels = d.face_pants
+            for k in range(2):
+                faces = split.triangles[labels == k]
+                edges = {}
+                for f in faces:
+                    for e in ((f[0], f[1]), (f[1], f[2]), (f[2], f[0])):
+                        key = tuple(sorted(e))
+                        edges[key] = edges.get(key, 0) + 1
+                assert len(np.unique(faces)) - len(edges) + len(faces) == -1
+                # The one boundary loop is the waist: every edge with one face here is on it.
+                rim = {v for e, n in edges.items() if n == 1 for v in e}
+                assert rim == set(d.cycle(0).tolist())
+    with pytest.raises(smap.WrongTopology, match="pants map of genus >= 1"):
+        smap.SurfaceMap.create(surface, surface, method=smap.MapMethod.PANTS)
+
+
 def test_pants_decomposition_and_the_pants_map_of_a_sphere_onto_itself():
     """Five markers on an icosphere: 3 pants, 2 cuts, each pants of Euler characteristic -1
     (counted here); the pants map through them onto the same sphere is the identity."""

@@ -24,6 +24,10 @@ namespace {
 constexpr long kStatesPerVertex = 400;
 // Starting vertices tried for the path across a sliced handle loop.
 constexpr int kAcrossCandidates = 8;
+// How much cheaper an edge of a handle patch is at the far end from the patch's boundary than
+// beside it, for the handle cycle: enough to settle near ties (the meridians of a ring, within
+// the few percent an edge path's length varies by), too little to move a clearly shortest one.
+constexpr double kTieBreak = 0.1;
 
 std::vector<int> without_repeat(std::vector<int> closed) {
     if (closed.size() > 1 && closed.front() == closed.back()) closed.pop_back();
@@ -242,6 +246,14 @@ std::vector<int> trace_waist(const Mesh& piece, const std::vector<HandlePair>& r
 }
 
 std::vector<int> trace_handle_cycle(const Mesh& patch, const std::vector<int>& a) {
+    // Distance from the patch's boundary, for the tie-break below.
+    const Connectivity pc(patch);
+    std::vector<int> rim;
+    for (const std::vector<int>& loop : pc.boundary_vertex_loops()) rim.insert(rim.end(), loop.begin(), loop.end());
+    const topology::ShortestPathTree from_rim = topology::dijkstra(pc, topology::edge_lengths(patch, pc), rim);
+    double furthest = 0.0;
+    for (const double d : from_rim.distance)
+        if (d < topology::kUnreachable) furthest = std::max(furthest, d);
     const topology::Slice s = topology::slice_along_path(patch, a, true);
     const Connectivity sc(s.mesh);
     const TopologySummary t = summarize_topology(s.mesh, sc);
@@ -249,6 +261,16 @@ std::vector<int> trace_handle_cycle(const Mesh& patch, const std::vector<int>& a
         fail(SMAP_ERROR_BAD_GEOMETRY, "pants decomposition: a handle patch sliced along its handle loop has genus " +
                                           std::to_string(t.genus) + " and " + std::to_string(t.boundary_loop_count) +
                                           " boundaries, not a pair of pants");
+    // Edge length, up to kTieBreak less the further from the boundary: cycles of a handle are
+    // often near ties (every meridian of a ring), and the one furthest from the rest of the
+    // surface is the one two shapes of it agree on.
+    std::vector<double> metric = topology::edge_lengths(s.mesh, sc);
+    for (int e = 0; e < sc.edge_count(); ++e) {
+        const int h = sc.edge_halfedge(e);
+        const double d = 0.5 * (from_rim.distance[size_t(s.vertex_to_original[size_t(sc.from(h))])] +
+                                from_rim.distance[size_t(s.vertex_to_original[size_t(sc.to(h))])]);
+        if (furthest > 0.0 && d < topology::kUnreachable) metric[size_t(e)] *= 1.0 - kTieBreak * d / furthest;
+    }
     const std::vector<std::vector<int>> loops = sc.boundary_vertex_loops();
     std::vector<int> best;
     double best_length = std::numeric_limits<double>::infinity();
@@ -257,7 +279,7 @@ std::vector<int> trace_handle_cycle(const Mesh& patch, const std::vector<int>& a
         for (size_t i = 0; i < loops.size(); ++i)
             if (std::find(loops[i].begin(), loops[i].end(), side->front()) != loops[i].end()) loop = int(i);
         if (loop < 0) continue;
-        const topology::HomotopicCycle found = topology::shortest_cycle_homotopic_to_boundary(s.mesh, loop);
+        const topology::HomotopicCycle found = topology::shortest_cycle_homotopic_to_boundary(s.mesh, loop, metric);
         if (found.cycle.empty() || found.length >= best_length) continue;
         best_length = found.length;
         best.clear();

@@ -10,13 +10,16 @@
 #include "surfacemap/fold_refinement.h"
 #include "surfacemap/layout_overlay.h"
 #include "surfacemap/map_json.h"
+#include "topology/intersection_number.h"
 #include "topology/shortest_paths.h"
+#include "topology/slice.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <deque>
 #include <initializer_list>
+#include <limits>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -30,15 +33,75 @@ using pants::CycleKind;
 using pants::PantsDecomposition;
 
 constexpr double kOnCycleEdge = 1e-12;  // a barycentric weight this small puts a point on the opposite edge
+constexpr int kAcrossStarts = 12;       // points of a handle cycle tried for the seam across it
+constexpr int kCrossingStarts = 24;     // and for the seams from the waist to its two sides
 
 // The regular hexagon of circumradius 1 inside the locator's unit cell, away from its copies.
 Vec2 in_cell(const Vec2& p) { return (p + Vec2(1.5, 1.5)) / 3.0; }
 
+// A decomposition of genus >= 1 sliced along its handle cycles: each handle's pants then has
+// three distinct boundaries (its waist and the two sides of its handle cycle), as a genus-0
+// decomposition's pants have. The slice keeps every face (so a surface point names the same face
+// and weights on both meshes) and the first vertices; each handle cycle keeps its vertices on the
+// side where its pants is on its left, and its other side, the copies in the same order, is a
+// new cycle at the end.
+struct SlicedDecomposition {
+    PantsDecomposition decomposition;
+    std::shared_ptr<const Mesh> unsliced;  // the decomposition's own mesh
+    std::vector<int> to_unsliced;          // per vertex of the sliced mesh, the decomposition mesh's vertex
+    std::vector<int> twin_cycle;           // per cycle, the other side of a sliced handle cycle, or -1
+    std::vector<int> twin_vertex;          // per vertex, its copy across a sliced handle cycle, or -1
+};
+
+SlicedDecomposition slice_handle_cycles(const PantsDecomposition& d) {
+    SlicedDecomposition s;
+    s.decomposition = d;
+    s.unsliced = std::make_shared<const Mesh>(d.mesh);
+    PantsDecomposition& out = s.decomposition;
+    s.to_unsliced.resize(size_t(d.mesh.vertex_count()));
+    for (size_t v = 0; v < s.to_unsliced.size(); ++v) s.to_unsliced[v] = int(v);
+    s.twin_cycle.assign(d.cycles.size(), -1);
+    for (size_t k = 0; k < d.cycles.size(); ++k) {
+        if (d.cycles[k].kind != CycleKind::Handle) continue;
+        const topology::Slice slice = topology::slice_along_path(out.mesh, d.cycles[k].vertices, true);
+        std::vector<int> composed(size_t(slice.mesh.vertex_count()));
+        for (size_t v = 0; v < composed.size(); ++v) composed[v] = s.to_unsliced[size_t(slice.vertex_to_original[v])];
+        s.to_unsliced = std::move(composed);
+        out.mesh = slice.mesh;
+        pants::Cycle other = d.cycles[k];
+        other.vertices = slice.right;
+        out.cycles.push_back(std::move(other));
+        const int twin = int(out.cycles.size()) - 1;
+        s.twin_cycle[k] = twin;
+        s.twin_cycle.push_back(int(k));
+        for (pants::Pants& pants : out.pants)
+            if (pants.cycles[1] == int(k) && pants.cycles[2] == int(k)) pants.cycles[2] = twin;
+        s.twin_vertex.resize(size_t(out.mesh.vertex_count()), -1);
+        for (size_t i = 0; i < slice.left.size(); ++i) {
+            s.twin_vertex[size_t(slice.left[i])] = slice.right[i];
+            s.twin_vertex[size_t(slice.right[i])] = slice.left[i];
+        }
+    }
+    s.twin_vertex.resize(size_t(out.mesh.vertex_count()), -1);
+    return s;
+}
+
 // One surface: its decomposition, seams, the two arcs of every cycle and the hexagon layouts.
 class PantsSurface {
 public:
-    PantsSurface(PantsDecomposition decomposition, const char* which)
-        : d_(std::move(decomposition)), mesh_(std::make_shared<const Mesh>(d_.mesh)), c_(*mesh_), which_(which) {
+    // `sliced`: a decomposition whose handle cycles are sliced (slice_handle_cycles), or one of
+    // genus 0 (its twins empty).
+    PantsSurface(SlicedDecomposition sliced, const char* which)
+        : d_(std::move(sliced.decomposition)),
+          mesh_(std::make_shared<const Mesh>(d_.mesh)),
+          c_(*mesh_),
+          which_(which),
+          twin_cycle_(std::move(sliced.twin_cycle)),
+          twin_vertex_(std::move(sliced.twin_vertex)),
+          to_unsliced_(std::move(sliced.to_unsliced)),
+          unsliced_(sliced.unsliced ? std::make_shared<const Connectivity>(*sliced.unsliced) : nullptr) {
+        twin_cycle_.resize(d_.cycles.size(), -1);
+        twin_vertex_.resize(size_t(mesh_->vertex_count()), -1);
         on_cycle_.assign(size_t(mesh_->vertex_count()), -1);
         cycle_position_.assign(size_t(mesh_->vertex_count()), -1);
         for (size_t k = 0; k < d_.cycles.size(); ++k)
@@ -305,6 +368,173 @@ private:
 
     std::string pants_name(int k) const { return "pants " + std::to_string(k) + " of the " + which_; }
 
+    // The seams of a handle's pants k: its waist w, then the two sides of its handle cycle. The
+    // seam between the sides joins one point's two copies x+ and x- (a loop across the handle
+    // cycle), and the seams from w to one side and from the other back to w end at another
+    // point's copies r+ and r- (one path from w across the cycle and back), so both sides are
+    // split at the same two points. The handle's tunnel-class loop b (pants/handle_patches.h)
+    // names the twist: a loop across the cycle is b plus a multiple of the cycle, and the one b
+    // does not cross algebraically is the same on both surfaces; so for the loop through w.
+    // Which side comes first is the choice that makes the three seams shortest: the two
+    // orientations of a handle cycle differ by a half turn of the handle against the waist's seam
+    // ends, which another pants chose; the sides are then swapped (and reversed, so the pants
+    // stays on the left of the first) to keep the rule that the first side follows w.
+    // Construction: the seam across first (the shortest of a spread of points, what is left an
+    // annulus), then of a spread of points r the pair of seams through w shortest together (the
+    // last seam cuts a disk and leaves no later seam to pinch); where that finds no way, the seam
+    // from w first and the seam across from the point furthest round from its end.
+    template <class Ends, class Trace, class Commit>
+    void handle_pants_seams(int k, const std::array<int, 3>& cycles, std::vector<char>& blocked, std::vector<int>& used,
+                            const std::vector<double>& weights, const Ends& ends, const Trace& trace,
+                            const Commit& commit) {
+        const int w = cycles[0];
+        std::vector<int> reference = d_.handles[size_t(d_.cycles[size_t(cycles[1])].origin)].b;
+        reference.push_back(reference.front());
+        const auto twist = [&](const std::vector<int>& sliced_loop) {
+            std::vector<int> loop;
+            for (const int v : sliced_loop) loop.push_back(to_unsliced_[size_t(v)]);
+            if (loop.front() != loop.back()) loop.push_back(loop.front());
+            return topology::intersection_number(*unsliced_, reference, loop);
+        };
+        const auto length_of = [&](const std::vector<int>& path) { return topology::path_length(*mesh_, path); };
+        // Blocks a seam's interior and takes its ends, for the seams traced after it.
+        const auto take = [&](const std::vector<int>& seam) {
+            for (size_t i = 1; i + 1 < seam.size(); ++i) blocked[size_t(seam[i])] = 1;
+            used.push_back(seam.front());
+            used.push_back(seam.back());
+        };
+        using Seams = std::array<std::vector<int>, 3>;  // w to A, A to B, B to w
+        // The seams with side A first (its vertex list as given) and B second; the waist's ends
+        // as for cycles[1] and cycles[2], whichever side A is.
+        const auto seams_with = [&](int A, int B, Seams& out) {
+            const std::vector<int>& side = d_.cycles[size_t(A)].vertices;
+            const std::vector<char> blocked_before = blocked;
+            const std::vector<int> used_before = used;
+            const auto restore = [&] {
+                blocked = blocked_before;
+                used = used_before;
+            };
+            const auto through_w = [&](const std::vector<int>& first, const std::vector<int>& last) {
+                std::vector<int> loop = first;
+                loop.insert(loop.end(), last.begin() + 1, last.end());
+                const std::vector<int>& wv = d_.cycles[size_t(w)].vertices;
+                for (int i = cycle_position_[size_t(last.back())]; wv[size_t(i)] != first.front();
+                     i = (i + 1) % int(wv.size()))
+                    loop.push_back(wv[size_t((i + 1) % int(wv.size()))]);
+                return twist(loop) == 0;
+            };
+            // Across first.
+            {
+                std::vector<int> across;
+                double across_length = std::numeric_limits<double>::infinity();
+                const int spread = std::min<int>(int(side.size()), kAcrossStarts);
+                for (int t = 0; t < spread; ++t) {
+                    const int x = side[size_t(t * int(side.size()) / spread)];
+                    const std::vector<int> path = trace(A, B, w, {x}, {twin_vertex_[size_t(x)]}, true);
+                    if (path.empty() || twist(path) != 0 || length_of(path) >= across_length) continue;
+                    across = path;
+                    across_length = length_of(path);
+                }
+                if (!across.empty()) {
+                    take(across);
+                    const std::vector<int> from_w = ends(w, cycles[1]);
+                    topology::DijkstraOptions o;
+                    o.blocked = blocked;
+                    o.targets = side;
+                    const topology::ShortestPathTree near_w = topology::dijkstra(c_, weights, from_w, o);
+                    std::vector<std::pair<double, int>> candidates;
+                    for (const int v : side)
+                        if (std::find(used.begin(), used.end(), v) == used.end() && near_w.reached(v))
+                            candidates.push_back({near_w.distance[size_t(v)], v});
+                    std::sort(candidates.begin(), candidates.end());
+                    double best = std::numeric_limits<double>::infinity();
+                    const size_t stride = std::max<size_t>(1, candidates.size() / kCrossingStarts);
+                    for (size_t c = 0; c < candidates.size(); c += stride) {
+                        const int r = candidates[c].second;
+                        std::vector<int> first = trace(w, A, B, from_w, {r}, false);
+                        if (first.empty()) continue;
+                        const std::vector<char> before = blocked;
+                        take(first);
+                        std::vector<int> last = trace(B, w, A, {twin_vertex_[size_t(r)]}, ends(w, cycles[2]), false);
+                        blocked = before;
+                        used.resize(used.size() - 2);
+                        if (last.empty() || !through_w(first, last)) continue;
+                        const double length = length_of(first) + length_of(last);
+                        if (length >= best) continue;
+                        best = length;
+                        out = {first, across, last};
+                    }
+                    restore();
+                    if (best < std::numeric_limits<double>::infinity()) return true;
+                }
+                restore();
+            }
+            // The seam from w first.
+            const std::vector<int> first = trace(w, A, B, ends(w, cycles[1]), ends(A, w), false);
+            if (first.empty()) return false;
+            take(first);
+            const int r = first.back();
+            std::vector<double> along(side.size() + 1, 0.0);
+            for (size_t i = 1; i <= side.size(); ++i)
+                along[i] =
+                    along[i - 1] +
+                    (mesh_->positions[size_t(side[i % side.size()])] - mesh_->positions[size_t(side[i - 1])]).norm();
+            std::vector<std::pair<double, int>> order;
+            for (size_t i = 0; i < side.size(); ++i) {
+                const double d = std::abs(along[i] - along[size_t(cycle_position_[size_t(r)])]);
+                if (side[i] != r) order.push_back({-std::min(d, along.back() - d), side[i]});
+            }
+            std::sort(order.begin(), order.end());
+            for (const auto& [gap, x] : order) {
+                const std::vector<int> across = trace(A, B, w, {x}, {twin_vertex_[size_t(x)]}, true);
+                if (across.empty() || twist(across) != 0) continue;
+                const std::vector<char> before = blocked;
+                take(across);
+                const std::vector<int> last = trace(B, w, A, {twin_vertex_[size_t(r)]}, ends(w, cycles[2]), false);
+                blocked = before;
+                used.resize(used.size() - 2);
+                if (last.empty()) continue;
+                out = {first, across, last};
+                restore();
+                return true;
+            }
+            restore();
+            return false;
+        };
+        const auto total = [&](const Seams& seams) {
+            return length_of(seams[0]) + length_of(seams[1]) + length_of(seams[2]);
+        };
+        Seams kept, swapped;
+        const bool as_given = seams_with(cycles[1], cycles[2], kept);
+        const bool other_way = seams_with(cycles[2], cycles[1], swapped);
+        if (other_way && (!as_given || total(swapped) < total(kept))) {
+            swap_sides(cycles[1], cycles[2]);
+            kept = swapped;
+        } else if (!as_given) {
+            commit(1, {});
+        }
+        for (int j = 0; j < 3; ++j) commit(j, kept[size_t(j)]);
+        (void)k;
+    }
+
+    // Exchanges the two sides of a sliced handle cycle: the first gets the second's vertices and
+    // the second the first's, each reversed (its pants stays on the first's left), so that copies
+    // keep matching positions.
+    void swap_sides(int first, int second) {
+        std::vector<int> a = d_.cycles[size_t(first)].vertices, b = d_.cycles[size_t(second)].vertices;
+        std::reverse(a.begin(), a.end());
+        std::reverse(b.begin(), b.end());
+        d_.cycles[size_t(first)].vertices = b;
+        d_.cycles[size_t(second)].vertices = a;
+        for (const int cycle : {first, second}) {
+            const std::vector<int>& v = d_.cycles[size_t(cycle)].vertices;
+            for (size_t i = 0; i < v.size(); ++i) {
+                on_cycle_[size_t(v[i])] = cycle;
+                cycle_position_[size_t(v[i])] = int(i);
+            }
+        }
+    }
+
     // Seams pants by pants from pants 0 across the cuts; a cycle reached from one side keeps the
     // seam ends that side chose (header).
     void trace_seams() {
@@ -365,24 +595,46 @@ private:
                 }
                 return far.empty() ? free : far;
             };
-            for (int j = 0; j < 3; ++j) {
-                const int x = cycles[size_t(j)], y = cycles[size_t((j + 1) % 3)];
-                // Kept off the third cycle and the seams so far where it can be: a seam beside
-                // them would leave later seams no free vertex to pass by.
+            // Seam j, from cycles[j] to cycles[j + 1], between the given ends: kept off the third
+            // cycle and the seams so far where it can be (a seam beside them would leave later
+            // seams no free vertex to pass by), and, with `own_sides`, off its own two cycles but
+            // where it leaves and arrives. Empty if no path joins them.
+            const auto trace = [&](int x, int y, int third, const std::vector<int>& from, const std::vector<int>& to,
+                                   bool own_sides) {
                 std::vector<char> off = blocked;
-                const int third = cycles[size_t((j + 2) % 3)];
                 for (size_t v = 0; v < off.size(); ++v)
                     if (!blocked[v] && (near_cycle(int(v), third) || near_seams(int(v), k))) off[v] = 1;
-                const std::vector<int> from = ends(x, y), to = ends(y, x);
-                std::vector<int> seam = topology::shortest_interior_path(c_, weights, from, to, off);
+                std::vector<int> seam;
+                if (own_sides) {
+                    std::vector<char> clear = off, at_end(off.size(), 0);
+                    for (const std::vector<int>* ends_of : {&from, &to})
+                        for (const int e : *ends_of) c_.for_each_neighbor(e, [&](int u) { at_end[size_t(u)] = 1; });
+                    for (size_t v = 0; v < clear.size(); ++v)
+                        if (!off[v] && !at_end[v] && (near_cycle(int(v), x) || near_cycle(int(v), y))) clear[v] = 1;
+                    seam = topology::shortest_interior_path(c_, weights, from, to, clear);
+                }
+                if (seam.empty()) seam = topology::shortest_interior_path(c_, weights, from, to, off);
                 if (seam.empty()) seam = topology::shortest_interior_path(c_, weights, from, to, blocked);
+                return seam;
+            };
+            const auto commit = [&](int j, const std::vector<int>& seam) {
                 if (seam.empty())
-                    fail(SMAP_ERROR_BAD_GEOMETRY, "pants map: no seam joins cycles " + std::to_string(x) + " and " +
-                                                      std::to_string(y) + " inside " + pants_name(k));
+                    fail(SMAP_ERROR_BAD_GEOMETRY,
+                         "pants map: no seam joins cycles " + std::to_string(cycles[size_t(j)]) + " and " +
+                             std::to_string(cycles[size_t((j + 1) % 3)]) + " inside " + pants_name(k));
                 for (size_t i = 1; i + 1 < seam.size(); ++i) blocked[size_t(seam[i])] = 1;
                 used.push_back(seam.front());
                 used.push_back(seam.back());
                 seams_[size_t(k)][size_t(j)] = seam;
+            };
+            if (twin_cycle_[size_t(cycles[1])] == cycles[2]) {
+                handle_pants_seams(k, cycles, blocked, used, weights, ends, trace, commit);
+            } else {
+                for (int j = 0; j < 3; ++j) {
+                    const int x = cycles[size_t(j)], y = cycles[size_t((j + 1) % 3)],
+                              third = cycles[size_t((j + 2) % 3)];
+                    commit(j, trace(x, y, third, ends(x, y), ends(y, x), false));
+                }
             }
             // Pin the cycles this pants reached first: p towards the lower-numbered other cycle.
             for (int j = 0; j < 3; ++j) {
@@ -400,7 +652,7 @@ private:
             }
             for (const int x : cycles) {
                 const pants::Cycle& cycle = d_.cycles[size_t(x)];
-                if (cycle.kind != CycleKind::Cut) continue;
+                if (cycle.kind != CycleKind::Cut && cycle.kind != CycleKind::Waist) continue;
                 const int next = cycle.left == k ? cycle.right : cycle.left;
                 if (next >= 0 && !visited[size_t(next)]) {
                     visited[size_t(next)] = 1;
@@ -551,6 +803,8 @@ private:
     std::shared_ptr<const Mesh> mesh_;
     Connectivity c_;
     const char* which_;
+    std::vector<int> twin_cycle_, twin_vertex_, to_unsliced_;
+    std::shared_ptr<const Connectivity> unsliced_;
     std::vector<int> on_cycle_, cycle_position_;
     std::vector<std::array<std::vector<int>, 3>> seams_;
     std::vector<std::array<int, 2>> pins_;
@@ -650,6 +904,57 @@ private:
     std::shared_ptr<const PantsSurface> a_, b_;
 };
 
+// The pants map between the decompositions' own meshes when they were sliced along their handle
+// cycles: a surface point names the same face and weights on a mesh and its slice, so points
+// pass through unchanged; the overlay cells' keys name the slices' vertices and go back to the
+// meshes' (the two copies of a handle cycle's vertex, or edge, are one).
+class UnslicedLink : public MapLink {
+public:
+    UnslicedLink(std::shared_ptr<const MapLink> sliced, std::shared_ptr<const Mesh> a, std::shared_ptr<const Mesh> b,
+                 std::vector<int> a_back, std::vector<int> b_back)
+        : sliced_(std::move(sliced)),
+          a_(std::move(a)),
+          b_(std::move(b)),
+          a_back_(std::move(a_back)),
+          b_back_(std::move(b_back)) {}
+    const std::shared_ptr<const Mesh>& mesh_a() const override { return a_; }
+    const std::shared_ptr<const Mesh>& mesh_b() const override { return b_; }
+    Location a_to_b(const SurfacePoint& p) const override { return sliced_->a_to_b(p); }
+    Location b_to_a(const SurfacePoint& p) const override { return sliced_->b_to_a(p); }
+    DomainDiagnostics diagnostics() const override { return sliced_->diagnostics(); }
+    OverlayCells overlay_cells(bool b_side) const override {
+        OverlayCells cells = sliced_->overlay_cells(b_side);
+        if (!cells) return {};
+        const std::vector<int>* own = b_side ? &b_back_ : &a_back_;
+        const std::vector<int>* other = b_side ? &a_back_ : &b_back_;
+        return [cells, own, other](int face, std::vector<std::vector<OverlayPoint>>& out) {
+            if (!cells(face, out)) return false;
+            const auto back = [](const std::vector<int>& to, int v) {
+                return v >= 0 && v < int(to.size()) ? to[size_t(v)] : v;
+            };
+            for (std::vector<OverlayPoint>& cell : out)
+                for (OverlayPoint& point : cell) {
+                    OverlayKey& k = point.key;
+                    if (k[0] == 0) k[1] = back(*own, k[1]);
+                    if (k[0] == 1) k[1] = back(*other, k[1]);
+                    if (k[0] != 2) continue;
+                    k[1] = back(*own, k[1]);
+                    k[2] = back(*own, k[2]);
+                    k[3] = back(*other, k[3]);
+                    k[4] = back(*other, k[4]);
+                    if (k[1] > k[2]) std::swap(k[1], k[2]);
+                    if (k[3] > k[4]) std::swap(k[3], k[4]);
+                }
+            return true;
+        };
+    }
+
+private:
+    std::shared_ptr<const MapLink> sliced_;
+    std::shared_ptr<const Mesh> a_, b_;
+    std::vector<int> a_back_, b_back_;
+};
+
 // The polygon both surfaces lay a hexagon onto: its corners on the unit circle, each side's
 // share of the turn its mean length's share of the perimeter (a cyclic hexagon, convex, its sides
 // in the surfaces' proportions, so that neither surface's short sides are stretched to a
@@ -696,15 +1001,6 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
         to.markers.push_back(t);
     }
     so.order = to.order = options.order;
-    for (const Mesh* mesh : {&source, &target}) {
-        const Connectivity c(*mesh);
-        const TopologySummary t = summarize_topology(*mesh, c);
-        if (t.component_count == 1 && t.genus > 0)
-            fail(SMAP_ERROR_WRONG_TOPOLOGY,
-                 std::string("the pants map of genus >= 1 surfaces is not in yet (the ") +
-                     (mesh == &source ? "source" : "target") + " has genus " + std::to_string(t.genus) +
-                     "; `smap decompose` cuts it into pants, and the uniformization maps of genus >= 1 map it)");
-    }
     const auto decompose = [&](const Mesh& mesh, const pants::DecompositionOptions& o, const char* which,
                                const Progress& part) {
         try {
@@ -719,21 +1015,41 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
         fail(SMAP_ERROR_WRONG_TOPOLOGY, "the source has " + std::to_string(ds.boundary_count) +
                                             " boundaries and the target " + std::to_string(dt.boundary_count) +
                                             ": the pants map needs the same on both");
-    auto a = std::make_shared<PantsSurface>(std::move(ds), "source");
-    auto b = std::make_shared<PantsSurface>(std::move(dt), "target");
+    if (ds.genus != dt.genus)
+        fail(SMAP_ERROR_WRONG_TOPOLOGY, "the source has genus " + std::to_string(ds.genus) + " and the target " +
+                                            std::to_string(dt.genus) +
+                                            ": the pants map needs the same on both (surgery points are not in yet)");
+    for (size_t k = 0; k < ds.pants.size(); ++k)
+        if (ds.pants[k].cycles != dt.pants[k].cycles)
+            fail(SMAP_ERROR_INTERNAL,
+                 "pants map: pants " + std::to_string(k) + " has different cycles on the two surfaces");
+    SlicedDecomposition sliced_source = slice_handle_cycles(ds), sliced_target = slice_handle_cycles(dt);
+    const std::vector<int> source_back = sliced_source.to_unsliced, target_back = sliced_target.to_unsliced;
+    auto a = std::make_shared<PantsSurface>(std::move(sliced_source), "source");
+    auto b = std::make_shared<PantsSurface>(std::move(sliced_target), "target");
     const std::vector<std::array<Vec2, 6>> polygons = shared_polygons(a->side_lengths(), b->side_lengths());
     a->lay_out(polygons);
     b->lay_out(polygons);
     progress.report(0.8);
     FoldRefinement refinement;
-    SurfaceMap map =
-        refine_where_folded(SurfaceMap(std::make_shared<PantsLink>(a, b)), options.fold_refinement_rounds, &refinement);
+    std::shared_ptr<const MapLink> link = std::make_shared<PantsLink>(a, b);
+    if (ds.genus > 0)
+        link = std::make_shared<UnslicedLink>(link, std::make_shared<const Mesh>(ds.mesh),
+                                              std::make_shared<const Mesh>(dt.mesh), source_back, target_back);
+    SurfaceMap map = refine_where_folded(SurfaceMap(link), options.fold_refinement_rounds, &refinement);
+    // The seams by the decompositions' own vertices.
+    const auto unsliced_seams = [](std::vector<std::array<std::vector<int>, 3>> seams, const std::vector<int>& back) {
+        for (auto& three : seams)
+            for (std::vector<int>& seam : three)
+                for (int& v : seam) v = back[size_t(v)];
+        return seams;
+    };
     progress.report(0.9);
     PantsMap result{std::move(map),
-                    a->decomposition(),
-                    b->decomposition(),
-                    a->seams(),
-                    b->seams(),
+                    std::move(ds),
+                    std::move(dt),
+                    unsliced_seams(a->seams(), source_back),
+                    unsliced_seams(b->seams(), target_back),
                     a->cotangent_hexagons() + b->cotangent_hexagons(),
                     a->mean_value_hexagons() + b->mean_value_hexagons(),
                     nlohmann::ordered_json::object()};

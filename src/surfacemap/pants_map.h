@@ -1,5 +1,5 @@
 // smap surfacemap: the piecewise map between two surfaces through consistent pants
-// decompositions (dissertation 4.5), genus 0 for now.
+// decompositions (dissertation 4.5), of any genus.
 //
 // Both surfaces are decomposed with corresponding markers (the landmark pairs: marker i of the
 // source is landmark i's source vertex, of the target its target vertex) and the same queue
@@ -23,15 +23,23 @@
 //  - Caps: a marker's one-ring goes onto its partner's radially: the marker onto the marker
 //    exactly, a point of the fan triangle (m, u, w) with weights (b_m, b_u, b_w) onto the partner
 //    fan's point at the same b_m along the spoke through the image of its boundary point.
+//  - Handles (genus >= 1): each decomposition is sliced along its handle cycles, so that a
+//    handle's pants has three distinct boundaries (its waist and the cycle's two sides); the
+//    seam between the two sides joins one point's two copies, and the seams from the waist to
+//    them end at another point's two copies, so both sides are split at the same two points and
+//    a point on the cycle gets one image from either side. Which loop across the cycle (b plus
+//    which multiple of the cycle) is chosen by the handle's tunnel-class loop b: the one that b
+//    does not cross algebraically, the same on both surfaces. The map is then carried between
+//    the unsliced meshes, whose faces the slices keep.
 // The map is between the two decompositions' meshes: the inputs refined where cycles needed room
 // (their first vertices are the inputs'), so that every cycle is an edge cycle on both. Where a
 // straight image triangle folds (a source triangle over a crease of the piecewise-linear map, as
 // in thin pants), the source is then cut into its overlay cells (fold_refinement.h), its
 // vertices still first.
 //
-// Errors (smap::Error): the decomposition's (genus >= 1 surfaces, too few markers, markers too
-// close) naming the surface; SMAP_ERROR_WRONG_TOPOLOGY for surfaces with different numbers of
-// boundaries; SMAP_ERROR_BAD_GEOMETRY naming the pants where no seam can be traced.
+// Errors (smap::Error): the decomposition's (genus >= 1 with boundaries, too few markers,
+// markers too close) naming the surface; SMAP_ERROR_WRONG_TOPOLOGY for surfaces with different
+// genus or numbers of boundaries; SMAP_ERROR_BAD_GEOMETRY naming the pants where no seam can be traced.
 #pragma once
 
 #include "core/progress.h"

@@ -239,7 +239,12 @@ if run 0 decompose torus_dec.obj --markers 0 -o dec_t.json; then
     json_file_check dec_t.json 'r["pants_count"] == 1' '[c["kind"] for c in r["cycles"]] == ["punch", "handle"]' \
         'r["pants"][0]["cycles"] == [0, 1, 1]'
 fi
-run 1 map genus2_dec.obj genus2_dec.obj -o x.json --method pants && expect_stderr 'pants map of genus >= 1 surfaces is not in yet'
+if run 0 map genus2_dec.obj genus2_dec.obj -o x.json --method pants --report pants_g2_report.json; then
+    json_file_check pants_g2_report.json 'r["construction"] == "pants"' 'r["hexagons"]["count"] == 4' \
+        'r["quality"]["bijective"] is True' 'r["quality"]["max_dilatation"] < 1 + 1e-6'
+fi
+printf '[[0, 0]]' > one_landmark.json
+run 1 map torus_dec.obj genus2_dec.obj -o x.json --method pants --landmarks one_landmark.json && expect_stderr 'source has genus 1 and the target genus 2'
 run 2 decompose ico3.obj --markers 0,1,0 -o dec2.json && expect_stderr 'repeats marker 0'
 printf '[[0, 0], [1, 1], [2, 2], [3, 3]]' > pants_landmarks.json
 if run 0 map ico3.obj ico3.obj -o pants_map.json --method pants --landmarks pants_landmarks.json --report pants_report.json; then

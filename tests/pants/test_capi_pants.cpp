@@ -5,6 +5,7 @@
 
 #include "capi/capi_handles.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <string>
@@ -111,15 +112,28 @@ TEST_SUITE("pants") {
         }
         smap_decomposition_destroy(d);
 
-        // The pants map of genus >= 1 is not in yet, and says so.
+        // The pants map of the surface onto itself is the identity, certified.
         smap_map_options mo;
         REQUIRE(smap_map_options_default(&mo) == SMAP_OK);
         mo.method = SMAP_MAP_PANTS;
-        smap_map* refused = nullptr;
-        CHECK(smap_map_create(m.mesh, m.mesh, &mo, nullptr, nullptr, &refused) == SMAP_ERROR_WRONG_TOPOLOGY);
-        CHECK(refused == nullptr);
-        CHECK(std::string(smap_last_error()).find("pants map of genus >= 1 surfaces is not in yet") !=
-              std::string::npos);
+        smap::test::MapHandle self;
+        REQUIRE(smap_map_create(m.mesh, m.mesh, &mo, nullptr, nullptr, &self.map) == SMAP_OK);
+        smap_map_quality_info q;
+        REQUIRE(smap_map_quality(self.map, &q) == SMAP_OK);
+        CHECK(q.bijective == 1);
+        CHECK(q.flipped_triangles == 0);
+        size_t n = 0;
+        REQUIRE(smap_map_source_vertex_count(self.map, &n) == SMAP_OK);
+        std::vector<double> images(3 * n);
+        REQUIRE(smap_map_copy_image_positions(self.map, images.data(), images.size()) == SMAP_OK);
+        smap_mesh* source = nullptr;
+        REQUIRE(smap_map_source(self.map, &source) == SMAP_OK);
+        std::vector<double> positions(3 * n);
+        REQUIRE(smap_mesh_copy_positions(source, positions.data(), positions.size()) == SMAP_OK);
+        smap_mesh_destroy(source);
+        double worst = 0.0;
+        for (size_t i = 0; i < images.size(); ++i) worst = std::max(worst, std::abs(images[i] - positions[i]));
+        CHECK(worst < 1e-9);
     }
 
     TEST_CASE("c_abi_pants_map_through_smap_map_create_sends_the_landmarks_onto_their_partners") {

@@ -285,8 +285,11 @@ def test_pants_decomposition_of_a_closed_genus_2_surface_cuts_around_its_two_han
                 # The one boundary loop is the waist: every edge with one face here is on it.
                 rim = {v for e, n in edges.items() if n == 1 for v in e}
                 assert rim == set(d.cycle(0).tolist())
-    with pytest.raises(smap.WrongTopology, match="pants map of genus >= 1"):
-        smap.SurfaceMap.create(surface, surface, method=smap.MapMethod.PANTS)
+    # Mapped onto itself through the decomposition: the identity, certified.
+    with smap.SurfaceMap.create(surface, surface, method=smap.MapMethod.PANTS) as f:
+        assert f.quality().bijective
+        with f.source() as split:
+            assert np.max(np.abs(f.image_positions - split.vertices)) < 1e-9
 
 
 def test_pants_decomposition_and_the_pants_map_of_a_sphere_onto_itself():

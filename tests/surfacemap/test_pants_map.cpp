@@ -1,6 +1,7 @@
 // The piecewise map through consistent pants decompositions (surfacemap/pants_map.h), through the
 // one entry point.
 #include "core/error.h"
+#include "io/io.h"
 #include "mesh/connectivity.h"
 #include "mesh/primitives.h"
 #include "surfacemap/map_quality.h"
@@ -96,6 +97,58 @@ TEST_SUITE("pants map") {
         CHECK(q.flipped_triangles == 0);
         CHECK(q.mean_dilatation == doctest::Approx(1.0).epsilon(1e-9));
         CHECK(built.source_loops.size() == 5 + 2);  // 5 punches and 2 cuts
+    }
+
+    TEST_CASE("closed_surfaces_of_genus_1_to_3_mapped_onto_themselves_by_pants_are_the_identity_across_handle_cycles") {
+        struct Case {
+            const char* name;
+            std::shared_ptr<const Mesh> mesh;
+            int marker;  // -1: none
+            int pants;
+        };
+        for (const Case& c : {Case{"torus, 1 marker", shared_mesh(make_torus(1.0, 0.4, 24)), 0, 1},
+                              Case{"genus 2", shared_mesh(make_genus_surface(2, 24)), -1, 2},
+                              Case{"genus 3", shared_mesh(make_genus_surface(3, 24)), -1, 4}}) {
+            INFO(std::string(c.name));
+            MapOptions o;
+            o.method = MapMethod::Pants;
+            if (c.marker >= 0) o.genus0.landmarks.push_back({c.marker, c.marker});
+            const BuiltMap built = map_surfaces(c.mesh, c.mesh, o);
+            CHECK(built.construction["hexagons"]["count"] == 2 * c.pants);
+            const SurfaceMap& map = built.map;
+            const std::vector<Vec3> images = map.image_positions();
+            double worst = 0.0;
+            for (int v = 0; v < map.source().vertex_count(); ++v)
+                worst = std::max(worst, (images[size_t(v)] - map.source().positions[size_t(v)]).norm());
+            CHECK(worst < 1e-9);
+            // Every vertex on a handle cycle (its two sides sliced apart for the hexagons) gets one
+            // image from the faces on both sides.
+            CHECK(largest_disagreement_at_vertices(map) < 1e-9);
+            const MapQuality q = map_quality(map);
+            CHECK(q.bijective);
+            CHECK(q.flipped_triangles == 0);
+        }
+    }
+
+    TEST_CASE("a_torus_onto_a_squashed_torus_through_one_marker_by_pants_is_certified_and_continuous") {
+        const auto torus = shared_mesh(io::load_mesh(source_path("data/checker_torus.glb")));
+        const auto squashed = shared_mesh(io::load_mesh(source_path("data/squashed_torus.glb")));
+        MapOptions o;
+        o.method = MapMethod::Pants;
+        o.genus0.landmarks.push_back({0, 0});
+        const BuiltMap built = map_surfaces(torus, squashed, o);
+        const SurfaceMap& map = built.map;
+        CHECK((map.image_positions()[0] - map.target().positions[0]).norm() < 1e-12);
+        CHECK(largest_disagreement_at_vertices(map) < 1e-9);
+        const MapQuality q = map_quality(map);
+        INFO(q.verdict);
+        CHECK(q.flipped_triangles == 0);
+        CHECK(q.bijective);
+        MESSAGE("torus onto squashed torus by pants: mean D' " << q.mean_dilatation << ", max D' " << q.max_dilatation);
+        // Different genera are refused by name.
+        MapOptions other = o;
+        const auto genus2 = shared_mesh(make_genus_surface(2, 16));
+        CHECK(status_of([&] { map_surfaces(torus, genus2, other); }) != SMAP_OK);
     }
 
     TEST_CASE("a_sphere_onto_a_turned_ellipsoid_and_onto_a_finer_sphere_sends_each_marker_onto_its_partner_certified") {

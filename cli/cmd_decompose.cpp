@@ -1,8 +1,9 @@
-// smap decompose MESH --markers V,V,... [--order I,J,...] -o DEC.json [--glb PANTS.glb]
-// [--mesh MESH.obj]: a surface cut into pairs of pants (src/pants).
+// smap decompose MESH --markers V,V,... [--order I,J,...] [--handle-order I,J,...] -o DEC.json
+// [--glb PANTS.glb] [--mesh MESH.obj]: a surface cut into pairs of pants (src/pants).
 //
 // Markers are vertices punched as their one-rings (3 for a closed sphere, 2 for a disk, 1 for an
-// annulus); --order is the queue of boundaries (boundary b is b, marker k is B + k). DEC.json is
+// annulus or a torus); --order is the queue of boundaries (boundary b is b, marker k is B + k,
+// waist i B + K + i); --handle-order which handle and tunnel pair is handle i. DEC.json is
 // the library's report: per cycle its kind, sides, length and vertices ("path"), per pants its
 // three cycles, the pants graph ("adjacency") and per face its pants ("face_pants"). The cycles
 // and faces index the decomposition's mesh (the input refined where cycles needed
@@ -46,6 +47,7 @@ int run_decompose(const Args& arguments) {
     const std::string out = take_option(args, "-o");
     const std::string markers_text = take_option(args, "--markers");
     const std::string order_text = take_option(args, "--order");
+    const std::string handle_order_text = take_option(args, "--handle-order");
     const std::string glb_path = take_option(args, "--glb");
     const std::string mesh_path = take_option(args, "--mesh");
     reject_unknown_options(args);
@@ -56,6 +58,8 @@ int run_decompose(const Args& arguments) {
     pants::DecompositionOptions o;
     if (!markers_text.empty()) o.markers = parse_int_list_option(markers_text, "--markers", 0, kMaxInt);
     if (!order_text.empty()) o.order = parse_int_list_option(order_text, "--order", 0, kMaxInt);
+    if (!handle_order_text.empty())
+        o.handle_order = parse_int_list_option(handle_order_text, "--handle-order", 0, kMaxInt);
     const Mesh input = load_valid_mesh(args[0], mesh_options);
     ProgressBar bar("pants");
     const pants::PantsDecomposition d = pants::decompose_into_pants(input, o, Progress(&ProgressBar::callback, &bar));
@@ -72,7 +76,9 @@ int run_decompose(const Args& arguments) {
 
 const Registrar decompose_command({
     "decompose",
-    std::string("decompose MESH --markers V,V,... [--order I,J,...] -o DEC.json [--glb PANTS.glb] [--mesh MESH.obj] ") +
+    std::string(
+        "decompose MESH --markers V,V,... [--order I,J,...] [--handle-order I,J,...] -o DEC.json [--glb PANTS.glb] "
+        "[--mesh MESH.obj] ") +
         kMeshOptionsUsage,
     "cut a surface into pairs of pants: its handles, then at feature points (markers)",
     run_decompose,

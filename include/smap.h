@@ -1379,8 +1379,14 @@ typedef struct smap_decomposition_options {
     size_t struct_size;     /* sizeof(smap_decomposition_options); set by smap_decomposition_options_default */
     const int32_t* markers; /* marker_count vertices to punch, or NULL */
     size_t marker_count;
-    const int32_t* order; /* the queue: boundary b is b, marker k is B + k; NULL: that order */
+    const int32_t* order; /* the queue: boundary b is b, marker k is B + k, waist i B + K + i;
+                             NULL: that order */
     size_t order_count;
+    /* Added after the first pants release (fill with smap_decomposition_options_default_sized):
+       genus >= 1, handle i is pair handle_order[i] of the handle and tunnel loops (dissertation
+       4.4.7: which handle corresponds to which); NULL: their order. */
+    const int32_t* handle_order;
+    size_t handle_order_count;
 } smap_decomposition_options;
 
 typedef struct smap_cycle_info {

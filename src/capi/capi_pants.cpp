@@ -39,19 +39,31 @@ using namespace smap::capi;
 
 extern "C" {
 
-SMAP_API smap_status smap_decomposition_options_default(smap_decomposition_options* options) {
+namespace {
+// smap_decomposition_options of the first pants release, before the handle order.
+constexpr size_t kDecompositionOptionsSize_0_5 = offsetof(smap_decomposition_options, handle_order);
+
+smap_status full_decomposition_options_default(smap_decomposition_options* options) {
     return guarded([&] {
         start_options(options);
         options->markers = nullptr;
         options->marker_count = 0;
         options->order = nullptr;
         options->order_count = 0;
+        options->handle_order = nullptr;
+        options->handle_order_count = 0;
     });
+}
+}  // namespace
+
+SMAP_API smap_status smap_decomposition_options_default(smap_decomposition_options* options) {
+    return default_options_sized(options, kDecompositionOptionsSize_0_5, full_decomposition_options_default,
+                                 "smap_decomposition_options", {kDecompositionOptionsSize_0_5});
 }
 
 SMAP_API smap_status smap_decomposition_options_default_sized(smap_decomposition_options* options, size_t struct_size) {
-    return default_options_sized(options, struct_size, smap_decomposition_options_default,
-                                 "smap_decomposition_options");
+    return default_options_sized(options, struct_size, full_decomposition_options_default, "smap_decomposition_options",
+                                 {kDecompositionOptionsSize_0_5});
 }
 
 SMAP_API smap_status smap_decomposition_create(const smap_mesh* mesh, const smap_decomposition_options* options,
@@ -60,11 +72,12 @@ SMAP_API smap_status smap_decomposition_create(const smap_mesh* mesh, const smap
     return guarded([&] {
         const MeshObject& m = mesh_object(mesh, "mesh");
         require_pointer(out_decomposition, "out_decomposition");
-        const smap_decomposition_options o =
-            options_or_default(options, smap_decomposition_options_default, "smap_decomposition_options");
+        const smap_decomposition_options o = options_or_default(
+            options, full_decomposition_options_default, "smap_decomposition_options", {kDecompositionOptionsSize_0_5});
         pants::DecompositionOptions d;
         d.markers = int_list(o.markers, o.marker_count, "markers");
         d.order = int_list(o.order, o.order_count, "order");
+        d.handle_order = int_list(o.handle_order, o.handle_order_count, "handle_order");
         auto object = std::make_unique<DecompositionObject>();
         object->decomposition = pants::decompose_into_pants(m.mesh, d, Progress(progress, user));
         *out_decomposition = make_handle<smap_decomposition>(Kind::Decomposition, std::move(object));

@@ -162,8 +162,22 @@ int loop_holding(const std::vector<std::vector<int>>& loops, const std::vector<i
 }  // namespace
 
 std::vector<HandlePair> disjoint_handle_pairs(const Mesh& surface, const std::vector<char>& forbidden,
+                                              const topology::HandleTunnelLoops* given, const std::vector<int>& order,
                                               const Progress& progress) {
-    const topology::HandleTunnelLoops loops = topology::handle_tunnel_loops(surface, {}, progress.sub(0.0, 0.8));
+    topology::HandleTunnelLoops loops =
+        given ? *given : topology::handle_tunnel_loops(surface, {}, progress.sub(0.0, 0.8));
+    if (!order.empty()) {
+        std::vector<char> seen(size_t(loops.genus), 0);
+        bool permutation = int(order.size()) == loops.genus;
+        for (const int i : order) {
+            permutation = permutation && i >= 0 && i < loops.genus && !seen[size_t(i)];
+            if (permutation) seen[size_t(i)] = 1;
+        }
+        if (!permutation)
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "pants decomposition: the handle order must list each of the " +
+                                                  std::to_string(loops.genus) + " handles once");
+        topology::reorder_pairs(loops, order);
+    }
     const Connectivity c(surface);
     const std::vector<double> lengths = topology::edge_lengths(surface, c);
     std::vector<std::vector<int>> basis = loops.handles;

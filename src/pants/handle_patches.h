@@ -23,6 +23,7 @@
 
 #include "core/progress.h"
 #include "mesh/mesh.h"
+#include "topology/handle_tunnel_loops.h"
 
 #include <vector>
 
@@ -35,11 +36,14 @@ struct HandlePair {
     bool b_in_tunnel_class = true;  // false where b is the path across the sliced a (other class)
 };
 
-// Disjoint handle pairs of a closed genus >= 1 surface, in the order of the handle and tunnel
-// loops (4.4.7), avoiding the `forbidden` vertices (per vertex, nonzero: the caps) and the
-// pairs before it. Edges joining two pairs are the caller's to split (4.4.8).
+// Disjoint handle pairs of a closed genus >= 1 surface, in the order of its handle and tunnel
+// loops (4.4.7: `loops` if given, else computed), or pair order[i] of them as handle i where
+// `order` is not empty, avoiding the `forbidden` vertices (per vertex, nonzero: the caps) and
+// the pairs before it. Edges joining two pairs are the caller's to split (4.4.8).
+// SMAP_ERROR_INVALID_ARGUMENT for an order that is not a permutation of the pairs.
 std::vector<HandlePair> disjoint_handle_pairs(const Mesh& surface, const std::vector<char>& forbidden,
-                                              const Progress& progress = {});
+                                              const topology::HandleTunnelLoops* loops = nullptr,
+                                              const std::vector<int>& order = {}, const Progress& progress = {});
 
 // The waist of remaining[0] on `piece`, a connected surface holding every pair of `remaining`
 // (their indices are the piece's): a closed vertex cycle of the piece, first not repeated.

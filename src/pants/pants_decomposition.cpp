@@ -386,7 +386,8 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
             c.for_each_outgoing(m, [&](int h) { forbidden[size_t(c.to(h))] = 1; });
         }
         Clock::time_point stage = Clock::now();
-        d.handles = disjoint_handle_pairs(d.mesh, forbidden, progress.sub(0.0, 0.4));
+        d.handles =
+            disjoint_handle_pairs(d.mesh, forbidden, options.loops.get(), options.handle_order, progress.sub(0.0, 0.4));
         d.handle_pair_seconds = seconds_since(stage);
         stage = Clock::now();
         d.dangerous_splits += open_dangerous_edges(d.mesh, d.cycles, d.handles);

@@ -49,6 +49,7 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <memory>
 #include <vector>
 
 namespace smap::pants {
@@ -59,6 +60,11 @@ struct DecompositionOptions {
     // handle i is B + K + i. Empty: that order (0, 1, ...). An order of the B + K boundaries and
     // markers alone is followed by the waists in handle order.
     std::vector<int> order;
+    // Genus >= 1: handle i is pair handle_order[i] of the handle and tunnel loops (4.4.7: the
+    // order chooses which handle corresponds to which); empty: their order. `loops`, if set, are
+    // the surface's handle and tunnel loops, computed already.
+    std::vector<int> handle_order;
+    std::shared_ptr<const topology::HandleTunnelLoops> loops;
 };
 
 // A waist bounds a handle patch (4.4.1); a handle cycle cuts a handle patch into a pair of pants

@@ -43,9 +43,12 @@ constexpr int kMaxEvaluations = 120;
 
 const char* axes_name(AxesKind kind) {
     switch (kind) {
-        case AxesKind::Distinct: return "distinct";
-        case AxesKind::OneDegeneratePair: return "one degenerate pair";
-        case AxesKind::AllEqual: return "all equal";
+        case AxesKind::Distinct:
+            return "distinct";
+        case AxesKind::OneDegeneratePair:
+            return "one degenerate pair";
+        case AxesKind::AllEqual:
+            return "all equal";
     }
     return "";
 }
@@ -59,7 +62,8 @@ PrincipalAxes principal_axes(const Mesh& mesh) {
     for (size_t f = 0; f < mesh.faces.size(); ++f) {
         const Face& t = mesh.faces[f];
         total += areas[f];
-        centroid += areas[f] / 3.0 * (mesh.positions[size_t(t[0])] + mesh.positions[size_t(t[1])] + mesh.positions[size_t(t[2])]);
+        centroid += areas[f] / 3.0 *
+                    (mesh.positions[size_t(t[0])] + mesh.positions[size_t(t[1])] + mesh.positions[size_t(t[2])]);
     }
     if (!(total > 0.0)) fail(SMAP_ERROR_BAD_GEOMETRY, "alignment: the surface has zero area");
     centroid /= total;
@@ -86,7 +90,8 @@ PrincipalAxes principal_axes(const Mesh& mesh) {
     const double l0 = std::max(p.eigenvalues[0], 1e-300);
     const bool upper_equal = p.eigenvalues[0] - p.eigenvalues[1] < kEigenGap * l0;
     const bool lower_equal = p.eigenvalues[1] - p.eigenvalues[2] < kEigenGap * l0;
-    if (upper_equal && lower_equal) p.kind = AxesKind::AllEqual;
+    if (upper_equal && lower_equal)
+        p.kind = AxesKind::AllEqual;
     else if (upper_equal || lower_equal) {
         p.kind = AxesKind::OneDegeneratePair;
         p.distinct_axis = upper_equal ? 2 : 0;
@@ -176,7 +181,8 @@ VertexSample sample_vertices(const std::vector<double>& areas, int count) {
     }
     double total = 0.0;
     for (int v : s.vertices) total += areas[size_t(v)];
-    for (int v : s.vertices) s.weights.push_back(total > 0.0 ? areas[size_t(v)] / total : 1.0 / double(s.vertices.size()));
+    for (int v : s.vertices)
+        s.weights.push_back(total > 0.0 ? areas[size_t(v)] / total : 1.0 / double(s.vertices.size()));
     return s;
 }
 
@@ -216,7 +222,8 @@ struct ScoredSurface {
     location::SphereLocator locator;
     std::vector<double> areas;
 
-    ScoredSurface(const Mesh& m, const std::vector<Vec3>& s) : mesh(m), sphere(s), locator(s, m.faces), areas(vertex_areas(m)) {}
+    ScoredSurface(const Mesh& m, const std::vector<Vec3>& s)
+        : mesh(m), sphere(s), locator(s, m.faces), areas(vertex_areas(m)) {}
 };
 
 // The shape distance d(R) on fixed vertex samples of both surfaces.
@@ -322,7 +329,9 @@ Eigen::Matrix3d search_rotation(const Mesh& first, const std::vector<Vec3>& firs
     choice.source_axes = axes_name(swapped ? p2.kind : p1.kind);
     choice.target_axes = axes_name(swapped ? p1.kind : p2.kind);
     principal_axes_used = p1.kind == AxesKind::Distinct && p2.kind == AxesKind::Distinct;
-    auto sphere_rotation = [&](const Eigen::Matrix3d& W) { return pins.snap(nearest_rotation(Q2.transpose() * W * Q1)); };
+    auto sphere_rotation = [&](const Eigen::Matrix3d& W) {
+        return pins.snap(nearest_rotation(Q2.transpose() * W * Q1));
+    };
     const ScoredSurface a(first, first_sphere), b(second, second_sphere);
     const ShapeDistance coarse(a, b, kCoarseSamples);
     const ShapeDistance fine(a, b, kFineSamples);
@@ -341,7 +350,8 @@ Eigen::Matrix3d search_rotation(const Mesh& first, const std::vector<Vec3>& firs
     for (const Eigen::Matrix3d& G : permutations)
         candidates.push_back(Candidate{sphere_rotation(p2.axes * G * p1.axes.transpose()),
                                        permutation_label(swapped ? Eigen::Matrix3d(G.transpose()) : G)});
-    const bool first_pair = p1.kind == AxesKind::OneDegeneratePair, second_pair = p2.kind == AxesKind::OneDegeneratePair;
+    const bool first_pair = p1.kind == AxesKind::OneDegeneratePair,
+               second_pair = p2.kind == AxesKind::OneDegeneratePair;
     const bool dense = p1.kind == AxesKind::AllEqual || p2.kind == AxesKind::AllEqual || (first_pair && second_pair);
     if (!dense && (first_pair || second_pair)) {
         const PrincipalAxes& p = first_pair ? p1 : p2;
@@ -354,8 +364,9 @@ Eigen::Matrix3d search_rotation(const Mesh& first, const std::vector<Vec3>& firs
                 char text[96];
                 std::snprintf(text, sizeof text, ", turned %.0f deg about the %s's axis %d", angle / kDegree,
                               source_side ? "source" : "target", p.distinct_axis);
-                candidates.push_back(Candidate{sphere_rotation(first_pair ? Eigen::Matrix3d(W * turn) : Eigen::Matrix3d(turn * W)),
-                                               candidates[g + 1].label + text});
+                candidates.push_back(
+                    Candidate{sphere_rotation(first_pair ? Eigen::Matrix3d(W * turn) : Eigen::Matrix3d(turn * W)),
+                              candidates[g + 1].label + text});
             }
     }
     if (dense) {
@@ -370,7 +381,8 @@ Eigen::Matrix3d search_rotation(const Mesh& first, const std::vector<Vec3>& firs
 
     std::vector<size_t> order(candidates.size());
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](size_t i, size_t j) { return candidates[i].score < candidates[j].score; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t i, size_t j) { return candidates[i].score < candidates[j].score; });
     // The pose-keeping candidate is refined too when it is within reach of the best.
     const double best_coarse = candidates[order[0]].score;
     std::vector<size_t> starts;
@@ -411,7 +423,8 @@ Eigen::Matrix3d search_rotation(const Mesh& first, const std::vector<Vec3>& firs
     // refined, else the best such candidate scored on the fine sample.
     choice.runner_up_score = INFINITY;
     for (size_t k = 0; k < refined.size(); ++k)
-        if (rotation_angle(refined[k].rotation, chosen) >= kDistinctAngle && refined[k].score < choice.runner_up_score) {
+        if (rotation_angle(refined[k].rotation, chosen) >= kDistinctAngle &&
+            refined[k].score < choice.runner_up_score) {
             choice.runner_up_score = refined[k].score;
             choice.runner_up = candidates[starts[k]].label + " (refined)";
         }
@@ -468,16 +481,18 @@ double shape_distance(const Mesh& source, const std::vector<Vec3>& source_sphere
     return ShapeDistance(a, b, samples)(rotation);
 }
 
-Eigen::Matrix3d default_alignment_rotation(const Mesh& source, const std::vector<Vec3>& source_sphere, const Mesh& target,
-                                           const std::vector<Vec3>& target_sphere, const std::vector<Landmark>& landmarks,
-                                           AlignmentChoice* choice, bool* principal_axes_used) {
+Eigen::Matrix3d default_alignment_rotation(const Mesh& source, const std::vector<Vec3>& source_sphere,
+                                           const Mesh& target, const std::vector<Vec3>& target_sphere,
+                                           const std::vector<Landmark>& landmarks, AlignmentChoice* choice,
+                                           bool* principal_axes_used) {
     if (landmarks.size() > 2)
-        fail(SMAP_ERROR_INVALID_ARGUMENT, "default alignment: at most two landmark pairs (three or more fit a Moebius transformation)");
+        fail(SMAP_ERROR_INVALID_ARGUMENT,
+             "default alignment: at most two landmark pairs (three or more fit a Moebius transformation)");
     for (const Landmark& l : landmarks)
         if (l.source_vertex < 0 || l.source_vertex >= source.vertex_count() || l.target_vertex < 0 ||
             l.target_vertex >= target.vertex_count())
-            fail(SMAP_ERROR_INVALID_ARGUMENT, "default alignment: landmark pair (" + std::to_string(l.source_vertex) + ", " +
-                                                  std::to_string(l.target_vertex) + ") is out of range");
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "default alignment: landmark pair (" + std::to_string(l.source_vertex) +
+                                                  ", " + std::to_string(l.target_vertex) + ") is out of range");
     AlignmentChoice c;
     bool used = false;
     Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
@@ -515,7 +530,8 @@ int warp_to_targets(std::vector<Vec3>& points, const std::vector<int>& moving, c
     std::vector<Vec3> axis(n), centre(n);
     for (;; ++steps) {
         double remaining = 0.0;
-        for (size_t i = 0; i < n; ++i) remaining = std::max(remaining, angle_between(points[size_t(moving[i])], targets[i]));
+        for (size_t i = 0; i < n; ++i)
+            remaining = std::max(remaining, angle_between(points[size_t(moving[i])], targets[i]));
         if (remaining < 1e-14) break;
         if (steps == kMaxSteps)
             fail(SMAP_ERROR_NOT_CONVERGED, "landmark warp: landmarks did not reach their targets in " +
@@ -556,8 +572,8 @@ void check_landmarks(const std::vector<Landmark>& landmarks, int source_vertices
     std::set<int> used_source, used_target;
     for (size_t i = 0; i < landmarks.size(); ++i) {
         const Landmark& l = landmarks[i];
-        const std::string which = "landmark pair " + std::to_string(i) + " (" + std::to_string(l.source_vertex) +
-                                  ", " + std::to_string(l.target_vertex) + ")";
+        const std::string which = "landmark pair " + std::to_string(i) + " (" + std::to_string(l.source_vertex) + ", " +
+                                  std::to_string(l.target_vertex) + ")";
         if (l.source_vertex < 0 || l.source_vertex >= source_vertices)
             fail(SMAP_ERROR_INVALID_ARGUMENT, which + ": source vertex out of range (the source has " +
                                                   std::to_string(source_vertices) + " vertices)");

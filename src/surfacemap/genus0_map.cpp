@@ -11,8 +11,8 @@ namespace smap::surfacemap {
 
 namespace {
 
-conformal::SphereMapResult sphere_map_of(const Mesh& mesh, const char* which, const conformal::SphereMapOptions& options,
-                                         const Progress& progress) {
+conformal::SphereMapResult sphere_map_of(const Mesh& mesh, const char* which,
+                                         const conformal::SphereMapOptions& options, const Progress& progress) {
     try {
         const Connectivity connectivity(mesh);
         return conformal::sphere_map(mesh, connectivity, options, progress);
@@ -28,8 +28,8 @@ SphereMapSummary summary_of(const conformal::SphereMapResult& r) {
 
 }  // namespace
 
-Genus0Map map_genus0(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target, const Genus0Options& options,
-                     const Progress& progress) {
+Genus0Map map_genus0(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,
+                     const Genus0Options& options, const Progress& progress) {
     if (!source || !target) fail(SMAP_ERROR_INVALID_ARGUMENT, "genus-0 map: missing mesh");
     check_landmarks(options.landmarks, source->vertex_count(), target->vertex_count());
     Genus0Stats stats;

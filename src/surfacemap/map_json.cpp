@@ -39,8 +39,9 @@ std::vector<SurfacePoint> parse_points(const nlohmann::json& document, const cha
     if (!faces.is_array() || !bary.is_array())
         fail(SMAP_ERROR_PARSE, std::string("MAP.json: ") + key + " needs arrays \"face\" and \"barycentric\"");
     if (faces.size() != size_t(expected) || bary.size() != size_t(expected))
-        fail(SMAP_ERROR_PARSE, std::string("MAP.json: ") + key + " has " + std::to_string(faces.size()) + " faces and " +
-                                   std::to_string(bary.size()) + " coordinates, expected " + std::to_string(expected));
+        fail(SMAP_ERROR_PARSE, std::string("MAP.json: ") + key + " has " + std::to_string(faces.size()) +
+                                   " faces and " + std::to_string(bary.size()) + " coordinates, expected " +
+                                   std::to_string(expected));
     std::vector<SurfacePoint> points(static_cast<size_t>(expected));
     for (size_t i = 0; i < points.size(); ++i) {
         const std::string where = std::string("MAP.json: ") + key + " entry " + std::to_string(i);
@@ -59,7 +60,9 @@ std::vector<SurfacePoint> parse_points(const nlohmann::json& document, const cha
     return points;
 }
 
-nlohmann::ordered_json number(double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); }
+nlohmann::ordered_json number(double x) {
+    return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json();
+}
 
 nlohmann::ordered_json sphere_json(const SphereMapSummary& s) {
     nlohmann::ordered_json j;
@@ -301,7 +304,8 @@ int input_count_of(const nlohmann::json& document, const char* side, int vertex_
 MapTables parse_map_tables(const nlohmann::json& document) {
     if (!document.is_object() || document.value("format", "") != "smap-map")
         fail(SMAP_ERROR_PARSE, "MAP.json: not an smap map (\"format\" must be \"smap-map\")");
-    if (!document.contains("version") || !document["version"].is_number_integer() || document["version"].get<int>() != 1)
+    if (!document.contains("version") || !document["version"].is_number_integer() ||
+        document["version"].get<int>() != 1)
         fail(SMAP_ERROR_UNSUPPORTED_FORMAT, "MAP.json: unsupported version (this library reads version 1)");
     MapTables t;
     t.source_vertex_count = count_of(document, "source", "vertex_count");
@@ -322,7 +326,8 @@ std::vector<Landmark> parse_landmarks(const std::string& text) {
     } catch (const nlohmann::json::parse_error& e) {
         fail(SMAP_ERROR_PARSE, std::string("landmarks: not valid JSON (") + e.what() + ")");
     }
-    if (!document.is_array()) fail(SMAP_ERROR_PARSE, "landmarks: expected an array of [source_vertex, target_vertex] pairs");
+    if (!document.is_array())
+        fail(SMAP_ERROR_PARSE, "landmarks: expected an array of [source_vertex, target_vertex] pairs");
     std::vector<Landmark> landmarks;
     for (size_t i = 0; i < document.size(); ++i) {
         const nlohmann::json& pair = document[i];
@@ -332,7 +337,8 @@ std::vector<Landmark> parse_landmarks(const std::string& text) {
             return pair[k].get<int>();
         };
         if (!pair.is_array() || pair.size() != 2)
-            fail(SMAP_ERROR_PARSE, "landmarks: entry " + std::to_string(i) + " is not a [source_vertex, target_vertex] pair");
+            fail(SMAP_ERROR_PARSE,
+                 "landmarks: entry " + std::to_string(i) + " is not a [source_vertex, target_vertex] pair");
         landmarks.push_back(Landmark{index(0), index(1)});
     }
     return landmarks;

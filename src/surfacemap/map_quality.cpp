@@ -147,7 +147,8 @@ std::vector<Vec3> image_reference_normals(const SurfaceMap& map, const Connectiv
         }
         const SurfacePoint* corners[3] = {&p0, &p1, &p2};
         if (const std::optional<int> sign = orientation_across_edge(target, target_connectivity, corners)) {
-            const Vec3 chord = (image[size_t(t[1])] - image[size_t(t[0])]).cross(image[size_t(t[2])] - image[size_t(t[0])]);
+            const Vec3 chord =
+                (image[size_t(t[1])] - image[size_t(t[0])]).cross(image[size_t(t[2])] - image[size_t(t[0])]);
             out[f] = *sign > 0 ? chord : Vec3(-chord);
             continue;
         }
@@ -203,7 +204,8 @@ MapQuality map_quality(const SurfaceMap& map) {
 
     double image_area = 0.0;
     for (const Face& f : source.faces)
-        image_area += 0.5 * (image[size_t(f[1])] - image[size_t(f[0])]).cross(image[size_t(f[2])] - image[size_t(f[0])]).norm();
+        image_area +=
+            0.5 * (image[size_t(f[1])] - image[size_t(f[0])]).cross(image[size_t(f[2])] - image[size_t(f[0])]).norm();
     q.area_ratio = image_area / total_area(target);
     q.conformal_energy_ratio = image_area > 0.0 ? q.harmonic_energy / image_area : INFINITY;
 

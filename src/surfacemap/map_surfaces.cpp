@@ -222,14 +222,16 @@ BuiltMap pants_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
     PantsMapOptions pants;
     for (const Landmark& l : options.genus0.landmarks) pants.markers.push_back({l.source_vertex, l.target_vertex});
     pants.order = options.pants_order;
+    pants.pairing = options.pairing;
     pants.fold_refinement_rounds = options.genus0.fold_refinement_rounds;
     PantsMap r = map_by_pants(*source, *target, pants, progress);
-    int cuts = 0;
-    for (const pants::Cycle& c : r.source.cycles) cuts += c.kind == pants::CycleKind::Cut;
+    int cuts = 0;  // cycles inside the surface: cuts, waists, handle cycles
+    for (const pants::Cycle& c : r.source.cycles)
+        cuts += c.kind != pants::CycleKind::Boundary && c.kind != pants::CycleKind::Punch;
     BuiltMap built{std::move(r.map),
                    nlohmann::ordered_json::object(),
                    "pants map: " + std::to_string(r.source.pants.size()) + " pants and " + std::to_string(cuts) +
-                       " cuts per surface, " + std::to_string(pants.markers.size()) + " markers, " +
+                       " cycles between them per surface, " + std::to_string(pants.markers.size()) + " markers, " +
                        std::to_string(2 * r.source.pants.size()) + " hexagons on each",
                    nlohmann::ordered_json::object(),
                    {},

@@ -93,8 +93,9 @@ MoebiusFit fit_moebius(const std::vector<Vec3>& source, const std::vector<Vec3>&
                 Eigen::Matrix<double, 8, 1> xp = x0, xm = x0;
                 xp[k] += h;
                 xm[k] -= h;
-                J.col(k) = (residuals(from_parameters(xp), source, target) -
-                            residuals(from_parameters(xm), source, target)) / (2.0 * h);
+                J.col(k) =
+                    (residuals(from_parameters(xp), source, target) - residuals(from_parameters(xm), source, target)) /
+                    (2.0 * h);
             }
             const Eigen::Matrix<double, 8, 8> JtJ = J.transpose() * J;
             const Eigen::Matrix<double, 8, 1> g = J.transpose() * r;

@@ -8,6 +8,8 @@
 #include "mesh/editing.h"
 #include "mesh/topology_summary.h"
 #include "surfacemap/fold_refinement.h"
+#include "surfacemap/homotopy_class.h"
+#include "surfacemap/spatial_alignment.h"
 #include "surfacemap/layout_overlay.h"
 #include "surfacemap/map_json.h"
 #include "topology/intersection_number.h"
@@ -51,6 +53,9 @@ struct SlicedDecomposition {
     std::vector<int> to_unsliced;          // per vertex of the sliced mesh, the decomposition mesh's vertex
     std::vector<int> twin_cycle;           // per cycle, the other side of a sliced handle cycle, or -1
     std::vector<int> twin_vertex;          // per vertex, its copy across a sliced handle cycle, or -1
+    // Per handle, the orientation its cycle's first side must have against the handle's
+    // tunnel-class loop (b . cycle, +-1), or 0 where the seams choose (handle_pants_seams).
+    std::vector<int> required_sides;
 };
 
 SlicedDecomposition slice_handle_cycles(const PantsDecomposition& d) {
@@ -99,6 +104,7 @@ public:
           twin_cycle_(std::move(sliced.twin_cycle)),
           twin_vertex_(std::move(sliced.twin_vertex)),
           to_unsliced_(std::move(sliced.to_unsliced)),
+          required_sides_(std::move(sliced.required_sides)),
           unsliced_(sliced.unsliced ? std::make_shared<const Connectivity>(*sliced.unsliced) : nullptr) {
         twin_cycle_.resize(d_.cycles.size(), -1);
         twin_vertex_.resize(size_t(mesh_->vertex_count()), -1);
@@ -159,6 +165,8 @@ public:
 
     const PantsDecomposition& decomposition() const { return d_; }
     const std::shared_ptr<const Mesh>& mesh() const { return mesh_; }
+    // Per handle, the orientation of its cycle's first side against its tunnel-class loop.
+    const std::vector<int>& sides() const { return sides_; }
     const std::vector<std::array<std::vector<int>, 3>>& seams() const { return seams_; }
     int cotangent_hexagons() const { return cotangent_; }
     int mean_value_hexagons() const { return mean_value_; }
@@ -504,15 +512,30 @@ private:
         const auto total = [&](const Seams& seams) {
             return length_of(seams[0]) + length_of(seams[1]) + length_of(seams[2]);
         };
+        const int handle = d_.cycles[size_t(cycles[1])].origin;
+        const auto side_sign = [&](int cycle) {
+            std::vector<int> loop = d_.cycles[size_t(cycle)].vertices;
+            for (int& v : loop) v = to_unsliced_[size_t(v)];
+            loop.push_back(loop.front());
+            return topology::intersection_number(*unsliced_, reference, loop);
+        };
+        const int as_given_sign = side_sign(cycles[1]);
+        const int required = size_t(handle) < required_sides_.size() ? required_sides_[size_t(handle)] : 0;
         Seams kept, swapped;
-        const bool as_given = seams_with(cycles[1], cycles[2], kept);
-        const bool other_way = seams_with(cycles[2], cycles[1], swapped);
+        // A required orientation (the partner's, through the pairing's sign) leaves one choice.
+        const bool as_given = (required == 0 || required == as_given_sign) && seams_with(cycles[1], cycles[2], kept);
+        const bool other_way =
+            (required == 0 || required == -as_given_sign) && seams_with(cycles[2], cycles[1], swapped);
+        int sign = as_given_sign;
         if (other_way && (!as_given || total(swapped) < total(kept))) {
             swap_sides(cycles[1], cycles[2]);
             kept = swapped;
+            sign = -as_given_sign;
         } else if (!as_given) {
             commit(1, {});
         }
+        sides_.resize(std::max<size_t>(sides_.size(), size_t(handle) + 1), 0);
+        sides_[size_t(handle)] = sign;
         for (int j = 0; j < 3; ++j) commit(j, kept[size_t(j)]);
         (void)k;
     }
@@ -804,6 +827,7 @@ private:
     Connectivity c_;
     const char* which_;
     std::vector<int> twin_cycle_, twin_vertex_, to_unsliced_;
+    std::vector<int> required_sides_, sides_;
     std::shared_ptr<const Connectivity> unsliced_;
     std::vector<int> on_cycle_, cycle_position_;
     std::vector<std::array<std::vector<int>, 3>> seams_;
@@ -1001,6 +1025,32 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
         to.markers.push_back(t);
     }
     so.order = to.order = options.order;
+    // Genus >= 1: which target handle each source handle's patch goes onto, by the caller's
+    // pairing or by position (the handles' tunnel loops matched after aligning the shapes).
+    std::string pairing_text_used, pairing_origin;
+    std::vector<int> pairing_signs;
+    {
+        const Connectivity sc(source), tc(target);
+        const TopologySummary st = summarize_topology(source, sc), tt = summarize_topology(target, tc);
+        if (st.component_count == 1 && tt.component_count == 1 && st.genus >= 1 && st.genus == tt.genus &&
+            st.boundary_loop_count == 0 && tt.boundary_loop_count == 0) {
+            const HomologyBasis sb = homology_basis(source, sc, progress.sub(0.0, 0.15));
+            const HomologyBasis tb = homology_basis(target, tc, progress.sub(0.15, 0.3));
+            HandlePairing pairing;
+            if (!options.pairing.empty()) {
+                pairing = pairing_from_signed(options.pairing, int(st.genus));
+                pairing_origin = "caller";
+            } else {
+                pairing = positional_pairing(source, sb, target, tb, align_in_space(source, target));
+                pairing_origin = "positional";
+            }
+            pairing_text_used = pairing_text(pairing);
+            pairing_signs = pairing.sign;
+            so.loops = std::make_shared<const topology::HandleTunnelLoops>(sb.loops);
+            to.loops = std::make_shared<const topology::HandleTunnelLoops>(tb.loops);
+            to.handle_order = pairing.handle;
+        }
+    }
     const auto decompose = [&](const Mesh& mesh, const pants::DecompositionOptions& o, const char* which,
                                const Progress& part) {
         try {
@@ -1009,8 +1059,8 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
             fail(e.status(), std::string("the ") + which + ": " + e.what());
         }
     };
-    PantsDecomposition ds = decompose(source, so, "source", progress.sub(0.0, 0.3));
-    PantsDecomposition dt = decompose(target, to, "target", progress.sub(0.3, 0.6));
+    PantsDecomposition ds = decompose(source, so, "source", progress.sub(0.3, 0.45));
+    PantsDecomposition dt = decompose(target, to, "target", progress.sub(0.45, 0.6));
     if (ds.boundary_count != dt.boundary_count)
         fail(SMAP_ERROR_WRONG_TOPOLOGY, "the source has " + std::to_string(ds.boundary_count) +
                                             " boundaries and the target " + std::to_string(dt.boundary_count) +
@@ -1026,6 +1076,10 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
     SlicedDecomposition sliced_source = slice_handle_cycles(ds), sliced_target = slice_handle_cycles(dt);
     const std::vector<int> source_back = sliced_source.to_unsliced, target_back = sliced_target.to_unsliced;
     auto a = std::make_shared<PantsSurface>(std::move(sliced_source), "source");
+    // The target's handle cycles run as the source's do under the pairing: its sign times the
+    // source's orientation, so that a handle is not mapped turned by half against its waist.
+    for (size_t i = 0; i < pairing_signs.size() && i < a->sides().size(); ++i)
+        sliced_target.required_sides.push_back(pairing_signs[i] * a->sides()[i]);
     auto b = std::make_shared<PantsSurface>(std::move(sliced_target), "target");
     const std::vector<std::array<Vec2, 6>> polygons = shared_polygons(a->side_lengths(), b->side_lengths());
     a->lay_out(polygons);
@@ -1052,6 +1106,8 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
                     unsliced_seams(b->seams(), target_back),
                     a->cotangent_hexagons() + b->cotangent_hexagons(),
                     a->mean_value_hexagons() + b->mean_value_hexagons(),
+                    std::string(),
+                    std::string(),
                     nlohmann::ordered_json::object()};
     result.report["decompositions"] = {{"source", pants::decomposition_json(result.source)},
                                        {"target", pants::decomposition_json(result.target)}};
@@ -1061,6 +1117,10 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
     result.report["seams"] = {{"source", seam_lengths(result.source.mesh, result.source_seams)},
                               {"target", seam_lengths(result.target.mesh, result.target_seams)}};
     result.report["fold_refinement"] = fold_refinement_json(refinement);
+    result.pairing = pairing_text_used;
+    result.pairing_origin = pairing_origin;
+    if (!pairing_text_used.empty())
+        result.report["pairing"] = {{"pairing", pairing_text_used}, {"origin", pairing_origin}};
     progress.report(1.0);
     return result;
 }

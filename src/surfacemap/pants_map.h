@@ -58,6 +58,10 @@ namespace smap::surfacemap {
 struct PantsMapOptions {
     std::vector<std::pair<int, int>> markers;  // (source vertex, target vertex), punched on both
     std::vector<int> order;                    // the decompositions' queue order (empty: by index)
+    // Genus >= 1: per source handle its target handle, signed and 1-based (homotopy_class.h's
+    // pairing; the sign is the handle's orientation, which the map takes from the seams); empty:
+    // the positional pairing of the two shapes aligned in space.
+    std::vector<int> pairing;
     // Rounds of refine_where_folded (fold_refinement.h) on the source where straight 3D image
     // triangles fold: a hexagon face is cut into its cells with the partner hexagon's layout
     // triangles (cap faces are not cut); 0 keeps the map as laid out.
@@ -71,7 +75,9 @@ struct PantsMap {
     // pants's cycles[0] to cycles[1], cycles[1] to cycles[2], cycles[2] to cycles[0]).
     std::vector<std::array<std::vector<int>, 3>> source_seams, target_seams;
     int cotangent_hexagons = 0, mean_value_hexagons = 0;  // weights the hexagon layouts used
-    // {"decompositions", "hexagons", "seams", "fold_refinement"}
+    std::string pairing;         // genus >= 1: the handle pairing used ("2,-1", homotopy_class.h)
+    std::string pairing_origin;  // "caller" or "positional"
+    // {"decompositions", "hexagons", "seams", "fold_refinement", "pairing"}
     nlohmann::ordered_json report;
 };
 

@@ -25,12 +25,13 @@ RefinementLink::RefinementLink(std::shared_ptr<const Mesh> input, std::shared_pt
                                            std::to_string(in.vertex_count()) + " vertices)");
     for (int v = 0; v < in.vertex_count(); ++v)
         if (fine.positions[size_t(v)] != in.positions[size_t(v)])
-            fail(SMAP_ERROR_SIZE_MISMATCH, "refinement link: refined vertex " + std::to_string(v) +
-                                               " is not at the input vertex of that index");
+            fail(SMAP_ERROR_SIZE_MISMATCH,
+                 "refinement link: refined vertex " + std::to_string(v) + " is not at the input vertex of that index");
     for (int parent : refinement_->parent_face)
         if (parent < 0 || parent >= input_faces)
             fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, "refinement link: parent face " + std::to_string(parent) +
-                                                    " is not one of the " + std::to_string(input_faces) + " input faces");
+                                                    " is not one of the " + std::to_string(input_faces) +
+                                                    " input faces");
 
     // Parents of each refined vertex: a vertex in faces of two parents lies on their common edge
     // (or corner), so its coordinates for the parent corners off that edge are exactly zero.
@@ -103,8 +104,9 @@ Location RefinementLink::a_to_b(const SurfacePoint& p) const {
             best.point = SurfacePoint{g, own};
         }
     }
-    if (best.point.face < 0) fail(SMAP_ERROR_BAD_GEOMETRY, "refinement link: input face " + std::to_string(p.face) +
-                                                               " has no refined face of positive area");
+    if (best.point.face < 0)
+        fail(SMAP_ERROR_BAD_GEOMETRY,
+             "refinement link: input face " + std::to_string(p.face) + " has no refined face of positive area");
     // The cells tile their parent, so one holds the point up to rounding of the inverse.
     best.inside = best_score >= -1e-9;
     Vec3 b = best.point.bary.cwiseMax(0.0);

@@ -90,7 +90,8 @@ SurfaceMap::SurfaceMap(std::vector<Step> steps) : steps_(std::move(steps)) {
 }
 
 void SurfaceMap::build_tables() {
-    auto run = [&](const std::vector<SurfacePoint>& starts, bool backwards, std::vector<SurfacePoint>& out, int& misses) {
+    auto run = [&](const std::vector<SurfacePoint>& starts, bool backwards, std::vector<SurfacePoint>& out,
+                   int& misses) {
         out.resize(starts.size());
         misses = 0;
         for (size_t v = 0; v < starts.size(); ++v) {
@@ -128,8 +129,9 @@ SurfaceMap SurfaceMap::chain(std::vector<Step> steps) {
         const auto& joined_from = before.reversed ? before.link->mesh_a() : before.link->mesh_b();
         const auto& joined_to = after.reversed ? after.link->mesh_b() : after.link->mesh_a();
         if (joined_from != joined_to)
-            fail(SMAP_ERROR_SIZE_MISMATCH, "surface map: link " + std::to_string(i) + " does not start on the mesh link " +
-                                               std::to_string(i - 1) + " ends on");
+            fail(SMAP_ERROR_SIZE_MISMATCH, "surface map: link " + std::to_string(i) +
+                                               " does not start on the mesh link " + std::to_string(i - 1) +
+                                               " ends on");
     }
     SurfaceMap m(std::move(steps));
     m.build_tables();
@@ -172,7 +174,8 @@ std::vector<Vec3> SurfaceMap::image_positions() const {
 
 SurfaceMap compose(const SurfaceMap& first, const SurfaceMap& second) {
     if (!same_mesh(first.target_ptr(), second.source_ptr()))
-        fail(SMAP_ERROR_SIZE_MISMATCH, "compose: the first map's target (" + std::to_string(first.target().vertex_count()) +
+        fail(SMAP_ERROR_SIZE_MISMATCH, "compose: the first map's target (" +
+                                           std::to_string(first.target().vertex_count()) +
                                            " vertices) is not the second map's source (" +
                                            std::to_string(second.source().vertex_count()) + " vertices)");
     std::vector<SurfaceMap::Step> steps = first.steps_;

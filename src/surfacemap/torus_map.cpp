@@ -31,8 +31,8 @@ FlatTorus::FlatTorus(std::shared_ptr<const Mesh> mesh, const uniformization::Uni
     // The genus first: it is cheap, and a hyperbolic uniformization would be wasted.
     const int genus = uniformization::closed_surface_genus(*mesh_);
     if (genus != 1)
-        fail(SMAP_ERROR_WRONG_TOPOLOGY, "the surface has genus " + std::to_string(genus) +
-                                            "; the flat-torus map needs genus 1");
+        fail(SMAP_ERROR_WRONG_TOPOLOGY,
+             "the surface has genus " + std::to_string(genus) + "; the flat-torus map needs genus 1");
     const uniformization::Uniformization u = uniformization::uniformize(*mesh_, options, progress.sub(0.0, 0.9));
     if (u.subdivision_vertices > 0) {
         auto refinement = std::make_shared<CommonSubdivision>();

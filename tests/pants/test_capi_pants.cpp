@@ -111,6 +111,22 @@ TEST_SUITE("pants") {
             CHECK(three[2] == int32_t(k));
         }
         smap_decomposition_destroy(d);
+        // The handle order, a field the first pants header lacked: filled by the sized default.
+        smap_decomposition_options sized;
+        REQUIRE(smap_decomposition_options_default_sized(&sized, sizeof sized) == SMAP_OK);
+        const int32_t swapped[2] = {1, 0}, twice[2] = {0, 0};
+        sized.handle_order = swapped;
+        sized.handle_order_count = 2;
+        d = nullptr;
+        REQUIRE(smap_decomposition_create(m.mesh, &sized, nullptr, nullptr, &d) == SMAP_OK);
+        CHECK(smap_decomposition_pants_count(d, &pants) == SMAP_OK);
+        CHECK(pants == 2);
+        smap_decomposition_destroy(d);
+        sized.handle_order = twice;
+        d = nullptr;
+        CHECK(smap_decomposition_create(m.mesh, &sized, nullptr, nullptr, &d) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(std::string(smap_last_error()).find("handle order must list each of the 2 handles once") !=
+              std::string::npos);
 
         // The pants map of the surface onto itself is the identity, certified.
         smap_map_options mo;

@@ -450,6 +450,28 @@ TEST_SUITE("pants") {
         }
     }
 
+    TEST_CASE("the_handle_order_chooses_which_handle_is_handle_0") {
+        // make_genus_surface(2): one hole at x = -1, the other at x = 1.
+        const Mesh surface = make_genus_surface(2, 24);
+        const auto side = [&](const PantsDecomposition& d, int handle) {
+            double x = 0.0;
+            for (const int v : d.handles[size_t(handle)].a) x += d.mesh.positions[size_t(v)].x();
+            return x > 0.0 ? 1 : -1;
+        };
+        const PantsDecomposition as_found = decompose_into_pants(surface);
+        DecompositionOptions swapped;
+        swapped.handle_order = {1, 0};
+        const PantsDecomposition other = decompose_into_pants(surface, swapped);
+        CHECK(side(as_found, 0) == -side(as_found, 1));
+        CHECK(side(other, 0) == side(as_found, 1));
+        CHECK(side(other, 1) == side(as_found, 0));
+        check_decomposition(surface, other, 2);
+        std::string message;
+        swapped.handle_order = {1, 1};
+        CHECK(status_of([&] { decompose_into_pants(surface, swapped); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("handle order must list each of the 2 handles once") != std::string::npos);
+    }
+
     TEST_CASE("two_shapes_of_one_genus_get_decompositions_isomorphic_as_labelled_graphs") {
         // Genus 3 as the even slab and as a chain of rings of different sizes, each at two resolutions.
         const std::vector<HandleRing> rings = {{-2.2, 0.0, 1.2}, {0.0, 0.3, 0.9}, {1.9, 0.0, 1.1}};

@@ -130,6 +130,39 @@ TEST_SUITE("pants map") {
         }
     }
 
+    TEST_CASE("two_meshes_of_one_genus_2_surface_map_by_pants_certified_through_the_positional_pairing") {
+        // Resolutions 24 and 32 of the same surface: the handles paired by position (their
+        // order as found differs), each handle cycle run as its partner's.
+        const auto coarse = shared_mesh(make_genus_surface(2, 24));
+        const auto fine = shared_mesh(make_genus_surface(2, 32));
+        MapOptions o;
+        o.method = MapMethod::Pants;
+        const BuiltMap built = map_surfaces(coarse, fine, o);
+        CHECK(built.construction["pairing"]["origin"] == "positional");
+        const SurfaceMap& map = built.map;
+        CHECK(largest_disagreement_at_vertices(map) < 1e-9);
+        const MapQuality q = map_quality(map);
+        INFO(q.verdict);
+        CHECK(q.flipped_triangles == 0);
+        CHECK(q.bijective);
+        CHECK(q.mean_dilatation < 1.5);
+        // Vertices land near themselves (the same surface): within a few edge lengths.
+        const std::vector<Vec3> images = map.image_positions();
+        double mean = 0.0;
+        for (int v = 0; v < coarse->vertex_count(); ++v)
+            mean += (images[size_t(v)] - coarse->positions[size_t(v)]).norm();
+        mean /= coarse->vertex_count();
+        MESSAGE("genus 2, resolution 24 onto 32 by pants (pairing "
+                << built.construction["pairing"]["pairing"].get<std::string>() << "): mean D' " << q.mean_dilatation
+                << ", max D' " << q.max_dilatation << ", mean distance to itself " << mean);
+        CHECK(mean < 0.3);
+        // The caller's pairing is used as given.
+        o.pairing = {1, 2};
+        const BuiltMap given = map_surfaces(coarse, fine, o);
+        CHECK(given.construction["pairing"]["origin"] == "caller");
+        CHECK(given.construction["pairing"]["pairing"] == "1,2");
+    }
+
     TEST_CASE("a_torus_onto_a_squashed_torus_through_one_marker_by_pants_is_certified_and_continuous") {
         const auto torus = shared_mesh(io::load_mesh(source_path("data/checker_torus.glb")));
         const auto squashed = shared_mesh(io::load_mesh(source_path("data/squashed_torus.glb")));

@@ -6,7 +6,9 @@
 //    (the dissertation's Table 1: its 43k-vertex genus-4 statue in 380 s), with the time per
 //    stage (handle pairs, waists, base patch, handle cycles);
 //  - the pants map between a 40k-vertex sphere and a 40k-vertex turned ellipsoid through 3
-//    markers (one pants, two hexagons a side), against the 5 s for a 40k-vertex pair.
+//    markers (one pants, two hexagons a side), and between two meshes of the generated genus-3
+//    surface (40k and 33k vertices, handles paired by position), against the 5 s for a
+//    pair of 40k-vertex genus-3 surfaces.
 // WebAssembly should stay within 2x of native.
 //
 //   bench_pants [--corpus DIR]   (DIR defaults to ../shared/meshes beside the checkout)
@@ -106,6 +108,20 @@ int main(int argc, char** argv) {
                       quality.bijective ? "bijective" : "not certified");
         Row row = measured_row("map", "pants map sphere -> ellipsoid", sphere.vertex_count() + ellipsoid.vertex_count(),
                                t, q);
+        row.ratio = t.seconds / 5.0;
+        table.add(row);
+    }
+    {
+        const Mesh a = sized([](int r) { return make_genus_surface(3, r); }, 4e4);
+        const Mesh b = sized([](int r) { return make_genus_surface(3, r); }, 3.3e4);
+        std::optional<surfacemap::PantsMap> m;
+        const Measurement t = measure([&] { m.emplace(surfacemap::map_by_pants(a, b, {})); });
+        const surfacemap::MapQuality quality = surfacemap::map_quality(m->map);
+        char q[128];
+        std::snprintf(q, sizeof q, "pairing %s; %d flips, mean D' %.3f, %s", m->pairing.c_str(),
+                      quality.flipped_triangles, quality.mean_dilatation,
+                      quality.bijective ? "bijective" : "not certified");
+        Row row = measured_row("map.genus3", "pants map genus 3 -> genus 3", a.vertex_count() + b.vertex_count(), t, q);
         row.ratio = t.seconds / 5.0;
         table.add(row);
     }

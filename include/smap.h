@@ -688,7 +688,9 @@ typedef struct smap_map_options {
     /* smap 0.4: genus >= 2, the homotopy class by a pairing of handles: per source handle its
        target handle, 1-based, negative when the pair (handle and tunnel loop) is reversed, e.g.
        {2, -1}; the loops are the ones smap_map_copy_loop gives. NULL (the default): the closest
-       points' class where they are continuous, else the handles paired by position. */
+       points' class where they are continuous, else the handles paired by position. The pants
+       map (SMAP_MAP_PANTS, genus >= 1) takes it too: which target handle patch each source
+       handle's goes onto (NULL: by position). */
     const int32_t* pairing;
     size_t pairing_count; /* the genus, or 0 */
     /* smap 0.5: feature curves, closed vertex cycles (first vertex not repeated), all of one
@@ -1350,7 +1352,8 @@ SMAP_API smap_status smap_shape_distance(const smap_mesh* first, const smap_mesh
  * if given) form a queue: the first two are joined by the shortest cycle homotopic to their
  * product, which cuts off one pants and joins the queue, until three are left. The same markers
  * and order on two surfaces give the same indexed structure on both; a map through it is
- * smap_map_create's SMAP_MAP_PANTS (genus 0 for now).
+ * smap_map_create's SMAP_MAP_PANTS (its handles paired by smap_map_options.pairing or by
+ * position).
  *
  * Cycles: the B boundaries, then the punches, then the waists, then the cuts in the order they
  * were made, then the handle cycles; each a closed vertex cycle (first vertex not repeated) on the

@@ -38,7 +38,15 @@ void write_pants_glb(const pants::PantsDecomposition& d, const std::string& path
         for (int k = 0; k < 3; ++k)
             for (int i = 0; i < 3; ++i) colours.at(3 * f + size_t(k))[i] = float(c[size_t(i)] / 255.0);
     }
-    io::save_mesh(coloured, path);
+    // The cycles drawn over the pants, in black.
+    io::ScenePart part;
+    part.mesh = &coloured;
+    part.name = "pants";
+    for (const pants::Cycle& cycle : d.cycles)
+        for (size_t i = 0; i < cycle.vertices.size(); ++i)
+            part.lines.push_back({cycle.vertices[i], cycle.vertices[(i + 1) % cycle.vertices.size()]});
+    const std::vector<uint8_t> bytes = io::save_gltf_scene({part}, io::format_from_path(path) == io::Format::Glb);
+    io::write_file(path, bytes.data(), bytes.size());
 }
 
 int run_decompose(const Args& arguments) {

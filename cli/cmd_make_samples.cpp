@@ -49,7 +49,8 @@ int run_make_samples(const Args& arguments) {
     Args args = arguments;
     const std::string size_text = take_option(args, "--texture-size", "512");
     reject_unknown_options(args);
-    if (args.size() != 1) fail(SMAP_ERROR_INVALID_ARGUMENT, "expected DIR, got " + std::to_string(args.size()) + " arguments");
+    if (args.size() != 1)
+        fail(SMAP_ERROR_INVALID_ARGUMENT, "expected DIR, got " + std::to_string(args.size()) + " arguments");
     char* end = nullptr;
     errno = 0;
     const long texture_size = std::strtol(size_text.c_str(), &end, 10);
@@ -104,8 +105,13 @@ int run_make_samples(const Args& arguments) {
 
     // A glTF scene of two nodes, one with a transform, and a JPEG texture (apps/sample_models.h).
     const apps::FigureScene figure = apps::make_figure_scene(18, int(texture_size));
-    const std::vector<uint8_t> scene = io::save_gltf_scene(
-        {{&figure.body, Eigen::Matrix4d::Identity(), "body"}, {&figure.head, figure.head_matrix, "head"}});
+    io::ScenePart body, head;
+    body.mesh = &figure.body;
+    body.name = "body";
+    head.mesh = &figure.head;
+    head.matrix = figure.head_matrix;
+    head.name = "head";
+    const std::vector<uint8_t> scene = io::save_gltf_scene({body, head});
     io::write_file(dir + "/figure_scene.glb", scene.data(), scene.size());
     std::printf("wrote %s/figure_scene.glb (2 nodes: %d + %d faces, JPEG texture)\n", dir.c_str(),
                 figure.body.face_count(), figure.head.face_count());

@@ -8,6 +8,8 @@ export interface DecompositionOptions {
     markers?: ArrayLike<number>;
     /** The queue of boundaries: boundary b is b, marker k is B + k (default that order). */
     order?: ArrayLike<number>;
+    /** Genus >= 1: handle i is pair handleOrder[i] of the handle and tunnel loops (4.4.7). */
+    handleOrder?: ArrayLike<number>;
 }
 
 export type CycleKind = 'boundary' | 'punch' | 'cut' | 'waist' | 'handle';

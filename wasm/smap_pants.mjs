@@ -15,14 +15,18 @@ export class Decomposition extends Handle {
     static destroyFunction = 'smap_decomposition_destroy';
 
     // options: markers [v, ...] (vertices punched as their one-rings), order [...] (the queue of
-    // boundaries: boundary b is b, marker k is B + k; default that order).
+    // boundaries: boundary b is b, marker k is B + k, waist i is B + K + i; default that order),
+    // handleOrder [...] (genus >= 1: handle i is pair handleOrder[i] of the handle and tunnel
+    // loops; default their order).
     static create(mesh, options = {}, onProgress) {
         const rt = this[RUNTIME];
         const markers = Array.from(options.markers ?? [], Number), order = Array.from(options.order ?? [], Number);
+        const handleOrder = Array.from(options.handleOrder ?? [], Number);
         return rt.create('Decomposition', (f, out) => {
             const o = f.inOptions('smap_decomposition_options', {
                 markers: markers.length ? f.inI32(markers) : 0, markerCount: markers.length,
                 order: order.length ? f.inI32(order) : 0, orderCount: order.length,
+                handleOrder: handleOrder.length ? f.inI32(handleOrder) : 0, handleOrderCount: handleOrder.length,
             });
             rt.call('smap_decomposition_create', mesh.handle, o, f.progress(onProgress), 0, out);
         });

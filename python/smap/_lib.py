@@ -197,7 +197,8 @@ class ShapeDistanceReport(Structure):
 
 class DecompositionOptions(Structure):
     _fields_ = [("struct_size", c_size_t), ("markers", c_int32_p), ("marker_count", c_size_t),
-                ("order", c_int32_p), ("order_count", c_size_t)]
+                ("order", c_int32_p), ("order_count", c_size_t),
+                ("handle_order", c_int32_p), ("handle_order_count", c_size_t)]
 
 
 class CycleInfo(Structure):

@@ -28,14 +28,18 @@ class Decomposition(_core.Handle):
     _destroy = "smap_decomposition_destroy"
 
     @classmethod
-    def create(cls, mesh: Mesh, markers: Any = None, order: Any = None,
+    def create(cls, mesh: Mesh, markers: Any = None, order: Any = None, handle_order: Any = None,
                progress: Optional[ProgressFunction] = None) -> "Decomposition":
-        """smap_decomposition_create: markers (vertices punched as their one-rings) and the
-        queue order (boundary b is b, marker k is B + k; default that order)."""
+        """smap_decomposition_create: markers (vertices punched as their one-rings), the queue
+        order (boundary b is b, marker k is B + k, waist i is B + K + i; default that order) and,
+        for genus >= 1, the handle order (handle i is pair handle_order[i] of the handle and
+        tunnel loops; default their order)."""
         opts = _core.options(DecompositionOptions, "smap_decomposition_options_default", {},
-                             skip=("markers", "marker_count", "order", "order_count"))
+                             skip=("markers", "marker_count", "order", "order_count", "handle_order",
+                                   "handle_order_count"))
         keep = []
-        for name, count, values in (("markers", "marker_count", markers), ("order", "order_count", order)):
+        for name, count, values in (("markers", "marker_count", markers), ("order", "order_count", order),
+                                    ("handle_order", "handle_order_count", handle_order)):
             if values is None:
                 continue
             array = _core.ints(values, name=name).ravel()

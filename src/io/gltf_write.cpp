@@ -29,10 +29,10 @@ using Json = GltfBuilder::Json;
 
 // The per-corner data written as vertex attributes, and where each comes from.
 struct Layout {
-    const Channel* uv = nullptr;            // corner
+    const Channel* uv = nullptr;  // corner
     const Channel* corner_normal = nullptr;
     const Channel* vertex_normal = nullptr;
-    std::vector<Vec3> computed_normals;     // when the mesh has no normals
+    std::vector<Vec3> computed_normals;  // when the mesh has no normals
     const Channel* corner_color = nullptr;
     const Channel* vertex_color = nullptr;
     int color_dimension = 0;
@@ -44,11 +44,16 @@ struct Layout {
         const size_t v = size_t(mesh.faces[corner / 3][corner % 3]);
         if (uv) std::copy_n(uv->at(corner), 2, out + uv_offset);
         float* n = out + normal_offset;
-        if (corner_normal) std::copy_n(corner_normal->at(corner), 3, n);
-        else if (vertex_normal) std::copy_n(vertex_normal->at(v), 3, n);
-        else for (int k = 0; k < 3; ++k) n[k] = float(computed_normals[v][k]);
-        if (corner_color) std::copy_n(corner_color->at(corner), color_dimension, out + color_offset);
-        else if (vertex_color) std::copy_n(vertex_color->at(v), color_dimension, out + color_offset);
+        if (corner_normal)
+            std::copy_n(corner_normal->at(corner), 3, n);
+        else if (vertex_normal)
+            std::copy_n(vertex_normal->at(v), 3, n);
+        else
+            for (int k = 0; k < 3; ++k) n[k] = float(computed_normals[v][k]);
+        if (corner_color)
+            std::copy_n(corner_color->at(corner), color_dimension, out + color_offset);
+        else if (vertex_color)
+            std::copy_n(vertex_color->at(v), color_dimension, out + color_offset);
     }
 };
 
@@ -64,7 +69,8 @@ Layout make_layout(const Mesh& mesh) {
         if (!layout.vertex_color) layout.vertex_color = usable(mesh.vertex_attributes.find(kChannelColor), d);
     }
     if (layout.corner_color) layout.vertex_color = nullptr;
-    if (const Channel* c = layout.corner_color ? layout.corner_color : layout.vertex_color) layout.color_dimension = c->dimension;
+    if (const Channel* c = layout.corner_color ? layout.corner_color : layout.vertex_color)
+        layout.color_dimension = c->dimension;
     int offset = 0;
     if (layout.uv) {
         layout.uv_offset = offset;
@@ -81,9 +87,9 @@ Layout make_layout(const Mesh& mesh) {
 }
 
 struct SplitMesh {
-    std::vector<int> source;       // original vertex of each output vertex
-    std::vector<float> attributes; // layout.width floats per output vertex
-    std::vector<uint32_t> indices; // per corner
+    std::vector<int> source;        // original vertex of each output vertex
+    std::vector<float> attributes;  // layout.width floats per output vertex
+    std::vector<uint32_t> indices;  // per corner
 };
 
 SplitMesh split_vertices(const Mesh& mesh, const Layout& layout) {
@@ -171,7 +177,8 @@ Json mesh_primitive(GltfBuilder& out, const Mesh& mesh, SceneMaterials& material
             const float x = float(p[k]);
             if (!std::isfinite(x))
                 fail(SMAP_ERROR_INVALID_ARGUMENT, "vertex " + std::to_string(split.source[o]) + " has coordinate " +
-                                                      std::to_string(p[k]) + ", outside the 32-bit float range glTF stores");
+                                                      std::to_string(p[k]) +
+                                                      ", outside the 32-bit float range glTF stores");
             positions[3 * o + size_t(k)] = x;
         }
         Vec3 n(a[layout.normal_offset], a[layout.normal_offset + 1], a[layout.normal_offset + 2]);
@@ -188,13 +195,42 @@ Json mesh_primitive(GltfBuilder& out, const Mesh& mesh, SceneMaterials& material
     attributes["NORMAL"] = out.add_float_accessor(normals, 3, false);
     if (layout.uv) attributes["TEXCOORD_0"] = out.add_float_accessor(uvs, 2, false);
     if (layout.color_dimension) attributes["COLOR_0"] = out.add_float_accessor(colors, layout.color_dimension, false);
-    Json primitive = {{"attributes", attributes}, {"indices", out.add_index_accessor(split.indices, uint32_t(count))}, {"mode", 4}};
+    Json primitive = {
+        {"attributes", attributes}, {"indices", out.add_index_accessor(split.indices, uint32_t(count))}, {"mode", 4}};
     // A texture needs texture coordinates to be sampled (validators reject it otherwise).
     if (layout.uv) {
         const int material = materials.material_for(out, mesh);
         if (material >= 0) primitive["material"] = material;
     }
     return primitive;
+}
+
+// A part's curves as a LINES primitive over the vertices they use, each segment's two ends.
+Json line_primitive(GltfBuilder& out, const ScenePart& part) {
+    const Mesh& mesh = *part.mesh;
+    std::vector<int> index_of(size_t(mesh.vertex_count()), -1);
+    std::vector<float> positions, colours;
+    std::vector<uint32_t> indices;
+    for (const std::array<int, 2>& segment : part.lines)
+        for (const int v : segment) {
+            if (v < 0 || v >= mesh.vertex_count())
+                fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, "a line of the scene ends at vertex " + std::to_string(v) +
+                                                        ", outside the mesh's " + std::to_string(mesh.vertex_count()));
+            if (index_of[size_t(v)] < 0) {
+                index_of[size_t(v)] = int(positions.size() / 3);
+                for (int k = 0; k < 3; ++k) {
+                    positions.push_back(float(mesh.positions[size_t(v)][k]));
+                    colours.push_back(part.line_colour[size_t(k)]);
+                }
+            }
+            indices.push_back(uint32_t(index_of[size_t(v)]));
+        }
+    Json attributes;
+    attributes["POSITION"] = out.add_float_accessor(positions, 3, true);
+    attributes["COLOR_0"] = out.add_float_accessor(colours, 3, false);
+    return {{"attributes", attributes},
+            {"indices", out.add_index_accessor(indices, uint32_t(positions.size() / 3))},
+            {"mode", 1}};
 }
 
 }  // namespace
@@ -230,6 +266,7 @@ std::vector<uint8_t> save_gltf_scene(const std::vector<ScenePart>& parts, bool b
             node["matrix"] = matrix;
         }
         mesh_json["primitives"] = Json::array({detail::mesh_primitive(out, *part.mesh, materials)});
+        if (!part.lines.empty()) mesh_json["primitives"].push_back(detail::line_primitive(out, part));
         meshes.push_back(mesh_json);
         nodes.push_back(node);
         roots.push_back(i);
@@ -247,7 +284,9 @@ std::vector<uint8_t> save_gltf_scene(const std::vector<ScenePart>& parts, bool b
 namespace smap::io::detail {
 
 std::vector<uint8_t> save_gltf(const Mesh& mesh, bool binary) {
-    return save_gltf_scene({ScenePart{&mesh, Eigen::Matrix4d::Identity(), {}}}, binary);
+    ScenePart part;
+    part.mesh = &mesh;
+    return save_gltf_scene({part}, binary);
 }
 
 }  // namespace smap::io::detail

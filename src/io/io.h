@@ -37,6 +37,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -93,6 +94,10 @@ struct ScenePart {
     const Mesh* mesh = nullptr;
     Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();
     std::string name;
+    // Curves to draw on the part, as segments between its vertices: a second primitive of the
+    // part's glTF mesh, of glTF LINES, in line_colour (linear RGB in [0, 1], as COLOR_0).
+    std::vector<std::array<int, 2>> lines;
+    std::array<float, 3> line_colour{0.0f, 0.0f, 0.0f};
 };
 // A .glb (binary) or .gltf of the parts as root nodes of one scene; parts that share a texture
 // image share its material.

@@ -232,6 +232,18 @@ if run 0 decompose genus2_dec.obj -o dec_g2.json --glb pants_g2.glb; then
         '[p["cycles"] for p in r["pants"]] == [[0, 1, 1], [0, 2, 2]]' \
         'all(c["left"] == c["right"] for c in r["cycles"][1:])' 'len(r["handles"]) == 2' \
         'sorted(set(r["face_pants"])) == [0, 1]'
+    # The GLB: the pants as colours and the cycles as one LINES primitive, a segment per cycle edge.
+    python3 - pants_g2.glb dec_g2.json <<'PY' || fail "pants_g2.glb has no LINES primitive of the cycles"
+import json, struct, sys
+data = open(sys.argv[1], "rb").read()
+length = struct.unpack_from("<I", data, 12)[0]
+gltf = json.loads(data[20:20 + length])
+primitives = gltf["meshes"][0]["primitives"]
+edges = sum(len(c["path"]) for c in json.load(open(sys.argv[2]))["cycles"])
+assert [p["mode"] for p in primitives] == [4, 1], primitives
+assert gltf["accessors"][primitives[1]["indices"]]["count"] == 2 * edges
+PY
+    checks=$((checks + 1))
 fi
 run 0 generate torus torus_dec.obj --resolution 24
 run 1 decompose torus_dec.obj -o dec_t.json && expect_stderr 'give 1 more marker'
@@ -347,7 +359,7 @@ fi
 # Every GLB the commands wrote passes the Khronos validator (when npm ci has installed it).
 if [ -d "$ROOT/node_modules/gltf-validator" ]; then
     checks=$((checks + 1))
-    node "$ROOT/tests/gltf_validate.mjs" transfer.glb baked.glb morph.glb torus_morph.glb torus_transfer.glb genus2_morph.glb \
+    node "$ROOT/tests/gltf_validate.mjs" transfer.glb baked.glb morph.glb torus_morph.glb torus_transfer.glb genus2_morph.glb pants.glb pants_g2.glb \
         samples/checker_genus2.glb samples/bent_genus3.glb genus2_transfer.glb genus3_transfer.glb || fail "the glTF validator rejected a GLB"
 fi
 

@@ -258,6 +258,10 @@ test('a sphere cut into pants at five markers, and the pants map onto itself is 
         assert.deepEqual(g.cycles().map((c) => c.kind), ['waist', 'handle', 'handle']);
         assert.deepEqual([g.pantsCycles(0), g.pantsCycles(1)], [[0, 1, 1], [0, 2, 2]]);
         assert.equal(g.cycles()[1].left, g.cycles()[1].right);
+        const swapped = smap.Decomposition.create(genus2, { handleOrder: [1, 0] });
+        assert.equal(swapped.pantsCount, 2);
+        swapped.dispose();
+        assert.throws(() => smap.Decomposition.create(genus2, { handleOrder: [0, 0] }), /handle order must list/);
     } finally {
         g.dispose();
         genus2.dispose();

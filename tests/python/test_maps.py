@@ -285,6 +285,14 @@ def test_pants_decomposition_of_a_closed_genus_2_surface_cuts_around_its_two_han
                 # The one boundary loop is the waist: every edge with one face here is on it.
                 rim = {v for e, n in edges.items() if n == 1 for v in e}
                 assert rim == set(d.cycle(0).tolist())
+    # The handle order swaps which handle is handle 0: its loops lie on the other side of x = 0.
+    with smap.Decomposition.create(surface) as d, smap.Decomposition.create(surface, handle_order=[1, 0]) as e:
+        first = d.report()["handles"][0]["a"]
+        swapped = e.report()["handles"][0]["a"]
+        with d.mesh() as m, e.mesh() as n:
+            assert np.sign(m.vertices[first, 0].mean()) == -np.sign(n.vertices[swapped, 0].mean())
+    with pytest.raises(ValueError, match="handle order must list each of the 2 handles once"):
+        smap.Decomposition.create(surface, handle_order=[0, 0])
     # Mapped onto itself through the decomposition: the identity, certified.
     with smap.SurfaceMap.create(surface, surface, method=smap.MapMethod.PANTS) as f:
         assert f.quality().bijective

@@ -63,11 +63,20 @@ std::string handle_name(int i) { return "handle " + std::to_string(i); }
 std::vector<int> class_representative(const Connectivity& c, const std::vector<double>& lengths,
                                       const topology::IntersectionCocycles& cocycles, const std::vector<int>& loop,
                                       const std::vector<int>& meeting, const std::vector<char>& blocked,
-                                      const std::string& what) {
+                                      const std::string& what, bool again = false) {
     const std::vector<int> open = without_repeat(loop);
-    if (stays_clear(open, blocked) && visits_each_once(open)) return open;
+    const bool usable = stays_clear(open, blocked) && visits_each_once(open);
+    if (!again && usable) return open;
     topology::CycleSearch search;
     search.state_budget = kStatesPerVertex * long(c.vertex_count());
+    // Traced again: only walks cheaper than the loop itself are searched (a bound that keeps the
+    // meet-in-the-middle search within half its length), and the loop stays if none is.
+    if (usable) {
+        const std::vector<int> closed = with_repeat(open);
+        double cost = 0.0;
+        for (size_t k = 1; k < closed.size(); ++k) cost += lengths[size_t(find_edge(c, closed[k - 1], closed[k]))];
+        search.upper_bound = cost * (1.0 + 1e-12);
+    }
     search.allowed.resize(blocked.size());
     for (size_t v = 0; v < blocked.size(); ++v) search.allowed[v] = !blocked[v];
     std::vector<int> starts;
@@ -77,6 +86,7 @@ std::vector<int> class_representative(const Connectivity& c, const std::vector<d
     if (!starts.empty())
         found = topology::shortest_homologous_cycle(c, lengths, cocycles, cocycles.numbers(c, with_repeat(open)),
                                                     starts, search);
+    if (usable && (found.cycle.empty() || !found.simple)) return open;
     if (found.cycle.empty() || !found.simple)
         fail(SMAP_ERROR_BAD_GEOMETRY, "pants decomposition: no simple " + what +
                                           " of its class stays clear of the handles before it and of the markers' "
@@ -150,6 +160,26 @@ std::vector<int> path_across(const Mesh& surface, const Connectivity& c, const s
     return best;
 }
 
+// A metric (one weight per edge of c) made up to the tie-break's strength cheaper along its
+// reference curve: by the mean of its ends' distances to the curve's nearest point, the discount
+// fading out at the radius. An edge both of whose ends are curve points gets all of it, so the
+// curve's own edges, where it is a cycle of this mesh, are cheaper than any other's.
+std::vector<double> pulled(std::vector<double> metric, const Mesh& mesh, const Connectivity& c, const TieBreak& tie) {
+    if (tie.curve.empty()) return metric;
+    std::vector<double> distance(size_t(mesh.vertex_count()));
+    for (int v = 0; v < mesh.vertex_count(); ++v) {
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const Vec3& p : tie.curve) nearest = std::min(nearest, (mesh.positions[size_t(v)] - p).squaredNorm());
+        distance[size_t(v)] = std::sqrt(nearest);
+    }
+    for (int e = 0; e < c.edge_count(); ++e) {
+        const int h = c.edge_halfedge(e);
+        const double d = 0.5 * (distance[size_t(c.from(h))] + distance[size_t(c.to(h))]);
+        metric[size_t(e)] *= 1.0 - tie.strength * std::max(0.0, 1.0 - d / tie.radius);
+    }
+    return metric;
+}
+
 // The index of the boundary loop of `c` holding a vertex whose piece index is in `wanted`.
 int loop_holding(const std::vector<std::vector<int>>& loops, const std::vector<int>& to_piece,
                  const std::vector<int>& wanted) {
@@ -163,7 +193,7 @@ int loop_holding(const std::vector<std::vector<int>>& loops, const std::vector<i
 
 std::vector<HandlePair> disjoint_handle_pairs(const Mesh& surface, const std::vector<char>& forbidden,
                                               const topology::HandleTunnelLoops* given, const std::vector<int>& order,
-                                              const Progress& progress) {
+                                              const std::vector<TieBreak>& handle_ties, const Progress& progress) {
     topology::HandleTunnelLoops loops =
         given ? *given : topology::handle_tunnel_loops(surface, {}, progress.sub(0.0, 0.8));
     if (!order.empty()) {
@@ -189,8 +219,10 @@ std::vector<HandlePair> disjoint_handle_pairs(const Mesh& surface, const std::ve
     for (int i = 0; i < loops.genus; ++i) {
         progress.report(0.8 + 0.2 * double(i) / double(loops.genus));
         HandlePair pair;
-        pair.a = class_representative(c, lengths, cocycles, loops.handles[size_t(i)], loops.tunnels[size_t(i)], blocked,
-                                      "handle loop of " + handle_name(i));
+        const bool guided = size_t(i) < handle_ties.size() && !handle_ties[size_t(i)].curve.empty();
+        pair.a = class_representative(c, guided ? pulled(lengths, surface, c, handle_ties[size_t(i)]) : lengths,
+                                      cocycles, loops.handles[size_t(i)], loops.tunnels[size_t(i)], blocked,
+                                      "handle loop of " + handle_name(i), guided);
         // The tunnel's class through the clear vertices, crossing a once: the tunnel itself, or
         // the shortest walk of its class, or else the shortest path across the sliced a.
         bool found = false;
@@ -229,7 +261,7 @@ std::vector<HandlePair> disjoint_handle_pairs(const Mesh& surface, const std::ve
     return pairs;
 }
 
-std::vector<int> trace_waist(const Mesh& piece, const std::vector<HandlePair>& remaining) {
+std::vector<int> trace_waist(const Mesh& piece, const std::vector<HandlePair>& remaining, const TieBreak& tie) {
     // One cut along every pair's edges: at a crossing the four edges split the fan into four
     // wedges, so each pair opens into one boundary loop, a b a^-1 b^-1.
     const Connectivity pc(piece);
@@ -253,13 +285,15 @@ std::vector<int> trace_waist(const Mesh& piece, const std::vector<HandlePair>& r
     const std::vector<std::vector<int>> loops = sc.boundary_vertex_loops();
     const int loop = loop_holding(loops, to_piece, remaining.front().a);
     if (loop < 0) fail(SMAP_ERROR_INTERNAL, "pants decomposition: a sliced handle pair is no boundary");
-    const topology::HomotopicCycle found = topology::shortest_cycle_homotopic_to_boundary(sliced, loop);
+    const topology::HomotopicCycle found = topology::shortest_cycle_homotopic_to_boundary(
+        sliced, loop,
+        tie.curve.empty() ? std::vector<double>{} : pulled(topology::edge_lengths(sliced, sc), sliced, sc, tie));
     std::vector<int> cycle;
     for (size_t i = 0; i + 1 < found.cycle.size(); ++i) cycle.push_back(to_piece[size_t(found.cycle[i])]);
     return cycle;
 }
 
-std::vector<int> trace_handle_cycle(const Mesh& patch, const std::vector<int>& a) {
+std::vector<int> trace_handle_cycle(const Mesh& patch, const std::vector<int>& a, const TieBreak& tie) {
     // Distance from the patch's boundary, for the tie-break below.
     const Connectivity pc(patch);
     std::vector<int> rim;
@@ -285,6 +319,8 @@ std::vector<int> trace_handle_cycle(const Mesh& patch, const std::vector<int>& a
                                 from_rim.distance[size_t(s.vertex_to_original[size_t(sc.to(h))])]);
         if (furthest > 0.0 && d < topology::kUnreachable) metric[size_t(e)] *= 1.0 - kTieBreak * d / furthest;
     }
+    // A partner's cycle pulls on top: its own shortest stays its own (see TieBreak).
+    metric = pulled(std::move(metric), s.mesh, sc, tie);
     const std::vector<std::vector<int>> loops = sc.boundary_vertex_loops();
     std::vector<int> best;
     double best_length = std::numeric_limits<double>::infinity();

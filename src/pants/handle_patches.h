@@ -36,22 +36,38 @@ struct HandlePair {
     bool b_in_tunnel_class = true;  // false where b is the path across the sliced a (other class)
 };
 
+// Where near ties between cycles are settled. With a reference curve (the pants map gives the
+// target the source's cycles, aligned in space), edges are up to `strength` cheaper at it, the
+// discount fading out at `radius` from its nearest point: a cycle that is the shortest without
+// it and lies on it stays the shortest (a surface mapped onto itself gets its own cycles back),
+// and of near ties the one along it wins. Without one, a handle cycle is drawn away from its
+// patch's boundary (edges up to 10% cheaper at the far end) and a waist is the plain shortest.
+struct TieBreak {
+    std::vector<Vec3> curve;  // points along the reference curve; empty: none
+    double radius = 1.0;
+    double strength = 0.3;
+};
+
 // Disjoint handle pairs of a closed genus >= 1 surface, in the order of its handle and tunnel
 // loops (4.4.7: `loops` if given, else computed), or pair order[i] of them as handle i where
 // `order` is not empty, avoiding the `forbidden` vertices (per vertex, nonzero: the caps) and
 // the pairs before it. Edges joining two pairs are the caller's to split (4.4.8).
 // SMAP_ERROR_INVALID_ARGUMENT for an order that is not a permutation of the pairs.
+// `handle_ties` (per handle, or empty) settles where along its ring a handle loop lies: with a
+// curve, that handle loop is traced again in its class under the pulled metric.
 std::vector<HandlePair> disjoint_handle_pairs(const Mesh& surface, const std::vector<char>& forbidden,
                                               const topology::HandleTunnelLoops* loops = nullptr,
-                                              const std::vector<int>& order = {}, const Progress& progress = {});
+                                              const std::vector<int>& order = {},
+                                              const std::vector<TieBreak>& handle_ties = {},
+                                              const Progress& progress = {});
 
 // The waist of remaining[0] on `piece`, a connected surface holding every pair of `remaining`
 // (their indices are the piece's): a closed vertex cycle of the piece, first not repeated.
-std::vector<int> trace_waist(const Mesh& piece, const std::vector<HandlePair>& remaining);
+std::vector<int> trace_waist(const Mesh& piece, const std::vector<HandlePair>& remaining, const TieBreak& tie = {});
 
 // The handle cycle of a genus-1 handle patch with one boundary, homotopic to its loop `a` (a
 // closed cycle of the patch, first not repeated): a closed vertex cycle of the patch that
 // touches neither `a` nor the boundary.
-std::vector<int> trace_handle_cycle(const Mesh& patch, const std::vector<int>& a);
+std::vector<int> trace_handle_cycle(const Mesh& patch, const std::vector<int>& a, const TieBreak& tie = {});
 
 }  // namespace smap::pants

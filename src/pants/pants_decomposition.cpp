@@ -386,8 +386,8 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
             c.for_each_outgoing(m, [&](int h) { forbidden[size_t(c.to(h))] = 1; });
         }
         Clock::time_point stage = Clock::now();
-        d.handles =
-            disjoint_handle_pairs(d.mesh, forbidden, options.loops.get(), options.handle_order, progress.sub(0.0, 0.4));
+        d.handles = disjoint_handle_pairs(d.mesh, forbidden, options.loops.get(), options.handle_order,
+                                          options.handle_loop_ties, progress.sub(0.0, 0.4));
         d.handle_pair_seconds = seconds_since(stage);
         stage = Clock::now();
         d.dangerous_splits += open_dangerous_edges(d.mesh, d.cycles, d.handles);
@@ -408,8 +408,10 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
                     pair.crossing = piece.from_parent[size_t(pair.crossing)];
                     remaining.push_back(std::move(pair));
                 }
-                return out_of_piece(piece, trace_waist(piece.part.mesh, remaining));
+                const TieBreak tie = size_t(i) < options.waist_ties.size() ? options.waist_ties[size_t(i)] : TieBreak{};
+                return out_of_piece(piece, trace_waist(piece.part.mesh, remaining, tie));
             });
+            std::rotate(traced.begin(), std::min_element(traced.begin(), traced.end()), traced.end());
             Cycle waist;
             waist.kind = CycleKind::Waist;
             waist.origin = i;
@@ -430,8 +432,11 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
     const int steps = std::max(boundaries - 3, 0);
     Clock::time_point stage = Clock::now();
     d.dangerous_splits += open_dangerous_edges(d.mesh, d.cycles, d.handles);
+    // The handles took the first half of the progress; the base patch has the rest but the
+    // handle cycles' tenth.
+    const double base_start = d.genus > 0 ? 0.5 : 0.0, base_span = d.genus > 0 ? 0.4 : 1.0;
     for (int step = 0; step < steps; ++step) {
-        progress.report(double(step) / double(steps + 1));
+        progress.report(base_start + base_span * double(step) / double(steps + 1));
         const int a = queue.front();
         queue.pop_front();
         const int b = queue.front();
@@ -458,8 +463,13 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
             const ExtractedPiece piece = piece_holding(d, d.handles[size_t(i)].a.front());
             const std::vector<int> a =
                 into_piece(piece, d.handles[size_t(i)].a, "the handle loop of handle " + std::to_string(i));
-            return out_of_piece(piece, trace_handle_cycle(piece.part.mesh, a));
+            const TieBreak tie =
+                size_t(i) < options.handle_cycle_ties.size() ? options.handle_cycle_ties[size_t(i)] : TieBreak{};
+            return out_of_piece(piece, trace_handle_cycle(piece.part.mesh, a, tie));
         });
+        // From its lowest vertex: where the search happened to start it must not matter to the
+        // seams chosen along it (a surface mapped onto itself gets the same ones on both sides).
+        std::rotate(traced.begin(), std::min_element(traced.begin(), traced.end()), traced.end());
         Cycle cycle;
         cycle.kind = CycleKind::Handle;
         cycle.origin = i;

@@ -65,6 +65,10 @@ struct DecompositionOptions {
     // the surface's handle and tunnel loops, computed already.
     std::vector<int> handle_order;
     std::shared_ptr<const topology::HandleTunnelLoops> loops;
+    // Genus >= 1, per handle (empty: none): points that near ties between its waist's, its
+    // handle cycle's or its handle loop's candidates are settled towards (pants/handle_patches.h's TieBreak). The
+    // pants map gives the target the source's cycles so, aligned in space.
+    std::vector<TieBreak> waist_ties, handle_cycle_ties, handle_loop_ties;
 };
 
 // A waist bounds a handle patch (4.4.1); a handle cycle cuts a handle patch into a pair of pants

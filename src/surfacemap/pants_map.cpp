@@ -9,9 +9,9 @@
 #include "mesh/topology_summary.h"
 #include "surfacemap/fold_refinement.h"
 #include "surfacemap/homotopy_class.h"
-#include "surfacemap/spatial_alignment.h"
 #include "surfacemap/layout_overlay.h"
 #include "surfacemap/map_json.h"
+#include "surfacemap/spatial_alignment.h"
 #include "topology/intersection_number.h"
 #include "topology/shortest_paths.h"
 #include "topology/slice.h"
@@ -22,6 +22,7 @@
 #include <deque>
 #include <initializer_list>
 #include <limits>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -37,6 +38,11 @@ using pants::PantsDecomposition;
 constexpr double kOnCycleEdge = 1e-12;  // a barycentric weight this small puts a point on the opposite edge
 constexpr int kAcrossStarts = 12;       // points of a handle cycle tried for the seam across it
 constexpr int kCrossingStarts = 24;     // and for the seams from the waist to its two sides
+// How much cheaper the target's edges are at its partner's cycle (the source's, aligned in space)
+// when its waists and handle cycles are traced: a pull that settles near ties the source's way
+// (the two sides of a symmetric handle differ by a few percent), not one that bends a cycle
+// across the surface.
+constexpr double kPartnerPull = 0.3;
 
 // The regular hexagon of circumradius 1 inside the locator's unit cell, away from its copies.
 Vec2 in_cell(const Vec2& p) { return (p + Vec2(1.5, 1.5)) / 3.0; }
@@ -56,12 +62,15 @@ struct SlicedDecomposition {
     // Per handle, the orientation its cycle's first side must have against the handle's
     // tunnel-class loop (b . cycle, +-1), or 0 where the seams choose (handle_pants_seams).
     std::vector<int> required_sides;
+    // Per cycle, where the partner surface's seam ends on its partner cycle lie, in this
+    // surface's space (or NaN, or empty): the free ends are taken nearest to them.
+    std::vector<std::array<Vec3, 2>> partner_pins;
 };
 
 SlicedDecomposition slice_handle_cycles(const PantsDecomposition& d) {
     SlicedDecomposition s;
     s.decomposition = d;
-    s.unsliced = std::make_shared<const Mesh>(d.mesh);
+    if (d.genus > 0) s.unsliced = std::make_shared<const Mesh>(d.mesh);
     PantsDecomposition& out = s.decomposition;
     s.to_unsliced.resize(size_t(d.mesh.vertex_count()));
     for (size_t v = 0; v < s.to_unsliced.size(); ++v) s.to_unsliced[v] = int(v);
@@ -105,6 +114,7 @@ public:
           twin_vertex_(std::move(sliced.twin_vertex)),
           to_unsliced_(std::move(sliced.to_unsliced)),
           required_sides_(std::move(sliced.required_sides)),
+          partner_pins_(std::move(sliced.partner_pins)),
           unsliced_(sliced.unsliced ? std::make_shared<const Connectivity>(*sliced.unsliced) : nullptr) {
         twin_cycle_.resize(d_.cycles.size(), -1);
         twin_vertex_.resize(size_t(mesh_->vertex_count()), -1);
@@ -167,6 +177,16 @@ public:
     const std::shared_ptr<const Mesh>& mesh() const { return mesh_; }
     // Per handle, the orientation of its cycle's first side against its tunnel-class loop.
     const std::vector<int>& sides() const { return sides_; }
+    // Per cycle, where its two seam ends are (towards its pants's lower- and higher-numbered
+    // other cycle, as pins_), by position; NaN where it has none.
+    std::vector<std::array<Vec3, 2>> pin_positions() const {
+        std::vector<std::array<Vec3, 2>> out(pins_.size());
+        for (size_t k = 0; k < pins_.size(); ++k)
+            for (int i = 0; i < 2; ++i)
+                out[k][size_t(i)] = pins_[k][size_t(i)] >= 0 ? mesh_->positions[size_t(pins_[k][size_t(i)])]
+                                                             : Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+        return out;
+    }
     const std::vector<std::array<std::vector<int>, 3>>& seams() const { return seams_; }
     int cotangent_hexagons() const { return cotangent_; }
     int mean_value_hexagons() const { return mean_value_; }
@@ -383,16 +403,17 @@ private:
     // split at the same two points. The handle's tunnel-class loop b (pants/handle_patches.h)
     // names the twist: a loop across the cycle is b plus a multiple of the cycle, and the one b
     // does not cross algebraically is the same on both surfaces; so for the loop through w.
-    // Which side comes first is the choice that makes the three seams shortest: the two
-    // orientations of a handle cycle differ by a half turn of the handle against the waist's seam
-    // ends, which another pants chose; the sides are then swapped (and reversed, so the pants
-    // stays on the left of the first) to keep the rule that the first side follows w.
+    // Which side comes first: the orientation the partner's requires through the pairing's sign
+    // (required_sides), else the one that makes the three seams shortest. The two orientations
+    // of a handle cycle differ by a half turn of the handle against the waist's seam ends, which
+    // another pants chose; the sides are swapped (and reversed, so the pants stays on the left of
+    // the first) to keep the rule that the first side follows w.
     // Construction: the seam across first (the shortest of a spread of points, what is left an
     // annulus), then of a spread of points r the pair of seams through w shortest together (the
     // last seam cuts a disk and leaves no later seam to pinch); where that finds no way, the seam
     // from w first and the seam across from the point furthest round from its end.
     template <class Ends, class Trace, class Commit>
-    void handle_pants_seams(int k, const std::array<int, 3>& cycles, std::vector<char>& blocked, std::vector<int>& used,
+    void handle_pants_seams(const std::array<int, 3>& cycles, std::vector<char>& blocked, std::vector<int>& used,
                             const std::vector<double>& weights, const Ends& ends, const Trace& trace,
                             const Commit& commit) {
         const int w = cycles[0];
@@ -537,7 +558,6 @@ private:
         sides_.resize(std::max<size_t>(sides_.size(), size_t(handle) + 1), 0);
         sides_[size_t(handle)] = sign;
         for (int j = 0; j < 3; ++j) commit(j, kept[size_t(j)]);
-        (void)k;
     }
 
     // Exchanges the two sides of a sliced handle cycle: the first gets the second's vertices and
@@ -593,7 +613,19 @@ private:
             std::vector<int> used;  // seam ends taken in this pants
             const auto ends = [&](int cycle, int towards) {
                 const std::array<int, 2>& pin = pins_[size_t(cycle)];
-                if (pin[0] >= 0) return std::vector<int>{pin[others(cycle)[0] == towards ? 0 : 1]};
+                const int which = others(cycle)[0] == towards ? 0 : 1;
+                if (pin[0] >= 0) return std::vector<int>{pin[size_t(which)]};
+                // The partner's end there, aligned in space: its nearest free vertex.
+                if (size_t(cycle) < partner_pins_.size() && partner_pins_[size_t(cycle)][size_t(which)].allFinite()) {
+                    const Vec3& at = partner_pins_[size_t(cycle)][size_t(which)];
+                    int nearest = -1;
+                    for (const int v : d_.cycles[size_t(cycle)].vertices)
+                        if (std::find(used.begin(), used.end(), v) == used.end() &&
+                            (nearest < 0 || (mesh_->positions[size_t(v)] - at).squaredNorm() <
+                                                (mesh_->positions[size_t(nearest)] - at).squaredNorm()))
+                            nearest = v;
+                    if (nearest >= 0) return std::vector<int>{nearest};
+                }
                 // Away from the other seam's end on this cycle (a quarter of its length), so that
                 // the two ends leave the pants beyond room for the seams that start there.
                 const std::vector<int>& v = d_.cycles[size_t(cycle)].vertices;
@@ -651,7 +683,7 @@ private:
                 seams_[size_t(k)][size_t(j)] = seam;
             };
             if (twin_cycle_[size_t(cycles[1])] == cycles[2]) {
-                handle_pants_seams(k, cycles, blocked, used, weights, ends, trace, commit);
+                handle_pants_seams(cycles, blocked, used, weights, ends, trace, commit);
             } else {
                 for (int j = 0; j < 3; ++j) {
                     const int x = cycles[size_t(j)], y = cycles[size_t((j + 1) % 3)],
@@ -828,6 +860,7 @@ private:
     const char* which_;
     std::vector<int> twin_cycle_, twin_vertex_, to_unsliced_;
     std::vector<int> required_sides_, sides_;
+    std::vector<std::array<Vec3, 2>> partner_pins_;
     std::shared_ptr<const Connectivity> unsliced_;
     std::vector<int> on_cycle_, cycle_position_;
     std::vector<std::array<std::vector<int>, 3>> seams_;
@@ -979,6 +1012,11 @@ private:
     std::vector<int> a_back_, b_back_;
 };
 
+double cycle_length_of(const Mesh& mesh, std::vector<int> cycle) {
+    cycle.push_back(cycle.front());
+    return topology::path_length(mesh, cycle);
+}
+
 // The polygon both surfaces lay a hexagon onto: its corners on the unit circle, each side's
 // share of the turn its mean length's share of the perimeter (a cyclic hexagon, convex, its sides
 // in the surfaces' proportions, so that neither surface's short sides are stretched to a
@@ -1029,6 +1067,7 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
     // pairing or by position (the handles' tunnel loops matched after aligning the shapes).
     std::string pairing_text_used, pairing_origin;
     std::vector<int> pairing_signs;
+    std::optional<SpatialAlignment> alignment;
     {
         const Connectivity sc(source), tc(target);
         const TopologySummary st = summarize_topology(source, sc), tt = summarize_topology(target, tc);
@@ -1040,8 +1079,10 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
             if (!options.pairing.empty()) {
                 pairing = pairing_from_signed(options.pairing, int(st.genus));
                 pairing_origin = "caller";
-            } else {
-                pairing = positional_pairing(source, sb, target, tb, align_in_space(source, target));
+            }
+            alignment = align_in_space(source, target);
+            if (options.pairing.empty()) {
+                pairing = positional_pairing(source, sb, target, tb, *alignment);
                 pairing_origin = "positional";
             }
             pairing_text_used = pairing_text(pairing);
@@ -1060,7 +1101,33 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
         }
     };
     PantsDecomposition ds = decompose(source, so, "source", progress.sub(0.3, 0.45));
-    PantsDecomposition dt = decompose(target, to, "target", progress.sub(0.45, 0.6));
+    // Near ties (a ring's meridians, the two sides of a symmetric handle) are settled on the
+    // target towards the source's waists and handle cycles, aligned in space: two meshes of one
+    // shape break them alike, and the map does not turn a handle against its partner.
+    if (alignment) {
+        const auto partner = [&](const std::vector<int>& cycle) {
+            pants::TieBreak tie;
+            for (const int v : cycle) tie.curve.push_back(alignment->apply(ds.mesh.positions[size_t(v)]));
+            tie.radius = 0.25 * alignment->scale * cycle_length_of(ds.mesh, cycle);
+            tie.strength = kPartnerPull;
+            return tie;
+        };
+        to.waist_ties.resize(size_t(ds.genus));
+        to.handle_cycle_ties.resize(size_t(ds.genus));
+        for (const pants::Cycle& cycle : ds.cycles) {
+            if (cycle.kind != CycleKind::Waist && cycle.kind != CycleKind::Handle) continue;
+            (cycle.kind == CycleKind::Waist ? to.waist_ties : to.handle_cycle_ties)[size_t(cycle.origin)] =
+                partner(cycle.vertices);
+        }
+        for (const pants::HandlePair& pair : ds.handles) to.handle_loop_ties.push_back(partner(pair.a));
+    }
+    // A surface mapped onto itself through the same markers is decomposed once: its own cycles
+    // are the partner's (the pull settles ties, but the shortest-cycle constructions block the
+    // paths they join boundaries by, which the pull moves, so it need not give them back).
+    const bool itself = source.positions == target.positions && source.faces == target.faces &&
+                        so.markers == to.markers && so.handle_order.empty() &&
+                        (to.handle_order.empty() || std::is_sorted(to.handle_order.begin(), to.handle_order.end()));
+    PantsDecomposition dt = itself ? ds : decompose(target, to, "target", progress.sub(0.45, 0.6));
     if (ds.boundary_count != dt.boundary_count)
         fail(SMAP_ERROR_WRONG_TOPOLOGY, "the source has " + std::to_string(ds.boundary_count) +
                                             " boundaries and the target " + std::to_string(dt.boundary_count) +
@@ -1080,6 +1147,13 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
     // source's orientation, so that a handle is not mapped turned by half against its waist.
     for (size_t i = 0; i < pairing_signs.size() && i < a->sides().size(); ++i)
         sliced_target.required_sides.push_back(pairing_signs[i] * a->sides()[i]);
+    // And its free seam ends where the source's lie, aligned in space.
+    if (alignment)
+        for (std::array<Vec3, 2> ends : a->pin_positions()) {
+            for (Vec3& p : ends)
+                if (p.allFinite()) p = alignment->apply(p);
+            sliced_target.partner_pins.push_back(ends);
+        }
     auto b = std::make_shared<PantsSurface>(std::move(sliced_target), "target");
     const std::vector<std::array<Vec2, 6>> polygons = shared_polygons(a->side_lengths(), b->side_lengths());
     a->lay_out(polygons);

@@ -21,7 +21,7 @@ import re
 import sys
 
 # Operations in the order the table lists them for one mesh.
-OPERATIONS = ["info", "param-disk", "param-annulus", "param-sphere", "uniformize", "loops", "decompose", "map-self",
+OPERATIONS = ["info", "param-disk", "param-annulus", "param-sphere", "uniformize", "loops", "decompose", "pants-self", "map-self",
               "map-other", "transfer", "volmap", "invalid-param"]
 
 # A map of a mesh onto itself must send every vertex to itself. The library's own bijectivity
@@ -259,6 +259,9 @@ def plan(mesh_dir, work, volmap=True):
             jobs.append((mesh, "decompose", "0"))
         elif (boundaries == 0 and genus >= 2) or (genus == 0 and boundaries >= 3):
             jobs.append((mesh, "decompose"))
+        # The pants map of every closed genus >= 1 mesh onto itself (a torus through vertex 0).
+        if boundaries == 0 and genus >= 1:
+            jobs.append((mesh, "pants-self", "0") if genus == 1 else (mesh, "pants-self"))
         # The CLI maps closed surfaces of every genus (sphere maps, flat tori, hyperbolic maps).
         if boundaries == 0:
             jobs.append((mesh, "map-self"))
@@ -750,6 +753,13 @@ def table(mesh_dir, work):
             judge_loops(row, info.get("genus"))
         elif operation == "decompose":
             judge_decompose(row, info.get("genus"), info.get("boundary_loops"))
+        elif operation == "pants-self":
+            judge_map(row, identity=False)
+            # Onto itself through the same decomposition: an isometry (no corpus mesh has a
+            # symmetry it could be instead of the identity).
+            q = (row.report or {}).get("quality", {})
+            row.require(q.get("max_dilatation", math.inf) <= 1 + 1e-6,
+                        "max D' %s: not the identity" % q.get("max_dilatation"))
         elif operation == "map-self":
             judge_map(row, identity=True)
         elif operation == "map-other":

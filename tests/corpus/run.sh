@@ -9,7 +9,8 @@
 # topology allows (param disk for one boundary loop, annulus for two, sphere for closed genus
 # 0); `uniformize` and `loops --kind handle-tunnel` for closed genus >= 1; `decompose` into
 # pants for closed genus >= 1 (a torus punched at vertex 0) and genus 0 with three boundaries or
-# more, each pants measured on the written mesh; `map` onto itself
+# more, each pants measured on the written mesh, and the pants map of each closed genus >= 1 mesh
+# onto itself (an isometry: max D' 1); `map` onto itself
 # (which must be the identity) and onto the next corpus mesh of its genus for the closed
 # surfaces of genus 0 and 1 that the command maps; one `transfer` per genus; `volmap` of closed
 # meshes with an affine boundary map, checked at interior points (or tests/volume/
@@ -46,6 +47,14 @@ run_job() {
       local markers=()
       [[ -n "$other" ]] && markers=(--markers "$other") && echo "decompose, markers $other" >"$dir/label"
       command=("$smap" decompose "$in" "${markers[@]}" -o "$dir/report.json" --mesh "$dir/pants.obj") ;;
+    pants-self)
+      local landmarks=()
+      if [[ -n "$other" ]]; then
+        printf '[[%s, %s]]' "$other" "$other" >"$dir/landmarks.json"
+        landmarks=(--landmarks "$dir/landmarks.json")
+      fi
+      echo "map onto itself by pants" >"$dir/label"
+      command=("$smap" map "$in" "$in" --method pants "${landmarks[@]}" -o "$dir/map.json" --report "$dir/report.json") ;;
     map-self)
       "$smap" convert "$in" "$dir/mesh.off" >/dev/null 2>&1 || true  # faces, for the identity check
       command=("$smap" map "$in" "$in" -o "$dir/map.json" --report "$dir/report.json") ;;

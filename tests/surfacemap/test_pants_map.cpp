@@ -163,6 +163,31 @@ TEST_SUITE("pants map") {
         CHECK(given.construction["pairing"]["pairing"] == "1,2");
     }
 
+    TEST_CASE("the_demo_pairs_of_genus_2_and_3_map_by_pants_certified") {
+        // The checker surfaces onto their bent partners (data/): different shapes, no markers; the
+        // target's cycles and seam ends settled towards the source's, aligned in space.
+        for (const char* genus : {"2", "3"}) {
+            INFO("genus " << std::string(genus));
+            const auto source =
+                shared_mesh(io::load_mesh(source_path(std::string("data/checker_genus") + genus + ".glb")));
+            const auto target =
+                shared_mesh(io::load_mesh(source_path(std::string("data/bent_genus") + genus + ".glb")));
+            MapOptions o;
+            o.method = MapMethod::Pants;
+            const BuiltMap built = map_surfaces(source, target, o);
+            const SurfaceMap& map = built.map;
+            CHECK(largest_disagreement_at_vertices(map) < 1e-9);
+            const MapQuality q = map_quality(map);
+            INFO(q.verdict);
+            CHECK(q.flipped_triangles == 0);
+            CHECK(q.bijective);
+            CHECK(q.mean_dilatation < 2.0);
+            MESSAGE("checker genus " << std::string(genus) << " onto bent by pants (pairing "
+                                     << built.construction["pairing"]["pairing"].get<std::string>() << "): mean D' "
+                                     << q.mean_dilatation << ", max D' " << q.max_dilatation);
+        }
+    }
+
     TEST_CASE("a_torus_onto_a_squashed_torus_through_one_marker_by_pants_is_certified_and_continuous") {
         const auto torus = shared_mesh(io::load_mesh(source_path("data/checker_torus.glb")));
         const auto squashed = shared_mesh(io::load_mesh(source_path("data/squashed_torus.glb")));

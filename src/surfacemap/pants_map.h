@@ -29,8 +29,13 @@
 //    them end at another point's two copies, so both sides are split at the same two points and
 //    a point on the cycle gets one image from either side. Which loop across the cycle (b plus
 //    which multiple of the cycle) is chosen by the handle's tunnel-class loop b: the one that b
-//    does not cross algebraically, the same on both surfaces. The map is then carried between
-//    the unsliced meshes, whose faces the slices keep.
+//    does not cross algebraically, the same on both surfaces. The handles are paired by the
+//    caller's pairing or by position (homotopy_class.h), and the target is decomposed after the
+//    source with its near ties settled the source's way: its handle loops, waists and handle
+//    cycles pulled towards the source's, aligned in space (pants/handle_patches.h's TieBreak),
+//    its free seam ends nearest to the source's, and each handle cycle run as its partner under
+//    the pairing's sign. The map is then carried between the unsliced meshes, whose faces the
+//    slices keep.
 // The map is between the two decompositions' meshes: the inputs refined where cycles needed room
 // (their first vertices are the inputs'), so that every cycle is an edge cycle on both. Where a
 // straight image triangle folds (a source triangle over a crease of the piecewise-linear map, as

@@ -39,9 +39,7 @@ void write_pants_glb(const pants::PantsDecomposition& d, const std::string& path
             for (int i = 0; i < 3; ++i) colours.at(3 * f + size_t(k))[i] = float(c[size_t(i)] / 255.0);
     }
     // The cycles drawn over the pants, in black.
-    io::ScenePart part;
-    part.mesh = &coloured;
-    part.name = "pants";
+    io::ScenePart part(&coloured, Eigen::Matrix4d::Identity(), "pants");
     for (const pants::Cycle& cycle : d.cycles)
         for (size_t i = 0; i < cycle.vertices.size(); ++i)
             part.lines.push_back({cycle.vertices[i], cycle.vertices[(i + 1) % cycle.vertices.size()]});

@@ -105,13 +105,8 @@ int run_make_samples(const Args& arguments) {
 
     // A glTF scene of two nodes, one with a transform, and a JPEG texture (apps/sample_models.h).
     const apps::FigureScene figure = apps::make_figure_scene(18, int(texture_size));
-    io::ScenePart body, head;
-    body.mesh = &figure.body;
-    body.name = "body";
-    head.mesh = &figure.head;
-    head.matrix = figure.head_matrix;
-    head.name = "head";
-    const std::vector<uint8_t> scene = io::save_gltf_scene({body, head});
+    const std::vector<uint8_t> scene = io::save_gltf_scene(
+        {{&figure.body, Eigen::Matrix4d::Identity(), "body"}, {&figure.head, figure.head_matrix, "head"}});
     io::write_file(dir + "/figure_scene.glb", scene.data(), scene.size());
     std::printf("wrote %s/figure_scene.glb (2 nodes: %d + %d faces, JPEG texture)\n", dir.c_str(),
                 figure.body.face_count(), figure.head.face_count());

@@ -284,9 +284,7 @@ std::vector<uint8_t> save_gltf_scene(const std::vector<ScenePart>& parts, bool b
 namespace smap::io::detail {
 
 std::vector<uint8_t> save_gltf(const Mesh& mesh, bool binary) {
-    ScenePart part;
-    part.mesh = &mesh;
-    return save_gltf_scene({part}, binary);
+    return save_gltf_scene({ScenePart(&mesh, Eigen::Matrix4d::Identity(), {})}, binary);
 }
 
 }  // namespace smap::io::detail

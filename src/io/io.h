@@ -91,6 +91,9 @@ std::vector<uint8_t> save_mesh_memory(const Mesh& mesh, Format format);
 // `matrix` (column vectors: the node's transform) places in the scene; `name` (or the mesh's)
 // names both. What modelling tools write, and what the loader merges back into one surface.
 struct ScenePart {
+    ScenePart() = default;
+    ScenePart(const Mesh* part_mesh, const Eigen::Matrix4d& part_matrix, std::string part_name)
+        : mesh(part_mesh), matrix(part_matrix), name(std::move(part_name)) {}
     const Mesh* mesh = nullptr;
     Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();
     std::string name;

@@ -257,6 +257,17 @@ std::vector<int> out_of_piece(const ExtractedPiece& e, const std::vector<int>& c
     return mapped;
 }
 
+// Appends a cycle to d and splits the edges that now join cycles; returns its index.
+int add_cycle(PantsDecomposition& d, CycleKind kind, int origin, std::vector<int> vertices) {
+    Cycle cycle;
+    cycle.kind = kind;
+    cycle.origin = origin;
+    cycle.vertices = std::move(vertices);
+    d.cycles.push_back(std::move(cycle));
+    d.dangerous_splits += open_dangerous_edges(d.mesh, d.cycles, d.handles);
+    return int(d.cycles.size()) - 1;
+}
+
 // Splits every edge with one end on a cycle (but not a cycle's own edges, nor the edges inside a
 // marker's cap, which would change its one-ring): a ring of new vertices along every cycle.
 int open_around_cycles(Mesh& mesh, const std::vector<Cycle>& cycles, const std::vector<int>& markers) {
@@ -411,14 +422,10 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
                 const TieBreak tie = size_t(i) < options.waist_ties.size() ? options.waist_ties[size_t(i)] : TieBreak{};
                 return out_of_piece(piece, trace_waist(piece.part.mesh, remaining, tie));
             });
+            // From its lowest vertex: where the search happened to start it must not matter to the
+            // seams chosen along it (a surface mapped onto itself gets the same ones on both sides).
             std::rotate(traced.begin(), std::min_element(traced.begin(), traced.end()), traced.end());
-            Cycle waist;
-            waist.kind = CycleKind::Waist;
-            waist.origin = i;
-            waist.vertices = std::move(traced);
-            d.cycles.push_back(std::move(waist));
-            d.handle_boundary.push_back(int(d.cycles.size()) - 1);
-            d.dangerous_splits += open_dangerous_edges(d.mesh, d.cycles, d.handles);
+            d.handle_boundary.push_back(add_cycle(d, CycleKind::Waist, i, std::move(traced)));
         }
         d.waist_seconds = seconds_since(stage);
     }
@@ -442,14 +449,9 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
         const int b = queue.front();
         queue.pop_front();
         std::vector<int> traced = with_room([&] { return trace_cut(d, a, b, queue, step); });
-        Cycle cut;
-        cut.kind = CycleKind::Cut;
-        cut.origin = step;
-        cut.vertices = std::move(traced);
-        d.cycles.push_back(std::move(cut));
-        joined.push_back({a, b, int(d.cycles.size()) - 1});
-        queue.push_back(int(d.cycles.size()) - 1);
-        d.dangerous_splits += open_dangerous_edges(d.mesh, d.cycles, d.handles);
+        const int cut = add_cycle(d, CycleKind::Cut, step, std::move(traced));
+        joined.push_back({a, b, cut});
+        queue.push_back(cut);
     }
     std::vector<int> last(queue.begin(), queue.end());
     d.base_patch_seconds = seconds_since(stage);
@@ -467,16 +469,8 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
                 size_t(i) < options.handle_cycle_ties.size() ? options.handle_cycle_ties[size_t(i)] : TieBreak{};
             return out_of_piece(piece, trace_handle_cycle(piece.part.mesh, a, tie));
         });
-        // From its lowest vertex: where the search happened to start it must not matter to the
-        // seams chosen along it (a surface mapped onto itself gets the same ones on both sides).
-        std::rotate(traced.begin(), std::min_element(traced.begin(), traced.end()), traced.end());
-        Cycle cycle;
-        cycle.kind = CycleKind::Handle;
-        cycle.origin = i;
-        cycle.vertices = std::move(traced);
-        d.cycles.push_back(std::move(cycle));
-        handle_cycle.push_back(int(d.cycles.size()) - 1);
-        d.dangerous_splits += open_dangerous_edges(d.mesh, d.cycles, d.handles);
+        std::rotate(traced.begin(), std::min_element(traced.begin(), traced.end()), traced.end());  // as a waist
+        handle_cycle.push_back(add_cycle(d, CycleKind::Handle, i, std::move(traced)));
     }
     d.handle_cycle_seconds = seconds_since(stage);
 

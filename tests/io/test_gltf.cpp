@@ -370,13 +370,8 @@ TEST_SUITE("io") {
 
     TEST_CASE("gltf_scene_of_two_nodes_welds_back_into_the_surface_it_was_cut_from") {
         const apps::FigureScene figure = apps::make_figure_scene(6, 64);
-        io::ScenePart body, head;
-        body.mesh = &figure.body;
-        body.name = "body";
-        head.mesh = &figure.head;
-        head.matrix = figure.head_matrix;
-        head.name = "head";
-        const std::vector<uint8_t> bytes = io::save_gltf_scene({body, head});
+        const std::vector<uint8_t> bytes = io::save_gltf_scene(
+            {{&figure.body, Eigen::Matrix4d::Identity(), "body"}, {&figure.head, figure.head_matrix, "head"}});
         const Glb glb = split_glb(bytes);
         REQUIRE(glb.json["nodes"].size() == 2);
         CHECK(glb.json["nodes"][1]["name"] == "head");
@@ -405,8 +400,7 @@ TEST_SUITE("io") {
 
     TEST_CASE("gltf_scene_part_lines_are_a_lines_primitive_over_the_vertices_they_use_and_loaders_skip_them") {
         const Mesh sphere = make_icosphere(1.0, 1);
-        io::ScenePart part;
-        part.mesh = &sphere;
+        io::ScenePart part(&sphere, Eigen::Matrix4d::Identity(), {});
         part.lines = {{0, 1}, {1, 2}, {2, 0}};
         part.line_colour = {1.0f, 0.0f, 0.0f};
         const std::vector<uint8_t> bytes = io::save_gltf_scene({part});

@@ -50,6 +50,15 @@ MapOptions pants_options(const Mesh& source, const Mesh& target, const std::vect
     return o;
 }
 
+// The largest distance of a vertex's image from the vertex itself: 0 for the identity.
+double largest_displacement(const SurfaceMap& map) {
+    const std::vector<Vec3> images = map.image_positions();
+    double worst = 0.0;
+    for (int v = 0; v < map.source().vertex_count(); ++v)
+        worst = std::max(worst, (images[size_t(v)] - map.source().positions[size_t(v)]).norm());
+    return worst;
+}
+
 // The image of vertex v computed through each face around it: the same point from every side of
 // every cycle and seam it lies on, if the map is continuous there.
 double largest_disagreement_at_vertices(const SurfaceMap& map) {
@@ -86,11 +95,7 @@ TEST_SUITE("pants map") {
         CHECK(built.construction["hexagons"]["count"] == 6);
         const SurfaceMap& map = built.map;
         REQUIRE(map.source().vertex_count() >= sphere->vertex_count());
-        const std::vector<Vec3> images = map.image_positions();
-        double worst = 0.0;
-        for (int v = 0; v < map.source().vertex_count(); ++v)
-            worst = std::max(worst, (images[size_t(v)] - map.source().positions[size_t(v)]).norm());
-        CHECK(worst < 1e-9);
+        CHECK(largest_displacement(map) < 1e-9);
         CHECK(largest_disagreement_at_vertices(map) < 1e-9);
         const MapQuality q = map_quality(map);
         CHECK(q.bijective);
@@ -116,11 +121,7 @@ TEST_SUITE("pants map") {
             const BuiltMap built = map_surfaces(c.mesh, c.mesh, o);
             CHECK(built.construction["hexagons"]["count"] == 2 * c.pants);
             const SurfaceMap& map = built.map;
-            const std::vector<Vec3> images = map.image_positions();
-            double worst = 0.0;
-            for (int v = 0; v < map.source().vertex_count(); ++v)
-                worst = std::max(worst, (images[size_t(v)] - map.source().positions[size_t(v)]).norm());
-            CHECK(worst < 1e-9);
+            CHECK(largest_displacement(map) < 1e-9);
             // Every vertex on a handle cycle (its two sides sliced apart for the hexagons) gets one
             // image from the faces on both sides.
             CHECK(largest_disagreement_at_vertices(map) < 1e-9);

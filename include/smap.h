@@ -1359,8 +1359,9 @@ SMAP_API smap_status smap_shape_distance(const smap_mesh* first, const smap_mesh
  * were made, then the handle cycles; each a closed vertex cycle (first vertex not repeated) on the
  * decomposition's mesh, which is the input refined where cycles needed room (its first vertices
  * are the input's). Pants: 2G + B + markers - 2: the base patch's, then one per handle (its waist,
- * then its handle cycle twice). Genus >= 1 with boundaries is not in yet:
- * SMAP_ERROR_WRONG_TOPOLOGY; so is a chi that stays >= 0 (the message says how many markers more).
+ * then its handle cycle twice). A surface of genus >= 1 with boundaries is traced with each
+ * boundary closed by a cone (for its handle and tunnel loops), which is taken off again. A chi that
+ * stays >= 0 is SMAP_ERROR_WRONG_TOPOLOGY (the message says how many markers more).
  * Markers out of range: SMAP_ERROR_INDEX_OUT_OF_RANGE; repeated, on the boundary, or with one-rings
  * touching the boundary or each other: SMAP_ERROR_INVALID_ARGUMENT naming both; an order that is
  * not a permutation of the boundaries: SMAP_ERROR_INVALID_ARGUMENT naming the entry; a surface

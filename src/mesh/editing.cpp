@@ -821,6 +821,30 @@ MeshEdit remove_faces(const Mesh& mesh, const std::vector<int>& faces) {
     return remove_faces(mesh, Connectivity(mesh), faces);
 }
 
+ConedMesh cone_boundaries(const Mesh& mesh, const Connectivity& c) {
+    require_matching(mesh, c, "cone_boundaries");
+    require_channel_sizes(mesh, "cone_boundaries");
+    ConedMesh coned;
+    coned.mesh = mesh;
+    Mesh& out = coned.mesh;
+    for (const std::vector<int>& loop : c.boundary_loops()) {
+        Vec3 centroid = Vec3::Zero();
+        for (const int h : loop) centroid += mesh.positions[size_t(c.from(h))];
+        centroid /= double(loop.size());
+        const int apex = out.vertex_count();
+        out.positions.push_back(centroid);
+        out.vertex_attributes.append_copy(c.from(loop.front()));
+        coned.apexes.push_back(apex);
+        // A boundary half-edge has the surface on its left: the cone's face runs it backwards.
+        const int corner = 3 * Connectivity::face_of(loop.front());
+        for (const int h : loop) {
+            out.faces.push_back({c.to(h), c.from(h), apex});
+            for (int k = 0; k < 3; ++k) out.corner_attributes.append_copy(corner + k);
+        }
+    }
+    return coned;
+}
+
 SubMesh extract_faces(const Mesh& mesh, const Connectivity& c, const std::vector<int>& faces) {
     require_matching(mesh, c, "extract_faces");
     require_channel_sizes(mesh, "extract_faces");

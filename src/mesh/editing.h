@@ -59,8 +59,7 @@ MeshEdit cut_along_edges(const Mesh& mesh, const Connectivity& connectivity, con
 // along it) keep the original vertex indices; the right side gets the copies. After cutting an
 // interior closed cycle, the path is one new boundary loop and the copies, listed in path
 // order, are the other (running the opposite way): glue_boundary_loops(path, copies) undoes it.
-MeshEdit cut_along_path(const Mesh& mesh, const Connectivity& connectivity, const std::vector<int>& path,
-                        bool closed);
+MeshEdit cut_along_path(const Mesh& mesh, const Connectivity& connectivity, const std::vector<int>& path, bool closed);
 
 // The result of inserting one vertex: the mesh, the new vertex's index (the last) and the maps.
 struct SplitResult {
@@ -189,6 +188,19 @@ struct WeldResult {
     int welded_count = 0;         // input vertices merged into another one
 };
 WeldResult weld_vertices(const Mesh& mesh, double tolerance);
+
+// Each boundary loop closed by a cone: a new vertex at the loop's centroid joined to every
+// edge of the loop, so the result is closed, of the same genus. The input's vertices and faces
+// come first and in order; the apex of loop b (Connectivity::boundary_vertex_loops' order) is
+// vertex input.vertex_count() + b, its faces follow the input's, loop by loop. A topological
+// closure for what needs a closed surface (handle and tunnel loops): the cones may cut through
+// the surface where a loop is far from flat. Channels are extended by copying the loop's first
+// vertex and corner.
+struct ConedMesh {
+    Mesh mesh;
+    std::vector<int> apexes;  // per boundary loop, its cone's apex
+};
+ConedMesh cone_boundaries(const Mesh& mesh, const Connectivity& connectivity);
 
 // Every triangle split into four at its edge midpoints: the same surface at four times the
 // faces, the input's vertices first and in order, then one vertex per edge (in the order the

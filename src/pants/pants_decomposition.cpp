@@ -312,6 +312,70 @@ const char* cycle_kind_name(CycleKind kind) {
     return "cut";
 }
 
+namespace {
+
+// Genus >= 1 with boundaries: the handle and tunnel loops need a closed surface, so each
+// boundary is closed by a cone whose apex is punched as a marker (its cap is the cone, its punch
+// cycle the boundary loop), and the cones are taken off the result again. The coned surface's
+// queue numbers its apexes' punches as the boundaries' and the markers after them, so the order
+// means the same on both.
+PantsDecomposition decompose_coned(const Mesh& input, const DecompositionOptions& options, const Progress& progress) {
+    const ConedMesh coned = cone_boundaries(input, Connectivity(input));
+    const int n = input.vertex_count(), boundaries = int(coned.apexes.size());
+    DecompositionOptions closed = options;
+    closed.markers = coned.apexes;
+    closed.markers.insert(closed.markers.end(), options.markers.begin(), options.markers.end());
+    PantsDecomposition d = decompose_into_pants(coned.mesh, closed, progress);
+
+    const auto is_apex = [&](int v) { return v >= n && v < n + boundaries; };
+    std::vector<int> kept;
+    for (int f = 0; f < d.mesh.face_count(); ++f) {
+        const Face& t = d.mesh.faces[size_t(f)];
+        if (!is_apex(t[0]) && !is_apex(t[1]) && !is_apex(t[2])) kept.push_back(f);
+    }
+    SubMesh surface = extract_faces(d.mesh, kept);
+    std::vector<int> to_surface(size_t(d.mesh.vertex_count()), -1);
+    for (size_t v = 0; v < surface.vertex_to_parent.size(); ++v) {
+        const int parent = surface.vertex_to_parent[v];
+        // The input's vertices, then the splits, each in order: only the apexes are gone.
+        if (parent != int(v) + (parent >= n ? boundaries : 0))
+            fail(SMAP_ERROR_INTERNAL,
+                 "pants decomposition: taking the cones off renumbered vertex " + std::to_string(parent));
+        to_surface[size_t(parent)] = int(v);
+    }
+    const auto remap = [&](std::vector<int>& cycle) {
+        for (int& v : cycle) v = to_surface[size_t(v)];
+    };
+    std::vector<int> face_pants;
+    for (const int f : surface.face_to_parent) face_pants.push_back(d.face_pants[size_t(f)]);
+    for (Cycle& cycle : d.cycles) {
+        remap(cycle.vertices);
+        if (cycle.kind != CycleKind::Punch) continue;
+        if (cycle.origin < boundaries) {
+            cycle.kind = CycleKind::Boundary;
+            cycle.right = -1;
+        } else {
+            cycle.origin -= boundaries;
+            cycle.right = -1 - cycle.origin;
+        }
+    }
+    for (HandlePair& pair : d.handles) {
+        remap(pair.a);
+        remap(pair.b);
+        pair.crossing = to_surface[size_t(pair.crossing)];
+    }
+    for (int& label : face_pants)
+        if (label < 0) label += boundaries;
+    d.mesh = std::move(surface.mesh);
+    d.face_pants = std::move(face_pants);
+    d.input_vertex_count = n;
+    d.boundary_count = boundaries;
+    d.markers = options.markers;
+    return d;
+}
+
+}  // namespace
+
 PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOptions& options,
                                         const Progress& progress) {
     const Clock::time_point start = Clock::now();
@@ -327,11 +391,6 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
                                                 std::to_string(t.component_count) + " components");
         d.genus = int(t.genus);
         d.boundary_count = t.boundary_loop_count;
-        if (d.genus != 0 && d.boundary_count != 0)
-            fail(SMAP_ERROR_WRONG_TOPOLOGY,
-                 "pants decomposition of genus >= 1 surfaces with boundaries is not in yet (the handle and tunnel "
-                 "loops need a closed surface); got genus " +
-                     std::to_string(d.genus) + " with " + std::to_string(d.boundary_count) + " boundaries");
         check_markers(input, c, options.markers);
         const int punched = d.boundary_count + int(options.markers.size());
         const int chi = 2 - 2 * d.genus - punched;
@@ -368,6 +427,7 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
             for (int i = 0; i < waist_count; ++i) order.push_back(punched + i);
         d.order = checked_order(order, punched + waist_count, d.boundary_count, d.markers);
     }
+    if (d.genus > 0 && d.boundary_count > 0) return decompose_coned(input, options, progress);
     const auto with_room = [&](auto&& trace) {
         for (int attempt = 0;; ++attempt) {
             try {

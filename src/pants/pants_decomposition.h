@@ -30,13 +30,18 @@
 // between, that edge is split at its midpoint first (topology/refinement.h), so the result
 // lives on a refinement of the input whose first vertices are the input's.
 //
-// Limits: genus >= 1 surfaces must be closed (the handle and tunnel loops need a closed
-// surface; one with boundaries is refused with SMAP_ERROR_WRONG_TOPOLOGY). The metric is
-// Euclidean edge length (no guiding or push-away metric yet). No surgery points (4.4.4).
+// Genus >= 1 with boundaries: the handle and tunnel loops need a closed surface, so the
+// decomposition is traced on the surface with each boundary closed by a cone
+// (mesh/editing.h's cone_boundaries), each apex punched as a marker whose cap is its cone; the
+// cones are then taken off, their punch cycles become the boundary cycles, and the result is as
+// for any other surface (the cones' faces and apexes appear nowhere in it). `loops`, when given
+// for such a surface, are the loops of that coned closure.
+//
+// Limits: the metric is Euclidean edge length (no guiding or push-away metric yet). No surgery
+// points (4.4.4).
 //
 // Errors (smap::Error): SMAP_ERROR_WRONG_TOPOLOGY for a surface that is not one connected
-// component, of genus >= 1 with boundaries, or whose chi stays >= 0 after the punches (saying how many markers more it
-// needs); SMAP_ERROR_INDEX_OUT_OF_RANGE for a marker outside the vertices;
+// component, or whose chi stays >= 0 after the punches (saying how many markers more it needs); SMAP_ERROR_INDEX_OUT_OF_RANGE for a marker outside the vertices;
 // SMAP_ERROR_INVALID_ARGUMENT for a marker repeated, on the boundary, with a one-ring touching
 // the boundary or another marker's (naming both), and for an order that is not a permutation of
 // the boundaries; SMAP_ERROR_BAD_GEOMETRY where no cycle can be traced.

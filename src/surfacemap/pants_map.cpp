@@ -1072,9 +1072,17 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
         const Connectivity sc(source), tc(target);
         const TopologySummary st = summarize_topology(source, sc), tt = summarize_topology(target, tc);
         if (st.component_count == 1 && tt.component_count == 1 && st.genus >= 1 && st.genus == tt.genus &&
-            st.boundary_loop_count == 0 && tt.boundary_loop_count == 0) {
-            const HomologyBasis sb = homology_basis(source, sc, progress.sub(0.0, 0.15));
-            const HomologyBasis tb = homology_basis(target, tc, progress.sub(0.15, 0.3));
+            st.boundary_loop_count == tt.boundary_loop_count) {
+            // The loops of a surface with boundaries are those of its coned closure, which is
+            // what its decomposition is traced on (pants_decomposition.h).
+            const Mesh coned_source = st.boundary_loop_count > 0 ? cone_boundaries(source, sc).mesh : Mesh();
+            const Mesh coned_target = tt.boundary_loop_count > 0 ? cone_boundaries(target, tc).mesh : Mesh();
+            const Mesh& closed_source = st.boundary_loop_count > 0 ? coned_source : source;
+            const Mesh& closed_target = tt.boundary_loop_count > 0 ? coned_target : target;
+            const HomologyBasis sb =
+                homology_basis(closed_source, Connectivity(closed_source), progress.sub(0.0, 0.15));
+            const HomologyBasis tb =
+                homology_basis(closed_target, Connectivity(closed_target), progress.sub(0.15, 0.3));
             HandlePairing pairing;
             if (!options.pairing.empty()) {
                 pairing = pairing_from_signed(options.pairing, int(st.genus));
@@ -1082,7 +1090,7 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
             }
             alignment = align_in_space(source, target);
             if (options.pairing.empty()) {
-                pairing = positional_pairing(source, sb, target, tb, *alignment);
+                pairing = positional_pairing(closed_source, sb, closed_target, tb, *alignment);
                 pairing_origin = "positional";
             }
             pairing_text_used = pairing_text(pairing);

@@ -42,8 +42,8 @@
 // in thin pants), the source is then cut into its overlay cells (fold_refinement.h), its
 // vertices still first.
 //
-// Errors (smap::Error): the decomposition's (genus >= 1 with boundaries, too few markers,
-// markers too close) naming the surface; SMAP_ERROR_WRONG_TOPOLOGY for surfaces with different
+// Errors (smap::Error): the decomposition's (too few markers, markers too close) naming the
+// surface; SMAP_ERROR_WRONG_TOPOLOGY for surfaces with different
 // genus or numbers of boundaries; SMAP_ERROR_BAD_GEOMETRY naming the pants where no seam can be traced.
 #pragma once
 

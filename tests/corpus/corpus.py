@@ -253,15 +253,15 @@ def plan(mesh_dir, work, volmap=True):
             jobs.append((mesh, "param-sphere"))
         if boundaries == 0 and genus >= 1:
             jobs += [(mesh, "uniformize"), (mesh, "loops")]
-        # Pants decompositions of what needs no markers but a torus's one (vertex 0): closed
+        # Pants decompositions of what needs no markers but a closed torus's one (vertex 0):
         # genus >= 1, and genus 0 with three boundaries or more.
         if boundaries == 0 and genus == 1:
             jobs.append((mesh, "decompose", "0"))
-        elif (boundaries == 0 and genus >= 2) or (genus == 0 and boundaries >= 3):
+        elif genus >= 1 or boundaries >= 3:
             jobs.append((mesh, "decompose"))
-        # The pants map of every closed genus >= 1 mesh onto itself (a torus through vertex 0).
-        if boundaries == 0 and genus >= 1:
-            jobs.append((mesh, "pants-self", "0") if genus == 1 else (mesh, "pants-self"))
+        # The pants map of every genus >= 1 mesh onto itself (a closed torus through vertex 0).
+        if genus >= 1:
+            jobs.append((mesh, "pants-self", "0") if genus == 1 and boundaries == 0 else (mesh, "pants-self"))
         # The CLI maps closed surfaces of every genus (sphere maps, flat tori, hyperbolic maps).
         if boundaries == 0:
             jobs.append((mesh, "map-self"))

@@ -13,6 +13,8 @@ What each is:
   thin-torus          a tube of radius 0.02 about a unit circle, 200 x 6: a long, thin handle
   needle-genus2       smap's genus-2 surface with a vertex pushed onto an edge of every fifth face (0.2% off it)
   uneven-genus3       smap's genus-3 surface with three rounds of centroid insertion on the faces with x > 0
+  holed-torus         a 60 x 20 torus with two holes (one vertex's faces each), outside and inside the ring
+  holed-genus2        smap's genus-2 surface with three holes, at both ends and beside a handle
 Only the standard library; deterministic (fixed seeds).
 """
 import math
@@ -142,6 +144,20 @@ def centroid_rounds(vertices, faces, rounds, select):
     return vertices, faces
 
 
+def with_holes(vertices, faces, points):
+    """The faces around the vertex nearest each point removed, and that vertex with them."""
+    def nearest(p):
+        return min(range(len(vertices)), key=lambda v: sum((a - b) ** 2 for a, b in zip(vertices[v], p)))
+    centres = {nearest(p) for p in points}
+    kept = [f for f in faces if not centres & set(f)]
+    new_index, out = {}, []
+    for v in range(len(vertices)):
+        if v not in centres:
+            new_index[v] = len(out)
+            out.append(vertices[v])
+    return out, [[new_index[v] for v in f] for f in kept]
+
+
 def generated_genus(smap, genus, resolution):
     with tempfile.TemporaryDirectory() as scratch:
         path = os.path.join(scratch, "genus.off")
@@ -162,16 +178,20 @@ def main(argv):
         ("fan-torus", 1, fan_torus()),
         ("uneven-torus", 1, uneven_torus()),
         ("thin-torus", 1, grid_torus(1.0, 0.02, 200, 6)),
+        ("holed-torus", 1, with_holes(*grid_torus(1.0, 0.4, 60, 20), [[1.4, 0.0, 0.0], [-0.6, 0.0, 0.0]])),
     ]
     if len(argv) == 3:
         smap = argv[2]
         cases.append(("needle-genus2", 2, needles_on_edges(*generated_genus(smap, 2, 24), every=5, offset=0.002)))
         cases.append(("uneven-genus3", 3, centroid_rounds(*generated_genus(smap, 3, 24), rounds=3,
                                                           select=lambda p: p[0] > 0)))
+        cases.append(("holed-genus2", 2, with_holes(*generated_genus(smap, 2, 24),
+                                                    [[-2.0, 0.0, 0.5], [2.0, 0.0, -0.5], [-1.0, 1.0, 0.5]])))
     rows = []
     for name, genus, (vertices, faces) in cases:
         write_off(os.path.join(folder, name + ".off"), vertices, faces)
-        rows.append("| %s.off | %d | %d | 0 | 1 | valid |" % (name, len(vertices), genus))
+        holes = 2 if name == "holed-torus" else 3 if name == "holed-genus2" else 0
+        rows.append("| %s.off | %d | %d | %d | 1 | valid |" % (name, len(vertices), genus, holes))
     with open(os.path.join(folder, "README.md"), "w") as out:
         out.write("# Generated hard cases (tests/corpus/hard_cases.py)\n\n")
         out.write("| file | vertices | genus | boundaries | components | status |\n|---|---|---|---|---|---|\n")

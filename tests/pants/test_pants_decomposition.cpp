@@ -3,6 +3,7 @@
 #include "io/io.h"
 #include "mesh/editing.h"
 #include "mesh/primitives.h"
+#include "mesh/topology_summary.h"
 #include "pants/pants.h"
 #include "test_support.h"
 
@@ -153,6 +154,19 @@ std::vector<std::vector<int>> labelled_graph(const PantsDecomposition& d) {
     }
     for (const Cycle& c : d.cycles) graph.push_back({int(c.kind), c.origin, c.left, c.right});
     return graph;
+}
+
+// The mesh with the faces around the vertex nearest each point removed: one hole per point,
+// bounded by that vertex's link.
+Mesh with_holes_at(const Mesh& mesh, const std::vector<Vec3>& points) {
+    std::set<int> centres;
+    for (const Vec3& p : points) centres.insert(nearest_vertex(mesh, p));
+    std::vector<int> kept;
+    for (int f = 0; f < mesh.face_count(); ++f) {
+        const Face& t = mesh.faces[size_t(f)];
+        if (!centres.count(t[0]) && !centres.count(t[1]) && !centres.count(t[2])) kept.push_back(f);
+    }
+    return extract_faces(mesh, kept).mesh;
 }
 
 }  // namespace
@@ -356,15 +370,74 @@ TEST_SUITE("pants") {
         CHECK(status_of([&] { decompose_into_pants(disk, on_boundary); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
         CHECK(message.find("is on the boundary") != std::string::npos);
 
-        // A closed torus needs one marker; a torus with a hole is not in yet.
+        // A closed torus needs one marker; a torus with a hole needs none, and refuses one on
+        // its boundary.
         const Mesh torus = make_torus(2.0, 0.5, 24);
         CHECK(status_of([&] { decompose_into_pants(torus); }, &message) == SMAP_ERROR_WRONG_TOPOLOGY);
         CHECK(message.find("give 1 more marker") != std::string::npos);
         std::vector<int> most;
         for (int f = 1; f < torus.face_count(); ++f) most.push_back(f);
         const Mesh holed = extract_faces(torus, most).mesh;
-        CHECK(status_of([&] { decompose_into_pants(holed); }, &message) == SMAP_ERROR_WRONG_TOPOLOGY);
-        CHECK(message.find("with 1 boundaries") != std::string::npos);
+        DecompositionOptions rim;
+        rim.markers = {torus.faces[0][0]};  // a corner of the removed face, so on the hole's rim
+        CHECK(status_of([&] { decompose_into_pants(holed, rim); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("is on the boundary") != std::string::npos);
+    }
+
+    TEST_CASE("surfaces_of_genus_1_to_3_with_boundaries_keep_them_as_cycles_and_are_cut_into_2g_plus_b_minus_2_pants") {
+        struct Case {
+            const char* name;
+            Mesh mesh;
+            std::vector<Vec3> holes;
+            std::vector<Vec3> markers;
+        };
+        std::vector<Case> cases;
+        cases.push_back({"torus, 1 hole", make_torus(2.0, 0.5, 24), {{2.5, 0.0, 0.0}}, {}});
+        cases.push_back({"torus, 2 holes and a marker",
+                         make_torus(2.0, 0.5, 24),
+                         {{2.5, 0.0, 0.0}, {-2.5, 0.0, 0.0}},
+                         {{0.0, 2.5, 0.0}}});
+        cases.push_back({"genus 2, 1 hole", make_genus_surface(2, 24), {{-2.0, 0.0, 0.5}}, {}});
+        cases.push_back({"genus 2, 3 holes",
+                         make_genus_surface(2, 24),
+                         {{-2.0, 0.0, 0.5}, {2.0, 0.0, -0.5}, {-1.0, 1.0, 0.5}},
+                         {}});
+        cases.push_back({"genus 3, 2 holes", make_genus_surface(3, 24), {{-3.0, 0.0, 0.5}, {3.0, 0.0, 0.5}}, {}});
+        for (const Case& k : cases) {
+            INFO(k.name);
+            const Mesh mesh = with_holes_at(k.mesh, k.holes);
+            const Connectivity c(mesh);
+            const std::vector<std::vector<int>> rims = c.boundary_vertex_loops();
+            REQUIRE(rims.size() == k.holes.size());
+            DecompositionOptions o;
+            for (const Vec3& p : k.markers) o.markers.push_back(nearest_vertex(mesh, p));
+            const PantsDecomposition d = decompose_into_pants(mesh, o);
+            const int genus = int(summarize_topology(mesh, c).genus);
+            CHECK(d.genus == genus);
+            CHECK(d.boundary_count == int(rims.size()));
+            check_decomposition(mesh, d, 2 * genus + int(rims.size() + o.markers.size()) - 2);
+            CHECK(d.input_vertex_count == mesh.vertex_count());
+            const Connectivity refined_c(d.mesh);
+            // The decomposition's mesh is the input refined: its boundary loops are the input's
+            // (with split vertices between theirs), in the same order, each a boundary cycle.
+            const std::vector<std::vector<int>> refined = refined_c.boundary_vertex_loops();
+            REQUIRE(refined.size() == rims.size());
+            for (size_t b = 0; b < rims.size(); ++b) {
+                const Cycle& cycle = d.cycles[b];
+                CHECK(cycle.kind == CycleKind::Boundary);
+                CHECK(cycle.origin == int(b));
+                CHECK(cycle.right == -1);
+                CHECK(std::set<int>(cycle.vertices.begin(), cycle.vertices.end()) ==
+                      std::set<int>(refined[b].begin(), refined[b].end()));
+                for (const int v : rims[b]) CHECK(std::count(cycle.vertices.begin(), cycle.vertices.end(), v) == 1);
+            }
+            for (const Cycle& cycle : d.cycles)
+                if (cycle.kind != CycleKind::Boundary)
+                    for (const int v : cycle.vertices) CHECK(!refined_c.is_boundary_vertex(v));
+            int handles = 0;
+            for (const Cycle& cycle : d.cycles) handles += cycle.kind == CycleKind::Handle;
+            CHECK(handles == genus);
+        }
     }
 
     TEST_CASE("closed_surfaces_of_genus_1_to_4_are_cut_around_their_handles_into_2g_plus_markers_minus_2_pants") {

@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "io/io.h"
 #include "mesh/connectivity.h"
+#include "mesh/editing.h"
 #include "mesh/primitives.h"
 #include "surfacemap/map_quality.h"
 #include "surfacemap/map_surfaces.h"
@@ -12,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -82,6 +84,26 @@ double largest_disagreement_at_vertices(const SurfaceMap& map) {
             worst = std::max(worst, (image - first[size_t(v)]).norm());
         }
     return worst;
+}
+
+// The mesh with the faces around the vertex nearest each point removed: one hole per point.
+Mesh with_holes_at(const Mesh& mesh, const std::vector<Vec3>& points) {
+    std::vector<int> centres;
+    for (const Vec3& p : points) centres.push_back(nearest_to(mesh, p));
+    std::vector<int> kept;
+    for (int f = 0; f < mesh.face_count(); ++f) {
+        const Face& t = mesh.faces[size_t(f)];
+        bool around = false;
+        for (const int v : t) around = around || std::count(centres.begin(), centres.end(), v) > 0;
+        if (!around) kept.push_back(f);
+    }
+    return extract_faces(mesh, kept).mesh;
+}
+
+double distance_to_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+    const Vec3 d = b - a;
+    const double t = std::clamp((p - a).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
+    return (p - (a + t * d)).norm();
 }
 
 }  // namespace
@@ -162,6 +184,70 @@ TEST_SUITE("pants map") {
         const BuiltMap given = map_surfaces(coarse, fine, o);
         CHECK(given.construction["pairing"]["origin"] == "caller");
         CHECK(given.construction["pairing"]["pairing"] == "1,2");
+    }
+
+    TEST_CASE("surfaces_of_genus_1_and_2_with_boundaries_map_by_pants_certified_boundary_onto_boundary") {
+        // One surface at two resolutions, with holes at the same places: each boundary maps onto
+        // its partner and every vertex near itself.
+        struct Case {
+            const char* name;
+            Mesh coarse, fine;
+            std::vector<Vec3> holes;
+        };
+        std::vector<Case> cases;
+        cases.push_back({"torus, 2 holes",
+                         make_torus(2.0, 0.5, 24),
+                         make_torus(2.0, 0.5, 32),
+                         {{2.5, 0.0, 0.0}, {-2.5, 0.0, 0.0}}});
+        cases.push_back({"genus 2, 2 holes",
+                         make_genus_surface(2, 24),
+                         make_genus_surface(2, 32),
+                         {{-2.0, 0.0, 0.5}, {2.0, 0.0, -0.5}}});
+        for (const Case& k : cases) {
+            INFO(std::string(k.name));
+            const auto coarse = shared_mesh(with_holes_at(k.coarse, k.holes));
+            const auto fine = shared_mesh(with_holes_at(k.fine, k.holes));
+            MapOptions o;
+            o.method = MapMethod::Pants;
+            const BuiltMap built = map_surfaces(coarse, fine, o);
+            const SurfaceMap& map = built.map;
+            CHECK(largest_disagreement_at_vertices(map) < 1e-9);
+            const MapQuality q = map_quality(map);
+            INFO(q.verdict);
+            CHECK(q.flipped_triangles == 0);
+            CHECK(q.bijective);
+            // The holes are one vertex's faces on each mesh, so the fine one's are 3/4 the size:
+            // the map stretches around them (the closed pair: mean D' 1.21).
+            CHECK(q.mean_dilatation < 2.0);
+            // The boundary loops map onto their partners: each boundary vertex's image lies on the
+            // partner loop, measured against the fine mesh's boundary edges.
+            const Connectivity cc(map.source()), fc(*fine);
+            const std::vector<std::vector<int>> source_rims = cc.boundary_vertex_loops();
+            const std::vector<std::vector<int>> target_rims = fc.boundary_vertex_loops();
+            REQUIRE(source_rims.size() == k.holes.size());
+            const std::vector<Vec3> images = map.image_positions();
+            double off_rim = 0.0, mean = 0.0;
+            for (const std::vector<int>& rim : source_rims)
+                for (const int v : rim) {
+                    double nearest = std::numeric_limits<double>::infinity();
+                    for (const std::vector<int>& partner : target_rims)
+                        for (size_t i = 0; i < partner.size(); ++i)
+                            nearest = std::min(
+                                nearest,
+                                distance_to_segment(images[size_t(v)], fine->positions[size_t(partner[i])],
+                                                    fine->positions[size_t(partner[(i + 1) % partner.size()])]));
+                    off_rim = std::max(off_rim, nearest);
+                }
+            for (int v = 0; v < coarse->vertex_count(); ++v)
+                mean += (images[size_t(v)] - coarse->positions[size_t(v)]).norm();
+            mean /= coarse->vertex_count();
+            MESSAGE(std::string(k.name) << ", resolution 24 onto 32 by pants: mean D' " << q.mean_dilatation
+                                        << ", max D' " << q.max_dilatation
+                                        << ", boundary images off the partner boundary by " << off_rim
+                                        << ", mean distance to itself " << mean);
+            CHECK(off_rim < 1e-9);
+            CHECK(mean < 0.3);
+        }
     }
 
     TEST_CASE("the_demo_pairs_of_genus_2_and_3_map_by_pants_certified") {

@@ -1,5 +1,6 @@
 #include "mesh/connectivity.h"
 #include "conformal/conformal_fixtures.h"
+#include "core/numbers.h"
 #include "io/io.h"
 #include "mesh/editing.h"
 #include "mesh/primitives.h"
@@ -267,6 +268,41 @@ TEST_SUITE("pants") {
         DecompositionOptions one;
         one.markers = {three.markers[0]};
         check_decomposition(annulus, decompose_into_pants(annulus, one), 1);
+    }
+
+    TEST_CASE("the_cut_around_a_tube_of_radius_r_is_2_pi_r_long_within_1_percent_falling_under_refinement") {
+        // An open cylinder with a marker near each end: the cut joining one end's boundary and
+        // marker goes round the tube between the markers. Its length, measured from its vertices'
+        // positions, against the circumference 2 pi r: an inscribed n-gon's 2 n r sin(pi / n).
+        const double r = 0.5, height = 3.0;
+        double previous = 1.0;
+        for (const int n : {16, 32, 64}) {
+            INFO("resolution " << n);
+            const Mesh tube = make_cylinder(r, height, n);
+            DecompositionOptions o;
+            o.markers = {nearest_vertex(tube, Vec3(r, 0.0, 0.25 * height)),
+                         nearest_vertex(tube, Vec3(-r, 0.0, 0.75 * height))};
+            o.order = {0, 2, 1, 3};  // the boundary at z = 0 with the marker near it
+            const PantsDecomposition d = decompose_into_pants(tube, o);
+            check_decomposition(tube, d, 2);
+            int cut = -1;
+            for (size_t c = 0; c < d.cycles.size(); ++c)
+                if (d.cycles[c].kind == CycleKind::Cut) cut = int(c);
+            REQUIRE(cut >= 0);
+            const double error =
+                std::abs(polygon_length(d.mesh, d.cycles[size_t(cut)].vertices) / (2.0 * kPi * r) - 1.0);
+            MESSAGE("tube of radius 0.5 at " << n << " vertices a ring: its cut is off 2 pi r by " << 100.0 * error
+                                             << "%");
+            CHECK(error < 0.01);
+            CHECK(error < previous);
+            previous = error;
+            // It goes round between the markers.
+            for (const int v : d.cycles[size_t(cut)].vertices) {
+                const double z = d.mesh.positions[size_t(v)].z();
+                CHECK(z > d.mesh.positions[size_t(o.markers[0])].z());
+                CHECK(z < d.mesh.positions[size_t(o.markers[1])].z());
+            }
+        }
     }
 
     TEST_CASE("markers_whose_one_rings_are_joined_by_edges_get_those_edges_split") {

@@ -5,17 +5,21 @@
 // resolutions (apps/sample_models.h), plus a landmark file pairing the source's six axis poles
 // with the blob's; for genus 1 a checker torus with a squashed torus as its target; for genus 2
 // and 3 a box-textured chain of rings (make_ring_chain_surface) with a bent chain of other ring
-// sizes as its target.
+// sizes as its target; for a genus-0 to genus-1 surgery map a checker "C" (the torus with a gap,
+// capped) with its surgery pair.
 #include "commands.h"
 
 #include "apps/sample_models.h"
 #include "core/error.h"
 #include "io/io.h"
+#include "mesh/connectivity.h"
+#include "mesh/editing.h"
 #include "mesh/primitives.h"
 
 #include <nlohmann/json.hpp>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -81,6 +85,23 @@ int run_make_samples(const Args& arguments) {
     for (Vec3& p : squashed.positions) p = Vec3(1.15 * p.x(), 0.9 * p.y(), 0.8 * p.z());
     write(squashed, dir + "/squashed_torus.glb");
 
+    // Genus 0 onto genus 1 (surgery, chapter 4.4.4): the checker torus with a gap cut across its
+    // tube at -x and each end closed by a cone, a "C" of genus 0. Its two apexes are the surgery
+    // pair that stands for the torus's handle (the gap closes up in the map), and its +x point
+    // the one marker the pants map needs, paired with the squashed torus's.
+    const Mesh ring = apps::make_checker_torus(1.0, 0.45, 40, int(texture_size));
+    std::vector<int> kept;
+    for (int f = 0; f < ring.face_count(); ++f) {
+        Vec3 centre = Vec3::Zero();
+        for (const int v : ring.faces[size_t(f)]) centre += ring.positions[size_t(v)] / 3.0;
+        if (!(centre.x() < 0.0 && std::abs(std::atan2(centre.y(), -centre.x())) < 0.3)) kept.push_back(f);
+    }
+    const Mesh tube = extract_faces(ring, kept).mesh;
+    ConedMesh c_shape = cone_boundaries(tube, Connectivity(tube));
+    if (c_shape.apexes.size() != 2) fail(SMAP_ERROR_INTERNAL, "make-samples: the C's gap did not cut its tube in two");
+    c_shape.mesh.name = "checker_c";
+    write(c_shape.mesh, dir + "/checker_c.glb");
+
     // Genus 2 and 3: per genus a checker source and a target of other hole sizes and placements
     // (a bent chain, thicker or thinner tubes) and another resolution, so the map has to bend
     // the handles onto each other. Sized to map in a few seconds in the browser. The genus-3
@@ -128,6 +149,10 @@ int run_make_samples(const Args& arguments) {
     write_landmarks(landmarks, "checker_sphere_to_blob.landmarks.json");
     write_landmarks(nlohmann::json::array({landmarks[0], landmarks[2], landmarks[4]}),
                     "checker_sphere_to_blob.three_poles.landmarks.json");
+    write_landmarks(
+        nlohmann::json::array({{extreme_vertex(c_shape.mesh, Vec3::UnitX()), extreme_vertex(squashed, Vec3::UnitX())}}),
+        "checker_c_to_squashed_torus.landmarks.json");
+    write_landmarks(nlohmann::json::array({{c_shape.apexes[0], c_shape.apexes[1]}}), "checker_c.surgery.json");
     return 0;
 }
 

@@ -17,6 +17,10 @@
 //       Writes SRC with its image on TGT as a glTF morph target (animated); with --frames N also
 //       N OBJ frames MORPH_000.obj ... beside it.
 //
+// --method pants makes the map through consistent pants decompositions (surfacemap/pants_map.h),
+// the landmarks its markers; --surgery P,Q[,P,Q...] (or a JSON file of [[p, q], ...]) names pairs of SRC vertices that stand for
+// handles of TGT that SRC lacks (a genus-0 SRC onto a TGT of genus = the number of pairs; the
+// pants map without --method), and the map's source is then SRC without the points' one-rings.
 // With --source-curves A.json --target-curves B.json (CURVES.json as for smap signature: closed
 // vertex cycles) the map is the piecewise map by feature curves (surfacemap/curve_patch_map.h),
 // the curves paired by their signatures or by --curve-pairing J1,J2,... (per curve of A, 0-based,
@@ -120,6 +124,25 @@ MappingJob parse_job(Args& args) {
     // --pairing 2,-1: per source handle its signed, 1-based target handle (the library checks it).
     const std::string pairing = take_option(args, "--pairing");
     if (!pairing.empty()) job.map_options.pairing = surfacemap::signed_handles_of(pairing);
+    // --surgery P,Q[,P,Q...] or S.json ([[p, q], ...]): source vertex pairs, each standing for a
+    // target handle (the pants map).
+    const std::string surgery = take_option(args, "--surgery");
+    if (surgery.size() > 5 && surgery.compare(surgery.size() - 5, 5, ".json") == 0) {
+        const std::vector<uint8_t> bytes = io::read_file(surgery);
+        try {
+            for (const surfacemap::Landmark& pair :
+                 surfacemap::parse_landmarks(std::string(bytes.begin(), bytes.end())))
+                job.map_options.surgery.push_back({pair.source_vertex, pair.target_vertex});
+        } catch (const Error& e) {
+            throw Error(e.status(), surgery + ": " + e.what());
+        }
+    } else if (!surgery.empty()) {
+        const std::vector<int> points = parse_int_list_option(surgery, "--surgery", 0, 1 << 30);
+        if (points.size() % 2 != 0)
+            fail(SMAP_ERROR_INVALID_ARGUMENT,
+                 "--surgery takes pairs of source vertices, got " + std::to_string(points.size()) + " numbers");
+        for (size_t i = 0; i < points.size(); i += 2) job.map_options.surgery.push_back({points[i], points[i + 1]});
+    }
     // --source-curves A.json --target-curves B.json: the piecewise map by feature curves;
     // --curve-pairing 1,0: per source curve its target curve (default: by their signatures).
     const std::string source_curves = take_option(args, "--source-curves");
@@ -381,7 +404,8 @@ int run_morph(const Args& arguments) {
 }
 
 const std::string kCommon =
-    "[--landmarks L.json] [--report R.json] [--method auto|sphere|torus|hyperbolic|curves] "
+    "[--landmarks L.json] [--report R.json] [--method auto|sphere|torus|hyperbolic|curves|pants] [--surgery "
+    "P,Q,...|S.json] "
     "[--sphere-method auto|fast|heat-flow|punctured] [--tolerance T] [--max-iterations N] "
     "[--initial auto|closest-point|polygon] [--handle-shift K] [--pairing H1,H2,...] "
     "[--source-curves A.json --target-curves B.json [--curve-pairing J1,J2,...]] [--plot CURVE.png] "

@@ -714,6 +714,16 @@ typedef struct smap_map_options {
     const double* source_curve_edge_t;
     const int32_t* target_curve_edge_ends;
     const double* target_curve_edge_t;
+    /* smap 0.5: surgery points (SMAP_MAP_PANTS, chosen by SMAP_MAP_AUTO when given): surgery_count
+       pairs of source vertices (p, q), each standing for a handle of the target that the source
+       lacks, so a genus-0 source maps onto a target whose genus is the number of pairs. Each pair's
+       two points are punched and joined first, and that pants goes onto the partner handle's
+       (pairing, 1-based, names which target handle each pair stands for; NULL: by position). The
+       map's source is then the source without the points' one-rings (smap_map_source): the
+       two holes of a pair go onto the two sides of its handle cycle, so the map is bijective away
+       from those cycles. The report's "surgery" lists the pairs and their handles. */
+    const int32_t* surgery;
+    size_t surgery_count;
 } smap_map_options;
 
 SMAP_API smap_status smap_map_options_default(smap_map_options* options);

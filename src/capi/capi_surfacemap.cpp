@@ -112,6 +112,7 @@ namespace {
 constexpr size_t kMapOptionsSize_0_1 = offsetof(smap_map_options, method);
 constexpr size_t kMapOptionsSize_0_3 = offsetof(smap_map_options, pairing);
 constexpr size_t kMapOptionsSize_0_4 = offsetof(smap_map_options, source_curves);
+constexpr size_t kMapOptionsSize_0_5 = offsetof(smap_map_options, surgery);  // before the surgery points
 
 // With edge ends given, the curves (their first points, `cycles`) become polylines: point k on the
 // edge from cycles' vertex to edge_ends[k] at edge_t[k], or the vertex itself where -1.
@@ -191,6 +192,8 @@ smap_status full_map_options_default(smap_map_options* options) {
         options->source_curve_edge_t = nullptr;
         options->target_curve_edge_ends = nullptr;
         options->target_curve_edge_t = nullptr;
+        options->surgery = nullptr;
+        options->surgery_count = 0;
     });
 }
 
@@ -202,12 +205,12 @@ extern "C" {
 // it writes that much and no more, whatever fields later releases add.
 SMAP_API smap_status smap_map_options_default(smap_map_options* options) {
     return default_options_sized(options, kMapOptionsSize_0_3, full_map_options_default, "smap_map_options",
-                                 {kMapOptionsSize_0_1, kMapOptionsSize_0_3, kMapOptionsSize_0_4});
+                                 {kMapOptionsSize_0_1, kMapOptionsSize_0_3, kMapOptionsSize_0_4, kMapOptionsSize_0_5});
 }
 
 SMAP_API smap_status smap_map_options_default_sized(smap_map_options* options, size_t struct_size) {
     return default_options_sized(options, struct_size, full_map_options_default, "smap_map_options",
-                                 {kMapOptionsSize_0_1, kMapOptionsSize_0_3, kMapOptionsSize_0_4});
+                                 {kMapOptionsSize_0_1, kMapOptionsSize_0_3, kMapOptionsSize_0_4, kMapOptionsSize_0_5});
 }
 
 SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* target, const smap_map_options* options,
@@ -218,7 +221,7 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
         require_pointer(out_map, "out_map");
         const smap_map_options given =
             options_or_default(options, full_map_options_default, "smap_map_options",
-                               {kMapOptionsSize_0_1, kMapOptionsSize_0_3, kMapOptionsSize_0_4});
+                               {kMapOptionsSize_0_1, kMapOptionsSize_0_3, kMapOptionsSize_0_4, kMapOptionsSize_0_5});
         surfacemap::MapOptions map_options;
         surfacemap::Genus0Options& o = map_options.genus0;
         o.sphere.method = given.sphere_method == 0
@@ -263,6 +266,11 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
                      map_options.source_curve_points, "options.source_curve");
         polylines_of(map_options.target_curves, given.target_curve_edge_ends, given.target_curve_edge_t,
                      map_options.target_curve_points, "options.target_curve");
+        if (given.surgery_count > 0) {
+            require_pointer(given.surgery, "options.surgery");
+            for (size_t i = 0; i < given.surgery_count; ++i)
+                map_options.surgery.push_back({given.surgery[2 * i], given.surgery[2 * i + 1]});
+        }
         if (given.curve_pairing && given.source_curve_count > 0)
             map_options.curve_pairing.assign(given.curve_pairing, given.curve_pairing + given.source_curve_count);
         surfacemap::BuiltMap built =

@@ -223,6 +223,7 @@ BuiltMap pants_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
     for (const Landmark& l : options.genus0.landmarks) pants.markers.push_back({l.source_vertex, l.target_vertex});
     pants.order = options.pants_order;
     pants.pairing = options.pairing;
+    pants.surgery = options.surgery;
     pants.fold_refinement_rounds = options.genus0.fold_refinement_rounds;
     PantsMap r = map_by_pants(*source, *target, pants, progress);
     int cuts = 0;  // cycles inside the surface: cuts, waists, handle cycles
@@ -241,7 +242,18 @@ BuiltMap pants_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
                    {}};
     built.construction["construction"] = "pants";
     built.construction.update(r.report);
-    for (const pants::Cycle& c : r.source.cycles) built.source_loops.push_back(c.vertices);
+    // With surgery the map's source is the source's decomposition without the surgery caps.
+    std::vector<int> on_map_source(size_t(r.source.mesh.vertex_count()));
+    for (size_t v = 0; v < on_map_source.size(); ++v) on_map_source[v] = int(v);
+    if (!r.map_source_to_decomposition.empty()) {
+        std::fill(on_map_source.begin(), on_map_source.end(), -1);
+        for (size_t v = 0; v < r.map_source_to_decomposition.size(); ++v)
+            on_map_source[size_t(r.map_source_to_decomposition[v])] = int(v);
+    }
+    for (const pants::Cycle& c : r.source.cycles) {
+        built.source_loops.push_back(c.vertices);
+        for (int& v : built.source_loops.back()) v = on_map_source[size_t(v)];
+    }
     for (const pants::Cycle& c : r.target.cycles) built.target_loops.push_back(c.vertices);
     for (auto* loops : {&built.source_loops, &built.target_loops})
         for (std::vector<int>& loop : *loops) loop.push_back(loop.front());
@@ -278,6 +290,8 @@ MapMethod map_method_named(const std::string& name, const std::string& what) {
 BuiltMap map_surfaces(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target, const MapOptions& options,
                       const Progress& progress) {
     if (!source || !target) fail(SMAP_ERROR_INVALID_ARGUMENT, "map_surfaces: missing mesh");
+    if (!options.surgery.empty() && (options.method == MapMethod::Auto || options.method == MapMethod::Pants))
+        return pants_construction(std::move(source), std::move(target), options, progress);
     const std::optional<long> source_genus = closed_genus(*source), target_genus = closed_genus(*target);
     if (source_genus && target_genus && *source_genus != *target_genus)
         fail(SMAP_ERROR_WRONG_TOPOLOGY, "the source has genus " + std::to_string(*source_genus) +

@@ -80,6 +80,9 @@ struct MapOptions {
     // Pants: the decompositions' queue order (pants/pants_decomposition.h); the markers are
     // genus0.landmarks.
     std::vector<int> pants_order;
+    // Pants: surgery points (pants_map.h), pairs of source vertices, one per target handle the
+    // source lacks; given, Auto makes the pants map, and the genera may differ by their number.
+    std::vector<std::pair<int, int>> surgery;
 };
 
 BuiltMap map_surfaces(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,

@@ -1053,10 +1053,310 @@ nlohmann::ordered_json seam_lengths(const Mesh& mesh, const std::vector<std::arr
     return all;
 }
 
+PantsDecomposition decompose_named(const Mesh& mesh, const pants::DecompositionOptions& o, const char* which,
+                                   const Progress& part) {
+    try {
+        return pants::decompose_into_pants(mesh, o, part);
+    } catch (const Error& e) {
+        fail(e.status(), std::string("the ") + which + ": " + e.what());
+    }
+}
+
+// Surgery (4.4.4): the source (genus 0) was decomposed with its surgery pairs punched after the
+// caller's markers and each pair joined first, so the pants of pair s is bounded by its two
+// punches and a third cycle, as handle s's pants on the target is by the two sides of its handle
+// cycle and its waist (or the boundary its patch has). Here the source's cycles and pants are
+// renumbered as the target's sliced decomposition's (punch p_s as the handle cycle's first side,
+// q_s as its second, the third cycle as the handle's boundary, the other cuts in order), and the
+// pairs' caps are taken off: the map's source is the surface without them, whose two holes per
+// pair go onto the two sides of the partner handle cycle. `to_decomposition`: per vertex of that
+// surface, the decomposition mesh's vertex.
+SlicedDecomposition surgery_source(const PantsDecomposition& ds, const SlicedDecomposition& target, int user_markers,
+                                   std::vector<int>& to_decomposition) {
+    const PantsDecomposition& t = target.decomposition;
+    const int B = ds.boundary_count, K = user_markers, S = (int(ds.markers.size()) - K) / 2;
+    const auto mismatch = [](const std::string& what) {
+        fail(SMAP_ERROR_INTERNAL, "pants map with surgery: the two decompositions differ in " + what);
+    };
+    std::vector<int> cycle_to(ds.cycles.size(), -1);
+    for (int i = 0; i < B + K; ++i) cycle_to[size_t(i)] = i;
+    std::vector<char> surgery_pants(ds.pants.size(), 0);
+    for (int pair = 0; pair < S; ++pair) {
+        int first = -1;
+        for (size_t k = 0; k < t.cycles.size(); ++k)
+            if (t.cycles[k].kind == CycleKind::Handle && t.cycles[k].origin == pair && target.twin_cycle[k] > int(k))
+                first = int(k);
+        if (first < 0) mismatch("the handle cycle of handle " + std::to_string(pair));
+        const int p = B + K + 2 * pair, q = p + 1;
+        cycle_to[size_t(p)] = first;
+        cycle_to[size_t(q)] = target.twin_cycle[size_t(first)];
+        int third = -1;
+        for (size_t k = 0; k < ds.pants.size(); ++k) {
+            const std::array<int, 3>& c = ds.pants[k].cycles;
+            if (std::count(c.begin(), c.end(), p) && std::count(c.begin(), c.end(), q)) {
+                surgery_pants[k] = 1;
+                for (const int x : c)
+                    if (x != p && x != q) third = x;
+            }
+        }
+        if (third < 0) mismatch("the pants of surgery pair " + std::to_string(pair));
+        const int boundary = t.handle_boundary[size_t(pair)];
+        if (cycle_to[size_t(third)] >= 0 && cycle_to[size_t(third)] != boundary)
+            mismatch("the boundary of handle " + std::to_string(pair) + "'s patch");
+        cycle_to[size_t(third)] = boundary;
+    }
+    // The other cuts in the order they were made, on both.
+    std::vector<int> target_cuts;
+    for (size_t k = 0; k < t.cycles.size(); ++k)
+        if (t.cycles[k].kind == CycleKind::Cut) target_cuts.push_back(int(k));
+    size_t next_cut = 0;
+    for (size_t k = 0; k < ds.cycles.size(); ++k) {
+        if (cycle_to[k] >= 0) continue;
+        if (ds.cycles[k].kind != CycleKind::Cut || next_cut == target_cuts.size()) mismatch("their cuts");
+        cycle_to[k] = target_cuts[next_cut++];
+    }
+    if (next_cut != target_cuts.size() || ds.cycles.size() != t.cycles.size()) mismatch("their cycles");
+    std::vector<int> pants_to(ds.pants.size(), -1);
+    for (size_t k = 0; k < ds.pants.size(); ++k) {
+        std::array<int, 3> mine{};
+        for (int i = 0; i < 3; ++i) mine[size_t(i)] = cycle_to[size_t(ds.pants[k].cycles[size_t(i)])];
+        std::sort(mine.begin(), mine.end());
+        for (size_t j = 0; j < t.pants.size(); ++j) {
+            std::array<int, 3> theirs = t.pants[j].cycles;
+            std::sort(theirs.begin(), theirs.end());
+            if (theirs == mine) pants_to[k] = int(j);
+        }
+        if (pants_to[k] < 0) mismatch("pants " + std::to_string(k));
+    }
+
+    // The source without the pairs' caps.
+    std::vector<int> kept;
+    for (size_t f = 0; f < ds.face_pants.size(); ++f)
+        if (ds.face_pants[f] >= 0 || -1 - ds.face_pants[f] < K) kept.push_back(int(f));
+    SubMesh opened = extract_faces(ds.mesh, kept);
+    to_decomposition = opened.vertex_to_parent;
+    std::vector<int> from_decomposition(size_t(ds.mesh.vertex_count()), -1);
+    for (size_t v = 0; v < opened.vertex_to_parent.size(); ++v)
+        from_decomposition[size_t(opened.vertex_to_parent[v])] = int(v);
+    const auto pants_label = [&](int label) { return label >= 0 ? pants_to[size_t(label)] : label; };
+
+    SlicedDecomposition out;
+    PantsDecomposition& d = out.decomposition;
+    d.mesh = std::move(opened.mesh);
+    d.input_vertex_count = ds.input_vertex_count;
+    d.boundary_count = B;
+    for (int k = 0; k < K; ++k) d.markers.push_back(from_decomposition[size_t(ds.markers[size_t(k)])]);
+    d.cycles.resize(t.cycles.size());
+    for (size_t k = 0; k < ds.cycles.size(); ++k) {
+        pants::Cycle cycle = ds.cycles[k];
+        for (int& v : cycle.vertices) v = from_decomposition[size_t(v)];
+        cycle.left = pants_label(cycle.left);
+        // A pair's punch has no cap left on its right: it is a hole of the opened surface.
+        cycle.right = cycle.kind == CycleKind::Punch && cycle.origin >= K ? -1 : pants_label(cycle.right);
+        // The second side of a sliced handle cycle runs as the first, so its pants is on its
+        // right: so must the second punch's be, or its arcs would run against its partner's.
+        if (cycle.kind == CycleKind::Punch && cycle.origin >= K && (cycle.origin - K) % 2 == 1) {
+            std::reverse(cycle.vertices.begin(), cycle.vertices.end());
+            std::swap(cycle.left, cycle.right);
+        }
+        d.cycles[size_t(cycle_to[k])] = std::move(cycle);
+    }
+    d.pants.resize(t.pants.size());
+    for (size_t k = 0; k < ds.pants.size(); ++k) {
+        d.pants[size_t(pants_to[k])] = ds.pants[k];
+        d.pants[size_t(pants_to[k])].cycles = t.pants[size_t(pants_to[k])].cycles;
+    }
+    for (const int f : opened.face_to_parent) d.face_pants.push_back(pants_label(ds.face_pants[size_t(f)]));
+    out.to_unsliced.resize(size_t(d.mesh.vertex_count()));
+    for (size_t v = 0; v < out.to_unsliced.size(); ++v) out.to_unsliced[v] = int(v);
+    out.twin_cycle.assign(d.cycles.size(), -1);
+    out.twin_vertex.assign(size_t(d.mesh.vertex_count()), -1);
+    return out;
+}
+
+// Which target handle each surgery pair stands for: the caller's (pairing, 1-based, its sign
+// ignored), else by position: pairs and handles matched greedily by the distance from the
+// pair's midpoint, aligned in space, to the handle's loops.
+std::vector<int> surgery_handles(const Mesh& source, const std::vector<std::pair<int, int>>& pairs,
+                                 const Mesh& closed_target, const HomologyBasis& tb, const SpatialAlignment& alignment,
+                                 const std::vector<int>& given) {
+    const int S = int(pairs.size());
+    std::vector<int> handle(size_t(S), -1);
+    if (!given.empty()) {
+        std::vector<char> seen(size_t(S), 0);
+        for (int s = 0; s < S; ++s) {
+            const int h = std::abs(given[size_t(s)]) - 1;
+            if (h < 0 || h >= S || seen[size_t(h)])
+                fail(SMAP_ERROR_INVALID_ARGUMENT, "pants map with surgery: the pairing must name each of the " +
+                                                      std::to_string(S) + " target handles once (1-based)");
+            seen[size_t(h)] = 1;
+            handle[size_t(s)] = h;
+        }
+        return handle;
+    }
+    std::vector<std::vector<double>> distance(size_t(S), std::vector<double>(size_t(S), 0.0));
+    for (int s = 0; s < S; ++s) {
+        const Vec3 mid = alignment.apply(0.5 * (source.positions[size_t(pairs[size_t(s)].first)] +
+                                                source.positions[size_t(pairs[size_t(s)].second)]));
+        for (int h = 0; h < S; ++h) {
+            double nearest = std::numeric_limits<double>::infinity();
+            for (const std::vector<int>* loop : {&tb.loops.handles[size_t(h)], &tb.loops.tunnels[size_t(h)]})
+                for (const int v : *loop)
+                    nearest = std::min(nearest, (closed_target.positions[size_t(v)] - mid).norm());
+            distance[size_t(s)][size_t(h)] = nearest;
+        }
+    }
+    std::vector<char> taken(size_t(S), 0);
+    for (int round = 0; round < S; ++round) {
+        int best_s = -1, best_h = -1;
+        for (int s = 0; s < S; ++s)
+            for (int h = 0; h < S; ++h)
+                if (handle[size_t(s)] < 0 && !taken[size_t(h)] &&
+                    (best_s < 0 || distance[size_t(s)][size_t(h)] < distance[size_t(best_s)][size_t(best_h)])) {
+                    best_s = s;
+                    best_h = h;
+                }
+        handle[size_t(best_s)] = best_h;
+        taken[size_t(best_h)] = 1;
+    }
+    return handle;
+}
+
+PantsMap map_with_surgery(const Mesh& source, const Mesh& target, const PantsMapOptions& options,
+                          const Progress& progress) {
+    const Connectivity sc(source), tc(target);
+    const TopologySummary st = summarize_topology(source, sc), tt = summarize_topology(target, tc);
+    const int S = int(options.surgery.size());
+    if (st.component_count != 1 || tt.component_count != 1)
+        fail(SMAP_ERROR_WRONG_TOPOLOGY, "pants map with surgery: both surfaces must be one connected piece");
+    if (st.genus != 0)
+        fail(SMAP_ERROR_WRONG_TOPOLOGY, "pants map with surgery: the source must have genus 0 (it has genus " +
+                                            std::to_string(st.genus) +
+                                            "); surgery pairs stand for handles the source lacks");
+    if (tt.genus != S)
+        fail(SMAP_ERROR_WRONG_TOPOLOGY, "pants map with surgery: " + std::to_string(S) + " surgery pair" +
+                                            (S == 1 ? "" : "s") + " for a target of genus " + std::to_string(tt.genus) +
+                                            "; give one pair per target handle");
+    if (st.boundary_loop_count != tt.boundary_loop_count)
+        fail(SMAP_ERROR_WRONG_TOPOLOGY, "the source has " + std::to_string(st.boundary_loop_count) +
+                                            " boundaries and the target " + std::to_string(tt.boundary_loop_count) +
+                                            ": the pants map needs the same on both");
+    if (!options.order.empty())
+        fail(SMAP_ERROR_INVALID_ARGUMENT,
+             "pants map with surgery: the queue order is the surgery pairs' first, then the boundaries and markers; "
+             "a given order is not taken");
+    const int B = st.boundary_loop_count, K = int(options.markers.size());
+    pants::DecompositionOptions so, to;
+    for (const auto& [s, t] : options.markers) {
+        so.markers.push_back(s);
+        to.markers.push_back(t);
+    }
+    for (int s = 0; s < S; ++s) {
+        const auto& [p, q] = options.surgery[size_t(s)];
+        for (const int v : {p, q})
+            if (v < 0 || v >= source.vertex_count())
+                fail(SMAP_ERROR_INDEX_OUT_OF_RANGE, "pants map: surgery pair " + std::to_string(s) + " names vertex " +
+                                                        std::to_string(v) + ", outside the source's " +
+                                                        std::to_string(source.vertex_count()) + " vertices");
+        so.markers.push_back(p);
+        so.markers.push_back(q);
+    }
+    for (int i = 0; i < 2 * S; ++i) so.order.push_back(B + K + i);
+    for (int i = 0; i < B + K; ++i) so.order.push_back(i);
+    PantsDecomposition ds;
+    try {
+        ds = pants::decompose_into_pants(source, so, progress.sub(0.0, 0.2));
+    } catch (const Error& e) {
+        // Name the surgery points as the caller gave them, not as the markers they became.
+        std::string message = e.what();
+        for (int s = 0; s < S; ++s)
+            for (int i = 0; i < 2; ++i) {
+                const std::string as_marker = "marker " + std::to_string(K + 2 * s + i) + " ";
+                const std::string as_point =
+                    "surgery point " + std::to_string(i) + " of pair " + std::to_string(s) + " ";
+                for (size_t at = message.find(as_marker); at != std::string::npos;
+                     at = message.find(as_marker, at + as_point.size()))
+                    message.replace(at, as_marker.size(), as_point);
+            }
+        fail(e.status(), "the source: " + message);
+    }
+
+    const Mesh coned_target = B > 0 ? cone_boundaries(target, tc).mesh : Mesh();
+    const Mesh& closed_target = B > 0 ? coned_target : target;
+    const HomologyBasis tb = homology_basis(closed_target, Connectivity(closed_target), progress.sub(0.2, 0.35));
+    const SpatialAlignment alignment = align_in_space(source, target);
+    const std::vector<int> handles =
+        surgery_handles(source, options.surgery, closed_target, tb, alignment, options.pairing);
+    to.loops = std::make_shared<const topology::HandleTunnelLoops>(tb.loops);
+    to.handle_order = handles;
+    PantsDecomposition dt = decompose_named(target, to, "target", progress.sub(0.35, 0.5));
+    SlicedDecomposition sliced_target = slice_handle_cycles(dt);
+    const std::vector<int> target_back = sliced_target.to_unsliced;
+    std::vector<int> opened_to_source;
+    auto a = std::make_shared<PantsSurface>(surgery_source(ds, sliced_target, K, opened_to_source), "source");
+    for (std::array<Vec3, 2> ends : a->pin_positions()) {
+        for (Vec3& p : ends)
+            if (p.allFinite()) p = alignment.apply(p);
+        sliced_target.partner_pins.push_back(ends);
+    }
+    auto b = std::make_shared<PantsSurface>(std::move(sliced_target), "target");
+    const std::vector<std::array<Vec2, 6>> polygons = shared_polygons(a->side_lengths(), b->side_lengths());
+    a->lay_out(polygons);
+    b->lay_out(polygons);
+    progress.report(0.8);
+    std::vector<int> identity(size_t(a->mesh()->vertex_count()));
+    for (size_t v = 0; v < identity.size(); ++v) identity[v] = int(v);
+    std::shared_ptr<const MapLink> link = std::make_shared<UnslicedLink>(
+        std::make_shared<PantsLink>(a, b), a->mesh(), std::make_shared<const Mesh>(dt.mesh), identity, target_back);
+    FoldRefinement refinement;
+    SurfaceMap map = refine_where_folded(SurfaceMap(link), options.fold_refinement_rounds, &refinement);
+    const auto back = [](std::vector<std::array<std::vector<int>, 3>> seams, const std::vector<int>& to) {
+        for (auto& three : seams)
+            for (std::vector<int>& seam : three)
+                for (int& v : seam) v = to[size_t(v)];
+        return seams;
+    };
+    progress.report(0.9);
+    PantsMap result{std::move(map),
+                    std::move(ds),
+                    std::move(dt),
+                    back(a->seams(), opened_to_source),
+                    back(b->seams(), target_back),
+                    a->cotangent_hexagons() + b->cotangent_hexagons(),
+                    a->mean_value_hexagons() + b->mean_value_hexagons(),
+                    std::string(),
+                    std::string(),
+                    nlohmann::ordered_json::object(),
+                    {}};
+    result.report["decompositions"] = {{"source", pants::decomposition_json(result.source)},
+                                       {"target", pants::decomposition_json(result.target)}};
+    result.report["hexagons"] = {{"count", 2 * result.source.pants.size()},
+                                 {"cotangent_layouts", result.cotangent_hexagons},
+                                 {"mean_value_layouts", result.mean_value_hexagons}};
+    result.report["seams"] = {{"source", seam_lengths(result.source.mesh, result.source_seams)},
+                              {"target", seam_lengths(result.target.mesh, result.target_seams)}};
+    result.report["fold_refinement"] = fold_refinement_json(refinement);
+    nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
+    for (int s = 0; s < S; ++s)
+        pairs.push_back({{"source_vertices", {options.surgery[size_t(s)].first, options.surgery[size_t(s)].second}},
+                         {"target_handle", handles[size_t(s)]}});
+    result.report["surgery"] = {
+        {"pairs", pairs},
+        {"handles_origin", options.pairing.empty() ? "positional" : "caller"},
+        {"source_vertices_removed", result.source.mesh.vertex_count() - result.map.source().vertex_count()},
+        {"note",
+         "the map's source is the source without the surgery points' one-rings; the two holes of a pair go "
+         "onto the two sides of its target handle cycle, so the map is bijective away from those cycles"}};
+    result.map_source_to_decomposition = std::move(opened_to_source);
+    progress.report(1.0);
+    return result;
+}
+
 }  // namespace
 
 PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOptions& options,
                       const Progress& progress) {
+    if (!options.surgery.empty()) return map_with_surgery(source, target, options, progress);
     pants::DecompositionOptions so, to;
     for (const auto& [s, t] : options.markers) {
         so.markers.push_back(s);
@@ -1100,14 +1400,7 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
             to.handle_order = pairing.handle;
         }
     }
-    const auto decompose = [&](const Mesh& mesh, const pants::DecompositionOptions& o, const char* which,
-                               const Progress& part) {
-        try {
-            return pants::decompose_into_pants(mesh, o, part);
-        } catch (const Error& e) {
-            fail(e.status(), std::string("the ") + which + ": " + e.what());
-        }
-    };
+    const auto& decompose = decompose_named;
     PantsDecomposition ds = decompose(source, so, "source", progress.sub(0.3, 0.45));
     // Near ties (a ring's meridians, the two sides of a symmetric handle) are settled on the
     // target towards the source's waists and handle cycles, aligned in space: two meshes of one
@@ -1190,7 +1483,8 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
                     a->mean_value_hexagons() + b->mean_value_hexagons(),
                     std::string(),
                     std::string(),
-                    nlohmann::ordered_json::object()};
+                    nlohmann::ordered_json::object(),
+                    {}};
     result.report["decompositions"] = {{"source", pants::decomposition_json(result.source)},
                                        {"target", pants::decomposition_json(result.target)}};
     result.report["hexagons"] = {{"count", 2 * result.source.pants.size()},

@@ -67,6 +67,13 @@ struct PantsMapOptions {
     // pairing; the sign is the handle's orientation, which the map takes from the seams); empty:
     // the positional pairing of the two shapes aligned in space.
     std::vector<int> pairing;
+    // Surgery points (4.4.4): pairs of source vertices, each standing for a target handle the
+    // source lacks (a genus-0 source onto a target of genus = the number of pairs). Both points of
+    // a pair are punched and joined first, and their pants goes onto the handle's pants: the map's
+    // source is then the source without the points' one-rings, whose two holes go onto the two
+    // sides of the handle cycle (bijective away from it). Which handle: `pairing` (1-based, one per
+    // pair) or by position.
+    std::vector<std::pair<int, int>> surgery;
     // Rounds of refine_where_folded (fold_refinement.h) on the source where straight 3D image
     // triangles fold: a hexagon face is cut into its cells with the partner hexagon's layout
     // triangles (cap faces are not cut); 0 keeps the map as laid out.
@@ -84,6 +91,9 @@ struct PantsMap {
     std::string pairing_origin;  // "caller" or "positional"
     // {"decompositions", "hexagons", "seams", "fold_refinement", "pairing"}
     nlohmann::ordered_json report;
+    // With surgery: per vertex of the map's source (before any fold refinement's vertices), the
+    // source decomposition mesh's vertex; empty otherwise (the map's source is that mesh).
+    std::vector<int> map_source_to_decomposition;
 };
 
 PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOptions& options,

@@ -264,6 +264,23 @@ if run 0 map ico3.obj ico3.obj -o pants_map.json --method pants --landmarks pant
         'r["quality"]["bijective"] is True' 'r["quality"]["max_dilatation"] < 1 + 1e-6'
 fi
 
+# --- surgery: the bundled genus-0 "C" onto the squashed torus -------------------------------------
+# The C's two cone apexes stand for the torus's handle: the pants map takes its two holes onto the
+# two sides of the handle cycle. Certified; the map's source is the C without the two one-rings (2
+# vertices fewer); a pair on a torus source, and an odd --surgery list, are refused by name.
+c_shape="$ROOT/data/checker_c.glb" squashed="$ROOT/data/squashed_torus.glb"
+if run 0 map "$c_shape" "$squashed" -o c_map.json --landmarks "$ROOT/data/checker_c_to_squashed_torus.landmarks.json" \
+    --surgery "$ROOT/data/checker_c.surgery.json" --report c_report.json --source-mesh c_opened.obj; then
+    json_file_check c_report.json 'r["construction"] == "pants"' 'r["quality"]["bijective"] is True' \
+        'r["quality"]["flipped_triangles"] == 0' 'r["surgery"]["pairs"][0]["target_handle"] == 0' \
+        'r["surgery"]["source_vertices_removed"] == 2' 'abs(r["quality"]["area_ratio"] - 1) < 0.05'
+    if run 0 info c_opened.obj --json; then
+        json_check 'r["genus"] == 0 and r["boundary_loops"] == 2'
+    fi
+fi
+run 1 map "$ROOT/data/checker_torus.glb" "$squashed" -o x.json --surgery 5,9 && expect_stderr 'the source must have genus 0'
+run 2 map "$c_shape" "$squashed" -o x.json --surgery 5,9,11 && expect_stderr 'surgery takes pairs of source vertices'
+
 # --- make-samples: the genus-2 and genus-3 demo pairs ---------------------------------------------
 # Per genus a textured source and a target of another shape; each pair maps certified, and --plot
 # draws the relaxation's convergence curve.

@@ -7,6 +7,7 @@
 #include "mesh/primitives.h"
 #include "surfacemap/map_quality.h"
 #include "surfacemap/map_surfaces.h"
+#include "surfacemap/pants_map.h"
 #include "test_support.h"
 
 #include <doctest.h>
@@ -248,6 +249,95 @@ TEST_SUITE("pants map") {
             CHECK(off_rim < 1e-9);
             CHECK(mean < 0.3);
         }
+    }
+
+    TEST_CASE("a_sphere_with_a_surgery_pair_maps_onto_a_torus_bijectively_away_from_the_handle_cycle") {
+        // Surgery (4.4.4): a torus with a gap cut across its tube and each end capped by a cone is
+        // a closed genus-0 "C"; the cones' apexes as the surgery pair close the gap, their two
+        // holes going onto the two sides of the torus's handle cycle.
+        const Mesh torus = make_torus(2.0, 0.6, 32);
+        std::vector<int> kept;
+        for (int f = 0; f < torus.face_count(); ++f) {
+            const Face& t = torus.faces[size_t(f)];
+            const Vec3 centre =
+                (torus.positions[size_t(t[0])] + torus.positions[size_t(t[1])] + torus.positions[size_t(t[2])]) / 3.0;
+            if (!(centre.x() < -1.0 && std::abs(centre.y()) < 0.5)) kept.push_back(f);
+        }
+        const Mesh tube = extract_faces(torus, kept).mesh;
+        const ConedMesh c_shape = cone_boundaries(tube, Connectivity(tube));
+        REQUIRE(c_shape.apexes.size() == 2);
+        const Mesh& sphere = c_shape.mesh;
+        PantsMapOptions o;
+        o.markers = {{nearest_to(sphere, Vec3(2.6, 0.0, 0.0)), nearest_to(torus, Vec3(2.6, 0.0, 0.0))}};
+        o.surgery = {{c_shape.apexes[0], c_shape.apexes[1]}};
+        const PantsMap r = map_by_pants(sphere, torus, o);
+        CHECK(r.report["surgery"]["pairs"][0]["target_handle"] == 0);
+        CHECK(r.source.pants.size() == 1);  // a sphere with three holes, a torus with one
+        CHECK(r.target.pants.size() == 1);
+        const SurfaceMap& map = r.map;
+        // The map's source is the C without the two points' one-rings: the tube, its first vertices.
+        const Connectivity opened(map.source());
+        REQUIRE(opened.boundary_vertex_loops().size() == 2);
+        for (int v = 0; v < tube.vertex_count(); ++v)
+            REQUIRE(map.source().positions[size_t(v)] == tube.positions[size_t(v)]);
+        CHECK(largest_disagreement_at_vertices(map) < 1e-9);
+        const MapQuality q_map = map_quality(map);
+        INFO(q_map.verdict);
+        CHECK(q_map.flipped_triangles == 0);
+        CHECK(q_map.bijective);
+        // Both holes' rims land on the handle cycle, and between them they cover it.
+        std::vector<int> handle;
+        for (const pants::Cycle& c : r.target.cycles)
+            if (c.kind == pants::CycleKind::Handle) handle = c.vertices;
+        REQUIRE(!handle.empty());
+        const std::vector<Vec3> images = map.image_positions();
+        double off = 0.0;
+        for (const std::vector<int>& rim : opened.boundary_vertex_loops())
+            for (const int v : rim) {
+                double nearest = std::numeric_limits<double>::infinity();
+                for (size_t i = 0; i < handle.size(); ++i)
+                    nearest = std::min(
+                        nearest, distance_to_segment(images[size_t(v)], r.target.mesh.positions[size_t(handle[i])],
+                                                     r.target.mesh.positions[size_t(handle[(i + 1) % handle.size()])]));
+                off = std::max(off, nearest);
+            }
+        CHECK(off < 1e-9);
+        // Every target vertex has a preimage, which maps back onto it: onto the whole torus.
+        double back = 0.0;
+        for (int v = 0; v < map.target().vertex_count(); ++v) {
+            SurfacePoint at;
+            const Connectivity tc(map.target());
+            at.face = Connectivity::face_of(tc.vertex_halfedge(v));
+            at.bary = Vec3::Zero();
+            for (int k = 0; k < 3; ++k)
+                if (map.target().faces[size_t(at.face)][size_t(k)] == v) at.bary[k] = 1.0;
+            const Vec3 again = position_of(map.target(), map.evaluate(map.evaluate_inverse(at)));
+            back = std::max(back, (again - map.target().positions[size_t(v)]).norm());
+            if (v > 400) break;  // a sample: the connectivity is rebuilt per vertex
+        }
+        CHECK(back < 1e-6);
+        CHECK(std::abs(q_map.area_ratio - 1.0) < 0.05);
+        CHECK(q_map.mean_dilatation < 1.5);
+        MESSAGE("a capped C onto the torus by one surgery pair: mean D' "
+                << q_map.mean_dilatation << ", max D' " << q_map.max_dilatation << ", area ratio " << q_map.area_ratio
+                << ", rims off the handle cycle by " << off);
+    }
+
+    TEST_CASE("surgery_pairs_are_refused_on_a_source_of_genus_1_and_in_the_wrong_number") {
+        const Mesh sphere = make_icosphere(1.0, 2);
+        const Mesh torus = make_torus(2.0, 0.6, 24);
+        std::string message;
+        PantsMapOptions o;
+        o.markers = {{0, 0}};
+        o.surgery = {{5, 9}};
+        CHECK(status_of([&] { map_by_pants(torus, torus, o); }, &message) == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(message.find("the source must have genus 0") != std::string::npos);
+        o.surgery = {{5, 9}, {20, 30}};
+        CHECK(status_of([&] { map_by_pants(sphere, torus, o); }, &message) == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(message.find("2 surgery pairs for a target of genus 1") != std::string::npos);
+        o.surgery = {{5, 99999}};
+        CHECK(status_of([&] { map_by_pants(sphere, torus, o); }, &message) == SMAP_ERROR_INDEX_OUT_OF_RANGE);
+        CHECK(message.find("surgery pair 0 names vertex 99999") != std::string::npos);
     }
 
     TEST_CASE("the_demo_pairs_of_genus_2_and_3_map_by_pants_certified") {

@@ -54,6 +54,10 @@ export interface MapOptions {
     targetCurves?: ArrayLike<ArrayLike<CurvePoint>>;
     /** Per source curve its target curve (0-based; default: paired by their signatures). */
     curvePairing?: ArrayLike<number>;
+    /** Surgery points: pairs [[p, q], ...] of source vertices, each standing for a target handle
+     * the genus-0 source lacks (the pants map, whose source is then the source without the
+     * points' one-rings; their two holes go onto the two sides of the handle cycle). */
+    surgery?: ArrayLike<readonly [number, number]>;
     /** Landmark pairs [[s, t], ...]. Genus 0: they land exactly on their partners (none: default
      * alignment); genus 1: they fix only the map's translation. */
     landmarks?: LandmarkPairs;

@@ -42,7 +42,8 @@ function curveArrays(f, curves, what) {
 }
 
 // Builds the map with fnName(source, target, options, progress, user, out).
-function createMap(Class, fnName, source, target, values, landmarks, onProgress, pairing = [], curves = {}) {
+function createMap(Class, fnName, source, target, values, landmarks, onProgress, pairing = [], curves = {},
+                   surgery = []) {
     const rt = Class[RUNTIME];
     return rt.create('SurfaceMap', (f, out) => {
         const s = curveArrays(f, curves.source, 'sourceCurves'), t = curveArrays(f, curves.target, 'targetCurves');
@@ -55,6 +56,7 @@ function createMap(Class, fnName, source, target, values, landmarks, onProgress,
             sourceCurveEdgeEnds: s.edgeEnds, sourceCurveEdgeT: s.edgeT, targetCurveEdgeEnds: t.edgeEnds,
             targetCurveEdgeT: t.edgeT,
             curvePairing: curvePairing.length ? f.inI32(curvePairing) : 0,
+            surgery: surgery.length ? f.inI32(surgery) : 0, surgeryCount: surgery.length / 2,
         });
         rt.call(fnName, source.handle, target.handle, options, f.progress(onProgress), 0, out);
     });
@@ -74,7 +76,9 @@ export class SurfaceMap extends Handle {
     // sourceCurves and targetCurves [[v0, v1, ...], ...] (closed vertex cycles, or polylines of
     // { vertex } and { edge: [a, b], t } points along which the surfaces are split first: the
     // piecewise map by feature curves, genus 0) and curvePairing [1, 0] (per source curve its target curve;
-    // default: by their signatures). onProgress(fraction) may return true to cancel.
+    // default: by their signatures), surgery [[p, q], ...] (pairs of source vertices, each standing
+    // for a target handle a genus-0 source lacks: the pants map, whose source is then the source
+    // without the points' one-rings). onProgress(fraction) may return true to cancel.
     static create(source, target, options = {}, onProgress) {
         const landmarks = landmarkPairs(options.landmarks);
         const values = {
@@ -90,7 +94,10 @@ export class SurfaceMap extends Handle {
         };
         const pairing = Array.from(options.pairing ?? [], Number);
         const curves = { source: options.sourceCurves, target: options.targetCurves, pairing: options.curvePairing };
-        return createMap(this, 'smap_map_create', source, target, values, landmarks, onProgress, pairing, curves);
+        const surgery = (options.surgery ?? []).flat().map(Number);
+        if (surgery.length % 2 !== 0) throw invalidArgument('surgery must be [p, q] pairs of source vertices');
+        return createMap(this, 'smap_map_create', source, target, values, landmarks, onProgress, pairing, curves,
+                         surgery);
     }
 
     #count(fn) { return this[RUNTIME].count(fn, this.handle); }

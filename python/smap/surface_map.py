@@ -45,20 +45,24 @@ class SurfaceMap(_core.Handle):
     @classmethod
     def create(cls, source: Mesh, target: Mesh, landmarks: Any = None, pairing: Any = None,
                progress: Optional[ProgressFunction] = None, source_curves: Any = None,
-               target_curves: Any = None, curve_pairing: Any = None, **options: Any) -> "SurfaceMap":
+               target_curves: Any = None, curve_pairing: Any = None, surgery: Any = None,
+               **options: Any) -> "SurfaceMap":
         """smap_map_create: the library chooses the construction by genus. landmarks: (k, 2) pairs
         (source vertex, target vertex); pairing (genus >= 2): per source handle its signed, 1-based
         target handle, e.g. [2, -1]; source_curves and target_curves: feature curves (closed vertex
         cycles, or polylines of {"vertex": v} and {"edge": (a, b), "t": t} points, CURVES.json's two
         forms: the surface is split along them and the map is between the split surfaces) for
         the piecewise map by curves (genus 0), curve_pairing: per source
-        curve its target curve (default: by their signatures); options are smap_map_options'
-        other fields."""
+        curve its target curve (default: by their signatures); surgery: (s, 2) pairs of source
+        vertices, each standing for a target handle the genus-0 source lacks (the pants map; the
+        map's source is then the source without the points' one-rings); options are
+        smap_map_options' other fields."""
         curve_fields = ("source_curves", "source_curve_lengths", "source_curve_count", "target_curves",
                         "target_curve_lengths", "target_curve_count", "curve_pairing", "source_curve_edge_ends",
                         "source_curve_edge_t", "target_curve_edge_ends", "target_curve_edge_t")
         opts = _core.options(MapOptions, "smap_map_options_default", options,
-                             skip=("landmarks", "landmark_count", "pairing", "pairing_count") + curve_fields)
+                             skip=("landmarks", "landmark_count", "pairing", "pairing_count", "surgery",
+                                   "surgery_count") + curve_fields)
         keep = []  # arrays the options point into, alive until the call returns
         for prefix, curves in (("source", source_curves), ("target", target_curves)):
             if curves is None:
@@ -84,6 +88,11 @@ class SurfaceMap(_core.Handle):
             pairs = _core.ints(landmarks, 2, "landmarks")
             opts.landmarks = _core.ptr(pairs, ctypes.c_int32)
             opts.landmark_count = len(pairs)
+        if surgery is not None:
+            points = _core.ints(surgery, 2, "surgery")
+            keep.append(points)
+            opts.surgery = _core.ptr(points, ctypes.c_int32)
+            opts.surgery_count = len(points)
         if pairing is not None:
             handles = _core.ints(pairing, name="pairing").ravel()
             opts.pairing = _core.ptr(handles, ctypes.c_int32)

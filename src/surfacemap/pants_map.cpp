@@ -65,6 +65,10 @@ struct SlicedDecomposition {
     // Per cycle, where the partner surface's seam ends on its partner cycle lie, in this
     // surface's space (or NaN, or empty): the free ends are taken nearest to them.
     std::vector<std::array<Vec3, 2>> partner_pins;
+    // Per pants (or empty): nonzero where its third cycle takes its seam ends nearest in space to
+    // its second cycle's (a surgery pair's two holes, which the map glues along the partner's
+    // handle cycle: so they are glued straight across, not turned against each other).
+    std::vector<char> mirrored_pants;
 };
 
 SlicedDecomposition slice_handle_cycles(const PantsDecomposition& d) {
@@ -115,6 +119,7 @@ public:
           to_unsliced_(std::move(sliced.to_unsliced)),
           required_sides_(std::move(sliced.required_sides)),
           partner_pins_(std::move(sliced.partner_pins)),
+          mirrored_pants_(std::move(sliced.mirrored_pants)),
           unsliced_(sliced.unsliced ? std::make_shared<const Connectivity>(*sliced.unsliced) : nullptr) {
         twin_cycle_.resize(d_.cycles.size(), -1);
         twin_vertex_.resize(size_t(mesh_->vertex_count()), -1);
@@ -682,13 +687,33 @@ private:
                 used.push_back(seam.back());
                 seams_[size_t(k)][size_t(j)] = seam;
             };
+            // The free vertex of cycle y nearest in space to vertex v.
+            const auto nearest_on = [&](int y, int v) {
+                int best = -1;
+                for (const int u : d_.cycles[size_t(y)].vertices)
+                    if (std::find(used.begin(), used.end(), u) == used.end() &&
+                        (best < 0 || (mesh_->positions[size_t(u)] - mesh_->positions[size_t(v)]).squaredNorm() <
+                                         (mesh_->positions[size_t(best)] - mesh_->positions[size_t(v)]).squaredNorm()))
+                        best = u;
+                return best < 0 ? std::vector<int>{} : std::vector<int>{best};
+            };
+            const bool mirrored = size_t(k) < mirrored_pants_.size() && mirrored_pants_[size_t(k)];
             if (twin_cycle_[size_t(cycles[1])] == cycles[2]) {
                 handle_pants_seams(cycles, blocked, used, weights, ends, trace, commit);
             } else {
                 for (int j = 0; j < 3; ++j) {
                     const int x = cycles[size_t(j)], y = cycles[size_t((j + 1) % 3)],
                               third = cycles[size_t((j + 2) % 3)];
-                    commit(j, trace(x, y, third, ends(x, y), ends(y, x), false));
+                    std::vector<int> seam;
+                    if (mirrored && j == 2 && !seams_[size_t(k)][0].empty())
+                        seam = trace(x, y, third, nearest_on(x, seams_[size_t(k)][0].back()), ends(y, x), false);
+                    if (seam.empty()) seam = trace(x, y, third, ends(x, y), ends(y, x), false);
+                    if (mirrored && j == 1 && !seam.empty()) {
+                        const std::vector<int> across =
+                            trace(x, y, third, {seam.front()}, nearest_on(y, seam.front()), false);
+                        if (!across.empty()) seam = across;
+                    }
+                    commit(j, seam);
                 }
             }
             // Pin the cycles this pants reached first: p towards the lower-numbered other cycle.
@@ -861,6 +886,7 @@ private:
     std::vector<int> twin_cycle_, twin_vertex_, to_unsliced_;
     std::vector<int> required_sides_, sides_;
     std::vector<std::array<Vec3, 2>> partner_pins_;
+    std::vector<char> mirrored_pants_;
     std::shared_ptr<const Connectivity> unsliced_;
     std::vector<int> on_cycle_, cycle_position_;
     std::vector<std::array<std::vector<int>, 3>> seams_;
@@ -1171,6 +1197,9 @@ SlicedDecomposition surgery_source(const PantsDecomposition& ds, const SlicedDec
     for (size_t v = 0; v < out.to_unsliced.size(); ++v) out.to_unsliced[v] = int(v);
     out.twin_cycle.assign(d.cycles.size(), -1);
     out.twin_vertex.assign(size_t(d.mesh.vertex_count()), -1);
+    out.mirrored_pants.assign(d.pants.size(), 0);
+    for (size_t k = 0; k < ds.pants.size(); ++k)
+        if (surgery_pants[k]) out.mirrored_pants[size_t(pants_to[k])] = 1;
     return out;
 }
 

@@ -279,3 +279,33 @@ test('a sphere cut into pants at five markers, and the pants map onto itself is 
         sphere.dispose();
     }
 });
+
+test('a surgery pair maps the bundled genus-0 C onto the torus, its source without the pair\'s one-rings', () => {
+    const read = (name) => readFileSync(path.join(repositoryRoot, 'data', name));
+    const c = smap.Mesh.fromBytes(new Uint8Array(read('checker_c.glb')), 'glb');
+    const torus = smap.Mesh.fromBytes(new Uint8Array(read('squashed_torus.glb')), 'glb');
+    const landmarks = JSON.parse(read('checker_c_to_squashed_torus.landmarks.json'));
+    const surgery = JSON.parse(read('checker_c.surgery.json'));
+    try {
+        const map = SurfaceMap.create(c, torus, { landmarks, surgery });
+        const opened = map.source();
+        try {
+            const report = map.report();
+            assert.equal(report.construction, 'pants');
+            assert.deepEqual(report.surgery.pairs[0].source_vertices, surgery[0]);
+            assert.equal(report.surgery.source_vertices_removed, 2);
+            const q = map.quality();
+            assert.equal(q.bijective, true);
+            assert.equal(q.flippedTriangles, 0);
+            assert.equal(opened.topology().boundaryLoops, 2);
+        } finally {
+            opened.dispose();
+            map.dispose();
+        }
+        assert.throws(() => SurfaceMap.create(c, torus, { landmarks, surgery: [[1, 2, 3]] }), /surgery must be \[p, q\] pairs/);
+        assert.throws(() => SurfaceMap.create(torus, torus, { landmarks: [[0, 0]], surgery }), /the source must have genus 0/);
+    } finally {
+        c.dispose();
+        torus.dispose();
+    }
+});

@@ -4,6 +4,10 @@
 #include <doctest.h>
 
 #include "capi/capi_handles.h"
+#include "io/io.h"
+#include "test_support.h"
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -208,5 +212,58 @@ TEST_SUITE("pants") {
         smap_map* refused = nullptr;
         CHECK(smap_map_create(a.mesh, b.mesh, &o, nullptr, nullptr, &refused) == SMAP_ERROR_WRONG_TOPOLOGY);
         CHECK(std::string(smap_last_error()).find("the source: pants decomposition") != std::string::npos);
+    }
+
+    TEST_CASE("c_abi_surgery_pair_maps_the_bundled_c_onto_the_torus_without_the_pairs_one_rings") {
+        // data/: the checker "C" (genus 0) and the squashed torus, one marker pair and one surgery pair.
+        smap::test::MeshHandle c_shape, torus;
+        REQUIRE(smap_mesh_load(smap::test::source_path("data/checker_c.glb").c_str(), nullptr, &c_shape.mesh) ==
+                SMAP_OK);
+        REQUIRE(smap_mesh_load(smap::test::source_path("data/squashed_torus.glb").c_str(), nullptr, &torus.mesh) ==
+                SMAP_OK);
+        const auto pairs_in = [](const char* name) {
+            const std::vector<uint8_t> bytes = smap::io::read_file(smap::test::source_path(name));
+            std::vector<int32_t> flat;
+            for (const auto& pair : nlohmann::json::parse(bytes.begin(), bytes.end()))
+                for (const auto& v : pair) flat.push_back(v.get<int32_t>());
+            return flat;
+        };
+        const std::vector<int32_t> landmarks = pairs_in("data/checker_c_to_squashed_torus.landmarks.json");
+        const std::vector<int32_t> surgery = pairs_in("data/checker_c.surgery.json");
+        REQUIRE(surgery.size() == 2);
+        smap_map_options o;
+        REQUIRE(smap_map_options_default(&o) == SMAP_OK);
+        CHECK(o.surgery == nullptr);
+        CHECK(o.surgery_count == 0);
+        o.landmarks = landmarks.data();
+        o.landmark_count = landmarks.size() / 2;
+        o.surgery = surgery.data();
+        o.surgery_count = 1;
+        smap::test::MapHandle map;
+        REQUIRE(smap_map_create(c_shape.mesh, torus.mesh, &o, nullptr, nullptr, &map.map) == SMAP_OK);
+        smap_map_quality_info q;
+        REQUIRE(smap_map_quality(map.map, &q) == SMAP_OK);
+        CHECK(q.bijective == 1);
+        CHECK(q.flipped_triangles == 0);
+        size_t given = 0, opened = 0;
+        REQUIRE(smap_mesh_vertex_count(c_shape.mesh, &given) == SMAP_OK);
+        REQUIRE(smap_map_source_vertex_count(map.map, &opened) == SMAP_OK);
+        REQUIRE(opened > 0);
+        const char* report = nullptr;
+        REQUIRE(smap_map_report_json(map.map, &report) == SMAP_OK);
+        const nlohmann::json r = nlohmann::json::parse(report);
+        CHECK(r["construction"] == "pants");
+        CHECK(r["surgery"]["pairs"][0]["source_vertices"] == nlohmann::json::array({surgery[0], surgery[1]}));
+        // The two apexes are gone; the rest of the source (with any vertices the cycles needed) stays.
+        CHECK(r["surgery"]["source_vertices_removed"] == 2);
+        CHECK(opened + 2 >= given);
+        // Without the pair the genera differ; with it, a genus-1 source is refused by name.
+        o.surgery_count = 0;
+        smap_map* refused = nullptr;
+        CHECK(smap_map_create(c_shape.mesh, torus.mesh, &o, nullptr, nullptr, &refused) != SMAP_OK);
+        o.surgery_count = 1;
+        CHECK(smap_map_create(torus.mesh, torus.mesh, &o, nullptr, nullptr, &refused) == SMAP_ERROR_WRONG_TOPOLOGY);
+        CHECK(std::string(smap_last_error()).find("the source must have genus 0") != std::string::npos);
+        CHECK(refused == nullptr);
     }
 }

@@ -331,3 +331,29 @@ def test_pants_decomposition_and_the_pants_map_of_a_sphere_onto_itself():
         assert f.quality().bijective
         with f.source() as split:
             assert np.max(np.abs(f.image_positions - split.vertices)) < 1e-9
+
+
+def test_a_surgery_pair_maps_the_bundled_genus_0_c_onto_the_torus():
+    """data/checker_c.glb is the checker torus with a gap, each end capped (genus 0); its two cone
+    apexes stand for the squashed torus's handle. The map is certified and its source has two holes
+    (the pair's one-rings gone); a torus source is refused."""
+    import json
+    import os
+    data = os.path.join(ROOT, "data")
+    c_shape = smap.Mesh.load(os.path.join(data, "checker_c.glb"))
+    torus = smap.Mesh.load(os.path.join(data, "squashed_torus.glb"))
+    with open(os.path.join(data, "checker_c_to_squashed_torus.landmarks.json")) as f:
+        landmarks = json.load(f)
+    with open(os.path.join(data, "checker_c.surgery.json")) as f:
+        surgery = np.array(json.load(f))
+    with smap.SurfaceMap.create(c_shape, torus, landmarks=landmarks, surgery=surgery) as f:
+        report = f.report()
+        assert report["construction"] == "pants"
+        assert report["surgery"]["pairs"][0]["source_vertices"] == surgery[0].tolist()
+        q = f.quality()
+        assert q.bijective == 1 and q.flipped_triangles == 0
+        with f.source() as opened:
+            t = opened.topology()
+            assert t.genus == 0 and t.boundary_loop_count == 2
+    with pytest.raises(smap.WrongTopology, match="the source must have genus 0"):
+        smap.SurfaceMap.create(torus, torus, landmarks=[[0, 0]], surgery=[[5, 9]])

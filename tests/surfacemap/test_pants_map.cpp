@@ -323,6 +323,54 @@ TEST_SUITE("pants map") {
                 << ", rims off the handle cycle by " << off);
     }
 
+    TEST_CASE("a_genus_0_surface_with_two_surgery_pairs_maps_onto_genus_2_each_pair_onto_the_handle_beside_it") {
+        // The genus-2 slab with a gap cut through the outer rim of each hole, each end capped: genus
+        // 0 with four apexes, two per gap. Each gap's pair goes onto the handle at its side of the
+        // slab (positional), on a finer mesh of the slab.
+        const Mesh slab = make_genus_surface(2, 24);
+        std::vector<int> kept;
+        for (int f = 0; f < slab.face_count(); ++f) {
+            const Face& t = slab.faces[size_t(f)];
+            const Vec3 c =
+                (slab.positions[size_t(t[0])] + slab.positions[size_t(t[1])] + slab.positions[size_t(t[2])]) / 3.0;
+            if (!(std::abs(c.x()) > 1.3 && std::abs(c.y()) < 0.25)) kept.push_back(f);
+        }
+        const Mesh cut = extract_faces(slab, kept).mesh;
+        const ConedMesh closed = cone_boundaries(cut, Connectivity(cut));
+        REQUIRE(closed.apexes.size() == 4);
+        std::vector<int> left, right;
+        for (const int a : closed.apexes) (closed.mesh.positions[size_t(a)].x() < 0.0 ? left : right).push_back(a);
+        REQUIRE(left.size() == 2);
+        REQUIRE(right.size() == 2);
+        const Mesh target = make_genus_surface(2, 32);
+        PantsMapOptions o;
+        o.surgery = {{right[0], right[1]}, {left[0], left[1]}};
+        const PantsMap r = map_by_pants(closed.mesh, target, o);
+        const MapQuality q = map_quality(r.map);
+        INFO(q.verdict);
+        CHECK(q.flipped_triangles == 0);
+        CHECK(q.bijective);
+        CHECK(largest_disagreement_at_vertices(r.map) < 1e-9);
+        // Each pair's handle cycle lies on its side of the slab.
+        for (int pair = 0; pair < 2; ++pair) {
+            const int handle = r.report["surgery"]["pairs"][size_t(pair)]["target_handle"];
+            double x = 0.0;
+            int count = 0;
+            for (const pants::Cycle& c : r.target.cycles)
+                if (c.kind == pants::CycleKind::Handle && c.origin == pair)
+                    for (const int v : c.vertices) {
+                        x += r.target.mesh.positions[size_t(v)].x();
+                        ++count;
+                    }
+            REQUIRE(count > 0);
+            INFO("pair " << pair << " onto handle " << handle);
+            CHECK((x / count > 0.0) == (pair == 0));
+        }
+        CHECK(q.mean_dilatation < 2.5);
+        MESSAGE("genus 0 with two surgery pairs onto the genus-2 slab: mean D' " << q.mean_dilatation << ", max D' "
+                                                                                 << q.max_dilatation);
+    }
+
     TEST_CASE("surgery_pairs_are_refused_on_a_source_of_genus_1_and_in_the_wrong_number") {
         const Mesh sphere = make_icosphere(1.0, 2);
         const Mesh torus = make_torus(2.0, 0.6, 24);

@@ -23,6 +23,7 @@ const demo = {
     convergence: null,                // { iterations, curves } when a curve is drawn
     forward: null,                    // the last map's forward table: { triangles, barycentric }
     image: null,                      // and its image positions (3 per source vertex)
+    sourceVertices: 0,                // of the source shown (the map's own across a surgery)
     targetPositions: null,            // the given target's positions and triangles (what the
     targetTriangles: null,            // landmarks and the forward table index)
 };
@@ -395,6 +396,7 @@ async function showResult(message) {
     demo.report = message.report;
     demo.forward = message.forward;
     demo.image = message.image;
+    demo.sourceVertices = message.source.positions.length / 3;
     demo.targetPositions = message.surfaces.target.positions;
     demo.targetTriangles = message.surfaces.target.triangles;
     demo.targetTextured = Boolean(targetTexture && message.target.uvs);
@@ -436,14 +438,15 @@ function startWorker(reload = null) {
 
 const copyOf = ({ name, bytes }) => ({ name, bytes: bytes.slice(0) });
 
-// curves: the map by feature curves; otherwise landmarks ([[s, t], ...]) and the method chosen.
-function run(source, target, curves = null, pairs = []) {
+// curves: the map by feature curves; otherwise landmarks ([[s, t], ...]), surgery pairs of source
+// vertices ([[p, q], ...]) and the method chosen.
+function run(source, target, curves = null, pairs = [], surgery = []) {
     clearError();
     runningPair = { source: copyOf(source), target: copyOf(target) };
     signatureView.setSource(source.name, source.bytes.slice(0));  // the bytes go to the worker
     setState('running');
     setStatus(curves ? 'mapping by feature curves' : pairs.length ? `mapping with ${pairs.length} landmark pairs` : 'starting', 0);
-    worker.postMessage({ type: 'run', source, target, curves, landmarks: pairs, method: $('method').value },
+    worker.postMessage({ type: 'run', source, target, curves, landmarks: pairs, surgery, method: $('method').value },
                        [source.bytes, target.bytes]);
 }
 
@@ -483,7 +486,8 @@ async function fetchSample(name) {
     return { name, bytes: await response.arrayBuffer() };
 }
 
-// A sample is 'SOURCE TARGET [landmarks=FILE] [method=NAME]'.
+// A sample is 'SOURCE TARGET [landmarks=FILE] [surgery=FILE] [method=NAME]' (a surgery file holds
+// pairs of source vertices, as the CLI's --surgery S.json).
 $('run-sample').addEventListener('click', async () => {
     try {
         const [sourceName, targetName, ...extras] = $('sample-pair').value.split(' ');
@@ -494,8 +498,13 @@ $('run-sample').addEventListener('click', async () => {
             const file = await fetchSample(extra.landmarks);
             pairs = parseLandmarksJson(new TextDecoder().decode(file.bytes)).map((p) => [p.source, p.target]);
         }
+        let surgery = [];
+        if (extra.surgery) {
+            const file = await fetchSample(extra.surgery);
+            surgery = parseLandmarksJson(new TextDecoder().decode(file.bytes)).map((p) => [p.source, p.target]);
+        }
         $('method').value = extra.method ?? 'auto';
-        run(source, target, null, pairs);
+        run(source, target, null, pairs, surgery);
     } catch (e) {
         showError(e);
     }

@@ -2,10 +2,12 @@
 // page stays responsive. Protocol (postMessage):
 //   in  {type: 'init', wasmBase}                         -> out {type: 'ready', version}
 //   in  {type: 'run', source: {name, bytes}, target: {name, bytes}, curves?: {source, target},
-//        landmarks?: [[sourceVertex, targetVertex], ...], method?: 'auto' | 'pants'}
+//        landmarks?: [[sourceVertex, targetVertex], ...], surgery?: [[p, q], ...], method?: 'auto' | 'pants'}
 //       -> out {type: 'progress', stage, fraction} ... then {type: 'result', ...} (see run); with
 //       curves ([[v0, v1, ...], ...] on each, as CURVES.json holds them) the map by feature curves,
-//       with landmarks the map that holds them (the CLI's --landmarks)
+//       with landmarks the map that holds them (the CLI's --landmarks), with surgery pairs (source
+//       vertices standing for target handles) the pants map across the change of genus, whose
+//       source (shown in place of the given one) has the pairs' one-rings taken off
 //   in  {type: 'pair', source, target}     -> out {type: 'pair'}: only loads the two meshes
 //   (after Cancel, into a new worker)
 //   in  {type: 'curve-points', role, cycles} -> out {type: 'curve-points', role, cycles, points}
@@ -166,7 +168,7 @@ function surfaceOf(mesh) {
     return { positions: mesh.positions(), triangles: mesh.triangles() };
 }
 
-function run({ source, target, curves, landmarks, method }) {
+function run({ source, target, curves, landmarks, surgery, method }) {
     const owned = [];
     try {
         post({ type: 'progress', stage: 'reading the meshes', fraction: 0 });
@@ -176,7 +178,7 @@ function run({ source, target, curves, landmarks, method }) {
         owned.push(t);
         const started = performance.now();
         const options = curves ? { method: 'curves', sourceCurves: curves.source, targetCurves: curves.target }
-            : { method: method ?? 'auto', landmarks: landmarks ?? [] };
+            : { method: method ?? 'auto', landmarks: landmarks ?? [], surgery: surgery ?? [] };
         const map = smap.SurfaceMap.create(s, t, options, (fraction) => {
             post({ type: 'progress', stage: 'mapping', fraction });
             return false;
@@ -189,7 +191,13 @@ function run({ source, target, curves, landmarks, method }) {
         const glb = result.save('glb');
         const report = map.report();
         report.mapSeconds = mapSeconds;
-        const sourceData = renderData(s);
+        // Across a surgery the map's source is the given one without the pairs' one-rings.
+        let shown = s;
+        if (report.surgery) {
+            shown = map.source();
+            owned.push(shown);
+        }
+        const sourceData = renderData(shown);
         const targetData = renderData(result);
         const image = map.imagePositions();
         const dilatation = map.triangleDilatation(true);

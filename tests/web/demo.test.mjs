@@ -161,3 +161,31 @@ test('web demo maps the bundled sample and shows the transferred texture', { tim
     assert.deepEqual(pageErrors, [], 'no page errors');
     console.log(`screenshots in ${scratch}`);
 });
+
+test('web demo maps the genus-0 C onto the torus through its surgery pair', { timeout: 240000 }, async (t) => {
+    const { page, pageErrors, scratch } = await openDemo(t);
+    await page.selectOption('#sample-pair', { label: 'a checker C (genus 0) onto the squashed torus: its two ends stand for the handle' });
+    await page.click('#run-sample');
+    await page.waitForFunction(() => ['done', 'error'].includes(document.body.dataset.state), null, { timeout: 120000 });
+    const demo = await page.evaluate(() => ({ error: window.smapDemo.error, report: window.smapDemo.report,
+                                               textured: window.smapDemo.targetTextured,
+                                               sourceVertices: window.smapDemo.sourceVertices,
+                                               images: window.smapDemo.image.length / 3 }));
+    assert.equal(demo.error, null, 'the surgery sample maps without an error');
+    assert.equal(demo.report.construction, 'pants');
+    assert.equal(demo.report.surgery.pairs.length, 1);
+    assert.equal(demo.report.quality.bijective, true);
+    assert.equal(demo.textured, true, 'the torus shows the C\'s texture');
+    // The view shows the map's source (the C without the pair's one-rings), an image per vertex.
+    assert.equal(demo.images, demo.sourceVertices);
+    await page.evaluate(() => {
+        const slider = document.getElementById('morph');
+        slider.value = '1';
+        slider.dispatchEvent(new Event('input'));
+    });
+    await page.waitForTimeout(400);
+    const morphed = await page.evaluate(() => window.smapDemo.canvasStats('source'));
+    assert.ok(morphed.covered > 0.05 * morphed.pixels, 'the C morphed onto the torus is drawn');
+    await page.screenshot({ path: path.join(scratch, 'web-demo-surgery.png') });
+    assert.deepEqual(pageErrors, [], 'no page errors');
+});

@@ -1,5 +1,6 @@
-// smap decompose MESH --markers V,V,... [--order I,J,...] [--handle-order I,J,...] -o DEC.json
-// [--glb PANTS.glb] [--mesh MESH.obj]: a surface cut into pairs of pants (src/pants).
+// smap decompose MESH --markers V,V,... [--order I,J,...] [--handle-order I,J,...]
+// [--guides G.json] -o DEC.json [--glb PANTS.glb] [--mesh MESH.obj]: a surface cut into pairs of
+// pants (src/pants).
 //
 // Markers are vertices punched as their one-rings (3 for a closed sphere, 2 for a disk, 1 for an
 // annulus or a torus); --order is the queue of boundaries (boundary b is b, marker k is B + k,
@@ -8,7 +9,9 @@
 // three cycles, the pants graph ("adjacency") and per face its pants ("face_pants"). The cycles
 // and faces index the decomposition's mesh (the input refined where cycles needed
 // room, its first vertices the input's), which --mesh writes; --glb writes it with each pants in
-// its own colour and the markers' caps grey.
+// its own colour and the markers' caps grey. G.json holds guiding curves (4.4.6):
+// [{"cycle": C, "vertices": [v, ...]} or {"cycle": C, "points": [[x, y, z], ...]}, optionally
+// with "strength" and "radius"], each steering cycle C of the result towards its sketch.
 #include "commands.h"
 #include "convergence_plot.h"
 #include "json_report.h"
@@ -24,6 +27,48 @@
 namespace smap::cli {
 
 namespace {
+
+// G.json's guides, their vertices read as the input's positions.
+std::vector<pants::DecompositionOptions::Guide> read_guides(const std::string& path, const Mesh& mesh) {
+    const std::vector<uint8_t> bytes = io::read_file(path);
+    const auto bad = [&](const std::string& why) { fail(SMAP_ERROR_INVALID_ARGUMENT, path + ": " + why); };
+    Json all;
+    try {
+        all = Json::parse(bytes.begin(), bytes.end());
+    } catch (const Json::exception& e) {
+        bad(std::string("not JSON: ") + e.what());
+    }
+    if (!all.is_array()) bad("expected an array of guides");
+    std::vector<pants::DecompositionOptions::Guide> guides;
+    for (size_t g = 0; g < all.size(); ++g) {
+        const Json& j = all[g];
+        const std::string which = "guide " + std::to_string(g);
+        if (!j.is_object() || !j.contains("cycle") || !j["cycle"].is_number_integer())
+            bad(which + ": needs an integer \"cycle\"");
+        pants::DecompositionOptions::Guide guide;
+        guide.cycle = j["cycle"].get<int>();
+        if (j.contains("vertices")) {
+            for (const Json& v : j["vertices"]) {
+                if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() >= mesh.vertex_count())
+                    bad(which + ": vertex " + v.dump() + " is not one of the mesh's " +
+                        std::to_string(mesh.vertex_count()));
+                guide.points.push_back(mesh.positions[size_t(v.get<int>())]);
+            }
+        } else if (j.contains("points")) {
+            for (const Json& p : j["points"]) {
+                if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
+                    bad(which + ": a point is not [x, y, z]");
+                guide.points.push_back(Vec3(p[0].get<double>(), p[1].get<double>(), p[2].get<double>()));
+            }
+        } else {
+            bad(which + ": needs \"vertices\" or \"points\"");
+        }
+        if (j.contains("strength")) guide.strength = j["strength"].get<double>();
+        if (j.contains("radius")) guide.radius = j["radius"].get<double>();
+        guides.push_back(std::move(guide));
+    }
+    return guides;
+}
 
 void write_pants_glb(const pants::PantsDecomposition& d, const std::string& path) {
     Mesh coloured = d.mesh;
@@ -56,6 +101,7 @@ int run_decompose(const Args& arguments) {
     const std::string handle_order_text = take_option(args, "--handle-order");
     const std::string glb_path = take_option(args, "--glb");
     const std::string mesh_path = take_option(args, "--mesh");
+    const std::string guides_path = take_option(args, "--guides");
     reject_unknown_options(args);
     if (args.size() != 1) fail(SMAP_ERROR_INVALID_ARGUMENT, "expected one mesh, got " + std::to_string(args.size()));
     if (out.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, "missing -o DEC.json");
@@ -67,6 +113,7 @@ int run_decompose(const Args& arguments) {
     if (!handle_order_text.empty())
         o.handle_order = parse_int_list_option(handle_order_text, "--handle-order", 0, kMaxInt);
     const Mesh input = load_valid_mesh(args[0], mesh_options);
+    if (!guides_path.empty()) o.guides = read_guides(guides_path, input);
     ProgressBar bar("pants");
     const pants::PantsDecomposition d = pants::decompose_into_pants(input, o, Progress(&ProgressBar::callback, &bar));
     Json report;
@@ -83,8 +130,8 @@ int run_decompose(const Args& arguments) {
 const Registrar decompose_command({
     "decompose",
     std::string(
-        "decompose MESH --markers V,V,... [--order I,J,...] [--handle-order I,J,...] -o DEC.json [--glb PANTS.glb] "
-        "[--mesh MESH.obj] ") +
+        "decompose MESH --markers V,V,... [--order I,J,...] [--handle-order I,J,...] [--guides G.json] -o DEC.json "
+        "[--glb PANTS.glb] [--mesh MESH.obj] ") +
         kMeshOptionsUsage,
     "cut a surface into pairs of pants: its handles, then at feature points (markers)",
     run_decompose,

@@ -1401,6 +1401,19 @@ typedef struct smap_decomposition_options {
        4.4.7: which handle corresponds to which); NULL: their order. */
     const int32_t* handle_order;
     size_t handle_order_count;
+    /* Added after the handle order: guiding curves (4.4.6), soft constraints. Guide g steers cycle
+       guide_cycles[g] (its index in the result: the boundaries, punches, waists, cuts and handle
+       cycles are counted from the topology, so the index is known beforehand; boundaries and
+       punches are not traced) towards guide_point_counts[g] points of the sketch (x, y, z each; all
+       guides' points one after another in guide_points): that cycle's edges are up to
+       guide_strengths[g] cheaper near the sketch, fading out at guide_radii[g] (NULL, or 0 in a
+       radius: 0.8 and four mean edge lengths), and it stays in its homotopy class. */
+    const int32_t* guide_cycles;
+    const size_t* guide_point_counts;
+    const double* guide_points;
+    const double* guide_strengths;
+    const double* guide_radii;
+    size_t guide_count;
 } smap_decomposition_options;
 
 typedef struct smap_cycle_info {

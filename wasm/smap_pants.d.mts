@@ -10,6 +10,18 @@ export interface DecompositionOptions {
     order?: ArrayLike<number>;
     /** Genus >= 1: handle i is pair handleOrder[i] of the handle and tunnel loops (4.4.7). */
     handleOrder?: ArrayLike<number>;
+    /** Guiding curves (4.4.6), soft constraints: each steers cycle `cycle` of the result (its index
+     * among the boundaries, punches, waists, cuts and handle cycles) towards the sketch's points
+     * ([[x, y, z], ...] or flat), its edges up to `strength` (default 0.8) cheaper near them,
+     * fading out at `radius` (default 0: four mean edge lengths). */
+    guides?: ArrayLike<DecompositionGuide>;
+}
+
+export interface DecompositionGuide {
+    cycle: number;
+    points: ArrayLike<number> | ArrayLike<ArrayLike<number>>;
+    strength?: number;
+    radius?: number;
 }
 
 export type CycleKind = 'boundary' | 'punch' | 'cut' | 'waist' | 'handle';

@@ -17,16 +17,27 @@ export class Decomposition extends Handle {
     // options: markers [v, ...] (vertices punched as their one-rings), order [...] (the queue of
     // boundaries: boundary b is b, marker k is B + k, waist i is B + K + i; default that order),
     // handleOrder [...] (genus >= 1: handle i is pair handleOrder[i] of the handle and tunnel
-    // loops; default their order).
+    // loops; default their order), guides [{ cycle, points: [[x, y, z], ...] or a flat array,
+    // strength?, radius? }, ...] (guiding curves: each steers cycle `cycle` of the result towards
+    // its sketch, a soft constraint).
     static create(mesh, options = {}, onProgress) {
         const rt = this[RUNTIME];
         const markers = Array.from(options.markers ?? [], Number), order = Array.from(options.order ?? [], Number);
         const handleOrder = Array.from(options.handleOrder ?? [], Number);
+        const guides = Array.from(options.guides ?? []);
+        const guidePoints = guides.map((g) => Array.from(g.points ?? [], (p) => (typeof p === 'number' ? [p] : Array.from(p, Number))).flat());
+        const flatPoints = guidePoints.flat();
         return rt.create('Decomposition', (f, out) => {
             const o = f.inOptions('smap_decomposition_options', {
                 markers: markers.length ? f.inI32(markers) : 0, markerCount: markers.length,
                 order: order.length ? f.inI32(order) : 0, orderCount: order.length,
                 handleOrder: handleOrder.length ? f.inI32(handleOrder) : 0, handleOrderCount: handleOrder.length,
+                guideCycles: guides.length ? f.inI32(guides.map((g) => Number(g.cycle))) : 0,
+                guidePointCounts: guides.length ? f.inArray(Uint32Array, guidePoints.map((p) => p.length / 3)) : 0,
+                guidePoints: flatPoints.length ? f.inF64(flatPoints) : 0,
+                guideStrengths: guides.length ? f.inF64(guides.map((g) => g.strength ?? 0.8)) : 0,
+                guideRadii: guides.length ? f.inF64(guides.map((g) => g.radius ?? 0)) : 0,
+                guideCount: guides.length,
             });
             rt.call('smap_decomposition_create', mesh.handle, o, f.progress(onProgress), 0, out);
         });

@@ -198,7 +198,10 @@ class ShapeDistanceReport(Structure):
 class DecompositionOptions(Structure):
     _fields_ = [("struct_size", c_size_t), ("markers", c_int32_p), ("marker_count", c_size_t),
                 ("order", c_int32_p), ("order_count", c_size_t),
-                ("handle_order", c_int32_p), ("handle_order_count", c_size_t)]
+                ("handle_order", c_int32_p), ("handle_order_count", c_size_t),
+                ("guide_cycles", c_int32_p), ("guide_point_counts", POINTER(c_size_t)),
+                ("guide_points", POINTER(c_double)), ("guide_strengths", POINTER(c_double)),
+                ("guide_radii", POINTER(c_double)), ("guide_count", c_size_t)]
 
 
 class CycleInfo(Structure):

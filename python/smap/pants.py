@@ -29,14 +29,17 @@ class Decomposition(_core.Handle):
 
     @classmethod
     def create(cls, mesh: Mesh, markers: Any = None, order: Any = None, handle_order: Any = None,
-               progress: Optional[ProgressFunction] = None) -> "Decomposition":
+               progress: Optional[ProgressFunction] = None, guides: Any = None) -> "Decomposition":
         """smap_decomposition_create: markers (vertices punched as their one-rings), the queue
         order (boundary b is b, marker k is B + k, waist i is B + K + i; default that order) and,
         for genus >= 1, the handle order (handle i is pair handle_order[i] of the handle and
-        tunnel loops; default their order)."""
+        tunnel loops; default their order). guides: guiding curves, each a dict {"cycle": c,
+        "points": (n, 3) array, optionally "strength", "radius"} steering cycle c of the result
+        towards the sketch (a soft constraint; dissertation 4.4.6)."""
         opts = _core.options(DecompositionOptions, "smap_decomposition_options_default", {},
                              skip=("markers", "marker_count", "order", "order_count", "handle_order",
-                                   "handle_order_count"))
+                                   "handle_order_count", "guide_cycles", "guide_point_counts", "guide_points",
+                                   "guide_strengths", "guide_radii", "guide_count"))
         keep = []
         for name, count, values in (("markers", "marker_count", markers), ("order", "order_count", order),
                                     ("handle_order", "handle_order_count", handle_order)):
@@ -46,6 +49,20 @@ class Decomposition(_core.Handle):
             keep.append(array)  # alive until the call returns
             setattr(opts, name, _core.ptr(array, ctypes.c_int32))
             setattr(opts, count, len(array))
+        if guides:
+            cycles = np.array([int(g["cycle"]) for g in guides], dtype=np.int32)
+            points = [np.asarray(g["points"], dtype=np.float64).reshape(-1, 3) for g in guides]
+            counts = np.array([len(p) for p in points], dtype=np.uintp)
+            flat = np.ascontiguousarray(np.concatenate(points))
+            strengths = np.array([float(g.get("strength", 0.8)) for g in guides])
+            radii = np.array([float(g.get("radius", 0.0)) for g in guides])
+            keep += [cycles, counts, flat, strengths, radii]
+            opts.guide_cycles = _core.ptr(cycles, ctypes.c_int32)
+            opts.guide_point_counts = counts.ctypes.data_as(ctypes.POINTER(ctypes.c_size_t))
+            opts.guide_points = _core.ptr(flat, ctypes.c_double)
+            opts.guide_strengths = _core.ptr(strengths, ctypes.c_double)
+            opts.guide_radii = _core.ptr(radii, ctypes.c_double)
+            opts.guide_count = len(guides)
         out = _core.new_handle()
         with _core.Progress(progress) as run:
             status = lib.smap_decomposition_create(mesh, ctypes.byref(opts), run.c_function, None,

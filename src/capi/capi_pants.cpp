@@ -42,6 +42,8 @@ extern "C" {
 namespace {
 // smap_decomposition_options of the first pants release, before the handle order.
 constexpr size_t kDecompositionOptionsSize_0_5 = offsetof(smap_decomposition_options, handle_order);
+// And of the release that added the handle order, before the guiding curves.
+constexpr size_t kDecompositionOptionsSizeBeforeGuides = offsetof(smap_decomposition_options, guide_cycles);
 
 smap_status full_decomposition_options_default(smap_decomposition_options* options) {
     return guarded([&] {
@@ -52,18 +54,25 @@ smap_status full_decomposition_options_default(smap_decomposition_options* optio
         options->order_count = 0;
         options->handle_order = nullptr;
         options->handle_order_count = 0;
+        options->guide_cycles = nullptr;
+        options->guide_point_counts = nullptr;
+        options->guide_points = nullptr;
+        options->guide_strengths = nullptr;
+        options->guide_radii = nullptr;
+        options->guide_count = 0;
     });
 }
 }  // namespace
 
 SMAP_API smap_status smap_decomposition_options_default(smap_decomposition_options* options) {
     return default_options_sized(options, kDecompositionOptionsSize_0_5, full_decomposition_options_default,
-                                 "smap_decomposition_options", {kDecompositionOptionsSize_0_5});
+                                 "smap_decomposition_options",
+                                 {kDecompositionOptionsSize_0_5, kDecompositionOptionsSizeBeforeGuides});
 }
 
 SMAP_API smap_status smap_decomposition_options_default_sized(smap_decomposition_options* options, size_t struct_size) {
     return default_options_sized(options, struct_size, full_decomposition_options_default, "smap_decomposition_options",
-                                 {kDecompositionOptionsSize_0_5});
+                                 {kDecompositionOptionsSize_0_5, kDecompositionOptionsSizeBeforeGuides});
 }
 
 SMAP_API smap_status smap_decomposition_create(const smap_mesh* mesh, const smap_decomposition_options* options,
@@ -72,12 +81,29 @@ SMAP_API smap_status smap_decomposition_create(const smap_mesh* mesh, const smap
     return guarded([&] {
         const MeshObject& m = mesh_object(mesh, "mesh");
         require_pointer(out_decomposition, "out_decomposition");
-        const smap_decomposition_options o = options_or_default(
-            options, full_decomposition_options_default, "smap_decomposition_options", {kDecompositionOptionsSize_0_5});
+        const smap_decomposition_options o =
+            options_or_default(options, full_decomposition_options_default, "smap_decomposition_options",
+                               {kDecompositionOptionsSize_0_5, kDecompositionOptionsSizeBeforeGuides});
         pants::DecompositionOptions d;
         d.markers = int_list(o.markers, o.marker_count, "markers");
         d.order = int_list(o.order, o.order_count, "order");
         d.handle_order = int_list(o.handle_order, o.handle_order_count, "handle_order");
+        if (o.guide_count > 0) {
+            require_pointer(o.guide_cycles, "options.guide_cycles");
+            require_pointer(o.guide_point_counts, "options.guide_point_counts");
+            size_t at = 0;
+            for (size_t g = 0; g < o.guide_count; ++g) {
+                pants::DecompositionOptions::Guide guide;
+                guide.cycle = o.guide_cycles[g];
+                if (o.guide_point_counts[g] > 0) require_pointer(o.guide_points, "options.guide_points");
+                for (size_t i = 0; i < o.guide_point_counts[g]; ++i, ++at)
+                    guide.points.push_back(
+                        Vec3(o.guide_points[3 * at], o.guide_points[3 * at + 1], o.guide_points[3 * at + 2]));
+                if (o.guide_strengths) guide.strength = o.guide_strengths[g];
+                if (o.guide_radii) guide.radius = o.guide_radii[g];
+                d.guides.push_back(std::move(guide));
+            }
+        }
         auto object = std::make_unique<DecompositionObject>();
         object->decomposition = pants::decompose_into_pants(m.mesh, d, Progress(progress, user));
         *out_decomposition = make_handle<smap_decomposition>(Kind::Decomposition, std::move(object));

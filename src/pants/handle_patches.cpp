@@ -160,11 +160,23 @@ std::vector<int> path_across(const Mesh& surface, const Connectivity& c, const s
     return best;
 }
 
+// The index of the boundary loop of `c` holding a vertex whose piece index is in `wanted`.
+int loop_holding(const std::vector<std::vector<int>>& loops, const std::vector<int>& to_piece,
+                 const std::vector<int>& wanted) {
+    for (size_t i = 0; i < loops.size(); ++i)
+        for (const int v : loops[i])
+            if (std::find(wanted.begin(), wanted.end(), to_piece[size_t(v)]) != wanted.end()) return int(i);
+    return -1;
+}
+
+}  // namespace
+
 // A metric (one weight per edge of c) made up to the tie-break's strength cheaper along its
 // reference curve: by the mean of its ends' distances to the curve's nearest point, the discount
 // fading out at the radius. An edge both of whose ends are curve points gets all of it, so the
 // curve's own edges, where it is a cycle of this mesh, are cheaper than any other's.
-std::vector<double> pulled(std::vector<double> metric, const Mesh& mesh, const Connectivity& c, const TieBreak& tie) {
+std::vector<double> pulled_metric(std::vector<double> metric, const Mesh& mesh, const Connectivity& c,
+                                  const TieBreak& tie) {
     if (tie.curve.empty()) return metric;
     std::vector<double> distance(size_t(mesh.vertex_count()));
     for (int v = 0; v < mesh.vertex_count(); ++v) {
@@ -179,17 +191,6 @@ std::vector<double> pulled(std::vector<double> metric, const Mesh& mesh, const C
     }
     return metric;
 }
-
-// The index of the boundary loop of `c` holding a vertex whose piece index is in `wanted`.
-int loop_holding(const std::vector<std::vector<int>>& loops, const std::vector<int>& to_piece,
-                 const std::vector<int>& wanted) {
-    for (size_t i = 0; i < loops.size(); ++i)
-        for (const int v : loops[i])
-            if (std::find(wanted.begin(), wanted.end(), to_piece[size_t(v)]) != wanted.end()) return int(i);
-    return -1;
-}
-
-}  // namespace
 
 std::vector<HandlePair> disjoint_handle_pairs(const Mesh& surface, const std::vector<char>& forbidden,
                                               const topology::HandleTunnelLoops* given, const std::vector<int>& order,
@@ -220,7 +221,7 @@ std::vector<HandlePair> disjoint_handle_pairs(const Mesh& surface, const std::ve
         progress.report(0.8 + 0.2 * double(i) / double(loops.genus));
         HandlePair pair;
         const bool guided = size_t(i) < handle_ties.size() && !handle_ties[size_t(i)].curve.empty();
-        pair.a = class_representative(c, guided ? pulled(lengths, surface, c, handle_ties[size_t(i)]) : lengths,
+        pair.a = class_representative(c, guided ? pulled_metric(lengths, surface, c, handle_ties[size_t(i)]) : lengths,
                                       cocycles, loops.handles[size_t(i)], loops.tunnels[size_t(i)], blocked,
                                       "handle loop of " + handle_name(i), guided);
         // The tunnel's class through the clear vertices, crossing a once: the tunnel itself, or
@@ -287,7 +288,7 @@ std::vector<int> trace_waist(const Mesh& piece, const std::vector<HandlePair>& r
     if (loop < 0) fail(SMAP_ERROR_INTERNAL, "pants decomposition: a sliced handle pair is no boundary");
     const topology::HomotopicCycle found = topology::shortest_cycle_homotopic_to_boundary(
         sliced, loop,
-        tie.curve.empty() ? std::vector<double>{} : pulled(topology::edge_lengths(sliced, sc), sliced, sc, tie));
+        tie.curve.empty() ? std::vector<double>{} : pulled_metric(topology::edge_lengths(sliced, sc), sliced, sc, tie));
     std::vector<int> cycle;
     for (size_t i = 0; i + 1 < found.cycle.size(); ++i) cycle.push_back(to_piece[size_t(found.cycle[i])]);
     return cycle;
@@ -320,7 +321,7 @@ std::vector<int> trace_handle_cycle(const Mesh& patch, const std::vector<int>& a
         if (furthest > 0.0 && d < topology::kUnreachable) metric[size_t(e)] *= 1.0 - kTieBreak * d / furthest;
     }
     // A partner's cycle pulls on top: its own shortest stays its own (see TieBreak).
-    metric = pulled(std::move(metric), s.mesh, sc, tie);
+    metric = pulled_metric(std::move(metric), s.mesh, sc, tie);
     const std::vector<std::vector<int>> loops = sc.boundary_vertex_loops();
     std::vector<int> best;
     double best_length = std::numeric_limits<double>::infinity();

@@ -22,6 +22,7 @@
 #pragma once
 
 #include "core/progress.h"
+#include "mesh/connectivity.h"
 #include "mesh/mesh.h"
 #include "topology/handle_tunnel_loops.h"
 
@@ -47,6 +48,12 @@ struct TieBreak {
     double radius = 1.0;
     double strength = 0.3;
 };
+
+// `metric` (one weight per edge of c) made up to the tie-break's strength cheaper along its curve:
+// by the mean of each edge's ends' distances to the curve's nearest point, the discount fading
+// out at the radius. Unchanged where the tie-break has no curve.
+std::vector<double> pulled_metric(std::vector<double> metric, const Mesh& mesh, const Connectivity& c,
+                                  const TieBreak& tie);
 
 // Disjoint handle pairs of a closed genus >= 1 surface, in the order of its handle and tunnel
 // loops (4.4.7: `loops` if given, else computed), or pair order[i] of them as handle i where

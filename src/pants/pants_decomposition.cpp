@@ -11,6 +11,7 @@
 #include "topology/shortest_paths.h"
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <set>
 #include <string>
@@ -176,9 +177,43 @@ int open_dangerous_edges(Mesh& mesh, const std::vector<Cycle>& cycles, const std
     return split.split_count;
 }
 
+// Per cycle of the result, the tie-break its guide makes (none where no guide names it), checked.
+std::vector<TieBreak> guide_ties(const Mesh& mesh, const std::vector<DecompositionOptions::Guide>& guides,
+                                 int fixed_cycles, int cycle_count) {
+    std::vector<TieBreak> ties(size_t(cycle_count), TieBreak{});
+    double mean_edge = 0.0;
+    for (const Face& f : mesh.faces)
+        for (int k = 0; k < 3; ++k)
+            mean_edge += (mesh.positions[size_t(f[size_t(k)])] - mesh.positions[size_t(f[size_t((k + 1) % 3)])]).norm();
+    mean_edge /= std::max<double>(1.0, 3.0 * double(mesh.faces.size()));
+    for (size_t g = 0; g < guides.size(); ++g) {
+        const DecompositionOptions::Guide& guide = guides[g];
+        const std::string name = "pants decomposition: guide " + std::to_string(g);
+        if (guide.cycle < fixed_cycles || guide.cycle >= cycle_count)
+            fail(SMAP_ERROR_INVALID_ARGUMENT,
+                 name + " steers cycle " + std::to_string(guide.cycle) + "; the traced cycles are " +
+                     std::to_string(fixed_cycles) + " to " + std::to_string(cycle_count - 1) +
+                     " (before them come the boundaries and punches, which are not traced)");
+        if (guide.points.empty()) fail(SMAP_ERROR_INVALID_ARGUMENT, name + " has no points");
+        for (const Vec3& p : guide.points)
+            if (!p.allFinite()) fail(SMAP_ERROR_INVALID_ARGUMENT, name + " has a point that is not finite");
+        if (!(guide.strength > 0.0 && guide.strength < 1.0))
+            fail(SMAP_ERROR_INVALID_ARGUMENT,
+                 name + ": the strength must be in (0, 1), got " + std::to_string(guide.strength));
+        if (!(guide.radius >= 0.0) || !std::isfinite(guide.radius))
+            fail(SMAP_ERROR_INVALID_ARGUMENT, name + ": the radius must be >= 0 (0: four mean edge lengths)");
+        TieBreak& tie = ties[size_t(guide.cycle)];
+        tie.curve = guide.points;
+        tie.radius = guide.radius > 0.0 ? guide.radius : 4.0 * mean_edge;
+        tie.strength = guide.strength;
+    }
+    return ties;
+}
+
 // The shortest cycle homotopic to boundaries a and b on what is left of the surface (the piece
 // bordering a, b and every boundary still queued), as a vertex cycle of d.mesh.
-std::vector<int> trace_cut(const PantsDecomposition& d, int a, int b, const std::deque<int>& queue, int step) {
+std::vector<int> trace_cut(const PantsDecomposition& d, int a, int b, const std::deque<int>& queue, int step,
+                           const TieBreak& guide) {
     const Connectivity c(d.mesh);
     const Pieces pieces = cut_into_pieces(c, d.cycles);
     const std::vector<std::set<int>> borders = borders_of(c, pieces);
@@ -213,8 +248,10 @@ std::vector<int> trace_cut(const PantsDecomposition& d, int a, int b, const std:
         fail(SMAP_ERROR_BAD_GEOMETRY,
              "pants decomposition: " + boundary_name(loop_a < 0 ? a : b, d.boundary_count, d.markers) +
                  " is not a boundary of what is left of the surface");
-    const topology::HomotopicCycle found =
-        topology::shortest_cycle_homotopic_to_boundary_product(part.mesh, loop_a, loop_b);
+    const topology::HomotopicCycle found = topology::shortest_cycle_homotopic_to_boundary_product(
+        part.mesh, loop_a, loop_b,
+        guide.curve.empty() ? std::vector<double>{}
+                            : pulled_metric(topology::edge_lengths(part.mesh, pc), part.mesh, pc, guide));
     std::vector<int> cycle;
     for (size_t i = 0; i + 1 < found.cycle.size(); ++i) cycle.push_back(part.vertex_to_parent[size_t(found.cycle[i])]);
     return cycle;
@@ -428,6 +465,13 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
         d.order = checked_order(order, punched + waist_count, d.boundary_count, d.markers);
     }
     if (d.genus > 0 && d.boundary_count > 0) return decompose_coned(input, options, progress);
+    const int cut_count = std::max(punched + waist_count - 3, 0);
+    const std::vector<TieBreak> guided =
+        guide_ties(input, options.guides, punched, punched + waist_count + cut_count + d.genus);
+    const auto guide_or = [&](int cycle, const std::vector<TieBreak>& ties, int i) {
+        if (!guided[size_t(cycle)].curve.empty()) return guided[size_t(cycle)];
+        return size_t(i) < ties.size() ? ties[size_t(i)] : TieBreak{};
+    };
     const auto with_room = [&](auto&& trace) {
         for (int attempt = 0;; ++attempt) {
             try {
@@ -479,8 +523,8 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
                     pair.crossing = piece.from_parent[size_t(pair.crossing)];
                     remaining.push_back(std::move(pair));
                 }
-                const TieBreak tie = size_t(i) < options.waist_ties.size() ? options.waist_ties[size_t(i)] : TieBreak{};
-                return out_of_piece(piece, trace_waist(piece.part.mesh, remaining, tie));
+                return out_of_piece(
+                    piece, trace_waist(piece.part.mesh, remaining, guide_or(punched + i, options.waist_ties, i)));
             });
             // From its lowest vertex: where the search happened to start it must not matter to the
             // seams chosen along it (a surface mapped onto itself gets the same ones on both sides).
@@ -508,7 +552,8 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
         queue.pop_front();
         const int b = queue.front();
         queue.pop_front();
-        std::vector<int> traced = with_room([&] { return trace_cut(d, a, b, queue, step); });
+        std::vector<int> traced =
+            with_room([&] { return trace_cut(d, a, b, queue, step, guide_or(punched + waist_count + step, {}, 0)); });
         const int cut = add_cycle(d, CycleKind::Cut, step, std::move(traced));
         joined.push_back({a, b, cut});
         queue.push_back(cut);
@@ -525,8 +570,7 @@ PantsDecomposition decompose_into_pants(const Mesh& input, const DecompositionOp
             const ExtractedPiece piece = piece_holding(d, d.handles[size_t(i)].a.front());
             const std::vector<int> a =
                 into_piece(piece, d.handles[size_t(i)].a, "the handle loop of handle " + std::to_string(i));
-            const TieBreak tie =
-                size_t(i) < options.handle_cycle_ties.size() ? options.handle_cycle_ties[size_t(i)] : TieBreak{};
+            const TieBreak tie = guide_or(punched + waist_count + cut_count + i, options.handle_cycle_ties, i);
             return out_of_piece(piece, trace_handle_cycle(piece.part.mesh, a, tie));
         });
         std::rotate(traced.begin(), std::min_element(traced.begin(), traced.end()), traced.end());  // as a waist

@@ -37,14 +37,17 @@
 // for any other surface (the cones' faces and apexes appear nowhere in it). `loops`, when given
 // for such a surface, are the loops of that coned closure.
 //
-// Limits: the metric is Euclidean edge length (no guiding or push-away metric yet). No surgery
-// points (4.4.4).
+// Limits: the metric is Euclidean edge length but where a guide steers a cycle (no push-away
+// metric). Surgery points (4.4.4) are the pants map's (surfacemap/pants_map.h): they are markers
+// here.
 //
 // Errors (smap::Error): SMAP_ERROR_WRONG_TOPOLOGY for a surface that is not one connected
 // component, or whose chi stays >= 0 after the punches (saying how many markers more it needs); SMAP_ERROR_INDEX_OUT_OF_RANGE for a marker outside the vertices;
 // SMAP_ERROR_INVALID_ARGUMENT for a marker repeated, on the boundary, with a one-ring touching
 // the boundary or another marker's (naming both), and for an order that is not a permutation of
-// the boundaries; SMAP_ERROR_BAD_GEOMETRY where no cycle can be traced.
+// the boundaries, and for a guide that names a boundary, a punch or no cycle, has no points, or a
+// strength outside (0, 1) or a negative radius (naming the guide); SMAP_ERROR_BAD_GEOMETRY where
+// no cycle can be traced.
 #pragma once
 
 #include "core/progress.h"
@@ -74,6 +77,20 @@ struct DecompositionOptions {
     // handle cycle's or its handle loop's candidates are settled towards (pants/handle_patches.h's TieBreak). The
     // pants map gives the target the source's cycles so, aligned in space.
     std::vector<TieBreak> waist_ties, handle_cycle_ties, handle_loop_ties;
+    // Guiding curves (4.4.6), soft constraints: per guide the cycle it steers, by its index in the
+    // result (boundaries, punches, waists, cuts, handle cycles: counts the topology fixes, so
+    // known beforehand), and points along the sketch (vertex positions, or any points in space).
+    // That cycle is traced with its edges up to `strength` cheaper near the sketch, the discount
+    // fading out at `radius` (0: four mean edge lengths): it follows the sketch where that costs
+    // little, and stays the shortest of its homotopy class under that metric. A guide overrides
+    // the tie-breaks above for its cycle.
+    struct Guide {
+        int cycle = -1;
+        std::vector<Vec3> points;
+        double radius = 0.0;
+        double strength = 0.8;
+    };
+    std::vector<Guide> guides;
 };
 
 // A waist bounds a handle patch (4.4.1); a handle cycle cuts a handle patch into a pair of pants

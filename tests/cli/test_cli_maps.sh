@@ -245,6 +245,22 @@ assert gltf["accessors"][primitives[1]["indices"]]["count"] == 2 * edges
 PY
     checks=$((checks + 1))
 fi
+# Guiding curves: on a UV sphere (32 a ring) with two markers near each pole, the cut sketched
+# along half the equator (vertices 225 to 240 of the ring 225 to 256) runs along the equator;
+# without the sketch it does not. A guide on a punch is refused by name.
+run 0 generate uv_sphere uv32.obj --resolution 32
+printf '[{"cycle": 4, "vertices": [225, 226, 227, 228, 229, 230, 231, 232, 233, 234, 235, 236, 237, 238, 239, 240]}]' > guides.json
+if run 0 decompose uv32.obj --markers 65,81,385,401 --guides guides.json -o dec_guided.json; then
+    json_file_check dec_guided.json 'r["cycles"][4]["kind"] == "cut"' \
+        'all(225 <= v <= 256 or v >= 482 for v in r["cycles"][4]["path"])'
+fi
+if run 0 decompose uv32.obj --markers 65,81,385,401 -o dec_unguided.json; then
+    json_file_check dec_unguided.json 'not all(225 <= v <= 256 or v >= 482 for v in r["cycles"][4]["path"])'
+fi
+printf '[{"cycle": 1, "vertices": [225, 226]}]' > bad_guides.json
+run 2 decompose uv32.obj --markers 65,81,385,401 --guides bad_guides.json -o x.json && expect_stderr 'guide 0 steers cycle 1'
+printf '[{"cycle": 4, "vertices": [9999]}]' > bad_guides.json
+run 2 decompose uv32.obj --markers 65,81,385,401 --guides bad_guides.json -o x.json && expect_stderr 'vertex 9999 is not one of'
 run 0 generate torus torus_dec.obj --resolution 24
 run 1 decompose torus_dec.obj -o dec_t.json && expect_stderr 'give 1 more marker'
 if run 0 decompose torus_dec.obj --markers 0 -o dec_t.json; then

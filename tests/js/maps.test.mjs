@@ -309,3 +309,25 @@ test('a surgery pair maps the bundled genus-0 C onto the torus, its source witho
         torus.dispose();
     }
 });
+
+test('a guide steers the cut of a UV sphere onto the equator', () => {
+    const sphere = smap.Mesh.primitive('uv_sphere', 32, 1.0);
+    const markers = [65, 81, 385, 401];
+    const p = sphere.positions();
+    const sketch = [];
+    for (let v = 225; v <= 240; ++v) sketch.push([p[3 * v], p[3 * v + 1], p[3 * v + 2]]);
+    const n = p.length / 3;
+    const onEquator = (cycle) => cycle.every((v) => (v >= 225 && v <= 256) || v >= n);
+    const guided = smap.Decomposition.create(sphere, { markers, guides: [{ cycle: 4, points: sketch }] });
+    const plain = smap.Decomposition.create(sphere, { markers });
+    try {
+        assert.equal(onEquator(guided.cycles()[4].vertices), true);
+        assert.equal(onEquator(plain.cycles()[4].vertices), false);
+        assert.throws(() => smap.Decomposition.create(sphere, { markers, guides: [{ cycle: 1, points: sketch.flat() }] }),
+                      /guide 0 steers cycle 1/);
+    } finally {
+        guided.dispose();
+        plain.dispose();
+        sphere.dispose();
+    }
+});

@@ -266,4 +266,43 @@ TEST_SUITE("pants") {
         CHECK(std::string(smap_last_error()).find("the source must have genus 0") != std::string::npos);
         CHECK(refused == nullptr);
     }
+
+    TEST_CASE("c_abi_guides_steer_a_cut_onto_their_sketch_and_a_bad_guide_is_refused") {
+        smap::test::MeshHandle sphere;
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_UV_SPHERE, 32, 1.0, 0.0, 0.0, &sphere.mesh) == SMAP_OK);
+        size_t n = 0;
+        REQUIRE(smap_mesh_vertex_count(sphere.mesh, &n) == SMAP_OK);
+        std::vector<double> p(3 * n);
+        REQUIRE(smap_mesh_copy_positions(sphere.mesh, p.data(), p.size()) == SMAP_OK);
+        const int32_t markers[4] = {65, 81, 385, 401};
+        std::vector<double> sketch(p.begin() + 3 * 225, p.begin() + 3 * 241);  // half the equator's ring
+        const int32_t cycles[1] = {4};
+        const size_t counts[1] = {16};
+        smap_decomposition_options o;
+        REQUIRE(smap_decomposition_options_default(&o) == SMAP_OK);
+        CHECK(o.guide_count == 0);
+        o.markers = markers;
+        o.marker_count = 4;
+        o.guide_cycles = cycles;
+        o.guide_point_counts = counts;
+        o.guide_points = sketch.data();
+        o.guide_count = 1;
+        smap_decomposition* d = nullptr;
+        REQUIRE(smap_decomposition_create(sphere.mesh, &o, nullptr, nullptr, &d) == SMAP_OK);
+        smap_cycle_info info;
+        REQUIRE(smap_decomposition_cycle_info(d, 4, &info) == SMAP_OK);
+        CHECK(info.kind == SMAP_CYCLE_CUT);
+        std::vector<int32_t> cut(info.vertex_count);
+        REQUIRE(smap_decomposition_copy_cycle(d, 4, cut.data(), cut.size()) == SMAP_OK);
+        for (const int32_t v : cut) CHECK(((v >= 225 && v <= 256) || v >= int32_t(n)));
+        smap_decomposition_destroy(d);
+        const int32_t punch[1] = {1};
+        o.guide_cycles = punch;
+        smap_decomposition* refused = nullptr;
+        CHECK(smap_decomposition_create(sphere.mesh, &o, nullptr, nullptr, &refused) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(std::string(smap_last_error()).find("guide 0 steers cycle 1") != std::string::npos);
+        CHECK(refused == nullptr);
+        o.guide_points = nullptr;
+        CHECK(smap_decomposition_create(sphere.mesh, &o, nullptr, nullptr, &refused) == SMAP_ERROR_INVALID_ARGUMENT);
+    }
 }

@@ -248,6 +248,60 @@ TEST_SUITE("pants") {
         CHECK(e.pants[0].cycles == std::array<int, 3>{0, 2, 4});
     }
 
+    TEST_CASE("a_guide_draws_its_cut_onto_the_sketch_within_the_same_homotopy_class") {
+        // The cut separating two markers near each pole of a UV sphere is shortest just below the
+        // north pair; sketched along the equator, it follows the equator, and still separates
+        // the north pair from the south pair (flood fills here).
+        const Mesh sphere = make_uv_sphere(1.0, kUvResolution);
+        DecompositionOptions o;
+        o.markers = {uv_vertex(3, 0), uv_vertex(3, 16), uv_vertex(13, 0), uv_vertex(13, 16)};
+        const auto off_equator = [&](const PantsDecomposition& d) {
+            double worst = 0.0;
+            for (const int v : d.cycles.back().vertices)
+                worst = std::max(worst, std::abs(d.mesh.positions[size_t(v)].z()));
+            return worst;
+        };
+        const PantsDecomposition plain = decompose_into_pants(sphere, o);
+        DecompositionOptions::Guide guide;
+        guide.cycle = 4;  // the one cut, after the four punches
+        for (const int v : uv_parallel(8)) guide.points.push_back(sphere.positions[size_t(v)]);
+        // The sketch need not be closed, nor run all the way round: a half of the equator.
+        guide.points.resize(guide.points.size() / 2);
+        o.guides = {guide};
+        const PantsDecomposition guided = decompose_into_pants(sphere, o);
+        check_decomposition(sphere, guided, 2);
+        const double band =
+            sphere.positions[size_t(uv_vertex(8, 0))].z() - sphere.positions[size_t(uv_vertex(9, 0))].z();
+        MESSAGE("the cut's largest |z|: " << off_equator(plain) << " unguided, " << off_equator(guided)
+                                          << " guided along half the equator (a band is " << band << ")");
+        CHECK(off_equator(plain) > 0.5);
+        CHECK(off_equator(guided) < off_equator(plain));
+        // Along the sketched half the cut is on the equator's band.
+        int near = 0, sketched = 0;
+        for (const int v : guided.cycles.back().vertices) {
+            const Vec3& p = guided.mesh.positions[size_t(v)];
+            if (p.y() < 0.0) continue;
+            ++sketched;
+            near += std::abs(p.z()) <= band + 1e-9;
+        }
+        CHECK(sketched > 0);
+        CHECK(near == sketched);
+        const std::set<int> north =
+            side_of(guided.mesh, a_face_at(guided.mesh, o.markers[0]), guided.cycles.back().vertices);
+        CHECK(north.count(a_face_at(guided.mesh, o.markers[1])) == 1);
+        CHECK(north.count(a_face_at(guided.mesh, o.markers[2])) == 0);
+        CHECK(north.count(a_face_at(guided.mesh, o.markers[3])) == 0);
+        // A guide on a punch, or beyond the cycles, is refused by name.
+        std::string message;
+        o.guides[0].cycle = 2;
+        CHECK(status_of([&] { decompose_into_pants(sphere, o); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("guide 0 steers cycle 2; the traced cycles are 4 to 4") != std::string::npos);
+        o.guides[0].cycle = 4;
+        o.guides[0].strength = 1.5;
+        CHECK(status_of([&] { decompose_into_pants(sphere, o); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("strength must be in (0, 1)") != std::string::npos);
+    }
+
     TEST_CASE("surfaces_with_boundaries_need_fewer_markers_and_keep_their_boundaries") {
         // A disk with 2 markers and an annulus with 1 are each one pants; an annulus with 3
         // markers is three.

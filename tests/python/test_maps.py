@@ -357,3 +357,18 @@ def test_a_surgery_pair_maps_the_bundled_genus_0_c_onto_the_torus():
             assert t.genus == 0 and t.boundary_loop_count == 2
     with pytest.raises(smap.WrongTopology, match="the source must have genus 0"):
         smap.SurfaceMap.create(torus, torus, landmarks=[[0, 0]], surgery=[[5, 9]])
+
+
+def test_a_guide_steers_the_cut_of_a_uv_sphere_onto_the_equator():
+    """Two markers near each pole of a UV sphere (32 a ring): sketched along half the equator, the
+    cut between the pairs runs on the equator's ring (vertices 225 to 256)."""
+    sphere = smap.Mesh.primitive(smap.Primitive.UV_SPHERE, 32, 1.0)
+    markers = [65, 81, 385, 401]
+    sketch = sphere.vertices[225:241]
+    with smap.Decomposition.create(sphere, markers=markers, guides=[{"cycle": 4, "points": sketch}]) as d:
+        cut = d.cycle(4)
+        assert all(225 <= v <= 256 or v >= sphere.vertex_count for v in cut)
+    with smap.Decomposition.create(sphere, markers=markers) as d:
+        assert not all(225 <= v <= 256 or v >= sphere.vertex_count for v in d.cycle(4))
+    with pytest.raises(ValueError, match="guide 0 steers cycle 1"):
+        smap.Decomposition.create(sphere, markers=markers, guides=[{"cycle": 1, "points": sketch}])

@@ -164,6 +164,26 @@ function curveLoops(map, s, t) {
     return { source: polylines(s.positions(), tag(map.loops(false))), target: polylines(t.positions(), tag(map.loops(true))) };
 }
 
+// Pants maps: the decompositions' cycles (map.loops, on the map's own source and target), cycle i
+// of the source in the hue of its partner, cycle i of the target: the page shows the two
+// decompositions' correspondence. Boundaries and punches are drawn dark.
+function pantsLoops(map, report) {
+    const source = map.source(), target = map.target();
+    try {
+        const kinds = (side) => (report.decompositions?.[side]?.cycles ?? []).map((c) => c.kind);
+        const tag = (loops, kind) => loops.map((vertices, i) => ({
+            vertices, hue: i, dark: kind[i] === 'boundary' || kind[i] === 'punch',
+        }));
+        return {
+            source: polylines(source.positions(), tag(map.loops(false), report.surgery ? [] : kinds('source'))),
+            target: polylines(target.positions(), tag(map.loops(true), kinds('target'))),
+        };
+    } finally {
+        source.dispose();
+        target.dispose();
+    }
+}
+
 function surfaceOf(mesh) {
     return { positions: mesh.positions(), triangles: mesh.triangles() };
 }
@@ -204,6 +224,7 @@ function run({ source, target, curves, landmarks, surgery, method }) {
         // Genus 0 has no loops; genus 1 draws each surface's own, genus >= 2 the map's pairs.
         const loops = report.construction === 'sphere' ? { source: [], target: [] }
             : report.construction === 'curves' ? curveLoops(map, s, t)
+                : report.construction === 'pants' ? pantsLoops(map, report)
                 : report.construction === 'hyperbolic' && report.homotopy_class
                     ? pairedLoops(map, s, t, report.homotopy_class.pairing)
                     : { source: systemLoops(s), target: systemLoops(t) };

@@ -242,19 +242,8 @@ BuiltMap pants_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
                    {}};
     built.construction["construction"] = "pants";
     built.construction.update(r.report);
-    // With surgery the map's source is the source's decomposition without the surgery caps.
-    std::vector<int> on_map_source(size_t(r.source.mesh.vertex_count()));
-    for (size_t v = 0; v < on_map_source.size(); ++v) on_map_source[v] = int(v);
-    if (!r.map_source_to_decomposition.empty()) {
-        std::fill(on_map_source.begin(), on_map_source.end(), -1);
-        for (size_t v = 0; v < r.map_source_to_decomposition.size(); ++v)
-            on_map_source[size_t(r.map_source_to_decomposition[v])] = int(v);
-    }
-    for (const pants::Cycle& c : r.source.cycles) {
-        built.source_loops.push_back(c.vertices);
-        for (int& v : built.source_loops.back()) v = on_map_source[size_t(v)];
-    }
-    for (const pants::Cycle& c : r.target.cycles) built.target_loops.push_back(c.vertices);
+    built.source_loops = std::move(r.source_cycles);
+    built.target_loops = std::move(r.target_cycles);
     for (auto* loops : {&built.source_loops, &built.target_loops})
         for (std::vector<int>& loop : *loops) loop.push_back(loop.front());
     built.timings["pants_map"] = seconds_since(start);

@@ -1356,6 +1356,7 @@ PantsMap map_with_surgery(const Mesh& source, const Mesh& target, const PantsMap
                     std::string(),
                     std::string(),
                     nlohmann::ordered_json::object(),
+                    {},
                     {}};
     result.report["decompositions"] = {{"source", pants::decomposition_json(result.source)},
                                        {"target", pants::decomposition_json(result.target)}};
@@ -1376,7 +1377,12 @@ PantsMap map_with_surgery(const Mesh& source, const Mesh& target, const PantsMap
         {"note",
          "the map's source is the source without the surgery points' one-rings; the two holes of a pair go "
          "onto the two sides of its target handle cycle, so the map is bijective away from those cycles"}};
-    result.map_source_to_decomposition = std::move(opened_to_source);
+    for (const pants::Cycle& c : a->decomposition().cycles) result.source_cycles.push_back(c.vertices);
+    // The target's as sliced (a handle cycle once per side), by the unsliced mesh's vertices.
+    for (const pants::Cycle& c : b->decomposition().cycles) {
+        result.target_cycles.push_back(c.vertices);
+        for (int& v : result.target_cycles.back()) v = target_back[size_t(v)];
+    }
     progress.report(1.0);
     return result;
 }
@@ -1513,6 +1519,7 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
                     std::string(),
                     std::string(),
                     nlohmann::ordered_json::object(),
+                    {},
                     {}};
     result.report["decompositions"] = {{"source", pants::decomposition_json(result.source)},
                                        {"target", pants::decomposition_json(result.target)}};
@@ -1524,6 +1531,9 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
     result.report["fold_refinement"] = fold_refinement_json(refinement);
     result.pairing = pairing_text_used;
     result.pairing_origin = pairing_origin;
+    for (const PantsDecomposition* d : {&result.source, &result.target})
+        for (const pants::Cycle& c : d->cycles)
+            (d == &result.source ? result.source_cycles : result.target_cycles).push_back(c.vertices);
     if (!pairing_text_used.empty())
         result.report["pairing"] = {{"pairing", pairing_text_used}, {"origin", pairing_origin}};
     progress.report(1.0);

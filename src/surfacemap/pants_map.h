@@ -91,9 +91,11 @@ struct PantsMap {
     std::string pairing_origin;  // "caller" or "positional"
     // {"decompositions", "hexagons", "seams", "fold_refinement", "pairing"}
     nlohmann::ordered_json report;
-    // With surgery: per vertex of the map's source (before any fold refinement's vertices), the
-    // source decomposition mesh's vertex; empty otherwise (the map's source is that mesh).
-    std::vector<int> map_source_to_decomposition;
+    // Every cycle of each surface as a closed vertex cycle on the map's source and target (the
+    // decomposition meshes, whose vertices the fold refinement keeps first), cycle i of the
+    // source corresponding to cycle i of the target. With surgery the source's are renumbered as
+    // the target's, a pair's two holes in place of its handle cycle's two sides.
+    std::vector<std::vector<int>> source_cycles, target_cycles;
 };
 
 PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOptions& options,

@@ -302,6 +302,13 @@ TEST_SUITE("pants map") {
                 off = std::max(off, nearest);
             }
         CHECK(off < 1e-9);
+        // The cycles correspond by index: the source's at the handle cycle's two sides are the holes.
+        REQUIRE(r.source_cycles.size() == r.target_cycles.size());
+        for (size_t k = 0; k < r.target.cycles.size(); ++k) {
+            if (r.target.cycles[k].kind != pants::CycleKind::Handle) continue;
+            for (const size_t side : {k, r.target_cycles.size() - 1})
+                for (const int v : r.source_cycles[side]) CHECK(opened.is_boundary_vertex(v));
+        }
         // Every target vertex has a preimage, which maps back onto it: onto the whole torus.
         double back = 0.0;
         for (int v = 0; v < map.target().vertex_count(); ++v) {

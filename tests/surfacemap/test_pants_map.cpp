@@ -393,6 +393,19 @@ TEST_SUITE("pants map") {
         o.surgery = {{5, 99999}};
         CHECK(status_of([&] { map_by_pants(sphere, torus, o); }, &message) == SMAP_ERROR_INDEX_OUT_OF_RANGE);
         CHECK(message.find("surgery pair 0 names vertex 99999") != std::string::npos);
+        // A surgery point on the boundary is named as the caller gave it (a disk onto a holed torus).
+        const Mesh disk = make_disk(1.0, 48);
+        const Connectivity dc(disk);
+        int rim = 0;
+        while (!dc.is_boundary_vertex(rim)) ++rim;
+        std::vector<int> most;
+        for (int f = 1; f < torus.face_count(); ++f) most.push_back(f);
+        const Mesh holed = extract_faces(torus, most).mesh;
+        PantsMapOptions on_rim;
+        on_rim.surgery = {{nearest_to(disk, Vec3(0.2, 0.0, 0.0)), rim}};
+        CHECK(status_of([&] { map_by_pants(disk, holed, on_rim); }, &message) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(message.find("surgery point 1 of pair 0 (vertex " + std::to_string(rim) + ") is on the boundary") !=
+              std::string::npos);
     }
 
     TEST_CASE("the_demo_pairs_of_genus_2_and_3_map_by_pants_certified") {

@@ -1079,6 +1079,47 @@ nlohmann::ordered_json seam_lengths(const Mesh& mesh, const std::vector<std::arr
     return all;
 }
 
+// The surface the handle and tunnel loops are found on: the mesh, or with its boundaries closed
+// by cones (what pants_decomposition.h traces a surface of genus >= 1 with boundaries on).
+Mesh closed_for_loops(const Mesh& mesh, const Connectivity& c, const TopologySummary& t) {
+    return t.boundary_loop_count > 0 ? cone_boundaries(mesh, c).mesh : mesh;
+}
+
+// The map and its report, from the two laid-out surfaces: the seams by the decompositions' own
+// vertices (through `source_back` and `target_back`), the hexagon and seam figures, the fold
+// refinement.
+PantsMap assembled(SurfaceMap map, PantsDecomposition ds, PantsDecomposition dt, const PantsSurface& a,
+                   const PantsSurface& b, const std::vector<int>& source_back, const std::vector<int>& target_back,
+                   const FoldRefinement& refinement) {
+    const auto back = [](std::vector<std::array<std::vector<int>, 3>> seams, const std::vector<int>& to) {
+        for (auto& three : seams)
+            for (std::vector<int>& seam : three)
+                for (int& v : seam) v = to[size_t(v)];
+        return seams;
+    };
+    PantsMap result{std::move(map),
+                    std::move(ds),
+                    std::move(dt),
+                    back(a.seams(), source_back),
+                    back(b.seams(), target_back),
+                    a.cotangent_hexagons() + b.cotangent_hexagons(),
+                    a.mean_value_hexagons() + b.mean_value_hexagons(),
+                    std::string(),
+                    std::string(),
+                    nlohmann::ordered_json::object(),
+                    {},
+                    {}};
+    result.report["decompositions"] = {{"source", pants::decomposition_json(result.source)},
+                                       {"target", pants::decomposition_json(result.target)}};
+    result.report["hexagons"] = {{"count", 2 * result.source.pants.size()},
+                                 {"cotangent_layouts", result.cotangent_hexagons},
+                                 {"mean_value_layouts", result.mean_value_hexagons}};
+    result.report["seams"] = {{"source", seam_lengths(result.source.mesh, result.source_seams)},
+                              {"target", seam_lengths(result.target.mesh, result.target_seams)}};
+    result.report["fold_refinement"] = fold_refinement_json(refinement);
+    return result;
+}
+
 PantsDecomposition decompose_named(const Mesh& mesh, const pants::DecompositionOptions& o, const char* which,
                                    const Progress& part) {
     try {
@@ -1212,6 +1253,10 @@ std::vector<int> surgery_handles(const Mesh& source, const std::vector<std::pair
     const int S = int(pairs.size());
     std::vector<int> handle(size_t(S), -1);
     if (!given.empty()) {
+        if (int(given.size()) != S)
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "pants map with surgery: the pairing names " +
+                                                  std::to_string(given.size()) + " handles for " + std::to_string(S) +
+                                                  " surgery pairs");
         std::vector<char> seen(size_t(S), 0);
         for (int s = 0; s < S; ++s) {
             const int h = std::abs(given[size_t(s)]) - 1;
@@ -1310,8 +1355,7 @@ PantsMap map_with_surgery(const Mesh& source, const Mesh& target, const PantsMap
         fail(e.status(), "the source: " + message);
     }
 
-    const Mesh coned_target = B > 0 ? cone_boundaries(target, tc).mesh : Mesh();
-    const Mesh& closed_target = B > 0 ? coned_target : target;
+    const Mesh closed_target = closed_for_loops(target, tc, tt);
     const HomologyBasis tb = homology_basis(closed_target, Connectivity(closed_target), progress.sub(0.2, 0.35));
     const SpatialAlignment alignment = align_in_space(source, target);
     const std::vector<int> handles =
@@ -1339,33 +1383,9 @@ PantsMap map_with_surgery(const Mesh& source, const Mesh& target, const PantsMap
         std::make_shared<PantsLink>(a, b), a->mesh(), std::make_shared<const Mesh>(dt.mesh), identity, target_back);
     FoldRefinement refinement;
     SurfaceMap map = refine_where_folded(SurfaceMap(link), options.fold_refinement_rounds, &refinement);
-    const auto back = [](std::vector<std::array<std::vector<int>, 3>> seams, const std::vector<int>& to) {
-        for (auto& three : seams)
-            for (std::vector<int>& seam : three)
-                for (int& v : seam) v = to[size_t(v)];
-        return seams;
-    };
     progress.report(0.9);
-    PantsMap result{std::move(map),
-                    std::move(ds),
-                    std::move(dt),
-                    back(a->seams(), opened_to_source),
-                    back(b->seams(), target_back),
-                    a->cotangent_hexagons() + b->cotangent_hexagons(),
-                    a->mean_value_hexagons() + b->mean_value_hexagons(),
-                    std::string(),
-                    std::string(),
-                    nlohmann::ordered_json::object(),
-                    {},
-                    {}};
-    result.report["decompositions"] = {{"source", pants::decomposition_json(result.source)},
-                                       {"target", pants::decomposition_json(result.target)}};
-    result.report["hexagons"] = {{"count", 2 * result.source.pants.size()},
-                                 {"cotangent_layouts", result.cotangent_hexagons},
-                                 {"mean_value_layouts", result.mean_value_hexagons}};
-    result.report["seams"] = {{"source", seam_lengths(result.source.mesh, result.source_seams)},
-                              {"target", seam_lengths(result.target.mesh, result.target_seams)}};
-    result.report["fold_refinement"] = fold_refinement_json(refinement);
+    PantsMap result =
+        assembled(std::move(map), std::move(ds), std::move(dt), *a, *b, opened_to_source, target_back, refinement);
     nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
     for (int s = 0; s < S; ++s)
         pairs.push_back({{"source_vertices", {options.surgery[size_t(s)].first, options.surgery[size_t(s)].second}},
@@ -1408,12 +1428,8 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
         const TopologySummary st = summarize_topology(source, sc), tt = summarize_topology(target, tc);
         if (st.component_count == 1 && tt.component_count == 1 && st.genus >= 1 && st.genus == tt.genus &&
             st.boundary_loop_count == tt.boundary_loop_count) {
-            // The loops of a surface with boundaries are those of its coned closure, which is
-            // what its decomposition is traced on (pants_decomposition.h).
-            const Mesh coned_source = st.boundary_loop_count > 0 ? cone_boundaries(source, sc).mesh : Mesh();
-            const Mesh coned_target = tt.boundary_loop_count > 0 ? cone_boundaries(target, tc).mesh : Mesh();
-            const Mesh& closed_source = st.boundary_loop_count > 0 ? coned_source : source;
-            const Mesh& closed_target = tt.boundary_loop_count > 0 ? coned_target : target;
+            const Mesh closed_source = closed_for_loops(source, sc, st);
+            const Mesh closed_target = closed_for_loops(target, tc, tt);
             const HomologyBasis sb =
                 homology_basis(closed_source, Connectivity(closed_source), progress.sub(0.0, 0.15));
             const HomologyBasis tb =
@@ -1502,33 +1518,9 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
                                               std::make_shared<const Mesh>(dt.mesh), source_back, target_back);
     SurfaceMap map = refine_where_folded(SurfaceMap(link), options.fold_refinement_rounds, &refinement);
     // The seams by the decompositions' own vertices.
-    const auto unsliced_seams = [](std::vector<std::array<std::vector<int>, 3>> seams, const std::vector<int>& back) {
-        for (auto& three : seams)
-            for (std::vector<int>& seam : three)
-                for (int& v : seam) v = back[size_t(v)];
-        return seams;
-    };
     progress.report(0.9);
-    PantsMap result{std::move(map),
-                    std::move(ds),
-                    std::move(dt),
-                    unsliced_seams(a->seams(), source_back),
-                    unsliced_seams(b->seams(), target_back),
-                    a->cotangent_hexagons() + b->cotangent_hexagons(),
-                    a->mean_value_hexagons() + b->mean_value_hexagons(),
-                    std::string(),
-                    std::string(),
-                    nlohmann::ordered_json::object(),
-                    {},
-                    {}};
-    result.report["decompositions"] = {{"source", pants::decomposition_json(result.source)},
-                                       {"target", pants::decomposition_json(result.target)}};
-    result.report["hexagons"] = {{"count", 2 * result.source.pants.size()},
-                                 {"cotangent_layouts", result.cotangent_hexagons},
-                                 {"mean_value_layouts", result.mean_value_hexagons}};
-    result.report["seams"] = {{"source", seam_lengths(result.source.mesh, result.source_seams)},
-                              {"target", seam_lengths(result.target.mesh, result.target_seams)}};
-    result.report["fold_refinement"] = fold_refinement_json(refinement);
+    PantsMap result =
+        assembled(std::move(map), std::move(ds), std::move(dt), *a, *b, source_back, target_back, refinement);
     result.pairing = pairing_text_used;
     result.pairing_origin = pairing_origin;
     for (const PantsDecomposition* d : {&result.source, &result.target})

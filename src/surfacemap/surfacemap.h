@@ -12,6 +12,8 @@
 //   genus0_map.h      the genus-0 construction: sphere maps, alignment, point location
 //   curve_patch_map.h the piecewise map through matched feature curves: patches onto the disk
 //                     and the flat cylinder (segmentation transfer)
+//   pants_map.h       the piecewise map through consistent pants decompositions (chapter 4):
+//                     any genus and boundaries, across a change of genus by surgery points
 //   torus_map.h       the genus-1 construction: flat tori, the affine harmonic map between them
 //                     (least-distortion homotopy class)
 //   map_quality.h     D', area ratio, flips, harmonic energy, round trip, bijectivity verdict
@@ -26,6 +28,7 @@
 #include "surfacemap/map_json.h"
 #include "surfacemap/map_quality.h"
 #include "surfacemap/moebius.h"
+#include "surfacemap/pants_map.h"
 #include "surfacemap/refinement_link.h"
 #include "surfacemap/surface_map.h"
 #include "surfacemap/torus_map.h"

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace {
@@ -67,6 +68,25 @@ TEST_SUITE("capi") {
         size_t touched = 0;
         for (size_t i = kMapOptionsSize_0_1; i < buffer.size(); ++i) touched += buffer[i] != kUntouchedByte;
         CHECK(touched == 0);
+    }
+
+    TEST_CASE("the structs of the release before the surgery points and the guides are filled to their size") {
+        // The map options before `surgery`, the decomposition options before `guide_cycles`: each
+        // default_sized call at that size writes that much and no more.
+        const auto check_prefix = [](auto* options, size_t size, auto sized) {
+            using Options = std::remove_pointer_t<decltype(options)>;
+            std::vector<unsigned char> buffer(sizeof(Options) + 16, kUntouchedByte);
+            auto* old = reinterpret_cast<Options*>(buffer.data());
+            REQUIRE(sized(old, size) == SMAP_OK);
+            CHECK(old->struct_size == size);
+            size_t touched = 0;
+            for (size_t i = size; i < buffer.size(); ++i) touched += buffer[i] != kUntouchedByte;
+            CHECK(touched == 0);
+        };
+        check_prefix(static_cast<smap_map_options*>(nullptr), offsetof(smap_map_options, surgery),
+                     smap_map_options_default_sized);
+        check_prefix(static_cast<smap_decomposition_options*>(nullptr),
+                     offsetof(smap_decomposition_options, guide_cycles), smap_decomposition_options_default_sized);
     }
 
     TEST_CASE("a size no header ever had is refused and nothing is written") {

@@ -166,7 +166,9 @@ def test_an_interrupted_run_resumes_without_recomputing_and_ends_as_an_uninterru
     command = batch_command(targets, tmp_path, "--scheduler", local.scheduler_address)
     process = subprocess.Popen(command, env=batch_environment(), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                text=True)
-    wait_for_rows(tmp_path, GOOD_TARGETS // 3, process)
+    # At the first row: the tasks take about 0.2 s each on two workers, so a later signal can come
+    # after the last of them.
+    wait_for_rows(tmp_path, 1, process)
     process.send_signal(signal.SIGINT)  # Ctrl-C
     stdout, stderr = process.communicate(timeout=120)
     assert process.returncode == 130, stdout + stderr

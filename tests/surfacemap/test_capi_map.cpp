@@ -347,9 +347,11 @@ TEST_CASE("c_abi_map_rejects_bad_handles_and_names_the_surface_of_the_wrong_topo
     options.sphere_method = 12345;
     CHECK(smap_map_create(sphere.mesh, sphere.mesh, &options, nullptr, nullptr, &map.map) ==
           SMAP_ERROR_INVALID_ARGUMENT);
-    // A struct from another header (or not filled by the default call) is refused by its size.
+    // A struct from another header (or not filled by the default call) is refused by its size: one
+    // byte short of this header's is no release's (the release before the surgery points, 8 bytes
+    // short on wasm32, is one).
     smap_map_options_default(&options);
-    options.struct_size = sizeof(options) - 8;
+    options.struct_size = sizeof(options) - 1;
     CHECK(smap_map_create(sphere.mesh, sphere.mesh, &options, nullptr, nullptr, &map.map) ==
           SMAP_ERROR_INVALID_ARGUMENT);
     CHECK(std::string(smap_last_error()).find("smap_map_options.struct_size is") == 0);

@@ -1406,8 +1406,8 @@ typedef struct smap_decomposition_options {
        cycles are counted from the topology, so the index is known beforehand; boundaries and
        punches are not traced) towards guide_point_counts[g] points of the sketch (x, y, z each; all
        guides' points one after another in guide_points): that cycle's edges are up to
-       guide_strengths[g] cheaper near the sketch, fading out at guide_radii[g] (NULL, or 0 in a
-       radius: 0.8 and four mean edge lengths), and it stays in its homotopy class. */
+       guide_strengths[g] cheaper near the sketch, fading out at guide_radii[g] (NULL, or 0 in an
+       entry: 0.8 and four mean edge lengths), and it stays in its homotopy class. */
     const int32_t* guide_cycles;
     const size_t* guide_point_counts;
     const double* guide_points;

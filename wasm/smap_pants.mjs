@@ -35,7 +35,7 @@ export class Decomposition extends Handle {
                 guideCycles: guides.length ? f.inI32(guides.map((g) => Number(g.cycle))) : 0,
                 guidePointCounts: guides.length ? f.inArray(Uint32Array, guidePoints.map((p) => p.length / 3)) : 0,
                 guidePoints: flatPoints.length ? f.inF64(flatPoints) : 0,
-                guideStrengths: guides.length ? f.inF64(guides.map((g) => g.strength ?? 0.8)) : 0,
+                guideStrengths: guides.length ? f.inF64(guides.map((g) => g.strength ?? 0)) : 0,  // 0: the default
                 guideRadii: guides.length ? f.inF64(guides.map((g) => g.radius ?? 0)) : 0,
                 guideCount: guides.length,
             });

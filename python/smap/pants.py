@@ -54,7 +54,7 @@ class Decomposition(_core.Handle):
             points = [np.asarray(g["points"], dtype=np.float64).reshape(-1, 3) for g in guides]
             counts = np.array([len(p) for p in points], dtype=np.uintp)
             flat = np.ascontiguousarray(np.concatenate(points))
-            strengths = np.array([float(g.get("strength", 0.8)) for g in guides])
+            strengths = np.array([float(g.get("strength", 0.0)) for g in guides])  # 0: the library's default
             radii = np.array([float(g.get("radius", 0.0)) for g in guides])
             keep += [cycles, counts, flat, strengths, radii]
             opts.guide_cycles = _core.ptr(cycles, ctypes.c_int32)

@@ -99,7 +99,7 @@ SMAP_API smap_status smap_decomposition_create(const smap_mesh* mesh, const smap
                 for (size_t i = 0; i < o.guide_point_counts[g]; ++i, ++at)
                     guide.points.push_back(
                         Vec3(o.guide_points[3 * at], o.guide_points[3 * at + 1], o.guide_points[3 * at + 2]));
-                if (o.guide_strengths) guide.strength = o.guide_strengths[g];
+                if (o.guide_strengths && o.guide_strengths[g] != 0.0) guide.strength = o.guide_strengths[g];
                 if (o.guide_radii) guide.radius = o.guide_radii[g];
                 d.guides.push_back(std::move(guide));
             }

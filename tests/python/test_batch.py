@@ -164,11 +164,12 @@ def test_an_interrupted_run_resumes_without_recomputing_and_ends_as_an_uninterru
         targets, cluster, tmp_path, reference):
     local, _ = cluster
     command = batch_command(targets, tmp_path, "--scheduler", local.scheduler_address)
+    # Ctrl-C reaches a foreground job with SIGINT at its default; under a shell's `&` (a CI script
+    # started in the background) it is inherited ignored, and Python then never raises
+    # KeyboardInterrupt. The child gets the foreground's disposition.
     process = subprocess.Popen(command, env=batch_environment(), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                               text=True)
-    # At the first row: the tasks take about 0.2 s each on two workers, so a later signal can come
-    # after the last of them.
-    wait_for_rows(tmp_path, 1, process)
+                               text=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    wait_for_rows(tmp_path, GOOD_TARGETS // 3, process)
     process.send_signal(signal.SIGINT)  # Ctrl-C
     stdout, stderr = process.communicate(timeout=120)
     assert process.returncode == 130, stdout + stderr

@@ -63,4 +63,22 @@ Mesh moved(Mesh mesh, const Eigen::Matrix3d& rotation, double scale) {
 
 Mesh midpoint_subdivision(const Mesh& mesh) { return subdivide_midpoints(mesh, Connectivity(mesh)); }
 
+Mesh with_holes_at(const Mesh& mesh, const std::vector<Vec3>& points) {
+    std::vector<int> centres;
+    for (const Vec3& p : points) {
+        int best = 0;
+        for (int v = 1; v < mesh.vertex_count(); ++v)
+            if ((mesh.positions[size_t(v)] - p).squaredNorm() < (mesh.positions[size_t(best)] - p).squaredNorm())
+                best = v;
+        centres.push_back(best);
+    }
+    std::vector<int> kept;
+    for (int f = 0; f < mesh.face_count(); ++f) {
+        bool around = false;
+        for (const int v : mesh.faces[size_t(f)]) around = around || std::count(centres.begin(), centres.end(), v) > 0;
+        if (!around) kept.push_back(f);
+    }
+    return extract_faces(mesh, kept).mesh;
+}
+
 }  // namespace smap::test

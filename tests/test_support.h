@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #ifndef SMAP_SOURCE_DIR
 #define SMAP_SOURCE_DIR "."
@@ -67,6 +68,10 @@ Mesh moved(Mesh mesh, const Eigen::Matrix3d& rotation, double scale);
 // Every triangle split into four at its edge midpoints (the same surface, the input's vertices
 // first and in order).
 Mesh midpoint_subdivision(const Mesh& mesh);
+
+// The mesh with the faces around the vertex nearest each point removed: one hole per point,
+// bounded by that vertex's link.
+Mesh with_holes_at(const Mesh& mesh, const std::vector<Vec3>& points);
 
 // Whether the point (face, bary) of `mesh` is exactly vertex v: v is a corner of the face and
 // carries weight 1.

@@ -1120,6 +1120,23 @@ PantsMap assembled(SurfaceMap map, PantsDecomposition ds, PantsDecomposition dt,
     return result;
 }
 
+// The target surface, its free seam ends taken nearest to the source's (aligned in space), and
+// both laid out onto the polygons they share.
+std::shared_ptr<PantsSurface> laid_out_with(PantsSurface& a, SlicedDecomposition sliced_target,
+                                            const SpatialAlignment* alignment) {
+    if (alignment)
+        for (std::array<Vec3, 2> ends : a.pin_positions()) {
+            for (Vec3& p : ends)
+                if (p.allFinite()) p = alignment->apply(p);
+            sliced_target.partner_pins.push_back(ends);
+        }
+    auto b = std::make_shared<PantsSurface>(std::move(sliced_target), "target");
+    const std::vector<std::array<Vec2, 6>> polygons = shared_polygons(a.side_lengths(), b->side_lengths());
+    a.lay_out(polygons);
+    b->lay_out(polygons);
+    return b;
+}
+
 PantsDecomposition decompose_named(const Mesh& mesh, const pants::DecompositionOptions& o, const char* which,
                                    const Progress& part) {
     try {
@@ -1367,15 +1384,7 @@ PantsMap map_with_surgery(const Mesh& source, const Mesh& target, const PantsMap
     const std::vector<int> target_back = sliced_target.to_unsliced;
     std::vector<int> opened_to_source;
     auto a = std::make_shared<PantsSurface>(surgery_source(ds, sliced_target, K, opened_to_source), "source");
-    for (std::array<Vec3, 2> ends : a->pin_positions()) {
-        for (Vec3& p : ends)
-            if (p.allFinite()) p = alignment.apply(p);
-        sliced_target.partner_pins.push_back(ends);
-    }
-    auto b = std::make_shared<PantsSurface>(std::move(sliced_target), "target");
-    const std::vector<std::array<Vec2, 6>> polygons = shared_polygons(a->side_lengths(), b->side_lengths());
-    a->lay_out(polygons);
-    b->lay_out(polygons);
+    auto b = laid_out_with(*a, std::move(sliced_target), &alignment);
     progress.report(0.8);
     std::vector<int> identity(size_t(a->mesh()->vertex_count()));
     for (size_t v = 0; v < identity.size(); ++v) identity[v] = int(v);
@@ -1499,17 +1508,7 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
     // source's orientation, so that a handle is not mapped turned by half against its waist.
     for (size_t i = 0; i < pairing_signs.size() && i < a->sides().size(); ++i)
         sliced_target.required_sides.push_back(pairing_signs[i] * a->sides()[i]);
-    // And its free seam ends where the source's lie, aligned in space.
-    if (alignment)
-        for (std::array<Vec3, 2> ends : a->pin_positions()) {
-            for (Vec3& p : ends)
-                if (p.allFinite()) p = alignment->apply(p);
-            sliced_target.partner_pins.push_back(ends);
-        }
-    auto b = std::make_shared<PantsSurface>(std::move(sliced_target), "target");
-    const std::vector<std::array<Vec2, 6>> polygons = shared_polygons(a->side_lengths(), b->side_lengths());
-    a->lay_out(polygons);
-    b->lay_out(polygons);
+    auto b = laid_out_with(*a, std::move(sliced_target), alignment ? &*alignment : nullptr);
     progress.report(0.8);
     FoldRefinement refinement;
     std::shared_ptr<const MapLink> link = std::make_shared<PantsLink>(a, b);

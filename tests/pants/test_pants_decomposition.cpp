@@ -157,19 +157,6 @@ std::vector<std::vector<int>> labelled_graph(const PantsDecomposition& d) {
     return graph;
 }
 
-// The mesh with the faces around the vertex nearest each point removed: one hole per point,
-// bounded by that vertex's link.
-Mesh with_holes_at(const Mesh& mesh, const std::vector<Vec3>& points) {
-    std::set<int> centres;
-    for (const Vec3& p : points) centres.insert(nearest_vertex(mesh, p));
-    std::vector<int> kept;
-    for (int f = 0; f < mesh.face_count(); ++f) {
-        const Face& t = mesh.faces[size_t(f)];
-        if (!centres.count(t[0]) && !centres.count(t[1]) && !centres.count(t[2])) kept.push_back(f);
-    }
-    return extract_faces(mesh, kept).mesh;
-}
-
 }  // namespace
 
 TEST_SUITE("pants") {

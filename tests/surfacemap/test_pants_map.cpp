@@ -87,20 +87,6 @@ double largest_disagreement_at_vertices(const SurfaceMap& map) {
     return worst;
 }
 
-// The mesh with the faces around the vertex nearest each point removed: one hole per point.
-Mesh with_holes_at(const Mesh& mesh, const std::vector<Vec3>& points) {
-    std::vector<int> centres;
-    for (const Vec3& p : points) centres.push_back(nearest_to(mesh, p));
-    std::vector<int> kept;
-    for (int f = 0; f < mesh.face_count(); ++f) {
-        const Face& t = mesh.faces[size_t(f)];
-        bool around = false;
-        for (const int v : t) around = around || std::count(centres.begin(), centres.end(), v) > 0;
-        if (!around) kept.push_back(f);
-    }
-    return extract_faces(mesh, kept).mesh;
-}
-
 double distance_to_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
     const Vec3 d = b - a;
     const double t = std::clamp((p - a).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);

@@ -8,7 +8,8 @@
 //  - the pants map between a 40k-vertex sphere and a 40k-vertex turned ellipsoid through 3
 //    markers (one pants, two hexagons a side), and between two meshes of the generated genus-3
 //    surface (40k and 33k vertices, handles paired by position), against the 5 s for a
-//    pair of 40k-vertex genus-3 surfaces.
+//    pair of 40k-vertex genus-3 surfaces; each with its relaxation's part (the vertex map's mean
+//    D' before and after, and its time).
 // WebAssembly should stay within 2x of native.
 //
 //   bench_pants [--corpus DIR]   (DIR defaults to ../shared/meshes beside the checkout)
@@ -39,6 +40,17 @@ int nearest_vertex(const Mesh& mesh, const Vec3& p) {
 
 const Vec3 kDirections[5] = {Vec3(0.3, 0.2, 1.0), Vec3(-0.4, 0.1, 0.9), Vec3(0.9, -0.3, 0.1), Vec3(0.6, -0.7, -0.4),
                              Vec3(-0.5, 0.6, -0.7)};
+
+// The relaxation's part of a pants map (its report): the vertex map's mean D' before and after,
+// and its time.
+std::string relaxation_summary(const nlohmann::ordered_json& report) {
+    const nlohmann::ordered_json& r = report.at("relaxation");
+    if (!r.contains("mean_dilatation_before")) return "not relaxed";
+    char text[96];
+    std::snprintf(text, sizeof text, "relaxed D' %.3f -> %.3f in %.2f s", r["mean_dilatation_before"].get<double>(),
+                  r["mean_dilatation_after"].get<double>(), r["seconds"].get<double>());
+    return text;
+}
 
 }  // namespace
 
@@ -103,9 +115,9 @@ int main(int argc, char** argv) {
         std::optional<surfacemap::PantsMap> m;
         const Measurement t = measure([&] { m.emplace(surfacemap::map_by_pants(sphere, ellipsoid, o)); });
         const surfacemap::MapQuality quality = surfacemap::map_quality(m->map);
-        char q[96];
-        std::snprintf(q, sizeof q, "%d flips, mean D' %.3f, %s", quality.flipped_triangles, quality.mean_dilatation,
-                      quality.bijective ? "bijective" : "not certified");
+        char q[160];
+        std::snprintf(q, sizeof q, "%d flips, mean D' %.3f, %s; %s", quality.flipped_triangles, quality.mean_dilatation,
+                      quality.bijective ? "bijective" : "not certified", relaxation_summary(m->report).c_str());
         Row row = measured_row("map", "pants map sphere -> ellipsoid", sphere.vertex_count() + ellipsoid.vertex_count(),
                                t, q);
         row.ratio = t.seconds / 5.0;
@@ -117,10 +129,10 @@ int main(int argc, char** argv) {
         std::optional<surfacemap::PantsMap> m;
         const Measurement t = measure([&] { m.emplace(surfacemap::map_by_pants(a, b, {})); });
         const surfacemap::MapQuality quality = surfacemap::map_quality(m->map);
-        char q[128];
-        std::snprintf(q, sizeof q, "pairing %s; %d flips, mean D' %.3f, %s", m->pairing.c_str(),
+        char q[192];
+        std::snprintf(q, sizeof q, "pairing %s; %d flips, mean D' %.3f, %s; %s", m->pairing.c_str(),
                       quality.flipped_triangles, quality.mean_dilatation,
-                      quality.bijective ? "bijective" : "not certified");
+                      quality.bijective ? "bijective" : "not certified", relaxation_summary(m->report).c_str());
         Row row = measured_row("map.genus3", "pants map genus 3 -> genus 3", a.vertex_count() + b.vertex_count(), t, q);
         row.ratio = t.seconds / 5.0;
         table.add(row);

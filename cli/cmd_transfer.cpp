@@ -20,7 +20,8 @@
 // --method pants makes the map through consistent pants decompositions (surfacemap/pants_map.h),
 // the landmarks its markers; --surgery P,Q[,P,Q...] (or a JSON file of [[p, q], ...]) names pairs of SRC vertices that stand for
 // handles of TGT that SRC lacks (a genus-0 SRC onto a TGT of genus = the number of pairs; the
-// pants map without --method), and the map's source is then SRC without the points' one-rings.
+// pants map without --method), and the map's source is then SRC without the points' one-rings;
+// --pants-relaxation N caps the pants map's relaxation of each hexagon at N steps (0: none).
 // With --source-curves A.json --target-curves B.json (CURVES.json as for smap signature: closed
 // vertex cycles) the map is the piecewise map by feature curves (surfacemap/curve_patch_map.h),
 // the curves paired by their signatures or by --curve-pairing J1,J2,... (per curve of A, 0-based,
@@ -165,6 +166,11 @@ MappingJob parse_job(Args& args) {
         job.map_options.relaxation_tolerance = parse_number_option(tolerance, "--tolerance", 1e-14, 1.0);
     if (!iterations.empty())
         job.map_options.relaxation_max_iterations = parse_int_option(iterations, "--max-iterations", 0, 100000);
+    // --pants-relaxation N: the pants map's relaxation of each hexagon, at most N steps (0: none).
+    const std::string pants_relaxation = take_option(args, "--pants-relaxation");
+    if (!pants_relaxation.empty())
+        job.map_options.pants_relaxation_iterations =
+            parse_int_option(pants_relaxation, "--pants-relaxation", 0, 100000);
     return job;
 }
 
@@ -405,7 +411,7 @@ int run_morph(const Args& arguments) {
 
 const std::string kCommon =
     "[--landmarks L.json] [--report R.json] [--method auto|sphere|torus|hyperbolic|curves|pants] [--surgery "
-    "P,Q,...|S.json] "
+    "P,Q,...|S.json] [--pants-relaxation N] "
     "[--sphere-method auto|fast|heat-flow|punctured] [--tolerance T] [--max-iterations N] "
     "[--initial auto|closest-point|polygon] [--handle-shift K] [--pairing H1,H2,...] "
     "[--source-curves A.json --target-curves B.json [--curve-pairing J1,J2,...]] [--plot CURVE.png] "

@@ -724,6 +724,11 @@ typedef struct smap_map_options {
        from those cycles. The report's "surgery" lists the pairs and their handles. */
     const int32_t* surgery;
     size_t surgery_count;
+    /* smap 0.5: the pants map's relaxation (SMAP_MAP_PANTS): each source hexagon's layout moved,
+       its boundary fixed, to lower the composed map's conformal distortion, at most this many
+       steps. 0 (the default): the library's number; -1: none (the composition of the hexagons'
+       harmonic maps). The report's "relaxation" gives the mean D' before and after. */
+    int32_t pants_relaxation_iterations;
 } smap_map_options;
 
 SMAP_API smap_status smap_map_options_default(smap_map_options* options);

@@ -58,6 +58,10 @@ export interface MapOptions {
      * the genus-0 source lacks (the pants map, whose source is then the source without the
      * points' one-rings; their two holes go onto the two sides of the handle cycle). */
     surgery?: ArrayLike<readonly [number, number]>;
+    /** The pants map: each source hexagon relaxed, its boundary fixed, to lower the conformal
+     * distortion, at most this many steps (default 0 = the library's number; -1 = none). The
+     * report's relaxation gives the mean D' before and after. */
+    pantsRelaxationIterations?: number;
     /** Landmark pairs [[s, t], ...]. Genus 0: they land exactly on their partners (none: default
      * alignment); genus 1: they fix only the map's translation. */
     landmarks?: LandmarkPairs;

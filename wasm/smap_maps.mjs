@@ -78,7 +78,8 @@ export class SurfaceMap extends Handle {
     // piecewise map by feature curves, genus 0) and curvePairing [1, 0] (per source curve its target curve;
     // default: by their signatures), surgery [[p, q], ...] (pairs of source vertices, each standing
     // for a target handle a genus-0 source lacks: the pants map, whose source is then the source
-    // without the points' one-rings). onProgress(fraction) may return true to cancel.
+    // without the points' one-rings), pantsRelaxationIterations (the pants map's relaxation: 0 =
+    // the library's number of steps, -1 = none). onProgress(fraction) may return true to cancel.
     static create(source, target, options = {}, onProgress) {
         const landmarks = landmarkPairs(options.landmarks);
         const values = {
@@ -91,6 +92,7 @@ export class SurfaceMap extends Handle {
             initialMap: options.initialMap === undefined ? undefined
                 : enumValue('SMAP_INITIAL_', options.initialMap, 'initial map', enums.smap_initial_map),
             handleShift: options.handleShift,
+            pantsRelaxationIterations: options.pantsRelaxationIterations,
         };
         const pairing = Array.from(options.pairing ?? [], Number);
         const curves = { source: options.sourceCurves, target: options.targetCurves, pairing: options.curvePairing };

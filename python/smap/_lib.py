@@ -107,7 +107,8 @@ class MapOptions(Structure):
                 ("target_curve_lengths", POINTER(c_size_t)), ("target_curve_count", c_size_t),
                 ("curve_pairing", c_int32_p), ("source_curve_edge_ends", c_int32_p),
                 ("source_curve_edge_t", POINTER(c_double)), ("target_curve_edge_ends", c_int32_p),
-                ("target_curve_edge_t", POINTER(c_double)), ("surgery", c_int32_p), ("surgery_count", c_size_t)]
+                ("target_curve_edge_t", POINTER(c_double)), ("surgery", c_int32_p), ("surgery_count", c_size_t),
+                ("pants_relaxation_iterations", c_int32)]
 
 
 class RefinedImageInfo(Structure):

@@ -56,7 +56,8 @@ class SurfaceMap(_core.Handle):
         curve its target curve (default: by their signatures); surgery: (s, 2) pairs of source
         vertices, each standing for a target handle the genus-0 source lacks (the pants map; the
         map's source is then the source without the points' one-rings); options are
-        smap_map_options' other fields."""
+        smap_map_options' other fields (pants_relaxation_iterations=-1: the pants map without
+        its relaxation)."""
         curve_fields = ("source_curves", "source_curve_lengths", "source_curve_count", "target_curves",
                         "target_curve_lengths", "target_curve_count", "curve_pairing", "source_curve_edge_ends",
                         "source_curve_edge_t", "target_curve_edge_ends", "target_curve_edge_t")

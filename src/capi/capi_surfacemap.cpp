@@ -113,6 +113,7 @@ constexpr size_t kMapOptionsSize_0_1 = offsetof(smap_map_options, method);
 constexpr size_t kMapOptionsSize_0_3 = offsetof(smap_map_options, pairing);
 constexpr size_t kMapOptionsSize_0_4 = offsetof(smap_map_options, source_curves);
 constexpr size_t kMapOptionsSize_0_5 = offsetof(smap_map_options, surgery);  // before the surgery points
+constexpr size_t kMapOptionsSizeBeforePantsRelaxation = offsetof(smap_map_options, pants_relaxation_iterations);
 
 // With edge ends given, the curves (their first points, `cycles`) become polylines: point k on the
 // edge from cycles' vertex to edge_ends[k] at edge_t[k], or the vertex itself where -1.
@@ -194,6 +195,7 @@ smap_status full_map_options_default(smap_map_options* options) {
         options->target_curve_edge_t = nullptr;
         options->surgery = nullptr;
         options->surgery_count = 0;
+        options->pants_relaxation_iterations = 0;
     });
 }
 
@@ -205,12 +207,14 @@ extern "C" {
 // it writes that much and no more, whatever fields later releases add.
 SMAP_API smap_status smap_map_options_default(smap_map_options* options) {
     return default_options_sized(options, kMapOptionsSize_0_3, full_map_options_default, "smap_map_options",
-                                 {kMapOptionsSize_0_1, kMapOptionsSize_0_3, kMapOptionsSize_0_4, kMapOptionsSize_0_5});
+                                 {kMapOptionsSize_0_1, kMapOptionsSize_0_3, kMapOptionsSize_0_4, kMapOptionsSize_0_5,
+                                  kMapOptionsSizeBeforePantsRelaxation});
 }
 
 SMAP_API smap_status smap_map_options_default_sized(smap_map_options* options, size_t struct_size) {
     return default_options_sized(options, struct_size, full_map_options_default, "smap_map_options",
-                                 {kMapOptionsSize_0_1, kMapOptionsSize_0_3, kMapOptionsSize_0_4, kMapOptionsSize_0_5});
+                                 {kMapOptionsSize_0_1, kMapOptionsSize_0_3, kMapOptionsSize_0_4, kMapOptionsSize_0_5,
+                                  kMapOptionsSizeBeforePantsRelaxation});
 }
 
 SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* target, const smap_map_options* options,
@@ -221,7 +225,8 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
         require_pointer(out_map, "out_map");
         const smap_map_options given =
             options_or_default(options, full_map_options_default, "smap_map_options",
-                               {kMapOptionsSize_0_1, kMapOptionsSize_0_3, kMapOptionsSize_0_4, kMapOptionsSize_0_5});
+                               {kMapOptionsSize_0_1, kMapOptionsSize_0_3, kMapOptionsSize_0_4, kMapOptionsSize_0_5,
+                                kMapOptionsSizeBeforePantsRelaxation});
         surfacemap::MapOptions map_options;
         surfacemap::Genus0Options& o = map_options.genus0;
         o.sphere.method = given.sphere_method == 0
@@ -271,6 +276,11 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
             for (size_t i = 0; i < given.surgery_count; ++i)
                 map_options.surgery.push_back({given.surgery[2 * i], given.surgery[2 * i + 1]});
         }
+        if (given.pants_relaxation_iterations < -1)
+            fail(SMAP_ERROR_INVALID_ARGUMENT, "options.pants_relaxation_iterations must be >= -1, got " +
+                                                  std::to_string(given.pants_relaxation_iterations));
+        if (given.pants_relaxation_iterations != 0)
+            map_options.pants_relaxation_iterations = std::max(0, int(given.pants_relaxation_iterations));
         if (given.curve_pairing && given.source_curve_count > 0)
             map_options.curve_pairing.assign(given.curve_pairing, given.curve_pairing + given.source_curve_count);
         surfacemap::BuiltMap built =

@@ -79,4 +79,21 @@ Location PeriodicLocator::locate(const Vector2& lattice_point) const {
     return best;
 }
 
+Location PeriodicLocator::locate(const Vector2& lattice_point, int hint) const {
+    if (hint >= 0 && hint < int(faces_.size())) {
+        const Vector2 w = wrap(lattice_point);
+        Triangle q = faces_[size_t(hint)];
+        const Vector2 shift(std::floor(q[0].x()), std::floor(q[0].y()));
+        for (auto& corner : q) corner -= shift;
+        const Vec3 b = barycentric(q, w);
+        if (b.minCoeff() >= -kEdgeSlack) {
+            Location found;
+            found.point = {hint, b.cwiseMax(0.0) / b.cwiseMax(0.0).sum()};
+            found.inside = true;
+            return found;
+        }
+    }
+    return locate(lattice_point);
+}
+
 }  // namespace smap::location

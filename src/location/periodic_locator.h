@@ -31,6 +31,9 @@ public:
     explicit PeriodicLocator(std::vector<Triangle> faces);
 
     Location locate(const Eigen::Vector2d& lattice_point) const;
+    // The same, trying face `hint` first (where a moving point was last found; -1: none), so that
+    // a point that stays in its face costs one test.
+    Location locate(const Eigen::Vector2d& lattice_point, int hint) const;
     // The copy of a lattice point in [0, 1)^2.
     static Eigen::Vector2d wrap(const Eigen::Vector2d& lattice_point);
     const Triangle& face(int f) const { return faces_[size_t(f)]; }

@@ -225,6 +225,7 @@ BuiltMap pants_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
     pants.pairing = options.pairing;
     pants.surgery = options.surgery;
     pants.fold_refinement_rounds = options.genus0.fold_refinement_rounds;
+    pants.relaxation_iterations = options.pants_relaxation_iterations;
     PantsMap r = map_by_pants(*source, *target, pants, progress);
     int cuts = 0;  // cycles inside the surface: cuts, waists, handle cycles
     for (const pants::Cycle& c : r.source.cycles)

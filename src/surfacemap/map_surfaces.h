@@ -18,6 +18,7 @@
 #include "mesh/mesh.h"
 #include "surfacemap/genus0_map.h"
 #include "surfacemap/hyperbolic_map.h"
+#include "surfacemap/pants_map.h"
 #include "surfacemap/surface_map.h"
 
 #include <nlohmann/json.hpp>
@@ -83,6 +84,8 @@ struct MapOptions {
     // Pants: surgery points (pants_map.h), pairs of source vertices, one per target handle the
     // source lacks; given, Auto makes the pants map, and the genera may differ by their number.
     std::vector<std::pair<int, int>> surgery;
+    // Pants: the relaxation of each hexagon (pants_map.h), at most this many steps; 0: none.
+    int pants_relaxation_iterations = kPantsRelaxationIterations;
 };
 
 BuiltMap map_surfaces(std::shared_ptr<const Mesh> source, std::shared_ptr<const Mesh> target,

@@ -1,16 +1,22 @@
 #include "surfacemap/pants_map.h"
 
+#include "conformal/distortion_relaxation.h"
 #include "conformal/harmonic_map.h"
 #include "core/error.h"
 #include "core/numbers.h"
+#include "core/parallel.h"
+#include "core/timing.h"
 #include "location/periodic_locator.h"
 #include "mesh/connectivity.h"
 #include "mesh/editing.h"
+#include "mesh/geometry.h"
+#include "mesh/surface_point.h"
 #include "mesh/topology_summary.h"
 #include "surfacemap/fold_refinement.h"
 #include "surfacemap/homotopy_class.h"
 #include "surfacemap/layout_overlay.h"
 #include "surfacemap/map_json.h"
+#include "surfacemap/map_quality.h"
 #include "surfacemap/spatial_alignment.h"
 #include "topology/intersection_number.h"
 #include "topology/shortest_paths.h"
@@ -150,6 +156,7 @@ public:
         corners_.assign(mesh_->faces.size(), Cell{});
         locators_.assign(hexagons_.size(), location::PeriodicLocator());
         hexagon_faces_.assign(hexagons_.size(), {});
+        layout_uv_.assign(hexagons_.size(), {});
         for (size_t f = 0; f < mesh_->faces.size(); ++f)
             if (d_.face_pants[f] < 0) face_patch_[f] = d_.face_pants[f];  // -1 - marker: a cap
         for (size_t patch = 0; patch < hexagons_.size(); ++patch) {
@@ -163,19 +170,73 @@ public:
                 fail(SMAP_ERROR_BAD_GEOMETRY, "pants map: the layout of hexagon " + std::to_string(patch % 2) + " of " +
                                                   pants_name(int(patch / 2)) + " folds");
             (layout.weights == "cotangent" ? cotangent_ : mean_value_) += 1;
-            std::vector<Cell> cells;
-            for (size_t f = 0; f < hexagon.mesh.faces.size(); ++f) {
-                const int g = hexagon.face_to_global[f];
-                Cell cell;
-                for (int i = 0; i < 3; ++i)
-                    cell[size_t(i)] = in_cell(layout.uv[size_t(hexagon.mesh.faces[f][size_t(i)])]);
-                face_patch_[size_t(g)] = int(patch);
-                corners_[size_t(g)] = cell;
-                cells.push_back(cell);
-                hexagon_faces_[patch].push_back(g);
-            }
-            locators_[patch] = location::PeriodicLocator(std::move(cells));
+            std::vector<Vec2> uv(layout.uv.size());
+            for (size_t v = 0; v < uv.size(); ++v) uv[v] = in_cell(layout.uv[v]);
+            for (const int g : hexagon.face_to_global) face_patch_[size_t(g)] = int(patch);
+            hexagon_faces_[patch] = hexagon.face_to_global;
+            set_layout(patch, std::move(uv));
         }
+    }
+
+    // This surface at a point of hexagon `patch`'s layout: the point, the linear map from the
+    // layout triangle there onto its triangle in space, and that triangle's normal.
+    conformal::LayoutPoint embed(int patch, const Vec2& cell_point, int* hint) const {
+        const Location found = locate(patch, cell_point, hint);
+        const int g = found.point.face;
+        const Cell& t = corners_[size_t(g)];
+        const Face& f = mesh_->faces[size_t(g)];
+        Eigen::Matrix2d layout;
+        layout.col(0) = t[1] - t[0];
+        layout.col(1) = t[2] - t[0];
+        Eigen::Matrix<double, 3, 2> space;
+        space.col(0) = mesh_->positions[size_t(f[1])] - mesh_->positions[size_t(f[0])];
+        space.col(1) = mesh_->positions[size_t(f[2])] - mesh_->positions[size_t(f[0])];
+        const Vec3 normal = space.col(0).cross(space.col(1));
+        return {position_of(*mesh_, found.point), space * layout.inverse(),
+                normal.norm() > 0.0 ? Vec3(normal.normalized()) : Vec3::Zero()};
+    }
+
+    // 4.5's relaxation: each hexagon's layout here, its boundary fixed, moved to lower the
+    // conformal distortion of the composed map onto the partner's hexagon
+    // (conformal/distortion_relaxation.h). Hexagons are independent, so they relax in parallel.
+    // Returns per hexagon the energy (per unit area; 2 is conformal) before and after and why it
+    // stopped.
+    nlohmann::ordered_json relax_onto(const PantsSurface& partner, int max_iterations, double tolerance) {
+        std::vector<conformal::DistortionRelaxation> relaxed(hexagons_.size());
+        parallel_for(std::ptrdiff_t(hexagons_.size()), resolve_threads(0), 1, [&](std::ptrdiff_t b, std::ptrdiff_t e) {
+            for (std::ptrdiff_t patch = b; patch < e; ++patch) {
+                const Mesh& mesh = hexagons_[size_t(patch)].mesh;
+                std::vector<int> hints(size_t(mesh.vertex_count()) + mesh.faces.size(), -1);
+                const Connectivity hc(mesh);
+                std::vector<char> fixed(size_t(mesh.vertex_count()));
+                for (int v = 0; v < mesh.vertex_count(); ++v) fixed[size_t(v)] = hc.is_boundary_vertex(v);
+                relaxed[size_t(patch)] = conformal::relax_distortion(
+                    mesh, layout_uv_[size_t(patch)], fixed,
+                    [&](const Vec2& u, int query) { return partner.embed(int(patch), u, &hints[size_t(query)]); },
+                    max_iterations, tolerance);
+            }
+        });
+        nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+        for (size_t patch = 0; patch < hexagons_.size(); ++patch) {
+            const conformal::DistortionRelaxation& r = relaxed[patch];
+            rows.push_back({{"hexagon", patch},
+                            {"energy_before", r.energies.front()},
+                            {"energy_after", r.energies.back()},
+                            {"iterations", r.iterations},
+                            {"converged", r.converged},
+                            {"stopped_by", r.stopped_by}});
+            if (r.iterations == 0) continue;
+            unrelaxed_uv_.resize(hexagons_.size());
+            unrelaxed_uv_[patch] = layout_uv_[patch];
+            set_layout(patch, r.uv);
+        }
+        return rows;
+    }
+    bool relaxed() const { return !unrelaxed_uv_.empty(); }
+    void undo_relaxation() {
+        for (size_t patch = 0; patch < unrelaxed_uv_.size(); ++patch)
+            if (!unrelaxed_uv_[patch].empty()) set_layout(patch, std::move(unrelaxed_uv_[patch]));
+        unrelaxed_uv_.clear();
     }
 
     const PantsDecomposition& decomposition() const { return d_; }
@@ -257,8 +318,12 @@ public:
         const Cell& c = corners_[size_t(p.face)];
         return p.bary[0] * c[0] + p.bary[1] * c[1] + p.bary[2] * c[2];
     }
-    Location locate(int hexagon, const Vec2& cell_point) const {
-        Location found = locators_[size_t(hexagon)].locate(cell_point);
+    // `hint`: where the same moving point was last found in this hexagon's locator (-1: nowhere
+    // yet), updated.
+    Location locate(int hexagon, const Vec2& cell_point, int* hint = nullptr) const {
+        Location found =
+            hint ? locators_[size_t(hexagon)].locate(cell_point, *hint) : locators_[size_t(hexagon)].locate(cell_point);
+        if (hint) *hint = found.point.face;
         if (!found.inside) {
             // Within rounding of the hexagon's straight sides, which both layouts share exactly.
             const Cell& t = locators_[size_t(hexagon)].face(found.point.face);
@@ -867,6 +932,21 @@ private:
         }
     }
 
+    // Hexagon `patch`'s layout, by its own mesh's vertices, in the locator's unit cell.
+    void set_layout(size_t patch, std::vector<Vec2> uv) {
+        const Hexagon& hexagon = hexagons_[patch];
+        std::vector<Cell> cells;
+        cells.reserve(hexagon.mesh.faces.size());
+        for (size_t f = 0; f < hexagon.mesh.faces.size(); ++f) {
+            Cell cell;
+            for (int i = 0; i < 3; ++i) cell[size_t(i)] = uv[size_t(hexagon.mesh.faces[f][size_t(i)])];
+            corners_[size_t(hexagon.face_to_global[f])] = cell;
+            cells.push_back(cell);
+        }
+        locators_[patch] = location::PeriodicLocator(std::move(cells));
+        layout_uv_[patch] = std::move(uv);
+    }
+
     struct Hexagon {
         Mesh mesh;                        // the hexagon cut out of its pants
         std::vector<int> face_to_global;  // per face, the face of mesh_ it is
@@ -897,6 +977,8 @@ private:
     std::vector<Cell> corners_;
     std::vector<std::vector<int>> hexagon_faces_;
     std::vector<location::PeriodicLocator> locators_;
+    std::vector<std::vector<Vec2>> layout_uv_;     // per hexagon, by its own mesh's vertices
+    std::vector<std::vector<Vec2>> unrelaxed_uv_;  // likewise, as laid out, where relax_onto moved them
     int cotangent_ = 0, mean_value_ = 0;
 };
 
@@ -1120,10 +1202,30 @@ PantsMap assembled(SurfaceMap map, PantsDecomposition ds, PantsDecomposition dt,
     return result;
 }
 
+// Mean (area-weighted) and largest D' of the source's vertices carried onto the target, each
+// face as the straight triangle of its corners' images: the map before any fold refinement.
+std::array<double, 2> vertex_map_dilatation(const PantsSurface& a, const PantsSurface& b) {
+    const Mesh& mesh = *a.mesh();
+    const std::vector<SurfacePoint> at = vertex_points(mesh);
+    std::vector<Vec3> image(at.size());
+    for (size_t v = 0; v < at.size(); ++v)
+        image[v] = at[v].face < 0 ? mesh.positions[v] : position_of(*b.mesh(), carry(a, b, at[v]).point);
+    const std::vector<double> d = face_dilatations(mesh, image), area = face_areas(mesh);
+    double weighted = 0.0, total = 0.0, largest = 1.0;
+    for (size_t f = 0; f < d.size(); ++f) {
+        weighted += area[f] * d[f];
+        total += area[f];
+        largest = std::max(largest, d[f]);
+    }
+    return {total > 0.0 ? weighted / total : 1.0, largest};
+}
+
 // The target surface, its free seam ends taken nearest to the source's (aligned in space), and
-// both laid out onto the polygons they share.
+// both laid out onto the polygons they share; then the source's hexagons relaxed into the
+// target's (PantsSurface::relax_onto), which `relaxation` reports.
 std::shared_ptr<PantsSurface> laid_out_with(PantsSurface& a, SlicedDecomposition sliced_target,
-                                            const SpatialAlignment* alignment) {
+                                            const SpatialAlignment* alignment, const PantsMapOptions& options,
+                                            nlohmann::ordered_json& relaxation) {
     if (alignment)
         for (std::array<Vec3, 2> ends : a.pin_positions()) {
             for (Vec3& p : ends)
@@ -1134,7 +1236,34 @@ std::shared_ptr<PantsSurface> laid_out_with(PantsSurface& a, SlicedDecomposition
     const std::vector<std::array<Vec2, 6>> polygons = shared_polygons(a.side_lengths(), b->side_lengths());
     a.lay_out(polygons);
     b->lay_out(polygons);
+    relaxation = {{"max_iterations", options.relaxation_iterations}, {"tolerance", options.relaxation_tolerance}};
+    if (options.relaxation_iterations <= 0) return b;
+    const Clock::time_point start = Clock::now();
+    const std::array<double, 2> before = vertex_map_dilatation(a, *b);
+    relaxation["hexagons"] = a.relax_onto(*b, options.relaxation_iterations, options.relaxation_tolerance);
+    const std::array<double, 2> after = vertex_map_dilatation(a, *b);
+    relaxation["mean_dilatation_before"] = before[0];
+    relaxation["mean_dilatation_after"] = after[0];
+    relaxation["max_dilatation_before"] = before[1];
+    relaxation["max_dilatation_after"] = after[1];
+    relaxation["seconds"] = seconds_since(start);
     return b;
+}
+
+// The map refined where its straight image triangles fold (fold_refinement.h); where the
+// relaxed layout leaves folds the refinement cannot mend, the map as laid out before the
+// relaxation instead, which `relaxation` reports.
+SurfaceMap refined_pants_map(PantsSurface& a, const std::shared_ptr<const MapLink>& link, int rounds,
+                             FoldRefinement& refinement, nlohmann::ordered_json& relaxation) {
+    SurfaceMap map = refine_where_folded(SurfaceMap(link), rounds, &refinement);
+    if (rounds == 0 || refinement.folded_after == 0 || !a.relaxed()) return map;
+    const int left = refinement.folded_after;
+    a.undo_relaxation();
+    refinement = FoldRefinement{};
+    map = refine_where_folded(SurfaceMap(link), rounds, &refinement);
+    relaxation["undone"] = "the relaxed layout left " + std::to_string(left) +
+                           " folded image triangles after fold refinement: the map is the one laid out before it";
+    return map;
 }
 
 PantsDecomposition decompose_named(const Mesh& mesh, const pants::DecompositionOptions& o, const char* which,
@@ -1384,17 +1513,19 @@ PantsMap map_with_surgery(const Mesh& source, const Mesh& target, const PantsMap
     const std::vector<int> target_back = sliced_target.to_unsliced;
     std::vector<int> opened_to_source;
     auto a = std::make_shared<PantsSurface>(surgery_source(ds, sliced_target, K, opened_to_source), "source");
-    auto b = laid_out_with(*a, std::move(sliced_target), &alignment);
+    nlohmann::ordered_json relaxation;
+    auto b = laid_out_with(*a, std::move(sliced_target), &alignment, options, relaxation);
     progress.report(0.8);
     std::vector<int> identity(size_t(a->mesh()->vertex_count()));
     for (size_t v = 0; v < identity.size(); ++v) identity[v] = int(v);
     std::shared_ptr<const MapLink> link = std::make_shared<UnslicedLink>(
         std::make_shared<PantsLink>(a, b), a->mesh(), std::make_shared<const Mesh>(dt.mesh), identity, target_back);
     FoldRefinement refinement;
-    SurfaceMap map = refine_where_folded(SurfaceMap(link), options.fold_refinement_rounds, &refinement);
+    SurfaceMap map = refined_pants_map(*a, link, options.fold_refinement_rounds, refinement, relaxation);
     progress.report(0.9);
     PantsMap result =
         assembled(std::move(map), std::move(ds), std::move(dt), *a, *b, opened_to_source, target_back, refinement);
+    result.report["relaxation"] = std::move(relaxation);
     nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
     for (int s = 0; s < S; ++s)
         pairs.push_back({{"source_vertices", {options.surgery[size_t(s)].first, options.surgery[size_t(s)].second}},
@@ -1508,18 +1639,20 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
     // source's orientation, so that a handle is not mapped turned by half against its waist.
     for (size_t i = 0; i < pairing_signs.size() && i < a->sides().size(); ++i)
         sliced_target.required_sides.push_back(pairing_signs[i] * a->sides()[i]);
-    auto b = laid_out_with(*a, std::move(sliced_target), alignment ? &*alignment : nullptr);
+    nlohmann::ordered_json relaxation;
+    auto b = laid_out_with(*a, std::move(sliced_target), alignment ? &*alignment : nullptr, options, relaxation);
     progress.report(0.8);
     FoldRefinement refinement;
     std::shared_ptr<const MapLink> link = std::make_shared<PantsLink>(a, b);
     if (ds.genus > 0)
         link = std::make_shared<UnslicedLink>(link, std::make_shared<const Mesh>(ds.mesh),
                                               std::make_shared<const Mesh>(dt.mesh), source_back, target_back);
-    SurfaceMap map = refine_where_folded(SurfaceMap(link), options.fold_refinement_rounds, &refinement);
+    SurfaceMap map = refined_pants_map(*a, link, options.fold_refinement_rounds, refinement, relaxation);
     // The seams by the decompositions' own vertices.
     progress.report(0.9);
     PantsMap result =
         assembled(std::move(map), std::move(ds), std::move(dt), *a, *b, source_back, target_back, refinement);
+    result.report["relaxation"] = std::move(relaxation);
     result.pairing = pairing_text_used;
     result.pairing_origin = pairing_origin;
     for (const PantsDecomposition* d : {&result.source, &result.target})

@@ -60,6 +60,10 @@
 
 namespace smap::surfacemap {
 
+// The relaxation's default number of steps: on the generated pairs the mean D' no longer falls
+// after about 8 (bench_pants).
+constexpr int kPantsRelaxationIterations = 10;
+
 struct PantsMapOptions {
     std::vector<std::pair<int, int>> markers;  // (source vertex, target vertex), punched on both
     std::vector<int> order;                    // the decompositions' queue order (empty: by index)
@@ -78,6 +82,13 @@ struct PantsMapOptions {
     // triangles fold: a hexagon face is cut into its cells with the partner hexagon's layout
     // triangles (cap faces are not cut); 0 keeps the map as laid out.
     int fold_refinement_rounds = 6;
+    // 4.5's relaxation: each source hexagon's layout moved, its boundary fixed, to lower the
+    // composed map's conformal distortion onto its partner (conformal/distortion_relaxation.h),
+    // at most this many steps, until a step lowers the energy by less than
+    // `relaxation_tolerance` of itself; 0 keeps the composition of the two hexagons' harmonic
+    // maps. The report's "relaxation" gives D' before and after.
+    int relaxation_iterations = kPantsRelaxationIterations;
+    double relaxation_tolerance = 1e-4;
 };
 
 struct PantsMap {
@@ -89,7 +100,7 @@ struct PantsMap {
     int cotangent_hexagons = 0, mean_value_hexagons = 0;  // weights the hexagon layouts used
     std::string pairing;         // genus >= 1: the handle pairing used ("2,-1", homotopy_class.h)
     std::string pairing_origin;  // "caller" or "positional"
-    // {"decompositions", "hexagons", "seams", "fold_refinement", "pairing"}
+    // {"decompositions", "hexagons", "seams", "fold_refinement", "relaxation", "pairing"}
     nlohmann::ordered_json report;
     // Every cycle of each surface as a closed vertex cycle on the map's source and target (the
     // decomposition meshes, whose vertices the fold refinement keeps first), cycle i of the

@@ -289,9 +289,18 @@ if run 0 map "$c_shape" "$squashed" -o c_map.json --landmarks "$ROOT/data/checke
     --surgery "$ROOT/data/checker_c.surgery.json" --report c_report.json --source-mesh c_opened.obj; then
     json_file_check c_report.json 'r["construction"] == "pants"' 'r["quality"]["bijective"] is True' \
         'r["quality"]["flipped_triangles"] == 0' 'r["surgery"]["pairs"][0]["target_handle"] == 0' \
-        'r["surgery"]["source_vertices_removed"] == 2' 'abs(r["quality"]["area_ratio"] - 1) < 0.05'
+        'r["surgery"]["source_vertices_removed"] == 2' 'abs(r["quality"]["area_ratio"] - 1) < 0.05' \
+        'r["relaxation"]["mean_dilatation_after"] < r["relaxation"]["mean_dilatation_before"]'
     if run 0 info c_opened.obj --json; then
         json_check 'r["genus"] == 0 and r["boundary_loops"] == 2'
+    fi
+    # --pants-relaxation 0: the composed map without the relaxation, certified, with a larger D'.
+    relaxed_dilatation=$("$PYTHON" -c 'import json,sys; print(json.load(open(sys.argv[1]))["quality"]["mean_dilatation"])' c_report.json)
+    if run 0 map "$c_shape" "$squashed" -o c_composed.json \
+        --landmarks "$ROOT/data/checker_c_to_squashed_torus.landmarks.json" \
+        --surgery "$ROOT/data/checker_c.surgery.json" --pants-relaxation 0 --report c_composed_report.json; then
+        json_file_check c_composed_report.json 'r["quality"]["bijective"] is True' '"hexagons" not in r["relaxation"]' \
+            "r[\"quality\"][\"mean_dilatation\"] > $relaxed_dilatation"
     fi
 fi
 run 1 map "$ROOT/data/checker_torus.glb" "$squashed" -o x.json --surgery 5,9 && expect_stderr 'the source must have genus 0'

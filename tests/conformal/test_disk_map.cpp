@@ -1,5 +1,6 @@
 #include "conformal/disk_map.h"
 #include "conformal/distortion.h"
+#include "conformal/distortion_relaxation.h"
 #include "conformal/harmonic_map.h"
 #include "conformal_fixtures.h"
 
@@ -222,6 +223,82 @@ TEST_CASE("harmonic_map_falls_back_to_mean_value_weights_when_cotangent_weights_
     CHECK(cot.cotangent_flips > 0);
     CHECK(automatic.weights == "mean-value");
     CHECK(count_flips(m, automatic.uv) == 0);
+}
+
+TEST_CASE("relax_distortion_finds_the_conformal_map_into_an_affine_target") {
+    // The target is the plane stretched by A (3 x 2), and the boundary sits on u = M x with A M a
+    // similarity: u = M x maps every face conformally (D' = 1, the energy's least value, 2 per unit
+    // area), and the relaxation reaches it from a jittered start.
+    const Mesh m = make_disk(1.0, 16);
+    const Connectivity c(m);
+    Eigen::Matrix<double, 3, 2> A;
+    A << 2.0, 0.0, 0.0, 1.0, 0.0, 0.0;
+    const Eigen::Matrix2d M = Eigen::Vector2d(0.5, 1.0).asDiagonal() * Eigen::Rotation2Dd(0.3).toRotationMatrix() * 0.8;
+    std::vector<Vec2> exact(size_t(m.vertex_count())), start(exact.size());
+    std::vector<char> fixed(exact.size());
+    for (int v = 0; v < m.vertex_count(); ++v) {
+        exact[size_t(v)] = M * m.positions[size_t(v)].head<2>();
+        fixed[size_t(v)] = c.is_boundary_vertex(v);
+        const double jitter = fixed[size_t(v)] ? 0.0 : 0.01;
+        start[size_t(v)] = exact[size_t(v)] + jitter * Vec2(std::sin(7.0 * v), std::cos(5.0 * v));
+    }
+    REQUIRE(count_flips(m, start) == 0);
+    const auto embed = [&](const Vec2& u, int) { return LayoutPoint{A * u, A, Vec3(0, 0, 1)}; };
+    const DistortionRelaxation r = relax_distortion(m, start, fixed, embed, 200, 1e-14);
+    MESSAGE("energy " << r.energies.front() << " -> " << r.energies.back() << " in " << r.iterations << " steps ("
+                      << r.stopped_by << "), off u = M x by " << max_distance(r.uv, exact));
+    CHECK(r.energies.front() > 2.0 + 1e-3);
+    CHECK(r.energies.back() - 2.0 < 1e-9);
+    CHECK(max_distance(r.uv, exact) < 1e-6);
+    CHECK(count_flips(m, r.uv) == 0);
+}
+
+TEST_CASE("relax_distortion_of_a_surface_into_its_own_layout_reaches_the_identity") {
+    // A curved disk relaxed into its own mean-value layout: the identity maps every face onto
+    // itself (D' = 1), the energy's least value, so from a swirled start the relaxation returns
+    // to the layout.
+    for (const int resolution : {16, 32}) {
+        Mesh m = make_disk(1.0, resolution);
+        for (Vec3& p : m.positions) p.z() = 0.4 * std::sin(2.0 * p.x()) * std::cos(1.5 * p.y() + 0.3);
+        const Connectivity c(m);
+        HarmonicMapOptions o;
+        o.weights = HarmonicWeights::MeanValue;
+        const std::vector<Vec2> layout = harmonic_map(m, c, o).uv;
+        REQUIRE(count_flips(m, layout) == 0);
+        std::vector<Vec2> start = layout;
+        for (Vec2& u : start) u = Eigen::Rotation2Dd(0.4 * (1.0 - u.squaredNorm())) * u;
+        REQUIRE(count_flips(m, start) == 0);
+        std::vector<char> fixed(size_t(m.vertex_count()));
+        for (int v = 0; v < m.vertex_count(); ++v) fixed[size_t(v)] = c.is_boundary_vertex(v);
+        // The layout's embedding: brute-force point location.
+        const auto embed = [&](const Vec2& x, int) {
+            double best = -1e300;
+            LayoutPoint p;
+            for (const Face& f : m.faces) {
+                const Vec2 &a = layout[size_t(f[0])], &b = layout[size_t(f[1])], &q = layout[size_t(f[2])];
+                Eigen::Matrix2d P;
+                P.col(0) = b - a;
+                P.col(1) = q - a;
+                const Vec2 w = P.inverse() * (x - a);
+                const double inside = std::min({w.x(), w.y(), 1.0 - w.x() - w.y()});
+                if (inside <= best) continue;
+                best = inside;
+                Eigen::Matrix<double, 3, 2> S;
+                S.col(0) = m.positions[size_t(f[1])] - m.positions[size_t(f[0])];
+                S.col(1) = m.positions[size_t(f[2])] - m.positions[size_t(f[0])];
+                p = LayoutPoint{m.positions[size_t(f[0])] + S * w, S * P.inverse(),
+                                S.col(0).cross(S.col(1)).normalized()};
+            }
+            return p;
+        };
+        const DistortionRelaxation r = relax_distortion(m, start, fixed, embed, 300, 1e-14);
+        MESSAGE("resolution " << resolution << ": energy " << r.energies.front() << " -> " << r.energies.back()
+                              << " in " << r.iterations << " steps (" << r.stopped_by << "); start off the identity by "
+                              << max_distance(start, layout) << ", relaxed by " << max_distance(r.uv, layout));
+        CHECK(count_flips(m, r.uv) == 0);
+        CHECK(r.energies.back() - 2.0 < 1e-6);
+        CHECK(max_distance(r.uv, layout) < 1e-2 * max_distance(start, layout));
+    }
 }
 
 TEST_CASE("harmonic_map_rejects_a_non_convex_polygon") {

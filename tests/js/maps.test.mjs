@@ -298,6 +298,15 @@ test('a surgery pair maps the bundled genus-0 C onto the torus, its source witho
             assert.equal(q.bijective, true);
             assert.equal(q.flippedTriangles, 0);
             assert.equal(opened.topology().boundaryLoops, 2);
+            assert.ok(report.relaxation.mean_dilatation_after < report.relaxation.mean_dilatation_before);
+            const composed = SurfaceMap.create(c, torus, { landmarks, surgery, pantsRelaxationIterations: -1 });
+            try {
+                assert.equal(composed.report().relaxation.hexagons, undefined);
+                assert.equal(composed.quality().bijective, true);
+                assert.ok(composed.quality().meanDilatation > q.meanDilatation);
+            } finally {
+                composed.dispose();
+            }
         } finally {
             opened.dispose();
             map.dispose();

@@ -257,6 +257,26 @@ TEST_SUITE("pants") {
         // The two apexes are gone; the rest of the source (with any vertices the cycles needed) stays.
         CHECK(r["surgery"]["source_vertices_removed"] == 2);
         CHECK(opened + 2 >= given);
+        // The relaxation is on by default and reports D' before and after; -1 turns it off, and
+        // below that is refused by name.
+        CHECK(o.pants_relaxation_iterations == 0);
+        CHECK(r["relaxation"]["mean_dilatation_after"].get<double>() <
+              r["relaxation"]["mean_dilatation_before"].get<double>());
+        o.pants_relaxation_iterations = -1;
+        smap::test::MapHandle composed;
+        REQUIRE(smap_map_create(c_shape.mesh, torus.mesh, &o, nullptr, nullptr, &composed.map) == SMAP_OK);
+        REQUIRE(smap_map_report_json(composed.map, &report) == SMAP_OK);
+        CHECK(nlohmann::json::parse(report)["relaxation"].count("hexagons") == 0);
+        smap_map_quality_info composed_quality;
+        REQUIRE(smap_map_quality(composed.map, &composed_quality) == SMAP_OK);
+        CHECK(composed_quality.bijective == 1);
+        CHECK(q.mean_dilatation < composed_quality.mean_dilatation);
+        o.pants_relaxation_iterations = -2;
+        smap_map* bad = nullptr;
+        CHECK(smap_map_create(c_shape.mesh, torus.mesh, &o, nullptr, nullptr, &bad) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(std::string(smap_last_error()).find("options.pants_relaxation_iterations") != std::string::npos);
+        CHECK(bad == nullptr);
+        o.pants_relaxation_iterations = 0;
         // Without the pair the genera differ; with it, a genus-1 source is refused by name.
         o.surgery_count = 0;
         smap_map* refused = nullptr;

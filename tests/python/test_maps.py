@@ -355,6 +355,14 @@ def test_a_surgery_pair_maps_the_bundled_genus_0_c_onto_the_torus():
         with f.source() as opened:
             t = opened.topology()
             assert t.genus == 0 and t.boundary_loop_count == 2
+        relaxation = report["relaxation"]
+        assert relaxation["mean_dilatation_after"] < relaxation["mean_dilatation_before"]
+    # Without the relaxation: certified too, with a larger D'.
+    with smap.SurfaceMap.create(c_shape, torus, landmarks=landmarks, surgery=surgery,
+                                pants_relaxation_iterations=-1) as composed:
+        assert "hexagons" not in composed.report()["relaxation"]
+        assert composed.quality().bijective == 1
+        assert composed.quality().mean_dilatation > q.mean_dilatation
     with pytest.raises(smap.WrongTopology, match="the source must have genus 0"):
         smap.SurfaceMap.create(torus, torus, landmarks=[[0, 0]], surgery=[[5, 9]])
 

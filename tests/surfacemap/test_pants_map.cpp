@@ -434,6 +434,22 @@ TEST_SUITE("pants map") {
         CHECK(q.flipped_triangles == 0);
         CHECK(q.bijective);
         MESSAGE("torus onto squashed torus by pants: mean D' " << q.mean_dilatation << ", max D' " << q.max_dilatation);
+        // The relaxation of 4.5: the same map without it is certified too, with a larger D' (both
+        // measured by map_quality, independently of the relaxation's own energy), and the report
+        // gives the vertex map's D' before and after.
+        MapOptions unrelaxed = o;
+        unrelaxed.pants_relaxation_iterations = 0;
+        const BuiltMap composed = map_surfaces(torus, squashed, unrelaxed);
+        const MapQuality before = map_quality(composed.map);
+        CHECK(before.bijective);
+        CHECK(q.mean_dilatation < before.mean_dilatation - 0.05);
+        CHECK(composed.construction["relaxation"].count("hexagons") == 0);
+        const nlohmann::ordered_json& relaxation = built.construction["relaxation"];
+        CHECK(relaxation["mean_dilatation_after"].get<double>() < relaxation["mean_dilatation_before"].get<double>());
+        CHECK(relaxation["hexagons"].size() == 2 * built.construction["decompositions"]["source"]["pants"].size());
+        for (const auto& row : relaxation["hexagons"]) CHECK(row["energy_after"] <= row["energy_before"]);
+        MESSAGE("the relaxation took torus onto squashed torus from mean D' " << before.mean_dilatation << " to "
+                                                                              << q.mean_dilatation);
         // Different genera are refused by name.
         MapOptions other = o;
         const auto genus2 = shared_mesh(make_genus_surface(2, 16));
@@ -515,6 +531,15 @@ TEST_SUITE("pants map") {
         for (int v = 0; v < laid.map.source().vertex_count(); ++v)
             moved = std::max(moved, (before[size_t(v)] - after[size_t(v)]).norm());
         CHECK(moved < 1e-12);
+        // One round cannot mend these folds: the relaxation is then undone, and the map is the
+        // one laid out without it.
+        o.genus0.fold_refinement_rounds = 1;
+        const BuiltMap short_of_rounds = map_surfaces(sphere, ellipsoid, o);
+        CHECK(short_of_rounds.construction["relaxation"].count("undone") == 1);
+        o.pants_relaxation_iterations = 0;
+        const BuiltMap unrelaxed = map_surfaces(sphere, ellipsoid, o);
+        CHECK(unrelaxed.construction["relaxation"].count("undone") == 0);
+        CHECK(short_of_rounds.map.image_positions() == unrelaxed.map.image_positions());
         for (const Landmark& l : o.genus0.landmarks)
             CHECK((after[size_t(l.source_vertex)] - cut.map.target().positions[size_t(l.target_vertex)]).norm() <
                   1e-12);

@@ -853,6 +853,11 @@ SMAP_API smap_status smap_map_loop_count(const smap_map* map, int32_t of_target,
 SMAP_API smap_status smap_map_loop_length(const smap_map* map, int32_t of_target, size_t index, size_t* out_length);
 SMAP_API smap_status smap_map_copy_loop(const smap_map* map, int32_t of_target, size_t index, int32_t* dst,
                                         size_t capacity);
+/* smap 0.5, maps by pants: per triangle of the map's source (of_target 0) or target (1), the
+ * pants it lies in, numbered as the target's decomposition (so corresponding pants share an
+ * index on both), or -1 - k in marker k's cap; capacity >= the triangle count
+ * (smap_map_source_triangle_count). SMAP_ERROR_INVALID_ARGUMENT for a map made otherwise. */
+SMAP_API smap_status smap_map_copy_face_pants(const smap_map* map, int32_t of_target, int32_t* dst, size_t capacity);
 
 /* Connectivity refinement of the map's image (dissertation 5.6.5, smap 0.4): the source's
  * connectivity with each vertex at its image on the target (the mapped mesh a morph ends on),

@@ -155,6 +155,10 @@ export declare class SurfaceMap extends Handle {
     /** Genus >= 2 (empty otherwise): the homology basis loops the pairing refers to (handles, then
      * tunnels), closed vertex paths of the source or (ofTarget) the target. */
     loops(ofTarget?: boolean): Int32Array<ArrayBuffer>[];
+    /** Maps by pants: per triangle of the source or (ofTarget) the target, the pants it lies in,
+     * numbered as the target's decomposition on both (corresponding pants share an index), or
+     * -1 - k in marker k's cap. Throws for maps made otherwise. */
+    facePants(ofTarget?: boolean): Int32Array<ArrayBuffer>;
     /** The target with the source's UVs and texture (a new Mesh to dispose). */
     transferTexture(): Mesh;
     /** A copy of the target, keeping its UVs, with a new size x size texture painted from the source's. */

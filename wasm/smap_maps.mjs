@@ -209,6 +209,14 @@ export class SurfaceMap extends Handle {
         return loops;
     }
 
+    // Maps by pants: per triangle of the source or the target, its pants (the target's numbering
+    // on both; -1 - k in marker k's cap).
+    facePants(ofTarget = false) {
+        const n = ofTarget ? this.targetTriangleCount : this.sourceTriangleCount;
+        return this[RUNTIME].output(Int32Array, n, (f, dst) =>
+            this[RUNTIME].call('smap_map_copy_face_pants', this.handle, ofTarget ? 1 : 0, dst, n));
+    }
+
     // The MAP.json document and the report, parsed.
     tables() { return this.#json('smap_map_tables_json'); }
     report() { return this.#json('smap_map_report_json'); }

@@ -209,6 +209,51 @@ function applyHeatmap(on) {
     targetView.mesh.material = on ? current.heatMaterial : current.targetMaterial;
 }
 
+// Pants maps: each surface's triangles in the colour of their pants (the library numbers the
+// source's pants as the target's, so partners match), a marker's cap grey. Unshaded flat
+// colours, distinct from the loops' hues, so a test can count them.
+const PANTS_COLOURS = [[230, 159, 0], [86, 180, 233], [0, 158, 115], [240, 228, 66], [0, 114, 178], [204, 121, 167],
+                       [150, 90, 40], [120, 120, 200]];
+const CAP_COLOUR = [170, 170, 170];
+
+function pantsGeometry(pants) {
+    const geometry = buildGeometry(pants);
+    const colours = new Float32Array(9 * pants.labels.length);
+    const linear = (rgb) => {
+        const c = new THREE.Color().setRGB(rgb[0] / 255, rgb[1] / 255, rgb[2] / 255, THREE.SRGBColorSpace);
+        return [c.r, c.g, c.b];
+    };
+    const palette = PANTS_COLOURS.map(linear), cap = linear(CAP_COLOUR);
+    pants.labels.forEach((k, f) => {
+        const c = k >= 0 ? palette[k % palette.length] : cap;
+        for (let j = 0; j < 3; ++j) colours.set(c, 9 * f + 3 * j);
+    });
+    geometry.setAttribute('color', new THREE.BufferAttribute(colours, 3));
+    return geometry;
+}
+
+const pantsMaterial = new THREE.MeshBasicMaterial({ vertexColors: true });
+
+// The pants view takes both views' meshes (the map's own source and target, which the cycles lie
+// on); the morph and the heat map need the textured ones, so they wait while it is on.
+function applyPants(on) {
+    if (!current?.pants) return;
+    if (on) {
+        $('morph').value = 0;
+        morphTo(0);
+    }
+    sourceView.mesh.geometry = on ? current.pants.source : current.sourceGeometry;
+    sourceView.mesh.material = on ? pantsMaterial : current.sourceMaterial;
+    targetView.mesh.geometry = on ? current.pants.target : current.targetGeometry;
+    targetView.mesh.material = on ? pantsMaterial : $('heatmap').checked ? current.heatMaterial : current.targetMaterial;
+    $('morph').disabled = on;
+    $('heatmap').disabled = on;
+    $('source-title').textContent = `source: ${current.sourceName}${on ? ', its pants' : ''}`;
+    $('target-title').textContent = `target: ${current.targetName}, ` +
+        (on ? 'its pants, each in the colour of its partner' : 'with the transferred texture');
+    applyLayout($('layout').value);
+}
+
 // --- the convergence curve -----------------------------------------------------------------
 
 const SVG = 'http://www.w3.org/2000/svg';
@@ -361,13 +406,26 @@ async function showResult(message) {
     const heatMaterial = new THREE.MeshStandardMaterial({ vertexColors: true, roughness: 0.8 });
     const targetGeometry = buildGeometry(message.target);
     targetGeometry.setAttribute('color', new THREE.BufferAttribute(heatColours(message.dilatation), 3));
-    current = { ...message, targetMaterial, heatMaterial };
-    sourceView.show(buildGeometry(message.source), sourceMaterial);
+    const sourceGeometry = buildGeometry(message.source);
+    if (current?.pants) {
+        // The views free only the geometry they show: give them the textured ones back first.
+        if (sourceView.mesh) sourceView.mesh.geometry = current.sourceGeometry;
+        if (targetView.mesh) targetView.mesh.geometry = current.targetGeometry;
+        current.pants.source.dispose();
+        current.pants.target.dispose();
+    }
+    const pants = message.pants ? { source: pantsGeometry(message.pants.source), target: pantsGeometry(message.pants.target) }
+        : null;
+    current = { ...message, pants, sourceGeometry, targetGeometry, sourceMaterial, targetMaterial, heatMaterial };
+    sourceView.show(sourceGeometry, sourceMaterial);
     targetView.show(targetGeometry, $('heatmap').checked ? heatMaterial : targetMaterial);
     $('source-title').textContent = `source: ${message.sourceName}`;
     $('target-title').textContent = `target: ${message.targetName}, with the transferred texture`;
     $('morph').value = 0;
     for (const id of ['morph', 'heatmap', 'download', 'loops']) $(id).disabled = false;
+    $('pants').disabled = !pants;
+    if (!pants) $('pants').checked = false;
+    applyPants($('pants').checked);
     const radius = 0.009 * Math.max(boundingRadius(message.source.positions), boundingRadius(message.target.positions));
     sourceView.setOverlay(message.loops.source.length ? loopGroup(message.loops.source, radius) : null);
     targetView.setOverlay(message.loops.target.length ? loopGroup(message.loops.target, radius) : null);
@@ -551,6 +609,7 @@ for (const role of ['source', 'target']) {
 $('cancel').addEventListener('click', cancel);
 $('morph').addEventListener('input', (e) => morphTo(Number(e.target.value)));
 $('heatmap').addEventListener('change', (e) => applyHeatmap(e.target.checked));
+$('pants').addEventListener('change', (e) => applyPants(e.target.checked));
 $('layout').addEventListener('change', (e) => applyLayout(e.target.value));
 $('loops').addEventListener('change', (e) => {
     if (sourceView.overlay) sourceView.overlay.visible = e.target.checked && Number($('morph').value) === 0;
@@ -605,6 +664,12 @@ demo.loopPixels = (which) => {
     for (let i = 0; i < data.length; i += 4)
         if (wanted.some(([r, g, b]) => Math.abs(data[i] - r) <= 3 && Math.abs(data[i + 1] - g) <= 3 && Math.abs(data[i + 2] - b) <= 3)) ++count;
     return count;
+};
+
+// Test hook: the pants colours drawn in a view (an index counts with more than 200 pixels).
+demo.pantsColours = (which) => {
+    const data = viewPixels(which);
+    return PANTS_COLOURS.flatMap((c, k) => (colourCount(data, c) > 200 ? [k] : []));
 };
 
 // Test hook: the loop hues drawn in a view (a hue counts with more than 20 pixels, bright or dark).

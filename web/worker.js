@@ -184,6 +184,21 @@ function pantsLoops(map, report) {
     }
 }
 
+// Pants maps: the map's own source and target with each triangle's pants (the target's numbering
+// on both, so partners share an index; -1 - k in marker k's cap), for the page's pants view.
+function pantsFaces(map) {
+    const source = map.source(), target = map.target();
+    try {
+        return {
+            source: { positions: source.positions(), triangles: source.triangles(), labels: map.facePants(false) },
+            target: { positions: target.positions(), triangles: target.triangles(), labels: map.facePants(true) },
+        };
+    } finally {
+        source.dispose();
+        target.dispose();
+    }
+}
+
 function surfaceOf(mesh) {
     return { positions: mesh.positions(), triangles: mesh.triangles() };
 }
@@ -229,6 +244,9 @@ function run({ source, target, curves, landmarks, surgery, method }) {
                     ? pairedLoops(map, s, t, report.homotopy_class.pairing)
                     : { source: systemLoops(s), target: systemLoops(t) };
         const loopBuffers = [...loops.source, ...loops.target].map((l) => l.points.buffer);
+        const pants = report.construction === 'pants' ? pantsFaces(map) : null;
+        const pantsBuffers = pants ? [pants.source, pants.target].flatMap((x) => [x.positions.buffer, x.triangles.buffer,
+                                                                                  x.labels.buffer]) : [];
         // The given pair, which the feature curves index (the map's source may be a refinement,
         // the result a textured copy), and the map's forward table.
         const surfaces = { source: surfaceOf(s), target: surfaceOf(t) };
@@ -236,12 +254,12 @@ function run({ source, target, curves, landmarks, surgery, method }) {
         // What loading merged, skipped or welded, in the library's words.
         const loadNotes = { source: s.loadReport(), target: t.loadReport() };
         post({
-            type: 'result', source: sourceData, target: targetData, image, dilatation, glb, report, loops, surfaces, forward,
+            type: 'result', source: sourceData, target: targetData, image, dilatation, glb, report, loops, pants, surfaces, forward,
             curves: curves ?? null, landmarks: curves ? null : landmarks ?? [], method: method ?? 'auto', loadNotes,
             sourceName: source.name, targetName: target.name,
         }, [...buffersOf(sourceData), ...buffersOf(targetData), image.buffer, dilatation.buffer, glb.buffer, ...loopBuffers,
             ...[surfaces.source, surfaces.target].flatMap((x) => [x.positions.buffer, x.triangles.buffer]),
-            forward.triangles.buffer, forward.barycentric.buffer]);
+            forward.triangles.buffer, forward.barycentric.buffer, ...pantsBuffers]);
         // The page shows this pair now: its curves are picked on these meshes.
         owned.splice(owned.indexOf(s), 1);
         owned.splice(owned.indexOf(t), 1);

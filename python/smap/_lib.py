@@ -342,6 +342,7 @@ SIGNATURES: dict[str, tuple[object, list[object]]] = {
     "smap_map_loop_count": (S, [H, c_int32, c_size_t_p]),
     "smap_map_loop_length": (S, [H, c_int32, c_size_t, c_size_t_p]),
     "smap_map_copy_loop": (S, [H, c_int32, c_size_t, c_int32_p, c_size_t]),
+    "smap_map_copy_face_pants": (S, [H, c_int32, c_int32_p, c_size_t]),
     "smap_map_tables_json": (S, [H, POINTER(c_char_p)]),
     "smap_map_report_json": (S, [H, POINTER(c_char_p)]),
     "smap_map_transfer_texture": (S, [H, handle_p]),

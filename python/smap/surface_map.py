@@ -228,6 +228,15 @@ class SurfaceMap(_core.Handle):
             loops.append(out)
         return loops
 
+    def face_pants(self, of_target: bool = False) -> np.ndarray:
+        """Maps by pants: per triangle of the source (or the target) the pants it lies in, numbered
+        as the target's decomposition on both (corresponding pants share an index), or -1 - k in
+        marker k's cap. InvalidArgument for maps made otherwise."""
+        n = self.target_triangle_count if of_target else self.source_triangle_count
+        out = _core.empty_ints(n)
+        _core.call(lib.smap_map_copy_face_pants, self, int(of_target), _core.ptr(out, ctypes.c_int32), n)
+        return out
+
     def tables_json(self) -> str:
         return _core.text(lib.smap_map_tables_json, self)
 

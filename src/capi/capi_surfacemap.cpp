@@ -31,6 +31,7 @@ struct MapObject {
     nlohmann::ordered_json construction;
     std::vector<surfacemap::HyperbolicIteration> history;
     std::vector<std::vector<int>> loops[2];
+    std::vector<int> face_pants[2];  // maps by pants: per face of the source and of the target
     mutable std::optional<surfacemap::MapQuality> quality;
     PendingBytes pending;  // smap_map_morph_glb between its size query and its copy
     std::string text;      // the last JSON text returned, valid until the next call on the handle
@@ -290,6 +291,8 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
         object->history = std::move(built.history);
         object->loops[0] = std::move(built.source_loops);
         object->loops[1] = std::move(built.target_loops);
+        object->face_pants[0] = std::move(built.source_face_pants);
+        object->face_pants[1] = std::move(built.target_face_pants);
         *out_map = make_handle<smap_map>(Kind::Map, std::move(object));
     });
 }
@@ -362,6 +365,22 @@ SMAP_API smap_status smap_map_copy_loop(const smap_map* map, int32_t of_target, 
         const std::vector<int>& loop = loop_of(m, of_target, index);
         require_capacity(capacity, loop.size(), "dst");
         std::copy(loop.begin(), loop.end(), dst);
+    });
+}
+
+SMAP_API smap_status smap_map_copy_face_pants(const smap_map* map, int32_t of_target, int32_t* dst, size_t capacity) {
+    return guarded([&] {
+        const MapObject& m = map_object(map);
+        require_pointer(dst, "dst");
+        const std::vector<int>& labels = m.face_pants[of_target ? 1 : 0];
+        if (labels.empty())
+            fail(SMAP_ERROR_INVALID_ARGUMENT,
+                 "the map was not made by pants decompositions (its construction: " +
+                     std::string(m.construction.is_object() ? m.construction.value("construction", "none")
+                                                            : "none, an inverse or composite") +
+                     ")");
+        require_capacity(capacity, labels.size(), "dst");
+        std::copy(labels.begin(), labels.end(), dst);
     });
 }
 

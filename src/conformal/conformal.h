@@ -6,6 +6,7 @@
 //   annulus_map.h   conformal map of a topological annulus onto {1 <= |z| <= R}
 //   moebius.h       Moebius normalization of disk, sphere and annulus maps
 //   distortion.h    per-face and per-map distortion of any piecewise-linear map
+//   distortion_relaxation.h  lowering a fixed-boundary map's conformal distortion into a laid-out surface
 //   certificate.h   the intrinsic Delaunay operators the maps use, and the bijectivity certificate
 #pragma once
 

@@ -71,8 +71,8 @@ DistortionRelaxation relax_distortion(const Mesh& mesh, const std::vector<Vec2>&
             const LayoutPoint c = embed((uv[size_t(t[0])] + uv[size_t(t[1])] + uv[size_t(t[2])]) / 3.0, n + int(f));
             p.metric[f] = c.jacobian.transpose() * c.jacobian;
             p.root_det[f] = std::sqrt(std::max(0.0, p.metric[f].determinant()));
-            const Vec3 sum = p.at_vertex[size_t(t[0])].normal + p.at_vertex[size_t(t[1])].normal +
-                             p.at_vertex[size_t(t[2])].normal;
+            const Vec3 sum =
+                p.at_vertex[size_t(t[0])].normal + p.at_vertex[size_t(t[1])].normal + p.at_vertex[size_t(t[2])].normal;
             p.normal[f] = sum.norm() > 0.0 ? Vec3(sum.normalized()) : c.normal;
         }
         return p;
@@ -139,9 +139,10 @@ DistortionRelaxation relax_distortion(const Mesh& mesh, const std::vector<Vec2>&
             }
         }
         for (int v = 0; v < n; ++v)
-            grad[size_t(v)] = fixed[size_t(v)] ? Vec2::Zero()
-                                               : Vec2(grad[size_t(v)] + p.at_vertex[size_t(v)].jacobian.transpose() *
-                                                                            in_space[size_t(v)]);
+            grad[size_t(v)] =
+                fixed[size_t(v)]
+                    ? Vec2::Zero()
+                    : Vec2(grad[size_t(v)] + p.at_vertex[size_t(v)].jacobian.transpose() * in_space[size_t(v)]);
         return grad;
     };
 
@@ -217,8 +218,9 @@ DistortionRelaxation relax_distortion(const Mesh& mesh, const std::vector<Vec2>&
         Placement trial, best_placement;
         const auto try_step = [&](double t) {
             for (int v = 0; v < n; ++v)
-                candidate[size_t(v)] = index[size_t(v)] < 0 ? result.uv[size_t(v)]
-                                                            : Vec2(result.uv[size_t(v)] + t * direction.row(index[size_t(v)]).transpose());
+                candidate[size_t(v)] =
+                    index[size_t(v)] < 0 ? result.uv[size_t(v)]
+                                         : Vec2(result.uv[size_t(v)] + t * direction.row(index[size_t(v)]).transpose());
             if (count_flips(mesh, candidate) > flips_at_start) return std::numeric_limits<double>::infinity();
             trial = place(candidate);
             return energy(candidate, trial);

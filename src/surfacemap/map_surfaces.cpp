@@ -245,6 +245,8 @@ BuiltMap pants_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
     built.construction.update(r.report);
     built.source_loops = std::move(r.source_cycles);
     built.target_loops = std::move(r.target_cycles);
+    built.source_face_pants = std::move(r.source_face_pants);
+    built.target_face_pants = std::move(r.target_face_pants);
     for (auto* loops : {&built.source_loops, &built.target_loops})
         for (std::vector<int>& loop : *loops) loop.push_back(loop.front());
     built.timings["pants_map"] = seconds_since(start);

@@ -45,6 +45,8 @@ struct BuiltMap {
     // Curves: per vertex of the source as given, the two terms of the patches' matching-energy
     // integrand (curve_patch_map.h), the difference field of figure 10.
     std::vector<double> source_lambda_difference, source_curvature_difference;
+    // Pants: per face of the map's source and target, its pants (pants_map.h).
+    std::vector<int> source_face_pants, target_face_pants;
 };
 
 // The construction: by genus (Auto), or the one named, which then refuses surfaces of another

@@ -17,6 +17,7 @@
 #include "surfacemap/layout_overlay.h"
 #include "surfacemap/map_json.h"
 #include "surfacemap/map_quality.h"
+#include "surfacemap/refinement_link.h"
 #include "surfacemap/spatial_alignment.h"
 #include "topology/intersection_number.h"
 #include "topology/shortest_paths.h"
@@ -1167,6 +1168,19 @@ Mesh closed_for_loops(const Mesh& mesh, const Connectivity& c, const TopologySum
     return t.boundary_loop_count > 0 ? cone_boundaries(mesh, c).mesh : mesh;
 }
 
+// Per face of a map's source, the face of the source it was laid out on that holds it: itself,
+// or where the fold refinement cut it into cells (the first step of the map's chain then goes
+// back from the cells), the face the cell is inside.
+std::vector<int> parent_faces(const SurfaceMap& map) {
+    const auto& steps = map.steps();
+    if (!steps.empty() && steps[0].reversed)
+        if (const auto* cells = dynamic_cast<const RefinementLink*>(steps[0].link.get()))
+            return cells->refinement().parent_face;
+    std::vector<int> itself(map.source().faces.size());
+    for (size_t f = 0; f < itself.size(); ++f) itself[f] = int(f);
+    return itself;
+}
+
 // The map and its report, from the two laid-out surfaces: the seams by the decompositions' own
 // vertices (through `source_back` and `target_back`), the hexagon and seam figures, the fold
 // refinement.
@@ -1190,7 +1204,16 @@ PantsMap assembled(SurfaceMap map, PantsDecomposition ds, PantsDecomposition dt,
                     std::string(),
                     nlohmann::ordered_json::object(),
                     {},
+                    {},
+                    {},
                     {}};
+    // The laid-out surfaces' faces are the map's (the slices keep every face); the fold
+    // refinement cuts the source's into cells, each inside one.
+    const std::vector<int>& laid_out = a.decomposition().face_pants;
+    const std::vector<int> parent = parent_faces(result.map);
+    result.source_face_pants.resize(parent.size());
+    for (size_t f = 0; f < parent.size(); ++f) result.source_face_pants[f] = laid_out[size_t(parent[f])];
+    result.target_face_pants = b.decomposition().face_pants;
     result.report["decompositions"] = {{"source", pants::decomposition_json(result.source)},
                                        {"target", pants::decomposition_json(result.target)}};
     result.report["hexagons"] = {{"count", 2 * result.source.pants.size()},

@@ -107,6 +107,9 @@ struct PantsMap {
     // source corresponding to cycle i of the target. With surgery the source's are renumbered as
     // the target's, a pair's two holes in place of its handle cycle's two sides.
     std::vector<std::vector<int>> source_cycles, target_cycles;
+    // Per face of the map's source and of its target, the pants it lies in, in the target's
+    // numbering on both (corresponding pants share an index), or -1 - k in marker k's cap.
+    std::vector<int> source_face_pants, target_face_pants;
 };
 
 PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOptions& options,

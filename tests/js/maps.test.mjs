@@ -299,6 +299,13 @@ test('a surgery pair maps the bundled genus-0 C onto the torus, its source witho
             assert.equal(q.flippedTriangles, 0);
             assert.equal(opened.topology().boundaryLoops, 2);
             assert.ok(report.relaxation.mean_dilatation_after < report.relaxation.mean_dilatation_before);
+            // One pants on each (the torus's marker has its cap, -1), per triangle of each surface.
+            for (const ofTarget of [false, true]) {
+                const labels = map.facePants(ofTarget);
+                assert.ok(labels instanceof Int32Array);
+                assert.equal(labels.length, ofTarget ? map.targetTriangleCount : map.sourceTriangleCount);
+                assert.deepEqual([...new Set(labels)].sort(), [-1, 0]);
+            }
             const composed = SurfaceMap.create(c, torus, { landmarks, surgery, pantsRelaxationIterations: -1 });
             try {
                 assert.equal(composed.report().relaxation.hexagons, undefined);

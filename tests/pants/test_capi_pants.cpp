@@ -277,6 +277,25 @@ TEST_SUITE("pants") {
         CHECK(std::string(smap_last_error()).find("options.pants_relaxation_iterations") != std::string::npos);
         CHECK(bad == nullptr);
         o.pants_relaxation_iterations = 0;
+        // Per face its pants: the C and the torus are one pants each (the C's pair is its two
+        // holes, the torus's marker its one cap), the C's holes' faces gone from its source.
+        for (int32_t side = 0; side < 2; ++side) {
+            size_t triangles = 0;
+            REQUIRE((side ? smap_map_target_triangle_count : smap_map_source_triangle_count)(map.map, &triangles) ==
+                    SMAP_OK);
+            std::vector<int32_t> labels(triangles, 7);
+            REQUIRE(smap_map_copy_face_pants(map.map, side, labels.data(), labels.size()) == SMAP_OK);
+            CHECK(std::count(labels.begin(), labels.end(), 0) > int(triangles) / 2);
+            CHECK(std::count(labels.begin(), labels.end(), 0) + std::count(labels.begin(), labels.end(), -1) ==
+                  int(triangles));
+            CHECK(smap_map_copy_face_pants(map.map, side, labels.data(), labels.size() - 1) ==
+                  SMAP_ERROR_BUFFER_TOO_SMALL);
+        }
+        smap::test::MapHandle inverse;
+        REQUIRE(smap_map_invert(map.map, &inverse.map) == SMAP_OK);
+        int32_t label = 0;
+        CHECK(smap_map_copy_face_pants(inverse.map, 0, &label, 1) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(std::string(smap_last_error()).find("not made by pants") != std::string::npos);
         // Without the pair the genera differ; with it, a genus-1 source is refused by name.
         o.surgery_count = 0;
         smap_map* refused = nullptr;

@@ -357,6 +357,11 @@ def test_a_surgery_pair_maps_the_bundled_genus_0_c_onto_the_torus():
             assert t.genus == 0 and t.boundary_loop_count == 2
         relaxation = report["relaxation"]
         assert relaxation["mean_dilatation_after"] < relaxation["mean_dilatation_before"]
+        # One pants on each (the torus's marker has its cap, -1), per triangle of each surface.
+        for of_target in (False, True):
+            labels = f.face_pants(of_target)
+            assert labels.dtype == np.int32 and set(np.unique(labels).tolist()) == {-1, 0}
+        assert len(f.face_pants()) == f.source_triangle_count
     # Without the relaxation: certified too, with a larger D'.
     with smap.SurfaceMap.create(c_shape, torus, landmarks=landmarks, surgery=surgery,
                                 pants_relaxation_iterations=-1) as composed:

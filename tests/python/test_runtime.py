@@ -32,7 +32,7 @@ def test_every_function_of_the_header_is_declared_with_its_argument_count():
     for name, parameters in re.findall(r"SMAP_API[^;(]*?\b(smap_\w+)\s*\(([^)]*)\)\s*;", text, flags=re.S):
         parameters = parameters.strip()
         declared[name] = 0 if parameters in ("", "void") else parameters.count(",") + 1
-    assert len(declared) == 169
+    assert len(declared) == 170
     assert set(declared) == set(_lib.SIGNATURES)
     for name, count in declared.items():
         assert len(_lib.SIGNATURES[name][1]) == count, name

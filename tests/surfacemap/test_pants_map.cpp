@@ -4,6 +4,7 @@
 #include "io/io.h"
 #include "mesh/connectivity.h"
 #include "mesh/editing.h"
+#include "mesh/geometry.h"
 #include "mesh/primitives.h"
 #include "surfacemap/map_quality.h"
 #include "surfacemap/map_surfaces.h"
@@ -162,6 +163,46 @@ TEST_SUITE("pants map") {
         for (int v = 0; v < coarse->vertex_count(); ++v)
             mean += (images[size_t(v)] - coarse->positions[size_t(v)]).norm();
         mean /= coarse->vertex_count();
+        // The faces' pants: every face of both surfaces has one, each pants covers a like share of
+        // both (one surface at two resolutions), and a source vertex inside pants k maps into the
+        // target's pants k.
+        REQUIRE(built.source_face_pants.size() == map.source().faces.size());
+        REQUIRE(built.target_face_pants.size() == map.target().faces.size());
+        const size_t pants_count = built.construction["decompositions"]["target"]["pants"].size();
+        REQUIRE(pants_count == 2);
+        const auto shares = [&](const Mesh& mesh, const std::vector<int>& labels) {
+            std::vector<double> share(pants_count, 0.0);
+            const std::vector<double> area = face_areas(mesh);
+            double total = 0.0;
+            for (size_t f = 0; f < labels.size(); ++f) {
+                REQUIRE(labels[f] >= 0);
+                REQUIRE(labels[f] < int(pants_count));
+                share[size_t(labels[f])] += area[f];
+                total += area[f];
+            }
+            for (double& x : share) x /= total;
+            return share;
+        };
+        const std::vector<double> on_source = shares(map.source(), built.source_face_pants);
+        const std::vector<double> on_target = shares(map.target(), built.target_face_pants);
+        for (size_t k = 0; k < pants_count; ++k) CHECK(std::abs(on_source[k] - on_target[k]) < 0.02);
+        std::vector<int> vertex_pants(size_t(map.source().vertex_count()), -2);
+        for (size_t f = 0; f < map.source().faces.size(); ++f)
+            for (const int v : map.source().faces[f]) {
+                int& label = vertex_pants[size_t(v)];
+                label = label == -2 || label == built.source_face_pants[f] ? built.source_face_pants[f] : -1;
+            }
+        int inside = 0, agreeing = 0;
+        for (size_t v = 0; v < vertex_pants.size(); ++v) {
+            const SurfacePoint& image = map.forward()[v];
+            if (vertex_pants[v] < 0 || image.bary.minCoeff() < 1e-9) continue;
+            ++inside;
+            agreeing += built.target_face_pants[size_t(image.face)] == vertex_pants[v];
+        }
+        CHECK(inside > map.source().vertex_count() / 2);
+        CHECK(agreeing == inside);
+        MESSAGE("genus 2 pants shares " << on_source[0] << " / " << on_target[0] << "; " << agreeing << " of " << inside
+                                        << " vertices inside a pants map into its partner");
         MESSAGE("genus 2, resolution 24 onto 32 by pants (pairing "
                 << built.construction["pairing"]["pairing"].get<std::string>() << "): mean D' " << q.mean_dilatation
                 << ", max D' " << q.max_dilatation << ", mean distance to itself " << mean);

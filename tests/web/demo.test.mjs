@@ -187,5 +187,33 @@ test('web demo maps the genus-0 C onto the torus through its surgery pair', { ti
     const morphed = await page.evaluate(() => window.smapDemo.canvasStats('source'));
     assert.ok(morphed.covered > 0.05 * morphed.pixels, 'the C morphed onto the torus is drawn');
     await page.screenshot({ path: path.join(scratch, 'web-demo-surgery.png') });
+
+    // Genus 2 onto genus 2 by pants: the pants view colours both surfaces' two pants, partners
+    // alike, and gives the textured views back when it is turned off.
+    await page.selectOption('#sample-pair', 'checker_genus2.glb bent_genus2.glb method=pants');
+    await page.click('#run-sample');
+    await page.waitForFunction(() => window.smapDemo.runs === 2 || document.body.dataset.state === 'error', null,
+        { timeout: 120000 });
+    const genus2 = await page.evaluate(() => ({ error: window.smapDemo.error, report: window.smapDemo.report }));
+    assert.equal(genus2.error, null, 'the genus-2 pants sample maps without an error');
+    assert.equal(genus2.report.construction, 'pants');
+    assert.equal(genus2.report.quality.bijective, true);
+    assert.equal(await page.isDisabled('#pants'), false, 'the pants view is offered for a pants map');
+    await page.uncheck('#loops');
+    await page.check('#pants');
+    await page.waitForTimeout(600);
+    const pantsColours = await page.evaluate(() => [window.smapDemo.pantsColours('source'),
+                                                    window.smapDemo.pantsColours('target')]);
+    console.log(`pants colours: source ${pantsColours[0]}, target ${pantsColours[1]}`);
+    assert.deepEqual(pantsColours[0], [0, 1], 'both pants of the source are drawn, each in its colour');
+    assert.deepEqual(pantsColours[1], pantsColours[0], 'the target shows the same pants colours');
+    assert.equal(await page.isDisabled('#morph'), true, 'the morph waits while the pants view is on');
+    await page.screenshot({ path: path.join(scratch, 'web-demo-pants.png') });
+    await page.uncheck('#pants');
+    await page.waitForTimeout(400);
+    const after = await page.evaluate(() => [window.smapDemo.pantsColours('source'), window.smapDemo.pantsColours('target')]);
+    assert.deepEqual(after, [[], []], 'turned off, the textured views are back');
+    assert.equal(await page.isDisabled('#morph'), false);
+    await page.check('#loops');
     assert.deepEqual(pageErrors, [], 'no page errors');
 });

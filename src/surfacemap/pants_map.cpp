@@ -12,6 +12,7 @@
 #include "mesh/geometry.h"
 #include "mesh/surface_point.h"
 #include "mesh/topology_summary.h"
+#include "signature/assignment.h"
 #include "surfacemap/fold_refinement.h"
 #include "surfacemap/homotopy_class.h"
 #include "surfacemap/layout_overlay.h"
@@ -1414,8 +1415,8 @@ SlicedDecomposition surgery_source(const PantsDecomposition& ds, const SlicedDec
 }
 
 // Which target handle each surgery pair stands for: the caller's (pairing, 1-based, its sign
-// ignored), else by position: pairs and handles matched greedily by the distance from the
-// pair's midpoint, aligned in space, to the handle's loops.
+// ignored), else by position: the assignment of pairs to handles of least total distance from a
+// pair's midpoint, aligned in space, to the handle's loops (signature/assignment.h).
 std::vector<int> surgery_handles(const Mesh& source, const std::vector<std::pair<int, int>>& pairs,
                                  const Mesh& closed_target, const HomologyBasis& tb, const SpatialAlignment& alignment,
                                  const std::vector<int>& given) {
@@ -1437,7 +1438,7 @@ std::vector<int> surgery_handles(const Mesh& source, const std::vector<std::pair
         }
         return handle;
     }
-    std::vector<std::vector<double>> distance(size_t(S), std::vector<double>(size_t(S), 0.0));
+    std::vector<double> distance(size_t(S) * size_t(S), 0.0);  // row: pair, column: handle
     for (int s = 0; s < S; ++s) {
         const Vec3 mid = alignment.apply(0.5 * (source.positions[size_t(pairs[size_t(s)].first)] +
                                                 source.positions[size_t(pairs[size_t(s)].second)]));
@@ -1446,23 +1447,10 @@ std::vector<int> surgery_handles(const Mesh& source, const std::vector<std::pair
             for (const std::vector<int>* loop : {&tb.loops.handles[size_t(h)], &tb.loops.tunnels[size_t(h)]})
                 for (const int v : *loop)
                     nearest = std::min(nearest, (closed_target.positions[size_t(v)] - mid).norm());
-            distance[size_t(s)][size_t(h)] = nearest;
+            distance[size_t(s) * size_t(S) + size_t(h)] = nearest;
         }
     }
-    std::vector<char> taken(size_t(S), 0);
-    for (int round = 0; round < S; ++round) {
-        int best_s = -1, best_h = -1;
-        for (int s = 0; s < S; ++s)
-            for (int h = 0; h < S; ++h)
-                if (handle[size_t(s)] < 0 && !taken[size_t(h)] &&
-                    (best_s < 0 || distance[size_t(s)][size_t(h)] < distance[size_t(best_s)][size_t(best_h)])) {
-                    best_s = s;
-                    best_h = h;
-                }
-        handle[size_t(best_s)] = best_h;
-        taken[size_t(best_h)] = 1;
-    }
-    return handle;
+    return signature::solve_assignment(distance, S, S).column_of_row;
 }
 
 PantsMap map_with_surgery(const Mesh& source, const Mesh& target, const PantsMapOptions& options,

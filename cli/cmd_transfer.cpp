@@ -21,7 +21,8 @@
 // the landmarks its markers; --surgery P,Q[,P,Q...] (or a JSON file of [[p, q], ...]) names pairs of SRC vertices that stand for
 // handles of TGT that SRC lacks (a genus-0 SRC onto a TGT of genus = the number of pairs; the
 // pants map without --method), and the map's source is then SRC without the points' one-rings;
-// --pants-relaxation N caps the pants map's relaxation of each hexagon at N steps (0: none).
+// --pants-relaxation N caps the pants map's relaxation of each hexagon at N steps (0: none);
+// --guides G.json ({"source": [...], "target": [...]}, guides_input.h) steers its decompositions.
 // With --source-curves A.json --target-curves B.json (CURVES.json as for smap signature: closed
 // vertex cycles) the map is the piecewise map by feature curves (surfacemap/curve_patch_map.h),
 // the curves paired by their signatures or by --curve-pairing J1,J2,... (per curve of A, 0-based,
@@ -35,6 +36,7 @@
 // seconds.
 #include "commands.h"
 #include "convergence_plot.h"
+#include "guides_input.h"
 #include "json_report.h"
 #include "mesh_input.h"
 
@@ -67,7 +69,7 @@ namespace {
 
 // What every mapping command shares: the inputs, the map and the timings so far.
 struct MappingJob {
-    std::string source_path, target_path, output_path, report_path, landmarks_path, plot_path;
+    std::string source_path, target_path, output_path, report_path, landmarks_path, plot_path, guides_path;
     MeshOptions mesh_options;
     surfacemap::MapOptions map_options;
     std::shared_ptr<const Mesh> source, target;
@@ -166,6 +168,8 @@ MappingJob parse_job(Args& args) {
         job.map_options.relaxation_tolerance = parse_number_option(tolerance, "--tolerance", 1e-14, 1.0);
     if (!iterations.empty())
         job.map_options.relaxation_max_iterations = parse_int_option(iterations, "--max-iterations", 0, 100000);
+    // --guides G.json: guiding curves of the pants map's decompositions (guides_input.h).
+    job.guides_path = take_option(args, "--guides");
     // --pants-relaxation N: the pants map's relaxation of each hexagon, at most N steps (0: none).
     const std::string pants_relaxation = take_option(args, "--pants-relaxation");
     if (!pants_relaxation.empty())
@@ -219,6 +223,7 @@ void run_mapping(MappingJob& job) {
             throw Error(e.status(), job.landmarks_path + ": " + e.what());
         }
     }
+    if (!job.guides_path.empty()) read_map_guides(job.guides_path, *job.source, *job.target, job.map_options);
     job.timings["load"] = seconds_since(start);
     ProgressBar bar("mapping");
     const Progress progress(&ProgressBar::callback, &bar);
@@ -411,7 +416,7 @@ int run_morph(const Args& arguments) {
 
 const std::string kCommon =
     "[--landmarks L.json] [--report R.json] [--method auto|sphere|torus|hyperbolic|curves|pants] [--surgery "
-    "P,Q,...|S.json] [--pants-relaxation N] "
+    "P,Q,...|S.json] [--guides G.json] [--pants-relaxation N] "
     "[--sphere-method auto|fast|heat-flow|punctured] [--tolerance T] [--max-iterations N] "
     "[--initial auto|closest-point|polygon] [--handle-shift K] [--pairing H1,H2,...] "
     "[--source-curves A.json --target-curves B.json [--curve-pairing J1,J2,...]] [--plot CURVE.png] "

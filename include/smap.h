@@ -668,6 +668,8 @@ typedef enum smap_initial_map {
     SMAP_INITIAL_MAP_MAX_ENUM = 2147483647 /* not a value: makes every int a valid enum value for FFI */
 } smap_initial_map;
 
+struct smap_decomposition_options; /* section "Pants decompositions" */
+
 typedef struct smap_map_options {
     size_t struct_size;        /* sizeof(smap_map_options); set by smap_map_options_default */
     int32_t sphere_method;     /* SMAP_SPHERE_AUTO (or 0, the default), SMAP_SPHERE_FAST,
@@ -729,6 +731,12 @@ typedef struct smap_map_options {
        steps. 0 (the default): the library's number; -1: none (the composition of the hexagons'
        harmonic maps). The report's "relaxation" gives the mean D' before and after. */
     int32_t pants_relaxation_iterations;
+    /* smap 0.5: the pants map's decomposition of each surface takes its guiding curves (4.4.6,
+       soft constraints) from these smap_decomposition_options, as smap_decomposition_create
+       does; NULL: none. Their markers, order and handle order must be empty: the landmarks are
+       the markers, and the map decides the order and the handles' pairing. */
+    const struct smap_decomposition_options* source_decomposition;
+    const struct smap_decomposition_options* target_decomposition;
 } smap_map_options;
 
 SMAP_API smap_status smap_map_options_default(smap_map_options* options);

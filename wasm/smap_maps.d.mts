@@ -1,6 +1,7 @@
 // TypeScript declarations of smap_maps.mjs: smap.SurfaceMap.
 import type { SphereMethod } from './smap_conformal.mjs';
 import type { Mesh } from './smap_mesh.mjs';
+import type { DecompositionGuide } from './smap_pants.mjs';
 import { Handle } from './smap_runtime.mjs';
 import type { CurvePoint, ProgressCallback, Vec2 } from './smap_runtime.mjs';
 
@@ -62,6 +63,10 @@ export interface MapOptions {
      * distortion, at most this many steps (default 0 = the library's number; -1 = none). The
      * report's relaxation gives the mean D' before and after. */
     pantsRelaxationIterations?: number;
+    /** The pants map: guiding curves of the source's and the target's decompositions (as
+     * Decomposition.create's guides), soft constraints on where corresponding cycles run. */
+    sourceGuides?: ArrayLike<DecompositionGuide>;
+    targetGuides?: ArrayLike<DecompositionGuide>;
     /** Landmark pairs [[s, t], ...]. Genus 0: they land exactly on their partners (none: default
      * alignment); genus 1: they fix only the map's translation. */
     landmarks?: LandmarkPairs;

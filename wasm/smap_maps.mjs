@@ -9,6 +9,7 @@
 // caller disposes.
 import { methodOption } from './smap_conformal.mjs';
 import { enums } from './smap_constants.mjs';
+import { guideFields } from './smap_pants.mjs';
 import { enumValue, Handle, invalidArgument, polylineArrays, RUNTIME } from './smap_runtime.mjs';
 
 function landmarkPairs(pairs) {
@@ -43,7 +44,7 @@ function curveArrays(f, curves, what) {
 
 // Builds the map with fnName(source, target, options, progress, user, out).
 function createMap(Class, fnName, source, target, values, landmarks, onProgress, pairing = [], curves = {},
-                   surgery = []) {
+                   surgery = [], guides = {}) {
     const rt = Class[RUNTIME];
     return rt.create('SurfaceMap', (f, out) => {
         const s = curveArrays(f, curves.source, 'sourceCurves'), t = curveArrays(f, curves.target, 'targetCurves');
@@ -57,6 +58,10 @@ function createMap(Class, fnName, source, target, values, landmarks, onProgress,
             targetCurveEdgeT: t.edgeT,
             curvePairing: curvePairing.length ? f.inI32(curvePairing) : 0,
             surgery: surgery.length ? f.inI32(surgery) : 0, surgeryCount: surgery.length / 2,
+            sourceDecomposition: guides.source?.length
+                ? f.inOptions('smap_decomposition_options', guideFields(f, guides.source)) : 0,
+            targetDecomposition: guides.target?.length
+                ? f.inOptions('smap_decomposition_options', guideFields(f, guides.target)) : 0,
         });
         rt.call(fnName, source.handle, target.handle, options, f.progress(onProgress), 0, out);
     });
@@ -79,7 +84,9 @@ export class SurfaceMap extends Handle {
     // default: by their signatures), surgery [[p, q], ...] (pairs of source vertices, each standing
     // for a target handle a genus-0 source lacks: the pants map, whose source is then the source
     // without the points' one-rings), pantsRelaxationIterations (the pants map's relaxation: 0 =
-    // the library's number of steps, -1 = none). onProgress(fraction) may return true to cancel.
+    // the library's number of steps, -1 = none), sourceGuides and targetGuides (guiding curves of
+    // the pants map's two decompositions, as Decomposition.create takes them). onProgress(fraction)
+    // may return true to cancel.
     static create(source, target, options = {}, onProgress) {
         const landmarks = landmarkPairs(options.landmarks);
         const values = {
@@ -99,7 +106,7 @@ export class SurfaceMap extends Handle {
         const surgery = (options.surgery ?? []).flat().map(Number);
         if (surgery.length % 2 !== 0) throw invalidArgument('surgery must be [p, q] pairs of source vertices');
         return createMap(this, 'smap_map_create', source, target, values, landmarks, onProgress, pairing, curves,
-                         surgery);
+                         surgery, { source: options.sourceGuides, target: options.targetGuides });
     }
 
     #count(fn) { return this[RUNTIME].count(fn, this.handle); }

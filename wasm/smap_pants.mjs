@@ -11,6 +11,22 @@
 import { enums } from './smap_constants.mjs';
 import { enumName, Handle, RUNTIME } from './smap_runtime.mjs';
 
+// The guide fields of smap_decomposition_options, in the call frame f, from guides [{ cycle,
+// points: [[x, y, z], ...] or a flat array, strength?, radius? }, ...].
+export function guideFields(f, guideList) {
+    const guides = Array.from(guideList ?? []);
+    const guidePoints = guides.map((g) => Array.from(g.points ?? [], (p) => (typeof p === 'number' ? [p] : Array.from(p, Number))).flat());
+    const flatPoints = guidePoints.flat();
+    return {
+        guideCycles: guides.length ? f.inI32(guides.map((g) => Number(g.cycle))) : 0,
+        guidePointCounts: guides.length ? f.inArray(Uint32Array, guidePoints.map((p) => p.length / 3)) : 0,
+        guidePoints: flatPoints.length ? f.inF64(flatPoints) : 0,
+        guideStrengths: guides.length ? f.inF64(guides.map((g) => g.strength ?? 0)) : 0,  // 0: the default
+        guideRadii: guides.length ? f.inF64(guides.map((g) => g.radius ?? 0)) : 0,
+        guideCount: guides.length,
+    };
+}
+
 export class Decomposition extends Handle {
     static destroyFunction = 'smap_decomposition_destroy';
 
@@ -24,20 +40,12 @@ export class Decomposition extends Handle {
         const rt = this[RUNTIME];
         const markers = Array.from(options.markers ?? [], Number), order = Array.from(options.order ?? [], Number);
         const handleOrder = Array.from(options.handleOrder ?? [], Number);
-        const guides = Array.from(options.guides ?? []);
-        const guidePoints = guides.map((g) => Array.from(g.points ?? [], (p) => (typeof p === 'number' ? [p] : Array.from(p, Number))).flat());
-        const flatPoints = guidePoints.flat();
         return rt.create('Decomposition', (f, out) => {
             const o = f.inOptions('smap_decomposition_options', {
                 markers: markers.length ? f.inI32(markers) : 0, markerCount: markers.length,
                 order: order.length ? f.inI32(order) : 0, orderCount: order.length,
                 handleOrder: handleOrder.length ? f.inI32(handleOrder) : 0, handleOrderCount: handleOrder.length,
-                guideCycles: guides.length ? f.inI32(guides.map((g) => Number(g.cycle))) : 0,
-                guidePointCounts: guides.length ? f.inArray(Uint32Array, guidePoints.map((p) => p.length / 3)) : 0,
-                guidePoints: flatPoints.length ? f.inF64(flatPoints) : 0,
-                guideStrengths: guides.length ? f.inF64(guides.map((g) => g.strength ?? 0)) : 0,  // 0: the default
-                guideRadii: guides.length ? f.inF64(guides.map((g) => g.radius ?? 0)) : 0,
-                guideCount: guides.length,
+                ...guideFields(f, options.guides),
             });
             rt.call('smap_decomposition_create', mesh.handle, o, f.progress(onProgress), 0, out);
         });

@@ -108,7 +108,8 @@ class MapOptions(Structure):
                 ("curve_pairing", c_int32_p), ("source_curve_edge_ends", c_int32_p),
                 ("source_curve_edge_t", POINTER(c_double)), ("target_curve_edge_ends", c_int32_p),
                 ("target_curve_edge_t", POINTER(c_double)), ("surgery", c_int32_p), ("surgery_count", c_size_t),
-                ("pants_relaxation_iterations", c_int32)]
+                ("pants_relaxation_iterations", c_int32), ("source_decomposition", c_void_p),
+                ("target_decomposition", c_void_p)]
 
 
 class RefinedImageInfo(Structure):

@@ -22,6 +22,35 @@ class CycleKind(enum.IntEnum):
     HANDLE = 4
 
 
+def set_guides(opts: DecompositionOptions, guides: Any, keep: list) -> None:
+    """Fills the guide fields of smap_decomposition_options from guides, each a dict {"cycle": c,
+    "points": (n, 3) array, optionally "strength", "radius"}; the arrays go into keep, which the
+    caller holds until its call returns."""
+    cycles = np.array([int(g["cycle"]) for g in guides], dtype=np.int32)
+    points = [np.asarray(g["points"], dtype=np.float64).reshape(-1, 3) for g in guides]
+    counts = np.array([len(p) for p in points], dtype=np.uintp)
+    flat = np.ascontiguousarray(np.concatenate(points))
+    strengths = np.array([float(g.get("strength", 0.0)) for g in guides])  # 0: the library's default
+    radii = np.array([float(g.get("radius", 0.0)) for g in guides])
+    keep += [cycles, counts, flat, strengths, radii]
+    opts.guide_cycles = _core.ptr(cycles, ctypes.c_int32)
+    opts.guide_point_counts = counts.ctypes.data_as(ctypes.POINTER(ctypes.c_size_t))
+    opts.guide_points = _core.ptr(flat, ctypes.c_double)
+    opts.guide_strengths = _core.ptr(strengths, ctypes.c_double)
+    opts.guide_radii = _core.ptr(radii, ctypes.c_double)
+    opts.guide_count = len(guides)
+
+
+def guide_options(guides: Any, keep: list) -> DecompositionOptions:
+    """smap_decomposition_options holding only guides (as set_guides takes them)."""
+    opts = _core.options(DecompositionOptions, "smap_decomposition_options_default", {},
+                         skip=("guide_cycles", "guide_point_counts", "guide_points", "guide_strengths",
+                               "guide_radii", "guide_count"))
+    set_guides(opts, guides, keep)
+    keep.append(opts)
+    return opts
+
+
 class Decomposition(_core.Handle):
     """smap_decomposition: a surface cut into pairs of pants."""
 
@@ -50,19 +79,7 @@ class Decomposition(_core.Handle):
             setattr(opts, name, _core.ptr(array, ctypes.c_int32))
             setattr(opts, count, len(array))
         if guides:
-            cycles = np.array([int(g["cycle"]) for g in guides], dtype=np.int32)
-            points = [np.asarray(g["points"], dtype=np.float64).reshape(-1, 3) for g in guides]
-            counts = np.array([len(p) for p in points], dtype=np.uintp)
-            flat = np.ascontiguousarray(np.concatenate(points))
-            strengths = np.array([float(g.get("strength", 0.0)) for g in guides])  # 0: the library's default
-            radii = np.array([float(g.get("radius", 0.0)) for g in guides])
-            keep += [cycles, counts, flat, strengths, radii]
-            opts.guide_cycles = _core.ptr(cycles, ctypes.c_int32)
-            opts.guide_point_counts = counts.ctypes.data_as(ctypes.POINTER(ctypes.c_size_t))
-            opts.guide_points = _core.ptr(flat, ctypes.c_double)
-            opts.guide_strengths = _core.ptr(strengths, ctypes.c_double)
-            opts.guide_radii = _core.ptr(radii, ctypes.c_double)
-            opts.guide_count = len(guides)
+            set_guides(opts, guides, keep)
         out = _core.new_handle()
         with _core.Progress(progress) as run:
             status = lib.smap_decomposition_create(mesh, ctypes.byref(opts), run.c_function, None,

@@ -12,6 +12,7 @@ from . import _core
 from ._core import ProgressFunction
 from ._lib import MapOptions, MapQualityInfo, RefinedImageInfo, lib
 from .mesh import Mesh
+from .pants import guide_options
 
 
 class MapMethod(enum.IntEnum):
@@ -46,7 +47,7 @@ class SurfaceMap(_core.Handle):
     def create(cls, source: Mesh, target: Mesh, landmarks: Any = None, pairing: Any = None,
                progress: Optional[ProgressFunction] = None, source_curves: Any = None,
                target_curves: Any = None, curve_pairing: Any = None, surgery: Any = None,
-               **options: Any) -> "SurfaceMap":
+               source_guides: Any = None, target_guides: Any = None, **options: Any) -> "SurfaceMap":
         """smap_map_create: the library chooses the construction by genus. landmarks: (k, 2) pairs
         (source vertex, target vertex); pairing (genus >= 2): per source handle its signed, 1-based
         target handle, e.g. [2, -1]; source_curves and target_curves: feature curves (closed vertex
@@ -57,13 +58,15 @@ class SurfaceMap(_core.Handle):
         vertices, each standing for a target handle the genus-0 source lacks (the pants map; the
         map's source is then the source without the points' one-rings); options are
         smap_map_options' other fields (pants_relaxation_iterations=-1: the pants map without
-        its relaxation)."""
+        its relaxation). source_guides and target_guides: guiding curves of the pants map's two
+        decompositions, as Decomposition.create takes them."""
         curve_fields = ("source_curves", "source_curve_lengths", "source_curve_count", "target_curves",
                         "target_curve_lengths", "target_curve_count", "curve_pairing", "source_curve_edge_ends",
                         "source_curve_edge_t", "target_curve_edge_ends", "target_curve_edge_t")
         opts = _core.options(MapOptions, "smap_map_options_default", options,
                              skip=("landmarks", "landmark_count", "pairing", "pairing_count", "surgery",
-                                   "surgery_count") + curve_fields)
+                                   "surgery_count", "source_decomposition", "target_decomposition")
+                             + curve_fields)
         keep = []  # arrays the options point into, alive until the call returns
         for prefix, curves in (("source", source_curves), ("target", target_curves)):
             if curves is None:
@@ -94,6 +97,9 @@ class SurfaceMap(_core.Handle):
             keep.append(points)
             opts.surgery = _core.ptr(points, ctypes.c_int32)
             opts.surgery_count = len(points)
+        for field, guides in (("source_decomposition", source_guides), ("target_decomposition", target_guides)):
+            if guides:
+                setattr(opts, field, ctypes.addressof(guide_options(guides, keep)))
         if pairing is not None:
             handles = _core.ints(pairing, name="pairing").ravel()
             opts.pairing = _core.ptr(handles, ctypes.c_int32)

@@ -21,7 +21,15 @@
 #include <string>
 #include <vector>
 
+namespace smap::pants {
+struct DecompositionOptions;
+}
+
 namespace smap::capi {
+
+// The library's decomposition options from the caller's struct (NULL: the defaults), checked;
+// `what` names it in messages ("options", "options.source_decomposition"). In capi_pants.cpp.
+pants::DecompositionOptions decomposition_options_of(const smap_decomposition_options* options, const char* what);
 
 enum class Kind : uint32_t {
     Mesh = 1,

@@ -26,8 +26,7 @@ size_t checked_index(size_t index, size_t count, const char* what) {
 }
 
 std::vector<int> int_list(const int32_t* values, size_t count, const char* what) {
-    if (count > 0 && !values)
-        fail(SMAP_ERROR_INVALID_ARGUMENT, std::string("options.") + what + " is NULL with a count");
+    if (count > 0 && !values) fail(SMAP_ERROR_INVALID_ARGUMENT, std::string(what) + " is NULL with a count");
     return std::vector<int>(values, values + count);
 }
 
@@ -81,29 +80,7 @@ SMAP_API smap_status smap_decomposition_create(const smap_mesh* mesh, const smap
     return guarded([&] {
         const MeshObject& m = mesh_object(mesh, "mesh");
         require_pointer(out_decomposition, "out_decomposition");
-        const smap_decomposition_options o =
-            options_or_default(options, full_decomposition_options_default, "smap_decomposition_options",
-                               {kDecompositionOptionsSize_0_5, kDecompositionOptionsSizeBeforeGuides});
-        pants::DecompositionOptions d;
-        d.markers = int_list(o.markers, o.marker_count, "markers");
-        d.order = int_list(o.order, o.order_count, "order");
-        d.handle_order = int_list(o.handle_order, o.handle_order_count, "handle_order");
-        if (o.guide_count > 0) {
-            require_pointer(o.guide_cycles, "options.guide_cycles");
-            require_pointer(o.guide_point_counts, "options.guide_point_counts");
-            size_t at = 0;
-            for (size_t g = 0; g < o.guide_count; ++g) {
-                pants::DecompositionOptions::Guide guide;
-                guide.cycle = o.guide_cycles[g];
-                if (o.guide_point_counts[g] > 0) require_pointer(o.guide_points, "options.guide_points");
-                for (size_t i = 0; i < o.guide_point_counts[g]; ++i, ++at)
-                    guide.points.push_back(
-                        Vec3(o.guide_points[3 * at], o.guide_points[3 * at + 1], o.guide_points[3 * at + 2]));
-                if (o.guide_strengths && o.guide_strengths[g] != 0.0) guide.strength = o.guide_strengths[g];
-                if (o.guide_radii) guide.radius = o.guide_radii[g];
-                d.guides.push_back(std::move(guide));
-            }
-        }
+        const pants::DecompositionOptions d = decomposition_options_of(options, "options");
         auto object = std::make_unique<DecompositionObject>();
         object->decomposition = pants::decompose_into_pants(m.mesh, d, Progress(progress, user));
         *out_decomposition = make_handle<smap_decomposition>(Kind::Decomposition, std::move(object));
@@ -194,3 +171,35 @@ SMAP_API smap_status smap_decomposition_report_json(const smap_decomposition* de
 }
 
 }  // extern "C"
+
+namespace smap::capi {
+
+pants::DecompositionOptions decomposition_options_of(const smap_decomposition_options* options, const char* what) {
+    const smap_decomposition_options o =
+        options_or_default(options, full_decomposition_options_default, "smap_decomposition_options",
+                           {kDecompositionOptionsSize_0_5, kDecompositionOptionsSizeBeforeGuides});
+    const std::string prefix = std::string(what) + ".";
+    pants::DecompositionOptions d;
+    d.markers = int_list(o.markers, o.marker_count, (prefix + "markers").c_str());
+    d.order = int_list(o.order, o.order_count, (prefix + "order").c_str());
+    d.handle_order = int_list(o.handle_order, o.handle_order_count, (prefix + "handle_order").c_str());
+    if (o.guide_count > 0) {
+        require_pointer(o.guide_cycles, (prefix + "guide_cycles").c_str());
+        require_pointer(o.guide_point_counts, (prefix + "guide_point_counts").c_str());
+        size_t at = 0;
+        for (size_t g = 0; g < o.guide_count; ++g) {
+            pants::DecompositionOptions::Guide guide;
+            guide.cycle = o.guide_cycles[g];
+            if (o.guide_point_counts[g] > 0) require_pointer(o.guide_points, (prefix + "guide_points").c_str());
+            for (size_t i = 0; i < o.guide_point_counts[g]; ++i, ++at)
+                guide.points.push_back(
+                    Vec3(o.guide_points[3 * at], o.guide_points[3 * at + 1], o.guide_points[3 * at + 2]));
+            if (o.guide_strengths && o.guide_strengths[g] != 0.0) guide.strength = o.guide_strengths[g];
+            if (o.guide_radii) guide.radius = o.guide_radii[g];
+            d.guides.push_back(std::move(guide));
+        }
+    }
+    return d;
+}
+
+}  // namespace smap::capi

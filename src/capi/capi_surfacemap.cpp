@@ -115,6 +115,7 @@ constexpr size_t kMapOptionsSize_0_3 = offsetof(smap_map_options, pairing);
 constexpr size_t kMapOptionsSize_0_4 = offsetof(smap_map_options, source_curves);
 constexpr size_t kMapOptionsSize_0_5 = offsetof(smap_map_options, surgery);  // before the surgery points
 constexpr size_t kMapOptionsSizeBeforePantsRelaxation = offsetof(smap_map_options, pants_relaxation_iterations);
+constexpr size_t kMapOptionsSizeBeforeDecompositions = offsetof(smap_map_options, source_decomposition);
 
 // With edge ends given, the curves (their first points, `cycles`) become polylines: point k on the
 // edge from cycles' vertex to edge_ends[k] at edge_t[k], or the vertex itself where -1.
@@ -197,6 +198,8 @@ smap_status full_map_options_default(smap_map_options* options) {
         options->surgery = nullptr;
         options->surgery_count = 0;
         options->pants_relaxation_iterations = 0;
+        options->source_decomposition = nullptr;
+        options->target_decomposition = nullptr;
     });
 }
 
@@ -209,13 +212,13 @@ extern "C" {
 SMAP_API smap_status smap_map_options_default(smap_map_options* options) {
     return default_options_sized(options, kMapOptionsSize_0_3, full_map_options_default, "smap_map_options",
                                  {kMapOptionsSize_0_1, kMapOptionsSize_0_3, kMapOptionsSize_0_4, kMapOptionsSize_0_5,
-                                  kMapOptionsSizeBeforePantsRelaxation});
+                                  kMapOptionsSizeBeforePantsRelaxation, kMapOptionsSizeBeforeDecompositions});
 }
 
 SMAP_API smap_status smap_map_options_default_sized(smap_map_options* options, size_t struct_size) {
     return default_options_sized(options, struct_size, full_map_options_default, "smap_map_options",
                                  {kMapOptionsSize_0_1, kMapOptionsSize_0_3, kMapOptionsSize_0_4, kMapOptionsSize_0_5,
-                                  kMapOptionsSizeBeforePantsRelaxation});
+                                  kMapOptionsSizeBeforePantsRelaxation, kMapOptionsSizeBeforeDecompositions});
 }
 
 SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* target, const smap_map_options* options,
@@ -282,6 +285,19 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
                                                   std::to_string(given.pants_relaxation_iterations));
         if (given.pants_relaxation_iterations != 0)
             map_options.pants_relaxation_iterations = std::max(0, int(given.pants_relaxation_iterations));
+        for (const bool target_side : {false, true}) {
+            const smap_decomposition_options* d = target_side ? given.target_decomposition : given.source_decomposition;
+            if (!d) continue;
+            const char* what = target_side ? "options.target_decomposition" : "options.source_decomposition";
+            pants::DecompositionOptions o = decomposition_options_of(d, what);
+            if (!o.markers.empty() || !o.order.empty() || !o.handle_order.empty())
+                fail(SMAP_ERROR_INVALID_ARGUMENT,
+                     std::string(what) +
+                         " sets markers, an order or a handle order: the pants map takes only its "
+                         "guides (the landmarks are the markers; the map decides the order and the "
+                         "handles' pairing)");
+            (target_side ? map_options.pants_target_guides : map_options.pants_source_guides) = std::move(o.guides);
+        }
         if (given.curve_pairing && given.source_curve_count > 0)
             map_options.curve_pairing.assign(given.curve_pairing, given.curve_pairing + given.source_curve_count);
         surfacemap::BuiltMap built =

@@ -226,6 +226,8 @@ BuiltMap pants_construction(std::shared_ptr<const Mesh> source, std::shared_ptr<
     pants.surgery = options.surgery;
     pants.fold_refinement_rounds = options.genus0.fold_refinement_rounds;
     pants.relaxation_iterations = options.pants_relaxation_iterations;
+    pants.source_guides = options.pants_source_guides;
+    pants.target_guides = options.pants_target_guides;
     PantsMap r = map_by_pants(*source, *target, pants, progress);
     int cuts = 0;  // cycles inside the surface: cuts, waists, handle cycles
     for (const pants::Cycle& c : r.source.cycles)

@@ -86,6 +86,8 @@ struct MapOptions {
     // Pants: surgery points (pants_map.h), pairs of source vertices, one per target handle the
     // source lacks; given, Auto makes the pants map, and the genera may differ by their number.
     std::vector<std::pair<int, int>> surgery;
+    // Pants: guiding curves of each surface's decomposition (pants_map.h).
+    std::vector<pants::DecompositionOptions::Guide> pants_source_guides, pants_target_guides;
     // Pants: the relaxation of each hexagon (pants_map.h), at most this many steps; 0: none.
     int pants_relaxation_iterations = kPantsRelaxationIterations;
 };

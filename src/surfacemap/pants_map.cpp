@@ -1494,6 +1494,8 @@ PantsMap map_with_surgery(const Mesh& source, const Mesh& target, const PantsMap
     }
     for (int i = 0; i < 2 * S; ++i) so.order.push_back(B + K + i);
     for (int i = 0; i < B + K; ++i) so.order.push_back(i);
+    so.guides = options.source_guides;
+    to.guides = options.target_guides;
     PantsDecomposition ds;
     try {
         ds = pants::decompose_into_pants(source, so, progress.sub(0.0, 0.2));
@@ -1569,6 +1571,8 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
         to.markers.push_back(t);
     }
     so.order = to.order = options.order;
+    so.guides = options.source_guides;
+    to.guides = options.target_guides;
     // Genus >= 1: which target handle each source handle's patch goes onto, by the caller's
     // pairing or by position (the handles' tunnel loops matched after aligning the shapes).
     std::string pairing_text_used, pairing_origin;
@@ -1628,7 +1632,7 @@ PantsMap map_by_pants(const Mesh& source, const Mesh& target, const PantsMapOpti
     // are the partner's (the pull settles ties, but the shortest-cycle constructions block the
     // paths they join boundaries by, which the pull moves, so it need not give them back).
     const bool itself = source.positions == target.positions && source.faces == target.faces &&
-                        so.markers == to.markers && so.handle_order.empty() &&
+                        so.markers == to.markers && so.handle_order.empty() && so.guides.empty() && to.guides.empty() &&
                         (to.handle_order.empty() || std::is_sorted(to.handle_order.begin(), to.handle_order.end()));
     PantsDecomposition dt = itself ? ds : decompose(target, to, "target", progress.sub(0.45, 0.6));
     if (ds.boundary_count != dt.boundary_count)

@@ -78,6 +78,10 @@ struct PantsMapOptions {
     // sides of the handle cycle (bijective away from it). Which handle: `pairing` (1-based, one per
     // pair) or by position.
     std::vector<std::pair<int, int>> surgery;
+    // Guiding curves (4.4.6) of each surface's decomposition (pants_decomposition.h's Guide: a
+    // cycle of that decomposition by its index, and a sketch), soft constraints on where the
+    // corresponding cycles run.
+    std::vector<pants::DecompositionOptions::Guide> source_guides, target_guides;
     // Rounds of refine_where_folded (fold_refinement.h) on the source where straight 3D image
     // triangles fold: a hexagon face is cut into its cells with the partner hexagon's layout
     // triangles (cap faces are not cut); 0 keeps the map as laid out.

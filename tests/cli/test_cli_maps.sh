@@ -261,6 +261,20 @@ printf '[{"cycle": 1, "vertices": [225, 226]}]' > bad_guides.json
 run 2 decompose uv32.obj --markers 65,81,385,401 --guides bad_guides.json -o x.json && expect_stderr 'guide 0 steers cycle 1'
 printf '[{"cycle": 4, "vertices": [9999]}]' > bad_guides.json
 run 2 decompose uv32.obj --markers 65,81,385,401 --guides bad_guides.json -o x.json && expect_stderr 'vertex 9999 is not one of'
+# The pants map takes guides for both decompositions ({"source": [...], "target": [...]}): the
+# UV sphere onto itself through the four markers, the equator sketched on both, the cut of both
+# decompositions on the equator's ring.
+printf '{"source": [{"cycle": 4, "vertices": [%s]}], "target": [{"cycle": 4, "vertices": [%s]}]}' \
+    "$(seq -s, 225 256)" "$(seq -s, 225 256)" > map_guides.json
+printf '[[65, 65], [81, 81], [385, 385], [401, 401]]' > uv_markers.json
+if run 0 map uv32.obj uv32.obj -o uv_map.json --method pants --landmarks uv_markers.json --guides map_guides.json \
+    --report uv_map_report.json; then
+    json_file_check uv_map_report.json 'r["quality"]["bijective"] is True' \
+        'all(225 <= v <= 256 or v >= 482 for v in r["decompositions"]["source"]["cycles"][4]["path"])' \
+        'all(225 <= v <= 256 or v >= 482 for v in r["decompositions"]["target"]["cycles"][4]["path"])'
+fi
+run 2 map uv32.obj uv32.obj -o x.json --method pants --landmarks uv_markers.json --guides guides.json &&
+    expect_stderr 'guides.json: expected [{]"source": [[]guides[]]'
 run 0 generate torus torus_dec.obj --resolution 24
 run 1 decompose torus_dec.obj -o dec_t.json && expect_stderr 'give 1 more marker'
 if run 0 decompose torus_dec.obj --markers 0 -o dec_t.json; then

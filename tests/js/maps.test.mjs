@@ -347,3 +347,32 @@ test('a guide steers the cut of a UV sphere onto the equator', () => {
         sphere.dispose();
     }
 });
+
+test('the pants map takes guides for both decompositions', () => {
+    const a = smap.Mesh.primitive('uv_sphere', 32, 1.0), b = smap.Mesh.primitive('uv_sphere', 48, 1.0);
+    const nearest = (mesh, d) => {
+        const p = mesh.positions();
+        let best = 0;
+        for (let v = 0; 3 * v < p.length; ++v)
+            if (Math.hypot(p[3 * v] - d[0], p[3 * v + 1] - d[1], p[3 * v + 2] - d[2]) <
+                Math.hypot(p[3 * best] - d[0], p[3 * best + 1] - d[1], p[3 * best + 2] - d[2])) best = v;
+        return best;
+    };
+    const r = Math.hypot(0.4, 0.9);
+    const directions = [[0.4 / r, 0, 0.9 / r], [-0.4 / r, 0, 0.9 / r], [0.4 / r, 0, -0.9 / r], [-0.4 / r, 0, -0.9 / r]];
+    const landmarks = directions.map((d) => [nearest(a, d), nearest(b, d)]);
+    const equator = [{ cycle: 4, points: Array.from({ length: 32 }, (_, k) => [Math.cos(Math.PI * k / 16), Math.sin(Math.PI * k / 16), 0]) }];
+    const map = SurfaceMap.create(a, b, { method: 'pants', landmarks, sourceGuides: equator, targetGuides: equator });
+    try {
+        assert.equal(map.quality().bijective, true);
+        for (const [ofTarget, mesh] of [[false, a], [true, b]]) {
+            const p = mesh.positions(), n = p.length / 3;
+            const cut = map.loops(ofTarget)[4].filter((v) => v < n);
+            assert.ok(Math.max(...cut.map((v) => Math.abs(p[3 * v + 2]))) < 0.05);
+        }
+    } finally {
+        map.dispose();
+        a.dispose();
+        b.dispose();
+    }
+});

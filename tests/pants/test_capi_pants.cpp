@@ -344,4 +344,88 @@ TEST_SUITE("pants") {
         o.guide_points = nullptr;
         CHECK(smap_decomposition_create(sphere.mesh, &o, nullptr, nullptr, &refused) == SMAP_ERROR_INVALID_ARGUMENT);
     }
+
+    TEST_CASE("c_abi_the_pants_map_takes_guides_for_both_decompositions_and_refuses_their_markers") {
+        // Two UV spheres of different resolutions, two markers near each pole: the equator,
+        // sketched on both, draws the cut onto it on both (the map's loops are its cycles).
+        smap::test::MeshHandle a, b;
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_UV_SPHERE, 32, 1.0, 0.0, 0.0, &a.mesh) == SMAP_OK);
+        REQUIRE(smap_mesh_primitive(SMAP_PRIMITIVE_UV_SPHERE, 48, 1.0, 0.0, 0.0, &b.mesh) == SMAP_OK);
+        const auto positions = [](const smap_mesh* mesh) {
+            size_t n = 0;
+            REQUIRE(smap_mesh_vertex_count(mesh, &n) == SMAP_OK);
+            std::vector<double> p(3 * n);
+            REQUIRE(smap_mesh_copy_positions(mesh, p.data(), p.size()) == SMAP_OK);
+            return p;
+        };
+        const std::vector<double> pa = positions(a.mesh), pb = positions(b.mesh);
+        const auto nearest = [](const std::vector<double>& p, double x, double y, double z) {
+            int32_t best = 0;
+            double d = 1e300;
+            for (size_t v = 0; 3 * v < p.size(); ++v) {
+                const double e =
+                    std::pow(p[3 * v] - x, 2) + std::pow(p[3 * v + 1] - y, 2) + std::pow(p[3 * v + 2] - z, 2);
+                if (e < d) {
+                    d = e;
+                    best = int32_t(v);
+                }
+            }
+            return best;
+        };
+        std::vector<int32_t> landmarks;
+        for (const double sx : {0.4, -0.4})
+            for (const double sz : {0.9, -0.9}) {
+                const double r = std::sqrt(sx * sx + sz * sz);
+                landmarks.push_back(nearest(pa, sx / r, 0.0, sz / r));
+                landmarks.push_back(nearest(pb, sx / r, 0.0, sz / r));
+            }
+        // The queue joins markers 0 and 1 first: the two north ones.
+        std::swap(landmarks[2], landmarks[4]);
+        std::swap(landmarks[3], landmarks[5]);
+        std::vector<double> equator;
+        for (int k = 0; k < 32; ++k) {
+            equator.push_back(std::cos(3.141592653589793 * k / 16.0));
+            equator.push_back(std::sin(3.141592653589793 * k / 16.0));
+            equator.push_back(0.0);
+        }
+        const int32_t cycles[1] = {4};
+        const size_t counts[1] = {32};
+        smap_decomposition_options guide;
+        REQUIRE(smap_decomposition_options_default(&guide) == SMAP_OK);
+        guide.guide_cycles = cycles;
+        guide.guide_point_counts = counts;
+        guide.guide_points = equator.data();
+        guide.guide_count = 1;
+        smap_map_options o;
+        REQUIRE(smap_map_options_default(&o) == SMAP_OK);
+        CHECK(o.source_decomposition == nullptr);
+        o.method = SMAP_MAP_PANTS;
+        o.landmarks = landmarks.data();
+        o.landmark_count = 4;
+        o.source_decomposition = &guide;
+        o.target_decomposition = &guide;
+        smap::test::MapHandle map;
+        REQUIRE(smap_map_create(a.mesh, b.mesh, &o, nullptr, nullptr, &map.map) == SMAP_OK);
+        smap_map_quality_info q;
+        REQUIRE(smap_map_quality(map.map, &q) == SMAP_OK);
+        CHECK(q.bijective == 1);
+        for (int32_t side = 0; side < 2; ++side) {
+            size_t length = 0;
+            REQUIRE(smap_map_loop_length(map.map, side, 4, &length) == SMAP_OK);
+            std::vector<int32_t> cut(length);
+            REQUIRE(smap_map_copy_loop(map.map, side, 4, cut.data(), cut.size()) == SMAP_OK);
+            const std::vector<double> p = positions(side ? b.mesh : a.mesh);
+            double worst = 0.0;
+            for (const int32_t v : cut)
+                if (3 * size_t(v) < p.size()) worst = std::max(worst, std::abs(p[3 * size_t(v) + 2]));
+            CHECK(worst < 0.05);
+        }
+        const int32_t marker[1] = {0};
+        guide.markers = marker;
+        guide.marker_count = 1;
+        smap_map* refused = nullptr;
+        CHECK(smap_map_create(a.mesh, b.mesh, &o, nullptr, nullptr, &refused) == SMAP_ERROR_INVALID_ARGUMENT);
+        CHECK(std::string(smap_last_error()).find("options.source_decomposition sets markers") != std::string::npos);
+        CHECK(refused == nullptr);
+    }
 }

@@ -385,3 +385,21 @@ def test_a_guide_steers_the_cut_of_a_uv_sphere_onto_the_equator():
         assert not all(225 <= v <= 256 or v >= sphere.vertex_count for v in d.cycle(4))
     with pytest.raises(ValueError, match="guide 0 steers cycle 1"):
         smap.Decomposition.create(sphere, markers=markers, guides=[{"cycle": 1, "points": sketch}])
+
+
+def test_the_pants_map_takes_guides_for_both_decompositions():
+    """The UV sphere onto a finer one, two markers near each pole: the equator sketched on both
+    draws the cut (loop 4 of each surface) onto it on both, and the map is certified."""
+    a = smap.Mesh.primitive(smap.Primitive.UV_SPHERE, 32, 1.0)
+    b = smap.Mesh.primitive(smap.Primitive.UV_SPHERE, 48, 1.0)
+    directions = np.array([[0.4, 0, 0.9], [-0.4, 0, 0.9], [0.4, 0, -0.9], [-0.4, 0, -0.9]])
+    directions /= np.linalg.norm(directions, axis=1)[:, None]
+    landmarks = [[int(np.argmin(np.linalg.norm(m.vertices - d, axis=1))) for m in (a, b)] for d in directions]
+    t = np.linspace(0, 2 * np.pi, 32, endpoint=False)
+    equator = [{"cycle": 4, "points": np.stack([np.cos(t), np.sin(t), np.zeros_like(t)], axis=1)}]
+    with smap.SurfaceMap.create(a, b, landmarks=landmarks, method=smap.MapMethod.PANTS, source_guides=equator,
+                                target_guides=equator) as f:
+        assert f.quality().bijective == 1
+        for of_target, mesh in ((False, a), (True, b)):
+            cut = f.loops(of_target)[4]
+            assert np.abs(mesh.vertices[cut[cut < mesh.vertex_count], 2]).max() < 0.05

@@ -1,6 +1,7 @@
 // The piecewise map through consistent pants decompositions (surfacemap/pants_map.h), through the
 // one entry point.
 #include "core/error.h"
+#include "core/numbers.h"
 #include "io/io.h"
 #include "mesh/connectivity.h"
 #include "mesh/editing.h"
@@ -403,6 +404,52 @@ TEST_SUITE("pants map") {
         CHECK(q.mean_dilatation < 2.5);
         MESSAGE("genus 0 with two surgery pairs onto the genus-2 slab: mean D' " << q.mean_dilatation << ", max D' "
                                                                                  << q.max_dilatation);
+    }
+
+    TEST_CASE("guides_on_both_surfaces_steer_the_pants_maps_cut_onto_the_equator") {
+        // Two markers near each pole of two UV spheres of different resolutions: unguided, the cut
+        // between the pairs runs round the north pair, over the pole, on each; with the equator
+        // sketched on both, it follows the equator on both, and the map is certified.
+        const auto source = shared_mesh(make_uv_sphere(1.0, 32));
+        const auto target = shared_mesh(make_uv_sphere(1.0, 48));
+        const std::vector<Vec3> poles{Vec3(0.4, 0.0, 0.9).normalized(), Vec3(-0.4, 0.0, 0.9).normalized(),
+                                      Vec3(0.4, 0.0, -0.9).normalized(), Vec3(-0.4, 0.0, -0.9).normalized()};
+        MapOptions o = pants_options(*source, *target, poles, poles);
+        const auto off_equator = [](const pants::PantsDecomposition& d) {
+            double worst = 0.0;
+            for (const int v : d.cycles.back().vertices)
+                worst = std::max(worst, std::abs(d.mesh.positions[size_t(v)].z()));
+            return worst;
+        };
+        const auto decompositions = [&](const MapOptions& options) {
+            PantsMapOptions p;
+            for (const Landmark& l : options.genus0.landmarks) p.markers.push_back({l.source_vertex, l.target_vertex});
+            p.source_guides = options.pants_source_guides;
+            p.target_guides = options.pants_target_guides;
+            return map_by_pants(*source, *target, p);
+        };
+        const PantsMap plain = decompositions(o);
+        pants::DecompositionOptions::Guide guide;
+        guide.cycle = 4;  // the one cut, after the four punches
+        for (int k = 0; k < 32; ++k)
+            guide.points.push_back(Vec3(std::cos(kPi * k / 16.0), std::sin(kPi * k / 16.0), 0.0));
+        o.pants_source_guides = o.pants_target_guides = {guide};
+        const PantsMap guided = decompositions(o);
+        MESSAGE("the cut's largest |z|: unguided " << off_equator(plain.source) << " and " << off_equator(plain.target)
+                                                   << ", guided " << off_equator(guided.source) << " and "
+                                                   << off_equator(guided.target));
+        CHECK(off_equator(plain.source) > 0.5);
+        CHECK(off_equator(plain.target) > 0.5);
+        CHECK(off_equator(guided.source) < 0.05);
+        CHECK(off_equator(guided.target) < 0.05);
+        const BuiltMap built = map_surfaces(source, target, o);
+        const MapQuality q = map_quality(built.map);
+        INFO(q.verdict);
+        CHECK(q.bijective);
+        CHECK(largest_disagreement_at_vertices(built.map) < 1e-9);
+        // A guide naming a cycle the decomposition does not have is refused by name.
+        o.pants_target_guides[0].cycle = 40;
+        CHECK(status_of([&] { map_surfaces(source, target, o); }) == SMAP_ERROR_INVALID_ARGUMENT);
     }
 
     TEST_CASE("surgery_pairs_are_refused_on_a_source_of_genus_1_and_in_the_wrong_number") {

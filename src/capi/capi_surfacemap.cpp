@@ -230,7 +230,7 @@ SMAP_API smap_status smap_map_create(const smap_mesh* source, const smap_mesh* t
         const smap_map_options given =
             options_or_default(options, full_map_options_default, "smap_map_options",
                                {kMapOptionsSize_0_1, kMapOptionsSize_0_3, kMapOptionsSize_0_4, kMapOptionsSize_0_5,
-                                kMapOptionsSizeBeforePantsRelaxation});
+                                kMapOptionsSizeBeforePantsRelaxation, kMapOptionsSizeBeforeDecompositions});
         surfacemap::MapOptions map_options;
         surfacemap::Genus0Options& o = map_options.genus0;
         o.sphere.method = given.sphere_method == 0

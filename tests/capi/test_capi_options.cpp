@@ -71,8 +71,8 @@ TEST_SUITE("capi") {
     }
 
     TEST_CASE("the structs of the release before the surgery points and the guides are filled to their size") {
-        // The map options before `surgery` and before `pants_relaxation_iterations`, the
-        // decomposition options before `guide_cycles`: each
+        // The map options before `surgery`, `pants_relaxation_iterations` and
+        // `source_decomposition`, the decomposition options before `guide_cycles`: each
         // default_sized call at that size writes that much and no more.
         const auto check_prefix = [](auto* options, size_t size, auto sized) {
             using Options = std::remove_pointer_t<decltype(options)>;
@@ -87,6 +87,8 @@ TEST_SUITE("capi") {
         check_prefix(static_cast<smap_map_options*>(nullptr), offsetof(smap_map_options, surgery),
                      smap_map_options_default_sized);
         check_prefix(static_cast<smap_map_options*>(nullptr), offsetof(smap_map_options, pants_relaxation_iterations),
+                     smap_map_options_default_sized);
+        check_prefix(static_cast<smap_map_options*>(nullptr), offsetof(smap_map_options, source_decomposition),
                      smap_map_options_default_sized);
         check_prefix(static_cast<smap_decomposition_options*>(nullptr),
                      offsetof(smap_decomposition_options, guide_cycles), smap_decomposition_options_default_sized);

@@ -424,6 +424,15 @@ TEST_CASE("c_abi_map_by_feature_curves_of_a_sphere_onto_itself_is_the_identity_a
     REQUIRE(smap_map_create(sphere.mesh, sphere.mesh, &old, nullptr, nullptr, &plain.map) == SMAP_OK);
     REQUIRE(smap_map_report_json(plain.map, &report) == SMAP_OK);
     CHECK(nlohmann::json::parse(report)["construction"] == "sphere");
+    // And the structs of the headers before the pants relaxation and before the decompositions'
+    // guides: each size is taken, and the fields it lacks keep their defaults.
+    for (const size_t size :
+         {offsetof(smap_map_options, pants_relaxation_iterations), offsetof(smap_map_options, source_decomposition)}) {
+        std::memset(&old, 0x5a, sizeof old);
+        REQUIRE(smap_map_options_default_sized(&old, size) == SMAP_OK);
+        MapHandle sized;
+        CHECK(smap_map_create(sphere.mesh, sphere.mesh, &old, nullptr, nullptr, &sized.map) == SMAP_OK);
+    }
 }
 
 TEST_CASE("c_abi_map_by_polyline_curves_lays_them_into_the_surfaces_and_names_a_missing_parameter") {

@@ -14,7 +14,7 @@
 // collapses or a corner triangle turns over against the target's normal, so descent keeps both
 // from folding. The dissertation relaxes the harmonic energy in the target's metric instead; that
 // energy is not scale-invariant (it trades D' where the map shrinks for energy where it stretches),
-// and on the pants maps it raised the mean D'.
+// and it raised the mean D' of 9 of the 10 pants maps tested (README).
 //
 // Descent: the energy's gradient (each face's target metric and normal held where they are),
 // preconditioned by the source's cotangent Laplacian with the boundary fixed (factored once; a

@@ -1,7 +1,7 @@
 #include "conformal/distortion_relaxation.h"
 
-#include "conformal/cholesky.h"
 #include "conformal/harmonic_map.h"
+#include "conformal/solvers.h"
 #include "core/error.h"
 #include "mesh/geometry.h"
 
@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace smap::conformal {
 
@@ -59,8 +60,7 @@ DistortionRelaxation relax_distortion(const Mesh& mesh, const std::vector<Vec2>&
     // Each term is divided by the area and halved, so that E is 2 for a conformal map.
     const double scale = area > 0.0 ? 0.5 / area : 0.5;
 
-    const auto place = [&](const std::vector<Vec2>& uv) {
-        Placement p;
+    const auto place = [&](const std::vector<Vec2>& uv, Placement& p) {
         p.at_vertex.resize(size_t(n));
         for (int v = 0; v < n; ++v) p.at_vertex[size_t(v)] = embed(uv[size_t(v)], v);
         p.metric.resize(mesh.faces.size());
@@ -75,7 +75,6 @@ DistortionRelaxation relax_distortion(const Mesh& mesh, const std::vector<Vec2>&
                 p.at_vertex[size_t(t[0])].normal + p.at_vertex[size_t(t[1])].normal + p.at_vertex[size_t(t[2])].normal;
             p.normal[f] = sum.norm() > 0.0 ? Vec3(sum.normalized()) : c.normal;
         }
-        return p;
     };
     const auto quadratic = [](const Eigen::Matrix2d& q, double aa, double ab, double bb) {
         return q(0, 0) * aa + 2.0 * q(0, 1) * ab + q(1, 1) * bb;
@@ -148,7 +147,8 @@ DistortionRelaxation relax_distortion(const Mesh& mesh, const std::vector<Vec2>&
 
     DistortionRelaxation result;
     result.uv = start;
-    Placement placement = place(result.uv);
+    Placement placement;
+    place(result.uv, placement);
     // A face folded at the start (in the layout, or its corner triangle against the target) has
     // no barrier to keep: its term is left out, and the fold is the caller's to mend.
     for (size_t f = 0; f < mesh.faces.size(); ++f) {
@@ -163,32 +163,22 @@ DistortionRelaxation relax_distortion(const Mesh& mesh, const std::vector<Vec2>&
     }
     result.energies.push_back(energy(result.uv, placement));
     result.stopped_by = "iterations";
-    std::vector<int> index(size_t(n), -1);
-    int m = 0;
-    for (int v = 0; v < n; ++v)
-        if (!fixed[size_t(v)]) index[size_t(v)] = m++;
+    const int m = int(std::count(fixed.begin(), fixed.end(), 0));
     if (m == 0 || max_iterations <= 0 || !std::isfinite(result.energies[0])) {
         result.converged = m == 0;
         result.stopped_by = m == 0 ? "tolerance" : result.energies[0] < HUGE_VAL ? "iterations" : "no descent";
         return result;
     }
 
-    // The preconditioner: the cotangent Laplacian on the free vertices, the fixed ones eliminated.
-    const std::vector<std::array<double, 3>> cot = corner_cotangents(mesh);
-    std::vector<Eigen::Triplet<double>> entries;
-    for (size_t f = 0; f < mesh.faces.size(); ++f)
-        for (int k = 0; k < 3; ++k) {
-            const int i = index[size_t(mesh.faces[f][size_t((k + 1) % 3)])];
-            const int j = index[size_t(mesh.faces[f][size_t((k + 2) % 3)])];
-            const double w = 0.5 * cot[f][size_t(k)];
-            if (i >= 0) entries.emplace_back(i, i, w);
-            if (j >= 0) entries.emplace_back(j, j, w);
-            if (i >= 0 && j >= 0) entries.emplace_back(std::max(i, j), std::min(i, j), -w);
-        }
-    SparseMatrix laplacian(m, m);
-    laplacian.setFromTriplets(entries.begin(), entries.end());
-    SparseCholesky preconditioner;
-    const bool sobolev = preconditioner.compute(laplacian);
+    // The preconditioner: the cotangent Laplacian's free block, factored once. A degenerate
+    // hexagon whose block is not positive definite falls back to the plain gradient.
+    std::optional<DirichletSystem> sobolev;
+    try {
+        sobolev.emplace(cotan_laplacian(mesh), fixed, "relax_distortion");
+    } catch (const Error&) {
+        sobolev.reset();
+    }
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
 
     const int flips_at_start = count_flips(mesh, start);
     double layout_area = 0.0;
@@ -200,14 +190,20 @@ DistortionRelaxation relax_distortion(const Mesh& mesh, const std::vector<Vec2>&
     // of the source's (the Laplacian's scale against the energy's).
     double step = sobolev ? layout_area * scale : 0.1;
     std::vector<Vec2> candidate(result.uv.size());
+    Placement trial, best_placement;  // reused: the line search's tries and the best of them
     for (int iteration = 0; iteration < max_iterations; ++iteration) {
         const std::vector<Vec2> grad = gradient(result.uv, placement);
-        Eigen::MatrixXd rhs(m, 2);
-        for (int v = 0; v < n; ++v)
-            if (index[size_t(v)] >= 0) rhs.row(index[size_t(v)]) = -grad[size_t(v)].transpose();
-        const Eigen::MatrixXd direction = sobolev ? preconditioner.solve(rhs) : rhs;
+        // Per vertex the step's direction: L d = -grad at the free vertices, d = 0 at the fixed.
+        std::vector<Vec2> direction(size_t(n), Vec2::Zero());
+        for (int c = 0; c < 2; ++c) {
+            Eigen::VectorXd descent(n);
+            for (int v = 0; v < n; ++v) descent[v] = -grad[size_t(v)][c];
+            const Eigen::VectorXd d = sobolev ? sobolev->solve(zero, descent) : descent;
+            for (int v = 0; v < n; ++v)
+                if (!fixed[size_t(v)]) direction[size_t(v)][c] = d[v];
+        }
         double slope = 0.0;  // dE/dt along the direction
-        for (int i = 0; i < m; ++i) slope -= rhs.row(i).dot(direction.row(i));
+        for (int v = 0; v < n; ++v) slope += grad[size_t(v)].dot(direction[size_t(v)]);
         if (!(slope < 0.0)) {
             result.converged = true;
             result.stopped_by = "tolerance";
@@ -215,14 +211,10 @@ DistortionRelaxation relax_distortion(const Mesh& mesh, const std::vector<Vec2>&
         }
         const double e0 = result.energies.back();
         // The target moves with the faces: E at a step is evaluated with it where the step puts them.
-        Placement trial, best_placement;
         const auto try_step = [&](double t) {
-            for (int v = 0; v < n; ++v)
-                candidate[size_t(v)] =
-                    index[size_t(v)] < 0 ? result.uv[size_t(v)]
-                                         : Vec2(result.uv[size_t(v)] + t * direction.row(index[size_t(v)]).transpose());
+            for (int v = 0; v < n; ++v) candidate[size_t(v)] = result.uv[size_t(v)] + t * direction[size_t(v)];
             if (count_flips(mesh, candidate) > flips_at_start) return std::numeric_limits<double>::infinity();
-            trial = place(candidate);
+            place(candidate, trial);
             return energy(candidate, trial);
         };
         // Backtracking with a quadratic fit of E along the direction.
@@ -238,7 +230,7 @@ DistortionRelaxation relax_distortion(const Mesh& mesh, const std::vector<Vec2>&
                 best_t = t;
                 best_e = e;
                 best_uv = candidate;
-                best_placement = std::move(trial);
+                std::swap(best_placement, trial);
             }
             const double curvature = (e - e0 - t * slope) / (t * t);
             const double fitted = curvature > 0.0 ? -slope / (2.0 * curvature) : 2.0 * t;
@@ -248,7 +240,7 @@ DistortionRelaxation relax_distortion(const Mesh& mesh, const std::vector<Vec2>&
                     best_t = fitted;
                     best_e = e_fitted;
                     best_uv = candidate;
-                    best_placement = std::move(trial);
+                    std::swap(best_placement, trial);
                 }
             }
             if (best_t == 0.0) t = std::clamp(fitted, 0.1 * t, 0.5 * t);
@@ -260,7 +252,7 @@ DistortionRelaxation relax_distortion(const Mesh& mesh, const std::vector<Vec2>&
         }
         step = 2.0 * best_t;
         result.uv = std::move(best_uv);
-        placement = std::move(best_placement);
+        std::swap(placement, best_placement);
         result.energies.push_back(best_e);
         ++result.iterations;
         if (e0 - best_e <= tolerance * e0) {

@@ -285,6 +285,7 @@ SurfaceMap refine_where_folded(const SurfaceMap& map, const OverlayCells& cells_
             s.folded_after = int(folded.size());
             s.added_vertices = added;
             s.cut_faces = cut_faces;
+            s.parent_face = parent_face;
             best = std::move(refined);
         }
         if (folded.empty()) break;

@@ -48,6 +48,9 @@ struct FoldRefinement {
     int rounds = 0;          // overlay rounds run
     int cut_faces = 0;       // source faces cut into their overlay cells
     int added_vertices = 0;  // to the source
+    // Per face of the returned map's source, the input's face it lies in; empty when the source
+    // is the input's.
+    std::vector<int> parent_face;
 };
 
 // Which source faces of a map count as folded: by default those whose straight image triangles

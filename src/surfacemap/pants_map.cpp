@@ -18,7 +18,6 @@
 #include "surfacemap/layout_overlay.h"
 #include "surfacemap/map_json.h"
 #include "surfacemap/map_quality.h"
-#include "surfacemap/refinement_link.h"
 #include "surfacemap/spatial_alignment.h"
 #include "topology/intersection_number.h"
 #include "topology/shortest_paths.h"
@@ -229,16 +228,18 @@ public:
                             {"stopped_by", r.stopped_by}});
             if (r.iterations == 0) continue;
             unrelaxed_uv_.resize(hexagons_.size());
+            relaxed_uv_.resize(hexagons_.size());
             unrelaxed_uv_[patch] = layout_uv_[patch];
+            relaxed_uv_[patch] = r.uv;
             set_layout(patch, r.uv);
         }
         return rows;
     }
-    bool relaxed() const { return !unrelaxed_uv_.empty(); }
-    void undo_relaxation() {
-        for (size_t patch = 0; patch < unrelaxed_uv_.size(); ++patch)
-            if (!unrelaxed_uv_[patch].empty()) set_layout(patch, std::move(unrelaxed_uv_[patch]));
-        unrelaxed_uv_.clear();
+    bool relaxed() const { return !relaxed_uv_.empty(); }
+    // The layouts relax_onto moved, as it left them or as they were laid out before.
+    void use_relaxation(bool on) {
+        for (size_t patch = 0; patch < relaxed_uv_.size(); ++patch)
+            if (!relaxed_uv_[patch].empty()) set_layout(patch, on ? relaxed_uv_[patch] : unrelaxed_uv_[patch]);
     }
 
     const PantsDecomposition& decomposition() const { return d_; }
@@ -979,8 +980,9 @@ private:
     std::vector<Cell> corners_;
     std::vector<std::vector<int>> hexagon_faces_;
     std::vector<location::PeriodicLocator> locators_;
-    std::vector<std::vector<Vec2>> layout_uv_;     // per hexagon, by its own mesh's vertices
-    std::vector<std::vector<Vec2>> unrelaxed_uv_;  // likewise, as laid out, where relax_onto moved them
+    std::vector<std::vector<Vec2>> layout_uv_;  // per hexagon, by its own mesh's vertices
+    // Likewise, where relax_onto moved them: as laid out, and as relaxed.
+    std::vector<std::vector<Vec2>> unrelaxed_uv_, relaxed_uv_;
     int cotangent_ = 0, mean_value_ = 0;
 };
 
@@ -1169,19 +1171,6 @@ Mesh closed_for_loops(const Mesh& mesh, const Connectivity& c, const TopologySum
     return t.boundary_loop_count > 0 ? cone_boundaries(mesh, c).mesh : mesh;
 }
 
-// Per face of a map's source, the face of the source it was laid out on that holds it: itself,
-// or where the fold refinement cut it into cells (the first step of the map's chain then goes
-// back from the cells), the face the cell is inside.
-std::vector<int> parent_faces(const SurfaceMap& map) {
-    const auto& steps = map.steps();
-    if (!steps.empty() && steps[0].reversed)
-        if (const auto* cells = dynamic_cast<const RefinementLink*>(steps[0].link.get()))
-            return cells->refinement().parent_face;
-    std::vector<int> itself(map.source().faces.size());
-    for (size_t f = 0; f < itself.size(); ++f) itself[f] = int(f);
-    return itself;
-}
-
 // The map and its report, from the two laid-out surfaces: the seams by the decompositions' own
 // vertices (through `source_back` and `target_back`), the hexagon and seam figures, the fold
 // refinement.
@@ -1211,9 +1200,12 @@ PantsMap assembled(SurfaceMap map, PantsDecomposition ds, PantsDecomposition dt,
     // The laid-out surfaces' faces are the map's (the slices keep every face); the fold
     // refinement cuts the source's into cells, each inside one.
     const std::vector<int>& laid_out = a.decomposition().face_pants;
-    const std::vector<int> parent = parent_faces(result.map);
-    result.source_face_pants.resize(parent.size());
-    for (size_t f = 0; f < parent.size(); ++f) result.source_face_pants[f] = laid_out[size_t(parent[f])];
+    result.source_face_pants = laid_out;
+    if (!refinement.parent_face.empty()) {
+        result.source_face_pants.resize(refinement.parent_face.size());
+        for (size_t f = 0; f < refinement.parent_face.size(); ++f)
+            result.source_face_pants[f] = laid_out[size_t(refinement.parent_face[f])];
+    }
     result.target_face_pants = b.decomposition().face_pants;
     result.report["decompositions"] = {{"source", pants::decomposition_json(result.source)},
                                        {"target", pants::decomposition_json(result.target)}};
@@ -1274,19 +1266,27 @@ std::shared_ptr<PantsSurface> laid_out_with(PantsSurface& a, SlicedDecomposition
     return b;
 }
 
-// The map refined where its straight image triangles fold (fold_refinement.h); where the
-// relaxed layout leaves folds the refinement cannot mend, the map as laid out before the
-// relaxation instead, which `relaxation` reports.
+// The map refined where its straight image triangles fold (fold_refinement.h). Where the relaxed
+// layout leaves folds the refinement cannot mend, the map laid out without the relaxation is
+// refined too, and kept if it leaves fewer (which `relaxation` reports); on a tie the relaxed one
+// stays, its distortion the lower.
 SurfaceMap refined_pants_map(PantsSurface& a, const std::shared_ptr<const MapLink>& link, int rounds,
                              FoldRefinement& refinement, nlohmann::ordered_json& relaxation) {
     SurfaceMap map = refine_where_folded(SurfaceMap(link), rounds, &refinement);
     if (rounds == 0 || refinement.folded_after == 0 || !a.relaxed()) return map;
-    const int left = refinement.folded_after;
-    a.undo_relaxation();
-    refinement = FoldRefinement{};
-    map = refine_where_folded(SurfaceMap(link), rounds, &refinement);
-    relaxation["undone"] = "the relaxed layout left " + std::to_string(left) +
-                           " folded image triangles after fold refinement: the map is the one laid out before it";
+    a.use_relaxation(false);
+    FoldRefinement unrelaxed_refinement;
+    SurfaceMap unrelaxed = refine_where_folded(SurfaceMap(link), rounds, &unrelaxed_refinement);
+    relaxation["folded_after_refinement"] = {{"relaxed", refinement.folded_after},
+                                             {"unrelaxed", unrelaxed_refinement.folded_after}};
+    if (unrelaxed_refinement.folded_after < refinement.folded_after) {
+        relaxation["undone"] = "the relaxed layout left " + std::to_string(refinement.folded_after) +
+                               " folded image triangles after fold refinement, the one without it " +
+                               std::to_string(unrelaxed_refinement.folded_after) + ": the map is the one without it";
+        refinement = unrelaxed_refinement;
+        return unrelaxed;
+    }
+    a.use_relaxation(true);  // the relaxed map's link lays points out through these layouts
     return map;
 }
 

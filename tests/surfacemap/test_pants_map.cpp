@@ -619,15 +619,25 @@ TEST_SUITE("pants map") {
         for (int v = 0; v < laid.map.source().vertex_count(); ++v)
             moved = std::max(moved, (before[size_t(v)] - after[size_t(v)]).norm());
         CHECK(moved < 1e-12);
-        // One round cannot mend these folds: the relaxation is then undone, and the map is the
-        // one laid out without it.
-        o.genus0.fold_refinement_rounds = 1;
-        const BuiltMap short_of_rounds = map_surfaces(sphere, ellipsoid, o);
-        CHECK(short_of_rounds.construction["relaxation"].count("undone") == 1);
-        o.pants_relaxation_iterations = 0;
-        const BuiltMap unrelaxed = map_surfaces(sphere, ellipsoid, o);
-        CHECK(unrelaxed.construction["relaxation"].count("undone") == 0);
-        CHECK(short_of_rounds.map.image_positions() == unrelaxed.map.image_positions());
+        // Short of rounds the folds stay. With 3 the relaxed layout leaves more than the one
+        // without it: the relaxation is undone, and the map is the unrelaxed one. With 1 both
+        // leave as many: the relaxed map stays.
+        for (const int rounds : {3, 1}) {
+            INFO(rounds << " rounds of fold refinement");
+            o.genus0.fold_refinement_rounds = rounds;
+            o.pants_relaxation_iterations = kPantsRelaxationIterations;
+            const BuiltMap short_of_rounds = map_surfaces(sphere, ellipsoid, o);
+            const auto& folds = short_of_rounds.construction["relaxation"]["folded_after_refinement"];
+            REQUIRE(folds.is_object());
+            CHECK(folds["relaxed"].get<int>() > 0);
+            o.pants_relaxation_iterations = 0;
+            const BuiltMap unrelaxed = map_surfaces(sphere, ellipsoid, o);
+            CHECK(unrelaxed.construction["fold_refinement"]["folded_after"] == folds["unrelaxed"]);
+            const bool undone = folds["unrelaxed"].get<int>() < folds["relaxed"].get<int>();
+            CHECK(undone == (rounds == 3));
+            CHECK(short_of_rounds.construction["relaxation"].count("undone") == size_t(undone));
+            CHECK((short_of_rounds.map.image_positions() == unrelaxed.map.image_positions()) == undone);
+        }
         for (const Landmark& l : o.genus0.landmarks)
             CHECK((after[size_t(l.source_vertex)] - cut.map.target().positions[size_t(l.target_vertex)]).norm() <
                   1e-12);
